@@ -1,0 +1,13 @@
+# Google Benchmark executables, one per bench/bench_*.cpp; run with `tools/jz bench`.
+find_package(benchmark REQUIRED)
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${bench_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/bench_meshes.cpp)
+  target_compile_options(${name} PRIVATE ${JZ_WARNINGS})
+  target_link_libraries(${name} PRIVATE jz_render jz_io jz_scene benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE
+    JZ_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+    JZ_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/meshes")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()

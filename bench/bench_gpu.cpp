@@ -1,0 +1,130 @@
+// GPU module benchmarks on whatever Vulkan device is found (lavapipe here): the mesh pass at
+// 1280x720 with colour + depth + triangle ID and readback, and each compute kernel against its
+// CPU twin, on icospheres of about 10k, 100k and 1M faces (and a shared mesh when present).
+// Timing is the CPU clock around the whole call (record, submit, fence, readback): compute
+// timestamp queries report nonsense on lavapipe. Every GPU object is built and used once before
+// timing, because lavapipe compiles shaders at the first draw/dispatch.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "bench_meshes.h"
+#include "gpu/context.h"
+#include "gpu/gpu_face_distance.h"
+#include "gpu/gpu_picker.h"
+#include "render/mesh_renderer.h"
+#include "surface/face_distance.h"
+#include "surface/ray_pick.h"
+
+namespace {
+
+using namespace jz;
+
+gpu::Context& context() {
+  static gpu::Context ctx;
+  return ctx;
+}
+
+// A mesh with its camera and warmed-up GPU objects, built once per size (benchmark calls each
+// function several times while it settles the iteration count).
+struct Scene {
+  TriangleSoup soup;
+  Camera camera;
+  Ray ray;       // through the centre pixel: a hit
+  Vec3 query;    // a point beside the surface
+  std::unique_ptr<render::MeshRenderer> renderer;
+  std::unique_ptr<gpu::GpuPicker> picker;
+  std::unique_ptr<gpu::GpuFaceDistance> distance;
+};
+
+Scene& scene(std::size_t faces) {
+  static std::map<std::size_t, std::unique_ptr<Scene>> cache;
+  auto& s = cache[faces];
+  if (!s) {
+    s = std::make_unique<Scene>();
+    s->soup = bench::icosphere(faces);
+    Box3 box;
+    for (const auto& p : s->soup.positions) box.extend(Vec3(p));
+    s->camera = Camera::framing(box, {0.3, 0.4, 1.0}, 1280, 720);
+    s->ray = s->camera.rayThroughPixel(640, 360);
+    s->query = box.center() + Vec3(0.3, 0.8, 0.6);
+    auto& ctx = context();
+    s->renderer = std::make_unique<render::MeshRenderer>(ctx);
+    s->renderer->upload(s->soup);
+    s->renderer->render(s->camera);
+    s->picker = std::make_unique<gpu::GpuPicker>(ctx, s->soup);
+    s->picker->pick(s->ray);
+    s->distance = std::make_unique<gpu::GpuFaceDistance>(ctx, s->soup);
+    s->distance->distances(s->query);
+  }
+  return *s;
+}
+
+void label(benchmark::State& state, const Scene& s) {
+  state.counters["faces"] = double(s.soup.faceCount());
+  state.SetLabel(context().deviceName());
+}
+
+void BM_Render1280x720(benchmark::State& state) {
+  Scene& s = scene(std::size_t(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(s.renderer->render(s.camera));
+  label(state, s);
+}
+
+void BM_PickGpu(benchmark::State& state) {
+  Scene& s = scene(std::size_t(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(s.picker->pick(s.ray));
+  label(state, s);
+}
+
+void BM_PickCpu(benchmark::State& state) {
+  Scene& s = scene(std::size_t(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(surface::pickRay(s.soup, s.ray));
+  label(state, s);
+}
+
+void BM_FaceDistanceGpu(benchmark::State& state) {
+  Scene& s = scene(std::size_t(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(s.distance->distances(s.query));
+  label(state, s);
+}
+
+void BM_FaceDistanceCpu(benchmark::State& state) {
+  Scene& s = scene(std::size_t(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(surface::faceDistances(s.soup, s.query));
+  label(state, s);
+}
+
+void BM_RenderSharedMesh(benchmark::State& state) {
+  static const auto path = bench::sharedMesh("cgal_refined_elephant.obj");
+  if (!path) {
+    state.SkipWithError("../shared/meshes/cgal_refined_elephant.obj not found");
+    return;
+  }
+  static const TriangleSoup soup = bench::loadObj(*path);
+  static render::MeshRenderer renderer(context());
+  static const Camera camera = [] {
+    Box3 box;
+    for (const auto& p : soup.positions) box.extend(Vec3(p));
+    renderer.upload(soup);
+    const Camera c = Camera::framing(box, {1.0, 0.3, 0.6}, 1280, 720);
+    renderer.render(c);  // warm-up
+    return c;
+  }();
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(camera));
+  state.counters["faces"] = double(soup.faceCount());
+}
+
+// Sizes: about 10k, 100k and 1M faces (icospheres of 9680, 100820 and 1003520 faces).
+#define JZ_SIZES Arg(10000)->Arg(100000)->Arg(1000000)
+BENCHMARK(BM_Render1280x720)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
+BENCHMARK(BM_PickGpu)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
+BENCHMARK(BM_PickCpu)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
+BENCHMARK(BM_FaceDistanceGpu)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
+BENCHMARK(BM_FaceDistanceCpu)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
+BENCHMARK(BM_RenderSharedMesh)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

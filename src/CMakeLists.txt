@@ -1,0 +1,43 @@
+# One static library per module (../shared/DESIGN.md). Sources are globbed per folder so a
+# new algorithm is a new file pair, not a CMake edit; the dependency lines below are the
+# module map and are the thing to review.
+function(jz_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT srcs)  # a header-only module (or one not started yet)
+    add_library(jz_${name} INTERFACE)
+    target_include_directories(jz_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(jz_${name} INTERFACE ${ARG_DEPS} ${ARG_PRIVATE_DEPS})
+    return()
+  endif()
+  add_library(jz_${name} STATIC ${srcs})
+  target_include_directories(jz_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(jz_${name} PRIVATE ${JZ_WARNINGS})
+  target_link_libraries(jz_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+jz_module(core DEPS glm::glm Eigen3::Eigen)
+target_compile_definitions(jz_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY
+                                          GLM_ENABLE_EXPERIMENTAL)
+jz_module(geom2 DEPS jz_core PRIVATE_DEPS CGAL::CGAL)
+jz_module(pattern DEPS jz_core jz_geom2)
+jz_module(surface DEPS jz_core jz_openmesh)
+jz_module(param DEPS jz_core jz_surface)
+jz_module(trim DEPS jz_core jz_geom2 jz_pattern jz_surface jz_param PRIVATE_DEPS CGAL::CGAL)
+jz_module(scene DEPS jz_core jz_pattern jz_surface jz_param jz_trim)
+jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann_json
+          PRIVATE_DEPS PkgConfig::stb)
+jz_module(gpu DEPS jz_core Vulkan::Vulkan)
+jz_module(render DEPS jz_gpu jz_scene jz_surface)
+
+file(GLOB gpu_shaders CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
+     ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/compute/*.comp)
+jz_add_shaders(TARGET jz_gpu SOURCES ${gpu_shaders})
+
+# The headless command line: build/jianzhi.
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(jianzhi ${cli_srcs})
+target_compile_options(jianzhi PRIVATE ${JZ_WARNINGS})
+target_link_libraries(jianzhi PRIVATE jz_render jz_io jz_scene CLI11::CLI11)
+set_target_properties(jianzhi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_definitions(jianzhi PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

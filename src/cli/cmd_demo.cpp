@@ -1,0 +1,39 @@
+// jianzhi demo --out DIR: the embedded default scene, cut and rendered:
+// DIR/demo.obj (cut mesh), DIR/demo.png (render), DIR/demo.scene.json (the scene, reusable
+// with `jianzhi apply`).
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/demo_scene.h"
+#include "cli/pipeline.h"
+#include "io/mesh_io.h"
+#include "io/scene_json.h"
+
+namespace jz::cli {
+
+void addDemoCommand(CLI::App& app) {
+  struct Opts {
+    std::string out = "out/demo";
+    std::string examples = std::string(JZ_SOURCE_DIR) + "/examples";
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("demo", "Cut both eyes into the example bull; write OBJ, PNG and scene");
+  cmd->add_option("--out", o->out, "Output folder (created if missing)")->capture_default_str();
+  cmd->add_option("--examples", o->examples, "Folder holding cgal_bull.obj")->capture_default_str();
+  cmd->callback([o] {
+    const std::filesystem::path dir = o->out;
+    std::filesystem::create_directories(dir);
+    scene::Scene s = demoScene(o->examples);
+    const surface::Mesh base = io::readMesh(s.meshPath);
+    Gpu gpu;
+    const Applied a = applyScene(gpu, base, s);
+    io::writeMesh(dir / "demo.obj", a.result.mesh);
+    renderToPng(gpu, a.result.mesh, s.camera, dir / "demo.png");
+    io::writeScene(dir / "demo.scene.json", s);
+    printReports(s, a.result);
+    std::cout << "wrote " << (dir / "demo.obj").string() << ", " << (dir / "demo.png").string() << ", "
+              << (dir / "demo.scene.json").string() << "\n";
+  });
+}
+
+}  // namespace jz::cli

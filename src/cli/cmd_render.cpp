@@ -1,0 +1,41 @@
+// jianzhi render MESH_OR_SCENE -o OUT.png: a mesh file as it is, or a scene file's cut mesh.
+#include <iostream>
+
+#include "cli/camera_options.h"
+#include "cli/commands.h"
+#include "cli/pipeline.h"
+#include "io/mesh_io.h"
+#include "io/scene_json.h"
+
+namespace jz::cli {
+
+void addRenderCommand(CLI::App& app) {
+  struct Opts {
+    std::string input, out;
+    CameraOptions camera;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a mesh (or a scene's cut mesh) to a PNG");
+  cmd->add_option("input", o->input, "Mesh file (.obj .ply .off .stl) or scene file (.json)")->required();
+  cmd->add_option("-o,--out", o->out, "Output PNG")->required();
+  o->camera.add(*cmd);
+  cmd->callback([o] {
+    Gpu gpu;
+    const std::filesystem::path in = o->input;
+    checkNotInput(o->out, {in});
+    if (in.extension() == ".json") {
+      const scene::Scene s = io::readScene(in);
+      const surface::Mesh base = io::readMesh(io::resolveMeshPath(in, s));
+      const Applied a = applyScene(gpu, base, s);
+      Camera cam = s.camera;
+      if (!o->camera.camera.empty() || !o->camera.eye.empty()) cam = o->camera.resolve(base);
+      renderToPng(gpu, a.result.mesh, cam, o->out);
+    } else {
+      const surface::Mesh mesh = io::readMesh(in);
+      renderToPng(gpu, mesh, o->camera.resolve(mesh), o->out);
+    }
+    std::cout << "wrote " << o->out << "\n";
+  });
+}
+
+}  // namespace jz::cli

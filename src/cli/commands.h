@@ -1,0 +1,15 @@
+#pragma once
+// The subcommands of build/jianzhi, one file each. Each add* registers its options and a
+// callback that throws jz::Error on bad input (main maps it to exit code 2).
+#include <CLI/CLI.hpp>
+
+namespace jz::cli {
+
+void addDemoCommand(CLI::App& app);
+void addApplyCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
+void addPickCommand(CLI::App& app);
+void addPatternsCommand(CLI::App& app);
+void addGalleryCommand(CLI::App& app);
+
+}  // namespace jz::cli

@@ -1,0 +1,70 @@
+#include "cli/pipeline.h"
+
+#include <iostream>
+
+#include "core/error.h"
+#include "io/png.h"
+#include "render/anchor_resolver.h"
+
+namespace jz::cli {
+
+gpu::Context& Gpu::context() {
+  if (!ctx_) ctx_ = std::make_unique<gpu::Context>(gpu::ContextOptions{});
+  return *ctx_;
+}
+
+render::MeshRenderer& Gpu::renderer() {
+  if (!renderer_) renderer_ = std::make_unique<render::MeshRenderer>(context());
+  return *renderer_;
+}
+
+Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
+  Applied a;
+  bool needsGpu = false;
+  for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
+  if (needsGpu) gpu.renderer().upload(base.toSoup());
+  if (needsGpu) {
+    a.anchors = render::resolveAnchors(gpu.renderer(), base, s);
+  } else {
+    for (std::size_t i = 0; i < s.placements.size(); ++i) {
+      const auto& sa = *s.placements[i].anchor.surface;
+      if (sa.face < 0 || std::size_t(sa.face) >= base.faceCount())
+        throw Error(ErrorCode::InvalidArgument, "placement " + std::to_string(i) + ": anchor face " +
+                                                    std::to_string(sa.face) + " is not a face of the mesh");
+      a.anchors.push_back(sa);
+    }
+  }
+  a.result = scene::recompute(base, s, a.anchors);
+  return a;
+}
+
+void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
+                 const std::filesystem::path& png) {
+  gpu.renderer().upload(mesh.toSoup());
+  render::RenderOptions opt;
+  opt.parts.depth = false;
+  opt.parts.triangleId = false;
+  const render::Frame f = gpu.renderer().render(camera, opt);
+  io::writePng(png, f.width, f.height, f.rgba);
+}
+
+void checkNotInput(const std::filesystem::path& out, const std::vector<std::filesystem::path>& inputs) {
+  std::error_code ec;
+  for (const auto& in : inputs)
+    if (std::filesystem::exists(out, ec) && std::filesystem::equivalent(out, in, ec))
+      throw Error(ErrorCode::InvalidArgument,
+                  out.string() + ": refusing to overwrite an input file (" + in.string() + ")");
+}
+
+void printReports(const scene::Scene& s, const scene::RecomputeResult& r) {
+  for (std::size_t i = 0; i < r.reports.size(); ++i) {
+    const auto& rep = r.reports[i];
+    std::cout << "placement " << i << " (" << s.placements[i].pattern << "): " << rep.patternLoops
+              << " loops cut, region " << rep.regionFaces << " faces (k = " << rep.k
+              << "), pattern area " << rep.patternArea;
+    if (!rep.note.empty()) std::cout << "; " << rep.note;
+    std::cout << "\n";
+  }
+}
+
+}  // namespace jz::cli

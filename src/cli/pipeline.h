@@ -1,0 +1,46 @@
+#pragma once
+// What the subcommands share: a Vulkan context and renderer on demand, scene application
+// (resolve anchors -> recompute), rendering a mesh to PNG.
+#include <filesystem>
+#include <memory>
+
+#include "gpu/context.h"
+#include "render/mesh_renderer.h"
+#include "scene/recompute.h"
+#include "scene/scene.h"
+#include "surface/mesh.h"
+
+namespace jz::cli {
+
+/// One Vulkan context + renderer for the process (created on first use: lavapipe start-up
+/// and shader compilation cost ~100 ms, so commands that need no GPU never pay it).
+class Gpu {
+ public:
+  gpu::Context& context();
+  render::MeshRenderer& renderer();
+
+ private:
+  std::unique_ptr<gpu::Context> ctx_;
+  std::unique_ptr<render::MeshRenderer> renderer_;
+};
+
+struct Applied {
+  scene::RecomputeResult result;
+  std::vector<scene::SurfaceAnchor> anchors;
+};
+
+/// Resolves the scene's anchors on base (GPU readback for pixel anchors) and cuts every
+/// placement. Throws jz::Error; base is untouched.
+Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s);
+
+/// Renders mesh at camera to a PNG (atomic write).
+void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
+                 const std::filesystem::path& png);
+
+/// Refuses to write over an input file (the inputs are never modified).
+void checkNotInput(const std::filesystem::path& out, const std::vector<std::filesystem::path>& inputs);
+
+/// Prints a one-line summary per placement.
+void printReports(const scene::Scene& s, const scene::RecomputeResult& r);
+
+}  // namespace jz::cli

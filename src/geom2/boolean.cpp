@@ -1,0 +1,170 @@
+#include "geom2/boolean.h"
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <algorithm>
+#include <iterator>
+#include <numeric>
+
+#include "core/error.h"
+
+namespace jz::geom2 {
+
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using CPolygon = CGAL::Polygon_2<K>;
+using CPolygonWithHoles = CGAL::Polygon_with_holes_2<K>;
+using CPolygonSet = CGAL::Polygon_set_2<K>;
+
+CPolygon toCgal(const Loop& loop, bool wantCcw) {
+  CPolygon p;
+  for (const Vec2& v : loop) p.push_back(K::Point_2(v.x, v.y));
+  const bool ccw = p.orientation() == CGAL::COUNTERCLOCKWISE;
+  if (ccw != wantCcw) p.reverse_orientation();
+  return p;
+}
+
+CPolygonWithHoles toCgal(const Polygon& poly) {
+  CPolygonWithHoles p(toCgal(poly.outer, true));
+  for (const Loop& h : poly.holes) p.add_hole(toCgal(h, false));
+  return p;
+}
+
+/// Rounds an exact loop back to doubles, drops vertices that coincide after rounding and
+/// vertices that become exactly collinear with their neighbours.
+Loop fromCgal(const CPolygon& p, bool wantCcw) {
+  Loop loop;
+  loop.reserve(p.size());
+  for (auto it = p.vertices_begin(); it != p.vertices_end(); ++it) {
+    const Vec2 v(CGAL::to_double(it->x()), CGAL::to_double(it->y()));
+    if (!loop.empty() && loop.back() == v) continue;
+    loop.push_back(v);
+  }
+  while (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();
+  // Remove exact collinear (zero-area) vertices, which CGAL keeps where an input vertex lies on
+  // another loop's edge.
+  bool changed = true;
+  while (changed && loop.size() > 3) {
+    changed = false;
+    for (std::size_t i = 0; i < loop.size() && loop.size() > 3; ++i) {
+      const Vec2& a = loop[(i + loop.size() - 1) % loop.size()];
+      const Vec2& b = loop[i];
+      const Vec2& c = loop[(i + 1) % loop.size()];
+      if (cross2(b - a, c - b) == 0.0 && glm::dot(b - a, c - b) > 0) {
+        loop.erase(loop.begin() + std::ptrdiff_t(i));
+        changed = true;
+      }
+    }
+  }
+  if ((signedArea(loop) > 0) != wantCcw) std::reverse(loop.begin(), loop.end());
+  return loop;
+}
+
+Polygon fromCgal(const CPolygonWithHoles& p) {
+  Polygon out;
+  JZ_ASSERT(!p.is_unbounded(), "union produced an unbounded face");
+  out.outer = fromCgal(p.outer_boundary(), true);
+  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) out.holes.push_back(fromCgal(*h, false));
+  return out;
+}
+
+PolygonSet fromCgal(const CPolygonSet& set) {
+  std::vector<CPolygonWithHoles> pwh;
+  set.polygons_with_holes(std::back_inserter(pwh));
+  PolygonSet out;
+  out.reserve(pwh.size());
+  for (const auto& p : pwh) out.push_back(fromCgal(p));
+  return out;
+}
+
+/// Groups items whose boxes overlap (transitively): union-find over a sweep in x.
+std::vector<std::vector<std::size_t>> overlapGroups(const std::vector<Box2>& boxes) {
+  const std::size_t n = boxes.size();
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return boxes[a].lo.x < boxes[b].lo.x; });
+  std::vector<std::size_t> active;
+  for (std::size_t idx : order) {
+    const Box2& b = boxes[idx];
+    std::erase_if(active, [&](std::size_t j) { return boxes[j].hi.x < b.lo.x; });
+    for (std::size_t j : active)
+      if (boxes[j].lo.y <= b.hi.y && b.lo.y <= boxes[j].hi.y) parent[find(j)] = find(idx);
+    active.push_back(idx);
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<std::ptrdiff_t> groupOf(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = find(i);
+    if (groupOf[r] < 0) {
+      groupOf[r] = std::ptrdiff_t(groups.size());
+      groups.emplace_back();
+    }
+    groups[std::size_t(groupOf[r])].push_back(i);
+  }
+  return groups;
+}
+
+Box2 boxOf(const Polygon& p) { return bounds(p.outer); }
+
+}  // namespace
+
+PolygonSet unionOfPolygons(const PolygonSet& polygons) {
+  std::vector<Box2> boxes;
+  boxes.reserve(polygons.size());
+  for (const Polygon& p : polygons) boxes.push_back(boxOf(p));
+  PolygonSet out;
+  for (const auto& group : overlapGroups(boxes)) {
+    if (group.size() == 1) {
+      Polygon p = polygons[group[0]];
+      if (signedArea(p.outer) < 0) std::reverse(p.outer.begin(), p.outer.end());
+      for (Loop& h : p.holes)
+        if (signedArea(h) > 0) std::reverse(h.begin(), h.end());
+      out.push_back(std::move(p));
+      continue;
+    }
+    std::vector<CPolygonWithHoles> in;
+    in.reserve(group.size());
+    for (std::size_t i : group) in.push_back(toCgal(polygons[i]));
+    std::vector<CPolygonWithHoles> res;
+    CGAL::join(in.begin(), in.end(), std::back_inserter(res));
+    for (const auto& p : res) out.push_back(fromCgal(p));
+  }
+  return out;
+}
+
+PolygonSet unionOfLoops(const std::vector<Loop>& loops) {
+  PolygonSet polys;
+  polys.reserve(loops.size());
+  for (const Loop& l : loops) polys.push_back(Polygon{l, {}});
+  return unionOfPolygons(polys);
+}
+
+PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b) {
+  CPolygonSet sa, sb;
+  for (const Polygon& p : a) sa.join(toCgal(p));
+  for (const Polygon& p : b) sb.join(toCgal(p));
+  sa.intersection(sb);
+  return fromCgal(sa);
+}
+
+PolygonSet differenceOf(const PolygonSet& a, const PolygonSet& b) {
+  CPolygonSet sa, sb;
+  for (const Polygon& p : a) sa.join(toCgal(p));
+  for (const Polygon& p : b) sb.join(toCgal(p));
+  sa.difference(sb);
+  return fromCgal(sa);
+}
+
+}  // namespace jz::geom2

@@ -1,0 +1,29 @@
+#pragma once
+// 2D Boolean union of simple loops (CGAL 2D Regularized Boolean Set-Operations, exact
+// constructions). This is the only translation unit of geom2 that includes CGAL's Boolean
+// headers: they compile slowly, so everything else talks to it through these plain types.
+#include <vector>
+
+#include "geom2/polygon.h"
+
+namespace jz::geom2 {
+
+/// Union of a collection of simple loops (each of any orientation; it is read as the region it
+/// bounds). Returns pairwise disjoint polygons: outer loops counter-clockwise, holes clockwise.
+/// Loops whose bounding boxes overlap no other loop's box are passed through unchanged (only
+/// re-oriented), so sets of separate motifs cost no CGAL work. Preconditions: every loop simple
+/// with >= 3 vertices (not checked here; pattern/ validates its output). Coordinates are
+/// converted to CGAL's exact kernel (Epeck) and the result rounded back to double; vertices that
+/// coincide after rounding are merged.
+PolygonSet unionOfLoops(const std::vector<Loop>& loops);
+
+/// Union of polygons with holes (holes are honoured). Same output conventions.
+PolygonSet unionOfPolygons(const PolygonSet& polygons);
+
+/// Intersection of two polygon sets (used by tests and templates that clip to a region).
+PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b);
+
+/// a minus b.
+PolygonSet differenceOf(const PolygonSet& a, const PolygonSet& b);
+
+}  // namespace jz::geom2

@@ -1,0 +1,148 @@
+#include "geom2/polygon.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jz::geom2 {
+
+double signedArea(const Loop& loop) {
+  double a = 0;
+  const std::size_t n = loop.size();
+  for (std::size_t i = 0; i < n; ++i) a += cross2(loop[i], loop[(i + 1) % n]);
+  return 0.5 * a;
+}
+
+double area(const Polygon& polygon) {
+  double a = std::abs(signedArea(polygon.outer));
+  for (const Loop& h : polygon.holes) a -= std::abs(signedArea(h));
+  return a;
+}
+
+double area(const PolygonSet& set) {
+  double a = 0;
+  for (const Polygon& p : set) a += area(p);
+  return a;
+}
+
+std::size_t loopCount(const PolygonSet& set) {
+  std::size_t n = 0;
+  for (const Polygon& p : set) n += 1 + p.holes.size();
+  return n;
+}
+
+namespace {
+
+int orientSign(const Vec2& a, const Vec2& b, const Vec2& c, double eps) {
+  const double v = cross2(b - a, c - a);
+  return v > eps ? 1 : (v < -eps ? -1 : 0);
+}
+
+bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, double eps) {
+  const int o1 = orientSign(a, b, c, eps), o2 = orientSign(a, b, d, eps);
+  const int o3 = orientSign(c, d, a, eps), o4 = orientSign(c, d, b, eps);
+  if (o1 != o2 && o3 != o4 && o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0) return true;
+  if (o1 == 0 && onSegment(a, b, c)) return true;
+  if (o2 == 0 && onSegment(a, b, d)) return true;
+  if (o3 == 0 && onSegment(c, d, a)) return true;
+  if (o4 == 0 && onSegment(c, d, b)) return true;
+  return false;
+}
+
+}  // namespace
+
+bool isSimple(const Loop& loop) {
+  const std::size_t n = loop.size();
+  if (n < 3) return false;
+  const Box2 box = bounds(loop);
+  const double scale = std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
+  if (!(scale > 0)) return false;
+  const double eps = 1e-14 * scale * scale;  // tolerance on cross products (area units)
+  for (std::size_t i = 0; i < n; ++i)
+    if (glm::length(loop[(i + 1) % n] - loop[i]) <= 1e-12 * scale) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 &a = loop[i], &b = loop[(i + 1) % n];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent edges share a vertex
+      const Vec2 &c = loop[j], &d = loop[(j + 1) % n];
+      if (segmentsIntersect(a, b, c, d, eps)) return false;
+    }
+  }
+  return true;
+}
+
+bool contains(const Loop& loop, const Vec2& p) {
+  bool inside = false;
+  const std::size_t n = loop.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2 &a = loop[i], &b = loop[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
+      inside = !inside;
+  }
+  return inside;
+}
+
+bool contains(const Polygon& polygon, const Vec2& p) {
+  if (!contains(polygon.outer, p)) return false;
+  for (const Loop& h : polygon.holes)
+    if (contains(h, p)) return false;
+  return true;
+}
+
+bool contains(const PolygonSet& set, const Vec2& p) {
+  for (const Polygon& poly : set)
+    if (contains(poly, p)) return true;
+  return false;
+}
+
+Box2 bounds(const Loop& loop) {
+  Box2 b;
+  for (const Vec2& p : loop) b.extend(p);
+  return b;
+}
+
+Box2 bounds(const PolygonSet& set) {
+  Box2 b;
+  for (const Polygon& poly : set)
+    for (const Vec2& p : poly.outer) b.extend(p);
+  return b;
+}
+
+double radiusAboutOrigin(const PolygonSet& set) {
+  double r = 0;
+  for (const Polygon& poly : set)
+    for (const Vec2& p : poly.outer) r = std::max(r, glm::length(p));
+  return r;
+}
+
+PolygonSet transformed(const PolygonSet& set, double scale, double rotation,
+                       const Vec2& translation) {
+  PolygonSet out = set;
+  auto map = [&](Loop& loop) {
+    for (Vec2& p : loop) p = translation + scale * rotate2(p, rotation);
+  };
+  for (Polygon& poly : out) {
+    map(poly.outer);
+    for (Loop& h : poly.holes) map(h);
+  }
+  if (scale < 0) {  // a reflection flips orientation; restore the convention
+    for (Polygon& poly : out) {
+      std::reverse(poly.outer.begin(), poly.outer.end());
+      for (Loop& h : poly.holes) std::reverse(h.begin(), h.end());
+    }
+  }
+  return out;
+}
+
+double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * ab));
+}
+
+}  // namespace jz::geom2

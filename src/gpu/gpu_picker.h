@@ -1,0 +1,34 @@
+#pragma once
+// Ray picking on the GPU (compute/pick.comp); CPU twin: surface/ray_pick.h. Same answer up to
+// float rounding: nearest t > 0, ties to the smaller triangle index, both sides.
+// Whether to use it at all: gpu/compute_policy.h.
+#include <memory>
+#include <optional>
+
+#include "core/camera.h"
+#include "core/pick_hit.h"
+#include "core/triangle_soup.h"
+#include "gpu/buffer.h"
+#include "gpu/compute_pipeline.h"
+#include "gpu/context.h"
+#include "gpu/triangle_corners.h"
+
+namespace jz::gpu {
+
+class GpuPicker {
+ public:
+  /// Uploads soup once (triangle_corners.h) and builds the pipeline.
+  GpuPicker(Context& ctx, const TriangleSoup& soup);
+  /// Nearest hit of ray (world units, unit direction); nullopt when nothing is hit.
+  /// t is float precision (about 1e-7 relative); point = origin + t * direction.
+  std::optional<PickHit> pick(const Ray& ray);
+
+ private:
+  Context& ctx_;
+  TriangleCorners mesh_;
+  std::uint32_t groups_ = 0;
+  Buffer candidates_;
+  std::unique_ptr<ComputePipeline> pipeline_;
+};
+
+}  // namespace jz::gpu

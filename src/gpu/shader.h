@@ -1,0 +1,35 @@
+#pragma once
+// Shader modules from SPIR-V embedded at build time (third_party/shaders.cmake turns
+// shaders/mesh.vert into "spv/mesh_vert.h" with `const uint32_t jz_spv_mesh_vert[]`).
+#include <vulkan/vulkan.h>
+
+#include <cstddef>
+#include <cstdint>
+
+#include "gpu/context.h"
+
+namespace jz::gpu {
+
+struct SpirvCode {
+  const std::uint32_t* words = nullptr;
+  std::size_t bytes = 0;
+};
+
+/// SpirvCode of an embedded array: JZ_SPIRV(jz_spv_pick_comp).
+#define JZ_SPIRV(array) (::jz::gpu::SpirvCode{array, sizeof(array)})
+
+/// RAII VkShaderModule.
+class ShaderModule {
+ public:
+  ShaderModule(Context& ctx, SpirvCode code);
+  ~ShaderModule();
+  ShaderModule(const ShaderModule&) = delete;
+  ShaderModule& operator=(const ShaderModule&) = delete;
+  [[nodiscard]] VkShaderModule handle() const { return module_; }
+
+ private:
+  Context& ctx_;
+  VkShaderModule module_ = VK_NULL_HANDLE;
+};
+
+}  // namespace jz::gpu

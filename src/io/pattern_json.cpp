@@ -1,0 +1,29 @@
+#include "io/pattern_json.h"
+
+#include "pattern/pattern_registry.h"
+
+namespace jz::io {
+
+nlohmann::json patternsJson() {
+  nlohmann::json all = nlohmann::json::array();
+  for (const pattern::PatternInfo& p : pattern::allPatterns()) {
+    nlohmann::json params = nlohmann::json::array();
+    for (const pattern::ParamSpec& s : p.params)
+      params.push_back({{"name", s.name},
+                        {"meaning", s.meaning},
+                        {"unit", s.unit},
+                        {"default", s.defaultValue},
+                        {"min", s.minValue},
+                        {"max", s.maxValue},
+                        {"integer", s.integer}});
+    all.push_back({{"id", p.id},
+                   {"title", p.title},
+                   {"description", p.description},
+                   {"needsPoints", p.needsPoints},
+                   {"needsRegion", p.needsRegion},
+                   {"params", params}});
+  }
+  return all;
+}
+
+}  // namespace jz::io

@@ -1,0 +1,12 @@
+#pragma once
+// The pattern schema as JSON (`jianzhi patterns --json`), from the same tables as the text.
+#include <nlohmann/json.hpp>
+
+namespace jz::io {
+
+/// [{"id", "title", "description", "needsPoints", "needsRegion",
+///   "params": [{"name", "meaning", "unit", "default", "min", "max", "integer"}]}], in
+/// jz::pattern::allPatterns() order.
+nlohmann::json patternsJson();
+
+}  // namespace jz::io

@@ -1,0 +1,234 @@
+#include "io/scene_json.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "pattern/pattern_registry.h"
+
+namespace jz::io {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
+  throw Error(ErrorCode::InvalidArgument, origin + ": " + key + ": " + what);
+}
+
+void checkKeys(const json& j, const std::string& origin, const std::string& path,
+               const std::set<std::string>& allowed) {
+  if (!j.is_object()) fail(origin, path.empty() ? "(top level)" : path, "must be an object");
+  for (const auto& [k, v] : j.items())
+    if (!allowed.count(k)) {
+      std::string known;
+      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
+      fail(origin, (path.empty() ? "" : path + ".") + k, "unknown key (expected one of: " + known + ")");
+    }
+}
+
+double number(const json& j, const std::string& origin, const std::string& key) {
+  if (!j.is_number()) fail(origin, key, "must be a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) fail(origin, key, "must be finite");
+  return v;
+}
+
+Vec3 vec3(const json& j, const std::string& origin, const std::string& key) {
+  if (!j.is_array() || j.size() != 3) fail(origin, key, "must be an array of 3 numbers");
+  return {number(j[0], origin, key + "[0]"), number(j[1], origin, key + "[1]"),
+          number(j[2], origin, key + "[2]")};
+}
+
+Vec2 vec2(const json& j, const std::string& origin, const std::string& key) {
+  if (!j.is_array() || j.size() != 2) fail(origin, key, "must be an array of 2 numbers");
+  return {number(j[0], origin, key + "[0]"), number(j[1], origin, key + "[1]")};
+}
+
+Camera cameraFromJson(const json& j, const std::string& origin) {
+  checkKeys(j, origin, "camera", {"eye", "target", "up", "fov_deg", "width", "height", "near", "far"});
+  Camera c;
+  for (const char* req : {"eye", "target", "width", "height"})
+    if (!j.contains(req)) fail(origin, std::string("camera.") + req, "is required");
+  c.eye = vec3(j["eye"], origin, "camera.eye");
+  c.target = vec3(j["target"], origin, "camera.target");
+  if (j.contains("up")) c.up = vec3(j["up"], origin, "camera.up");
+  if (j.contains("fov_deg")) c.fovYDeg = number(j["fov_deg"], origin, "camera.fov_deg");
+  auto integer = [&](const char* k) {
+    const double v = number(j[k], origin, std::string("camera.") + k);
+    if (v != std::floor(v) || v < 16 || v > 16384)
+      fail(origin, std::string("camera.") + k, "must be a whole number of pixels in [16, 16384]");
+    return int(v);
+  };
+  c.width = integer("width");
+  c.height = integer("height");
+  if (j.contains("near")) c.nearPlane = number(j["near"], origin, "camera.near");
+  if (j.contains("far")) c.farPlane = number(j["far"], origin, "camera.far");
+  if (!(c.fovYDeg > 1 && c.fovYDeg < 170)) fail(origin, "camera.fov_deg", "must be in (1, 170)");
+  if (!(c.nearPlane > 0 && c.farPlane > c.nearPlane))
+    fail(origin, "camera.near", "must be > 0 and less than camera.far");
+  if (glm::length(c.eye - c.target) <= 0) fail(origin, "camera.eye", "must differ from camera.target");
+  if (glm::length(glm::cross(c.target - c.eye, c.up)) <= 1e-12 * glm::length(c.target - c.eye))
+    fail(origin, "camera.up", "must not be parallel to the view direction");
+  return c;
+}
+
+scene::Placement placementFromJson(const json& j, const std::string& origin, const std::string& path) {
+  checkKeys(j, origin, path, {"pattern", "params", "points", "anchor", "scale", "rotation_deg", "region"});
+  scene::Placement p;
+  if (!j.contains("pattern") || !j["pattern"].is_string())
+    fail(origin, path + ".pattern", "is required and must be a pattern id string");
+  p.pattern = j["pattern"].get<std::string>();
+  try {
+    (void)pattern::patternInfo(p.pattern);
+  } catch (const Error& e) {
+    fail(origin, path + ".pattern", e.what());
+  }
+  if (j.contains("params")) {
+    if (!j["params"].is_object()) fail(origin, path + ".params", "must be an object");
+    for (const auto& [k, v] : j["params"].items()) p.params[k] = number(v, origin, path + ".params." + k);
+    try {
+      (void)pattern::resolveParams(p.pattern, p.params);
+    } catch (const Error& e) {
+      fail(origin, path + ".params", e.what());
+    }
+  }
+  if (j.contains("points")) {
+    if (!j["points"].is_array()) fail(origin, path + ".points", "must be an array of [x, y]");
+    for (std::size_t i = 0; i < j["points"].size(); ++i)
+      p.points.push_back(vec2(j["points"][i], origin, path + ".points[" + std::to_string(i) + "]"));
+  }
+  if (!j.contains("anchor")) fail(origin, path + ".anchor", "is required");
+  const json& a = j["anchor"];
+  const std::string ap = path + ".anchor";
+  checkKeys(a, origin, ap, {"pixel", "face", "barycentric"});
+  if (a.contains("pixel") == a.contains("face"))
+    fail(origin, ap, "needs either \"pixel\": [x, y] or \"face\" with \"barycentric\"");
+  if (a.contains("pixel")) {
+    if (a.contains("barycentric")) fail(origin, ap + ".barycentric", "only goes with \"face\"");
+    const Vec2 px = vec2(a["pixel"], origin, ap + ".pixel");
+    p.anchor.pixel = scene::PixelAnchor{px.x, px.y};
+  } else {
+    const double f = number(a["face"], origin, ap + ".face");
+    if (f < 0 || f != std::floor(f)) fail(origin, ap + ".face", "must be a face index >= 0");
+    scene::SurfaceAnchor s;
+    s.face = surface::FaceId(f);
+    if (a.contains("barycentric")) s.bary = vec3(a["barycentric"], origin, ap + ".barycentric");
+    if (s.bary.x < 0 || s.bary.y < 0 || s.bary.z < 0 ||
+        std::abs(s.bary.x + s.bary.y + s.bary.z - 1) > 1e-6)
+      fail(origin, ap + ".barycentric", "must be three weights >= 0 that sum to 1");
+    p.anchor.surface = s;
+  }
+  if (j.contains("scale")) {
+    p.scale = number(j["scale"], origin, path + ".scale");
+    if (!(p.scale > 0)) fail(origin, path + ".scale", "must be > 0");
+  }
+  if (j.contains("rotation_deg")) p.rotationDeg = number(j["rotation_deg"], origin, path + ".rotation_deg");
+  if (j.contains("region")) {
+    const json& r = j["region"];
+    checkKeys(r, origin, path + ".region", {"mode", "k"});
+    if (r.contains("mode")) {
+      if (!r["mode"].is_string() || r["mode"].get<std::string>() != "circle")
+        fail(origin, path + ".region.mode", "must be \"circle\" (the only region mode so far)");
+    }
+    if (r.contains("k")) {
+      p.region.k = number(r["k"], origin, path + ".region.k");
+      if (!(p.region.k >= 1.0 && p.region.k <= 10.0)) fail(origin, path + ".region.k", "must be in [1, 10]");
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+scene::Scene sceneFromJson(const json& j, const std::string& origin) {
+  checkKeys(j, origin, "", {"version", "mesh", "camera", "placements"});
+  scene::Scene s;
+  if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<int>() != 1))
+    fail(origin, "version", "must be 1");
+  if (!j.contains("mesh") || !j["mesh"].is_string() || j["mesh"].get<std::string>().empty())
+    fail(origin, "mesh", "is required: the path of the base mesh");
+  s.meshPath = j["mesh"].get<std::string>();
+  if (!j.contains("camera")) fail(origin, "camera", "is required");
+  s.camera = cameraFromJson(j["camera"], origin);
+  if (j.contains("placements")) {
+    if (!j["placements"].is_array()) fail(origin, "placements", "must be an array");
+    for (std::size_t i = 0; i < j["placements"].size(); ++i)
+      s.placements.push_back(placementFromJson(j["placements"][i], origin, "placements[" + std::to_string(i) + "]"));
+  }
+  for (std::size_t i = 0; i < s.placements.size(); ++i) {
+    const auto& px = s.placements[i].anchor.pixel;
+    if (px && (px->x < 0 || px->y < 0 || px->x >= s.camera.width || px->y >= s.camera.height))
+      fail(origin, "placements[" + std::to_string(i) + "].anchor.pixel",
+           "lies outside the camera's " + std::to_string(s.camera.width) + "x" +
+               std::to_string(s.camera.height) + " viewport");
+  }
+  return s;
+}
+
+json sceneToJson(const scene::Scene& s) {
+  json j;
+  j["version"] = 1;
+  j["mesh"] = s.meshPath.generic_string();
+  const Camera& c = s.camera;
+  j["camera"] = {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
+                 {"target", {c.target.x, c.target.y, c.target.z}},
+                 {"up", {c.up.x, c.up.y, c.up.z}},
+                 {"fov_deg", c.fovYDeg},
+                 {"width", c.width},
+                 {"height", c.height},
+                 {"near", c.nearPlane},
+                 {"far", c.farPlane}};
+  j["placements"] = json::array();
+  for (const auto& p : s.placements) {
+    json pj;
+    pj["pattern"] = p.pattern;
+    pj["params"] = json::object();
+    for (const auto& [k, v] : p.params) pj["params"][k] = v;
+    if (!p.points.empty()) {
+      pj["points"] = json::array();
+      for (const Vec2& q : p.points) pj["points"].push_back({q.x, q.y});
+    }
+    if (p.anchor.pixel)
+      pj["anchor"] = {{"pixel", {p.anchor.pixel->x, p.anchor.pixel->y}}};
+    else if (p.anchor.surface)
+      pj["anchor"] = {{"face", p.anchor.surface->face},
+                      {"barycentric", {p.anchor.surface->bary.x, p.anchor.surface->bary.y,
+                                       p.anchor.surface->bary.z}}};
+    pj["scale"] = p.scale;
+    pj["rotation_deg"] = p.rotationDeg;
+    pj["region"] = {{"mode", p.region.mode}, {"k", p.region.k}};
+    j["placements"].push_back(pj);
+  }
+  return j;
+}
+
+scene::Scene readScene(const std::filesystem::path& path) {
+  std::ifstream f(path);
+  if (!f) throw Error(ErrorCode::IoError, path.string() + ": cannot open scene file");
+  json j;
+  try {
+    j = json::parse(f);
+  } catch (const json::parse_error& e) {
+    // nlohmann reports the byte offset; turn it into a line for the user.
+    std::ifstream g(path);
+    std::string text((std::istreambuf_iterator<char>(g)), std::istreambuf_iterator<char>());
+    const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
+    const long line = 1 + std::count(text.begin(), text.begin() + long(upto), '\n');
+    throw Error(ErrorCode::ParseError,
+                path.string() + ":" + std::to_string(line) + ": invalid JSON (" + e.what() + ")");
+  }
+  return sceneFromJson(j, path.string());
+}
+
+void writeScene(const std::filesystem::path& path, const scene::Scene& s) {
+  writeTextAtomically(path, sceneToJson(s).dump(2) + "\n");
+}
+
+std::filesystem::path resolveMeshPath(const std::filesystem::path& sceneFile, const scene::Scene& s) {
+  if (s.meshPath.is_absolute()) return s.meshPath;
+  return sceneFile.parent_path() / s.meshPath;
+}
+
+}  // namespace jz::io

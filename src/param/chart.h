@@ -1,0 +1,30 @@
+#pragma once
+// A flat chart of a surface region: local vertex numbering, 2D coordinates per vertex.
+#include <array>
+#include <unordered_map>
+#include <vector>
+
+#include "core/math.h"
+#include "surface/mesh.h"
+
+namespace jz::param {
+
+struct Chart {
+  std::vector<surface::FaceId> faces;                 // region faces (mesh ids)
+  std::vector<surface::VertexId> vertices;            // local index -> mesh vertex id
+  std::unordered_map<surface::VertexId, int> local;   // mesh vertex id -> local index
+  std::vector<std::array<int, 3>> triangles;          // per face, local indices (mesh order)
+  std::vector<Vec2> uv;                               // per local vertex
+
+  /// Build the local numbering of a region (uv left empty).
+  static Chart fromFaces(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces);
+
+  /// Signed area of face i in the chart (positive = same orientation as on the surface).
+  [[nodiscard]] double signedArea(std::size_t i) const;
+  /// Number of faces with non-positive signed area (folds).
+  [[nodiscard]] std::size_t flippedCount() const;
+  /// The chart point of barycentric coordinates bary in face i.
+  [[nodiscard]] Vec2 pointAt(std::size_t i, const Vec3& bary) const;
+};
+
+}  // namespace jz::param

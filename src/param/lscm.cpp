@@ -1,0 +1,200 @@
+#include "param/lscm.h"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/error.h"
+
+namespace jz::param {
+namespace {
+
+// Per-triangle gradient operators. In the triangle's own orthonormal frame with vertices
+// q0, q1, q2 (counter-clockwise), the hat function phi_j has the constant gradient
+//   g_j = perp(q_{j+2} - q_{j+1}) / (2A),   perp(x, y) = (-y, x).
+// For u = sum u_j phi_j, v = sum v_j phi_j the Cauchy-Riemann residuals are
+//   r1 = u_x - v_y = sum_j (u_j g_j.x - v_j g_j.y)
+//   r2 = u_y + v_x = sum_j (u_j g_j.y + v_j g_j.x)
+// and Lévy et al.'s conformal energy is E_T = A/2 (r1^2 + r2^2). Expanding,
+//   r1^2 + r2^2 = |grad u|^2 + |grad v|^2 - 2 (u_x v_y - u_y v_x),
+// and A (u_x v_y - u_y v_x) is the signed area of the image triangle, hence
+//   E = E_Dirichlet - Area(U): the identity the tests check independently.
+struct TriangleGradients {
+  double area = 0;
+  std::array<Vec2, 3> g{};
+};
+
+TriangleGradients gradients(const std::array<Vec3, 3>& p) {
+  TriangleGradients tg;
+  const Vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
+  const Vec3 n = glm::cross(e1, e2);
+  const double twiceArea = glm::length(n);
+  const double len1 = glm::length(e1);
+  if (!(twiceArea > 1e-300) || !(len1 > 0)) return tg;  // degenerate: contributes nothing
+  const Vec3 x = e1 / len1;
+  const Vec3 y = glm::cross(n / twiceArea, x);
+  const std::array<Vec2, 3> q{Vec2(0, 0), Vec2(len1, 0), Vec2(glm::dot(e2, x), glm::dot(e2, y))};
+  tg.area = 0.5 * twiceArea;
+  for (int j = 0; j < 3; ++j) {
+    const Vec2 e = q[(j + 2) % 3] - q[(j + 1) % 3];
+    tg.g[j] = Vec2(-e.y, e.x) / twiceArea;
+  }
+  return tg;
+}
+
+// Calls add(row, col, value) for the 6x6 block of triangle t (dofs 2*local, 2*local+1).
+template <typename Add>
+void triangleBlock(const TriangleGradients& tg, const std::array<int, 3>& t, Add&& add) {
+  if (tg.area == 0) return;
+  // Coefficients of r1 and r2 on (u_j, v_j).
+  std::array<double, 6> r1{}, r2{};
+  std::array<int, 6> dof{};
+  for (int j = 0; j < 3; ++j) {
+    r1[2 * j] = tg.g[j].x;
+    r1[2 * j + 1] = -tg.g[j].y;
+    r2[2 * j] = tg.g[j].y;
+    r2[2 * j + 1] = tg.g[j].x;
+    dof[2 * j] = 2 * t[j];
+    dof[2 * j + 1] = 2 * t[j] + 1;
+  }
+  const double w = 0.5 * tg.area;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) add(dof[a], dof[b], w * (r1[a] * r1[b] + r2[a] * r2[b]));
+}
+
+std::vector<int> boundaryVertices(const Chart& chart) {
+  std::map<std::pair<int, int>, int> edgeCount;
+  for (const auto& t : chart.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      ++edgeCount[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<char> onBoundary(chart.vertices.size(), 0);
+  for (const auto& [e, n] : edgeCount)
+    if (n == 1) onBoundary[e.first] = onBoundary[e.second] = 1;
+  std::vector<int> out;
+  for (std::size_t i = 0; i < onBoundary.size(); ++i)
+    if (onBoundary[i]) out.push_back(int(i));
+  return out;
+}
+
+}  // namespace
+
+Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
+                  const LscmOptions& options) {
+  Chart chart = Chart::fromFaces(mesh, faces);
+  const int n = int(chart.vertices.size());
+  JZ_ASSERT(n >= 3, "LSCM needs at least one triangle");
+  auto pos = [&](int local) { return mesh.position(chart.vertices[local]); };
+
+  std::vector<int> pins = options.pinned;
+  std::vector<Vec2> pinUv = options.pinnedUv;
+  if (pins.empty()) {
+    // Two boundary vertices far apart (two farthest-point sweeps): well-separated pins keep
+    // the system well conditioned.
+    std::vector<int> boundary = boundaryVertices(chart);
+    if (boundary.size() < 2)
+      throw Error(ErrorCode::NotADisk, "LSCM: the region has no boundary to pin");
+    auto farthestFrom = [&](int from) {
+      int best = boundary.front();
+      double bestD = -1;
+      for (int b : boundary) {
+        const double d = glm::length(pos(b) - pos(from));
+        if (d > bestD) bestD = d, best = b;
+      }
+      return best;
+    };
+    const int a = farthestFrom(boundary.front());
+    const int b = farthestFrom(a);
+    pins = {a, b};
+  }
+  if (pinUv.empty()) {
+    JZ_ASSERT(pins.size() == 2, "default pin positions need exactly two pins");
+    pinUv = {Vec2(0, 0), Vec2(glm::length(pos(pins[1]) - pos(pins[0])), 0)};
+  }
+  JZ_ASSERT(pins.size() == pinUv.size() && pins.size() >= 2, "need >= 2 pins with positions");
+
+  // Map local dofs to free unknowns; pinned dofs go to the right-hand side.
+  std::vector<int> freeIndex(2 * n, -1);
+  std::vector<double> pinnedValue(2 * n, 0.0);
+  std::vector<char> isPinned(n, 0);
+  for (std::size_t i = 0; i < pins.size(); ++i) {
+    isPinned[pins[i]] = 1;
+    pinnedValue[2 * pins[i]] = pinUv[i].x;
+    pinnedValue[2 * pins[i] + 1] = pinUv[i].y;
+  }
+  int nFree = 0;
+  for (int v = 0; v < n; ++v)
+    if (!isPinned[v]) {
+      freeIndex[2 * v] = nFree++;
+      freeIndex[2 * v + 1] = nFree++;
+    }
+
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(chart.triangles.size() * 36);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nFree);
+  for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
+    const TriangleGradients tg = gradients(mesh.facePositions(chart.faces[i]));
+    triangleBlock(tg, chart.triangles[i], [&](int r, int c, double value) {
+      const int fr = freeIndex[r];
+      if (fr < 0) return;
+      const int fc = freeIndex[c];
+      if (fc >= 0)
+        triplets.emplace_back(fr, fc, value);
+      else
+        rhs[fr] -= value * pinnedValue[c];
+    });
+  }
+  Eigen::SparseMatrix<double> Q(nFree, nFree);
+  Q.setFromTriplets(triplets.begin(), triplets.end());
+  // A vertex touched only by degenerate faces has an empty row; tie it down weakly so the
+  // system stays definite (it then sits at the origin and is reported by flippedCount).
+  double meanDiag = 0;
+  for (int i = 0; i < nFree; ++i) meanDiag += Q.coeff(i, i);
+  meanDiag = nFree > 0 ? meanDiag / nFree : 1.0;
+  for (int i = 0; i < nFree; ++i)
+    if (Q.coeff(i, i) <= 1e-14 * meanDiag) Q.coeffRef(i, i) += meanDiag;
+
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
+  solver.compute(Q);
+  if (solver.info() != Eigen::Success)
+    throw Error(ErrorCode::SolverFailed, "LSCM: sparse factorization failed");
+  const Eigen::VectorXd x = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !x.allFinite())
+    throw Error(ErrorCode::SolverFailed, "LSCM: solve failed");
+
+  chart.uv.assign(n, Vec2(0));
+  for (int v = 0; v < n; ++v) {
+    if (isPinned[v])
+      chart.uv[v] = Vec2(pinnedValue[2 * v], pinnedValue[2 * v + 1]);
+    else
+      chart.uv[v] = Vec2(x[freeIndex[2 * v]], x[freeIndex[2 * v + 1]]);
+  }
+  return chart;
+}
+
+Eigen::SparseMatrix<double> lscmQuadraticForm(const surface::Mesh& mesh, const Chart& chart) {
+  const int n = int(chart.vertices.size());
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
+    const TriangleGradients tg = gradients(mesh.facePositions(chart.faces[i]));
+    triangleBlock(tg, chart.triangles[i],
+                  [&](int r, int c, double value) { triplets.emplace_back(r, c, value); });
+  }
+  Eigen::SparseMatrix<double> Q(2 * n, 2 * n);
+  Q.setFromTriplets(triplets.begin(), triplets.end());
+  return Q;
+}
+
+double lscmEnergy(const surface::Mesh& mesh, const Chart& chart) {
+  const int n = int(chart.vertices.size());
+  Eigen::VectorXd U(2 * n);
+  for (int v = 0; v < n; ++v) {
+    U[2 * v] = chart.uv[v].x;
+    U[2 * v + 1] = chart.uv[v].y;
+  }
+  return U.dot(lscmQuadraticForm(mesh, chart) * U);
+}
+
+}  // namespace jz::param

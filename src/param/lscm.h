@@ -1,0 +1,35 @@
+#pragma once
+// Least Squares Conformal Maps (Lévy, Petitjean, Ray, Maillot, SIGGRAPH 2002), used by the
+// paper (§5.1) to flatten the region a pattern is drawn in.
+#include <Eigen/Sparse>
+
+#include "param/chart.h"
+#include "surface/mesh.h"
+
+namespace jz::param {
+
+struct LscmOptions {
+  /// Local vertex indices to pin; empty = the two boundary vertices farthest apart
+  /// (Lévy et al. pin two vertices; any two distinct ones give the same map up to similarity).
+  std::vector<int> pinned;
+  /// Their positions; default (0,0) and (d,0), d = their 3D distance.
+  std::vector<Vec2> pinnedUv;
+};
+
+/// Flattens the region given by faces. Precondition: the region is connected, genus 0, with
+/// at least one boundary loop (surface::RegionTopology::isPlanar). Returns the chart with uv
+/// set. Throws jz::Error(SolverFailed) if the factorization fails (e.g. all faces degenerate).
+/// Cost: one sparse Cholesky (Eigen SimplicialLDLT, AMD ordering) of a 2V x 2V system.
+Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
+                  const LscmOptions& options = {});
+
+/// The LSCM quadratic form Q (2V x 2V, unknowns interleaved u0 v0 u1 v1 ...), such that the
+/// conformal energy is E(U) = U^T Q U = sum_T A_T/2 ((u_x - v_y)^2 + (u_y + v_x)^2).
+/// Identity (derived in lscm.cpp): E(U) = E_Dirichlet(U) - Area(U), the Dirichlet energy
+/// 1/2 sum_T A_T (|grad u|^2 + |grad v|^2) minus the signed area of the image.
+Eigen::SparseMatrix<double> lscmQuadraticForm(const surface::Mesh& mesh, const Chart& chart);
+
+/// E(U) for the chart's current uv.
+double lscmEnergy(const surface::Mesh& mesh, const Chart& chart);
+
+}  // namespace jz::param

@@ -1,0 +1,42 @@
+// Circular pattern (CP, §3.1, Fig. 5): crescents on the n axes of a star template.
+#include <cmath>
+
+#include "pattern/crescent.h"
+#include "pattern/named_patterns.h"
+#include "pattern/star.h"
+
+namespace jz::pattern {
+
+PatternInfo circularInfo() {
+  return {"circular",
+          "Circular pattern (crescents on an n-fold star)",
+          "Fig. 5: n crescents on the axes of an n-fold star, each base starting d_c from the "
+          "centre and bulging counter-clockwise (exact n-fold rotational symmetry); used for "
+          "joints.",
+          {
+              {"n", "number of axes (and crescents)", "count", 8, 2, 32, true},
+              {"d_c", "distance from the centre to the inner end of each crescent", "model units",
+               0.08, 0.0, 2.0},
+              {"l_cs", "crescent base length along its axis", "model units", 0.4, 0.02, 3.0},
+              {"camber", "crescent camber h_cs / l_cs", "ratio", 0.2, 0.0, 1.0},
+              {"l_w", "crescent width across its apex", "model units", 0.05, 0.002, 1.0},
+              {"theta", "direction of the first axis (0 = +x, 90 = up)", "degrees", 90, -360, 360},
+          }};
+}
+
+PatternBuild buildCircular(const BuildContext& ctx) {
+  ctx.requireWidth(ctx["l_w"], "the crescent width l_w");
+  const StarTemplate t{int(ctx["n"]), ctx["d_c"], ctx["l_cs"], ctx["theta"] * kPi / 180.0};
+  PatternBuild b;
+  const double h = ctx["camber"] * t.length;
+  // One crescent built once and rotated n times: the symmetry is exact up to rounding.
+  const geom2::Loop local = crescent({t.length, h, ctx["l_w"]}, ctx.tol);
+  for (int k = 0; k < t.n; ++k) {
+    const Vec2 d = starAxis(t, k);
+    b.loops.push_back(placeOnSegment(local, t.distance * d, (t.distance + t.length) * d));
+    b.guides.push_back({Vec2(0), (t.distance + t.length) * d});
+  }
+  return b;
+}
+
+}  // namespace jz::pattern

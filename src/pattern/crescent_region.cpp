@@ -1,0 +1,66 @@
+// Grouped crescents in an irregular region (GCP2, §3.1, Fig. 4b, the Door God's armour).
+#include <cmath>
+
+#include "pattern/crescent.h"
+#include "pattern/named_patterns.h"
+#include "pattern/region_bars.h"
+
+namespace jz::pattern {
+
+geom2::Loop defaultRegion() {
+  // An irregular, slightly concave blob about 1.3 x 1 units around the anchor, used when no
+  // region is given (the gallery and `jianzhi patterns` defaults).
+  geom2::Loop r;
+  const int n = 96;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * kPi * i / n;
+    const double rad = 0.52 + 0.09 * std::cos(3 * a + 0.4) + 0.06 * std::sin(2 * a);
+    r.push_back({1.2 * rad * std::cos(a), rad * std::sin(a)});
+  }
+  return r;
+}
+
+PatternInfo crescentRegionInfo() {
+  PatternInfo info{"crescent-region",
+                   "Grouped crescents filling an irregular region (GCP2)",
+                   "Fig. 4b: bars at angle theta_s and spacing d_s extended to the border of the "
+                   "region; crescents of slot l_cs along each bar, every other bar offset by "
+                   "half a slot (scale-like armour). Crescents that do not fit wholly inside "
+                   "the region are dropped. Without a region a built-in blob is used.",
+                   {
+                       {"d_s", "bar spacing", "model units", 0.1, 0.01, 2.0},
+                       {"l_cs", "crescent slot along a bar (base = l_cs - gap)", "model units",
+                        0.16, 0.02, 2.0},
+                       {"theta_s", "bar direction (0 = +x)", "degrees", 0, -180, 180},
+                       {"camber", "crescent camber h_cs / l_cs", "ratio", 0.3, 0.0, 1.0},
+                       {"l_w", "crescent width across its apex", "model units", 0.03, 0.002, 1.0},
+                       {"gap", "paper bridge between neighbouring horns on a bar", "model units",
+                        0.03, 0.0, 1.0},
+                   }};
+  info.needsRegion = true;
+  return info;
+}
+
+PatternBuild buildCrescentRegion(const BuildContext& ctx) {
+  ctx.requireWidth(ctx["l_w"], "the crescent width l_w");
+  const geom2::Loop region = ctx.input->region.empty() ? defaultRegion() : ctx.input->region;
+  if (region.size() < 3 || !geom2::isSimple(region))
+    ctx.fail("the region must be a simple polygon with at least 3 vertices");
+  const RegionBars t{ctx["theta_s"] * kPi / 180.0, ctx["d_s"], ctx["l_cs"], ctx["gap"]};
+  const double base = t.step - t.gap;
+  if (base <= 0) ctx.fail("the horn gap must be smaller than the slot l_cs");
+  PatternBuild b;
+  const geom2::Loop local = crescent({base, ctx["camber"] * base, ctx["l_w"]}, ctx.tol);
+  for (const Bar& slot : regionCrescentSlots(t, region)) {
+    geom2::Loop c = placeOnSegment(local, slot.a, slot.b);
+    if (loopInside(c, region)) b.loops.push_back(std::move(c));
+  }
+  if (b.loops.empty()) ctx.fail("no crescent fits inside the region");
+  for (const Bar& bar : regionBarIntervals(t, region)) b.guides.push_back({bar.a, bar.b});
+  std::vector<Vec2> border = region;
+  border.push_back(region.front());
+  b.guides.push_back(border);
+  return b;
+}
+
+}  // namespace jz::pattern

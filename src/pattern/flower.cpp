@@ -1,0 +1,46 @@
+// Flower (§6, Fig. 13): n petals around a centre circle; length and width of the petals are the
+// blooming animation's parameters.
+#include <cmath>
+
+#include "pattern/circle_motif.h"
+#include "pattern/crescent.h"
+#include "pattern/named_patterns.h"
+#include "pattern/star.h"
+
+namespace jz::pattern {
+
+PatternInfo flowerInfo() {
+  return {"flower",
+          "Flower (blooming)",
+          "§6 / Fig. 13: a centre circle r_c and n petals of length l_p and width w_p on the "
+          "axes of an n-fold star, starting gap beyond the circle. A petal is a crescent motif "
+          "of camber c_p (0 = a symmetric pointed lens); animate l_p and w_p to bloom.",
+          {
+              {"n", "number of petals", "count", 6, 3, 24, true},
+              {"l_p", "petal length", "model units", 0.35, 0.02, 2.0},
+              {"w_p", "petal width", "model units", 0.16, 0.005, 1.0},
+              {"c_p", "petal camber (0 = straight lens)", "ratio", 0.0, 0.0, 0.5},
+              {"r_c", "radius of the centre circle", "model units", 0.1, 0.005, 1.0},
+              {"gap", "paper between the centre and the petals", "model units", 0.03, 0.0, 1.0},
+              {"theta", "direction of the first petal (90 = up)", "degrees", 90, -360, 360},
+          }};
+}
+
+PatternBuild buildFlower(const BuildContext& ctx) {
+  ctx.requireWidth(ctx["w_p"], "the petal width w_p");
+  ctx.requireWidth(2 * ctx["r_c"], "the centre diameter 2 r_c");
+  const StarTemplate t{int(ctx["n"]), ctx["r_c"] + ctx["gap"], ctx["l_p"],
+                       ctx["theta"] * kPi / 180.0};
+  PatternBuild b;
+  b.loops.push_back(circleMotif(Vec2(0), ctx["r_c"], ctx.tol));
+  // A lens of camber 0: both curves ±(w_p/2)·f, sharp tips at both ends.
+  const geom2::Loop petal = crescent({t.length, ctx["c_p"] * t.length, ctx["w_p"]}, ctx.tol);
+  for (int k = 0; k < t.n; ++k) {
+    const Vec2 d = starAxis(t, k);
+    b.loops.push_back(placeOnSegment(petal, t.distance * d, (t.distance + t.length) * d));
+    b.guides.push_back({Vec2(0), (t.distance + t.length) * d});
+  }
+  return b;
+}
+
+}  // namespace jz::pattern

@@ -1,0 +1,46 @@
+// Mouth. The paper shows two mouths in Fig. 2 but omits their construction; this one is our
+// design from the same motifs: a wide lower-lip crescent bulging down, an upper lip of two
+// crescents bulging up that meet at the middle like a cupid's bow, and a small circle (dimple)
+// beyond each corner. All pieces are separate holes, `gap` apart.
+#include "pattern/circle_motif.h"
+#include "pattern/crescent.h"
+#include "pattern/named_patterns.h"
+
+namespace jz::pattern {
+
+PatternInfo mouthInfo() {
+  return {"mouth",
+          "Mouth (lips and dimples)",
+          "Our design (the paper omits it): a lower-lip crescent of length w_m and camber c_l, "
+          "an upper lip of two crescents of camber c_u, and dimple circles r_d at the corners; "
+          "anchor at the middle of the mouth line.",
+          {
+              {"w_m", "mouth width (corner to corner)", "model units", 1.0, 0.1, 3.0},
+              {"c_l", "lower lip camber", "ratio", 0.22, 0.0, 1.0},
+              {"c_u", "upper lip camber (each half)", "ratio", 0.15, 0.0, 1.0},
+              {"l_w", "lip width across the apex", "model units", 0.06, 0.002, 1.0},
+              {"r_d", "dimple radius", "model units", 0.03, 0.005, 0.5},
+              {"gap", "paper between the pieces", "model units", 0.03, 0.0, 1.0},
+          }};
+}
+
+PatternBuild buildMouth(const BuildContext& ctx) {
+  const double w = ctx["w_m"], lw = ctx["l_w"], gap = ctx["gap"], rd = ctx["r_d"];
+  ctx.requireWidth(lw, "the lip width l_w");
+  ctx.requireWidth(2 * rd, "the dimple diameter 2 r_d");
+  if (gap >= 0.5 * w) ctx.fail("the gap must be smaller than half the mouth width");
+  PatternBuild b;
+  const double half = 0.5 * w, y = 0.5 * gap;
+  // Lower lip: right corner -> left corner bulges down (left of the direction -x is -y).
+  b.loops.push_back(crescentOnSegment({half, -y}, {-half, -y}, ctx["c_l"] * w, lw, ctx.tol));
+  // Upper lip halves: corner -> middle (left half) and middle -> corner (right half) bulge up.
+  const double lu = half - 0.5 * gap;
+  b.loops.push_back(crescentOnSegment({-half, y}, {-0.5 * gap, y}, ctx["c_u"] * lu, lw, ctx.tol));
+  b.loops.push_back(crescentOnSegment({0.5 * gap, y}, {half, y}, ctx["c_u"] * lu, lw, ctx.tol));
+  for (double side : {-1.0, 1.0})
+    b.loops.push_back(circleMotif(Vec2(side * (half + gap + rd), 0), rd, ctx.tol));
+  b.guides.push_back({Vec2(-half, 0), Vec2(half, 0)});
+  return b;
+}
+
+}  // namespace jz::pattern

@@ -1,0 +1,26 @@
+#pragma once
+// Builders of the named patterns other than the eyes (pattern/eye.h). One file each:
+// nose.cpp, mouth.cpp, circular.cpp, sawtooth.cpp, crescent_bars.cpp, crescent_region.cpp,
+// free_line_pattern.cpp, flower.cpp.
+#include "pattern/pattern_input.h"
+
+namespace jz::pattern {
+
+PatternInfo noseInfo();
+PatternBuild buildNose(const BuildContext& ctx);
+PatternInfo mouthInfo();
+PatternBuild buildMouth(const BuildContext& ctx);
+PatternInfo circularInfo();
+PatternBuild buildCircular(const BuildContext& ctx);
+PatternInfo sawtoothInfo();
+PatternBuild buildSawtooth(const BuildContext& ctx);
+PatternInfo crescentBarsInfo();
+PatternBuild buildCrescentBars(const BuildContext& ctx);
+PatternInfo crescentRegionInfo();
+PatternBuild buildCrescentRegion(const BuildContext& ctx);
+PatternInfo freeLineInfo();
+PatternBuild buildFreeLine(const BuildContext& ctx);
+PatternInfo flowerInfo();
+PatternBuild buildFlower(const BuildContext& ctx);
+
+}  // namespace jz::pattern

@@ -1,0 +1,48 @@
+#include "pattern/param_schema.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+
+namespace jz::pattern {
+
+std::string formatNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+const ParamSpec* findParam(const PatternInfo& info, std::string_view name) {
+  for (const ParamSpec& p : info.params)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+ParamValues defaultParams(const PatternInfo& info) {
+  ParamValues v;
+  for (const ParamSpec& p : info.params) v[p.name] = p.defaultValue;
+  return v;
+}
+
+ParamValues resolveParams(const PatternInfo& info, const ParamValues& given) {
+  ParamValues v = defaultParams(info);
+  for (const auto& [name, value] : given) {
+    const ParamSpec* spec = findParam(info, name);
+    if (!spec) {
+      std::string known;
+      for (const ParamSpec& p : info.params) known += (known.empty() ? "" : ", ") + p.name;
+      throw Error(ErrorCode::InvalidArgument, "pattern '" + info.id + "': unknown parameter '" +
+                                                  name + "' (known: " + known + ")");
+    }
+    if (!std::isfinite(value) || value < spec->minValue || value > spec->maxValue)
+      throw Error(ErrorCode::InvalidArgument,
+                  "pattern '" + info.id + "': parameter '" + name + "' = " + formatNumber(value) +
+                      " is out of range [" + formatNumber(spec->minValue) + ", " +
+                      formatNumber(spec->maxValue) + "]");
+    v[name] = spec->integer ? std::round(value) : value;
+  }
+  return v;
+}
+
+}  // namespace jz::pattern

@@ -1,0 +1,45 @@
+#pragma once
+// The parameter schema: one table per pattern, the single source for scene-file validation,
+// `jianzhi patterns`, the viewer's sliders and animation tracks.
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace jz::pattern {
+
+struct ParamSpec {
+  std::string name;     // identifier used in scene files and on the command line, e.g. "l_e"
+  std::string meaning;  // one line for humans
+  std::string unit;     // "model units", "degrees", "ratio", "count"
+  double defaultValue = 0;
+  double minValue = 0;  // inclusive
+  double maxValue = 0;  // inclusive
+  bool integer = false; // counts; resolveParams rounds these to the nearest whole number
+};
+
+struct PatternInfo {
+  std::string id, title, description;
+  std::vector<ParamSpec> params;
+  bool needsPoints = false;  // uses PatternInput::points (free line, optional central lines)
+  bool needsRegion = false;  // uses PatternInput::region (crescent-region)
+};
+
+using ParamValues = std::map<std::string, double>;
+
+/// Looks up a parameter by name; nullptr if the pattern has none of that name.
+const ParamSpec* findParam(const PatternInfo& info, std::string_view name);
+
+/// Defaults of every parameter of info.
+ParamValues defaultParams(const PatternInfo& info);
+
+/// Defaults overridden by given, after checking every given value: an unknown name, a
+/// non-finite value or a value outside [min, max] throws jz::Error(InvalidArgument) with e.g.
+/// "pattern 'eye1': parameter 'l_e' = 5 is out of range [0.1, 3]". Integer parameters are
+/// rounded to the nearest whole number (after the range check).
+ParamValues resolveParams(const PatternInfo& info, const ParamValues& given);
+
+/// "%g"-style formatting used in every message and listing.
+std::string formatNumber(double v);
+
+}  // namespace jz::pattern

@@ -1,0 +1,47 @@
+#pragma once
+// What a pattern is built from, and what a pattern builder returns before composition.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "geom2/polygon.h"
+#include "pattern/param_schema.h"
+
+namespace jz::pattern {
+
+struct PatternInput {
+  ParamValues values;          // missing keys take defaults
+  std::vector<Vec2> points;    // free-line control points / central line, pattern units
+  geom2::Loop region;          // crescent-region: the irregular region, pattern units
+  double tolerance = 1e-3;     // max chord deviation of curve sampling, model units
+  double minFeature = 0.01;    // sliver / paper-bridge threshold, model units
+  double scale = 1.0;          // placement scale, model units per pattern unit (> 0): the
+                               // pattern is built with tolerance/scale and checked against
+                               // minFeature/scale, so both stay model units on the surface
+};
+
+/// A pattern before composition: its motif loops (may overlap; each simple) and the grey
+/// template lines (for drawing only, never cut).
+struct PatternBuild {
+  std::vector<geom2::Loop> loops;
+  std::vector<std::vector<Vec2>> guides;  // open polylines
+};
+
+/// Everything a builder gets: resolved parameters and the input in pattern units.
+struct BuildContext {
+  std::string id;
+  ParamValues values;       // resolved: every parameter present and in range
+  const PatternInput* input = nullptr;
+  double tol = 1e-3;        // tolerance in pattern units
+  double minFeature = 0.01; // in pattern units
+  [[nodiscard]] double operator[](const std::string& name) const;
+  /// Fails unless width >= minFeature: what = e.g. "crescent width l_w".
+  void requireWidth(double width, const std::string& what) const;
+  /// Throws jz::Error(InvalidArgument, "pattern '<id>': <message>").
+  [[noreturn]] void fail(const std::string& message) const;
+};
+
+using PatternBuilder = std::function<PatternBuild(const BuildContext&)>;
+
+}  // namespace jz::pattern

@@ -1,0 +1,147 @@
+#include "pattern/pattern_registry.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+#include "geom2/boolean.h"
+#include "pattern/eye.h"
+#include "pattern/feature_check.h"
+#include "pattern/named_patterns.h"
+
+namespace jz::pattern {
+
+double BuildContext::operator[](const std::string& name) const {
+  const auto it = values.find(name);
+  JZ_ASSERT(it != values.end(), "pattern '" + id + "' has no parameter '" + name + "'");
+  return it->second;
+}
+
+void BuildContext::fail(const std::string& message) const {
+  throw Error(ErrorCode::InvalidArgument, "pattern '" + id + "': " + message);
+}
+
+void BuildContext::requireWidth(double width, const std::string& what) const {
+  if (width < minFeature)
+    fail(what + " = " + formatNumber(width) + " is a sliver: thinner than the minimum feature " +
+         "size " + formatNumber(minFeature));
+}
+
+namespace {
+
+struct Entry {
+  PatternInfo info;
+  PatternBuilder build;
+};
+
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries = [] {
+    std::vector<Entry> e;
+    e.push_back({eye1Info(), buildEye1});
+    e.push_back({eye2Info(), buildEye2});
+    e.push_back({noseInfo(), buildNose});
+    e.push_back({mouthInfo(), buildMouth});
+    e.push_back({circularInfo(), buildCircular});
+    e.push_back({sawtoothInfo(), buildSawtooth});
+    e.push_back({crescentBarsInfo(), buildCrescentBars});
+    e.push_back({crescentRegionInfo(), buildCrescentRegion});
+    e.push_back({freeLineInfo(), buildFreeLine});
+    e.push_back({flowerInfo(), buildFlower});
+    return e;
+  }();
+  return entries;
+}
+
+const Entry& entry(std::string_view id) {
+  for (const Entry& e : registry())
+    if (e.info.id == id) return e;
+  std::string known;
+  for (const Entry& e : registry()) known += (known.empty() ? "" : ", ") + e.info.id;
+  throw Error(ErrorCode::InvalidArgument,
+              "unknown pattern '" + std::string(id) + "' (known: " + known + ")");
+}
+
+BuildContext contextFor(const Entry& e, const PatternInput& input) {
+  if (!(input.scale > 0) || !std::isfinite(input.scale))
+    throw Error(ErrorCode::InvalidArgument,
+                "pattern '" + e.info.id + "': placement scale must be positive");
+  if (!(input.tolerance > 0) || !(input.minFeature >= 0))
+    throw Error(ErrorCode::InvalidArgument, "pattern '" + e.info.id +
+                                                "': tolerance must be positive and the minimum "
+                                                "feature size non-negative");
+  BuildContext ctx;
+  ctx.id = e.info.id;
+  ctx.values = resolveParams(e.info, input.values);
+  ctx.input = &input;
+  ctx.tol = input.tolerance / input.scale;
+  ctx.minFeature = input.minFeature / input.scale;
+  return ctx;
+}
+
+}  // namespace
+
+const std::vector<PatternInfo>& allPatterns() {
+  static const std::vector<PatternInfo> infos = [] {
+    std::vector<PatternInfo> v;
+    for (const Entry& e : registry()) v.push_back(e.info);
+    return v;
+  }();
+  return infos;
+}
+
+const PatternInfo& patternInfo(std::string_view id) { return entry(id).info; }
+
+ParamValues resolveParams(std::string_view id, const ParamValues& given) {
+  return resolveParams(patternInfo(id), given);
+}
+
+PatternBuild buildPatternParts(std::string_view id, const PatternInput& input) {
+  const Entry& e = entry(id);
+  return e.build(contextFor(e, input));
+}
+
+geom2::PolygonSet composePattern(std::string_view id, const PatternBuild& parts,
+                                 const PatternInput& input) {
+  const Entry& e = entry(id);
+  const BuildContext ctx = contextFor(e, input);
+  for (const geom2::Loop& l : parts.loops)
+    JZ_ASSERT(l.size() >= 3, "pattern '" + ctx.id + "' produced a degenerate motif");
+  geom2::PolygonSet set = geom2::unionOfLoops(parts.loops);
+  if (set.empty()) ctx.fail("the parameters produce no cut at all");
+  for (const geom2::Polygon& p : set) {
+    if (!geom2::isSimple(p.outer)) ctx.fail("the motifs compose into a self-touching outline");
+    for (const geom2::Loop& h : p.holes)
+      if (!geom2::isSimple(h)) ctx.fail("the motifs compose into a self-touching hole");
+  }
+  if (ctx.minFeature > 0)
+    if (const auto thin = findThinFeature(set, ctx.minFeature))
+      ctx.fail(thin->describe(ctx.minFeature) +
+               (input.scale == 1.0 ? std::string()
+                                   : " (pattern units; placement scale " +
+                                         formatNumber(input.scale) + ")"));
+  return set;
+}
+
+geom2::PolygonSet buildPattern(std::string_view id, const PatternInput& input) {
+  return composePattern(id, buildPatternParts(id, input), input);
+}
+
+std::string patternsText() {
+  std::string out;
+  for (const PatternInfo& p : allPatterns()) {
+    out += p.id + " - " + p.title + "\n  " + p.description + "\n";
+    if (p.needsPoints) out += "  input: control points (pattern units)\n";
+    if (p.needsRegion) out += "  input: region boundary polygon (pattern units)\n";
+    for (const ParamSpec& s : p.params) {
+      char buf[512];
+      std::snprintf(buf, sizeof buf, "  %-10s %-10s [%s, %s] %s  %s\n", s.name.c_str(),
+                    formatNumber(s.defaultValue).c_str(), formatNumber(s.minValue).c_str(),
+                    formatNumber(s.maxValue).c_str(), s.unit.c_str(), s.meaning.c_str());
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace jz::pattern

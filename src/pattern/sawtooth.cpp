@@ -1,0 +1,39 @@
+// Saw-toothed pattern (STP, §3.3, Fig. 7): triangles on a crescent-shaped skeleton (comb
+// template), unioned with the crescent they stand on.
+#include "pattern/comb.h"
+#include "pattern/named_patterns.h"
+
+namespace jz::pattern {
+
+PatternInfo sawtoothInfo() {
+  return {"sawtooth",
+          "Saw-toothed pattern (fur)",
+          "Fig. 7: a crescent back of base l_cs with n_t triangles (base w_t, height h_t) "
+          "standing on its outer curve like the teeth of a comb; anchor at the middle of the "
+          "base.",
+          {
+              {"l_cs", "crescent back: base length", "model units", 1.0, 0.1, 3.0},
+              {"camber", "crescent back: camber h_cs / l_cs", "ratio", 0.25, 0.0, 1.0},
+              {"l_w", "crescent back: width across its apex", "model units", 0.1, 0.005, 1.0},
+              {"n_t", "number of teeth (density)", "count", 9, 1, 80, true},
+              {"w_t", "tooth base width", "model units", 0.08, 0.005, 1.0},
+              {"h_t", "tooth height", "model units", 0.12, 0.005, 1.0},
+          }};
+}
+
+PatternBuild buildSawtooth(const BuildContext& ctx) {
+  ctx.requireWidth(ctx["l_w"], "the crescent width l_w");
+  ctx.requireWidth(ctx["w_t"], "the tooth base w_t");
+  CombTemplate t;
+  t.back = {ctx["l_cs"], ctx["camber"] * ctx["l_cs"], ctx["l_w"]};
+  t.count = int(ctx["n_t"]);
+  t.toothWidth = ctx["w_t"];
+  t.toothHeight = ctx["h_t"];
+  PatternBuild b;
+  b.loops.push_back(crescent(t.back, ctx.tol));
+  for (geom2::Loop& tooth : combTeeth(t, ctx.tol)) b.loops.push_back(std::move(tooth));
+  b.guides.push_back(combSkeleton(t, ctx.tol));
+  return b;
+}
+
+}  // namespace jz::pattern

@@ -1,0 +1,65 @@
+#pragma once
+// Interpolating splines and tolerance-driven curve sampling, shared by every motif.
+//
+// Which spline, and why: the natural cubic spline (C2, interpolates every control point, zero
+// second derivative at the ends), the paper's "interpolate ... with the spline" (§3.1, §3.4).
+//  - Crescent (§3.1): through p1, p0, p2 parameterised by the base coordinate x it has the closed
+//    form y = h * f(|x| / (l/2)), f(t) = 1 - 1.5 t^2 + 0.5 t^3 (crescentProfile below). Each
+//    boundary curve through p1, p3 (or p4), p2 is then (h +- l_w/2) * f, so the crescent is the
+//    region between two graphs over the same base: simple by construction, with horns exactly at
+//    p1 and p2 whose two sides leave at different slopes (sharp, never rounded by sampling), and
+//    area l_w * l * integral_0^1 f = 0.625 * l_w * l exactly.
+//  - Free lines and central lines (§3.4, §4.2): a natural cubic spline through the user's points
+//    parameterised by chord length (so uneven spacing does not make it overshoot much). C2 means
+//    the offset curves at +-w/2 have continuous tangents and curvature, which a C1 Catmull-Rom
+//    would not give; the price (non-locality) is irrelevant for a handful of points.
+// Sampling is adaptive: an interval is split until the curve deviates from its chord by at most
+// the tolerance (model units), so density follows curvature and size, not a fixed count.
+#include <functional>
+#include <vector>
+
+#include "core/math.h"
+
+namespace jz::pattern {
+
+/// The natural-cubic-spline profile through (−1,0), (0,1), (1,0): f(t) = 1 − 1.5t² + 0.5t³ for
+/// t = |x| in [0, 1]. f(0) = 1, f(±1) = 0, f''(±1) = 0, f'(0) = 0 (C2 at the apex).
+double crescentProfile(double t);
+/// Derivative df/dx of crescentProfile at x in [−1, 1] (sign follows x).
+double crescentProfileSlope(double x);
+
+/// Natural cubic spline through points (chord-length parameter, arc parameter s in [0, length]).
+class NaturalSpline2 {
+ public:
+  NaturalSpline2() = default;
+  /// points: >= 2 distinct consecutive points. Two points give a straight segment.
+  explicit NaturalSpline2(std::vector<Vec2> points);
+  [[nodiscard]] Vec2 at(double u) const;          // u in [0, paramLength()]
+  [[nodiscard]] Vec2 tangent(double u) const;     // unit tangent
+  [[nodiscard]] Vec2 derivative(double u) const;  // d/du
+  [[nodiscard]] Vec2 secondDerivative(double u) const;
+  [[nodiscard]] double paramLength() const { return knots_.empty() ? 0.0 : knots_.back(); }
+  [[nodiscard]] const std::vector<Vec2>& points() const { return points_; }
+
+ private:
+  std::size_t segment(double u) const;
+  std::vector<Vec2> points_;
+  std::vector<double> knots_;  // cumulative chord lengths
+  std::vector<Vec2> m_;        // second derivatives at the knots
+};
+
+/// Samples c on [t0, t1] so that every chord deviates from the curve by at most tol (checked at
+/// the quarter, half and three-quarter points of each interval). Returns points including both
+/// ends, c(t0) first. minSegments uniform intervals are the starting point (guards against a
+/// curve that crosses its chord at the midpoint); maxDepth bounds recursion.
+std::vector<Vec2> sampleCurve(const std::function<Vec2(double)>& c, double t0, double t1,
+                              double tol, int minSegments = 4, int maxDepth = 24);
+
+/// Same, but returns the parameters of the samples instead of the points.
+std::vector<double> sampleCurveParams(const std::function<Vec2(double)>& c, double t0, double t1,
+                                      double tol, int minSegments = 4, int maxDepth = 24);
+
+/// Arc length of a polyline.
+double polylineLength(const std::vector<Vec2>& pts);
+
+}  // namespace jz::pattern

@@ -1,0 +1,50 @@
+#include "render/anchor_resolver.h"
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "core/error.h"
+#include "render/reverse_projection.h"
+#include "surface/triangle_geometry.h"
+
+namespace jz::render {
+
+std::vector<scene::SurfaceAnchor> resolveAnchors(MeshRenderer& renderer, const surface::Mesh& base,
+                                                 const scene::Scene& s) {
+  std::vector<scene::SurfaceAnchor> out;
+  std::optional<Frame> frame;
+  for (std::size_t i = 0; i < s.placements.size(); ++i) {
+    const scene::Anchor& a = s.placements[i].anchor;
+    if (a.surface) {
+      if (a.surface->face < 0 || std::size_t(a.surface->face) >= base.faceCount())
+        throw Error(ErrorCode::InvalidArgument,
+                    "placement " + std::to_string(i) + ": anchor face " +
+                        std::to_string(a.surface->face) + " is not a face of the mesh (" +
+                        std::to_string(base.faceCount()) + " faces)");
+      out.push_back(*a.surface);
+      continue;
+    }
+    JZ_ASSERT(a.pixel.has_value(), "placement without anchor");
+    if (!frame) {
+      RenderOptions opt;
+      opt.parts.color = false;  // only depth and IDs are needed here
+      frame = renderer.render(s.camera, opt);
+    }
+    const int col = int(std::floor(a.pixel->x)), row = int(std::floor(a.pixel->y));
+    const auto pick = pickPixel(*frame, s.camera, col, row);
+    if (!pick) {
+      std::ostringstream os;
+      os << "placement " << i << ": pixel (" << a.pixel->x << ", " << a.pixel->y
+         << ") is on the background, not on the model";
+      throw Error(ErrorCode::PixelOnBackground, os.str());
+    }
+    const auto p = base.facePositions(surface::FaceId(pick->triangle));
+    Vec3 bary;
+    surface::closestPointOnTriangle(pick->world, p[0], p[1], p[2], &bary);
+    out.push_back({surface::FaceId(pick->triangle), bary});
+  }
+  return out;
+}
+
+}  // namespace jz::render

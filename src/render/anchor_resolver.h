@@ -1,0 +1,21 @@
+#pragma once
+// Screen-space placement (paper §5.3, DESIGN.md "Mapping back"): a placement anchored at a
+// pixel is resolved by rendering the base mesh at the scene camera and reading back depth and
+// triangle ID under that pixel; the reverse-projected point becomes a surface anchor (face +
+// barycentric coordinates), which is what the rest of the pipeline works with.
+#include <vector>
+
+#include "render/mesh_renderer.h"
+#include "scene/scene.h"
+#include "surface/mesh.h"
+
+namespace jz::render {
+
+/// One surface anchor per placement of s, on base. The renderer must hold base (upload);
+/// it is drawn only if some placement has a pixel anchor. Throws jz::Error
+/// (PixelOnBackground: "placement 1: pixel (12, 40) is on the background, not on the model";
+/// InvalidArgument: a face index beyond the mesh).
+std::vector<scene::SurfaceAnchor> resolveAnchors(MeshRenderer& renderer, const surface::Mesh& base,
+                                                 const scene::Scene& s);
+
+}  // namespace jz::render

@@ -1,0 +1,223 @@
+#include "render/mesh_pass.h"
+
+#include <array>
+
+#include "gpu/image.h"
+#include "gpu/shader.h"
+#include "gpu/vk_check.h"
+#include "spv/mesh_frag.h"
+#include "spv/mesh_vert.h"
+
+namespace jz::render {
+namespace {
+
+std::uint32_t packRgba8(const glm::vec3& c) {
+  return glm::packUnorm4x8(glm::vec4(glm::clamp(c, 0.0f, 1.0f), 1.0f));
+}
+
+}  // namespace
+
+MeshPushConstants meshPushConstants(const Camera& camera, const Vec3& centre,
+                                    const PaperShading& shading, std::uint32_t baseTriangleId) {
+  const Vec3 f = camera.forward();
+  const Vec3 right = glm::normalize(glm::cross(f, camera.up));
+  const Vec3 up = glm::cross(right, f);
+  const Vec3 towardsLight = glm::normalize(-0.6 * right + 0.8 * up - 0.45 * f);
+  MeshPushConstants c{};
+  c.mvp = glm::mat4(camera.viewProjection() * glm::translate(Mat4(1.0), centre));
+  c.eye = glm::vec4(glm::vec3(camera.eye - centre), 1.0f);
+  c.light = glm::vec4(glm::vec3(towardsLight), shading.ambient);
+  c.misc = glm::uvec4(baseTriangleId, packRgba8(shading.front), packRgba8(shading.back), 0u);
+  return c;
+}
+
+MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
+    : ctx_(ctx), formats_(formats) {
+  gpu::requireFormatFeatures(ctx, formats.color, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT,
+                             "mesh pass colour");
+  gpu::requireFormatFeatures(ctx, formats.triangleId, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT,
+                             "mesh pass triangle id");
+  gpu::requireFormatFeatures(ctx, formats.depth, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                             "mesh pass depth");
+  VkDevice dev = ctx.device();
+  try {
+    std::array<VkAttachmentDescription, 3> att{};
+    const VkFormat fmts[3] = {formats.color, formats.triangleId, formats.depth};
+    const VkImageLayout finals[3] = {formats.colorFinalLayout, formats.triangleIdFinalLayout,
+                                     formats.depthFinalLayout};
+    for (int i = 0; i < 3; ++i) {
+      att[i].format = fmts[i];
+      att[i].samples = VK_SAMPLE_COUNT_1_BIT;
+      att[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      att[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+      att[i].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+      att[i].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+      att[i].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;  // every frame starts from a clear
+      att[i].finalLayout = finals[i];
+    }
+    const VkAttachmentReference colorRefs[2] = {
+        {0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL},
+        {1, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}};
+    const VkAttachmentReference depthRef{2, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 2;
+    subpass.pColorAttachments = colorRefs;
+    subpass.pDepthStencilAttachment = &depthRef;
+
+    constexpr VkPipelineStageFlags attachmentStages =
+        VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    constexpr VkAccessFlags attachmentWrites = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+                                               VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    std::array<VkSubpassDependency, 2> deps{};
+    // Before: the previous frame's copies out of (or presentation of) these images are done
+    // before the layout transition and the clears write them again.
+    deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+    deps[0].dstSubpass = 0;
+    deps[0].srcStageMask = attachmentStages | VK_PIPELINE_STAGE_TRANSFER_BIT;
+    deps[0].srcAccessMask = attachmentWrites;
+    deps[0].dstStageMask = attachmentStages;
+    deps[0].dstAccessMask = attachmentWrites | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
+                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+    // After: the attachments are written before they are copied out.
+    deps[1].srcSubpass = 0;
+    deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+    deps[1].srcStageMask = attachmentStages;
+    deps[1].srcAccessMask = attachmentWrites;
+    deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+
+    VkRenderPassCreateInfo rpInfo{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    rpInfo.attachmentCount = std::uint32_t(att.size());
+    rpInfo.pAttachments = att.data();
+    rpInfo.subpassCount = 1;
+    rpInfo.pSubpasses = &subpass;
+    rpInfo.dependencyCount = std::uint32_t(deps.size());
+    rpInfo.pDependencies = deps.data();
+    JZ_VK_CHECK(vkCreateRenderPass(dev, &rpInfo, nullptr, &renderPass_));
+
+    VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                              sizeof(MeshPushConstants)};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &range;
+    JZ_VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout_));
+
+    gpu::ShaderModule vert(ctx, JZ_SPIRV(jz_spv_mesh_vert));
+    gpu::ShaderModule frag(ctx, JZ_SPIRV(jz_spv_mesh_frag));
+    std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+    stages[0].module = vert.handle();
+    stages[0].pName = "main";
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = frag.handle();
+    stages[1].pName = "main";
+
+    const VkVertexInputBindingDescription binding{0, sizeof(glm::vec3),
+                                                  VK_VERTEX_INPUT_RATE_VERTEX};
+    const VkVertexInputAttributeDescription attribute{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
+    VkPipelineVertexInputStateCreateInfo vertexInput{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.pVertexBindingDescriptions = &binding;
+    vertexInput.vertexAttributeDescriptionCount = 1;
+    vertexInput.pVertexAttributeDescriptions = &attribute;
+
+    VkPipelineInputAssemblyStateCreateInfo assembly{
+        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+
+    VkPipelineViewportStateCreateInfo viewport{
+        VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+
+    VkPipelineRasterizationStateCreateInfo raster{
+        VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_NONE;  // paper has two sides; holes show the inside
+    // Counter-clockwise seen from outside stays counter-clockwise in Vulkan's y-down
+    // framebuffer because Camera::projection flips y as well.
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+
+    VkPipelineMultisampleStateCreateInfo multisample{
+        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+
+    VkPipelineDepthStencilStateCreateInfo depth{
+        VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+
+    // No blending: R32_UINT attachments cannot blend, and paper is opaque. Both states are
+    // identical because independentBlend is not enabled (missing components are ignored).
+    std::array<VkPipelineColorBlendAttachmentState, 2> blendAtt{};
+    for (auto& a : blendAtt)
+      a.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                         VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    VkPipelineColorBlendStateCreateInfo blend{
+        VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend.attachmentCount = std::uint32_t(blendAtt.size());
+    blend.pAttachments = blendAtt.data();
+
+    const VkDynamicState dynamicStates[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamicStates;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    info.stageCount = std::uint32_t(stages.size());
+    info.pStages = stages.data();
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blend;
+    info.pDynamicState = &dynamic;
+    info.layout = layout_;
+    info.renderPass = renderPass_;
+    info.subpass = 0;
+    JZ_VK_CHECK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_));
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+MeshPass::~MeshPass() { release(); }
+
+void MeshPass::release() {
+  VkDevice dev = ctx_.device();
+  if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
+  if (layout_) vkDestroyPipelineLayout(dev, layout_, nullptr);
+  if (renderPass_) vkDestroyRenderPass(dev, renderPass_, nullptr);
+  pipeline_ = VK_NULL_HANDLE;
+  layout_ = VK_NULL_HANDLE;
+  renderPass_ = VK_NULL_HANDLE;
+}
+
+void MeshPass::recordDraw(VkCommandBuffer cmd, VkExtent2D extent, VkBuffer positions,
+                          VkBuffer indices, std::uint32_t indexCount,
+                          const MeshPushConstants& constants) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  const VkViewport vp{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                     sizeof(MeshPushConstants), &constants);
+  if (indexCount == 0) return;
+  const VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &positions, &offset);
+  vkCmdBindIndexBuffer(cmd, indices, 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, indexCount, 1, 0, 0, 0);
+}
+
+}  // namespace jz::render

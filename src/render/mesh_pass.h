@@ -1,0 +1,71 @@
+#pragma once
+// The mesh pass: one render pass + pipeline writing paper-shaded colour, a triangle-ID
+// attachment (R32_UINT: gl_PrimitiveID + base) and depth. Built from formats and final layouts
+// only, so the offscreen renderer (TRANSFER_SRC for readback) and the later viewer (a swapchain
+// image, PRESENT_SRC) share it. Viewport and scissor are dynamic: resizing needs no new pipeline.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+
+#include "core/camera.h"
+#include "core/math.h"
+#include "gpu/context.h"
+
+namespace jz::render {
+
+struct MeshPassFormats {
+  VkFormat color = VK_FORMAT_R8G8B8A8_SRGB;  // shader writes linear; sRGB formats encode
+  VkFormat triangleId = VK_FORMAT_R32_UINT;
+  VkFormat depth = VK_FORMAT_D32_SFLOAT;
+  VkImageLayout colorFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  VkImageLayout triangleIdFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  VkImageLayout depthFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+};
+
+/// Paper look. Colours are sRGB in [0, 1] as one would type them (#C8102E = 200,16,46).
+struct PaperShading {
+  glm::vec3 front{200 / 255.0f, 16 / 255.0f, 46 / 255.0f};  // paper red, #C8102E
+  glm::vec3 back{122 / 255.0f, 10 / 255.0f, 30 / 255.0f};   // the inside, darker, #7A0A1E
+  float ambient = 0.2f;  // share of the colour that faces away from the light keep
+};
+
+/// Push-constant block of shaders/mesh.vert and mesh.frag (std430 layout, 112 bytes).
+struct MeshPushConstants {
+  glm::mat4 mvp;    // mesh coordinates (relative to centre) -> clip
+  glm::vec4 eye;    // xyz: eye in mesh coordinates
+  glm::vec4 light;  // xyz: unit direction towards the key light; w: ambient
+  glm::uvec4 misc;  // x: base triangle id; y, z: front, back colour as sRGB RGBA8; w: unused
+};
+
+/// Constants for drawing a mesh whose vertices were uploaded relative to centre.
+/// The key light comes from the upper left, in front of the viewer, fixed to the camera.
+MeshPushConstants meshPushConstants(const Camera& camera, const Vec3& centre,
+                                    const PaperShading& shading, std::uint32_t baseTriangleId);
+
+class MeshPass {
+ public:
+  /// Throws jz::Error(GpuError) when a format cannot be rendered to on this device.
+  MeshPass(gpu::Context& ctx, const MeshPassFormats& formats);
+  ~MeshPass();
+  MeshPass(const MeshPass&) = delete;
+  MeshPass& operator=(const MeshPass&) = delete;
+
+  [[nodiscard]] VkRenderPass renderPass() const { return renderPass_; }
+  [[nodiscard]] const MeshPassFormats& formats() const { return formats_; }
+
+  /// Inside a begun render pass of renderPass(): binds the pipeline, sets viewport/scissor to
+  /// extent, pushes constants and draws indexCount indices (uint32) of positions (vec3 float).
+  void recordDraw(VkCommandBuffer cmd, VkExtent2D extent, VkBuffer positions, VkBuffer indices,
+                  std::uint32_t indexCount, const MeshPushConstants& constants) const;
+
+ private:
+  void release();
+
+  gpu::Context& ctx_;
+  MeshPassFormats formats_;
+  VkRenderPass renderPass_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+};
+
+}  // namespace jz::render

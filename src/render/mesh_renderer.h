@@ -1,0 +1,43 @@
+#pragma once
+// Offscreen rendering of one mesh: paper-shaded colour, depth and triangle ID, read back to
+// the host (render/frame.h). The screen-space input of the pipeline (clicks, strokes) is
+// resolved against these frames (render/reverse_projection.h).
+#include <memory>
+
+#include "core/camera.h"
+#include "core/triangle_soup.h"
+#include "gpu/context.h"
+#include "render/frame.h"
+#include "render/gpu_mesh.h"
+#include "render/mesh_pass.h"
+#include "render/offscreen_target.h"
+
+namespace jz::render {
+
+struct RenderOptions {
+  glm::vec3 background{244 / 255.0f, 238 / 255.0f, 224 / 255.0f};  // warm paper white #F4EEE0, sRGB
+  PaperShading shading;
+  FrameParts parts;  // which attachments to read back (all by default)
+};
+
+class MeshRenderer {
+ public:
+  explicit MeshRenderer(gpu::Context& ctx);
+  ~MeshRenderer();
+  MeshRenderer(const MeshRenderer&) = delete;
+  MeshRenderer& operator=(const MeshRenderer&) = delete;
+
+  /// Replaces the mesh drawn by render(); triangle IDs are indices into soup.triangles.
+  void upload(const TriangleSoup& soup);
+  /// Draws the uploaded mesh (none: background only) at camera.width x camera.height and
+  /// reads back options.parts. Waits for the device. Throws jz::Error.
+  Frame render(const Camera& camera, const RenderOptions& options = {});
+
+ private:
+  gpu::Context& ctx_;
+  MeshPass pass_;
+  GpuMesh mesh_;
+  std::unique_ptr<OffscreenTarget> target_;  // remade when the size changes
+};
+
+}  // namespace jz::render

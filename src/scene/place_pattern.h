@@ -1,0 +1,44 @@
+#pragma once
+// One placement through the pipeline: circular region (§4.1) -> LSCM chart (§5.1) oriented by
+// the camera -> the pattern laid out at the anchor (§5.2) -> CDT and trimming (§5.3).
+#include <string>
+
+#include "geom2/polygon.h"
+#include "param/chart.h"
+#include "scene/scene.h"
+#include "surface/region.h"
+#include "trim/cut_pattern.h"
+
+namespace jz::scene {
+
+struct PlaceOptions {
+  Vec3 up{0, 1, 0};        // world direction that is "up" for the pattern (screen up)
+  int maxGrowSteps = 3;    // how often the region may grow by 1.5x if the pattern overflows
+  double tolerance = 0;    // curve sampling tolerance, model units; 0 = 0.002 * scale
+  /// Optional per-face distance (e.g. from the GPU kernel); default is the CPU twin.
+  surface::FaceDistanceFn distance;
+};
+
+struct PlaceReport {
+  double patternRadius = 0;   // model units, after scale
+  double k = 0;               // the region factor finally used (grown if needed)
+  std::size_t regionFaces = 0;
+  std::size_t patternLoops = 0;
+  double patternArea = 0;     // in the chart, model units^2
+  double chartScale = 0;      // scale applied to LSCM's output
+  std::string note;           // e.g. "region grown to k = 2.25"
+};
+
+struct PlaceResult {
+  trim::CutResult cut;
+  PlaceReport report;
+  param::Chart chart;              // normalized chart of the region
+  geom2::PolygonSet patternInChart;
+};
+
+/// Cuts placement p into mesh at the resolved surface anchor (face, bary of *mesh*).
+/// Throws jz::Error: InvalidArgument (pattern/params), NotADisk, PatternDoesNotFit.
+PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
+                         const SurfaceAnchor& anchor, const PlaceOptions& options = {});
+
+}  // namespace jz::scene

@@ -1,0 +1,26 @@
+#pragma once
+// Scene -> cut mesh: every placement in order, each cut into the result of the previous ones.
+#include <vector>
+
+#include "scene/place_pattern.h"
+#include "scene/scene.h"
+
+namespace jz::scene {
+
+struct RecomputeResult {
+  surface::Mesh mesh;
+  std::vector<surface::FaceId> faceSource;  // result face -> base mesh face
+  std::vector<PlaceReport> reports;         // one per placement
+};
+
+/// anchors[i] is placement i's anchor on the *base* mesh (pixel anchors already resolved by
+/// reverse projection). Anchors are carried through earlier cuts by the face-source map.
+/// Throws jz::Error naming the placement ("placement 2 (eye1): ...") on failure; the base
+/// mesh is never modified.
+RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
+                          const std::vector<SurfaceAnchor>& anchors);
+
+/// Surface anchors of the placements that have one (pixel ones are left as nullopt).
+std::vector<std::optional<SurfaceAnchor>> surfaceAnchors(const Scene& scene);
+
+}  // namespace jz::scene

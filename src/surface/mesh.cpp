@@ -1,0 +1,129 @@
+#include "surface/mesh.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "surface/mesh_impl.h"
+
+namespace jz::surface {
+
+Mesh::Mesh() : impl_(std::make_unique<Impl>()) {}
+Mesh::~Mesh() = default;
+Mesh::Mesh(const Mesh& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+Mesh& Mesh::operator=(const Mesh& other) {
+  if (this != &other) *impl_ = *other.impl_;
+  return *this;
+}
+Mesh::Mesh(Mesh&&) noexcept = default;
+Mesh& Mesh::operator=(Mesh&&) noexcept = default;
+
+Mesh Mesh::fromTriangles(const std::vector<Vec3>& positions,
+                         const std::vector<std::array<VertexId, 3>>& triangles,
+                         std::size_t* skipped) {
+  Mesh m;
+  OmMesh& om = m.impl_->om;
+  om.reserve(positions.size(), triangles.size() * 3 / 2, triangles.size());
+  std::vector<OmMesh::VertexHandle> vh;
+  vh.reserve(positions.size());
+  for (const Vec3& p : positions) vh.push_back(om.add_vertex(toPoint(p)));
+  std::size_t bad = 0;
+  for (const auto& t : triangles) {
+    for (int k = 0; k < 3; ++k)
+      JZ_ASSERT(t[k] >= 0 && std::size_t(t[k]) < positions.size(), "vertex index out of range");
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++bad;
+      continue;
+    }
+    if (!om.add_face(vh[t[0]], vh[t[1]], vh[t[2]]).is_valid()) ++bad;
+  }
+  if (skipped) *skipped = bad;
+  return m;
+}
+
+std::size_t Mesh::vertexCount() const { return impl_->om.n_vertices(); }
+std::size_t Mesh::faceCount() const { return impl_->om.n_faces(); }
+
+Vec3 Mesh::position(VertexId v) const {
+  return toVec3(impl_->om.point(OmMesh::VertexHandle(v)));
+}
+
+std::array<VertexId, 3> Mesh::faceVertices(FaceId f) const {
+  const OmMesh& om = impl_->om;
+  auto h = om.halfedge_handle(OmMesh::FaceHandle(f));
+  std::array<VertexId, 3> out{};
+  for (int k = 0; k < 3; ++k) {
+    out[k] = om.from_vertex_handle(h).idx();
+    h = om.next_halfedge_handle(h);
+  }
+  return out;
+}
+
+std::array<Vec3, 3> Mesh::facePositions(FaceId f) const {
+  const auto v = faceVertices(f);
+  return {position(v[0]), position(v[1]), position(v[2])};
+}
+
+std::array<FaceId, 3> Mesh::faceNeighbors(FaceId f) const {
+  const OmMesh& om = impl_->om;
+  auto h = om.halfedge_handle(OmMesh::FaceHandle(f));
+  std::array<FaceId, 3> out{};
+  for (int k = 0; k < 3; ++k) {
+    const auto opp = om.opposite_halfedge_handle(h);
+    out[k] = om.is_boundary(opp) ? kInvalid : om.face_handle(opp).idx();
+    h = om.next_halfedge_handle(h);
+  }
+  return out;
+}
+
+double Mesh::faceArea(FaceId f) const {
+  const auto p = facePositions(f);
+  return 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+}
+
+Vec3 Mesh::faceNormal(FaceId f) const {
+  const auto p = facePositions(f);
+  const Vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+  const double len = glm::length(n);
+  return len > 0 ? n / len : Vec3(0);
+}
+
+Box3 Mesh::bounds() const {
+  Box3 b;
+  for (auto v : impl_->om.vertices()) b.extend(toVec3(impl_->om.point(v)));
+  return b;
+}
+
+double Mesh::longestEdge() const {
+  double best = 0;
+  const OmMesh& om = impl_->om;
+  for (auto e : om.edges()) best = std::max(best, double(om.calc_edge_length(e)));
+  return best;
+}
+
+std::vector<Vec3> Mesh::positions() const {
+  std::vector<Vec3> out;
+  out.reserve(vertexCount());
+  for (auto v : impl_->om.vertices()) out.push_back(toVec3(impl_->om.point(v)));
+  return out;
+}
+
+std::vector<std::array<VertexId, 3>> Mesh::triangles() const {
+  std::vector<std::array<VertexId, 3>> out;
+  out.reserve(faceCount());
+  for (std::size_t f = 0; f < faceCount(); ++f) out.push_back(faceVertices(FaceId(f)));
+  return out;
+}
+
+TriangleSoup Mesh::toSoup() const {
+  TriangleSoup s;
+  s.positions.reserve(vertexCount());
+  for (auto v : impl_->om.vertices()) s.positions.push_back(glm::vec3(toVec3(impl_->om.point(v))));
+  s.triangles.reserve(faceCount());
+  for (std::size_t f = 0; f < faceCount(); ++f) {
+    const auto t = faceVertices(FaceId(f));
+    s.triangles.emplace_back(t[0], t[1], t[2]);
+  }
+  return s;
+}
+
+}  // namespace jz::surface

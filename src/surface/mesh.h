@@ -1,0 +1,62 @@
+#pragma once
+// The mesh type: a triangle mesh held in OpenMesh's half-edge structure (TriMesh with double
+// positions). OpenMesh stays behind this header (pimpl): other modules see vertex/face ids
+// and adjacency queries only, so they compile without OpenMesh's headers.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "core/math.h"
+#include "core/triangle_soup.h"
+
+namespace jz::surface {
+
+using VertexId = int;
+using FaceId = int;
+inline constexpr int kInvalid = -1;
+
+class Mesh {
+ public:
+  Mesh();
+  ~Mesh();
+  Mesh(const Mesh& other);
+  Mesh& operator=(const Mesh& other);
+  Mesh(Mesh&&) noexcept;
+  Mesh& operator=(Mesh&&) noexcept;
+
+  /// Build from positions and triangles (vertex indices, counter-clockwise from outside).
+  /// Faces OpenMesh rejects (complex edges, repeated vertices) are skipped and counted in
+  /// *skipped (if given); the face order of the accepted faces is the input order.
+  static Mesh fromTriangles(const std::vector<Vec3>& positions,
+                            const std::vector<std::array<VertexId, 3>>& triangles,
+                            std::size_t* skipped = nullptr);
+
+  [[nodiscard]] std::size_t vertexCount() const;
+  [[nodiscard]] std::size_t faceCount() const;
+  [[nodiscard]] Vec3 position(VertexId v) const;
+  [[nodiscard]] std::array<VertexId, 3> faceVertices(FaceId f) const;
+  [[nodiscard]] std::array<Vec3, 3> facePositions(FaceId f) const;
+  /// The faces across each of f's three edges, in the order (v0v1, v1v2, v2v0); kInvalid on
+  /// a boundary edge.
+  [[nodiscard]] std::array<FaceId, 3> faceNeighbors(FaceId f) const;
+  [[nodiscard]] double faceArea(FaceId f) const;
+  /// Unit normal (zero for a degenerate face).
+  [[nodiscard]] Vec3 faceNormal(FaceId f) const;
+  [[nodiscard]] Box3 bounds() const;
+  /// Longest edge over the whole mesh (region tests use it as the growth slack).
+  [[nodiscard]] double longestEdge() const;
+
+  [[nodiscard]] std::vector<Vec3> positions() const;
+  [[nodiscard]] std::vector<std::array<VertexId, 3>> triangles() const;
+  /// Float arrays for the GPU (face i of the soup is face i of the mesh).
+  [[nodiscard]] TriangleSoup toSoup() const;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+  [[nodiscard]] const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace jz::surface

@@ -1,0 +1,77 @@
+#include "surface/primitives.h"
+
+#include <cmath>
+#include <map>
+
+namespace jz::surface {
+
+Mesh makeGrid(int n, double size, double jitter) {
+  std::vector<Vec3> pos;
+  std::vector<std::array<VertexId, 3>> tris;
+  const double h = size / n;
+  std::uint32_t state = 12345u;
+  auto rnd = [&]() {  // xorshift: deterministic across platforms
+    state ^= state << 13;
+    state ^= state >> 17;
+    state ^= state << 5;
+    return double(state) / 4294967296.0 * 2.0 - 1.0;
+  };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      Vec3 p(-size / 2 + i * h, -size / 2 + j * h, 0);
+      if (jitter > 0 && i > 0 && j > 0 && i < n && j < n) {
+        p.x += jitter * h * rnd();
+        p.y += jitter * h * rnd();
+      }
+      pos.push_back(p);
+    }
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      // Alternate the diagonal so the grid has no preferred direction.
+      if ((i + j) % 2 == 0) {
+        tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        tris.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        tris.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
+  return Mesh::fromTriangles(pos, tris);
+}
+
+Mesh makeIcosphere(int level, double radius) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Vec3> pos = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                           {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  for (Vec3& p : pos) p = glm::normalize(p);
+  std::vector<std::array<VertexId, 3>> tris = {
+      {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (int l = 0; l < level; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      pos.push_back(glm::normalize(pos[a] + pos[b]));
+      mid[key] = int(pos.size()) - 1;
+      return int(pos.size()) - 1;
+    };
+    std::vector<std::array<VertexId, 3>> next;
+    next.reserve(tris.size() * 4);
+    for (const auto& f : tris) {
+      const int a = midpoint(f[0], f[1]), b = midpoint(f[1], f[2]), c = midpoint(f[2], f[0]);
+      next.push_back({f[0], a, c});
+      next.push_back({f[1], b, a});
+      next.push_back({f[2], c, b});
+      next.push_back({a, b, c});
+    }
+    tris.swap(next);
+  }
+  for (Vec3& p : pos) p *= radius;
+  return Mesh::fromTriangles(pos, tris);
+}
+
+}  // namespace jz::surface

@@ -1,0 +1,46 @@
+#pragma once
+// Surface regions a pattern is cut into (paper §4).
+#include <functional>
+#include <vector>
+
+#include "surface/mesh.h"
+
+namespace jz::surface {
+
+struct Region {
+  std::vector<FaceId> faces;  // in growth order; faces[0] is the seed
+};
+
+/// Distance used by region growing for one face; the CPU default is the exact
+/// point-triangle distance. A GPU path passes precomputed per-face distances.
+using FaceDistanceFn = std::function<double(FaceId)>;
+
+/// Circular region of §4.1: breadth-first growth from seed over edge-neighbours whose
+/// distance from centre is below radius (the paper's T = k * l_e / 2). Visits only the
+/// region and its one-ring, so the cost grows with the region, not with the mesh.
+/// Precondition: seed is a valid face (it is always included).
+Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius,
+                          const FaceDistanceFn& distance = {});
+
+/// Closes small holes of a region: a component of the complement that touches the region
+/// only and has at most maxHoleFaces faces (it never reaches a mesh boundary loop's far
+/// side) is added. Needed because a Euclidean ball can leave out a face surrounded by
+/// included faces on a concave surface. Cost: bounded by maxHoleFaces per hole.
+void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces);
+
+struct RegionTopology {
+  std::size_t boundaryLoops = 0;
+  long eulerCharacteristic = 0;  // V - E + F of the region's faces
+  std::size_t components = 0;
+  std::size_t nonManifoldVertices = 0;
+  /// Genus 0 with at least one boundary: LSCM gives a flat chart (holes are allowed).
+  [[nodiscard]] bool isPlanar() const {
+    return components == 1 && boundaryLoops >= 1 && nonManifoldVertices == 0 &&
+           eulerCharacteristic == 2 - long(boundaryLoops);
+  }
+  [[nodiscard]] bool isDisk() const { return isPlanar() && boundaryLoops == 1; }
+};
+
+RegionTopology regionTopology(const Mesh& mesh, const Region& region);
+
+}  // namespace jz::surface

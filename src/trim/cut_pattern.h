@@ -1,0 +1,48 @@
+#pragma once
+// Cutting a pattern out of a surface through its flat chart (paper §5.3). The paper maps the
+// pattern boundary back through the depth buffer; we map through barycentric coordinates of
+// the chart triangle that holds each new vertex (DESIGN.md "Mapping back"), which makes the
+// result independent of the view:
+//   1. CDT of the chart with every region edge and every pattern edge as a constraint,
+//      crossings split exactly where they meet;
+//   2. each CDT triangle lies in one region triangle (its source), found by point location;
+//   3. CDT vertices that are region vertices stay the mesh's vertices (so the region's outer
+//      border welds back without cracks); new ones are placed by barycentric interpolation;
+//   4. triangles inside the pattern are dropped: each pattern loop becomes a boundary loop.
+#include <string>
+#include <vector>
+
+#include "geom2/polygon.h"
+#include "param/chart.h"
+#include "surface/mesh.h"
+
+namespace jz::trim {
+
+struct CutOptions {
+  /// The pattern must keep at least this distance (model units) from the region's border:
+  /// paper left around a hole, and room for the region border to stay untouched.
+  double clearance = 0;
+};
+
+struct CutResult {
+  surface::Mesh mesh;
+  /// For each face of the result, the face of the input it lies in.
+  std::vector<surface::FaceId> faceSource;
+  std::size_t regionFaces = 0;   // input faces retriangulated
+  std::size_t keptFaces = 0;     // CDT faces kept in the region
+  std::size_t removedFaces = 0;  // CDT faces inside the pattern (dropped)
+  double removedArea = 0;        // 3D area dropped
+};
+
+/// Why a pattern does not fit a chart, or empty if it fits: every pattern vertex inside a
+/// chart triangle, no pattern edge crossing the chart border, clearance kept.
+std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,
+                              double clearance);
+
+/// Cuts pattern (in the chart's coordinates) out of mesh. Preconditions: chart.uv set, no
+/// folded chart triangles under the pattern. Throws jz::Error(PatternDoesNotFit) with the
+/// reason if patternFitProblem is not empty; the input mesh is never modified.
+CutResult cutPattern(const surface::Mesh& mesh, const param::Chart& chart,
+                     const geom2::PolygonSet& pattern, const CutOptions& options = {});
+
+}  // namespace jz::trim

@@ -1,0 +1,25 @@
+# One GoogleTest executable per tests/test_*.cpp. Files named test_gpu_* (Vulkan on
+# lavapipe) get the label "gpu"; the rest get "cpu". The test meshes live in tests/data so a
+# plain clone is enough.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${test_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_options(${name} PRIVATE ${JZ_WARNINGS})
+  target_link_libraries(${name} PRIVATE jz_render jz_io jz_scene GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    JZ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    JZ_BINARY="$<TARGET_FILE:jianzhi>")
+  add_dependencies(${name} jianzhi)
+  if(name MATCHES "^test_gpu_")
+    set(label gpu)
+  else()
+    set(label cpu)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endforeach()

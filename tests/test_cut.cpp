@@ -1,0 +1,179 @@
+// Trimming (§5.3, trim/cut_pattern.h and scene/place_pattern.h): the cut mesh is a 2-manifold,
+// its boundary loops grow by the number of pattern loops, on a plane the removed area equals
+// the pattern area, faces outside the region are bit-identical, the input is untouched.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "geom2/polygon.h"
+#include "io/mesh_io.h"
+#include "mesh_checks.h"
+#include "param/chart_frame.h"
+#include "param/lscm.h"
+#include "pattern/pattern_registry.h"
+#include "scene/place_pattern.h"
+#include "surface/primitives.h"
+#include "surface/topology.h"
+#include "test_support.h"
+#include "trim/cut_pattern.h"
+
+using namespace jz;
+
+namespace {
+
+geom2::Loop regularPolygon(int n, double r, Vec2 c, double phase = 0.1) {
+  geom2::Loop l;
+  for (int i = 0; i < n; ++i) {
+    const double a = phase + 2 * kPi * i / n;
+    l.push_back(c + r * Vec2(std::cos(a), std::sin(a)));
+  }
+  return l;
+}
+
+std::vector<surface::FaceId> allFaces(const surface::Mesh& m) {
+  std::vector<surface::FaceId> f(m.faceCount());
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] = surface::FaceId(i);
+  return f;
+}
+
+surface::FaceId faceNear(const surface::Mesh& m, const Vec3& p) {
+  surface::FaceId best = 0;
+  double bd = 1e300;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) {
+    const auto q = m.facePositions(surface::FaceId(f));
+    const double d = glm::length((q[0] + q[1] + q[2]) / 3.0 - p);
+    if (d < bd) bd = d, best = surface::FaceId(f);
+  }
+  return best;
+}
+
+// Faces of `before` that are not in `region` appear unchanged (exact positions) in `after`.
+void expectOutsideUntouched(const surface::Mesh& before, const surface::Mesh& after,
+                            const std::vector<surface::FaceId>& region) {
+  std::vector<char> inRegion(before.faceCount(), 0);
+  for (auto f : region) inRegion[f] = 1;
+  const auto afterKeys = test::faceKeys(after);
+  std::size_t missing = 0;
+  for (std::size_t f = 0; f < before.faceCount(); ++f) {
+    if (inRegion[f]) continue;
+    if (!std::binary_search(afterKeys.begin(), afterKeys.end(), test::faceKey(before, surface::FaceId(f)))) ++missing;
+  }
+  EXPECT_EQ(missing, 0u);
+}
+
+}  // namespace
+
+TEST(CutPattern, PlaneRemovedAreaEqualsPatternArea) {
+  const surface::Mesh grid = surface::makeGrid(16, 2.0, 0.3);
+  param::Chart chart = param::computeLscm(grid, allFaces(grid));
+  param::normalizeChart(grid, chart, param::ChartAnchor{0, Vec3(1.0 / 3)}, {});
+  // Work in the chart's frame: put two polygons (one with a hole) around the chart centre.
+  Vec2 centre(0);
+  for (const Vec2& p : chart.uv) centre += p;
+  centre /= double(chart.uv.size());
+  geom2::PolygonSet set;
+  set.push_back({regularPolygon(40, 0.3, centre + Vec2(-0.4, 0)), {}});
+  geom2::Loop hole = regularPolygon(7, 0.1, centre + Vec2(0.45, 0.05));
+  std::reverse(hole.begin(), hole.end());
+  set.push_back({regularPolygon(23, 0.3, centre + Vec2(0.45, 0)), {hole}});
+  const double patternArea = geom2::area(set);
+
+  const surface::Mesh before = grid;
+  const trim::CutResult cut = trim::cutPattern(grid, chart, set);
+  EXPECT_NEAR(cut.removedArea, patternArea, 1e-9);
+  EXPECT_NEAR(test::totalArea(cut.mesh), test::totalArea(grid) - patternArea, 1e-9);
+  const auto topo = surface::analyzeTopology(cut.mesh);
+  EXPECT_TRUE(topo.isManifold());
+  EXPECT_EQ(topo.boundaryLoops, 1u + geom2::loopCount(set));
+  // The island inside the holed polygon is a new component.
+  EXPECT_EQ(topo.components, 2u);
+  EXPECT_EQ(test::faceKeys(grid), test::faceKeys(before)) << "input mesh modified";
+  EXPECT_EQ(cut.faceSource.size(), cut.mesh.faceCount());
+}
+
+TEST(CutPattern, FacesOutsideTheRegionAreBitIdentical) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  const surface::FaceId seed = faceNear(sphere, Vec3(0, 0, 1));
+  scene::Placement p;
+  p.pattern = "eye1";
+  p.scale = 0.3;
+  const scene::PlaceResult r = scene::placePattern(sphere, p, {seed, Vec3(1.0 / 3)}, {});
+  expectOutsideUntouched(sphere, r.cut.mesh, r.chart.faces);
+  const auto topo = surface::analyzeTopology(r.cut.mesh);
+  EXPECT_TRUE(topo.isManifold());
+  EXPECT_EQ(topo.boundaryLoops, r.report.patternLoops);
+  EXPECT_GE(r.report.patternLoops, 3u);  // two crescents and the pupil
+  // Face sources: untouched faces map to themselves, new faces to region faces.
+  std::vector<char> inRegion(sphere.faceCount(), 0);
+  for (auto f : r.chart.faces) inRegion[f] = 1;
+  for (std::size_t f = 0; f < r.cut.mesh.faceCount(); ++f) {
+    const auto src = r.cut.faceSource[f];
+    if (!inRegion[src]) {
+      EXPECT_EQ(test::faceKey(r.cut.mesh, surface::FaceId(f)), test::faceKey(sphere, src));
+    }
+  }
+}
+
+TEST(CutPattern, EyeOnAPlaneRemovesExactlyThePatternArea) {
+  const surface::Mesh grid = surface::makeGrid(40, 4.0, 0.25);
+  scene::Placement p;
+  p.pattern = "eye1";
+  p.scale = 1.0;
+  p.rotationDeg = 20;
+  const scene::PlaceResult r = scene::placePattern(grid, p, {faceNear(grid, Vec3(0.1, 0, 0)), Vec3(0.2, 0.5, 0.3)}, {});
+  EXPECT_NEAR(r.report.chartScale, 1.0, 1e-9);
+  EXPECT_NEAR(r.cut.removedArea, r.report.patternArea, 1e-6);
+  EXPECT_NEAR(test::totalArea(grid) - test::totalArea(r.cut.mesh), r.report.patternArea, 1e-6);
+  EXPECT_EQ(surface::analyzeTopology(r.cut.mesh).boundaryLoops, 1u + r.report.patternLoops);
+}
+
+TEST(CutPattern, RealMeshesStayManifold) {
+  for (const char* file : {"npm_bunny.obj", "cgal_cow.obj", "cgal_head.obj"}) {
+    const surface::Mesh m = io::readMesh(test::dataPath(file));
+    const auto before = surface::analyzeTopology(m);
+    const double diag = m.bounds().diagonal();
+    int placed = 0;
+    for (surface::FaceId seed : {10, 500, 1200, 2100}) {
+      scene::Placement p;
+      p.pattern = "eye1";
+      p.scale = 0.08 * diag;
+      try {
+        const scene::PlaceResult r = scene::placePattern(m, p, {seed, Vec3(0.3, 0.3, 0.4)}, {});
+        const auto t = surface::analyzeTopology(r.cut.mesh);
+        EXPECT_TRUE(t.isManifold()) << file << " seed " << seed;
+        EXPECT_EQ(t.boundaryLoops, before.boundaryLoops + r.report.patternLoops) << file << " seed " << seed;
+        expectOutsideUntouched(m, r.cut.mesh, r.chart.faces);
+        ++placed;
+      } catch (const Error& e) {
+        // Only the documented refusals are acceptable (e.g. a region over a mesh hole).
+        EXPECT_TRUE(e.code() == ErrorCode::NotADisk || e.code() == ErrorCode::PatternDoesNotFit)
+            << file << ": " << e.what();
+      }
+    }
+    EXPECT_GE(placed, 2) << file;
+  }
+}
+
+TEST(CutPattern, PatternLargerThanTheModelIsAClearError) {
+  const surface::Mesh sphere = surface::makeIcosphere(3);
+  scene::Placement p;
+  p.pattern = "eye1";
+  p.scale = 5.0;
+  try {
+    scene::placePattern(sphere, p, {0, Vec3(1.0 / 3)}, {});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit);
+    EXPECT_NE(std::string(e.what()).find("eye1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CutPattern, PolygonCrossingTheChartBorderIsRefused) {
+  const surface::Mesh grid = surface::makeGrid(8, 1.0);
+  param::Chart chart = param::computeLscm(grid, allFaces(grid));
+  param::normalizeChart(grid, chart, param::ChartAnchor{0, Vec3(1.0 / 3)}, {});
+  geom2::PolygonSet set{{regularPolygon(12, 0.3, chart.uv[0]), {}}};
+  EXPECT_FALSE(trim::patternFitProblem(chart, set, 0).empty());
+  EXPECT_THROW(trim::cutPattern(grid, chart, set), Error);
+}

@@ -1,0 +1,176 @@
+// LSCM (param/lscm.h): a flat patch comes back as a similarity of itself; the energy obeys
+// E = E_Dirichlet - Area (checked with an independent cotangent formula); curved disks
+// flatten without flipped triangles; normalization gives model units and screen-up = +y.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "io/mesh_io.h"
+#include "param/chart_frame.h"
+#include "param/lscm.h"
+#include "surface/primitives.h"
+#include "surface/region.h"
+#include "test_support.h"
+
+using namespace jz;
+
+namespace {
+
+std::vector<surface::FaceId> allFaces(const surface::Mesh& m) {
+  std::vector<surface::FaceId> f(m.faceCount());
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] = surface::FaceId(i);
+  return f;
+}
+
+// Best similarity w ~ a z + b (complex least squares) and its RMS residual.
+double similarityResidual(const std::vector<Vec2>& from, const std::vector<Vec2>& to) {
+  using C = std::complex<double>;
+  const std::size_t n = from.size();
+  C mz = 0, mw = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    mz += C(from[i].x, from[i].y);
+    mw += C(to[i].x, to[i].y);
+  }
+  mz /= double(n);
+  mw /= double(n);
+  C num = 0;
+  double den = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const C z = C(from[i].x, from[i].y) - mz, w = C(to[i].x, to[i].y) - mw;
+    num += std::conj(z) * w;
+    den += std::norm(z);
+  }
+  const C a = num / den;
+  double r = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const C z = C(from[i].x, from[i].y) - mz, w = C(to[i].x, to[i].y) - mw;
+    r += std::norm(a * z - w);
+  }
+  return std::sqrt(r / double(n));
+}
+
+// Independent Dirichlet energy: 1/4 sum_T sum_k cot(theta_k) |U_i - U_j|^2.
+double dirichletCotan(const surface::Mesh& mesh, const param::Chart& chart) {
+  double e = 0;
+  for (std::size_t t = 0; t < chart.triangles.size(); ++t) {
+    const auto p = mesh.facePositions(chart.faces[t]);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
+      const double cot = glm::dot(a, b) / glm::length(glm::cross(a, b));
+      const Vec2 d = chart.uv[chart.triangles[t][(k + 1) % 3]] - chart.uv[chart.triangles[t][(k + 2) % 3]];
+      e += 0.25 * cot * glm::dot(d, d);
+    }
+  }
+  return e;
+}
+
+double imageArea(const param::Chart& chart) {
+  double a = 0;
+  for (std::size_t t = 0; t < chart.triangles.size(); ++t) a += chart.signedArea(t);
+  return a;
+}
+
+surface::Region sphereCap(const surface::Mesh& sphere, double radius) {
+  // Seed: the face nearest the north pole.
+  surface::FaceId seed = 0;
+  double best = 1e9;
+  for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
+    const auto p = sphere.facePositions(surface::FaceId(f));
+    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - Vec3(0, 0, 1));
+    if (d < best) best = d, seed = surface::FaceId(f);
+  }
+  return surface::growCircularRegion(sphere, seed, Vec3(0, 0, 1), radius);
+}
+
+}  // namespace
+
+TEST(Lscm, FlatPatchIsASimilarityOfItself) {
+  for (double jitter : {0.0, 0.3}) {
+    const surface::Mesh grid = surface::makeGrid(12, 2.0, jitter);
+    const param::Chart chart = param::computeLscm(grid, allFaces(grid));
+    std::vector<Vec2> flat;
+    for (surface::VertexId v : chart.vertices) flat.emplace_back(grid.position(v).x, grid.position(v).y);
+    EXPECT_LT(similarityResidual(flat, chart.uv), 1e-9) << "jitter " << jitter;
+    EXPECT_EQ(chart.flippedCount(), 0u);
+    EXPECT_LT(param::lscmEnergy(grid, chart), 1e-12);  // round-off only (area 4)
+  }
+}
+
+TEST(Lscm, CurvedSurfaceIsNotASimilarity) {
+  // The check above must be able to fail: a sphere cap cannot flatten isometrically.
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  const surface::Region cap = sphereCap(sphere, 1.0);
+  const param::Chart chart = param::computeLscm(sphere, cap.faces);
+  EXPECT_GT(param::lscmEnergy(sphere, chart), 1e-6);
+}
+
+TEST(Lscm, EnergyIdentityHoldsForSolutionAndArbitraryMaps) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  const surface::Region cap = sphereCap(sphere, 1.2);
+  param::Chart chart = param::computeLscm(sphere, cap.faces);
+  auto check = [&](const param::Chart& c) {
+    const double e = param::lscmEnergy(sphere, c);
+    const double ed = dirichletCotan(sphere, c);
+    const double area = imageArea(c);
+    EXPECT_NEAR(e, ed - area, 1e-11 * ed);
+  };
+  check(chart);
+  // A deliberately non-conformal map: the identity identity must still hold.
+  std::uint32_t s = 7;
+  for (Vec2& p : chart.uv) {
+    s = s * 1664525u + 1013904223u;
+    p += Vec2(double(s % 1000) * 1e-4, double((s / 1000) % 1000) * 1e-4);
+  }
+  check(chart);
+}
+
+TEST(Lscm, CurvedDisksHaveNoFlippedTriangles) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  for (double r : {0.5, 1.0, 1.3}) {
+    const surface::Region cap = sphereCap(sphere, r);
+    ASSERT_TRUE(surface::regionTopology(sphere, cap).isDisk());
+    const param::Chart chart = param::computeLscm(sphere, cap.faces);
+    EXPECT_EQ(chart.flippedCount(), 0u) << "cap radius " << r;
+  }
+  // A real scanned mesh: regions on the bunny.
+  const surface::Mesh bunny = io::readMesh(test::dataPath("npm_bunny.obj"));
+  const double diag = bunny.bounds().diagonal();
+  for (surface::FaceId seed : {100, 1500, 3000}) {
+    const auto p = bunny.facePositions(seed);
+    surface::Region region = surface::growCircularRegion(bunny, seed, (p[0] + p[1] + p[2]) / 3.0, 0.12 * diag);
+    if (!surface::regionTopology(bunny, region).isDisk()) continue;
+    const param::Chart chart = param::computeLscm(bunny, region.faces);
+    EXPECT_EQ(chart.flippedCount(), 0u) << "seed " << seed;
+  }
+}
+
+TEST(ChartFrame, AnchorAtOriginModelUnitsAndScreenUp) {
+  // A tilted plane: the chart must give +y = the projected up direction, unit scale.
+  surface::Mesh grid = surface::makeGrid(10, 2.0, 0.2);
+  std::vector<Vec3> pos = grid.positions();
+  const Mat3 rot = Mat3(glm::rotate(Mat4(1.0), 0.7, Vec3(1, 0.3, 0.2)));
+  for (Vec3& p : pos) p = rot * p;
+  const surface::Mesh tilted = surface::Mesh::fromTriangles(pos, grid.triangles());
+  param::Chart chart = param::computeLscm(tilted, allFaces(tilted));
+  const surface::FaceId anchorFace = 57;
+  const std::size_t chartFace = std::find(chart.faces.begin(), chart.faces.end(), anchorFace) - chart.faces.begin();
+  const Vec3 up(0, 1, 0);
+  param::ChartFrameOptions opt;
+  opt.up = up;
+  const param::ChartFrame frame =
+      param::normalizeChart(tilted, chart, param::ChartAnchor{chartFace, Vec3(0.2, 0.3, 0.5)}, opt);
+  EXPECT_GT(frame.scale, 0);
+  EXPECT_NEAR(glm::length(chart.pointAt(chartFace, Vec3(0.2, 0.3, 0.5))), 0.0, 1e-12);
+  // Every 3D vector in the plane maps to the chart isometrically; "up" projected goes to +y.
+  const Vec3 n = rot * Vec3(0, 0, 1);
+  const Vec3 upT = glm::normalize(up - glm::dot(up, n) * n);
+  const Vec3 rightT = glm::cross(upT, n);  // screen right when looking along -n
+  for (std::size_t i = 0; i < chart.vertices.size(); ++i) {
+    const auto fp = tilted.facePositions(anchorFace);
+    const Vec3 anchor3 = 0.2 * fp[0] + 0.3 * fp[1] + 0.5 * fp[2];
+    const Vec3 d = tilted.position(chart.vertices[i]) - anchor3;
+    EXPECT_NEAR(chart.uv[i].y, glm::dot(d, upT), 1e-9);
+    EXPECT_NEAR(chart.uv[i].x, glm::dot(d, rightT), 1e-9);
+  }
+}

@@ -1,0 +1,94 @@
+// Circular regions (§4.1): every face within the radius is in, none reaches beyond radius +
+// longest edge; topology of the region; small holes are closed.
+#include <gtest/gtest.h>
+
+#include <unordered_set>
+
+#include "io/mesh_io.h"
+#include "surface/primitives.h"
+#include "surface/region.h"
+#include "surface/triangle_geometry.h"
+#include "test_support.h"
+
+using namespace jz;
+
+namespace {
+
+double faceDistance(const surface::Mesh& m, surface::FaceId f, const Vec3& c) {
+  const auto p = m.facePositions(f);
+  return surface::pointTriangleDistance(c, p[0], p[1], p[2]);
+}
+
+}  // namespace
+
+TEST(CircularRegion, ContainsEveryFaceWithinRadiusAndNothingFar) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  const double longest = sphere.longestEdge();
+  for (surface::FaceId seed : {0, 777, 4000}) {
+    const auto p = sphere.facePositions(seed);
+    const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+    for (double T : {0.05, 0.3, 0.9}) {
+      const surface::Region r = surface::growCircularRegion(sphere, seed, c, T);
+      std::unordered_set<surface::FaceId> in(r.faces.begin(), r.faces.end());
+      EXPECT_EQ(in.size(), r.faces.size()) << "no face twice";
+      EXPECT_EQ(r.faces.front(), seed);
+      for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
+        const double d = faceDistance(sphere, surface::FaceId(f), c);
+        // On a sphere the faces within T of a surface point form one connected cap.
+        if (d < T) {
+          EXPECT_TRUE(in.count(surface::FaceId(f))) << "face " << f << " at " << d << " < " << T;
+        }
+      }
+      for (surface::FaceId f : r.faces)
+        for (const Vec3& q : sphere.facePositions(f)) EXPECT_LE(glm::length(q - c), T + longest);
+      EXPECT_TRUE(surface::regionTopology(sphere, r).isDisk());
+    }
+  }
+}
+
+TEST(CircularRegion, UsesTheGivenDistanceFunction) {
+  // The GPU path passes precomputed distances: a function that calls everything far keeps
+  // only the seed.
+  const surface::Mesh sphere = surface::makeIcosphere(3);
+  const surface::Region r = surface::growCircularRegion(sphere, 5, Vec3(0, 0, 1), 0.5,
+                                                        [](surface::FaceId) { return 1e9; });
+  EXPECT_EQ(r.faces.size(), 1u);
+}
+
+TEST(CircularRegion, GrowsOnlyThroughConnectedSurface) {
+  // blobby_3cc has three components: a ball that reaches another component's faces in 3D
+  // must not jump to them.
+  const surface::Mesh m = io::readMesh(test::dataPath("cgal_blobby_3cc.obj"));
+  const surface::Region all = surface::growCircularRegion(m, 0, m.facePositions(0)[0], 1e9);
+  EXPECT_LT(all.faces.size(), m.faceCount());
+  EXPECT_EQ(surface::regionTopology(m, all).components, 1u);
+}
+
+TEST(RegionHoles, SmallHolesAreClosedLargeOutsideIsNot) {
+  const surface::Mesh grid = surface::makeGrid(10, 1.0);
+  surface::Region r;
+  for (std::size_t f = 0; f < grid.faceCount(); ++f)
+    if (f != 90 && f != 91) r.faces.push_back(surface::FaceId(f));
+  // Remove a block of faces in the middle: two triangles of one cell near the centre.
+  const std::size_t before = r.faces.size();
+  EXPECT_EQ(surface::regionTopology(grid, r).boundaryLoops, 2u);
+  surface::fillRegionHoles(grid, r, 16);
+  EXPECT_EQ(r.faces.size(), before + 2);
+  EXPECT_TRUE(surface::regionTopology(grid, r).isDisk());
+
+  // A region that is a strip: the rest of the grid touches the mesh boundary, so it stays out.
+  surface::Region strip;
+  for (std::size_t f = 0; f < 40; ++f) strip.faces.push_back(surface::FaceId(f));
+  surface::fillRegionHoles(grid, strip, 1000);
+  EXPECT_EQ(strip.faces.size(), 40u);
+}
+
+TEST(RegionTopology, ClosedSurfaceAndAnnulusAreNotDisks) {
+  const surface::Mesh sphere = surface::makeIcosphere(2);
+  surface::Region all;
+  for (std::size_t f = 0; f < sphere.faceCount(); ++f) all.faces.push_back(surface::FaceId(f));
+  const auto t = surface::regionTopology(sphere, all);
+  EXPECT_EQ(t.boundaryLoops, 0u);
+  EXPECT_FALSE(t.isPlanar());
+  EXPECT_EQ(t.eulerCharacteristic, 2);
+}

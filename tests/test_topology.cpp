@@ -1,0 +1,47 @@
+// Topology measured from face lists (surface/topology.h), the checker the cut tests rely on.
+#include <gtest/gtest.h>
+
+#include "io/mesh_io.h"
+#include "surface/primitives.h"
+#include "surface/topology.h"
+#include "test_support.h"
+
+using namespace jz;
+
+TEST(Topology, ClosedSphere) {
+  const auto t = surface::analyzeTopology(surface::makeIcosphere(3));
+  EXPECT_TRUE(t.isManifold());
+  EXPECT_EQ(t.boundaryLoops, 0u);
+  EXPECT_EQ(t.eulerCharacteristic(), 2);
+  EXPECT_EQ(t.components, 1u);
+}
+
+TEST(Topology, GridIsADisk) {
+  const auto t = surface::analyzeTopology(surface::makeGrid(5, 1.0));
+  EXPECT_TRUE(t.isManifold());
+  EXPECT_EQ(t.boundaryLoops, 1u);
+  EXPECT_EQ(t.eulerCharacteristic(), 1);
+}
+
+TEST(Topology, DetectsNonManifoldAndFlippedFaces) {
+  // Three triangles on one edge.
+  EXPECT_GT(surface::analyzeTopology({{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}).nonManifoldEdges, 0u);
+  // Two faces with the same edge direction (inconsistent orientation).
+  EXPECT_GT(surface::analyzeTopology({{0, 1, 2}, {0, 1, 3}}).nonManifoldEdges, 0u);
+  // Two fans touching at one vertex (bow tie).
+  const auto bow = surface::analyzeTopology({{0, 1, 2}, {0, 3, 4}});
+  EXPECT_EQ(bow.nonManifoldVertices, 1u);
+  EXPECT_FALSE(bow.isManifold());
+}
+
+TEST(Topology, MatchesTheMeshTable) {
+  // ../shared/meshes/SOURCES.md lists boundary loops and components of each mesh.
+  struct Row { const char* file; std::size_t loops, components; };
+  for (const Row& r : {Row{"npm_bunny.obj", 0, 1}, Row{"cgal_head.obj", 3, 1}, Row{"cgal_pig.obj", 7, 1},
+                       Row{"cgal_blobby_3cc.obj", 4, 3}, Row{"cgal_elephant-with-holes.obj", 106, 1}}) {
+    const auto t = surface::analyzeTopology(io::readMesh(test::dataPath(r.file)));
+    EXPECT_EQ(t.boundaryLoops, r.loops) << r.file;
+    EXPECT_EQ(t.components, r.components) << r.file;
+    EXPECT_TRUE(t.isManifold()) << r.file;
+  }
+}
