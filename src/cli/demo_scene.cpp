@@ -19,7 +19,8 @@ scene::Scene demoScene(const std::filesystem::path& examplesDir) {
     scene::Placement p;
     p.pattern = "eye1";
     p.anchor.pixel = scene::PixelAnchor{px.x, px.y};
-    p.scale = 0.06;
+    p.scale = 0.075;
+    p.params = {{"l_w", 0.13}, {"r_e", 0.12}};  // bolder than the defaults: read at a distance
     s.placements.push_back(p);
   }
   return s;

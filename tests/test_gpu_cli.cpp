@@ -1,0 +1,161 @@
+// The command line end to end (label gpu: pixel anchors and PNGs go through lavapipe): the
+// demo's outputs pass the cut checks; bad input exits with 2 and a message naming the
+// problem; input files are never modified.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "io/mesh_io.h"
+#include "io/png.h"
+#include "io/scene_json.h"
+#include "mesh_checks.h"
+#include "surface/topology.h"
+#include "test_support.h"
+
+using namespace jz;
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string output;  // stdout + stderr
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(JZ_BINARY) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), int(buf.size()), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST(Cli, DemoWritesAManifoldMeshWithBothEyesCut) {
+  const auto dir = test::freshTempDir("demo");
+  const CliRun r = run("demo --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const surface::Mesh base = io::readMesh(test::examplePath("cgal_bull.obj"));
+  const surface::Mesh cut = io::readMesh(dir / "demo.obj");
+  const auto topo = surface::analyzeTopology(cut);
+  EXPECT_TRUE(topo.isManifold());
+  // The bull is closed; each eye cuts two crescents and a pupil: 6 new boundary loops.
+  EXPECT_EQ(surface::analyzeTopology(base).boundaryLoops, 0u);
+  EXPECT_EQ(topo.boundaryLoops, 6u) << r.output;
+  EXPECT_LT(test::totalArea(cut), test::totalArea(base));
+  // The scene it wrote applies again to the same mesh.
+  const scene::Scene s = io::readScene(dir / "demo.scene.json");
+  EXPECT_EQ(s.placements.size(), 2u);
+  const CliRun again = run("apply " + (dir / "demo.scene.json").string() + " -o " + (dir / "again.obj").string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_TRUE(test::faceKeys(io::readMesh(dir / "again.obj")) == test::faceKeys(cut));
+  // The render shows the paper and the background.
+  int w = 0, h = 0;
+  const auto rgba = io::readPng(dir / "demo.png", &w, &h);
+  EXPECT_EQ(w, s.camera.width);
+  EXPECT_EQ(h, s.camera.height);
+  std::size_t red = 0;
+  for (std::size_t i = 0; i < rgba.size(); i += 4) red += rgba[i] > 2 * rgba[i + 1] + 20;
+  EXPECT_GT(red, std::size_t(w * h / 20));
+}
+
+TEST(Cli, HolesAreVisibleInTheRender) {
+  // A flat sheet seen from the front: where the eye is cut, the background shows through.
+  const auto dir = test::freshTempDir("holes");
+  {
+    std::ofstream f(dir / "sheet.obj");
+    f << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3\nf 1 3 4\n";
+  }
+  // Subdivide-free: the CDT adds all vertices it needs. Anchor at the centre pixel.
+  nlohmann::json j = {{"mesh", "sheet.obj"},
+                      {"camera", {{"eye", {0, 0, 4}}, {"target", {0, 0, 0}}, {"width", 320}, {"height", 240}}},
+                      {"placements", {{{"pattern", "eye1"}, {"anchor", {{"pixel", {160, 120}}}}, {"scale", 1.0}}}}};
+  std::ofstream(dir / "sheet.json") << j.dump(2);
+  const CliRun r = run("apply " + (dir / "sheet.json").string() + " -o " + (dir / "cut.obj").string() + " --png " +
+                    (dir / "cut.png").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const CliRun plain = run("render " + (dir / "sheet.obj").string() + " -o " + (dir / "plain.png").string() +
+                        " --camera " + (dir / "sheet.json").string());
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  int w = 0, h = 0;
+  const auto cut = io::readPng(dir / "cut.png", &w, &h);
+  const auto before = io::readPng(dir / "plain.png", &w, &h);
+  // The pupil is at the anchor: the centre pixel is paper before and background after.
+  const std::size_t c = (std::size_t(h / 2) * w + w / 2) * 4;
+  EXPECT_NE(before[c], cut[c]);
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < cut.size(); i += 4) changed += cut[i] != before[i];
+  EXPECT_GT(changed, 100u);
+}
+
+TEST(Cli, BadInputExitsWithTwoAndNamesTheProblem) {
+  const auto dir = test::freshTempDir("badinput");
+  CliRun r = run("render " + (dir / "nope.obj").string() + " -o " + (dir / "x.png").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("nope.obj: no such file"), std::string::npos) << r.output;
+
+  // A pixel on the background.
+  const std::string bull = test::examplePath("cgal_bull.obj").string();
+  r = run("pick " + bull + " --pixel 2,2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("background"), std::string::npos) << r.output;
+
+  // A scene with an unknown key and one whose pattern is larger than the model.
+  nlohmann::json j = {{"mesh", bull},
+                      {"camera", {{"eye", {0, 0, 3}}, {"target", {0, 0, 0}}, {"width", 640}, {"height", 360}}},
+                      {"placements", {{{"pattern", "eye1"}, {"anchor", {{"face", 10}}}, {"scale", 50.0}}}}};
+  std::ofstream(dir / "big.json") << j.dump();
+  r = run("apply " + (dir / "big.json").string() + " -o " + (dir / "big.obj").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("larger than the model"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "big.obj")) << "a failed apply writes nothing";
+
+  j["placements"][0]["scael"] = 1;
+  std::ofstream(dir / "typo.json") << j.dump();
+  r = run("apply " + (dir / "typo.json").string() + " -o " + (dir / "t.obj").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("placements[0].scael"), std::string::npos) << r.output;
+
+  r = run("apply");
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(Cli, InputFilesAreNeverModified) {
+  const auto dir = test::freshTempDir("inputs");
+  const CliRun demo = run("demo --out " + dir.string());
+  ASSERT_EQ(demo.code, 0) << demo.output;
+  const std::string bullBefore = slurp(test::examplePath("cgal_bull.obj"));
+  const std::string sceneBefore = slurp(dir / "demo.scene.json");
+  // Writing the output over the scene or the mesh is refused.
+  CliRun r = run("apply " + (dir / "demo.scene.json").string() + " -o " + test::examplePath("cgal_bull.obj").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  r = run("render " + test::examplePath("cgal_bull.obj").string() + " -o " + test::examplePath("cgal_bull.obj").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  r = run("apply " + (dir / "demo.scene.json").string() + " -o " + (dir / "out.obj").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(slurp(test::examplePath("cgal_bull.obj")), bullBefore);
+  EXPECT_EQ(slurp(dir / "demo.scene.json"), sceneBefore);
+}
+
+TEST(Cli, PickPrintsAPointOnThePickedTriangle) {
+  const CliRun r = run("pick " + test::examplePath("cgal_bull.obj").string() + " --view front --size 640x360 --pixel 240,150 --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  const surface::Mesh bull = io::readMesh(test::examplePath("cgal_bull.obj"));
+  const auto p = bull.facePositions(j["triangle"].get<int>());
+  const Vec3 w(j["world"][0].get<double>(), j["world"][1].get<double>(), j["world"][2].get<double>());
+  const Vec3 b(j["barycentric"][0].get<double>(), j["barycentric"][1].get<double>(), j["barycentric"][2].get<double>());
+  EXPECT_LT(glm::length(b.x * p[0] + b.y * p[1] + b.z * p[2] - w), 1e-4 * bull.bounds().diagonal());
+}
