@@ -66,7 +66,19 @@ void label(benchmark::State& state, const Scene& s) {
   state.SetLabel(context().deviceName());
 }
 
+// Into one reused Frame, as an interactive caller would: a fresh Frame per call adds the page
+// faults of 11 MB of new memory (BM_Render1280x720FreshFrame).
 void BM_Render1280x720(benchmark::State& state) {
+  Scene& s = scene(std::size_t(state.range(0)));
+  render::Frame frame;
+  for (auto _ : state) {
+    s.renderer->renderInto(s.camera, {}, frame);
+    benchmark::DoNotOptimize(frame.rgba.data());
+  }
+  label(state, s);
+}
+
+void BM_Render1280x720FreshFrame(benchmark::State& state) {
   Scene& s = scene(std::size_t(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(s.renderer->render(s.camera));
   label(state, s);
@@ -112,18 +124,24 @@ void BM_RenderSharedMesh(benchmark::State& state) {
     renderer.render(c);  // warm-up
     return c;
   }();
-  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(camera));
+  render::Frame frame;
+  for (auto _ : state) {
+    renderer.renderInto(camera, {}, frame);
+    benchmark::DoNotOptimize(frame.rgba.data());
+  }
   state.counters["faces"] = double(soup.faceCount());
 }
 
 // Sizes: about 10k, 100k and 1M faces (icospheres of 9680, 100820 and 1003520 faces).
-#define JZ_SIZES Arg(10000)->Arg(100000)->Arg(1000000)
-BENCHMARK(BM_Render1280x720)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
-BENCHMARK(BM_PickGpu)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
-BENCHMARK(BM_PickCpu)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
-BENCHMARK(BM_FaceDistanceGpu)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
-BENCHMARK(BM_FaceDistanceCpu)->JZ_SIZES->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
-BENCHMARK(BM_RenderSharedMesh)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
+#define JZ_BENCH(fn, minTime) \
+  BENCHMARK(fn)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(minTime)
+JZ_BENCH(BM_Render1280x720, 0.3)->Arg(10000)->Arg(100000)->Arg(1000000);
+JZ_BENCH(BM_Render1280x720FreshFrame, 0.3)->Arg(10000);
+JZ_BENCH(BM_PickGpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
+JZ_BENCH(BM_PickCpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
+JZ_BENCH(BM_FaceDistanceGpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
+JZ_BENCH(BM_FaceDistanceCpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
+JZ_BENCH(BM_RenderSharedMesh, 0.3);
 
 }  // namespace
 

@@ -72,3 +72,18 @@ TEST(Boolean, IntersectionAndDifference) {
   EXPECT_EQ(hole[0].holes.size(), 1u);
   expectOriented(hole);
 }
+
+TEST(Boolean, NestedAndTouchingLoopsAreJoined) {
+  // A small square inside a big one: the union is the big one.
+  const PolygonSet nested = unionOfLoops({rect(0, 0, 4, 4), rect(1, 1, 2, 2)});
+  ASSERT_EQ(nested.size(), 1u);
+  EXPECT_NEAR(area(nested), 16.0, 1e-12);
+  // Squares sharing an edge merge into one rectangle.
+  const PolygonSet edge = unionOfLoops({rect(0, 0, 1, 1), rect(1, 0, 2, 1)});
+  ASSERT_EQ(edge.size(), 1u);
+  EXPECT_NEAR(area(edge), 2.0, 1e-12);
+  // Overlapping boxes but disjoint regions (an L and a square in its notch) stay apart.
+  const Loop L{{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};
+  const PolygonSet apart = unionOfLoops({L, rect(1.5, 1.5, 2.5, 2.5)});
+  EXPECT_EQ(apart.size(), 2u);
+}

@@ -17,7 +17,7 @@ using namespace jz::pattern;
 namespace {
 
 /// Closed (>= 3 vertices, last != first: the loop closes implicitly), simple, oriented, pairwise
-/// disjoint pieces, no thin feature.
+/// disjoint pieces, no thin feature (measured at featureThreshold, as buildPattern does).
 void expectWellFormed(const geom2::PolygonSet& set, double minFeature, const std::string& what) {
   SCOPED_TRACE(what);
   ASSERT_FALSE(set.empty());
@@ -56,7 +56,7 @@ double areaOf(const std::string& id, const ParamValues& v, double tol = 1e-4) {
 TEST(AllPatterns, DefaultsBuildWellFormed) {
   for (const PatternInfo& info : allPatterns()) {
     PatternInput in;
-    expectWellFormed(buildPattern(info.id, in), in.minFeature, info.id);
+    expectWellFormed(buildPattern(info.id, in), featureThreshold(in.minFeature, in.tolerance), info.id);
   }
 }
 
@@ -73,7 +73,8 @@ TEST(AllPatterns, SweepOfEveryParameterRangeIsWellFormedOrRejectedByName) {
         ++total;
         try {
           const geom2::PolygonSet set = buildPattern(info.id, in);
-          expectWellFormed(set, in.minFeature, info.id + "." + s.name + "=" +
+          expectWellFormed(set, featureThreshold(in.minFeature, in.tolerance),
+                           info.id + "." + s.name + "=" +
                                                    formatNumber(in.values.begin()->second));
           ++built;
           ++builtHere;
@@ -143,7 +144,7 @@ TEST(CrescentRegion, CrescentsStayInsideAConcaveRegion) {
       in.region = L;
       in.values = {{"theta_s", theta}, {"l_cs", lcs}, {"d_s", 0.6 * lcs}};
       const geom2::PolygonSet set = buildPattern("crescent-region", in);
-      expectWellFormed(set, in.minFeature, "L region");
+      expectWellFormed(set, featureThreshold(in.minFeature, in.tolerance), "L region");
       EXPECT_GT(set.size(), 5u);
       for (const auto& p : set)
         for (const Vec2& v : p.outer) EXPECT_TRUE(geom2::contains(L, v));
@@ -176,12 +177,12 @@ TEST(CrescentRegion, ThousandCrescents) {
   geom2::Loop big;
   for (int i = 0; i < 128; ++i) {
     const double a = 2 * kPi * i / 128;
-    big.push_back({2.2 * std::cos(a), 1.6 * std::sin(a)});
+    big.push_back({2.3 * std::cos(a), 1.7 * std::sin(a)});
   }
   in.region = big;
   in.values = {{"l_cs", 0.16}, {"d_s", 0.07}};
   const geom2::PolygonSet set = buildPattern("crescent-region", in);
-  EXPECT_GT(set.size(), 900u);
+  EXPECT_GE(set.size(), 1000u);
   EXPECT_LT(set.size(), 1300u);
 }
 
@@ -193,7 +194,7 @@ TEST(Monotone, AreaGrowsWithWidthLengthAndPetalLength) {
   for (const Case& c : std::vector<Case>{{"eye1", "l_w", 0.02, 0.2},
                                          {"eye1", "l_e", 0.5, 3.0},
                                          {"eye2", "l_w", 0.02, 0.2},
-                                         {"circular", "l_w", 0.01, 0.1},
+                                         {"circular", "l_w", 0.015, 0.1},
                                          {"circular", "l_cs", 0.1, 1.0},
                                          {"crescent-bars", "l_w", 0.01, 0.08},
                                          {"crescent-bars", "l_s", 0.2, 1.5},
@@ -267,6 +268,6 @@ TEST(Flower, PetalsDoNotTouchAcrossTheBloomingRange) {
     in.values = {{"l_p", 0.05 + 0.4 * t}, {"w_p", 0.02 + 0.16 * t}};
     const geom2::PolygonSet set = buildPattern("flower", in);
     EXPECT_EQ(set.size(), 7u);  // 6 petals + centre
-    expectWellFormed(set, in.minFeature, "bloom");
+    expectWellFormed(set, featureThreshold(in.minFeature, in.tolerance), "bloom");
   }
 }

@@ -73,7 +73,7 @@ TEST(Eye1, WellFormedOverEveryParameterRange) {
         const geom2::PolygonSet set = buildPattern("eye1", in);
         expectWellFormed(set);
         // Holes never touch: every pair of pieces keeps at least minFeature of paper.
-        EXPECT_FALSE(findThinFeature(set, in.minFeature).has_value());
+        EXPECT_FALSE(findThinFeature(set, featureThreshold(in.minFeature, in.tolerance)).has_value());
         ++built;
       } catch (const Error& e) {
         // Rejections are user errors that name the pattern.

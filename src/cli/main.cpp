@@ -18,8 +18,8 @@ int main(int argc, char** argv) {
   jz::cli::addApplyCommand(app);
   jz::cli::addRenderCommand(app);
   jz::cli::addPickCommand(app);
-  // PENDING-PATTERNS jz::cli::addPatternsCommand(app);
-  // PENDING-PATTERNS jz::cli::addGalleryCommand(app);
+  jz::cli::addPatternsCommand(app);
+  jz::cli::addGalleryCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

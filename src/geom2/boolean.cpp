@@ -82,8 +82,46 @@ PolygonSet fromCgal(const CPolygonSet& set) {
   return out;
 }
 
-/// Groups items whose boxes overlap (transitively): union-find over a sweep in x.
-std::vector<std::vector<std::size_t>> overlapGroups(const std::vector<Box2>& boxes) {
+int sign(double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
+
+/// Closed segments ab and cd share a point (touching counts).
+bool segmentsMeet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const int o1 = sign(cross2(b - a, c - a)), o2 = sign(cross2(b - a, d - a));
+  const int o3 = sign(cross2(d - c, a - c)), o4 = sign(cross2(d - c, b - c));
+  if (o1 != o2 && o3 != o4) return true;
+  auto on = [](const Vec2& p, const Vec2& q, const Vec2& r) {  // r on pq, given collinear
+    return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
+           r.y <= std::max(p.y, q.y);
+  };
+  return (o1 == 0 && on(a, b, c)) || (o2 == 0 && on(a, b, d)) || (o3 == 0 && on(c, d, a)) ||
+         (o4 == 0 && on(c, d, b));
+}
+
+/// True if the regions of two outer loops overlap or touch: an edge of one meets an edge of the
+/// other, or one lies inside the other. Edges are pruned by the other loop's box.
+bool loopsMeet(const Loop& p, const Box2& bp, const Loop& q, const Box2& bq) {
+  const Box2 both{glm::max(bp.lo, bq.lo), glm::min(bp.hi, bq.hi)};
+  auto inBox = [&](const Vec2& a, const Vec2& b) {
+    return std::max(a.x, b.x) >= both.lo.x && std::min(a.x, b.x) <= both.hi.x &&
+           std::max(a.y, b.y) >= both.lo.y && std::min(a.y, b.y) <= both.hi.y;
+  };
+  std::vector<std::size_t> qe;
+  for (std::size_t j = 0; j < q.size(); ++j)
+    if (inBox(q[j], q[(j + 1) % q.size()])) qe.push_back(j);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
+    if (!inBox(a, b)) continue;
+    for (std::size_t j : qe)
+      if (segmentsMeet(a, b, q[j], q[(j + 1) % q.size()])) return true;
+  }
+  return contains(q, p[0]) || contains(p, q[0]);
+}
+
+/// Groups polygons whose regions overlap or touch (transitively): candidate pairs from a sweep
+/// over the boxes in x, confirmed exactly, joined with union-find. Polygons alone in their group
+/// need no CGAL work.
+std::vector<std::vector<std::size_t>> overlapGroups(const PolygonSet& polys,
+                                                    const std::vector<Box2>& boxes) {
   const std::size_t n = boxes.size();
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -100,7 +138,9 @@ std::vector<std::vector<std::size_t>> overlapGroups(const std::vector<Box2>& box
     const Box2& b = boxes[idx];
     std::erase_if(active, [&](std::size_t j) { return boxes[j].hi.x < b.lo.x; });
     for (std::size_t j : active)
-      if (boxes[j].lo.y <= b.hi.y && b.lo.y <= boxes[j].hi.y) parent[find(j)] = find(idx);
+      if (boxes[j].lo.y <= b.hi.y && b.lo.y <= boxes[j].hi.y && find(j) != find(idx) &&
+          loopsMeet(polys[j].outer, boxes[j], polys[idx].outer, b))
+        parent[find(j)] = find(idx);
     active.push_back(idx);
   }
   std::vector<std::vector<std::size_t>> groups;
@@ -125,7 +165,7 @@ PolygonSet unionOfPolygons(const PolygonSet& polygons) {
   boxes.reserve(polygons.size());
   for (const Polygon& p : polygons) boxes.push_back(boxOf(p));
   PolygonSet out;
-  for (const auto& group : overlapGroups(boxes)) {
+  for (const auto& group : overlapGroups(polygons, boxes)) {
     if (group.size() == 1) {
       Polygon p = polygons[group[0]];
       if (signedArea(p.outer) < 0) std::reverse(p.outer.begin(), p.outer.end());

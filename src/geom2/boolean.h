@@ -11,7 +11,9 @@ namespace jz::geom2 {
 /// Union of a collection of simple loops (each of any orientation; it is read as the region it
 /// bounds). Returns pairwise disjoint polygons: outer loops counter-clockwise, holes clockwise.
 /// Loops whose bounding boxes overlap no other loop's box are passed through unchanged (only
-/// re-oriented), so sets of separate motifs cost no CGAL work. Preconditions: every loop simple
+/// re-oriented); so are loops whose boxes overlap but whose regions neither cross, touch nor
+/// contain each other (checked exactly in double arithmetic), so sets of separate motifs cost
+/// no CGAL work. Preconditions: every loop simple
 /// with >= 3 vertices (not checked here; pattern/ validates its output). Coordinates are
 /// converted to CGAL's exact kernel (Epeck) and the result rounded back to double; vertices that
 /// coincide after rounding are merged.

@@ -38,8 +38,9 @@ bool hasLayer(const char* name) {
   JZ_VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
   std::vector<VkLayerProperties> layers(n);
   JZ_VK_CHECK(vkEnumerateInstanceLayerProperties(&n, layers.data()));
-  return std::any_of(layers.begin(), layers.end(),
-                     [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+  return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
+    return std::strcmp(l.layerName, name) == 0;
+  });
 }
 
 bool hasInstanceExtension(const char* layer, const char* name) {
@@ -270,6 +271,7 @@ void Context::createDevice(const ContextOptions& options) {
   vkGetPhysicalDeviceFeatures(physical_, &supported);
   VkPhysicalDeviceFeatures enabled{};
   enabled.geometryShader = supported.geometryShader;
+  geometryShader_ = supported.geometryShader == VK_TRUE;
 
   std::vector<const char*> extensions;
   for (const auto& e : options.deviceExtensions) extensions.push_back(e.c_str());

@@ -60,6 +60,8 @@ class Context {
   [[nodiscard]] bool isCpuDevice() const {
     return props_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   }
+  /// Whether the geometryShader feature is enabled (gl_PrimitiveID in fragment shaders).
+  [[nodiscard]] bool geometryShaderEnabled() const { return geometryShader_; }
   [[nodiscard]] bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
   /// Validation and performance warnings and errors reported so far (0 without validation).
   [[nodiscard]] std::uint32_t validationMessageCount() const { return messages_.load(); }
@@ -96,6 +98,7 @@ class Context {
   VkCommandPool pool_ = VK_NULL_HANDLE;
   VkCommandBuffer oneShot_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
+  bool geometryShader_ = false;
   std::atomic<std::uint32_t> messages_{0};
 };
 

@@ -13,7 +13,8 @@ TriangleCorners uploadTriangleCorners(Context& ctx, const TriangleSoup& soup) {
   if (n == 0) return out;
   const VkDeviceSize bytes = VkDeviceSize(n) * 3 * sizeof(glm::vec4);
   if (bytes > ctx.properties().limits.maxStorageBufferRange || n >= 0xFFFFFFFFu)
-    throw Error(ErrorCode::GpuError, std::to_string(n) + " faces exceed the storage-buffer range of " +
+    throw Error(ErrorCode::GpuError, std::to_string(n) +
+                                         " faces exceed the storage-buffer range of " +
                                          ctx.deviceName());
   Box3 box;
   for (const glm::vec3& p : soup.positions) box.extend(Vec3(p));

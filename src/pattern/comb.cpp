@@ -57,12 +57,12 @@ std::vector<geom2::Loop> combTeeth(const CombTemplate& t, double tol) {
     const Vec2 bl = c.at(xm - dx), br = c.at(xm + dx);
     const Vec2 n0(-tm.y, tm.x);  // outward (left of increasing x)
     const double depth = 0.5 * std::min(c.localWidth(xm - dx), c.localWidth(xm + dx));
-    const Vec2 nl = [&] { const Vec2 q = c.tangent(xm - dx); return Vec2(-q.y, q.x); }();
-    const Vec2 nr = [&] { const Vec2 q = c.tangent(xm + dx); return Vec2(-q.y, q.x); }();
     const Vec2 apex = 0.5 * (bl + br) + t.toothHeight * n0;
     (void)mid;
     (void)tol;
-    teeth.push_back({bl - depth * nl, br - depth * nr, br, apex, bl});
+    // A "house": the base chord bl -> br on the curve, pushed into the body by `depth` along
+    // the tooth's normal (both bottom corners move the same way, so it never crosses itself).
+    teeth.push_back({bl - depth * n0, br - depth * n0, br, apex, bl});
   }
   return teeth;
 }

@@ -30,12 +30,12 @@ PatternInfo crescentRegionInfo() {
                    {
                        {"d_s", "bar spacing", "model units", 0.1, 0.01, 2.0},
                        {"l_cs", "crescent slot along a bar (base = l_cs - gap)", "model units",
-                        0.16, 0.02, 2.0},
+                        0.16, 0.02, 1.0},
                        {"theta_s", "bar direction (0 = +x)", "degrees", 0, -180, 180},
                        {"camber", "crescent camber h_cs / l_cs", "ratio", 0.3, 0.0, 1.0},
                        {"l_w", "crescent width across its apex", "model units", 0.03, 0.002, 1.0},
                        {"gap", "paper bridge between neighbouring horns on a bar", "model units",
-                        0.03, 0.0, 1.0},
+                        0.03, 0.0, 0.5},
                    }};
   info.needsRegion = true;
   return info;

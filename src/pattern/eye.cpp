@@ -16,7 +16,7 @@ std::vector<ParamSpec> crossParams() {
        3.0},
       {"w_e", "length of the perpendicular cross line (eye opening, apex to apex)", "model units",
        0.5, 0.05, 3.0},
-      {"l_w", "crescent width across its apex p0", "model units", 0.08, 0.002, 1.0},
+      {"l_w", "crescent width across its apex p0", "model units", 0.08, 0.002, 0.5},
       {"gap", "paper bridge between the two crescents' horns", "model units", 0.03, 0.0, 0.5},
   };
 }
@@ -36,6 +36,12 @@ std::vector<geom2::Loop> crescents(const BuildContext& ctx, double rotation) {
     ctx.fail("the cross line w_e = " + formatNumber(w) + " must be longer than the horn gap " +
              formatNumber(gap));
   ctx.requireWidth(ctx["l_w"], "the crescent width l_w");
+  // The inner curve of each crescent, (h − l_w/2)·f above its base, must not cross the base
+  // line towards the other crescent; then the two stay at least `gap` apart everywhere.
+  if (w < gap + ctx["l_w"])
+    ctx.fail("w_e = " + formatNumber(w) + " is too small for l_w = " + formatNumber(ctx["l_w"]) +
+             " and gap = " + formatNumber(gap) + ": the crescents would overlap (need w_e >= " +
+             formatNumber(gap + ctx["l_w"]) + ")");
   return crossCrescents({ctx["l_e"], w, rotation}, ctx["l_w"], gap, ctx.tol);
 }
 
@@ -48,7 +54,7 @@ PatternInfo eye1Info() {
                    crossParams()};
   info.params.insert(info.params.begin() + 2,
                      ParamSpec{"r_e", "radius of the centre circle (pupil)", "model units", 0.1,
-                               0.005, 1.0});
+                               0.005, 0.5});
   return info;
 }
 

@@ -147,6 +147,10 @@ std::optional<ThinFeature> findThinFeature(const geom2::PolygonSet& set, double 
     if (glm::length(q - f.b) <= eps) return coneAtVertex(f, f.index + 1, u);
     return std::abs(glm::dot(u, dirOf(f, f.index))) <= kSlack;
   };
+  auto edgeAt = [&](const Edge& e, std::uint32_t k) {
+    const geom2::Loop& l = *loops[e.poly][e.loop];
+    return std::pair<Vec2, Vec2>(l[k % e.loopSize], l[(k + 1) % e.loopSize]);
+  };
   // Vertex k of e's loop against edge f (same polygon); returns the distance if a double normal.
   auto doubleNormal = [&](const Edge& e, std::uint32_t k, const Vec2& v, const Edge& f,
                           Vec2& q) -> double {
@@ -159,7 +163,20 @@ std::optional<ThinFeature> findThinFeature(const geom2::PolygonSet& set, double 
     if (d >= minFeature) return -1;
     if (d <= eps) return d;
     const Vec2 u = (q - v) / d;
-    return coneAtVertex(e, k, u) && coneOnEdge(f, q, -u) ? d : -1;
+    if (!coneAtVertex(e, k, u) || !coneOnEdge(f, q, -u)) return -1;
+    // A true neck is a local minimum of the width: both neighbours of v are at least as far
+    // from the other side (edges f-2..f+2). In a wedge the neighbour towards the apex is
+    // nearer, which rejects the spurious double normals that sampling creates in sharp horns.
+    const geom2::Loop& la = *loops[e.poly][e.loop];
+    const std::uint32_t na = e.loopSize;
+    for (std::uint32_t nb : {(k + na - 1) % na, (k + 1) % na}) {
+      const Vec2& w = la[nb];
+      for (std::uint32_t j = f.index + f.loopSize - 2; j <= f.index + f.loopSize + 2; ++j) {
+        const auto [a, b] = edgeAt(f, j);
+        if (geom2::pointSegmentDistance(w, a, b) < d - eps) return -1;
+      }
+    }
+    return d;
   };
 
   std::vector<std::uint32_t> order(edges.size());

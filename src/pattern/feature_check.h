@@ -32,6 +32,13 @@ struct ThinFeature {
   [[nodiscard]] std::string describe(double minFeature) const;
 };
 
+/// The threshold buildPattern checks with: the sampled boundary is within tol of the exact
+/// curves, so a width measured on it may read up to 2 tol short, and features of exactly
+/// minFeature (accepted analytically) must pass: max(minFeature − 2 tol, minFeature / 2).
+inline double featureThreshold(double minFeature, double tol) {
+  return minFeature - 2 * tol > 0.5 * minFeature ? minFeature - 2 * tol : 0.5 * minFeature;
+}
+
 /// Smallest paper wedge angle allowed at a vertex, degrees.
 inline constexpr double kMinPaperAngleDeg = 10.0;
 

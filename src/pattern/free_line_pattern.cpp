@@ -11,7 +11,7 @@ PatternInfo freeLineInfo() {
                    "points, tapering to sharp tips over the first and last `taper` of its "
                    "length. Without points a built-in S-stroke is used.",
                    {
-                       {"w_f", "stroke width", "model units", 0.05, 0.002, 1.0},
+                       {"w_f", "stroke width", "model units", 0.05, 0.002, 0.5},
                        {"taper", "fraction of the length that tapers at each end", "ratio", 0.3,
                         0.02, 0.5},
                    }};

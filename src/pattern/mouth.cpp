@@ -20,7 +20,7 @@ PatternInfo mouthInfo() {
               {"c_u", "upper lip camber (each half)", "ratio", 0.15, 0.0, 1.0},
               {"l_w", "lip width across the apex", "model units", 0.06, 0.002, 1.0},
               {"r_d", "dimple radius", "model units", 0.03, 0.005, 0.5},
-              {"gap", "paper between the pieces", "model units", 0.03, 0.0, 1.0},
+              {"gap", "paper between the pieces", "model units", 0.03, 0.0, 0.5},
           }};
 }
 

@@ -104,21 +104,28 @@ geom2::PolygonSet composePattern(std::string_view id, const PatternBuild& parts,
                                  const PatternInput& input) {
   const Entry& e = entry(id);
   const BuildContext ctx = contextFor(e, input);
-  for (const geom2::Loop& l : parts.loops)
-    JZ_ASSERT(l.size() >= 3, "pattern '" + ctx.id + "' produced a degenerate motif");
+  // CGAL's Boolean operations require simple input polygons (invalid input is undefined
+  // behaviour in release builds), so every motif is checked first.
+  for (std::size_t i = 0; i < parts.loops.size(); ++i)
+    if (parts.loops[i].size() < 3 || !geom2::isSimple(parts.loops[i]))
+      ctx.fail("motif " + std::to_string(i + 1) + " of " + std::to_string(parts.loops.size()) +
+               " is degenerate or crosses itself for these parameters");
   geom2::PolygonSet set = geom2::unionOfLoops(parts.loops);
   if (set.empty()) ctx.fail("the parameters produce no cut at all");
+  // Thin features first: pieces that touch make CGAL return pinched outlines, and "touch" is
+  // the better message for them.
+  const double threshold = featureThreshold(ctx.minFeature, ctx.tol);
+  if (threshold > 0)
+    if (const auto thin = findThinFeature(set, threshold))
+      ctx.fail(thin->describe(ctx.minFeature) +
+               (input.scale == 1.0 ? std::string()
+                                   : " (pattern units; placement scale " +
+                                         formatNumber(input.scale) + ")"));
   for (const geom2::Polygon& p : set) {
     if (!geom2::isSimple(p.outer)) ctx.fail("the motifs compose into a self-touching outline");
     for (const geom2::Loop& h : p.holes)
       if (!geom2::isSimple(h)) ctx.fail("the motifs compose into a self-touching hole");
   }
-  if (ctx.minFeature > 0)
-    if (const auto thin = findThinFeature(set, ctx.minFeature))
-      ctx.fail(thin->describe(ctx.minFeature) +
-               (input.scale == 1.0 ? std::string()
-                                   : " (pattern units; placement scale " +
-                                         formatNumber(input.scale) + ")"));
   return set;
 }
 

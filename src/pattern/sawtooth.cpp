@@ -14,9 +14,9 @@ PatternInfo sawtoothInfo() {
           {
               {"l_cs", "crescent back: base length", "model units", 1.0, 0.1, 3.0},
               {"camber", "crescent back: camber h_cs / l_cs", "ratio", 0.25, 0.0, 1.0},
-              {"l_w", "crescent back: width across its apex", "model units", 0.1, 0.005, 1.0},
+              {"l_w", "crescent back: width across its apex", "model units", 0.1, 0.005, 0.5},
               {"n_t", "number of teeth (density)", "count", 9, 1, 80, true},
-              {"w_t", "tooth base width", "model units", 0.08, 0.005, 1.0},
+              {"w_t", "tooth base width", "model units", 0.08, 0.005, 0.5},
               {"h_t", "tooth height", "model units", 0.12, 0.005, 1.0},
           }};
 }
@@ -29,6 +29,11 @@ PatternBuild buildSawtooth(const BuildContext& ctx) {
   t.count = int(ctx["n_t"]);
   t.toothWidth = ctx["w_t"];
   t.toothHeight = ctx["h_t"];
+  if (t.count > 1 && t.toothWidth > 2 * (1 - t.span) * 0.5 * t.back.length)
+    ctx.fail("the end teeth (w_t = " + formatNumber(t.toothWidth) + ") stick out past the horns "
+             "of the back; w_t must be at most " +
+             formatNumber(2 * (1 - t.span) * 0.5 * t.back.length) + " for l_cs = " +
+             formatNumber(t.back.length));
   PatternBuild b;
   b.loops.push_back(crescent(t.back, ctx.tol));
   for (geom2::Loop& tooth : combTeeth(t, ctx.tol)) b.loops.push_back(std::move(tooth));

@@ -1,7 +1,9 @@
 #include "render/mesh_pass.h"
 
 #include <array>
+#include <string>
 
+#include "core/error.h"
 #include "gpu/image.h"
 #include "gpu/shader.h"
 #include "gpu/vk_check.h"
@@ -33,6 +35,9 @@ MeshPushConstants meshPushConstants(const Camera& camera, const Vec3& centre,
 
 MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
     : ctx_(ctx), formats_(formats) {
+  if (!ctx.geometryShaderEnabled())
+    throw Error(ErrorCode::GpuError, "the mesh pass needs the geometryShader feature "
+                                     "(gl_PrimitiveID), which " + ctx.deviceName() + " lacks");
   gpu::requireFormatFeatures(ctx, formats.color, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT,
                              "mesh pass colour");
   gpu::requireFormatFeatures(ctx, formats.triangleId, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT,

@@ -20,6 +20,12 @@ MeshRenderer::~MeshRenderer() = default;
 void MeshRenderer::upload(const TriangleSoup& soup) { mesh_ = uploadMesh(ctx_, soup); }
 
 Frame MeshRenderer::render(const Camera& camera, const RenderOptions& options) {
+  Frame frame;
+  renderInto(camera, options, frame);
+  return frame;
+}
+
+void MeshRenderer::renderInto(const Camera& camera, const RenderOptions& options, Frame& frame) {
   if (camera.width <= 0 || camera.height <= 0)
     throw Error(ErrorCode::InvalidArgument, "camera size must be positive");
   const VkExtent2D extent{std::uint32_t(camera.width), std::uint32_t(camera.height)};
@@ -50,9 +56,7 @@ Frame MeshRenderer::render(const Camera& camera, const RenderOptions& options) {
     vkCmdEndRenderPass(cmd);
     target_->recordCopyOut(cmd, options.parts);
   });
-  Frame frame;
   target_->read(frame, options.parts);
-  return frame;
 }
 
 }  // namespace jz::render

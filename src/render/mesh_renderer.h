@@ -32,6 +32,9 @@ class MeshRenderer {
   /// Draws the uploaded mesh (none: background only) at camera.width x camera.height and
   /// reads back options.parts. Waits for the device. Throws jz::Error.
   Frame render(const Camera& camera, const RenderOptions& options = {});
+  /// The same into frame, reusing its storage: for repeated renders. A fresh 1280x720 frame
+  /// is 11 MB of new pages, which cost about 20 ms of page faults on this 2-core VM.
+  void renderInto(const Camera& camera, const RenderOptions& options, Frame& frame);
 
  private:
   gpu::Context& ctx_;

@@ -17,7 +17,6 @@ void copyImage(VkCommandBuffer cmd, const gpu::Image& image, VkImageAspectFlags 
   region.imageExtent = {image.extent().width, image.extent().height, 1};
   vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, out.handle(),
                          1, &region);
-  gpu::barrierToHost(cmd, out, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
 }
 
 }  // namespace
@@ -77,6 +76,12 @@ void OffscreenTarget::recordCopyOut(VkCommandBuffer cmd, const FrameParts& parts
   if (parts.color) copyImage(cmd, color_, VK_IMAGE_ASPECT_COLOR_BIT, colorOut_);
   if (parts.triangleId) copyImage(cmd, triangleId_, VK_IMAGE_ASPECT_COLOR_BIT, triangleIdOut_);
   if (parts.depth) copyImage(cmd, depth_, VK_IMAGE_ASPECT_DEPTH_BIT, depthOut_);
+  // One barrier for all copies: lavapipe waits for idle at each barrier.
+  VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  b.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  b.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &b,
+                       0, nullptr, 0, nullptr);
 }
 
 void OffscreenTarget::read(Frame& frame, const FrameParts& parts) const {

@@ -31,7 +31,8 @@ class OffscreenTarget {
   /// After the render pass ended (attachments in TRANSFER_SRC_OPTIMAL): copy the wanted
   /// attachments into the readback buffers and make them visible to the host.
   void recordCopyOut(VkCommandBuffer cmd, const FrameParts& parts) const;
-  /// After the copy completed: fill the wanted parts of frame (resized to the extent).
+  /// After the copy completed: fill the wanted parts of frame (resized to the extent, so a
+  /// frame of the same size keeps its storage); parts not wanted are emptied.
   void read(Frame& frame, const FrameParts& parts) const;
 
  private:

@@ -20,8 +20,18 @@ std::string fmt(double v) {
 
 }  // namespace
 
-PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
-                         const SurfaceAnchor& anchor, const PlaceOptions& options) {
+namespace {
+
+// Everything up to the cut: the pattern laid out in a chart it fits.
+struct Prepared {
+  PlaceReport report;
+  param::Chart chart;
+  geom2::PolygonSet patternInChart;
+  double clearance = 0;
+};
+
+Prepared prepare(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
+                 const PlaceOptions& options) {
   if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount())
     throw Error(ErrorCode::InvalidArgument,
                 "anchor face " + std::to_string(anchor.face) + " is not a face of the mesh (" +
@@ -42,7 +52,7 @@ PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
   if (unitPattern.empty())
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern + "' produced no shape");
   const double rotation = glm::radians(p.rotationDeg);
-  PlaceResult result;
+  Prepared result;
   result.patternInChart = geom2::transformed(unitPattern, p.scale, rotation, Vec2(0));
   PlaceReport& rep = result.report;
   rep.patternRadius = geom2::radiusAboutOrigin(result.patternInChart);
@@ -101,15 +111,38 @@ PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
       rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
       log::info("pattern '", p.pattern, "': ", rep.note);
     }
-    trim::CutOptions cutOptions;
-    cutOptions.clearance = clearance;
-    result.cut = trim::cutPattern(mesh, chart, result.patternInChart, cutOptions);
     result.chart = std::move(chart);
+    result.clearance = clearance;
     return result;
   }
   throw Error(ErrorCode::PatternDoesNotFit,
               "pattern '" + p.pattern + "' does not fit its surface region even at k = " +
                   fmt(k / 1.5) + ": " + lastProblem);
+}
+
+}  // namespace
+
+PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
+                         const SurfaceAnchor& anchor, const PlaceOptions& options) {
+  Prepared prep = prepare(mesh, p, anchor, options);
+  PlaceResult result;
+  trim::CutOptions cutOptions;
+  cutOptions.clearance = prep.clearance;
+  result.cut = trim::cutPattern(mesh, prep.chart, prep.patternInChart, cutOptions);
+  result.report = prep.report;
+  result.chart = std::move(prep.chart);
+  result.patternInChart = std::move(prep.patternInChart);
+  return result;
+}
+
+PlaceReport placePatternInPlace(surface::Mesh& mesh, const Placement& p,
+                                const SurfaceAnchor& anchor, const PlaceOptions& options,
+                                std::vector<surface::FaceId>* faceSource) {
+  const Prepared prep = prepare(mesh, p, anchor, options);
+  trim::CutOptions cutOptions;
+  cutOptions.clearance = prep.clearance;
+  trim::cutPatternInPlace(mesh, prep.chart, prep.patternInChart, cutOptions, faceSource);
+  return prep.report;
 }
 
 }  // namespace jz::scene

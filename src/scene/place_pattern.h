@@ -41,4 +41,11 @@ struct PlaceResult {
 PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
                          const SurfaceAnchor& anchor, const PlaceOptions& options = {});
 
+/// The same, cutting into mesh in place (what recompute does on its working copy): costs
+/// what the region costs. faceSource receives, per face of the result, its face in the input.
+/// On any jz::Error before the cut (params, region, fit) the mesh is unchanged.
+PlaceReport placePatternInPlace(surface::Mesh& mesh, const Placement& p,
+                                const SurfaceAnchor& anchor, const PlaceOptions& options,
+                                std::vector<surface::FaceId>* faceSource);
+
 }  // namespace jz::scene

@@ -37,6 +37,8 @@ RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
   JZ_ASSERT(anchors.size() == scene.placements.size(), "one anchor per placement");
   RecomputeResult r;
   r.mesh = base;
+  // One reservation for the whole scene instead of a reallocation at the first cut.
+  r.mesh.reserveForEdits(base.faceCount() / 8 + 1024);
   r.faceSource.resize(base.faceCount());
   for (std::size_t f = 0; f < base.faceCount(); ++f) r.faceSource[f] = surface::FaceId(f);
   PlaceOptions options;
@@ -45,13 +47,10 @@ RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
     const Placement& p = scene.placements[i];
     try {
       const SurfaceAnchor a = carryAnchor(base, r.mesh, r.faceSource, anchors[i], i);
-      PlaceResult placed = placePattern(r.mesh, p, a, options);
-      std::vector<surface::FaceId> source(placed.cut.faceSource.size());
-      for (std::size_t f = 0; f < source.size(); ++f)
-        source[f] = r.faceSource[placed.cut.faceSource[f]];
-      r.faceSource = std::move(source);
-      r.mesh = std::move(placed.cut.mesh);
-      r.reports.push_back(placed.report);
+      std::vector<surface::FaceId> step;
+      r.reports.push_back(placePatternInPlace(r.mesh, p, a, options, &step));
+      for (surface::FaceId& f : step) f = r.faceSource[f];
+      r.faceSource = std::move(step);
     } catch (const Error& e) {
       throw Error(e.code(), "placement " + std::to_string(i) + " (" + p.pattern + "): " + e.what());
     }

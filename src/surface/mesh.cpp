@@ -9,10 +9,22 @@ namespace jz::surface {
 
 Mesh::Mesh() : impl_(std::make_unique<Impl>()) {}
 Mesh::~Mesh() = default;
-Mesh::Mesh(const Mesh& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+// A copy of an OpenMesh mesh has capacity == size: the reserved counters must not be copied.
+Mesh::Mesh(const Mesh& other) : impl_(std::make_unique<Impl>()) { impl_->om = other.impl_->om; }
 Mesh& Mesh::operator=(const Mesh& other) {
-  if (this != &other) *impl_ = *other.impl_;
+  if (this != &other) {
+    impl_->om = other.impl_->om;
+    impl_->reservedVertices = impl_->reservedEdges = impl_->reservedFaces = 0;
+  }
   return *this;
+}
+
+void Mesh::reserveForEdits(std::size_t extraFaces) {
+  OmMesh& om = impl_->om;
+  impl_->reservedVertices = std::max(impl_->reservedVertices, om.n_vertices() + extraFaces);
+  impl_->reservedEdges = std::max(impl_->reservedEdges, om.n_edges() + 2 * extraFaces);
+  impl_->reservedFaces = std::max(impl_->reservedFaces, om.n_faces() + extraFaces);
+  om.reserve(impl_->reservedVertices, impl_->reservedEdges, impl_->reservedFaces);
 }
 Mesh::Mesh(Mesh&&) noexcept = default;
 Mesh& Mesh::operator=(Mesh&&) noexcept = default;

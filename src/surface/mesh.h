@@ -46,6 +46,10 @@ class Mesh {
   /// Longest edge over the whole mesh (region tests use it as the growth slack).
   [[nodiscard]] double longestEdge() const;
 
+  /// Reserves room for extraFaces more faces (and matching vertices/edges), so in-place edits
+  /// (surface/face_replacement.h) append without reallocating the mesh's arrays.
+  void reserveForEdits(std::size_t extraFaces);
+
   [[nodiscard]] std::vector<Vec3> positions() const;
   [[nodiscard]] std::vector<std::array<VertexId, 3>> triangles() const;
   /// Float arrays for the GPU (face i of the soup is face i of the mesh).

@@ -18,6 +18,9 @@ using OmMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 
 struct Mesh::Impl {
   OmMesh om;
+  // Capacity reserved in om's arrays; in-place edits grow it geometrically so that adding a
+  // patch does not reallocate (and copy) every array of a large mesh each time.
+  std::size_t reservedVertices = 0, reservedEdges = 0, reservedFaces = 0;
 };
 
 inline Vec3 toVec3(const OmMesh::Point& p) { return {p[0], p[1], p[2]}; }

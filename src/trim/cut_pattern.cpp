@@ -4,11 +4,11 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <unordered_set>
 
 #include "core/error.h"
 #include "geom2/cdt.h"
 #include "geom2/triangle_locator.h"
+#include "surface/face_replacement.h"
 
 namespace jz::trim {
 namespace {
@@ -77,8 +77,9 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
   return why.str();
 }
 
-CutResult cutPattern(const surface::Mesh& mesh, const param::Chart& chart,
-                     const geom2::PolygonSet& pattern, const CutOptions& options) {
+CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
+                           const geom2::PolygonSet& pattern, const CutOptions& options,
+                           std::vector<surface::FaceId>* faceSource) {
   JZ_ASSERT(chart.uv.size() == chart.vertices.size(), "chart has no uv");
   if (const std::string problem = patternFitProblem(chart, pattern, options.clearance);
       !problem.empty())
@@ -105,9 +106,11 @@ CutResult cutPattern(const surface::Mesh& mesh, const param::Chart& chart,
   });
   const geom2::CdtResult cdt = geom2::constrainedDelaunay(in);
 
-  // 2./3. Output vertices: all input mesh vertices keep their ids; new ones are appended.
+  // 2./3. Vertices: region vertices keep their mesh ids; new ones are numbered after them.
   const geom2::TriangleLocator locator(chart.uv, chart.triangles);
-  std::vector<Vec3> positions = mesh.positions();
+  surface::FaceReplacement rep;
+  rep.remove = chart.faces;
+  const int base = int(mesh.vertexCount());
   std::vector<int> vertexOut(cdt.vertices.size(), -1);
   for (std::size_t v = 0; v < cdt.vertices.size(); ++v) {
     const int src = cdt.sourcePoint[v];
@@ -121,21 +124,16 @@ CutResult cutPattern(const surface::Mesh& mesh, const param::Chart& chart,
     // Clamp tiny negative weights from intersections computed in floating point.
     Vec3 w = glm::max(loc->bary, Vec3(0));
     w /= (w.x + w.y + w.z);
-    vertexOut[v] = int(positions.size());
-    positions.push_back(w.x * p[0] + w.y * p[1] + w.z * p[2]);
+    vertexOut[v] = base + int(rep.newVertices.size());
+    rep.newVertices.push_back(w.x * p[0] + w.y * p[1] + w.z * p[2]);
   }
+  auto position = [&](int id) {
+    return id >= base ? rep.newVertices[std::size_t(id - base)] : mesh.position(id);
+  };
 
-  // 4. Faces: untouched faces in input order, then the kept CDT triangles of the region.
-  CutResult result;
-  result.regionFaces = chart.faces.size();
-  std::unordered_set<surface::FaceId> inRegion(chart.faces.begin(), chart.faces.end());
-  std::vector<std::array<int, 3>> tris;
-  tris.reserve(mesh.faceCount() + cdt.triangles.size());
-  for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
-    if (inRegion.count(surface::FaceId(f))) continue;
-    tris.push_back(mesh.faceVertices(surface::FaceId(f)));
-    result.faceSource.push_back(surface::FaceId(f));
-  }
+  // 4. Faces: keep the CDT triangles of the region outside the pattern.
+  CutStats stats;
+  stats.regionFaces = chart.faces.size();
   const geom2::Box2 patternBox = geom2::bounds(pattern);
   for (const auto& t : cdt.triangles) {
     const Vec2 c = (cdt.vertices[t[0]] + cdt.vertices[t[1]] + cdt.vertices[t[2]]) / 3.0;
@@ -144,36 +142,27 @@ CutResult cutPattern(const surface::Mesh& mesh, const param::Chart& chart,
     const std::array<int, 3> out{vertexOut[t[0]], vertexOut[t[1]], vertexOut[t[2]]};
     JZ_ASSERT(out[0] >= 0 && out[1] >= 0 && out[2] >= 0, "CDT vertex without a source");
     if (patternBox.contains(c) && geom2::contains(pattern, c)) {
-      ++result.removedFaces;
-      const Vec3 a = positions[out[0]], b = positions[out[1]], d = positions[out[2]];
-      result.removedArea += 0.5 * glm::length(glm::cross(b - a, d - a));
+      ++stats.removedFaces;
+      const Vec3 a = position(out[0]), b = position(out[1]), d = position(out[2]);
+      stats.removedArea += 0.5 * glm::length(glm::cross(b - a, d - a));
       continue;
     }
     if (out[0] == out[1] || out[1] == out[2] || out[0] == out[2]) continue;
-    tris.push_back(out);
-    result.faceSource.push_back(chart.faces[loc->triangle]);
-    ++result.keptFaces;
+    rep.newFaces.push_back(out);
+    rep.newFaceSource.push_back(chart.faces[loc->triangle]);
+    ++stats.keptFaces;
   }
+  std::vector<surface::FaceId> source = surface::replaceFaces(mesh, rep);
+  if (faceSource) *faceSource = std::move(source);
+  return stats;
+}
 
-  // Drop vertices no face uses any more (interior region vertices inside the pattern),
-  // keeping the order of the rest.
-  std::vector<int> remap(positions.size(), -1);
-  for (const auto& t : tris)
-    for (int v : t) remap[v] = 0;
-  std::vector<Vec3> used;
-  used.reserve(positions.size());
-  for (std::size_t v = 0; v < positions.size(); ++v)
-    if (remap[v] == 0) {
-      remap[v] = int(used.size());
-      used.push_back(positions[v]);
-    }
-  for (auto& t : tris)
-    for (int& v : t) v = remap[v];
-  std::size_t skipped = 0;
-  result.mesh = surface::Mesh::fromTriangles(used, tris, &skipped);
-  if (skipped != 0)
-    throw Error(ErrorCode::Internal,
-                "cut: " + std::to_string(skipped) + " faces could not be stitched back (non-manifold)");
+CutResult cutPattern(const surface::Mesh& mesh, const param::Chart& chart,
+                     const geom2::PolygonSet& pattern, const CutOptions& options) {
+  CutResult result;
+  result.mesh = mesh;
+  static_cast<CutStats&>(result) =
+      cutPatternInPlace(result.mesh, chart, pattern, options, &result.faceSource);
   return result;
 }
 

@@ -24,14 +24,17 @@ struct CutOptions {
   double clearance = 0;
 };
 
-struct CutResult {
-  surface::Mesh mesh;
-  /// For each face of the result, the face of the input it lies in.
-  std::vector<surface::FaceId> faceSource;
+struct CutStats {
   std::size_t regionFaces = 0;   // input faces retriangulated
   std::size_t keptFaces = 0;     // CDT faces kept in the region
   std::size_t removedFaces = 0;  // CDT faces inside the pattern (dropped)
   double removedArea = 0;        // 3D area dropped
+};
+
+struct CutResult : CutStats {
+  surface::Mesh mesh;
+  /// For each face of the result, the face of the input it lies in.
+  std::vector<surface::FaceId> faceSource;
 };
 
 /// Why a pattern does not fit a chart, or empty if it fits: every pattern vertex inside a
@@ -44,5 +47,13 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
 /// reason if patternFitProblem is not empty; the input mesh is never modified.
 CutResult cutPattern(const surface::Mesh& mesh, const param::Chart& chart,
                      const geom2::PolygonSet& pattern, const CutOptions& options = {});
+
+/// The same, editing mesh in place (cost of the region plus a linear compaction, instead of
+/// a copy of the mesh). faceSource (if given) receives, per face of the result, the face of
+/// the input it lies in. On PatternDoesNotFit the mesh is unchanged; an Internal error
+/// leaves it broken (surface/face_replacement.h), so edit a working copy.
+CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
+                           const geom2::PolygonSet& pattern, const CutOptions& options,
+                           std::vector<surface::FaceId>* faceSource);
 
 }  // namespace jz::trim

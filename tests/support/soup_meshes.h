@@ -57,7 +57,8 @@ inline TriangleSoup icosphere(int frequency, double radius = 1.0) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; i + j < n; ++j) {
         soup.triangles.emplace_back(at(i, j), at(i + 1, j), at(i, j + 1));
-        if (i + j < n - 1) soup.triangles.emplace_back(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+        if (i + j < n - 1)
+          soup.triangles.emplace_back(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
       }
   }
   return soup;
