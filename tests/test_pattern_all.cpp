@@ -29,7 +29,7 @@ void expectWellFormed(const geom2::PolygonSet& set, double minFeature, const std
     for (const geom2::Loop& h : p.holes) {
       EXPECT_TRUE(geom2::isSimple(h));
       EXPECT_LT(geom2::signedArea(h), 0);
-      for (const Vec2& v : h) EXPECT_TRUE(geom2::contains(p.outer, v) || true);
+      for (const Vec2& v : h) EXPECT_TRUE(geom2::contains(p.outer, v));
     }
   }
   // Pieces are disjoint: no vertex of one piece is inside another.

@@ -26,7 +26,7 @@ std::vector<Vec2> combSkeleton(const CombTemplate& t, double tol) {
   return sampleCurve([&](double x) { return c.at(x); }, -c.half, c.half, tol);
 }
 
-std::vector<geom2::Loop> combTeeth(const CombTemplate& t, double tol) {
+std::vector<geom2::Loop> combTeeth(const CombTemplate& t) {
   const Curve c{0.5 * t.back.length, t.back.height + 0.5 * t.back.width, t.back.width};
   // Arc-length table of the outer curve over the span.
   const double x0 = -t.span * c.half, x1 = t.span * c.half;
@@ -50,7 +50,6 @@ std::vector<geom2::Loop> combTeeth(const CombTemplate& t, double tol) {
   for (int k = 0; k < t.count; ++k) {
     const double s = t.count == 1 ? 0.5 * total : total * k / (t.count - 1);
     const double xm = xAtArc(s);
-    const Vec2 mid = c.at(xm);
     // Base corners on the curve, a chord of about w_t apart.
     const Vec2 tm = c.tangent(xm);
     const double dx = 0.5 * t.toothWidth * tm.x;
@@ -58,8 +57,6 @@ std::vector<geom2::Loop> combTeeth(const CombTemplate& t, double tol) {
     const Vec2 n0(-tm.y, tm.x);  // outward (left of increasing x)
     const double depth = 0.5 * std::min(c.localWidth(xm - dx), c.localWidth(xm + dx));
     const Vec2 apex = 0.5 * (bl + br) + t.toothHeight * n0;
-    (void)mid;
-    (void)tol;
     // A "house": the base chord bl -> br on the curve, pushed into the body by `depth` along
     // the tooth's normal (both bottom corners move the same way, so it never crosses itself).
     teeth.push_back({bl - depth * n0, br - depth * n0, br, apex, bl});

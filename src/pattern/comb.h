@@ -3,8 +3,9 @@
 // height h_t stand on the outer curve of a crescent (the crescent-shaped skeleton), evenly spaced
 // by arc length over its middle part, pointing along the outward normal. Each tooth's base
 // corners lie on the exact curve and the tooth is extended into the crescent body by half the
-// local crescent width, so the union with the crescent is clean (no sliver between the chord of
-// the tooth base and the curved back).
+// local crescent width (a "house" shape), so the union with the crescent is clean (no sliver
+// between the chord of the tooth base and the curved back). Teeth are exact polygons: no
+// sampling tolerance is involved.
 #include <vector>
 
 #include "core/math.h"
@@ -22,7 +23,7 @@ struct CombTemplate {
 };
 
 /// The teeth as loops (counter-clockwise), in the crescent's local frame.
-std::vector<geom2::Loop> combTeeth(const CombTemplate& t, double tol);
+std::vector<geom2::Loop> combTeeth(const CombTemplate& t);
 
 /// The outer curve (skeleton of the teeth) as an open polyline, for drawing.
 std::vector<Vec2> combSkeleton(const CombTemplate& t, double tol);

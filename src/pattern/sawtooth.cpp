@@ -36,7 +36,7 @@ PatternBuild buildSawtooth(const BuildContext& ctx) {
              formatNumber(t.back.length));
   PatternBuild b;
   b.loops.push_back(crescent(t.back, ctx.tol));
-  for (geom2::Loop& tooth : combTeeth(t, ctx.tol)) b.loops.push_back(std::move(tooth));
+  for (geom2::Loop& tooth : combTeeth(t)) b.loops.push_back(std::move(tooth));
   b.guides.push_back(combSkeleton(t, ctx.tol));
   return b;
 }

@@ -33,7 +33,8 @@ SurfaceAnchor carryAnchor(const surface::Mesh& base, const surface::Mesh& curren
 }  // namespace
 
 RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
-                          const std::vector<SurfaceAnchor>& anchors) {
+                          const std::vector<SurfaceAnchor>& anchors,
+                          const RecomputeOptions& recomputeOptions) {
   JZ_ASSERT(anchors.size() == scene.placements.size(), "one anchor per placement");
   RecomputeResult r;
   r.mesh = base;
@@ -47,6 +48,11 @@ RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
     const Placement& p = scene.placements[i];
     try {
       const SurfaceAnchor a = carryAnchor(base, r.mesh, r.faceSource, anchors[i], i);
+      if (recomputeOptions.distanceField) {
+        const auto fp = r.mesh.facePositions(a.face);
+        options.distance = recomputeOptions.distanceField(
+            r.mesh, a.bary.x * fp[0] + a.bary.y * fp[1] + a.bary.z * fp[2]);
+      }
       std::vector<surface::FaceId> step;
       r.reports.push_back(placePatternInPlace(r.mesh, p, a, options, &step));
       for (surface::FaceId& f : step) f = r.faceSource[f];

@@ -1,5 +1,6 @@
 #pragma once
 // Scene -> cut mesh: every placement in order, each cut into the result of the previous ones.
+#include <functional>
 #include <vector>
 
 #include "scene/place_pattern.h"
@@ -13,12 +14,20 @@ struct RecomputeResult {
   std::vector<PlaceReport> reports;         // one per placement
 };
 
+struct RecomputeOptions {
+  /// Per placement: distances of the current mesh's faces from the anchor point, for region
+  /// growth. Empty = the CPU twin per visited face (what the compute policy picks on
+  /// lavapipe); the GPU kernel (gpu/gpu_face_distance.h) plugs in here on a real GPU.
+  std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3& centre)> distanceField;
+};
+
 /// anchors[i] is placement i's anchor on the *base* mesh (pixel anchors already resolved by
 /// reverse projection). Anchors are carried through earlier cuts by the face-source map.
 /// Throws jz::Error naming the placement ("placement 2 (eye1): ...") on failure; the base
 /// mesh is never modified.
 RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
-                          const std::vector<SurfaceAnchor>& anchors);
+                          const std::vector<SurfaceAnchor>& anchors,
+                          const RecomputeOptions& options = {});
 
 /// Surface anchors of the placements that have one (pixel ones are left as nullopt).
 std::vector<std::optional<SurfaceAnchor>> surfaceAnchors(const Scene& scene);
