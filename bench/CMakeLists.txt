@@ -1,6 +1,7 @@
 # Google Benchmark executables, one per bench/bench_*.cpp; run with `tools/jz bench`.
 find_package(benchmark REQUIRED)
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+list(FILTER bench_srcs EXCLUDE REGEX "bench_meshes\\.cpp$")  # shared helper, not a benchmark
 foreach(src ${bench_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/bench_meshes.cpp)

@@ -16,6 +16,8 @@ PatternInfo sawtoothInfo();
 PatternBuild buildSawtooth(const BuildContext& ctx);
 PatternInfo crescentBarsInfo();
 PatternBuild buildCrescentBars(const BuildContext& ctx);
+/// The irregular blob crescent-region uses when PatternInput::region is empty (about 1.3 x 1).
+geom2::Loop defaultRegion();
 PatternInfo crescentRegionInfo();
 PatternBuild buildCrescentRegion(const BuildContext& ctx);
 PatternInfo freeLineInfo();
