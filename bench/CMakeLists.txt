@@ -12,3 +12,7 @@ foreach(src ${bench_srcs})
     JZ_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/meshes")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+# The LSCM benchmark measures CGAL's LSCM_parameterizer_3 as its baseline, in the same run.
+if(TARGET bench_lscm)
+  target_link_libraries(bench_lscm PRIVATE CGAL::CGAL)
+endif()

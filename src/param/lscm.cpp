@@ -3,6 +3,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <map>
 
 #include "core/error.h"
@@ -115,61 +116,67 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
   }
   JZ_ASSERT(pins.size() == pinUv.size() && pins.size() >= 2, "need >= 2 pins with positions");
 
-  // Map local dofs to free unknowns; pinned dofs go to the right-hand side.
-  std::vector<int> freeIndex(2 * n, -1);
-  std::vector<double> pinnedValue(2 * n, 0.0);
-  std::vector<char> isPinned(n, 0);
+  // Solve in Lévy et al.'s complex form: with G_j = g_j.x + i g_j.y and U_j = u_j + i v_j,
+  // r1 + i r2 = sum_j G_j U_j, so E = sum_T A/2 |sum_j G_j U_j|^2 = U^H H U with the
+  // Hermitian V x V matrix H = sum_T A/2 G^H G. Same minimizer as the real 2V x 2V system
+  // (lscmQuadraticForm), but half the dimension and a quarter of the non-zeros, which makes
+  // the sparse factorization about twice as fast.
+  using C = std::complex<double>;
+  std::vector<int> freeIndex(n, -1);
+  std::vector<C> pinnedValue(n, C(0));
   for (std::size_t i = 0; i < pins.size(); ++i) {
-    isPinned[pins[i]] = 1;
-    pinnedValue[2 * pins[i]] = pinUv[i].x;
-    pinnedValue[2 * pins[i] + 1] = pinUv[i].y;
+    freeIndex[pins[i]] = -2;
+    pinnedValue[pins[i]] = C(pinUv[i].x, pinUv[i].y);
   }
   int nFree = 0;
   for (int v = 0; v < n; ++v)
-    if (!isPinned[v]) {
-      freeIndex[2 * v] = nFree++;
-      freeIndex[2 * v + 1] = nFree++;
-    }
+    if (freeIndex[v] == -1) freeIndex[v] = nFree++;
 
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(chart.triangles.size() * 36);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nFree);
+  std::vector<Eigen::Triplet<C>> triplets;
+  triplets.reserve(chart.triangles.size() * 9);
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nFree);
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
     const TriangleGradients tg = gradients(mesh.facePositions(chart.faces[i]));
-    triangleBlock(tg, chart.triangles[i], [&](int r, int c, double value) {
-      const int fr = freeIndex[r];
-      if (fr < 0) return;
-      const int fc = freeIndex[c];
-      if (fc >= 0)
-        triplets.emplace_back(fr, fc, value);
-      else
-        rhs[fr] -= value * pinnedValue[c];
-    });
+    if (tg.area == 0) continue;
+    const auto& t = chart.triangles[i];
+    const double w = 0.5 * tg.area;
+    for (int a = 0; a < 3; ++a) {
+      const int fr = freeIndex[t[a]];
+      if (fr < 0) continue;
+      const C ga = std::conj(C(tg.g[a].x, tg.g[a].y));
+      for (int b = 0; b < 3; ++b) {
+        const C value = w * ga * C(tg.g[b].x, tg.g[b].y);
+        const int fc = freeIndex[t[b]];
+        if (fc >= 0) {
+          if (fc <= fr) triplets.emplace_back(fr, fc, value);  // lower triangle only
+        } else {
+          rhs[fr] -= value * pinnedValue[t[b]];
+        }
+      }
+    }
   }
-  Eigen::SparseMatrix<double> Q(nFree, nFree);
-  Q.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SparseMatrix<C> H(nFree, nFree);
+  H.setFromTriplets(triplets.begin(), triplets.end());
   // A vertex touched only by degenerate faces has an empty row; tie it down weakly so the
   // system stays definite (it then sits at the origin and is reported by flippedCount).
   double meanDiag = 0;
-  for (int i = 0; i < nFree; ++i) meanDiag += Q.coeff(i, i);
+  for (int i = 0; i < nFree; ++i) meanDiag += H.coeff(i, i).real();
   meanDiag = nFree > 0 ? meanDiag / nFree : 1.0;
   for (int i = 0; i < nFree; ++i)
-    if (Q.coeff(i, i) <= 1e-14 * meanDiag) Q.coeffRef(i, i) += meanDiag;
+    if (H.coeff(i, i).real() <= 1e-14 * meanDiag) H.coeffRef(i, i) += meanDiag;
 
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
-  solver.compute(Q);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
+  solver.compute(H);
   if (solver.info() != Eigen::Success)
     throw Error(ErrorCode::SolverFailed, "LSCM: sparse factorization failed");
-  const Eigen::VectorXd x = solver.solve(rhs);
+  const Eigen::VectorXcd x = solver.solve(rhs);
   if (solver.info() != Eigen::Success || !x.allFinite())
     throw Error(ErrorCode::SolverFailed, "LSCM: solve failed");
 
   chart.uv.assign(n, Vec2(0));
   for (int v = 0; v < n; ++v) {
-    if (isPinned[v])
-      chart.uv[v] = Vec2(pinnedValue[2 * v], pinnedValue[2 * v + 1]);
-    else
-      chart.uv[v] = Vec2(x[freeIndex[2 * v]], x[freeIndex[2 * v + 1]]);
+    const C z = freeIndex[v] >= 0 ? x[freeIndex[v]] : pinnedValue[v];
+    chart.uv[v] = Vec2(z.real(), z.imag());
   }
   return chart;
 }

@@ -19,7 +19,8 @@ struct LscmOptions {
 /// Flattens the region given by faces. Precondition: the region is connected, genus 0, with
 /// at least one boundary loop (surface::RegionTopology::isPlanar). Returns the chart with uv
 /// set. Throws jz::Error(SolverFailed) if the factorization fails (e.g. all faces degenerate).
-/// Cost: one sparse Cholesky (Eigen SimplicialLDLT, AMD ordering) of a 2V x 2V system.
+/// Cost: one sparse LDL^T (Eigen SimplicialLDLT, AMD ordering) of a V x V complex Hermitian
+/// system (Lévy et al.'s complex form; see lscm.cpp).
 Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
                   const LscmOptions& options = {});
 

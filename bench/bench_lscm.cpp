@@ -1,0 +1,120 @@
+// LSCM (param/lscm.h) against CGAL's LSCM_parameterizer_3 on the same disks, in the same
+// run: caps of a subdivided sphere with about 1k, 10k and 40k faces, and a 3k-face region of
+// the refined elephant when ../shared/meshes is there. Both pin two vertices and solve the
+// same least-squares problem (CGAL through Eigen's sparse solver as well).
+#include <benchmark/benchmark.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+
+#include <map>
+#include <memory>
+
+#include "bench_meshes.h"
+#include "io/mesh_io.h"
+#include "param/lscm.h"
+#include "surface/primitives.h"
+#include "surface/region.h"
+
+namespace {
+
+using namespace jz;
+using K = CGAL::Simple_cartesian<double>;
+using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+
+struct Disk {
+  surface::Mesh mesh;  // the disk alone
+  std::vector<surface::FaceId> faces;
+  SurfaceMesh cgal;
+};
+
+// The region of about `faces` faces around the seed, as its own mesh (both libraries get
+// the same triangles).
+std::unique_ptr<Disk> makeDisk(const surface::Mesh& source, surface::FaceId seed, std::size_t faces) {
+  const auto p = source.facePositions(seed);
+  const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+  double lo = 0, hi = source.bounds().diagonal();
+  surface::Region r;
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    r = surface::growCircularRegion(source, seed, c, mid);
+    (r.faces.size() < faces ? lo : hi) = mid;
+  }
+  r = surface::growCircularRegion(source, seed, c, hi);
+  std::map<int, int> local;
+  std::vector<Vec3> pos;
+  std::vector<std::array<int, 3>> tris;
+  for (auto f : r.faces) {
+    std::array<int, 3> t{};
+    const auto fv = source.faceVertices(f);
+    for (int k = 0; k < 3; ++k) {
+      auto [it, inserted] = local.emplace(fv[k], int(pos.size()));
+      if (inserted) pos.push_back(source.position(fv[k]));
+      t[k] = it->second;
+    }
+    tris.push_back(t);
+  }
+  auto d = std::make_unique<Disk>();
+  d->mesh = surface::Mesh::fromTriangles(pos, tris);
+  for (std::size_t f = 0; f < d->mesh.faceCount(); ++f) d->faces.push_back(surface::FaceId(f));
+  std::vector<SurfaceMesh::Vertex_index> vi;
+  for (const Vec3& q : pos) vi.push_back(d->cgal.add_vertex(K::Point_3(q.x, q.y, q.z)));
+  for (const auto& t : tris) d->cgal.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
+  return d;
+}
+
+Disk* disk(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Disk>> cache;
+  auto& d = cache[name];
+  if (d) return d.get();
+  if (name == "elephant3k") {
+    const auto path = bench::sharedMesh("cgal_refined_elephant.obj");
+    if (!path) return nullptr;
+    d = makeDisk(io::readMesh(*path), 1000, 3000);
+  } else {
+    static const surface::Mesh sphere = surface::makeIcosphere(7);
+    d = makeDisk(sphere, 0, std::stoul(name.substr(6)));  // "sphere1000" etc.
+  }
+  return d.get();
+}
+
+void BM_JianzhiLscm(benchmark::State& state, const std::string& name) {
+  Disk* d = disk(name);
+  if (!d) return state.SkipWithError("../shared/meshes not available");
+  state.counters["faces"] = double(d->faces.size());
+  for (auto _ : state) benchmark::DoNotOptimize(param::computeLscm(d->mesh, d->faces).uv.data());
+}
+
+void BM_CgalLscm(benchmark::State& state, const std::string& name) {
+  Disk* d = disk(name);
+  if (!d) return state.SkipWithError("../shared/meshes not available");
+  state.counters["faces"] = double(d->faces.size());
+  using Border = SMP::Two_vertices_parameterizer_3<SurfaceMesh>;
+  using Lscm = SMP::LSCM_parameterizer_3<SurfaceMesh, Border>;
+  const auto bhd = CGAL::Polygon_mesh_processing::longest_border(d->cgal).first;
+  for (auto _ : state) {
+    SurfaceMesh sm = d->cgal;  // fresh uv map each time, as a caller would have
+    auto uv = sm.add_property_map<SurfaceMesh::Vertex_index, K::Point_2>("v:uv").first;
+    const auto err = SMP::parameterize(sm, Lscm(), bhd, uv);
+    if (err != SMP::OK) return state.SkipWithError("CGAL LSCM failed");
+    benchmark::DoNotOptimize(&uv);
+  }
+}
+
+int registerAll() {
+  for (const std::string n : {"sphere1000", "sphere10000", "sphere40000", "elephant3k"}) {
+    benchmark::RegisterBenchmark(("lscm_jianzhi/" + n).c_str(), BM_JianzhiLscm, n)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("lscm_cgal/" + n).c_str(), BM_CgalLscm, n)->Unit(benchmark::kMillisecond);
+  }
+  return 0;
+}
+const int kRegistered = registerAll();
+
+}  // namespace
+
+BENCHMARK_MAIN();
