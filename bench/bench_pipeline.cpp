@@ -113,10 +113,12 @@ void BM_Lscm(benchmark::State& state, const std::string& name) {
 void BM_Cut(benchmark::State& state, const std::string& name) {
   Case& c = getCase(name);
   if (!ready(state, c)) return;
-  // In place on a working copy, as scene::recompute does; the copy is not timed.
+  // In place on a working copy, as scene::recompute does; making (and dropping) the copy is
+  // not timed.
+  surface::Mesh work;
   for (auto _ : state) {
     state.PauseTiming();
-    surface::Mesh work = c.mesh;
+    work = c.mesh;
     work.reserveForEdits(c.mesh.faceCount() / 8 + 1024);  // as scene::recompute does
     state.ResumeTiming();
     const trim::CutStats r = trim::cutPatternInPlace(work, c.chart, c.pattern, {}, nullptr);
@@ -127,10 +129,11 @@ void BM_Cut(benchmark::State& state, const std::string& name) {
 void BM_Place(benchmark::State& state, const std::string& name) {
   Case& c = getCase(name);
   if (!ready(state, c)) return;
+  surface::Mesh work;
   for (auto _ : state) {
     state.PauseTiming();
-    surface::Mesh work = c.mesh;
-    work.reserveForEdits(c.mesh.faceCount() / 8 + 1024);  // as scene::recompute does
+    work = c.mesh;
+    work.reserveForEdits(c.mesh.faceCount() / 8 + 1024);
     state.ResumeTiming();
     benchmark::DoNotOptimize(scene::placePatternInPlace(work, c.placement, {c.seed, Vec3(1.0 / 3)}, {}, nullptr));
   }

@@ -25,7 +25,8 @@ struct CliRun {
 };
 
 CliRun run(const std::string& args) {
-  const std::string cmd = std::string(JZ_BINARY) + " " + args + " 2>&1";
+  // The validation layer is on for every command; any message fails it (exit 1).
+  const std::string cmd = "JZ_VULKAN_VALIDATION=1 " + std::string(JZ_BINARY) + " " + args + " 2>&1";
   CliRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -47,6 +48,7 @@ TEST(Cli, DemoWritesAManifoldMeshWithBothEyesCut) {
   const auto dir = test::freshTempDir("demo");
   const CliRun r = run("demo --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
   const surface::Mesh base = io::readMesh(test::examplePath("cgal_bull.obj"));
   const surface::Mesh cut = io::readMesh(dir / "demo.obj");
   const auto topo = surface::analyzeTopology(cut);

@@ -1,6 +1,8 @@
 #include "cli/pipeline.h"
 
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "core/error.h"
 #include "io/png.h"
@@ -9,8 +11,28 @@
 namespace jz::cli {
 
 gpu::Context& Gpu::context() {
-  if (!ctx_) ctx_ = std::make_unique<gpu::Context>(gpu::ContextOptions{});
+  if (!ctx_) {
+    // JZ_VULKAN_VALIDATION=1 turns the validation layer on (the CLI tests do): any message
+    // then makes the command fail at exit (see ~Gpu).
+    gpu::ContextOptions options;
+    const char* v = std::getenv("JZ_VULKAN_VALIDATION");
+    options.validation = v && std::string(v) == "1";
+    ctx_ = std::make_unique<gpu::Context>(options);
+  }
   return *ctx_;
+}
+
+std::uint32_t Gpu::validationMessages() const {
+  return ctx_ ? ctx_->validationMessageCount() : 0;
+}
+
+Gpu::~Gpu() {
+  renderer_.reset();
+  const std::uint32_t n = validationMessages();
+  if (n > 0) {
+    std::cerr << "jianzhi: internal error: " << n << " Vulkan validation messages\n";
+    std::_Exit(1);
+  }
 }
 
 render::MeshRenderer& Gpu::renderer() {

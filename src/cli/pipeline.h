@@ -16,7 +16,14 @@ namespace jz::cli {
 /// and shader compilation cost ~100 ms, so commands that need no GPU never pay it).
 class Gpu {
  public:
+  Gpu() = default;
+  Gpu(const Gpu&) = delete;
+  Gpu& operator=(const Gpu&) = delete;
+  /// With JZ_VULKAN_VALIDATION=1, exits the process with status 1 if the validation layer
+  /// reported anything: a command that misuses Vulkan must not pass its tests.
+  ~Gpu();
   gpu::Context& context();
+  [[nodiscard]] std::uint32_t validationMessages() const;
   render::MeshRenderer& renderer();
 
  private:

@@ -84,7 +84,8 @@ Context::Context(const ContextOptions& options) {
     release();  // a throwing constructor runs no destructor: free what was made
     throw;
   }
-  log::info("vulkan device: ", props_.deviceName, isCpuDevice() ? " (cpu)" : "");
+  log::info("vulkan device: ", props_.deviceName, isCpuDevice() ? " (cpu)" : "",
+            messenger_ != VK_NULL_HANDLE ? ", validation layer on" : "");
 }
 
 Context::~Context() { release(); }
