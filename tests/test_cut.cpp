@@ -177,3 +177,82 @@ TEST(CutPattern, PolygonCrossingTheChartBorderIsRefused) {
   EXPECT_FALSE(trim::patternFitProblem(chart, set, 0).empty());
   EXPECT_THROW(trim::cutPattern(grid, chart, set), Error);
 }
+
+TEST(CutPattern, MeshesWithHolesComponentsAndDegenerateFaces) {
+  // Open meshes (boundary loops), several components, degenerate triangles: every cut that
+  // is made keeps the mesh manifold and adds exactly the pattern's loops; refusals are the
+  // documented ones.
+  struct Case { const char* file; double scale; };
+  for (const Case& c : {Case{"cgal_elephant-with-holes.obj", 0.05}, Case{"cgal_pig.obj", 0.06},
+                        Case{"cgal_blobby_3cc.obj", 0.05}, Case{"cgal_degtri_sliding.obj", 0.2}}) {
+    const surface::Mesh m = io::readMesh(test::dataPath(c.file));
+    const auto before = surface::analyzeTopology(m);
+    const double diag = m.bounds().diagonal();
+    int placed = 0, tried = 0;
+    for (std::size_t seed = 0; seed < m.faceCount(); seed += std::max<std::size_t>(1, m.faceCount() / 7)) {
+      ++tried;
+      scene::Placement p;
+      p.pattern = "eye1";
+      p.scale = c.scale * diag;
+      try {
+        const scene::PlaceResult r = scene::placePattern(m, p, {surface::FaceId(seed), Vec3(1.0 / 3)}, {});
+        const auto t = surface::analyzeTopology(r.cut.mesh);
+        EXPECT_TRUE(t.isManifold()) << c.file << " seed " << seed;
+        EXPECT_EQ(t.boundaryLoops, before.boundaryLoops + r.report.patternLoops) << c.file << " seed " << seed;
+        expectOutsideUntouched(m, r.cut.mesh, r.chart.faces);
+        ++placed;
+      } catch (const Error& e) {
+        const bool degenerate = std::string(c.file) == "cgal_degtri_sliding.obj";
+        EXPECT_TRUE(e.code() == ErrorCode::NotADisk || e.code() == ErrorCode::PatternDoesNotFit ||
+                    (degenerate && e.code() == ErrorCode::SolverFailed))
+            << c.file << ": " << e.what();
+        if (e.code() == ErrorCode::SolverFailed) {
+          EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+        }
+      }
+    }
+    if (std::string(c.file) != "cgal_degtri_sliding.obj") {
+      EXPECT_GE(placed, 2) << c.file << " of " << tried;
+    }
+  }
+}
+
+TEST(CutPattern, FailedPlacementLeavesTheMeshAsItWas) {
+  surface::Mesh m = io::readMesh(test::dataPath("npm_bunny.obj"));
+  const auto before = test::faceKeys(m);
+  scene::Placement p;
+  p.pattern = "eye1";
+  p.scale = 100.0;  // far larger than the bunny
+  std::vector<surface::FaceId> source;
+  EXPECT_THROW(scene::placePatternInPlace(m, p, {100, Vec3(1.0 / 3)}, {}, &source), Error);
+  EXPECT_TRUE(test::faceKeys(m) == before);
+  p.scale = 1.0;
+  p.params = {{"l_e", 99.0}};  // out of range
+  EXPECT_THROW(scene::placePatternInPlace(m, p, {100, Vec3(1.0 / 3)}, {}, &source), Error);
+  EXPECT_TRUE(test::faceKeys(m) == before);
+}
+
+TEST(CutPattern, APatternOverAHoleIsRefusedAfterTheRegionGrew) {
+  // A sheet with a hole where the eye's right horn would go: growing the region cannot help,
+  // so after the growth steps the placement fails with a message that says how far it grew.
+  const surface::Mesh grid = surface::makeGrid(40, 4.0, 0.2);
+  std::vector<std::array<int, 3>> kept;
+  for (std::size_t f = 0; f < grid.faceCount(); ++f) {
+    const auto p = grid.facePositions(surface::FaceId(f));
+    if (glm::length((p[0] + p[1] + p[2]) / 3.0 - Vec3(0.45, 0, 0)) > 0.15) kept.push_back(grid.faceVertices(surface::FaceId(f)));
+  }
+  const surface::Mesh holed = surface::Mesh::fromTriangles(grid.positions(), kept);
+  ASSERT_EQ(surface::analyzeTopology(holed).boundaryLoops, 2u);
+  scene::Placement p;
+  p.pattern = "eye1";
+  try {
+    scene::placePattern(holed, p, {faceNear(holed, Vec3(0.0, 0.0, 0)), Vec3(1.0 / 3)}, {});
+    FAIL() << "expected PatternDoesNotFit";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit);
+    EXPECT_NE(std::string(e.what()).find("even at k"), std::string::npos) << e.what();
+  }
+  // Moved away from the hole, the same eye cuts cleanly.
+  const scene::PlaceResult ok = scene::placePattern(holed, p, {faceNear(holed, Vec3(-1.0, 0.8, 0)), Vec3(1.0 / 3)}, {});
+  EXPECT_EQ(surface::analyzeTopology(ok.cut.mesh).boundaryLoops, 2u + ok.report.patternLoops);
+}

@@ -167,8 +167,14 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
 
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
   solver.compute(H);
-  if (solver.info() != Eigen::Success)
-    throw Error(ErrorCode::SolverFailed, "LSCM: sparse factorization failed");
+  if (solver.info() != Eigen::Success) {
+    std::size_t degenerate = 0;
+    for (surface::FaceId f : chart.faces) degenerate += !(mesh.faceArea(f) > 0);
+    throw Error(ErrorCode::SolverFailed,
+                "LSCM: the region cannot be flattened (sparse factorization failed; " +
+                    std::to_string(degenerate) + " of its " + std::to_string(chart.faces.size()) +
+                    " triangles are degenerate)");
+  }
   const Eigen::VectorXcd x = solver.solve(rhs);
   if (solver.info() != Eigen::Success || !x.allFinite())
     throw Error(ErrorCode::SolverFailed, "LSCM: solve failed");
