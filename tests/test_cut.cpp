@@ -256,3 +256,25 @@ TEST(CutPattern, APatternOverAHoleIsRefusedAfterTheRegionGrew) {
   const scene::PlaceResult ok = scene::placePattern(holed, p, {faceNear(holed, Vec3(-1.0, 0.8, 0)), Vec3(1.0 / 3)}, {});
   EXPECT_EQ(surface::analyzeTopology(ok.cut.mesh).boundaryLoops, 2u + ok.report.patternLoops);
 }
+
+TEST(CutPattern, RegionAroundAHandleIsNotADisk) {
+  // A torus: a region reaching around its hole has genus 1 and cannot be flattened.
+  const surface::Mesh torus = surface::makeTorus(1.0, 0.3, 64, 24);
+  const auto t = surface::analyzeTopology(torus);
+  ASSERT_EQ(t.eulerCharacteristic(), 0);
+  ASSERT_EQ(t.boundaryLoops, 0u);
+  scene::Placement p;
+  p.pattern = "eye1";
+  p.scale = 3.2;  // radius ~1.6, region radius ~2.4: all of the torus but its far side
+  try {
+    scene::placePattern(torus, p, {faceNear(torus, Vec3(1.3, 0, 0)), Vec3(1.0 / 3)}, {});
+    FAIL() << "expected NotADisk";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::NotADisk) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a disk"), std::string::npos) << e.what();
+  }
+  // A small eye on the same torus is fine.
+  p.scale = 0.3;
+  const scene::PlaceResult ok = scene::placePattern(torus, p, {faceNear(torus, Vec3(1.3, 0, 0)), Vec3(1.0 / 3)}, {});
+  EXPECT_EQ(surface::analyzeTopology(ok.cut.mesh).boundaryLoops, ok.report.patternLoops);
+}

@@ -12,6 +12,7 @@
 #include "io/png.h"
 #include "io/scene_json.h"
 #include "mesh_checks.h"
+#include "surface/primitives.h"
 #include "surface/topology.h"
 #include "test_support.h"
 
@@ -132,6 +133,20 @@ TEST(Cli, BadInputExitsWithTwoAndNamesTheProblem) {
 
   r = run("apply");
   EXPECT_EQ(r.code, 2);
+
+  // A region that reaches around a handle is not a disk.
+  const surface::Mesh torus = surface::makeTorus(1.0, 0.3, 64, 24);
+  io::writeMesh(dir / "torus.obj", torus);
+  surface::FaceId outer = 0;
+  for (std::size_t f = 0; f < torus.faceCount(); ++f)
+    if (torus.facePositions(surface::FaceId(f))[0].x > torus.facePositions(outer)[0].x) outer = surface::FaceId(f);
+  nlohmann::json t = {{"mesh", "torus.obj"},
+                      {"camera", {{"eye", {0, 0, 5}}, {"target", {0, 0, 0}}, {"width", 320}, {"height", 240}}},
+                      {"placements", {{{"pattern", "eye1"}, {"anchor", {{"face", outer}}}, {"scale", 3.2}}}}};
+  std::ofstream(dir / "torus.json") << t.dump();
+  r = run("apply " + (dir / "torus.json").string() + " -o " + (dir / "torus-cut.obj").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("not a disk"), std::string::npos) << r.output;
 }
 
 TEST(Cli, InputFilesAreNeverModified) {

@@ -92,3 +92,18 @@ TEST(RegionTopology, ClosedSurfaceAndAnnulusAreNotDisks) {
   EXPECT_FALSE(t.isPlanar());
   EXPECT_EQ(t.eulerCharacteristic, 2);
 }
+
+TEST(RegionHoles, TheOutsideOfABigRegionOnAClosedMeshIsNotFilled) {
+  // All of a sphere but a small cap: the cap is the region's outside, not a hole.
+  const surface::Mesh sphere = surface::makeIcosphere(3);
+  surface::Region r;
+  for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
+    const auto p = sphere.facePositions(surface::FaceId(f));
+    if (((p[0] + p[1] + p[2]) / 3.0).z > -0.9) r.faces.push_back(surface::FaceId(f));
+  }
+  const std::size_t before = r.faces.size();
+  ASSERT_LT(before, sphere.faceCount());
+  surface::fillRegionHoles(sphere, r, before);
+  EXPECT_EQ(r.faces.size(), before);
+  EXPECT_TRUE(surface::regionTopology(sphere, r).isDisk());
+}

@@ -40,6 +40,24 @@ Mesh makeGrid(int n, double size, double jitter) {
   return Mesh::fromTriangles(pos, tris);
 }
 
+Mesh makeTorus(double R, double r, int n, int m) {
+  std::vector<Vec3> pos;
+  std::vector<std::array<VertexId, 3>> tris;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double u = 2 * kPi * i / n, v = 2 * kPi * j / m;
+      pos.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+    }
+  auto id = [&](int i, int j) { return ((i + n) % n) * m + (j + m) % m; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      // Counter-clockwise seen from outside: u runs around z, v around the tube.
+      tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return Mesh::fromTriangles(pos, tris);
+}
+
 Mesh makeIcosphere(int level, double radius) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Vec3> pos = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},

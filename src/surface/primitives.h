@@ -10,6 +10,10 @@ namespace jz::surface {
 /// jitter * cell size (deterministic), so edges don't line up with pattern axes.
 Mesh makeGrid(int n, double size, double jitter = 0.0);
 
+/// Torus around the z axis: ring radius R, tube radius r, n x m quads split in two (genus 1:
+/// regions that reach around its hole are not disks).
+Mesh makeTorus(double R, double r, int n, int m);
+
 /// Unit-radius sphere: icosahedron subdivided `level` times (20 * 4^level faces).
 Mesh makeIcosphere(int level, double radius = 1.0);
 

@@ -1,5 +1,6 @@
 #include "surface/region.h"
 
+#include <algorithm>
 #include <deque>
 #include <unordered_map>
 #include <unordered_set>
@@ -36,41 +37,53 @@ Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, dou
 
 void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces) {
   std::unordered_set<FaceId> in(region.faces.begin(), region.faces.end());
-  std::unordered_set<FaceId> rejected;  // complement faces known to be outside
+  std::unordered_set<FaceId> seen;  // complement faces already assigned to a component
+  struct Component {
+    std::vector<FaceId> faces;
+    bool outside = false;  // too big, or reaches a mesh boundary: not a hole
+  };
+  std::vector<Component> comps;
   std::vector<FaceId> frontier;
   for (FaceId f : region.faces)
     for (FaceId g : mesh.faceNeighbors(f))
       if (g != kInvalid && !in.count(g)) frontier.push_back(g);
   for (FaceId start : frontier) {
-    if (in.count(start) || rejected.count(start)) continue;
-    // Flood the complement from start, bounded; a hole is closed (no mesh boundary edge).
-    std::vector<FaceId> comp{start};
-    std::unordered_set<FaceId> compSet{start};
-    bool isHole = true;
-    for (std::size_t i = 0; i < comp.size() && isHole; ++i) {
-      for (FaceId g : mesh.faceNeighbors(comp[i])) {
+    if (seen.count(start)) continue;
+    // Flood the complement from start, bounded by maxHoleFaces.
+    Component c;
+    c.faces.push_back(start);
+    seen.insert(start);
+    for (std::size_t i = 0; i < c.faces.size() && !c.outside; ++i) {
+      for (FaceId g : mesh.faceNeighbors(c.faces[i])) {
         if (g == kInvalid) {
-          isHole = false;  // touches a mesh boundary: this is the outside (or a real hole)
+          c.outside = true;  // touches a mesh boundary: the outside, or a real hole of the mesh
           break;
         }
-        if (in.count(g) || compSet.count(g)) continue;
-        if (rejected.count(g) || comp.size() >= maxHoleFaces) {
-          isHole = false;
+        if (in.count(g) || seen.count(g)) continue;
+        if (c.faces.size() >= maxHoleFaces) {
+          c.outside = true;
           break;
         }
-        compSet.insert(g);
-        comp.push_back(g);
+        seen.insert(g);
+        c.faces.push_back(g);
       }
     }
-    if (isHole) {
-      for (FaceId g : comp) {
-        in.insert(g);
-        region.faces.push_back(g);
-      }
-    } else {
-      rejected.insert(comp.begin(), comp.end());
-    }
+    comps.push_back(std::move(c));
   }
+  // If the region does not reach a mesh boundary, its outside is a complement component too,
+  // and it may be small (a big region on a closed mesh): the largest one is then the outside,
+  // never a hole (filling it would close the region).
+  bool touchesMeshBoundary = false;
+  for (FaceId f : region.faces)
+    for (FaceId g : mesh.faceNeighbors(f)) touchesMeshBoundary |= (g == kInvalid);
+  if (!touchesMeshBoundary && !comps.empty() && std::none_of(comps.begin(), comps.end(), [](const Component& c) { return c.outside; })) {
+    auto largest = std::max_element(comps.begin(), comps.end(), [](const Component& a, const Component& b) {
+      return a.faces.size() < b.faces.size();
+    });
+    largest->outside = true;
+  }
+  for (const Component& c : comps)
+    if (!c.outside) region.faces.insert(region.faces.end(), c.faces.begin(), c.faces.end());
 }
 
 RegionTopology regionTopology(const Mesh& mesh, const Region& region) {

@@ -23,8 +23,9 @@ Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, dou
                           const FaceDistanceFn& distance = {});
 
 /// Closes small holes of a region: a component of the complement that touches the region
-/// only and has at most maxHoleFaces faces (it never reaches a mesh boundary loop's far
-/// side) is added. Needed because a Euclidean ball can leave out a face surrounded by
+/// only, reaches no mesh boundary and has at most maxHoleFaces faces is added, except the
+/// largest one when all are small and the region reaches no mesh boundary (that one is then
+/// its outside). Needed because a Euclidean ball can leave out a face surrounded by
 /// included faces on a concave surface. Cost: bounded by maxHoleFaces per hole.
 void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces);
 
