@@ -278,3 +278,20 @@ TEST(CutPattern, RegionAroundAHandleIsNotADisk) {
   const scene::PlaceResult ok = scene::placePattern(torus, p, {faceNear(torus, Vec3(1.3, 0, 0)), Vec3(1.0 / 3)}, {});
   EXPECT_EQ(surface::analyzeTopology(ok.cut.mesh).boundaryLoops, ok.report.patternLoops);
 }
+
+TEST(CutPattern, EveryPatternOfTheLibraryCutsIntoAPlaneExactly) {
+  // The whole pattern library through the pipeline: on a plane the removed area is the
+  // pattern's area and each of its loops becomes a boundary loop.
+  const surface::Mesh grid = surface::makeGrid(60, 5.0, 0.25);
+  for (const auto& info : pattern::allPatterns()) {
+    scene::Placement p;
+    p.pattern = info.id;
+    if (info.needsRegion) continue;  // crescent-region is laid into a drawn region (§4.2)
+    if (info.needsPoints) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
+    const scene::PlaceResult r = scene::placePattern(grid, p, {faceNear(grid, Vec3(0.05, -0.1, 0)), Vec3(1.0 / 3)}, {});
+    const auto t = surface::analyzeTopology(r.cut.mesh);
+    EXPECT_TRUE(t.isManifold()) << info.id;
+    EXPECT_EQ(t.boundaryLoops, 1u + r.report.patternLoops) << info.id;
+    EXPECT_NEAR(r.cut.removedArea, r.report.patternArea, 1e-6) << info.id;
+  }
+}
