@@ -284,14 +284,110 @@ TEST(CutPattern, EveryPatternOfTheLibraryCutsIntoAPlaneExactly) {
   // pattern's area and each of its loops becomes a boundary loop.
   const surface::Mesh grid = surface::makeGrid(60, 5.0, 0.25);
   for (const auto& info : pattern::allPatterns()) {
+    if (info.needsRegion) continue;  // crescent-region is laid into a drawn region (§4.2)
     scene::Placement p;
     p.pattern = info.id;
-    if (info.needsRegion) continue;  // crescent-region is laid into a drawn region (§4.2)
     if (info.needsPoints) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
     const scene::PlaceResult r = scene::placePattern(grid, p, {faceNear(grid, Vec3(0.05, -0.1, 0)), Vec3(1.0 / 3)}, {});
     const auto t = surface::analyzeTopology(r.cut.mesh);
     EXPECT_TRUE(t.isManifold()) << info.id;
     EXPECT_EQ(t.boundaryLoops, 1u + r.report.patternLoops) << info.id;
     EXPECT_NEAR(r.cut.removedArea, r.report.patternArea, 1e-6) << info.id;
+  }
+}
+
+namespace {
+
+// A regular grid whose chart is exactly its xy coordinates: pattern vertices and edges can
+// then land exactly on (or within round-off of) region vertices and edges.
+struct ExactChart {
+  surface::Mesh grid = surface::makeGrid(10, 2.0, 0.0);
+  param::Chart chart;
+  ExactChart() {
+    chart = param::Chart::fromFaces(grid, allFaces(grid));
+    chart.uv.resize(chart.vertices.size());
+    for (std::size_t i = 0; i < chart.vertices.size(); ++i) {
+      const Vec3 p = grid.position(chart.vertices[i]);
+      chart.uv[i] = Vec2(p.x, p.y);
+    }
+  }
+  void expectExactCut(const geom2::Loop& loop, const std::string& what) const {
+    const geom2::PolygonSet set{{loop, {}}};
+    const trim::CutResult cut = trim::cutPattern(grid, chart, set);
+    const auto t = surface::analyzeTopology(cut.mesh);
+    EXPECT_TRUE(t.isManifold()) << what;
+    EXPECT_EQ(t.boundaryLoops, 2u) << what;
+    EXPECT_NEAR(test::totalArea(grid) - test::totalArea(cut.mesh), geom2::area(set), 1e-12) << what;
+  }
+};
+
+}  // namespace
+
+TEST(CutPattern, PatternVerticesOnOrNearRegionVerticesAndEdges) {
+  // Found in review: with inexact intersections CGAL snapped crossings onto nearby vertices
+  // and rerouted pattern edges (holes 14% too small, yet manifold).
+  const ExactChart ec;
+  ec.expectExactCut({{-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}}, "square on grid vertices");
+  ec.expectExactCut({{-0.3, -0.3}, {0.3, -0.3}, {0.3, 0.3}, {-0.3, 0.3}}, "square on edge midpoints");
+  ec.expectExactCut({{0, -0.4}, {0.4, 0}, {0, 0.4}, {-0.4, 0}}, "diamond on diagonals");
+  ec.expectExactCut({{0, 0}, {0.3, 0.0}, {0.1, 0.5}}, "triangle on a vertex and an edge");
+  for (int k = 0; k < 720; k += 7)
+    for (double r : {0.2, 0.2 * std::sqrt(2.0), 0.3})
+      for (int nv : {3, 4, 6}) {
+        geom2::Loop l;
+        for (int i = 0; i < nv; ++i) {
+          const double a = k * 2 * kPi / 720.0 + 2 * kPi * i / nv;
+          l.push_back(Vec2(r * std::cos(a), r * std::sin(a)));
+        }
+        ec.expectExactCut(l, "polygon k=" + std::to_string(k) + " r=" + std::to_string(r) + " n=" + std::to_string(nv));
+      }
+  for (double eps : {1e-17, 1e-15, 1e-12, 1e-8})
+    ec.expectExactCut({{-0.4 + eps, -0.4 + eps}, {0.4 - eps, -0.4 + eps / 2}, {0.4 + eps, 0.4 - eps}, {-0.4 - eps / 3, 0.4 + eps}},
+                      "near-coincident vertices eps=" + std::to_string(eps));
+}
+
+TEST(CutPattern, APatternTouchingTheRegionBorderIsRefused) {
+  // Found in review: a pattern vertex on an inner border edge split it and cracked the mesh.
+  const surface::Mesh grid = surface::makeGrid(10, 2.0, 0.0);
+  std::vector<surface::FaceId> faces;
+  for (std::size_t f = 0; f < grid.faceCount(); ++f) {
+    const auto p = grid.facePositions(surface::FaceId(f));
+    const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+    if (std::abs(c.x) < 0.6 && std::abs(c.y) < 0.6) faces.push_back(surface::FaceId(f));
+  }
+  param::Chart chart = param::Chart::fromFaces(grid, faces);
+  chart.uv.resize(chart.vertices.size());
+  for (std::size_t i = 0; i < chart.vertices.size(); ++i)
+    chart.uv[i] = Vec2(grid.position(chart.vertices[i]).x, grid.position(chart.vertices[i]).y);
+  for (const geom2::Loop& l : {geom2::Loop{{-0.2, -0.2}, {0.5, -0.1}, {0.6, 0.1}, {-0.2, 0.2}},   // on an edge
+                               geom2::Loop{{-0.2, -0.2}, {0.3, -0.2}, {0.6, 0.6}, {-0.2, 0.2}}}) {  // on a vertex
+    const geom2::PolygonSet set{{l, {}}};
+    EXPECT_FALSE(trim::patternFitProblem(chart, set, 0).empty());
+    EXPECT_THROW(trim::cutPattern(grid, chart, set), Error);
+  }
+}
+
+TEST(CutPattern, EveryPatternOnARegularGridAtManyAnglesAndAnchors) {
+  // Found in review: on an unjittered grid, slivers of the chart's convex-hull fill were taken
+  // for region faces; the region is now decided by border parity.
+  const surface::Mesh grid = surface::makeGrid(40, 4.0, 0.0);
+  const std::size_t loops0 = surface::analyzeTopology(grid).boundaryLoops;
+  const double area0 = test::totalArea(grid);
+  for (const auto& info : pattern::allPatterns()) {
+    if (info.needsRegion) continue;
+    for (int rot : {0, 45, 90, 135}) {
+      for (const Vec3 bary : {Vec3(1, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0, 0.5, 0.5)}) {
+        scene::Placement p;
+        p.pattern = info.id;
+        p.rotationDeg = rot;
+        p.scale = 0.4;
+        if (info.needsPoints) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
+        const scene::PlaceResult r = scene::placePattern(grid, p, {40 * 20 * 2 + 20 * 2, bary}, {});
+        const auto t = surface::analyzeTopology(r.cut.mesh);
+        EXPECT_TRUE(t.isManifold()) << info.id << " rot " << rot;
+        EXPECT_EQ(t.boundaryLoops, loops0 + r.report.patternLoops) << info.id << " rot " << rot;
+        EXPECT_NEAR(area0 - test::totalArea(r.cut.mesh), r.report.patternArea, 1e-9) << info.id << " rot " << rot;
+      }
+    }
   }
 }

@@ -38,19 +38,26 @@ std::optional<Location> TriangleLocator::locate(const Vec2& p, double tol) const
   if (x < -1 || y < -1 || x > nx_ || y > ny_) return std::nullopt;
   std::optional<Location> best;
   double bestMin = -tol;
+  // With a tolerance, a point just outside a triangle may fall in the next cell: look at the
+  // 3x3 cells around it then.
+  const int reach = tol > 0 ? 1 : 0;
   const int cx = std::clamp(x, 0, nx_ - 1), cy = std::clamp(y, 0, ny_ - 1);
-  for (int t : buckets_[std::size_t(cy) * nx_ + cx]) {
-    const auto& tri = triangles_[t];
-    const Vec2 a = points_[tri[0]], b = points_[tri[1]], c = points_[tri[2]];
-    const double d = cross2(b - a, c - a);
-    if (d == 0) continue;
-    const double wb = cross2(p - a, c - a) / d;
-    const double wc = cross2(b - a, p - a) / d;
-    const double wa = 1 - wb - wc;
-    const double m = std::min({wa, wb, wc});
-    if (m >= bestMin) {
-      bestMin = m;
-      best = Location{t, Vec3(wa, wb, wc)};
+  for (int yy = std::max(0, cy - reach); yy <= std::min(ny_ - 1, cy + reach); ++yy) {
+    for (int xx = std::max(0, cx - reach); xx <= std::min(nx_ - 1, cx + reach); ++xx) {
+      for (int t : buckets_[std::size_t(yy) * nx_ + xx]) {
+        const auto& tri = triangles_[t];
+        const Vec2 a = points_[tri[0]], b = points_[tri[1]], c = points_[tri[2]];
+        const double d = cross2(b - a, c - a);
+        if (d == 0) continue;
+        const double wb = cross2(p - a, c - a) / d;
+        const double wc = cross2(b - a, p - a) / d;
+        const double wa = 1 - wb - wc;
+        const double m = std::min({wa, wb, wc});
+        if (m >= bestMin) {
+          bestMin = m;
+          best = Location{t, Vec3(wa, wb, wc)};
+        }
+      }
     }
   }
   return best;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <cstdint>
 #include <set>
 #include <sstream>
 
@@ -49,6 +50,11 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
                               double clearance) {
   const geom2::TriangleLocator locator(chart.uv, chart.triangles);
   const auto border = borderEdges(chart);
+  // A zero clearance still keeps the pattern off the border: touching it would split a
+  // border edge and the patch would no longer weld to its neighbours.
+  geom2::Box2 chartBox;
+  for (const Vec2& p : chart.uv) chartBox.extend(p);
+  clearance = std::max(clearance, 1e-9 * glm::length(chartBox.hi - chartBox.lo));
   std::ostringstream why;
   std::size_t outside = 0, crossing = 0, tooClose = 0;
   double closest = std::numeric_limits<double>::max();
@@ -61,7 +67,7 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
         const Vec2 c = chart.uv[u], d = chart.uv[v];
         const double dist = geom2::pointSegmentDistance(a, c, d);
         closest = std::min(closest, dist);
-        if (dist < clearance) ++tooClose;
+        if (dist <= clearance) ++tooClose;
         if (std::max(c.x, d.x) < eb.lo.x || std::min(c.x, d.x) > eb.hi.x ||
             std::max(c.y, d.y) < eb.lo.y || std::min(c.y, d.y) > eb.hi.y)
           continue;
@@ -86,8 +92,11 @@ CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
     throw Error(ErrorCode::PatternDoesNotFit, problem);
 
   // 1. CDT input: chart vertices first (index = chart local index), then pattern vertices.
+  //    Tags: chart border edges (bit 0) and pattern edges (bit 1) bound the two domains.
+  constexpr std::uint32_t kBorder = 1, kPattern = 2;
   geom2::CdtInput in;
   in.points = chart.uv;
+  const auto border = borderEdges(chart);
   {
     std::set<std::pair<int, int>> edges;
     for (const auto& t : chart.triangles)
@@ -95,59 +104,83 @@ CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
         const int a = t[k], b = t[(k + 1) % 3];
         edges.insert({std::min(a, b), std::max(a, b)});
       }
-    in.constraints.assign(edges.begin(), edges.end());
+    const std::set<std::pair<int, int>> borderSet(border.begin(), border.end());
+    for (const auto& e : edges) {
+      in.constraints.push_back(e);
+      in.tags.push_back(borderSet.count(e) ? kBorder : 0u);
+    }
   }
   const int nChart = int(chart.uv.size());
   forEachLoop(pattern, [&](const Loop& loop) {
     const int base = int(in.points.size());
     in.points.insert(in.points.end(), loop.begin(), loop.end());
-    for (std::size_t i = 0; i < loop.size(); ++i)
+    for (std::size_t i = 0; i < loop.size(); ++i) {
       in.constraints.emplace_back(base + int(i), base + int((i + 1) % loop.size()));
+      in.tags.push_back(kPattern);
+    }
   });
   const geom2::CdtResult cdt = geom2::constrainedDelaunay(in);
 
-  // 2./3. Vertices: region vertices keep their mesh ids; new ones are numbered after them.
+  // The region border must come through untouched, so the patch welds back; and no part of
+  // the pattern may lie outside the region (beyond its border or over a hole in it).
+  for (std::size_t c = 0; c < in.constraints.size(); ++c)
+    if (in.tags[c] == kBorder && !cdt.intact[c])
+      throw Error(ErrorCode::PatternDoesNotFit, "the pattern touches the border of its surface region");
+  std::vector<char> borderVertex(cdt.vertices.size(), 0);
+  for (const auto& [a, b] : border) borderVertex[cdt.pointVertex[a]] = borderVertex[cdt.pointVertex[b]] = 1;
+  for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
+    const bool inRegion = cdt.parity[t] & kBorder, inPattern = cdt.parity[t] & kPattern;
+    if (inPattern && !inRegion)
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "the pattern covers part of the surface outside its region (a hole in the mesh or an earlier cut)");
+    if (inPattern)
+      for (int v : cdt.triangles[t])
+        if (borderVertex[v])
+          throw Error(ErrorCode::PatternDoesNotFit, "the pattern touches the border of its surface region");
+  }
+
+  // 2./3. Vertices: region vertices keep their mesh ids; new ones are numbered after them
+  //       and placed through barycentric coordinates of the chart triangle holding them.
   const geom2::TriangleLocator locator(chart.uv, chart.triangles);
   surface::FaceReplacement rep;
   rep.remove = chart.faces;
   const int base = int(mesh.vertexCount());
   std::vector<int> vertexOut(cdt.vertices.size(), -1);
-  for (std::size_t v = 0; v < cdt.vertices.size(); ++v) {
+  auto vertexId = [&](int v) {
+    if (vertexOut[v] >= 0) return vertexOut[v];
     const int src = cdt.sourcePoint[v];
-    if (src >= 0 && src < nChart) {
-      vertexOut[v] = chart.vertices[src];
-      continue;
-    }
-    const auto loc = locator.locate(cdt.vertices[v], 1e-7);
-    if (!loc) continue;  // a hull vertex outside the region (only in discarded triangles)
+    if (src >= 0 && src < nChart) return vertexOut[v] = chart.vertices[src];
+    const auto loc = locator.locate(cdt.vertices[v], 1e-9);
+    JZ_ASSERT(loc.has_value(), "cut: a vertex inside the region is in no chart triangle");
     const auto p = mesh.facePositions(chart.faces[loc->triangle]);
-    // Clamp tiny negative weights from intersections computed in floating point.
+    // Clamp round-off (the exact point lies in the triangle or on its edges).
     Vec3 w = glm::max(loc->bary, Vec3(0));
     w /= (w.x + w.y + w.z);
     vertexOut[v] = base + int(rep.newVertices.size());
     rep.newVertices.push_back(w.x * p[0] + w.y * p[1] + w.z * p[2]);
-  }
+    return vertexOut[v];
+  };
   auto position = [&](int id) {
     return id >= base ? rep.newVertices[std::size_t(id - base)] : mesh.position(id);
   };
 
-  // 4. Faces: keep the CDT triangles of the region outside the pattern.
+  // 4. Faces: the region's CDT triangles outside the pattern are kept; those inside dropped.
   CutStats stats;
   stats.regionFaces = chart.faces.size();
-  const geom2::Box2 patternBox = geom2::bounds(pattern);
-  for (const auto& t : cdt.triangles) {
-    const Vec2 c = (cdt.vertices[t[0]] + cdt.vertices[t[1]] + cdt.vertices[t[2]]) / 3.0;
-    const auto loc = locator.locate(c, 1e-9);
-    if (!loc) continue;  // outside the region (convex hull fill) or in a hole of it
-    const std::array<int, 3> out{vertexOut[t[0]], vertexOut[t[1]], vertexOut[t[2]]};
-    JZ_ASSERT(out[0] >= 0 && out[1] >= 0 && out[2] >= 0, "CDT vertex without a source");
-    if (patternBox.contains(c) && geom2::contains(pattern, c)) {
+  for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
+    if (!(cdt.parity[t] & kBorder)) continue;  // outside the region or in a hole of it
+    const auto& tri = cdt.triangles[t];
+    const std::array<int, 3> out{vertexId(tri[0]), vertexId(tri[1]), vertexId(tri[2])};
+    if (cdt.parity[t] & kPattern) {
       ++stats.removedFaces;
       const Vec3 a = position(out[0]), b = position(out[1]), d = position(out[2]);
       stats.removedArea += 0.5 * glm::length(glm::cross(b - a, d - a));
       continue;
     }
-    if (out[0] == out[1] || out[1] == out[2] || out[0] == out[2]) continue;
+    JZ_ASSERT(out[0] != out[1] && out[1] != out[2] && out[0] != out[2], "cut: a kept face collapsed");
+    const Vec2 c = (cdt.vertices[tri[0]] + cdt.vertices[tri[1]] + cdt.vertices[tri[2]]) / 3.0;
+    const auto loc = locator.locate(c, 1e-9);
+    JZ_ASSERT(loc.has_value(), "cut: a face inside the region is in no chart triangle");
     rep.newFaces.push_back(out);
     rep.newFaceSource.push_back(chart.faces[loc->triangle]);
     ++stats.keptFaces;

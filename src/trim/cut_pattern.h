@@ -4,8 +4,10 @@
 // the chart triangle that holds each new vertex (DESIGN.md "Mapping back"), which makes the
 // result independent of the view:
 //   1. CDT of the chart with every region edge and every pattern edge as a constraint,
-//      crossings split exactly where they meet;
-//   2. each CDT triangle lies in one region triangle (its source), found by point location;
+//      crossings split exactly where they meet (exact constructions);
+//   2. a triangle is in the region / in the pattern by the parity of region-border / pattern
+//      edges between it and the outside (topological, no tolerance); each region triangle
+//      lies in one chart triangle (its source), found by point location;
 //   3. CDT vertices that are region vertices stay the mesh's vertices (so the region's outer
 //      border welds back without cracks); new ones are placed by barycentric interpolation;
 //   4. triangles inside the pattern are dropped: each pattern loop becomes a boundary loop.
