@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "surface/mesh_impl.h"
+#include "surface/om_messages.h"
 
 namespace jz::io {
 namespace {
@@ -20,28 +21,6 @@ std::string lowerExtension(const std::filesystem::path& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
-
-// OpenMesh reports problems on its omerr stream; capture them for our error message.
-class CaptureOmErr {
- public:
-  CaptureOmErr() {
-    ::omerr().disconnect(std::cerr);
-    ::omerr().connect(buffer_);
-  }
-  ~CaptureOmErr() {
-    ::omerr().disconnect(buffer_);
-    ::omerr().connect(std::cerr);
-  }
-  std::string text() {
-    ::omerr().flush();
-    std::string s = buffer_.str();
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-    return s;
-  }
-
- private:
-  std::ostringstream buffer_;
-};
 
 }  // namespace
 
@@ -62,7 +41,7 @@ surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info) {
   }
   surface::Mesh mesh;
   surface::OmMesh& om = mesh.impl().om;
-  CaptureOmErr capture;
+  surface::CaptureOmErr capture;
   OpenMesh::IO::Options opt;
   const bool ok = OpenMesh::IO::read_mesh(om, name, opt, /*clear=*/true);
   const std::string messages = capture.text();

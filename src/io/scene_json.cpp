@@ -1,6 +1,7 @@
 #include "io/scene_json.h"
 
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -111,7 +112,8 @@ scene::Placement placementFromJson(const json& j, const std::string& origin, con
     p.anchor.pixel = scene::PixelAnchor{px.x, px.y};
   } else {
     const double f = number(a["face"], origin, ap + ".face");
-    if (f < 0 || f != std::floor(f)) fail(origin, ap + ".face", "must be a face index >= 0");
+    if (f < 0 || f != std::floor(f) || f > double(std::numeric_limits<int>::max()))
+      fail(origin, ap + ".face", "must be a face index >= 0");
     scene::SurfaceAnchor s;
     s.face = surface::FaceId(f);
     if (a.contains("barycentric")) s.bary = vec3(a["barycentric"], origin, ap + ".barycentric");

@@ -9,8 +9,11 @@ namespace {
 // Finds the anchor again in the current mesh: among the faces that came from the anchor's
 // base face, the one closest to the anchor's 3D point.
 SurfaceAnchor carryAnchor(const surface::Mesh& base, const surface::Mesh& current,
-                          const std::vector<surface::FaceId>& faceSource,
-                          const SurfaceAnchor& a, std::size_t index) {
+                          const std::vector<surface::FaceId>& faceSource, const SurfaceAnchor& a) {
+  if (a.face < 0 || std::size_t(a.face) >= base.faceCount())
+    throw Error(ErrorCode::InvalidArgument, "anchor face " + std::to_string(a.face) +
+                                                " is not a face of the mesh (" +
+                                                std::to_string(base.faceCount()) + " faces)");
   const auto bp = base.facePositions(a.face);
   const Vec3 point = a.bary.x * bp[0] + a.bary.y * bp[1] + a.bary.z * bp[2];
   SurfaceAnchor best{surface::kInvalid, Vec3(0)};
@@ -24,9 +27,7 @@ SurfaceAnchor carryAnchor(const surface::Mesh& base, const surface::Mesh& curren
   }
   const double tol = 1e-9 * base.bounds().diagonal();
   if (best.face == surface::kInvalid || bestD > tol)
-    throw Error(ErrorCode::PatternDoesNotFit,
-                "placement " + std::to_string(index) +
-                    ": its anchor lies in a hole cut by an earlier placement");
+    throw Error(ErrorCode::PatternDoesNotFit, "its anchor lies in a hole cut by an earlier placement");
   return best;
 }
 
@@ -47,7 +48,7 @@ RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
   for (std::size_t i = 0; i < scene.placements.size(); ++i) {
     const Placement& p = scene.placements[i];
     try {
-      const SurfaceAnchor a = carryAnchor(base, r.mesh, r.faceSource, anchors[i], i);
+      const SurfaceAnchor a = carryAnchor(base, r.mesh, r.faceSource, anchors[i]);
       if (recomputeOptions.distanceField) {
         const auto fp = r.mesh.facePositions(a.face);
         options.distance = recomputeOptions.distanceField(

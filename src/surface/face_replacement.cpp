@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "surface/mesh_impl.h"
+#include "surface/om_messages.h"
 
 namespace jz::surface {
 
@@ -43,6 +44,7 @@ std::vector<FaceId> replaceFaces(Mesh& mesh, const FaceReplacement& r) {
     return v >= base ? added[std::size_t(v - base)] : OmMesh::VertexHandle(v);
   };
   std::size_t failed = 0;
+  CaptureOmErr capture;  // add_face's complaints become part of our error, not stderr noise
   for (std::size_t i = 0; i < r.newFaces.size(); ++i) {
     const auto& t = r.newFaces[i];
     const auto fh = om.add_face(handle(t[0]), handle(t[1]), handle(t[2]));
@@ -54,7 +56,8 @@ std::vector<FaceId> replaceFaces(Mesh& mesh, const FaceReplacement& r) {
   }
   if (failed) {
     throw Error(ErrorCode::Internal, "replaceFaces: " + std::to_string(failed) +
-                                         " faces could not be stitched back (non-manifold)");
+                                         " faces could not be stitched back (non-manifold; OpenMesh: " +
+                                         capture.text() + ")");
   }
   // Region vertices inside the pattern, and any new vertex no face uses, go.
   for (auto v : touched)

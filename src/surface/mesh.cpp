@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "surface/mesh_impl.h"
+#include "surface/om_messages.h"
 
 namespace jz::surface {
 
@@ -39,6 +40,7 @@ Mesh Mesh::fromTriangles(const std::vector<Vec3>& positions,
   vh.reserve(positions.size());
   for (const Vec3& p : positions) vh.push_back(om.add_vertex(toPoint(p)));
   std::size_t bad = 0;
+  CaptureOmErr quiet;  // rejected faces are counted in *skipped, not printed
   for (const auto& t : triangles) {
     for (int k = 0; k < 3; ++k)
       JZ_ASSERT(t[k] >= 0 && std::size_t(t[k]) < positions.size(), "vertex index out of range");
