@@ -176,3 +176,29 @@ TEST(Cli, PickPrintsAPointOnThePickedTriangle) {
   const Vec3 b(j["barycentric"][0].get<double>(), j["barycentric"][1].get<double>(), j["barycentric"][2].get<double>());
   EXPECT_LT(glm::length(b.x * p[0] + b.y * p[1] + b.z * p[2] - w), 1e-4 * bull.bounds().diagonal());
 }
+
+TEST(Cli, PatternsListsTheSchemaAndGalleryWritesEverySheet) {
+  const CliRun json = run("patterns --json");
+  ASSERT_EQ(json.code, 0) << json.output;
+  const auto j = nlohmann::json::parse(json.output);
+  std::vector<std::string> ids;
+  for (const auto& p : j) {
+    ids.push_back(p["id"].get<std::string>());
+    for (const auto& q : p["params"]) EXPECT_LE(q["min"].get<double>(), q["default"].get<double>()) << p["id"];
+  }
+  EXPECT_EQ(ids, (std::vector<std::string>{"eye1", "eye2", "nose", "mouth", "circular", "sawtooth",
+                                           "crescent-bars", "crescent-region", "free-line", "flower"}));
+  const CliRun text = run("patterns");
+  ASSERT_EQ(text.code, 0);
+  for (const auto& id : ids) EXPECT_NE(text.output.find(id), std::string::npos) << id;
+
+  const auto dir = test::freshTempDir("gallery-cli");
+  const CliRun g = run("gallery -o " + (dir / "g").string());
+  ASSERT_EQ(g.code, 0) << g.output;
+  for (const std::string sheet : {"fig2", "fig4a", "fig4b", "fig5", "fig6", "fig7", "fig13a"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "g" / (sheet + ".svg"))) << sheet;
+    int w = 0, h = 0;
+    EXPECT_FALSE(io::readPng(dir / "g" / (sheet + ".png"), &w, &h).empty()) << sheet;
+  }
+  for (const auto& id : ids) EXPECT_TRUE(std::filesystem::exists(dir / "g" / (id + ".png"))) << id;
+}

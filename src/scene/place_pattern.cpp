@@ -18,10 +18,6 @@ std::string fmt(double v) {
   return os.str();
 }
 
-}  // namespace
-
-namespace {
-
 // Everything up to the cut: the pattern laid out in a chart it fits.
 struct Prepared {
   PlaceReport report;
