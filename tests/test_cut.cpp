@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
 #include "geom2/polygon.h"
@@ -389,5 +390,43 @@ TEST(CutPattern, EveryPatternOnARegularGridAtManyAnglesAndAnchors) {
         EXPECT_NEAR(area0 - test::totalArea(r.cut.mesh), r.report.patternArea, 1e-9) << info.id << " rot " << rot;
       }
     }
+  }
+}
+
+TEST(CutPattern, RandomPlacementsOnRealMeshesNeverBreakTheMesh) {
+  // Random patterns, anchors, scales and rotations (fixed seed). Every placement either
+  // cuts a manifold mesh with exactly the pattern's loops added, or is refused with one of
+  // the documented user errors; never an internal error. (Fuzzing like this found charts
+  // that wrap around a branch point.)
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const char* file : {"npm_bunny.obj", "cgal_cow.obj", "cgal_head.obj"}) {
+    const surface::Mesh m = io::readMesh(test::dataPath(file));
+    const std::size_t loops0 = surface::analyzeTopology(m).boundaryLoops;
+    const double diag = m.bounds().diagonal();
+    int cut = 0;
+    for (int it = 0; it < 40; ++it) {
+      const auto& pats = pattern::allPatterns();
+      const auto& info = pats[rng() % pats.size()];
+      if (info.needsRegion) continue;
+      scene::Placement p;
+      p.pattern = info.id;
+      p.scale = diag * (0.01 + 0.1 * u(rng));
+      p.rotationDeg = 360 * u(rng);
+      if (info.needsPoints) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
+      const double a = u(rng), b = u(rng) * (1 - a);
+      const scene::SurfaceAnchor anchor{surface::FaceId(rng() % m.faceCount()), Vec3(a, b, 1 - a - b)};
+      try {
+        const scene::PlaceResult r = scene::placePattern(m, p, anchor, {});
+        const auto t = surface::analyzeTopology(r.cut.mesh);
+        EXPECT_TRUE(t.isManifold()) << file << " " << p.pattern << " face " << anchor.face;
+        EXPECT_EQ(t.boundaryLoops, loops0 + r.report.patternLoops) << file << " " << p.pattern << " face " << anchor.face;
+        ++cut;
+      } catch (const Error& e) {
+        EXPECT_TRUE(e.code() == ErrorCode::NotADisk || e.code() == ErrorCode::PatternDoesNotFit)
+            << file << " " << p.pattern << ": " << e.what();
+      }
+    }
+    EXPECT_GE(cut, 20) << file;
   }
 }

@@ -174,3 +174,22 @@ TEST(ChartFrame, AnchorAtOriginModelUnitsAndScreenUp) {
     EXPECT_NEAR(chart.uv[i].x, glm::dot(d, rightT), 1e-9);
   }
 }
+
+TEST(ChartChecks, BranchPointsAndBorderCrossingsAreFound) {
+  // A fan of 8 triangles of 90 degrees each around one vertex: every triangle is positive,
+  // yet the chart covers the disk twice (the fuzzing of placements found LSCM doing this).
+  param::Chart fan;
+  fan.uv.push_back(Vec2(0));
+  for (int i = 0; i < 8; ++i) fan.uv.push_back(Vec2(std::cos(i * kPi / 2), std::sin(i * kPi / 2)) * (1.0 + 0.1 * i));
+  for (int i = 0; i < 8; ++i) fan.triangles.push_back({0, 1 + i, 1 + (i + 1) % 8});
+  fan.vertices.resize(fan.uv.size());
+  EXPECT_EQ(fan.flippedCount(), 0u);
+  EXPECT_EQ(fan.branchVertices(), 1u);
+  EXPECT_GT(fan.borderCrossings(), 0u);
+  // A proper fan of 8 triangles of 45 degrees: no branch point, no crossing.
+  param::Chart ok = fan;
+  for (int i = 0; i < 8; ++i) ok.uv[1 + i] = Vec2(std::cos(i * kPi / 4), std::sin(i * kPi / 4));
+  EXPECT_EQ(ok.flippedCount(), 0u);
+  EXPECT_EQ(ok.branchVertices(), 0u);
+  EXPECT_EQ(ok.borderCrossings(), 0u);
+}

@@ -1,5 +1,9 @@
 #include "param/chart.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+
 namespace jz::param {
 
 Chart Chart::fromFaces(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces) {
@@ -28,6 +32,50 @@ std::size_t Chart::flippedCount() const {
   std::size_t n = 0;
   for (std::size_t i = 0; i < triangles.size(); ++i)
     if (!(signedArea(i) > 0)) ++n;
+  return n;
+}
+
+std::size_t Chart::borderCrossings() const {
+  std::map<std::pair<int, int>, int> count;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      ++count[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<std::pair<int, int>> border;
+  for (const auto& [e, n] : count)
+    if (n == 1) border.push_back(e);
+  // Sweep in x: only edges whose x-ranges overlap are compared.
+  auto lo = [&](const std::pair<int, int>& e) { return std::min(uv[e.first].x, uv[e.second].x); };
+  std::sort(border.begin(), border.end(), [&](const auto& a, const auto& b) { return lo(a) < lo(b); });
+  auto orient = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+    const double v = cross2(b - a, c - a);
+    return (v > 0) - (v < 0);
+  };
+  std::size_t crossings = 0;
+  for (std::size_t i = 0; i < border.size(); ++i) {
+    const auto [a, b] = border[i];
+    const double hi = std::max(uv[a].x, uv[b].x);
+    for (std::size_t j = i + 1; j < border.size() && lo(border[j]) <= hi; ++j) {
+      const auto [c, d] = border[j];
+      if (a == c || a == d || b == c || b == d) continue;  // adjacent along the border
+      const int o1 = orient(uv[a], uv[b], uv[c]), o2 = orient(uv[a], uv[b], uv[d]);
+      const int o3 = orient(uv[c], uv[d], uv[a]), o4 = orient(uv[c], uv[d], uv[b]);
+      if (o1 != o2 && o3 != o4) ++crossings;
+    }
+  }
+  return crossings;
+}
+
+std::size_t Chart::branchVertices() const {
+  std::vector<double> angle(uv.size(), 0.0);
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 a = uv[t[(k + 1) % 3]] - uv[t[k]], b = uv[t[(k + 2) % 3]] - uv[t[k]];
+      angle[t[k]] += std::atan2(std::abs(cross2(a, b)), glm::dot(a, b));
+    }
+  std::size_t n = 0;
+  for (double s : angle) n += s > 2 * kPi + 1e-6;
   return n;
 }
 

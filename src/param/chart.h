@@ -23,6 +23,14 @@ struct Chart {
   [[nodiscard]] double signedArea(std::size_t i) const;
   /// Number of faces with non-positive signed area (folds).
   [[nodiscard]] std::size_t flippedCount() const;
+  /// Number of pairs of chart border edges that cross or touch away from a shared vertex.
+  /// With no flipped triangles and no crossings the chart is an embedding (a flat,
+  /// non-overlapping copy of the region); LSCM can otherwise wrap a region over itself.
+  [[nodiscard]] std::size_t borderCrossings() const;
+  /// Number of vertices around which the chart's triangles turn by more than a full turn
+  /// (angle sum > 2 pi): LSCM can make such branch points with every triangle positively
+  /// oriented, and the chart then covers itself twice there.
+  [[nodiscard]] std::size_t branchVertices() const;
   /// The chart point of barycentric coordinates bary in face i.
   [[nodiscard]] Vec2 pointAt(std::size_t i, const Vec3& bary) const;
 };

@@ -99,6 +99,14 @@ Prepared prepare(const surface::Mesh& mesh, const Placement& p, const SurfaceAnc
       lastProblem = "its chart folds over (" + std::to_string(folded) + " flipped triangles)";
       continue;
     }
+    if (const std::size_t crossings = chart.borderCrossings(); crossings > 0) {
+      lastProblem = "its chart overlaps itself (" + std::to_string(crossings) + " border crossings)";
+      continue;
+    }
+    if (const std::size_t branches = chart.branchVertices(); branches > 0) {
+      lastProblem = "its chart wraps around itself (" + std::to_string(branches) + " branch points)";
+      continue;
+    }
     lastProblem = trim::patternFitProblem(chart, result.patternInChart, clearance);
     if (!lastProblem.empty()) continue;
     rep.k = k;

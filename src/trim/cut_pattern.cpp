@@ -125,7 +125,8 @@ CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
   // the pattern may lie outside the region (beyond its border or over a hole in it).
   for (std::size_t c = 0; c < in.constraints.size(); ++c)
     if (in.tags[c] == kBorder && !cdt.intact[c])
-      throw Error(ErrorCode::PatternDoesNotFit, "the pattern touches the border of its surface region");
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "the pattern touches the border of its surface region (a border edge is split)");
   std::vector<char> borderVertex(cdt.vertices.size(), 0);
   for (const auto& [a, b] : border) borderVertex[cdt.pointVertex[a]] = borderVertex[cdt.pointVertex[b]] = 1;
   for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
@@ -136,7 +137,8 @@ CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
     if (inPattern)
       for (int v : cdt.triangles[t])
         if (borderVertex[v])
-          throw Error(ErrorCode::PatternDoesNotFit, "the pattern touches the border of its surface region");
+          throw Error(ErrorCode::PatternDoesNotFit,
+                      "the pattern touches the border of its surface region (at a border vertex)");
   }
 
   // 2./3. Vertices: region vertices keep their mesh ids; new ones are numbered after them
