@@ -35,7 +35,7 @@ std::size_t Chart::flippedCount() const {
   return n;
 }
 
-std::size_t Chart::borderCrossings() const {
+std::vector<std::pair<int, int>> Chart::borderEdges() const {
   std::map<std::pair<int, int>, int> count;
   for (const auto& t : triangles)
     for (int k = 0; k < 3; ++k) {
@@ -45,6 +45,11 @@ std::size_t Chart::borderCrossings() const {
   std::vector<std::pair<int, int>> border;
   for (const auto& [e, n] : count)
     if (n == 1) border.push_back(e);
+  return border;
+}
+
+std::size_t Chart::borderCrossings() const {
+  std::vector<std::pair<int, int>> border = borderEdges();
   // Sweep in x: only edges whose x-ranges overlap are compared.
   auto lo = [&](const std::pair<int, int>& e) { return std::min(uv[e.first].x, uv[e.second].x); };
   std::sort(border.begin(), border.end(), [&](const auto& a, const auto& b) { return lo(a) < lo(b); });

@@ -2,6 +2,7 @@
 // A flat chart of a surface region: local vertex numbering, 2D coordinates per vertex.
 #include <array>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/math.h"
@@ -23,6 +24,8 @@ struct Chart {
   [[nodiscard]] double signedArea(std::size_t i) const;
   /// Number of faces with non-positive signed area (folds).
   [[nodiscard]] std::size_t flippedCount() const;
+  /// Edges used by one triangle only (local vertex indices, smaller first), sorted.
+  [[nodiscard]] std::vector<std::pair<int, int>> borderEdges() const;
   /// Number of pairs of chart border edges that cross or touch away from a shared vertex.
   /// With no flipped triangles and no crossings the chart is an embedding (a flat,
   /// non-overlapping copy of the region); LSCM can otherwise wrap a region over itself.

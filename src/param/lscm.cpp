@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <map>
 
 #include "core/error.h"
 
@@ -65,15 +64,8 @@ void triangleBlock(const TriangleGradients& tg, const std::array<int, 3>& t, Add
 }
 
 std::vector<int> boundaryVertices(const Chart& chart) {
-  std::map<std::pair<int, int>, int> edgeCount;
-  for (const auto& t : chart.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      ++edgeCount[{std::min(a, b), std::max(a, b)}];
-    }
   std::vector<char> onBoundary(chart.vertices.size(), 0);
-  for (const auto& [e, n] : edgeCount)
-    if (n == 1) onBoundary[e.first] = onBoundary[e.second] = 1;
+  for (const auto& [a, b] : chart.borderEdges()) onBoundary[a] = onBoundary[b] = 1;
   std::vector<int> out;
   for (std::size_t i = 0; i < onBoundary.size(); ++i)
     if (onBoundary[i]) out.push_back(int(i));

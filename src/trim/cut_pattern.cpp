@@ -1,7 +1,6 @@
 #include "trim/cut_pattern.h"
 
 #include <algorithm>
-#include <map>
 #include <cstdint>
 #include <set>
 #include <sstream>
@@ -15,20 +14,6 @@ namespace jz::trim {
 namespace {
 
 using geom2::Loop;
-
-// Chart border edges: edges used by one chart triangle.
-std::vector<std::pair<int, int>> borderEdges(const param::Chart& chart) {
-  std::map<std::pair<int, int>, int> count;
-  for (const auto& t : chart.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      ++count[{std::min(a, b), std::max(a, b)}];
-    }
-  std::vector<std::pair<int, int>> out;
-  for (const auto& [e, n] : count)
-    if (n == 1) out.push_back(e);
-  return out;
-}
 
 bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a);
@@ -49,7 +34,7 @@ void forEachLoop(const geom2::PolygonSet& set, F&& f) {
 std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,
                               double clearance) {
   const geom2::TriangleLocator locator(chart.uv, chart.triangles);
-  const auto border = borderEdges(chart);
+  const auto border = chart.borderEdges();
   // A zero clearance still keeps the pattern off the border: touching it would split a
   // border edge and the patch would no longer weld to its neighbours.
   geom2::Box2 chartBox;
@@ -96,7 +81,7 @@ CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
   constexpr std::uint32_t kBorder = 1, kPattern = 2;
   geom2::CdtInput in;
   in.points = chart.uv;
-  const auto border = borderEdges(chart);
+  const auto border = chart.borderEdges();
   {
     std::set<std::pair<int, int>> edges;
     for (const auto& t : chart.triangles)
