@@ -17,6 +17,7 @@
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
 #include "scene/place_pattern.h"
+#include "scene/recompute.h"
 #include "surface/primitives.h"
 #include "surface/region.h"
 #include "surface/triangle_geometry.h"
@@ -118,8 +119,7 @@ void BM_Cut(benchmark::State& state, const std::string& name) {
   surface::Mesh work;
   for (auto _ : state) {
     state.PauseTiming();
-    work = c.mesh;
-    work.reserveForEdits(c.mesh.faceCount() / 8 + 1024);  // as scene::recompute does
+    work = scene::editableCopy(c.mesh);  // as scene::recompute does
     state.ResumeTiming();
     const trim::CutStats r = trim::cutPatternInPlace(work, c.chart, c.pattern, {}, nullptr);
     benchmark::DoNotOptimize(r.removedArea);
@@ -132,8 +132,7 @@ void BM_Place(benchmark::State& state, const std::string& name) {
   surface::Mesh work;
   for (auto _ : state) {
     state.PauseTiming();
-    work = c.mesh;
-    work.reserveForEdits(c.mesh.faceCount() / 8 + 1024);
+    work = scene::editableCopy(c.mesh);
     state.ResumeTiming();
     benchmark::DoNotOptimize(scene::placePatternInPlace(work, c.placement, {c.seed, Vec3(1.0 / 3)}, {}, nullptr));
   }

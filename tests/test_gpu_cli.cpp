@@ -125,6 +125,15 @@ TEST(Cli, BadInputExitsWithTwoAndNamesTheProblem) {
   EXPECT_NE(r.output.find("larger than the model"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "big.obj")) << "a failed apply writes nothing";
 
+  j["placements"][0]["anchor"]["face"] = 99999999;
+  j["placements"][0]["scale"] = 0.05;
+  std::ofstream(dir / "face.json") << j.dump();
+  r = run("apply " + (dir / "face.json").string() + " -o " + (dir / "face.obj").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("placement 0 (eye1): anchor face 99999999 is not a face"), std::string::npos) << r.output;
+  j["placements"][0]["anchor"]["face"] = 10;
+  j["placements"][0]["scale"] = 50.0;
+
   j["placements"][0]["scael"] = 1;
   std::ofstream(dir / "typo.json") << j.dump();
   r = run("apply " + (dir / "typo.json").string() + " -o " + (dir / "t.obj").string());

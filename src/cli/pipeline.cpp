@@ -44,18 +44,13 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
   Applied a;
   bool needsGpu = false;
   for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
-  if (needsGpu) gpu.renderer().upload(base.toSoup());
   if (needsGpu) {
+    gpu.renderer().upload(base.toSoup());
     a.anchors = render::resolveAnchors(gpu.renderer(), base, s);
   } else {
-    for (std::size_t i = 0; i < s.placements.size(); ++i) {
-      const auto& sa = *s.placements[i].anchor.surface;
-      if (sa.face < 0 || std::size_t(sa.face) >= base.faceCount())
-        throw Error(ErrorCode::InvalidArgument, "placement " + std::to_string(i) + ": anchor face " +
-                                                    std::to_string(sa.face) + " is not a face of the mesh");
-      a.anchors.push_back(sa);
-    }
+    for (const auto& p : s.placements) a.anchors.push_back(*p.anchor.surface);
   }
+  // recompute checks the anchors' faces and names the placement.
   a.result = scene::recompute(base, s, a.anchors);
   return a;
 }

@@ -16,12 +16,7 @@ std::vector<scene::SurfaceAnchor> resolveAnchors(MeshRenderer& renderer, const s
   std::optional<Frame> frame;
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     const scene::Anchor& a = s.placements[i].anchor;
-    if (a.surface) {
-      if (a.surface->face < 0 || std::size_t(a.surface->face) >= base.faceCount())
-        throw Error(ErrorCode::InvalidArgument,
-                    "placement " + std::to_string(i) + ": anchor face " +
-                        std::to_string(a.surface->face) + " is not a face of the mesh (" +
-                        std::to_string(base.faceCount()) + " faces)");
+    if (a.surface) {  // checked by scene::recompute
       out.push_back(*a.surface);
       continue;
     }

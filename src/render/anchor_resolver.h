@@ -13,8 +13,8 @@ namespace jz::render {
 
 /// One surface anchor per placement of s, on base. The renderer must hold base (upload);
 /// it is drawn only if some placement has a pixel anchor. Throws jz::Error
-/// (PixelOnBackground: "placement 1: pixel (12, 40) is on the background, not on the model";
-/// InvalidArgument: a face index beyond the mesh).
+/// (PixelOnBackground: "placement 1: pixel (12, 40) is on the background, not on the model").
+/// Surface anchors pass through unchecked: scene::recompute checks their faces.
 std::vector<scene::SurfaceAnchor> resolveAnchors(MeshRenderer& renderer, const surface::Mesh& base,
                                                  const scene::Scene& s);
 

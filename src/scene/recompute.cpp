@@ -38,9 +38,7 @@ RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
                           const RecomputeOptions& recomputeOptions) {
   JZ_ASSERT(anchors.size() == scene.placements.size(), "one anchor per placement");
   RecomputeResult r;
-  r.mesh = base;
-  // One reservation for the whole scene instead of a reallocation at the first cut.
-  r.mesh.reserveForEdits(base.faceCount() / 8 + 1024);
+  r.mesh = editableCopy(base);
   r.faceSource.resize(base.faceCount());
   for (std::size_t f = 0; f < base.faceCount(); ++f) r.faceSource[f] = surface::FaceId(f);
   PlaceOptions options;
@@ -63,6 +61,13 @@ RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
     }
   }
   return r;
+}
+
+surface::Mesh editableCopy(const surface::Mesh& base) {
+  surface::Mesh m = base;
+  // One reservation for the whole scene instead of a reallocation at the first cut.
+  m.reserveForEdits(base.faceCount() / 8 + 1024);
+  return m;
 }
 
 std::vector<std::optional<SurfaceAnchor>> surfaceAnchors(const Scene& scene) {

@@ -29,6 +29,10 @@ RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
                           const std::vector<SurfaceAnchor>& anchors,
                           const RecomputeOptions& options = {});
 
+/// The working copy recompute cuts into: base with room reserved for the new faces, so the
+/// in-place cuts append without reallocating the mesh's arrays (benchmarks use it too).
+surface::Mesh editableCopy(const surface::Mesh& base);
+
 /// Surface anchors of the placements that have one (pixel ones are left as nullopt).
 std::vector<std::optional<SurfaceAnchor>> surfaceAnchors(const Scene& scene);
 
