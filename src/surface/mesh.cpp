@@ -57,6 +57,19 @@ Mesh Mesh::fromTriangles(const std::vector<Vec3>& positions,
 std::size_t Mesh::vertexCount() const { return impl_->om.n_vertices(); }
 std::size_t Mesh::faceCount() const { return impl_->om.n_faces(); }
 
+bool Mesh::isDeleted(FaceId f) const {
+  const OmMesh& om = impl_->om;
+  return om.has_face_status() && om.status(OmMesh::FaceHandle(f)).deleted();
+}
+
+std::size_t Mesh::liveFaceCount() const {
+  const OmMesh& om = impl_->om;
+  if (!om.has_face_status()) return om.n_faces();
+  std::size_t n = 0;
+  for (auto f : om.faces()) n += !om.status(f).deleted();  // faces() skips deleted ones
+  return n;
+}
+
 Vec3 Mesh::position(VertexId v) const {
   return toVec3(impl_->om.point(OmMesh::VertexHandle(v)));
 }
@@ -128,14 +141,21 @@ std::vector<std::array<VertexId, 3>> Mesh::triangles() const {
   return out;
 }
 
-TriangleSoup Mesh::toSoup() const {
+TriangleSoup Mesh::toSoup(std::vector<FaceId>* faceOfTriangle) const {
   TriangleSoup s;
-  s.positions.reserve(vertexCount());
-  for (auto v : impl_->om.vertices()) s.positions.push_back(glm::vec3(toVec3(impl_->om.point(v))));
+  const OmMesh& om = impl_->om;
+  // All vertex slots are kept (deleted or unused ones are simply not referenced), so the
+  // soup's vertex i is the mesh's vertex i.
+  s.positions.reserve(om.n_vertices());
+  for (std::size_t v = 0; v < om.n_vertices(); ++v)
+    s.positions.push_back(glm::vec3(toVec3(om.point(OmMesh::VertexHandle(int(v))))));
   s.triangles.reserve(faceCount());
+  if (faceOfTriangle) faceOfTriangle->clear();
   for (std::size_t f = 0; f < faceCount(); ++f) {
+    if (isDeleted(FaceId(f))) continue;
     const auto t = faceVertices(FaceId(f));
     s.triangles.emplace_back(t[0], t[1], t[2]);
+    if (faceOfTriangle) faceOfTriangle->push_back(FaceId(f));
   }
   return s;
 }

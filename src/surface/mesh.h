@@ -32,7 +32,11 @@ class Mesh {
                             std::size_t* skipped = nullptr);
 
   [[nodiscard]] std::size_t vertexCount() const;
+  /// Face ids run 0 .. faceCount() - 1. A mesh edited in place (scene::Engine's live mesh)
+  /// keeps deleted faces in that range until compact(): skip them with isDeleted(f).
   [[nodiscard]] std::size_t faceCount() const;
+  [[nodiscard]] bool isDeleted(FaceId f) const;
+  [[nodiscard]] std::size_t liveFaceCount() const;
   [[nodiscard]] Vec3 position(VertexId v) const;
   [[nodiscard]] std::array<VertexId, 3> faceVertices(FaceId f) const;
   [[nodiscard]] std::array<Vec3, 3> facePositions(FaceId f) const;
@@ -52,8 +56,9 @@ class Mesh {
 
   [[nodiscard]] std::vector<Vec3> positions() const;
   [[nodiscard]] std::vector<std::array<VertexId, 3>> triangles() const;
-  /// Float arrays for the GPU (face i of the soup is face i of the mesh).
-  [[nodiscard]] TriangleSoup toSoup() const;
+  /// Float arrays for the GPU, deleted faces skipped. Triangle i of the soup is face i of the
+  /// mesh when nothing is deleted; faceOfTriangle (if given) receives the face of each.
+  [[nodiscard]] TriangleSoup toSoup(std::vector<FaceId>* faceOfTriangle = nullptr) const;
 
   struct Impl;
   Impl& impl() { return *impl_; }

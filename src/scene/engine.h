@@ -1,0 +1,106 @@
+#pragma once
+// The engine that takes the cut mesh from one document to the next (DESIGN.md, issue "local
+// edits"). The document (base mesh + ordered placements) stays the truth; the engine keeps the
+// cut mesh alive between edits and, per placement, a record of what its cut changed, so that
+// an edit undoes and re-cuts only the placements it reaches:
+//   - placements are matched between the old and the new document by value (longest common
+//     subsequence), so an insertion, a deletion, a reorder or a change of one placement leaves
+//     every other placement where it is;
+//   - a changed placement is undone together with the later placements whose regions saw
+//     faces it made (recorded owners), then re-cut in document order; a re-cut that reaches
+//     the region of a later placement undoes that one too and re-cuts it after;
+//   - nothing per edit is proportional to the mesh: faces are deleted in place (no garbage
+//     collection), anchors are found through a base-face -> live-faces index, bounds come
+//     from the base mesh. exportMesh() compacts, once.
+// The result is the same mesh as a from-scratch run of the same document (same triangles,
+// vertex positions bit for bit): every stage reads its region in a canonical order, so it
+// does not depend on face or vertex ids (test_engine replays random edits against it).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "scene/place_pattern.h"
+#include "scene/scene.h"
+#include "surface/mesh.h"
+
+namespace jz::scene {
+
+/// Wall-clock milliseconds of each stage of one placement's last (re)cut.
+struct StageTimes {
+  double pattern = 0;  // build (or cache hit) of the pattern's polygons, layout in the chart
+  double region = 0;   // anchor carry, region growth, hole filling, topology check
+  double lscm = 0;     // LSCM chart and its normalization
+  double fit = 0;      // fold / overlap / fit checks
+  double cdt = 0;      // exact CDT of the chart triangles the pattern touches
+  double weld = 0;     // edit of the live mesh (delete, add, bookkeeping)
+  [[nodiscard]] double total() const { return pattern + region + lscm + fit + cdt + weld; }
+};
+
+struct PlacementStatus {
+  bool cut = false;          // its holes are in the live mesh
+  ErrorCode errorCode = ErrorCode::Internal;
+  std::string error;         // why it is not cut (empty when cut), without the "placement i" prefix
+  PlaceReport report;        // of its last successful cut
+  StageTimes times;          // of its last (re)cut attempt
+};
+
+struct EngineOptions {
+  /// Per placement: distances of the live mesh's faces from the anchor point, for region
+  /// growth. Empty = the CPU twin (what the compute policy picks on lavapipe).
+  std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3& centre)> distanceField;
+  /// false (default): update() is all or nothing; the first placement that cannot be cut
+  /// throws and the engine stays as it was. true: a placement that cannot be cut is skipped
+  /// (status(i).cut == false, with its message) and the others are cut.
+  bool keepGoing = false;
+};
+
+struct UpdateStats {
+  std::size_t undone = 0;  // cuts taken back
+  std::size_t recut = 0;   // cuts made
+  std::size_t kept = 0;    // placements left as they were
+  double ms = 0;
+};
+
+class Engine {
+ public:
+  /// Takes the base mesh (the document's mesh as loaded). Costs one pass over the mesh.
+  explicit Engine(surface::Mesh base, EngineOptions options = {});
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+  Engine(Engine&&) noexcept;
+  Engine& operator=(Engine&&) noexcept;
+
+  /// Brings the live mesh to doc. anchors[i] is placement i's anchor on the *base* mesh
+  /// (pixel anchors already resolved by reverse projection). Strict mode: throws jz::Error
+  /// naming the placement ("placement 2 (eye1): ...") and leaves the engine (live mesh and
+  /// document) as it was. keepGoing: failures are reported in status().
+  UpdateStats update(const Scene& doc, const std::vector<SurfaceAnchor>& anchors);
+
+  [[nodiscard]] const surface::Mesh& base() const;
+  /// The cut mesh. It has deleted faces: skip them with live().isDeleted(f) (toSoup and the
+  /// other whole-mesh accessors of surface::Mesh skip them already).
+  [[nodiscard]] const surface::Mesh& live() const;
+  /// The cut mesh compacted (deleted elements removed): what is written out. O(mesh).
+  [[nodiscard]] surface::Mesh exportMesh() const;
+  /// Per face of exportMesh(), the base face it lies in.
+  [[nodiscard]] std::vector<surface::FaceId> exportFaceSource() const;
+  /// One per placement of the last document given to update().
+  [[nodiscard]] const std::vector<PlacementStatus>& status() const;
+  /// The document of the last successful update.
+  [[nodiscard]] const Scene& document() const;
+  /// Index of the placement whose cut made live face f, or -1 (base face, or deleted).
+  [[nodiscard]] int ownerOf(surface::FaceId f) const;
+  /// Increases whenever the live mesh changes.
+  [[nodiscard]] std::uint64_t revision() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace jz::scene
