@@ -18,15 +18,9 @@ std::string fmt(double v) {
   return os.str();
 }
 
-// Everything up to the cut: the pattern laid out in a chart it fits.
-struct Prepared {
-  PlaceReport report;
-  param::Chart chart;
-  geom2::PolygonSet patternInChart;
-  double clearance = 0;
-};
+}  // namespace
 
-Prepared prepare(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
+PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
                  const PlaceOptions& options) {
   if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount())
     throw Error(ErrorCode::InvalidArgument,
@@ -48,7 +42,7 @@ Prepared prepare(const surface::Mesh& mesh, const Placement& p, const SurfaceAnc
   if (unitPattern.empty())
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern + "' produced no shape");
   const double rotation = glm::radians(p.rotationDeg);
-  Prepared result;
+  PreparedPlacement result;
   result.patternInChart = geom2::transformed(unitPattern, p.scale, rotation, Vec2(0));
   PlaceReport& rep = result.report;
   rep.patternRadius = geom2::radiusAboutOrigin(result.patternInChart);
@@ -124,11 +118,9 @@ Prepared prepare(const surface::Mesh& mesh, const Placement& p, const SurfaceAnc
                   fmt(k / 1.5) + ": " + lastProblem);
 }
 
-}  // namespace
-
 PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
                          const SurfaceAnchor& anchor, const PlaceOptions& options) {
-  Prepared prep = prepare(mesh, p, anchor, options);
+  PreparedPlacement prep = preparePlacement(mesh, p, anchor, options);
   PlaceResult result;
   trim::CutOptions cutOptions;
   cutOptions.clearance = prep.clearance;
@@ -142,7 +134,7 @@ PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
 PlaceReport placePatternInPlace(surface::Mesh& mesh, const Placement& p,
                                 const SurfaceAnchor& anchor, const PlaceOptions& options,
                                 std::vector<surface::FaceId>* faceSource) {
-  const Prepared prep = prepare(mesh, p, anchor, options);
+  const PreparedPlacement prep = preparePlacement(mesh, p, anchor, options);
   trim::CutOptions cutOptions;
   cutOptions.clearance = prep.clearance;
   trim::cutPatternInPlace(mesh, prep.chart, prep.patternInChart, cutOptions, faceSource);

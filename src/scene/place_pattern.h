@@ -36,6 +36,18 @@ struct PlaceResult {
   geom2::PolygonSet patternInChart;
 };
 
+/// Everything up to the cut: the region, its normalized chart, and the pattern laid out in
+/// it (chart coordinates = model units at the anchor). The viewer's preview draws this
+/// without cutting. Throws like placePattern; never modifies mesh.
+struct PreparedPlacement {
+  PlaceReport report;
+  param::Chart chart;
+  geom2::PolygonSet patternInChart;
+  double clearance = 0;  // what the cut must keep from the region border
+};
+PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p,
+                                   const SurfaceAnchor& anchor, const PlaceOptions& options = {});
+
 /// Cuts placement p into mesh at the resolved surface anchor (face, bary of *mesh*).
 /// Throws jz::Error: InvalidArgument (pattern/params), NotADisk, PatternDoesNotFit.
 PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
