@@ -16,3 +16,7 @@ endforeach()
 if(TARGET bench_lscm)
   target_link_libraries(bench_lscm PRIVATE CGAL::CGAL)
 endif()
+# The engine benchmark measures CGAL's corefinement (PMP) as the global baseline.
+if(TARGET bench_engine)
+  target_link_libraries(bench_engine PRIVATE CGAL::CGAL)
+endif()

@@ -1,12 +1,16 @@
 #include "cli/pipeline.h"
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <iostream>
 #include <string>
 
 #include "core/error.h"
 #include "io/png.h"
 #include "render/anchor_resolver.h"
+#include "scene/engine.h"
 
 namespace jz::cli {
 
@@ -42,6 +46,7 @@ render::MeshRenderer& Gpu::renderer() {
 
 Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
   Applied a;
+  const auto t0 = std::chrono::steady_clock::now();
   bool needsGpu = false;
   for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
   if (needsGpu) {
@@ -50,8 +55,15 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
   } else {
     for (const auto& p : s.placements) a.anchors.push_back(*p.anchor.surface);
   }
-  // recompute checks the anchors' faces and names the placement.
-  a.result = scene::recompute(base, s, a.anchors);
+  a.anchorMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // The engine checks the anchors' faces and names the placement.
+  scene::Engine engine(base);
+  const scene::UpdateStats st = engine.update(s, a.anchors);
+  a.cutMs = st.ms;
+  a.result.mesh = engine.exportMesh();
+  a.result.faceSource = engine.exportFaceSource();
+  a.status = engine.status();
+  for (const auto& p : a.status) a.result.reports.push_back(p.report);
   return a;
 }
 
@@ -71,6 +83,48 @@ void checkNotInput(const std::filesystem::path& out, const std::vector<std::file
     if (std::filesystem::exists(out, ec) && std::filesystem::equivalent(out, in, ec))
       throw Error(ErrorCode::InvalidArgument,
                   out.string() + ": refusing to overwrite an input file (" + in.string() + ")");
+}
+
+void printTimings(const scene::Scene& s, const Applied& a, double loadMs, double writeMs) {
+  std::printf("%-4s %-16s %8s %9s %9s %9s %9s %9s %9s %9s\n", "#", "pattern", "faces", "pattern",
+              "region", "lscm", "fit", "cdt", "weld", "total");
+  scene::StageTimes sum;
+  for (std::size_t i = 0; i < a.status.size(); ++i) {
+    const auto& t = a.status[i].times;
+    std::printf("%-4zu %-16s %8zu %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", i,
+                s.placements[i].pattern.c_str(), a.status[i].report.regionFaces, t.pattern,
+                t.region, t.lscm, t.fit, t.cdt, t.weld, t.total());
+    sum.pattern += t.pattern, sum.region += t.region, sum.lscm += t.lscm;
+    sum.fit += t.fit, sum.cdt += t.cdt, sum.weld += t.weld;
+  }
+  std::printf("%-4s %-16s %8s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f  (ms)\n", "all", "", "",
+              sum.pattern, sum.region, sum.lscm, sum.fit, sum.cdt, sum.weld, sum.total());
+  std::printf("load %.3f ms, anchors %.3f ms, cut total %.3f ms, write %.3f ms\n", loadMs,
+              a.anchorMs, a.cutMs, writeMs);
+}
+
+std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, double writeMs) {
+  nlohmann::json j;
+  j["load_ms"] = loadMs;
+  j["anchors_ms"] = a.anchorMs;
+  j["placements"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < a.status.size(); ++i) {
+    const auto& t = a.status[i].times;
+    j["placements"].push_back({{"index", i},
+                               {"pattern", s.placements[i].pattern},
+                               {"region_faces", a.status[i].report.regionFaces},
+                               {"stages_ms",
+                                {{"pattern", t.pattern},
+                                 {"region", t.region},
+                                 {"lscm", t.lscm},
+                                 {"fit", t.fit},
+                                 {"cdt", t.cdt},
+                                 {"weld", t.weld}}},
+                               {"total_ms", t.total()}});
+  }
+  j["cut_total_ms"] = a.cutMs;
+  j["write_ms"] = writeMs;
+  return j.dump();
 }
 
 void printReports(const scene::Scene& s, const scene::RecomputeResult& r) {

@@ -6,6 +6,7 @@
 
 #include "gpu/context.h"
 #include "render/mesh_renderer.h"
+#include "scene/engine.h"
 #include "scene/recompute.h"
 #include "scene/scene.h"
 #include "surface/mesh.h"
@@ -34,6 +35,9 @@ class Gpu {
 struct Applied {
   scene::RecomputeResult result;
   std::vector<scene::SurfaceAnchor> anchors;
+  std::vector<scene::PlacementStatus> status;  // per placement, with stage timings
+  double cutMs = 0;     // loaded mesh -> cut mesh (engine update, no file IO)
+  double anchorMs = 0;  // resolving pixel anchors (render + readback)
 };
 
 /// Resolves the scene's anchors on base (GPU readback for pixel anchors) and cuts every
@@ -46,6 +50,12 @@ void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
 
 /// Refuses to write over an input file (the inputs are never modified).
 void checkNotInput(const std::filesystem::path& out, const std::vector<std::filesystem::path>& inputs);
+
+/// --timings: a table of the stages per placement and the totals.
+void printTimings(const scene::Scene& s, const Applied& a, double loadMs, double writeMs);
+/// --timings=json: {"load_ms", "placements": [{"index", "pattern", "region_faces",
+/// "stages_ms": {...}, "total_ms"}], "cut_total_ms", "write_ms"}.
+std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, double writeMs);
 
 /// Prints a one-line summary per placement.
 void printReports(const scene::Scene& s, const scene::RecomputeResult& r);

@@ -1,58 +1,484 @@
-// Interim engine: every update recomputes from the base mesh (the incremental engine
-// replaces this file; the interface in engine.h is what the viewer and the animator use).
 #include "scene/engine.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
+#include <map>
+#include <set>
+#include <unordered_map>
 
-#include "scene/recompute.h"
+#include "surface/mesh_editor.h"
+#include "surface/triangle_geometry.h"
+#include "trim/cut_pattern.h"
 
 namespace jz::scene {
+namespace {
+
+using surface::FaceId;
+using surface::kInvalid;
+using surface::VertexId;
+using Tri = std::array<VertexId, 3>;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+bool overlaps(const Box3& a, const Box3& b) {
+  return !(a.hi.x < b.lo.x || b.hi.x < a.lo.x || a.hi.y < b.lo.y || b.hi.y < a.lo.y ||
+           a.hi.z < b.lo.z || b.hi.z < a.lo.z);
+}
+
+// What one cut changed, as vertex triples: vertices are never deleted from the live mesh, so
+// a triple names a face for good, whatever id an undo gave it back (MeshEditor::findFace).
+struct CutData {
+  struct Face {
+    Tri v;
+    int owner = -1;             // uid of the placement that made it, -1 = base mesh
+    FaceId source = kInvalid;   // its base face
+  };
+  std::vector<Face> removed;    // faces the cut deleted
+  std::vector<Face> added;      // faces the cut made (owner = the placement)
+  std::vector<int> dependsOn;   // uids of the placements whose faces it read
+  Box3 visitedBox;              // of every face it read
+  Box3 touchedBox;              // of the faces it removed
+};
+
+struct Record {
+  int uid = -1;
+  Placement placement;
+  SurfaceAnchor anchor;  // on the base mesh
+  Vec3 up{0, 1, 0};
+  bool applied = false;
+  std::uint64_t seq = 0;  // when it was applied: undo goes in reverse
+  CutData cut;
+  PlacementStatus status;
+};
+
+}  // namespace
 
 struct Engine::Impl {
   surface::Mesh base;
+  surface::Mesh live;
   EngineOptions options;
-  RecomputeResult result;
+  double diagonal = 0;
+  std::size_t baseVertices = 0;
+  std::vector<char> baseVertexUnused;  // vertices no base face uses: kept on export
+  // Per live face id (ids are never reused).
+  std::vector<int> owner;
+  std::vector<FaceId> source;
+  // Base face -> its live pieces, for base faces that are no longer live themselves.
+  std::unordered_map<FaceId, std::vector<FaceId>> descendants;
+  std::map<int, std::unique_ptr<Record>> records;  // by uid
+  std::vector<int> order;                           // uids in document order
   Scene doc;
   std::vector<PlacementStatus> status;
   std::uint64_t revision = 0;
+  int nextUid = 0;
+  std::uint64_t nextSeq = 1;
+  PatternCache patterns;
+
+  // --- the live mesh ------------------------------------------------------------------
+
+  FaceId add(const CutData::Face& face) {
+    surface::MeshEditor ed(live);
+    const FaceId f = ed.addFace(face.v[0], face.v[1], face.v[2]);
+    if (f == kInvalid)
+      throw Error(ErrorCode::Internal, "engine: a face could not be added back (non-manifold)");
+    if (owner.size() <= std::size_t(f)) owner.resize(std::size_t(f) + 1, -1), source.resize(std::size_t(f) + 1, kInvalid);
+    owner[std::size_t(f)] = face.owner;
+    source[std::size_t(f)] = face.source;
+    if (f != face.source) descendants[face.source].push_back(f);
+    ++revision;
+    return f;
+  }
+
+  void remove(FaceId f) {
+    surface::MeshEditor(live).deleteFace(f);
+    const FaceId s = source[std::size_t(f)];
+    if (f != s) {
+      auto& d = descendants[s];
+      d.erase(std::find(d.begin(), d.end(), f));
+      if (d.empty()) descendants.erase(s);
+    }
+    ++revision;
+  }
+
+  FaceId find(const Tri& v) const {
+    const FaceId f = surface::MeshEditor(const_cast<surface::Mesh&>(live)).findFace(v[0], v[1], v[2]);
+    JZ_ASSERT(f != kInvalid, "engine: a recorded face is not in the live mesh");
+    return f;
+  }
+
+  CutData::Face faceData(FaceId f) const {
+    return {live.faceVertices(f), owner[std::size_t(f)], source[std::size_t(f)]};
+  }
+
+  void undo(Record& r) {
+    JZ_ASSERT(r.applied, "engine: undo of a placement that is not cut");
+    for (const auto& f : r.cut.added) remove(find(f.v));
+    for (const auto& f : r.cut.removed) add(f);
+    r.applied = false;
+  }
+
+  // Re-applies a cut from its record (rollback of an undo): no geometry is recomputed.
+  void redo(Record& r) {
+    JZ_ASSERT(!r.applied, "engine: redo of a placement that is cut");
+    for (const auto& f : r.cut.removed) remove(find(f.v));
+    for (const auto& f : r.cut.added) add(f);
+    r.applied = true;
+    r.seq = nextSeq++;
+  }
+
+  // --- anchors ------------------------------------------------------------------------
+
+  // The anchor's base face, or the live piece of it that holds the anchor's point. Cost: the
+  // pieces of one base face (descendants index), never the mesh.
+  SurfaceAnchor carry(const SurfaceAnchor& a, std::vector<FaceId>& visited) const {
+    if (a.face < 0 || std::size_t(a.face) >= base.faceCount())
+      throw Error(ErrorCode::InvalidArgument, "anchor face " + std::to_string(a.face) +
+                                                  " is not a face of the mesh (" +
+                                                  std::to_string(base.faceCount()) + " faces)");
+    if (!live.isDeleted(a.face)) {
+      visited.push_back(a.face);
+      return a;
+    }
+    const auto bp = base.facePositions(a.face);
+    const Vec3 point = a.bary.x * bp[0] + a.bary.y * bp[1] + a.bary.z * bp[2];
+    const auto it = descendants.find(a.face);
+    std::vector<FaceId> best;
+    SurfaceAnchor bestAnchor{kInvalid, Vec3(0)};
+    double bestD = std::numeric_limits<double>::max();
+    if (it != descendants.end())
+      for (FaceId f : it->second) {
+        visited.push_back(f);
+        const auto p = live.facePositions(f);
+        if (p == bp) return {f, a.bary};  // the base face itself, given back by an undo
+        Vec3 bary;
+        const double d = glm::length(point - surface::closestPointOnTriangle(point, p[0], p[1], p[2], &bary));
+        if (d < bestD) {
+          bestD = d;
+          best.assign(1, f);
+          bestAnchor = {f, bary};
+        } else if (d == bestD) {
+          best.push_back(f);
+        }
+      }
+    if (best.size() > 1) {  // on an edge between pieces: the canonically first piece decides
+      surface::sortCanonically(live, best);
+      const auto p = live.facePositions(best.front());
+      Vec3 bary;
+      surface::closestPointOnTriangle(point, p[0], p[1], p[2], &bary);
+      bestAnchor = {best.front(), bary};
+    }
+    if (bestAnchor.face == kInvalid || bestD > 1e-9 * diagonal)
+      throw Error(ErrorCode::PatternDoesNotFit, "its anchor lies in a hole cut by an earlier placement");
+    return bestAnchor;
+  }
+
+  // --- one cut --------------------------------------------------------------------------
+
+  // Cuts r into the live mesh. Returns the uids of placements later in the document whose
+  // faces r's region reads (nothing is cut then: they must be undone first), or {} on
+  // success. Throws jz::Error if r cannot be cut (the mesh is unchanged then).
+  std::set<int> tryCut(Record& r, const std::map<int, std::size_t>& newIndex) {
+    r.status.times = {};
+    std::vector<FaceId> visited;
+    const auto t0 = Clock::now();
+    const SurfaceAnchor a = carry(r.anchor, visited);
+    r.status.times.region += msSince(t0);
+    PlaceOptions po;
+    po.up = r.up;
+    po.modelDiagonal = diagonal;
+    po.visited = &visited;
+    po.times = &r.status.times;
+    po.patterns = &patterns;
+    if (options.distanceField) {
+      const auto fp = live.facePositions(a.face);
+      po.distance = options.distanceField(live, a.bary.x * fp[0] + a.bary.y * fp[1] + a.bary.z * fp[2]);
+    }
+    // Faces of placements later in the document are not there in a from-scratch run: if the
+    // region reads any, those must be undone first, whether this cut would succeed or fail.
+    std::set<int> later, readFrom;
+    const std::size_t mine = newIndex.at(r.uid);
+    auto laterOwners = [&] {
+      for (FaceId f : visited) {
+        const int o = owner[std::size_t(f)];
+        if (o < 0 || o == r.uid) continue;
+        readFrom.insert(o);
+        if (const auto it = newIndex.find(o); it != newIndex.end() && it->second > mine) later.insert(o);
+      }
+    };
+    PreparedPlacement prep;
+    trim::CutPlan plan;
+    try {
+      prep = preparePlacement(live, r.placement, a, po);
+      laterOwners();
+      if (!later.empty()) return later;
+      const auto t1 = Clock::now();
+      trim::CutOptions co;
+      co.clearance = prep.clearance;
+      co.fitChecked = true;
+      plan = trim::planCut(live, prep.chart, prep.patternInChart, co);
+      r.status.times.cdt += msSince(t1);
+    } catch (const Error&) {
+      if (later.empty()) laterOwners();
+      if (!later.empty()) return later;
+      throw;
+    }
+
+    auto t1 = Clock::now();
+    CutData cut;
+    for (FaceId f : visited) {
+      const auto p = live.facePositions(f);
+      for (const Vec3& q : p) cut.visitedBox.extend(q);
+    }
+    cut.dependsOn.assign(readFrom.begin(), readFrom.end());
+    const auto& rep = plan.replacement;
+    cut.removed.reserve(rep.remove.size());
+    for (FaceId f : rep.remove) {
+      cut.removed.push_back(faceData(f));
+      for (const Vec3& q : live.facePositions(f)) cut.touchedBox.extend(q);
+    }
+    // New vertices first (they are never deleted, so ids stay valid), then the faces.
+    const int planBase = int(live.vertexCount());
+    std::vector<VertexId> newIds;
+    {
+      surface::MeshEditor ed(live);
+      for (const Vec3& p : rep.newVertices) newIds.push_back(ed.addVertex(p));
+    }
+    auto vid = [&](VertexId v) { return v >= planBase ? newIds[std::size_t(v - planBase)] : v; };
+    std::vector<CutData::Face> added;
+    added.reserve(rep.newFaces.size());
+    for (std::size_t i = 0; i < rep.newFaces.size(); ++i) {
+      const auto& t = rep.newFaces[i];
+      added.push_back({{vid(t[0]), vid(t[1]), vid(t[2])}, r.uid, source[std::size_t(rep.newFaceSource[i])]});
+    }
+    for (FaceId f : rep.remove) remove(f);
+    std::size_t done = 0;
+    try {
+      for (auto& f : added) {
+        const FaceId id = add(f);
+        f.v = live.faceVertices(id);  // its canonical rotation, as findFace will be asked
+        ++done;
+      }
+    } catch (const Error&) {
+      // Leave the mesh as it was: take back what was added, give back what was removed.
+      for (std::size_t i = 0; i < done; ++i) remove(find(added[i].v));
+      for (const auto& f : cut.removed) add(f);
+      throw Error(ErrorCode::Internal, "engine: the cut of pattern '" + r.placement.pattern +
+                                           "' could not be stitched into the mesh (non-manifold)");
+    }
+    cut.added = std::move(added);
+    r.cut = std::move(cut);
+    r.applied = true;
+    r.seq = nextSeq++;
+    r.status.times.weld += msSince(t1);
+    r.status.cut = true;
+    r.status.error.clear();
+    r.status.report = prep.report;
+    return {};
+  }
 };
 
 Engine::Engine(surface::Mesh base, EngineOptions options) : impl_(std::make_unique<Impl>()) {
-  impl_->base = std::move(base);
-  impl_->options = std::move(options);
-  impl_->result.mesh = impl_->base;
-  for (std::size_t f = 0; f < impl_->base.faceCount(); ++f) impl_->result.faceSource.push_back(surface::FaceId(f));
+  Impl& m = *impl_;
+  m.base = std::move(base);
+  m.live = m.base;
+  m.options = std::move(options);
+  m.diagonal = m.base.bounds().diagonal();
+  m.baseVertices = m.base.vertexCount();
+  m.baseVertexUnused.assign(m.baseVertices, 1);
+  for (std::size_t f = 0; f < m.base.faceCount(); ++f)
+    for (VertexId v : m.base.faceVertices(FaceId(f))) m.baseVertexUnused[std::size_t(v)] = 0;
+  m.owner.assign(m.base.faceCount(), -1);
+  m.source.resize(m.base.faceCount());
+  for (std::size_t f = 0; f < m.base.faceCount(); ++f) m.source[f] = FaceId(f);
+  surface::MeshEditor prepare(m.live);  // status flags once, not on the first edit
 }
 Engine::~Engine() = default;
 Engine::Engine(Engine&&) noexcept = default;
 Engine& Engine::operator=(Engine&&) noexcept = default;
 
 UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& anchors) {
-  const auto t0 = std::chrono::steady_clock::now();
-  RecomputeOptions ro;
-  ro.distanceField = impl_->options.distanceField;
-  RecomputeResult r = recompute(impl_->base, doc, anchors, ro);
-  impl_->status.assign(doc.placements.size(), {});
-  for (std::size_t i = 0; i < doc.placements.size(); ++i) {
-    impl_->status[i].cut = true;
-    impl_->status[i].report = r.reports[i];
+  Impl& m = *impl_;
+  const auto t0 = Clock::now();
+  if (anchors.size() != doc.placements.size())
+    throw Error(ErrorCode::InvalidArgument, "engine: one anchor per placement is needed");
+  const std::size_t n = doc.placements.size();
+  const Vec3 up = doc.camera.screenUp();
+
+  // 1. Match old and new placements by value (longest common subsequence): the matched ones
+  //    are the placements this edit did not change.
+  const std::vector<int> oldOrder = m.order;
+  auto same = [&](const Record& r, std::size_t j) {
+    return r.placement == doc.placements[j] && r.anchor == anchors[j] && r.up == up;
+  };
+  const std::size_t no = oldOrder.size();
+  std::vector<std::vector<int>> lcs(no + 1, std::vector<int>(n + 1, 0));
+  for (std::size_t i = no; i-- > 0;)
+    for (std::size_t j = n; j-- > 0;)
+      lcs[i][j] = same(*m.records.at(oldOrder[i]), j) ? lcs[i + 1][j + 1] + 1
+                                                      : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+  std::vector<int> newOrder(n, -1);
+  std::set<int> matched;
+  for (std::size_t i = 0, j = 0; i < no && j < n;) {
+    if (same(*m.records.at(oldOrder[i]), j)) {
+      newOrder[j] = oldOrder[i];
+      matched.insert(oldOrder[i]);
+      ++i, ++j;
+    } else if (lcs[i + 1][j] >= lcs[i][j + 1]) {
+      ++i;
+    } else {
+      ++j;
+    }
   }
-  impl_->result = std::move(r);
-  impl_->doc = doc;
-  ++impl_->revision;
-  UpdateStats s;
-  s.recut = doc.placements.size();
-  s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return s;
+
+  // The journal: what this update did, so that a failure can take it all back.
+  struct Step {
+    bool wasUndo;  // true: undo(r) (rolled back by redo with the saved cut), false: a cut
+    int uid;
+    CutData saved;
+    PlacementStatus savedStatus;
+  };
+  std::vector<Step> journal;
+  std::vector<int> created;
+  UpdateStats stats;
+
+  auto undoSet = [&](std::set<int> set) {
+    // Close under "read faces of": a placement whose region read faces of one being undone
+    // cut into them, so it goes first (and is re-cut later, in document order).
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const auto& [uid, r] : m.records) {
+        if (!r->applied || set.count(uid)) continue;
+        for (int d : r->cut.dependsOn)
+          if (set.count(d)) {
+            set.insert(uid);
+            grew = true;
+            break;
+          }
+      }
+    }
+    std::vector<Record*> rs;
+    for (int uid : set)
+      if (m.records.at(uid)->applied) rs.push_back(m.records.at(uid).get());
+    std::sort(rs.begin(), rs.end(), [](const Record* a, const Record* b) { return a->seq > b->seq; });
+    for (Record* r : rs) {
+      m.undo(*r);
+      journal.push_back({true, r->uid, r->cut, r->status});
+      ++stats.undone;
+    }
+  };
+
+  try {
+    // 2. Undo what changed or went (with what depends on it).
+    std::set<int> gone;
+    for (int uid : oldOrder)
+      if (!matched.count(uid)) gone.insert(uid);
+    undoSet(gone);
+
+    // 3. Cut, in document order, what is not cut.
+    for (std::size_t j = 0; j < n; ++j)
+      if (newOrder[j] < 0) {
+        auto r = std::make_unique<Record>();
+        r->uid = m.nextUid++;
+        r->placement = doc.placements[j];
+        r->anchor = anchors[j];
+        r->up = up;
+        newOrder[j] = r->uid;
+        created.push_back(r->uid);
+        m.records.emplace(r->uid, std::move(r));
+      }
+    std::map<int, std::size_t> newIndex;
+    for (std::size_t j = 0; j < n; ++j) newIndex[newOrder[j]] = j;
+    for (std::size_t j = 0; j < n; ++j) {
+      Record& r = *m.records.at(newOrder[j]);
+      if (r.applied) continue;
+      try {
+        for (;;) {
+          const std::set<int> later = m.tryCut(r, newIndex);
+          if (later.empty()) break;
+          undoSet(later);  // they come after r: r must see the mesh without them
+        }
+      } catch (const Error& e) {
+        if (!m.options.keepGoing || e.code() == ErrorCode::Internal)
+          throw Error(e.code(), "placement " + std::to_string(j) + " (" + r.placement.pattern + "): " + e.what());
+        r.status.cut = false;
+        r.status.errorCode = e.code();
+        r.status.error = e.what();
+        continue;
+      }
+      journal.push_back({false, r.uid, {}, {}});
+      ++stats.recut;
+      // Later placements whose regions read faces this cut replaced must see the new faces.
+      std::set<int> stale;
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const Record& q = *m.records.at(newOrder[k]);
+        if (q.applied && overlaps(q.cut.visitedBox, r.cut.touchedBox)) stale.insert(q.uid);
+      }
+      if (!stale.empty()) undoSet(stale);
+    }
+  } catch (...) {
+    // Take everything back, newest first: the live mesh and the records are as they were.
+    for (auto it = journal.rbegin(); it != journal.rend(); ++it) {
+      Record& r = *m.records.at(it->uid);
+      if (it->wasUndo) {
+        if (r.applied) m.undo(r);
+        r.cut = it->saved;
+        r.status = it->savedStatus;
+        m.redo(r);
+      } else if (r.applied) {
+        m.undo(r);
+      }
+    }
+    for (int uid : created) m.records.erase(uid);
+    throw;
+  }
+
+  // 4. Commit: forget placements that went.
+  for (int uid : oldOrder)
+    if (!matched.count(uid)) m.records.erase(uid);
+  m.order = newOrder;
+  m.doc = doc;
+  m.status.clear();
+  for (int uid : m.order) m.status.push_back(m.records.at(uid)->status);
+  stats.kept = n - stats.recut;
+  stats.ms = msSince(t0);
+  return stats;
 }
 
 const surface::Mesh& Engine::base() const { return impl_->base; }
-const surface::Mesh& Engine::live() const { return impl_->result.mesh; }
-surface::Mesh Engine::exportMesh() const { return impl_->result.mesh; }
-std::vector<surface::FaceId> Engine::exportFaceSource() const { return impl_->result.faceSource; }
+const surface::Mesh& Engine::live() const { return impl_->live; }
+
+surface::Mesh Engine::exportMesh() const {
+  const Impl& m = *impl_;
+  return surface::compactedCopy(m.live, {}, nullptr, [&](VertexId v) {
+    return std::size_t(v) < m.baseVertices && m.baseVertexUnused[std::size_t(v)];
+  });
+}
+
+std::vector<surface::FaceId> Engine::exportFaceSource() const {
+  const Impl& m = *impl_;
+  std::vector<int> out;
+  surface::compactedCopy(m.live, m.source, &out, [&](VertexId v) {
+    return std::size_t(v) < m.baseVertices && m.baseVertexUnused[std::size_t(v)];
+  });
+  return out;
+}
+
 const std::vector<PlacementStatus>& Engine::status() const { return impl_->status; }
 const Scene& Engine::document() const { return impl_->doc; }
-int Engine::ownerOf(surface::FaceId) const { return -1; }
+
+int Engine::ownerOf(surface::FaceId f) const {
+  const Impl& m = *impl_;
+  if (f < 0 || std::size_t(f) >= m.owner.size() || m.live.isDeleted(f)) return -1;
+  const int uid = m.owner[std::size_t(f)];
+  if (uid < 0) return -1;
+  const auto it = std::find(m.order.begin(), m.order.end(), uid);
+  return it == m.order.end() ? -1 : int(it - m.order.begin());
+}
+
 std::uint64_t Engine::revision() const { return impl_->revision; }
 
 }  // namespace jz::scene

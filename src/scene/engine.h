@@ -28,17 +28,6 @@
 
 namespace jz::scene {
 
-/// Wall-clock milliseconds of each stage of one placement's last (re)cut.
-struct StageTimes {
-  double pattern = 0;  // build (or cache hit) of the pattern's polygons, layout in the chart
-  double region = 0;   // anchor carry, region growth, hole filling, topology check
-  double lscm = 0;     // LSCM chart and its normalization
-  double fit = 0;      // fold / overlap / fit checks
-  double cdt = 0;      // exact CDT of the chart triangles the pattern touches
-  double weld = 0;     // edit of the live mesh (delete, add, bookkeeping)
-  [[nodiscard]] double total() const { return pattern + region + lscm + fit + cdt + weld; }
-};
-
 struct PlacementStatus {
   bool cut = false;          // its holes are in the live mesh
   ErrorCode errorCode = ErrorCode::Internal;

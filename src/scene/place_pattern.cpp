@@ -1,6 +1,9 @@
 #include "scene/place_pattern.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/error.h"
@@ -18,11 +21,44 @@ std::string fmt(double v) {
   return os.str();
 }
 
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Everything the built polygons depend on, as text (exact: %a keeps every bit).
+std::string patternKey(const Placement& p, const pattern::PatternInput& in) {
+  std::string key = p.pattern;
+  char buf[64];
+  auto add = [&](double v) {
+    std::snprintf(buf, sizeof buf, " %a", v);
+    key += buf;
+  };
+  for (const auto& [name, value] : in.values) key += " " + name, add(value);
+  key += " |";
+  for (const Vec2& q : in.points) add(q.x), add(q.y);
+  key += " |";
+  for (const Vec2& q : in.region) add(q.x), add(q.y);
+  key += " |";
+  add(in.scale), add(in.tolerance), add(in.minFeature);
+  return key;
+}
+
 }  // namespace
 
-PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
-                 const PlaceOptions& options) {
-  if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount())
+const geom2::PolygonSet& PatternCache::get(const std::string& key,
+                                           const std::function<geom2::PolygonSet()>& build) {
+  if (const auto it = entries_.find(key); it != entries_.end()) return it->second;
+  if (entries_.size() > 256) entries_.clear();  // a long animation sweeps parameters: stay small
+  return entries_.emplace(key, build()).first->second;
+}
+
+PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p,
+                                   const SurfaceAnchor& anchor, const PlaceOptions& options) {
+  StageTimes localTimes;
+  StageTimes& times = options.times ? *options.times : localTimes;
+  auto t0 = Clock::now();
+  if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount() || mesh.isDeleted(anchor.face))
     throw Error(ErrorCode::InvalidArgument,
                 "anchor face " + std::to_string(anchor.face) + " is not a face of the mesh (" +
                     std::to_string(mesh.faceCount()) + " faces)");
@@ -38,7 +74,11 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   input.scale = p.scale;
   input.tolerance = options.tolerance > 0 ? options.tolerance : 0.002 * p.scale;
   input.minFeature = 0.01 * p.scale;
-  const geom2::PolygonSet unitPattern = pattern::buildPattern(p.pattern, input);
+  geom2::PolygonSet built;
+  const geom2::PolygonSet& unitPattern =
+      options.patterns ? options.patterns->get(patternKey(p, input),
+                                               [&] { return pattern::buildPattern(p.pattern, input); })
+                       : (built = pattern::buildPattern(p.pattern, input));
   if (unitPattern.empty())
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern + "' produced no shape");
   const double rotation = glm::radians(p.rotationDeg);
@@ -51,8 +91,9 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
 
   const auto fp = mesh.facePositions(anchor.face);
   const Vec3 centre = anchor.bary.x * fp[0] + anchor.bary.y * fp[1] + anchor.bary.z * fp[2];
-  const double diag = mesh.bounds().diagonal();
+  const double diag = options.modelDiagonal > 0 ? options.modelDiagonal : mesh.bounds().diagonal();
   const double clearance = 0.02 * rep.patternRadius;
+  times.pattern += msSince(t0);
 
   double k = p.region.k;
   std::string lastProblem;
@@ -63,10 +104,18 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
                   "pattern '" + p.pattern + "' (radius " + fmt(rep.patternRadius) +
                       " after scale) is larger than the model (bounding box diagonal " +
                       fmt(diag) + ")" + (lastProblem.empty() ? "" : ": " + lastProblem));
-    surface::Region region =
-        surface::growCircularRegion(mesh, anchor.face, centre, radius, options.distance);
-    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8));
+    t0 = Clock::now();
+    surface::Region region = surface::growCircularRegion(mesh, anchor.face, centre, radius,
+                                                         options.distance, options.visited);
+    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8),
+                             options.visited);
+    // Canonical order: the chart, LSCM's factorization and the cut then depend on the
+    // region's geometry only, not on face ids (engine.h).
+    surface::sortCanonically(mesh, region.faces);
+    const std::size_t anchorIndex = std::size_t(
+        std::find(region.faces.begin(), region.faces.end(), anchor.face) - region.faces.begin());
     const surface::RegionTopology topo = surface::regionTopology(mesh, region);
+    times.region += msSince(t0);
     if (topo.boundaryLoops == 0)
       throw Error(ErrorCode::PatternDoesNotFit,
                   "pattern '" + p.pattern + "' covers a whole closed part of the model (region of " +
@@ -79,12 +128,20 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
          << " move the anchor or scale the pattern down";
       throw Error(ErrorCode::NotADisk, os.str());
     }
+    t0 = Clock::now();
     param::Chart chart = param::computeLscm(mesh, region.faces);
     param::ChartFrameOptions frameOptions;
     frameOptions.up = options.up;
-    const param::ChartFrame frame =
-        param::normalizeChart(mesh, chart, param::ChartAnchor{0, anchor.bary}, frameOptions);
+    const param::ChartFrame frame = param::normalizeChart(
+        mesh, chart, param::ChartAnchor{anchorIndex, anchor.bary}, frameOptions);
     rep.chartScale = frame.scale;
+    times.lscm += msSince(t0);
+    t0 = Clock::now();
+    struct FitTimer {  // the checks below leave the loop in several places
+      StageTimes& times;
+      Clock::time_point t0;
+      ~FitTimer() { times.fit += msSince(t0); }
+    } fitTimer{times, t0};
     std::size_t folded = 0;
     for (std::size_t i = 0; i < chart.faces.size(); ++i)
       if (!(chart.signedArea(i) > 0) && mesh.faceArea(chart.faces[i]) > 1e-12 * diag * diag)
@@ -137,6 +194,7 @@ PlaceReport placePatternInPlace(surface::Mesh& mesh, const Placement& p,
   const PreparedPlacement prep = preparePlacement(mesh, p, anchor, options);
   trim::CutOptions cutOptions;
   cutOptions.clearance = prep.clearance;
+  cutOptions.fitChecked = true;
   trim::cutPatternInPlace(mesh, prep.chart, prep.patternInChart, cutOptions, faceSource);
   return prep.report;
 }

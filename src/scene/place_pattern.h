@@ -1,6 +1,8 @@
 #pragma once
 // One placement through the pipeline: circular region (§4.1) -> LSCM chart (§5.1) oriented by
 // the camera -> the pattern laid out at the anchor (§5.2) -> CDT and trimming (§5.3).
+#include <functional>
+#include <map>
 #include <string>
 
 #include "geom2/polygon.h"
@@ -11,12 +13,44 @@
 
 namespace jz::scene {
 
+/// Wall-clock milliseconds of each stage of one placement's (re)cut.
+struct StageTimes {
+  double pattern = 0;  // build (or cache hit) of the pattern's polygons, layout in the chart
+  double region = 0;   // region growth, hole filling, topology check
+  double lscm = 0;     // LSCM chart and its normalization
+  double fit = 0;      // fold / overlap / fit checks
+  double cdt = 0;      // exact CDT of the chart triangles the pattern touches
+  double weld = 0;     // edit of the mesh (delete, add, bookkeeping)
+  [[nodiscard]] double total() const { return pattern + region + lscm + fit + cdt + weld; }
+};
+
+/// Built patterns by everything they depend on (id, parameters, points, scale, tolerances):
+/// an edit that moves or rotates a placement, or re-cuts it because a neighbour changed,
+/// does not rebuild its polygons (the saw-tooth's CGAL union costs 0.25 ms).
+class PatternCache {
+ public:
+  const geom2::PolygonSet& get(const std::string& key,
+                               const std::function<geom2::PolygonSet()>& build);
+  [[nodiscard]] std::size_t size() const { return entries_.size(); }
+
+ private:
+  std::map<std::string, geom2::PolygonSet> entries_;
+};
+
 struct PlaceOptions {
   Vec3 up{0, 1, 0};        // world direction that is "up" for the pattern (screen up)
   int maxGrowSteps = 3;    // how often the region may grow by 1.5x if the pattern overflows
   double tolerance = 0;    // curve sampling tolerance, model units; 0 = 0.002 * scale
   /// Optional per-face distance (e.g. from the GPU kernel); default is the CPU twin.
   surface::FaceDistanceFn distance;
+  /// The model's bounding-box diagonal (size checks); 0 = computed from the mesh, O(mesh).
+  /// The engine passes the base mesh's, so checks do not depend on earlier cuts.
+  double modelDiagonal = 0;
+  /// Receives every face the placement reads (region growth, hole filling): what its result
+  /// depends on.
+  std::vector<surface::FaceId>* visited = nullptr;
+  StageTimes* times = nullptr;     // stage timings, added to (if given)
+  PatternCache* patterns = nullptr;  // reuse built patterns (if given)
 };
 
 struct PlaceReport {

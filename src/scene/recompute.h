@@ -1,5 +1,6 @@
 #pragma once
-// Scene -> cut mesh: every placement in order, each cut into the result of the previous ones.
+// Scene -> cut mesh from scratch: every placement in order, each cut into the result of the
+// previous ones (a fresh scene::Engine). The reference the incremental engine is tested against.
 #include <functional>
 #include <vector>
 

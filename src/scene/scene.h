@@ -1,6 +1,7 @@
 #pragma once
-// The document: a base mesh plus an ordered list of placements. The cut mesh is always
-// recomputed from these (DESIGN.md), so save/load, undo and animation share one mechanism.
+// The document: a base mesh plus an ordered list of placements. The cut mesh is a function of
+// these (DESIGN.md), so save/load, undo and animation share one mechanism; scene::Engine gets
+// from one document to the next by re-cutting only what changed.
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -18,23 +19,28 @@ namespace jz::scene {
 struct PixelAnchor {
   double x = 0;
   double y = 0;
+  bool operator==(const PixelAnchor&) const = default;
 };
 
-/// A surface anchor: a face of the base mesh and barycentric coordinates in it.
+/// A surface anchor: a face of the base mesh and barycentric coordinates in it, relative to
+/// the face's vertices in surface::Mesh::faceVertices' order (the one `jianzhi pick` prints).
 struct SurfaceAnchor {
   surface::FaceId face = 0;
   Vec3 bary{1.0 / 3.0};
+  bool operator==(const SurfaceAnchor&) const = default;
 };
 
 struct Anchor {
   std::optional<PixelAnchor> pixel;      // exactly one of the two is set
   std::optional<SurfaceAnchor> surface;
+  bool operator==(const Anchor&) const = default;
 };
 
 /// How the surface region is found (§4). Only the circular region (§4.1) so far.
 struct RegionSpec {
   std::string mode = "circle";
   double k = 1.5;  // T = k * pattern radius (the paper's k * l_e / 2)
+  bool operator==(const RegionSpec&) const = default;
 };
 
 struct Placement {
@@ -45,6 +51,8 @@ struct Placement {
   double scale = 1.0;                  // multiplies every length of the pattern
   double rotationDeg = 0.0;            // counter-clockwise as seen on screen
   RegionSpec region;
+  // Equality is what the engine uses to tell which placements an edit left alone.
+  bool operator==(const Placement&) const = default;
 };
 
 struct Scene {

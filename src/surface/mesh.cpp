@@ -74,9 +74,43 @@ Vec3 Mesh::position(VertexId v) const {
   return toVec3(impl_->om.point(OmMesh::VertexHandle(v)));
 }
 
+namespace {
+
+// The halfedge of f whose from-vertex comes first in the canonical order: the smallest
+// position (lexicographic x, y, z), ties broken by the next positions around the face. Every
+// per-face accessor starts there, so a face reads the same whatever rotation it was added
+// with: the engine re-adds faces when it undoes a cut, and its results must not depend on
+// that (engine.h: same mesh as a from-scratch run, bit for bit).
+OmMesh::HalfedgeHandle canonicalHalfedge(const OmMesh& om, OmMesh::FaceHandle f) {
+  const auto h0 = om.halfedge_handle(f);
+  const auto h1 = om.next_halfedge_handle(h0), h2 = om.next_halfedge_handle(h1);
+  const OmMesh::Point& p0 = om.point(om.from_vertex_handle(h0));
+  const OmMesh::Point& p1 = om.point(om.from_vertex_handle(h1));
+  const OmMesh::Point& p2 = om.point(om.from_vertex_handle(h2));
+  auto less = [](const OmMesh::Point& a, const OmMesh::Point& b) {
+    if (a[0] != b[0]) return a[0] < b[0];
+    if (a[1] != b[1]) return a[1] < b[1];
+    return a[2] < b[2];
+  };
+  // Compare the three rotations (p0 p1 p2), (p1 p2 p0), (p2 p0 p1) lexicographically.
+  auto rotLess = [&](const OmMesh::Point& a0, const OmMesh::Point& a1, const OmMesh::Point& a2,
+                     const OmMesh::Point& b0, const OmMesh::Point& b1, const OmMesh::Point& b2) {
+    if (less(a0, b0) || less(b0, a0)) return less(a0, b0);
+    if (less(a1, b1) || less(b1, a1)) return less(a1, b1);
+    return less(a2, b2);
+  };
+  OmMesh::HalfedgeHandle best = h0;
+  const OmMesh::Point *b0 = &p0, *b1 = &p1, *b2 = &p2;
+  if (rotLess(p1, p2, p0, *b0, *b1, *b2)) best = h1, b0 = &p1, b1 = &p2, b2 = &p0;
+  if (rotLess(p2, p0, p1, *b0, *b1, *b2)) best = h2;
+  return best;
+}
+
+}  // namespace
+
 std::array<VertexId, 3> Mesh::faceVertices(FaceId f) const {
   const OmMesh& om = impl_->om;
-  auto h = om.halfedge_handle(OmMesh::FaceHandle(f));
+  auto h = canonicalHalfedge(om, OmMesh::FaceHandle(f));
   std::array<VertexId, 3> out{};
   for (int k = 0; k < 3; ++k) {
     out[k] = om.from_vertex_handle(h).idx();
@@ -92,7 +126,7 @@ std::array<Vec3, 3> Mesh::facePositions(FaceId f) const {
 
 std::array<FaceId, 3> Mesh::faceNeighbors(FaceId f) const {
   const OmMesh& om = impl_->om;
-  auto h = om.halfedge_handle(OmMesh::FaceHandle(f));
+  auto h = canonicalHalfedge(om, OmMesh::FaceHandle(f));
   std::array<FaceId, 3> out{};
   for (int k = 0; k < 3; ++k) {
     const auto opp = om.opposite_halfedge_handle(h);

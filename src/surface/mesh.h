@@ -38,6 +38,9 @@ class Mesh {
   [[nodiscard]] bool isDeleted(FaceId f) const;
   [[nodiscard]] std::size_t liveFaceCount() const;
   [[nodiscard]] Vec3 position(VertexId v) const;
+  /// The face's vertices counter-clockwise, starting at the one with the smallest position
+  /// (lexicographic): a canonical rotation, so results computed from a face do not depend on
+  /// how it was added (see mesh.cpp).
   [[nodiscard]] std::array<VertexId, 3> faceVertices(FaceId f) const;
   [[nodiscard]] std::array<Vec3, 3> facePositions(FaceId f) const;
   /// The faces across each of f's three edges, in the order (v0v1, v1v2, v2v0); kInvalid on

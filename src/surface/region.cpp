@@ -12,78 +12,151 @@
 namespace jz::surface {
 
 Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius,
-                          const FaceDistanceFn& distance) {
-  JZ_ASSERT(seed >= 0 && std::size_t(seed) < mesh.faceCount(), "seed face out of range");
+                          const FaceDistanceFn& distance, std::vector<FaceId>* visited) {
+  JZ_ASSERT(seed >= 0 && std::size_t(seed) < mesh.faceCount() && !mesh.isDeleted(seed),
+            "seed face out of range");
   auto dist = [&](FaceId f) {
     if (distance) return distance(f);
     const auto p = mesh.facePositions(f);
     return pointTriangleDistance(centre, p[0], p[1], p[2]);
   };
   // The paper's pseudo code (§4.2) grows ring by ring through a queue; a FIFO does the same.
+  // Which faces end up in the region does not depend on the visiting order: it is the set of
+  // faces below the radius connected to the seed through such faces.
   Region region;
   std::unordered_set<FaceId> seen{seed};
   std::deque<FaceId> queue{seed};
+  if (visited) visited->push_back(seed);
   while (!queue.empty()) {
     const FaceId f = queue.front();
     queue.pop_front();
     region.faces.push_back(f);
     for (FaceId g : mesh.faceNeighbors(f)) {
       if (g == kInvalid || !seen.insert(g).second) continue;
+      if (visited) visited->push_back(g);
       if (dist(g) < radius) queue.push_back(g);
     }
   }
   return region;
 }
 
-void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces) {
+void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,
+                     std::vector<FaceId>* visited) {
   std::unordered_set<FaceId> in(region.faces.begin(), region.faces.end());
-  std::unordered_set<FaceId> seen;  // complement faces already assigned to a component
+  // Complement faces already assigned to a component -> that component's index. A flood that
+  // meets a face of an earlier component is the same component: merging keeps the verdict
+  // independent of where the floods start (a flood cut short at maxHoleFaces would otherwise
+  // leave a remainder that a later flood could take for a small hole).
+  std::unordered_map<FaceId, std::size_t> compOf;
   struct Component {
     std::vector<FaceId> faces;
     bool outside = false;  // too big, or reaches a mesh boundary: not a hole
+    std::size_t mergedInto = std::size_t(-1);
   };
   std::vector<Component> comps;
+  auto root = [&](std::size_t c) {
+    while (comps[c].mergedInto != std::size_t(-1)) c = comps[c].mergedInto;
+    return c;
+  };
   std::vector<FaceId> frontier;
   for (FaceId f : region.faces)
     for (FaceId g : mesh.faceNeighbors(f))
       if (g != kInvalid && !in.count(g)) frontier.push_back(g);
   for (FaceId start : frontier) {
-    if (seen.count(start)) continue;
-    // Flood the complement from start, bounded by maxHoleFaces.
-    Component c;
-    c.faces.push_back(start);
-    seen.insert(start);
-    for (std::size_t i = 0; i < c.faces.size() && !c.outside; ++i) {
-      for (FaceId g : mesh.faceNeighbors(c.faces[i])) {
+    if (compOf.count(start)) continue;
+    const std::size_t id = comps.size();
+    comps.emplace_back();
+    comps[id].faces.push_back(start);
+    compOf.emplace(start, id);
+    if (visited) visited->push_back(start);
+    for (std::size_t i = 0; i < comps[id].faces.size() && !comps[id].outside; ++i) {
+      for (FaceId g : mesh.faceNeighbors(comps[id].faces[i])) {
         if (g == kInvalid) {
-          c.outside = true;  // touches a mesh boundary: the outside, or a real hole of the mesh
+          comps[id].outside = true;  // touches a mesh boundary: the outside, or a real hole of the mesh
           break;
         }
-        if (in.count(g) || seen.count(g)) continue;
-        if (c.faces.size() >= maxHoleFaces) {
-          c.outside = true;
+        if (in.count(g)) continue;
+        if (const auto it = compOf.find(g); it != compOf.end()) {
+          const std::size_t other = root(it->second);
+          if (other != id && comps[other].outside) comps[id].outside = true;
+          continue;
+        }
+        if (comps[id].faces.size() >= maxHoleFaces) {
+          comps[id].outside = true;
           break;
         }
-        seen.insert(g);
-        c.faces.push_back(g);
+        compOf.emplace(g, id);
+        comps[id].faces.push_back(g);
+        if (visited) visited->push_back(g);
       }
     }
-    comps.push_back(std::move(c));
+    // An outside flood marks every component it touched as outside too: they are one piece.
+    if (comps[id].outside)
+      for (FaceId f : comps[id].faces)
+        for (FaceId g : mesh.faceNeighbors(f))
+          if (g != kInvalid)
+            if (const auto it = compOf.find(g); it != compOf.end()) {
+              const std::size_t other = root(it->second);
+              if (other != id) {
+                comps[other].outside = true;
+                comps[other].mergedInto = id;
+              }
+            }
   }
   // If the region does not reach a mesh boundary, its outside is a complement component too,
   // and it may be small (a big region on a closed mesh): the largest one is then the outside,
-  // never a hole (filling it would close the region).
+  // never a hole (filling it would close the region). Ties go to the canonically first face.
   bool touchesMeshBoundary = false;
   for (FaceId f : region.faces)
     for (FaceId g : mesh.faceNeighbors(f)) touchesMeshBoundary |= (g == kInvalid);
-  if (!touchesMeshBoundary && !comps.empty() && std::none_of(comps.begin(), comps.end(), [](const Component& c) { return c.outside; })) {
-    auto largest = std::max_element(comps.begin(), comps.end(), [](const Component& a, const Component& b) {
-      return a.faces.size() < b.faces.size();
-    });
-    largest->outside = true;
+  std::vector<std::size_t> live;
+  for (std::size_t c = 0; c < comps.size(); ++c)
+    if (comps[c].mergedInto == std::size_t(-1)) live.push_back(c);
+  if (!touchesMeshBoundary && !live.empty() &&
+      std::none_of(live.begin(), live.end(), [&](std::size_t c) { return comps[c].outside; })) {
+    // Compared by their canonically first face (sortCanonically's order).
+    auto firstFace = [&](std::size_t c) {
+      std::vector<FaceId> f = comps[c].faces;
+      sortCanonically(mesh, f);
+      return f.front();
+    };
+    auto before = [&](std::size_t a, std::size_t b) {
+      std::vector<FaceId> two{firstFace(a), firstFace(b)};
+      sortCanonically(mesh, two);
+      return two.front() == firstFace(a);
+    };
+    std::size_t largest = live.front();
+    for (std::size_t c : live) {
+      const std::size_t na = comps[c].faces.size(), nb = comps[largest].faces.size();
+      if (na > nb || (na == nb && c != largest && before(c, largest))) largest = c;
+    }
+    comps[largest].outside = true;
   }
-  for (const Component& c : comps)
-    if (!c.outside) region.faces.insert(region.faces.end(), c.faces.begin(), c.faces.end());
+  for (std::size_t c : live)
+    if (!comps[c].outside) region.faces.insert(region.faces.end(), comps[c].faces.begin(), comps[c].faces.end());
+}
+
+void sortCanonically(const Mesh& mesh, std::vector<FaceId>& faces) {
+  struct Keyed {
+    std::array<Vec3, 3> p;
+    FaceId f;
+  };
+  std::vector<Keyed> keyed;
+  keyed.reserve(faces.size());
+  for (FaceId f : faces) keyed.push_back({mesh.facePositions(f), f});
+  auto lessV = [](const Vec3& a, const Vec3& b) {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    return a.z < b.z;
+  };
+  std::sort(keyed.begin(), keyed.end(), [&](const Keyed& a, const Keyed& b) {
+    for (int k = 0; k < 3; ++k) {
+      if (lessV(a.p[k], b.p[k])) return true;
+      if (lessV(b.p[k], a.p[k])) return false;
+    }
+    return a.f < b.f;  // identical geometry (duplicate faces): ids decide
+  });
+  for (std::size_t i = 0; i < faces.size(); ++i) faces[i] = keyed[i].f;
 }
 
 RegionTopology regionTopology(const Mesh& mesh, const Region& region) {

@@ -19,15 +19,26 @@ using FaceDistanceFn = std::function<double(FaceId)>;
 /// distance from centre is below radius (the paper's T = k * l_e / 2). Visits only the
 /// region and its one-ring, so the cost grows with the region, not with the mesh.
 /// Precondition: seed is a valid face (it is always included).
+/// visited (if given) receives every face whose distance was evaluated (the region and the
+/// rejected faces around it): what the result depends on (scene::Engine's dependencies).
 Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius,
-                          const FaceDistanceFn& distance = {});
+                          const FaceDistanceFn& distance = {},
+                          std::vector<FaceId>* visited = nullptr);
 
 /// Closes small holes of a region: a component of the complement that touches the region
 /// only, reaches no mesh boundary and has at most maxHoleFaces faces is added, except the
 /// largest one when all are small and the region reaches no mesh boundary (that one is then
 /// its outside). Needed because a Euclidean ball can leave out a face surrounded by
-/// included faces on a concave surface. Cost: bounded by maxHoleFaces per hole.
-void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces);
+/// included faces on a concave surface. Cost: bounded by maxHoleFaces per hole. The result
+/// does not depend on the order of region.faces. visited (if given) receives the complement
+/// faces it looked at.
+void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,
+                     std::vector<FaceId>* visited = nullptr);
+
+/// Sorts faces into a canonical order that depends on geometry only (the positions of each
+/// face's vertices, in Mesh::faceVertices' canonical rotation), not on face ids: charts and
+/// cuts built from a region in this order are the same whatever ids the faces have.
+void sortCanonically(const Mesh& mesh, std::vector<FaceId>& faces);
 
 struct RegionTopology {
   std::size_t boundaryLoops = 0;

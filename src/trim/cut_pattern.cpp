@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "core/error.h"
 #include "geom2/cdt.h"
@@ -68,34 +69,239 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
   return why.str();
 }
 
-CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
-                           const geom2::PolygonSet& pattern, const CutOptions& options,
-                           std::vector<surface::FaceId>* faceSource) {
-  JZ_ASSERT(chart.uv.size() == chart.vertices.size(), "chart has no uv");
-  if (const std::string problem = patternFitProblem(chart, pattern, options.clearance);
-      !problem.empty())
-    throw Error(ErrorCode::PatternDoesNotFit, problem);
+namespace {
 
-  // 1. CDT input: chart vertices first (index = chart local index), then pattern vertices.
-  //    Tags: chart border edges (bit 0) and pattern edges (bit 1) bound the two domains.
+// Closed segment-triangle contact in 2D, inflated by eps: conservative, so a triangle the
+// pattern touches is never missed (a spare one costs only its retriangulation).
+bool segmentTouchesTriangle(const Vec2& a, const Vec2& b, const Vec2& t0, const Vec2& t1,
+                            const Vec2& t2, double eps) {
+  auto inside = [&](const Vec2& p) {
+    const double d = cross2(t1 - t0, t2 - t0);
+    if (d == 0) return false;
+    const double w1 = cross2(p - t0, t2 - t0) / d, w2 = cross2(t1 - t0, p - t0) / d;
+    return w1 >= 0 && w2 >= 0 && w1 + w2 <= 1;
+  };
+  if (inside(a) || inside(b)) return true;
+  const std::array<Vec2, 3> t{t0, t1, t2};
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 c = t[k], d = t[(k + 1) % 3];
+    if (segmentsCross(a, b, c, d)) return true;
+    if (geom2::pointSegmentDistance(a, c, d) <= eps || geom2::pointSegmentDistance(b, c, d) <= eps ||
+        geom2::pointSegmentDistance(c, a, b) <= eps || geom2::pointSegmentDistance(d, a, b) <= eps)
+      return true;
+  }
+  return false;
+}
+
+// The pattern's edges in a uniform grid, for "which edges come near this triangle".
+class EdgeGrid {
+ public:
+  EdgeGrid(std::vector<std::pair<Vec2, Vec2>> edges, double pad) : edges_(std::move(edges)) {
+    for (const auto& [a, b] : edges_) box_.extend(a), box_.extend(b);
+    if (box_.empty()) return;
+    box_.lo -= Vec2(pad), box_.hi += Vec2(pad);
+    const Vec2 size = glm::max(box_.hi - box_.lo, Vec2(1e-300));
+    const double cells = std::max(1.0, double(edges_.size()));
+    const double side = std::sqrt(size.x * size.y / cells);
+    nx_ = std::clamp(int(std::ceil(size.x / std::max(side, 1e-300))), 1, 1024);
+    ny_ = std::clamp(int(std::ceil(size.y / std::max(side, 1e-300))), 1, 1024);
+    cell_ = Vec2(size.x / nx_, size.y / ny_);
+    cells_.assign(std::size_t(nx_) * ny_, {});
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      geom2::Box2 eb;
+      eb.extend(edges_[i].first), eb.extend(edges_[i].second);
+      forCells(eb, pad, [&](std::vector<int>& c) { c.push_back(int(i)); });
+    }
+  }
+  [[nodiscard]] const geom2::Box2& box() const { return box_; }
+  // Calls f(edge index) for the edges in the cells that box (padded) overlaps; an edge may
+  // come more than once.
+  template <typename F>
+  void query(const geom2::Box2& b, double pad, F&& f) const {
+    if (cells_.empty()) return;
+    forCellsConst(b, pad, [&](const std::vector<int>& c) {
+      for (int e : c) f(e, edges_[std::size_t(e)]);
+    });
+  }
+
+ private:
+  template <typename F>
+  void forCells(const geom2::Box2& b, double pad, F&& f) {
+    int x0, x1, y0, y1;
+    range(b, pad, x0, x1, y0, y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) f(cells_[std::size_t(y) * nx_ + x]);
+  }
+  template <typename F>
+  void forCellsConst(const geom2::Box2& b, double pad, F&& f) const {
+    int x0, x1, y0, y1;
+    range(b, pad, x0, x1, y0, y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) f(cells_[std::size_t(y) * nx_ + x]);
+  }
+  void range(const geom2::Box2& b, double pad, int& x0, int& x1, int& y0, int& y1) const {
+    x0 = std::clamp(int(std::floor((b.lo.x - pad - box_.lo.x) / cell_.x)), 0, nx_ - 1);
+    x1 = std::clamp(int(std::floor((b.hi.x + pad - box_.lo.x) / cell_.x)), 0, nx_ - 1);
+    y0 = std::clamp(int(std::floor((b.lo.y - pad - box_.lo.y) / cell_.y)), 0, ny_ - 1);
+    y1 = std::clamp(int(std::floor((b.hi.y + pad - box_.lo.y) / cell_.y)), 0, ny_ - 1);
+  }
+  std::vector<std::pair<Vec2, Vec2>> edges_;
+  geom2::Box2 box_;
+  int nx_ = 1, ny_ = 1;
+  Vec2 cell_{1};
+  std::vector<std::vector<int>> cells_;
+};
+
+double triangleArea3(const std::array<Vec3, 3>& p) {
+  return 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+}
+
+}  // namespace
+
+CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
+                const geom2::PolygonSet& pattern, const CutOptions& options) {
+  JZ_ASSERT(chart.uv.size() == chart.vertices.size(), "chart has no uv");
+  if (!options.fitChecked)
+    if (const std::string problem = patternFitProblem(chart, pattern, options.clearance);
+        !problem.empty())
+      throw Error(ErrorCode::PatternDoesNotFit, problem);
+  const std::size_t nTri = chart.triangles.size();
+  CutPlan plan;
+  plan.regionFaces = nTri;
+
+  // 1. The band: chart triangles a pattern edge touches (closed, inflated by eps).
+  geom2::Box2 chartBox;
+  for (const Vec2& p : chart.uv) chartBox.extend(p);
+  const double eps = 1e-9 * glm::length(chartBox.hi - chartBox.lo);
+  std::vector<std::pair<Vec2, Vec2>> patternEdges;
+  forEachLoop(pattern, [&](const Loop& loop) {
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      patternEdges.emplace_back(loop[i], loop[(i + 1) % loop.size()]);
+  });
+  const EdgeGrid grid(patternEdges, eps);
+  std::vector<char> inBand(nTri, 0);
+  std::vector<int> stamp(patternEdges.size(), -1);
+  for (std::size_t t = 0; t < nTri; ++t) {
+    const auto& tri = chart.triangles[t];
+    const Vec2 a = chart.uv[tri[0]], b = chart.uv[tri[1]], c = chart.uv[tri[2]];
+    geom2::Box2 tb;
+    tb.extend(a), tb.extend(b), tb.extend(c);
+    if (tb.hi.x < grid.box().lo.x || tb.lo.x > grid.box().hi.x || tb.hi.y < grid.box().lo.y ||
+        tb.lo.y > grid.box().hi.y)
+      continue;
+    bool hit = false;
+    grid.query(tb, eps, [&](int e, const std::pair<Vec2, Vec2>& seg) {
+      if (hit || stamp[std::size_t(e)] == int(t)) return;
+      stamp[std::size_t(e)] = int(t);
+      const Vec2 lo = glm::min(seg.first, seg.second), hi = glm::max(seg.first, seg.second);
+      if (hi.x < tb.lo.x - eps || lo.x > tb.hi.x + eps || hi.y < tb.lo.y - eps || lo.y > tb.hi.y + eps)
+        return;
+      hit = segmentTouchesTriangle(seg.first, seg.second, a, b, c, eps);
+    });
+    inBand[t] = hit;
+  }
+
+  // 2. The other triangles, in edge-connected pieces that no pattern edge touches: each piece
+  //    is wholly inside the pattern or wholly outside; one centroid decides.
+  std::unordered_map<std::uint64_t, std::array<int, 2>> edgeTris;
+  edgeTris.reserve(nTri * 2);
+  auto edgeKey = [](int a, int b) {
+    return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
+  };
+  for (std::size_t t = 0; t < nTri; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const auto& tri = chart.triangles[t];
+      auto [it, fresh] = edgeTris.try_emplace(edgeKey(tri[k], tri[(k + 1) % 3]), std::array<int, 2>{int(t), -1});
+      if (!fresh) it->second[1] = int(t);
+    }
+  // Chart border edges inside the pattern mean the pattern covers a hole of the region (a
+  // hole of the mesh or an earlier cut): not surface, so it cannot be cut there.
+  const geom2::Box2 patternBox = geom2::bounds(pattern);
+  for (const auto& [key, tris] : edgeTris) {
+    if (tris[1] >= 0) continue;
+    const Vec2 m = 0.5 * (chart.uv[int(key >> 32)] + chart.uv[int(key & 0xffffffffu)]);
+    if (patternBox.contains(m) && geom2::contains(pattern, m))
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "the pattern covers part of the surface outside its region (a hole in the mesh or an earlier cut)");
+  }
+  std::vector<char> inside(nTri, 0);
+  {
+    std::vector<int> piece(nTri, -1);
+    std::vector<int> stack;
+    int pieces = 0;
+    for (std::size_t s0 = 0; s0 < nTri; ++s0) {
+      if (inBand[s0] || piece[s0] >= 0) continue;
+      const auto& t0 = chart.triangles[s0];
+      const Vec2 c = (chart.uv[t0[0]] + chart.uv[t0[1]] + chart.uv[t0[2]]) / 3.0;
+      const bool in = patternBox.contains(c) && geom2::contains(pattern, c);
+      stack.assign(1, int(s0));
+      piece[s0] = pieces;
+      while (!stack.empty()) {
+        const int t = stack.back();
+        stack.pop_back();
+        inside[std::size_t(t)] = in;
+        const auto& tri = chart.triangles[std::size_t(t)];
+        for (int k = 0; k < 3; ++k) {
+          const auto& two = edgeTris.at(edgeKey(tri[k], tri[(k + 1) % 3]));
+          const int u = two[0] == t ? two[1] : two[0];
+          if (u < 0 || inBand[std::size_t(u)] || piece[std::size_t(u)] >= 0) continue;
+          piece[std::size_t(u)] = pieces;
+          stack.push_back(u);
+        }
+      }
+      ++pieces;
+    }
+  }
+
+  // 3. CDT input: band vertices first (band-local numbering in chart order), then pattern
+  //    vertices. Tags: band border edges (bit 0) and pattern edges (bit 1) bound the two
+  //    domains; the band border is chart border or an edge shared with an untouched piece.
   constexpr std::uint32_t kBorder = 1, kPattern = 2;
+  param::Chart band;  // the band as a chart of its own (faces, local vertices, uv)
+  for (std::size_t t = 0; t < nTri; ++t) {
+    if (!inBand[t]) continue;
+    std::array<int, 3> local{};
+    for (int k = 0; k < 3; ++k) {
+      const int cv = chart.triangles[t][k];
+      auto [it, fresh] = band.local.emplace(chart.vertices[std::size_t(cv)], int(band.vertices.size()));
+      if (fresh) {
+        band.vertices.push_back(chart.vertices[std::size_t(cv)]);
+        band.uv.push_back(chart.uv[std::size_t(cv)]);
+      }
+      local[k] = it->second;
+    }
+    band.faces.push_back(chart.faces[t]);
+    band.triangles.push_back(local);
+  }
+  plan.bandFaces = band.faces.size();
+  surface::FaceReplacement& rep = plan.replacement;
+  for (std::size_t t = 0; t < nTri; ++t)
+    if (inBand[t] || inside[t]) rep.remove.push_back(chart.faces[t]);
+  for (std::size_t t = 0; t < nTri; ++t) {
+    if (!inside[t]) continue;
+    ++plan.insideFaces;
+    ++plan.removedFaces;
+    plan.removedArea += triangleArea3(mesh.facePositions(chart.faces[t]));
+  }
+  if (band.faces.empty()) return plan;  // nothing crosses: the pattern covers whole faces only
+
   geom2::CdtInput in;
-  in.points = chart.uv;
-  const auto border = chart.borderEdges();
+  in.points = band.uv;
+  const auto bandBorder = band.borderEdges();
   {
     std::set<std::pair<int, int>> edges;
-    for (const auto& t : chart.triangles)
+    for (const auto& t : band.triangles)
       for (int k = 0; k < 3; ++k) {
         const int a = t[k], b = t[(k + 1) % 3];
         edges.insert({std::min(a, b), std::max(a, b)});
       }
-    const std::set<std::pair<int, int>> borderSet(border.begin(), border.end());
+    const std::set<std::pair<int, int>> borderSet(bandBorder.begin(), bandBorder.end());
     for (const auto& e : edges) {
       in.constraints.push_back(e);
       in.tags.push_back(borderSet.count(e) ? kBorder : 0u);
     }
   }
-  const int nChart = int(chart.uv.size());
+  const int nBand = int(band.uv.size());
   forEachLoop(pattern, [&](const Loop& loop) {
     const int base = int(in.points.size());
     in.points.insert(in.points.end(), loop.begin(), loop.end());
@@ -106,75 +312,82 @@ CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
   });
   const geom2::CdtResult cdt = geom2::constrainedDelaunay(in);
 
-  // The region border must come through untouched, so the patch welds back; and no part of
-  // the pattern may lie outside the region (beyond its border or over a hole in it).
+  // The band border must come through untouched, so the patch welds back.
   for (std::size_t c = 0; c < in.constraints.size(); ++c)
     if (in.tags[c] == kBorder && !cdt.intact[c])
       throw Error(ErrorCode::PatternDoesNotFit,
                   "the pattern touches the border of its surface region (a border edge is split)");
-  std::vector<char> borderVertex(cdt.vertices.size(), 0);
-  for (const auto& [a, b] : border) borderVertex[cdt.pointVertex[a]] = borderVertex[cdt.pointVertex[b]] = 1;
-  for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
-    const bool inRegion = cdt.parity[t] & kBorder, inPattern = cdt.parity[t] & kPattern;
-    if (inPattern && !inRegion)
-      throw Error(ErrorCode::PatternDoesNotFit,
-                  "the pattern covers part of the surface outside its region (a hole in the mesh or an earlier cut)");
-    if (inPattern)
+  // No pattern face may touch a vertex of the region's own border.
+  std::vector<char> regionBorderVertex(cdt.vertices.size(), 0);
+  for (const auto& [a, b] : chart.borderEdges()) {
+    const auto ia = band.local.find(chart.vertices[std::size_t(a)]);
+    const auto ib = band.local.find(chart.vertices[std::size_t(b)]);
+    if (ia != band.local.end()) regionBorderVertex[std::size_t(cdt.pointVertex[std::size_t(ia->second)])] = 1;
+    if (ib != band.local.end()) regionBorderVertex[std::size_t(cdt.pointVertex[std::size_t(ib->second)])] = 1;
+  }
+  for (std::size_t t = 0; t < cdt.triangles.size(); ++t)
+    if ((cdt.parity[t] & kPattern) && (cdt.parity[t] & kBorder))
       for (int v : cdt.triangles[t])
-        if (borderVertex[v])
+        if (regionBorderVertex[std::size_t(v)])
           throw Error(ErrorCode::PatternDoesNotFit,
                       "the pattern touches the border of its surface region (at a border vertex)");
-  }
 
-  // 2./3. Vertices: region vertices keep their mesh ids; new ones are numbered after them
-  //       and placed through barycentric coordinates of the chart triangle holding them.
-  const geom2::TriangleLocator locator(chart.uv, chart.triangles);
-  surface::FaceReplacement rep;
-  rep.remove = chart.faces;
+  // 4. Vertices: band vertices keep their mesh ids; new ones are numbered after the mesh's
+  //    and placed through barycentric coordinates of the band triangle holding them.
+  const geom2::TriangleLocator locator(band.uv, band.triangles);
   const int base = int(mesh.vertexCount());
   std::vector<int> vertexOut(cdt.vertices.size(), -1);
   auto vertexId = [&](int v) {
-    if (vertexOut[v] >= 0) return vertexOut[v];
-    const int src = cdt.sourcePoint[v];
-    if (src >= 0 && src < nChart) return vertexOut[v] = chart.vertices[src];
-    const auto loc = locator.locate(cdt.vertices[v], 1e-9);
-    JZ_ASSERT(loc.has_value(), "cut: a vertex inside the region is in no chart triangle");
-    const auto p = mesh.facePositions(chart.faces[loc->triangle]);
+    if (vertexOut[std::size_t(v)] >= 0) return vertexOut[std::size_t(v)];
+    const int src = cdt.sourcePoint[std::size_t(v)];
+    if (src >= 0 && src < nBand) return vertexOut[std::size_t(v)] = band.vertices[std::size_t(src)];
+    const auto loc = locator.locate(cdt.vertices[std::size_t(v)], 1e-9);
+    if (!loc)
+      throw Error(ErrorCode::Internal, "cut: a vertex inside the region is in no chart triangle");
+    const auto p = mesh.facePositions(band.faces[std::size_t(loc->triangle)]);
     // Clamp round-off (the exact point lies in the triangle or on its edges).
     Vec3 w = glm::max(loc->bary, Vec3(0));
     w /= (w.x + w.y + w.z);
-    vertexOut[v] = base + int(rep.newVertices.size());
+    vertexOut[std::size_t(v)] = base + int(rep.newVertices.size());
     rep.newVertices.push_back(w.x * p[0] + w.y * p[1] + w.z * p[2]);
-    return vertexOut[v];
+    return vertexOut[std::size_t(v)];
   };
   auto position = [&](int id) {
     return id >= base ? rep.newVertices[std::size_t(id - base)] : mesh.position(id);
   };
 
-  // 4. Faces: the region's CDT triangles outside the pattern are kept; those inside dropped.
-  CutStats stats;
-  stats.regionFaces = chart.faces.size();
+  // 5. Faces: the band's CDT triangles outside the pattern are kept; those inside dropped.
   for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
-    if (!(cdt.parity[t] & kBorder)) continue;  // outside the region or in a hole of it
+    if (!(cdt.parity[t] & kBorder)) continue;  // outside the band (untouched or inside pieces)
     const auto& tri = cdt.triangles[t];
     const std::array<int, 3> out{vertexId(tri[0]), vertexId(tri[1]), vertexId(tri[2])};
     if (cdt.parity[t] & kPattern) {
-      ++stats.removedFaces;
-      const Vec3 a = position(out[0]), b = position(out[1]), d = position(out[2]);
-      stats.removedArea += 0.5 * glm::length(glm::cross(b - a, d - a));
+      ++plan.removedFaces;
+      plan.removedArea += triangleArea3({position(out[0]), position(out[1]), position(out[2])});
       continue;
     }
-    JZ_ASSERT(out[0] != out[1] && out[1] != out[2] && out[0] != out[2], "cut: a kept face collapsed");
-    const Vec2 c = (cdt.vertices[tri[0]] + cdt.vertices[tri[1]] + cdt.vertices[tri[2]]) / 3.0;
+    if (out[0] == out[1] || out[1] == out[2] || out[0] == out[2])
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "the pattern has features smaller than the mesh can hold here (a cut face "
+                  "collapses when rounded); scale it up or refine the mesh");
+    const Vec2 c = (cdt.vertices[std::size_t(tri[0])] + cdt.vertices[std::size_t(tri[1])] +
+                    cdt.vertices[std::size_t(tri[2])]) / 3.0;
     const auto loc = locator.locate(c, 1e-9);
-    JZ_ASSERT(loc.has_value(), "cut: a face inside the region is in no chart triangle");
+    if (!loc) throw Error(ErrorCode::Internal, "cut: a face inside the region is in no chart triangle");
     rep.newFaces.push_back(out);
-    rep.newFaceSource.push_back(chart.faces[loc->triangle]);
-    ++stats.keptFaces;
+    rep.newFaceSource.push_back(band.faces[std::size_t(loc->triangle)]);
+    ++plan.keptFaces;
   }
-  std::vector<surface::FaceId> source = surface::replaceFaces(mesh, rep);
+  return plan;
+}
+
+CutStats cutPatternInPlace(surface::Mesh& mesh, const param::Chart& chart,
+                           const geom2::PolygonSet& pattern, const CutOptions& options,
+                           std::vector<surface::FaceId>* faceSource) {
+  CutPlan plan = planCut(mesh, chart, pattern, options);
+  std::vector<surface::FaceId> source = surface::replaceFaces(mesh, plan.replacement);
   if (faceSource) *faceSource = std::move(source);
-  return stats;
+  return plan;
 }
 
 CutResult cutPattern(const surface::Mesh& mesh, const param::Chart& chart,

@@ -3,8 +3,10 @@
 // pattern boundary back through the depth buffer; we map through barycentric coordinates of
 // the chart triangle that holds each new vertex (DESIGN.md "Mapping back"), which makes the
 // result independent of the view:
-//   1. CDT of the chart with every region edge and every pattern edge as a constraint,
-//      crossings split exactly where they meet (exact constructions);
+//   1. CDT of the chart triangles the pattern touches (the band) with every band edge and
+//      every pattern edge as a constraint, crossings split exactly where they meet (exact
+//      constructions); chart triangles wholly inside the pattern are dropped as they are,
+//      the others are left alone;
 //   2. a triangle is in the region / in the pattern by the parity of region-border / pattern
 //      edges between it and the outside (topological, no tolerance); each region triangle
 //      lies in one chart triangle (its source), found by point location;
@@ -16,6 +18,7 @@
 
 #include "geom2/polygon.h"
 #include "param/chart.h"
+#include "surface/face_replacement.h"
 #include "surface/mesh.h"
 
 namespace jz::trim {
@@ -24,10 +27,15 @@ struct CutOptions {
   /// The pattern must keep at least this distance (model units) from the region's border:
   /// paper left around a hole, and room for the region border to stay untouched.
   double clearance = 0;
+  /// The caller has already checked patternFitProblem (scene::preparePlacement does): skip
+  /// the second check.
+  bool fitChecked = false;
 };
 
 struct CutStats {
-  std::size_t regionFaces = 0;   // input faces retriangulated
+  std::size_t regionFaces = 0;   // faces of the chart (the region)
+  std::size_t bandFaces = 0;     // chart faces the pattern's edges touch: retriangulated
+  std::size_t insideFaces = 0;   // chart faces wholly inside the pattern: dropped as they are
   std::size_t keptFaces = 0;     // CDT faces kept in the region
   std::size_t removedFaces = 0;  // CDT faces inside the pattern (dropped)
   double removedArea = 0;        // 3D area dropped
@@ -43,6 +51,18 @@ struct CutResult : CutStats {
 /// chart triangle, no pattern edge crossing the chart border, clearance kept.
 std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,
                               double clearance);
+
+/// What a cut changes, without changing anything: the faces to remove (chart faces the
+/// pattern touches or covers), the new vertices and faces (the CDT of the touched faces with
+/// the pattern, outside the pattern), each new face's source face. Only the chart faces that
+/// pattern edges cross or touch (the band) are triangulated; faces wholly inside the pattern
+/// are removed as they are and the rest of the region is left alone, so the cost follows the
+/// pattern's outline, not the region. Throws jz::Error(PatternDoesNotFit) like cutPattern.
+struct CutPlan : CutStats {
+  surface::FaceReplacement replacement;
+};
+CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
+                const geom2::PolygonSet& pattern, const CutOptions& options = {});
 
 /// Cuts pattern (in the chart's coordinates) out of mesh. Preconditions: chart.uv set, no
 /// folded chart triangles under the pattern. Throws jz::Error(PatternDoesNotFit) with the

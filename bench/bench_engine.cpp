@@ -1,0 +1,350 @@
+// The local-edit engine against the global method, and edits in a scene (issue "local edits").
+//   footprint/N     one circular pattern (8 crescents, radius about 0.45) cut into the unit
+//                   icosphere of about N faces by scene::Engine (operation only), and beside it
+//                   CGAL 5.5's PMP::corefine_and_compute_difference with the same crescents
+//                   extruded into prisms along the normal at the anchor: same footprint, same run
+//   region/N        the same pattern scaled so its region has about 1.2k faces on every mesh:
+//                   a local cut must cost what its region costs (time(1M) / time(10k))
+//   bunny_edit      20 placements on the 75k-face bunny (../shared/meshes), then 100 random
+//                   edits (move a few faces over, scale x1.1, change one parameter): median per edit
+//   bunny_scene50   a 50-placement scene on the bunny from scratch
+// A table with the ratios is printed at the end.
+#include <benchmark/benchmark.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <random>
+
+#include "bench_meshes.h"
+#include "geom2/cdt.h"
+#include "io/mesh_io.h"
+#include "pattern/pattern_registry.h"
+#include "scene/engine.h"
+
+namespace {
+
+using namespace jz;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SM = CGAL::Surface_mesh<K::Point_3>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+std::map<std::string, double> g_ms;  // name -> mean ms per iteration, for the table
+
+surface::Mesh sphere(std::size_t faces) {
+  const TriangleSoup s = bench::icosphere(faces);
+  std::vector<Vec3> p(s.positions.begin(), s.positions.end());
+  std::vector<std::array<int, 3>> t;
+  for (const auto& q : s.triangles) t.push_back({int(q.x), int(q.y), int(q.z)});
+  return surface::Mesh::fromTriangles(p, t);
+}
+
+surface::FaceId topFace(const surface::Mesh& m) {
+  surface::FaceId best = 0;
+  double bd = 1e300;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) {
+    const auto p = m.facePositions(surface::FaceId(f));
+    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - Vec3(0.013, 0.021, 1));
+    if (d < bd) bd = d, best = surface::FaceId(f);
+  }
+  return best;
+}
+
+scene::Placement circular(double radius) {
+  scene::Placement p;
+  p.pattern = "circular";
+  pattern::PatternInput in;
+  const double r1 = geom2::radiusAboutOrigin(pattern::buildPattern("circular", in));
+  p.scale = radius / r1;
+  return p;
+}
+
+// The placement's polygons in model units (what the chart holds at the anchor).
+geom2::PolygonSet patternAt(const scene::Placement& p) {
+  pattern::PatternInput in;
+  in.scale = p.scale;
+  in.tolerance = 0.002 * p.scale;
+  in.minFeature = 0.01 * p.scale;
+  return geom2::transformed(pattern::buildPattern(p.pattern, in), p.scale, 0, Vec2(0));
+}
+
+// Each loop of the pattern extruded from z = 0.5 to 1.5 along +z (the normal at the top of
+// the unit sphere): closed prisms, caps triangulated by the CDT.
+SM prisms(const geom2::PolygonSet& set) {
+  SM sm;
+  for (const auto& poly : set) {
+    geom2::CdtInput in;
+    std::vector<std::vector<int>> loops;
+    auto addLoop = [&](const geom2::Loop& l) {
+      std::vector<int> idx;
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        idx.push_back(int(in.points.size()));
+        in.points.push_back(l[i]);
+      }
+      for (std::size_t i = 0; i < idx.size(); ++i) {
+        in.constraints.emplace_back(idx[i], idx[(i + 1) % idx.size()]);
+        in.tags.push_back(1);
+      }
+      loops.push_back(idx);
+    };
+    addLoop(poly.outer);
+    for (const auto& h : poly.holes) addLoop(h);
+    const geom2::CdtResult cdt = geom2::constrainedDelaunay(in);
+    std::vector<SM::Vertex_index> lo, hi;
+    for (const Vec2& v : cdt.vertices) {
+      lo.push_back(sm.add_vertex({v.x, v.y, 0.5}));
+      hi.push_back(sm.add_vertex({v.x, v.y, 1.5}));
+    }
+    for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
+      if (!(cdt.parity[t] & 1)) continue;
+      const auto& c = cdt.triangles[t];
+      sm.add_face(hi[c[0]], hi[c[1]], hi[c[2]]);
+      sm.add_face(lo[c[0]], lo[c[2]], lo[c[1]]);
+    }
+    for (const auto& l : loops)
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        const int a = cdt.pointVertex[l[i]], b = cdt.pointVertex[l[(i + 1) % l.size()]];
+        sm.add_face(lo[a], lo[b], hi[b]);
+        sm.add_face(lo[a], hi[b], hi[a]);
+      }
+  }
+  return sm;
+}
+
+SM toSurfaceMesh(const surface::Mesh& m) {
+  SM sm;
+  std::vector<SM::Vertex_index> v;
+  for (const Vec3& p : m.positions()) v.push_back(sm.add_vertex({p.x, p.y, p.z}));
+  for (const auto& t : m.triangles()) sm.add_face(v[t[0]], v[t[1]], v[t[2]]);
+  return sm;
+}
+
+void record(benchmark::State& state, const std::string& name, double totalMs) {
+  g_ms[name] = totalMs / double(std::max<benchmark::IterationCount>(1, state.iterations()));
+}
+
+// One cut by the engine, operation only: update to the one-placement document (timed), then
+// back to the empty one (untimed).
+void cutWithEngine(benchmark::State& state, const std::string& name, const surface::Mesh& m,
+                   const scene::Placement& p) {
+  scene::Engine engine(m);
+  scene::Scene one, none;
+  one.camera.eye = {0, 0, 5};
+  none.camera = one.camera;
+  one.placements = {p};
+  const std::vector<scene::SurfaceAnchor> anchor{{topFace(m), Vec3(1.0 / 3)}};
+  double ms = 0;
+  std::size_t regionFaces = 0, band = 0;
+  for (auto _ : state) {
+    const auto st = engine.update(one, anchor);
+    ms += st.ms;
+    state.SetIterationTime(st.ms / 1000);
+    regionFaces = engine.status()[0].report.regionFaces;
+    state.PauseTiming();
+    engine.update(none, {});
+    state.ResumeTiming();
+  }
+  (void)band;
+  state.counters["mesh_faces"] = double(m.faceCount());
+  state.counters["region_faces"] = double(regionFaces);
+  record(state, name, ms);
+}
+
+void BM_FootprintJianzhi(benchmark::State& state, std::size_t faces) {
+  static std::map<std::size_t, surface::Mesh> meshes;
+  if (!meshes.count(faces)) meshes[faces] = sphere(faces);
+  cutWithEngine(state, "footprint_jz/" + std::to_string(faces), meshes[faces], circular(0.45));
+}
+
+void BM_FootprintCgal(benchmark::State& state, std::size_t faces) {
+  const SM base = toSurfaceMesh(sphere(faces));
+  const SM tool = prisms(patternAt(circular(0.45)));
+  double ms = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    SM a = base, b = tool, out;
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = PMP::corefine_and_compute_difference(a, b, out);
+    const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ms += dt;
+    state.SetIterationTime(dt / 1000);
+    if (!ok) state.SkipWithError("corefinement failed");
+    benchmark::DoNotOptimize(out.number_of_faces());
+  }
+  state.counters["mesh_faces"] = double(base.number_of_faces());
+  record(state, "footprint_cgal/" + std::to_string(faces), ms);
+}
+
+// The pattern scaled so its k = 1.5 region holds about 1.2k faces on every mesh.
+void BM_FixedRegion(benchmark::State& state, std::size_t faces) {
+  static std::map<std::size_t, surface::Mesh> meshes;
+  if (!meshes.count(faces)) meshes[faces] = sphere(faces);
+  const double regionRadius = std::sqrt(4.0 * 1200 / double(faces));
+  cutWithEngine(state, "region/" + std::to_string(faces), meshes[faces], circular(regionRadius / 1.5));
+}
+
+struct Bunny {
+  surface::Mesh mesh;
+  std::vector<surface::FaceId> faces;  // candidate anchors
+};
+
+const Bunny* bunny() {
+  static std::optional<Bunny> b;
+  static bool tried = false;
+  if (!tried) {
+    tried = true;
+    if (const auto path = bench::sharedMesh("cgal_bunny00.obj")) {
+      b.emplace();
+      b->mesh = io::readMesh(*path);
+    }
+  }
+  return b ? &*b : nullptr;
+}
+
+scene::Placement randomPlacement(std::mt19937& rng, double diag) {
+  static const char* patterns[] = {"eye1", "circular", "flower", "nose", "mouth", "eye2"};
+  std::uniform_real_distribution<double> u(0, 1);
+  scene::Placement p;
+  p.pattern = patterns[rng() % 6];
+  p.scale = diag * (0.02 + 0.03 * u(rng));
+  p.rotationDeg = 360 * u(rng);
+  return p;
+}
+
+// A scene of n placements that all cut (random tries; failures dropped).
+void randomScene(const surface::Mesh& m, std::size_t n, std::mt19937& rng, scene::Scene& s,
+                 std::vector<scene::SurfaceAnchor>& anchors) {
+  scene::EngineOptions o;
+  o.keepGoing = true;
+  scene::Engine engine(m, o);
+  const double diag = m.bounds().diagonal();
+  while (s.placements.size() < n) {
+    scene::Scene t = s;
+    auto a = anchors;
+    t.placements.push_back(randomPlacement(rng, diag));
+    a.push_back({surface::FaceId(rng() % m.faceCount()), Vec3(1.0 / 3)});
+    engine.update(t, a);
+    if (engine.status().back().cut) s = t, anchors = a;
+  }
+}
+
+void BM_BunnyEdit(benchmark::State& state) {
+  const Bunny* b = bunny();
+  if (!b) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
+  std::mt19937 rng(7);
+  scene::Scene s;
+  std::vector<scene::SurfaceAnchor> anchors;
+  randomScene(b->mesh, 20, rng, s, anchors);
+  scene::EngineOptions o;
+  o.keepGoing = true;
+  scene::Engine engine(b->mesh, o);
+  engine.update(s, anchors);
+  std::vector<double> times;
+  std::size_t recut = 0;
+  for (auto _ : state) {
+    times.clear();
+    for (int e = 0; e < 100; ++e) {
+      scene::Scene t = s;
+      auto a = anchors;
+      const std::size_t i = rng() % t.placements.size();
+      switch (e % 3) {
+        case 0: {  // move by a few faces (a few pixels at a normal zoom)
+          surface::FaceId f = a[i].face;
+          for (int k = 0; k < 3; ++k) {
+            const surface::FaceId g = b->mesh.faceNeighbors(f)[rng() % 3];
+            if (g != surface::kInvalid) f = g;
+          }
+          a[i].face = f;
+          break;
+        }
+        case 1: t.placements[i].scale *= 1.1; break;
+        default: t.placements[i].rotationDeg += 10; break;
+      }
+      if (t.placements[i].pattern == "eye1" && e % 3 == 2) t.placements[i].params["l_w"] = 0.12;
+      const auto st = engine.update(t, a);
+      times.push_back(st.ms);
+      recut += st.recut;
+      s = t, anchors = a;
+    }
+  }
+  std::sort(times.begin(), times.end());
+  state.counters["median_ms"] = times[times.size() / 2];
+  state.counters["p90_ms"] = times[times.size() * 9 / 10];
+  state.counters["recut_per_edit"] = double(recut) / double(times.size()) / double(state.iterations());
+  g_ms["bunny_edit_median"] = times[times.size() / 2];
+}
+
+void BM_BunnyScene50(benchmark::State& state) {
+  const Bunny* b = bunny();
+  if (!b) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
+  std::mt19937 rng(11);
+  scene::Scene s;
+  std::vector<scene::SurfaceAnchor> anchors;
+  randomScene(b->mesh, 50, rng, s, anchors);
+  double ms = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    scene::Engine engine(b->mesh);
+    engine.update(s, anchors);
+    const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ms += dt;
+    state.SetIterationTime(dt / 1000);
+  }
+  record(state, "bunny_scene50", ms);
+}
+
+const std::vector<std::size_t> kSizes = {10000, 100000, 1000000};
+
+int registerAll() {
+  for (std::size_t n : kSizes) {
+    benchmark::RegisterBenchmark(("footprint/jianzhi/" + std::to_string(n)).c_str(), BM_FootprintJianzhi, n)
+        ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(n >= 1000000 ? 5 : 20);
+    benchmark::RegisterBenchmark(("footprint/cgal_corefine/" + std::to_string(n)).c_str(), BM_FootprintCgal, n)
+        ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(n >= 1000000 ? 2 : 5);
+  }
+  for (std::size_t n : kSizes)
+    benchmark::RegisterBenchmark(("region1200/jianzhi/" + std::to_string(n)).c_str(), BM_FixedRegion, n)
+        ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+  benchmark::RegisterBenchmark("bunny/edit_x100", BM_BunnyEdit)->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::RegisterBenchmark("bunny/scene50_from_scratch", BM_BunnyScene50)
+      ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+  return 0;
+}
+const int kRegistered = registerAll();
+
+void printTable() {
+  std::printf("\n== local cut vs CGAL corefinement (same footprint, same run)\n");
+  std::printf("%10s %14s %14s %10s\n", "faces", "jianzhi ms", "cgal ms", "cgal/jz");
+  for (std::size_t n : kSizes) {
+    const std::string k = std::to_string(n);
+    if (!g_ms.count("footprint_jz/" + k) || !g_ms.count("footprint_cgal/" + k)) continue;
+    const double a = g_ms["footprint_jz/" + k], b = g_ms["footprint_cgal/" + k];
+    std::printf("%10zu %14.2f %14.2f %9.1fx\n", n, a, b, b / a);
+  }
+  std::printf("\n== fixed region (about 1.2k faces)\n");
+  for (std::size_t n : kSizes)
+    if (g_ms.count("region/" + std::to_string(n)))
+      std::printf("%10zu %10.2f ms\n", n, g_ms["region/" + std::to_string(n)]);
+  if (g_ms.count("region/1000000") && g_ms.count("region/10000"))
+    std::printf("time(1M) / time(10k) = %.2f\n", g_ms["region/1000000"] / g_ms["region/10000"]);
+  if (g_ms.count("bunny_edit_median"))
+    std::printf("\nbunny, 20 placements: median edit %.2f ms\n", g_ms["bunny_edit_median"]);
+  if (g_ms.count("bunny_scene50"))
+    std::printf("bunny, 50 placements from scratch: %.1f ms\n", g_ms["bunny_scene50"]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  printTable();
+  return 0;
+}

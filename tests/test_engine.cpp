@@ -1,0 +1,255 @@
+// The incremental engine (scene/engine.h): after any sequence of edits (add, change, move,
+// scale, delete, reorder; failures included) the live mesh is the mesh a from-scratch run of
+// the same document gives, triangle for triangle with bit-identical positions; it stays a
+// 2-manifold with the expected boundary loops after every edit; a failed strict edit leaves
+// the engine exactly as it was; edits away from a placement do not re-cut it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iterator>
+#include <random>
+
+#include "core/error.h"
+#include "io/mesh_io.h"
+#include "mesh_checks.h"
+#include "scene/engine.h"
+#include "scene/recompute.h"
+#include "surface/primitives.h"
+#include "surface/topology.h"
+#include "test_support.h"
+
+using namespace jz;
+
+namespace {
+
+struct Doc {
+  scene::Scene scene;
+  std::vector<scene::SurfaceAnchor> anchors;
+};
+
+std::vector<test::FaceKey> keys(const surface::Mesh& m) { return test::faceKeys(m); }
+
+// Empty when equal; else how many faces each side has that the other has not.
+std::string difference(const surface::Mesh& a, const surface::Mesh& b) {
+  const auto ka = keys(a), kb = keys(b);
+  if (ka == kb) return {};
+  std::vector<test::FaceKey> onlyA, onlyB;
+  std::set_difference(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(onlyA));
+  std::set_difference(kb.begin(), kb.end(), ka.begin(), ka.end(), std::back_inserter(onlyB));
+  return std::to_string(onlyA.size()) + " faces only in the engine's mesh, " +
+         std::to_string(onlyB.size()) + " only in the fresh one (" + std::to_string(ka.size()) +
+         " / " + std::to_string(kb.size()) + " faces)";
+}
+
+// A face near anchor face f: a few rings out, so an edit lands on or next to a placement.
+surface::FaceId nearFace(const surface::Mesh& m, surface::FaceId f, int rings, std::mt19937& rng) {
+  for (int r = 0; r < rings; ++r) {
+    const auto n = m.faceNeighbors(f);
+    const surface::FaceId g = n[rng() % 3];
+    if (g != surface::kInvalid) f = g;
+  }
+  return f;
+}
+
+scene::Placement randomPlacement(std::mt19937& rng, double diag) {
+  static const char* patterns[] = {"eye1", "circular", "flower", "nose", "eye2", "mouth"};
+  std::uniform_real_distribution<double> u(0, 1);
+  scene::Placement p;
+  p.pattern = patterns[rng() % 6];
+  p.scale = diag * (0.02 + 0.05 * u(rng));
+  p.rotationDeg = 360 * u(rng);
+  return p;
+}
+
+scene::SurfaceAnchor randomAnchor(std::mt19937& rng, surface::FaceId f) {
+  std::uniform_real_distribution<double> u(0.05, 1);
+  Vec3 b(u(rng), u(rng), u(rng));
+  return {f, b / (b.x + b.y + b.z)};
+}
+
+// One random edit of the document; about half land on or next to an existing placement.
+Doc edit(const Doc& d, const surface::Mesh& base, std::mt19937& rng, double diag) {
+  Doc e = d;
+  auto& ps = e.scene.placements;
+  const int op = ps.empty() ? 0 : int(rng() % 6);
+  std::uniform_real_distribution<double> u(0, 1);
+  if (op == 0 || (op == 5 && ps.size() < 2)) {
+    const bool near = !ps.empty() && u(rng) < 0.5;
+    const surface::FaceId f = near ? nearFace(base, e.anchors[rng() % e.anchors.size()].face, 6, rng)
+                                   : surface::FaceId(rng() % base.faceCount());
+    const std::size_t at = rng() % (ps.size() + 1);
+    ps.insert(ps.begin() + long(at), randomPlacement(rng, diag));
+    e.anchors.insert(e.anchors.begin() + long(at), randomAnchor(rng, f));
+    return e;
+  }
+  const std::size_t i = rng() % ps.size();
+  switch (op) {
+    case 1:  // move a little
+      e.anchors[i] = randomAnchor(rng, nearFace(base, e.anchors[i].face, 2, rng));
+      break;
+    case 2:
+      ps[i].scale *= u(rng) < 0.5 ? 1.1 : 1 / 1.1;
+      break;
+    case 3:  // one parameter, or the rotation
+      if (ps[i].pattern == "eye1" || ps[i].pattern == "eye2")
+        ps[i].params["l_w"] = 0.08 + 0.1 * u(rng);
+      else
+        ps[i].rotationDeg += 15;
+      break;
+    case 4:
+      ps.erase(ps.begin() + long(i));
+      e.anchors.erase(e.anchors.begin() + long(i));
+      break;
+    case 5: {
+      const std::size_t j = (i + 1 + rng() % (ps.size() - 1)) % ps.size();
+      std::swap(ps[i], ps[j]);
+      std::swap(e.anchors[i], e.anchors[j]);
+      break;
+    }
+  }
+  return e;
+}
+
+// keepGoing: placements that cannot be cut are skipped (by the engine and by the fresh run
+// alike), so overlapping placements stay in the document and the replay exercises the
+// re-cutting of neighbours far more than the strict mode, where most overlaps are refused.
+void replay(const std::string& file, unsigned seed, int steps, bool keepGoing = false) {
+  SCOPED_TRACE(file + " seed " + std::to_string(seed) + (keepGoing ? " keepGoing" : " strict"));
+  const surface::Mesh base = io::readMesh(test::dataPath(file));
+  const double diag = base.bounds().diagonal();
+  const auto before = surface::analyzeTopology(base);
+  scene::EngineOptions options;
+  options.keepGoing = keepGoing;
+  scene::Engine engine(base, options);
+  std::mt19937 rng(seed);
+  Doc doc;
+  int succeeded = 0, failed = 0, kept = 0, neighboursRecut = 0;
+  for (int step = 0; step < steps; ++step) {
+    SCOPED_TRACE("step " + std::to_string(step));
+    const Doc next = edit(doc, base, rng, diag);
+    const auto liveBefore = keys(engine.exportMesh());
+    try {
+      const std::size_t changed = next.scene.placements.size();  // at most
+      const scene::UpdateStats st = engine.update(next.scene, next.anchors);
+      doc = next;
+      ++succeeded;
+      kept += int(st.kept);
+      // More cuts taken back than placements changed: neighbours were re-cut too.
+      neighboursRecut += st.undone > 1 && st.kept + 2 <= changed;
+    } catch (const Error& e) {
+      ASSERT_TRUE(e.isUserError()) << e.what();
+      ++failed;
+      // A failed edit leaves everything as it was.
+      ASSERT_TRUE(keys(engine.exportMesh()) == liveBefore);
+      ASSERT_EQ(engine.document().placements, doc.scene.placements);
+      continue;
+    }
+    // The same document from scratch.
+    scene::Engine fresh(base, options);
+    fresh.update(doc.scene, doc.anchors);
+    const surface::Mesh cut = engine.exportMesh();
+    const surface::Mesh freshCut = fresh.exportMesh();
+    ASSERT_EQ(difference(cut, freshCut), "");
+    ASSERT_EQ(cut.vertexCount(), freshCut.vertexCount());
+    ASSERT_EQ(engine.status().size(), fresh.status().size());
+    for (std::size_t i = 0; i < fresh.status().size(); ++i)
+      ASSERT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << "placement " << i;
+    const auto topo = surface::analyzeTopology(cut);
+    ASSERT_TRUE(topo.isManifold());
+    std::size_t loops = 0;
+    for (const auto& s : engine.status()) loops += s.cut ? s.report.patternLoops : 0;
+    ASSERT_EQ(topo.boundaryLoops, before.boundaryLoops + loops);
+    // The face sources name base faces that contain the faces.
+    const auto src = engine.exportFaceSource();
+    ASSERT_EQ(src.size(), cut.faceCount());
+    for (std::size_t f = 0; f < src.size(); f += 7)
+      ASSERT_TRUE(src[f] >= 0 && std::size_t(src[f]) < base.faceCount());
+  }
+  // The replay must have exercised the engine, not only its error path.
+  EXPECT_GE(succeeded, steps / 2) << failed << " edits failed";
+  EXPECT_GT(kept, 0) << "no edit ever left a placement alone";
+  if (keepGoing) {
+    EXPECT_GT(neighboursRecut, 0) << "no edit ever re-cut a neighbour";
+  }
+}
+
+}  // namespace
+
+TEST(Engine, RandomEditsEqualFromScratchOnBunny) { replay("npm_bunny.obj", 1, 30); }
+TEST(Engine, RandomEditsEqualFromScratchOnCow) { replay("cgal_cow.obj", 2, 30); }
+TEST(Engine, RandomEditsEqualFromScratchOnElephantWithHoles) {
+  replay("cgal_elephant-with-holes.obj", 3, 25);
+}
+TEST(Engine, RandomEditsEqualFromScratchOnHead) { replay("cgal_head.obj", 4, 25); }
+TEST(Engine, RandomEditsEqualFromScratchOnThreeComponents) { replay("cgal_blobby_3cc.obj", 5, 25); }
+TEST(Engine, OverlappingEditsEqualFromScratchOnBunny) { replay("npm_bunny.obj", 6, 40, true); }
+TEST(Engine, OverlappingEditsEqualFromScratchOnCow) { replay("cgal_cow.obj", 7, 40, true); }
+TEST(Engine, OverlappingEditsEqualFromScratchOnPig) { replay("cgal_pig.obj", 8, 40, true); }
+
+// Placements far apart: changing one does not re-cut the other, and the other's faces are the
+// very same live faces (same ids) afterwards.
+TEST(Engine, AnEditFarAwayLeavesAPlacementAlone) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);  // 5120 faces, radius 1
+  scene::Engine engine(sphere);
+  Doc d;
+  auto at = [&](const Vec3& dir) {
+    surface::FaceId best = 0;
+    double bd = 1e9;
+    for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
+      const auto p = sphere.facePositions(surface::FaceId(f));
+      const double dd = glm::length((p[0] + p[1] + p[2]) / 3.0 - dir);
+      if (dd < bd) bd = dd, best = surface::FaceId(f);
+    }
+    return scene::SurfaceAnchor{best, Vec3(1.0 / 3)};
+  };
+  scene::Placement p;
+  p.pattern = "circular";
+  p.scale = 0.15;
+  d.scene.placements = {p, p};
+  d.anchors = {at({0, 0, 1}), at({0, 0, -1})};
+  engine.update(d.scene, d.anchors);
+  std::vector<surface::FaceId> owned;
+  for (std::size_t f = 0; f < engine.live().faceCount(); ++f)
+    if (engine.ownerOf(surface::FaceId(f)) == 1) owned.push_back(surface::FaceId(f));
+  ASSERT_FALSE(owned.empty());
+  d.scene.placements[0].scale *= 1.1;
+  const scene::UpdateStats st = engine.update(d.scene, d.anchors);
+  EXPECT_EQ(st.recut, 1u);
+  EXPECT_EQ(st.undone, 1u);
+  for (surface::FaceId f : owned) EXPECT_EQ(engine.ownerOf(f), 1);
+  // Placement 0 moved onto placement 1: in document order 0 is cut first, so it is
+  // placement 1 that no longer fits; the failed edit leaves the mesh as it was.
+  const auto beforeKeys = keys(engine.exportMesh());
+  d.anchors[0] = at({0, 0.05, -1});
+  try {
+    engine.update(d.scene, d.anchors);
+    FAIL() << "a circular pattern over another one's holes must be refused";
+  } catch (const Error& e) {
+    EXPECT_TRUE(e.isUserError());
+    EXPECT_NE(std::string(e.what()).find("placement 1"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(keys(engine.exportMesh()) == beforeKeys);
+}
+
+// keepGoing: a placement that cannot be cut is reported and the others are cut.
+TEST(Engine, KeepGoingCutsWhatCanBeCut) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  scene::EngineOptions o;
+  o.keepGoing = true;
+  scene::Engine engine(sphere, o);
+  scene::Placement ok;
+  ok.pattern = "eye1";
+  ok.scale = 0.2;
+  scene::Placement huge = ok;
+  huge.scale = 50;
+  scene::Scene s;
+  s.placements = {ok, huge};
+  engine.update(s, {{10, Vec3(1.0 / 3)}, {2000, Vec3(1.0 / 3)}});
+  ASSERT_EQ(engine.status().size(), 2u);
+  EXPECT_TRUE(engine.status()[0].cut);
+  EXPECT_FALSE(engine.status()[1].cut);
+  EXPECT_NE(engine.status()[1].error.find("larger than the model"), std::string::npos)
+      << engine.status()[1].error;
+  EXPECT_EQ(surface::analyzeTopology(engine.exportMesh()).boundaryLoops,
+            engine.status()[0].report.patternLoops);
+}
