@@ -138,19 +138,29 @@ void cutWithEngine(benchmark::State& state, const std::string& name, const surfa
   one.placements = {p};
   const std::vector<scene::SurfaceAnchor> anchor{{topFace(m), Vec3(1.0 / 3)}};
   double ms = 0;
-  std::size_t regionFaces = 0, band = 0;
+  std::size_t regionFaces = 0;
+  scene::StageTimes stages;
+  double kUsed = 0;
   for (auto _ : state) {
     const auto st = engine.update(one, anchor);
     ms += st.ms;
     state.SetIterationTime(st.ms / 1000);
     regionFaces = engine.status()[0].report.regionFaces;
+    kUsed = engine.status()[0].report.k;
+    stages = engine.status()[0].times;
     state.PauseTiming();
     engine.update(none, {});
     state.ResumeTiming();
   }
-  (void)band;
   state.counters["mesh_faces"] = double(m.faceCount());
   state.counters["region_faces"] = double(regionFaces);
+  // The last iteration's split, ms.
+  state.counters["t_region"] = stages.region;
+  state.counters["k"] = kUsed;
+  state.counters["t_lscm"] = stages.lscm;
+  state.counters["t_fit"] = stages.fit;
+  state.counters["t_cdt"] = stages.cdt;
+  state.counters["t_weld"] = stages.weld;
   record(state, name, ms);
 }
 

@@ -295,6 +295,9 @@ Engine::Engine(surface::Mesh base, EngineOptions options) : impl_(std::make_uniq
   m.source.resize(m.base.faceCount());
   for (std::size_t f = 0; f < m.base.faceCount(); ++f) m.source[f] = FaceId(f);
   surface::MeshEditor prepare(m.live);  // status flags once, not on the first edit
+  // Room for the cuts to come, so that an edit does not pay for reallocating (copying) every
+  // array of a large mesh when it crosses a capacity.
+  m.live.reserveForEdits(m.base.faceCount() / 4 + 4096);
 }
 Engine::~Engine() = default;
 Engine::Engine(Engine&&) noexcept = default;
