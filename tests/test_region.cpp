@@ -7,6 +7,7 @@
 #include "io/mesh_io.h"
 #include "surface/primitives.h"
 #include "surface/region.h"
+#include "surface/topology.h"
 #include "surface/triangle_geometry.h"
 #include "test_support.h"
 
@@ -106,4 +107,39 @@ TEST(RegionHoles, TheOutsideOfABigRegionOnAClosedMeshIsNotFilled) {
   surface::fillRegionHoles(sphere, r, before);
   EXPECT_EQ(r.faces.size(), before);
   EXPECT_TRUE(surface::regionTopology(sphere, r).isDisk());
+}
+
+// regionTopology walks the mesh's adjacency; analyzeTopology measures the region's face list
+// with code that shares nothing with it. They must agree on every region, including regions
+// that wrap a handle (torus), reach mesh holes (elephant) or touch themselves at a vertex.
+TEST(CircularRegion, FastTopologyAgreesWithTheIndependentOne) {
+  std::vector<surface::Mesh> meshes;
+  meshes.push_back(io::readMesh(test::dataPath("npm_bunny.obj")));
+  meshes.push_back(io::readMesh(test::dataPath("cgal_elephant-with-holes.obj")));
+  meshes.push_back(surface::makeTorus(1.0, 0.3, 40, 16));
+  std::size_t regions = 0, nonDisks = 0;
+  for (const auto& m : meshes) {
+    const double diag = m.bounds().diagonal();
+    for (int s = 0; s < 40; ++s) {
+      const surface::FaceId seed = surface::FaceId((s * 7919) % m.faceCount());
+      const auto p = m.facePositions(seed);
+      const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+      surface::Region r = surface::growCircularRegion(m, seed, c, diag * (0.02 + 0.02 * (s % 12)));
+      if (s % 3 == 0) r.faces.resize(r.faces.size() * 2 / 3 + 1);  // ragged, may pinch at vertices
+      std::vector<std::array<int, 3>> tris;
+      for (surface::FaceId f : r.faces) tris.push_back(m.faceVertices(f));
+      const auto fast = surface::regionTopology(m, r);
+      const auto ref = surface::analyzeTopology(tris);
+      ++regions;
+      nonDisks += !fast.isDisk();
+      EXPECT_EQ(fast.eulerCharacteristic, ref.eulerCharacteristic()) << "seed " << seed;
+      EXPECT_EQ(fast.components, ref.components) << "seed " << seed;
+      EXPECT_EQ(fast.nonManifoldVertices, ref.nonManifoldVertices) << "seed " << seed;
+      if (ref.nonManifoldVertices == 0) {
+        EXPECT_EQ(fast.boundaryLoops, ref.boundaryLoops) << "seed " << seed;
+      }
+    }
+  }
+  EXPECT_EQ(regions, 120u);
+  EXPECT_GT(nonDisks, 0u);  // the comparison covered regions that are not disks
 }

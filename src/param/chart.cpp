@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 
 namespace jz::param {
@@ -36,15 +37,23 @@ std::size_t Chart::flippedCount() const {
 }
 
 std::vector<std::pair<int, int>> Chart::borderEdges() const {
-  std::map<std::pair<int, int>, int> count;
+  // Sort the undirected edges; those that occur once are the border (a flat array and one
+  // sort instead of a map: this runs several times per placement).
+  std::vector<std::uint64_t> keys;
+  keys.reserve(3 * triangles.size());
   for (const auto& t : triangles)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      ++count[{std::min(a, b), std::max(a, b)}];
+      keys.push_back((std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b)));
     }
+  std::sort(keys.begin(), keys.end());
   std::vector<std::pair<int, int>> border;
-  for (const auto& [e, n] : count)
-    if (n == 1) border.push_back(e);
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i + 1;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    if (j - i == 1) border.emplace_back(int(keys[i] >> 32), int(keys[i] & 0xffffffffu));
+    i = j;
+  }
   return border;
 }
 

@@ -160,15 +160,76 @@ void sortCanonically(const Mesh& mesh, std::vector<FaceId>& faces) {
 }
 
 RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
-  std::vector<std::array<int, 3>> tris;
-  tris.reserve(region.faces.size());
-  for (FaceId f : region.faces) tris.push_back(mesh.faceVertices(f));
-  const TopologyReport t = analyzeTopology(tris);
+  // Through the mesh's adjacency (a 2-manifold in OpenMesh), in time proportional to the
+  // region: a region edge is a border edge when the face across it is not in the region.
+  // (surface::analyzeTopology measures any face list independently; the tests use that.)
+  std::vector<FaceId> sorted = region.faces;
+  std::sort(sorted.begin(), sorted.end());
+  auto in = [&](FaceId f) { return f != kInvalid && std::binary_search(sorted.begin(), sorted.end(), f); };
   RegionTopology r;
-  r.boundaryLoops = t.boundaryLoops;
-  r.eulerCharacteristic = t.eulerCharacteristic();
-  r.components = t.components;
-  r.nonManifoldVertices = t.nonManifoldVertices;
+  std::vector<VertexId> verts;
+  verts.reserve(3 * sorted.size());
+  std::size_t borderEdges = 0;
+  std::unordered_map<VertexId, std::vector<VertexId>> borderNext;  // border vertex -> next ones
+  for (FaceId f : sorted) {
+    const auto v = mesh.faceVertices(f);
+    const auto n = mesh.faceNeighbors(f);
+    for (int k = 0; k < 3; ++k) {
+      verts.push_back(v[k]);
+      if (!in(n[k])) {
+        ++borderEdges;
+        borderNext[v[k]].push_back(v[(k + 1) % 3]);
+      }
+    }
+  }
+  std::sort(verts.begin(), verts.end());
+  const std::size_t nv = std::size_t(std::unique(verts.begin(), verts.end()) - verts.begin());
+  const std::size_t ne = (3 * sorted.size() + borderEdges) / 2;
+  r.eulerCharacteristic = long(nv) - long(ne) + long(sorted.size());
+  // A vertex the region passes through more than once (two fans) starts two border edges.
+  for (const auto& [v, next] : borderNext) r.nonManifoldVertices += next.size() > 1;
+  // Loops: follow border edges head to tail (at a vertex with two outgoing edges the choice
+  // may merge loops, but such a region is refused for its non-manifold vertex anyway).
+  std::unordered_map<VertexId, std::size_t> nextUnused;  // border vertex -> next edge to take
+  std::size_t taken = 0;
+  for (const auto& [a, next] : borderNext) {
+    for (;;) {
+      std::size_t& u = nextUnused[a];
+      if (u >= next.size()) break;
+      ++r.boundaryLoops;
+      VertexId from = a;
+      for (;;) {
+        std::size_t& k = nextUnused[from];
+        const auto& out = borderNext.at(from);
+        if (k >= out.size()) break;
+        const VertexId to = out[k++];
+        ++taken;
+        if (!borderNext.count(to)) break;
+        from = to;
+      }
+    }
+  }
+  (void)taken;
+  // Components through region edges.
+  std::vector<char> seen(sorted.size(), 0);
+  std::vector<FaceId> stack;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    if (seen[i]) continue;
+    ++r.components;
+    seen[i] = 1;
+    stack.assign(1, sorted[i]);
+    while (!stack.empty()) {
+      const FaceId f = stack.back();
+      stack.pop_back();
+      for (FaceId g : mesh.faceNeighbors(f)) {
+        if (g == kInvalid) continue;
+        const auto it = std::lower_bound(sorted.begin(), sorted.end(), g);
+        if (it == sorted.end() || *it != g) continue;
+        const std::size_t j = std::size_t(it - sorted.begin());
+        if (!seen[j]) seen[j] = 1, stack.push_back(g);
+      }
+    }
+  }
   return r;
 }
 
