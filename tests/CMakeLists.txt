@@ -15,6 +15,9 @@ foreach(src ${test_srcs})
     JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     JZ_BINARY="$<TARGET_FILE:jianzhi>")
   add_dependencies(${name} jianzhi)
+  if(name STREQUAL "test_gltf_export")  # reads the files back with tinygltf
+    target_link_libraries(${name} PRIVATE TinyGLTF::TinyGLTF)
+  endif()
   if(name MATCHES "^test_gpu_")
     set(label gpu)
   else()

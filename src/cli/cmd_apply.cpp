@@ -1,36 +1,80 @@
-// jianzhi apply SCENE -o OUT.obj [--png OUT.png]: cut every placement of a scene.
+// jianzhi apply SCENE -o OUT.{obj,ply,gltf,glb} [--png OUT.png] [--thickness T]
+//   [--svg DIR [--svg-scale MM]]: cut every placement of a scene and write the result.
+#include <cstdio>
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/look_options.h"
 #include "cli/pipeline.h"
+#include "core/error.h"
+#include "io/cut_svg.h"
+#include "io/look_json.h"
 #include "io/mesh_io.h"
 #include "io/scene_json.h"
+#include "scene/place_pattern.h"
 
 namespace jz::cli {
+namespace {
+
+/// Per placement, DIR/placement_<i>_<pattern>.svg: the pattern as laid out in its chart (cut)
+/// and the chart's border (score), at mmPerUnit. The chart is the one preparePlacement makes
+/// on the base mesh at the placement's anchor: the pattern is the same whatever was cut
+/// before, the region border is the base mesh's.
+void writeCutFiles(const std::filesystem::path& dir, const surface::Mesh& base,
+                   const scene::Scene& s, const std::vector<scene::SurfaceAnchor>& anchors,
+                   double mmPerUnit) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(ErrorCode::IoError, dir.string() + ": cannot create folder (" + ec.message() + ")");
+  scene::PlaceOptions po;
+  po.up = s.camera.screenUp();
+  io::CutSvgOptions so;
+  so.mmPerUnit = mmPerUnit;
+  for (std::size_t i = 0; i < s.placements.size(); ++i) {
+    const scene::PreparedPlacement pp = scene::preparePlacement(base, s.placements[i], anchors[i], po);
+    char name[32];
+    std::snprintf(name, sizeof name, "placement_%02zu_", i);
+    const std::filesystem::path out = dir / (name + s.placements[i].pattern + ".svg");
+    io::writeCutSvg(out, pp.patternInChart, io::chartBorderLoops(pp.chart), so);
+    std::cout << "wrote " << out.string() << "\n";
+  }
+}
+
+}  // namespace
 
 void addApplyCommand(CLI::App& app) {
   struct Opts {
-    std::string scene, out, png;
+    std::string scene, out, png, svgDir;
+    double thickness = 0;
+    double svgScale = 1.0;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("apply", "Cut a scene's placements into its mesh and write the result");
   cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
-  cmd->add_option("-o,--out", o->out, "Output mesh (.obj or .ply)")->required();
-  cmd->add_option("--png", o->png, "Also render the cut mesh at the scene camera to this PNG");
+  cmd->add_option("-o,--out", o->out, "Output mesh (.obj, .ply, .gltf or .glb)")->required();
+  cmd->add_option("--png", o->png, "Also render the cut mesh at the scene camera to this PNG (in the scene's look)");
+  cmd->add_option("--thickness", o->thickness,
+                  "Write the solid paper shell of this thickness (model units) instead of the surface");
+  cmd->add_option("--svg", o->svgDir, "Also write one cut file (SVG: cut and score layers) per placement into this folder");
+  cmd->add_option("--svg-scale", o->svgScale, "Millimetres per model unit in the cut files (default 1)");
   cmd->callback([o] {
+    if (o->thickness < 0) throw Error(ErrorCode::InvalidArgument, "--thickness: must be >= 0");
+    if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
     const scene::Scene s = io::readScene(o->scene);
+    const std::optional<Look> look = io::readSceneLook(o->scene);
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
     checkNotInput(o->out, {o->scene, meshPath});
     if (!o->png.empty()) checkNotInput(o->png, {o->scene, meshPath});
     const surface::Mesh base = io::readMesh(meshPath);
     Gpu gpu;
     const Applied a = applyScene(gpu, base, s);
-    io::writeMesh(o->out, a.result.mesh);
+    writeCutMesh(o->out, a.result.mesh, o->thickness, look ? look->creaseDeg : 40.0);
     std::cout << "wrote " << o->out << "\n";
     if (!o->png.empty()) {
-      renderToPng(gpu, a.result.mesh, s.camera, o->png);
+      renderLookToPng(gpu, a.result.mesh, s.camera, look.value_or(Look{}), o->png);
       std::cout << "wrote " << o->png << "\n";
     }
+    if (!o->svgDir.empty()) writeCutFiles(o->svgDir, base, s, a.anchors, o->svgScale);
     printReports(s, a.result);
   });
 }

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/look_json.h"
 #include "pattern/pattern_registry.h"
 
 namespace jz::io {
@@ -145,7 +146,9 @@ scene::Placement placementFromJson(const json& j, const std::string& origin, con
 }  // namespace
 
 scene::Scene sceneFromJson(const json& j, const std::string& origin) {
-  checkKeys(j, origin, "", {"version", "mesh", "camera", "placements"});
+  checkKeys(j, origin, "", {"version", "mesh", "camera", "placements", "look"});
+  // How the scene is drawn (io/look_json.h); scene::Scene does not hold it, readSceneLook does.
+  if (j.contains("look")) (void)lookFromJson(j["look"], origin);
   scene::Scene s;
   if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<int>() != 1))
     fail(origin, "version", "must be 1");

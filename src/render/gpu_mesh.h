@@ -1,7 +1,9 @@
 #pragma once
 // A TriangleSoup uploaded for drawing: float positions relative to the bounding-box centre
 // (float keeps its precision for meshes far from the origin; the centre goes into the MVP in
-// double) and uint32 indices. Face f of the soup is primitive f of the draw.
+// double) and uint32 indices. Face f of the soup is primitive f of the draw. With smooth
+// normals the vertices are split at creases (surface/crease_normals.h); the rim edges (edges
+// of one face: the boundaries of holes) are kept for the outline.
 #include <cstdint>
 
 #include "core/math.h"
@@ -16,9 +18,19 @@ struct GpuMesh {
   gpu::Buffer indices;    // index buffer, uint32, 3 per face
   Vec3 centre{0};
   std::uint32_t faceCount = 0;
+  gpu::Buffer normals;    // vertex buffer, vec3 float, one per position; empty if not asked for
+  gpu::Buffer rimEdges;   // per instance: vec3 a, vec3 b (relative to centre), uint32 face
+  std::uint32_t rimEdgeCount = 0;
+  [[nodiscard]] bool hasNormals() const { return normals.handle() != VK_NULL_HANDLE; }
+};
+
+struct UploadOptions {
+  bool normals = true;      // crease-split vertex normals for smooth shading
+  double creaseDeg = 40.0;  // edges bent more than this stay sharp
+  bool rimEdges = true;     // boundary edges for the outline
 };
 
 /// Throws jz::Error(InvalidArgument) for an index past the vertices, GpuError from Vulkan.
-GpuMesh uploadMesh(gpu::Context& ctx, const TriangleSoup& soup);
+GpuMesh uploadMesh(gpu::Context& ctx, const TriangleSoup& soup, const UploadOptions& options = {});
 
 }  // namespace jz::render

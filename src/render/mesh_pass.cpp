@@ -1,5 +1,6 @@
 #include "render/mesh_pass.h"
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -9,6 +10,8 @@
 #include "gpu/vk_check.h"
 #include "spv/mesh_frag.h"
 #include "spv/mesh_vert.h"
+#include "spv/outline_frag.h"
+#include "spv/outline_vert.h"
 
 namespace jz::render {
 namespace {
@@ -29,7 +32,15 @@ MeshPushConstants meshPushConstants(const Camera& camera, const Vec3& centre,
   c.mvp = glm::mat4(camera.viewProjection() * glm::translate(Mat4(1.0), centre));
   c.eye = glm::vec4(glm::vec3(camera.eye - centre), 1.0f);
   c.light = glm::vec4(glm::vec3(towardsLight), shading.ambient);
-  c.misc = glm::uvec4(baseTriangleId, packRgba8(shading.front), packRgba8(shading.back), 0u);
+  std::uint32_t flags = 0;
+  if (shading.smooth) flags |= kMeshSmooth;
+  if (shading.unlit) flags |= kMeshUnlit;
+  if (shading.hideBackFaces) flags |= kMeshHideBackFaces;
+  c.misc = glm::uvec4(baseTriangleId, packRgba8(shading.front), packRgba8(shading.back), flags);
+  c.outline = glm::uvec4(std::uint32_t(std::max(camera.width, 1)),
+                         std::uint32_t(std::max(camera.height, 1)),
+                         glm::floatBitsToUint(std::max(shading.outlineWidthPx, 0.0f)),
+                         packRgba8(shading.outlineColour));
   return c;
 }
 
@@ -111,25 +122,33 @@ MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
 
     gpu::ShaderModule vert(ctx, JZ_SPIRV(jz_spv_mesh_vert));
     gpu::ShaderModule frag(ctx, JZ_SPIRV(jz_spv_mesh_frag));
+    gpu::ShaderModule outlineVert(ctx, JZ_SPIRV(jz_spv_outline_vert));
+    gpu::ShaderModule outlineFrag(ctx, JZ_SPIRV(jz_spv_outline_frag));
     std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vert.handle();
-    stages[0].pName = "main";
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = frag.handle();
-    stages[1].pName = "main";
+    auto setStages = [&](VkShaderModule v, VkShaderModule f) {
+      stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+      stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+      stages[0].module = v;
+      stages[0].pName = "main";
+      stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+      stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+      stages[1].module = f;
+      stages[1].pName = "main";
+    };
+    setStages(vert.handle(), frag.handle());
 
-    const VkVertexInputBindingDescription binding{0, sizeof(glm::vec3),
-                                                  VK_VERTEX_INPUT_RATE_VERTEX};
-    const VkVertexInputAttributeDescription attribute{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
+    // Mesh: positions (binding 0) and normals (binding 1), per vertex.
+    const VkVertexInputBindingDescription bindings[2] = {
+        {0, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX},
+        {1, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX}};
+    const VkVertexInputAttributeDescription attributes[2] = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 1, VK_FORMAT_R32G32B32_SFLOAT, 0}};
     VkPipelineVertexInputStateCreateInfo vertexInput{
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertexInput.vertexBindingDescriptionCount = 1;
-    vertexInput.pVertexBindingDescriptions = &binding;
-    vertexInput.vertexAttributeDescriptionCount = 1;
-    vertexInput.pVertexAttributeDescriptions = &attribute;
+    vertexInput.vertexBindingDescriptionCount = 2;
+    vertexInput.pVertexBindingDescriptions = bindings;
+    vertexInput.vertexAttributeDescriptionCount = 2;
+    vertexInput.pVertexAttributeDescriptions = attributes;
 
     VkPipelineInputAssemblyStateCreateInfo assembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
@@ -190,6 +209,24 @@ MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
     info.renderPass = renderPass_;
     info.subpass = 0;
     JZ_VK_CHECK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_));
+
+    // Outline: one instance per rim edge (vec3 a, vec3 b, uint face), six vertices each.
+    setStages(outlineVert.handle(), outlineFrag.handle());
+    const VkVertexInputBindingDescription rimBinding{0, 28, VK_VERTEX_INPUT_RATE_INSTANCE};
+    const VkVertexInputAttributeDescription rimAttributes[3] = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12},
+        {2, 0, VK_FORMAT_R32_UINT, 24}};
+    VkPipelineVertexInputStateCreateInfo rimInput{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    rimInput.vertexBindingDescriptionCount = 1;
+    rimInput.pVertexBindingDescriptions = &rimBinding;
+    rimInput.vertexAttributeDescriptionCount = 3;
+    rimInput.pVertexAttributeDescriptions = rimAttributes;
+    info.pVertexInputState = &rimInput;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    JZ_VK_CHECK(
+        vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &outlinePipeline_));
   } catch (...) {
     release();
     throw;
@@ -200,10 +237,12 @@ MeshPass::~MeshPass() { release(); }
 
 void MeshPass::release() {
   VkDevice dev = ctx_.device();
+  if (outlinePipeline_) vkDestroyPipeline(dev, outlinePipeline_, nullptr);
   if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
   if (layout_) vkDestroyPipelineLayout(dev, layout_, nullptr);
   if (renderPass_) vkDestroyRenderPass(dev, renderPass_, nullptr);
   pipeline_ = VK_NULL_HANDLE;
+  outlinePipeline_ = VK_NULL_HANDLE;
   layout_ = VK_NULL_HANDLE;
   renderPass_ = VK_NULL_HANDLE;
 }
@@ -211,18 +250,50 @@ void MeshPass::release() {
 void MeshPass::recordDraw(VkCommandBuffer cmd, VkExtent2D extent, VkBuffer positions,
                           VkBuffer indices, std::uint32_t indexCount,
                           const MeshPushConstants& constants) const {
+  // No normals: binding 1 reads the positions again and the shader shades flat.
+  MeshPushConstants flat = constants;
+  flat.misc.w &= ~std::uint32_t(kMeshSmooth);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
   const VkViewport vp{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                     sizeof(MeshPushConstants), &constants);
+                     sizeof(MeshPushConstants), &flat);
   if (indexCount == 0) return;
-  const VkDeviceSize offset = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &positions, &offset);
+  const VkBuffer buffers[2] = {positions, positions};
+  const VkDeviceSize offsets[2] = {0, 0};
+  vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
   vkCmdBindIndexBuffer(cmd, indices, 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, indexCount, 1, 0, 0, 0);
+}
+
+void MeshPass::recordDraw(VkCommandBuffer cmd, VkExtent2D extent, const GpuMesh& mesh,
+                          const MeshPushConstants& constants, bool drawOutline) const {
+  MeshPushConstants c = constants;
+  if (!mesh.hasNormals()) c.misc.w &= ~std::uint32_t(kMeshSmooth);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  const VkViewport vp{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  c.outline.x = extent.width;
+  c.outline.y = extent.height;
+  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                     sizeof(MeshPushConstants), &c);
+  if (mesh.faceCount == 0) return;
+  const VkBuffer buffers[2] = {mesh.positions.handle(),
+                               mesh.hasNormals() ? mesh.normals.handle() : mesh.positions.handle()};
+  const VkDeviceSize offsets[2] = {0, 0};
+  vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
+  vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, mesh.faceCount * 3, 1, 0, 0, 0);
+  if (!drawOutline || mesh.rimEdgeCount == 0) return;
+  // Same layout: the push constants stay bound across the pipeline change.
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, outlinePipeline_);
+  const VkBuffer rim = mesh.rimEdges.handle();
+  vkCmdBindVertexBuffers(cmd, 0, 1, &rim, offsets);
+  vkCmdDraw(cmd, 6, mesh.rimEdgeCount, 0, 0);
 }
 
 }  // namespace jz::render

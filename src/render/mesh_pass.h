@@ -10,6 +10,7 @@
 #include "core/camera.h"
 #include "core/math.h"
 #include "gpu/context.h"
+#include "render/gpu_mesh.h"
 
 namespace jz::render {
 
@@ -23,18 +24,42 @@ struct MeshPassFormats {
 };
 
 /// Paper look. Colours are sRGB in [0, 1] as one would type them (#C8102E = 200,16,46).
+/// The defaults are the plain "shaded" look; render/look.h sets up the others.
 struct PaperShading {
   glm::vec3 front{200 / 255.0f, 16 / 255.0f, 46 / 255.0f};  // paper red, #C8102E
   glm::vec3 back{122 / 255.0f, 10 / 255.0f, 30 / 255.0f};   // the inside, darker, #7A0A1E
   float ambient = 0.2f;  // share of the colour that faces away from the light keep
+  /// Interpolated vertex normals where the GpuMesh has them (crease-split at upload), so
+  /// facets of a smooth mesh do not compete with its holes; false: flat per-face shading.
+  bool smooth = true;
+  /// The front colour as it is, no light (the projected 2D paper-cut, paper Fig. 11).
+  bool unlit = false;
+  /// Back faces are not drawn: a hole shows what lies behind the model (the background)
+  /// instead of the model's inside.
+  bool hideBackFaces = false;
+  /// Outline where the surface ends (boundary edges: the rims of holes), drawn as screen-space
+  /// lines of outlineWidthPx pixels. Rim pixels carry the boundary face's triangle ID and a
+  /// depth pulled slightly towards the eye, so leave it off for frames used for picking.
+  bool outline = false;
+  glm::vec3 outlineColour{232 / 255.0f, 176 / 255.0f, 74 / 255.0f};  // gold, #E8B04A
+  float outlineWidthPx = 2.0f;
 };
 
-/// Push-constant block of shaders/mesh.vert and mesh.frag (std430 layout, 112 bytes).
+/// Flags in MeshPushConstants::misc.w (shaders/mesh.frag).
+enum MeshFlags : std::uint32_t {
+  kMeshSmooth = 1u,          // the normal attribute holds vertex normals
+  kMeshUnlit = 2u,
+  kMeshHideBackFaces = 4u,
+};
+
+/// Push-constant block of shaders/mesh.vert, mesh.frag, outline.vert and outline.frag
+/// (std430 layout, 128 bytes: the minimum every device guarantees).
 struct MeshPushConstants {
   glm::mat4 mvp;    // mesh coordinates (relative to centre) -> clip
   glm::vec4 eye;    // xyz: eye in mesh coordinates
   glm::vec4 light;  // xyz: unit direction towards the key light; w: ambient
-  glm::uvec4 misc;  // x: base triangle id; y, z: front, back colour as sRGB RGBA8; w: unused
+  glm::uvec4 misc;  // x: base triangle id; y, z: front, back colour as sRGB RGBA8; w: MeshFlags
+  glm::uvec4 outline;  // x, y: viewport in pixels; z: outline width (float bits); w: colour RGBA8
 };
 
 /// Constants for drawing a mesh whose vertices were uploaded relative to centre.
@@ -55,8 +80,13 @@ class MeshPass {
 
   /// Inside a begun render pass of renderPass(): binds the pipeline, sets viewport/scissor to
   /// extent, pushes constants and draws indexCount indices (uint32) of positions (vec3 float).
+  /// Flat shading (no normals given), no outline.
   void recordDraw(VkCommandBuffer cmd, VkExtent2D extent, VkBuffer positions, VkBuffer indices,
                   std::uint32_t indexCount, const MeshPushConstants& constants) const;
+  /// The same for an uploaded mesh with everything the look asks for: its vertex normals
+  /// (when constants ask for smooth shading) and, when drawOutline, its rim edges on top.
+  void recordDraw(VkCommandBuffer cmd, VkExtent2D extent, const GpuMesh& mesh,
+                  const MeshPushConstants& constants, bool drawOutline) const;
 
  private:
   void release();
@@ -66,6 +96,7 @@ class MeshPass {
   VkRenderPass renderPass_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
+  VkPipeline outlinePipeline_ = VK_NULL_HANDLE;  // rim edges as screen-space quads
 };
 
 }  // namespace jz::render

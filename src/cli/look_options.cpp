@@ -1,0 +1,97 @@
+#include "cli/look_options.h"
+
+#include "core/error.h"
+#include "io/gltf_writer.h"
+#include "io/mesh_io.h"
+#include "io/png.h"
+#include "render/look.h"
+#include "trim/paper_shell.h"
+
+namespace jz::cli {
+
+void LookOptions::add(CLI::App& cmd) {
+  cmd.add_option("--look", style, "paper (rims outlined, a distinct inside) | flat2d (flat paper "
+                                  "red over a background, holes show it) | shaded");
+  cmd.add_option("--background", background, "PNG behind the model and seen through holes");
+  cmd.add_flag("--outline", outline, "Draw the rims of holes (default for --look paper)");
+  cmd.add_flag("--no-outline", noOutline, "Do not draw the rims of holes");
+  cmd.add_option("--thickness", thickness, "Paper thickness in model units: draw the solid shell");
+  cmd.add_option("--crease", creaseDeg, "Smooth-shading crease angle in degrees (default 40)");
+}
+
+Look LookOptions::resolve(const std::optional<Look>& fromScene) const {
+  Look look = fromScene.value_or(Look{});
+  if (!style.empty()) {
+    const auto s = lookStyleFromString(style);
+    if (!s)
+      throw Error(ErrorCode::InvalidArgument,
+                  "--look: must be paper, flat2d or shaded, not '" + style + "'");
+    look.style = *s;
+  }
+  if (!background.empty()) look.background = background;
+  if (outline && noOutline)
+    throw Error(ErrorCode::InvalidArgument, "--outline and --no-outline: choose one");
+  if (outline) look.outline = true;
+  if (noOutline) look.outline = false;
+  if (thickness >= 0) look.thickness = thickness;
+  if (creaseDeg >= 0) {
+    if (creaseDeg > 180) throw Error(ErrorCode::InvalidArgument, "--crease: must be in [0, 180]");
+    look.creaseDeg = creaseDeg;
+  }
+  return look;
+}
+
+std::shared_ptr<const render::BackgroundImage> loadBackground(const Look& look) {
+  if (look.background.empty()) return nullptr;
+  auto img = std::make_shared<render::BackgroundImage>();
+  try {
+    img->rgba = io::readPng(look.background, &img->width, &img->height);
+  } catch (const Error& e) {
+    throw Error(e.code(), std::string("look.background: ") + e.what());
+  }
+  return img;
+}
+
+render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
+                         const Look& look,
+                         const std::shared_ptr<const render::BackgroundImage>& background) {
+  const TriangleSoup soup = look.thickness > 0
+                                ? trim::paperShell(mesh, {look.thickness}).toSoup()
+                                : mesh.toSoup();
+  gpu.renderer().upload(soup, render::uploadOptionsFor(look));
+  render::RenderOptions opt = render::renderOptionsFor(look, camera.height);
+  opt.parts.depth = false;
+  opt.parts.triangleId = false;
+  opt.backgroundImage = background;
+  return gpu.renderer().render(camera, opt);
+}
+
+void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
+                     const std::filesystem::path& png) {
+  const render::Frame f = renderLook(gpu, mesh, camera, look, loadBackground(look));
+  io::writePng(png, f.width, f.height, f.rgba);
+}
+
+void writeCutMesh(const std::filesystem::path& path, const surface::Mesh& mesh, double thickness,
+                  double creaseDeg) {
+  const std::string ext = path.extension().string();
+  const bool gltf = ext == ".gltf" || ext == ".glb";
+  if (!gltf && ext != ".obj" && ext != ".ply")
+    throw Error(ErrorCode::InvalidArgument,
+                path.string() + ": output mesh must end in .obj, .ply, .gltf or .glb");
+  const surface::Mesh* out = &mesh;
+  surface::Mesh shell;
+  if (thickness > 0) {
+    shell = trim::paperShell(mesh, {thickness});
+    out = &shell;
+  }
+  if (gltf) {
+    io::GltfOptions o;
+    o.creaseDeg = creaseDeg;
+    io::writeGltf(path, *out, o);
+  } else {
+    io::writeMesh(path, *out);
+  }
+}
+
+}  // namespace jz::cli
