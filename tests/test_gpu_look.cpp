@@ -306,7 +306,7 @@ TEST(LookCli, CowRendersInEveryLookAndExports) {
   ASSERT_EQ(b.code, 0) << b.output;
   std::size_t svgs = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir / "svg")) svgs += e.path().extension() == ".svg";
-  EXPECT_EQ(svgs, 3u);  // one per placement: two eyes and the mouth
+  EXPECT_EQ(svgs, 3u);  // one per placement: the eye, the mouth, the flank rosette
 
   const CliRun bad = run("render " + scene + " --look watercolour -o " + (dir / "x.png").string());
   EXPECT_EQ(bad.code, 2);

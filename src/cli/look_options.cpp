@@ -55,10 +55,20 @@ std::shared_ptr<const render::BackgroundImage> loadBackground(const Look& look) 
 render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
                          const Look& look,
                          const std::shared_ptr<const render::BackgroundImage>& background) {
-  const TriangleSoup soup = look.thickness > 0
-                                ? trim::paperShell(mesh, {look.thickness}).toSoup()
-                                : mesh.toSoup();
-  gpu.renderer().upload(soup, render::uploadOptionsFor(look));
+  const TriangleSoup surfaceSoup = mesh.toSoup();
+  render::UploadOptions upload = render::uploadOptionsFor(look);
+  if (look.thickness <= 0) {
+    gpu.renderer().upload(surfaceSoup, upload);
+  } else {
+    // The shell, drawn with its inner layer turned back to the surface's orientation: seen
+    // through a hole, the walls are lit paper and the inner layer shows as the inside (back
+    // faces), as on the surface alone. The rims are the surface's.
+    TriangleSoup soup = trim::paperShell(mesh, {look.thickness}).toSoup();
+    const std::size_t f = surfaceSoup.triangles.size();
+    for (std::size_t i = f; i < 2 * f; ++i) std::swap(soup.triangles[i].y, soup.triangles[i].z);
+    upload.rimSource = &surfaceSoup;
+    gpu.renderer().upload(soup, upload);
+  }
   render::RenderOptions opt = render::renderOptionsFor(look, camera.height);
   opt.parts.depth = false;
   opt.parts.triangleId = false;

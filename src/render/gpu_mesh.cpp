@@ -55,9 +55,12 @@ GpuMesh uploadMesh(gpu::Context& ctx, const TriangleSoup& soup, const UploadOpti
                                 VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   if (options.rimEdges) {
     // On the input soup: its vertex ids are the welded ones (the split soup has seams).
+    const TriangleSoup& src = options.rimSource ? *options.rimSource : soup;
+    if (src.triangles.size() > soup.triangles.size())
+      throw Error(ErrorCode::InvalidArgument, "rim source has more faces than the mesh drawn");
     std::vector<RimEdge> rims;
-    for (const surface::BoundaryEdge& e : surface::boundaryEdges(soup))
-      rims.push_back({rel(soup.positions[e.a]), rel(soup.positions[e.b]), e.face});
+    for (const surface::BoundaryEdge& e : surface::boundaryEdges(src))
+      rims.push_back({rel(src.positions[e.a]), rel(src.positions[e.b]), e.face});
     if (!rims.empty()) {
       mesh.rimEdges = vertexBuffer(ctx, rims.data(), rims.size() * sizeof(RimEdge),
                                    VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);

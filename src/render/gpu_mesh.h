@@ -28,6 +28,10 @@ struct UploadOptions {
   bool normals = true;      // crease-split vertex normals for smooth shading
   double creaseDeg = 40.0;  // edges bent more than this stay sharp
   bool rimEdges = true;     // boundary edges for the outline
+  /// Where to find the rims instead of soup itself (its faces must be the first faces of
+  /// soup, same positions): the paper shell has no boundary, its outer layer's rims are
+  /// those of the surface it was made from.
+  const TriangleSoup* rimSource = nullptr;
 };
 
 /// Throws jz::Error(InvalidArgument) for an index past the vertices, GpuError from Vulkan.

@@ -16,7 +16,9 @@ struct ShellOptions {
   /// vertex per outer vertex, which is what keeps the shell manifold.
 };
 
-/// The shell of mesh (live faces only). Vertices: 2 V; faces: 2 F + 2 * boundary edges.
+/// The shell of mesh (live faces only). Vertices: 2 V (outer layer = mesh's vertices, then
+/// their offset copies); faces: 2 F + 2 * boundary edges, in this order: the outer layer
+/// (mesh's live faces in order), the inner layer (same order, reversed), the walls.
 /// Thickness beyond the local feature size (half a narrow bridge, a sharp inner bend) makes
 /// the inner layer cross itself; the topology stays closed and manifold regardless.
 /// Throws jz::Error(InvalidArgument) for thickness <= 0 or not finite.
