@@ -15,6 +15,7 @@ struct BoundaryEdge {
 
 /// Every edge of soup used by exactly one face, in face order. Edges shared by three or more
 /// faces are not boundary. Vertices are compared by index: weld the soup first.
+/// Throws jz::Error(InvalidArgument) for an index past the vertices.
 std::vector<BoundaryEdge> boundaryEdges(const TriangleSoup& soup);
 
 }  // namespace jz::surface

@@ -6,14 +6,12 @@
 #include <numbers>
 #include <numeric>
 #include <string>
-#include <unordered_map>
 
 #include "core/error.h"
+#include "surface/corner_index.h"
 
 namespace jz::surface {
 namespace {
-
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
 
 struct UnionFind {
   std::vector<std::uint32_t> parent;
@@ -54,35 +52,18 @@ CreaseNormals creaseNormals(const TriangleSoup& soup, double creaseDeg) {
     }
   }
 
-  // Directed edge -> (face, corner of its start vertex); an edge seen twice in one direction
-  // is non-manifold or flipped and never smooth.
-  std::unordered_map<std::uint64_t, std::uint32_t> directed;  // -> corner id 3f+k, or ~0u
-  directed.reserve(nf * 3);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const auto& t = soup.triangles[f];
-      auto [it, fresh] = directed.try_emplace(edgeKey(t[k], t[(k + 1) % 3]), std::uint32_t(3 * f + k));
-      if (!fresh) it->second = ~0u;
-    }
-  std::unordered_map<std::uint64_t, int> undirectedCount;
-  undirectedCount.reserve(nf * 3);
-  for (const auto& [key, corner] : directed) {
-    const std::uint32_t a = std::uint32_t(key >> 32), b = std::uint32_t(key);
-    ++undirectedCount[edgeKey(std::min(a, b), std::max(a, b))];
-  }
-
-  // Corners that share a vertex across a smooth edge are one output vertex.
+  // Corners that share a vertex across a smooth edge are one output vertex. An edge a -> b
+  // joins its two faces only if exactly one face runs a -> b and exactly one b -> a.
   const double cosCrease = std::cos(creaseDeg * std::numbers::pi / 180.0);
+  const CornerIndex index(soup);
   UnionFind uf(3 * nf);
-  for (const auto& [key, corner] : directed) {
-    if (corner == ~0u) continue;
-    const std::uint32_t a = std::uint32_t(key >> 32), b = std::uint32_t(key);
-    if (a > b) continue;  // each undirected edge once
-    if (undirectedCount[edgeKey(a, b)] != 2) continue;
-    const auto rev = directed.find(edgeKey(b, a));
-    if (rev == directed.end() || rev->second == ~0u) continue;
-    const std::uint32_t f = corner / 3, g = rev->second / 3;
-    const int kf = int(corner % 3), kg = int(rev->second % 3);
+  for (std::uint32_t corner = 0; corner < 3 * nf; ++corner) {
+    const std::uint32_t a = soup.triangles[corner / 3][corner % 3], b = index.next(corner);
+    if (a >= b) continue;  // each undirected edge once
+    if (index.directedCount(a, b) != 1 || index.directedCount(b, a) != 1) continue;
+    const std::uint32_t twin = index.findDirected(b, a);
+    const std::uint32_t f = corner / 3, g = twin / 3;
+    const int kf = int(corner % 3), kg = int(twin % 3);
     if (f == g) continue;
     // A degenerate face stays apart: joining it could bridge a crease through it.
     if (faceN[f] == Vec3(0) || faceN[g] == Vec3(0)) continue;
