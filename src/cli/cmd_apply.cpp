@@ -1,5 +1,7 @@
 // jianzhi apply SCENE -o OUT.{obj,ply,gltf,glb} [--png OUT.png] [--thickness T]
-//   [--svg DIR [--svg-scale MM]]: cut every placement of a scene and write the result.
+//   [--svg DIR [--svg-scale MM]] [--timings[=json]]: cut every placement of a scene and write
+//   the result.
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -22,7 +24,7 @@ namespace {
 /// before, the region border is the base mesh's.
 void writeCutFiles(const std::filesystem::path& dir, const surface::Mesh& base,
                    const scene::Scene& s, const std::vector<scene::SurfaceAnchor>& anchors,
-                   double mmPerUnit) {
+                   double mmPerUnit, bool quiet) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw Error(ErrorCode::IoError, dir.string() + ": cannot create folder (" + ec.message() + ")");
@@ -36,7 +38,7 @@ void writeCutFiles(const std::filesystem::path& dir, const surface::Mesh& base,
     std::snprintf(name, sizeof name, "placement_%02zu_", i);
     const std::filesystem::path out = dir / (name + s.placements[i].pattern + ".svg");
     io::writeCutSvg(out, pp.patternInChart, io::chartBorderLoops(pp.chart), so);
-    std::cout << "wrote " << out.string() << "\n";
+    if (!quiet) std::cout << "wrote " << out.string() << "\n";
   }
 }
 
@@ -44,7 +46,7 @@ void writeCutFiles(const std::filesystem::path& dir, const surface::Mesh& base,
 
 void addApplyCommand(CLI::App& app) {
   struct Opts {
-    std::string scene, out, png, svgDir;
+    std::string scene, out, png, timings, svgDir;
     double thickness = 0;
     double svgScale = 1.0;
   };
@@ -57,7 +59,13 @@ void addApplyCommand(CLI::App& app) {
                   "Write the solid paper shell of this thickness (model units) instead of the surface");
   cmd->add_option("--svg", o->svgDir, "Also write one cut file (SVG: cut and score layers) per placement into this folder");
   cmd->add_option("--svg-scale", o->svgScale, "Millimetres per model unit in the cut files (default 1)");
-  cmd->callback([o] {
+  CLI::Option* timings = cmd->add_option("--timings", o->timings,
+                  "Print the time of each stage per placement: --timings (text, after the report) "
+                  "or --timings=json (one JSON object on stdout instead of the report)")
+      ->expected(0, 1)
+      ->check(CLI::IsMember({"text", "json"}));
+  cmd->callback([o, timings] {
+    if (timings->count() > 0 && o->timings.empty()) o->timings = "text";
     if (o->thickness < 0) throw Error(ErrorCode::InvalidArgument, "--thickness: must be >= 0");
     if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
     const scene::Scene s = io::readScene(o->scene);
@@ -65,17 +73,31 @@ void addApplyCommand(CLI::App& app) {
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
     checkNotInput(o->out, {o->scene, meshPath});
     if (!o->png.empty()) checkNotInput(o->png, {o->scene, meshPath});
+    using Clock = std::chrono::steady_clock;
+    auto ms = [](Clock::time_point t0) {
+      return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    };
+    auto t0 = Clock::now();
     const surface::Mesh base = io::readMesh(meshPath);
+    const double loadMs = ms(t0);
     Gpu gpu;
     const Applied a = applyScene(gpu, base, s);
+    t0 = Clock::now();
     writeCutMesh(o->out, a.result.mesh, o->thickness, look ? look->creaseDeg : 40.0);
-    std::cout << "wrote " << o->out << "\n";
+    const double writeMs = ms(t0);
+    const bool json = o->timings == "json";
+    if (!json) std::cout << "wrote " << o->out << "\n";
     if (!o->png.empty()) {
       renderLookToPng(gpu, a.result.mesh, s.camera, look.value_or(Look{}), o->png);
-      std::cout << "wrote " << o->png << "\n";
+      if (!json) std::cout << "wrote " << o->png << "\n";
     }
-    if (!o->svgDir.empty()) writeCutFiles(o->svgDir, base, s, a.anchors, o->svgScale);
-    printReports(s, a.result);
+    if (!o->svgDir.empty()) writeCutFiles(o->svgDir, base, s, a.anchors, o->svgScale, json);
+    if (json) {
+      std::cout << timingsJson(s, a, loadMs, writeMs) << "\n";
+    } else {
+      printReports(s, a.result);
+      if (!o->timings.empty()) printTimings(s, a, loadMs, writeMs);
+    }
   });
 }
 
