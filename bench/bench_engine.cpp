@@ -141,12 +141,15 @@ void cutWithEngine(benchmark::State& state, const std::string& name, const surfa
   std::size_t regionFaces = 0;
   scene::StageTimes stages;
   double kUsed = 0;
+  std::size_t band = 0, patternVertices = 0;
   for (auto _ : state) {
     const auto st = engine.update(one, anchor);
     ms += st.ms;
     state.SetIterationTime(st.ms / 1000);
     regionFaces = engine.status()[0].report.regionFaces;
     kUsed = engine.status()[0].report.k;
+    band = engine.status()[0].report.bandFaces;
+    patternVertices = engine.status()[0].report.patternVertices;
     stages = engine.status()[0].times;
     state.PauseTiming();
     engine.update(none, {});
@@ -157,6 +160,8 @@ void cutWithEngine(benchmark::State& state, const std::string& name, const surfa
   // The last iteration's split, ms.
   state.counters["t_region"] = stages.region;
   state.counters["k"] = kUsed;
+  state.counters["band_faces"] = double(band);
+  state.counters["pattern_vertices"] = double(patternVertices);
   state.counters["t_lscm"] = stages.lscm;
   state.counters["t_fit"] = stages.fit;
   state.counters["t_cdt"] = stages.cdt;

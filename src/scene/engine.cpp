@@ -277,6 +277,7 @@ struct Engine::Impl {
     r.status.cut = true;
     r.status.error.clear();
     r.status.report = prep.report;
+    r.status.report.bandFaces = plan.bandFaces;
     return {};
   }
 };

@@ -87,6 +87,10 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   PlaceReport& rep = result.report;
   rep.patternRadius = geom2::radiusAboutOrigin(result.patternInChart);
   rep.patternLoops = geom2::loopCount(result.patternInChart);
+  for (const auto& poly : result.patternInChart) {
+    rep.patternVertices += poly.outer.size();
+    for (const auto& h : poly.holes) rep.patternVertices += h.size();
+  }
   rep.patternArea = geom2::area(result.patternInChart);
 
   const auto fp = mesh.facePositions(anchor.face);

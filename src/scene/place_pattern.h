@@ -58,6 +58,8 @@ struct PlaceReport {
   double k = 0;               // the region factor finally used (grown if needed)
   std::size_t regionFaces = 0;
   std::size_t patternLoops = 0;
+  std::size_t patternVertices = 0;  // after sampling
+  std::size_t bandFaces = 0;        // chart faces the cut retriangulated (engine cuts)
   double patternArea = 0;     // in the chart, model units^2
   double chartScale = 0;      // scale applied to LSCM's output
   std::string note;           // e.g. "region grown to k = 2.25"
