@@ -29,6 +29,9 @@ jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann
           PRIVATE_DEPS PkgConfig::stb)
 jz_module(gpu DEPS jz_core Vulkan::Vulkan)
 jz_module(render DEPS jz_gpu jz_scene jz_surface)
+# The interactive viewer: the only module with GLFW and Dear ImGui (Debian's libimgui.a holds
+# the GLFW and Vulkan backends).
+jz_module(app DEPS jz_render jz_scene jz_io PRIVATE_DEPS PkgConfig::imgui glfw)
 
 file(GLOB gpu_shaders CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
      ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/compute/*.comp)
@@ -38,6 +41,6 @@ jz_add_shaders(TARGET jz_gpu SOURCES ${gpu_shaders})
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(jianzhi ${cli_srcs})
 target_compile_options(jianzhi PRIVATE ${JZ_WARNINGS})
-target_link_libraries(jianzhi PRIVATE jz_render jz_io jz_scene CLI11::CLI11)
+target_link_libraries(jianzhi PRIVATE jz_app jz_render jz_io jz_scene CLI11::CLI11)
 set_target_properties(jianzhi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(jianzhi PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

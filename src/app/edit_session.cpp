@@ -1,0 +1,329 @@
+#include "app/edit_session.h"
+
+#include <chrono>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/log.h"
+
+namespace jz::app {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool sameCamera(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fovYDeg == b.fovYDeg &&
+         a.width == b.width && a.height == b.height;
+}
+
+// "placement 2 (eye1): the region ..." -> "the region ..."
+std::string withoutPlacementPrefix(const std::string& m) {
+  if (m.rfind("placement ", 0) != 0) return m;
+  const auto p = m.find("): ");
+  return p == std::string::npos ? m : m.substr(p + 3);
+}
+
+void append(PatternOverlay& into, const PatternOverlay& o) {
+  const auto base = std::uint32_t(into.soup.positions.size());
+  into.soup.positions.insert(into.soup.positions.end(), o.soup.positions.begin(), o.soup.positions.end());
+  for (const auto& t : o.soup.triangles) into.soup.triangles.push_back(t + glm::uvec3(base));
+  into.faceOfTriangle.insert(into.faceOfTriangle.end(), o.faceOfTriangle.begin(), o.faceOfTriangle.end());
+}
+
+}  // namespace
+
+bool samePlacement(const scene::Placement& a, const scene::Placement& b) {
+  auto sameAnchor = [](const scene::Anchor& x, const scene::Anchor& y) {
+    if (x.pixel.has_value() != y.pixel.has_value() || x.surface.has_value() != y.surface.has_value())
+      return false;
+    if (x.pixel && (x.pixel->x != y.pixel->x || x.pixel->y != y.pixel->y)) return false;
+    if (x.surface && (x.surface->face != y.surface->face || x.surface->bary != y.surface->bary))
+      return false;
+    return true;
+  };
+  return a.pattern == b.pattern && a.params == b.params && a.points == b.points &&
+         sameAnchor(a.anchor, b.anchor) && a.scale == b.scale && a.rotationDeg == b.rotationDeg &&
+         a.region.mode == b.region.mode && a.region.k == b.region.k;
+}
+
+EditSession::EditSession(scene::Scene doc, surface::Mesh base, PixelResolver resolver)
+    : doc_(std::move(doc)), resolver_(std::move(resolver)) {
+  scene::EngineOptions options;
+  options.keepGoing = true;  // a placement that cannot be cut stays a preview
+  engine_ = std::make_unique<scene::Engine>(std::move(base), options);
+  baseLocator_ = std::make_unique<FaceLocator>(engine_->base());
+  cut(doc_, std::nullopt);
+  std::size_t failed = 0;
+  for (const auto& s : states_) failed += !s.cut;
+  message_ = failed ? std::to_string(failed) + " placement(s) could not be cut (marked; select one to see why)"
+                    : "ready";
+}
+
+EditSession::~EditSession() = default;
+
+void EditSession::setMessage(std::string m) {
+  message_ = std::move(m);
+  log::info("status: ", message_);
+}
+
+const FaceLocator& EditSession::liveLocator() {
+  if (!liveLocator_ || liveLocatorRevision_ != engine_->revision()) {
+    liveLocator_ = std::make_unique<FaceLocator>(engine_->live());
+    liveLocatorRevision_ = engine_->revision();
+  }
+  return *liveLocator_;
+}
+
+scene::PlaceOptions EditSession::placeOptions() const {
+  scene::PlaceOptions o;
+  o.up = doc_.camera.screenUp();  // as scene::recompute does: the document camera, not the view
+  return o;
+}
+
+std::optional<scene::SurfaceAnchor> EditSession::resolve(const scene::Scene& doc, std::size_t i) {
+  const scene::Anchor& a = doc.placements[i].anchor;
+  if (a.surface) return a.surface;
+  if (!a.pixel || !resolver_) return std::nullopt;
+  if (!sameCamera(resolvedCamera_, doc.camera)) {
+    pixelCache_.clear();
+    resolvedCamera_ = doc.camera;
+  }
+  const Vec2 px(a.pixel->x, a.pixel->y);
+  for (const auto& [p, s] : pixelCache_)
+    if (p == px) return s.face < 0 ? std::nullopt : std::optional(s);
+  const auto s = resolver_(engine_->base(), doc.camera, *a.pixel);
+  pixelCache_.push_back({px, s ? *s : scene::SurfaceAnchor{-1, Vec3(0)}});
+  return s;
+}
+
+scene::SurfaceAnchor EditSession::anchorOf(std::size_t i) const {
+  const scene::Anchor& a = doc_.placements[i].anchor;
+  if (a.surface) return *a.surface;
+  for (const auto& [p, s] : pixelCache_)
+    if (a.pixel && p == Vec2(a.pixel->x, a.pixel->y)) return s;
+  return {-1, Vec3(0)};
+}
+
+void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) {
+  const auto t0 = std::chrono::steady_clock::now();
+  states_.assign(doc.placements.size(), {});
+  std::vector<std::size_t> index;  // document index of each placement given to the engine
+  std::vector<scene::SurfaceAnchor> anchors;
+  for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+    if (skip && *skip == i) {
+      states_[i].message = "being edited";
+      continue;
+    }
+    const auto a = resolve(doc, i);
+    if (!a) {
+      std::ostringstream os;
+      os << "pixel (" << doc.placements[i].anchor.pixel->x << ", " << doc.placements[i].anchor.pixel->y
+         << ") is on the background, not on the model";
+      states_[i].message = os.str();
+      continue;
+    }
+    index.push_back(i);
+    anchors.push_back(*a);
+  }
+  auto subDoc = [&](const std::vector<std::size_t>& which) {
+    scene::Scene s = doc;
+    s.placements.clear();
+    for (std::size_t k : which) s.placements.push_back(doc.placements[index[k]]);
+    return s;
+  };
+  auto subAnchors = [&](const std::vector<std::size_t>& which) {
+    std::vector<scene::SurfaceAnchor> a;
+    for (std::size_t k : which) a.push_back(anchors[k]);
+    return a;
+  };
+  std::vector<std::size_t> all(index.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  try {
+    engine_->update(subDoc(all), subAnchors(all));
+    const auto& st = engine_->status();
+    for (std::size_t k = 0; k < index.size() && k < st.size(); ++k) {
+      PlacementState& s = states_[index[k]];
+      s.cut = st[k].cut;
+      s.message = st[k].cut ? "" : withoutPlacementPrefix(st[k].error);
+      s.report = st[k].report;
+    }
+  } catch (const Error& e) {
+    // An engine that stops at the first failure: add the placements one at a time, keeping
+    // those that cut (the engine stays at its last good document when one fails).
+    if (!e.isUserError()) throw;
+    std::vector<std::size_t> accepted;
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      std::vector<std::size_t> trial = accepted;
+      trial.push_back(k);
+      try {
+        engine_->update(subDoc(trial), subAnchors(trial));
+        accepted = trial;
+        states_[index[k]].cut = true;
+        states_[index[k]].report = engine_->status().back().report;
+      } catch (const Error& e2) {
+        if (!e2.isUserError()) throw;
+        states_[index[k]].message = withoutPlacementPrefix(e2.what());
+      }
+    }
+    if (accepted.size() != index.size() && !accepted.empty() &&
+        engine_->document().placements.size() != accepted.size())
+      engine_->update(subDoc(accepted), subAnchors(accepted));
+    if (accepted.empty()) engine_->update(subDoc({}), {});
+  }
+  lastCutMs_ = msSince(t0);
+  rebuildFailedOverlay();
+}
+
+void EditSession::rebuildFailedOverlay() {
+  failed_ = {};
+  for (std::size_t i = 0; i < doc_.placements.size() && i < states_.size(); ++i) {
+    if (states_[i].cut || (gesture_ && *gesture_ == i)) continue;
+    const scene::SurfaceAnchor a = anchorOf(i);
+    if (a.face < 0) continue;
+    const auto la = liveAnchor(engine_->base(), engine_->live(), liveLocator(), a);
+    if (!la) continue;
+    try {
+      const auto prep = scene::preparePlacement(engine_->live(), doc_.placements[i], *la, placeOptions());
+      append(failed_, makePatternOverlay(engine_->live(), prep));
+    } catch (const Error&) {
+      // No region to draw it in: the status bar still says why.
+    }
+  }
+  ++overlayRevision_;
+}
+
+void EditSession::commit(scene::Scene next, const std::string& what) {
+  undo_.push_back(doc_);
+  redo_.clear();
+  doc_ = std::move(next);
+  dirty_ = true;
+  readouts_.clear();
+  cut(doc_, std::nullopt);
+  std::string m = what;
+  for (std::size_t i = 0; i < states_.size(); ++i)
+    if (!states_[i].cut) {
+      m += "; placement " + std::to_string(i) + " (" + doc_.placements[i].pattern +
+           ") is not cut: " + states_[i].message;
+      break;
+    }
+  setMessage(m);
+}
+
+bool EditSession::undo() {
+  if (undo_.empty()) return false;
+  redo_.push_back(doc_);
+  doc_ = undo_.back();
+  undo_.pop_back();
+  dirty_ = true;
+  readouts_.clear();
+  cut(doc_, std::nullopt);
+  setMessage("undone");
+  return true;
+}
+
+bool EditSession::redo() {
+  if (redo_.empty()) return false;
+  undo_.push_back(doc_);
+  doc_ = redo_.back();
+  redo_.pop_back();
+  dirty_ = true;
+  readouts_.clear();
+  cut(doc_, std::nullopt);
+  setMessage("redone");
+  return true;
+}
+
+void EditSession::beginGesture(std::size_t i) {
+  if (gesture_) endGesture();
+  JZ_ASSERT(i < doc_.placements.size(), "gesture on a placement that does not exist");
+  gesture_ = i;
+  gestureStart_ = doc_;
+  cut(doc_, i);  // the placement leaves the cut mesh while it moves
+  updateGesture(doc_.placements[i]);
+}
+
+void EditSession::updateGesture(const scene::Placement& p,
+                                const std::optional<scene::SurfaceAnchor>& liveHint) {
+  if (!gesture_) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  doc_.placements[*gesture_] = p;
+  preview_ = {};
+  ++overlayRevision_;
+  std::optional<scene::SurfaceAnchor> la = liveHint;
+  if (!la) {
+    const scene::SurfaceAnchor a = anchorOf(*gesture_);
+    if (a.face >= 0) la = liveAnchor(engine_->base(), engine_->live(), liveLocator(), a);
+  }
+  if (!la) {
+    setMessage("the anchor lies in a hole cut by another placement");
+    return;
+  }
+  try {
+    const auto prep = scene::preparePlacement(engine_->live(), p, *la, placeOptions());
+    preview_ = makePatternOverlay(engine_->live(), prep);
+    states_[*gesture_].report = prep.report;
+    states_[*gesture_].message.clear();
+  } catch (const Error& e) {
+    if (!e.isUserError()) throw;
+    states_[*gesture_].message = e.what();
+    setMessage(std::string("preview: ") + e.what());
+  }
+  lastPreviewMs_ = msSince(t0);
+}
+
+void EditSession::endGesture() {
+  if (!gesture_) return;
+  const std::size_t i = *gesture_;
+  gesture_.reset();
+  preview_ = {};
+  ++overlayRevision_;
+  const bool changed = !samePlacement(gestureStart_.placements[i], doc_.placements[i]);
+  if (changed) {
+    undo_.push_back(gestureStart_);
+    redo_.clear();
+    dirty_ = true;
+    readouts_.clear();
+  }
+  cut(doc_, std::nullopt);
+  if (!changed) return;
+  std::ostringstream os;
+  os << "placement " << i << " (" << doc_.placements[i].pattern << ") ";
+  if (states_[i].cut)
+    os << "cut in " << std::lround(lastCutMs_) << " ms";
+  else
+    os << "is a preview, not cut: " << states_[i].message;
+  setMessage(os.str());
+}
+
+const Readout& EditSession::readout(std::size_t i) {
+  readouts_.resize(doc_.placements.size());
+  auto& slot = readouts_[i];
+  if (slot && samePlacement(slot->first, doc_.placements[i])) return slot->second;
+  Readout r;
+  const scene::SurfaceAnchor a = anchorOf(i);
+  if (a.face < 0) {
+    r.error = "no anchor on the model";
+  } else {
+    try {
+      const surface::Mesh& base = engine_->base();
+      const auto prep = scene::preparePlacement(base, doc_.placements[i], a, placeOptions());
+      r.regionFaces = prep.report.regionFaces;
+      r.k = prep.report.k;
+      const PatternOverlay o = makePatternOverlay(base, prep);
+      r.distortion = chartDistortion(base, prep.chart, o.chartFaces);
+      double regionArea = 0, total = 0;
+      for (surface::FaceId f : prep.chart.faces) regionArea += base.faceArea(f);
+      for (std::size_t f = 0; f < base.faceCount(); ++f) total += base.faceArea(surface::FaceId(f));
+      r.regionShare = total > 0 ? regionArea / total : 0;
+    } catch (const Error& e) {
+      if (!e.isUserError()) throw;
+      r.error = e.what();
+    }
+  }
+  slot = std::make_pair(doc_.placements[i], r);
+  return slot->second;
+}
+
+}  // namespace jz::app

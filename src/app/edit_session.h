@@ -1,0 +1,130 @@
+#pragma once
+// The document being edited and everything that follows from it, apart from any window: the
+// scene (the document), undo/redo as a stack of documents, the engine that keeps the cut
+// mesh (scene::Engine), and per placement whether it is cut or only a preview and why.
+// A gesture (drag, slider, wheel) takes its placement out of the cut mesh, shows it as a
+// preview while it changes and cuts it on release: one undo step per gesture.
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/face_locator.h"
+#include "app/pattern_overlay.h"
+#include "scene/engine.h"
+#include "scene/scene.h"
+
+namespace jz::app {
+
+struct PlacementState {
+  bool cut = false;
+  std::string message;          // why it is not cut (empty when cut)
+  scene::PlaceReport report;    // of its cut (or of the preview's preparation)
+};
+
+/// Readouts of one placement's chart (paper §5.1): its region, distortion under the pattern,
+/// share of the model's surface its region covers.
+struct Readout {
+  std::size_t regionFaces = 0;
+  double k = 0;
+  ChartDistortion distortion;
+  double regionShare = 0;       // region area / model area
+  std::string error;            // when the placement cannot be prepared
+};
+
+/// A pixel anchor of the document's camera resolved on the base mesh by reverse projection
+/// (the headless path, render/reverse_projection.h); nullopt on the background. The session
+/// asks once per pixel and camera.
+using PixelResolver = std::function<std::optional<scene::SurfaceAnchor>(
+    const surface::Mesh& base, const Camera&, const scene::PixelAnchor&)>;
+
+class EditSession {
+ public:
+  /// base is the document's mesh as loaded. resolver is needed when placements have pixel
+  /// anchors. Cuts the document (placements that fail stay as previews).
+  EditSession(scene::Scene doc, surface::Mesh base, PixelResolver resolver);
+  ~EditSession();
+
+  [[nodiscard]] const scene::Scene& doc() const { return doc_; }
+  [[nodiscard]] const surface::Mesh& base() const { return engine_->base(); }
+  [[nodiscard]] const surface::Mesh& live() const { return engine_->live(); }
+  [[nodiscard]] std::uint64_t liveRevision() const { return engine_->revision(); }
+  [[nodiscard]] const std::vector<PlacementState>& states() const { return states_; }
+  [[nodiscard]] const FaceLocator& baseLocator() const { return *baseLocator_; }
+  /// Locator over the live mesh (rebuilt when it changed).
+  const FaceLocator& liveLocator();
+  /// Placement i's anchor on the base mesh.
+  [[nodiscard]] scene::SurfaceAnchor anchorOf(std::size_t i) const;
+
+  /// One edit: next replaces the document (undo restores the current one). what names it in
+  /// the status message. Returns the status message.
+  void commit(scene::Scene next, const std::string& what);
+  [[nodiscard]] bool canUndo() const { return !undo_.empty(); }
+  [[nodiscard]] bool canRedo() const { return !redo_.empty(); }
+  bool undo();
+  bool redo();
+  [[nodiscard]] bool dirty() const { return dirty_; }
+  void markSaved() { dirty_ = false; }
+
+  /// Gestures on placement i: begin takes it out of the cut mesh; update shows p (its new
+  /// value) as a preview over the live mesh; end cuts it (one undo step, nothing if unchanged).
+  /// liveHint: its anchor on the live mesh when the caller has it (a pick), else derived.
+  void beginGesture(std::size_t i);
+  void updateGesture(const scene::Placement& p,
+                     const std::optional<scene::SurfaceAnchor>& liveHint = std::nullopt);
+  void endGesture();
+  [[nodiscard]] std::optional<std::size_t> gestureIndex() const { return gesture_; }
+
+  /// The pattern drawn over the surface: the gesture's preview, plus every placement that
+  /// could not be cut (marked). Empty soups when there is none.
+  [[nodiscard]] const PatternOverlay& previewOverlay() const { return preview_; }
+  [[nodiscard]] const PatternOverlay& failedOverlay() const { return failed_; }
+  [[nodiscard]] std::uint64_t overlayRevision() const { return overlayRevision_; }
+
+  /// Readouts of placement i (computed on the base mesh; cached until the placement changes).
+  const Readout& readout(std::size_t i);
+
+  /// Status line: what the last edit did, or why it failed.
+  [[nodiscard]] const std::string& message() const { return message_; }
+  void setMessage(std::string m);
+  /// Milliseconds of the last engine update and of the last preview.
+  [[nodiscard]] double lastCutMs() const { return lastCutMs_; }
+  [[nodiscard]] double lastPreviewMs() const { return lastPreviewMs_; }
+
+  /// Cut mesh compacted, for export.
+  [[nodiscard]] surface::Mesh exportMesh() const { return engine_->exportMesh(); }
+
+ private:
+  /// Placement i's base anchor, nullopt when a pixel anchor hits the background.
+  std::optional<scene::SurfaceAnchor> resolve(const scene::Scene& doc, std::size_t i);
+  /// Brings the engine to doc without placement `skip`; fills states_ (one per placement).
+  void cut(const scene::Scene& doc, std::optional<std::size_t> skip);
+  void rebuildFailedOverlay();
+  scene::PlaceOptions placeOptions() const;
+
+  scene::Scene doc_;
+  std::unique_ptr<scene::Engine> engine_;
+  std::unique_ptr<FaceLocator> baseLocator_, liveLocator_;
+  std::uint64_t liveLocatorRevision_ = ~0ull;
+  PixelResolver resolver_;
+  Camera resolvedCamera_;
+  std::vector<std::pair<Vec2, scene::SurfaceAnchor>> pixelCache_;
+  std::vector<PlacementState> states_;
+  std::vector<scene::Scene> undo_, redo_;
+  bool dirty_ = false;
+  std::optional<std::size_t> gesture_;
+  scene::Scene gestureStart_;
+  PatternOverlay preview_, failed_;
+  std::uint64_t overlayRevision_ = 0;
+  std::vector<std::optional<std::pair<scene::Placement, Readout>>> readouts_;
+  std::string message_;
+  double lastCutMs_ = 0, lastPreviewMs_ = 0;
+};
+
+/// Whether two placements are the same edit-wise (pattern, params, anchor, scale, rotation,
+/// region).
+bool samePlacement(const scene::Placement& a, const scene::Placement& b);
+
+}  // namespace jz::app

@@ -1,0 +1,155 @@
+#include "app/imgui_layer.h"
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+
+#include "core/error.h"
+#include "gpu/vk_check.h"
+
+namespace jz::app {
+namespace {
+
+void checkImGuiVk(VkResult r) { jz::gpu::vkCheck(r, "Dear ImGui Vulkan backend"); }
+
+}  // namespace
+
+ImGuiLayer::ImGuiLayer(gpu::Context& ctx, const gpu::Swapchain& swapchain, GLFWwindow* window,
+                       float uiScale)
+    : ctx_(ctx) {
+  VkDevice dev = ctx.device();
+  try {
+    VkAttachmentDescription att{};
+    att.format = swapchain.format();
+    att.samples = VK_SAMPLE_COUNT_1_BIT;
+    att.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;  // the mesh pass drew the model already
+    att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    att.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    att.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    att.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    att.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    const VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &ref;
+    VkSubpassDependency deps[2]{};
+    // The mesh pass's colour writes come before the UI reads and blends over them.
+    deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+    deps[0].dstSubpass = 0;
+    deps[0].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    deps[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    // A screenshot copies the image after the UI is drawn.
+    deps[1].srcSubpass = 0;
+    deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+    deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    rp.attachmentCount = 1;
+    rp.pAttachments = &att;
+    rp.subpassCount = 1;
+    rp.pSubpasses = &subpass;
+    rp.dependencyCount = 2;
+    rp.pDependencies = deps;
+    JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &renderPass_));
+
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
+    VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    dp.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+    dp.maxSets = 16;
+    dp.poolSizeCount = 1;
+    dp.pPoolSizes = &size;
+    JZ_VK_CHECK(vkCreateDescriptorPool(dev, &dp, nullptr, &pool_));
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is the program's, not a file's next to the cwd
+    ImGui::StyleColorsLight();
+    ImGui::GetStyle().ScaleAllSizes(uiScale);
+    io.FontGlobalScale = uiScale;
+    if (!ImGui_ImplGlfw_InitForVulkan(window, true))
+      throw Error(ErrorCode::GpuError, "Dear ImGui: GLFW backend failed to start");
+    glfwInit_ = true;
+
+    ImGui_ImplVulkan_InitInfo info{};
+    info.Instance = ctx.instance();
+    info.PhysicalDevice = ctx.physicalDevice();
+    info.Device = dev;
+    info.QueueFamily = ctx.queueFamily();
+    info.Queue = ctx.queue();
+    info.DescriptorPool = pool_;
+    info.Subpass = 0;
+    info.MinImageCount = swapchain.minImageCount();
+    info.ImageCount = swapchain.imageCount();
+    info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+    info.CheckVkResultFn = checkImGuiVk;
+    if (!ImGui_ImplVulkan_Init(&info, renderPass_))
+      throw Error(ErrorCode::GpuError, "Dear ImGui: Vulkan backend failed to start");
+    vulkanInit_ = true;
+    ctx.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+    ImGui_ImplVulkan_DestroyFontUploadObjects();
+    makeFramebuffers(swapchain);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+ImGuiLayer::~ImGuiLayer() { release(); }
+
+void ImGuiLayer::release() {
+  if (ctx_.device()) vkDeviceWaitIdle(ctx_.device());
+  destroyFramebuffers();
+  if (vulkanInit_) ImGui_ImplVulkan_Shutdown();
+  if (glfwInit_) ImGui_ImplGlfw_Shutdown();
+  if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
+  vulkanInit_ = glfwInit_ = false;
+  if (pool_) vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
+  if (renderPass_) vkDestroyRenderPass(ctx_.device(), renderPass_, nullptr);
+  pool_ = VK_NULL_HANDLE;
+  renderPass_ = VK_NULL_HANDLE;
+}
+
+void ImGuiLayer::makeFramebuffers(const gpu::Swapchain& swapchain) {
+  for (std::uint32_t i = 0; i < swapchain.imageCount(); ++i) {
+    VkImageView view = swapchain.view(i);
+    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    info.renderPass = renderPass_;
+    info.attachmentCount = 1;
+    info.pAttachments = &view;
+    info.width = swapchain.extent().width;
+    info.height = swapchain.extent().height;
+    info.layers = 1;
+    VkFramebuffer fb = VK_NULL_HANDLE;
+    JZ_VK_CHECK(vkCreateFramebuffer(ctx_.device(), &info, nullptr, &fb));
+    framebuffers_.push_back(fb);
+  }
+}
+
+void ImGuiLayer::destroyFramebuffers() {
+  for (VkFramebuffer fb : framebuffers_) vkDestroyFramebuffer(ctx_.device(), fb, nullptr);
+  framebuffers_.clear();
+}
+
+void ImGuiLayer::onSwapchainRecreated(const gpu::Swapchain& swapchain) {
+  destroyFramebuffers();
+  ImGui_ImplVulkan_SetMinImageCount(swapchain.minImageCount());
+  makeFramebuffers(swapchain);
+}
+
+void ImGuiLayer::record(VkCommandBuffer cmd, std::uint32_t image, VkExtent2D extent) {
+  VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  begin.renderPass = renderPass_;
+  begin.framebuffer = framebuffers_[image];
+  begin.renderArea = {{0, 0}, extent};
+  vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+  ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
+  vkCmdEndRenderPass(cmd);
+}
+
+}  // namespace jz::app

@@ -1,0 +1,41 @@
+#pragma once
+// Dear ImGui 1.86 (Debian's libimgui, with its GLFW and Vulkan backends) drawn over the mesh
+// pass in a second render pass that loads the swapchain image and ends ready to present.
+#include <vulkan/vulkan.h>
+
+#include <vector>
+
+#include "gpu/context.h"
+#include "gpu/swapchain.h"
+
+struct GLFWwindow;
+
+namespace jz::app {
+
+class ImGuiLayer {
+ public:
+  /// Installs ImGui's GLFW callbacks (chained to any the caller set before). uiScale: the
+  /// window's content scale (HiDPI).
+  ImGuiLayer(gpu::Context& ctx, const gpu::Swapchain& swapchain, GLFWwindow* window, float uiScale);
+  ~ImGuiLayer();
+  ImGuiLayer(const ImGuiLayer&) = delete;
+  ImGuiLayer& operator=(const ImGuiLayer&) = delete;
+
+  /// After the swapchain was recreated.
+  void onSwapchainRecreated(const gpu::Swapchain& swapchain);
+  /// Records ImGui's draw data into cmd: a render pass over swapchain image `image`.
+  void record(VkCommandBuffer cmd, std::uint32_t image, VkExtent2D extent);
+
+ private:
+  void makeFramebuffers(const gpu::Swapchain& swapchain);
+  void destroyFramebuffers();
+  void release();
+
+  gpu::Context& ctx_;
+  VkRenderPass renderPass_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  std::vector<VkFramebuffer> framebuffers_;
+  bool vulkanInit_ = false, glfwInit_ = false;
+};
+
+}  // namespace jz::app

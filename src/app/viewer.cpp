@@ -1,0 +1,1421 @@
+#include "app/viewer.h"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <deque>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "app/edit_session.h"
+#include "app/imgui_layer.h"
+#include "app/pattern_thumbnail.h"
+#include "app/replay.h"
+#include "app/view_camera.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "gpu/swapchain.h"
+#include "gpu/vk_check.h"
+#include "io/atomic_file.h"
+#include "io/mesh_io.h"
+#include "io/png.h"
+#include "io/scene_json.h"
+#include "pattern/pattern_registry.h"
+#include "render/gpu_mesh.h"
+#include "render/mesh_renderer.h"
+#include "render/reverse_projection.h"
+#include "render/screen_target.h"
+#include "surface/triangle_geometry.h"
+
+namespace jz::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Triangle IDs of the overlays, above any mesh face index.
+constexpr std::uint32_t kPreviewIdBase = 0x40000000u;
+constexpr std::uint32_t kFailedIdBase = 0x60000000u;
+constexpr double kFrameCapSeconds = 1.0 / 60.0;  // Xvfb does not hold FIFO to 60 Hz
+constexpr double kWheelGestureSeconds = 0.4;     // a wheel gesture ends after this pause
+constexpr double kCoverageWarning = 0.25;        // share of the model a region may cover
+
+float srgbToLinear(float c) {
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+std::string glfwError;
+void onGlfwError(int, const char* what) { glfwError = what ? what : ""; }
+
+// GLFW for the process: glfwInit fails without a display, which is an environment problem
+// the user can fix, so it gets a clear message.
+struct GlfwRuntime {
+  GlfwRuntime() {
+    glfwSetErrorCallback(onGlfwError);
+    if (!glfwInit()) {
+      const char* d = std::getenv("DISPLAY");
+      const char* w = std::getenv("WAYLAND_DISPLAY");
+      std::string why = (!d || !*d) && (!w || !*w)
+                            ? "no display (DISPLAY is not set): run it on a desktop, or headless as "
+                              "`xvfb-run -a jianzhi view ...`"
+                            : "the window system refused (" + glfwError + ")";
+      throw Error(ErrorCode::GpuError, "cannot open the viewer window: " + why);
+    }
+    if (!glfwVulkanSupported()) {
+      glfwTerminate();
+      throw Error(ErrorCode::GpuError,
+                  "cannot open the viewer window: GLFW found no Vulkan loader for windows");
+    }
+  }
+  ~GlfwRuntime() { glfwTerminate(); }
+};
+
+struct InputFrame {
+  Vec2 mouse{0};  // framebuffer pixels
+  bool down[3] = {false, false, false};
+  int mods = 0;
+  double wheel = 0;
+  std::vector<std::pair<int, int>> keys;  // GLFW key, Mod bits
+};
+
+int modsFromGlfw(int m) {
+  return ((m & GLFW_MOD_SHIFT) ? kModShift : 0) | ((m & GLFW_MOD_CONTROL) ? kModCtrl : 0) |
+         ((m & GLFW_MOD_ALT) ? kModAlt : 0);
+}
+
+int keyFromName(const std::string& name) {
+  if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return GLFW_KEY_A + (name[0] - 'a');
+  if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+  static const std::map<std::string, int> named = {
+      {"delete", GLFW_KEY_DELETE}, {"backspace", GLFW_KEY_BACKSPACE}, {"home", GLFW_KEY_HOME},
+      {"escape", GLFW_KEY_ESCAPE}, {"enter", GLFW_KEY_ENTER},         {"f1", GLFW_KEY_F1}};
+  const auto it = named.find(name);
+  if (it == named.end())
+    throw Error(ErrorCode::ParseError, "replay: unknown key '" + name +
+                                           "' (known: a-z, 0-9, delete, backspace, home, escape, enter, f1)");
+  return it->second;
+}
+
+struct Pick {
+  Vec3 point{0};               // on the live mesh
+  scene::SurfaceAnchor live;   // face of the live mesh
+  scene::SurfaceAnchor base;   // face of the base mesh (what the document stores)
+};
+
+struct WidgetRect {
+  Vec2 min{0};
+  double frameWidth = 0, height = 0;
+  double lo = 0, hi = 1;
+  bool logarithmic = false;
+};
+
+enum class DragKind { Pending, Orbit, Pan, Move, Scale, Rotate };
+
+struct DragState {
+  bool active = false;
+  int button = 0;
+  int mods = 0;
+  Vec2 start{0}, last{0};
+  DragKind kind = DragKind::Pending;
+  std::optional<Pick> hit;
+  std::optional<std::size_t> placement;
+  scene::Placement startValue;
+};
+
+struct FrameTime {
+  double ms = 0;
+  bool gesture = false;
+};
+
+class Viewer {
+ public:
+  Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& ctx, scene::Scene doc,
+         std::filesystem::path scenePath, surface::Mesh base);
+  ~Viewer();
+  void run();
+
+ private:
+  // input
+  InputFrame liveInput();
+  InputFrame replayInput();
+  void handleViewport(const InputFrame& in);
+  void handleKeys(const InputFrame& in);
+  void onPress(int button, const InputFrame& in);
+  void onDrag(const InputFrame& in);
+  void onRelease(const InputFrame& in);
+  void onWheel(const InputFrame& in);
+  std::optional<Pick> pick(const Vec2& px);
+  std::optional<std::size_t> placementAt(const Vec2& px);
+  void endWheelGesture();
+  void finishGestures();
+  // edits
+  void placeAt(const Pick& hit);
+  void removeSelected();
+  void setSceneCameraFromView();
+  bool save(const std::filesystem::path& path);
+  void exportMesh(const std::filesystem::path& path);
+  void open(const std::filesystem::path& path);
+  // ui
+  void buildUi();
+  void patternMenu();
+  void editor();
+  void placementList();
+  void statusBar();
+  void popups();
+  void recordWidget(const std::string& label, double lo, double hi, bool logarithmic);
+  bool paramSlider(const pattern::ParamSpec& spec, double& value, bool* activated, bool* deactivated);
+  void choosePattern(const std::string& id);
+  [[nodiscard]] double defaultScale(const std::string& id) const;
+  // gpu
+  void syncMeshes();
+  void drawFrame(bool capture);
+  void recreateSwapchain();
+  std::optional<scene::SurfaceAnchor> resolvePixel(const surface::Mesh& base, const Camera& camera,
+                                                   const scene::PixelAnchor& px);
+
+  ViewerOptions options_;
+  GLFWwindow* window_;
+  gpu::Context& ctx_;
+  std::filesystem::path scenePath_;  // where Save writes (empty: ask)
+  std::filesystem::path meshFile_;   // the base mesh on disk: never written
+  std::unique_ptr<EditSession> session_;
+  std::unique_ptr<ViewCamera> view_;
+  std::vector<PatternThumbnail> thumbnails_;
+  scene::Placement template_;  // what a click places
+  std::optional<std::size_t> selected_;
+
+  std::unique_ptr<gpu::Swapchain> swapchain_;
+  std::unique_ptr<render::MeshPass> pass_;
+  std::unique_ptr<render::ScreenTarget> screen_;
+  std::unique_ptr<ImGuiLayer> imgui_;
+  std::unique_ptr<render::MeshRenderer> offscreen_;  // pixel anchors of loaded scenes
+  std::optional<std::pair<Camera, render::Frame>> offscreenFrame_;
+  render::GpuMesh liveMesh_, previewMesh_, failedMesh_;
+  std::vector<surface::FaceId> faceOfTriangle_;
+  std::uint64_t uploadedRevision_ = ~0ull, uploadedOverlay_ = ~0ull;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  VkSemaphore imageAvailable_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+  gpu::Buffer screenshotBuffer_;
+  bool needRecreate_ = false;
+
+  render::Frame pickFrame_;
+  bool pickFrameStale_ = true;
+  Camera drawnCamera_;
+  std::uint64_t drawnRevision_ = ~0ull;
+
+  // input state
+  bool prevDown_[3] = {false, false, false};
+  Vec2 prevMouse_{0};
+  DragState drag_;
+  bool wheelGesture_ = false;
+  int wheelMods_ = 0;
+  Clock::time_point wheelDeadline_;
+  double wheelAccum_ = 0;
+  std::vector<std::pair<int, int>> keyQueue_;
+  int wake_ = 3;
+
+  // replay
+  std::deque<ReplayStep> replay_;
+  bool replaying_ = false;
+  InputFrame virtual_;
+  int waitFrames_ = 0;
+  std::map<std::string, WidgetRect> widgets_;
+
+  // ui state
+  bool quit_ = false;
+  bool closePrompt_ = false;
+  std::string pathPopup_;  // "open", "save", "export" when asked
+  char pathBuffer_[1024] = {0};
+  std::vector<FrameTime> frameTimes_;
+  double lastFrameMs_ = 0;
+  Clock::time_point lastFrame_ = Clock::now();
+};
+
+// ---------------------------------------------------------------------------------------------
+
+void scrollCallback(GLFWwindow* w, double, double dy) {
+  auto* v = static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w));
+  *v->first += dy;
+  *v->second = 3;
+}
+void keyCallback(GLFWwindow* w, int key, int, int action, int mods);
+void wakeCursor(GLFWwindow* w, double, double) {
+  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
+}
+void wakeButton(GLFWwindow* w, int, int, int) {
+  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
+}
+void wakeSize(GLFWwindow* w, int, int) {
+  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
+}
+
+// The key queue lives beside the wheel accumulator (see Viewer::Viewer).
+std::vector<std::pair<int, int>>* gKeyQueue = nullptr;
+void keyCallback(GLFWwindow* w, int key, int, int action, int mods) {
+  if ((action == GLFW_PRESS || action == GLFW_REPEAT) && gKeyQueue)
+    gKeyQueue->push_back({key, modsFromGlfw(mods)});
+  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
+}
+
+std::pair<double*, int*> gCallbackState;
+
+Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& ctx,
+               scene::Scene doc, std::filesystem::path scenePath, surface::Mesh base)
+    : options_(options), window_(window), ctx_(ctx), scenePath_(std::move(scenePath)) {
+  meshFile_ = std::filesystem::absolute(scenePath_.empty() ? doc.meshPath
+                                                          : io::resolveMeshPath(scenePath_, doc));
+  // Our callbacks first: ImGui's GLFW backend chains to them.
+  gCallbackState = {&wheelAccum_, &wake_};
+  gKeyQueue = &keyQueue_;
+  glfwSetWindowUserPointer(window_, &gCallbackState);
+  glfwSetScrollCallback(window_, scrollCallback);
+  glfwSetKeyCallback(window_, keyCallback);
+  glfwSetCursorPosCallback(window_, wakeCursor);
+  glfwSetMouseButtonCallback(window_, wakeButton);
+  glfwSetFramebufferSizeCallback(window_, wakeSize);
+
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  swapchain_ = std::make_unique<gpu::Swapchain>(ctx_, VkExtent2D{std::uint32_t(fw), std::uint32_t(fh)});
+  pass_ = std::make_unique<render::MeshPass>(ctx_, render::screenPassFormats(swapchain_->format()));
+  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_);
+  float sx = 1, sy = 1;
+  glfwGetWindowContentScale(window_, &sx, &sy);
+  imgui_ = std::make_unique<ImGuiLayer>(ctx_, *swapchain_, window_, std::max(1.0f, sx));
+
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = ctx_.commandPool();
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  JZ_VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &alloc, &cmd_));
+  VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  JZ_VK_CHECK(vkCreateSemaphore(ctx_.device(), &si, nullptr, &imageAvailable_));
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  JZ_VK_CHECK(vkCreateFence(ctx_.device(), &fi, nullptr, &fence_));
+
+  thumbnails_ = makePatternThumbnails();
+  auto resolver = [this](const surface::Mesh& m, const Camera& c, const scene::PixelAnchor& px) {
+    return resolvePixel(m, c, px);
+  };
+  offscreen_ = std::make_unique<render::MeshRenderer>(ctx_);
+  offscreen_->upload(base.toSoup());
+  session_ = std::make_unique<EditSession>(std::move(doc), std::move(base), resolver);
+  view_ = std::make_unique<ViewCamera>(session_->doc().camera, session_->base().bounds());
+  view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
+  choosePattern(pattern::allPatterns().front().id);
+
+  if (!options_.replay.empty()) {
+    const auto steps = readReplay(options_.replay);
+    replay_.assign(steps.begin(), steps.end());
+    replaying_ = true;
+  }
+  {
+    int ww = 0, wh = 0;
+    glfwGetWindowSize(window_, &ww, &wh);
+    virtual_.mouse = Vec2(fw / 2.0, fh / 2.0);
+  }
+}
+
+Viewer::~Viewer() {
+  vkDeviceWaitIdle(ctx_.device());
+  imgui_.reset();
+  if (fence_) vkDestroyFence(ctx_.device(), fence_, nullptr);
+  if (imageAvailable_) vkDestroySemaphore(ctx_.device(), imageAvailable_, nullptr);
+  if (cmd_) vkFreeCommandBuffers(ctx_.device(), ctx_.commandPool(), 1, &cmd_);
+  gKeyQueue = nullptr;
+}
+
+std::optional<scene::SurfaceAnchor> Viewer::resolvePixel(const surface::Mesh& base,
+                                                         const Camera& camera,
+                                                         const scene::PixelAnchor& px) {
+  // The headless path: render the base mesh at the document camera, read back depth + IDs.
+  const auto same = [](const Camera& a, const Camera& b) {
+    return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fovYDeg == b.fovYDeg &&
+           a.width == b.width && a.height == b.height && a.nearPlane == b.nearPlane &&
+           a.farPlane == b.farPlane;
+  };
+  if (!offscreenFrame_ || !same(offscreenFrame_->first, camera)) {
+    render::RenderOptions opt;
+    opt.parts.color = false;
+    offscreenFrame_ = std::make_pair(camera, offscreen_->render(camera, opt));
+  }
+  const auto hit = render::pickPixel(offscreenFrame_->second, camera, int(std::floor(px.x)),
+                                     int(std::floor(px.y)));
+  if (!hit) return std::nullopt;
+  const auto p = base.facePositions(surface::FaceId(hit->triangle));
+  Vec3 bary;
+  surface::closestPointOnTriangle(hit->world, p[0], p[1], p[2], &bary);
+  return scene::SurfaceAnchor{surface::FaceId(hit->triangle), bary};
+}
+
+// ---------------------------------------------------------------------------------------------
+// The loop
+
+void Viewer::run() {
+  while (!quit_) {
+    const bool busy = drag_.active || wheelGesture_ || session_->gestureIndex().has_value();
+    if (replaying_) {
+      glfwPollEvents();
+    } else if (wake_ <= 0 && !busy && !closePrompt_ && pathPopup_.empty()) {
+      glfwWaitEvents();  // idle: no frame until something happens
+    } else if (busy) {
+      glfwPollEvents();
+    } else {
+      glfwWaitEventsTimeout(kFrameCapSeconds);
+    }
+    if (glfwWindowShouldClose(window_)) {
+      glfwSetWindowShouldClose(window_, GLFW_FALSE);
+      finishGestures();
+      if (session_->dirty() && !(replaying_ && options_.exitAfterReplay)) {
+        closePrompt_ = true;
+        wake_ = 3;
+      } else {
+        break;
+      }
+    }
+    if (!replaying_ && wheelGesture_ && Clock::now() > wheelDeadline_) endWheelGesture();
+
+    const auto t0 = Clock::now();
+    InputFrame in = replaying_ ? replayInput() : liveInput();
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    if (replaying_) {
+      // Scripted input replaces the (absent) real input for ImGui as well.
+      int ww = 0, wh = 0, fw = 0, fh = 0;
+      glfwGetWindowSize(window_, &ww, &wh);
+      glfwGetFramebufferSize(window_, &fw, &fh);
+      const double sx = fw > 0 ? double(ww) / fw : 1, sy = fh > 0 ? double(wh) / fh : 1;
+      io.MousePos = ImVec2(float(in.mouse.x * sx), float(in.mouse.y * sy));
+      for (int b = 0; b < 3; ++b) io.MouseDown[b] = in.down[b];
+      io.MouseWheel = float(in.wheel);
+      io.KeyCtrl = (in.mods & kModCtrl) != 0;
+      io.KeyShift = (in.mods & kModShift) != 0;
+      io.KeyAlt = (in.mods & kModAlt) != 0;
+    }
+    ImGui::NewFrame();
+    handleViewport(in);
+    handleKeys(in);
+    buildUi();
+    ImGui::Render();
+    syncMeshes();
+    drawFrame(false);
+    wake_ = std::max(0, wake_ - 1);
+
+    const auto t1 = Clock::now();
+    lastFrameMs_ = seconds(t0, t1) * 1e3;
+    frameTimes_.push_back({lastFrameMs_, busy});
+    if (!replaying_) {
+      // Frames are capped while something moves (FIFO is not a cap under Xvfb).
+      const double left = kFrameCapSeconds - seconds(lastFrame_, t1);
+      if (left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
+    }
+    lastFrame_ = Clock::now();
+
+    if (replaying_ && replay_.empty() && waitFrames_ == 0 && !drag_.active) {
+      finishGestures();
+      replaying_ = false;
+      if (options_.exitAfterReplay) break;
+    }
+  }
+  finishGestures();
+  // Outputs of a scripted run: a last frame with everything settled, then the files.
+  if (!options_.screenshot.empty()) {
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    buildUi();
+    ImGui::Render();
+    syncMeshes();
+    drawFrame(true);
+  }
+  if (!options_.save.empty()) save(options_.save);
+  if (!options_.frameTimes.empty()) {
+    std::string text = "{\"frames\": [";
+    for (std::size_t i = 0; i < frameTimes_.size(); ++i)
+      text += (i ? ", " : "") + std::string("{\"ms\": ") + std::to_string(frameTimes_[i].ms) +
+              ", \"gesture\": " + (frameTimes_[i].gesture ? "true" : "false") + "}";
+    text += "]}\n";
+    io::writeTextAtomically(options_.frameTimes, text);
+  }
+}
+
+InputFrame Viewer::liveInput() {
+  InputFrame in;
+  double cx = 0, cy = 0;
+  glfwGetCursorPos(window_, &cx, &cy);
+  int ww = 1, wh = 1, fw = 1, fh = 1;
+  glfwGetWindowSize(window_, &ww, &wh);
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  // HiDPI: cursor positions are in screen coordinates, pixels are framebuffer pixels.
+  in.mouse = Vec2(cx * (ww > 0 ? double(fw) / ww : 1), cy * (wh > 0 ? double(fh) / wh : 1));
+  in.down[0] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  in.down[1] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+  in.down[2] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+  auto key = [&](int k) { return glfwGetKey(window_, k) == GLFW_PRESS; };
+  in.mods = ((key(GLFW_KEY_LEFT_SHIFT) || key(GLFW_KEY_RIGHT_SHIFT)) ? kModShift : 0) |
+            ((key(GLFW_KEY_LEFT_CONTROL) || key(GLFW_KEY_RIGHT_CONTROL)) ? kModCtrl : 0) |
+            ((key(GLFW_KEY_LEFT_ALT) || key(GLFW_KEY_RIGHT_ALT)) ? kModAlt : 0);
+  in.wheel = wheelAccum_;
+  wheelAccum_ = 0;
+  in.keys = std::move(keyQueue_);
+  keyQueue_.clear();
+  return in;
+}
+
+InputFrame Viewer::replayInput() {
+  InputFrame in = virtual_;
+  in.wheel = 0;
+  in.keys.clear();
+  if (waitFrames_ > 0) {
+    --waitFrames_;
+    return in;
+  }
+  using K = ReplayStep::Kind;
+  while (!replay_.empty()) {
+    ReplayStep s = replay_.front();
+    // A wheel gesture ends when the script does something else.
+    if (wheelGesture_ && !(s.kind == K::Wheel && s.mods == wheelMods_)) endWheelGesture();
+    replay_.pop_front();
+    if (s.kind == K::Slider || s.kind == K::Button) {
+      const auto it = widgets_.find(s.name);
+      if (it == widgets_.end())
+        throw Error(ErrorCode::InvalidArgument, "replay: no widget labelled '" + s.name +
+                                                    "' is on screen now");
+      const WidgetRect& r = it->second;
+      Vec2 at = r.min + Vec2(r.frameWidth / 2, r.height / 2);
+      if (s.kind == K::Slider) {
+        // Where ImGui's slider puts value v (imgui_widgets.cpp, SliderBehaviorT): the grab
+        // travels between padding + grab/2 from either end of the frame.
+        const double grab = ImGui::GetStyle().GrabMinSize, pad = 2;
+        double t = r.logarithmic ? std::log(s.value / r.lo) / std::log(r.hi / r.lo)
+                                 : (s.value - r.lo) / (r.hi - r.lo);
+        t = std::clamp(t, 0.0, 1.0);
+        at.x = r.min.x + pad + grab / 2 + t * (r.frameWidth - 2 * pad - grab);
+      }
+      int fw = 0, fh = 0, ww = 0, wh = 0;
+      glfwGetFramebufferSize(window_, &fw, &fh);
+      glfwGetWindowSize(window_, &ww, &wh);
+      at *= Vec2(ww > 0 ? double(fw) / ww : 1, wh > 0 ? double(fh) / wh : 1);
+      ReplayStep m;
+      m.kind = K::Move;
+      m.pos = at;
+      ReplayStep d = m, u = m;
+      d.kind = K::Down;
+      u.kind = K::Up;
+      replay_.push_front(u);
+      replay_.push_front(d);
+      replay_.push_front(m);
+      continue;
+    }
+    in.mods = s.mods;
+    switch (s.kind) {
+      case K::Move: in.mouse = s.pos; break;
+      case K::Down: in.down[s.button] = true; break;
+      case K::Up: in.down[s.button] = false; break;
+      case K::Wheel:
+        in.mouse = s.pos;
+        in.wheel = s.wheel;
+        break;
+      case K::Key: in.keys.push_back({keyFromName(s.name), s.mods}); break;
+      case K::Wait: waitFrames_ = s.frames - 1; break;
+      default: break;
+    }
+    break;
+  }
+  virtual_ = in;
+  virtual_.wheel = 0;
+  virtual_.keys.clear();
+  return in;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Viewport input
+
+std::optional<Pick> Viewer::pick(const Vec2& px) {
+  if (pickFrameStale_) {
+    screen_->read(pickFrame_);
+    pickFrameStale_ = false;
+  }
+  if (drawnCamera_.width != pickFrame_.width || drawnCamera_.height != pickFrame_.height)
+    return std::nullopt;
+  const auto hit = render::pickPixel(pickFrame_, drawnCamera_, int(std::floor(px.x)), int(std::floor(px.y)));
+  if (!hit) return std::nullopt;
+  const surface::Mesh& live = session_->live();
+  Pick p;
+  if (hit->triangle < kPreviewIdBase && drawnRevision_ == session_->liveRevision() &&
+      hit->triangle < faceOfTriangle_.size()) {
+    // The triangle-ID readback names the face; the depth gives the point on it.
+    const surface::FaceId f = faceOfTriangle_[hit->triangle];
+    const auto q = live.facePositions(f);
+    Vec3 bary;
+    p.point = surface::closestPointOnTriangle(hit->world, q[0], q[1], q[2], &bary);
+    p.live = {f, bary};
+  } else {
+    // An overlay, or a mesh that changed since the frame was drawn: find the face by point.
+    const auto la = session_->liveLocator().locate(hit->world);
+    if (!la) return std::nullopt;
+    p.live = *la;
+    p.point = anchorPoint(live, *la);
+  }
+  const auto b = session_->baseLocator().locate(p.point);
+  if (!b) return std::nullopt;
+  p.base = *b;
+  return p;
+}
+
+std::optional<std::size_t> Viewer::placementAt(const Vec2& px) {
+  // In screen space, on the frame on screen: the cursor within a placement's projected
+  // radius, its anchor not hidden behind other paper (a click on a hole of the pattern still
+  // selects it, though the depth buffer there shows what lies behind).
+  if (pickFrameStale_) {
+    screen_->read(pickFrame_);
+    pickFrameStale_ = false;
+  }
+  const Camera& cam = drawnCamera_;
+  if (cam.width != pickFrame_.width || cam.height != pickFrame_.height) return std::nullopt;
+  const Vec3 f = cam.forward();
+  const Vec3 right = glm::normalize(glm::cross(f, cam.up));
+  std::optional<std::size_t> best;
+  double bestRatio = 1.05;  // within the pattern's radius, with a little slack
+  const auto& doc = session_->doc();
+  for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+    const scene::SurfaceAnchor a = session_->anchorOf(i);
+    if (a.face < 0) continue;
+    double r = session_->states()[i].report.patternRadius;
+    if (!(r > 0))
+      for (const auto& t : thumbnails_)
+        if (t.id == doc.placements[i].pattern) r = doc.placements[i].scale * t.unitRadius;
+    const Vec3 A = anchorPoint(session_->base(), a);
+    const Vec3 q = cam.project(A);
+    if (!(q.z > 0 && q.z < 1)) continue;
+    const int col = int(std::floor(q.x + 0.5)), row = int(std::floor(q.y + 0.5));
+    if (pickFrame_.contains(col, row)) {
+      const double seen = pickFrame_.depth[pickFrame_.index(col, row)];
+      const Vec3 back = cam.project(A - 0.05 * r * f);  // a little towards the eye: depth slack
+      if (seen < back.z) continue;  // paper in front of the anchor: it is on the far side
+    }
+    const double rp = glm::length(Vec2(cam.project(A + r * right)) - Vec2(q));
+    if (!(rp > 0)) continue;
+    const double ratio = glm::length(px - Vec2(q)) / rp;
+    if (ratio < bestRatio) bestRatio = ratio, best = i;
+  }
+  return best;
+}
+
+void Viewer::handleViewport(const InputFrame& in) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool overUi = io.WantCaptureMouse && !drag_.active;
+  for (int b = 0; b < 3; ++b) {
+    const bool pressed = in.down[b] && !prevDown_[b];
+    if (pressed && !overUi && !drag_.active) onPress(b, in);
+  }
+  if (drag_.active && in.mouse != prevMouse_) onDrag(in);
+  if (drag_.active && !in.down[drag_.button]) onRelease(in);
+  if (in.wheel != 0 && !io.WantCaptureMouse) onWheel(in);
+  for (int b = 0; b < 3; ++b) prevDown_[b] = in.down[b];
+  prevMouse_ = in.mouse;
+}
+
+void Viewer::onPress(int button, const InputFrame& in) {
+  if (wheelGesture_) endWheelGesture();
+  drag_ = {};
+  drag_.active = true;
+  drag_.button = button;
+  drag_.mods = in.mods;
+  drag_.start = drag_.last = in.mouse;
+  if (button == 0) {
+    drag_.hit = pick(in.mouse);
+    drag_.placement = placementAt(in.mouse);
+    if (drag_.placement) drag_.startValue = session_->doc().placements[*drag_.placement];
+    drag_.kind = DragKind::Pending;
+  } else if (button == 2) {
+    drag_.kind = (in.mods & kModShift) ? DragKind::Pan : DragKind::Orbit;
+  } else {
+    drag_.kind = DragKind::Pan;
+  }
+}
+
+void Viewer::onDrag(const InputFrame& in) {
+  const Vec2 delta = in.mouse - drag_.last;
+  if (drag_.kind == DragKind::Pending) {
+    if (glm::length(in.mouse - drag_.start) < 3) return;  // still a click
+    if (drag_.placement) {
+      drag_.kind = (drag_.mods & kModCtrl) ? DragKind::Scale
+                   : (drag_.mods & kModShift) ? DragKind::Rotate : DragKind::Move;
+      selected_ = drag_.placement;
+      session_->beginGesture(*drag_.placement);
+    } else {
+      drag_.kind = (drag_.mods & kModShift) ? DragKind::Pan : DragKind::Orbit;
+    }
+  }
+  const Vec2 total = in.mouse - drag_.start;
+  switch (drag_.kind) {
+    case DragKind::Orbit: view_->orbit(delta.x, delta.y); break;
+    case DragKind::Pan: view_->pan(delta.x, delta.y); break;
+    case DragKind::Move: {
+      const auto hit = pick(in.mouse);
+      if (!hit) {
+        session_->setMessage("moving: the cursor is off the model");
+        break;
+      }
+      scene::Placement p = session_->doc().placements[*drag_.placement];
+      p.anchor = {};
+      p.anchor.surface = hit->base;
+      session_->updateGesture(p, hit->live);
+      break;
+    }
+    case DragKind::Scale: {
+      scene::Placement p = drag_.startValue;
+      p.scale = drag_.startValue.scale * std::exp(total.x / 150.0);
+      p.anchor = session_->doc().placements[*drag_.placement].anchor;
+      session_->updateGesture(p);
+      break;
+    }
+    case DragKind::Rotate: {
+      scene::Placement p = drag_.startValue;
+      double r = drag_.startValue.rotationDeg - 0.5 * total.x;
+      r = std::remainder(r, 360.0);
+      p.rotationDeg = r;
+      p.anchor = session_->doc().placements[*drag_.placement].anchor;
+      session_->updateGesture(p);
+      break;
+    }
+    case DragKind::Pending: break;
+  }
+  drag_.last = in.mouse;
+}
+
+void Viewer::onRelease(const InputFrame&) {
+  const DragState d = drag_;
+  drag_ = {};
+  if (d.kind == DragKind::Pending && d.button == 0) {
+    if (d.placement) {
+      selected_ = d.placement;
+      session_->setMessage("selected placement " + std::to_string(*d.placement) + " (" +
+                           session_->doc().placements[*d.placement].pattern + ")");
+    } else if (d.hit) {
+      placeAt(*d.hit);
+    } else {
+      std::ostringstream os;
+      os << "nothing under the cursor at (" << std::lround(d.start.x) << ", " << std::lround(d.start.y)
+         << "): click on the model to place '" << template_.pattern << "'";
+      session_->setMessage(os.str());
+    }
+  } else if (d.kind == DragKind::Move || d.kind == DragKind::Scale || d.kind == DragKind::Rotate) {
+    session_->endGesture();
+  }
+}
+
+void Viewer::onWheel(const InputFrame& in) {
+  if ((in.mods & (kModCtrl | kModShift)) && selected_ && *selected_ < session_->doc().placements.size()) {
+    if (!wheelGesture_) {
+      session_->beginGesture(*selected_);
+      wheelGesture_ = true;
+      wheelMods_ = in.mods;
+    }
+    scene::Placement p = session_->doc().placements[*selected_];
+    if (in.mods & kModCtrl)
+      p.scale *= std::pow(1.1, in.wheel);
+    else
+      p.rotationDeg = std::remainder(p.rotationDeg + 5 * in.wheel, 360.0);
+    session_->updateGesture(p);
+    wheelDeadline_ = Clock::now() + std::chrono::milliseconds(int(kWheelGestureSeconds * 1000));
+    return;
+  }
+  const auto hit = pick(in.mouse);
+  view_->zoom(in.wheel, hit ? std::optional<Vec3>(hit->point) : std::nullopt);
+}
+
+void Viewer::endWheelGesture() {
+  if (!wheelGesture_) return;
+  wheelGesture_ = false;
+  session_->endGesture();
+}
+
+void Viewer::finishGestures() {
+  endWheelGesture();
+  if (drag_.active && (drag_.kind == DragKind::Move || drag_.kind == DragKind::Scale ||
+                       drag_.kind == DragKind::Rotate))
+    session_->endGesture();
+  drag_ = {};
+  session_->endGesture();
+}
+
+void Viewer::handleKeys(const InputFrame& in) {
+  if (ImGui::GetIO().WantCaptureKeyboard) return;  // typing into a field
+  for (const auto& [key, mods] : in.keys) {
+    const bool ctrl = mods & kModCtrl, shift = mods & kModShift;
+    if (ctrl && key == GLFW_KEY_Z) {
+      finishGestures();
+      if (!(shift ? session_->redo() : session_->undo()))
+        session_->setMessage(shift ? "nothing to redo" : "nothing to undo");
+    } else if (ctrl && key == GLFW_KEY_Y) {
+      finishGestures();
+      if (!session_->redo()) session_->setMessage("nothing to redo");
+    } else if (ctrl && key == GLFW_KEY_S) {
+      finishGestures();
+      if (scenePath_.empty()) {
+        pathPopup_ = "save";
+      } else {
+        save(scenePath_);
+      }
+    } else if (key == GLFW_KEY_DELETE || key == GLFW_KEY_BACKSPACE) {
+      removeSelected();
+    } else if (key == GLFW_KEY_HOME || key == GLFW_KEY_F) {
+      view_->frameAll();
+    } else if (!ctrl && key >= GLFW_KEY_1 && key <= GLFW_KEY_6) {
+      static const char* views[] = {"front", "back", "right", "left", "top", "bottom"};
+      view_->setNamedView(views[key - GLFW_KEY_1]);
+    } else if (!ctrl && key == GLFW_KEY_0) {
+      view_->set(session_->doc().camera);
+    } else if (shift && key == GLFW_KEY_C) {
+      setSceneCameraFromView();
+    } else if (key == GLFW_KEY_ESCAPE) {
+      selected_.reset();
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Edits
+
+void Viewer::placeAt(const Pick& hit) {
+  scene::Scene next = session_->doc();
+  scene::Placement p = template_;
+  p.anchor = {};
+  p.anchor.surface = hit.base;
+  next.placements.push_back(p);
+  const std::size_t i = next.placements.size() - 1;
+  session_->commit(std::move(next), "placed '" + p.pattern + "' as placement " + std::to_string(i));
+  selected_ = i;
+}
+
+void Viewer::removeSelected() {
+  if (!selected_ || *selected_ >= session_->doc().placements.size()) {
+    session_->setMessage("select a placement first (click on it)");
+    return;
+  }
+  finishGestures();
+  scene::Scene next = session_->doc();
+  const std::string what = next.placements[*selected_].pattern;
+  next.placements.erase(next.placements.begin() + std::ptrdiff_t(*selected_));
+  session_->commit(std::move(next), "removed placement " + std::to_string(*selected_) + " (" + what + ")");
+  selected_.reset();
+}
+
+void Viewer::setSceneCameraFromView() {
+  finishGestures();
+  scene::Scene next = session_->doc();
+  // Pixel anchors belong to the old camera: keep them where they are as surface anchors.
+  for (std::size_t i = 0; i < next.placements.size(); ++i)
+    if (next.placements[i].anchor.pixel) {
+      const scene::SurfaceAnchor a = session_->anchorOf(i);
+      if (a.face >= 0) next.placements[i].anchor = {std::nullopt, a};
+    }
+  Camera c = view_->camera();
+  next.camera = c;
+  session_->commit(std::move(next), "scene camera set from the view (patterns are oriented by it)");
+}
+
+bool Viewer::save(const std::filesystem::path& path) {
+  try {
+    scene::Scene s = session_->doc();
+    // The mesh path is written relative to the scene file's folder when it was read from
+    // one; a scene saved elsewhere gets the absolute path so it still finds the mesh.
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, meshFile_, ec))
+      throw Error(ErrorCode::InvalidArgument, path.string() + ": refusing to write the scene over the mesh");
+    const bool sameFolder =
+        !scenePath_.empty() &&
+        std::filesystem::equivalent(std::filesystem::absolute(path).parent_path(),
+                                    std::filesystem::absolute(scenePath_).parent_path(), ec);
+    if (!sameFolder) s.meshPath = meshFile_;
+    io::writeScene(path, s);
+    session_->markSaved();
+    session_->setMessage("saved " + path.string());
+    if (scenePath_.empty()) scenePath_ = path;
+    return true;
+  } catch (const Error& e) {
+    session_->setMessage(std::string("save failed: ") + e.what());
+    return false;
+  }
+}
+
+void Viewer::exportMesh(const std::filesystem::path& path) {
+  try {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, meshFile_, ec))
+      throw Error(ErrorCode::InvalidArgument, path.string() + ": refusing to overwrite the base mesh");
+    io::writeMesh(path, session_->exportMesh());
+    session_->setMessage("exported " + path.string());
+  } catch (const Error& e) {
+    session_->setMessage(std::string("export failed: ") + e.what());
+  }
+}
+
+void Viewer::open(const std::filesystem::path& path) {
+  try {
+    finishGestures();
+    scene::Scene doc = io::readScene(path);
+    const std::filesystem::path meshFile = io::resolveMeshPath(path, doc);
+    surface::Mesh base = io::readMesh(meshFile);
+    offscreen_->upload(base.toSoup());
+    offscreenFrame_.reset();
+    auto resolver = [this](const surface::Mesh& m, const Camera& c, const scene::PixelAnchor& px) {
+    return resolvePixel(m, c, px);
+  };
+    session_ = std::make_unique<EditSession>(std::move(doc), std::move(base), resolver);
+    scenePath_ = path;
+    meshFile_ = std::filesystem::absolute(meshFile);
+    selected_.reset();
+    view_ = std::make_unique<ViewCamera>(session_->doc().camera, session_->base().bounds());
+    view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
+    choosePattern(template_.pattern);
+    session_->setMessage("opened " + path.string());
+  } catch (const Error& e) {
+    if (session_) session_->setMessage(std::string("open failed: ") + e.what());
+  }
+}
+
+double Viewer::defaultScale(const std::string& id) const {
+  // A new pattern's radius is a fortieth of the model's diagonal (the bull's eyes).
+  double unit = 1;
+  for (const auto& t : thumbnails_)
+    if (t.id == id) unit = t.unitRadius;
+  return 0.025 * session_->base().bounds().diagonal() / unit;
+}
+
+void Viewer::choosePattern(const std::string& id) {
+  template_ = {};
+  template_.pattern = id;
+  template_.scale = defaultScale(id);
+  selected_.reset();
+}
+
+// ---------------------------------------------------------------------------------------------
+// GPU
+
+void Viewer::syncMeshes() {
+  if (uploadedRevision_ != session_->liveRevision()) {
+    faceOfTriangle_.clear();
+    liveMesh_ = render::uploadMesh(ctx_, session_->live().toSoup(&faceOfTriangle_));
+    uploadedRevision_ = session_->liveRevision();
+  }
+  if (uploadedOverlay_ != session_->overlayRevision()) {
+    previewMesh_ = render::uploadMesh(ctx_, session_->previewOverlay().soup);
+    failedMesh_ = render::uploadMesh(ctx_, session_->failedOverlay().soup);
+    uploadedOverlay_ = session_->overlayRevision();
+  }
+}
+
+void Viewer::recreateSwapchain() {
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  while ((fw == 0 || fh == 0) && !glfwWindowShouldClose(window_)) {  // minimized
+    glfwWaitEvents();
+    glfwGetFramebufferSize(window_, &fw, &fh);
+  }
+  screen_.reset();
+  swapchain_->recreate({std::uint32_t(std::max(fw, 1)), std::uint32_t(std::max(fh, 1))});
+  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_);
+  imgui_->onSwapchainRecreated(*swapchain_);
+  view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
+  pickFrameStale_ = true;
+  needRecreate_ = false;
+}
+
+void Viewer::drawFrame(bool capture) {
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  if (needRecreate_ || std::uint32_t(fw) != swapchain_->extent().width ||
+      std::uint32_t(fh) != swapchain_->extent().height)
+    recreateSwapchain();
+  const auto index = swapchain_->acquire(imageAvailable_);
+  if (!index) {
+    needRecreate_ = true;
+    return;
+  }
+  const VkExtent2D extent = swapchain_->extent();
+  const Camera camera = view_->camera();
+  const VkImage image = swapchain_->image(*index);
+  const VkDeviceSize shotBytes = VkDeviceSize(extent.width) * extent.height * 4;
+  capture = capture && swapchain_->canCopyOut();
+  if (capture && screenshotBuffer_.size() != shotBytes)
+    screenshotBuffer_ = gpu::Buffer(ctx_, shotBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
+
+  JZ_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  JZ_VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
+  const render::RenderOptions look;  // the same background and paper as `jianzhi render`
+  VkClearValue clears[3]{};
+  clears[0].color = {{srgbToLinear(look.background.x), srgbToLinear(look.background.y),
+                      srgbToLinear(look.background.z), 1.0f}};
+  clears[1].color.uint32[0] = render::kBackgroundId;
+  clears[2].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  rp.renderPass = pass_->renderPass();
+  rp.framebuffer = screen_->framebuffer(*index);
+  rp.renderArea = {{0, 0}, extent};
+  rp.clearValueCount = 3;
+  rp.pClearValues = clears;
+  vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
+  pass_->recordDraw(cmd_, extent, liveMesh_.positions.handle(), liveMesh_.indices.handle(),
+                    liveMesh_.faceCount * 3,
+                    render::meshPushConstants(camera, liveMesh_.centre, look.shading, 0));
+  if (previewMesh_.faceCount) {
+    render::PaperShading stencil;  // the pattern before trimming: gold paper over red
+    stencil.front = stencil.back = {1.0f, 0.78f, 0.25f};
+    stencil.ambient = 0.6f;
+    pass_->recordDraw(cmd_, extent, previewMesh_.positions.handle(), previewMesh_.indices.handle(),
+                      previewMesh_.faceCount * 3,
+                      render::meshPushConstants(camera, previewMesh_.centre, stencil, kPreviewIdBase));
+  }
+  if (failedMesh_.faceCount) {
+    render::PaperShading marked;  // could not be cut: grey-blue, stays a preview
+    marked.front = marked.back = {0.45f, 0.55f, 0.7f};
+    marked.ambient = 0.6f;
+    pass_->recordDraw(cmd_, extent, failedMesh_.positions.handle(), failedMesh_.indices.handle(),
+                      failedMesh_.faceCount * 3,
+                      render::meshPushConstants(camera, failedMesh_.centre, marked, kFailedIdBase));
+  }
+  vkCmdEndRenderPass(cmd_);
+  screen_->recordCopyOut(cmd_);
+  imgui_->record(cmd_, *index, extent);
+  if (capture) {
+    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    b.srcAccessMask = 0;
+    b.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    b.oldLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(cmd_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
+                         nullptr, 0, nullptr, 1, &b);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent.width, extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd_, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           screenshotBuffer_.handle(), 1, &region);
+    b.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    b.dstAccessMask = 0;
+    b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    vkCmdPipelineBarrier(cmd_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT,
+                         0, 0, nullptr, 0, nullptr, 1, &b);
+    gpu::barrierToHost(cmd_, screenshotBuffer_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+  }
+  JZ_VK_CHECK(vkEndCommandBuffer(cmd_));
+
+  const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  const VkSemaphore done = swapchain_->renderFinished(*index);
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.waitSemaphoreCount = 1;
+  si.pWaitSemaphores = &imageAvailable_;
+  si.pWaitDstStageMask = &waitStage;
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd_;
+  si.signalSemaphoreCount = 1;
+  si.pSignalSemaphores = &done;
+  JZ_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
+  JZ_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence_));
+  // One frame in flight: the ID and depth images are shared, and picking reads this frame.
+  JZ_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+  drawnCamera_ = camera;
+  drawnRevision_ = uploadedRevision_;
+  pickFrameStale_ = true;
+  if (!swapchain_->present(*index)) needRecreate_ = true;
+
+  if (capture) {
+    std::vector<std::uint8_t> rgba(shotBytes);
+    screenshotBuffer_.read(rgba.data(), shotBytes);
+    if (swapchain_->format() == VK_FORMAT_B8G8R8A8_SRGB || swapchain_->format() == VK_FORMAT_B8G8R8A8_UNORM)
+      for (std::size_t i = 0; i < rgba.size(); i += 4) std::swap(rgba[i], rgba[i + 2]);
+    for (std::size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;
+    io::writePng(options_.screenshot, int(extent.width), int(extent.height), rgba);
+    std::cout << "wrote " << options_.screenshot.string() << "\n";
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Panels: the pattern menu and the editor come from the registry and the parameter schema
+// (pattern/param_schema.h), the same tables `jianzhi patterns` prints.
+
+void Viewer::recordWidget(const std::string& label, double lo, double hi, bool logarithmic) {
+  WidgetRect r;
+  const ImVec2 mn = ImGui::GetItemRectMin(), mx = ImGui::GetItemRectMax();
+  r.min = Vec2(mn.x, mn.y);
+  r.height = mx.y - mn.y;
+  r.frameWidth = std::min<double>(ImGui::CalcItemWidth(), mx.x - mn.x);
+  r.lo = lo;
+  r.hi = hi;
+  r.logarithmic = logarithmic;
+  widgets_[label] = r;
+}
+
+bool Viewer::paramSlider(const pattern::ParamSpec& spec, double& value, bool* activated,
+                         bool* deactivated) {
+  std::string unit = spec.unit;
+  for (std::size_t p = unit.find('%'); p != std::string::npos; p = unit.find('%', p + 2)) unit.insert(p, "%");
+  bool changed = false;
+  if (spec.integer) {
+    int v = int(std::lround(value));
+    changed = ImGui::SliderInt(spec.name.c_str(), &v, int(spec.minValue), int(spec.maxValue),
+                               ("%d " + unit).c_str(), ImGuiSliderFlags_AlwaysClamp);
+    if (changed) value = v;
+  } else {
+    float v = float(value);
+    changed = ImGui::SliderFloat(spec.name.c_str(), &v, float(spec.minValue), float(spec.maxValue),
+                                 ("%.3f " + unit).c_str(), ImGuiSliderFlags_AlwaysClamp);
+    if (changed) value = v;
+  }
+  *activated = ImGui::IsItemActivated();
+  *deactivated = ImGui::IsItemDeactivated();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.meaning.c_str());
+  recordWidget(spec.name, spec.minValue, spec.maxValue, false);
+  return changed;
+}
+
+void Viewer::buildUi() {
+  widgets_.clear();
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::BeginMainMenuBar()) {
+    if (ImGui::BeginMenu("File")) {
+      if (ImGui::MenuItem("Open scene...")) pathPopup_ = "open";
+      if (ImGui::MenuItem("Save", "Ctrl+S")) {
+        finishGestures();
+        if (scenePath_.empty()) pathPopup_ = "save"; else save(scenePath_);
+      }
+      if (ImGui::MenuItem("Save as...")) pathPopup_ = "save";
+      if (ImGui::MenuItem("Export cut mesh (OBJ/PLY)...")) pathPopup_ = "export";
+      ImGui::Separator();
+      if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+      if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_->canUndo())) { finishGestures(); session_->undo(); }
+      if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_->canRedo())) { finishGestures(); session_->redo(); }
+      if (ImGui::MenuItem("Delete placement", "Del", false, selected_.has_value())) removeSelected();
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+      if (ImGui::MenuItem("Frame all", "F / Home")) view_->frameAll();
+      static const char* names[] = {"front", "back", "right", "left", "top", "bottom"};
+      static const char* keys[] = {"1", "2", "3", "4", "5", "6"};
+      for (int i = 0; i < 6; ++i)
+        if (ImGui::MenuItem(names[i], keys[i])) view_->setNamedView(names[i]);
+      if (ImGui::MenuItem("Scene camera", "0")) view_->set(session_->doc().camera);
+      ImGui::Separator();
+      if (ImGui::MenuItem("Set scene camera from view", "Shift+C")) setSceneCameraFromView();
+      ImGui::EndMenu();
+    }
+    ImGui::EndMainMenuBar();
+  }
+  const float top = ImGui::GetFrameHeight();
+  const float statusHeight = ImGui::GetFrameHeight() + 6;
+  const float width = 300 * io.FontGlobalScale;
+  ImGui::SetNextWindowPos(ImVec2(0, top));
+  ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - top - statusHeight));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  ImGui::Begin("Patterns", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoTitleBar);
+  patternMenu();
+  ImGui::Separator();
+  editor();
+  ImGui::Separator();
+  placementList();
+  ImGui::End();
+  statusBar();
+  popups();
+}
+
+void Viewer::patternMenu() {
+  ImGui::TextUnformatted("Pattern menu: pick one, click the model");
+  const float cell = 62 * ImGui::GetIO().FontGlobalScale;
+  const int columns = std::max(1, int(ImGui::GetContentRegionAvail().x / (cell + 6)));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  for (std::size_t i = 0; i < thumbnails_.size(); ++i) {
+    const PatternThumbnail& t = thumbnails_[i];
+    if (i % columns) ImGui::SameLine();
+    ImGui::BeginGroup();
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const bool chosen = !selected_ && template_.pattern == t.id;
+    const bool current = chosen || (selected_ && *selected_ < session_->doc().placements.size() &&
+                                    session_->doc().placements[*selected_].pattern == t.id);
+    if (ImGui::InvisibleButton(t.id.c_str(), ImVec2(cell, cell))) choosePattern(t.id);
+    recordWidget(t.id, 0, 1, false);
+    const bool hovered = ImGui::IsItemHovered();
+    dl->AddRectFilled(p0, ImVec2(p0.x + cell, p0.y + cell),
+                      current ? IM_COL32(250, 226, 180, 255) : hovered ? IM_COL32(240, 234, 222, 255)
+                                                                        : IM_COL32(252, 250, 245, 255),
+                      4);
+    dl->AddRect(p0, ImVec2(p0.x + cell, p0.y + cell), current ? IM_COL32(200, 16, 46, 255) : IM_COL32(180, 170, 160, 255), 4);
+    const ImU32 red = IM_COL32(200, 16, 46, 255);
+    for (std::size_t k = 0; k + 2 < t.triangles.size(); k += 3) {
+      auto at = [&](const Vec2& q) { return ImVec2(p0.x + float(q.x) * cell, p0.y + float(q.y) * cell); };
+      dl->AddTriangleFilled(at(t.triangles[k]), at(t.triangles[k + 1]), at(t.triangles[k + 2]), red);
+    }
+    if (!t.error.empty()) dl->AddText(ImVec2(p0.x + 4, p0.y + 4), IM_COL32(0, 0, 0, 255), "?");
+    if (hovered) ImGui::SetTooltip("%s\n%s", t.title.c_str(), t.error.empty() ? "" : t.error.c_str());
+    // The id under the picture, cut to the cell's width (the tooltip has the title).
+    std::string name = t.id;
+    while (name.size() > 3 && ImGui::CalcTextSize(name.c_str()).x > cell) name.pop_back();
+    ImGui::TextUnformatted(name.c_str());
+    ImGui::EndGroup();
+  }
+}
+
+void Viewer::editor() {
+  const auto& doc = session_->doc();
+  const bool editing = selected_ && *selected_ < doc.placements.size();
+  scene::Placement p = editing ? doc.placements[*selected_] : template_;
+  const pattern::PatternInfo* info = nullptr;
+  try {
+    info = &pattern::patternInfo(p.pattern);
+  } catch (const Error&) {
+  }
+  if (editing)
+    ImGui::Text("Placement %zu: %s", *selected_, p.pattern.c_str());
+  else
+    ImGui::Text("Next placement: %s", p.pattern.c_str());
+  bool anyActivated = false, anyDeactivated = false, changed = false;
+  auto track = [&](bool act, bool deact, bool ch) {
+    anyActivated |= act;
+    anyDeactivated |= deact;
+    changed |= ch;
+  };
+  if (info) {
+    const pattern::ParamValues values = [&] {
+      try {
+        return pattern::resolveParams(*info, p.params);
+      } catch (const Error&) {
+        return pattern::defaultParams(*info);
+      }
+    }();
+    for (const auto& spec : info->params) {
+      double v = values.at(spec.name);
+      bool a = false, d = false;
+      const bool ch = paramSlider(spec, v, &a, &d);
+      if (ch) p.params[spec.name] = v;
+      track(a, d, ch);
+    }
+  }
+  ImGui::Separator();
+  const double s0 = defaultScale(p.pattern);
+  {
+    float v = float(p.scale);
+    const bool ch = ImGui::SliderFloat("scale", &v, float(s0 / 20), float(s0 * 20), "%.4g",
+                                       ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    if (ch) p.scale = v;
+    track(ImGui::IsItemActivated(), ImGui::IsItemDeactivated(), ch);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("model units per pattern unit (Ctrl+wheel, Ctrl+drag)");
+    recordWidget("scale", s0 / 20, s0 * 20, true);
+  }
+  {
+    float v = float(p.rotationDeg);
+    const bool ch = ImGui::SliderFloat("rotation", &v, -180, 180, "%.1f degrees", ImGuiSliderFlags_AlwaysClamp);
+    if (ch) p.rotationDeg = v;
+    track(ImGui::IsItemActivated(), ImGui::IsItemDeactivated(), ch);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("counter-clockwise on screen (Shift+wheel, Shift+drag)");
+    recordWidget("rotation", -180, 180, false);
+  }
+  {
+    float v = float(p.region.k);
+    const bool ch = ImGui::SliderFloat("region k", &v, 1.0f, 5.0f, "%.2f x radius", ImGuiSliderFlags_AlwaysClamp);
+    if (ch) p.region.k = v;
+    track(ImGui::IsItemActivated(), ImGui::IsItemDeactivated(), ch);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("surface region radius T = k x pattern radius (paper 4.1)");
+    recordWidget("region k", 1, 5, false);
+  }
+  {
+    static const char* modes[] = {"circle"};
+    int m = 0;
+    ImGui::Combo("region mode", &m, modes, 1);
+  }
+  if (!editing) {
+    template_ = p;
+    return;
+  }
+  const std::size_t i = *selected_;
+  if (anyActivated) session_->beginGesture(i);
+  if (changed) {
+    if (!session_->gestureIndex()) session_->beginGesture(i);
+    session_->updateGesture(p);
+  }
+  if (anyDeactivated) session_->endGesture();
+
+  // Readouts of the selected placement.
+  ImGui::Separator();
+  const PlacementState& st = session_->states()[i];
+  if (st.cut) {
+    ImGui::TextColored(ImVec4(0.1f, 0.5f, 0.1f, 1), "cut");
+  } else {
+    ImGui::PushTextWrapPos();
+    ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "preview only, not cut: %s", st.message.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (!session_->gestureIndex()) {
+    const Readout& r = session_->readout(i);
+    if (r.error.empty()) {
+      ImGui::Text("region: %zu faces, k = %.2f", r.regionFaces, r.k);
+      ImGui::Text("angle s1/s2: max %.3f, mean %.3f", r.distortion.maxAngle, r.distortion.meanAngle);
+      ImGui::Text("area s1*s2: %.3f .. %.3f", r.distortion.minArea, r.distortion.maxArea);
+      ImGui::Text("region covers %.1f%% of the model", 100 * r.regionShare);
+      if (r.regionShare > kCoverageWarning)
+        ImGui::TextColored(ImVec4(0.8f, 0.4f, 0, 1), "warning: more than %.0f%% of the model", 100 * kCoverageWarning);
+    }
+  }
+}
+
+void Viewer::placementList() {
+  const auto& doc = session_->doc();
+  ImGui::Text("Placements (%zu)", doc.placements.size());
+  for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+    const PlacementState& st = session_->states()[i];
+    const std::string label = std::to_string(i) + "  " + doc.placements[i].pattern +
+                              (st.cut ? "" : "  [preview]") + "##placement" + std::to_string(i);
+    if (ImGui::Selectable(label.c_str(), selected_ && *selected_ == i)) selected_ = i;
+    if (!st.cut && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", st.message.c_str());
+  }
+}
+
+void Viewer::statusBar() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float h = ImGui::GetFrameHeight() + 6;
+  ImGui::SetNextWindowPos(ImVec2(0, io.DisplaySize.y - h));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, h));
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  char stats[160];
+  std::snprintf(stats, sizeof stats, "%zu faces | frame %3d ms | cut %3d ms |", session_->live().liveFaceCount(),
+                int(std::lround(lastFrameMs_)), int(std::lround(session_->lastCutMs())));
+  ImGui::TextUnformatted(stats);
+  ImGui::SameLine();
+  ImGui::Text("%s%s", session_->dirty() ? "* " : "", session_->message().c_str());
+  ImGui::End();
+}
+
+void Viewer::popups() {
+  if (!pathPopup_.empty() && !ImGui::IsPopupOpen("path")) {
+    ImGui::OpenPopup("path");
+    std::string def = pathPopup_ == "export"
+                          ? (scenePath_.empty() ? meshFile_.stem().string() : scenePath_.stem().string()) + ".cut.obj"
+                          : scenePath_.empty() ? meshFile_.stem().string() + ".scene.json" : scenePath_.string();
+    std::snprintf(pathBuffer_, sizeof pathBuffer_, "%s", def.c_str());
+  }
+  if (ImGui::BeginPopupModal("path", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s", pathPopup_ == "open" ? "Open scene file" : pathPopup_ == "save" ? "Save scene as" : "Export the cut mesh (.obj or .ply)");
+    ImGui::SetNextItemWidth(480);
+    const bool enter = ImGui::InputText("##path", pathBuffer_, sizeof pathBuffer_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::Button("OK") || enter) {
+      const std::filesystem::path path = pathBuffer_;
+      if (pathPopup_ == "open") open(path);
+      else if (pathPopup_ == "save") save(path);
+      else exportMesh(path);
+      pathPopup_.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      pathPopup_.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  if (closePrompt_ && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("The scene has unsaved changes.");
+    if (ImGui::Button("Save and quit")) {
+      if (scenePath_.empty()) {
+        pathPopup_ = "save";
+      } else if (save(scenePath_)) {
+        quit_ = true;
+      }
+      closePrompt_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit without saving")) {
+      quit_ = true;
+      closePrompt_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      closePrompt_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace
+
+void runViewer(const ViewerOptions& options) {
+  // Inputs first: a bad file is reported before any window opens.
+  scene::Scene doc;
+  std::filesystem::path scenePath;
+  surface::Mesh base;
+  if (options.input.extension() == ".json") {
+    doc = io::readScene(options.input);
+    scenePath = options.input;
+    const auto meshFile = io::resolveMeshPath(options.input, doc);
+    base = io::readMesh(meshFile);
+  } else {
+    base = io::readMesh(options.input);
+    doc.meshPath = std::filesystem::absolute(options.input);
+    doc.camera = Camera::framing(base.bounds(), {0, 0, 1}, 1280, 720);
+  }
+  if (!options.replay.empty()) (void)readReplay(options.replay);  // fail early on a bad script
+
+  GlfwRuntime glfw;
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+  const int w = options.width > 0 ? options.width : doc.camera.width;
+  const int h = options.height > 0 ? options.height : doc.camera.height;
+  const std::string title = "jianzhi - " + options.input.filename().string();
+  GLFWwindow* window = glfwCreateWindow(w, h, title.c_str(), nullptr, nullptr);
+  if (!window) throw Error(ErrorCode::GpuError, "cannot open the viewer window: " + glfwError);
+  struct WindowGuard {
+    GLFWwindow* w;
+    ~WindowGuard() { glfwDestroyWindow(w); }
+  } guard{window};
+
+  gpu::ContextOptions co;
+  co.validation = options.validation;
+  std::uint32_t n = 0;
+  const char** exts = glfwGetRequiredInstanceExtensions(&n);
+  for (std::uint32_t i = 0; i < n; ++i) co.instanceExtensions.push_back(exts[i]);
+  co.deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  co.createSurface = [window](VkInstance instance) {
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    gpu::vkCheck(glfwCreateWindowSurface(instance, window, nullptr, &surface), "glfwCreateWindowSurface");
+    return surface;
+  };
+  gpu::Context ctx(co);
+  {
+    // The scene's mesh path as the session keeps it: where it was read from.
+    Viewer viewer(options, window, ctx, std::move(doc), scenePath, std::move(base));
+    viewer.run();
+  }
+  if (const std::uint32_t m = ctx.validationMessageCount(); m > 0)
+    throw Error(ErrorCode::Internal, std::to_string(m) + " Vulkan validation messages (logged above)");
+}
+
+}  // namespace jz::app
