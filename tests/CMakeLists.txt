@@ -15,6 +15,9 @@ foreach(src ${test_srcs})
     JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     JZ_BINARY="$<TARGET_FILE:jianzhi>")
   add_dependencies(${name} jianzhi)
+  if(name MATCHES "^test_gpu_viewer")  # the viewer's parts, and xvfb-run around the binary
+    target_link_libraries(${name} PRIVATE jz_app)
+  endif()
   if(name MATCHES "^test_gpu_")
     set(label gpu)
   else()

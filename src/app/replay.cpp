@@ -149,9 +149,15 @@ std::vector<ReplayStep> parseReplay(const std::string& text, const std::string& 
       s.frames = e.contains("frames") ? int(number(e, "frames", origin, path)) : 1;
       if (s.frames < 1) fail(origin, path + ".frames", "must be >= 1");
       out.push_back(s);
+    } else if (type == "idle") {
+      checkKeys(e, {"type", "seconds"}, origin, path);
+      s.kind = K::Idle;
+      s.seconds = number(e, "seconds", origin, path);
+      if (!(s.seconds > 0 && s.seconds <= 600)) fail(origin, path + ".seconds", "must be in (0, 600]");
+      out.push_back(s);
     } else {
       fail(origin, path + ".type",
-           "unknown '" + type + "' (known: move, down, up, click, drag, wheel, key, slider, button, wait)");
+           "unknown '" + type + "' (known: move, down, up, click, drag, wheel, key, slider, button, wait, idle)");
     }
   }
   return out;

@@ -13,8 +13,9 @@
 //     {"type": "key", "key": "z", "mods": ["ctrl"]},
 //     {"type": "slider", "label": "l_w", "value": 0.1},             clicks the panel's slider
 //     {"type": "button", "label": "eye2"},                          clicks a panel button
-//     {"type": "wait", "frames": 3}
-//   ]}
+//     {"type": "wait", "frames": 3},                                draws 3 frames
+//     {"type": "idle", "seconds": 2}                                no input: the viewer
+//   ]}                                                              sleeps in the event wait
 // Buttons: left, middle, right. Mods: shift, ctrl, alt. Keys: a-z, 0-9, delete, home,
 // escape, enter, f1.
 #include <filesystem>
@@ -28,7 +29,7 @@ namespace jz::app {
 enum Mod : int { kModShift = 1, kModCtrl = 2, kModAlt = 4 };
 
 struct ReplayStep {
-  enum class Kind { Move, Down, Up, Wheel, Key, Slider, Button, Wait };
+  enum class Kind { Move, Down, Up, Wheel, Key, Slider, Button, Wait, Idle };
   Kind kind = Kind::Wait;
   Vec2 pos{0};        // Move, Wheel
   int button = 0;     // Down, Up: 0 left, 1 right, 2 middle (GLFW's numbering)
@@ -37,6 +38,7 @@ struct ReplayStep {
   std::string name;   // Key: key name; Slider, Button: widget label
   double value = 0;   // Slider
   int frames = 1;     // Wait
+  double seconds = 0; // Idle
 };
 
 /// Parses and expands a replay file into one step per frame. Throws jz::Error(IoError) if it

@@ -16,6 +16,8 @@
 #include <sstream>
 #include <thread>
 
+#include <sys/resource.h>
+
 #include "app/edit_session.h"
 #include "app/imgui_layer.h"
 #include "app/pattern_thumbnail.h"
@@ -135,7 +137,9 @@ struct DragState {
 };
 
 struct FrameTime {
-  double ms = 0;
+  double ms = 0;         // the whole frame: input, edits, preview, UI, draw, present
+  double gpuMs = 0;      // submit to fence: the mesh pass, overlays, UI
+  double presentMs = 0;  // vkQueuePresentKHR (under Xvfb: the copy to the X server)
   bool gesture = false;
 };
 
@@ -160,6 +164,7 @@ class Viewer {
   std::optional<std::size_t> placementAt(const Vec2& px);
   void endWheelGesture();
   void finishGestures();
+  void idle(double seconds);
   // edits
   void placeAt(const Pick& hit);
   void removeSelected();
@@ -241,6 +246,8 @@ class Viewer {
   char pathBuffer_[1024] = {0};
   std::vector<FrameTime> frameTimes_;
   double lastFrameMs_ = 0;
+  double lastGpuMs_ = 0, lastPresentMs_ = 0;  // of the last drawFrame: submit..fence, present
+  double idleWall_ = 0, idleCpu_ = 0;  // replayed idle time and the CPU it cost
   Clock::time_point lastFrame_ = Clock::now();
 };
 
@@ -387,6 +394,10 @@ void Viewer::run() {
       }
     }
     if (!replaying_ && wheelGesture_ && Clock::now() > wheelDeadline_) endWheelGesture();
+    if (replaying_ && waitFrames_ == 0 && !replay_.empty() && replay_.front().kind == ReplayStep::Kind::Idle) {
+      idle(replay_.front().seconds);
+      replay_.pop_front();
+    }
 
     const auto t0 = Clock::now();
     InputFrame in = replaying_ ? replayInput() : liveInput();
@@ -417,7 +428,7 @@ void Viewer::run() {
 
     const auto t1 = Clock::now();
     lastFrameMs_ = seconds(t0, t1) * 1e3;
-    frameTimes_.push_back({lastFrameMs_, busy});
+    frameTimes_.push_back({lastFrameMs_, lastGpuMs_, lastPresentMs_, busy});
     if (!replaying_) {
       // Frames are capped while something moves (FIFO is not a cap under Xvfb).
       const double left = kFrameCapSeconds - seconds(lastFrame_, t1);
@@ -447,10 +458,29 @@ void Viewer::run() {
     std::string text = "{\"frames\": [";
     for (std::size_t i = 0; i < frameTimes_.size(); ++i)
       text += (i ? ", " : "") + std::string("{\"ms\": ") + std::to_string(frameTimes_[i].ms) +
+              ", \"gpu_ms\": " + std::to_string(frameTimes_[i].gpuMs) +
+              ", \"present_ms\": " + std::to_string(frameTimes_[i].presentMs) +
               ", \"gesture\": " + (frameTimes_[i].gesture ? "true" : "false") + "}";
-    text += "]}\n";
+    text += "], \"idle\": {\"wall_s\": " + std::to_string(idleWall_) + ", \"cpu_s\": " +
+            std::to_string(idleCpu_) + "}}\n";
     io::writeTextAtomically(options_.frameTimes, text);
   }
+}
+
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+void Viewer::idle(double secondsToWait) {
+  // The live idle path: wait for events, draw nothing (a frame only when woken by input).
+  const auto t0 = Clock::now();
+  const double c0 = cpuSeconds();
+  for (double left = secondsToWait; left > 0; left = secondsToWait - seconds(t0, Clock::now()))
+    glfwWaitEventsTimeout(left);
+  idleWall_ += seconds(t0, Clock::now());
+  idleCpu_ += cpuSeconds() - c0;
 }
 
 InputFrame Viewer::liveInput() {
@@ -1033,13 +1063,17 @@ void Viewer::drawFrame(bool capture) {
   si.signalSemaphoreCount = 1;
   si.pSignalSemaphores = &done;
   JZ_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
+  const auto ts = Clock::now();
   JZ_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence_));
   // One frame in flight: the ID and depth images are shared, and picking reads this frame.
   JZ_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+  const auto tw = Clock::now();
   drawnCamera_ = camera;
   drawnRevision_ = uploadedRevision_;
   pickFrameStale_ = true;
   if (!swapchain_->present(*index)) needRecreate_ = true;
+  lastGpuMs_ = seconds(ts, tw) * 1e3;
+  lastPresentMs_ = seconds(tw, Clock::now()) * 1e3;
 
   if (capture) {
     std::vector<std::uint8_t> rgba(shotBytes);

@@ -1,0 +1,170 @@
+// The viewer's interactive loop (issue 7), measured from scripted input:
+//   drag      frames per second while a circular pattern is dragged across a ~100k-face
+//             icosphere at 1280x720 (the stencil preview recomputed every frame), against
+//             the same viewer redrawing with nothing moving (the baseline, same run);
+//   idle      CPU seconds the viewer spends per second of wall time while nothing happens;
+//   cut       the cut on release for a circular pattern on the 75k-face bunny
+//             (../shared/meshes/cgal_bunny00.obj when present), against scene::recompute of
+//             the same document in the same run.
+// The viewer runs as `xvfb-run -a jianzhi view ... --replay ... --frame-times ...` on lavapipe;
+// full resolution while dragging (no adaptive resolution).
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/edit_session.h"
+#include "app/face_locator.h"
+#include "bench_meshes.h"
+#include "io/mesh_io.h"
+#include "io/scene_json.h"
+#include "scene/recompute.h"
+
+namespace {
+
+using namespace jz;
+
+std::filesystem::path tempDir() {
+  auto d = std::filesystem::temp_directory_path() / ("jz-bench-viewer-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+surface::Mesh toMesh(const TriangleSoup& soup) {
+  std::vector<Vec3> p(soup.positions.begin(), soup.positions.end());
+  std::vector<std::array<surface::VertexId, 3>> t;
+  for (const auto& tri : soup.triangles) t.push_back({int(tri.x), int(tri.y), int(tri.z)});
+  return surface::Mesh::fromTriangles(p, t);
+}
+
+struct ViewerTimes {
+  std::vector<double> gesture, still;
+  double idleWall = 0, idleCpu = 0;
+};
+
+ViewerTimes runViewer(const std::filesystem::path& scene, const nlohmann::json& events) {
+  const auto dir = scene.parent_path();
+  std::ofstream(dir / "events.json") << events.dump();
+  const std::string cmd = "xvfb-run -a " + std::string(JZ_BINARY) + " view " + scene.string() + " --replay " +
+                          (dir / "events.json").string() + " --frame-times " + (dir / "times.json").string() +
+                          " --exit 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (pipe && std::fgets(buf.data(), int(buf.size()), pipe)) out += buf.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("viewer failed: " + out);
+  const auto j = nlohmann::json::parse(std::ifstream(dir / "times.json"));
+  ViewerTimes t;
+  for (const auto& f : j["frames"]) (f["gesture"].get<bool>() ? t.gesture : t.still).push_back(f["ms"].get<double>());
+  t.idleWall = j["idle"]["wall_s"].get<double>();
+  t.idleCpu = j["idle"]["cpu_s"].get<double>();
+  return t;
+}
+
+double mean(const std::vector<double>& v, std::size_t skip) {
+  double s = 0;
+  std::size_t n = 0;
+  for (std::size_t i = skip; i < v.size(); ++i) s += v[i], ++n;
+  return n ? s / double(n) : 0;
+}
+
+// One circular pattern on the front of a ~100k-face sphere, dragged 240 px to the right.
+void BM_ViewerDragSphere100k(benchmark::State& state) {
+  const auto dir = tempDir();
+  const surface::Mesh sphere = toMesh(bench::icosphere(100000));
+  io::writeMesh(dir / "sphere.obj", sphere);
+  scene::Scene s;
+  s.meshPath = "sphere.obj";
+  s.camera = Camera::framing(sphere.bounds(), {0, 0, 1}, 1280, 720);
+  const app::FaceLocator locator(sphere);
+  const Vec3 start = glm::normalize(Vec3(-0.25, 0, 1));
+  scene::Placement p;
+  p.pattern = "circular";
+  p.scale = 0.15;
+  p.anchor.surface = locator.locate(start);
+  s.placements.push_back(p);
+  io::writeScene(dir / "sphere.scene.json", s);
+  const Vec3 px = s.camera.project(start);
+  nlohmann::json events = {{"events", {
+      {{"type", "wait"}, {"frames", 20}},
+      {{"type", "drag"}, {"from", {px.x, px.y}}, {"to", {px.x + 240, px.y}}, {"steps", 60}},
+      {{"type", "idle"}, {"seconds", 2}}}}};
+  ViewerTimes t;
+  for (auto _ : state) {
+    t = runViewer(dir / "sphere.scene.json", events);
+    state.SetIterationTime(mean(t.gesture, 1) / 1e3);
+  }
+  const double drag = mean(t.gesture, 1), still = mean(t.still, 3);
+  state.counters["faces"] = double(sphere.faceCount());
+  state.counters["drag_fps"] = drag > 0 ? 1e3 / drag : 0;
+  state.counters["drag_frame_ms"] = drag;
+  state.counters["redraw_frame_ms"] = still;   // baseline: same viewer, nothing moving
+  state.counters["drag_vs_redraw"] = still > 0 ? drag / still : 0;
+  state.counters["idle_cpu_per_s"] = t.idleWall > 0 ? t.idleCpu / t.idleWall : 0;
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_ViewerDragSphere100k)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+
+struct BunnyCase {
+  std::unique_ptr<app::EditSession> session;
+  scene::Scene withPattern;
+  std::vector<scene::SurfaceAnchor> anchors;
+};
+
+BunnyCase* bunny() {
+  static std::unique_ptr<BunnyCase> c;
+  if (c) return c.get();
+  const auto path = bench::sharedMesh("cgal_bunny00.obj");
+  if (!path) return nullptr;
+  c = std::make_unique<BunnyCase>();
+  surface::Mesh base = io::readMesh(*path);
+  scene::Scene doc;
+  doc.meshPath = *path;
+  doc.camera = Camera::framing(base.bounds(), {0, 0, 1}, 1280, 720);
+  // The anchor: the surface under the image centre, seen from the front.
+  const Box3 b = base.bounds();
+  const app::FaceLocator locator(base);
+  std::optional<scene::SurfaceAnchor> a;
+  for (double z = b.hi.z; z > b.lo.z && !a; z -= 1e-3 * b.diagonal()) a = locator.locate(Vec3(b.center().x, b.center().y, z));
+  scene::Placement p;
+  p.pattern = "circular";
+  p.scale = 0.03 * b.diagonal();
+  p.anchor.surface = a;
+  c->withPattern = doc;
+  c->withPattern.placements.push_back(p);
+  c->anchors = {*a};
+  c->session = std::make_unique<app::EditSession>(doc, std::move(base), nullptr);
+  return c.get();
+}
+
+// Release = one document edit through the session (engine update), as the viewer does it.
+void BM_ViewerCutOnReleaseBunny(benchmark::State& state) {
+  BunnyCase* c = bunny();
+  if (!c) return state.SkipWithError("cgal_bunny00.obj not found under ../shared/meshes");
+  for (auto _ : state) {
+    c->session->commit(c->withPattern, "bench");
+    state.PauseTiming();
+    if (!c->session->states()[0].cut) state.SkipWithError(c->session->states()[0].message.c_str());
+    c->session->undo();
+    state.ResumeTiming();
+  }
+  state.counters["faces"] = double(c->session->base().faceCount());
+}
+BENCHMARK(BM_ViewerCutOnReleaseBunny)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Baseline: the from-scratch recompute of the same document.
+void BM_RecomputeBunny(benchmark::State& state) {
+  BunnyCase* c = bunny();
+  if (!c) return state.SkipWithError("cgal_bunny00.obj not found under ../shared/meshes");
+  for (auto _ : state) benchmark::DoNotOptimize(scene::recompute(c->session->base(), c->withPattern, c->anchors));
+}
+BENCHMARK(BM_RecomputeBunny)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
