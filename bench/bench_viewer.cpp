@@ -3,14 +3,17 @@
 //             icosphere at 1280x720 (the stencil preview recomputed every frame), against
 //             the same viewer redrawing with nothing moving (the baseline, same run);
 //   idle      CPU seconds the viewer spends per second of wall time while nothing happens;
+//   offscreen the offscreen renderer drawing the same sphere (the same mesh pass), same run;
 //   cut       the cut on release for a circular pattern on the 75k-face bunny
 //             (../shared/meshes/cgal_bunny00.obj when present), against scene::recompute of
 //             the same document in the same run.
 // The viewer runs as `xvfb-run -a jianzhi view ... --replay ... --frame-times ...` on lavapipe;
-// full resolution while dragging (no adaptive resolution).
+// full resolution while dragging (no adaptive resolution): while something is dragged the
+// model is drawn once into a cached frame and each frame copies it and draws the preview over.
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <sys/wait.h>
@@ -22,6 +25,7 @@
 #include "bench_meshes.h"
 #include "io/mesh_io.h"
 #include "io/scene_json.h"
+#include "render/mesh_renderer.h"
 #include "scene/recompute.h"
 
 namespace {
@@ -110,6 +114,23 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
 }
 BENCHMARK(BM_ViewerDragSphere100k)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// Baseline for the frame times above, same run: the offscreen renderer (the same mesh pass)
+// drawing the same sphere at 1280x720 and reading back colour.
+void BM_OffscreenRenderSphere100k(benchmark::State& state) {
+  gpu::Context ctx;
+  render::MeshRenderer renderer(ctx);
+  const surface::Mesh sphere = toMesh(bench::icosphere(100000));
+  renderer.upload(sphere.toSoup());
+  const Camera cam = Camera::framing(sphere.bounds(), {0, 0, 1}, 1280, 720);
+  render::RenderOptions opt;
+  opt.parts.depth = opt.parts.triangleId = false;
+  render::Frame frame;
+  renderer.renderInto(cam, opt, frame);  // warm-up: shader compilation
+  for (auto _ : state) renderer.renderInto(cam, opt, frame);
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OffscreenRenderSphere100k)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
+
 struct BunnyCase {
   std::unique_ptr<app::EditSession> session;
   scene::Scene withPattern;
@@ -119,7 +140,11 @@ struct BunnyCase {
 BunnyCase* bunny() {
   static std::unique_ptr<BunnyCase> c;
   if (c) return c.get();
-  const auto path = bench::sharedMesh("cgal_bunny00.obj");
+  // JZ_SHARED_MESHES in the environment points at the meshes from a checkout elsewhere.
+  std::optional<std::filesystem::path> path = bench::sharedMesh("cgal_bunny00.obj");
+  if (const char* env = std::getenv("JZ_SHARED_MESHES"); !path && env &&
+      std::filesystem::exists(std::filesystem::path(env) / "cgal_bunny00.obj"))
+    path = std::filesystem::path(env) / "cgal_bunny00.obj";
   if (!path) return nullptr;
   c = std::make_unique<BunnyCase>();
   surface::Mesh base = io::readMesh(*path);

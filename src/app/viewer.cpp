@@ -202,7 +202,12 @@ class Viewer {
   std::optional<std::size_t> selected_;
 
   std::unique_ptr<gpu::Swapchain> swapchain_;
-  std::unique_ptr<render::MeshPass> pass_;
+  std::unique_ptr<render::MeshPass> pass_;       // the model onto the screen, from a clear
+  std::unique_ptr<render::MeshPass> cachePass_;  // the model into the cached frame
+  std::unique_ptr<render::MeshPass> loadPass_;   // overlays over the restored cached frame
+  bool cacheValid_ = false;
+  std::uint64_t cachedRevision_ = ~0ull;
+  Camera cachedCamera_;
   std::unique_ptr<render::ScreenTarget> screen_;
   std::unique_ptr<ImGuiLayer> imgui_;
   std::unique_ptr<render::MeshRenderer> offscreen_;  // pixel anchors of loaded scenes
@@ -298,7 +303,9 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
   glfwGetFramebufferSize(window_, &fw, &fh);
   swapchain_ = std::make_unique<gpu::Swapchain>(ctx_, VkExtent2D{std::uint32_t(fw), std::uint32_t(fh)});
   pass_ = std::make_unique<render::MeshPass>(ctx_, render::screenPassFormats(swapchain_->format()));
-  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_);
+  cachePass_ = std::make_unique<render::MeshPass>(ctx_, render::cachePassFormats(swapchain_->format()));
+  loadPass_ = std::make_unique<render::MeshPass>(ctx_, render::screenPassFormats(swapchain_->format(), true));
+  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_, cachePass_.get());
   float sx = 1, sy = 1;
   glfwGetWindowContentScale(window_, &sx, &sy);
   imgui_ = std::make_unique<ImGuiLayer>(ctx_, *swapchain_, window_, std::max(1.0f, sx));
@@ -961,7 +968,8 @@ void Viewer::recreateSwapchain() {
   }
   screen_.reset();
   swapchain_->recreate({std::uint32_t(std::max(fw, 1)), std::uint32_t(std::max(fh, 1))});
-  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_);
+  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_, cachePass_.get());
+  cacheValid_ = false;
   imgui_->onSwapchainRecreated(*swapchain_);
   view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
   pickFrameStale_ = true;
@@ -997,31 +1005,59 @@ void Viewer::drawFrame(bool capture) {
                       srgbToLinear(look.background.z), 1.0f}};
   clears[1].color.uint32[0] = render::kBackgroundId;
   clears[2].depthStencil = {1.0f, 0};
+  // While a placement is being dragged or edited only its preview changes: the model is drawn
+  // once into a cached frame, copied onto the screen each frame, the preview drawn over it.
+  const bool sameView = cachedCamera_.eye == camera.eye && cachedCamera_.target == camera.target &&
+                        cachedCamera_.up == camera.up && cachedCamera_.fovYDeg == camera.fovYDeg &&
+                        cachedCamera_.width == camera.width && cachedCamera_.height == camera.height &&
+                        cachedCamera_.nearPlane == camera.nearPlane && cachedCamera_.farPlane == camera.farPlane;
+  const bool overlayOnly = screen_->hasCache() && (session_->gestureIndex().has_value() || wheelGesture_);
+  auto drawModel = [&](const render::MeshPass& pass) {
+    pass.recordDraw(cmd_, extent, liveMesh_.positions.handle(), liveMesh_.indices.handle(),
+                    liveMesh_.faceCount * 3,
+                    render::meshPushConstants(camera, liveMesh_.centre, look.shading, 0));
+  };
   VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  rp.renderPass = pass_->renderPass();
-  rp.framebuffer = screen_->framebuffer(*index);
   rp.renderArea = {{0, 0}, extent};
   rp.clearValueCount = 3;
   rp.pClearValues = clears;
+  if (overlayOnly) {
+    if (!cacheValid_ || cachedRevision_ != uploadedRevision_ || !sameView) {
+      rp.renderPass = cachePass_->renderPass();
+      rp.framebuffer = screen_->cacheFramebuffer();
+      vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
+      drawModel(*cachePass_);
+      vkCmdEndRenderPass(cmd_);
+      cacheValid_ = true;
+      cachedRevision_ = uploadedRevision_;
+      cachedCamera_ = camera;
+    }
+    screen_->recordRestore(cmd_, image);
+    rp.renderPass = loadPass_->renderPass();
+    rp.clearValueCount = 0;
+    rp.pClearValues = nullptr;
+  } else {
+    rp.renderPass = pass_->renderPass();
+  }
+  rp.framebuffer = screen_->framebuffer(*index);
   vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
-  pass_->recordDraw(cmd_, extent, liveMesh_.positions.handle(), liveMesh_.indices.handle(),
-                    liveMesh_.faceCount * 3,
-                    render::meshPushConstants(camera, liveMesh_.centre, look.shading, 0));
+  const render::MeshPass& overPass = overlayOnly ? *loadPass_ : *pass_;
+  if (!overlayOnly) drawModel(*pass_);
   if (previewMesh_.faceCount) {
     render::PaperShading stencil;  // the pattern before trimming: gold paper over red
     stencil.front = stencil.back = {1.0f, 0.78f, 0.25f};
     stencil.ambient = 0.6f;
-    pass_->recordDraw(cmd_, extent, previewMesh_.positions.handle(), previewMesh_.indices.handle(),
-                      previewMesh_.faceCount * 3,
-                      render::meshPushConstants(camera, previewMesh_.centre, stencil, kPreviewIdBase));
+    overPass.recordDraw(cmd_, extent, previewMesh_.positions.handle(), previewMesh_.indices.handle(),
+                        previewMesh_.faceCount * 3,
+                        render::meshPushConstants(camera, previewMesh_.centre, stencil, kPreviewIdBase));
   }
   if (failedMesh_.faceCount) {
     render::PaperShading marked;  // could not be cut: grey-blue, stays a preview
     marked.front = marked.back = {0.45f, 0.55f, 0.7f};
     marked.ambient = 0.6f;
-    pass_->recordDraw(cmd_, extent, failedMesh_.positions.handle(), failedMesh_.indices.handle(),
-                      failedMesh_.faceCount * 3,
-                      render::meshPushConstants(camera, failedMesh_.centre, marked, kFailedIdBase));
+    overPass.recordDraw(cmd_, extent, failedMesh_.positions.handle(), failedMesh_.indices.handle(),
+                        failedMesh_.faceCount * 3,
+                        render::meshPushConstants(camera, failedMesh_.centre, marked, kFailedIdBase));
   }
   vkCmdEndRenderPass(cmd_);
   screen_->recordCopyOut(cmd_);

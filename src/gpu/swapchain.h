@@ -34,6 +34,8 @@ class Swapchain {
   [[nodiscard]] VkImageView view(std::uint32_t i) const { return views_[i]; }
   /// Whether images can be copied out (screenshots).
   [[nodiscard]] bool canCopyOut() const { return transferSrc_; }
+  /// Whether images can be copied into (the viewer's cached frame).
+  [[nodiscard]] bool canCopyIn() const { return transferDst_; }
   /// Increases on every recreate(): framebuffers built on the old images must be remade.
   [[nodiscard]] std::uint64_t generation() const { return generation_; }
 
@@ -55,6 +57,7 @@ class Swapchain {
   VkExtent2D extent_{0, 0};
   std::uint32_t minImageCount_ = 2;
   bool transferSrc_ = false;
+  bool transferDst_ = false;
   std::uint64_t generation_ = 0;
   std::vector<VkImage> images_;
   std::vector<VkImageView> views_;

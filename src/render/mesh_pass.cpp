@@ -53,11 +53,12 @@ MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
     for (int i = 0; i < 3; ++i) {
       att[i].format = fmts[i];
       att[i].samples = VK_SAMPLE_COUNT_1_BIT;
-      att[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      att[i].loadOp = formats.loadContents ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
       att[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
       att[i].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
       att[i].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-      att[i].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;  // every frame starts from a clear
+      att[i].initialLayout = formats.loadContents ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL
+                                                  : VK_IMAGE_LAYOUT_UNDEFINED;  // from a clear
       att[i].finalLayout = finals[i];
     }
     const VkAttachmentReference colorRefs[2] = {
@@ -76,12 +77,14 @@ MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
     constexpr VkAccessFlags attachmentWrites = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
                                                VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     std::array<VkSubpassDependency, 2> deps{};
-    // Before: the previous frame's copies out of (or presentation of) these images are done
+    // Before: the previous frame's copies out of (or into, or presentation of) these images are done
     // before the layout transition and the clears write them again.
     deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
     deps[0].dstSubpass = 0;
     deps[0].srcStageMask = attachmentStages | VK_PIPELINE_STAGE_TRANSFER_BIT;
-    deps[0].srcAccessMask = attachmentWrites;
+    // (Transfer writes too: a pass with loadContents draws over contents copied in; the
+    // same dependency in every variant keeps the passes compatible with one framebuffer.)
+    deps[0].srcAccessMask = attachmentWrites | VK_ACCESS_TRANSFER_WRITE_BIT;
     deps[0].dstStageMask = attachmentStages;
     deps[0].dstAccessMask = attachmentWrites | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
                             VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;

@@ -20,6 +20,10 @@ struct MeshPassFormats {
   VkImageLayout colorFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
   VkImageLayout triangleIdFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
   VkImageLayout depthFinalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  /// false: every frame starts from a clear. true: the pass draws over what the attachments
+  /// hold, found in TRANSFER_DST_OPTIMAL (copied in; the viewer draws its preview over a
+  /// cached frame of the model while something is dragged).
+  bool loadContents = false;
 };
 
 /// Paper look. Colours are sRGB in [0, 1] as one would type them (#C8102E = 200,16,46).

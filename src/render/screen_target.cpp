@@ -5,14 +5,22 @@
 
 namespace jz::render {
 
-MeshPassFormats screenPassFormats(VkFormat colorFormat) {
+MeshPassFormats screenPassFormats(VkFormat colorFormat, bool load) {
   MeshPassFormats f;
   f.color = colorFormat;
   f.colorFinalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  f.loadContents = load;
   return f;
 }
 
-ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::Swapchain& swapchain)
+MeshPassFormats cachePassFormats(VkFormat colorFormat) {
+  MeshPassFormats f;  // every attachment ends ready to be copied from
+  f.color = colorFormat;
+  return f;
+}
+
+ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::Swapchain& swapchain,
+                           const MeshPass* cachePass)
     : ctx_(ctx), extent_(swapchain.extent()), generation_(swapchain.generation()) {
   const MeshPassFormats& f = pass.formats();
   if (f.color != swapchain.format() || f.triangleId != VK_FORMAT_R32_UINT ||
@@ -20,7 +28,7 @@ ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::S
       f.triangleIdFinalLayout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL ||
       f.depthFinalLayout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL)
     throw Error(ErrorCode::Internal, "screen target needs a pass from screenPassFormats");
-  const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   triangleId_ = gpu::Image(ctx, extent_, f.triangleId, usage | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT);
   depth_ = gpu::Image(ctx, extent_, f.depth, usage | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
@@ -42,6 +50,24 @@ ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::S
       JZ_VK_CHECK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &fb));
       framebuffers_.push_back(fb);
     }
+    if (cachePass && swapchain.canCopyIn()) {
+      const VkImageUsageFlags src = VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+      cacheColor_ = gpu::Image(ctx, extent_, f.color, src | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                               VK_IMAGE_ASPECT_COLOR_BIT);
+      cacheId_ = gpu::Image(ctx, extent_, f.triangleId, src | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                            VK_IMAGE_ASPECT_COLOR_BIT);
+      cacheDepth_ = gpu::Image(ctx, extent_, f.depth, src | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                               VK_IMAGE_ASPECT_DEPTH_BIT);
+      const VkImageView views[3] = {cacheColor_.view(), cacheId_.view(), cacheDepth_.view()};
+      VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+      info.renderPass = cachePass->renderPass();
+      info.attachmentCount = 3;
+      info.pAttachments = views;
+      info.width = extent_.width;
+      info.height = extent_.height;
+      info.layers = 1;
+      JZ_VK_CHECK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &cacheFramebuffer_));
+    }
   } catch (...) {
     for (VkFramebuffer fb : framebuffers_) vkDestroyFramebuffer(ctx.device(), fb, nullptr);
     throw;
@@ -50,6 +76,40 @@ ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::S
 
 ScreenTarget::~ScreenTarget() {
   for (VkFramebuffer fb : framebuffers_) vkDestroyFramebuffer(ctx_.device(), fb, nullptr);
+  if (cacheFramebuffer_) vkDestroyFramebuffer(ctx_.device(), cacheFramebuffer_, nullptr);
+}
+
+void ScreenTarget::recordRestore(VkCommandBuffer cmd, VkImage image) const {
+  // Old contents are discarded (UNDEFINED): the swapchain image after its acquire (the
+  // submission waits for that at COLOR_ATTACHMENT_OUTPUT, chained here), ID and depth after
+  // the last frame's copy out.
+  auto toDst = [](VkImage img, VkImageAspectFlags aspect) {
+    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    b.srcAccessMask = 0;
+    b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = img;
+    b.subresourceRange = {aspect, 0, 1, 0, 1};
+    return b;
+  };
+  const VkImageMemoryBarrier barriers[3] = {toDst(image, VK_IMAGE_ASPECT_COLOR_BIT),
+                                            toDst(triangleId_.handle(), VK_IMAGE_ASPECT_COLOR_BIT),
+                                            toDst(depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT)};
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 3, barriers);
+  auto copy = [&](const gpu::Image& from, VkImage to, VkImageAspectFlags aspect) {
+    VkImageCopy region{};
+    region.srcSubresource = {aspect, 0, 0, 1};
+    region.dstSubresource = {aspect, 0, 0, 1};
+    region.extent = {extent_.width, extent_.height, 1};
+    vkCmdCopyImage(cmd, from.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  };
+  copy(cacheColor_, image, VK_IMAGE_ASPECT_COLOR_BIT);
+  copy(cacheId_, triangleId_.handle(), VK_IMAGE_ASPECT_COLOR_BIT);
+  copy(cacheDepth_, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT);
 }
 
 void ScreenTarget::recordCopyOut(VkCommandBuffer cmd) const {

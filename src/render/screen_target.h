@@ -18,12 +18,19 @@ namespace jz::render {
 
 /// Formats of a mesh pass that draws into a swapchain of colour format colorFormat: colour
 /// stays a colour attachment (the UI is drawn over it next), ID and depth end ready to copy.
-MeshPassFormats screenPassFormats(VkFormat colorFormat);
+/// load: the pass draws over contents restored by ScreenTarget::recordRestore.
+MeshPassFormats screenPassFormats(VkFormat colorFormat, bool load = false);
+/// Formats of the pass that draws the cached frame (ScreenTarget::cacheFramebuffer).
+MeshPassFormats cachePassFormats(VkFormat colorFormat);
 
 class ScreenTarget {
  public:
-  /// pass must be made with screenPassFormats(swapchain.format()).
-  ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::Swapchain& swapchain);
+  /// pass must be made with screenPassFormats(swapchain.format()). With cachePass (made with
+  /// cachePassFormats), the target also keeps a cached frame: colour, ID and depth drawn once
+  /// and copied onto the screen each frame while only an overlay changes (needs a swapchain
+  /// that can be copied into).
+  ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::Swapchain& swapchain,
+               const MeshPass* cachePass = nullptr);
   ~ScreenTarget();
   ScreenTarget(const ScreenTarget&) = delete;
   ScreenTarget& operator=(const ScreenTarget&) = delete;
@@ -36,6 +43,14 @@ class ScreenTarget {
   /// After that copy completed: depth and triangle IDs into frame (rgba left empty).
   void read(Frame& frame) const;
 
+  [[nodiscard]] bool hasCache() const { return cacheFramebuffer_ != VK_NULL_HANDLE; }
+  /// The framebuffer of the cached frame (for the cache pass).
+  [[nodiscard]] VkFramebuffer cacheFramebuffer() const { return cacheFramebuffer_; }
+  /// After the cache pass (in this or an earlier submission): copies the cached colour, ID
+  /// and depth into swapchain image `image` and the screen's ID and depth images, leaving them
+  /// in TRANSFER_DST_OPTIMAL for a pass made with screenPassFormats(format, true).
+  void recordRestore(VkCommandBuffer cmd, VkImage image) const;
+
  private:
   gpu::Context& ctx_;
   VkExtent2D extent_;
@@ -43,6 +58,8 @@ class ScreenTarget {
   gpu::Image triangleId_, depth_;
   gpu::Buffer triangleIdOut_, depthOut_;
   std::vector<VkFramebuffer> framebuffers_;
+  gpu::Image cacheColor_, cacheId_, cacheDepth_;
+  VkFramebuffer cacheFramebuffer_ = VK_NULL_HANDLE;
 };
 
 }  // namespace jz::render
