@@ -22,3 +22,7 @@ if(TARGET bench_viewer)
   target_compile_definitions(bench_viewer PRIVATE JZ_BINARY="$<TARGET_FILE:jianzhi>")
   add_dependencies(bench_viewer jianzhi)
 endif()
+# The engine benchmark measures CGAL's corefinement (PMP) as the global baseline.
+if(TARGET bench_engine)
+  target_link_libraries(bench_engine PRIVATE CGAL::CGAL)
+endif()
