@@ -32,6 +32,7 @@
 #include "io/png.h"
 #include "io/scene_json.h"
 #include "pattern/pattern_registry.h"
+#include "render/anchor_resolver.h"
 #include "render/gpu_mesh.h"
 #include "render/mesh_renderer.h"
 #include "render/reverse_projection.h"
@@ -211,7 +212,6 @@ class Viewer {
   std::unique_ptr<render::ScreenTarget> screen_;
   std::unique_ptr<ImGuiLayer> imgui_;
   std::unique_ptr<render::MeshRenderer> offscreen_;  // pixel anchors of loaded scenes
-  std::optional<std::pair<Camera, render::Frame>> offscreenFrame_;
   render::GpuMesh liveMesh_, previewMesh_, failedMesh_;
   std::vector<surface::FaceId> faceOfTriangle_;
   std::uint64_t uploadedRevision_ = ~0ull, uploadedOverlay_ = ~0ull;
@@ -355,24 +355,19 @@ Viewer::~Viewer() {
 std::optional<scene::SurfaceAnchor> Viewer::resolvePixel(const surface::Mesh& base,
                                                          const Camera& camera,
                                                          const scene::PixelAnchor& px) {
-  // The headless path: render the base mesh at the document camera, read back depth + IDs.
-  const auto same = [](const Camera& a, const Camera& b) {
-    return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fovYDeg == b.fovYDeg &&
-           a.width == b.width && a.height == b.height && a.nearPlane == b.nearPlane &&
-           a.farPlane == b.farPlane;
-  };
-  if (!offscreenFrame_ || !same(offscreenFrame_->first, camera)) {
-    render::RenderOptions opt;
-    opt.parts.color = false;
-    offscreenFrame_ = std::make_pair(camera, offscreen_->render(camera, opt));
+  // The headless path of `jianzhi apply`: the base mesh rendered offscreen at the document's
+  // camera, depth and triangle ID read back under the pixel (render/anchor_resolver.h).
+  scene::Scene one;
+  one.camera = camera;
+  scene::Placement p;
+  p.anchor.pixel = px;
+  one.placements.push_back(p);
+  try {
+    return render::resolveAnchors(*offscreen_, base, one).front();
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::PixelOnBackground) throw;
+    return std::nullopt;
   }
-  const auto hit = render::pickPixel(offscreenFrame_->second, camera, int(std::floor(px.x)),
-                                     int(std::floor(px.y)));
-  if (!hit) return std::nullopt;
-  const auto p = base.facePositions(surface::FaceId(hit->triangle));
-  Vec3 bary;
-  surface::closestPointOnTriangle(hit->world, p[0], p[1], p[2], &bary);
-  return scene::SurfaceAnchor{surface::FaceId(hit->triangle), bary};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -911,7 +906,6 @@ void Viewer::open(const std::filesystem::path& path) {
     const std::filesystem::path meshFile = io::resolveMeshPath(path, doc);
     surface::Mesh base = io::readMesh(meshFile);
     offscreen_->upload(base.toSoup());
-    offscreenFrame_.reset();
     auto resolver = [this](const surface::Mesh& m, const Camera& c, const scene::PixelAnchor& px) {
     return resolvePixel(m, c, px);
   };
