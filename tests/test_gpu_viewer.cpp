@@ -239,3 +239,58 @@ TEST(ViewerParts, StencilPreviewCoversThePatternAreaOnAFlatSheet) {
   const app::ChartDistortion sd = app::chartDistortion(sphere, sp.chart, {});
   EXPECT_GT(sd.maxArea / sd.minArea, 1.01);
 }
+
+TEST(Viewer, APlacementThatCannotBeCutStaysAsAMarkedPreview) {
+  // The next placement's scale slider to its maximum, then a click on the bull's head: far
+  // too big to cut, it stays in the document (saved) and the status bar says why.
+  const auto dir = test::freshTempDir("viewer-preview");
+  nlohmann::json events = {{"events", {{{"type", "wait"}, {"frames", 2}},
+                                       {{"type", "slider"}, {"label", "scale"}, {"value", 1e9}},
+                                       {{"type", "click"}, {"x", 650}, {"y", 300}},
+                                       {{"type", "wait"}, {"frames", 2}}}}};
+  std::ofstream(dir / "events.json") << events.dump();
+  const ViewerRun r = run("-v view " + bullScene() + " --replay " + (dir / "events.json").string() +
+                          " --save " + (dir / "out.scene.json").string() + " --exit");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("placement 0 (eye1) is not cut:"), std::string::npos) << r.output;
+  const scene::Scene out = io::readScene(dir / "out.scene.json");
+  ASSERT_EQ(out.placements.size(), 1u) << "nothing is lost";
+  EXPECT_GT(out.placements[0].scale, 1.0);
+}
+
+TEST(Viewer, OpensAPixelAnchoredSceneAsJianzhiRendersIt) {
+  // The example sheet: nine patterns anchored by pixel, resolved through the depth buffer as
+  // `jianzhi apply` does; without edits the screen shows the render of the scene.
+  const auto dir = test::freshTempDir("viewer-sheet");
+  std::ofstream(dir / "events.json") << R"({"events": [{"type": "wait", "frames": 2}]})";
+  const std::string scene = test::examplePath("pattern_sheet.scene.json").string();
+  const ViewerRun r = run("view " + scene + " --replay " + (dir / "events.json").string() + " --screenshot " +
+                          (dir / "shot.png").string() + " --save " + (dir / "out.scene.json").string() + " --exit");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const ViewerRun ref = run("render " + scene + " -o " + (dir / "ref.png").string(), false);
+  ASSERT_EQ(ref.code, 0) << ref.output;
+  int w = 0, h = 0, w2 = 0, h2 = 0;
+  const auto shot = io::readPng(dir / "shot.png", &w, &h);
+  const auto want = io::readPng(dir / "ref.png", &w2, &h2);
+  ASSERT_EQ(w, w2);
+  ASSERT_EQ(h, h2);
+  std::size_t compared = 0, differ = 0, background = 0;
+  for (int y = 30; y < h - 40; ++y)
+    for (int x = 320; x < w; ++x) {
+      const std::size_t i = (std::size_t(y) * w + x) * 4;
+      ++compared;
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(shot[i + c]) - int(want[i + c])));
+      differ += d > 24;
+      background += want[i] > 200 && want[i + 1] > 200;  // holes and margin: paper white
+    }
+  EXPECT_LT(double(differ) / double(compared), 0.002) << differ << " of " << compared;
+  EXPECT_GT(background, compared / 50) << "the holes are in the picture";
+  // The saved scene keeps the pixel anchors as they were.
+  const scene::Scene in = io::readScene(scene), out = io::readScene(dir / "out.scene.json");
+  ASSERT_EQ(out.placements.size(), in.placements.size());
+  for (std::size_t i = 0; i < in.placements.size(); ++i) {
+    ASSERT_TRUE(out.placements[i].anchor.pixel.has_value());
+    EXPECT_EQ(out.placements[i].anchor.pixel->x, in.placements[i].anchor.pixel->x);
+  }
+}
