@@ -22,6 +22,7 @@
 #include "io/scene_json.h"
 #include "scene/place_pattern.h"
 #include "surface/primitives.h"
+#include "surface/topology.h"
 #include "test_support.h"
 
 using namespace jz;
@@ -74,9 +75,13 @@ TEST(Viewer, ReplayPlacesDragsScalesEditsUndoesAndSaves) {
   std::ofstream(dir / "events.json") << events.dump(1);
   const ViewerRun r = run("view " + bullScene() + " --replay " + (dir / "events.json").string() +
                     " --screenshot " + (dir / "shot.png").string() + " --save " +
-                    (dir / "out.scene.json").string() + " --exit");
+                    (dir / "out.scene.json").string() + " --export " + (dir / "cut.obj").string() + " --exit");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
+  // The exported mesh is the cut one: a 2-manifold with two crescents and a pupil per eye.
+  const auto topo = surface::analyzeTopology(io::readMesh(dir / "cut.obj"));
+  EXPECT_TRUE(topo.isManifold());
+  EXPECT_EQ(topo.boundaryLoops, 6u);
 
   const scene::Scene s = io::readScene(dir / "out.scene.json");
   const surface::Mesh base = io::readMesh(io::resolveMeshPath(dir / "out.scene.json", s));

@@ -455,7 +455,12 @@ void Viewer::run() {
     syncMeshes();
     drawFrame(true);
   }
-  if (!options_.save.empty()) save(options_.save);
+  if (!options_.save.empty() && !save(options_.save))
+    throw Error(ErrorCode::IoError, session_->message());
+  if (!options_.exportMesh.empty()) {
+    exportMesh(options_.exportMesh);
+    if (session_->message().rfind("exported", 0) != 0) throw Error(ErrorCode::IoError, session_->message());
+  }
   if (!options_.frameTimes.empty()) {
     std::string text = "{\"frames\": [";
     for (std::size_t i = 0; i < frameTimes_.size(); ++i)
@@ -1134,18 +1139,22 @@ void Viewer::recordWidget(const std::string& label, double lo, double hi, bool l
 
 bool Viewer::paramSlider(const pattern::ParamSpec& spec, double& value, bool* activated,
                          bool* deactivated) {
-  std::string unit = spec.unit;
-  for (std::size_t p = unit.find('%'); p != std::string::npos; p = unit.find('%', p + 2)) unit.insert(p, "%");
+  // The unit goes into the printf format ImGui shows: '%' doubled.
+  std::string format = spec.integer ? "%d " : "%.3f ";
+  for (char c : spec.unit) {
+    format += c;
+    if (c == '%') format += '%';
+  }
   bool changed = false;
   if (spec.integer) {
     int v = int(std::lround(value));
     changed = ImGui::SliderInt(spec.name.c_str(), &v, int(spec.minValue), int(spec.maxValue),
-                               ("%d " + unit).c_str(), ImGuiSliderFlags_AlwaysClamp);
+                               format.c_str(), ImGuiSliderFlags_AlwaysClamp);
     if (changed) value = v;
   } else {
     float v = float(value);
     changed = ImGui::SliderFloat(spec.name.c_str(), &v, float(spec.minValue), float(spec.maxValue),
-                                 ("%.3f " + unit).c_str(), ImGuiSliderFlags_AlwaysClamp);
+                                 format.c_str(), ImGuiSliderFlags_AlwaysClamp);
     if (changed) value = v;
   }
   *activated = ImGui::IsItemActivated();

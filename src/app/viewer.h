@@ -14,6 +14,7 @@ struct ViewerOptions {
   std::filesystem::path replay;      // optional: scripted input
   std::filesystem::path screenshot;  // optional: PNG of the window after the replay
   std::filesystem::path save;        // optional: scene saved after the replay
+  std::filesystem::path exportMesh;  // optional: cut mesh (.obj/.ply) written after the replay
   std::filesystem::path frameTimes;  // optional: per-frame times (JSON) for benchmarks
   bool exitAfterReplay = false;      // quit when the replay is done (no unsaved prompt)
   bool validation = false;           // Vulkan validation layer; any message fails the run

@@ -12,7 +12,7 @@ namespace jz::cli {
 void addViewCommand(CLI::App& app) {
   struct Opts {
     std::string input = std::string(JZ_SOURCE_DIR) + "/examples/bull.scene.json";
-    std::string replay, screenshot, save, frameTimes, size;
+    std::string replay, screenshot, save, exportMesh, frameTimes, size;
     bool exit = false;
   };
   auto o = std::make_shared<Opts>();
@@ -21,6 +21,7 @@ void addViewCommand(CLI::App& app) {
   cmd->add_option("--replay", o->replay, "Play scripted input events from this JSON file");
   cmd->add_option("--screenshot", o->screenshot, "After the replay, write the window to this PNG");
   cmd->add_option("--save", o->save, "After the replay, save the scene to this file");
+  cmd->add_option("--export", o->exportMesh, "After the replay, write the cut mesh (.obj or .ply) here");
   cmd->add_option("--frame-times", o->frameTimes, "Write per-frame times (JSON) here at exit");
   cmd->add_option("--size", o->size, "Window size WxH in pixels (default: the scene camera's)");
   cmd->add_flag("--exit", o->exit, "Quit when the replay is done");
@@ -30,6 +31,7 @@ void addViewCommand(CLI::App& app) {
     v.replay = o->replay;
     v.screenshot = o->screenshot;
     v.save = o->save;
+    v.exportMesh = o->exportMesh;
     v.frameTimes = o->frameTimes;
     v.exitAfterReplay = o->exit;
     if (v.exitAfterReplay && v.replay.empty())
