@@ -1011,10 +1011,10 @@ void Viewer::drawFrame(bool capture) {
                         cachedCamera_.width == camera.width && cachedCamera_.height == camera.height &&
                         cachedCamera_.nearPlane == camera.nearPlane && cachedCamera_.farPlane == camera.farPlane;
   const bool overlayOnly = screen_->hasCache() && (session_->gestureIndex().has_value() || wheelGesture_);
+  // The same draw as `jianzhi render` (MeshRenderer): smooth crease normals, the look's outline.
   auto drawModel = [&](const render::MeshPass& pass) {
-    pass.recordDraw(cmd_, extent, liveMesh_.positions.handle(), liveMesh_.indices.handle(),
-                    liveMesh_.faceCount * 3,
-                    render::meshPushConstants(camera, liveMesh_.centre, look.shading, 0));
+    pass.recordDraw(cmd_, extent, liveMesh_, render::meshPushConstants(camera, liveMesh_.centre, look.shading, 0),
+                    look.shading.outline);
   };
   VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   rp.renderArea = {{0, 0}, extent};
