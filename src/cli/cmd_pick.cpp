@@ -9,6 +9,7 @@
 #include "cli/pipeline.h"
 #include "core/error.h"
 #include "io/mesh_io.h"
+#include "io/scene_json.h"
 #include "render/reverse_projection.h"
 #include "surface/triangle_geometry.h"
 
@@ -49,14 +50,17 @@ void addPickCommand(CLI::App& app) {
     Vec3 bary;
     surface::closestPointOnTriangle(pick->world, p[0], p[1], p[2], &bary);
     std::cout << std::setprecision(9);
+    // Paste-ready for a scene file's "anchor", a curve point or a region's "seed".
+    const std::string anchor = io::surfaceAnchorToJson({surface::FaceId(pick->triangle), bary}).dump();
     if (o->json) {
       std::cout << "{\"triangle\": " << pick->triangle << ", \"world\": [" << pick->world.x << ", "
                 << pick->world.y << ", " << pick->world.z << "], \"depth\": " << pick->depth
-                << ", \"barycentric\": [" << bary.x << ", " << bary.y << ", " << bary.z << "]}\n";
+                << ", \"barycentric\": [" << bary.x << ", " << bary.y << ", " << bary.z
+                << "], \"anchor\": " << anchor << "}\n";
     } else {
       std::cout << "triangle " << pick->triangle << "\nworld " << pick->world.x << " " << pick->world.y
                 << " " << pick->world.z << "\ndepth " << pick->depth << "\nbarycentric " << bary.x
-                << " " << bary.y << " " << bary.z << "\n";
+                << " " << bary.y << " " << bary.z << "\nanchor " << anchor << "\n";
     }
   });
 }

@@ -21,6 +21,7 @@ void addRenderCommand(CLI::App& app) {
   o->camera.add(*cmd);
   cmd->callback([o] {
     Gpu gpu;
+    Camera used;
     const std::filesystem::path in = o->input;
     checkNotInput(o->out, {in});
     if (in.extension() == ".json") {
@@ -30,11 +31,15 @@ void addRenderCommand(CLI::App& app) {
       Camera cam = s.camera;
       if (!o->camera.camera.empty() || !o->camera.eye.empty()) cam = o->camera.resolve(base);
       renderToPng(gpu, a.result.mesh, cam, o->out);
+      used = cam;
     } else {
       const surface::Mesh mesh = io::readMesh(in);
-      renderToPng(gpu, mesh, o->camera.resolve(mesh), o->out);
+      used = o->camera.resolve(mesh);
+      renderToPng(gpu, mesh, used, o->out);
     }
     std::cout << "wrote " << o->out << "\n";
+    // Paste-ready for a scene file: strokes given as pixels refer to this camera.
+    std::cout << "camera " << io::cameraToJson(used).dump() << "\n";
   });
 }
 

@@ -7,6 +7,8 @@
 #include "core/error.h"
 #include "io/png.h"
 #include "render/anchor_resolver.h"
+#include "render/stroke_resolver.h"
+#include "scene/curve_resolution.h"
 
 namespace jz::cli {
 
@@ -42,7 +44,7 @@ render::MeshRenderer& Gpu::renderer() {
 
 Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
   Applied a;
-  bool needsGpu = false;
+  bool needsGpu = scene::hasPixelCurves(s);
   for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
   if (needsGpu) {
     gpu.renderer().upload(base.toSoup());
@@ -50,8 +52,11 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
   } else {
     for (const auto& p : s.placements) a.anchors.push_back(*p.anchor.surface);
   }
+  // Strokes (region curves and boundaries) become dense samples on the base mesh.
+  scene::Scene resolved = s;
+  render::resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved);
   // recompute checks the anchors' faces and names the placement.
-  a.result = scene::recompute(base, s, a.anchors);
+  a.result = scene::recompute(base, resolved, a.anchors);
   return a;
 }
 

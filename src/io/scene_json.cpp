@@ -75,6 +75,105 @@ Camera cameraFromJson(const json& j, const std::string& origin) {
   return c;
 }
 
+scene::Anchor anchorFromJson(const json& a, const std::string& origin, const std::string& ap) {
+  scene::Anchor out;
+  checkKeys(a, origin, ap, {"pixel", "face", "barycentric"});
+  if (a.contains("pixel") == a.contains("face"))
+    fail(origin, ap, "needs either \"pixel\": [x, y] or \"face\" with \"barycentric\"");
+  if (a.contains("pixel")) {
+    if (a.contains("barycentric")) fail(origin, ap + ".barycentric", "only goes with \"face\"");
+    const Vec2 px = vec2(a["pixel"], origin, ap + ".pixel");
+    out.pixel = scene::PixelAnchor{px.x, px.y};
+  } else {
+    const double f = number(a["face"], origin, ap + ".face");
+    if (f < 0 || f != std::floor(f) || f > double(std::numeric_limits<int>::max()))
+      fail(origin, ap + ".face", "must be a face index >= 0");
+    scene::SurfaceAnchor s;
+    s.face = surface::FaceId(f);
+    if (a.contains("barycentric")) s.bary = vec3(a["barycentric"], origin, ap + ".barycentric");
+    if (s.bary.x < 0 || s.bary.y < 0 || s.bary.z < 0 ||
+        std::abs(s.bary.x + s.bary.y + s.bary.z - 1) > 1e-6)
+      fail(origin, ap + ".barycentric", "must be three weights >= 0 that sum to 1");
+    out.surface = s;
+  }
+  return out;
+}
+
+// A curve drawn on the model: an array of points, each a pixel [x, y] (or {"pixel": [x, y]})
+// or a surface point {"face": f, "barycentric": [...]}, all of one kind.
+std::vector<scene::Anchor> curveFromJson(const json& c, const std::string& origin,
+                                         const std::string& path, std::size_t minPoints) {
+  if (!c.is_array() || c.size() < minPoints)
+    fail(origin, path, "must be an array of at least " + std::to_string(minPoints) +
+                           " points ([x, y] pixels or {\"face\", \"barycentric\"} surface points)");
+  std::vector<scene::Anchor> out;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const std::string ip = path + "[" + std::to_string(i) + "]";
+    if (c[i].is_array()) {
+      const Vec2 px = vec2(c[i], origin, ip);
+      scene::Anchor a;
+      a.pixel = scene::PixelAnchor{px.x, px.y};
+      out.push_back(a);
+    } else {
+      out.push_back(anchorFromJson(c[i], origin, ip));
+    }
+    if (out.back().pixel.has_value() != out.front().pixel.has_value())
+      fail(origin, ip, "mixes pixels and surface points: give every point of a curve the same way");
+  }
+  return out;
+}
+
+void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const std::string& origin,
+                    const std::string& path) {
+  const std::string rp = path + ".region";
+  checkKeys(r, origin, rp, {"mode", "k", "width", "curve", "boundary", "seed", "distance"});
+  if (r.contains("mode")) {
+    const std::string m = r["mode"].is_string() ? r["mode"].get<std::string>() : "";
+    if (m != "circle" && m != "strip" && m != "boundary")
+      fail(origin, rp + ".mode", "must be \"circle\", \"strip\" or \"boundary\"");
+    p.region.mode = m;
+  }
+  const std::string& mode = p.region.mode;
+  auto onlyWith = [&](const char* key, const char* m) {
+    if (r.contains(key) && mode != m)
+      fail(origin, rp + "." + key, std::string("only goes with \"mode\": \"") + m + "\"");
+  };
+  onlyWith("k", "circle");
+  onlyWith("width", "strip");
+  onlyWith("curve", "strip");
+  onlyWith("boundary", "boundary");
+  onlyWith("seed", "boundary");
+  if (r.contains("k")) {
+    p.region.k = number(r["k"], origin, rp + ".k");
+    if (!(p.region.k >= 1.0 && p.region.k <= 10.0)) fail(origin, rp + ".k", "must be in [1, 10]");
+  }
+  if (r.contains("distance")) {
+    const std::string d = r["distance"].is_string() ? r["distance"].get<std::string>() : "";
+    if (d != "euclidean" && d != "geodesic")
+      fail(origin, rp + ".distance", "must be \"euclidean\" or \"geodesic\"");
+    if (mode == "boundary") fail(origin, rp + ".distance", "does not go with mode boundary (the boundary decides the region)");
+    p.region.distance = d;
+  }
+  if (mode == "strip") {
+    if (!r.contains("curve")) fail(origin, rp + ".curve", "is required for mode strip: the central line's points");
+    if (!r.contains("width")) fail(origin, rp + ".width", "is required for mode strip: the strip's width w_g (model units)");
+    p.region.curve = curveFromJson(r["curve"], origin, rp + ".curve", 2);
+    p.region.width = number(r["width"], origin, rp + ".width");
+    if (!(p.region.width > 0)) fail(origin, rp + ".width", "must be > 0");
+    if (!hasAnchor) p.anchor = p.region.curve.front();
+  }
+  if (mode == "boundary") {
+    if (!r.contains("boundary")) fail(origin, rp + ".boundary", "is required for mode boundary: the closed curve's points");
+    p.region.boundary = curveFromJson(r["boundary"], origin, rp + ".boundary", 3);
+    if (r.contains("seed")) {
+      if (hasAnchor) fail(origin, rp + ".seed", "give either the seed or the placement's anchor (they are the same point)");
+      p.anchor = anchorFromJson(r["seed"], origin, rp + ".seed");
+    } else if (!hasAnchor) {
+      fail(origin, rp + ".seed", "is required for mode boundary: a point inside the boundary");
+    }
+  }
+}
+
 scene::Placement placementFromJson(const json& j, const std::string& origin, const std::string& path) {
   checkKeys(j, origin, path, {"pattern", "params", "points", "anchor", "scale", "rotation_deg", "region"});
   scene::Placement p;
@@ -100,45 +199,18 @@ scene::Placement placementFromJson(const json& j, const std::string& origin, con
     for (std::size_t i = 0; i < j["points"].size(); ++i)
       p.points.push_back(vec2(j["points"][i], origin, path + ".points[" + std::to_string(i) + "]"));
   }
-  if (!j.contains("anchor")) fail(origin, path + ".anchor", "is required");
-  const json& a = j["anchor"];
-  const std::string ap = path + ".anchor";
-  checkKeys(a, origin, ap, {"pixel", "face", "barycentric"});
-  if (a.contains("pixel") == a.contains("face"))
-    fail(origin, ap, "needs either \"pixel\": [x, y] or \"face\" with \"barycentric\"");
-  if (a.contains("pixel")) {
-    if (a.contains("barycentric")) fail(origin, ap + ".barycentric", "only goes with \"face\"");
-    const Vec2 px = vec2(a["pixel"], origin, ap + ".pixel");
-    p.anchor.pixel = scene::PixelAnchor{px.x, px.y};
-  } else {
-    const double f = number(a["face"], origin, ap + ".face");
-    if (f < 0 || f != std::floor(f) || f > double(std::numeric_limits<int>::max()))
-      fail(origin, ap + ".face", "must be a face index >= 0");
-    scene::SurfaceAnchor s;
-    s.face = surface::FaceId(f);
-    if (a.contains("barycentric")) s.bary = vec3(a["barycentric"], origin, ap + ".barycentric");
-    if (s.bary.x < 0 || s.bary.y < 0 || s.bary.z < 0 ||
-        std::abs(s.bary.x + s.bary.y + s.bary.z - 1) > 1e-6)
-      fail(origin, ap + ".barycentric", "must be three weights >= 0 that sum to 1");
-    p.anchor.surface = s;
-  }
+  if (j.contains("anchor")) p.anchor = anchorFromJson(j["anchor"], origin, path + ".anchor");
   if (j.contains("scale")) {
     p.scale = number(j["scale"], origin, path + ".scale");
     if (!(p.scale > 0)) fail(origin, path + ".scale", "must be > 0");
   }
   if (j.contains("rotation_deg")) p.rotationDeg = number(j["rotation_deg"], origin, path + ".rotation_deg");
-  if (j.contains("region")) {
-    const json& r = j["region"];
-    checkKeys(r, origin, path + ".region", {"mode", "k"});
-    if (r.contains("mode")) {
-      if (!r["mode"].is_string() || r["mode"].get<std::string>() != "circle")
-        fail(origin, path + ".region.mode", "must be \"circle\" (the only region mode so far)");
-    }
-    if (r.contains("k")) {
-      p.region.k = number(r["k"], origin, path + ".region.k");
-      if (!(p.region.k >= 1.0 && p.region.k <= 10.0)) fail(origin, path + ".region.k", "must be in [1, 10]");
-    }
-  }
+  if (j.contains("region")) regionFromJson(j["region"], p, j.contains("anchor"), origin, path);
+  if (!p.anchor.pixel && !p.anchor.surface) fail(origin, path + ".anchor", "is required");
+  if (!p.points.empty() && p.region.mode == "strip")
+    fail(origin, path + ".points", "does not go with region mode strip: the curve is the central line");
+  if (!p.points.empty() && p.region.mode == "boundary")
+    fail(origin, path + ".points", "does not go with region mode boundary: the boundary is the region");
   return p;
 }
 
@@ -159,29 +231,45 @@ scene::Scene sceneFromJson(const json& j, const std::string& origin) {
     for (std::size_t i = 0; i < j["placements"].size(); ++i)
       s.placements.push_back(placementFromJson(j["placements"][i], origin, "placements[" + std::to_string(i) + "]"));
   }
-  for (std::size_t i = 0; i < s.placements.size(); ++i) {
-    const auto& px = s.placements[i].anchor.pixel;
+  auto inView = [&](const std::optional<scene::PixelAnchor>& px, const std::string& key) {
     if (px && (px->x < 0 || px->y < 0 || px->x >= s.camera.width || px->y >= s.camera.height))
-      fail(origin, "placements[" + std::to_string(i) + "].anchor.pixel",
+      fail(origin, key,
            "lies outside the camera's " + std::to_string(s.camera.width) + "x" +
                std::to_string(s.camera.height) + " viewport");
+  };
+  for (std::size_t i = 0; i < s.placements.size(); ++i) {
+    const std::string pp = "placements[" + std::to_string(i) + "]";
+    const scene::RegionSpec& r = s.placements[i].region;
+    const bool anchorFromCurve = r.mode == "strip" && !r.curve.empty() && s.placements[i].anchor == r.curve.front();
+    if (!anchorFromCurve) inView(s.placements[i].anchor.pixel, pp + ".anchor.pixel");
+    for (std::size_t k = 0; k < r.curve.size(); ++k)
+      inView(r.curve[k].pixel, pp + ".region.curve[" + std::to_string(k) + "]");
+    for (std::size_t k = 0; k < r.boundary.size(); ++k)
+      inView(r.boundary[k].pixel, pp + ".region.boundary[" + std::to_string(k) + "]");
   }
   return s;
+}
+
+json cameraToJson(const Camera& c) {
+  return {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
+          {"target", {c.target.x, c.target.y, c.target.z}},
+          {"up", {c.up.x, c.up.y, c.up.z}},
+          {"fov_deg", c.fovYDeg},
+          {"width", c.width},
+          {"height", c.height},
+          {"near", c.nearPlane},
+          {"far", c.farPlane}};
+}
+
+json surfaceAnchorToJson(const scene::SurfaceAnchor& a) {
+  return {{"face", a.face}, {"barycentric", {a.bary.x, a.bary.y, a.bary.z}}};
 }
 
 json sceneToJson(const scene::Scene& s) {
   json j;
   j["version"] = 1;
   j["mesh"] = s.meshPath.generic_string();
-  const Camera& c = s.camera;
-  j["camera"] = {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
-                 {"target", {c.target.x, c.target.y, c.target.z}},
-                 {"up", {c.up.x, c.up.y, c.up.z}},
-                 {"fov_deg", c.fovYDeg},
-                 {"width", c.width},
-                 {"height", c.height},
-                 {"near", c.nearPlane},
-                 {"far", c.farPlane}};
+  j["camera"] = cameraToJson(s.camera);
   j["placements"] = json::array();
   for (const auto& p : s.placements) {
     json pj;
@@ -200,7 +288,24 @@ json sceneToJson(const scene::Scene& s) {
                                        p.anchor.surface->bary.z}}};
     pj["scale"] = p.scale;
     pj["rotation_deg"] = p.rotationDeg;
-    pj["region"] = {{"mode", p.region.mode}, {"k", p.region.k}};
+    pj["region"] = {{"mode", p.region.mode}};
+    auto curveJson = [](const std::vector<scene::Anchor>& c) {
+      json a = json::array();
+      for (const auto& q : c)
+        if (q.pixel)
+          a.push_back({q.pixel->x, q.pixel->y});
+        else
+          a.push_back({{"face", q.surface->face},
+                       {"barycentric", {q.surface->bary.x, q.surface->bary.y, q.surface->bary.z}}});
+      return a;
+    };
+    if (p.region.mode == "circle") pj["region"]["k"] = p.region.k;
+    if (p.region.mode == "strip") {
+      pj["region"]["width"] = p.region.width;
+      pj["region"]["curve"] = curveJson(p.region.curve);
+    }
+    if (p.region.mode == "boundary") pj["region"]["boundary"] = curveJson(p.region.boundary);
+    if (!p.region.distance.empty()) pj["region"]["distance"] = p.region.distance;
     j["placements"].push_back(pj);
   }
   return j;

@@ -14,6 +14,10 @@ namespace jz::io {
 /// Parses JSON text; origin names the source in error messages.
 scene::Scene sceneFromJson(const nlohmann::json& j, const std::string& origin);
 nlohmann::json sceneToJson(const scene::Scene& s);
+/// The "camera" object of a scene file (what `jianzhi render` prints, paste-ready).
+nlohmann::json cameraToJson(const Camera& c);
+/// A surface anchor as scene JSON: {"face": f, "barycentric": [a, b, c]} (`jianzhi pick`).
+nlohmann::json surfaceAnchorToJson(const scene::SurfaceAnchor& a);
 
 /// Reads a scene file; the mesh path is kept as written (see resolveMeshPath).
 scene::Scene readScene(const std::filesystem::path& path);

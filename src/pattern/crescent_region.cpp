@@ -1,4 +1,5 @@
 // Grouped crescents in an irregular region (GCP2, §3.1, Fig. 4b, the Door God's armour).
+#include <algorithm>
 #include <cmath>
 
 #include "pattern/crescent.h"
@@ -26,7 +27,9 @@ PatternInfo crescentRegionInfo() {
                    "Fig. 4b: bars at angle theta_s and spacing d_s extended to the border of the "
                    "region; crescents of slot l_cs along each bar, every other bar offset by "
                    "half a slot (scale-like armour). Crescents that do not fit wholly inside "
-                   "the region are dropped. Without a region a built-in blob is used.",
+                   "the region are dropped. The region is the chart of a boundary drawn on the "
+                   "model (region mode boundary), or the `points` as a polygon in pattern units "
+                   "(a flat sheet); without either a built-in blob is used.",
                    {
                        {"d_s", "bar spacing", "model units", 0.1, 0.01, 2.0},
                        {"l_cs", "crescent slot along a bar (base = l_cs - gap)", "model units",
@@ -43,9 +46,15 @@ PatternInfo crescentRegionInfo() {
 
 PatternBuild buildCrescentRegion(const BuildContext& ctx) {
   ctx.requireWidth(ctx["l_w"], "the crescent width l_w");
-  const geom2::Loop region = ctx.input->region.empty() ? defaultRegion() : ctx.input->region;
+  if (!ctx.input->region.empty() && !ctx.input->points.empty())
+    ctx.fail("give the region either as points or from a drawn boundary, not both");
+  geom2::Loop region = !ctx.input->region.empty()   ? ctx.input->region
+                       : !ctx.input->points.empty() ? geom2::Loop(ctx.input->points)
+                                                    : defaultRegion();
   if (region.size() < 3 || !geom2::isSimple(region))
     ctx.fail("the region must be a simple polygon with at least 3 vertices");
+  if (geom2::signedArea(region) < 0) std::reverse(region.begin(), region.end());
+  const double margin = ctx.input->regionMargin;
   const RegionBars t{ctx["theta_s"] * kPi / 180.0, ctx["d_s"], ctx["l_cs"], ctx["gap"]};
   const double base = t.step - t.gap;
   if (base <= 0) ctx.fail("the horn gap must be smaller than the slot l_cs");
@@ -53,7 +62,15 @@ PatternBuild buildCrescentRegion(const BuildContext& ctx) {
   const geom2::Loop local = crescent({base, ctx["camber"] * base, ctx["l_w"]}, ctx.tol);
   for (const Bar& slot : regionCrescentSlots(t, region)) {
     geom2::Loop c = placeOnSegment(local, slot.a, slot.b);
-    if (loopInside(c, region)) b.loops.push_back(std::move(c));
+    if (!loopInside(c, region)) continue;
+    bool clear = true;  // every vertex at least margin from the outline
+    for (std::size_t i = 0; clear && margin > 0 && i < c.size(); ++i)
+      for (std::size_t k = 0; k < region.size(); ++k)
+        if (geom2::pointSegmentDistance(c[i], region[k], region[(k + 1) % region.size()]) < margin) {
+          clear = false;
+          break;
+        }
+    if (clear) b.loops.push_back(std::move(c));
   }
   if (b.loops.empty()) ctx.fail("no crescent fits inside the region");
   for (const Bar& bar : regionBarIntervals(t, region)) b.guides.push_back({bar.a, bar.b});

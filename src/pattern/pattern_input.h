@@ -13,7 +13,9 @@ namespace jz::pattern {
 struct PatternInput {
   ParamValues values;          // missing keys take defaults
   std::vector<Vec2> points;    // free-line control points / central line, pattern units
-  geom2::Loop region;          // crescent-region: the irregular region, pattern units
+  geom2::Loop region;          // crescent-region: the irregular region, pattern units (a drawn
+                               // region's chart outline; else `points` as a flat outline)
+  double regionMargin = 0;     // crescent-region: crescents keep this from the outline, pattern units
   double tolerance = 1e-3;     // max chord deviation of curve sampling, model units
   double minFeature = 0.01;    // sliver / paper-bridge threshold, model units
   double scale = 1.0;          // placement scale, model units per pattern unit (> 0): the

@@ -97,7 +97,12 @@ ParamValues resolveParams(std::string_view id, const ParamValues& given) {
 
 PatternBuild buildPatternParts(std::string_view id, const PatternInput& input) {
   const Entry& e = entry(id);
-  return e.build(contextFor(e, input));
+  const BuildContext ctx = contextFor(e, input);
+  // A pattern never silently ignores what it was given.
+  if (!input.points.empty() && !e.info.needsPoints && !e.info.needsRegion && e.info.id != "crescent-bars")
+    ctx.fail("takes no points (only crescent-bars, free-line and crescent-region do)");
+  if (!input.region.empty() && !e.info.needsRegion) ctx.fail("takes no region outline");
+  return e.build(ctx);
 }
 
 geom2::PolygonSet composePattern(std::string_view id, const PatternBuild& parts,

@@ -8,6 +8,7 @@
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
+#include "scene/curve_placement.h"
 
 namespace jz::scene {
 namespace {
@@ -22,6 +23,9 @@ std::string fmt(double v) {
 
 PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
                  const PlaceOptions& options) {
+  // Strips, drawn boundaries and geodesic circles (issue 9) have their own path; the
+  // paper's Euclidean circle below is unchanged.
+  if (usesCurvePlacement(p)) return prepareCurvePlacement(mesh, p, anchor, options);
   if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount())
     throw Error(ErrorCode::InvalidArgument,
                 "anchor face " + std::to_string(anchor.face) + " is not a face of the mesh (" +

@@ -44,6 +44,11 @@ struct PreparedPlacement {
   param::Chart chart;
   geom2::PolygonSet patternInChart;
   double clearance = 0;  // what the cut must keep from the region border
+  /// Strip / boundary / geodesic placements (scene/curve_placement.h): every face the region
+  /// code read, sorted, no repeats (the engine's dependencies). Empty for circle placements.
+  std::vector<surface::FaceId> visited;
+  /// Strip / boundary: the curve's samples in the chart (model units at the anchor).
+  std::vector<Vec2> curveInChart;
 };
 PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p,
                                    const SurfaceAnchor& anchor, const PlaceOptions& options = {});

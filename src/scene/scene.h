@@ -18,23 +18,46 @@ namespace jz::scene {
 struct PixelAnchor {
   double x = 0;
   double y = 0;
+  bool operator==(const PixelAnchor&) const = default;
 };
 
 /// A surface anchor: a face of the base mesh and barycentric coordinates in it.
 struct SurfaceAnchor {
   surface::FaceId face = 0;
   Vec3 bary{1.0 / 3.0};
+  bool operator==(const SurfaceAnchor&) const = default;
 };
 
 struct Anchor {
   std::optional<PixelAnchor> pixel;      // exactly one of the two is set
   std::optional<SurfaceAnchor> surface;
+  bool operator==(const Anchor&) const = default;
 };
 
-/// How the surface region is found (§4). Only the circular region (§4.1) so far.
+/// How the surface region is found (§4):
+///  - "circle" (§4.1): faces within T = k * pattern radius of the anchor;
+///  - "strip" (§4.2, Fig. 8): faces within width/2 of a curve drawn on the model (its points
+///    in `curve`); the pattern's central line (crescent-bars) or spline (free-line) is the
+///    curve's image in the chart; the anchor (default: the curve's first point) only says
+///    where on the model the curve is looked up;
+///  - "boundary" (§4.2, Fig. 4b): faces inside a closed curve (`boundary`) around the seed
+///    face, which is the placement's anchor; crescent-region fills the region's chart.
+/// Curve points are pixels of the scene camera or surface points, like anchors (all of one
+/// kind per curve).
 struct RegionSpec {
   std::string mode = "circle";
   double k = 1.5;  // T = k * pattern radius (the paper's k * l_e / 2)
+  double width = 0;               // strip: w_g, model units
+  std::vector<Anchor> curve;      // strip: >= 2 points of the central line
+  std::vector<Anchor> boundary;   // boundary: >= 3 points of the closed boundary
+  /// "euclidean" (the paper's 3D distance), "geodesic" (along the surface, heat method), or
+  /// empty for the mode's default: euclidean for circle, geodesic for strip (README says why).
+  std::string distance;
+  /// Filled when the scene is applied (render/stroke_resolver.h, scene/curve_resolution.h), not
+  /// read from or written to files: the dense samples of curve / boundary, 3D points on the
+  /// base mesh. Placement finds them again on the cut mesh by position.
+  std::vector<Vec3> samples;
+  bool operator==(const RegionSpec&) const = default;
 };
 
 struct Placement {

@@ -1,0 +1,140 @@
+// Regions of §4.2 (issue 9) at a fixed region size on icospheres of 20k / 82k / 330k / 1.3M
+// faces: the region spans the same number of faces on every mesh (its size in model units
+// shrinks with the edge length), so its cost should not grow with the mesh.
+//   strip      central line of 40 edge lengths, width 12 edge lengths (Euclidean / geodesic)
+//   boundary   closed loop of radius 15 edge lengths, flood fill from its centre
+//   circle     §4.1 circle of radius 15 edge lengths, Euclidean against geodesic (heat method)
+// Counters: region faces, and ns per region face; `tools/jz bench` prints them. The geodesic
+// circle also reports, measured in the same run, the Euclidean growth of the same circle
+// (euclid_ms) and the ratio geodesic / Euclidean.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "surface/boundary_region.h"
+#include "surface/geodesic_distance.h"
+#include "surface/primitives.h"
+#include "surface/strip_region.h"
+#include "surface/surface_curve.h"
+#include "surface/triangle_geometry.h"
+
+namespace {
+
+using namespace jz;
+
+struct Case {
+  surface::Mesh mesh;
+  double h = 0;  // mean edge length
+  surface::SurfacePoint centre;
+  surface::SurfaceCurve line;  // open, for strips
+  surface::SurfaceCurve loop;  // closed, for boundaries
+};
+
+Vec3 onSphere(double lat, double lon) {
+  return {std::cos(lat) * std::cos(lon), std::sin(lat), std::cos(lat) * std::sin(lon)};
+}
+
+Case& getCase(int level) {
+  static std::map<int, std::unique_ptr<Case>> cache;
+  auto& c = cache[level];
+  if (c) return *c;
+  c = std::make_unique<Case>();
+  c->mesh = surface::makeIcosphere(level);
+  const surface::Mesh& m = c->mesh;
+  c->h = 4.0 * kPi / std::sqrt(double(m.faceCount()) * std::sqrt(3.0));  // equilateral faces of area 4 pi / F
+  // The face under (1, 0, 0), by a walk from face 0 (setup, not timed).
+  surface::FaceId f = 0;
+  const Vec3 target(1, 0, 0);
+  for (bool moved = true; moved;) {
+    moved = false;
+    const auto p = m.facePositions(f);
+    double d = surface::pointTriangleDistance(target, p[0], p[1], p[2]);
+    for (surface::FaceId g : m.faceNeighbors(f)) {
+      const auto q = m.facePositions(g);
+      const double e = surface::pointTriangleDistance(target, q[0], q[1], q[2]);
+      if (e < d) d = e, f = g, moved = true;
+    }
+  }
+  c->centre = surface::locateNear(m, f, target, c->h);
+  std::vector<Vec3> line, loop;
+  const double len = 40 * c->h, r = 15 * c->h;
+  for (int i = 0; i <= 200; ++i) line.push_back(onSphere(0.1 * len * std::sin(6.0 * i / 200), -0.5 * len + len * i / 200));
+  for (int i = 0; i < 400; ++i) {
+    const double a = 2 * kPi * i / 400;
+    loop.push_back(glm::normalize(Vec3(1, r * std::sin(a), r * std::cos(a))));
+  }
+  // Spline samples projected to the surface, then located as a resolved stroke would be.
+  auto project = [&](std::vector<Vec3> pts) {
+    surface::SurfacePoint s = c->centre;
+    for (Vec3& p : pts) {
+      s = surface::locateNear(m, s.face, p, 4 * c->h);
+      p = s.position;
+    }
+    return pts;
+  };
+  c->line = surface::locatePolyline(m, c->centre.face, project(line), false, 1e-9);
+  c->loop = surface::locatePolyline(m, c->centre.face, project(loop), true, 1e-9);
+  return *c;
+}
+
+void setCounters(benchmark::State& state, std::size_t faces, const Case& c) {
+  state.counters["mesh_faces"] = double(c.mesh.faceCount());
+  state.counters["region_faces"] = double(faces);
+  state.counters["ns_per_region_face"] = benchmark::Counter(
+      double(faces), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_Strip(benchmark::State& state) {
+  const Case& c = getCase(int(state.range(0)));
+  const auto dist = state.range(1) ? surface::RegionDistance::Geodesic : surface::RegionDistance::Euclidean;
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    const surface::StripRegion s = surface::growStripRegion(c.mesh, c.line, 12 * c.h, dist);
+    faces = s.region.faces.size();
+    benchmark::DoNotOptimize(faces);
+  }
+  setCounters(state, faces, c);
+  state.SetLabel(state.range(1) ? "geodesic" : "euclidean");
+}
+
+void BM_Boundary(benchmark::State& state) {
+  const Case& c = getCase(int(state.range(0)));
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    const surface::BoundaryRegion r = surface::fillInsideBoundary(c.mesh, c.loop, c.centre.face);
+    faces = r.region.faces.size();
+    benchmark::DoNotOptimize(faces);
+  }
+  setCounters(state, faces, c);
+}
+
+void BM_Circle(benchmark::State& state) {
+  const Case& c = getCase(int(state.range(0)));
+  const double radius = 15 * c.h;
+  std::size_t faces = 0;
+  double euclid = 0, geo = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const surface::Region e = surface::growRegionByDistance(c.mesh, c.centre, radius, surface::RegionDistance::Euclidean);
+    const auto t1 = std::chrono::steady_clock::now();
+    const surface::Region g = surface::growRegionByDistance(c.mesh, c.centre, radius, surface::RegionDistance::Geodesic);
+    const auto t2 = std::chrono::steady_clock::now();
+    euclid += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    geo += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    faces = g.faces.size();
+    benchmark::DoNotOptimize(e.faces.size());
+  }
+  setCounters(state, faces, c);
+  state.counters["euclid_ms"] = euclid / double(state.iterations());
+  state.counters["geodesic_ms"] = geo / double(state.iterations());
+  state.counters["geodesic_over_euclid"] = geo / euclid;
+}
+
+}  // namespace
+
+BENCHMARK(BM_Strip)->ArgsProduct({{5, 6, 7, 8}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Boundary)->DenseRange(5, 8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Circle)->DenseRange(5, 8)->Unit(benchmark::kMillisecond);

@@ -1,0 +1,299 @@
+#include "scene/curve_placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "core/log.h"
+#include "param/chart_frame.h"
+#include "param/lscm.h"
+#include "pattern/pattern_registry.h"
+#include "surface/boundary_region.h"
+#include "surface/strip_region.h"
+
+namespace jz::scene {
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+surface::RegionDistance distanceOf(const Placement& p) {
+  const std::string& d = p.region.distance;
+  if (d == "geodesic" || (d.empty() && p.region.mode == "strip")) return surface::RegionDistance::Geodesic;
+  if (d.empty() || d == "euclidean") return surface::RegionDistance::Euclidean;
+  throw Error(ErrorCode::InvalidArgument, "region distance must be euclidean or geodesic, got '" + d + "'");
+}
+
+pattern::PatternInput baseInput(const Placement& p, const PlaceOptions& options) {
+  pattern::PatternInput in;
+  in.values = pattern::resolveParams(p.pattern, p.params);
+  in.points = p.points;
+  in.scale = p.scale;
+  in.tolerance = options.tolerance > 0 ? options.tolerance : 0.002 * p.scale;
+  in.minFeature = 0.01 * p.scale;
+  return in;
+}
+
+// Chart point -> pattern units (undo the placement's scale and rotation).
+Vec2 toPattern(const Vec2& c, const Placement& p) {
+  return rotate2(c, -glm::radians(p.rotationDeg)) / p.scale;
+}
+
+std::string chartProblem(const surface::Mesh& mesh, const param::Chart& chart) {
+  double area = 0;
+  for (surface::FaceId f : chart.faces) area += mesh.faceArea(f);
+  const double tiny = 1e-12 * area;
+  std::size_t folded = 0;
+  for (std::size_t i = 0; i < chart.faces.size(); ++i)
+    if (!(chart.signedArea(i) > 0) && mesh.faceArea(chart.faces[i]) > tiny) ++folded;
+  if (folded > 0) return "its chart folds over (" + std::to_string(folded) + " flipped triangles)";
+  if (const std::size_t c = chart.borderCrossings(); c > 0)
+    return "its chart overlaps itself (" + std::to_string(c) + " border crossings)";
+  if (const std::size_t b = chart.branchVertices(); b > 0)
+    return "its chart wraps around itself (" + std::to_string(b) + " branch points)";
+  return {};
+}
+
+void checkTopology(const surface::Mesh& mesh, const surface::Region& region, const Placement& p,
+                   bool requireDisk) {
+  const surface::RegionTopology topo = surface::regionTopology(mesh, region);
+  if (topo.boundaryLoops == 0)
+    throw Error(ErrorCode::PatternDoesNotFit,
+                "the " + p.region.mode + " region covers a whole closed part of the model (" +
+                    std::to_string(region.faces.size()) + " faces, no border)");
+  if (requireDisk ? !topo.isDisk() : !topo.isPlanar()) {
+    std::ostringstream os;
+    os << "the " << p.region.mode << " region of pattern '" << p.pattern << "' ("
+       << region.faces.size() << " faces, " << topo.boundaryLoops << " border loops, Euler characteristic "
+       << topo.eulerCharacteristic << ") is not a disk";
+    throw Error(ErrorCode::NotADisk, os.str());
+  }
+}
+
+std::size_t chartIndex(const param::Chart& chart, surface::FaceId f) {
+  const auto it = std::find(chart.faces.begin(), chart.faces.end(), f);
+  JZ_ASSERT(it != chart.faces.end(), "face not in the chart");
+  return std::size_t(it - chart.faces.begin());
+}
+
+param::Chart flatten(const surface::Mesh& mesh, const surface::Region& region,
+                     const surface::SurfacePoint& origin, const PlaceOptions& options,
+                     PlaceReport& rep) {
+  param::Chart chart = param::computeLscm(mesh, region.faces);
+  param::ChartFrameOptions frameOptions;
+  frameOptions.up = options.up;
+  const param::ChartFrame frame = param::normalizeChart(
+      mesh, chart, param::ChartAnchor{chartIndex(chart, origin.face), origin.bary}, frameOptions);
+  rep.chartScale = frame.scale;
+  return chart;
+}
+
+// Fewer, evenly spread points of a dense polyline (both ends kept): the spline through them
+// reproduces the curve without the sampling noise of the dense chain.
+std::vector<Vec2> decimate(const std::vector<Vec2>& pts, double spacing) {
+  std::vector<Vec2> out{pts.front()};
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i)
+    if (glm::length(pts[i] - out.back()) >= spacing) out.push_back(pts[i]);
+  if (out.size() > 1 && glm::length(pts.back() - out.back()) < 0.5 * spacing) out.pop_back();
+  out.push_back(pts.back());
+  return out;
+}
+
+void finishVisited(std::vector<surface::FaceId>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+void layOut(PreparedPlacement& result, const Placement& p, const pattern::PatternInput& input) {
+  const geom2::PolygonSet unit = pattern::buildPattern(p.pattern, input);
+  if (unit.empty()) throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern + "' produced no shape");
+  result.patternInChart = geom2::transformed(unit, p.scale, glm::radians(p.rotationDeg), Vec2(0));
+  result.report.patternRadius = geom2::radiusAboutOrigin(result.patternInChart);
+  result.report.patternLoops = geom2::loopCount(result.patternInChart);
+  result.report.patternArea = geom2::area(result.patternInChart);
+}
+
+PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
+                               const PlaceOptions& options) {
+  const auto& info = pattern::patternInfo(p.pattern);
+  if (!info.needsPoints && info.id != "crescent-bars")
+    throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern +
+                                                "' does not follow a curve (region mode strip is for "
+                                                "crescent-bars and free-line); use mode circle");
+  if (p.region.samples.size() < 2)
+    throw Error(ErrorCode::InvalidArgument, "the strip's curve has not been resolved on the model");
+  PreparedPlacement result;
+  const double tol = 1e-6 * p.region.width;
+  const surface::SurfaceCurve curve =
+      surface::locatePolyline(mesh, anchor.face, p.region.samples, false, tol, &result.visited);
+  const surface::SurfacePoint& mid = curve.samples[curve.sampleAt(0.5 * curve.length())];
+  const surface::RegionDistance dist = distanceOf(p);
+  double width = p.region.width;
+  std::string lastProblem;
+  for (int step = 0; step <= options.maxGrowSteps; ++step, width *= 1.25) {
+    surface::StripRegion strip = surface::growStripRegion(mesh, curve, width, dist, &result.visited);
+    surface::Region& region = strip.region;
+    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8));
+    checkTopology(mesh, region, p, false);
+    PlaceReport rep;
+    param::Chart chart = flatten(mesh, region, mid, options, rep);
+    if (lastProblem = chartProblem(mesh, chart); !lastProblem.empty()) continue;
+    // The central line: the curve's image in the chart.
+    std::unordered_map<surface::FaceId, std::size_t> index;
+    for (std::size_t i = 0; i < chart.faces.size(); ++i) index.emplace(chart.faces[i], i);
+    std::vector<Vec2> line;
+    for (const auto& s : curve.samples) line.push_back(chart.pointAt(index.at(s.face), s.bary));
+    pattern::PatternInput input = baseInput(p, options);
+    const double spacing = std::max(curve.length() / 48, 20 * input.tolerance);
+    for (const Vec2& c : decimate(line, spacing)) input.points.push_back(toPattern(c, p));
+    result.report = rep;
+    layOut(result, p, input);
+    result.clearance = 0.02 * width;
+    if (lastProblem = trim::patternFitProblem(chart, result.patternInChart, result.clearance);
+        !lastProblem.empty())
+      continue;
+    result.report.k = width / p.region.width;
+    result.report.regionFaces = region.faces.size();
+    if (step > 0) {
+      result.report.note = "strip widened to " + fmt(width) + " so that the pattern fits";
+      log::info("pattern '", p.pattern, "': ", result.report.note);
+    }
+    result.curveInChart = std::move(line);
+    result.chart = std::move(chart);
+    finishVisited(result.visited);
+    return result;
+  }
+  throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit its strip even at width " +
+                                                fmt(width / 1.25) + ": " + lastProblem);
+}
+
+PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
+                                  const PlaceOptions& options) {
+  if (p.region.samples.size() < 3)
+    throw Error(ErrorCode::InvalidArgument, "the region's boundary has not been resolved on the model");
+  PreparedPlacement result;
+  double scaleLen = 0;
+  for (std::size_t i = 1; i < p.region.samples.size(); ++i)
+    scaleLen += glm::length(p.region.samples[i] - p.region.samples[i - 1]);
+  const surface::SurfaceCurve curve = surface::locatePolyline(mesh, anchor.face, p.region.samples, true,
+                                                              1e-7 * scaleLen, &result.visited);
+  const surface::BoundaryRegion br = surface::fillInsideBoundary(mesh, curve, anchor.face, &result.visited);
+  checkTopology(mesh, br.region, p, true);
+  PlaceReport rep;
+  const auto fp = mesh.facePositions(anchor.face);
+  const surface::SurfacePoint seed{anchor.face, anchor.bary,
+                                   anchor.bary.x * fp[0] + anchor.bary.y * fp[1] + anchor.bary.z * fp[2]};
+  param::Chart chart = flatten(mesh, br.region, seed, options, rep);
+  if (const std::string problem = chartProblem(mesh, chart); !problem.empty())
+    throw Error(ErrorCode::PatternDoesNotFit, "the region inside the boundary cannot be flattened: " + problem +
+                                                  "; draw a smaller or flatter region");
+  const geom2::Loop outline = chartOutline(chart);
+  geom2::Box2 box;
+  for (const Vec2& v : outline) box.extend(v);
+  result.clearance = 0.01 * glm::length(box.hi - box.lo);
+  pattern::PatternInput input = baseInput(p, options);
+  if (pattern::patternInfo(p.pattern).needsRegion) {
+    for (const Vec2& v : outline) input.region.push_back(toPattern(v, p));
+    input.regionMargin = 2 * result.clearance / p.scale;
+  }
+  result.report = rep;
+  layOut(result, p, input);
+  if (const std::string problem = trim::patternFitProblem(chart, result.patternInChart, result.clearance);
+      !problem.empty())
+    throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit the drawn region: " + problem);
+  result.report.k = 0;
+  result.report.regionFaces = br.region.faces.size();
+  for (const auto& s : curve.samples) {
+    const auto it = std::find(chart.faces.begin(), chart.faces.end(), s.face);
+    if (it != chart.faces.end()) result.curveInChart.push_back(chart.pointAt(std::size_t(it - chart.faces.begin()), s.bary));
+  }
+  result.chart = std::move(chart);
+  finishVisited(result.visited);
+  return result;
+}
+
+// The circle of §4.1 grown by geodesic distance (same growth steps and checks as the
+// Euclidean one in place_pattern.cpp).
+PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placement& p,
+                                        const SurfaceAnchor& anchor, const PlaceOptions& options) {
+  PreparedPlacement result;
+  layOut(result, p, baseInput(p, options));
+  const auto fp = mesh.facePositions(anchor.face);
+  const surface::SurfacePoint centre{anchor.face, anchor.bary,
+                                     anchor.bary.x * fp[0] + anchor.bary.y * fp[1] + anchor.bary.z * fp[2]};
+  const double clearance = 0.02 * result.report.patternRadius;
+  double k = p.region.k;
+  std::string lastProblem;
+  for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
+    const double radius = k * result.report.patternRadius;
+    surface::Region region =
+        surface::growRegionByDistance(mesh, centre, radius, surface::RegionDistance::Geodesic, &result.visited);
+    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8));
+    checkTopology(mesh, region, p, false);
+    PlaceReport rep = result.report;
+    param::Chart chart = flatten(mesh, region, centre, options, rep);
+    if (lastProblem = chartProblem(mesh, chart); !lastProblem.empty()) continue;
+    if (lastProblem = trim::patternFitProblem(chart, result.patternInChart, clearance); !lastProblem.empty())
+      continue;
+    result.report = rep;
+    result.report.k = k;
+    result.report.regionFaces = region.faces.size();
+    if (step > 0) result.report.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
+    result.chart = std::move(chart);
+    result.clearance = clearance;
+    finishVisited(result.visited);
+    return result;
+  }
+  throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit its geodesic region even at k = " +
+                                                fmt(k / 1.5) + ": " + lastProblem);
+}
+
+}  // namespace
+
+bool usesCurvePlacement(const Placement& p) {
+  return p.region.mode != "circle" || p.region.distance == "geodesic";
+}
+
+geom2::Loop chartOutline(const param::Chart& chart) {
+  const auto border = chart.borderEdges();
+  // Orient each border edge as its triangle does (the region is on the left).
+  std::map<std::pair<int, int>, bool> isBorder;
+  for (const auto& e : border) isBorder[e] = true;
+  std::unordered_map<int, int> next;
+  for (const auto& t : chart.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (isBorder.count({std::min(a, b), std::max(a, b)})) next[a] = b;
+    }
+  JZ_ASSERT(!next.empty(), "chart without border");
+  geom2::Loop loop;
+  const int start = next.begin()->first;
+  int v = start;
+  do {
+    loop.push_back(chart.uv[std::size_t(v)]);
+    v = next.at(v);
+  } while (v != start && loop.size() <= next.size());
+  return loop;
+}
+
+PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const Placement& p,
+                                        const SurfaceAnchor& anchor, const PlaceOptions& options) {
+  if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount())
+    throw Error(ErrorCode::InvalidArgument, "anchor face " + std::to_string(anchor.face) +
+                                                " is not a face of the mesh (" + std::to_string(mesh.faceCount()) +
+                                                " faces)");
+  if (!(p.scale > 0) || !std::isfinite(p.scale))
+    throw Error(ErrorCode::InvalidArgument, "scale must be > 0, got " + fmt(p.scale));
+  if (p.region.mode == "strip") return prepareStrip(mesh, p, anchor, options);
+  if (p.region.mode == "boundary") return prepareBoundary(mesh, p, anchor, options);
+  if (p.region.mode == "circle") return prepareGeodesicCircle(mesh, p, anchor, options);
+  throw Error(ErrorCode::InvalidArgument, "unknown region mode '" + p.region.mode + "'");
+}
+
+}  // namespace jz::scene

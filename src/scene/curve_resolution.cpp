@@ -1,0 +1,36 @@
+#include "scene/curve_resolution.h"
+
+#include "core/error.h"
+#include "surface/surface_curve.h"
+
+namespace jz::scene {
+
+bool hasPixelCurves(const Scene& s) {
+  for (const auto& p : s.placements) {
+    if (!p.region.curve.empty() && p.region.curve.front().pixel) return true;
+    if (!p.region.boundary.empty() && p.region.boundary.front().pixel) return true;
+  }
+  return false;
+}
+
+void resolveSurfaceCurves(const surface::Mesh& base, Scene& s) {
+  for (std::size_t i = 0; i < s.placements.size(); ++i) {
+    RegionSpec& r = s.placements[i].region;
+    const bool strip = r.mode == "strip";
+    const std::vector<Anchor>& pts = strip ? r.curve : r.boundary;
+    if ((r.mode != "strip" && r.mode != "boundary") || pts.empty() || pts.front().pixel) continue;
+    const std::string key = strip ? "region.curve" : "region.boundary";
+    std::vector<surface::SurfacePoint> controls;
+    for (const auto& a : pts) {
+      JZ_ASSERT(a.surface.has_value(), "curve point without a surface point");
+      controls.push_back({a.surface->face, a.surface->bary, Vec3(0)});
+    }
+    try {
+      r.samples = surface::curvePositions(surface::sampleSurfaceCurve(base, controls, !strip));
+    } catch (const Error& e) {
+      throw Error(e.code(), "placement " + std::to_string(i) + ": " + key + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace jz::scene

@@ -1,0 +1,212 @@
+#include "surface/geodesic_distance.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_set>
+
+#include "core/error.h"
+#include "surface/triangle_geometry.h"
+
+namespace jz::surface {
+namespace {
+
+// Nearest-source queries for the patch test: sources hashed into cubes of the patch radius.
+struct SourceGrid {
+  double cell;
+  std::unordered_map<std::int64_t, std::vector<Vec3>> cells;
+  static std::int64_t key(long x, long y, long z) {
+    return (std::int64_t(x & 0x1fffff) << 42) | (std::int64_t(y & 0x1fffff) << 21) | std::int64_t(z & 0x1fffff);
+  }
+  SourceGrid(const std::vector<SurfacePoint>& s, double c) : cell(c) {
+    for (const auto& p : s) cells[key(cellOf(p.position.x), cellOf(p.position.y), cellOf(p.position.z))].push_back(p.position);
+  }
+  long cellOf(double v) const { return long(std::floor(v / cell)); }
+  // Smallest distance from point p to a source, or +inf when none is within one cell.
+  double pointDistance(const Vec3& p) const {
+    double best = std::numeric_limits<double>::infinity();
+    const long cx = cellOf(p.x), cy = cellOf(p.y), cz = cellOf(p.z);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find(key(cx + dx, cy + dy, cz + dz));
+          if (it == cells.end()) continue;
+          for (const Vec3& q : it->second) best = std::min(best, glm::length(p - q));
+        }
+    return best;
+  }
+  // Smallest distance from triangle to a source, or +inf when none is within one cell.
+  double distance(const std::array<Vec3, 3>& t) const {
+    const Vec3 c = (t[0] + t[1] + t[2]) / 3.0;
+    double best = std::numeric_limits<double>::infinity();
+    const long cx = cellOf(c.x), cy = cellOf(c.y), cz = cellOf(c.z);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find(key(cx + dx, cy + dy, cz + dz));
+          if (it == cells.end()) continue;
+          for (const Vec3& p : it->second) best = std::min(best, pointTriangleDistance(p, t[0], t[1], t[2]));
+        }
+    return best;
+  }
+};
+
+double cotangent(const Vec3& a, const Vec3& b) {  // cot of the angle between a and b
+  const double s = glm::length(glm::cross(a, b));
+  return s > 1e-300 ? glm::dot(a, b) / s : 0.0;
+}
+
+}  // namespace
+
+LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& sources,
+                             double radius, const GeodesicOptions& options,
+                             std::vector<FaceId>* visited)
+    : mesh_(&mesh) {
+  JZ_ASSERT(!sources.empty() && radius > 0, "geodesic distance needs sources and a radius");
+  // 1. The patch: faces connected to the sources through faces near them.
+  double maxEdge = 0;
+  for (const auto& s : sources) {
+    JZ_ASSERT(s.face >= 0 && std::size_t(s.face) < mesh.faceCount(), "source face out of range");
+    sourceFace_[s.face] = true;
+    const auto p = mesh.facePositions(s.face);
+    for (int k = 0; k < 3; ++k) maxEdge = std::max(maxEdge, glm::length(p[k] - p[(k + 1) % 3]));
+  }
+  double reach = radius * (1 + options.margin) + 2 * maxEdge;
+  const SourceGrid grid(sources, reach);
+  std::unordered_set<FaceId> in;
+  for (const auto& s : sources)
+    if (in.insert(s.face).second) patchFaces_.push_back(s.face);
+  for (std::size_t i = 0; i < patchFaces_.size(); ++i) {
+    const FaceId f = patchFaces_[i];
+    if (visited) visited->push_back(f);
+    const auto p = mesh.facePositions(f);
+    for (int k = 0; k < 3; ++k) maxEdge = std::max(maxEdge, glm::length(p[k] - p[(k + 1) % 3]));
+    for (FaceId g : mesh.faceNeighbors(f)) {
+      if (g == kInvalid || mesh.isDeleted(g) || in.count(g)) continue;
+      in.insert(g);
+      if (grid.distance(mesh.facePositions(g)) < reach) {
+        patchFaces_.push_back(g);
+      } else if (visited) {
+        visited->push_back(g);
+      }
+    }
+  }
+  // 2. Cotan stiffness K (positive semidefinite, K = -L), lumped mass M.
+  std::vector<VertexId> verts;
+  for (FaceId f : patchFaces_)
+    for (VertexId v : mesh.faceVertices(f))
+      if (local_.emplace(v, int(verts.size())).second) verts.push_back(v);
+  const int n = int(verts.size());
+  std::vector<Eigen::Triplet<double>> kt;
+  kt.reserve(patchFaces_.size() * 12);
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
+  double edgeSum = 0;
+  for (FaceId f : patchFaces_) {
+    const auto vi = mesh.faceVertices(f);
+    const auto p = mesh.facePositions(f);
+    const double area = 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+    for (int k = 0; k < 3; ++k) {
+      const int i = local_[vi[k]], j = local_[vi[(k + 1) % 3]];
+      const Vec3& o = p[(k + 2) % 3];  // the corner opposite edge (i, j)
+      const double w = 0.5 * cotangent(p[k] - o, p[(k + 1) % 3] - o);
+      kt.emplace_back(i, j, -w);
+      kt.emplace_back(j, i, -w);
+      kt.emplace_back(i, i, w);
+      kt.emplace_back(j, j, w);
+      mass[local_[vi[k]]] += area / 3;
+      edgeSum += glm::length(p[(k + 1) % 3] - p[k]);
+    }
+  }
+  Eigen::SparseMatrix<double> K(n, n);
+  K.setFromTriplets(kt.begin(), kt.end());
+  const double h = edgeSum / double(3 * patchFaces_.size());
+  const double t = options.timeFactor * h * h;
+  // 3. Heat flow: (M + t K) u = delta (each source spread on its face's vertices by bary).
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
+  for (const auto& s : sources) {
+    const auto vi = mesh.faceVertices(s.face);
+    for (int k = 0; k < 3; ++k) delta[local_[vi[k]]] += s.bary[k];
+  }
+  Eigen::SparseMatrix<double> A = K * t;
+  for (int i = 0; i < n; ++i) A.coeffRef(i, i) += mass[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heat(A);
+  if (heat.info() != Eigen::Success)
+    throw Error(ErrorCode::SolverFailed, "geodesic distance: the heat system cannot be factored");
+  const Eigen::VectorXd u = heat.solve(delta);
+  // 4. X = -grad u / |grad u| per face; its integrated divergence per vertex.
+  Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
+  for (FaceId f : patchFaces_) {
+    const auto vi = mesh.faceVertices(f);
+    const auto p = mesh.facePositions(f);
+    const Vec3 nrm = glm::cross(p[1] - p[0], p[2] - p[0]);
+    const double a2 = glm::length(nrm);
+    if (!(a2 > 0)) continue;
+    const Vec3 nu = nrm / a2;
+    Vec3 grad(0);
+    for (int k = 0; k < 3; ++k) grad += u[local_[vi[k]]] * glm::cross(nu, p[(k + 2) % 3] - p[(k + 1) % 3]);
+    const double gl = glm::length(grad);
+    if (!(gl > 0)) continue;
+    const Vec3 X = -grad / gl;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 &pi = p[k], &pj = p[(k + 1) % 3], &pk = p[(k + 2) % 3];
+      const double cotK = cotangent(pi - pk, pj - pk), cotJ = cotangent(pi - pj, pk - pj);
+      div[local_[vi[k]]] += 0.5 * (cotK * glm::dot(pj - pi, X) + cotJ * glm::dot(pk - pi, X));
+    }
+  }
+  // 5. Poisson: L phi = div X with L = -K; K is singular (constants), a tiny mass term fixes it.
+  const double eps = 1e-10 * K.diagonal().mean() / std::max(mass.mean(), 1e-300);
+  Eigen::SparseMatrix<double> P = K;
+  for (int i = 0; i < n; ++i) P.coeffRef(i, i) += eps * mass[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> poisson(P);
+  if (poisson.info() != Eigen::Success)
+    throw Error(ErrorCode::SolverFailed, "geodesic distance: the Poisson system cannot be factored");
+  const Eigen::VectorXd phi = poisson.solve(-div);
+  dist_.assign(phi.data(), phi.data() + n);
+  // 6. The Poisson solution is defined up to a constant. Close to the sources (2 to 5 mean
+  //    edges away) the surface distance is the straight one to second order, so the constant
+  //    is the median of phi - Euclidean distance there (the median ignores vertices across a
+  //    thin gap, which are near in space only). Matching phi at the source point itself
+  //    would be off by the rounding the heat step gives the distance's cone tip.
+  std::vector<double> offsets;
+  for (std::size_t i = 0; i < verts.size(); ++i) {
+    const double e = grid.pointDistance(mesh.position(verts[i]));
+    if (e >= 2 * h && e <= 5 * h) offsets.push_back(phi[Eigen::Index(i)] - e);
+  }
+  double shift = std::numeric_limits<double>::infinity();
+  if (!offsets.empty()) {
+    std::nth_element(offsets.begin(), offsets.begin() + long(offsets.size() / 2), offsets.end());
+    shift = offsets[offsets.size() / 2];
+  } else {
+    for (const auto& s : sources) shift = std::min(shift, pointDistance(s));
+  }
+  for (double& d : dist_) d = std::max(0.0, d - shift);
+}
+
+double LocalGeodesic::vertexDistance(VertexId v) const {
+  const auto it = local_.find(v);
+  return it == local_.end() ? std::numeric_limits<double>::infinity() : dist_[std::size_t(it->second)];
+}
+
+double LocalGeodesic::faceDistance(FaceId f) const {
+  if (sourceFace_.count(f)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (VertexId v : mesh_->faceVertices(f)) d = std::min(d, vertexDistance(v));
+  if (!std::isfinite(d)) return d;
+  // Every point of the face is within its longest edge of a corner: d - edge is a lower bound
+  // of the face's own (closest point) distance.
+  const auto p = mesh_->facePositions(f);
+  double edge = 0;
+  for (int k = 0; k < 3; ++k) edge = std::max(edge, glm::length(p[k] - p[(k + 1) % 3]));
+  return std::max(0.0, d - edge);
+}
+
+double LocalGeodesic::pointDistance(const SurfacePoint& p) const {
+  const auto vi = mesh_->faceVertices(p.face);
+  double d = 0;
+  for (int k = 0; k < 3; ++k) d += p.bary[k] * vertexDistance(vi[k]);
+  return d;
+}
+
+}  // namespace jz::surface

@@ -1,0 +1,80 @@
+#include "surface/strip_region.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <unordered_set>
+
+#include "core/error.h"
+#include "surface/geodesic_distance.h"
+#include "surface/segment_triangle_distance.h"
+#include "surface/triangle_geometry.h"
+
+namespace jz::surface {
+
+void appendOneRing(const Mesh& mesh, const Region& region, std::vector<FaceId>& visited) {
+  for (FaceId f : region.faces) {
+    visited.push_back(f);
+    for (FaceId g : mesh.faceNeighbors(f))
+      if (g != kInvalid) visited.push_back(g);
+  }
+}
+
+Region growRegionByDistance(const Mesh& mesh, const SurfacePoint& centre, double radius,
+                            RegionDistance distance, std::vector<FaceId>* visited) {
+  Region r;
+  if (distance == RegionDistance::Euclidean) {
+    r = growCircularRegion(mesh, centre.face, centre.position, radius);
+  } else {
+    const LocalGeodesic geo(mesh, {centre}, radius, {}, visited);
+    r = growCircularRegion(mesh, centre.face, centre.position, radius, [&](FaceId f) {
+      const auto p = mesh.facePositions(f);
+      return std::max(geo.faceDistance(f), pointTriangleDistance(centre.position, p[0], p[1], p[2]));
+    });
+  }
+  if (visited) appendOneRing(mesh, r, *visited);
+  return r;
+}
+
+StripRegion growStripRegion(const Mesh& mesh, const SurfaceCurve& curve, double width,
+                            RegionDistance distance, std::vector<FaceId>* visited) {
+  JZ_ASSERT(!curve.samples.empty(), "empty curve");
+  if (!(width > 0) || !std::isfinite(width))
+    throw Error(ErrorCode::InvalidArgument, "strip width must be > 0");
+  const double half = 0.5 * width;
+  StripRegion out;
+  // Centres every w_g/2 of arc length (both ends included).
+  const double len = curve.length();
+  const int pieces = std::max(1, int(std::ceil(len / half - 1e-9)));
+  for (int i = 0; i <= pieces; ++i) {
+    const std::size_t s = curve.sampleAt(len * i / pieces);
+    if (out.centres.empty() || s != out.centres.back()) out.centres.push_back(s);
+  }
+  std::unordered_set<FaceId> in;
+  auto unite = [&](const Region& r) {
+    for (FaceId f : r.faces)
+      if (in.insert(f).second) out.region.faces.push_back(f);
+    if (visited) appendOneRing(mesh, r, *visited);
+  };
+  // Geodesic: one heat solve with the whole curve as source; each growth takes the larger of
+  // the two lower bounds of a face's distance (geodesic_distance.h).
+  std::optional<LocalGeodesic> geo;
+  if (distance == RegionDistance::Geodesic) geo.emplace(mesh, curve.samples, half, GeodesicOptions{}, visited);
+  for (std::size_t i = 0; i < out.centres.size(); ++i) {
+    // The piece of curve this growth measures against: from centre i to centre i+1.
+    const std::size_t a = out.centres[i];
+    const std::size_t b = i + 1 < out.centres.size() ? out.centres[i + 1] : a;
+    auto dist = [&](FaceId f) {
+      const auto p = mesh.facePositions(f);
+      double d = pointTriangleDistance(curve.samples[a].position, p[0], p[1], p[2]);
+      for (std::size_t s = a; s < b; ++s)
+        d = std::min(d, segmentTriangleDistance(curve.samples[s].position,
+                                                curve.samples[s + 1].position, p[0], p[1], p[2]));
+      return geo ? std::max(d, geo->faceDistance(f)) : d;
+    };
+    unite(growCircularRegion(mesh, curve.samples[a].face, curve.samples[a].position, half, dist));
+  }
+  return out;
+}
+
+}  // namespace jz::surface

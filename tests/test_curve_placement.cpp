@@ -1,0 +1,230 @@
+// Patterns placed along curves and inside drawn regions (§4.2, issue 9), through the engine:
+// crescent-bars and free-line along a strip, crescent-region filling a drawn boundary, a
+// geodesic circle; every cut is a manifold with one new border loop per pattern loop.
+// The scene format's region keys and their errors (key paths).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "io/mesh_io.h"
+#include "io/scene_json.h"
+#include "pattern/pattern_registry.h"
+#include "scene/curve_placement.h"
+#include "scene/curve_resolution.h"
+#include "scene/engine.h"
+#include "surface/primitives.h"
+#include "surface/topology.h"
+#include "test_support.h"
+
+using namespace jz;
+
+namespace {
+
+scene::Anchor at(int face, Vec3 bary) {
+  scene::Anchor a;
+  a.surface = scene::SurfaceAnchor{face, bary};
+  return a;
+}
+
+// Surface points on the cow (tests/data/cgal_cow.obj), found by casting rays: its back
+// (y up, head towards +x), its left flank, its front left leg.
+std::vector<scene::Anchor> cowBack() {
+  return {at(4074, {0.220142, 0.608864, 0.170994}), at(3781, {0.080025, 0.673416, 0.246559}),
+          at(3934, {0.630642, 0.314662, 0.054696}), at(3721, {0.349078, 0.11092, 0.540002})};
+}
+std::vector<scene::Anchor> cowFlankLoop() {
+  return {at(3922, {0.192462, 0.194685, 0.612853}), at(3924, {0.721848, 0.047155, 0.230997}),
+          at(3946, {0.292416, 0.702517, 0.005067}), at(3795, {0.460801, 0.197636, 0.341563}),
+          at(3990, {0.234616, 0.195812, 0.569572}), at(3956, {0.070863, 0.136668, 0.79247}),
+          at(3916, {0.630061, 0.192516, 0.177422})};
+}
+std::vector<scene::Anchor> cowLeg() {
+  return {at(3481, {0.627599, 0.178801, 0.1936}), at(3471, {0.022801, 0.867805, 0.109394}),
+          at(3383, {0.599215, 0.29415, 0.106635}), at(3379, {0.594763, 0.183064, 0.222173})};
+}
+
+struct Cut {
+  surface::TopologyReport topo;
+  std::vector<scene::PlacementStatus> status;
+};
+
+Cut cutScene(const surface::Mesh& base, scene::Scene doc) {
+  scene::resolveSurfaceCurves(base, doc);
+  std::vector<scene::SurfaceAnchor> anchors;
+  for (const auto& p : doc.placements) anchors.push_back(*p.anchor.surface);
+  scene::Engine engine(base);
+  engine.update(doc, anchors);
+  return {surface::analyzeTopology(engine.exportMesh()), engine.status()};
+}
+
+scene::Placement stripPlacement(const std::string& pattern, std::vector<scene::Anchor> curve, double width) {
+  scene::Placement p;
+  p.pattern = pattern;
+  p.region.mode = "strip";
+  p.region.curve = std::move(curve);
+  p.region.width = width;
+  p.anchor = p.region.curve.front();
+  return p;
+}
+
+}  // namespace
+
+TEST(CurvePlacement, CrescentBarsAlongTheBackCutOneLoopPerBar) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  scene::Scene doc;
+  scene::Placement p = stripPlacement("crescent-bars", cowBack(), 0.11);
+  p.params = {{"count", 7}, {"d_s", 0.05}, {"l_s", 0.07}, {"l_w", 0.012}, {"camber", 0.25}};
+  doc.placements.push_back(p);
+  const Cut c = cutScene(cow, doc);
+  EXPECT_TRUE(c.topo.isManifold());
+  EXPECT_EQ(c.topo.boundaryLoops, 7u);
+  EXPECT_EQ(c.status[0].report.patternLoops, 7u);
+}
+
+TEST(CurvePlacement, BarsStandAcrossTheCurveInTheChart) {
+  // In the chart the bars of crescent-bars are perpendicular to the curve's image: the
+  // crescent tips (farthest points of each loop from the line) sit at +-l_s/2 across it.
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  scene::Scene doc;
+  scene::Placement p = stripPlacement("crescent-bars", cowBack(), 0.11);
+  p.params = {{"count", 5}, {"d_s", 0.06}, {"l_s", 0.07}, {"l_w", 0.012}, {"camber", 0.0001}};
+  doc.placements.push_back(p);
+  scene::resolveSurfaceCurves(cow, doc);
+  const scene::PreparedPlacement prep = scene::preparePlacement(cow, doc.placements[0], *p.anchor.surface);
+  ASSERT_GT(prep.curveInChart.size(), 10u);
+  ASSERT_EQ(prep.patternInChart.size(), 5u);
+  for (const auto& poly : prep.patternInChart) {
+    // Nearest curve point to the loop's centre, and the curve's direction there.
+    Vec2 c(0);
+    for (const Vec2& v : poly.outer) c += v;
+    c /= double(poly.outer.size());
+    std::size_t best = 1;
+    for (std::size_t i = 1; i + 1 < prep.curveInChart.size(); ++i)
+      if (glm::length(prep.curveInChart[i] - c) < glm::length(prep.curveInChart[best] - c)) best = i;
+    const Vec2 dir = glm::normalize(prep.curveInChart[best + 1] - prep.curveInChart[best - 1]);
+    EXPECT_LT(glm::length(prep.curveInChart[best] - c), 0.01) << "the bar is centred on the curve";
+    double along = 0, across = 0;
+    for (const Vec2& v : poly.outer) {
+      along = std::max(along, std::abs(glm::dot(v - c, dir)));
+      across = std::max(across, std::abs(cross2(dir, v - c)));
+    }
+    EXPECT_NEAR(across, 0.035, 0.004) << "half a bar across the curve";
+    EXPECT_LT(along, 0.012) << "thin along the curve";
+  }
+  // Every face the region read is reported (the engine's dependencies), sorted.
+  EXPECT_TRUE(std::is_sorted(prep.visited.begin(), prep.visited.end()));
+  for (surface::FaceId f : prep.chart.faces)
+    EXPECT_TRUE(std::binary_search(prep.visited.begin(), prep.visited.end(), f));
+}
+
+TEST(CurvePlacement, FreeLineDownALegCutsOneLoop) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  scene::Scene doc;
+  scene::Placement p = stripPlacement("free-line", cowLeg(), 0.03);
+  p.params = {{"w_f", 0.012}, {"taper", 0.3}};
+  doc.placements.push_back(p);
+  const Cut c = cutScene(cow, doc);
+  EXPECT_TRUE(c.topo.isManifold());
+  EXPECT_EQ(c.topo.boundaryLoops, 1u);
+}
+
+TEST(CurvePlacement, CrescentRegionFillsADrawnRegionOnTheFlank) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  scene::Scene doc;
+  scene::Placement p;
+  p.pattern = "crescent-region";
+  p.params = {{"d_s", 0.025}, {"l_cs", 0.04}, {"l_w", 0.012}, {"gap", 0.008}, {"camber", 0.3}};
+  p.region.mode = "boundary";
+  p.region.boundary = cowFlankLoop();
+  p.anchor = at(3950, {0.008828, 0.328087, 0.663085});  // the seed, inside the loop
+  doc.placements.push_back(p);
+  const Cut c = cutScene(cow, doc);
+  EXPECT_TRUE(c.topo.isManifold());
+  const std::size_t loops = c.status[0].report.patternLoops;
+  EXPECT_GT(loops, 8u) << "the region is filled with rows of crescents";
+  EXPECT_EQ(c.topo.boundaryLoops, loops);
+}
+
+TEST(CurvePlacement, GeodesicCircleCutsLikeTheEuclideanOneOnAFlatPatch) {
+  const surface::Mesh sphere = surface::makeIcosphere(5);
+  for (const char* d : {"euclidean", "geodesic"}) {
+    scene::Scene doc;
+    scene::Placement p;
+    p.pattern = "eye1";
+    p.scale = 0.2;
+    p.region.distance = d;
+    p.anchor = at(100, Vec3(1.0 / 3));
+    doc.placements.push_back(p);
+    const Cut c = cutScene(sphere, doc);
+    EXPECT_TRUE(c.topo.isManifold()) << d;
+    EXPECT_EQ(c.topo.boundaryLoops, c.status[0].report.patternLoops) << d;
+  }
+}
+
+TEST(CurvePlacement, PatternsThatDoNotFollowCurvesSaySo) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  scene::Scene doc;
+  doc.placements.push_back(stripPlacement("eye1", cowBack(), 0.1));
+  scene::resolveSurfaceCurves(cow, doc);
+  try {
+    (void)scene::preparePlacement(cow, doc.placements[0], *doc.placements[0].anchor.surface);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("does not follow a curve"), std::string::npos) << e.what();
+  }
+  // And a pattern given points it does not use refuses them instead of ignoring them.
+  pattern::PatternInput in;
+  in.points = {{0, 0}, {1, 0}};
+  EXPECT_THROW((void)pattern::buildPattern("eye1", in), Error);
+  // crescent-region takes its outline from points (a flat sheet).
+  in.points = {{-1, -0.6}, {1, -0.6}, {1, 0.6}, {-1, 0.6}};
+  const auto set = pattern::buildPattern("crescent-region", in);
+  EXPECT_GT(set.size(), 20u);
+  for (const auto& poly : set)
+    for (const Vec2& v : poly.outer) EXPECT_LE(std::abs(v.x), 1.0);
+}
+
+namespace {
+
+std::string sceneError(const std::string& region) {
+  const std::string text = R"({"mesh": "m.obj", "camera": {"eye": [0, 0, 3], "target": [0, 0, 0],
+    "width": 64, "height": 64}, "placements": [{"pattern": "crescent-bars", "region": )" +
+                           region + "}]}";
+  try {
+    (void)io::sceneFromJson(nlohmann::json::parse(text), "s.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SceneRegions, RegionKeysRoundTripAndErrorsNameTheKeyPath) {
+  const std::string text = R"({"mesh": "m.obj", "camera": {"eye": [0, 0, 3], "target": [0, 0, 0],
+    "width": 64, "height": 64}, "placements": [
+      {"pattern": "crescent-bars", "region": {"mode": "strip", "width": 0.1, "distance": "euclidean",
+        "curve": [[10, 10], [20, 12], [30, 20]]}},
+      {"pattern": "crescent-region", "region": {"mode": "boundary", "seed": {"face": 3},
+        "boundary": [{"face": 1, "barycentric": [1, 0, 0]}, {"face": 2}, {"face": 5}]}}]})";
+  const scene::Scene s = io::sceneFromJson(nlohmann::json::parse(text), "s.json");
+  ASSERT_EQ(s.placements.size(), 2u);
+  EXPECT_EQ(s.placements[0].region.mode, "strip");
+  EXPECT_EQ(s.placements[0].region.curve.size(), 3u);
+  EXPECT_TRUE(s.placements[0].anchor.pixel.has_value());  // defaults to the curve's first point
+  EXPECT_EQ(s.placements[1].anchor.surface->face, 3);     // the seed
+  const scene::Scene back = io::sceneFromJson(io::sceneToJson(s), "again");
+  EXPECT_EQ(back.placements[0].region, s.placements[0].region);
+  EXPECT_EQ(back.placements[1].region, s.placements[1].region);
+  EXPECT_EQ(back.placements[1].anchor, s.placements[1].anchor);
+
+  EXPECT_NE(sceneError(R"({"mode": "strip", "curve": [[1, 1], [5, 5]]})").find("placements[0].region.width"), std::string::npos);
+  EXPECT_NE(sceneError(R"({"mode": "strip", "width": 0.1, "curve": [[1, 1]]})").find("placements[0].region.curve"), std::string::npos);
+  EXPECT_NE(sceneError(R"({"mode": "strip", "width": 0.1, "curve": [[1, 1], [99, 5]]})").find("placements[0].region.curve[1]"), std::string::npos);
+  EXPECT_NE(sceneError(R"({"mode": "strip", "width": 0.1, "curve": [[1, 1], {"face": 2}]})").find("mixes pixels"), std::string::npos);
+  EXPECT_NE(sceneError(R"({"mode": "boundary", "boundary": [[1, 1], [5, 5], [9, 1]]})").find("placements[0].region.seed"), std::string::npos);
+  EXPECT_NE(sceneError(R"({"mode": "circle", "width": 0.1})").find("placements[0].region.width: only goes with"), std::string::npos);
+  EXPECT_NE(sceneError(R"({"mode": "spiral"})").find("placements[0].region.mode"), std::string::npos);
+  EXPECT_NE(sceneError(R"({"distance": "manhattan"})").find("placements[0].region.distance"), std::string::npos);
+}
