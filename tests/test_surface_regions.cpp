@@ -69,7 +69,6 @@ surface::Mesh makeHairpin(double L, double W, double g, int nu, int nv) {
   return surface::Mesh::fromTriangles(pos, tris);
 }
 
-std::pair<int, int> edgeKey(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 }  // namespace
 
