@@ -82,11 +82,12 @@ std::vector<Vec3> resolveOne(const Frame& frame, const Camera& cam, const surfac
       }
       if (!samples.empty()) {
         // Silhouette: neighbouring samples half a pixel apart on screen may be far apart in
-        // 3D only where the surface is steep; a jump beyond 16 footprints is another part.
+        // 3D only where the surface is steep (at 89 degrees from the view, 64 footprints);
+        // a jump beyond that is another part of the model.
         const double dist = glm::dot(w - cam.eye, cam.forward());
         const double footprint = 2 * dist * tanHalf / cam.height * glm::length(p - samples.back().pixel);
         const double jump = glm::length(w - samples.back().world);
-        if (jump > 16 * footprint + 1e-9)
+        if (jump > 64 * footprint + 1e-9)
           throw Error(ErrorCode::InvalidArgument,
                       where + ": the stroke jumps across a silhouette between points " + std::to_string(s) +
                           " and " + std::to_string((s + 1) % n) + " (at pixel " + px(p) +

@@ -115,10 +115,23 @@ Marked markEdges(const Mesh& mesh, const SurfaceCurve& boundary) {
     }
     for (const EdgeKey& k : edges) {
       const auto [it, fresh] = crossed.emplace(k, sampleOf[i]);
-      if (!fresh)
-        throw Error(ErrorCode::InvalidArgument,
-                    "the boundary crosses itself: " + where(boundary, sampleOf[i]) +
-                        " runs across the same mesh edge as " + where(boundary, it->second));
+      if (fresh) continue;
+      // An edge crossed twice: a back-and-forth where the stroke runs along an edge or through
+      // a vertex (the two crossings close together along the curve) cancels, as crossings
+      // add modulo 2; two distant parts of the curve crossing one edge mean it crosses itself.
+      const double gap = std::abs(boundary.arcLength[sampleOf[i]] - boundary.arcLength[it->second]);
+      const double along = std::min(gap, boundary.length() - gap);
+      const auto pa = mesh.facePositions(a), pb = mesh.facePositions(b);
+      double edge = 0;
+      for (int q = 0; q < 3; ++q)
+        edge = std::max({edge, glm::length(pa[q] - pa[(q + 1) % 3]), glm::length(pb[q] - pb[(q + 1) % 3])});
+      if (along <= 2 * edge) {
+        crossed.erase(it);
+        continue;
+      }
+      throw Error(ErrorCode::InvalidArgument,
+                  "the boundary crosses itself: " + where(boundary, sampleOf[i]) +
+                      " runs across the same mesh edge as " + where(boundary, it->second));
     }
   }
   return out;
