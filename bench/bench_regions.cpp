@@ -4,7 +4,8 @@
 //   strip      central line of 40 edge lengths, width 12 edge lengths (Euclidean / geodesic)
 //   boundary   closed loop of radius 15 edge lengths, flood fill from its centre
 //   circle     §4.1 circle of radius 15 edge lengths, Euclidean against geodesic (heat method)
-// Counters: region faces, and ns per region face; `tools/jz bench` prints them. The geodesic
+// Counters: region faces, ns per region face, and vs_20k: the time over the 20k-face mesh's,
+// measured in the same run. The geodesic
 // circle also reports, measured in the same run, the Euclidean growth of the same circle
 // (euclid_ms) and the ratio geodesic / Euclidean.
 #include <benchmark/benchmark.h>
@@ -44,7 +45,7 @@ Case& getCase(int level) {
   c = std::make_unique<Case>();
   c->mesh = surface::makeIcosphere(level);
   const surface::Mesh& m = c->mesh;
-  c->h = 4.0 * kPi / std::sqrt(double(m.faceCount()) * std::sqrt(3.0));  // equilateral faces of area 4 pi / F
+  c->h = std::sqrt(16.0 * kPi / (std::sqrt(3.0) * double(m.faceCount())));  // equilateral faces of area 4 pi / F
   // The face under (1, 0, 0), by a walk from face 0 (setup, not timed).
   surface::FaceId f = 0;
   const Vec3 target(1, 0, 0);
@@ -69,15 +70,34 @@ Case& getCase(int level) {
   // Spline samples projected to the surface, then located as a resolved stroke would be.
   auto project = [&](std::vector<Vec3> pts) {
     surface::SurfacePoint s = c->centre;
-    for (Vec3& p : pts) {
-      s = surface::locateNear(m, s.face, p, 4 * c->h);
-      p = s.position;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double reach = i == 0 ? glm::length(pts[0] - c->centre.position) + 2 * c->h : 4 * c->h;
+      s = surface::locateNear(m, s.face, pts[i], reach);
+      pts[i] = s.position;
     }
     return pts;
   };
   c->line = surface::locatePolyline(m, c->centre.face, project(line), false, 1e-9);
   c->loop = surface::locatePolyline(m, c->centre.face, project(loop), true, 1e-9);
   return *c;
+}
+
+// Mean wall time of op on level, repeated n times (for ratios measured in the same run).
+template <class Op>
+double meanMs(Op op, int level, int n) {
+  const Case& c = getCase(level);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < n; ++i) op(c);
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
+}
+
+// Counter vs_20k: this mesh's time over the 20k-face mesh's for the same region size, both
+// measured here, one after the other.
+template <class Op>
+void ratioToSmallest(benchmark::State& state, Op op) {
+  const int level = int(state.range(0));
+  const int n = 5;
+  state.counters["vs_20k"] = meanMs(op, level, n) / meanMs(op, 5, n);
 }
 
 void setCounters(benchmark::State& state, std::size_t faces, const Case& c) {
@@ -97,6 +117,9 @@ void BM_Strip(benchmark::State& state) {
     benchmark::DoNotOptimize(faces);
   }
   setCounters(state, faces, c);
+  ratioToSmallest(state, [&](const Case& k) {
+    benchmark::DoNotOptimize(surface::growStripRegion(k.mesh, k.line, 12 * k.h, dist).region.faces.size());
+  });
   state.SetLabel(state.range(1) ? "geodesic" : "euclidean");
 }
 
@@ -109,6 +132,9 @@ void BM_Boundary(benchmark::State& state) {
     benchmark::DoNotOptimize(faces);
   }
   setCounters(state, faces, c);
+  ratioToSmallest(state, [&](const Case& k) {
+    benchmark::DoNotOptimize(surface::fillInsideBoundary(k.mesh, k.loop, k.centre.face).region.faces.size());
+  });
 }
 
 void BM_Circle(benchmark::State& state) {
@@ -131,6 +157,9 @@ void BM_Circle(benchmark::State& state) {
   state.counters["euclid_ms"] = euclid / double(state.iterations());
   state.counters["geodesic_ms"] = geo / double(state.iterations());
   state.counters["geodesic_over_euclid"] = geo / euclid;
+  ratioToSmallest(state, [&](const Case& k) {
+    benchmark::DoNotOptimize(surface::growRegionByDistance(k.mesh, k.centre, 15 * k.h, surface::RegionDistance::Geodesic).faces.size());
+  });
 }
 
 }  // namespace
@@ -138,3 +167,4 @@ void BM_Circle(benchmark::State& state) {
 BENCHMARK(BM_Strip)->ArgsProduct({{5, 6, 7, 8}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Boundary)->DenseRange(5, 8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Circle)->DenseRange(5, 8)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

@@ -37,7 +37,8 @@ Region growRegionByDistance(const Mesh& mesh, const SurfacePoint& centre, double
 }
 
 StripRegion growStripRegion(const Mesh& mesh, const SurfaceCurve& curve, double width,
-                            RegionDistance distance, std::vector<FaceId>* visited) {
+                            RegionDistance distance, std::vector<FaceId>* visited,
+                            const FaceDistanceFn& curveField) {
   JZ_ASSERT(!curve.samples.empty(), "empty curve");
   if (!(width > 0) || !std::isfinite(width))
     throw Error(ErrorCode::InvalidArgument, "strip width must be > 0");
@@ -65,6 +66,7 @@ StripRegion growStripRegion(const Mesh& mesh, const SurfaceCurve& curve, double 
     const std::size_t a = out.centres[i];
     const std::size_t b = i + 1 < out.centres.size() ? out.centres[i + 1] : a;
     auto dist = [&](FaceId f) {
+      if (curveField) return geo ? std::max(curveField(f), geo->faceDistance(f)) : curveField(f);
       const auto p = mesh.facePositions(f);
       double d = pointTriangleDistance(curve.samples[a].position, p[0], p[1], p[2]);
       for (std::size_t s = a; s < b; ++s)

@@ -26,10 +26,14 @@ struct StripRegion {
 };
 
 /// Strip of width (w_g, model units, > 0) along curve (open, on mesh). visited (if given)
-/// receives every face read (the region, its one-ring, the geodesic patch).
+/// receives every face read (the region, its one-ring, the geodesic patch). curveField (if
+/// given) is every face's Euclidean distance to the whole curve, precomputed (the GPU kernel
+/// gpu/gpu_curve_distance.h, or its CPU twin surface/curve_distance.h): growth then reads it
+/// instead of measuring each piece; the union is the same set of faces.
 StripRegion growStripRegion(const Mesh& mesh, const SurfaceCurve& curve, double width,
                             RegionDistance distance = RegionDistance::Euclidean,
-                            std::vector<FaceId>* visited = nullptr);
+                            std::vector<FaceId>* visited = nullptr,
+                            const FaceDistanceFn& curveField = {});
 
 /// Circular region (§4.1) with the chosen distance: Euclidean is growCircularRegion itself;
 /// Geodesic grows over the faces whose geodesic distance from centre is below radius.
