@@ -44,7 +44,9 @@ TEST_F(GpuCurveDistanceTest, MatchesTheCpuTwin) {
     }
     EXPECT_LT(worst, 1e-5 * diag) << curve->size() << " points";
     EXPECT_GT(*std::max_element(cpu.begin(), cpu.end()), 0.5f);  // a real field, not zeros
-    if (curve == &throughAir) EXPECT_GT(zeros, 0u) << "segments through the sphere pierce faces";
+    if (curve == &throughAir) {
+      EXPECT_GT(zeros, 0u) << "segments through the sphere pierce faces";
+    }
   }
   // One point: the point distance kernel's twin.
   const std::vector<float> single = surface::faceCurveDistances(soup, point);
@@ -64,7 +66,9 @@ TEST_F(GpuCurveDistanceTest, MatchesTheCpuTwin) {
   for (surface::FaceId f : a) differ += !b.count(f);
   for (surface::FaceId f : b) differ += !a.count(f);
   for (surface::FaceId f : a)
-    if (!b.count(f)) EXPECT_NEAR(field[std::size_t(f)], 0.5 * w, 1e-5);
+    if (!b.count(f)) {
+      EXPECT_NEAR(field[std::size_t(f)], 0.5 * w, 1e-5);
+    }
   EXPECT_LE(differ, 2u);
   EXPECT_GT(b.size(), 100u);
   EXPECT_EQ(gpu::chooseComputePath(&ctx()),
