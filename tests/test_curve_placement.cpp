@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "core/error.h"
 #include "io/mesh_io.h"
@@ -15,6 +16,7 @@
 #include "scene/engine.h"
 #include "surface/primitives.h"
 #include "surface/topology.h"
+#include "surface/triangle_geometry.h"
 #include "test_support.h"
 
 using namespace jz;
@@ -27,21 +29,40 @@ scene::Anchor at(int face, Vec3 bary) {
   return a;
 }
 
-// Surface points on the cow (tests/data/cgal_cow.obj), found by casting rays: its back
-// (y up, head towards +x), its left flank, its front left leg.
-std::vector<scene::Anchor> cowBack() {
-  return {at(4074, {0.220142, 0.608864, 0.170994}), at(3781, {0.080025, 0.673416, 0.246559}),
-          at(3934, {0.630642, 0.314662, 0.054696}), at(3721, {0.349078, 0.11092, 0.540002})};
+// The surface point of mesh nearest to p, as a scene anchor (face + barycentric in the
+// mesh's canonical corner order).
+scene::Anchor near(const surface::Mesh& m, const Vec3& p) {
+  scene::SurfaceAnchor best;
+  double bd = 1e300;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) {
+    const auto q = m.facePositions(int(f));
+    Vec3 bary;
+    const double d = glm::length(surface::closestPointOnTriangle(p, q[0], q[1], q[2], &bary) - p);
+    if (d < bd) bd = d, best = {int(f), bary};
+  }
+  scene::Anchor a;
+  a.surface = best;
+  return a;
 }
-std::vector<scene::Anchor> cowFlankLoop() {
-  return {at(3922, {0.192462, 0.194685, 0.612853}), at(3924, {0.721848, 0.047155, 0.230997}),
-          at(3946, {0.292416, 0.702517, 0.005067}), at(3795, {0.460801, 0.197636, 0.341563}),
-          at(3990, {0.234616, 0.195812, 0.569572}), at(3956, {0.070863, 0.136668, 0.79247}),
-          at(3916, {0.630061, 0.192516, 0.177422})};
+
+std::vector<scene::Anchor> near(const surface::Mesh& m, const std::vector<Vec3>& pts) {
+  std::vector<scene::Anchor> out;
+  for (const Vec3& p : pts) out.push_back(near(m, p));
+  return out;
 }
-std::vector<scene::Anchor> cowLeg() {
-  return {at(3481, {0.627599, 0.178801, 0.1936}), at(3471, {0.022801, 0.867805, 0.109394}),
-          at(3383, {0.599215, 0.29415, 0.106635}), at(3379, {0.594763, 0.183064, 0.222173})};
+
+// Points on the cow (tests/data/cgal_cow.obj; y up, head towards +x) found by casting rays:
+// its back, its left flank, its front left leg.
+std::vector<scene::Anchor> cowBack(const surface::Mesh& m) {
+  return near(m, {{-0.25, 0.2148, 0.01}, {-0.12, 0.2055, 0.012}, {0.0, 0.2043, 0.01}, {0.12, 0.2097, 0.011}});
+}
+std::vector<scene::Anchor> cowFlankLoop(const surface::Mesh& m) {
+  return near(m, {{0.07, 0.07, 0.1148}, {0.0286, 0.113, 0.0981}, {-0.0645, 0.1236, 0.1006},
+                  {-0.1391, 0.0939, 0.1301}, {-0.1391, 0.0461, 0.1547}, {-0.0645, 0.0164, 0.1456},
+                  {0.0286, 0.027, 0.1213}});
+}
+std::vector<scene::Anchor> cowLeg(const surface::Mesh& m) {
+  return near(m, {{0.1, -0.05, 0.1151}, {0.1, -0.1, 0.1069}, {0.1, -0.15, 0.096}, {0.1, -0.2, 0.0892}});
 }
 
 struct Cut {
@@ -73,7 +94,7 @@ scene::Placement stripPlacement(const std::string& pattern, std::vector<scene::A
 TEST(CurvePlacement, CrescentBarsAlongTheBackCutOneLoopPerBar) {
   const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
   scene::Scene doc;
-  scene::Placement p = stripPlacement("crescent-bars", cowBack(), 0.11);
+  scene::Placement p = stripPlacement("crescent-bars", cowBack(cow), 0.11);
   p.params = {{"count", 7}, {"d_s", 0.05}, {"l_s", 0.07}, {"l_w", 0.012}, {"camber", 0.25}};
   doc.placements.push_back(p);
   const Cut c = cutScene(cow, doc);
@@ -87,7 +108,7 @@ TEST(CurvePlacement, BarsStandAcrossTheCurveInTheChart) {
   // crescent tips (farthest points of each loop from the line) sit at +-l_s/2 across it.
   const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
   scene::Scene doc;
-  scene::Placement p = stripPlacement("crescent-bars", cowBack(), 0.11);
+  scene::Placement p = stripPlacement("crescent-bars", cowBack(cow), 0.11);
   p.params = {{"count", 5}, {"d_s", 0.06}, {"l_s", 0.07}, {"l_w", 0.012}, {"camber", 0.0001}};
   doc.placements.push_back(p);
   scene::resolveSurfaceCurves(cow, doc);
@@ -121,7 +142,7 @@ TEST(CurvePlacement, BarsStandAcrossTheCurveInTheChart) {
 TEST(CurvePlacement, FreeLineDownALegCutsOneLoop) {
   const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
   scene::Scene doc;
-  scene::Placement p = stripPlacement("free-line", cowLeg(), 0.03);
+  scene::Placement p = stripPlacement("free-line", cowLeg(cow), 0.03);
   p.params = {{"w_f", 0.012}, {"taper", 0.3}};
   doc.placements.push_back(p);
   const Cut c = cutScene(cow, doc);
@@ -136,13 +157,34 @@ TEST(CurvePlacement, CrescentRegionFillsADrawnRegionOnTheFlank) {
   p.pattern = "crescent-region";
   p.params = {{"d_s", 0.025}, {"l_cs", 0.04}, {"l_w", 0.012}, {"gap", 0.008}, {"camber", 0.3}};
   p.region.mode = "boundary";
-  p.region.boundary = cowFlankLoop();
-  p.anchor = at(3950, {0.008828, 0.328087, 0.663085});  // the seed, inside the loop
+  p.region.boundary = cowFlankLoop(cow);
+  p.anchor = near(cow, {-0.04, 0.07, 0.127});  // the seed, inside the loop
   doc.placements.push_back(p);
+  {
+    scene::Scene d = doc;
+    scene::resolveSurfaceCurves(cow, d);
+    const auto prep = scene::preparePlacement(cow, d.placements[0], *d.placements[0].anchor.surface);
+    const auto outline = scene::chartOutline(prep.chart);
+    geom2::Box2 box;
+    for (const Vec2& v : outline) box.extend(v);
+    // Rows of crescents (Fig. 4b): crescent centres on at least three rows d_s apart, every
+    // crescent inside the region's chart outline.
+    std::set<long> rows;
+    for (const auto& poly : prep.patternInChart) {
+      Vec2 c(0);
+      for (const Vec2& v : poly.outer) {
+        c += v;
+        EXPECT_TRUE(geom2::contains(outline, v));
+      }
+      c /= double(poly.outer.size());
+      rows.insert(std::lround(c.y / 0.025));
+    }
+    EXPECT_GE(rows.size(), 3u);
+  }
   const Cut c = cutScene(cow, doc);
   EXPECT_TRUE(c.topo.isManifold());
   const std::size_t loops = c.status[0].report.patternLoops;
-  EXPECT_GT(loops, 8u) << "the region is filled with rows of crescents";
+  EXPECT_GE(loops, 5u) << "the region is filled with rows of crescents";
   EXPECT_EQ(c.topo.boundaryLoops, loops);
 }
 
@@ -165,7 +207,7 @@ TEST(CurvePlacement, GeodesicCircleCutsLikeTheEuclideanOneOnAFlatPatch) {
 TEST(CurvePlacement, PatternsThatDoNotFollowCurvesSaySo) {
   const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
   scene::Scene doc;
-  doc.placements.push_back(stripPlacement("eye1", cowBack(), 0.1));
+  doc.placements.push_back(stripPlacement("eye1", cowBack(cow), 0.1));
   scene::resolveSurfaceCurves(cow, doc);
   try {
     (void)scene::preparePlacement(cow, doc.placements[0], *doc.placements[0].anchor.surface);

@@ -85,7 +85,10 @@ std::size_t chartIndex(const param::Chart& chart, surface::FaceId f) {
 param::Chart flatten(const surface::Mesh& mesh, const surface::Region& region,
                      const surface::SurfacePoint& origin, const PlaceOptions& options,
                      PlaceReport& rep) {
-  param::Chart chart = param::computeLscm(mesh, region.faces);
+  // Canonical order: the chart and the cut depend on the region's geometry only (engine.h).
+  std::vector<surface::FaceId> faces = region.faces;
+  surface::sortCanonically(mesh, faces);
+  param::Chart chart = param::computeLscm(mesh, faces);
   param::ChartFrameOptions frameOptions;
   frameOptions.up = options.up;
   const param::ChartFrame frame = param::normalizeChart(
@@ -105,9 +108,10 @@ std::vector<Vec2> decimate(const std::vector<Vec2>& pts, double spacing) {
   return out;
 }
 
-void finishVisited(std::vector<surface::FaceId>& v) {
+void finishVisited(std::vector<surface::FaceId>& v, const PlaceOptions& options) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
+  if (options.visited) options.visited->insert(options.visited->end(), v.begin(), v.end());
 }
 
 void layOut(PreparedPlacement& result, const Placement& p, const pattern::PatternInput& input) {
@@ -166,7 +170,7 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
     }
     result.curveInChart = std::move(line);
     result.chart = std::move(chart);
-    finishVisited(result.visited);
+    finishVisited(result.visited, options);
     return result;
   }
   throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit its strip even at width " +
@@ -214,7 +218,7 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p,
     if (it != chart.faces.end()) result.curveInChart.push_back(chart.pointAt(std::size_t(it - chart.faces.begin()), s.bary));
   }
   result.chart = std::move(chart);
-  finishVisited(result.visited);
+  finishVisited(result.visited, options);
   return result;
 }
 
@@ -247,7 +251,7 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
     if (step > 0) result.report.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
     result.chart = std::move(chart);
     result.clearance = clearance;
-    finishVisited(result.visited);
+    finishVisited(result.visited, options);
     return result;
   }
   throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit its geodesic region even at k = " +
@@ -284,7 +288,7 @@ geom2::Loop chartOutline(const param::Chart& chart) {
 
 PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const Placement& p,
                                         const SurfaceAnchor& anchor, const PlaceOptions& options) {
-  if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount())
+  if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount() || mesh.isDeleted(anchor.face))
     throw Error(ErrorCode::InvalidArgument, "anchor face " + std::to_string(anchor.face) +
                                                 " is not a face of the mesh (" + std::to_string(mesh.faceCount()) +
                                                 " faces)");
