@@ -5,8 +5,6 @@
 
 #include "core/error.h"
 #include "core/log.h"
-#include "param/chart_frame.h"
-#include "param/lscm.h"
 #include "pattern/pattern_registry.h"
 
 namespace jz::scene {
@@ -16,6 +14,17 @@ std::string fmt(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
+}
+
+void setChartFigures(PlaceReport& rep, const ChartChoice& c) {
+  rep.chartScale = c.chartScale;
+  rep.chartMethod = c.method;
+  rep.holeArea = c.distortion.holeArea;
+  rep.areaRatio = c.distortion.areaRatio;
+  rep.minScale = c.distortion.minScale;
+  rep.maxScale = c.distortion.maxScale;
+  rep.maxAnisotropy = c.distortion.maxAnisotropy;
+  rep.reach = rep.patternRadius > 0 ? c.distortion.reach / rep.patternRadius : 0;
 }
 
 }  // namespace
@@ -54,6 +63,19 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   const double diag = mesh.bounds().diagonal();
   const double clearance = 0.02 * rep.patternRadius;
 
+  ChartRequest chartRequest;  // scene/chart_policy.h: LSCM, else a smaller region, else Tutte
+  chartRequest.anchorFace = anchor.face;
+  chartRequest.anchorBary = anchor.bary;
+  chartRequest.centre = centre;
+  chartRequest.up = options.up;
+  chartRequest.pattern = &result.patternInChart;
+  chartRequest.patternRadius = rep.patternRadius;
+  chartRequest.clearance = clearance;
+  chartRequest.distance = options.distance;
+  chartRequest.diagonal = diag;
+  chartRequest.limits = options.chartLimits;
+  chartRequest.lscmOnly = options.lscmOnlyCharts;
+
   double k = p.region.k;
   std::string lastProblem;
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
@@ -79,36 +101,20 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
          << " move the anchor or scale the pattern down";
       throw Error(ErrorCode::NotADisk, os.str());
     }
-    param::Chart chart = param::computeLscm(mesh, region.faces);
-    param::ChartFrameOptions frameOptions;
-    frameOptions.up = options.up;
-    const param::ChartFrame frame =
-        param::normalizeChart(mesh, chart, param::ChartAnchor{0, anchor.bary}, frameOptions);
-    rep.chartScale = frame.scale;
-    std::size_t folded = 0;
-    for (std::size_t i = 0; i < chart.faces.size(); ++i)
-      if (!(chart.signedArea(i) > 0) && mesh.faceArea(chart.faces[i]) > 1e-12 * diag * diag)
-        ++folded;
-    if (folded > 0) {
-      lastProblem = "its chart folds over (" + std::to_string(folded) + " flipped triangles)";
+    ChartChoice choice = chooseChart(mesh, region, chartRequest);
+    if (!choice.ok) {
+      lastProblem = choice.problem;
       continue;
     }
-    if (const std::size_t crossings = chart.borderCrossings(); crossings > 0) {
-      lastProblem = "its chart overlaps itself (" + std::to_string(crossings) + " border crossings)";
-      continue;
-    }
-    if (const std::size_t branches = chart.branchVertices(); branches > 0) {
-      lastProblem = "its chart wraps around itself (" + std::to_string(branches) + " branch points)";
-      continue;
-    }
-    lastProblem = trim::patternFitProblem(chart, result.patternInChart, clearance);
-    if (!lastProblem.empty()) continue;
+    param::Chart chart = std::move(choice.chart);
+    setChartFigures(rep, choice);
     rep.k = k;
-    rep.regionFaces = region.faces.size();
-    if (step > 0) {
-      rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
-      log::info("pattern '", p.pattern, "': ", rep.note);
-    }
+    rep.regionFaces = choice.regionFaces;
+    if (step > 0) rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
+    if (!choice.whyNotLscm.empty())
+      rep.note += (rep.note.empty() ? "" : "; ") + ("chart by " + choice.method + ": LSCM's " +
+                                                     choice.whyNotLscm.substr(4));
+    if (!rep.note.empty()) log::info("pattern '", p.pattern, "': ", rep.note);
     result.chart = std::move(chart);
     result.clearance = clearance;
     return result;

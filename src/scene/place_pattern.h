@@ -5,6 +5,7 @@
 
 #include "geom2/polygon.h"
 #include "param/chart.h"
+#include "scene/chart_policy.h"
 #include "scene/scene.h"
 #include "surface/region.h"
 #include "trim/cut_pattern.h"
@@ -17,6 +18,10 @@ struct PlaceOptions {
   double tolerance = 0;    // curve sampling tolerance, model units; 0 = 0.002 * scale
   /// Optional per-face distance (e.g. from the GPU kernel); default is the CPU twin.
   surface::FaceDistanceFn distance;
+  /// The chart choice (scene/chart_policy.h): limits of the guarantee and of the good band;
+  /// lscmOnly = the choice before issue 10.6, kept for comparisons (bench_charts).
+  ChartLimits chartLimits;
+  bool lscmOnlyCharts = false;
 };
 
 struct PlaceReport {
@@ -25,7 +30,15 @@ struct PlaceReport {
   std::size_t regionFaces = 0;
   std::size_t patternLoops = 0;
   double patternArea = 0;     // in the chart, model units^2
-  double chartScale = 0;      // scale applied to LSCM's output
+  double chartScale = 0;      // scale applied to the chart's raw output
+  // Distortion of the chosen chart over the faces the pattern covers (param/distortion.h).
+  std::string chartMethod;    // "lscm", "lscm, smaller region", "tutte+arap", ...
+  double holeArea = 0;        // 3D area the cut removes (exact, from the chart)
+  double areaRatio = 0;       // holeArea / patternArea
+  double minScale = 0;        // smallest local scale (sigma2) of the chart over the pattern
+  double maxScale = 0;        // largest local scale (sigma1)
+  double maxAnisotropy = 0;   // largest sigma1 / sigma2
+  double reach = 0;           // farthest hole point from the anchor (3D) / patternRadius
   std::string note;           // e.g. "region grown to k = 2.25"
 };
 

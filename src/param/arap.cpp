@@ -1,0 +1,154 @@
+#include "param/arap.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <cmath>
+
+#include "core/error.h"
+#include "param/distortion.h"
+
+namespace jz::param {
+namespace {
+
+// Hat-function gradients of a triangle in its own plane (see lscm.cpp): g_j =
+// perp(q_{j+2} - q_{j+1}) / (2A), so grad u = sum_j u_j g_j.
+struct Gradients {
+  double area = 0;
+  std::array<Vec2, 3> g{};
+};
+
+std::vector<Gradients> allGradients(const surface::Mesh& mesh, const Chart& chart) {
+  std::vector<Gradients> out(chart.triangles.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const auto q = triangleInPlane(mesh.facePositions(chart.faces[i]));
+    const double twice = cross2(q[1] - q[0], q[2] - q[0]);
+    if (!(twice > 0)) continue;  // degenerate: area 0, ignored
+    out[i].area = 0.5 * twice;
+    for (int j = 0; j < 3; ++j) {
+      const Vec2 e = q[(j + 2) % 3] - q[(j + 1) % 3];
+      out[i].g[j] = Vec2(-e.y, e.x) / twice;
+    }
+  }
+  return out;
+}
+
+struct Quality {
+  std::size_t flipped = 0, crossings = 0, branches = 0;
+  [[nodiscard]] bool noWorseThan(const Quality& o) const {
+    return flipped <= o.flipped && crossings <= o.crossings && branches <= o.branches;
+  }
+};
+
+Quality quality(const Chart& c) { return {c.flippedCount(), c.borderCrossings(), c.branchVertices()}; }
+
+}  // namespace
+
+double arapEnergy(const surface::Mesh& mesh, const Chart& chart) {
+  double e = 0;
+  for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
+    const double a = mesh.faceArea(chart.faces[i]);
+    if (!(a > 0)) continue;
+    const SingularValues s = faceSingularValues(mesh, chart, i);
+    e += a * ((s.sigma1 - 1) * (s.sigma1 - 1) + (s.sigma2 - 1) * (s.sigma2 - 1));
+  }
+  return e;
+}
+
+ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions& options) {
+  ArapStats stats;
+  const int n = int(chart.vertices.size());
+  JZ_ASSERT(chart.uv.size() == std::size_t(n), "ARAP needs a chart with uv");
+  stats.energy.push_back(arapEnergy(mesh, chart));
+  if (n < 3 || options.iterations <= 0) return stats;
+  const std::vector<Gradients> grads = allGradients(mesh, chart);
+
+  // Vertex 0 stays where it is (the system is singular by a translation otherwise).
+  constexpr int pinned = 0;
+  auto freeIndex = [](int v) { return v - 1; };
+  const int nFree = n - 1;
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(grads.size() * 9);
+  for (std::size_t i = 0; i < grads.size(); ++i) {
+    if (grads[i].area == 0) continue;
+    const auto& t = chart.triangles[i];
+    for (int a = 0; a < 3; ++a) {
+      if (t[a] == pinned) continue;
+      for (int b = 0; b < 3; ++b)
+        if (t[b] != pinned)
+          triplets.emplace_back(freeIndex(t[a]), freeIndex(t[b]),
+                                grads[i].area * glm::dot(grads[i].g[a], grads[i].g[b]));
+    }
+  }
+  Eigen::SparseMatrix<double> K(nFree, nFree);
+  K.setFromTriplets(triplets.begin(), triplets.end());
+  // A vertex on degenerate faces only has an empty row: hold it with a unit diagonal (its
+  // right-hand side is then zero, so give it its current position below).
+  std::vector<char> emptyRow(nFree, 0);
+  for (int i = 0; i < nFree; ++i)
+    if (!(K.coeff(i, i) > 0)) K.coeffRef(i, i) = 1, emptyRow[i] = 1;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
+  solver.compute(K);
+  if (solver.info() != Eigen::Success)
+    throw Error(ErrorCode::SolverFailed, "ARAP: sparse factorization failed");
+
+  Quality current = quality(chart);
+  Eigen::VectorXd bu(nFree), bv(nFree);
+  for (int round = 0; round < options.iterations; ++round) {
+    // Local step: the rotation closest to each Jacobian, angle atan2(c - b, a + d).
+    bu.setZero();
+    bv.setZero();
+    const Vec2 p0 = chart.uv[pinned];
+    for (std::size_t i = 0; i < grads.size(); ++i) {
+      if (grads[i].area == 0) continue;
+      const auto& t = chart.triangles[i];
+      Vec2 gu(0), gv(0);  // grad u, grad v
+      for (int j = 0; j < 3; ++j) gu += chart.uv[t[j]].x * grads[i].g[j], gv += chart.uv[t[j]].y * grads[i].g[j];
+      const double theta = std::atan2(gv.x - gu.y, gu.x + gv.y);
+      const Vec2 r1(std::cos(theta), -std::sin(theta)), r2(std::sin(theta), std::cos(theta));
+      for (int a = 0; a < 3; ++a) {
+        if (t[a] == pinned) continue;
+        const double w = grads[i].area;
+        double fu = w * glm::dot(grads[i].g[a], r1), fv = w * glm::dot(grads[i].g[a], r2);
+        for (int b = 0; b < 3; ++b)
+          if (t[b] == pinned) {
+            const double kab = w * glm::dot(grads[i].g[a], grads[i].g[b]);
+            fu -= kab * p0.x;
+            fv -= kab * p0.y;
+          }
+        bu[freeIndex(t[a])] += fu;
+        bv[freeIndex(t[a])] += fv;
+      }
+    }
+    for (int i = 0; i < nFree; ++i)
+      if (emptyRow[i]) bu[i] = chart.uv[i + 1].x, bv[i] = chart.uv[i + 1].y;
+    // Global step.
+    const Eigen::VectorXd xu = solver.solve(bu), xv = solver.solve(bv);
+    if (!xu.allFinite() || !xv.allFinite()) break;
+    // Line search along old -> new: keep the largest step 2^-h that makes the chart no worse.
+    const std::vector<Vec2> old = chart.uv;
+    bool moved = false;
+    double step = 1;
+    for (int h = 0; h <= options.maxHalvings; ++h, step *= 0.5) {
+      for (int v = 1; v < n; ++v) {
+        const Vec2 target(xu[freeIndex(v)], xv[freeIndex(v)]);
+        chart.uv[v] = old[v] + step * (target - old[v]);
+      }
+      const Quality q = quality(chart);
+      if (q.noWorseThan(current)) {
+        current = q;
+        moved = true;
+        break;
+      }
+      ++stats.halvings;
+    }
+    if (!moved) {
+      chart.uv = old;
+      break;
+    }
+    ++stats.rounds;
+    stats.energy.push_back(arapEnergy(mesh, chart));
+  }
+  return stats;
+}
+
+}  // namespace jz::param

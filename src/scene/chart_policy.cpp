@@ -1,0 +1,192 @@
+#include "scene/chart_policy.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "param/arap.h"
+#include "param/chart_frame.h"
+#include "param/lscm.h"
+#include "param/tutte.h"
+#include "trim/cut_pattern.h"
+
+namespace jz::scene {
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(3);
+  os << v;
+  return os.str();
+}
+
+std::vector<std::vector<Vec2>> loopsOf(const geom2::PolygonSet& set) {
+  std::vector<std::vector<Vec2>> loops;
+  for (const geom2::Polygon& p : set) {
+    loops.push_back(p.outer);
+    for (const geom2::Loop& h : p.holes) loops.push_back(h);
+  }
+  return loops;
+}
+
+struct Candidate {
+  param::Chart chart;
+  double scale = 0;
+  std::string method;
+  std::size_t regionFaces = 0;
+  param::PatternDistortion distortion;
+  std::string problem;  // not an embedding, or the pattern does not fit
+  bool measured = false;
+};
+
+// The checks the cut relies on: no flipped triangle (ignoring faces of no 3D area), no border
+// crossing, no branch point.
+std::string embeddingProblem(const surface::Mesh& mesh, const param::Chart& chart, double diag) {
+  std::size_t folded = 0;
+  for (std::size_t i = 0; i < chart.faces.size(); ++i)
+    if (!(chart.signedArea(i) > 0) && mesh.faceArea(chart.faces[i]) > 1e-12 * diag * diag) ++folded;
+  if (folded > 0) return "its chart folds over (" + std::to_string(folded) + " flipped triangles)";
+  if (const std::size_t c = chart.borderCrossings(); c > 0)
+    return "its chart overlaps itself (" + std::to_string(c) + " border crossings)";
+  if (const std::size_t b = chart.branchVertices(); b > 0)
+    return "its chart wraps around itself (" + std::to_string(b) + " branch points)";
+  return {};
+}
+
+class Chooser {
+ public:
+  Chooser(const surface::Mesh& mesh, const ChartRequest& r)
+      : mesh_(mesh), r_(r), loops_(loopsOf(*r.pattern)), diag_(r.diagonal > 0 ? r.diagonal : mesh.bounds().diagonal()) {}
+
+  Candidate evaluate(param::Chart chart, std::string method, std::size_t regionFaces) const {
+    Candidate c;
+    c.method = std::move(method);
+    c.regionFaces = regionFaces;
+    param::ChartFrameOptions frame;
+    frame.up = r_.up;
+    c.scale = param::normalizeChart(mesh_, chart, param::ChartAnchor{0, r_.anchorBary}, frame).scale;
+    c.problem = embeddingProblem(mesh_, chart, diag_);
+    if (c.problem.empty()) c.problem = trim::patternFitProblem(chart, *r_.pattern, r_.clearance);
+    if (c.problem.empty()) {
+      c.distortion = param::patternDistortion(mesh_, chart, loops_, r_.centre);
+      c.measured = true;
+    }
+    c.chart = std::move(chart);
+    return c;
+  }
+
+  [[nodiscard]] bool good(const Candidate& c) const {
+    const ChartLimits& l = r_.limits;
+    return c.measured && c.distortion.areaRatio >= l.goodAreaLow &&
+           c.distortion.areaRatio <= l.goodAreaHigh &&
+           c.distortion.reach <= l.goodReach * r_.patternRadius;
+  }
+  [[nodiscard]] bool allowed(const Candidate& c) const {
+    return c.measured && guaranteeProblem(c.distortion, r_.patternRadius, r_.limits).empty();
+  }
+
+  Candidate tutteArap(const std::vector<surface::FaceId>& faces, const std::string& what) const {
+    param::Chart chart = param::computeTutte(mesh_, faces);
+    param::refineArap(mesh_, chart);
+    return evaluate(std::move(chart), "tutte+arap" + what, faces.size());
+  }
+
+ private:
+  const surface::Mesh& mesh_;
+  const ChartRequest& r_;
+  std::vector<std::vector<Vec2>> loops_;
+  double diag_;
+};
+
+ChartChoice accept(Candidate&& c) {
+  ChartChoice out;
+  out.ok = true;
+  out.chart = std::move(c.chart);
+  out.chartScale = c.scale;
+  out.method = std::move(c.method);
+  out.regionFaces = c.regionFaces;
+  out.distortion = c.distortion;
+  return out;
+}
+
+// Score of an allowed chart: how far the hole's area is from the pattern's (log scale).
+double score(const Candidate& c) { return std::abs(std::log(c.distortion.areaRatio)); }
+
+}  // namespace
+
+std::string guaranteeProblem(const param::PatternDistortion& d, double patternRadius,
+                             const ChartLimits& limits) {
+  const double reach = patternRadius > 0 ? d.reach / patternRadius : 0;
+  if (d.areaRatio <= limits.maxAreaRatio && reach <= limits.maxReach && d.foldedCovered == 0)
+    return {};
+  std::ostringstream os;
+  os << "the cut would remove " << fmt(d.areaRatio) << " times the pattern's area (limit "
+     << fmt(limits.maxAreaRatio) << ") reaching " << fmt(reach)
+     << " pattern radii from the anchor (limit " << fmt(limits.maxReach) << ")";
+  if (d.foldedCovered > 0) os << " over " << d.foldedCovered << " folded faces";
+  return os.str();
+}
+
+ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region,
+                        const ChartRequest& request) {
+  const Chooser chooser(mesh, request);
+  std::vector<Candidate> tried;
+  tried.push_back(chooser.evaluate(param::computeLscm(mesh, region.faces), "lscm", region.faces.size()));
+  if (request.lscmOnly) {
+    Candidate& c = tried.front();
+    if (!c.problem.empty()) {
+      ChartChoice out;
+      out.problem = c.problem;
+      return out;
+    }
+    return accept(std::move(c));
+  }
+  if (chooser.good(tried.back())) return accept(std::move(tried.back()));
+  const std::string whyNotLscm =
+      !tried.front().problem.empty()
+          ? tried.front().problem
+          : "its chart makes the hole " + fmt(tried.front().distortion.areaRatio) +
+                " times the pattern's area, reaching " +
+                fmt(tried.front().distortion.reach / request.patternRadius) + " pattern radii";
+  auto acceptOther = [&](Candidate&& c) {
+    ChartChoice out = accept(std::move(c));
+    if (out.method != "lscm") out.whyNotLscm = whyNotLscm;
+    return out;
+  };
+
+  // A smaller region: the pattern's reach plus a margin for the clearance and the chart's
+  // stretch, grown like the caller's (same distance), if it is smaller than the given one.
+  const double smallRadius = 1.25 * request.patternRadius + 2 * request.clearance;
+  surface::Region small = surface::growCircularRegion(mesh, request.anchorFace, request.centre,
+                                                      smallRadius, request.distance);
+  surface::fillRegionHoles(mesh, small, std::max<std::size_t>(8, small.faces.size() / 8));
+  if (small.faces.size() < region.faces.size() && surface::regionTopology(mesh, small).isPlanar()) {
+    tried.push_back(chooser.evaluate(param::computeLscm(mesh, small.faces), "lscm, smaller region",
+                                     small.faces.size()));
+    if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
+    tried.push_back(chooser.tutteArap(small.faces, ", smaller region"));
+    if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
+  }
+  tried.push_back(chooser.tutteArap(region.faces, ""));
+  if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
+
+  // None in the good band: the allowed one closest to the pattern's area (first on ties).
+  Candidate* best = nullptr;
+  for (Candidate& c : tried)
+    if (chooser.allowed(c) && (!best || score(c) < score(*best))) best = &c;
+  if (best) return acceptOther(std::move(*best));
+
+  ChartChoice out;
+  const Candidate* measured = nullptr;
+  for (const Candidate& c : tried)
+    if (c.measured && (!measured || score(c) < score(*measured))) measured = &c;
+  if (measured) {
+    out.problem = guaranteeProblem(measured->distortion, request.patternRadius, request.limits) +
+                  " with its best chart (" + measured->method + ")";
+    out.distortion = measured->distortion;
+  } else {
+    out.problem = tried.front().problem + "; the fold-free chart: " + tried.back().problem;
+  }
+  return out;
+}
+
+}  // namespace jz::scene

@@ -1,0 +1,66 @@
+#pragma once
+// Which chart a placement is cut through (issue 10.6). LSCM first, as the paper (§5.1); when
+// it folds, overlaps, or stretches the surface under the pattern beyond ChartLimits' "good"
+// band: LSCM of a smaller region (the pattern's reach plus a margin, not k * R), then a
+// fold-free chart (Tutte + ARAP, param/tutte.h, param/arap.h) of the smaller and of the full
+// region. A chart is never used past the guarantee: a hole more than maxAreaRatio times the
+// pattern's area, or reaching farther than maxReach pattern radii from the anchor, is refused
+// with the figures. Deterministic: the same region gives bit-identical charts.
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "geom2/polygon.h"
+#include "param/chart.h"
+#include "param/distortion.h"
+#include "surface/mesh.h"
+#include "surface/region.h"
+
+namespace jz::scene {
+
+struct ChartLimits {
+  // The guarantee: never cut past these.
+  double maxAreaRatio = 1.5;  // 3D area of the hole / pattern area
+  double maxReach = 1.25;     // farthest hole point from the anchor (3D) / pattern radius
+  // The band in which the first chart tried is taken without looking further.
+  double goodAreaLow = 0.85, goodAreaHigh = 1.2;
+  double goodReach = 1.12;
+};
+
+struct ChartRequest {
+  surface::FaceId anchorFace = 0;  // = region.faces[0]
+  Vec3 anchorBary{1.0 / 3.0};
+  Vec3 centre{0};                  // the anchor in 3D
+  Vec3 up{0, 1, 0};
+  const geom2::PolygonSet* pattern = nullptr;  // in chart coordinates (model units)
+  double patternRadius = 0;
+  double clearance = 0;
+  surface::FaceDistanceFn distance;  // for the smaller region (as region growth uses it)
+  double diagonal = 0;               // of the mesh's bounding box (degenerate-face threshold)
+  ChartLimits limits;
+  bool lscmOnly = false;  // the choice before issue 10.6 (LSCM of the given region, no
+                          // distortion limit, no guarantee): for comparisons (bench_charts)
+};
+
+struct ChartChoice {
+  bool ok = false;
+  param::Chart chart;              // normalized (param/chart_frame.h)
+  double chartScale = 0;           // the normalization's scale
+  std::string method;              // "lscm", "lscm, smaller region", "tutte+arap", ...
+  std::size_t regionFaces = 0;     // of the region the chart covers
+  param::PatternDistortion distortion;
+  std::string problem;             // why not ok
+  std::string whyNotLscm;          // when another chart was chosen: what LSCM's chart did
+};
+
+/// Chooses the chart for a placement whose region (grown at k * R by the caller, topology
+/// checked, faces[0] the anchor face) is given. On !ok, problem says why, naming the figures
+/// when the guarantee refused every chart; the caller may grow the region and ask again.
+ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region,
+                        const ChartRequest& request);
+
+/// The guarantee alone: empty if d is within limits, else the refusal naming the figures.
+std::string guaranteeProblem(const param::PatternDistortion& d, double patternRadius,
+                             const ChartLimits& limits);
+
+}  // namespace jz::scene

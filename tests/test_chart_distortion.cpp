@@ -1,0 +1,106 @@
+// Distortion measures (param/distortion.h) against closed forms: on a flat grid whose chart is
+// a known linear map A, every face's singular values are A's, the hole under a pattern has
+// 1/det(A) times its chart area (concave loops and holes included), and the reach is the
+// farthest pattern vertex mapped back through A^-1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "param/distortion.h"
+#include "surface/primitives.h"
+
+using namespace jz;
+
+namespace {
+
+struct Linear {
+  double a, b, c, d;  // [[a, b], [c, d]]
+  [[nodiscard]] Vec2 operator()(const Vec2& p) const { return {a * p.x + b * p.y, c * p.x + d * p.y}; }
+  [[nodiscard]] double det() const { return a * d - b * c; }
+  [[nodiscard]] Linear inverse() const { return {d / det(), -b / det(), -c / det(), a / det()}; }
+};
+
+// R(theta) diag(s1, s2) R(phi): singular values s1, |s2| by construction.
+Linear composed(double theta, double s1, double s2, double phi) {
+  const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phi), sp = std::sin(phi);
+  // [ct -st; st ct] [s1 0; 0 s2] [cp -sp; sp cp]
+  return {ct * s1 * cp - st * s2 * sp, -ct * s1 * sp - st * s2 * cp,
+          st * s1 * cp + ct * s2 * sp, -st * s1 * sp + ct * s2 * cp};
+}
+
+param::Chart mappedGrid(const surface::Mesh& grid, const Linear& m) {
+  std::vector<surface::FaceId> faces(grid.faceCount());
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = surface::FaceId(f);
+  param::Chart chart = param::Chart::fromFaces(grid, faces);
+  chart.uv.resize(chart.vertices.size());
+  for (std::size_t v = 0; v < chart.vertices.size(); ++v) {
+    const Vec3 p = grid.position(chart.vertices[v]);
+    chart.uv[v] = m(Vec2(p.x, p.y));
+  }
+  return chart;
+}
+
+std::vector<Vec2> square(Vec2 c, double h, bool ccw) {
+  std::vector<Vec2> s{c + Vec2(-h, -h), c + Vec2(h, -h), c + Vec2(h, h), c + Vec2(-h, h)};
+  if (!ccw) std::reverse(s.begin(), s.end());
+  return s;
+}
+
+}  // namespace
+
+TEST(ChartDistortion, SingularValuesOfAKnownAffineMap) {
+  const surface::Mesh grid = surface::makeGrid(8, 2.0, 0.3);
+  for (const auto& [s1, s2] : {std::pair{3.0, 0.5}, std::pair{1.0, 1.0}, std::pair{0.7, -0.2}}) {
+    const Linear m = composed(0.4, s1, s2, -1.1);
+    const param::Chart chart = mappedGrid(grid, m);
+    for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
+      const param::SingularValues sv = param::faceSingularValues(grid, chart, i);
+      EXPECT_NEAR(sv.sigma1, std::max(std::abs(s1), std::abs(s2)), 1e-12);
+      // sigma2 carries the sign of the determinant (a mirrored map flips every face).
+      EXPECT_NEAR(sv.sigma2, s1 * s2 / std::max(std::abs(s1), std::abs(s2)), 1e-12);
+    }
+  }
+}
+
+TEST(ChartDistortion, HoleAreaAndReachOfAPatternUnderALinearChart) {
+  const surface::Mesh grid = surface::makeGrid(20, 6.0, 0.35);
+  const Linear m = composed(0.3, 1.6, 0.8, 0.9);  // det 1.28
+  const param::Chart chart = mappedGrid(grid, m);
+  const Linear inv = m.inverse();
+  // A square with a square hole, and a concave L (clipping must get concave loops right);
+  // all well inside the chart of the grid.
+  std::vector<std::vector<Vec2>> loops{square(Vec2(0.3, -0.2), 0.6, true), square(Vec2(0.4, -0.1), 0.2, false),
+                                       {{-1.2, 0.5}, {-0.4, 0.5}, {-0.4, 0.7}, {-1.0, 0.7}, {-1.0, 1.3}, {-1.2, 1.3}}};
+  double chartArea = 0;
+  double farthest = 0;
+  for (const auto& l : loops) {
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      chartArea += 0.5 * cross2(l[i], l[(i + 1) % l.size()]);
+      farthest = std::max(farthest, glm::length(inv(l[i])));
+    }
+  }
+  const param::PatternDistortion d = param::patternDistortion(grid, chart, loops, Vec3(0));
+  EXPECT_NEAR(d.patternArea, 1.44 - 0.16 + 0.16 + 0.12, 1e-12);
+  EXPECT_NEAR(d.patternArea, chartArea, 1e-12);
+  EXPECT_NEAR(d.holeArea, chartArea / m.det(), 1e-10);
+  EXPECT_NEAR(d.areaRatio, 1 / m.det(), 1e-10);
+  EXPECT_NEAR(d.reach, farthest, 1e-10);
+  EXPECT_NEAR(d.maxScale, 1.6, 1e-12);
+  EXPECT_NEAR(d.minScale, 0.8, 1e-12);
+  EXPECT_NEAR(d.maxAnisotropy, 2.0, 1e-12);
+  EXPECT_EQ(d.foldedCovered, 0u);
+  EXPECT_GT(d.coveredFaces, 10u);
+  EXPECT_LT(d.coveredFaces, chart.triangles.size() / 2);
+}
+
+TEST(ChartDistortion, FoldedFacesUnderThePatternAreCounted) {
+  const surface::Mesh grid = surface::makeGrid(6, 2.0);
+  param::Chart chart = mappedGrid(grid, {1, 0, 0, 1});
+  // Pull one interior vertex across its neighbours: the faces around it flip.
+  const int v = chart.local.at(surface::VertexId(3 * 7 + 3));  // the grid's centre vertex
+  chart.uv[v] += Vec2(0.8, 0.05);
+  const auto d = param::patternDistortion(grid, chart, {square(Vec2(0), 0.9, true)}, Vec3(0));
+  EXPECT_GT(d.foldedCovered, 0u);
+  EXPECT_EQ(d.foldedCovered, chart.flippedCount());
+  EXPECT_LE(d.minScale, 0);
+}

@@ -1,0 +1,129 @@
+// The fold-free chart (param/tutte.h) and its ARAP refinement (param/arap.h): Tutte's
+// embedding has no flipped triangle and no border crossing on a strongly curved region where
+// LSCM folds (regions on the cow's legs, horns, ears); ARAP rounds never add folds and never
+// raise the ARAP energy, which falls well below Tutte's; inner border loops are handled.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/mesh_io.h"
+#include "param/arap.h"
+#include "param/chart_frame.h"
+#include "param/lscm.h"
+#include "param/tutte.h"
+#include "surface/primitives.h"
+#include "surface/region.h"
+#include "test_support.h"
+
+using namespace jz;
+
+namespace {
+
+surface::FaceId nearestFace(const surface::Mesh& m, const Vec3& target) {
+  surface::FaceId best = 0;
+  double bd = 1e300;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) {
+    const auto p = m.facePositions(surface::FaceId(f));
+    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - target);
+    if (d < bd) bd = d, best = surface::FaceId(f);
+  }
+  return best;
+}
+
+// The unit sphere less a small cap around the south pole, grown from the north pole.
+surface::Region deepCup(const surface::Mesh& sphere, double radius) {
+  return surface::growCircularRegion(sphere, nearestFace(sphere, Vec3(0, 0, 1)), Vec3(0, 0, 1), radius);
+}
+
+std::size_t problems(const param::Chart& c) { return c.flippedCount() + c.borderCrossings() + c.branchVertices(); }
+
+}  // namespace
+
+TEST(ChartFoldFree, TutteHasNoFoldWhereLscmFolds) {
+  // Circular regions of radius 0.12 of the diagonal on the cow (legs, horns, ears, tail: the
+  // strongly curved places where LSCM folds), anchors at every 53rd face.
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  const double radius = 0.12 * cow.bounds().diagonal();
+  std::size_t lscmFolds = 0, disks = 0;
+  for (std::size_t f = 0; f < cow.faceCount(); f += 53) {
+    const auto p = cow.facePositions(surface::FaceId(f));
+    surface::Region region = surface::growCircularRegion(cow, surface::FaceId(f), (p[0] + p[1] + p[2]) / 3.0, radius);
+    surface::fillRegionHoles(cow, region, std::max<std::size_t>(8, region.faces.size() / 8));
+    if (!surface::regionTopology(cow, region).isDisk()) continue;
+    ++disks;
+    if (problems(param::computeLscm(cow, region.faces)) == 0) continue;
+    ++lscmFolds;
+    param::Chart tutte = param::computeTutte(cow, region.faces);
+    ASSERT_EQ(tutte.flippedCount(), 0u) << "face " << f;
+    ASSERT_EQ(tutte.borderCrossings(), 0u) << "face " << f;
+    ASSERT_EQ(tutte.branchVertices(), 0u) << "face " << f;
+    param::refineArap(cow, tutte);
+    ASSERT_EQ(problems(tutte), 0u) << "face " << f << " after ARAP";
+  }
+  // The case must be one LSCM gets wrong, or the test shows nothing.
+  EXPECT_GE(lscmFolds, 3u) << "of " << disks << " disks";
+}
+
+TEST(ChartFoldFree, ArapNeverAddsFoldsAndLowersItsEnergy) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  for (double radius : {1.0, 1.6}) {
+    const surface::Region cap = deepCup(sphere, radius);
+    param::Chart chart = param::computeTutte(sphere, cap.faces);
+    ASSERT_EQ(problems(chart), 0u);
+    const double start = param::arapEnergy(sphere, chart);
+    double last = start;
+    for (int round = 0; round < 10; ++round) {
+      param::ArapOptions one;
+      one.iterations = 1;
+      const param::ArapStats s = param::refineArap(sphere, chart, one);
+      ASSERT_EQ(problems(chart), 0u) << "round " << round;
+      EXPECT_NEAR(s.energy.front(), last, 1e-9 * start);
+      EXPECT_LE(s.energy.back(), last * (1 + 1e-12)) << "round " << round;
+      last = s.energy.back();
+    }
+    EXPECT_LT(last, 0.5 * start) << "radius " << radius;
+  }
+}
+
+TEST(ChartFoldFree, ArapFromAFoldedStartNeverAddsFolds) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  const surface::Region cup = deepCup(sphere, 1.97);
+  param::Chart chart = param::computeLscm(sphere, cup.faces);
+  const std::size_t flipped = chart.flippedCount(), crossings = chart.borderCrossings(),
+                    branches = chart.branchVertices();
+  const param::ArapStats s = param::refineArap(sphere, chart);
+  EXPECT_LE(chart.flippedCount(), flipped);
+  EXPECT_LE(chart.borderCrossings(), crossings);
+  EXPECT_LE(chart.branchVertices(), branches);
+  for (std::size_t i = 1; i < s.energy.size(); ++i) EXPECT_LE(s.energy[i], s.energy[i - 1] * (1 + 1e-12));
+}
+
+TEST(ChartFoldFree, TutteOfARegionWithInnerHolesIsAnEmbedding) {
+  // A flat grid with two islands of faces taken out: three border loops.
+  const surface::Mesh grid = surface::makeGrid(24, 2.0, 0.3);
+  std::vector<surface::FaceId> faces;
+  for (std::size_t f = 0; f < grid.faceCount(); ++f) {
+    const auto p = grid.facePositions(surface::FaceId(f));
+    const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+    if (glm::length(Vec2(c.x - 0.4, c.y)) < 0.2 || glm::length(Vec2(c.x + 0.3, c.y + 0.3)) < 0.15) continue;
+    faces.push_back(surface::FaceId(f));
+  }
+  const param::Chart chart = param::computeTutte(grid, faces);
+  ASSERT_EQ(param::borderLoops(chart).size(), 3u);
+  EXPECT_EQ(chart.flippedCount(), 0u);
+  EXPECT_EQ(chart.borderCrossings(), 0u);
+  EXPECT_EQ(chart.branchVertices(), 0u);
+}
+
+TEST(ChartFoldFree, ChartsAreDeterministic) {
+  const surface::Mesh sphere = surface::makeIcosphere(3);
+  const surface::Region cap = deepCup(sphere, 1.5);
+  param::Chart a = param::computeTutte(sphere, cap.faces), b = param::computeTutte(sphere, cap.faces);
+  param::refineArap(sphere, a);
+  param::refineArap(sphere, b);
+  ASSERT_EQ(a.uv.size(), b.uv.size());
+  for (std::size_t v = 0; v < a.uv.size(); ++v) {
+    EXPECT_EQ(a.uv[v].x, b.uv[v].x);
+    EXPECT_EQ(a.uv[v].y, b.uv[v].y);
+  }
+}

@@ -1,0 +1,149 @@
+// The chart choice (scene/chart_policy.h) and its guarantee: a chart that shrinks a far part
+// of the surface into the pattern is refused with the figures; a placement past the limits is
+// refused, never cut; the reported hole area is the area the cut really removes; where LSCM
+// of the grown region folds, the placement still succeeds through the fallback, fold-free.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "io/mesh_io.h"
+#include "param/distortion.h"
+#include "pattern/pattern_registry.h"
+#include "scene/chart_policy.h"
+#include "scene/place_pattern.h"
+#include "surface/primitives.h"
+#include "test_support.h"
+
+using namespace jz;
+
+namespace {
+
+surface::FaceId nearestFace(const surface::Mesh& m, const Vec3& target) {
+  surface::FaceId best = 0;
+  double bd = 1e300;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) {
+    const auto p = m.facePositions(surface::FaceId(f));
+    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - target);
+    if (d < bd) bd = d, best = surface::FaceId(f);
+  }
+  return best;
+}
+
+std::vector<Vec2> circle(double r, int n) {
+  std::vector<Vec2> c;
+  for (int i = 0; i < n; ++i) c.push_back(r * Vec2(std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n)));
+  return c;
+}
+
+scene::Placement eyeAt(double scale) {
+  scene::Placement p;
+  p.pattern = "eye1";
+  p.scale = scale;
+  return p;
+}
+
+}  // namespace
+
+TEST(ChartGuarantee, RefusesAChartThatShrinksAFarPartIntoThePattern) {
+  // A flat 10 x 10 sheet whose chart keeps the inner disk of radius 0.5 and squeezes the rest
+  // radially by 5: a pattern of radius 1 in the chart then covers the sheet out to radius 3.
+  const surface::Mesh grid = surface::makeGrid(60, 10.0, 0.2);
+  std::vector<surface::FaceId> faces(grid.faceCount());
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = surface::FaceId(f);
+  param::Chart chart = param::Chart::fromFaces(grid, faces);
+  chart.uv.resize(chart.vertices.size());
+  for (std::size_t v = 0; v < chart.vertices.size(); ++v) {
+    const Vec3 p = grid.position(chart.vertices[v]);
+    const double r = glm::length(Vec2(p.x, p.y));
+    const double f = r <= 0.5 ? r : 0.5 + 0.2 * (r - 0.5);
+    chart.uv[v] = r > 0 ? Vec2(p.x, p.y) * (f / r) : Vec2(0);
+  }
+  ASSERT_EQ(chart.flippedCount(), 0u);  // an embedding: only the guarantee can catch it
+  const std::vector<std::vector<Vec2>> pattern{circle(1.0, 96)};
+  const param::PatternDistortion d = param::patternDistortion(grid, chart, pattern, Vec3(0));
+  EXPECT_NEAR(d.reach, 3.0, 0.05);
+  EXPECT_NEAR(d.areaRatio, 9.0, 0.3);  // a disk of radius 3 against one of radius 1
+  const std::string why = scene::guaranteeProblem(d, 1.0, {});
+  ASSERT_FALSE(why.empty());
+  EXPECT_NE(why.find("times the pattern's area"), std::string::npos) << why;
+  EXPECT_NE(why.find("pattern radii"), std::string::npos) << why;
+  // The same chart with the pattern inside the undistorted disk passes.
+  const auto inner = param::patternDistortion(grid, chart, {circle(0.2, 64)}, Vec3(0));
+  EXPECT_NEAR(inner.areaRatio, 1.0, 1e-9);
+  EXPECT_EQ(scene::guaranteeProblem(inner, 0.2, {}), "");
+}
+
+TEST(ChartGuarantee, APlacementPastTheLimitsIsRefusedNotCut) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  const scene::SurfaceAnchor anchor{nearestFace(sphere, Vec3(0.3, 0.2, 0.93)), Vec3(1.0 / 3)};
+  scene::PlaceOptions strict;
+  strict.chartLimits.maxAreaRatio = 0.5;  // no chart of a sphere makes the hole this small
+  strict.chartLimits.goodAreaLow = 0.4;
+  strict.chartLimits.goodAreaHigh = 0.5;
+  try {
+    scene::placePattern(sphere, eyeAt(0.4), anchor, strict);
+    FAIL() << "a placement past the limits was cut";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit);
+    EXPECT_NE(std::string(e.what()).find("times the pattern's area (limit 0.5)"), std::string::npos) << e.what();
+  }
+  // With the default limits the same placement is cut.
+  const scene::PlaceResult r = scene::placePattern(sphere, eyeAt(0.4), anchor);
+  EXPECT_GT(r.cut.removedArea, 0);
+}
+
+TEST(ChartGuarantee, ReportedHoleAreaIsWhatTheCutRemoves) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  for (double scale : {0.1, 0.4, 0.8}) {
+    const scene::SurfaceAnchor anchor{nearestFace(sphere, glm::normalize(Vec3(0.5, -0.2, 0.7))), Vec3(0.2, 0.3, 0.5)};
+    const scene::PlaceResult r = scene::placePattern(sphere, eyeAt(scale), anchor);
+    EXPECT_NEAR(r.report.holeArea, r.cut.removedArea, 1e-6 * r.cut.removedArea) << scale;
+    EXPECT_NEAR(r.report.areaRatio, r.cut.removedArea / r.report.patternArea, 1e-6) << scale;
+    EXPECT_GE(r.report.areaRatio, 0.67);
+    EXPECT_LE(r.report.areaRatio, 1.5);
+    EXPECT_LE(r.report.reach, 1.25);
+    EXPECT_GT(r.report.minScale, 0);
+    EXPECT_GE(r.report.maxScale, r.report.minScale);
+    EXPECT_FALSE(r.report.chartMethod.empty());
+  }
+}
+
+TEST(ChartPolicy, FallsBackWhereLscmOfTheGrownRegionFolds) {
+  // Eyes of radius 0.06 of the diagonal at every 101st face of the cow: where the choice
+  // before (LSCM of the grown region only) refuses because the chart folds, the policy must
+  // cut through a fold-free chart of the pattern's size, or refuse naming why.
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  const double diag = cow.bounds().diagonal();
+  scene::Placement p = eyeAt(1.0);
+  pattern::PatternInput unit;
+  unit.tolerance = 0.002;
+  unit.minFeature = 0.01;
+  p.scale = 0.06 * diag / geom2::radiusAboutOrigin(pattern::buildPattern("eye1", unit));
+  scene::PlaceOptions before;
+  before.lscmOnlyCharts = true;
+  std::size_t folded = 0, rescued = 0;
+  for (std::size_t f = 0; f < cow.faceCount(); f += 101) {
+    const scene::SurfaceAnchor anchor{surface::FaceId(f), Vec3(1.0 / 3)};
+    try {
+      scene::preparePlacement(cow, p, anchor, before);
+      continue;
+    } catch (const Error& e) {
+      if (std::string(e.what()).find("folds over") == std::string::npos) continue;
+    }
+    ++folded;
+    try {
+      const scene::PreparedPlacement prep = scene::preparePlacement(cow, p, anchor);
+      EXPECT_EQ(prep.chart.flippedCount(), 0u) << f;
+      EXPECT_NE(prep.report.chartMethod, "lscm") << f;
+      EXPECT_LE(prep.report.areaRatio, 1.5) << f;
+      EXPECT_LE(prep.report.reach, 1.25) << f;
+      EXPECT_NE(prep.report.note.find("LSCM's chart folds over"), std::string::npos) << prep.report.note;
+      ++rescued;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit) << e.what();
+    }
+  }
+  ASSERT_GE(folded, 2u);  // else the test shows nothing
+  EXPECT_GE(rescued * 4, folded * 3) << rescued << " of " << folded;
+}
