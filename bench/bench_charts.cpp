@@ -24,6 +24,7 @@
 #include "io/mesh_io.h"
 #include "pattern/pattern_registry.h"
 #include "scene/place_pattern.h"
+#include "surface/region.h"
 #include "surface/topology.h"
 #include "trim/cut_pattern.h"
 
@@ -193,11 +194,23 @@ void qualityTable(std::size_t perMesh, const std::filesystem::path& extraDir) {
     std::size_t index = 0;
     for (const Sample& s : samples(mesh, perMesh, 20261215u)) {
       const Outcome b = run(mesh, s, true), a = run(mesh, s, false);
-      if (verbose && (a.refused || a.ratio < 0.67 || a.ratio > 1.5))
+      if (verbose && (a.refused || a.ratio < 0.67 || a.ratio > 1.5)) {
+        // How much surface there is near the anchor at all: faces within the pattern's radius
+        // (Euclidean, whole faces) against the pattern's area (1.25 R: what the guarantee allows).
+        double room = 0;
+        if (!a.refused) {
+          const auto fp = mesh.facePositions(s.face);
+          const Vec3 c = s.bary.x * fp[0] + s.bary.y * fp[1] + s.bary.z * fp[2];
+          for (surface::FaceId f : surface::growCircularRegion(mesh, s.face, c, 1.25 * a.radius).faces)
+            room += mesh.faceArea(f);
+          room /= kPi * a.radius * a.radius;
+        }
+        std::printf("  surface within 1.25 R / pi R^2 = %.2f;", room);
         std::printf("  %s #%zu %s scale %.3f diag (radius %.3f before), face %d: before %s %.3f; after %s %.3f (scale %.3f..%.3f): %s\n",
                     name.c_str(), index, s.placement.pattern.c_str(), s.placement.scale / diag, b.radius / diag, s.face,
                     b.refused ? "refused" : b.method.c_str(), b.ratio, a.refused ? "refused" : a.method.c_str(),
                     a.ratio, a.minScale, a.maxScale, a.message.c_str());
+      }
       ++index;
       before.add(b);
       after.add(a);

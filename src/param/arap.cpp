@@ -3,6 +3,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "param/distortion.h"
@@ -124,14 +125,39 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
     // Global step.
     const Eigen::VectorXd xu = solver.solve(bu), xv = solver.solve(bv);
     if (!xu.allFinite() || !xv.allFinite()) break;
-    // Line search along old -> new: keep the largest step 2^-h that makes the chart no worse.
+    // Line search along old -> new. First the largest step that flips no triangle positive
+    // now (each signed area is quadratic in the step: its first positive root, times 0.9;
+    // Smith and Schaefer's injective line search, SIGGRAPH 2015), so tiny triangles of a
+    // Tutte start do not stall the descent; then halve until the chart is no worse.
     const std::vector<Vec2> old = chart.uv;
-    bool moved = false;
+    std::vector<Vec2> delta(n, Vec2(0));
+    for (int v = 1; v < n; ++v) delta[v] = Vec2(xu[freeIndex(v)], xv[freeIndex(v)]) - old[v];
     double step = 1;
+    for (const auto& t : chart.triangles) {
+      const Vec2 e1 = old[t[1]] - old[t[0]], e2 = old[t[2]] - old[t[0]];
+      const Vec2 f1 = delta[t[1]] - delta[t[0]], f2 = delta[t[2]] - delta[t[0]];
+      const double c = cross2(e1, e2);
+      if (!(c > 0)) continue;  // already flipped or flat: the count check below guards it
+      const double a = cross2(f1, f2), b = cross2(e1, f2) + cross2(f1, e2);
+      double root = std::numeric_limits<double>::infinity();
+      if (std::abs(a) <= 1e-14 * (std::abs(b) + c)) {
+        if (b < 0) root = -c / b;
+      } else {
+        const double disc = b * b - 4 * a * c;
+        if (disc >= 0) {
+          const double sq = std::sqrt(disc);
+          // Stable roots: q = -(b + sign(b) sq) / 2, roots q / a and c / q.
+          const double q = -0.5 * (b + (b >= 0 ? sq : -sq));
+          for (double r : {q / a, q != 0 ? c / q : std::numeric_limits<double>::infinity()})
+            if (r > 0) root = std::min(root, r);
+        }
+      }
+      step = std::min(step, 0.9 * root);
+    }
+    bool moved = false;
     for (int h = 0; h <= options.maxHalvings; ++h, step *= 0.5) {
       for (int v = 1; v < n; ++v) {
-        const Vec2 target(xu[freeIndex(v)], xv[freeIndex(v)]);
-        chart.uv[v] = old[v] + step * (target - old[v]);
+        chart.uv[v] = old[v] + step * delta[v];
       }
       const Quality q = quality(chart);
       if (q.noWorseThan(current)) {
@@ -147,6 +173,8 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
     }
     ++stats.rounds;
     stats.energy.push_back(arapEnergy(mesh, chart));
+    const double before = stats.energy[stats.energy.size() - 2];
+    if (before - stats.energy.back() <= options.stopBelow * before) break;  // converged or stuck
   }
   return stats;
 }

@@ -13,8 +13,9 @@
 namespace jz::param {
 
 struct ArapOptions {
-  int iterations = 8;   // local/global rounds
+  int iterations = 30;  // local/global rounds
   int maxHalvings = 12;  // line search: step sizes 1, 1/2, ... 2^-maxHalvings, then stop
+  double stopBelow = 1e-5;  // stop when a round lowers the energy by less than this share
 };
 
 struct ArapStats {

@@ -54,7 +54,7 @@ ChartFrame normalizeChart(const surface::Mesh& mesh, Chart& chart, const ChartAn
       if (shared == 2) near.push_back(i);
     }
   }
-  frame.scale = chartScaleRatio(mesh, chart, near);
+  frame.scale = options.keepScale ? 1.0 : chartScaleRatio(mesh, chart, near);
 
   // Rotation: push "up" through the anchor face's affine map (3D tangent plane -> chart).
   const Vec3 e1 = anchorPos3[1] - anchorPos3[0], e2 = anchorPos3[2] - anchorPos3[0];

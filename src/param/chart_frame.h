@@ -17,6 +17,8 @@ struct ChartFrameOptions {
   Vec3 up{0, 1, 0};            // world direction that becomes +y in the chart
   double scaleRadius = 0;      // faces within this 3D distance of the anchor set the scale;
                                // 0 = the anchor face and its edge neighbours
+  bool keepScale = false;      // leave the scale as it is (a chart already in model units,
+                               // e.g. param/arap.h's): only translate, rotate, un-mirror
 };
 
 struct ChartFrame {

@@ -57,12 +57,14 @@ class Chooser {
   Chooser(const surface::Mesh& mesh, const ChartRequest& r)
       : mesh_(mesh), r_(r), loops_(loopsOf(*r.pattern)), diag_(r.diagonal > 0 ? r.diagonal : mesh.bounds().diagonal()) {}
 
-  Candidate evaluate(param::Chart chart, std::string method, std::size_t regionFaces) const {
+  Candidate evaluate(param::Chart chart, std::string method, std::size_t regionFaces,
+                     bool keepScale = false) const {
     Candidate c;
     c.method = std::move(method);
     c.regionFaces = regionFaces;
     param::ChartFrameOptions frame;
     frame.up = r_.up;
+    frame.keepScale = keepScale;
     c.scale = param::normalizeChart(mesh_, chart, param::ChartAnchor{0, r_.anchorBary}, frame).scale;
     c.problem = embeddingProblem(mesh_, chart, diag_);
     if (c.problem.empty()) c.problem = trim::patternFitProblem(chart, *r_.pattern, r_.clearance);
@@ -84,10 +86,16 @@ class Chooser {
     return c.measured && guaranteeProblem(c.distortion, r_.patternRadius, r_.limits).empty();
   }
 
-  Candidate tutteArap(const std::vector<surface::FaceId>& faces, const std::string& what) const {
+  // Tutte + ARAP, normalized at the anchor; and, since ARAP's chart is in model units on its
+  // own (it fits rotations, not similarities), the same chart with ARAP's scale kept, which
+  // holds the pattern's area better where the anchor's neighbourhood is squeezed or stretched.
+  void tutteArap(const std::vector<surface::FaceId>& faces, const std::string& what,
+                 std::vector<Candidate>& out) const {
     param::Chart chart = param::computeTutte(mesh_, faces);
     param::refineArap(mesh_, chart);
-    return evaluate(std::move(chart), "tutte+arap" + what, faces.size());
+    out.push_back(evaluate(chart, "tutte+arap" + what, faces.size()));
+    if (good(out.back())) return;
+    out.push_back(evaluate(std::move(chart), "tutte+arap" + what + ", its own scale", faces.size(), true));
   }
 
  private:
@@ -163,10 +171,10 @@ ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region
     tried.push_back(chooser.evaluate(param::computeLscm(mesh, small.faces), "lscm, smaller region",
                                      small.faces.size()));
     if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
-    tried.push_back(chooser.tutteArap(small.faces, ", smaller region"));
+    chooser.tutteArap(small.faces, ", smaller region", tried);
     if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
   }
-  tried.push_back(chooser.tutteArap(region.faces, ""));
+  chooser.tutteArap(region.faces, "", tried);
   if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
 
   // None in the good band: the allowed one closest to the pattern's area (first on ties).
