@@ -4,7 +4,9 @@
 // of the grown region folds, the placement still succeeds through the fallback, fold-free.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
 #include "io/mesh_io.h"
@@ -146,4 +148,59 @@ TEST(ChartPolicy, FallsBackWhereLscmOfTheGrownRegionFolds) {
   }
   ASSERT_GE(folded, 2u);  // else the test shows nothing
   EXPECT_GE(rescued * 4, folded * 3) << rescued << " of " << folded;
+}
+
+TEST(ChartGuarantee, RandomPlacementsOnTheTestMeshesKeepIt) {
+  // Fixed seed; area-weighted anchors, scales 1-10% of the diagonal, every pattern that needs
+  // no points. The guarantee is checked on what the cut really removed. (The full table over
+  // more meshes and placements, before vs after, is bench/bench_charts.cpp.)
+  std::size_t placements = 0, refused = 0, inBand = 0, beforeBad = 0;
+  for (const char* name : {"cgal_cow.obj", "npm_bunny.obj"}) {
+    const surface::Mesh mesh = io::readMesh(test::dataPath(name));
+    const double diag = mesh.bounds().diagonal();
+    std::mt19937 rng(99);
+    auto uniform = [&] { return double(rng()) / 4294967296.0; };
+    std::vector<double> cumulative;
+    double total = 0;
+    for (std::size_t f = 0; f < mesh.faceCount(); ++f) cumulative.push_back(total += mesh.faceArea(surface::FaceId(f)));
+    std::vector<std::string> patterns;
+    for (const auto& info : pattern::allPatterns())
+      if (!info.needsPoints && !info.needsRegion) patterns.push_back(info.id);
+    for (int i = 0; i < 30; ++i) {
+      const auto face = surface::FaceId(std::min<std::size_t>(
+          std::lower_bound(cumulative.begin(), cumulative.end(), uniform() * total) - cumulative.begin(),
+          mesh.faceCount() - 1));
+      double a = uniform(), b = uniform();
+      if (a + b > 1) a = 1 - a, b = 1 - b;
+      scene::Placement p;
+      p.pattern = patterns[rng() % patterns.size()];
+      p.scale = (0.01 + 0.09 * uniform()) * diag;
+      p.rotationDeg = 360 * uniform();
+      ++placements;
+      try {  // the choice before: LSCM of the grown region, no guarantee
+        scene::PlaceOptions before;
+        before.lscmOnlyCharts = true;
+        const scene::PlaceResult r = scene::placePattern(mesh, p, {face, Vec3(1 - a - b, a, b)}, before);
+        const double ratio = r.cut.removedArea / r.report.patternArea;
+        beforeBad += ratio > 1.5 || ratio < 0.67;
+      } catch (const Error&) {
+        ++beforeBad;
+      }
+      try {
+        const scene::PlaceResult r = scene::placePattern(mesh, p, {face, Vec3(1 - a - b, a, b)});
+        const double ratio = r.cut.removedArea / r.report.patternArea;
+        EXPECT_LE(ratio, 1.5 * (1 + 1e-6)) << name << " #" << i << " " << p.pattern;
+        EXPECT_LE(r.report.reach, 1.25) << name << " #" << i << " " << p.pattern;
+        inBand += ratio >= 0.67;
+      } catch (const Error& e) {
+        EXPECT_EQ(e.code() == ErrorCode::PatternDoesNotFit || e.code() == ErrorCode::NotADisk, true) << e.what();
+        ++refused;
+      }
+    }
+  }
+  // The sample is one where LSCM alone goes wrong (else the checks above show nothing)...
+  EXPECT_GE(beforeBad, 3u);
+  // ...and the policy refuses few and keeps the hole near the pattern's size.
+  EXPECT_LE(refused * 20, placements) << refused << " of " << placements << " refused";  // <= 5%
+  EXPECT_GE(inBand * 100, (placements - refused) * 95) << inBand << " of " << placements - refused;
 }

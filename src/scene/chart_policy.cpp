@@ -58,13 +58,14 @@ class Chooser {
       : mesh_(mesh), r_(r), loops_(loopsOf(*r.pattern)), diag_(r.diagonal > 0 ? r.diagonal : mesh.bounds().diagonal()) {}
 
   Candidate evaluate(param::Chart chart, std::string method, std::size_t regionFaces,
-                     bool keepScale = false) const {
+                     bool keepScale = false, double scaleRadius = 0) const {
     Candidate c;
     c.method = std::move(method);
     c.regionFaces = regionFaces;
     param::ChartFrameOptions frame;
     frame.up = r_.up;
     frame.keepScale = keepScale;
+    frame.scaleRadius = scaleRadius;
     c.scale = param::normalizeChart(mesh_, chart, param::ChartAnchor{0, r_.anchorBary}, frame).scale;
     c.problem = embeddingProblem(mesh_, chart, diag_);
     if (c.problem.empty()) c.problem = trim::patternFitProblem(chart, *r_.pattern, r_.clearance);
@@ -177,7 +178,19 @@ ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region
   chooser.tutteArap(region.faces, "", tried);
   if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
 
-  // None in the good band: the allowed one closest to the pattern's area (first on ties).
+  // None in the good band. Each chart again with its scale taken over the faces within the
+  // pattern's radius instead of at the anchor (a chart that squeezes or stretches the
+  // anchor's neighbourhood otherwise scales the whole pattern by that), then the allowed one
+  // closest to the pattern's area (first on ties).
+  for (std::size_t i = 0, n = tried.size(); i < n; ++i) {
+    // (A chart normalized with its own scale differs from its sibling by a similarity only.)
+    if (!tried[i].measured || tried[i].method.find("its own scale") != std::string::npos) continue;
+    param::Chart copy = tried[i].chart;
+    const std::string method = tried[i].method + ", scaled over the pattern";
+    const std::size_t faces = tried[i].regionFaces;
+    tried.push_back(chooser.evaluate(std::move(copy), method, faces, false, request.patternRadius));
+  }
+  // The allowed one closest to the pattern's area (first on ties).
   Candidate* best = nullptr;
   for (Candidate& c : tried)
     if (chooser.allowed(c) && (!best || score(c) < score(*best))) best = &c;
