@@ -78,9 +78,12 @@ void printReports(const scene::Scene& s, const scene::RecomputeResult& r) {
     const auto& rep = r.reports[i];
     std::cout << "placement " << i << " (" << s.placements[i].pattern << "): " << rep.patternLoops
               << " loops cut, region " << rep.regionFaces << " faces (k = " << rep.k
-              << "), pattern area " << rep.patternArea << ", hole " << rep.areaRatio
-              << "x the pattern's area, local scale " << rep.minScale << ".." << rep.maxScale
-              << ", reach " << rep.reach << " R, chart " << rep.chartMethod;
+              << "), pattern area " << rep.patternArea;
+    const auto old = std::cout.precision(3);  // chart figures (scene/chart_policy.h)
+    std::cout << ", hole " << rep.areaRatio << " x pattern area, local scale " << rep.minScale
+              << ".." << rep.maxScale << ", reach " << rep.reach << " R, chart "
+              << rep.chartMethod;
+    std::cout.precision(old);
     if (!rep.note.empty()) std::cout << "; " << rep.note;
     std::cout << "\n";
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/error.h"
 #include "param/arap.h"
 #include "param/chart_frame.h"
 #include "param/lscm.h"
@@ -92,8 +93,17 @@ class Chooser {
   // holds the pattern's area better where the anchor's neighbourhood is squeezed or stretched.
   void tutteArap(const std::vector<surface::FaceId>& faces, const std::string& what,
                  std::vector<Candidate>& out) const {
-    param::Chart chart = param::computeTutte(mesh_, faces);
-    param::refineArap(mesh_, chart);
+    param::Chart chart;
+    try {
+      chart = param::computeTutte(mesh_, faces);
+      param::refineArap(mesh_, chart);
+    } catch (const Error& e) {  // a solver failure: this candidate is out, the others stay
+      Candidate failed;
+      failed.method = "tutte+arap" + what;
+      failed.problem = e.what();
+      out.push_back(std::move(failed));
+      return;
+    }
     out.push_back(evaluate(chart, "tutte+arap" + what, faces.size()));
     if (good(out.back())) return;
     out.push_back(evaluate(std::move(chart), "tutte+arap" + what + ", its own scale", faces.size(), true));
@@ -150,12 +160,13 @@ ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region
     return accept(std::move(c));
   }
   if (chooser.good(tried.back())) return accept(std::move(tried.back()));
+  const std::string& first = tried.front().problem;
   const std::string whyNotLscm =
-      !tried.front().problem.empty()
-          ? tried.front().problem
-          : "its chart makes the hole " + fmt(tried.front().distortion.areaRatio) +
-                " times the pattern's area, reaching " +
-                fmt(tried.front().distortion.reach / request.patternRadius) + " pattern radii";
+      first.empty() ? "LSCM's chart makes the hole " + fmt(tried.front().distortion.areaRatio) +
+                          " times the pattern's area, reaching " +
+                          fmt(tried.front().distortion.reach / request.patternRadius) + " pattern radii"
+      : first.rfind("its ", 0) == 0 ? "LSCM's " + first.substr(4)
+                                    : "with LSCM " + first;
   auto acceptOther = [&](Candidate&& c) {
     ChartChoice out = accept(std::move(c));
     if (out.method != "lscm") out.whyNotLscm = whyNotLscm;
@@ -169,9 +180,12 @@ ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region
                                                       smallRadius, request.distance);
   surface::fillRegionHoles(mesh, small, std::max<std::size_t>(8, small.faces.size() / 8));
   if (small.faces.size() < region.faces.size() && surface::regionTopology(mesh, small).isPlanar()) {
-    tried.push_back(chooser.evaluate(param::computeLscm(mesh, small.faces), "lscm, smaller region",
-                                     small.faces.size()));
-    if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
+    try {
+      tried.push_back(chooser.evaluate(param::computeLscm(mesh, small.faces),
+                                       "lscm, smaller region", small.faces.size()));
+      if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
+    } catch (const Error&) {  // LSCM of the smaller region failed: go on to the fold-free charts
+    }
     chooser.tutteArap(small.faces, ", smaller region", tried);
     if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
   }
@@ -183,8 +197,7 @@ ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region
   // anchor's neighbourhood otherwise scales the whole pattern by that), then the allowed one
   // closest to the pattern's area (first on ties).
   for (std::size_t i = 0, n = tried.size(); i < n; ++i) {
-    // (A chart normalized with its own scale differs from its sibling by a similarity only.)
-    if (!tried[i].measured || tried[i].method.find("its own scale") != std::string::npos) continue;
+    if (!tried[i].measured) continue;
     param::Chart copy = tried[i].chart;
     const std::string method = tried[i].method + ", scaled over the pattern";
     const std::size_t faces = tried[i].regionFaces;

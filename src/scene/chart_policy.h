@@ -24,7 +24,7 @@ struct ChartLimits {
   double maxReach = 1.25;     // farthest hole point from the anchor (3D) / pattern radius
   // The band in which the first chart tried is taken without looking further.
   double goodAreaLow = 0.85, goodAreaHigh = 1.2;
-  double goodReach = 1.12;
+  double goodReach = 1.2;
 };
 
 struct ChartRequest {

@@ -112,8 +112,8 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
     rep.regionFaces = choice.regionFaces;
     if (step > 0) rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
     if (!choice.whyNotLscm.empty())
-      rep.note += (rep.note.empty() ? "" : "; ") + ("chart by " + choice.method + ": LSCM's " +
-                                                     choice.whyNotLscm.substr(4));
+      rep.note += (rep.note.empty() ? "" : "; ") +
+                  ("chart by " + choice.method + " (" + choice.whyNotLscm + ")");
     if (!rep.note.empty()) log::info("pattern '", p.pattern, "': ", rep.note);
     result.chart = std::move(chart);
     result.clearance = clearance;
