@@ -1,5 +1,7 @@
 #include "scene/chart_policy.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -18,6 +20,11 @@ std::string fmt(double v) {
   os.precision(3);
   os << v;
   return os.str();
+}
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
 std::vector<std::vector<Vec2>> loopsOf(const geom2::PolygonSet& set) {
@@ -60,6 +67,9 @@ class Chooser {
 
   Candidate evaluate(param::Chart chart, std::string method, std::size_t regionFaces,
                      bool keepScale = false, double scaleRadius = 0) const {
+    auto t0 = Clock::now();
+    const std::size_t anchorIndex = std::size_t(
+        std::find(chart.faces.begin(), chart.faces.end(), r_.anchorFace) - chart.faces.begin());
     Candidate c;
     c.method = std::move(method);
     c.regionFaces = regionFaces;
@@ -67,7 +77,9 @@ class Chooser {
     frame.up = r_.up;
     frame.keepScale = keepScale;
     frame.scaleRadius = scaleRadius;
-    c.scale = param::normalizeChart(mesh_, chart, param::ChartAnchor{0, r_.anchorBary}, frame).scale;
+    c.scale = param::normalizeChart(mesh_, chart, param::ChartAnchor{anchorIndex, r_.anchorBary}, frame).scale;
+    chartMs += msSince(t0);
+    t0 = Clock::now();
     c.problem = embeddingProblem(mesh_, chart, diag_);
     if (c.problem.empty()) c.problem = trim::patternFitProblem(chart, *r_.pattern, r_.clearance);
     if (c.problem.empty()) {
@@ -75,8 +87,18 @@ class Chooser {
       c.measured = true;
     }
     c.chart = std::move(chart);
+    checkMs += msSince(t0);
     return c;
   }
+
+  param::Chart lscm(const std::vector<surface::FaceId>& faces) const {
+    const auto t0 = Clock::now();
+    param::Chart chart = param::computeLscm(mesh_, faces);
+    chartMs += msSince(t0);
+    return chart;
+  }
+
+  mutable double chartMs = 0, checkMs = 0;
 
   [[nodiscard]] bool good(const Candidate& c) const {
     const ChartLimits& l = r_.limits;
@@ -94,9 +116,11 @@ class Chooser {
   void tutteArap(const std::vector<surface::FaceId>& faces, const std::string& what,
                  std::vector<Candidate>& out) const {
     param::Chart chart;
+    const auto t0 = Clock::now();
     try {
       chart = param::computeTutte(mesh_, faces);
       param::refineArap(mesh_, chart);
+      chartMs += msSince(t0);
     } catch (const Error& e) {  // a solver failure: this candidate is out, the others stay
       Candidate failed;
       failed.method = "tutte+arap" + what;
@@ -145,11 +169,12 @@ std::string guaranteeProblem(const param::PatternDistortion& d, double patternRa
   return os.str();
 }
 
-ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region,
-                        const ChartRequest& request) {
-  const Chooser chooser(mesh, request);
+namespace {
+
+ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region,
+                        const ChartRequest& request, const Chooser& chooser) {
   std::vector<Candidate> tried;
-  tried.push_back(chooser.evaluate(param::computeLscm(mesh, region.faces), "lscm", region.faces.size()));
+  tried.push_back(chooser.evaluate(chooser.lscm(region.faces), "lscm", region.faces.size()));
   if (request.lscmOnly) {
     Candidate& c = tried.front();
     if (!c.problem.empty()) {
@@ -177,11 +202,13 @@ ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region
   // stretch, grown like the caller's (same distance), if it is smaller than the given one.
   const double smallRadius = 1.25 * request.patternRadius + 2 * request.clearance;
   surface::Region small = surface::growCircularRegion(mesh, request.anchorFace, request.centre,
-                                                      smallRadius, request.distance);
-  surface::fillRegionHoles(mesh, small, std::max<std::size_t>(8, small.faces.size() / 8));
+                                                      smallRadius, request.distance, request.visited);
+  surface::fillRegionHoles(mesh, small, std::max<std::size_t>(8, small.faces.size() / 8),
+                           request.visited);
+  surface::sortCanonically(mesh, small.faces);
   if (small.faces.size() < region.faces.size() && surface::regionTopology(mesh, small).isPlanar()) {
     try {
-      tried.push_back(chooser.evaluate(param::computeLscm(mesh, small.faces),
+      tried.push_back(chooser.evaluate(chooser.lscm(small.faces),
                                        "lscm, smaller region", small.faces.size()));
       if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
     } catch (const Error&) {  // LSCM of the smaller region failed: go on to the fold-free charts
@@ -220,6 +247,19 @@ ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region
   } else {
     out.problem = tried.front().problem + "; the fold-free chart: " + tried.back().problem;
   }
+  return out;
+}
+
+}  // namespace
+
+ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region,
+                        std::size_t anchorIndex, const ChartRequest& request) {
+  JZ_ASSERT(anchorIndex < region.faces.size() && region.faces[anchorIndex] == request.anchorFace,
+            "chooseChart: anchorIndex does not name the anchor face");
+  const Chooser chooser(mesh, request);
+  ChartChoice out = chooseAmong(mesh, region, request, chooser);
+  out.chartMs = chooser.chartMs;
+  out.checkMs = chooser.checkMs;
   return out;
 }
 

@@ -28,7 +28,7 @@ struct ChartLimits {
 };
 
 struct ChartRequest {
-  surface::FaceId anchorFace = 0;  // = region.faces[0]
+  surface::FaceId anchorFace = 0;  // the face holding the anchor
   Vec3 anchorBary{1.0 / 3.0};
   Vec3 centre{0};                  // the anchor in 3D
   Vec3 up{0, 1, 0};
@@ -37,6 +37,7 @@ struct ChartRequest {
   double clearance = 0;
   surface::FaceDistanceFn distance;  // for the smaller region (as region growth uses it)
   double diagonal = 0;               // of the mesh's bounding box (degenerate-face threshold)
+  std::vector<surface::FaceId>* visited = nullptr;  // receives the faces the smaller region reads
   ChartLimits limits;
   bool lscmOnly = false;  // the choice before issue 10.6 (LSCM of the given region, no
                           // distortion limit, no guarantee): for comparisons (bench_charts)
@@ -51,13 +52,17 @@ struct ChartChoice {
   param::PatternDistortion distortion;
   std::string problem;             // why not ok
   std::string whyNotLscm;          // when another chart was chosen: what LSCM's chart did
+  double chartMs = 0;              // time spent computing and normalizing charts
+  double checkMs = 0;              // time spent checking them (folds, fit, distortion)
 };
 
 /// Chooses the chart for a placement whose region (grown at k * R by the caller, topology
-/// checked, faces[0] the anchor face) is given. On !ok, problem says why, naming the figures
-/// when the guarantee refused every chart; the caller may grow the region and ask again.
+/// checked, in canonical order, region.faces[anchorIndex] the anchor face) is given. On !ok,
+/// problem says why, naming the figures when the guarantee refused every chart; the caller
+/// may grow the region and ask again. The smaller region is grown, hole-filled and sorted
+/// like the caller's (surface/region.h), so the result depends on geometry, not on ids.
 ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region,
-                        const ChartRequest& request);
+                        std::size_t anchorIndex, const ChartRequest& request);
 
 /// The guarantee alone: empty if d is within limits, else the refusal naming the figures.
 std::string guaranteeProblem(const param::PatternDistortion& d, double patternRadius,
