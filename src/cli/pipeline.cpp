@@ -138,6 +138,11 @@ void printReports(const scene::Scene& s, const scene::RecomputeResult& r) {
     std::cout << "placement " << i << " (" << s.placements[i].pattern << "): " << rep.patternLoops
               << " loops cut, region " << rep.regionFaces << " faces (k = " << rep.k
               << "), pattern area " << rep.patternArea;
+    const auto old = std::cout.precision(3);  // chart figures (scene/chart_policy.h)
+    std::cout << ", hole " << rep.areaRatio << " x pattern area, local scale " << rep.minScale
+              << ".." << rep.maxScale << ", reach " << rep.reach << " R, chart "
+              << rep.chartMethod;
+    std::cout.precision(old);
     if (!rep.note.empty()) std::cout << "; " << rep.note;
     std::cout << "\n";
   }

@@ -8,8 +8,6 @@
 
 #include "core/error.h"
 #include "core/log.h"
-#include "param/chart_frame.h"
-#include "param/lscm.h"
 #include "pattern/pattern_registry.h"
 #include "scene/curve_placement.h"
 
@@ -43,6 +41,17 @@ std::string patternKey(const Placement& p, const pattern::PatternInput& in) {
   key += " |";
   add(in.scale), add(in.tolerance), add(in.minFeature);
   return key;
+}
+
+void setChartFigures(PlaceReport& rep, const ChartChoice& c) {
+  rep.chartScale = c.chartScale;
+  rep.chartMethod = c.method;
+  rep.holeArea = c.distortion.holeArea;
+  rep.areaRatio = c.distortion.areaRatio;
+  rep.minScale = c.distortion.minScale;
+  rep.maxScale = c.distortion.maxScale;
+  rep.maxAnisotropy = c.distortion.maxAnisotropy;
+  rep.reach = rep.patternRadius > 0 ? c.distortion.reach / rep.patternRadius : 0;
 }
 
 }  // namespace
@@ -103,6 +112,20 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   const double clearance = 0.02 * rep.patternRadius;
   times.pattern += msSince(t0);
 
+  ChartRequest chartRequest;  // scene/chart_policy.h: LSCM, else a smaller region, else Tutte
+  chartRequest.anchorFace = anchor.face;
+  chartRequest.anchorBary = anchor.bary;
+  chartRequest.centre = centre;
+  chartRequest.up = options.up;
+  chartRequest.pattern = &result.patternInChart;
+  chartRequest.patternRadius = rep.patternRadius;
+  chartRequest.clearance = clearance;
+  chartRequest.distance = options.distance;
+  chartRequest.visited = options.visited;
+  chartRequest.diagonal = diag;
+  chartRequest.limits = options.chartLimits;
+  chartRequest.lscmOnly = options.lscmOnlyCharts;
+
   double k = p.region.k;
   std::string lastProblem;
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
@@ -136,44 +159,22 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
          << " move the anchor or scale the pattern down";
       throw Error(ErrorCode::NotADisk, os.str());
     }
-    t0 = Clock::now();
-    param::Chart chart = param::computeLscm(mesh, region.faces);
-    param::ChartFrameOptions frameOptions;
-    frameOptions.up = options.up;
-    const param::ChartFrame frame = param::normalizeChart(
-        mesh, chart, param::ChartAnchor{anchorIndex, anchor.bary}, frameOptions);
-    rep.chartScale = frame.scale;
-    times.lscm += msSince(t0);
-    t0 = Clock::now();
-    struct FitTimer {  // the checks below leave the loop in several places
-      StageTimes& times;
-      Clock::time_point t0;
-      ~FitTimer() { times.fit += msSince(t0); }
-    } fitTimer{times, t0};
-    std::size_t folded = 0;
-    for (std::size_t i = 0; i < chart.faces.size(); ++i)
-      if (!(chart.signedArea(i) > 0) && mesh.faceArea(chart.faces[i]) > 1e-12 * diag * diag)
-        ++folded;
-    if (folded > 0) {
-      lastProblem = "its chart folds over (" + std::to_string(folded) + " flipped triangles)";
+    ChartChoice choice = chooseChart(mesh, region, anchorIndex, chartRequest);
+    times.lscm += choice.chartMs;
+    times.fit += choice.checkMs;
+    if (!choice.ok) {
+      lastProblem = choice.problem;
       continue;
     }
-    if (const std::size_t crossings = chart.borderCrossings(); crossings > 0) {
-      lastProblem = "its chart overlaps itself (" + std::to_string(crossings) + " border crossings)";
-      continue;
-    }
-    if (const std::size_t branches = chart.branchVertices(); branches > 0) {
-      lastProblem = "its chart wraps around itself (" + std::to_string(branches) + " branch points)";
-      continue;
-    }
-    lastProblem = trim::patternFitProblem(chart, result.patternInChart, clearance);
-    if (!lastProblem.empty()) continue;
+    param::Chart chart = std::move(choice.chart);
+    setChartFigures(rep, choice);
     rep.k = k;
-    rep.regionFaces = region.faces.size();
-    if (step > 0) {
-      rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
-      log::info("pattern '", p.pattern, "': ", rep.note);
-    }
+    rep.regionFaces = choice.regionFaces;
+    if (step > 0) rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
+    if (!choice.whyNotLscm.empty())
+      rep.note += (rep.note.empty() ? "" : "; ") +
+                  ("chart by " + choice.method + " (" + choice.whyNotLscm + ")");
+    if (!rep.note.empty()) log::info("pattern '", p.pattern, "': ", rep.note);
     result.chart = std::move(chart);
     result.clearance = clearance;
     return result;

@@ -7,6 +7,7 @@
 
 #include "geom2/polygon.h"
 #include "param/chart.h"
+#include "scene/chart_policy.h"
 #include "scene/scene.h"
 #include "surface/region.h"
 #include "trim/cut_pattern.h"
@@ -17,8 +18,8 @@ namespace jz::scene {
 struct StageTimes {
   double pattern = 0;  // build (or cache hit) of the pattern's polygons, layout in the chart
   double region = 0;   // region growth, hole filling, topology check
-  double lscm = 0;     // LSCM chart and its normalization
-  double fit = 0;      // fold / overlap / fit checks
+  double lscm = 0;     // the charts tried (LSCM, fallbacks: scene/chart_policy.h), normalization
+  double fit = 0;      // fold / overlap / fit checks, distortion measures
   double cdt = 0;      // exact CDT of the chart triangles the pattern touches
   double weld = 0;     // edit of the mesh (delete, add, bookkeeping)
   [[nodiscard]] double total() const { return pattern + region + lscm + fit + cdt + weld; }
@@ -51,6 +52,10 @@ struct PlaceOptions {
   std::vector<surface::FaceId>* visited = nullptr;
   StageTimes* times = nullptr;     // stage timings, added to (if given)
   PatternCache* patterns = nullptr;  // reuse built patterns (if given)
+  /// The chart choice (scene/chart_policy.h): limits of the guarantee and of the good band;
+  /// lscmOnly = the choice before issue 10.6, kept for comparisons (bench_charts).
+  ChartLimits chartLimits;
+  bool lscmOnlyCharts = false;
 };
 
 struct PlaceReport {
@@ -61,7 +66,15 @@ struct PlaceReport {
   std::size_t patternVertices = 0;  // after sampling
   std::size_t bandFaces = 0;        // chart faces the cut retriangulated (engine cuts)
   double patternArea = 0;     // in the chart, model units^2
-  double chartScale = 0;      // scale applied to LSCM's output
+  double chartScale = 0;      // scale applied to the chart's raw output
+  // Distortion of the chosen chart over the faces the pattern covers (param/distortion.h).
+  std::string chartMethod;    // "lscm", "lscm, smaller region", "tutte+arap", ...
+  double holeArea = 0;        // 3D area the cut removes (exact, from the chart)
+  double areaRatio = 0;       // holeArea / patternArea
+  double minScale = 0;        // smallest local scale (sigma2) of the chart over the pattern
+  double maxScale = 0;        // largest local scale (sigma1)
+  double maxAnisotropy = 0;   // largest sigma1 / sigma2
+  double reach = 0;           // farthest hole point from the anchor (3D) / patternRadius
   std::string note;           // e.g. "region grown to k = 2.25"
 };
 
