@@ -26,7 +26,7 @@ jz_module(param DEPS jz_core jz_surface)
 jz_module(trim DEPS jz_core jz_geom2 jz_pattern jz_surface jz_param PRIVATE_DEPS CGAL::CGAL)
 jz_module(scene DEPS jz_core jz_pattern jz_surface jz_param jz_trim)
 jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann_json
-          PRIVATE_DEPS PkgConfig::stb)
+          PRIVATE_DEPS PkgConfig::stb tinyxml2::tinyxml2)
 jz_module(gpu DEPS jz_core Vulkan::Vulkan)
 jz_module(render DEPS jz_gpu jz_scene jz_surface)
 

@@ -14,11 +14,15 @@ namespace jz::cli {
 void addDemoCommand(CLI::App& app) {
   struct Opts {
     std::string out = "out/demo";
+    std::string compute = "auto";
     std::string examples = std::string(JZ_SOURCE_DIR) + "/examples";
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("demo", "Cut both eyes into the example bull; write OBJ, PNG and scene");
   cmd->add_option("--out", o->out, "Output folder (created if missing)")->capture_default_str();
+  cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
+      ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
+      ->capture_default_str();
   cmd->add_option("--examples", o->examples, "Folder holding cgal_bull.obj")->capture_default_str();
   cmd->callback([o] {
     const std::filesystem::path dir = o->out;
@@ -26,11 +30,11 @@ void addDemoCommand(CLI::App& app) {
     scene::Scene s = demoScene(o->examples);
     const surface::Mesh base = io::readMesh(s.meshPath);
     Gpu gpu;
-    const Applied a = applyScene(gpu, base, s);
+    const Applied a = applyScene(gpu, base, s, parseComputeChoice(o->compute));
     io::writeMesh(dir / "demo.obj", a.result.mesh);
     renderToPng(gpu, a.result.mesh, s.camera, dir / "demo.png");
     io::writeScene(dir / "demo.scene.json", s);
-    printReports(s, a.result);
+    printReports(a);
     std::cout << "wrote " << (dir / "demo.obj").string() << ", " << (dir / "demo.png").string() << ", "
               << (dir / "demo.scene.json").string() << "\n";
   });

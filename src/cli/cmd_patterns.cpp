@@ -1,20 +1,90 @@
 // jianzhi patterns [--json] and jianzhi gallery -o DIR: the pattern schema and the figure
 // sheets (pattern/pattern_registry.h is the single source of both).
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/pipeline.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/gallery.h"
 #include "io/pattern_json.h"
+#include "io/svg_preview.h"
+#include "io/svg_reader.h"
 #include "pattern/pattern_registry.h"
+#include "pattern/svg_pattern.h"
 
 namespace jz::cli {
 
+namespace {
+
+// `patterns --svg design.svg`: what was read, the pattern it makes, the check, a preview.
+void previewSvg(const std::string& file, std::string preview, const std::vector<std::string>& params) {
+  const pattern::SvgDesign design = io::readSvgDesign(file);
+  pattern::PatternInput in;
+  for (const std::string& kv : params) {
+    const auto eq = kv.find('=');
+    char* end = nullptr;
+    const double v = eq == std::string::npos ? 0 : std::strtod(kv.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || eq == 0 || end == kv.c_str() + eq + 1 || *end != '\0')
+      throw Error(ErrorCode::InvalidArgument, "--param: expected NAME=NUMBER, got '" + kv + "'");
+    in.values[kv.substr(0, eq)] = v;
+  }
+  // The preview shows a failed check instead of refusing (unless --param check=2 asks to).
+  if (!in.values.count("check")) in.values["check"] = 1;
+  const pattern::ParamValues v = pattern::resolveParams(pattern::kSvgPatternId, in.values);
+  in.tolerance = 0.002 * v.at("size");  // what a placement of scale 1 gets (1/500 of a unit)
+  if (v.at("width") > 0) in.tolerance = 0.002 * v.at("width");
+  in.svg = std::make_shared<const pattern::SvgDesign>(design);
+  const pattern::SvgPatternResult r = pattern::buildSvgPatternDetailed(in);
+  std::cout << file << ": " << design.shapes.size() << " filled shape" << (design.shapes.size() == 1 ? "" : "s") << "\n";
+  for (const pattern::SvgShape& s : design.shapes)
+    std::cout << "  " << s.name() << ": " << s.subpaths.size() << " subpath" << (s.subpaths.size() == 1 ? "" : "s")
+              << ", fill-rule " << (s.fillRule == pattern::FillRule::EvenOdd ? "evenodd" : "nonzero") << "\n";
+  for (const std::string& n : design.notes) std::cout << "  note: " << n << "\n";
+  for (const std::string& n : r.notes) std::cout << "  note: " << n << "\n";
+  std::cout << "bounds (SVG units): " << pattern::formatNumber(r.svgBounds.lo.x) << " " << pattern::formatNumber(r.svgBounds.lo.y)
+            << " to " << pattern::formatNumber(r.svgBounds.hi.x) << " " << pattern::formatNumber(r.svgBounds.hi.y)
+            << "; " << pattern::formatNumber(r.unitsPerSvgUnit) << " pattern units per SVG unit; anchor at SVG point "
+            << pattern::formatNumber(r.svgCentre.x) << " " << pattern::formatNumber(r.svgCentre.y) << "\n";
+  std::size_t holes = 0;
+  for (const auto& p : r.polygons) holes += p.holes.size();
+  std::cout << "pattern: " << r.polygons.size() << " pieces to cut, " << holes << " paper islands, "
+            << geom2::loopCount(r.polygons) << " loops, area " << pattern::formatNumber(geom2::area(r.polygons))
+            << " (pattern units)\n";
+  std::cout << "check: " << r.check.summary() << (r.check.ok() ? "" : "; " + r.check.problems()) << "\n";
+  if (preview.empty()) preview = std::filesystem::path(file).stem().string() + ".preview.svg";
+  checkNotInput(preview, {file});
+  io::writeTextAtomically(preview, io::svgPatternPreview(r, std::filesystem::path(file).filename().string()));
+  std::cout << "wrote " << preview << "\n";
+  if (io::haveRsvgConvert()) {
+    const std::filesystem::path png = std::filesystem::path(preview).replace_extension(".png");
+    checkNotInput(png, {file});
+    io::renderSvgToPng(preview, png);
+    std::cout << "wrote " << png.string() << "\n";
+  }
+}
+
+}  // namespace
+
 void addPatternsCommand(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
-  CLI::App* cmd = app.add_subcommand("patterns", "List every pattern and its parameters");
+  struct SvgOpts {
+    std::string svg, preview;
+    std::vector<std::string> params;
+  };
+  auto so = std::make_shared<SvgOpts>();
+  CLI::App* cmd = app.add_subcommand("patterns", "List every pattern and its parameters, or preview an SVG design");
   cmd->add_flag("--json", *json, "Print the schema as JSON");
-  cmd->callback([json] {
+  cmd->add_option("--svg", so->svg, "Read this SVG design as pattern \"svg\": print what was read and the check, write a preview");
+  cmd->add_option("--preview", so->preview, "Where --svg writes its preview SVG (and PNG beside it); default DESIGN.preview.svg here");
+  cmd->add_option("--param", so->params, "A parameter of pattern svg for --svg, NAME=VALUE (repeatable), e.g. --param min_width=0.02");
+  cmd->callback([json, so] {
+    if (!so->svg.empty()) {
+      previewSvg(so->svg, so->preview, so->params);
+      return;
+    }
     if (*json)
       std::cout << io::patternsJson().dump(2) << "\n";
     else

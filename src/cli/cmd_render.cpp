@@ -12,12 +12,16 @@ namespace jz::cli {
 void addRenderCommand(CLI::App& app) {
   struct Opts {
     std::string input, out;
+    std::string compute = "auto";
     CameraOptions camera;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("render", "Render a mesh (or a scene's cut mesh) to a PNG");
   cmd->add_option("input", o->input, "Mesh file (.obj .ply .off .stl) or scene file (.json)")->required();
   cmd->add_option("-o,--out", o->out, "Output PNG")->required();
+  cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
+      ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
+      ->capture_default_str();
   o->camera.add(*cmd);
   cmd->callback([o] {
     Gpu gpu;
@@ -26,7 +30,7 @@ void addRenderCommand(CLI::App& app) {
     if (in.extension() == ".json") {
       const scene::Scene s = io::readScene(in);
       const surface::Mesh base = io::readMesh(io::resolveMeshPath(in, s));
-      const Applied a = applyScene(gpu, base, s);
+      const Applied a = applyScene(gpu, base, s, parseComputeChoice(o->compute));
       Camera cam = s.camera;
       if (!o->camera.camera.empty() || !o->camera.eye.empty()) cam = o->camera.resolve(base);
       renderToPng(gpu, a.result.mesh, cam, o->out);

@@ -14,15 +14,15 @@ scene::Scene demoScene(const std::filesystem::path& examplesDir) {
   c.up = {0, 1, 0};
   c.nearPlane = 0.2;
   c.farPlane = 3.0;
-  // The two eyes on either side of the forehead, as seen in this view.
-  for (const Vec2 px : {Vec2(585, 285), Vec2(730, 270)}) {
-    scene::Placement p;
-    p.pattern = "eye1";
-    p.anchor.pixel = scene::PixelAnchor{px.x, px.y};
-    p.scale = 0.075;
-    p.params = {{"l_w", 0.13}, {"r_e", 0.12}};  // bolder than the defaults: read at a distance
-    s.placements.push_back(p);
-  }
+  // The two eyes on either side of the forehead: one placement (the bull's right eye, on the
+  // left in this view) mirrored in the bull's plane of symmetry (scene/mirror.h).
+  scene::Placement p;
+  p.pattern = "eye1";
+  p.anchor.pixel = scene::PixelAnchor{585, 285};
+  p.scale = 0.075;
+  p.params = {{"l_w", 0.13}, {"r_e", 0.12}};  // bolder than the defaults: read at a distance
+  p.mirror = scene::MirrorSpec{};              // "auto": the most symmetric principal plane
+  s.placements.push_back(p);
   return s;
 }
 

@@ -6,6 +6,7 @@
 
 #include "gpu/context.h"
 #include "render/mesh_renderer.h"
+#include "scene/mirror.h"
 #include "scene/recompute.h"
 #include "scene/scene.h"
 #include "surface/mesh.h"
@@ -31,14 +32,25 @@ class Gpu {
   std::unique_ptr<render::MeshRenderer> renderer_;
 };
 
+/// Which twin of the compute kernels runs (--compute): Auto is gpu/compute_policy.h's
+/// per-device choice (the CPU twin on lavapipe or without Vulkan).
+enum class ComputeChoice { Auto, Cpu, Gpu };
+
+/// Parses "cpu" | "gpu" | "auto"; throws jz::Error(InvalidArgument) naming --compute.
+ComputeChoice parseComputeChoice(const std::string& s);
+
 struct Applied {
   scene::RecomputeResult result;
-  std::vector<scene::SurfaceAnchor> anchors;
+  std::vector<scene::SurfaceAnchor> anchors;  // of the expanded scene (mirror partners included)
+  scene::ExpandedScene expanded;              // the plain placements that were cut
+  std::string computePath = "cpu";            // what ran region growth's distances
 };
 
-/// Resolves the scene's anchors on base (GPU readback for pixel anchors) and cuts every
-/// placement. Throws jz::Error; base is untouched.
-Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s);
+/// Resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored
+/// placements (scene/mirror.h) and cuts every placement with scene::Engine. Throws jz::Error
+/// naming the placement ("placement 0 (mirror partner): ..."); base is untouched.
+Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                   ComputeChoice compute = ComputeChoice::Auto);
 
 /// Renders mesh at camera to a PNG (atomic write).
 void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
@@ -49,5 +61,7 @@ void checkNotInput(const std::filesystem::path& out, const std::vector<std::file
 
 /// Prints a one-line summary per placement.
 void printReports(const scene::Scene& s, const scene::RecomputeResult& r);
+/// The same for an applied scene: names mirror partners and says which plane they used.
+void printReports(const Applied& a);
 
 }  // namespace jz::cli

@@ -138,6 +138,19 @@ PolygonSet transformed(const PolygonSet& set, double scale, double rotation,
   return out;
 }
 
+PolygonSet mirroredX(const PolygonSet& set) {
+  PolygonSet out = set;
+  auto map = [](Loop& loop) {
+    for (Vec2& p : loop) p.x = -p.x;
+    std::reverse(loop.begin(), loop.end());
+  };
+  for (Polygon& poly : out) {
+    map(poly.outer);
+    for (Loop& h : poly.holes) map(h);
+  }
+  return out;
+}
+
 double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double len2 = glm::dot(ab, ab);

@@ -62,6 +62,10 @@ double radiusAboutOrigin(const PolygonSet& set);
 PolygonSet transformed(const PolygonSet& set, double scale, double rotation,
                        const Vec2& translation);
 
+/// The reflection x -> -x of every vertex, loops reversed so outer loops stay
+/// counter-clockwise and holes clockwise (a mirror partner's pattern, scene/mirror.h).
+PolygonSet mirroredX(const PolygonSet& set);
+
 /// Distance from p to segment ab.
 double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b);
 

@@ -7,7 +7,9 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/svg_reader.h"
 #include "pattern/pattern_registry.h"
+#include "pattern/svg_pattern.h"
 
 namespace jz::io {
 namespace {
@@ -75,8 +77,37 @@ Camera cameraFromJson(const json& j, const std::string& origin) {
   return c;
 }
 
+scene::MirrorSpec mirrorFromJson(const json& j, const std::string& origin, const std::string& path) {
+  checkKeys(j, origin, path, {"plane", "axis", "point", "normal"});
+  scene::MirrorSpec m;
+  if (j.contains("plane")) {
+    if (!j["plane"].is_string()) fail(origin, path + ".plane", "must be \"auto\", \"principal\" or \"given\"");
+    m.plane = j["plane"].get<std::string>();
+  } else if (j.contains("normal")) {
+    m.plane = "given";
+  }
+  if (m.plane != "auto" && m.plane != "principal" && m.plane != "given")
+    fail(origin, path + ".plane", "must be \"auto\", \"principal\" or \"given\", got \"" + m.plane + "\"");
+  if (j.contains("axis")) {
+    if (m.plane != "principal") fail(origin, path + ".axis", "only goes with \"plane\": \"principal\"");
+    const double a = number(j["axis"], origin, path + ".axis");
+    if (a != 0 && a != 1 && a != 2) fail(origin, path + ".axis", "must be 0, 1 or 2 (0 = the axis of largest spread)");
+    m.axis = int(a);
+  }
+  if (m.plane == "given") {
+    if (!j.contains("point") || !j.contains("normal"))
+      fail(origin, path, "a given plane needs \"point\": [x, y, z] and \"normal\": [x, y, z]");
+    m.point = vec3(j["point"], origin, path + ".point");
+    m.normal = vec3(j["normal"], origin, path + ".normal");
+    if (!(glm::length(m.normal) > 0)) fail(origin, path + ".normal", "must not be zero");
+  } else if (j.contains("point") || j.contains("normal")) {
+    fail(origin, path + (j.contains("point") ? ".point" : ".normal"), "only goes with \"plane\": \"given\"");
+  }
+  return m;
+}
+
 scene::Placement placementFromJson(const json& j, const std::string& origin, const std::string& path) {
-  checkKeys(j, origin, path, {"pattern", "params", "points", "anchor", "scale", "rotation_deg", "region"});
+  checkKeys(j, origin, path, {"pattern", "params", "points", "anchor", "scale", "rotation_deg", "region", "svg", "mirror"});
   scene::Placement p;
   if (!j.contains("pattern") || !j["pattern"].is_string())
     fail(origin, path + ".pattern", "is required and must be a pattern id string");
@@ -95,6 +126,15 @@ scene::Placement placementFromJson(const json& j, const std::string& origin, con
       fail(origin, path + ".params", e.what());
     }
   }
+  if (j.contains("svg")) {
+    if (!j["svg"].is_string() || j["svg"].get<std::string>().empty())
+      fail(origin, path + ".svg", "must be the path of an SVG file (relative to the scene's folder)");
+    if (p.pattern != pattern::kSvgPatternId) fail(origin, path + ".svg", "only goes with \"pattern\": \"svg\"");
+    p.svg = j["svg"].get<std::string>();
+  } else if (p.pattern == pattern::kSvgPatternId) {
+    fail(origin, path + ".svg", "is required for \"pattern\": \"svg\": the design file");
+  }
+  if (j.contains("mirror")) p.mirror = mirrorFromJson(j["mirror"], origin, path + ".mirror");
   if (j.contains("points")) {
     if (!j["points"].is_array()) fail(origin, path + ".points", "must be an array of [x, y]");
     for (std::size_t i = 0; i < j["points"].size(); ++i)
@@ -201,6 +241,16 @@ json sceneToJson(const scene::Scene& s) {
     pj["scale"] = p.scale;
     pj["rotation_deg"] = p.rotationDeg;
     pj["region"] = {{"mode", p.region.mode}, {"k", p.region.k}};
+    if (!p.svg.empty()) pj["svg"] = p.svg;
+    if (p.mirror) {
+      json mj{{"plane", p.mirror->plane}};
+      if (p.mirror->plane == "principal") mj["axis"] = p.mirror->axis;
+      if (p.mirror->plane == "given") {
+        mj["point"] = {p.mirror->point.x, p.mirror->point.y, p.mirror->point.z};
+        mj["normal"] = {p.mirror->normal.x, p.mirror->normal.y, p.mirror->normal.z};
+      }
+      pj["mirror"] = mj;
+    }
     j["placements"].push_back(pj);
   }
   return j;
@@ -221,7 +271,22 @@ scene::Scene readScene(const std::filesystem::path& path) {
     throw Error(ErrorCode::ParseError,
                 path.string() + ":" + std::to_string(line) + ": invalid JSON (" + e.what() + ")");
   }
-  return sceneFromJson(j, path.string());
+  scene::Scene s = sceneFromJson(j, path.string());
+  loadSvgDesigns(s, path.parent_path(), path.string());
+  return s;
+}
+
+void loadSvgDesigns(scene::Scene& s, const std::filesystem::path& sceneDir, const std::string& origin) {
+  for (std::size_t i = 0; i < s.placements.size(); ++i) {
+    scene::Placement& p = s.placements[i];
+    if (p.svg.empty()) continue;
+    const std::filesystem::path file = std::filesystem::path(p.svg).is_absolute() ? std::filesystem::path(p.svg) : sceneDir / p.svg;
+    try {
+      p.svgDesign = std::make_shared<const pattern::SvgDesign>(readSvgDesign(file));
+    } catch (const Error& e) {
+      throw Error(e.code(), origin + ": placements[" + std::to_string(i) + "].svg: " + e.what());
+    }
+  }
 }
 
 void writeScene(const std::filesystem::path& path, const scene::Scene& s) {

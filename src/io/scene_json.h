@@ -19,6 +19,10 @@ nlohmann::json sceneToJson(const scene::Scene& s);
 scene::Scene readScene(const std::filesystem::path& path);
 void writeScene(const std::filesystem::path& path, const scene::Scene& s);
 
+/// Reads the SVG design of every placement that names one ("svg": path relative to
+/// sceneDir) into Placement::svgDesign (readScene does this). Errors name origin and the key.
+void loadSvgDesigns(scene::Scene& s, const std::filesystem::path& sceneDir, const std::string& origin);
+
 /// The mesh path of a scene read from sceneFile, resolved against the scene's folder.
 std::filesystem::path resolveMeshPath(const std::filesystem::path& sceneFile,
                                       const scene::Scene& s);

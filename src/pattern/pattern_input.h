@@ -1,6 +1,7 @@
 #pragma once
 // What a pattern is built from, and what a pattern builder returns before composition.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,8 @@
 #include "pattern/param_schema.h"
 
 namespace jz::pattern {
+
+struct SvgDesign;
 
 struct PatternInput {
   ParamValues values;          // missing keys take defaults
@@ -19,6 +22,7 @@ struct PatternInput {
   double scale = 1.0;          // placement scale, model units per pattern unit (> 0): the
                                // pattern is built with tolerance/scale and checked against
                                // minFeature/scale, so both stay model units on the surface
+  std::shared_ptr<const SvgDesign> svg;  // the design of pattern "svg" (pattern/svg_design.h)
 };
 
 /// A pattern before composition: its motif loops (may overlap; each simple) and the grey

@@ -8,6 +8,7 @@
 #include "pattern/eye.h"
 #include "pattern/feature_check.h"
 #include "pattern/named_patterns.h"
+#include "pattern/svg_pattern.h"
 
 namespace jz::pattern {
 
@@ -89,19 +90,31 @@ const std::vector<PatternInfo>& allPatterns() {
   return infos;
 }
 
-const PatternInfo& patternInfo(std::string_view id) { return entry(id).info; }
+const PatternInfo& patternInfo(std::string_view id) {
+  if (id == kSvgPatternId) return svgPatternInfo();  // not in allPatterns(): it needs a design
+  return entry(id).info;
+}
 
 ParamValues resolveParams(std::string_view id, const ParamValues& given) {
   return resolveParams(patternInfo(id), given);
 }
 
 PatternBuild buildPatternParts(std::string_view id, const PatternInput& input) {
+  if (id == kSvgPatternId) {  // built whole (fill rules make holes); parts = its loops, to draw
+    PatternBuild b;
+    for (const geom2::Polygon& p : buildSvgPattern(input)) {
+      b.loops.push_back(p.outer);
+      b.loops.insert(b.loops.end(), p.holes.begin(), p.holes.end());
+    }
+    return b;
+  }
   const Entry& e = entry(id);
   return e.build(contextFor(e, input));
 }
 
 geom2::PolygonSet composePattern(std::string_view id, const PatternBuild& parts,
                                  const PatternInput& input) {
+  if (id == kSvgPatternId) return buildSvgPattern(input);
   const Entry& e = entry(id);
   const BuildContext ctx = contextFor(e, input);
   // CGAL's Boolean operations require simple input polygons (invalid input is undefined
@@ -130,13 +143,17 @@ geom2::PolygonSet composePattern(std::string_view id, const PatternBuild& parts,
 }
 
 geom2::PolygonSet buildPattern(std::string_view id, const PatternInput& input) {
+  if (id == kSvgPatternId) return buildSvgPattern(input);
   return composePattern(id, buildPatternParts(id, input), input);
 }
 
 std::string patternsText() {
   std::string out;
-  for (const PatternInfo& p : allPatterns()) {
+  std::vector<PatternInfo> listed = allPatterns();
+  listed.push_back(svgPatternInfo());
+  for (const PatternInfo& p : listed) {
     out += p.id + " - " + p.title + "\n  " + p.description + "\n";
+    if (p.id == kSvgPatternId) out += "  input: an SVG file (\"svg\": \"design.svg\" in the placement)\n";
     if (p.needsPoints) out += "  input: control points (pattern units)\n";
     if (p.needsRegion) out += "  input: region boundary polygon (pattern units)\n";
     for (const ParamSpec& s : p.params) {

@@ -38,7 +38,9 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   input.scale = p.scale;
   input.tolerance = options.tolerance > 0 ? options.tolerance : 0.002 * p.scale;
   input.minFeature = 0.01 * p.scale;
-  const geom2::PolygonSet unitPattern = pattern::buildPattern(p.pattern, input);
+  input.svg = p.svgDesign;
+  geom2::PolygonSet unitPattern = pattern::buildPattern(p.pattern, input);
+  if (p.mirrored) unitPattern = geom2::mirroredX(unitPattern);  // a mirror partner (scene/mirror.h)
   if (unitPattern.empty())
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern + "' produced no shape");
   const double rotation = glm::radians(p.rotationDeg);

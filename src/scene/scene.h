@@ -3,6 +3,7 @@
 // recomputed from these (DESIGN.md), so save/load, undo and animation share one mechanism.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,10 @@
 #include "core/camera.h"
 #include "core/math.h"
 #include "surface/mesh.h"
+
+namespace jz::pattern {
+struct SvgDesign;
+}
 
 namespace jz::scene {
 
@@ -37,6 +42,17 @@ struct RegionSpec {
   double k = 1.5;  // T = k * pattern radius (the paper's k * l_e / 2)
 };
 
+/// The plane of a mirrored pair (scene/mirror.h).
+struct MirrorSpec {
+  /// "auto": of the model's three principal planes (through its area centroid), the one it is
+  /// most symmetric about; "principal": the plane whose normal is principal axis `axis`
+  /// (0 = the axis of largest spread); "given": the plane through point with normal.
+  std::string plane = "auto";
+  int axis = 0;
+  Vec3 point{0}, normal{1, 0, 0};
+  bool operator==(const MirrorSpec&) const = default;
+};
+
 struct Placement {
   std::string pattern;                 // pattern id (pattern::allPatterns)
   std::map<std::string, double> params;  // missing ones take the schema's defaults
@@ -45,6 +61,14 @@ struct Placement {
   double scale = 1.0;                  // multiplies every length of the pattern
   double rotationDeg = 0.0;            // counter-clockwise as seen on screen
   RegionSpec region;
+  /// Pattern "svg": the design file as written in the scene (relative to the scene's folder)
+  /// and its geometry, read with the scene (io/svg_reader.h).
+  std::string svg;
+  std::shared_ptr<const pattern::SvgDesign> svgDesign;
+  /// Set: this placement and its mirror partner are one entry (scene/mirror.h expands it).
+  std::optional<MirrorSpec> mirror;
+  /// The pattern is reflected (x -> -x) before rotation: what a mirror partner gets.
+  bool mirrored = false;
 };
 
 struct Scene {

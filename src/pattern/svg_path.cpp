@@ -1,0 +1,369 @@
+// The path-data, transform and number-list grammars of SVG 1.1 (§8.3.9 BNF, §7.6), written
+// out by hand: Debian packages no SVG geometry parser, only renderers.
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "core/error.h"
+#include "pattern/svg_design.h"
+
+namespace jz::pattern {
+
+double Affine2::maxStretch() const {
+  const double t = a * a + b * b + c * c + d * d;
+  const double D = det();
+  return std::sqrt(0.5 * (t + std::sqrt(std::max(0.0, t * t - 4 * D * D))));
+}
+
+std::string SvgShape::name() const {
+  return element + (id.empty() ? "" : " '" + id + "'") + " (line " + std::to_string(line) + ")";
+}
+
+namespace {
+
+// A cursor over the text with the small lexical rules every grammar here shares.
+class Scanner {
+ public:
+  Scanner(std::string_view s, const std::string& what, const char* grammar)
+      : s_(s), what_(what), grammar_(grammar) {}
+
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw Error(ErrorCode::ParseError, what_ + ": " + grammar_ + ": " + problem +
+                                           " at character " + std::to_string(i_ + 1));
+  }
+  void skipSpace() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  // Whitespace with at most one comma.
+  void skipSeparator() {
+    skipSpace();
+    if (i_ < s_.size() && s_[i_] == ',') {
+      ++i_;
+      skipSpace();
+    }
+  }
+  [[nodiscard]] bool atEnd() {
+    skipSpace();
+    return i_ >= s_.size();
+  }
+  [[nodiscard]] char peek() const { return i_ < s_.size() ? s_[i_] : '\0'; }
+  char take() { return s_[i_++]; }
+  [[nodiscard]] bool atNumber() {
+    skipSpace();
+    const char c = peek();
+    return std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.';
+  }
+  // number ::= sign? (digits ('.' digits?)? | '.' digits) exponent?
+  double number() {
+    skipSpace();
+    const std::size_t begin = i_;
+    if (peek() == '+' || peek() == '-') ++i_;
+    std::size_t digits = 0;
+    while (std::isdigit(static_cast<unsigned char>(peek()))) ++i_, ++digits;
+    if (peek() == '.') {
+      ++i_;
+      while (std::isdigit(static_cast<unsigned char>(peek()))) ++i_, ++digits;
+    }
+    if (digits == 0) {
+      i_ = begin;
+      fail("expected a number");
+    }
+    if (peek() == 'e' || peek() == 'E') {
+      const std::size_t save = i_;
+      ++i_;
+      if (peek() == '+' || peek() == '-') ++i_;
+      std::size_t expDigits = 0;
+      while (std::isdigit(static_cast<unsigned char>(peek()))) ++i_, ++expDigits;
+      if (expDigits == 0) i_ = save;  // "1e" is the number 1 followed by something else
+    }
+    const std::string text(s_.substr(begin, i_ - begin));
+    const double v = std::strtod(text.c_str(), nullptr);
+    if (!std::isfinite(v)) {
+      i_ = begin;
+      fail("number out of range");
+    }
+    skipSeparator();
+    return v;
+  }
+  // An arc flag: a single 0 or 1, which may be followed directly by the next number.
+  bool flag() {
+    skipSpace();
+    const char c = peek();
+    if (c != '0' && c != '1') fail("expected an arc flag (0 or 1)");
+    ++i_;
+    skipSeparator();
+    return c == '1';
+  }
+  [[nodiscard]] std::size_t pos() const { return i_; }
+  [[nodiscard]] std::string_view rest() const { return s_.substr(i_); }
+  void advance(std::size_t n) { i_ += n; }
+
+ private:
+  std::string_view s_;
+  std::string what_;
+  const char* grammar_;
+  std::size_t i_ = 0;
+};
+
+// Angle from u to v in (-pi, pi].
+double angleBetween(const Vec2& u, const Vec2& v) {
+  return std::atan2(cross2(u, v), glm::dot(u, v));
+}
+
+// SVG 1.1 F.6.5 (endpoint to centre) with F.6.6 (out-of-range radii). Returns false when the
+// arc degenerates to a line (a zero radius); p0 == p3 is handled by the caller.
+bool arcToCentre(const Vec2& p0, const Vec2& p3, double rx, double ry, double phiDeg,
+                 bool largeArc, bool sweep, PathSegment& seg) {
+  rx = std::abs(rx);
+  ry = std::abs(ry);
+  if (rx == 0 || ry == 0) return false;
+  const double phi = glm::radians(std::fmod(phiDeg, 360.0));
+  const double cp = std::cos(phi), sp = std::sin(phi);
+  const Vec2 h = 0.5 * (p0 - p3);
+  const Vec2 q{cp * h.x + sp * h.y, -sp * h.x + cp * h.y};  // x1', y1'
+  const double lambda = (q.x * q.x) / (rx * rx) + (q.y * q.y) / (ry * ry);
+  if (lambda > 1) {
+    const double s = std::sqrt(lambda);
+    rx *= s;
+    ry *= s;
+  }
+  const double num = rx * rx * ry * ry - rx * rx * q.y * q.y - ry * ry * q.x * q.x;
+  const double den = rx * rx * q.y * q.y + ry * ry * q.x * q.x;
+  double coef = den > 0 ? std::sqrt(std::max(0.0, num / den)) : 0.0;
+  if (largeArc == sweep) coef = -coef;
+  const Vec2 cq{coef * rx * q.y / ry, -coef * ry * q.x / rx};
+  const Vec2 mid = 0.5 * (p0 + p3);
+  seg.kind = PathSegment::Kind::Arc;
+  seg.p0 = p0;
+  seg.p3 = p3;
+  seg.centre = {cp * cq.x - sp * cq.y + mid.x, sp * cq.x + cp * cq.y + mid.y};
+  seg.radii = {rx, ry};
+  seg.phi = phi;
+  const Vec2 u{(q.x - cq.x) / rx, (q.y - cq.y) / ry};
+  const Vec2 v{(-q.x - cq.x) / rx, (-q.y - cq.y) / ry};
+  seg.theta0 = std::atan2(u.y, u.x);
+  double dt = angleBetween(u, v);
+  if (!sweep && dt > 0) dt -= 2 * kPi;
+  if (sweep && dt < 0) dt += 2 * kPi;
+  seg.dtheta = dt;
+  return true;
+}
+
+bool isCommand(char c) { return std::string_view("MmLlHhVvCcSsQqTtAaZz").find(c) != std::string_view::npos; }
+
+}  // namespace
+
+std::vector<Subpath> parsePathData(std::string_view d, const std::string& what) {
+  Scanner sc(d, what, "path data");
+  std::vector<Subpath> out;
+  Subpath cur;
+  bool open = false;       // cur has been started by a moveto
+  Vec2 pen{0}, start{0};   // current point, start of the current subpath
+  Vec2 lastCtrl{0};        // last Bézier control point, for S and T
+  char prev = 0;           // previous command (upper case)
+  auto flush = [&] {
+    if (open && !cur.segments.empty()) out.push_back(cur);
+    cur = Subpath{};
+    open = false;
+  };
+  // A drawing command right after Z continues from the closed subpath's start.
+  auto ensureOpen = [&] {
+    if (!open) {
+      cur = Subpath{};
+      cur.start = pen;
+      open = true;
+    }
+  };
+  auto add = [&](PathSegment s) {
+    ensureOpen();
+    cur.segments.push_back(s);
+  };
+  if (sc.atEnd()) return out;
+  char cmd = 0;
+  while (!sc.atEnd()) {
+    if (isCommand(sc.peek())) {
+      cmd = sc.take();
+    } else if (cmd == 0) {
+      sc.fail("path data must begin with a moveto (M or m)");
+    } else if (!sc.atNumber()) {
+      sc.fail(std::string("unexpected character '") + sc.peek() + "'");
+    } else if (cmd == 'Z' || cmd == 'z') {
+      sc.fail("numbers after Z (closepath takes none)");
+    }
+    // Otherwise: an implicit repeat of cmd (after a moveto, a lineto).
+    if (prev == 0 && cmd != 'M' && cmd != 'm') sc.fail("path data must begin with a moveto (M or m)");
+    const bool rel = std::islower(static_cast<unsigned char>(cmd)) != 0;
+    const char up = char(std::toupper(static_cast<unsigned char>(cmd)));
+    const Vec2 base = rel ? pen : Vec2(0);
+    auto point = [&] {
+      const double x = sc.number();
+      const double y = sc.number();
+      return base + Vec2(x, y);
+    };
+    switch (up) {
+      case 'M': {
+        const Vec2 p = point();
+        flush();
+        cur.start = p;
+        open = true;
+        pen = start = p;
+        cmd = rel ? 'l' : 'L';  // numbers that follow are linetos
+        lastCtrl = pen;
+        prev = 'M';
+        continue;
+      }
+      case 'Z': {
+        if (open) {
+          cur.closed = true;
+          out.push_back(cur);
+          cur = Subpath{};
+          open = false;
+        }
+        pen = start;
+        lastCtrl = pen;
+        prev = 'Z';
+        continue;
+      }
+      case 'L': {
+        const Vec2 p = point();
+        add({PathSegment::Kind::Line, pen, pen, p, p});
+        pen = p;
+        break;
+      }
+      case 'H': {
+        const double x = sc.number();
+        const Vec2 p{rel ? pen.x + x : x, pen.y};
+        add({PathSegment::Kind::Line, pen, pen, p, p});
+        pen = p;
+        break;
+      }
+      case 'V': {
+        const double y = sc.number();
+        const Vec2 p{pen.x, rel ? pen.y + y : y};
+        add({PathSegment::Kind::Line, pen, pen, p, p});
+        pen = p;
+        break;
+      }
+      case 'C':
+      case 'S': {
+        Vec2 c1;
+        if (up == 'C') {
+          c1 = point();
+        } else {
+          c1 = (prev == 'C' || prev == 'S') ? 2.0 * pen - lastCtrl : pen;
+        }
+        const Vec2 c2 = point();
+        const Vec2 p = point();
+        add({PathSegment::Kind::Cubic, pen, c1, c2, p});
+        lastCtrl = c2;
+        pen = p;
+        prev = up;
+        continue;
+      }
+      case 'Q':
+      case 'T': {
+        Vec2 c;
+        if (up == 'Q')
+          c = point();
+        else
+          c = (prev == 'Q' || prev == 'T') ? 2.0 * pen - lastCtrl : pen;
+        const Vec2 p = point();
+        add({PathSegment::Kind::Quad, pen, c, c, p});
+        lastCtrl = c;
+        pen = p;
+        prev = up;
+        continue;
+      }
+      case 'A': {
+        const double rx = sc.number();
+        const double ry = sc.number();
+        const double rot = sc.number();
+        const bool large = sc.flag();
+        const bool sweep = sc.flag();
+        const Vec2 p = point();
+        // Negative radii are taken as their absolute values (arcToCentre), as SVG says.
+        if (p != pen) {
+          PathSegment s;
+          if (arcToCentre(pen, p, rx, ry, rot, large, sweep, s))
+            add(s);
+          else
+            add({PathSegment::Kind::Line, pen, pen, p, p});
+        }
+        pen = p;
+        break;
+      }
+      default:
+        sc.fail(std::string("unknown command '") + cmd + "'");
+    }
+    prev = up;
+    lastCtrl = pen;
+  }
+  flush();
+  return out;
+}
+
+Affine2 parseTransform(std::string_view s, const std::string& what) {
+  Scanner sc(s, what, "transform");
+  Affine2 total;
+  while (!sc.atEnd()) {
+    std::string name;
+    while (std::isalpha(static_cast<unsigned char>(sc.peek()))) name += sc.take();
+    if (name.empty()) sc.fail("expected matrix, translate, scale, rotate, skewX or skewY");
+    sc.skipSpace();
+    if (sc.peek() != '(') sc.fail("expected '(' after " + name);
+    sc.take();
+    std::vector<double> args;
+    while (!sc.atEnd() && sc.peek() != ')') args.push_back(sc.number());
+    if (sc.peek() != ')') sc.fail("missing ')' after " + name);
+    sc.take();
+    auto need = [&](std::size_t lo, std::size_t hi) {
+      if (args.size() < lo || args.size() > hi)
+        sc.fail(name + " takes " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi)) +
+                " numbers, got " + std::to_string(args.size()));
+    };
+    Affine2 t;
+    if (name == "matrix") {
+      need(6, 6);
+      t = {args[0], args[1], args[2], args[3], args[4], args[5]};
+    } else if (name == "translate") {
+      need(1, 2);
+      t.e = args[0];
+      t.f = args.size() > 1 ? args[1] : 0.0;
+    } else if (name == "scale") {
+      need(1, 2);
+      t.a = args[0];
+      t.d = args.size() > 1 ? args[1] : args[0];
+    } else if (name == "rotate") {
+      if (args.size() != 1 && args.size() != 3) sc.fail("rotate takes 1 or 3 numbers, got " + std::to_string(args.size()));
+      const double r = glm::radians(args[0]);
+      const Affine2 rot{std::cos(r), std::sin(r), -std::sin(r), std::cos(r), 0, 0};
+      if (args.size() == 3) {
+        const Affine2 to{1, 0, 0, 1, args[1], args[2]}, back{1, 0, 0, 1, -args[1], -args[2]};
+        t = to * rot * back;
+      } else {
+        t = rot;
+      }
+    } else if (name == "skewX") {
+      need(1, 1);
+      t.c = std::tan(glm::radians(args[0]));
+    } else if (name == "skewY") {
+      need(1, 1);
+      t.b = std::tan(glm::radians(args[0]));
+    } else {
+      sc.fail("unknown transform '" + name + "'");
+    }
+    total = total * t;
+    sc.skipSeparator();
+  }
+  return total;
+}
+
+std::vector<double> parseNumberList(std::string_view s, const std::string& what) {
+  Scanner sc(s, what, "number list");
+  std::vector<double> v;
+  while (!sc.atEnd()) v.push_back(sc.number());
+  return v;
+}
+
+}  // namespace jz::pattern

@@ -1,0 +1,243 @@
+#include "scene/mirror.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <limits>
+#include <unordered_map>
+
+#include "surface/triangle_geometry.h"
+
+namespace jz::scene {
+namespace {
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// Uniform grid over the vertices for nearest-vertex queries.
+class VertexGrid {
+ public:
+  explicit VertexGrid(const surface::Mesh& m) : m_(m) {
+    const Box3 b = m.bounds();
+    lo_ = b.lo;
+    const double n = std::max<double>(1.0, double(m.vertexCount()));
+    h_ = std::max(b.diagonal() / std::cbrt(n), 1e-12);
+    for (std::size_t v = 0; v < m.vertexCount(); ++v) cells_[key(cell(m.position(int(v))))].push_back(int(v));
+  }
+  [[nodiscard]] double nearest(const Vec3& p) const {
+    const glm::ivec3 c = cell(p);
+    double best = std::numeric_limits<double>::max();
+    for (int r = 0; r < 1 << 20; ++r) {
+      // Once a ring r is searched, every unsearched vertex is at least (r) * h away.
+      if (best <= double(r) * h_ || r > 64) break;
+      for (int x = -r; x <= r; ++x)
+        for (int y = -r; y <= r; ++y)
+          for (int z = -r; z <= r; ++z) {
+            if (std::max({std::abs(x), std::abs(y), std::abs(z)}) != r) continue;
+            const auto it = cells_.find(key(c + glm::ivec3(x, y, z)));
+            if (it == cells_.end()) continue;
+            for (int v : it->second) best = std::min(best, glm::length(m_.position(v) - p));
+          }
+    }
+    return best;
+  }
+
+ private:
+  [[nodiscard]] glm::ivec3 cell(const Vec3& p) const {
+    const Vec3 q = glm::floor((p - lo_) / h_);
+    return {int(std::clamp(q.x, -1e6, 1e6)), int(std::clamp(q.y, -1e6, 1e6)), int(std::clamp(q.z, -1e6, 1e6))};
+  }
+  static long long key(const glm::ivec3& c) {
+    return (long long)(c.x + 2000000) * 4000001LL * 4000001LL + (long long)(c.y + 2000000) * 4000001LL + (c.z + 2000000);
+  }
+  const surface::Mesh& m_;
+  Vec3 lo_{0};
+  double h_ = 1;
+  std::unordered_map<long long, std::vector<int>> cells_;
+};
+
+Vec3 centroid(const surface::Mesh& m, surface::FaceId f) {
+  const auto p = m.facePositions(f);
+  return (p[0] + p[1] + p[2]) / 3.0;
+}
+
+// Area-weighted face centroids at evenly spaced positions of the cumulative area.
+std::vector<Vec3> samples(const surface::Mesh& m, std::size_t count) {
+  double total = 0;
+  for (std::size_t f = 0; f < m.faceCount(); ++f)
+    if (!m.isDeleted(surface::FaceId(f))) total += m.faceArea(surface::FaceId(f));
+  std::vector<Vec3> out;
+  if (!(total > 0)) return out;
+  const double step = total / double(count);
+  double acc = 0, next = 0.5 * step;
+  for (std::size_t f = 0; f < m.faceCount() && out.size() < count; ++f) {
+    if (m.isDeleted(surface::FaceId(f))) continue;
+    acc += m.faceArea(surface::FaceId(f));
+    while (acc >= next && out.size() < count) {
+      out.push_back(centroid(m, surface::FaceId(f)));
+      next += step;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double symmetryError(const surface::Mesh& base, const MirrorPlane& plane, std::size_t count) {
+  const VertexGrid grid(base);
+  const std::vector<Vec3> s = samples(base, count);
+  if (s.empty()) return 0;
+  double sum = 0;
+  for (const Vec3& p : s) sum += grid.nearest(plane.reflect(p));
+  return sum / double(s.size());
+}
+
+MirrorPlane resolveMirrorPlane(const MirrorSpec& spec, const surface::Mesh& base) {
+  const double diag = base.bounds().diagonal();
+  if (spec.plane == "given") {
+    const double len = glm::length(spec.normal);
+    if (!(len > 0) || !std::isfinite(len))
+      throw Error(ErrorCode::InvalidArgument, "mirror.normal must be a non-zero vector");
+    MirrorPlane p{spec.point, spec.normal / len, "the given plane", 0};
+    p.symmetryError = symmetryError(base, p) / std::max(diag, 1e-300);
+    return p;
+  }
+  if (spec.plane != "principal" && spec.plane != "auto")
+    throw Error(ErrorCode::InvalidArgument,
+                "mirror.plane must be \"auto\", \"principal\" or \"given\", got \"" + spec.plane + "\"");
+  // Area-weighted mean and covariance of the face centroids.
+  double total = 0;
+  Vec3 mean(0);
+  for (std::size_t f = 0; f < base.faceCount(); ++f) {
+    if (base.isDeleted(surface::FaceId(f))) continue;
+    const double a = base.faceArea(surface::FaceId(f));
+    total += a;
+    mean += a * centroid(base, surface::FaceId(f));
+  }
+  if (!(total > 0)) throw Error(ErrorCode::InvalidArgument, "mirror: the mesh has no area");
+  mean /= total;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t f = 0; f < base.faceCount(); ++f) {
+    if (base.isDeleted(surface::FaceId(f))) continue;
+    const double a = base.faceArea(surface::FaceId(f));
+    const Vec3 d = centroid(base, surface::FaceId(f)) - mean;
+    const Eigen::Vector3d e(d.x, d.y, d.z);
+    cov += a * e * e.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / total);
+  auto axis = [&](int i) {  // 0 = largest eigenvalue (eigen sorts ascending)
+    const Eigen::Vector3d v = eig.eigenvectors().col(2 - i);
+    return glm::normalize(Vec3(v.x(), v.y(), v.z()));
+  };
+  if (spec.plane == "principal") {
+    if (spec.axis < 0 || spec.axis > 2) throw Error(ErrorCode::InvalidArgument, "mirror.axis must be 0, 1 or 2");
+    MirrorPlane p{mean, axis(spec.axis), "principal plane " + std::to_string(spec.axis) + " (normal to principal axis " + std::to_string(spec.axis) + ")", 0};
+    p.symmetryError = symmetryError(base, p) / std::max(diag, 1e-300);
+    return p;
+  }
+  MirrorPlane best;
+  best.symmetryError = std::numeric_limits<double>::max();
+  for (int i = 0; i < 3; ++i) {
+    MirrorPlane p{mean, axis(i), "", 0};
+    p.symmetryError = symmetryError(base, p) / std::max(diag, 1e-300);
+    if (p.symmetryError < best.symmetryError) {
+      best = p;
+      best.how = "principal plane " + std::to_string(i) + " (auto: the most symmetric of the three, error " +
+                 fmt(100 * p.symmetryError) + "% of the diagonal)";
+    }
+  }
+  return best;
+}
+
+SurfaceAnchor closestSurfacePoint(const surface::Mesh& mesh, const Vec3& p, double* distance) {
+  SurfaceAnchor best{surface::kInvalid, Vec3(1.0 / 3)};
+  double bestD = std::numeric_limits<double>::max();
+  for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+    if (mesh.isDeleted(surface::FaceId(f))) continue;
+    const auto q = mesh.facePositions(surface::FaceId(f));
+    Vec3 bary;
+    const double d = glm::length(p - surface::closestPointOnTriangle(p, q[0], q[1], q[2], &bary));
+    if (d < bestD) bestD = d, best = {surface::FaceId(f), bary};
+  }
+  if (distance) *distance = bestD;
+  return best;
+}
+
+std::string ExpandedScene::name(std::size_t k) const {
+  if (k >= origin.size()) return "placement " + std::to_string(k);
+  return "placement " + std::to_string(origin[k].placement) + (origin[k].partner ? " (mirror partner)" : "");
+}
+
+Error ExpandedScene::rename(const Error& e) const {
+  const std::string msg = e.what();
+  const std::string prefix = "placement ";
+  if (msg.rfind(prefix, 0) != 0) return e;
+  std::size_t i = prefix.size(), k = 0;
+  bool digits = false;
+  while (i < msg.size() && std::isdigit(static_cast<unsigned char>(msg[i]))) k = 10 * k + std::size_t(msg[i++] - '0'), digits = true;
+  if (!digits) return e;
+  return Error(e.code(), name(k) + msg.substr(i));
+}
+
+ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
+                            const std::vector<SurfaceAnchor>& anchors) {
+  JZ_ASSERT(anchors.size() == doc.placements.size(), "one anchor per placement");
+  ExpandedScene x;
+  x.scene = doc;
+  x.scene.placements.clear();
+  const double diag = base.bounds().diagonal();
+  for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+    Placement p = doc.placements[i];
+    const auto mirror = p.mirror;
+    p.mirror.reset();
+    x.scene.placements.push_back(p);
+    x.anchors.push_back(anchors[i]);
+    x.origin.push_back({i, false});
+    x.planes.emplace_back();
+    if (!mirror) continue;
+    const std::string who = "placement " + std::to_string(i) + " (mirror partner)";
+    MirrorPlane plane;
+    try {
+      plane = resolveMirrorPlane(*mirror, base);
+    } catch (const Error& e) {
+      throw Error(e.code(), "placement " + std::to_string(i) + ": " + e.what());
+    }
+    const SurfaceAnchor& a = anchors[i];
+    if (a.face < 0 || std::size_t(a.face) >= base.faceCount())
+      throw Error(ErrorCode::InvalidArgument, "placement " + std::to_string(i) + ": anchor face " +
+                                                  std::to_string(a.face) + " is not a face of the mesh");
+    const auto fp = base.facePositions(a.face);
+    const Vec3 point = a.bary.x * fp[0] + a.bary.y * fp[1] + a.bary.z * fp[2];
+    const Vec3 reflected = plane.reflect(point);
+    double off = 0;
+    const SurfaceAnchor pa = closestSurfacePoint(base, reflected, &off);
+    if (glm::length(reflected - point) < 1e-6 * diag)
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  who + ": its anchor lies on the mirror plane (" + plane.how +
+                      "), so the partner would cut the same place; move the anchor off the plane or drop \"mirror\"");
+    if (off > 0.05 * diag)
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  who + ": the mirrored anchor lies " + fmt(off) + " from the surface (" +
+                      fmt(100 * off / diag) + "% of the diagonal): the model is not symmetric about " +
+                      plane.how + "; give the plane (\"mirror\": {\"plane\": \"given\", ...})");
+    Placement q = p;
+    q.anchor.pixel.reset();
+    q.anchor.surface = pa;
+    q.rotationDeg = -p.rotationDeg;
+    q.mirrored = !p.mirrored;
+    x.scene.placements.push_back(q);
+    x.anchors.push_back(pa);
+    x.origin.push_back({i, true});
+    x.planes.back() = plane;
+  }
+  return x;
+}
+
+}  // namespace jz::scene

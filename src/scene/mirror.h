@@ -1,0 +1,71 @@
+#pragma once
+// Mirrored placements (issue 11): a placement that names a mirror plane is one entry in the
+// document and two cuts on the model. Before the engine runs, expandMirrors turns the document
+// into plain placements: each mirrored entry is followed by its partner, whose anchor is the
+// entry's anchor point reflected in the plane and put back on the surface (closest point),
+// whose rotation is mirrored (-rotation) and whose pattern is reflected (x -> -x). Editing the
+// entry edits both, save/load keeps one entry, and messages name "placement 0 (mirror partner)".
+//
+// Why x -> -x with -rotation is the mirror image: the chart frame at an anchor is (right, up)
+// with up the camera's screen up projected on the tangent plane and right = up x normal. A
+// reflection R keeps up (when the plane contains it, as a left-right plane does) and maps the
+// outward normal to the partner's outward normal, but R(a) x R(b) = -R(a x b): the partner's
+// right is -R(right). So R(u right + v up) = -u right' + v up', and R Rot(t) = Rot(-t) R.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "scene/scene.h"
+#include "surface/mesh.h"
+
+namespace jz::scene {
+
+struct MirrorPlane {
+  Vec3 point{0};
+  Vec3 normal{1, 0, 0};      // unit
+  std::string how;           // e.g. "principal plane 2 of 3 (auto: most symmetric, error 0.3% of the diagonal)"
+  double symmetryError = 0;  // mean distance of reflected surface samples to the surface / diagonal
+  [[nodiscard]] Vec3 reflect(const Vec3& p) const {
+    return p - 2.0 * glm::dot(p - point, normal) * normal;
+  }
+};
+
+/// The plane of spec on base. "given": spec.point and spec.normal (normalized; a zero normal is
+/// an error). "principal": through the area centroid, normal to principal axis spec.axis of
+/// the area-weighted covariance of the surface (0 = largest spread). "auto": the principal
+/// plane with the smallest symmetry error (a symmetry detection restricted to the principal
+/// planes: mean distance from reflected area-weighted samples to the nearest surface vertex).
+MirrorPlane resolveMirrorPlane(const MirrorSpec& spec, const surface::Mesh& base);
+
+/// Mean distance (model units) from up to `samples` reflected face centroids to the nearest
+/// vertex of base: 0 for a mesh that is symmetric about the plane vertex for vertex.
+double symmetryError(const surface::Mesh& base, const MirrorPlane& plane, std::size_t samples = 400);
+
+/// Closest point of the mesh to p (every live face; O(faces)).
+SurfaceAnchor closestSurfacePoint(const surface::Mesh& mesh, const Vec3& p, double* distance = nullptr);
+
+struct PlacementOrigin {
+  std::size_t placement = 0;  // index in the document
+  bool partner = false;       // the mirror partner of that placement
+};
+
+struct ExpandedScene {
+  Scene scene;                             // plain placements only (no mirror set)
+  std::vector<SurfaceAnchor> anchors;      // one per expanded placement, on the base mesh
+  std::vector<PlacementOrigin> origin;     // one per expanded placement
+  std::vector<std::optional<MirrorPlane>> planes;  // one per document placement
+  /// "placement 3" or "placement 3 (mirror partner)".
+  [[nodiscard]] std::string name(std::size_t expanded) const;
+  /// e's message with its leading "placement K" (the engine's and recompute's prefix, an
+  /// expanded index) replaced by name(K); other messages unchanged.
+  [[nodiscard]] Error rename(const Error& e) const;
+};
+
+/// anchors[i]: document placement i's anchor on base (pixel anchors resolved). Throws
+/// jz::Error(PatternDoesNotFit, "placement i (mirror partner): ...") when the reflected anchor
+/// is far from the surface (the model is not symmetric about the plane) or lies on the plane.
+ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
+                            const std::vector<SurfaceAnchor>& anchors);
+
+}  // namespace jz::scene
