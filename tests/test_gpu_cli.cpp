@@ -60,7 +60,10 @@ TEST(Cli, DemoWritesAManifoldMeshWithBothEyesCut) {
   EXPECT_LT(test::totalArea(cut), test::totalArea(base));
   // The scene it wrote applies again to the same mesh.
   const scene::Scene s = io::readScene(dir / "demo.scene.json");
-  EXPECT_EQ(s.placements.size(), 2u);
+  // The two eyes are one mirrored placement (scene/mirror.h); the report names the partner.
+  ASSERT_EQ(s.placements.size(), 1u);
+  EXPECT_TRUE(s.placements[0].mirror.has_value());
+  EXPECT_NE(r.output.find("placement 0 (mirror partner) (eye1): 3 loops cut"), std::string::npos) << r.output;
   const CliRun again = run("apply " + (dir / "demo.scene.json").string() + " -o " + (dir / "again.obj").string());
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_TRUE(test::faceKeys(io::readMesh(dir / "again.obj")) == test::faceKeys(cut));

@@ -130,7 +130,12 @@ std::vector<geom2::Loop> shapeLoops(const SvgShape& shape, double tol, double ep
       if (notes) notes->push_back(shape.name() + which + " is open (no Z and its ends differ); skipped: only closed shapes are cut");
       continue;
     }
-    if (loop.size() < 3 || std::abs(geom2::signedArea(loop)) <= eps * eps) {
+    // Flat (all points on one line): nothing to cut, not an error.
+    double spread = 0, perimeter = 0;
+    for (std::size_t i = 1; i + 1 < loop.size(); ++i)
+      spread += std::abs(cross2(loop[i] - loop[0], loop[i + 1] - loop[0]));
+    for (std::size_t i = 0; i < loop.size(); ++i) perimeter += glm::length(loop[(i + 1) % loop.size()] - loop[i]);
+    if (loop.size() < 3 || spread <= eps * perimeter) {
       if (notes) notes->push_back(shape.name() + which + " encloses no area; skipped");
       continue;
     }

@@ -10,6 +10,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "core/log.h"
 #include "surface/triangle_geometry.h"
 
 namespace jz::scene {
@@ -68,23 +69,13 @@ Vec3 centroid(const surface::Mesh& m, surface::FaceId f) {
   return (p[0] + p[1] + p[2]) / 3.0;
 }
 
-// Area-weighted face centroids at evenly spaced positions of the cumulative area.
+// Vertices at an even stride: a mesh symmetric vertex for vertex maps each onto another.
 std::vector<Vec3> samples(const surface::Mesh& m, std::size_t count) {
-  double total = 0;
-  for (std::size_t f = 0; f < m.faceCount(); ++f)
-    if (!m.isDeleted(surface::FaceId(f))) total += m.faceArea(surface::FaceId(f));
   std::vector<Vec3> out;
-  if (!(total > 0)) return out;
-  const double step = total / double(count);
-  double acc = 0, next = 0.5 * step;
-  for (std::size_t f = 0; f < m.faceCount() && out.size() < count; ++f) {
-    if (m.isDeleted(surface::FaceId(f))) continue;
-    acc += m.faceArea(surface::FaceId(f));
-    while (acc >= next && out.size() < count) {
-      out.push_back(centroid(m, surface::FaceId(f)));
-      next += step;
-    }
-  }
+  const std::size_t n = m.vertexCount();
+  if (n == 0) return out;
+  const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(count, 1));
+  for (std::size_t v = 0; v < n; v += stride) out.push_back(m.position(int(v)));
   return out;
 }
 
@@ -227,6 +218,9 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
                   who + ": the mirrored anchor lies " + fmt(off) + " from the surface (" +
                       fmt(100 * off / diag) + "% of the diagonal): the model is not symmetric about " +
                       plane.how + "; give the plane (\"mirror\": {\"plane\": \"given\", ...})");
+    log::info("placement ", i, ": mirrored in ", plane.how, " (point ", plane.point.x, " ", plane.point.y, " ",
+              plane.point.z, ", normal ", plane.normal.x, " ", plane.normal.y, " ", plane.normal.z,
+              "); partner anchor on face ", pa.face, ", ", off, " from the reflected point");
     Placement q = p;
     q.anchor.pixel.reset();
     q.anchor.surface = pa;

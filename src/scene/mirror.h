@@ -25,7 +25,7 @@ struct MirrorPlane {
   Vec3 point{0};
   Vec3 normal{1, 0, 0};      // unit
   std::string how;           // e.g. "principal plane 2 of 3 (auto: most symmetric, error 0.3% of the diagonal)"
-  double symmetryError = 0;  // mean distance of reflected surface samples to the surface / diagonal
+  double symmetryError = 0;  // symmetryError() / the bounding box diagonal
   [[nodiscard]] Vec3 reflect(const Vec3& p) const {
     return p - 2.0 * glm::dot(p - point, normal) * normal;
   }
@@ -35,11 +35,11 @@ struct MirrorPlane {
 /// an error). "principal": through the area centroid, normal to principal axis spec.axis of
 /// the area-weighted covariance of the surface (0 = largest spread). "auto": the principal
 /// plane with the smallest symmetry error (a symmetry detection restricted to the principal
-/// planes: mean distance from reflected area-weighted samples to the nearest surface vertex).
+/// planes: mean distance from reflected vertices to the nearest vertex).
 MirrorPlane resolveMirrorPlane(const MirrorSpec& spec, const surface::Mesh& base);
 
-/// Mean distance (model units) from up to `samples` reflected face centroids to the nearest
-/// vertex of base: 0 for a mesh that is symmetric about the plane vertex for vertex.
+/// Mean distance (model units) from up to `samples` reflected vertices (an even stride) to the
+/// nearest vertex of base: 0 for a mesh that is symmetric about the plane vertex for vertex.
 double symmetryError(const surface::Mesh& base, const MirrorPlane& plane, std::size_t samples = 400);
 
 /// Closest point of the mesh to p (every live face; O(faces)).
