@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
 #include "geom2/polygon.h"
@@ -400,4 +401,43 @@ TEST(SvgPattern, CutIntoAPlaneRemovesExactlyItsArea) {
   const double s = 1.2 / 68.0;
   const double exact = (kPi * 100 + 6 * kPi * 50) * s * s;
   EXPECT_NEAR(r.report.patternArea, exact, 0.002 * (2 * kPi * 10 + 6 * 2 * kPi * 7.9) * s);
+}
+
+TEST(SvgPathData, RandomTextIsParsedOrRefusedNeverCrashes) {
+  // A cheap stand-in for a fuzzer: random strings over the grammar's alphabet either parse or
+  // throw jz::Error(ParseError); what parses samples into finite points.
+  std::mt19937 rng(11);
+  const std::string alphabet = "MmLlHhVvCcSsQqTtAaZz0123456789.-+eE ,\t";
+  std::size_t parsed = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string d = (i % 3 == 0) ? "M0 0" : "";
+    const int len = int(rng() % 40);
+    for (int k = 0; k < len; ++k) d += alphabet[rng() % alphabet.size()];
+    try {
+      const auto sp = pattern::parsePathData(d, "fuzz");
+      ++parsed;
+      pattern::SvgDesign des;
+      des.source = "fuzz";
+      pattern::SvgShape shape;
+      shape.element = "path";
+      shape.subpaths = sp;
+      for (auto& s : shape.subpaths) s.closed = true;
+      des.shapes.push_back(shape);
+      try {
+        const auto r = pattern::designRegion(des, 1e-2);
+        for (const auto& p : r)
+          for (const Vec2& v : p.outer) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y)) << d;
+      } catch (const Error& e) {
+        EXPECT_NE(e.code(), ErrorCode::Internal) << d << ": " << e.what();
+      }
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::ParseError) << d;
+    }
+    try {
+      (void)pattern::parseTransform(d.substr(0, d.size() / 2), "fuzz");
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::ParseError) << d;
+    }
+  }
+  EXPECT_GT(parsed, 100u);
 }

@@ -28,26 +28,35 @@ class VertexGrid {
   explicit VertexGrid(const surface::Mesh& m) : m_(m) {
     const Box3 b = m.bounds();
     lo_ = b.lo;
+    hi_ = b.hi;
     const double n = std::max<double>(1.0, double(m.vertexCount()));
     h_ = std::max(b.diagonal() / std::cbrt(n), 1e-12);
+    maxRing_ = int(std::ceil(b.diagonal() / h_)) + 1;
     for (std::size_t v = 0; v < m.vertexCount(); ++v) cells_[key(cell(m.position(int(v))))].push_back(int(v));
   }
+  // Distance from p to the vertex nearest to p's closest point in the bounding box (exact
+  // for p inside the box; for p outside, an upper bound that is good enough to rank planes).
   [[nodiscard]] double nearest(const Vec3& p) const {
-    const glm::ivec3 c = cell(p);
+    const Vec3 q = glm::clamp(p, lo_, hi_);
+    const glm::ivec3 c = cell(q);
     double best = std::numeric_limits<double>::max();
-    for (int r = 0; r < 1 << 20; ++r) {
-      // Once a ring r is searched, every unsearched vertex is at least (r) * h away.
-      if (best <= double(r) * h_ || r > 64) break;
+    int bestV = -1;
+    for (int r = 0; r <= maxRing_; ++r) {
+      // Every vertex outside rings 0..r-1 is at least (r - 1) h from q.
+      if (bestV >= 0 && best <= double(r - 1) * h_) break;
       for (int x = -r; x <= r; ++x)
         for (int y = -r; y <= r; ++y)
           for (int z = -r; z <= r; ++z) {
             if (std::max({std::abs(x), std::abs(y), std::abs(z)}) != r) continue;
             const auto it = cells_.find(key(c + glm::ivec3(x, y, z)));
             if (it == cells_.end()) continue;
-            for (int v : it->second) best = std::min(best, glm::length(m_.position(v) - p));
+            for (int v : it->second) {
+              const double d = glm::length(m_.position(v) - q);
+              if (d < best) best = d, bestV = v;
+            }
           }
     }
-    return best;
+    return bestV < 0 ? std::numeric_limits<double>::max() : glm::length(m_.position(bestV) - p);
   }
 
  private:
@@ -59,8 +68,9 @@ class VertexGrid {
     return (long long)(c.x + 2000000) * 4000001LL * 4000001LL + (long long)(c.y + 2000000) * 4000001LL + (c.z + 2000000);
   }
   const surface::Mesh& m_;
-  Vec3 lo_{0};
+  Vec3 lo_{0}, hi_{0};
   double h_ = 1;
+  int maxRing_ = 1;
   std::unordered_map<long long, std::vector<int>> cells_;
 };
 
