@@ -178,6 +178,19 @@ TEST(Mirror, PartnerLandsOnTheMirroredFaceAndCutsTheMirroredHole) {
   EXPECT_LT(mirroredMismatch(left, right), 1e-6);
   EXPECT_LT(mirroredMismatch(right, left), 1e-6);
 
+  // Editing the one entry edits both cuts: rotate it and update the same engine.
+  scene::Scene edited = doc;
+  edited.placements[0].rotationDeg = 70;
+  const scene::ExpandedScene y = scene::expandMirrors(edited, m, anchors);
+  EXPECT_EQ(y.scene.placements[1].rotationDeg, -70);
+  engine.update(y.scene, y.anchors);
+  const surface::Mesh cut2 = engine.exportMesh();
+  std::vector<Vec3> left2, right2;
+  for (const Vec3& p : newVertices(m, cut2)) (p.x < 0 ? left2 : right2).push_back(p);
+  EXPECT_LT(mirroredMismatch(left2, right2), 1e-6);
+  EXPECT_GT(mirroredMismatch(left2, right), 1e-3);  // the original moved (off the old partner's image)
+  EXPECT_GT(mirroredMismatch(right2, left), 1e-3);  // and so did its partner
+
   // Control: a partner that is moved but not reflected cuts a different hole.
   scene::Scene unreflected = x.scene;
   unreflected.placements[1].mirrored = false;

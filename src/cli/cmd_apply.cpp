@@ -1,4 +1,5 @@
 // jianzhi apply SCENE -o OUT.obj [--png OUT.png]: cut every placement of a scene.
+#include <chrono>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -10,7 +11,7 @@ namespace jz::cli {
 
 void addApplyCommand(CLI::App& app) {
   struct Opts {
-    std::string scene, out, png;
+    std::string scene, out, png, timings;
     std::string compute = "auto";
   };
   auto o = std::make_shared<Opts>();
@@ -21,21 +22,42 @@ void addApplyCommand(CLI::App& app) {
   cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
       ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
       ->capture_default_str();
-  cmd->callback([o] {
+  CLI::Option* timings = cmd->add_option("--timings", o->timings,
+                  "Print the time of each stage per placement: --timings (text, after the report) "
+                  "or --timings=json (one JSON object on stdout instead of the report)")
+      ->expected(0, 1)
+      ->check(CLI::IsMember({"text", "json"}));
+  cmd->callback([o, timings] {
+    if (timings->count() > 0 && o->timings.empty()) o->timings = "text";
     const scene::Scene s = io::readScene(o->scene);
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
     checkNotInput(o->out, {o->scene, meshPath});
     if (!o->png.empty()) checkNotInput(o->png, {o->scene, meshPath});
+    using Clock = std::chrono::steady_clock;
+    auto ms = [](Clock::time_point t0) {
+      return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    };
+    auto t0 = Clock::now();
     const surface::Mesh base = io::readMesh(meshPath);
+    const double loadMs = ms(t0);
     Gpu gpu;
     const Applied a = applyScene(gpu, base, s, parseComputeChoice(o->compute));
+    t0 = Clock::now();
     io::writeMesh(o->out, a.result.mesh);
-    std::cout << "wrote " << o->out << "\n";
+    const double writeMs = ms(t0);
+    const bool json = o->timings == "json";
+    if (!json) std::cout << "wrote " << o->out << "\n";
     if (!o->png.empty()) {
       renderToPng(gpu, a.result.mesh, s.camera, o->png);
-      std::cout << "wrote " << o->png << "\n";
+      if (!json) std::cout << "wrote " << o->png << "\n";
     }
-    printReports(a);
+    // Timings are per expanded placement (a mirror partner is cut on its own).
+    if (json) {
+      std::cout << timingsJson(a.expanded.scene, a, loadMs, writeMs) << "\n";
+    } else {
+      printReports(a);
+      if (!o->timings.empty()) printTimings(a.expanded.scene, a, loadMs, writeMs);
+    }
   });
 }
 

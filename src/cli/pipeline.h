@@ -6,6 +6,7 @@
 
 #include "gpu/context.h"
 #include "render/mesh_renderer.h"
+#include "scene/engine.h"
 #include "scene/mirror.h"
 #include "scene/recompute.h"
 #include "scene/scene.h"
@@ -42,6 +43,9 @@ ComputeChoice parseComputeChoice(const std::string& s);
 struct Applied {
   scene::RecomputeResult result;
   std::vector<scene::SurfaceAnchor> anchors;  // of the expanded scene (mirror partners included)
+  std::vector<scene::PlacementStatus> status;  // per expanded placement, with stage timings
+  double cutMs = 0;     // loaded mesh -> cut mesh (engine update, no file IO)
+  double anchorMs = 0;  // resolving pixel anchors (render + readback)
   scene::ExpandedScene expanded;              // the plain placements that were cut
   std::string computePath = "cpu";            // what ran region growth's distances
 };
@@ -58,6 +62,12 @@ void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
 
 /// Refuses to write over an input file (the inputs are never modified).
 void checkNotInput(const std::filesystem::path& out, const std::vector<std::filesystem::path>& inputs);
+
+/// --timings: a table of the stages per placement and the totals.
+void printTimings(const scene::Scene& s, const Applied& a, double loadMs, double writeMs);
+/// --timings=json: {"load_ms", "placements": [{"index", "pattern", "region_faces",
+/// "stages_ms": {...}, "total_ms"}], "cut_total_ms", "write_ms"}.
+std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, double writeMs);
 
 /// Prints a one-line summary per placement.
 void printReports(const scene::Scene& s, const scene::RecomputeResult& r);
