@@ -3,6 +3,7 @@
 // Curves are kept exact (Bézier control points, arcs in centre form) with each shape's
 // accumulated transform, so the pattern can sample them to a tolerance in model units once
 // its size is known (pattern/svg_pattern.h). Coordinates are SVG user units, y down.
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,6 +62,10 @@ struct SvgDesign {
   std::vector<SvgShape> shapes;     // in document order
   std::vector<std::string> notes;   // what was skipped and why (unfilled shapes, ...)
 };
+
+/// A 64-bit hash (FNV-1a) of everything the built pattern depends on: every shape's fill
+/// rule, transform and segments. Caches key designs by it (two reads of one file hash equal).
+std::uint64_t contentHash(const SvgDesign& design);
 
 /// Parses SVG path data (the d attribute): M L H V C S Q T A Z in absolute and relative
 /// forms, implicit repeats (numbers after a command repeat it; after M they are L), the

@@ -20,6 +20,34 @@ std::string SvgShape::name() const {
   return element + (id.empty() ? "" : " '" + id + "'") + " (line " + std::to_string(line) + ")";
 }
 
+std::uint64_t contentHash(const SvgDesign& design) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto bytes = [&](const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
+  };
+  auto num = [&](double v) { bytes(&v, sizeof v); };
+  auto vec = [&](const Vec2& v) { num(v.x), num(v.y); };
+  for (const SvgShape& s : design.shapes) {
+    const int rule = int(s.fillRule);
+    bytes(&rule, sizeof rule);
+    for (double v : {s.transform.a, s.transform.b, s.transform.c, s.transform.d, s.transform.e, s.transform.f}) num(v);
+    for (const Subpath& sp : s.subpaths) {
+      vec(sp.start);
+      bytes(&sp.closed, sizeof sp.closed);
+      for (const PathSegment& g : sp.segments) {
+        const int k = int(g.kind);
+        bytes(&k, sizeof k);
+        vec(g.p0), vec(g.p1), vec(g.p2), vec(g.p3), vec(g.centre), vec(g.radii);
+        num(g.phi), num(g.theta0), num(g.dtheta);
+      }
+      bytes("|", 1);
+    }
+    bytes("#", 1);
+  }
+  return h;
+}
+
 namespace {
 
 // A cursor over the text with the small lexical rules every grammar here shares.

@@ -11,6 +11,7 @@
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
+#include "pattern/svg_design.h"
 
 namespace jz::scene {
 namespace {
@@ -41,9 +42,9 @@ std::string patternKey(const Placement& p, const pattern::PatternInput& in) {
   for (const Vec2& q : in.region) add(q.x), add(q.y);
   key += " |";
   add(in.scale), add(in.tolerance), add(in.minFeature);
-  // An SVG design by identity (the document holds it; a re-read file is a new one), and
-  // whether a mirror partner reflects it.
-  std::snprintf(buf, sizeof buf, " | svg %p mirrored %d", static_cast<const void*>(in.svg.get()), int(p.mirrored));
+  // An SVG design by its content, and whether a mirror partner reflects the pattern.
+  std::snprintf(buf, sizeof buf, " | svg %llx mirrored %d",
+                in.svg ? static_cast<unsigned long long>(pattern::contentHash(*in.svg)) : 0ull, int(p.mirrored));
   key += buf;
   return key;
 }
