@@ -13,6 +13,8 @@
 #include "gpu/gpu_face_distance.h"
 #include "io/png.h"
 #include "render/anchor_resolver.h"
+#include "render/stroke_resolver.h"
+#include "scene/curve_resolution.h"
 #include "scene/engine.h"
 
 namespace jz::cli {
@@ -75,7 +77,7 @@ std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDis
 Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, ComputeChoice compute) {
   Applied a;
   const auto t0 = std::chrono::steady_clock::now();
-  bool needsGpu = false;
+  bool needsGpu = scene::hasPixelCurves(s);
   for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
   std::vector<scene::SurfaceAnchor> anchors;
   if (needsGpu) {
@@ -84,8 +86,11 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, C
   } else {
     for (const auto& p : s.placements) anchors.push_back(*p.anchor.surface);
   }
+  // Strokes (region curves and boundaries) become dense samples on the base mesh.
+  scene::Scene resolved = s;
+  render::resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved);
   a.anchorMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  a.expanded = scene::expandMirrors(s, base, anchors);
+  a.expanded = scene::expandMirrors(resolved, base, anchors);
   a.anchors = a.expanded.anchors;
   scene::EngineOptions options;
   bool useGpu = compute == ComputeChoice::Gpu;

@@ -203,6 +203,10 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
     x.origin.push_back({i, false});
     x.planes.emplace_back();
     if (!mirror) continue;
+    if (p.region.mode != "circle")
+      throw Error(ErrorCode::InvalidArgument,
+                  "placement " + std::to_string(i) + ": mirror goes only with circular regions so far "
+                  "(its region curves would need mirroring too); give the partner as its own placement");
     const std::string who = "placement " + std::to_string(i) + " (mirror partner)";
     MirrorPlane plane;
     try {

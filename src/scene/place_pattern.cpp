@@ -12,6 +12,7 @@
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
 #include "pattern/svg_design.h"
+#include "scene/curve_placement.h"
 
 namespace jz::scene {
 namespace {
@@ -63,6 +64,9 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   StageTimes localTimes;
   StageTimes& times = options.times ? *options.times : localTimes;
   auto t0 = Clock::now();
+  // Strips, drawn boundaries and geodesic circles (issue 9) have their own path
+  // (scene/curve_placement.h); the paper's Euclidean circle below is unchanged.
+  if (usesCurvePlacement(p)) return prepareCurvePlacement(mesh, p, anchor, options);
   if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount() || mesh.isDeleted(anchor.face))
     throw Error(ErrorCode::InvalidArgument,
                 "anchor face " + std::to_string(anchor.face) + " is not a face of the mesh (" +
