@@ -26,7 +26,7 @@ jz_module(param DEPS jz_core jz_surface)
 jz_module(trim DEPS jz_core jz_geom2 jz_pattern jz_surface jz_param PRIVATE_DEPS CGAL::CGAL)
 jz_module(scene DEPS jz_core jz_pattern jz_surface jz_param jz_trim)
 jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann_json
-          PRIVATE_DEPS PkgConfig::stb TinyGLTF::TinyGLTF)
+          PRIVATE_DEPS PkgConfig::stb tinyxml2::tinyxml2 TinyGLTF::TinyGLTF)
 jz_module(gpu DEPS jz_core Vulkan::Vulkan)
 jz_module(render DEPS jz_gpu jz_scene jz_surface)
 # The interactive viewer: the only module with GLFW and Dear ImGui (Debian's libimgui.a holds

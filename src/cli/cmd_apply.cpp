@@ -49,6 +49,7 @@ void addApplyCommand(CLI::App& app) {
     std::string scene, out, png, timings, svgDir;
     double thickness = 0;
     double svgScale = 1.0;
+    std::string compute = "auto";
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("apply", "Cut a scene's placements into its mesh and write the result");
@@ -59,6 +60,9 @@ void addApplyCommand(CLI::App& app) {
                   "Write the solid paper shell of this thickness (model units) instead of the surface");
   cmd->add_option("--svg", o->svgDir, "Also write one cut file (SVG: cut and score layers) per placement into this folder");
   cmd->add_option("--svg-scale", o->svgScale, "Millimetres per model unit in the cut files (default 1)");
+  cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
+      ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
+      ->capture_default_str();
   CLI::Option* timings = cmd->add_option("--timings", o->timings,
                   "Print the time of each stage per placement: --timings (text, after the report) "
                   "or --timings=json (one JSON object on stdout instead of the report)")
@@ -81,7 +85,7 @@ void addApplyCommand(CLI::App& app) {
     const surface::Mesh base = io::readMesh(meshPath);
     const double loadMs = ms(t0);
     Gpu gpu;
-    const Applied a = applyScene(gpu, base, s);
+    const Applied a = applyScene(gpu, base, s, parseComputeChoice(o->compute));
     t0 = Clock::now();
     writeCutMesh(o->out, a.result.mesh, o->thickness, look ? look->creaseDeg : 40.0);
     const double writeMs = ms(t0);
@@ -91,12 +95,13 @@ void addApplyCommand(CLI::App& app) {
       renderLookToPng(gpu, a.result.mesh, s.camera, look.value_or(Look{}), o->png);
       if (!json) std::cout << "wrote " << o->png << "\n";
     }
-    if (!o->svgDir.empty()) writeCutFiles(o->svgDir, base, s, a.anchors, o->svgScale, json);
+    // Cut files and timings are per expanded placement (a mirror partner is cut on its own).
+    if (!o->svgDir.empty()) writeCutFiles(o->svgDir, base, a.expanded.scene, a.anchors, o->svgScale, json);
     if (json) {
-      std::cout << timingsJson(s, a, loadMs, writeMs) << "\n";
+      std::cout << timingsJson(a.expanded.scene, a, loadMs, writeMs) << "\n";
     } else {
-      printReports(s, a.result);
-      if (!o->timings.empty()) printTimings(s, a, loadMs, writeMs);
+      printReports(a);
+      if (!o->timings.empty()) printTimings(a.expanded.scene, a, loadMs, writeMs);
     }
   });
 }

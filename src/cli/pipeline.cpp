@@ -3,11 +3,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <iostream>
 #include <string>
 
 #include "core/error.h"
+#include "gpu/compute_policy.h"
+#include "gpu/gpu_face_distance.h"
 #include "io/png.h"
 #include "render/anchor_resolver.h"
 #include "render/stroke_resolver.h"
@@ -46,25 +49,70 @@ render::MeshRenderer& Gpu::renderer() {
   return *renderer_;
 }
 
-Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
+ComputeChoice parseComputeChoice(const std::string& s) {
+  if (s == "auto") return ComputeChoice::Auto;
+  if (s == "cpu") return ComputeChoice::Cpu;
+  if (s == "gpu") return ComputeChoice::Gpu;
+  throw Error(ErrorCode::InvalidArgument, "--compute: expected cpu, gpu or auto, got '" + s + "'");
+}
+
+namespace {
+
+// Region growth's distances from the GPU kernel (compute/face_distance.comp), one dispatch per
+// placement over the mesh as it is then (deleted faces are not in the soup: mapped back).
+std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDistanceField(gpu::Context& ctx) {
+  return [&ctx](const surface::Mesh& mesh, const Vec3& centre) -> surface::FaceDistanceFn {
+    std::vector<surface::FaceId> faceOf;
+    const TriangleSoup soup = mesh.toSoup(&faceOf);
+    gpu::GpuFaceDistance kernel(ctx, soup);
+    const std::vector<float> d = kernel.distances(centre);
+    auto perFace = std::make_shared<std::vector<double>>(mesh.faceCount(), std::numeric_limits<double>::infinity());
+    for (std::size_t t = 0; t < faceOf.size() && t < d.size(); ++t) (*perFace)[std::size_t(faceOf[t])] = double(d[t]);
+    return [perFace](surface::FaceId f) { return (*perFace)[std::size_t(f)]; };
+  };
+}
+
+}  // namespace
+
+Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, ComputeChoice compute) {
   Applied a;
   const auto t0 = std::chrono::steady_clock::now();
   bool needsGpu = scene::hasPixelCurves(s);
   for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
+  std::vector<scene::SurfaceAnchor> anchors;
   if (needsGpu) {
     gpu.renderer().upload(base.toSoup());
-    a.anchors = render::resolveAnchors(gpu.renderer(), base, s);
+    anchors = render::resolveAnchors(gpu.renderer(), base, s);
   } else {
-    for (const auto& p : s.placements) a.anchors.push_back(*p.anchor.surface);
+    for (const auto& p : s.placements) anchors.push_back(*p.anchor.surface);
   }
   // Strokes (region curves and boundaries) become dense samples on the base mesh.
   scene::Scene resolved = s;
   render::resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved);
   a.anchorMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  // The engine checks the anchors' faces and names the placement.
-  scene::Engine engine(base);
-  const scene::UpdateStats st = engine.update(resolved, a.anchors);
-  a.cutMs = st.ms;
+  a.expanded = scene::expandMirrors(resolved, base, anchors);
+  a.anchors = a.expanded.anchors;
+  scene::EngineOptions options;
+  bool useGpu = compute == ComputeChoice::Gpu;
+  if (compute == ComputeChoice::Auto) {
+    try {
+      useGpu = gpu::chooseComputePath(&gpu.context()) == gpu::ComputePath::Gpu;
+    } catch (const Error&) {
+      useGpu = false;  // no Vulkan device: the CPU twin, as the policy says without a context
+    }
+  }
+  if (useGpu) {
+    options.distanceField = gpuDistanceField(gpu.context());
+    a.computePath = "gpu";
+  }
+  scene::Engine engine(base, options);
+  try {
+    // The engine checks the anchors' faces and names the (expanded) placement.
+    const scene::UpdateStats st = engine.update(a.expanded.scene, a.anchors);
+    a.cutMs = st.ms;
+  } catch (const Error& e) {
+    throw a.expanded.rename(e);
+  }
   a.result.mesh = engine.exportMesh();
   a.result.faceSource = engine.exportFaceSource();
   a.status = engine.status();
@@ -144,6 +192,21 @@ void printReports(const scene::Scene& s, const scene::RecomputeResult& r) {
               << rep.chartMethod;
     std::cout.precision(old);
     if (!rep.note.empty()) std::cout << "; " << rep.note;
+    std::cout << "\n";
+  }
+}
+
+void printReports(const Applied& a) {
+  const auto& r = a.result;
+  std::cout << "region distances: " << a.computePath << "\n";
+  for (std::size_t i = 0; i < r.reports.size() && i < a.expanded.scene.placements.size(); ++i) {
+    const auto& rep = r.reports[i];
+    std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): " << rep.patternLoops
+              << " loops cut, region " << rep.regionFaces << " faces (k = " << rep.k
+              << "), pattern area " << rep.patternArea;
+    if (!rep.note.empty()) std::cout << "; " << rep.note;
+    const auto& o = a.expanded.origin[i];
+    if (o.partner && a.expanded.planes[o.placement]) std::cout << "; mirrored in " << a.expanded.planes[o.placement]->how;
     std::cout << "\n";
   }
 }

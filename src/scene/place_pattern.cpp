@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "pattern/pattern_registry.h"
+#include "pattern/svg_design.h"
 #include "scene/curve_placement.h"
 
 namespace jz::scene {
@@ -40,6 +41,10 @@ std::string patternKey(const Placement& p, const pattern::PatternInput& in) {
   for (const Vec2& q : in.region) add(q.x), add(q.y);
   key += " |";
   add(in.scale), add(in.tolerance), add(in.minFeature);
+  // An SVG design by its content, and whether a mirror partner reflects the pattern.
+  std::snprintf(buf, sizeof buf, " | svg %llx mirrored %d",
+                in.svg ? static_cast<unsigned long long>(pattern::contentHash(*in.svg)) : 0ull, int(p.mirrored));
+  key += buf;
   return key;
 }
 
@@ -87,11 +92,15 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   input.scale = p.scale;
   input.tolerance = options.tolerance > 0 ? options.tolerance : 0.002 * p.scale;
   input.minFeature = 0.01 * p.scale;
+  input.svg = p.svgDesign;
+  // A mirror partner's pattern is reflected (x -> -x) before rotation (scene/mirror.h).
+  auto build = [&] {
+    geom2::PolygonSet s = pattern::buildPattern(p.pattern, input);
+    return p.mirrored ? geom2::mirroredX(s) : s;
+  };
   geom2::PolygonSet built;
   const geom2::PolygonSet& unitPattern =
-      options.patterns ? options.patterns->get(patternKey(p, input),
-                                               [&] { return pattern::buildPattern(p.pattern, input); })
-                       : (built = pattern::buildPattern(p.pattern, input));
+      options.patterns ? options.patterns->get(patternKey(p, input), build) : (built = build());
   if (unitPattern.empty())
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern + "' produced no shape");
   const double rotation = glm::radians(p.rotationDeg);
