@@ -35,7 +35,7 @@ TEST(Topology, DetectsNonManifoldAndFlippedFaces) {
 }
 
 TEST(Topology, MatchesTheMeshTable) {
-  // ../shared/meshes/SOURCES.md lists boundary loops and components of each mesh.
+  // tests/data/SOURCES.md lists boundary loops and components of each mesh.
   struct Row { const char* file; std::size_t loops, components; };
   for (const Row& r : {Row{"npm_bunny.obj", 0, 1}, Row{"cgal_head.obj", 3, 1}, Row{"cgal_pig.obj", 7, 1},
                        Row{"cgal_blobby_3cc.obj", 4, 3}, Row{"cgal_elephant-with-holes.obj", 106, 1}}) {
