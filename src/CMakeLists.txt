@@ -25,8 +25,11 @@ jz_module(surface DEPS jz_core jz_openmesh)
 jz_module(param DEPS jz_core jz_surface)
 jz_module(trim DEPS jz_core jz_geom2 jz_pattern jz_surface jz_param PRIVATE_DEPS CGAL::CGAL)
 jz_module(scene DEPS jz_core jz_pattern jz_surface jz_param jz_trim)
+# anim: tracks -> the still document at time t (uses the scene's types and the base mesh for
+# moving anchors; nothing in scene uses anim).
+jz_module(anim DEPS jz_core jz_pattern jz_surface jz_scene)
 jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann_json
-          PRIVATE_DEPS PkgConfig::stb)
+          PRIVATE_DEPS PkgConfig::stb ZLIB::ZLIB)
 jz_module(gpu DEPS jz_core Vulkan::Vulkan)
 jz_module(render DEPS jz_gpu jz_scene jz_surface)
 
@@ -38,6 +41,6 @@ jz_add_shaders(TARGET jz_gpu SOURCES ${gpu_shaders})
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(jianzhi ${cli_srcs})
 target_compile_options(jianzhi PRIVATE ${JZ_WARNINGS})
-target_link_libraries(jianzhi PRIVATE jz_render jz_io jz_scene CLI11::CLI11)
+target_link_libraries(jianzhi PRIVATE jz_render jz_io jz_scene jz_anim CLI11::CLI11)
 set_target_properties(jianzhi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(jianzhi PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

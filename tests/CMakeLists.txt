@@ -9,7 +9,7 @@ foreach(src ${test_srcs})
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_options(${name} PRIVATE ${JZ_WARNINGS})
-  target_link_libraries(${name} PRIVATE jz_render jz_io jz_scene GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE jz_render jz_io jz_scene jz_anim GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     JZ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   jz::cli::addPickCommand(app);
   jz::cli::addPatternsCommand(app);
   jz::cli::addGalleryCommand(app);
+  jz::cli::addAnimateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

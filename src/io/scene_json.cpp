@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/animation_json.h"
 #include "io/atomic_file.h"
 #include "pattern/pattern_registry.h"
 
@@ -145,7 +146,7 @@ scene::Placement placementFromJson(const json& j, const std::string& origin, con
 }  // namespace
 
 scene::Scene sceneFromJson(const json& j, const std::string& origin) {
-  checkKeys(j, origin, "", {"version", "mesh", "camera", "placements"});
+  checkKeys(j, origin, "", {"version", "mesh", "camera", "placements", "animation"});
   scene::Scene s;
   if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<int>() != 1))
     fail(origin, "version", "must be 1");
@@ -166,6 +167,7 @@ scene::Scene sceneFromJson(const json& j, const std::string& origin) {
            "lies outside the camera's " + std::to_string(s.camera.width) + "x" +
                std::to_string(s.camera.height) + " viewport");
   }
+  if (j.contains("animation")) s.animation = animationFromJson(j["animation"], origin, s);
   return s;
 }
 
@@ -203,6 +205,7 @@ json sceneToJson(const scene::Scene& s) {
     pj["region"] = {{"mode", p.region.mode}, {"k", p.region.k}};
     j["placements"].push_back(pj);
   }
+  if (!s.animation.empty()) j["animation"] = animationToJson(s.animation);
   return j;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The document: a base mesh plus an ordered list of placements. The cut mesh is always
 // recomputed from these (DESIGN.md), so save/load, undo and animation share one mechanism.
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -47,10 +48,61 @@ struct Placement {
   RegionSpec region;
 };
 
+// Animation (paper §6): keyframed tracks on placements and the camera. The document at a time
+// t is a static Scene (anim::evaluate); the tracks are plain data here so that save/load and
+// undo treat them like the rest of the document.
+enum class Interpolation {
+  Step,    // the value of the last key at or before t
+  Linear,  // straight between keys
+  Smooth,  // cubic Hermite: Catmull-Rom tangents inside, zero at the ends; scalar tracks
+           // limited by Fritsch-Carlson so they never overshoot their keys
+};
+
+enum class TrackKind {
+  Param,        // placements[i].params.NAME
+  Scale,        // placements[i].scale
+  Rotation,     // placements[i].rotation_deg
+  Anchor,       // placements[i].anchor: a surface point (face + barycentric per key)
+  Visible,      // placements[i].visible: 1 shown, 0 hidden (always step)
+  CameraEye,    // camera.eye
+  CameraTarget, // camera.target
+  CameraUp,     // camera.up
+  CameraFov,    // camera.fov_deg
+};
+
+struct TrackKey {
+  double t = 0;           // seconds, strictly increasing along a track
+  Vec3 value{0};          // scalars in x; camera vectors in x, y, z; visibility 0 or 1
+  SurfaceAnchor anchor;   // anchor tracks only
+};
+
+struct Track {
+  TrackKind kind = TrackKind::Param;
+  int placement = -1;     // placement index (placement tracks), -1 for the camera
+  std::string param;      // parameter name (Param tracks)
+  Interpolation interpolation = Interpolation::Linear;
+  std::vector<TrackKey> keys;  // at least one
+};
+
+struct Animation {
+  std::vector<Track> tracks;
+  double duration = 0;  // seconds; 0 = the time of the last key
+  [[nodiscard]] bool empty() const { return tracks.empty(); }
+  /// duration if set, else the last key time over all tracks (0 without tracks).
+  [[nodiscard]] double endTime() const {
+    if (duration > 0) return duration;
+    double end = 0;
+    for (const auto& tr : tracks)
+      if (!tr.keys.empty()) end = std::max(end, tr.keys.back().t);
+    return end;
+  }
+};
+
 struct Scene {
   std::filesystem::path meshPath;  // as written in the file (relative to the scene's folder)
   Camera camera;
   std::vector<Placement> placements;
+  Animation animation;  // empty for a still scene
 };
 
 }  // namespace jz::scene

@@ -1,0 +1,114 @@
+// The blooming example (paper §6, Fig. 13) as `jianzhi animate` runs it: 120 frames at
+// 1280x720, each evaluated from the tracks, brought to scene::Engine (re-cut), rendered with
+// render::MeshRenderer::renderInto and written as PNG. Reports the per-frame split as
+// counters (cut_ms, render_ms, png_ms, total_s) for PNG compression level 8 (stb's default)
+// and 1, and, as the baseline in the same run, scene::recompute from the base mesh per frame
+// (what a from-scratch pipeline pays for the same cut).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+#include <unistd.h>
+
+#include "anim/evaluate.h"
+#include "gpu/context.h"
+#include "io/mesh_io.h"
+#include "io/png.h"
+#include "io/scene_json.h"
+#include "render/anchor_resolver.h"
+#include "render/mesh_renderer.h"
+#include "scene/engine.h"
+#include "scene/recompute.h"
+
+namespace {
+
+using namespace jz;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double ms(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+gpu::Context& context() {
+  static gpu::Context ctx;
+  return ctx;
+}
+
+struct Blooming {
+  scene::Scene doc;
+  surface::Mesh base;
+  std::unique_ptr<render::MeshRenderer> renderer;
+};
+
+Blooming& blooming() {
+  static std::unique_ptr<Blooming> b;
+  if (!b) {
+    b = std::make_unique<Blooming>();
+    const fs::path scene = fs::path(JZ_TEST_DATA).parent_path().parent_path() / "examples" / "blooming.scene.json";
+    b->doc = io::readScene(scene);
+    b->base = io::readMesh(io::resolveMeshPath(scene, b->doc));
+    b->renderer = std::make_unique<render::MeshRenderer>(context());
+    b->renderer->upload(b->base.toSoup());
+    const auto anchors = render::resolveAnchors(*b->renderer, b->base, b->doc);
+    for (std::size_t i = 0; i < anchors.size(); ++i) {
+      b->doc.placements[i].anchor.pixel.reset();
+      b->doc.placements[i].anchor.surface = anchors[i];
+    }
+  }
+  return *b;
+}
+
+// state.range(0): PNG compression level; state.range(1): 1 = scene::Engine, 0 = recompute.
+void BM_Blooming120Frames(benchmark::State& state) {
+  Blooming& b = blooming();
+  const int level = int(state.range(0));
+  const bool engineMode = state.range(1) == 1;
+  const fs::path dir = fs::temp_directory_path() / ("jz-bench-animate-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const anim::Animator animator(b.doc, &b.base);
+  const auto times = anim::frameTimes(0, 119.0 / 24.0, 24);  // 120 frames at 24 fps
+  render::RenderOptions ro;
+  ro.parts.depth = false;
+  ro.parts.triangleId = false;
+  render::Frame frame;
+  b.renderer->renderInto(b.doc.camera, ro, frame);  // warm up: shaders compile at first draw
+  double cut = 0, render = 0, png = 0, total = 0;
+  for (auto _ : state) {
+    scene::Engine engine(b.base);
+    const auto start = Clock::now();
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      auto t0 = Clock::now();
+      const anim::FrameState st = animator.at(times[k]);
+      std::vector<scene::SurfaceAnchor> anchors;
+      for (const auto& p : st.doc.placements) anchors.push_back(*p.anchor.surface);
+      scene::RecomputeResult r;
+      if (engineMode) engine.update(st.doc, anchors);
+      else r = scene::recompute(b.base, st.doc, anchors);
+      cut += ms(t0);
+      t0 = Clock::now();
+      b.renderer->upload(engineMode ? engine.live().toSoup() : r.mesh.toSoup());
+      b.renderer->renderInto(st.view, ro, frame);
+      render += ms(t0);
+      t0 = Clock::now();
+      io::writePng(dir / "frame.png", frame.width, frame.height, frame.rgba, level);
+      png += ms(t0);
+    }
+    total += std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  fs::remove_all(dir);
+  const double frames = double(state.iterations() * times.size());
+  state.counters["cut_ms"] = cut / frames;
+  state.counters["render_ms"] = render / frames;
+  state.counters["png_ms"] = png / frames;
+  state.counters["total_s"] = total / double(state.iterations());
+}
+BENCHMARK(BM_Blooming120Frames)
+    ->ArgNames({"png_level", "engine"})
+    ->Args({8, 1})
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

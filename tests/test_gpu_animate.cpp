@@ -1,0 +1,278 @@
+// `jianzhi animate` end to end (label gpu: frames render through lavapipe, with the
+// validation layer on for every command): exactly N frames at the expected times; the cut mesh
+// of frame k equals `jianzhi apply` of the document evaluated at t_k; the MP4 has N frames;
+// a hole that opens and closes keeps the mesh manifold; bad tracks and failed cuts are
+// reported with their key path or time; Ctrl+C leaves the frames written and no broken file.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "anim/evaluate.h"
+#include "io/mesh_io.h"
+#include "io/png.h"
+#include "io/scene_json.h"
+#include "mesh_checks.h"
+#include "surface/primitives.h"
+#include "surface/topology.h"
+#include "test_support.h"
+
+using namespace jz;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string output;  // stdout + stderr
+};
+
+CliRun run(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " JZ_VULKAN_VALIDATION=1 " + std::string(JZ_BINARY) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), int(buf.size()), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string frame(int k, const char* ext) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "frame_%05d.%s", k, ext);
+  return buf;
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  if (!fs::exists(dir)) return names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// A 4 x 4 grid seen from the front, one flower at its centre whose petals grow over 1 s.
+json flowerScene(const fs::path& dir) {
+  io::writeMesh(dir / "grid.obj", surface::makeGrid(24, 4.0, 0.2));
+  return json::parse(R"({
+    "version": 1, "mesh": "grid.obj",
+    "camera": {"eye": [0, 0, 6], "target": [0, 0, 0], "width": 160, "height": 120},
+    "placements": [
+      {"pattern": "flower", "params": {"l_p": 0.2, "w_p": 0.08}, "anchor": {"face": 600}}
+    ],
+    "animation": {"tracks": [
+      {"target": "placements[0].params.l_p", "interpolation": "smooth",
+       "keys": [{"t": 0, "value": 0.2}, {"t": 1, "value": 0.6}]},
+      {"target": "placements[0].params.w_p", "keys": [{"t": 0, "value": 0.08}, {"t": 1, "value": 0.2}]},
+      {"target": "camera.eye", "keys": [{"t": 0, "value": [0, 0, 6]}, {"t": 1, "value": [1, 1, 5]}]}
+    ]}})");
+}
+
+void writeJson(const fs::path& p, const json& j) {
+  std::ofstream(p) << j.dump(2);
+}
+
+}  // namespace
+
+TEST(AnimateCli, WritesNFramesWhoseMeshesEqualApplyAtEachTime) {
+  const fs::path dir = test::freshTempDir("animate");
+  writeJson(dir / "bloom.scene.json", flowerScene(dir));
+  const CliRun r = run("animate " + (dir / "bloom.scene.json").string() + " -o " + (dir / "frames").string() +
+                       " --fps 6 --obj-dir " + (dir / "meshes").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  // 0, 1/6, ..., 1: seven frames, no other file.
+  std::vector<std::string> expected, expectedObj;
+  for (int k = 1; k <= 7; ++k) {
+    expected.push_back(frame(k, "png"));
+    expectedObj.push_back(frame(k, "obj"));
+  }
+  EXPECT_EQ(listing(dir / "frames"), expected);
+  EXPECT_EQ(listing(dir / "meshes"), expectedObj);
+  EXPECT_NE(r.output.find("frame 4/7 t = 0.5 s"), std::string::npos) << r.output;
+
+  const scene::Scene doc = io::readScene(dir / "bloom.scene.json");
+  const surface::Mesh base = io::readMesh(dir / "grid.obj");
+  const anim::Animator animator(doc, &base);
+  const auto times = anim::frameTimes(0, 1, 6);
+  double previousArea = test::totalArea(base);
+  for (int k = 0; k < 7; ++k) {
+    // The still document at t_k, through `apply`.
+    scene::Scene at = animator.evaluate(times[std::size_t(k)]);
+    io::writeScene(dir / "at.scene.json", at);
+    const CliRun a = run("apply " + (dir / "at.scene.json").string() + " -o " + (dir / "at.obj").string());
+    ASSERT_EQ(a.code, 0) << a.output;
+    const surface::Mesh frameMesh = io::readMesh(dir / "meshes" / frame(k + 1, "obj"));
+    EXPECT_TRUE(test::faceKeys(frameMesh) == test::faceKeys(io::readMesh(dir / "at.obj"))) << "frame " << k + 1;
+    // The petals grow at every frame: less paper each time.
+    const double area = test::totalArea(frameMesh);
+    EXPECT_LT(area, previousArea - 1e-3) << "frame " << k + 1;
+    previousArea = area;
+    int w = 0, h = 0;
+    (void)io::readPng(dir / "frames" / frame(k + 1, "png"), &w, &h);
+    EXPECT_EQ(w, 160);
+    EXPECT_EQ(h, 120);
+  }
+  // The camera moved: first and last frames differ.
+  int w = 0, h = 0;
+  EXPECT_NE(io::readPng(dir / "frames" / frame(1, "png"), &w, &h), io::readPng(dir / "frames" / frame(7, "png"), &w, &h));
+}
+
+TEST(AnimateCli, FromToSizeAndMp4FrameCount) {
+  const fs::path dir = test::freshTempDir("animate-mp4");
+  writeJson(dir / "bloom.scene.json", flowerScene(dir));
+  const CliRun r = run("animate " + (dir / "bloom.scene.json").string() + " -o " + (dir / "f").string() +
+                       " --fps 10 --from 0.2 --to 0.7 --size 97x64 --mp4 " + (dir / "bloom.mp4").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(listing(dir / "f").size(), 6u);  // 0.2, 0.3, ..., 0.7
+  EXPECT_NE(r.output.find("t = 0.7 s"), std::string::npos) << r.output;
+  int w = 0, h = 0;
+  (void)io::readPng(dir / "f" / frame(6, "png"), &w, &h);
+  EXPECT_EQ(w, 97);
+  EXPECT_EQ(h, 64);
+  ASSERT_TRUE(fs::exists(dir / "bloom.mp4")) << r.output;
+  FILE* p = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+                   "-of csv=p=0 " + (dir / "bloom.mp4").string()).c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[64] = {};
+  ASSERT_NE(std::fgets(buf, sizeof buf, p), nullptr) << "ffprobe (Debian package ffmpeg) is needed";
+  pclose(p);
+  EXPECT_EQ(std::atoi(buf), 6);
+  for (const auto& name : listing(dir)) EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
+}
+
+TEST(AnimateCli, MissingFfmpegIsAClearError) {
+  const fs::path dir = test::freshTempDir("animate-noffmpeg");
+  writeJson(dir / "bloom.scene.json", flowerScene(dir));
+  const CliRun r = run("animate " + (dir / "bloom.scene.json").string() + " -o " + (dir / "f").string() +
+                           " --mp4 " + (dir / "x.mp4").string(),
+                       "PATH=/nonexistent");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "x.mp4"));
+  EXPECT_TRUE(listing(dir / "f").empty());  // found out before any frame is rendered
+}
+
+TEST(AnimateCli, HoleOpeningAndClosingKeepsTheMeshManifold) {
+  const fs::path dir = test::freshTempDir("animate-vis");
+  io::writeMesh(dir / "sphere.obj", surface::makeIcosphere(3));
+  json j = json::parse(R"({
+    "version": 1, "mesh": "sphere.obj",
+    "camera": {"eye": [0, 0, 4], "target": [0, 0, 0], "width": 64, "height": 64},
+    "placements": [
+      {"pattern": "circular", "scale": 0.25, "anchor": {"face": 10}},
+      {"pattern": "flower", "scale": 0.6, "anchor": {"face": 700}}
+    ],
+    "animation": {"tracks": [
+      {"target": "placements[0].visible",
+       "keys": [{"t": 0, "value": false}, {"t": 0.25, "value": true}, {"t": 0.75, "value": false}]},
+      {"target": "placements[1].visible", "keys": [{"t": 0, "value": true}, {"t": 0.5, "value": false}]}
+    ]}})");
+  writeJson(dir / "vis.scene.json", j);
+  const CliRun r = run("animate " + (dir / "vis.scene.json").string() + " -o " + (dir / "f").string() +
+                       " --fps 8 --to 1 --obj-dir " + (dir / "m").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(listing(dir / "m").size(), 9u);
+  const auto loopsOf = [&](int k) {
+    const auto topo = surface::analyzeTopology(io::readMesh(dir / "m" / frame(k, "obj")));
+    EXPECT_TRUE(topo.isManifold()) << "frame " << k;
+    return topo.boundaryLoops;
+  };
+  std::vector<std::size_t> loops;
+  for (int k = 1; k <= 9; ++k) loops.push_back(loopsOf(k));
+  // t = 0, 0.125: flower only; 0.25, 0.375: both; 0.5, 0.625: circular only; from 0.75: none.
+  EXPECT_GT(loops[0], 0u);
+  EXPECT_EQ(loops[1], loops[0]);
+  EXPECT_GT(loops[2], loops[0]);
+  EXPECT_EQ(loops[3], loops[2]);
+  EXPECT_EQ(loops[4], loops[2] - loops[0]);
+  EXPECT_EQ(loops[5], loops[4]);
+  for (int k = 6; k < 9; ++k) EXPECT_EQ(loops[std::size_t(k)], 0u) << "frame " << k + 1;
+  EXPECT_TRUE(test::faceKeys(io::readMesh(dir / "m" / frame(9, "obj"))) ==
+              test::faceKeys(io::readMesh(dir / "sphere.obj")));
+}
+
+TEST(AnimateCli, BadTracksNameTheKeyPathWithExitCode2) {
+  const fs::path dir = test::freshTempDir("animate-bad");
+  json j = flowerScene(dir);
+  j["animation"]["tracks"][1]["keys"][1]["t"] = 0;
+  writeJson(dir / "a.scene.json", j);
+  CliRun r = run("animate " + (dir / "a.scene.json").string() + " -o " + (dir / "f").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("a.scene.json: animation.tracks[1].keys[1].t: key times must increase"), std::string::npos)
+      << r.output;
+  j = flowerScene(dir);
+  j["animation"]["tracks"][0]["keys"][1]["value"] = 9;
+  writeJson(dir / "b.scene.json", j);
+  r = run("animate " + (dir / "b.scene.json").string() + " -o " + (dir / "f").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("b.scene.json: animation.tracks[0].keys[1].value: pattern 'flower': parameter 'l_p' = 9"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(listing(dir / "f").empty());
+}
+
+TEST(AnimateCli, FailedCutNamesTheFrameAndKeepGoingRendersItUncut) {
+  const fs::path dir = test::freshTempDir("animate-fail");
+  json j = flowerScene(dir);
+  // Petals longer than the sheet from t = 1 on: that frame cannot be cut.
+  j["animation"]["tracks"][0]["keys"] = json::parse(R"([{"t": 0, "value": 0.2}, {"t": 0.5, "value": 0.3}, {"t": 1, "value": 2.0}])");
+  j["animation"]["tracks"][0]["interpolation"] = "step";
+  writeJson(dir / "f.scene.json", j);
+  CliRun r = run("animate " + (dir / "f.scene.json").string() + " -o " + (dir / "strict").string() + " --fps 2");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("frame 3 (t = 1 s): placement 0 (flower)"), std::string::npos) << r.output;
+  EXPECT_EQ(listing(dir / "strict").size(), 2u);  // the frames before stay
+  r = run("animate " + (dir / "f.scene.json").string() + " -o " + (dir / "kg").string() + " --fps 2 --keep-going --obj-dir " +
+          (dir / "m").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(listing(dir / "kg").size(), 3u);
+  EXPECT_NE(r.output.find("frame 3 (t = 1 s): placement 0 (flower) not cut"), std::string::npos) << r.output;
+  // Uncut: the base mesh itself.
+  EXPECT_TRUE(test::faceKeys(io::readMesh(dir / "m" / frame(3, "obj"))) == test::faceKeys(io::readMesh(dir / "grid.obj")));
+}
+
+TEST(AnimateCli, InterruptLeavesTheFramesWrittenAndNoBrokenFile) {
+  const fs::path dir = test::freshTempDir("animate-int");
+  writeJson(dir / "bloom.scene.json", flowerScene(dir));
+  const std::string bin = JZ_BINARY;
+  const std::vector<std::string> args = {bin, "animate", (dir / "bloom.scene.json").string(), "-o",
+                                         (dir / "f").string(), "--fps", "400", "--mp4",
+                                         (dir / "x.mp4").string()};
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    execv(bin.c_str(), argv.data());
+    _exit(127);
+  }
+  // Wait for the third frame, then Ctrl+C.
+  for (int i = 0; i < 600 && !fs::exists(dir / "f" / frame(3, "png")); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto names = listing(dir / "f");
+  ASSERT_GE(names.size(), 3u);
+  ASSERT_LT(names.size(), 401u);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    EXPECT_EQ(names[k], frame(int(k + 1), "png"));  // contiguous, nothing half written
+    int w = 0, h = 0;
+    EXPECT_NO_THROW((void)io::readPng(dir / "f" / names[k], &w, &h)) << names[k];
+  }
+  EXPECT_FALSE(fs::exists(dir / "x.mp4"));
+  for (const auto& name : listing(dir)) EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
+}
