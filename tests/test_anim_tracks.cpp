@@ -274,3 +274,22 @@ TEST(AnimEvaluate, FrameTimes) {
   EXPECT_THROW((void)anim::frameTimes(0, 1, 0), Error);
   EXPECT_THROW((void)anim::frameTimes(2, 1, 24), Error);
 }
+
+TEST(AnimEvaluate, SameCutSeesPlacementChangesOnly) {
+  scene::Scene s = oneFlower();
+  scene::Track eye;
+  eye.kind = scene::TrackKind::CameraEye;
+  eye.keys = {{0, Vec3(0, 0, 3), {}}, {2, Vec3(3, 0, 0), {}}};
+  scene::Track lp = scalarTrack(Interpolation::Step, {{0, 0.1}, {1, 0.5}}, scene::TrackKind::Param);
+  lp.param = "l_p";
+  s.animation.tracks = {eye, lp};
+  const anim::Animator a(s);
+  EXPECT_TRUE(anim::sameCut(a.evaluate(0.2), a.evaluate(0.9)));   // only the camera moved
+  EXPECT_FALSE(anim::sameCut(a.evaluate(0.9), a.evaluate(1.0)));  // l_p stepped
+  scene::Scene moved = a.evaluate(1.0);
+  moved.placements[0].anchor.surface->bary.x += 1e-9;
+  EXPECT_FALSE(anim::sameCut(moved, a.evaluate(1.0)));
+  moved = a.evaluate(1.0);
+  moved.camera.up = Vec3(1, 0, 0);  // turns the patterns
+  EXPECT_FALSE(anim::sameCut(moved, a.evaluate(1.0)));
+}

@@ -109,6 +109,24 @@ FrameState Animator::at(double t) const {
   return out;
 }
 
+bool sameCut(const scene::Scene& a, const scene::Scene& b) {
+  if (a.placements.size() != b.placements.size() || a.camera.screenUp() != b.camera.screenUp()) return false;
+  const auto sameAnchor = [](const scene::Anchor& x, const scene::Anchor& y) {
+    if (x.pixel.has_value() != y.pixel.has_value() || x.surface.has_value() != y.surface.has_value()) return false;
+    if (x.pixel && (x.pixel->x != y.pixel->x || x.pixel->y != y.pixel->y)) return false;
+    return !x.surface || (x.surface->face == y.surface->face && x.surface->bary == y.surface->bary);
+  };
+  for (std::size_t i = 0; i < a.placements.size(); ++i) {
+    const scene::Placement& p = a.placements[i];
+    const scene::Placement& q = b.placements[i];
+    if (p.pattern != q.pattern || p.params != q.params || p.points != q.points || !sameAnchor(p.anchor, q.anchor) ||
+        p.scale != q.scale || p.rotationDeg != q.rotationDeg || p.region.mode != q.region.mode ||
+        p.region.k != q.region.k)
+      return false;
+  }
+  return true;
+}
+
 scene::Scene evaluate(const scene::Scene& doc, double t, const surface::Mesh* base) {
   return Animator(doc, base).evaluate(t);
 }

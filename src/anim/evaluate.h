@@ -43,6 +43,11 @@ class Animator {
   std::vector<std::vector<Vec3>> anchorPoints_;  // per track: key positions (anchor tracks)
 };
 
+/// True when a and b cut the same mesh: the same placements (pattern, parameters, points,
+/// anchor, scale, rotation, region), in order, and the same camera up (which orients them).
+/// Frames between keys of camera-only tracks compare equal, so nothing is re-cut for them.
+bool sameCut(const scene::Scene& a, const scene::Scene& b);
+
 /// Animator(doc, base).evaluate(t).
 scene::Scene evaluate(const scene::Scene& doc, double t, const surface::Mesh* base = nullptr);
 

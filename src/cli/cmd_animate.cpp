@@ -135,6 +135,8 @@ void addAnimateCommand(CLI::App& app) {
       Split split;
       Progress progress(int(times.size()));
       std::size_t failedFrames = 0;
+      bool cleanPrevious = false;
+      scene::Scene previousDoc;
       try {
         for (std::size_t k = 0; k < times.size(); ++k) {
           if (gInterrupted) break;
@@ -143,11 +145,15 @@ void addAnimateCommand(CLI::App& app) {
           auto t0 = std::chrono::steady_clock::now();
           const anim::FrameState state = animator.at(t);
           const scene::Scene& at = state.doc;
+          bool fellBack = false;
           const std::vector<std::size_t>& source = state.sourcePlacement;
           std::vector<scene::SurfaceAnchor> anchors;
           for (const auto& p : at.placements) anchors.push_back(*p.anchor.surface);
+          // The engine keeps the cut between calls; a frame that cuts what the last one cut
+          // (camera-only motion, held keys) costs nothing whatever engine is behind it.
+          const bool unchanged = k > 0 && cleanPrevious && anim::sameCut(at, previousDoc);
           try {
-            engine.update(at, anchors);
+            if (!unchanged) engine.update(at, anchors);
           } catch (const Error& e) {
             if (!o->keepGoing) throw Error(e.code(), when + ": " + renumber(e.what(), source));
             // An engine that throws despite keepGoing: cut the placements that can be cut, one
@@ -168,10 +174,10 @@ void addAnimateCommand(CLI::App& app) {
               }
             }
             engine.update(partial, kept);
-            ++failedFrames;
+            fellBack = true;
           }
           const auto& status = engine.status();
-          bool failed = false;
+          bool failed = fellBack;
           for (std::size_t i = 0; i < status.size(); ++i)
             if (!status[i].cut) {
               failed = true;
@@ -179,6 +185,8 @@ void addAnimateCommand(CLI::App& app) {
                         << ") not cut: " << status[i].error << "\n";
             }
           failedFrames += failed;
+          cleanPrevious = !failed && !fellBack;
+          previousDoc = at;
           split.cut += msSince(t0);
 
           t0 = std::chrono::steady_clock::now();
