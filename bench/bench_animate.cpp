@@ -1,9 +1,10 @@
 // The blooming example (paper §6, Fig. 13) as `jianzhi animate` runs it: 120 frames at
 // 1280x720, each evaluated from the tracks, brought to scene::Engine (re-cut), rendered with
 // render::MeshRenderer::renderInto and written as PNG. Reports the per-frame split as
-// counters (cut_ms, render_ms, png_ms, total_s) for PNG compression level 8 (stb's default)
-// and 1, and, as the baseline in the same run, scene::recompute from the base mesh per frame
-// (what a from-scratch pipeline pays for the same cut).
+// counters (cut_ms, render_ms, png_ms, total_s). Baselines in the same run: the frames written
+// by stb's PNG encoder (io::writePng without a level, what `render` uses) against the zlib
+// writer at level 1 that `animate` uses; and scene::recompute from the base mesh per frame
+// against scene::Engine (equal while the engine in main is the interim from-scratch one).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -57,10 +58,11 @@ Blooming& blooming() {
   return *b;
 }
 
-// state.range(0): PNG compression level; state.range(1): 1 = scene::Engine, 0 = recompute.
+// state.range(0): 0 = stb's PNG encoder, 1 = zlib level 1; state.range(1): 1 = scene::Engine,
+// 0 = scene::recompute.
 void BM_Blooming120Frames(benchmark::State& state) {
   Blooming& b = blooming();
-  const int level = int(state.range(0));
+  const bool zlibPng = state.range(0) == 1;
   const bool engineMode = state.range(1) == 1;
   const fs::path dir = fs::temp_directory_path() / ("jz-bench-animate-" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -89,7 +91,8 @@ void BM_Blooming120Frames(benchmark::State& state) {
       b.renderer->renderInto(st.view, ro, frame);
       render += ms(t0);
       t0 = Clock::now();
-      io::writePng(dir / "frame.png", frame.width, frame.height, frame.rgba, level);
+      if (zlibPng) io::writePng(dir / "frame.png", frame.width, frame.height, frame.rgba, 1);
+      else io::writePng(dir / "frame.png", frame.width, frame.height, frame.rgba);
       png += ms(t0);
     }
     total += std::chrono::duration<double>(Clock::now() - start).count();
@@ -102,8 +105,8 @@ void BM_Blooming120Frames(benchmark::State& state) {
   state.counters["total_s"] = total / double(state.iterations());
 }
 BENCHMARK(BM_Blooming120Frames)
-    ->ArgNames({"png_level", "engine"})
-    ->Args({8, 1})
+    ->ArgNames({"zlib_png", "engine"})
+    ->Args({0, 1})
     ->Args({1, 1})
     ->Args({1, 0})
     ->Iterations(1)
