@@ -167,7 +167,8 @@ void addAnimateCommand(CLI::App& app) {
               try {
                 engine.update(partial, kept);
               } catch (const Error& e2) {
-                std::cerr << "\n" << when << ": placement " << source[i] << " (" << at.placements[i].pattern
+                progress.finish();
+                std::cerr << when << ": placement " << source[i] << " (" << at.placements[i].pattern
                           << ") not cut: " << e2.what() << "\n";
                 partial.placements.pop_back();
                 kept.pop_back();
@@ -181,7 +182,8 @@ void addAnimateCommand(CLI::App& app) {
           for (std::size_t i = 0; i < status.size(); ++i)
             if (!status[i].cut) {
               failed = true;
-              std::cerr << "\n" << when << ": placement " << source[i] << " (" << at.placements[i].pattern
+              progress.finish();
+              std::cerr << when << ": placement " << source[i] << " (" << at.placements[i].pattern
                         << ") not cut: " << status[i].error << "\n";
             }
           failedFrames += failed;

@@ -11,7 +11,7 @@ class Progress {
   explicit Progress(int total);
   /// Step i (1-based) is done; note is appended (e.g. "t = 0.5 s").
   void step(int i, const std::string& note);
-  /// Ends the bar's line (terminal only).
+  /// Ends the bar's line (terminal only): before finishing, or before printing a message.
   void finish();
   [[nodiscard]] double elapsedSeconds() const;
 
