@@ -29,7 +29,7 @@ jz_module(scene DEPS jz_core jz_pattern jz_surface jz_param jz_trim)
 # moving anchors; nothing in scene uses anim).
 jz_module(anim DEPS jz_core jz_pattern jz_surface jz_scene)
 jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann_json
-          PRIVATE_DEPS PkgConfig::stb ZLIB::ZLIB)
+          PRIVATE_DEPS PkgConfig::stb TinyGLTF::TinyGLTF ZLIB::ZLIB)
 jz_module(gpu DEPS jz_core Vulkan::Vulkan)
 jz_module(render DEPS jz_gpu jz_scene jz_surface)
 
