@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "anim/evaluate.h"
+#include "gltf_validator.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
 #include "io/scene_json.h"
@@ -275,4 +276,27 @@ TEST(AnimateCli, InterruptLeavesTheFramesWrittenAndNoBrokenFile) {
   }
   EXPECT_FALSE(fs::exists(dir / "x.mp4"));
   for (const auto& name : listing(dir)) EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
+}
+
+TEST(AnimateCli, GltfSequenceHasANodePerFrameAndPassesTheValidator) {
+  const fs::path dir = test::freshTempDir("animate-gltf");
+  writeJson(dir / "bloom.scene.json", flowerScene(dir));
+  CliRun r = run("animate " + (dir / "bloom.scene.json").string() + " -o " + (dir / "f").string() +
+                 " --fps 4 --gltf " + (dir / "bloom.gltf").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("(5 frames)"), std::string::npos) << r.output;
+  std::ifstream in(dir / "bloom.gltf");
+  const json g = json::parse(in);
+  EXPECT_EQ(g["nodes"].size(), 6u);   // a root and one node per frame
+  EXPECT_EQ(g["meshes"].size(), 5u);
+  ASSERT_EQ(g["animations"].size(), 1u);
+  r = run("animate " + (dir / "bloom.scene.json").string() + " -o " + (dir / "g").string() + " --gltf " +
+          (dir / "bloom.fbx").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--gltf"), std::string::npos) << r.output;
+  EXPECT_TRUE(listing(dir / "g").empty());
+  const test::ValidatorRun v = test::validateGltf({dir / "bloom.gltf"});
+  if (!v.available) GTEST_SKIP() << "glTF validator unavailable: " << v.why;
+  EXPECT_EQ(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find("bloom.gltf: 0 errors, 0 warnings"), std::string::npos) << v.output;
 }

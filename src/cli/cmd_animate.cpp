@@ -13,6 +13,7 @@
 #include "cli/pipeline.h"
 #include "cli/progress.h"
 #include "core/error.h"
+#include "io/gltf_writer.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
 #include "io/scene_json.h"
@@ -64,7 +65,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 void addAnimateCommand(CLI::App& app) {
   struct Opts {
-    std::string scene, out, size, mp4, objDir;
+    std::string scene, out, size, mp4, objDir, gltf;
     double fps = 24;
     std::optional<double> from, to;
     bool keepGoing = false;
@@ -79,6 +80,8 @@ void addAnimateCommand(CLI::App& app) {
   cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT (default: the scene camera's)");
   cmd->add_option("--mp4", o->mp4, "Also encode the frames into this MP4 (needs ffmpeg)");
   cmd->add_option("--obj-dir", o->objDir, "Also write each frame's cut mesh as frame_00001.obj ... here");
+  cmd->add_option("--gltf", o->gltf,
+                  "Also write the cut meshes as one glTF (.gltf/.glb): a node per frame, shown in turn");
   cmd->add_flag("--keep-going", o->keepGoing,
                 "A placement that cannot be cut at some frame is reported and left uncut there");
   cmd->callback([o] {
@@ -90,6 +93,12 @@ void addAnimateCommand(CLI::App& app) {
       const std::filesystem::path meshPath = io::resolveMeshPath(scenePath, doc);
       const std::filesystem::path outDir = o->out;
       if (!o->mp4.empty()) checkNotInput(o->mp4, {scenePath, meshPath});
+      if (!o->gltf.empty()) {
+        checkNotInput(o->gltf, {scenePath, meshPath});
+        const auto ext = std::filesystem::path(o->gltf).extension();
+        if (ext != ".gltf" && ext != ".glb")
+          throw Error(ErrorCode::InvalidArgument, "--gltf: " + o->gltf + ": expected a .gltf or .glb file name");
+      }
       int width = doc.camera.width, height = doc.camera.height;
       if (!o->size.empty()) {
         char x = 0;
@@ -135,6 +144,8 @@ void addAnimateCommand(CLI::App& app) {
       Split split;
       Progress progress(int(times.size()));
       std::size_t failedFrames = 0;
+      std::unique_ptr<io::GltfSequenceWriter> gltf;
+      if (!o->gltf.empty()) gltf = std::make_unique<io::GltfSequenceWriter>();
       bool cleanPrevious = false;
       scene::Scene previousDoc;
       try {
@@ -210,6 +221,11 @@ void addAnimateCommand(CLI::App& app) {
             io::writeMesh(std::filesystem::path(o->objDir) / frameName(k, "obj"), engine.exportMesh());
             split.mesh += msSince(t0);
           }
+          if (gltf) {
+            t0 = std::chrono::steady_clock::now();
+            gltf->addFrame(engine.exportMesh(), t - from);  // the glTF animation starts at 0
+            split.mesh += msSince(t0);
+          }
           ++written;
           progress.step(int(k + 1), "t = " + seconds(t) + " s");
         }
@@ -226,10 +242,14 @@ void addAnimateCommand(CLI::App& app) {
                   written, outDir.string().c_str(), total, written ? 1000 * total / written : 0.0,
                   written ? split.cut / written : 0.0, written ? split.render / written : 0.0,
                   written ? split.encode / written : 0.0);
-      if (!o->objDir.empty()) std::printf(", obj %.1f", written ? split.mesh / written : 0.0);
+      if (!o->objDir.empty() || gltf) std::printf(", meshes %.1f", written ? split.mesh / written : 0.0);
       std::printf(")\n");
       if (failedFrames > 0) std::printf("%zu frames with placements left uncut (--keep-going)\n", failedFrames);
       std::fflush(stdout);
+      if (gltf && !interrupted && written > 0) {
+        gltf->write(o->gltf);  // atomic, like every output
+        std::cout << "wrote " << o->gltf << " (" << gltf->frameCount() << " frames)\n";
+      }
       // Ctrl+C during encoding stops ffmpeg too (same process group); the handler stays
       // installed until then so that the temporary MP4 is removed, never left half written.
       if (!interrupted && !o->mp4.empty()) {
