@@ -16,6 +16,12 @@ endforeach()
 if(TARGET bench_lscm)
   target_link_libraries(bench_lscm PRIVATE CGAL::CGAL)
 endif()
+# The viewer benchmark drives `jianzhi view` under xvfb-run and times the session in-process.
+if(TARGET bench_viewer)
+  target_link_libraries(bench_viewer PRIVATE jz_app)
+  target_compile_definitions(bench_viewer PRIVATE JZ_BINARY="$<TARGET_FILE:jianzhi>")
+  add_dependencies(bench_viewer jianzhi)
+endif()
 # The engine benchmark measures CGAL's corefinement (PMP) as the global baseline.
 if(TARGET bench_engine)
   target_link_libraries(bench_engine PRIVATE CGAL::CGAL)

@@ -26,6 +26,7 @@ void addRenderCommand(CLI::App& app) {
   o->look.add(*cmd);
   cmd->callback([o] {
     Gpu gpu;
+    Camera used;
     const std::filesystem::path in = o->input;
     checkNotInput(o->out, {in});
     if (in.extension() == ".json") {
@@ -37,13 +38,17 @@ void addRenderCommand(CLI::App& app) {
       Camera cam = s.camera;
       if (!o->camera.camera.empty() || !o->camera.eye.empty()) cam = o->camera.resolve(base);
       renderLookToPng(gpu, a.result.mesh, cam, look, o->out);
+      used = cam;
     } else {
       const Look look = o->look.resolve(std::nullopt);
       if (!look.background.empty()) checkNotInput(o->out, {look.background});
       const surface::Mesh mesh = io::readMesh(in);
-      renderLookToPng(gpu, mesh, o->camera.resolve(mesh), look, o->out);
+      used = o->camera.resolve(mesh);
+      renderLookToPng(gpu, mesh, used, look, o->out);
     }
     std::cout << "wrote " << o->out << "\n";
+    // Paste-ready for a scene file: strokes given as pixels refer to this camera.
+    std::cout << "camera " << io::cameraToJson(used).dump() << "\n";
   });
 }
 

@@ -12,5 +12,6 @@ void addPickCommand(CLI::App& app);
 void addPatternsCommand(CLI::App& app);
 void addGalleryCommand(CLI::App& app);
 void addAnimateCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 }  // namespace jz::cli

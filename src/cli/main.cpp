@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   jz::cli::addPatternsCommand(app);
   jz::cli::addGalleryCommand(app);
   jz::cli::addAnimateCommand(app);
+  jz::cli::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -10,6 +10,8 @@
 #include "core/error.h"
 #include "io/png.h"
 #include "render/anchor_resolver.h"
+#include "render/stroke_resolver.h"
+#include "scene/curve_resolution.h"
 #include "scene/engine.h"
 
 namespace jz::cli {
@@ -47,7 +49,7 @@ render::MeshRenderer& Gpu::renderer() {
 Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
   Applied a;
   const auto t0 = std::chrono::steady_clock::now();
-  bool needsGpu = false;
+  bool needsGpu = scene::hasPixelCurves(s);
   for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
   if (needsGpu) {
     gpu.renderer().upload(base.toSoup());
@@ -55,10 +57,13 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
   } else {
     for (const auto& p : s.placements) a.anchors.push_back(*p.anchor.surface);
   }
+  // Strokes (region curves and boundaries) become dense samples on the base mesh.
+  scene::Scene resolved = s;
+  render::resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved);
   a.anchorMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   // The engine checks the anchors' faces and names the placement.
   scene::Engine engine(base);
-  const scene::UpdateStats st = engine.update(s, a.anchors);
+  const scene::UpdateStats st = engine.update(resolved, a.anchors);
   a.cutMs = st.ms;
   a.result.mesh = engine.exportMesh();
   a.result.faceSource = engine.exportFaceSource();
