@@ -11,6 +11,7 @@ void addRenderCommand(CLI::App& app);
 void addPickCommand(CLI::App& app);
 void addPatternsCommand(CLI::App& app);
 void addGalleryCommand(CLI::App& app);
+void addAnimateCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 
 }  // namespace jz::cli

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/animation_json.h"
 #include "io/atomic_file.h"
 #include "io/look_json.h"
 #include "io/svg_reader.h"
@@ -258,7 +259,7 @@ scene::Placement placementFromJson(const json& j, const std::string& origin, con
 }  // namespace
 
 scene::Scene sceneFromJson(const json& j, const std::string& origin) {
-  checkKeys(j, origin, "", {"version", "mesh", "camera", "placements", "look"});
+  checkKeys(j, origin, "", {"version", "mesh", "camera", "placements", "look", "animation"});
   // How the scene is drawn (io/look_json.h); scene::Scene does not hold it, readSceneLook does.
   if (j.contains("look")) (void)lookFromJson(j["look"], origin);
   scene::Scene s;
@@ -290,6 +291,7 @@ scene::Scene sceneFromJson(const json& j, const std::string& origin) {
     for (std::size_t k = 0; k < r.boundary.size(); ++k)
       inView(r.boundary[k].pixel, pp + ".region.boundary[" + std::to_string(k) + "]");
   }
+  if (j.contains("animation")) s.animation = animationFromJson(j["animation"], origin, s);
   return s;
 }
 
@@ -361,6 +363,7 @@ json sceneToJson(const scene::Scene& s) {
     }
     j["placements"].push_back(pj);
   }
+  if (!s.animation.empty()) j["animation"] = animationToJson(s.animation);
   return j;
 }
 
