@@ -14,29 +14,15 @@
 #include "mesh_checks.h"
 #include "surface/primitives.h"
 #include "surface/topology.h"
+#include "cli_run.h"
 #include "test_support.h"
 
 using namespace jz;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string output;  // stdout + stderr
-};
-
-CliRun run(const std::string& args) {
-  // The validation layer is on for every command; any message fails it (exit 1).
-  const std::string cmd = "JZ_VULKAN_VALIDATION=1 " + std::string(JZ_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), int(buf.size()), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::run;
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream f(p, std::ios::binary);
