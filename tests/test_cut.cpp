@@ -205,10 +205,10 @@ TEST(CutPattern, MeshesWithHolesComponentsAndDegenerateFaces) {
       } catch (const Error& e) {
         const bool degenerate = std::string(c.file) == "cgal_degtri_sliding.obj";
         EXPECT_TRUE(e.code() == ErrorCode::NotADisk || e.code() == ErrorCode::PatternDoesNotFit ||
-                    (degenerate && e.code() == ErrorCode::SolverFailed))
+                    (degenerate && e.code() == ErrorCode::MeshDefect))
             << c.file << ": " << e.what();
-        if (e.code() == ErrorCode::SolverFailed) {
-          EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+        if (e.code() == ErrorCode::MeshDefect) {
+          EXPECT_NE(std::string(e.what()).find("defect of the input mesh at vertex"), std::string::npos) << e.what();
         }
       }
     }

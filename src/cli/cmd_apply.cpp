@@ -1,9 +1,11 @@
 // jianzhi apply SCENE -o OUT.obj [--png OUT.png]: cut every placement of a scene.
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/pipeline.h"
 #include "io/mesh_io.h"
+#include "io/output_set.h"
 #include "io/scene_json.h"
 
 namespace jz::cli {
@@ -20,17 +22,19 @@ void addApplyCommand(CLI::App& app) {
   cmd->callback([o] {
     const scene::Scene s = io::readScene(o->scene);
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
-    checkNotInput(o->out, {o->scene, meshPath});
-    if (!o->png.empty()) checkNotInput(o->png, {o->scene, meshPath});
+    // Every output is checked before any work and written only if all of them can be.
+    io::OutputSet outs({o->scene, meshPath});
+    const std::size_t meshOut = outs.add(o->out, {".obj", ".ply"}, "-o");
+    std::optional<std::size_t> pngOut;
+    if (!o->png.empty()) pngOut = outs.add(o->png, {".png"}, "--png");
     const surface::Mesh base = io::readMesh(meshPath);
     Gpu gpu;
     const Applied a = applyScene(gpu, base, s);
-    io::writeMesh(o->out, a.result.mesh);
+    io::writeMesh(outs.temporary(meshOut), a.result.mesh);
+    if (pngOut) renderToPng(gpu, a.result.mesh, s.camera, outs.temporary(*pngOut));
+    outs.commit();
     std::cout << "wrote " << o->out << "\n";
-    if (!o->png.empty()) {
-      renderToPng(gpu, a.result.mesh, s.camera, o->png);
-      std::cout << "wrote " << o->png << "\n";
-    }
+    if (pngOut) std::cout << "wrote " << o->png << "\n";
     printReports(s, a.result);
   });
 }

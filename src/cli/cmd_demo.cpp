@@ -1,4 +1,4 @@
-// jianzhi demo --out DIR: the embedded default scene, cut and rendered:
+// jianzhi demo -o DIR: the embedded default scene, cut and rendered:
 // DIR/demo.obj (cut mesh), DIR/demo.png (render), DIR/demo.scene.json (the scene, reusable
 // with `jianzhi apply`).
 #include <iostream>
@@ -7,6 +7,7 @@
 #include "cli/demo_scene.h"
 #include "cli/pipeline.h"
 #include "io/mesh_io.h"
+#include "io/output_set.h"
 #include "io/scene_json.h"
 
 namespace jz::cli {
@@ -18,18 +19,23 @@ void addDemoCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("demo", "Cut both eyes into the example bull; write OBJ, PNG and scene");
-  cmd->add_option("--out", o->out, "Output folder (created if missing)")->capture_default_str();
+  cmd->add_option("-o,--out", o->out, "Output folder (created if missing)")->capture_default_str();
   cmd->add_option("--examples", o->examples, "Folder holding cgal_bull.obj")->capture_default_str();
   cmd->callback([o] {
     const std::filesystem::path dir = o->out;
-    std::filesystem::create_directories(dir);
     scene::Scene s = demoScene(o->examples);
+    std::filesystem::create_directories(dir);
+    io::OutputSet outs({s.meshPath});
+    const std::size_t objOut = outs.add(dir / "demo.obj", {".obj"}, "-o");
+    const std::size_t pngOut = outs.add(dir / "demo.png", {".png"}, "-o");
+    const std::size_t sceneOut = outs.add(dir / "demo.scene.json", {".json"}, "-o");
     const surface::Mesh base = io::readMesh(s.meshPath);
     Gpu gpu;
     const Applied a = applyScene(gpu, base, s);
-    io::writeMesh(dir / "demo.obj", a.result.mesh);
-    renderToPng(gpu, a.result.mesh, s.camera, dir / "demo.png");
-    io::writeScene(dir / "demo.scene.json", s);
+    io::writeMesh(outs.temporary(objOut), a.result.mesh);
+    renderToPng(gpu, a.result.mesh, s.camera, outs.temporary(pngOut));
+    io::writeScene(outs.temporary(sceneOut), s);
+    outs.commit();
     printReports(s, a.result);
     std::cout << "wrote " << (dir / "demo.obj").string() << ", " << (dir / "demo.png").string() << ", "
               << (dir / "demo.scene.json").string() << "\n";

@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/pipeline.h"
 #include "io/mesh_io.h"
+#include "io/output_set.h"
 #include "io/scene_json.h"
 
 namespace jz::cli {
@@ -19,20 +20,31 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("input", o->input, "Mesh file (.obj .ply .off .stl) or scene file (.json)")->required();
   cmd->add_option("-o,--out", o->out, "Output PNG")->required();
   o->camera.add(*cmd);
-  cmd->callback([o] {
-    Gpu gpu;
+  cmd->callback([o, cmd] {
     const std::filesystem::path in = o->input;
-    checkNotInput(o->out, {in});
-    if (in.extension() == ".json") {
+    Gpu gpu;
+    if (io::lowerExtension(in) == ".json") {
       const scene::Scene s = io::readScene(in);
-      const surface::Mesh base = io::readMesh(io::resolveMeshPath(in, s));
+      const std::filesystem::path meshPath = io::resolveMeshPath(in, s);
+      io::OutputSet outs({in, meshPath});
+      const std::size_t png = outs.add(o->out, {".png"}, "-o");
+      const surface::Mesh base = io::readMesh(meshPath);
       const Applied a = applyScene(gpu, base, s);
+      // Camera options given on the command line replace the scene's camera.
       Camera cam = s.camera;
-      if (!o->camera.camera.empty() || !o->camera.eye.empty()) cam = o->camera.resolve(base);
-      renderToPng(gpu, a.result.mesh, cam, o->out);
+      for (const char* opt : {"--camera", "--view", "--size", "--eye", "--target", "--up", "--fov"})
+        if (cmd->count(opt) > 0) {
+          cam = o->camera.resolve(base);
+          break;
+        }
+      renderToPng(gpu, a.result.mesh, cam, outs.temporary(png));
+      outs.commit();
     } else {
+      io::OutputSet outs({in});
+      const std::size_t png = outs.add(o->out, {".png"}, "-o");
       const surface::Mesh mesh = io::readMesh(in);
-      renderToPng(gpu, mesh, o->camera.resolve(mesh), o->out);
+      renderToPng(gpu, mesh, o->camera.resolve(mesh), outs.temporary(png));
+      outs.commit();
     }
     std::cout << "wrote " << o->out << "\n";
   });

@@ -11,5 +11,6 @@ void addRenderCommand(CLI::App& app);
 void addPickCommand(CLI::App& app);
 void addPatternsCommand(CLI::App& app);
 void addGalleryCommand(CLI::App& app);
+void addInfoCommand(CLI::App& app);
 
 }  // namespace jz::cli

@@ -1,16 +1,44 @@
-// build/jianzhi: the headless command line. Exit codes: 0 ok, 2 bad input (a jz::Error the
-// user can fix: the message names the file, key or parameter), 1 internal error.
+// build/jianzhi: the headless command line. Exit codes (core/error.h's classes): 0 ok,
+// 2 input the user can fix (the message names the file, line, key or parameter), 3 the
+// environment (no Vulkan device, a missing program), 1 a bug. With --json, an error is printed
+// as JSON on stdout too.
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/pipeline.h"
 #include "core/error.h"
 #include "core/log.h"
+
+namespace {
+
+bool jsonRequested(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands())
+    if (const CLI::Option* o = sub->get_option_no_throw("--json"); o && o->count() > 0) return true;
+  return false;
+}
+
+int fail(const CLI::App& app, jz::ErrorClass c, const std::string& code, const std::string& message) {
+  static const char* const labels[] = {"error", "environment problem", "internal error (a bug; please report it)"};
+  static const char* const classes[] = {"input", "environment", "bug"};
+  std::cerr << "jianzhi: " << labels[int(c)] << ": " << message << "\n";
+  if (jsonRequested(app)) {
+    const nlohmann::json j = {{"error", {{"class", classes[int(c)]}, {"code", code}, {"message", message},
+                                         {"exit", jz::exitCode(c)}}}};
+    std::cout << j.dump(2) << "\n";
+  }
+  return jz::exitCode(c);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"jianzhi: cut parameterized Chinese paper-cut patterns into 3D meshes"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("jianzhi ") + JZ_VERSION);
   bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "Log progress to stderr");
+  app.add_flag("-v,--verbose", verbose, "Log progress to stderr (also accepted after the subcommand)");
+  app.fallthrough();  // -v works before or after the subcommand
   app.parse_complete_callback([&] {
     if (verbose) jz::log::setLevel(jz::log::Level::Info);
   });
@@ -20,21 +48,27 @@ int main(int argc, char** argv) {
   jz::cli::addPickCommand(app);
   jz::cli::addPatternsCommand(app);
   jz::cli::addGalleryCommand(app);
+  jz::cli::addInfoCommand(app);
+  int status = 0;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
   } catch (const jz::Error& e) {
-    std::cerr << "jianzhi: " << (e.isUserError() ? "error" : "internal error") << ": " << e.what() << "\n";
-    return e.isUserError() ? 2 : 1;
+    status = fail(app, e.errorClass(), std::string(jz::toString(e.code())), e.what());
   } catch (const std::exception& e) {
-    std::cerr << "jianzhi: internal error: " << e.what() << "\n";
-    return 1;
+    status = fail(app, jz::ErrorClass::Bug, "internal error", e.what());
   }
-  return 0;
+  // A command that misused Vulkan fails even if it produced its outputs (the GPU tests rely
+  // on it); counted here because nothing may exit from a destructor.
+  if (const std::uint32_t n = jz::cli::validationMessagesSeen(); n > 0 && status == 0)
+    status = fail(app, jz::ErrorClass::Bug, "internal error", std::to_string(n) + " Vulkan validation messages");
+  return status;
 }

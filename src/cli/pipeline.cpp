@@ -1,5 +1,6 @@
 #include "cli/pipeline.h"
 
+#include <atomic>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -26,13 +27,15 @@ std::uint32_t Gpu::validationMessages() const {
   return ctx_ ? ctx_->validationMessageCount() : 0;
 }
 
+namespace {
+std::atomic<std::uint32_t> gValidationMessages{0};
+}
+
+std::uint32_t validationMessagesSeen() { return gValidationMessages.load(); }
+
 Gpu::~Gpu() {
   renderer_.reset();
-  const std::uint32_t n = validationMessages();
-  if (n > 0) {
-    std::cerr << "jianzhi: internal error: " << n << " Vulkan validation messages\n";
-    std::_Exit(1);
-  }
+  gValidationMessages += validationMessages();
 }
 
 render::MeshRenderer& Gpu::renderer() {

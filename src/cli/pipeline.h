@@ -19,8 +19,8 @@ class Gpu {
   Gpu() = default;
   Gpu(const Gpu&) = delete;
   Gpu& operator=(const Gpu&) = delete;
-  /// With JZ_VULKAN_VALIDATION=1, exits the process with status 1 if the validation layer
-  /// reported anything: a command that misuses Vulkan must not pass its tests.
+  /// Adds the validation layer's message count (JZ_VULKAN_VALIDATION=1) to
+  /// validationMessagesSeen(); main fails the command if it is not zero.
   ~Gpu();
   gpu::Context& context();
   [[nodiscard]] std::uint32_t validationMessages() const;
@@ -30,6 +30,10 @@ class Gpu {
   std::unique_ptr<gpu::Context> ctx_;
   std::unique_ptr<render::MeshRenderer> renderer_;
 };
+
+/// Vulkan validation messages of every Gpu of this process so far (a command that misuses
+/// Vulkan must not pass its tests).
+std::uint32_t validationMessagesSeen();
 
 struct Applied {
   scene::RecomputeResult result;

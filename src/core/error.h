@@ -1,6 +1,8 @@
 #pragma once
-// Typed errors. User-facing failures (bad input, unsupported regions) are jz::Error with a
-// code the command line maps to exit status 2; bugs are ErrorCode::Internal (exit 1).
+// Typed errors in three classes (errorClass): input the user can fix (bad files, options,
+// regions that cannot hold the pattern; exit status 2), the environment (no Vulkan device, a
+// missing program such as rsvg-convert or ffmpeg, no network; exit 3) and bugs (broken
+// invariants, solvers failing on valid input; exit 1).
 // Assertions throw and stay on in release builds (geometry-central style).
 #include <stdexcept>
 #include <string>
@@ -14,9 +16,11 @@ enum class ErrorCode {
   IoError,            // a file that cannot be opened or written
   PixelOnBackground,  // a screen-space anchor that hits no surface
   NotADisk,           // a region that is not a topological disk
+  MeshDefect,         // a region that touches a defect of the input mesh (non-manifold, degenerate)
   PatternDoesNotFit,  // the pattern is larger than the region/model can hold
   SolverFailed,       // a numerical solver did not converge / factorization failed
-  GpuError,           // Vulkan error or no suitable device
+  GpuError,           // Vulkan error, device lost, or no suitable device (environment)
+  Environment,        // a program, library or service the command needs is missing or unreachable
   Internal,           // a bug: a broken invariant
 };
 
@@ -27,12 +31,36 @@ constexpr std::string_view toString(ErrorCode c) {
     case ErrorCode::IoError: return "i/o error";
     case ErrorCode::PixelOnBackground: return "pixel on background";
     case ErrorCode::NotADisk: return "region is not a disk";
+    case ErrorCode::MeshDefect: return "region touches a mesh defect";
     case ErrorCode::PatternDoesNotFit: return "pattern does not fit";
     case ErrorCode::SolverFailed: return "solver failed";
     case ErrorCode::GpuError: return "gpu error";
+    case ErrorCode::Environment: return "environment";
     case ErrorCode::Internal: return "internal error";
   }
   return "unknown error";
+}
+
+enum class ErrorClass { User, Environment, Bug };
+
+constexpr ErrorClass errorClass(ErrorCode c) {
+  switch (c) {
+    case ErrorCode::GpuError:
+    case ErrorCode::Environment: return ErrorClass::Environment;
+    case ErrorCode::SolverFailed:  // on input that passed every check: ours to fix
+    case ErrorCode::Internal: return ErrorClass::Bug;
+    default: return ErrorClass::User;
+  }
+}
+
+/// The command line's exit status for each class (0 is success).
+constexpr int exitCode(ErrorClass c) {
+  switch (c) {
+    case ErrorClass::User: return 2;
+    case ErrorClass::Environment: return 3;
+    case ErrorClass::Bug: return 1;
+  }
+  return 1;
 }
 
 class Error : public std::runtime_error {
@@ -40,8 +68,9 @@ class Error : public std::runtime_error {
   Error(ErrorCode code, const std::string& message)
       : std::runtime_error(message), code_(code) {}
   [[nodiscard]] ErrorCode code() const { return code_; }
-  /// True for errors caused by the user's input (exit code 2), false for bugs.
-  [[nodiscard]] bool isUserError() const { return code_ != ErrorCode::Internal; }
+  /// True for errors caused by the user's input (exit code 2).
+  [[nodiscard]] bool isUserError() const { return jz::errorClass(code_) == ErrorClass::User; }
+  [[nodiscard]] ErrorClass errorClass() const { return jz::errorClass(code_); }
 
  private:
   ErrorCode code_;

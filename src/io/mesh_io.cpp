@@ -4,12 +4,15 @@
 #include "io/mesh_io.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/log.h"
 #include "io/atomic_file.h"
+#include "io/obj_reader.h"
+#include "surface/input_mesh.h"
 #include "surface/mesh_impl.h"
 #include "surface/om_messages.h"
 
@@ -22,47 +25,158 @@ std::string lowerExtension(const std::filesystem::path& path) {
   return ext;
 }
 
+// Collects what OpenMesh's PLY/OFF/STL parsers read, before any half-edge logic can drop or
+// split it. The scratch mesh behind ImporterT only gives the parsers valid handles.
+class RawImporter : public OpenMesh::IO::ImporterT<surface::OmMesh> {
+ public:
+  explicit RawImporter(surface::OmMesh& scratch) : ImporterT(scratch) {}
+  OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
+    raw.positions.push_back({p[0], p[1], p[2]});
+    return ImporterT::add_vertex(p);
+  }
+  OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3d& p) override {
+    raw.positions.push_back({p[0], p[1], p[2]});
+    return ImporterT::add_vertex(p);
+  }
+  OpenMesh::VertexHandle add_vertex() override {
+    raw.positions.push_back(Vec3(0));
+    return ImporterT::add_vertex();
+  }
+  void set_point(OpenMesh::VertexHandle vh, const OpenMesh::Vec3f& p) override {
+    if (vh.is_valid() && std::size_t(vh.idx()) < raw.positions.size())
+      raw.positions[std::size_t(vh.idx())] = {p[0], p[1], p[2]};
+    ImporterT::set_point(vh, p);
+  }
+  OpenMesh::FaceHandle add_face(const std::vector<OpenMesh::VertexHandle>& corners) override {
+    ++faces;
+    for (const auto& vh : corners)
+      if (!vh.is_valid() || std::size_t(vh.idx()) >= raw.positions.size()) {
+        if (badFace < 0) {
+          badFace = int(faces);
+          badIndex = vh.idx();
+        }
+        return OpenMesh::FaceHandle();
+      }
+    if (corners.size() < 3 && badFace < 0) {
+      badFace = int(faces);
+      badIndex = -2;
+    }
+    for (std::size_t k = 1; k + 1 < corners.size(); ++k)
+      raw.triangles.push_back({corners[0].idx(), corners[k].idx(), corners[k + 1].idx()});
+    return OpenMesh::FaceHandle();
+  }
+  RawMesh raw;
+  std::size_t faces = 0;
+  int badFace = -1, badIndex = 0;
+};
+
+// Binary STL: an 80-byte header, a triangle count, 50 bytes per triangle. OpenMesh tells the
+// two forms apart only when it opens the file itself.
+bool isBinaryStl(std::string_view bytes) {
+  if (bytes.size() < 84) return false;
+  std::uint32_t n = 0;
+  for (int k = 0; k < 4; ++k) n |= std::uint32_t(static_cast<unsigned char>(bytes[80 + k])) << (8 * k);
+  return bytes.size() == 84 + std::uint64_t(n) * 50;
+}
+
+RawMesh parseWithOpenMesh(std::string_view bytes, const std::string& ext, const std::string& name) {
+  surface::OmMesh scratch;
+  RawImporter importer(scratch);
+  OpenMesh::IO::Options opt;
+  if (ext == ".stl" && isBinaryStl(bytes)) opt += OpenMesh::IO::Options::Binary;
+  // OpenMesh checks a format's signature only when it opens a file itself; from a stream its
+  // parsers take anything and may reserve whatever a garbage header asks for.
+  const std::string_view head = bytes.substr(0, std::min<std::size_t>(bytes.size(), 256));
+  const std::size_t first = head.find_first_not_of(" \t\r\n");
+  const std::string_view magic = first == std::string_view::npos ? std::string_view() : head.substr(first);
+  const bool signed_ = ext == ".ply"   ? magic.substr(0, 3) == "ply"
+                       : ext == ".off" ? magic.substr(0, magic.find_first_of(" \t\r\n")).find("OFF") != std::string_view::npos &&
+                                             magic.find_first_of(" \t\r\n") <= 6
+                                       : true;
+  if (!signed_)
+    throw Error(ErrorCode::ParseError, name + ": not a readable " + ext.substr(1) + " mesh (no " +
+                                           (ext == ".ply" ? "'ply'" : "'OFF'") + " header)");
+  std::istringstream is{std::string(bytes), std::ios::binary};
+  surface::CaptureOmErr capture;
+  bool ok = false;
+  try {
+    ok = OpenMesh::IO::IOManager().read(is, ext.substr(1), importer, opt);
+  } catch (const std::exception& e) {  // e.g. bad_alloc for a header that claims 10^12 vertices
+    throw Error(ErrorCode::ParseError, name + ": not a readable " + ext.substr(1) + " mesh (" + e.what() + ")");
+  }
+  const std::string messages = capture.text();
+  if (!ok)
+    throw Error(ErrorCode::ParseError, name + ": not a readable " + ext.substr(1) + " mesh" +
+                                           (messages.empty() ? "" : " (" + messages + ")"));
+  if (importer.badFace >= 0) {
+    if (importer.badIndex == -2)
+      throw Error(ErrorCode::ParseError, name + ": face " + std::to_string(importer.badFace) +
+                                             " has fewer than 3 vertices");
+    throw Error(ErrorCode::ParseError,
+                name + ": face " + std::to_string(importer.badFace) + " refers to vertex " +
+                    std::to_string(importer.badIndex) + ", but the file has " +
+                    std::to_string(importer.raw.positions.size()) + " vertices (numbered from 0)");
+  }
+  return std::move(importer.raw);
+}
+
 }  // namespace
+
+bool isReadableMeshExtension(const std::string& ext) {
+  return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
+}
+bool isWritableMeshExtension(const std::string& ext) { return ext == ".obj" || ext == ".ply"; }
+
+surface::Mesh parseMesh(std::string_view bytes, const std::string& ext, const std::string& name,
+                        MeshReadInfo* info) {
+  if (!isReadableMeshExtension(ext))
+    throw Error(ErrorCode::ParseError,
+                name + ": unsupported mesh format '" + ext + "' (expected .obj, .ply, .off or .stl)");
+  RawMesh raw = ext == ".obj" ? parseObj(bytes, name) : parseWithOpenMesh(bytes, ext, name);
+  if (raw.triangles.empty()) throw Error(ErrorCode::ParseError, name + ": contains no faces");
+  for (std::size_t v = 0; v < raw.positions.size(); ++v) {
+    const Vec3& p = raw.positions[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw Error(ErrorCode::ParseError,
+                  name + ": vertex " + std::to_string(v) + " has a coordinate that is not a finite number");
+  }
+  for (const auto& t : raw.triangles)  // the readers check; this keeps buildInputMesh's precondition local
+    for (int i : t)
+      if (i < 0 || std::size_t(i) >= raw.positions.size())
+        throw Error(ErrorCode::ParseError, name + ": face index out of range");
+  surface::InputMeshReport report;
+  surface::Mesh mesh = surface::buildInputMesh(raw.positions, raw.triangles, &report);
+  if (info) {
+    info->defects = std::move(report.defects);
+    info->splitVertices = report.splitVertices;
+    info->inputVertices = raw.positions.size();
+    info->inputFaces = raw.triangles.size();
+  }
+  return mesh;
+}
 
 surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info) {
   const std::string name = path.string();
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw Error(ErrorCode::IoError, name + ": no such file");
+  if (!std::filesystem::exists(path, ec)) throw Error(ErrorCode::IoError, name + ": no such file");
   if (std::filesystem::is_directory(path, ec))
     throw Error(ErrorCode::IoError, name + ": is a folder, not a mesh file");
   const std::string ext = lowerExtension(path);
-  if (ext != ".obj" && ext != ".ply" && ext != ".off" && ext != ".stl")
+  if (!isReadableMeshExtension(ext))
     throw Error(ErrorCode::ParseError,
                 name + ": unsupported mesh format '" + ext + "' (expected .obj, .ply, .off or .stl)");
-  {
-    std::ifstream f(path);
-    if (!f) throw Error(ErrorCode::IoError, name + ": cannot open for reading");
-  }
-  surface::Mesh mesh;
-  surface::OmMesh& om = mesh.impl().om;
-  surface::CaptureOmErr capture;
-  OpenMesh::IO::Options opt;
-  const bool ok = OpenMesh::IO::read_mesh(om, name, opt, /*clear=*/true);
-  const std::string messages = capture.text();
-  if (!ok)
-    throw Error(ErrorCode::ParseError,
-                name + ": not a readable " + ext.substr(1) + " mesh" +
-                    (messages.empty() ? "" : " (" + messages + ")"));
-  if (om.n_faces() == 0)
-    throw Error(ErrorCode::ParseError, name + ": contains no faces" +
-                                           (messages.empty() ? "" : " (" + messages + ")"));
-  // OpenMesh may have kept vertices of faces it rejected; count complaints for the caller.
-  std::size_t skipped = 0;
-  for (std::size_t pos = messages.find("complex"); pos != std::string::npos;
-       pos = messages.find("complex", pos + 1))
-    ++skipped;
-  if (info) info->skippedFaces = skipped;
-  for (auto v : om.vertices()) {
-    const auto& p = om.point(v);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw Error(ErrorCode::ParseError,
-                  name + ": vertex " + std::to_string(v.idx() + 1) + " has a non-finite coordinate");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Error(ErrorCode::IoError, name + ": cannot open for reading");
+  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (f.bad()) throw Error(ErrorCode::IoError, name + ": read failed");
+  MeshReadInfo local;
+  MeshReadInfo& r = info ? *info : local;
+  surface::Mesh mesh = parseMesh(bytes, ext, name, &r);
+  if (!r.defects.empty()) {
+    log::warn(name, ": ", r.defects.summary(),
+              " (kept as read and written back as read; a cut that touches them is refused;"
+              " -v lists them)");
+    log::info(name, ": defects (vertex and face numbers from 1):\n", r.defects.listing());
   }
   return mesh;
 }
@@ -70,16 +184,16 @@ surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info) {
 void writeMesh(const std::filesystem::path& path, const surface::Mesh& mesh) {
   // OpenMesh 9's writers narrow positions to float (BaseExporter::point is a Vec3f), which
   // would move every vertex of the input on a round trip; both formats are simple enough to
-  // write here with 17 significant digits, so untouched vertices stay bit-identical. Reading
-  // stays with OpenMesh.
+  // write here with 17 significant digits, so untouched vertices stay bit-identical.
   const std::string ext = lowerExtension(path);
-  if (ext != ".obj" && ext != ".ply")
+  if (!isWritableMeshExtension(ext))
     throw Error(ErrorCode::InvalidArgument,
                 path.string() + ": can only write .obj or .ply, not '" + ext + "'");
+  std::vector<Vec3> positions;
+  std::vector<std::array<int, 3>> tris;
+  surface::weldedGeometry(mesh, positions, tris);
   std::ostringstream os;
   os.precision(17);
-  const auto positions = mesh.positions();
-  const auto tris = mesh.triangles();
   if (ext == ".obj") {
     os << "# jianzhi cut mesh\n# " << positions.size() << " vertices, " << tris.size() << " faces\n";
     for (const Vec3& p : positions) os << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';

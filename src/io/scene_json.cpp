@@ -1,5 +1,6 @@
 #include "io/scene_json.h"
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -88,7 +89,15 @@ scene::Placement placementFromJson(const json& j, const std::string& origin, con
   }
   if (j.contains("params")) {
     if (!j["params"].is_object()) fail(origin, path + ".params", "must be an object");
-    for (const auto& [k, v] : j["params"].items()) p.params[k] = number(v, origin, path + ".params." + k);
+    const pattern::PatternInfo& info = pattern::patternInfo(p.pattern);
+    for (const auto& [k, v] : j["params"].items()) {
+      p.params[k] = number(v, origin, path + ".params." + k);
+      // A count given as 7.5 is a mistake, not a request for 8.
+      const pattern::ParamSpec* spec = pattern::findParam(info, k);
+      if (spec && spec->integer && p.params[k] != std::floor(p.params[k]))
+        fail(origin, path + ".params." + k,
+             "must be a whole number (it is a count), got " + pattern::formatNumber(p.params[k]));
+    }
     try {
       (void)pattern::resolveParams(p.pattern, p.params);
     } catch (const Error& e) {
@@ -206,22 +215,121 @@ json sceneToJson(const scene::Scene& s) {
   return j;
 }
 
-scene::Scene readScene(const std::filesystem::path& path) {
-  std::ifstream f(path);
-  if (!f) throw Error(ErrorCode::IoError, path.string() + ": cannot open scene file");
-  json j;
-  try {
-    j = json::parse(f);
-  } catch (const json::parse_error& e) {
-    // nlohmann reports the byte offset; turn it into a line for the user.
-    std::ifstream g(path);
-    std::string text((std::istreambuf_iterator<char>(g)), std::istreambuf_iterator<char>());
-    const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
-    const long line = 1 + std::count(text.begin(), text.begin() + long(upto), '\n');
-    throw Error(ErrorCode::ParseError,
-                path.string() + ":" + std::to_string(line) + ": invalid JSON (" + e.what() + ")");
+namespace {
+
+// nlohmann's DOM parser plus the key path of the value being read, so that an error the
+// lexer finds (a number like 1e999 that overflows a double) names its key and line instead
+// of escaping as an internal error.
+class KeyPathSax {
+ public:
+  explicit KeyPathSax(json& out) : dom_(out, /*allow_exceptions=*/false) {}
+  bool null() { return value() && dom_.null(); }
+  bool boolean(bool v) { return value() && dom_.boolean(v); }
+  bool number_integer(json::number_integer_t v) { return value() && dom_.number_integer(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return value() && dom_.number_unsigned(v); }
+  bool number_float(json::number_float_t v, const json::string_t& s) { return value() && dom_.number_float(v, s); }
+  bool string(json::string_t& v) { return value() && dom_.string(v); }
+  bool binary(json::binary_t& v) { return value() && dom_.binary(v); }
+  bool start_object(std::size_t n) {
+    value();
+    frames_.push_back({false, 0, {}});
+    return dom_.start_object(n);
   }
-  return sceneFromJson(j, path.string());
+  bool key(json::string_t& k) {
+    frames_.back().key = k;
+    return dom_.key(k);
+  }
+  bool end_object() {
+    frames_.pop_back();
+    return dom_.end_object();
+  }
+  bool start_array(std::size_t n) {
+    value();
+    frames_.push_back({true, 0, {}});
+    return dom_.start_array(n);
+  }
+  bool end_array() {
+    frames_.pop_back();
+    return dom_.end_array();
+  }
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) {
+    error = true;
+    errorPosition = position;
+    errorPath = path();
+    errorToken = token;
+    errorId = e.id;
+    errorWhat = e.what();
+    return false;
+  }
+  bool error = false;
+  std::size_t errorPosition = 0;
+  int errorId = 0;
+  std::string errorPath, errorToken, errorWhat;
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t started;  // elements begun so far (arrays)
+    std::string key;      // current key (objects)
+  };
+  bool value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().started;
+    return true;
+  }
+  // The path of the value being read; in an array whose next element failed to parse, the
+  // index of that element.
+  std::string path() const {
+    std::string p;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      if (f.array) {
+        const bool top = i + 1 == frames_.size();
+        p += "[" + std::to_string(top ? f.started : f.started - 1) + "]";
+      } else if (!f.key.empty()) {
+        p += (p.empty() ? "" : ".") + f.key;
+      }
+    }
+    return p;
+  }
+  nlohmann::detail::json_sax_dom_parser<json> dom_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
+scene::Scene readScene(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl")
+    throw Error(ErrorCode::InvalidArgument,
+                name + ": expected a scene JSON, got a mesh (" + ext +
+                    "); a scene names its mesh in \"mesh\" (see README, Scene files)");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error(ErrorCode::IoError, name + ": no such file");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Error(ErrorCode::IoError, name + ": cannot open scene file");
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return parseScene(text, name);
+}
+
+scene::Scene parseScene(const std::string& text, const std::string& name) {
+  json j;
+  KeyPathSax sax(j);
+  json::sax_parse(text, &sax);
+  if (sax.error) {
+    // nlohmann reports the byte offset; turn it into a line for the user.
+    const std::size_t upto = std::min<std::size_t>(sax.errorPosition, text.size());
+    const long line = 1 + std::count(text.begin(), text.begin() + long(upto), '\n');
+    const std::string where = name + ":" + std::to_string(line) + ": ";
+    if (sax.errorId == 406)  // number overflow
+      throw Error(ErrorCode::ParseError, where + (sax.errorPath.empty() ? "" : sax.errorPath + ": ") +
+                                             "number '" + sax.errorToken + "' overflows a double");
+    throw Error(ErrorCode::ParseError, where + "invalid JSON" +
+                                           (sax.errorPath.empty() ? "" : " at " + sax.errorPath) + " (" +
+                                           sax.errorWhat + ")");
+  }
+  return sceneFromJson(j, name);
 }
 
 void writeScene(const std::filesystem::path& path, const scene::Scene& s) {

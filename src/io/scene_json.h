@@ -16,7 +16,12 @@ scene::Scene sceneFromJson(const nlohmann::json& j, const std::string& origin);
 nlohmann::json sceneToJson(const scene::Scene& s);
 
 /// Reads a scene file; the mesh path is kept as written (see resolveMeshPath).
+/// Throws jz::Error: ParseError "FILE:LINE: ..." for invalid JSON (a number that overflows a
+/// double names its key), InvalidArgument naming the key for a bad value, and for a mesh file
+/// given where a scene is expected.
 scene::Scene readScene(const std::filesystem::path& path);
+/// The same from text in memory; name is what errors call the file (for fuzzing and tests).
+scene::Scene parseScene(const std::string& text, const std::string& name);
 void writeScene(const std::filesystem::path& path, const scene::Scene& s);
 
 /// The mesh path of a scene read from sceneFile, resolved against the scene's folder.

@@ -8,6 +8,7 @@
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
+#include "surface/region_defects.h"
 
 namespace jz::scene {
 namespace {
@@ -66,6 +67,13 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
     surface::Region region =
         surface::growCircularRegion(mesh, anchor.face, centre, radius, options.distance);
     surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8));
+    // Input defects (surface/mesh_defects.h) cannot be charted or stitched: refuse, naming one.
+    if (const auto bad = surface::firstDefectVertex(mesh, region))
+      throw Error(ErrorCode::MeshDefect,
+                  "the surface region of pattern '" + p.pattern + "' touches a defect of the input mesh at vertex " +
+                      std::to_string(mesh.inputVertex(*bad) + 1) +
+                      " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
+                      " lists them): move the anchor away or repair the mesh");
     const surface::RegionTopology topo = surface::regionTopology(mesh, region);
     if (topo.boundaryLoops == 0)
       throw Error(ErrorCode::PatternDoesNotFit,

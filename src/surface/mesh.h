@@ -50,6 +50,16 @@ class Mesh {
   /// Longest edge over the whole mesh (region tests use it as the growth slack).
   [[nodiscard]] double longestEdge() const;
 
+  /// The vertex of the input file this vertex came from (meshes built by surface::buildInputMesh,
+  /// which io::readMesh uses): split copies of a non-manifold vertex share it. kInvalid for
+  /// vertices made by cuts and for meshes built otherwise. Survives copies and compaction.
+  [[nodiscard]] VertexId inputVertex(VertexId v) const;
+  /// True if v lies on a defect of the input (non-manifold edge or pinch vertex, degenerate,
+  /// duplicate or zero-area face; surface/mesh_defects.h). A region must not cut there.
+  [[nodiscard]] bool isDefectVertex(VertexId v) const;
+  /// True if any vertex of face f is a defect vertex.
+  [[nodiscard]] bool touchesDefect(FaceId f) const;
+
   /// Reserves room for extraFaces more faces (and matching vertices/edges), so in-place edits
   /// (surface/face_replacement.h) append without reallocating the mesh's arrays.
   void reserveForEdits(std::size_t extraFaces);

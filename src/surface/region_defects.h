@@ -1,0 +1,15 @@
+#pragma once
+// Whether a region reaches a defect of the input mesh (surface/mesh_defects.h). A cut there
+// would have to stitch faces into a non-manifold neighbourhood, or chart a face with no area;
+// placement refuses such a region with a message naming the vertex.
+#include <optional>
+
+#include "surface/region.h"
+
+namespace jz::surface {
+
+/// The first vertex of region's faces that lies on an input defect (Mesh::isDefectVertex), or
+/// nothing. Cost: the region's faces.
+std::optional<VertexId> firstDefectVertex(const Mesh& mesh, const Region& region);
+
+}  // namespace jz::surface

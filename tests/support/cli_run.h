@@ -1,0 +1,30 @@
+#pragma once
+// Runs build/jianzhi with arguments through the shell; captures stdout (and stderr, unless
+// separated) and the exit code.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace jz::test {
+
+struct CliResult {
+  int code = -1;       // exit status; -1 if killed by a signal
+  std::string output;  // stdout, plus stderr when mergeStderr
+};
+
+/// raw: args is the whole command line (e.g. with environment variables), not jianzhi's arguments.
+inline CliResult runCli(const std::string& args, bool mergeStderr = true, bool raw = false) {
+  const std::string cmd = (raw ? "" : std::string(JZ_BINARY) + " ") + args + (mergeStderr ? " 2>&1" : " 2>/dev/null");
+  CliResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), int(buf.size()), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace jz::test
