@@ -1,0 +1,39 @@
+// Pattern building from random parameters (pattern::buildPattern): any pattern, any values
+// (in and out of range), random points: a polygon set or a user-class jz::Error.
+#include <fuzzer/FuzzedDataProvider.h>
+
+#include <cstdint>
+#include <cstdlib>
+
+#include "core/error.h"
+#include "pattern/pattern_registry.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  FuzzedDataProvider fdp(data, size);
+  const auto& all = jz::pattern::allPatterns();
+  const auto& info = all[fdp.ConsumeIntegralInRange<std::size_t>(0, all.size() - 1)];
+  jz::pattern::PatternInput in;
+  for (const auto& spec : info.params) {
+    if (!fdp.ConsumeBool()) continue;
+    // Mostly inside the range (where the builders work), sometimes anywhere.
+    const double t = fdp.ConsumeProbability<double>();
+    double v = spec.minValue + t * (spec.maxValue - spec.minValue);
+    if (spec.integer) v = std::round(v);
+    if (fdp.ConsumeIntegralInRange<int>(0, 15) == 0) v = fdp.ConsumeFloatingPoint<double>();
+    in.values[spec.name] = v;
+  }
+  const int n = fdp.ConsumeIntegralInRange<int>(0, 12);
+  for (int i = 0; i < n; ++i)
+    in.points.push_back({fdp.ConsumeFloatingPointInRange<double>(-2, 2), fdp.ConsumeFloatingPointInRange<double>(-2, 2)});
+  const int r = fdp.ConsumeIntegralInRange<int>(0, 8);
+  for (int i = 0; i < r; ++i)
+    in.region.push_back({fdp.ConsumeFloatingPointInRange<double>(-2, 2), fdp.ConsumeFloatingPointInRange<double>(-2, 2)});
+  in.scale = fdp.ConsumeFloatingPointInRange<double>(0.01, 10);
+  try {
+    const jz::geom2::PolygonSet set = jz::pattern::buildPattern(info.id, in);
+    (void)set;
+  } catch (const jz::Error& e) {
+    if (!e.isUserError()) std::abort();
+  }
+  return 0;
+}
