@@ -211,3 +211,29 @@ TEST(Cli, PatternsListsTheSchemaAndGalleryWritesEverySheet) {
   }
   for (const auto& id : ids) EXPECT_TRUE(std::filesystem::exists(dir / "g" / (id + ".png"))) << id;
 }
+
+TEST(Cli, CameraOptionsGivenWithASceneReplaceItsCamera) {
+  // `render SCENE --view ...` used to ignore --view silently.
+  const auto dir = test::freshTempDir("render-view");
+  const nlohmann::json j = {{"mesh", test::examplePath("cgal_bull.obj").string()},
+                            {"camera", {{"eye", {0, 0, 3}}, {"target", {0, 0, 0}}, {"width", 200}, {"height", 150}}},
+                            {"placements", nlohmann::json::array()}};
+  std::ofstream(dir / "s.json") << j.dump();
+  const std::string scene = (dir / "s.json").string();
+  ASSERT_EQ(run("render " + scene + " -o " + (dir / "a.png").string()).code, 0);
+  for (const char* view : {"front", "top"}) {
+    const CliRun r = run("render " + scene + " -o " + (dir / (std::string(view) + ".png")).string() +
+                         " --view " + view + " --size 160x120");
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  int w = 0, h = 0;
+  io::readPng(dir / "a.png", &w, &h);
+  EXPECT_EQ(w, 200);  // the scene's camera
+  const auto front = io::readPng(dir / "front.png", &w, &h);
+  EXPECT_EQ(w, 160);
+  EXPECT_EQ(h, 120);
+  const auto top = io::readPng(dir / "top.png", &w, &h);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < front.size(); i += 4) differ += front[i] != top[i];
+  EXPECT_GT(differ, front.size() / 4 / 20) << "--view must change the picture";
+}

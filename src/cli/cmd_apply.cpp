@@ -29,7 +29,7 @@ void addApplyCommand(CLI::App& app) {
     if (!o->png.empty()) pngOut = outs.add(o->png, {".png"}, "--png");
     const surface::Mesh base = io::readMesh(meshPath);
     Gpu gpu;
-    const Applied a = applyScene(gpu, base, s);
+    const Applied a = applyNamingScene(gpu, base, s, o->scene);
     io::writeMesh(outs.temporary(meshOut), a.result.mesh);
     if (pngOut) renderToPng(gpu, a.result.mesh, s.camera, outs.temporary(*pngOut));
     outs.commit();

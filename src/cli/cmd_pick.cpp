@@ -44,7 +44,8 @@ void addPickCommand(CLI::App& app) {
     const render::Frame f = gpu.renderer().render(cam, ropt);
     const auto pick = render::pickPixel(f, cam, int(x), int(y));
     if (!pick)
-      throw Error(ErrorCode::PixelOnBackground, "pixel (" + o->pixel + ") is on the background, not on the model");
+      throw Error(ErrorCode::PixelOnBackground,
+                  o->mesh + ": pixel (" + o->pixel + ") is on the background, not on the model");
     const auto p = mesh.facePositions(surface::FaceId(pick->triangle));
     Vec3 bary;
     surface::closestPointOnTriangle(pick->world, p[0], p[1], p[2], &bary);

@@ -29,7 +29,7 @@ void addRenderCommand(CLI::App& app) {
       io::OutputSet outs({in, meshPath});
       const std::size_t png = outs.add(o->out, {".png"}, "-o");
       const surface::Mesh base = io::readMesh(meshPath);
-      const Applied a = applyScene(gpu, base, s);
+      const Applied a = applyNamingScene(gpu, base, s, in);
       // Camera options given on the command line replace the scene's camera.
       Camera cam = s.camera;
       for (const char* opt : {"--camera", "--view", "--size", "--eye", "--target", "--up", "--fov"})

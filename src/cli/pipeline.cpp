@@ -58,6 +58,17 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s) {
   return a;
 }
 
+Applied applyNamingScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                         const std::filesystem::path& sceneFile) {
+  try {
+    return applyScene(gpu, base, s);
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    if (msg.rfind(sceneFile.string(), 0) == 0) throw;
+    throw Error(e.code(), sceneFile.string() + ": " + msg);
+  }
+}
+
 void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
                  const std::filesystem::path& png) {
   gpu.renderer().upload(mesh.toSoup());

@@ -44,6 +44,10 @@ struct Applied {
 /// placement. Throws jz::Error; base is untouched.
 Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s);
 
+/// applyScene, with errors that do not name a file yet prefixed by the scene file's name.
+Applied applyNamingScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                         const std::filesystem::path& sceneFile);
+
 /// Renders mesh at camera to a PNG (atomic write).
 void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
                  const std::filesystem::path& png);
