@@ -1,9 +1,12 @@
-// jianzhi render MESH_OR_SCENE -o OUT.png: a mesh file as it is, or a scene file's cut mesh.
+// jianzhi render MESH_OR_SCENE -o OUT.png [--look paper|flat2d|shaded]: a mesh file as it
+// is, or a scene file's cut mesh, in the scene's look unless the options say otherwise.
 #include <iostream>
 
 #include "cli/camera_options.h"
 #include "cli/commands.h"
+#include "cli/look_options.h"
 #include "cli/pipeline.h"
+#include "io/look_json.h"
 #include "io/mesh_io.h"
 #include "io/output_set.h"
 #include "io/scene_json.h"
@@ -14,19 +17,24 @@ void addRenderCommand(CLI::App& app) {
   struct Opts {
     std::string input, out;
     CameraOptions camera;
+    LookOptions look;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("render", "Render a mesh (or a scene's cut mesh) to a PNG");
   cmd->add_option("input", o->input, "Mesh file (.obj .ply .off .stl) or scene file (.json)")->required();
   cmd->add_option("-o,--out", o->out, "Output PNG")->required();
   o->camera.add(*cmd);
+  o->look.add(*cmd);
   cmd->callback([o, cmd] {
-    const std::filesystem::path in = o->input;
     Gpu gpu;
+    const std::filesystem::path in = o->input;
     if (io::lowerExtension(in) == ".json") {
       const scene::Scene s = io::readScene(in);
+      const Look look = o->look.resolve(io::readSceneLook(in));
       const std::filesystem::path meshPath = io::resolveMeshPath(in, s);
-      io::OutputSet outs({in, meshPath});
+      std::vector<std::filesystem::path> inputs{in, meshPath};
+      if (!look.background.empty()) inputs.push_back(look.background);
+      io::OutputSet outs(inputs);
       const std::size_t png = outs.add(o->out, {".png"}, "-o");
       const surface::Mesh base = io::readMesh(meshPath);
       const Applied a = applyNamingScene(gpu, base, s, in);
@@ -37,13 +45,16 @@ void addRenderCommand(CLI::App& app) {
           cam = o->camera.resolve(base);
           break;
         }
-      renderToPng(gpu, a.result.mesh, cam, outs.temporary(png));
+      renderLookToPng(gpu, a.result.mesh, cam, look, outs.temporary(png));
       outs.commit();
     } else {
-      io::OutputSet outs({in});
+      const Look look = o->look.resolve(std::nullopt);
+      std::vector<std::filesystem::path> inputs{in};
+      if (!look.background.empty()) inputs.push_back(look.background);
+      io::OutputSet outs(inputs);
       const std::size_t png = outs.add(o->out, {".png"}, "-o");
       const surface::Mesh mesh = io::readMesh(in);
-      renderToPng(gpu, mesh, o->camera.resolve(mesh), outs.temporary(png));
+      renderLookToPng(gpu, mesh, o->camera.resolve(mesh), look, outs.temporary(png));
       outs.commit();
     }
     std::cout << "wrote " << o->out << "\n";
