@@ -47,7 +47,7 @@ foreach(fmt obj off ply stl)
   target_link_libraries(fuzz_mesh_${fmt} PRIVATE jzf_mesh)
 endforeach()
 
-add_executable(fuzz_scene_json fuzz_scene_json.cpp ${src}/io/scene_json.cpp)
+add_executable(fuzz_scene_json fuzz_scene_json.cpp ${src}/io/scene_json.cpp ${src}/io/look_json.cpp)
 target_link_libraries(fuzz_scene_json PRIVATE jzf_mesh jzf_pattern nlohmann_json::nlohmann_json)
 
 add_executable(fuzz_pattern fuzz_pattern.cpp)

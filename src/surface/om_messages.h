@@ -2,6 +2,10 @@
 // OpenMesh reports problems on its omerr stream (to stderr by default). Inside surface/ and
 // io/ we capture them: readers put them into our error messages, edits into exceptions,
 // and nothing reaches the user's terminal unasked.
+//
+// omerr is connected once to a router that forwards to the innermost capture (or to stderr
+// outside any): OpenMesh's multiplex_streambuf::disconnect never frees what connect
+// allocated, so connecting per capture leaked on every mesh read (found by fuzz_mesh_*).
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <iostream>
@@ -9,16 +13,40 @@
 #include <string>
 
 namespace jz::surface {
+namespace detail {
+
+struct OmErrRoute : std::streambuf {
+  std::ostream* to = &std::cerr;
+  int overflow(int c) override {
+    if (c != traits_type::eof()) to->put(char(c));
+    return c;
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    to->write(s, n);
+    return n;
+  }
+};
+
+// Never destroyed: omerr (a static of OpenMesh's) may flush into it during exit.
+inline OmErrRoute& omErrRoute() {
+  static OmErrRoute* const buf = [] {
+    auto* b = new OmErrRoute;
+    auto* os = new std::ostream(b);
+    ::omerr().disconnect(std::cerr);
+    ::omerr().connect(*os);
+    return b;
+  }();
+  return *buf;
+}
+
+}  // namespace detail
 
 class CaptureOmErr {
  public:
-  CaptureOmErr() {
-    ::omerr().disconnect(std::cerr);
-    ::omerr().connect(buffer_);
-  }
+  CaptureOmErr() : previous_(detail::omErrRoute().to) { detail::omErrRoute().to = &buffer_; }
   ~CaptureOmErr() {
-    ::omerr().disconnect(buffer_);
-    ::omerr().connect(std::cerr);
+    ::omerr().flush();
+    detail::omErrRoute().to = previous_;
   }
   CaptureOmErr(const CaptureOmErr&) = delete;
   CaptureOmErr& operator=(const CaptureOmErr&) = delete;
@@ -30,6 +58,7 @@ class CaptureOmErr {
   }
 
  private:
+  std::ostream* previous_;
   std::ostringstream buffer_;
 };
 
