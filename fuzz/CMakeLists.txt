@@ -21,8 +21,10 @@ find_package(CGAL REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 include(${root}/third_party/openmesh.cmake)
 
-add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                    -fno-omit-frame-pointer -g -O1)
+# vptr is off: CGAL's arrangement iterators (2D booleans) downcast list nodes in a way UBSan's
+# vptr check reports (CGAL/Arrangement_2/Arrangement_2_iterators.h:293); not ours to fix.
+add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                    -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 add_link_options(-fsanitize=fuzzer,address,undefined)
 
 set(src ${root}/src)

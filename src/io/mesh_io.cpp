@@ -96,6 +96,33 @@ RawMesh parseWithOpenMesh(std::string_view bytes, const std::string& ext, const 
   if (!signed_)
     throw Error(ErrorCode::ParseError, name + ": not a readable " + ext.substr(1) + " mesh (no " +
                                            (ext == ".ply" ? "'ply'" : "'OFF'") + " header)");
+  // Element counts a header claims are reserved up front by OpenMesh: a garbage header must
+  // not ask for gigabytes. Every element takes at least one byte of the file.
+  auto checkCount = [&](std::string_view header, std::size_t at) {
+    std::size_t i = at;
+    while (i < header.size() && (header[i] == ' ' || header[i] == '\t' || header[i] == '\r' || header[i] == '\n')) ++i;
+    double n = 0;
+    bool any = false;
+    while (i < header.size() && header[i] >= '0' && header[i] <= '9') n = 10 * n + (header[i++] - '0'), any = true;
+    if (any && n > double(bytes.size()))
+      throw Error(ErrorCode::ParseError, name + ": the header claims " + std::string(header.substr(at, i - at)) +
+                                             " elements, more than the file's " + std::to_string(bytes.size()) +
+                                             " bytes can hold");
+    return i;
+  };
+  if (ext == ".off") {
+    std::size_t i = magic.find_first_of(" \t\r\n");
+    for (int k = 0; k < 3 && i != std::string_view::npos && i < magic.size(); ++k) i = checkCount(magic, i);
+  } else if (ext == ".ply") {
+    const std::string_view hdr = bytes.substr(0, std::min<std::size_t>(bytes.size(), bytes.find("end_header")));
+    for (std::size_t at = hdr.find("element"); at != std::string_view::npos; at = hdr.find("element", at + 7)) {
+      std::size_t i = hdr.find_first_of(" \t", at + 7);
+      if (i == std::string_view::npos) break;
+      while (i < hdr.size() && (hdr[i] == ' ' || hdr[i] == '\t')) ++i;
+      i = hdr.find_first_of(" \t", i);  // skip the element's name
+      if (i != std::string_view::npos) checkCount(hdr, i);
+    }
+  }
   std::istringstream is{std::string(bytes), std::ios::binary};
   surface::CaptureOmErr capture;
   bool ok = false;

@@ -29,13 +29,14 @@ struct OmErrRoute : std::streambuf {
 
 // Never destroyed: omerr (a static of OpenMesh's) may flush into it during exit.
 inline OmErrRoute& omErrRoute() {
-  static OmErrRoute* const buf = [] {
-    auto* b = new OmErrRoute;
-    auto* os = new std::ostream(b);
+  static OmErrRoute* const buf = new OmErrRoute;
+  static std::ostream* const os = [] {
+    auto* o = new std::ostream(buf);
     ::omerr().disconnect(std::cerr);
-    ::omerr().connect(*os);
-    return b;
+    ::omerr().connect(*o);
+    return o;
   }();
+  (void)os;
   return *buf;
 }
 
