@@ -29,7 +29,13 @@ std::string lowerExtension(const std::filesystem::path& path) {
 // split it. The scratch mesh behind ImporterT only gives the parsers valid handles.
 class RawImporter : public OpenMesh::IO::ImporterT<surface::OmMesh> {
  public:
-  explicit RawImporter(surface::OmMesh& scratch) : ImporterT(scratch) {}
+  RawImporter(surface::OmMesh& scratch, std::size_t fileBytes) : ImporterT(scratch), cap_(fileBytes) {}
+  // Headers (OFF, PLY) ask for room up front; every element takes at least one byte of the
+  // file, so no honest file needs more than its size (a negative count read as unsigned does).
+  void reserve(unsigned int nV, unsigned int nE, unsigned int nF) override {
+    const auto clamp = [&](unsigned int n) { return unsigned(std::min<std::size_t>(n, cap_)); };
+    ImporterT::reserve(clamp(nV), clamp(nE), clamp(nF));
+  }
   OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
     raw.positions.push_back({p[0], p[1], p[2]});
     return ImporterT::add_vertex(p);
@@ -68,6 +74,9 @@ class RawImporter : public OpenMesh::IO::ImporterT<surface::OmMesh> {
   RawMesh raw;
   std::size_t faces = 0;
   int badFace = -1, badIndex = 0;
+
+ private:
+  std::size_t cap_;
 };
 
 // Binary STL: an 80-byte header, a triangle count, 50 bytes per triangle. OpenMesh tells the
@@ -81,7 +90,7 @@ bool isBinaryStl(std::string_view bytes) {
 
 RawMesh parseWithOpenMesh(std::string_view bytes, const std::string& ext, const std::string& name) {
   surface::OmMesh scratch;
-  RawImporter importer(scratch);
+  RawImporter importer(scratch, bytes.size());
   OpenMesh::IO::Options opt;
   if (ext == ".stl" && isBinaryStl(bytes)) opt += OpenMesh::IO::Options::Binary;
   // OpenMesh checks a format's signature only when it opens a file itself; from a stream its
