@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/look_options.h"
@@ -12,6 +13,7 @@
 #include "io/cut_svg.h"
 #include "io/look_json.h"
 #include "io/mesh_io.h"
+#include "io/output_set.h"
 #include "io/scene_json.h"
 #include "scene/place_pattern.h"
 
@@ -75,8 +77,11 @@ void addApplyCommand(CLI::App& app) {
     const scene::Scene s = io::readScene(o->scene);
     const std::optional<Look> look = io::readSceneLook(o->scene);
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
-    checkNotInput(o->out, {o->scene, meshPath});
-    if (!o->png.empty()) checkNotInput(o->png, {o->scene, meshPath});
+    // Every output is checked before any work and written only if all of them can be.
+    io::OutputSet outs({o->scene, meshPath});
+    const std::size_t meshOut = outs.add(o->out, {".obj", ".ply", ".gltf", ".glb"}, "-o");
+    std::optional<std::size_t> pngOut;
+    if (!o->png.empty()) pngOut = outs.add(o->png, {".png"}, "--png");
     using Clock = std::chrono::steady_clock;
     auto ms = [](Clock::time_point t0) {
       return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -85,16 +90,15 @@ void addApplyCommand(CLI::App& app) {
     const surface::Mesh base = io::readMesh(meshPath);
     const double loadMs = ms(t0);
     Gpu gpu;
-    const Applied a = applyScene(gpu, base, s, parseComputeChoice(o->compute));
+    const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute));
     t0 = Clock::now();
-    writeCutMesh(o->out, a.result.mesh, o->thickness, look ? look->creaseDeg : 40.0);
+    writeCutMesh(outs.temporary(meshOut), a.result.mesh, o->thickness, look ? look->creaseDeg : 40.0);
     const double writeMs = ms(t0);
     const bool json = o->timings == "json";
+    if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look.value_or(Look{}), outs.temporary(*pngOut));
+    outs.commit();
     if (!json) std::cout << "wrote " << o->out << "\n";
-    if (!o->png.empty()) {
-      renderLookToPng(gpu, a.result.mesh, s.camera, look.value_or(Look{}), o->png);
-      if (!json) std::cout << "wrote " << o->png << "\n";
-    }
+    if (pngOut && !json) std::cout << "wrote " << o->png << "\n";
     // Cut files and timings are per expanded placement (a mirror partner is cut on its own).
     if (!o->svgDir.empty()) writeCutFiles(o->svgDir, base, a.expanded.scene, a.anchors, o->svgScale, json);
     if (json) {

@@ -8,6 +8,7 @@
 #include "cli/pipeline.h"
 #include "io/look_json.h"
 #include "io/mesh_io.h"
+#include "io/output_set.h"
 #include "io/scene_json.h"
 
 namespace jz::cli {
@@ -28,27 +29,40 @@ void addRenderCommand(CLI::App& app) {
       ->capture_default_str();
   o->camera.add(*cmd);
   o->look.add(*cmd);
-  cmd->callback([o] {
+  cmd->callback([o, cmd] {
     Gpu gpu;
     Camera used;
     const std::filesystem::path in = o->input;
-    checkNotInput(o->out, {in});
-    if (in.extension() == ".json") {
+    if (io::lowerExtension(in) == ".json") {
       const scene::Scene s = io::readScene(in);
       const Look look = o->look.resolve(io::readSceneLook(in));
-      if (!look.background.empty()) checkNotInput(o->out, {look.background});
-      const surface::Mesh base = io::readMesh(io::resolveMeshPath(in, s));
-      const Applied a = applyScene(gpu, base, s, parseComputeChoice(o->compute));
+      const std::filesystem::path meshPath = io::resolveMeshPath(in, s);
+      std::vector<std::filesystem::path> inputs{in, meshPath};
+      if (!look.background.empty()) inputs.push_back(look.background);
+      io::OutputSet outs(inputs);
+      const std::size_t png = outs.add(o->out, {".png"}, "-o");
+      const surface::Mesh base = io::readMesh(meshPath);
+      const Applied a = applyNamingScene(gpu, base, s, in, parseComputeChoice(o->compute));
+      // Camera options given on the command line replace the scene's camera.
       Camera cam = s.camera;
-      if (!o->camera.camera.empty() || !o->camera.eye.empty()) cam = o->camera.resolve(base);
-      renderLookToPng(gpu, a.result.mesh, cam, look, o->out);
+      for (const char* opt : {"--camera", "--view", "--size", "--eye", "--target", "--up", "--fov"})
+        if (cmd->count(opt) > 0) {
+          cam = o->camera.resolve(base);
+          break;
+        }
+      renderLookToPng(gpu, a.result.mesh, cam, look, outs.temporary(png));
+      outs.commit();
       used = cam;
     } else {
       const Look look = o->look.resolve(std::nullopt);
-      if (!look.background.empty()) checkNotInput(o->out, {look.background});
+      std::vector<std::filesystem::path> inputs{in};
+      if (!look.background.empty()) inputs.push_back(look.background);
+      io::OutputSet outs(inputs);
+      const std::size_t png = outs.add(o->out, {".png"}, "-o");
       const surface::Mesh mesh = io::readMesh(in);
       used = o->camera.resolve(mesh);
-      renderLookToPng(gpu, mesh, used, look, o->out);
+      renderLookToPng(gpu, mesh, used, look, outs.temporary(png));
+      outs.commit();
     }
     std::cout << "wrote " << o->out << "\n";
     // Paste-ready for a scene file: strokes given as pixels refer to this camera.

@@ -13,5 +13,6 @@ void addPatternsCommand(CLI::App& app);
 void addGalleryCommand(CLI::App& app);
 void addAnimateCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
+void addInfoCommand(CLI::App& app);
 
 }  // namespace jz::cli

@@ -1,5 +1,6 @@
 #include "cli/pipeline.h"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -35,13 +36,15 @@ std::uint32_t Gpu::validationMessages() const {
   return ctx_ ? ctx_->validationMessageCount() : 0;
 }
 
+namespace {
+std::atomic<std::uint32_t> gValidationMessages{0};
+}
+
+std::uint32_t validationMessagesSeen() { return gValidationMessages.load(); }
+
 Gpu::~Gpu() {
   renderer_.reset();
-  const std::uint32_t n = validationMessages();
-  if (n > 0) {
-    std::cerr << "jianzhi: internal error: " << n << " Vulkan validation messages\n";
-    std::_Exit(1);
-  }
+  gValidationMessages += validationMessages();
 }
 
 render::MeshRenderer& Gpu::renderer() {
@@ -118,6 +121,17 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, C
   a.status = engine.status();
   for (const auto& p : a.status) a.result.reports.push_back(p.report);
   return a;
+}
+
+Applied applyNamingScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                         const std::filesystem::path& sceneFile, ComputeChoice compute) {
+  try {
+    return applyScene(gpu, base, s, compute);
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    if (msg.rfind(sceneFile.string(), 0) == 0) throw;
+    throw Error(e.code(), sceneFile.string() + ": " + msg);
+  }
 }
 
 void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,

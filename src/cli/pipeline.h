@@ -21,8 +21,8 @@ class Gpu {
   Gpu() = default;
   Gpu(const Gpu&) = delete;
   Gpu& operator=(const Gpu&) = delete;
-  /// With JZ_VULKAN_VALIDATION=1, exits the process with status 1 if the validation layer
-  /// reported anything: a command that misuses Vulkan must not pass its tests.
+  /// Adds the validation layer's message count (JZ_VULKAN_VALIDATION=1) to
+  /// validationMessagesSeen(); main fails the command if it is not zero.
   ~Gpu();
   gpu::Context& context();
   [[nodiscard]] std::uint32_t validationMessages() const;
@@ -40,6 +40,10 @@ enum class ComputeChoice { Auto, Cpu, Gpu };
 /// Parses "cpu" | "gpu" | "auto"; throws jz::Error(InvalidArgument) naming --compute.
 ComputeChoice parseComputeChoice(const std::string& s);
 
+/// Vulkan validation messages of every Gpu of this process so far (a command that misuses
+/// Vulkan must not pass its tests).
+std::uint32_t validationMessagesSeen();
+
 struct Applied {
   scene::RecomputeResult result;
   std::vector<scene::SurfaceAnchor> anchors;  // of the expanded scene (mirror partners included)
@@ -55,6 +59,11 @@ struct Applied {
 /// naming the placement ("placement 0 (mirror partner): ..."); base is untouched.
 Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
                    ComputeChoice compute = ComputeChoice::Auto);
+
+/// applyScene, with errors that do not name a file yet prefixed by the scene file's name.
+Applied applyNamingScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                         const std::filesystem::path& sceneFile,
+                         ComputeChoice compute = ComputeChoice::Auto);
 
 /// Renders mesh at camera to a PNG (atomic write).
 void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,

@@ -11,6 +11,7 @@
 #include "pattern/pattern_registry.h"
 #include "pattern/svg_design.h"
 #include "scene/curve_placement.h"
+#include "surface/region_defects.h"
 
 namespace jz::scene {
 namespace {
@@ -149,6 +150,13 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
                                                          options.distance, options.visited);
     surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8),
                              options.visited);
+    // Input defects (surface/mesh_defects.h) cannot be charted or stitched: refuse, naming one.
+    if (const auto bad = surface::firstDefectVertex(mesh, region))
+      throw Error(ErrorCode::MeshDefect,
+                  "the surface region of pattern '" + p.pattern + "' touches a defect of the input mesh at vertex " +
+                      std::to_string(mesh.inputVertex(*bad) + 1) +
+                      " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
+                      " lists them): move the anchor away or repair the mesh");
     // Canonical order: the chart, LSCM's factorization and the cut then depend on the
     // region's geometry only, not on face ids (engine.h).
     surface::sortCanonically(mesh, region.faces);

@@ -1,6 +1,6 @@
 #pragma once
 // Running build/jianzhi from a test: the validation layer is on for every command, and any
-// message fails it (exit 1).
+// message fails it (exit 1). Captures stdout (and stderr, unless separated) and the exit code.
 #include <sys/wait.h>
 
 #include <array>
@@ -9,14 +9,17 @@
 
 namespace jz::test {
 
-struct CliRun {
-  int code = -1;
-  std::string output;  // stdout + stderr
+struct CliResult {
+  int code = -1;       // exit status; -1 if killed by a signal
+  std::string output;  // stdout, plus stderr when mergeStderr
 };
+using CliRun = CliResult;
 
-inline CliRun run(const std::string& args) {
-  const std::string cmd = "JZ_VULKAN_VALIDATION=1 " + std::string(JZ_BINARY) + " " + args + " 2>&1";
-  CliRun r;
+/// raw: args is the whole command line (e.g. with environment variables), not jianzhi's arguments.
+inline CliResult runCli(const std::string& args, bool mergeStderr = true, bool raw = false) {
+  const std::string cmd = "JZ_VULKAN_VALIDATION=1 " + (raw ? "" : std::string(JZ_BINARY) + " ") + args +
+                          (mergeStderr ? " 2>&1" : " 2>/dev/null");
+  CliResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buf{};
@@ -25,5 +28,8 @@ inline CliRun run(const std::string& args) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+/// jianzhi's arguments, stdout and stderr together.
+inline CliResult run(const std::string& args) { return runCli(args); }
 
 }  // namespace jz::test
