@@ -8,8 +8,10 @@
 //             (../shared/meshes/cgal_bunny00.obj when present), against scene::recompute of
 //             the same document in the same run.
 // The viewer runs as `xvfb-run -a jianzhi view ... --replay ... --frame-times ...` on lavapipe;
-// full resolution while dragging (no adaptive resolution): while something is dragged the
-// model is drawn once into a cached frame and each frame copies it and draws the preview over.
+// adaptive resolution while dragging (--moving-scale, 50% by default, against 100% in the
+// same run): while a pattern is dragged the model is drawn once into a cached frame at that
+// share of the window, each frame copies it, draws the preview over and scales it onto the
+// screen.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -25,7 +27,10 @@
 #include "bench_meshes.h"
 #include "io/mesh_io.h"
 #include "io/scene_json.h"
+#include "render/gpu_mesh.h"
+#include "render/live_gpu_mesh.h"
 #include "render/mesh_renderer.h"
+#include "scene/engine.h"
 #include "scene/recompute.h"
 
 namespace {
@@ -47,15 +52,18 @@ surface::Mesh toMesh(const TriangleSoup& soup) {
 
 struct ViewerTimes {
   std::vector<double> gesture, still;
+  std::vector<double> gestureGpu, gesturePresent, gestureInput, gestureUpload;  // parts of gesture
   double idleWall = 0, idleCpu = 0;
+  double previews = 0;  // previews shown (the worker's, as they finished)
 };
 
-ViewerTimes runViewer(const std::filesystem::path& scene, const nlohmann::json& events) {
+ViewerTimes runViewer(const std::filesystem::path& scene, const nlohmann::json& events,
+                      const std::string& extra = "") {
   const auto dir = scene.parent_path();
   std::ofstream(dir / "events.json") << events.dump();
   const std::string cmd = "xvfb-run -a " + std::string(JZ_BINARY) + " view " + scene.string() + " --replay " +
                           (dir / "events.json").string() + " --frame-times " + (dir / "times.json").string() +
-                          " --exit 2>&1";
+                          " --exit " + extra + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -64,8 +72,17 @@ ViewerTimes runViewer(const std::filesystem::path& scene, const nlohmann::json& 
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("viewer failed: " + out);
   const auto j = nlohmann::json::parse(std::ifstream(dir / "times.json"));
   ViewerTimes t;
-  for (const auto& f : j["frames"]) (f["gesture"].get<bool>() ? t.gesture : t.still).push_back(f["ms"].get<double>());
+  for (const auto& f : j["frames"]) {
+    const bool g = f["gesture"].get<bool>();
+    (g ? t.gesture : t.still).push_back(f["ms"].get<double>());
+    if (!g) continue;
+    t.gestureGpu.push_back(f["gpu_ms"].get<double>());
+    t.gesturePresent.push_back(f["present_ms"].get<double>());
+    t.gestureInput.push_back(f["input_ms"].get<double>());
+    t.gestureUpload.push_back(f["upload_ms"].get<double>());
+  }
   t.idleWall = j["idle"]["wall_s"].get<double>();
+  t.previews = j["previews"].get<double>();
   t.idleCpu = j["idle"]["cpu_s"].get<double>();
   return t;
 }
@@ -100,19 +117,28 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
       {{"type", "idle"}, {"seconds", 2}}}}};
   ViewerTimes t;
   for (auto _ : state) {
-    t = runViewer(dir / "sphere.scene.json", events);
+    t = runViewer(dir / "sphere.scene.json", events, "--moving-scale " + std::to_string(state.range(0) / 100.0));
     state.SetIterationTime(mean(t.gesture, 1) / 1e3);
   }
   const double drag = mean(t.gesture, 1), still = mean(t.still, 3);
   state.counters["faces"] = double(sphere.faceCount());
   state.counters["drag_fps"] = drag > 0 ? 1e3 / drag : 0;
   state.counters["drag_frame_ms"] = drag;
+  // Where a drag frame goes: input (pick + preview), uploads, GPU (submit to fence), present.
+  state.counters["drag_input_ms"] = mean(t.gestureInput, 1);
+  state.counters["drag_upload_ms"] = mean(t.gestureUpload, 1);
+  state.counters["drag_gpu_ms"] = mean(t.gestureGpu, 1);
+  state.counters["drag_present_ms"] = mean(t.gesturePresent, 1);
+  // The stencil preview is computed off the frame: how many of the drag frames got a new one.
+  state.counters["previews_per_frame"] = t.gesture.empty() ? 0 : t.previews / double(t.gesture.size());
   state.counters["redraw_frame_ms"] = still;   // baseline: same viewer, nothing moving
   state.counters["drag_vs_redraw"] = still > 0 ? drag / still : 0;
   state.counters["idle_cpu_per_s"] = t.idleWall > 0 ? t.idleCpu / t.idleWall : 0;
-  std::filesystem::remove_all(dir);
+  if (!std::getenv("JZ_BENCH_KEEP")) std::filesystem::remove_all(dir);
 }
-BENCHMARK(BM_ViewerDragSphere100k)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+// Arg: the resolution while dragging in percent of the window (--moving-scale); 100 is the
+// full-resolution baseline of the same run.
+BENCHMARK(BM_ViewerDragSphere100k)->Arg(100)->Arg(50)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // Baseline for the frame times above, same run: the offscreen renderer (the same mesh pass)
 // drawing the same sphere at 1280x720 and reading back colour.
@@ -130,6 +156,49 @@ void BM_OffscreenRenderSphere100k(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OffscreenRenderSphere100k)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
+
+// Upload after an edit (cut or uncut one circular pattern on the ~100k-face sphere): Arg 0 the
+// whole live mesh uploaded again (what the viewer did before: toSoup + uploadMesh with crease
+// normals and rims), Arg 1 the patch of render/live_gpu_mesh.h from the engine's changed faces.
+void BM_UploadAfterEdit(benchmark::State& state) {
+  gpu::Context ctx;
+  const surface::Mesh sphere = toMesh(bench::icosphere(100000));
+  scene::Engine engine(sphere);
+  const app::FaceLocator locator(sphere);
+  scene::Scene with;
+  scene::Placement p;
+  p.pattern = "circular";
+  p.scale = 0.15;
+  with.placements.push_back(p);
+  const std::vector<scene::SurfaceAnchor> anchors = {*locator.locate(glm::normalize(Vec3(-0.25, 0, 1)))};
+  const scene::Scene without;
+  render::LiveGpuMesh live(ctx);
+  live.rebuild(engine.live());
+  std::uint64_t rev = engine.revision();
+  bool cut = false;
+  std::size_t slots = 0, bytes = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    cut = !cut;
+    if (cut) engine.update(with, anchors); else engine.update(without, {});
+    state.ResumeTiming();
+    if (state.range(0) == 0) {
+      const render::GpuMesh m = render::uploadMesh(ctx, engine.live().toSoup());
+      benchmark::DoNotOptimize(m.faceCount);
+    } else {
+      live.patch(engine.live(), *engine.facesChangedSince(rev));
+      rev = engine.revision();
+      slots += live.lastStats().slotsWritten;
+      bytes += live.lastStats().bytesWritten;
+    }
+  }
+  state.counters["faces"] = double(sphere.faceCount());
+  if (state.range(0) == 1) {
+    state.counters["slots_per_edit"] = double(slots) / double(state.iterations());
+    state.counters["bytes_per_edit"] = double(bytes) / double(state.iterations());
+  }
+}
+BENCHMARK(BM_UploadAfterEdit)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 struct BunnyCase {
   std::unique_ptr<app::EditSession> session;

@@ -54,6 +54,7 @@ EditSession::EditSession(scene::Scene doc, surface::Mesh base, PixelResolver res
   options.keepGoing = true;  // a placement that cannot be cut stays a preview
   engine_ = std::make_unique<scene::Engine>(std::move(base), options);
   baseLocator_ = std::make_unique<FaceLocator>(engine_->base());
+  modelDiagonal_ = engine_->base().bounds().diagonal();
   cut(doc_, std::nullopt);
   std::size_t failed = 0;
   for (const auto& s : states_) failed += !s.cut;
@@ -61,7 +62,7 @@ EditSession::EditSession(scene::Scene doc, surface::Mesh base, PixelResolver res
                     : "ready";
 }
 
-EditSession::~EditSession() = default;
+EditSession::~EditSession() { dropPreviewJob(); }
 
 void EditSession::setMessage(std::string m) {
   message_ = std::move(m);
@@ -79,6 +80,7 @@ const FaceLocator& EditSession::liveLocator() {
 scene::PlaceOptions EditSession::placeOptions() const {
   scene::PlaceOptions o;
   o.up = doc_.camera.screenUp();  // as scene::recompute does: the document camera, not the view
+  o.modelDiagonal = modelDiagonal_;  // the engine's (base mesh), and no O(mesh) pass per preview
   return o;
 }
 
@@ -107,6 +109,7 @@ scene::SurfaceAnchor EditSession::anchorOf(std::size_t i) const {
 }
 
 void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) {
+  dropPreviewJob();  // a worker reads the live mesh: it must be done before the engine edits it
   const auto t0 = std::chrono::steady_clock::now();
   states_.assign(doc.placements.size(), {});
   std::vector<std::size_t> index;  // document index of each placement given to the engine
@@ -247,34 +250,106 @@ void EditSession::beginGesture(std::size_t i) {
 void EditSession::updateGesture(const scene::Placement& p,
                                 const std::optional<scene::SurfaceAnchor>& liveHint) {
   if (!gesture_) return;
-  const auto t0 = std::chrono::steady_clock::now();
   doc_.placements[*gesture_] = p;
-  preview_ = {};
-  ++overlayRevision_;
   std::optional<scene::SurfaceAnchor> la = liveHint;
   if (!la) {
     const scene::SurfaceAnchor a = anchorOf(*gesture_);
     if (a.face >= 0) la = liveAnchor(engine_->base(), engine_->live(), liveLocator(), a);
   }
   if (!la) {
+    dropPreviewJob();
+    preview_ = {};
+    ++overlayRevision_;
     setMessage("the anchor lies in a hole cut by another placement");
     return;
   }
+  if (asyncPreview_) {
+    (void)liveLocator();  // built here, on this thread, if the live mesh changed
+    if (previewJob_.valid())
+      pendingPreview_ = std::make_pair(p, *la);  // the newest request waits for the worker
+    else
+      startPreview(p, *la);
+    return;
+  }
+  showPreview(computePreview(p, *la));
+}
+
+EditSession::PreviewJob EditSession::computePreview(const scene::Placement& p,
+                                                    const scene::SurfaceAnchor& la) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  PreviewJob job;
   try {
-    const auto prep = scene::preparePlacement(engine_->live(), p, *la, placeOptions());
-    preview_ = makePatternOverlay(engine_->live(), prep);
-    states_[*gesture_].report = prep.report;
-    states_[*gesture_].message.clear();
+    const auto prep = scene::preparePlacement(engine_->live(), p, la, placeOptions());
+    job.overlay = makePatternOverlay(engine_->live(), prep);
+    job.report = prep.report;
   } catch (const Error& e) {
     if (!e.isUserError()) throw;
-    states_[*gesture_].message = e.what();
-    setMessage(std::string("preview: ") + e.what());
+    job.error = e.what();
   }
-  lastPreviewMs_ = msSince(t0);
+  job.ms = msSince(t0);
+  return job;
+}
+
+void EditSession::showPreview(PreviewJob job) {
+  if (!gesture_) return;
+  preview_ = std::move(job.overlay);
+  ++overlayRevision_;
+  ++previewsShown_;
+  if (job.error.empty()) {
+    states_[*gesture_].report = job.report;
+    states_[*gesture_].message.clear();
+  } else {
+    states_[*gesture_].message = job.error;
+    setMessage("preview: " + job.error);
+  }
+  lastPreviewMs_ = job.ms;
+}
+
+void EditSession::startPreview(const scene::Placement& p, const scene::SurfaceAnchor& la) {
+  previewJob_ = std::async(std::launch::async, [this, p, la] { return computePreview(p, la); });
+}
+
+void EditSession::setAsyncPreview(bool on) {
+  settlePreview();
+  asyncPreview_ = on;
+}
+
+bool EditSession::pollPreview() {
+  if (!previewJob_.valid() ||
+      previewJob_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+    return false;
+  PreviewJob job = previewJob_.get();  // rethrows what the worker threw (not a user error)
+  if (pendingPreview_) {
+    const auto next = *pendingPreview_;
+    pendingPreview_.reset();
+    startPreview(next.first, next.second);
+  }
+  showPreview(std::move(job));
+  return true;
+}
+
+void EditSession::settlePreview() {
+  while (previewJob_.valid()) {
+    previewJob_.wait();
+    pollPreview();
+  }
+}
+
+void EditSession::dropPreviewJob() {
+  pendingPreview_.reset();
+  if (previewJob_.valid()) {
+    previewJob_.wait();
+    try {
+      (void)previewJob_.get();
+    } catch (const std::exception& e) {
+      log::info("preview dropped: ", e.what());
+    }
+  }
 }
 
 void EditSession::endGesture() {
   if (!gesture_) return;
+  dropPreviewJob();
   const std::size_t i = *gesture_;
   gesture_.reset();
   preview_ = {};

@@ -6,6 +6,7 @@
 // preview while it changes and cuts it on release: one undo step per gesture.
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,6 +52,10 @@ class EditSession {
   [[nodiscard]] const surface::Mesh& base() const { return engine_->base(); }
   [[nodiscard]] const surface::Mesh& live() const { return engine_->live(); }
   [[nodiscard]] std::uint64_t liveRevision() const { return engine_->revision(); }
+  /// Live faces added or deleted since revision `since` (scene::Engine::facesChangedSince).
+  [[nodiscard]] std::optional<std::vector<surface::FaceId>> facesChangedSince(std::uint64_t since) const {
+    return engine_->facesChangedSince(since);
+  }
   [[nodiscard]] const std::vector<PlacementState>& states() const { return states_; }
   [[nodiscard]] const FaceLocator& baseLocator() const { return *baseLocator_; }
   /// Locator over the live mesh (rebuilt when it changed).
@@ -76,6 +81,16 @@ class EditSession {
                      const std::optional<scene::SurfaceAnchor>& liveHint = std::nullopt);
   void endGesture();
   [[nodiscard]] std::optional<std::size_t> gestureIndex() const { return gesture_; }
+
+  /// Previews off the frame: with asyncPreview, updateGesture hands the preview to a worker
+  /// thread (the live mesh does not change during a gesture) and returns at once; the newest
+  /// request wins. pollPreview() takes a finished one (true when the overlay changed);
+  /// settlePreview() waits for the newest. Off: updateGesture computes it in place.
+  void setAsyncPreview(bool on);
+  bool pollPreview();
+  void settlePreview();
+  /// Previews shown so far (each a finished preparePlacement + overlay).
+  [[nodiscard]] std::size_t previewsShown() const { return previewsShown_; }
 
   /// The pattern drawn over the surface: the gesture's preview, plus every placement that
   /// could not be cut (marked). Empty soups when there is none.
@@ -103,6 +118,17 @@ class EditSession {
   void cut(const scene::Scene& doc, std::optional<std::size_t> skip);
   void rebuildFailedOverlay();
   scene::PlaceOptions placeOptions() const;
+  struct PreviewJob {
+    PatternOverlay overlay;
+    scene::PlaceReport report;
+    std::string error;  // user error of the preview (nothing drawn)
+    double ms = 0;
+  };
+  /// The preview of p at live anchor la, on the live mesh (no member is written: a worker runs it).
+  PreviewJob computePreview(const scene::Placement& p, const scene::SurfaceAnchor& la) const;
+  void showPreview(PreviewJob job);
+  void startPreview(const scene::Placement& p, const scene::SurfaceAnchor& la);
+  void dropPreviewJob();  // waits for a running worker, discards what it made
 
   scene::Scene doc_;
   std::unique_ptr<scene::Engine> engine_;
@@ -121,6 +147,11 @@ class EditSession {
   std::vector<std::optional<std::pair<scene::Placement, Readout>>> readouts_;
   std::string message_;
   double lastCutMs_ = 0, lastPreviewMs_ = 0;
+  double modelDiagonal_ = 0;
+  bool asyncPreview_ = false;
+  std::future<PreviewJob> previewJob_;
+  std::optional<std::pair<scene::Placement, scene::SurfaceAnchor>> pendingPreview_;
+  std::size_t previewsShown_ = 0;
 };
 
 /// Whether two placements are the same edit-wise (pattern, params, anchor, scale, rotation,

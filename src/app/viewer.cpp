@@ -34,6 +34,7 @@
 #include "pattern/pattern_registry.h"
 #include "render/anchor_resolver.h"
 #include "render/gpu_mesh.h"
+#include "render/live_gpu_mesh.h"
 #include "render/mesh_renderer.h"
 #include "render/reverse_projection.h"
 #include "render/screen_target.h"
@@ -141,6 +142,8 @@ struct FrameTime {
   double ms = 0;         // the whole frame: input, edits, preview, UI, draw, present
   double gpuMs = 0;      // submit to fence: the mesh pass, overlays, UI
   double presentMs = 0;  // vkQueuePresentKHR (under Xvfb: the copy to the X server)
+  double inputMs = 0;    // input handling with its edits (picking, preview, cut on release)
+  double uploadMs = 0;   // mesh and overlay uploads
   bool gesture = false;
 };
 
@@ -162,6 +165,7 @@ class Viewer {
   void onRelease(const InputFrame& in);
   void onWheel(const InputFrame& in);
   std::optional<Pick> pick(const Vec2& px);
+  [[nodiscard]] Vec2 toFrame(const Vec2& px) const;
   std::optional<std::size_t> placementAt(const Vec2& px);
   void endWheelGesture();
   void finishGestures();
@@ -206,14 +210,17 @@ class Viewer {
   std::unique_ptr<render::MeshPass> pass_;       // the model onto the screen, from a clear
   std::unique_ptr<render::MeshPass> cachePass_;  // the model into the cached frame
   std::unique_ptr<render::MeshPass> loadPass_;   // overlays over the restored cached frame
+  std::unique_ptr<render::MeshPass> reducedLoadPass_;  // the same into the reduced frame
+  bool cachedReduced_ = false;
   bool cacheValid_ = false;
   std::uint64_t cachedRevision_ = ~0ull;
   Camera cachedCamera_;
   std::unique_ptr<render::ScreenTarget> screen_;
   std::unique_ptr<ImGuiLayer> imgui_;
   std::unique_ptr<render::MeshRenderer> offscreen_;  // pixel anchors of loaded scenes
-  render::GpuMesh liveMesh_, previewMesh_, failedMesh_;
-  std::vector<surface::FaceId> faceOfTriangle_;
+  std::unique_ptr<render::LiveGpuMesh> liveGpu_;  // primitive i = live face i, patched per edit
+  render::GpuMesh previewMesh_, failedMesh_;
+  double lastUploadMs_ = 0;
   std::uint64_t uploadedRevision_ = ~0ull, uploadedOverlay_ = ~0ull;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkSemaphore imageAvailable_ = VK_NULL_HANDLE;
@@ -305,7 +312,8 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
   pass_ = std::make_unique<render::MeshPass>(ctx_, render::screenPassFormats(swapchain_->format()));
   cachePass_ = std::make_unique<render::MeshPass>(ctx_, render::cachePassFormats(swapchain_->format()));
   loadPass_ = std::make_unique<render::MeshPass>(ctx_, render::screenPassFormats(swapchain_->format(), true));
-  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_, cachePass_.get());
+  reducedLoadPass_ = std::make_unique<render::MeshPass>(ctx_, render::reducedLoadPassFormats(swapchain_->format()));
+  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_, cachePass_.get(), options_.movingScale);
   float sx = 1, sy = 1;
   glfwGetWindowContentScale(window_, &sx, &sy);
   imgui_ = std::make_unique<ImGuiLayer>(ctx_, *swapchain_, window_, std::max(1.0f, sx));
@@ -327,6 +335,7 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
   offscreen_ = std::make_unique<render::MeshRenderer>(ctx_);
   offscreen_->upload(base.toSoup());
   session_ = std::make_unique<EditSession>(std::move(doc), std::move(base), resolver);
+  session_->setAsyncPreview(true);
   view_ = std::make_unique<ViewCamera>(session_->doc().camera, session_->base().bounds());
   view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
   choosePattern(pattern::allPatterns().front().id);
@@ -422,15 +431,20 @@ void Viewer::run() {
     ImGui::NewFrame();
     handleViewport(in);
     handleKeys(in);
+    const auto tIn = Clock::now();
     buildUi();
     ImGui::Render();
+    const auto tUi = Clock::now();
+    session_->pollPreview();  // the newest preview the worker finished
     syncMeshes();
+    const auto tUp = Clock::now();
     drawFrame(false);
     wake_ = std::max(0, wake_ - 1);
 
     const auto t1 = Clock::now();
     lastFrameMs_ = seconds(t0, t1) * 1e3;
-    frameTimes_.push_back({lastFrameMs_, lastGpuMs_, lastPresentMs_, busy});
+    frameTimes_.push_back({lastFrameMs_, lastGpuMs_, lastPresentMs_, seconds(t0, tIn) * 1e3,
+                           seconds(tUi, tUp) * 1e3, busy});
     if (!replaying_) {
       // Frames are capped while something moves (FIFO is not a cap under Xvfb).
       const double left = kFrameCapSeconds - seconds(lastFrame_, t1);
@@ -467,8 +481,11 @@ void Viewer::run() {
       text += (i ? ", " : "") + std::string("{\"ms\": ") + std::to_string(frameTimes_[i].ms) +
               ", \"gpu_ms\": " + std::to_string(frameTimes_[i].gpuMs) +
               ", \"present_ms\": " + std::to_string(frameTimes_[i].presentMs) +
+              ", \"input_ms\": " + std::to_string(frameTimes_[i].inputMs) +
+              ", \"upload_ms\": " + std::to_string(frameTimes_[i].uploadMs) +
               ", \"gesture\": " + (frameTimes_[i].gesture ? "true" : "false") + "}";
-    text += "], \"idle\": {\"wall_s\": " + std::to_string(idleWall_) + ", \"cpu_s\": " +
+ text += "], \"previews\": " + std::to_string(session_->previewsShown()) +
+            ", \"idle\": {\"wall_s\": " + std::to_string(idleWall_) + ", \"cpu_s\": " +
             std::to_string(idleCpu_) + "}}\n";
     io::writeTextAtomically(options_.frameTimes, text);
   }
@@ -582,6 +599,13 @@ InputFrame Viewer::replayInput() {
 // ---------------------------------------------------------------------------------------------
 // Viewport input
 
+Vec2 Viewer::toFrame(const Vec2& px) const {
+  // Window pixels to pixels of the frame on screen (smaller while something moves).
+  const VkExtent2D e = swapchain_->extent();
+  return {px.x * double(drawnCamera_.width) / double(std::max(1u, e.width)),
+          px.y * double(drawnCamera_.height) / double(std::max(1u, e.height))};
+}
+
 std::optional<Pick> Viewer::pick(const Vec2& px) {
   if (pickFrameStale_) {
     screen_->read(pickFrame_);
@@ -589,14 +613,16 @@ std::optional<Pick> Viewer::pick(const Vec2& px) {
   }
   if (drawnCamera_.width != pickFrame_.width || drawnCamera_.height != pickFrame_.height)
     return std::nullopt;
-  const auto hit = render::pickPixel(pickFrame_, drawnCamera_, int(std::floor(px.x)), int(std::floor(px.y)));
+  const Vec2 at = toFrame(px);
+  const auto hit = render::pickPixel(pickFrame_, drawnCamera_, int(std::floor(at.x)), int(std::floor(at.y)));
   if (!hit) return std::nullopt;
   const surface::Mesh& live = session_->live();
   Pick p;
   if (hit->triangle < kPreviewIdBase && drawnRevision_ == session_->liveRevision() &&
-      hit->triangle < faceOfTriangle_.size()) {
-    // The triangle-ID readback names the face; the depth gives the point on it.
-    const surface::FaceId f = faceOfTriangle_[hit->triangle];
+      hit->triangle < live.faceCount() && !live.isDeleted(surface::FaceId(hit->triangle))) {
+    // The triangle-ID readback names the face (slot i is live face i); the depth gives the
+    // point on it.
+    const surface::FaceId f = surface::FaceId(hit->triangle);
     const auto q = live.facePositions(f);
     Vec3 bary;
     p.point = surface::closestPointOnTriangle(hit->world, q[0], q[1], q[2], &bary);
@@ -647,7 +673,7 @@ std::optional<std::size_t> Viewer::placementAt(const Vec2& px) {
     }
     const double rp = glm::length(Vec2(cam.project(A + r * right)) - Vec2(q));
     if (!(rp > 0)) continue;
-    const double ratio = glm::length(px - Vec2(q)) / rp;
+    const double ratio = glm::length(toFrame(px) - Vec2(q)) / rp;
     if (ratio < bestRatio) bestRatio = ratio, best = i;
   }
   return best;
@@ -915,6 +941,9 @@ void Viewer::open(const std::filesystem::path& path) {
     return resolvePixel(m, c, px);
   };
     session_ = std::make_unique<EditSession>(std::move(doc), std::move(base), resolver);
+    session_->setAsyncPreview(true);
+    uploadedRevision_ = ~0ull;  // a new engine: its revisions say nothing about the GPU copy
+    cacheValid_ = false;
     scenePath_ = path;
     meshFile_ = std::filesystem::absolute(meshFile);
     selected_.reset();
@@ -947,9 +976,20 @@ void Viewer::choosePattern(const std::string& id) {
 
 void Viewer::syncMeshes() {
   if (uploadedRevision_ != session_->liveRevision()) {
-    faceOfTriangle_.clear();
-    liveMesh_ = render::uploadMesh(ctx_, session_->live().toSoup(&faceOfTriangle_));
+    // Only what the edit changed goes to the GPU: the faces the engine added or deleted since
+    // the revision on the GPU, and the faces around them.
+    const auto t0 = Clock::now();
+    const auto changed = uploadedRevision_ == ~0ull ? std::nullopt : session_->facesChangedSince(uploadedRevision_);
+    if (!liveGpu_) liveGpu_ = std::make_unique<render::LiveGpuMesh>(ctx_);
+    if (changed)
+      liveGpu_->patch(session_->live(), *changed);
+    else
+      liveGpu_->rebuild(session_->live());
     uploadedRevision_ = session_->liveRevision();
+    lastUploadMs_ = seconds(t0, Clock::now()) * 1e3;
+    log::info("mesh upload: ", liveGpu_->lastStats().rebuilt ? "whole mesh, " : "patched, ",
+              liveGpu_->lastStats().slotsWritten, " faces, ", liveGpu_->lastStats().bytesWritten, " bytes, ",
+              lastUploadMs_, " ms");
   }
   if (uploadedOverlay_ != session_->overlayRevision()) {
     previewMesh_ = render::uploadMesh(ctx_, session_->previewOverlay().soup);
@@ -967,7 +1007,7 @@ void Viewer::recreateSwapchain() {
   }
   screen_.reset();
   swapchain_->recreate({std::uint32_t(std::max(fw, 1)), std::uint32_t(std::max(fh, 1))});
-  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_, cachePass_.get());
+  screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_, cachePass_.get(), options_.movingScale);
   cacheValid_ = false;
   imgui_->onSwapchainRecreated(*swapchain_);
   view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
@@ -1010,56 +1050,84 @@ void Viewer::drawFrame(bool capture) {
                         cachedCamera_.up == camera.up && cachedCamera_.fovYDeg == camera.fovYDeg &&
                         cachedCamera_.width == camera.width && cachedCamera_.height == camera.height &&
                         cachedCamera_.nearPlane == camera.nearPlane && cachedCamera_.farPlane == camera.farPlane;
-  const bool overlayOnly = screen_->hasCache() && (session_->gestureIndex().has_value() || wheelGesture_);
+  const bool editing = session_->gestureIndex().has_value() || wheelGesture_;
+  const bool moving = editing || (drag_.active && (drag_.kind == DragKind::Orbit || drag_.kind == DragKind::Pan));
+  // Adaptive resolution while something moves (options_.movingScale): the 3D view into the
+  // reduced frame, scaled onto the screen; picking reads the reduced frame.
+  // Only camera moves: while a pattern is dragged the model comes from the cached frame, and
+  // scaling up (vkCmdBlitImage) cost lavapipe more than the full-size copy it saves.
+  const bool reduced = moving && !editing && !capture && screen_->hasReduced();
+  const VkExtent2D viewExtent = reduced ? screen_->reducedExtent() : extent;
+  Camera viewCamera = camera;
+  viewCamera.width = int(viewExtent.width);
+  viewCamera.height = int(viewExtent.height);
+  const bool overlayOnly = screen_->hasCache() && editing;
+  bool cacheDrawn = false;
   // The same draw as `jianzhi render` (MeshRenderer): smooth crease normals, the look's outline.
   auto drawModel = [&](const render::MeshPass& pass) {
-    pass.recordDraw(cmd_, extent, liveMesh_, render::meshPushConstants(camera, liveMesh_.centre, look.shading, 0),
+    const render::GpuMesh& liveMesh = liveGpu_->mesh();
+    pass.recordDraw(cmd_, viewExtent, liveMesh,
+                    render::meshPushConstants(viewCamera, liveMesh.centre, look.shading, 0),
                     look.shading.outline);
   };
   VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  rp.renderArea = {{0, 0}, extent};
+  rp.renderArea = {{0, 0}, viewExtent};
   rp.clearValueCount = 3;
   rp.pClearValues = clears;
   if (overlayOnly) {
-    if (!cacheValid_ || cachedRevision_ != uploadedRevision_ || !sameView) {
+    if (!cacheValid_ || cachedRevision_ != uploadedRevision_ || !sameView || cachedReduced_ != reduced) {
       rp.renderPass = cachePass_->renderPass();
-      rp.framebuffer = screen_->cacheFramebuffer();
+      rp.framebuffer = reduced ? screen_->reducedCacheFramebuffer() : screen_->cacheFramebuffer();
       vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
       drawModel(*cachePass_);
       vkCmdEndRenderPass(cmd_);
       cacheValid_ = true;
       cachedRevision_ = uploadedRevision_;
       cachedCamera_ = camera;
+      cachedReduced_ = reduced;
+      cacheDrawn = true;
     }
-    screen_->recordRestore(cmd_, image);
-    rp.renderPass = loadPass_->renderPass();
+    if (reduced) {
+      screen_->recordReducedRestore(cmd_);
+      rp.renderPass = reducedLoadPass_->renderPass();
+    } else {
+      screen_->recordRestore(cmd_, image, /*restoreId=*/false);
+      rp.renderPass = loadPass_->renderPass();
+    }
     rp.clearValueCount = 0;
     rp.pClearValues = nullptr;
   } else {
-    rp.renderPass = pass_->renderPass();
+    rp.renderPass = reduced ? cachePass_->renderPass() : pass_->renderPass();
   }
-  rp.framebuffer = screen_->framebuffer(*index);
+  rp.framebuffer = reduced ? screen_->reducedFramebuffer() : screen_->framebuffer(*index);
   vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
-  const render::MeshPass& overPass = overlayOnly ? *loadPass_ : *pass_;
-  if (!overlayOnly) drawModel(*pass_);
+  const render::MeshPass& overPass = reduced ? (overlayOnly ? *reducedLoadPass_ : *cachePass_)
+                                             : overlayOnly ? *loadPass_ : *pass_;
+  if (!overlayOnly) drawModel(overPass);
   if (previewMesh_.faceCount) {
     render::PaperShading stencil;  // the pattern before trimming: gold paper over red
     stencil.front = stencil.back = {1.0f, 0.78f, 0.25f};
     stencil.ambient = 0.6f;
-    overPass.recordDraw(cmd_, extent, previewMesh_.positions.handle(), previewMesh_.indices.handle(),
+    overPass.recordDraw(cmd_, viewExtent, previewMesh_.positions.handle(), previewMesh_.indices.handle(),
                         previewMesh_.faceCount * 3,
-                        render::meshPushConstants(camera, previewMesh_.centre, stencil, kPreviewIdBase));
+                        render::meshPushConstants(viewCamera, previewMesh_.centre, stencil, kPreviewIdBase));
   }
   if (failedMesh_.faceCount) {
     render::PaperShading marked;  // could not be cut: grey-blue, stays a preview
     marked.front = marked.back = {0.45f, 0.55f, 0.7f};
     marked.ambient = 0.6f;
-    overPass.recordDraw(cmd_, extent, failedMesh_.positions.handle(), failedMesh_.indices.handle(),
+    overPass.recordDraw(cmd_, viewExtent, failedMesh_.positions.handle(), failedMesh_.indices.handle(),
                         failedMesh_.faceCount * 3,
-                        render::meshPushConstants(camera, failedMesh_.centre, marked, kFailedIdBase));
+                        render::meshPushConstants(viewCamera, failedMesh_.centre, marked, kFailedIdBase));
   }
   vkCmdEndRenderPass(cmd_);
-  screen_->recordCopyOut(cmd_);
+  if (reduced) screen_->recordReducedBlit(cmd_, image);
+  // Picking reads the model: while overlays move over the cached frame, its ID and depth
+  // (copied out once, when it is drawn) stay what a pick sees.
+  using CopyFrom = render::ScreenTarget::CopyFrom;
+  const bool copyOut = !overlayOnly || cacheDrawn;
+  if (copyOut)
+    screen_->recordCopyOut(cmd_, reduced ? CopyFrom::Reduced : overlayOnly ? CopyFrom::Cache : CopyFrom::Screen);
   imgui_->record(cmd_, *index, extent);
   if (capture) {
     VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
@@ -1103,9 +1171,11 @@ void Viewer::drawFrame(bool capture) {
   // One frame in flight: the ID and depth images are shared, and picking reads this frame.
   JZ_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
   const auto tw = Clock::now();
-  drawnCamera_ = camera;
-  drawnRevision_ = uploadedRevision_;
-  pickFrameStale_ = true;
+  if (copyOut) {
+    drawnCamera_ = viewCamera;
+    drawnRevision_ = uploadedRevision_;
+    pickFrameStale_ = true;
+  }
   if (!swapchain_->present(*index)) needRecreate_ = true;
   lastGpuMs_ = seconds(ts, tw) * 1e3;
   lastPresentMs_ = seconds(tw, Clock::now()) * 1e3;

@@ -19,6 +19,9 @@ struct ViewerOptions {
   bool exitAfterReplay = false;      // quit when the replay is done (no unsaved prompt)
   bool validation = false;           // Vulkan validation layer; any message fails the run
   int width = 0, height = 0;         // window size in pixels; 0 = the scene camera's
+  /// Adaptive resolution: while a pattern is dragged or the camera orbits, the 3D view is
+  /// drawn at this share of the window's size and scaled up (1 = always full resolution).
+  double movingScale = 0.5;
 };
 
 /// Runs the viewer until the window closes (or the replay ends with exitAfterReplay).

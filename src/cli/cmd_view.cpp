@@ -14,6 +14,7 @@ void addViewCommand(CLI::App& app) {
     std::string input = std::string(JZ_SOURCE_DIR) + "/examples/bull.scene.json";
     std::string replay, screenshot, save, exportMesh, frameTimes, size;
     bool exit = false;
+    double movingScale = 0.5;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("view", "Open the interactive viewer: place, drag, scale and edit patterns with the mouse");
@@ -25,6 +26,9 @@ void addViewCommand(CLI::App& app) {
   cmd->add_option("--frame-times", o->frameTimes, "Write per-frame times (JSON) here at exit");
   cmd->add_option("--size", o->size, "Window size WxH in pixels (default: the scene camera's)");
   cmd->add_flag("--exit", o->exit, "Quit when the replay is done");
+  cmd->add_option("--moving-scale", o->movingScale,
+                  "Resolution of the 3D view while something moves, as a share of the window (1 = full)")
+      ->capture_default_str();
   cmd->callback([o] {
     app::ViewerOptions v;
     v.input = o->input;
@@ -34,6 +38,9 @@ void addViewCommand(CLI::App& app) {
     v.exportMesh = o->exportMesh;
     v.frameTimes = o->frameTimes;
     v.exitAfterReplay = o->exit;
+    if (!(o->movingScale >= 0.1 && o->movingScale <= 1))
+      throw Error(ErrorCode::InvalidArgument, "--moving-scale: must be in [0.1, 1], got " + std::to_string(o->movingScale));
+    v.movingScale = o->movingScale;
     if (v.exitAfterReplay && v.replay.empty())
       throw Error(ErrorCode::InvalidArgument, "--exit needs --replay");
     if (!o->size.empty()) {

@@ -20,8 +20,12 @@ namespace jz::render {
 /// stays a colour attachment (the UI is drawn over it next), ID and depth end ready to copy.
 /// load: the pass draws over contents restored by ScreenTarget::recordRestore.
 MeshPassFormats screenPassFormats(VkFormat colorFormat, bool load = false);
-/// Formats of the pass that draws the cached frame (ScreenTarget::cacheFramebuffer).
+/// Formats of the pass that draws the cached frame (ScreenTarget::cacheFramebuffer), and of
+/// the reduced frame from a clear (ScreenTarget::reducedFramebuffer).
 MeshPassFormats cachePassFormats(VkFormat colorFormat);
+/// Formats of the pass that draws over the restored reduced frame (every attachment ends
+/// ready to be copied or blitted from).
+MeshPassFormats reducedLoadPassFormats(VkFormat colorFormat);
 
 class ScreenTarget {
  public:
@@ -29,8 +33,14 @@ class ScreenTarget {
   /// cachePassFormats), the target also keeps a cached frame: colour, ID and depth drawn once
   /// and copied onto the screen each frame while only an overlay changes (needs a swapchain
   /// that can be copied into).
+  ///
+  /// Adaptive resolution (reducedScale < 1, with a cachePass): while something moves the 3D
+  /// pass is drawn into a frame of its own at reducedScale of the screen's size (colour, ID,
+  /// depth, and a cached copy), blitted with a linear filter onto the swapchain image; ID and
+  /// depth are copied out at the reduced size for picking. Needs a swapchain that can be
+  /// blitted into; hasReduced() says whether it is there.
   ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::Swapchain& swapchain,
-               const MeshPass* cachePass = nullptr);
+               const MeshPass* cachePass = nullptr, double reducedScale = 1.0);
   ~ScreenTarget();
   ScreenTarget(const ScreenTarget&) = delete;
   ScreenTarget& operator=(const ScreenTarget&) = delete;
@@ -38,9 +48,13 @@ class ScreenTarget {
   [[nodiscard]] VkExtent2D extent() const { return extent_; }
   [[nodiscard]] std::uint64_t swapchainGeneration() const { return generation_; }
   [[nodiscard]] VkFramebuffer framebuffer(std::uint32_t image) const { return framebuffers_[image]; }
-  /// After the mesh pass ended: copy triangle ID and depth out (and make them host-visible).
-  void recordCopyOut(VkCommandBuffer cmd) const;
-  /// After that copy completed: depth and triangle IDs into frame (rgba left empty).
+  /// After the mesh pass ended: copy triangle ID and depth out (and make them host-visible):
+  /// those of the screen, of the reduced frame, or of the cached frame (the model without the
+  /// overlays drawn over it: what a drag picks on).
+  enum class CopyFrom { Screen, Reduced, Cache };
+  void recordCopyOut(VkCommandBuffer cmd, CopyFrom from = CopyFrom::Screen);
+  /// After that copy completed: depth and triangle IDs into frame (rgba left empty), at the
+  /// size of what was copied out.
   void read(Frame& frame) const;
 
   [[nodiscard]] bool hasCache() const { return cacheFramebuffer_ != VK_NULL_HANDLE; }
@@ -49,7 +63,21 @@ class ScreenTarget {
   /// After the cache pass (in this or an earlier submission): copies the cached colour, ID
   /// and depth into swapchain image `image` and the screen's ID and depth images, leaving them
   /// in TRANSFER_DST_OPTIMAL for a pass made with screenPassFormats(format, true).
-  void recordRestore(VkCommandBuffer cmd, VkImage image) const;
+  /// restoreId false: the ID image is only made ready, its contents left undefined (nothing
+  /// reads the IDs of an overlay frame when picking reads the cached frame's).
+  void recordRestore(VkCommandBuffer cmd, VkImage image, bool restoreId = true) const;
+
+  [[nodiscard]] bool hasReduced() const { return reducedFramebuffer_ != VK_NULL_HANDLE; }
+  [[nodiscard]] VkExtent2D reducedExtent() const { return reducedExtent_; }
+  /// The reduced frame (for the cache pass from a clear, or reducedLoadPassFormats over a
+  /// restore) and its cached copy (for the cache pass).
+  [[nodiscard]] VkFramebuffer reducedFramebuffer() const { return reducedFramebuffer_; }
+  [[nodiscard]] VkFramebuffer reducedCacheFramebuffer() const { return reducedCacheFramebuffer_; }
+  /// The reduced cached frame into the reduced frame (left in TRANSFER_DST_OPTIMAL).
+  void recordReducedRestore(VkCommandBuffer cmd) const;
+  /// After a pass into the reduced frame: its colour scaled onto swapchain image `image`, left
+  /// in COLOR_ATTACHMENT_OPTIMAL for the UI pass (its old contents are discarded).
+  void recordReducedBlit(VkCommandBuffer cmd, VkImage image) const;
 
  private:
   gpu::Context& ctx_;
@@ -60,6 +88,11 @@ class ScreenTarget {
   std::vector<VkFramebuffer> framebuffers_;
   gpu::Image cacheColor_, cacheId_, cacheDepth_;
   VkFramebuffer cacheFramebuffer_ = VK_NULL_HANDLE;
+  VkExtent2D reducedExtent_{0, 0};
+  gpu::Image reducedColor_, reducedId_, reducedDepth_;
+  gpu::Image reducedCacheColor_, reducedCacheId_, reducedCacheDepth_;
+  VkFramebuffer reducedFramebuffer_ = VK_NULL_HANDLE, reducedCacheFramebuffer_ = VK_NULL_HANDLE;
+  VkExtent2D outExtent_{0, 0};  // of the last copy out
 };
 
 }  // namespace jz::render

@@ -74,6 +74,10 @@ struct Engine::Impl {
   Scene doc;
   std::vector<PlacementStatus> status;
   std::uint64_t revision = 0;
+  // Face ids added or deleted, one per revision step: changeLog[k] took the live mesh from
+  // revision logBase + k to logBase + k + 1 (what a viewer needs to patch its GPU copy).
+  std::vector<FaceId> changeLog;
+  std::uint64_t logBase = 0;
   int nextUid = 0;
   std::uint64_t nextSeq = 1;
   PatternCache patterns;
@@ -89,7 +93,7 @@ struct Engine::Impl {
     owner[std::size_t(f)] = face.owner;
     source[std::size_t(f)] = face.source;
     if (f != face.source) descendants[face.source].push_back(f);
-    ++revision;
+    logChange(f);
     return f;
   }
 
@@ -101,6 +105,16 @@ struct Engine::Impl {
       d.erase(std::find(d.begin(), d.end(), f));
       if (d.empty()) descendants.erase(s);
     }
+    logChange(f);
+  }
+
+  void logChange(FaceId f) {
+    // Bounded: a reader that falls further behind than this redoes everything.
+    if (changeLog.size() >= std::max<std::size_t>(std::size_t(1) << 20, 4 * live.faceCount())) {
+      changeLog.clear();
+      logBase = revision;
+    }
+    changeLog.push_back(f);
     ++revision;
   }
 
@@ -484,5 +498,11 @@ int Engine::ownerOf(surface::FaceId f) const {
 }
 
 std::uint64_t Engine::revision() const { return impl_->revision; }
+
+std::optional<std::vector<FaceId>> Engine::facesChangedSince(std::uint64_t since) const {
+  const Impl& m = *impl_;
+  if (since < m.logBase || since > m.revision) return std::nullopt;
+  return std::vector<FaceId>(m.changeLog.begin() + std::ptrdiff_t(since - m.logBase), m.changeLog.end());
+}
 
 }  // namespace jz::scene

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,8 +84,13 @@ class Engine {
   [[nodiscard]] const Scene& document() const;
   /// Index of the placement whose cut made live face f, or -1 (base face, or deleted).
   [[nodiscard]] int ownerOf(surface::FaceId f) const;
-  /// Increases whenever the live mesh changes.
+  /// Increases whenever the live mesh changes (by one per face added or deleted).
   [[nodiscard]] std::uint64_t revision() const;
+  /// The live faces added or deleted since revision `since` (ids, in order, possibly
+  /// repeated: a face deleted and re-added), so a copy of the live mesh (the viewer's GPU
+  /// buffers) can be patched instead of rebuilt; nullopt when the log does not reach back
+  /// that far (copy everything then).
+  [[nodiscard]] std::optional<std::vector<surface::FaceId>> facesChangedSince(std::uint64_t since) const;
 
   struct Impl;
 
