@@ -131,7 +131,12 @@ TEST(Viewer, ReplayPlacesDragsScalesEditsUndoesAndSaves) {
 
 TEST(Viewer, ClickOnTheBackgroundLeavesTheDocumentAndSaysWhy) {
   const auto dir = test::freshTempDir("viewer-background");
-  nlohmann::json events = {{"events", {{{"type", "click"}, {"x", 1050}, {"y", 60}}, {{"type", "wait"}, {"frames", 2}}}}};
+  // Then an orbit (drawn at the reduced resolution while it moves, under the validation
+  // layer) and back to the scene camera: the view is not the document.
+  nlohmann::json events = {{"events", {{{"type", "click"}, {"x", 1050}, {"y", 60}},
+                                       {{"type", "drag"}, {"from", {1100, 600}}, {"to", {1000, 560}}, {"steps", 5}},
+                                       {{"type", "key"}, {"key", "0"}},
+                                       {{"type", "wait"}, {"frames", 2}}}}};
   std::ofstream(dir / "events.json") << events.dump();
   const ViewerRun r = run("-v view " + bullScene() + " --replay " + (dir / "events.json").string() + " --screenshot " +
                     (dir / "shot.png").string() + " --save " + (dir / "out.scene.json").string() + " --exit");

@@ -1,137 +1,20 @@
 #include "cli/pipeline.h"
 
-#include <atomic>
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <iostream>
 #include <string>
 
 #include "core/error.h"
-#include "gpu/compute_policy.h"
-#include "gpu/gpu_face_distance.h"
 #include "io/png.h"
-#include "render/anchor_resolver.h"
-#include "render/stroke_resolver.h"
-#include "scene/curve_resolution.h"
-#include "scene/engine.h"
 
 namespace jz::cli {
-
-gpu::Context& Gpu::context() {
-  if (!ctx_) {
-    // JZ_VULKAN_VALIDATION=1 turns the validation layer on (the CLI tests do): any message
-    // then makes the command fail at exit (see ~Gpu).
-    gpu::ContextOptions options;
-    const char* v = std::getenv("JZ_VULKAN_VALIDATION");
-    options.validation = v && std::string(v) == "1";
-    ctx_ = std::make_unique<gpu::Context>(options);
-  }
-  return *ctx_;
-}
-
-std::uint32_t Gpu::validationMessages() const {
-  return ctx_ ? ctx_->validationMessageCount() : 0;
-}
-
-namespace {
-std::atomic<std::uint32_t> gValidationMessages{0};
-}
-
-std::uint32_t validationMessagesSeen() { return gValidationMessages.load(); }
-
-Gpu::~Gpu() {
-  renderer_.reset();
-  gValidationMessages += validationMessages();
-}
-
-render::MeshRenderer& Gpu::renderer() {
-  if (!renderer_) renderer_ = std::make_unique<render::MeshRenderer>(context());
-  return *renderer_;
-}
 
 ComputeChoice parseComputeChoice(const std::string& s) {
   if (s == "auto") return ComputeChoice::Auto;
   if (s == "cpu") return ComputeChoice::Cpu;
   if (s == "gpu") return ComputeChoice::Gpu;
   throw Error(ErrorCode::InvalidArgument, "--compute: expected cpu, gpu or auto, got '" + s + "'");
-}
-
-namespace {
-
-// Region growth's distances from the GPU kernel (compute/face_distance.comp), one dispatch per
-// placement over the mesh as it is then (deleted faces are not in the soup: mapped back).
-std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDistanceField(gpu::Context& ctx) {
-  return [&ctx](const surface::Mesh& mesh, const Vec3& centre) -> surface::FaceDistanceFn {
-    std::vector<surface::FaceId> faceOf;
-    const TriangleSoup soup = mesh.toSoup(&faceOf);
-    gpu::GpuFaceDistance kernel(ctx, soup);
-    const std::vector<float> d = kernel.distances(centre);
-    auto perFace = std::make_shared<std::vector<double>>(mesh.faceCount(), std::numeric_limits<double>::infinity());
-    for (std::size_t t = 0; t < faceOf.size() && t < d.size(); ++t) (*perFace)[std::size_t(faceOf[t])] = double(d[t]);
-    return [perFace](surface::FaceId f) { return (*perFace)[std::size_t(f)]; };
-  };
-}
-
-}  // namespace
-
-Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, ComputeChoice compute) {
-  Applied a;
-  const auto t0 = std::chrono::steady_clock::now();
-  bool needsGpu = scene::hasPixelCurves(s);
-  for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
-  std::vector<scene::SurfaceAnchor> anchors;
-  if (needsGpu) {
-    gpu.renderer().upload(base.toSoup());
-    anchors = render::resolveAnchors(gpu.renderer(), base, s);
-  } else {
-    for (const auto& p : s.placements) anchors.push_back(*p.anchor.surface);
-  }
-  // Strokes (region curves and boundaries) become dense samples on the base mesh.
-  scene::Scene resolved = s;
-  render::resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved);
-  a.anchorMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  a.expanded = scene::expandMirrors(resolved, base, anchors);
-  a.anchors = a.expanded.anchors;
-  scene::EngineOptions options;
-  bool useGpu = compute == ComputeChoice::Gpu;
-  if (compute == ComputeChoice::Auto) {
-    try {
-      useGpu = gpu::chooseComputePath(&gpu.context()) == gpu::ComputePath::Gpu;
-    } catch (const Error&) {
-      useGpu = false;  // no Vulkan device: the CPU twin, as the policy says without a context
-    }
-  }
-  if (useGpu) {
-    options.distanceField = gpuDistanceField(gpu.context());
-    a.computePath = "gpu";
-  }
-  scene::Engine engine(base, options);
-  try {
-    // The engine checks the anchors' faces and names the (expanded) placement.
-    const scene::UpdateStats st = engine.update(a.expanded.scene, a.anchors);
-    a.cutMs = st.ms;
-  } catch (const Error& e) {
-    throw a.expanded.rename(e);
-  }
-  a.result.mesh = engine.exportMesh();
-  a.result.faceSource = engine.exportFaceSource();
-  a.status = engine.status();
-  for (const auto& p : a.status) a.result.reports.push_back(p.report);
-  return a;
-}
-
-Applied applyNamingScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                         const std::filesystem::path& sceneFile, ComputeChoice compute) {
-  try {
-    return applyScene(gpu, base, s, compute);
-  } catch (const Error& e) {
-    const std::string msg = e.what();
-    if (msg.rfind(sceneFile.string(), 0) == 0) throw;
-    throw Error(e.code(), sceneFile.string() + ": " + msg);
-  }
 }
 
 void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,

@@ -1,10 +1,12 @@
 #pragma once
-// What the subcommands share: a Vulkan context and renderer on demand, scene application
-// (resolve anchors -> recompute), rendering a mesh to PNG.
+// What the subcommands share beyond render/apply_scene.h: --compute parsing, rendering a mesh
+// to PNG, refusing to overwrite inputs, timings and report lines.
 #include <filesystem>
 #include <memory>
 
 #include "gpu/context.h"
+#include "render/apply_scene.h"
+#include "render/lazy_gpu.h"
 #include "render/mesh_renderer.h"
 #include "scene/engine.h"
 #include "scene/mirror.h"
@@ -14,56 +16,17 @@
 
 namespace jz::cli {
 
-/// One Vulkan context + renderer for the process (created on first use: lavapipe start-up
-/// and shader compilation cost ~100 ms, so commands that need no GPU never pay it).
-class Gpu {
- public:
-  Gpu() = default;
-  Gpu(const Gpu&) = delete;
-  Gpu& operator=(const Gpu&) = delete;
-  /// Adds the validation layer's message count (JZ_VULKAN_VALIDATION=1) to
-  /// validationMessagesSeen(); main fails the command if it is not zero.
-  ~Gpu();
-  gpu::Context& context();
-  [[nodiscard]] std::uint32_t validationMessages() const;
-  render::MeshRenderer& renderer();
-
- private:
-  std::unique_ptr<gpu::Context> ctx_;
-  std::unique_ptr<render::MeshRenderer> renderer_;
-};
-
-/// Which twin of the compute kernels runs (--compute): Auto is gpu/compute_policy.h's
-/// per-device choice (the CPU twin on lavapipe or without Vulkan).
-enum class ComputeChoice { Auto, Cpu, Gpu };
+// The GPU context on demand and scene application live in render/ and scene/ (shared with
+// the viewer); these names keep the subcommands' spelling.
+using Gpu = render::LazyGpu;
+using render::ComputeChoice;
+using render::validationMessagesSeen;
+using Applied = scene::AppliedScene;
+using render::applyNamingScene;
+using render::applyScene;
 
 /// Parses "cpu" | "gpu" | "auto"; throws jz::Error(InvalidArgument) naming --compute.
 ComputeChoice parseComputeChoice(const std::string& s);
-
-/// Vulkan validation messages of every Gpu of this process so far (a command that misuses
-/// Vulkan must not pass its tests).
-std::uint32_t validationMessagesSeen();
-
-struct Applied {
-  scene::RecomputeResult result;
-  std::vector<scene::SurfaceAnchor> anchors;  // of the expanded scene (mirror partners included)
-  std::vector<scene::PlacementStatus> status;  // per expanded placement, with stage timings
-  double cutMs = 0;     // loaded mesh -> cut mesh (engine update, no file IO)
-  double anchorMs = 0;  // resolving pixel anchors (render + readback)
-  scene::ExpandedScene expanded;              // the plain placements that were cut
-  std::string computePath = "cpu";            // what ran region growth's distances
-};
-
-/// Resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored
-/// placements (scene/mirror.h) and cuts every placement with scene::Engine. Throws jz::Error
-/// naming the placement ("placement 0 (mirror partner): ..."); base is untouched.
-Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                   ComputeChoice compute = ComputeChoice::Auto);
-
-/// applyScene, with errors that do not name a file yet prefixed by the scene file's name.
-Applied applyNamingScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                         const std::filesystem::path& sceneFile,
-                         ComputeChoice compute = ComputeChoice::Auto);
 
 /// Renders mesh at camera to a PNG (atomic write).
 void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,

@@ -1,0 +1,75 @@
+#include "render/apply_scene.h"
+
+#include <chrono>
+#include <limits>
+
+#include "core/error.h"
+#include "gpu/compute_policy.h"
+#include "gpu/gpu_face_distance.h"
+#include "render/anchor_resolver.h"
+#include "render/stroke_resolver.h"
+#include "scene/curve_resolution.h"
+
+namespace jz::render {
+namespace {
+
+// Region growth's distances from the GPU kernel (compute/face_distance.comp), one dispatch per
+// placement over the mesh as it is then (deleted faces are not in the soup: mapped back).
+std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDistanceField(gpu::Context& ctx) {
+  return [&ctx](const surface::Mesh& mesh, const Vec3& centre) -> surface::FaceDistanceFn {
+    std::vector<surface::FaceId> faceOf;
+    const TriangleSoup soup = mesh.toSoup(&faceOf);
+    gpu::GpuFaceDistance kernel(ctx, soup);
+    const std::vector<float> d = kernel.distances(centre);
+    auto perFace = std::make_shared<std::vector<double>>(mesh.faceCount(), std::numeric_limits<double>::infinity());
+    for (std::size_t t = 0; t < faceOf.size() && t < d.size(); ++t) (*perFace)[std::size_t(faceOf[t])] = double(d[t]);
+    return [perFace](surface::FaceId f) { return (*perFace)[std::size_t(f)]; };
+  };
+}
+
+}  // namespace
+
+scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                               ComputeChoice compute) {
+  const auto t0 = std::chrono::steady_clock::now();
+  bool needsGpu = scene::hasPixelCurves(s);
+  for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
+  std::vector<scene::SurfaceAnchor> anchors;
+  if (needsGpu) {
+    gpu.renderer().upload(base.toSoup());
+    anchors = resolveAnchors(gpu.renderer(), base, s);
+  } else {
+    for (const auto& p : s.placements) anchors.push_back(*p.anchor.surface);
+  }
+  // Strokes (region curves and boundaries) become dense samples on the base mesh.
+  scene::Scene resolved = s;
+  resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved);
+  const double anchorMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  scene::EngineOptions options;
+  bool useGpu = compute == ComputeChoice::Gpu;
+  if (compute == ComputeChoice::Auto) {
+    try {
+      useGpu = gpu::chooseComputePath(&gpu.context()) == gpu::ComputePath::Gpu;
+    } catch (const Error&) {
+      useGpu = false;  // no Vulkan device: the CPU twin, as the policy says without a context
+    }
+  }
+  if (useGpu) options.distanceField = gpuDistanceField(gpu.context());
+  scene::AppliedScene a = scene::applyResolved(base, resolved, anchors, options);
+  a.anchorMs = anchorMs;
+  a.computePath = useGpu ? "gpu" : "cpu";
+  return a;
+}
+
+scene::AppliedScene applyNamingScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                                     const std::filesystem::path& sceneFile, ComputeChoice compute) {
+  try {
+    return applyScene(gpu, base, s, compute);
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    if (msg.rfind(sceneFile.string(), 0) == 0) throw;
+    throw Error(e.code(), sceneFile.string() + ": " + msg);
+  }
+}
+
+}  // namespace jz::render

@@ -1,0 +1,28 @@
+#pragma once
+// Applying a scene (`jianzhi apply`, `render`, `demo`): its pixel anchors and strokes resolved
+// on the base mesh through the GPU (render/anchor_resolver.h, render/stroke_resolver.h), region
+// distances from the compute kernel where the device policy says so, then the document cut
+// by scene::SceneCutter (mirrors expanded, the incremental engine).
+#include <filesystem>
+
+#include "render/lazy_gpu.h"
+#include "scene/scene_cutter.h"
+
+namespace jz::render {
+
+/// Which twin of the compute kernels runs (--compute): Auto is gpu/compute_policy.h's
+/// per-device choice (the CPU twin on lavapipe or without Vulkan).
+enum class ComputeChoice { Auto, Cpu, Gpu };
+
+/// Resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored
+/// placements and cuts every placement. Throws jz::Error naming the placement
+/// ("placement 0 (mirror partner): ..."); base is untouched.
+scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                               ComputeChoice compute = ComputeChoice::Auto);
+
+/// applyScene, with errors that do not name a file yet prefixed by the scene file's name.
+scene::AppliedScene applyNamingScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                                     const std::filesystem::path& sceneFile,
+                                     ComputeChoice compute = ComputeChoice::Auto);
+
+}  // namespace jz::render

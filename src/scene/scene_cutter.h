@@ -1,0 +1,78 @@
+#pragma once
+// A document cut into its base mesh: its mirrored placements expanded (scene/mirror.h) and the
+// expanded placements brought into the live mesh by the incremental engine (scene/engine.h).
+// What `jianzhi apply` does once and the viewer does per edit; anchors come resolved (pixel
+// anchors through the GPU: render/apply_scene.h), so this part needs no Vulkan.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/engine.h"
+#include "scene/mirror.h"
+#include "scene/recompute.h"
+#include "scene/scene.h"
+#include "surface/mesh.h"
+
+namespace jz::scene {
+
+/// Per document placement, after SceneCutter::apply: it and its mirror partner (if any).
+struct DocumentPlacementStatus {
+  bool cut = false;             // every cut of the entry is in the live mesh
+  std::string error;            // why not (the partner's error says "mirror partner: ...")
+  PlaceReport report;           // of the placement itself (its partner's in partnerReport)
+  std::optional<PlaceReport> partnerReport;
+  std::optional<MirrorPlane> plane;  // the plane of a mirrored entry
+  std::optional<SurfaceAnchor> partnerAnchor;  // on the base mesh
+};
+
+class SceneCutter {
+ public:
+  explicit SceneCutter(surface::Mesh base, EngineOptions options = {});
+  ~SceneCutter();
+  SceneCutter(const SceneCutter&) = delete;
+  SceneCutter& operator=(const SceneCutter&) = delete;
+
+  /// anchors[i]: document placement i's anchor on the base mesh. Strict engine options: throws
+  /// jz::Error naming the document placement ("placement 0 (mirror partner): ...") and nothing
+  /// changes. keepGoing: an entry whose partner cannot be made (reflection off the surface, on
+  /// the plane, a region that cannot be mirrored) is cut alone and reports why.
+  UpdateStats apply(const Scene& doc, const std::vector<SurfaceAnchor>& anchors);
+
+  /// The plain placements last given to the engine (mirror partners included).
+  [[nodiscard]] const ExpandedScene& expanded() const { return expanded_; }
+  /// One per document placement of the last apply().
+  [[nodiscard]] std::vector<DocumentPlacementStatus> documentStatus() const;
+  [[nodiscard]] const Engine& engine() const { return engine_; }
+
+ private:
+  Engine engine_;
+  bool keepGoing_ = false;
+  ExpandedScene expanded_;
+  std::vector<std::string> mirrorErrors_;  // per document placement (keepGoing)
+};
+
+/// Expands doc's mirrors placement by placement (so one entry's failure names that entry).
+/// errors: when given, an entry whose partner fails is kept alone and (*errors)[i] says why;
+/// when null, the failure throws as expandMirrors does.
+ExpandedScene expandMirrorsEach(const Scene& doc, const surface::Mesh& base,
+                                const std::vector<SurfaceAnchor>& anchors,
+                                std::vector<std::string>* errors);
+
+/// What applying a scene once yields (`jianzhi apply`, `render`, `demo`).
+struct AppliedScene {
+  RecomputeResult result;                // cut mesh (compacted), face sources, reports
+  std::vector<SurfaceAnchor> anchors;    // of the expanded scene (mirror partners included)
+  std::vector<PlacementStatus> status;   // per expanded placement, with stage timings
+  double cutMs = 0;                      // engine update, no file IO
+  double anchorMs = 0;                   // resolving pixel anchors and strokes
+  ExpandedScene expanded;                // the plain placements that were cut
+  std::string computePath = "cpu";       // what ran region growth's distances
+};
+
+/// Expands and cuts s (anchors resolved, one per document placement) with a fresh engine,
+/// strict. Throws jz::Error naming the placement; base is untouched.
+AppliedScene applyResolved(const surface::Mesh& base, const Scene& s,
+                           const std::vector<SurfaceAnchor>& anchors, EngineOptions options = {});
+
+}  // namespace jz::scene
