@@ -45,16 +45,16 @@ bool samePlacement(const scene::Placement& a, const scene::Placement& b) {
   };
   return a.pattern == b.pattern && a.params == b.params && a.points == b.points &&
          sameAnchor(a.anchor, b.anchor) && a.scale == b.scale && a.rotationDeg == b.rotationDeg &&
-         a.region.mode == b.region.mode && a.region.k == b.region.k;
+         a.region.mode == b.region.mode && a.region.k == b.region.k && a.mirror == b.mirror;
 }
 
 EditSession::EditSession(scene::Scene doc, surface::Mesh base, PixelResolver resolver)
     : doc_(std::move(doc)), resolver_(std::move(resolver)) {
   scene::EngineOptions options;
   options.keepGoing = true;  // a placement that cannot be cut stays a preview
-  engine_ = std::make_unique<scene::Engine>(std::move(base), options);
-  baseLocator_ = std::make_unique<FaceLocator>(engine_->base());
-  modelDiagonal_ = engine_->base().bounds().diagonal();
+  cutter_ = std::make_unique<scene::SceneCutter>(std::move(base), options);
+  baseLocator_ = std::make_unique<FaceLocator>(engine().base());
+  modelDiagonal_ = engine().base().bounds().diagonal();
   cut(doc_, std::nullopt);
   std::size_t failed = 0;
   for (const auto& s : states_) failed += !s.cut;
@@ -70,9 +70,9 @@ void EditSession::setMessage(std::string m) {
 }
 
 const FaceLocator& EditSession::liveLocator() {
-  if (!liveLocator_ || liveLocatorRevision_ != engine_->revision()) {
-    liveLocator_ = std::make_unique<FaceLocator>(engine_->live());
-    liveLocatorRevision_ = engine_->revision();
+  if (!liveLocator_ || liveLocatorRevision_ != engine().revision()) {
+    liveLocator_ = std::make_unique<FaceLocator>(engine().live());
+    liveLocatorRevision_ = engine().revision();
   }
   return *liveLocator_;
 }
@@ -95,7 +95,7 @@ std::optional<scene::SurfaceAnchor> EditSession::resolve(const scene::Scene& doc
   const Vec2 px(a.pixel->x, a.pixel->y);
   for (const auto& [p, s] : pixelCache_)
     if (p == px) return s.face < 0 ? std::nullopt : std::optional(s);
-  const auto s = resolver_(engine_->base(), doc.camera, *a.pixel);
+  const auto s = resolver_(engine().base(), doc.camera, *a.pixel);
   pixelCache_.push_back({px, s ? *s : scene::SurfaceAnchor{-1, Vec3(0)}});
   return s;
 }
@@ -111,11 +111,16 @@ scene::SurfaceAnchor EditSession::anchorOf(std::size_t i) const {
 void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) {
   dropPreviewJob();  // a worker reads the live mesh: it must be done before the engine edits it
   const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<PlacementState> before = states_;
   states_.assign(doc.placements.size(), {});
   std::vector<std::size_t> index;  // document index of each placement given to the engine
   std::vector<scene::SurfaceAnchor> anchors;
   for (std::size_t i = 0; i < doc.placements.size(); ++i) {
     if (skip && *skip == i) {
+      if (i < before.size()) {  // its plane and partner stay known while it moves
+        states_[i].plane = before[i].plane;
+        states_[i].partnerAnchor = before[i].partnerAnchor;
+      }
       states_[i].message = "being edited";
       continue;
     }
@@ -144,13 +149,15 @@ void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) 
   std::vector<std::size_t> all(index.size());
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
   try {
-    engine_->update(subDoc(all), subAnchors(all));
-    const auto& st = engine_->status();
+    cutter_->apply(subDoc(all), subAnchors(all));
+    const auto st = cutter_->documentStatus();
     for (std::size_t k = 0; k < index.size() && k < st.size(); ++k) {
       PlacementState& s = states_[index[k]];
       s.cut = st[k].cut;
       s.message = st[k].cut ? "" : withoutPlacementPrefix(st[k].error);
       s.report = st[k].report;
+      s.plane = st[k].plane;
+      s.partnerAnchor = st[k].partnerAnchor;
     }
   } catch (const Error& e) {
     // An engine that stops at the first failure: add the placements one at a time, keeping
@@ -161,22 +168,38 @@ void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) 
       std::vector<std::size_t> trial = accepted;
       trial.push_back(k);
       try {
-        engine_->update(subDoc(trial), subAnchors(trial));
+        cutter_->apply(subDoc(trial), subAnchors(trial));
         accepted = trial;
+        const auto st = cutter_->documentStatus();
         states_[index[k]].cut = true;
-        states_[index[k]].report = engine_->status().back().report;
+        states_[index[k]].report = st.back().report;
+        states_[index[k]].plane = st.back().plane;
+        states_[index[k]].partnerAnchor = st.back().partnerAnchor;
       } catch (const Error& e2) {
         if (!e2.isUserError()) throw;
         states_[index[k]].message = withoutPlacementPrefix(e2.what());
       }
     }
     if (accepted.size() != index.size() && !accepted.empty() &&
-        engine_->document().placements.size() != accepted.size())
-      engine_->update(subDoc(accepted), subAnchors(accepted));
-    if (accepted.empty()) engine_->update(subDoc({}), {});
+        cutter_->documentStatus().size() != accepted.size())
+      cutter_->apply(subDoc(accepted), subAnchors(accepted));
+    if (accepted.empty()) cutter_->apply(subDoc({}), {});
   }
   lastCutMs_ = msSince(t0);
   rebuildFailedOverlay();
+}
+
+std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>> EditSession::cutsOf(
+    const scene::Placement& p, const scene::SurfaceAnchor& baseAnchor) const {
+  // The plain placements an entry is cut as: itself, and its mirror partner when it has one
+  // that can be made (scene/scene_cutter.h, the expansion `jianzhi apply` uses).
+  scene::Scene one = doc_;
+  one.placements = {p};
+  std::vector<std::string> errors;
+  const scene::ExpandedScene x = scene::expandMirrorsEach(one, engine().base(), {baseAnchor}, &errors);
+  std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>> out;
+  for (std::size_t k = 0; k < x.scene.placements.size(); ++k) out.push_back({x.scene.placements[k], x.anchors[k]});
+  return out;
 }
 
 void EditSession::rebuildFailedOverlay() {
@@ -185,13 +208,18 @@ void EditSession::rebuildFailedOverlay() {
     if (states_[i].cut || (gesture_ && *gesture_ == i)) continue;
     const scene::SurfaceAnchor a = anchorOf(i);
     if (a.face < 0) continue;
-    const auto la = liveAnchor(engine_->base(), engine_->live(), liveLocator(), a);
-    if (!la) continue;
     try {
-      const auto prep = scene::preparePlacement(engine_->live(), doc_.placements[i], *la, placeOptions());
-      append(failed_, makePatternOverlay(engine_->live(), prep));
+      for (const auto& [q, qa] : cutsOf(doc_.placements[i], a)) {
+        const auto la = liveAnchor(engine().base(), engine().live(), liveLocator(), qa);
+        if (!la) continue;
+        try {
+          const auto prep = scene::preparePlacement(engine().live(), q, *la, placeOptions());
+          append(failed_, makePatternOverlay(engine().live(), prep));
+        } catch (const Error&) {
+          // No region to draw it in: the status bar still says why.
+        }
+      }
     } catch (const Error&) {
-      // No region to draw it in: the status bar still says why.
     }
   }
   ++overlayRevision_;
@@ -251,11 +279,9 @@ void EditSession::updateGesture(const scene::Placement& p,
                                 const std::optional<scene::SurfaceAnchor>& liveHint) {
   if (!gesture_) return;
   doc_.placements[*gesture_] = p;
+  const scene::SurfaceAnchor a = anchorOf(*gesture_);
   std::optional<scene::SurfaceAnchor> la = liveHint;
-  if (!la) {
-    const scene::SurfaceAnchor a = anchorOf(*gesture_);
-    if (a.face >= 0) la = liveAnchor(engine_->base(), engine_->live(), liveLocator(), a);
-  }
+  if (!la && a.face >= 0) la = liveAnchor(engine().base(), engine().live(), liveLocator(), a);
   if (!la) {
     dropPreviewJob();
     preview_ = {};
@@ -263,25 +289,34 @@ void EditSession::updateGesture(const scene::Placement& p,
     setMessage("the anchor lies in a hole cut by another placement");
     return;
   }
+  (void)liveLocator();  // built here, on this thread, if the live mesh changed
   if (asyncPreview_) {
-    (void)liveLocator();  // built here, on this thread, if the live mesh changed
     if (previewJob_.valid())
-      pendingPreview_ = std::make_pair(p, *la);  // the newest request waits for the worker
+      pendingPreview_ = PreviewRequest{p, *la, a};  // the newest request waits for the worker
     else
-      startPreview(p, *la);
+      startPreview(p, *la, a);
     return;
   }
-  showPreview(computePreview(p, *la));
+  showPreview(computePreview(p, *la, a));
 }
 
-EditSession::PreviewJob EditSession::computePreview(const scene::Placement& p,
-                                                    const scene::SurfaceAnchor& la) const {
+EditSession::PreviewJob EditSession::computePreview(const scene::Placement& p, const scene::SurfaceAnchor& la,
+                                                    const scene::SurfaceAnchor& baseAnchor) const {
+  // Reads the live mesh and the live locator only (no member is written: a worker runs it).
   const auto t0 = std::chrono::steady_clock::now();
   PreviewJob job;
   try {
-    const auto prep = scene::preparePlacement(engine_->live(), p, la, placeOptions());
-    job.overlay = makePatternOverlay(engine_->live(), prep);
-    job.report = prep.report;
+    const auto cuts = p.mirror ? cutsOf(p, baseAnchor)
+                               : std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>>{{p, baseAnchor}};
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      // The entry at the live anchor it was given; its partner found on the live mesh.
+      std::optional<scene::SurfaceAnchor> at = la;
+      if (k > 0) at = liveAnchor(engine().base(), engine().live(), *liveLocator_, cuts[k].second);
+      if (!at) continue;
+      const auto prep = scene::preparePlacement(engine().live(), cuts[k].first, *at, placeOptions());
+      append(job.overlay, makePatternOverlay(engine().live(), prep));
+      if (k == 0) job.report = prep.report;
+    }
   } catch (const Error& e) {
     if (!e.isUserError()) throw;
     job.error = e.what();
@@ -305,8 +340,10 @@ void EditSession::showPreview(PreviewJob job) {
   lastPreviewMs_ = job.ms;
 }
 
-void EditSession::startPreview(const scene::Placement& p, const scene::SurfaceAnchor& la) {
-  previewJob_ = std::async(std::launch::async, [this, p, la] { return computePreview(p, la); });
+void EditSession::startPreview(const scene::Placement& p, const scene::SurfaceAnchor& la,
+                               const scene::SurfaceAnchor& baseAnchor) {
+  previewJob_ = std::async(std::launch::async,
+                           [this, p, la, baseAnchor] { return computePreview(p, la, baseAnchor); });
 }
 
 void EditSession::setAsyncPreview(bool on) {
@@ -320,9 +357,9 @@ bool EditSession::pollPreview() {
     return false;
   PreviewJob job = previewJob_.get();  // rethrows what the worker threw (not a user error)
   if (pendingPreview_) {
-    const auto next = *pendingPreview_;
+    const PreviewRequest next = *pendingPreview_;
     pendingPreview_.reset();
-    startPreview(next.first, next.second);
+    startPreview(next.p, next.live, next.base);
   }
   showPreview(std::move(job));
   return true;
@@ -382,7 +419,7 @@ const Readout& EditSession::readout(std::size_t i) {
     r.error = "no anchor on the model";
   } else {
     try {
-      const surface::Mesh& base = engine_->base();
+      const surface::Mesh& base = engine().base();
       const auto prep = scene::preparePlacement(base, doc_.placements[i], a, placeOptions());
       r.regionFaces = prep.report.regionFaces;
       r.k = prep.report.k;

@@ -15,6 +15,7 @@
 #include "app/face_locator.h"
 #include "app/pattern_overlay.h"
 #include "scene/engine.h"
+#include "scene/scene_cutter.h"
 #include "scene/scene.h"
 
 namespace jz::app {
@@ -23,6 +24,9 @@ struct PlacementState {
   bool cut = false;
   std::string message;          // why it is not cut (empty when cut)
   scene::PlaceReport report;    // of its cut (or of the preview's preparation)
+  /// A mirrored entry (scene/mirror.h): its plane and its partner's anchor on the base mesh.
+  std::optional<scene::MirrorPlane> plane;
+  std::optional<scene::SurfaceAnchor> partnerAnchor;
 };
 
 /// Readouts of one placement's chart (paper §5.1): its region, distortion under the pattern,
@@ -46,15 +50,17 @@ class EditSession {
   /// base is the document's mesh as loaded. resolver is needed when placements have pixel
   /// anchors. Cuts the document (placements that fail stay as previews).
   EditSession(scene::Scene doc, surface::Mesh base, PixelResolver resolver);
+  // The document is cut by scene::SceneCutter (what `jianzhi apply` uses): mirrored entries
+  // are two cuts, and an edit of the entry edits both.
   ~EditSession();
 
   [[nodiscard]] const scene::Scene& doc() const { return doc_; }
-  [[nodiscard]] const surface::Mesh& base() const { return engine_->base(); }
-  [[nodiscard]] const surface::Mesh& live() const { return engine_->live(); }
-  [[nodiscard]] std::uint64_t liveRevision() const { return engine_->revision(); }
+  [[nodiscard]] const surface::Mesh& base() const { return engine().base(); }
+  [[nodiscard]] const surface::Mesh& live() const { return engine().live(); }
+  [[nodiscard]] std::uint64_t liveRevision() const { return engine().revision(); }
   /// Live faces added or deleted since revision `since` (scene::Engine::facesChangedSince).
   [[nodiscard]] std::optional<std::vector<surface::FaceId>> facesChangedSince(std::uint64_t since) const {
-    return engine_->facesChangedSince(since);
+    return engine().facesChangedSince(since);
   }
   [[nodiscard]] const std::vector<PlacementState>& states() const { return states_; }
   [[nodiscard]] const FaceLocator& baseLocator() const { return *baseLocator_; }
@@ -109,7 +115,7 @@ class EditSession {
   [[nodiscard]] double lastPreviewMs() const { return lastPreviewMs_; }
 
   /// Cut mesh compacted, for export.
-  [[nodiscard]] surface::Mesh exportMesh() const { return engine_->exportMesh(); }
+  [[nodiscard]] surface::Mesh exportMesh() const { return engine().exportMesh(); }
 
  private:
   /// Placement i's base anchor, nullopt when a pixel anchor hits the background.
@@ -125,13 +131,19 @@ class EditSession {
     double ms = 0;
   };
   /// The preview of p at live anchor la, on the live mesh (no member is written: a worker runs it).
-  PreviewJob computePreview(const scene::Placement& p, const scene::SurfaceAnchor& la) const;
+  PreviewJob computePreview(const scene::Placement& p, const scene::SurfaceAnchor& la,
+                            const scene::SurfaceAnchor& baseAnchor) const;
   void showPreview(PreviewJob job);
-  void startPreview(const scene::Placement& p, const scene::SurfaceAnchor& la);
+  void startPreview(const scene::Placement& p, const scene::SurfaceAnchor& la,
+                    const scene::SurfaceAnchor& baseAnchor);
   void dropPreviewJob();  // waits for a running worker, discards what it made
+  /// The plain placements entry p (at base anchor a) is cut as: itself and its mirror partner.
+  [[nodiscard]] std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>> cutsOf(
+      const scene::Placement& p, const scene::SurfaceAnchor& a) const;
 
   scene::Scene doc_;
-  std::unique_ptr<scene::Engine> engine_;
+  std::unique_ptr<scene::SceneCutter> cutter_;
+  [[nodiscard]] const scene::Engine& engine() const { return cutter_->engine(); }
   std::unique_ptr<FaceLocator> baseLocator_, liveLocator_;
   std::uint64_t liveLocatorRevision_ = ~0ull;
   PixelResolver resolver_;
@@ -150,7 +162,11 @@ class EditSession {
   double modelDiagonal_ = 0;
   bool asyncPreview_ = false;
   std::future<PreviewJob> previewJob_;
-  std::optional<std::pair<scene::Placement, scene::SurfaceAnchor>> pendingPreview_;
+  struct PreviewRequest {
+    scene::Placement p;
+    scene::SurfaceAnchor live, base;
+  };
+  std::optional<PreviewRequest> pendingPreview_;
   std::size_t previewsShown_ = 0;
 };
 

@@ -135,6 +135,7 @@ struct DragState {
   DragKind kind = DragKind::Pending;
   std::optional<Pick> hit;
   std::optional<std::size_t> placement;
+  bool partner = false;  // the mirror partner of the placement was grabbed
   scene::Placement startValue;
 };
 
@@ -166,13 +167,14 @@ class Viewer {
   void onWheel(const InputFrame& in);
   std::optional<Pick> pick(const Vec2& px);
   [[nodiscard]] Vec2 toFrame(const Vec2& px) const;
-  std::optional<std::size_t> placementAt(const Vec2& px);
+  std::optional<std::size_t> placementAt(const Vec2& px, bool* partner = nullptr);
   void endWheelGesture();
   void finishGestures();
   void idle(double seconds);
   // edits
   void placeAt(const Pick& hit);
   void removeSelected();
+  void setMirror(std::size_t i, const std::optional<scene::MirrorSpec>& m);
   void setSceneCameraFromView();
   bool save(const std::filesystem::path& path);
   void exportMesh(const std::filesystem::path& path);
@@ -640,7 +642,7 @@ std::optional<Pick> Viewer::pick(const Vec2& px) {
   return p;
 }
 
-std::optional<std::size_t> Viewer::placementAt(const Vec2& px) {
+std::optional<std::size_t> Viewer::placementAt(const Vec2& px, bool* partner) {
   // In screen space, on the frame on screen: the cursor within a placement's projected
   // radius, its anchor not hidden behind other paper (a click on a hole of the pattern still
   // selects it, though the depth buffer there shows what lies behind).
@@ -655,8 +657,13 @@ std::optional<std::size_t> Viewer::placementAt(const Vec2& px) {
   std::optional<std::size_t> best;
   double bestRatio = 1.05;  // within the pattern's radius, with a little slack
   const auto& doc = session_->doc();
-  for (std::size_t i = 0; i < doc.placements.size(); ++i) {
-    const scene::SurfaceAnchor a = session_->anchorOf(i);
+  if (partner) *partner = false;
+  // Each entry, and the partner of a mirrored one (a click on either selects the entry).
+  for (std::size_t j = 0; j < 2 * doc.placements.size(); ++j) {
+    const std::size_t i = j / 2;
+    const bool isPartner = j % 2 == 1;
+    const scene::SurfaceAnchor a = isPartner ? session_->states()[i].partnerAnchor.value_or(scene::SurfaceAnchor{-1, Vec3(0)})
+                                             : session_->anchorOf(i);
     if (a.face < 0) continue;
     double r = session_->states()[i].report.patternRadius;
     if (!(r > 0))
@@ -674,7 +681,10 @@ std::optional<std::size_t> Viewer::placementAt(const Vec2& px) {
     const double rp = glm::length(Vec2(cam.project(A + r * right)) - Vec2(q));
     if (!(rp > 0)) continue;
     const double ratio = glm::length(toFrame(px) - Vec2(q)) / rp;
-    if (ratio < bestRatio) bestRatio = ratio, best = i;
+    if (ratio < bestRatio) {
+      bestRatio = ratio, best = i;
+      if (partner) *partner = isPartner;
+    }
   }
   return best;
 }
@@ -702,7 +712,7 @@ void Viewer::onPress(int button, const InputFrame& in) {
   drag_.start = drag_.last = in.mouse;
   if (button == 0) {
     drag_.hit = pick(in.mouse);
-    drag_.placement = placementAt(in.mouse);
+    drag_.placement = placementAt(in.mouse, &drag_.partner);
     if (drag_.placement) drag_.startValue = session_->doc().placements[*drag_.placement];
     drag_.kind = DragKind::Pending;
   } else if (button == 2) {
@@ -737,8 +747,18 @@ void Viewer::onDrag(const InputFrame& in) {
       }
       scene::Placement p = session_->doc().placements[*drag_.placement];
       p.anchor = {};
-      p.anchor.surface = hit->base;
-      session_->updateGesture(p, hit->live);
+      const auto& plane = session_->states()[*drag_.placement].plane;
+      if (drag_.partner && plane) {
+        // The partner follows the cursor: the entry goes to the reflection of the point.
+        const Vec3 q = plane->reflect(hit->point);
+        auto a = session_->baseLocator().locate(q);
+        if (!a) a = scene::closestSurfacePoint(session_->base(), q);
+        p.anchor.surface = *a;
+        session_->updateGesture(p);
+      } else {
+        p.anchor.surface = hit->base;
+        session_->updateGesture(p, hit->live);
+      }
       break;
     }
     case DragKind::Scale: {
@@ -847,6 +867,12 @@ void Viewer::handleKeys(const InputFrame& in) {
       view_->set(session_->doc().camera);
     } else if (shift && key == GLFW_KEY_C) {
       setSceneCameraFromView();
+    } else if (!ctrl && key == GLFW_KEY_M) {
+      if (selected_ && *selected_ < session_->doc().placements.size())
+        setMirror(*selected_, session_->doc().placements[*selected_].mirror ? std::nullopt
+                                                                           : std::optional(scene::MirrorSpec{}));
+      else
+        template_.mirror = template_.mirror ? std::nullopt : std::optional(scene::MirrorSpec{});
     } else if (key == GLFW_KEY_ESCAPE) {
       selected_.reset();
     }
@@ -865,6 +891,16 @@ void Viewer::placeAt(const Pick& hit) {
   const std::size_t i = next.placements.size() - 1;
   session_->commit(std::move(next), "placed '" + p.pattern + "' as placement " + std::to_string(i));
   selected_ = i;
+}
+
+void Viewer::setMirror(std::size_t i, const std::optional<scene::MirrorSpec>& m) {
+  finishGestures();
+  scene::Scene next = session_->doc();
+  next.placements[i].mirror = m;
+  session_->commit(std::move(next), std::string(m ? "mirrored" : "unmirrored") + " placement " + std::to_string(i) +
+                                        " (" + next.placements[i].pattern + ")");
+  if (m && i < session_->states().size() && session_->states()[i].plane)
+    session_->setMessage(session_->message() + "; mirrored in " + session_->states()[i].plane->how);
 }
 
 void Viewer::removeSelected() {
@@ -1391,6 +1427,40 @@ void Viewer::editor() {
     int m = 0;
     ImGui::Combo("region mode", &m, modes, 1);
   }
+  {
+    // A mirrored entry: two cuts, the partner reflected in a plane of the model's principal
+    // axes (scene/mirror.h; "auto": the one it is most symmetric about). One entry: editing it
+    // edits both.
+    bool mirrored = p.mirror.has_value();
+    std::optional<scene::MirrorSpec> want = p.mirror;
+    if (ImGui::Checkbox("mirror", &mirrored)) want = mirrored ? std::optional(scene::MirrorSpec{}) : std::nullopt;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("cut a mirror image too (M)");
+    recordWidget("mirror", 0, 1, false);
+    if (mirrored && p.mirror && p.mirror->plane != "given") {
+      static const char* labels[] = {"plane auto", "plane 0", "plane 1", "plane 2"};
+      const int current = p.mirror->plane == "auto" ? 0 : 1 + p.mirror->axis;
+      for (int k = 0; k < 4; ++k) {
+        if (k % 2) ImGui::SameLine();  // two to a row: the panel is narrow
+        if (ImGui::RadioButton(labels[k], current == k) && current != k) {
+          scene::MirrorSpec m;
+          m.plane = k == 0 ? "auto" : "principal";
+          m.axis = std::max(0, k - 1);
+          want = m;
+        }
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip(k == 0 ? "the principal plane the model is most symmetric about"
+                                   : "the plane normal to principal axis %d (0: largest spread)", k - 1);
+        recordWidget(labels[k], 0, 1, false);
+      }
+    }
+    if (want != p.mirror) {
+      if (editing) {
+        setMirror(*selected_, want);
+        return;
+      }
+      p.mirror = want;
+    }
+  }
   if (!editing) {
     template_ = p;
     return;
@@ -1432,6 +1502,7 @@ void Viewer::placementList() {
   for (std::size_t i = 0; i < doc.placements.size(); ++i) {
     const PlacementState& st = session_->states()[i];
     const std::string label = std::to_string(i) + "  " + doc.placements[i].pattern +
+                              (doc.placements[i].mirror ? "  + mirror" : "") +
                               (st.cut ? "" : "  [preview]") + "##placement" + std::to_string(i);
     if (ImGui::Selectable(label.c_str(), selected_ && *selected_ == i)) selected_ = i;
     if (!st.cut && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", st.message.c_str());
