@@ -18,11 +18,13 @@ bool sameCamera(const Camera& a, const Camera& b) {
          a.width == b.width && a.height == b.height;
 }
 
-// "placement 2 (eye1): the region ..." -> "the region ..."
+// "placement 2 (eye1): the region ..." or "placement 0: region.curve: ..." -> what follows.
 std::string withoutPlacementPrefix(const std::string& m) {
   if (m.rfind("placement ", 0) != 0) return m;
   const auto p = m.find("): ");
-  return p == std::string::npos ? m : m.substr(p + 3);
+  if (p != std::string::npos) return m.substr(p + 3);
+  const auto q = m.find(": ");
+  return q == std::string::npos ? m : m.substr(q + 2);
 }
 
 void append(PatternOverlay& into, const PatternOverlay& o) {
@@ -48,8 +50,8 @@ bool samePlacement(const scene::Placement& a, const scene::Placement& b) {
          a.region.mode == b.region.mode && a.region.k == b.region.k && a.mirror == b.mirror;
 }
 
-EditSession::EditSession(scene::Scene doc, surface::Mesh base, PixelResolver resolver)
-    : doc_(std::move(doc)), resolver_(std::move(resolver)) {
+EditSession::EditSession(scene::Scene doc, surface::Mesh base, PixelResolver resolver, StrokeResolver strokes)
+    : doc_(std::move(doc)), resolver_(std::move(resolver)), strokes_(std::move(strokes)) {
   scene::EngineOptions options;
   options.keepGoing = true;  // a placement that cannot be cut stays a preview
   cutter_ = std::make_unique<scene::SceneCutter>(std::move(base), options);
@@ -115,6 +117,7 @@ void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) 
   states_.assign(doc.placements.size(), {});
   std::vector<std::size_t> index;  // document index of each placement given to the engine
   std::vector<scene::SurfaceAnchor> anchors;
+  std::vector<scene::Placement> resolved;  // those placements, strokes resolved
   for (std::size_t i = 0; i < doc.placements.size(); ++i) {
     if (skip && *skip == i) {
       if (i < before.size()) {  // its plane and partner stay known while it moves
@@ -124,21 +127,42 @@ void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) 
       states_[i].message = "being edited";
       continue;
     }
-    const auto a = resolve(doc, i);
+    // A drawn region (§4.2): its strokes become dense samples on the base mesh first, as
+    // `jianzhi apply` resolves them (render/stroke_resolver.h).
+    scene::Placement rp = doc.placements[i];
+    if (rp.region.mode != "circle") {
+      try {
+        scene::Scene one = doc;
+        one.placements = {rp};
+        if (!strokes_) throw Error(ErrorCode::InvalidArgument, "drawn regions need a stroke resolver");
+        strokes_(engine().base(), one);
+        rp = one.placements[0];
+      } catch (const Error& e) {
+        if (!e.isUserError()) throw;
+        states_[i].message = withoutPlacementPrefix(e.what());
+        continue;
+      }
+    }
+    auto a = resolve(doc, i);
+    if (!a && !rp.anchor.pixel && !rp.anchor.surface && !rp.region.samples.empty())
+      a = baseLocator_->locate(rp.region.samples.front());  // a strip without anchor: its first point
     if (!a) {
       std::ostringstream os;
-      os << "pixel (" << doc.placements[i].anchor.pixel->x << ", " << doc.placements[i].anchor.pixel->y
-         << ") is on the background, not on the model";
+      if (rp.anchor.pixel)
+        os << "pixel (" << rp.anchor.pixel->x << ", " << rp.anchor.pixel->y << ") is on the background, not on the model";
+      else
+        os << "no anchor on the model";
       states_[i].message = os.str();
       continue;
     }
     index.push_back(i);
     anchors.push_back(*a);
+    resolved.push_back(std::move(rp));
   }
   auto subDoc = [&](const std::vector<std::size_t>& which) {
     scene::Scene s = doc;
     s.placements.clear();
-    for (std::size_t k : which) s.placements.push_back(doc.placements[index[k]]);
+    for (std::size_t k : which) s.placements.push_back(resolved[k]);
     return s;
   };
   auto subAnchors = [&](const std::vector<std::size_t>& which) {

@@ -45,11 +45,17 @@ struct Readout {
 using PixelResolver = std::function<std::optional<scene::SurfaceAnchor>(
     const surface::Mesh& base, const Camera&, const scene::PixelAnchor&)>;
 
+/// Dense samples of a scene's drawn regions on base (render/stroke_resolver.h); throws
+/// jz::Error naming the point for a stroke that leaves the model.
+using StrokeResolver = std::function<void(const surface::Mesh& base, scene::Scene&)>;
+
 class EditSession {
  public:
   /// base is the document's mesh as loaded. resolver is needed when placements have pixel
   /// anchors. Cuts the document (placements that fail stay as previews).
-  EditSession(scene::Scene doc, surface::Mesh base, PixelResolver resolver);
+  /// strokes: fills region.samples of the strip / boundary placements of a scene on base
+  /// (render::resolveStrokes); needed for drawn regions.
+  EditSession(scene::Scene doc, surface::Mesh base, PixelResolver resolver, StrokeResolver strokes = {});
   // The document is cut by scene::SceneCutter (what `jianzhi apply` uses): mirrored entries
   // are two cuts, and an edit of the entry edits both.
   ~EditSession();
@@ -147,6 +153,7 @@ class EditSession {
   std::unique_ptr<FaceLocator> baseLocator_, liveLocator_;
   std::uint64_t liveLocatorRevision_ = ~0ull;
   PixelResolver resolver_;
+  StrokeResolver strokes_;
   Camera resolvedCamera_;
   std::vector<std::pair<Vec2, scene::SurfaceAnchor>> pixelCache_;
   std::vector<PlacementState> states_;

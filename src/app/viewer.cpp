@@ -38,6 +38,7 @@
 #include "render/mesh_renderer.h"
 #include "render/reverse_projection.h"
 #include "render/screen_target.h"
+#include "render/stroke_resolver.h"
 #include "surface/triangle_geometry.h"
 
 namespace jz::app {
@@ -235,6 +236,18 @@ class Viewer {
   Camera drawnCamera_;
   std::uint64_t drawnRevision_ = ~0ull;
 
+  // a region being drawn (paper §4.2): points of a central line (strip), or of a closed
+  // boundary and then its seed (boundary); surface points of the base mesh
+  struct Stroke {
+    enum class Kind { None, Strip, Boundary, Seed } kind = Kind::None;
+    std::vector<scene::SurfaceAnchor> points;
+    std::vector<Vec3> world;  // the same points, for drawing them
+  } stroke_;
+  void startStroke();
+  void strokeClick(const Pick& hit);
+  void finishStroke();
+  void drawStroke();
+
   // input state
   bool prevDown_[3] = {false, false, false};
   Vec2 prevMouse_{0};
@@ -336,7 +349,8 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
   };
   offscreen_ = std::make_unique<render::MeshRenderer>(ctx_);
   offscreen_->upload(base.toSoup());
-  session_ = std::make_unique<EditSession>(std::move(doc), std::move(base), resolver);
+  auto strokes = [this](const surface::Mesh& m, scene::Scene& sc) { render::resolveStrokes(offscreen_.get(), m, sc); };
+  session_ = std::make_unique<EditSession>(std::move(doc), std::move(base), resolver, strokes);
   session_->setAsyncPreview(true);
   view_ = std::make_unique<ViewCamera>(session_->doc().camera, session_->base().bounds());
   view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
@@ -785,7 +799,12 @@ void Viewer::onDrag(const InputFrame& in) {
 void Viewer::onRelease(const InputFrame&) {
   const DragState d = drag_;
   drag_ = {};
-  if (d.kind == DragKind::Pending && d.button == 0) {
+  if (d.kind == DragKind::Pending && d.button == 0 && stroke_.kind != Stroke::Kind::None) {
+    if (d.hit)
+      strokeClick(*d.hit);
+    else
+      session_->setMessage("drawing: that point is off the model (Esc cancels)");
+  } else if (d.kind == DragKind::Pending && d.button == 0) {
     if (d.placement) {
       selected_ = d.placement;
       session_->setMessage("selected placement " + std::to_string(*d.placement) + " (" +
@@ -873,6 +892,13 @@ void Viewer::handleKeys(const InputFrame& in) {
                                                                            : std::optional(scene::MirrorSpec{}));
       else
         template_.mirror = template_.mirror ? std::nullopt : std::optional(scene::MirrorSpec{});
+    } else if (!ctrl && key == GLFW_KEY_D) {
+      startStroke();
+    } else if (key == GLFW_KEY_ENTER && stroke_.kind != Stroke::Kind::None) {
+      finishStroke();
+    } else if (key == GLFW_KEY_ESCAPE && stroke_.kind != Stroke::Kind::None) {
+      stroke_ = {};
+      session_->setMessage("drawing cancelled");
     } else if (key == GLFW_KEY_ESCAPE) {
       selected_.reset();
     }
@@ -901,6 +927,104 @@ void Viewer::setMirror(std::size_t i, const std::optional<scene::MirrorSpec>& m)
                                         " (" + next.placements[i].pattern + ")");
   if (m && i < session_->states().size() && session_->states()[i].plane)
     session_->setMessage(session_->message() + "; mirrored in " + session_->states()[i].plane->how);
+}
+
+namespace {
+// Which drawn region a pattern takes (README "Regions drawn on the model").
+std::string drawnRegionOf(const std::string& pattern) {
+  if (pattern == "crescent-bars" || pattern == "free-line") return "strip";
+  if (pattern == "crescent-region") return "boundary";
+  return "";
+}
+}  // namespace
+
+void Viewer::startStroke() {
+  finishGestures();
+  selected_.reset();
+  const std::string mode = drawnRegionOf(template_.pattern);
+  if (mode.empty()) {
+    session_->setMessage("'" + template_.pattern +
+                         "' is not drawn: pick crescent-bars or free-line (a central line) or crescent-region (a boundary)");
+    return;
+  }
+  stroke_ = {};
+  stroke_.kind = mode == "strip" ? Stroke::Kind::Strip : Stroke::Kind::Boundary;
+  session_->setMessage(mode == "strip" ? "drawing a central line: click points along it, Enter to finish, Esc to cancel"
+                                       : "drawing a boundary: click points around the region, Enter to close it, Esc to cancel");
+}
+
+void Viewer::strokeClick(const Pick& hit) {
+  if (stroke_.kind == Stroke::Kind::Seed) {
+    // The seed is the placement's anchor; the region is flood-filled from it.
+    scene::Scene next = session_->doc();
+    scene::Placement p = template_;
+    p.anchor = {};
+    p.anchor.surface = hit.base;
+    p.region.mode = "boundary";
+    p.region.curve.clear();
+    p.region.boundary.clear();
+    for (const auto& a : stroke_.points) p.region.boundary.push_back({std::nullopt, a});
+    next.placements.push_back(p);
+    const std::size_t i = next.placements.size() - 1;
+    stroke_ = {};
+    session_->commit(std::move(next), "placed '" + p.pattern + "' in the drawn boundary as placement " + std::to_string(i));
+    selected_ = i;
+    return;
+  }
+  stroke_.points.push_back(hit.base);
+  stroke_.world.push_back(anchorPoint(session_->base(), hit.base));
+  session_->setMessage(std::to_string(stroke_.points.size()) + " point(s); Enter to finish, Esc to cancel");
+}
+
+void Viewer::finishStroke() {
+  if (stroke_.kind == Stroke::Kind::Boundary) {
+    if (stroke_.points.size() < 3) {
+      session_->setMessage("a boundary needs at least 3 points (" + std::to_string(stroke_.points.size()) + " so far)");
+      return;
+    }
+    stroke_.kind = Stroke::Kind::Seed;
+    session_->setMessage("boundary closed: click the seed inside it");
+    return;
+  }
+  if (stroke_.kind != Stroke::Kind::Strip) return;
+  if (stroke_.points.size() < 2) {
+    session_->setMessage("a central line needs at least 2 points (" + std::to_string(stroke_.points.size()) + " so far)");
+    return;
+  }
+  scene::Scene next = session_->doc();
+  scene::Placement p = template_;
+  p.anchor = {};
+  p.anchor.surface = stroke_.points.front();  // where the curve is looked up
+  p.region.mode = "strip";
+  p.region.boundary.clear();
+  p.region.curve.clear();
+  for (const auto& a : stroke_.points) p.region.curve.push_back({std::nullopt, a});
+  if (!(p.region.width > 0)) p.region.width = 0.05 * session_->base().bounds().diagonal();
+  next.placements.push_back(p);
+  const std::size_t i = next.placements.size() - 1;
+  stroke_ = {};
+  session_->commit(std::move(next), "placed '" + p.pattern + "' along the drawn line as placement " + std::to_string(i));
+  selected_ = i;
+}
+
+void Viewer::drawStroke() {
+  // The points so far over the model (ImGui's background list: under the panels).
+  if (stroke_.kind == Stroke::Kind::None || stroke_.world.empty()) return;
+  const Camera cam = view_->camera();
+  int fw = 1, fh = 1, ww = 1, wh = 1;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  glfwGetWindowSize(window_, &ww, &wh);
+  const float sx = float(ww) / float(std::max(fw, 1)), sy = float(wh) / float(std::max(fh, 1));
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  std::vector<ImVec2> pts;
+  for (const Vec3& w : stroke_.world) {
+    const Vec3 q = cam.project(w);
+    pts.emplace_back(float(q.x + 0.5) * sx, float(q.y + 0.5) * sy);
+  }
+  const ImU32 ink = IM_COL32(20, 60, 200, 255);
+  const bool closed = stroke_.kind != Stroke::Kind::Strip;
+  dl->AddPolyline(pts.data(), int(pts.size()), ink, closed ? ImDrawFlags_Closed : ImDrawFlags_None, 2.0f);
+  for (const ImVec2& q : pts) dl->AddCircleFilled(q, 4.0f, ink);
 }
 
 void Viewer::removeSelected() {
@@ -976,8 +1100,10 @@ void Viewer::open(const std::filesystem::path& path) {
     auto resolver = [this](const surface::Mesh& m, const Camera& c, const scene::PixelAnchor& px) {
     return resolvePixel(m, c, px);
   };
-    session_ = std::make_unique<EditSession>(std::move(doc), std::move(base), resolver);
+    auto strokes = [this](const surface::Mesh& m, scene::Scene& sc) { render::resolveStrokes(offscreen_.get(), m, sc); };
+    session_ = std::make_unique<EditSession>(std::move(doc), std::move(base), resolver, strokes);
     session_->setAsyncPreview(true);
+    stroke_ = {};
     uploadedRevision_ = ~0ull;  // a new engine: its revisions say nothing about the GPU copy
     cacheValid_ = false;
     scenePath_ = path;
@@ -1322,6 +1448,7 @@ void Viewer::buildUi() {
   ImGui::End();
   statusBar();
   popups();
+  drawStroke();
 }
 
 void Viewer::patternMenu() {
@@ -1422,10 +1549,28 @@ void Viewer::editor() {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("surface region radius T = k x pattern radius (paper 4.1)");
     recordWidget("region k", 1, 5, false);
   }
-  {
+  const std::string drawn = drawnRegionOf(p.pattern);
+  if (drawn.empty()) {
     static const char* modes[] = {"circle"};
     int m = 0;
     ImGui::Combo("region mode", &m, modes, 1);
+  } else {
+    // Strokes (§4.2): a central line for a strip, a closed boundary and a seed for a fill.
+    ImGui::Text("region: %s (drawn on the model)", drawn.c_str());
+    if (drawn == "strip") {
+      const double diag = session_->base().bounds().diagonal();
+      float v = float(p.region.width > 0 ? p.region.width : 0.05 * diag);
+      const bool ch = ImGui::SliderFloat("strip width", &v, float(0.005 * diag), float(0.3 * diag), "%.4g",
+                                         ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+      if (ch) p.region.width = v;
+      track(ImGui::IsItemActivated(), ImGui::IsItemDeactivated(), ch);
+      recordWidget("strip width", 0.005 * diag, 0.3 * diag, true);
+    }
+    if (!editing) {
+      if (ImGui::Button(stroke_.kind == Stroke::Kind::None ? "draw region (D)" : "drawing... (Enter, Esc)"))
+        startStroke();
+      recordWidget("draw region", 0, 1, false);
+    }
   }
   {
     // A mirrored entry: two cuts, the partner reflected in a plane of the model's principal
