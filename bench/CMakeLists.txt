@@ -22,6 +22,11 @@ if(TARGET bench_viewer)
   target_compile_definitions(bench_viewer PRIVATE JZ_BINARY="$<TARGET_FILE:jianzhi>")
   add_dependencies(bench_viewer jianzhi)
 endif()
+# The animate benchmark also runs `jianzhi animate` itself on the blooming example.
+if(TARGET bench_animate)
+  target_compile_definitions(bench_animate PRIVATE JZ_BINARY="$<TARGET_FILE:jianzhi>")
+  add_dependencies(bench_animate jianzhi)
+endif()
 # The engine benchmark measures CGAL's corefinement (PMP) as the global baseline.
 if(TARGET bench_engine)
   target_link_libraries(bench_engine PRIVATE CGAL::CGAL)

@@ -4,8 +4,15 @@
 // counters (cut_ms, render_ms, png_ms, total_s). Baselines in the same run: the frames written
 // by stb's PNG encoder (io::writePng without a level, what `render` uses) against the zlib
 // writer at level 1 that `animate` uses; and scene::recompute from the base mesh per frame
-// against scene::Engine (equal while the engine in main is the interim from-scratch one).
+// against scene::Engine. BM_AnimateCommand runs the real command, `jianzhi animate` on
+// examples/blooming.scene.json (120 frames, 1280x720, its look or --look paper), and reports
+// the split the command prints: what a user gets, strokes, mirrors and looks included.
 #include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstdio>
+#include <regex>
+#include <string>
 
 #include <chrono>
 #include <filesystem>
@@ -111,6 +118,51 @@ BENCHMARK(BM_Blooming120Frames)
     ->Args({1, 0})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
+
+// state.range(0): 0 = the scene's own look, 1 = --look paper (rim outlines, upload of rim edges).
+void BM_AnimateCommand(benchmark::State& state) {
+  const fs::path scene = fs::path(JZ_TEST_DATA).parent_path().parent_path() / "examples" / "blooming.scene.json";
+  const fs::path dir = fs::temp_directory_path() / ("jz-bench-animate-cmd-" + std::to_string(::getpid()));
+  // 120 frames at 24 fps: 0 .. 119/24 s.
+  const std::string cmd = std::string(JZ_BINARY) + " animate " + scene.string() + " -o " + dir.string() +
+                          " --fps 24 --to 4.958333333" + (state.range(0) == 1 ? " --look paper" : "") + " 2>&1";
+  // "wrote 120 frames to DIR (15.2 s, 127 ms/frame: cut 60.1, render 40.2, png 25.3)"
+  static const std::regex re(R"(wrote (\d+) frames to .* \(([0-9.]+) s, [0-9.]+ ms/frame: cut ([0-9.]+), render ([0-9.]+), png ([0-9.]+))");
+  double frames = 0, total = 0, cut = 0, render = 0, png = 0;
+  for (auto _ : state) {
+    fs::remove_all(dir);
+    std::string out;
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) {
+      state.SkipWithError("cannot run jianzhi");
+      return;
+    }
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), int(buf.size()), pipe)) out += buf.data();
+    if (pclose(pipe) != 0) {
+      state.SkipWithError(("jianzhi animate failed: " + out).c_str());
+      return;
+    }
+    std::smatch m;
+    if (!std::regex_search(out, m, re)) {
+      state.SkipWithError(("no timing line in: " + out).c_str());
+      return;
+    }
+    frames = std::stod(m[1].str());
+    total += std::stod(m[2].str());
+    cut += std::stod(m[3].str());
+    render += std::stod(m[4].str());
+    png += std::stod(m[5].str());
+  }
+  fs::remove_all(dir);
+  const double n = double(state.iterations());
+  state.counters["frames"] = frames;
+  state.counters["cut_ms"] = cut / n;
+  state.counters["render_ms"] = render / n;
+  state.counters["png_ms"] = png / n;
+  state.counters["total_s"] = total / n;
+}
+BENCHMARK(BM_AnimateCommand)->ArgNames({"paper"})->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -126,6 +126,74 @@ TEST(AnimateCli, WritesNFramesWhoseMeshesEqualApplyAtEachTime) {
   EXPECT_NE(io::readPng(dir / "frames" / frame(1, "png"), &w, &h), io::readPng(dir / "frames" / frame(7, "png"), &w, &h));
 }
 
+// A mirrored pair (scene/mirror.h) and a strip-region placement drawn as a pixel stroke
+// (§4.2): both go through what apply does before the engine (strokes resolved, mirrors
+// expanded), at every frame.
+TEST(AnimateCli, MirroredPairAndStripPlacementAnimateLikeApply) {
+  const fs::path dir = test::freshTempDir("animate-mirror-strip");
+  io::writeMesh(dir / "grid.obj", surface::makeGrid(40, 4.0, 0.2));
+  const json j = json::parse(R"({
+    "version": 1, "mesh": "grid.obj",
+    "camera": {"eye": [0, 0, 6], "target": [0, 0, 0], "width": 160, "height": 120},
+    "placements": [
+      {"pattern": "flower", "params": {"l_p": 0.2, "w_p": 0.08}, "anchor": {"pixel": [50, 40]},
+       "mirror": {"plane": "given", "point": [0, 0, 0], "normal": [1, 0, 0]}},
+      {"pattern": "crescent-bars",
+       "params": {"count": 6, "d_s": 0.2, "l_s": 0.2, "theta_s": 70, "l_w": 0.05, "camber": 0.3},
+       "region": {"mode": "strip", "width": 0.45, "curve": [[40, 95], [80, 100], [120, 95]]}}
+    ],
+    "animation": {"tracks": [
+      {"target": "placements[0].params.l_p", "keys": [{"t": 0, "value": 0.2}, {"t": 1, "value": 0.35}]},
+      {"target": "placements[1].params.l_s", "keys": [{"t": 0, "value": 0.15}, {"t": 1, "value": 0.3}]}
+    ]}})");
+  writeJson(dir / "ms.scene.json", j);
+  const CliRun r = run("animate " + (dir / "ms.scene.json").string() + " -o " + (dir / "frames").string() +
+                       " --fps 2 --obj-dir " + (dir / "meshes").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(listing(dir / "meshes").size(), 3u);
+
+  const scene::Scene doc = io::readScene(dir / "ms.scene.json");
+  const surface::Mesh base = io::readMesh(dir / "grid.obj");
+  const anim::Animator animator(doc, &base);
+  // Paper left per part of the sheet: the flower (upper left), its mirror image (upper
+  // right), the strip (lower band).
+  auto areas = [](const surface::Mesh& m) {
+    std::array<double, 3> a{0, 0, 0};
+    for (std::size_t f = 0; f < m.faceCount(); ++f) {
+      if (m.isDeleted(surface::FaceId(f))) continue;
+      const auto p = m.facePositions(surface::FaceId(f));
+      const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+      const double area = 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+      if (c.y > -0.3) a[c.x < 0 ? 0 : 1] += area;
+      else if (c.y < -0.6) a[2] += area;
+    }
+    return a;
+  };
+  const auto full = areas(base);
+  std::array<double, 3> previous = full;
+  for (int k = 0; k < 3; ++k) {
+    const scene::Scene at = animator.evaluate(0.5 * k);
+    io::writeScene(dir / "at.scene.json", at);
+    const CliRun a = run("apply " + (dir / "at.scene.json").string() + " -o " + (dir / "at.obj").string());
+    ASSERT_EQ(a.code, 0) << a.output;
+    const surface::Mesh frameMesh = io::readMesh(dir / "meshes" / frame(k + 1, "obj"));
+    EXPECT_TRUE(test::faceKeys(frameMesh) == test::faceKeys(io::readMesh(dir / "at.obj"))) << "frame " << k + 1;
+    EXPECT_TRUE(surface::analyzeTopology(frameMesh).isManifold()) << "frame " << k + 1;
+    const auto now = areas(frameMesh);
+    // Both flowers of the pair are cut, the same amount of paper each (a reflected pattern on
+    // a jittered grid: equal up to the grid's triangles the cut runs through), and they grow.
+    EXPECT_LT(now[0], full[0] - 0.05) << "frame " << k + 1;
+    EXPECT_LT(now[1], full[1] - 0.05) << "mirror partner missing at frame " << k + 1;
+    EXPECT_NEAR(full[0] - now[0], full[1] - now[1], 0.02 * (full[0] - now[0])) << "frame " << k + 1;
+    // The strip's bars are cut and lengthen.
+    EXPECT_LT(now[2], full[2] - 0.02) << "strip not cut at frame " << k + 1;
+    if (k > 0) {
+      for (int part = 0; part < 3; ++part) EXPECT_LT(now[part], previous[part] - 1e-3) << "part " << part << ", frame " << k + 1;
+    }
+    previous = now;
+  }
+}
+
 TEST(AnimateCli, FromToSizeAndMp4FrameCount) {
   const fs::path dir = test::freshTempDir("animate-mp4");
   writeJson(dir / "bloom.scene.json", flowerScene(dir));

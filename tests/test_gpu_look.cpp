@@ -151,6 +151,87 @@ TEST_F(GpuLook, RimOutlineIsAClosedRingOnTheHoleBoundaryAndTheHoleShowsTheBackgr
   EXPECT_GT(changed, 0);
 }
 
+// flat2d with its outline: the silhouette (where the picture meets the background) is drawn
+// too, not only the rims of holes: on the annulus both the outer edge and the hole's edge
+// are closed rings of the outline colour, exactly where the triangle-ID image changes between
+// model and background, and nowhere else.
+TEST_F(GpuLook, Flat2dOutlineFollowsTheSilhouetteAndTheHolesInTheTriangleIdImage) {
+  const double inner = 0.3;
+  const TriangleSoup sheet = test::annulus(inner, 1.0, 96, 6);
+  Camera cam;
+  cam.eye = {0.2, -0.3, 4};  // slightly oblique: the silhouette is an ellipse, not the mesh's rim
+  cam.width = 480;
+  cam.height = 360;
+  Look look;
+  look.style = LookStyle::Flat2d;
+  look.outline = true;
+  render::MeshRenderer renderer(ctx());
+  renderer.upload(sheet, render::uploadOptionsFor(look));
+  const render::RenderOptions opt = render::renderOptionsFor(look, cam.height);
+  ASSERT_TRUE(opt.silhouetteOutline);
+  ASSERT_FALSE(opt.shading.outline);  // the silhouette draws the cuts: no rim lines on top
+  const Frame f = renderer.render(cam, opt);
+  savePng(f, "jz-look-annulus-flat2d-outline.png");
+  Look plain = look;
+  plain.outline = false;
+  const render::RenderOptions plainOpt = render::renderOptionsFor(plain, cam.height);
+  ASSERT_FALSE(plainOpt.silhouetteOutline);
+  renderer.upload(sheet, render::uploadOptionsFor(plain));
+  const Frame g = renderer.render(cam, plainOpt);
+  // The outline is drawn over the picture: the triangle IDs are the same with and without.
+  ASSERT_EQ(f.triangleId, g.triangleId);
+
+  const auto outline = rgb8(opt.shading.outlineColour), red = rgb8(opt.shading.front);
+  const double reach = 0.5 * opt.shading.outlineWidthPx + 0.5;
+  const int r = int(std::ceil(reach)) + 1;
+  auto model = [&](int col, int row) { return f.triangleId[f.index(col, row)] != kBackgroundId; };
+  const Vec3 c = cam.project({0, 0, 0});
+  constexpr int kBins = 72;
+  std::vector<int> innerBins(kBins, 0), outerBins(kBins, 0);
+  int outlined = 0;
+  for (int row = 0; row < f.height; ++row)
+    for (int col = 0; col < f.width; ++col) {
+      const std::size_t i = f.index(col, row);
+      // Distance to the nearest pixel of the other kind, straight from the ID image.
+      double nearest = 1e9;
+      for (int dr = -r; dr <= r; ++dr)
+        for (int dc = -r; dc <= r; ++dc)
+          if (f.contains(col + dc, row + dr) && model(col + dc, row + dr) != model(col, row))
+            nearest = std::min(nearest, std::sqrt(double(dr * dr + dc * dc)));
+      const bool isOutline = near(rgbAt(f, i), outline, 0);
+      EXPECT_EQ(isOutline, nearest < reach) << col << "," << row << " (nearest " << nearest << ")";
+      EXPECT_FALSE(near(rgbAt(g, i), outline, 2)) << "outline without --outline at " << col << "," << row;
+      if (!isOutline) {
+        EXPECT_TRUE(near(rgbAt(f, i), rgbAt(g, i), 0)) << "changed away from the outline at " << col << "," << row;
+        continue;
+      }
+      ++outlined;
+      if (model(col, row)) {
+        EXPECT_TRUE(near(rgbAt(g, i), red)) << col << "," << row;
+      }
+      // Which ring: the hole's (the paper around it) or the sheet's outer edge.
+      const Ray ray = cam.rayThroughPixel(col, row);
+      const double t = -ray.origin.z / ray.direction.z;
+      const double rad = glm::length(Vec2(ray.origin + t * ray.direction));
+      const double a = std::atan2(row - c.y, col - c.x) + std::numbers::pi;
+      const int bin = std::min(kBins - 1, int(a / (2 * std::numbers::pi) * kBins));
+      if (rad < 0.5 * (inner + 1.0)) ++innerBins[std::size_t(bin)];
+      else ++outerBins[std::size_t(bin)];
+      EXPECT_TRUE(std::abs(rad - inner) < 0.03 || std::abs(rad - 1.0) < 0.05) << col << "," << row << " at radius " << rad;
+    }
+  EXPECT_GT(outlined, 500);
+  for (int b = 0; b < kBins; ++b) {
+    EXPECT_GT(innerBins[std::size_t(b)], 0) << "gap in the hole's outline at bin " << b;
+    EXPECT_GT(outerBins[std::size_t(b)], 0) << "gap in the silhouette at bin " << b;
+  }
+  // "silhouette": false keeps the flat2d picture without any line (its rims then come back as
+  // rim lines, since outline is still asked for).
+  Look rimsOnly = look;
+  rimsOnly.silhouette = false;
+  EXPECT_FALSE(render::renderOptionsFor(rimsOnly, cam.height).silhouetteOutline);
+  EXPECT_TRUE(render::renderOptionsFor(rimsOnly, cam.height).shading.outline);
+}
+
 surface::Mesh sphereWithEye() {
   const surface::Mesh sphere = surface::makeIcosphere(4);
   scene::Placement p;

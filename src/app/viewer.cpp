@@ -34,6 +34,7 @@
 #include "pattern/pattern_registry.h"
 #include "render/anchor_resolver.h"
 #include "render/gpu_mesh.h"
+#include "render/look.h"
 #include "render/mesh_renderer.h"
 #include "render/reverse_projection.h"
 #include "render/screen_target.h"
@@ -880,7 +881,11 @@ bool Viewer::save(const std::filesystem::path& path) {
         !scenePath_.empty() &&
         std::filesystem::equivalent(std::filesystem::absolute(path).parent_path(),
                                     std::filesystem::absolute(scenePath_).parent_path(), ec);
-    if (!sameFolder) s.meshPath = meshFile_;
+    if (!sameFolder) {
+      s.meshPath = meshFile_;
+      if (!s.look.background.empty() && !scenePath_.empty())
+        s.look.background = std::filesystem::absolute(io::resolveLook(scenePath_, s).background);
+    }
     io::writeScene(path, s);
     session_->markSaved();
     session_->setMessage("saved " + path.string());
@@ -948,7 +953,8 @@ void Viewer::choosePattern(const std::string& id) {
 void Viewer::syncMeshes() {
   if (uploadedRevision_ != session_->liveRevision()) {
     faceOfTriangle_.clear();
-    liveMesh_ = render::uploadMesh(ctx_, session_->live().toSoup(&faceOfTriangle_));
+    liveMesh_ = render::uploadMesh(ctx_, session_->live().toSoup(&faceOfTriangle_),
+                                   render::uploadOptionsFor(session_->doc().look));
     uploadedRevision_ = session_->liveRevision();
   }
   if (uploadedOverlay_ != session_->overlayRevision()) {
@@ -998,7 +1004,9 @@ void Viewer::drawFrame(bool capture) {
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   JZ_VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
-  const render::RenderOptions look;  // the same background and paper as `jianzhi render`
+  // The scene's look, as `jianzhi render` draws it (its background image aside: the viewer
+  // clears to the look's colour).
+  const render::RenderOptions look = render::renderOptionsFor(session_->doc().look, int(extent.height));
   VkClearValue clears[3]{};
   clears[0].color = {{srgbToLinear(look.background.x), srgbToLinear(look.background.y),
                       srgbToLinear(look.background.z), 1.0f}};

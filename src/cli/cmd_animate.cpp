@@ -10,6 +10,7 @@
 #include "anim/evaluate.h"
 #include "cli/commands.h"
 #include "cli/ffmpeg.h"
+#include "cli/look_options.h"
 #include "cli/pipeline.h"
 #include "cli/progress.h"
 #include "core/error.h"
@@ -69,6 +70,7 @@ void addAnimateCommand(CLI::App& app) {
     double fps = 24;
     std::optional<double> from, to;
     bool keepGoing = false;
+    LookOptions look;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("animate", "Render an animated scene to PNG frames (and an MP4)");
@@ -84,6 +86,7 @@ void addAnimateCommand(CLI::App& app) {
                   "Also write the cut meshes as one glTF (.gltf/.glb): a node per frame, shown in turn");
   cmd->add_flag("--keep-going", o->keepGoing,
                 "A placement that cannot be cut at some frame is reported and left uncut there");
+  o->look.add(*cmd);
   cmd->callback([o] {
     bool interrupted = false;
     int written = 0;
@@ -111,11 +114,16 @@ void addAnimateCommand(CLI::App& app) {
       const double to = o->to.value_or(std::max(from, doc.animation.endTime()));
       const std::vector<double> times = anim::frameTimes(from, to, o->fps);
       const std::filesystem::path ffmpeg = o->mp4.empty() ? std::filesystem::path() : findFfmpeg();
+      const Look look = o->look.resolve(io::resolveLook(scenePath, doc));
+      if (!look.background.empty() && !o->mp4.empty()) checkNotInput(o->mp4, {look.background});
+      const auto background = loadBackground(look);
       const surface::Mesh base = io::readMesh(meshPath);
 
       Gpu gpu;
       // Pixel anchors are resolved once, at the document's own camera: a pattern stays on the
-      // surface point it was placed on while the camera moves.
+      // surface point it was placed on while the camera moves (and anchor tracks move surface
+      // points). Strokes keep their pixels: prepareScene resolves them at the document's
+      // camera each frame, as apply does.
       bool pixel = false;
       for (const auto& p : doc.placements) pixel |= p.anchor.pixel.has_value();
       if (pixel) {
@@ -136,9 +144,6 @@ void addAnimateCommand(CLI::App& app) {
       gInterrupted = 0;
       auto* previous = std::signal(SIGINT, onSigint);
 
-      render::RenderOptions ro;
-      ro.parts.depth = false;
-      ro.parts.triangleId = false;
       render::Frame frame;
       std::uint64_t uploaded = ~std::uint64_t(0);
       Split split;
@@ -155,62 +160,96 @@ void addAnimateCommand(CLI::App& app) {
           const std::string when = "frame " + std::to_string(k + 1) + " (t = " + seconds(t) + " s)";
           auto t0 = std::chrono::steady_clock::now();
           const anim::FrameState state = animator.at(t);
-          const scene::Scene& at = state.doc;
+          std::vector<std::size_t> source = state.sourcePlacement;
+          // The still document at t goes the way apply takes (cli/pipeline.h): strokes
+          // resolved, mirrored placements expanded; then the engine re-cuts what changed.
+          auto named = [&](const std::string& msg) { return when + ": " + renumber(msg, source); };
+          scene::ExpandedScene x;
+          std::vector<std::string> skipped;  // placements left out of this frame (--keep-going)
+          try {
+            x = prepareScene(gpu, base, state.doc);
+          } catch (const Error& e) {
+            if (!o->keepGoing) throw Error(e.code(), named(e.what()));
+            // Prepare the placements one by one and leave out those that cannot be.
+            scene::Scene kept = state.doc;
+            kept.placements.clear();
+            std::vector<std::size_t> keptSource;
+            for (std::size_t i = 0; i < state.doc.placements.size(); ++i) {
+              scene::Scene one = state.doc;
+              one.placements = {state.doc.placements[i]};
+              try {
+                (void)prepareScene(gpu, base, one);
+                kept.placements.push_back(state.doc.placements[i]);
+                keptSource.push_back(source[i]);
+              } catch (const Error& e1) {
+                skipped.push_back("placement " + std::to_string(source[i]) + " (" + state.doc.placements[i].pattern +
+                                  ") not cut: " + renumber(e1.what(), {source[i]}));
+              }
+            }
+            x = prepareScene(gpu, base, kept);
+            source = keptSource;  // the names below go through source
+          }
+          // Preparing a scene with pixel strokes drew the base mesh.
+          if (usesPixels(state.doc)) uploaded = ~std::uint64_t(0);
+          std::vector<std::string> names;  // per expanded placement, as the scene file numbers it
+          for (std::size_t i = 0; i < x.scene.placements.size(); ++i)
+            names.push_back(renumber(x.name(i), source) + " (" + x.scene.placements[i].pattern + ")");
           bool fellBack = false;
-          const std::vector<std::size_t>& source = state.sourcePlacement;
-          std::vector<scene::SurfaceAnchor> anchors;
-          for (const auto& p : at.placements) anchors.push_back(*p.anchor.surface);
           // The engine keeps the cut between calls; a frame that cuts what the last one cut
           // (camera-only motion, held keys) costs nothing whatever engine is behind it.
-          const bool unchanged = k > 0 && cleanPrevious && anim::sameCut(at, previousDoc);
+          const bool unchanged = k > 0 && cleanPrevious && skipped.empty() && anim::sameCut(x.scene, previousDoc);
           try {
-            if (!unchanged) engine.update(at, anchors);
+            if (!unchanged) engine.update(x.scene, x.anchors);
           } catch (const Error& e) {
-            if (!o->keepGoing) throw Error(e.code(), when + ": " + renumber(e.what(), source));
+            if (!o->keepGoing) throw Error(e.code(), named(x.rename(e).what()));
             // An engine that throws despite keepGoing: cut the placements that can be cut, one
             // prefix at a time, and leave the others out of this frame.
-            scene::Scene partial = at;
+            scene::Scene partial = x.scene;
             partial.placements.clear();
             std::vector<scene::SurfaceAnchor> kept;
-            for (std::size_t i = 0; i < at.placements.size(); ++i) {
-              partial.placements.push_back(at.placements[i]);
-              kept.push_back(anchors[i]);
+            std::vector<std::string> keptNames;
+            for (std::size_t i = 0; i < x.scene.placements.size(); ++i) {
+              partial.placements.push_back(x.scene.placements[i]);
+              kept.push_back(x.anchors[i]);
               try {
                 engine.update(partial, kept);
+                keptNames.push_back(names[i]);
               } catch (const Error& e2) {
-                progress.finish();
-                std::cerr << when << ": placement " << source[i] << " (" << at.placements[i].pattern
-                          << ") not cut: " << e2.what() << "\n";
+                skipped.push_back(names[i] + " not cut: " + e2.what());
                 partial.placements.pop_back();
                 kept.pop_back();
               }
             }
             engine.update(partial, kept);
+            names = keptNames;
             fellBack = true;
           }
+          for (const auto& msg : skipped) {
+            progress.finish();
+            std::cerr << when << ": " << msg << "\n";
+          }
           const auto& status = engine.status();
-          bool failed = fellBack;
-          for (std::size_t i = 0; i < status.size(); ++i)
+          bool failed = fellBack || !skipped.empty();
+          for (std::size_t i = 0; i < status.size() && i < names.size(); ++i)
             if (!status[i].cut) {
               failed = true;
               progress.finish();
-              std::cerr << when << ": placement " << source[i] << " (" << at.placements[i].pattern
-                        << ") not cut: " << status[i].error << "\n";
+              std::cerr << when << ": " << names[i] << " not cut: " << status[i].error << "\n";
             }
           failedFrames += failed;
-          cleanPrevious = !failed && !fellBack;
-          previousDoc = at;
+          cleanPrevious = !failed;
+          previousDoc = x.scene;
           split.cut += msSince(t0);
 
           t0 = std::chrono::steady_clock::now();
           if (engine.revision() != uploaded) {
-            gpu.renderer().upload(engine.live().toSoup());
+            uploadLook(gpu, engine.live(), look);
             uploaded = engine.revision();
           }
           Camera cam = state.view;
           cam.width = width;
           cam.height = height;
-          gpu.renderer().renderInto(cam, ro, frame);
+          renderUploadedLook(gpu, cam, look, background, frame);
           split.render += msSince(t0);
 
           t0 = std::chrono::steady_clock::now();

@@ -11,7 +11,6 @@
 #include "cli/pipeline.h"
 #include "core/error.h"
 #include "io/cut_svg.h"
-#include "io/look_json.h"
 #include "io/mesh_io.h"
 #include "io/output_set.h"
 #include "io/scene_json.h"
@@ -49,7 +48,7 @@ void writeCutFiles(const std::filesystem::path& dir, const surface::Mesh& base,
 void addApplyCommand(CLI::App& app) {
   struct Opts {
     std::string scene, out, png, timings, svgDir;
-    double thickness = 0;
+    std::optional<double> thickness;  // unset: the scene look's
     double svgScale = 1.0;
     std::string compute = "auto";
   };
@@ -59,7 +58,8 @@ void addApplyCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "Output mesh (.obj, .ply, .gltf or .glb)")->required();
   cmd->add_option("--png", o->png, "Also render the cut mesh at the scene camera to this PNG (in the scene's look)");
   cmd->add_option("--thickness", o->thickness,
-                  "Write the solid paper shell of this thickness (model units) instead of the surface");
+                  "Write the solid paper shell of this thickness (model units) instead of the surface "
+                  "(default: the scene look's thickness, 0 = the surface)");
   cmd->add_option("--svg", o->svgDir, "Also write one cut file (SVG: cut and score layers) per placement into this folder");
   cmd->add_option("--svg-scale", o->svgScale, "Millimetres per model unit in the cut files (default 1)");
   cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
@@ -72,13 +72,15 @@ void addApplyCommand(CLI::App& app) {
       ->check(CLI::IsMember({"text", "json"}));
   cmd->callback([o, timings] {
     if (timings->count() > 0 && o->timings.empty()) o->timings = "text";
-    if (o->thickness < 0) throw Error(ErrorCode::InvalidArgument, "--thickness: must be >= 0");
+    if (o->thickness && *o->thickness < 0) throw Error(ErrorCode::InvalidArgument, "--thickness: must be >= 0");
     if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
     const scene::Scene s = io::readScene(o->scene);
-    const std::optional<Look> look = io::readSceneLook(o->scene);
+    const Look look = io::resolveLook(o->scene, s);
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
     // Every output is checked before any work and written only if all of them can be.
-    io::OutputSet outs({o->scene, meshPath});
+    std::vector<std::filesystem::path> inputs{o->scene, meshPath};
+    if (!look.background.empty()) inputs.push_back(look.background);
+    io::OutputSet outs(inputs);
     const std::size_t meshOut = outs.add(o->out, {".obj", ".ply", ".gltf", ".glb"}, "-o");
     std::optional<std::size_t> pngOut;
     if (!o->png.empty()) pngOut = outs.add(o->png, {".png"}, "--png");
@@ -92,10 +94,10 @@ void addApplyCommand(CLI::App& app) {
     Gpu gpu;
     const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute));
     t0 = Clock::now();
-    writeCutMesh(outs.temporary(meshOut), a.result.mesh, o->thickness, look ? look->creaseDeg : 40.0);
+    writeCutMesh(outs.temporary(meshOut), a.result.mesh, o->thickness.value_or(look.thickness), look.creaseDeg);
     const double writeMs = ms(t0);
     const bool json = o->timings == "json";
-    if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look.value_or(Look{}), outs.temporary(*pngOut));
+    if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look, outs.temporary(*pngOut));
     outs.commit();
     if (!json) std::cout << "wrote " << o->out << "\n";
     if (pngOut && !json) std::cout << "wrote " << o->png << "\n";

@@ -6,7 +6,6 @@
 #include "cli/commands.h"
 #include "cli/look_options.h"
 #include "cli/pipeline.h"
-#include "io/look_json.h"
 #include "io/mesh_io.h"
 #include "io/output_set.h"
 #include "io/scene_json.h"
@@ -35,7 +34,7 @@ void addRenderCommand(CLI::App& app) {
     const std::filesystem::path in = o->input;
     if (io::lowerExtension(in) == ".json") {
       const scene::Scene s = io::readScene(in);
-      const Look look = o->look.resolve(io::readSceneLook(in));
+      const Look look = o->look.resolve(io::resolveLook(in, s));
       const std::filesystem::path meshPath = io::resolveMeshPath(in, s);
       std::vector<std::filesystem::path> inputs{in, meshPath};
       if (!look.background.empty()) inputs.push_back(look.background);
@@ -54,7 +53,7 @@ void addRenderCommand(CLI::App& app) {
       outs.commit();
       used = cam;
     } else {
-      const Look look = o->look.resolve(std::nullopt);
+      const Look look = o->look.resolve(Look{});
       std::vector<std::filesystem::path> inputs{in};
       if (!look.background.empty()) inputs.push_back(look.background);
       io::OutputSet outs(inputs);

@@ -15,12 +15,16 @@ void LookOptions::add(CLI::App& cmd) {
   cmd.add_option("--background", background, "PNG behind the model and seen through holes");
   cmd.add_flag("--outline", outline, "Draw the rims of holes (default for --look paper)");
   cmd.add_flag("--no-outline", noOutline, "Do not draw the rims of holes");
+  cmd.add_flag("--silhouette", silhouette,
+               "Outline the model where it meets the background (default for --look flat2d with "
+               "--outline, where it outlines the cuts too)");
+  cmd.add_flag("--no-silhouette", noSilhouette, "Do not outline the model against the background");
   cmd.add_option("--thickness", thickness, "Paper thickness in model units: draw the solid shell");
   cmd.add_option("--crease", creaseDeg, "Smooth-shading crease angle in degrees (default 40)");
 }
 
-Look LookOptions::resolve(const std::optional<Look>& fromScene) const {
-  Look look = fromScene.value_or(Look{});
+Look LookOptions::resolve(const Look& fromScene) const {
+  Look look = fromScene;
   if (!style.empty()) {
     const auto s = lookStyleFromString(style);
     if (!s)
@@ -33,6 +37,10 @@ Look LookOptions::resolve(const std::optional<Look>& fromScene) const {
     throw Error(ErrorCode::InvalidArgument, "--outline and --no-outline: choose one");
   if (outline) look.outline = true;
   if (noOutline) look.outline = false;
+  if (silhouette && noSilhouette)
+    throw Error(ErrorCode::InvalidArgument, "--silhouette and --no-silhouette: choose one");
+  if (silhouette) look.silhouette = true;
+  if (noSilhouette) look.silhouette = false;
   if (thickness >= 0) look.thickness = thickness;
   if (creaseDeg >= 0) {
     if (creaseDeg > 180) throw Error(ErrorCode::InvalidArgument, "--crease: must be in [0, 180]");
@@ -52,9 +60,7 @@ std::shared_ptr<const render::BackgroundImage> loadBackground(const Look& look) 
   return img;
 }
 
-render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
-                         const Look& look,
-                         const std::shared_ptr<const render::BackgroundImage>& background) {
+void uploadLook(Gpu& gpu, const surface::Mesh& mesh, const Look& look) {
   const TriangleSoup surfaceSoup = mesh.toSoup();
   render::UploadOptions upload = render::uploadOptionsFor(look);
   if (look.thickness <= 0) {
@@ -69,11 +75,25 @@ render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& came
     upload.rimSource = &surfaceSoup;
     gpu.renderer().upload(soup, upload);
   }
+}
+
+void renderUploadedLook(Gpu& gpu, const Camera& camera, const Look& look,
+                        const std::shared_ptr<const render::BackgroundImage>& background,
+                        render::Frame& frame) {
   render::RenderOptions opt = render::renderOptionsFor(look, camera.height);
   opt.parts.depth = false;
   opt.parts.triangleId = false;
   opt.backgroundImage = background;
-  return gpu.renderer().render(camera, opt);
+  gpu.renderer().renderInto(camera, opt, frame);
+}
+
+render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
+                         const Look& look,
+                         const std::shared_ptr<const render::BackgroundImage>& background) {
+  uploadLook(gpu, mesh, look);
+  render::Frame f;
+  renderUploadedLook(gpu, camera, look, background, f);
+  return f;
 }
 
 void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,

@@ -19,21 +19,29 @@ struct LookOptions {
   std::string style;       // paper | flat2d | shaded; empty: the scene's, else shaded
   std::string background;  // PNG
   bool outline = false, noOutline = false;
+  bool silhouette = false, noSilhouette = false;
   double thickness = -1;   // < 0: the scene's
   double creaseDeg = -1;   // < 0: the scene's
 
   void add(CLI::App& cmd);
-  /// The scene's look (if any) with these options on top. Throws jz::Error(InvalidArgument)
-  /// naming the option.
-  [[nodiscard]] Look resolve(const std::optional<Look>& fromScene) const;
+  /// The scene's look (io::resolveLook; Look{} for a bare mesh) with these options on top.
+  /// Throws jz::Error(InvalidArgument) naming the option.
+  [[nodiscard]] Look resolve(const Look& fromScene) const;
 };
 
 /// The background image of look, or null when it has none. Throws jz::Error(IoError) naming
 /// the file ("look.background: bg.png: cannot read PNG ...").
 std::shared_ptr<const render::BackgroundImage> loadBackground(const Look& look);
 
-/// mesh drawn in look at camera (the paper shell first when look.thickness > 0); colour only.
-/// background: loadBackground(look), passed in so repeated frames read the file once.
+/// Uploads mesh to gpu's renderer as look draws it (the paper shell when look.thickness > 0).
+void uploadLook(Gpu& gpu, const surface::Mesh& mesh, const Look& look);
+/// Draws what uploadLook uploaded in look at camera into frame (colour only; frame's storage
+/// reused). background: loadBackground(look), passed in so repeated frames read the file once.
+void renderUploadedLook(Gpu& gpu, const Camera& camera, const Look& look,
+                        const std::shared_ptr<const render::BackgroundImage>& background,
+                        render::Frame& frame);
+
+/// uploadLook + renderUploadedLook.
 render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
                          const Look& look,
                          const std::shared_ptr<const render::BackgroundImage>& background);

@@ -77,11 +77,15 @@ std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDis
 
 }  // namespace
 
-Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, ComputeChoice compute) {
-  Applied a;
+bool usesPixels(const scene::Scene& s) {
+  bool pixels = scene::hasPixelCurves(s);
+  for (const auto& p : s.placements) pixels |= p.anchor.pixel.has_value();
+  return pixels;
+}
+
+scene::ExpandedScene prepareScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, double* resolveMs) {
   const auto t0 = std::chrono::steady_clock::now();
-  bool needsGpu = scene::hasPixelCurves(s);
-  for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
+  const bool needsGpu = usesPixels(s);
   std::vector<scene::SurfaceAnchor> anchors;
   if (needsGpu) {
     gpu.renderer().upload(base.toSoup());
@@ -92,8 +96,13 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, C
   // Strokes (region curves and boundaries) become dense samples on the base mesh.
   scene::Scene resolved = s;
   render::resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved);
-  a.anchorMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  a.expanded = scene::expandMirrors(resolved, base, anchors);
+  if (resolveMs) *resolveMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return scene::expandMirrors(resolved, base, anchors);
+}
+
+Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, ComputeChoice compute) {
+  Applied a;
+  a.expanded = prepareScene(gpu, base, s, &a.anchorMs);
   a.anchors = a.expanded.anchors;
   scene::EngineOptions options;
   bool useGpu = compute == ComputeChoice::Gpu;

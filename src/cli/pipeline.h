@@ -54,7 +54,19 @@ struct Applied {
   std::string computePath = "cpu";            // what ran region growth's distances
 };
 
-/// Resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored
+/// True when s has pixel anchors or pixel strokes: preparing it renders base at s.camera.
+bool usesPixels(const scene::Scene& s);
+
+/// The document made ready for the engine, the same way for every command that cuts (apply,
+/// render, animate per frame): pixel anchors resolved by GPU readback at s.camera (which
+/// leaves base uploaded in gpu's renderer when usesPixels(s)), strokes (§4.2 region curves
+/// and boundaries) resolved into samples on base, mirrored placements expanded
+/// (scene/mirror.h). resolveMs: the time of the first two. Throws jz::Error naming the
+/// placement in s's numbering.
+scene::ExpandedScene prepareScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                                  double* resolveMs = nullptr);
+
+/// prepareScene, then every placement cut with a fresh scene::Engine: resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored
 /// placements (scene/mirror.h) and cuts every placement with scene::Engine. Throws jz::Error
 /// naming the placement ("placement 0 (mirror partner): ..."); base is untouched.
 Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,

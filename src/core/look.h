@@ -19,8 +19,13 @@ struct Look {
   LookStyle style = LookStyle::Shaded;
   std::filesystem::path background;  // PNG behind the model (and through holes); empty: none
   std::optional<bool> outline;       // rim outline; unset: on for paper, off otherwise
+  /// Outline of the model's picture where it meets the background (its silhouette and, in
+  /// flat2d where holes show the background, every cut), drawn in image space from the
+  /// triangle IDs; unset: on for flat2d when outlined, off otherwise.
+  std::optional<bool> silhouette;
   double thickness = 0;              // > 0: draw (and export) the solid paper shell, model units
   double creaseDeg = 40;             // smooth normals: edges bent more than this stay sharp
+  bool operator==(const Look&) const = default;
 };
 
 constexpr std::string_view toString(LookStyle s) {

@@ -1,7 +1,6 @@
 #include "io/look_json.h"
 
 #include <cmath>
-#include <fstream>
 
 #include "core/error.h"
 
@@ -34,6 +33,9 @@ Look lookFromJson(const nlohmann::json& j, const std::string& origin) {
     } else if (key == "outline") {
       if (!v.is_boolean()) fail(origin, key, "must be true or false");
       look.outline = v.get<bool>();
+    } else if (key == "silhouette") {
+      if (!v.is_boolean()) fail(origin, key, "must be true or false");
+      look.silhouette = v.get<bool>();
     } else if (key == "thickness") {
       look.thickness = number(v, origin, key);
       if (look.thickness < 0) fail(origin, key, "must be >= 0 (model units; 0 = no shell)");
@@ -41,7 +43,7 @@ Look lookFromJson(const nlohmann::json& j, const std::string& origin) {
       look.creaseDeg = number(v, origin, key);
       if (!(look.creaseDeg >= 0 && look.creaseDeg <= 180)) fail(origin, key, "must be in [0, 180]");
     } else {
-      fail(origin, key, "unknown key (expected one of: background, crease_deg, outline, style, thickness)");
+      fail(origin, key, "unknown key (expected one of: background, crease_deg, outline, silhouette, style, thickness)");
     }
   }
   return look;
@@ -52,25 +54,10 @@ nlohmann::json lookToJson(const Look& look) {
   j["style"] = std::string(toString(look.style));
   if (!look.background.empty()) j["background"] = look.background.generic_string();
   if (look.outline) j["outline"] = *look.outline;
+  if (look.silhouette) j["silhouette"] = *look.silhouette;
   if (look.thickness > 0) j["thickness"] = look.thickness;
   j["crease_deg"] = look.creaseDeg;
   return j;
-}
-
-std::optional<Look> readSceneLook(const std::filesystem::path& sceneFile) {
-  std::ifstream f(sceneFile);
-  if (!f) throw Error(ErrorCode::IoError, sceneFile.string() + ": cannot open scene file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(f);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error(ErrorCode::ParseError, sceneFile.string() + ": invalid JSON (" + e.what() + ")");
-  }
-  if (!j.is_object() || !j.contains("look")) return std::nullopt;
-  Look look = lookFromJson(j["look"], sceneFile.string());
-  if (!look.background.empty() && look.background.is_relative())
-    look.background = sceneFile.parent_path() / look.background;
-  return look;
 }
 
 }  // namespace jz::io

@@ -1,11 +1,11 @@
 #pragma once
 // The "look" key of a scene file (core/look.h):
 //   "look": {"style": "paper" | "flat2d" | "shaded", "background": "bg.png",
-//            "outline": true, "thickness": 0.01, "crease_deg": 40}
+//            "outline": true, "silhouette": true, "thickness": 0.01, "crease_deg": 40}
+// scene::Scene::look holds it (the scene reader and writer call these); io::resolveLook
+// (io/scene_json.h) gives it with the background found against the scene's folder.
 // Strict like the rest of the scene: unknown keys and bad values are errors naming the key
 // path ("scene.json: look.style: must be one of paper, flat2d, shaded").
-#include <filesystem>
-#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,9 +18,5 @@ namespace jz::io {
 /// written (relative to the scene's folder).
 Look lookFromJson(const nlohmann::json& j, const std::string& origin);
 nlohmann::json lookToJson(const Look& look);
-
-/// The look of a scene file, background resolved against the scene's folder; nullopt when
-/// the scene has no "look". Throws like readScene.
-std::optional<Look> readSceneLook(const std::filesystem::path& sceneFile);
 
 }  // namespace jz::io

@@ -269,9 +269,8 @@ scene::Placement placementFromJson(const json& j, const std::string& origin, con
 
 scene::Scene sceneFromJson(const json& j, const std::string& origin) {
   checkKeys(j, origin, "", {"version", "mesh", "camera", "placements", "look", "animation"});
-  // How the scene is drawn (io/look_json.h); scene::Scene does not hold it, readSceneLook does.
-  if (j.contains("look")) (void)lookFromJson(j["look"], origin);
   scene::Scene s;
+  if (j.contains("look")) s.look = lookFromJson(j["look"], origin);
   if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<int>() != 1))
     fail(origin, "version", "must be 1");
   if (!j.contains("mesh") || !j["mesh"].is_string() || j["mesh"].get<std::string>().empty())
@@ -372,6 +371,7 @@ json sceneToJson(const scene::Scene& s) {
     }
     j["placements"].push_back(pj);
   }
+  if (s.look != Look{}) j["look"] = lookToJson(s.look);
   if (!s.animation.empty()) j["animation"] = animationToJson(s.animation);
   return j;
 }
@@ -515,6 +515,13 @@ void writeScene(const std::filesystem::path& path, const scene::Scene& s) {
 std::filesystem::path resolveMeshPath(const std::filesystem::path& sceneFile, const scene::Scene& s) {
   if (s.meshPath.is_absolute()) return s.meshPath;
   return sceneFile.parent_path() / s.meshPath;
+}
+
+Look resolveLook(const std::filesystem::path& sceneFile, const scene::Scene& s) {
+  Look look = s.look;
+  if (!look.background.empty() && look.background.is_relative())
+    look.background = sceneFile.parent_path() / look.background;
+  return look;
 }
 
 }  // namespace jz::io

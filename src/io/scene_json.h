@@ -35,5 +35,8 @@ void loadSvgDesigns(scene::Scene& s, const std::filesystem::path& sceneDir, cons
 /// The mesh path of a scene read from sceneFile, resolved against the scene's folder.
 std::filesystem::path resolveMeshPath(const std::filesystem::path& sceneFile,
                                       const scene::Scene& s);
+/// The look of a scene read from sceneFile, its background resolved against the scene's
+/// folder (what render, apply and animate draw with).
+Look resolveLook(const std::filesystem::path& sceneFile, const scene::Scene& s);
 
 }  // namespace jz::io

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "render/silhouette_outline.h"
 
 namespace jz::render {
 namespace {
@@ -69,7 +70,7 @@ void MeshRenderer::renderInto(const Camera& camera, const RenderOptions& options
     target_ = std::make_unique<OffscreenTarget>(ctx_, pass_, extent);
   }
   const MeshPushConstants constants = meshPushConstants(camera, mesh_.centre, options.shading, 0);
-  const bool compositing = options.backgroundImage != nullptr;
+  const bool compositing = options.backgroundImage != nullptr || options.silhouetteOutline;
   FrameParts parts = options.parts;
   if (compositing) parts.color = parts.triangleId = true;
 
@@ -94,7 +95,9 @@ void MeshRenderer::renderInto(const Camera& camera, const RenderOptions& options
   });
   target_->read(frame, parts);
   if (compositing) {
-    compositeBackground(frame, *options.backgroundImage);
+    if (options.backgroundImage) compositeBackground(frame, *options.backgroundImage);
+    if (options.silhouetteOutline)
+      drawSilhouetteOutline(frame, options.shading.outlineWidthPx, options.shading.outlineColour);
     if (!options.parts.triangleId) frame.triangleId.clear();
     if (!options.parts.color) frame.rgba.clear();
   }

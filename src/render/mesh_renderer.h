@@ -32,6 +32,10 @@ struct RenderOptions {
   /// centred (aspect kept, the overhang cropped), bilinear. Composited on the host after
   /// readback (the triangle IDs are read back for it even when parts.triangleId is false).
   std::shared_ptr<const BackgroundImage> backgroundImage;
+  /// Outline where the model's picture meets the background (render/silhouette_outline.h), in
+  /// shading.outlineColour and shading.outlineWidthPx, drawn on the host after the background
+  /// image (the triangle IDs are read back for it).
+  bool silhouetteOutline = false;
 };
 
 /// Fills the background pixels of frame (frame.triangleId == kBackgroundId) from image as

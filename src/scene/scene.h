@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/camera.h"
+#include "core/look.h"
 #include "core/math.h"
 #include "surface/mesh.h"
 
@@ -155,6 +156,10 @@ struct Scene {
   Camera camera;
   std::vector<Placement> placements;
   Animation animation;  // empty for a still scene
+  /// How the cut model is drawn (and whether it is exported as the paper shell): part of the
+  /// document, so saving keeps it. look.background as written (relative to the scene's
+  /// folder, like meshPath); io::resolveLook finds it.
+  Look look;
 };
 
 }  // namespace jz::scene
