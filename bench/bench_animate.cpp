@@ -5,8 +5,9 @@
 // by stb's PNG encoder (io::writePng without a level, what `render` uses) against the zlib
 // writer at level 1 that `animate` uses; and scene::recompute from the base mesh per frame
 // against scene::Engine. BM_AnimateCommand runs the real command, `jianzhi animate` on
-// examples/blooming.scene.json (120 frames, 1280x720, its look or --look paper), and reports
-// the split the command prints: what a user gets, strokes, mirrors and looks included.
+// examples/blooming.scene.json (120 frames, 1280x720, its paper look or --look shaded), and reports
+// the split the command prints: what a user gets, strokes, mirrors and looks included (the
+// in-process loop above draws the plain shaded look).
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -119,13 +120,16 @@ BENCHMARK(BM_Blooming120Frames)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
-// state.range(0): 0 = the scene's own look, 1 = --look paper (rim outlines, upload of rim edges).
+// state.range(0): 1 = the scene's own look (paper: rim outlines, rim edges uploaded), 0 = --look
+// shaded (no outline) as the baseline.
 void BM_AnimateCommand(benchmark::State& state) {
   const fs::path scene = fs::path(JZ_TEST_DATA).parent_path().parent_path() / "examples" / "blooming.scene.json";
   const fs::path dir = fs::temp_directory_path() / ("jz-bench-animate-cmd-" + std::to_string(::getpid()));
-  // 120 frames at 24 fps: 0 .. 119/24 s.
+  // 120 frames at 24 fps: 0 .. 119/24 s (written to the last digit: frame times round within 1e-9).
+  char to[32];
+  std::snprintf(to, sizeof to, "%.17g", 119.0 / 24.0);
   const std::string cmd = std::string(JZ_BINARY) + " animate " + scene.string() + " -o " + dir.string() +
-                          " --fps 24 --to 4.958333333" + (state.range(0) == 1 ? " --look paper" : "") + " 2>&1";
+                          " --fps 24 --to " + to + (state.range(0) == 0 ? " --look shaded" : "") + " 2>&1";
   // "wrote 120 frames to DIR (15.2 s, 127 ms/frame: cut 60.1, render 40.2, png 25.3)"
   static const std::regex re(R"(wrote (\d+) frames to .* \(([0-9.]+) s, [0-9.]+ ms/frame: cut ([0-9.]+), render ([0-9.]+), png ([0-9.]+))");
   double frames = 0, total = 0, cut = 0, render = 0, png = 0;
@@ -162,7 +166,7 @@ void BM_AnimateCommand(benchmark::State& state) {
   state.counters["png_ms"] = png / n;
   state.counters["total_s"] = total / n;
 }
-BENCHMARK(BM_AnimateCommand)->ArgNames({"paper"})->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_AnimateCommand)->ArgNames({"scene_look"})->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -368,3 +368,31 @@ TEST(AnimateCli, GltfSequenceHasANodePerFrameAndPassesTheValidator) {
   EXPECT_EQ(v.status, 0) << v.output;
   EXPECT_NE(v.output.find("bloom.gltf: 0 errors, 0 warnings"), std::string::npos) << v.output;
 }
+
+// Frames are drawn in the scene's look, by the same code as `render`: the first frame (where
+// the view is the scene camera) equals `jianzhi render` of the document at t = 0, pixel for
+// pixel, and differs from the shaded look; --look on the command line wins over the scene's.
+TEST(AnimateCli, FramesAreDrawnInTheScenesLookLikeRender) {
+  const fs::path dir = test::freshTempDir("animate-look");
+  json j = flowerScene(dir);
+  j["look"] = {{"style", "flat2d"}, {"outline", true}};
+  writeJson(dir / "look.scene.json", j);
+  CliRun r = run("animate " + (dir / "look.scene.json").string() + " -o " + (dir / "f").string() + " --fps 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run("animate " + (dir / "look.scene.json").string() + " -o " + (dir / "s").string() + " --fps 1 --look shaded");
+  ASSERT_EQ(r.code, 0) << r.output;
+
+  const scene::Scene doc = io::readScene(dir / "look.scene.json");
+  const surface::Mesh base = io::readMesh(dir / "grid.obj");
+  scene::Scene at = anim::Animator(doc, &base).evaluate(0);
+  EXPECT_EQ(at.look.style, LookStyle::Flat2d);  // the evaluated document keeps the look
+  io::writeScene(dir / "at.scene.json", at);
+  r = run("render " + (dir / "at.scene.json").string() + " -o " + (dir / "at.png").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  int w = 0, h = 0;
+  const auto rendered = io::readPng(dir / "at.png", &w, &h);
+  const auto animated = io::readPng(dir / "f" / frame(1, "png"), &w, &h);
+  const auto shaded = io::readPng(dir / "s" / frame(1, "png"), &w, &h);
+  EXPECT_TRUE(rendered == animated) << "frame 1 is not what render draws for the document at t = 0";
+  EXPECT_FALSE(shaded == animated) << "--look shaded did not change the frame";
+}

@@ -9,12 +9,16 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <set>
 #include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 #include "annulus.h"
 #include "gltf_validator.h"
 #include "gpu_fixture.h"
+#include "io/mesh_io.h"
 #include "io/png.h"
 #include "render/look.h"
 #include "render/mesh_renderer.h"
@@ -23,6 +27,7 @@
 #include "soup_meshes.h"
 #include "surface/boundary_edges.h"
 #include "surface/primitives.h"
+#include "surface/topology.h"
 #include "test_support.h"
 
 namespace jz {
@@ -373,8 +378,15 @@ TEST(LookCli, CowRendersInEveryLookAndExports) {
     EXPECT_EQ(w, 1280);
     std::printf("wrote %s\n", png.c_str());
   }
-  // The scene's own look (flat2d over its background) and the paper shell.
+  // The scene's own look (flat2d over its background, read with the scene) is what
+  // --look flat2d draws, and not the paper look.
   ASSERT_EQ(run("render " + scene + " -o " + (dir / "cow-scene.png").string()).code, 0);
+  {
+    int w = 0, h = 0;
+    const auto own = io::readPng(dir / "cow-scene.png", &w, &h);
+    EXPECT_TRUE(own == io::readPng(dir / "cow-flat2d.png", &w, &h));
+    EXPECT_FALSE(own == io::readPng(dir / "cow-paper.png", &w, &h));
+  }
   const CliRun thick = run("render " + scene + " --look paper --thickness 0.01 -o " +
                            (dir / "cow-thick.png").string());
   ASSERT_EQ(thick.code, 0) << thick.output;
@@ -385,6 +397,28 @@ TEST(LookCli, CowRendersInEveryLookAndExports) {
   const CliRun b = run("apply " + scene + " -o " + (dir / "cow-shell.gltf").string() +
                        " --thickness 0.005");
   ASSERT_EQ(b.code, 0) << b.output;
+  // The scene look's thickness is what apply writes unless --thickness says otherwise: a
+  // closed shell (every hole walled) instead of the open cut surface.
+  {
+    const auto sdir = dir / "shell";
+    std::filesystem::create_directories(sdir);
+    std::filesystem::copy_file(test::examplePath("cgal_bull.obj"), sdir / "bull.obj");
+    nlohmann::json j = {{"mesh", "bull.obj"},
+                        {"camera", {{"eye", {0, 0, 2.4}}, {"target", {0, 0, 0}}, {"width", 320}, {"height", 180}}},
+                        {"placements", {{{"pattern", "flower"}, {"scale", 0.25}, {"anchor", {{"face", 6951}}}}}},
+                        {"look", {{"style", "paper"}, {"thickness", 0.004}}}};
+    std::ofstream(sdir / "s.json") << j.dump();
+    const CliRun shell = run("apply " + (sdir / "s.json").string() + " -o " + (sdir / "shell.obj").string());
+    ASSERT_EQ(shell.code, 0) << shell.output;
+    const CliRun surface = run("apply " + (sdir / "s.json").string() + " -o " + (sdir / "surface.obj").string() +
+                               " --thickness 0");
+    ASSERT_EQ(surface.code, 0) << surface.output;
+    const auto topoShell = surface::analyzeTopology(io::readMesh(sdir / "shell.obj"));
+    const auto topoSurface = surface::analyzeTopology(io::readMesh(sdir / "surface.obj"));
+    EXPECT_GT(topoSurface.boundaryLoops, 0u);  // the flower's holes
+    EXPECT_EQ(topoShell.boundaryLoops, 0u);    // walled
+    EXPECT_GT(io::readMesh(sdir / "shell.obj").faceCount(), 2 * io::readMesh(sdir / "surface.obj").faceCount());
+  }
   std::size_t svgs = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir / "svg")) svgs += e.path().extension() == ".svg";
   EXPECT_EQ(svgs, 3u);  // one per placement: the eye, the mouth, the flank rosette
