@@ -160,7 +160,7 @@ TEST(Viewer, BadReplayAndNoDisplayAreClearErrors) {
   EXPECT_NE(r.output.find("bad.json: events[0].y: is required"), std::string::npos) << r.output;
   std::ofstream(dir / "good.json") << R"({"events": [{"type": "wait"}]})";
   r = run("view " + bullScene() + " --replay " + (dir / "good.json").string() + " --exit", false);
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.code, 3) << r.output;  // no display: an environment problem, not bad input
   EXPECT_NE(r.output.find("no display (DISPLAY is not set)"), std::string::npos) << r.output;
 }
 
