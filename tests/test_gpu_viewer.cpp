@@ -299,3 +299,54 @@ TEST(Viewer, OpensAPixelAnchoredSceneAsJianzhiRendersIt) {
     EXPECT_EQ(out.placements[i].anchor.pixel->x, in.placements[i].anchor.pixel->x);
   }
 }
+
+TEST(Viewer, DrawsTheScenesLookAndSavesIt) {
+  // The pattern sheet in the paper look (rims outlined in gold, a wine inside) over a
+  // background image of plain paper white: the viewer draws the look as `jianzhi render`
+  // does, and a scene saved into another folder keeps its look, the background's path made
+  // absolute like the mesh's.
+  const auto dir = test::freshTempDir("viewer-look");
+  std::filesystem::create_directories(dir / "a");
+  std::filesystem::create_directories(dir / "b");
+  nlohmann::json j;
+  std::ifstream(test::examplePath("pattern_sheet.scene.json")) >> j;
+  j["mesh"] = test::examplePath("pattern_sheet.obj").string();
+  j["look"] = {{"style", "paper"}, {"background", "bg.png"}};
+  std::ofstream(dir / "a" / "s.json") << j.dump();
+  const std::vector<std::uint8_t> white = {244, 238, 224, 255, 244, 238, 224, 255, 244, 238, 224, 255, 244, 238, 224, 255};
+  io::writePng(dir / "a" / "bg.png", 2, 2, white);
+  std::ofstream(dir / "events.json") << R"({"events": [{"type": "wait", "frames": 2}]})";
+  const std::string scene = (dir / "a" / "s.json").string();
+  const ViewerRun r = run("view " + scene + " --replay " + (dir / "events.json").string() + " --screenshot " +
+                          (dir / "shot.png").string() + " --save " + (dir / "b" / "out.scene.json").string() + " --exit");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const ViewerRun ref = run("render " + scene + " -o " + (dir / "ref.png").string(), false);
+  ASSERT_EQ(ref.code, 0) << ref.output;
+  const ViewerRun shaded = run("render " + scene + " --look shaded -o " + (dir / "shaded.png").string(), false);
+  ASSERT_EQ(shaded.code, 0) << shaded.output;
+  int w = 0, h = 0, w2 = 0, h2 = 0;
+  const auto shot = io::readPng(dir / "shot.png", &w, &h);
+  const auto want = io::readPng(dir / "ref.png", &w2, &h2);
+  const auto plain = io::readPng(dir / "shaded.png", &w2, &h2);
+  ASSERT_EQ(w, w2);
+  ASSERT_EQ(h, h2);
+  std::size_t compared = 0, differ = 0, differShaded = 0;
+  for (int y = 30; y < h - 40; ++y)
+    for (int x = 320; x < w; ++x) {
+      const std::size_t i = (std::size_t(y) * w + x) * 4;
+      ++compared;
+      int d = 0, e = 0;
+      for (int c = 0; c < 3; ++c) {
+        d = std::max(d, std::abs(int(shot[i + c]) - int(want[i + c])));
+        e = std::max(e, std::abs(int(shot[i + c]) - int(plain[i + c])));
+      }
+      differ += d > 24;
+      differShaded += e > 24;
+    }
+  EXPECT_LT(double(differ) / double(compared), 0.002) << differ << " of " << compared;
+  EXPECT_GT(differShaded, 20 * std::max<std::size_t>(differ, 1)) << "the viewer drew the shaded look";
+  const scene::Scene out = io::readScene(dir / "b" / "out.scene.json");
+  EXPECT_EQ(out.look.style, LookStyle::Paper);
+  EXPECT_TRUE(out.look.background.is_absolute()) << out.look.background;
+  EXPECT_TRUE(std::filesystem::equivalent(out.look.background, dir / "a" / "bg.png"));
+}
