@@ -77,12 +77,14 @@ void BM_PaperShell(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(trim::paperShell(mesh, {0.01}).faceCount());
 }
 
-// Render one look (arg 1: 0 shaded, 1 paper, 2 flat2d) of the 100k-face sphere.
+// Render one look (arg 1: 0 shaded, 1 paper, 2 flat2d, 3 flat2d outlined: the silhouette
+// outline drawn on the host, render/silhouette_outline.h) of the 100k-face sphere.
 void BM_RenderLook(benchmark::State& state) {
   const TriangleSoup& soup = holedSphere(std::size_t(state.range(0)));
   Look look;
   look.style = state.range(1) == 0 ? LookStyle::Shaded : state.range(1) == 1 ? LookStyle::Paper
                                                                              : LookStyle::Flat2d;
+  if (state.range(1) == 3) look.outline = true;
   Box3 box;
   for (const auto& q : soup.positions) box.extend(Vec3(q));
   const Camera cam = Camera::framing(box, {0.3, 0.4, 1.0}, 1280, 720);
@@ -102,7 +104,7 @@ void BM_RenderLook(benchmark::State& state) {
     renderer().renderInto(cam, o, frame);
     benchmark::DoNotOptimize(frame.rgba.data());
   }
-  state.SetLabel(std::string(toString(look.style)));
+  state.SetLabel(std::string(toString(look.style)) + (o.silhouetteOutline ? " + silhouette" : ""));
 }
 
 #define JZ_BENCH(fn, minTime) \
@@ -111,7 +113,7 @@ JZ_BENCH(BM_UploadPlain, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
 JZ_BENCH(BM_UploadLook, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
 JZ_BENCH(BM_CreaseNormals, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
 JZ_BENCH(BM_PaperShell, 0.2)->Arg(10000)->Arg(100000);
-JZ_BENCH(BM_RenderLook, 0.3)->Args({100000, 0})->Args({100000, 1})->Args({100000, 2});
+JZ_BENCH(BM_RenderLook, 0.3)->Args({100000, 0})->Args({100000, 1})->Args({100000, 2})->Args({100000, 3});
 
 }  // namespace
 
