@@ -35,6 +35,7 @@
 #include "render/anchor_resolver.h"
 #include "render/gpu_mesh.h"
 #include "render/live_gpu_mesh.h"
+#include "render/look.h"
 #include "render/mesh_renderer.h"
 #include "render/reverse_projection.h"
 #include "render/screen_target.h"
@@ -224,6 +225,7 @@ class Viewer {
   std::unique_ptr<render::LiveGpuMesh> liveGpu_;  // primitive i = live face i, patched per edit
   render::GpuMesh previewMesh_, failedMesh_;
   double lastUploadMs_ = 0;
+  double liveCrease_ = -1;
   std::uint64_t uploadedRevision_ = ~0ull, uploadedOverlay_ = ~0ull;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkSemaphore imageAvailable_ = VK_NULL_HANDLE;
@@ -1066,7 +1068,11 @@ bool Viewer::save(const std::filesystem::path& path) {
         !scenePath_.empty() &&
         std::filesystem::equivalent(std::filesystem::absolute(path).parent_path(),
                                     std::filesystem::absolute(scenePath_).parent_path(), ec);
-    if (!sameFolder) s.meshPath = meshFile_;
+    if (!sameFolder) {
+      s.meshPath = meshFile_;
+      if (!s.look.background.empty() && !scenePath_.empty())
+        s.look.background = std::filesystem::absolute(io::resolveLook(scenePath_, s).background);
+    }
     io::writeScene(path, s);
     session_->markSaved();
     session_->setMessage("saved " + path.string());
@@ -1139,10 +1145,16 @@ void Viewer::choosePattern(const std::string& id) {
 void Viewer::syncMeshes() {
   if (uploadedRevision_ != session_->liveRevision()) {
     // Only what the edit changed goes to the GPU: the faces the engine added or deleted since
-    // the revision on the GPU, and the faces around them.
+    // the revision on the GPU, and the faces around them. The scene's look sets the crease
+    // angle (the outline and smooth shading are flags of the draw).
     const auto t0 = Clock::now();
-    const auto changed = uploadedRevision_ == ~0ull ? std::nullopt : session_->facesChangedSince(uploadedRevision_);
-    if (!liveGpu_) liveGpu_ = std::make_unique<render::LiveGpuMesh>(ctx_);
+    const double crease = render::uploadOptionsFor(session_->doc().look).creaseDeg;
+    auto changed = uploadedRevision_ == ~0ull ? std::nullopt : session_->facesChangedSince(uploadedRevision_);
+    if (!liveGpu_ || liveCrease_ != crease) {
+      liveGpu_ = std::make_unique<render::LiveGpuMesh>(ctx_, crease);
+      liveCrease_ = crease;
+      changed.reset();
+    }
     if (changed)
       liveGpu_->patch(session_->live(), *changed);
     else
@@ -1200,7 +1212,9 @@ void Viewer::drawFrame(bool capture) {
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   JZ_VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
-  const render::RenderOptions look;  // the same background and paper as `jianzhi render`
+  // The scene's look, as `jianzhi render` draws it (its background image aside: the viewer
+  // clears to the look's colour).
+  const render::RenderOptions look = render::renderOptionsFor(session_->doc().look, int(extent.height));
   VkClearValue clears[3]{};
   clears[0].color = {{srgbToLinear(look.background.x), srgbToLinear(look.background.y),
                       srgbToLinear(look.background.z), 1.0f}};

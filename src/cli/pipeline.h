@@ -24,6 +24,8 @@ using render::validationMessagesSeen;
 using Applied = scene::AppliedScene;
 using render::applyNamingScene;
 using render::applyScene;
+using render::prepareScene;
+using render::usesPixels;
 
 /// Parses "cpu" | "gpu" | "auto"; throws jz::Error(InvalidArgument) naming --compute.
 ComputeChoice parseComputeChoice(const std::string& s);

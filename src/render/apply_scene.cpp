@@ -29,12 +29,20 @@ std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDis
 
 }  // namespace
 
-scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                               ComputeChoice compute) {
+bool usesPixels(const scene::Scene& s) {
+  bool pixels = scene::hasPixelCurves(s);
+  for (const auto& p : s.placements) pixels |= p.anchor.pixel.has_value();
+  return pixels;
+}
+
+namespace {
+
+// Anchors and strokes of s on base: pixels through the GPU readback, surface points as given.
+scene::Scene resolveOnBase(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                           std::vector<scene::SurfaceAnchor>& anchors, double* ms) {
   const auto t0 = std::chrono::steady_clock::now();
-  bool needsGpu = scene::hasPixelCurves(s);
-  for (const auto& p : s.placements) needsGpu |= p.anchor.pixel.has_value();
-  std::vector<scene::SurfaceAnchor> anchors;
+  const bool needsGpu = usesPixels(s);
+  anchors.clear();
   if (needsGpu) {
     gpu.renderer().upload(base.toSoup());
     anchors = resolveAnchors(gpu.renderer(), base, s);
@@ -44,7 +52,24 @@ scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const sc
   // Strokes (region curves and boundaries) become dense samples on the base mesh.
   scene::Scene resolved = s;
   resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved);
-  const double anchorMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (ms) *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return resolved;
+}
+
+}  // namespace
+
+scene::ExpandedScene prepareScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                                  double* resolveMs) {
+  std::vector<scene::SurfaceAnchor> anchors;
+  const scene::Scene resolved = resolveOnBase(gpu, base, s, anchors, resolveMs);
+  return scene::expandMirrors(resolved, base, anchors);
+}
+
+scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+                               ComputeChoice compute) {
+  std::vector<scene::SurfaceAnchor> anchors;
+  double anchorMs = 0;
+  const scene::Scene resolved = resolveOnBase(gpu, base, s, anchors, &anchorMs);
   scene::EngineOptions options;
   bool useGpu = compute == ComputeChoice::Gpu;
   if (compute == ComputeChoice::Auto) {
