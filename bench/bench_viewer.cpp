@@ -1,17 +1,20 @@
 // The viewer's interactive loop (issue 7), measured from scripted input:
 //   drag      frames per second while a circular pattern is dragged across a ~100k-face
-//             icosphere at 1280x720 (the stencil preview recomputed every frame), against
-//             the same viewer redrawing with nothing moving (the baseline, same run);
+//             icosphere at 1280x720 (the stencil preview recomputed off the frame), or the
+//             camera orbits at full and at half resolution, against the same viewer
+//             redrawing with nothing moving (the baseline, same run), with where a frame's
+//             time goes (input, upload, GPU, present);
+//   upload    the GPU copy of the cut mesh after an edit: uploaded whole vs patched;
 //   idle      CPU seconds the viewer spends per second of wall time while nothing happens;
 //   offscreen the offscreen renderer drawing the same sphere (the same mesh pass), same run;
 //   cut       the cut on release for a circular pattern on the 75k-face bunny
 //             (../shared/meshes/cgal_bunny00.obj when present), against scene::recompute of
 //             the same document in the same run.
 // The viewer runs as `xvfb-run -a jianzhi view ... --replay ... --frame-times ...` on lavapipe;
-// adaptive resolution while dragging (--moving-scale, 50% by default, against 100% in the
-// same run): while a pattern is dragged the model is drawn once into a cached frame at that
-// share of the window, each frame copies it, draws the preview over and scales it onto the
-// screen.
+// while a pattern is dragged the model is drawn once into a cached frame, each frame copies it
+// and draws the stencil preview over it (computed on a worker thread; previews_per_frame says
+// how many frames got a new one); while the camera orbits the view is drawn at --moving-scale
+// (50% by default, against 100% in the same run) and scaled up.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -111,13 +114,18 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   s.placements.push_back(p);
   io::writeScene(dir / "sphere.scene.json", s);
   const Vec3 px = s.camera.project(start);
+  // Arg 0: drag the pattern 240 px to the right. Arg 1: orbit the camera by the same drag
+  // started beside the model.
+  const bool orbit = state.range(1) == 1;
+  const Vec2 from = orbit ? Vec2(1200, 80) : Vec2(px.x, px.y);
   nlohmann::json events = {{"events", {
       {{"type", "wait"}, {"frames", 20}},
-      {{"type", "drag"}, {"from", {px.x, px.y}}, {"to", {px.x + 240, px.y}}, {"steps", 60}},
+      {{"type", "drag"}, {"from", {from.x, from.y}}, {"to", {from.x - (orbit ? 240 : -240), from.y}}, {"steps", 60}},
       {{"type", "idle"}, {"seconds", 2}}}}};
   ViewerTimes t;
   for (auto _ : state) {
-    t = runViewer(dir / "sphere.scene.json", events, "--moving-scale " + std::to_string(state.range(0) / 100.0));
+    t = runViewer(dir / "sphere.scene.json", events,
+                  "--moving-scale " + std::to_string(state.range(0) / 100.0));
     state.SetIterationTime(mean(t.gesture, 1) / 1e3);
   }
   const double drag = mean(t.gesture, 1), still = mean(t.still, 3);
@@ -136,9 +144,16 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   state.counters["idle_cpu_per_s"] = t.idleWall > 0 ? t.idleCpu / t.idleWall : 0;
   if (!std::getenv("JZ_BENCH_KEEP")) std::filesystem::remove_all(dir);
 }
-// Arg: the resolution while dragging in percent of the window (--moving-scale); 100 is the
-// full-resolution baseline of the same run.
-BENCHMARK(BM_ViewerDragSphere100k)->Arg(100)->Arg(50)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+// Args: the resolution while the camera moves in percent of the window (--moving-scale; 100 is
+// the full-resolution baseline of the same run), and 0 = drag a pattern, 1 = orbit. A pattern
+// drag draws over the cached frame at full size whatever the first argument.
+BENCHMARK(BM_ViewerDragSphere100k)
+    ->Args({50, 0})
+    ->Args({100, 1})
+    ->Args({50, 1})
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 // Baseline for the frame times above, same run: the offscreen renderer (the same mesh pass)
 // drawing the same sphere at 1280x720 and reading back colour.
