@@ -5,9 +5,9 @@
 //   boundary   closed loop of radius 15 edge lengths, flood fill from its centre
 //   circle     §4.1 circle of radius 15 edge lengths, Euclidean against geodesic (heat method)
 // Counters: region faces, ns per region face, and vs_20k: the time over the 20k-face mesh's,
-// measured in the same run. The geodesic
-// circle also reports, measured in the same run, the Euclidean growth of the same circle
-// (euclid_ms) and the ratio geodesic / Euclidean.
+// measured in the same run. The geodesic strip and circle also report, measured in the same
+// run, the Euclidean growth of the same region (euclid_ms) and the ratio geodesic / Euclidean.
+// Run: build/bench/bench_regions --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -120,6 +120,20 @@ void BM_Strip(benchmark::State& state) {
   ratioToSmallest(state, [&](const Case& k) {
     benchmark::DoNotOptimize(surface::growStripRegion(k.mesh, k.line, 12 * k.h, dist).region.faces.size());
   });
+  if (dist == surface::RegionDistance::Geodesic) {
+    // The same strip grown by Euclidean distance, measured here: what the heat method costs.
+    const int level = int(state.range(0));
+    auto grow = [&](surface::RegionDistance d) {
+      return [d](const Case& k) {
+        benchmark::DoNotOptimize(surface::growStripRegion(k.mesh, k.line, 12 * k.h, d).region.faces.size());
+      };
+    };
+    const double e = meanMs(grow(surface::RegionDistance::Euclidean), level, 5);
+    const double g = meanMs(grow(surface::RegionDistance::Geodesic), level, 5);
+    state.counters["euclid_ms"] = e;
+    state.counters["geodesic_ms"] = g;
+    state.counters["geodesic_over_euclid"] = g / e;
+  }
   state.SetLabel(state.range(1) ? "geodesic" : "euclidean");
 }
 

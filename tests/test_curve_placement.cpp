@@ -10,6 +10,8 @@
 #include "core/error.h"
 #include "io/mesh_io.h"
 #include "io/scene_json.h"
+#include "io/svg_reader.h"
+#include "pattern/svg_design.h"
 #include "pattern/pattern_registry.h"
 #include "scene/curve_placement.h"
 #include "scene/curve_resolution.h"
@@ -17,6 +19,7 @@
 #include "surface/primitives.h"
 #include "surface/topology.h"
 #include "surface/triangle_geometry.h"
+#include "cow_strokes.h"
 #include "test_support.h"
 
 using namespace jz;
@@ -29,40 +32,13 @@ scene::Anchor at(int face, Vec3 bary) {
   return a;
 }
 
-// The surface point of mesh nearest to p, as a scene anchor (face + barycentric in the
-// mesh's canonical corner order).
-scene::Anchor near(const surface::Mesh& m, const Vec3& p) {
-  scene::SurfaceAnchor best;
-  double bd = 1e300;
-  for (std::size_t f = 0; f < m.faceCount(); ++f) {
-    const auto q = m.facePositions(int(f));
-    Vec3 bary;
-    const double d = glm::length(surface::closestPointOnTriangle(p, q[0], q[1], q[2], &bary) - p);
-    if (d < bd) bd = d, best = {int(f), bary};
-  }
-  scene::Anchor a;
-  a.surface = best;
-  return a;
-}
+using test::cowBack;
+using test::cowFlankLoop;
+using test::cowLeg;
 
+scene::Anchor near(const surface::Mesh& m, const Vec3& p) { return test::nearestAnchor(m, p); }
 std::vector<scene::Anchor> near(const surface::Mesh& m, const std::vector<Vec3>& pts) {
-  std::vector<scene::Anchor> out;
-  for (const Vec3& p : pts) out.push_back(near(m, p));
-  return out;
-}
-
-// Points on the cow (tests/data/cgal_cow.obj; y up, head towards +x) found by casting rays:
-// its back, its left flank, its front left leg.
-std::vector<scene::Anchor> cowBack(const surface::Mesh& m) {
-  return near(m, {{-0.25, 0.2148, 0.01}, {-0.12, 0.2055, 0.012}, {0.0, 0.2043, 0.01}, {0.12, 0.2097, 0.011}});
-}
-std::vector<scene::Anchor> cowFlankLoop(const surface::Mesh& m) {
-  return near(m, {{0.07, 0.07, 0.1148}, {0.0286, 0.113, 0.0981}, {-0.0645, 0.1236, 0.1006},
-                  {-0.1391, 0.0939, 0.1301}, {-0.1391, 0.0461, 0.1547}, {-0.0645, 0.0164, 0.1456},
-                  {0.0286, 0.027, 0.1213}});
-}
-std::vector<scene::Anchor> cowLeg(const surface::Mesh& m) {
-  return near(m, {{0.1, -0.05, 0.1151}, {0.1, -0.1, 0.1069}, {0.1, -0.15, 0.096}, {0.1, -0.2, 0.0892}});
+  return test::nearestAnchors(m, pts);
 }
 
 struct Cut {
@@ -201,6 +177,51 @@ TEST(CurvePlacement, GeodesicCircleCutsLikeTheEuclideanOneOnAFlatPatch) {
     const Cut c = cutScene(sphere, doc);
     EXPECT_TRUE(c.topo.isManifold()) << d;
     EXPECT_EQ(c.topo.boundaryLoops, c.status[0].report.patternLoops) << d;
+  }
+}
+
+// An SVG design (issue 11) inside a drawn region: laid out at the seed in the region's chart,
+// cut with one loop per shape; along a strip it is refused with a message saying what to use.
+TEST(CurvePlacement, SvgDesignGoesInsideADrawnRegionNotAlongAStrip) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  auto design = std::make_shared<const pattern::SvgDesign>(io::svgDesignFromText(
+      "<svg xmlns='http://www.w3.org/2000/svg'><circle cx='0' cy='0' r='1'/><circle cx='3' cy='0' r='1'/>"
+      "<rect x='-1' y='2' width='5' height='0.8'/></svg>",
+      "d.svg"));
+  scene::Placement p;
+  p.pattern = "svg";
+  p.svg = "d.svg";
+  p.svgDesign = design;
+  p.params = {{"size", 1}};
+  p.scale = 0.06;  // sampling tolerance 0.002 * scale
+  p.region.mode = "boundary";
+  p.region.boundary = cowFlankLoop(cow);
+  p.anchor = test::cowFlankSeed(cow);
+  scene::Scene doc;
+  doc.placements = {p};
+  const Cut c = cutScene(cow, doc);
+  EXPECT_TRUE(c.topo.isManifold());
+  EXPECT_EQ(c.status[0].report.patternLoops, 3u);
+  EXPECT_EQ(c.topo.boundaryLoops, 3u);
+  // The design's area (two circles and a bar, scaled so its larger side is 0.06), within
+  // what sampling to the tolerance may take away (perimeter * tolerance).
+  const double unit = 0.06 / 5;
+  EXPECT_NEAR(c.status[0].report.patternArea, unit * unit * (2 * kPi + 4), unit * (4 * kPi + 11.6) * 0.002 * 0.06);
+
+  scene::Placement strip = p;
+  strip.region.mode = "strip";
+  strip.region.width = 0.1;
+  strip.region.curve = cowBack(cow);
+  strip.anchor = strip.region.curve.front();
+  doc.placements = {strip};
+  scene::resolveSurfaceCurves(cow, doc);
+  try {
+    (void)scene::preparePlacement(cow, doc.placements[0], *doc.placements[0].anchor.surface);
+    FAIL() << "an SVG design does not follow a curve";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("does not follow a curve"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("boundary"), std::string::npos) << e.what();
   }
 }
 

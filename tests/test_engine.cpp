@@ -7,12 +7,15 @@
 
 #include <algorithm>
 #include <iterator>
+#include <optional>
 #include <random>
 
 #include "core/error.h"
 #include "io/mesh_io.h"
+#include "cow_strokes.h"
 #include "mesh_checks.h"
 #include "scene/engine.h"
+#include "scene/curve_resolution.h"
 #include "scene/recompute.h"
 #include "surface/primitives.h"
 #include "surface/topology.h"
@@ -253,3 +256,224 @@ TEST(Engine, KeepGoingCutsWhatCanBeCut) {
   EXPECT_EQ(surface::analyzeTopology(engine.exportMesh()).boundaryLoops,
             engine.status()[0].report.patternLoops);
 }
+
+// --- drawn regions (strip, boundary: §4.2) --------------------------------------------------
+
+namespace {
+
+scene::Placement drawnStrip(const std::string& pattern, std::vector<scene::Anchor> curve, double width) {
+  scene::Placement p;
+  p.pattern = pattern;
+  p.region.mode = "strip";
+  p.region.width = width;
+  p.region.curve = std::move(curve);
+  p.anchor = p.region.curve.front();
+  return p;
+}
+
+// The three drawn placements of the cow: crescents along the back, a free line down a leg, a
+// drawn region on the flank filled with crescents.
+std::vector<scene::Placement> cowDrawn(const surface::Mesh& cow) {
+  scene::Placement back = drawnStrip("crescent-bars", test::cowBack(cow), 0.11);
+  back.params = {{"count", 7}, {"d_s", 0.05}, {"l_s", 0.07}, {"l_w", 0.012}, {"camber", 0.25}};
+  scene::Placement leg = drawnStrip("free-line", test::cowLeg(cow), 0.03);
+  leg.params = {{"w_f", 0.012}, {"taper", 0.3}};
+  scene::Placement flank;
+  flank.pattern = "crescent-region";
+  flank.params = {{"d_s", 0.025}, {"l_cs", 0.04}, {"l_w", 0.012}, {"gap", 0.008}, {"camber", 0.3}};
+  flank.region.mode = "boundary";
+  flank.region.boundary = test::cowFlankLoop(cow);
+  flank.anchor = test::cowFlankSeed(cow);
+  return {back, leg, flank};
+}
+
+std::vector<scene::SurfaceAnchor> docAnchors(const scene::Scene& s) {
+  std::vector<scene::SurfaceAnchor> out;
+  for (const auto& p : s.placements) out.push_back(*p.anchor.surface);
+  return out;
+}
+
+// engine (after its edits) against a fresh engine given doc: same mesh, same statuses.
+void expectSameAsFresh(const scene::Engine& engine, const surface::Mesh& base, const scene::Scene& doc,
+                       const scene::EngineOptions& options) {
+  scene::Engine fresh(base, options);
+  fresh.update(doc, docAnchors(doc));
+  ASSERT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
+  ASSERT_EQ(engine.status().size(), fresh.status().size());
+  for (std::size_t i = 0; i < fresh.status().size(); ++i)
+    ASSERT_EQ(engine.status()[i].cut, fresh.status()[i].cut)
+        << "placement " << i << ": engine '" << engine.status()[i].error << "', fresh '" << fresh.status()[i].error << "'";
+}
+
+}  // namespace
+
+// A strip drawn across a circle's holes, inserted before the circle: in a fresh run the strip
+// is cut first (the circle then fails); the engine, which still has the circle cut, must see
+// that the strip's curve runs into the circle's faces and undo the circle first. A failed
+// curve placement that did not report the faces it read was kept as failed instead.
+TEST(Engine, AStripInsertedBeforeACircleOnItsCurveIsCutAsFromScratch) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  scene::EngineOptions options;
+  options.keepGoing = true;
+  scene::Engine engine(cow, options);
+  scene::Placement circle;
+  circle.pattern = "circular";
+  circle.scale = 0.04;
+  circle.anchor = test::nearestAnchor(cow, {-0.06, 0.2049, 0.011});  // on the back's curve
+  scene::Scene doc;
+  doc.placements = {circle};
+  engine.update(doc, docAnchors(doc));
+  ASSERT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+  for (const scene::Placement& drawn : {cowDrawn(cow)[0]}) {
+    scene::Scene next = doc;
+    next.placements.insert(next.placements.begin(), drawn);
+    scene::resolveSurfaceCurves(cow, next);
+    engine.update(next, docAnchors(next));
+    EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+    expectSameAsFresh(engine, cow, next, options);
+  }
+}
+
+// The same for a drawn boundary, with a circle inside it and an eye on its curve: the fill and
+// the curve's lookup read both, so both are undone, and all three are cut as from scratch.
+TEST(Engine, ABoundaryInsertedBeforeCirclesOnAndInsideItIsCutAsFromScratch) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  scene::EngineOptions options;
+  options.keepGoing = true;
+  scene::Engine engine(cow, options);
+  scene::Placement circle;
+  circle.pattern = "circular";
+  circle.scale = 0.02;
+  circle.anchor = test::nearestAnchor(cow, {-0.08, 0.06, 0.14});
+  scene::Placement onCurve = circle;
+  onCurve.pattern = "eye1";  // one large hole the curve runs into
+  onCurve.scale = 0.04;
+  onCurve.anchor = test::nearestAnchor(cow, {-0.1391, 0.0939, 0.1301});  // a point of the loop
+  scene::Scene doc;
+  doc.placements = {circle, onCurve};
+  engine.update(doc, docAnchors(doc));
+  ASSERT_TRUE(engine.status()[0].cut && engine.status()[1].cut);
+  scene::Scene next = doc;
+  next.placements.insert(next.placements.begin(), cowDrawn(cow)[2]);
+  scene::resolveSurfaceCurves(cow, next);
+  const scene::UpdateStats st = engine.update(next, docAnchors(next));
+  EXPECT_EQ(st.undone, 2u) << "the boundary reached both circles' faces";
+  EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+  expectSameAsFresh(engine, cow, next, options);
+}
+
+// A placement inserted before a circle, its anchor in that circle's hole: in a fresh run the
+// hole is not there yet. The engine must undo the circle rather than report the anchor as lost.
+TEST(Engine, AnAnchorInALaterPlacementsHoleIsCutAsFromScratch) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  scene::EngineOptions options;
+  options.keepGoing = true;
+  scene::Placement circle;
+  circle.pattern = "circular";
+  circle.scale = 0.3;
+  scene::Scene doc;
+  doc.placements = {circle};
+  const std::vector<scene::SurfaceAnchor> one{{100, Vec3(1.0 / 3)}};
+  scene::Engine engine(sphere, options);
+  engine.update(doc, one);
+  ASSERT_TRUE(engine.status()[0].cut);
+  // A base face the cut removed whose centre is in a hole (a placement there fails after it).
+  scene::Placement eye;
+  eye.pattern = "eye1";
+  eye.scale = 0.05;
+  scene::Scene next = doc;
+  next.placements.push_back(eye);
+  std::optional<scene::SurfaceAnchor> inHole;
+  for (std::size_t f = 0; f < sphere.faceCount() && !inHole; ++f) {
+    if (!engine.live().isDeleted(surface::FaceId(f))) continue;
+    scene::Engine probe(sphere, options);
+    probe.update(next, {one[0], {surface::FaceId(f), Vec3(1.0 / 3)}});
+    if (probe.status()[1].error.find("lies in a hole") != std::string::npos) inHole = {{surface::FaceId(f), Vec3(1.0 / 3)}};
+  }
+  ASSERT_TRUE(inHole) << "no base face of the circle's cut lies in a hole";
+  next.placements = {eye, circle};
+  const std::vector<scene::SurfaceAnchor> two{*inHole, one[0]};
+  engine.update(next, two);
+  scene::Engine fresh(sphere, options);
+  fresh.update(next, two);
+  EXPECT_TRUE(fresh.status()[0].cut) << fresh.status()[0].error;
+  ASSERT_EQ(engine.status()[0].cut, fresh.status()[0].cut) << engine.status()[0].error;
+  ASSERT_EQ(engine.status()[1].cut, fresh.status()[1].cut);
+  EXPECT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
+}
+
+// Random edits of a document with strip and boundary placements among circles (added near the
+// drawn curves, moved, scaled, deleted, reordered; strips widened): after every edit the
+// engine's mesh is a fresh engine's.
+void replayDrawn(unsigned seed, int steps, bool keepGoing) {
+  SCOPED_TRACE("seed " + std::to_string(seed) + (keepGoing ? " keepGoing" : " strict"));
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  const double diag = cow.bounds().diagonal();
+  const std::vector<scene::Placement> drawn = cowDrawn(cow);
+  scene::EngineOptions options;
+  options.keepGoing = keepGoing;
+  scene::Engine engine(cow, options);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  scene::Scene doc;
+  int succeeded = 0, drawnCut = 0;
+  for (int step = 0; step < steps; ++step) {
+    SCOPED_TRACE("step " + std::to_string(step));
+    scene::Scene next = doc;
+    auto& ps = next.placements;
+    const int op = ps.empty() ? 0 : int(rng() % 6);
+    if (op <= 1) {  // add a drawn placement, or a circle on or near a drawn curve
+      const scene::Placement& d = drawn[rng() % drawn.size()];
+      scene::Placement p = d;
+      if (op == 1 || std::count(ps.begin(), ps.end(), d) > 0) {
+        const auto& curve = d.region.mode == "strip" ? d.region.curve : d.region.boundary;
+        p = randomPlacement(rng, diag);
+        p.scale *= 0.5;
+        p.anchor.surface = randomAnchor(rng, nearFace(cow, curve[rng() % curve.size()].surface->face, 3, rng));
+      }
+      ps.insert(ps.begin() + long(rng() % (ps.size() + 1)), p);
+    } else {
+      const std::size_t i = rng() % ps.size();
+      scene::Placement& p = ps[i];
+      if (op == 2) {
+        if (p.region.mode == "strip")
+          p.region.width *= u(rng) < 0.5 ? 1.15 : 1 / 1.15;
+        else if (p.region.mode == "circle")
+          p.anchor.surface = randomAnchor(rng, nearFace(cow, p.anchor.surface->face, 2, rng));
+        else
+          p.params["d_s"] = 0.022 + 0.006 * u(rng);
+      } else if (op == 3) {
+        p.scale *= u(rng) < 0.5 ? 1.1 : 1 / 1.1;
+      } else if (op == 4) {
+        ps.erase(ps.begin() + long(i));
+      } else if (ps.size() > 1) {
+        std::swap(ps[i], ps[(i + 1) % ps.size()]);
+      }
+    }
+    scene::resolveSurfaceCurves(cow, next);
+    try {
+      engine.update(next, docAnchors(next));
+    } catch (const Error& e) {
+      ASSERT_TRUE(e.isUserError()) << e.what();
+      ASSERT_EQ(engine.document().placements, doc.placements);
+      continue;
+    }
+    doc = next;
+    ++succeeded;
+    expectSameAsFresh(engine, cow, doc, options);
+    const auto topo = surface::analyzeTopology(engine.exportMesh());
+    ASSERT_TRUE(topo.isManifold());
+    std::size_t loops = 0;
+    for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+      const auto& st = engine.status()[i];
+      loops += st.cut ? st.report.patternLoops : 0;
+      drawnCut += st.cut && doc.placements[i].region.mode != "circle";
+    }
+    ASSERT_EQ(topo.boundaryLoops, loops);
+  }
+  EXPECT_GE(succeeded, steps / 2);
+  EXPECT_GT(drawnCut, 0) << "no drawn placement was ever cut";
+}
+
+TEST(Engine, RandomEditsWithDrawnRegionsEqualFromScratch) { replayDrawn(11, 16, false); }
+TEST(Engine, OverlappingEditsWithDrawnRegionsEqualFromScratch) { replayDrawn(12, 20, true); }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/mesh_io.h"
+#include "mesh_checks.h"
 #include "io/scene_json.h"
 #include "surface/topology.h"
 #include "test_support.h"
@@ -117,4 +118,38 @@ TEST(CliRegions, PickPrintsAnAnchorAndRenderTheCamera) {
   EXPECT_EQ(s.camera.width, 1280);
   EXPECT_NEAR(s.camera.fovYDeg, 22, 1e-12);
   EXPECT_NEAR(s.camera.eye.z, 2.4612, 1e-12);
+}
+
+// --compute cpu and gpu grow the same strips (the GPU path's curve distances come from
+// compute/curve_distance.comp, the CPU path measures each face it reaches) and cut the same
+// mesh, face for face.
+TEST(CliRegions, BothComputePathsCutTheSameStrips) {
+  const auto dir = test::freshTempDir("regions_compute");
+  auto regionFaces = [](const std::string& output) {
+    std::vector<std::size_t> out;
+    const std::regex re(R"(region (\d+) faces)");
+    for (auto it = std::sregex_iterator(output.begin(), output.end(), re); it != std::sregex_iterator(); ++it)
+      out.push_back(std::stoul((*it)[1]));
+    return out;
+  };
+  for (const char* name : {"bull_back_crescents", "bull_strip_fig8", "bull_leg_free_line"}) {
+    SCOPED_TRACE(name);
+    std::vector<std::size_t> faces[2];
+    surface::Mesh meshes[2];
+    for (int gpu = 0; gpu < 2; ++gpu) {
+      const auto out = dir / (std::string(name) + (gpu ? "_gpu.obj" : "_cpu.obj"));
+      const CliRun r = run("apply " + test::examplePath(std::string(name) + ".scene.json").string() +
+                           " --compute " + (gpu ? "gpu" : "cpu") + " -o " + out.string());
+      ASSERT_EQ(r.code, 0) << r.output;
+      EXPECT_NE(r.output.find(std::string("region distances: ") + (gpu ? "gpu" : "cpu")), std::string::npos) << r.output;
+      // The GPU path ran the curve kernel for the strip (and the CPU path did not).
+      EXPECT_EQ(r.output.find("1 curve-distance kernel runs") != std::string::npos, gpu == 1) << r.output;
+      faces[gpu] = regionFaces(r.output);
+      meshes[gpu] = io::readMesh(out);
+    }
+    ASSERT_EQ(faces[0].size(), 1u);
+    EXPECT_GT(faces[0][0], 100u);
+    EXPECT_EQ(faces[0], faces[1]);
+    EXPECT_EQ(test::faceKeys(meshes[0]), test::faceKeys(meshes[1]));
+  }
 }

@@ -9,7 +9,9 @@
 #include "core/error.h"
 #include "io/scene_json.h"
 #include "io/svg_reader.h"
+#include "cow_strokes.h"
 #include "mesh_checks.h"
+#include "scene/curve_resolution.h"
 #include "scene/engine.h"
 #include "scene/mirror.h"
 #include "scene/recompute.h"
@@ -281,5 +283,83 @@ TEST(Mirror, ErrorsNameThePartner) {
   const Vec3 c = pointOf(m, {onPlane, Vec3(1.0 / 3)});
   if (std::abs(c.x) < 1e-9) {
     EXPECT_THROW(scene::expandMirrors(doc, m, {{onPlane, Vec3(1.0 / 3)}}), Error);
+  }
+}
+
+// Drawn regions (§4.2) mirrored: the partner of a strip or a boundary placement gets its
+// curve reflected and put back on the surface, and cuts the mirrored holes (removed areas
+// equal, new vertices mirror images); crescents along a strip, crescents filling a drawn
+// region, and an asymmetric SVG design inside a drawn region.
+TEST(Mirror, DrawnRegionsAreReflectedWithTheirCurves) {
+  const surface::Mesh m = symmetricSheet();
+  auto onSheet = [&](double x, double y) {
+    return test::nearestAnchor(m, {x, y, 0.3 * x * x + 0.15 * y + 0.2 * y * y * y});
+  };
+  scene::Placement strip;
+  strip.pattern = "crescent-bars";
+  strip.params = {{"count", 4}, {"d_s", 0.12}, {"l_s", 0.12}, {"l_w", 0.025}, {"camber", 0.3}};
+  strip.region.mode = "strip";
+  strip.region.width = 0.2;
+  strip.region.curve = {onSheet(-0.8, -0.3), onSheet(-0.55, -0.22), onSheet(-0.3, -0.32)};
+  strip.anchor = strip.region.curve.front();
+  scene::Placement filled;
+  filled.pattern = "crescent-region";
+  filled.params = {{"d_s", 0.07}, {"l_cs", 0.09}, {"l_w", 0.025}, {"gap", 0.02}, {"camber", 0.3}};
+  filled.region.mode = "boundary";
+  for (int k = 0; k < 7; ++k) {
+    const double t = 2 * M_PI * k / 7;
+    filled.region.boundary.push_back(onSheet(-0.55 + 0.25 * std::cos(t), 0.25 + 0.2 * std::sin(t)));
+  }
+  filled.anchor = onSheet(-0.55, 0.25);
+  scene::Placement design = filled;
+  design.pattern = "svg";
+  design.svg = "l.svg";
+  design.svgDesign = lShape();
+  design.params = {{"size", 0.25}};
+  design.rotationDeg = 20;
+  for (const scene::Placement& p : {strip, filled, design}) {
+    SCOPED_TRACE(p.pattern);
+    scene::Scene doc;
+    doc.camera = Camera::framing(m.bounds(), {0, 0, 1}, 640, 480);
+    doc.placements = {p};
+    doc.placements[0].mirror = scene::MirrorSpec{};
+    scene::resolveSurfaceCurves(m, doc);
+    const scene::ExpandedScene x = scene::expandMirrors(doc, m, {*p.anchor.surface});
+    ASSERT_EQ(x.scene.placements.size(), 2u);
+    const auto& a = x.scene.placements[0].region.samples;
+    const auto& b = x.scene.placements[1].region.samples;
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_GT(a.size(), 10u);
+    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_LT(glm::length(Vec3(-a[i].x, a[i].y, a[i].z) - b[i]), 1e-9) << i;
+    const auto& ca = p.region.mode == "strip" ? x.scene.placements[1].region.curve : x.scene.placements[1].region.boundary;
+    ASSERT_FALSE(ca.empty());
+    EXPECT_GT(pointOf(m, *ca.front().surface).x, 0) << "the partner's control points are on the other side";
+
+    scene::Engine engine(m);
+    engine.update(x.scene, x.anchors);
+    const surface::Mesh cut = engine.exportMesh();
+    ASSERT_TRUE(engine.status()[0].cut && engine.status()[1].cut);
+    EXPECT_GE(engine.status()[0].report.patternLoops, p.pattern == "svg" ? 2u : 4u);
+    EXPECT_EQ(engine.status()[0].report.patternLoops, engine.status()[1].report.patternLoops);
+    const double removedLeft = areaWhere(m, true) - areaWhere(cut, true);
+    const double removedRight = areaWhere(m, false) - areaWhere(cut, false);
+    EXPECT_GT(removedLeft, 0.005);
+    EXPECT_NEAR(removedLeft, removedRight, 1e-6 * removedLeft);
+    std::vector<Vec3> left, right;
+    for (const Vec3& q : newVertices(m, cut)) (q.x < 0 ? left : right).push_back(q);
+    ASSERT_FALSE(left.empty());
+    EXPECT_EQ(left.size(), right.size());
+    EXPECT_LT(mirroredMismatch(left, right), 1e-6);
+    EXPECT_LT(mirroredMismatch(right, left), 1e-6);
+    if (p.pattern == "svg") {
+      // Control: the partner's region reflected but its design not: a different hole.
+      scene::Scene unreflected = x.scene;
+      unreflected.placements[1].mirrored = false;
+      scene::Engine control(m);
+      control.update(unreflected, x.anchors);
+      std::vector<Vec3> l2, r2;
+      for (const Vec3& q : newVertices(m, control.exportMesh())) (q.x < 0 ? l2 : r2).push_back(q);
+      EXPECT_GT(mirroredMismatch(l2, r2), 1e-2);
+    }
   }
 }

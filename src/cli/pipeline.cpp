@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "gpu/compute_policy.h"
+#include "gpu/gpu_curve_distance.h"
 #include "gpu/gpu_face_distance.h"
 #include "io/png.h"
 #include "render/anchor_resolver.h"
@@ -75,6 +76,22 @@ std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDis
   };
 }
 
+// A strip's curve distances from the GPU kernel (compute/curve_distance.comp), one dispatch
+// per strip placement over the mesh as it is then, mapped back to face ids like the above.
+std::function<surface::FaceDistanceFn(const surface::Mesh&, const std::vector<Vec3>&)> gpuCurveDistanceField(
+    gpu::Context& ctx, std::size_t& dispatches) {
+  return [&ctx, &dispatches](const surface::Mesh& mesh, const std::vector<Vec3>& curve) -> surface::FaceDistanceFn {
+    ++dispatches;
+    std::vector<surface::FaceId> faceOf;
+    const TriangleSoup soup = mesh.toSoup(&faceOf);
+    gpu::GpuCurveDistance kernel(ctx, soup);
+    const std::vector<float> d = kernel.distances(curve);
+    auto perFace = std::make_shared<std::vector<double>>(mesh.faceCount(), std::numeric_limits<double>::infinity());
+    for (std::size_t t = 0; t < faceOf.size() && t < d.size(); ++t) (*perFace)[std::size_t(faceOf[t])] = double(d[t]);
+    return [perFace](surface::FaceId f) { return (*perFace)[std::size_t(f)]; };
+  };
+}
+
 }  // namespace
 
 Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, ComputeChoice compute) {
@@ -106,6 +123,7 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, C
   }
   if (useGpu) {
     options.distanceField = gpuDistanceField(gpu.context());
+    options.curveDistanceField = gpuCurveDistanceField(gpu.context(), a.curveKernelRuns);
     a.computePath = "gpu";
   }
   scene::Engine engine(base, options);
@@ -212,7 +230,9 @@ void printReports(const scene::Scene& s, const scene::RecomputeResult& r) {
 
 void printReports(const Applied& a) {
   const auto& r = a.result;
-  std::cout << "region distances: " << a.computePath << "\n";
+  std::cout << "region distances: " << a.computePath;
+  if (a.curveKernelRuns > 0) std::cout << " (strip curves: " << a.curveKernelRuns << " curve-distance kernel runs)";
+  std::cout << "\n";
   for (std::size_t i = 0; i < r.reports.size() && i < a.expanded.scene.placements.size(); ++i) {
     const auto& rep = r.reports[i];
     std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): " << rep.patternLoops

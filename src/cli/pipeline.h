@@ -52,6 +52,7 @@ struct Applied {
   double anchorMs = 0;  // resolving pixel anchors (render + readback)
   scene::ExpandedScene expanded;              // the plain placements that were cut
   std::string computePath = "cpu";            // what ran region growth's distances
+  std::size_t curveKernelRuns = 0;            // strips whose curve distances the GPU kernel gave
 };
 
 /// Resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored

@@ -37,6 +37,7 @@ pattern::PatternInput baseInput(const Placement& p, const PlaceOptions& options)
   in.scale = p.scale;
   in.tolerance = options.tolerance > 0 ? options.tolerance : 0.002 * p.scale;
   in.minFeature = 0.01 * p.scale;
+  in.svg = p.svgDesign;
   return in;
 }
 
@@ -114,8 +115,36 @@ void finishVisited(std::vector<surface::FaceId>& v, const PlaceOptions& options)
   if (options.visited) options.visited->insert(options.visited->end(), v.begin(), v.end());
 }
 
+// Every face a placement read reaches options.visited, whether it succeeds or throws: the
+// engine's undo rules need what a failure depended on too (a failure caused by faces of a
+// later placement must be retried without them, scene/engine.cpp).
+struct VisitedSink {
+  const PlaceOptions& options;
+  std::vector<surface::FaceId> faces;
+  bool done = false;
+  ~VisitedSink() {
+    if (!done) finishVisited(faces, options);
+  }
+  std::vector<surface::FaceId> finish() {
+    done = true;
+    finishVisited(faces, options);
+    return faces;
+  }
+};
+
+// A mirror partner (scene/mirror.h): its curve and region outline are already the reflected
+// ones; the pattern is built along their mirror image (x -> -x) and mirrored back, so it
+// follows the partner's curve with left and right exchanged, as a reflection does.
+geom2::PolygonSet buildFor(const Placement& p, pattern::PatternInput input) {
+  if (!p.mirrored) return pattern::buildPattern(p.pattern, input);
+  for (Vec2& q : input.points) q.x = -q.x;
+  for (Vec2& q : input.region) q.x = -q.x;
+  std::reverse(input.region.begin(), input.region.end());  // counter-clockwise again
+  return geom2::mirroredX(pattern::buildPattern(p.pattern, input));
+}
+
 void layOut(PreparedPlacement& result, const Placement& p, const pattern::PatternInput& input) {
-  const geom2::PolygonSet unit = pattern::buildPattern(p.pattern, input);
+  const geom2::PolygonSet unit = buildFor(p, input);
   if (unit.empty()) throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern + "' produced no shape");
   result.patternInChart = geom2::transformed(unit, p.scale, glm::radians(p.rotationDeg), Vec2(0));
   result.report.patternRadius = geom2::radiusAboutOrigin(result.patternInChart);
@@ -124,26 +153,31 @@ void layOut(PreparedPlacement& result, const Placement& p, const pattern::Patter
 }
 
 PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
-                               const PlaceOptions& options) {
+                               const PlaceOptions& options,
+    std::vector<surface::FaceId>& visited) {
   const auto& info = pattern::patternInfo(p.pattern);
   if (!info.needsPoints && info.id != "crescent-bars")
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern +
                                                 "' does not follow a curve (region mode strip is for "
-                                                "crescent-bars and free-line); use mode circle");
+                                                "crescent-bars and free-line); use mode circle, or "
+                                                "boundary to place it inside a drawn region");
   if (p.region.samples.size() < 2)
     throw Error(ErrorCode::InvalidArgument, "the strip's curve has not been resolved on the model");
   PreparedPlacement result;
   const double tol = 1e-6 * p.region.width;
   const surface::SurfaceCurve curve =
-      surface::locatePolyline(mesh, anchor.face, p.region.samples, false, tol, &result.visited);
+      surface::locatePolyline(mesh, anchor.face, p.region.samples, false, tol, &visited);
   const surface::SurfacePoint& mid = curve.samples[curve.sampleAt(0.5 * curve.length())];
   const surface::RegionDistance dist = distanceOf(p);
   double width = p.region.width;
   std::string lastProblem;
+  // The curve's distance field (GPU kernel) does not depend on the width: one per placement.
+  const surface::FaceDistanceFn field =
+      options.curveDistance ? options.curveDistance(surface::curvePositions(curve)) : surface::FaceDistanceFn{};
   for (int step = 0; step <= options.maxGrowSteps; ++step, width *= 1.25) {
-    surface::StripRegion strip = surface::growStripRegion(mesh, curve, width, dist, &result.visited);
+    surface::StripRegion strip = surface::growStripRegion(mesh, curve, width, dist, &visited, field);
     surface::Region& region = strip.region;
-    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8));
+    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8), &visited);
     checkTopology(mesh, region, p, false);
     PlaceReport rep;
     param::Chart chart = flatten(mesh, region, mid, options, rep);
@@ -170,7 +204,6 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
     }
     result.curveInChart = std::move(line);
     result.chart = std::move(chart);
-    finishVisited(result.visited, options);
     return result;
   }
   throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit its strip even at width " +
@@ -178,7 +211,8 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
 }
 
 PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
-                                  const PlaceOptions& options) {
+                                  const PlaceOptions& options,
+    std::vector<surface::FaceId>& visited) {
   if (p.region.samples.size() < 3)
     throw Error(ErrorCode::InvalidArgument, "the region's boundary has not been resolved on the model");
   PreparedPlacement result;
@@ -186,8 +220,8 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p,
   for (std::size_t i = 1; i < p.region.samples.size(); ++i)
     scaleLen += glm::length(p.region.samples[i] - p.region.samples[i - 1]);
   const surface::SurfaceCurve curve = surface::locatePolyline(mesh, anchor.face, p.region.samples, true,
-                                                              1e-7 * scaleLen, &result.visited);
-  const surface::BoundaryRegion br = surface::fillInsideBoundary(mesh, curve, anchor.face, &result.visited);
+                                                              1e-7 * scaleLen, &visited);
+  const surface::BoundaryRegion br = surface::fillInsideBoundary(mesh, curve, anchor.face, &visited);
   checkTopology(mesh, br.region, p, true);
   PlaceReport rep;
   const auto fp = mesh.facePositions(anchor.face);
@@ -218,14 +252,14 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p,
     if (it != chart.faces.end()) result.curveInChart.push_back(chart.pointAt(std::size_t(it - chart.faces.begin()), s.bary));
   }
   result.chart = std::move(chart);
-  finishVisited(result.visited, options);
   return result;
 }
 
 // The circle of §4.1 grown by geodesic distance (same growth steps and checks as the
 // Euclidean one in place_pattern.cpp).
 PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placement& p,
-                                        const SurfaceAnchor& anchor, const PlaceOptions& options) {
+                                        const SurfaceAnchor& anchor, const PlaceOptions& options,
+    std::vector<surface::FaceId>& visited) {
   PreparedPlacement result;
   layOut(result, p, baseInput(p, options));
   const auto fp = mesh.facePositions(anchor.face);
@@ -237,8 +271,8 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
     const double radius = k * result.report.patternRadius;
     surface::Region region =
-        surface::growRegionByDistance(mesh, centre, radius, surface::RegionDistance::Geodesic, &result.visited);
-    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8));
+        surface::growRegionByDistance(mesh, centre, radius, surface::RegionDistance::Geodesic, &visited);
+    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8), &visited);
     checkTopology(mesh, region, p, false);
     PlaceReport rep = result.report;
     param::Chart chart = flatten(mesh, region, centre, options, rep);
@@ -251,7 +285,6 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
     if (step > 0) result.report.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
     result.chart = std::move(chart);
     result.clearance = clearance;
-    finishVisited(result.visited, options);
     return result;
   }
   throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit its geodesic region even at k = " +
@@ -294,10 +327,18 @@ PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const Placeme
                                                 " faces)");
   if (!(p.scale > 0) || !std::isfinite(p.scale))
     throw Error(ErrorCode::InvalidArgument, "scale must be > 0, got " + fmt(p.scale));
-  if (p.region.mode == "strip") return prepareStrip(mesh, p, anchor, options);
-  if (p.region.mode == "boundary") return prepareBoundary(mesh, p, anchor, options);
-  if (p.region.mode == "circle") return prepareGeodesicCircle(mesh, p, anchor, options);
-  throw Error(ErrorCode::InvalidArgument, "unknown region mode '" + p.region.mode + "'");
+  VisitedSink sink{options, {}};
+  PreparedPlacement result;
+  if (p.region.mode == "strip")
+    result = prepareStrip(mesh, p, anchor, options, sink.faces);
+  else if (p.region.mode == "boundary")
+    result = prepareBoundary(mesh, p, anchor, options, sink.faces);
+  else if (p.region.mode == "circle")
+    result = prepareGeodesicCircle(mesh, p, anchor, options, sink.faces);
+  else
+    throw Error(ErrorCode::InvalidArgument, "unknown region mode '" + p.region.mode + "'");
+  result.visited = sink.finish();
+  return result;
 }
 
 }  // namespace jz::scene

@@ -184,19 +184,14 @@ struct Engine::Impl {
   std::set<int> tryCut(Record& r, const std::map<int, std::size_t>& newIndex) {
     r.status.times = {};
     std::vector<FaceId> visited;
-    const auto t0 = Clock::now();
-    const SurfaceAnchor a = carry(r.anchor, visited);
-    r.status.times.region += msSince(t0);
     PlaceOptions po;
     po.up = r.up;
     po.modelDiagonal = diagonal;
     po.visited = &visited;
     po.times = &r.status.times;
     po.patterns = &patterns;
-    if (options.distanceField) {
-      const auto fp = live.facePositions(a.face);
-      po.distance = options.distanceField(live, a.bary.x * fp[0] + a.bary.y * fp[1] + a.bary.z * fp[2]);
-    }
+    if (options.curveDistanceField)
+      po.curveDistance = [this](const std::vector<Vec3>& curve) { return options.curveDistanceField(live, curve); };
     // Faces of placements later in the document are not there in a from-scratch run: if the
     // region reads any, those must be undone first, whether this cut would succeed or fail.
     std::set<int> later, readFrom;
@@ -212,6 +207,15 @@ struct Engine::Impl {
     PreparedPlacement prep;
     trim::CutPlan plan;
     try {
+      // An anchor in a hole of a later placement is not in a hole in a from-scratch run:
+      // carry's failure, like every failure, is checked against the faces it read.
+      const auto t0 = Clock::now();
+      const SurfaceAnchor a = carry(r.anchor, visited);
+      r.status.times.region += msSince(t0);
+      if (options.distanceField) {
+        const auto fp = live.facePositions(a.face);
+        po.distance = options.distanceField(live, a.bary.x * fp[0] + a.bary.y * fp[1] + a.bary.z * fp[2]);
+      }
       prep = preparePlacement(live, r.placement, a, po);
       laterOwners();
       if (!later.empty()) return later;

@@ -40,6 +40,10 @@ struct EngineOptions {
   /// Per placement: distances of the live mesh's faces from the anchor point, for region
   /// growth. Empty = the CPU twin (what the compute policy picks on lavapipe).
   std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3& centre)> distanceField;
+  /// Per strip placement: distances of the live mesh's faces from the strip's curve (the
+  /// polyline through its samples located on the live mesh), for the strip's growth (the GPU
+  /// kernel gpu/gpu_curve_distance.h). Empty = growth measures the faces it reaches itself.
+  std::function<surface::FaceDistanceFn(const surface::Mesh&, const std::vector<Vec3>& curve)> curveDistanceField;
   /// false (default): update() is all or nothing; the first placement that cannot be cut
   /// throws and the engine stays as it was. true: a placement that cannot be cut is skipped
   /// (status(i).cut == false, with its message) and the others are cut.

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "core/log.h"
+#include "surface/surface_curve.h"
 #include "surface/triangle_geometry.h"
 
 namespace jz::scene {
@@ -87,6 +88,34 @@ std::vector<Vec3> samples(const surface::Mesh& m, std::size_t count) {
   const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(count, 1));
   for (std::size_t v = 0; v < n; v += stride) out.push_back(m.position(int(v)));
   return out;
+}
+
+// A drawn region's dense samples reflected and put back on the surface: the first by the
+// closest point of the whole mesh, each next one by a local search from the previous one
+// (the closest point lies within the distance to the previous projection). Returns the
+// largest distance from a reflected sample to the surface.
+double reflectSamples(const surface::Mesh& base, const MirrorPlane& plane, std::vector<Vec3>& samples) {
+  double worst = 0;
+  surface::FaceId prevFace = surface::kInvalid;
+  Vec3 prev(0);
+  for (Vec3& s : samples) {
+    const Vec3 r = plane.reflect(s);
+    double off = 0;
+    if (prevFace == surface::kInvalid) {
+      const SurfaceAnchor a = closestSurfacePoint(base, r, &off);
+      const auto q = base.facePositions(a.face);
+      prevFace = a.face;
+      prev = a.bary.x * q[0] + a.bary.y * q[1] + a.bary.z * q[2];
+    } else {
+      const surface::SurfacePoint sp = surface::locateNear(base, prevFace, r, 1.01 * glm::length(r - prev) + 1e-12);
+      prevFace = sp.face;
+      prev = sp.position;
+      off = glm::length(r - prev);
+    }
+    worst = std::max(worst, off);
+    s = prev;
+  }
+  return worst;
 }
 
 }  // namespace
@@ -203,10 +232,6 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
     x.origin.push_back({i, false});
     x.planes.emplace_back();
     if (!mirror) continue;
-    if (p.region.mode != "circle")
-      throw Error(ErrorCode::InvalidArgument,
-                  "placement " + std::to_string(i) + ": mirror goes only with circular regions so far "
-                  "(its region curves would need mirroring too); give the partner as its own placement");
     const std::string who = "placement " + std::to_string(i) + " (mirror partner)";
     MirrorPlane plane;
     try {
@@ -238,6 +263,29 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
     Placement q = p;
     q.anchor.pixel.reset();
     q.anchor.surface = pa;
+    // A drawn region (strip curve, boundary) is reflected too: its dense samples, put back on
+    // the surface one by one; its surface control points likewise (pixel ones have no
+    // partner on screen: the samples carry the partner's curve).
+    if (p.region.mode == "strip" || p.region.mode == "boundary") {
+      const double curveOff = reflectSamples(base, plane, q.region.samples);
+      if (curveOff > 0.05 * diag)
+        throw Error(ErrorCode::PatternDoesNotFit,
+                    who + ": its mirrored " + (p.region.mode == "strip" ? "region.curve" : "region.boundary") +
+                        " runs up to " + fmt(curveOff) + " from the surface (" + fmt(100 * curveOff / diag) +
+                        "% of the diagonal): the model is not symmetric about " + plane.how);
+      for (auto* list : {&q.region.curve, &q.region.boundary}) {
+        if (!list->empty() && list->front().pixel) {
+          list->clear();
+          continue;
+        }
+        for (Anchor& c : *list) {
+          if (!c.surface) continue;
+          const auto cp = base.facePositions(c.surface->face);
+          const Vec3 point = c.surface->bary.x * cp[0] + c.surface->bary.y * cp[1] + c.surface->bary.z * cp[2];
+          c.surface = closestSurfacePoint(base, plane.reflect(point));
+        }
+      }
+    }
     q.rotationDeg = -p.rotationDeg;
     q.mirrored = !p.mirrored;
     x.scene.placements.push_back(q);

@@ -6,6 +6,11 @@
 // whose rotation is mirrored (-rotation) and whose pattern is reflected (x -> -x). Editing the
 // entry edits both, save/load keeps one entry, and messages name "placement 0 (mirror partner)".
 //
+// A strip or boundary placement's partner also gets its region's curve reflected: the dense
+// samples (RegionSpec::samples) and surface control points, each put back on the surface
+// (closest point); its pattern is laid out along the reflected curve mirrored, so that what
+// lies left of the curve lies right of the partner's (scene/curve_placement.cpp).
+//
 // Why x -> -x with -rotation is the mirror image: the chart frame at an anchor is (right, up)
 // with up the camera's screen up projected on the tangent plane and right = up x normal. A
 // reflection R keeps up (when the plane contains it, as a left-right plane does) and maps the

@@ -44,6 +44,9 @@ struct PlaceOptions {
   double tolerance = 0;    // curve sampling tolerance, model units; 0 = 0.002 * scale
   /// Optional per-face distance (e.g. from the GPU kernel); default is the CPU twin.
   surface::FaceDistanceFn distance;
+  /// Optional per-face distance from a strip's curve (polyline through the located samples),
+  /// e.g. from the GPU kernel; default: the strip's growth measures each face it reaches.
+  std::function<surface::FaceDistanceFn(const std::vector<Vec3>& curve)> curveDistance;
   /// The model's bounding-box diagonal (size checks); 0 = computed from the mesh, O(mesh).
   /// The engine passes the base mesh's, so checks do not depend on earlier cuts.
   double modelDiagonal = 0;

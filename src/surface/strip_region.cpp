@@ -61,12 +61,33 @@ StripRegion growStripRegion(const Mesh& mesh, const SurfaceCurve& curve, double 
   // the two lower bounds of a face's distance (geodesic_distance.h).
   std::optional<LocalGeodesic> geo;
   if (distance == RegionDistance::Geodesic) geo.emplace(mesh, curve.samples, half, GeodesicOptions{}, visited);
+  // A precomputed field is float (the GPU kernel): within its rounding of w_g/2 a face is
+  // measured again in double against the whole curve, so the kernel's strip is the CPU's.
+  double magnitude = half;
+  for (const auto& s : curve.samples)
+    magnitude = std::max({magnitude, std::abs(s.position.x), std::abs(s.position.y), std::abs(s.position.z)});
+  const double fieldSlack = 1e-5 * magnitude;
+  auto exactToCurve = [&](FaceId f) {
+    const auto p = mesh.facePositions(f);
+    double d = pointTriangleDistance(curve.samples[0].position, p[0], p[1], p[2]);
+    for (std::size_t s = 0; s + 1 < curve.samples.size(); ++s)
+      d = std::min(d, segmentTriangleDistance(curve.samples[s].position, curve.samples[s + 1].position, p[0],
+                                              p[1], p[2]));
+    return d;
+  };
   for (std::size_t i = 0; i < out.centres.size(); ++i) {
     // The piece of curve this growth measures against: from centre i to centre i+1.
     const std::size_t a = out.centres[i];
     const std::size_t b = i + 1 < out.centres.size() ? out.centres[i + 1] : a;
+    // With the whole curve's field, one growth reaches every centre the curve's face chain
+    // connects: the others add nothing (and would each walk the whole strip again).
+    if (curveField && in.count(curve.samples[a].face)) continue;
     auto dist = [&](FaceId f) {
-      if (curveField) return geo ? std::max(curveField(f), geo->faceDistance(f)) : curveField(f);
+      if (curveField) {
+        double d = curveField(f);
+        if (std::abs(d - half) <= fieldSlack) d = exactToCurve(f);
+        return geo ? std::max(d, geo->faceDistance(f)) : d;
+      }
       const auto p = mesh.facePositions(f);
       double d = pointTriangleDistance(curve.samples[a].position, p[0], p[1], p[2]);
       for (std::size_t s = a; s < b; ++s)
