@@ -53,7 +53,7 @@ TEST_F(GpuCurveDistanceTest, MatchesTheCpuTwin) {
   const std::vector<float> ref = surface::faceDistances(soup, point[0]);
   for (std::size_t f = 0; f < ref.size(); ++f) EXPECT_FLOAT_EQ(single[f], ref[f]);
   // The kernel's field grows the same strip as the CPU's piecewise distances (faces whose
-  // distance is within float rounding of w/2 may differ).
+  // float distance is within rounding of w/2 are measured again in double).
   const surface::SurfaceCurve line = surface::sampleSurfaceCurve(sphere, ctrl, false);
   const std::vector<float> field = kernel.distances(surface::curvePositions(line));
   const double w = 0.2;
@@ -65,11 +65,7 @@ TEST_F(GpuCurveDistanceTest, MatchesTheCpuTwin) {
   std::size_t differ = 0;
   for (surface::FaceId f : a) differ += !b.count(f);
   for (surface::FaceId f : b) differ += !a.count(f);
-  for (surface::FaceId f : a)
-    if (!b.count(f)) {
-      EXPECT_NEAR(field[std::size_t(f)], 0.5 * w, 1e-5);
-    }
-  EXPECT_LE(differ, 2u);
+  EXPECT_EQ(differ, 0u);
   EXPECT_GT(b.size(), 100u);
   EXPECT_EQ(gpu::chooseComputePath(&ctx()),
             ctx().isCpuDevice() ? gpu::ComputePath::Cpu : gpu::ComputePath::Gpu);
