@@ -7,10 +7,12 @@
 // Counters: region faces, ns per region face, and vs_20k: the time over the 20k-face mesh's,
 // measured in the same run. The geodesic strip and circle also report, measured in the same
 // run, the Euclidean growth of the same region (euclid_ms) and the ratio geodesic / Euclidean.
-// Run: build/bench/bench_regions --benchmark_min_time=0.2
+// The ratios use this thread's CPU time (the machine is shared). Run:
+//   build/bench/bench_regions --benchmark_min_time=0.1
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -82,13 +84,21 @@ Case& getCase(int level) {
   return *c;
 }
 
-// Mean wall time of op on level, repeated n times (for ratios measured in the same run).
+// This thread's CPU time: on a shared machine the wall clock also counts other processes.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
+// Mean CPU time of op on level, repeated n times (for ratios measured in the same run; the
+// region code is single-threaded, so CPU time is its cost, whatever else the machine runs).
 template <class Op>
 double meanMs(Op op, int level, int n) {
   const Case& c = getCase(level);
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = threadCpuMs();
   for (int i = 0; i < n; ++i) op(c);
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
+  return (threadCpuMs() - t0) / n;
 }
 
 // Counter vs_20k: this mesh's time over the 20k-face mesh's for the same region size, both
@@ -157,13 +167,13 @@ void BM_Circle(benchmark::State& state) {
   std::size_t faces = 0;
   double euclid = 0, geo = 0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = threadCpuMs();
     const surface::Region e = surface::growRegionByDistance(c.mesh, c.centre, radius, surface::RegionDistance::Euclidean);
-    const auto t1 = std::chrono::steady_clock::now();
+    const double t1 = threadCpuMs();
     const surface::Region g = surface::growRegionByDistance(c.mesh, c.centre, radius, surface::RegionDistance::Geodesic);
-    const auto t2 = std::chrono::steady_clock::now();
-    euclid += std::chrono::duration<double, std::milli>(t1 - t0).count();
-    geo += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    const double t2 = threadCpuMs();
+    euclid += t1 - t0;
+    geo += t2 - t1;
     faces = g.faces.size();
     benchmark::DoNotOptimize(e.faces.size());
   }

@@ -53,17 +53,21 @@ std::filesystem::path writeScene(const std::filesystem::path& dir, const std::st
 
 TEST(CliRegions, ExampleScenesCutAManifoldBullWithOneLoopPerPatternLoop) {
   const auto dir = test::freshTempDir("regions_examples");
-  for (const char* name : {"bull_back_crescents", "bull_flank_region", "bull_leg_free_line", "bull_strip_fig8"}) {
+  for (const char* name : {"bull_back_crescents", "bull_flank_region", "bull_leg_free_line", "bull_strip_fig8",
+                           "cow_flank_mirrored"}) {
     const auto out = dir / (std::string(name) + ".obj");
     const CliRun r = run("apply " + test::examplePath(std::string(name) + ".scene.json").string() + " -o " + out.string());
     ASSERT_EQ(r.code, 0) << name << ": " << r.output;
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"((\d+) loops cut)"))) << r.output;
-    const std::size_t loops = std::stoul(m[1]);
+    // Every placement's line (a mirror partner has its own).
+    std::size_t loops = 0, lines = 0;
+    const std::regex re(R"((\d+) loops cut)");
+    for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), re); it != std::sregex_iterator(); ++it, ++lines)
+      loops += std::stoul((*it)[1]);
+    EXPECT_EQ(lines, std::string(name) == "cow_flank_mirrored" ? 2u : 1u) << r.output;
     EXPECT_GE(loops, 1u);
     const auto topo = surface::analyzeTopology(io::readMesh(out));
     EXPECT_TRUE(topo.isManifold()) << name;
-    EXPECT_EQ(topo.boundaryLoops, loops) << name << " (the bull is closed)";
+    EXPECT_EQ(topo.boundaryLoops, loops) << name << " (the bull and the cow are closed)";
   }
 }
 
