@@ -225,6 +225,47 @@ TEST(CurvePlacement, SvgDesignGoesInsideADrawnRegionNotAlongAStrip) {
   }
 }
 
+// A drawn region or a geodesic circle that reaches a defect of the input mesh is refused like
+// a circle (MeshDefect, naming the vertex), not charted across it.
+TEST(CurvePlacement, RegionsThatReachAMeshDefectAreRefused) {
+  const surface::Mesh m = io::readMesh(test::dataPath("defect_cow.obj"));
+  ASSERT_TRUE(m.touchesDefect(0));
+  // A face a few rings from face 0 (the fin's face), for the strip's second point: a breadth-
+  // first walk, the first clean face of the fourth ring.
+  std::set<surface::FaceId> seen{0};
+  std::vector<surface::FaceId> ring{0};
+  for (int r = 0; r < 4; ++r) {
+    std::vector<surface::FaceId> next;
+    for (surface::FaceId f : ring)
+      for (surface::FaceId g : m.faceNeighbors(f))
+        if (g != surface::kInvalid && seen.insert(g).second) next.push_back(g);
+    ring = next;
+  }
+  surface::FaceId far = 0;
+  for (surface::FaceId f : ring)
+    if (!m.touchesDefect(f)) far = f;
+  ASSERT_NE(far, 0);
+  scene::Placement geodesic;
+  geodesic.pattern = "eye1";
+  geodesic.scale = 0.03;
+  geodesic.region.distance = "geodesic";
+  geodesic.anchor = at(0, Vec3(1.0 / 3));
+  scene::Placement strip = stripPlacement("free-line", {at(0, Vec3(1.0 / 3)), at(far, Vec3(1.0 / 3))}, 0.04);
+  strip.params = {{"w_f", 0.005}};
+  for (const scene::Placement& p : {geodesic, strip}) {
+    scene::Scene doc;
+    doc.placements = {p};
+    scene::resolveSurfaceCurves(m, doc);
+    try {
+      (void)scene::preparePlacement(m, doc.placements[0], *doc.placements[0].anchor.surface);
+      ADD_FAILURE() << p.pattern << ": no error";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::MeshDefect) << e.what();
+      EXPECT_NE(std::string(e.what()).find("defect of the input mesh at vertex"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(CurvePlacement, PatternsThatDoNotFollowCurvesSaySo) {
   const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
   scene::Scene doc;

@@ -12,6 +12,7 @@
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
 #include "surface/boundary_region.h"
+#include "surface/region_defects.h"
 #include "surface/strip_region.h"
 
 namespace jz::scene {
@@ -63,6 +64,13 @@ std::string chartProblem(const surface::Mesh& mesh, const param::Chart& chart) {
 
 void checkTopology(const surface::Mesh& mesh, const surface::Region& region, const Placement& p,
                    bool requireDisk) {
+  // Input defects (surface/mesh_defects.h) cannot be charted or stitched, as for circles.
+  if (const auto bad = surface::firstDefectVertex(mesh, region))
+    throw Error(ErrorCode::MeshDefect,
+                "the " + p.region.mode + " region of pattern '" + p.pattern +
+                    "' touches a defect of the input mesh at vertex " + std::to_string(mesh.inputVertex(*bad) + 1) +
+                    " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
+                    " lists them): draw it away from the defect or repair the mesh");
   const surface::RegionTopology topo = surface::regionTopology(mesh, region);
   if (topo.boundaryLoops == 0)
     throw Error(ErrorCode::PatternDoesNotFit,
