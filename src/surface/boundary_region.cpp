@@ -46,7 +46,7 @@ std::vector<FaceId> reducedChain(const SurfaceCurve& c, std::vector<std::size_t>
 }
 
 // Edges crossed going from face a to face b around their shared vertex v, the shorter way.
-std::vector<EdgeKey> fanEdges(const Mesh& mesh, FaceId a, FaceId b, VertexId v) {
+std::vector<EdgeKey> fanEdges(const Mesh& mesh, FaceId a, FaceId b, VertexId v, std::vector<FaceId>* visited) {
   std::vector<EdgeKey> best;
   bool found = false;
   for (int dir = 0; dir < 2; ++dir) {
@@ -58,6 +58,7 @@ std::vector<EdgeKey> fanEdges(const Mesh& mesh, FaceId a, FaceId b, VertexId v) 
         found = true;
         break;
       }
+      if (visited) visited->push_back(cur);  // the marked edges depend on the whole fan
       const auto vi = mesh.faceVertices(cur);
       const auto nb = mesh.faceNeighbors(cur);
       // The two edges of cur at v: k with vi[k] == v (edge k) and the one before it.
@@ -88,7 +89,7 @@ struct Marked {
   std::vector<std::size_t> ringSample;   // a sample in each
 };
 
-Marked markEdges(const Mesh& mesh, const SurfaceCurve& boundary) {
+Marked markEdges(const Mesh& mesh, const SurfaceCurve& boundary, std::vector<FaceId>* visited = nullptr) {
   if (!boundary.closed || boundary.samples.size() < 3)
     throw Error(ErrorCode::InvalidArgument, "the boundary does not close: it needs a closed curve of at least 3 points");
   Marked out;
@@ -107,7 +108,7 @@ Marked markEdges(const Mesh& mesh, const SurfaceCurve& boundary) {
       for (VertexId x : mesh.faceVertices(a))
         for (VertexId y : mesh.faceVertices(b))
           if (x == y) v = x;
-      if (v != kInvalid) edges = fanEdges(mesh, a, b, v);
+      if (v != kInvalid) edges = fanEdges(mesh, a, b, v, visited);
       if (edges.empty())
         throw Error(ErrorCode::InvalidArgument,
                     "the boundary does not close: it jumps between faces " + std::to_string(a) +
@@ -177,7 +178,7 @@ std::vector<std::array<VertexId, 2>> boundaryEdges(const Mesh& mesh, const Surfa
 BoundaryRegion fillInsideBoundary(const Mesh& mesh, const SurfaceCurve& boundary, FaceId seed,
                                   std::vector<FaceId>* visited) {
   JZ_ASSERT(seed >= 0 && std::size_t(seed) < mesh.faceCount(), "seed face out of range");
-  const Marked mk = markEdges(mesh, boundary);
+  const Marked mk = markEdges(mesh, boundary, visited);
   const auto& marked = mk.edges;
   BoundaryRegion out;
   out.boundaryEdges = marked.size();
@@ -210,6 +211,7 @@ BoundaryRegion fillInsideBoundary(const Mesh& mesh, const SurfaceCurve& boundary
       const auto q = mesh.facePositions(g);
       const int side = glm::dot((q[0] + q[1] + q[2]) / 3.0 - boundary.samples[s].position, left) > 0 ? 0 : 1;
       sideFaces[side].push_back({g, s});
+      if (visited) visited->push_back(g);  // which side it is on decides the checks below
       inSide[side] += in.count(g);
     }
   }
