@@ -82,17 +82,33 @@ StripRegion growStripRegion(const Mesh& mesh, const SurfaceCurve& curve, double 
     // With the whole curve's field, one growth reaches every centre the curve's face chain
     // connects: the others add nothing (and would each walk the whole strip again).
     if (curveField && in.count(curve.samples[a].face)) continue;
+    // A ball around the piece's samples (centre: their mean; radius with a little slack for
+    // rounding, so that the lower bound never passes the exact distance).
+    Vec3 ball(0);
+    for (std::size_t s = a; s <= b; ++s) ball += curve.samples[s].position;
+    ball /= double(b - a + 1);
+    double ballRadius = 0;
+    for (std::size_t s = a; s <= b; ++s) ballRadius = std::max(ballRadius, glm::length(curve.samples[s].position - ball));
+    ballRadius = ballRadius * (1 + 1e-9) + 1e-12 * magnitude;
     auto dist = [&](FaceId f) {
       if (curveField) {
         double d = curveField(f);
         if (std::abs(d - half) <= fieldSlack) d = exactToCurve(f);
         return geo ? std::max(d, geo->faceDistance(f)) : d;
       }
+      // Growth only compares the distance with w_g/2, so bounds decide most faces without
+      // the piece's segments: the piece's end samples (upper bounds) and its bounding ball
+      // (a lower bound). Either way the comparison is the exact distance's.
       const auto p = mesh.facePositions(f);
       double d = pointTriangleDistance(curve.samples[a].position, p[0], p[1], p[2]);
-      for (std::size_t s = a; s < b; ++s)
-        d = std::min(d, segmentTriangleDistance(curve.samples[s].position,
-                                                curve.samples[s + 1].position, p[0], p[1], p[2]));
+      if (d >= half && b != a) d = std::min(d, pointTriangleDistance(curve.samples[b].position, p[0], p[1], p[2]));
+      if (d >= half) {
+        const double lower = pointTriangleDistance(ball, p[0], p[1], p[2]) - ballRadius;
+        if (lower >= half) return geo ? std::max(lower, geo->faceDistance(f)) : lower;
+        for (std::size_t s = a; s < b; ++s)
+          d = std::min(d, segmentTriangleDistance(curve.samples[s].position,
+                                                  curve.samples[s + 1].position, p[0], p[1], p[2]));
+      }
       return geo ? std::max(d, geo->faceDistance(f)) : d;
     };
     unite(growCircularRegion(mesh, curve.samples[a].face, curve.samples[a].position, half, dist));
