@@ -6,14 +6,17 @@
 // timing, because lavapipe compiles shaders at the first draw/dispatch.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 
 #include "bench_meshes.h"
 #include "gpu/context.h"
+#include "gpu/gpu_curve_distance.h"
 #include "gpu/gpu_face_distance.h"
 #include "gpu/gpu_picker.h"
 #include "render/mesh_renderer.h"
+#include "surface/curve_distance.h"
 #include "surface/face_distance.h"
 #include "surface/ray_pick.h"
 
@@ -36,6 +39,8 @@ struct Scene {
   std::unique_ptr<render::MeshRenderer> renderer;
   std::unique_ptr<gpu::GpuPicker> picker;
   std::unique_ptr<gpu::GpuFaceDistance> distance;
+  std::vector<Vec3> curve;  // a strip's central line: 200 points along an arc on the sphere
+  std::unique_ptr<gpu::GpuCurveDistance> curveDistance;
 };
 
 Scene& scene(std::size_t faces) {
@@ -57,6 +62,13 @@ Scene& scene(std::size_t faces) {
     s->picker->pick(s->ray);
     s->distance = std::make_unique<gpu::GpuFaceDistance>(ctx, s->soup);
     s->distance->distances(s->query);
+    const double r = 0.5 * (box.hi.x - box.lo.x);
+    for (int i = 0; i < 200; ++i) {
+      const double t = 0.5 * i / 199.0;
+      s->curve.push_back(box.center() + Vec3(r * std::cos(t), r * std::sin(t), 0.0));
+    }
+    s->curveDistance = std::make_unique<gpu::GpuCurveDistance>(ctx, s->soup);
+    s->curveDistance->distances(s->curve);
   }
   return *s;
 }
@@ -108,6 +120,20 @@ void BM_FaceDistanceCpu(benchmark::State& state) {
   label(state, s);
 }
 
+// A strip's field (distance of every face to a 200-point polyline): the kernel against its
+// CPU twin. The strip's CPU growth (bench_regions) measures only the faces it reaches instead.
+void BM_CurveDistanceGpu(benchmark::State& state) {
+  Scene& s = scene(std::size_t(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(s.curveDistance->distances(s.curve));
+  label(state, s);
+}
+
+void BM_CurveDistanceCpu(benchmark::State& state) {
+  Scene& s = scene(std::size_t(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(surface::faceCurveDistances(s.soup, s.curve));
+  label(state, s);
+}
+
 void BM_RenderSharedMesh(benchmark::State& state) {
   static const auto path = bench::sharedMesh("cgal_refined_elephant.obj");
   if (!path) {
@@ -141,6 +167,8 @@ JZ_BENCH(BM_PickGpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
 JZ_BENCH(BM_PickCpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
 JZ_BENCH(BM_FaceDistanceGpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
 JZ_BENCH(BM_FaceDistanceCpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
+JZ_BENCH(BM_CurveDistanceGpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
+JZ_BENCH(BM_CurveDistanceCpu, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
 JZ_BENCH(BM_RenderSharedMesh, 0.3);
 
 }  // namespace
