@@ -95,7 +95,9 @@ void printReports(const scene::Scene& s, const scene::RecomputeResult& r) {
 
 void printReports(const Applied& a) {
   const auto& r = a.result;
-  std::cout << "region distances: " << a.computePath << "\n";
+  std::cout << "region distances: " << a.computePath;
+  if (a.curveKernelRuns > 0) std::cout << " (strip curves: " << a.curveKernelRuns << " curve-distance kernel runs)";
+  std::cout << "\n";
   for (std::size_t i = 0; i < r.reports.size() && i < a.expanded.scene.placements.size(); ++i) {
     const auto& rep = r.reports[i];
     std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): " << rep.patternLoops

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "gpu/compute_policy.h"
+#include "gpu/gpu_curve_distance.h"
 #include "gpu/gpu_face_distance.h"
 #include "render/anchor_resolver.h"
 #include "render/stroke_resolver.h"
@@ -21,6 +22,22 @@ std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDis
     const TriangleSoup soup = mesh.toSoup(&faceOf);
     gpu::GpuFaceDistance kernel(ctx, soup);
     const std::vector<float> d = kernel.distances(centre);
+    auto perFace = std::make_shared<std::vector<double>>(mesh.faceCount(), std::numeric_limits<double>::infinity());
+    for (std::size_t t = 0; t < faceOf.size() && t < d.size(); ++t) (*perFace)[std::size_t(faceOf[t])] = double(d[t]);
+    return [perFace](surface::FaceId f) { return (*perFace)[std::size_t(f)]; };
+  };
+}
+
+// A strip's curve distances from the GPU kernel (compute/curve_distance.comp), one dispatch
+// per strip placement over the mesh as it is then, mapped back to face ids like the above.
+std::function<surface::FaceDistanceFn(const surface::Mesh&, const std::vector<Vec3>&)> gpuCurveDistanceField(
+    gpu::Context& ctx, std::size_t& dispatches) {
+  return [&ctx, &dispatches](const surface::Mesh& mesh, const std::vector<Vec3>& curve) -> surface::FaceDistanceFn {
+    ++dispatches;
+    std::vector<surface::FaceId> faceOf;
+    const TriangleSoup soup = mesh.toSoup(&faceOf);
+    gpu::GpuCurveDistance kernel(ctx, soup);
+    const std::vector<float> d = kernel.distances(curve);
     auto perFace = std::make_shared<std::vector<double>>(mesh.faceCount(), std::numeric_limits<double>::infinity());
     for (std::size_t t = 0; t < faceOf.size() && t < d.size(); ++t) (*perFace)[std::size_t(faceOf[t])] = double(d[t]);
     return [perFace](surface::FaceId f) { return (*perFace)[std::size_t(f)]; };
@@ -79,8 +96,13 @@ scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const sc
       useGpu = false;  // no Vulkan device: the CPU twin, as the policy says without a context
     }
   }
-  if (useGpu) options.distanceField = gpuDistanceField(gpu.context());
+  std::size_t curveRuns = 0;  // counted by the kernel's field while the engine runs
+  if (useGpu) {
+    options.distanceField = gpuDistanceField(gpu.context());
+    options.curveDistanceField = gpuCurveDistanceField(gpu.context(), curveRuns);
+  }
   scene::AppliedScene a = scene::applyResolved(base, resolved, anchors, options);
+  a.curveKernelRuns = curveRuns;
   a.anchorMs = anchorMs;
   a.computePath = useGpu ? "gpu" : "cpu";
   return a;

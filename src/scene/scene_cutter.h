@@ -68,6 +68,7 @@ struct AppliedScene {
   double anchorMs = 0;                   // resolving pixel anchors and strokes
   ExpandedScene expanded;                // the plain placements that were cut
   std::string computePath = "cpu";       // what ran region growth's distances
+  std::size_t curveKernelRuns = 0;       // strips whose curve distances the GPU kernel gave
 };
 
 /// Expands and cuts s (anchors resolved, one per document placement) with a fresh engine,
