@@ -54,3 +54,19 @@ target_link_libraries(fuzz_scene_json PRIVATE jzf_mesh jzf_pattern nlohmann_json
 
 add_executable(fuzz_pattern fuzz_pattern.cpp)
 target_link_libraries(fuzz_pattern PRIVATE jzf_pattern)
+
+# The SVG grammars (pattern/svg_path.cpp) and whole documents through io/svg_reader.cpp.
+find_package(tinyxml2 REQUIRED)
+add_executable(fuzz_svg_path fuzz_svg_path.cpp)
+target_link_libraries(fuzz_svg_path PRIVATE jzf_pattern)
+add_executable(fuzz_svg fuzz_svg.cpp ${src}/io/svg_reader.cpp)
+target_link_libraries(fuzz_svg PRIVATE jzf_pattern tinyxml2::tinyxml2)
+
+# Placement + cut through scene::Engine on small meshes from tests/data.
+file(GLOB cut_srcs ${src}/surface/*.cpp ${src}/param/*.cpp ${src}/trim/*.cpp ${src}/scene/*.cpp)
+list(REMOVE_ITEM cut_srcs ${src}/surface/mesh.cpp ${src}/surface/input_mesh.cpp ${src}/surface/mesh_defects.cpp)
+add_library(jzf_cut STATIC ${cut_srcs})
+target_link_libraries(jzf_cut PUBLIC jzf_mesh jzf_pattern)
+add_executable(fuzz_place_cut fuzz_place_cut.cpp)
+target_compile_definitions(fuzz_place_cut PRIVATE JZ_TEST_DATA="${root}/tests/data")
+target_link_libraries(fuzz_place_cut PRIVATE jzf_cut)
