@@ -25,7 +25,11 @@ include(${root}/third_party/openmesh.cmake)
 # vptr check reports (CGAL/Arrangement_2/Arrangement_2_iterators.h:293); not ours to fix.
 add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
                     -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
-add_link_options(-fsanitize=fuzzer,address,undefined)
+# Fuzz targets link libFuzzer (its main); the sanitized unit tests below link gtest's.
+function(jz_fuzz_target name)
+  add_executable(${name} ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endfunction()
 
 set(src ${root}/src)
 file(GLOB core_srcs ${src}/core/*.cpp)
@@ -44,29 +48,51 @@ add_library(jzf_pattern STATIC ${pattern_srcs})
 target_link_libraries(jzf_pattern PUBLIC jzf_core CGAL::CGAL)
 
 foreach(fmt obj off ply stl)
-  add_executable(fuzz_mesh_${fmt} fuzz_mesh.cpp)
+  jz_fuzz_target(fuzz_mesh_${fmt} fuzz_mesh.cpp)
   target_compile_definitions(fuzz_mesh_${fmt} PRIVATE JZ_FUZZ_EXT=".${fmt}")
   target_link_libraries(fuzz_mesh_${fmt} PRIVATE jzf_mesh)
 endforeach()
 
-add_executable(fuzz_scene_json fuzz_scene_json.cpp ${src}/io/scene_json.cpp ${src}/io/look_json.cpp)
-target_link_libraries(fuzz_scene_json PRIVATE jzf_mesh jzf_pattern nlohmann_json::nlohmann_json)
+jz_fuzz_target(fuzz_scene_json fuzz_scene_json.cpp)
+add_library(jzf_scene_json STATIC ${src}/io/scene_json.cpp ${src}/io/look_json.cpp)
+target_link_libraries(jzf_scene_json PUBLIC jzf_mesh jzf_pattern nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_scene_json PRIVATE jzf_scene_json)
 
-add_executable(fuzz_pattern fuzz_pattern.cpp)
+jz_fuzz_target(fuzz_pattern fuzz_pattern.cpp)
 target_link_libraries(fuzz_pattern PRIVATE jzf_pattern)
 
 # The SVG grammars (pattern/svg_path.cpp) and whole documents through io/svg_reader.cpp.
 find_package(tinyxml2 REQUIRED)
-add_executable(fuzz_svg_path fuzz_svg_path.cpp)
+jz_fuzz_target(fuzz_svg_path fuzz_svg_path.cpp)
 target_link_libraries(fuzz_svg_path PRIVATE jzf_pattern)
-add_executable(fuzz_svg fuzz_svg.cpp ${src}/io/svg_reader.cpp)
-target_link_libraries(fuzz_svg PRIVATE jzf_pattern tinyxml2::tinyxml2)
+add_library(jzf_svg_reader STATIC ${src}/io/svg_reader.cpp)
+target_link_libraries(jzf_svg_reader PUBLIC jzf_pattern tinyxml2::tinyxml2)
+jz_fuzz_target(fuzz_svg fuzz_svg.cpp)
+target_link_libraries(fuzz_svg PRIVATE jzf_svg_reader)
 
 # Placement + cut through scene::Engine on small meshes from tests/data.
 file(GLOB cut_srcs ${src}/surface/*.cpp ${src}/param/*.cpp ${src}/trim/*.cpp ${src}/scene/*.cpp)
 list(REMOVE_ITEM cut_srcs ${src}/surface/mesh.cpp ${src}/surface/input_mesh.cpp ${src}/surface/mesh_defects.cpp)
 add_library(jzf_cut STATIC ${cut_srcs})
 target_link_libraries(jzf_cut PUBLIC jzf_mesh jzf_pattern)
-add_executable(fuzz_place_cut fuzz_place_cut.cpp)
+jz_fuzz_target(fuzz_place_cut fuzz_place_cut.cpp)
 target_compile_definitions(fuzz_place_cut PRIVATE JZ_TEST_DATA="${root}/tests/data")
 target_link_libraries(fuzz_place_cut PRIVATE jzf_cut)
+
+# The unit tests of the modules built here, against these same instrumented libraries
+# (ASan + UBSan, clang): `tools/jz fuzz` runs them first. A quick sanitizer pass that needs no
+# second build of the project; `tools/jz test --sanitize` (gcc, build-asan/) runs everything.
+find_package(GTest REQUIRED)
+set(jz_sanitized_tests engine cut mesh_io topology lscm chart_fold_free region
+    geom2_boolean pattern_all svg_design scene_json fuzz_regressions)
+foreach(t ${jz_sanitized_tests})
+  if(NOT EXISTS ${root}/tests/test_${t}.cpp)
+    continue()
+  endif()
+  add_executable(stest_${t} ${root}/tests/test_${t}.cpp ${root}/tests/support/test_support.cpp)
+  target_include_directories(stest_${t} PRIVATE ${root}/tests/support)
+  target_link_options(stest_${t} PRIVATE -fsanitize=address,undefined)
+  target_link_libraries(stest_${t} PRIVATE jzf_cut jzf_svg_reader jzf_scene_json GTest::gtest_main)
+  target_compile_definitions(stest_${t} PRIVATE JZ_TEST_DATA="${root}/tests/data"
+                             JZ_SOURCE_DIR="${root}" JZ_BINARY="")
+endforeach()

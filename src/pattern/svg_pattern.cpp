@@ -13,11 +13,18 @@ namespace {
 // Points of one segment after its start, within tol (the segment's own units) of the curve.
 // Chord error of n uniform steps is at most max|B''| / (8 n^2) for a Bézier and
 // r dθ² / 8 for an arc of largest radius r.
+// A step count from an estimate in doubles, clamped to [lo, 100000] before it becomes an int:
+// a huge or infinite estimate (an arc of radius 5e30, found by fuzz_svg_path) must not overflow
+// the conversion, and NaN gives lo.
+int stepCount(double estimate, double lo = 1) {
+  const double n = std::ceil(estimate);
+  return int(n >= lo ? std::min(n, 100000.0) : std::min(std::max(lo, 1.0), 100000.0));
+}
+
 void sampleSegment(const PathSegment& s, double tol, std::vector<Vec2>& out) {
   using K = PathSegment::Kind;
   auto steps = [&](double secondDerivativeBound) {
-    const double n = std::ceil(std::sqrt(secondDerivativeBound / (8 * tol)));
-    return int(std::clamp(n, 1.0, 100000.0));
+    return stepCount(std::sqrt(secondDerivativeBound / (8 * tol)));
   };
   switch (s.kind) {
     case K::Line:
@@ -44,8 +51,8 @@ void sampleSegment(const PathSegment& s, double tol, std::vector<Vec2>& out) {
     }
     case K::Arc: {
       const double r = std::max(s.radii.x, s.radii.y);
-      int n = int(std::ceil(std::abs(s.dtheta) / std::sqrt(8 * tol / r)));
-      n = std::clamp(n, std::max(1, int(std::ceil(std::abs(s.dtheta) / (kPi / 2)))), 100000);
+      // At least one step per quarter turn.
+      const int n = stepCount(std::abs(s.dtheta) / std::sqrt(8 * tol / r), std::ceil(std::abs(s.dtheta) / (kPi / 2)));
       const double c = std::cos(s.phi), sn = std::sin(s.phi);
       for (int i = 1; i <= n; ++i) {
         if (i == n) {

@@ -1,0 +1,64 @@
+// Inputs the fuzz targets (fuzz/) found to crash or to reach undefined behaviour, fed to the
+// code they broke. Each file is also in the target's seed corpus (fuzz/corpus/<target>/), so
+// `tools/jz fuzz` starts from it. Undefined behaviour such as an overflowing float-to-int
+// conversion is silent in a plain build: `tools/jz test --sanitize` (UBSan) is where these
+// tests fail if the bug comes back; the properties asserted here hold in both builds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "core/error.h"
+#include "pattern/svg_design.h"
+#include "pattern/svg_pattern.h"
+#include "test_support.h"
+
+using namespace jz;
+
+namespace {
+
+std::string corpusFile(const std::string& target, const std::string& name) {
+  std::ifstream in(std::string(JZ_SOURCE_DIR) + "/fuzz/corpus/" + target + "/" + name, std::ios::binary);
+  EXPECT_TRUE(in) << target << "/" << name;
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// fuzz_svg_path's input: byte 0 picks the grammar (0 = path data), the rest is the text.
+pattern::SvgDesign pathDesign(const std::string& input) {
+  pattern::SvgDesign d;
+  d.source = "fuzz.svg";
+  pattern::SvgShape shape;
+  shape.element = "path";
+  shape.line = 1;
+  shape.subpaths = pattern::parsePathData(std::string_view(input).substr(1), "fuzz.svg:1");
+  for (auto& sp : shape.subpaths) sp.closed = true;
+  d.shapes.push_back(shape);
+  return d;
+}
+
+}  // namespace
+
+// An arc with radii 5 and 5e30: its step estimate (1.3e15) overflowed the conversion to int
+// in the sampler (pattern/svg_pattern.cpp, UBSan: "outside the range of representable values
+// of type 'int'"). Now it is clamped to the cap first; the region is built or refused.
+TEST(FuzzRegressions, SvgArcWithAHugeRadiusIsSampledOrRefused) {
+  const std::string input = corpusFile("svg_path", "huge_arc_radius");
+  ASSERT_GT(input.size(), 1u);
+  ASSERT_EQ(input[0], '\0');
+  const pattern::SvgDesign d = pathDesign(input);
+  ASSERT_EQ(d.shapes.size(), 1u);
+  bool hasHugeArc = false;
+  for (const auto& sp : d.shapes[0].subpaths)
+    for (const auto& s : sp.segments)
+      hasHugeArc |= s.kind == pattern::PathSegment::Kind::Arc && std::max(s.radii.x, s.radii.y) > 1e29;
+  EXPECT_TRUE(hasHugeArc) << "the input no longer parses to the arc that broke the sampler";
+  try {
+    const geom2::PolygonSet r = pattern::designRegion(d, 1e-3 * 1410);
+    for (const auto& p : r)
+      for (const Vec2& q : p.outer) EXPECT_TRUE(std::isfinite(q.x) && std::isfinite(q.y));
+  } catch (const Error& e) {
+    EXPECT_TRUE(e.isUserError()) << e.what();
+  }
+}
