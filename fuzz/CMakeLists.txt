@@ -54,8 +54,8 @@ foreach(fmt obj off ply stl)
 endforeach()
 
 jz_fuzz_target(fuzz_scene_json fuzz_scene_json.cpp)
-add_library(jzf_scene_json STATIC ${src}/io/scene_json.cpp ${src}/io/look_json.cpp)
-target_link_libraries(jzf_scene_json PUBLIC jzf_mesh jzf_pattern nlohmann_json::nlohmann_json)
+add_library(jzf_scene_json STATIC ${src}/io/scene_json.cpp ${src}/io/look_json.cpp ${src}/io/animation_json.cpp)
+target_link_libraries(jzf_scene_json PUBLIC jzf_mesh jzf_pattern jzf_svg_reader nlohmann_json::nlohmann_json)
 target_link_libraries(fuzz_scene_json PRIVATE jzf_scene_json)
 
 jz_fuzz_target(fuzz_pattern fuzz_pattern.cpp)

@@ -65,7 +65,7 @@ scene::Placement randomPlacement(FuzzedDataProvider& fdp, double diag) {
   p.scale = diag * std::pow(10.0, fdp.ConsumeFloatingPointInRange<double>(-4, std::log10(0.5)));
   if (fdp.ConsumeIntegralInRange<int>(0, 31) == 0) p.scale = fdp.ConsumeFloatingPoint<double>();
   p.rotationDeg = fdp.ConsumeFloatingPointInRange<double>(-720, 720);
-  p.region.k = fdp.ConsumeFloatingPointInRange<double>(0.5, 4);
+  p.region.k = fdp.ConsumeFloatingPointInRange<double>(1, 4);
   if (fdp.ConsumeIntegralInRange<int>(0, 31) == 0) p.region.k = fdp.ConsumeFloatingPoint<double>();
   switch (fdp.ConsumeIntegralInRange<int>(0, 2)) {
     case 0: break;

@@ -13,6 +13,8 @@
 #include "core/error.h"
 #include "pattern/svg_design.h"
 #include "pattern/svg_pattern.h"
+#include "scene/engine.h"
+#include "surface/primitives.h"
 #include "test_support.h"
 
 using namespace jz;
@@ -61,4 +63,44 @@ TEST(FuzzRegressions, SvgArcWithAHugeRadiusIsSampledOrRefused) {
   } catch (const Error& e) {
     EXPECT_TRUE(e.isUserError()) << e.what();
   }
+}
+
+// fuzz_place_cut: a placement built in code with region k = 0 (scene files hold k to [1, 10],
+// scenes built in code were not checked) reached the assertion "geodesic distance needs sources
+// and a radius" (a bug-class error, exit 1). Both circle paths now refuse it as bad input
+// naming k, and the engine stays as it was.
+TEST(FuzzRegressions, RegionKOutOfRangeIsRefusedAsBadInput) {
+  const surface::Mesh sphere = surface::makeIcosphere(3);
+  for (const char* distance : {"euclidean", "geodesic"})
+    for (double k : {0.0, -1.0, 0.5, 11.0, std::nan("")}) {
+      SCOPED_TRACE(std::string(distance) + " k = " + std::to_string(k));
+      scene::Engine engine(sphere);
+      scene::Scene doc;
+      scene::Placement p;
+      p.pattern = "circular";
+      p.scale = 0.1;
+      p.region.k = k;
+      p.region.distance = distance;
+      doc.placements.push_back(p);
+      try {
+        engine.update(doc, {{0, Vec3(1.0 / 3)}});
+        ADD_FAILURE() << "cut with an out-of-range k";
+      } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::InvalidArgument) << e.what();
+        EXPECT_NE(std::string(e.what()).find("region k"), std::string::npos) << e.what();
+      }
+      EXPECT_EQ(engine.live().faceCount(), sphere.faceCount());
+      EXPECT_TRUE(engine.document().placements.empty());
+    }
+  // In range it cuts.
+  scene::Engine engine(sphere);
+  scene::Scene doc;
+  scene::Placement p;
+  p.pattern = "circular";
+  p.scale = 0.1;
+  p.region.k = 1.5;
+  p.region.distance = "geodesic";
+  doc.placements.push_back(p);
+  engine.update(doc, {{0, Vec3(1.0 / 3)}});
+  EXPECT_TRUE(engine.status().at(0).cut);
 }

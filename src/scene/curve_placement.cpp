@@ -294,6 +294,10 @@ PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const Placeme
                                                 " faces)");
   if (!(p.scale > 0) || !std::isfinite(p.scale))
     throw Error(ErrorCode::InvalidArgument, "scale must be > 0, got " + fmt(p.scale));
+  // The range scene files are held to (io/scene_json.cpp), for scenes built in code too: a k
+  // of 0 reached an assertion in the geodesic circle (found by fuzz_place_cut).
+  if (p.region.mode == "circle" && !(p.region.k >= 1.0 && p.region.k <= 10.0))
+    throw Error(ErrorCode::InvalidArgument, "region k must be in [1, 10], got " + fmt(p.region.k));
   if (p.region.mode == "strip") return prepareStrip(mesh, p, anchor, options);
   if (p.region.mode == "boundary") return prepareBoundary(mesh, p, anchor, options);
   if (p.region.mode == "circle") return prepareGeodesicCircle(mesh, p, anchor, options);

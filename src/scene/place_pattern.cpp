@@ -83,6 +83,10 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
                     std::to_string(mesh.faceCount()) + " faces)");
   if (!(p.scale > 0) || !std::isfinite(p.scale))
     throw Error(ErrorCode::InvalidArgument, "scale must be > 0, got " + fmt(p.scale));
+  // The range scene files are held to (io/scene_json.cpp), for scenes built in code too: a k
+  // of 0 reached an assertion in the geodesic circle (found by fuzz_place_cut).
+  if (p.region.mode == "circle" && !(p.region.k >= 1.0 && p.region.k <= 10.0))
+    throw Error(ErrorCode::InvalidArgument, "region k must be in [1, 10], got " + fmt(p.region.k));
 
   // The pattern in its own units, then scaled and rotated about its anchor (chart origin).
   pattern::PatternInput input;
