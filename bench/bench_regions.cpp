@@ -5,12 +5,14 @@
 //   boundary   closed loop of radius 15 edge lengths, flood fill from its centre
 //   circle     §4.1 circle of radius 15 edge lengths, Euclidean against geodesic (heat method)
 // Counters: region faces, ns per region face, and vs_20k: the time over the 20k-face mesh's,
-// measured in the same run. The geodesic
-// circle also reports, measured in the same run, the Euclidean growth of the same circle
-// (euclid_ms) and the ratio geodesic / Euclidean.
+// measured in the same run. The geodesic strip and circle also report, measured in the same
+// run, the Euclidean growth of the same region (euclid_ms) and the ratio geodesic / Euclidean.
+// The ratios use this thread's CPU time (the machine is shared). Run:
+//   build/bench/bench_regions --benchmark_min_time=0.1
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -82,13 +84,21 @@ Case& getCase(int level) {
   return *c;
 }
 
-// Mean wall time of op on level, repeated n times (for ratios measured in the same run).
+// This thread's CPU time: on a shared machine the wall clock also counts other processes.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
+// Mean CPU time of op on level, repeated n times (for ratios measured in the same run; the
+// region code is single-threaded, so CPU time is its cost, whatever else the machine runs).
 template <class Op>
 double meanMs(Op op, int level, int n) {
   const Case& c = getCase(level);
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = threadCpuMs();
   for (int i = 0; i < n; ++i) op(c);
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
+  return (threadCpuMs() - t0) / n;
 }
 
 // Counter vs_20k: this mesh's time over the 20k-face mesh's for the same region size, both
@@ -120,6 +130,20 @@ void BM_Strip(benchmark::State& state) {
   ratioToSmallest(state, [&](const Case& k) {
     benchmark::DoNotOptimize(surface::growStripRegion(k.mesh, k.line, 12 * k.h, dist).region.faces.size());
   });
+  if (dist == surface::RegionDistance::Geodesic) {
+    // The same strip grown by Euclidean distance, measured here: what the heat method costs.
+    const int level = int(state.range(0));
+    auto grow = [&](surface::RegionDistance d) {
+      return [d](const Case& k) {
+        benchmark::DoNotOptimize(surface::growStripRegion(k.mesh, k.line, 12 * k.h, d).region.faces.size());
+      };
+    };
+    const double e = meanMs(grow(surface::RegionDistance::Euclidean), level, 5);
+    const double g = meanMs(grow(surface::RegionDistance::Geodesic), level, 5);
+    state.counters["euclid_ms"] = e;
+    state.counters["geodesic_ms"] = g;
+    state.counters["geodesic_over_euclid"] = g / e;
+  }
   state.SetLabel(state.range(1) ? "geodesic" : "euclidean");
 }
 
@@ -143,13 +167,13 @@ void BM_Circle(benchmark::State& state) {
   std::size_t faces = 0;
   double euclid = 0, geo = 0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = threadCpuMs();
     const surface::Region e = surface::growRegionByDistance(c.mesh, c.centre, radius, surface::RegionDistance::Euclidean);
-    const auto t1 = std::chrono::steady_clock::now();
+    const double t1 = threadCpuMs();
     const surface::Region g = surface::growRegionByDistance(c.mesh, c.centre, radius, surface::RegionDistance::Geodesic);
-    const auto t2 = std::chrono::steady_clock::now();
-    euclid += std::chrono::duration<double, std::milli>(t1 - t0).count();
-    geo += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    const double t2 = threadCpuMs();
+    euclid += t1 - t0;
+    geo += t2 - t1;
     faces = g.faces.size();
     benchmark::DoNotOptimize(e.faces.size());
   }
