@@ -192,16 +192,7 @@ TEST(Engine, AnEditFarAwayLeavesAPlacementAlone) {
   const surface::Mesh sphere = surface::makeIcosphere(4);  // 5120 faces, radius 1
   scene::Engine engine(sphere);
   Doc d;
-  auto at = [&](const Vec3& dir) {
-    surface::FaceId best = 0;
-    double bd = 1e9;
-    for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
-      const auto p = sphere.facePositions(surface::FaceId(f));
-      const double dd = glm::length((p[0] + p[1] + p[2]) / 3.0 - dir);
-      if (dd < bd) bd = dd, best = surface::FaceId(f);
-    }
-    return scene::SurfaceAnchor{best, Vec3(1.0 / 3)};
-  };
+  auto at = [&](const Vec3& dir) { return scene::SurfaceAnchor{test::nearestFace(sphere, dir), Vec3(1.0 / 3)}; };
   scene::Placement p;
   p.pattern = "circular";
   p.scale = 0.15;
@@ -252,4 +243,109 @@ TEST(Engine, KeepGoingCutsWhatCanBeCut) {
       << engine.status()[1].error;
   EXPECT_EQ(surface::analyzeTopology(engine.exportMesh()).boundaryLoops,
             engine.status()[0].report.patternLoops);
+}
+
+namespace {
+
+// The face of the unit sphere toward dir.
+scene::SurfaceAnchor faceToward(const surface::Mesh& sphere, const Vec3& dir) {
+  return {test::nearestFace(sphere, glm::normalize(dir)), Vec3(1.0 / 3)};
+}
+
+scene::Placement eye(double scale) {
+  scene::Placement p;
+  p.pattern = "eye1";
+  p.scale = scale;
+  return p;
+}
+
+}  // namespace
+
+// A placement that an earlier cut keeps from being cut names that placement (status and
+// message); one that fails on its own names none.
+TEST(Engine, NamesTheEarlierPlacementInTheWay) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  scene::EngineOptions o;
+  o.keepGoing = true;
+  scene::Engine engine(sphere, o);
+  scene::Scene s;
+  // 0: an eye whose pupil (radius 0.05) holds the anchor of 1; 2 is larger than the model;
+  // 3 overlaps 0's crescents but fits on the uncut sphere.
+  s.placements = {eye(0.5), eye(0.1), eye(50), eye(0.3)};
+  const std::vector<scene::SurfaceAnchor> anchors = {faceToward(sphere, {0, 0, 1}), faceToward(sphere, {0, 0, 1}),
+                                                     faceToward(sphere, {0, 0, -1}), faceToward(sphere, {0.25, 0, 1})};
+  engine.update(s, anchors);
+  const auto& st = engine.status();
+  ASSERT_EQ(st.size(), 4u);
+  EXPECT_TRUE(st[0].cut);
+  ASSERT_FALSE(st[1].cut);
+  EXPECT_EQ(st[1].blockedBy, std::vector<int>{0});
+  EXPECT_NE(st[1].error.find("hole of placement 0 (eye1)"), std::string::npos) << st[1].error;
+  ASSERT_FALSE(st[2].cut);
+  EXPECT_TRUE(st[2].blockedBy.empty()) << st[2].error;
+  ASSERT_FALSE(st[3].cut) << "placement 3 was meant to overlap placement 0";
+  EXPECT_EQ(st[3].blockedBy, std::vector<int>{0}) << st[3].error;
+  EXPECT_NE(st[3].error.find("uncut mesh"), std::string::npos) << st[3].error;
+  // Without 0, 1 and 3 are cut: the blame was right.
+  scene::Scene without = s;
+  without.placements.erase(without.placements.begin());
+  scene::Engine alone(sphere, o);
+  alone.update(without, {anchors.begin() + 1, anchors.end()});
+  EXPECT_TRUE(alone.status()[0].cut) << alone.status()[0].error;
+  EXPECT_TRUE(alone.status()[2].cut) << alone.status()[2].error;
+  // Strict mode: the message names both placements.
+  scene::Engine strict(sphere);
+  s.placements.resize(2);
+  try {
+    strict.update(s, {anchors[0], anchors[1]});
+    FAIL() << "an anchor in an earlier hole must be refused";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("placement 1 (eye1): ", 0), 0u) << m;
+    EXPECT_NE(m.find("hole of placement 0 (eye1)"), std::string::npos) << m;
+  }
+}
+
+// An anchor in the hole of a placement that comes *later* in the new document (a reorder):
+// from scratch the later one is not cut yet, so the engine undoes it first instead of
+// refusing the anchor.
+TEST(Engine, AnAnchorInALaterPlacementsHoleIsCutAsFromScratch) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  scene::EngineOptions o;
+  o.keepGoing = true;
+  scene::Engine engine(sphere, o);
+  const auto top = faceToward(sphere, {0, 0, 1});
+  scene::Scene s;
+  s.placements = {eye(0.5)};
+  engine.update(s, {top});
+  ASSERT_TRUE(engine.status()[0].cut);
+  s.placements = {eye(0.1), eye(0.5)};
+  engine.update(s, {top, top});
+  scene::Engine fresh(sphere, o);
+  fresh.update(s, {top, top});
+  ASSERT_EQ(engine.status().size(), 2u);
+  EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << i;
+  EXPECT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
+}
+
+// The share of the model a region covers: its area over the model's, growing with the
+// region, past the warning share for a region 1.2 radians wide (a cap of 32% of the sphere).
+TEST(Engine, ReportsTheRegionsShareOfTheModel) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  scene::Engine engine(sphere);
+  scene::Scene s;
+  s.placements = {eye(0.2), eye(0.6)};
+  s.placements[1].region.k = 4;  // a region 1.2 radians wide
+  engine.update(s, {faceToward(sphere, {0, 0, 1}), faceToward(sphere, {0, 0, -1})});
+  const double small = engine.status()[0].report.regionShare;
+  const double large = engine.status()[1].report.regionShare;
+  // A geodesic disk of radius k * R on the unit sphere covers (1 - cos(k R)) / 2.
+  const auto& r0 = engine.status()[0].report;
+  const double cap = (1 - std::cos(r0.k * r0.patternRadius)) / 2;
+  EXPECT_GT(small, 0.5 * cap);
+  EXPECT_LT(small, 2.0 * cap);
+  EXPECT_LT(small, scene::kCoverageWarning);
+  EXPECT_GT(large, scene::kCoverageWarning);
+  EXPECT_LT(large, 1.0);
 }

@@ -37,6 +37,7 @@
 #include "render/mesh_renderer.h"
 #include "render/reverse_projection.h"
 #include "render/screen_target.h"
+#include "scene/place_pattern.h"
 #include "surface/triangle_geometry.h"
 
 namespace jz::app {
@@ -49,7 +50,7 @@ constexpr std::uint32_t kPreviewIdBase = 0x40000000u;
 constexpr std::uint32_t kFailedIdBase = 0x60000000u;
 constexpr double kFrameCapSeconds = 1.0 / 60.0;  // Xvfb does not hold FIFO to 60 Hz
 constexpr double kWheelGestureSeconds = 0.4;     // a wheel gesture ends after this pause
-constexpr double kCoverageWarning = 0.25;        // share of the model a region may cover
+using scene::kCoverageWarning;                   // share of the model a region may cover
 
 float srgbToLinear(float c) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);

@@ -1,6 +1,6 @@
 // jianzhi apply SCENE -o OUT.{obj,ply,gltf,glb} [--png OUT.png] [--thickness T]
-//   [--svg DIR [--svg-scale MM]] [--timings[=json]]: cut every placement of a scene and write
-//   the result.
+//   [--svg DIR [--svg-scale MM]] [--timings[=json]] [--keep-going]: cut every placement of a
+//   scene and write the result, all outputs or none.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -20,28 +20,53 @@
 namespace jz::cli {
 namespace {
 
-/// Per placement, DIR/placement_<i>_<pattern>.svg: the pattern as laid out in its chart (cut)
-/// and the chart's border (score), at mmPerUnit. The chart is the one preparePlacement makes
-/// on the base mesh at the placement's anchor: the pattern is the same whatever was cut
-/// before, the region border is the base mesh's.
-void writeCutFiles(const std::filesystem::path& dir, const surface::Mesh& base,
-                   const scene::Scene& s, const std::vector<scene::SurfaceAnchor>& anchors,
-                   double mmPerUnit, bool quiet) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error(ErrorCode::IoError, dir.string() + ": cannot create folder (" + ec.message() + ")");
+/// Per placement that was cut, DIR/placement_<i>_<pattern>.svg: the pattern as laid out in
+/// its chart (cut) and the chart's border (score), at mmPerUnit, written into outs' folder
+/// (written at commit with the other outputs, or not at all). The chart is the one
+/// preparePlacement makes on the base mesh at the placement's anchor: the pattern is the same
+/// whatever was cut before, the region border is the base mesh's.
+std::vector<std::filesystem::path> writeCutFiles(io::OutputSet& outs, std::size_t folder, const surface::Mesh& base,
+                                                 const Applied& a, double mmPerUnit) {
+  const scene::Scene& s = a.expanded.scene;
   scene::PlaceOptions po;
   po.up = s.camera.screenUp();
   io::CutSvgOptions so;
   so.mmPerUnit = mmPerUnit;
+  std::vector<std::filesystem::path> written;
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
-    const scene::PreparedPlacement pp = scene::preparePlacement(base, s.placements[i], anchors[i], po);
+    if (!a.status[i].cut) continue;  // --keep-going: no cut, no cut file
+    const scene::PreparedPlacement pp = scene::preparePlacement(base, s.placements[i], a.anchors[i], po);
     char name[32];
     std::snprintf(name, sizeof name, "placement_%02zu_", i);
-    const std::filesystem::path out = dir / (name + s.placements[i].pattern + ".svg");
-    io::writeCutSvg(out, pp.patternInChart, io::chartBorderLoops(pp.chart), so);
-    if (!quiet) std::cout << "wrote " << out.string() << "\n";
+    const std::size_t out = outs.addInFolder(folder, name + s.placements[i].pattern + ".svg", {".svg"}, "--svg");
+    io::writeCutSvg(outs.temporary(out), pp.patternInChart, io::chartBorderLoops(pp.chart), so);
+    written.push_back(outs.target(out));
   }
+  return written;
+}
+
+/// --keep-going: what was not cut and why, and regions that cover much of the model, on
+/// stderr (stdout may carry the JSON timings).
+std::size_t reportProblems(const Applied& a) {
+  std::size_t uncut = 0;
+  for (std::size_t i = 0; i < a.status.size(); ++i) {
+    const auto& st = a.status[i];
+    const std::string who = a.expanded.name(i) + " (" + a.expanded.scene.placements[i].pattern + ")";
+    if (!st.cut) {
+      ++uncut;
+      std::cerr << "jianzhi: " << who << " not cut: " << st.error << "\n";
+    } else if (st.report.regionShare > scene::kCoverageWarning) {
+      std::fprintf(stderr,
+                   "jianzhi: warning: %s: its region covers %.0f%% of the model's surface (more than %.0f%%): "
+                   "the cut may take more than meant; scale the pattern down or lower the region's k\n",
+                   who.c_str(), 100 * st.report.regionShare, 100 * scene::kCoverageWarning);
+    }
+  }
+  if (uncut > 0)
+    std::cerr << "jianzhi: " << uncut << " of " << a.status.size()
+              << " placements not cut (--keep-going); the outputs hold the others (exit status "
+              << kExitPartial << ")\n";
+  return uncut;
 }
 
 }  // namespace
@@ -52,6 +77,7 @@ void addApplyCommand(CLI::App& app) {
     double thickness = 0;
     double svgScale = 1.0;
     std::string compute = "auto";
+    bool keepGoing = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("apply", "Cut a scene's placements into its mesh and write the result");
@@ -62,6 +88,10 @@ void addApplyCommand(CLI::App& app) {
                   "Write the solid paper shell of this thickness (model units) instead of the surface");
   cmd->add_option("--svg", o->svgDir, "Also write one cut file (SVG: cut and score layers) per placement into this folder");
   cmd->add_option("--svg-scale", o->svgScale, "Millimetres per model unit in the cut files (default 1)");
+  cmd->add_flag("--keep-going", o->keepGoing,
+                "Cut every placement that can be cut, report each that cannot on stderr, write the outputs "
+                "and exit with status 4 if any was left out (default: the first placement that cannot be cut "
+                "fails the command and nothing is written)");
   cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
       ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
       ->capture_default_str();
@@ -82,6 +112,8 @@ void addApplyCommand(CLI::App& app) {
     const std::size_t meshOut = outs.add(o->out, {".obj", ".ply", ".gltf", ".glb"}, "-o");
     std::optional<std::size_t> pngOut;
     if (!o->png.empty()) pngOut = outs.add(o->png, {".png"}, "--png");
+    std::optional<std::size_t> svgFolder;
+    if (!o->svgDir.empty()) svgFolder = outs.addFolder(o->svgDir, "--svg");
     using Clock = std::chrono::steady_clock;
     auto ms = [](Clock::time_point t0) {
       return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -90,17 +122,22 @@ void addApplyCommand(CLI::App& app) {
     const surface::Mesh base = io::readMesh(meshPath);
     const double loadMs = ms(t0);
     Gpu gpu;
-    const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute));
+    const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute), o->keepGoing);
     t0 = Clock::now();
     writeCutMesh(outs.temporary(meshOut), a.result.mesh, o->thickness, look ? look->creaseDeg : 40.0);
     const double writeMs = ms(t0);
     const bool json = o->timings == "json";
     if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look.value_or(Look{}), outs.temporary(*pngOut));
-    outs.commit();
-    if (!json) std::cout << "wrote " << o->out << "\n";
-    if (pngOut && !json) std::cout << "wrote " << o->png << "\n";
     // Cut files and timings are per expanded placement (a mirror partner is cut on its own).
-    if (!o->svgDir.empty()) writeCutFiles(o->svgDir, base, a.expanded.scene, a.anchors, o->svgScale, json);
+    std::vector<std::filesystem::path> cutFiles;
+    if (svgFolder) cutFiles = writeCutFiles(outs, *svgFolder, base, a, o->svgScale);
+    outs.commit();
+    if (!json) {
+      std::cout << "wrote " << o->out << "\n";
+      if (pngOut) std::cout << "wrote " << o->png << "\n";
+      for (const auto& f : cutFiles) std::cout << "wrote " << f.string() << "\n";
+    }
+    if (reportProblems(a) > 0) setPartialResult();
     if (json) {
       std::cout << timingsJson(a.expanded.scene, a, loadMs, writeMs) << "\n";
     } else {

@@ -1,6 +1,7 @@
 // build/jianzhi: the headless command line. Exit codes (core/error.h's classes): 0 ok,
 // 2 input the user can fix (the message names the file, line, key or parameter), 3 the
-// environment (no Vulkan device, a missing program), 1 a bug. With --json, an error is printed
+// environment (no Vulkan device, a missing program), 1 a bug, 4 outputs written with part of
+// the work left undone (apply --keep-going). With --json, an error is printed
 // as JSON on stdout too.
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,12 @@
 #include "cli/pipeline.h"
 #include "core/error.h"
 #include "core/log.h"
+
+namespace {
+bool gPartial = false;
+}
+
+void jz::cli::setPartialResult() { gPartial = true; }
 
 namespace {
 
@@ -72,5 +79,6 @@ int main(int argc, char** argv) {
   // on it); counted here because nothing may exit from a destructor.
   if (const std::uint32_t n = jz::cli::validationMessagesSeen(); n > 0 && status == 0)
     status = fail(app, jz::ErrorClass::Bug, "internal error", std::to_string(n) + " Vulkan validation messages");
+  if (status == 0 && gPartial) status = jz::kExitPartial;
   return status;
 }

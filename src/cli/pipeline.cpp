@@ -77,7 +77,8 @@ std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDis
 
 }  // namespace
 
-Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, ComputeChoice compute) {
+Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, ComputeChoice compute,
+                   bool keepGoing) {
   Applied a;
   const auto t0 = std::chrono::steady_clock::now();
   bool needsGpu = scene::hasPixelCurves(s);
@@ -96,6 +97,7 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, C
   a.expanded = scene::expandMirrors(resolved, base, anchors);
   a.anchors = a.expanded.anchors;
   scene::EngineOptions options;
+  options.keepGoing = keepGoing;
   bool useGpu = compute == ComputeChoice::Gpu;
   if (compute == ComputeChoice::Auto) {
     try {
@@ -119,14 +121,16 @@ Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s, C
   a.result.mesh = engine.exportMesh();
   a.result.faceSource = engine.exportFaceSource();
   a.status = engine.status();
+  for (auto& st : a.status)
+    if (!st.cut) st.error = a.expanded.rename(Error(st.errorCode, st.error)).what();
   for (const auto& p : a.status) a.result.reports.push_back(p.report);
   return a;
 }
 
 Applied applyNamingScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                         const std::filesystem::path& sceneFile, ComputeChoice compute) {
+                         const std::filesystem::path& sceneFile, ComputeChoice compute, bool keepGoing) {
   try {
-    return applyScene(gpu, base, s, compute);
+    return applyScene(gpu, base, s, compute, keepGoing);
   } catch (const Error& e) {
     const std::string msg = e.what();
     if (msg.rfind(sceneFile.string(), 0) == 0) throw;
@@ -176,18 +180,26 @@ std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, 
   j["anchors_ms"] = a.anchorMs;
   j["placements"] = nlohmann::json::array();
   for (std::size_t i = 0; i < a.status.size(); ++i) {
-    const auto& t = a.status[i].times;
-    j["placements"].push_back({{"index", i},
-                               {"pattern", s.placements[i].pattern},
-                               {"region_faces", a.status[i].report.regionFaces},
-                               {"stages_ms",
-                                {{"pattern", t.pattern},
-                                 {"region", t.region},
-                                 {"lscm", t.lscm},
-                                 {"fit", t.fit},
-                                 {"cdt", t.cdt},
-                                 {"weld", t.weld}}},
-                               {"total_ms", t.total()}});
+    const auto& st = a.status[i];
+    const auto& t = st.times;
+    nlohmann::json p = {{"index", i},
+                        {"pattern", s.placements[i].pattern},
+                        {"cut", st.cut},
+                        {"region_faces", st.report.regionFaces},
+                        {"region_share", st.report.regionShare},
+                        {"stages_ms",
+                         {{"pattern", t.pattern},
+                          {"region", t.region},
+                          {"lscm", t.lscm},
+                          {"fit", t.fit},
+                          {"cdt", t.cdt},
+                          {"weld", t.weld}}},
+                        {"total_ms", t.total()}};
+    if (!st.cut) {
+      p["error"] = {{"code", std::string(toString(st.errorCode))}, {"message", st.error}};
+      p["blocked_by"] = st.blockedBy;
+    }
+    j["placements"].push_back(std::move(p));
   }
   j["cut_total_ms"] = a.cutMs;
   j["write_ms"] = writeMs;
@@ -215,6 +227,10 @@ void printReports(const Applied& a) {
   std::cout << "region distances: " << a.computePath << "\n";
   for (std::size_t i = 0; i < r.reports.size() && i < a.expanded.scene.placements.size(); ++i) {
     const auto& rep = r.reports[i];
+    if (i < a.status.size() && !a.status[i].cut) {  // --keep-going: the message is on stderr
+      std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): not cut\n";
+      continue;
+    }
     std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): " << rep.patternLoops
               << " loops cut, region " << rep.regionFaces << " faces (k = " << rep.k
               << "), pattern area " << rep.patternArea;

@@ -57,13 +57,15 @@ struct Applied {
 /// Resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored
 /// placements (scene/mirror.h) and cuts every placement with scene::Engine. Throws jz::Error
 /// naming the placement ("placement 0 (mirror partner): ..."); base is untouched.
+/// keepGoing: a placement that cannot be cut is left out and reported in status (cut false,
+/// its message with placements named as above) instead.
 Applied applyScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                   ComputeChoice compute = ComputeChoice::Auto);
+                   ComputeChoice compute = ComputeChoice::Auto, bool keepGoing = false);
 
 /// applyScene, with errors that do not name a file yet prefixed by the scene file's name.
 Applied applyNamingScene(Gpu& gpu, const surface::Mesh& base, const scene::Scene& s,
                          const std::filesystem::path& sceneFile,
-                         ComputeChoice compute = ComputeChoice::Auto);
+                         ComputeChoice compute = ComputeChoice::Auto, bool keepGoing = false);
 
 /// Renders mesh at camera to a PNG (atomic write).
 void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
@@ -74,8 +76,9 @@ void checkNotInput(const std::filesystem::path& out, const std::vector<std::file
 
 /// --timings: a table of the stages per placement and the totals.
 void printTimings(const scene::Scene& s, const Applied& a, double loadMs, double writeMs);
-/// --timings=json: {"load_ms", "placements": [{"index", "pattern", "region_faces",
-/// "stages_ms": {...}, "total_ms"}], "cut_total_ms", "write_ms"}.
+/// --timings=json: {"load_ms", "placements": [{"index", "pattern", "cut", "region_faces",
+/// "region_share", "stages_ms": {...}, "total_ms"} (+ "error": {"code", "message"} and
+/// "blocked_by" when not cut)], "cut_total_ms", "write_ms"}.
 std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, double writeMs);
 
 /// Prints a one-line summary per placement.

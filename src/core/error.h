@@ -63,6 +63,10 @@ constexpr int exitCode(ErrorClass c) {
   return 1;
 }
 
+/// The exit status of a command that wrote its outputs but left part of its work undone and
+/// said what (apply --keep-going with placements that could not be cut).
+inline constexpr int kExitPartial = 4;
+
 class Error : public std::runtime_error {
  public:
   Error(ErrorCode code, const std::string& message)

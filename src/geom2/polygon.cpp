@@ -30,31 +30,6 @@ std::size_t loopCount(const PolygonSet& set) {
   return n;
 }
 
-namespace {
-
-int orientSign(const Vec2& a, const Vec2& b, const Vec2& c, double eps) {
-  const double v = cross2(b - a, c - a);
-  return v > eps ? 1 : (v < -eps ? -1 : 0);
-}
-
-bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
-  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
-         p.y <= std::max(a.y, b.y);
-}
-
-bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, double eps) {
-  const int o1 = orientSign(a, b, c, eps), o2 = orientSign(a, b, d, eps);
-  const int o3 = orientSign(c, d, a, eps), o4 = orientSign(c, d, b, eps);
-  if (o1 != o2 && o3 != o4 && o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0) return true;
-  if (o1 == 0 && onSegment(a, b, c)) return true;
-  if (o2 == 0 && onSegment(a, b, d)) return true;
-  if (o3 == 0 && onSegment(c, d, a)) return true;
-  if (o4 == 0 && onSegment(c, d, b)) return true;
-  return false;
-}
-
-}  // namespace
-
 bool isSimple(const Loop& loop) {
   const std::size_t n = loop.size();
   if (n < 3) return false;
@@ -149,13 +124,6 @@ PolygonSet mirroredX(const PolygonSet& set) {
     for (Loop& h : poly.holes) map(h);
   }
   return out;
-}
-
-double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = glm::dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + t * ab));
 }
 
 }  // namespace jz::geom2

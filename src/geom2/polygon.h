@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "geom2/predicates.h"  // pointSegmentDistance and the segment tests
 
 namespace jz::geom2 {
 
@@ -65,8 +66,5 @@ PolygonSet transformed(const PolygonSet& set, double scale, double rotation,
 /// The reflection x -> -x of every vertex, loops reversed so outer loops stay
 /// counter-clockwise and holes clockwise (a mirror partner's pattern, scene/mirror.h).
 PolygonSet mirroredX(const PolygonSet& set);
-
-/// Distance from p to segment ab.
-double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b);
 
 }  // namespace jz::geom2

@@ -22,10 +22,12 @@ OutputSet::~OutputSet() {
   if (committed_) return;
   std::error_code ec;
   for (const Item& it : items_) fs::remove(it.tmp, ec);
+  for (const Folder& d : folders_)
+    if (!d.tmp.empty()) fs::remove_all(d.tmp, ec);
 }
 
-std::size_t OutputSet::add(const fs::path& path, const std::vector<std::string>& extensions,
-                           const std::string& what) {
+void OutputSet::check(const fs::path& path, const std::vector<std::string>& extensions,
+                      const std::string& what) const {
   const std::string name = path.string();
   const std::string ext = lowerExtension(path);
   if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end()) {
@@ -35,9 +37,6 @@ std::size_t OutputSet::add(const fs::path& path, const std::vector<std::string>&
                                                 (ext.empty() ? " (it has no extension)" : ", not " + ext));
   }
   std::error_code ec;
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir, ec))
-    throw Error(ErrorCode::IoError, name + ": " + what + ": folder " + dir.string() + " does not exist");
   if (fs::is_directory(path, ec))
     throw Error(ErrorCode::InvalidArgument, name + ": " + what + " is a folder, not a file");
   for (const auto& in : inputs_)
@@ -48,10 +47,60 @@ std::size_t OutputSet::add(const fs::path& path, const std::vector<std::string>&
     if (it.path.lexically_normal() == path.lexically_normal() ||
         (fs::exists(path, ec) && fs::equivalent(path, it.path, ec)))
       throw Error(ErrorCode::InvalidArgument, name + ": named as two outputs");
+}
+
+std::size_t OutputSet::add(const fs::path& path, const std::vector<std::string>& extensions,
+                           const std::string& what) {
+  std::error_code ec;
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec))
+    throw Error(ErrorCode::IoError, path.string() + ": " + what + ": folder " + dir.string() + " does not exist");
+  check(path, extensions, what);
   // The extension stays last: writers pick the format from it.
   Item item{path, dir / ("." + path.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                         std::to_string(items_.size()) + ext)};
+                         std::to_string(items_.size()) + lowerExtension(path))};
   items_.push_back(item);
+  return items_.size() - 1;
+}
+
+std::size_t OutputSet::addFolder(const fs::path& dir, const std::string& what) {
+  std::error_code ec;
+  Folder d{dir, {}, false};
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec))
+      throw Error(ErrorCode::InvalidArgument, dir.string() + ": " + what + " is a file, not a folder");
+  } else {
+    const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+    if (!fs::is_directory(parent, ec))
+      throw Error(ErrorCode::IoError, dir.string() + ": " + what + ": folder " + parent.string() + " does not exist");
+    d.isNew = true;
+  }
+  for (const auto& in : inputs_)
+    if (fs::exists(dir, ec) && fs::equivalent(dir, in, ec))
+      throw Error(ErrorCode::InvalidArgument, dir.string() + ": " + what + " is an input");
+  folders_.push_back(d);
+  return folders_.size() - 1;
+}
+
+std::size_t OutputSet::addInFolder(std::size_t folder, const std::string& name,
+                                   const std::vector<std::string>& extensions, const std::string& what) {
+  Folder& d = folders_.at(folder);
+  const fs::path path = d.path / name;
+  if (fs::path(name).has_parent_path())
+    throw Error(ErrorCode::Internal, path.string() + ": an output in a folder must be a plain name");
+  if (!d.isNew) return add(path, extensions, what);
+  check(path, extensions, what);
+  if (d.tmp.empty()) {
+    // Beside the folder, so that one rename puts it and its files in place.
+    const fs::path parent = d.path.has_parent_path() ? d.path.parent_path() : fs::path(".");
+    const fs::path tmp = parent / ("." + d.path.filename().string() + ".tmp-" + std::to_string(::getpid()) +
+                                   "-d" + std::to_string(folder));
+    std::error_code ec;
+    fs::create_directory(tmp, ec);
+    if (ec) throw Error(ErrorCode::IoError, d.path.string() + ": " + what + ": cannot create folder (" + ec.message() + ")");
+    d.tmp = tmp;
+  }
+  items_.push_back({path, d.tmp / name, true});
   return items_.size() - 1;
 }
 
@@ -60,7 +109,18 @@ void OutputSet::commit() {
   for (const Item& it : items_)
     if (!fs::exists(it.tmp, ec))
       throw Error(ErrorCode::Internal, it.path.string() + ": the output was not written");
+  for (Folder& d : folders_) {
+    if (!d.isNew) continue;
+    if (d.tmp.empty()) {
+      fs::create_directory(d.path, ec);
+    } else {
+      fs::rename(d.tmp, d.path, ec);  // fails if something made the folder meanwhile
+      if (!ec) d.tmp.clear();
+    }
+    if (ec) throw Error(ErrorCode::IoError, d.path.string() + ": cannot create folder (" + ec.message() + ")");
+  }
   for (const Item& it : items_) {
+    if (it.inNewFolder) continue;
     fs::rename(it.tmp, it.path, ec);
     if (ec) throw Error(ErrorCode::IoError, it.path.string() + ": cannot write (" + ec.message() + ")");
   }

@@ -21,6 +21,14 @@ class OutputSet {
   /// IoError) naming the path. Returns the index to pass to temporary().
   std::size_t add(const std::filesystem::path& path, const std::vector<std::string>& extensions,
                   const std::string& what);
+  /// A folder of outputs (--svg DIR): an existing folder, or a new one whose parent exists;
+  /// a new one appears at commit, with its files, or not at all. Returns the index to pass
+  /// to addInFolder().
+  std::size_t addFolder(const std::filesystem::path& dir, const std::string& what);
+  /// Output file name in folder (from addFolder), checked like add(); may be called after
+  /// the work, once the names are known. Returns the index to pass to temporary().
+  std::size_t addInFolder(std::size_t folder, const std::string& name,
+                          const std::vector<std::string>& extensions, const std::string& what);
   /// Where to write output i (same folder and extension as its target).
   [[nodiscard]] const std::filesystem::path& temporary(std::size_t i) const { return items_[i].tmp; }
   [[nodiscard]] const std::filesystem::path& target(std::size_t i) const { return items_[i].path; }
@@ -31,9 +39,18 @@ class OutputSet {
  private:
   struct Item {
     std::filesystem::path path, tmp;
+    bool inNewFolder = false;  // its temporary is inside a new folder's temporary
   };
+  struct Folder {
+    std::filesystem::path path;
+    std::filesystem::path tmp;  // new folders only: made beside path at the first file
+    bool isNew = false;
+  };
+  void check(const std::filesystem::path& path, const std::vector<std::string>& extensions,
+             const std::string& what) const;
   std::vector<std::filesystem::path> inputs_;
   std::vector<Item> items_;
+  std::vector<Folder> folders_;
   bool committed_ = false;
 };
 

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <map>
 
+#include "geom2/predicates.h"
+
 namespace jz::param {
 
 Chart Chart::fromFaces(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces) {
@@ -62,10 +64,6 @@ std::size_t Chart::borderCrossings() const {
   // Sweep in x: only edges whose x-ranges overlap are compared.
   auto lo = [&](const std::pair<int, int>& e) { return std::min(uv[e.first].x, uv[e.second].x); };
   std::sort(border.begin(), border.end(), [&](const auto& a, const auto& b) { return lo(a) < lo(b); });
-  auto orient = [](const Vec2& a, const Vec2& b, const Vec2& c) {
-    const double v = cross2(b - a, c - a);
-    return (v > 0) - (v < 0);
-  };
   std::size_t crossings = 0;
   for (std::size_t i = 0; i < border.size(); ++i) {
     const auto [a, b] = border[i];
@@ -73,9 +71,7 @@ std::size_t Chart::borderCrossings() const {
     for (std::size_t j = i + 1; j < border.size() && lo(border[j]) <= hi; ++j) {
       const auto [c, d] = border[j];
       if (a == c || a == d || b == c || b == d) continue;  // adjacent along the border
-      const int o1 = orient(uv[a], uv[b], uv[c]), o2 = orient(uv[a], uv[b], uv[d]);
-      const int o3 = orient(uv[c], uv[d], uv[a]), o4 = orient(uv[c], uv[d], uv[b]);
-      if (o1 != o2 && o3 != o4) ++crossings;
+      if (geom2::segmentsIntersect(uv[a], uv[b], uv[c], uv[d])) ++crossings;
     }
   }
   return crossings;

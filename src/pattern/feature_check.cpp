@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <numeric>
 
+#include "geom2/predicates.h"
+
 namespace jz::pattern {
 
 namespace {
@@ -15,20 +17,12 @@ struct Edge {
   double loX, hiX, loY, hiY;
 };
 
-Vec2 closestOnSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = glm::dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return a + t * ab;
-}
-
 /// Closest points of two segments; returns the distance.
 double segmentSegment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Vec2& p,
                       Vec2& q) {
   // Proper crossing -> distance 0.
-  const double d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a);
-  const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
+  if (geom2::segmentsCrossProperly(a, b, c, d)) {
+    const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
     const double t = d3 / (d3 - d4);
     p = q = a + t * (b - a);
     return 0.0;
@@ -42,10 +36,10 @@ double segmentSegment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d
       q = y;
     }
   };
-  consider(a, closestOnSegment(a, c, d));
-  consider(b, closestOnSegment(b, c, d));
-  consider(closestOnSegment(c, a, b), c);
-  consider(closestOnSegment(d, a, b), d);
+  consider(a, geom2::closestPointOnSegment(a, c, d));
+  consider(b, geom2::closestPointOnSegment(b, c, d));
+  consider(geom2::closestPointOnSegment(c, a, b), c);
+  consider(geom2::closestPointOnSegment(d, a, b), d);
   return best;
 }
 
@@ -158,7 +152,7 @@ std::optional<ThinFeature> findThinFeature(const geom2::PolygonSet& set, double 
       const std::uint32_t n = e.loopSize, kk = k % n;
       if (f.index == kk || (f.index + 1) % n == kk) return -1;  // v is an endpoint of f
     }
-    q = closestOnSegment(v, f.a, f.b);
+    q = geom2::closestPointOnSegment(v, f.a, f.b);
     const double d = glm::length(q - v);
     if (d >= minFeature) return -1;
     if (d <= eps) return d;

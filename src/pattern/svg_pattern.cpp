@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "geom2/boolean.h"
+#include "geom2/predicates.h"
 
 namespace jz::pattern {
 namespace {
@@ -61,22 +62,6 @@ void sampleSegment(const PathSegment& s, double tol, std::vector<Vec2>& out) {
   }
 }
 
-// Proper or improper intersection of segments ab and cd (touching counts).
-bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  auto orient = [](const Vec2& p, const Vec2& q, const Vec2& r) {
-    const double v = cross2(q - p, r - p);
-    return (v > 0) - (v < 0);
-  };
-  auto onSeg = [](const Vec2& p, const Vec2& q, const Vec2& r) {  // r on pq, collinear
-    return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
-           r.y <= std::max(p.y, q.y);
-  };
-  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
-  if (o1 != o2 && o3 != o4) return true;
-  return (o1 == 0 && onSeg(a, b, c)) || (o2 == 0 && onSeg(a, b, d)) || (o3 == 0 && onSeg(c, d, a)) ||
-         (o4 == 0 && onSeg(c, d, b));
-}
-
 bool loopsIntersect(const geom2::Loop& a, const geom2::Loop& b) {
   const geom2::Box2 ba = geom2::bounds(a), bb = geom2::bounds(b);
   if (ba.hi.x < bb.lo.x || bb.hi.x < ba.lo.x || ba.hi.y < bb.lo.y || bb.hi.y < ba.lo.y) return false;
@@ -90,7 +75,7 @@ bool loopsIntersect(const geom2::Loop& a, const geom2::Loop& b) {
       const Vec2& s = b[(j + 1) % b.size()];
       if (std::max(r.x, s.x) < lx || std::min(r.x, s.x) > hx || std::max(r.y, s.y) < ly || std::min(r.y, s.y) > hy)
         continue;
-      if (segmentsIntersect(p, q, r, s)) return true;
+      if (geom2::segmentsIntersect(p, q, r, s)) return true;
     }
   }
   return false;

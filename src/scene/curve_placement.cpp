@@ -30,14 +30,9 @@ surface::RegionDistance distanceOf(const Placement& p) {
   throw Error(ErrorCode::InvalidArgument, "region distance must be euclidean or geodesic, got '" + d + "'");
 }
 
+// The same input as a circle placement's (scene/place_pattern.h).
 pattern::PatternInput baseInput(const Placement& p, const PlaceOptions& options) {
-  pattern::PatternInput in;
-  in.values = pattern::resolveParams(p.pattern, p.params);
-  in.points = p.points;
-  in.scale = p.scale;
-  in.tolerance = options.tolerance > 0 ? options.tolerance : 0.002 * p.scale;
-  in.minFeature = 0.01 * p.scale;
-  return in;
+  return patternInputFor(p, options);
 }
 
 // Chart point -> pattern units (undo the placement's scale and rotation).
@@ -190,9 +185,8 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p,
   const surface::BoundaryRegion br = surface::fillInsideBoundary(mesh, curve, anchor.face, &result.visited);
   checkTopology(mesh, br.region, p, true);
   PlaceReport rep;
-  const auto fp = mesh.facePositions(anchor.face);
   const surface::SurfacePoint seed{anchor.face, anchor.bary,
-                                   anchor.bary.x * fp[0] + anchor.bary.y * fp[1] + anchor.bary.z * fp[2]};
+                                   mesh.pointAt(anchor.face, anchor.bary)};
   param::Chart chart = flatten(mesh, br.region, seed, options, rep);
   if (const std::string problem = chartProblem(mesh, chart); !problem.empty())
     throw Error(ErrorCode::PatternDoesNotFit, "the region inside the boundary cannot be flattened: " + problem +
@@ -228,9 +222,8 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
                                         const SurfaceAnchor& anchor, const PlaceOptions& options) {
   PreparedPlacement result;
   layOut(result, p, baseInput(p, options));
-  const auto fp = mesh.facePositions(anchor.face);
   const surface::SurfacePoint centre{anchor.face, anchor.bary,
-                                     anchor.bary.x * fp[0] + anchor.bary.y * fp[1] + anchor.bary.z * fp[2]};
+                                     mesh.pointAt(anchor.face, anchor.bary)};
   const double clearance = 0.02 * result.report.patternRadius;
   double k = p.region.k;
   std::string lastProblem;

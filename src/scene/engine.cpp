@@ -62,6 +62,7 @@ struct Engine::Impl {
   surface::Mesh live;
   EngineOptions options;
   double diagonal = 0;
+  double baseArea = 0;  // of every base face: regions' share of the model
   std::size_t baseVertices = 0;
   std::vector<char> baseVertexUnused;  // vertices no base face uses: kept on export
   // Per live face id (ids are never reused).
@@ -134,7 +135,9 @@ struct Engine::Impl {
 
   // The anchor's base face, or the live piece of it that holds the anchor's point. Cost: the
   // pieces of one base face (descendants index), never the mesh.
-  SurfaceAnchor carry(const SurfaceAnchor& a, std::vector<FaceId>& visited) const {
+  // holeOwner receives, when the anchor's point lies in a hole, the uid of the placement
+  // whose cut removed the surface there.
+  SurfaceAnchor carry(const SurfaceAnchor& a, std::vector<FaceId>& visited, int& holeOwner) const {
     if (a.face < 0 || std::size_t(a.face) >= base.faceCount())
       throw Error(ErrorCode::InvalidArgument, "anchor face " + std::to_string(a.face) +
                                                   " is not a face of the mesh (" +
@@ -144,7 +147,7 @@ struct Engine::Impl {
       return a;
     }
     const auto bp = base.facePositions(a.face);
-    const Vec3 point = a.bary.x * bp[0] + a.bary.y * bp[1] + a.bary.z * bp[2];
+    const Vec3 point = base.pointAt(a.face, a.bary);
     const auto it = descendants.find(a.face);
     std::vector<FaceId> best;
     SurfaceAnchor bestAnchor{kInvalid, Vec3(0)};
@@ -171,9 +174,63 @@ struct Engine::Impl {
       surface::closestPointOnTriangle(point, p[0], p[1], p[2], &bary);
       bestAnchor = {best.front(), bary};
     }
-    if (bestAnchor.face == kInvalid || bestD > 1e-9 * diagonal)
+    if (bestAnchor.face == kInvalid || bestD > 1e-9 * diagonal) {
+      holeOwner = holeMaker(a.face, point);
       throw Error(ErrorCode::PatternDoesNotFit, "its anchor lies in a hole cut by an earlier placement");
+    }
     return bestAnchor;
+  }
+
+  // The applied placement that removed a piece of base face f holding point and put no piece
+  // back there (its hole), or -1. Only asked when a cut fails: costs the cuts' records.
+  int holeMaker(FaceId f, const Vec3& point) const {
+    const double tol = 1e-9 * diagonal;
+    auto holds = [&](const CutData::Face& face) {
+      if (face.source != f) return false;
+      const Vec3 p0 = live.position(face.v[0]), p1 = live.position(face.v[1]), p2 = live.position(face.v[2]);
+      return glm::length(point - surface::closestPointOnTriangle(point, p0, p1, p2)) <= tol;
+    };
+    for (const auto& [uid, rec] : records) {
+      if (!rec->applied) continue;
+      const auto& c = rec->cut;
+      if (std::any_of(c.removed.begin(), c.removed.end(), holds) &&
+          std::none_of(c.added.begin(), c.added.end(), holds))
+        return uid;
+    }
+    return -1;
+  }
+
+  // Whether r can be cut on the base mesh (nothing cut before it): tells a placement that
+  // fails on its own from one that an earlier cut is in the way of.
+  bool fitsOnBase(const Record& r) {
+    try {
+      PlaceOptions po;
+      po.up = r.up;
+      po.modelDiagonal = diagonal;
+      po.patterns = &patterns;
+      const PreparedPlacement prep = preparePlacement(base, r.placement, r.anchor, po);
+      trim::CutOptions co;
+      co.clearance = prep.clearance;
+      co.fitChecked = true;
+      trim::planCut(base, prep.chart, prep.patternInChart, co);
+      return true;
+    } catch (const Error&) {
+      return false;
+    }
+  }
+
+  // e, with the earlier placements (uids) that keep r from being cut named; r's status
+  // records their document indices.
+  Error blocked(Record& r, const Error& e, const std::set<int>& uids, const std::string& how,
+                const std::map<int, std::size_t>& newIndex) {
+    std::string names;
+    for (int uid : uids) {
+      const std::size_t j = newIndex.at(uid);
+      r.status.blockedBy.push_back(int(j));
+      names += (names.empty() ? "" : ", ") + ("placement " + std::to_string(j) + " (" +
+                                              records.at(uid)->placement.pattern + ")");
+    }
+    return Error(e.code(), std::string(e.what()) + " (" + how + names + ")");
   }
 
   // --- one cut --------------------------------------------------------------------------
@@ -183,9 +240,25 @@ struct Engine::Impl {
   // success. Throws jz::Error if r cannot be cut (the mesh is unchanged then).
   std::set<int> tryCut(Record& r, const std::map<int, std::size_t>& newIndex) {
     r.status.times = {};
+    r.status.blockedBy.clear();
     std::vector<FaceId> visited;
     const auto t0 = Clock::now();
-    const SurfaceAnchor a = carry(r.anchor, visited);
+    const std::size_t mine = newIndex.at(r.uid);
+    SurfaceAnchor a;
+    try {
+      int holeOwner = -1;
+      try {
+        a = carry(r.anchor, visited, holeOwner);
+      } catch (const Error& e) {
+        if (holeOwner < 0) throw;
+        // A later placement's hole is not there in a from-scratch run: undo it first.
+        if (newIndex.at(holeOwner) > mine) return {holeOwner};
+        throw blocked(r, e, {holeOwner}, "the hole of ", newIndex);
+      }
+    } catch (const Error&) {
+      r.status.times.region += msSince(t0);
+      throw;
+    }
     r.status.times.region += msSince(t0);
     PlaceOptions po;
     po.up = r.up;
@@ -193,14 +266,10 @@ struct Engine::Impl {
     po.visited = &visited;
     po.times = &r.status.times;
     po.patterns = &patterns;
-    if (options.distanceField) {
-      const auto fp = live.facePositions(a.face);
-      po.distance = options.distanceField(live, a.bary.x * fp[0] + a.bary.y * fp[1] + a.bary.z * fp[2]);
-    }
+    if (options.distanceField) po.distance = options.distanceField(live, live.pointAt(a.face, a.bary));
     // Faces of placements later in the document are not there in a from-scratch run: if the
     // region reads any, those must be undone first, whether this cut would succeed or fail.
     std::set<int> later, readFrom;
-    const std::size_t mine = newIndex.at(r.uid);
     auto laterOwners = [&] {
       for (FaceId f : visited) {
         const int o = owner[std::size_t(f)];
@@ -221,10 +290,12 @@ struct Engine::Impl {
       co.fitChecked = true;
       plan = trim::planCut(live, prep.chart, prep.patternInChart, co);
       r.status.times.cdt += msSince(t1);
-    } catch (const Error&) {
+    } catch (const Error& e) {
       if (later.empty()) laterOwners();
       if (!later.empty()) return later;
-      throw;
+      // Its region reached earlier cuts: if it fits without them, they are what is in the way.
+      if (e.code() == ErrorCode::Internal || readFrom.empty() || !fitsOnBase(r)) throw;
+      throw blocked(r, e, readFrom, "it can be cut on the uncut mesh; its region reaches the cut of ", newIndex);
     }
 
     auto t1 = Clock::now();
@@ -278,6 +349,9 @@ struct Engine::Impl {
     r.status.error.clear();
     r.status.report = prep.report;
     r.status.report.bandFaces = plan.bandFaces;
+    double regionArea = 0;
+    for (FaceId f : prep.chart.faces) regionArea += live.faceArea(f);
+    r.status.report.regionShare = baseArea > 0 ? regionArea / baseArea : 0;
     return {};
   }
 };
@@ -290,8 +364,10 @@ Engine::Engine(surface::Mesh base, EngineOptions options) : impl_(std::make_uniq
   m.diagonal = m.base.bounds().diagonal();
   m.baseVertices = m.base.vertexCount();
   m.baseVertexUnused.assign(m.baseVertices, 1);
-  for (std::size_t f = 0; f < m.base.faceCount(); ++f)
+  for (std::size_t f = 0; f < m.base.faceCount(); ++f) {
     for (VertexId v : m.base.faceVertices(FaceId(f))) m.baseVertexUnused[std::size_t(v)] = 0;
+    m.baseArea += m.base.faceArea(FaceId(f));
+  }
   m.owner.assign(m.base.faceCount(), -1);
   m.source.resize(m.base.faceCount());
   for (std::size_t f = 0; f < m.base.faceCount(); ++f) m.source[f] = FaceId(f);

@@ -32,6 +32,10 @@ struct PlacementStatus {
   bool cut = false;          // its holes are in the live mesh
   ErrorCode errorCode = ErrorCode::Internal;
   std::string error;         // why it is not cut (empty when cut), without the "placement i" prefix
+  /// Earlier placements (document indices) whose cuts keep this one from being cut: its
+  /// anchor lies in their hole, or it can be cut on the uncut mesh and its region reaches
+  /// their cuts. Empty when cut, or when it fails on its own. Named in error too.
+  std::vector<int> blockedBy;
   PlaceReport report;        // of its last successful cut
   StageTimes times;          // of its last (re)cut attempt
 };

@@ -177,14 +177,22 @@ std::string ExpandedScene::name(std::size_t k) const {
 }
 
 Error ExpandedScene::rename(const Error& e) const {
+  // Every "placement K" (the engine names the failing placement first, and may name the
+  // earlier ones in its way after it).
   const std::string msg = e.what();
-  const std::string prefix = "placement ";
-  if (msg.rfind(prefix, 0) != 0) return e;
-  std::size_t i = prefix.size(), k = 0;
-  bool digits = false;
-  while (i < msg.size() && std::isdigit(static_cast<unsigned char>(msg[i]))) k = 10 * k + std::size_t(msg[i++] - '0'), digits = true;
-  if (!digits) return e;
-  return Error(e.code(), name(k) + msg.substr(i));
+  const std::string word = "placement ";
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t i; (i = msg.find(word, at)) != std::string::npos;) {
+    std::size_t j = i + word.size(), k = 0;
+    bool digits = false;
+    while (j < msg.size() && std::isdigit(static_cast<unsigned char>(msg[j]))) k = 10 * k + std::size_t(msg[j++] - '0'), digits = true;
+    out += msg.substr(at, i - at);
+    out += digits ? name(k) : msg.substr(i, j - i);
+    at = j;
+  }
+  out += msg.substr(at);
+  return Error(e.code(), out);
 }
 
 ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
@@ -218,8 +226,7 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
     if (a.face < 0 || std::size_t(a.face) >= base.faceCount())
       throw Error(ErrorCode::InvalidArgument, "placement " + std::to_string(i) + ": anchor face " +
                                                   std::to_string(a.face) + " is not a face of the mesh");
-    const auto fp = base.facePositions(a.face);
-    const Vec3 point = a.bary.x * fp[0] + a.bary.y * fp[1] + a.bary.z * fp[2];
+    const Vec3 point = base.pointAt(a.face, a.bary);
     const Vec3 reflected = plane.reflect(point);
     double off = 0;
     const SurfaceAnchor pa = closestSurfacePoint(base, reflected, &off);

@@ -57,8 +57,8 @@ struct ExpandedScene {
   std::vector<std::optional<MirrorPlane>> planes;  // one per document placement
   /// "placement 3" or "placement 3 (mirror partner)".
   [[nodiscard]] std::string name(std::size_t expanded) const;
-  /// e's message with its leading "placement K" (the engine's and recompute's prefix, an
-  /// expanded index) replaced by name(K); other messages unchanged.
+  /// e's message with every "placement K" (an expanded index: the engine's prefix, and the
+  /// earlier placements it names as in the way) replaced by name(K); other text unchanged.
   [[nodiscard]] Error rename(const Error& e) const;
 };
 

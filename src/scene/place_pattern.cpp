@@ -69,22 +69,7 @@ const geom2::PolygonSet& PatternCache::get(const std::string& key,
   return entries_.emplace(key, build()).first->second;
 }
 
-PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p,
-                                   const SurfaceAnchor& anchor, const PlaceOptions& options) {
-  StageTimes localTimes;
-  StageTimes& times = options.times ? *options.times : localTimes;
-  auto t0 = Clock::now();
-  // Strips, drawn boundaries and geodesic circles (issue 9) have their own path
-  // (scene/curve_placement.h); the paper's Euclidean circle below is unchanged.
-  if (usesCurvePlacement(p)) return prepareCurvePlacement(mesh, p, anchor, options);
-  if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount() || mesh.isDeleted(anchor.face))
-    throw Error(ErrorCode::InvalidArgument,
-                "anchor face " + std::to_string(anchor.face) + " is not a face of the mesh (" +
-                    std::to_string(mesh.faceCount()) + " faces)");
-  if (!(p.scale > 0) || !std::isfinite(p.scale))
-    throw Error(ErrorCode::InvalidArgument, "scale must be > 0, got " + fmt(p.scale));
-
-  // The pattern in its own units, then scaled and rotated about its anchor (chart origin).
+pattern::PatternInput patternInputFor(const Placement& p, const PlaceOptions& options) {
   pattern::PatternInput input;
   input.values = pattern::resolveParams(p.pattern, p.params);
   input.points = p.points;
@@ -94,6 +79,55 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   input.tolerance = options.tolerance > 0 ? options.tolerance : 0.002 * p.scale;
   input.minFeature = 0.01 * p.scale;
   input.svg = p.svgDesign;
+  return input;
+}
+
+void checkRepresentable(const Placement& p, const pattern::PatternInput& input, double coordinateBound) {
+  // New vertices are doubles near the anchor: each is off by up to ~coordinateBound * 2^-52.
+  // Lengths of the pattern (its sampling tolerance, its length parameters times scale) at
+  // kMinRepresentable of that error or less would make cut faces whose shape is rounding
+  // noise (zero-area faces); such a pattern is refused instead.
+  const double roundoff = coordinateBound * std::ldexp(1.0, -52);
+  const double limit = kMinRepresentable * roundoff;
+  auto refuse = [&](const std::string& what, double length) {
+    throw Error(ErrorCode::PatternDoesNotFit,
+                "pattern '" + p.pattern + "' at scale " + fmt(p.scale) + " is too small for this model: " + what +
+                    " is " + fmt(length) + " model units, and coordinates of the model (up to " +
+                    fmt(coordinateBound) + ") hold lengths only down to about " + fmt(limit) +
+                    " in double precision; use a scale of at least " + fmt(p.scale * limit / length));
+  };
+  if (input.tolerance < limit) refuse("its curve sampling tolerance (0.002 x scale)", input.tolerance);
+  const pattern::PatternInfo& info = pattern::patternInfo(p.pattern);
+  for (const pattern::ParamSpec& spec : info.params) {
+    if (spec.unit != "model units") continue;
+    const auto it = input.values.find(spec.name);
+    if (it == input.values.end() || !(it->second > 0)) continue;  // a zero gap is no feature
+    const double length = it->second * p.scale;
+    if (length < limit)
+      refuse("parameter '" + spec.name + "' = " + fmt(it->second) + " times the scale", length);
+  }
+}
+
+PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p,
+                                   const SurfaceAnchor& anchor, const PlaceOptions& options) {
+  StageTimes localTimes;
+  StageTimes& times = options.times ? *options.times : localTimes;
+  auto t0 = Clock::now();
+  // Checks every region mode shares, once.
+  if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount() || mesh.isDeleted(anchor.face))
+    throw Error(ErrorCode::InvalidArgument,
+                "anchor face " + std::to_string(anchor.face) + " is not a face of the mesh (" +
+                    std::to_string(mesh.faceCount()) + " faces)");
+  if (!(p.scale > 0) || !std::isfinite(p.scale))
+    throw Error(ErrorCode::InvalidArgument, "scale must be > 0, got " + fmt(p.scale));
+  const Vec3 centre = mesh.pointAt(anchor.face, anchor.bary);
+  const double diag = options.modelDiagonal > 0 ? options.modelDiagonal : mesh.bounds().diagonal();
+  // The pattern in its own units, then scaled and rotated about its anchor (chart origin).
+  pattern::PatternInput input = patternInputFor(p, options);
+  checkRepresentable(p, input, glm::length(centre) + diag);
+  // Strips, drawn boundaries and geodesic circles (issue 9) have their own path
+  // (scene/curve_placement.h); the paper's Euclidean circle below is unchanged.
+  if (usesCurvePlacement(p)) return prepareCurvePlacement(mesh, p, anchor, options);
   // A mirror partner's pattern is reflected (x -> -x) before rotation (scene/mirror.h).
   auto build = [&] {
     geom2::PolygonSet s = pattern::buildPattern(p.pattern, input);
@@ -116,9 +150,6 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   }
   rep.patternArea = geom2::area(result.patternInChart);
 
-  const auto fp = mesh.facePositions(anchor.face);
-  const Vec3 centre = anchor.bary.x * fp[0] + anchor.bary.y * fp[1] + anchor.bary.z * fp[2];
-  const double diag = options.modelDiagonal > 0 ? options.modelDiagonal : mesh.bounds().diagonal();
   const double clearance = 0.02 * rep.patternRadius;
   times.pattern += msSince(t0);
 

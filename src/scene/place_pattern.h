@@ -6,6 +6,7 @@
 #include <string>
 
 #include "geom2/polygon.h"
+#include "pattern/pattern_input.h"
 #include "param/chart.h"
 #include "scene/chart_policy.h"
 #include "scene/scene.h"
@@ -58,6 +59,11 @@ struct PlaceOptions {
   bool lscmOnlyCharts = false;
 };
 
+/// A placement whose region covers more than this share of the model's surface area is
+/// warned about (apply, the viewer): its chart stretches over much of the model, and the cut
+/// may take more than the user meant.
+inline constexpr double kCoverageWarning = 0.25;
+
 struct PlaceReport {
   double patternRadius = 0;   // model units, after scale
   double k = 0;               // the region factor finally used (grown if needed)
@@ -75,6 +81,7 @@ struct PlaceReport {
   double maxScale = 0;        // largest local scale (sigma1)
   double maxAnisotropy = 0;   // largest sigma1 / sigma2
   double reach = 0;           // farthest hole point from the anchor (3D) / patternRadius
+  double regionShare = 0;     // area of the region charted / area of the model (engine cuts)
   std::string note;           // e.g. "region grown to k = 2.25"
 };
 
@@ -99,6 +106,21 @@ struct PreparedPlacement {
   /// Strip / boundary: the curve's samples in the chart (model units at the anchor).
   std::vector<Vec2> curveInChart;
 };
+/// The pattern's input for placement p, for every region mode: parameters resolved and
+/// checked (pattern/param_schema.h), points, scale, and the sampling tolerance and minimum
+/// feature in model units.
+pattern::PatternInput patternInputFor(const Placement& p, const PlaceOptions& options);
+
+/// Below this many round-off units of the model's coordinates a length of the pattern is not
+/// represented (checkRepresentable).
+inline constexpr double kMinRepresentable = 1e5;
+
+/// Refuses (PatternDoesNotFit, naming the pattern, the scale or the parameter, and the
+/// smallest scale that works) a pattern whose sampling tolerance or length parameters, in
+/// model units, are below kMinRepresentable round-off units of coordinates up to
+/// coordinateBound (|anchor| + model diagonal): its cut faces would be degenerate.
+void checkRepresentable(const Placement& p, const pattern::PatternInput& input, double coordinateBound);
+
 PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p,
                                    const SurfaceAnchor& anchor, const PlaceOptions& options = {});
 

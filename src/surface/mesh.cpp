@@ -124,6 +124,11 @@ std::array<Vec3, 3> Mesh::facePositions(FaceId f) const {
   return {position(v[0]), position(v[1]), position(v[2])};
 }
 
+Vec3 Mesh::pointAt(FaceId f, const Vec3& bary) const {
+  const auto p = facePositions(f);
+  return bary.x * p[0] + bary.y * p[1] + bary.z * p[2];
+}
+
 std::array<FaceId, 3> Mesh::faceNeighbors(FaceId f) const {
   const OmMesh& om = impl_->om;
   auto h = canonicalHalfedge(om, OmMesh::FaceHandle(f));

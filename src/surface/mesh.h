@@ -43,6 +43,8 @@ class Mesh {
   /// how it was added (see mesh.cpp).
   [[nodiscard]] std::array<VertexId, 3> faceVertices(FaceId f) const;
   [[nodiscard]] std::array<Vec3, 3> facePositions(FaceId f) const;
+  /// The point of face f with barycentric coordinates bary (weights of facePositions(f)).
+  [[nodiscard]] Vec3 pointAt(FaceId f, const Vec3& bary) const;
   /// The faces across each of f's three edges, in the order (v0v1, v1v2, v2v0); kInvalid on
   /// a boundary edge.
   [[nodiscard]] std::array<FaceId, 3> faceNeighbors(FaceId f) const;

@@ -11,10 +11,7 @@
 namespace jz::surface {
 namespace {
 
-Vec3 pointOf(const Mesh& mesh, FaceId f, const Vec3& bary) {
-  const auto p = mesh.facePositions(f);
-  return bary.x * p[0] + bary.y * p[1] + bary.z * p[2];
-}
+Vec3 pointOf(const Mesh& mesh, FaceId f, const Vec3& bary) { return mesh.pointAt(f, bary); }
 
 bool shareVertex(const Mesh& mesh, FaceId a, FaceId b) {
   const auto va = mesh.faceVertices(a), vb = mesh.faceVertices(b);

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "geom2/cdt.h"
+#include "geom2/predicates.h"
 #include "geom2/triangle_locator.h"
 #include "surface/face_replacement.h"
 
@@ -15,12 +16,6 @@ namespace jz::trim {
 namespace {
 
 using geom2::Loop;
-
-bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a);
-  const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
-}
 
 template <typename F>
 void forEachLoop(const geom2::PolygonSet& set, F&& f) {
@@ -57,7 +52,7 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
         if (std::max(c.x, d.x) < eb.lo.x || std::min(c.x, d.x) > eb.hi.x ||
             std::max(c.y, d.y) < eb.lo.y || std::min(c.y, d.y) > eb.hi.y)
           continue;
-        if (segmentsCross(a, b, c, d)) ++crossing;
+        if (geom2::segmentsIntersect(a, b, c, d)) ++crossing;
       }
     }
   });
@@ -85,7 +80,7 @@ bool segmentTouchesTriangle(const Vec2& a, const Vec2& b, const Vec2& t0, const 
   const std::array<Vec2, 3> t{t0, t1, t2};
   for (int k = 0; k < 3; ++k) {
     const Vec2 c = t[k], d = t[(k + 1) % 3];
-    if (segmentsCross(a, b, c, d)) return true;
+    if (geom2::segmentsIntersect(a, b, c, d)) return true;
     if (geom2::pointSegmentDistance(a, c, d) <= eps || geom2::pointSegmentDistance(b, c, d) <= eps ||
         geom2::pointSegmentDistance(c, a, b) <= eps || geom2::pointSegmentDistance(d, a, b) <= eps)
       return true;

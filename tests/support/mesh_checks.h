@@ -10,6 +10,18 @@ namespace jz::test {
 
 using FaceKey = std::array<double, 9>;
 
+/// The face whose centroid is nearest to p (a linear scan: for tests).
+inline surface::FaceId nearestFace(const surface::Mesh& m, const Vec3& p) {
+  surface::FaceId best = 0;
+  double bd = 1e300;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) {
+    const auto q = m.facePositions(surface::FaceId(f));
+    const double d = glm::length((q[0] + q[1] + q[2]) / 3.0 - p);
+    if (d < bd) bd = d, best = surface::FaceId(f);
+  }
+  return best;
+}
+
 /// A face as its three positions, rotated so the smallest vertex comes first (orientation
 /// kept): two meshes with the same face in different vertex numbering give the same key.
 inline FaceKey faceKey(const surface::Mesh& m, surface::FaceId f) {
