@@ -100,6 +100,7 @@ TEST(ApplyKeepGoing, StrictByDefaultKeepGoingCutsTheOthersAndExits4) {
   EXPECT_FALSE(std::filesystem::exists(fx.dir / "cuts" / "placement_01_eye1.svg"));
   EXPECT_TRUE(std::filesystem::exists(fx.dir / "cuts" / "placement_02_eye1.svg"));
   EXPECT_EQ(fx.entries(), before + 2) << "out.obj and cuts/, no temporaries";
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(fx.dir / "cuts"), {}), 2);
 
   // The same in --timings=json (stdout only: the messages stay on stderr).
   const test::CliResult js = test::runCli(args + " --keep-going --timings=json", false);
@@ -122,6 +123,29 @@ TEST(ApplyKeepGoing, StrictByDefaultKeepGoingCutsTheOthersAndExits4) {
                                           (fx.dir / "ok.obj").string());
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_EQ(count(ok.output, "not cut"), 0u) << ok.output;
+}
+
+// The cut files are outputs like the others: a --svg that cannot be a folder fails the
+// command before any work, and no mesh is written either.
+TEST(ApplyKeepGoing, CutFilesAreWrittenAllOrNothing) {
+  Fixture fx("svg-atomic");
+  const auto scene = fx.scene({{0.3, {0, 0, 1}}});
+  std::ofstream(fx.dir / "taken") << "a file";
+  const std::size_t before = fx.entries();
+  const test::CliResult r = test::runCli("apply " + scene.string() + " --compute cpu -o " +
+                                         (fx.dir / "out.obj").string() + " --svg " + (fx.dir / "taken").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--svg is a file, not a folder"), std::string::npos) << r.output;
+  EXPECT_EQ(fx.entries(), before);
+  EXPECT_FALSE(std::filesystem::exists(fx.dir / "out.obj"));
+  // Into an existing folder: the files land there, no temporaries stay.
+  std::filesystem::create_directory(fx.dir / "old");
+  std::ofstream(fx.dir / "old" / "keep.txt") << "kept";
+  const test::CliResult ok = test::runCli("apply " + scene.string() + " --compute cpu -o " +
+                                          (fx.dir / "out.obj").string() + " --svg " + (fx.dir / "old").string());
+  ASSERT_EQ(ok.code, 0) << ok.output;
+  EXPECT_TRUE(std::filesystem::exists(fx.dir / "old" / "placement_00_eye1.svg"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(fx.dir / "old"), {}), 2);
 }
 
 // The holes: a placement whose anchor lies in an earlier one's hole names that placement.
