@@ -11,7 +11,6 @@
 #include "cli/pipeline.h"
 #include "core/error.h"
 #include "io/cut_svg.h"
-#include "io/look_json.h"
 #include "io/mesh_io.h"
 #include "io/output_set.h"
 #include "io/scene_json.h"
@@ -74,7 +73,7 @@ std::size_t reportProblems(const Applied& a) {
 void addApplyCommand(CLI::App& app) {
   struct Opts {
     std::string scene, out, png, timings, svgDir;
-    double thickness = 0;
+    std::optional<double> thickness;  // unset: the scene look's
     double svgScale = 1.0;
     std::string compute = "auto";
     bool keepGoing = false;
@@ -85,7 +84,8 @@ void addApplyCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "Output mesh (.obj, .ply, .gltf or .glb)")->required();
   cmd->add_option("--png", o->png, "Also render the cut mesh at the scene camera to this PNG (in the scene's look)");
   cmd->add_option("--thickness", o->thickness,
-                  "Write the solid paper shell of this thickness (model units) instead of the surface");
+                  "Write the solid paper shell of this thickness (model units) instead of the surface "
+                  "(default: the scene look's thickness, 0 = the surface)");
   cmd->add_option("--svg", o->svgDir, "Also write one cut file (SVG: cut and score layers) per placement into this folder");
   cmd->add_option("--svg-scale", o->svgScale, "Millimetres per model unit in the cut files (default 1)");
   cmd->add_flag("--keep-going", o->keepGoing,
@@ -102,13 +102,15 @@ void addApplyCommand(CLI::App& app) {
       ->check(CLI::IsMember({"text", "json"}));
   cmd->callback([o, timings] {
     if (timings->count() > 0 && o->timings.empty()) o->timings = "text";
-    if (o->thickness < 0) throw Error(ErrorCode::InvalidArgument, "--thickness: must be >= 0");
+    if (o->thickness && *o->thickness < 0) throw Error(ErrorCode::InvalidArgument, "--thickness: must be >= 0");
     if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
     const scene::Scene s = io::readScene(o->scene);
-    const std::optional<Look> look = io::readSceneLook(o->scene);
+    const Look look = io::resolveLook(o->scene, s);
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
     // Every output is checked before any work and written only if all of them can be.
-    io::OutputSet outs({o->scene, meshPath});
+    std::vector<std::filesystem::path> inputs{o->scene, meshPath};
+    if (!look.background.empty()) inputs.push_back(look.background);
+    io::OutputSet outs(inputs);
     const std::size_t meshOut = outs.add(o->out, {".obj", ".ply", ".gltf", ".glb"}, "-o");
     std::optional<std::size_t> pngOut;
     if (!o->png.empty()) pngOut = outs.add(o->png, {".png"}, "--png");
@@ -124,10 +126,10 @@ void addApplyCommand(CLI::App& app) {
     Gpu gpu;
     const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute), o->keepGoing);
     t0 = Clock::now();
-    writeCutMesh(outs.temporary(meshOut), a.result.mesh, o->thickness, look ? look->creaseDeg : 40.0);
+    writeCutMesh(outs.temporary(meshOut), a.result.mesh, o->thickness.value_or(look.thickness), look.creaseDeg);
     const double writeMs = ms(t0);
     const bool json = o->timings == "json";
-    if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look.value_or(Look{}), outs.temporary(*pngOut));
+    if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look, outs.temporary(*pngOut));
     // Cut files and timings are per expanded placement (a mirror partner is cut on its own).
     std::vector<std::filesystem::path> cutFiles;
     if (svgFolder) cutFiles = writeCutFiles(outs, *svgFolder, base, a, o->svgScale);
