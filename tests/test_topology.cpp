@@ -45,3 +45,21 @@ TEST(Topology, MatchesTheMeshTable) {
     EXPECT_TRUE(t.isManifold()) << r.file;
   }
 }
+
+// The geodesic sphere of any frequency (tests' and benchmarks' meshes of a chosen size): a
+// closed sphere of 20 n^2 outward faces, every vertex on the sphere.
+TEST(Topology, GeodesicSphereOfAnyFrequency) {
+  for (int n : {1, 3, 7}) {
+    const surface::Mesh m = surface::makeGeodesicSphere(n, 2.0);
+    EXPECT_EQ(m.faceCount(), std::size_t(20 * n * n));
+    const auto t = surface::analyzeTopology(m);
+    EXPECT_TRUE(t.isManifold());
+    EXPECT_EQ(t.boundaryLoops, 0u);
+    EXPECT_EQ(t.eulerCharacteristic(), 2);
+    for (std::size_t v = 0; v < m.vertexCount(); ++v) EXPECT_NEAR(glm::length(m.position(surface::VertexId(v))), 2.0, 1e-12);
+    for (std::size_t f = 0; f < m.faceCount(); ++f) {
+      const auto p = m.facePositions(surface::FaceId(f));
+      EXPECT_GT(glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), p[0] + p[1] + p[2]), 0) << "face " << f << " winds inward";
+    }
+  }
+}

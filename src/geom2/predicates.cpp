@@ -1,6 +1,7 @@
 #include "geom2/predicates.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace jz::geom2 {
 
@@ -38,6 +39,25 @@ Vec2 closestPointOnSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
 
 double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return glm::length(p - closestPointOnSegment(p, a, b));
+}
+
+double segmentSegmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Vec2& p, Vec2& q) {
+  if (segmentsCrossProperly(a, b, c, d)) {
+    const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
+    p = q = a + d3 / (d3 - d4) * (b - a);
+    return 0.0;
+  }
+  // Otherwise the closest pair has an end of one segment in it.
+  double best = std::numeric_limits<double>::max();
+  auto consider = [&](const Vec2& x, const Vec2& y) {
+    const double dist = glm::length(x - y);
+    if (dist < best) best = dist, p = x, q = y;
+  };
+  consider(a, closestPointOnSegment(a, c, d));
+  consider(b, closestPointOnSegment(b, c, d));
+  consider(closestPointOnSegment(c, a, b), c);
+  consider(closestPointOnSegment(d, a, b), d);
+  return best;
 }
 
 }  // namespace jz::geom2

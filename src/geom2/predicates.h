@@ -24,4 +24,8 @@ Vec2 closestPointOnSegment(const Vec2& p, const Vec2& a, const Vec2& b);
 /// Distance from p to segment ab.
 double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b);
 
+/// Distance between segments ab and cd (0 where they cross or touch); p (on ab) and q (on
+/// cd) receive closest points.
+double segmentSegmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Vec2& p, Vec2& q);
+
 }  // namespace jz::geom2

@@ -17,32 +17,6 @@ struct Edge {
   double loX, hiX, loY, hiY;
 };
 
-/// Closest points of two segments; returns the distance.
-double segmentSegment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Vec2& p,
-                      Vec2& q) {
-  // Proper crossing -> distance 0.
-  if (geom2::segmentsCrossProperly(a, b, c, d)) {
-    const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
-    const double t = d3 / (d3 - d4);
-    p = q = a + t * (b - a);
-    return 0.0;
-  }
-  double best = std::numeric_limits<double>::max();
-  auto consider = [&](const Vec2& x, const Vec2& y) {
-    const double dist = glm::length(x - y);
-    if (dist < best) {
-      best = dist;
-      p = x;
-      q = y;
-    }
-  };
-  consider(a, geom2::closestPointOnSegment(a, c, d));
-  consider(b, geom2::closestPointOnSegment(b, c, d));
-  consider(geom2::closestPointOnSegment(c, a, b), c);
-  consider(geom2::closestPointOnSegment(d, a, b), d);
-  return best;
-}
-
 }  // namespace
 
 std::string ThinFeature::describe(double minFeature) const {
@@ -193,7 +167,7 @@ std::optional<ThinFeature> findThinFeature(const geom2::PolygonSet& set, double 
       }
       if (e.poly != f.poly) {
         Vec2 p, q;
-        const double d = segmentSegment(e.a, e.b, f.a, f.b, p, q);
+        const double d = geom2::segmentSegmentDistance(e.a, e.b, f.a, f.b, p, q);
         if (d < minFeature && (!best || d < best->distance))
           best = ThinFeature{ThinFeature::Kind::Bridge, p, q, d};
         continue;

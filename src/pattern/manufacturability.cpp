@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "geom2/predicates.h"
+
 namespace jz::pattern {
 namespace {
 
@@ -12,28 +14,6 @@ struct Edge {
   std::size_t piece;
   double loX, hiX;
 };
-
-Vec2 closestOnSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = glm::dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return a + t * ab;
-}
-
-// Closest points of segments ab and cd (pieces are disjoint, so they never cross properly;
-// touching gives 0 through the endpoint cases).
-double segmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Vec2& p, Vec2& q) {
-  double best = std::numeric_limits<double>::max();
-  auto consider = [&](const Vec2& x, const Vec2& y) {
-    const double dist = glm::length(x - y);
-    if (dist < best) best = dist, p = x, q = y;
-  };
-  consider(a, closestOnSegment(a, c, d));
-  consider(b, closestOnSegment(b, c, d));
-  consider(closestOnSegment(c, a, b), c);
-  consider(closestOnSegment(d, a, b), d);
-  return best;
-}
 
 std::string fmt(double v) {
   char buf[64];
@@ -90,7 +70,7 @@ ManufacturabilityReport checkManufacturability(const geom2::PolygonSet& cut, dou
       const double floY = std::min(f.a.y, f.b.y), fhiY = std::max(f.a.y, f.b.y);
       if (floY > hiY + best || loY > fhiY + best) continue;
       Vec2 p(0), q(0);
-      const double d = segmentDistance(e.a, e.b, f.a, f.b, p, q);
+      const double d = geom2::segmentSegmentDistance(e.a, e.b, f.a, f.b, p, q);
       if (d < best || (!found && d <= best)) {
         best = d;
         bridge = {p, q, d, std::min(e.piece, f.piece), std::max(e.piece, f.piece)};

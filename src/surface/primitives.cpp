@@ -1,7 +1,10 @@
 #include "surface/primitives.h"
 
 #include <cmath>
+#include <algorithm>
+#include <array>
 #include <map>
+#include <vector>
 
 namespace jz::surface {
 
@@ -89,6 +92,48 @@ Mesh makeIcosphere(int level, double radius) {
     tris.swap(next);
   }
   for (Vec3& p : pos) p *= radius;
+  return Mesh::fromTriangles(pos, tris);
+}
+
+Mesh makeGeodesicSphere(int frequency, double radius) {
+  const int n = std::max(frequency, 1);
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  const Vec3 ico[12] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                        {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                            {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                            {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  std::vector<Vec3> pos;
+  std::vector<std::array<VertexId, 3>> tris;
+  // A grid point is a weighted sum of icosahedron corners, summed in corner order, so the
+  // same point computed from two faces has the same bits and welds exactly.
+  std::map<std::array<double, 3>, VertexId> index;
+  auto vertex = [&](std::array<std::pair<int, int>, 3> w) {
+    std::sort(w.begin(), w.end());
+    Vec3 p(0);
+    for (auto [corner, weight] : w)
+      if (weight) p += double(weight) * ico[corner];
+    p = glm::normalize(p) * radius;
+    const std::array<double, 3> key{p.x, p.y, p.z};
+    auto [it, fresh] = index.try_emplace(key, VertexId(pos.size()));
+    if (fresh) pos.push_back(p);
+    return it->second;
+  };
+  for (const auto& f : faces) {
+    int a = f[0], b = f[1], c = f[2];
+    const Vec3 centroid = ico[a] + ico[b] + ico[c];
+    if (glm::dot(glm::cross(ico[b] - ico[a], ico[c] - ico[a]), centroid) < 0) std::swap(b, c);
+    std::vector<VertexId> grid(std::size_t((n + 1) * (n + 1)));
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) grid[std::size_t(i * (n + 1) + j)] = vertex({{{a, n - i - j}, {b, i}, {c, j}}});
+    auto at = [&](int i, int j) { return grid[std::size_t(i * (n + 1) + j)]; };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j) {
+        tris.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
+        if (i + j < n - 1) tris.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
+  }
   return Mesh::fromTriangles(pos, tris);
 }
 

@@ -17,4 +17,9 @@ Mesh makeTorus(double R, double r, int n, int m);
 /// Unit-radius sphere: icosahedron subdivided `level` times (20 * 4^level faces).
 Mesh makeIcosphere(int level, double radius = 1.0);
 
+/// Sphere (times radius) from an icosahedron whose edges are cut into `frequency` parts:
+/// 20 * frequency^2 faces (any size, for benchmarks), counter-clockwise seen from outside,
+/// vertices shared; face order: the icosahedron's faces, each row by row.
+Mesh makeGeodesicSphere(int frequency, double radius = 1.0);
+
 }  // namespace jz::surface
