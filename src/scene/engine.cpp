@@ -242,34 +242,18 @@ struct Engine::Impl {
     r.status.times = {};
     r.status.blockedBy.clear();
     std::vector<FaceId> visited;
-    const auto t0 = Clock::now();
-    const std::size_t mine = newIndex.at(r.uid);
-    SurfaceAnchor a;
-    try {
-      int holeOwner = -1;
-      try {
-        a = carry(r.anchor, visited, holeOwner);
-      } catch (const Error& e) {
-        if (holeOwner < 0) throw;
-        // A later placement's hole is not there in a from-scratch run: undo it first.
-        if (newIndex.at(holeOwner) > mine) return {holeOwner};
-        throw blocked(r, e, {holeOwner}, "the hole of ", newIndex);
-      }
-    } catch (const Error&) {
-      r.status.times.region += msSince(t0);
-      throw;
-    }
-    r.status.times.region += msSince(t0);
     PlaceOptions po;
     po.up = r.up;
     po.modelDiagonal = diagonal;
     po.visited = &visited;
     po.times = &r.status.times;
     po.patterns = &patterns;
-    if (options.distanceField) po.distance = options.distanceField(live, live.pointAt(a.face, a.bary));
+    if (options.curveDistanceField)
+      po.curveDistance = [this](const std::vector<Vec3>& curve) { return options.curveDistanceField(live, curve); };
     // Faces of placements later in the document are not there in a from-scratch run: if the
     // region reads any, those must be undone first, whether this cut would succeed or fail.
     std::set<int> later, readFrom;
+    const std::size_t mine = newIndex.at(r.uid);
     auto laterOwners = [&] {
       for (FaceId f : visited) {
         const int o = owner[std::size_t(f)];
@@ -280,7 +264,25 @@ struct Engine::Impl {
     };
     PreparedPlacement prep;
     trim::CutPlan plan;
+    bool named = false;  // the error names the placement in the way already
     try {
+      // An anchor in a hole of a later placement is not in a hole in a from-scratch run:
+      // carry's failure, like every failure, is checked against the faces it read.
+      const auto t0 = Clock::now();
+      int holeOwner = -1;
+      SurfaceAnchor a;
+      try {
+        a = carry(r.anchor, visited, holeOwner);
+      } catch (const Error& e) {
+        r.status.times.region += msSince(t0);
+        if (holeOwner < 0) throw;
+        // A later placement's hole is not there in a from-scratch run: undo it first.
+        if (newIndex.at(holeOwner) > mine) return {holeOwner};
+        named = true;
+        throw blocked(r, e, {holeOwner}, "the hole of ", newIndex);
+      }
+      r.status.times.region += msSince(t0);
+      if (options.distanceField) po.distance = options.distanceField(live, live.pointAt(a.face, a.bary));
       prep = preparePlacement(live, r.placement, a, po);
       laterOwners();
       if (!later.empty()) return later;
@@ -294,7 +296,7 @@ struct Engine::Impl {
       if (later.empty()) laterOwners();
       if (!later.empty()) return later;
       // Its region reached earlier cuts: if it fits without them, they are what is in the way.
-      if (e.code() == ErrorCode::Internal || readFrom.empty() || !fitsOnBase(r)) throw;
+      if (named || e.code() == ErrorCode::Internal || readFrom.empty() || !fitsOnBase(r)) throw;
       throw blocked(r, e, readFrom, "it can be cut on the uncut mesh; its region reaches the cut of ", newIndex);
     }
 
