@@ -59,18 +59,26 @@ std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, 
   j["anchors_ms"] = a.anchorMs;
   j["placements"] = nlohmann::json::array();
   for (std::size_t i = 0; i < a.status.size(); ++i) {
-    const auto& t = a.status[i].times;
-    j["placements"].push_back({{"index", i},
-                               {"pattern", s.placements[i].pattern},
-                               {"region_faces", a.status[i].report.regionFaces},
-                               {"stages_ms",
-                                {{"pattern", t.pattern},
-                                 {"region", t.region},
-                                 {"lscm", t.lscm},
-                                 {"fit", t.fit},
-                                 {"cdt", t.cdt},
-                                 {"weld", t.weld}}},
-                               {"total_ms", t.total()}});
+    const auto& st = a.status[i];
+    const auto& t = st.times;
+    nlohmann::json p = {{"index", i},
+                        {"pattern", s.placements[i].pattern},
+                        {"cut", st.cut},
+                        {"region_faces", st.report.regionFaces},
+                        {"region_share", st.report.regionShare},
+                        {"stages_ms",
+                         {{"pattern", t.pattern},
+                          {"region", t.region},
+                          {"lscm", t.lscm},
+                          {"fit", t.fit},
+                          {"cdt", t.cdt},
+                          {"weld", t.weld}}},
+                        {"total_ms", t.total()}};
+    if (!st.cut) {
+      p["error"] = {{"code", std::string(toString(st.errorCode))}, {"message", st.error}};
+      p["blocked_by"] = st.blockedBy;
+    }
+    j["placements"].push_back(std::move(p));
   }
   j["cut_total_ms"] = a.cutMs;
   j["write_ms"] = writeMs;
@@ -100,6 +108,10 @@ void printReports(const Applied& a) {
   std::cout << "\n";
   for (std::size_t i = 0; i < r.reports.size() && i < a.expanded.scene.placements.size(); ++i) {
     const auto& rep = r.reports[i];
+    if (i < a.status.size() && !a.status[i].cut) {  // --keep-going: the message is on stderr
+      std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): not cut\n";
+      continue;
+    }
     std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): " << rep.patternLoops
               << " loops cut, region " << rep.regionFaces << " faces (k = " << rep.k
               << "), pattern area " << rep.patternArea;

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <numeric>
 
+#include "geom2/predicates.h"
+
 namespace jz::pattern {
 
 namespace {
@@ -14,40 +16,6 @@ struct Edge {
   std::uint32_t poly, loop, index, loopSize;
   double loX, hiX, loY, hiY;
 };
-
-Vec2 closestOnSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = glm::dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return a + t * ab;
-}
-
-/// Closest points of two segments; returns the distance.
-double segmentSegment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Vec2& p,
-                      Vec2& q) {
-  // Proper crossing -> distance 0.
-  const double d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a);
-  const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
-    const double t = d3 / (d3 - d4);
-    p = q = a + t * (b - a);
-    return 0.0;
-  }
-  double best = std::numeric_limits<double>::max();
-  auto consider = [&](const Vec2& x, const Vec2& y) {
-    const double dist = glm::length(x - y);
-    if (dist < best) {
-      best = dist;
-      p = x;
-      q = y;
-    }
-  };
-  consider(a, closestOnSegment(a, c, d));
-  consider(b, closestOnSegment(b, c, d));
-  consider(closestOnSegment(c, a, b), c);
-  consider(closestOnSegment(d, a, b), d);
-  return best;
-}
 
 }  // namespace
 
@@ -158,7 +126,7 @@ std::optional<ThinFeature> findThinFeature(const geom2::PolygonSet& set, double 
       const std::uint32_t n = e.loopSize, kk = k % n;
       if (f.index == kk || (f.index + 1) % n == kk) return -1;  // v is an endpoint of f
     }
-    q = closestOnSegment(v, f.a, f.b);
+    q = geom2::closestPointOnSegment(v, f.a, f.b);
     const double d = glm::length(q - v);
     if (d >= minFeature) return -1;
     if (d <= eps) return d;
@@ -199,7 +167,7 @@ std::optional<ThinFeature> findThinFeature(const geom2::PolygonSet& set, double 
       }
       if (e.poly != f.poly) {
         Vec2 p, q;
-        const double d = segmentSegment(e.a, e.b, f.a, f.b, p, q);
+        const double d = geom2::segmentSegmentDistance(e.a, e.b, f.a, f.b, p, q);
         if (d < minFeature && (!best || d < best->distance))
           best = ThinFeature{ThinFeature::Kind::Bridge, p, q, d};
         continue;

@@ -83,11 +83,12 @@ scene::ExpandedScene prepareScene(LazyGpu& gpu, const surface::Mesh& base, const
 }
 
 scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                               ComputeChoice compute) {
+                               ComputeChoice compute, bool keepGoing) {
   std::vector<scene::SurfaceAnchor> anchors;
   double anchorMs = 0;
   const scene::Scene resolved = resolveOnBase(gpu, base, s, anchors, &anchorMs);
   scene::EngineOptions options;
+  options.keepGoing = keepGoing;
   bool useGpu = compute == ComputeChoice::Gpu;
   if (compute == ComputeChoice::Auto) {
     try {
@@ -109,9 +110,10 @@ scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const sc
 }
 
 scene::AppliedScene applyNamingScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                                     const std::filesystem::path& sceneFile, ComputeChoice compute) {
+                                     const std::filesystem::path& sceneFile, ComputeChoice compute,
+                                     bool keepGoing) {
   try {
-    return applyScene(gpu, base, s, compute);
+    return applyScene(gpu, base, s, compute, keepGoing);
   } catch (const Error& e) {
     const std::string msg = e.what();
     if (msg.rfind(sceneFile.string(), 0) == 0) throw;

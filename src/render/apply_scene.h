@@ -28,13 +28,15 @@ scene::ExpandedScene prepareScene(LazyGpu& gpu, const surface::Mesh& base, const
 
 /// Resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored
 /// placements and cuts every placement. Throws jz::Error naming the placement
-/// ("placement 0 (mirror partner): ..."); base is untouched.
+/// ("placement 0 (mirror partner): ..."); base is untouched. keepGoing: a placement that
+/// cannot be cut is left out and reported in status (cut false, its message naming
+/// placements as above) instead.
 scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                               ComputeChoice compute = ComputeChoice::Auto);
+                               ComputeChoice compute = ComputeChoice::Auto, bool keepGoing = false);
 
 /// applyScene, with errors that do not name a file yet prefixed by the scene file's name.
 scene::AppliedScene applyNamingScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
                                      const std::filesystem::path& sceneFile,
-                                     ComputeChoice compute = ComputeChoice::Auto);
+                                     ComputeChoice compute = ComputeChoice::Auto, bool keepGoing = false);
 
 }  // namespace jz::render

@@ -94,7 +94,6 @@ std::vector<DocumentPlacementStatus> SceneCutter::documentStatus() const {
 AppliedScene applyResolved(const surface::Mesh& base, const Scene& s,
                            const std::vector<SurfaceAnchor>& anchors, EngineOptions options) {
   AppliedScene a;
-  options.keepGoing = false;
   SceneCutter cutter(base, std::move(options));
   const UpdateStats st = cutter.apply(s, anchors);
   a.cutMs = st.ms;
@@ -103,6 +102,9 @@ AppliedScene applyResolved(const surface::Mesh& base, const Scene& s,
   a.result.mesh = cutter.engine().exportMesh();
   a.result.faceSource = cutter.engine().exportFaceSource();
   a.status = cutter.engine().status();
+  // keepGoing: a failed placement's message names placements in the document's numbering.
+  for (auto& st : a.status)
+    if (!st.cut) st.error = a.expanded.rename(Error(st.errorCode, st.error)).what();
   for (const auto& p : a.status) a.result.reports.push_back(p.report);
   return a;
 }

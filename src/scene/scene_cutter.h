@@ -71,8 +71,8 @@ struct AppliedScene {
   std::size_t curveKernelRuns = 0;       // strips whose curve distances the GPU kernel gave
 };
 
-/// Expands and cuts s (anchors resolved, one per document placement) with a fresh engine,
-/// strict. Throws jz::Error naming the placement; base is untouched.
+/// Expands and cuts s (anchors resolved, one per document placement) with a fresh engine.
+/// Strict unless options.keepGoing: throws jz::Error naming the placement; base is untouched.
 AppliedScene applyResolved(const surface::Mesh& base, const Scene& s,
                            const std::vector<SurfaceAnchor>& anchors, EngineOptions options = {});
 
