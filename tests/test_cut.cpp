@@ -38,16 +38,7 @@ std::vector<surface::FaceId> allFaces(const surface::Mesh& m) {
   return f;
 }
 
-surface::FaceId faceNear(const surface::Mesh& m, const Vec3& p) {
-  surface::FaceId best = 0;
-  double bd = 1e300;
-  for (std::size_t f = 0; f < m.faceCount(); ++f) {
-    const auto q = m.facePositions(surface::FaceId(f));
-    const double d = glm::length((q[0] + q[1] + q[2]) / 3.0 - p);
-    if (d < bd) bd = d, best = surface::FaceId(f);
-  }
-  return best;
-}
+surface::FaceId faceNear(const surface::Mesh& m, const Vec3& p) { return test::nearestFace(m, p); }
 
 // Faces of `before` that are not in `region` appear unchanged (exact positions) in `after`.
 void expectOutsideUntouched(const surface::Mesh& before, const surface::Mesh& after,

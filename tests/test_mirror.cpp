@@ -49,16 +49,7 @@ surface::Mesh symmetricSheet(int n = 24, int m = 14) {
   return surface::Mesh::fromTriangles(pos, tris);
 }
 
-surface::FaceId faceNear(const surface::Mesh& m, const Vec3& p) {
-  surface::FaceId best = 0;
-  double bd = 1e300;
-  for (std::size_t f = 0; f < m.faceCount(); ++f) {
-    const auto q = m.facePositions(surface::FaceId(f));
-    const double d = glm::length((q[0] + q[1] + q[2]) / 3.0 - p);
-    if (d < bd) bd = d, best = surface::FaceId(f);
-  }
-  return best;
-}
+surface::FaceId faceNear(const surface::Mesh& m, const Vec3& p) { return test::nearestFace(m, p); }
 
 Vec3 pointOf(const surface::Mesh& m, const scene::SurfaceAnchor& a) {
   const auto p = m.facePositions(a.face);
