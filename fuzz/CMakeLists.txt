@@ -32,7 +32,7 @@ function(jz_fuzz_target name)
 endfunction()
 
 set(src ${root}/src)
-file(GLOB core_srcs ${src}/core/*.cpp)
+file(GLOB core_srcs CONFIGURE_DEPENDS ${src}/core/*.cpp)
 add_library(jzf_core STATIC ${core_srcs})
 target_include_directories(jzf_core PUBLIC ${src})
 target_link_libraries(jzf_core PUBLIC glm::glm Eigen3::Eigen)
@@ -43,7 +43,7 @@ add_library(jzf_mesh STATIC ${src}/surface/mesh.cpp ${src}/surface/input_mesh.cp
             ${src}/io/atomic_file.cpp)
 target_link_libraries(jzf_mesh PUBLIC jzf_core jz_openmesh)
 
-file(GLOB pattern_srcs ${src}/pattern/*.cpp ${src}/geom2/*.cpp)
+file(GLOB pattern_srcs CONFIGURE_DEPENDS ${src}/pattern/*.cpp ${src}/geom2/*.cpp)
 add_library(jzf_pattern STATIC ${pattern_srcs})
 target_link_libraries(jzf_pattern PUBLIC jzf_core CGAL::CGAL)
 
@@ -71,7 +71,7 @@ jz_fuzz_target(fuzz_svg fuzz_svg.cpp)
 target_link_libraries(fuzz_svg PRIVATE jzf_svg_reader)
 
 # Placement + cut through scene::Engine on small meshes from tests/data.
-file(GLOB cut_srcs ${src}/surface/*.cpp ${src}/param/*.cpp ${src}/trim/*.cpp ${src}/scene/*.cpp)
+file(GLOB cut_srcs CONFIGURE_DEPENDS ${src}/surface/*.cpp ${src}/param/*.cpp ${src}/trim/*.cpp ${src}/scene/*.cpp)
 list(REMOVE_ITEM cut_srcs ${src}/surface/mesh.cpp ${src}/surface/input_mesh.cpp ${src}/surface/mesh_defects.cpp)
 add_library(jzf_cut STATIC ${cut_srcs})
 target_link_libraries(jzf_cut PUBLIC jzf_mesh jzf_pattern)

@@ -29,6 +29,7 @@
 #include "surface/primitives.h"
 #include "surface/topology.h"
 #include "test_support.h"
+#include "cli_run.h"
 
 namespace jz {
 namespace {
@@ -349,22 +350,8 @@ TEST_F(GpuLook, SmoothShadingHasNoFacetStepsOnASphere) {
 
 // ---- command line -------------------------------------------------------------------------
 
-struct CliRun {
-  int code = -1;
-  std::string output;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = "JZ_VULKAN_VALIDATION=1 " + std::string(JZ_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), int(buf.size()), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::run;
 
 TEST(LookCli, CowRendersInEveryLookAndExports) {
   const auto dir = test::freshTempDir("look-cli");

@@ -17,27 +17,14 @@
 #include "io/scene_json.h"
 #include "surface/topology.h"
 #include "test_support.h"
+#include "cli_run.h"
 
 using namespace jz;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string output;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = "JZ_VULKAN_VALIDATION=1 " + std::string(JZ_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), int(buf.size()), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::run;
 
 const char* kCamera = R"("camera": {"eye": [0, 0, 2.4612], "target": [0, 0, 0], "up": [0, 1, 0],
   "fov_deg": 22, "width": 1280, "height": 720, "near": 1.01, "far": 3.91})";
