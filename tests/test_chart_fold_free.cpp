@@ -13,22 +13,14 @@
 #include "param/tutte.h"
 #include "surface/primitives.h"
 #include "surface/region.h"
+#include "mesh_checks.h"
 #include "test_support.h"
 
 using namespace jz;
 
 namespace {
 
-surface::FaceId nearestFace(const surface::Mesh& m, const Vec3& target) {
-  surface::FaceId best = 0;
-  double bd = 1e300;
-  for (std::size_t f = 0; f < m.faceCount(); ++f) {
-    const auto p = m.facePositions(surface::FaceId(f));
-    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - target);
-    if (d < bd) bd = d, best = surface::FaceId(f);
-  }
-  return best;
-}
+using test::nearestFace;
 
 // The unit sphere less a small cap around the south pole, grown from the north pole.
 surface::Region deepCup(const surface::Mesh& sphere, double radius) {
