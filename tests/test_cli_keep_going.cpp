@@ -174,3 +174,32 @@ TEST(ApplyKeepGoing, WarnsWhenARegionCoversMuchOfTheModel) {
   ASSERT_EQ(s.code, 0) << s.output;
   EXPECT_EQ(s.output.find("warning"), std::string::npos) << s.output;
 }
+
+// A mirrored entry whose partner cannot be made (its reflection lies far off the surface) is
+// cut alone with --keep-going; the partner is a placement not cut: named with its index,
+// pattern and "mirror partner", with the reason, counted in the summary, and the exit is 4.
+TEST(ApplyKeepGoing, NamesAMirrorPartnerThatCannotBeMade) {
+  Fixture fx("keepgoing-mirror");
+  const auto path = fx.scene({{0.3, {0, 0, 1}}, {0.3, {1, 0, 0}}});
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(path));
+  // The plane x = 0.8: the anchor (0, 0, 1) reflects to (1.6, 0, 1), 0.89 off the unit sphere.
+  j["placements"][0]["mirror"] = {{"plane", "given"}, {"point", {0.8, 0, 0}}, {"normal", {1, 0, 0}}};
+  std::ofstream(path) << j.dump(2);
+  const std::string args = "apply " + path.string() + " --compute cpu -o " + (fx.dir / "out.obj").string();
+  const test::CliResult strict = test::runCli(args);
+  EXPECT_EQ(strict.code, 2) << strict.output;
+  EXPECT_NE(strict.output.find("placement 0 (mirror partner)"), std::string::npos) << strict.output;
+
+  const test::CliResult kg = test::runCli(args + " --keep-going");
+  ASSERT_EQ(kg.code, kExitPartial) << kg.output;
+  EXPECT_NE(kg.output.find("placement 0 (mirror partner) (eye1) not cut: the mirrored anchor lies"), std::string::npos)
+      << kg.output;
+  EXPECT_NE(kg.output.find("not symmetric"), std::string::npos) << kg.output;
+  EXPECT_EQ(count(kg.output, "not cut: "), 1u) << kg.output;
+  EXPECT_NE(kg.output.find("1 of 3 placements not cut"), std::string::npos) << kg.output;
+  // The entry itself and the other placement are cut: two holes.
+  const auto topo = surface::analyzeTopology(io::readMesh(fx.dir / "out.obj"));
+  EXPECT_EQ(topo.boundaryLoops, loopsCut(kg.output, 0) + loopsCut(kg.output, 1)) << kg.output;
+  EXPECT_GT(loopsCut(kg.output, 0), 0u) << kg.output;
+  EXPECT_GT(loopsCut(kg.output, 1), 0u) << kg.output;
+}

@@ -44,6 +44,13 @@ std::vector<std::filesystem::path> writeCutFiles(io::OutputSet& outs, std::size_
   return written;
 }
 
+// The pattern of document placement i (its first expanded placement).
+std::string patternOf(const Applied& a, std::size_t i) {
+  for (std::size_t k = 0; k < a.expanded.origin.size(); ++k)
+    if (a.expanded.origin[k].placement == i) return a.expanded.scene.placements[k].pattern;
+  return "?";
+}
+
 /// --keep-going: what was not cut and why, and regions that cover much of the model, on
 /// stderr (stdout may carry the JSON timings).
 std::size_t reportProblems(const Applied& a) {
@@ -61,8 +68,23 @@ std::size_t reportProblems(const Applied& a) {
                    who.c_str(), 100 * st.report.regionShare, 100 * scene::kCoverageWarning);
     }
   }
+  // A mirrored entry whose partner could not be made was cut alone: the partner is a
+  // placement not cut too (index, pattern, "mirror partner", why).
+  std::size_t partners = 0;
+  for (std::size_t i = 0; i < a.mirrorErrors.size(); ++i) {
+    if (a.mirrorErrors[i].empty()) continue;
+    ++partners;
+    ++uncut;
+    const std::string who = "placement " + std::to_string(i) + " (mirror partner)";
+    std::string why = a.mirrorErrors[i];
+    if (why.rfind(who + ": ", 0) == 0) why = why.substr(who.size() + 2);
+    else if (const std::string plain = "placement " + std::to_string(i) + ": "; why.rfind(plain, 0) == 0)
+      why = why.substr(plain.size());
+    const std::string pattern = patternOf(a, i);
+    std::cerr << "jianzhi: " << who << " (" << pattern << ") not cut: " << why << "\n";
+  }
   if (uncut > 0)
-    std::cerr << "jianzhi: " << uncut << " of " << a.status.size()
+    std::cerr << "jianzhi: " << uncut << " of " << a.status.size() + partners
               << " placements not cut (--keep-going); the outputs hold the others (exit status "
               << kExitPartial << ")\n";
   return uncut;

@@ -98,6 +98,7 @@ AppliedScene applyResolved(const surface::Mesh& base, const Scene& s,
   const UpdateStats st = cutter.apply(s, anchors);
   a.cutMs = st.ms;
   a.expanded = cutter.expanded();
+  a.mirrorErrors = cutter.mirrorErrors();
   a.anchors = a.expanded.anchors;
   a.result.mesh = cutter.engine().exportMesh();
   a.result.faceSource = cutter.engine().exportFaceSource();

@@ -44,6 +44,9 @@ class SceneCutter {
   /// One per document placement of the last apply().
   [[nodiscard]] std::vector<DocumentPlacementStatus> documentStatus() const;
   [[nodiscard]] const Engine& engine() const { return engine_; }
+  /// keepGoing: per document placement of the last apply(), why its mirror partner could not
+  /// be made ("placement i (mirror partner): ..."), empty where it was or none was asked for.
+  [[nodiscard]] const std::vector<std::string>& mirrorErrors() const { return mirrorErrors_; }
 
  private:
   Engine engine_;
@@ -67,6 +70,9 @@ struct AppliedScene {
   double cutMs = 0;                      // engine update, no file IO
   double anchorMs = 0;                   // resolving pixel anchors and strokes
   ExpandedScene expanded;                // the plain placements that were cut
+  /// keepGoing: per document placement, why its mirror partner could not be made (then the
+  /// entry was cut alone and expanded has no partner for it); empty where none failed.
+  std::vector<std::string> mirrorErrors;
   std::string computePath = "cpu";       // what ran region growth's distances
   std::size_t curveKernelRuns = 0;       // strips whose curve distances the GPU kernel gave
 };
