@@ -5,8 +5,10 @@
 // lscmOnlyCharts, the choice before this change) and "after" = scene/chart_policy.h; then
 // cut (trim::cutPattern) so the table shows the real removed 3D area, not the prediction.
 // Prints, per mesh and in total: refusals, percentiles of hole area / pattern area, the share
-// within [0.67, 1.5], the farthest reach; then Google Benchmark times one chart choice.
-//   build/bench/bench_charts [--placements=N] [--meshes=DIR] [benchmark flags]
+// within [0.67, 1.5], the farthest reach; then Google Benchmark times one chart choice. Exits 1
+// when the targets over all placements (refusals <= 3%, >= 99% of the cuts in the band) are
+// missed.
+//   build/bench/bench_charts [--placements=N] [--meshes=DIR] [--verbose] [benchmark flags]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -156,7 +158,19 @@ void printRow(const char* name, const char* when, const Tally& t) {
 
 bool verbose = false;  // --verbose: every refusal and every cut outside [0.67, 1.5], in full
 
-void qualityTable(std::size_t perMesh, const std::filesystem::path& extraDir) {
+// Issue 10.6's targets over every placement of the run ("after"): refusals <= 3% and the hole
+// within [0.67, 1.5] of the pattern's area in >= 99% of the cuts. Returns whether both hold.
+bool targetsMet(const Tally& t) {
+  std::size_t inside = 0;
+  for (double r : t.ratios) inside += r >= 0.67 && r <= 1.5;
+  const bool refusals = t.refused * 100 <= 3 * t.n;
+  const bool band = inside * 100 >= 99 * t.ratios.size();
+  std::printf("targets (after): refusals %zu of %zu <= 3%%: %s; in band %zu of %zu >= 99%%: %s\n", t.refused, t.n,
+              refusals ? "met" : "MISSED", inside, t.ratios.size(), band ? "met" : "MISSED");
+  return refusals && band && t.n > 0;
+}
+
+bool qualityTable(std::size_t perMesh, const std::filesystem::path& extraDir) {
   std::vector<std::filesystem::path> files;
   for (const char* n : {"cgal_cow.obj", "cgal_pig.obj", "cgal_head.obj", "npm_bunny.obj",
                         "cgal_blobby_3cc.obj", "cgal_elephant-with-holes.obj"})
@@ -206,6 +220,8 @@ void qualityTable(std::size_t perMesh, const std::filesystem::path& extraDir) {
           room /= kPi * a.radius * a.radius;
         }
         std::printf("  surface within 1.25 R / pi R^2 = %.2f;", room);
+        std::printf(" [bary %.17g %.17g %.17g, rotation %.17g deg, scale %.17g]", s.bary.x, s.bary.y, s.bary.z,
+                    s.placement.rotationDeg, s.placement.scale);
         std::printf("  %s #%zu %s scale %.3f diag (radius %.3f before), face %d: before %s %.3f; after %s %.3f (scale %.3f..%.3f): %s\n",
                     name.c_str(), index, s.placement.pattern.c_str(), s.placement.scale / diag, b.radius / diag, s.face,
                     b.refused ? "refused" : b.method.c_str(), b.ratio, a.refused ? "refused" : a.method.c_str(),
@@ -231,8 +247,11 @@ void qualityTable(std::size_t perMesh, const std::filesystem::path& extraDir) {
   for (const auto& [m, c] : reasonsBefore) std::printf(" %s %zu;", m.c_str(), c);
   std::printf("\nafter: refusals:");
   for (const auto& [m, c] : reasonsAfter) std::printf(" %s %zu;", m.c_str(), c);
-  std::printf("\n(reach = farthest hole point from the anchor in pattern radii; pred.err = largest |predicted/actual - 1| of the hole area)\n\n");
+  std::printf("\n(reach = farthest hole point from the anchor in pattern radii; pred.err = largest |predicted/actual - 1| of the hole area)\n");
+  const bool met = targetsMet(allAfter);
+  std::printf("\n");
   std::fflush(stdout);
+  return met;
 }
 
 // One chart choice on the cow at a fixed placement, before and after.
@@ -264,10 +283,10 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
     else rest.push_back(argv[i]);
   }
-  qualityTable(perMesh, meshes);
+  const bool met = qualityTable(perMesh, meshes);
   int n = int(rest.size());
   benchmark::Initialize(&n, rest.data());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return met ? 0 : 1;  // a missed target fails the run (and a CI step that runs it)
 }

@@ -186,7 +186,7 @@ TEST(ChartGuarantee, RandomPlacementsOnTheTestMeshesKeepIt) {
         const double ratio = r.cut.removedArea / r.report.patternArea;
         EXPECT_LE(ratio, 1.5 * (1 + 1e-6)) << name << " #" << i << " " << p.pattern;
         EXPECT_LE(r.report.reach, 1.25) << name << " #" << i << " " << p.pattern;
-        inBand += ratio >= 0.67;
+        inBand += ratio >= 0.67 && ratio <= 1.5;
       } catch (const Error& e) {
         EXPECT_EQ(e.code() == ErrorCode::PatternDoesNotFit || e.code() == ErrorCode::NotADisk, true) << e.what();
         ++refused;
@@ -195,7 +195,41 @@ TEST(ChartGuarantee, RandomPlacementsOnTheTestMeshesKeepIt) {
   }
   // The sample is one where LSCM alone goes wrong (else the checks above show nothing)...
   EXPECT_GE(beforeBad, 3u);
-  // ...and the policy refuses few and keeps the hole near the pattern's size.
-  EXPECT_LE(refused * 20, placements) << refused << " of " << placements << " refused";  // <= 5%
-  EXPECT_GE(inBand * 100, (placements - refused) * 95) << inBand << " of " << placements - refused;
+  // ...and the policy meets issue 10.6's targets: refusals <= 3%, the hole within [0.67, 1.5]
+  // of the pattern's area in >= 99% of the cuts (here: every one).
+  EXPECT_LE(refused * 100, placements * 3) << refused << " of " << placements << " refused";
+  EXPECT_GE(inBand * 100, (placements - refused) * 99) << inBand << " of " << placements - refused;
+}
+
+TEST(ChartPolicy, CalibratesTheScaleWhereNoChartHoldsThePatternsArea) {
+  // Two placements of bench_charts' sample (seed 20261215) where no chart is in the good band:
+  // on the bunny every chart made the sawtooth's hole 0.55 of its area or less (the fold-free
+  // chart stretches the surface under it unevenly, 0.8..2.2); on the cow every chart of the
+  // eye removed more than 1.5 times its area or reached past 1.25 radii, and it was refused.
+  // With the chart's scale calibrated to the pattern's area (and the region grown where the
+  // hole stays small) both are cut, in the band, within the guarantee.
+  struct Case {
+    const char* mesh;
+    const char* pattern;
+    surface::FaceId face;
+    Vec3 bary;
+    double rotation, scale;
+  };
+  for (const Case& c :
+       {Case{"npm_bunny.obj", "sawtooth", 543, Vec3(0.018124742433428764, 0.23089001444168389, 0.75098524312488735),
+             154.51844070106745, 1.3291824891461201},
+        Case{"cgal_cow.obj", "eye2", 1632, Vec3(0.07069835439324379, 0.35588292498141527, 0.57341872062534094),
+             324.22080284915864, 0.045538312707797915}}) {
+    const surface::Mesh mesh = io::readMesh(test::dataPath(c.mesh));
+    scene::Placement p;
+    p.pattern = c.pattern;
+    p.scale = c.scale;
+    p.rotationDeg = c.rotation;
+    const scene::PlaceResult r = scene::placePattern(mesh, p, {c.face, c.bary});
+    const double ratio = r.cut.removedArea / r.report.patternArea;
+    EXPECT_GE(ratio, 0.67) << c.mesh << " " << r.report.chartMethod;
+    EXPECT_LE(ratio, 1.5) << c.mesh << " " << r.report.chartMethod;
+    EXPECT_LE(r.report.reach, 1.25) << c.mesh;
+    EXPECT_NEAR(r.report.areaRatio, ratio, 1e-6) << c.mesh;  // the report tells what the cut did
+  }
 }

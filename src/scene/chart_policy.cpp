@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -60,6 +61,9 @@ std::string embeddingProblem(const surface::Mesh& mesh, const param::Chart& char
   return {};
 }
 
+// Score of an allowed chart: how far the hole's area is from the pattern's (log scale).
+double score(const Candidate& c) { return std::abs(std::log(c.distortion.areaRatio)); }
+
 class Chooser {
  public:
   Chooser(const surface::Mesh& mesh, const ChartRequest& r)
@@ -96,6 +100,79 @@ class Chooser {
     param::Chart chart = param::computeLscm(mesh_, faces);
     chartMs += msSince(t0);
     return chart;
+  }
+
+  // The same chart scaled by f about the anchor (the chart origin): still an embedding, so
+  // only the fit and the figures over the pattern are measured again.
+  Candidate rescaled(const Candidate& c, double f, const std::string& method) const {
+    const auto t0 = Clock::now();
+    Candidate out;
+    out.method = method;
+    out.regionFaces = c.regionFaces;
+    out.scale = c.scale * f;
+    out.chart = c.chart;
+    for (Vec2& p : out.chart.uv) p *= f;
+    out.problem = trim::patternFitProblem(out.chart, *r_.pattern, r_.clearance);
+    if (out.problem.empty()) {
+      out.distortion = param::patternDistortion(mesh_, out.chart, loops_, r_.centre);
+      out.measured = true;
+    }
+    checkMs += msSince(t0);
+    return out;
+  }
+
+  // The chart's scale calibrated so that the hole has the pattern's area (issue 10.6): where
+  // every chart stretches or squeezes the surface under the pattern unevenly, the scale taken
+  // at the anchor (or over the pattern's radius) makes the hole too small or too large; the
+  // hole's area is a smooth, decreasing function of the chart's scale f (about f^-2), so a
+  // few secant steps on log(area ratio) against log f find f with a ratio of 1. Where that
+  // reaches too far (a squeezed chart then covers more surface), bisection between the last
+  // allowed f and the first not allowed gives the largest hole within the guarantee.
+  // Returns the best allowed chart found (closest to the pattern's area), or nothing.
+  std::optional<Candidate> calibrated(const Candidate& c) const {
+    if (!c.measured || !(c.distortion.areaRatio > 0) || c.distortion.foldedCovered > 0) return std::nullopt;
+    const std::string method = c.method + ", calibrated to the pattern's area";
+    std::optional<Candidate> best;
+    auto consider = [&](Candidate&& t) {
+      if (allowed(t) && (!best || score(t) < score(*best))) best = std::move(t);
+    };
+    double lf0 = 0, lr0 = std::log(c.distortion.areaRatio);
+    double lf1 = 0.5 * lr0;  // the f^-2 law
+    // Bounds of the bracket on log f: allowed below (ratio < 1) / not allowed or ratio > 1.
+    double allowedLf = lr0 < 0 && allowed(c) ? 0.0 : std::nan(""), blockedLf = std::nan("");
+    for (int step = 0; step < 6; ++step) {
+      Candidate t = rescaled(c, std::exp(lf1), method);
+      if (!t.measured) {  // the pattern no longer fits the (smaller) chart: go back halfway
+        blockedLf = lf1;
+        break;
+      }
+      const double lr1 = std::log(t.distortion.areaRatio);
+      const bool ok = allowed(t);
+      if (!ok && lr1 < 0) {  // squeezed this far, the hole reaches past the guarantee
+        blockedLf = lf1;
+        break;
+      }
+      if (ok && lr1 < 0) allowedLf = lf1;
+      consider(std::move(t));
+      if (std::abs(lr1) < std::log(1.02)) break;
+      double slope = (lr1 - lr0) / (lf1 - lf0);
+      if (!(slope < -0.2) || !std::isfinite(slope)) slope = -2;  // not decreasing: the law
+      lf0 = lf1, lr0 = lr1;
+      lf1 -= lr1 / slope;
+    }
+    if (std::isfinite(blockedLf) && std::isfinite(allowedLf)) {
+      for (int step = 0; step < 5; ++step) {
+        const double mid = 0.5 * (allowedLf + blockedLf);
+        Candidate t = rescaled(c, std::exp(mid), method);
+        if (t.measured && allowed(t)) {
+          allowedLf = mid;
+          consider(std::move(t));
+        } else {
+          blockedLf = mid;
+        }
+      }
+    }
+    return best;
   }
 
   mutable double chartMs = 0, checkMs = 0;
@@ -150,9 +227,6 @@ ChartChoice accept(Candidate&& c) {
   out.distortion = c.distortion;
   return out;
 }
-
-// Score of an allowed chart: how far the hole's area is from the pattern's (log scale).
-double score(const Candidate& c) { return std::abs(std::log(c.distortion.areaRatio)); }
 
 }  // namespace
 
@@ -231,10 +305,30 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
     tried.push_back(chooser.evaluate(std::move(copy), method, faces, false, request.patternRadius));
   }
   // The allowed one closest to the pattern's area (first on ties).
-  Candidate* best = nullptr;
-  for (Candidate& c : tried)
-    if (chooser.allowed(c) && (!best || score(c) < score(*best))) best = &c;
-  if (best) return acceptOther(std::move(*best));
+  auto closest = [&](std::size_t from, std::size_t to) {
+    std::size_t best = tried.size();
+    for (std::size_t i = from; i < to; ++i)
+      if (chooser.allowed(tried[i]) && (best == tried.size() || score(tried[i]) < score(tried[best]))) best = i;
+    return best;
+  };
+  std::size_t best = closest(0, tried.size());
+  if (best < tried.size() && chooser.good(tried[best])) return acceptOther(std::move(tried[best]));
+  // Still none in the good band: each chart with its scale calibrated to the pattern's area;
+  // of those in the good band the one that distorts the pattern's shape least (smallest
+  // spread of the local scale), else the one closest to the pattern's area.
+  const std::size_t uncalibrated = tried.size();
+  for (std::size_t i = 0; i < uncalibrated; ++i)
+    if (std::optional<Candidate> c = chooser.calibrated(tried[i])) tried.push_back(std::move(*c));
+  auto spread = [](const Candidate& c) { return c.distortion.maxScale / c.distortion.minScale; };
+  std::size_t cal = tried.size();
+  for (std::size_t i = uncalibrated; i < tried.size(); ++i) {
+    const Candidate& c = tried[i];  // allowed, by calibrated()
+    if (cal == tried.size()) { cal = i; continue; }
+    const bool g = chooser.good(c), gb = chooser.good(tried[cal]);
+    if (g != gb ? g : g ? spread(c) < spread(tried[cal]) : score(c) < score(tried[cal])) cal = i;
+  }
+  if (cal < tried.size() && (best == uncalibrated || score(tried[cal]) < score(tried[best]))) best = cal;
+  if (best < tried.size()) return acceptOther(std::move(tried[best]));
 
   ChartChoice out;
   const Candidate* measured = nullptr;

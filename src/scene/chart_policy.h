@@ -3,7 +3,8 @@
 // it folds, overlaps, or stretches the surface under the pattern beyond ChartLimits' "good"
 // band: LSCM of a smaller region (the pattern's reach plus a margin, not k * R), then a
 // fold-free chart (Tutte + ARAP, param/tutte.h, param/arap.h) of the smaller and of the full
-// region. A chart is never used past the guarantee: a hole more than maxAreaRatio times the
+// region; when none is in the band, each chart with its scale calibrated to the pattern's area
+// (a few secant steps on the area ratio against the scale). A chart is never used past the guarantee: a hole more than maxAreaRatio times the
 // pattern's area, or reaching farther than maxReach pattern radii from the anchor, is refused
 // with the figures. Deterministic: the same region gives bit-identical charts.
 #include <string>
@@ -25,6 +26,9 @@ struct ChartLimits {
   // The band in which the first chart tried is taken without looking further.
   double goodAreaLow = 0.85, goodAreaHigh = 1.2;
   double goodReach = 1.2;
+  // Below this share of the pattern's area a hole is kept only when no larger region gives a
+  // larger one (scene::preparePlacement grows the region first): the target band's low end.
+  double bandLow = 0.67;
 };
 
 struct ChartRequest {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -171,10 +172,32 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   chartRequest.limits = options.chartLimits;
   chartRequest.lscmOnly = options.lscmOnlyCharts;
 
+  // The chosen chart, its k and step: the report's figures and the prepared chart.
+  auto finish = [&](ChartChoice&& choice, double k, int step) {
+    setChartFigures(rep, choice);
+    rep.k = k;
+    rep.regionFaces = choice.regionFaces;
+    if (step > 0) rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
+    if (!choice.whyNotLscm.empty())
+      rep.note += (rep.note.empty() ? "" : "; ") +
+                  ("chart by " + choice.method + " (" + choice.whyNotLscm + ")");
+    if (!rep.note.empty()) log::info("pattern '", p.pattern, "': ", rep.note);
+    result.chart = std::move(choice.chart);
+    result.clearance = clearance;
+    return std::move(result);
+  };
+  // A chart whose hole is well below the pattern's area (ChartLimits::bandLow) is kept aside
+  // while a larger region may do better (its chart can spread the stretch over more faces);
+  // the best of those is used only if no region gives one in the band.
+  std::optional<ChartChoice> smallHole;
+  double smallHoleK = 0;
+  int smallHoleStep = 0;
+
   double k = p.region.k;
   std::string lastProblem;
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
     const double radius = k * rep.patternRadius;
+    if (radius > diag && smallHole) return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
     if (radius > diag)
       throw Error(ErrorCode::PatternDoesNotFit,
                   "pattern '" + p.pattern + "' (radius " + fmt(rep.patternRadius) +
@@ -186,7 +209,9 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
     surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8),
                              options.visited);
     // Input defects (surface/mesh_defects.h) cannot be charted or stitched: refuse, naming one.
-    if (const auto bad = surface::firstDefectVertex(mesh, region))
+    const auto bad = surface::firstDefectVertex(mesh, region);
+    if (bad && smallHole) return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
+    if (bad)
       throw Error(ErrorCode::MeshDefect,
                   "the surface region of pattern '" + p.pattern + "' touches a defect of the input mesh at vertex " +
                       std::to_string(mesh.inputVertex(*bad) + 1) +
@@ -199,6 +224,9 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
         std::find(region.faces.begin(), region.faces.end(), anchor.face) - region.faces.begin());
     const surface::RegionTopology topo = surface::regionTopology(mesh, region);
     times.region += msSince(t0);
+    // A larger region that is no disk: the smaller one's chart it is.
+    if (smallHole && (topo.boundaryLoops == 0 || !topo.isPlanar()))
+      return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
     if (topo.boundaryLoops == 0)
       throw Error(ErrorCode::PatternDoesNotFit,
                   "pattern '" + p.pattern + "' covers a whole closed part of the model (region of " +
@@ -218,19 +246,15 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
       lastProblem = choice.problem;
       continue;
     }
-    param::Chart chart = std::move(choice.chart);
-    setChartFigures(rep, choice);
-    rep.k = k;
-    rep.regionFaces = choice.regionFaces;
-    if (step > 0) rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
-    if (!choice.whyNotLscm.empty())
-      rep.note += (rep.note.empty() ? "" : "; ") +
-                  ("chart by " + choice.method + " (" + choice.whyNotLscm + ")");
-    if (!rep.note.empty()) log::info("pattern '", p.pattern, "': ", rep.note);
-    result.chart = std::move(chart);
-    result.clearance = clearance;
-    return result;
+    if (!options.lscmOnlyCharts && choice.distortion.areaRatio < options.chartLimits.bandLow) {
+      if (!smallHole || choice.distortion.areaRatio > smallHole->distortion.areaRatio)
+        smallHole = std::move(choice), smallHoleK = k, smallHoleStep = step;
+      if (step < options.maxGrowSteps) continue;
+      return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
+    }
+    return finish(std::move(choice), k, step);
   }
+  if (smallHole) return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
   throw Error(ErrorCode::PatternDoesNotFit,
               "pattern '" + p.pattern + "' does not fit its surface region even at k = " +
                   fmt(k / 1.5) + ": " + lastProblem);
