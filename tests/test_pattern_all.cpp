@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "core/error.h"
 #include "geom2/polygon.h"
+#include "pattern/common_params.h"
 #include "pattern/feature_check.h"
 #include "pattern/free_line.h"
 #include "pattern/pattern_registry.h"
@@ -107,6 +109,35 @@ TEST(AllPatterns, OutOfRangeValuesFailNamingPatternParameterAndRange) {
                         ", " + formatNumber(s.maxValue) + "]");
         }
       }
+}
+
+TEST(AllPatterns, ASharedParameterHasOneUnitAndRangeEverywhere) {
+  // One declaration each (pattern/common_params.h): a name two patterns share means the same
+  // quantity with the same unit and range in both (scene files, `jianzhi patterns`, the
+  // viewer's sliders and animation keys read these tables). Three are other quantities under
+  // a name another pattern uses, and keep their own ranges: the flower's petal count (against
+  // circular's axis count), the region's bar direction (against the bars' angle from their
+  // central line) and the region's crescent slot (against a crescent's base length).
+  const std::set<std::string> ownRanges{"flower.n", "crescent-region.theta_s", "crescent-region.l_cs"};
+  std::map<std::string, std::pair<std::string, const ParamSpec*>> first;
+  std::size_t shared = 0;
+  for (const PatternInfo& info : allPatterns())
+    for (const ParamSpec& s : info.params) {
+      if (ownRanges.count(info.id + "." + s.name)) continue;
+      const auto [it, inserted] = first.emplace(s.name, std::make_pair(info.id, &s));
+      if (inserted) continue;
+      ++shared;
+      const ParamSpec& f = *it->second.second;
+      const std::string both = s.name + " in " + it->second.first + " and " + info.id;
+      EXPECT_EQ(s.unit, f.unit) << both;
+      EXPECT_EQ(s.minValue, f.minValue) << both;
+      EXPECT_EQ(s.maxValue, f.maxValue) << both;
+      EXPECT_EQ(s.integer, f.integer) << both;
+    }
+  EXPECT_GE(shared, 15u);  // l_w alone is in seven patterns
+  // The reused declaration is what the patterns hold.
+  EXPECT_EQ(findParam(patternInfo("eye1"), "l_w")->maxValue, common::crescentWidth(0.1).maxValue);
+  EXPECT_EQ(findParam(patternInfo("sawtooth"), "l_w")->minValue, common::crescentWidth(0.1).minValue);
 }
 
 TEST(Circular, AreaIsNCrescentsAndSymmetryIsNFold) {

@@ -1,6 +1,7 @@
 // Circular pattern (CP, §3.1, Fig. 5): crescents on the n axes of a star template.
 #include <cmath>
 
+#include "pattern/common_params.h"
 #include "pattern/crescent.h"
 #include "pattern/named_patterns.h"
 #include "pattern/star.h"
@@ -17,10 +18,10 @@ PatternInfo circularInfo() {
               {"n", "number of axes (and crescents)", "count", 8, 2, 32, true},
               {"d_c", "distance from the centre to the inner end of each crescent", "model units",
                0.08, 0.0, 2.0},
-              {"l_cs", "crescent base length along its axis", "model units", 0.4, 0.02, 3.0},
-              {"camber", "crescent camber h_cs / l_cs", "ratio", 0.2, 0.0, 1.0},
-              {"l_w", "crescent width across its apex", "model units", 0.05, 0.002, 1.0},
-              {"theta", "direction of the first axis (0 = +x, 90 = up)", "degrees", 90, -360, 360},
+              common::crescentLength(0.4, "crescent base length along its axis"),
+              common::camber(0.2),
+              common::crescentWidth(0.05),
+              common::direction(90, "direction of the first axis (0 = +x, 90 = up)"),
           }};
 }
 

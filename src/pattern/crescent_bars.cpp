@@ -1,5 +1,6 @@
 // Grouped crescents in a region of constant width (GCP1, §3.1, Fig. 4a): one crescent mapped
 // onto each bar of an n-parallel-bars template.
+#include "pattern/common_params.h"
 #include "pattern/crescent.h"
 #include "pattern/named_patterns.h"
 #include "pattern/parallel_bars.h"
@@ -15,12 +16,11 @@ PatternInfo crescentBarsInfo() {
                    "with a crescent mapped onto each bar; anchor at the middle of the line.",
                    {
                        {"count", "number of bars", "count", 7, 1, 200, true},
-                       {"d_s", "bar spacing along the central line", "model units", 0.12, 0.01,
-                        2.0},
+                       common::barSpacing(0.12, "bar spacing along the central line"),
                        {"l_s", "bar length (= crescent base)", "model units", 0.5, 0.02, 3.0},
                        {"theta_s", "bar angle from the central line", "degrees", 90, 10, 170},
-                       {"camber", "crescent camber h_cs / l_s", "ratio", 0.2, 0.0, 1.0},
-                       {"l_w", "crescent width across its apex", "model units", 0.05, 0.002, 1.0},
+                       common::camber(0.2, "crescent camber h_cs / l_s"),
+                       common::crescentWidth(0.05),
                    }};
   return info;
 }

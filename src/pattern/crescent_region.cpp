@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pattern/common_params.h"
 #include "pattern/crescent.h"
 #include "pattern/named_patterns.h"
 #include "pattern/region_bars.h"
@@ -31,14 +32,13 @@ PatternInfo crescentRegionInfo() {
                    "model (region mode boundary), or the `points` as a polygon in pattern units "
                    "(a flat sheet); without either a built-in blob is used.",
                    {
-                       {"d_s", "bar spacing", "model units", 0.1, 0.01, 2.0},
-                       {"l_cs", "crescent slot along a bar (base = l_cs - gap)", "model units",
-                        0.16, 0.02, 1.0},
+                       common::barSpacing(0.1),
+                       // Not a crescent's base (common::crescentLength): the slot a crescent and a gap take.
+                       {"l_cs", "crescent slot along a bar (base = l_cs - gap)", "model units", 0.16, 0.02, 1.0},
                        {"theta_s", "bar direction (0 = +x)", "degrees", 0, -180, 180},
-                       {"camber", "crescent camber h_cs / l_cs", "ratio", 0.3, 0.0, 1.0},
-                       {"l_w", "crescent width across its apex", "model units", 0.03, 0.002, 1.0},
-                       {"gap", "paper bridge between neighbouring horns on a bar", "model units",
-                        0.03, 0.0, 0.5},
+                       common::camber(0.3),
+                       common::crescentWidth(0.03),
+                       common::gap(0.03, "paper bridge between neighbouring horns on a bar"),
                    }};
   info.needsRegion = true;
   return info;

@@ -1,3 +1,4 @@
+#include "pattern/common_params.h"
 #include "pattern/eye.h"
 
 #include <algorithm>
@@ -16,8 +17,8 @@ std::vector<ParamSpec> crossParams() {
        3.0},
       {"w_e", "length of the perpendicular cross line (eye opening, apex to apex)", "model units",
        0.5, 0.05, 3.0},
-      {"l_w", "crescent width across its apex p0", "model units", 0.08, 0.002, 0.5},
-      {"gap", "paper bridge between the two crescents' horns", "model units", 0.03, 0.0, 0.5},
+      common::crescentWidth(0.08, "crescent width across its apex p0"),
+      common::gap(0.03, "paper bridge between the two crescents' horns"),
   };
 }
 

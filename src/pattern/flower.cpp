@@ -2,6 +2,7 @@
 // blooming animation's parameters.
 #include <cmath>
 
+#include "pattern/common_params.h"
 #include "pattern/circle_motif.h"
 #include "pattern/crescent.h"
 #include "pattern/named_patterns.h"
@@ -21,8 +22,8 @@ PatternInfo flowerInfo() {
               {"w_p", "petal width", "model units", 0.16, 0.005, 1.0},
               {"c_p", "petal camber (0 = straight lens)", "ratio", 0.0, 0.0, 0.5},
               {"r_c", "radius of the centre circle", "model units", 0.1, 0.005, 1.0},
-              {"gap", "paper between the centre and the petals", "model units", 0.03, 0.0, 1.0},
-              {"theta", "direction of the first petal (90 = up)", "degrees", 90, -360, 360},
+              common::gap(0.03, "paper between the centre and the petals"),
+              common::direction(90, "direction of the first petal (90 = up)"),
           }};
 }
 

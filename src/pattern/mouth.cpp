@@ -2,6 +2,7 @@
 // design from the same motifs: a wide lower-lip crescent bulging down, an upper lip of two
 // crescents bulging up that meet at the middle like a cupid's bow, and a small circle (dimple)
 // beyond each corner. All pieces are separate holes, `gap` apart.
+#include "pattern/common_params.h"
 #include "pattern/circle_motif.h"
 #include "pattern/crescent.h"
 #include "pattern/named_patterns.h"
@@ -18,9 +19,9 @@ PatternInfo mouthInfo() {
               {"w_m", "mouth width (corner to corner)", "model units", 1.0, 0.1, 3.0},
               {"c_l", "lower lip camber", "ratio", 0.22, 0.0, 1.0},
               {"c_u", "upper lip camber (each half)", "ratio", 0.15, 0.0, 1.0},
-              {"l_w", "lip width across the apex", "model units", 0.06, 0.002, 1.0},
+              common::crescentWidth(0.06, "lip width across the apex"),
               {"r_d", "dimple radius", "model units", 0.03, 0.005, 0.5},
-              {"gap", "paper between the pieces", "model units", 0.03, 0.0, 0.5},
+              common::gap(0.03),
           }};
 }
 

@@ -4,6 +4,7 @@
 // the bridge of the nose, all separate holes with paper bridges of `gap` between them.
 #include <algorithm>
 
+#include "pattern/common_params.h"
 #include "pattern/circle_motif.h"
 #include "pattern/crescent.h"
 #include "pattern/named_patterns.h"
@@ -20,12 +21,12 @@ PatternInfo noseInfo() {
           {
               {"w_n", "distance between the nostril centres", "model units", 0.4, 0.05, 3.0},
               {"r_n", "nostril radius", "model units", 0.05, 0.005, 1.0},
-              {"l_cs", "wing crescent length", "model units", 0.3, 0.02, 3.0},
-              {"camber", "wing crescent camber", "ratio", 0.3, 0.0, 1.0},
-              {"l_w", "wing crescent width", "model units", 0.05, 0.002, 1.0},
+              common::crescentLength(0.3, "wing crescent length"),
+              common::camber(0.3, "wing crescent camber"),
+              common::crescentWidth(0.05, "wing crescent width"),
               {"w_b", "bridge triangle base", "model units", 0.1, 0.005, 1.0},
               {"h_b", "bridge triangle height", "model units", 0.35, 0.005, 3.0},
-              {"gap", "paper between the pieces", "model units", 0.03, 0.0, 1.0},
+              common::gap(0.03),
           }};
 }
 

@@ -1,5 +1,6 @@
 // Saw-toothed pattern (STP, §3.3, Fig. 7): triangles on a crescent-shaped skeleton (comb
 // template), unioned with the crescent they stand on.
+#include "pattern/common_params.h"
 #include "pattern/comb.h"
 #include "pattern/named_patterns.h"
 
@@ -12,9 +13,9 @@ PatternInfo sawtoothInfo() {
           "standing on its outer curve like the teeth of a comb; anchor at the middle of the "
           "base.",
           {
-              {"l_cs", "crescent back: base length", "model units", 1.0, 0.1, 3.0},
-              {"camber", "crescent back: camber h_cs / l_cs", "ratio", 0.25, 0.0, 1.0},
-              {"l_w", "crescent back: width across its apex", "model units", 0.1, 0.005, 0.5},
+              common::crescentLength(1.0, "crescent back: base length"),
+              common::camber(0.25, "crescent back: camber h_cs / l_cs"),
+              common::crescentWidth(0.1, "crescent back: width across its apex"),
               {"n_t", "number of teeth (density)", "count", 9, 1, 80, true},
               {"w_t", "tooth base width", "model units", 0.08, 0.005, 0.5},
               {"h_t", "tooth height", "model units", 0.12, 0.005, 1.0},

@@ -1,0 +1,29 @@
+#include "pattern/common_params.h"
+
+namespace jz::pattern::common {
+
+ParamSpec crescentWidth(double defaultValue, std::string meaning) {
+  return {"l_w", std::move(meaning), "model units", defaultValue, 0.002, 1.0};
+}
+
+ParamSpec camber(double defaultValue, std::string meaning) {
+  return {"camber", std::move(meaning), "ratio", defaultValue, 0.0, 1.0};
+}
+
+ParamSpec gap(double defaultValue, std::string meaning) {
+  return {"gap", std::move(meaning), "model units", defaultValue, 0.0, 0.5};
+}
+
+ParamSpec crescentLength(double defaultValue, std::string meaning) {
+  return {"l_cs", std::move(meaning), "model units", defaultValue, 0.02, 3.0};
+}
+
+ParamSpec barSpacing(double defaultValue, std::string meaning) {
+  return {"d_s", std::move(meaning), "model units", defaultValue, 0.01, 2.0};
+}
+
+ParamSpec direction(double defaultValue, std::string meaning) {
+  return {"theta", std::move(meaning), "degrees", defaultValue, -360.0, 360.0};
+}
+
+}  // namespace jz::pattern::common
