@@ -213,8 +213,7 @@ bool qualityTable(std::size_t perMesh, const std::filesystem::path& extraDir) {
         // (Euclidean, whole faces) against the pattern's area (1.25 R: what the guarantee allows).
         double room = 0;
         if (!a.refused) {
-          const auto fp = mesh.facePositions(s.face);
-          const Vec3 c = s.bary.x * fp[0] + s.bary.y * fp[1] + s.bary.z * fp[2];
+          const Vec3 c = mesh.pointAt(s.face, s.bary);
           for (surface::FaceId f : surface::growCircularRegion(mesh, s.face, c, 1.25 * a.radius).faces)
             room += mesh.faceArea(f);
           room /= kPi * a.radius * a.radius;

@@ -52,8 +52,7 @@ surface::Mesh symmetricSheet(int n = 24, int m = 14) {
 surface::FaceId faceNear(const surface::Mesh& m, const Vec3& p) { return test::nearestFace(m, p); }
 
 Vec3 pointOf(const surface::Mesh& m, const scene::SurfaceAnchor& a) {
-  const auto p = m.facePositions(a.face);
-  return a.bary.x * p[0] + a.bary.y * p[1] + a.bary.z * p[2];
+  return m.pointAt(a.face, a.bary);
 }
 
 // An L: asymmetric, so a partner that was not reflected would not match.

@@ -8,8 +8,7 @@
 namespace jz::anim {
 
 Vec3 anchorPoint(const surface::Mesh& mesh, const scene::SurfaceAnchor& a) {
-  const auto p = mesh.facePositions(a.face);
-  return a.bary.x * p[0] + a.bary.y * p[1] + a.bary.z * p[2];
+  return mesh.pointAt(a.face, a.bary);
 }
 
 scene::SurfaceAnchor closestSurfacePoint(const surface::Mesh& mesh, const Vec3& p,

@@ -60,8 +60,7 @@ std::optional<scene::SurfaceAnchor> FaceLocator::locate(const Vec3& p) const {
 }
 
 Vec3 anchorPoint(const surface::Mesh& mesh, const scene::SurfaceAnchor& a) {
-  const auto p = mesh.facePositions(a.face);
-  return a.bary.x * p[0] + a.bary.y * p[1] + a.bary.z * p[2];
+  return mesh.pointAt(a.face, a.bary);
 }
 
 std::optional<scene::SurfaceAnchor> liveAnchor(const surface::Mesh& base, const surface::Mesh& live,

@@ -33,8 +33,7 @@ ChartFrame normalizeChart(const surface::Mesh& mesh, Chart& chart, const ChartAn
 
   // Scale from faces near the anchor (conformal maps scale locally, so use a small patch).
   const auto anchorPos3 = mesh.facePositions(chart.faces[anchor.chartFace]);
-  const Vec3 anchor3 = anchor.bary.x * anchorPos3[0] + anchor.bary.y * anchorPos3[1] +
-                       anchor.bary.z * anchorPos3[2];
+  const Vec3 anchor3 = mesh.pointAt(chart.faces[anchor.chartFace], anchor.bary);
   std::vector<std::size_t> near{anchor.chartFace};
   if (options.scaleRadius > 0) {
     near.clear();

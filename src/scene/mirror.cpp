@@ -103,9 +103,8 @@ double reflectSamples(const surface::Mesh& base, const MirrorPlane& plane, std::
     double off = 0;
     if (prevFace == surface::kInvalid) {
       const SurfaceAnchor a = closestSurfacePoint(base, r, &off);
-      const auto q = base.facePositions(a.face);
       prevFace = a.face;
-      prev = a.bary.x * q[0] + a.bary.y * q[1] + a.bary.z * q[2];
+      prev = base.pointAt(a.face, a.bary);
     } else {
       const surface::SurfacePoint sp = surface::locateNear(base, prevFace, r, 1.01 * glm::length(r - prev) + 1e-12);
       prevFace = sp.face;
@@ -287,9 +286,7 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
         }
         for (Anchor& c : *list) {
           if (!c.surface) continue;
-          const auto cp = base.facePositions(c.surface->face);
-          const Vec3 point = c.surface->bary.x * cp[0] + c.surface->bary.y * cp[1] + c.surface->bary.z * cp[2];
-          c.surface = closestSurfacePoint(base, plane.reflect(point));
+          c.surface = closestSurfacePoint(base, plane.reflect(base.pointAt(c.surface->face, c.surface->bary)));
         }
       }
     }
