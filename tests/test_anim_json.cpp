@@ -91,6 +91,12 @@ TEST(AnimJson, ErrorsNameTheKeyPath) {
       {[](json& j) { track(j, 0)["keys"][2]["value"] = 5; },
        "scene.json: animation.tracks[0].keys[2].value: pattern 'flower': parameter 'l_p' = 5 is out of range"},
       {[](json& j) { track(j, 1)["keys"][0]["value"] = "wide"; }, "scene.json: animation.tracks[1].keys[0].value: must be a number"},
+      // A count's key is a whole number (between keys it is rounded: anim/evaluate.cpp).
+      {[](json& j) {
+         j["animation"]["tracks"].push_back({{"target", "placements[0].params.n"},
+                                             {"keys", {{{"t", 0}, {"value", 5}}, {{"t", 1}, {"value", 6.5}}}}});
+       },
+       "scene.json: animation.tracks[10].keys[1].value: must be a whole number (parameter 'n' is a count), got 6.5"},
       {[](json& j) { track(j, 2)["keys"][0]["value"] = 0; }, "scene.json: animation.tracks[2].keys[0].value: must be > 0"},
       {[](json& j) { track(j, 9)["keys"][1]["value"] = 200; }, "scene.json: animation.tracks[9].keys[1].value: must be in (1, 170)"},
       {[](json& j) { track(j, 0)["target"] = "placements[0].params.petals"; },

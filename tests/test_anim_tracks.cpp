@@ -169,6 +169,30 @@ TEST(AnimEvaluate, ParamsCameraAndVisibility) {
   EXPECT_EQ(a.document().placements[0].params.count("l_p"), 0u);
 }
 
+TEST(AnimEvaluate, CountsBetweenWholeKeysAreRoundedToWholeNumbers) {
+  // The flower's petal count n from 5 to 8 over 3 s: the document of every frame holds a
+  // whole count (the nearest, halves away from zero), as a scene file must; a length
+  // parameter next to it is not rounded.
+  scene::Scene s = oneFlower();
+  scene::Track n = scalarTrack(Interpolation::Smooth, {{0, 5}, {3, 8}}, scene::TrackKind::Param);
+  n.param = "n";
+  scene::Track lp = scalarTrack(Interpolation::Linear, {{0, 0.1}, {3, 0.4}}, scene::TrackKind::Param);
+  lp.param = "l_p";
+  s.animation.tracks = {n, lp};
+  const anim::Animator a(s);
+  for (double t = 0; t <= 3.0; t += 0.05) {
+    const double v = a.evaluate(t).placements[0].params.at("n");
+    EXPECT_EQ(v, std::round(anim::sampleTrack(n, t).value.x)) << t;
+    EXPECT_EQ(v, std::floor(v)) << t;
+  }
+  n.interpolation = Interpolation::Linear;
+  s.animation.tracks = {n, lp};
+  const anim::Animator lin(s);
+  EXPECT_EQ(lin.evaluate(1.5).placements[0].params.at("n"), 7);  // 6.5: away from zero
+  EXPECT_EQ(lin.evaluate(1.4).placements[0].params.at("n"), 6);  // 6.4
+  EXPECT_NEAR(lin.evaluate(1.5).placements[0].params.at("l_p"), 0.25, 1e-12);
+}
+
 TEST(AnimEvaluate, DegenerateCameraIsAnError) {
   scene::Scene s = oneFlower();
   scene::Track eye;

@@ -7,6 +7,7 @@
 #include "anim/interpolate.h"
 #include "anim/surface_point.h"
 #include "core/error.h"
+#include "pattern/pattern_registry.h"
 
 namespace jz::anim {
 namespace {
@@ -62,7 +63,15 @@ FrameState Animator::at(double t) const {
     const scene::Track& tr = tracks[i];
     scene::Placement* p = tr.placement >= 0 ? &s.placements[std::size_t(tr.placement)] : nullptr;
     switch (tr.kind) {
-      case scene::TrackKind::Param: p->params[tr.param] = sampleTrack(tr, t).value.x; break;
+      case scene::TrackKind::Param: {
+        // A count's keys are whole numbers (io/animation_json.cpp refuses others); between
+        // keys it takes the nearest whole number (halves away from zero), so every frame's
+        // document holds whole counts as a scene file must.
+        const double v = sampleTrack(tr, t).value.x;
+        const pattern::ParamSpec* spec = pattern::findParam(pattern::patternInfo(p->pattern), tr.param);
+        p->params[tr.param] = spec && spec->integer ? std::round(v) : v;
+        break;
+      }
       case scene::TrackKind::Scale: p->scale = sampleTrack(tr, t).value.x; break;
       case scene::TrackKind::Rotation: p->rotationDeg = sampleTrack(tr, t).value.x; break;
       case scene::TrackKind::Visible: visible[std::size_t(tr.placement)] = sampleTrack(tr, t).value.x > 0.5; break;

@@ -124,6 +124,12 @@ void parseValue(scene::Track& tr, scene::TrackKey& key, const json& k, const std
   if (tr.kind == TrackKind::CameraFov && !(x > 1 && x < 170)) fail(origin, vp, "must be in (1, 170)");
   if (tr.kind == TrackKind::Param) {
     const auto& placement = s.placements[std::size_t(tr.placement)];
+    // A count's keys must be whole numbers, as in the placement itself (scene_json.cpp); the
+    // values between keys are rounded (anim/evaluate.cpp).
+    const pattern::ParamSpec* spec = pattern::findParam(pattern::patternInfo(placement.pattern), tr.param);
+    if (spec && spec->integer && x != std::floor(x))
+      fail(origin, vp, "must be a whole number (parameter '" + tr.param + "' is a count), got " +
+                           pattern::formatNumber(x));
     pattern::ParamValues given = placement.params;
     given[tr.param] = x;
     try {
