@@ -82,9 +82,9 @@ TEST(ChartGuarantee, APlacementPastTheLimitsIsRefusedNotCut) {
     EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit);
     EXPECT_NE(std::string(e.what()).find("times the pattern's area (limit 0.5)"), std::string::npos) << e.what();
   }
-  // With the default limits the same placement is cut.
+  // With the default limits the same placement is cut, its hole about the pattern's size.
   const scene::PlaceResult r = scene::placePattern(sphere, eyeAt(0.4), anchor);
-  EXPECT_GT(r.cut.removedArea, 0);
+  EXPECT_NEAR(r.cut.removedArea / r.report.patternArea, 1.0, 0.2);
 }
 
 TEST(ChartGuarantee, ReportedHoleAreaIsWhatTheCutRemoves) {

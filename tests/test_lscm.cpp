@@ -136,13 +136,16 @@ TEST(Lscm, CurvedDisksHaveNoFlippedTriangles) {
   // A real scanned mesh: regions on the bunny.
   const surface::Mesh bunny = io::readMesh(test::dataPath("npm_bunny.obj"));
   const double diag = bunny.bounds().diagonal();
+  std::size_t disks = 0;
   for (surface::FaceId seed : {100, 1500, 3000}) {
     const auto p = bunny.facePositions(seed);
     surface::Region region = surface::growCircularRegion(bunny, seed, (p[0] + p[1] + p[2]) / 3.0, 0.12 * diag);
     if (!surface::regionTopology(bunny, region).isDisk()) continue;
+    ++disks;
     const param::Chart chart = param::computeLscm(bunny, region.faces);
     EXPECT_EQ(chart.flippedCount(), 0u) << "seed " << seed;
   }
+  EXPECT_GE(disks, 2u) << "the regions checked must be disks, or the loop checks nothing";
 }
 
 TEST(ChartFrame, AnchorAtOriginModelUnitsAndScreenUp) {

@@ -50,8 +50,18 @@ TEST(MeshIo, ReadsEveryTestMeshWithTheListedCounts) {
 }
 
 TEST(MeshIo, DegenerateTrianglesLoad) {
-  const surface::Mesh m = io::readMesh(test::dataPath("cgal_degtri_sliding.obj"));
-  EXPECT_GT(m.faceCount(), 0u);
+  // 8 vertices, 8 triangles in the plane z = 0: faces 3-6 of the file (0-based 2-5) have all
+  // their corners on y = 0 (no area); 1, 2, 7 and 8 are right triangles of legs 2 (area 2
+  // each). Every one is kept as read, and the zero-area ones are reported.
+  io::MeshReadInfo info;
+  const surface::Mesh m = io::readMesh(test::dataPath("cgal_degtri_sliding.obj"), &info);
+  EXPECT_EQ(m.vertexCount(), 8u);
+  EXPECT_EQ(m.faceCount(), 8u);
+  EXPECT_EQ(info.defects.zeroAreaFaces, (std::vector<int>{2, 3, 4, 5}));
+  EXPECT_NEAR(test::totalArea(m), 8.0, 1e-12);
+  std::size_t flat = 0;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) flat += m.faceArea(surface::FaceId(f)) == 0;
+  EXPECT_EQ(flat, 4u);
 }
 
 TEST(MeshIo, PolygonsAreTriangulatedAndAllFormatsRead) {

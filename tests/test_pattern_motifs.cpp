@@ -20,14 +20,17 @@ namespace {
 double maxVerticalDeviation(const geom2::Loop& loop, const std::function<double(double)>& g,
                             bool upperHalf, double hornX) {
   double dev = 0;
+  std::size_t measured = 0;
   for (std::size_t i = 0; i < loop.size(); ++i) {
     const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
     const bool isUpper = a.x > b.x;  // CCW: the upper curve runs right to left
     if (isUpper != upperHalf || std::abs(a.x) > hornX || std::abs(b.x) > hornX) continue;
     const Vec2 m = 0.5 * (a + b);
     dev = std::max(dev, std::abs(g(m.x) - m.y));
+    ++measured;
   }
-  return dev;
+  // No edge measured: NaN, so that a bound on the deviation fails instead of passing on 0.
+  return measured >= 4 ? dev : std::nan("");
 }
 
 }  // namespace

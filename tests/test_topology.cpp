@@ -25,9 +25,12 @@ TEST(Topology, GridIsADisk) {
 
 TEST(Topology, DetectsNonManifoldAndFlippedFaces) {
   // Three triangles on one edge.
-  EXPECT_GT(surface::analyzeTopology({{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}).nonManifoldEdges, 0u);
+  EXPECT_EQ(surface::analyzeTopology({{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}).nonManifoldEdges, 1u);
   // Two faces with the same edge direction (inconsistent orientation).
-  EXPECT_GT(surface::analyzeTopology({{0, 1, 2}, {0, 1, 3}}).nonManifoldEdges, 0u);
+  EXPECT_EQ(surface::analyzeTopology({{0, 1, 2}, {0, 1, 3}}).nonManifoldEdges, 1u);
+  // Their consistent counterparts have none.
+  EXPECT_EQ(surface::analyzeTopology({{0, 1, 2}, {1, 0, 3}}).nonManifoldEdges, 0u);
+  EXPECT_TRUE(surface::analyzeTopology({{0, 1, 2}, {1, 0, 3}}).isManifold());
   // Two fans touching at one vertex (bow tie).
   const auto bow = surface::analyzeTopology({{0, 1, 2}, {0, 3, 4}});
   EXPECT_EQ(bow.nonManifoldVertices, 1u);

@@ -41,12 +41,19 @@ TopologyReport analyzeTopology(const std::vector<std::array<int, 3>>& tris) {
   r.vertices = verts.size();
   r.edges = undirected.size();
   UnionFind uf(tris.size());
+  // Each edge once: used by more than two faces, or twice in the same direction (flipped);
+  // an edge that is both (three faces, two alike) is one non-manifold edge, not two.
+  std::unordered_set<std::uint64_t> bad;
   for (const auto& [k, faces] : undirected) {
-    if (faces.size() > 2) ++r.nonManifoldEdges;
+    if (faces.size() > 2) bad.insert(k);
     for (std::size_t i = 1; i < faces.size(); ++i) uf.unite(faces[0], faces[i]);
   }
-  for (const auto& [k, count] : directed)
-    if (count > 1) ++r.nonManifoldEdges;  // two faces with the same direction: flipped
+  for (const auto& [k, count] : directed) {
+    if (count < 2) continue;
+    const int a = int(std::uint32_t(k >> 32)), b = int(std::uint32_t(k));
+    bad.insert(key(std::min(a, b), std::max(a, b)));
+  }
+  r.nonManifoldEdges = bad.size();
   std::unordered_set<int> roots;
   for (std::size_t f = 0; f < tris.size(); ++f) roots.insert(uf.find(int(f)));
   r.components = roots.size();
