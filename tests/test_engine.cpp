@@ -126,7 +126,7 @@ void replay(const std::string& file, unsigned seed, int steps, bool keepGoing = 
   scene::Engine engine(base, options);
   std::mt19937 rng(seed);
   Doc doc;
-  int succeeded = 0, failed = 0, kept = 0, neighboursRecut = 0;
+  int succeeded = 0, failed = 0, kept = 0, neighboursRecut = 0, withCuts = 0;
   for (int step = 0; step < steps; ++step) {
     SCOPED_TRACE("step " + std::to_string(step));
     const Doc next = edit(doc, base, rng, diag);
@@ -162,6 +162,7 @@ void replay(const std::string& file, unsigned seed, int steps, bool keepGoing = 
     std::size_t loops = 0;
     for (const auto& s : engine.status()) loops += s.cut ? s.report.patternLoops : 0;
     ASSERT_EQ(topo.boundaryLoops, before.boundaryLoops + loops);
+    withCuts += loops > 0;
     // The face sources name base faces that contain the faces.
     const auto src = engine.exportFaceSource();
     ASSERT_EQ(src.size(), cut.faceCount());
@@ -170,6 +171,8 @@ void replay(const std::string& file, unsigned seed, int steps, bool keepGoing = 
   }
   // The replay must have exercised the engine, not only its error path.
   EXPECT_GE(succeeded, steps / 2) << failed << " edits failed";
+  // ...and updates that cut something (keepGoing succeeds with every placement refused).
+  EXPECT_GE(withCuts * 4, succeeded * 3) << withCuts << " of " << succeeded << " updates had a cut";
   EXPECT_GT(kept, 0) << "no edit ever left a placement alone";
   if (keepGoing) {
     EXPECT_GT(neighboursRecut, 0) << "no edit ever re-cut a neighbour";
