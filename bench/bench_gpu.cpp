@@ -96,42 +96,39 @@ void BM_Render1280x720FreshFrame(benchmark::State& state) {
   label(state, s);
 }
 
-void BM_PickGpu(benchmark::State& state) {
+// One query per iteration on the scene of state.range(0) faces: a kernel, or its CPU twin
+// (the baseline, in the same run).
+template <typename Query>
+void runQuery(benchmark::State& state, Query query) {
   Scene& s = scene(std::size_t(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(s.picker->pick(s.ray));
+  for (auto _ : state) benchmark::DoNotOptimize(query(s));
   label(state, s);
+}
+
+void BM_PickGpu(benchmark::State& state) {
+  runQuery(state, [](Scene& s) { return s.picker->pick(s.ray); });
 }
 
 void BM_PickCpu(benchmark::State& state) {
-  Scene& s = scene(std::size_t(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(surface::pickRay(s.soup, s.ray));
-  label(state, s);
+  runQuery(state, [](Scene& s) { return surface::pickRay(s.soup, s.ray); });
 }
 
 void BM_FaceDistanceGpu(benchmark::State& state) {
-  Scene& s = scene(std::size_t(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(s.distance->distances(s.query));
-  label(state, s);
+  runQuery(state, [](Scene& s) { return s.distance->distances(s.query); });
 }
 
 void BM_FaceDistanceCpu(benchmark::State& state) {
-  Scene& s = scene(std::size_t(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(surface::faceDistances(s.soup, s.query));
-  label(state, s);
+  runQuery(state, [](Scene& s) { return surface::faceDistances(s.soup, s.query); });
 }
 
 // A strip's field (distance of every face to a 200-point polyline): the kernel against its
 // CPU twin. The strip's CPU growth (bench_regions) measures only the faces it reaches instead.
 void BM_CurveDistanceGpu(benchmark::State& state) {
-  Scene& s = scene(std::size_t(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(s.curveDistance->distances(s.curve));
-  label(state, s);
+  runQuery(state, [](Scene& s) { return s.curveDistance->distances(s.curve); });
 }
 
 void BM_CurveDistanceCpu(benchmark::State& state) {
-  Scene& s = scene(std::size_t(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(surface::faceCurveDistances(s.soup, s.curve));
-  label(state, s);
+  runQuery(state, [](Scene& s) { return surface::faceCurveDistances(s.soup, s.curve); });
 }
 
 void BM_RenderSharedMesh(benchmark::State& state) {

@@ -30,70 +30,56 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VkDevice dev = ctx.device();
-  JZ_VK_CHECK(vkCreateBuffer(dev, &info, nullptr, &buffer_));
-  try {
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(dev, buffer_, &req);
-    VkMemoryPropertyFlags required = 0, preferred = 0;
-    switch (use) {
-      case MemoryUse::DeviceLocal:
-        required = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-        preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                    VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-        break;
-      case MemoryUse::Upload:
-        required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
-        preferred = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-        break;
-      case MemoryUse::Readback:
-        required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
-        preferred = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
-        break;
-    }
-    const std::uint32_t type = ctx.findMemoryType(req.memoryTypeBits, required, preferred);
-    const VkMemoryPropertyFlags flags = ctx.memoryProperties().memoryTypes[type].propertyFlags;
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = type;
-    JZ_VK_CHECK(vkAllocateMemory(dev, &alloc, nullptr, &memory_));
-    JZ_VK_CHECK(vkBindBufferMemory(dev, buffer_, memory_, 0));
-    if (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
-      JZ_VK_CHECK(vkMapMemory(dev, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
-      coherent_ = (flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
-    }
-  } catch (...) {
-    release();
-    throw;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateBuffer(dev, &info, nullptr, &buffer));
+  buffer_ = Handle<vkDestroyBuffer>(dev, buffer);
+  // A throw from here on destroys what the handles hold (the members are constructed).
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(dev, buffer, &req);
+  VkMemoryPropertyFlags required = 0, preferred = 0;
+  switch (use) {
+    case MemoryUse::DeviceLocal:
+      required = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+      preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                  VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+      break;
+    case MemoryUse::Upload:
+      required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+      preferred = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+      break;
+    case MemoryUse::Readback:
+      required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+      preferred = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+      break;
+  }
+  const std::uint32_t type = ctx.findMemoryType(req.memoryTypeBits, required, preferred);
+  const VkMemoryPropertyFlags flags = ctx.memoryProperties().memoryTypes[type].propertyFlags;
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = type;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkAllocateMemory(dev, &alloc, nullptr, &memory));
+  memory_ = Handle<vkFreeMemory>(dev, memory);
+  JZ_VK_CHECK(vkBindBufferMemory(dev, buffer, memory, 0));
+  if (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
+    JZ_VK_CHECK(vkMapMemory(dev, memory, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    coherent_ = (flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
   }
 }
-
-Buffer::~Buffer() { release(); }
 
 Buffer::Buffer(Buffer&& o) noexcept { *this = std::move(o); }
 
 Buffer& Buffer::operator=(Buffer&& o) noexcept {
   if (this != &o) {
-    release();
+    buffer_ = std::move(o.buffer_);  // the buffer before its memory, as the destructor does
+    memory_ = std::move(o.memory_);
     ctx_ = std::exchange(o.ctx_, nullptr);
-    buffer_ = std::exchange(o.buffer_, VK_NULL_HANDLE);
-    memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
     size_ = std::exchange(o.size_, 0);
     usage_ = o.usage_;
     mapped_ = std::exchange(o.mapped_, nullptr);
     coherent_ = o.coherent_;
   }
   return *this;
-}
-
-void Buffer::release() {
-  if (!ctx_) return;
-  VkDevice dev = ctx_->device();
-  if (buffer_) vkDestroyBuffer(dev, buffer_, nullptr);
-  if (memory_) vkFreeMemory(dev, memory_, nullptr);  // unmaps implicitly
-  buffer_ = VK_NULL_HANDLE;
-  memory_ = VK_NULL_HANDLE;
-  mapped_ = nullptr;
-  ctx_ = nullptr;
 }
 
 void* Buffer::mapped() const {
@@ -107,7 +93,7 @@ void Buffer::write(const void* data, VkDeviceSize bytes, VkDeviceSize offset) {
   if (mapped_) {
     std::memcpy(static_cast<char*>(mapped_) + offset, data, bytes);
     if (!coherent_) {
-      const VkMappedMemoryRange r = wholeRange(memory_);
+      const VkMappedMemoryRange r = wholeRange(memory_.get());
       JZ_VK_CHECK(vkFlushMappedMemoryRanges(ctx_->device(), 1, &r));
     }
     return;
@@ -124,7 +110,7 @@ void Buffer::writeStaged(const void* data, VkDeviceSize bytes, VkDeviceSize offs
   staging.write(data, bytes);
   ctx_->submitAndWait([&](VkCommandBuffer cmd) {
     VkBufferCopy copy{0, offset, bytes};
-    vkCmdCopyBuffer(cmd, staging.handle(), buffer_, 1, &copy);
+    vkCmdCopyBuffer(cmd, staging.handle(), buffer_.get(), 1, &copy);
     // Later submissions read the copy: make it available to every stage.
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -140,7 +126,7 @@ void Buffer::read(void* out, VkDeviceSize bytes, VkDeviceSize offset) const {
   if (offset + bytes > size_) throw Error(ErrorCode::Internal, "gpu::Buffer::read out of range");
   if (!mapped_) throw Error(ErrorCode::Internal, "gpu::Buffer::read needs a host-visible buffer");
   if (!coherent_) {
-    const VkMappedMemoryRange r = wholeRange(memory_);
+    const VkMappedMemoryRange r = wholeRange(memory_.get());
     JZ_VK_CHECK(vkInvalidateMappedMemoryRanges(ctx_->device(), 1, &r));
   }
   std::memcpy(out, static_cast<const char*>(mapped_) + offset, bytes);

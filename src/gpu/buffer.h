@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "gpu/context.h"
+#include "gpu/handle.h"
 
 namespace jz::gpu {
 
@@ -21,13 +22,12 @@ class Buffer {
   Buffer() = default;
   /// size in bytes (> 0). Throws jz::Error(GpuError).
   Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use);
-  ~Buffer();
   Buffer(Buffer&& o) noexcept;
   Buffer& operator=(Buffer&& o) noexcept;
   Buffer(const Buffer&) = delete;
   Buffer& operator=(const Buffer&) = delete;
 
-  [[nodiscard]] VkBuffer handle() const { return buffer_; }
+  [[nodiscard]] VkBuffer handle() const { return buffer_.get(); }
   [[nodiscard]] VkDeviceSize size() const { return size_; }
   [[nodiscard]] bool hostVisible() const { return mapped_ != nullptr; }
   /// Persistent mapping of the whole buffer; throws unless hostVisible().
@@ -46,11 +46,9 @@ class Buffer {
   void read(void* out, VkDeviceSize bytes, VkDeviceSize offset = 0) const;
 
  private:
-  void release();
-
   Context* ctx_ = nullptr;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  Handle<vkFreeMemory> memory_;     // freed after the buffer bound to it (unmaps implicitly)
+  Handle<vkDestroyBuffer> buffer_;
   VkDeviceSize size_ = 0;
   VkBufferUsageFlags usage_ = 0;
   void* mapped_ = nullptr;

@@ -14,64 +14,54 @@ ComputePipeline::ComputePipeline(Context& ctx, SpirvCode code, std::uint32_t sto
       pushConstantBytes > ctx.properties().limits.maxPushConstantsSize)
     throw Error(ErrorCode::Internal, "push-constant block too large or unaligned");
   VkDevice dev = ctx.device();
-  try {
-    std::vector<VkDescriptorSetLayoutBinding> b(storageBuffers);
-    for (std::uint32_t i = 0; i < storageBuffers; ++i)
-      b[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = storageBuffers;
-    setInfo.pBindings = b.data();
-    JZ_VK_CHECK(vkCreateDescriptorSetLayout(dev, &setInfo, nullptr, &setLayout_));
+  // A throw on the way destroys what the handles made so far hold.
+  std::vector<VkDescriptorSetLayoutBinding> b(storageBuffers);
+  for (std::uint32_t i = 0; i < storageBuffers; ++i)
+    b[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  setInfo.bindingCount = storageBuffers;
+  setInfo.pBindings = b.data();
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateDescriptorSetLayout(dev, &setInfo, nullptr, &setLayout));
+  setLayout_ = Handle<vkDestroyDescriptorSetLayout>(dev, setLayout);
 
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout_;
-    layoutInfo.pushConstantRangeCount = pushConstantBytes ? 1 : 0;
-    layoutInfo.pPushConstantRanges = &range;
-    JZ_VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout_));
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
+  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layoutInfo.setLayoutCount = 1;
+  layoutInfo.pSetLayouts = &setLayout;
+  layoutInfo.pushConstantRangeCount = pushConstantBytes ? 1 : 0;
+  layoutInfo.pPushConstantRanges = &range;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout));
+  layout_ = Handle<vkDestroyPipelineLayout>(dev, layout);
 
-    ShaderModule module(ctx, code);
-    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    info.stage.module = module.handle();
-    info.stage.pName = "main";
-    info.layout = layout_;
-    JZ_VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_));
+  ShaderModule module(ctx, code);
+  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  info.stage.module = module.handle();
+  info.stage.pName = "main";
+  info.layout = layout;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+  pipeline_ = Handle<vkDestroyPipeline>(dev, pipeline);
 
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storageBuffers};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
-    JZ_VK_CHECK(vkCreateDescriptorPool(dev, &poolInfo, nullptr, &pool_));
-    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = pool_;
-    alloc.descriptorSetCount = 1;
-    alloc.pSetLayouts = &setLayout_;
-    JZ_VK_CHECK(vkAllocateDescriptorSets(dev, &alloc, &set_));
-  } catch (...) {
-    release();
-    throw;
-  }
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storageBuffers};
+  VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  poolInfo.maxSets = 1;
+  poolInfo.poolSizeCount = 1;
+  poolInfo.pPoolSizes = &size;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateDescriptorPool(dev, &poolInfo, nullptr, &pool));
+  pool_ = Handle<vkDestroyDescriptorPool>(dev, pool);
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = pool;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &setLayout;
+  JZ_VK_CHECK(vkAllocateDescriptorSets(dev, &alloc, &set_));
 }
 
-ComputePipeline::~ComputePipeline() { release(); }
-
-void ComputePipeline::release() {
-  VkDevice dev = ctx_.device();
-  if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);  // frees set_
-  if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
-  if (layout_) vkDestroyPipelineLayout(dev, layout_, nullptr);
-  if (setLayout_) vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
-  pool_ = VK_NULL_HANDLE;
-  pipeline_ = VK_NULL_HANDLE;
-  layout_ = VK_NULL_HANDLE;
-  setLayout_ = VK_NULL_HANDLE;
-}
-
-void ComputePipeline::bindBuffers(std::initializer_list<const Buffer*> buffers) {
+void ComputePipeline::bindBuffers(std::span<const Buffer* const> buffers) {
   if (buffers.size() != bindings_)
     throw Error(ErrorCode::Internal, "bindBuffers: wrong number of buffers");
   std::vector<VkDescriptorBufferInfo> infos;
@@ -92,10 +82,11 @@ void ComputePipeline::bindBuffers(std::initializer_list<const Buffer*> buffers) 
 
 void ComputePipeline::recordDispatch(VkCommandBuffer cmd, const void* push,
                                      std::uint32_t groupsX) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set_, 0,
+                          nullptr);
   if (pushBytes_)
-    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes_, push);
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes_, push);
   vkCmdDispatch(cmd, groupsX, 1, 1);
 }
 

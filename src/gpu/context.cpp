@@ -75,45 +75,33 @@ int typeRank(VkPhysicalDeviceType t) {
 
 }  // namespace
 
-Context::Context(const ContextOptions& options) {
-  try {
-    createInstance(options);
-    pickPhysicalDevice(options);
-    createDevice(options);
-  } catch (...) {
-    release();  // a throwing constructor runs no destructor: free what was made
-    throw;
-  }
-  log::info("vulkan device: ", props_.deviceName, isCpuDevice() ? " (cpu)" : "",
-            messenger_ != VK_NULL_HANDLE ? ", validation layer on" : "");
+void detail::destroySurface(VkInstance instance, VkSurfaceKHR surface,
+                            const VkAllocationCallbacks* allocator) {
+  auto destroy = reinterpret_cast<PFN_vkDestroySurfaceKHR>(
+      vkGetInstanceProcAddr(instance, "vkDestroySurfaceKHR"));
+  if (destroy) destroy(instance, surface, allocator);
 }
 
-Context::~Context() { release(); }
+void detail::destroyMessenger(VkInstance instance, VkDebugUtilsMessengerEXT messenger,
+                              const VkAllocationCallbacks* allocator) {
+  auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+  if (destroy) destroy(instance, messenger, allocator);
+}
 
-void Context::release() {
-  if (device_) {
-    vkDeviceWaitIdle(device_);
-    if (fence_) vkDestroyFence(device_, fence_, nullptr);
-    if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
-    vkDestroyDevice(device_, nullptr);
-  }
-  if (surface_) {
-    auto destroySurface = reinterpret_cast<PFN_vkDestroySurfaceKHR>(
-        vkGetInstanceProcAddr(instance_, "vkDestroySurfaceKHR"));
-    if (destroySurface) destroySurface(instance_, surface_, nullptr);
-  }
-  if (messenger_) {
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    if (destroy) destroy(instance_, messenger_, nullptr);
-  }
-  if (instance_) vkDestroyInstance(instance_, nullptr);
-  device_ = VK_NULL_HANDLE;
-  fence_ = VK_NULL_HANDLE;
-  pool_ = VK_NULL_HANDLE;
-  surface_ = VK_NULL_HANDLE;
-  messenger_ = VK_NULL_HANDLE;
-  instance_ = VK_NULL_HANDLE;
+// A throwing constructor runs no destructor, but the handles made so far destroy themselves.
+Context::Context(const ContextOptions& options) {
+  createInstance(options);
+  pickPhysicalDevice(options);
+  createDevice(options);
+  log::info("vulkan device: ", props_.deviceName, isCpuDevice() ? " (cpu)" : "",
+            messenger_ ? ", validation layer on" : "");
+}
+
+// The members then destroy the fence, the pool, the device, the surface, the messenger and
+// the instance, in that order (the reverse of their declaration).
+Context::~Context() {
+  if (device_) vkDeviceWaitIdle(device_.get());
 }
 
 void Context::onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -172,29 +160,33 @@ void Context::createInstance(const ContextOptions& options) {
   info.ppEnabledLayerNames = layers.data();
   info.enabledExtensionCount = std::uint32_t(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
-  const VkResult r = vkCreateInstance(&info, nullptr, &instance_);
+  VkInstance instance = VK_NULL_HANDLE;
+  const VkResult r = vkCreateInstance(&info, nullptr, &instance);
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
     throw Error(ErrorCode::GpuError,
                 "no Vulkan driver found (install mesa-vulkan-drivers for lavapipe)");
   vkCheck(r, "vkCreateInstance");
+  instance_ = Handle<vkDestroyInstance>(instance);
 
   if (options.validation) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
     if (!create) throw Error(ErrorCode::GpuError, "vkCreateDebugUtilsMessengerEXT not found");
-    JZ_VK_CHECK(create(instance_, &debugInfo, nullptr, &messenger_));
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    JZ_VK_CHECK(create(instance, &debugInfo, nullptr, &messenger));
+    messenger_ = Handle<detail::destroyMessenger>(instance, messenger);
   }
   if (options.createSurface) {
-    surface_ = options.createSurface(instance_);
+    surface_ = Handle<detail::destroySurface>(instance, options.createSurface(instance));
     if (!surface_) throw Error(ErrorCode::GpuError, "createSurface returned no surface");
   }
 }
 
 void Context::pickPhysicalDevice(const ContextOptions& options) {
   std::uint32_t n = 0;
-  JZ_VK_CHECK(vkEnumeratePhysicalDevices(instance_, &n, nullptr));
+  JZ_VK_CHECK(vkEnumeratePhysicalDevices(instance_.get(), &n, nullptr));
   std::vector<VkPhysicalDevice> devices(n);
-  if (n) JZ_VK_CHECK(vkEnumeratePhysicalDevices(instance_, &n, devices.data()));
+  if (n) JZ_VK_CHECK(vkEnumeratePhysicalDevices(instance_.get(), &n, devices.data()));
   if (devices.empty())
     throw Error(ErrorCode::GpuError,
                 "no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
@@ -202,7 +194,7 @@ void Context::pickPhysicalDevice(const ContextOptions& options) {
   PFN_vkGetPhysicalDeviceSurfaceSupportKHR surfaceSupport = nullptr;
   if (surface_)
     surfaceSupport = reinterpret_cast<PFN_vkGetPhysicalDeviceSurfaceSupportKHR>(
-        vkGetInstanceProcAddr(instance_, "vkGetPhysicalDeviceSurfaceSupportKHR"));
+        vkGetInstanceProcAddr(instance_.get(), "vkGetPhysicalDeviceSurfaceSupportKHR"));
 
   int bestRank = 1 << 30;
   std::string rejected;
@@ -239,7 +231,7 @@ void Context::pickPhysicalDevice(const ContextOptions& options) {
       if ((families[i].queueFlags & need) != need) continue;
       if (surfaceSupport) {
         VkBool32 ok = VK_FALSE;
-        JZ_VK_CHECK(surfaceSupport(pd, i, surface_, &ok));
+        JZ_VK_CHECK(surfaceSupport(pd, i, surface_.get(), &ok));
         if (!ok) continue;
       }
       family = int(i);
@@ -283,22 +275,28 @@ void Context::createDevice(const ContextOptions& options) {
   info.pEnabledFeatures = &enabled;
   info.enabledExtensionCount = std::uint32_t(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
-  JZ_VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
-  vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+  VkDevice device = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device));
+  device_ = Handle<vkDestroyDevice>(device);
+  vkGetDeviceQueue(device, queueFamily_, 0, &queue_);
 
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   poolInfo.queueFamilyIndex = queueFamily_;
-  JZ_VK_CHECK(vkCreateCommandPool(device_, &poolInfo, nullptr, &pool_));
+  VkCommandPool pool = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+  pool_ = Handle<vkDestroyCommandPool>(device, pool);
 
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = pool_;
+  alloc.commandPool = pool;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
-  JZ_VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &oneShot_));
+  JZ_VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &oneShot_));
 
   VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  JZ_VK_CHECK(vkCreateFence(device_, &fenceInfo, nullptr, &fence_));
+  VkFence fence = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
+  fence_ = Handle<vkDestroyFence>(device, fence);
 }
 
 std::uint32_t Context::findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required,
@@ -331,9 +329,10 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &oneShot_;
-  JZ_VK_CHECK(vkResetFences(device_, 1, &fence_));
-  JZ_VK_CHECK(vkQueueSubmit(queue_, 1, &submit, fence_));
-  const VkResult r = vkWaitForFences(device_, 1, &fence_, VK_TRUE, kFenceTimeoutNs);
+  VkFence fence = fence_.get();
+  JZ_VK_CHECK(vkResetFences(device_.get(), 1, &fence));
+  JZ_VK_CHECK(vkQueueSubmit(queue_, 1, &submit, fence));
+  const VkResult r = vkWaitForFences(device_.get(), 1, &fence, VK_TRUE, kFenceTimeoutNs);
   if (r == VK_TIMEOUT)
     throw Error(ErrorCode::GpuError, "vkWaitForFences timed out after 120 s");
   vkCheck(r, "vkWaitForFences");

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "gpu/handle.h"
+
 namespace jz::gpu {
 
 struct ContextOptions {
@@ -35,6 +37,14 @@ struct ContextOptions {
   std::string applicationName = "jianzhi";
 };
 
+namespace detail {
+// Instance-level destroyers looked up through vkGetInstanceProcAddr (extension functions).
+void destroySurface(VkInstance instance, VkSurfaceKHR surface,
+                    const VkAllocationCallbacks* allocator);
+void destroyMessenger(VkInstance instance, VkDebugUtilsMessengerEXT messenger,
+                      const VkAllocationCallbacks* allocator);
+}  // namespace detail
+
 class Context {
  public:
   /// Throws jz::Error(GpuError) when there is no Vulkan 1.2 device with a graphics+compute
@@ -44,13 +54,13 @@ class Context {
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
-  [[nodiscard]] VkInstance instance() const { return instance_; }
+  [[nodiscard]] VkInstance instance() const { return instance_.get(); }
   [[nodiscard]] VkPhysicalDevice physicalDevice() const { return physical_; }
-  [[nodiscard]] VkDevice device() const { return device_; }
+  [[nodiscard]] VkDevice device() const { return device_.get(); }
   [[nodiscard]] VkQueue queue() const { return queue_; }
   [[nodiscard]] std::uint32_t queueFamily() const { return queueFamily_; }
-  [[nodiscard]] VkCommandPool commandPool() const { return pool_; }
-  [[nodiscard]] VkSurfaceKHR surface() const { return surface_; }
+  [[nodiscard]] VkCommandPool commandPool() const { return pool_.get(); }
+  [[nodiscard]] VkSurfaceKHR surface() const { return surface_.get(); }
   [[nodiscard]] const VkPhysicalDeviceProperties& properties() const { return props_; }
   [[nodiscard]] const VkPhysicalDeviceMemoryProperties& memoryProperties() const {
     return memProps_;
@@ -62,7 +72,7 @@ class Context {
   }
   /// Whether the geometryShader feature is enabled (gl_PrimitiveID in fragment shaders).
   [[nodiscard]] bool geometryShaderEnabled() const { return geometryShader_; }
-  [[nodiscard]] bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+  [[nodiscard]] bool validationEnabled() const { return bool(messenger_); }
   /// Validation and performance warnings and errors reported so far (0 without validation).
   [[nodiscard]] std::uint32_t validationMessageCount() const { return messages_.load(); }
 
@@ -84,22 +94,24 @@ class Context {
   void createInstance(const ContextOptions& options);
   void pickPhysicalDevice(const ContextOptions& options);
   void createDevice(const ContextOptions& options);
-  void release();
 
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+  // First: the messenger counts what the layer says while the device and instance go.
+  std::atomic<std::uint32_t> messages_{0};
+  // Destroyed in reverse order of declaration: the device's children, the device, the
+  // surface, the messenger, the instance.
+  Handle<vkDestroyInstance> instance_;
+  Handle<detail::destroyMessenger> messenger_;
+  Handle<detail::destroySurface> surface_;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties props_{};
   VkPhysicalDeviceMemoryProperties memProps_{};
-  VkDevice device_ = VK_NULL_HANDLE;
+  Handle<vkDestroyDevice> device_;
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queueFamily_ = 0;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
-  VkCommandBuffer oneShot_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
+  Handle<vkDestroyCommandPool> pool_;
+  VkCommandBuffer oneShot_ = VK_NULL_HANDLE;  // freed with the pool
+  Handle<vkDestroyFence> fence_;
   bool geometryShader_ = false;
-  std::atomic<std::uint32_t> messages_{0};
 };
 
 }  // namespace jz::gpu

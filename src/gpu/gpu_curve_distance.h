@@ -2,15 +2,13 @@
 // Distance from every triangle to a polyline on the GPU (compute/curve_distance.comp), the
 // field of a strip region (issue 9); CPU twin: surface/curve_distance.h. Whether to use it:
 // gpu/compute_policy.h (on lavapipe the CPU twin wins, as for the point distance kernel).
-#include <memory>
 #include <vector>
 
 #include "core/math.h"
 #include "core/triangle_soup.h"
 #include "gpu/buffer.h"
-#include "gpu/compute_pipeline.h"
 #include "gpu/context.h"
-#include "gpu/triangle_corners.h"
+#include "gpu/face_kernel.h"
 
 namespace jz::gpu {
 
@@ -24,12 +22,9 @@ class GpuCurveDistance {
 
  private:
   Context& ctx_;
-  TriangleCorners mesh_;
-  std::uint32_t groups_ = 0;
-  Buffer out_;
-  Buffer points_;
+  FaceKernel kernel_;
+  Buffer points_;  // binding 1, grown as needed
   std::size_t pointCapacity_ = 0;
-  std::unique_ptr<ComputePipeline> pipeline_;
 };
 
 }  // namespace jz::gpu

@@ -1,15 +1,12 @@
 #pragma once
 // Point-to-every-triangle distance on the GPU (compute/face_distance.comp); CPU twin:
 // surface/face_distance.h. Whether to use it at all: gpu/compute_policy.h.
-#include <memory>
 #include <vector>
 
 #include "core/math.h"
 #include "core/triangle_soup.h"
-#include "gpu/buffer.h"
-#include "gpu/compute_pipeline.h"
 #include "gpu/context.h"
-#include "gpu/triangle_corners.h"
+#include "gpu/face_kernel.h"
 
 namespace jz::gpu {
 
@@ -21,11 +18,7 @@ class GpuFaceDistance {
   std::vector<float> distances(const Vec3& p);
 
  private:
-  Context& ctx_;
-  TriangleCorners mesh_;
-  std::uint32_t groups_ = 0;
-  Buffer out_;
-  std::unique_ptr<ComputePipeline> pipeline_;
+  FaceKernel kernel_;
 };
 
 }  // namespace jz::gpu

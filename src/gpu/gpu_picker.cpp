@@ -27,32 +27,25 @@ struct Push {
   std::uint32_t pad[3];
 };
 
+FaceKernelGrid oneCandidatePerGroup(const Context& ctx, std::uint32_t faceCount) {
+  const std::uint32_t groups = std::clamp((faceCount + kGroupSize - 1) / kGroupSize, 1u,
+                                          ctx.isCpuDevice() ? kMaxGroupsCpu : kMaxGroupsGpu);
+  return {groups, VkDeviceSize(groups) * sizeof(glm::uvec2)};
+}
+
 }  // namespace
 
 GpuPicker::GpuPicker(Context& ctx, const TriangleSoup& soup)
-    : ctx_(ctx), mesh_(uploadTriangleCorners(ctx, soup)) {
-  if (mesh_.faceCount == 0) return;
-  groups_ = std::clamp((mesh_.faceCount + kGroupSize - 1) / kGroupSize, 1u,
-                       ctx.isCpuDevice() ? kMaxGroupsCpu : kMaxGroupsGpu);
-  candidates_ = Buffer(ctx, VkDeviceSize(groups_) * sizeof(glm::uvec2),
-                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Readback);
-  pipeline_ = std::make_unique<ComputePipeline>(ctx, JZ_SPIRV(jz_spv_pick_comp), 2, sizeof(Push));
-  pipeline_->bindBuffers({&mesh_.buffer, &candidates_});
-}
+    : kernel_(ctx, soup, {JZ_SPIRV(jz_spv_pick_comp), sizeof(Push)}, oneCandidatePerGroup) {}
 
 std::optional<PickHit> GpuPicker::pick(const Ray& ray) {
-  if (mesh_.faceCount == 0) return std::nullopt;
+  if (kernel_.faceCount() == 0) return std::nullopt;
   Push push{};
-  push.origin = glm::vec4(glm::vec3(ray.origin - mesh_.centre), 0.0f);
+  push.origin = glm::vec4(glm::vec3(ray.origin - kernel_.centre()), 0.0f);
   push.direction = glm::vec4(glm::vec3(ray.direction), 0.0f);
-  push.triangleCount = mesh_.faceCount;
-  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-    pipeline_->recordDispatch(cmd, &push, groups_);
-    barrierToHost(cmd, candidates_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_SHADER_WRITE_BIT);
-  });
-  std::vector<glm::uvec2> c(groups_);
-  candidates_.read(c.data(), c.size() * sizeof(glm::uvec2));
+  push.triangleCount = kernel_.faceCount();
+  std::vector<glm::uvec2> c(kernel_.groups());
+  kernel_.run(&push, c.data(), c.size() * sizeof(glm::uvec2));
   // Non-negative floats order like their bit patterns, so (bits, id) compares as (t, id).
   const glm::uvec2 best = *std::min_element(c.begin(), c.end(), [](glm::uvec2 a, glm::uvec2 b) {
     return a.x < b.x || (a.x == b.x && a.y < b.y);

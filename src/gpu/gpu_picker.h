@@ -2,16 +2,13 @@
 // Ray picking on the GPU (compute/pick.comp); CPU twin: surface/ray_pick.h. Same answer up to
 // float rounding: nearest t > 0, ties to the smaller triangle index, both sides.
 // Whether to use it at all: gpu/compute_policy.h.
-#include <memory>
 #include <optional>
 
 #include "core/camera.h"
 #include "core/pick_hit.h"
 #include "core/triangle_soup.h"
-#include "gpu/buffer.h"
-#include "gpu/compute_pipeline.h"
 #include "gpu/context.h"
-#include "gpu/triangle_corners.h"
+#include "gpu/face_kernel.h"
 
 namespace jz::gpu {
 
@@ -24,11 +21,7 @@ class GpuPicker {
   std::optional<PickHit> pick(const Ray& ray);
 
  private:
-  Context& ctx_;
-  TriangleCorners mesh_;
-  std::uint32_t groups_ = 0;
-  Buffer candidates_;
-  std::unique_ptr<ComputePipeline> pipeline_;
+  FaceKernel kernel_;  // its output: one candidate (t bits, triangle) per group
 };
 
 }  // namespace jz::gpu

@@ -3,6 +3,7 @@
 #include <vulkan/vulkan.h>
 
 #include "gpu/context.h"
+#include "gpu/handle.h"
 
 namespace jz::gpu {
 
@@ -12,25 +13,22 @@ class Image {
   /// Throws jz::Error(GpuError), also when format cannot be used with usage (optimal tiling).
   Image(Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
         VkImageAspectFlags aspect);
-  ~Image();
   Image(Image&& o) noexcept;
   Image& operator=(Image&& o) noexcept;
   Image(const Image&) = delete;
   Image& operator=(const Image&) = delete;
 
-  [[nodiscard]] VkImage handle() const { return image_; }
-  [[nodiscard]] VkImageView view() const { return view_; }
+  [[nodiscard]] VkImage handle() const { return image_.get(); }
+  [[nodiscard]] VkImageView view() const { return view_.get(); }
   [[nodiscard]] VkFormat format() const { return format_; }
   [[nodiscard]] VkExtent2D extent() const { return extent_; }
   [[nodiscard]] VkImageAspectFlags aspect() const { return aspect_; }
 
  private:
-  void release();
-
-  Context* ctx_ = nullptr;
-  VkImage image_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
-  VkImageView view_ = VK_NULL_HANDLE;
+  // Destroyed bottom-up: the view, the image, then its memory.
+  Handle<vkFreeMemory> memory_;
+  Handle<vkDestroyImage> image_;
+  Handle<vkDestroyImageView> view_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{0, 0};
   VkImageAspectFlags aspect_ = 0;

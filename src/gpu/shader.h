@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "gpu/context.h"
+#include "gpu/handle.h"
 
 namespace jz::gpu {
 
@@ -22,14 +23,10 @@ struct SpirvCode {
 class ShaderModule {
  public:
   ShaderModule(Context& ctx, SpirvCode code);
-  ~ShaderModule();
-  ShaderModule(const ShaderModule&) = delete;
-  ShaderModule& operator=(const ShaderModule&) = delete;
-  [[nodiscard]] VkShaderModule handle() const { return module_; }
+  [[nodiscard]] VkShaderModule handle() const { return module_.get(); }
 
  private:
-  Context& ctx_;
-  VkShaderModule module_ = VK_NULL_HANDLE;
+  Handle<vkDestroyShaderModule> module_;
 };
 
 }  // namespace jz::gpu

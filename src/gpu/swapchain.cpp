@@ -1,6 +1,7 @@
 #include "gpu/swapchain.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "core/error.h"
 #include "gpu/vk_check.h"
@@ -28,15 +29,10 @@ Swapchain::Swapchain(Context& ctx, VkExtent2D extent) : ctx_(ctx) {
   create(extent, VK_NULL_HANDLE);
 }
 
-Swapchain::~Swapchain() {
-  vkDeviceWaitIdle(ctx_.device());
-  destroyImages();
-  if (swapchain_) vkDestroySwapchainKHR(ctx_.device(), swapchain_, nullptr);
-}
+// The members then destroy the semaphores and views, then the swapchain.
+Swapchain::~Swapchain() { vkDeviceWaitIdle(ctx_.device()); }
 
 void Swapchain::destroyImages() {
-  for (VkImageView v : views_) vkDestroyImageView(ctx_.device(), v, nullptr);
-  for (VkSemaphore s : renderFinished_) vkDestroySemaphore(ctx_.device(), s, nullptr);
   views_.clear();
   renderFinished_.clear();
   images_.clear();
@@ -45,15 +41,9 @@ void Swapchain::destroyImages() {
 void Swapchain::recreate(VkExtent2D extent) {
   JZ_VK_CHECK(vkDeviceWaitIdle(ctx_.device()));
   destroyImages();
-  VkSwapchainKHR old = swapchain_;
-  swapchain_ = VK_NULL_HANDLE;
-  try {
-    create(extent, old);
-  } catch (...) {
-    vkDestroySwapchainKHR(ctx_.device(), old, nullptr);
-    throw;
-  }
-  vkDestroySwapchainKHR(ctx_.device(), old, nullptr);
+  // Retired once the new one exists, or when create throws.
+  const Handle<vkDestroySwapchainKHR> old = std::move(swapchain_);
+  create(extent, old.get());
 }
 
 void Swapchain::create(VkExtent2D want, VkSwapchainKHR old) {
@@ -95,14 +85,16 @@ void Swapchain::create(VkExtent2D want, VkSwapchainKHR old) {
   info.presentMode = VK_PRESENT_MODE_FIFO_KHR;  // always supported
   info.clipped = VK_TRUE;
   info.oldSwapchain = old;
-  JZ_VK_CHECK(vkCreateSwapchainKHR(ctx_.device(), &info, nullptr, &swapchain_));
+  VkSwapchainKHR swapchain = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateSwapchainKHR(ctx_.device(), &info, nullptr, &swapchain));
+  swapchain_ = Handle<vkDestroySwapchainKHR>(ctx_.device(), swapchain);
   format_ = format.format;
   ++generation_;
 
   std::uint32_t n = 0;
-  JZ_VK_CHECK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain_, &n, nullptr));
+  JZ_VK_CHECK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain, &n, nullptr));
   images_.resize(n);
-  JZ_VK_CHECK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain_, &n, images_.data()));
+  JZ_VK_CHECK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain, &n, images_.data()));
   for (VkImage image : images_) {
     VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     v.image = image;
@@ -111,18 +103,18 @@ void Swapchain::create(VkExtent2D want, VkSwapchainKHR old) {
     v.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     VkImageView view = VK_NULL_HANDLE;
     JZ_VK_CHECK(vkCreateImageView(ctx_.device(), &v, nullptr, &view));
-    views_.push_back(view);
+    views_.emplace_back(ctx_.device(), view);
     VkSemaphoreCreateInfo s{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VkSemaphore sem = VK_NULL_HANDLE;
     JZ_VK_CHECK(vkCreateSemaphore(ctx_.device(), &s, nullptr, &sem));
-    renderFinished_.push_back(sem);
+    renderFinished_.emplace_back(ctx_.device(), sem);
   }
 }
 
 std::optional<std::uint32_t> Swapchain::acquire(VkSemaphore imageAvailable) {
   std::uint32_t index = 0;
-  const VkResult r = vkAcquireNextImageKHR(ctx_.device(), swapchain_, UINT64_MAX, imageAvailable,
-                                           VK_NULL_HANDLE, &index);
+  const VkResult r = vkAcquireNextImageKHR(ctx_.device(), swapchain_.get(), UINT64_MAX,
+                                           imageAvailable, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) return std::nullopt;
   if (r != VK_SUBOPTIMAL_KHR) vkCheck(r, "vkAcquireNextImageKHR");
   return index;
@@ -130,10 +122,12 @@ std::optional<std::uint32_t> Swapchain::acquire(VkSemaphore imageAvailable) {
 
 bool Swapchain::present(std::uint32_t i) {
   VkPresentInfoKHR info{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  const VkSemaphore wait = renderFinished_[i].get();
+  const VkSwapchainKHR swapchain = swapchain_.get();
   info.waitSemaphoreCount = 1;
-  info.pWaitSemaphores = &renderFinished_[i];
+  info.pWaitSemaphores = &wait;
   info.swapchainCount = 1;
-  info.pSwapchains = &swapchain_;
+  info.pSwapchains = &swapchain;
   info.pImageIndices = &i;
   const VkResult r = vkQueuePresentKHR(ctx_.queue(), &info);
   if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) return false;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gpu/context.h"
+#include "gpu/handle.h"
 
 namespace jz::gpu {
 
@@ -31,7 +32,7 @@ class Swapchain {
   [[nodiscard]] std::uint32_t imageCount() const { return std::uint32_t(images_.size()); }
   [[nodiscard]] std::uint32_t minImageCount() const { return minImageCount_; }
   [[nodiscard]] VkImage image(std::uint32_t i) const { return images_[i]; }
-  [[nodiscard]] VkImageView view(std::uint32_t i) const { return views_[i]; }
+  [[nodiscard]] VkImageView view(std::uint32_t i) const { return views_[i].get(); }
   /// Whether images can be copied out (screenshots).
   [[nodiscard]] bool canCopyOut() const { return transferSrc_; }
   /// Whether images can be copied into (the viewer's cached frame).
@@ -43,7 +44,9 @@ class Swapchain {
   /// date (recreate and try again).
   std::optional<std::uint32_t> acquire(VkSemaphore imageAvailable);
   /// The semaphore the frame's submission signals and presentation waits on, for image i.
-  [[nodiscard]] VkSemaphore renderFinished(std::uint32_t i) const { return renderFinished_[i]; }
+  [[nodiscard]] VkSemaphore renderFinished(std::uint32_t i) const {
+    return renderFinished_[i].get();
+  }
   /// Presents image i after renderFinished(i). false when out of date or suboptimal.
   bool present(std::uint32_t i);
 
@@ -52,16 +55,16 @@ class Swapchain {
   void destroyImages();
 
   Context& ctx_;
-  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+  Handle<vkDestroySwapchainKHR> swapchain_;  // destroyed after the views of its images
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{0, 0};
   std::uint32_t minImageCount_ = 2;
   bool transferSrc_ = false;
   bool transferDst_ = false;
   std::uint64_t generation_ = 0;
-  std::vector<VkImage> images_;
-  std::vector<VkImageView> views_;
-  std::vector<VkSemaphore> renderFinished_;
+  std::vector<VkImage> images_;  // owned by the swapchain
+  std::vector<Handle<vkDestroyImageView>> views_;
+  std::vector<Handle<vkDestroySemaphore>> renderFinished_;
 };
 
 }  // namespace jz::gpu

@@ -45,7 +45,7 @@ MeshPushConstants meshPushConstants(const Camera& camera, const Vec3& centre,
 }
 
 MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
-    : ctx_(ctx), formats_(formats) {
+    : formats_(formats) {
   if (!ctx.geometryShaderEnabled())
     throw Error(ErrorCode::GpuError, "the mesh pass needs the geometryShader feature "
                                      "(gl_PrimitiveID), which " + ctx.deviceName() + " lacks");
@@ -56,7 +56,7 @@ MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
   gpu::requireFormatFeatures(ctx, formats.depth, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT,
                              "mesh pass depth");
   VkDevice dev = ctx.device();
-  try {
+  {  // A throw on the way destroys what the handles made so far hold.
     std::array<VkAttachmentDescription, 3> att{};
     const VkFormat fmts[3] = {formats.color, formats.triangleId, formats.depth};
     const VkImageLayout finals[3] = {formats.colorFinalLayout, formats.triangleIdFinalLayout,
@@ -114,14 +114,18 @@ MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
     rpInfo.pSubpasses = &subpass;
     rpInfo.dependencyCount = std::uint32_t(deps.size());
     rpInfo.pDependencies = deps.data();
-    JZ_VK_CHECK(vkCreateRenderPass(dev, &rpInfo, nullptr, &renderPass_));
+    VkRenderPass renderPass = VK_NULL_HANDLE;
+    JZ_VK_CHECK(vkCreateRenderPass(dev, &rpInfo, nullptr, &renderPass));
+    renderPass_ = gpu::Handle<vkDestroyRenderPass>(dev, renderPass);
 
     VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                               sizeof(MeshPushConstants)};
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layoutInfo.pushConstantRangeCount = 1;
     layoutInfo.pPushConstantRanges = &range;
-    JZ_VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout_));
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    JZ_VK_CHECK(vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout));
+    layout_ = gpu::Handle<vkDestroyPipelineLayout>(dev, layout);
 
     gpu::ShaderModule vert(ctx, JZ_SPIRV(jz_spv_mesh_vert));
     gpu::ShaderModule frag(ctx, JZ_SPIRV(jz_spv_mesh_frag));
@@ -208,10 +212,12 @@ MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
     info.pDepthStencilState = &depth;
     info.pColorBlendState = &blend;
     info.pDynamicState = &dynamic;
-    info.layout = layout_;
-    info.renderPass = renderPass_;
+    info.layout = layout;
+    info.renderPass = renderPass;
     info.subpass = 0;
-    JZ_VK_CHECK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_));
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    JZ_VK_CHECK(vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    pipeline_ = gpu::Handle<vkDestroyPipeline>(dev, pipeline);
 
     // Outline: one instance per rim edge (vec3 a, vec3 b, uint face), six vertices each.
     setStages(outlineVert.handle(), outlineFrag.handle());
@@ -228,26 +234,11 @@ MeshPass::MeshPass(gpu::Context& ctx, const MeshPassFormats& formats)
     rimInput.pVertexAttributeDescriptions = rimAttributes;
     info.pVertexInputState = &rimInput;
     depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    VkPipeline outlinePipeline = VK_NULL_HANDLE;
     JZ_VK_CHECK(
-        vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &outlinePipeline_));
-  } catch (...) {
-    release();
-    throw;
+        vkCreateGraphicsPipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &outlinePipeline));
+    outlinePipeline_ = gpu::Handle<vkDestroyPipeline>(dev, outlinePipeline);
   }
-}
-
-MeshPass::~MeshPass() { release(); }
-
-void MeshPass::release() {
-  VkDevice dev = ctx_.device();
-  if (outlinePipeline_) vkDestroyPipeline(dev, outlinePipeline_, nullptr);
-  if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
-  if (layout_) vkDestroyPipelineLayout(dev, layout_, nullptr);
-  if (renderPass_) vkDestroyRenderPass(dev, renderPass_, nullptr);
-  pipeline_ = VK_NULL_HANDLE;
-  outlinePipeline_ = VK_NULL_HANDLE;
-  layout_ = VK_NULL_HANDLE;
-  renderPass_ = VK_NULL_HANDLE;
 }
 
 void MeshPass::recordDraw(VkCommandBuffer cmd, VkExtent2D extent, VkBuffer positions,
@@ -256,12 +247,12 @@ void MeshPass::recordDraw(VkCommandBuffer cmd, VkExtent2D extent, VkBuffer posit
   // No normals: binding 1 reads the positions again and the shader shades flat.
   MeshPushConstants flat = constants;
   flat.misc.w &= ~std::uint32_t(kMeshSmooth);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
   const VkViewport vp{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(MeshPushConstants), &flat);
   if (indexCount == 0) return;
   const VkBuffer buffers[2] = {positions, positions};
@@ -275,14 +266,14 @@ void MeshPass::recordDraw(VkCommandBuffer cmd, VkExtent2D extent, const GpuMesh&
                           const MeshPushConstants& constants, bool drawOutline) const {
   MeshPushConstants c = constants;
   if (!mesh.hasNormals()) c.misc.w &= ~std::uint32_t(kMeshSmooth);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
   const VkViewport vp{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   c.outline.x = extent.width;
   c.outline.y = extent.height;
-  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(MeshPushConstants), &c);
   if (mesh.faceCount == 0) return;
   const VkBuffer buffers[2] = {mesh.positions.handle(),
@@ -293,7 +284,7 @@ void MeshPass::recordDraw(VkCommandBuffer cmd, VkExtent2D extent, const GpuMesh&
   vkCmdDrawIndexed(cmd, mesh.faceCount * 3, 1, 0, 0, 0);
   if (!drawOutline || mesh.rimEdgeCount == 0) return;
   // Same layout: the push constants stay bound across the pipeline change.
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, outlinePipeline_);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, outlinePipeline_.get());
   const VkBuffer rim = mesh.rimEdges.handle();
   vkCmdBindVertexBuffers(cmd, 0, 1, &rim, offsets);
   vkCmdDraw(cmd, 6, mesh.rimEdgeCount, 0, 0);

@@ -10,6 +10,7 @@
 #include "core/camera.h"
 #include "core/math.h"
 #include "gpu/context.h"
+#include "gpu/handle.h"
 #include "render/gpu_mesh.h"
 
 namespace jz::render {
@@ -75,11 +76,10 @@ class MeshPass {
  public:
   /// Throws jz::Error(GpuError) when a format cannot be rendered to on this device.
   MeshPass(gpu::Context& ctx, const MeshPassFormats& formats);
-  ~MeshPass();
   MeshPass(const MeshPass&) = delete;
   MeshPass& operator=(const MeshPass&) = delete;
 
-  [[nodiscard]] VkRenderPass renderPass() const { return renderPass_; }
+  [[nodiscard]] VkRenderPass renderPass() const { return renderPass_.get(); }
   [[nodiscard]] const MeshPassFormats& formats() const { return formats_; }
 
   /// Inside a begun render pass of renderPass(): binds the pipeline, sets viewport/scissor to
@@ -93,14 +93,12 @@ class MeshPass {
                   const MeshPushConstants& constants, bool drawOutline) const;
 
  private:
-  void release();
-
-  gpu::Context& ctx_;
   MeshPassFormats formats_;
-  VkRenderPass renderPass_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
-  VkPipeline outlinePipeline_ = VK_NULL_HANDLE;  // rim edges as screen-space quads
+  // Destroyed in reverse: the pipelines, their layout, the render pass.
+  gpu::Handle<vkDestroyRenderPass> renderPass_;
+  gpu::Handle<vkDestroyPipelineLayout> layout_;
+  gpu::Handle<vkDestroyPipeline> pipeline_;
+  gpu::Handle<vkDestroyPipeline> outlinePipeline_;  // rim edges as screen-space quads
 };
 
 }  // namespace jz::render

@@ -22,7 +22,7 @@ void copyImage(VkCommandBuffer cmd, const gpu::Image& image, VkImageAspectFlags 
 }  // namespace
 
 OffscreenTarget::OffscreenTarget(gpu::Context& ctx, const MeshPass& pass, VkExtent2D extent)
-    : ctx_(ctx), extent_(extent) {
+    : extent_(extent) {
   const MeshPassFormats& f = pass.formats();
   if (f.colorFinalLayout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL ||
       f.triangleIdFinalLayout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL ||
@@ -65,11 +65,9 @@ OffscreenTarget::OffscreenTarget(gpu::Context& ctx, const MeshPass& pass, VkExte
   info.width = extent.width;
   info.height = extent.height;
   info.layers = 1;
-  JZ_VK_CHECK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &framebuffer_));
-}
-
-OffscreenTarget::~OffscreenTarget() {
-  if (framebuffer_) vkDestroyFramebuffer(ctx_.device(), framebuffer_, nullptr);
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &framebuffer));
+  framebuffer_ = gpu::Handle<vkDestroyFramebuffer>(ctx.device(), framebuffer);
 }
 
 void OffscreenTarget::recordCopyOut(VkCommandBuffer cmd, const FrameParts& parts) const {

@@ -7,6 +7,7 @@
 
 #include "gpu/buffer.h"
 #include "gpu/context.h"
+#include "gpu/handle.h"
 #include "gpu/image.h"
 #include "render/frame.h"
 #include "render/mesh_pass.h"
@@ -22,12 +23,11 @@ struct FrameParts {
 class OffscreenTarget {
  public:
   OffscreenTarget(gpu::Context& ctx, const MeshPass& pass, VkExtent2D extent);
-  ~OffscreenTarget();
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
 
   [[nodiscard]] VkExtent2D extent() const { return extent_; }
-  [[nodiscard]] VkFramebuffer framebuffer() const { return framebuffer_; }
+  [[nodiscard]] VkFramebuffer framebuffer() const { return framebuffer_.get(); }
   /// After the render pass ended (attachments in TRANSFER_SRC_OPTIMAL): copy the wanted
   /// attachments into the readback buffers and make them visible to the host.
   void recordCopyOut(VkCommandBuffer cmd, const FrameParts& parts) const;
@@ -36,11 +36,10 @@ class OffscreenTarget {
   void read(Frame& frame, const FrameParts& parts) const;
 
  private:
-  gpu::Context& ctx_;
   VkExtent2D extent_;
   gpu::Image color_, triangleId_, depth_;
   gpu::Buffer colorOut_, triangleIdOut_, depthOut_;
-  VkFramebuffer framebuffer_ = VK_NULL_HANDLE;
+  gpu::Handle<vkDestroyFramebuffer> framebuffer_;  // last: destroyed before the images
 };
 
 }  // namespace jz::render
