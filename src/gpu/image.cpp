@@ -17,6 +17,18 @@ void requireFormatFeatures(const Context& ctx, VkFormat format, VkFormatFeatureF
                                          " lacks the needed features on " + ctx.deviceName());
 }
 
+Handle<vkDestroyImageView> createImageView(VkDevice device, VkImage image, VkFormat format,
+                                           VkImageAspectFlags aspect) {
+  VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  info.image = image;
+  info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  info.format = format;
+  info.subresourceRange = {aspect, 0, 1, 0, 1};
+  VkImageView view = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
+  return Handle<vkDestroyImageView>(device, view);
+}
+
 Image::Image(Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
              VkImageAspectFlags aspect)
     : format_(format), extent_(extent), aspect_(aspect) {
@@ -48,15 +60,7 @@ Image::Image(Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags
   JZ_VK_CHECK(vkAllocateMemory(dev, &alloc, nullptr, &memory));
   memory_ = Handle<vkFreeMemory>(dev, memory);
   JZ_VK_CHECK(vkBindImageMemory(dev, image, memory, 0));
-
-  VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  viewInfo.image = image;
-  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  viewInfo.format = format;
-  viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
-  VkImageView view = VK_NULL_HANDLE;
-  JZ_VK_CHECK(vkCreateImageView(dev, &viewInfo, nullptr, &view));
-  view_ = Handle<vkDestroyImageView>(dev, view);
+  view_ = createImageView(dev, image, format, aspect);
 }
 
 Image::Image(Image&& o) noexcept { *this = std::move(o); }

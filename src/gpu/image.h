@@ -34,6 +34,10 @@ class Image {
   VkImageAspectFlags aspect_ = 0;
 };
 
+/// A 2D view of all of image (one mip level, one layer). Throws jz::Error(GpuError).
+Handle<vkDestroyImageView> createImageView(VkDevice device, VkImage image, VkFormat format,
+                                           VkImageAspectFlags aspect);
+
 /// Throws GpuError unless format supports every feature in features with optimal tiling.
 void requireFormatFeatures(const Context& ctx, VkFormat format, VkFormatFeatureFlags features,
                            const char* what);

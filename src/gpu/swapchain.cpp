@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "gpu/image.h"
 #include "gpu/vk_check.h"
 
 namespace jz::gpu {
@@ -96,14 +97,7 @@ void Swapchain::create(VkExtent2D want, VkSwapchainKHR old) {
   images_.resize(n);
   JZ_VK_CHECK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain, &n, images_.data()));
   for (VkImage image : images_) {
-    VkImageViewCreateInfo v{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    v.image = image;
-    v.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    v.format = format_;
-    v.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView view = VK_NULL_HANDLE;
-    JZ_VK_CHECK(vkCreateImageView(ctx_.device(), &v, nullptr, &view));
-    views_.emplace_back(ctx_.device(), view);
+    views_.push_back(createImageView(ctx_.device(), image, format_, VK_IMAGE_ASPECT_COLOR_BIT));
     VkSemaphoreCreateInfo s{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VkSemaphore sem = VK_NULL_HANDLE;
     JZ_VK_CHECK(vkCreateSemaphore(ctx_.device(), &s, nullptr, &sem));
