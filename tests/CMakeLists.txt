@@ -3,13 +3,19 @@
 # plain clone is enough.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Paths to the committed data and the mesh-asset catalog (support/mesh_assets.h), built once.
+add_library(jz_test_support STATIC support/test_support.cpp support/mesh_assets.cpp)
+target_include_directories(jz_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_options(jz_test_support PRIVATE ${JZ_WARNINGS})
+target_link_libraries(jz_test_support PUBLIC jz_io)
+target_compile_definitions(jz_test_support PRIVATE
+  JZ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE ${JZ_WARNINGS})
-  target_link_libraries(${name} PRIVATE jz_render jz_io jz_scene jz_anim GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE jz_test_support jz_render jz_io jz_scene jz_anim GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     JZ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -52,30 +52,9 @@ void expectSameWelding(const std::filesystem::path& in, const std::filesystem::p
 
 }  // namespace
 
-TEST(MeshDefects, EveryFaceIsKeptAndEveryDefectReported) {
-  struct Row {
-    const char* file;
-    std::size_t faces, nme, nmv, degenerate, duplicate, zeroArea;
-  };
-  for (const Row& r : {Row{"defect_fin.obj", 3, 1, 0, 0, 0, 0}, Row{"defect_pinch.obj", 8, 0, 1, 0, 0, 0},
-                       Row{"defect_faces.obj", 5, 1, 0, 1, 1, 1}, Row{"defect_cow.obj", 5809, 1, 1, 0, 0, 0},
-                       Row{"npm_bunny.obj", 3674, 0, 0, 0, 0, 0}}) {
-    io::MeshReadInfo info;
-    const surface::Mesh m = io::readMesh(test::dataPath(r.file), &info);
-    EXPECT_EQ(m.faceCount(), r.faces) << r.file;
-    EXPECT_EQ(info.inputFaces, r.faces) << r.file;
-    const auto& d = info.defects;
-    EXPECT_EQ(d.nonManifoldEdges.size(), r.nme) << r.file;
-    EXPECT_EQ(d.nonManifoldVertices.size(), r.nmv) << r.file;
-    EXPECT_EQ(d.degenerateFaces.size(), r.degenerate) << r.file;
-    EXPECT_EQ(d.duplicateFaces.size(), r.duplicate) << r.file;
-    EXPECT_EQ(d.zeroAreaFaces.size(), r.zeroArea) << r.file;
-    // The independent face-list analysis agrees on pinch vertices and repeated-index faces.
-    const auto t = surface::analyzeTopology(readRaw(test::dataPath(r.file)).triangles);
-    if (r.nme == 0) EXPECT_EQ(t.nonManifoldVertices, r.nmv) << r.file;  // it counts edge ends too
-    EXPECT_EQ(t.degenerateFaces, r.degenerate) << r.file;
-    EXPECT_EQ(t.nonManifoldEdges > 0, r.nme > 0) << r.file;
-  }
+// Counts per file (faces kept, defects found) are checked over the whole catalog by
+// test_mesh_assets (AllMeshes.ReadsAsCatalogued); here, which faces and vertices are named.
+TEST(MeshDefects, TheDefectsFoundAreTheOnesBuiltIn) {
   io::MeshReadInfo fin;
   io::readMesh(test::dataPath("defect_fin.obj"), &fin);
   EXPECT_EQ(fin.defects.nonManifoldEdges[0], (std::array<int, 2>{0, 1}));

@@ -1,10 +1,8 @@
 // Topology measured from face lists (surface/topology.h), the checker the cut tests rely on.
 #include <gtest/gtest.h>
 
-#include "io/mesh_io.h"
 #include "surface/primitives.h"
 #include "surface/topology.h"
-#include "test_support.h"
 
 using namespace jz;
 
@@ -32,18 +30,6 @@ TEST(Topology, DetectsNonManifoldAndFlippedFaces) {
   const auto bow = surface::analyzeTopology({{0, 1, 2}, {0, 3, 4}});
   EXPECT_EQ(bow.nonManifoldVertices, 1u);
   EXPECT_FALSE(bow.isManifold());
-}
-
-TEST(Topology, MatchesTheMeshTable) {
-  // tests/data/SOURCES.md lists boundary loops and components of each mesh.
-  struct Row { const char* file; std::size_t loops, components; };
-  for (const Row& r : {Row{"npm_bunny.obj", 0, 1}, Row{"cgal_head.obj", 3, 1}, Row{"cgal_pig.obj", 7, 1},
-                       Row{"cgal_blobby_3cc.obj", 4, 3}, Row{"cgal_elephant-with-holes.obj", 106, 1}}) {
-    const auto t = surface::analyzeTopology(io::readMesh(test::dataPath(r.file)));
-    EXPECT_EQ(t.boundaryLoops, r.loops) << r.file;
-    EXPECT_EQ(t.components, r.components) << r.file;
-    EXPECT_TRUE(t.isManifold()) << r.file;
-  }
 }
 
 // The geodesic sphere of any frequency (tests' and benchmarks' meshes of a chosen size): a
