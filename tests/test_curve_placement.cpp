@@ -37,9 +37,6 @@ using test::cowFlankLoop;
 using test::cowLeg;
 
 scene::Anchor near(const surface::Mesh& m, const Vec3& p) { return test::nearestAnchor(m, p); }
-std::vector<scene::Anchor> near(const surface::Mesh& m, const std::vector<Vec3>& pts) {
-  return test::nearestAnchors(m, pts);
-}
 
 struct Cut {
   surface::TopologyReport topo;
