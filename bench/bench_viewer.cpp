@@ -17,10 +17,12 @@
 // (50% by default, against 100% in the same run) and scaled up.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -55,7 +57,7 @@ surface::Mesh toMesh(const TriangleSoup& soup) {
 
 struct ViewerTimes {
   std::vector<double> gesture, still;
-  std::vector<double> gestureGpu, gesturePresent, gestureInput, gestureUpload;  // parts of gesture
+  std::map<std::string, std::vector<double>> parts;  // of the gesture frames, by field
   double idleWall = 0, idleCpu = 0;
   double previews = 0;  // previews shown (the worker's, as they finished)
 };
@@ -79,10 +81,8 @@ ViewerTimes runViewer(const std::filesystem::path& scene, const nlohmann::json& 
     const bool g = f["gesture"].get<bool>();
     (g ? t.gesture : t.still).push_back(f["ms"].get<double>());
     if (!g) continue;
-    t.gestureGpu.push_back(f["gpu_ms"].get<double>());
-    t.gesturePresent.push_back(f["present_ms"].get<double>());
-    t.gestureInput.push_back(f["input_ms"].get<double>());
-    t.gestureUpload.push_back(f["upload_ms"].get<double>());
+    for (const auto& [k, v] : f.items())
+      if (v.is_number()) t.parts[k].push_back(v.get<double>());
   }
   t.idleWall = j["idle"]["wall_s"].get<double>();
   t.previews = j["previews"].get<double>();
@@ -95,6 +95,13 @@ double mean(const std::vector<double>& v, std::size_t skip) {
   std::size_t n = 0;
   for (std::size_t i = skip; i < v.size(); ++i) s += v[i], ++n;
   return n ? s / double(n) : 0;
+}
+
+double median(std::vector<double> v, std::size_t skip) {
+  if (v.size() <= skip) return 0;
+  v.erase(v.begin(), v.begin() + std::ptrdiff_t(skip));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
 }
 
 // One circular pattern on the front of a ~100k-face sphere, dragged 240 px to the right.
@@ -126,17 +133,22 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   for (auto _ : state) {
     t = runViewer(dir / "sphere.scene.json", events,
                   "--moving-scale " + std::to_string(state.range(0) / 100.0));
-    state.SetIterationTime(mean(t.gesture, 1) / 1e3);
+    state.SetIterationTime(mean(t.parts["interval_ms"], 1) / 1e3);
   }
-  const double drag = mean(t.gesture, 1), still = mean(t.still, 3);
+  // fps from the frame intervals (start of a frame to the start of the next, as a user sees
+  // them), the first gesture frame (which takes the placement out of the cut mesh) left out;
+  // the last one's interval ends after the release.
+  std::vector<double> interval = t.parts["interval_ms"];
+  if (!interval.empty()) interval.pop_back();
+  const double drag = mean(interval, 1), still = mean(t.still, 3);
   state.counters["faces"] = double(sphere.faceCount());
   state.counters["drag_fps"] = drag > 0 ? 1e3 / drag : 0;
   state.counters["drag_frame_ms"] = drag;
-  // Where a drag frame goes: input (pick + preview), uploads, GPU (submit to fence), present.
-  state.counters["drag_input_ms"] = mean(t.gestureInput, 1);
-  state.counters["drag_upload_ms"] = mean(t.gestureUpload, 1);
-  state.counters["drag_gpu_ms"] = mean(t.gestureGpu, 1);
-  state.counters["drag_present_ms"] = mean(t.gesturePresent, 1);
+  state.counters["drag_frame_median_ms"] = median(interval, 1);
+  // Where a drag frame goes: input (pick, gesture update), UI (panels), uploads, acquire,
+  // recording, GPU (submit to fence), present.
+  for (const char* k : {"cpu", "input", "window", "ui", "upload", "acquire", "record", "gpu", "present"})
+    state.counters[std::string("drag_") + k + "_ms"] = mean(t.parts[std::string(k) + "_ms"], 1);
   // The stencil preview is computed off the frame: how many of the drag frames got a new one.
   state.counters["previews_per_frame"] = t.gesture.empty() ? 0 : t.previews / double(t.gesture.size());
   state.counters["redraw_frame_ms"] = still;   // baseline: same viewer, nothing moving

@@ -23,6 +23,7 @@
 #include "app/pattern_thumbnail.h"
 #include "app/replay.h"
 #include "app/view_camera.h"
+#include "app/window_events.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "gpu/swapchain.h"
@@ -147,7 +148,13 @@ struct FrameTime {
   double gpuMs = 0;      // submit to fence: the mesh pass, overlays, UI
   double presentMs = 0;  // vkQueuePresentKHR (under Xvfb: the copy to the X server)
   double inputMs = 0;    // input handling with its edits (picking, preview, cut on release)
+  double windowMs = 0;   // of which: reading the window system's input (GLFW, ImGui's backend)
   double uploadMs = 0;   // mesh and overlay uploads
+  double uiMs = 0;       // building the panels (ImGui::NewFrame .. Render, without input)
+  double acquireMs = 0;  // vkAcquireNextImageKHR
+  double recordMs = 0;   // recording the command buffer
+  double intervalMs = 0; // start of this frame to the start of the next (what fps is)
+  double cpuMs = 0;      // CPU time of the process (all its threads) over that interval
   bool gesture = false;
 };
 
@@ -258,9 +265,7 @@ class Viewer {
   bool wheelGesture_ = false;
   int wheelMods_ = 0;
   Clock::time_point wheelDeadline_;
-  double wheelAccum_ = 0;
-  std::vector<std::pair<int, int>> keyQueue_;
-  int wake_ = 3;
+  WindowEvents events_;  // what GLFW's callbacks said (no window-system queries per frame)
 
   // replay
   std::deque<ReplayStep> replay_;
@@ -277,37 +282,14 @@ class Viewer {
   std::vector<FrameTime> frameTimes_;
   double lastFrameMs_ = 0;
   double lastGpuMs_ = 0, lastPresentMs_ = 0;  // of the last drawFrame: submit..fence, present
+  double lastAcquireMs_ = 0, lastRecordMs_ = 0;  // of the last drawFrame
   double idleWall_ = 0, idleCpu_ = 0;  // replayed idle time and the CPU it cost
   Clock::time_point lastFrame_ = Clock::now();
+  Clock::time_point lastStart_ = Clock::now();  // of the last frame (intervals)
+  double lastStartCpu_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
-
-void scrollCallback(GLFWwindow* w, double, double dy) {
-  auto* v = static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w));
-  *v->first += dy;
-  *v->second = 3;
-}
-void keyCallback(GLFWwindow* w, int key, int, int action, int mods);
-void wakeCursor(GLFWwindow* w, double, double) {
-  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
-}
-void wakeButton(GLFWwindow* w, int, int, int) {
-  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
-}
-void wakeSize(GLFWwindow* w, int, int) {
-  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
-}
-
-// The key queue lives beside the wheel accumulator (see Viewer::Viewer).
-std::vector<std::pair<int, int>>* gKeyQueue = nullptr;
-void keyCallback(GLFWwindow* w, int key, int, int action, int mods) {
-  if ((action == GLFW_PRESS || action == GLFW_REPEAT) && gKeyQueue)
-    gKeyQueue->push_back({key, modsFromGlfw(mods)});
-  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
-}
-
-std::pair<double*, int*> gCallbackState;
 
 Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& ctx,
                scene::Scene doc, std::filesystem::path scenePath, surface::Mesh base)
@@ -315,17 +297,8 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
   meshFile_ = std::filesystem::absolute(scenePath_.empty() ? doc.meshPath
                                                           : io::resolveMeshPath(scenePath_, doc));
   // Our callbacks first: ImGui's GLFW backend chains to them.
-  gCallbackState = {&wheelAccum_, &wake_};
-  gKeyQueue = &keyQueue_;
-  glfwSetWindowUserPointer(window_, &gCallbackState);
-  glfwSetScrollCallback(window_, scrollCallback);
-  glfwSetKeyCallback(window_, keyCallback);
-  glfwSetCursorPosCallback(window_, wakeCursor);
-  glfwSetMouseButtonCallback(window_, wakeButton);
-  glfwSetFramebufferSizeCallback(window_, wakeSize);
-
-  int fw = 0, fh = 0;
-  glfwGetFramebufferSize(window_, &fw, &fh);
+  installWindowEvents(window_, events_);
+  const int fw = events_.framebufferWidth, fh = events_.framebufferHeight;
   swapchain_ = std::make_unique<gpu::Swapchain>(ctx_, VkExtent2D{std::uint32_t(fw), std::uint32_t(fh)});
   pass_ = std::make_unique<render::MeshPass>(ctx_, render::screenPassFormats(swapchain_->format()));
   cachePass_ = std::make_unique<render::MeshPass>(ctx_, render::cachePassFormats(swapchain_->format()));
@@ -364,11 +337,7 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
     replay_.assign(steps.begin(), steps.end());
     replaying_ = true;
   }
-  {
-    int ww = 0, wh = 0;
-    glfwGetWindowSize(window_, &ww, &wh);
-    virtual_.mouse = Vec2(fw / 2.0, fh / 2.0);
-  }
+  virtual_.mouse = Vec2(fw / 2.0, fh / 2.0);
 }
 
 Viewer::~Viewer() {
@@ -377,7 +346,7 @@ Viewer::~Viewer() {
   if (fence_) vkDestroyFence(ctx_.device(), fence_, nullptr);
   if (imageAvailable_) vkDestroySemaphore(ctx_.device(), imageAvailable_, nullptr);
   if (cmd_) vkFreeCommandBuffers(ctx_.device(), ctx_.commandPool(), 1, &cmd_);
-  gKeyQueue = nullptr;
+  glfwSetWindowUserPointer(window_, nullptr);
 }
 
 std::optional<scene::SurfaceAnchor> Viewer::resolvePixel(const surface::Mesh& base,
@@ -401,12 +370,18 @@ std::optional<scene::SurfaceAnchor> Viewer::resolvePixel(const surface::Mesh& ba
 // ---------------------------------------------------------------------------------------------
 // The loop
 
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void Viewer::run() {
   while (!quit_) {
     const bool busy = drag_.active || wheelGesture_ || session_->gestureIndex().has_value();
     if (replaying_) {
       glfwPollEvents();
-    } else if (wake_ <= 0 && !busy && !closePrompt_ && pathPopup_.empty()) {
+    } else if (events_.wake <= 0 && !busy && !closePrompt_ && pathPopup_.empty()) {
       glfwWaitEvents();  // idle: no frame until something happens
     } else if (busy) {
       glfwPollEvents();
@@ -418,7 +393,7 @@ void Viewer::run() {
       finishGestures();
       if (session_->dirty() && !(replaying_ && options_.exitAfterReplay)) {
         closePrompt_ = true;
-        wake_ = 3;
+        events_.wake = 3;
       } else {
         break;
       }
@@ -432,15 +407,11 @@ void Viewer::run() {
     const auto t0 = Clock::now();
     InputFrame in = replaying_ ? replayInput() : liveInput();
     ImGui_ImplVulkan_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
+    beginImGuiFrame(window_, events_);
     ImGuiIO& io = ImGui::GetIO();
     if (replaying_) {
       // Scripted input replaces the (absent) real input for ImGui as well.
-      int ww = 0, wh = 0, fw = 0, fh = 0;
-      glfwGetWindowSize(window_, &ww, &wh);
-      glfwGetFramebufferSize(window_, &fw, &fh);
-      const double sx = fw > 0 ? double(ww) / fw : 1, sy = fh > 0 ? double(wh) / fh : 1;
-      io.MousePos = ImVec2(float(in.mouse.x * sx), float(in.mouse.y * sy));
+      io.MousePos = ImVec2(float(in.mouse.x / events_.scaleX()), float(in.mouse.y / events_.scaleY()));
       for (int b = 0; b < 3; ++b) io.MouseDown[b] = in.down[b];
       io.MouseWheel = float(in.wheel);
       io.KeyCtrl = (in.mods & kModCtrl) != 0;
@@ -448,6 +419,7 @@ void Viewer::run() {
       io.KeyAlt = (in.mods & kModAlt) != 0;
     }
     ImGui::NewFrame();
+    const auto tWin = Clock::now();
     handleViewport(in);
     handleKeys(in);
     const auto tIn = Clock::now();
@@ -458,12 +430,29 @@ void Viewer::run() {
     syncMeshes();
     const auto tUp = Clock::now();
     drawFrame(false);
-    wake_ = std::max(0, wake_ - 1);
+    events_.wake = std::max(0, events_.wake - 1);
 
     const auto t1 = Clock::now();
     lastFrameMs_ = seconds(t0, t1) * 1e3;
-    frameTimes_.push_back({lastFrameMs_, lastGpuMs_, lastPresentMs_, seconds(t0, tIn) * 1e3,
-                           seconds(tUi, tUp) * 1e3, busy});
+    const double cpuNow = cpuSeconds();
+    if (!frameTimes_.empty() && frameTimes_.back().intervalMs == 0) {
+      frameTimes_.back().intervalMs = seconds(lastStart_, t0) * 1e3;
+      frameTimes_.back().cpuMs = (cpuNow - lastStartCpu_) * 1e3;
+    }
+    lastStart_ = t0;
+    lastStartCpu_ = cpuNow;
+    FrameTime ft;
+    ft.ms = lastFrameMs_;
+    ft.gpuMs = lastGpuMs_;
+    ft.presentMs = lastPresentMs_;
+    ft.inputMs = seconds(t0, tIn) * 1e3;
+    ft.windowMs = seconds(t0, tWin) * 1e3;
+    ft.uploadMs = seconds(tUi, tUp) * 1e3;
+    ft.uiMs = seconds(tIn, tUi) * 1e3;
+    ft.acquireMs = lastAcquireMs_;
+    ft.recordMs = lastRecordMs_;
+    ft.gesture = busy;
+    frameTimes_.push_back(ft);
     if (!replaying_) {
       // Frames are capped while something moves (FIFO is not a cap under Xvfb).
       const double left = kFrameCapSeconds - seconds(lastFrame_, t1);
@@ -481,7 +470,7 @@ void Viewer::run() {
   // Outputs of a scripted run: a last frame with everything settled, then the files.
   if (!options_.screenshot.empty()) {
     ImGui_ImplVulkan_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
+    beginImGuiFrame(window_, events_);
     ImGui::NewFrame();
     buildUi();
     ImGui::Render();
@@ -502,6 +491,12 @@ void Viewer::run() {
               ", \"present_ms\": " + std::to_string(frameTimes_[i].presentMs) +
               ", \"input_ms\": " + std::to_string(frameTimes_[i].inputMs) +
               ", \"upload_ms\": " + std::to_string(frameTimes_[i].uploadMs) +
+              ", \"window_ms\": " + std::to_string(frameTimes_[i].windowMs) +
+              ", \"ui_ms\": " + std::to_string(frameTimes_[i].uiMs) +
+              ", \"acquire_ms\": " + std::to_string(frameTimes_[i].acquireMs) +
+              ", \"record_ms\": " + std::to_string(frameTimes_[i].recordMs) +
+              ", \"interval_ms\": " + std::to_string(frameTimes_[i].intervalMs) +
+              ", \"cpu_ms\": " + std::to_string(frameTimes_[i].cpuMs) +
               ", \"gesture\": " + (frameTimes_[i].gesture ? "true" : "false") + "}";
  text += "], \"previews\": " + std::to_string(session_->previewsShown()) +
             ", \"idle\": {\"wall_s\": " + std::to_string(idleWall_) + ", \"cpu_s\": " +
@@ -510,11 +505,6 @@ void Viewer::run() {
   }
 }
 
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 void Viewer::idle(double secondsToWait) {
   // The live idle path: wait for events, draw nothing (a frame only when woken by input).
@@ -528,24 +518,21 @@ void Viewer::idle(double secondsToWait) {
 
 InputFrame Viewer::liveInput() {
   InputFrame in;
-  double cx = 0, cy = 0;
-  glfwGetCursorPos(window_, &cx, &cy);
-  int ww = 1, wh = 1, fw = 1, fh = 1;
-  glfwGetWindowSize(window_, &ww, &wh);
-  glfwGetFramebufferSize(window_, &fw, &fh);
   // HiDPI: cursor positions are in screen coordinates, pixels are framebuffer pixels.
-  in.mouse = Vec2(cx * (ww > 0 ? double(fw) / ww : 1), cy * (wh > 0 ? double(fh) / wh : 1));
+  in.mouse = Vec2(events_.cursorX * events_.scaleX(), events_.cursorY * events_.scaleY());
   in.down[0] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
   in.down[1] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
   in.down[2] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+  // A click shorter than a frame: held this frame, released the next.
+  for (int b = 0; b < 3; ++b) in.down[b] = in.down[b] || events_.justPressed[b];
   auto key = [&](int k) { return glfwGetKey(window_, k) == GLFW_PRESS; };
   in.mods = ((key(GLFW_KEY_LEFT_SHIFT) || key(GLFW_KEY_RIGHT_SHIFT)) ? kModShift : 0) |
             ((key(GLFW_KEY_LEFT_CONTROL) || key(GLFW_KEY_RIGHT_CONTROL)) ? kModCtrl : 0) |
             ((key(GLFW_KEY_LEFT_ALT) || key(GLFW_KEY_RIGHT_ALT)) ? kModAlt : 0);
-  in.wheel = wheelAccum_;
-  wheelAccum_ = 0;
-  in.keys = std::move(keyQueue_);
-  keyQueue_.clear();
+  in.wheel = events_.wheel;
+  events_.wheel = 0;
+  for (const auto& [key, mods] : events_.keys) in.keys.push_back({key, modsFromGlfw(mods)});
+  events_.keys.clear();
   return in;
 }
 
@@ -579,10 +566,7 @@ InputFrame Viewer::replayInput() {
         t = std::clamp(t, 0.0, 1.0);
         at.x = r.min.x + pad + grab / 2 + t * (r.frameWidth - 2 * pad - grab);
       }
-      int fw = 0, fh = 0, ww = 0, wh = 0;
-      glfwGetFramebufferSize(window_, &fw, &fh);
-      glfwGetWindowSize(window_, &ww, &wh);
-      at *= Vec2(ww > 0 ? double(fw) / ww : 1, wh > 0 ? double(fh) / wh : 1);
+      at *= Vec2(events_.scaleX(), events_.scaleY());
       ReplayStep m;
       m.kind = K::Move;
       m.pos = at;
@@ -1014,10 +998,7 @@ void Viewer::drawStroke() {
   // The points so far over the model (ImGui's background list: under the panels).
   if (stroke_.kind == Stroke::Kind::None || stroke_.world.empty()) return;
   const Camera cam = view_->camera();
-  int fw = 1, fh = 1, ww = 1, wh = 1;
-  glfwGetFramebufferSize(window_, &fw, &fh);
-  glfwGetWindowSize(window_, &ww, &wh);
-  const float sx = float(ww) / float(std::max(fw, 1)), sy = float(wh) / float(std::max(fh, 1));
+  const float sx = float(1 / events_.scaleX()), sy = float(1 / events_.scaleY());
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   std::vector<ImVec2> pts;
   for (const Vec3& w : stroke_.world) {
@@ -1174,12 +1155,10 @@ void Viewer::syncMeshes() {
 }
 
 void Viewer::recreateSwapchain() {
-  int fw = 0, fh = 0;
-  glfwGetFramebufferSize(window_, &fw, &fh);
-  while ((fw == 0 || fh == 0) && !glfwWindowShouldClose(window_)) {  // minimized
+  while ((events_.framebufferWidth == 0 || events_.framebufferHeight == 0) &&
+         !glfwWindowShouldClose(window_))  // minimized
     glfwWaitEvents();
-    glfwGetFramebufferSize(window_, &fw, &fh);
-  }
+  const int fw = events_.framebufferWidth, fh = events_.framebufferHeight;
   screen_.reset();
   swapchain_->recreate({std::uint32_t(std::max(fw, 1)), std::uint32_t(std::max(fh, 1))});
   screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_, cachePass_.get(), options_.movingScale);
@@ -1191,12 +1170,13 @@ void Viewer::recreateSwapchain() {
 }
 
 void Viewer::drawFrame(bool capture) {
-  int fw = 0, fh = 0;
-  glfwGetFramebufferSize(window_, &fw, &fh);
+  const int fw = events_.framebufferWidth, fh = events_.framebufferHeight;
   if (needRecreate_ || std::uint32_t(fw) != swapchain_->extent().width ||
       std::uint32_t(fh) != swapchain_->extent().height)
     recreateSwapchain();
+  const auto ta = Clock::now();
   const auto index = swapchain_->acquire(imageAvailable_);
+  lastAcquireMs_ = seconds(ta, Clock::now()) * 1e3;
   if (!index) {
     needRecreate_ = true;
     return;
@@ -1344,6 +1324,7 @@ void Viewer::drawFrame(bool capture) {
   si.pSignalSemaphores = &done;
   JZ_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
   const auto ts = Clock::now();
+  lastRecordMs_ = seconds(ta, ts) * 1e3 - lastAcquireMs_;
   JZ_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence_));
   // One frame in flight: the ID and depth images are shared, and picking reads this frame.
   JZ_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
