@@ -247,6 +247,7 @@ void EditSession::rebuildFailedOverlay() {
     }
   }
   ++overlayRevision_;
+  ++failedRevision_;
 }
 
 void EditSession::commit(scene::Scene next, const std::string& what) {

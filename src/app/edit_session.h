@@ -109,6 +109,8 @@ class EditSession {
   [[nodiscard]] const PatternOverlay& previewOverlay() const { return preview_; }
   [[nodiscard]] const PatternOverlay& failedOverlay() const { return failed_; }
   [[nodiscard]] std::uint64_t overlayRevision() const { return overlayRevision_; }
+  /// Changes with the failed overlay only (the preview moves without it).
+  [[nodiscard]] std::uint64_t failedRevision() const { return failedRevision_; }
 
   /// Readouts of placement i (computed on the base mesh; cached until the placement changes).
   const Readout& readout(std::size_t i);
@@ -162,7 +164,7 @@ class EditSession {
   std::optional<std::size_t> gesture_;
   scene::Scene gestureStart_;
   PatternOverlay preview_, failed_;
-  std::uint64_t overlayRevision_ = 0;
+  std::uint64_t overlayRevision_ = 0, failedRevision_ = 0;
   std::vector<std::optional<std::pair<scene::Placement, Readout>>> readouts_;
   std::string message_;
   double lastCutMs_ = 0, lastPreviewMs_ = 0;

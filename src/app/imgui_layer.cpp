@@ -4,6 +4,8 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "gpu/vk_check.h"
 
@@ -56,6 +58,10 @@ ImGuiLayer::ImGuiLayer(gpu::Context& ctx, const gpu::Swapchain& swapchain, GLFWw
     rp.dependencyCount = 2;
     rp.pDependencies = deps;
     JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &renderPass_));
+    // The same pass into an image that is copied from afterwards (the composite): compatible
+    // with the first, so ImGui's pipeline serves both.
+    att.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &offscreenPass_));
 
     VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
     VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -111,8 +117,9 @@ void ImGuiLayer::release() {
   vulkanInit_ = glfwInit_ = false;
   if (pool_) vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
   if (renderPass_) vkDestroyRenderPass(ctx_.device(), renderPass_, nullptr);
+  if (offscreenPass_) vkDestroyRenderPass(ctx_.device(), offscreenPass_, nullptr);
   pool_ = VK_NULL_HANDLE;
-  renderPass_ = VK_NULL_HANDLE;
+  renderPass_ = offscreenPass_ = VK_NULL_HANDLE;
 }
 
 void ImGuiLayer::makeFramebuffers(const gpu::Swapchain& swapchain) {
@@ -134,6 +141,9 @@ void ImGuiLayer::makeFramebuffers(const gpu::Swapchain& swapchain) {
 void ImGuiLayer::destroyFramebuffers() {
   for (VkFramebuffer fb : framebuffers_) vkDestroyFramebuffer(ctx_.device(), fb, nullptr);
   framebuffers_.clear();
+  if (offscreenFramebuffer_) vkDestroyFramebuffer(ctx_.device(), offscreenFramebuffer_, nullptr);
+  offscreenFramebuffer_ = VK_NULL_HANDLE;
+  offscreenView_ = VK_NULL_HANDLE;
 }
 
 void ImGuiLayer::onSwapchainRecreated(const gpu::Swapchain& swapchain) {
@@ -142,10 +152,55 @@ void ImGuiLayer::onSwapchainRecreated(const gpu::Swapchain& swapchain) {
   makeFramebuffers(swapchain);
 }
 
-void ImGuiLayer::record(VkCommandBuffer cmd, std::uint32_t image, VkExtent2D extent) {
+void ImGuiLayer::record(VkCommandBuffer cmd, std::uint32_t image, VkExtent2D extent,
+                        const std::optional<VkRect2D>& only) {
   VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   begin.renderPass = renderPass_;
   begin.framebuffer = framebuffers_[image];
+  begin.renderArea = only.value_or(VkRect2D{{0, 0}, extent});
+  ImDrawData* data = ImGui::GetDrawData();
+  std::vector<ImVec4> clips;
+  if (only) {
+    // Every draw command clipped to the rectangle (in ImGui's coordinates): commands outside
+    // it are skipped by the backend; the rest rasterize only there.
+    const ImVec2 s = data->FramebufferScale;
+    const float x0 = float(only->offset.x) / s.x, y0 = float(only->offset.y) / s.y;
+    const float x1 = float(only->offset.x + int(only->extent.width)) / s.x;
+    const float y1 = float(only->offset.y + int(only->extent.height)) / s.y;
+    for (int n = 0; n < data->CmdListsCount; ++n)
+      for (ImDrawCmd& c : data->CmdLists[n]->CmdBuffer) {
+        clips.push_back(c.ClipRect);
+        c.ClipRect = ImVec4(std::max(c.ClipRect.x, x0), std::max(c.ClipRect.y, y0), std::min(c.ClipRect.z, x1),
+                            std::min(c.ClipRect.w, y1));
+      }
+  }
+  vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+  ImGui_ImplVulkan_RenderDrawData(data, cmd);
+  vkCmdEndRenderPass(cmd);
+  std::size_t k = 0;  // the draw data as ImGui made it, for another pass this frame
+  if (only)
+    for (int n = 0; n < data->CmdListsCount; ++n)
+      for (ImDrawCmd& c : data->CmdLists[n]->CmdBuffer) c.ClipRect = clips[k++];
+}
+
+void ImGuiLayer::recordInto(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent) {
+  if (view != offscreenView_ || extent.width != offscreenExtent_.width || extent.height != offscreenExtent_.height) {
+    vkDeviceWaitIdle(ctx_.device());  // the old framebuffer may be in use
+    if (offscreenFramebuffer_) vkDestroyFramebuffer(ctx_.device(), offscreenFramebuffer_, nullptr);
+    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    info.renderPass = offscreenPass_;
+    info.attachmentCount = 1;
+    info.pAttachments = &view;
+    info.width = extent.width;
+    info.height = extent.height;
+    info.layers = 1;
+    JZ_VK_CHECK(vkCreateFramebuffer(ctx_.device(), &info, nullptr, &offscreenFramebuffer_));
+    offscreenView_ = view;
+    offscreenExtent_ = extent;
+  }
+  VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  begin.renderPass = offscreenPass_;
+  begin.framebuffer = offscreenFramebuffer_;
   begin.renderArea = {{0, 0}, extent};
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
   ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);

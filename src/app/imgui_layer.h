@@ -3,6 +3,7 @@
 // pass in a second render pass that loads the swapchain image and ends ready to present.
 #include <vulkan/vulkan.h>
 
+#include <optional>
 #include <vector>
 
 #include "gpu/context.h"
@@ -23,8 +24,13 @@ class ImGuiLayer {
 
   /// After the swapchain was recreated.
   void onSwapchainRecreated(const gpu::Swapchain& swapchain);
-  /// Records ImGui's draw data into cmd: a render pass over swapchain image `image`.
-  void record(VkCommandBuffer cmd, std::uint32_t image, VkExtent2D extent);
+  /// Records ImGui's draw data into cmd: a render pass over swapchain image `image`; with
+  /// `only`, drawn inside that rectangle (framebuffer pixels) alone.
+  void record(VkCommandBuffer cmd, std::uint32_t image, VkExtent2D extent,
+              const std::optional<VkRect2D>& only = std::nullopt);
+  /// The same over an image of the swapchain's format in COLOR_ATTACHMENT_OPTIMAL (the
+  /// composite), left in TRANSFER_SRC_OPTIMAL. The view's framebuffer is made on first use.
+  void recordInto(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent);
 
  private:
   void makeFramebuffers(const gpu::Swapchain& swapchain);
@@ -32,7 +38,10 @@ class ImGuiLayer {
   void release();
 
   gpu::Context& ctx_;
-  VkRenderPass renderPass_ = VK_NULL_HANDLE;
+  VkRenderPass renderPass_ = VK_NULL_HANDLE, offscreenPass_ = VK_NULL_HANDLE;
+  VkFramebuffer offscreenFramebuffer_ = VK_NULL_HANDLE;
+  VkImageView offscreenView_ = VK_NULL_HANDLE;
+  VkExtent2D offscreenExtent_{0, 0};
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   std::vector<VkFramebuffer> framebuffers_;
   bool vulkanInit_ = false, glfwInit_ = false;

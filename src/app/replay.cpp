@@ -77,7 +77,7 @@ std::vector<ReplayStep> parseReplay(const std::string& text, const std::string& 
     const json& e = root["events"][i];
     const std::string path = "events[" + std::to_string(i) + "]";
     if (!e.is_object() || !e.contains("type") || !e["type"].is_string())
-      fail(origin, path + ".type", "is required (move, down, up, click, drag, wheel, key, slider, button, wait)");
+      fail(origin, path + ".type", "is required (move, down, up, click, drag, wheel, key, slider, button, wait, idle, screenshot)");
     const std::string type = e["type"].get<std::string>();
     ReplayStep s;
     if (type == "move") {
@@ -155,9 +155,17 @@ std::vector<ReplayStep> parseReplay(const std::string& text, const std::string& 
       s.seconds = number(e, "seconds", origin, path);
       if (!(s.seconds > 0 && s.seconds <= 600)) fail(origin, path + ".seconds", "must be in (0, 600]");
       out.push_back(s);
+    } else if (type == "screenshot") {
+      checkKeys(e, {"type", "path"}, origin, path);
+      if (!e.contains("path") || !e["path"].is_string() || e["path"].get<std::string>().empty())
+        fail(origin, path + ".path", "is required: the PNG file to write");
+      s.kind = K::Screenshot;
+      s.name = e["path"].get<std::string>();
+      out.push_back(s);
     } else {
       fail(origin, path + ".type",
-           "unknown '" + type + "' (known: move, down, up, click, drag, wheel, key, slider, button, wait, idle)");
+           "unknown '" + type +
+               "' (known: move, down, up, click, drag, wheel, key, slider, button, wait, idle, screenshot)");
     }
   }
   return out;

@@ -14,8 +14,10 @@
 //     {"type": "slider", "label": "l_w", "value": 0.1},             clicks the panel's slider
 //     {"type": "button", "label": "eye2"},                          clicks a panel button
 //     {"type": "wait", "frames": 3},                                draws 3 frames
-//     {"type": "idle", "seconds": 2}                                no input: the viewer
-//   ]}                                                              sleeps in the event wait
+//     {"type": "idle", "seconds": 2},                               no input: the viewer
+//                                                                   sleeps in the event wait
+//     {"type": "screenshot", "path": "mid.png"}                     this frame as drawn, to a
+//   ]}                                                              PNG (a drag holds on)
 // Buttons: left, middle, right. Mods: shift, ctrl, alt. Keys: a-z, 0-9, delete, home,
 // escape, enter, f1.
 #include <filesystem>
@@ -29,13 +31,13 @@ namespace jz::app {
 enum Mod : int { kModShift = 1, kModCtrl = 2, kModAlt = 4 };
 
 struct ReplayStep {
-  enum class Kind { Move, Down, Up, Wheel, Key, Slider, Button, Wait, Idle };
+  enum class Kind { Move, Down, Up, Wheel, Key, Slider, Button, Wait, Idle, Screenshot };
   Kind kind = Kind::Wait;
   Vec2 pos{0};        // Move, Wheel
   int button = 0;     // Down, Up: 0 left, 1 right, 2 middle (GLFW's numbering)
   int mods = 0;       // Mod bits, held during this step
   double wheel = 0;   // Wheel: notches, > 0 away from the user
-  std::string name;   // Key: key name; Slider, Button: widget label
+  std::string name;   // Key: key name; Slider, Button: widget label; Screenshot: PNG path
   double value = 0;   // Slider
   int frames = 1;     // Wait
   double seconds = 0; // Idle

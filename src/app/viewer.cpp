@@ -14,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 #include <sys/resource.h>
@@ -22,6 +23,7 @@
 #include "app/imgui_layer.h"
 #include "app/pattern_thumbnail.h"
 #include "app/replay.h"
+#include "app/screen_rect.h"
 #include "app/view_camera.h"
 #include "app/window_events.h"
 #include "core/error.h"
@@ -58,6 +60,35 @@ using scene::kCoverageWarning;                   // share of the model a region 
 
 float srgbToLinear(float c) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+bool sameCamera(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fovYDeg == b.fovYDeg && a.width == b.width &&
+         a.height == b.height && a.nearPlane == b.nearPlane && a.farPlane == b.farPlane;
+}
+
+// What ImGui drew this frame (vertices, indices, commands): equal hashes, same pixels.
+std::uint64_t drawDataHash() {
+  const ImDrawData* d = ImGui::GetDrawData();
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* p, std::size_t n) {
+    h ^= std::hash<std::string_view>{}(std::string_view(static_cast<const char*>(p), n)) + 0x9e3779b97f4a7c15ull +
+         (h << 6) + (h >> 2);
+  };
+  if (!d) return h;
+  mix(&d->DisplaySize, sizeof d->DisplaySize);
+  for (int n = 0; n < d->CmdListsCount; ++n) {
+    const ImDrawList* l = d->CmdLists[n];
+    mix(l->VtxBuffer.Data, std::size_t(l->VtxBuffer.Size) * sizeof(ImDrawVert));
+    mix(l->IdxBuffer.Data, std::size_t(l->IdxBuffer.Size) * sizeof(ImDrawIdx));
+    for (const ImDrawCmd& c : l->CmdBuffer) {
+      mix(&c.ClipRect, sizeof c.ClipRect);
+      mix(&c.TextureId, sizeof c.TextureId);
+      const unsigned counts[3] = {c.ElemCount, c.IdxOffset, c.VtxOffset};
+      mix(counts, sizeof counts);
+    }
+  }
+  return h;
 }
 
 double seconds(Clock::time_point a, Clock::time_point b) {
@@ -155,6 +186,7 @@ struct FrameTime {
   double recordMs = 0;   // recording the command buffer
   double intervalMs = 0; // start of this frame to the start of the next (what fps is)
   double cpuMs = 0;      // CPU time of the process (all its threads) over that interval
+  bool uiRedrawn = true; // the UI was drawn whole (not only inside the preview's rectangle)
   bool gesture = false;
 };
 
@@ -199,7 +231,21 @@ class Viewer {
   void recordWidget(const std::string& label, double lo, double hi, bool logarithmic);
   bool paramSlider(const pattern::ParamSpec& spec, double& value, bool* activated, bool* deactivated);
   void choosePattern(const std::string& id);
-  [[nodiscard]] double defaultScale(const std::string& id) const;
+  [[nodiscard]] double defaultScale(const std::string& id);
+  /// The base mesh's bounding-box diagonal (kept: bounds() visits every vertex).
+  [[nodiscard]] double modelDiagonal() {
+    if (diagonalOf_ != &session_->base()) {
+      diagonal_ = session_->base().bounds().diagonal();
+      diagonalOf_ = &session_->base();
+    }
+    return diagonal_;
+  }
+  double diagonal_ = 1;
+  const surface::Mesh* diagonalOf_ = nullptr;
+  std::size_t shownFaces_ = 0;
+  std::uint64_t shownFacesRevision_ = ~0ull;
+  double shownFrameMs_ = 0;
+  Clock::time_point shownFrameMsAt_;
   // gpu
   void syncMeshes();
   void drawFrame(bool capture);
@@ -234,7 +280,15 @@ class Viewer {
   render::GpuMesh previewMesh_, failedMesh_;
   double lastUploadMs_ = 0;
   double liveCrease_ = -1;
-  std::uint64_t uploadedRevision_ = ~0ull, uploadedOverlay_ = ~0ull;
+  std::uint64_t uploadedRevision_ = ~0ull, uploadedOverlay_ = ~0ull, uploadedFailed_ = ~0ull;
+  std::uint64_t cachedFailed_ = ~0ull;
+  // the composite (cached frame + UI) and the preview's rectangle on screen (drawFrame)
+  bool compositeValid_ = false;
+  std::uint64_t compositeHash_ = 0;
+  PixelRect dirty_;
+  std::uint64_t dirtyOverlay_ = ~0ull;
+  Camera dirtyCamera_;
+  bool lastUiRedrawn_ = true;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkSemaphore imageAvailable_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
@@ -273,6 +327,7 @@ class Viewer {
   InputFrame virtual_;
   int waitFrames_ = 0;
   std::map<std::string, WidgetRect> widgets_;
+  std::filesystem::path screenshotNow_;  // a replay's screenshot of this frame
 
   // ui state
   bool quit_ = false;
@@ -429,7 +484,8 @@ void Viewer::run() {
     session_->pollPreview();  // the newest preview the worker finished
     syncMeshes();
     const auto tUp = Clock::now();
-    drawFrame(false);
+    drawFrame(!screenshotNow_.empty());
+    screenshotNow_.clear();
     events_.wake = std::max(0, events_.wake - 1);
 
     const auto t1 = Clock::now();
@@ -452,6 +508,7 @@ void Viewer::run() {
     ft.acquireMs = lastAcquireMs_;
     ft.recordMs = lastRecordMs_;
     ft.gesture = busy;
+    ft.uiRedrawn = lastUiRedrawn_;
     frameTimes_.push_back(ft);
     if (!replaying_) {
       // Frames are capped while something moves (FIFO is not a cap under Xvfb).
@@ -497,6 +554,7 @@ void Viewer::run() {
               ", \"record_ms\": " + std::to_string(frameTimes_[i].recordMs) +
               ", \"interval_ms\": " + std::to_string(frameTimes_[i].intervalMs) +
               ", \"cpu_ms\": " + std::to_string(frameTimes_[i].cpuMs) +
+              ", \"ui_redrawn\": " + (frameTimes_[i].uiRedrawn ? "1" : "0") +
               ", \"gesture\": " + (frameTimes_[i].gesture ? "true" : "false") + "}";
  text += "], \"previews\": " + std::to_string(session_->previewsShown()) +
             ", \"idle\": {\"wall_s\": " + std::to_string(idleWall_) + ", \"cpu_s\": " +
@@ -589,6 +647,7 @@ InputFrame Viewer::replayInput() {
         break;
       case K::Key: in.keys.push_back({keyFromName(s.name), s.mods}); break;
       case K::Wait: waitFrames_ = s.frames - 1; break;
+      case K::Screenshot: screenshotNow_ = s.name; break;
       default: break;
     }
     break;
@@ -986,7 +1045,7 @@ void Viewer::finishStroke() {
   p.region.boundary.clear();
   p.region.curve.clear();
   for (const auto& a : stroke_.points) p.region.curve.push_back({std::nullopt, a});
-  if (!(p.region.width > 0)) p.region.width = 0.05 * session_->base().bounds().diagonal();
+  if (!(p.region.width > 0)) p.region.width = 0.05 * modelDiagonal();
   next.placements.push_back(p);
   const std::size_t i = next.placements.size() - 1;
   stroke_ = {};
@@ -1093,7 +1152,11 @@ void Viewer::open(const std::filesystem::path& path) {
     session_->setAsyncPreview(true);
     stroke_ = {};
     uploadedRevision_ = ~0ull;  // a new engine: its revisions say nothing about the GPU copy
+    shownFacesRevision_ = ~0ull;
+    diagonalOf_ = nullptr;
     cacheValid_ = false;
+    compositeValid_ = false;
+    uploadedFailed_ = ~0ull;
     scenePath_ = path;
     meshFile_ = std::filesystem::absolute(meshFile);
     selected_.reset();
@@ -1106,12 +1169,12 @@ void Viewer::open(const std::filesystem::path& path) {
   }
 }
 
-double Viewer::defaultScale(const std::string& id) const {
+double Viewer::defaultScale(const std::string& id) {
   // A new pattern's radius is a fortieth of the model's diagonal (the bull's eyes).
   double unit = 1;
   for (const auto& t : thumbnails_)
     if (t.id == id) unit = t.unitRadius;
-  return 0.025 * session_->base().bounds().diagonal() / unit;
+  return 0.025 * modelDiagonal() / unit;
 }
 
 void Viewer::choosePattern(const std::string& id) {
@@ -1149,8 +1212,11 @@ void Viewer::syncMeshes() {
   }
   if (uploadedOverlay_ != session_->overlayRevision()) {
     previewMesh_ = render::uploadMesh(ctx_, session_->previewOverlay().soup);
-    failedMesh_ = render::uploadMesh(ctx_, session_->failedOverlay().soup);
     uploadedOverlay_ = session_->overlayRevision();
+  }
+  if (uploadedFailed_ != session_->failedRevision()) {
+    failedMesh_ = render::uploadMesh(ctx_, session_->failedOverlay().soup);
+    uploadedFailed_ = session_->failedRevision();
   }
 }
 
@@ -1163,6 +1229,7 @@ void Viewer::recreateSwapchain() {
   swapchain_->recreate({std::uint32_t(std::max(fw, 1)), std::uint32_t(std::max(fh, 1))});
   screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_, cachePass_.get(), options_.movingScale);
   cacheValid_ = false;
+  compositeValid_ = false;
   imgui_->onSwapchainRecreated(*swapchain_);
   view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
   pickFrameStale_ = true;
@@ -1203,10 +1270,7 @@ void Viewer::drawFrame(bool capture) {
   clears[2].depthStencil = {1.0f, 0};
   // While a placement is being dragged or edited only its preview changes: the model is drawn
   // once into a cached frame, copied onto the screen each frame, the preview drawn over it.
-  const bool sameView = cachedCamera_.eye == camera.eye && cachedCamera_.target == camera.target &&
-                        cachedCamera_.up == camera.up && cachedCamera_.fovYDeg == camera.fovYDeg &&
-                        cachedCamera_.width == camera.width && cachedCamera_.height == camera.height &&
-                        cachedCamera_.nearPlane == camera.nearPlane && cachedCamera_.farPlane == camera.farPlane;
+  const bool sameView = sameCamera(cachedCamera_, camera);
   const bool editing = session_->gestureIndex().has_value() || wheelGesture_;
   const bool moving = editing || (drag_.active && (drag_.kind == DragKind::Orbit || drag_.kind == DragKind::Pan));
   // Adaptive resolution while something moves (options_.movingScale): the 3D view into the
@@ -1218,7 +1282,7 @@ void Viewer::drawFrame(bool capture) {
   Camera viewCamera = camera;
   viewCamera.width = int(viewExtent.width);
   viewCamera.height = int(viewExtent.height);
-  const bool overlayOnly = screen_->hasCache() && editing;
+  const bool overlayOnly = screen_->hasCache() && editing && options_.partialRedraw;
   bool cacheDrawn = false;
   // The same draw as `jianzhi render` (MeshRenderer): smooth crease normals, the look's outline.
   auto drawModel = [&](const render::MeshPass& pass) {
@@ -1227,65 +1291,90 @@ void Viewer::drawFrame(bool capture) {
                     render::meshPushConstants(viewCamera, liveMesh.centre, look.shading, 0),
                     look.shading.outline);
   };
+  render::PaperShading stencil;  // the pattern before trimming: gold paper over red
+  stencil.front = stencil.back = {1.0f, 0.78f, 0.25f};
+  stencil.ambient = 0.6f;
+  render::PaperShading marked;  // could not be cut: grey-blue, stays a preview
+  marked.front = marked.back = {0.45f, 0.55f, 0.7f};
+  marked.ambient = 0.6f;
+  auto drawOverlay = [&](const render::MeshPass& pass, const render::GpuMesh& m, const render::PaperShading& shade,
+                         std::uint32_t idBase) {
+    if (!m.faceCount) return;
+    pass.recordDraw(cmd_, viewExtent, m.positions.handle(), m.indices.handle(), m.faceCount * 3,
+                    render::meshPushConstants(viewCamera, m.centre, shade, idBase));
+  };
   VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   rp.renderArea = {{0, 0}, viewExtent};
   rp.clearValueCount = 3;
   rp.pClearValues = clears;
+  lastUiRedrawn_ = true;
   if (overlayOnly) {
-    if (!cacheValid_ || cachedRevision_ != uploadedRevision_ || !sameView || cachedReduced_ != reduced) {
+    // While only the preview moves (never at reduced size): the model and the failed
+    // placements are drawn once into the cached frame; model and UI once into the composite
+    // (again when the panels change). Each frame copies the composite onto the screen and
+    // redraws, inside the preview's rectangle only, the cached model, the preview and the UI
+    // over them: the UI is most of what lavapipe rasterizes in a frame.
+    if (!cacheValid_ || cachedRevision_ != uploadedRevision_ || !sameView || cachedReduced_ ||
+        cachedFailed_ != uploadedFailed_) {
       rp.renderPass = cachePass_->renderPass();
-      rp.framebuffer = reduced ? screen_->reducedCacheFramebuffer() : screen_->cacheFramebuffer();
+      rp.framebuffer = screen_->cacheFramebuffer();
       vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
       drawModel(*cachePass_);
+      drawOverlay(*cachePass_, failedMesh_, marked, kFailedIdBase);
       vkCmdEndRenderPass(cmd_);
       cacheValid_ = true;
       cachedRevision_ = uploadedRevision_;
+      cachedFailed_ = uploadedFailed_;
       cachedCamera_ = camera;
-      cachedReduced_ = reduced;
+      cachedReduced_ = false;
       cacheDrawn = true;
     }
-    if (reduced) {
-      screen_->recordReducedRestore(cmd_);
-      rp.renderPass = reducedLoadPass_->renderPass();
-    } else {
-      screen_->recordRestore(cmd_, image, /*restoreId=*/false);
-      rp.renderPass = loadPass_->renderPass();
+    const std::uint64_t ui = drawDataHash();
+    lastUiRedrawn_ = cacheDrawn || !compositeValid_ || ui != compositeHash_;
+    if (lastUiRedrawn_) {
+      screen_->recordCompositeFromCache(cmd_);
+      imgui_->recordInto(cmd_, screen_->compositeView(), extent);
+      compositeValid_ = true;
+      compositeHash_ = ui;
     }
+    if (dirtyOverlay_ != uploadedOverlay_ || !sameCamera(dirtyCamera_, viewCamera)) {
+      dirty_ = screenRectOf(session_->previewOverlay().soup, viewCamera);
+      dirtyOverlay_ = uploadedOverlay_;
+      dirtyCamera_ = viewCamera;
+    }
+    // At least a pixel: the passes below bring the image to where the UI pass expects it.
+    const VkRect2D r = dirty_.empty() ? VkRect2D{{0, 0}, {1, 1}}
+                                      : VkRect2D{{dirty_.x, dirty_.y}, {std::uint32_t(dirty_.width),
+                                                                        std::uint32_t(dirty_.height)}};
+    screen_->recordDirtyRestore(cmd_, image, r);
+    rp.renderPass = loadPass_->renderPass();
+    rp.framebuffer = screen_->framebuffer(*index);
+    rp.renderArea = r;
     rp.clearValueCount = 0;
     rp.pClearValues = nullptr;
+    vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
+    drawOverlay(*loadPass_, previewMesh_, stencil, kPreviewIdBase);
+    vkCmdEndRenderPass(cmd_);
+    // Picking reads the model: while the preview moves over the cached frame, its ID and
+    // depth (copied out once, when it is drawn) stay what a pick sees.
+    if (cacheDrawn) screen_->recordCopyOut(cmd_, render::ScreenTarget::CopyFrom::Cache);
+    imgui_->record(cmd_, *index, extent, r);
   } else {
+    compositeValid_ = false;  // the cached frame may be drawn again before the next gesture
     rp.renderPass = reduced ? cachePass_->renderPass() : pass_->renderPass();
+    rp.framebuffer = reduced ? screen_->reducedFramebuffer() : screen_->framebuffer(*index);
+    vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
+    const render::MeshPass& overPass = reduced ? *cachePass_ : *pass_;
+    drawModel(overPass);
+    drawOverlay(overPass, previewMesh_, stencil, kPreviewIdBase);
+    drawOverlay(overPass, failedMesh_, marked, kFailedIdBase);
+    vkCmdEndRenderPass(cmd_);
+    if (reduced) screen_->recordReducedBlit(cmd_, image);
+    using CopyFrom = render::ScreenTarget::CopyFrom;
+    screen_->recordCopyOut(cmd_, reduced ? CopyFrom::Reduced : CopyFrom::Screen);
+    imgui_->record(cmd_, *index, extent);
   }
-  rp.framebuffer = reduced ? screen_->reducedFramebuffer() : screen_->framebuffer(*index);
-  vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
-  const render::MeshPass& overPass = reduced ? (overlayOnly ? *reducedLoadPass_ : *cachePass_)
-                                             : overlayOnly ? *loadPass_ : *pass_;
-  if (!overlayOnly) drawModel(overPass);
-  if (previewMesh_.faceCount) {
-    render::PaperShading stencil;  // the pattern before trimming: gold paper over red
-    stencil.front = stencil.back = {1.0f, 0.78f, 0.25f};
-    stencil.ambient = 0.6f;
-    overPass.recordDraw(cmd_, viewExtent, previewMesh_.positions.handle(), previewMesh_.indices.handle(),
-                        previewMesh_.faceCount * 3,
-                        render::meshPushConstants(viewCamera, previewMesh_.centre, stencil, kPreviewIdBase));
-  }
-  if (failedMesh_.faceCount) {
-    render::PaperShading marked;  // could not be cut: grey-blue, stays a preview
-    marked.front = marked.back = {0.45f, 0.55f, 0.7f};
-    marked.ambient = 0.6f;
-    overPass.recordDraw(cmd_, viewExtent, failedMesh_.positions.handle(), failedMesh_.indices.handle(),
-                        failedMesh_.faceCount * 3,
-                        render::meshPushConstants(viewCamera, failedMesh_.centre, marked, kFailedIdBase));
-  }
-  vkCmdEndRenderPass(cmd_);
-  if (reduced) screen_->recordReducedBlit(cmd_, image);
-  // Picking reads the model: while overlays move over the cached frame, its ID and depth
-  // (copied out once, when it is drawn) stay what a pick sees.
-  using CopyFrom = render::ScreenTarget::CopyFrom;
   const bool copyOut = !overlayOnly || cacheDrawn;
-  if (copyOut)
-    screen_->recordCopyOut(cmd_, reduced ? CopyFrom::Reduced : overlayOnly ? CopyFrom::Cache : CopyFrom::Screen);
-  imgui_->record(cmd_, *index, extent);
   if (capture) {
     VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
     b.srcAccessMask = 0;
@@ -1344,8 +1433,9 @@ void Viewer::drawFrame(bool capture) {
     if (swapchain_->format() == VK_FORMAT_B8G8R8A8_SRGB || swapchain_->format() == VK_FORMAT_B8G8R8A8_UNORM)
       for (std::size_t i = 0; i < rgba.size(); i += 4) std::swap(rgba[i], rgba[i + 2]);
     for (std::size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;
-    io::writePng(options_.screenshot, int(extent.width), int(extent.height), rgba);
-    std::cout << "wrote " << options_.screenshot.string() << "\n";
+    const std::filesystem::path to = screenshotNow_.empty() ? options_.screenshot : screenshotNow_;
+    io::writePng(to, int(extent.width), int(extent.height), rgba);
+    std::cout << "wrote " << to.string() << "\n";
   }
 }
 
@@ -1554,7 +1644,7 @@ void Viewer::editor() {
     // Strokes (§4.2): a central line for a strip, a closed boundary and a seed for a fill.
     ImGui::Text("region: %s (drawn on the model)", drawn.c_str());
     if (drawn == "strip") {
-      const double diag = session_->base().bounds().diagonal();
+      const double diag = modelDiagonal();
       float v = float(p.region.width > 0 ? p.region.width : 0.05 * diag);
       const bool ch = ImGui::SliderFloat("strip width", &v, float(0.005 * diag), float(0.3 * diag), "%.4g",
                                          ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
@@ -1657,9 +1747,20 @@ void Viewer::statusBar() {
   ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, h));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  // Counted once per mesh revision; the frame time shown changes once a second, so the
+  // panels stay the same from frame to frame while something is dragged (see drawFrame).
+  if (shownFacesRevision_ != session_->liveRevision()) {
+    shownFaces_ = session_->live().liveFaceCount();
+    shownFacesRevision_ = session_->liveRevision();
+  }
+  const auto now = Clock::now();
+  if (seconds(shownFrameMsAt_, now) > 1.0) {
+    shownFrameMs_ = lastFrameMs_;
+    shownFrameMsAt_ = now;
+  }
   char stats[160];
-  std::snprintf(stats, sizeof stats, "%zu faces | frame %3d ms | cut %3d ms |", session_->live().liveFaceCount(),
-                int(std::lround(lastFrameMs_)), int(std::lround(session_->lastCutMs())));
+  std::snprintf(stats, sizeof stats, "%zu faces | frame %3d ms | cut %3d ms |", shownFaces_,
+                int(std::lround(shownFrameMs_)), int(std::lround(session_->lastCutMs())));
   ImGui::TextUnformatted(stats);
   ImGui::SameLine();
   ImGui::Text("%s%s", session_->dirty() ? "* " : "", session_->message().c_str());

@@ -22,6 +22,9 @@ struct ViewerOptions {
   /// Adaptive resolution: while a pattern is dragged or the camera orbits, the 3D view is
   /// drawn at this share of the window's size and scaled up (1 = always full resolution).
   double movingScale = 0.5;
+  /// While only a preview moves, redraw only its rectangle over a composite of model and UI
+  /// (false: every frame drawn whole, the baseline bench_viewer compares with).
+  bool partialRedraw = true;
 };
 
 /// Runs the viewer until the window closes (or the replay ends with exitAfterReplay).

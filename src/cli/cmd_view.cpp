@@ -13,7 +13,7 @@ void addViewCommand(CLI::App& app) {
   struct Opts {
     std::string input = std::string(JZ_SOURCE_DIR) + "/examples/bull.scene.json";
     std::string replay, screenshot, save, exportMesh, frameTimes, size;
-    bool exit = false;
+    bool exit = false, fullRedraw = false;
     double movingScale = 0.5;
   };
   auto o = std::make_shared<Opts>();
@@ -26,6 +26,8 @@ void addViewCommand(CLI::App& app) {
   cmd->add_option("--frame-times", o->frameTimes, "Write per-frame times (JSON) here at exit");
   cmd->add_option("--size", o->size, "Window size WxH in pixels (default: the scene camera's)");
   cmd->add_flag("--exit", o->exit, "Quit when the replay is done");
+  cmd->add_flag("--full-redraw", o->fullRedraw,
+                "Draw every frame whole, also while only a preview moves (slower; for comparisons)");
   cmd->add_option("--moving-scale", o->movingScale,
                   "Resolution of the 3D view while something moves, as a share of the window (1 = full)")
       ->capture_default_str();
@@ -38,6 +40,7 @@ void addViewCommand(CLI::App& app) {
     v.exportMesh = o->exportMesh;
     v.frameTimes = o->frameTimes;
     v.exitAfterReplay = o->exit;
+    v.partialRedraw = !o->fullRedraw;
     if (!(o->movingScale >= 0.1 && o->movingScale <= 1))
       throw Error(ErrorCode::InvalidArgument, "--moving-scale: must be in [0.1, 1], got " + std::to_string(o->movingScale));
     v.movingScale = o->movingScale;

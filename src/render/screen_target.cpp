@@ -107,6 +107,9 @@ ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::S
                             VK_IMAGE_ASPECT_COLOR_BIT);
       cacheDepth_ = gpu::Image(ctx, extent_, f.depth, src | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                                VK_IMAGE_ASPECT_DEPTH_BIT);
+      compositeColor_ = gpu::Image(ctx, extent_, f.color,
+                                   src | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                                   VK_IMAGE_ASPECT_COLOR_BIT);
       const VkImageView views[3] = {cacheColor_.view(), cacheId_.view(), cacheDepth_.view()};
       VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
       info.renderPass = cachePass->renderPass();
@@ -222,6 +225,55 @@ void ScreenTarget::recordRestore(VkCommandBuffer cmd, VkImage image, bool restor
   copy(cacheColor_, image, VK_IMAGE_ASPECT_COLOR_BIT);
   if (restoreId) copy(cacheId_, triangleId_.handle(), VK_IMAGE_ASPECT_COLOR_BIT);
   copy(cacheDepth_, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT);
+}
+
+void ScreenTarget::recordCompositeFromCache(VkCommandBuffer cmd) const {
+  // The composite's old contents are discarded; the last frames' copies out of it are done
+  // first (the barrier's source stage).
+  VkImageMemoryBarrier b = imageBarrier(compositeColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT);
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
+                       nullptr, 1, &b);
+  VkImageCopy region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.extent = {extent_.width, extent_.height, 1};
+  vkCmdCopyImage(cmd, cacheColor_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, compositeColor_.handle(),
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  b = imageBarrier(compositeColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
+                   VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0, 0,
+                       nullptr, 0, nullptr, 1, &b);
+}
+
+void ScreenTarget::recordDirtyRestore(VkCommandBuffer cmd, VkImage image, const VkRect2D& dirty) const {
+  const VkImageLayout U = VK_IMAGE_LAYOUT_UNDEFINED, D = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  const VkImageMemoryBarrier barriers[3] = {
+      imageBarrier(image, VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
+      imageBarrier(triangleId_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
+      imageBarrier(depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT)};
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 3, barriers);
+  auto copy = [&](const gpu::Image& from, VkImage to, VkImageAspectFlags aspect, const VkRect2D& r) {
+    VkImageCopy region{};
+    region.srcSubresource = {aspect, 0, 0, 1};
+    region.dstSubresource = {aspect, 0, 0, 1};
+    region.srcOffset = region.dstOffset = {r.offset.x, r.offset.y, 0};
+    region.extent = {r.extent.width, r.extent.height, 1};
+    vkCmdCopyImage(cmd, from.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  };
+  copy(compositeColor_, image, VK_IMAGE_ASPECT_COLOR_BIT, {{0, 0}, extent_});
+  if (dirty.extent.width == 0 || dirty.extent.height == 0) return;
+  // The model without the UI under the rectangle: the copy above wrote there first.
+  VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  m.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  m.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &m, 0, nullptr,
+                       0, nullptr);
+  copy(cacheColor_, image, VK_IMAGE_ASPECT_COLOR_BIT, dirty);
+  copy(cacheDepth_, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, dirty);
 }
 
 void ScreenTarget::recordCopyOut(VkCommandBuffer cmd, CopyFrom from) {

@@ -67,6 +67,19 @@ class ScreenTarget {
   /// reads the IDs of an overlay frame when picking reads the cached frame's).
   void recordRestore(VkCommandBuffer cmd, VkImage image, bool restoreId = true) const;
 
+  /// The composite: the cached frame with the UI drawn over it once (by the caller, into
+  /// compositeView() after recordCompositeFromCache), so that a frame in which only an overlay
+  /// moves redraws overlay and UI inside the overlay's rectangle only. Needs hasCache().
+  [[nodiscard]] VkImageView compositeView() const { return compositeColor_.view(); }
+  /// The cached colour into the composite, left in COLOR_ATTACHMENT_OPTIMAL for the UI pass
+  /// (which must end it in TRANSFER_SRC_OPTIMAL).
+  void recordCompositeFromCache(VkCommandBuffer cmd) const;
+  /// The composite into swapchain image `image`, and inside `dirty` (the rectangle the overlays
+  /// will cover) the cached colour and depth again (the model without the UI), into `image`
+  /// and the screen's depth image; ID made ready, undefined. Leaves them as recordRestore does.
+  /// Outside `dirty` the screen's depth is undefined: draw only inside it.
+  void recordDirtyRestore(VkCommandBuffer cmd, VkImage image, const VkRect2D& dirty) const;
+
   [[nodiscard]] bool hasReduced() const { return reducedFramebuffer_ != VK_NULL_HANDLE; }
   [[nodiscard]] VkExtent2D reducedExtent() const { return reducedExtent_; }
   /// The reduced frame (for the cache pass from a clear, or reducedLoadPassFormats over a
@@ -86,7 +99,7 @@ class ScreenTarget {
   gpu::Image triangleId_, depth_;
   gpu::Buffer triangleIdOut_, depthOut_;
   std::vector<VkFramebuffer> framebuffers_;
-  gpu::Image cacheColor_, cacheId_, cacheDepth_;
+  gpu::Image cacheColor_, cacheId_, cacheDepth_, compositeColor_;
   VkFramebuffer cacheFramebuffer_ = VK_NULL_HANDLE;
   VkExtent2D reducedExtent_{0, 0};
   gpu::Image reducedColor_, reducedId_, reducedDepth_;
