@@ -5,6 +5,7 @@
 // were clicked, and the viewer's cut is what `jianzhi apply` makes of the saved scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "app/face_locator.h"
 #include "cli_run.h"
 #include "io/mesh_io.h"
+#include "io/png.h"
 #include "io/scene_json.h"
 #include "surface/topology.h"
 #include "test_support.h"
@@ -109,4 +111,101 @@ TEST(ViewerStrokes, DrawnLineAndBoundaryBecomeStripAndBoundaryPlacements) {
   EXPECT_TRUE(mine.isManifold());
   EXPECT_GE(mine.boundaryLoops, 8u + 8u);
   EXPECT_EQ(mine.boundaryLoops, ref.boundaryLoops);
+}
+
+namespace {
+
+// Pixels of the grey-blue marker of a placement that could not be cut (0.45, 0.55, 0.7)
+// shaded, and of the gold preview (1, 0.78, 0.25).
+bool greyBlue(const std::uint8_t* p) { return p[2] > p[0] + 25 && p[2] > p[1] + 5 && p[2] > 60; }
+bool gold(const std::uint8_t* p) { return p[0] > 150 && p[1] > 90 && p[2] < 110 && p[1] > p[2] + 40; }
+
+int countNear(const std::vector<std::uint8_t>& rgba, int w, const std::vector<Vec2>& line, double within,
+              bool (*is)(const std::uint8_t*)) {
+  int n = 0;
+  const int h = int(rgba.size() / 4 / std::size_t(w));
+  for (int y = 0; y < h; ++y)
+    for (int x = 300; x < w; ++x) {  // right of the panel
+      bool near = false;
+      for (std::size_t k = 0; k + 1 < line.size() && !near; ++k) {
+        const Vec2 a = line[k], e = line[k + 1] - a, f = Vec2(x + 0.5, y + 0.5) - a;
+        const double t = std::clamp(glm::dot(f, e) / glm::dot(e, e), 0.0, 1.0);
+        near = glm::length(f - t * e) < within;
+      }
+      n += near && is(&rgba[(std::size_t(y) * w + x) * 4]);
+    }
+  return n;
+}
+
+}  // namespace
+
+TEST(ViewerStrokes, AStripDraggedMovesItsLineAndDrawnRegionsShowAPreviewWhileDrawn) {
+  const auto dir = test::freshTempDir("viewer-strip-drag");
+  scene::Scene s = io::readScene(test::examplePath("bull_back_crescents.scene.json"));
+  s.meshPath = std::filesystem::absolute(test::examplePath("cgal_bull.obj"));
+  s.placements.clear();
+  io::writeScene(dir / "bull.scene.json", s);
+
+  const std::vector<Vec2> line = {{560, 268}, {680, 266}, {800, 262}, {900, 268}};
+  const Vec2 grab(740, 264), offset(0, 30);  // between points 1 and 2: anywhere on the line grabs it
+  // A second line across the flank, bars far wider than its strip: it cannot be cut.
+  const std::vector<Vec2> bad = {{600, 400}, {700, 410}, {800, 405}};
+  nlohmann::json ev = nlohmann::json::array();
+  ev.push_back({{"type", "wait"}, {"frames", 2}});
+  ev.push_back({{"type", "button"}, {"label", "crescent-bars"}});
+  ev.push_back({{"type", "wait"}, {"frames", 1}});
+  ev.push_back({{"type", "slider"}, {"label", "scale"}, {"value", 0.15}});
+  ev.push_back({{"type", "slider"}, {"label", "strip width"}, {"value", 0.11}});
+  ev.push_back(key("d"));
+  for (const Vec2& p : line) ev.push_back(click(p.x, p.y));
+  ev.push_back({{"type", "wait"}, {"frames", 2}});
+  ev.push_back({{"type", "screenshot"}, {"path", (dir / "drawing.png").string()}});  // before Enter
+  ev.push_back(key("enter"));
+  ev.push_back({{"type", "wait"}, {"frames", 2}});
+  ev.push_back({{"type", "drag"}, {"from", {grab.x, grab.y}}, {"to", {grab.x + offset.x, grab.y + offset.y}}, {"steps", 10}});
+  ev.push_back({{"type", "wait"}, {"frames", 2}});
+  ev.push_back({{"type", "key"}, {"key", "escape"}});  // nothing selected: the next is a new one
+  ev.push_back({{"type", "slider"}, {"label", "scale"}, {"value", 1.2}});
+  ev.push_back({{"type", "slider"}, {"label", "strip width"}, {"value", 0.02}});
+  ev.push_back(key("d"));
+  for (const Vec2& p : bad) ev.push_back(click(p.x, p.y));
+  ev.push_back(key("enter"));
+  ev.push_back({{"type", "wait"}, {"frames", 2}});
+  std::ofstream(dir / "events.json") << nlohmann::json{{"events", ev}}.dump(1);
+
+  const auto r = test::runCli("xvfb-run -a " + std::string(JZ_BINARY) + " -v view " + (dir / "bull.scene.json").string() +
+                                  " --replay " + (dir / "events.json").string() + " --screenshot " +
+                                  (dir / "end.png").string() + " --save " + (dir / "out.scene.json").string() + " --exit",
+                              true, true);
+  ASSERT_EQ(r.code, 0) << r.output;
+  // The first line could be placed all along; the second says why not while it is drawn.
+  const auto placed = r.output.find("along the drawn line as placement 0");
+  ASSERT_NE(placed, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.substr(0, placed).find("not placeable as drawn"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not placeable as drawn: pattern 'crescent-bars' does not fit", placed), std::string::npos)
+      << r.output;
+
+  // While drawn (before Enter): the bars' preview in gold along the line.
+  int w = 0, h = 0;
+  const auto drawing = io::readPng(dir / "drawing.png", &w, &h);
+  EXPECT_GT(countNear(drawing, w, line, 20, gold), 200) << "a preview while the line is drawn";
+
+  const scene::Scene out = io::readScene(dir / "out.scene.json");
+  const surface::Mesh base = io::readMesh(io::resolveMeshPath(dir / "out.scene.json", out));
+  ASSERT_EQ(out.placements.size(), 2u);
+  const scene::Placement& bars = out.placements[0];
+  ASSERT_EQ(bars.region.curve.size(), line.size());
+  // The whole line moved with the cursor, not only its anchor.
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    ASSERT_TRUE(bars.region.curve[k].surface.has_value());
+    EXPECT_LT(glm::length(pixelOf(base, out.camera, bars.region.curve[k]) - (line[k] + offset)), 3.0) << k;
+  }
+  ASSERT_TRUE(bars.anchor.surface.has_value());
+  EXPECT_LT(glm::length(pixelOf(base, out.camera, bars.anchor) - (line[0] + offset)), 3.0);
+  EXPECT_NE(r.output.find("placement 1 (crescent-bars) is not cut:"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("placement 0 (crescent-bars) is not cut:"), std::string::npos) << r.output;
+
+  // The line that could not be cut stays in the document, marked grey-blue on the model.
+  const auto end = io::readPng(dir / "end.png", &w, &h);
+  EXPECT_GT(countNear(end, w, bad, 15, greyBlue), 100) << "the failed strip keeps its marker";
 }

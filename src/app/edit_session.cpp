@@ -5,6 +5,8 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "app/stroke_marker.h"
+#include "scene/curve_resolution.h"
 
 namespace jz::app {
 namespace {
@@ -47,7 +49,9 @@ bool samePlacement(const scene::Placement& a, const scene::Placement& b) {
   };
   return a.pattern == b.pattern && a.params == b.params && a.points == b.points &&
          sameAnchor(a.anchor, b.anchor) && a.scale == b.scale && a.rotationDeg == b.rotationDeg &&
-         a.region.mode == b.region.mode && a.region.k == b.region.k && a.mirror == b.mirror;
+         a.region.mode == b.region.mode && a.region.k == b.region.k && a.region.width == b.region.width &&
+         a.region.curve == b.region.curve && a.region.boundary == b.region.boundary &&
+         a.region.distance == b.region.distance && a.mirror == b.mirror;
 }
 
 EditSession::EditSession(scene::Scene doc, surface::Mesh base, PixelResolver resolver, StrokeResolver strokes)
@@ -226,6 +230,32 @@ std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>> EditSession::cuts
   return out;
 }
 
+scene::Placement EditSession::withSamples(const scene::Placement& p) {
+  // A drawn region's strokes as dense samples (what placement reads), as cut() resolves them;
+  // kept for the last region resolved (a drag or a slider asks again each frame).
+  if (p.region.mode == "circle" || !p.region.samples.empty()) return p;
+  scene::Placement out = p;
+  if (lastSampled_ && lastSampled_->first.curve == p.region.curve && lastSampled_->first.boundary == p.region.boundary &&
+      lastSampled_->first.mode == p.region.mode) {
+    out.region.samples = lastSampled_->second;
+    return out;
+  }
+  scene::Scene one;
+  one.camera = doc_.camera;
+  one.placements = {p};
+  if (scene::hasPixelCurves(one)) {
+    if (!strokes_) throw Error(ErrorCode::InvalidArgument, "drawn regions need a stroke resolver");
+    strokes_(engine().base(), one);
+  } else {
+    scene::resolveSurfaceCurves(engine().base(), one);
+  }
+  out.region.samples = one.placements[0].region.samples;
+  scene::RegionSpec key = p.region;
+  key.samples.clear();
+  lastSampled_ = std::make_pair(key, out.region.samples);
+  return out;
+}
+
 void EditSession::rebuildFailedOverlay() {
   failed_ = {};
   for (std::size_t i = 0; i < doc_.placements.size() && i < states_.size(); ++i) {
@@ -233,17 +263,30 @@ void EditSession::rebuildFailedOverlay() {
     const scene::SurfaceAnchor a = anchorOf(i);
     if (a.face < 0) continue;
     try {
-      for (const auto& [q, qa] : cutsOf(doc_.placements[i], a)) {
+      for (const auto& [q, qa] : cutsOf(withSamples(doc_.placements[i]), a)) {
         const auto la = liveAnchor(engine().base(), engine().live(), liveLocator(), qa);
         if (!la) continue;
         try {
           const auto prep = scene::preparePlacement(engine().live(), q, *la, placeOptions());
           append(failed_, makePatternOverlay(engine().live(), prep));
-        } catch (const Error&) {
-          // No region to draw it in: the status bar still says why.
+        } catch (const Error& e) {
+          if (!e.isUserError()) throw;
+          if (q.region.mode != "circle" && !q.region.samples.empty()) {
+            // A drawn region whose pattern cannot be laid out: the surface along what was
+            // drawn is marked instead (the status bar says why).
+            PatternOverlay o;
+            const double half = q.region.mode == "strip" && q.region.width > 0 ? q.region.width / 2
+                                                                                : 0.005 * modelDiagonal_;
+            o.soup = makeStrokeMarker(engine().live(), liveLocator(), q.region.samples, half);
+            o.faceOfTriangle.assign(o.soup.triangles.size(), surface::FaceId(-1));
+            append(failed_, o);
+          } else {
+            log::info("placement ", i, ": no marker drawn: ", e.what());  // the status bar says why
+          }
         }
       }
-    } catch (const Error&) {
+    } catch (const Error& e) {
+      log::info("placement ", i, ": no marker drawn: ", e.what());
     }
   }
   ++overlayRevision_;
@@ -251,6 +294,7 @@ void EditSession::rebuildFailedOverlay() {
 }
 
 void EditSession::commit(scene::Scene next, const std::string& what) {
+  setDraft(std::nullopt);
   undo_.push_back(doc_);
   redo_.clear();
   doc_ = std::move(next);
@@ -315,14 +359,26 @@ void EditSession::updateGesture(const scene::Placement& p,
     return;
   }
   (void)liveLocator();  // built here, on this thread, if the live mesh changed
-  if (asyncPreview_) {
-    if (previewJob_.valid())
-      pendingPreview_ = PreviewRequest{p, *la, a};  // the newest request waits for the worker
-    else
-      startPreview(p, *la, a);
+  scene::Placement resolved;
+  try {
+    resolved = withSamples(p);  // on this thread: pixel strokes need the renderer
+  } catch (const Error& e) {
+    if (!e.isUserError()) throw;
+    dropPreviewJob();
+    preview_ = {};
+    ++overlayRevision_;
+    states_[*gesture_].message = withoutPlacementPrefix(e.what());
+    setMessage("preview: " + states_[*gesture_].message);
     return;
   }
-  showPreview(computePreview(p, *la, a));
+  if (asyncPreview_) {
+    if (previewJob_.valid())
+      pendingPreview_ = PreviewRequest{resolved, *la, a};  // the newest request waits for the worker
+    else
+      startPreview(resolved, *la, a);
+    return;
+  }
+  showPreview(computePreview(resolved, *la, a));
 }
 
 EditSession::PreviewJob EditSession::computePreview(const scene::Placement& p, const scene::SurfaceAnchor& la,
@@ -440,27 +496,61 @@ const Readout& EditSession::readout(std::size_t i) {
   if (slot && samePlacement(slot->first, doc_.placements[i])) return slot->second;
   Readout r;
   const scene::SurfaceAnchor a = anchorOf(i);
+  if (a.face < 0)
+    r.error = "no anchor on the model";
+  else
+    r = readoutOf(doc_.placements[i], a);
+  slot = std::make_pair(doc_.placements[i], r);
+  return slot->second;
+}
+
+Readout EditSession::readoutOf(const scene::Placement& p, const scene::SurfaceAnchor& a) {
+  Readout r;
+  try {
+    const surface::Mesh& base = engine().base();
+    const auto prep = scene::preparePlacement(base, withSamples(p), a, placeOptions());
+    r.regionFaces = prep.report.regionFaces;
+    r.k = prep.report.k;
+    const PatternOverlay o = makePatternOverlay(base, prep);
+    r.distortion = chartDistortion(base, prep.chart, o.chartFaces);
+    double regionArea = 0, total = 0;
+    for (surface::FaceId f : prep.chart.faces) regionArea += base.faceArea(f);
+    for (std::size_t f = 0; f < base.faceCount(); ++f) total += base.faceArea(surface::FaceId(f));
+    r.regionShare = total > 0 ? regionArea / total : 0;
+  } catch (const Error& e) {
+    if (!e.isUserError()) throw;
+    r.error = withoutPlacementPrefix(e.what());
+  }
+  return r;
+}
+
+void EditSession::setDraft(const std::optional<scene::Placement>& p) {
+  // A region being drawn: shown as the preview (gold) while no gesture is on, with a readout.
+  if (gesture_) return;
+  dropPreviewJob();
+  preview_ = {};
+  ++overlayRevision_;
+  draft_.reset();
+  if (!p) return;
+  Readout r;
+  const scene::SurfaceAnchor a = p->anchor.surface.value_or(scene::SurfaceAnchor{-1, Vec3(0)});
   if (a.face < 0) {
     r.error = "no anchor on the model";
   } else {
-    try {
-      const surface::Mesh& base = engine().base();
-      const auto prep = scene::preparePlacement(base, doc_.placements[i], a, placeOptions());
-      r.regionFaces = prep.report.regionFaces;
-      r.k = prep.report.k;
-      const PatternOverlay o = makePatternOverlay(base, prep);
-      r.distortion = chartDistortion(base, prep.chart, o.chartFaces);
-      double regionArea = 0, total = 0;
-      for (surface::FaceId f : prep.chart.faces) regionArea += base.faceArea(f);
-      for (std::size_t f = 0; f < base.faceCount(); ++f) total += base.faceArea(surface::FaceId(f));
-      r.regionShare = total > 0 ? regionArea / total : 0;
-    } catch (const Error& e) {
-      if (!e.isUserError()) throw;
-      r.error = e.what();
+    r = readoutOf(*p, a);
+    if (r.error.empty()) {
+      try {
+        const auto la = liveAnchor(engine().base(), engine().live(), liveLocator(), a);
+        if (!la) throw Error(ErrorCode::InvalidArgument, "the region's anchor lies in a hole cut by another placement");
+        const auto prep = scene::preparePlacement(engine().live(), withSamples(*p), *la, placeOptions());
+        preview_ = makePatternOverlay(engine().live(), prep);
+      } catch (const Error& e) {
+        if (!e.isUserError()) throw;
+        r.error = withoutPlacementPrefix(e.what());
+      }
     }
   }
-  slot = std::make_pair(doc_.placements[i], r);
-  return slot->second;
+  draft_ = r;
 }
 
 }  // namespace jz::app

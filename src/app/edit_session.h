@@ -115,6 +115,12 @@ class EditSession {
   /// Readouts of placement i (computed on the base mesh; cached until the placement changes).
   const Readout& readout(std::size_t i);
 
+  /// A region being drawn, not yet in the document (p's anchor a surface anchor of the base
+  /// mesh): its pattern becomes the preview overlay (while no gesture is on) and draft() its
+  /// readout, error included. nullopt clears both; commit() clears them too.
+  void setDraft(const std::optional<scene::Placement>& p);
+  [[nodiscard]] const std::optional<Readout>& draft() const { return draft_; }
+
   /// Status line: what the last edit did, or why it failed.
   [[nodiscard]] const std::string& message() const { return message_; }
   void setMessage(std::string m);
@@ -131,6 +137,12 @@ class EditSession {
   /// Brings the engine to doc without placement `skip`; fills states_ (one per placement).
   void cut(const scene::Scene& doc, std::optional<std::size_t> skip);
   void rebuildFailedOverlay();
+  /// p with its drawn region's samples (scene::resolveSurfaceCurves, or the stroke resolver
+  /// for pixel curves); p itself for a circle. Throws the resolver's jz::Error.
+  scene::Placement withSamples(const scene::Placement& p);
+  Readout readoutOf(const scene::Placement& p, const scene::SurfaceAnchor& a);
+  std::optional<std::pair<scene::RegionSpec, std::vector<Vec3>>> lastSampled_;
+  std::optional<Readout> draft_;
   scene::PlaceOptions placeOptions() const;
   struct PreviewJob {
     PatternOverlay overlay;

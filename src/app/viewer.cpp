@@ -172,6 +172,9 @@ struct DragState {
   std::optional<std::size_t> placement;
   bool partner = false;  // the mirror partner of the placement was grabbed
   scene::Placement startValue;
+  // A drawn region moved: where its anchor and its points were on the frame when the drag
+  // began (frame pixels); each drag frame picks them again at these plus the cursor's offset.
+  std::vector<Vec2> strokeStart;
 };
 
 struct FrameTime {
@@ -208,6 +211,11 @@ class Viewer {
   void onRelease(const InputFrame& in);
   void onWheel(const InputFrame& in);
   std::optional<Pick> pick(const Vec2& px);
+  std::optional<Pick> pickOnFrame(const Vec2& framePx);  // a pixel of the frame on screen
+  void startStrokeDrag();
+  void moveStroke(const InputFrame& in);
+  [[nodiscard]] std::optional<scene::Placement> strokePlacement();
+  void updateDraft();
   [[nodiscard]] Vec2 toFrame(const Vec2& px) const;
   std::optional<std::size_t> placementAt(const Vec2& px, bool* partner = nullptr);
   void endWheelGesture();
@@ -668,14 +676,15 @@ Vec2 Viewer::toFrame(const Vec2& px) const {
           px.y * double(drawnCamera_.height) / double(std::max(1u, e.height))};
 }
 
-std::optional<Pick> Viewer::pick(const Vec2& px) {
+std::optional<Pick> Viewer::pick(const Vec2& px) { return pickOnFrame(toFrame(px)); }
+
+std::optional<Pick> Viewer::pickOnFrame(const Vec2& at) {
   if (pickFrameStale_) {
     screen_->read(pickFrame_);
     pickFrameStale_ = false;
   }
   if (drawnCamera_.width != pickFrame_.width || drawnCamera_.height != pickFrame_.height)
     return std::nullopt;
-  const Vec2 at = toFrame(px);
   const auto hit = render::pickPixel(pickFrame_, drawnCamera_, int(std::floor(at.x)), int(std::floor(at.y)));
   if (!hit) return std::nullopt;
   const surface::Mesh& live = session_->live();
@@ -740,7 +749,24 @@ std::optional<std::size_t> Viewer::placementAt(const Vec2& px, bool* partner) {
     }
     const double rp = glm::length(Vec2(cam.project(A + r * right)) - Vec2(q));
     if (!(rp > 0)) continue;
-    const double ratio = glm::length(toFrame(px) - Vec2(q)) / rp;
+    double ratio = glm::length(toFrame(px) - Vec2(q)) / rp;
+    const scene::Placement& pl = doc.placements[i];
+    if (!isPartner && pl.region.mode == "strip" && pl.region.curve.size() >= 2) {
+      // A strip is grabbed anywhere along its drawn line, within half its width on screen.
+      const double half = std::max(6.0, glm::length(Vec2(cam.project(A + 0.5 * pl.region.width * right)) - Vec2(q)));
+      std::optional<Vec2> prev;
+      for (const scene::Anchor& c : pl.region.curve) {
+        if (!c.surface) break;
+        const Vec3 cq = cam.project(anchorPoint(session_->base(), *c.surface));
+        const Vec2 cur(cq.x, cq.y);
+        if (prev) {
+          const Vec2 e = cur - *prev, f = toFrame(px) - Vec2(0.5) - *prev;
+          const double t = std::clamp(glm::dot(f, e) / std::max(1e-9, glm::dot(e, e)), 0.0, 1.0);
+          ratio = std::min(ratio, glm::length(f - t * e) / half);
+        }
+        prev = cur;
+      }
+    }
     if (ratio < bestRatio) {
       bestRatio = ratio, best = i;
       if (partner) *partner = isPartner;
@@ -790,6 +816,8 @@ void Viewer::onDrag(const InputFrame& in) {
       drag_.kind = (drag_.mods & kModCtrl) ? DragKind::Scale
                    : (drag_.mods & kModShift) ? DragKind::Rotate : DragKind::Move;
       selected_ = drag_.placement;
+      if (drag_.kind == DragKind::Move && drag_.startValue.region.mode != "circle" && !drag_.partner)
+        startStrokeDrag();
       session_->beginGesture(*drag_.placement);
     } else {
       drag_.kind = (drag_.mods & kModShift) ? DragKind::Pan : DragKind::Orbit;
@@ -800,6 +828,10 @@ void Viewer::onDrag(const InputFrame& in) {
     case DragKind::Orbit: view_->orbit(delta.x, delta.y); break;
     case DragKind::Pan: view_->pan(delta.x, delta.y); break;
     case DragKind::Move: {
+      if (!drag_.strokeStart.empty()) {
+        moveStroke(in);
+        break;
+      }
       const auto hit = pick(in.mouse);
       if (!hit) {
         session_->setMessage("moving: the cursor is off the model");
@@ -840,6 +872,52 @@ void Viewer::onDrag(const InputFrame& in) {
     case DragKind::Pending: break;
   }
   drag_.last = in.mouse;
+}
+
+void Viewer::startStrokeDrag() {
+  // The anchor and the points of the drawn line (or boundary) where the frame shows them now.
+  const scene::Placement& p = drag_.startValue;
+  const surface::Mesh& base = session_->base();
+  auto screenOf = [&](const scene::Anchor& a) -> std::optional<Vec2> {
+    std::optional<scene::SurfaceAnchor> s = a.surface;
+    if (!s && a.pixel) s = resolvePixel(base, session_->doc().camera, *a.pixel);
+    if (!s) return std::nullopt;
+    const Vec3 q = drawnCamera_.project(anchorPoint(base, *s));
+    return Vec2(q.x + 0.5, q.y + 0.5);
+  };
+  std::vector<Vec2> at;
+  const auto anchor = screenOf(scene::Anchor{std::nullopt, session_->anchorOf(*drag_.placement)});
+  if (!anchor) return;
+  at.push_back(*anchor);
+  for (const scene::Anchor& a : p.region.mode == "strip" ? p.region.curve : p.region.boundary) {
+    const auto q = screenOf(a);
+    if (!q) return;  // moved as a plain anchor then
+    at.push_back(*q);
+  }
+  drag_.strokeStart = std::move(at);
+}
+
+void Viewer::moveStroke(const InputFrame& in) {
+  // The line moves with the cursor as seen on screen: each point is picked again at its
+  // place when the drag began plus the cursor's offset, on the frame without the placement
+  // (until that frame is drawn, the one on screen still shows its holes: wait for it).
+  if (drawnRevision_ != session_->liveRevision()) return;
+  const Vec2 d = toFrame(in.mouse) - toFrame(drag_.start);
+  std::vector<scene::SurfaceAnchor> moved;
+  for (const Vec2& q : drag_.strokeStart) {
+    const auto hit = pickOnFrame(q + d);
+    if (!hit) {
+      session_->setMessage("moving: the drawn " + std::string(drag_.startValue.region.mode == "strip" ? "line" : "boundary") +
+                           " would leave the model there");
+      return;
+    }
+    moved.push_back(hit->base);
+  }
+  scene::Placement p = session_->doc().placements[*drag_.placement];
+  p.anchor = {std::nullopt, moved[0]};
+  auto& points = p.region.mode == "strip" ? p.region.curve : p.region.boundary;
+  for (std::size_t k = 0; k < points.size() && k + 1 < moved.size(); ++k) points[k] = {std::nullopt, moved[k + 1]};
+  session_->updateGesture(p);
 }
 
 void Viewer::onRelease(const InputFrame&) {
@@ -944,6 +1022,7 @@ void Viewer::handleKeys(const InputFrame& in) {
       finishStroke();
     } else if (key == GLFW_KEY_ESCAPE && stroke_.kind != Stroke::Kind::None) {
       stroke_ = {};
+      session_->setDraft(std::nullopt);
       session_->setMessage("drawing cancelled");
     } else if (key == GLFW_KEY_ESCAPE) {
       selected_.reset();
@@ -994,6 +1073,7 @@ void Viewer::startStroke() {
     return;
   }
   stroke_ = {};
+  session_->setDraft(std::nullopt);
   stroke_.kind = mode == "strip" ? Stroke::Kind::Strip : Stroke::Kind::Boundary;
   session_->setMessage(mode == "strip" ? "drawing a central line: click points along it, Enter to finish, Esc to cancel"
                                        : "drawing a boundary: click points around the region, Enter to close it, Esc to cancel");
@@ -1020,6 +1100,45 @@ void Viewer::strokeClick(const Pick& hit) {
   stroke_.points.push_back(hit.base);
   stroke_.world.push_back(anchorPoint(session_->base(), hit.base));
   session_->setMessage(std::to_string(stroke_.points.size()) + " point(s); Enter to finish, Esc to cancel");
+  updateDraft();
+}
+
+std::optional<scene::Placement> Viewer::strokePlacement() {
+  // The placement the stroke so far would make: a strip along >= 2 points; a boundary of >= 3
+  // points around its seed, or (no seed clicked yet) around the surface point nearest to the
+  // points' centre.
+  const bool strip = stroke_.kind == Stroke::Kind::Strip;
+  if (stroke_.kind == Stroke::Kind::None || stroke_.points.size() < (strip ? 2u : 3u)) return std::nullopt;
+  scene::Placement p = template_;
+  p.anchor = {};
+  p.region.curve.clear();
+  p.region.boundary.clear();
+  if (strip) {
+    p.region.mode = "strip";
+    p.anchor.surface = stroke_.points.front();
+    for (const auto& a : stroke_.points) p.region.curve.push_back({std::nullopt, a});
+    if (!(p.region.width > 0)) p.region.width = 0.05 * modelDiagonal();
+  } else {
+    p.region.mode = "boundary";
+    Vec3 c(0);
+    for (const Vec3& w : stroke_.world) c += w;
+    c /= double(stroke_.world.size());
+    auto seed = session_->baseLocator().locate(c);
+    if (!seed) seed = scene::closestSurfacePoint(session_->base(), c);
+    p.anchor.surface = *seed;
+    for (const auto& a : stroke_.points) p.region.boundary.push_back({std::nullopt, a});
+  }
+  return p;
+}
+
+void Viewer::updateDraft() {
+  // The stroke's pattern shown as the preview while it is drawn, with its readout; why it
+  // cannot be placed (yet) goes to the status bar.
+  const auto p = strokePlacement();
+  session_->setDraft(p);
+  if (p && session_->draft() && !session_->draft()->error.empty())
+    session_->setMessage(std::to_string(stroke_.points.size()) + " point(s), not placeable as drawn: " +
+                         session_->draft()->error + " (Enter, Esc)");
 }
 
 void Viewer::finishStroke() {
@@ -1030,6 +1149,7 @@ void Viewer::finishStroke() {
     }
     stroke_.kind = Stroke::Kind::Seed;
     session_->setMessage("boundary closed: click the seed inside it");
+    updateDraft();
     return;
   }
   if (stroke_.kind != Stroke::Kind::Strip) return;
@@ -1693,7 +1813,25 @@ void Viewer::editor() {
     }
   }
   if (!editing) {
+    const bool changed = !samePlacement(template_, p) || template_.region.width != p.region.width;
     template_ = p;
+    if (stroke_.kind != Stroke::Kind::None) {
+      if (changed && anyDeactivated) updateDraft();  // a slider let go: the drawn region again
+      if (const auto& d = session_->draft()) {
+        ImGui::Separator();
+        if (d->error.empty()) {
+          ImGui::TextColored(ImVec4(0.6f, 0.45f, 0.0f, 1), "drawing: preview");
+          ImGui::Text("region: %zu faces, k = %.2f", d->regionFaces, d->k);
+          ImGui::Text("angle s1/s2: max %.3f, mean %.3f", d->distortion.maxAngle, d->distortion.meanAngle);
+          ImGui::Text("area s1*s2: %.3f .. %.3f", d->distortion.minArea, d->distortion.maxArea);
+          ImGui::Text("region covers %.1f%% of the model", 100 * d->regionShare);
+        } else {
+          ImGui::PushTextWrapPos();
+          ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "drawing, not placeable: %s", d->error.c_str());
+          ImGui::PopTextWrapPos();
+        }
+      }
+    }
     return;
   }
   const std::size_t i = *selected_;
