@@ -1,9 +1,10 @@
 // The viewer's interactive loop (issue 7), measured from scripted input:
 //   drag      frames per second while a circular pattern is dragged across a ~100k-face
-//             icosphere at 1280x720 (the stencil preview recomputed off the frame), or the
-//             camera orbits at full and at half resolution, against the same viewer
-//             redrawing with nothing moving (the baseline, same run), with where a frame's
-//             time goes (input, upload, GPU, present);
+//             icosphere at 1280x720 (the stencil preview recomputed off the frame), drawing
+//             only the preview's rectangle or every frame whole (--full-redraw, the baseline
+//             of the same run); or the camera orbits at full and at half resolution; with
+//             where a frame's time goes (input, UI, upload, acquire, GPU, present, the
+//             process's CPU time) and the load average then (the machine is shared);
 //   upload    the GPU copy of the cut mesh after an edit: uploaded whole vs patched;
 //   idle      CPU seconds the viewer spends per second of wall time while nothing happens;
 //   offscreen the offscreen renderer drawing the same sphere (the same mesh pass), same run;
@@ -97,6 +98,13 @@ double mean(const std::vector<double>& v, std::size_t skip) {
   return n ? s / double(n) : 0;
 }
 
+// The machine is shared: the 1-minute load average when the case ran, beside its figures.
+double loadAverage() {
+  double l = 0;
+  std::ifstream("/proc/loadavg") >> l;
+  return l;
+}
+
 double median(std::vector<double> v, std::size_t skip) {
   if (v.size() <= skip) return 0;
   v.erase(v.begin(), v.begin() + std::ptrdiff_t(skip));
@@ -124,6 +132,7 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   // Arg 0: drag the pattern 240 px to the right. Arg 1: orbit the camera by the same drag
   // started beside the model.
   const bool orbit = state.range(1) == 1;
+  const bool fullRedraw = state.range(1) == 2;
   const Vec2 from = orbit ? Vec2(1200, 80) : Vec2(px.x, px.y);
   nlohmann::json events = {{"events", {
       {{"type", "wait"}, {"frames", 20}},
@@ -132,7 +141,7 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   ViewerTimes t;
   for (auto _ : state) {
     t = runViewer(dir / "sphere.scene.json", events,
-                  "--moving-scale " + std::to_string(state.range(0) / 100.0));
+                  "--moving-scale " + std::to_string(state.range(0) / 100.0) + (fullRedraw ? " --full-redraw" : ""));
     state.SetIterationTime(mean(t.parts["interval_ms"], 1) / 1e3);
   }
   // fps from the frame intervals (start of a frame to the start of the next, as a user sees
@@ -151,15 +160,21 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
     state.counters[std::string("drag_") + k + "_ms"] = mean(t.parts[std::string(k) + "_ms"], 1);
   // The stencil preview is computed off the frame: how many of the drag frames got a new one.
   state.counters["previews_per_frame"] = t.gesture.empty() ? 0 : t.previews / double(t.gesture.size());
+  // Drag frames that drew the UI whole (the rest redrew the preview's rectangle only).
+  state.counters["ui_whole_per_frame"] = mean(t.parts["ui_redrawn"], 0);
+  state.counters["load_avg"] = loadAverage();
   state.counters["redraw_frame_ms"] = still;   // baseline: same viewer, nothing moving
   state.counters["drag_vs_redraw"] = still > 0 ? drag / still : 0;
   state.counters["idle_cpu_per_s"] = t.idleWall > 0 ? t.idleCpu / t.idleWall : 0;
   if (!std::getenv("JZ_BENCH_KEEP")) std::filesystem::remove_all(dir);
 }
 // Args: the resolution while the camera moves in percent of the window (--moving-scale; 100 is
-// the full-resolution baseline of the same run), and 0 = drag a pattern, 1 = orbit. A pattern
-// drag draws over the cached frame at full size whatever the first argument.
+// the full-resolution baseline of the same run), and 0 = drag a pattern, 1 = orbit, 2 = drag
+// a pattern with every frame drawn whole (--full-redraw: the baseline of the same run for the
+// partial redraw of the preview's rectangle). A pattern drag draws at full size whatever the
+// first argument.
 BENCHMARK(BM_ViewerDragSphere100k)
+    ->Args({50, 2})
     ->Args({50, 0})
     ->Args({100, 1})
     ->Args({50, 1})

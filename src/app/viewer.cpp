@@ -1402,7 +1402,7 @@ void Viewer::drawFrame(bool capture) {
   Camera viewCamera = camera;
   viewCamera.width = int(viewExtent.width);
   viewCamera.height = int(viewExtent.height);
-  const bool overlayOnly = screen_->hasCache() && editing && options_.partialRedraw;
+  const bool overlayOnly = screen_->hasCache() && editing;
   bool cacheDrawn = false;
   // The same draw as `jianzhi render` (MeshRenderer): smooth crease normals, the look's outline.
   auto drawModel = [&](const render::MeshPass& pass) {
@@ -1449,9 +1449,10 @@ void Viewer::drawFrame(bool capture) {
       cachedReduced_ = false;
       cacheDrawn = true;
     }
-    const std::uint64_t ui = drawDataHash();
-    lastUiRedrawn_ = cacheDrawn || !compositeValid_ || ui != compositeHash_;
-    if (lastUiRedrawn_) {
+    const bool partial = options_.partialRedraw;  // else the cached frame, preview and UI whole
+    const std::uint64_t ui = partial ? drawDataHash() : 0;
+    lastUiRedrawn_ = !partial || cacheDrawn || !compositeValid_ || ui != compositeHash_;
+    if (partial && lastUiRedrawn_) {
       screen_->recordCompositeFromCache(cmd_);
       imgui_->recordInto(cmd_, screen_->compositeView(), extent);
       compositeValid_ = true;
@@ -1466,10 +1467,13 @@ void Viewer::drawFrame(bool capture) {
     const VkRect2D r = dirty_.empty() ? VkRect2D{{0, 0}, {1, 1}}
                                       : VkRect2D{{dirty_.x, dirty_.y}, {std::uint32_t(dirty_.width),
                                                                         std::uint32_t(dirty_.height)}};
-    screen_->recordDirtyRestore(cmd_, image, r);
+    if (partial)
+      screen_->recordDirtyRestore(cmd_, image, r);
+    else
+      screen_->recordRestore(cmd_, image, /*restoreId=*/false);
     rp.renderPass = loadPass_->renderPass();
     rp.framebuffer = screen_->framebuffer(*index);
-    rp.renderArea = r;
+    rp.renderArea = partial ? r : VkRect2D{{0, 0}, extent};
     rp.clearValueCount = 0;
     rp.pClearValues = nullptr;
     vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
@@ -1478,7 +1482,7 @@ void Viewer::drawFrame(bool capture) {
     // Picking reads the model: while the preview moves over the cached frame, its ID and
     // depth (copied out once, when it is drawn) stay what a pick sees.
     if (cacheDrawn) screen_->recordCopyOut(cmd_, render::ScreenTarget::CopyFrom::Cache);
-    imgui_->record(cmd_, *index, extent, r);
+    imgui_->record(cmd_, *index, extent, partial ? std::optional<VkRect2D>(r) : std::nullopt);
   } else {
     compositeValid_ = false;  // the cached frame may be drawn again before the next gesture
     rp.renderPass = reduced ? cachePass_->renderPass() : pass_->renderPass();

@@ -23,7 +23,8 @@ struct ViewerOptions {
   /// drawn at this share of the window's size and scaled up (1 = always full resolution).
   double movingScale = 0.5;
   /// While only a preview moves, redraw only its rectangle over a composite of model and UI
-  /// (false: every frame drawn whole, the baseline bench_viewer compares with).
+  /// (false: the cached model, the preview and the UI drawn whole each frame, as before: the
+  /// baseline bench_viewer compares with).
   bool partialRedraw = true;
 };
 

@@ -27,7 +27,7 @@ void addViewCommand(CLI::App& app) {
   cmd->add_option("--size", o->size, "Window size WxH in pixels (default: the scene camera's)");
   cmd->add_flag("--exit", o->exit, "Quit when the replay is done");
   cmd->add_flag("--full-redraw", o->fullRedraw,
-                "Draw every frame whole, also while only a preview moves (slower; for comparisons)");
+                "While a preview moves, draw the whole frame over the cached model, not only the preview's rectangle (slower; for comparisons)");
   cmd->add_option("--moving-scale", o->movingScale,
                   "Resolution of the 3D view while something moves, as a share of the window (1 = full)")
       ->capture_default_str();
