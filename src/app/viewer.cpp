@@ -254,6 +254,7 @@ class Viewer {
   std::uint64_t shownFacesRevision_ = ~0ull;
   double shownFrameMs_ = 0;
   Clock::time_point shownFrameMsAt_;
+  std::size_t shownFrameMsFrame_ = 0, frameCount_ = 0;
   // gpu
   void syncMeshes();
   void drawFrame(bool capture);
@@ -517,7 +518,8 @@ void Viewer::run() {
     ft.recordMs = lastRecordMs_;
     ft.gesture = busy;
     ft.uiRedrawn = lastUiRedrawn_;
-    frameTimes_.push_back(ft);
+    ++frameCount_;
+    if (!options_.frameTimes.empty()) frameTimes_.push_back(ft);  // kept only when asked for
     if (!replaying_) {
       // Frames are capped while something moves (FIFO is not a cap under Xvfb).
       const double left = kFrameCapSeconds - seconds(lastFrame_, t1);
@@ -1889,16 +1891,18 @@ void Viewer::statusBar() {
   ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, h));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-  // Counted once per mesh revision; the frame time shown changes once a second, so the
-  // panels stay the same from frame to frame while something is dragged (see drawFrame).
+  // Counted once per mesh revision; the frame time shown changes once a second (and once in
+  // 30 frames at most), so the panels stay the same from frame to frame while something is
+  // dragged (see drawFrame).
   if (shownFacesRevision_ != session_->liveRevision()) {
     shownFaces_ = session_->live().liveFaceCount();
     shownFacesRevision_ = session_->liveRevision();
   }
   const auto now = Clock::now();
-  if (seconds(shownFrameMsAt_, now) > 1.0) {
+  if (shownFrameMsFrame_ == 0 || (seconds(shownFrameMsAt_, now) > 1.0 && frameCount_ >= shownFrameMsFrame_ + 30)) {
     shownFrameMs_ = lastFrameMs_;
     shownFrameMsAt_ = now;
+    shownFrameMsFrame_ = std::max<std::size_t>(1, frameCount_);
   }
   char stats[160];
   std::snprintf(stats, sizeof stats, "%zu faces | frame %3d ms | cut %3d ms |", shownFaces_,
