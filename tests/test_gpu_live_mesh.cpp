@@ -92,7 +92,9 @@ TEST_F(GpuLiveMesh, PatchesAfterCutsAndUndosEqualAFreshUpload) {
     fresh.rebuild(engine.live());
     const Contents a = readBack(live), b = readBack(fresh);
     expectSame(a, b);
-    if (placements > 0) EXPECT_GT(b.rims.size(), 0u) << "holes have rims";
+    if (placements > 0) {
+      EXPECT_GT(b.rims.size(), 0u) << "holes have rims";
+    }
   };
   step(1);  // one hole
   step(2);  // a second one
