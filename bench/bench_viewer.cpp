@@ -1,9 +1,10 @@
 // The viewer's interactive loop (issue 7), measured from scripted input:
 //   drag      frames per second while a circular pattern is dragged across a ~100k-face
-//             icosphere at 1280x720 (the stencil preview recomputed off the frame), or the
-//             camera orbits at full and at half resolution, against the same viewer
-//             redrawing with nothing moving (the baseline, same run), with where a frame's
-//             time goes (input, upload, GPU, present);
+//             icosphere at 1280x720 (the stencil preview recomputed off the frame), drawing
+//             only the preview's rectangle or every frame whole (--full-redraw, the baseline
+//             of the same run); or the camera orbits at full and at half resolution; with
+//             where a frame's time goes (input, UI, upload, acquire, GPU, present, the
+//             process's CPU time) and the load average then (the machine is shared);
 //   upload    the GPU copy of the cut mesh after an edit: uploaded whole vs patched;
 //   idle      CPU seconds the viewer spends per second of wall time while nothing happens;
 //   offscreen the offscreen renderer drawing the same sphere (the same mesh pass), same run;
@@ -17,10 +18,12 @@
 // (50% by default, against 100% in the same run) and scaled up.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -55,7 +58,7 @@ surface::Mesh toMesh(const TriangleSoup& soup) {
 
 struct ViewerTimes {
   std::vector<double> gesture, still;
-  std::vector<double> gestureGpu, gesturePresent, gestureInput, gestureUpload;  // parts of gesture
+  std::map<std::string, std::vector<double>> parts;  // of the gesture frames, by field
   double idleWall = 0, idleCpu = 0;
   double previews = 0;  // previews shown (the worker's, as they finished)
 };
@@ -79,10 +82,8 @@ ViewerTimes runViewer(const std::filesystem::path& scene, const nlohmann::json& 
     const bool g = f["gesture"].get<bool>();
     (g ? t.gesture : t.still).push_back(f["ms"].get<double>());
     if (!g) continue;
-    t.gestureGpu.push_back(f["gpu_ms"].get<double>());
-    t.gesturePresent.push_back(f["present_ms"].get<double>());
-    t.gestureInput.push_back(f["input_ms"].get<double>());
-    t.gestureUpload.push_back(f["upload_ms"].get<double>());
+    for (const auto& [k, v] : f.items())
+      if (v.is_number()) t.parts[k].push_back(v.get<double>());
   }
   t.idleWall = j["idle"]["wall_s"].get<double>();
   t.previews = j["previews"].get<double>();
@@ -95,6 +96,20 @@ double mean(const std::vector<double>& v, std::size_t skip) {
   std::size_t n = 0;
   for (std::size_t i = skip; i < v.size(); ++i) s += v[i], ++n;
   return n ? s / double(n) : 0;
+}
+
+// The machine is shared: the 1-minute load average when the case ran, beside its figures.
+double loadAverage() {
+  double l = 0;
+  std::ifstream("/proc/loadavg") >> l;
+  return l;
+}
+
+double median(std::vector<double> v, std::size_t skip) {
+  if (v.size() <= skip) return 0;
+  v.erase(v.begin(), v.begin() + std::ptrdiff_t(skip));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
 }
 
 // One circular pattern on the front of a ~100k-face sphere, dragged 240 px to the right.
@@ -117,6 +132,7 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   // Arg 0: drag the pattern 240 px to the right. Arg 1: orbit the camera by the same drag
   // started beside the model.
   const bool orbit = state.range(1) == 1;
+  const bool fullRedraw = state.range(1) == 2;
   const Vec2 from = orbit ? Vec2(1200, 80) : Vec2(px.x, px.y);
   nlohmann::json events = {{"events", {
       {{"type", "wait"}, {"frames", 20}},
@@ -125,29 +141,40 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   ViewerTimes t;
   for (auto _ : state) {
     t = runViewer(dir / "sphere.scene.json", events,
-                  "--moving-scale " + std::to_string(state.range(0) / 100.0));
-    state.SetIterationTime(mean(t.gesture, 1) / 1e3);
+                  "--moving-scale " + std::to_string(state.range(0) / 100.0) + (fullRedraw ? " --full-redraw" : ""));
+    state.SetIterationTime(mean(t.parts["interval_ms"], 1) / 1e3);
   }
-  const double drag = mean(t.gesture, 1), still = mean(t.still, 3);
+  // fps from the frame intervals (start of a frame to the start of the next, as a user sees
+  // them), the first gesture frame (which takes the placement out of the cut mesh) left out;
+  // the last one's interval ends after the release.
+  std::vector<double> interval = t.parts["interval_ms"];
+  if (!interval.empty()) interval.pop_back();
+  const double drag = mean(interval, 1), still = mean(t.still, 3);
   state.counters["faces"] = double(sphere.faceCount());
   state.counters["drag_fps"] = drag > 0 ? 1e3 / drag : 0;
   state.counters["drag_frame_ms"] = drag;
-  // Where a drag frame goes: input (pick + preview), uploads, GPU (submit to fence), present.
-  state.counters["drag_input_ms"] = mean(t.gestureInput, 1);
-  state.counters["drag_upload_ms"] = mean(t.gestureUpload, 1);
-  state.counters["drag_gpu_ms"] = mean(t.gestureGpu, 1);
-  state.counters["drag_present_ms"] = mean(t.gesturePresent, 1);
+  state.counters["drag_frame_median_ms"] = median(interval, 1);
+  // Where a drag frame goes: input (pick, gesture update), UI (panels), uploads, acquire,
+  // recording, GPU (submit to fence), present.
+  for (const char* k : {"cpu", "input", "window", "ui", "upload", "acquire", "record", "gpu", "present"})
+    state.counters[std::string("drag_") + k + "_ms"] = mean(t.parts[std::string(k) + "_ms"], 1);
   // The stencil preview is computed off the frame: how many of the drag frames got a new one.
   state.counters["previews_per_frame"] = t.gesture.empty() ? 0 : t.previews / double(t.gesture.size());
+  // Drag frames that drew the UI whole (the rest redrew the preview's rectangle only).
+  state.counters["ui_whole_per_frame"] = mean(t.parts["ui_redrawn"], 0);
+  state.counters["load_avg"] = loadAverage();
   state.counters["redraw_frame_ms"] = still;   // baseline: same viewer, nothing moving
   state.counters["drag_vs_redraw"] = still > 0 ? drag / still : 0;
   state.counters["idle_cpu_per_s"] = t.idleWall > 0 ? t.idleCpu / t.idleWall : 0;
   if (!std::getenv("JZ_BENCH_KEEP")) std::filesystem::remove_all(dir);
 }
 // Args: the resolution while the camera moves in percent of the window (--moving-scale; 100 is
-// the full-resolution baseline of the same run), and 0 = drag a pattern, 1 = orbit. A pattern
-// drag draws over the cached frame at full size whatever the first argument.
+// the full-resolution baseline of the same run), and 0 = drag a pattern, 1 = orbit, 2 = drag
+// a pattern with every frame drawn whole (--full-redraw: the baseline of the same run for the
+// partial redraw of the preview's rectangle). A pattern drag draws at full size whatever the
+// first argument.
 BENCHMARK(BM_ViewerDragSphere100k)
+    ->Args({50, 2})
     ->Args({50, 0})
     ->Args({100, 1})
     ->Args({50, 1})
