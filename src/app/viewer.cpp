@@ -37,6 +37,7 @@
 #include "pattern/pattern_registry.h"
 #include "render/anchor_resolver.h"
 #include "render/gpu_mesh.h"
+#include "render/host_look.h"
 #include "render/live_gpu_mesh.h"
 #include "render/look.h"
 #include "render/mesh_renderer.h"
@@ -187,6 +188,7 @@ struct FrameTime {
   double uiMs = 0;       // building the panels (ImGui::NewFrame .. Render, without input)
   double acquireMs = 0;  // vkAcquireNextImageKHR
   double recordMs = 0;   // recording the command buffer
+  double lookMs = 0;     // of which: the look's host parts drawn on the cached frame (host_look.h)
   double intervalMs = 0; // start of this frame to the start of the next (what fps is)
   double cpuMs = 0;      // CPU time of the process (all its threads) over that interval
   bool uiRedrawn = true; // the UI was drawn whole (not only inside the preview's rectangle)
@@ -283,6 +285,16 @@ class Viewer {
   std::uint64_t cachedRevision_ = ~0ull;
   Camera cachedCamera_;
   std::unique_ptr<render::ScreenTarget> screen_;
+  // The look's background image and silhouette outline, drawn on the cached frame as
+  // `jianzhi render` draws them (drawFrame); the image loaded once per path.
+  std::unique_ptr<render::HostLook> hostLook_;
+  render::Frame lookFrame_;
+  std::shared_ptr<const render::BackgroundImage> lookImage_;
+  std::filesystem::path lookImagePath_;
+  Look cachedLook_;
+  const render::BackgroundImage* cachedLookImage_ = nullptr;
+  double lastLookMs_ = 0;
+  std::shared_ptr<const render::BackgroundImage> lookBackground();
   std::unique_ptr<ImGuiLayer> imgui_;
   std::unique_ptr<render::MeshRenderer> offscreen_;  // pixel anchors of loaded scenes
   std::unique_ptr<render::LiveGpuMesh> liveGpu_;  // primitive i = live face i, patched per edit
@@ -516,6 +528,7 @@ void Viewer::run() {
     ft.uiMs = seconds(tIn, tUi) * 1e3;
     ft.acquireMs = lastAcquireMs_;
     ft.recordMs = lastRecordMs_;
+    ft.lookMs = lastLookMs_;
     ft.gesture = busy;
     ft.uiRedrawn = lastUiRedrawn_;
     ++frameCount_;
@@ -562,6 +575,7 @@ void Viewer::run() {
               ", \"ui_ms\": " + std::to_string(frameTimes_[i].uiMs) +
               ", \"acquire_ms\": " + std::to_string(frameTimes_[i].acquireMs) +
               ", \"record_ms\": " + std::to_string(frameTimes_[i].recordMs) +
+              ", \"look_ms\": " + std::to_string(frameTimes_[i].lookMs) +
               ", \"interval_ms\": " + std::to_string(frameTimes_[i].intervalMs) +
               ", \"cpu_ms\": " + std::to_string(frameTimes_[i].cpuMs) +
               ", \"ui_redrawn\": " + (frameTimes_[i].uiRedrawn ? "1" : "0") +
@@ -1342,6 +1356,30 @@ void Viewer::syncMeshes() {
   }
 }
 
+std::shared_ptr<const render::BackgroundImage> Viewer::lookBackground() {
+  // As `jianzhi render`: the path relative to the scene file (io::resolveLook), read once.
+  const scene::Scene& doc = session_->doc();
+  if (doc.look.background.empty()) {
+    lookImage_.reset();
+    lookImagePath_.clear();
+    return nullptr;
+  }
+  const std::filesystem::path path =
+      scenePath_.empty() ? doc.look.background : io::resolveLook(scenePath_, doc).background;
+  if (path != lookImagePath_) {
+    lookImagePath_ = path;
+    lookImage_.reset();
+    try {
+      auto img = std::make_shared<render::BackgroundImage>();
+      img->rgba = io::readPng(path, &img->width, &img->height);
+      lookImage_ = std::move(img);
+    } catch (const Error& e) {
+      session_->setMessage(std::string("look.background: ") + e.what());
+    }
+  }
+  return lookImage_;
+}
+
 void Viewer::recreateSwapchain() {
   while ((events_.framebufferWidth == 0 || events_.framebufferHeight == 0) &&
          !glfwWindowShouldClose(window_))  // minimized
@@ -1364,6 +1402,7 @@ void Viewer::drawFrame(bool capture) {
       std::uint32_t(fh) != swapchain_->extent().height)
     recreateSwapchain();
   const auto ta = Clock::now();
+  lastLookMs_ = 0;
   const auto index = swapchain_->acquire(imageAvailable_);
   lastAcquireMs_ = seconds(ta, Clock::now()) * 1e3;
   if (!index) {
@@ -1382,9 +1421,10 @@ void Viewer::drawFrame(bool capture) {
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   JZ_VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
-  // The scene's look, as `jianzhi render` draws it (its background image aside: the viewer
-  // clears to the look's colour).
-  const render::RenderOptions look = render::renderOptionsFor(session_->doc().look, int(extent.height));
+  // The scene's look, as `jianzhi render` draws it: the background image and the silhouette
+  // outline are drawn on the host (render/host_look.h), on the cached frame.
+  render::RenderOptions look = render::renderOptionsFor(session_->doc().look, int(extent.height));
+  look.backgroundImage = lookBackground();
   VkClearValue clears[3]{};
   clears[0].color = {{srgbToLinear(look.background.x), srgbToLinear(look.background.y),
                       srgbToLinear(look.background.z), 1.0f}};
@@ -1404,12 +1444,17 @@ void Viewer::drawFrame(bool capture) {
   Camera viewCamera = camera;
   viewCamera.width = int(viewExtent.width);
   viewCamera.height = int(viewExtent.height);
-  const bool overlayOnly = screen_->hasCache() && editing;
+  // With a look drawn on the host every frame but those of a moving camera comes from the
+  // cached frame, which carries it; while the camera orbits or pans the frames show the
+  // look's flat colour (the host parts cost a readback and a pass over every pixel), and the
+  // frame after the camera stops draws them.
+  const bool hostLook = render::hasHostLook(look) && screen_->hasCache();
+  const bool overlayOnly = screen_->hasCache() && (editing || (hostLook && !moving));
   bool cacheDrawn = false;
   // The same draw as `jianzhi render` (MeshRenderer): smooth crease normals, the look's outline.
-  auto drawModel = [&](const render::MeshPass& pass) {
+  auto drawModel = [&](VkCommandBuffer cmd, const render::MeshPass& pass) {
     const render::GpuMesh& liveMesh = liveGpu_->mesh();
-    pass.recordDraw(cmd_, viewExtent, liveMesh,
+    pass.recordDraw(cmd, viewExtent, liveMesh,
                     render::meshPushConstants(viewCamera, liveMesh.centre, look.shading, 0),
                     look.shading.outline);
   };
@@ -1419,10 +1464,10 @@ void Viewer::drawFrame(bool capture) {
   render::PaperShading marked;  // could not be cut: grey-blue, stays a preview
   marked.front = marked.back = {0.45f, 0.55f, 0.7f};
   marked.ambient = 0.6f;
-  auto drawOverlay = [&](const render::MeshPass& pass, const render::GpuMesh& m, const render::PaperShading& shade,
-                         std::uint32_t idBase) {
+  auto drawOverlay = [&](VkCommandBuffer cmd, const render::MeshPass& pass, const render::GpuMesh& m,
+                         const render::PaperShading& shade, std::uint32_t idBase) {
     if (!m.faceCount) return;
-    pass.recordDraw(cmd_, viewExtent, m.positions.handle(), m.indices.handle(), m.faceCount * 3,
+    pass.recordDraw(cmd, viewExtent, m.positions.handle(), m.indices.handle(), m.faceCount * 3,
                     render::meshPushConstants(viewCamera, m.centre, shade, idBase));
   };
   VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
@@ -1437,13 +1482,39 @@ void Viewer::drawFrame(bool capture) {
     // redraws, inside the preview's rectangle only, the cached model, the preview and the UI
     // over them: the UI is most of what lavapipe rasterizes in a frame.
     if (!cacheValid_ || cachedRevision_ != uploadedRevision_ || !sameView || cachedReduced_ ||
-        cachedFailed_ != uploadedFailed_) {
+        cachedFailed_ != uploadedFailed_ || !(cachedLook_ == session_->doc().look) ||
+        cachedLookImage_ != look.backgroundImage.get()) {
       rp.renderPass = cachePass_->renderPass();
       rp.framebuffer = screen_->cacheFramebuffer();
-      vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
-      drawModel(*cachePass_);
-      drawOverlay(*cachePass_, failedMesh_, marked, kFailedIdBase);
-      vkCmdEndRenderPass(cmd_);
+      auto drawCache = [&](VkCommandBuffer cmd) {
+        vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
+        drawModel(cmd, *cachePass_);
+        drawOverlay(cmd, *cachePass_, failedMesh_, marked, kFailedIdBase);
+        vkCmdEndRenderPass(cmd);
+      };
+      if (hostLook) {
+        // The cached frame drawn and read back first (colour and IDs), the look's host parts
+        // drawn on it by the functions `jianzhi render` uses, and the result copied back
+        // into the cached frame: every frame that copies the cache carries it.
+        const auto tl = Clock::now();
+        if (!hostLook_) hostLook_ = std::make_unique<render::HostLook>(ctx_);
+        const VkFormat f = swapchain_->format();
+        ctx_.submitAndWait([&](VkCommandBuffer c) {
+          drawCache(c);
+          screen_->recordCopyOut(c, render::ScreenTarget::CopyFrom::Cache);
+          hostLook_->recordReadColour(c, screen_->cacheColorImage(), extent,
+                                      f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM);
+        });
+        screen_->read(lookFrame_);
+        hostLook_->apply(lookFrame_, look);
+        hostLook_->recordWriteColour(cmd_, screen_->cacheColorImage());
+        lastLookMs_ = seconds(tl, Clock::now()) * 1e3;
+        log::info("look drawn on the cached frame: ", lastLookMs_, " ms");
+      } else {
+        drawCache(cmd_);
+      }
+      cachedLook_ = session_->doc().look;
+      cachedLookImage_ = look.backgroundImage.get();
       cacheValid_ = true;
       cachedRevision_ = uploadedRevision_;
       cachedFailed_ = uploadedFailed_;
@@ -1479,7 +1550,7 @@ void Viewer::drawFrame(bool capture) {
     rp.clearValueCount = 0;
     rp.pClearValues = nullptr;
     vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
-    drawOverlay(*loadPass_, previewMesh_, stencil, kPreviewIdBase);
+    drawOverlay(cmd_, *loadPass_, previewMesh_, stencil, kPreviewIdBase);
     vkCmdEndRenderPass(cmd_);
     // Picking reads the model: while the preview moves over the cached frame, its ID and
     // depth (copied out once, when it is drawn) stay what a pick sees.
@@ -1491,9 +1562,9 @@ void Viewer::drawFrame(bool capture) {
     rp.framebuffer = reduced ? screen_->reducedFramebuffer() : screen_->framebuffer(*index);
     vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
     const render::MeshPass& overPass = reduced ? *cachePass_ : *pass_;
-    drawModel(overPass);
-    drawOverlay(overPass, previewMesh_, stencil, kPreviewIdBase);
-    drawOverlay(overPass, failedMesh_, marked, kFailedIdBase);
+    drawModel(cmd_, overPass);
+    drawOverlay(cmd_, overPass, previewMesh_, stencil, kPreviewIdBase);
+    drawOverlay(cmd_, overPass, failedMesh_, marked, kFailedIdBase);
     vkCmdEndRenderPass(cmd_);
     if (reduced) screen_->recordReducedBlit(cmd_, image);
     using CopyFrom = render::ScreenTarget::CopyFrom;

@@ -101,7 +101,7 @@ ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::S
     }
     if (cachePass && swapchain.canCopyIn()) {
       const VkImageUsageFlags src = VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-      cacheColor_ = gpu::Image(ctx, extent_, f.color, src | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+      cacheColor_ = gpu::Image(ctx, extent_, f.color, src | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
                                VK_IMAGE_ASPECT_COLOR_BIT);
       cacheId_ = gpu::Image(ctx, extent_, f.triangleId, src | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
                             VK_IMAGE_ASPECT_COLOR_BIT);

@@ -60,6 +60,9 @@ class ScreenTarget {
   [[nodiscard]] bool hasCache() const { return cacheFramebuffer_ != VK_NULL_HANDLE; }
   /// The framebuffer of the cached frame (for the cache pass).
   [[nodiscard]] VkFramebuffer cacheFramebuffer() const { return cacheFramebuffer_; }
+  /// The cached colour image (TRANSFER_SRC_OPTIMAL between passes, TRANSFER_DST usage): the
+  /// viewer draws the look's host parts on it (render/host_look.h).
+  [[nodiscard]] VkImage cacheColorImage() const { return cacheColor_.handle(); }
   /// After the cache pass (in this or an earlier submission): copies the cached colour, ID
   /// and depth into swapchain image `image` and the screen's ID and depth images, leaving them
   /// in TRANSFER_DST_OPTIMAL for a pass made with screenPassFormats(format, true).
