@@ -32,6 +32,7 @@
 #include "app/face_locator.h"
 #include "bench_meshes.h"
 #include "io/mesh_io.h"
+#include "io/png.h"
 #include "io/scene_json.h"
 #include "render/gpu_mesh.h"
 #include "render/live_gpu_mesh.h"
@@ -61,6 +62,7 @@ struct ViewerTimes {
   std::map<std::string, std::vector<double>> parts;  // of the gesture frames, by field
   double idleWall = 0, idleCpu = 0;
   double previews = 0;  // previews shown (the worker's, as they finished)
+  std::vector<double> look;  // look_ms of the frames that drew the look's host parts
 };
 
 ViewerTimes runViewer(const std::filesystem::path& scene, const nlohmann::json& events,
@@ -80,6 +82,7 @@ ViewerTimes runViewer(const std::filesystem::path& scene, const nlohmann::json& 
   ViewerTimes t;
   for (const auto& f : j["frames"]) {
     const bool g = f["gesture"].get<bool>();
+    if (f["look_ms"].get<double>() > 0) t.look.push_back(f["look_ms"].get<double>());
     (g ? t.gesture : t.still).push_back(f["ms"].get<double>());
     if (!g) continue;
     for (const auto& [k, v] : f.items())
@@ -120,6 +123,18 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   scene::Scene s;
   s.meshPath = "sphere.obj";
   s.camera = Camera::framing(sphere.bounds(), {0, 0, 1}, 1280, 720);
+  // Args 3 and 4: the flat2d look over a background image, with its silhouette outline
+  // (drawn on the host on the cached frame: render/host_look.h).
+  const bool withLook = state.range(1) >= 3;
+  if (withLook) {
+    std::vector<std::uint8_t> bg(64 * 36 * 4);
+    for (std::size_t i = 0; i < bg.size(); i += 4)
+      bg[i] = std::uint8_t(i % 256), bg[i + 1] = 120, bg[i + 2] = std::uint8_t(255 - i % 256), bg[i + 3] = 255;
+    io::writePng(dir / "bg.png", 64, 36, bg);
+    s.look.style = LookStyle::Flat2d;
+    s.look.background = "bg.png";
+    s.look.outline = true;
+  }
   const app::FaceLocator locator(sphere);
   const Vec3 start = glm::normalize(Vec3(-0.25, 0, 1));
   scene::Placement p;
@@ -131,7 +146,7 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   const Vec3 px = s.camera.project(start);
   // Arg 0: drag the pattern 240 px to the right. Arg 1: orbit the camera by the same drag
   // started beside the model.
-  const bool orbit = state.range(1) == 1;
+  const bool orbit = state.range(1) == 1 || state.range(1) == 3;
   const bool fullRedraw = state.range(1) == 2;
   const Vec2 from = orbit ? Vec2(1200, 80) : Vec2(px.x, px.y);
   nlohmann::json events = {{"events", {
@@ -166,18 +181,29 @@ void BM_ViewerDragSphere100k(benchmark::State& state) {
   state.counters["redraw_frame_ms"] = still;   // baseline: same viewer, nothing moving
   state.counters["drag_vs_redraw"] = still > 0 ? drag / still : 0;
   state.counters["idle_cpu_per_s"] = t.idleWall > 0 ? t.idleCpu / t.idleWall : 0;
+  if (withLook) {
+    // What drawing the look's image and outline on the cached frame costs when it is drawn
+    // (the first, with the pipeline's warm-up, left out): after the camera stops, when a drag
+    // takes the placement out of the cut mesh, after the cut on release.
+    state.counters["look_frames"] = double(t.look.size());
+    state.counters["look_ms"] = mean(t.look, 1);
+    state.counters["look_gesture_ms"] = mean(t.parts["look_ms"], 1);  // on the drag frames
+  }
   if (!std::getenv("JZ_BENCH_KEEP")) std::filesystem::remove_all(dir);
 }
 // Args: the resolution while the camera moves in percent of the window (--moving-scale; 100 is
 // the full-resolution baseline of the same run), and 0 = drag a pattern, 1 = orbit, 2 = drag
 // a pattern with every frame drawn whole (--full-redraw: the baseline of the same run for the
-// partial redraw of the preview's rectangle). A pattern drag draws at full size whatever the
-// first argument.
+// partial redraw of the preview's rectangle), 3 = orbit and 4 = drag a pattern with the flat2d
+// look over a background image (against 1 and 0 of the same run). A pattern drag draws at full
+// size whatever the first argument.
 BENCHMARK(BM_ViewerDragSphere100k)
     ->Args({50, 2})
     ->Args({50, 0})
     ->Args({100, 1})
     ->Args({50, 1})
+    ->Args({50, 3})
+    ->Args({50, 4})
     ->UseManualTime()
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);

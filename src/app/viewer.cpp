@@ -1505,11 +1505,13 @@ void Viewer::drawFrame(bool capture) {
           hostLook_->recordReadColour(c, screen_->cacheColorImage(), extent,
                                       f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM);
         });
+        const auto tr = Clock::now();
         screen_->read(lookFrame_);
         hostLook_->apply(lookFrame_, look);
         hostLook_->recordWriteColour(cmd_, screen_->cacheColorImage());
         lastLookMs_ = seconds(tl, Clock::now()) * 1e3;
-        log::info("look drawn on the cached frame: ", lastLookMs_, " ms");
+        log::info("look drawn on the cached frame: ", lastLookMs_, " ms (draw and read back ",
+                  seconds(tl, tr) * 1e3, " ms)");
       } else {
         drawCache(cmd_);
       }
