@@ -12,6 +12,7 @@
 #include "gpu/context.h"
 #include "render/look.h"
 #include "render/mesh_renderer.h"
+#include "render/silhouette_outline.h"
 #include "surface/crease_normals.h"
 #include "surface/mesh.h"
 #include "trim/paper_shell.h"
@@ -107,6 +108,40 @@ void BM_RenderLook(benchmark::State& state) {
   state.SetLabel(std::string(toString(look.style)) + (o.silhouetteOutline ? " + silhouette" : ""));
 }
 
+// The host parts of a look alone (what the viewer adds to a redraw of its cached frame,
+// render/host_look.h) on the 100k-face sphere's flat2d frame at 1280x720: arg 0 the frame's
+// colour copied only (the baseline of the same run), 1 the background image (480x270, scaled
+// to cover), 2 the silhouette outline, 3 both.
+void BM_HostLookParts(benchmark::State& state) {
+  const TriangleSoup& soup = holedSphere(100000);
+  Look look;
+  look.style = LookStyle::Flat2d;
+  look.outline = true;
+  Box3 box;
+  for (const auto& q : soup.positions) box.extend(Vec3(q));
+  const Camera cam = Camera::framing(box, {0.3, 0.4, 1.0}, 1280, 720);
+  renderer().upload(soup, render::uploadOptionsFor(look));
+  const render::RenderOptions o = render::renderOptionsFor(look, cam.height);
+  render::RenderOptions plain = o;
+  plain.silhouetteOutline = false;
+  const render::Frame drawn = renderer().render(cam, plain);
+  render::BackgroundImage bg;
+  bg.width = 480;
+  bg.height = 270;
+  bg.rgba.resize(std::size_t(480 * 270 * 4));
+  for (std::size_t i = 0; i < bg.rgba.size(); ++i) bg.rgba[i] = std::uint8_t(i * 7 % 251);
+  render::Frame frame = drawn;
+  const int what = int(state.range(0));
+  for (auto _ : state) {
+    frame.rgba = drawn.rgba;
+    if (what & 1) render::compositeBackground(frame, bg);
+    if (what & 2) render::drawSilhouetteOutline(frame, o.shading.outlineWidthPx, o.shading.outlineColour);
+    benchmark::DoNotOptimize(frame.rgba.data());
+  }
+  static const char* labels[] = {"copy only", "background image", "silhouette outline", "both"};
+  state.SetLabel(labels[what]);
+}
+
 #define JZ_BENCH(fn, minTime) \
   BENCHMARK(fn)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(minTime)
 JZ_BENCH(BM_UploadPlain, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
@@ -114,6 +149,7 @@ JZ_BENCH(BM_UploadLook, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
 JZ_BENCH(BM_CreaseNormals, 0.2)->Arg(10000)->Arg(100000)->Arg(1000000);
 JZ_BENCH(BM_PaperShell, 0.2)->Arg(10000)->Arg(100000);
 JZ_BENCH(BM_RenderLook, 0.3)->Args({100000, 0})->Args({100000, 1})->Args({100000, 2})->Args({100000, 3});
+JZ_BENCH(BM_HostLookParts, 0.3)->Arg(0)->Arg(1)->Arg(2)->Arg(3);
 
 }  // namespace
 

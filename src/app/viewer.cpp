@@ -1507,11 +1507,12 @@ void Viewer::drawFrame(bool capture) {
         });
         const auto tr = Clock::now();
         screen_->read(lookFrame_);
+        const auto th = Clock::now();
         hostLook_->apply(lookFrame_, look);
         hostLook_->recordWriteColour(cmd_, screen_->cacheColorImage());
         lastLookMs_ = seconds(tl, Clock::now()) * 1e3;
         log::info("look drawn on the cached frame: ", lastLookMs_, " ms (draw and read back ",
-                  seconds(tl, tr) * 1e3, " ms)");
+                  seconds(tl, tr) * 1e3, " ms, image and outline ", seconds(th, Clock::now()) * 1e3, " ms)");
       } else {
         drawCache(cmd_);
       }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/error.h"
 #include "render/silhouette_outline.h"
@@ -30,28 +31,45 @@ void compositeBackground(Frame& frame, const BackgroundImage& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
     throw Error(ErrorCode::InvalidArgument, "background image size does not match its data");
-  // Cover: the image scaled by the larger of the two ratios, centred.
+  // Cover: the image scaled by the larger of the two ratios, centred. Bilinear, the texels
+  // clamped at the edges; the sample positions of a column (row) are the same on every row
+  // (column), so they are found once.
   const double s = std::max(double(frame.width) / image.width, double(frame.height) / image.height);
   const double ox = 0.5 * (image.width - frame.width / s), oy = 0.5 * (image.height - frame.height / s);
-  auto texel = [&](int x, int y, int k) {
-    x = std::clamp(x, 0, image.width - 1);
-    y = std::clamp(y, 0, image.height - 1);
-    return double(image.rgba[(std::size_t(y) * image.width + x) * 4 + k]);
+  struct Tap {
+    int a, b;  // the two texels (clamped)
+    double f;  // weight of b
   };
-  for (int row = 0; row < frame.height; ++row)
+  auto taps = [&](int n, double origin, int size) {
+    std::vector<Tap> t(std::size_t(std::max(n, 0)));
+    for (int i = 0; i < n; ++i) {
+      const double u = origin + (i + 0.5) / s - 0.5;
+      const int x0 = int(std::floor(u));
+      t[std::size_t(i)] = {std::clamp(x0, 0, size - 1), std::clamp(x0 + 1, 0, size - 1), u - x0};
+    }
+    return t;
+  };
+  const std::vector<Tap> cols = taps(frame.width, ox, image.width), rows = taps(frame.height, oy, image.height);
+  const std::size_t stride = std::size_t(image.width) * 4;
+  for (int row = 0; row < frame.height; ++row) {
+    const Tap& ty = rows[std::size_t(row)];
+    const std::uint8_t* top = &image.rgba[std::size_t(ty.a) * stride];
+    const std::uint8_t* bottom = &image.rgba[std::size_t(ty.b) * stride];
+    const double fy = ty.f;
     for (int col = 0; col < frame.width; ++col) {
       const std::size_t i = frame.index(col, row);
       if (frame.triangleId[i] != kBackgroundId) continue;
-      const double u = ox + (col + 0.5) / s - 0.5, v = oy + (row + 0.5) / s - 0.5;
-      const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
-      const double fx = u - x0, fy = v - y0;
+      const Tap& tx = cols[std::size_t(col)];
+      const double fx = tx.f;
+      const std::size_t a = std::size_t(tx.a) * 4, b = std::size_t(tx.b) * 4;
       for (int k = 0; k < 3; ++k) {
-        const double top = texel(x0, y0, k) * (1 - fx) + texel(x0 + 1, y0, k) * fx;
-        const double bottom = texel(x0, y0 + 1, k) * (1 - fx) + texel(x0 + 1, y0 + 1, k) * fx;
-        frame.rgba[4 * i + k] = std::uint8_t(std::lround(top * (1 - fy) + bottom * fy));
+        const double t = double(top[a + k]) * (1 - fx) + double(top[b + k]) * fx;
+        const double d = double(bottom[a + k]) * (1 - fx) + double(bottom[b + k]) * fx;
+        frame.rgba[4 * i + k] = std::uint8_t(t * (1 - fy) + d * fy + 0.5);  // in [0, 255]: rounded
       }
       frame.rgba[4 * i + 3] = 255;
     }
+  }
 }
 
 Frame MeshRenderer::render(const Camera& camera, const RenderOptions& options) {
