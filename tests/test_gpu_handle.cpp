@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gpu/buffer.h"
+#include "gpu/command_buffer.h"
 #include "gpu/compute_pipeline.h"
 #include "gpu/context.h"
 #include "gpu/gpu_face_distance.h"
@@ -185,6 +186,50 @@ TEST_F(GpuHandles, MovedAndReassignedObjectsAreDestroyedOnceOnLavapipe) {
   }
   semaphores.erase(semaphores.begin() + 2);
   { gpu::ComputePipeline p(ctx(), JZ_SPIRV(jz_spv_face_distance_comp), 2, 32); }
+  EXPECT_EQ(ctx().validationMessageCount(), 0u);
+}
+
+TEST_F(GpuHandles, ACommandBufferIsFreedOnceToItsPoolAndRecordsAfterAMove) {
+  gpu::CommandBuffer a(ctx().device(), ctx().commandPool());
+  ASSERT_TRUE(a);
+  const VkCommandBuffer raw = a.get();
+  gpu::CommandBuffer b(std::move(a));
+  EXPECT_FALSE(a);  // NOLINT(bugprone-use-after-move)
+  EXPECT_EQ(b.get(), raw);
+  a.reset();  // the emptied source frees nothing
+  gpu::CommandBuffer c(ctx().device(), ctx().commandPool());
+  c = std::move(b);  // frees c's own buffer first
+  EXPECT_EQ(c.get(), raw);
+  gpu::CommandBuffer& same = c;
+  c = std::move(same);
+  ASSERT_EQ(c.get(), raw);
+  // Still a live command buffer: it records and submits.
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  ASSERT_EQ(vkBeginCommandBuffer(c.get(), &begin), VK_SUCCESS);
+  ASSERT_EQ(vkEndCommandBuffer(c.get()), VK_SUCCESS);
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  const VkCommandBuffer cmd = c.get();
+  submit.pCommandBuffers = &cmd;
+  ASSERT_EQ(vkQueueSubmit(ctx().queue(), 1, &submit, VK_NULL_HANDLE), VK_SUCCESS);
+  ASSERT_EQ(vkQueueWaitIdle(ctx().queue()), VK_SUCCESS);
+  c.reset();
+  EXPECT_FALSE(c);
+  c.reset();
+  EXPECT_EQ(ctx().validationMessageCount(), 0u);
+}
+
+TEST_F(GpuHandles, AnAttachmentImageTakesItsAspectAndUsageFromItsFormat) {
+  const gpu::Image color = gpu::attachmentImage(ctx(), {8, 4}, VK_FORMAT_R32_UINT, VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+  const gpu::Image depth = gpu::attachmentImage(ctx(), {8, 4}, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+  EXPECT_EQ(color.aspect(), VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT));
+  EXPECT_EQ(depth.aspect(), VkImageAspectFlags(VK_IMAGE_ASPECT_DEPTH_BIT));
+  EXPECT_EQ(depth.extent().width, 8u);
+  EXPECT_EQ(depth.format(), VK_FORMAT_D32_SFLOAT);
+  EXPECT_NE(depth.view(), VK_NULL_HANDLE);
+  // A depth image made with COLOR_ATTACHMENT usage (or a view with the colour aspect) is what
+  // the validation layer would report here.
   EXPECT_EQ(ctx().validationMessageCount(), 0u);
 }
 

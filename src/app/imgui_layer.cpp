@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "gpu/framebuffer.h"
 #include "gpu/vk_check.h"
 
 namespace jz::app {
@@ -57,11 +58,14 @@ ImGuiLayer::ImGuiLayer(gpu::Context& ctx, const gpu::Swapchain& swapchain, GLFWw
     rp.pSubpasses = &subpass;
     rp.dependencyCount = 2;
     rp.pDependencies = deps;
-    JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &renderPass_));
+    VkRenderPass pass = VK_NULL_HANDLE;
+    JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &pass));
+    renderPass_ = gpu::Handle<vkDestroyRenderPass>(dev, pass);
     // The same pass into an image that is copied from afterwards (the composite): compatible
     // with the first, so ImGui's pipeline serves both.
     att.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &offscreenPass_));
+    JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &pass));
+    offscreenPass_ = gpu::Handle<vkDestroyRenderPass>(dev, pass);
 
     VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
     VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -69,7 +73,9 @@ ImGuiLayer::ImGuiLayer(gpu::Context& ctx, const gpu::Swapchain& swapchain, GLFWw
     dp.maxSets = 16;
     dp.poolSizeCount = 1;
     dp.pPoolSizes = &size;
-    JZ_VK_CHECK(vkCreateDescriptorPool(dev, &dp, nullptr, &pool_));
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    JZ_VK_CHECK(vkCreateDescriptorPool(dev, &dp, nullptr, &pool));
+    pool_ = gpu::Handle<vkDestroyDescriptorPool>(dev, pool);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -88,61 +94,45 @@ ImGuiLayer::ImGuiLayer(gpu::Context& ctx, const gpu::Swapchain& swapchain, GLFWw
     info.Device = dev;
     info.QueueFamily = ctx.queueFamily();
     info.Queue = ctx.queue();
-    info.DescriptorPool = pool_;
+    info.DescriptorPool = pool_.get();
     info.Subpass = 0;
     info.MinImageCount = swapchain.minImageCount();
     info.ImageCount = swapchain.imageCount();
     info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
     info.CheckVkResultFn = checkImGuiVk;
-    if (!ImGui_ImplVulkan_Init(&info, renderPass_))
+    if (!ImGui_ImplVulkan_Init(&info, renderPass_.get()))
       throw Error(ErrorCode::GpuError, "Dear ImGui: Vulkan backend failed to start");
     vulkanInit_ = true;
     ctx.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
     ImGui_ImplVulkan_DestroyFontUploadObjects();
     makeFramebuffers(swapchain);
   } catch (...) {
-    release();
+    shutdownImGui();  // the members made so far destroy themselves
     throw;
   }
 }
 
-ImGuiLayer::~ImGuiLayer() { release(); }
+ImGuiLayer::~ImGuiLayer() { shutdownImGui(); }
 
-void ImGuiLayer::release() {
+void ImGuiLayer::shutdownImGui() {
+  // Before the members go: ImGui's pipeline was made with renderPass_ and its font's
+  // descriptor set comes from pool_.
   if (ctx_.device()) vkDeviceWaitIdle(ctx_.device());
-  destroyFramebuffers();
   if (vulkanInit_) ImGui_ImplVulkan_Shutdown();
   if (glfwInit_) ImGui_ImplGlfw_Shutdown();
   if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
   vulkanInit_ = glfwInit_ = false;
-  if (pool_) vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
-  if (renderPass_) vkDestroyRenderPass(ctx_.device(), renderPass_, nullptr);
-  if (offscreenPass_) vkDestroyRenderPass(ctx_.device(), offscreenPass_, nullptr);
-  pool_ = VK_NULL_HANDLE;
-  renderPass_ = offscreenPass_ = VK_NULL_HANDLE;
 }
 
 void ImGuiLayer::makeFramebuffers(const gpu::Swapchain& swapchain) {
-  for (std::uint32_t i = 0; i < swapchain.imageCount(); ++i) {
-    VkImageView view = swapchain.view(i);
-    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-    info.renderPass = renderPass_;
-    info.attachmentCount = 1;
-    info.pAttachments = &view;
-    info.width = swapchain.extent().width;
-    info.height = swapchain.extent().height;
-    info.layers = 1;
-    VkFramebuffer fb = VK_NULL_HANDLE;
-    JZ_VK_CHECK(vkCreateFramebuffer(ctx_.device(), &info, nullptr, &fb));
-    framebuffers_.push_back(fb);
-  }
+  for (std::uint32_t i = 0; i < swapchain.imageCount(); ++i)
+    framebuffers_.push_back(
+        gpu::makeFramebuffer(ctx_.device(), renderPass_.get(), swapchain.extent(), {swapchain.view(i)}));
 }
 
 void ImGuiLayer::destroyFramebuffers() {
-  for (VkFramebuffer fb : framebuffers_) vkDestroyFramebuffer(ctx_.device(), fb, nullptr);
   framebuffers_.clear();
-  if (offscreenFramebuffer_) vkDestroyFramebuffer(ctx_.device(), offscreenFramebuffer_, nullptr);
-  offscreenFramebuffer_ = VK_NULL_HANDLE;
+  offscreenFramebuffer_.reset();
   offscreenView_ = VK_NULL_HANDLE;
 }
 
@@ -155,8 +145,8 @@ void ImGuiLayer::onSwapchainRecreated(const gpu::Swapchain& swapchain) {
 void ImGuiLayer::record(VkCommandBuffer cmd, std::uint32_t image, VkExtent2D extent,
                         const std::optional<VkRect2D>& only) {
   VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  begin.renderPass = renderPass_;
-  begin.framebuffer = framebuffers_[image];
+  begin.renderPass = renderPass_.get();
+  begin.framebuffer = framebuffers_[image].get();
   begin.renderArea = only.value_or(VkRect2D{{0, 0}, extent});
   ImDrawData* data = ImGui::GetDrawData();
   std::vector<ImVec4> clips;
@@ -186,21 +176,14 @@ void ImGuiLayer::record(VkCommandBuffer cmd, std::uint32_t image, VkExtent2D ext
 void ImGuiLayer::recordInto(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent) {
   if (view != offscreenView_ || extent.width != offscreenExtent_.width || extent.height != offscreenExtent_.height) {
     vkDeviceWaitIdle(ctx_.device());  // the old framebuffer may be in use
-    if (offscreenFramebuffer_) vkDestroyFramebuffer(ctx_.device(), offscreenFramebuffer_, nullptr);
-    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-    info.renderPass = offscreenPass_;
-    info.attachmentCount = 1;
-    info.pAttachments = &view;
-    info.width = extent.width;
-    info.height = extent.height;
-    info.layers = 1;
-    JZ_VK_CHECK(vkCreateFramebuffer(ctx_.device(), &info, nullptr, &offscreenFramebuffer_));
+    offscreenFramebuffer_.reset();
+    offscreenFramebuffer_ = gpu::makeFramebuffer(ctx_.device(), offscreenPass_.get(), extent, {view});
     offscreenView_ = view;
     offscreenExtent_ = extent;
   }
   VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  begin.renderPass = offscreenPass_;
-  begin.framebuffer = offscreenFramebuffer_;
+  begin.renderPass = offscreenPass_.get();
+  begin.framebuffer = offscreenFramebuffer_.get();
   begin.renderArea = {{0, 0}, extent};
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
   ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gpu/context.h"
+#include "gpu/handle.h"
 #include "gpu/swapchain.h"
 
 struct GLFWwindow;
@@ -35,15 +36,18 @@ class ImGuiLayer {
  private:
   void makeFramebuffers(const gpu::Swapchain& swapchain);
   void destroyFramebuffers();
-  void release();
+  /// ImGui's backends and context, before the members they use are destroyed.
+  void shutdownImGui();
 
+  // Destroyed bottom-up, after shutdownImGui: the framebuffers, then the passes they were
+  // made for and the descriptor pool (the device is the context's, which outlives this).
   gpu::Context& ctx_;
-  VkRenderPass renderPass_ = VK_NULL_HANDLE, offscreenPass_ = VK_NULL_HANDLE;
-  VkFramebuffer offscreenFramebuffer_ = VK_NULL_HANDLE;
+  gpu::Handle<vkDestroyDescriptorPool> pool_;
+  gpu::Handle<vkDestroyRenderPass> renderPass_, offscreenPass_;
+  std::vector<gpu::Handle<vkDestroyFramebuffer>> framebuffers_;  // one a swapchain image
+  gpu::Handle<vkDestroyFramebuffer> offscreenFramebuffer_;
   VkImageView offscreenView_ = VK_NULL_HANDLE;
   VkExtent2D offscreenExtent_{0, 0};
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  std::vector<VkFramebuffer> framebuffers_;
   bool vulkanInit_ = false, glfwInit_ = false;
 };
 

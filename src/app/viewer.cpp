@@ -28,6 +28,8 @@
 #include "app/window_events.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "gpu/command_buffer.h"
+#include "gpu/handle.h"
 #include "gpu/swapchain.h"
 #include "gpu/vk_check.h"
 #include "io/atomic_file.h"
@@ -298,6 +300,12 @@ class Viewer {
   std::uint64_t dirtyOverlay_ = ~0ull;
   Camera dirtyCamera_;
   bool lastUiRedrawn_ = true;
+  // The frame's command buffer, semaphore and fence: destroyed with the members (after the
+  // device is idle, ~Viewer), before the swapchain and passes above; the context (its device
+  // and command pool) outlives the viewer. drawFrame uses the raw handles below them.
+  gpu::CommandBuffer cmdOwner_;
+  gpu::Handle<vkDestroySemaphore> imageAvailableOwner_;
+  gpu::Handle<vkDestroyFence> fenceOwner_;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkSemaphore imageAvailable_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
@@ -373,15 +381,14 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
   glfwGetWindowContentScale(window_, &sx, &sy);
   imgui_ = std::make_unique<ImGuiLayer>(ctx_, *swapchain_, window_, std::max(1.0f, sx));
 
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = ctx_.commandPool();
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  JZ_VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &alloc, &cmd_));
+  cmdOwner_ = gpu::CommandBuffer(ctx_.device(), ctx_.commandPool());
+  cmd_ = cmdOwner_.get();
   VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
   JZ_VK_CHECK(vkCreateSemaphore(ctx_.device(), &si, nullptr, &imageAvailable_));
+  imageAvailableOwner_ = gpu::Handle<vkDestroySemaphore>(ctx_.device(), imageAvailable_);
   VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   JZ_VK_CHECK(vkCreateFence(ctx_.device(), &fi, nullptr, &fence_));
+  fenceOwner_ = gpu::Handle<vkDestroyFence>(ctx_.device(), fence_);
 
   thumbnails_ = makePatternThumbnails();
   auto resolver = [this](const surface::Mesh& m, const Camera& c, const scene::PixelAnchor& px) {
@@ -407,9 +414,6 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
 Viewer::~Viewer() {
   vkDeviceWaitIdle(ctx_.device());
   imgui_.reset();
-  if (fence_) vkDestroyFence(ctx_.device(), fence_, nullptr);
-  if (imageAvailable_) vkDestroySemaphore(ctx_.device(), imageAvailable_, nullptr);
-  if (cmd_) vkFreeCommandBuffers(ctx_.device(), ctx_.commandPool(), 1, &cmd_);
   glfwSetWindowUserPointer(window_, nullptr);
 }
 

@@ -17,6 +17,22 @@ void requireFormatFeatures(const Context& ctx, VkFormat format, VkFormatFeatureF
                                          " lacks the needed features on " + ctx.deviceName());
 }
 
+Image attachmentImage(Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags extra) {
+  switch (format) {
+    case VK_FORMAT_D16_UNORM:
+    case VK_FORMAT_X8_D24_UNORM_PACK32:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_D16_UNORM_S8_UINT:
+    case VK_FORMAT_D24_UNORM_S8_UINT:
+    case VK_FORMAT_D32_SFLOAT_S8_UINT:
+      return Image(ctx, extent, format, extra | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                   VK_IMAGE_ASPECT_DEPTH_BIT);
+    default:
+      return Image(ctx, extent, format, extra | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                   VK_IMAGE_ASPECT_COLOR_BIT);
+  }
+}
+
 Handle<vkDestroyImageView> createImageView(VkDevice device, VkImage image, VkFormat format,
                                            VkImageAspectFlags aspect) {
   VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};

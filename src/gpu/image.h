@@ -38,6 +38,10 @@ class Image {
 Handle<vkDestroyImageView> createImageView(VkDevice device, VkImage image, VkFormat format,
                                            VkImageAspectFlags aspect);
 
+/// An image a render pass draws into (a colour attachment, or a depth attachment with the
+/// depth aspect for a depth format) with usage extra besides (transfers). Throws as Image.
+Image attachmentImage(Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags extra);
+
 /// Throws GpuError unless format supports every feature in features with optimal tiling.
 void requireFormatFeatures(const Context& ctx, VkFormat format, VkFormatFeatureFlags features,
                            const char* what);

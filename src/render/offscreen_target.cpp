@@ -3,7 +3,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "gpu/vk_check.h"
+#include "gpu/framebuffer.h"
 
 namespace jz::render {
 namespace {
@@ -44,12 +44,9 @@ OffscreenTarget::OffscreenTarget(gpu::Context& ctx, const MeshPass& pass, VkExte
   gpu::requireFormatFeatures(ctx, f.depth, VK_FORMAT_FEATURE_TRANSFER_SRC_BIT, "depth readback");
 
   const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  color_ = gpu::Image(ctx, extent, f.color, usage | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                      VK_IMAGE_ASPECT_COLOR_BIT);
-  triangleId_ = gpu::Image(ctx, extent, f.triangleId,
-                           usage | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
-  depth_ = gpu::Image(ctx, extent, f.depth, usage | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                      VK_IMAGE_ASPECT_DEPTH_BIT);
+  color_ = gpu::attachmentImage(ctx, extent, f.color, usage);
+  triangleId_ = gpu::attachmentImage(ctx, extent, f.triangleId, usage);
+  depth_ = gpu::attachmentImage(ctx, extent, f.depth, usage);
   // 4 bytes per texel for each: RGBA8, R32_UINT, and the depth aspect of D32_SFLOAT.
   const VkDeviceSize bytes = VkDeviceSize(extent.width) * extent.height * 4;
   const VkBufferUsageFlags dst = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
@@ -57,17 +54,8 @@ OffscreenTarget::OffscreenTarget(gpu::Context& ctx, const MeshPass& pass, VkExte
   triangleIdOut_ = gpu::Buffer(ctx, bytes, dst, gpu::MemoryUse::Readback);
   depthOut_ = gpu::Buffer(ctx, bytes, dst, gpu::MemoryUse::Readback);
 
-  const VkImageView views[3] = {color_.view(), triangleId_.view(), depth_.view()};
-  VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  info.renderPass = pass.renderPass();
-  info.attachmentCount = 3;
-  info.pAttachments = views;
-  info.width = extent.width;
-  info.height = extent.height;
-  info.layers = 1;
-  VkFramebuffer framebuffer = VK_NULL_HANDLE;
-  JZ_VK_CHECK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &framebuffer));
-  framebuffer_ = gpu::Handle<vkDestroyFramebuffer>(ctx.device(), framebuffer);
+  framebuffer_ = gpu::makeFramebuffer(ctx.device(), pass.renderPass(), extent,
+                                      {color_.view(), triangleId_.view(), depth_.view()});
 }
 
 void OffscreenTarget::recordCopyOut(VkCommandBuffer cmd, const FrameParts& parts) const {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "gpu/vk_check.h"
+#include "gpu/framebuffer.h"
 
 namespace jz::render {
 
@@ -30,21 +30,6 @@ MeshPassFormats reducedLoadPassFormats(VkFormat colorFormat) {
 
 namespace {
 
-VkFramebuffer makeFramebuffer(gpu::Context& ctx, VkRenderPass pass, VkExtent2D extent,
-                              const gpu::Image& color, const gpu::Image& id, const gpu::Image& depth) {
-  const VkImageView views[3] = {color.view(), id.view(), depth.view()};
-  VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  info.renderPass = pass;
-  info.attachmentCount = 3;
-  info.pAttachments = views;
-  info.width = extent.width;
-  info.height = extent.height;
-  info.layers = 1;
-  VkFramebuffer fb = VK_NULL_HANDLE;
-  JZ_VK_CHECK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &fb));
-  return fb;
-}
-
 bool canBlit(gpu::Context& ctx, VkFormat format) {
   VkFormatProperties props{};
   vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), format, &props);
@@ -66,11 +51,35 @@ VkImageMemoryBarrier imageBarrier(VkImage img, VkImageAspectFlags aspect, VkImag
   return b;
 }
 
+// Colour, ID and depth into TRANSFER_DST_OPTIMAL, old contents discarded (UNDEFINED), once
+// the work of the stages `after` is done.
+void discardToTransferDst(VkCommandBuffer cmd, VkPipelineStageFlags after, VkImage color, VkImage id,
+                          VkImage depth) {
+  const VkImageLayout U = VK_IMAGE_LAYOUT_UNDEFINED, D = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  const VkImageMemoryBarrier barriers[3] = {
+      imageBarrier(color, VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
+      imageBarrier(id, VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
+      imageBarrier(depth, VK_IMAGE_ASPECT_DEPTH_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT)};
+  vkCmdPipelineBarrier(cmd, after, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 3, barriers);
+}
+
+// The texels of rect from `from` (TRANSFER_SRC_OPTIMAL) into the same place of `to`
+// (TRANSFER_DST_OPTIMAL).
+void copyRect(VkCommandBuffer cmd, VkImage from, VkImage to, VkImageAspectFlags aspect, const VkRect2D& rect) {
+  VkImageCopy region{};
+  region.srcSubresource = {aspect, 0, 0, 1};
+  region.dstSubresource = {aspect, 0, 0, 1};
+  region.srcOffset = region.dstOffset = {rect.offset.x, rect.offset.y, 0};
+  region.extent = {rect.extent.width, rect.extent.height, 1};
+  vkCmdCopyImage(cmd, from, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                 &region);
+}
+
 }  // namespace
 
 ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::Swapchain& swapchain,
                            const MeshPass* cachePass, double reducedScale)
-    : ctx_(ctx), extent_(swapchain.extent()), generation_(swapchain.generation()) {
+    : extent_(swapchain.extent()), generation_(swapchain.generation()) {
   const MeshPassFormats& f = pass.formats();
   if (f.color != swapchain.format() || f.triangleId != VK_FORMAT_R32_UINT ||
       f.depth != VK_FORMAT_D32_SFLOAT ||
@@ -78,97 +87,49 @@ ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::S
       f.depthFinalLayout != VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL)
     throw Error(ErrorCode::Internal, "screen target needs a pass from screenPassFormats");
   const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-  triangleId_ = gpu::Image(ctx, extent_, f.triangleId, usage | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                           VK_IMAGE_ASPECT_COLOR_BIT);
-  depth_ = gpu::Image(ctx, extent_, f.depth, usage | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                      VK_IMAGE_ASPECT_DEPTH_BIT);
+  triangleId_ = gpu::attachmentImage(ctx, extent_, f.triangleId, usage);
+  depth_ = gpu::attachmentImage(ctx, extent_, f.depth, usage);
   const VkDeviceSize bytes = VkDeviceSize(extent_.width) * extent_.height * 4;
   triangleIdOut_ = gpu::Buffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
   depthOut_ = gpu::Buffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
-  try {
-    for (std::uint32_t i = 0; i < swapchain.imageCount(); ++i) {
-      const VkImageView views[3] = {swapchain.view(i), triangleId_.view(), depth_.view()};
-      VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-      info.renderPass = pass.renderPass();
-      info.attachmentCount = 3;
-      info.pAttachments = views;
-      info.width = extent_.width;
-      info.height = extent_.height;
-      info.layers = 1;
-      VkFramebuffer fb = VK_NULL_HANDLE;
-      JZ_VK_CHECK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &fb));
-      framebuffers_.push_back(fb);
+  const VkDevice dev = ctx.device();
+  for (std::uint32_t i = 0; i < swapchain.imageCount(); ++i)
+    framebuffers_.push_back(gpu::makeFramebuffer(dev, pass.renderPass(), extent_,
+                                                 {swapchain.view(i), triangleId_.view(), depth_.view()}));
+  if (cachePass && swapchain.canCopyIn()) {
+    const VkImageUsageFlags src = VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    cacheColor_ = gpu::attachmentImage(ctx, extent_, f.color, src);
+    cacheId_ = gpu::attachmentImage(ctx, extent_, f.triangleId, src);
+    cacheDepth_ = gpu::attachmentImage(ctx, extent_, f.depth, src);
+    compositeColor_ = gpu::attachmentImage(ctx, extent_, f.color, src | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    cacheFramebuffer_ = gpu::makeFramebuffer(dev, cachePass->renderPass(), extent_,
+                                             {cacheColor_.view(), cacheId_.view(), cacheDepth_.view()});
+    if (reducedScale < 1 && reducedScale > 0 && canBlit(ctx, f.color)) {
+      reducedExtent_ = {std::max(1u, std::uint32_t(std::lround(extent_.width * reducedScale))),
+                        std::max(1u, std::uint32_t(std::lround(extent_.height * reducedScale)))};
+      const VkImageUsageFlags both = src | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+      reducedColor_ = gpu::attachmentImage(ctx, reducedExtent_, f.color, both);
+      reducedId_ = gpu::attachmentImage(ctx, reducedExtent_, f.triangleId, both);
+      reducedDepth_ = gpu::attachmentImage(ctx, reducedExtent_, f.depth, both);
+      reducedCacheColor_ = gpu::attachmentImage(ctx, reducedExtent_, f.color, src);
+      reducedCacheId_ = gpu::attachmentImage(ctx, reducedExtent_, f.triangleId, src);
+      reducedCacheDepth_ = gpu::attachmentImage(ctx, reducedExtent_, f.depth, src);
+      reducedFramebuffer_ = gpu::makeFramebuffer(dev, cachePass->renderPass(), reducedExtent_,
+                                                 {reducedColor_.view(), reducedId_.view(), reducedDepth_.view()});
+      reducedCacheFramebuffer_ =
+          gpu::makeFramebuffer(dev, cachePass->renderPass(), reducedExtent_,
+                               {reducedCacheColor_.view(), reducedCacheId_.view(), reducedCacheDepth_.view()});
     }
-    if (cachePass && swapchain.canCopyIn()) {
-      const VkImageUsageFlags src = VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-      cacheColor_ = gpu::Image(ctx, extent_, f.color, src | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                               VK_IMAGE_ASPECT_COLOR_BIT);
-      cacheId_ = gpu::Image(ctx, extent_, f.triangleId, src | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                            VK_IMAGE_ASPECT_COLOR_BIT);
-      cacheDepth_ = gpu::Image(ctx, extent_, f.depth, src | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                               VK_IMAGE_ASPECT_DEPTH_BIT);
-      compositeColor_ = gpu::Image(ctx, extent_, f.color,
-                                   src | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
-                                   VK_IMAGE_ASPECT_COLOR_BIT);
-      const VkImageView views[3] = {cacheColor_.view(), cacheId_.view(), cacheDepth_.view()};
-      VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-      info.renderPass = cachePass->renderPass();
-      info.attachmentCount = 3;
-      info.pAttachments = views;
-      info.width = extent_.width;
-      info.height = extent_.height;
-      info.layers = 1;
-      JZ_VK_CHECK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &cacheFramebuffer_));
-      if (reducedScale < 1 && reducedScale > 0 && canBlit(ctx, f.color)) {
-        reducedExtent_ = {std::max(1u, std::uint32_t(std::lround(extent_.width * reducedScale))),
-                          std::max(1u, std::uint32_t(std::lround(extent_.height * reducedScale)))};
-        const VkImageUsageFlags both = src | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-        const VkImageUsageFlags color = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-        const VkImageUsageFlags depth = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-        reducedColor_ = gpu::Image(ctx, reducedExtent_, f.color, both | color, VK_IMAGE_ASPECT_COLOR_BIT);
-        reducedId_ = gpu::Image(ctx, reducedExtent_, f.triangleId, both | color, VK_IMAGE_ASPECT_COLOR_BIT);
-        reducedDepth_ = gpu::Image(ctx, reducedExtent_, f.depth, both | depth, VK_IMAGE_ASPECT_DEPTH_BIT);
-        reducedCacheColor_ = gpu::Image(ctx, reducedExtent_, f.color, src | color, VK_IMAGE_ASPECT_COLOR_BIT);
-        reducedCacheId_ = gpu::Image(ctx, reducedExtent_, f.triangleId, src | color, VK_IMAGE_ASPECT_COLOR_BIT);
-        reducedCacheDepth_ = gpu::Image(ctx, reducedExtent_, f.depth, src | depth, VK_IMAGE_ASPECT_DEPTH_BIT);
-        reducedFramebuffer_ = makeFramebuffer(ctx, cachePass->renderPass(), reducedExtent_, reducedColor_,
-                                              reducedId_, reducedDepth_);
-        reducedCacheFramebuffer_ = makeFramebuffer(ctx, cachePass->renderPass(), reducedExtent_,
-                                                   reducedCacheColor_, reducedCacheId_, reducedCacheDepth_);
-      }
-    }
-  } catch (...) {
-    for (VkFramebuffer fb : framebuffers_) vkDestroyFramebuffer(ctx.device(), fb, nullptr);
-    if (cacheFramebuffer_) vkDestroyFramebuffer(ctx.device(), cacheFramebuffer_, nullptr);
-    if (reducedFramebuffer_) vkDestroyFramebuffer(ctx.device(), reducedFramebuffer_, nullptr);
-    throw;
   }
-}
-
-ScreenTarget::~ScreenTarget() {
-  for (VkFramebuffer fb : framebuffers_) vkDestroyFramebuffer(ctx_.device(), fb, nullptr);
-  if (cacheFramebuffer_) vkDestroyFramebuffer(ctx_.device(), cacheFramebuffer_, nullptr);
-  if (reducedFramebuffer_) vkDestroyFramebuffer(ctx_.device(), reducedFramebuffer_, nullptr);
-  if (reducedCacheFramebuffer_) vkDestroyFramebuffer(ctx_.device(), reducedCacheFramebuffer_, nullptr);
 }
 
 void ScreenTarget::recordReducedRestore(VkCommandBuffer cmd) const {
   // The reduced frame's old contents are discarded (UNDEFINED); the last frame's copies and
   // blits out of it are done first (the barrier's source stage).
-  const VkImageLayout U = VK_IMAGE_LAYOUT_UNDEFINED, D = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  const VkImageMemoryBarrier barriers[3] = {
-      imageBarrier(reducedColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
-      imageBarrier(reducedId_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
-      imageBarrier(reducedDepth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT)};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
-                       nullptr, 0, nullptr, 3, barriers);
+  discardToTransferDst(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, reducedColor_.handle(), reducedId_.handle(),
+                       reducedDepth_.handle());
   auto copy = [&](const gpu::Image& from, const gpu::Image& to, VkImageAspectFlags aspect) {
-    VkImageCopy region{};
-    region.srcSubresource = {aspect, 0, 0, 1};
-    region.dstSubresource = {aspect, 0, 0, 1};
-    region.extent = {reducedExtent_.width, reducedExtent_.height, 1};
-    vkCmdCopyImage(cmd, from.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to.handle(),
-                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    copyRect(cmd, from.handle(), to.handle(), aspect, {{0, 0}, reducedExtent_});
   };
   copy(reducedCacheColor_, reducedColor_, VK_IMAGE_ASPECT_COLOR_BIT);
   copy(reducedCacheId_, reducedId_, VK_IMAGE_ASPECT_COLOR_BIT);
@@ -198,29 +159,10 @@ void ScreenTarget::recordRestore(VkCommandBuffer cmd, VkImage image, bool restor
   // Old contents are discarded (UNDEFINED): the swapchain image after its acquire (the
   // submission waits for that at COLOR_ATTACHMENT_OUTPUT, chained here), ID and depth after
   // the last frame's copy out.
-  auto toDst = [](VkImage img, VkImageAspectFlags aspect) {
-    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    b.srcAccessMask = 0;
-    b.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = img;
-    b.subresourceRange = {aspect, 0, 1, 0, 1};
-    return b;
-  };
-  const VkImageMemoryBarrier barriers[3] = {toDst(image, VK_IMAGE_ASPECT_COLOR_BIT),
-                                            toDst(triangleId_.handle(), VK_IMAGE_ASPECT_COLOR_BIT),
-                                            toDst(depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT)};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                       VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 3, barriers);
+  discardToTransferDst(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, image,
+                       triangleId_.handle(), depth_.handle());
   auto copy = [&](const gpu::Image& from, VkImage to, VkImageAspectFlags aspect) {
-    VkImageCopy region{};
-    region.srcSubresource = {aspect, 0, 0, 1};
-    region.dstSubresource = {aspect, 0, 0, 1};
-    region.extent = {extent_.width, extent_.height, 1};
-    vkCmdCopyImage(cmd, from.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to,
-                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    copyRect(cmd, from.handle(), to, aspect, {{0, 0}, extent_});
   };
   copy(cacheColor_, image, VK_IMAGE_ASPECT_COLOR_BIT);
   if (restoreId) copy(cacheId_, triangleId_.handle(), VK_IMAGE_ASPECT_COLOR_BIT);
@@ -234,12 +176,7 @@ void ScreenTarget::recordCompositeFromCache(VkCommandBuffer cmd) const {
                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
                        nullptr, 1, &b);
-  VkImageCopy region{};
-  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.extent = {extent_.width, extent_.height, 1};
-  vkCmdCopyImage(cmd, cacheColor_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, compositeColor_.handle(),
-                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  copyRect(cmd, cacheColor_.handle(), compositeColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, {{0, 0}, extent_});
   b = imageBarrier(compositeColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
                    VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
@@ -248,21 +185,10 @@ void ScreenTarget::recordCompositeFromCache(VkCommandBuffer cmd) const {
 }
 
 void ScreenTarget::recordDirtyRestore(VkCommandBuffer cmd, VkImage image, const VkRect2D& dirty) const {
-  const VkImageLayout U = VK_IMAGE_LAYOUT_UNDEFINED, D = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-  const VkImageMemoryBarrier barriers[3] = {
-      imageBarrier(image, VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
-      imageBarrier(triangleId_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
-      imageBarrier(depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT)};
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                       VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 3, barriers);
+  discardToTransferDst(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, image,
+                       triangleId_.handle(), depth_.handle());
   auto copy = [&](const gpu::Image& from, VkImage to, VkImageAspectFlags aspect, const VkRect2D& r) {
-    VkImageCopy region{};
-    region.srcSubresource = {aspect, 0, 0, 1};
-    region.dstSubresource = {aspect, 0, 0, 1};
-    region.srcOffset = region.dstOffset = {r.offset.x, r.offset.y, 0};
-    region.extent = {r.extent.width, r.extent.height, 1};
-    vkCmdCopyImage(cmd, from.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to,
-                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    copyRect(cmd, from.handle(), to, aspect, r);
   };
   copy(compositeColor_, image, VK_IMAGE_ASPECT_COLOR_BIT, {{0, 0}, extent_});
   if (dirty.extent.width == 0 || dirty.extent.height == 0) return;

@@ -9,6 +9,7 @@
 
 #include "gpu/buffer.h"
 #include "gpu/context.h"
+#include "gpu/handle.h"
 #include "gpu/image.h"
 #include "gpu/swapchain.h"
 #include "render/frame.h"
@@ -41,13 +42,12 @@ class ScreenTarget {
   /// blitted into; hasReduced() says whether it is there.
   ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::Swapchain& swapchain,
                const MeshPass* cachePass = nullptr, double reducedScale = 1.0);
-  ~ScreenTarget();
   ScreenTarget(const ScreenTarget&) = delete;
   ScreenTarget& operator=(const ScreenTarget&) = delete;
 
   [[nodiscard]] VkExtent2D extent() const { return extent_; }
   [[nodiscard]] std::uint64_t swapchainGeneration() const { return generation_; }
-  [[nodiscard]] VkFramebuffer framebuffer(std::uint32_t image) const { return framebuffers_[image]; }
+  [[nodiscard]] VkFramebuffer framebuffer(std::uint32_t image) const { return framebuffers_[image].get(); }
   /// After the mesh pass ended: copy triangle ID and depth out (and make them host-visible):
   /// those of the screen, of the reduced frame, or of the cached frame (the model without the
   /// overlays drawn over it: what a drag picks on).
@@ -57,9 +57,9 @@ class ScreenTarget {
   /// size of what was copied out.
   void read(Frame& frame) const;
 
-  [[nodiscard]] bool hasCache() const { return cacheFramebuffer_ != VK_NULL_HANDLE; }
+  [[nodiscard]] bool hasCache() const { return static_cast<bool>(cacheFramebuffer_); }
   /// The framebuffer of the cached frame (for the cache pass).
-  [[nodiscard]] VkFramebuffer cacheFramebuffer() const { return cacheFramebuffer_; }
+  [[nodiscard]] VkFramebuffer cacheFramebuffer() const { return cacheFramebuffer_.get(); }
   /// After the cache pass (in this or an earlier submission): copies the cached colour, ID
   /// and depth into swapchain image `image` and the screen's ID and depth images, leaving them
   /// in TRANSFER_DST_OPTIMAL for a pass made with screenPassFormats(format, true).
@@ -80,12 +80,12 @@ class ScreenTarget {
   /// Outside `dirty` the screen's depth is undefined: draw only inside it.
   void recordDirtyRestore(VkCommandBuffer cmd, VkImage image, const VkRect2D& dirty) const;
 
-  [[nodiscard]] bool hasReduced() const { return reducedFramebuffer_ != VK_NULL_HANDLE; }
+  [[nodiscard]] bool hasReduced() const { return static_cast<bool>(reducedFramebuffer_); }
   [[nodiscard]] VkExtent2D reducedExtent() const { return reducedExtent_; }
   /// The reduced frame (for the cache pass from a clear, or reducedLoadPassFormats over a
   /// restore) and its cached copy (for the cache pass).
-  [[nodiscard]] VkFramebuffer reducedFramebuffer() const { return reducedFramebuffer_; }
-  [[nodiscard]] VkFramebuffer reducedCacheFramebuffer() const { return reducedCacheFramebuffer_; }
+  [[nodiscard]] VkFramebuffer reducedFramebuffer() const { return reducedFramebuffer_.get(); }
+  [[nodiscard]] VkFramebuffer reducedCacheFramebuffer() const { return reducedCacheFramebuffer_.get(); }
   /// The reduced cached frame into the reduced frame (left in TRANSFER_DST_OPTIMAL).
   void recordReducedRestore(VkCommandBuffer cmd) const;
   /// After a pass into the reduced frame: its colour scaled onto swapchain image `image`, left
@@ -93,18 +93,19 @@ class ScreenTarget {
   void recordReducedBlit(VkCommandBuffer cmd, VkImage image) const;
 
  private:
-  gpu::Context& ctx_;
+  // Each framebuffer is declared after the images it views, so it is destroyed before them.
+  using Framebuffer = gpu::Handle<vkDestroyFramebuffer>;
   VkExtent2D extent_;
   std::uint64_t generation_ = 0;
   gpu::Image triangleId_, depth_;
   gpu::Buffer triangleIdOut_, depthOut_;
-  std::vector<VkFramebuffer> framebuffers_;
+  std::vector<Framebuffer> framebuffers_;  // one a swapchain image
   gpu::Image cacheColor_, cacheId_, cacheDepth_, compositeColor_;
-  VkFramebuffer cacheFramebuffer_ = VK_NULL_HANDLE;
+  Framebuffer cacheFramebuffer_;
   VkExtent2D reducedExtent_{0, 0};
   gpu::Image reducedColor_, reducedId_, reducedDepth_;
   gpu::Image reducedCacheColor_, reducedCacheId_, reducedCacheDepth_;
-  VkFramebuffer reducedFramebuffer_ = VK_NULL_HANDLE, reducedCacheFramebuffer_ = VK_NULL_HANDLE;
+  Framebuffer reducedFramebuffer_, reducedCacheFramebuffer_;
   VkExtent2D outExtent_{0, 0};  // of the last copy out
 };
 
