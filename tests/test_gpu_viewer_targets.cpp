@@ -1,0 +1,82 @@
+// The viewer's screen target and UI layer on a real swapchain (a GLFW window under
+// `xvfb-run -a`, lavapipe, the validation layer): made, remade after the swapchain is
+// recreated (as Viewer::recreateSwapchain does on a resize), and dropped with a context of the
+// test's own, so that vkDestroyDevice, where the layer names every object still alive, would
+// report a framebuffer, pass or pool that was not destroyed.
+#include <gtest/gtest.h>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <memory>
+#include <string>
+
+#include "app/imgui_layer.h"
+#include "gpu/context.h"
+#include "gpu/swapchain.h"
+#include "gpu/vk_check.h"
+#include "render/mesh_pass.h"
+#include "render/screen_target.h"
+
+using namespace jz;
+
+namespace {
+
+TEST(ViewerTargets, RemadeAfterASwapchainRecreateAndNothingIsLeftWhenTheDeviceGoes) {
+  ASSERT_TRUE(glfwInit()) << "needs a display: run under xvfb-run -a";
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  GLFWwindow* window = glfwCreateWindow(320, 240, "test_gpu_viewer_targets", nullptr, nullptr);
+  ASSERT_NE(window, nullptr);
+  testing::internal::CaptureStderr();
+  {
+    gpu::ContextOptions co;
+    co.validation = true;
+    std::uint32_t n = 0;
+    const char** exts = glfwGetRequiredInstanceExtensions(&n);
+    for (std::uint32_t i = 0; i < n; ++i) co.instanceExtensions.push_back(exts[i]);
+    co.deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    co.createSurface = [window](VkInstance instance) {
+      VkSurfaceKHR surface = VK_NULL_HANDLE;
+      gpu::vkCheck(glfwCreateWindowSurface(instance, window, nullptr, &surface), "glfwCreateWindowSurface");
+      return surface;
+    };
+    gpu::Context ctx(co);
+    gpu::Swapchain swapchain(ctx, {320, 240});
+    render::MeshPass pass(ctx, render::screenPassFormats(swapchain.format()));
+    render::MeshPass cachePass(ctx, render::cachePassFormats(swapchain.format()));
+    {
+      app::ImGuiLayer imgui(ctx, swapchain, window, 1.0f);
+      auto screen = std::make_unique<render::ScreenTarget>(ctx, pass, swapchain, &cachePass, 0.5);
+      for (int round = 0; round < 2; ++round) {
+        SCOPED_TRACE(round);
+        EXPECT_EQ(screen->swapchainGeneration(), swapchain.generation());
+        EXPECT_EQ(screen->extent().width, swapchain.extent().width);
+        for (std::uint32_t i = 0; i < swapchain.imageCount(); ++i) EXPECT_NE(screen->framebuffer(i), VK_NULL_HANDLE);
+        EXPECT_EQ(screen->hasCache(), swapchain.canCopyIn());
+        if (screen->hasCache()) {
+          EXPECT_NE(screen->cacheFramebuffer(), VK_NULL_HANDLE);
+        }
+        if (screen->hasReduced()) {
+          EXPECT_NE(screen->reducedFramebuffer(), VK_NULL_HANDLE);
+          EXPECT_NE(screen->reducedCacheFramebuffer(), VK_NULL_HANDLE);
+          EXPECT_LT(screen->reducedExtent().width, screen->extent().width);
+        }
+        // What Viewer::recreateSwapchain does.
+        const std::uint64_t generation = swapchain.generation();
+        screen.reset();
+        swapchain.recreate({320, 240});
+        EXPECT_GT(swapchain.generation(), generation);
+        screen = std::make_unique<render::ScreenTarget>(ctx, pass, swapchain, &cachePass, 0.5);
+        imgui.onSwapchainRecreated(swapchain);
+      }
+      EXPECT_EQ(ctx.validationMessageCount(), 0u);
+    }
+    EXPECT_EQ(ctx.validationMessageCount(), 0u);
+  }
+  const std::string err = testing::internal::GetCapturedStderr();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  EXPECT_EQ(err.find("vulkan"), std::string::npos) << err;
+}
+
+}  // namespace
