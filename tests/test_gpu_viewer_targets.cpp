@@ -5,16 +5,16 @@
 // report a framebuffer, pass or pool that was not destroyed.
 #include <gtest/gtest.h>
 
-#define GLFW_INCLUDE_VULKAN
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 #include <memory>
 #include <string>
 
 #include "app/imgui_layer.h"
+#include "app/window_context.h"
 #include "gpu/context.h"
 #include "gpu/swapchain.h"
-#include "gpu/vk_check.h"
 #include "render/mesh_pass.h"
 #include "render/screen_target.h"
 
@@ -29,17 +29,8 @@ TEST(ViewerTargets, RemadeAfterASwapchainRecreateAndNothingIsLeftWhenTheDeviceGo
   ASSERT_NE(window, nullptr);
   testing::internal::CaptureStderr();
   {
-    gpu::ContextOptions co;
+    gpu::ContextOptions co = app::windowContextOptions(window);
     co.validation = true;
-    std::uint32_t n = 0;
-    const char** exts = glfwGetRequiredInstanceExtensions(&n);
-    for (std::uint32_t i = 0; i < n; ++i) co.instanceExtensions.push_back(exts[i]);
-    co.deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-    co.createSurface = [window](VkInstance instance) {
-      VkSurfaceKHR surface = VK_NULL_HANDLE;
-      gpu::vkCheck(glfwCreateWindowSurface(instance, window, nullptr, &surface), "glfwCreateWindowSurface");
-      return surface;
-    };
     gpu::Context ctx(co);
     gpu::Swapchain swapchain(ctx, {320, 240});
     render::MeshPass pass(ctx, render::screenPassFormats(swapchain.format()));

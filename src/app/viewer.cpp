@@ -25,6 +25,7 @@
 #include "app/replay.h"
 #include "app/screen_rect.h"
 #include "app/view_camera.h"
+#include "app/window_context.h"
 #include "app/window_events.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -2003,17 +2004,8 @@ void runViewer(const ViewerOptions& options) {
     ~WindowGuard() { glfwDestroyWindow(w); }
   } guard{window};
 
-  gpu::ContextOptions co;
+  gpu::ContextOptions co = windowContextOptions(window);
   co.validation = options.validation;
-  std::uint32_t n = 0;
-  const char** exts = glfwGetRequiredInstanceExtensions(&n);
-  for (std::uint32_t i = 0; i < n; ++i) co.instanceExtensions.push_back(exts[i]);
-  co.deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  co.createSurface = [window](VkInstance instance) {
-    VkSurfaceKHR surface = VK_NULL_HANDLE;
-    gpu::vkCheck(glfwCreateWindowSurface(instance, window, nullptr, &surface), "glfwCreateWindowSurface");
-    return surface;
-  };
   gpu::Context ctx(co);
   {
     // The scene's mesh path as the session keeps it: where it was read from.
