@@ -39,7 +39,7 @@ target_link_libraries(jzf_core PUBLIC glm::glm Eigen3::Eigen)
 target_compile_definitions(jzf_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 
 add_library(jzf_mesh STATIC ${src}/surface/mesh.cpp ${src}/surface/input_mesh.cpp
-            ${src}/surface/mesh_defects.cpp ${src}/io/obj_reader.cpp ${src}/io/mesh_io.cpp
+            ${src}/surface/mesh_defects.cpp ${src}/io/obj_reader.cpp ${src}/io/openmesh_precheck.cpp ${src}/io/mesh_io.cpp
             ${src}/io/atomic_file.cpp)
 target_link_libraries(jzf_mesh PUBLIC jzf_core jz_openmesh)
 

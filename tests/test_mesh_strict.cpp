@@ -97,7 +97,7 @@ TEST(MeshStrict, OtherFormatsAreCheckedToo) {
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ErrorCode::ParseError) << e.what();
       const std::string msg = e.what();
-      EXPECT_EQ(msg.rfind("m" + ext + ": ", 0), 0u) << msg;
+      EXPECT_EQ(msg.rfind("m" + ext + ":", 0), 0u) << msg;
       EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
     }
   };
@@ -113,6 +113,148 @@ TEST(MeshStrict, OtherFormatsAreCheckedToo) {
       "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
       "0.1 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", ".ply", "d.ply");
   EXPECT_EQ(m.faceCount(), 1u);
+}
+
+namespace {
+
+// OFF and PLY go through OpenMesh after io/openmesh_precheck.h has walked them: a count the
+// bytes cannot back, a value that does not parse, a layout OpenMesh would misread are errors
+// "NAME:LINE: ..." (ParseError, exit 2), raised before OpenMesh allocates anything.
+void expectLineError(const std::string& bytes, const std::string& ext, int line, const std::string& fragment) {
+  try {
+    io::parseMesh(bytes, ext, "m" + ext);
+    FAIL() << "expected an error for " << ext << ":\n" << bytes;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::ParseError) << e.what();
+    const std::string msg = e.what();
+    const std::string prefix = std::string("m").append(ext).append(":").append(std::to_string(line)).append(": ");
+    EXPECT_EQ(msg.rfind(prefix, 0), 0u) << msg;
+    EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
+  }
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  EXPECT_TRUE(in) << path;
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+const std::string kOffTri = "0 0 0\n1 0 0\n0 1 0\n";
+const std::string kPlyHead =
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+
+std::string binaryPly(const std::string& format, int corners, std::size_t extraBytes) {
+  std::string s = "ply\nformat " + format + " 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const bool big = format == "binary_big_endian";
+  auto put = [&](const void* p, std::size_t n) {
+    const char* c = static_cast<const char*>(p);
+    for (std::size_t k = 0; k < n; ++k) s += c[big ? n - 1 - k : k];  // this machine is little-endian
+  };
+  for (float v : xyz) put(&v, 4);
+  s += char(corners);
+  for (int k = 0; k < std::min(corners, 3); ++k) put(&k, 4);
+  s += std::string(extraBytes, '\0');
+  return s;
+}
+
+}  // namespace
+
+TEST(OffStrict, CountsThatTheFileCannotHoldAreRefusedWithTheirLine) {
+  // A face that claims 2^32 - 1 corners: OpenMesh read it as unsigned and pushed that many
+  // handles (fuzz_mesh_off); -1 is the same number to it.
+  expectLineError("OFF\n3 1 0\n" + kOffTri + "4294967295 0 1 2\n", ".off", 6, "not a corner count");
+  expectLineError("OFF\n3 1 0\n" + kOffTri + "-1 0 1 2\n", ".off", 6, "not a corner count");
+  expectLineError("OFF\n3 1 0\n" + kOffTri + "2000000000 0 1 2\n", ".off", 6, "only 3 vertex indices");
+  expectLineError("OFF\n3 1 0\n" + kOffTri + "2 0 1 \n", ".off", 6, "at least 3");
+  expectLineError("OFF\n2000000000 1 0\n" + kOffTri + "3 0 1 2\n", ".off", 2, "more than the 26 bytes after it");
+  expectLineError("OFF\n3 2 0\n" + kOffTri + "3 0 1 2\n", ".off", 2, "claims 3 vertices and 2 faces, more than the 26");
+  expectLineError("OFF\n3 2 0\n0.0 0.0 0.0\n1.0 0.0 0.0\n0.0 1.0 0.0\n3 0 1 2\n", ".off", 6,
+                  "ends after 1 of the 2 faces");
+  expectLineError("OFF\n3 1 0\n" + kOffTri + "3 0 1 2\n3 0 1 2\n", ".off", 7, "more data after the 1 faces");
+  expectLineError("OFF\n3 1\n" + kOffTri + "3 0 1 2\n", ".off", 2, "vertex, face and edge counts");
+  // No newline at the end is fine.
+  EXPECT_EQ(io::parseMesh("OFF\n3 1 0\n" + kOffTri + "3 0 1 2", ".off", "m.off").faceCount(), 1u);
+  // What fuzz_mesh_off found: a first line that only starts like "OFF".
+  expectLineError(fileBytes(std::string(JZ_SOURCE_DIR) + "/fuzz/corpus/mesh_off/face-corners-oom"), ".off", 1,
+                  "found 'OFF62'");
+}
+
+TEST(OffStrict, ValuesAndLayoutsOpenMeshWouldMisreadAreRefused) {
+  expectLineError("OFF\n3 1 0\n0 0\n1.0 0 0\n0 1 0\n3 0 1 2\n", ".off", 3, "vertex 0: expected 3 coordinates");
+  expectLineError("OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", ".off", 4, "vertex 1: 'nan' is not a finite");
+  expectLineError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1e39 0\n3 0 1 2\n", ".off", 5, "float's range");
+  expectLineError("OFF\n3 1 0\n" + kOffTri + "3 0 1 x\n", ".off", 6, "'x' is not a vertex index");
+  expectLineError("OFF\n3 1 0\n" + kOffTri + "3 0 1 2 255 0 0\n", ".off", 6, "values after its 3 corners");
+  expectLineError("OFF\n# made by hand\n3 1 0\n" + kOffTri + "3 0 1 2\n", ".off", 2, "comments");
+  expectLineError("OFF 3 1 0\n" + kOffTri + "3 0 1 2\n", ".off", 1, "the counts go on the line after 'OFF'");
+  expectLineError("OFF BINARY\n", ".off", 1, "binary OFF is not supported");
+  expectLineError("\nOFF\n3 1 0\n" + kOffTri + "3 0 1 2\n", ".off", 1, "found an empty line");
+  expectLineError("4OFF\n3 1 0\n" + kOffTri + "3 0 1 2\n", ".off", 1, "3-dimensional");
+}
+
+TEST(OffStrict, ValidVariantsStillRead) {
+  // Normals and colours after the coordinates, CR LF line ends, blank lines, a quad.
+  for (const std::string& text :
+       {std::string("NOFF\n4 1 0\n0 0 0 0 0 1\n2 0 0 0 0 1\n2 1 0 0 0 1\n0 1 0 0 0 1\n4 0 1 2 3\n"),
+        std::string("COFF\r\n4 1 0\r\n\r\n0 0 0 255 0 0 255\r\n2 0 0 255 0 0 255\r\n2 1 0 1 1 1 1\r\n"
+                    "0 1 0 0 0 0 0\r\n4 0 1 2 3\r\n\r\n")}) {
+    const surface::Mesh m = io::parseMesh(text, ".off", "ok.off");
+    EXPECT_EQ(m.faceCount(), 2u) << text;
+    EXPECT_EQ(m.vertexCount(), 4u) << text;
+    double maxX = 0, maxZ = 0;
+    for (std::size_t v = 0; v < m.vertexCount(); ++v) {
+      maxX = std::max(maxX, m.position(surface::VertexId(v)).x);
+      maxZ = std::max(maxZ, m.position(surface::VertexId(v)).z);
+    }
+    EXPECT_EQ(maxX, 2.0) << "the coordinates, not the normals or colours, are the positions: " << text;
+    EXPECT_EQ(maxZ, 0.0) << text;
+  }
+}
+
+TEST(PlyStrict, HeaderCountsAreCheckedAgainstTheBytesPresent) {
+  // ascii: at least one byte per value.
+  std::string big = kPlyHead;
+  big.replace(big.find("vertex 3"), 8, "vertex 2000000000");
+  expectLineError(big + kOffTri + "3 0 1 2\n", ".ply", 3, "more than the");
+  // binary: exactly the bytes the header and the list counts add up to.
+  EXPECT_EQ(io::parseMesh(binaryPly("binary_little_endian", 3, 0), ".ply", "b.ply").faceCount(), 1u);
+  EXPECT_EQ(io::parseMesh(binaryPly("binary_big_endian", 3, 0), ".ply", "b.ply").faceCount(), 1u);
+  std::string bigBinary = binaryPly("binary_little_endian", 3, 0);
+  bigBinary.replace(bigBinary.find("face 1"), 6, "face 100000");
+  expectLineError(bigBinary, ".ply", 7, "more than the");
+  expectLineError(binaryPly("binary_little_endian", 255, 0), ".ply", 7, "ends inside face 0");
+  expectLineError(binaryPly("binary_little_endian", 3, 5), ".ply", 7, "5 bytes after the last element");
+  // A list count past the end of an ascii line.
+  expectLineError(kPlyHead + kOffTri + "200 0 1 2\n", ".ply", 13, "fewer values");
+}
+
+TEST(PlyStrict, MalformedHeadersAndValuesNameTheirLine) {
+  // What fuzz_mesh_ply found: a count that is a type name, an unknown type, no end_header.
+  expectLineError(fileBytes(std::string(JZ_SOURCE_DIR) + "/fuzz/corpus/mesh_ply/header-count-oom"), ".ply", 3,
+                  "element NAME COUNT");
+  const std::string h = kPlyHead;
+  auto edit = [&](const std::string& from, const std::string& to) {
+    std::string s = h;
+    return s.replace(s.find(from), from.size(), to);
+  };
+  expectLineError(edit("uchar", "uchaz") + kOffTri + "3 0 1 2\n", ".ply", 8, "known types");
+  expectLineError(edit("end_header", "end_he.der") + kOffTri + "3 0 1 2\n", ".ply", 9, "unknown header line");
+  expectLineError(h.substr(0, h.find("end_header")), ".ply", 8, "no end_header");
+  expectLineError(edit("property float z\n", "") + kOffTri + "3 0 1 2\n", ".ply", 3, "x, y and z");
+  expectLineError(h + "0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n", ".ply", 11, "'x' is not a valid value of 'y'");
+  expectLineError(h + kOffTri + "3 0 1.5 2\n", ".ply", 13, "'1.5' is not a valid value");
+  expectLineError(h + "0 0\n1 0 0\n0 1 0\n3 0 1 2\n", ".ply", 10, "fewer values");
+  expectLineError(h + kOffTri + "3 0 1 2\nextra\n", ".ply", 14, "more data after");
+  std::string crlf = binaryPly("binary_little_endian", 3, 0);
+  crlf.replace(crlf.find("end_header\n"), 11, "end_header\r\n");
+  expectLineError(crlf, ".ply", 9, "CR LF");
+  // ascii with CR LF line ends reads.
+  std::string dos;
+  for (char c : h + kOffTri + "3 0 1 2\n") dos += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  EXPECT_EQ(io::parseMesh(dos, ".ply", "dos.ply").faceCount(), 1u);
 }
 
 TEST(MeshStrict, CommandLineExitsTwoNamingFileAndLine) {

@@ -12,6 +12,7 @@
 #include "core/log.h"
 #include "io/atomic_file.h"
 #include "io/obj_reader.h"
+#include "io/openmesh_precheck.h"
 #include "surface/input_mesh.h"
 #include "surface/mesh_impl.h"
 #include "surface/om_messages.h"
@@ -93,45 +94,10 @@ RawMesh parseWithOpenMesh(std::string_view bytes, const std::string& ext, const 
   RawImporter importer(scratch, bytes.size());
   OpenMesh::IO::Options opt;
   if (ext == ".stl" && isBinaryStl(bytes)) opt += OpenMesh::IO::Options::Binary;
-  // OpenMesh checks a format's signature only when it opens a file itself; from a stream its
-  // parsers take anything and may reserve whatever a garbage header asks for.
-  const std::string_view head = bytes.substr(0, std::min<std::size_t>(bytes.size(), 256));
-  const std::size_t first = head.find_first_not_of(" \t\r\n");
-  const std::string_view magic = first == std::string_view::npos ? std::string_view() : head.substr(first);
-  const bool signed_ = ext == ".ply"   ? magic.substr(0, 3) == "ply"
-                       : ext == ".off" ? magic.substr(0, magic.find_first_of(" \t\r\n")).find("OFF") != std::string_view::npos &&
-                                             magic.find_first_of(" \t\r\n") <= 6
-                                       : true;
-  if (!signed_)
-    throw Error(ErrorCode::ParseError, name + ": not a readable " + ext.substr(1) + " mesh (no " +
-                                           (ext == ".ply" ? "'ply'" : "'OFF'") + " header)");
-  // Element counts a header claims are reserved up front by OpenMesh: a garbage header must
-  // not ask for gigabytes. Every element takes at least one byte of the file.
-  auto checkCount = [&](std::string_view header, std::size_t at) {
-    std::size_t i = at;
-    while (i < header.size() && (header[i] == ' ' || header[i] == '\t' || header[i] == '\r' || header[i] == '\n')) ++i;
-    double n = 0;
-    bool any = false;
-    while (i < header.size() && header[i] >= '0' && header[i] <= '9') n = 10 * n + (header[i++] - '0'), any = true;
-    if (any && n > double(bytes.size()))
-      throw Error(ErrorCode::ParseError, name + ": the header claims " + std::string(header.substr(at, i - at)) +
-                                             " elements, more than the file's " + std::to_string(bytes.size()) +
-                                             " bytes can hold");
-    return i;
-  };
-  if (ext == ".off") {
-    std::size_t i = magic.find_first_of(" \t\r\n");
-    for (int k = 0; k < 3 && i != std::string_view::npos && i < magic.size(); ++k) i = checkCount(magic, i);
-  } else if (ext == ".ply") {
-    const std::string_view hdr = bytes.substr(0, std::min<std::size_t>(bytes.size(), bytes.find("end_header")));
-    for (std::size_t at = hdr.find("element"); at != std::string_view::npos; at = hdr.find("element", at + 7)) {
-      std::size_t i = hdr.find_first_of(" \t", at + 7);
-      if (i == std::string_view::npos) break;
-      while (i < hdr.size() && (hdr[i] == ' ' || hdr[i] == '\t')) ++i;
-      i = hdr.find_first_of(" \t", i);  // skip the element's name
-      if (i != std::string_view::npos) checkCount(hdr, i);
-    }
-  }
+  // OpenMesh checks a format's signature only when it opens a file itself, and trusts every
+  // count it reads: the file's structure is checked first (io/openmesh_precheck.h).
+  if (ext == ".off") checkOffStructure(bytes, name);
+  else if (ext == ".ply") checkPlyStructure(bytes, name);
   std::istringstream is{std::string(bytes), std::ios::binary};
   surface::CaptureOmErr capture;
   bool ok = false;
