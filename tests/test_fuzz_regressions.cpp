@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "geom2/polygon.h"
 #include "pattern/svg_design.h"
 #include "pattern/svg_pattern.h"
 #include "scene/engine.h"
@@ -103,4 +104,52 @@ TEST(FuzzRegressions, RegionKOutOfRangeIsRefusedAsBadInput) {
   doc.placements.push_back(p);
   engine.update(doc, {{0, Vec3(1.0 / 3)}});
   EXPECT_TRUE(engine.status().at(0).cut);
+}
+
+// fuzz_svg_path: an even-odd path whose subpaths overlap and repeat. Its region was folded one
+// subpath at a time (a - b and b - a, rounded to doubles, then united), and the rounded pieces
+// handed back to CGAL had holes crossing their outer loops: CGAL's precondition (compiled out)
+// failed and its sweep called a member on a null Multiset node (UBSan). Now the symmetric
+// difference is exact throughout (geom2::evenOddRegion) and every loop CGAL gets is checked
+// first. The region must be exactly the points inside an odd number of subpaths.
+TEST(FuzzRegressions, EvenOddPathWithOverlappingSubpathsPaintsTheOddPoints) {
+  const std::string input = corpusFile("svg_path", "evenodd-overlapping-subpaths");
+  ASSERT_GT(input.size(), 1u);
+  ASSERT_EQ(static_cast<unsigned char>(input[0]) % 3, 0) << "byte 0 no longer picks the path grammar";
+  ASSERT_NE(static_cast<unsigned char>(input[0]) & 0x80, 0) << "byte 0 no longer picks even-odd";
+  pattern::SvgDesign d = pathDesign(input);
+  d.shapes[0].fillRule = pattern::FillRule::EvenOdd;
+  // Every subpath is straight lines: its loop is its corners.
+  std::vector<geom2::Loop> loops;
+  for (const auto& sp : d.shapes[0].subpaths) {
+    geom2::Loop l{sp.start};
+    for (const auto& s : sp.segments) {
+      ASSERT_EQ(s.kind, pattern::PathSegment::Kind::Line);
+      if (s.p3 != l.back() && s.p3 != l.front()) l.push_back(s.p3);
+    }
+    loops.push_back(l);
+  }
+  ASSERT_GE(loops.size(), 4u);
+  const geom2::PolygonSet region = pattern::designRegion(d, 1e-3);
+  ASSERT_FALSE(region.empty());
+  const auto nearAnEdge = [&](const Vec2& p) {
+    for (const auto& l : loops)
+      for (std::size_t i = 0; i < l.size(); ++i)
+        if (geom2::pointSegmentDistance(p, l[i], l[(i + 1) % l.size()]) < 1e-3) return true;
+    return false;
+  };
+  int checked = 0, painted = 0;
+  for (double x = -1.37; x < 201; x += 0.731)
+    for (double y = -1.29; y < 101; y += 0.527) {
+      const Vec2 p(x, y);
+      if (nearAnEdge(p)) continue;
+      int inside = 0;
+      for (const auto& l : loops) inside += geom2::contains(l, p);
+      const bool odd = inside % 2 == 1;
+      EXPECT_EQ(geom2::contains(region, p), odd) << "at (" << x << ", " << y << "), inside " << inside << " subpaths";
+      ++checked;
+      painted += odd;
+    }
+  EXPECT_GT(checked, 10000);
+  EXPECT_GT(painted, 100);
 }

@@ -21,17 +21,39 @@ using CPolygon = CGAL::Polygon_2<K>;
 using CPolygonWithHoles = CGAL::Polygon_with_holes_2<K>;
 using CPolygonSet = CGAL::Polygon_set_2<K>;
 
+using Traits = CPolygonSet::Traits_2;
+
+[[noreturn]] void refuseInvalid(const Loop& loop, const char* what) {
+  const Vec2 at = loop.empty() ? Vec2(0) : loop.front();
+  throw Error(ErrorCode::InvalidArgument,
+              std::string("outline through (") + std::to_string(at.x) + ", " + std::to_string(at.y) + ") " + what +
+                  ": it cannot be combined exactly (outlines that touch or nearly touch themselves or each "
+                  "other; move them apart)");
+}
+
+// CGAL's Boolean operations require valid input (General_polygon_set_2's is_valid_unknown_polygon,
+// a precondition compiled out under NDEBUG): a loop that is not simple in exact arithmetic,
+// a hole that crosses its outer boundary, made undefined behaviour inside the sweep
+// (fuzz_svg_path: a null Multiset node). Each loop is checked exactly here before CGAL sees it:
+// relatively simple (it may touch itself at a vertex, as CGAL's own results do), then oriented.
 CPolygon toCgal(const Loop& loop, bool wantCcw) {
   CPolygon p;
   for (const Vec2& v : loop) p.push_back(K::Point_2(v.x, v.y));
-  const bool ccw = p.orientation() == CGAL::COUNTERCLOCKWISE;
-  if (ccw != wantCcw) p.reverse_orientation();
+  const Traits traits;
+  if (p.size() < 3 || !CGAL::is_relatively_simple_polygon(p, traits)) refuseInvalid(loop, "crosses itself");
+  // The exact signed area: orientation() presumes a strictly simple polygon.
+  const CGAL::Sign o = CGAL::sign(p.area());
+  if (o == CGAL::ZERO) refuseInvalid(loop, "encloses no area");
+  if ((o == CGAL::POSITIVE) != wantCcw) p.reverse_orientation();
   return p;
 }
 
 CPolygonWithHoles toCgal(const Polygon& poly) {
   CPolygonWithHoles p(toCgal(poly.outer, true));
   for (const Loop& h : poly.holes) p.add_hole(toCgal(h, false));
+  // Holes inside the outer loop and apart from it and each other (touching at vertices is allowed).
+  if (!poly.holes.empty() && !CGAL::is_valid_polygon_with_holes(p, Traits()))
+    refuseInvalid(poly.outer, "has holes that cross it or each other");
   return p;
 }
 
@@ -197,6 +219,14 @@ PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b) {
   for (const Polygon& p : b) sb.join(toCgal(p));
   sa.intersection(sb);
   return fromCgal(sa);
+}
+
+PolygonSet evenOddRegion(const std::vector<Loop>& loops) {
+  // One exact polygon set throughout: rounding between steps (an earlier fold of difference,
+  // round, union) fed CGAL polygons whose holes crossed their boundary.
+  CPolygonSet acc;
+  for (const Loop& l : loops) acc.symmetric_difference(CPolygonWithHoles(toCgal(l, true)));
+  return fromCgal(acc);
 }
 
 PolygonSet differenceOf(const PolygonSet& a, const PolygonSet& b) {

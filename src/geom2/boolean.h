@@ -13,8 +13,9 @@ namespace jz::geom2 {
 /// Loops whose bounding boxes overlap no other loop's box are passed through unchanged (only
 /// re-oriented); so are loops whose boxes overlap but whose regions neither cross, touch nor
 /// contain each other (checked exactly in double arithmetic), so sets of separate motifs cost
-/// no CGAL work. Preconditions: every loop simple
-/// with >= 3 vertices (not checked here; pattern/ validates its output). Coordinates are
+/// no CGAL work. Every loop CGAL gets is checked first in exact arithmetic (relatively simple,
+/// enclosing area, holes inside their outer loop and apart): CGAL's precondition, compiled out
+/// in release builds. A loop that fails is refused (jz::Error InvalidArgument). Coordinates are
 /// converted to CGAL's exact kernel (Epeck) and the result rounded back to double; vertices that
 /// coincide after rounding are merged.
 PolygonSet unionOfLoops(const std::vector<Loop>& loops);
@@ -24,6 +25,10 @@ PolygonSet unionOfPolygons(const PolygonSet& polygons);
 
 /// Intersection of two polygon sets (used by tests and templates that clip to a region).
 PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b);
+
+/// The region an even-odd fill of these loops paints: the points inside an odd number of them
+/// (their symmetric difference, exact throughout, rounded to doubles once at the end).
+PolygonSet evenOddRegion(const std::vector<Loop>& loops);
 
 /// a minus b.
 PolygonSet differenceOf(const PolygonSet& a, const PolygonSet& b);

@@ -189,16 +189,8 @@ geom2::PolygonSet shapeRegion(const SvgShape& shape, const std::vector<geom2::Lo
     return nestedFilled ? geom2::unionOfPolygons(faces) : faces;
   }
   if (shape.fillRule == FillRule::EvenOdd) {
-    // Even-odd is the symmetric difference of the subpaths' regions, folded one at a time.
-    geom2::PolygonSet acc{{ccw(loops[0]), {}}};
-    for (std::size_t i = 1; i < n; ++i) {
-      const geom2::PolygonSet b{{ccw(loops[i]), {}}};
-      geom2::PolygonSet both = geom2::differenceOf(acc, b);
-      const geom2::PolygonSet other = geom2::differenceOf(b, acc);
-      both.insert(both.end(), other.begin(), other.end());
-      acc = geom2::unionOfPolygons(both);
-    }
-    return acc;
+    // Even-odd is the symmetric difference of the subpaths' regions.
+    return geom2::evenOddRegion(loops);
   }
   for (std::size_t i = 1; i < n; ++i)
     if ((geom2::signedArea(loops[i]) > 0) != (geom2::signedArea(loops[0]) > 0))
