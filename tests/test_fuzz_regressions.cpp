@@ -5,12 +5,14 @@
 // tests fail if the bug comes back; the properties asserted here hold in both builds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
 
 #include "core/error.h"
+#include "geom2/boolean.h"
 #include "geom2/polygon.h"
 #include "pattern/svg_design.h"
 #include "pattern/svg_pattern.h"
@@ -152,4 +154,35 @@ TEST(FuzzRegressions, EvenOddPathWithOverlappingSubpathsPaintsTheOddPoints) {
     }
   EXPECT_GT(checked, 10000);
   EXPECT_GT(painted, 100);
+}
+
+// The same input through the old fold (a - b and b - a rounded to doubles, then united), done
+// with the public operations: a rounded piece "crosses itself" in exact arithmetic (near
+// (8.64, 8.64)), and is now refused before CGAL sees it; without the exact checks in
+// geom2/boolean.cpp it ran into the sweep's undefined behaviour (silent in a plain build).
+TEST(FuzzRegressions, TheOldEvenOddFoldIsRefusedBeforeCgal) {
+  const pattern::SvgDesign d = pathDesign(corpusFile("svg_path", "evenodd-overlapping-subpaths"));
+  std::vector<geom2::Loop> loops;
+  for (const auto& sp : d.shapes[0].subpaths) {
+    geom2::Loop l{sp.start};
+    for (const auto& s : sp.segments)
+      if (s.p3 != l.back() && s.p3 != l.front()) l.push_back(s.p3);
+    if (geom2::signedArea(l) < 0) std::reverse(l.begin(), l.end());
+    loops.push_back(l);
+  }
+  std::string refused;
+  try {
+    geom2::PolygonSet acc{{loops[0], {}}};
+    for (std::size_t i = 1; i < loops.size(); ++i) {
+      const geom2::PolygonSet b{{loops[i], {}}};
+      geom2::PolygonSet both = geom2::differenceOf(acc, b);
+      const geom2::PolygonSet other = geom2::differenceOf(b, acc);
+      both.insert(both.end(), other.begin(), other.end());
+      acc = geom2::unionOfPolygons(both);
+    }
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument) << e.what();
+    refused = e.what();
+  }
+  EXPECT_NE(refused.find("cannot be combined exactly"), std::string::npos) << "the old fold reached CGAL: " << refused;
 }
