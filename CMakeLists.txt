@@ -41,7 +41,25 @@ include(third_party/shaders.cmake)
 # Warnings on for our code only (dependencies come in as SYSTEM includes).
 set(JZ_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
+# tools/jz test --sanitize and tools/jz fuzz: one clang tree (build-san/) with ASan + UBSan for
+# the libraries, the tests and the libFuzzer targets; the libraries also carry libFuzzer's
+# coverage there. The benchmarks are left out of it.
+option(JZ_SANITIZE "Build with ASan + UBSan (clang), with the fuzz targets in fuzz/" OFF)
+if(JZ_SANITIZE)
+  include(tools/sanitize/sanitize.cmake)
+endif()
+
 enable_testing()
-add_subdirectory(src)
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(JZ_SANITIZE)
+  set_property(DIRECTORY APPEND PROPERTY COMPILE_OPTIONS ${JZ_COVERAGE_FLAGS})
+  add_subdirectory(src)
+  get_property(opts DIRECTORY PROPERTY COMPILE_OPTIONS)
+  list(REMOVE_ITEM opts ${JZ_COVERAGE_FLAGS})
+  set_property(DIRECTORY PROPERTY COMPILE_OPTIONS ${opts})
+  add_subdirectory(tests)
+  add_subdirectory(fuzz)
+else()
+  add_subdirectory(src)
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()
