@@ -222,8 +222,8 @@ PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b) {
 }
 
 PolygonSet evenOddRegion(const std::vector<Loop>& loops) {
-  // One exact polygon set throughout: rounding between steps (an earlier fold of difference,
-  // round, union) fed CGAL polygons whose holes crossed their boundary.
+  // One exact polygon set throughout: rounding between steps (the earlier fold of difference,
+  // round, union) fed CGAL a rounded piece that crossed itself (fuzz_svg_path).
   CPolygonSet acc;
   for (const Loop& l : loops) acc.symmetric_difference(CPolygonWithHoles(toCgal(l, true)));
   return fromCgal(acc);
