@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "geom2/boolean.h"
 #include "geom2/polygon.h"
+#include "io/mesh_io.h"
 #include "pattern/svg_design.h"
 #include "pattern/svg_pattern.h"
 #include "scene/engine.h"
@@ -185,4 +186,39 @@ TEST(FuzzRegressions, TheOldEvenOddFoldIsRefusedBeforeCgal) {
     refused = e.what();
   }
   EXPECT_NE(refused.find("cannot be combined exactly"), std::string::npos) << "the old fold reached CGAL: " << refused;
+}
+
+// fuzz_place_cut: a geodesic region anchored on the isolated zero-area face of defect_faces.obj
+// (three collinear corners, face 5): the heat system had no mass and no stiffness there and
+// failed to factor, reported as SolverFailed (a bug-class error, exit 1). It is the input's
+// defect: now a MeshDefect (exit 2) naming where, as when a region touches a defect; the engine
+// stays as it was.
+TEST(FuzzRegressions, GeodesicRegionOnAZeroAreaFaceIsTheMeshsDefect) {
+  const surface::Mesh mesh = io::readMesh(test::dataPath("defect_faces.obj"));
+  surface::FaceId flat = -1;  // the last zero-area face: face 5 of the file, alone
+  for (surface::FaceId f = 0; f < surface::FaceId(mesh.faceCount()); ++f) {
+    const auto p = mesh.facePositions(f);
+    if (glm::length(glm::cross(p[1] - p[0], p[2] - p[0])) == 0) flat = f;
+  }
+  ASSERT_GE(flat, 0) << "the test mesh no longer has a zero-area face";
+  for (const char* pattern : {"flower", "circular"}) {
+    SCOPED_TRACE(pattern);
+    scene::Engine engine(mesh);
+    scene::Scene doc;
+    scene::Placement p;
+    p.pattern = pattern;
+    p.scale = 0.05 * mesh.bounds().diagonal();
+    p.region.distance = "geodesic";
+    doc.placements.push_back(p);
+    try {
+      engine.update(doc, {{flat, Vec3(1.0 / 3)}});
+      ADD_FAILURE() << "cut on a zero-area anchor face";
+    } catch (const Error& e) {
+      EXPECT_TRUE(e.isUserError()) << e.what();
+      EXPECT_EQ(e.code(), ErrorCode::MeshDefect) << e.what();
+      EXPECT_NE(std::string(e.what()).find("zero-area"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(engine.live().faceCount(), mesh.faceCount());
+    EXPECT_TRUE(engine.document().placements.empty());
+  }
 }

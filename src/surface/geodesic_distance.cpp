@@ -60,6 +60,22 @@ double cotangent(const Vec3& a, const Vec3& b) {  // cot of the angle between a 
 
 }  // namespace
 
+// A system that cannot be factored: a zero-area face in the patch gives its vertices no mass
+// and its edges no stiffness (fuzz_place_cut: an anchor on a degenerate face of
+// cgal_degtri_sliding.obj). That is the input's defect (a user error, as when a region touches
+// one); anything else is ours.
+void LocalGeodesic::refuseDegenerate(const Mesh& mesh, const char* system) const {
+  for (FaceId f : patchFaces_) {
+    const auto p = mesh.facePositions(f);
+    if (!(glm::length(glm::cross(p[1] - p[0], p[2] - p[0])) > 0))
+      throw Error(ErrorCode::MeshDefect,
+                  "geodesic distance: the surface near the anchor has a zero-area face (at vertex " +
+                      std::to_string(mesh.inputVertex(mesh.faceVertices(f)[0]) + 1) +
+                      "; `jianzhi info MESH -v` lists the defects): move the anchor away or repair the mesh");
+  }
+  throw Error(ErrorCode::SolverFailed, std::string("geodesic distance: the ") + system + " system cannot be factored");
+}
+
 LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& sources,
                              double radius, const GeodesicOptions& options,
                              std::vector<FaceId>* visited)
@@ -132,8 +148,7 @@ LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& 
   Eigen::SparseMatrix<double> A = K * t;
   for (int i = 0; i < n; ++i) A.coeffRef(i, i) += mass[i];
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heat(A);
-  if (heat.info() != Eigen::Success)
-    throw Error(ErrorCode::SolverFailed, "geodesic distance: the heat system cannot be factored");
+  if (heat.info() != Eigen::Success) refuseDegenerate(mesh, "heat");
   const Eigen::VectorXd u = heat.solve(delta);
   // 4. X = -grad u / |grad u| per face; its integrated divergence per vertex.
   Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
@@ -160,8 +175,7 @@ LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& 
   Eigen::SparseMatrix<double> P = K;
   for (int i = 0; i < n; ++i) P.coeffRef(i, i) += eps * mass[i];
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> poisson(P);
-  if (poisson.info() != Eigen::Success)
-    throw Error(ErrorCode::SolverFailed, "geodesic distance: the Poisson system cannot be factored");
+  if (poisson.info() != Eigen::Success) refuseDegenerate(mesh, "Poisson");
   const Eigen::VectorXd phi = poisson.solve(-div);
   dist_.assign(phi.data(), phi.data() + n);
   // 6. The Poisson solution is defined up to a constant. Close to the sources (2 to 5 mean

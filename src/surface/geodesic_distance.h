@@ -50,6 +50,9 @@ class LocalGeodesic {
   [[nodiscard]] std::size_t patchVertices() const { return dist_.size(); }
 
  private:
+  /// Throws for a system that cannot be factored: MeshDefect when the patch has a zero-area
+  /// face, SolverFailed otherwise.
+  [[noreturn]] void refuseDegenerate(const Mesh& mesh, const char* system) const;
   const Mesh* mesh_;
   std::unordered_map<VertexId, int> local_;
   std::vector<double> dist_;
