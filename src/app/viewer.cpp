@@ -14,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 #include <sys/resource.h>
@@ -22,7 +23,9 @@
 #include "app/imgui_layer.h"
 #include "app/pattern_thumbnail.h"
 #include "app/replay.h"
+#include "app/screen_rect.h"
 #include "app/view_camera.h"
+#include "app/window_events.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "gpu/swapchain.h"
@@ -57,6 +60,35 @@ using scene::kCoverageWarning;                   // share of the model a region 
 
 float srgbToLinear(float c) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+bool sameCamera(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fovYDeg == b.fovYDeg && a.width == b.width &&
+         a.height == b.height && a.nearPlane == b.nearPlane && a.farPlane == b.farPlane;
+}
+
+// What ImGui drew this frame (vertices, indices, commands): equal hashes, same pixels.
+std::uint64_t drawDataHash() {
+  const ImDrawData* d = ImGui::GetDrawData();
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* p, std::size_t n) {
+    h ^= std::hash<std::string_view>{}(std::string_view(static_cast<const char*>(p), n)) + 0x9e3779b97f4a7c15ull +
+         (h << 6) + (h >> 2);
+  };
+  if (!d) return h;
+  mix(&d->DisplaySize, sizeof d->DisplaySize);
+  for (int n = 0; n < d->CmdListsCount; ++n) {
+    const ImDrawList* l = d->CmdLists[n];
+    mix(l->VtxBuffer.Data, std::size_t(l->VtxBuffer.Size) * sizeof(ImDrawVert));
+    mix(l->IdxBuffer.Data, std::size_t(l->IdxBuffer.Size) * sizeof(ImDrawIdx));
+    for (const ImDrawCmd& c : l->CmdBuffer) {
+      mix(&c.ClipRect, sizeof c.ClipRect);
+      mix(&c.TextureId, sizeof c.TextureId);
+      const unsigned counts[3] = {c.ElemCount, c.IdxOffset, c.VtxOffset};
+      mix(counts, sizeof counts);
+    }
+  }
+  return h;
 }
 
 double seconds(Clock::time_point a, Clock::time_point b) {
@@ -140,6 +172,9 @@ struct DragState {
   std::optional<std::size_t> placement;
   bool partner = false;  // the mirror partner of the placement was grabbed
   scene::Placement startValue;
+  // A drawn region moved: where its anchor and its points were on the frame when the drag
+  // began (frame pixels); each drag frame picks them again at these plus the cursor's offset.
+  std::vector<Vec2> strokeStart;
 };
 
 struct FrameTime {
@@ -147,7 +182,14 @@ struct FrameTime {
   double gpuMs = 0;      // submit to fence: the mesh pass, overlays, UI
   double presentMs = 0;  // vkQueuePresentKHR (under Xvfb: the copy to the X server)
   double inputMs = 0;    // input handling with its edits (picking, preview, cut on release)
+  double windowMs = 0;   // of which: reading the window system's input (GLFW, ImGui's backend)
   double uploadMs = 0;   // mesh and overlay uploads
+  double uiMs = 0;       // building the panels (ImGui::NewFrame .. Render, without input)
+  double acquireMs = 0;  // vkAcquireNextImageKHR
+  double recordMs = 0;   // recording the command buffer
+  double intervalMs = 0; // start of this frame to the start of the next (what fps is)
+  double cpuMs = 0;      // CPU time of the process (all its threads) over that interval
+  bool uiRedrawn = true; // the UI was drawn whole (not only inside the preview's rectangle)
   bool gesture = false;
 };
 
@@ -169,6 +211,11 @@ class Viewer {
   void onRelease(const InputFrame& in);
   void onWheel(const InputFrame& in);
   std::optional<Pick> pick(const Vec2& px);
+  std::optional<Pick> pickOnFrame(const Vec2& framePx);  // a pixel of the frame on screen
+  void startStrokeDrag();
+  void moveStroke(const InputFrame& in);
+  [[nodiscard]] std::optional<scene::Placement> strokePlacement();
+  void updateDraft();
   [[nodiscard]] Vec2 toFrame(const Vec2& px) const;
   std::optional<std::size_t> placementAt(const Vec2& px, bool* partner = nullptr);
   void endWheelGesture();
@@ -192,7 +239,22 @@ class Viewer {
   void recordWidget(const std::string& label, double lo, double hi, bool logarithmic);
   bool paramSlider(const pattern::ParamSpec& spec, double& value, bool* activated, bool* deactivated);
   void choosePattern(const std::string& id);
-  [[nodiscard]] double defaultScale(const std::string& id) const;
+  [[nodiscard]] double defaultScale(const std::string& id);
+  /// The base mesh's bounding-box diagonal (kept: bounds() visits every vertex).
+  [[nodiscard]] double modelDiagonal() {
+    if (diagonalOf_ != &session_->base()) {
+      diagonal_ = session_->base().bounds().diagonal();
+      diagonalOf_ = &session_->base();
+    }
+    return diagonal_;
+  }
+  double diagonal_ = 1;
+  const surface::Mesh* diagonalOf_ = nullptr;
+  std::size_t shownFaces_ = 0;
+  std::uint64_t shownFacesRevision_ = ~0ull;
+  double shownFrameMs_ = 0;
+  Clock::time_point shownFrameMsAt_;
+  std::size_t shownFrameMsFrame_ = 0, frameCount_ = 0;
   // gpu
   void syncMeshes();
   void drawFrame(bool capture);
@@ -227,7 +289,15 @@ class Viewer {
   render::GpuMesh previewMesh_, failedMesh_;
   double lastUploadMs_ = 0;
   double liveCrease_ = -1;
-  std::uint64_t uploadedRevision_ = ~0ull, uploadedOverlay_ = ~0ull;
+  std::uint64_t uploadedRevision_ = ~0ull, uploadedOverlay_ = ~0ull, uploadedFailed_ = ~0ull;
+  std::uint64_t cachedFailed_ = ~0ull;
+  // the composite (cached frame + UI) and the preview's rectangle on screen (drawFrame)
+  bool compositeValid_ = false;
+  std::uint64_t compositeHash_ = 0;
+  PixelRect dirty_;
+  std::uint64_t dirtyOverlay_ = ~0ull;
+  Camera dirtyCamera_;
+  bool lastUiRedrawn_ = true;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkSemaphore imageAvailable_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
@@ -258,9 +328,7 @@ class Viewer {
   bool wheelGesture_ = false;
   int wheelMods_ = 0;
   Clock::time_point wheelDeadline_;
-  double wheelAccum_ = 0;
-  std::vector<std::pair<int, int>> keyQueue_;
-  int wake_ = 3;
+  WindowEvents events_;  // what GLFW's callbacks said (no window-system queries per frame)
 
   // replay
   std::deque<ReplayStep> replay_;
@@ -268,6 +336,7 @@ class Viewer {
   InputFrame virtual_;
   int waitFrames_ = 0;
   std::map<std::string, WidgetRect> widgets_;
+  std::filesystem::path screenshotNow_;  // a replay's screenshot of this frame
 
   // ui state
   bool quit_ = false;
@@ -277,37 +346,14 @@ class Viewer {
   std::vector<FrameTime> frameTimes_;
   double lastFrameMs_ = 0;
   double lastGpuMs_ = 0, lastPresentMs_ = 0;  // of the last drawFrame: submit..fence, present
+  double lastAcquireMs_ = 0, lastRecordMs_ = 0;  // of the last drawFrame
   double idleWall_ = 0, idleCpu_ = 0;  // replayed idle time and the CPU it cost
   Clock::time_point lastFrame_ = Clock::now();
+  Clock::time_point lastStart_ = Clock::now();  // of the last frame (intervals)
+  double lastStartCpu_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
-
-void scrollCallback(GLFWwindow* w, double, double dy) {
-  auto* v = static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w));
-  *v->first += dy;
-  *v->second = 3;
-}
-void keyCallback(GLFWwindow* w, int key, int, int action, int mods);
-void wakeCursor(GLFWwindow* w, double, double) {
-  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
-}
-void wakeButton(GLFWwindow* w, int, int, int) {
-  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
-}
-void wakeSize(GLFWwindow* w, int, int) {
-  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
-}
-
-// The key queue lives beside the wheel accumulator (see Viewer::Viewer).
-std::vector<std::pair<int, int>>* gKeyQueue = nullptr;
-void keyCallback(GLFWwindow* w, int key, int, int action, int mods) {
-  if ((action == GLFW_PRESS || action == GLFW_REPEAT) && gKeyQueue)
-    gKeyQueue->push_back({key, modsFromGlfw(mods)});
-  *static_cast<std::pair<double*, int*>*>(glfwGetWindowUserPointer(w))->second = 3;
-}
-
-std::pair<double*, int*> gCallbackState;
 
 Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& ctx,
                scene::Scene doc, std::filesystem::path scenePath, surface::Mesh base)
@@ -315,17 +361,8 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
   meshFile_ = std::filesystem::absolute(scenePath_.empty() ? doc.meshPath
                                                           : io::resolveMeshPath(scenePath_, doc));
   // Our callbacks first: ImGui's GLFW backend chains to them.
-  gCallbackState = {&wheelAccum_, &wake_};
-  gKeyQueue = &keyQueue_;
-  glfwSetWindowUserPointer(window_, &gCallbackState);
-  glfwSetScrollCallback(window_, scrollCallback);
-  glfwSetKeyCallback(window_, keyCallback);
-  glfwSetCursorPosCallback(window_, wakeCursor);
-  glfwSetMouseButtonCallback(window_, wakeButton);
-  glfwSetFramebufferSizeCallback(window_, wakeSize);
-
-  int fw = 0, fh = 0;
-  glfwGetFramebufferSize(window_, &fw, &fh);
+  installWindowEvents(window_, events_);
+  const int fw = events_.framebufferWidth, fh = events_.framebufferHeight;
   swapchain_ = std::make_unique<gpu::Swapchain>(ctx_, VkExtent2D{std::uint32_t(fw), std::uint32_t(fh)});
   pass_ = std::make_unique<render::MeshPass>(ctx_, render::screenPassFormats(swapchain_->format()));
   cachePass_ = std::make_unique<render::MeshPass>(ctx_, render::cachePassFormats(swapchain_->format()));
@@ -364,11 +401,7 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
     replay_.assign(steps.begin(), steps.end());
     replaying_ = true;
   }
-  {
-    int ww = 0, wh = 0;
-    glfwGetWindowSize(window_, &ww, &wh);
-    virtual_.mouse = Vec2(fw / 2.0, fh / 2.0);
-  }
+  virtual_.mouse = Vec2(fw / 2.0, fh / 2.0);
 }
 
 Viewer::~Viewer() {
@@ -377,7 +410,7 @@ Viewer::~Viewer() {
   if (fence_) vkDestroyFence(ctx_.device(), fence_, nullptr);
   if (imageAvailable_) vkDestroySemaphore(ctx_.device(), imageAvailable_, nullptr);
   if (cmd_) vkFreeCommandBuffers(ctx_.device(), ctx_.commandPool(), 1, &cmd_);
-  gKeyQueue = nullptr;
+  glfwSetWindowUserPointer(window_, nullptr);
 }
 
 std::optional<scene::SurfaceAnchor> Viewer::resolvePixel(const surface::Mesh& base,
@@ -401,12 +434,18 @@ std::optional<scene::SurfaceAnchor> Viewer::resolvePixel(const surface::Mesh& ba
 // ---------------------------------------------------------------------------------------------
 // The loop
 
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void Viewer::run() {
   while (!quit_) {
     const bool busy = drag_.active || wheelGesture_ || session_->gestureIndex().has_value();
     if (replaying_) {
       glfwPollEvents();
-    } else if (wake_ <= 0 && !busy && !closePrompt_ && pathPopup_.empty()) {
+    } else if (events_.wake <= 0 && !busy && !closePrompt_ && pathPopup_.empty()) {
       glfwWaitEvents();  // idle: no frame until something happens
     } else if (busy) {
       glfwPollEvents();
@@ -418,7 +457,7 @@ void Viewer::run() {
       finishGestures();
       if (session_->dirty() && !(replaying_ && options_.exitAfterReplay)) {
         closePrompt_ = true;
-        wake_ = 3;
+        events_.wake = 3;
       } else {
         break;
       }
@@ -432,15 +471,11 @@ void Viewer::run() {
     const auto t0 = Clock::now();
     InputFrame in = replaying_ ? replayInput() : liveInput();
     ImGui_ImplVulkan_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
+    beginImGuiFrame(window_, events_);
     ImGuiIO& io = ImGui::GetIO();
     if (replaying_) {
       // Scripted input replaces the (absent) real input for ImGui as well.
-      int ww = 0, wh = 0, fw = 0, fh = 0;
-      glfwGetWindowSize(window_, &ww, &wh);
-      glfwGetFramebufferSize(window_, &fw, &fh);
-      const double sx = fw > 0 ? double(ww) / fw : 1, sy = fh > 0 ? double(wh) / fh : 1;
-      io.MousePos = ImVec2(float(in.mouse.x * sx), float(in.mouse.y * sy));
+      io.MousePos = ImVec2(float(in.mouse.x / events_.scaleX()), float(in.mouse.y / events_.scaleY()));
       for (int b = 0; b < 3; ++b) io.MouseDown[b] = in.down[b];
       io.MouseWheel = float(in.wheel);
       io.KeyCtrl = (in.mods & kModCtrl) != 0;
@@ -448,6 +483,7 @@ void Viewer::run() {
       io.KeyAlt = (in.mods & kModAlt) != 0;
     }
     ImGui::NewFrame();
+    const auto tWin = Clock::now();
     handleViewport(in);
     handleKeys(in);
     const auto tIn = Clock::now();
@@ -457,13 +493,33 @@ void Viewer::run() {
     session_->pollPreview();  // the newest preview the worker finished
     syncMeshes();
     const auto tUp = Clock::now();
-    drawFrame(false);
-    wake_ = std::max(0, wake_ - 1);
+    drawFrame(!screenshotNow_.empty());
+    screenshotNow_.clear();
+    events_.wake = std::max(0, events_.wake - 1);
 
     const auto t1 = Clock::now();
     lastFrameMs_ = seconds(t0, t1) * 1e3;
-    frameTimes_.push_back({lastFrameMs_, lastGpuMs_, lastPresentMs_, seconds(t0, tIn) * 1e3,
-                           seconds(tUi, tUp) * 1e3, busy});
+    const double cpuNow = cpuSeconds();
+    if (!frameTimes_.empty() && frameTimes_.back().intervalMs == 0) {
+      frameTimes_.back().intervalMs = seconds(lastStart_, t0) * 1e3;
+      frameTimes_.back().cpuMs = (cpuNow - lastStartCpu_) * 1e3;
+    }
+    lastStart_ = t0;
+    lastStartCpu_ = cpuNow;
+    FrameTime ft;
+    ft.ms = lastFrameMs_;
+    ft.gpuMs = lastGpuMs_;
+    ft.presentMs = lastPresentMs_;
+    ft.inputMs = seconds(t0, tIn) * 1e3;
+    ft.windowMs = seconds(t0, tWin) * 1e3;
+    ft.uploadMs = seconds(tUi, tUp) * 1e3;
+    ft.uiMs = seconds(tIn, tUi) * 1e3;
+    ft.acquireMs = lastAcquireMs_;
+    ft.recordMs = lastRecordMs_;
+    ft.gesture = busy;
+    ft.uiRedrawn = lastUiRedrawn_;
+    ++frameCount_;
+    if (!options_.frameTimes.empty()) frameTimes_.push_back(ft);  // kept only when asked for
     if (!replaying_) {
       // Frames are capped while something moves (FIFO is not a cap under Xvfb).
       const double left = kFrameCapSeconds - seconds(lastFrame_, t1);
@@ -481,7 +537,7 @@ void Viewer::run() {
   // Outputs of a scripted run: a last frame with everything settled, then the files.
   if (!options_.screenshot.empty()) {
     ImGui_ImplVulkan_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
+    beginImGuiFrame(window_, events_);
     ImGui::NewFrame();
     buildUi();
     ImGui::Render();
@@ -502,6 +558,13 @@ void Viewer::run() {
               ", \"present_ms\": " + std::to_string(frameTimes_[i].presentMs) +
               ", \"input_ms\": " + std::to_string(frameTimes_[i].inputMs) +
               ", \"upload_ms\": " + std::to_string(frameTimes_[i].uploadMs) +
+              ", \"window_ms\": " + std::to_string(frameTimes_[i].windowMs) +
+              ", \"ui_ms\": " + std::to_string(frameTimes_[i].uiMs) +
+              ", \"acquire_ms\": " + std::to_string(frameTimes_[i].acquireMs) +
+              ", \"record_ms\": " + std::to_string(frameTimes_[i].recordMs) +
+              ", \"interval_ms\": " + std::to_string(frameTimes_[i].intervalMs) +
+              ", \"cpu_ms\": " + std::to_string(frameTimes_[i].cpuMs) +
+              ", \"ui_redrawn\": " + (frameTimes_[i].uiRedrawn ? "1" : "0") +
               ", \"gesture\": " + (frameTimes_[i].gesture ? "true" : "false") + "}";
  text += "], \"previews\": " + std::to_string(session_->previewsShown()) +
             ", \"idle\": {\"wall_s\": " + std::to_string(idleWall_) + ", \"cpu_s\": " +
@@ -510,11 +573,6 @@ void Viewer::run() {
   }
 }
 
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 void Viewer::idle(double secondsToWait) {
   // The live idle path: wait for events, draw nothing (a frame only when woken by input).
@@ -528,24 +586,21 @@ void Viewer::idle(double secondsToWait) {
 
 InputFrame Viewer::liveInput() {
   InputFrame in;
-  double cx = 0, cy = 0;
-  glfwGetCursorPos(window_, &cx, &cy);
-  int ww = 1, wh = 1, fw = 1, fh = 1;
-  glfwGetWindowSize(window_, &ww, &wh);
-  glfwGetFramebufferSize(window_, &fw, &fh);
   // HiDPI: cursor positions are in screen coordinates, pixels are framebuffer pixels.
-  in.mouse = Vec2(cx * (ww > 0 ? double(fw) / ww : 1), cy * (wh > 0 ? double(fh) / wh : 1));
+  in.mouse = Vec2(events_.cursorX * events_.scaleX(), events_.cursorY * events_.scaleY());
   in.down[0] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
   in.down[1] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
   in.down[2] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+  // A click shorter than a frame: held this frame, released the next.
+  for (int b = 0; b < 3; ++b) in.down[b] = in.down[b] || events_.justPressed[b];
   auto key = [&](int k) { return glfwGetKey(window_, k) == GLFW_PRESS; };
   in.mods = ((key(GLFW_KEY_LEFT_SHIFT) || key(GLFW_KEY_RIGHT_SHIFT)) ? kModShift : 0) |
             ((key(GLFW_KEY_LEFT_CONTROL) || key(GLFW_KEY_RIGHT_CONTROL)) ? kModCtrl : 0) |
             ((key(GLFW_KEY_LEFT_ALT) || key(GLFW_KEY_RIGHT_ALT)) ? kModAlt : 0);
-  in.wheel = wheelAccum_;
-  wheelAccum_ = 0;
-  in.keys = std::move(keyQueue_);
-  keyQueue_.clear();
+  in.wheel = events_.wheel;
+  events_.wheel = 0;
+  for (const auto& [key, mods] : events_.keys) in.keys.push_back({key, modsFromGlfw(mods)});
+  events_.keys.clear();
   return in;
 }
 
@@ -579,10 +634,7 @@ InputFrame Viewer::replayInput() {
         t = std::clamp(t, 0.0, 1.0);
         at.x = r.min.x + pad + grab / 2 + t * (r.frameWidth - 2 * pad - grab);
       }
-      int fw = 0, fh = 0, ww = 0, wh = 0;
-      glfwGetFramebufferSize(window_, &fw, &fh);
-      glfwGetWindowSize(window_, &ww, &wh);
-      at *= Vec2(ww > 0 ? double(fw) / ww : 1, wh > 0 ? double(fh) / wh : 1);
+      at *= Vec2(events_.scaleX(), events_.scaleY());
       ReplayStep m;
       m.kind = K::Move;
       m.pos = at;
@@ -605,6 +657,7 @@ InputFrame Viewer::replayInput() {
         break;
       case K::Key: in.keys.push_back({keyFromName(s.name), s.mods}); break;
       case K::Wait: waitFrames_ = s.frames - 1; break;
+      case K::Screenshot: screenshotNow_ = s.name; break;
       default: break;
     }
     break;
@@ -625,14 +678,15 @@ Vec2 Viewer::toFrame(const Vec2& px) const {
           px.y * double(drawnCamera_.height) / double(std::max(1u, e.height))};
 }
 
-std::optional<Pick> Viewer::pick(const Vec2& px) {
+std::optional<Pick> Viewer::pick(const Vec2& px) { return pickOnFrame(toFrame(px)); }
+
+std::optional<Pick> Viewer::pickOnFrame(const Vec2& at) {
   if (pickFrameStale_) {
     screen_->read(pickFrame_);
     pickFrameStale_ = false;
   }
   if (drawnCamera_.width != pickFrame_.width || drawnCamera_.height != pickFrame_.height)
     return std::nullopt;
-  const Vec2 at = toFrame(px);
   const auto hit = render::pickPixel(pickFrame_, drawnCamera_, int(std::floor(at.x)), int(std::floor(at.y)));
   if (!hit) return std::nullopt;
   const surface::Mesh& live = session_->live();
@@ -697,7 +751,24 @@ std::optional<std::size_t> Viewer::placementAt(const Vec2& px, bool* partner) {
     }
     const double rp = glm::length(Vec2(cam.project(A + r * right)) - Vec2(q));
     if (!(rp > 0)) continue;
-    const double ratio = glm::length(toFrame(px) - Vec2(q)) / rp;
+    double ratio = glm::length(toFrame(px) - Vec2(q)) / rp;
+    const scene::Placement& pl = doc.placements[i];
+    if (!isPartner && pl.region.mode == "strip" && pl.region.curve.size() >= 2) {
+      // A strip is grabbed anywhere along its drawn line, within half its width on screen.
+      const double half = std::max(6.0, glm::length(Vec2(cam.project(A + 0.5 * pl.region.width * right)) - Vec2(q)));
+      std::optional<Vec2> prev;
+      for (const scene::Anchor& c : pl.region.curve) {
+        if (!c.surface) break;
+        const Vec3 cq = cam.project(anchorPoint(session_->base(), *c.surface));
+        const Vec2 cur(cq.x, cq.y);
+        if (prev) {
+          const Vec2 e = cur - *prev, f = toFrame(px) - Vec2(0.5) - *prev;
+          const double t = std::clamp(glm::dot(f, e) / std::max(1e-9, glm::dot(e, e)), 0.0, 1.0);
+          ratio = std::min(ratio, glm::length(f - t * e) / half);
+        }
+        prev = cur;
+      }
+    }
     if (ratio < bestRatio) {
       bestRatio = ratio, best = i;
       if (partner) *partner = isPartner;
@@ -747,6 +818,8 @@ void Viewer::onDrag(const InputFrame& in) {
       drag_.kind = (drag_.mods & kModCtrl) ? DragKind::Scale
                    : (drag_.mods & kModShift) ? DragKind::Rotate : DragKind::Move;
       selected_ = drag_.placement;
+      if (drag_.kind == DragKind::Move && drag_.startValue.region.mode != "circle" && !drag_.partner)
+        startStrokeDrag();
       session_->beginGesture(*drag_.placement);
     } else {
       drag_.kind = (drag_.mods & kModShift) ? DragKind::Pan : DragKind::Orbit;
@@ -757,6 +830,10 @@ void Viewer::onDrag(const InputFrame& in) {
     case DragKind::Orbit: view_->orbit(delta.x, delta.y); break;
     case DragKind::Pan: view_->pan(delta.x, delta.y); break;
     case DragKind::Move: {
+      if (!drag_.strokeStart.empty()) {
+        moveStroke(in);
+        break;
+      }
       const auto hit = pick(in.mouse);
       if (!hit) {
         session_->setMessage("moving: the cursor is off the model");
@@ -797,6 +874,52 @@ void Viewer::onDrag(const InputFrame& in) {
     case DragKind::Pending: break;
   }
   drag_.last = in.mouse;
+}
+
+void Viewer::startStrokeDrag() {
+  // The anchor and the points of the drawn line (or boundary) where the frame shows them now.
+  const scene::Placement& p = drag_.startValue;
+  const surface::Mesh& base = session_->base();
+  auto screenOf = [&](const scene::Anchor& a) -> std::optional<Vec2> {
+    std::optional<scene::SurfaceAnchor> s = a.surface;
+    if (!s && a.pixel) s = resolvePixel(base, session_->doc().camera, *a.pixel);
+    if (!s) return std::nullopt;
+    const Vec3 q = drawnCamera_.project(anchorPoint(base, *s));
+    return Vec2(q.x + 0.5, q.y + 0.5);
+  };
+  std::vector<Vec2> at;
+  const auto anchor = screenOf(scene::Anchor{std::nullopt, session_->anchorOf(*drag_.placement)});
+  if (!anchor) return;
+  at.push_back(*anchor);
+  for (const scene::Anchor& a : p.region.mode == "strip" ? p.region.curve : p.region.boundary) {
+    const auto q = screenOf(a);
+    if (!q) return;  // moved as a plain anchor then
+    at.push_back(*q);
+  }
+  drag_.strokeStart = std::move(at);
+}
+
+void Viewer::moveStroke(const InputFrame& in) {
+  // The line moves with the cursor as seen on screen: each point is picked again at its
+  // place when the drag began plus the cursor's offset, on the frame without the placement
+  // (until that frame is drawn, the one on screen still shows its holes: wait for it).
+  if (drawnRevision_ != session_->liveRevision()) return;
+  const Vec2 d = toFrame(in.mouse) - toFrame(drag_.start);
+  std::vector<scene::SurfaceAnchor> moved;
+  for (const Vec2& q : drag_.strokeStart) {
+    const auto hit = pickOnFrame(q + d);
+    if (!hit) {
+      session_->setMessage("moving: the drawn " + std::string(drag_.startValue.region.mode == "strip" ? "line" : "boundary") +
+                           " would leave the model there");
+      return;
+    }
+    moved.push_back(hit->base);
+  }
+  scene::Placement p = session_->doc().placements[*drag_.placement];
+  p.anchor = {std::nullopt, moved[0]};
+  auto& points = p.region.mode == "strip" ? p.region.curve : p.region.boundary;
+  for (std::size_t k = 0; k < points.size() && k + 1 < moved.size(); ++k) points[k] = {std::nullopt, moved[k + 1]};
+  session_->updateGesture(p);
 }
 
 void Viewer::onRelease(const InputFrame&) {
@@ -901,6 +1024,7 @@ void Viewer::handleKeys(const InputFrame& in) {
       finishStroke();
     } else if (key == GLFW_KEY_ESCAPE && stroke_.kind != Stroke::Kind::None) {
       stroke_ = {};
+      session_->setDraft(std::nullopt);
       session_->setMessage("drawing cancelled");
     } else if (key == GLFW_KEY_ESCAPE) {
       selected_.reset();
@@ -951,6 +1075,7 @@ void Viewer::startStroke() {
     return;
   }
   stroke_ = {};
+  session_->setDraft(std::nullopt);
   stroke_.kind = mode == "strip" ? Stroke::Kind::Strip : Stroke::Kind::Boundary;
   session_->setMessage(mode == "strip" ? "drawing a central line: click points along it, Enter to finish, Esc to cancel"
                                        : "drawing a boundary: click points around the region, Enter to close it, Esc to cancel");
@@ -977,6 +1102,45 @@ void Viewer::strokeClick(const Pick& hit) {
   stroke_.points.push_back(hit.base);
   stroke_.world.push_back(anchorPoint(session_->base(), hit.base));
   session_->setMessage(std::to_string(stroke_.points.size()) + " point(s); Enter to finish, Esc to cancel");
+  updateDraft();
+}
+
+std::optional<scene::Placement> Viewer::strokePlacement() {
+  // The placement the stroke so far would make: a strip along >= 2 points; a boundary of >= 3
+  // points around its seed, or (no seed clicked yet) around the surface point nearest to the
+  // points' centre.
+  const bool strip = stroke_.kind == Stroke::Kind::Strip;
+  if (stroke_.kind == Stroke::Kind::None || stroke_.points.size() < (strip ? 2u : 3u)) return std::nullopt;
+  scene::Placement p = template_;
+  p.anchor = {};
+  p.region.curve.clear();
+  p.region.boundary.clear();
+  if (strip) {
+    p.region.mode = "strip";
+    p.anchor.surface = stroke_.points.front();
+    for (const auto& a : stroke_.points) p.region.curve.push_back({std::nullopt, a});
+    if (!(p.region.width > 0)) p.region.width = 0.05 * modelDiagonal();
+  } else {
+    p.region.mode = "boundary";
+    Vec3 c(0);
+    for (const Vec3& w : stroke_.world) c += w;
+    c /= double(stroke_.world.size());
+    auto seed = session_->baseLocator().locate(c);
+    if (!seed) seed = scene::closestSurfacePoint(session_->base(), c);
+    p.anchor.surface = *seed;
+    for (const auto& a : stroke_.points) p.region.boundary.push_back({std::nullopt, a});
+  }
+  return p;
+}
+
+void Viewer::updateDraft() {
+  // The stroke's pattern shown as the preview while it is drawn, with its readout; why it
+  // cannot be placed (yet) goes to the status bar.
+  const auto p = strokePlacement();
+  session_->setDraft(p);
+  if (p && session_->draft() && !session_->draft()->error.empty())
+    session_->setMessage(std::to_string(stroke_.points.size()) + " point(s), not placeable as drawn: " +
+                         session_->draft()->error + " (Enter, Esc)");
 }
 
 void Viewer::finishStroke() {
@@ -987,6 +1151,7 @@ void Viewer::finishStroke() {
     }
     stroke_.kind = Stroke::Kind::Seed;
     session_->setMessage("boundary closed: click the seed inside it");
+    updateDraft();
     return;
   }
   if (stroke_.kind != Stroke::Kind::Strip) return;
@@ -1002,7 +1167,7 @@ void Viewer::finishStroke() {
   p.region.boundary.clear();
   p.region.curve.clear();
   for (const auto& a : stroke_.points) p.region.curve.push_back({std::nullopt, a});
-  if (!(p.region.width > 0)) p.region.width = 0.05 * session_->base().bounds().diagonal();
+  if (!(p.region.width > 0)) p.region.width = 0.05 * modelDiagonal();
   next.placements.push_back(p);
   const std::size_t i = next.placements.size() - 1;
   stroke_ = {};
@@ -1014,10 +1179,7 @@ void Viewer::drawStroke() {
   // The points so far over the model (ImGui's background list: under the panels).
   if (stroke_.kind == Stroke::Kind::None || stroke_.world.empty()) return;
   const Camera cam = view_->camera();
-  int fw = 1, fh = 1, ww = 1, wh = 1;
-  glfwGetFramebufferSize(window_, &fw, &fh);
-  glfwGetWindowSize(window_, &ww, &wh);
-  const float sx = float(ww) / float(std::max(fw, 1)), sy = float(wh) / float(std::max(fh, 1));
+  const float sx = float(1 / events_.scaleX()), sy = float(1 / events_.scaleY());
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   std::vector<ImVec2> pts;
   for (const Vec3& w : stroke_.world) {
@@ -1112,7 +1274,11 @@ void Viewer::open(const std::filesystem::path& path) {
     session_->setAsyncPreview(true);
     stroke_ = {};
     uploadedRevision_ = ~0ull;  // a new engine: its revisions say nothing about the GPU copy
+    shownFacesRevision_ = ~0ull;
+    diagonalOf_ = nullptr;
     cacheValid_ = false;
+    compositeValid_ = false;
+    uploadedFailed_ = ~0ull;
     scenePath_ = path;
     meshFile_ = std::filesystem::absolute(meshFile);
     selected_.reset();
@@ -1125,12 +1291,12 @@ void Viewer::open(const std::filesystem::path& path) {
   }
 }
 
-double Viewer::defaultScale(const std::string& id) const {
+double Viewer::defaultScale(const std::string& id) {
   // A new pattern's radius is a fortieth of the model's diagonal (the bull's eyes).
   double unit = 1;
   for (const auto& t : thumbnails_)
     if (t.id == id) unit = t.unitRadius;
-  return 0.025 * session_->base().bounds().diagonal() / unit;
+  return 0.025 * modelDiagonal() / unit;
 }
 
 void Viewer::choosePattern(const std::string& id) {
@@ -1168,22 +1334,24 @@ void Viewer::syncMeshes() {
   }
   if (uploadedOverlay_ != session_->overlayRevision()) {
     previewMesh_ = render::uploadMesh(ctx_, session_->previewOverlay().soup);
-    failedMesh_ = render::uploadMesh(ctx_, session_->failedOverlay().soup);
     uploadedOverlay_ = session_->overlayRevision();
+  }
+  if (uploadedFailed_ != session_->failedRevision()) {
+    failedMesh_ = render::uploadMesh(ctx_, session_->failedOverlay().soup);
+    uploadedFailed_ = session_->failedRevision();
   }
 }
 
 void Viewer::recreateSwapchain() {
-  int fw = 0, fh = 0;
-  glfwGetFramebufferSize(window_, &fw, &fh);
-  while ((fw == 0 || fh == 0) && !glfwWindowShouldClose(window_)) {  // minimized
+  while ((events_.framebufferWidth == 0 || events_.framebufferHeight == 0) &&
+         !glfwWindowShouldClose(window_))  // minimized
     glfwWaitEvents();
-    glfwGetFramebufferSize(window_, &fw, &fh);
-  }
+  const int fw = events_.framebufferWidth, fh = events_.framebufferHeight;
   screen_.reset();
   swapchain_->recreate({std::uint32_t(std::max(fw, 1)), std::uint32_t(std::max(fh, 1))});
   screen_ = std::make_unique<render::ScreenTarget>(ctx_, *pass_, *swapchain_, cachePass_.get(), options_.movingScale);
   cacheValid_ = false;
+  compositeValid_ = false;
   imgui_->onSwapchainRecreated(*swapchain_);
   view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
   pickFrameStale_ = true;
@@ -1191,12 +1359,13 @@ void Viewer::recreateSwapchain() {
 }
 
 void Viewer::drawFrame(bool capture) {
-  int fw = 0, fh = 0;
-  glfwGetFramebufferSize(window_, &fw, &fh);
+  const int fw = events_.framebufferWidth, fh = events_.framebufferHeight;
   if (needRecreate_ || std::uint32_t(fw) != swapchain_->extent().width ||
       std::uint32_t(fh) != swapchain_->extent().height)
     recreateSwapchain();
+  const auto ta = Clock::now();
   const auto index = swapchain_->acquire(imageAvailable_);
+  lastAcquireMs_ = seconds(ta, Clock::now()) * 1e3;
   if (!index) {
     needRecreate_ = true;
     return;
@@ -1223,10 +1392,7 @@ void Viewer::drawFrame(bool capture) {
   clears[2].depthStencil = {1.0f, 0};
   // While a placement is being dragged or edited only its preview changes: the model is drawn
   // once into a cached frame, copied onto the screen each frame, the preview drawn over it.
-  const bool sameView = cachedCamera_.eye == camera.eye && cachedCamera_.target == camera.target &&
-                        cachedCamera_.up == camera.up && cachedCamera_.fovYDeg == camera.fovYDeg &&
-                        cachedCamera_.width == camera.width && cachedCamera_.height == camera.height &&
-                        cachedCamera_.nearPlane == camera.nearPlane && cachedCamera_.farPlane == camera.farPlane;
+  const bool sameView = sameCamera(cachedCamera_, camera);
   const bool editing = session_->gestureIndex().has_value() || wheelGesture_;
   const bool moving = editing || (drag_.active && (drag_.kind == DragKind::Orbit || drag_.kind == DragKind::Pan));
   // Adaptive resolution while something moves (options_.movingScale): the 3D view into the
@@ -1247,65 +1413,94 @@ void Viewer::drawFrame(bool capture) {
                     render::meshPushConstants(viewCamera, liveMesh.centre, look.shading, 0),
                     look.shading.outline);
   };
+  render::PaperShading stencil;  // the pattern before trimming: gold paper over red
+  stencil.front = stencil.back = {1.0f, 0.78f, 0.25f};
+  stencil.ambient = 0.6f;
+  render::PaperShading marked;  // could not be cut: grey-blue, stays a preview
+  marked.front = marked.back = {0.45f, 0.55f, 0.7f};
+  marked.ambient = 0.6f;
+  auto drawOverlay = [&](const render::MeshPass& pass, const render::GpuMesh& m, const render::PaperShading& shade,
+                         std::uint32_t idBase) {
+    if (!m.faceCount) return;
+    pass.recordDraw(cmd_, viewExtent, m.positions.handle(), m.indices.handle(), m.faceCount * 3,
+                    render::meshPushConstants(viewCamera, m.centre, shade, idBase));
+  };
   VkRenderPassBeginInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   rp.renderArea = {{0, 0}, viewExtent};
   rp.clearValueCount = 3;
   rp.pClearValues = clears;
+  lastUiRedrawn_ = true;
   if (overlayOnly) {
-    if (!cacheValid_ || cachedRevision_ != uploadedRevision_ || !sameView || cachedReduced_ != reduced) {
+    // While only the preview moves (never at reduced size): the model and the failed
+    // placements are drawn once into the cached frame; model and UI once into the composite
+    // (again when the panels change). Each frame copies the composite onto the screen and
+    // redraws, inside the preview's rectangle only, the cached model, the preview and the UI
+    // over them: the UI is most of what lavapipe rasterizes in a frame.
+    if (!cacheValid_ || cachedRevision_ != uploadedRevision_ || !sameView || cachedReduced_ ||
+        cachedFailed_ != uploadedFailed_) {
       rp.renderPass = cachePass_->renderPass();
-      rp.framebuffer = reduced ? screen_->reducedCacheFramebuffer() : screen_->cacheFramebuffer();
+      rp.framebuffer = screen_->cacheFramebuffer();
       vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
       drawModel(*cachePass_);
+      drawOverlay(*cachePass_, failedMesh_, marked, kFailedIdBase);
       vkCmdEndRenderPass(cmd_);
       cacheValid_ = true;
       cachedRevision_ = uploadedRevision_;
+      cachedFailed_ = uploadedFailed_;
       cachedCamera_ = camera;
-      cachedReduced_ = reduced;
+      cachedReduced_ = false;
       cacheDrawn = true;
     }
-    if (reduced) {
-      screen_->recordReducedRestore(cmd_);
-      rp.renderPass = reducedLoadPass_->renderPass();
-    } else {
-      screen_->recordRestore(cmd_, image, /*restoreId=*/false);
-      rp.renderPass = loadPass_->renderPass();
+    const bool partial = options_.partialRedraw;  // else the cached frame, preview and UI whole
+    const std::uint64_t ui = partial ? drawDataHash() : 0;
+    lastUiRedrawn_ = !partial || cacheDrawn || !compositeValid_ || ui != compositeHash_;
+    if (partial && lastUiRedrawn_) {
+      screen_->recordCompositeFromCache(cmd_);
+      imgui_->recordInto(cmd_, screen_->compositeView(), extent);
+      compositeValid_ = true;
+      compositeHash_ = ui;
     }
+    if (dirtyOverlay_ != uploadedOverlay_ || !sameCamera(dirtyCamera_, viewCamera)) {
+      dirty_ = screenRectOf(session_->previewOverlay().soup, viewCamera);
+      dirtyOverlay_ = uploadedOverlay_;
+      dirtyCamera_ = viewCamera;
+    }
+    // At least a pixel: the passes below bring the image to where the UI pass expects it.
+    const VkRect2D r = dirty_.empty() ? VkRect2D{{0, 0}, {1, 1}}
+                                      : VkRect2D{{dirty_.x, dirty_.y}, {std::uint32_t(dirty_.width),
+                                                                        std::uint32_t(dirty_.height)}};
+    if (partial)
+      screen_->recordDirtyRestore(cmd_, image, r);
+    else
+      screen_->recordRestore(cmd_, image, /*restoreId=*/false);
+    rp.renderPass = loadPass_->renderPass();
+    rp.framebuffer = screen_->framebuffer(*index);
+    rp.renderArea = partial ? r : VkRect2D{{0, 0}, extent};
     rp.clearValueCount = 0;
     rp.pClearValues = nullptr;
+    vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
+    drawOverlay(*loadPass_, previewMesh_, stencil, kPreviewIdBase);
+    vkCmdEndRenderPass(cmd_);
+    // Picking reads the model: while the preview moves over the cached frame, its ID and
+    // depth (copied out once, when it is drawn) stay what a pick sees.
+    if (cacheDrawn) screen_->recordCopyOut(cmd_, render::ScreenTarget::CopyFrom::Cache);
+    imgui_->record(cmd_, *index, extent, partial ? std::optional<VkRect2D>(r) : std::nullopt);
   } else {
+    compositeValid_ = false;  // the cached frame may be drawn again before the next gesture
     rp.renderPass = reduced ? cachePass_->renderPass() : pass_->renderPass();
+    rp.framebuffer = reduced ? screen_->reducedFramebuffer() : screen_->framebuffer(*index);
+    vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
+    const render::MeshPass& overPass = reduced ? *cachePass_ : *pass_;
+    drawModel(overPass);
+    drawOverlay(overPass, previewMesh_, stencil, kPreviewIdBase);
+    drawOverlay(overPass, failedMesh_, marked, kFailedIdBase);
+    vkCmdEndRenderPass(cmd_);
+    if (reduced) screen_->recordReducedBlit(cmd_, image);
+    using CopyFrom = render::ScreenTarget::CopyFrom;
+    screen_->recordCopyOut(cmd_, reduced ? CopyFrom::Reduced : CopyFrom::Screen);
+    imgui_->record(cmd_, *index, extent);
   }
-  rp.framebuffer = reduced ? screen_->reducedFramebuffer() : screen_->framebuffer(*index);
-  vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
-  const render::MeshPass& overPass = reduced ? (overlayOnly ? *reducedLoadPass_ : *cachePass_)
-                                             : overlayOnly ? *loadPass_ : *pass_;
-  if (!overlayOnly) drawModel(overPass);
-  if (previewMesh_.faceCount) {
-    render::PaperShading stencil;  // the pattern before trimming: gold paper over red
-    stencil.front = stencil.back = {1.0f, 0.78f, 0.25f};
-    stencil.ambient = 0.6f;
-    overPass.recordDraw(cmd_, viewExtent, previewMesh_.positions.handle(), previewMesh_.indices.handle(),
-                        previewMesh_.faceCount * 3,
-                        render::meshPushConstants(viewCamera, previewMesh_.centre, stencil, kPreviewIdBase));
-  }
-  if (failedMesh_.faceCount) {
-    render::PaperShading marked;  // could not be cut: grey-blue, stays a preview
-    marked.front = marked.back = {0.45f, 0.55f, 0.7f};
-    marked.ambient = 0.6f;
-    overPass.recordDraw(cmd_, viewExtent, failedMesh_.positions.handle(), failedMesh_.indices.handle(),
-                        failedMesh_.faceCount * 3,
-                        render::meshPushConstants(viewCamera, failedMesh_.centre, marked, kFailedIdBase));
-  }
-  vkCmdEndRenderPass(cmd_);
-  if (reduced) screen_->recordReducedBlit(cmd_, image);
-  // Picking reads the model: while overlays move over the cached frame, its ID and depth
-  // (copied out once, when it is drawn) stay what a pick sees.
-  using CopyFrom = render::ScreenTarget::CopyFrom;
   const bool copyOut = !overlayOnly || cacheDrawn;
-  if (copyOut)
-    screen_->recordCopyOut(cmd_, reduced ? CopyFrom::Reduced : overlayOnly ? CopyFrom::Cache : CopyFrom::Screen);
-  imgui_->record(cmd_, *index, extent);
   if (capture) {
     VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
     b.srcAccessMask = 0;
@@ -1344,6 +1539,7 @@ void Viewer::drawFrame(bool capture) {
   si.pSignalSemaphores = &done;
   JZ_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
   const auto ts = Clock::now();
+  lastRecordMs_ = seconds(ta, ts) * 1e3 - lastAcquireMs_;
   JZ_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence_));
   // One frame in flight: the ID and depth images are shared, and picking reads this frame.
   JZ_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
@@ -1363,8 +1559,9 @@ void Viewer::drawFrame(bool capture) {
     if (swapchain_->format() == VK_FORMAT_B8G8R8A8_SRGB || swapchain_->format() == VK_FORMAT_B8G8R8A8_UNORM)
       for (std::size_t i = 0; i < rgba.size(); i += 4) std::swap(rgba[i], rgba[i + 2]);
     for (std::size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;
-    io::writePng(options_.screenshot, int(extent.width), int(extent.height), rgba);
-    std::cout << "wrote " << options_.screenshot.string() << "\n";
+    const std::filesystem::path to = screenshotNow_.empty() ? options_.screenshot : screenshotNow_;
+    io::writePng(to, int(extent.width), int(extent.height), rgba);
+    std::cout << "wrote " << to.string() << "\n";
   }
 }
 
@@ -1573,7 +1770,7 @@ void Viewer::editor() {
     // Strokes (§4.2): a central line for a strip, a closed boundary and a seed for a fill.
     ImGui::Text("region: %s (drawn on the model)", drawn.c_str());
     if (drawn == "strip") {
-      const double diag = session_->base().bounds().diagonal();
+      const double diag = modelDiagonal();
       float v = float(p.region.width > 0 ? p.region.width : 0.05 * diag);
       const bool ch = ImGui::SliderFloat("strip width", &v, float(0.005 * diag), float(0.3 * diag), "%.4g",
                                          ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
@@ -1622,7 +1819,25 @@ void Viewer::editor() {
     }
   }
   if (!editing) {
+    const bool changed = !samePlacement(template_, p) || template_.region.width != p.region.width;
     template_ = p;
+    if (stroke_.kind != Stroke::Kind::None) {
+      if (changed && anyDeactivated) updateDraft();  // a slider let go: the drawn region again
+      if (const auto& d = session_->draft()) {
+        ImGui::Separator();
+        if (d->error.empty()) {
+          ImGui::TextColored(ImVec4(0.6f, 0.45f, 0.0f, 1), "drawing: preview");
+          ImGui::Text("region: %zu faces, k = %.2f", d->regionFaces, d->k);
+          ImGui::Text("angle s1/s2: max %.3f, mean %.3f", d->distortion.maxAngle, d->distortion.meanAngle);
+          ImGui::Text("area s1*s2: %.3f .. %.3f", d->distortion.minArea, d->distortion.maxArea);
+          ImGui::Text("region covers %.1f%% of the model", 100 * d->regionShare);
+        } else {
+          ImGui::PushTextWrapPos();
+          ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "drawing, not placeable: %s", d->error.c_str());
+          ImGui::PopTextWrapPos();
+        }
+      }
+    }
     return;
   }
   const std::size_t i = *selected_;
@@ -1676,9 +1891,22 @@ void Viewer::statusBar() {
   ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, h));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  // Counted once per mesh revision; the frame time shown changes once a second (and once in
+  // 30 frames at most), so the panels stay the same from frame to frame while something is
+  // dragged (see drawFrame).
+  if (shownFacesRevision_ != session_->liveRevision()) {
+    shownFaces_ = session_->live().liveFaceCount();
+    shownFacesRevision_ = session_->liveRevision();
+  }
+  const auto now = Clock::now();
+  if (shownFrameMsFrame_ == 0 || (seconds(shownFrameMsAt_, now) > 1.0 && frameCount_ >= shownFrameMsFrame_ + 30)) {
+    shownFrameMs_ = lastFrameMs_;
+    shownFrameMsAt_ = now;
+    shownFrameMsFrame_ = std::max<std::size_t>(1, frameCount_);
+  }
   char stats[160];
-  std::snprintf(stats, sizeof stats, "%zu faces | frame %3d ms | cut %3d ms |", session_->live().liveFaceCount(),
-                int(std::lround(lastFrameMs_)), int(std::lround(session_->lastCutMs())));
+  std::snprintf(stats, sizeof stats, "%zu faces | frame %3d ms | cut %3d ms |", shownFaces_,
+                int(std::lround(shownFrameMs_)), int(std::lround(session_->lastCutMs())));
   ImGui::TextUnformatted(stats);
   ImGui::SameLine();
   ImGui::Text("%s%s", session_->dirty() ? "* " : "", session_->message().c_str());
