@@ -5,12 +5,16 @@
 // tests fail if the bug comes back; the properties asserted here hold in both builds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
 
 #include "core/error.h"
+#include "geom2/boolean.h"
+#include "geom2/polygon.h"
+#include "io/mesh_io.h"
 #include "pattern/svg_design.h"
 #include "pattern/svg_pattern.h"
 #include "scene/engine.h"
@@ -103,4 +107,118 @@ TEST(FuzzRegressions, RegionKOutOfRangeIsRefusedAsBadInput) {
   doc.placements.push_back(p);
   engine.update(doc, {{0, Vec3(1.0 / 3)}});
   EXPECT_TRUE(engine.status().at(0).cut);
+}
+
+// fuzz_svg_path: an even-odd path whose subpaths overlap and repeat. Its region was folded one
+// subpath at a time (a - b and b - a, rounded to doubles, then united), and the rounded pieces
+// handed back to CGAL had holes crossing their outer loops: CGAL's precondition (compiled out)
+// failed and its sweep called a member on a null Multiset node (UBSan). Now the symmetric
+// difference is exact throughout (geom2::evenOddRegion) and every loop CGAL gets is checked
+// first. The region must be exactly the points inside an odd number of subpaths.
+TEST(FuzzRegressions, EvenOddPathWithOverlappingSubpathsPaintsTheOddPoints) {
+  const std::string input = corpusFile("svg_path", "evenodd-overlapping-subpaths");
+  ASSERT_GT(input.size(), 1u);
+  ASSERT_EQ(static_cast<unsigned char>(input[0]) % 3, 0) << "byte 0 no longer picks the path grammar";
+  ASSERT_NE(static_cast<unsigned char>(input[0]) & 0x80, 0) << "byte 0 no longer picks even-odd";
+  pattern::SvgDesign d = pathDesign(input);
+  d.shapes[0].fillRule = pattern::FillRule::EvenOdd;
+  // Every subpath is straight lines: its loop is its corners.
+  std::vector<geom2::Loop> loops;
+  for (const auto& sp : d.shapes[0].subpaths) {
+    geom2::Loop l{sp.start};
+    for (const auto& s : sp.segments) {
+      ASSERT_EQ(s.kind, pattern::PathSegment::Kind::Line);
+      if (s.p3 != l.back() && s.p3 != l.front()) l.push_back(s.p3);
+    }
+    loops.push_back(l);
+  }
+  ASSERT_GE(loops.size(), 4u);
+  const geom2::PolygonSet region = pattern::designRegion(d, 1e-3);
+  ASSERT_FALSE(region.empty());
+  const auto nearAnEdge = [&](const Vec2& p) {
+    for (const auto& l : loops)
+      for (std::size_t i = 0; i < l.size(); ++i)
+        if (geom2::pointSegmentDistance(p, l[i], l[(i + 1) % l.size()]) < 1e-3) return true;
+    return false;
+  };
+  int checked = 0, painted = 0;
+  for (double x = -1.37; x < 201; x += 0.731)
+    for (double y = -1.29; y < 101; y += 0.527) {
+      const Vec2 p(x, y);
+      if (nearAnEdge(p)) continue;
+      int inside = 0;
+      for (const auto& l : loops) inside += geom2::contains(l, p);
+      const bool odd = inside % 2 == 1;
+      EXPECT_EQ(geom2::contains(region, p), odd) << "at (" << x << ", " << y << "), inside " << inside << " subpaths";
+      ++checked;
+      painted += odd;
+    }
+  EXPECT_GT(checked, 10000);
+  EXPECT_GT(painted, 100);
+}
+
+// The same input through the old fold (a - b and b - a rounded to doubles, then united), done
+// with the public operations: a rounded piece "crosses itself" in exact arithmetic (near
+// (8.64, 8.64)), and is now refused before CGAL sees it; without the exact checks in
+// geom2/boolean.cpp it ran into the sweep's undefined behaviour (silent in a plain build).
+TEST(FuzzRegressions, TheOldEvenOddFoldIsRefusedBeforeCgal) {
+  const pattern::SvgDesign d = pathDesign(corpusFile("svg_path", "evenodd-overlapping-subpaths"));
+  std::vector<geom2::Loop> loops;
+  for (const auto& sp : d.shapes[0].subpaths) {
+    geom2::Loop l{sp.start};
+    for (const auto& s : sp.segments)
+      if (s.p3 != l.back() && s.p3 != l.front()) l.push_back(s.p3);
+    if (geom2::signedArea(l) < 0) std::reverse(l.begin(), l.end());
+    loops.push_back(l);
+  }
+  std::string refused;
+  try {
+    geom2::PolygonSet acc{{loops[0], {}}};
+    for (std::size_t i = 1; i < loops.size(); ++i) {
+      const geom2::PolygonSet b{{loops[i], {}}};
+      geom2::PolygonSet both = geom2::differenceOf(acc, b);
+      const geom2::PolygonSet other = geom2::differenceOf(b, acc);
+      both.insert(both.end(), other.begin(), other.end());
+      acc = geom2::unionOfPolygons(both);
+    }
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument) << e.what();
+    refused = e.what();
+  }
+  EXPECT_NE(refused.find("cannot be combined exactly"), std::string::npos) << "the old fold reached CGAL: " << refused;
+}
+
+// fuzz_place_cut: a geodesic region anchored on the isolated zero-area face of defect_faces.obj
+// (three collinear corners, face 5): the heat system had no mass and no stiffness there and
+// failed to factor, reported as SolverFailed (a bug-class error, exit 1). It is the input's
+// defect: now a MeshDefect (exit 2) naming where, as when a region touches a defect; the engine
+// stays as it was.
+TEST(FuzzRegressions, GeodesicRegionOnAZeroAreaFaceIsTheMeshsDefect) {
+  const surface::Mesh mesh = io::readMesh(test::dataPath("defect_faces.obj"));
+  surface::FaceId flat = -1;  // the last zero-area face: face 5 of the file, alone
+  for (surface::FaceId f = 0; f < surface::FaceId(mesh.faceCount()); ++f) {
+    const auto p = mesh.facePositions(f);
+    if (glm::length(glm::cross(p[1] - p[0], p[2] - p[0])) == 0) flat = f;
+  }
+  ASSERT_GE(flat, 0) << "the test mesh no longer has a zero-area face";
+  for (const char* pattern : {"flower", "circular"}) {
+    SCOPED_TRACE(pattern);
+    scene::Engine engine(mesh);
+    scene::Scene doc;
+    scene::Placement p;
+    p.pattern = pattern;
+    p.scale = 0.05 * mesh.bounds().diagonal();
+    p.region.distance = "geodesic";
+    doc.placements.push_back(p);
+    try {
+      engine.update(doc, {{flat, Vec3(1.0 / 3)}});
+      ADD_FAILURE() << "cut on a zero-area anchor face";
+    } catch (const Error& e) {
+      EXPECT_TRUE(e.isUserError()) << e.what();
+      EXPECT_EQ(e.code(), ErrorCode::MeshDefect) << e.what();
+      EXPECT_NE(std::string(e.what()).find("zero-area"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(engine.live().faceCount(), mesh.faceCount());
+    EXPECT_TRUE(engine.document().placements.empty());
+  }
 }
