@@ -1069,8 +1069,11 @@ void Viewer::setMirror(std::size_t i, const std::optional<scene::MirrorSpec>& m)
   finishGestures();
   scene::Scene next = session_->doc();
   next.placements[i].mirror = m;
-  session_->commit(std::move(next), std::string(m ? "mirrored" : "unmirrored") + " placement " + std::to_string(i) +
-                                        " (" + next.placements[i].pattern + ")");
+  // The message is made before the commit: the document is moved into it (UBSan found the
+  // pattern name read from the moved-from scene).
+  std::string what = std::string(m ? "mirrored" : "unmirrored") + " placement " + std::to_string(i) + " (" +
+                     next.placements[i].pattern + ")";
+  session_->commit(std::move(next), std::move(what));
   if (m && i < session_->states().size() && session_->states()[i].plane)
     session_->setMessage(session_->message() + "; mirrored in " + session_->states()[i].plane->how);
 }

@@ -1,5 +1,7 @@
 #include "gpu/context.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstring>
 
@@ -9,6 +11,23 @@
 
 namespace jz::gpu {
 namespace {
+
+// Sanitized builds only (tools/jz test --sanitize): the Vulkan loader unloads the driver and
+// layers at vkDestroyInstance, and what they still held then shows in LeakSanitizer's report
+// as <unknown module>, which no suppression can name. Pinned (RTLD_NODELETE), they stay mapped
+// and tools/sanitize/lsan.supp names them; our own leaks still fail the run.
+void keepDriversLoadedForLeakReports() {
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  static const bool pinned = [] {
+    for (const char* lib : {"libvulkan_lvp.so", "libVkLayer_khronos_validation.so"})
+      dlopen(lib, RTLD_NOW | RTLD_NODELETE);  // absent ones are simply not pinned
+    return true;
+  }();
+  (void)pinned;
+#endif
+#endif
+}
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 // Long enough for a 1M-face frame on lavapipe, short enough to turn a hang into an error.
@@ -161,6 +180,7 @@ void Context::createInstance(const ContextOptions& options) {
   info.enabledExtensionCount = std::uint32_t(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
   VkInstance instance = VK_NULL_HANDLE;
+  keepDriversLoadedForLeakReports();
   const VkResult r = vkCreateInstance(&info, nullptr, &instance);
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
     throw Error(ErrorCode::GpuError,

@@ -1,5 +1,6 @@
 #include "scene/mirror.h"
 
+#include <cstdint>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -65,14 +66,17 @@ class VertexGrid {
     const Vec3 q = glm::floor((p - lo_) / h_);
     return {int(std::clamp(q.x, -1e6, 1e6)), int(std::clamp(q.y, -1e6, 1e6)), int(std::clamp(q.z, -1e6, 1e6))};
   }
-  static long long key(const glm::ivec3& c) {
-    return (long long)(c.x + 2000000) * 4000001LL * 4000001LL + (long long)(c.y + 2000000) * 4000001LL + (c.z + 2000000);
+  // Cells are clamped to +-1e6 < 2^20 per axis: 21 bits each, one cell per key (the old
+  // product overflowed a signed 64-bit integer, UBSan).
+  static std::uint64_t key(const glm::ivec3& c) {
+    auto bits = [](int v) { return std::uint64_t(v + (1 << 20)); };
+    return bits(c.x) << 42 | bits(c.y) << 21 | bits(c.z);
   }
   const surface::Mesh& m_;
   Vec3 lo_{0}, hi_{0};
   double h_ = 1;
   int maxRing_ = 1;
-  std::unordered_map<long long, std::vector<int>> cells_;
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
 };
 
 Vec3 centroid(const surface::Mesh& m, surface::FaceId f) {
