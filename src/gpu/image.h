@@ -42,6 +42,11 @@ Handle<vkDestroyImageView> createImageView(VkDevice device, VkImage image, VkFor
 /// depth aspect for a depth format) with usage extra besides (transfers). Throws as Image.
 Image attachmentImage(Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags extra);
 
+/// A layout transition (and access hand-over) of the one mip level and layer of image, queue
+/// families ignored: what every copy to and from the viewer's and renderer's images records.
+VkImageMemoryBarrier imageBarrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                                  VkAccessFlags src, VkAccessFlags dst);
+
 /// Throws GpuError unless format supports every feature in features with optimal tiling.
 void requireFormatFeatures(const Context& ctx, VkFormat format, VkFormatFeatureFlags features,
                            const char* what);

@@ -38,28 +38,15 @@ bool canBlit(gpu::Context& ctx, VkFormat format) {
   return (props.optimalTilingFeatures & need) == need;
 }
 
-VkImageMemoryBarrier imageBarrier(VkImage img, VkImageAspectFlags aspect, VkImageLayout from,
-                                  VkImageLayout to, VkAccessFlags src, VkAccessFlags dst) {
-  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  b.srcAccessMask = src;
-  b.dstAccessMask = dst;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = img;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
-  return b;
-}
-
 // Colour, ID and depth into TRANSFER_DST_OPTIMAL, old contents discarded (UNDEFINED), once
 // the work of the stages `after` is done.
 void discardToTransferDst(VkCommandBuffer cmd, VkPipelineStageFlags after, VkImage color, VkImage id,
                           VkImage depth) {
   const VkImageLayout U = VK_IMAGE_LAYOUT_UNDEFINED, D = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   const VkImageMemoryBarrier barriers[3] = {
-      imageBarrier(color, VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
-      imageBarrier(id, VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
-      imageBarrier(depth, VK_IMAGE_ASPECT_DEPTH_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT)};
+      gpu::imageBarrier(color, VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
+      gpu::imageBarrier(id, VK_IMAGE_ASPECT_COLOR_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT),
+      gpu::imageBarrier(depth, VK_IMAGE_ASPECT_DEPTH_BIT, U, D, 0, VK_ACCESS_TRANSFER_WRITE_BIT)};
   vkCmdPipelineBarrier(cmd, after, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 3, barriers);
 }
 
@@ -137,7 +124,7 @@ void ScreenTarget::recordReducedRestore(VkCommandBuffer cmd) const {
 }
 
 void ScreenTarget::recordReducedBlit(VkCommandBuffer cmd, VkImage image) const {
-  VkImageMemoryBarrier b = imageBarrier(image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+  VkImageMemoryBarrier b = gpu::imageBarrier(image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                        VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
@@ -148,7 +135,7 @@ void ScreenTarget::recordReducedBlit(VkCommandBuffer cmd, VkImage image) const {
   blit.dstOffsets[1] = {int(extent_.width), int(extent_.height), 1};
   vkCmdBlitImage(cmd, reducedColor_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
-  b = imageBarrier(image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+  b = gpu::imageBarrier(image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
                    VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -172,12 +159,12 @@ void ScreenTarget::recordRestore(VkCommandBuffer cmd, VkImage image, bool restor
 void ScreenTarget::recordCompositeFromCache(VkCommandBuffer cmd) const {
   // The composite's old contents are discarded; the last frames' copies out of it are done
   // first (the barrier's source stage).
-  VkImageMemoryBarrier b = imageBarrier(compositeColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+  VkImageMemoryBarrier b = gpu::imageBarrier(compositeColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
                        nullptr, 1, &b);
   copyRect(cmd, cacheColor_.handle(), compositeColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, {{0, 0}, extent_});
-  b = imageBarrier(compositeColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+  b = gpu::imageBarrier(compositeColor_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
                    VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0, 0,
