@@ -25,6 +25,15 @@ namespace {
 nlohmann::json click(double x, double y) { return {{"type", "click"}, {"x", x}, {"y", y}}; }
 nlohmann::json key(const std::string& k) { return {{"type", "key"}, {"key", k}}; }
 
+// The bull of the strokes example, no placements, as DIR/bull.scene.json: the back of the
+// bull, seen from the front as the examples' strokes are drawn.
+void writeBullWithoutPlacements(const std::filesystem::path& dir) {
+  scene::Scene s = io::readScene(test::examplePath("bull_back_crescents.scene.json"));
+  s.meshPath = std::filesystem::absolute(test::examplePath("cgal_bull.obj"));
+  s.placements.clear();
+  io::writeScene(dir / "bull.scene.json", s);
+}
+
 Vec2 pixelOf(const surface::Mesh& base, const Camera& c, const scene::Anchor& a) {
   const Vec3 q = c.project(app::anchorPoint(base, *a.surface));
   return {q.x + 0.5, q.y + 0.5};
@@ -34,11 +43,7 @@ Vec2 pixelOf(const surface::Mesh& base, const Camera& c, const scene::Anchor& a)
 
 TEST(ViewerStrokes, DrawnLineAndBoundaryBecomeStripAndBoundaryPlacements) {
   const auto dir = test::freshTempDir("viewer-strokes");
-  // The back of the bull, seen from the front as the examples' strokes are drawn.
-  scene::Scene s = io::readScene(test::examplePath("bull_back_crescents.scene.json"));
-  s.meshPath = std::filesystem::absolute(test::examplePath("cgal_bull.obj"));
-  s.placements.clear();
-  io::writeScene(dir / "bull.scene.json", s);
+  writeBullWithoutPlacements(dir);
 
   const std::vector<Vec2> line = {{560, 268}, {680, 266}, {800, 262}, {900, 268}};
   // On the flank, below the strip (a boundary may not cross the strip's holes).
@@ -141,10 +146,7 @@ int countNear(const std::vector<std::uint8_t>& rgba, int w, const std::vector<Ve
 
 TEST(ViewerStrokes, AStripDraggedMovesItsLineAndDrawnRegionsShowAPreviewWhileDrawn) {
   const auto dir = test::freshTempDir("viewer-strip-drag");
-  scene::Scene s = io::readScene(test::examplePath("bull_back_crescents.scene.json"));
-  s.meshPath = std::filesystem::absolute(test::examplePath("cgal_bull.obj"));
-  s.placements.clear();
-  io::writeScene(dir / "bull.scene.json", s);
+  writeBullWithoutPlacements(dir);
 
   const std::vector<Vec2> line = {{560, 268}, {680, 266}, {800, 262}, {900, 268}};
   const Vec2 grab(740, 264), offset(0, 30);  // between points 1 and 2: anywhere on the line grabs it

@@ -89,24 +89,35 @@ TEST(ObjStrict, TheReportedFileLoadsAllOrNothing) {
   EXPECT_EQ(m.faceCount(), 8u);
 }
 
+namespace {
+
+// OFF and PLY go through OpenMesh after io/openmesh_precheck.h has walked them: a count the
+// bytes cannot back, a value that does not parse, a layout OpenMesh would misread are errors
+// "NAME:LINE: ..." (ParseError, exit 2), raised before OpenMesh allocates anything.
+// line 0: the message starts with the name only (formats whose reader gives no line).
+void expectLineError(const std::string& bytes, const std::string& ext, int line, const std::string& fragment) {
+  try {
+    io::parseMesh(bytes, ext, "m" + ext);
+    FAIL() << "expected an error for " << ext << ":\n" << bytes;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::ParseError) << e.what();
+    const std::string msg = e.what();
+    std::string prefix = std::string("m").append(ext).append(":");
+    if (line > 0) prefix.append(std::to_string(line)).append(": ");
+    EXPECT_EQ(msg.rfind(prefix, 0), 0u) << msg;
+    EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+
 TEST(MeshStrict, OtherFormatsAreCheckedToo) {
-  auto expectError = [](const std::string& bytes, const std::string& ext, const std::string& fragment) {
-    try {
-      io::parseMesh(bytes, ext, "m" + ext);
-      FAIL() << "expected an error for " << ext << ":\n" << bytes;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.code(), ErrorCode::ParseError) << e.what();
-      const std::string msg = e.what();
-      EXPECT_EQ(msg.rfind("m" + ext + ":", 0), 0u) << msg;
-      EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
-    }
-  };
-  expectError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", ".off", "refers to vertex 7");
-  expectError("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+  expectLineError("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", ".off", 0, "refers to vertex 7");
+  expectLineError("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
               "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-              "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", ".ply", "refers to vertex 3");
-  expectError("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", ".off", "no faces");
-  expectError("solid x\nendsolid x\n", ".stl", "m.stl");
+              "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", ".ply", 0, "refers to vertex 3");
+  expectLineError("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", ".off", 0, "no faces");
+  expectLineError("solid x\nendsolid x\n", ".stl", 0, "m.stl");
   // A PLY file that holds doubles is read as doubles.
   const surface::Mesh m = io::parseMesh(
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
@@ -116,22 +127,6 @@ TEST(MeshStrict, OtherFormatsAreCheckedToo) {
 }
 
 namespace {
-
-// OFF and PLY go through OpenMesh after io/openmesh_precheck.h has walked them: a count the
-// bytes cannot back, a value that does not parse, a layout OpenMesh would misread are errors
-// "NAME:LINE: ..." (ParseError, exit 2), raised before OpenMesh allocates anything.
-void expectLineError(const std::string& bytes, const std::string& ext, int line, const std::string& fragment) {
-  try {
-    io::parseMesh(bytes, ext, "m" + ext);
-    FAIL() << "expected an error for " << ext << ":\n" << bytes;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::ParseError) << e.what();
-    const std::string msg = e.what();
-    const std::string prefix = std::string("m").append(ext).append(":").append(std::to_string(line)).append(": ");
-    EXPECT_EQ(msg.rfind(prefix, 0), 0u) << msg;
-    EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
-  }
-}
 
 std::string fileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
