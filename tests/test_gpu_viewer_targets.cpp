@@ -5,10 +5,8 @@
 // report a framebuffer, pass or pool that was not destroyed.
 #include <gtest/gtest.h>
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/imgui_layer.h"
@@ -23,10 +21,9 @@ using namespace jz;
 namespace {
 
 TEST(ViewerTargets, RemadeAfterASwapchainRecreateAndNothingIsLeftWhenTheDeviceGoes) {
-  ASSERT_TRUE(glfwInit()) << "needs a display: run under xvfb-run -a";
-  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-  GLFWwindow* window = glfwCreateWindow(320, 240, "test_gpu_viewer_targets", nullptr, nullptr);
-  ASSERT_NE(window, nullptr);
+  std::optional<app::PlainWindow> plain;
+  ASSERT_NO_THROW(plain.emplace(320, 240, "test_gpu_viewer_targets")) << "needs a display: run under xvfb-run -a";
+  GLFWwindow* window = plain->get();
   testing::internal::CaptureStderr();
   {
     gpu::ContextOptions co = app::windowContextOptions(window);
@@ -65,8 +62,7 @@ TEST(ViewerTargets, RemadeAfterASwapchainRecreateAndNothingIsLeftWhenTheDeviceGo
     EXPECT_EQ(ctx.validationMessageCount(), 0u);
   }
   const std::string err = testing::internal::GetCapturedStderr();
-  glfwDestroyWindow(window);
-  glfwTerminate();
+  plain.reset();
   EXPECT_EQ(err.find("vulkan"), std::string::npos) << err;
 }
 

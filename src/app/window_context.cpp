@@ -3,6 +3,7 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include "core/error.h"
 #include "gpu/vk_check.h"
 
 namespace jz::app {
@@ -19,6 +20,21 @@ gpu::ContextOptions windowContextOptions(GLFWwindow* window) {
     return surface;
   };
   return co;
+}
+
+PlainWindow::PlainWindow(int width, int height, const char* title) {
+  if (!glfwInit()) throw Error(ErrorCode::GpuError, "no display for a window (run under xvfb-run -a)");
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  window_ = glfwCreateWindow(width, height, title, nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw Error(ErrorCode::GpuError, "could not create a window");
+  }
+}
+
+PlainWindow::~PlainWindow() {
+  glfwDestroyWindow(window_);
+  glfwTerminate();
 }
 
 }  // namespace jz::app

@@ -11,4 +11,19 @@ namespace jz::app {
 /// and the rest left as ContextOptions has them.
 gpu::ContextOptions windowContextOptions(GLFWwindow* window);
 
+/// A window with no client API (for a Vulkan surface), GLFW initialised for its lifetime: what
+/// tests of the viewer's targets present to. Throws jz::Error(GpuError, an environment
+/// problem) when there is no display.
+class PlainWindow {
+ public:
+  PlainWindow(int width, int height, const char* title);
+  ~PlainWindow();
+  PlainWindow(const PlainWindow&) = delete;
+  PlainWindow& operator=(const PlainWindow&) = delete;
+  [[nodiscard]] GLFWwindow* get() const { return window_; }
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
 }  // namespace jz::app
