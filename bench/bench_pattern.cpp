@@ -1,11 +1,15 @@
 // Pattern evaluation: every named pattern at its defaults (build + CGAL union + feature check),
-// and crescent-region filling a large region with about 1000 crescents.
+// crescent-region filling a large region with about 1000 crescents, the dense crescent-region
+// fuzz_pattern found slow, and geom2::isSimple's sweep against the test of every pair of edges
+// (its first form, the baseline in the same run).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include "core/error.h"
 #include "geom2/polygon.h"
 #include "pattern/pattern_registry.h"
+#include "../tests/support/simple_by_every_pair.h"
 
 using namespace jz;
 
@@ -35,6 +39,45 @@ static void BM_CrescentRegion1000(benchmark::State& state) {
   }
   state.counters["crescents"] = double(n);
 }
+
+// fuzz/corpus/pattern/crescent_region_dense: bars 0.0257 apart, ~500 overlapping crescents,
+// composed and then refused for a sliver (the work is the union and the feature check).
+static void BM_CrescentRegionDense(benchmark::State& state) {
+  pattern::PatternInput in;
+  in.values = {{"d_s", 0.025669877861573723}, {"l_w", 0.009812341912140218}};
+  in.scale = 2.29049;
+  int refused = 0;
+  for (auto _ : state) {
+    try {
+      benchmark::DoNotOptimize(pattern::buildPattern("crescent-region", in));
+    } catch (const Error&) {
+      ++refused;
+    }
+  }
+  state.counters["refused"] = double(refused) / double(state.iterations());
+}
+BENCHMARK(BM_CrescentRegionDense)->Unit(benchmark::kMillisecond);
+
+// A simple star-shaped loop of N vertices (the worst case for both: no early exit).
+static geom2::Loop starLoop(int n) {
+  geom2::Loop loop;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * kPi * i / n;
+    const double r = 1 + 0.3 * std::sin(7 * a);
+    loop.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  return loop;
+}
+static void BM_IsSimpleSweep(benchmark::State& state) {
+  const geom2::Loop loop = starLoop(int(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(geom2::isSimple(loop));
+}
+static void BM_IsSimpleEveryPair(benchmark::State& state) {
+  const geom2::Loop loop = starLoop(int(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(test::simpleByEveryPair(loop));
+}
+BENCHMARK(BM_IsSimpleSweep)->Arg(64)->Arg(1024)->Arg(8192)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IsSimpleEveryPair)->Arg(64)->Arg(1024)->Arg(8192)->Unit(benchmark::kMicrosecond);
 
 static const int registered = [] {
   for (const auto& info : pattern::allPatterns())

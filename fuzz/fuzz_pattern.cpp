@@ -3,6 +3,7 @@
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 
 #include "core/error.h"
@@ -29,6 +30,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (int i = 0; i < r; ++i)
     in.region.push_back({fdp.ConsumeFloatingPointInRange<double>(-2, 2), fdp.ConsumeFloatingPointInRange<double>(-2, 2)});
   in.scale = fdp.ConsumeFloatingPointInRange<double>(0.01, 10);
+  // JZ_FUZZ_VERBOSE=1: say which pattern and values an input builds (to see what a slow or
+  // failing input does).
+  if (std::getenv("JZ_FUZZ_VERBOSE")) {
+    std::fprintf(stderr, "pattern %s, scale %g, %zu points, %zu region points\n", info.id.c_str(), in.scale,
+                 in.points.size(), in.region.size());
+    for (const auto& [name, v] : in.values) std::fprintf(stderr, "  %s = %.17g\n", name.c_str(), v);
+  }
   try {
     const jz::geom2::PolygonSet set = jz::pattern::buildPattern(info.id, in);
     (void)set;

@@ -116,6 +116,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto& all = meshes();
   const surface::Mesh& base = all[fdp.ConsumeIntegralInRange<std::size_t>(0, all.size() - 1)];
   const double diag = base.bounds().diagonal();
+  if (verbose()) std::fprintf(stderr, "mesh %td (%zu faces)\n", &base - all.data(), base.faceCount());
   scene::EngineOptions options;
   options.keepGoing = fdp.ConsumeBool();
   scene::Engine engine(base, options);
@@ -135,6 +136,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         anchors.push_back(randomAnchor(fdp, base));
       }
     }
+    if (verbose())
+      for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+        const scene::Placement& p = doc.placements[i];
+        std::fprintf(stderr, "round %d: placement %zu: %s scale %.17g rotation %g k %g %s%s, %zu points, face %d\n", round,
+                     i, p.pattern.c_str(), p.scale, p.rotationDeg, p.region.k, p.region.distance.c_str(),
+                     p.mirrored ? " mirrored" : "", p.points.size(), int(anchors[i].face));
+        for (const auto& [name, v] : p.params) std::fprintf(stderr, "  %s = %.17g\n", name.c_str(), v);
+      }
     try {
       engine.update(doc, anchors);
       checkLive(engine);

@@ -9,12 +9,16 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
 #include "geom2/boolean.h"
 #include "geom2/polygon.h"
+#include "geom2/triangle_locator.h"
 #include "io/mesh_io.h"
+#include "pattern/named_patterns.h"
+#include "pattern/pattern_registry.h"
 #include "pattern/svg_design.h"
 #include "pattern/svg_pattern.h"
 #include "scene/engine.h"
@@ -221,4 +225,84 @@ TEST(FuzzRegressions, GeodesicRegionOnAZeroAreaFaceIsTheMeshsDefect) {
     EXPECT_EQ(engine.live().faceCount(), mesh.faceCount());
     EXPECT_TRUE(engine.document().placements.empty());
   }
+}
+
+// fuzz_pattern (fuzz/corpus/pattern/crescent_region_dense): crescent-region on its built-in
+// region with bars 0.0257 apart (d_s) and crescents 0.0098 wide (l_w), at scale 2.29: about
+// 500 crescents, each overlapping those of the neighbouring bars, composed by CGAL's exact
+// union. It took 24.5 s under UBSan (past libFuzzer's timeout at low priority): the vptr check
+// ran its uncached slow path at every step of CGAL's arrangement iterators. Compiled without
+// that check in CGAL's headers (tools/sanitize/ignorelist.txt) it takes 0.9 s. What must
+// hold in every build: the pattern is built or refused as bad input, and what is built lies
+// inside the region and covers less than it.
+TEST(FuzzRegressions, CrescentRegionWithOverlappingBarsIsBuiltInsideItsRegionOrRefused) {
+  pattern::PatternInput in;
+  in.values["d_s"] = 0.025669877861573723;
+  in.values["l_w"] = 0.009812341912140218;
+  in.scale = 2.29049;
+  const geom2::Loop region = pattern::defaultRegion();
+  try {
+    const geom2::PolygonSet set = pattern::buildPattern("crescent-region", in);
+    ASSERT_FALSE(set.empty());
+    EXPECT_LT(geom2::area(set), std::abs(geom2::signedArea(region)));
+    for (const geom2::Polygon& p : set) {
+      EXPECT_TRUE(geom2::isSimple(p.outer));
+      for (const Vec2& q : p.outer) EXPECT_TRUE(geom2::contains(region, q)) << q.x << ", " << q.y;
+    }
+  } catch (const Error& e) {
+    EXPECT_TRUE(e.isUserError()) << e.what();
+  }
+}
+
+// fuzz_place_cut (fuzz/corpus/place_cut/geodesic_free_line_scale_1e307): a free line at scale
+// 2.6e307 in a geodesic region on the 72-face grid. Its pattern radius overflowed to inf, and
+// locating its points in the chart converted -2.2e307 cells to int (UBSan: outside the range
+// of representable values; geom2/triangle_locator.cpp). Now such a point is simply not in the
+// chart; and the geodesic region stops growing once it covers all the surface the anchor
+// reaches (it charted the whole grid ten times over), refused naming the pattern.
+TEST(FuzzRegressions, AGeodesicPatternLargerThanTheSurfaceIsRefusedOnceTheRegionStopsGrowing) {
+  const surface::Mesh grid = surface::makeGrid(6, 1.0, 0.2);
+  for (double scale : {2.6356042350953636e+307, 1e3, 5.0}) {
+    SCOPED_TRACE("scale " + std::to_string(scale));
+    scene::Engine engine(grid);
+    scene::Scene doc;
+    scene::Placement p;
+    p.pattern = "free-line";
+    p.points = {{-0.5, 0.1}, {-0.2, -0.1}, {0.1, 0.2}, {0.4, 0.0}};
+    p.params["taper"] = 0.13042605696349105;
+    p.scale = scale;
+    p.rotationDeg = 529.206;
+    p.region.k = 1.52176;
+    p.region.distance = "geodesic";
+    doc.placements.push_back(p);
+    try {
+      engine.update(doc, {{31, Vec3(1.0 / 3)}});
+      ADD_FAILURE() << "a pattern larger than the whole grid was cut";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit) << e.what();
+      const std::string what = e.what();
+      EXPECT_NE(what.find("pattern 'free-line'"), std::string::npos) << what;
+      EXPECT_NE(what.find("whole surface its geodesic region reaches (72 faces)"), std::string::npos) << what;
+    }
+    EXPECT_EQ(engine.live().faceCount(), grid.faceCount());
+    EXPECT_TRUE(engine.document().placements.empty());
+  }
+}
+
+// The locator itself: points far outside its triangles, or not finite, are not located (and
+// never reach an out-of-range conversion); points inside are.
+TEST(FuzzRegressions, TriangleLocatorAnswersNothingForPointsFarOutsideOrNotFinite) {
+  const std::vector<Vec2> pts{{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+  const std::vector<std::array<int, 3>> tris{{0, 1, 2}, {1, 3, 2}};  // the locator keeps references
+  const geom2::TriangleLocator loc(pts, tris);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : {Vec2(-2.2444e307, 0.5), Vec2(0.5, 1e300), Vec2(inf, 0), Vec2(0, -inf),
+                        Vec2(std::nan(""), 0.5), Vec2(3, 0.5)})
+    for (double tol : {0.0, 1e-6}) EXPECT_FALSE(loc.locate(p, tol).has_value()) << p.x << ", " << p.y;
+  const auto in = loc.locate(Vec2(0.25, 0.25), 0.0);
+  ASSERT_TRUE(in.has_value());
+  EXPECT_EQ(in->triangle, 0);
+  const auto in2 = loc.locate(Vec2(0.75, 0.75), 0.0);
+  ASSERT_TRUE(in2.has_value());
+  EXPECT_EQ(in2->triangle, 1);
 }

@@ -3,9 +3,13 @@
 // against dense sampling, and the symmetries each predicate must have.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
+#include "geom2/polygon.h"
 #include "geom2/predicates.h"
+#include "simple_by_every_pair.h"
 
 using namespace jz;
 
@@ -26,6 +30,39 @@ double sampledDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& 
 }
 
 }  // namespace
+
+// The sweep in isSimple tests only edges whose boxes overlap; it must answer as the test of
+// every pair does: loops on a small integer grid (touching, collinear and repeated vertices are
+// frequent) and large star-shaped loops, some with one vertex pushed across the outline.
+TEST(Geom2Predicates, IsSimpleAgreesWithTheTestOfEveryPairOfEdges) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> coord(0, 6);
+  int simple = 0, notSimple = 0;
+  for (int t = 0; t < 4000; ++t) {
+    geom2::Loop loop;
+    const int n = 3 + t % 9;
+    for (int i = 0; i < n; ++i) loop.push_back(Vec2(coord(rng), coord(rng)));
+    const bool expected = test::simpleByEveryPair(loop);
+    ASSERT_EQ(geom2::isSimple(loop), expected) << "grid loop " << t;
+    (expected ? simple : notSimple)++;
+  }
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int t = 0; t < 60; ++t) {
+    geom2::Loop loop;
+    const int n = 50 + 40 * t;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * 3.141592653589793 * (i + 0.5 * u(rng)) / n;
+      const double r = 1 + 0.5 * u(rng);
+      loop.push_back(Vec2(r * std::cos(a), r * std::sin(a)));
+    }
+    if (t % 2) loop[std::size_t(t) % loop.size()] *= -0.5;  // through the middle: crosses
+    const bool expected = test::simpleByEveryPair(loop);
+    ASSERT_EQ(geom2::isSimple(loop), expected) << "star loop " << t << " (" << n << " vertices)";
+    (expected ? simple : notSimple)++;
+  }
+  EXPECT_GT(simple, 300);
+  EXPECT_GT(notSimple, 300);
+}
 
 TEST(Geom2Predicates, SegmentTestsAgreeWithDistanceAndEachOther) {
   std::mt19937 rng(11);

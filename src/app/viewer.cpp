@@ -315,13 +315,10 @@ class Viewer {
   bool lastUiRedrawn_ = true;
   // The frame's command buffer, semaphore and fence: destroyed with the members (after the
   // device is idle, ~Viewer), before the swapchain and passes above; the context (its device
-  // and command pool) outlives the viewer. drawFrame uses the raw handles below them.
-  gpu::CommandBuffer cmdOwner_;
-  gpu::Handle<vkDestroySemaphore> imageAvailableOwner_;
-  gpu::Handle<vkDestroyFence> fenceOwner_;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkSemaphore imageAvailable_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
+  // and command pool) outlives the viewer.
+  gpu::CommandBuffer cmd_;
+  gpu::Handle<vkDestroySemaphore> imageAvailable_;
+  gpu::Handle<vkDestroyFence> fence_;
   gpu::Buffer screenshotBuffer_;
   bool needRecreate_ = false;
 
@@ -394,14 +391,15 @@ Viewer::Viewer(const ViewerOptions& options, GLFWwindow* window, gpu::Context& c
   glfwGetWindowContentScale(window_, &sx, &sy);
   imgui_ = std::make_unique<ImGuiLayer>(ctx_, *swapchain_, window_, std::max(1.0f, sx));
 
-  cmdOwner_ = gpu::CommandBuffer(ctx_.device(), ctx_.commandPool());
-  cmd_ = cmdOwner_.get();
+  cmd_ = gpu::CommandBuffer(ctx_.device(), ctx_.commandPool());
   VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  JZ_VK_CHECK(vkCreateSemaphore(ctx_.device(), &si, nullptr, &imageAvailable_));
-  imageAvailableOwner_ = gpu::Handle<vkDestroySemaphore>(ctx_.device(), imageAvailable_);
+  VkSemaphore imageAvailable = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateSemaphore(ctx_.device(), &si, nullptr, &imageAvailable));
+  imageAvailable_ = gpu::Handle<vkDestroySemaphore>(ctx_.device(), imageAvailable);
   VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  JZ_VK_CHECK(vkCreateFence(ctx_.device(), &fi, nullptr, &fence_));
-  fenceOwner_ = gpu::Handle<vkDestroyFence>(ctx_.device(), fence_);
+  VkFence fence = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateFence(ctx_.device(), &fi, nullptr, &fence));
+  fence_ = gpu::Handle<vkDestroyFence>(ctx_.device(), fence);
 
   thumbnails_ = makePatternThumbnails();
   auto resolver = [this](const surface::Mesh& m, const Camera& c, const scene::PixelAnchor& px) {
@@ -1405,13 +1403,16 @@ void Viewer::recreateSwapchain() {
 }
 
 void Viewer::drawFrame(bool capture) {
+  const VkCommandBuffer cmd = cmd_.get();
+  const VkSemaphore imageAvailable = imageAvailable_.get();
+  const VkFence fence = fence_.get();
   const int fw = events_.framebufferWidth, fh = events_.framebufferHeight;
   if (needRecreate_ || std::uint32_t(fw) != swapchain_->extent().width ||
       std::uint32_t(fh) != swapchain_->extent().height)
     recreateSwapchain();
   const auto ta = Clock::now();
   lastLookMs_ = 0;
-  const auto index = swapchain_->acquire(imageAvailable_);
+  const auto index = swapchain_->acquire(imageAvailable);
   lastAcquireMs_ = seconds(ta, Clock::now()) * 1e3;
   if (!index) {
     needRecreate_ = true;
@@ -1425,10 +1426,10 @@ void Viewer::drawFrame(bool capture) {
   if (capture && screenshotBuffer_.size() != shotBytes)
     screenshotBuffer_ = gpu::Buffer(ctx_, shotBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback);
 
-  JZ_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+  JZ_VK_CHECK(vkResetCommandBuffer(cmd, 0));
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  JZ_VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
+  JZ_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
   // The scene's look, as `jianzhi render` draws it: the background image and the silhouette
   // outline are drawn on the host (render/host_look.h), on the cached frame.
   render::RenderOptions look = render::renderOptionsFor(session_->doc().look, int(extent.height));
@@ -1517,12 +1518,12 @@ void Viewer::drawFrame(bool capture) {
         screen_->read(lookFrame_);
         const auto th = Clock::now();
         hostLook_->apply(lookFrame_, look);
-        hostLook_->recordWriteColour(cmd_, screen_->cacheColorImage());
+        hostLook_->recordWriteColour(cmd, screen_->cacheColorImage());
         lastLookMs_ = seconds(tl, Clock::now()) * 1e3;
         log::info("look drawn on the cached frame: ", lastLookMs_, " ms (draw and read back ",
                   seconds(tl, tr) * 1e3, " ms, image and outline ", seconds(th, Clock::now()) * 1e3, " ms)");
       } else {
-        drawCache(cmd_);
+        drawCache(cmd);
       }
       cachedLook_ = session_->doc().look;
       cachedLookImage_ = look.backgroundImage.get();
@@ -1537,8 +1538,8 @@ void Viewer::drawFrame(bool capture) {
     const std::uint64_t ui = partial ? drawDataHash() : 0;
     lastUiRedrawn_ = !partial || cacheDrawn || !compositeValid_ || ui != compositeHash_;
     if (partial && lastUiRedrawn_) {
-      screen_->recordCompositeFromCache(cmd_);
-      imgui_->recordInto(cmd_, screen_->compositeView(), extent);
+      screen_->recordCompositeFromCache(cmd);
+      imgui_->recordInto(cmd, screen_->compositeView(), extent);
       compositeValid_ = true;
       compositeHash_ = ui;
     }
@@ -1552,74 +1553,74 @@ void Viewer::drawFrame(bool capture) {
                                       : VkRect2D{{dirty_.x, dirty_.y}, {std::uint32_t(dirty_.width),
                                                                         std::uint32_t(dirty_.height)}};
     if (partial)
-      screen_->recordDirtyRestore(cmd_, image, r);
+      screen_->recordDirtyRestore(cmd, image, r);
     else
-      screen_->recordRestore(cmd_, image, /*restoreId=*/false);
+      screen_->recordRestore(cmd, image, /*restoreId=*/false);
     rp.renderPass = loadPass_->renderPass();
     rp.framebuffer = screen_->framebuffer(*index);
     rp.renderArea = partial ? r : VkRect2D{{0, 0}, extent};
     rp.clearValueCount = 0;
     rp.pClearValues = nullptr;
-    vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
-    drawOverlay(cmd_, *loadPass_, previewMesh_, stencil, kPreviewIdBase);
-    vkCmdEndRenderPass(cmd_);
+    vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
+    drawOverlay(cmd, *loadPass_, previewMesh_, stencil, kPreviewIdBase);
+    vkCmdEndRenderPass(cmd);
     // Picking reads the model: while the preview moves over the cached frame, its ID and
     // depth (copied out once, when it is drawn) stay what a pick sees.
-    if (cacheDrawn) screen_->recordCopyOut(cmd_, render::ScreenTarget::CopyFrom::Cache);
-    imgui_->record(cmd_, *index, extent, partial ? std::optional<VkRect2D>(r) : std::nullopt);
+    if (cacheDrawn) screen_->recordCopyOut(cmd, render::ScreenTarget::CopyFrom::Cache);
+    imgui_->record(cmd, *index, extent, partial ? std::optional<VkRect2D>(r) : std::nullopt);
   } else {
     compositeValid_ = false;  // the cached frame may be drawn again before the next gesture
     rp.renderPass = reduced ? cachePass_->renderPass() : pass_->renderPass();
     rp.framebuffer = reduced ? screen_->reducedFramebuffer() : screen_->framebuffer(*index);
-    vkCmdBeginRenderPass(cmd_, &rp, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
     const render::MeshPass& overPass = reduced ? *cachePass_ : *pass_;
-    drawModel(cmd_, overPass);
-    drawOverlay(cmd_, overPass, previewMesh_, stencil, kPreviewIdBase);
-    drawOverlay(cmd_, overPass, failedMesh_, marked, kFailedIdBase);
-    vkCmdEndRenderPass(cmd_);
-    if (reduced) screen_->recordReducedBlit(cmd_, image);
+    drawModel(cmd, overPass);
+    drawOverlay(cmd, overPass, previewMesh_, stencil, kPreviewIdBase);
+    drawOverlay(cmd, overPass, failedMesh_, marked, kFailedIdBase);
+    vkCmdEndRenderPass(cmd);
+    if (reduced) screen_->recordReducedBlit(cmd, image);
     using CopyFrom = render::ScreenTarget::CopyFrom;
-    screen_->recordCopyOut(cmd_, reduced ? CopyFrom::Reduced : CopyFrom::Screen);
-    imgui_->record(cmd_, *index, extent);
+    screen_->recordCopyOut(cmd, reduced ? CopyFrom::Reduced : CopyFrom::Screen);
+    imgui_->record(cmd, *index, extent);
   }
   const bool copyOut = !overlayOnly || cacheDrawn;
   if (capture) {
     VkImageMemoryBarrier b =
         gpu::imageBarrier(image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, 0, VK_ACCESS_TRANSFER_READ_BIT);
-    vkCmdPipelineBarrier(cmd_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
                          nullptr, 0, nullptr, 1, &b);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent.width, extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd_, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            screenshotBuffer_.handle(), 1, &region);
     b.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
     b.dstAccessMask = 0;
     b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-    vkCmdPipelineBarrier(cmd_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT,
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT,
                          0, 0, nullptr, 0, nullptr, 1, &b);
-    gpu::barrierToHost(cmd_, screenshotBuffer_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+    gpu::barrierToHost(cmd, screenshotBuffer_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
   }
-  JZ_VK_CHECK(vkEndCommandBuffer(cmd_));
+  JZ_VK_CHECK(vkEndCommandBuffer(cmd));
 
   const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
   const VkSemaphore done = swapchain_->renderFinished(*index);
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.waitSemaphoreCount = 1;
-  si.pWaitSemaphores = &imageAvailable_;
+  si.pWaitSemaphores = &imageAvailable;
   si.pWaitDstStageMask = &waitStage;
   si.commandBufferCount = 1;
-  si.pCommandBuffers = &cmd_;
+  si.pCommandBuffers = &cmd;
   si.signalSemaphoreCount = 1;
   si.pSignalSemaphores = &done;
-  JZ_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
+  JZ_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
   const auto ts = Clock::now();
   lastRecordMs_ = seconds(ta, ts) * 1e3 - lastAcquireMs_;
-  JZ_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence_));
+  JZ_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence));
   // One frame in flight: the ID and depth images are shared, and picking reads this frame.
-  JZ_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+  JZ_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
   const auto tw = Clock::now();
   if (copyOut) {
     drawnCamera_ = viewCamera;

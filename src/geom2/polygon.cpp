@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <vector>
 
 namespace jz::geom2 {
 
@@ -39,13 +42,29 @@ bool isSimple(const Loop& loop) {
   const double eps = 1e-14 * scale * scale;  // tolerance on cross products (area units)
   for (std::size_t i = 0; i < n; ++i)
     if (glm::length(loop[(i + 1) % n] - loop[i]) <= 1e-12 * scale) return false;
-  for (std::size_t i = 0; i < n; ++i) {
+  // Only edges whose closed boxes overlap can meet (segmentsIntersect reports a crossing or an
+  // end on the other segment, both inside its box): a sweep over the edges in x order tests
+  // those pairs alone, O(n log n) for the loops patterns make instead of all n^2 / 2 pairs
+  // (this test ran on every motif and composed outline; it was the most of fuzz_pattern's time).
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  auto lo = [&](std::size_t e) { return std::min(loop[e].x, loop[(e + 1) % n].x); };
+  auto hi = [&](std::size_t e) { return std::max(loop[e].x, loop[(e + 1) % n].x); };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return lo(a) < lo(b); });
+  std::vector<std::uint32_t> active;
+  for (std::uint32_t i : order) {
     const Vec2 &a = loop[i], &b = loop[(i + 1) % n];
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent edges share a vertex
-      const Vec2 &c = loop[j], &d = loop[(j + 1) % n];
-      if (segmentsIntersect(a, b, c, d, eps)) return false;
+    const double x0 = lo(i);
+    std::erase_if(active, [&](std::uint32_t j) { return hi(j) < x0; });
+    const double y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
+    for (std::uint32_t j : active) {
+      const std::size_t d = i > j ? i - j : j - i;
+      if (d == 1 || d == n - 1) continue;  // adjacent edges share a vertex
+      const Vec2 &c = loop[j], &e = loop[(j + 1) % n];
+      if (std::max(c.y, e.y) < y0 || std::min(c.y, e.y) > y1) continue;
+      if (segmentsIntersect(a, b, c, e, eps)) return false;
     }
+    active.push_back(i);
   }
   return true;
 }

@@ -33,9 +33,12 @@ TriangleLocator::TriangleLocator(const std::vector<Vec2>& points,
 
 std::optional<Location> TriangleLocator::locate(const Vec2& p, double tol) const {
   if (buckets_.empty()) return std::nullopt;
-  const int x = int(std::floor((p.x - box_.lo.x) / cell_.x));
-  const int y = int(std::floor((p.y - box_.lo.y) / cell_.y));
-  if (x < -1 || y < -1 || x > nx_ || y > ny_) return std::nullopt;
+  // The cell in doubles first: a point far outside (or not finite) must not reach the
+  // conversion to int, undefined beyond its range (found by fuzz_place_cut at scale 1e307).
+  const double fx = std::floor((p.x - box_.lo.x) / cell_.x);
+  const double fy = std::floor((p.y - box_.lo.y) / cell_.y);
+  if (!(fx >= -1 && fy >= -1 && fx <= nx_ && fy <= ny_)) return std::nullopt;
+  const int x = int(fx), y = int(fy);
   std::optional<Location> best;
   double bestMin = -tol;
   // With a tolerance, a point just outside a triangle may fall in the next cell: look at the

@@ -268,11 +268,21 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
   const double clearance = 0.02 * result.report.patternRadius;
   double k = p.region.k;
   std::string lastProblem;
+  std::size_t lastFaces = 0;
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
     const double radius = k * result.report.patternRadius;
     surface::Region region =
         surface::growRegionByDistance(mesh, centre, radius, surface::RegionDistance::Geodesic, &visited);
     surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8), &visited);
+    // Growth only adds faces: a region as large as the last one is the same region, already
+    // all the surface the anchor reaches, and would be charted and refused again (a pattern
+    // far larger than the model ran all the growth steps; found by fuzz_place_cut).
+    if (step > 0 && region.faces.size() == lastFaces)
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "pattern '" + p.pattern + "' (radius " + fmt(result.report.patternRadius) +
+                      " after scale) does not fit the whole surface its geodesic region reaches (" +
+                      std::to_string(lastFaces) + " faces): " + lastProblem);
+    lastFaces = region.faces.size();
     checkTopology(mesh, region, p, false);
     PlaceReport rep = result.report;
     param::Chart chart = flatten(mesh, region, centre, options, rep);
