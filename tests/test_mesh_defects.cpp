@@ -14,6 +14,7 @@
 #include "io/obj_reader.h"
 #include "scene/place_pattern.h"
 #include "surface/input_mesh.h"
+#include "surface/primitives.h"
 #include "surface/region.h"
 #include "surface/region_defects.h"
 #include "surface/topology.h"
@@ -200,4 +201,40 @@ TEST(MeshDefects, APlacementOnADefectIsRefusedAsAUserError) {
       EXPECT_NE(std::string(e.what()).find("defect of the input mesh at vertex"), std::string::npos) << e.what();
     }
   }
+}
+
+// A closed mesh exported inside out (faces clockwise seen from outside) is counted per closed
+// component; open and consistently outward meshes are not. `info` prints the count.
+TEST(MeshDefects, InfoCountsClosedComponentsWoundInsideOut) {
+  const surface::Mesh sphere = surface::makeIcosphere(2);
+  std::vector<Vec3> pos;
+  std::vector<std::array<int, 3>> tris;
+  surface::weldedGeometry(sphere, pos, tris);
+  EXPECT_EQ(surface::inwardClosedComponents(pos, tris), 0u);
+  std::vector<std::array<int, 3>> flipped = tris;
+  for (auto& t : flipped) std::swap(t[1], t[2]);
+  EXPECT_EQ(surface::inwardClosedComponents(pos, flipped), 1u);
+  // Two spheres, one far off and flipped: one of two. Moving the mesh changes nothing.
+  std::vector<Vec3> two = pos;
+  for (const Vec3& p : pos) two.push_back(p + Vec3(100, -50, 7));
+  std::vector<std::array<int, 3>> both = tris;
+  for (auto t : flipped) both.push_back({t[0] + int(pos.size()), t[1] + int(pos.size()), t[2] + int(pos.size())});
+  EXPECT_EQ(surface::inwardClosedComponents(two, both), 1u);
+  // An open cap of the flipped sphere is not closed: not counted.
+  std::vector<std::array<int, 3>> cap(flipped.begin(), flipped.end() - 20);
+  EXPECT_EQ(surface::inwardClosedComponents(pos, cap), 0u);
+
+  const auto dir = test::freshTempDir("inward");
+  {
+    std::ofstream out(dir / "inside_out.obj");
+    for (const Vec3& p : pos) out << "v " << p.x << " " << p.y << " " << p.z << "\n";
+    for (const auto& t : flipped) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  const test::CliResult r = test::runCli("info " + (dir / "inside_out.obj").string() + " --json", false);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(r.output)["inward_components"], 1);
+  const test::CliResult text = test::runCli("info " + (dir / "inside_out.obj").string(), false);
+  EXPECT_NE(text.output.find("inside-out components 1 (closed"), std::string::npos) << text.output;
+  const test::CliResult ok = test::runCli("info " + test::dataPath("defect_cow.obj").string() + " --json", false);
+  EXPECT_EQ(nlohmann::json::parse(ok.output)["inward_components"], 0);
 }

@@ -27,6 +27,7 @@ void addInfoCommand(CLI::App& app) {
     std::vector<std::array<int, 3>> tris;
     surface::weldedGeometry(mesh, positions, tris);
     const surface::TopologyReport t = surface::analyzeTopology(tris);
+    const std::size_t inward = surface::inwardClosedComponents(positions, tris);
     const Box3 b = mesh.bounds();
     const auto& d = info.defects;
     if (o->json) {
@@ -41,6 +42,7 @@ void addInfoCommand(CLI::App& app) {
       j["degenerate_faces"] = d.degenerateFaces.size();
       j["duplicate_faces"] = d.duplicateFaces.size();
       j["zero_area_faces"] = d.zeroAreaFaces.size();
+      j["inward_components"] = inward;
       j["bounding_box"] = {{"min", {b.lo.x, b.lo.y, b.lo.z}}, {"max", {b.hi.x, b.hi.y, b.hi.z}}};
       std::cout << j.dump(2) << "\n";
       return;
@@ -55,6 +57,8 @@ void addInfoCommand(CLI::App& app) {
               << "  degenerate faces      " << d.degenerateFaces.size() << " (repeated vertex)\n"
               << "  duplicate faces       " << d.duplicateFaces.size() << "\n"
               << "  zero-area faces       " << d.zeroAreaFaces.size() << "\n"
+              << "  inside-out components " << inward
+              << (inward ? " (closed, faces wound clockwise seen from outside: normals point in; flip them)\n" : "\n")
               << "  bounding box          [" << b.lo.x << ", " << b.lo.y << ", " << b.lo.z << "] - ["
               << b.hi.x << ", " << b.hi.y << ", " << b.hi.z << "]\n";
   });

@@ -109,4 +109,39 @@ TopologyReport analyzeTopology(const std::vector<std::array<int, 3>>& tris) {
 
 TopologyReport analyzeTopology(const Mesh& mesh) { return analyzeTopology(mesh.triangles()); }
 
+std::size_t inwardClosedComponents(const std::vector<Vec3>& positions,
+                                   const std::vector<std::array<int, 3>>& tris) {
+  std::unordered_map<std::uint64_t, int> directed;  // directed edge -> face
+  UnionFind uf(tris.size());
+  std::vector<char> open(tris.size(), 0);
+  for (std::size_t f = 0; f < tris.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, added] = directed.emplace(key(tris[f][k], tris[f][(k + 1) % 3]), int(f));
+      if (!added) open[f] = open[std::size_t(it->second)] = 1;  // the same direction twice
+    }
+  for (std::size_t f = 0; f < tris.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto twin = directed.find(key(tris[f][(k + 1) % 3], tris[f][k]));
+      if (twin == directed.end()) open[f] = 1;  // a border edge
+      else uf.unite(int(f), twin->second);
+    }
+  // Per component: closed if no face is open; the signed volume about its first vertex
+  // (translation-invariant for a closed surface; the offset keeps the sum well conditioned).
+  std::unordered_map<int, std::pair<bool, double>> comp;  // root -> (closed, 6 x volume)
+  std::unordered_map<int, Vec3> origin;
+  for (std::size_t f = 0; f < tris.size(); ++f) {
+    const int r = uf.find(int(f));
+    const auto& t = tris[f];
+    const Vec3 o = origin.emplace(r, positions[std::size_t(t[0])]).first->second;
+    auto [it, added] = comp.emplace(r, std::pair<bool, double>{true, 0.0});
+    it->second.first = it->second.first && !open[f];
+    const Vec3 a = positions[std::size_t(t[0])] - o, b = positions[std::size_t(t[1])] - o,
+               c = positions[std::size_t(t[2])] - o;
+    it->second.second += glm::dot(a, glm::cross(b, c));
+  }
+  std::size_t inward = 0;
+  for (const auto& [root, cv] : comp) inward += cv.first && cv.second < 0;
+  return inward;
+}
+
 }  // namespace jz::surface

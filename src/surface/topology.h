@@ -29,4 +29,10 @@ struct TopologyReport {
 TopologyReport analyzeTopology(const std::vector<std::array<int, 3>>& triangles);
 TopologyReport analyzeTopology(const Mesh& mesh);
 
+/// Closed components (every edge shared by exactly two faces, in opposite directions) whose
+/// faces wind clockwise seen from outside: their signed volume is negative, their normals
+/// point inward (a mesh exported inside out). `jianzhi info` reports them.
+std::size_t inwardClosedComponents(const std::vector<Vec3>& positions,
+                                   const std::vector<std::array<int, 3>>& triangles);
+
 }  // namespace jz::surface
