@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <tuple>
 #include <cstdio>
 #include <fstream>
 #include <sys/wait.h>
@@ -167,6 +168,48 @@ TEST(Viewer, BadReplayAndNoDisplayAreClearErrors) {
   r = run("view " + bullScene() + " --replay " + (dir / "good.json").string() + " --exit", false);
   EXPECT_EQ(r.code, 3) << r.output;  // no display: an environment problem, not bad input
   EXPECT_NE(r.output.find("no display (DISPLAY is not set)"), std::string::npos) << r.output;
+}
+
+// The window resized to a smaller and then a larger size than it opened with: every target
+// sized by the swapchain is remade at the new size (no validation message), the frame shows
+// the model at each size, and a click in the resized window still lands on the model.
+TEST(Viewer, ResizedWindowRemakesItsTargetsAndStillPicks) {
+  const auto dir = test::freshTempDir("viewer-resize");
+  nlohmann::json events = {{"events", {
+      {{"type", "wait"}, {"frames", 2}},
+      {{"type", "resize"}, {"width", 800}, {"height", 500}},
+      {{"type", "wait"}, {"frames", 6}},
+      {{"type", "screenshot"}, {"path", (dir / "small.png").string()}},
+      {{"type", "click"}, {"x", 560}, {"y", 250}},
+      {{"type", "wait"}, {"frames", 3}},
+      {{"type", "resize"}, {"width", 1100}, {"height", 640}},
+      {{"type", "wait"}, {"frames", 6}},
+  }}};
+  std::ofstream(dir / "events.json") << events.dump();
+  const ViewerRun r = run("view " + bullScene() + " --replay " + (dir / "events.json").string() + " --screenshot " +
+                          (dir / "big.png").string() + " --save " + (dir / "out.scene.json").string() + " --exit");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("validation"), std::string::npos) << r.output;
+  for (const auto& [name, wantW, wantH] : {std::tuple{"small.png", 800, 500}, std::tuple{"big.png", 1100, 640}}) {
+    SCOPED_TRACE(name);
+    int w = 0, h = 0;
+    const auto px = io::readPng(dir / name, &w, &h);
+    ASSERT_EQ(w, wantW);
+    ASSERT_EQ(h, wantH);
+    // Right of the panels: the model covers much of the middle, the top-right corner is background.
+    const std::size_t corner = (std::size_t(8) * w + (w - 8)) * 4;
+    std::size_t model = 0, total = 0;
+    for (int y = h / 2 - 60; y < h / 2 + 60; ++y)
+      for (int x = (w + 320) / 2 - 60; x < (w + 320) / 2 + 60; ++x, ++total) {
+        const std::size_t i = (std::size_t(y) * w + x) * 4;
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(px[i + c]) - int(px[corner + c])));
+        model += d > 24;
+      }
+    EXPECT_GT(double(model) / double(total), 0.5) << model << " of " << total << " pixels show the model";
+  }
+  const scene::Scene in = io::readScene(bullScene()), out = io::readScene(dir / "out.scene.json");
+  EXPECT_EQ(out.placements.size(), in.placements.size() + 1) << "the click in the resized window placed nothing";
 }
 
 TEST(ViewerParts, ReplayFilesExpandIntoOneStepPerFrame) {

@@ -1,5 +1,6 @@
 #include "app/replay.h"
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -162,10 +163,19 @@ std::vector<ReplayStep> parseReplay(const std::string& text, const std::string& 
       s.kind = K::Screenshot;
       s.name = e["path"].get<std::string>();
       out.push_back(s);
+    } else if (type == "resize") {
+      checkKeys(e, {"type", "width", "height"}, origin, path);
+      s.kind = K::Resize;
+      const double w = number(e, "width", origin, path), h = number(e, "height", origin, path);
+      if (!(w >= 64 && w <= 8192 && w == std::floor(w))) fail(origin, path + ".width", "must be a whole number in [64, 8192]");
+      if (!(h >= 64 && h <= 8192 && h == std::floor(h))) fail(origin, path + ".height", "must be a whole number in [64, 8192]");
+      s.width = int(w);
+      s.height = int(h);
+      out.push_back(s);
     } else {
       fail(origin, path + ".type",
            "unknown '" + type +
-               "' (known: move, down, up, click, drag, wheel, key, slider, button, wait, idle, screenshot)");
+               "' (known: move, down, up, click, drag, wheel, key, slider, button, wait, idle, screenshot, resize)");
     }
   }
   return out;

@@ -31,7 +31,7 @@ namespace jz::app {
 enum Mod : int { kModShift = 1, kModCtrl = 2, kModAlt = 4 };
 
 struct ReplayStep {
-  enum class Kind { Move, Down, Up, Wheel, Key, Slider, Button, Wait, Idle, Screenshot };
+  enum class Kind { Move, Down, Up, Wheel, Key, Slider, Button, Wait, Idle, Screenshot, Resize };
   Kind kind = Kind::Wait;
   Vec2 pos{0};        // Move, Wheel
   int button = 0;     // Down, Up: 0 left, 1 right, 2 middle (GLFW's numbering)
@@ -41,6 +41,7 @@ struct ReplayStep {
   double value = 0;   // Slider
   int frames = 1;     // Wait
   double seconds = 0; // Idle
+  int width = 0, height = 0;  // Resize: the window's new size, screen coordinates
 };
 
 /// Parses and expands a replay file into one step per frame. Throws jz::Error(IoError) if it

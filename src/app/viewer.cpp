@@ -675,6 +675,9 @@ InputFrame Viewer::replayInput() {
       case K::Key: in.keys.push_back({keyFromName(s.name), s.mods}); break;
       case K::Wait: waitFrames_ = s.frames - 1; break;
       case K::Screenshot: screenshotNow_ = s.name; break;
+      // The window manager (or Xvfb) answers with the framebuffer-size callback; the next
+      // frames then remake the swapchain and everything sized by it (recreateSwapchain).
+      case K::Resize: glfwSetWindowSize(window_, s.width, s.height); break;
       default: break;
     }
     break;
