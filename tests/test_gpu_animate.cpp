@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "anim/evaluate.h"
+#include "cli_run.h"
 #include "gltf_validator.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
@@ -29,21 +30,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string output;  // stdout + stderr
-};
+using test::CliRun;
 
+// stdout + stderr, the validation layer on; env: variables set for the command.
 CliRun run(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " JZ_VULKAN_VALIDATION=1 " + std::string(JZ_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), int(buf.size()), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return test::runShell(env + " JZ_VULKAN_VALIDATION=1 " + std::string(JZ_BINARY) + " " + args + " 2>&1");
 }
 
 std::string frame(int k, const char* ext) {

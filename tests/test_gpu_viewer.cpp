@@ -17,6 +17,7 @@
 #include "app/pattern_overlay.h"
 #include "app/replay.h"
 #include "app/view_camera.h"
+#include "cli_run.h"
 #include "core/error.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
@@ -30,24 +31,13 @@ using namespace jz;
 
 namespace {
 
-struct ViewerRun {
-  int code = -1;
-  std::string output;
-};
+using ViewerRun = test::CliResult;
 
 // Every viewer run wraps itself in xvfb-run -a (a private X server), so `ctest` needs no
 // display; the validation layer is on and any message fails the command.
 ViewerRun run(const std::string& args, bool display = true) {
-  const std::string cmd = std::string(display ? "JZ_VULKAN_VALIDATION=1 xvfb-run -a " : "env -u DISPLAY -u WAYLAND_DISPLAY JZ_VULKAN_VALIDATION=1 ") +
-                          JZ_BINARY + " " + args + " 2>&1";
-  ViewerRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), int(buf.size()), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return test::runShell(std::string(display ? "JZ_VULKAN_VALIDATION=1 xvfb-run -a " : "env -u DISPLAY -u WAYLAND_DISPLAY JZ_VULKAN_VALIDATION=1 ") +
+                        JZ_BINARY + " " + args + " 2>&1");
 }
 
 std::string bullScene() { return test::examplePath("bull.scene.json").string(); }

@@ -15,10 +15,8 @@ struct CliResult {
 };
 using CliRun = CliResult;
 
-/// raw: args is the whole command line (e.g. with environment variables), not jianzhi's arguments.
-inline CliResult runCli(const std::string& args, bool mergeStderr = true, bool raw = false) {
-  const std::string cmd = "JZ_VULKAN_VALIDATION=1 " + (raw ? "" : std::string(JZ_BINARY) + " ") + args +
-                          (mergeStderr ? " 2>&1" : " 2>/dev/null");
+/// A shell command line as it is: its stdout (add 2>&1 for stderr) and exit code.
+inline CliResult runShell(const std::string& cmd) {
   CliResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -27,6 +25,12 @@ inline CliResult runCli(const std::string& args, bool mergeStderr = true, bool r
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+/// raw: args is the whole command line (e.g. with environment variables), not jianzhi's arguments.
+inline CliResult runCli(const std::string& args, bool mergeStderr = true, bool raw = false) {
+  return runShell("JZ_VULKAN_VALIDATION=1 " + (raw ? "" : std::string(JZ_BINARY) + " ") + args +
+                  (mergeStderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 /// jianzhi's arguments, stdout and stderr together.
