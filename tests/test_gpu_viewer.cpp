@@ -160,6 +160,34 @@ TEST(Viewer, BadReplayAndNoDisplayAreClearErrors) {
   EXPECT_NE(r.output.find("no display (DISPLAY is not set)"), std::string::npos) << r.output;
 }
 
+// A look whose background image cannot be read: the viewer opens the scene anyway, says why
+// (status bar, and the log with -v) naming the file, draws the look's plain colour, and the
+// saved scene keeps the background as it was (nothing lost); `jianzhi render` refuses it as
+// bad input naming the file.
+TEST(Viewer, AnUnreadableBackgroundImageIsReportedAndKept) {
+  const auto dir = test::freshTempDir("viewer-missing-bg");
+  nlohmann::json j;
+  std::ifstream(test::examplePath("pattern_sheet.scene.json")) >> j;
+  j["mesh"] = test::examplePath("pattern_sheet.obj").string();
+  j["look"] = {{"style", "paper"}, {"background", "missing_bg.png"}};
+  std::ofstream(dir / "s.json") << j.dump();
+  std::ofstream(dir / "events.json") << R"({"events": [{"type": "wait", "frames": 2}]})";
+  const std::string scene = (dir / "s.json").string();
+  const ViewerRun r = run("view -v " + scene + " --replay " + (dir / "events.json").string() + " --screenshot " +
+                          (dir / "shot.png").string() + " --save " + (dir / "out.scene.json").string() + " --exit");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("look.background: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("missing_bg.png"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "shot.png"));
+  const scene::Scene out = io::readScene(dir / "out.scene.json");
+  EXPECT_EQ(out.look.style, LookStyle::Paper);
+  EXPECT_EQ(out.look.background.filename(), "missing_bg.png");
+  const ViewerRun render = run("render " + scene + " -o " + (dir / "ref.png").string(), false);
+  EXPECT_EQ(render.code, 2) << render.output;
+  EXPECT_NE(render.output.find("missing_bg.png"), std::string::npos) << render.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "ref.png"));
+}
+
 // The window resized to a smaller and then a larger size than it opened with: every target
 // sized by the swapchain is remade at the new size (no validation message), the frame shows
 // the model at each size, and a click in the resized window still lands on the model.
