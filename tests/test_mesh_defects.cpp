@@ -235,6 +235,12 @@ TEST(MeshDefects, InfoCountsClosedComponentsWoundInsideOut) {
   EXPECT_EQ(nlohmann::json::parse(r.output)["inward_components"], 1);
   const test::CliResult text = test::runCli("info " + (dir / "inside_out.obj").string(), false);
   EXPECT_NE(text.output.find("inside-out components 1 (closed"), std::string::npos) << text.output;
+  // Every command that loads it warns (stderr), naming the file.
+  const test::CliResult warned = test::runCli("info " + (dir / "inside_out.obj").string(), true);
+  EXPECT_NE(warned.output.find("inside_out.obj: 1 closed component is wound inside out"), std::string::npos)
+      << warned.output;
+  const test::CliResult quiet = test::runCli("info " + test::dataPath("cgal_pig.obj").string(), true);
+  EXPECT_EQ(quiet.output.find("inside out"), std::string::npos) << quiet.output;
   const test::CliResult ok = test::runCli("info " + test::dataPath("defect_cow.obj").string() + " --json", false);
   EXPECT_EQ(nlohmann::json::parse(ok.output)["inward_components"], 0);
 }

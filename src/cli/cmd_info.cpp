@@ -27,7 +27,7 @@ void addInfoCommand(CLI::App& app) {
     std::vector<std::array<int, 3>> tris;
     surface::weldedGeometry(mesh, positions, tris);
     const surface::TopologyReport t = surface::analyzeTopology(tris);
-    const std::size_t inward = surface::inwardClosedComponents(positions, tris);
+    const std::size_t inward = info.inwardComponents;
     const Box3 b = mesh.bounds();
     const auto& d = info.defects;
     if (o->json) {

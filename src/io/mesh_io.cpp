@@ -16,6 +16,7 @@
 #include "surface/input_mesh.h"
 #include "surface/mesh_impl.h"
 #include "surface/om_messages.h"
+#include "surface/topology.h"
 
 namespace jz::io {
 namespace {
@@ -153,6 +154,7 @@ surface::Mesh parseMesh(std::string_view bytes, const std::string& ext, const st
     info->splitVertices = report.splitVertices;
     info->inputVertices = raw.positions.size();
     info->inputFaces = raw.triangles.size();
+    info->inwardComponents = surface::inwardClosedComponents(raw.positions, raw.triangles);
   }
   return mesh;
 }
@@ -180,6 +182,10 @@ surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info) {
               " -v lists them)");
     log::info(name, ": defects (vertex and face numbers from 1):\n", r.defects.listing());
   }
+  if (r.inwardComponents > 0)
+    log::warn(name, ": ", r.inwardComponents, r.inwardComponents == 1 ? " closed component is" : " closed components are",
+              " wound inside out (faces clockwise seen from outside: normals point in, so renders show the"
+              " inside); flip its faces in the modelling tool");
   return mesh;
 }
 

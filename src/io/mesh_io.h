@@ -17,12 +17,14 @@ struct MeshReadInfo {
   surface::MeshDefects defects;   // as read (vertex and face numbers of the file, 0-based)
   std::size_t splitVertices = 0;  // copies made so the half-edge mesh holds every face
   std::size_t inputVertices = 0, inputFaces = 0;  // faces after fanning polygons
+  std::size_t inwardComponents = 0;  // closed components wound inside out (normals point in)
 };
 
 /// Throws jz::Error(IoError) if the file is missing/unreadable, ParseError if it cannot be
 /// parsed, has no faces, a coordinate that is not a finite number or a face index out of
-/// range; the message starts with the file name (and ":LINE" for OBJ). Defects are logged as
-/// a warning (their list at -v) and returned in *info.
+/// range; the message starts with the file name (and ":LINE" for OBJ). Defects and closed
+/// components wound inside out are logged as a warning (the defects' list at -v) and
+/// returned in *info.
 surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info = nullptr);
 
 /// The same from bytes in memory: ext is ".obj", ".ply", ".off" or ".stl"; name is what error
