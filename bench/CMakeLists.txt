@@ -27,6 +27,10 @@ if(TARGET bench_animate)
   target_compile_definitions(bench_animate PRIVATE JZ_BINARY="$<TARGET_FILE:jianzhi>")
   add_dependencies(bench_animate jianzhi)
 endif()
+# The pattern benchmark folds even-odd loops with CGAL's Boolean operations as a baseline.
+if(TARGET bench_pattern)
+  target_link_libraries(bench_pattern PRIVATE CGAL::CGAL)
+endif()
 # The engine benchmark measures CGAL's corefinement (PMP) as the global baseline.
 if(TARGET bench_engine)
   target_link_libraries(bench_engine PRIVATE CGAL::CGAL)

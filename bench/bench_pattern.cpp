@@ -1,12 +1,19 @@
 // Pattern evaluation: every named pattern at its defaults (build + CGAL union + feature check),
 // crescent-region filling a large region with about 1000 crescents, the dense crescent-region
 // fuzz_pattern found slow, and geom2::isSimple's sweep against the test of every pair of edges
-// (its first form, the baseline in the same run).
+// (its first form, the baseline in the same run), and geom2::evenOddRegion's pairwise
+// symmetric differences against folding the loops in one at a time (its previous form, with
+// CGAL directly, in the same run).
 #include <benchmark/benchmark.h>
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_set_2.h>
 
 #include <cmath>
 
 #include "core/error.h"
+#include "geom2/boolean.h"
 #include "geom2/polygon.h"
 #include "pattern/pattern_registry.h"
 #include "../tests/support/simple_by_every_pair.h"
@@ -78,6 +85,43 @@ static void BM_IsSimpleEveryPair(benchmark::State& state) {
 }
 BENCHMARK(BM_IsSimpleSweep)->Arg(64)->Arg(1024)->Arg(8192)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IsSimpleEveryPair)->Arg(64)->Arg(1024)->Arg(8192)->Unit(benchmark::kMicrosecond);
+
+// K thin bars through one centre at K angles, as in the SVG path fuzz_svg_path found slow
+// (120 overlapping subpaths under the even-odd rule): every pair of bars crosses.
+static std::vector<geom2::Loop> crossingBars(int k) {
+  std::vector<geom2::Loop> loops;
+  for (int i = 0; i < k; ++i) {
+    const double a = kPi * (i + 0.37) / k;
+    const Vec2 d(std::cos(a), std::sin(a)), n(-d.y, d.x);
+    const Vec2 c = 0.05 * Vec2(std::cos(7.0 * i), std::sin(5.0 * i));
+    loops.push_back({c - d - 0.02 * n, c + d - 0.02 * n, c + d + 0.02 * n, c - d + 0.02 * n});
+  }
+  return loops;
+}
+static void BM_EvenOddRegionPairwise(benchmark::State& state) {
+  const auto loops = crossingBars(int(state.range(0)));
+  std::size_t n = 0;
+  for (auto _ : state) n = geom2::evenOddRegion(loops).size();
+  state.counters["polygons"] = double(n);
+}
+static void BM_EvenOddRegionOneByOne(benchmark::State& state) {
+  using K = CGAL::Exact_predicates_exact_constructions_kernel;
+  const auto loops = crossingBars(int(state.range(0)));
+  std::size_t n = 0;
+  for (auto _ : state) {
+    CGAL::Polygon_set_2<K> acc;
+    for (const auto& l : loops) {
+      CGAL::Polygon_2<K> p;
+      for (const Vec2& v : l) p.push_back(K::Point_2(v.x, v.y));
+      if (p.is_clockwise_oriented()) p.reverse_orientation();
+      acc.symmetric_difference(CGAL::Polygon_with_holes_2<K>(p));
+    }
+    n = acc.number_of_polygons_with_holes();
+  }
+  state.counters["polygons"] = double(n);
+}
+BENCHMARK(BM_EvenOddRegionPairwise)->Arg(16)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvenOddRegionOneByOne)->Arg(16)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
 
 static const int registered = [] {
   for (const auto& info : pattern::allPatterns())

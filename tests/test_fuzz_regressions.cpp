@@ -113,6 +113,56 @@ TEST(FuzzRegressions, RegionKOutOfRangeIsRefusedAsBadInput) {
   EXPECT_TRUE(engine.status().at(0).cut);
 }
 
+// An even-odd fuzz_svg_path input made of straight subpaths: its region must be exactly the
+// points inside an odd number of them, checked on a grid of about 300 x 200 points over their
+// bounds (points near an edge skipped). Returns the number of points checked.
+static int expectOddPointsPainted(const std::string& name, std::size_t minSubpaths) {
+  const std::string input = corpusFile("svg_path", name);
+  EXPECT_GT(input.size(), 1u);
+  EXPECT_EQ(static_cast<unsigned char>(input[0]) % 3, 0) << "byte 0 no longer picks the path grammar";
+  EXPECT_NE(static_cast<unsigned char>(input[0]) & 0x80, 0) << "byte 0 no longer picks even-odd";
+  pattern::SvgDesign d = pathDesign(input);
+  d.shapes[0].fillRule = pattern::FillRule::EvenOdd;
+  // Every subpath is straight lines: its loop is its corners.
+  std::vector<geom2::Loop> loops;
+  geom2::Box2 box;
+  for (const auto& sp : d.shapes[0].subpaths) {
+    geom2::Loop l{sp.start};
+    for (const auto& s : sp.segments) {
+      EXPECT_EQ(s.kind, pattern::PathSegment::Kind::Line);
+      if (s.p3 != l.back() && s.p3 != l.front()) l.push_back(s.p3);
+    }
+    for (const Vec2& v : l) box.extend(v);
+    loops.push_back(l);
+  }
+  EXPECT_GE(loops.size(), minSubpaths);
+  const geom2::PolygonSet region = pattern::designRegion(d, 1e-3);
+  EXPECT_FALSE(region.empty());
+  const double tol = 1e-5 * glm::length(box.hi - box.lo);
+  const auto nearAnEdge = [&](const Vec2& p) {
+    for (const auto& l : loops)
+      for (std::size_t i = 0; i < l.size(); ++i)
+        if (geom2::pointSegmentDistance(p, l[i], l[(i + 1) % l.size()]) < tol) return true;
+    return false;
+  };
+  // Steps that are not round numbers, so samples do not line up with the input's grid.
+  const Vec2 step = (box.hi - box.lo) * Vec2(1.0 / 297.3, 1.0 / 203.7);
+  int checked = 0, painted = 0;
+  for (double x = box.lo.x - 0.31 * step.x; x < box.hi.x; x += step.x)
+    for (double y = box.lo.y - 0.43 * step.y; y < box.hi.y; y += step.y) {
+      const Vec2 p(x, y);
+      if (nearAnEdge(p)) continue;
+      int inside = 0;
+      for (const auto& l : loops) inside += geom2::contains(l, p);
+      const bool odd = inside % 2 == 1;
+      EXPECT_EQ(geom2::contains(region, p), odd) << name << " at (" << x << ", " << y << "), inside " << inside << " subpaths";
+      ++checked;
+      painted += odd;
+    }
+  EXPECT_GT(painted, 100) << name;
+  return checked;
+}
+
 // fuzz_svg_path: an even-odd path whose subpaths overlap and repeat. Its region was folded one
 // subpath at a time (a - b and b - a, rounded to doubles, then united), and the rounded pieces
 // handed back to CGAL had holes crossing their outer loops: CGAL's precondition (compiled out)
@@ -120,45 +170,16 @@ TEST(FuzzRegressions, RegionKOutOfRangeIsRefusedAsBadInput) {
 // difference is exact throughout (geom2::evenOddRegion) and every loop CGAL gets is checked
 // first. The region must be exactly the points inside an odd number of subpaths.
 TEST(FuzzRegressions, EvenOddPathWithOverlappingSubpathsPaintsTheOddPoints) {
-  const std::string input = corpusFile("svg_path", "evenodd-overlapping-subpaths");
-  ASSERT_GT(input.size(), 1u);
-  ASSERT_EQ(static_cast<unsigned char>(input[0]) % 3, 0) << "byte 0 no longer picks the path grammar";
-  ASSERT_NE(static_cast<unsigned char>(input[0]) & 0x80, 0) << "byte 0 no longer picks even-odd";
-  pattern::SvgDesign d = pathDesign(input);
-  d.shapes[0].fillRule = pattern::FillRule::EvenOdd;
-  // Every subpath is straight lines: its loop is its corners.
-  std::vector<geom2::Loop> loops;
-  for (const auto& sp : d.shapes[0].subpaths) {
-    geom2::Loop l{sp.start};
-    for (const auto& s : sp.segments) {
-      ASSERT_EQ(s.kind, pattern::PathSegment::Kind::Line);
-      if (s.p3 != l.back() && s.p3 != l.front()) l.push_back(s.p3);
-    }
-    loops.push_back(l);
-  }
-  ASSERT_GE(loops.size(), 4u);
-  const geom2::PolygonSet region = pattern::designRegion(d, 1e-3);
-  ASSERT_FALSE(region.empty());
-  const auto nearAnEdge = [&](const Vec2& p) {
-    for (const auto& l : loops)
-      for (std::size_t i = 0; i < l.size(); ++i)
-        if (geom2::pointSegmentDistance(p, l[i], l[(i + 1) % l.size()]) < 1e-3) return true;
-    return false;
-  };
-  int checked = 0, painted = 0;
-  for (double x = -1.37; x < 201; x += 0.731)
-    for (double y = -1.29; y < 101; y += 0.527) {
-      const Vec2 p(x, y);
-      if (nearAnEdge(p)) continue;
-      int inside = 0;
-      for (const auto& l : loops) inside += geom2::contains(l, p);
-      const bool odd = inside % 2 == 1;
-      EXPECT_EQ(geom2::contains(region, p), odd) << "at (" << x << ", " << y << "), inside " << inside << " subpaths";
-      ++checked;
-      painted += odd;
-    }
-  EXPECT_GT(checked, 10000);
-  EXPECT_GT(painted, 100);
+  EXPECT_GT(expectOddPointsPainted("evenodd-overlapping-subpaths", 4), 10000);
+}
+
+// fuzz_svg_path (fuzz/corpus/svg_path/evenodd_120_subpaths): 120 overlapping subpaths under
+// the even-odd rule took 27 s under ASan (past libFuzzer's timeout under load): they were
+// folded in one at a time, each step sweeping the whole region so far. Now they are combined
+// pairwise (19 times faster at 128 crossing bars, bench_pattern BM_EvenOddRegion*); the region
+// must still be exactly the points inside an odd number of them.
+TEST(FuzzRegressions, EvenOddPathWithManySubpathsPaintsTheOddPoints) {
+  EXPECT_GT(expectOddPointsPainted("evenodd_120_subpaths", 100), 10000);
 }
 
 // The same input through the old fold (a - b and b - a rounded to doubles, then united), done

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <memory>
 #include <numeric>
 
 #include "core/error.h"
@@ -222,11 +223,28 @@ PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b) {
 }
 
 PolygonSet evenOddRegion(const std::vector<Loop>& loops) {
-  // One exact polygon set throughout: rounding between steps (the earlier fold of difference,
-  // round, union) fed CGAL a rounded piece that crossed itself (fuzz_svg_path).
-  CPolygonSet acc;
-  for (const Loop& l : loops) acc.symmetric_difference(CPolygonWithHoles(toCgal(l, true)));
-  return fromCgal(acc);
+  // Exact polygon sets throughout: rounding between steps (the earlier fold of difference,
+  // round, union) fed CGAL a rounded piece that crossed itself (fuzz_svg_path). Symmetric
+  // difference is associative, so the loops are combined pairwise, as in a merge sort: each
+  // sweep then handles two sets of similar size. Folding them in one at a time re-swept the
+  // whole accumulated region per loop (k sweeps of up to all k loops' edges: 120 overlapping
+  // subpaths took 27 s under ASan, fuzz_svg_path).
+  if (loops.empty()) return {};
+  // Held by pointer: an arrangement is copied, not moved, by its own constructors.
+  std::vector<std::unique_ptr<CPolygonSet>> sets;
+  sets.reserve(loops.size());
+  for (const Loop& l : loops) sets.push_back(std::make_unique<CPolygonSet>(CPolygonWithHoles(toCgal(l, true))));
+  while (sets.size() > 1) {
+    std::vector<std::unique_ptr<CPolygonSet>> next;
+    next.reserve((sets.size() + 1) / 2);
+    for (std::size_t i = 0; i + 1 < sets.size(); i += 2) {
+      sets[i]->symmetric_difference(*sets[i + 1]);
+      next.push_back(std::move(sets[i]));
+    }
+    if (sets.size() % 2) next.push_back(std::move(sets.back()));
+    sets = std::move(next);
+  }
+  return fromCgal(*sets.front());
 }
 
 PolygonSet differenceOf(const PolygonSet& a, const PolygonSet& b) {
