@@ -16,7 +16,8 @@ function(jz_module name)
   target_link_libraries(jz_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
 endfunction()
 
-jz_module(core DEPS glm::glm Eigen3::Eigen)
+find_package(Threads REQUIRED)  # core/deep_stack
+jz_module(core DEPS glm::glm Eigen3::Eigen Threads::Threads)
 target_compile_definitions(jz_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY
                                           GLM_ENABLE_EXPERIMENTAL)
 jz_module(geom2 DEPS jz_core PRIVATE_DEPS CGAL::CGAL)

@@ -182,6 +182,15 @@ TEST(FuzzRegressions, EvenOddPathWithManySubpathsPaintsTheOddPoints) {
   EXPECT_GT(expectOddPointsPainted("evenodd_120_subpaths", 100), 10000);
 }
 
+// fuzz_svg_path (fuzz/corpus/svg_path/evenodd_deep_face_walk): 126 overlapping subpaths whose
+// even-odd region CGAL builds as thousands of faces; reading its polygons back walks them
+// recursively (Arr_bfs_scanner::all_incident_faces) and overflowed the main stack under
+// ASan. geom2's Boolean operations now run on a deep stack (core/deep_stack.h); under
+// `tools/jz test --sanitize` this test crashed before.
+TEST(FuzzRegressions, EvenOddPathWithThousandsOfFacesIsReadBackOnADeepStack) {
+  EXPECT_GT(expectOddPointsPainted("evenodd_deep_face_walk", 100), 10000);
+}
+
 // The same input through the old fold (a - b and b - a rounded to doubles, then united), done
 // with the public operations: a rounded piece "crosses itself" in exact arithmetic (near
 // (8.64, 8.64)), and is now refused before CGAL sees it; without the exact checks in

@@ -11,6 +11,7 @@
 #include <memory>
 #include <numeric>
 
+#include "core/deep_stack.h"
 #include "core/error.h"
 
 namespace jz::geom2 {
@@ -183,7 +184,7 @@ Box2 boxOf(const Polygon& p) { return bounds(p.outer); }
 
 }  // namespace
 
-PolygonSet unionOfPolygons(const PolygonSet& polygons) {
+static PolygonSet unionOfPolygonsHere(const PolygonSet& polygons) {
   std::vector<Box2> boxes;
   boxes.reserve(polygons.size());
   for (const Polygon& p : polygons) boxes.push_back(boxOf(p));
@@ -214,7 +215,7 @@ PolygonSet unionOfLoops(const std::vector<Loop>& loops) {
   return unionOfPolygons(polys);
 }
 
-PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b) {
+static PolygonSet intersectionOfHere(const PolygonSet& a, const PolygonSet& b) {
   CPolygonSet sa, sb;
   for (const Polygon& p : a) sa.join(toCgal(p));
   for (const Polygon& p : b) sb.join(toCgal(p));
@@ -222,7 +223,7 @@ PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b) {
   return fromCgal(sa);
 }
 
-PolygonSet evenOddRegion(const std::vector<Loop>& loops) {
+static PolygonSet evenOddRegionHere(const std::vector<Loop>& loops) {
   // Exact polygon sets throughout: rounding between steps (the earlier fold of difference,
   // round, union) fed CGAL a rounded piece that crossed itself (fuzz_svg_path). Symmetric
   // difference is associative, so the loops are combined pairwise, as in a merge sort: each
@@ -247,12 +248,27 @@ PolygonSet evenOddRegion(const std::vector<Loop>& loops) {
   return fromCgal(*sets.front());
 }
 
-PolygonSet differenceOf(const PolygonSet& a, const PolygonSet& b) {
+static PolygonSet differenceOfHere(const PolygonSet& a, const PolygonSet& b) {
   CPolygonSet sa, sb;
   for (const Polygon& p : a) sa.join(toCgal(p));
   for (const Polygon& p : b) sb.join(toCgal(p));
   sa.difference(sb);
   return fromCgal(sa);
+}
+
+// The public operations run on a deep stack (core/deep_stack.h): CGAL walks the faces of
+// its arrangement recursively.
+PolygonSet unionOfPolygons(const PolygonSet& polygons) {
+  return withDeepStack([&] { return unionOfPolygonsHere(polygons); });
+}
+PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b) {
+  return withDeepStack([&] { return intersectionOfHere(a, b); });
+}
+PolygonSet evenOddRegion(const std::vector<Loop>& loops) {
+  return withDeepStack([&] { return evenOddRegionHere(loops); });
+}
+PolygonSet differenceOf(const PolygonSet& a, const PolygonSet& b) {
+  return withDeepStack([&] { return differenceOfHere(a, b); });
 }
 
 }  // namespace jz::geom2
