@@ -12,6 +12,7 @@
 
 #include <cmath>
 
+#include "core/deep_stack.h"
 #include "core/error.h"
 #include "geom2/boolean.h"
 #include "geom2/polygon.h"
@@ -122,6 +123,15 @@ static void BM_EvenOddRegionOneByOne(benchmark::State& state) {
 }
 BENCHMARK(BM_EvenOddRegionPairwise)->Arg(16)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvenOddRegionOneByOne)->Arg(16)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
+
+// What running a Boolean operation on its own deep-stack thread costs (core/deep_stack.h):
+// one thread made and joined per call.
+static void BM_DeepStackCall(benchmark::State& state) {
+  int n = 0;
+  for (auto _ : state) n += withDeepStack([] { return 1; });
+  benchmark::DoNotOptimize(n);
+}
+BENCHMARK(BM_DeepStackCall)->Unit(benchmark::kMicrosecond);
 
 static const int registered = [] {
   for (const auto& info : pattern::allPatterns())

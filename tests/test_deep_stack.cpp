@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "core/deep_stack.h"
 #include "core/error.h"
@@ -30,7 +31,7 @@ TEST(DeepStack, RunsARecursionDeeperThanTheMainStackHolds) {
   EXPECT_EQ(odd, depth / 2);
 }
 
-TEST(DeepStack, ReturnsResultsAndRethrowsErrorsOnTheCallingThread) {
+TEST(DeepStack, ReturnsResultsAndRethrowsErrorsToTheCaller) {
   const std::thread::id caller = std::this_thread::get_id();
   std::thread::id ranOn;
   const std::string s = jz::withDeepStack([&] {
@@ -47,4 +48,14 @@ TEST(DeepStack, ReturnsResultsAndRethrowsErrorsOnTheCallingThread) {
     EXPECT_STREQ(e.what(), "bad outline");
   }
   EXPECT_THROW(jz::withDeepStack([]() -> int { throw std::runtime_error("x"); }), std::runtime_error);
+  // Nested calls run in place; callers on several threads take turns and each gets its own result.
+  EXPECT_EQ(jz::withDeepStack([] { return jz::withDeepStack([] { return 7; }) + 1; }), 8);
+  std::vector<std::thread> threads;
+  std::vector<int> got(8, 0);
+  for (int t = 0; t < 8; ++t)
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 50; ++i) got[std::size_t(t)] += jz::withDeepStack([&] { return descend(1000 + t) >= 0 ? t : -1; });
+    });
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 8; ++t) EXPECT_EQ(got[std::size_t(t)], 50 * t) << "thread " << t;
 }

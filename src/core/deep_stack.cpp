@@ -2,45 +2,94 @@
 
 #include <pthread.h>
 
+#include <condition_variable>
 #include <exception>
+#include <mutex>
 
 namespace jz {
 
 namespace {
 
-struct Job {
-  const std::function<void()>* fn = nullptr;
-  std::exception_ptr error;
-};
+thread_local bool tOnDeepStack = false;
 
-void* runJob(void* arg) {
-  Job& job = *static_cast<Job*>(arg);
-  try {
-    (*job.fn)();
-  } catch (...) {
-    job.error = std::current_exception();
+// One worker for the process, never destroyed (it waits for work until the process ends): a
+// thread per call cost ~140 us of CPU for mapping and unmapping the stack, more than most of
+// the Boolean operations it carries.
+class Worker {
+ public:
+  Worker() {
+    pthread_attr_t attr;
+    if (pthread_attr_init(&attr) != 0) return;
+    pthread_t thread{};
+    if (pthread_attr_setstacksize(&attr, kDeepStackBytes) == 0 &&
+        pthread_create(&thread, &attr, &Worker::main, this) == 0) {
+      pthread_detach(thread);
+      ok_ = true;
+    }
+    pthread_attr_destroy(&attr);
   }
-  return nullptr;
-}
+
+  [[nodiscard]] bool ok() const { return ok_; }
+
+  void run(const std::function<void()>& fn) {
+    std::lock_guard<std::mutex> turn(callers_);  // one job at a time
+    std::unique_lock<std::mutex> lock(m_);
+    job_ = &fn;
+    error_ = nullptr;
+    done_ = false;
+    wake_.notify_one();
+    finished_.wait(lock, [&] { return done_; });
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  static void* main(void* self) {
+    tOnDeepStack = true;
+    static_cast<Worker*>(self)->loop();
+    return nullptr;
+  }
+
+  void loop() {
+    std::unique_lock<std::mutex> lock(m_);
+    for (;;) {
+      wake_.wait(lock, [&] { return job_ != nullptr; });
+      const std::function<void()>* job = job_;
+      lock.unlock();
+      std::exception_ptr error;
+      try {
+        (*job)();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      job_ = nullptr;
+      error_ = error;
+      done_ = true;
+      finished_.notify_one();
+    }
+  }
+
+  bool ok_ = false;
+  std::mutex callers_, m_;
+  std::condition_variable wake_, finished_;
+  const std::function<void()>* job_ = nullptr;
+  std::exception_ptr error_;
+  bool done_ = false;
+};
 
 }  // namespace
 
-void runWithStack(std::size_t bytes, const std::function<void()>& fn) {
-  Job job;
-  job.fn = &fn;
-  pthread_attr_t attr;
-  bool started = false;
-  pthread_t thread{};
-  if (pthread_attr_init(&attr) == 0) {
-    if (pthread_attr_setstacksize(&attr, bytes) == 0) started = pthread_create(&thread, &attr, runJob, &job) == 0;
-    pthread_attr_destroy(&attr);
+void runOnDeepStack(const std::function<void()>& fn) {
+  if (tOnDeepStack) {  // already there (a Boolean operation built from others)
+    fn();
+    return;
   }
-  if (!started) {
+  static Worker* const worker = new Worker;  // lives as long as the process
+  if (!worker->ok()) {
     fn();  // no thread to be had: the caller's stack, as before
     return;
   }
-  pthread_join(thread, nullptr);
-  if (job.error) std::rethrow_exception(job.error);
+  worker->run(fn);
 }
 
 }  // namespace jz

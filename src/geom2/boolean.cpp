@@ -184,27 +184,35 @@ Box2 boxOf(const Polygon& p) { return bounds(p.outer); }
 
 }  // namespace
 
-static PolygonSet unionOfPolygonsHere(const PolygonSet& polygons) {
+PolygonSet unionOfPolygons(const PolygonSet& polygons) {
   std::vector<Box2> boxes;
   boxes.reserve(polygons.size());
   for (const Polygon& p : polygons) boxes.push_back(boxOf(p));
   PolygonSet out;
-  for (const auto& group : overlapGroups(polygons, boxes)) {
-    if (group.size() == 1) {
-      Polygon p = polygons[group[0]];
-      if (signedArea(p.outer) < 0) std::reverse(p.outer.begin(), p.outer.end());
-      for (Loop& h : p.holes)
-        if (signedArea(h) > 0) std::reverse(h.begin(), h.end());
-      out.push_back(std::move(p));
+  std::vector<std::vector<std::size_t>> joined;  // groups that meet: CGAL's work
+  for (auto& group : overlapGroups(polygons, boxes)) {
+    if (group.size() > 1) {
+      joined.push_back(std::move(group));
       continue;
     }
-    std::vector<CPolygonWithHoles> in;
-    in.reserve(group.size());
-    for (std::size_t i : group) in.push_back(toCgal(polygons[i]));
-    std::vector<CPolygonWithHoles> res;
-    CGAL::join(in.begin(), in.end(), std::back_inserter(res));
-    for (const auto& p : res) out.push_back(fromCgal(p));
+    Polygon p = polygons[group[0]];
+    if (signedArea(p.outer) < 0) std::reverse(p.outer.begin(), p.outer.end());
+    for (Loop& h : p.holes)
+      if (signedArea(h) > 0) std::reverse(h.begin(), h.end());
+    out.push_back(std::move(p));
   }
+  if (joined.empty()) return out;  // no CGAL, no deep stack (most patterns' motifs)
+  // On the deep stack (core/deep_stack.h): CGAL walks the faces of its arrangement recursively.
+  runOnDeepStack([&] {
+    for (const auto& group : joined) {
+      std::vector<CPolygonWithHoles> in;
+      in.reserve(group.size());
+      for (std::size_t i : group) in.push_back(toCgal(polygons[i]));
+      std::vector<CPolygonWithHoles> res;
+      CGAL::join(in.begin(), in.end(), std::back_inserter(res));
+      for (const auto& p : res) out.push_back(fromCgal(p));
+    }
+  });
   return out;
 }
 
@@ -256,11 +264,7 @@ static PolygonSet differenceOfHere(const PolygonSet& a, const PolygonSet& b) {
   return fromCgal(sa);
 }
 
-// The public operations run on a deep stack (core/deep_stack.h): CGAL walks the faces of
-// its arrangement recursively.
-PolygonSet unionOfPolygons(const PolygonSet& polygons) {
-  return withDeepStack([&] { return unionOfPolygonsHere(polygons); });
-}
+// These run on the deep stack (core/deep_stack.h) as the CGAL part of unionOfPolygons does.
 PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b) {
   return withDeepStack([&] { return intersectionOfHere(a, b); });
 }
