@@ -25,6 +25,21 @@ namespace {
 nlohmann::json click(double x, double y) { return {{"type", "click"}, {"x", x}, {"y", y}}; }
 nlohmann::json key(const std::string& k) { return {{"type", "key"}, {"key", k}}; }
 
+// Replay events that pick crescent-bars at scale 0.15 (l_s = 0.5 x 0.15 = 0.075 model units:
+// the bars of examples/bull_back_crescents) with a strip 0.11 wide, and click `line` in draw
+// mode (not ended with Enter yet).
+nlohmann::json drawCrescentBarsLine(const std::vector<Vec2>& line) {
+  nlohmann::json ev = nlohmann::json::array();
+  ev.push_back({{"type", "wait"}, {"frames", 2}});
+  ev.push_back({{"type", "button"}, {"label", "crescent-bars"}});
+  ev.push_back({{"type", "wait"}, {"frames", 1}});
+  ev.push_back({{"type", "slider"}, {"label", "scale"}, {"value", 0.15}});
+  ev.push_back({{"type", "slider"}, {"label", "strip width"}, {"value", 0.11}});
+  ev.push_back(key("d"));
+  for (const Vec2& p : line) ev.push_back(click(p.x, p.y));
+  return ev;
+}
+
 // The bull of the strokes example, no placements, as DIR/bull.scene.json: the back of the
 // bull, seen from the front as the examples' strokes are drawn.
 void writeBullWithoutPlacements(const std::filesystem::path& dir) {
@@ -49,15 +64,7 @@ TEST(ViewerStrokes, DrawnLineAndBoundaryBecomeStripAndBoundaryPlacements) {
   // On the flank, below the strip (a boundary may not cross the strip's holes).
   const std::vector<Vec2> ring = {{610, 365}, {680, 330}, {770, 335}, {815, 385}, {770, 435}, {680, 440}, {615, 410}};
   const Vec2 seed(705, 385);
-  nlohmann::json ev = nlohmann::json::array();
-  ev.push_back({{"type", "wait"}, {"frames", 2}});
-  ev.push_back({{"type", "button"}, {"label", "crescent-bars"}});
-  ev.push_back({{"type", "wait"}, {"frames", 1}});
-  // l_s = 0.5 x 0.15 = 0.075 model units: the bars of examples/bull_back_crescents.
-  ev.push_back({{"type", "slider"}, {"label", "scale"}, {"value", 0.15}});
-  ev.push_back({{"type", "slider"}, {"label", "strip width"}, {"value", 0.11}});
-  ev.push_back(key("d"));
-  for (const Vec2& p : line) ev.push_back(click(p.x, p.y));
+  nlohmann::json ev = drawCrescentBarsLine(line);
   ev.push_back(key("enter"));
   ev.push_back({{"type", "wait"}, {"frames", 2}});
   // A stroke dropped with Esc leaves nothing behind.
@@ -152,14 +159,7 @@ TEST(ViewerStrokes, AStripDraggedMovesItsLineAndDrawnRegionsShowAPreviewWhileDra
   const Vec2 grab(740, 264), offset(0, 30);  // between points 1 and 2: anywhere on the line grabs it
   // A second line across the flank, bars far wider than its strip: it cannot be cut.
   const std::vector<Vec2> bad = {{600, 400}, {700, 410}, {800, 405}};
-  nlohmann::json ev = nlohmann::json::array();
-  ev.push_back({{"type", "wait"}, {"frames", 2}});
-  ev.push_back({{"type", "button"}, {"label", "crescent-bars"}});
-  ev.push_back({{"type", "wait"}, {"frames", 1}});
-  ev.push_back({{"type", "slider"}, {"label", "scale"}, {"value", 0.15}});
-  ev.push_back({{"type", "slider"}, {"label", "strip width"}, {"value", 0.11}});
-  ev.push_back(key("d"));
-  for (const Vec2& p : line) ev.push_back(click(p.x, p.y));
+  nlohmann::json ev = drawCrescentBarsLine(line);
   ev.push_back({{"type", "wait"}, {"frames", 2}});
   ev.push_back({{"type", "screenshot"}, {"path", (dir / "drawing.png").string()}});  // before Enter
   ev.push_back(key("enter"));
