@@ -112,6 +112,7 @@ TopologyReport analyzeTopology(const Mesh& mesh) { return analyzeTopology(mesh.t
 std::size_t inwardClosedComponents(const std::vector<Vec3>& positions,
                                    const std::vector<std::array<int, 3>>& tris) {
   std::unordered_map<std::uint64_t, int> directed;  // directed edge -> face
+  directed.reserve(3 * tris.size());
   UnionFind uf(tris.size());
   std::vector<char> open(tris.size(), 0);
   for (std::size_t f = 0; f < tris.size(); ++f)
@@ -125,22 +126,25 @@ std::size_t inwardClosedComponents(const std::vector<Vec3>& positions,
       if (twin == directed.end()) open[f] = 1;  // a border edge
       else uf.unite(int(f), twin->second);
     }
-  // Per component: closed if no face is open; the signed volume about its first vertex
-  // (translation-invariant for a closed surface; the offset keeps the sum well conditioned).
-  std::unordered_map<int, std::pair<bool, double>> comp;  // root -> (closed, 6 x volume)
-  std::unordered_map<int, Vec3> origin;
-  for (std::size_t f = 0; f < tris.size(); ++f) {
-    const int r = uf.find(int(f));
+  // Per component (indexed by its root face): closed if no face is open; the signed volume
+  // about its first vertex (translation-invariant for a closed surface; the offset keeps the
+  // sum well conditioned). It runs at every load: arrays, not maps, per component.
+  const std::size_t n = tris.size();
+  std::vector<char> closed(n, 1);
+  std::vector<double> volume(n, 0.0);  // 6 x volume
+  std::vector<int> originVertex(n, -1);
+  for (std::size_t f = 0; f < n; ++f) {
+    const auto r = std::size_t(uf.find(int(f)));
     const auto& t = tris[f];
-    const Vec3 o = origin.emplace(r, positions[std::size_t(t[0])]).first->second;
-    auto [it, added] = comp.emplace(r, std::pair<bool, double>{true, 0.0});
-    it->second.first = it->second.first && !open[f];
+    if (originVertex[r] < 0) originVertex[r] = t[0];
+    const Vec3 o = positions[std::size_t(originVertex[r])];
+    if (open[f]) closed[r] = 0;
     const Vec3 a = positions[std::size_t(t[0])] - o, b = positions[std::size_t(t[1])] - o,
                c = positions[std::size_t(t[2])] - o;
-    it->second.second += glm::dot(a, glm::cross(b, c));
+    volume[r] += glm::dot(a, glm::cross(b, c));
   }
   std::size_t inward = 0;
-  for (const auto& [root, cv] : comp) inward += cv.first && cv.second < 0;
+  for (std::size_t r = 0; r < n; ++r) inward += originVertex[r] >= 0 && closed[r] && volume[r] < 0;
   return inward;
 }
 
