@@ -17,6 +17,7 @@
 #include "geom2/polygon.h"
 #include "geom2/triangle_locator.h"
 #include "io/mesh_io.h"
+#include "io/svg_reader.h"
 #include "pattern/named_patterns.h"
 #include "pattern/pattern_registry.h"
 #include "pattern/svg_design.h"
@@ -220,6 +221,98 @@ TEST(FuzzRegressions, TheOldEvenOddFoldIsRefusedBeforeCgal) {
     refused = e.what();
   }
   EXPECT_NE(refused.find("cannot be combined exactly"), std::string::npos) << "the old fold reached CGAL: " << refused;
+}
+
+// fuzz_svg_path (fuzz/corpus/svg_path/coordinate_6e116): a path through (6.7e116, 0) beside
+// points near the origin. CGAL's interval filters overflowed on it and its sweep wrote a
+// variant holding neither of its types (UBSan: a misaligned Lazy rep in the UBSan build, an
+// unreachable point in boost::variant under ASan). Coordinates beyond geom2::kMaxExactCoordinate
+// are now refused before CGAL sees them, naming the design; up to the bound the Booleans work.
+TEST(FuzzRegressions, APathFarBeyondTheExactRangeIsRefusedBeforeCgal) {
+  const pattern::SvgDesign d = pathDesign(corpusFile("svg_path", "coordinate_6e116"));
+  std::string refused;
+  try {
+    (void)pattern::designRegion(d, 1e-3);
+  } catch (const Error& e) {
+    EXPECT_TRUE(e.isUserError()) << e.what();
+    refused = e.what();
+  }
+  EXPECT_NE(refused.find("too far out"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("fuzz.svg"), std::string::npos) << refused;
+
+  // At the bound, mixed with unit-sized loops: combined, and exactly enough to keep the areas.
+  const double big = 0.99 * geom2::kMaxExactCoordinate;
+  const geom2::Loop square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const geom2::Loop spike{{0.5, 0.25}, {big, 0.5}, {0.5, 0.75}};  // crosses the square
+  const geom2::PolygonSet u = geom2::unionOfLoops({square, spike});
+  ASSERT_EQ(u.size(), 1u);
+  // Spike area 0.5 * 0.5 * (big - 0.5); inside the square it covers x in [0.5, 1], where its
+  // height is 0.5 (big - x) / (big - 0.5).
+  const double inside = 0.5 * (0.5 * big - 0.375) / (big - 0.5);
+  const double expected = 1 + 0.25 * (big - 0.5) - inside;
+  EXPECT_NEAR(geom2::signedArea(u[0].outer) / expected, 1.0, 1e-12);
+  const geom2::Loop tooFar{{0.5, 0.25}, {2 * geom2::kMaxExactCoordinate, 0.5}, {0.5, 0.75}};
+  EXPECT_THROW((void)geom2::unionOfLoops({square, tooFar}), Error);
+}
+
+// fuzz_svg (fuzz/corpus/svg/pinched_evenodd_and_rect): an even-odd path whose region touches
+// itself at a vertex (0, 10), painted with a rounded rectangle. CGAL's join turns boundaries
+// into x-monotone polylines first, which a loop pinched at a vertex does not survive: the
+// sweep read freed curves (SEGV under ASan). Groups with such a polygon are now joined
+// segment by segment. The union must paint exactly the points some shape paints.
+TEST(FuzzRegressions, AShapePinchedAtAVertexIsUnitedWithTheOthers) {
+  const pattern::SvgDesign d = io::svgDesignFromText(corpusFile("svg", "pinched_evenodd_and_rect"), "fuzz.svg");
+  ASSERT_GE(d.shapes.size(), 2u);
+  const double tol = 0.01;
+  const geom2::PolygonSet all = pattern::designRegion(d, tol);
+  std::vector<geom2::PolygonSet> each;
+  geom2::Box2 box;
+  for (const auto& shape : d.shapes) {
+    pattern::SvgDesign one = d;
+    one.shapes = {shape};
+    try {
+      each.push_back(pattern::designRegion(one, tol));
+    } catch (const Error&) {
+      continue;  // a shape that paints nothing on its own (an open polyline)
+    }
+    for (const auto& p : each.back())
+      for (const Vec2& v : p.outer) box.extend(v);
+  }
+  ASSERT_GE(each.size(), 2u);
+  bool pinched = false;  // the case this is about: some shape's region touches itself
+  for (const auto& r : each)
+    for (const auto& p : r) {
+      std::vector<Vec2> v = p.outer;
+      std::sort(v.begin(), v.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+      pinched = pinched || std::adjacent_find(v.begin(), v.end()) != v.end();
+    }
+  EXPECT_TRUE(pinched) << "the seed no longer makes a region pinched at a vertex";
+  const auto nearAnEdge = [&](const Vec2& q) {
+    for (const auto& r : each)
+      for (const auto& p : r) {
+        auto nearLoop = [&](const geom2::Loop& l) {
+          for (std::size_t i = 0; i < l.size(); ++i)
+            if (geom2::pointSegmentDistance(q, l[i], l[(i + 1) % l.size()]) < 1e-3) return true;
+          return false;
+        };
+        if (nearLoop(p.outer)) return true;
+        for (const auto& h : p.holes)
+          if (nearLoop(h)) return true;
+      }
+    return false;
+  };
+  const Vec2 step = (box.hi - box.lo) * Vec2(1.0 / 151.3, 1.0 / 149.7);
+  int painted = 0;
+  for (double x = box.lo.x - 0.31 * step.x; x < box.hi.x; x += step.x)
+    for (double y = box.lo.y - 0.43 * step.y; y < box.hi.y; y += step.y) {
+      const Vec2 q(x, y);
+      if (nearAnEdge(q)) continue;
+      bool some = false;
+      for (const auto& r : each) some = some || geom2::contains(r, q);
+      EXPECT_EQ(geom2::contains(all, q), some) << "at (" << x << ", " << y << ")";
+      painted += some;
+    }
+  EXPECT_GT(painted, 1000);
 }
 
 // fuzz_place_cut: a geodesic region anchored on the isolated zero-area face of defect_faces.obj

@@ -1,7 +1,12 @@
 // 2D union / intersection / difference (CGAL) against hand-computable areas and topology.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
 #include "geom2/boolean.h"
+#include "geom2/cdt.h"
 #include "geom2/polygon.h"
 
 using namespace jz;
@@ -86,4 +91,39 @@ TEST(Boolean, NestedAndTouchingLoopsAreJoined) {
   const Loop L{{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};
   const PolygonSet apart = unionOfLoops({L, rect(1.5, 1.5, 2.5, 2.5)});
   EXPECT_EQ(apart.size(), 2u);
+}
+
+// CGAL's filters overflow beyond kMaxExactCoordinate (boolean.h): every exact operation refuses
+// such input as bad input, before CGAL sees it, and takes what lies just inside the bound.
+TEST(Boolean, ExactOperationsRefuseCoordinatesBeyondTheirRange) {
+  const double m = kMaxExactCoordinate;
+  const Loop unit = rect(0, 0, 1, 1);
+  for (const double far : {2 * m, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    const Loop bad{{0.5, 0.25}, {far, 0.5}, {0.5, 0.75}};
+    auto expectRefused = [&](auto&& op, const char* what) {
+      try {
+        op();
+        ADD_FAILURE() << what << " took a coordinate " << far;
+      } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::InvalidArgument) << what << ": " << e.what();
+      }
+    };
+    expectRefused([&] { (void)unionOfLoops({unit, bad}); }, "union");
+    expectRefused([&] { (void)intersectionOf({{unit, {}}}, {{bad, {}}}); }, "intersection");
+    expectRefused([&] { (void)differenceOf({{unit, {}}}, {{bad, {}}}); }, "difference");
+    expectRefused([&] { (void)evenOddRegion({unit, bad}); }, "even-odd");
+    if (std::isfinite(far)) {  // non-finite CDT input is a bug upstream (asserted), not bad input
+      CdtInput in;
+      in.points = {{0, 0}, {1, 0}, {far, 1}};
+      in.constraints = {{0, 1}, {1, 2}, {2, 0}};
+      expectRefused([&] { (void)constrainedDelaunay(in); }, "CDT");
+    }
+  }
+  CdtInput in;
+  in.points = {{0, 0}, {1, 0}, {0.99 * m, 1}};
+  in.constraints = {{0, 1}, {1, 2}, {2, 0}};
+  EXPECT_EQ(constrainedDelaunay(in).triangles.size(), 1u);
+  const PolygonSet x = intersectionOf({{unit, {}}}, {{Loop{{0.5, 0.25}, {0.99 * m, 0.5}, {0.5, 0.75}}, {}}});
+  ASSERT_EQ(x.size(), 1u);
+  EXPECT_NEAR(signedArea(x[0].outer), 0.25, 1e-9);  // the spike's part with x in [0.5, 1]
 }

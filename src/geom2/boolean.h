@@ -8,6 +8,13 @@
 
 namespace jz::geom2 {
 
+/// The largest coordinate magnitude handed to CGAL's exact kernel. Its filters evaluate
+/// predicates of degree up to 5 in the coordinates in double intervals first; far beyond 1e50
+/// those overflow to infinities and NaNs, and CGAL's sweep then corrupts its own state
+/// (fuzz_svg_path: a path through (6.7e116, 0) wrote a variant that held neither of its
+/// types). No pattern or chart comes near: they live within a few hundred units.
+inline constexpr double kMaxExactCoordinate = 1e50;
+
 /// Union of a collection of simple loops (each of any orientation; it is read as the region it
 /// bounds). Returns pairwise disjoint polygons: outer loops counter-clockwise, holes clockwise.
 /// Loops whose bounding boxes overlap no other loop's box are passed through unchanged (only
@@ -15,7 +22,8 @@ namespace jz::geom2 {
 /// contain each other (checked exactly in double arithmetic), so sets of separate motifs cost
 /// no CGAL work. Every loop CGAL gets is checked first in exact arithmetic (relatively simple,
 /// enclosing area, holes inside their outer loop and apart): CGAL's precondition, compiled out
-/// in release builds. A loop that fails is refused (jz::Error InvalidArgument). Coordinates are
+/// in release builds. A loop that fails is refused (jz::Error InvalidArgument), and so is one
+/// with a coordinate that is not finite or beyond kMaxExactCoordinate. Coordinates are
 /// converted to CGAL's exact kernel (Epeck) and the result rounded back to double; vertices that
 /// coincide after rounding are merged.
 PolygonSet unionOfLoops(const std::vector<Loop>& loops);

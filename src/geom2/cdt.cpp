@@ -9,11 +9,13 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <cmath>
 #include <deque>
 #include <map>
 #include <unordered_map>
 
 #include "core/error.h"
+#include "geom2/boolean.h"
 
 namespace jz::geom2 {
 namespace {
@@ -42,6 +44,10 @@ CdtResult constrainedDelaunay(const CdtInput& input) {
   for (std::size_t i = 0; i < input.points.size(); ++i) {
     const Vec2& p = input.points[i];
     JZ_ASSERT(std::isfinite(p.x) && std::isfinite(p.y), "CDT: non-finite input point");
+    // Same bound as the Booleans' (boolean.h): CGAL's filters overflow beyond it.
+    if (!(std::abs(p.x) <= kMaxExactCoordinate && std::abs(p.y) <= kMaxExactCoordinate))
+      throw Error(ErrorCode::InvalidArgument, "CDT: point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                                                  ") lies too far out to triangulate exactly (coordinates are limited to +-1e50)");
     CdtPlus::Vertex_handle v = cdt.insert(K::Point_2(p.x, p.y), hint);
     hint = v->face();
     // A duplicate point returns the existing vertex, which keeps the first index.
