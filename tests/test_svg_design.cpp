@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <sstream>
 
 #include "core/error.h"
 #include "geom2/polygon.h"
@@ -100,6 +103,47 @@ TEST(SvgPathData, CommandsRepeatsAndCompactNumbers) {
   sp = pattern::parsePathData("M5 5 L6 5 L6 6 Z L9 9", "t");
   ASSERT_EQ(sp.size(), 2u);
   EXPECT_EQ(sp[1].start, Vec2(5, 5));
+}
+
+// Arcs far larger than doubles can square (SVG F.6.5 in its radii-normalized form): a quarter
+// circle of radius 1e200 has its centre where it is at radius 1, scaled; past any number, the
+// small arc is its chord and the large arc is refused (fuzz_svg_path: radii 5e31 and 5e302 made
+// NaN angles, and an undefined NaN-to-int conversion in the sampler).
+TEST(SvgPathData, ArcsOfHugeRadiiKeepTheirShapeOrBecomeTheirChord) {
+  for (const double r : {5.0, 1e150, 1e200, 1e300}) {
+    // Through (0, 0) and (r, r), turning clockwise (sweep 0): about (r, 0), from pi to pi / 2.
+    std::ostringstream d;
+    d.precision(17);
+    d << "M0 0 A" << r << " " << r << " 0 0 0 " << r << " " << r;
+    const auto sp = pattern::parsePathData(d.str(), "t");
+    const auto& a = sp[0].segments.at(0);
+    ASSERT_EQ(a.kind, pattern::PathSegment::Kind::Arc) << r;
+    EXPECT_NEAR(a.centre.x / r, 1, 1e-12) << r;
+    EXPECT_NEAR(a.centre.y / r, 0, 1e-12) << r;
+    EXPECT_NEAR(a.radii.x / r, 1, 1e-12) << r;
+    EXPECT_NEAR(a.dtheta, -kPi / 2, 1e-12) << r;
+  }
+  const auto chord = pattern::parsePathData("M0 0 A1e305 1e305 0 0 1 10 0", "t")[0].segments.at(0);
+  EXPECT_EQ(chord.kind, pattern::PathSegment::Kind::Line);
+  EXPECT_EQ(chord.p3, Vec2(10, 0));
+  EXPECT_NE(errorOf([] { pattern::parsePathData("M0 0 A1e305 1e305 0 1 1 10 0", "f.svg:4"); }).find("f.svg:4"),
+            std::string::npos);
+  // The fuzz input: every arc that parses has finite angles and centre; sampling it is defined.
+  const std::string seed = [] {
+    std::ifstream in(std::string(JZ_SOURCE_DIR) + "/fuzz/corpus/svg_path/arc_radii_5e302", std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }();
+  ASSERT_GT(seed.size(), 1u);
+  try {
+    for (const auto& path : pattern::parsePathData(std::string_view(seed).substr(1), "fuzz.svg:1"))
+      for (const auto& s : path.segments)
+        if (s.kind == pattern::PathSegment::Kind::Arc) {
+          EXPECT_TRUE(std::isfinite(s.centre.x) && std::isfinite(s.centre.y));
+          EXPECT_TRUE(std::isfinite(s.theta0) && std::isfinite(s.dtheta));
+        }
+  } catch (const Error& e) {
+    EXPECT_TRUE(e.isUserError()) << e.what();
+  }
 }
 
 TEST(SvgPathData, ErrorsSayWhatAndWhere) {

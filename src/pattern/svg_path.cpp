@@ -139,28 +139,37 @@ double angleBetween(const Vec2& u, const Vec2& v) {
   return std::atan2(cross2(u, v), glm::dot(u, v));
 }
 
-// SVG 1.1 F.6.5 (endpoint to centre) with F.6.6 (out-of-range radii). Returns false when the
-// arc degenerates to a line (a zero radius); p0 == p3 is handled by the caller.
-bool arcToCentre(const Vec2& p0, const Vec2& p3, double rx, double ry, double phiDeg,
-                 bool largeArc, bool sweep, PathSegment& seg) {
+// SVG 1.1 F.6.5 (endpoint to centre) with F.6.6 (out-of-range radii), in the radii-normalized
+// form (q.x / rx, q.y / ry): the textbook rx^2 ry^2 - ... overflows to inf - inf = NaN for
+// radii past 1e154 (fuzz_svg_path: radii 5e31 and 5e302). Returns Line when the arc
+// degenerates to one: a zero radius, or radii so large against the chord that the arc's
+// sagitta is nothing (the small arc; the large one is then too far out to draw and is
+// TooLarge). p0 == p3 is handled by the caller.
+enum class ArcShape { Arc, Line, TooLarge };
+
+ArcShape arcToCentre(const Vec2& p0, const Vec2& p3, double rx, double ry, double phiDeg,
+                     bool largeArc, bool sweep, PathSegment& seg) {
   rx = std::abs(rx);
   ry = std::abs(ry);
-  if (rx == 0 || ry == 0) return false;
+  if (rx == 0 || ry == 0) return ArcShape::Line;
   const double phi = glm::radians(std::fmod(phiDeg, 360.0));
   const double cp = std::cos(phi), sp = std::sin(phi);
   const Vec2 h = 0.5 * (p0 - p3);
   const Vec2 q{cp * h.x + sp * h.y, -sp * h.x + cp * h.y};  // x1', y1'
-  const double lambda = (q.x * q.x) / (rx * rx) + (q.y * q.y) / (ry * ry);
+  Vec2 n{q.x / rx, q.y / ry};
+  const double lambda = n.x * n.x + n.y * n.y;
   if (lambda > 1) {
     const double s = std::sqrt(lambda);
     rx *= s;
     ry *= s;
+    n /= s;
   }
-  const double num = rx * rx * ry * ry - rx * rx * q.y * q.y - ry * ry * q.x * q.x;
-  const double den = rx * rx * q.y * q.y + ry * ry * q.x * q.x;
-  double coef = den > 0 ? std::sqrt(std::max(0.0, num / den)) : 0.0;
+  // coef^2 = (rx^2 ry^2 - rx^2 q.y^2 - ry^2 q.x^2) / (rx^2 q.y^2 + ry^2 q.x^2) = (1 - L) / L.
+  const double l = std::min(lambda, 1.0);
+  if (!(l > 1e-280)) return largeArc ? ArcShape::TooLarge : ArcShape::Line;
+  double coef = std::sqrt(std::max(0.0, (1 - l) / l));
   if (largeArc == sweep) coef = -coef;
-  const Vec2 cq{coef * rx * q.y / ry, -coef * ry * q.x / rx};
+  const Vec2 cq{coef * rx * n.y, -coef * ry * n.x};
   const Vec2 mid = 0.5 * (p0 + p3);
   seg.kind = PathSegment::Kind::Arc;
   seg.p0 = p0;
@@ -168,14 +177,18 @@ bool arcToCentre(const Vec2& p0, const Vec2& p3, double rx, double ry, double ph
   seg.centre = {cp * cq.x - sp * cq.y + mid.x, sp * cq.x + cp * cq.y + mid.y};
   seg.radii = {rx, ry};
   seg.phi = phi;
-  const Vec2 u{(q.x - cq.x) / rx, (q.y - cq.y) / ry};
-  const Vec2 v{(-q.x - cq.x) / rx, (-q.y - cq.y) / ry};
+  // (q - cq) / r, (-q - cq) / r, with q / r = n.
+  const Vec2 u{n.x - coef * n.y, n.y + coef * n.x};
+  const Vec2 v{-n.x - coef * n.y, -n.y + coef * n.x};
   seg.theta0 = std::atan2(u.y, u.x);
   double dt = angleBetween(u, v);
   if (!sweep && dt > 0) dt -= 2 * kPi;
   if (sweep && dt < 0) dt += 2 * kPi;
   seg.dtheta = dt;
-  return true;
+  const bool finite = std::isfinite(seg.centre.x) && std::isfinite(seg.centre.y) && std::isfinite(seg.radii.x) &&
+                      std::isfinite(seg.radii.y) && std::isfinite(seg.theta0) && std::isfinite(seg.dtheta);
+  if (!finite) return largeArc ? ArcShape::TooLarge : ArcShape::Line;
+  return ArcShape::Arc;
 }
 
 bool isCommand(char c) { return std::string_view("MmLlHhVvCcSsQqTtAaZz").find(c) != std::string_view::npos; }
@@ -313,10 +326,12 @@ std::vector<Subpath> parsePathData(std::string_view d, const std::string& what) 
         // Negative radii are taken as their absolute values (arcToCentre), as SVG says.
         if (p != pen) {
           PathSegment s;
-          if (arcToCentre(pen, p, rx, ry, rot, large, sweep, s))
-            add(s);
-          else
-            add({PathSegment::Kind::Line, pen, pen, p, p});
+          switch (arcToCentre(pen, p, rx, ry, rot, large, sweep, s)) {
+            case ArcShape::Arc: add(s); break;
+            case ArcShape::Line: add({PathSegment::Kind::Line, pen, pen, p, p}); break;
+            case ArcShape::TooLarge:
+              sc.fail("the large arc's radii are too large for its endpoints (its centre lies beyond any number)");
+          }
         }
         pen = p;
         break;

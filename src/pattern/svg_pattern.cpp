@@ -16,10 +16,12 @@ namespace {
 // r dθ² / 8 for an arc of largest radius r.
 // A step count from an estimate in doubles, clamped to [lo, 100000] before it becomes an int:
 // a huge or infinite estimate (an arc of radius 5e30, found by fuzz_svg_path) must not overflow
-// the conversion, and NaN gives lo.
+// the conversion, and NaN gives lo (a NaN lo gives 1: std::max(NaN, 1.0) is NaN, which reached
+// the conversion from an arc whose angles were NaN, fuzz_svg_path).
 int stepCount(double estimate, double lo = 1) {
+  const double l = lo >= 1 ? std::min(lo, 100000.0) : 1.0;
   const double n = std::ceil(estimate);
-  return int(n >= lo ? std::min(n, 100000.0) : std::min(std::max(lo, 1.0), 100000.0));
+  return int(n >= l ? std::min(n, 100000.0) : l);
 }
 
 void sampleSegment(const PathSegment& s, double tol, std::vector<Vec2>& out) {
