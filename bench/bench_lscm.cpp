@@ -1,7 +1,8 @@
 // LSCM (param/lscm.h) against CGAL's LSCM_parameterizer_3 on the same disks, in the same
 // run: caps of a subdivided sphere with about 1k, 10k and 40k faces, and a 3k-face region of
 // the refined elephant when ../shared/meshes is there. Both pin two vertices and solve the
-// same least-squares problem (CGAL through Eigen's sparse solver as well).
+// same least-squares problem (CGAL through Eigen's sparse solver as well). tutte_arap: the
+// fold-free fallback (Tutte + ARAP) on the same disks, with LSCM as its baseline.
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -16,7 +17,9 @@
 
 #include "bench_meshes.h"
 #include "io/mesh_io.h"
+#include "param/arap.h"
 #include "param/lscm.h"
+#include "param/tutte.h"
 #include "surface/primitives.h"
 #include "surface/region.h"
 
@@ -106,10 +109,27 @@ void BM_CgalLscm(benchmark::State& state, const std::string& name) {
   }
 }
 
+// The fold-free fallback of the chart policy (scene/chart_policy.cpp): Tutte's embedding
+// refined by ARAP (param/arap.h), on the same disks; LSCM above is its baseline in the run.
+void BM_TutteArap(benchmark::State& state, const std::string& name) {
+  Disk* d = disk(name);
+  if (!d) return state.SkipWithError("../shared/meshes not available");
+  state.counters["faces"] = double(d->faces.size());
+  int rounds = 0;
+  for (auto _ : state) {
+    param::Chart c = param::computeTutte(d->mesh, d->faces);
+    rounds = param::refineArap(d->mesh, c).rounds;
+    benchmark::DoNotOptimize(c.uv.data());
+  }
+  state.counters["arap_rounds"] = rounds;
+}
+
 int registerAll() {
   for (const std::string n : {"sphere1000", "sphere10000", "sphere40000", "elephant3k"}) {
     benchmark::RegisterBenchmark(("lscm_jianzhi/" + n).c_str(), BM_JianzhiLscm, n)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("lscm_cgal/" + n).c_str(), BM_CgalLscm, n)->Unit(benchmark::kMillisecond);
+    if (n != "sphere40000")
+      benchmark::RegisterBenchmark(("tutte_arap/" + n).c_str(), BM_TutteArap, n)->Unit(benchmark::kMillisecond);
   }
   return 0;
 }

@@ -40,7 +40,24 @@ struct Quality {
   }
 };
 
-Quality quality(const Chart& c) { return {c.flippedCount(), c.borderCrossings(), c.branchVertices()}; }
+Quality quality(const Chart& c, const std::vector<std::pair<int, int>>& border) {
+  return {c.flippedCount(), c.borderCrossings(border), c.branchVertices()};
+}
+
+// arapEnergy from the gradients refineArap already has (the Jacobian's rows are grad u and
+// grad v): the same sum without re-reading the mesh, which took a third of the refinement.
+double energyOf(const std::vector<Gradients>& grads, const Chart& chart) {
+  double e = 0;
+  for (std::size_t i = 0; i < grads.size(); ++i) {
+    if (grads[i].area == 0) continue;
+    const auto& t = chart.triangles[i];
+    Vec2 gu(0), gv(0);
+    for (int j = 0; j < 3; ++j) gu += chart.uv[t[j]].x * grads[i].g[j], gv += chart.uv[t[j]].y * grads[i].g[j];
+    const SingularValues s = singularValues({gu.x, gu.y, gv.x, gv.y});
+    e += grads[i].area * ((s.sigma1 - 1) * (s.sigma1 - 1) + (s.sigma2 - 1) * (s.sigma2 - 1));
+  }
+  return e;
+}
 
 }  // namespace
 
@@ -59,9 +76,10 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   ArapStats stats;
   const int n = int(chart.vertices.size());
   JZ_ASSERT(chart.uv.size() == std::size_t(n), "ARAP needs a chart with uv");
-  stats.energy.push_back(arapEnergy(mesh, chart));
-  if (n < 3 || options.iterations <= 0) return stats;
   const std::vector<Gradients> grads = allGradients(mesh, chart);
+  stats.energy.push_back(energyOf(grads, chart));
+  if (n < 3 || options.iterations <= 0) return stats;
+  const std::vector<std::pair<int, int>> border = chart.borderEdges();
 
   // Vertex 0 stays where it is (the system is singular by a translation otherwise).
   constexpr int pinned = 0;
@@ -92,7 +110,7 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   if (solver.info() != Eigen::Success)
     throw Error(ErrorCode::SolverFailed, "ARAP: sparse factorization failed");
 
-  Quality current = quality(chart);
+  Quality current = quality(chart, border);
   Eigen::VectorXd bu(nFree), bv(nFree);
   for (int round = 0; round < options.iterations; ++round) {
     // Local step: the rotation closest to each Jacobian, angle atan2(c - b, a + d).
@@ -159,7 +177,7 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
       for (int v = 1; v < n; ++v) {
         chart.uv[v] = old[v] + step * delta[v];
       }
-      const Quality q = quality(chart);
+      const Quality q = quality(chart, border);
       if (q.noWorseThan(current)) {
         current = q;
         moved = true;
@@ -172,7 +190,7 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
       break;
     }
     ++stats.rounds;
-    stats.energy.push_back(arapEnergy(mesh, chart));
+    stats.energy.push_back(energyOf(grads, chart));
     const double before = stats.energy[stats.energy.size() - 2];
     if (before - stats.energy.back() <= options.stopBelow * before) break;  // converged or stuck
   }

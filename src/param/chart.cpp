@@ -59,8 +59,9 @@ std::vector<std::pair<int, int>> Chart::borderEdges() const {
   return border;
 }
 
-std::size_t Chart::borderCrossings() const {
-  std::vector<std::pair<int, int>> border = borderEdges();
+std::size_t Chart::borderCrossings() const { return borderCrossings(borderEdges()); }
+
+std::size_t Chart::borderCrossings(std::vector<std::pair<int, int>> border) const {
   // Sweep in x: only edges whose x-ranges overlap are compared.
   auto lo = [&](const std::pair<int, int>& e) { return std::min(uv[e.first].x, uv[e.second].x); };
   std::sort(border.begin(), border.end(), [&](const auto& a, const auto& b) { return lo(a) < lo(b); });

@@ -30,6 +30,9 @@ struct Chart {
   /// With no flipped triangles and no crossings the chart is an embedding (a flat,
   /// non-overlapping copy of the region); LSCM can otherwise wrap a region over itself.
   [[nodiscard]] std::size_t borderCrossings() const;
+  /// The same for a chart whose borderEdges() are known (they depend on the triangles only:
+  /// ARAP's line search checks the same border at every step).
+  [[nodiscard]] std::size_t borderCrossings(std::vector<std::pair<int, int>> border) const;
   /// Number of vertices around which the chart's triangles turn by more than a full turn
   /// (angle sum > 2 pi): LSCM can make such branch points with every triangle positively
   /// oriented, and the chart then covers itself twice there.
