@@ -40,6 +40,14 @@ struct Quality {
   }
 };
 
+// The Jacobian of face i's map into the chart, as its rows grad u and grad v.
+Jacobian2 jacobian(const Gradients& g, const Chart& chart, std::size_t i) {
+  const auto& t = chart.triangles[i];
+  Vec2 gu(0), gv(0);
+  for (int j = 0; j < 3; ++j) gu += chart.uv[t[j]].x * g.g[j], gv += chart.uv[t[j]].y * g.g[j];
+  return {gu.x, gu.y, gv.x, gv.y};
+}
+
 Quality quality(const Chart& c, const std::vector<std::pair<int, int>>& border) {
   return {c.flippedCount(), c.borderCrossings(border), c.branchVertices()};
 }
@@ -50,10 +58,7 @@ double energyOf(const std::vector<Gradients>& grads, const Chart& chart) {
   double e = 0;
   for (std::size_t i = 0; i < grads.size(); ++i) {
     if (grads[i].area == 0) continue;
-    const auto& t = chart.triangles[i];
-    Vec2 gu(0), gv(0);
-    for (int j = 0; j < 3; ++j) gu += chart.uv[t[j]].x * grads[i].g[j], gv += chart.uv[t[j]].y * grads[i].g[j];
-    const SingularValues s = singularValues({gu.x, gu.y, gv.x, gv.y});
+    const SingularValues s = singularValues(jacobian(grads[i], chart, i));
     e += grads[i].area * ((s.sigma1 - 1) * (s.sigma1 - 1) + (s.sigma2 - 1) * (s.sigma2 - 1));
   }
   return e;
@@ -120,9 +125,8 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
     for (std::size_t i = 0; i < grads.size(); ++i) {
       if (grads[i].area == 0) continue;
       const auto& t = chart.triangles[i];
-      Vec2 gu(0), gv(0);  // grad u, grad v
-      for (int j = 0; j < 3; ++j) gu += chart.uv[t[j]].x * grads[i].g[j], gv += chart.uv[t[j]].y * grads[i].g[j];
-      const double theta = std::atan2(gv.x - gu.y, gu.x + gv.y);
+      const Jacobian2 j = jacobian(grads[i], chart, i);  // [[a, b], [c, d]] = [grad u; grad v]
+      const double theta = std::atan2(j.c - j.b, j.a + j.d);
       const Vec2 r1(std::cos(theta), -std::sin(theta)), r2(std::sin(theta), std::cos(theta));
       for (int a = 0; a < 3; ++a) {
         if (t[a] == pinned) continue;
