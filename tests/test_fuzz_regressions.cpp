@@ -281,11 +281,7 @@ TEST(FuzzRegressions, AShapePinchedAtAVertexIsUnitedWithTheOthers) {
   ASSERT_GE(each.size(), 2u);
   bool pinched = false;  // the case this is about: some shape's region touches itself
   for (const auto& r : each)
-    for (const auto& p : r) {
-      std::vector<Vec2> v = p.outer;
-      std::sort(v.begin(), v.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-      pinched = pinched || std::adjacent_find(v.begin(), v.end()) != v.end();
-    }
+    for (const auto& p : r) pinched = pinched || geom2::touchesItself(p);
   EXPECT_TRUE(pinched) << "the seed no longer makes a region pinched at a vertex";
   const auto nearAnEdge = [&](const Vec2& q) {
     for (const auto& r : each)

@@ -42,10 +42,9 @@ using Traits = CPolygonSet::Traits_2;
 CPolygon toCgal(const Loop& loop, bool wantCcw) {
   CPolygon p;
   for (const Vec2& v : loop) {
-    if (!(std::abs(v.x) <= kMaxExactCoordinate && std::abs(v.y) <= kMaxExactCoordinate))
-      throw Error(ErrorCode::InvalidArgument,
-                  "outline through (" + std::to_string(v.x) + ", " + std::to_string(v.y) +
-                      ") lies too far out to be combined exactly (coordinates are limited to +-1e50)");
+    if (!inExactRange(v))
+      throw Error(ErrorCode::InvalidArgument, "outline through (" + std::to_string(v.x) + ", " + std::to_string(v.y) +
+                                                  ") lies too far out to be combined exactly (" + kExactRangeText + ")");
     p.push_back(K::Point_2(v.x, v.y));
   }
   const Traits traits;
@@ -148,17 +147,6 @@ bool loopsMeet(const Loop& p, const Box2& bp, const Loop& q, const Box2& bq) {
   return contains(q, p[0]) || contains(p, q[0]);
 }
 
-/// Whether a polygon's boundary (outer loop and holes together) passes through one point
-/// twice: a loop pinched at a vertex, or a hole touching the outer loop or another hole. The
-/// exact checks in toCgal allow these (CGAL's own results have them), and the loops' vertices
-/// are the exact points CGAL gets, so equal doubles are the only way to touch at a vertex.
-bool touchesItself(const Polygon& poly) {
-  std::vector<Vec2> pts(poly.outer.begin(), poly.outer.end());
-  for (const Loop& h : poly.holes) pts.insert(pts.end(), h.begin(), h.end());
-  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  return std::adjacent_find(pts.begin(), pts.end()) != pts.end();
-}
-
 /// Groups polygons whose regions overlap or touch (transitively): candidate pairs from a sweep
 /// over the boxes in x, confirmed exactly, joined with union-find. Polygons alone in their group
 /// need no CGAL work.
@@ -231,7 +219,9 @@ PolygonSet unionOfPolygons(const PolygonSet& polygons) {
         pinched = pinched || touchesItself(polygons[i]);
       }
       std::vector<CPolygonWithHoles> res;
-      // CGAL's join first merges each boundary's consecutive segments into x-monotone
+      // A pinch (touchesItself) is allowed by the exact checks in toCgal, and the loops'
+      // vertices are the exact points CGAL gets, so equal doubles are the only way to touch
+      // at a vertex. CGAL's join first merges each boundary's consecutive segments into x-monotone
       // polylines (faster), but a polygon that touches itself at a vertex may then have that
       // vertex inside one polyline and at the end of another, which its sweep does not expect:
       // it read freed curves (fuzz_svg: an even-odd path's region, pinched at a vertex, joined

@@ -2,6 +2,7 @@
 // 2D Boolean union of simple loops (CGAL 2D Regularized Boolean Set-Operations, exact
 // constructions). This is the only translation unit of geom2 that includes CGAL's Boolean
 // headers: they compile slowly, so everything else talks to it through these plain types.
+#include <cmath>
 #include <vector>
 
 #include "geom2/polygon.h"
@@ -14,6 +15,11 @@ namespace jz::geom2 {
 /// (fuzz_svg_path: a path through (6.7e116, 0) wrote a variant that held neither of its
 /// types). No pattern or chart comes near: they live within a few hundred units.
 inline constexpr double kMaxExactCoordinate = 1e50;
+inline constexpr const char* kExactRangeText = "coordinates are limited to +-1e50";
+/// Both coordinates finite and within kMaxExactCoordinate: what the Booleans and the CDT take.
+inline bool inExactRange(const Vec2& p) {
+  return std::abs(p.x) <= kMaxExactCoordinate && std::abs(p.y) <= kMaxExactCoordinate;
+}
 
 /// Union of a collection of simple loops (each of any orientation; it is read as the region it
 /// bounds). Returns pairwise disjoint polygons: outer loops counter-clockwise, holes clockwise.

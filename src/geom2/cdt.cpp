@@ -45,9 +45,9 @@ CdtResult constrainedDelaunay(const CdtInput& input) {
     const Vec2& p = input.points[i];
     JZ_ASSERT(std::isfinite(p.x) && std::isfinite(p.y), "CDT: non-finite input point");
     // Same bound as the Booleans' (boolean.h): CGAL's filters overflow beyond it.
-    if (!(std::abs(p.x) <= kMaxExactCoordinate && std::abs(p.y) <= kMaxExactCoordinate))
+    if (!inExactRange(p))
       throw Error(ErrorCode::InvalidArgument, "CDT: point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                                                  ") lies too far out to triangulate exactly (coordinates are limited to +-1e50)");
+                                                  ") lies too far out to triangulate exactly (" + kExactRangeText + ")");
     CdtPlus::Vertex_handle v = cdt.insert(K::Point_2(p.x, p.y), hint);
     hint = v->face();
     // A duplicate point returns the existing vertex, which keeps the first index.

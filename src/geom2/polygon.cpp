@@ -69,6 +69,13 @@ bool isSimple(const Loop& loop) {
   return true;
 }
 
+bool touchesItself(const Polygon& polygon) {
+  std::vector<Vec2> pts(polygon.outer.begin(), polygon.outer.end());
+  for (const Loop& h : polygon.holes) pts.insert(pts.end(), h.begin(), h.end());
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  return std::adjacent_find(pts.begin(), pts.end()) != pts.end();
+}
+
 bool contains(const Loop& loop, const Vec2& p) {
   bool inside = false;
   const std::size_t n = loop.size();

@@ -41,10 +41,14 @@ double area(const PolygonSet& set);
 /// Number of loops (outer + holes) in a set.
 std::size_t loopCount(const PolygonSet& set);
 
-/// True if no two non-adjacent edges intersect, no edge is degenerate, >= 3 vertices.
-/// O(n log n) sweep is not needed at pattern sizes; this is the O(n^2) exact-enough check
-/// with a relative tolerance, used by tests and by pattern validation.
+/// True if no two non-adjacent edges intersect, no edge is degenerate, >= 3 vertices: a sweep
+/// over the edges in x (only pairs whose boxes overlap are tested), with a relative tolerance;
+/// used by tests and by pattern validation.
 bool isSimple(const Loop& loop);
+/// Whether a polygon's boundary (outer loop and holes together) passes through one point
+/// twice: a loop pinched at a vertex, or a hole touching the outer loop or another hole
+/// (exactly equal vertices; CGAL's Boolean results have such pinches).
+bool touchesItself(const Polygon& polygon);
 
 /// Even-odd point-in-loop test.
 bool contains(const Loop& loop, const Vec2& p);
