@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <complex>
+#include <random>
 
 #include "io/mesh_io.h"
 #include "param/chart_frame.h"
@@ -195,4 +196,84 @@ TEST(ChartChecks, BranchPointsAndBorderCrossingsAreFound) {
   EXPECT_EQ(ok.flippedCount(), 0u);
   EXPECT_EQ(ok.branchVertices(), 0u);
   EXPECT_EQ(ok.borderCrossings(), 0u);
+}
+
+// branchVertices counts turns without an atan2 per corner; here it must agree with the plain
+// angle sum (atan2 per corner, > 2 pi + 1e-6) on charts that fold, flip and wrap: fans that
+// turn up to three times with corners of up to ~180 degrees, and randomly shaken grids.
+TEST(ChartChecks, BranchVerticesAgreeWithTheAngleSum) {
+  auto angleSumBranches = [](const param::Chart& c, bool& ambiguous) {
+    std::vector<double> sum(c.uv.size(), 0.0);
+    for (const auto& t : c.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const Vec2 a = c.uv[t[(k + 1) % 3]] - c.uv[t[k]], b = c.uv[t[(k + 2) % 3]] - c.uv[t[k]];
+        sum[t[k]] += std::atan2(std::abs(a.x * b.y - a.y * b.x), glm::dot(a, b));
+      }
+    std::size_t n = 0;
+    for (double s : sum) {
+      ambiguous = ambiguous || std::abs(s - (2 * kPi + 1e-6)) < 1e-9;
+      n += s > 2 * kPi + 1e-6;
+    }
+    return n;
+  };
+  std::mt19937 gen(20261215);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); };
+  int checked = 0, withBranches = 0, multiTurn = 0;
+  // Fans: n corners of equal angle (obtuse ones included) around vertex 0.
+  for (int n = 3; n <= 40; ++n)
+    for (double total : {1.5 * kPi, 2 * kPi, 2.5 * kPi, 4 * kPi, 5.9 * kPi}) {
+      if (total / n >= kPi) continue;
+      param::Chart fan;
+      fan.uv.push_back(Vec2(0));
+      const bool closed = std::fmod(total, 2 * kPi) == 0;
+      const int ring = closed ? n : n + 1;
+      for (int i = 0; i < ring; ++i)
+        fan.uv.push_back(Vec2(std::cos(i * total / n), std::sin(i * total / n)) * uniform(0.5, 2.0));
+      for (int i = 0; i < n; ++i) fan.triangles.push_back({0, 1 + i, 1 + (i + 1) % ring});
+      fan.vertices.resize(fan.uv.size());
+      bool ambiguous = false;
+      const std::size_t expected = angleSumBranches(fan, ambiguous);
+      if (ambiguous) continue;
+      SCOPED_TRACE("fan of " + std::to_string(n) + " corners turning " + std::to_string(total / kPi) + " pi");
+      EXPECT_EQ(fan.branchVertices(), expected);
+      EXPECT_EQ(expected, total > 2 * kPi ? 1u : 0u);
+      ++checked;
+      multiTurn += total > 4 * kPi;
+    }
+  // Grids shaken by up to 0.3 to 3 cells: flipped triangles, folds and wrapped vertices.
+  for (int trial = 0; trial < 300; ++trial) {
+    const int m = 6;
+    param::Chart g;
+    const double shake = uniform(0.3, 3.0);
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) g.uv.push_back(Vec2(x + uniform(-shake, shake), y + uniform(-shake, shake)));
+    for (int y = 0; y + 1 < m; ++y)
+      for (int x = 0; x + 1 < m; ++x) {
+        const int v = y * m + x;
+        g.triangles.push_back({v, v + 1, v + m + 1});
+        g.triangles.push_back({v, v + m + 1, v + m});
+      }
+    g.vertices.resize(g.uv.size());
+    bool ambiguous = false;
+    const std::size_t expected = angleSumBranches(g, ambiguous);
+    if (ambiguous) continue;
+    EXPECT_EQ(g.branchVertices(), expected) << "trial " << trial << ", shake " << shake;
+    ++checked;
+    withBranches += expected > 0;
+  }
+  // Flat corners of exactly pi, twice, then a little more: the running direction reaches a
+  // full turn exactly at a half-plane's edge (a counter stepping by whole corners misses it).
+  {
+    param::Chart flat;
+    flat.uv = {Vec2(0), Vec2(1, 0), Vec2(-2, 0), Vec2(3, 0), Vec2(std::cos(0.5), std::sin(0.5))};
+    flat.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}};
+    flat.vertices.resize(flat.uv.size());
+    bool ambiguous = false;
+    ASSERT_EQ(angleSumBranches(flat, ambiguous), 1u);
+    EXPECT_EQ(flat.branchVertices(), 1u);
+  }
+  // The cases that matter were there: charts with branch points, fans of more than two turns.
+  EXPECT_GT(checked, 400);
+  EXPECT_GT(withBranches, 50);
+  EXPECT_GT(multiTurn, 10);
 }

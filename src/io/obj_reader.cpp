@@ -82,8 +82,9 @@ class Parser {
     if (!t.empty() && t[0] == '+') t.remove_prefix(1);
     double value = 0;
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+    // (append, not "'" + a temporary string: GCC 12's -Wrestrict warns falsely on that.)
     if (ptr != t.data() + t.size() || t.empty() || (ec != std::errc() && ec != std::errc::result_out_of_range))
-      fail("'" + std::string(tok) + "' is not a number");
+      fail(std::string("'").append(tok) + "' is not a number");
     if (ec == std::errc::result_out_of_range) {
       // Underflow (1e-400) reads as the nearest double, overflow (1e999) is refused.
       value = std::strtod(std::string(t).c_str(), nullptr);

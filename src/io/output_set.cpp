@@ -56,9 +56,11 @@ std::size_t OutputSet::add(const fs::path& path, const std::vector<std::string>&
   if (!fs::is_directory(dir, ec))
     throw Error(ErrorCode::IoError, path.string() + ": " + what + ": folder " + dir.string() + " does not exist");
   check(path, extensions, what);
-  // The extension stays last: writers pick the format from it.
-  Item item{path, dir / ("." + path.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                         std::to_string(items_.size()) + lowerExtension(path))};
+  // The extension stays last: writers pick the format from it. (append, not "." + a
+  // temporary string: GCC 12's -Wrestrict warns falsely on that form.)
+  Item item{path, dir / (std::string(".").append(path.stem().string()) + ".tmp-" +
+                         std::to_string(::getpid()) + "-" + std::to_string(items_.size()) +
+                         lowerExtension(path))};
   items_.push_back(item);
   return items_.size() - 1;
 }
@@ -93,8 +95,8 @@ std::size_t OutputSet::addInFolder(std::size_t folder, const std::string& name,
   if (d.tmp.empty()) {
     // Beside the folder, so that one rename puts it and its files in place.
     const fs::path parent = d.path.has_parent_path() ? d.path.parent_path() : fs::path(".");
-    const fs::path tmp = parent / ("." + d.path.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                                   "-d" + std::to_string(folder));
+    const fs::path tmp = parent / (std::string(".").append(d.path.filename().string()) + ".tmp-" +
+                                   std::to_string(::getpid()) + "-d" + std::to_string(folder));
     std::error_code ec;
     fs::create_directory(tmp, ec);
     if (ec) throw Error(ErrorCode::IoError, d.path.string() + ": " + what + ": cannot create folder (" + ec.message() + ")");

@@ -445,7 +445,8 @@ class KeyPathSax {
       const Frame& f = frames_[i];
       if (f.array) {
         const bool top = i + 1 == frames_.size();
-        p += "[" + std::to_string(top ? f.started : f.started - 1) + "]";
+        // append, not "[" + string: GCC 12's -Wrestrict warns falsely on that form.
+        p.append("[").append(std::to_string(top ? f.started : f.started - 1)).append("]");
       } else if (!f.key.empty()) {
         p += (p.empty() ? "" : ".") + f.key;
       }

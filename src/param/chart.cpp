@@ -79,14 +79,45 @@ std::size_t Chart::borderCrossings(std::vector<std::pair<int, int>> border) cons
 }
 
 std::size_t Chart::branchVertices() const {
-  std::vector<double> angle(uv.size(), 0.0);
+  // The angle sum at each vertex without an atan2 per corner (three per triangle were 8% of a
+  // fuzzed placement's time, ARAP's line search asks at every step): each corner turns the
+  // vertex's running direction z by its angle, a complex product; the turn count goes up
+  // when z enters the upper half-plane from below, which with turns of at most pi/2 (a
+  // corner over pi/2 turns by i first, exactly) happens only by crossing a full turn. The
+  // sum is 2 pi turns + arg z; one atan2 per vertex that has turned once settles it.
+  struct Turning {
+    Vec2 z{1, 0};
+    int turns = 0;
+  };
+  std::vector<Turning> at(uv.size());
+  auto turn = [](Turning& r, Vec2 w) {  // w: a turn in [0, pi/2], max(|w.x|, w.y) = 1
+    const bool below = r.z.y < 0;
+    Vec2 z(r.z.x * w.x - r.z.y * w.y, r.z.x * w.y + r.z.y * w.x);
+    z /= std::max(std::abs(z.x), std::abs(z.y));  // keep it in range: only its angle counts
+    if (below && z.y >= 0) ++r.turns;
+    r.z = z;
+  };
   for (const auto& t : triangles)
     for (int k = 0; k < 3; ++k) {
       const Vec2 a = uv[t[(k + 1) % 3]] - uv[t[k]], b = uv[t[(k + 2) % 3]] - uv[t[k]];
-      angle[t[k]] += std::atan2(std::abs(cross2(a, b)), glm::dot(a, b));
+      Vec2 w(glm::dot(a, b), std::abs(cross2(a, b)));  // the corner's angle, in [0, pi]
+      const double m = std::max(std::abs(w.x), w.y);
+      if (!(m > 0) || !std::isfinite(m)) continue;  // a degenerate corner turns by nothing
+      w /= m;
+      Turning& r = at[std::size_t(t[k])];
+      if (w.x < 0) {  // over pi/2: a quarter turn (exact), then the rest
+        turn(r, Vec2(0, 1));
+        w = Vec2(w.y, -w.x);
+      }
+      turn(r, w);
     }
   std::size_t n = 0;
-  for (double s : angle) n += s > 2 * kPi + 1e-6;
+  for (const Turning& r : at) {
+    if (r.turns == 0) continue;
+    const double y = r.z.y + 0.0;  // -0 counts as the upper half-plane above, so as +0 here
+    const double rest = y < 0 ? 2 * kPi + std::atan2(y, r.z.x) : std::atan2(y, r.z.x);
+    n += r.turns > 1 || rest > 1e-6;
+  }
   return n;
 }
 
