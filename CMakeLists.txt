@@ -53,6 +53,12 @@ enable_testing()
 if(JZ_SANITIZE)
   set_property(DIRECTORY APPEND PROPERTY COMPILE_OPTIONS ${JZ_COVERAGE_FLAGS})
   add_subdirectory(src)
+  # No comparison tracing in the numeric libraries: there it hooks every loop bound and index
+  # test (28% of fuzz_place_cut's time), none of them a value read from the input; the
+  # parsers and pattern parameters (io, pattern) keep it.
+  foreach(lib jz_geom2 jz_param jz_surface jz_trim jz_scene)
+    target_compile_options(${lib} PRIVATE -fno-sanitize-coverage=trace-cmp)
+  endforeach()
   get_property(opts DIRECTORY PROPERTY COMPILE_OPTIONS)
   list(REMOVE_ITEM opts ${JZ_COVERAGE_FLAGS})
   set_property(DIRECTORY PROPERTY COMPILE_OPTIONS ${opts})
