@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/error.h"
 #include "param/distortion.h"
@@ -33,11 +34,9 @@ std::vector<Gradients> allGradients(const surface::Mesh& mesh, const Chart& char
   return out;
 }
 
+// A step is taken only if it makes none of these worse.
 struct Quality {
   std::size_t flipped = 0, crossings = 0, branches = 0;
-  [[nodiscard]] bool noWorseThan(const Quality& o) const {
-    return flipped <= o.flipped && crossings <= o.crossings && branches <= o.branches;
-  }
 };
 
 // The Jacobian of face i's map into the chart, as its rows grad u and grad v.
@@ -50,6 +49,17 @@ Jacobian2 jacobian(const Gradients& g, const Chart& chart, std::size_t i) {
 
 Quality quality(const Chart& c, const std::vector<std::pair<int, int>>& border) {
   return {c.flippedCount(), c.borderCrossings(border), c.branchVertices()};
+}
+
+// The chart's quality if it is no worse than `than`, else nothing: the measures from the
+// cheapest up (the border crossings cost the most), stopping at the first that is worse.
+std::optional<Quality> qualityNoWorseThan(const Chart& c, const std::vector<std::pair<int, int>>& border,
+                                          const Quality& than) {
+  Quality q;
+  if ((q.flipped = c.flippedCount()) > than.flipped) return std::nullopt;
+  if ((q.branches = c.branchVertices()) > than.branches) return std::nullopt;
+  if ((q.crossings = c.borderCrossings(border)) > than.crossings) return std::nullopt;
+  return q;
 }
 
 // arapEnergy from the gradients refineArap already has (the Jacobian's rows are grad u and
@@ -181,9 +191,8 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
       for (int v = 1; v < n; ++v) {
         chart.uv[v] = old[v] + step * delta[v];
       }
-      const Quality q = quality(chart, border);
-      if (q.noWorseThan(current)) {
-        current = q;
+      if (const auto q = qualityNoWorseThan(chart, border, current)) {
+        current = *q;
         moved = true;
         break;
       }

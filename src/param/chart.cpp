@@ -61,18 +61,28 @@ std::vector<std::pair<int, int>> Chart::borderEdges() const {
 
 std::size_t Chart::borderCrossings() const { return borderCrossings(borderEdges()); }
 
-std::size_t Chart::borderCrossings(std::vector<std::pair<int, int>> border) const {
-  // Sweep in x: only edges whose x-ranges overlap are compared.
-  auto lo = [&](const std::pair<int, int>& e) { return std::min(uv[e.first].x, uv[e.second].x); };
-  std::sort(border.begin(), border.end(), [&](const auto& a, const auto& b) { return lo(a) < lo(b); });
+std::size_t Chart::borderCrossings(const std::vector<std::pair<int, int>>& border) const {
+  // Sweep in x: only edges whose x-ranges overlap are compared. Each edge's x-range is read
+  // once into the array that is sorted (ARAP's line search asks at every step), and pairs
+  // whose y-ranges are apart are skipped before the exact test.
+  struct Span {
+    double lo, hi, loY, hiY;
+    int a, b;
+  };
+  std::vector<Span> spans;
+  spans.reserve(border.size());
+  for (const auto& [a, b] : border)
+    spans.push_back({std::min(uv[a].x, uv[b].x), std::max(uv[a].x, uv[b].x), std::min(uv[a].y, uv[b].y),
+                     std::max(uv[a].y, uv[b].y), a, b});
+  std::sort(spans.begin(), spans.end(), [](const Span& s, const Span& t) { return s.lo < t.lo; });
   std::size_t crossings = 0;
-  for (std::size_t i = 0; i < border.size(); ++i) {
-    const auto [a, b] = border[i];
-    const double hi = std::max(uv[a].x, uv[b].x);
-    for (std::size_t j = i + 1; j < border.size() && lo(border[j]) <= hi; ++j) {
-      const auto [c, d] = border[j];
-      if (a == c || a == d || b == c || b == d) continue;  // adjacent along the border
-      if (geom2::segmentsIntersect(uv[a], uv[b], uv[c], uv[d])) ++crossings;
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    const Span& e = spans[i];
+    for (std::size_t j = i + 1; j < spans.size() && spans[j].lo <= e.hi; ++j) {
+      const Span& f = spans[j];
+      if (f.loY > e.hiY || e.loY > f.hiY) continue;
+      if (e.a == f.a || e.a == f.b || e.b == f.a || e.b == f.b) continue;  // adjacent along the border
+      if (geom2::segmentsIntersect(uv[e.a], uv[e.b], uv[f.a], uv[f.b])) ++crossings;
     }
   }
   return crossings;

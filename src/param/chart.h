@@ -32,7 +32,7 @@ struct Chart {
   [[nodiscard]] std::size_t borderCrossings() const;
   /// The same for a chart whose borderEdges() are known (they depend on the triangles only:
   /// ARAP's line search checks the same border at every step).
-  [[nodiscard]] std::size_t borderCrossings(std::vector<std::pair<int, int>> border) const;
+  [[nodiscard]] std::size_t borderCrossings(const std::vector<std::pair<int, int>>& border) const;
   /// Number of vertices around which the chart's triangles turn by more than a full turn
   /// (angle sum > 2 pi): LSCM can make such branch points with every triangle positively
   /// oriented, and the chart then covers itself twice there.
