@@ -217,6 +217,33 @@ TEST(CrescentRegion, ThousandCrescents) {
   EXPECT_LT(set.size(), 1300u);
 }
 
+// Rows closer than the crescents are tall overlap: refused before any union, naming two
+// crescents and d_s (fuzz_pattern: 2,807 such crescents merged into one hole took CGAL over a
+// minute; fuzz/corpus/pattern/crescent_region_overlapping_rows). Rows just apart still build,
+// every crescent a hole of its own.
+TEST(CrescentRegion, OverlappingRowsAreRefusedAndSeparateRowsBuilt) {
+  PatternInput in;
+  in.region = {{-0.6, -0.6}, {0.6, -0.6}, {0.6, 0.6}, {-0.6, 0.6}};
+  const double lcs = 0.25, camber = 0.9, gap = 0.03, lw = 0.03;
+  const double top = camber * (lcs - gap) + 0.5 * lw;  // the crescent's apex above its bar
+  in.values = {{"l_cs", lcs}, {"camber", camber}, {"gap", gap}, {"l_w", lw}, {"d_s", 0.15 * top}};
+  try {
+    (void)buildPattern("crescent-region", in);
+    ADD_FAILURE() << "overlapping rows were built";
+  } catch (const Error& e) {
+    EXPECT_TRUE(e.isUserError());
+    const std::string m = e.what();
+    EXPECT_NE(m.find("overlap or touch"), std::string::npos) << m;
+    EXPECT_NE(m.find("d_s = " + formatNumber(0.15 * top)), std::string::npos) << m;
+    EXPECT_EQ(m.rfind("pattern 'crescent-region': crescents ", 0), 0u) << m;
+  }
+  in.values["d_s"] = 1.1 * top;
+  const PatternBuild parts = buildPatternParts("crescent-region", in);
+  const geom2::PolygonSet set = buildPattern("crescent-region", in);
+  EXPECT_GT(parts.loops.size(), 6u);
+  EXPECT_EQ(set.size(), parts.loops.size());
+}
+
 TEST(Monotone, AreaGrowsWithWidthLengthAndPetalLength) {
   struct Case {
     std::string id, param;

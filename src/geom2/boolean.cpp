@@ -147,6 +147,23 @@ bool loopsMeet(const Loop& p, const Box2& bp, const Loop& q, const Box2& bq) {
   return contains(q, p[0]) || contains(p, q[0]);
 }
 
+/// Calls pair(j, i) for every two boxes that overlap (a sweep in x), until it returns true.
+template <class Pair>
+void forEachOverlappingBoxPair(const std::vector<Box2>& boxes, Pair&& pair) {
+  std::vector<std::size_t> order(boxes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return boxes[a].lo.x < boxes[b].lo.x; });
+  std::vector<std::size_t> active;
+  for (std::size_t idx : order) {
+    const Box2& b = boxes[idx];
+    std::erase_if(active, [&](std::size_t j) { return boxes[j].hi.x < b.lo.x; });
+    for (std::size_t j : active)
+      if (boxes[j].lo.y <= b.hi.y && b.lo.y <= boxes[j].hi.y && pair(j, idx)) return;
+    active.push_back(idx);
+  }
+}
+
 /// Groups polygons whose regions overlap or touch (transitively): candidate pairs from a sweep
 /// over the boxes in x, confirmed exactly, joined with union-find. Polygons alone in their group
 /// need no CGAL work.
@@ -159,20 +176,11 @@ std::vector<std::vector<std::size_t>> overlapGroups(const PolygonSet& polys,
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return boxes[a].lo.x < boxes[b].lo.x; });
-  std::vector<std::size_t> active;
-  for (std::size_t idx : order) {
-    const Box2& b = boxes[idx];
-    std::erase_if(active, [&](std::size_t j) { return boxes[j].hi.x < b.lo.x; });
-    for (std::size_t j : active)
-      if (boxes[j].lo.y <= b.hi.y && b.lo.y <= boxes[j].hi.y && find(j) != find(idx) &&
-          loopsMeet(polys[j].outer, boxes[j], polys[idx].outer, b))
-        parent[find(j)] = find(idx);
-    active.push_back(idx);
-  }
+  forEachOverlappingBoxPair(boxes, [&](std::size_t j, std::size_t idx) {
+    if (find(j) != find(idx) && loopsMeet(polys[j].outer, boxes[j], polys[idx].outer, boxes[idx]))
+      parent[find(j)] = find(idx);
+    return false;
+  });
   std::vector<std::vector<std::size_t>> groups;
   std::vector<std::ptrdiff_t> groupOf(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -234,6 +242,19 @@ PolygonSet unionOfPolygons(const PolygonSet& polygons) {
     }
   });
   return out;
+}
+
+std::optional<std::pair<std::size_t, std::size_t>> firstLoopsThatMeet(const std::vector<Loop>& loops) {
+  std::vector<Box2> boxes;
+  boxes.reserve(loops.size());
+  for (const Loop& l : loops) boxes.push_back(bounds(l));
+  std::optional<std::pair<std::size_t, std::size_t>> met;
+  forEachOverlappingBoxPair(boxes, [&](std::size_t j, std::size_t i) {
+    if (!loopsMeet(loops[j], boxes[j], loops[i], boxes[i])) return false;
+    met = std::minmax(i, j);
+    return true;
+  });
+  return met;
 }
 
 PolygonSet unionOfLoops(const std::vector<Loop>& loops) {

@@ -3,6 +3,8 @@
 // constructions). This is the only translation unit of geom2 that includes CGAL's Boolean
 // headers: they compile slowly, so everything else talks to it through these plain types.
 #include <cmath>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "geom2/polygon.h"
@@ -36,6 +38,11 @@ PolygonSet unionOfLoops(const std::vector<Loop>& loops);
 
 /// Union of polygons with holes (holes are honoured). Same output conventions.
 PolygonSet unionOfPolygons(const PolygonSet& polygons);
+
+/// Two loops (of three or more vertices) whose regions overlap or touch (i < j), by the same box sweep and exact test in
+/// double arithmetic with which the unions find the motifs that meet; nothing if all are apart.
+/// No CGAL: a pattern whose motifs must stay separate asks this before any union.
+std::optional<std::pair<std::size_t, std::size_t>> firstLoopsThatMeet(const std::vector<Loop>& loops);
 
 /// Intersection of two polygon sets (used by tests and templates that clip to a region).
 PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b);

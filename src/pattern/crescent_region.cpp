@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geom2/boolean.h"
 #include "pattern/common_params.h"
 #include "pattern/crescent.h"
 #include "pattern/named_patterns.h"
@@ -28,7 +29,8 @@ PatternInfo crescentRegionInfo() {
                    "Fig. 4b: bars at angle theta_s and spacing d_s extended to the border of the "
                    "region; crescents of slot l_cs along each bar, every other bar offset by "
                    "half a slot (scale-like armour). Crescents that do not fit wholly inside "
-                   "the region are dropped. The region is the chart of a boundary drawn on the "
+                   "the region are dropped; crescents that overlap or touch (bars closer than "
+                   "the crescents are tall) are refused. The region is the chart of a boundary drawn on the "
                    "model (region mode boundary), or the `points` as a polygon in pattern units "
                    "(a flat sheet); without either a built-in blob is used.",
                    {
@@ -73,6 +75,18 @@ PatternBuild buildCrescentRegion(const BuildContext& ctx) {
     if (clear) b.loops.push_back(std::move(c));
   }
   if (b.loops.empty()) ctx.fail("no crescent fits inside the region");
+  // Armour scales: each crescent a hole of its own, paper all around it. Bars closer than
+  // the crescents are tall make the rows overlap, and thousands of overlapping crescents
+  // merged into one hole took CGAL's exact union minutes (fuzz_pattern timed out); refused
+  // here, before any union, naming the two.
+  if (const auto met = geom2::firstLoopsThatMeet(b.loops)) {
+    const geom2::Box2 p = geom2::bounds(b.loops[met->first]), q = geom2::bounds(b.loops[met->second]);
+    const Vec2 near = 0.25 * (p.lo + p.hi + q.lo + q.hi);
+    ctx.fail("crescents " + std::to_string(met->first + 1) + " and " + std::to_string(met->second + 1) + " of " +
+             std::to_string(b.loops.size()) + " overlap or touch near (" + formatNumber(near.x) + ", " +
+             formatNumber(near.y) + "): each needs paper around it; make the bar spacing d_s = " +
+             formatNumber(ctx["d_s"]) + " or the gap larger, or camber or l_w smaller");
+  }
   for (const Bar& bar : regionBarIntervals(t, region)) b.guides.push_back({bar.a, bar.b});
   std::vector<Vec2> border = region;
   border.push_back(region.front());
