@@ -30,8 +30,8 @@ PatternInfo crescentRegionInfo() {
                    "region; crescents of slot l_cs along each bar, every other bar offset by "
                    "half a slot (scale-like armour). Crescents that do not fit wholly inside "
                    "the region are dropped; crescents that overlap or touch (bars closer than "
-                   "the crescents are tall) are refused. The region is the chart of a boundary drawn on the "
-                   "model (region mode boundary), or the `points` as a polygon in pattern units "
+                   "the crescents are tall) are refused. The region is the chart of a boundary "
+                   "drawn on the model (region mode boundary), or the `points` as a polygon in pattern units "
                    "(a flat sheet); without either a built-in blob is used.",
                    {
                        common::barSpacing(0.1),
@@ -77,8 +77,8 @@ PatternBuild buildCrescentRegion(const BuildContext& ctx) {
   if (b.loops.empty()) ctx.fail("no crescent fits inside the region");
   // Armour scales: each crescent a hole of its own, paper all around it. Bars closer than
   // the crescents are tall make the rows overlap, and thousands of overlapping crescents
-  // merged into one hole took CGAL's exact union minutes (fuzz_pattern timed out); refused
-  // here, before any union, naming the two.
+  // merged into one hole took CGAL's exact union over a minute under UBSan (fuzz_pattern
+  // timed out); refused here, before any union, naming two of them.
   if (const auto met = geom2::firstLoopsThatMeet(b.loops)) {
     const geom2::Box2 p = geom2::bounds(b.loops[met->first]), q = geom2::bounds(b.loops[met->second]);
     const Vec2 near = 0.25 * (p.lo + p.hi + q.lo + q.hi);
