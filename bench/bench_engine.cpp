@@ -7,6 +7,9 @@
 //                   a local cut must cost what its region costs (time(1M) / time(10k))
 //   bunny_edit      20 placements on the 75k-face bunny (../shared/meshes), then 100 random
 //                   edits (move a few faces over, scale x1.1, change one parameter): median per edit
+//   bunny_edit_3_failing  the same after 3 placements that cannot be cut (their regions grow
+//                   and every chart is refused): kept failures (the engine's default) and,
+//                   as the baseline, tried again at every edit (EngineOptions::keepFailures off)
 //   bunny_scene50   a 50-placement scene on the bunny from scratch
 // A table with the ratios is printed at the end.
 #include <benchmark/benchmark.h>
@@ -248,25 +251,60 @@ void randomScene(const surface::Mesh& m, std::size_t n, std::mt19937& rng, scene
   }
 }
 
-void BM_BunnyEdit(benchmark::State& state) {
+// Placements that fail after growing their region (the chart policy refuses every region):
+// the costly failures, as an artist meets them on a curved model.
+void failingPlacements(const surface::Mesh& m, std::size_t n, std::mt19937& rng, scene::Scene& s,
+                       std::vector<scene::SurfaceAnchor>& anchors) {
+  scene::EngineOptions o;
+  o.keepGoing = true;
+  const double diag = m.bounds().diagonal();
+  std::uniform_real_distribution<double> u(0, 1);
+  while (s.placements.size() < n) {
+    scene::Placement p = randomPlacement(rng, diag);
+    p.scale = diag * (0.08 + 0.1 * u(rng));
+    const scene::SurfaceAnchor a{surface::FaceId(rng() % m.faceCount()), Vec3(1.0 / 3)};
+    scene::Engine engine(m, o);
+    scene::Scene one;
+    one.placements = {p};
+    engine.update(one, {a});
+    const std::string& why = engine.status()[0].error;
+    if (!engine.status()[0].cut && (why.find("does not fit its surface region") != std::string::npos ||
+                                    why.find("is not a disk") != std::string::npos))
+      s.placements.push_back(p), anchors.push_back(a);
+  }
+}
+
+// 20 placements that cut (after `failing` placements that cannot be cut, at the front of the
+// document), then 100 random edits of the 20. keepFailures false: every edit tries the
+// failed placements again (the engine before it kept failures; for the comparison).
+void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures, const std::string& name) {
   const Bunny* b = bunny();
   if (!b) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
   std::mt19937 rng(7);
   scene::Scene s;
   std::vector<scene::SurfaceAnchor> anchors;
   randomScene(b->mesh, 20, rng, s, anchors);
+  if (failing > 0) {
+    std::mt19937 frng(13);
+    scene::Scene f;
+    std::vector<scene::SurfaceAnchor> fa;
+    failingPlacements(b->mesh, failing, frng, f, fa);
+    s.placements.insert(s.placements.begin(), f.placements.begin(), f.placements.end());
+    anchors.insert(anchors.begin(), fa.begin(), fa.end());
+  }
   scene::EngineOptions o;
   o.keepGoing = true;
+  o.keepFailures = keepFailures;
   scene::Engine engine(b->mesh, o);
   engine.update(s, anchors);
   std::vector<double> times;
-  std::size_t recut = 0;
+  std::size_t recut = 0, failedKept = 0;
   for (auto _ : state) {
     times.clear();
     for (int e = 0; e < 100; ++e) {
       scene::Scene t = s;
       auto a = anchors;
-      const std::size_t i = rng() % t.placements.size();
+      const std::size_t i = failing + rng() % (t.placements.size() - failing);
       switch (e % 3) {
         case 0: {  // move by a few faces (a few pixels at a normal zoom)
           surface::FaceId f = a[i].face;
@@ -284,14 +322,23 @@ void BM_BunnyEdit(benchmark::State& state) {
       const auto st = engine.update(t, a);
       times.push_back(st.ms);
       recut += st.recut;
+      failedKept += st.failedKept;
       s = t, anchors = a;
     }
   }
   std::sort(times.begin(), times.end());
+  const double n = double(times.size()) * double(state.iterations());
   state.counters["median_ms"] = times[times.size() / 2];
   state.counters["p90_ms"] = times[times.size() * 9 / 10];
-  state.counters["recut_per_edit"] = double(recut) / double(times.size()) / double(state.iterations());
-  g_ms["bunny_edit_median"] = times[times.size() / 2];
+  state.counters["recut_per_edit"] = double(recut) / n;
+  state.counters["failed_kept_per_edit"] = double(failedKept) / n;
+  g_ms[name] = times[times.size() / 2];
+}
+
+void BM_BunnyEdit(benchmark::State& state) { bunnyEdits(state, 0, true, "bunny_edit_median"); }
+void BM_BunnyEditFailing(benchmark::State& state) { bunnyEdits(state, 3, true, "bunny_edit_failing_median"); }
+void BM_BunnyEditFailingRetried(benchmark::State& state) {
+  bunnyEdits(state, 3, false, "bunny_edit_failing_retried_median");
 }
 
 void BM_BunnyScene50(benchmark::State& state) {
@@ -326,6 +373,10 @@ int registerAll() {
     benchmark::RegisterBenchmark(("region1200/jianzhi/" + std::to_string(n)).c_str(), BM_FixedRegion, n)
         ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
   benchmark::RegisterBenchmark("bunny/edit_x100", BM_BunnyEdit)->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::RegisterBenchmark("bunny/edit_x100_3_failing", BM_BunnyEditFailing)
+      ->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::RegisterBenchmark("bunny/edit_x100_3_failing_retried", BM_BunnyEditFailingRetried)
+      ->Unit(benchmark::kMillisecond)->Iterations(1);
   benchmark::RegisterBenchmark("bunny/scene50_from_scratch", BM_BunnyScene50)
       ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
   return 0;
@@ -347,8 +398,15 @@ void printTable() {
       std::printf("%10zu %10.2f ms\n", n, g_ms["region/" + std::to_string(n)]);
   if (g_ms.count("region/1000000") && g_ms.count("region/10000"))
     std::printf("time(1M) / time(10k) = %.2f\n", g_ms["region/1000000"] / g_ms["region/10000"]);
-  if (g_ms.count("bunny_edit_median"))
-    std::printf("\nbunny, 20 placements: median edit %.2f ms\n", g_ms["bunny_edit_median"]);
+  if (g_ms.count("bunny_edit_median")) {
+    const double base = g_ms["bunny_edit_median"];
+    std::printf("\nbunny, 20 placements: median edit %.2f ms\n", base);
+    for (const char* k : {"bunny_edit_failing_median", "bunny_edit_failing_retried_median"})
+      if (g_ms.count(k))
+        std::printf("  %s (3 failed placements before them): %.2f ms, %.2fx\n",
+                    std::string(k).find("retried") != std::string::npos ? "failures tried again" : "failures kept",
+                    g_ms[k], g_ms[k] / base);
+  }
   if (g_ms.count("bunny_scene50"))
     std::printf("bunny, 50 placements from scratch: %.1f ms\n", g_ms["bunny_scene50"]);
 }

@@ -155,8 +155,11 @@ void replay(const std::string& file, unsigned seed, int steps, bool keepGoing = 
     ASSERT_EQ(difference(cut, freshCut), "");
     ASSERT_EQ(cut.vertexCount(), freshCut.vertexCount());
     ASSERT_EQ(engine.status().size(), fresh.status().size());
-    for (std::size_t i = 0; i < fresh.status().size(); ++i)
+    for (std::size_t i = 0; i < fresh.status().size(); ++i) {
       ASSERT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << "placement " << i;
+      // Failures too, kept (not tried again) or not: the same message as from scratch.
+      ASSERT_EQ(engine.status()[i].error, fresh.status()[i].error) << "placement " << i;
+    }
     const auto topo = surface::analyzeTopology(cut);
     ASSERT_TRUE(topo.isManifold());
     std::size_t loops = 0;
@@ -266,6 +269,58 @@ scene::Placement eye(double scale) {
 }
 
 }  // namespace
+
+// keepGoing: a placement that fails on its own is not tried again while the edits stay away
+// from the surface it read, or are cuts of placements after it; a cut before it that reaches
+// that surface makes it tried again. After every edit the statuses and the mesh are those of
+// a from-scratch run.
+TEST(Engine, AFailureIsTriedAgainOnlyWhenACutBeforeItReachesIt) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  scene::EngineOptions o;
+  o.keepGoing = true;
+  scene::Engine engine(sphere, o);
+  const auto top = faceToward(sphere, {0, 0, 1}), bottom = faceToward(sphere, {0, 0, -1});
+  scene::Scene s;
+  std::vector<scene::SurfaceAnchor> anchors;
+  auto update = [&] {
+    const scene::UpdateStats st = engine.update(s, anchors);
+    scene::Engine fresh(sphere, o);
+    fresh.update(s, anchors);
+    EXPECT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
+    for (std::size_t i = 0; i < s.placements.size(); ++i) {
+      EXPECT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << i;
+      EXPECT_EQ(engine.status()[i].error, fresh.status()[i].error) << i;
+    }
+    return st;
+  };
+  // 0 is cut at the top; 1 (anchored at the bottom) is larger than the model.
+  s.placements = {eye(0.3), eye(50)};
+  anchors = {top, bottom};
+  EXPECT_EQ(update().failedKept, 0u);
+  ASSERT_TRUE(engine.status()[0].cut);
+  ASSERT_FALSE(engine.status()[1].cut);
+  const std::string why = engine.status()[1].error;
+  // An edit of 0, far from 1's anchor: 1 is left alone.
+  s.placements[0].scale *= 1.1;
+  scene::UpdateStats st = update();
+  EXPECT_EQ(st.failedKept, 1u);
+  EXPECT_EQ(st.recut, 1u);
+  EXPECT_EQ(engine.status()[1].error, why);
+  // A cut after 1 over 1's anchor: from scratch 1 is tried before it, so 1 is still kept.
+  s.placements.push_back(eye(0.3));
+  anchors.push_back(bottom);
+  st = update();
+  EXPECT_EQ(st.failedKept, 1u);
+  EXPECT_TRUE(engine.status()[2].cut) << engine.status()[2].error;
+  // A cut before 1 over its anchor: 1 is tried again, and now its anchor lies in that hole.
+  s.placements.insert(s.placements.begin() + 1, eye(0.5));
+  anchors.insert(anchors.begin() + 1, bottom);
+  st = update();
+  EXPECT_EQ(st.failedKept, 0u);
+  ASSERT_TRUE(engine.status()[1].cut) << engine.status()[1].error;
+  EXPECT_NE(engine.status()[2].error, why);
+  EXPECT_NE(engine.status()[2].error.find("hole of placement 1"), std::string::npos) << engine.status()[2].error;
+}
 
 // A placement that an earlier cut keeps from being cut names that placement (status and
 // message); one that fails on its own names none.

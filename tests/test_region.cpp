@@ -2,6 +2,9 @@
 // longest edge; topology of the region; small holes are closed.
 #include <gtest/gtest.h>
 
+#include <numeric>
+#include <optional>
+#include <random>
 #include <unordered_set>
 
 #include "io/mesh_io.h"
@@ -142,4 +145,45 @@ TEST(CircularRegion, FastTopologyAgreesWithTheIndependentOne) {
   }
   EXPECT_EQ(regions, 120u);
   EXPECT_GT(nonDisks, 0u);  // the comparison covered regions that are not disks
+}
+
+// Two faces of a grid that touch at one vertex only: two border loops (one per fan), whatever
+// ids the faces and vertices have. (The loops were once followed in id order, and a walk
+// that crossed the pinch went round both faces as one loop; the engine's live mesh and a
+// from-scratch mesh, with other ids, then gave different messages.)
+TEST(RegionTopology, ARegionPinchedAtAVertexHasOneLoopPerFanWhateverTheIds) {
+  const surface::Mesh grid = surface::makeGrid(4, 1.0);
+  const auto positions = grid.positions();
+  const auto triangles = grid.triangles();
+  // The first pair of faces that share exactly one vertex.
+  std::optional<std::pair<std::size_t, std::size_t>> pair;
+  for (std::size_t f = 0; f < triangles.size() && !pair; ++f)
+    for (std::size_t g = f + 1; g < triangles.size() && !pair; ++g) {
+      int shared = 0;
+      for (int a : triangles[f])
+        for (int b : triangles[g]) shared += a == b;
+      if (shared == 1) pair = {f, g};
+    }
+  ASSERT_TRUE(pair);
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 24; ++trial) {
+    std::vector<int> vperm(positions.size()), fperm(triangles.size());
+    std::iota(vperm.begin(), vperm.end(), 0);
+    std::iota(fperm.begin(), fperm.end(), 0);
+    std::shuffle(vperm.begin(), vperm.end(), rng);
+    std::shuffle(fperm.begin(), fperm.end(), rng);
+    std::vector<Vec3> p(positions.size());
+    for (std::size_t v = 0; v < positions.size(); ++v) p[std::size_t(vperm[v])] = positions[v];
+    std::vector<std::array<int, 3>> t(triangles.size());
+    for (std::size_t f = 0; f < triangles.size(); ++f)
+      for (int k = 0; k < 3; ++k) t[std::size_t(fperm[f])][std::size_t(k)] = vperm[std::size_t(triangles[f][std::size_t(k)])];
+    const surface::Mesh m = surface::Mesh::fromTriangles(p, t);
+    ASSERT_EQ(m.faceCount(), triangles.size());
+    surface::Region r;
+    r.faces = {fperm[pair->first], fperm[pair->second]};
+    const auto topo = surface::regionTopology(m, r);
+    EXPECT_EQ(topo.boundaryLoops, 2u) << "trial " << trial;
+    EXPECT_EQ(topo.nonManifoldVertices, 1u) << "trial " << trial;
+    EXPECT_EQ(topo.components, 2u) << "trial " << trial;
+  }
 }

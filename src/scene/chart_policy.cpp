@@ -217,6 +217,24 @@ class Chooser {
   double diag_;
 };
 
+}  // namespace
+
+struct ChartMemo::Impl {
+  bool grown = false;
+  surface::Region small;
+  int planar = -1;  // -1: not asked yet
+  bool charted = false;
+  std::vector<Candidate> candidates;  // the smaller region's, none of them good
+  bool isPlanar(const surface::Mesh& mesh) {
+    if (planar < 0) planar = surface::regionTopology(mesh, small).isPlanar() ? 1 : 0;
+    return planar == 1;
+  }
+};
+ChartMemo::ChartMemo() : impl(std::make_unique<Impl>()) {}
+ChartMemo::~ChartMemo() = default;
+
+namespace {
+
 ChartChoice accept(Candidate&& c) {
   ChartChoice out;
   out.ok = true;
@@ -274,21 +292,36 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
 
   // A smaller region: the pattern's reach plus a margin for the clearance and the chart's
   // stretch, grown like the caller's (same distance), if it is smaller than the given one.
-  const double smallRadius = 1.25 * request.patternRadius + 2 * request.clearance;
-  surface::Region small = surface::growCircularRegion(mesh, request.anchorFace, request.centre,
-                                                      smallRadius, request.distance, request.visited);
-  surface::fillRegionHoles(mesh, small, std::max<std::size_t>(8, small.faces.size() / 8),
-                           request.visited);
-  surface::sortCanonically(mesh, small.faces);
-  if (small.faces.size() < region.faces.size() && surface::regionTopology(mesh, small).isPlanar()) {
-    try {
-      tried.push_back(chooser.evaluate(chooser.lscm(small.faces),
-                                       "lscm, smaller region", small.faces.size()));
+  // It does not depend on the given region: with a memo it is grown and charted once per
+  // placement (its charts, not good, are the same at every growth step).
+  ChartMemo::Impl local;
+  ChartMemo::Impl& m = request.memo ? *request.memo->impl : local;
+  if (!m.grown) {
+    const double smallRadius = 1.25 * request.patternRadius + 2 * request.clearance;
+    m.small = surface::growCircularRegion(mesh, request.anchorFace, request.centre, smallRadius,
+                                          request.distance, request.visited);
+    surface::fillRegionHoles(mesh, m.small, std::max<std::size_t>(8, m.small.faces.size() / 8),
+                             request.visited);
+    surface::sortCanonically(mesh, m.small.faces);
+    m.grown = true;
+  }
+  const surface::Region& small = m.small;
+  if (small.faces.size() < region.faces.size() && m.isPlanar(mesh)) {
+    if (m.charted) {
+      tried.insert(tried.end(), m.candidates.begin(), m.candidates.end());
+    } else {
+      const std::size_t first = tried.size();
+      try {
+        tried.push_back(chooser.evaluate(chooser.lscm(small.faces),
+                                         "lscm, smaller region", small.faces.size()));
+        if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
+      } catch (const Error&) {  // LSCM of the smaller region failed: go on to the fold-free charts
+      }
+      chooser.tutteArap(small.faces, ", smaller region", tried);
       if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
-    } catch (const Error&) {  // LSCM of the smaller region failed: go on to the fold-free charts
+      m.candidates.assign(tried.begin() + std::ptrdiff_t(first), tried.end());
+      m.charted = true;
     }
-    chooser.tutteArap(small.faces, ", smaller region", tried);
-    if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
   }
   chooser.tutteArap(region.faces, "", tried);
   if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));

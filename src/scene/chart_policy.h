@@ -7,6 +7,7 @@
 // (a few secant steps on the area ratio against the scale). A chart is never used past the guarantee: a hole more than maxAreaRatio times the
 // pattern's area, or reaching farther than maxReach pattern radii from the anchor, is refused
 // with the figures. Deterministic: the same region gives bit-identical charts.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,20 @@ struct ChartLimits {
   double bandLow = 0.67;
 };
 
+/// What chooseChart found for the smaller region, which does not depend on the region it is
+/// given: a caller that grows its region and asks again passes the same memo, and the smaller
+/// region is neither grown nor charted again (a placement that grew five times charted it
+/// five times, the same charts each time). Opaque; one per placement.
+class ChartMemo {
+ public:
+  ChartMemo();
+  ~ChartMemo();
+  ChartMemo(const ChartMemo&) = delete;
+  ChartMemo& operator=(const ChartMemo&) = delete;
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
+
 struct ChartRequest {
   surface::FaceId anchorFace = 0;  // the face holding the anchor
   Vec3 anchorBary{1.0 / 3.0};
@@ -43,6 +58,7 @@ struct ChartRequest {
   double diagonal = 0;               // of the mesh's bounding box (degenerate-face threshold)
   std::vector<surface::FaceId>* visited = nullptr;  // receives the faces the smaller region reads
   ChartLimits limits;
+  ChartMemo* memo = nullptr;  // the same for every request of one placement (or none)
   bool lscmOnly = false;  // the choice before issue 10.6 (LSCM of the given region, no
                           // distortion limit, no guarantee): for comparisons (bench_charts)
 };

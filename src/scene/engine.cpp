@@ -53,6 +53,12 @@ struct Record {
   std::uint64_t seq = 0;  // when it was applied: undo goes in reverse
   CutData cut;
   PlacementStatus status;
+  // keepGoing: a failure that depends only on the surface its attempt read is not tried
+  // again while no cut of a placement before it changes a face in failedBox
+  // (Impl::failureStillHolds): it would read the same faces and fail the same way.
+  bool failureKeepable = false;
+  std::uint64_t failedAt = 0;  // the live mesh's revision when it failed
+  Box3 failedBox;              // of every face its attempt read
 };
 
 }  // namespace
@@ -79,6 +85,15 @@ struct Engine::Impl {
   // revision logBase + k to logBase + k + 1 (what a viewer needs to patch its GPU copy).
   std::vector<FaceId> changeLog;
   std::uint64_t logBase = 0;
+  // Every cut, undo and redo since revision editsFrom: whose, and the box of the faces it
+  // removed or gave back (what a kept failure is checked against).
+  struct EditEvent {
+    std::uint64_t from;  // revision before it
+    int uid;
+    Box3 box;
+  };
+  std::vector<EditEvent> edits;
+  std::uint64_t editsFrom = 0;
   int nextUid = 0;
   std::uint64_t nextSeq = 1;
   PatternCache patterns;
@@ -129,8 +144,41 @@ struct Engine::Impl {
     return {live.faceVertices(f), owner[std::size_t(f)], source[std::size_t(f)]};
   }
 
+  void noteEdit(int uid, const Box3& box) {
+    // Bounded like changeLog: a failure older than the log is tried again.
+    if (edits.size() >= 4096) {
+      edits.clear();
+      editsFrom = revision;
+    }
+    edits.push_back({revision, uid, box});
+  }
+
+  // Whether r's last failure would repeat: it is kept only if every cut, undo or redo since
+  // then that changed faces in the box it read belongs to a placement after it in the new
+  // document (those are not there in a from-scratch run when r is tried; tryCut undoes any
+  // whose faces r reads). Costs the edits since the failure, never the mesh.
+  bool failureStillHolds(const Record& r, const std::map<int, std::size_t>& newIndex) const {
+    if (!r.failureKeepable || r.failedAt < editsFrom) return false;
+    const std::size_t mine = newIndex.at(r.uid);
+    for (const EditEvent& e : edits) {
+      if (e.from < r.failedAt || !overlaps(e.box, r.failedBox)) continue;
+      const auto it = newIndex.find(e.uid);
+      if (it == newIndex.end() || it->second < mine) return false;
+    }
+    return true;
+  }
+
+  void rememberFailure(Record& r, const std::vector<FaceId>& visited) {
+    r.failedBox = Box3();
+    for (FaceId f : visited)
+      for (const Vec3& q : live.facePositions(f)) r.failedBox.extend(q);
+    r.failedAt = revision;
+    r.failureKeepable = true;
+  }
+
   void undo(Record& r) {
     JZ_ASSERT(r.applied, "engine: undo of a placement that is not cut");
+    noteEdit(r.uid, r.cut.touchedBox);
     for (const auto& f : r.cut.added) remove(find(f.v));
     for (const auto& f : r.cut.removed) add(f);
     r.applied = false;
@@ -139,6 +187,7 @@ struct Engine::Impl {
   // Re-applies a cut from its record (rollback of an undo): no geometry is recomputed.
   void redo(Record& r) {
     JZ_ASSERT(!r.applied, "engine: redo of a placement that is cut");
+    noteEdit(r.uid, r.cut.touchedBox);
     for (const auto& f : r.cut.removed) remove(find(f.v));
     for (const auto& f : r.cut.added) add(f);
     r.applied = true;
@@ -238,8 +287,11 @@ struct Engine::Impl {
   Error blocked(Record& r, const Error& e, const std::set<int>& uids, const std::string& how,
                 const std::map<int, std::size_t>& newIndex) {
     std::string names;
-    for (int uid : uids) {
-      const std::size_t j = newIndex.at(uid);
+    // In document order (uids are in creation order; a from-scratch run numbers them anew).
+    std::vector<std::pair<std::size_t, int>> byIndex;
+    for (int uid : uids) byIndex.emplace_back(newIndex.at(uid), uid);
+    std::sort(byIndex.begin(), byIndex.end());
+    for (const auto& [j, uid] : byIndex) {
       r.status.blockedBy.push_back(int(j));
       names += (names.empty() ? "" : ", ") + ("placement " + std::to_string(j) + " (" +
                                               records.at(uid)->placement.pattern + ")");
@@ -255,6 +307,7 @@ struct Engine::Impl {
   std::set<int> tryCut(Record& r, const std::map<int, std::size_t>& newIndex) {
     r.status.times = {};
     r.status.blockedBy.clear();
+    r.failureKeepable = false;
     std::vector<FaceId> visited;
     PlaceOptions po;
     po.up = r.up;
@@ -310,7 +363,11 @@ struct Engine::Impl {
       if (later.empty()) laterOwners();
       if (!later.empty()) return later;
       // Its region reached earlier cuts: if it fits without them, they are what is in the way.
-      if (named || e.code() == ErrorCode::Internal || readFrom.empty() || !fitsOnBase(r)) throw;
+      if (named || e.code() == ErrorCode::Internal) throw;
+      if (readFrom.empty() || !fitsOnBase(r)) {
+        rememberFailure(r, visited);  // it fails on its own: kept while what it read stays
+        throw;
+      }
       throw blocked(r, e, readFrom, "it can be cut on the uncut mesh; its region reaches the cut of ", newIndex);
     }
 
@@ -341,6 +398,7 @@ struct Engine::Impl {
       const auto& t = rep.newFaces[i];
       added.push_back({{vid(t[0]), vid(t[1]), vid(t[2])}, r.uid, source[std::size_t(rep.newFaceSource[i])]});
     }
+    noteEdit(r.uid, cut.touchedBox);
     for (FaceId f : rep.remove) remove(f);
     std::size_t done = 0;
     try {
@@ -491,6 +549,10 @@ UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& a
     for (std::size_t j = 0; j < n; ++j) {
       Record& r = *m.records.at(newOrder[j]);
       if (r.applied) continue;
+      if (m.options.keepGoing && m.options.keepFailures && m.failureStillHolds(r, newIndex)) {
+        ++stats.failedKept;
+        continue;
+      }
       try {
         for (;;) {
           const std::set<int> later = m.tryCut(r, newIndex);
@@ -517,6 +579,8 @@ UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& a
     }
   } catch (...) {
     // Take everything back, newest first: the live mesh and the records are as they were.
+    // Failures met on the way were met on a mesh that is being taken back: tried again.
+    for (auto& [uid, r] : m.records) r->failureKeepable = false;
     for (auto it = journal.rbegin(); it != journal.rend(); ++it) {
       Record& r = *m.records.at(it->uid);
       if (it->wasUndo) {

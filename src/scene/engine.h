@@ -9,6 +9,9 @@
 //   - a changed placement is undone together with the later placements whose regions saw
 //     faces it made (recorded owners), then re-cut in document order; a re-cut that reaches
 //     the region of a later placement undoes that one too and re-cuts it after;
+//   - keepGoing: a placement that could not be cut is not tried again while no cut before it
+//     changes the surface its attempt read (a failed placement cost every edit its whole
+//     attempt, a growth to k = 5 and every chart of the policy, before);
 //   - nothing per edit is proportional to the mesh: faces are deleted in place (no garbage
 //     collection), anchors are found through a base-face -> live-faces index, bounds come
 //     from the base mesh. exportMesh() compacts, once.
@@ -53,12 +56,19 @@ struct EngineOptions {
   /// throws and the engine stays as it was. true: a placement that cannot be cut is skipped
   /// (status(i).cut == false, with its message) and the others are cut.
   bool keepGoing = false;
+  /// keepGoing: a placement that could not be cut is not tried again while nothing it read
+  /// changes (UpdateStats::failedKept). false: every update tries it again, as the engine did
+  /// before (for comparisons, bench_engine).
+  bool keepFailures = true;
 };
 
 struct UpdateStats {
   std::size_t undone = 0;  // cuts taken back
   std::size_t recut = 0;   // cuts made
   std::size_t kept = 0;    // placements left as they were
+  /// keepGoing: placements that could not be cut and were not tried again, since nothing
+  /// they read has changed (counted in kept too).
+  std::size_t failedKept = 0;
   double ms = 0;
 };
 

@@ -171,6 +171,8 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   chartRequest.diagonal = diag;
   chartRequest.limits = options.chartLimits;
   chartRequest.lscmOnly = options.lscmOnlyCharts;
+  ChartMemo memo;  // the smaller region's charts, once for every growth step
+  chartRequest.memo = &memo;
 
   // The chosen chart, its k and step: the report's figures and the prepared chart.
   auto finish = [&](ChartChoice&& choice, double k, int step) {

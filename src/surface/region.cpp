@@ -170,7 +170,14 @@ RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
   std::vector<VertexId> verts;
   verts.reserve(3 * sorted.size());
   std::size_t borderEdges = 0;
-  std::unordered_map<VertexId, std::vector<VertexId>> borderNext;  // border vertex -> next ones
+  // Border edges a -> b (region on the left), with the face and corner they belong to.
+  struct BorderEdge {
+    VertexId a, b;
+    FaceId face;
+    int k;  // the edge is face's v[k] -> v[k + 1]
+  };
+  std::vector<BorderEdge> border;
+  std::unordered_map<VertexId, int> outgoing;  // border vertex -> border edges leaving it
   for (FaceId f : sorted) {
     const auto v = mesh.faceVertices(f);
     const auto n = mesh.faceNeighbors(f);
@@ -178,7 +185,8 @@ RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
       verts.push_back(v[k]);
       if (!in(n[k])) {
         ++borderEdges;
-        borderNext[v[k]].push_back(v[(k + 1) % 3]);
+        border.push_back({v[k], v[(k + 1) % 3], f, k});
+        ++outgoing[v[k]];
       }
     }
   }
@@ -187,29 +195,39 @@ RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
   const std::size_t ne = (3 * sorted.size() + borderEdges) / 2;
   r.eulerCharacteristic = long(nv) - long(ne) + long(sorted.size());
   // A vertex the region passes through more than once (two fans) starts two border edges.
-  for (const auto& [v, next] : borderNext) r.nonManifoldVertices += next.size() > 1;
-  // Loops: follow border edges head to tail (at a vertex with two outgoing edges the choice
-  // may merge loops, but such a region is refused for its non-manifold vertex anyway).
-  std::unordered_map<VertexId, std::size_t> nextUnused;  // border vertex -> next edge to take
-  std::size_t taken = 0;
-  for (const auto& [a, next] : borderNext) {
-    for (;;) {
-      std::size_t& u = nextUnused[a];
-      if (u >= next.size()) break;
-      ++r.boundaryLoops;
-      VertexId from = a;
-      for (;;) {
-        std::size_t& k = nextUnused[from];
-        const auto& out = borderNext.at(from);
-        if (k >= out.size()) break;
-        const VertexId to = out[k++];
-        ++taken;
-        if (!borderNext.count(to)) break;
-        from = to;
+  for (const auto& [v, count] : outgoing) r.nonManifoldVertices += count > 1;
+  // Loops: each border edge a -> b is followed by the border edge that leaves b in the same
+  // fan of region faces (rotating about b from the edge's face through region faces), so a
+  // vertex the region passes through twice splits its loops the same way whatever the face
+  // and vertex ids are (they differ between an edited mesh and a fresh one, and the engine's
+  // messages must be those of a from-scratch run).
+  auto key = [](VertexId a, VertexId b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); };
+  std::unordered_map<std::uint64_t, std::size_t> edgeIndex;
+  edgeIndex.reserve(border.size());
+  for (std::size_t i = 0; i < border.size(); ++i) edgeIndex.emplace(key(border[i].a, border[i].b), i);
+  std::vector<std::size_t> next(border.size(), border.size());
+  for (std::size_t i = 0; i < border.size(); ++i) {
+    const VertexId b = border[i].b;
+    FaceId g = border[i].face;
+    int j = (border[i].k + 1) % 3;  // g's edge j leaves b
+    for (std::size_t step = 0; step <= sorted.size(); ++step) {
+      const auto gn = mesh.faceNeighbors(g);
+      if (!in(gn[j])) {
+        const auto it = edgeIndex.find(key(b, mesh.faceVertices(g)[std::size_t(j + 1) % 3]));
+        if (it != edgeIndex.end()) next[i] = it->second;
+        break;
       }
+      g = gn[j];
+      const auto hv = mesh.faceVertices(g);
+      j = hv[0] == b ? 0 : hv[1] == b ? 1 : 2;
     }
   }
-  (void)taken;
+  std::vector<char> onLoop(border.size(), 0);
+  for (std::size_t i = 0; i < border.size(); ++i) {
+    if (onLoop[i]) continue;
+    ++r.boundaryLoops;
+    for (std::size_t e = i; e < border.size() && !onLoop[e]; e = next[e]) onLoop[e] = 1;
+  }
   // Components through region edges.
   std::vector<char> seen(sorted.size(), 0);
   std::vector<FaceId> stack;
