@@ -7,9 +7,9 @@
 //                   a local cut must cost what its region costs (time(1M) / time(10k))
 //   bunny_edit      20 placements on the 75k-face bunny (../shared/meshes), then 100 random
 //                   edits (move a few faces over, scale x1.1, change one parameter): median per edit
-//   bunny_edit_3_failing  the same after 3 placements that cannot be cut (their regions grow
-//                   and every chart is refused): kept failures (the engine's default) and,
-//                   as the baseline, tried again at every edit (EngineOptions::keepFailures off)
+//   bunny_edit_3_failing  30 such edits after 3 placements that cannot be cut (their regions
+//                   grow and every chart is refused): kept failures (the engine's default)
+//                   and, for comparison, tried again at every edit (EngineOptions::keepFailures off)
 //   bunny_scene50   a 50-placement scene on the bunny from scratch
 // A table with the ratios is printed at the end.
 #include <benchmark/benchmark.h>
@@ -257,13 +257,13 @@ void failingPlacements(const surface::Mesh& m, std::size_t n, std::mt19937& rng,
                        std::vector<scene::SurfaceAnchor>& anchors) {
   scene::EngineOptions o;
   o.keepGoing = true;
+  scene::Engine engine(m, o);  // one engine for every try: each update replaces the last try
   const double diag = m.bounds().diagonal();
   std::uniform_real_distribution<double> u(0, 1);
   while (s.placements.size() < n) {
     scene::Placement p = randomPlacement(rng, diag);
     p.scale = diag * (0.08 + 0.1 * u(rng));
     const scene::SurfaceAnchor a{surface::FaceId(rng() % m.faceCount()), Vec3(1.0 / 3)};
-    scene::Engine engine(m, o);
     scene::Scene one;
     one.placements = {p};
     engine.update(one, {a});
@@ -275,9 +275,9 @@ void failingPlacements(const surface::Mesh& m, std::size_t n, std::mt19937& rng,
 }
 
 // 20 placements that cut (after `failing` placements that cannot be cut, at the front of the
-// document), then 100 random edits of the 20. keepFailures false: every edit tries the
+// document), then `edits` random edits of the 20. keepFailures false: every edit tries the
 // failed placements again (the engine before it kept failures; for the comparison).
-void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures, const std::string& name) {
+void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures, int edits, const std::string& name) {
   const Bunny* b = bunny();
   if (!b) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
   std::mt19937 rng(7);
@@ -296,12 +296,12 @@ void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures,
   o.keepGoing = true;
   o.keepFailures = keepFailures;
   scene::Engine engine(b->mesh, o);
-  engine.update(s, anchors);
+  state.counters["first_update_ms"] = engine.update(s, anchors).ms;
   std::vector<double> times;
   std::size_t recut = 0, failedKept = 0;
   for (auto _ : state) {
     times.clear();
-    for (int e = 0; e < 100; ++e) {
+    for (int e = 0; e < edits; ++e) {
       scene::Scene t = s;
       auto a = anchors;
       const std::size_t i = failing + rng() % (t.placements.size() - failing);
@@ -335,10 +335,11 @@ void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures,
   g_ms[name] = times[times.size() / 2];
 }
 
-void BM_BunnyEdit(benchmark::State& state) { bunnyEdits(state, 0, true, "bunny_edit_median"); }
-void BM_BunnyEditFailing(benchmark::State& state) { bunnyEdits(state, 3, true, "bunny_edit_failing_median"); }
+void BM_BunnyEdit(benchmark::State& state) { bunnyEdits(state, 0, true, 100, "bunny_edit_median"); }
+// 30 edits: tried again, the failures cost every edit seconds.
+void BM_BunnyEditFailing(benchmark::State& state) { bunnyEdits(state, 3, true, 30, "bunny_edit_failing_median"); }
 void BM_BunnyEditFailingRetried(benchmark::State& state) {
-  bunnyEdits(state, 3, false, "bunny_edit_failing_retried_median");
+  bunnyEdits(state, 3, false, 30, "bunny_edit_failing_retried_median");
 }
 
 void BM_BunnyScene50(benchmark::State& state) {
@@ -373,9 +374,9 @@ int registerAll() {
     benchmark::RegisterBenchmark(("region1200/jianzhi/" + std::to_string(n)).c_str(), BM_FixedRegion, n)
         ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
   benchmark::RegisterBenchmark("bunny/edit_x100", BM_BunnyEdit)->Unit(benchmark::kMillisecond)->Iterations(1);
-  benchmark::RegisterBenchmark("bunny/edit_x100_3_failing", BM_BunnyEditFailing)
+  benchmark::RegisterBenchmark("bunny/edit_x30_3_failing", BM_BunnyEditFailing)
       ->Unit(benchmark::kMillisecond)->Iterations(1);
-  benchmark::RegisterBenchmark("bunny/edit_x100_3_failing_retried", BM_BunnyEditFailingRetried)
+  benchmark::RegisterBenchmark("bunny/edit_x30_3_failing_retried", BM_BunnyEditFailingRetried)
       ->Unit(benchmark::kMillisecond)->Iterations(1);
   benchmark::RegisterBenchmark("bunny/scene50_from_scratch", BM_BunnyScene50)
       ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -312,6 +312,11 @@ TEST(Engine, AFailureIsTriedAgainOnlyWhenACutBeforeItReachesIt) {
   st = update();
   EXPECT_EQ(st.failedKept, 1u);
   EXPECT_TRUE(engine.status()[2].cut) << engine.status()[2].error;
+  // A change of that later cut (its old cut taken back, a new one made, over 1's anchor): kept.
+  s.placements[2].scale *= 1.1;
+  st = update();
+  EXPECT_EQ(st.failedKept, 1u);
+  EXPECT_EQ(st.undone, 1u);
   // A cut before 1 over its anchor: 1 is tried again, and now its anchor lies in that hole.
   s.placements.insert(s.placements.begin() + 1, eye(0.5));
   anchors.insert(anchors.begin() + 1, bottom);

@@ -57,7 +57,7 @@ struct Record {
   // again while no cut of a placement before it changes a face in failedBox
   // (Impl::failureStillHolds): it would read the same faces and fail the same way.
   bool failureKeepable = false;
-  std::uint64_t failedAt = 0;  // the live mesh's revision when it failed
+  std::uint64_t failedAt = 0;  // the live mesh's revision when it failed or was last checked
   Box3 failedBox;              // of every face its attempt read
 };
 
@@ -85,7 +85,7 @@ struct Engine::Impl {
   // revision logBase + k to logBase + k + 1 (what a viewer needs to patch its GPU copy).
   std::vector<FaceId> changeLog;
   std::uint64_t logBase = 0;
-  // Every cut, undo and redo since revision editsFrom: whose, and the box of the faces it
+  // Every cut, undo and redo of the update under way: whose, and the box of the faces it
   // removed or gave back (what a kept failure is checked against).
   struct EditEvent {
     std::uint64_t from;  // revision before it
@@ -93,7 +93,6 @@ struct Engine::Impl {
     Box3 box;
   };
   std::vector<EditEvent> edits;
-  std::uint64_t editsFrom = 0;
   int nextUid = 0;
   std::uint64_t nextSeq = 1;
   PatternCache patterns;
@@ -144,26 +143,27 @@ struct Engine::Impl {
     return {live.faceVertices(f), owner[std::size_t(f)], source[std::size_t(f)]};
   }
 
-  void noteEdit(int uid, const Box3& box) {
-    // Bounded like changeLog: a failure older than the log is tried again.
-    if (edits.size() >= 4096) {
-      edits.clear();
-      editsFrom = revision;
-    }
-    edits.push_back({revision, uid, box});
-  }
+  void noteEdit(int uid, const Box3& box) { edits.push_back({revision, uid, box}); }
 
-  // Whether r's last failure would repeat: it is kept only if every cut, undo or redo since
-  // then that changed faces in the box it read belongs to a placement after it in the new
-  // document (those are not there in a from-scratch run when r is tried; tryCut undoes any
-  // whose faces r reads). Costs the edits since the failure, never the mesh.
-  bool failureStillHolds(const Record& r, const std::map<int, std::size_t>& newIndex) const {
-    if (!r.failureKeepable || r.failedAt < editsFrom) return false;
+  // Whether r's last failure still holds: every cut, undo or redo of this update since it
+  // failed (or since the last update, which checked the ones before) that changed faces in
+  // the box it read belongs to a placement after it, in the new document or, for one that
+  // went, in the old one. Those are not there in a from-scratch run when r is tried (tryCut
+  // undoes any whose faces r reads), so r would read the same faces and fail the same way.
+  // Costs this update's edits, never the mesh.
+  bool failureStillHolds(const Record& r, const std::map<int, std::size_t>& newIndex,
+                         const std::map<int, std::size_t>& oldIndex) const {
+    if (!r.failureKeepable) return false;
     const std::size_t mine = newIndex.at(r.uid);
+    const auto oldMine = oldIndex.find(r.uid);
     for (const EditEvent& e : edits) {
       if (e.from < r.failedAt || !overlaps(e.box, r.failedBox)) continue;
-      const auto it = newIndex.find(e.uid);
-      if (it == newIndex.end() || it->second < mine) return false;
+      if (const auto it = newIndex.find(e.uid); it != newIndex.end()) {
+        if (it->second < mine) return false;
+      } else if (const auto old = oldIndex.find(e.uid);
+                 old == oldIndex.end() || oldMine == oldIndex.end() || old->second < oldMine->second) {
+        return false;
+      }
     }
     return true;
   }
@@ -465,6 +465,9 @@ UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& a
   // 1. Match old and new placements by value (longest common subsequence): the matched ones
   //    are the placements this edit did not change.
   const std::vector<int> oldOrder = m.order;
+  std::map<int, std::size_t> oldIndex;
+  for (std::size_t i = 0; i < oldOrder.size(); ++i) oldIndex[oldOrder[i]] = i;
+  m.edits.clear();  // the last update checked every kept failure against its own
   auto same = [&](const Record& r, std::size_t j) {
     return r.placement == doc.placements[j] && r.anchor == anchors[j] && r.up == up;
   };
@@ -525,6 +528,7 @@ UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& a
     }
   };
 
+  std::map<int, std::size_t> newIndex;
   try {
     // 2. Undo what changed or went (with what depends on it).
     std::set<int> gone;
@@ -544,12 +548,11 @@ UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& a
         created.push_back(r->uid);
         m.records.emplace(r->uid, std::move(r));
       }
-    std::map<int, std::size_t> newIndex;
     for (std::size_t j = 0; j < n; ++j) newIndex[newOrder[j]] = j;
     for (std::size_t j = 0; j < n; ++j) {
       Record& r = *m.records.at(newOrder[j]);
       if (r.applied) continue;
-      if (m.options.keepGoing && m.options.keepFailures && m.failureStillHolds(r, newIndex)) {
+      if (m.options.keepGoing && m.options.keepFailures && m.failureStillHolds(r, newIndex, oldIndex)) {
         ++stats.failedKept;
         continue;
       }
@@ -596,9 +599,18 @@ UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& a
     throw;
   }
 
-  // 4. Commit: forget placements that went.
+  // 4. Commit: forget placements that went; check each kept failure against what this
+  //    update did after its turn, so the next update need only look at its own edits.
   for (int uid : oldOrder)
     if (!matched.count(uid)) m.records.erase(uid);
+  for (int uid : newOrder) {
+    Record& r = *m.records.at(uid);
+    if (r.applied || !r.failureKeepable) continue;
+    if (m.failureStillHolds(r, newIndex, oldIndex))
+      r.failedAt = m.revision;
+    else
+      r.failureKeepable = false;
+  }
   m.order = newOrder;
   m.doc = doc;
   m.status.clear();
