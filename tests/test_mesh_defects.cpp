@@ -4,6 +4,7 @@
 // faces; regions can tell when they reach a defect; a cut away from the defects leaves them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -99,6 +100,15 @@ TEST(MeshDefects, RegionsCanTellWhenTheyReachADefect) {
   const auto hit = surface::firstDefectVertex(m, near);
   ASSERT_TRUE(hit.has_value());
   EXPECT_TRUE(*hit == fin[0] || *hit == fin[1] || m.inputVertex(*hit) == int(raw.positions.size()) - 4);
+  // The same vertex whatever order the region's faces come in: the lowest-numbered one.
+  surface::Region reversed = near;
+  std::reverse(reversed.faces.begin(), reversed.faces.end());
+  EXPECT_EQ(surface::firstDefectVertex(m, reversed), hit);
+  for (surface::FaceId f : near.faces)
+    for (surface::VertexId v : m.faceVertices(f))
+      if (m.isDefectVertex(v)) {
+        EXPECT_LE(m.inputVertex(*hit), m.inputVertex(v));
+      }
   // Far away (the face whose centre is farthest from face 0 and from the pinch) there is none.
   std::set<int> defectInputs;
   for (std::size_t v = 0; v < m.vertexCount(); ++v)

@@ -8,8 +8,9 @@
 
 namespace jz::surface {
 
-/// The first vertex of region's faces that lies on an input defect (Mesh::isDefectVertex), or
-/// nothing. Cost: the region's faces.
+/// The vertex of region's faces that lies on an input defect (Mesh::isDefectVertex) with the
+/// lowest input number (then id), or nothing: the same whatever order the faces come in.
+/// Cost: the region's faces.
 std::optional<VertexId> firstDefectVertex(const Mesh& mesh, const Region& region);
 
 }  // namespace jz::surface
