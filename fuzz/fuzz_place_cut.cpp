@@ -139,9 +139,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (verbose())
       for (std::size_t i = 0; i < doc.placements.size(); ++i) {
         const scene::Placement& p = doc.placements[i];
-        std::fprintf(stderr, "round %d: placement %zu: %s scale %.17g rotation %g k %g %s%s, %zu points, face %d\n", round,
-                     i, p.pattern.c_str(), p.scale, p.rotationDeg, p.region.k, p.region.distance.c_str(),
-                     p.mirrored ? " mirrored" : "", p.points.size(), int(anchors[i].face));
+        std::fprintf(stderr, "round %d: placement %zu: %s scale %.17g rotation %.17g k %.17g %s%s, %zu points, face %d bary (%.17g, %.17g, %.17g)\n",
+                     round, i, p.pattern.c_str(), p.scale, p.rotationDeg, p.region.k, p.region.distance.c_str(),
+                     p.mirrored ? " mirrored" : "", p.points.size(), int(anchors[i].face), anchors[i].bary.x,
+                     anchors[i].bary.y, anchors[i].bary.z);
         for (const auto& [name, v] : p.params) std::fprintf(stderr, "  %s = %.17g\n", name.c_str(), v);
       }
     try {
