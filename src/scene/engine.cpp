@@ -168,10 +168,16 @@ struct Engine::Impl {
     return true;
   }
 
+  // The box of the live faces an attempt read (a cut's visitedBox, a failure's failedBox).
+  Box3 boxOf(const std::vector<FaceId>& faces) const {
+    Box3 box;
+    for (FaceId f : faces)
+      for (const Vec3& q : live.facePositions(f)) box.extend(q);
+    return box;
+  }
+
   void rememberFailure(Record& r, const std::vector<FaceId>& visited) {
-    r.failedBox = Box3();
-    for (FaceId f : visited)
-      for (const Vec3& q : live.facePositions(f)) r.failedBox.extend(q);
+    r.failedBox = boxOf(visited);
     r.failedAt = revision;
     r.failureKeepable = true;
   }
@@ -373,10 +379,7 @@ struct Engine::Impl {
 
     auto t1 = Clock::now();
     CutData cut;
-    for (FaceId f : visited) {
-      const auto p = live.facePositions(f);
-      for (const Vec3& q : p) cut.visitedBox.extend(q);
-    }
+    cut.visitedBox = boxOf(visited);
     cut.dependsOn.assign(readFrom.begin(), readFrom.end());
     const auto& rep = plan.replacement;
     cut.removed.reserve(rep.remove.size());
