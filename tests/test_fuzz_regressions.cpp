@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "geom2/boolean.h"
 #include "geom2/polygon.h"
+#include "geom2/predicates.h"
 #include "geom2/triangle_locator.h"
 #include "io/mesh_io.h"
 #include "io/svg_reader.h"
@@ -24,6 +25,7 @@
 #include "pattern/svg_pattern.h"
 #include "scene/engine.h"
 #include "surface/primitives.h"
+#include "surface/topology.h"
 #include "test_support.h"
 
 using namespace jz;
@@ -424,4 +426,99 @@ TEST(FuzzRegressions, TriangleLocatorAnswersNothingForPointsFarOutsideOrNotFinit
   const auto in2 = loc.locate(Vec2(0.75, 0.75), 0.0);
   ASSERT_TRUE(in2.has_value());
   EXPECT_EQ(in2->triangle, 1);
+}
+
+// The chart slivers of that finding (a far vertex fanned to an earlier cut's tiny holes,
+// nearly collinear): a point the CDT made on an edge, 4e-18 from it, lies 2e-9 outside in
+// barycentric terms. The locator's tolerance is a distance, so it is found, and its clamped
+// coordinates give it back; points off the sliver's far tip are not taken for it.
+TEST(FuzzRegressions, TriangleLocatorFindsAPointOnASliversEdge) {
+  const std::vector<Vec2> pts{{0.057319318999096446, 0.029332270095129481},
+                              {-0.044614744100333698, -0.019289159924536562},
+                              {-0.044524032996336636, -0.019245889293332735},
+                              {-0.044435104662296387, -0.019203469650111413}};
+  const std::vector<std::array<int, 3>> tris{{0, 1, 2}, {0, 2, 3}};
+  const geom2::TriangleLocator loc(pts, tris);
+  const Vec2 q(-0.01001018989203031, -0.0027831655261048634);  // on edge 0-2
+  ASSERT_LT(geom2::pointSegmentDistance(q, pts[0], pts[2]), 1e-16);
+  const auto at = loc.locate(q, 1e-9);
+  ASSERT_TRUE(at.has_value());
+  Vec3 w = glm::max(at->bary, Vec3(0));
+  w /= w.x + w.y + w.z;
+  const auto& t = tris[std::size_t(at->triangle)];
+  const Vec2 back = w.x * pts[std::size_t(t[0])] + w.y * pts[std::size_t(t[1])] + w.z * pts[std::size_t(t[2])];
+  EXPECT_LT(glm::length(back - q), 1e-15);
+  // Beyond the far tip, on the sliver's axis: near every edge line, far from the triangles.
+  const Vec2 beyond = pts[2] + 0.01 * glm::normalize(pts[2] - pts[0]);
+  EXPECT_FALSE(loc.locate(beyond, 1e-6).has_value());
+  // 1e-6 off the fan's outer edge: within a tolerance of 1e-4 of the diagonal (1.1e-5), not 1e-9.
+  const Vec2 edge = 0.5 * (pts[0] + pts[3]), out = glm::normalize(Vec2(-(pts[3] - pts[0]).y, (pts[3] - pts[0]).x));
+  const bool awayFrom2 = geom2::orientation(pts[0], pts[3], edge + out) != geom2::orientation(pts[0], pts[3], pts[2]);
+  const Vec2 off = edge + 1e-6 * (awayFrom2 ? out : -out);
+  EXPECT_FALSE(loc.locate(off, 1e-9).has_value());
+  EXPECT_TRUE(loc.locate(off, 1e-4).has_value());
+}
+
+// fuzz_place_cut (fuzz/corpus/place_cut/crescent_bars_over_tiny_holes): on the pig, a
+// crescent-bars at scale 0.087 anchored on the face where an earlier one at scale 0.0003 is
+// already cut (126 bars, holes about 1e-5 wide). Its cut threw the bug-class error "cut: a
+// vertex inside the region is in no chart triangle". Now every placement is cut or refused
+// as input the user can change (the triangle locator took barycentric round-off in a chart
+// sliver for distance; it now measures distance), and the mesh stays manifold.
+TEST(FuzzRegressions, ALargePatternOverAnEarlierCutsTinyHolesIsCutOrRefusedNeverABug) {
+  const surface::Mesh pig = io::readMesh(test::dataPath("cgal_pig.obj"));
+  scene::Scene doc;
+  std::vector<scene::SurfaceAnchor> anchors;
+  {
+    scene::Placement p;
+    p.pattern = "crescent-bars";
+    p.scale = 0.00031676724881860165;
+    p.rotationDeg = -459.67409466489585;
+    p.region.k = 2.5222922231317226;
+    p.region.distance = "euclidean";
+    p.params = {{"camber", 1}, {"count", 126}, {"d_s", 1.2966414990612489}, {"l_s", 2.9999999999999933},
+                {"l_w", 0.19124277105615023}, {"theta_s", 31.340332036509722}};
+    doc.placements.push_back(p);
+    anchors.push_back({476, Vec3(0.49999995785379631, 8.4175992029454799e-08, 0.49999995797021163)});
+  }
+  {
+    scene::Placement p;
+    p.pattern = "crescent-bars";
+    p.scale = 0.087011333078167843;
+    p.rotationDeg = 386.82352941176487;
+    p.region.k = 2.3294117647058821;
+    p.region.distance = "geodesic";
+    p.mirrored = true;
+    doc.placements.push_back(p);
+    anchors.push_back({529, Vec3(0.2237623726785738, 0.38811881366071305, 0.38811881366071305)});
+  }
+  {
+    scene::Placement p;
+    p.pattern = "crescent-bars";
+    p.scale = 0.087011333078167843;
+    p.rotationDeg = 386.82352926639123;
+    p.region.k = 3.3058823529411767;
+    p.region.distance = "euclidean";
+    doc.placements.push_back(p);
+    anchors.push_back({476, Vec3(0.45289797694363892, 0.4512546981349041, 0.095847324921457006)});
+  }
+  scene::EngineOptions options;
+  options.keepGoing = true;
+  scene::Engine engine(pig, options);
+  ASSERT_NO_THROW(engine.update(doc, anchors));
+  ASSERT_EQ(engine.status().size(), 3u);
+  EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+  std::size_t loops = surface::analyzeTopology(pig).boundaryLoops;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const scene::PlacementStatus& s = engine.status()[i];
+    SCOPED_TRACE("placement " + std::to_string(i) + ": " + s.error);
+    if (!s.cut) {
+      EXPECT_TRUE(Error(s.errorCode, s.error).isUserError());
+    }
+    if (s.cut) loops += s.report.patternLoops;
+  }
+  // Every cut added exactly its pattern's loops: no hole merged with another, none lost.
+  const auto t = surface::analyzeTopology(engine.exportMesh());
+  EXPECT_TRUE(t.isManifold());
+  EXPECT_EQ(t.boundaryLoops, loops);
 }

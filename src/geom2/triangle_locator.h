@@ -12,15 +12,20 @@ namespace jz::geom2 {
 
 struct Location {
   int triangle = -1;
-  Vec3 bary{0};  // barycentric coordinates in that triangle
+  /// Barycentric coordinates in that triangle of p, or of the triangle's point nearest p
+  /// when p is outside it (within the tolerance): never negative, summing to 1.
+  Vec3 bary{0};
 };
 
 class TriangleLocator {
  public:
   TriangleLocator(const std::vector<Vec2>& points, const std::vector<std::array<int, 3>>& triangles);
 
-  /// The triangle containing p (tolerance tol in barycentric units), preferring the one in
-  /// which p is deepest; nullopt if none.
+  /// The triangle containing p, or within tol x (the triangulation's diagonal) of it,
+  /// preferring the one in which p lies deepest (distance to its nearest edge); nullopt if
+  /// none. The tolerance is a distance, not a barycentric one: in a sliver, barycentric
+  /// coordinates of a point on an edge are off by round-off / the sliver's width (found by
+  /// fuzz_place_cut: a crossing point 4e-18 from its edge came out 2e-9 outside).
   [[nodiscard]] std::optional<Location> locate(const Vec2& p, double tol = 1e-9) const;
 
  private:

@@ -339,11 +339,10 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
     const auto loc = locator.locate(cdt.vertices[std::size_t(v)], 1e-9);
     if (!loc)
       throw Error(ErrorCode::Internal, "cut: a vertex inside the region is in no chart triangle");
-    // Clamp round-off (the exact point lies in the triangle or on its edges).
-    Vec3 w = glm::max(loc->bary, Vec3(0));
-    w /= (w.x + w.y + w.z);
+    // The exact point lies in the triangle or on its edges; the locator's coordinates are
+    // those of the triangle's point nearest the rounded one.
     vertexOut[std::size_t(v)] = base + int(rep.newVertices.size());
-    rep.newVertices.push_back(mesh.pointAt(band.faces[std::size_t(loc->triangle)], w));
+    rep.newVertices.push_back(mesh.pointAt(band.faces[std::size_t(loc->triangle)], loc->bary));
     return vertexOut[std::size_t(v)];
   };
   auto position = [&](int id) {
