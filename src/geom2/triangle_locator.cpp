@@ -48,7 +48,8 @@ struct Fit {
 // (distance to that edge / its height), the edge's two share the rest by the projection.
 // (The plain ratio of areas divides round-off by the sliver's width: 2e-9 in a chart 0.1
 // across gave a point 8e-11 off when its coordinates were clamped.)
-Fit depthAndCoordinates(const Vec2& p, const std::array<Vec2, 3>& v) {
+// A p outside deeper than `floor` below any edge line cannot reach it: no distance is computed.
+Fit depthAndCoordinates(const Vec2& p, const std::array<Vec2, 3>& v, double floor) {
   const double d = cross2(v[1] - v[0], v[2] - v[0]);
   if (d == 0) return {};
   const double side = d > 0 ? 1.0 : -1.0;
@@ -85,6 +86,8 @@ Fit depthAndCoordinates(const Vec2& p, const std::array<Vec2, 3>& v) {
     }
     return fit;
   }
+  // The distance to the triangle is at least that to any edge line p is outside of.
+  if (*std::min_element(s.begin(), s.end()) < floor) return {};
   int nearest = 0;
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k)
@@ -116,7 +119,7 @@ std::optional<Location> TriangleLocator::locate(const Vec2& p, double tol) const
     for (int xx = std::max(0, cx - reach); xx <= std::min(nx_ - 1, cx + reach); ++xx) {
       for (int t : buckets_[std::size_t(yy) * nx_ + xx]) {
         const auto& tri = triangles_[t];
-        const auto [depth, bary] = depthAndCoordinates(p, {points_[tri[0]], points_[tri[1]], points_[tri[2]]});
+        const auto [depth, bary] = depthAndCoordinates(p, {points_[tri[0]], points_[tri[1]], points_[tri[2]]}, bestDepth);
         if (depth >= bestDepth) {
           bestDepth = depth;
           best = Location{t, bary};
