@@ -11,7 +11,8 @@ std::filesystem::path dataPath(const std::string& name);
 /// Absolute path of a file under examples/.
 std::filesystem::path examplePath(const std::string& name);
 
-/// A fresh, empty temporary folder for one test's outputs.
+/// A fresh, empty temporary folder for one test's outputs, removed when the test program
+/// exits (JZ_KEEP_TEST_FILES=1 keeps it, to look at what a test wrote).
 std::filesystem::path freshTempDir(const std::string& tag);
 
 }  // namespace jz::test
