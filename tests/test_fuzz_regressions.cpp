@@ -429,34 +429,66 @@ TEST(FuzzRegressions, TriangleLocatorAnswersNothingForPointsFarOutsideOrNotFinit
 }
 
 // The chart slivers of that finding (a far vertex fanned to an earlier cut's tiny holes,
-// nearly collinear): a point the CDT made on an edge, 4e-18 from it, lies 2e-9 outside in
-// barycentric terms. The locator's tolerance is a distance, so it is found, and its clamped
-// coordinates give it back; points off the sliver's far tip are not taken for it.
+// nearly collinear): a point the CDT made on an edge, 4e-18 from it, lies 2e-9 outside
+// triangle (0, 2, 3) in barycentric terms. The locator's tolerance is a distance, so it is
+// found, and its coordinates (never negative) give it back; points off the sliver's far tip,
+// near every edge line, are not taken for it.
 TEST(FuzzRegressions, TriangleLocatorFindsAPointOnASliversEdge) {
   const std::vector<Vec2> pts{{0.057319318999096446, 0.029332270095129481},
                               {-0.044614744100333698, -0.019289159924536562},
                               {-0.044524032996336636, -0.019245889293332735},
                               {-0.044435104662296387, -0.019203469650111413}};
-  const std::vector<std::array<int, 3>> tris{{0, 1, 2}, {0, 2, 3}};
-  const geom2::TriangleLocator loc(pts, tris);
   const Vec2 q(-0.01001018989203031, -0.0027831655261048634);  // on edge 0-2
   ASSERT_LT(geom2::pointSegmentDistance(q, pts[0], pts[2]), 1e-16);
-  const auto at = loc.locate(q, 1e-9);
-  ASSERT_TRUE(at.has_value());
-  Vec3 w = glm::max(at->bary, Vec3(0));
-  w /= w.x + w.y + w.z;
-  const auto& t = tris[std::size_t(at->triangle)];
-  const Vec2 back = w.x * pts[std::size_t(t[0])] + w.y * pts[std::size_t(t[1])] + w.z * pts[std::size_t(t[2])];
-  EXPECT_LT(glm::length(back - q), 1e-15);
-  // Beyond the far tip, on the sliver's axis: near every edge line, far from the triangles.
-  const Vec2 beyond = pts[2] + 0.01 * glm::normalize(pts[2] - pts[0]);
-  EXPECT_FALSE(loc.locate(beyond, 1e-6).has_value());
-  // 1e-6 off the fan's outer edge: within a tolerance of 1e-4 of the diagonal (1.1e-5), not 1e-9.
-  const Vec2 edge = 0.5 * (pts[0] + pts[3]), out = glm::normalize(Vec2(-(pts[3] - pts[0]).y, (pts[3] - pts[0]).x));
-  const bool awayFrom2 = geom2::orientation(pts[0], pts[3], edge + out) != geom2::orientation(pts[0], pts[3], pts[2]);
-  const Vec2 off = edge + 1e-6 * (awayFrom2 ? out : -out);
-  EXPECT_FALSE(loc.locate(off, 1e-9).has_value());
-  EXPECT_TRUE(loc.locate(off, 1e-4).has_value());
+  const std::vector<std::array<int, 3>> fan{{0, 1, 2}, {0, 2, 3}}, one{{0, 2, 3}};
+  for (const auto* tris : {&fan, &one}) {
+    SCOPED_TRACE(tris->size() == 1 ? "triangle (0, 2, 3) alone" : "the fan");
+    const geom2::TriangleLocator loc(pts, *tris);
+    const auto at = loc.locate(q, 1e-9);
+    ASSERT_TRUE(at.has_value());
+    const Vec3 w = at->bary;
+    EXPECT_GE(std::min({w.x, w.y, w.z}), 0.0);
+    EXPECT_NEAR(w.x + w.y + w.z, 1.0, 1e-15);
+    const auto& t = (*tris)[std::size_t(at->triangle)];
+    const Vec2 back = w.x * pts[std::size_t(t[0])] + w.y * pts[std::size_t(t[1])] + w.z * pts[std::size_t(t[2])];
+    EXPECT_LT(glm::length(back - q), 1e-15);
+    // Beyond the far tip on the sliver's axis, 0.01 away: within 1e-4 x 0.113 of every edge
+    // line there, so only the distance to the triangles refuses it.
+    const Vec2 beyond = pts[2] + 0.01 * glm::normalize(pts[2] - pts[0]);
+    EXPECT_FALSE(loc.locate(beyond, 1e-4).has_value());
+    // 1e-6 off the outer edge 0-3: within a tolerance of 1e-4 of the diagonal (1.1e-5), not 1e-9.
+    const Vec2 edge = 0.5 * (pts[0] + pts[3]), out = glm::normalize(Vec2(-(pts[3] - pts[0]).y, (pts[3] - pts[0]).x));
+    const bool awayFrom2 = geom2::orientation(pts[0], pts[3], edge + out) != geom2::orientation(pts[0], pts[3], pts[2]);
+    const Vec2 off = edge + 1e-6 * (awayFrom2 ? out : -out);
+    EXPECT_FALSE(loc.locate(off, 1e-9).has_value());
+    const auto near = loc.locate(off, 1e-4);
+    ASSERT_TRUE(near.has_value());
+    // Outside, the coordinates are those of the triangle's nearest point: 1e-6 back.
+    const auto& tn = (*tris)[std::size_t(near->triangle)];
+    const Vec2 snapped = near->bary.x * pts[std::size_t(tn[0])] + near->bary.y * pts[std::size_t(tn[1])] +
+                         near->bary.z * pts[std::size_t(tn[2])];
+    EXPECT_NEAR(glm::length(snapped - off), 1e-6, 1e-12);
+  }
+}
+
+// Coordinates near the double range: cross products overflow; the locator answers nothing
+// rather than coordinates that are not numbers.
+TEST(FuzzRegressions, TriangleLocatorAnswersFiniteCoordinatesOrNothingAtHugeScales) {
+  for (double scale : {1.0, 1e150, 1e160, 1e200, 1e300}) {
+    SCOPED_TRACE("scale " + std::to_string(scale));
+    const std::vector<Vec2> pts{{0, 0}, {scale, 0}, {0, scale}};
+    const std::vector<std::array<int, 3>> tris{{0, 1, 2}};
+    const geom2::TriangleLocator loc(pts, tris);
+    for (const Vec2& p : {Vec2(0.25 * scale, 0.25 * scale), Vec2(3 * scale, 3 * scale), Vec2(scale, scale)})
+      for (double tol : {0.0, 1e-9, 1e-6})
+        if (const auto at = loc.locate(p, tol)) {
+          EXPECT_TRUE(std::isfinite(at->bary.x) && std::isfinite(at->bary.y) && std::isfinite(at->bary.z));
+          EXPECT_LT(p.x + p.y, 2 * scale);  // only the inside point can be found
+        }
+    if (scale <= 1e150) {
+      EXPECT_TRUE(loc.locate(Vec2(0.25 * scale, 0.25 * scale), 0.0).has_value());
+    }
+  }
 }
 
 // fuzz_place_cut (fuzz/corpus/place_cut/crescent_bars_over_tiny_holes): on the pig, a
@@ -509,6 +541,8 @@ TEST(FuzzRegressions, ALargePatternOverAnEarlierCutsTinyHolesIsCutOrRefusedNever
   ASSERT_EQ(engine.status().size(), 3u);
   EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
   std::size_t loops = surface::analyzeTopology(pig).boundaryLoops;
+  // The third, refused by the bug, is cut: the earlier cut's holes lie between its bars.
+  EXPECT_TRUE(engine.status()[2].cut) << engine.status()[2].error;
   for (std::size_t i = 0; i < 3; ++i) {
     const scene::PlacementStatus& s = engine.status()[i];
     SCOPED_TRACE("placement " + std::to_string(i) + ": " + s.error);

@@ -67,23 +67,20 @@ Fit depthAndCoordinates(const Vec2& p, const std::array<Vec2, 3>& v, double floo
   };
   auto along = [&](int k, const Vec2& q) {
     const Vec2 a = v[std::size_t(k)], e = v[std::size_t((k + 1) % 3)] - a;
-    return std::clamp(glm::dot(q - a, e) / glm::dot(e, e), 0.0, 1.0);
+    const double len2 = glm::dot(e, e);
+    return len2 > 0 ? std::clamp(glm::dot(q - a, e) / len2, 0.0, 1.0) : 0.0;
   };
   Fit fit;
   if (s[0] >= 0 && s[1] >= 0 && s[2] >= 0) {
+    // Each coordinate is (distance to its edge x the edge's length) / (twice the area), so the
+    // nearest edge's opposite vertex has at most |e_k| / perimeter < 1/2: 1 - w is never small.
     const int k = int(std::min_element(s.begin(), s.end()) - s.begin());
     const Vec2 e = v[std::size_t((k + 1) % 3)] - v[std::size_t(k)];
     const double height = std::abs(d) / glm::length(e);
-    const double w = std::clamp(s[std::size_t(k)] / height, 0.0, 1.0);
+    const double w = std::clamp(s[std::size_t(k)] / height, 0.0, 0.5);
     fit.depth = s[std::size_t(k)];
-    if (w > 0.5) {  // not near the edge: the plain coordinates are as good
-      const double wb = cross2(p - v[0], v[2] - v[0]) / d, wc = cross2(v[1] - v[0], p - v[0]) / d;
-      fit.bary = glm::max(Vec3(1 - wb - wc, wb, wc), Vec3(0));
-      fit.bary /= fit.bary.x + fit.bary.y + fit.bary.z;
-    } else {
-      const Vec2 onLine = (p - w * v[std::size_t((k + 2) % 3)]) / (1 - w);
-      fit.bary = onEdge(k, along(k, onLine), w);
-    }
+    const Vec2 onLine = (p - w * v[std::size_t((k + 2) % 3)]) / (1 - w);
+    fit.bary = onEdge(k, along(k, onLine), w);
     return fit;
   }
   // The distance to the triangle is at least that to any edge line p is outside of.
@@ -93,6 +90,7 @@ Fit depthAndCoordinates(const Vec2& p, const std::array<Vec2, 3>& v, double floo
   for (int k = 0; k < 3; ++k)
     if (const double dist = pointSegmentDistance(p, v[std::size_t(k)], v[std::size_t((k + 1) % 3)]); dist < best)
       best = dist, nearest = k;
+  if (!std::isfinite(best)) return {};
   fit.depth = -best;
   fit.bary = onEdge(nearest, along(nearest, p), 0.0);
   return fit;
@@ -104,23 +102,29 @@ std::optional<Location> TriangleLocator::locate(const Vec2& p, double tol) const
   if (buckets_.empty()) return std::nullopt;
   // The cell in doubles first: a point far outside (or not finite) must not reach the
   // conversion to int, undefined beyond its range (found by fuzz_place_cut at scale 1e307).
+  // With a tolerance, a point just outside a triangle may lie in a nearby cell: look as many
+  // cells around it as the tolerance spans. (hypot: a diagonal beyond 1e154 must not overflow.)
+  const double reachDist = tol * std::hypot(box_.hi.x - box_.lo.x, box_.hi.y - box_.lo.y);
+  if (!(reachDist >= 0 && std::isfinite(reachDist))) return std::nullopt;
+  const int rx = int(std::min(double(nx_), std::ceil(reachDist / cell_.x)));
+  const int ry = int(std::min(double(ny_), std::ceil(reachDist / cell_.y)));
   const double fx = std::floor((p.x - box_.lo.x) / cell_.x);
   const double fy = std::floor((p.y - box_.lo.y) / cell_.y);
-  if (!(fx >= -1 && fy >= -1 && fx <= nx_ && fy <= ny_)) return std::nullopt;
+  if (!(fx >= -1 - rx && fy >= -1 - ry && fx <= nx_ + rx && fy <= ny_ + ry)) return std::nullopt;
   const int x = int(fx), y = int(fy);
   std::optional<Location> best;
-  const double reachDist = tol * glm::length(box_.hi - box_.lo);
   double bestDepth = -reachDist;
-  // With a tolerance, a point just outside a triangle may fall in the next cell: look at the
-  // 3x3 cells around it then.
-  const int reach = tol > 0 ? 1 : 0;
-  const int cx = std::clamp(x, 0, nx_ - 1), cy = std::clamp(y, 0, ny_ - 1);
-  for (int yy = std::max(0, cy - reach); yy <= std::min(ny_ - 1, cy + reach); ++yy) {
-    for (int xx = std::max(0, cx - reach); xx <= std::min(nx_ - 1, cx + reach); ++xx) {
+  // (Clamped at both ends: a point on the box's far side has x == nx_.)
+  const int x0 = std::clamp(x - rx, 0, nx_ - 1), x1 = std::clamp(x + rx, 0, nx_ - 1);
+  const int y0 = std::clamp(y - ry, 0, ny_ - 1), y1 = std::clamp(y + ry, 0, ny_ - 1);
+  for (int yy = y0; yy <= y1; ++yy) {
+    for (int xx = x0; xx <= x1; ++xx) {
       for (int t : buckets_[std::size_t(yy) * nx_ + xx]) {
         const auto& tri = triangles_[t];
         const auto [depth, bary] = depthAndCoordinates(p, {points_[tri[0]], points_[tri[1]], points_[tri[2]]}, bestDepth);
-        if (depth >= bestDepth) {
+        // Finite only: at coordinates near the double range, cross products overflow.
+        if (depth >= bestDepth && std::isfinite(depth) && std::isfinite(bary.x) &&
+            std::isfinite(bary.y) && std::isfinite(bary.z)) {
           bestDepth = depth;
           best = Location{t, bary};
         }
