@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <string>
 
 #include "core/error.h"
@@ -501,39 +502,27 @@ TEST(FuzzRegressions, ALargePatternOverAnEarlierCutsTinyHolesIsCutOrRefusedNever
   const surface::Mesh pig = io::readMesh(test::dataPath("cgal_pig.obj"));
   scene::Scene doc;
   std::vector<scene::SurfaceAnchor> anchors;
-  {
+  auto add = [&](double scale, double rotation, double k, const char* distance, bool mirrored,
+                 surface::FaceId face, const Vec3& bary, std::map<std::string, double> params = {}) {
     scene::Placement p;
     p.pattern = "crescent-bars";
-    p.scale = 0.00031676724881860165;
-    p.rotationDeg = -459.67409466489585;
-    p.region.k = 2.5222922231317226;
-    p.region.distance = "euclidean";
-    p.params = {{"camber", 1}, {"count", 126}, {"d_s", 1.2966414990612489}, {"l_s", 2.9999999999999933},
-                {"l_w", 0.19124277105615023}, {"theta_s", 31.340332036509722}};
+    p.scale = scale;
+    p.rotationDeg = rotation;
+    p.region.k = k;
+    p.region.distance = distance;
+    p.mirrored = mirrored;
+    p.params = std::move(params);
     doc.placements.push_back(p);
-    anchors.push_back({476, Vec3(0.49999995785379631, 8.4175992029454799e-08, 0.49999995797021163)});
-  }
-  {
-    scene::Placement p;
-    p.pattern = "crescent-bars";
-    p.scale = 0.087011333078167843;
-    p.rotationDeg = 386.82352941176487;
-    p.region.k = 2.3294117647058821;
-    p.region.distance = "geodesic";
-    p.mirrored = true;
-    doc.placements.push_back(p);
-    anchors.push_back({529, Vec3(0.2237623726785738, 0.38811881366071305, 0.38811881366071305)});
-  }
-  {
-    scene::Placement p;
-    p.pattern = "crescent-bars";
-    p.scale = 0.087011333078167843;
-    p.rotationDeg = 386.82352926639123;
-    p.region.k = 3.3058823529411767;
-    p.region.distance = "euclidean";
-    doc.placements.push_back(p);
-    anchors.push_back({476, Vec3(0.45289797694363892, 0.4512546981349041, 0.095847324921457006)});
-  }
+    anchors.push_back({face, bary});
+  };
+  add(0.00031676724881860165, -459.67409466489585, 2.5222922231317226, "euclidean", false, 476,
+      Vec3(0.49999995785379631, 8.4175992029454799e-08, 0.49999995797021163),
+      {{"camber", 1}, {"count", 126}, {"d_s", 1.2966414990612489}, {"l_s", 2.9999999999999933},
+       {"l_w", 0.19124277105615023}, {"theta_s", 31.340332036509722}});
+  add(0.087011333078167843, 386.82352941176487, 2.3294117647058821, "geodesic", true, 529,
+      Vec3(0.2237623726785738, 0.38811881366071305, 0.38811881366071305));
+  add(0.087011333078167843, 386.82352926639123, 3.3058823529411767, "euclidean", false, 476,
+      Vec3(0.45289797694363892, 0.4512546981349041, 0.095847324921457006));
   scene::EngineOptions options;
   options.keepGoing = true;
   scene::Engine engine(pig, options);
