@@ -150,6 +150,29 @@ TEST(CliReliability, ErrorClassesHaveTheirExitCodes) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 
+TEST(CliReliability, AMissingProgramIsAnEnvironmentErrorAndLeavesNoFolder) {
+  // rsvg-convert (gallery) and ffmpeg (animate --mp4) missing from PATH: exit 3 naming the
+  // program and its Debian package; neither the gallery folder nor the frame folder is created.
+  const auto dir = test::freshTempDir("cli-missing-program");
+  test::CliResult r = test::runCli("PATH=/nonexistent " + std::string(JZ_BINARY) + " gallery -o " +
+                                   (dir / "g").string(), true, /*raw=*/true);
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("rsvg-convert"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("librsvg2-bin"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "g"));
+  const nlohmann::json s = {{"mesh", test::dataPath("npm_bunny.obj").string()},
+                            {"camera", {{"eye", {0, 0, 3}}, {"target", {0, 0, 0}}, {"width", 32}, {"height", 32}}},
+                            {"placements", nlohmann::json::array()}};
+  std::ofstream(dir / "s.json") << s.dump();
+  r = test::runCli("PATH=/nonexistent " + std::string(JZ_BINARY) + " animate " + (dir / "s.json").string() +
+                       " -o " + (dir / "f").string() + " --mp4 " + (dir / "x.mp4").string(),
+                   true, /*raw=*/true);
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "f"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.mp4"));
+}
+
 TEST(CliReliability, JsonErrorsAndScenesThatAreNotScenes) {
   const auto dir = test::freshTempDir("cli-json");
   // A number that overflows a double names its key and line, exit 2 (not an internal error).

@@ -214,10 +214,10 @@ TEST(AnimateCli, MissingFfmpegIsAClearError) {
   const CliRun r = run("animate " + (dir / "bloom.scene.json").string() + " -o " + (dir / "f").string() +
                            " --mp4 " + (dir / "x.mp4").string(),
                        "PATH=/nonexistent");
-  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.code, 3) << r.output;  // the environment, not the input
   EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "x.mp4"));
-  EXPECT_TRUE(listing(dir / "f").empty());  // found out before any frame is rendered
+  EXPECT_FALSE(fs::exists(dir / "f"));  // found out before any frame is rendered
 }
 
 TEST(AnimateCli, HoleOpeningAndClosingKeepsTheMeshManifold) {

@@ -353,6 +353,41 @@ TEST_F(GpuLook, SmoothShadingHasNoFacetStepsOnASphere) {
 using test::CliRun;
 using test::run;
 
+TEST(LookCli, ApplyPngTakesTheLookOptionsThatRenderTakes) {
+  // `apply --png` used to refuse --look (the README promised it); its PNG in a look given on
+  // the command line is the one `render` draws of the same scene in that look.
+  const auto dir = test::freshTempDir("look-apply");
+  std::filesystem::copy_file(test::examplePath("cgal_bull.obj"), dir / "bull.obj");
+  const nlohmann::json j = {{"mesh", "bull.obj"},
+                            {"camera", {{"eye", {0, 0, 2.4}}, {"target", {0, 0, 0}}, {"width", 160}, {"height", 96}}},
+                            {"placements", {{{"pattern", "flower"}, {"scale", 0.25}, {"anchor", {{"face", 6951}}}}}}};
+  std::ofstream(dir / "s.json") << j.dump();
+  const std::string scene = (dir / "s.json").string();
+  auto png = [&](const char* name) {
+    int w = 0, h = 0;
+    return io::readPng(dir / name, &w, &h);
+  };
+  const CliRun plain = run("apply " + scene + " -o " + (dir / "a.obj").string() + " --png " + (dir / "plain.png").string());
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  const CliRun paper = run("apply " + scene + " -o " + (dir / "b.obj").string() + " --png " +
+                           (dir / "paper.png").string() + " --look paper");
+  ASSERT_EQ(paper.code, 0) << paper.output;
+  const CliRun rendered = run("render " + scene + " --look paper -o " + (dir / "render-paper.png").string());
+  ASSERT_EQ(rendered.code, 0) << rendered.output;
+  EXPECT_FALSE(png("paper.png").empty());
+  EXPECT_TRUE(png("paper.png") == png("render-paper.png"));
+  EXPECT_FALSE(png("paper.png") == png("plain.png"));  // the scene has no look: shaded
+  // A negative thickness or crease is refused naming the option (render ignored it silently).
+  const CliRun neg = run("render " + scene + " --thickness=-1 -o " + (dir / "x.png").string());
+  EXPECT_EQ(neg.code, 2) << neg.output;
+  EXPECT_NE(neg.output.find("--thickness: must be >= 0"), std::string::npos) << neg.output;
+  const CliRun crease = run("apply " + scene + " -o " + (dir / "c.obj").string() + " --crease=-5");
+  EXPECT_EQ(crease.code, 2) << crease.output;
+  EXPECT_NE(crease.output.find("--crease"), std::string::npos) << crease.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.obj"));
+}
+
 TEST(LookCli, CowRendersInEveryLookAndExports) {
   const auto dir = test::freshTempDir("look-cli");
   const std::string scene = test::examplePath("cow_paper.scene.json").string();

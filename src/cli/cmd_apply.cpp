@@ -95,7 +95,7 @@ std::size_t reportProblems(const Applied& a) {
 void addApplyCommand(CLI::App& app) {
   struct Opts {
     std::string scene, out, png, timings, svgDir;
-    std::optional<double> thickness;  // unset: the scene look's
+    LookOptions look;  // the written mesh's shell and the --png render
     double svgScale = 1.0;
     std::string compute = "auto";
     bool keepGoing = false;
@@ -104,10 +104,9 @@ void addApplyCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("apply", "Cut a scene's placements into its mesh and write the result");
   cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
   cmd->add_option("-o,--out", o->out, "Output mesh (.obj, .ply, .gltf or .glb)")->required();
-  cmd->add_option("--png", o->png, "Also render the cut mesh at the scene camera to this PNG (in the scene's look)");
-  cmd->add_option("--thickness", o->thickness,
-                  "Write the solid paper shell of this thickness (model units) instead of the surface "
-                  "(default: the scene look's thickness, 0 = the surface)");
+  cmd->add_option("--png", o->png, "Also render the cut mesh at the scene camera to this PNG (in the scene's look unless the look options say otherwise)");
+  o->look.add(*cmd, "Write (and draw with --png) the solid paper shell of this thickness (model units) "
+                    "instead of the surface (default: the scene look's thickness, 0 = the surface)");
   cmd->add_option("--svg", o->svgDir, "Also write one cut file (SVG: cut and score layers) per placement into this folder");
   cmd->add_option("--svg-scale", o->svgScale, "Millimetres per model unit in the cut files (default 1)");
   cmd->add_flag("--keep-going", o->keepGoing,
@@ -124,10 +123,9 @@ void addApplyCommand(CLI::App& app) {
       ->check(CLI::IsMember({"text", "json"}));
   cmd->callback([o, timings] {
     if (timings->count() > 0 && o->timings.empty()) o->timings = "text";
-    if (o->thickness && *o->thickness < 0) throw Error(ErrorCode::InvalidArgument, "--thickness: must be >= 0");
     if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
     const scene::Scene s = io::readScene(o->scene);
-    const Look look = io::resolveLook(o->scene, s);
+    const Look look = o->look.resolve(io::resolveLook(o->scene, s));
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
     // Every output is checked before any work and written only if all of them can be.
     std::vector<std::filesystem::path> inputs{o->scene, meshPath};
@@ -148,7 +146,7 @@ void addApplyCommand(CLI::App& app) {
     Gpu gpu;
     const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute), o->keepGoing);
     t0 = Clock::now();
-    writeCutMesh(outs.temporary(meshOut), a.result.mesh, o->thickness.value_or(look.thickness), look.creaseDeg);
+    writeCutMesh(outs.temporary(meshOut), a.result.mesh, look.thickness, look.creaseDeg);
     const double writeMs = ms(t0);
     const bool json = o->timings == "json";
     if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look, outs.temporary(*pngOut));

@@ -97,8 +97,7 @@ void addGalleryCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("gallery", "Write every pattern and the paper's figure sheets as SVG and PNG");
   cmd->add_option("-o,--out", *dir, "Output folder (created if missing)")->required();
   cmd->callback([dir] {
-    std::filesystem::create_directories(*dir);
-    io::writeGallery(*dir);
+    io::writeGallery(*dir);  // creates the folder once it knows rsvg-convert is there
     std::cout << "wrote the gallery to " << *dir << "\n";
   });
 }

@@ -23,7 +23,7 @@ std::filesystem::path findFfmpeg() {
     const std::filesystem::path p = std::filesystem::path(dir) / "ffmpeg";
     if (::access(p.c_str(), X_OK) == 0) return p;
   }
-  throw Error(ErrorCode::IoError,
+  throw Error(ErrorCode::Environment,
               "--mp4 needs the ffmpeg executable, and there is none on PATH: install the Debian "
               "package ffmpeg (tools/jz installs it), or leave out --mp4 (the PNG frames are "
               "written either way)");
@@ -48,7 +48,7 @@ void encodeMp4(const std::filesystem::path& ffmpeg, const std::string& pattern, 
     argv.push_back(nullptr);
     pid_t pid = 0;
     if (posix_spawn(&pid, ffmpeg.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-      throw Error(ErrorCode::IoError, out.string() + ": cannot start " + ffmpeg.string());
+      throw Error(ErrorCode::Environment, out.string() + ": cannot start " + ffmpeg.string());
     int status = 0;
     while (waitpid(pid, &status, 0) < 0)
       if (errno != EINTR) throw Error(ErrorCode::IoError, out.string() + ": lost the ffmpeg process");

@@ -6,7 +6,7 @@
 
 namespace jz::cli {
 
-/// Full path of the ffmpeg executable on PATH; throws jz::Error(IoError) with what to install
+/// Full path of the ffmpeg executable on PATH; throws jz::Error(Environment, exit 3) with what to install
 /// when there is none.
 std::filesystem::path findFfmpeg();
 

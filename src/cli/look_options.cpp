@@ -9,7 +9,7 @@
 
 namespace jz::cli {
 
-void LookOptions::add(CLI::App& cmd) {
+void LookOptions::add(CLI::App& cmd, const std::string& thicknessHelp) {
   cmd.add_option("--look", style, "paper (rims outlined, a distinct inside) | flat2d (flat paper "
                                   "red over a background, holes show it) | shaded");
   cmd.add_option("--background", background, "PNG behind the model and seen through holes");
@@ -19,7 +19,7 @@ void LookOptions::add(CLI::App& cmd) {
                "Outline the model where it meets the background (default for --look flat2d with "
                "--outline, where it outlines the cuts too)");
   cmd.add_flag("--no-silhouette", noSilhouette, "Do not outline the model against the background");
-  cmd.add_option("--thickness", thickness, "Paper thickness in model units: draw the solid shell");
+  cmd.add_option("--thickness", thickness, thicknessHelp);
   cmd.add_option("--crease", creaseDeg, "Smooth-shading crease angle in degrees (default 40)");
 }
 
@@ -41,10 +41,15 @@ Look LookOptions::resolve(const Look& fromScene) const {
     throw Error(ErrorCode::InvalidArgument, "--silhouette and --no-silhouette: choose one");
   if (silhouette) look.silhouette = true;
   if (noSilhouette) look.silhouette = false;
-  if (thickness >= 0) look.thickness = thickness;
-  if (creaseDeg >= 0) {
-    if (creaseDeg > 180) throw Error(ErrorCode::InvalidArgument, "--crease: must be in [0, 180]");
-    look.creaseDeg = creaseDeg;
+  // A negative value is refused, not read as "unset" (it used to be ignored silently).
+  if (thickness) {
+    if (!(*thickness >= 0)) throw Error(ErrorCode::InvalidArgument, "--thickness: must be >= 0");
+    look.thickness = *thickness;
+  }
+  if (creaseDeg) {
+    if (!(*creaseDeg >= 0 && *creaseDeg <= 180))
+      throw Error(ErrorCode::InvalidArgument, "--crease: must be in [0, 180]");
+    look.creaseDeg = *creaseDeg;
   }
   return look;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The look options shared by `render` and `apply --png` (core/look.h), rendering a mesh in a
+// The look options shared by `render`, `animate` and `apply` (core/look.h), rendering a mesh in a
 // look, and writing a cut mesh in the format its extension names (.obj .ply .gltf .glb),
 // optionally as the solid paper shell.
 #include <CLI/CLI.hpp>
@@ -20,10 +20,12 @@ struct LookOptions {
   std::string background;  // PNG
   bool outline = false, noOutline = false;
   bool silhouette = false, noSilhouette = false;
-  double thickness = -1;   // < 0: the scene's
-  double creaseDeg = -1;   // < 0: the scene's
+  std::optional<double> thickness;  // unset: the scene's
+  std::optional<double> creaseDeg;  // unset: the scene's
 
-  void add(CLI::App& cmd);
+  /// thicknessHelp: what --thickness does in this command (apply writes the shell too).
+  void add(CLI::App& cmd, const std::string& thicknessHelp =
+                              "Paper thickness in model units: draw the solid shell (0 = the surface)");
   /// The scene's look (io::resolveLook; Look{} for a bare mesh) with these options on top.
   /// Throws jz::Error(InvalidArgument) naming the option.
   [[nodiscard]] Look resolve(const Look& fromScene) const;

@@ -252,7 +252,7 @@ void renderSvgToPng(const std::filesystem::path& svg, const std::filesystem::pat
 
 void writeGallery(const std::filesystem::path& dir) {
   if (!haveRsvgConvert())
-    throw Error(ErrorCode::IoError,
+    throw Error(ErrorCode::Environment,
                 "gallery: rsvg-convert not found on PATH (install librsvg2-bin); it renders the "
                 "PNGs from the SVGs");
   std::error_code ec;

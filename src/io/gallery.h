@@ -35,8 +35,8 @@ std::vector<GallerySheet> gallerySheets();
 std::string sheetSvg(const GallerySheet& sheet);
 
 /// Writes DIR/<id>.svg and DIR/<id>.png for every pattern at its defaults and
-/// DIR/<sheet>.svg/.png for every sheet; creates DIR. Throws jz::Error(IoError) if rsvg-convert
-/// is not installed (before writing anything) or fails.
+/// DIR/<sheet>.svg/.png for every sheet; creates DIR. Throws jz::Error(Environment) if rsvg-convert
+/// is not installed (before creating or writing anything), IoError if it fails.
 void writeGallery(const std::filesystem::path& dir);
 
 /// True if rsvg-convert is on PATH.
