@@ -8,8 +8,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -171,6 +174,40 @@ TEST(CliReliability, AMissingProgramIsAnEnvironmentErrorAndLeavesNoFolder) {
   EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "f"));
   EXPECT_FALSE(std::filesystem::exists(dir / "x.mp4"));
+}
+
+TEST(CliReliability, AGalleryThatFailsHalfwayLeavesNoNewFileAndTheOldOnesIntact) {
+  // An rsvg-convert that fails (a stand-in on PATH): before, the folder and the first SVG were
+  // left behind; the gallery is now one set of outputs, renamed into place at the end.
+  const auto dir = test::freshTempDir("cli-gallery-fails");
+  std::filesystem::create_directories(dir / "bin");
+  {
+    std::ofstream f(dir / "bin" / "rsvg-convert");
+    f << "#!/bin/sh\nexit 1\n";
+  }
+  std::filesystem::permissions(dir / "bin" / "rsvg-convert", std::filesystem::perms::owner_all);
+  const std::string env = "PATH=" + (dir / "bin").string() + ":/usr/bin:/bin ";
+  test::CliResult r = test::runCli(env + std::string(JZ_BINARY) + " gallery -o " + (dir / "new").string(), true, true);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("rsvg-convert failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((dir / "new").string()), std::string::npos) << r.output;  // names the target
+  std::filesystem::create_directories(dir / "old");
+  std::ofstream(dir / "old" / "eye1.svg") << "old";
+  r = test::runCli(env + std::string(JZ_BINARY) + " gallery -o " + (dir / "old").string(), true, true);
+  EXPECT_EQ(r.code, 2) << r.output;
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"bin", "old"}));
+  std::vector<std::string> inOld;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "old")) inOld.push_back(e.path().filename().string());
+  EXPECT_EQ(inOld, (std::vector<std::string>{"eye1.svg"}));
+  std::ifstream in(dir / "old" / "eye1.svg");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "old");
+  // A gallery whose parent folder does not exist is refused before anything is made.
+  r = test::runCli("gallery -o " + (dir / "no" / "such").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
 }
 
 TEST(CliReliability, JsonErrorsAndScenesThatAreNotScenes) {

@@ -3,12 +3,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/pipeline.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/gallery.h"
+#include "io/output_set.h"
 #include "io/pattern_json.h"
 #include "io/svg_preview.h"
 #include "io/svg_reader.h"
@@ -21,6 +23,13 @@ namespace {
 
 // `patterns --svg design.svg`: what was read, the pattern it makes, the check, a preview.
 void previewSvg(const std::string& file, std::string preview, const std::vector<std::string>& params) {
+  // The preview and its PNG are checked before any work and appear together or not at all.
+  if (preview.empty()) preview = std::filesystem::path(file).stem().string() + ".preview.svg";
+  io::OutputSet outs({file});
+  const std::size_t svgOut = outs.add(preview, {".svg"}, "--preview");
+  std::optional<std::size_t> pngOut;
+  const std::filesystem::path png = std::filesystem::path(preview).replace_extension(".png");
+  if (io::haveRsvgConvert()) pngOut = outs.add(png, {".png"}, "--preview (its PNG)");
   const pattern::SvgDesign design = io::readSvgDesign(file);
   pattern::PatternInput in;
   for (const std::string& kv : params) {
@@ -54,16 +63,11 @@ void previewSvg(const std::string& file, std::string preview, const std::vector<
             << geom2::loopCount(r.polygons) << " loops, area " << pattern::formatNumber(geom2::area(r.polygons))
             << " (pattern units)\n";
   std::cout << "check: " << r.check.summary() << (r.check.ok() ? "" : "; " + r.check.problems()) << "\n";
-  if (preview.empty()) preview = std::filesystem::path(file).stem().string() + ".preview.svg";
-  checkNotInput(preview, {file});
-  io::writeTextAtomically(preview, io::svgPatternPreview(r, std::filesystem::path(file).filename().string()));
+  io::writeTextAtomically(outs.temporary(svgOut), io::svgPatternPreview(r, std::filesystem::path(file).filename().string()));
+  if (pngOut) io::renderSvgToPng(outs.temporary(svgOut), outs.temporary(*pngOut), png);
+  outs.commit();
   std::cout << "wrote " << preview << "\n";
-  if (io::haveRsvgConvert()) {
-    const std::filesystem::path png = std::filesystem::path(preview).replace_extension(".png");
-    checkNotInput(png, {file});
-    io::renderSvgToPng(preview, png);
-    std::cout << "wrote " << png.string() << "\n";
-  }
+  if (pngOut) std::cout << "wrote " << png.string() << "\n";
 }
 
 }  // namespace
@@ -95,9 +99,9 @@ void addPatternsCommand(CLI::App& app) {
 void addGalleryCommand(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("gallery", "Write every pattern and the paper's figure sheets as SVG and PNG");
-  cmd->add_option("-o,--out", *dir, "Output folder (created if missing)")->required();
+  cmd->add_option("-o,--out", *dir, "Output folder: an existing one, or a new one (in an existing folder) that appears with its files")->required();
   cmd->callback([dir] {
-    io::writeGallery(*dir);  // creates the folder once it knows rsvg-convert is there
+    io::writeGallery(*dir);  // all files or none; checks for rsvg-convert first
     std::cout << "wrote the gallery to " << *dir << "\n";
   });
 }

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "geom2/boolean.h"
 #include "io/atomic_file.h"
+#include "io/output_set.h"
 #include "io/svg.h"
 
 namespace jz::io {
@@ -241,12 +242,13 @@ std::string sheetSvg(const GallerySheet& sheet) {
 
 bool haveRsvgConvert() { return std::system("command -v rsvg-convert > /dev/null 2>&1") == 0; }
 
-void renderSvgToPng(const std::filesystem::path& svg, const std::filesystem::path& png) {
+void renderSvgToPng(const std::filesystem::path& svg, const std::filesystem::path& png,
+                    const std::filesystem::path& named) {
   writeAtomically(png, [&](const std::filesystem::path& tmp) {
     const std::string cmd = "rsvg-convert -b white -o " + shellQuote(tmp.string()) + " " +
                             shellQuote(svg.string()) + " 2>&1";
     if (std::system(cmd.c_str()) != 0)
-      throw Error(ErrorCode::IoError, png.string() + ": rsvg-convert failed on " + svg.string());
+      throw Error(ErrorCode::IoError, (named.empty() ? png : named).string() + ": rsvg-convert failed");
   });
 }
 
@@ -255,13 +257,13 @@ void writeGallery(const std::filesystem::path& dir) {
     throw Error(ErrorCode::Environment,
                 "gallery: rsvg-convert not found on PATH (install librsvg2-bin); it renders the "
                 "PNGs from the SVGs");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error(ErrorCode::IoError, dir.string() + ": cannot create folder (" + ec.message() + ")");
+  OutputSet outs;
+  const std::size_t folder = outs.addFolder(dir, "gallery -o");
   auto emit = [&](const std::string& stem, const std::string& svg) {
-    const std::filesystem::path svgPath = dir / (stem + ".svg");
-    writeTextAtomically(svgPath, svg);
-    renderSvgToPng(svgPath, dir / (stem + ".png"));
+    const std::size_t s = outs.addInFolder(folder, stem + ".svg", {".svg"}, "gallery -o");
+    const std::size_t p = outs.addInFolder(folder, stem + ".png", {".png"}, "gallery -o");
+    writeTextAtomically(outs.temporary(s), svg);
+    renderSvgToPng(outs.temporary(s), outs.temporary(p), outs.target(p));
   };
   for (const pattern::PatternInfo& info : pattern::allPatterns()) {
     const geom2::PolygonSet set = pattern::buildPattern(info.id, {});
@@ -271,6 +273,7 @@ void writeGallery(const std::filesystem::path& dir) {
     emit(info.id, patternToSvg(set, 500.0 / std::max(extent, 1e-6)));
   }
   for (const GallerySheet& s : gallerySheets()) emit(s.name, sheetSvg(s));
+  outs.commit();
 }
 
 }  // namespace jz::io

@@ -35,14 +35,18 @@ std::vector<GallerySheet> gallerySheets();
 std::string sheetSvg(const GallerySheet& sheet);
 
 /// Writes DIR/<id>.svg and DIR/<id>.png for every pattern at its defaults and
-/// DIR/<sheet>.svg/.png for every sheet; creates DIR. Throws jz::Error(Environment) if rsvg-convert
-/// is not installed (before creating or writing anything), IoError if it fails.
+/// DIR/<sheet>.svg/.png for every sheet, all or none (io/output_set.h): DIR is an existing
+/// folder, or a new one whose parent exists and which appears with its files. Throws
+/// jz::Error(Environment) if rsvg-convert is not installed (before anything is made),
+/// IoError if DIR cannot be used or rsvg-convert fails (leaving no new file).
 void writeGallery(const std::filesystem::path& dir);
 
 /// True if rsvg-convert is on PATH.
 bool haveRsvgConvert();
 
-/// Renders an SVG file to PNG with rsvg-convert (white background), atomically.
-void renderSvgToPng(const std::filesystem::path& svg, const std::filesystem::path& png);
+/// Renders an SVG file to PNG with rsvg-convert (white background), atomically. named: the
+/// PNG's name in messages when png is a temporary (empty: png).
+void renderSvgToPng(const std::filesystem::path& svg, const std::filesystem::path& png,
+                    const std::filesystem::path& named = {});
 
 }  // namespace jz::io
