@@ -177,37 +177,52 @@ TEST(CliReliability, AMissingProgramIsAnEnvironmentErrorAndLeavesNoFolder) {
 }
 
 TEST(CliReliability, AGalleryThatFailsHalfwayLeavesNoNewFileAndTheOldOnesIntact) {
-  // An rsvg-convert that fails (a stand-in on PATH): before, the folder and the first SVG were
-  // left behind; the gallery is now one set of outputs, renamed into place at the end.
+  // An rsvg-convert that fails (a stand-in on PATH, saying which files it was given): before,
+  // the folder and the first SVG were left behind; the gallery is now one set of outputs,
+  // renamed into place at the end.
   const auto dir = test::freshTempDir("cli-gallery-fails");
-  std::filesystem::create_directories(dir / "bin");
-  {
-    std::ofstream f(dir / "bin" / "rsvg-convert");
-    f << "#!/bin/sh\nexit 1\n";
-  }
-  std::filesystem::permissions(dir / "bin" / "rsvg-convert", std::filesystem::perms::owner_all);
-  const std::string env = "PATH=" + (dir / "bin").string() + ":/usr/bin:/bin ";
-  test::CliResult r = test::runCli(env + std::string(JZ_BINARY) + " gallery -o " + (dir / "new").string(), true, true);
+  auto standIn = [&](const std::string& folder, const std::string& body) {
+    std::filesystem::create_directories(dir / folder);
+    std::ofstream(dir / folder / "rsvg-convert") << "#!/bin/sh\n" << body << "\n";
+    std::filesystem::permissions(dir / folder / "rsvg-convert", std::filesystem::perms::owner_all);
+    return "PATH=" + (dir / folder).string() + ":/usr/bin:/bin " + std::string(JZ_BINARY);
+  };
+  // rsvg-convert -b white -o PNG SVG
+  const std::string failing = standIn("bin", "echo \"cannot write $4 from $5\" >&2; exit 1");
+  test::CliResult r = test::runCli(failing + " gallery -o " + (dir / "new").string(), true, true);
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("rsvg-convert failed"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find((dir / "new").string()), std::string::npos) << r.output;  // names the target
+  // Its words, with the temporaries it was given named as the files they become.
+  EXPECT_NE(r.output.find((dir / "new" / "eye1.png").string() + ": rsvg-convert failed on " +
+                          (dir / "new" / "eye1.svg").string() + " (cannot write " +
+                          (dir / "new" / "eye1.png").string() + " from " + (dir / "new" / "eye1.svg").string() + ")"),
+            std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(".tmp-"), std::string::npos) << r.output;
   std::filesystem::create_directories(dir / "old");
   std::ofstream(dir / "old" / "eye1.svg") << "old";
-  r = test::runCli(env + std::string(JZ_BINARY) + " gallery -o " + (dir / "old").string(), true, true);
+  r = test::runCli(failing + " gallery -o " + (dir / "old").string(), true, true);
   EXPECT_EQ(r.code, 2) << r.output;
   std::vector<std::string> left;
   for (const auto& e : std::filesystem::directory_iterator(dir)) left.push_back(e.path().filename().string());
   std::sort(left.begin(), left.end());
-  EXPECT_EQ(left, (std::vector<std::string>{"bin", "old"}));
+  EXPECT_EQ(left, (std::vector<std::string>{"bin", "old"}));  // no new folder, no temporary
   std::vector<std::string> inOld;
   for (const auto& e : std::filesystem::directory_iterator(dir / "old")) inOld.push_back(e.path().filename().string());
   EXPECT_EQ(inOld, (std::vector<std::string>{"eye1.svg"}));
   std::ifstream in(dir / "old" / "eye1.svg");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "old");
   // A gallery whose parent folder does not exist is refused before anything is made.
-  r = test::runCli("gallery -o " + (dir / "no" / "such").string());
+  r = test::runCli(failing + " gallery -o " + (dir / "no" / "such").string(), true, true);
   EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "no"));
+  // "DIR/" names DIR: a new folder given with a trailing slash (its parent_path() is DIR).
+  const std::string working = standIn("bin-ok", "printf png > \"$4\"");
+  r = test::runCli(working + " gallery -o " + (dir / "slash").string() + "/", true, true);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "slash" / "eye1.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "slash" / "fig2.svg"));
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
 TEST(CliReliability, JsonErrorsAndScenesThatAreNotScenes) {

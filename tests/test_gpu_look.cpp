@@ -378,14 +378,27 @@ TEST(LookCli, ApplyPngTakesTheLookOptionsThatRenderTakes) {
   EXPECT_TRUE(png("paper.png") == png("render-paper.png"));
   EXPECT_FALSE(png("paper.png") == png("plain.png"));  // the scene has no look: shaded
   // A negative thickness or crease is refused naming the option (render ignored it silently).
-  const CliRun neg = run("render " + scene + " --thickness=-1 -o " + (dir / "x.png").string());
-  EXPECT_EQ(neg.code, 2) << neg.output;
-  EXPECT_NE(neg.output.find("--thickness: must be >= 0"), std::string::npos) << neg.output;
-  const CliRun crease = run("apply " + scene + " -o " + (dir / "c.obj").string() + " --crease=-5");
+  for (const std::string& bad : {"render " + scene + " --thickness=-1 -o " + (dir / "x.png").string(),
+                                "apply " + scene + " --thickness=-1 -o " + (dir / "x.obj").string(),
+                                "apply " + scene + " --thickness inf -o " + (dir / "x.obj").string()}) {
+    const CliRun r = run(bad);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("--thickness: must be a finite number >= 0"), std::string::npos) << bad << "\n" << r.output;
+  }
+  const CliRun crease = run("apply " + scene + " -o " + (dir / "x.obj").string() + " --crease=-5");
   EXPECT_EQ(crease.code, 2) << crease.output;
-  EXPECT_NE(crease.output.find("--crease"), std::string::npos) << crease.output;
+  EXPECT_NE(crease.output.find("--crease: must be in [0, 180]"), std::string::npos) << crease.output;
+  // An option that only changes the render, without --png, is refused rather than ignored.
+  const CliRun noPng = run("apply " + scene + " -o " + (dir / "x.obj").string() + " --look paper");
+  EXPECT_EQ(noPng.code, 2) << noPng.output;
+  EXPECT_NE(noPng.output.find("--look: only changes the --png render"), std::string::npos) << noPng.output;
+  // A background that cannot be read is named by the option it came from.
+  const CliRun bg = run("apply " + scene + " -o " + (dir / "x.obj").string() + " --png " + (dir / "x.png").string() +
+                        " --background " + (dir / "none.png").string());
+  EXPECT_EQ(bg.code, 2) << bg.output;
+  EXPECT_NE(bg.output.find("--background: " + (dir / "none.png").string()), std::string::npos) << bg.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "c.obj"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.obj"));
 }
 
 TEST(LookCli, CowRendersInEveryLookAndExports) {

@@ -116,7 +116,7 @@ void addAnimateCommand(CLI::App& app) {
       const std::filesystem::path ffmpeg = o->mp4.empty() ? std::filesystem::path() : findFfmpeg();
       const Look look = o->look.resolve(io::resolveLook(scenePath, doc));
       if (!look.background.empty() && !o->mp4.empty()) checkNotInput(o->mp4, {look.background});
-      const auto background = loadBackground(look);
+      const auto background = loadBackground(look, o->look.backgroundOrigin());
       const surface::Mesh base = io::readMesh(meshPath);
 
       Gpu gpu;

@@ -1,6 +1,7 @@
-// jianzhi apply SCENE -o OUT.{obj,ply,gltf,glb} [--png OUT.png] [--thickness T]
-//   [--svg DIR [--svg-scale MM]] [--timings[=json]] [--keep-going]: cut every placement of a
-//   scene and write the result, all outputs or none.
+// jianzhi apply SCENE -o OUT.{obj,ply,gltf,glb} [--png OUT.png] [look options: --thickness T
+//   writes the shell, the others change the --png render] [--svg DIR [--svg-scale MM]]
+//   [--timings[=json]] [--keep-going]: cut every placement of a scene and write the result,
+//   all outputs or none.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -126,6 +127,9 @@ void addApplyCommand(CLI::App& app) {
     if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
     const scene::Scene s = io::readScene(o->scene);
     const Look look = o->look.resolve(io::resolveLook(o->scene, s));
+    if (o->png.empty() && !o->look.drawingOnlyOptionGiven().empty())
+      throw Error(ErrorCode::InvalidArgument,
+                  o->look.drawingOnlyOptionGiven() + ": only changes the --png render, and there is no --png");
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
     // Every output is checked before any work and written only if all of them can be.
     std::vector<std::filesystem::path> inputs{o->scene, meshPath};
@@ -134,6 +138,8 @@ void addApplyCommand(CLI::App& app) {
     const std::size_t meshOut = outs.add(o->out, {".obj", ".ply", ".gltf", ".glb"}, "-o");
     std::optional<std::size_t> pngOut;
     if (!o->png.empty()) pngOut = outs.add(o->png, {".png"}, "--png");
+    // Read before the cut, so that a bad image fails the command first.
+    const auto background = pngOut ? loadBackground(look, o->look.backgroundOrigin()) : nullptr;
     std::optional<std::size_t> svgFolder;
     if (!o->svgDir.empty()) svgFolder = outs.addFolder(o->svgDir, "--svg");
     using Clock = std::chrono::steady_clock;
@@ -149,7 +155,7 @@ void addApplyCommand(CLI::App& app) {
     writeCutMesh(outs.temporary(meshOut), a.result.mesh, look.thickness, look.creaseDeg);
     const double writeMs = ms(t0);
     const bool json = o->timings == "json";
-    if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look, outs.temporary(*pngOut));
+    if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look, background, outs.temporary(*pngOut));
     // Cut files and timings are per expanded placement (a mirror partner is cut on its own).
     std::vector<std::filesystem::path> cutFiles;
     if (svgFolder) cutFiles = writeCutFiles(outs, *svgFolder, base, a, o->svgScale);

@@ -8,7 +8,6 @@
 #include "cli/commands.h"
 #include "cli/pipeline.h"
 #include "core/error.h"
-#include "io/atomic_file.h"
 #include "io/gallery.h"
 #include "io/output_set.h"
 #include "io/pattern_json.h"
@@ -63,8 +62,8 @@ void previewSvg(const std::string& file, std::string preview, const std::vector<
             << geom2::loopCount(r.polygons) << " loops, area " << pattern::formatNumber(geom2::area(r.polygons))
             << " (pattern units)\n";
   std::cout << "check: " << r.check.summary() << (r.check.ok() ? "" : "; " + r.check.problems()) << "\n";
-  io::writeTextAtomically(outs.temporary(svgOut), io::svgPatternPreview(r, std::filesystem::path(file).filename().string()));
-  if (pngOut) io::renderSvgToPng(outs.temporary(svgOut), outs.temporary(*pngOut), png);
+  outs.writeText(svgOut, io::svgPatternPreview(r, std::filesystem::path(file).filename().string()));
+  if (pngOut) io::renderSvgToPng(outs.temporary(svgOut), outs.temporary(*pngOut), png, preview);
   outs.commit();
   std::cout << "wrote " << preview << "\n";
   if (pngOut) std::cout << "wrote " << png.string() << "\n";

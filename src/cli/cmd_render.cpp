@@ -40,6 +40,7 @@ void addRenderCommand(CLI::App& app) {
       if (!look.background.empty()) inputs.push_back(look.background);
       io::OutputSet outs(inputs);
       const std::size_t png = outs.add(o->out, {".png"}, "-o");
+      const auto background = loadBackground(look, o->look.backgroundOrigin());
       const surface::Mesh base = io::readMesh(meshPath);
       const Applied a = applyNamingScene(gpu, base, s, in, parseComputeChoice(o->compute));
       // Camera options given on the command line replace the scene's camera.
@@ -49,7 +50,7 @@ void addRenderCommand(CLI::App& app) {
           cam = o->camera.resolve(base);
           break;
         }
-      renderLookToPng(gpu, a.result.mesh, cam, look, outs.temporary(png));
+      renderLookToPng(gpu, a.result.mesh, cam, look, background, outs.temporary(png));
       outs.commit();
       used = cam;
     } else {
@@ -58,9 +59,10 @@ void addRenderCommand(CLI::App& app) {
       if (!look.background.empty()) inputs.push_back(look.background);
       io::OutputSet outs(inputs);
       const std::size_t png = outs.add(o->out, {".png"}, "-o");
+      const auto background = loadBackground(look, o->look.backgroundOrigin());
       const surface::Mesh mesh = io::readMesh(in);
       used = o->camera.resolve(mesh);
-      renderLookToPng(gpu, mesh, used, look, outs.temporary(png));
+      renderLookToPng(gpu, mesh, used, look, background, outs.temporary(png));
       outs.commit();
     }
     std::cout << "wrote " << o->out << "\n";

@@ -1,5 +1,7 @@
 #include "cli/look_options.h"
 
+#include <cmath>
+
 #include "core/error.h"
 #include "io/gltf_writer.h"
 #include "io/mesh_io.h"
@@ -20,7 +22,7 @@ void LookOptions::add(CLI::App& cmd, const std::string& thicknessHelp) {
                "--outline, where it outlines the cuts too)");
   cmd.add_flag("--no-silhouette", noSilhouette, "Do not outline the model against the background");
   cmd.add_option("--thickness", thickness, thicknessHelp);
-  cmd.add_option("--crease", creaseDeg, "Smooth-shading crease angle in degrees (default 40)");
+  cmd.add_option("--crease", creaseDeg, "Smooth-shading crease angle in degrees (default: the scene look's, else 40)");
 }
 
 Look LookOptions::resolve(const Look& fromScene) const {
@@ -43,7 +45,8 @@ Look LookOptions::resolve(const Look& fromScene) const {
   if (noSilhouette) look.silhouette = false;
   // A negative value is refused, not read as "unset" (it used to be ignored silently).
   if (thickness) {
-    if (!(*thickness >= 0)) throw Error(ErrorCode::InvalidArgument, "--thickness: must be >= 0");
+    if (!(*thickness >= 0 && std::isfinite(*thickness)))
+      throw Error(ErrorCode::InvalidArgument, "--thickness: must be a finite number >= 0");
     look.thickness = *thickness;
   }
   if (creaseDeg) {
@@ -54,13 +57,23 @@ Look LookOptions::resolve(const Look& fromScene) const {
   return look;
 }
 
-std::shared_ptr<const render::BackgroundImage> loadBackground(const Look& look) {
+std::string LookOptions::drawingOnlyOptionGiven() const {
+  if (!style.empty()) return "--look";
+  if (!background.empty()) return "--background";
+  if (outline) return "--outline";
+  if (noOutline) return "--no-outline";
+  if (silhouette) return "--silhouette";
+  if (noSilhouette) return "--no-silhouette";
+  return "";
+}
+
+std::shared_ptr<const render::BackgroundImage> loadBackground(const Look& look, const std::string& origin) {
   if (look.background.empty()) return nullptr;
   auto img = std::make_shared<render::BackgroundImage>();
   try {
     img->rgba = io::readPng(look.background, &img->width, &img->height);
   } catch (const Error& e) {
-    throw Error(e.code(), std::string("look.background: ") + e.what());
+    throw Error(e.code(), origin + ": " + e.what());
   }
   return img;
 }
@@ -102,8 +115,9 @@ render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& came
 }
 
 void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
+                     const std::shared_ptr<const render::BackgroundImage>& background,
                      const std::filesystem::path& png) {
-  const render::Frame f = renderLook(gpu, mesh, camera, look, loadBackground(look));
+  const render::Frame f = renderLook(gpu, mesh, camera, look, background);
   io::writePng(png, f.width, f.height, f.rgba);
 }
 

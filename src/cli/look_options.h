@@ -29,11 +29,20 @@ struct LookOptions {
   /// The scene's look (io::resolveLook; Look{} for a bare mesh) with these options on top.
   /// Throws jz::Error(InvalidArgument) naming the option.
   [[nodiscard]] Look resolve(const Look& fromScene) const;
+  /// The first option given that only changes a render ("--look", "--background", ...), or
+  /// "" if none: `apply` refuses them without --png.
+  [[nodiscard]] std::string drawingOnlyOptionGiven() const;
+  /// Where a resolved look's background came from, for messages: "--background" or the
+  /// scene's "look.background".
+  [[nodiscard]] std::string backgroundOrigin() const {
+    return background.empty() ? "look.background" : "--background";
+  }
 };
 
 /// The background image of look, or null when it has none. Throws jz::Error(IoError) naming
-/// the file ("look.background: bg.png: cannot read PNG ...").
-std::shared_ptr<const render::BackgroundImage> loadBackground(const Look& look);
+/// where it came from and the file ("look.background: bg.png: cannot read PNG ...").
+std::shared_ptr<const render::BackgroundImage> loadBackground(const Look& look,
+                                                              const std::string& origin = "look.background");
 
 /// Uploads mesh to gpu's renderer as look draws it (the paper shell when look.thickness > 0).
 void uploadLook(Gpu& gpu, const surface::Mesh& mesh, const Look& look);
@@ -48,8 +57,10 @@ render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& came
                          const Look& look,
                          const std::shared_ptr<const render::BackgroundImage>& background);
 
-/// renderLook to a PNG (atomic).
+/// renderLook to a PNG (atomic). background: loadBackground(look), read before the work so
+/// that a bad image fails the command before the cut.
 void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
+                     const std::shared_ptr<const render::BackgroundImage>& background,
                      const std::filesystem::path& png);
 
 /// Writes mesh by extension: .obj/.ply (io/mesh_io.h), .gltf/.glb (io/gltf_writer.h); with

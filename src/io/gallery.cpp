@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "core/error.h"
@@ -243,12 +244,28 @@ std::string sheetSvg(const GallerySheet& sheet) {
 bool haveRsvgConvert() { return std::system("command -v rsvg-convert > /dev/null 2>&1") == 0; }
 
 void renderSvgToPng(const std::filesystem::path& svg, const std::filesystem::path& png,
-                    const std::filesystem::path& named) {
+                    const std::filesystem::path& namedPng, const std::filesystem::path& namedSvg) {
+  const std::string shownPng = (namedPng.empty() ? png : namedPng).string();
+  const std::string shownSvg = (namedSvg.empty() ? svg : namedSvg).string();
   writeAtomically(png, [&](const std::filesystem::path& tmp) {
     const std::string cmd = "rsvg-convert -b white -o " + shellQuote(tmp.string()) + " " +
                             shellQuote(svg.string()) + " 2>&1";
-    if (std::system(cmd.c_str()) != 0)
-      throw Error(ErrorCode::IoError, (named.empty() ? png : named).string() + ": rsvg-convert failed");
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) throw Error(ErrorCode::Environment, shownPng + ": cannot run rsvg-convert");
+    std::string said;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, pipe) && said.size() < 2000) said += buf;
+    if (pclose(pipe) == 0) return;
+    // What rsvg-convert said, with the temporaries it was given named as the user's files.
+    auto replaceAll = [&](const std::string& from, const std::string& to) {
+      for (std::size_t at = said.find(from); at != std::string::npos; at = said.find(from, at + to.size()))
+        said.replace(at, from.size(), to);
+    };
+    replaceAll(tmp.string(), shownPng);
+    replaceAll(svg.string(), shownSvg);
+    while (!said.empty() && (said.back() == '\n' || said.back() == '\r')) said.pop_back();
+    throw Error(ErrorCode::IoError, shownPng + ": rsvg-convert failed on " + shownSvg +
+                                        (said.empty() ? "" : " (" + said + ")"));
   });
 }
 
@@ -262,8 +279,8 @@ void writeGallery(const std::filesystem::path& dir) {
   auto emit = [&](const std::string& stem, const std::string& svg) {
     const std::size_t s = outs.addInFolder(folder, stem + ".svg", {".svg"}, "gallery -o");
     const std::size_t p = outs.addInFolder(folder, stem + ".png", {".png"}, "gallery -o");
-    writeTextAtomically(outs.temporary(s), svg);
-    renderSvgToPng(outs.temporary(s), outs.temporary(p), outs.target(p));
+    outs.writeText(s, svg);
+    renderSvgToPng(outs.temporary(s), outs.temporary(p), outs.target(p), outs.target(s));
   };
   for (const pattern::PatternInfo& info : pattern::allPatterns()) {
     const geom2::PolygonSet set = pattern::buildPattern(info.id, {});

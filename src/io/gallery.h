@@ -44,9 +44,10 @@ void writeGallery(const std::filesystem::path& dir);
 /// True if rsvg-convert is on PATH.
 bool haveRsvgConvert();
 
-/// Renders an SVG file to PNG with rsvg-convert (white background), atomically. named: the
-/// PNG's name in messages when png is a temporary (empty: png).
+/// Renders an SVG file to PNG with rsvg-convert (white background), atomically. namedPng,
+/// namedSvg: the files' names in messages when png and svg are temporaries (empty: as given).
+/// Throws jz::Error(IoError) with what rsvg-convert said.
 void renderSvgToPng(const std::filesystem::path& svg, const std::filesystem::path& png,
-                    const std::filesystem::path& named = {});
+                    const std::filesystem::path& namedPng = {}, const std::filesystem::path& namedSvg = {});
 
 }  // namespace jz::io

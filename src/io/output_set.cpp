@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <fstream>
 
 #include "core/error.h"
 
@@ -24,6 +25,14 @@ OutputSet::~OutputSet() {
   for (const Item& it : items_) fs::remove(it.tmp, ec);
   for (const Folder& d : folders_)
     if (!d.tmp.empty()) fs::remove_all(d.tmp, ec);
+}
+
+void OutputSet::writeText(std::size_t i, const std::string& text) const {
+  std::ofstream f(items_.at(i).tmp, std::ios::binary);
+  if (!f) throw Error(ErrorCode::IoError, items_[i].path.string() + ": cannot open for writing");
+  f << text;
+  f.close();
+  if (!f) throw Error(ErrorCode::IoError, items_[i].path.string() + ": write failed");
 }
 
 void OutputSet::check(const fs::path& path, const std::vector<std::string>& extensions,
@@ -65,7 +74,9 @@ std::size_t OutputSet::add(const fs::path& path, const std::vector<std::string>&
   return items_.size() - 1;
 }
 
-std::size_t OutputSet::addFolder(const fs::path& dir, const std::string& what) {
+std::size_t OutputSet::addFolder(const fs::path& given, const std::string& what) {
+  // "DIR/" names DIR (its parent_path() would be DIR itself).
+  const fs::path dir = given.has_filename() || !given.has_parent_path() ? given : given.parent_path();
   std::error_code ec;
   Folder d{dir, {}, false};
   if (fs::exists(dir, ec)) {

@@ -32,6 +32,8 @@ class OutputSet {
   /// Where to write output i (same folder and extension as its target).
   [[nodiscard]] const std::filesystem::path& temporary(std::size_t i) const { return items_[i].tmp; }
   [[nodiscard]] const std::filesystem::path& target(std::size_t i) const { return items_[i].path; }
+  /// Writes text to output i's temporary; errors name its target.
+  void writeText(std::size_t i, const std::string& text) const;
   /// Renames every temporary onto its target. Throws jz::Error(IoError) if one is missing
   /// (a writer did not write it) or cannot be renamed.
   void commit();
