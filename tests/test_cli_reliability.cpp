@@ -133,6 +133,24 @@ TEST(CliReliability, KilledWhileWritingTheOldFileIsIntact) {
   ASSERT_TRUE(sawTemporary) << "the command never started writing";
   EXPECT_TRUE(WIFSIGNALED(status)) << "the command finished before it was killed";
   EXPECT_EQ(slurp(dir / "out.obj"), old);
+  // The killed command's temporaries are left (nothing runs at SIGKILL); the next command
+  // writing out.obj removes them, and not those of a process still alive (this test's).
+  auto temporaries = [&] {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().filename().string().find(".tmp-") != std::string::npos) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  EXPECT_FALSE(temporaries().empty());
+  const std::string live = ".out.tmp-" + std::to_string(::getpid()) + "-0.obj";
+  std::ofstream(dir / live) << "another command's, being written";
+  std::filesystem::copy_file(test::dataPath("npm_bunny.obj"), dir / "bunny.obj");
+  writeScene(dir / "small.json", "bunny.obj");
+  const test::CliResult again = test::runCli("apply " + (dir / "small.json").string() + " -o " + (dir / "out.obj").string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(temporaries(), std::vector<std::string>{live});
+  EXPECT_NE(slurp(dir / "out.obj"), old);
 }
 
 TEST(CliReliability, ErrorClassesHaveTheirExitCodes) {

@@ -1,6 +1,10 @@
 #include "io/output_set.h"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
 
 #include <algorithm>
 #include <fstream>
@@ -16,6 +20,33 @@ std::string lowerExtension(const fs::path& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
+
+namespace {
+
+// A killed command (SIGKILL, a power cut) leaves its temporaries: ".NAME.tmp-PID-..." beside
+// each output (and a writer's own ".NAME.tmp-PID-N.tmp-PID.ext" inside that), ".DIR.tmp-PID-dK"
+// for a new folder. The next command writing the same output removes those whose process is
+// gone; a live one (another command writing it now) is left alone.
+void removeStaleTemporaries(const fs::path& dir, const std::string& name) {
+  const std::string prefix = "." + name + ".tmp-";
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string f = it->path().filename().string();
+    if (f.compare(0, prefix.size(), prefix) != 0) continue;
+    std::size_t i = prefix.size(), digits = 0;
+    long pid = 0;
+    while (i < f.size() && digits < 10 && std::isdigit(static_cast<unsigned char>(f[i]))) {
+      pid = pid * 10 + (f[i++] - '0');
+      ++digits;
+    }
+    if (digits == 0 || i >= f.size() || f[i] != '-' || pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(pid_t(pid), 0) != 0 && errno == ESRCH) stale.push_back(it->path());
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
+}  // namespace
 
 OutputSet::OutputSet(std::vector<fs::path> inputs) : inputs_(std::move(inputs)) {}
 
@@ -65,6 +96,7 @@ std::size_t OutputSet::add(const fs::path& path, const std::vector<std::string>&
   if (!fs::is_directory(dir, ec))
     throw Error(ErrorCode::IoError, path.string() + ": " + what + ": folder " + dir.string() + " does not exist");
   check(path, extensions, what);
+  removeStaleTemporaries(dir, path.stem().string());
   // The extension stays last: writers pick the format from it. (append, not "." + a
   // temporary string: GCC 12's -Wrestrict warns falsely on that form.)
   Item item{path, dir / (std::string(".").append(path.stem().string()) + ".tmp-" +
@@ -87,6 +119,7 @@ std::size_t OutputSet::addFolder(const fs::path& given, const std::string& what)
     if (!fs::is_directory(parent, ec))
       throw Error(ErrorCode::IoError, dir.string() + ": " + what + ": folder " + parent.string() + " does not exist");
     d.isNew = true;
+    removeStaleTemporaries(parent, dir.filename().string());
   }
   for (const auto& in : inputs_)
     if (fs::exists(dir, ec) && fs::equivalent(dir, in, ec))
