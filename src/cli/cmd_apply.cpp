@@ -127,9 +127,8 @@ void addApplyCommand(CLI::App& app) {
     if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
     const scene::Scene s = io::readScene(o->scene);
     const Look look = o->look.resolve(io::resolveLook(o->scene, s));
-    if (o->png.empty() && !o->look.drawingOnlyOptionGiven().empty())
-      throw Error(ErrorCode::InvalidArgument,
-                  o->look.drawingOnlyOptionGiven() + ": only changes the --png render, and there is no --png");
+    if (const std::string drawOnly = o->look.drawingOnlyOptionGiven(); o->png.empty() && !drawOnly.empty())
+      throw Error(ErrorCode::InvalidArgument, drawOnly + ": only changes the --png render, and there is no --png");
     const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
     // Every output is checked before any work and written only if all of them can be.
     std::vector<std::filesystem::path> inputs{o->scene, meshPath};

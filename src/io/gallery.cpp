@@ -7,7 +7,6 @@
 
 #include "core/error.h"
 #include "geom2/boolean.h"
-#include "io/atomic_file.h"
 #include "io/output_set.h"
 #include "io/svg.h"
 
@@ -245,28 +244,24 @@ bool haveRsvgConvert() { return std::system("command -v rsvg-convert > /dev/null
 
 void renderSvgToPng(const std::filesystem::path& svg, const std::filesystem::path& png,
                     const std::filesystem::path& namedPng, const std::filesystem::path& namedSvg) {
-  const std::string shownPng = (namedPng.empty() ? png : namedPng).string();
-  const std::string shownSvg = (namedSvg.empty() ? svg : namedSvg).string();
-  writeAtomically(png, [&](const std::filesystem::path& tmp) {
-    const std::string cmd = "rsvg-convert -b white -o " + shellQuote(tmp.string()) + " " +
-                            shellQuote(svg.string()) + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) throw Error(ErrorCode::Environment, shownPng + ": cannot run rsvg-convert");
-    std::string said;
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, pipe) && said.size() < 2000) said += buf;
-    if (pclose(pipe) == 0) return;
-    // What rsvg-convert said, with the temporaries it was given named as the user's files.
-    auto replaceAll = [&](const std::string& from, const std::string& to) {
-      for (std::size_t at = said.find(from); at != std::string::npos; at = said.find(from, at + to.size()))
-        said.replace(at, from.size(), to);
-    };
-    replaceAll(tmp.string(), shownPng);
-    replaceAll(svg.string(), shownSvg);
-    while (!said.empty() && (said.back() == '\n' || said.back() == '\r')) said.pop_back();
-    throw Error(ErrorCode::IoError, shownPng + ": rsvg-convert failed on " + shownSvg +
-                                        (said.empty() ? "" : " (" + said + ")"));
-  });
+  const std::string cmd = "rsvg-convert -b white -o " + shellQuote(png.string()) + " " +
+                          shellQuote(svg.string()) + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) throw Error(ErrorCode::Environment, namedPng.string() + ": cannot run rsvg-convert");
+  std::string said;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, pipe) && said.size() < 2000) said += buf;
+  if (pclose(pipe) == 0) return;
+  // What rsvg-convert said, with the temporaries it was given named as the user's files.
+  auto replaceAll = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = said.find(from); at != std::string::npos; at = said.find(from, at + to.size()))
+      said.replace(at, from.size(), to);
+  };
+  replaceAll(png.string(), namedPng.string());
+  replaceAll(svg.string(), namedSvg.string());
+  while (!said.empty() && (said.back() == '\n' || said.back() == '\r')) said.pop_back();
+  throw Error(ErrorCode::IoError, namedPng.string() + ": rsvg-convert failed on " + namedSvg.string() +
+                                      (said.empty() ? "" : " (" + said + ")"));
 }
 
 void writeGallery(const std::filesystem::path& dir) {

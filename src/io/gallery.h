@@ -44,10 +44,10 @@ void writeGallery(const std::filesystem::path& dir);
 /// True if rsvg-convert is on PATH.
 bool haveRsvgConvert();
 
-/// Renders an SVG file to PNG with rsvg-convert (white background), atomically. namedPng,
-/// namedSvg: the files' names in messages when png and svg are temporaries (empty: as given).
-/// Throws jz::Error(IoError) with what rsvg-convert said.
+/// Renders an SVG file to PNG with rsvg-convert (white background). svg and png are temporaries
+/// of an io::OutputSet (which makes the result atomic), namedSvg and namedPng their targets, the
+/// names messages use. Throws jz::Error(IoError) with what rsvg-convert said.
 void renderSvgToPng(const std::filesystem::path& svg, const std::filesystem::path& png,
-                    const std::filesystem::path& namedPng = {}, const std::filesystem::path& namedSvg = {});
+                    const std::filesystem::path& namedPng, const std::filesystem::path& namedSvg);
 
 }  // namespace jz::io
