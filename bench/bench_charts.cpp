@@ -122,7 +122,7 @@ std::vector<Sample> samples(const surface::Mesh& mesh, std::size_t count, std::u
   for (std::size_t f = 0; f < mesh.faceCount(); ++f) cumulative[f] = total += mesh.faceArea(surface::FaceId(f));
   std::vector<std::string> patterns;
   for (const auto& info : pattern::allPatterns())
-    if (!info.needsPoints && !info.needsRegion) patterns.push_back(info.id);
+    if (info.points != pattern::PointsUse::Stroke && !info.needsRegion) patterns.push_back(info.id);
   const double diag = mesh.bounds().diagonal();
   std::vector<Sample> out;
   while (out.size() < count) {

@@ -49,9 +49,10 @@ scene::Placement randomPlacement(FuzzedDataProvider& fdp, double diag) {
     if (fdp.ConsumeIntegralInRange<int>(0, 63) == 0) v = fdp.ConsumeFloatingPoint<double>();
     p.params[spec.name] = v;
   }
-  // Points where the pattern takes them (rarely where it does not): a jittered circle, which
-  // is an outline for crescent-region and a bending line for the others.
-  if (info.needsPoints || info.needsRegion || fdp.ConsumeIntegralInRange<int>(0, 31) == 0) {
+  // Points where the pattern takes them (3 times in 4: free-line and crescent-bars have a
+  // default line without), rarely where it does not: a jittered circle, which is an outline
+  // for crescent-region and a bending line for the others.
+  if (info.needsRegion || fdp.ConsumeIntegralInRange<int>(0, 31) < (info.takesPoints() ? 24 : 1)) {
     const int n = fdp.ConsumeIntegralInRange<int>(info.needsRegion ? 3 : 2, 10);
     const double r = fdp.ConsumeFloatingPointInRange<double>(0.05, 1.5);
     const double arc = info.needsRegion ? 2 * 3.141592653589793 : fdp.ConsumeFloatingPointInRange<double>(0.2, 4);

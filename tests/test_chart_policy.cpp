@@ -160,7 +160,7 @@ TEST(ChartGuarantee, RandomPlacementsOnTheTestMeshesKeepIt) {
     for (std::size_t f = 0; f < mesh.faceCount(); ++f) cumulative.push_back(total += mesh.faceArea(surface::FaceId(f)));
     std::vector<std::string> patterns;
     for (const auto& info : pattern::allPatterns())
-      if (!info.needsPoints && !info.needsRegion) patterns.push_back(info.id);
+      if (info.points != pattern::PointsUse::Stroke && !info.needsRegion) patterns.push_back(info.id);
     for (int i = 0; i < 30; ++i) {
       const auto face = surface::FaceId(std::min<std::size_t>(
           std::lower_bound(cumulative.begin(), cumulative.end(), uniform() * total) - cumulative.begin(),

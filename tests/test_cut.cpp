@@ -279,7 +279,7 @@ TEST(CutPattern, EveryPatternOfTheLibraryCutsIntoAPlaneExactly) {
     if (info.needsRegion) continue;  // crescent-region is laid into a drawn region (§4.2)
     scene::Placement p;
     p.pattern = info.id;
-    if (info.needsPoints) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
+    if (info.takesPoints()) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
     const scene::PlaceResult r = scene::placePattern(grid, p, {faceNear(grid, Vec3(0.05, -0.1, 0)), Vec3(1.0 / 3)}, {});
     const auto t = surface::analyzeTopology(r.cut.mesh);
     EXPECT_TRUE(t.isManifold()) << info.id;
@@ -373,7 +373,7 @@ TEST(CutPattern, EveryPatternOnARegularGridAtManyAnglesAndAnchors) {
         p.pattern = info.id;
         p.rotationDeg = rot;
         p.scale = 0.4;
-        if (info.needsPoints) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
+        if (info.takesPoints()) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
         const scene::PlaceResult r = scene::placePattern(grid, p, {40 * 20 * 2 + 20 * 2, bary}, {});
         const auto t = surface::analyzeTopology(r.cut.mesh);
         EXPECT_TRUE(t.isManifold()) << info.id << " rot " << rot;
@@ -404,7 +404,7 @@ TEST(CutPattern, RandomPlacementsOnRealMeshesNeverBreakTheMesh) {
       p.pattern = info.id;
       p.scale = diag * (0.01 + 0.1 * u(rng));
       p.rotationDeg = 360 * u(rng);
-      if (info.needsPoints) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
+      if (info.takesPoints()) p.points = {{-0.6, -0.1}, {-0.2, 0.15}, {0.3, 0.05}, {0.6, -0.2}};
       const double a = u(rng), b = u(rng) * (1 - a);
       const scene::SurfaceAnchor anchor{surface::FaceId(rng() % m.faceCount()), Vec3(a, b, 1 - a - b)};
       try {

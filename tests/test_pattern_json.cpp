@@ -14,6 +14,7 @@ TEST(PatternListing, JsonMirrorsTheSchema) {
   for (std::size_t i = 0; i < all.size(); ++i) {
     EXPECT_EQ(j[i]["id"], all[i].id);
     EXPECT_EQ(j[i]["needsRegion"], all[i].needsRegion);
+    EXPECT_EQ(j[i]["points"] == "none", !all[i].takesPoints()) << all[i].id;
     ASSERT_EQ(j[i]["params"].size(), all[i].params.size());
     for (std::size_t k = 0; k < all[i].params.size(); ++k) {
       const auto& p = j[i]["params"][k];

@@ -1080,10 +1080,12 @@ void Viewer::setMirror(std::size_t i, const std::optional<scene::MirrorSpec>& m)
 }
 
 namespace {
-// Which drawn region a pattern takes (README "Regions drawn on the model").
+// Which drawn region a pattern takes (README "Regions drawn on the model"): a pattern that
+// follows a curve follows the stroke, one that takes a region outline fills it.
 std::string drawnRegionOf(const std::string& pattern) {
-  if (pattern == "crescent-bars" || pattern == "free-line") return "strip";
-  if (pattern == "crescent-region") return "boundary";
+  const pattern::PatternInfo& info = pattern::patternInfo(pattern);
+  if (info.followsCurve()) return "strip";
+  if (info.needsRegion) return "boundary";
   return "";
 }
 }  // namespace

@@ -4,6 +4,18 @@
 
 namespace jz::io {
 
+namespace {
+const char* pointsUseName(pattern::PointsUse u) {
+  switch (u) {
+    case pattern::PointsUse::Stroke: return "stroke";
+    case pattern::PointsUse::CentralLine: return "central-line";
+    case pattern::PointsUse::Outline: return "outline";
+    case pattern::PointsUse::None: break;
+  }
+  return "none";
+}
+}  // namespace
+
 nlohmann::json patternsJson() {
   nlohmann::json all = nlohmann::json::array();
   for (const pattern::PatternInfo& p : pattern::allPatterns()) {
@@ -19,7 +31,7 @@ nlohmann::json patternsJson() {
     all.push_back({{"id", p.id},
                    {"title", p.title},
                    {"description", p.description},
-                   {"needsPoints", p.needsPoints},
+                   {"points", pointsUseName(p.points)},
                    {"needsRegion", p.needsRegion},
                    {"params", params}});
   }

@@ -4,7 +4,7 @@
 
 namespace jz::io {
 
-/// [{"id", "title", "description", "needsPoints", "needsRegion",
+/// [{"id", "title", "description", "points" ("none", "stroke", "central-line" or "outline"), "needsRegion",
 ///   "params": [{"name", "meaning", "unit", "default", "min", "max", "integer"}]}], in
 /// jz::pattern::allPatterns() order.
 nlohmann::json patternsJson();

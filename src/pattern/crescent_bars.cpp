@@ -22,6 +22,7 @@ PatternInfo crescentBarsInfo() {
                        common::camber(0.2, "crescent camber h_cs / l_s"),
                        common::crescentWidth(0.05),
                    }};
+  info.points = PointsUse::CentralLine;
   return info;
 }
 

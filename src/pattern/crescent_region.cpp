@@ -43,6 +43,7 @@ PatternInfo crescentRegionInfo() {
                        common::gap(0.03, "paper bridge between neighbouring horns on a bar"),
                    }};
   info.needsRegion = true;
+  info.points = PointsUse::Outline;
   return info;
 }
 

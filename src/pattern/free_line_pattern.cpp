@@ -15,7 +15,7 @@ PatternInfo freeLineInfo() {
                        {"taper", "fraction of the length that tapers at each end", "ratio", 0.3,
                         0.02, 0.5},
                    }};
-  info.needsPoints = true;
+  info.points = PointsUse::Stroke;
   return info;
 }
 

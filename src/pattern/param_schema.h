@@ -18,11 +18,23 @@ struct ParamSpec {
   bool integer = false; // counts; resolveParams rounds these to the nearest whole number
 };
 
+/// What a pattern does with PatternInput::points; every use is optional. Stroke and
+/// CentralLine are the patterns that follow a drawn curve (region mode strip, the viewer's
+/// stroke); without points they build a default line.
+enum class PointsUse {
+  None,         // takes no points
+  Stroke,       // the points are the pattern: a stroke through them (free-line)
+  CentralLine,  // a spline the motifs are laid along (crescent-bars; the x axis without)
+  Outline,      // a flat region outline, instead of a drawn one (crescent-region)
+};
+
 struct PatternInfo {
   std::string id, title, description;
   std::vector<ParamSpec> params;
-  bool needsPoints = false;  // uses PatternInput::points (free line, optional central lines)
+  PointsUse points = PointsUse::None;
   bool needsRegion = false;  // uses PatternInput::region (crescent-region)
+  bool takesPoints() const { return points != PointsUse::None; }
+  bool followsCurve() const { return points == PointsUse::Stroke || points == PointsUse::CentralLine; }
 };
 
 using ParamValues = std::map<std::string, double>;

@@ -1,5 +1,6 @@
 #include "pattern/pattern_registry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -79,6 +80,18 @@ BuildContext contextFor(const Entry& e, const PatternInput& input) {
   return ctx;
 }
 
+// "crescent-bars, crescent-region and free-line": the patterns whose PatternInfo takes points.
+std::string takersOfPoints() {
+  std::vector<std::string> ids;
+  for (const Entry& e : registry())
+    if (e.info.takesPoints()) ids.push_back(e.info.id);
+  std::sort(ids.begin(), ids.end());
+  std::string out;
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == ids.size() ? " and " : ", ") + ids[i];
+  return out;
+}
+
 }  // namespace
 
 const std::vector<PatternInfo>& allPatterns() {
@@ -111,8 +124,8 @@ PatternBuild buildPatternParts(std::string_view id, const PatternInput& input) {
   const Entry& e = entry(id);
   const BuildContext ctx = contextFor(e, input);
   // A pattern never silently ignores what it was given.
-  if (!input.points.empty() && !e.info.needsPoints && !e.info.needsRegion && e.info.id != "crescent-bars")
-    ctx.fail("takes no points (only crescent-bars, free-line and crescent-region do)");
+  if (!input.points.empty() && !e.info.takesPoints())
+    ctx.fail("takes no points (" + takersOfPoints() + " do)");
   if (!input.region.empty() && !e.info.needsRegion) ctx.fail("takes no region outline");
   return e.build(ctx);
 }
@@ -159,8 +172,12 @@ std::string patternsText() {
   for (const PatternInfo& p : listed) {
     out += p.id + " - " + p.title + "\n  " + p.description + "\n";
     if (p.id == kSvgPatternId) out += "  input: an SVG file (\"svg\": \"design.svg\" in the placement)\n";
-    if (p.needsPoints) out += "  input: control points (pattern units)\n";
-    if (p.needsRegion) out += "  input: region boundary polygon (pattern units)\n";
+    if (p.points == PointsUse::Stroke)
+      out += "  input: control points of the stroke (pattern units; optional)\n";
+    if (p.points == PointsUse::CentralLine)
+      out += "  input: points of the central line (pattern units; optional, the x axis without)\n";
+    if (p.points == PointsUse::Outline)
+      out += "  input: region boundary polygon, the points (pattern units) or a drawn boundary; optional\n";
     for (const ParamSpec& s : p.params) {
       char buf[512];
       std::snprintf(buf, sizeof buf, "  %-10s %-10s [%s, %s] %s  %s\n", s.name.c_str(),

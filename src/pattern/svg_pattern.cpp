@@ -241,7 +241,7 @@ const PatternInfo& svgPatternInfo() {
           {"min_width", "narrowest paper bridge and hole allowed (0 = 1% of the size)", "model units", 0.0, 0.0, 1e4},
           {"check", "manufacturability check: 0 = off, 1 = warn, 2 = refuse", "count", 2, 0, 2, true},
       },
-      false,
+      PointsUse::None,
       false};
   return info;
 }

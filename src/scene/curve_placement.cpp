@@ -158,7 +158,7 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
                                const PlaceOptions& options,
     std::vector<surface::FaceId>& visited) {
   const auto& info = pattern::patternInfo(p.pattern);
-  if (!info.needsPoints && info.id != "crescent-bars")
+  if (!info.followsCurve())
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern +
                                                 "' does not follow a curve (region mode strip is for "
                                                 "crescent-bars and free-line); use mode circle, or "

@@ -42,7 +42,10 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
   forEachLoop(pattern, [&](const Loop& loop) {
     for (std::size_t i = 0; i < loop.size(); ++i) {
       const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
-      if (!locator.locate(a, 0.0)) ++outside;
+      // A tolerance of round-off size: a vertex on an interior chart edge must not fall
+      // between its two triangles (outside the chart, 1e-12 of its diagonal is still within
+      // the clearance below, so nothing outside passes).
+      if (!locator.locate(a, 1e-12)) ++outside;
       const geom2::Box2 eb{glm::min(a, b), glm::max(a, b)};
       for (const auto& [u, v] : border) {
         const Vec2 c = chart.uv[u], d = chart.uv[v];
