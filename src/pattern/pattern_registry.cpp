@@ -1,6 +1,5 @@
 #include "pattern/pattern_registry.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -80,12 +79,12 @@ BuildContext contextFor(const Entry& e, const PatternInput& input) {
   return ctx;
 }
 
-// "crescent-bars, crescent-region and free-line": the patterns whose PatternInfo takes points.
+// "crescent-bars, crescent-region and free-line": the patterns whose PatternInfo takes points,
+// in registry order.
 std::string takersOfPoints() {
   std::vector<std::string> ids;
   for (const Entry& e : registry())
     if (e.info.takesPoints()) ids.push_back(e.info.id);
-  std::sort(ids.begin(), ids.end());
   std::string out;
   for (std::size_t i = 0; i < ids.size(); ++i)
     out += (i == 0 ? "" : i + 1 == ids.size() ? " and " : ", ") + ids[i];
