@@ -72,6 +72,7 @@ TEST(ChartGuarantee, APlacementPastTheLimitsIsRefusedNotCut) {
   const surface::Mesh sphere = surface::makeIcosphere(4);
   const scene::SurfaceAnchor anchor{nearestFace(sphere, Vec3(0.3, 0.2, 0.93)), Vec3(1.0 / 3)};
   scene::PlaceOptions strict;
+  strict.chartLimits.minAreaRatio = 0.3;
   strict.chartLimits.maxAreaRatio = 0.5;  // no chart of a sphere makes the hole this small
   strict.chartLimits.goodAreaLow = 0.4;
   strict.chartLimits.goodAreaHigh = 0.5;
@@ -80,7 +81,7 @@ TEST(ChartGuarantee, APlacementPastTheLimitsIsRefusedNotCut) {
     FAIL() << "a placement past the limits was cut";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit);
-    EXPECT_NE(std::string(e.what()).find("times the pattern's area (limit 0.5)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("times the pattern's area (allowed 0.3 to 0.5)"), std::string::npos) << e.what();
   }
   // With the default limits the same placement is cut, its hole about the pattern's size.
   const scene::PlaceResult r = scene::placePattern(sphere, eyeAt(0.4), anchor);

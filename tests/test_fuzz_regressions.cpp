@@ -518,7 +518,9 @@ TEST(FuzzRegressions, ALargePatternOverAnEarlierCutsTinyHolesIsCutOrRefusedNever
   add(0.00031676724881860165, -459.67409466489585, 2.5222922231317226, "euclidean", false, 476,
       Vec3(0.49999995785379631, 8.4175992029454799e-08, 0.49999995797021163),
       {{"camber", 1}, {"count", 126}, {"d_s", 1.2966414990612489}, {"l_s", 2.9999999999999933},
-       {"l_w", 0.19124277105615023}, {"theta_s", 31.340332036509722}});
+       {"l_w", 0.19124277105615023}, {"theta_s", 31.340332036509722},
+       // Its crescents overlap (refused by default since): cut as the fuzzer found it, merged.
+       {"check", 1}});
   add(0.087011333078167843, 386.82352941176487, 2.3294117647058821, "geodesic", true, 529,
       Vec3(0.2237623726785738, 0.38811881366071305, 0.38811881366071305));
   add(0.087011333078167843, 386.82352926639123, 3.3058823529411767, "euclidean", false, 476,

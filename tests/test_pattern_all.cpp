@@ -67,11 +67,13 @@ TEST(AllPatterns, SweepOfEveryParameterRangeIsWellFormedOrRejectedByName) {
     int built = 0, total = 0;
     for (const ParamSpec& s : info.params) {
       int builtHere = 0;
-      for (int k = 0; k <= 10; ++k) {
+      // 41 samples: a shared length such as l_w has a range of which only the first few
+      // percent keep one pattern's motifs apart (crescent-bars at its default spacing).
+      for (int k = 0; k <= 40; ++k) {
         PatternInput in;
         in.tolerance = 2e-3;
         in.minFeature = 0.002;
-        in.values = {{s.name, s.minValue + (s.maxValue - s.minValue) * k / 10.0}};
+        in.values = {{s.name, s.minValue + (s.maxValue - s.minValue) * k / 40.0}};
         ++total;
         try {
           const geom2::PolygonSet set = buildPattern(info.id, in);

@@ -62,7 +62,11 @@ std::size_t reportProblems(const Applied& a) {
     if (!st.cut) {
       ++uncut;
       std::cerr << "jianzhi: " << who << " not cut: " << st.error << "\n";
-    } else if (st.report.regionShare > scene::kCoverageWarning) {
+      continue;
+    }
+    for (const std::string& w : st.report.warnings)
+      std::cerr << "jianzhi: warning: " << who << ": " << w << " (cut anyway: params.check = 1)\n";
+    if (st.report.regionShare > scene::kCoverageWarning) {
       std::fprintf(stderr,
                    "jianzhi: warning: %s: its region covers %.0f%% of the model's surface (more than %.0f%%): "
                    "the cut may take more than meant; scale the pattern down or lower the region's k\n",

@@ -115,6 +115,10 @@ void printReports(const Applied& a) {
     std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): " << rep.patternLoops
               << " loops cut, region " << rep.regionFaces << " faces (k = " << rep.k
               << "), pattern area " << rep.patternArea;
+    const auto old = std::cout.precision(3);  // the chart's figures (scene/chart_policy.h)
+    std::cout << ", hole " << rep.areaRatio << " x pattern area, local scale " << rep.minScale << ".."
+              << rep.maxScale << ", reach " << rep.reach << " R, chart " << rep.chartMethod;
+    std::cout.precision(old);
     if (!rep.note.empty()) std::cout << "; " << rep.note;
     const auto& o = a.expanded.origin[i];
     if (o.partner && a.expanded.planes[o.placement]) std::cout << "; mirrored in " << a.expanded.planes[o.placement]->how;

@@ -244,17 +244,24 @@ PolygonSet unionOfPolygons(const PolygonSet& polygons) {
   return out;
 }
 
-std::optional<std::pair<std::size_t, std::size_t>> firstLoopsThatMeet(const std::vector<Loop>& loops) {
+std::optional<std::pair<std::size_t, std::size_t>> firstLoopsThatMeet(
+    const std::vector<Loop>& loops, const std::function<bool(std::size_t, std::size_t)>& keep) {
   std::vector<Box2> boxes;
   boxes.reserve(loops.size());
   for (const Loop& l : loops) boxes.push_back(bounds(l));
   std::optional<std::pair<std::size_t, std::size_t>> met;
   forEachOverlappingBoxPair(boxes, [&](std::size_t j, std::size_t i) {
+    const auto pair = std::minmax(i, j);
+    if (keep && !keep(pair.first, pair.second)) return false;
     if (!loopsMeet(loops[j], boxes[j], loops[i], boxes[i])) return false;
-    met = std::minmax(i, j);
+    met = pair;
     return true;
   });
   return met;
+}
+
+std::optional<std::pair<std::size_t, std::size_t>> firstLoopsThatMeet(const std::vector<Loop>& loops) {
+  return firstLoopsThatMeet(loops, {});
 }
 
 PolygonSet unionOfLoops(const std::vector<Loop>& loops) {

@@ -3,6 +3,7 @@
 // constructions). This is the only translation unit of geom2 that includes CGAL's Boolean
 // headers: they compile slowly, so everything else talks to it through these plain types.
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -43,6 +44,9 @@ PolygonSet unionOfPolygons(const PolygonSet& polygons);
 /// double arithmetic with which the unions find the motifs that meet; nothing if all are apart.
 /// No CGAL: a pattern whose motifs must stay separate asks this before any union.
 std::optional<std::pair<std::size_t, std::size_t>> firstLoopsThatMeet(const std::vector<Loop>& loops);
+/// The same over the pairs keep(i, j) accepts (i < j), e.g. loops of different holes only.
+std::optional<std::pair<std::size_t, std::size_t>> firstLoopsThatMeet(
+    const std::vector<Loop>& loops, const std::function<bool(std::size_t, std::size_t)>& keep);
 
 /// Intersection of two polygon sets (used by tests and templates that clip to a region).
 PolygonSet intersectionOf(const PolygonSet& a, const PolygonSet& b);

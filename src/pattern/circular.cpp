@@ -9,7 +9,7 @@
 namespace jz::pattern {
 
 PatternInfo circularInfo() {
-  return {"circular",
+  PatternInfo info{"circular",
           "Circular pattern (crescents on an n-fold star)",
           "Fig. 5: n crescents on the axes of an n-fold star, each base starting d_c from the "
           "centre and bulging counter-clockwise (exact n-fold rotational symmetry); used for "
@@ -23,6 +23,8 @@ PatternInfo circularInfo() {
               common::crescentWidth(0.05),
               common::direction(90, "direction of the first axis (0 = +x, 90 = up)"),
           }};
+  info.overlapAdvice = "make l_w, camber or l_cs smaller, d_c larger, or n smaller";
+  return info;
 }
 
 PatternBuild buildCircular(const BuildContext& ctx) {
@@ -34,7 +36,7 @@ PatternBuild buildCircular(const BuildContext& ctx) {
   const geom2::Loop local = crescent({t.length, h, ctx["l_w"]}, ctx.tol);
   for (int k = 0; k < t.n; ++k) {
     const Vec2 d = starAxis(t, k);
-    b.loops.push_back(placeOnSegment(local, t.distance * d, (t.distance + t.length) * d));
+    b.add(placeOnSegment(local, t.distance * d, (t.distance + t.length) * d), "crescent " + std::to_string(k + 1));
     b.guides.push_back({Vec2(0), (t.distance + t.length) * d});
   }
   return b;

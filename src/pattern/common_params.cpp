@@ -26,4 +26,13 @@ ParamSpec direction(double defaultValue, std::string meaning) {
   return {"theta", std::move(meaning), "degrees", defaultValue, -360.0, 360.0};
 }
 
+ParamSpec check() {
+  return {"check", "manufacturability check: 0 = off, 1 = warn, 2 = refuse", "count", 2, 0, 2, true};
+}
+
+ParamSpec minWidth() {
+  return {"min_width", "narrowest paper bridge and hole allowed (0 = no width check)", "model units",
+          0.01, 0.0, 0.2};
+}
+
 }  // namespace jz::pattern::common

@@ -23,4 +23,12 @@ ParamSpec barSpacing(double defaultValue, std::string meaning = "bar spacing");
 /// theta: the direction of a radial pattern's first piece, degrees in [-360, 360].
 ParamSpec direction(double defaultValue, std::string meaning = "direction of the first piece (0 = +x, 90 = up)");
 
+/// check: the manufacturability check (pattern/piece_check.h, feature_check.h): 0 off, 1 warn
+/// and cut anyway, 2 refuse (the default). Every pattern takes it.
+ParamSpec check();
+/// min_width: the narrowest paper bridge and hole allowed, model units (times the placement's
+/// scale, like every length) in [0, 0.2]; 0 turns the width checks off. Every built-in pattern
+/// takes it.
+ParamSpec minWidth();
+
 }  // namespace jz::pattern::common

@@ -23,6 +23,7 @@ PatternInfo crescentBarsInfo() {
                        common::crescentWidth(0.05),
                    }};
   info.points = PointsUse::CentralLine;
+  info.overlapAdvice = "make d_s larger, or l_w or camber smaller";
   return info;
 }
 
@@ -39,7 +40,7 @@ PatternBuild buildCrescentBars(const BuildContext& ctx) {
   const double h = ctx["camber"] * t.length;
   const geom2::Loop local = crescent({t.length, h, ctx["l_w"]}, ctx.tol);
   for (const Bar& bar : parallelBars(t, ctx.input->points)) {
-    b.loops.push_back(placeOnSegment(local, bar.a, bar.b));
+    b.add(placeOnSegment(local, bar.a, bar.b), "crescent " + std::to_string(b.loops.size() + 1));
     b.guides.push_back({bar.a, bar.b});
   }
   if (b.loops.empty()) ctx.fail("no bar fits on the central line");

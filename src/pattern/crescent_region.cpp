@@ -44,6 +44,7 @@ PatternInfo crescentRegionInfo() {
                    }};
   info.needsRegion = true;
   info.points = PointsUse::Outline;
+  info.overlapAdvice = "make d_s or the gap larger, or camber or l_w smaller";
   return info;
 }
 

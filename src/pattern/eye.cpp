@@ -53,6 +53,7 @@ PatternInfo eye1Info() {
                    "Fig. 2/6: a cross template l_e x w_e with a circle of radius r_e at its centre "
                    "and two crescents above and below it.",
                    crossParams()};
+  info.overlapAdvice = "make l_w or r_e smaller, or w_e or gap larger";
   info.params.insert(info.params.begin() + 2,
                      ParamSpec{"r_e", "radius of the centre circle (pupil)", "model units", 0.1,
                                0.005, 0.5});
@@ -72,21 +73,25 @@ PatternBuild buildEye1(const BuildContext& ctx) {
              "feature size " + formatNumber(ctx.minFeature) +
              " of paper to the crescents; r_e must be at most " +
              formatNumber(std::max(0.0, room - ctx.minFeature)) + " for these l_e, w_e, l_w");
-  b.loops.push_back(circleMotif(Vec2(0), r, ctx.tol));
+  b.names = {"the upper crescent", "the lower crescent"};
+  b.add(circleMotif(Vec2(0), r, ctx.tol), "the pupil");
   b.guides = crossGuides({ctx["l_e"], ctx["w_e"], 0.0});
   return b;
 }
 
 PatternInfo eye2Info() {
-  return {"eye2", "Eye (two crescents, rotated template)",
-          "Fig. 2/6: the eye1 template rotated by 90 degrees, without the circle: two crescents "
-          "left and right of the centre.",
-          crossParams()};
+  PatternInfo info{"eye2", "Eye (two crescents, rotated template)",
+                   "Fig. 2/6: the eye1 template rotated by 90 degrees, without the circle: two "
+                   "crescents left and right of the centre.",
+                   crossParams()};
+  info.overlapAdvice = "make l_w smaller, or w_e or gap larger";
+  return info;
 }
 
 PatternBuild buildEye2(const BuildContext& ctx) {
   PatternBuild b;
   b.loops = crescents(ctx, 0.5 * kPi);
+  b.names = {"the left crescent", "the right crescent"};
   b.guides = crossGuides({ctx["l_e"], ctx["w_e"], 0.5 * kPi});
   return b;
 }

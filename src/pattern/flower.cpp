@@ -11,7 +11,7 @@
 namespace jz::pattern {
 
 PatternInfo flowerInfo() {
-  return {"flower",
+  PatternInfo info{"flower",
           "Flower (blooming)",
           "§6 / Fig. 13: a centre circle r_c and n petals of length l_p and width w_p on the "
           "axes of an n-fold star, starting gap beyond the circle. A petal is a crescent motif "
@@ -25,6 +25,8 @@ PatternInfo flowerInfo() {
               common::gap(0.03, "paper between the centre and the petals"),
               common::direction(90, "direction of the first petal (90 = up)"),
           }};
+  info.overlapAdvice = "make w_p or c_p smaller, r_c + gap larger, or n smaller";
+  return info;
 }
 
 PatternBuild buildFlower(const BuildContext& ctx) {
@@ -33,12 +35,12 @@ PatternBuild buildFlower(const BuildContext& ctx) {
   const StarTemplate t{int(ctx["n"]), ctx["r_c"] + ctx["gap"], ctx["l_p"],
                        ctx["theta"] * kPi / 180.0};
   PatternBuild b;
-  b.loops.push_back(circleMotif(Vec2(0), ctx["r_c"], ctx.tol));
+  b.add(circleMotif(Vec2(0), ctx["r_c"], ctx.tol), "the centre circle");
   // A lens of camber 0: both curves ±(w_p/2)·f, sharp tips at both ends.
   const geom2::Loop petal = crescent({t.length, ctx["c_p"] * t.length, ctx["w_p"]}, ctx.tol);
   for (int k = 0; k < t.n; ++k) {
     const Vec2 d = starAxis(t, k);
-    b.loops.push_back(placeOnSegment(petal, t.distance * d, (t.distance + t.length) * d));
+    b.add(placeOnSegment(petal, t.distance * d, (t.distance + t.length) * d), "petal " + std::to_string(k + 1));
     b.guides.push_back({Vec2(0), (t.distance + t.length) * d});
   }
   return b;

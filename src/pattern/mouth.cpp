@@ -10,7 +10,7 @@
 namespace jz::pattern {
 
 PatternInfo mouthInfo() {
-  return {"mouth",
+  PatternInfo info{"mouth",
           "Mouth (lips and dimples)",
           "Our design (the paper omits it): a lower-lip crescent of length w_m and camber c_l, "
           "an upper lip of two crescents of camber c_u, and dimple circles r_d at the corners; "
@@ -23,6 +23,8 @@ PatternInfo mouthInfo() {
               {"r_d", "dimple radius", "model units", 0.03, 0.005, 0.5},
               common::gap(0.03),
           }};
+  info.overlapAdvice = "make gap larger, or l_w, c_l, c_u or r_d smaller";
+  return info;
 }
 
 PatternBuild buildMouth(const BuildContext& ctx) {
@@ -33,13 +35,14 @@ PatternBuild buildMouth(const BuildContext& ctx) {
   PatternBuild b;
   const double half = 0.5 * w, y = 0.5 * gap;
   // Lower lip: right corner -> left corner bulges down (left of the direction -x is -y).
-  b.loops.push_back(crescentOnSegment({half, -y}, {-half, -y}, ctx["c_l"] * w, lw, ctx.tol));
+  b.add(crescentOnSegment({half, -y}, {-half, -y}, ctx["c_l"] * w, lw, ctx.tol), "the lower lip");
   // Upper lip halves: corner -> middle (left half) and middle -> corner (right half) bulge up.
   const double lu = half - 0.5 * gap;
-  b.loops.push_back(crescentOnSegment({-half, y}, {-0.5 * gap, y}, ctx["c_u"] * lu, lw, ctx.tol));
-  b.loops.push_back(crescentOnSegment({0.5 * gap, y}, {half, y}, ctx["c_u"] * lu, lw, ctx.tol));
+  b.add(crescentOnSegment({-half, y}, {-0.5 * gap, y}, ctx["c_u"] * lu, lw, ctx.tol), "the upper lip's left half");
+  b.add(crescentOnSegment({0.5 * gap, y}, {half, y}, ctx["c_u"] * lu, lw, ctx.tol), "the upper lip's right half");
   for (double side : {-1.0, 1.0})
-    b.loops.push_back(circleMotif(Vec2(side * (half + gap + rd), 0), rd, ctx.tol));
+    b.add(circleMotif(Vec2(side * (half + gap + rd), 0), rd, ctx.tol),
+          side < 0 ? "the left dimple" : "the right dimple");
   b.guides.push_back({Vec2(-half, 0), Vec2(half, 0)});
   return b;
 }

@@ -13,7 +13,7 @@
 namespace jz::pattern {
 
 PatternInfo noseInfo() {
-  return {"nose",
+  PatternInfo info{"nose",
           "Nose (nostrils, wings and bridge)",
           "Our design (the paper omits it): nostril circles r_n at +-w_n/2, crescent wings of "
           "length l_cs outside them, and a triangle w_b x h_b above for the bridge; anchor "
@@ -28,6 +28,8 @@ PatternInfo noseInfo() {
               {"h_b", "bridge triangle height", "model units", 0.35, 0.005, 3.0},
               common::gap(0.03),
           }};
+  info.overlapAdvice = "make gap or w_n larger, or r_n, l_w, camber or w_b smaller";
+  return info;
 }
 
 PatternBuild buildNose(const BuildContext& ctx) {
@@ -39,16 +41,18 @@ PatternBuild buildNose(const BuildContext& ctx) {
   const double h = ctx["camber"] * l;
   for (double side : {-1.0, 1.0}) {
     const Vec2 c(side * 0.5 * wn, 0);
-    b.loops.push_back(circleMotif(c, rn, ctx.tol));
+    const std::string which = side < 0 ? "left" : "right";
+    b.add(circleMotif(c, rn, ctx.tol), "the " + which + " nostril");
     // The wing's base is a vertical chord just outside the nostril; it bulges outwards.
     const double x0 = side * (0.5 * wn + rn + gap + std::max(0.0, 0.5 * ctx["l_w"] - h));
     const Vec2 lo(x0, -0.5 * l), hi(x0, 0.5 * l);
     // crescentOnSegment bulges to the left of a -> b: upwards bulges to -x, downwards to +x.
-    b.loops.push_back(side < 0 ? crescentOnSegment(lo, hi, h, ctx["l_w"], ctx.tol)
-                               : crescentOnSegment(hi, lo, h, ctx["l_w"], ctx.tol));
+    b.add(side < 0 ? crescentOnSegment(lo, hi, h, ctx["l_w"], ctx.tol)
+                   : crescentOnSegment(hi, lo, h, ctx["l_w"], ctx.tol),
+          "the " + which + " wing");
   }
   const double yb = rn + gap;
-  b.loops.push_back(triangleAt(Vec2(0, yb), Vec2(0, 1), ctx["w_b"], ctx["h_b"]));
+  b.add(triangleAt(Vec2(0, yb), Vec2(0, 1), ctx["w_b"], ctx["h_b"]), "the bridge");
   b.guides.push_back({Vec2(-0.5 * wn, 0), Vec2(0.5 * wn, 0)});
   b.guides.push_back({Vec2(0, 0), Vec2(0, yb + ctx["h_b"])});
   return b;

@@ -33,6 +33,9 @@ struct PatternInfo {
   std::vector<ParamSpec> params;
   PointsUse points = PointsUse::None;
   bool needsRegion = false;  // uses PatternInput::region (crescent-region)
+  /// What to change when the pattern's holes overlap or enclose paper, e.g. "make l_w or n
+  /// smaller" (the manufacturability check's advice).
+  std::string overlapAdvice;
   bool takesPoints() const { return points != PointsUse::None; }
   bool followsCurve() const { return points == PointsUse::Stroke || points == PointsUse::CentralLine; }
 };

@@ -25,6 +25,9 @@ struct PatternInput {
                                // pattern is built with tolerance/scale and checked against
                                // minFeature/scale, so both stay model units on the surface
   std::shared_ptr<const SvgDesign> svg;  // the design of pattern "svg" (pattern/svg_design.h)
+  /// Receives the findings of the manufacturability check when params.check = 1 (cut anyway,
+  /// with a warning); without it they go to log::warn.
+  std::vector<std::string>* warnings = nullptr;
 };
 
 /// A pattern before composition: its motif loops (may overlap; each simple) and the grey
@@ -32,6 +35,21 @@ struct PatternInput {
 struct PatternBuild {
   std::vector<geom2::Loop> loops;
   std::vector<std::vector<Vec2>> guides;  // open polylines
+  /// Per loop, the hole it belongs to: loops of one hole are meant to overlap and are united
+  /// (the saw-tooth's teeth on its back); loops of different holes must stay apart, with paper
+  /// between them. Empty: every loop is a hole of its own.
+  std::vector<int> hole;
+  /// Per loop, what it is, for messages ("crescent 3", "the pupil"); empty: "motif i".
+  std::vector<std::string> names;
+  /// Adds a loop with its name (keeps names in step with loops).
+  void add(geom2::Loop loop, std::string name) {
+    names.resize(loops.size());
+    loops.push_back(std::move(loop));
+    names.push_back(std::move(name));
+  }
+  [[nodiscard]] std::string nameOf(std::size_t i) const {
+    return i < names.size() && !names[i].empty() ? names[i] : "motif " + std::to_string(i + 1);
+  }
 };
 
 /// Everything a builder gets: resolved parameters and the input in pattern units.

@@ -7,7 +7,10 @@
 #include "geom2/boolean.h"
 #include "pattern/eye.h"
 #include "pattern/feature_check.h"
+#include "core/log.h"
+#include "pattern/common_params.h"
 #include "pattern/named_patterns.h"
+#include "pattern/piece_check.h"
 #include "pattern/svg_pattern.h"
 
 namespace jz::pattern {
@@ -48,6 +51,11 @@ const std::vector<Entry>& registry() {
     e.push_back({crescentRegionInfo(), buildCrescentRegion});
     e.push_back({freeLineInfo(), buildFreeLine});
     e.push_back({flowerInfo(), buildFlower});
+    // One manufacturability check for every pattern, with the same two parameters.
+    for (Entry& x : e) {
+      x.info.params.push_back(common::minWidth());
+      x.info.params.push_back(common::check());
+    }
     return e;
   }();
   return entries;
@@ -75,7 +83,10 @@ BuildContext contextFor(const Entry& e, const PatternInput& input) {
   ctx.values = resolveParams(e.info, input.values);
   ctx.input = &input;
   ctx.tol = input.tolerance / input.scale;
-  ctx.minFeature = input.minFeature / input.scale;
+  // min_width, when given, is a length of the pattern like the others (times scale on the
+  // model); its default is the caller's minimum feature (0.01 of a pattern unit for placements).
+  const auto minWidth = input.values.find("min_width");
+  ctx.minFeature = minWidth != input.values.end() ? ctx.values.at("min_width") : input.minFeature / input.scale;
   return ctx;
 }
 
@@ -140,17 +151,33 @@ geom2::PolygonSet composePattern(std::string_view id, const PatternBuild& parts,
     if (parts.loops[i].size() < 3 || !geom2::isSimple(parts.loops[i]))
       ctx.fail("motif " + std::to_string(i + 1) + " of " + std::to_string(parts.loops.size()) +
                " is degenerate or crosses itself for these parameters");
+  // The manufacturability check (params.check: 0 off, 1 warn, 2 refuse): the holes are the
+  // pattern's holes (pattern/piece_check.h) and the paper between them is wide enough
+  // (pattern/feature_check.h). Overlaps are looked for before the union, which would hide them.
+  const int check = int(ctx["check"]);
+  const std::string units =
+      input.scale == 1.0 ? std::string(" (points and lengths in pattern units)")
+                         : " (points and lengths in pattern units; placement scale " + formatNumber(input.scale) + ")";
+  auto found = [&](const std::string& problem, const std::string& advice) {
+    const std::string what = problem + units;
+    if (check == 2)
+      ctx.fail(what + (advice.empty() ? "; set" : "; " + advice + ", or set") +
+               " params.check to 1 to cut anyway with a warning");
+    if (input.warnings) input.warnings->push_back("pattern '" + ctx.id + "': " + what);
+    else log::warn("pattern '", ctx.id, "': ", what);
+  };
+  if (check > 0)
+    if (const auto overlap = overlappingMotifs(parts)) found(*overlap, e.info.overlapAdvice);
   geom2::PolygonSet set = geom2::unionOfLoops(parts.loops);
   if (set.empty()) ctx.fail("the parameters produce no cut at all");
-  // Thin features first: pieces that touch make CGAL return pinched outlines, and "touch" is
-  // the better message for them.
+  if (check > 0)
+    if (const auto holes = unitedHolesProblem(parts, set)) found(*holes, e.info.overlapAdvice);
+  // Thin features before the outlines' own test: pieces that touch make CGAL return pinched
+  // outlines, and "touch" is the better message for them.
   const double threshold = featureThreshold(ctx.minFeature, ctx.tol);
-  if (threshold > 0)
+  if (check > 0 && threshold > 0)
     if (const auto thin = findThinFeature(set, threshold))
-      ctx.fail(thin->describe(ctx.minFeature) +
-               (input.scale == 1.0 ? std::string()
-                                   : " (pattern units; placement scale " +
-                                         formatNumber(input.scale) + ")"));
+      found(thin->describe(ctx.minFeature), "lower params.min_width");
   for (const geom2::Polygon& p : set) {
     if (!geom2::isSimple(p.outer)) ctx.fail("the motifs compose into a self-touching outline");
     for (const geom2::Loop& h : p.holes)

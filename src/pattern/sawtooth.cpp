@@ -7,7 +7,7 @@
 namespace jz::pattern {
 
 PatternInfo sawtoothInfo() {
-  return {"sawtooth",
+  PatternInfo info{"sawtooth",
           "Saw-toothed pattern (fur)",
           "Fig. 7: a crescent back of base l_cs with n_t triangles (base w_t, height h_t) "
           "standing on its outer curve like the teeth of a comb; anchor at the middle of the "
@@ -20,6 +20,8 @@ PatternInfo sawtoothInfo() {
               {"w_t", "tooth base width", "model units", 0.08, 0.005, 0.5},
               {"h_t", "tooth height", "model units", 0.12, 0.005, 1.0},
           }};
+  info.overlapAdvice = "make w_t smaller or n_t smaller";
+  return info;
 }
 
 PatternBuild buildSawtooth(const BuildContext& ctx) {
@@ -36,8 +38,10 @@ PatternBuild buildSawtooth(const BuildContext& ctx) {
              formatNumber(2 * (1 - t.span) * 0.5 * t.back.length) + " for l_cs = " +
              formatNumber(t.back.length));
   PatternBuild b;
-  b.loops.push_back(crescent(t.back, ctx.tol));
-  for (geom2::Loop& tooth : combTeeth(t)) b.loops.push_back(std::move(tooth));
+  // One hole: the teeth stand on the back and are united with it.
+  b.add(crescent(t.back, ctx.tol), "the back");
+  for (geom2::Loop& tooth : combTeeth(t)) b.add(std::move(tooth), "tooth " + std::to_string(b.loops.size()));
+  b.hole.assign(b.loops.size(), 0);
   b.guides.push_back(combSkeleton(t, ctx.tol));
   return b;
 }

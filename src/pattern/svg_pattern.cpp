@@ -7,6 +7,7 @@
 #include "core/log.h"
 #include "geom2/boolean.h"
 #include "geom2/predicates.h"
+#include "pattern/common_params.h"
 
 namespace jz::pattern {
 namespace {
@@ -239,7 +240,7 @@ const PatternInfo& svgPatternInfo() {
           {"cx", "x of the point put on the anchor (centre = 1)", "SVG units", 0.0, -1e9, 1e9},
           {"cy", "y of the point put on the anchor (centre = 1)", "SVG units", 0.0, -1e9, 1e9},
           {"min_width", "narrowest paper bridge and hole allowed (0 = 1% of the size)", "model units", 0.0, 0.0, 1e4},
-          {"check", "manufacturability check: 0 = off, 1 = warn, 2 = refuse", "count", 2, 0, 2, true},
+          common::check(),
       },
       PointsUse::None,
       false};
@@ -328,7 +329,8 @@ SvgPatternResult buildSvgPatternDetailed(const PatternInput& input) {
       if (check == 2)
         throw Error(ErrorCode::InvalidArgument,
                     msg + "; set params.check to 1 to cut anyway with a warning, or lower params.min_width");
-      log::warn(msg);
+      if (input.warnings) input.warnings->push_back(msg);
+      else log::warn(msg);
     }
   }
   return r;

@@ -248,14 +248,20 @@ ChartChoice accept(Candidate&& c) {
 
 }  // namespace
 
+param::PatternDistortion measurePattern(const surface::Mesh& mesh, const param::Chart& chart,
+                                        const geom2::PolygonSet& pattern, const Vec3& anchor3) {
+  return param::patternDistortion(mesh, chart, loopsOf(pattern), anchor3);
+}
+
 std::string guaranteeProblem(const param::PatternDistortion& d, double patternRadius,
                              const ChartLimits& limits) {
   const double reach = patternRadius > 0 ? d.reach / patternRadius : 0;
-  if (d.areaRatio <= limits.maxAreaRatio && reach <= limits.maxReach && d.foldedCovered == 0)
+  if (d.areaRatio >= limits.minAreaRatio && d.areaRatio <= limits.maxAreaRatio && reach <= limits.maxReach &&
+      d.foldedCovered == 0)
     return {};
   std::ostringstream os;
-  os << "the cut would remove " << fmt(d.areaRatio) << " times the pattern's area (limit "
-     << fmt(limits.maxAreaRatio) << ") reaching " << fmt(reach)
+  os << "the cut would remove " << fmt(d.areaRatio) << " times the pattern's area (allowed "
+     << fmt(limits.minAreaRatio) << " to " << fmt(limits.maxAreaRatio) << ") reaching " << fmt(reach)
      << " pattern radii from the anchor (limit " << fmt(limits.maxReach) << ")";
   if (d.foldedCovered > 0) os << " over " << d.foldedCovered << " folded faces";
   return os.str();

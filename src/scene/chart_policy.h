@@ -22,14 +22,12 @@ namespace jz::scene {
 
 struct ChartLimits {
   // The guarantee: never cut past these.
-  double maxAreaRatio = 1.5;  // 3D area of the hole / pattern area
+  double minAreaRatio = 0.67; // 3D area of the hole / pattern area, at least
+  double maxAreaRatio = 1.5;  // and at most
   double maxReach = 1.25;     // farthest hole point from the anchor (3D) / pattern radius
   // The band in which the first chart tried is taken without looking further.
   double goodAreaLow = 0.85, goodAreaHigh = 1.2;
   double goodReach = 1.2;
-  // Below this share of the pattern's area a hole is kept only when no larger region gives a
-  // larger one (scene::preparePlacement grows the region first): the target band's low end.
-  double bandLow = 0.67;
 };
 
 /// What chooseChart found for the smaller region, which does not depend on the region it is
@@ -85,7 +83,14 @@ ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region
                         std::size_t anchorIndex, const ChartRequest& request);
 
 /// The guarantee alone: empty if d is within limits, else the refusal naming the figures.
+/// patternRadius 0: no limit on the reach (a strip's or a drawn region's pattern follows its
+/// curve, not a circle about the anchor).
 std::string guaranteeProblem(const param::PatternDistortion& d, double patternRadius,
                              const ChartLimits& limits);
+
+/// The pattern's figures in a chart (param::patternDistortion over its loops), and the
+/// guarantee on them: what every region mode measures before it cuts.
+param::PatternDistortion measurePattern(const surface::Mesh& mesh, const param::Chart& chart,
+                                        const geom2::PolygonSet& pattern, const Vec3& anchor3);
 
 }  // namespace jz::scene

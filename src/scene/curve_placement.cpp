@@ -111,6 +111,18 @@ std::vector<Vec2> decimate(const std::vector<Vec2>& pts, double spacing) {
   return out;
 }
 
+// The guarantee every cut keeps (scene/chart_policy.h): the hole between minAreaRatio and
+// maxAreaRatio times the pattern's area, and for a circle no farther from the anchor than
+// maxReach pattern radii. Fills the report's figures; empty if kept, else why not.
+std::string guarantee(const surface::Mesh& mesh, const param::Chart& chart, PreparedPlacement& result,
+                      const Vec3& anchor3, bool circle, const PlaceOptions& options) {
+  const param::PatternDistortion d = measurePattern(mesh, chart, result.patternInChart, anchor3);
+  result.report.chartMethod = "lscm";
+  setDistortionFigures(result.report, d);
+  if (!circle) result.report.reach = 0;
+  return guaranteeProblem(d, circle ? result.report.patternRadius : 0, options.chartLimits);
+}
+
 void finishVisited(std::vector<surface::FaceId>& v, const PlaceOptions& options) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -137,7 +149,8 @@ struct VisitedSink {
 // A mirror partner (scene/mirror.h): its curve and region outline are already the reflected
 // ones; the pattern is built along their mirror image (x -> -x) and mirrored back, so it
 // follows the partner's curve with left and right exchanged, as a reflection does.
-geom2::PolygonSet buildFor(const Placement& p, pattern::PatternInput input) {
+geom2::PolygonSet buildFor(const Placement& p, pattern::PatternInput input, std::vector<std::string>& warnings) {
+  input.warnings = &warnings;
   if (!p.mirrored) return pattern::buildPattern(p.pattern, input);
   for (Vec2& q : input.points) q.x = -q.x;
   for (Vec2& q : input.region) q.x = -q.x;
@@ -146,7 +159,8 @@ geom2::PolygonSet buildFor(const Placement& p, pattern::PatternInput input) {
 }
 
 void layOut(PreparedPlacement& result, const Placement& p, const pattern::PatternInput& input) {
-  const geom2::PolygonSet unit = buildFor(p, input);
+  result.report.warnings.clear();  // laid out again per try: the last try's
+  const geom2::PolygonSet unit = buildFor(p, input, result.report.warnings);
   if (unit.empty()) throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern + "' produced no shape");
   result.patternInChart = geom2::transformed(unit, p.scale, glm::radians(p.rotationDeg), Vec2(0));
   result.report.patternRadius = geom2::radiusAboutOrigin(result.patternInChart);
@@ -198,6 +212,7 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
     if (lastProblem = trim::patternFitProblem(chart, result.patternInChart, result.clearance);
         !lastProblem.empty())
       continue;
+    if (lastProblem = guarantee(mesh, chart, result, mid.position, false, options); !lastProblem.empty()) continue;
     result.report.k = width / p.region.width;
     result.report.regionFaces = region.faces.size();
     if (step > 0) {
@@ -246,6 +261,9 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p,
   if (const std::string problem = trim::patternFitProblem(chart, result.patternInChart, result.clearance);
       !problem.empty())
     throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit the drawn region: " + problem);
+  if (const std::string problem = guarantee(mesh, chart, result, seed.position, false, options); !problem.empty())
+    throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' in the drawn region: " + problem +
+                                                  "; draw a smaller or flatter region");
   result.report.k = 0;
   result.report.regionFaces = br.region.faces.size();
   for (const auto& s : curve.samples) {
@@ -289,7 +307,12 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
     if (lastProblem = chartProblem(mesh, chart); !lastProblem.empty()) continue;
     if (lastProblem = trim::patternFitProblem(chart, result.patternInChart, clearance); !lastProblem.empty())
       continue;
+    const PlaceReport laidOut = result.report;
     result.report = rep;
+    if (lastProblem = guarantee(mesh, chart, result, centre.position, true, options); !lastProblem.empty()) {
+      result.report = laidOut;
+      continue;
+    }
     result.report.k = k;
     result.report.regionFaces = region.faces.size();
     if (step > 0) result.report.note = "region grown to k = " + fmt(k) + " so that the pattern fits";

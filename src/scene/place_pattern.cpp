@@ -53,21 +53,32 @@ std::string patternKey(const Placement& p, const pattern::PatternInput& in) {
 void setChartFigures(PlaceReport& rep, const ChartChoice& c) {
   rep.chartScale = c.chartScale;
   rep.chartMethod = c.method;
-  rep.holeArea = c.distortion.holeArea;
-  rep.areaRatio = c.distortion.areaRatio;
-  rep.minScale = c.distortion.minScale;
-  rep.maxScale = c.distortion.maxScale;
-  rep.maxAnisotropy = c.distortion.maxAnisotropy;
-  rep.reach = rep.patternRadius > 0 ? c.distortion.reach / rep.patternRadius : 0;
+  setDistortionFigures(rep, c.distortion);
 }
 
 }  // namespace
 
-const geom2::PolygonSet& PatternCache::get(const std::string& key,
-                                           const std::function<geom2::PolygonSet()>& build) {
-  if (const auto it = entries_.find(key); it != entries_.end()) return it->second;
-  if (entries_.size() > 256) entries_.clear();  // a long animation sweeps parameters: stay small
-  return entries_.emplace(key, build()).first->second;
+void setDistortionFigures(PlaceReport& rep, const param::PatternDistortion& d) {
+  rep.holeArea = d.holeArea;
+  rep.areaRatio = d.areaRatio;
+  rep.minScale = d.minScale;
+  rep.maxScale = d.maxScale;
+  rep.maxAnisotropy = d.maxAnisotropy;
+  rep.reach = rep.patternRadius > 0 ? d.reach / rep.patternRadius : 0;
+}
+
+const geom2::PolygonSet& PatternCache::get(
+    const std::string& key, const std::function<geom2::PolygonSet(std::vector<std::string>&)>& build,
+    std::vector<std::string>& warnings) {
+  auto it = entries_.find(key);
+  if (it == entries_.end()) {
+    if (entries_.size() > 256) entries_.clear();  // a long animation sweeps parameters: stay small
+    Entry e;
+    e.set = build(e.warnings);
+    it = entries_.emplace(key, std::move(e)).first;
+  }
+  warnings.insert(warnings.end(), it->second.warnings.begin(), it->second.warnings.end());
+  return it->second.set;
 }
 
 pattern::PatternInput patternInputFor(const Placement& p, const PlaceOptions& options) {
@@ -134,17 +145,20 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   // (scene/curve_placement.h); the paper's Euclidean circle below is unchanged.
   if (usesCurvePlacement(p)) return prepareCurvePlacement(mesh, p, anchor, options);
   // A mirror partner's pattern is reflected (x -> -x) before rotation (scene/mirror.h).
-  auto build = [&] {
-    geom2::PolygonSet s = pattern::buildPattern(p.pattern, input);
+  auto build = [&](std::vector<std::string>& warnings) {
+    pattern::PatternInput in = input;
+    in.warnings = &warnings;
+    geom2::PolygonSet s = pattern::buildPattern(p.pattern, in);
     return p.mirrored ? geom2::mirroredX(s) : s;
   };
+  PreparedPlacement result;
   geom2::PolygonSet built;
   const geom2::PolygonSet& unitPattern =
-      options.patterns ? options.patterns->get(patternKey(p, input), build) : (built = build());
+      options.patterns ? options.patterns->get(patternKey(p, input), build, result.report.warnings)
+                       : (built = build(result.report.warnings));
   if (unitPattern.empty())
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern + "' produced no shape");
   const double rotation = glm::radians(p.rotationDeg);
-  PreparedPlacement result;
   result.patternInChart = geom2::transformed(unitPattern, p.scale, rotation, Vec2(0));
   PlaceReport& rep = result.report;
   rep.patternRadius = geom2::radiusAboutOrigin(result.patternInChart);
@@ -188,18 +202,10 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
     result.clearance = clearance;
     return std::move(result);
   };
-  // A chart whose hole is well below the pattern's area (ChartLimits::bandLow) is kept aside
-  // while a larger region may do better (its chart can spread the stretch over more faces);
-  // the best of those is used only if no region gives one in the band.
-  std::optional<ChartChoice> smallHole;
-  double smallHoleK = 0;
-  int smallHoleStep = 0;
-
   double k = p.region.k;
   std::string lastProblem;
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
     const double radius = k * rep.patternRadius;
-    if (radius > diag && smallHole) return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
     if (radius > diag)
       throw Error(ErrorCode::PatternDoesNotFit,
                   "pattern '" + p.pattern + "' (radius " + fmt(rep.patternRadius) +
@@ -212,7 +218,6 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
                              options.visited);
     // Input defects (surface/mesh_defects.h) cannot be charted or stitched: refuse, naming one.
     const auto bad = surface::firstDefectVertex(mesh, region);
-    if (bad && smallHole) return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
     if (bad)
       throw Error(ErrorCode::MeshDefect,
                   "the surface region of pattern '" + p.pattern + "' touches a defect of the input mesh at vertex " +
@@ -226,9 +231,6 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
         std::find(region.faces.begin(), region.faces.end(), anchor.face) - region.faces.begin());
     const surface::RegionTopology topo = surface::regionTopology(mesh, region);
     times.region += msSince(t0);
-    // A larger region that is no disk: the smaller one's chart it is.
-    if (smallHole && (topo.boundaryLoops == 0 || !topo.isPlanar()))
-      return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
     if (topo.boundaryLoops == 0)
       throw Error(ErrorCode::PatternDoesNotFit,
                   "pattern '" + p.pattern + "' covers a whole closed part of the model (region of " +
@@ -248,15 +250,8 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
       lastProblem = choice.problem;
       continue;
     }
-    if (!options.lscmOnlyCharts && choice.distortion.areaRatio < options.chartLimits.bandLow) {
-      if (!smallHole || choice.distortion.areaRatio > smallHole->distortion.areaRatio)
-        smallHole = std::move(choice), smallHoleK = k, smallHoleStep = step;
-      if (step < options.maxGrowSteps) continue;
-      return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
-    }
     return finish(std::move(choice), k, step);
   }
-  if (smallHole) return finish(std::move(*smallHole), smallHoleK, smallHoleStep);
   throw Error(ErrorCode::PatternDoesNotFit,
               "pattern '" + p.pattern + "' does not fit its surface region even at k = " +
                   fmt(k / 1.5) + ": " + lastProblem);

@@ -31,12 +31,19 @@ struct StageTimes {
 /// does not rebuild its polygons (the saw-tooth's CGAL union costs 0.25 ms).
 class PatternCache {
  public:
+  /// The polygons of key, built by build on a miss; warnings receives the build's warnings
+  /// (the manufacturability check with params.check = 1), on a hit as on the miss.
   const geom2::PolygonSet& get(const std::string& key,
-                               const std::function<geom2::PolygonSet()>& build);
+                               const std::function<geom2::PolygonSet(std::vector<std::string>&)>& build,
+                               std::vector<std::string>& warnings);
   [[nodiscard]] std::size_t size() const { return entries_.size(); }
 
  private:
-  std::map<std::string, geom2::PolygonSet> entries_;
+  struct Entry {
+    geom2::PolygonSet set;
+    std::vector<std::string> warnings;
+  };
+  std::map<std::string, Entry> entries_;
 };
 
 struct PlaceOptions {
@@ -86,6 +93,9 @@ struct PlaceReport {
   double reach = 0;           // farthest hole point from the anchor (3D) / patternRadius
   double regionShare = 0;     // area of the region charted / area of the model (engine cuts)
   std::string note;           // e.g. "region grown to k = 2.25"
+  /// What the user should know about a cut that was made anyway: the manufacturability
+  /// check's findings with params.check = 1 (pattern/piece_check.h, feature_check.h).
+  std::vector<std::string> warnings;
 };
 
 struct PlaceResult {
@@ -109,6 +119,9 @@ struct PreparedPlacement {
   /// Strip / boundary: the curve's samples in the chart (model units at the anchor).
   std::vector<Vec2> curveInChart;
 };
+/// The report's chart figures (hole area and its ratio, local scale, reach in pattern radii).
+void setDistortionFigures(PlaceReport& rep, const param::PatternDistortion& d);
+
 /// The pattern's input for placement p, for every region mode: parameters resolved and
 /// checked (pattern/param_schema.h), points, scale, and the sampling tolerance and minimum
 /// feature in model units.
