@@ -199,7 +199,9 @@ TEST(CutGuarantee, TheBullsOverlapsAreRefusedAndCheckOneCutsThemWithAWarning) {
     const surface::Mesh cut = warned.exportMesh();
     EXPECT_LT(surface::analyzeTopology(cut).boundaryLoops, o.holes);  // merged
     // The fat circular crescents leave their star of paper loose: the warning was not idle.
-    if (std::string(o.pattern) == "circular") EXPECT_GT(surface::analyzeTopology(cut).components, components);
+    if (std::string(o.pattern) == "circular") {
+      EXPECT_GT(surface::analyzeTopology(cut).components, components);
+    }
   }
 }
 
