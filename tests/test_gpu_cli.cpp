@@ -226,3 +226,54 @@ TEST(Cli, CameraOptionsGivenWithASceneReplaceItsCamera) {
   for (std::size_t i = 0; i < front.size(); i += 4) differ += front[i] != top[i];
   EXPECT_GT(differ, front.size() / 4 / 20) << "--view must change the picture";
 }
+
+// --keep-going skips a placement whose pixel anchor or stroke is not on the model, reports it
+// like any other failure (index, pattern, why; the JSON's left_out), cuts the rest and exits 4;
+// without --keep-going the whole command fails and writes nothing.
+TEST(Cli, KeepGoingSkipsAPixelOnTheBackgroundAndCutsTheRest) {
+  const auto dir = test::freshTempDir("keepgoing_pixel");
+  scene::Scene s = io::readScene(test::examplePath("bull.scene.json"));
+  s.meshPath = test::examplePath("cgal_bull.obj");
+  auto eye = [](double x, double y) {
+    scene::Placement p;
+    p.pattern = "eye1";
+    p.scale = 0.1;
+    p.anchor.pixel = scene::PixelAnchor{x, y};
+    return p;
+  };
+  s.placements = {eye(930, 360), eye(5, 5)};
+  // A strip whose stroke runs off the model onto the background.
+  scene::Placement strip;
+  strip.pattern = "free-line";
+  strip.scale = 0.05;
+  strip.region.mode = "strip";
+  strip.region.width = 0.05;
+  strip.region.curve = {{scene::PixelAnchor{900, 380}, {}}, {scene::PixelAnchor{1270, 10}, {}}};
+  strip.anchor = strip.region.curve.front();
+  s.placements.push_back(strip);
+  io::writeScene(dir / "s.json", s);
+  const std::string args = "apply " + (dir / "s.json").string() + " -o " + (dir / "out.obj").string();
+  const CliRun strict = run(args);
+  EXPECT_EQ(strict.code, 2) << strict.output;
+  EXPECT_NE(strict.output.find("placement 1: pixel (5, 5) is on the background"), std::string::npos) << strict.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.obj"));
+  const CliRun kg = run(args + " --keep-going");
+  ASSERT_EQ(kg.code, 4) << kg.output;
+  EXPECT_NE(kg.output.find("placement 1 (eye1) not cut: pixel (5, 5) is on the background"), std::string::npos)
+      << kg.output;
+  EXPECT_NE(kg.output.find("placement 2 (free-line) not cut: region.curve: the stroke leaves the model"),
+            std::string::npos) << kg.output;
+  EXPECT_NE(kg.output.find("2 of 3 placements not cut"), std::string::npos) << kg.output;
+  // The first eye is cut: its three loops, and no other.
+  EXPECT_EQ(surface::analyzeTopology(io::readMesh(dir / "out.obj")).boundaryLoops, 3u) << kg.output;
+  const CliRun js = test::runCli(args + " --keep-going --timings=json", false);  // stdout only
+  ASSERT_EQ(js.code, 4) << js.output;
+  const nlohmann::json j = nlohmann::json::parse(js.output);
+  ASSERT_EQ(j["left_out"].size(), 2u) << js.output;
+  EXPECT_EQ(j["left_out"][0]["placement"], 1);
+  EXPECT_EQ(j["left_out"][1]["placement"], 2);
+  ASSERT_EQ(j["placements"].size(), 1u);
+  EXPECT_TRUE(j["placements"][0]["cut"].get<bool>());
+  EXPECT_GE(j["placements"][0]["hole_ratio"].get<double>(), 0.67);
+  EXPECT_LE(j["placements"][0]["hole_ratio"].get<double>(), 1.5);
+}

@@ -128,8 +128,12 @@ void addAnimateCommand(CLI::App& app) {
       for (const auto& p : doc.placements) pixel |= p.anchor.pixel.has_value();
       if (pixel) {
         gpu.renderer().upload(base.toSoup());
-        const auto anchors = render::resolveAnchors(gpu.renderer(), base, doc);
+        // --keep-going: a pixel off the model stays a pixel, and every frame leaves it out and
+        // says why (as for a stroke that leaves the model).
+        std::vector<std::string> unresolved;
+        const auto anchors = render::resolveAnchors(gpu.renderer(), base, doc, o->keepGoing ? &unresolved : nullptr);
         for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+          if (i < unresolved.size() && !unresolved[i].empty()) continue;
           doc.placements[i].anchor.pixel.reset();
           doc.placements[i].anchor.surface = anchors[i];
         }

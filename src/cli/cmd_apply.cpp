@@ -54,7 +54,7 @@ std::string patternOf(const Applied& a, std::size_t i) {
 
 /// --keep-going: what was not cut and why, and regions that cover much of the model, on
 /// stderr (stdout may carry the JSON timings).
-std::size_t reportProblems(const Applied& a) {
+std::size_t reportProblems(const scene::Scene& doc, const Applied& a) {
   std::size_t uncut = 0;
   for (std::size_t i = 0; i < a.status.size(); ++i) {
     const auto& st = a.status[i];
@@ -73,6 +73,15 @@ std::size_t reportProblems(const Applied& a) {
                    who.c_str(), 100 * st.report.regionShare, 100 * scene::kCoverageWarning);
     }
   }
+  // An entry whose anchor or curve is not on the model was left out (--keep-going).
+  std::size_t left = 0;
+  for (std::size_t i = 0; i < a.unresolved.size(); ++i) {
+    if (a.unresolved[i].empty()) continue;
+    ++left;
+    ++uncut;
+    std::cerr << "jianzhi: placement " << i << " (" << doc.placements[i].pattern << ") not cut: " << a.unresolved[i]
+              << "\n";
+  }
   // A mirrored entry whose partner could not be made was cut alone: the partner is a
   // placement not cut too (index, pattern, "mirror partner", why).
   std::size_t partners = 0;
@@ -89,7 +98,7 @@ std::size_t reportProblems(const Applied& a) {
     std::cerr << "jianzhi: " << who << " (" << pattern << ") not cut: " << why << "\n";
   }
   if (uncut > 0)
-    std::cerr << "jianzhi: " << uncut << " of " << a.status.size() + partners
+    std::cerr << "jianzhi: " << uncut << " of " << a.status.size() + partners + left
               << " placements not cut (--keep-going); the outputs hold the others (exit status "
               << kExitPartial << ")\n";
   return uncut;
@@ -168,7 +177,7 @@ void addApplyCommand(CLI::App& app) {
       if (pngOut) std::cout << "wrote " << o->png << "\n";
       for (const auto& f : cutFiles) std::cout << "wrote " << f.string() << "\n";
     }
-    if (reportProblems(a) > 0) setPartialResult();
+    if (reportProblems(s, a) > 0) setPartialResult();
     if (json) {
       std::cout << timingsJson(a.expanded.scene, a, loadMs, writeMs) << "\n";
     } else {

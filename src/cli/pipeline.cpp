@@ -62,6 +62,8 @@ std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, 
     const auto& st = a.status[i];
     const auto& t = st.times;
     nlohmann::json p = {{"index", i},
+                        {"placement", a.expanded.origin[i].placement},  // in the scene file
+                        {"partner", a.expanded.origin[i].partner},
                         {"pattern", s.placements[i].pattern},
                         {"cut", st.cut},
                         {"region_faces", st.report.regionFaces},
@@ -74,12 +76,23 @@ std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, 
                           {"cdt", t.cdt},
                           {"weld", t.weld}}},
                         {"total_ms", t.total()}};
+    if (st.cut) {  // the chart's figures (scene/chart_policy.h)
+      p["hole_ratio"] = st.report.areaRatio;
+      p["local_scale"] = {st.report.minScale, st.report.maxScale};
+      p["reach"] = st.report.reach;
+      p["chart"] = st.report.chartMethod;
+      if (!st.report.warnings.empty()) p["warnings"] = st.report.warnings;
+    }
     if (!st.cut) {
       p["error"] = {{"code", std::string(toString(st.errorCode))}, {"message", st.error}};
       p["blocked_by"] = st.blockedBy;
     }
     j["placements"].push_back(std::move(p));
   }
+  // Document placements left out (--keep-going): their anchor or curve is not on the model.
+  j["left_out"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < a.unresolved.size(); ++i)
+    if (!a.unresolved[i].empty()) j["left_out"].push_back({{"placement", i}, {"message", a.unresolved[i]}});
   j["cut_total_ms"] = a.cutMs;
   j["write_ms"] = writeMs;
   return j.dump();

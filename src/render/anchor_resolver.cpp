@@ -11,8 +11,9 @@
 namespace jz::render {
 
 std::vector<scene::SurfaceAnchor> resolveAnchors(MeshRenderer& renderer, const surface::Mesh& base,
-                                                 const scene::Scene& s) {
+                                                 const scene::Scene& s, std::vector<std::string>* errors) {
   std::vector<scene::SurfaceAnchor> out;
+  if (errors) errors->assign(s.placements.size(), "");
   std::optional<Frame> frame;
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     const scene::Anchor& a = s.placements[i].anchor;
@@ -30,9 +31,11 @@ std::vector<scene::SurfaceAnchor> resolveAnchors(MeshRenderer& renderer, const s
     const auto pick = pickPixel(*frame, s.camera, col, row);
     if (!pick) {
       std::ostringstream os;
-      os << "placement " << i << ": pixel (" << a.pixel->x << ", " << a.pixel->y
-         << ") is on the background, not on the model";
-      throw Error(ErrorCode::PixelOnBackground, os.str());
+      os << "pixel (" << a.pixel->x << ", " << a.pixel->y << ") is on the background, not on the model";
+      if (!errors) throw Error(ErrorCode::PixelOnBackground, "placement " + std::to_string(i) + ": " + os.str());
+      (*errors)[i] = os.str();
+      out.emplace_back();
+      continue;
     }
     const auto p = base.facePositions(surface::FaceId(pick->triangle));
     Vec3 bary;

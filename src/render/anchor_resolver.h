@@ -15,7 +15,10 @@ namespace jz::render {
 /// it is drawn only if some placement has a pixel anchor. Throws jz::Error
 /// (PixelOnBackground: "placement 1: pixel (12, 40) is on the background, not on the model").
 /// Surface anchors pass through unchecked: scene::recompute checks their faces.
+/// errors: when given, a pixel that cannot be resolved does not throw: (*errors)[i] says why
+/// (without the "placement i: " prefix) and anchor i is left as a default SurfaceAnchor.
 std::vector<scene::SurfaceAnchor> resolveAnchors(MeshRenderer& renderer, const surface::Mesh& base,
-                                                 const scene::Scene& s);
+                                                 const scene::Scene& s,
+                                                 std::vector<std::string>* errors = nullptr);
 
 }  // namespace jz::render

@@ -55,20 +55,22 @@ bool usesPixels(const scene::Scene& s) {
 namespace {
 
 // Anchors and strokes of s on base: pixels through the GPU readback, surface points as given.
+// errors (when given): per placement, why its anchor or curve could not be resolved.
 scene::Scene resolveOnBase(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                           std::vector<scene::SurfaceAnchor>& anchors, double* ms) {
+                           std::vector<scene::SurfaceAnchor>& anchors, double* ms,
+                           std::vector<std::string>* errors = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool needsGpu = usesPixels(s);
   anchors.clear();
   if (needsGpu) {
     gpu.renderer().upload(base.toSoup());
-    anchors = resolveAnchors(gpu.renderer(), base, s);
+    anchors = resolveAnchors(gpu.renderer(), base, s, errors);
   } else {
     for (const auto& p : s.placements) anchors.push_back(*p.anchor.surface);
   }
   // Strokes (region curves and boundaries) become dense samples on the base mesh.
   scene::Scene resolved = s;
-  resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved);
+  resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved, errors);
   if (ms) *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return resolved;
 }
@@ -86,7 +88,8 @@ scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const sc
                                ComputeChoice compute, bool keepGoing) {
   std::vector<scene::SurfaceAnchor> anchors;
   double anchorMs = 0;
-  const scene::Scene resolved = resolveOnBase(gpu, base, s, anchors, &anchorMs);
+  std::vector<std::string> unresolved;  // keepGoing: left out, reported like any failure
+  const scene::Scene resolved = resolveOnBase(gpu, base, s, anchors, &anchorMs, keepGoing ? &unresolved : nullptr);
   scene::EngineOptions options;
   options.keepGoing = keepGoing;
   bool useGpu = compute == ComputeChoice::Gpu;
@@ -102,7 +105,7 @@ scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const sc
     options.distanceField = gpuDistanceField(gpu.context());
     options.curveDistanceField = gpuCurveDistanceField(gpu.context(), curveRuns);
   }
-  scene::AppliedScene a = scene::applyResolved(base, resolved, anchors, options);
+  scene::AppliedScene a = scene::applyResolved(base, resolved, anchors, options, unresolved);
   a.curveKernelRuns = curveRuns;
   a.anchorMs = anchorMs;
   a.computePath = useGpu ? "gpu" : "cpu";

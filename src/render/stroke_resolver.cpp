@@ -119,8 +119,10 @@ std::vector<Vec3> resolveOne(const Frame& frame, const Camera& cam, const surfac
 
 }  // namespace
 
-void resolveStrokes(MeshRenderer* renderer, const surface::Mesh& base, scene::Scene& s) {
-  scene::resolveSurfaceCurves(base, s);
+void resolveStrokes(MeshRenderer* renderer, const surface::Mesh& base, scene::Scene& s,
+                    std::vector<std::string>* errors) {
+  if (errors) errors->resize(s.placements.size());
+  scene::resolveSurfaceCurves(base, s, errors);
   if (!scene::hasPixelCurves(s)) return;
   JZ_ASSERT(renderer != nullptr, "pixel strokes need the renderer");
   RenderOptions opt;
@@ -131,8 +133,17 @@ void resolveStrokes(MeshRenderer* renderer, const surface::Mesh& base, scene::Sc
     const bool strip = r.mode == "strip";
     const std::vector<scene::Anchor>& pts = strip ? r.curve : r.boundary;
     if ((r.mode != "strip" && r.mode != "boundary") || pts.empty() || !pts.front().pixel) continue;
-    r.samples = resolveOne(frame, s.camera, base, pts, !strip,
-                           "placement " + std::to_string(i) + ": " + (strip ? "region.curve" : "region.boundary"));
+    const std::string key = strip ? "region.curve" : "region.boundary";
+    if (!errors) {
+      r.samples = resolveOne(frame, s.camera, base, pts, !strip, "placement " + std::to_string(i) + ": " + key);
+      continue;
+    }
+    try {
+      r.samples = resolveOne(frame, s.camera, base, pts, !strip, key);
+    } catch (const Error& e) {
+      if (!e.isUserError()) throw;
+      if ((*errors)[i].empty()) (*errors)[i] = e.what();
+    }
   }
 }
 

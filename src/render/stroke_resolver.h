@@ -18,6 +18,10 @@ namespace jz::render {
 /// once). Throws jz::Error naming the placement, key and point ("placement 0: region.curve:
 /// the stroke leaves the model between points 1 and 2 (pixel (310.5, 200) is on the
 /// background)"); PixelOnBackground for background pixels, InvalidArgument otherwise.
-void resolveStrokes(MeshRenderer* renderer, const surface::Mesh& base, scene::Scene& s);
+/// errors: when given, a curve that cannot be resolved does not throw: (*errors)[i] says why
+/// (without the "placement i: " prefix; entries already set are left as they are) and the
+/// placement's samples stay empty.
+void resolveStrokes(MeshRenderer* renderer, const surface::Mesh& base, scene::Scene& s,
+                    std::vector<std::string>* errors = nullptr);
 
 }  // namespace jz::render

@@ -13,7 +13,8 @@ bool hasPixelCurves(const Scene& s) {
   return false;
 }
 
-void resolveSurfaceCurves(const surface::Mesh& base, Scene& s) {
+void resolveSurfaceCurves(const surface::Mesh& base, Scene& s, std::vector<std::string>* errors) {
+  if (errors) errors->resize(s.placements.size());
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     RegionSpec& r = s.placements[i].region;
     const bool strip = r.mode == "strip";
@@ -28,7 +29,8 @@ void resolveSurfaceCurves(const surface::Mesh& base, Scene& s) {
     try {
       r.samples = surface::curvePositions(surface::sampleSurfaceCurve(base, controls, !strip));
     } catch (const Error& e) {
-      throw Error(e.code(), "placement " + std::to_string(i) + ": " + key + ": " + e.what());
+      if (!errors || !e.isUserError()) throw Error(e.code(), "placement " + std::to_string(i) + ": " + key + ": " + e.what());
+      if ((*errors)[i].empty()) (*errors)[i] = key + ": " + e.what();
     }
   }
 }

@@ -14,6 +14,7 @@ bool hasPixelCurves(const Scene& s);
 /// Throws jz::Error(InvalidArgument) naming the placement and key path
 /// ("placement 1: region.curve: the curve between points 2 and 3 leaves the surface ...").
 /// Placements with pixel curves are left for render::resolveStrokes.
-void resolveSurfaceCurves(const surface::Mesh& base, Scene& s);
+/// errors: as render::resolveStrokes' (a failure recorded per placement instead of thrown).
+void resolveSurfaceCurves(const surface::Mesh& base, Scene& s, std::vector<std::string>* errors = nullptr);
 
 }  // namespace jz::scene

@@ -17,7 +17,7 @@ Error renumbered(const Error& e, std::size_t i) {
 
 ExpandedScene expandMirrorsEach(const Scene& doc, const surface::Mesh& base,
                                 const std::vector<SurfaceAnchor>& anchors,
-                                std::vector<std::string>* errors) {
+                                std::vector<std::string>* errors, const std::vector<std::string>& unresolved) {
   JZ_ASSERT(anchors.size() == doc.placements.size(), "one anchor per placement");
   if (errors) errors->assign(doc.placements.size(), "");
   ExpandedScene x;
@@ -25,6 +25,10 @@ ExpandedScene expandMirrorsEach(const Scene& doc, const surface::Mesh& base,
   x.scene.placements.clear();
   Scene one = doc;
   for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+    if (i < unresolved.size() && !unresolved[i].empty()) {
+      x.planes.emplace_back();
+      continue;
+    }
     one.placements = {doc.placements[i]};
     ExpandedScene xi;
     try {
@@ -50,14 +54,18 @@ SceneCutter::SceneCutter(surface::Mesh base, EngineOptions options)
 
 SceneCutter::~SceneCutter() = default;
 
-UpdateStats SceneCutter::apply(const Scene& doc, const std::vector<SurfaceAnchor>& anchors) {
+UpdateStats SceneCutter::apply(const Scene& doc, const std::vector<SurfaceAnchor>& anchors,
+                               const std::vector<std::string>& unresolved) {
   std::vector<std::string> errors;
-  ExpandedScene x = expandMirrorsEach(doc, engine_.base(), anchors, keepGoing_ ? &errors : nullptr);
+  const std::vector<std::string> none;
+  ExpandedScene x = expandMirrorsEach(doc, engine_.base(), anchors, keepGoing_ ? &errors : nullptr,
+                                      keepGoing_ ? unresolved : none);
   try {
     // The engine checks the anchors' faces and names the (expanded) placement.
     const UpdateStats st = engine_.update(x.scene, x.anchors);
     expanded_ = std::move(x);
     mirrorErrors_ = std::move(errors);
+    unresolved_ = keepGoing_ ? unresolved : none;
     return st;
   } catch (const Error& e) {
     throw x.rename(e);
@@ -83,6 +91,10 @@ std::vector<DocumentPlacementStatus> SceneCutter::documentStatus() const {
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i].plane = expanded_.planes[i];
+    if (i < unresolved_.size() && !unresolved_[i].empty()) {
+      out[i].cut = false;
+      out[i].error = unresolved_[i];
+    }
     if (i < mirrorErrors_.size() && !mirrorErrors_[i].empty()) {
       out[i].cut = false;
       if (out[i].error.empty()) out[i].error = mirrorErrors_[i];
@@ -92,10 +104,13 @@ std::vector<DocumentPlacementStatus> SceneCutter::documentStatus() const {
 }
 
 AppliedScene applyResolved(const surface::Mesh& base, const Scene& s,
-                           const std::vector<SurfaceAnchor>& anchors, EngineOptions options) {
+                           const std::vector<SurfaceAnchor>& anchors, EngineOptions options,
+                           const std::vector<std::string>& unresolved) {
   AppliedScene a;
+  const bool keepGoing = options.keepGoing;
   SceneCutter cutter(base, std::move(options));
-  const UpdateStats st = cutter.apply(s, anchors);
+  const UpdateStats st = cutter.apply(s, anchors, unresolved);
+  if (keepGoing) a.unresolved = unresolved;
   a.cutMs = st.ms;
   a.expanded = cutter.expanded();
   a.mirrorErrors = cutter.mirrorErrors();

@@ -37,7 +37,11 @@ class SceneCutter {
   /// jz::Error naming the document placement ("placement 0 (mirror partner): ...") and nothing
   /// changes. keepGoing: an entry whose partner cannot be made (reflection off the surface, on
   /// the plane, a region that cannot be mirrored) is cut alone and reports why.
-  UpdateStats apply(const Scene& doc, const std::vector<SurfaceAnchor>& anchors);
+  /// unresolved (keepGoing, one per document placement): why an entry's anchor or curve could
+  /// not be found on the model (a pixel on the background, a stroke off the model); such an
+  /// entry is left out of the cut and reported like any failure.
+  UpdateStats apply(const Scene& doc, const std::vector<SurfaceAnchor>& anchors,
+                    const std::vector<std::string>& unresolved = {});
 
   /// The plain placements last given to the engine (mirror partners included).
   [[nodiscard]] const ExpandedScene& expanded() const { return expanded_; }
@@ -53,14 +57,17 @@ class SceneCutter {
   bool keepGoing_ = false;
   ExpandedScene expanded_;
   std::vector<std::string> mirrorErrors_;  // per document placement (keepGoing)
+  std::vector<std::string> unresolved_;    // per document placement (keepGoing)
 };
 
 /// Expands doc's mirrors placement by placement (so one entry's failure names that entry).
 /// errors: when given, an entry whose partner fails is kept alone and (*errors)[i] says why;
 /// when null, the failure throws as expandMirrors does.
+/// Entries with a non-empty unresolved[i] are left out (planes[i] empty).
 ExpandedScene expandMirrorsEach(const Scene& doc, const surface::Mesh& base,
                                 const std::vector<SurfaceAnchor>& anchors,
-                                std::vector<std::string>* errors);
+                                std::vector<std::string>* errors,
+                                const std::vector<std::string>& unresolved = {});
 
 /// What applying a scene once yields (`jianzhi apply`, `render`, `demo`).
 struct AppliedScene {
@@ -73,6 +80,9 @@ struct AppliedScene {
   /// keepGoing: per document placement, why its mirror partner could not be made (then the
   /// entry was cut alone and expanded has no partner for it); empty where none failed.
   std::vector<std::string> mirrorErrors;
+  /// keepGoing: per document placement, why its anchor or curve could not be resolved on the
+  /// model (then it was left out, and expanded has nothing for it); empty where it was.
+  std::vector<std::string> unresolved;
   std::string computePath = "cpu";       // what ran region growth's distances
   std::size_t curveKernelRuns = 0;       // strips whose curve distances the GPU kernel gave
 };
@@ -80,6 +90,7 @@ struct AppliedScene {
 /// Expands and cuts s (anchors resolved, one per document placement) with a fresh engine.
 /// Strict unless options.keepGoing: throws jz::Error naming the placement; base is untouched.
 AppliedScene applyResolved(const surface::Mesh& base, const Scene& s,
-                           const std::vector<SurfaceAnchor>& anchors, EngineOptions options = {});
+                           const std::vector<SurfaceAnchor>& anchors, EngineOptions options = {},
+                           const std::vector<std::string>& unresolved = {});
 
 }  // namespace jz::scene
