@@ -636,3 +636,34 @@ void replayDrawn(unsigned seed, int steps, bool keepGoing) {
 
 TEST(Engine, RandomEditsWithDrawnRegionsEqualFromScratch) { replayDrawn(11, 16, false); }
 TEST(Engine, OverlappingEditsWithDrawnRegionsEqualFromScratch) { replayDrawn(12, 20, true); }
+
+// A placement inserted before one that is already cut, its holes inside that one's region but
+// its own region clear of that one's holes: its cut reads none of the later placement's faces,
+// yet a fresh run cuts it first, and the later placement's region then holds its holes (its
+// chart, and so its cut, change). The engine must re-cut the later one: the rule that undoes
+// later placements whose regions read faces a cut replaced.
+TEST(Engine, ACutInsideALaterPlacementsRegionReCutsThatPlacementAsFromScratch) {
+  const surface::Mesh sphere = surface::makeIcosphere(5);
+  scene::EngineOptions options;
+  options.keepGoing = true;
+  scene::Engine engine(sphere, options);
+  scene::Placement small = eye(0.06), wide = eye(0.1);
+  wide.region.k = 6;  // its region reaches 0.3 from its anchor, its holes 0.05
+  const Vec3 at(0, 0, 1);
+  auto near = [&](double dx) { return faceToward(sphere, at + Vec3(dx, 0, 0)); };
+  scene::Scene doc;
+  doc.placements = {wide};
+  std::vector<scene::SurfaceAnchor> anchors = {near(0)};
+  engine.update(doc, anchors);
+  ASSERT_TRUE(engine.status()[0].cut);
+  // Inserted 0.2 away: its holes in the wide region, its own region clear of the wide holes.
+  doc.placements.insert(doc.placements.begin(), small);
+  anchors.insert(anchors.begin(), near(0.2));
+  const scene::UpdateStats st = engine.update(doc, anchors);
+  ASSERT_TRUE(engine.status()[0].cut && engine.status()[1].cut) << engine.status()[1].error;
+  EXPECT_EQ(st.undone, 1u) << "the wide placement read faces the inserted one replaced";
+  scene::Engine fresh(sphere, options);
+  fresh.update(doc, anchors);
+  EXPECT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << i;
+}
