@@ -1,10 +1,10 @@
 # Google Benchmark executables, one per bench/bench_*.cpp; run with `tools/jz bench`.
 find_package(benchmark REQUIRED)
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-list(FILTER bench_srcs EXCLUDE REGEX "bench_meshes\\.cpp$")  # shared helper, not a benchmark
+list(FILTER bench_srcs EXCLUDE REGEX "bench_(meshes|scenes)\\.cpp$")  # shared helpers, not benchmarks
 foreach(src ${bench_srcs})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/bench_meshes.cpp)
+  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/bench_meshes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench_scenes.cpp)
   target_compile_options(${name} PRIVATE ${JZ_WARNINGS})
   target_link_libraries(${name} PRIVATE jz_render jz_io jz_scene jz_anim benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE

@@ -1,13 +1,17 @@
 // Pattern building from random parameters (pattern::buildPattern): any pattern, any values
-// (in and out of range), random points: a polygon set or a user-class jz::Error.
+// (in and out of range), random points: a polygon set or a user-class jz::Error. With the
+// manufacturability check on (params.check 2, the default) a polygon set is the pattern's
+// holes: one per hole its motifs make up, none enclosing paper.
 #include <fuzzer/FuzzedDataProvider.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 
 #include "core/error.h"
 #include "pattern/pattern_registry.h"
+#include "pattern/piece_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider fdp(data, size);
@@ -39,7 +43,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const jz::geom2::PolygonSet set = jz::pattern::buildPattern(info.id, in);
-    (void)set;
+    const auto c = in.values.find("check");
+    if (c == in.values.end() || std::round(c->second) == 2) {
+      const std::size_t holes = jz::pattern::intendedHoles(jz::pattern::buildPatternParts(info.id, in));
+      bool island = false;
+      for (const auto& p : set) island |= !p.holes.empty();
+      if (set.size() != holes || island) {
+        std::fprintf(stderr, "%zu holes built, the pattern has %zu%s\n", set.size(), holes, island ? "; an island" : "");
+        std::abort();
+      }
+    }
   } catch (const jz::Error& e) {
     if (!e.isUserError()) std::abort();
   }

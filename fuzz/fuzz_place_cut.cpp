@@ -3,7 +3,11 @@
 // a few small meshes (closed, open, degenerate, with defects). Two documents in a row, so the
 // engine's incremental path (undo, re-cut of neighbours) runs too. Any user-class jz::Error
 // is fine; a bug-class error, an assertion, a crash, UB or a leak is a finding. After a
-// successful update the live mesh must still be a valid triangle mesh.
+// successful update the live mesh must still be a valid triangle mesh, and every cut the one
+// asked for: with the manufacturability check on (params.check 2, the default) no piece of
+// paper comes loose (as many components as the base), each cut adds its pattern's loops and
+// nothing else, and each hole keeps the guarantee (0.67..1.5 of the pattern's area; a circle's
+// within 1.25 pattern radii of its anchor).
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cmath>
@@ -19,6 +23,7 @@
 #include "pattern/pattern_registry.h"
 #include "scene/engine.h"
 #include "surface/primitives.h"
+#include "surface/topology.h"
 
 using namespace jz;
 
@@ -104,6 +109,34 @@ void checkLive(const scene::Engine& engine) {
   }
 }
 
+// The properties of a successful update (see the top): a finding aborts.
+void checkCuts(const scene::Engine& engine, const scene::Scene& doc, const surface::TopologyReport& base) {
+  bool checked = true;  // every placement under the full check: no loose paper allowed
+  std::size_t loops = base.boundaryLoops;
+  for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+    const scene::PlacementStatus& st = engine.status()[i];
+    const auto c = doc.placements[i].params.find("check");
+    if (c != doc.placements[i].params.end() && std::round(c->second) != 2) checked = false;
+    if (!st.cut) continue;
+    loops += st.report.patternLoops;
+    const scene::PlaceReport& r = st.report;
+    if (!(r.areaRatio >= 0.67 - 1e-9 && r.areaRatio <= 1.5 + 1e-9)) {
+      std::fprintf(stderr, "placement %zu: hole %.17g x the pattern's area\n", i, r.areaRatio);
+      std::abort();
+    }
+    if (doc.placements[i].region.mode == "circle" && !(r.reach <= 1.25 + 1e-9)) {
+      std::fprintf(stderr, "placement %zu: reach %.17g pattern radii\n", i, r.reach);
+      std::abort();
+    }
+  }
+  const surface::TopologyReport out = surface::analyzeTopology(engine.exportMesh());
+  if (out.boundaryLoops != loops || (checked && out.components != base.components)) {
+    std::fprintf(stderr, "%zu boundary loops (expected %zu), %zu components (base %zu)\n", out.boundaryLoops, loops,
+                 out.components, base.components);
+    std::abort();
+  }
+}
+
 }  // namespace
 
 // Warnings (bridges below the minimum width, ...) are expected here; printing them is slow.
@@ -121,6 +154,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   scene::EngineOptions options;
   options.keepGoing = fdp.ConsumeBool();
   scene::Engine engine(base, options);
+  const surface::TopologyReport baseTopology = surface::analyzeTopology(base);
   scene::Scene doc;
   std::vector<scene::SurfaceAnchor> anchors;
   for (int round = 0; round < 2 && fdp.remaining_bytes() > 0; ++round) {
@@ -149,6 +183,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
       engine.update(doc, anchors);
       checkLive(engine);
+      checkCuts(engine, doc, baseTopology);
       if (verbose())
         for (std::size_t i = 0; i < engine.status().size(); ++i)
           std::fprintf(stderr, "round %d: placement %zu (%s, scale %g): %s\n", round, i,

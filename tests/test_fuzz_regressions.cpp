@@ -523,7 +523,9 @@ TEST(FuzzRegressions, ALargePatternOverAnEarlierCutsTinyHolesIsCutOrRefusedNever
        {"check", 1}});
   add(0.087011333078167843, 386.82352941176487, 2.3294117647058821, "geodesic", true, 529,
       Vec3(0.2237623726785738, 0.38811881366071305, 0.38811881366071305));
-  add(0.087011333078167843, 386.82352926639123, 3.3058823529411767, "euclidean", false, 476,
+  // k as the region it was cut in at first (grown from 3.306 to 7.438): growth now stops short
+  // of regions over a quarter of the model, and this one is meant to reach the tiny holes.
+  add(0.087011333078167843, 386.82352926639123, 7.4382352941176475, "euclidean", false, 476,
       Vec3(0.45289797694363892, 0.4512546981349041, 0.095847324921457006));
   scene::EngineOptions options;
   options.keepGoing = true;

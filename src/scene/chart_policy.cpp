@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -248,6 +249,17 @@ ChartChoice accept(Candidate&& c) {
 
 }  // namespace
 
+double guaranteeExcess(const param::PatternDistortion& d, double patternRadius, const ChartLimits& limits) {
+  double e = 0;
+  if (!(d.areaRatio > 0)) return std::numeric_limits<double>::infinity();
+  if (d.areaRatio < limits.minAreaRatio) e += std::log(limits.minAreaRatio / d.areaRatio);
+  if (d.areaRatio > limits.maxAreaRatio) e += std::log(d.areaRatio / limits.maxAreaRatio);
+  const double reach = patternRadius > 0 ? d.reach / patternRadius : 0;
+  if (reach > limits.maxReach) e += std::log(reach / limits.maxReach);
+  if (d.foldedCovered > 0) e += 1;
+  return e;
+}
+
 param::PatternDistortion measurePattern(const surface::Mesh& mesh, const param::Chart& chart,
                                         const geom2::PolygonSet& pattern, const Vec3& anchor3) {
   return param::patternDistortion(mesh, chart, loopsOf(pattern), anchor3);
@@ -377,6 +389,10 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
     out.problem = guaranteeProblem(measured->distortion, request.patternRadius, request.limits) +
                   " with its best chart (" + measured->method + ")";
     out.distortion = measured->distortion;
+    out.measured = true;
+    for (const Candidate& c : tried)
+      if (c.measured && c.regionFaces == region.faces.size() && c.method.find("smaller region") == std::string::npos)
+        out.regionExcess = std::min(out.regionExcess, guaranteeExcess(c.distortion, request.patternRadius, request.limits));
   } else {
     out.problem = tried.front().problem + "; the fold-free chart: " + tried.back().problem;
   }

@@ -7,6 +7,7 @@
 // (a few secant steps on the area ratio against the scale). A chart is never used past the guarantee: a hole more than maxAreaRatio times the
 // pattern's area, or reaching farther than maxReach pattern radii from the anchor, is refused
 // with the figures. Deterministic: the same region gives bit-identical charts.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -69,6 +70,12 @@ struct ChartChoice {
   std::size_t regionFaces = 0;     // of the region the chart covers
   param::PatternDistortion distortion;
   std::string problem;             // why not ok
+  /// !ok: some chart was measured (distortion holds the best one's figures), so what failed
+  /// is the guarantee, not the fit; guaranteeExcess of those figures says by how much.
+  bool measured = false;
+  /// !ok: the smallest guaranteeExcess among the charts of the given region itself (not of the
+  /// smaller one, which growing does not change); infinite if none was measured.
+  double regionExcess = std::numeric_limits<double>::infinity();
   std::string whyNotLscm;          // when another chart was chosen: what LSCM's chart did
   double chartMs = 0;              // time spent computing and normalizing charts
   double checkMs = 0;              // time spent checking them (folds, fit, distortion)
@@ -87,6 +94,11 @@ ChartChoice chooseChart(const surface::Mesh& mesh, const surface::Region& region
 /// curve, not a circle about the anchor).
 std::string guaranteeProblem(const param::PatternDistortion& d, double patternRadius,
                              const ChartLimits& limits);
+
+/// How far d is outside the guarantee, on a log scale: 0 within it, else the sum of the
+/// area ratio's and the reach's excess over their limits (log(0.5 / 0.67) for a hole of half
+/// the pattern's area). What growing a region is judged by: it must come down.
+double guaranteeExcess(const param::PatternDistortion& d, double patternRadius, const ChartLimits& limits);
 
 /// The pattern's figures in a chart (param::patternDistortion over its loops), and the
 /// guarantee on them: what every region mode measures before it cuts.

@@ -276,6 +276,7 @@ struct Engine::Impl {
       PlaceOptions po;
       po.up = r.up;
       po.modelDiagonal = diagonal;
+      po.modelArea = baseArea;
       po.patterns = &patterns;
       const PreparedPlacement prep = preparePlacement(base, r.placement, r.anchor, po);
       trim::CutOptions co;
@@ -318,6 +319,7 @@ struct Engine::Impl {
     PlaceOptions po;
     po.up = r.up;
     po.modelDiagonal = diagonal;
+    po.modelArea = baseArea;
     po.visited = &visited;
     po.times = &r.status.times;
     po.patterns = &patterns;

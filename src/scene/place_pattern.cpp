@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 #include "pattern/svg_design.h"
 #include "scene/curve_placement.h"
 #include "surface/region_defects.h"
+#include "surface/triangle_geometry.h"
 
 namespace jz::scene {
 namespace {
@@ -48,6 +50,31 @@ std::string patternKey(const Placement& p, const pattern::PatternInput& in) {
                 in.svg ? static_cast<unsigned long long>(pattern::contentHash(*in.svg)) : 0ull, int(p.mirrored));
   key += buf;
   return key;
+}
+
+// Area of the region's faces that come within r of the centre: an upper bound of the surface
+// a hole that reaches no farther than r can cover.
+double surfaceWithin(const surface::Mesh& mesh, const surface::Region& region, const Vec3& centre, double r) {
+  double a = 0;
+  for (surface::FaceId f : region.faces) {
+    const auto q = mesh.facePositions(f);
+    if (surface::pointTriangleDistance(centre, q[0], q[1], q[2]) <= r) a += mesh.faceArea(f);
+  }
+  return a;
+}
+
+std::string tooLittleSurface(const Placement& p, const PlaceReport& rep, double within, const ChartLimits& limits) {
+  std::ostringstream os;
+  os.precision(3);
+  // Lengths go with the scale and areas with its square; the surface within reach grows
+  // about as the reach's square where the model is locally a sheet: s * sqrt(ratio) is
+  // where the two meet, a first guess for the artist.
+  const double ratio = within / (limits.minAreaRatio * rep.patternArea);
+  os << "the surface within reach of the anchor (" << limits.maxReach << " pattern radii) has only "
+     << within / rep.patternArea << " times the pattern's area, and a hole needs " << limits.minAreaRatio
+     << ": the pattern is too large for the model here; try a scale of about " << p.scale * std::sqrt(ratio)
+     << " or less";
+  return os.str();
 }
 
 void setChartFigures(PlaceReport& rep, const ChartChoice& c) {
@@ -204,13 +231,36 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   };
   double k = p.region.k;
   std::string lastProblem;
+  // The best chart's distance from the guarantee at the last step (scene/chart_policy.h):
+  // a larger region is tried only while it brings that down (or while the pattern did not
+  // fit at all, which is what growing is for); a placement that cannot be cut then fails
+  // after one or two regions, not after every chart of four.
+  double lastExcess = std::numeric_limits<double>::infinity();
+  double triedK = k;
+  double modelAreaCache = options.modelArea;
+  auto modelArea = [&] {
+    if (!(modelAreaCache > 0))
+      for (std::size_t f = 0; f < mesh.faceCount(); ++f)
+        if (!mesh.isDeleted(surface::FaceId(f))) modelAreaCache += mesh.faceArea(surface::FaceId(f));
+    return modelAreaCache;
+  };
+  int stalled = 0;  // growth steps in a row that did not come closer
+  const double reachRadius = options.chartLimits.maxReach * rep.patternRadius;
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
     const double radius = k * rep.patternRadius;
-    if (radius > diag)
+    if (rep.patternRadius > diag)
       throw Error(ErrorCode::PatternDoesNotFit,
                   "pattern '" + p.pattern + "' (radius " + fmt(rep.patternRadius) +
-                      " after scale) is larger than the model (bounding box diagonal " +
-                      fmt(diag) + ")" + (lastProblem.empty() ? "" : ": " + lastProblem));
+                      " after scale) is larger than the model (bounding box diagonal " + fmt(diag) +
+                      "); a scale below " + fmt(p.scale * diag / rep.patternRadius) + " is needed at the least");
+    if (radius > diag) {
+      if (lastProblem.empty())
+        throw Error(ErrorCode::PatternDoesNotFit,
+                    "pattern '" + p.pattern + "' (radius " + fmt(rep.patternRadius) +
+                        " after scale) needs a region (k = " + fmt(k) + " pattern radii) larger than the model " +
+                        "(bounding box diagonal " + fmt(diag) + "); scale it down or lower the region's k");
+      break;
+    }
     t0 = Clock::now();
     surface::Region region = surface::growCircularRegion(mesh, anchor.face, centre, radius,
                                                          options.distance, options.visited);
@@ -224,6 +274,16 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
                       std::to_string(mesh.inputVertex(*bad) + 1) +
                       " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
                       " lists them): move the anchor away or repair the mesh");
+    if (step > 0) {  // grown past kMaxGrownShare of the model: stop, and say what the last region did
+      double area = 0;
+      for (surface::FaceId f : region.faces) area += mesh.faceArea(f);
+      if (area > kMaxGrownShare * modelArea()) {
+        lastProblem += "; a larger region would cover more than " + fmt(100 * kMaxGrownShare) +
+                       "% of the model: scale the pattern down";
+        break;
+      }
+    }
+    triedK = k;
     // Canonical order: the chart, LSCM's factorization and the cut then depend on the
     // region's geometry only, not on face ids (engine.h).
     surface::sortCanonically(mesh, region.faces);
@@ -243,18 +303,35 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
          << " move the anchor or scale the pattern down";
       throw Error(ErrorCode::NotADisk, os.str());
     }
+    // A cheap bound before any chart: the hole lies within reach of the anchor and in the
+    // region, so it cannot be larger than the region's faces within reach. Too little surface
+    // there: no chart of this region can keep the guarantee.
+    t0 = Clock::now();
+    const double within = surfaceWithin(mesh, region, centre, reachRadius);
+    times.fit += msSince(t0);
+    if (within < options.chartLimits.minAreaRatio * rep.patternArea) {
+      lastProblem = tooLittleSurface(p, rep, within, options.chartLimits);
+      continue;
+    }
     ChartChoice choice = chooseChart(mesh, region, anchorIndex, chartRequest);
     times.lscm += choice.chartMs;
     times.fit += choice.checkMs;
-    if (!choice.ok) {
-      lastProblem = choice.problem;
-      continue;
+    if (choice.ok) return finish(std::move(choice), k, step);
+    lastProblem = choice.problem;
+    if (choice.measured) {
+      // The charts growth changes (the given region's, not the smaller one's) came no closer
+      // to the guarantee than last time: a yet larger region will not either.
+      if (choice.regionExcess < lastExcess) {
+        lastExcess = choice.regionExcess;
+        stalled = 0;
+      } else if (++stalled == 2) {
+        break;
+      }
     }
-    return finish(std::move(choice), k, step);
   }
   throw Error(ErrorCode::PatternDoesNotFit,
-              "pattern '" + p.pattern + "' does not fit its surface region even at k = " +
-                  fmt(k / 1.5) + ": " + lastProblem);
+              "pattern '" + p.pattern + "' does not fit its surface region even at k = " + fmt(triedK) + ": " +
+                  lastProblem);
 }
 
 PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,

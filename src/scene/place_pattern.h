@@ -58,6 +58,8 @@ struct PlaceOptions {
   /// The model's bounding-box diagonal (size checks); 0 = computed from the mesh, O(mesh).
   /// The engine passes the base mesh's, so checks do not depend on earlier cuts.
   double modelDiagonal = 0;
+  /// The model's surface area (the growth cap below); 0 = computed from the mesh, O(mesh).
+  double modelArea = 0;
   /// Receives every face the placement reads (region growth, hole filling): what its result
   /// depends on.
   std::vector<surface::FaceId>* visited = nullptr;
@@ -73,6 +75,11 @@ struct PlaceOptions {
 /// warned about (apply, the viewer): its chart stretches over much of the model, and the cut
 /// may take more than the user meant.
 inline constexpr double kCoverageWarning = 0.25;
+
+/// A region is not grown past this share of the model's surface area: a placement whose
+/// pattern fits only in a region that large is cut far from where it was put, and charting
+/// regions of most of the model made a placement that cannot be cut cost seconds.
+inline constexpr double kMaxGrownShare = kCoverageWarning;
 
 struct PlaceReport {
   double patternRadius = 0;   // model units, after scale

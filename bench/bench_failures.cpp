@@ -1,0 +1,117 @@
+// What a placement that cannot be cut costs: the engine must know quickly (the viewer waits on
+// it after a click). On the 75k-face bunny (../shared/meshes), same scenes as bench_engine's:
+//   failures/alone      each of 3 placements that cannot be cut, tried alone on the uncut mesh:
+//                       time until it is refused (per placement)
+//   failures/scene      the first update of the 20-placement scene with the 3 in front of it,
+//                       against the 20 alone in the same run: the cost per failing placement is
+//                       the difference over 3, and the ratio says how much longer the click waits
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <random>
+
+#include "bench_scenes.h"
+#include "scene/engine.h"
+
+namespace {
+
+using namespace jz;
+
+std::map<std::string, double> g_ms;
+
+double msOf(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Scenes {
+  scene::Scene cutting, failing;  // 20 placements that cut; 3 that cannot be cut
+  std::vector<scene::SurfaceAnchor> cuttingAnchors, failingAnchors;
+};
+
+const Scenes& scenes(const surface::Mesh& m) {
+  static const Scenes s = [&] {
+    Scenes out;
+    std::mt19937 rng(7), frng(13);  // bench_engine's seeds
+    bench::randomScene(m, 20, rng, out.cutting, out.cuttingAnchors);
+    bench::failingPlacements(m, 3, frng, out.failing, out.failingAnchors);
+    return out;
+  }();
+  return s;
+}
+
+void BM_FailingAlone(benchmark::State& state) {
+  const surface::Mesh* m = bench::bunnyMesh();
+  if (!m) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
+  const Scenes& s = scenes(*m);
+  scene::EngineOptions o;
+  o.keepGoing = true;
+  double total = 0, worst = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < s.failing.placements.size(); ++i) {
+      scene::Scene one;
+      one.placements = {s.failing.placements[i]};
+      scene::Engine engine(*m, o);
+      const double ms = msOf([&] { engine.update(one, {s.failingAnchors[i]}); });
+      if (engine.status()[0].cut) state.SkipWithError("a failing placement was cut");
+      total += ms, worst = std::max(worst, ms);
+    }
+  }
+  const double per = total / double(state.iterations() * s.failing.placements.size());
+  state.counters["per_failure_ms"] = per;
+  state.counters["worst_ms"] = worst;
+  g_ms["alone"] = per;
+  g_ms["alone_worst"] = worst;
+}
+
+void BM_FailingInScene(benchmark::State& state) {
+  const surface::Mesh* m = bench::bunnyMesh();
+  if (!m) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
+  const Scenes& s = scenes(*m);
+  scene::Scene both = s.failing;
+  both.placements.insert(both.placements.end(), s.cutting.placements.begin(), s.cutting.placements.end());
+  std::vector<scene::SurfaceAnchor> bothAnchors = s.failingAnchors;
+  bothAnchors.insert(bothAnchors.end(), s.cuttingAnchors.begin(), s.cuttingAnchors.end());
+  scene::EngineOptions o;
+  o.keepGoing = true;
+  double plain = 0, with = 0;
+  for (auto _ : state) {
+    scene::Engine a(*m, o), b(*m, o);
+    plain += a.update(s.cutting, s.cuttingAnchors).ms;
+    with += b.update(both, bothAnchors).ms;
+  }
+  const double n = double(state.iterations());
+  state.counters["without_ms"] = plain / n;
+  state.counters["with_3_failing_ms"] = with / n;
+  state.counters["per_failure_ms"] = (with - plain) / n / 3;
+  g_ms["plain"] = plain / n;
+  g_ms["with"] = with / n;
+}
+
+const int kRegistered = [] {
+  benchmark::RegisterBenchmark("failures/alone", BM_FailingAlone)->Unit(benchmark::kMillisecond)->Iterations(1);
+  benchmark::RegisterBenchmark("failures/scene", BM_FailingInScene)->Unit(benchmark::kMillisecond)->Iterations(3);
+  return 0;
+}();
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  if (g_ms.count("alone"))
+    std::printf("\n== a placement that cannot be cut (bunny, 75k faces)\n"
+                "alone: refused after %.1f ms on average, %.1f ms at worst\n",
+                g_ms["alone"], g_ms["alone_worst"]);
+  if (g_ms.count("plain"))
+    std::printf("first update, 20 placements: %.1f ms; with 3 that cannot be cut in front: %.1f ms "
+                "(%.2fx, %.1f ms per failing placement)\n",
+                g_ms["plain"], g_ms["with"], g_ms["with"] / g_ms["plain"], (g_ms["with"] - g_ms["plain"]) / 3);
+  return 0;
+}

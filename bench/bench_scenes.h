@@ -1,0 +1,30 @@
+#pragma once
+// Scenes for the benchmarks on the 75k-face bunny (../shared/meshes/cgal_bunny00.obj): random
+// placements that cut, and placements that cannot be cut after their regions grow. The same
+// seeds give the same scenes in every benchmark program.
+#include <random>
+#include <vector>
+
+#include "scene/scene.h"
+#include "surface/mesh.h"
+
+namespace jz::bench {
+
+/// The bunny, loaded once; nullptr where ../shared/meshes is missing (benchmarks skip).
+const surface::Mesh* bunnyMesh();
+
+/// A random placement: one of six patterns (eye1, circular, flower, nose, mouth, eye2), scale
+/// 2-5% of diag, any rotation.
+scene::Placement randomPlacement(std::mt19937& rng, double diag);
+
+/// Appends random placements (and their anchors) to s until it has n, keeping only those that
+/// cut (keep-going engine).
+void randomScene(const surface::Mesh& m, std::size_t n, std::mt19937& rng, scene::Scene& s,
+                 std::vector<scene::SurfaceAnchor>& anchors);
+
+/// Appends n placements that cannot be cut: random placements at 8-18% of diag whose region
+/// the chart policy refuses after growing ("does not fit its surface region", "is not a disk").
+void failingPlacements(const surface::Mesh& m, std::size_t n, std::mt19937& rng, scene::Scene& s,
+                       std::vector<scene::SurfaceAnchor>& anchors);
+
+}  // namespace jz::bench
