@@ -14,6 +14,9 @@ function(jz_module name)
   target_include_directories(jz_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(jz_${name} PRIVATE ${JZ_WARNINGS})
   target_link_libraries(jz_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # Position-independent so that the Python module (src/python, a shared object) can link the
+  # same libraries the command line does; CGAL's thread-local statics need it.
+  set_target_properties(jz_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
 find_package(Threads REQUIRED)  # core/deep_stack
@@ -48,3 +51,7 @@ target_compile_options(jianzhi PRIVATE ${JZ_WARNINGS})
 target_link_libraries(jianzhi PRIVATE jz_app jz_render jz_io jz_scene jz_anim CLI11::CLI11)
 set_target_properties(jianzhi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(jianzhi PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}" JZ_VERSION="${PROJECT_VERSION}")
+
+# The Python module `jianzhi` (pybind11) and the Blender add-on zip built on it: build/python/,
+# build/jianzhi_blender.zip. Skipped, with a message, where pybind11 or Python's headers are missing.
+add_subdirectory(python)

@@ -1,0 +1,341 @@
+"""The document on an object and the live cut: Blender properties -> scene dict ->
+jianzhi.Session.update -> the object's mesh.
+
+An object jianzhi decorates keeps its original mesh (obj.jianzhi.base_mesh, a copy with a fake
+user) and shows the cut result in obj.data. The document is a function of the object's
+properties, so whatever changes them (the panel, a script, keyframes, drivers, undo) brings the
+mesh up to date through the same rebuild(); the engine re-cuts only the placements that changed.
+"""
+import json
+import time
+import uuid
+
+import bpy
+import numpy as np
+
+from . import schema
+from .core import jianzhi
+
+# Per object (obj.jianzhi.uid): its session and what it last cut. Not saved: a session is made
+# again from the base mesh and the document when a file is opened.
+_live = {}
+_suspended = 0
+SCENE_PROP = "jianzhi_scene"  # the scene JSON on the object (custom property)
+
+
+class _Live:
+    def __init__(self):
+        self.session = None
+        self.base = None        # (vertices float64 n x 3, triangles int32 m x 3) of the base mesh
+        self.key = None         # the JSON of the document last cut
+        self.timings = {}
+
+
+class suspended:
+    """No rebuild while many properties change at once (import, place); rebuild after."""
+
+    def __enter__(self):
+        global _suspended
+        _suspended += 1
+
+    def __exit__(self, *exc):
+        global _suspended
+        _suspended -= 1
+
+
+def forget_all():
+    _live.clear()
+
+
+def forget(obj):
+    _live.pop(obj.jianzhi.uid, None)
+
+
+def live(obj):
+    jz = obj.jianzhi
+    if not jz.uid:
+        jz.uid = uuid.uuid4().hex
+    return _live.setdefault(jz.uid, _Live())
+
+
+# --- the base mesh --------------------------------------------------------------------------
+
+def mesh_triangles(me):
+    """(vertices float64 n x 3, triangles int32 m x 3) of a Blender mesh in local coordinates:
+    Blender's own triangulation (loop_triangles), so that face i of the document is triangle i."""
+    me.calc_loop_triangles()
+    v = np.empty(len(me.vertices) * 3, np.float32)
+    me.vertices.foreach_get("co", v)
+    t = np.empty(len(me.loop_triangles) * 3, np.int32)
+    me.loop_triangles.foreach_get("vertices", t)
+    return v.reshape(-1, 3).astype(np.float64), t.reshape(-1, 3)
+
+
+def base_arrays(obj):
+    lv = live(obj)
+    if lv.base is None:
+        lv.base = mesh_triangles(obj.jianzhi.base_mesh)
+    return lv.base
+
+
+def default_camera(obj):
+    """A camera on the base mesh, Blender's Z up: it sets the patterns' "up" (screen up)."""
+    v, _ = base_arrays(obj)
+    lo, hi = v.min(axis=0), v.max(axis=0)
+    centre = (lo + hi) / 2
+    diag = float(np.linalg.norm(hi - lo)) or 1.0
+    eye = centre + np.array([0.0, -2.2 * diag, 0.4 * diag])
+    return {"eye": eye.tolist(), "target": centre.tolist(), "up": [0, 0, 1], "fov_deg": 30,
+            "width": 1280, "height": 720, "near": 0.05 * diag, "far": 6 * diag}
+
+
+def enable(obj):
+    """Makes obj a jianzhi object: keeps its mesh as the base, shows the cut in obj.data."""
+    jz = obj.jianzhi
+    if jz.enabled:
+        return
+    base = obj.data.copy()
+    base.name = obj.data.name + ".jianzhi_base"
+    base.use_fake_user = True
+    jz.base_mesh = base
+    jz.enabled = True
+    live(obj)
+    if not jz.camera_json:
+        jz.camera_json = json.dumps(default_camera(obj))
+
+
+def restore_original(obj):
+    """Removes jianzhi's data from obj: the original mesh comes back as it was."""
+    jz = obj.jianzhi
+    if not jz.enabled:
+        return
+    cut, base = obj.data, jz.base_mesh
+    name = cut.name
+    forget(obj)
+    if base is not None:
+        obj.data = base
+        base.use_fake_user = False
+        if cut.users == 0:
+            bpy.data.meshes.remove(cut)
+        base.name = name
+    _clear(obj)
+
+
+def bake(obj):
+    """Keeps the cut as a plain mesh and removes jianzhi's data (the base mesh included)."""
+    jz = obj.jianzhi
+    if not jz.enabled:
+        return
+    base = jz.base_mesh
+    forget(obj)
+    _clear(obj)
+    if base is not None and base.users <= 1:
+        base.use_fake_user = False
+        bpy.data.meshes.remove(base)
+
+
+def _clear(obj):
+    jz = obj.jianzhi
+    with suspended():
+        if obj.animation_data and obj.animation_data.action:
+            act = obj.animation_data.action
+            for fc in [fc for fc in act.fcurves if fc.data_path.startswith("jianzhi.")]:
+                act.fcurves.remove(fc)
+        jz.placements.clear()
+        jz.base_mesh = None
+        jz.enabled = False
+        jz.camera_json = ""
+        jz.look_json = ""
+        jz.report = ""
+    if SCENE_PROP in obj:
+        del obj[SCENE_PROP]
+
+
+# --- the document ---------------------------------------------------------------------------
+
+def _anchor(a):
+    return {"face": int(a.face), "barycentric": [float(x) for x in a.barycentric]}
+
+
+def placement_dict(p):
+    d = {"pattern": p.pattern,
+         "params": {q["name"]: getattr(p, schema.param_prop(p.pattern, q["name"]))
+                    for q in schema.params_of(p.pattern)},
+         "anchor": _anchor(p.anchor), "scale": float(p.scale), "rotation_deg": float(p.rotation_deg)}
+    extra = json.loads(p.extra_json or "{}")
+    region = dict(extra.pop("region", {}))
+    if p.region_mode != "circle" or p.region_k != 1.5 or region:
+        region["mode"] = p.region_mode
+        region["k"] = float(p.region_k)
+        if p.region_mode == "strip":
+            if p.region_width > 0:
+                region["width"] = float(p.region_width)
+            region["curve"] = [_anchor(a) for a in p.curve]
+        elif p.region_mode == "boundary":
+            region["boundary"] = [_anchor(a) for a in p.boundary]
+        d["region"] = region
+    if p.mirror:
+        d["mirror"] = {"plane": p.mirror_plane} if p.mirror_plane == "auto" else {
+            "plane": p.mirror_plane, "axis": int(p.mirror_axis)}
+    d.update(extra)
+    return d
+
+
+def document(obj, mesh=None):
+    """The scene dict of obj's document. mesh: what "mesh" says (left out by default: the
+    session keeps its base mesh)."""
+    jz = obj.jianzhi
+    doc = {"version": 1, "camera": json.loads(jz.camera_json) if jz.camera_json else default_camera(obj),
+           "placements": [placement_dict(p) for p in jz.placements]}
+    if jz.look_json:
+        doc["look"] = json.loads(jz.look_json)
+    if mesh is not None:
+        doc["mesh"] = mesh
+    return doc
+
+
+def set_placement(p, d):
+    """Fills placement p from a scene file's placement dict (its anchors surface points)."""
+    p.pattern = d["pattern"]
+    for name, value in d.get("params", {}).items():
+        prop = schema.param_prop(d["pattern"], name)
+        if hasattr(p, prop):
+            setattr(p, prop, value)
+    a = d.get("anchor", {})
+    if "face" in a:
+        p.anchor.face = a["face"]
+        p.anchor.barycentric = a.get("barycentric", (1 / 3, 1 / 3, 1 / 3))
+    p.scale = d.get("scale", 1.0)
+    p.rotation_deg = d.get("rotation_deg", 0.0)
+    region = dict(d.get("region", {}))
+    p.region_mode = region.pop("mode", "circle")
+    p.region_k = region.pop("k", 1.5)
+    p.region_width = region.pop("width", 0.0)
+    for key, coll in (("curve", p.curve), ("boundary", p.boundary)):
+        coll.clear()
+        for q in region.pop(key, []):
+            item = coll.add()
+            item.face = q["face"]
+            item.barycentric = q.get("barycentric", (1 / 3, 1 / 3, 1 / 3))
+    m = d.get("mirror")
+    p.mirror = m is not None
+    if m:
+        p.mirror_plane = m.get("plane", "auto") if m.get("plane") in ("auto", "principal") else "auto"
+        p.mirror_axis = m.get("axis", 0)
+    extra = {k: v for k, v in d.items()
+             if k not in ("pattern", "params", "anchor", "scale", "rotation_deg", "region", "mirror")}
+    if region:
+        extra["region"] = region  # keys the panel does not show (distance, seed)
+    p.extra_json = json.dumps(extra)
+
+
+# --- the live cut ---------------------------------------------------------------------------
+
+def placement_changed(p):
+    if _suspended:
+        return
+    obj = p.id_data
+    if isinstance(obj, bpy.types.Object) and obj.jianzhi.enabled:
+        rebuild(obj)
+
+
+def session(obj):
+    lv = live(obj)
+    if lv.session is None:
+        v, f = base_arrays(obj)
+        lv.session = jianzhi.Session(document(obj, mesh={"vertices": v, "faces": f}), keep_going=True)
+        lv.key = None
+    return lv.session
+
+
+def rebuild(obj, force=False):
+    """Brings obj's mesh to its document: Session.update (only what changed is re-cut), then
+    the cut mesh into obj.data. Returns the timings {"doc", "cut", "transfer"} in ms, or None
+    when nothing changed."""
+    jz = obj.jianzhi
+    if not jz.enabled or jz.base_mesh is None:
+        return None
+    lv = live(obj)
+    t0 = time.perf_counter()
+    doc = document(obj)
+    key = json.dumps(doc, sort_keys=True)
+    if key == lv.key and not force:
+        return None
+    t1 = time.perf_counter()
+    try:
+        if lv.session is None:
+            session(obj)
+        else:
+            lv.session.update(doc)
+    except jianzhi.Error as e:
+        jz.report = e.message
+        lv.key = key
+        return None
+    t2 = time.perf_counter()
+    write_mesh(obj.data, lv.session, rim=_wants_rim(obj))
+    t3 = time.perf_counter()
+    lv.key = key
+    statuses = lv.session.status
+    with suspended():
+        for p, st in zip(jz.placements, statuses):
+            text = _status_text(st)
+            if p.status != text:
+                p.status = text
+        cut = sum(1 for st in statuses if st["cut"])
+        report = f"{cut} of {len(statuses)} placements cut"
+        if jz.report != report:
+            jz.report = report
+        scene_json = json.dumps(document(obj, mesh=obj.jianzhi.base_mesh.name), indent=1)
+        if obj.get(SCENE_PROP) != scene_json:
+            obj[SCENE_PROP] = scene_json
+    lv.timings = {"doc": (t1 - t0) * 1e3, "cut": (t2 - t1) * 1e3, "transfer": (t3 - t2) * 1e3,
+                  "engine": lv.session.last_update["ms"]}
+    return lv.timings
+
+
+def _status_text(st):
+    if not st["cut"]:
+        return "not cut: " + (st["error"] or "")
+    r = st["report"]
+    return f"cut: {r['loops']} loops, region {r['region_faces']} faces, area ratio {r['area_ratio']:.3f}, {r['chart']}"
+
+
+def _wants_rim(obj):
+    return any(m is not None and m.get("jianzhi_paper") for m in obj.data.materials)
+
+
+_ranges = {}
+
+
+def _steps(m):
+    r = _ranges.get(m)
+    if r is None:
+        r = (np.arange(0, 3 * m, 3, dtype=np.int32), np.full(m, 3, np.int32))
+        _ranges.clear()
+        _ranges[m] = r
+    return r
+
+
+def write_mesh(me, s, rim=False):
+    """The session's cut mesh into Blender mesh me. The arrays go in through foreach_set's
+    buffer path (no Python objects per element): the vertices once converted to Blender's
+    float32, the triangles straight from the session's read-only int32 view."""
+    v, f = s.vertices, s.faces
+    n, m = len(v), len(f)
+    me.clear_geometry()
+    me.vertices.add(n)
+    me.loops.add(3 * m)
+    me.polygons.add(m)
+    me.vertices.foreach_set("co", v.astype(np.float32).ravel())
+    me.loops.foreach_set("vertex_index", f.ravel())
+    starts, totals = _steps(m)
+    me.polygons.foreach_set("loop_start", starts)
+    me.polygons.foreach_set("loop_total", totals)
+    if rim:
+        a = me.attributes.get("jianzhi_rim") or me.attributes.new("jianzhi_rim", "FLOAT", "POINT")
+        a.data.foreach_set("value", s.rim.astype(np.float32))
+    me.update(calc_edges=True)
+
+
+def all_objects():
+    return [o for o in bpy.data.objects if o.type == "MESH" and o.jianzhi.enabled]

@@ -1,0 +1,45 @@
+#pragma once
+// jz::Error as Python exceptions: jianzhi.Error and its three classes (InputError,
+// EnvironmentFailure, InternalError) for the command line's exit classes (core/error.h), each
+// carrying the message, the key path it names, the error code and the exit status.
+#include <optional>
+#include <string>
+
+#include <pybind11/pybind11.h>
+
+#include "core/error.h"
+
+namespace jz::python {
+
+/// The key path a message names, e.g. "placements[1].scale" in "demo.scene.json:
+/// placements[1].scale: must be > 0" (origin "demo.scene.json"), or "placements[2]" for the
+/// engine's "placement 2 (eye1): ..."; nullopt when it names none.
+std::optional<std::string> keyPathOf(const std::string& message, const std::string& origin);
+
+/// Defines the exception classes in m and registers the translator of jz::Error.
+void registerErrors(pybind11::module_& m);
+
+/// A jz::Error met while handling origin (a scene file, or "scene" for a dict): the
+/// translator finds its key path relative to origin.
+class OriginError : public Error {
+ public:
+  OriginError(const Error& e, std::string origin) : Error(e.code(), e.what()), origin_(std::move(origin)) {}
+  [[nodiscard]] const std::string& origin() const { return origin_; }
+
+ private:
+  std::string origin_;
+};
+
+/// Runs f; a jz::Error from it leaves as an OriginError of origin.
+template <typename F>
+auto withOrigin(const std::string& origin, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const OriginError&) {
+    throw;
+  } catch (const Error& e) {
+    throw OriginError(e, origin);
+  }
+}
+
+}  // namespace jz::python

@@ -1,0 +1,20 @@
+# Pattern thumbnails for the Blender add-on: `jianzhi gallery` writes <id>.png per pattern
+# (and the figure sheets); the add-on takes the pattern ones. Without rsvg-convert the add-on
+# ships no thumbnails and its menu shows names only.
+set(tmp ${OUT}/../gallery_tmp)
+file(REMOVE_RECURSE ${tmp})
+execute_process(COMMAND ${JIANZHI} gallery -o ${tmp} RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(WARNING "jianzhi gallery failed (${err}): the Blender add-on has no pattern thumbnails")
+  return()
+endif()
+execute_process(COMMAND ${JIANZHI} patterns --json OUTPUT_VARIABLE schema RESULT_VARIABLE rc)
+string(JSON n LENGTH "${schema}")
+math(EXPR last "${n} - 1")
+foreach(i RANGE ${last})
+  string(JSON id GET "${schema}" ${i} id)
+  if(EXISTS ${tmp}/${id}.png)
+    file(COPY ${tmp}/${id}.png DESTINATION ${OUT})
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${tmp})

@@ -1,0 +1,190 @@
+"""The Blender add-on, headless (run by run_blender.py: blender -b --factory-startup --python
+THIS -- ZIP JIANZHI_BINARY OUTDIR): install the zip, enable it, import the bull, place an eye at a
+surface point, read the evaluated mesh's boundary loops, change a parameter, undo, keyframe a
+parameter and step frames, export the scene and cut it with the command line to the same
+triangles, render a frame with the paper material (Cycles on the CPU), restore the original.
+Any failed check raises: Blender exits with status 1 (--python-exit-code)."""
+import json
+import os
+import subprocess
+import sys
+
+import bpy
+import numpy as np
+
+zip_path, binary, out = sys.argv[sys.argv.index("--") + 1:][:3]
+source = os.environ.get("JZ_SOURCE_DIR", os.path.abspath(os.path.join(os.path.dirname(__file__), "../..")))
+
+
+def check(cond, what):
+    if not cond:
+        raise AssertionError(what)
+    print("ok:", what, flush=True)
+
+
+def evaluated_arrays(obj):
+    dg = bpy.context.evaluated_depsgraph_get()
+    me = obj.evaluated_get(dg).to_mesh()
+    v = np.empty(len(me.vertices) * 3, np.float32)
+    me.vertices.foreach_get("co", v)
+    me.calc_loop_triangles()
+    t = np.empty(len(me.loop_triangles) * 3, np.int32)
+    me.loop_triangles.foreach_get("vertices", t)
+    obj.evaluated_get(dg).to_mesh_clear()
+    return v.reshape(-1, 3), t.reshape(-1, 3)
+
+
+def boundary_loops(obj):
+    """(number of boundary loops, their total length) of obj's evaluated mesh."""
+    v, t = evaluated_arrays(obj)
+    e = np.sort(np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]), axis=1)
+    keys, counts = np.unique(e[:, 0].astype(np.int64) * len(v) + e[:, 1], return_counts=True)
+    b = keys[counts == 1]
+    a, c = b // len(v), b % len(v)
+    parent = {}
+
+    def find(x):
+        while parent.setdefault(x, x) != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+    for x, y in zip(a.tolist(), c.tolist()):
+        parent[find(x)] = find(y)
+    loops = len({find(x) for x in parent})
+    return loops, float(np.linalg.norm(v[a] - v[c], axis=1).sum())
+
+
+# install and enable the zip, as Preferences > Add-ons > Install does
+bpy.ops.preferences.addon_install(filepath=zip_path, overwrite=True)
+bpy.ops.preferences.addon_enable(module="jianzhi_blender")
+check(hasattr(bpy.ops.jianzhi, "place") and hasattr(bpy.types.Object, "jianzhi"), "the add-on is enabled")
+import jianzhi_blender  # noqa: E402
+from jianzhi_blender import document  # noqa: E402
+from jianzhi_blender.core import jianzhi  # noqa: E402
+check(jianzhi.__file__.startswith(os.path.dirname(jianzhi_blender.__file__)), "the zip carries the jianzhi module")
+
+for o in list(bpy.data.objects):
+    bpy.data.objects.remove(o)
+bpy.ops.wm.obj_import(filepath=os.path.join(source, "examples/cgal_bull.obj"))
+bull = bpy.context.selected_objects[0]
+name = bull.name  # undo replaces the Python objects: find it again by name
+bpy.context.view_layer.objects.active = bull
+original = len(bull.data.polygons)
+check(boundary_loops(bull)[0] == 0, f"the bull comes in closed ({original} faces)")
+
+# place an eye at a surface point: a vertex on the bull's flank, in world coordinates
+co = np.empty(len(bull.data.vertices) * 3, np.float32)
+bull.data.vertices.foreach_get("co", co)
+co = co.reshape(-1, 3)
+flank = co[np.argmax(co[:, 1])]  # Blender's -Y/+Y after the importer's axis change: a side
+point = bull.matrix_world @ __import__("mathutils").Vector(flank.tolist())
+bpy.ops.jianzhi.place(pattern="eye1", location=tuple(point), scale=0.05, rotation=10, params_json='{"r_e": 0.12}')
+jz = bull.jianzhi
+check(jz.enabled and len(jz.placements) == 1, "place made one placement")
+p = jz.placements[0]
+check(p.status.startswith("cut"), "the eye is cut: " + p.status)
+status = document.session(bull).status[0]
+loops1, length1 = boundary_loops(bull)
+check(loops1 == status["report"]["loops"] and loops1 >= 2,
+      f"the evaluated mesh has the eye's {status['report']['loops']} boundary loops ({loops1})")
+check(abs(p.p_eye1__r_e - 0.12) < 1e-6, "params_json set the pupil radius")
+bpy.ops.ed.undo_push(message="after place")
+
+# change a parameter: the loops change (the live update path: a property write)
+p.p_eye1__l_e = 1.6
+loops2, length2 = boundary_loops(bull)
+check(loops2 == loops1 and length2 > 1.2 * length1, f"a longer eye: rim length {length1:.4f} -> {length2:.4f}")
+bpy.ops.ed.undo_push(message="longer eye")
+p.scale = 0.08
+loops3, length3 = boundary_loops(bull)
+check(length3 > length2 * 1.4, f"scale 0.08: rim length {length3:.4f}")
+bpy.ops.ed.undo_push(message="scale")
+
+# undo steps back through the edits (the properties, then the session and the mesh)
+bpy.ops.ed.undo()
+bull = bpy.data.objects[name]
+check(abs(bull.jianzhi.placements[0].scale - 0.05) < 1e-9, "undo: the scale is back")
+check(abs(boundary_loops(bull)[1] - length2) < 1e-6, "undo: the mesh is the one before the scale change")
+bpy.ops.ed.undo()
+bull = bpy.data.objects[name]
+check(abs(boundary_loops(bull)[1] - length1) < 1e-6, "undo again: the first eye")
+p = bull.jianzhi.placements[0]
+
+# keyframes animate the cut
+scene = bpy.context.scene
+path = "jianzhi.placements[0].p_eye1__l_e"
+p.p_eye1__l_e = 1.0
+bull.keyframe_insert(path, frame=1)
+p.p_eye1__l_e = 2.0
+bull.keyframe_insert(path, frame=11)
+lengths = []
+for frame in (1, 6, 11):
+    scene.frame_set(frame)
+    lengths.append(boundary_loops(bull)[1])
+check(lengths[0] < lengths[1] < lengths[2], f"frames 1, 6, 11 cut a growing eye: {lengths}")
+scene.frame_set(6)
+doc = document.document(bull, mesh={"vertices": document.base_arrays(bull)[0], "faces": document.base_arrays(bull)[1]})
+fresh = jianzhi.Session(doc, keep_going=True)
+v6, t6 = evaluated_arrays(bull)
+check(np.array_equal(v6, fresh.vertices.astype(np.float32)) and np.array_equal(t6, fresh.faces),
+      "frame 6 shows what a fresh session cuts from the document at frame 6")
+
+# export the scene and cut it with the command line: the same triangles
+scene_path = os.path.join(out, "bull_eye.scene.json")
+bpy.ops.jianzhi.export_scene(filepath=scene_path)
+exported = json.load(open(scene_path))
+check(exported["placements"][0]["params"]["l_e"] == p.p_eye1__l_e, "the exported scene holds the frame's value")
+cli_obj = os.path.join(out, "cli_cut.obj")
+subprocess.run([binary, "apply", scene_path, "-o", cli_obj], check=True)
+cv, cf = [], []
+for line in open(cli_obj):
+    if line.startswith("v "):
+        cv.append([float(x) for x in line.split()[1:4]])
+    elif line.startswith("f "):
+        cf.append([int(x) - 1 for x in line.split()[1:4]])
+cv, cf = np.array(cv), np.array(cf)
+check(len(cf) == len(t6) and np.array_equal(cf, t6), f"apply of the exported scene: the same {len(cf)} triangles")
+check(np.array_equal(cv.astype(np.float32), v6), "and the same vertices")
+
+# cut files
+svg_dir = os.path.join(out, "cut_svgs")
+bpy.ops.jianzhi.export_cut_svgs(directory=svg_dir)
+check(len([f for f in os.listdir(svg_dir) if f.endswith(".svg")]) == 1, "one cut file per placement")
+
+# the paper material, rendered with Cycles on the CPU
+bpy.ops.jianzhi.paper_material()
+check(bull.data.materials[0].get("jianzhi_paper") == 1, "the paper material is on the cut mesh")
+rim = bull.data.attributes.get("jianzhi_rim")
+check(rim is not None and rim.domain == "POINT", "the cut mesh carries the rim attribute")
+cam_data = bpy.data.cameras.new("cam")
+cam = bpy.data.objects.new("cam", cam_data)
+scene.collection.objects.link(cam)
+scene.camera = cam
+normal_dir = (point - bull.matrix_world.translation).normalized()
+cam.location = point + normal_dir * 0.6
+cam.rotation_euler = (-normal_dir).to_track_quat("-Z", "Z").to_euler()
+light = bpy.data.objects.new("sun", bpy.data.lights.new("sun", "SUN"))
+light.rotation_euler = cam.rotation_euler
+scene.collection.objects.link(light)
+scene.world = scene.world or bpy.data.worlds.new("w")
+scene.world.color = (0.9, 0.86, 0.78)
+scene.render.engine = "CYCLES"
+scene.cycles.device = "CPU"
+scene.cycles.samples = 16
+scene.render.resolution_x, scene.render.resolution_y = 640, 480
+png = os.path.join(out, "paper_eye.png")
+scene.render.filepath = png
+bpy.ops.render.render(write_still=True)
+check(os.path.getsize(png) > 10000, "rendered " + png)
+
+# removing the add-on's data gives the original mesh back
+bpy.ops.jianzhi.remove()
+check(not bull.jianzhi.enabled and len(bull.data.polygons) == original and boundary_loops(bull)[0] == 0,
+      "remove: the original mesh is back")
+# apply (bake) on a second placement
+bpy.ops.jianzhi.place(pattern="flower", location=tuple(point), scale=0.05)
+n_cut = len(bull.data.polygons)
+bpy.ops.jianzhi.apply()
+check(not bull.jianzhi.enabled and len(bull.data.polygons) == n_cut and boundary_loops(bull)[0] > 0,
+      "apply: the cut stays as a plain mesh")
+print("JZ_BLENDER_TEST passed", flush=True)

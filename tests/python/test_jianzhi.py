@@ -1,0 +1,262 @@
+"""The jianzhi Python module against the command line it wraps: the same meshes bit for bit,
+the same errors, the same files."""
+import copy
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import jianzhi
+from conftest import BINARY, SOURCE
+
+BULL = os.path.join(SOURCE, "examples/cgal_bull.obj")
+CAMERA = json.load(open(os.path.join(SOURCE, "examples/bull.scene.json")))["camera"]
+
+
+def read_obj(path):
+    """Vertices (float64, the file's 17 digits read back exactly) and 0-based triangles."""
+    v, f = [], []
+    with open(path) as fh:
+        for line in fh:
+            if line.startswith("v "):
+                v.append([float(x) for x in line.split()[1:4]])
+            elif line.startswith("f "):
+                f.append([int(x.split("/")[0]) - 1 for x in line.split()[1:4]])
+    return np.array(v, np.float64), np.array(f, np.int64)
+
+
+def bull_arrays():
+    return read_obj(BULL)
+
+
+def anchors_on(v, f, count):
+    """count surface anchors spread over the bull's side (faces whose normal points to +z)."""
+    p = v[f]
+    n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    n /= np.linalg.norm(n, axis=1)[:, None]
+    side = np.where(n[:, 2] > 0.9)[0]
+    picks = side[np.linspace(0, len(side) - 1, count + 2).astype(int)[1:-1]]
+    return [{"face": int(t), "barycentric": [1 / 3, 1 / 3, 1 / 3]} for t in picks]
+
+
+def scene(mesh, anchors):
+    patterns = ["eye1", "flower", "circular", "eye2"]
+    return {"version": 1, "mesh": mesh, "camera": CAMERA, "placements": [
+        {"pattern": patterns[i % 4], "anchor": a, "scale": 0.05, "rotation_deg": 15 * i}
+        for i, a in enumerate(anchors)]}
+
+
+def run(*args, check=True):
+    return subprocess.run([BINARY, *map(str, args)], capture_output=True, text=True, check=check)
+
+
+@pytest.fixture(scope="module")
+def bull():
+    v, f = bull_arrays()
+    return v, f, anchors_on(v, f, 3)
+
+
+def write_scene(tmp_path, doc, name="s.scene.json"):
+    path = tmp_path / name
+    path.write_text(json.dumps(doc))
+    return path
+
+
+def test_patterns_is_what_the_cli_lists():
+    assert jianzhi.patterns() == json.loads(run("patterns", "--json").stdout)
+
+
+def test_read_mesh_gives_the_file_as_written():
+    v, f = jianzhi.read_mesh(BULL)
+    rv, rf = bull_arrays()
+    assert v.dtype == np.float64 and f.dtype == np.int32
+    assert np.array_equal(v, rv) and np.array_equal(f, rf)
+
+
+def test_session_from_arrays_is_apply_bit_for_bit(bull, tmp_path):
+    v, f, anchors = bull
+    s = jianzhi.Session(scene({"vertices": v, "faces": f.astype(np.int32)}, anchors))
+    assert all(st["cut"] for st in s.status), s.status
+    path = write_scene(tmp_path, scene(BULL, anchors))
+    run("apply", path, "-o", tmp_path / "cut.obj")
+    cv, cf = read_obj(tmp_path / "cut.obj")
+    assert s.vertices.shape == cv.shape and s.faces.shape == cf.shape
+    assert np.array_equal(s.vertices, cv)  # every bit: the file has 17 significant digits
+    assert np.array_equal(s.faces, cf)
+    assert len(s.face_source) == len(cf) and s.face_source.max() < len(f)
+    # int64 faces and a scene file give the same
+    s64 = jianzhi.Session(scene({"vertices": v, "faces": f}, anchors))
+    assert np.array_equal(s64.vertices, s.vertices) and np.array_equal(s64.faces, s.faces)
+    sf = jianzhi.Session(str(path))
+    assert np.array_equal(sf.vertices, s.vertices) and np.array_equal(sf.faces, s.faces)
+
+
+def test_status_reports_each_placement(bull):
+    v, f, anchors = bull
+    s = jianzhi.Session(scene({"vertices": v, "faces": f}, anchors))
+    assert len(s.status) == len(anchors) == len(s)
+    for st in s.status:
+        r = st["report"]
+        assert st["cut"] and st["error"] is None
+        assert r["loops"] > 0 and r["region_faces"] > 0 and 0.5 < r["area_ratio"] < 2 and r["chart"]
+    # the cut has as many new rim vertices as the holes' loops need: one rim per loop, closed mesh
+    assert s.rim.dtype == np.uint8 and len(s.rim) == len(s.vertices) and s.rim.sum() > 0
+    assert s.anchors == [{"face": a["face"], "barycentric": a["barycentric"]} for a in anchors]
+
+
+def test_update_after_an_edit_equals_a_fresh_session(bull):
+    v, f, anchors = bull
+    doc = scene({"vertices": v, "faces": f}, anchors)
+    s = jianzhi.Session(doc)
+    edited = copy.deepcopy(doc)
+    edited["placements"][1]["scale"] = 0.06
+    edited["placements"][2]["params"] = {"n": 5}
+    del edited["mesh"]  # update keeps the session's mesh
+    stats = s.update(edited)
+    assert stats["recut"] >= 2 and stats["kept"] >= 1  # placement 0 stays
+    edited["mesh"] = {"vertices": v, "faces": f}
+    fresh = jianzhi.Session(edited)
+    assert np.array_equal(s.vertices, fresh.vertices)
+    assert np.array_equal(s.faces, fresh.faces)
+    assert np.array_equal(s.face_source, fresh.face_source)
+    # back to the first document: the first mesh again
+    s.update(doc)
+    first = jianzhi.Session(doc)
+    assert np.array_equal(s.vertices, first.vertices) and np.array_equal(s.faces, first.faces)
+
+
+def test_views_are_read_only_and_stay_valid(bull):
+    v, f, anchors = bull
+    doc = scene({"vertices": v, "faces": f}, anchors)
+    s = jianzhi.Session(doc)
+    verts, faces = s.vertices, s.faces
+    kept_v, kept_f = verts.copy(), faces.copy()
+    assert not verts.flags.writeable and not faces.flags.writeable
+    with pytest.raises(ValueError):
+        verts[0, 0] = 1.0
+    assert s.vertices.__array_interface__["data"][0] == verts.__array_interface__["data"][0]  # a view, no copy
+    doc2 = copy.deepcopy(doc)
+    doc2["placements"][0]["scale"] = 0.07
+    s.update(doc2)
+    del s  # the arrays keep their snapshot alive
+    assert np.array_equal(verts, kept_v) and np.array_equal(faces, kept_f)
+
+
+def test_errors_carry_key_path_and_class(bull, tmp_path):
+    v, f, anchors = bull
+    doc = scene({"vertices": v, "faces": f}, anchors)
+    bad = copy.deepcopy(doc)
+    bad["placements"][1]["scale"] = -1
+    with pytest.raises(jianzhi.InputError) as e:
+        jianzhi.Session(bad)
+    assert e.value.key == "placements[1].scale" and e.value.exit_code == 2 and e.value.error_class == "user"
+    assert isinstance(e.value, ValueError) and isinstance(e.value, jianzhi.Error)
+    # the same message as the command line for the same file
+    bad["mesh"] = BULL
+    path = write_scene(tmp_path, bad)
+    with pytest.raises(jianzhi.InputError) as ef:
+        jianzhi.Session(str(path))
+    cli = run("apply", path, "-o", tmp_path / "x.obj", check=False)
+    assert cli.returncode == ef.value.exit_code == 2
+    assert ef.value.message in cli.stderr
+    assert ef.value.key == "placements[1].scale"
+    for mesh, key in [({"vertices": v[:, :2], "faces": f}, "mesh.vertices"),
+                      ({"vertices": v, "faces": f + len(v)}, "mesh.faces[0]"),
+                      ({"vertices": v, "faces": f.astype(float)}, "mesh.faces"),
+                      ({"faces": f}, "mesh.vertices")]:
+        with pytest.raises(jianzhi.InputError) as em:
+            jianzhi.Session(scene(mesh, anchors))
+        assert em.value.key == key, em.value.message
+    with pytest.raises(jianzhi.InputError) as eu:
+        jianzhi.Session({**doc, "placements": [{"pattern": "eye1", "anchor": anchors[0], "colour": 1}]})
+    assert eu.value.key == "placements[0].colour"
+
+
+def test_a_failed_strict_update_leaves_the_session(bull):
+    v, f, anchors = bull
+    doc = scene({"vertices": v, "faces": f}, anchors)
+    s = jianzhi.Session(doc)
+    before_v, before_f, before_status = s.vertices.copy(), s.faces.copy(), s.status
+    huge = copy.deepcopy(doc)
+    huge["placements"][2]["scale"] = 50.0
+    with pytest.raises(jianzhi.InputError) as e:
+        s.update(huge)
+    assert e.value.key == "placements[2]" and "placement 2" in e.value.message
+    assert np.array_equal(s.vertices, before_v) and np.array_equal(s.faces, before_f)
+    assert s.status == before_status
+    # keep_going: the others are cut, the one that cannot be is reported
+    s.update(huge, keep_going=True)
+    assert s.keep_going and [st["cut"] for st in s.status] == [True, True, False]
+    assert s.status[2]["error"]
+
+
+def test_update_refuses_another_mesh(bull):
+    v, f, anchors = bull
+    s = jianzhi.Session(scene({"vertices": v, "faces": f}, anchors))
+    with pytest.raises(jianzhi.InputError) as e:
+        s.update(scene({"vertices": v * 2, "faces": f}, anchors))
+    assert e.value.key == "mesh"
+
+
+def test_exports_match_apply(bull, tmp_path):
+    v, f, anchors = bull
+    path = write_scene(tmp_path, scene(BULL, anchors))
+    s = jianzhi.Session(str(path))
+    run("apply", path, "-o", tmp_path / "cli.obj", "--svg", tmp_path / "cli_svg")
+    s.export(tmp_path / "py.obj")
+    assert (tmp_path / "py.obj").read_bytes() == (tmp_path / "cli.obj").read_bytes()
+    for ext in ("ply", "glb", "gltf"):
+        run("apply", path, "-o", tmp_path / f"cli.{ext}")
+        s.export(str(tmp_path / f"py.{ext}"))
+        if ext != "gltf":  # a .gltf names its .bin, which differs with the file name
+            assert (tmp_path / f"py.{ext}").read_bytes() == (tmp_path / f"cli.{ext}").read_bytes(), ext
+    written = s.export_cut_svgs(tmp_path / "py_svg")
+    names = sorted(os.listdir(tmp_path / "cli_svg"))
+    assert sorted(os.path.basename(w) for w in written) == names and len(names) == len(anchors)
+    for n in names:
+        assert (tmp_path / "py_svg" / n).read_bytes() == (tmp_path / "cli_svg" / n).read_bytes()
+    with pytest.raises(jianzhi.InputError):
+        s.export(BULL)  # never over an input
+    with pytest.raises(jianzhi.InputError):
+        s.export(tmp_path / "x.stl")
+
+
+def test_render_and_pick_match_the_cli(bull, tmp_path):
+    v, f, anchors = bull
+    path = write_scene(tmp_path, {**scene(BULL, anchors[:1]), "look": {"style": "paper"}})
+    run("render", path, "-o", tmp_path / "cli.png")
+    jianzhi.render(str(path), tmp_path / "py.png")
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    img = jianzhi.render(str(path))
+    assert img.shape == (CAMERA["height"], CAMERA["width"], 4) and img.dtype == np.uint8
+    assert len(np.unique(img.reshape(-1, 4), axis=0)) > 10  # a picture, not a blank
+    px = (640, 360)
+    hit = jianzhi.pick(str(path), px)
+    cli = json.loads(run("pick", BULL, "--pixel", "640,360", "--camera", path, "--json").stdout)
+    assert hit["triangle"] == cli["triangle"]
+    assert np.allclose(hit["barycentric"], cli["barycentric"], atol=1e-8)
+    # a pixel anchor is resolved to the anchor pick gives
+    doc = scene(BULL, anchors[:1])
+    doc["placements"][0]["anchor"] = {"pixel": list(px)}
+    s = jianzhi.Session(write_scene(tmp_path, doc, "p.scene.json"))
+    assert s.anchors[0]["face"] == hit["anchor"]["face"]
+    assert np.allclose(s.anchors[0]["barycentric"], hit["anchor"]["barycentric"], atol=1e-12)
+    with pytest.raises(jianzhi.InputError) as e:
+        jianzhi.pick(str(path), (2, 2))
+    assert e.value.code == "pixel on background"
+
+
+def test_docstrings_everywhere():
+    assert jianzhi.__doc__ and jianzhi.Session.__doc__
+    for name in ("patterns", "read_mesh", "pick", "render"):
+        assert getattr(jianzhi, name).__doc__, name
+    for name in ("update", "vertices", "faces", "face_source", "status", "export", "export_cut_svgs",
+                 "render", "closest_anchor", "rim", "anchors"):
+        assert getattr(jianzhi.Session, name).__doc__, name
+    stub = os.path.join(os.path.dirname(jianzhi.__file__), "jianzhi.pyi")
+    assert os.path.exists(stub)
+    text = open(stub).read()
+    for name in ("class Session", "def patterns", "def pick", "def render", "def read_mesh", "class InputError"):
+        assert name in text
