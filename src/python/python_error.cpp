@@ -1,5 +1,7 @@
 #include "python/python_error.h"
 
+#include <pybind11/eval.h>
+
 #include <regex>
 
 #include "core/error.h"

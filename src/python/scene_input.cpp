@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "io/mesh_io.h"
 #include "io/scene_json.h"
+#include "python/python_error.h"
 #include "surface/input_mesh.h"
 
 namespace py = pybind11;
@@ -43,7 +44,18 @@ std::string toJsonText(const py::handle& value) {
   return json.attr("dumps")(value, py::arg("default") = plain, py::arg("allow_nan") = true).cast<std::string>();
 }
 
+// The reading itself; readSceneInput names the origin in its errors' key paths.
+SceneInput readSceneInputAs(const py::handle& scene, bool meshRequired);
+
 SceneInput readSceneInput(const py::handle& scene, bool meshRequired) {
+  if (isPathLike(scene)) {
+    const std::string file = fsPath(scene);
+    return withOrigin(file, [&] { return readSceneInputAs(scene, meshRequired); });
+  }
+  return withOrigin("scene", [&] { return readSceneInputAs(scene, meshRequired); });
+}
+
+SceneInput readSceneInputAs(const py::handle& scene, bool meshRequired) {
   SceneInput in;
   if (isPathLike(scene)) {
     const std::filesystem::path file = fsPath(scene);
@@ -60,7 +72,7 @@ SceneInput readSceneInput(const py::handle& scene, bool meshRequired) {
   in.origin = "scene";
   in.sceneFile = std::filesystem::current_path() / "scene";
   py::dict d = py::reinterpret_borrow<py::dict>(scene);
-  py::dict shallow(d);  // the arrays stay out of the JSON text
+  py::dict shallow = d.attr("copy")();  // the arrays stay out of the JSON text
   if (d.contains("mesh")) {
     in.hasMesh = true;
     py::object mesh = d["mesh"];

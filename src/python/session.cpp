@@ -79,7 +79,8 @@ Session::Session(const py::handle& scene, bool keepGoing) : keepGoing_(keepGoing
     surface::Mesh base = loadBaseMesh(in, scene);
     if (in.meshArrays) {
       py::module_ np = py::module_::import("numpy");
-      py::dict m = py::reinterpret_borrow<py::dict>(scene)["mesh"];
+      py::object mo = py::reinterpret_borrow<py::dict>(scene)["mesh"];
+    py::dict m = py::reinterpret_borrow<py::dict>(mo);
       const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(np.attr("asarray")(m["vertices"]));
       const auto f = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(np.attr("asarray")(m["faces"]));
       arrayVertices_.assign(v.data(), v.data() + v.size());
@@ -101,7 +102,8 @@ void Session::checkSameMesh(const SceneInput& in, const py::handle& scene) const
     same = std::filesystem::equivalent(*in.meshFile, *meshFile_, ec) || *in.meshFile == *meshFile_;
   } else if (in.meshArrays && !meshFile_) {
     py::module_ np = py::module_::import("numpy");
-    py::dict m = py::reinterpret_borrow<py::dict>(scene)["mesh"];
+    py::object mo = py::reinterpret_borrow<py::dict>(scene)["mesh"];
+    py::dict m = py::reinterpret_borrow<py::dict>(mo);
     if (!m.contains("vertices") || !m.contains("faces")) return;  // the reader names the missing key
     const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(np.attr("asarray")(m["vertices"]));
     const auto f = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(np.attr("asarray")(m["faces"]));

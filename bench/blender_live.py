@@ -1,0 +1,117 @@
+"""Live editing in Blender, measured (docs/blender.md has the figures):
+    blender -b --factory-startup --python bench/blender_live.py -- build/jianzhi_blender.zip
+1. The 75k-face bunny (../shared/meshes/cgal_bunny00.obj) with 20 placements: 40 edits (a
+   parameter or the scale of one placement, as a panel slider writes it), each timed from the
+   property write to the cut mesh in Blender's mesh (the add-on's rebuild: document, engine,
+   transfer); the transfer alone is also timed.
+2. The blooming head (examples/blooming.scene.json, 5 flowers, keyframes imported from its
+   tracks): every frame of the bloom through scene.frame_set, as the timeline plays it.
+Medians and 90th percentiles in ms; Blender's viewport redraw is not included (no window)."""
+import os
+import random
+import statistics
+import sys
+import tempfile
+import time
+
+import bpy
+
+args = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+zip_path = args[0] if args else "build/jianzhi_blender.zip"
+root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+bunny_path = os.path.join(root, "..", "shared", "meshes", "cgal_bunny00.obj")
+if not os.path.exists(bunny_path):
+    bunny_path = "/work/shared/meshes/cgal_bunny00.obj"
+
+os.environ.setdefault("BLENDER_USER_SCRIPTS", tempfile.mkdtemp())
+bpy.ops.preferences.addon_install(filepath=os.path.abspath(zip_path), overwrite=True)
+bpy.ops.preferences.addon_enable(module="jianzhi_blender")
+from jianzhi_blender import document, operators  # noqa: E402
+from jianzhi_blender.core import jianzhi  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def pct(xs, q):
+    xs = sorted(xs)
+    return xs[min(len(xs) - 1, int(q * len(xs)))]
+
+
+def line(name, xs):
+    print(f"JZ_BENCH {name}: median {statistics.median(xs):.1f} ms, p90 {pct(xs, 0.9):.1f} ms, n {len(xs)}")
+
+
+for o in list(bpy.data.objects):
+    bpy.data.objects.remove(o)
+v, f = jianzhi.read_mesh(bunny_path)
+me = bpy.data.meshes.new("bunny")
+me.vertices.add(len(v))
+me.loops.add(3 * len(f))
+me.polygons.add(len(f))
+me.vertices.foreach_set("co", v.astype(np.float32).ravel())
+me.loops.foreach_set("vertex_index", f.ravel())
+me.polygons.foreach_set("loop_start", np.arange(0, 3 * len(f), 3, dtype=np.int32))
+me.polygons.foreach_set("loop_total", np.full(len(f), 3, np.int32))
+me.update(calc_edges=True)
+obj = bpy.data.objects.new("bunny", me)
+bpy.context.collection.objects.link(obj)
+bpy.context.view_layer.objects.active = obj
+print(f"JZ_BENCH bunny: {len(v)} vertices, {len(f)} faces")
+
+rng = random.Random(7)
+diag = float(np.linalg.norm(v.max(0) - v.min(0)))
+patterns = ["eye1", "circular", "flower", "nose", "mouth", "eye2"]
+document.enable(obj)
+jz = obj.jianzhi
+while len(jz.placements) < 20:
+    pat = rng.choice(patterns)
+    operators.add_placement(obj, pat, {"face": rng.randrange(len(f)), "barycentric": [1 / 3] * 3},
+                            diag * (0.02 + 0.03 * rng.random()), 360 * rng.random())
+    if not jz.placements[-1].status.startswith("cut"):
+        with document.suspended():
+            jz.placements.remove(len(jz.placements) - 1)
+        document.rebuild(obj)
+s = document.session(obj)
+print(f"JZ_BENCH bunny: 20 placements cut, {len(s.faces)} faces in the cut mesh")
+
+total, cut, engine, transfer = [], [], [], []
+from jianzhi_blender import schema  # noqa: E402
+for k in range(40):
+    p = jz.placements[rng.randrange(20)]
+    params = schema.params_of(p.pattern)
+    t0 = time.perf_counter()
+    if k % 2 == 0:
+        p.scale *= 1.05 if rng.random() < 0.5 else 1 / 1.05
+    else:
+        q = rng.choice([q for q in params if not q["integer"]])
+        prop = schema.param_prop(p.pattern, q["name"])
+        setattr(p, prop, min(q["max"], max(q["min"], getattr(p, prop) * (1.05 if rng.random() < 0.5 else 0.95))))
+    total.append((time.perf_counter() - t0) * 1e3)
+    t = document.live(obj).timings
+    cut.append(t["cut"])
+    engine.append(t["engine"])
+    transfer.append(t["transfer"])
+line("bunny edit, property write to Blender mesh", total)
+line("bunny edit, Session.update (engine + snapshot)", cut)
+line("bunny edit, engine alone", engine)
+line("bunny edit, transfer into Blender's mesh", transfer)
+only = []
+for _ in range(20):
+    t0 = time.perf_counter()
+    document.write_mesh(obj.data, s)
+    only.append((time.perf_counter() - t0) * 1e3)
+line("bunny transfer alone (write_mesh)", only)
+
+for o in list(bpy.data.objects):
+    bpy.data.objects.remove(o)
+bpy.ops.jianzhi.import_scene(filepath=os.path.join(root, "examples/blooming.scene.json"))
+head = bpy.context.active_object
+scene = bpy.context.scene
+frames = []
+for fr in range(scene.frame_start, scene.frame_end + 1):
+    t0 = time.perf_counter()
+    scene.frame_set(fr)
+    frames.append((time.perf_counter() - t0) * 1e3)
+cut = sum(1 for st in document.session(head).status if st["cut"])
+line(f"blooming head frame ({len(document.session(head).status)} flowers, {cut} cut at the last frame)", frames)
+print(f"JZ_BENCH blooming head: {1000 / statistics.median(frames):.0f} fps at the median frame "
+      f"({1000 / pct(frames, 0.9):.0f} fps at the 90th percentile)")
