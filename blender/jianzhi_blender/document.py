@@ -112,6 +112,8 @@ def restore_original(obj):
     cut, base = obj.data, jz.base_mesh
     name = cut.name
     forget(obj)
+    from . import material
+    material.remove_rim(obj)
     if base is not None:
         obj.data = base
         base.use_fake_user = False
@@ -272,7 +274,7 @@ def rebuild(obj, force=False):
         lv.key = key
         return None
     t2 = time.perf_counter()
-    write_mesh(obj.data, lv.session, rim=_wants_rim(obj))
+    write_mesh(obj.data, lv.session)
     t3 = time.perf_counter()
     lv.key = key
     statuses = lv.session.status
@@ -300,10 +302,6 @@ def _status_text(st):
     return f"cut: {r['loops']} loops, region {r['region_faces']} faces, area ratio {r['area_ratio']:.3f}, {r['chart']}"
 
 
-def _wants_rim(obj):
-    return any(m is not None and m.get("jianzhi_paper") for m in obj.data.materials)
-
-
 _ranges = {}
 
 
@@ -316,7 +314,7 @@ def _steps(m):
     return r
 
 
-def write_mesh(me, s, rim=False):
+def write_mesh(me, s):
     """The session's cut mesh into Blender mesh me. The arrays go in through foreach_set's
     buffer path (no Python objects per element): the vertices once converted to Blender's
     float32, the triangles straight from the session's read-only int32 view."""
@@ -331,9 +329,6 @@ def write_mesh(me, s, rim=False):
     starts, totals = _steps(m)
     me.polygons.foreach_set("loop_start", starts)
     me.polygons.foreach_set("loop_total", totals)
-    if rim:
-        a = me.attributes.get("jianzhi_rim") or me.attributes.new("jianzhi_rim", "FLOAT", "POINT")
-        a.data.foreach_set("value", s.rim.astype(np.float32))
     me.update(calc_edges=True)
 
 

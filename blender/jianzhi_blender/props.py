@@ -2,6 +2,7 @@
 parameters generated from the schema (units, ranges and tooltips from `jianzhi patterns`), so
 that keyframes and drivers animate them like any other property."""
 import bpy
+import bpy.utils.previews
 from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty, FloatVectorProperty,
                        IntProperty, PointerProperty, StringProperty)
 
@@ -14,7 +15,6 @@ def pattern_items(self, context):
     """The pattern menu: every pattern of the schema, with its thumbnail where one was packed."""
     global _previews
     if _previews is None:
-        import bpy.utils.previews
         _previews = bpy.utils.previews.new()
         for p in schema.PATTERNS:
             path = f"{schema.THUMBNAILS}/{p['id']}.png"
@@ -127,6 +127,5 @@ def unregister():
     for c in reversed(_classes):
         bpy.utils.unregister_class(c)
     if _previews is not None:
-        import bpy.utils.previews
         bpy.utils.previews.remove(_previews)
         _previews = None

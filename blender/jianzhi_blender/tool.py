@@ -74,7 +74,7 @@ class JIANZHI_OT_place_tool(bpy.types.Operator):
         self.stroke = None        # "strip" | "boundary" while drawing one
         self.points = []          # its anchors, and their world points for drawing
         self.world_points = []
-        self._handle = bpy.types.SpaceView3D.draw_handler_add(self.draw, (), "WINDOW", "POST_VIEW")
+        self._handle = bpy.types.SpaceView3D.draw_handler_add(self.draw_overlay, (), "WINDOW", "POST_VIEW")
         context.window_manager.modal_handler_add(self)
         context.workspace.status_text_set(
             "jianzhi: click to place, drag to move, wheel scale, Ctrl+wheel rotate, Shift+wheel region k, "
@@ -188,7 +188,7 @@ class JIANZHI_OT_place_tool(bpy.types.Operator):
             bpy.ops.ed.undo_push(message="jianzhi: place " + wm.pattern + " in a " + self.stroke)
         self.stroke, self.points, self.world_points = None, [], []
 
-    def draw(self):
+    def draw_overlay(self):
         shader = gpu.shader.from_builtin("3D_UNIFORM_COLOR")
         gpu.state.line_width_set(2.0)
         if self.preview is not None:

@@ -34,6 +34,18 @@ def evaluated_arrays(obj):
     return v.reshape(-1, 3), t.reshape(-1, 3)
 
 
+def triangle_keys(v, f):
+    """The triangles as a sorted list of corner positions, each starting at its smallest corner
+    (orientation kept): the same for the same triangles in any order (the engine's guarantee:
+    an edited document gives a fresh cut's triangles, in the order its edits left them)."""
+    rows = []
+    for tri in v[f].tolist():
+        k = min(range(3), key=lambda i: tri[i])
+        rows.append(tri[k:] + tri[:k])
+    rows.sort()
+    return rows
+
+
 def boundary_loops(obj):
     """(number of boundary loops, their total length) of obj's evaluated mesh."""
     v, t = evaluated_arrays(obj)
@@ -72,12 +84,10 @@ bpy.context.view_layer.objects.active = bull
 original = len(bull.data.polygons)
 check(boundary_loops(bull)[0] == 0, f"the bull comes in closed ({original} faces)")
 
-# place an eye at a surface point: a vertex on the bull's flank, in world coordinates
-co = np.empty(len(bull.data.vertices) * 3, np.float32)
-bull.data.vertices.foreach_get("co", co)
-co = co.reshape(-1, 3)
-flank = co[np.argmax(co[:, 1])]  # Blender's -Y/+Y after the importer's axis change: a side
-point = bull.matrix_world @ __import__("mathutils").Vector(flank.tolist())
+# place an eye at a surface point: where a ray from the side meets the bull's flank
+hit, point, _, _, _, _ = bpy.context.scene.ray_cast(bpy.context.evaluated_depsgraph_get(),
+                                                    (0.05, -3.0, 0.0), (0.0, 1.0, 0.0))
+check(hit, f"a ray from the side meets the flank at {tuple(round(x, 3) for x in point)}")
 bpy.ops.jianzhi.place(pattern="eye1", location=tuple(point), scale=0.05, rotation=10, params_json='{"r_e": 0.12}')
 jz = bull.jianzhi
 check(jz.enabled and len(jz.placements) == 1, "place made one placement")
@@ -126,8 +136,9 @@ scene.frame_set(6)
 doc = document.document(bull, mesh={"vertices": document.base_arrays(bull)[0], "faces": document.base_arrays(bull)[1]})
 fresh = jianzhi.Session(doc, keep_going=True)
 v6, t6 = evaluated_arrays(bull)
-check(np.array_equal(v6, fresh.vertices.astype(np.float32)) and np.array_equal(t6, fresh.faces),
-      "frame 6 shows what a fresh session cuts from the document at frame 6")
+check(len(t6) == len(fresh.faces) and
+      triangle_keys(v6, t6) == triangle_keys(fresh.vertices.astype(np.float32), fresh.faces),
+      f"frame 6 shows the {len(t6)} triangles a fresh session cuts from the document at frame 6")
 
 # export the scene and cut it with the command line: the same triangles
 scene_path = os.path.join(out, "bull_eye.scene.json")
@@ -143,34 +154,45 @@ for line in open(cli_obj):
     elif line.startswith("f "):
         cf.append([int(x) - 1 for x in line.split()[1:4]])
 cv, cf = np.array(cv), np.array(cf)
-check(len(cf) == len(t6) and np.array_equal(cf, t6), f"apply of the exported scene: the same {len(cf)} triangles")
-check(np.array_equal(cv.astype(np.float32), v6), "and the same vertices")
+check(len(cf) == len(t6) and triangle_keys(cv.astype(np.float32), cf) == triangle_keys(v6, t6),
+      f"apply of the exported scene: the same {len(cf)} triangles")
 
 # cut files
 svg_dir = os.path.join(out, "cut_svgs")
 bpy.ops.jianzhi.export_cut_svgs(directory=svg_dir)
 check(len([f for f in os.listdir(svg_dir) if f.endswith(".svg")]) == 1, "one cut file per placement")
 
-# the paper material, rendered with Cycles on the CPU
+# the paper material, rendered with Cycles on the CPU, looking at the eye along its normal
+ok_, loc_, normal_, _ = bull.closest_point_on_mesh(bull.matrix_world.inverted() @ point)
+normal_dir = (bull.matrix_world.to_3x3() @ normal_).normalized()
 bpy.ops.jianzhi.paper_material()
 check(bull.data.materials[0].get("jianzhi_paper") == 1, "the paper material is on the cut mesh")
-rim = bull.data.attributes.get("jianzhi_rim")
-check(rim is not None and rim.domain == "POINT", "the cut mesh carries the rim attribute")
+check(bull.modifiers.get("jianzhi rim") is not None, "the gold rim modifier is on the object")
+dg = bpy.context.evaluated_depsgraph_get()
+ev = bull.evaluated_get(dg).to_mesh()
+gold_faces = sum(1 for poly in ev.polygons if ev.materials[poly.material_index].name == "jianzhi gold")
+check(gold_faces >= 6 * 3 and len(ev.polygons) == len(bull.data.polygons) + gold_faces,
+      f"the rims are swept in gold ({gold_faces} faces along the eye's 3 loops)")
+bull.evaluated_get(dg).to_mesh_clear()
 cam_data = bpy.data.cameras.new("cam")
 cam = bpy.data.objects.new("cam", cam_data)
 scene.collection.objects.link(cam)
 scene.camera = cam
-normal_dir = (point - bull.matrix_world.translation).normalized()
-cam.location = point + normal_dir * 0.6
+cam.location = point + normal_dir * 0.35
 cam.rotation_euler = (-normal_dir).to_track_quat("-Z", "Z").to_euler()
+cam_data.lens = 60
 light = bpy.data.objects.new("sun", bpy.data.lights.new("sun", "SUN"))
-light.rotation_euler = cam.rotation_euler
+light.rotation_euler = (-normal_dir).to_track_quat("-Z", "Y").to_euler()
+light.data.energy = 3.0
 scene.collection.objects.link(light)
 scene.world = scene.world or bpy.data.worlds.new("w")
-scene.world.color = (0.9, 0.86, 0.78)
+scene.world.use_nodes = True
+scene.world.node_tree.nodes["Background"].inputs["Color"].default_value = (0.9, 0.85, 0.75, 1)
+scene.world.node_tree.nodes["Background"].inputs["Strength"].default_value = 0.8
 scene.render.engine = "CYCLES"
 scene.cycles.device = "CPU"
-scene.cycles.samples = 16
+scene.cycles.samples = 32
+scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise
 scene.render.resolution_x, scene.render.resolution_y = 640, 480
 png = os.path.join(out, "paper_eye.png")
 scene.render.filepath = png
@@ -187,4 +209,7 @@ n_cut = len(bull.data.polygons)
 bpy.ops.jianzhi.apply()
 check(not bull.jianzhi.enabled and len(bull.data.polygons) == n_cut and boundary_loops(bull)[0] > 0,
       "apply: the cut stays as a plain mesh")
+bpy.ops.preferences.addon_disable(module="jianzhi_blender")
+check(not hasattr(bpy.types.Object, "jianzhi") and not hasattr(bpy.types, "VIEW3D_PT_jianzhi"),
+      "the add-on disables cleanly")
 print("JZ_BLENDER_TEST passed", flush=True)
