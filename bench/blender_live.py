@@ -62,11 +62,22 @@ diag = float(np.linalg.norm(v.max(0) - v.min(0)))
 patterns = ["eye1", "circular", "flower", "nose", "mouth", "eye2"]
 document.enable(obj)
 jz = obj.jianzhi
+def all_cut():
+    return all(p.status.startswith("cut") for p in jz.placements)
+
+
 while len(jz.placements) < 20:
     pat = rng.choice(patterns)
     operators.add_placement(obj, pat, {"face": rng.randrange(len(f)), "barycentric": [1 / 3] * 3},
                             diag * (0.02 + 0.03 * rng.random()), 360 * rng.random())
-    if not jz.placements[-1].status.startswith("cut"):
+    # kept only if it and every other placement stay cut when it is 3% larger (the edits below)
+    p = jz.placements[-1]
+    ok = all_cut()
+    if ok:
+        p.scale *= 1.03
+        ok = all_cut()
+        p.scale /= 1.03
+    if not ok:
         with document.suspended():
             jz.placements.remove(len(jz.placements) - 1)
         document.rebuild(obj)
@@ -75,21 +86,34 @@ print(f"JZ_BENCH bunny: 20 placements cut, {len(s.faces)} faces in the cut mesh"
 
 total, cut, engine, transfer = [], [], [], []
 from jianzhi_blender import schema  # noqa: E402
+bumped = {}  # placement -> (property, value before): each edit bumps one or puts it back
+uncut = 0
 for k in range(40):
-    p = jz.placements[rng.randrange(20)]
-    params = schema.params_of(p.pattern)
+    i = rng.randrange(20)
+    p = jz.placements[i]
     t0 = time.perf_counter()
-    if k % 2 == 0:
-        p.scale *= 1.05 if rng.random() < 0.5 else 1 / 1.05
+    if i in bumped:
+        prop, old = bumped.pop(i)
+        setattr(p, prop, old)
     else:
-        q = rng.choice([q for q in params if not q["integer"]])
-        prop = schema.param_prop(p.pattern, q["name"])
-        setattr(p, prop, min(q["max"], max(q["min"], getattr(p, prop) * (1.05 if rng.random() < 0.5 else 0.95))))
-    total.append((time.perf_counter() - t0) * 1e3)
+        floats = [q for q in schema.params_of(p.pattern) if not q["integer"]]
+        prop = "scale" if k % 2 == 0 or not floats else schema.param_prop(p.pattern, rng.choice(floats)["name"])
+        old = getattr(p, prop)
+        bumped[i] = (prop, old)
+        setattr(p, prop, old * 1.03)
+    dt = (time.perf_counter() - t0) * 1e3
     t = document.live(obj).timings
+    if os.environ.get("JZ_BENCH_VERBOSE"):
+        print("JZ_BENCH edit", k, s.last_update, {key: round(x, 1) for key, x in t.items()},
+              [(j, st["error"]) for j, st in enumerate(s.status) if not st["cut"]])
+    if not all(st["cut"] for st in s.status):
+        uncut += 1  # a placement this edit could not cut: not the edit measured here
+        continue
+    total.append(dt)
     cut.append(t["cut"])
     engine.append(t["engine"])
     transfer.append(t["transfer"])
+print(f"JZ_BENCH bunny edits: {len(total)} of 40 left all 20 placements cut (the others are not counted)")
 line("bunny edit, property write to Blender mesh", total)
 line("bunny edit, Session.update (engine + snapshot)", cut)
 line("bunny edit, engine alone", engine)

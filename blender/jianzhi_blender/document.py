@@ -314,10 +314,63 @@ def _steps(m):
     return r
 
 
+_layout = None  # how Blender 3.4's loops and edges lie in memory, learned once (_raw_layout)
+
+
+def _raw_layout():
+    """Blender up to 3.5 keeps a mesh's loops as (vertex, edge) int pairs and its edges as 12-byte
+    records (v1, v2, then crease, bevel weight and flags), and foreach_set takes them one item
+    at a time (some 50 ns each). Checked here on a small mesh against foreach_get, with the
+    record tail calc_edges writes: when anything differs, None, and write_mesh keeps to the API."""
+    global _layout
+    if _layout is not None:
+        return _layout or None
+    _layout = False
+    if bpy.app.version >= (3, 6, 0):
+        return None
+    import ctypes
+    me = bpy.data.meshes.new("jianzhi layout probe")
+    try:
+        me.vertices.add(4)
+        me.vertices.foreach_set("co", np.array([0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0], np.float32))
+        me.loops.add(6)
+        me.loops.foreach_set("vertex_index", np.array([0, 1, 2, 2, 1, 3], np.int32))
+        me.polygons.add(2)
+        me.polygons.foreach_set("loop_start", np.array([0, 3], np.int32))
+        me.polygons.foreach_set("loop_total", np.array([3, 3], np.int32))
+        me.update(calc_edges=True)
+        if me.loops[1].as_pointer() - me.loops[0].as_pointer() != 8 or \
+                me.edges[1].as_pointer() - me.edges[0].as_pointer() != 12:
+            return None
+        loops = np.ctypeslib.as_array((ctypes.c_int32 * 12).from_address(me.loops[0].as_pointer())).reshape(6, 2)
+        raw = np.ctypeslib.as_array((ctypes.c_int32 * (3 * len(me.edges))).from_address(me.edges[0].as_pointer()))
+        raw = raw.reshape(-1, 3)
+        lv, le = np.empty(6, np.int32), np.empty(6, np.int32)
+        me.loops.foreach_get("vertex_index", lv)
+        me.loops.foreach_get("edge_index", le)
+        ev = np.empty(2 * len(me.edges), np.int32)
+        me.edges.foreach_get("vertices", ev)
+        if not (np.array_equal(loops[:, 0], lv) and np.array_equal(loops[:, 1], le) and
+                np.array_equal(raw[:, :2].ravel(), ev) and len(np.unique(raw[:, 2])) == 1):
+            return None
+        _layout = {"edge_tail": int(raw[0, 2])}
+    finally:
+        bpy.data.meshes.remove(me)
+    return _layout
+
+
+def _raw(collection, count, ints):
+    import ctypes
+    return np.ctypeslib.as_array((ctypes.c_int32 * (count * ints)).from_address(collection[0].as_pointer())).reshape(
+        count, ints)
+
+
 def write_mesh(me, s):
-    """The session's cut mesh into Blender mesh me. The arrays go in through foreach_set's
-    buffer path (no Python objects per element): the vertices once converted to Blender's
-    float32, the triangles straight from the session's read-only int32 view."""
+    """The session's cut mesh into Blender mesh me without a Python object per element: the
+    vertices through foreach_set's buffer path (converted once to Blender's float32), the
+    polygons likewise, and the loops and edges (the session's edges and corner edges) written
+    into Blender's arrays where _raw_layout knows them, else through foreach_set and
+    calc_edges."""
     v, f = s.vertices, s.faces
     n, m = len(v), len(f)
     me.clear_geometry()
@@ -325,11 +378,23 @@ def write_mesh(me, s):
     me.loops.add(3 * m)
     me.polygons.add(m)
     me.vertices.foreach_set("co", v.astype(np.float32).ravel())
-    me.loops.foreach_set("vertex_index", f.ravel())
     starts, totals = _steps(m)
     me.polygons.foreach_set("loop_start", starts)
     me.polygons.foreach_set("loop_total", totals)
-    me.update(calc_edges=True)
+    layout = _raw_layout() if m > 0 else None
+    if layout is None:
+        me.loops.foreach_set("vertex_index", f.ravel())
+        me.update(calc_edges=True)
+        return
+    edges = s.edges
+    me.edges.add(len(edges))
+    loops = _raw(me.loops, 3 * m, 2)
+    loops[:, 0] = f.ravel()
+    loops[:, 1] = s.corner_edges.ravel()
+    raw_edges = _raw(me.edges, len(edges), 3)
+    raw_edges[:, :2] = edges
+    raw_edges[:, 2] = layout["edge_tail"]
+    me.update()
 
 
 def all_objects():

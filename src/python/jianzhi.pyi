@@ -57,6 +57,12 @@ class Session:
     def rim(self) -> npt.NDArray[np.uint8]:
         """Per vertex 1 on a rim (an edge of one face only), else 0."""
     @property
+    def edges(self) -> npt.NDArray[np.int32]:
+        """The undirected edges, E x 2 (smaller vertex first)."""
+    @property
+    def corner_edges(self) -> npt.NDArray[np.int32]:
+        """Per face corner k, the edge from corner k to k + 1 (index into edges)."""
+    @property
     def anchors(self) -> List[Optional[Dict[str, Any]]]:
         """Per placement its anchor on the base mesh as cut (pixel anchors resolved)."""
     @property

@@ -208,7 +208,7 @@ changes the mesh makes a new snapshot; arrays taken before stay valid and keep t
       .def_property_readonly(
           "face_source",
           [](Session& s) {
-            const auto snap = s.snapshot();
+            const auto snap = s.snapshotWithSources();
             return python::readOnlyView(snap, snap->faceSource.data(), snap->faceCount(), 1);
           },
           R"(Per face of faces, the base mesh face it lies in (int32, read-only view).)")
@@ -221,6 +221,24 @@ changes the mesh makes a new snapshot; arrays taken before stay valid and keep t
           },
           R"(Per vertex of vertices, 1 where it lies on an edge of one face only (the rim of a hole
 or an open border: what the paper look outlines in gold), else 0 (uint8, read-only view).)")
+      .def_property_readonly(
+          "edges",
+          [](Session& s) {
+            const auto snap = s.snapshot();
+            const auto& e = snap->edges();
+            return python::readOnlyView(snap, e.data(), e.size() / 2, 2);
+          },
+          R"(The cut mesh's undirected edges, int32 E x 2 (the smaller vertex first; read-only view,
+made on first use per snapshot).)")
+      .def_property_readonly(
+          "corner_edges",
+          [](Session& s) {
+            const auto snap = s.snapshot();
+            const auto& e = snap->cornerEdges();
+            return python::readOnlyView(snap, e.data(), snap->faceCount(), 3);
+          },
+          R"(Per face corner k, the index into edges of the edge from corner k to corner k + 1
+(int32 m x 3, read-only view): what Blender's loops call their edge.)")
       .def_property_readonly("anchors", &Session::anchors,
                              R"(Per document placement its anchor on the base mesh as cut, {"face", "barycentric"}
 (pixel anchors resolved through the camera), or None.)")

@@ -58,16 +58,58 @@ Error namingScene(const Error& e, const std::string& origin) {
 }  // namespace
 
 const std::vector<std::uint8_t>& MeshSnapshot::rimVertices() const {
-  if (rimMade) return rim;
+  if (rimMade_) return rim_;
   TriangleSoup soup;
   soup.positions.resize(vertexCount());
   soup.triangles.resize(faceCount());
   for (std::size_t t = 0; t < faceCount(); ++t)
     soup.triangles[t] = {std::uint32_t(faces[3 * t]), std::uint32_t(faces[3 * t + 1]), std::uint32_t(faces[3 * t + 2])};
-  rim.assign(vertexCount(), 0);
-  for (const auto& e : surface::boundaryEdges(soup)) rim[e.a] = rim[e.b] = 1;
-  rimMade = true;
-  return rim;
+  rim_.assign(vertexCount(), 0);
+  for (const auto& e : surface::boundaryEdges(soup)) rim_[e.a] = rim_[e.b] = 1;
+  rimMade_ = true;
+  return rim_;
+}
+
+const std::vector<std::int32_t>& MeshSnapshot::edges() const {
+  makeEdges();
+  return edges_;
+}
+
+const std::vector<std::int32_t>& MeshSnapshot::cornerEdges() const {
+  makeEdges();
+  return cornerEdges_;
+}
+
+void MeshSnapshot::makeEdges() const {
+  if (edgesMade_) return;
+  // Corners bucketed by their edge's smaller vertex (counting sort): each bucket holds the few
+  // edges of one vertex, so equal edges are found without hashing or a global sort.
+  const std::size_t n = vertexCount(), corners = faces.size();
+  auto ends = [&](std::size_t c) {
+    const std::size_t next = c % 3 == 2 ? c - 2 : c + 1;
+    const std::int32_t a = faces[c], b = faces[next];
+    return std::pair<std::int32_t, std::int32_t>(std::min(a, b), std::max(a, b));
+  };
+  std::vector<std::uint32_t> start(n + 1, 0);
+  for (std::size_t c = 0; c < corners; ++c) ++start[std::size_t(ends(c).first) + 1];
+  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> slot(corners), cursor(start.begin(), start.end() - 1);
+  for (std::size_t c = 0; c < corners; ++c) slot[cursor[std::size_t(ends(c).first)]++] = std::uint32_t(c);
+  cornerEdges_.assign(corners, -1);
+  edges_.clear();
+  edges_.reserve(corners);  // about corners / 2 on a closed mesh
+  for (std::size_t v = 0; v < n; ++v)
+    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
+      const std::uint32_t c = slot[i];
+      if (cornerEdges_[c] >= 0) continue;
+      const auto e = ends(c);
+      const std::int32_t id = std::int32_t(edges_.size() / 2);
+      edges_.push_back(e.first);
+      edges_.push_back(e.second);
+      for (std::uint32_t j = i; j < start[v + 1]; ++j)
+        if (ends(slot[j]).second == e.second) cornerEdges_[slot[j]] = id;
+    }
+  edgesMade_ = true;
 }
 
 Session::Session(const py::handle& scene, bool keepGoing) : keepGoing_(keepGoing) {
@@ -186,8 +228,6 @@ std::shared_ptr<const MeshSnapshot> Session::snapshot() {
     std::vector<Vec3> positions;
     std::vector<std::array<int, 3>> triangles;
     surface::weldedGeometry(out, positions, triangles);
-    const std::vector<surface::FaceId> source = cutter_->engine().exportFaceSource();
-    JZ_ASSERT(source.size() == triangles.size(), "one base face per exported face");
     s->vertices.resize(3 * positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i) {
       s->vertices[3 * i] = positions[i].x;
@@ -197,11 +237,23 @@ std::shared_ptr<const MeshSnapshot> Session::snapshot() {
     s->faces.resize(3 * triangles.size());
     for (std::size_t t = 0; t < triangles.size(); ++t)
       for (int c = 0; c < 3; ++c) s->faces[3 * t + std::size_t(c)] = triangles[t][std::size_t(c)];
-    s->faceSource.assign(source.begin(), source.end());
   }
   snapshot_ = std::move(s);
   snapshotRevision_ = rev;
   return snapshot_;
+}
+
+std::shared_ptr<const MeshSnapshot> Session::snapshotWithSources() {
+  auto s = snapshot();
+  if (!s->faceSourceMade) {
+    py::gil_scoped_release unlocked;
+    // A second compaction of the live mesh, at the snapshot's revision (snapshot() is current).
+    const std::vector<surface::FaceId> source = cutter_->engine().exportFaceSource();
+    JZ_ASSERT(source.size() == s->faceCount(), "one base face per exported face");
+    s->faceSource.assign(source.begin(), source.end());
+    s->faceSourceMade = true;
+  }
+  return s;
 }
 
 py::list Session::status() const {

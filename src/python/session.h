@@ -21,18 +21,31 @@
 namespace jz::python {
 
 /// The cut mesh as written out (`jianzhi apply -o x.obj`): welded vertices (surface::
-/// weldedGeometry of Engine::exportMesh) and triangles, and each triangle's base face.
+/// weldedGeometry of Engine::exportMesh) and triangles. What else is derived from them is
+/// made on first use: most updates are read for vertices and faces alone.
 struct MeshSnapshot {
   std::vector<double> vertices;         // 3 per vertex
   std::vector<std::int32_t> faces;      // 3 per face
-  std::vector<std::int32_t> faceSource; // 1 per face
-  /// 1 per vertex: 1 on an edge that one face alone uses (a hole's rim, an open border), made
-  /// on first use (surface/boundary_edges.h, what the paper look outlines).
-  mutable std::vector<std::uint8_t> rim;
-  mutable bool rimMade = false;
-  const std::vector<std::uint8_t>& rimVertices() const;
   [[nodiscard]] std::size_t vertexCount() const { return vertices.size() / 3; }
-  [[nodiscard]] std::size_t faceCount() const { return faceSource.size(); }
+  [[nodiscard]] std::size_t faceCount() const { return faces.size() / 3; }
+
+  /// 1 per face: the base face it lies in (Session fills it while the snapshot is current).
+  mutable std::vector<std::int32_t> faceSource;
+  mutable bool faceSourceMade = false;
+  /// 1 per vertex: 1 on an edge that one face alone uses (a hole's rim, an open border;
+  /// surface/boundary_edges.h, what the paper look outlines).
+  const std::vector<std::uint8_t>& rimVertices() const;
+  /// The undirected edges (2 vertex indices each, the smaller first) and, per face corner k,
+  /// the edge from corner k to corner k + 1 (what Blender's loops name).
+  const std::vector<std::int32_t>& edges() const;
+  const std::vector<std::int32_t>& cornerEdges() const;
+
+ private:
+  mutable std::vector<std::uint8_t> rim_;
+  mutable bool rimMade_ = false;
+  mutable std::vector<std::int32_t> edges_, cornerEdges_;
+  mutable bool edgesMade_ = false;
+  void makeEdges() const;
 };
 
 class Session {
@@ -42,6 +55,8 @@ class Session {
 
   /// The snapshot of the live mesh now (made once per engine revision).
   std::shared_ptr<const MeshSnapshot> snapshot();
+  /// snapshot() with its face sources made.
+  std::shared_ptr<const MeshSnapshot> snapshotWithSources();
   pybind11::list status() const;
   pybind11::dict lastUpdate() const;
   /// Per document placement its anchor on the base mesh as cut ({"face", "barycentric"}: pixel

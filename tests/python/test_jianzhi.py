@@ -118,6 +118,22 @@ def test_status_reports_each_placement(bull):
     assert s.anchors == [{"face": a["face"], "barycentric": a["barycentric"]} for a in anchors]
 
 
+def test_edges_and_corner_edges(bull):
+    v, f, anchors = bull
+    s = jianzhi.Session(scene({"vertices": v, "faces": f}, anchors))
+    faces, edges, corners = s.faces, s.edges, s.corner_edges
+    pairs = np.sort(np.stack([faces, np.roll(faces, -1, axis=1)], axis=2).reshape(-1, 2), axis=1)
+    unique = np.unique(pairs, axis=0)
+    assert len(edges) == len(unique) and np.array_equal(np.unique(edges, axis=0), unique)
+    assert np.all(edges[:, 0] < edges[:, 1])
+    # corner k of face i names the edge from its corner k to corner k + 1
+    assert np.array_equal(edges[corners.ravel()], pairs)
+    # a closed bull with holes: every edge two faces but the rims'; rim vertices are theirs
+    uses = np.bincount(corners.ravel(), minlength=len(edges))
+    assert set(np.unique(uses)) == {1, 2}
+    assert np.array_equal(np.unique(edges[uses == 1]), np.flatnonzero(s.rim))
+
+
 def test_update_after_an_edit_equals_a_fresh_session(bull):
     v, f, anchors = bull
     doc = scene({"vertices": v, "faces": f}, anchors)
