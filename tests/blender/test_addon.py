@@ -140,7 +140,43 @@ check(len(t6) == len(fresh.faces) and
       triangle_keys(v6, t6) == triangle_keys(fresh.vertices.astype(np.float32), fresh.faces),
       f"frame 6 shows the {len(t6)} triangles a fresh session cuts from the document at frame 6")
 
+# a driver animates the cut too: the scale follows an empty's X location
+scene.frame_set(1)
+ad = bull.animation_data
+ad.action.fcurves.remove(ad.action.fcurves.find(path))
+empty = bpy.data.objects.new("scale driver", None)
+scene.collection.objects.link(empty)
+empty.location.x = 0.05
+drv = bull.driver_add("jianzhi.placements[0].scale").driver
+drv.type = "SCRIPTED"
+var = drv.variables.new()
+var.name = "x"
+var.targets[0].id = empty
+var.targets[0].data_path = "location.x"
+drv.expression = "x"
+bpy.context.view_layer.update()
+driven_before = boundary_loops(bull)[1]
+empty.location.x = 0.07
+bpy.context.view_layer.update()
+p = bull.jianzhi.placements[0]
+check(abs(p.scale - 0.07) < 1e-6 and boundary_loops(bull)[1] > 1.2 * driven_before,
+      f"a driver on the scale re-cuts: rim length {driven_before:.4f} -> {boundary_loops(bull)[1]:.4f}")
+bull.driver_remove("jianzhi.placements[0].scale")
+p.scale = 0.05
+
+# the tool's pick: a ray on the cut mesh gives the base face under it (face_source) and the
+# point's barycentric coordinates there
+from jianzhi_blender import tool  # noqa: E402
+import mathutils  # noqa: E402
+base_faces = len(document.base_arrays(bull)[1])
+hit_ = tool.hit_anchor(bull, mathutils.Vector((0.0, -3.0, 0.02)), mathutils.Vector((0.0, 1.0, 0.0)))
+check(hit_ is not None and 0 <= hit_[0]["face"] < base_faces, "the tool's ray cast gives a base face")
+back = tool.anchor_point(bull, hit_[0])
+check((back - hit_[1]).length < 1e-5 and abs(sum(hit_[0]["barycentric"]) - 1) < 1e-9,
+      f"its anchor is the point the ray met ({(back - hit_[1]).length:.2e} apart)")
+
 # export the scene and cut it with the command line: the same triangles
+v6, t6 = evaluated_arrays(bull)  # the mesh as the document is now
 scene_path = os.path.join(out, "bull_eye.scene.json")
 bpy.ops.jianzhi.export_scene(filepath=scene_path)
 exported = json.load(open(scene_path))
@@ -198,6 +234,21 @@ png = os.path.join(out, "paper_eye.png")
 scene.render.filepath = png
 bpy.ops.render.render(write_still=True)
 check(os.path.getsize(png) > 10000, "rendered " + png)
+
+# the blooming head: animate's tracks come in as keyframes and the timeline plays the bloom
+bpy.ops.jianzhi.import_scene(filepath=os.path.join(source, "examples/blooming.scene.json"))
+head = bpy.context.active_object
+curves = head.animation_data.action.fcurves
+check(len(head.jianzhi.placements) == 5 and len(curves) == 10 and
+      all(fc.data_path.startswith("jianzhi.placements[") for fc in curves),
+      "import_scene: 5 flowers, their 10 tracks as F-curves")
+check(all(st["cut"] for st in document.session(head).status), "every flower is cut")
+scene.frame_set(scene.frame_start)
+closed = boundary_loops(head)[1]
+scene.frame_set(scene.frame_end)
+check(boundary_loops(head)[1] > 2 * closed, f"the bloom opens over the timeline: rims {closed:.1f} -> "
+      f"{boundary_loops(head)[1]:.1f} (frames {scene.frame_start}-{scene.frame_end})")
+bpy.context.view_layer.objects.active = bull
 
 # removing the add-on's data gives the original mesh back
 bpy.ops.jianzhi.remove()
