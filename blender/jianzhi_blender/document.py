@@ -366,12 +366,12 @@ def _raw(collection, count, ints):
 
 
 def write_mesh(me, s):
-    """The session's cut mesh into Blender mesh me without a Python object per element: the
-    vertices through foreach_set's buffer path (converted once to Blender's float32), the
-    polygons likewise, and the loops and edges (the session's edges and corner edges) written
-    into Blender's arrays where _raw_layout knows them, else through foreach_set and
-    calc_edges."""
-    v, f = s.vertices, s.faces
+    """The session's cut mesh into Blender mesh me without a Python object per element, from
+    Session.live_arrays (the live mesh as the engine holds it, no compaction): the vertices
+    through foreach_set's buffer path (converted once to Blender's float32), the polygons
+    likewise, and the loops and edges written into Blender's arrays where _raw_layout knows
+    them, else through foreach_set and calc_edges."""
+    v, f, edges, corner_edges = s.live_arrays()
     n, m = len(v), len(f)
     me.clear_geometry()
     me.vertices.add(n)
@@ -386,11 +386,10 @@ def write_mesh(me, s):
         me.loops.foreach_set("vertex_index", f.ravel())
         me.update(calc_edges=True)
         return
-    edges = s.edges
     me.edges.add(len(edges))
     loops = _raw(me.loops, 3 * m, 2)
     loops[:, 0] = f.ravel()
-    loops[:, 1] = s.corner_edges.ravel()
+    loops[:, 1] = corner_edges.ravel()
     raw_edges = _raw(me.edges, len(edges), 3)
     raw_edges[:, :2] = edges
     raw_edges[:, 2] = layout["edge_tail"]

@@ -3,7 +3,8 @@ menu's pattern, drag a placement to move it (a preview circle follows the mouse;
 on release), wheel to scale (Ctrl: rotate, Shift: the region's k), S or B to draw a strip or a
 boundary by clicking points on the surface (Enter places, Backspace drops the last point), Esc
 or right click to leave. Blender's ray cast gives the face of the cut mesh under the mouse; the
-session's face_source maps it to the base face, and the barycentric coordinates are taken in it."""
+point it meets is found on the base mesh (Session.closest_anchor: the base face it lies in and
+its barycentric coordinates there)."""
 import math
 
 import bpy
@@ -11,7 +12,6 @@ import gpu
 import mathutils
 from bpy_extras import view3d_utils
 from gpu_extras.batch import batch_for_shader
-from mathutils.interpolate import poly_3d_calc
 
 from . import document, operators
 
@@ -25,27 +25,20 @@ def hit_anchor(obj, origin_world, direction_world):
     ok, loc, normal, index = obj.ray_cast(o, d)
     if not ok:
         return None
-    return surface_anchor(obj, loc, index), loc, normal
+    return surface_anchor(obj, loc), loc, normal
 
 
-def surface_anchor(obj, local_point, cut_face):
-    """The anchor on the base mesh of a point on face cut_face of the cut mesh: the base face it
-    lies in (Session.face_source) and the point's barycentric coordinates there."""
-    s = document.session(obj)
-    src = s.face_source
-    face = int(src[cut_face]) if 0 <= cut_face < len(src) else int(cut_face)
-    v, f = document.base_arrays(obj)
-    tri = [mathutils.Vector(v[i]) for i in f[face]]
-    w = poly_3d_calc(tri, local_point)
-    total = sum(w) or 1.0
-    return {"face": face, "barycentric": [x / total for x in w]}
+def surface_anchor(obj, local_point):
+    """The anchor on the base mesh of a point on the cut mesh: the cut faces lie in the base
+    faces, so the base point nearest it is the point itself, in the base face that holds it."""
+    a = document.session(obj).closest_anchor(tuple(local_point))
+    a.pop("distance")
+    return a
 
 
 def anchor_point(obj, anchor):
-    v, f = document.base_arrays(obj)
-    tri = v[f[anchor["face"]]]
-    b = anchor["barycentric"]
-    return mathutils.Vector(b[0] * tri[0] + b[1] * tri[1] + b[2] * tri[2])
+    """The local point an anchor names (its barycentric coordinates are in jianzhi's corner order)."""
+    return mathutils.Vector(document.session(obj).anchor_point(anchor))
 
 
 def _radius(obj, pattern, scale):

@@ -62,6 +62,9 @@ class Session:
     @property
     def corner_edges(self) -> npt.NDArray[np.int32]:
         """Per face corner k, the edge from corner k to k + 1 (index into edges)."""
+    def live_arrays(self) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.int32], npt.NDArray[np.int32],
+                                   npt.NDArray[np.int32]]:
+        """(vertices, faces, edges, corner_edges) in the engine's own order, without compaction."""
     @property
     def anchors(self) -> List[Optional[Dict[str, Any]]]:
         """Per placement its anchor on the base mesh as cut (pixel anchors resolved)."""
@@ -82,6 +85,8 @@ class Session:
         """The cut mesh at the document's camera in its look: a PNG at path, or an h x w x 4 array."""
     def closest_anchor(self, point: Sequence[float]) -> Dict[str, Any]:
         """{"face", "barycentric", "distance"}: the base mesh point nearest point."""
+    def anchor_point(self, anchor: Dict[str, Any]) -> Tuple[float, float, float]:
+        """The base mesh point an anchor names (barycentrics in jianzhi's corner order)."""
 
 def pick(scene: Scene, pixel: Sequence[float]) -> Dict[str, Any]:
     """The surface point under a pixel of the scene's camera: {"triangle", "world", "depth",

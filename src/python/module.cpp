@@ -239,6 +239,21 @@ made on first use per snapshot).)")
           },
           R"(Per face corner k, the index into edges of the edge from corner k to corner k + 1
 (int32 m x 3, read-only view): what Blender's loops call their edge.)")
+      .def(
+          "live_arrays",
+          [](Session& s) {
+            const auto snap = s.liveSnapshot();
+            const auto& e = snap->edges();
+            return py::make_tuple(python::readOnlyView(snap, snap->vertices.data(), snap->vertexCount(), 3),
+                                  python::readOnlyView(snap, snap->faces.data(), snap->faceCount(), 3),
+                                  python::readOnlyView(snap, e.data(), e.size() / 2, 2),
+                                  python::readOnlyView(snap, snap->cornerEdges().data(), snap->faceCount(), 3));
+          },
+          R"(The cut mesh in the engine's own order, read straight off its live mesh without the
+compaction vertices and faces cost: (vertices n x 3 float64, faces m x 3 int32, edges E x 2 int32,
+corner_edges m x 3 int32), read-only views, made once per change of the mesh. The same
+triangles as vertices/faces, bit for bit, in another order (so face_source does not apply to
+it): for a copy rebuilt at every edit, such as the Blender add-on's mesh.)")
       .def_property_readonly("anchors", &Session::anchors,
                              R"(Per document placement its anchor on the base mesh as cut, {"face", "barycentric"}
 (pixel anchors resolved through the camera), or None.)")
@@ -274,7 +289,24 @@ path: a .png to write (returns None), or None: returns the frame as an (h, w, 4)
           "closest_anchor", [](const Session& s, const py::handle& p) { return s.closestAnchor(point3(p, "point")); },
           py::arg("point"),
           R"(The surface anchor of the base mesh nearest point (x, y, z):
-{"face", "barycentric", "distance"}, ready for a placement's "anchor" (without "distance").)");
+{"face", "barycentric", "distance"}, ready for a placement's "anchor" (without "distance").)")
+      .def(
+          "anchor_point",
+          [](const Session& s, const py::dict& anchor) {
+            const std::string what = "anchor";
+            if (!anchor.contains("face")) throw Error(ErrorCode::InvalidArgument, "anchor: needs \"face\"");
+            const long face = anchor["face"].cast<long>();
+            if (face < 0 || std::size_t(face) >= s.base().faceCount())
+              throw Error(ErrorCode::InvalidArgument, "anchor.face: " + std::to_string(face) + " is not a face of the base mesh");
+            const Vec3 b = anchor.contains("barycentric") ? point3(anchor["barycentric"], "anchor.barycentric") : Vec3(1.0 / 3);
+            const Vec3 p = s.base().pointAt(surface::FaceId(face), b);
+            return py::make_tuple(p.x, p.y, p.z);
+          },
+          py::arg("anchor"),
+          R"(The point (x, y, z) of the base mesh an anchor {"face", "barycentric"} names. The
+barycentric coordinates are relative to the face's corners in jianzhi's order, which may be a
+rotation of the order the mesh file lists them in: use this (or closest_anchor) rather than
+weighting the file's corners.)");
 
   m.def("pick", &pick, py::arg("scene"), py::arg("pixel"),
         R"(The surface point under pixel (x, y) of the scene's camera, as `jianzhi pick` finds it.

@@ -256,6 +256,44 @@ std::shared_ptr<const MeshSnapshot> Session::snapshotWithSources() {
   return s;
 }
 
+std::shared_ptr<const MeshSnapshot> Session::liveSnapshot() {
+  const std::uint64_t rev = cutter_->engine().revision();
+  if (live_ && liveRevision_ == rev) return live_;
+  auto s = std::make_shared<MeshSnapshot>();
+  {
+    py::gil_scoped_release unlocked;
+    // Live faces in id order; vertices in the order faces first use them, split copies of an
+    // input vertex welded to one (as weldedGeometry welds them).
+    const surface::Mesh& live = cutter_->engine().live();
+    const std::size_t nv = live.vertexCount();
+    std::vector<std::int32_t> out(nv, -1), ofInput(base().vertexCount(), -1);
+    s->faces.reserve(3 * live.liveFaceCount());
+    s->vertices.reserve(3 * nv);
+    for (std::size_t f = 0; f < live.faceCount(); ++f) {
+      if (live.isDeleted(surface::FaceId(f))) continue;
+      for (const surface::VertexId v : live.faceVertices(surface::FaceId(f))) {
+        std::int32_t& o = out[std::size_t(v)];
+        if (o < 0) {
+          const surface::VertexId in = live.inputVertex(v);
+          std::int32_t* shared = in != surface::kInvalid && std::size_t(in) < ofInput.size() ? &ofInput[std::size_t(in)] : nullptr;
+          if (shared && *shared >= 0) {
+            o = *shared;
+          } else {
+            o = std::int32_t(s->vertices.size() / 3);
+            const Vec3 p = live.position(v);
+            s->vertices.insert(s->vertices.end(), {p.x, p.y, p.z});
+            if (shared) *shared = o;
+          }
+        }
+        s->faces.push_back(o);
+      }
+    }
+  }
+  live_ = std::move(s);
+  liveRevision_ = rev;
+  return live_;
+}
+
 py::list Session::status() const {
   py::list out;
   for (const auto& st : cutter_->documentStatus()) {

@@ -57,6 +57,10 @@ class Session {
   std::shared_ptr<const MeshSnapshot> snapshot();
   /// snapshot() with its face sources made.
   std::shared_ptr<const MeshSnapshot> snapshotWithSources();
+  /// The same triangles in the engine's own order, read straight off the live mesh (no
+  /// compaction): for copies rebuilt at every edit (the Blender add-on). Its face sources are
+  /// not made (faceSourceMade stays false).
+  std::shared_ptr<const MeshSnapshot> liveSnapshot();
   pybind11::list status() const;
   pybind11::dict lastUpdate() const;
   /// Per document placement its anchor on the base mesh as cut ({"face", "barycentric"}: pixel
@@ -93,8 +97,8 @@ class Session {
   render::LazyGpu gpu_;
   enum class Uploaded { Nothing, Base, Cut } uploaded_ = Uploaded::Nothing;
   scene::UpdateStats lastStats_;
-  std::shared_ptr<const MeshSnapshot> snapshot_;
-  std::uint64_t snapshotRevision_ = 0;
+  std::shared_ptr<const MeshSnapshot> snapshot_, live_;
+  std::uint64_t snapshotRevision_ = 0, liveRevision_ = 0;
 };
 
 /// A read-only numpy view of rows x cols values of owner's storage at data (owner kept alive).

@@ -134,6 +134,23 @@ def test_edges_and_corner_edges(bull):
     assert np.array_equal(np.unique(edges[uses == 1]), np.flatnonzero(s.rim))
 
 
+def test_live_arrays_are_the_same_triangles(bull):
+    v, f, anchors = bull
+    doc = scene({"vertices": v, "faces": f}, anchors)
+    s = jianzhi.Session(doc)
+    for edit in range(3):
+        lv, lf, le, lc = s.live_arrays()
+        assert lf.dtype == np.int32 and not lv.flags.writeable
+        assert len(lf) == len(s.faces) and len(lv) == len(s.vertices)  # welded as apply welds
+        assert np.array_equal(triangle_keys(lv, lf), triangle_keys(s.vertices, s.faces))
+        pairs = np.sort(np.stack([lf, np.roll(lf, -1, axis=1)], axis=2).reshape(-1, 2), axis=1)
+        assert np.array_equal(le[lc.ravel()], pairs) and len(le) == len(np.unique(pairs, axis=0))
+        assert s.live_arrays()[0].__array_interface__["data"][0] == lv.__array_interface__["data"][0]
+        doc = copy.deepcopy(doc)
+        doc["placements"][edit]["scale"] *= 1.2
+        s.update(doc)
+
+
 def test_update_after_an_edit_equals_a_fresh_session(bull):
     v, f, anchors = bull
     doc = scene({"vertices": v, "faces": f}, anchors)
@@ -227,6 +244,20 @@ def test_a_failed_strict_update_leaves_the_session(bull):
     s.update(huge, keep_going=True)
     assert s.keep_going and [st["cut"] for st in s.status] == [True, True, False]
     assert s.status[2]["error"]
+
+
+def test_closest_anchor_and_anchor_point_agree(bull):
+    v, f, anchors = bull
+    s = jianzhi.Session(scene({"vertices": v, "faces": f}, anchors))
+    rng = np.random.default_rng(3)
+    for t in rng.integers(0, len(f), 20):
+        w = rng.dirichlet([2, 2, 2])
+        p = w @ v[f[t]]
+        a = s.closest_anchor(p)
+        assert a["distance"] < 1e-12
+        assert np.allclose(s.anchor_point(a), p, atol=1e-12)
+    with pytest.raises(jianzhi.InputError):
+        s.anchor_point({"face": len(f)})
 
 
 def test_update_refuses_another_mesh(bull):
