@@ -186,9 +186,11 @@ void Session::update(const py::handle& scene, std::optional<bool> keepGoing) {
   });
 }
 
-scene::Scene Session::resolve(const scene::Scene& s, std::vector<scene::SurfaceAnchor>& anchors) {
+scene::Scene Session::resolve(const scene::Scene& s, std::vector<scene::SurfaceAnchor>& anchors,
+                              std::vector<std::string>* unresolved) {
   // As render/apply_scene.cpp resolves a scene: pixels through the GPU readback of the base mesh
-  // at the scene camera, surface points as given, strokes into samples on the base mesh.
+  // at the scene camera, surface points as given, strokes into samples on the base mesh;
+  // keep_going: what cannot be found on the model is reported per placement, not thrown.
   const bool pixels = render::usesPixels(s);
   if (pixels && uploaded_ != Uploaded::Base) {
     gpu_.renderer().upload(base().toSoup());
@@ -196,12 +198,12 @@ scene::Scene Session::resolve(const scene::Scene& s, std::vector<scene::SurfaceA
   }
   anchors.clear();
   if (pixels) {
-    anchors = render::resolveAnchors(gpu_.renderer(), base(), s);
+    anchors = render::resolveAnchors(gpu_.renderer(), base(), s, unresolved);
   } else {
     for (const auto& p : s.placements) anchors.push_back(*p.anchor.surface);
   }
   scene::Scene resolved = s;
-  render::resolveStrokes(pixels ? &gpu_.renderer() : nullptr, base(), resolved);
+  render::resolveStrokes(pixels ? &gpu_.renderer() : nullptr, base(), resolved, unresolved);
   return resolved;
 }
 
@@ -209,9 +211,10 @@ void Session::cut(const scene::Scene& doc) {
   const std::string origin = origin_.empty() ? "scene" : origin_;
   try {
     std::vector<scene::SurfaceAnchor> anchors;
-    const scene::Scene resolved = resolve(doc, anchors);
+    std::vector<std::string> unresolved;
+    const scene::Scene resolved = resolve(doc, anchors, keepGoing_ ? &unresolved : nullptr);
     py::gil_scoped_release unlocked;
-    lastStats_ = cutter_->apply(resolved, anchors);
+    lastStats_ = cutter_->apply(resolved, anchors, unresolved);
   } catch (const Error& e) {
     throw namingScene(e, origin);
   }

@@ -81,7 +81,8 @@ class Session {
   [[nodiscard]] const surface::Mesh& base() const { return cutter_->engine().base(); }
 
  private:
-  scene::Scene resolve(const scene::Scene& s, std::vector<scene::SurfaceAnchor>& anchors);
+  scene::Scene resolve(const scene::Scene& s, std::vector<scene::SurfaceAnchor>& anchors,
+                       std::vector<std::string>* unresolved);
   void cut(const scene::Scene& doc);
   void checkSameMesh(const SceneInput& in, const pybind11::handle& scene) const;
   [[nodiscard]] std::vector<std::filesystem::path> inputs() const;
