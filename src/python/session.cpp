@@ -85,16 +85,17 @@ void MeshSnapshot::makeEdges() const {
   // Corners bucketed by their edge's smaller vertex (counting sort): each bucket holds the few
   // edges of one vertex, so equal edges are found without hashing or a global sort.
   const std::size_t n = vertexCount(), corners = faces.size();
-  auto ends = [&](std::size_t c) {
-    const std::size_t next = c % 3 == 2 ? c - 2 : c + 1;
-    const std::int32_t a = faces[c], b = faces[next];
-    return std::pair<std::int32_t, std::int32_t>(std::min(a, b), std::max(a, b));
-  };
+  std::vector<std::int32_t> lo(corners), hi(corners);
+  for (std::size_t c = 0; c < corners; ++c) {
+    const std::int32_t a = faces[c], b = faces[c % 3 == 2 ? c - 2 : c + 1];
+    lo[c] = std::min(a, b);
+    hi[c] = std::max(a, b);
+  }
   std::vector<std::uint32_t> start(n + 1, 0);
-  for (std::size_t c = 0; c < corners; ++c) ++start[std::size_t(ends(c).first) + 1];
+  for (std::size_t c = 0; c < corners; ++c) ++start[std::size_t(lo[c]) + 1];
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
   std::vector<std::uint32_t> slot(corners), cursor(start.begin(), start.end() - 1);
-  for (std::size_t c = 0; c < corners; ++c) slot[cursor[std::size_t(ends(c).first)]++] = std::uint32_t(c);
+  for (std::size_t c = 0; c < corners; ++c) slot[cursor[std::size_t(lo[c])]++] = std::uint32_t(c);
   cornerEdges_.assign(corners, -1);
   edges_.clear();
   edges_.reserve(corners);  // about corners / 2 on a closed mesh
@@ -102,12 +103,11 @@ void MeshSnapshot::makeEdges() const {
     for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
       const std::uint32_t c = slot[i];
       if (cornerEdges_[c] >= 0) continue;
-      const auto e = ends(c);
       const std::int32_t id = std::int32_t(edges_.size() / 2);
-      edges_.push_back(e.first);
-      edges_.push_back(e.second);
+      edges_.push_back(lo[c]);
+      edges_.push_back(hi[c]);
       for (std::uint32_t j = i; j < start[v + 1]; ++j)
-        if (ends(slot[j]).second == e.second) cornerEdges_[slot[j]] = id;
+        if (hi[slot[j]] == hi[c]) cornerEdges_[slot[j]] = id;
     }
   edgesMade_ = true;
 }
