@@ -44,7 +44,7 @@ endforeach()
 if(TARGET jianzhi_python)
   add_test(NAME python_module COMMAND ${JZ_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.py)
   set_tests_properties(python_module PROPERTIES LABELS python SKIP_RETURN_CODE 77 TIMEOUT 600
-    ENVIRONMENT "JZ_PYTHON_DIR=${JZ_PYTHON_DIR};JZ_BINARY=$<TARGET_FILE:jianzhi>;JZ_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+    ENVIRONMENT "JZ_PYTHON_DIR=${JZ_PYTHON_DIR};JZ_BINARY=$<TARGET_FILE:jianzhi>;JZ_SOURCE_DIR=${CMAKE_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
   add_test(NAME blender_addon COMMAND ${JZ_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender.py
            ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_addon.py ${JZ_BLENDER_ZIP} $<TARGET_FILE:jianzhi>)
   set_tests_properties(blender_addon PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 900

@@ -380,7 +380,8 @@ def write_mesh(me, s):
     me.vertices.foreach_set("co", v.astype(np.float32).ravel())
     starts, totals = _steps(m)
     me.polygons.foreach_set("loop_start", starts)
-    me.polygons.foreach_set("loop_total", totals)
+    if not bpy.types.MeshPolygon.bl_rna.properties["loop_total"].is_readonly:  # derived from loop_start in 4.0
+        me.polygons.foreach_set("loop_total", totals)
     layout = _raw_layout() if m > 0 else None
     if layout is None:
         me.loops.foreach_set("vertex_index", f.ravel())

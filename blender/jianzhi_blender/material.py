@@ -38,7 +38,8 @@ def paper_material():
     def build(m, nt, bsdf):
         m.diffuse_color = _linear(PAPER_RED)
         bsdf.inputs["Roughness"].default_value = 0.85
-        bsdf.inputs["Specular"].default_value = 0.2
+        if "Specular" in bsdf.inputs:  # "Specular IOR Level" from Blender 4.0 on
+            bsdf.inputs["Specular"].default_value = 0.2
         geo = nt.nodes.new("ShaderNodeNewGeometry")
         side = nt.nodes.new("ShaderNodeMixRGB")  # fronts red, back faces the inside
         side.inputs[1].default_value = _linear(PAPER_RED)
@@ -58,14 +59,27 @@ def gold_material():
     return _material("jianzhi gold", build)
 
 
+def _socket(ng, in_out, socket_type, name):
+    """A group input or output (Blender 4's interface API, or 3.x's inputs and outputs)."""
+    if hasattr(ng, "interface"):
+        return ng.interface.new_socket(name, in_out=in_out, socket_type=socket_type)
+    return (ng.inputs if in_out == "INPUT" else ng.outputs).new(socket_type, name)
+
+
+def _input_identifier(ng, name):
+    if hasattr(ng, "interface"):
+        return ng.interface.items_tree[name].identifier
+    return ng.inputs[name].identifier
+
+
 def rim_node_group():
     ng = bpy.data.node_groups.get(RIM_MODIFIER)
     if ng is not None:
         return ng
     ng = bpy.data.node_groups.new(RIM_MODIFIER, "GeometryNodeTree")
-    ng.inputs.new("NodeSocketGeometry", "Geometry")
-    ng.inputs.new("NodeSocketFloat", "Radius").default_value = 0.002
-    ng.outputs.new("NodeSocketGeometry", "Geometry")
+    _socket(ng, "INPUT", "NodeSocketGeometry", "Geometry")
+    _socket(ng, "INPUT", "NodeSocketFloat", "Radius").default_value = 0.002
+    _socket(ng, "OUTPUT", "NodeSocketGeometry", "Geometry")
     n = ng.nodes
     gin, gout = n.new("NodeGroupInput"), n.new("NodeGroupOutput")
     faces = n.new("GeometryNodeInputMeshEdgeNeighbors")
@@ -109,7 +123,7 @@ def assign(obj):
     obj.data.vertices.foreach_get("co", co)
     co = co.reshape(-1, 3)
     diag = float(np.linalg.norm(co.max(0) - co.min(0))) if len(co) else 1.0
-    mod[mod.node_group.inputs["Radius"].identifier] = 0.0004 * diag
+    mod[_input_identifier(mod.node_group, "Radius")] = 0.0004 * diag
     return paper
 
 

@@ -142,7 +142,8 @@ def import_scene(context, path):
     me.vertices.foreach_set("co", v.astype(np.float32).ravel())
     me.loops.foreach_set("vertex_index", f.ravel())
     me.polygons.foreach_set("loop_start", np.arange(0, 3 * len(f), 3, dtype=np.int32))
-    me.polygons.foreach_set("loop_total", np.full(len(f), 3, np.int32))
+    if not bpy.types.MeshPolygon.bl_rna.properties["loop_total"].is_readonly:  # derived from loop_start in 4.0
+        me.polygons.foreach_set("loop_total", np.full(len(f), 3, np.int32))
     me.update(calc_edges=True)
     obj = bpy.data.objects.new(name, me)
     context.collection.objects.link(obj)

@@ -182,7 +182,10 @@ class JIANZHI_OT_place_tool(bpy.types.Operator):
         self.stroke, self.points, self.world_points = None, [], []
 
     def draw_overlay(self):
-        shader = gpu.shader.from_builtin("3D_UNIFORM_COLOR")
+        try:
+            shader = gpu.shader.from_builtin("UNIFORM_COLOR")
+        except ValueError:  # Blender before 3.4's shader names
+            shader = gpu.shader.from_builtin("3D_UNIFORM_COLOR")
         gpu.state.line_width_set(2.0)
         if self.preview is not None:
             c, n, r = self.preview

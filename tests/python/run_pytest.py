@@ -2,6 +2,8 @@
 import os
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+
 try:
     import pytest
 except ImportError:
