@@ -6,7 +6,9 @@
    transfer); the transfer alone is also timed.
 2. The blooming head (examples/blooming.scene.json, 5 flowers, keyframes imported from its
    tracks): every frame of the bloom through scene.frame_set, as the timeline plays it.
-Medians and 90th percentiles in ms; Blender's viewport redraw is not included (no window)."""
+Medians and 90th percentiles in ms, wall clock and CPU time (the process's, every thread: on a
+shared machine the wall clock also counts the time other processes hold the cores); Blender's
+viewport redraw is not included (no window)."""
 import os
 import random
 import statistics
@@ -84,13 +86,14 @@ while len(jz.placements) < 20:
 s = document.session(obj)
 print(f"JZ_BENCH bunny: 20 placements cut, {len(s.faces)} faces in the cut mesh")
 
-total, cut, engine, transfer = [], [], [], []
+total, cut, engine, transfer, cpu = [], [], [], [], []
 from jianzhi_blender import schema  # noqa: E402
 bumped = {}  # placement -> (property, value before): each edit bumps one or puts it back
 uncut = 0
 for k in range(40):
     i = rng.randrange(20)
     p = jz.placements[i]
+    c0 = time.process_time()
     t0 = time.perf_counter()
     if i in bumped:
         prop, old = bumped.pop(i)
@@ -102,6 +105,7 @@ for k in range(40):
         bumped[i] = (prop, old)
         setattr(p, prop, old * 1.03)
     dt = (time.perf_counter() - t0) * 1e3
+    dc = (time.process_time() - c0) * 1e3
     t = document.live(obj).timings
     if os.environ.get("JZ_BENCH_VERBOSE"):
         print("JZ_BENCH edit", k, s.last_update, {key: round(x, 1) for key, x in t.items()},
@@ -110,11 +114,13 @@ for k in range(40):
         uncut += 1  # a placement this edit could not cut: not the edit measured here
         continue
     total.append(dt)
+    cpu.append(dc)
     cut.append(t["cut"])
     engine.append(t["engine"])
     transfer.append(t["transfer"])
 print(f"JZ_BENCH bunny edits: {len(total)} of 40 left all 20 placements cut (the others are not counted)")
 line("bunny edit, property write to Blender mesh", total)
+line("bunny edit, the same in CPU time (all of Blender's threads)", cpu)
 line("bunny edit, Session.update (engine + snapshot)", cut)
 line("bunny edit, engine alone", engine)
 line("bunny edit, transfer into Blender's mesh", transfer)
@@ -130,12 +136,15 @@ for o in list(bpy.data.objects):
 bpy.ops.jianzhi.import_scene(filepath=os.path.join(root, "examples/blooming.scene.json"))
 head = bpy.context.active_object
 scene = bpy.context.scene
-frames = []
+frames, frames_cpu = [], []
 for fr in range(scene.frame_start, scene.frame_end + 1):
+    c0 = time.process_time()
     t0 = time.perf_counter()
     scene.frame_set(fr)
     frames.append((time.perf_counter() - t0) * 1e3)
+    frames_cpu.append((time.process_time() - c0) * 1e3)
 cut = sum(1 for st in document.session(head).status if st["cut"])
 line(f"blooming head frame ({len(document.session(head).status)} flowers, {cut} cut at the last frame)", frames)
+line("blooming head frame, CPU time", frames_cpu)
 print(f"JZ_BENCH blooming head: {1000 / statistics.median(frames):.0f} fps at the median frame "
       f"({1000 / pct(frames, 0.9):.0f} fps at the 90th percentile)")
