@@ -15,8 +15,11 @@ function(jz_module name)
   target_compile_options(jz_${name} PRIVATE ${JZ_WARNINGS})
   target_link_libraries(jz_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   # Position-independent so that the Python module (src/python, a shared object) can link the
-  # same libraries the command line does; CGAL's thread-local statics need it.
-  set_target_properties(jz_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # same libraries the command line does; CGAL's thread-local statics need it. The sanitized
+  # tree builds no module.
+  if(NOT JZ_SANITIZE)
+    set_target_properties(jz_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
 endfunction()
 
 find_package(Threads REQUIRED)  # core/deep_stack

@@ -1,6 +1,9 @@
 # The Python module `jianzhi`: a thin pybind11 layer over the libraries the command line and the
 # viewer use (scene, io, render). Built against Debian's /usr/bin/python3, the interpreter
 # Debian's Blender runs, into build/python/ with its type stub. pybind11 appears only here.
+if(JZ_SANITIZE)  # an instrumented module would need the sanitizer runtime loaded before Python
+  return()
+endif()
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
