@@ -293,7 +293,6 @@ path: a .png to write (returns None), or None: returns the frame as an (h, w, 4)
       .def(
           "anchor_point",
           [](const Session& s, const py::dict& anchor) {
-            const std::string what = "anchor";
             if (!anchor.contains("face")) throw Error(ErrorCode::InvalidArgument, "anchor: needs \"face\"");
             const long face = anchor["face"].cast<long>();
             if (face < 0 || std::size_t(face) >= s.base().faceCount())
