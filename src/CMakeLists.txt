@@ -41,10 +41,15 @@ file(GLOB gpu_shaders CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
      ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/compute/*.comp)
 jz_add_shaders(TARGET jz_gpu SOURCES ${gpu_shaders})
 
-# The headless command line: build/jianzhi.
-file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(jianzhi ${cli_srcs})
+# The headless commands of build/jianzhi (all but `view`).
+jz_module(cli DEPS jz_render jz_io jz_scene jz_anim CLI11::CLI11)
+target_compile_definitions(jz_cli PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The top layer: build/jianzhi's main, its command table and `view`. The only code that may
+# use both cli and app; nothing uses it.
+file(GLOB main_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/main/*.cpp)
+add_executable(jianzhi ${main_srcs})
 target_compile_options(jianzhi PRIVATE ${JZ_WARNINGS})
-target_link_libraries(jianzhi PRIVATE jz_app jz_render jz_io jz_scene jz_anim CLI11::CLI11)
+target_link_libraries(jianzhi PRIVATE jz_cli jz_app)
 set_target_properties(jianzhi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(jianzhi PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}" JZ_VERSION="${PROJECT_VERSION}")

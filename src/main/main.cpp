@@ -1,21 +1,16 @@
-// build/jianzhi: the headless command line. Exit codes (core/error.h's classes): 0 ok,
-// 2 input the user can fix (the message names the file, line, key or parameter), 3 the
-// environment (no Vulkan device, a missing program), 1 a bug, 4 outputs written with part of
-// the work left undone (apply --keep-going). With --json, an error is printed
-// as JSON on stdout too.
+// build/jianzhi: the command line (main/command_table.h lists its commands). Exit codes
+// (core/error.h's classes): 0 ok, 2 input the user can fix (the message names the file, line,
+// key or parameter), 3 the environment (no Vulkan device, a missing program), 1 a bug, 4
+// outputs written with part of the work left undone (apply --keep-going). With --json, an
+// error is printed as JSON on stdout too.
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/pipeline.h"
 #include "core/error.h"
 #include "core/log.h"
-
-namespace {
-bool gPartial = false;
-}
-
-void jz::cli::setPartialResult() { gPartial = true; }
+#include "main/command_table.h"
+#include "render/lazy_gpu.h"
 
 namespace {
 
@@ -49,15 +44,7 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&] {
     if (verbose) jz::log::setLevel(jz::log::Level::Info);
   });
-  jz::cli::addDemoCommand(app);
-  jz::cli::addApplyCommand(app);
-  jz::cli::addRenderCommand(app);
-  jz::cli::addPickCommand(app);
-  jz::cli::addPatternsCommand(app);
-  jz::cli::addGalleryCommand(app);
-  jz::cli::addAnimateCommand(app);
-  jz::cli::addViewCommand(app);
-  jz::cli::addInfoCommand(app);
+  jz::bin::addCommands(app);
   int status = 0;
   try {
     app.parse(argc, argv);
@@ -77,8 +64,8 @@ int main(int argc, char** argv) {
   }
   // A command that misused Vulkan fails even if it produced its outputs (the GPU tests rely
   // on it); counted here because nothing may exit from a destructor.
-  if (const std::uint32_t n = jz::cli::validationMessagesSeen(); n > 0 && status == 0)
+  if (const std::uint32_t n = jz::render::validationMessagesSeen(); n > 0 && status == 0)
     status = fail(app, jz::ErrorClass::Bug, "internal error", std::to_string(n) + " Vulkan validation messages");
-  if (status == 0 && gPartial) status = jz::kExitPartial;
+  if (status == 0 && jz::cli::partialResult()) status = jz::kExitPartial;
   return status;
 }

@@ -4,10 +4,10 @@
 #include <iostream>
 
 #include "app/viewer.h"
-#include "cli/commands.h"
 #include "core/error.h"
+#include "main/command_table.h"
 
-namespace jz::cli {
+namespace jz::bin {
 
 void addViewCommand(CLI::App& app) {
   struct Opts {
@@ -65,4 +65,4 @@ void addViewCommand(CLI::App& app) {
   });
 }
 
-}  // namespace jz::cli
+}  // namespace jz::bin
