@@ -24,11 +24,10 @@
 #include <string>
 #include <vector>
 
+#include "app/input_frame.h"
 #include "core/math.h"
 
 namespace jz::app {
-
-enum Mod : int { kModShift = 1, kModCtrl = 2, kModAlt = 4 };
 
 struct ReplayStep {
   enum class Kind { Move, Down, Up, Wheel, Key, Slider, Button, Wait, Idle, Screenshot, Resize };

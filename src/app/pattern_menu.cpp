@@ -1,0 +1,59 @@
+#include "app/pattern_menu.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "app/ui_widgets.h"
+
+namespace jz::app {
+
+bool menuHighlights(const EditContext& ctx, const std::string& id) {
+  const bool chosen = !ctx.selected && ctx.next.pattern == id;
+  const auto i = ctx.selectedPlacement();
+  return chosen || (i && ctx.session().doc().placements[*i].pattern == id);
+}
+
+namespace {
+
+void drawThumbnail(const PatternThumbnail& t, ImDrawList* dl, ImVec2 p0, float cell, bool current, bool hovered) {
+  dl->AddRectFilled(p0, ImVec2(p0.x + cell, p0.y + cell),
+                    current ? IM_COL32(250, 226, 180, 255) : hovered ? IM_COL32(240, 234, 222, 255)
+                                                                      : IM_COL32(252, 250, 245, 255),
+                    4);
+  dl->AddRect(p0, ImVec2(p0.x + cell, p0.y + cell), current ? IM_COL32(200, 16, 46, 255) : IM_COL32(180, 170, 160, 255), 4);
+  const ImU32 red = IM_COL32(200, 16, 46, 255);
+  auto at = [&](const Vec2& q) { return ImVec2(p0.x + float(q.x) * cell, p0.y + float(q.y) * cell); };
+  for (std::size_t k = 0; k + 2 < t.triangles.size(); k += 3)
+    dl->AddTriangleFilled(at(t.triangles[k]), at(t.triangles[k + 1]), at(t.triangles[k + 2]), red);
+  if (!t.error.empty()) dl->AddText(ImVec2(p0.x + 4, p0.y + 4), IM_COL32(0, 0, 0, 255), "?");
+}
+
+}  // namespace
+
+void drawPatternMenu(EditContext& ctx, WidgetRects& rects) {
+  ImGui::TextUnformatted("Pattern menu: pick one, click the model");
+  const float cell = 62 * ImGui::GetIO().FontGlobalScale;
+  const int columns = std::max(1, int(ImGui::GetContentRegionAvail().x / (cell + 6)));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const auto& patterns = ctx.patterns();
+  for (std::size_t i = 0; i < patterns.size(); ++i) {
+    const PatternThumbnail& t = patterns[i];
+    if (i % columns) ImGui::SameLine();
+    ImGui::BeginGroup();
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const bool current = menuHighlights(ctx, t.id);
+    if (ImGui::InvisibleButton(t.id.c_str(), ImVec2(cell, cell))) ctx.choosePattern(t.id);
+    recordItem(rects, t.id, 0, 1, false);
+    const bool hovered = ImGui::IsItemHovered();
+    drawThumbnail(t, dl, p0, cell, current, hovered);
+    if (hovered) ImGui::SetTooltip("%s\n%s", t.title.c_str(), t.error.empty() ? "" : t.error.c_str());
+    // The id under the picture, cut to the cell's width (the tooltip has the title).
+    std::string name = t.id;
+    while (name.size() > 3 && ImGui::CalcTextSize(name.c_str()).x > cell) name.pop_back();
+    ImGui::TextUnformatted(name.c_str());
+    ImGui::EndGroup();
+  }
+}
+
+}  // namespace jz::app

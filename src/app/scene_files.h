@@ -1,0 +1,40 @@
+#pragma once
+// The viewer's files: where the scene is saved (its own file once it has one), the base mesh
+// it must never overwrite, and the paths the Open / Save as / Export prompts suggest. Saving
+// writes the mesh path relative to the scene file's folder when the scene was read from one,
+// and absolute paths (mesh, look background) when it is saved elsewhere, so it still finds
+// them. Failures go to the status line: the document stays as it was.
+#include <filesystem>
+#include <string>
+
+#include "app/edit_session.h"
+
+namespace jz::app {
+
+enum class PathPrompt { Open, Save, Export };
+
+class SceneFiles {
+ public:
+  /// scenePath: the scene file the document was read from (empty: a mesh opened alone, whose
+  /// doc.meshPath is then the mesh file).
+  SceneFiles(std::filesystem::path scenePath, const scene::Scene& doc);
+
+  [[nodiscard]] const std::filesystem::path& scenePath() const { return scenePath_; }
+  [[nodiscard]] const std::filesystem::path& meshFile() const { return meshFile_; }
+
+  /// Writes the document to path (atomically); the first save names the scene's file.
+  /// false (and the status line says why) when it could not.
+  bool save(EditSession& session, const std::filesystem::path& path);
+  /// Writes the cut mesh (.obj or .ply); never over the base mesh.
+  void exportMesh(EditSession& session, const std::filesystem::path& path);
+  /// A scene opened from path, whose mesh was read from meshFile.
+  void opened(const std::filesystem::path& path, const std::filesystem::path& meshFile);
+  /// What a path prompt suggests.
+  [[nodiscard]] std::string suggestedPath(PathPrompt prompt) const;
+
+ private:
+  std::filesystem::path scenePath_;  // where Save writes (empty: ask)
+  std::filesystem::path meshFile_;   // the base mesh on disk: never written
+};
+
+}  // namespace jz::app

@@ -1,0 +1,101 @@
+#include "app/viewport_tools.h"
+
+#include "app/place_tool.h"
+
+namespace jz::app {
+
+void ViewportTools::handle(EditContext& ctx, ScreenPicker& picker, ViewCamera& view, const InputFrame& in,
+                           bool overUi, Clock::time_point now) {
+  const bool pressBlocked = overUi && !drag_.active;
+  for (int b = 0; b < 3; ++b) {
+    const bool pressed = in.down[b] && !prevDown_[b];
+    if (pressed && !pressBlocked && !drag_.active) press(ctx, picker, b, in);
+  }
+  if (drag_.active && in.mouse != prevMouse_) drag(ctx, picker, view, in);
+  if (drag_.active && !in.down[drag_.button]) release(ctx);
+  if (in.wheel != 0 && !overUi) wheel(ctx, picker, view, in, now);
+  for (int b = 0; b < 3; ++b) prevDown_[b] = in.down[b];
+  prevMouse_ = in.mouse;
+}
+
+void ViewportTools::press(EditContext& ctx, ScreenPicker& picker, int button, const InputFrame& in) {
+  endWheelGesture(ctx);
+  drag_ = {};
+  drag_.active = true;
+  drag_.button = button;
+  drag_.mods = in.mods;
+  drag_.start = drag_.last = in.mouse;
+  if (button == 0) {
+    drag_.hit = picker.pick(ctx.session(), in.mouse);
+    drag_.placement = picker.placementAt(ctx, in.mouse, &drag_.partner);
+    if (drag_.placement) drag_.startValue = ctx.session().doc().placements[*drag_.placement];
+    drag_.kind = DragKind::Pending;
+  } else if (button == 2) {
+    drag_.kind = (in.mods & kModShift) ? DragKind::Pan : DragKind::Orbit;
+  } else {
+    drag_.kind = DragKind::Pan;
+  }
+}
+
+void ViewportTools::startPlacementDrag(EditContext& ctx, ScreenPicker& picker) {
+  drag_.kind = (drag_.mods & kModCtrl)    ? DragKind::Scale
+               : (drag_.mods & kModShift) ? DragKind::Rotate
+                                          : DragKind::Move;
+  ctx.selected = drag_.placement;
+  if (drag_.kind == DragKind::Move)
+    move_.begin(ctx, picker, *drag_.placement, drag_.partner, drag_.startValue, drag_.start);
+  ctx.session().beginGesture(*drag_.placement);
+}
+
+void ViewportTools::drag(EditContext& ctx, ScreenPicker& picker, ViewCamera& view, const InputFrame& in) {
+  const Vec2 delta = in.mouse - drag_.last;
+  if (drag_.kind == DragKind::Pending) {
+    if (glm::length(in.mouse - drag_.start) < kClickSlopPixels) return;  // still a click
+    if (drag_.placement)
+      startPlacementDrag(ctx, picker);
+    else
+      drag_.kind = (drag_.mods & kModShift) ? DragKind::Pan : DragKind::Orbit;
+  }
+  const double dx = (in.mouse - drag_.start).x;
+  using Mode = ScaleRotateTool::Mode;
+  switch (drag_.kind) {
+    case DragKind::Orbit: view.orbit(delta.x, delta.y); break;
+    case DragKind::Pan: view.pan(delta.x, delta.y); break;
+    case DragKind::Move: move_.moveTo(ctx, picker, in.mouse); break;
+    case DragKind::Scale: scaleRotate_.drag(ctx, *drag_.placement, drag_.startValue, Mode::Scale, dx); break;
+    case DragKind::Rotate: scaleRotate_.drag(ctx, *drag_.placement, drag_.startValue, Mode::Rotate, dx); break;
+    case DragKind::Pending: break;
+  }
+  drag_.last = in.mouse;
+}
+
+void ViewportTools::release(EditContext& ctx) {
+  const Drag d = drag_;
+  drag_ = {};
+  if (d.kind == DragKind::Pending && d.button == 0 && stroke_.active()) {
+    if (d.hit)
+      stroke_.click(ctx, *d.hit);
+    else
+      ctx.session().setMessage("drawing: that point is off the model (Esc cancels)");
+  } else if (d.kind == DragKind::Pending && d.button == 0) {
+    clickAt(ctx, d.hit, d.placement, d.start);
+  } else if (d.kind == DragKind::Move || d.kind == DragKind::Scale || d.kind == DragKind::Rotate) {
+    ctx.session().endGesture();
+  }
+}
+
+void ViewportTools::wheel(EditContext& ctx, ScreenPicker& picker, ViewCamera& view, const InputFrame& in,
+                          Clock::time_point now) {
+  if (scaleRotate_.wheel(ctx, in.wheel, in.mods, now)) return;
+  const auto hit = picker.pick(ctx.session(), in.mouse);
+  view.zoom(in.wheel, hit ? std::optional<Vec3>(hit->point) : std::nullopt);
+}
+
+void ViewportTools::finishGestures(EditContext& ctx) {
+  endWheelGesture(ctx);
+  if (drag_.active && editsPlacement()) ctx.session().endGesture();
+  drag_ = {};
+  ctx.session().endGesture();
+}
+
+}  // namespace jz::app
