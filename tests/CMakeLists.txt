@@ -24,7 +24,7 @@ foreach(src ${test_srcs})
   if(name STREQUAL "test_gltf_export")  # reads the files back with tinygltf
     target_link_libraries(${name} PRIVATE TinyGLTF::TinyGLTF)
   endif()
-  if(name MATCHES "^test_gpu_viewer")  # the viewer's parts, and xvfb-run around the binary
+  if(name MATCHES "^test_gpu_viewer|^test_viewer")  # the viewer's parts, and xvfb-run around the binary
     target_link_libraries(${name} PRIVATE jz_app)
   endif()
   if(name STREQUAL "test_gpu_viewer_targets")  # opens its GLFW window in-process: its own X server

@@ -114,14 +114,9 @@ scene::SurfaceAnchor EditSession::anchorOf(std::size_t i) const {
   return {-1, Vec3(0)};
 }
 
-void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) {
-  dropPreviewJob();  // a worker reads the live mesh: it must be done before the engine edits it
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<PlacementState> before = states_;
-  states_.assign(doc.placements.size(), {});
-  std::vector<std::size_t> index;  // document index of each placement given to the engine
-  std::vector<scene::SurfaceAnchor> anchors;
-  std::vector<scene::Placement> resolved;  // those placements, strokes resolved
+EditSession::CutInputs EditSession::cutInputs(const scene::Scene& doc, std::optional<std::size_t> skip,
+                                              const std::vector<PlacementState>& before) {
+  CutInputs in;
   for (std::size_t i = 0; i < doc.placements.size(); ++i) {
     if (skip && *skip == i) {
       if (i < before.size()) {  // its plane and partner stay known while it moves
@@ -159,28 +154,32 @@ void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) 
       states_[i].message = os.str();
       continue;
     }
-    index.push_back(i);
-    anchors.push_back(*a);
-    resolved.push_back(std::move(rp));
+    in.index.push_back(i);
+    in.anchors.push_back(*a);
+    in.resolved.push_back(std::move(rp));
   }
+  return in;
+}
+
+void EditSession::applyCuts(const scene::Scene& doc, const CutInputs& in) {
   auto subDoc = [&](const std::vector<std::size_t>& which) {
     scene::Scene s = doc;
     s.placements.clear();
-    for (std::size_t k : which) s.placements.push_back(resolved[k]);
+    for (std::size_t k : which) s.placements.push_back(in.resolved[k]);
     return s;
   };
   auto subAnchors = [&](const std::vector<std::size_t>& which) {
     std::vector<scene::SurfaceAnchor> a;
-    for (std::size_t k : which) a.push_back(anchors[k]);
+    for (std::size_t k : which) a.push_back(in.anchors[k]);
     return a;
   };
-  std::vector<std::size_t> all(index.size());
+  std::vector<std::size_t> all(in.index.size());
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
   try {
     cutter_->apply(subDoc(all), subAnchors(all));
     const auto st = cutter_->documentStatus();
-    for (std::size_t k = 0; k < index.size() && k < st.size(); ++k) {
-      PlacementState& s = states_[index[k]];
+    for (std::size_t k = 0; k < in.index.size() && k < st.size(); ++k) {
+      PlacementState& s = states_[in.index[k]];
       s.cut = st[k].cut;
       s.message = st[k].cut ? "" : withoutPlacementPrefix(st[k].error);
       s.report = st[k].report;
@@ -192,27 +191,35 @@ void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) 
     // those that cut (the engine stays at its last good document when one fails).
     if (!e.isUserError()) throw;
     std::vector<std::size_t> accepted;
-    for (std::size_t k = 0; k < index.size(); ++k) {
+    for (std::size_t k = 0; k < in.index.size(); ++k) {
       std::vector<std::size_t> trial = accepted;
       trial.push_back(k);
       try {
         cutter_->apply(subDoc(trial), subAnchors(trial));
         accepted = trial;
         const auto st = cutter_->documentStatus();
-        states_[index[k]].cut = true;
-        states_[index[k]].report = st.back().report;
-        states_[index[k]].plane = st.back().plane;
-        states_[index[k]].partnerAnchor = st.back().partnerAnchor;
+        states_[in.index[k]].cut = true;
+        states_[in.index[k]].report = st.back().report;
+        states_[in.index[k]].plane = st.back().plane;
+        states_[in.index[k]].partnerAnchor = st.back().partnerAnchor;
       } catch (const Error& e2) {
         if (!e2.isUserError()) throw;
-        states_[index[k]].message = withoutPlacementPrefix(e2.what());
+        states_[in.index[k]].message = withoutPlacementPrefix(e2.what());
       }
     }
-    if (accepted.size() != index.size() && !accepted.empty() &&
+    if (accepted.size() != in.index.size() && !accepted.empty() &&
         cutter_->documentStatus().size() != accepted.size())
       cutter_->apply(subDoc(accepted), subAnchors(accepted));
     if (accepted.empty()) cutter_->apply(subDoc({}), {});
   }
+}
+
+void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) {
+  dropPreviewJob();  // a worker reads the live mesh: it must be done before the engine edits it
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<PlacementState> before = states_;
+  states_.assign(doc.placements.size(), {});
+  applyCuts(doc, cutInputs(doc, skip, before));
   lastCutMs_ = msSince(t0);
   rebuildFailedOverlay();
 }

@@ -136,6 +136,19 @@ class EditSession {
   std::optional<scene::SurfaceAnchor> resolve(const scene::Scene& doc, std::size_t i);
   /// Brings the engine to doc without placement `skip`; fills states_ (one per placement).
   void cut(const scene::Scene& doc, std::optional<std::size_t> skip);
+  /// What cut() gives the engine: the placements that have an anchor on the model, their
+  /// strokes resolved (the others get their message in states_; before: the states as they
+  /// were, for the placement being edited).
+  struct CutInputs {
+    std::vector<std::size_t> index;  // document index of each placement given to the engine
+    std::vector<scene::SurfaceAnchor> anchors;
+    std::vector<scene::Placement> resolved;
+  };
+  CutInputs cutInputs(const scene::Scene& doc, std::optional<std::size_t> skip,
+                      const std::vector<PlacementState>& before);
+  /// Cuts them all, or (an engine that stops at the first failure) one at a time, keeping
+  /// those that cut; fills their states.
+  void applyCuts(const scene::Scene& doc, const CutInputs& in);
   void rebuildFailedOverlay();
   /// p with its drawn region's samples (scene::resolveSurfaceCurves, or the stroke resolver
   /// for pixel curves); p itself for a circle. Throws the resolver's jz::Error.

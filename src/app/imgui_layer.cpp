@@ -17,94 +17,107 @@ void checkImGuiVk(VkResult r) { jz::gpu::vkCheck(r, "Dear ImGui Vulkan backend")
 
 }  // namespace
 
+// Two compatible passes over the swapchain's format: onto the swapchain image (ending ready to
+// present) and into the composite (ending ready to be copied from).
+void ImGuiLayer::makeRenderPasses(VkDevice dev, VkFormat format) {
+  VkAttachmentDescription att{};
+  att.format = format;
+  att.samples = VK_SAMPLE_COUNT_1_BIT;
+  att.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;  // the mesh pass drew the model already
+  att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  att.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  att.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  att.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  const VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  subpass.colorAttachmentCount = 1;
+  subpass.pColorAttachments = &ref;
+  VkSubpassDependency deps[2]{};
+  // The mesh pass's colour writes come before the UI reads and blends over them.
+  deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+  deps[0].dstSubpass = 0;
+  deps[0].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  deps[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  // A screenshot copies the image after the UI is drawn.
+  deps[1].srcSubpass = 0;
+  deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+  deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  rp.attachmentCount = 1;
+  rp.pAttachments = &att;
+  rp.subpassCount = 1;
+  rp.pSubpasses = &subpass;
+  rp.dependencyCount = 2;
+  rp.pDependencies = deps;
+  VkRenderPass pass = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &pass));
+  renderPass_ = gpu::Handle<vkDestroyRenderPass>(dev, pass);
+  // The same pass into an image that is copied from afterwards (the composite): compatible
+  // with the first, so ImGui's pipeline serves both.
+  att.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &pass));
+  offscreenPass_ = gpu::Handle<vkDestroyRenderPass>(dev, pass);
+}
+
+void ImGuiLayer::makeDescriptorPool(VkDevice dev) {
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
+  VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  dp.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+  dp.maxSets = 16;
+  dp.poolSizeCount = 1;
+  dp.pPoolSizes = &size;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  JZ_VK_CHECK(vkCreateDescriptorPool(dev, &dp, nullptr, &pool));
+  pool_ = gpu::Handle<vkDestroyDescriptorPool>(dev, pool);
+}
+
+// ImGui's context (light style, scaled for HiDPI, no ini file) and its GLFW and Vulkan
+// backends, with the font texture uploaded.
+void ImGuiLayer::startImGui(const gpu::Swapchain& swapchain, GLFWwindow* window, float uiScale) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is the program's, not a file's next to the cwd
+  ImGui::StyleColorsLight();
+  ImGui::GetStyle().ScaleAllSizes(uiScale);
+  io.FontGlobalScale = uiScale;
+  if (!ImGui_ImplGlfw_InitForVulkan(window, true))
+    throw Error(ErrorCode::GpuError, "Dear ImGui: GLFW backend failed to start");
+  glfwInit_ = true;
+
+  ImGui_ImplVulkan_InitInfo info{};
+  info.Instance = ctx_.instance();
+  info.PhysicalDevice = ctx_.physicalDevice();
+  info.Device = ctx_.device();
+  info.QueueFamily = ctx_.queueFamily();
+  info.Queue = ctx_.queue();
+  info.DescriptorPool = pool_.get();
+  info.Subpass = 0;
+  info.MinImageCount = swapchain.minImageCount();
+  info.ImageCount = swapchain.imageCount();
+  info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+  info.CheckVkResultFn = checkImGuiVk;
+  if (!ImGui_ImplVulkan_Init(&info, renderPass_.get()))
+    throw Error(ErrorCode::GpuError, "Dear ImGui: Vulkan backend failed to start");
+  vulkanInit_ = true;
+  ctx_.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+  ImGui_ImplVulkan_DestroyFontUploadObjects();
+}
+
 ImGuiLayer::ImGuiLayer(gpu::Context& ctx, const gpu::Swapchain& swapchain, GLFWwindow* window,
                        float uiScale)
     : ctx_(ctx) {
-  VkDevice dev = ctx.device();
   try {
-    VkAttachmentDescription att{};
-    att.format = swapchain.format();
-    att.samples = VK_SAMPLE_COUNT_1_BIT;
-    att.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;  // the mesh pass drew the model already
-    att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    att.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    att.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    att.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    att.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-    const VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    VkSubpassDescription subpass{};
-    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    subpass.colorAttachmentCount = 1;
-    subpass.pColorAttachments = &ref;
-    VkSubpassDependency deps[2]{};
-    // The mesh pass's colour writes come before the UI reads and blends over them.
-    deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
-    deps[0].dstSubpass = 0;
-    deps[0].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    deps[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    // A screenshot copies the image after the UI is drawn.
-    deps[1].srcSubpass = 0;
-    deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
-    deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
-    deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-    rp.attachmentCount = 1;
-    rp.pAttachments = &att;
-    rp.subpassCount = 1;
-    rp.pSubpasses = &subpass;
-    rp.dependencyCount = 2;
-    rp.pDependencies = deps;
-    VkRenderPass pass = VK_NULL_HANDLE;
-    JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &pass));
-    renderPass_ = gpu::Handle<vkDestroyRenderPass>(dev, pass);
-    // The same pass into an image that is copied from afterwards (the composite): compatible
-    // with the first, so ImGui's pipeline serves both.
-    att.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    JZ_VK_CHECK(vkCreateRenderPass(dev, &rp, nullptr, &pass));
-    offscreenPass_ = gpu::Handle<vkDestroyRenderPass>(dev, pass);
-
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
-    VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    dp.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-    dp.maxSets = 16;
-    dp.poolSizeCount = 1;
-    dp.pPoolSizes = &size;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    JZ_VK_CHECK(vkCreateDescriptorPool(dev, &dp, nullptr, &pool));
-    pool_ = gpu::Handle<vkDestroyDescriptorPool>(dev, pool);
-
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // the layout is the program's, not a file's next to the cwd
-    ImGui::StyleColorsLight();
-    ImGui::GetStyle().ScaleAllSizes(uiScale);
-    io.FontGlobalScale = uiScale;
-    if (!ImGui_ImplGlfw_InitForVulkan(window, true))
-      throw Error(ErrorCode::GpuError, "Dear ImGui: GLFW backend failed to start");
-    glfwInit_ = true;
-
-    ImGui_ImplVulkan_InitInfo info{};
-    info.Instance = ctx.instance();
-    info.PhysicalDevice = ctx.physicalDevice();
-    info.Device = dev;
-    info.QueueFamily = ctx.queueFamily();
-    info.Queue = ctx.queue();
-    info.DescriptorPool = pool_.get();
-    info.Subpass = 0;
-    info.MinImageCount = swapchain.minImageCount();
-    info.ImageCount = swapchain.imageCount();
-    info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
-    info.CheckVkResultFn = checkImGuiVk;
-    if (!ImGui_ImplVulkan_Init(&info, renderPass_.get()))
-      throw Error(ErrorCode::GpuError, "Dear ImGui: Vulkan backend failed to start");
-    vulkanInit_ = true;
-    ctx.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
-    ImGui_ImplVulkan_DestroyFontUploadObjects();
+    makeRenderPasses(ctx.device(), swapchain.format());
+    makeDescriptorPool(ctx.device());
+    startImGui(swapchain, window, uiScale);
     makeFramebuffers(swapchain);
   } catch (...) {
     shutdownImGui();  // the members made so far destroy themselves

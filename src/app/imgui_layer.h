@@ -34,6 +34,9 @@ class ImGuiLayer {
   void recordInto(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent);
 
  private:
+  void makeRenderPasses(VkDevice dev, VkFormat format);
+  void makeDescriptorPool(VkDevice dev);
+  void startImGui(const gpu::Swapchain& swapchain, GLFWwindow* window, float uiScale);
   void makeFramebuffers(const gpu::Swapchain& swapchain);
   void destroyFramebuffers();
   /// ImGui's backends and context, before the members they use are destroyed.

@@ -12,13 +12,10 @@ namespace {
 
 constexpr std::size_t kMaxInteriorPoints = 20000;
 
-}  // namespace
-
-PatternOverlay makePatternOverlay(const surface::Mesh& mesh, const scene::PreparedPlacement& prep) {
-  PatternOverlay out;
+// The pattern's loops as constraints, and interior points about one chart edge apart, so the
+// flat triangles follow the surface.
+geom2::CdtInput overlayCdtInput(const scene::PreparedPlacement& prep) {
   const param::Chart& chart = prep.chart;
-  if (chart.triangles.empty() || prep.patternInChart.empty()) return out;
-
   geom2::CdtInput in;
   auto addLoop = [&](const geom2::Loop& loop) {
     const int first = int(in.points.size());
@@ -33,7 +30,6 @@ PatternOverlay makePatternOverlay(const surface::Mesh& mesh, const scene::Prepar
     addLoop(poly.outer);
     for (const auto& h : poly.holes) addLoop(h);
   }
-  // Interior points about one chart edge apart, so the flat triangles follow the surface.
   double chartArea = 0;
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) chartArea += std::abs(chart.signedArea(i));
   const geom2::Box2 box = geom2::bounds(prep.patternInChart);
@@ -59,7 +55,16 @@ PatternOverlay makePatternOverlay(const surface::Mesh& mesh, const scene::Prepar
         if (!nearLoop) in.points.push_back(p);
       }
   }
-  const geom2::CdtResult cdt = geom2::constrainedDelaunay(in);
+  return in;
+}
+
+}  // namespace
+
+PatternOverlay makePatternOverlay(const surface::Mesh& mesh, const scene::PreparedPlacement& prep) {
+  PatternOverlay out;
+  const param::Chart& chart = prep.chart;
+  if (chart.triangles.empty() || prep.patternInChart.empty()) return out;
+  const geom2::CdtResult cdt = geom2::constrainedDelaunay(overlayCdtInput(prep));
 
   const geom2::TriangleLocator locator(chart.uv, chart.triangles);
   auto lift = 0.01 * prep.report.patternRadius;

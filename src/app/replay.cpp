@@ -61,6 +61,119 @@ void checkKeys(const json& j, const std::set<std::string>& allowed, const std::s
     if (!allowed.count(it.key())) fail(origin, path + "." + it.key(), "unknown key");
 }
 
+// A pointer event (move, down, up, click, drag, wheel) as its steps; false for another type.
+bool pointerEvent(const json& e, const std::string& type, const std::string& origin, const std::string& path,
+                  std::vector<ReplayStep>& out) {
+  using K = ReplayStep::Kind;
+  ReplayStep s;
+  if (type == "move") {
+    checkKeys(e, {"type", "x", "y", "mods"}, origin, path);
+    s.kind = K::Move;
+    s.pos = {number(e, "x", origin, path), number(e, "y", origin, path)};
+    s.mods = mods(e, origin, path);
+    out.push_back(s);
+  } else if (type == "down" || type == "up") {
+    checkKeys(e, {"type", "button", "mods"}, origin, path);
+    s.kind = type == "down" ? K::Down : K::Up;
+    s.button = button(e, origin, path);
+    s.mods = mods(e, origin, path);
+    out.push_back(s);
+  } else if (type == "click") {
+    checkKeys(e, {"type", "x", "y", "button", "mods"}, origin, path);
+    s.pos = {number(e, "x", origin, path), number(e, "y", origin, path)};
+    s.button = button(e, origin, path);
+    s.mods = mods(e, origin, path);
+    for (K k : {K::Move, K::Down, K::Up}) {
+      s.kind = k;
+      out.push_back(s);
+    }
+  } else if (type == "drag") {
+    checkKeys(e, {"type", "from", "to", "steps", "button", "mods"}, origin, path);
+    const Vec2 from = point(e, "from", origin, path), to = point(e, "to", origin, path);
+    const int steps = e.contains("steps") ? int(number(e, "steps", origin, path)) : 10;
+    if (steps < 1 || steps > 10000) fail(origin, path + ".steps", "must be in [1, 10000]");
+    s.button = button(e, origin, path);
+    s.mods = mods(e, origin, path);
+    s.kind = K::Move;
+    s.pos = from;
+    out.push_back(s);
+    s.kind = K::Down;
+    out.push_back(s);
+    for (int k = 1; k <= steps; ++k) {
+      s.kind = K::Move;
+      s.pos = from + (to - from) * (double(k) / steps);
+      out.push_back(s);
+    }
+    s.kind = K::Up;
+    out.push_back(s);
+  } else if (type == "wheel") {
+    checkKeys(e, {"type", "x", "y", "dy", "mods"}, origin, path);
+    s.kind = K::Wheel;
+    s.pos = {number(e, "x", origin, path), number(e, "y", origin, path)};
+    s.wheel = number(e, "dy", origin, path);
+    s.mods = mods(e, origin, path);
+    out.push_back(s);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// A key, widget, timing, screenshot or window event as its step; false for another type.
+bool otherEvent(const json& e, const std::string& type, const std::string& origin, const std::string& path,
+                std::vector<ReplayStep>& out) {
+  using K = ReplayStep::Kind;
+  ReplayStep s;
+  if (type == "key") {
+    checkKeys(e, {"type", "key", "mods"}, origin, path);
+    if (!e.contains("key") || !e["key"].is_string() || e["key"].get<std::string>().empty())
+      fail(origin, path + ".key", "is required: a key name such as \"z\" or \"delete\"");
+    s.kind = K::Key;
+    s.name = e["key"].get<std::string>();
+    s.mods = mods(e, origin, path);
+    out.push_back(s);
+  } else if (type == "slider" || type == "button") {
+    checkKeys(e, {"type", "label", "value"}, origin, path);
+    if (!e.contains("label") || !e["label"].is_string())
+      fail(origin, path + ".label", "is required: the widget's label");
+    s.kind = type == "slider" ? K::Slider : K::Button;
+    s.name = e["label"].get<std::string>();
+    if (type == "slider") s.value = number(e, "value", origin, path);
+    out.push_back(s);
+  } else if (type == "wait") {
+    checkKeys(e, {"type", "frames"}, origin, path);
+    s.kind = K::Wait;
+    s.frames = e.contains("frames") ? int(number(e, "frames", origin, path)) : 1;
+    if (s.frames < 1) fail(origin, path + ".frames", "must be >= 1");
+    out.push_back(s);
+  } else if (type == "idle") {
+    checkKeys(e, {"type", "seconds"}, origin, path);
+    s.kind = K::Idle;
+    s.seconds = number(e, "seconds", origin, path);
+    if (!(s.seconds > 0 && s.seconds <= 600)) fail(origin, path + ".seconds", "must be in (0, 600]");
+    out.push_back(s);
+  } else if (type == "screenshot") {
+    checkKeys(e, {"type", "path"}, origin, path);
+    if (!e.contains("path") || !e["path"].is_string() || e["path"].get<std::string>().empty())
+      fail(origin, path + ".path", "is required: the PNG file to write");
+    s.kind = K::Screenshot;
+    s.name = e["path"].get<std::string>();
+    out.push_back(s);
+  } else if (type == "resize") {
+    checkKeys(e, {"type", "width", "height"}, origin, path);
+    s.kind = K::Resize;
+    const double w = number(e, "width", origin, path), h = number(e, "height", origin, path);
+    if (!(w >= 64 && w <= 8192 && w == std::floor(w))) fail(origin, path + ".width", "must be a whole number in [64, 8192]");
+    if (!(h >= 64 && h <= 8192 && h == std::floor(h))) fail(origin, path + ".height", "must be a whole number in [64, 8192]");
+    s.width = int(w);
+    s.height = int(h);
+    out.push_back(s);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<ReplayStep> parseReplay(const std::string& text, const std::string& origin) {
@@ -73,110 +186,16 @@ std::vector<ReplayStep> parseReplay(const std::string& text, const std::string& 
   if (!root.is_object() || !root.contains("events") || !root["events"].is_array())
     fail(origin, "events", "is required: a list of input events");
   std::vector<ReplayStep> out;
-  using K = ReplayStep::Kind;
   for (std::size_t i = 0; i < root["events"].size(); ++i) {
     const json& e = root["events"][i];
     const std::string path = "events[" + std::to_string(i) + "]";
     if (!e.is_object() || !e.contains("type") || !e["type"].is_string())
       fail(origin, path + ".type", "is required (move, down, up, click, drag, wheel, key, slider, button, wait, idle, screenshot)");
     const std::string type = e["type"].get<std::string>();
-    ReplayStep s;
-    if (type == "move") {
-      checkKeys(e, {"type", "x", "y", "mods"}, origin, path);
-      s.kind = K::Move;
-      s.pos = {number(e, "x", origin, path), number(e, "y", origin, path)};
-      s.mods = mods(e, origin, path);
-      out.push_back(s);
-    } else if (type == "down" || type == "up") {
-      checkKeys(e, {"type", "button", "mods"}, origin, path);
-      s.kind = type == "down" ? K::Down : K::Up;
-      s.button = button(e, origin, path);
-      s.mods = mods(e, origin, path);
-      out.push_back(s);
-    } else if (type == "click") {
-      checkKeys(e, {"type", "x", "y", "button", "mods"}, origin, path);
-      s.pos = {number(e, "x", origin, path), number(e, "y", origin, path)};
-      s.button = button(e, origin, path);
-      s.mods = mods(e, origin, path);
-      for (K k : {K::Move, K::Down, K::Up}) {
-        s.kind = k;
-        out.push_back(s);
-      }
-    } else if (type == "drag") {
-      checkKeys(e, {"type", "from", "to", "steps", "button", "mods"}, origin, path);
-      const Vec2 from = point(e, "from", origin, path), to = point(e, "to", origin, path);
-      const int steps = e.contains("steps") ? int(number(e, "steps", origin, path)) : 10;
-      if (steps < 1 || steps > 10000) fail(origin, path + ".steps", "must be in [1, 10000]");
-      s.button = button(e, origin, path);
-      s.mods = mods(e, origin, path);
-      s.kind = K::Move;
-      s.pos = from;
-      out.push_back(s);
-      s.kind = K::Down;
-      out.push_back(s);
-      for (int k = 1; k <= steps; ++k) {
-        s.kind = K::Move;
-        s.pos = from + (to - from) * (double(k) / steps);
-        out.push_back(s);
-      }
-      s.kind = K::Up;
-      out.push_back(s);
-    } else if (type == "wheel") {
-      checkKeys(e, {"type", "x", "y", "dy", "mods"}, origin, path);
-      s.kind = K::Wheel;
-      s.pos = {number(e, "x", origin, path), number(e, "y", origin, path)};
-      s.wheel = number(e, "dy", origin, path);
-      s.mods = mods(e, origin, path);
-      out.push_back(s);
-    } else if (type == "key") {
-      checkKeys(e, {"type", "key", "mods"}, origin, path);
-      if (!e.contains("key") || !e["key"].is_string() || e["key"].get<std::string>().empty())
-        fail(origin, path + ".key", "is required: a key name such as \"z\" or \"delete\"");
-      s.kind = K::Key;
-      s.name = e["key"].get<std::string>();
-      s.mods = mods(e, origin, path);
-      out.push_back(s);
-    } else if (type == "slider" || type == "button") {
-      checkKeys(e, {"type", "label", "value"}, origin, path);
-      if (!e.contains("label") || !e["label"].is_string())
-        fail(origin, path + ".label", "is required: the widget's label");
-      s.kind = type == "slider" ? K::Slider : K::Button;
-      s.name = e["label"].get<std::string>();
-      if (type == "slider") s.value = number(e, "value", origin, path);
-      out.push_back(s);
-    } else if (type == "wait") {
-      checkKeys(e, {"type", "frames"}, origin, path);
-      s.kind = K::Wait;
-      s.frames = e.contains("frames") ? int(number(e, "frames", origin, path)) : 1;
-      if (s.frames < 1) fail(origin, path + ".frames", "must be >= 1");
-      out.push_back(s);
-    } else if (type == "idle") {
-      checkKeys(e, {"type", "seconds"}, origin, path);
-      s.kind = K::Idle;
-      s.seconds = number(e, "seconds", origin, path);
-      if (!(s.seconds > 0 && s.seconds <= 600)) fail(origin, path + ".seconds", "must be in (0, 600]");
-      out.push_back(s);
-    } else if (type == "screenshot") {
-      checkKeys(e, {"type", "path"}, origin, path);
-      if (!e.contains("path") || !e["path"].is_string() || e["path"].get<std::string>().empty())
-        fail(origin, path + ".path", "is required: the PNG file to write");
-      s.kind = K::Screenshot;
-      s.name = e["path"].get<std::string>();
-      out.push_back(s);
-    } else if (type == "resize") {
-      checkKeys(e, {"type", "width", "height"}, origin, path);
-      s.kind = K::Resize;
-      const double w = number(e, "width", origin, path), h = number(e, "height", origin, path);
-      if (!(w >= 64 && w <= 8192 && w == std::floor(w))) fail(origin, path + ".width", "must be a whole number in [64, 8192]");
-      if (!(h >= 64 && h <= 8192 && h == std::floor(h))) fail(origin, path + ".height", "must be a whole number in [64, 8192]");
-      s.width = int(w);
-      s.height = int(h);
-      out.push_back(s);
-    } else {
+    if (!pointerEvent(e, type, origin, path, out) && !otherEvent(e, type, origin, path, out))
       fail(origin, path + ".type",
            "unknown '" + type +
                "' (known: move, down, up, click, drag, wheel, key, slider, button, wait, idle, screenshot, resize)");
-    }
   }
   return out;
 }
