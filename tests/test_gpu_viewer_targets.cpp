@@ -1,6 +1,6 @@
 // The viewer's screen target and UI layer on a real swapchain (a GLFW window under
 // `xvfb-run -a`, lavapipe, the validation layer): made, remade after the swapchain is
-// recreated (as Viewer::recreateSwapchain does on a resize), and dropped with a context of the
+// recreated (as FrameRenderer::fitWindow does on a resize), and dropped with a context of the
 // test's own, so that vkDestroyDevice, where the layer names every object still alive, would
 // report a framebuffer, pass or pool that was not destroyed.
 #include <gtest/gtest.h>
@@ -49,7 +49,7 @@ TEST(ViewerTargets, RemadeAfterASwapchainRecreateAndNothingIsLeftWhenTheDeviceGo
           EXPECT_NE(screen->reducedCacheFramebuffer(), VK_NULL_HANDLE);
           EXPECT_LT(screen->reducedExtent().width, screen->extent().width);
         }
-        // What Viewer::recreateSwapchain does.
+        // What FrameRenderer::fitWindow does.
         const std::uint64_t generation = swapchain.generation();
         screen.reset();
         swapchain.recreate({320, 240});

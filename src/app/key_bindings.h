@@ -1,7 +1,6 @@
 #pragma once
-// The viewer's commands and the keys bound to them (README "The viewer"): what a key press
-// means, apart from doing it, so the table is read and tested in one place. The main menu
-// names the same commands.
+// The viewer's commands and the keys bound to them: what a key press means, apart from doing
+// it, so the table is read and tested in one place. The main menu names the same commands.
 #include "app/input_frame.h"
 
 namespace jz::app {
