@@ -27,6 +27,9 @@ foreach(src ${test_srcs})
   if(name MATCHES "^test_gpu_viewer|^test_viewer")  # the viewer's parts, and xvfb-run around the binary
     target_link_libraries(${name} PRIVATE jz_app)
   endif()
+  if(name STREQUAL "test_viewer_panels")  # draws the panels with Dear ImGui, no window
+    target_link_libraries(${name} PRIVATE PkgConfig::imgui)
+  endif()
   if(name STREQUAL "test_gpu_viewer_targets")  # opens its GLFW window in-process: its own X server
     set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "xvfb-run;-a")
   endif()

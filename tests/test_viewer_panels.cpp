@@ -2,12 +2,14 @@
 // placement list, the editor's fields from the schema and what an edit does), the key table,
 // the replay driver, the frame pacing and times, and the scene files.
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <fstream>
 
 #include "app/edit_context.h"
 #include "app/edit_session.h"
 #include "app/editor_fields.h"
+#include "app/editor_panel.h"
 #include "app/frame_pacing.h"
 #include "app/frame_times.h"
 #include "app/key_bindings.h"
@@ -182,6 +184,64 @@ TEST(ViewerPanels, AnEditorEditOfTheSelectedPlacementIsOneGestureAndOneUndoStep)
   EXPECT_EQ(ctx.next.scale, 0.77);
   EXPECT_EQ(d.session->doc().placements.size(), n);
   EXPECT_FALSE(d.session->gestureIndex());
+}
+
+// Dear ImGui without a backend: a context, a display size and a font atlas are all a frame
+// needs, so the panels draw here as they do in the window.
+struct HeadlessImGui {
+  HeadlessImGui() {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(1280, 720);
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+  }
+  ~HeadlessImGui() { ImGui::DestroyContext(); }
+  template <typename F>
+  void frame(F&& draw) {
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 20));
+    ImGui::SetNextWindowSize(ImVec2(300, 680));
+    ImGui::Begin("Patterns");
+    draw();
+    ImGui::End();
+    ImGui::Render();
+  }
+};
+
+TEST(ViewerPanels, ThePanelsDrawWithoutAWindowAndRecordEveryWidgetAReplayClicks) {
+  HeadlessImGui ui;
+  Doc d(twoCirculars(0.3, false));
+  app::StrokeTool stroke;
+  app::WidgetRects rects;
+  d.ctx->selected = 0;
+  ui.frame([&] {
+    app::drawPatternMenu(*d.ctx, rects);
+    app::drawEditorPanel(*d.ctx, stroke, rects);
+  });
+  const pattern::PatternInfo& info = pattern::patternInfo("circular");
+  std::vector<std::string> labels = {"scale", "rotation", "region k", "mirror"};
+  for (const auto& spec : info.params) labels.push_back(spec.name);
+  for (const auto& t : d.ctx->patterns()) labels.push_back(t.id);
+  for (const std::string& label : labels) {
+    SCOPED_TRACE(label);
+    const auto it = rects.find(label);
+    ASSERT_NE(it, rects.end());
+    EXPECT_GT(it->second.frameWidth, 0);
+    EXPECT_GT(it->second.height, 0);
+  }
+  EXPECT_EQ(rects.at("scale").logarithmic, true);
+  EXPECT_DOUBLE_EQ(rects.at("region k").lo, 1.0);
+  EXPECT_EQ(rects.count("draw region"), 0u) << "a selected placement's region is not drawn again";
+  EXPECT_EQ(rects.count("plane auto"), 0u) << "no mirror planes for an unmirrored placement";
+  // The next placement of a drawn pattern offers the button that starts drawing its region.
+  d.ctx->choosePattern("crescent-region");
+  rects.clear();
+  ui.frame([&] { app::drawEditorPanel(*d.ctx, stroke, rects); });
+  EXPECT_EQ(rects.count("draw region"), 1u);
+  EXPECT_EQ(d.session->doc().placements.size(), 2u) << "drawing the panels edits nothing";
 }
 
 TEST(ViewerPanels, ReadoutsAndTheStatusLineSayWhatTheyMeasure) {

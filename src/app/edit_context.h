@@ -17,6 +17,8 @@ class EditContext {
  public:
   /// patterns: the menu's entries (makePatternThumbnails()); none is allowed (unit radii of 1).
   EditContext(EditSession& session, std::vector<PatternThumbnail> patterns);
+  EditContext(const EditContext&) = delete;
+  EditContext& operator=(const EditContext&) = delete;
 
   [[nodiscard]] EditSession& session() const { return *session_; }
   /// Another document (File > Open): forgets the selection and the model's cached size.
