@@ -185,7 +185,8 @@ TEST(Cli, PatternsListsTheSchemaAndGalleryWritesEverySheet) {
     for (const auto& q : p["params"]) EXPECT_LE(q["min"].get<double>(), q["default"].get<double>()) << p["id"];
   }
   EXPECT_EQ(ids, (std::vector<std::string>{"eye1", "eye2", "nose", "mouth", "circular", "sawtooth",
-                                           "crescent-bars", "crescent-region", "free-line", "flower"}));
+                                           "crescent-bars", "crescent-region", "free-line", "flower",
+                                           "crescent", "circle", "triangle"}));
   const CliRun text = run("patterns");
   ASSERT_EQ(text.code, 0);
   for (const auto& id : ids) EXPECT_NE(text.output.find(id), std::string::npos) << id;

@@ -161,11 +161,12 @@ TEST(Eye2, IsTheRotatedTemplateWithoutTheCircle) {
   EXPECT_NEAR(circle, kPi * 0.01, 2e-3);
 }
 
-TEST(Registry, TenPatternsInStableOrderWithSaneSchemas) {
+TEST(Registry, ThePatternsInStableOrderWithSaneSchemas) {
   const auto& all = allPatterns();
   const std::vector<std::string> ids{"eye1",          "eye2",            "nose",      "mouth",
                                      "circular",      "sawtooth",        "crescent-bars",
-                                     "crescent-region", "free-line",     "flower"};
+                                     "crescent-region", "free-line",     "flower",
+                                     "crescent",      "circle",          "triangle"};
   ASSERT_EQ(all.size(), ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     EXPECT_EQ(all[i].id, ids[i]);

@@ -49,10 +49,11 @@ TEST(PatternPoints, EachPatternThatTakesPointsUsesThemAndTheOthersRefuseThem) {
         << info.id;
     EXPECT_NE(listingOf(info.id).find("  input: "), std::string::npos) << info.id;
   }
-  // crescent-bars (central line), free-line (stroke), crescent-region (outline); the first
-  // two follow a drawn curve.
-  EXPECT_EQ(takers, 3);
-  EXPECT_EQ(curves, 2);
+  // sawtooth and crescent-bars (central line), free-line (stroke), crescent-region (outline);
+  // the first three follow a drawn curve.
+  EXPECT_EQ(takers, 4);
+  EXPECT_EQ(curves, 3);
+  EXPECT_TRUE(pattern::patternInfo("sawtooth").followsCurve());
   EXPECT_TRUE(pattern::patternInfo("crescent-bars").followsCurve());
   EXPECT_TRUE(pattern::patternInfo("free-line").followsCurve());
   EXPECT_FALSE(pattern::patternInfo("crescent-region").followsCurve());

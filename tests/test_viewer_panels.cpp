@@ -223,8 +223,12 @@ TEST(ViewerPanels, ThePanelsDrawWithoutAWindowAndRecordEveryWidgetAReplayClicks)
   });
   const pattern::PatternInfo& info = pattern::patternInfo("circular");
   std::vector<std::string> labels = {"scale", "rotation", "region k", "mirror"};
-  for (const auto& spec : info.params) labels.push_back(spec.name);
-  for (const auto& t : d.ctx->patterns()) labels.push_back(t.id);
+  // The pattern's own parameters; check and min_width wait under the closed "manufacturability
+  // check" header.
+  for (const auto& spec : info.params)
+    if (spec.name != "check" && spec.name != "min_width") labels.push_back(spec.name);
+  for (const auto& t : d.ctx->patterns())
+    if (t.id != "triangle") labels.push_back(t.id);  // the last row is scrolled to
   for (const std::string& label : labels) {
     SCOPED_TRACE(label);
     const auto it = rects.find(label);

@@ -77,7 +77,15 @@ void drawEditorPanel(EditContext& ctx, StrokeTool& stroke, WidgetRects& rects) {
     ImGui::Text("Placement %zu: %s", *selected, e.value.pattern.c_str());
   else
     ImGui::Text("Next placement: %s", e.value.pattern.c_str());
-  if (info) drawFields(paramFields(e.value, *info), rects, e);
+  if (info) {
+    // The manufacturability check's two parameters (every pattern has them) under a header of
+    // their own, closed: the pattern's own parameters first.
+    std::vector<EditorField> own, check;
+    for (EditorField& f : paramFields(e.value, *info))
+      (f.label == "check" || f.label == "min_width" ? check : own).push_back(std::move(f));
+    drawFields(own, rects, e);
+    if (!check.empty() && ImGui::CollapsingHeader("manufacturability check")) drawFields(check, rects, e);
+  }
   ImGui::Separator();
   drawFields(placementFields(e.value, ctx.defaultScale(e.value.pattern)), rects, e);
   drawRegion(ctx, stroke, rects, selected.has_value(), e);

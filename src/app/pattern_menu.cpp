@@ -35,8 +35,14 @@ void drawPatternMenu(EditContext& ctx, WidgetRects& rects) {
   ImGui::TextUnformatted("Pattern menu: pick one, click the model");
   const float cell = 62 * ImGui::GetIO().FontGlobalScale;
   const int columns = std::max(1, int(ImGui::GetContentRegionAvail().x / (cell + 6)));
-  ImDrawList* dl = ImGui::GetWindowDrawList();
   const auto& patterns = ctx.patterns();
+  // Two rows of thumbnails in view, the rest scrolled to: the editor below keeps its place
+  // in the panel however many patterns there are.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float row = cell + ImGui::GetTextLineHeight() + 2 * style.ItemSpacing.y;
+  const int rows = int((patterns.size() + std::size_t(columns) - 1) / std::size_t(columns));
+  ImGui::BeginChild("pattern grid", ImVec2(0, std::min(rows, 2) * row + (rows > 2 ? style.ItemSpacing.y : 0)));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
   for (std::size_t i = 0; i < patterns.size(); ++i) {
     const PatternThumbnail& t = patterns[i];
     if (i % columns) ImGui::SameLine();
@@ -54,6 +60,7 @@ void drawPatternMenu(EditContext& ctx, WidgetRects& rects) {
     ImGui::TextUnformatted(name.c_str());
     ImGui::EndGroup();
   }
+  ImGui::EndChild();
 }
 
 }  // namespace jz::app

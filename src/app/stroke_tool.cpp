@@ -19,7 +19,10 @@ void StrokeTool::start(EditContext& ctx) {
   const std::string mode = drawnRegionOf(ctx.next.pattern);
   if (mode.empty()) {
     session.setMessage("'" + ctx.next.pattern +
-                       "' is not drawn: pick crescent-bars or free-line (a central line) or crescent-region (a boundary)");
+                       "' is not drawn: pick " +
+                       pattern::patternList([](const pattern::PatternInfo& i) { return i.followsCurve(); }) +
+                       " (a central line) or " +
+                       pattern::patternList([](const pattern::PatternInfo& i) { return i.needsRegion; }) + " (a boundary)");
     return;
   }
   reset();

@@ -98,22 +98,6 @@ std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, 
   return j.dump();
 }
 
-void printReports(const scene::Scene& s, const scene::RecomputeResult& r) {
-  for (std::size_t i = 0; i < r.reports.size(); ++i) {
-    const auto& rep = r.reports[i];
-    std::cout << "placement " << i << " (" << s.placements[i].pattern << "): " << rep.patternLoops
-              << " loops cut, region " << rep.regionFaces << " faces (k = " << rep.k
-              << "), pattern area " << rep.patternArea;
-    const auto old = std::cout.precision(3);  // chart figures (scene/chart_policy.h)
-    std::cout << ", hole " << rep.areaRatio << " x pattern area, local scale " << rep.minScale
-              << ".." << rep.maxScale << ", reach " << rep.reach << " R, chart "
-              << rep.chartMethod;
-    std::cout.precision(old);
-    if (!rep.note.empty()) std::cout << "; " << rep.note;
-    std::cout << "\n";
-  }
-}
-
 void printReports(const Applied& a) {
   const auto& r = a.result;
   std::cout << "region distances: " << a.computePath;
@@ -125,12 +109,21 @@ void printReports(const Applied& a) {
       std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): not cut\n";
       continue;
     }
+    const scene::RegionSpec& region = a.expanded.scene.placements[i].region;
     std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): " << rep.patternLoops
-              << " loops cut, region " << rep.regionFaces << " faces (k = " << rep.k
-              << "), pattern area " << rep.patternArea;
+              << " loops cut, region " << rep.regionFaces << " faces (";
+    // What the region is: a circle's factor, a strip's width, or the drawn boundary.
+    if (region.mode == "strip")
+      std::cout << "strip " << rep.k * region.width << " wide";
+    else if (region.mode == "boundary")
+      std::cout << "inside the drawn boundary";
+    else
+      std::cout << "k = " << rep.k;
+    std::cout << "), pattern area " << rep.patternArea;
     const auto old = std::cout.precision(3);  // the chart's figures (scene/chart_policy.h)
-    std::cout << ", hole " << rep.areaRatio << " x pattern area, local scale " << rep.minScale << ".."
-              << rep.maxScale << ", reach " << rep.reach << " R, chart " << rep.chartMethod;
+    std::cout << ", hole " << rep.areaRatio << " x pattern area, local scale " << rep.minScale << ".." << rep.maxScale;
+    if (region.mode == "circle") std::cout << ", reach " << rep.reach << " R";  // a drawn region's pattern follows it
+    std::cout << ", chart " << rep.chartMethod;
     std::cout.precision(old);
     if (!rep.note.empty()) std::cout << "; " << rep.note;
     const auto& o = a.expanded.origin[i];

@@ -43,9 +43,8 @@ void printTimings(const scene::Scene& s, const Applied& a, double loadMs, double
 /// "stages_ms": {...}, "total_ms"}], "cut_total_ms", "write_ms"}.
 std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, double writeMs);
 
-/// Prints a one-line summary per placement.
-void printReports(const scene::Scene& s, const scene::RecomputeResult& r);
-/// The same for an applied scene: names mirror partners and says which plane they used.
+/// Prints a one-line summary per placement: loops, region, the chart's figures; names mirror
+/// partners and says which plane they used.
 void printReports(const Applied& a);
 
 }  // namespace jz::cli

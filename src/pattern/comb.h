@@ -6,11 +6,13 @@
 // local crescent width (a "house" shape), so the union with the crescent is clean (no sliver
 // between the chord of the tooth base and the curved back). Teeth are exact polygons: no
 // sampling tolerance is involved.
+#include <functional>
 #include <vector>
 
 #include "core/math.h"
 #include "geom2/polygon.h"
 #include "pattern/crescent.h"
+#include "pattern/spline.h"
 
 namespace jz::pattern {
 
@@ -24,6 +26,12 @@ struct CombTemplate {
 
 /// The teeth as loops (counter-clockwise), in the crescent's local frame.
 std::vector<geom2::Loop> combTeeth(const CombTemplate& t);
+
+/// The same teeth on the left side of a band along skeleton of full width width(u) (the
+/// saw-tooth's back following a drawn curve, pattern/free_line.h's bandAlong), over the middle
+/// span of its parameter.
+std::vector<geom2::Loop> combTeethAlong(const NaturalSpline2& skeleton, const std::function<double(double)>& width,
+                                        const CombTemplate& t);
 
 /// The outer curve (skeleton of the teeth) as an open polyline, for drawing.
 std::vector<Vec2> combSkeleton(const CombTemplate& t, double tol);

@@ -26,6 +26,14 @@ ParamSpec direction(double defaultValue, std::string meaning) {
   return {"theta", std::move(meaning), "degrees", defaultValue, -360.0, 360.0};
 }
 
+ParamSpec toothWidth(double defaultValue, std::string meaning) {
+  return {"w_t", std::move(meaning), "model units", defaultValue, 0.005, 0.5};
+}
+
+ParamSpec toothHeight(double defaultValue, std::string meaning) {
+  return {"h_t", std::move(meaning), "model units", defaultValue, 0.005, 1.0};
+}
+
 ParamSpec check() {
   return {"check", "manufacturability check: 0 = off, 1 = warn, 2 = refuse", "count", 2, 0, 2, true};
 }

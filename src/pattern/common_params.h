@@ -23,6 +23,11 @@ ParamSpec barSpacing(double defaultValue, std::string meaning = "bar spacing");
 /// theta: the direction of a radial pattern's first piece, degrees in [-360, 360].
 ParamSpec direction(double defaultValue, std::string meaning = "direction of the first piece (0 = +x, 90 = up)");
 
+/// w_t: a triangle's (tooth's) base width, model units in [0.005, 0.5].
+ParamSpec toothWidth(double defaultValue, std::string meaning = "triangle base width");
+/// h_t: a triangle's (tooth's) height, model units in [0.005, 1].
+ParamSpec toothHeight(double defaultValue, std::string meaning = "triangle height");
+
 /// check: the manufacturability check (pattern/piece_check.h, feature_check.h): 0 off, 1 warn
 /// and cut anyway, 2 refuse (the default). Every pattern takes it.
 ParamSpec check();

@@ -24,5 +24,12 @@ PatternInfo freeLineInfo();
 PatternBuild buildFreeLine(const BuildContext& ctx);
 PatternInfo flowerInfo();
 PatternBuild buildFlower(const BuildContext& ctx);
+// The motifs on their own (pattern/motif_patterns.cpp).
+PatternInfo crescentInfo();
+PatternBuild buildCrescent(const BuildContext& ctx);
+PatternInfo circleInfo();
+PatternBuild buildCircle(const BuildContext& ctx);
+PatternInfo triangleInfo();
+PatternBuild buildTriangle(const BuildContext& ctx);
 
 }  // namespace jz::pattern

@@ -51,6 +51,9 @@ const std::vector<Entry>& registry() {
     e.push_back({crescentRegionInfo(), buildCrescentRegion});
     e.push_back({freeLineInfo(), buildFreeLine});
     e.push_back({flowerInfo(), buildFlower});
+    e.push_back({crescentInfo(), buildCrescent});
+    e.push_back({circleInfo(), buildCircle});
+    e.push_back({triangleInfo(), buildTriangle});
     // One manufacturability check for every pattern, with the same two parameters.
     for (Entry& x : e) {
       x.info.params.push_back(common::minWidth());
@@ -90,19 +93,17 @@ BuildContext contextFor(const Entry& e, const PatternInput& input) {
   return ctx;
 }
 
-// "crescent-bars, crescent-region and free-line": the patterns whose PatternInfo takes points,
-// in registry order.
-std::string takersOfPoints() {
+}  // namespace
+
+std::string patternList(const std::function<bool(const PatternInfo&)>& keep) {
   std::vector<std::string> ids;
   for (const Entry& e : registry())
-    if (e.info.takesPoints()) ids.push_back(e.info.id);
+    if (keep(e.info)) ids.push_back(e.info.id);
   std::string out;
   for (std::size_t i = 0; i < ids.size(); ++i)
     out += (i == 0 ? "" : i + 1 == ids.size() ? " and " : ", ") + ids[i];
   return out;
 }
-
-}  // namespace
 
 const std::vector<PatternInfo>& allPatterns() {
   static const std::vector<PatternInfo> infos = [] {
@@ -135,7 +136,7 @@ PatternBuild buildPatternParts(std::string_view id, const PatternInput& input) {
   const BuildContext ctx = contextFor(e, input);
   // A pattern never silently ignores what it was given.
   if (!input.points.empty() && !e.info.takesPoints())
-    ctx.fail("takes no points (" + takersOfPoints() + " do)");
+    ctx.fail("takes no points (" + patternList([](const PatternInfo& i) { return i.takesPoints(); }) + " do)");
   if (!input.region.empty() && !e.info.needsRegion) ctx.fail("takes no region outline");
   return e.build(ctx);
 }

@@ -8,6 +8,7 @@
 // Units: lengths are pattern units (model units at placement scale 1); the origin is the
 // pattern's anchor (for eye1 the centre of the cross); +x is screen right and +y screen up at
 // the anchor. The placement applies scale and rotation afterwards.
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,8 +19,9 @@
 
 namespace jz::pattern {
 
-/// The ten named patterns, in a stable order: eye1, eye2, nose, mouth, circular, sawtooth,
-/// crescent-bars, crescent-region, free-line, flower.
+/// The named patterns, in a stable order: eye1, eye2, nose, mouth, circular, sawtooth,
+/// crescent-bars, crescent-region, free-line, flower, then the motifs on their own: crescent,
+/// circle, triangle.
 const std::vector<PatternInfo>& allPatterns();
 
 /// Throws jz::Error(InvalidArgument, "unknown pattern 'x' (known: eye1, ...)").
@@ -41,6 +43,10 @@ geom2::PolygonSet buildPattern(std::string_view id, const PatternInput& input);
 /// Same as buildPattern with the parts already built (avoids building twice for drawings).
 geom2::PolygonSet composePattern(std::string_view id, const PatternBuild& parts,
                                  const PatternInput& input);
+
+/// The ids of the patterns keep accepts, in registry order, as a phrase for messages:
+/// "sawtooth, crescent-bars and free-line".
+std::string patternList(const std::function<bool(const PatternInfo&)>& keep);
 
 /// Human-readable listing of every pattern and its parameters (`jianzhi patterns`).
 std::string patternsText();

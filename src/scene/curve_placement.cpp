@@ -174,8 +174,9 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
   const auto& info = pattern::patternInfo(p.pattern);
   if (!info.followsCurve())
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern +
-                                                "' does not follow a curve (region mode strip is for "
-                                                "crescent-bars and free-line); use mode circle, or "
+                                                "' does not follow a curve (region mode strip is for " +
+                                                pattern::patternList([](const pattern::PatternInfo& i) { return i.followsCurve(); }) +
+                                                "); use mode circle, or "
                                                 "boundary to place it inside a drawn region");
   if (p.region.samples.size() < 2)
     throw Error(ErrorCode::InvalidArgument, "the strip's curve has not been resolved on the model");
