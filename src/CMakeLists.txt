@@ -22,7 +22,8 @@ target_compile_definitions(jz_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_
                                           GLM_ENABLE_EXPERIMENTAL)
 jz_module(geom2 DEPS jz_core PRIVATE_DEPS CGAL::CGAL)
 jz_module(pattern DEPS jz_core jz_geom2)
-jz_module(surface DEPS jz_core jz_openmesh)
+# CGAL for surface/mesh_repair.cpp only (PMP repair); no other file of surface includes it.
+jz_module(surface DEPS jz_core jz_openmesh PRIVATE_DEPS CGAL::CGAL)
 jz_module(param DEPS jz_core jz_geom2 jz_surface)
 jz_module(trim DEPS jz_core jz_geom2 jz_pattern jz_surface jz_param PRIVATE_DEPS CGAL::CGAL)
 jz_module(scene DEPS jz_core jz_pattern jz_surface jz_param jz_trim)

@@ -14,6 +14,7 @@ void addGalleryCommand(CLI::App& app);
 void addAnimateCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
+void addRepairCommand(CLI::App& app);
 
 /// A command that wrote its outputs but left part of its work undone (apply --keep-going with
 /// placements not cut) calls this; main then exits with kExitPartial (core/error.h).

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   jz::cli::addAnimateCommand(app);
   jz::cli::addViewCommand(app);
   jz::cli::addInfoCommand(app);
+  jz::cli::addRepairCommand(app);
   int status = 0;
   try {
     app.parse(argc, argv);

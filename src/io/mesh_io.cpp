@@ -131,7 +131,7 @@ bool isReadableMeshExtension(const std::string& ext) {
 bool isWritableMeshExtension(const std::string& ext) { return ext == ".obj" || ext == ".ply"; }
 
 surface::Mesh parseMesh(std::string_view bytes, const std::string& ext, const std::string& name,
-                        MeshReadInfo* info) {
+                        MeshReadInfo* info, const MeshReadOptions& options) {
   if (!isReadableMeshExtension(ext))
     throw Error(ErrorCode::ParseError,
                 name + ": unsupported mesh format '" + ext + "' (expected .obj, .ply, .off or .stl)");
@@ -147,19 +147,30 @@ surface::Mesh parseMesh(std::string_view bytes, const std::string& ext, const st
     for (int i : t)
       if (i < 0 || std::size_t(i) >= raw.positions.size())
         throw Error(ErrorCode::ParseError, name + ": face index out of range");
+  const std::size_t fileVertices = raw.positions.size(), fileFaces = raw.triangles.size();
+  surface::MeshRepairReport repair;
+  if (options.repair) {
+    try {
+      repair = surface::repairMesh(raw.positions, raw.triangles);
+    } catch (const Error& e) {
+      throw Error(e.code(), name + ": " + e.what());
+    }
+  }
   surface::InputMeshReport report;
   surface::Mesh mesh = surface::buildInputMesh(raw.positions, raw.triangles, &report);
   if (info) {
     info->defects = std::move(report.defects);
     info->splitVertices = report.splitVertices;
-    info->inputVertices = raw.positions.size();
-    info->inputFaces = raw.triangles.size();
+    info->inputVertices = fileVertices;
+    info->inputFaces = fileFaces;
     info->inwardComponents = surface::inwardClosedComponents(raw.positions, raw.triangles);
+    info->repaired = options.repair;
+    info->repair = std::move(repair);
   }
   return mesh;
 }
 
-surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info) {
+surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info, const MeshReadOptions& options) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error(ErrorCode::IoError, name + ": no such file");
@@ -175,11 +186,23 @@ surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info) {
   if (f.bad()) throw Error(ErrorCode::IoError, name + ": read failed");
   MeshReadInfo local;
   MeshReadInfo& r = info ? *info : local;
-  surface::Mesh mesh = parseMesh(bytes, ext, name, &r);
-  if (!r.defects.empty()) {
+  surface::Mesh mesh = parseMesh(bytes, ext, name, &r, options);
+  if (!options.log) return mesh;
+  if (r.repaired && r.repair.changed()) {
+    log::warn(name, ": repaired: ", r.repair.summary(), " (-v lists where)");
+    log::info(name, ": repairs (vertex and face numbers of the file, from 1):\n", r.repair.listing());
+  }
+  if (!r.defects.empty() && r.repaired) {
+    std::vector<Vec3> positions;
+    std::vector<std::array<int, 3>> tris;
+    surface::weldedGeometry(mesh, positions, tris);
+    log::warn(name, ": repair left ", r.defects.summary(), " (a cut that touches them is refused; -v lists where)");
+    log::info(name, ": left after repair (numbers of the repaired mesh, from 1):\n",
+              r.repair.leftListing(positions, tris));
+  } else if (!r.defects.empty()) {
     log::warn(name, ": ", r.defects.summary(),
               " (kept as read and written back as read; a cut that touches them is refused;"
-              " -v lists them)");
+              " --repair or `jianzhi repair` fixes them; -v lists them)");
     log::info(name, ": defects (vertex and face numbers from 1):\n", r.defects.listing());
   }
   if (r.inwardComponents > 0)

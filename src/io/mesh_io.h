@@ -10,11 +10,22 @@
 
 #include "surface/mesh.h"
 #include "surface/mesh_defects.h"
+#include "surface/mesh_repair.h"
 
 namespace jz::io {
 
+struct MeshReadOptions {
+  /// Repair the mesh as read (surface/mesh_repair.h) before building it: a clean file gives
+  /// the same mesh as without; the defects below are then what repair left.
+  bool repair = false;
+  /// readMesh warns about defects and repairs (the repair command prints them itself).
+  bool log = true;
+};
+
 struct MeshReadInfo {
-  surface::MeshDefects defects;   // as read (vertex and face numbers of the file, 0-based)
+  surface::MeshDefects defects;   // as read, or left by repair (vertex and face numbers of the mesh built, 0-based)
+  bool repaired = false;          // MeshReadOptions::repair was set
+  surface::MeshRepairReport repair;  // what repair changed (input numbers) and left
   std::size_t splitVertices = 0;  // copies made so the half-edge mesh holds every face
   std::size_t inputVertices = 0, inputFaces = 0;  // faces after fanning polygons
   std::size_t inwardComponents = 0;  // closed components wound inside out (normals point in)
@@ -25,12 +36,14 @@ struct MeshReadInfo {
 /// range; the message starts with the file name (and ":LINE" for OBJ). Defects and closed
 /// components wound inside out are logged as a warning (the defects' list at -v) and
 /// returned in *info.
-surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info = nullptr);
+/// With options.repair the mesh is repaired first (warned as a summary, listed at -v).
+surface::Mesh readMesh(const std::filesystem::path& path, MeshReadInfo* info = nullptr,
+                       const MeshReadOptions& options = {});
 
 /// The same from bytes in memory: ext is ".obj", ".ply", ".off" or ".stl"; name is what error
 /// messages call the file. Logs nothing (readMesh does). For readers of other sources and fuzzing.
 surface::Mesh parseMesh(std::string_view bytes, const std::string& ext, const std::string& name,
-                        MeshReadInfo* info = nullptr);
+                        MeshReadInfo* info = nullptr, const MeshReadOptions& options = {});
 
 /// Mesh extensions readMesh accepts / writeMesh writes (lower case, with the dot).
 bool isReadableMeshExtension(const std::string& ext);
