@@ -18,6 +18,11 @@ int findRoot(std::vector<int>& parent, int x) {
 
 }  // namespace
 
+bool isZeroAreaTriangle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+  return glm::length(glm::cross(b - a, c - a)) <= 1e-12 * longest * longest;
+}
+
 MeshDefects findMeshDefects(const std::vector<Vec3>& positions,
                             const std::vector<std::array<int, 3>>& tris) {
   MeshDefects d;
@@ -34,10 +39,7 @@ MeshDefects findMeshDefects(const std::vector<Vec3>& positions,
     std::array<int, 3> s = t;
     std::sort(s.begin(), s.end());
     if (!seen.emplace(s, int(f)).second) d.duplicateFaces.push_back(int(f));
-    const Vec3 a = positions[t[0]], b = positions[t[1]], c = positions[t[2]];
-    const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
-    if (glm::length(glm::cross(b - a, c - a)) <= 1e-12 * longest * longest)
-      d.zeroAreaFaces.push_back(int(f));
+    if (isZeroAreaTriangle(positions[t[0]], positions[t[1]], positions[t[2]])) d.zeroAreaFaces.push_back(int(f));
     for (int k = 0; k < 3; ++k) {
       const int u = t[k], v = t[(k + 1) % 3];
       ++directed[key(u, v)];

@@ -31,6 +31,8 @@ struct MeshDefects {
 
 /// A face counts as zero-area when twice its area is at most 1e-12 times its longest edge
 /// squared (a needle or a collapsed triangle: its normal is noise).
+bool isZeroAreaTriangle(const Vec3& a, const Vec3& b, const Vec3& c);
+
 MeshDefects findMeshDefects(const std::vector<Vec3>& positions,
                             const std::vector<std::array<int, 3>>& triangles);
 

@@ -48,6 +48,18 @@ Vec3 toVec3(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
 Vec3 centroid(const std::vector<Vec3>& P, const Tri& t) { return (P[t[0]] + P[t[1]] + P[t[2]]) / 3.0; }
 
+// The project's zero-area test (surface/mesh_defects.h) as CGAL's collinearity, for faces that
+// exact predicates do not see as degenerate: a vertex on an edge up to round-off, as a modeller
+// or a scanner writes it.
+struct ZeroAreaTraits : K {
+  struct Collinear_3 {
+    bool operator()(const Point& a, const Point& b, const Point& c) const {
+      return K().collinear_3_object()(a, b, c) || isZeroAreaTriangle(toVec3(a), toVec3(b), toVec3(c));
+    }
+  };
+  [[nodiscard]] Collinear_3 collinear_3_object() const { return {}; }
+};
+
 bool hasRepeatedVertex(const Tri& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
 
 // Border edges (one face) whose positions another border edge repeats in the opposite
@@ -355,11 +367,24 @@ class Pass {
     }
   }
 
-  // --- 5. zero-area faces (remove_degenerate_faces: flips and collapses, exact predicates) ----
+  // --- 5. zero-area faces (remove_degenerate_faces: flips and collapses) -----------------------
+  // First with exact predicates over the whole mesh, then on the faces the project's test
+  // still calls zero-area, with that test as collinearity.
   void removeZeroAreaFaces() {
     std::vector<FI> degenerate;
     PMP::degenerate_faces(sm_, std::back_inserter(degenerate));
-    if (degenerate.empty()) return;
+    if (!degenerate.empty()) removeDegenerate(degenerate, false);
+    degenerate.clear();
+    for (FI f : sm_.faces()) {
+      std::array<Vec3, 3> p{};
+      int k = 0;
+      for (VI v : sm_.vertices_around_face(sm_.halfedge(f))) p[std::size_t(k++)] = toVec3(sm_.point(v));
+      if (isZeroAreaTriangle(p[0], p[1], p[2])) degenerate.push_back(f);
+    }
+    if (!degenerate.empty()) removeDegenerate(degenerate, true);
+  }
+
+  void removeDegenerate(const std::vector<FI>& degenerate, bool tolerant) {
     struct Was {
       FI f;
       int source;
@@ -371,10 +396,18 @@ class Pass {
       for (VI v : sm_.vertices_around_face(sm_.halfedge(f))) c += toVec3(sm_.point(v)) / 3.0;
       was.push_back({f, fSrc_[f], c});
     }
-    PMP::remove_degenerate_faces(sm_);
+    if (tolerant)
+      PMP::remove_degenerate_faces(degenerate, sm_, CGAL::parameters::geom_traits(ZeroAreaTraits()));
+    else
+      PMP::remove_degenerate_faces(sm_);
     splitNonManifoldVertices();
     for (const Was& w : was) {
-      if (!sm_.is_removed(w.f) && PMP::is_degenerate_triangle_face(w.f, sm_)) continue;
+      if (!sm_.is_removed(w.f)) {
+        std::array<Vec3, 3> p{};
+        int k = 0;
+        for (VI v : sm_.vertices_around_face(sm_.halfedge(w.f))) p[std::size_t(k++)] = toVec3(sm_.point(v));
+        if (isZeroAreaTriangle(p[0], p[1], p[2])) continue;
+      }
       ++r_.zeroAreaFaces;
       std::vector<int> corners;
       if (w.source >= 0) {
