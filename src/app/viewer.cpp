@@ -36,6 +36,7 @@
 #include "io/atomic_file.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
+#include "io/repaired_anchors.h"
 #include "io/scene_json.h"
 #include "pattern/pattern_registry.h"
 #include "render/anchor_resolver.h"
@@ -204,6 +205,8 @@ class Viewer {
          std::filesystem::path scenePath, surface::Mesh base);
   ~Viewer();
   void run();
+  /// With --repair: how the scene's anchors map back to the mesh file's faces when saving.
+  void setFaceRenumbering(std::shared_ptr<const io::FaceRenumbering> r) { renumbering_ = std::move(r); }
 
  private:
   // input
@@ -272,6 +275,7 @@ class Viewer {
   gpu::Context& ctx_;
   std::filesystem::path scenePath_;  // where Save writes (empty: ask)
   std::filesystem::path meshFile_;   // the base mesh on disk: never written
+  std::shared_ptr<const io::FaceRenumbering> renumbering_;  // set when the mesh was repaired
   std::unique_ptr<EditSession> session_;
   std::unique_ptr<ViewCamera> view_;
   std::vector<PatternThumbnail> thumbnails_;
@@ -1261,6 +1265,7 @@ bool Viewer::save(const std::filesystem::path& path) {
       if (!s.look.background.empty() && !scenePath_.empty())
         s.look.background = std::filesystem::absolute(io::resolveLook(scenePath_, s).background);
     }
+    if (renumbering_) renumbering_->toFile(s);  // anchors name the file's faces
     io::writeScene(path, s);
     session_->markSaved();
     session_->setMessage("saved " + path.string());
@@ -1289,7 +1294,8 @@ void Viewer::open(const std::filesystem::path& path) {
     finishGestures();
     scene::Scene doc = io::readScene(path);
     const std::filesystem::path meshFile = io::resolveMeshPath(path, doc);
-    surface::Mesh base = io::readMesh(meshFile);
+    std::shared_ptr<const io::FaceRenumbering> renumbering;
+    surface::Mesh base = io::readSceneMesh(meshFile, doc, options_.repair, &renumbering);
     offscreen_->upload(base.toSoup());
     auto resolver = [this](const surface::Mesh& m, const Camera& c, const scene::PixelAnchor& px) {
     return resolvePixel(m, c, px);
@@ -1306,6 +1312,7 @@ void Viewer::open(const std::filesystem::path& path) {
     uploadedFailed_ = ~0ull;
     scenePath_ = path;
     meshFile_ = std::filesystem::absolute(meshFile);
+    renumbering_ = std::move(renumbering);
     selected_.reset();
     view_ = std::make_unique<ViewCamera>(session_->doc().camera, session_->base().bounds());
     view_->resize(int(swapchain_->extent().width), int(swapchain_->extent().height));
@@ -2057,13 +2064,14 @@ void runViewer(const ViewerOptions& options) {
   scene::Scene doc;
   std::filesystem::path scenePath;
   surface::Mesh base;
+  std::shared_ptr<const io::FaceRenumbering> renumbering;
   if (options.input.extension() == ".json") {
     doc = io::readScene(options.input);
     scenePath = options.input;
     const auto meshFile = io::resolveMeshPath(options.input, doc);
-    base = io::readMesh(meshFile);
+    base = io::readSceneMesh(meshFile, doc, options.repair, &renumbering);
   } else {
-    base = io::readMesh(options.input);
+    base = io::readMesh(options.input, nullptr, {.repair = options.repair});
     doc.meshPath = std::filesystem::absolute(options.input);
     doc.camera = Camera::framing(base.bounds(), {0, 0, 1}, 1280, 720);
   }
@@ -2088,6 +2096,7 @@ void runViewer(const ViewerOptions& options) {
   {
     // The scene's mesh path as the session keeps it: where it was read from.
     Viewer viewer(options, window, ctx, std::move(doc), scenePath, std::move(base));
+    viewer.setFaceRenumbering(std::move(renumbering));
     viewer.run();
   }
   if (const std::uint32_t m = ctx.validationMessageCount(); m > 0)

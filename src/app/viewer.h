@@ -26,6 +26,8 @@ struct ViewerOptions {
   /// (false: the cached model, the preview and the UI drawn whole each frame, as before: the
   /// baseline bench_viewer compares with).
   bool partialRedraw = true;
+  /// Repair the mesh as it is read (io::MeshReadOptions::repair; docs/repair.md).
+  bool repair = false;
 };
 
 /// Runs the viewer until the window closes (or the replay ends with exitAfterReplay).

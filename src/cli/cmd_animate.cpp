@@ -17,6 +17,7 @@
 #include "io/gltf_writer.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
+#include "io/repaired_anchors.h"
 #include "io/scene_json.h"
 #include "render/anchor_resolver.h"
 #include "scene/engine.h"
@@ -70,6 +71,7 @@ void addAnimateCommand(CLI::App& app) {
     double fps = 24;
     std::optional<double> from, to;
     bool keepGoing = false;
+    bool repair = false;
     LookOptions look;
   };
   auto o = std::make_shared<Opts>();
@@ -84,6 +86,7 @@ void addAnimateCommand(CLI::App& app) {
   cmd->add_option("--obj-dir", o->objDir, "Also write each frame's cut mesh as frame_00001.obj ... here");
   cmd->add_option("--gltf", o->gltf,
                   "Also write the cut meshes as one glTF (.gltf/.glb): a node per frame, shown in turn");
+  cmd->add_flag("--repair", o->repair, "Repair the mesh first (duplicate and zero-area faces, non-manifold edges and vertices, orientation, open seams; docs/repair.md): cuts are then not refused for those defects");
   cmd->add_flag("--keep-going", o->keepGoing,
                 "A placement that cannot be cut at some frame is reported and left uncut there");
   o->look.add(*cmd);
@@ -117,7 +120,7 @@ void addAnimateCommand(CLI::App& app) {
       const Look look = o->look.resolve(io::resolveLook(scenePath, doc));
       if (!look.background.empty() && !o->mp4.empty()) checkNotInput(o->mp4, {look.background});
       const auto background = loadBackground(look, o->look.backgroundOrigin());
-      const surface::Mesh base = io::readMesh(meshPath);
+      const surface::Mesh base = io::readSceneMesh(meshPath, doc, o->repair);
 
       Gpu gpu;
       // Pixel anchors are resolved once, at the document's own camera: a pattern stays on the

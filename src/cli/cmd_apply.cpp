@@ -14,6 +14,7 @@
 #include "io/cut_svg.h"
 #include "io/mesh_io.h"
 #include "io/output_set.h"
+#include "io/repaired_anchors.h"
 #include "io/scene_json.h"
 #include "scene/place_pattern.h"
 
@@ -100,6 +101,7 @@ void addApplyCommand(CLI::App& app) {
     double svgScale = 1.0;
     std::string compute = "auto";
     bool keepGoing = false;
+    bool repair = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("apply", "Cut a scene's placements into its mesh and write the result");
@@ -114,6 +116,7 @@ void addApplyCommand(CLI::App& app) {
                 "Cut every placement that can be cut, report each that cannot on stderr, write the outputs "
                 "and exit with status 4 if any was left out (default: the first placement that cannot be cut "
                 "fails the command and nothing is written)");
+  cmd->add_flag("--repair", o->repair, "Repair the mesh first (duplicate and zero-area faces, non-manifold edges and vertices, orientation, open seams; docs/repair.md): cuts are then not refused for those defects");
   cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
       ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
       ->capture_default_str();
@@ -125,7 +128,7 @@ void addApplyCommand(CLI::App& app) {
   cmd->callback([o, timings] {
     if (timings->count() > 0 && o->timings.empty()) o->timings = "text";
     if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
-    const scene::Scene s = io::readScene(o->scene);
+    scene::Scene s = io::readScene(o->scene);
     const Look look = o->look.resolve(io::resolveLook(o->scene, s));
     if (const std::string drawOnly = o->look.drawingOnlyOptionGiven(); o->png.empty() && !drawOnly.empty())
       throw Error(ErrorCode::InvalidArgument, drawOnly + ": only changes the --png render, and there is no --png");
@@ -146,7 +149,7 @@ void addApplyCommand(CLI::App& app) {
       return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     };
     auto t0 = Clock::now();
-    const surface::Mesh base = io::readMesh(meshPath);
+    const surface::Mesh base = io::readSceneMesh(meshPath, s, o->repair);
     const double loadMs = ms(t0);
     Gpu gpu;
     const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute), o->keepGoing);

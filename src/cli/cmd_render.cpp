@@ -8,6 +8,7 @@
 #include "cli/pipeline.h"
 #include "io/mesh_io.h"
 #include "io/output_set.h"
+#include "io/repaired_anchors.h"
 #include "io/scene_json.h"
 
 namespace jz::cli {
@@ -18,6 +19,7 @@ void addRenderCommand(CLI::App& app) {
     std::string compute = "auto";
     CameraOptions camera;
     LookOptions look;
+    bool repair = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("render", "Render a mesh (or a scene's cut mesh) to a PNG");
@@ -26,6 +28,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
       ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
       ->capture_default_str();
+  cmd->add_flag("--repair", o->repair, "Repair the mesh first (duplicate and zero-area faces, non-manifold edges and vertices, orientation, open seams; docs/repair.md): cuts are then not refused for those defects");
   o->camera.add(*cmd);
   o->look.add(*cmd);
   cmd->callback([o, cmd] {
@@ -33,7 +36,7 @@ void addRenderCommand(CLI::App& app) {
     Camera used;
     const std::filesystem::path in = o->input;
     if (io::lowerExtension(in) == ".json") {
-      const scene::Scene s = io::readScene(in);
+      scene::Scene s = io::readScene(in);
       const Look look = o->look.resolve(io::resolveLook(in, s));
       const std::filesystem::path meshPath = io::resolveMeshPath(in, s);
       std::vector<std::filesystem::path> inputs{in, meshPath};
@@ -41,7 +44,7 @@ void addRenderCommand(CLI::App& app) {
       io::OutputSet outs(inputs);
       const std::size_t png = outs.add(o->out, {".png"}, "-o");
       const auto background = loadBackground(look, o->look.backgroundOrigin());
-      const surface::Mesh base = io::readMesh(meshPath);
+      const surface::Mesh base = io::readSceneMesh(meshPath, s, o->repair);
       const Applied a = applyNamingScene(gpu, base, s, in, parseComputeChoice(o->compute));
       // Camera options given on the command line replace the scene's camera.
       Camera cam = s.camera;
@@ -60,7 +63,7 @@ void addRenderCommand(CLI::App& app) {
       io::OutputSet outs(inputs);
       const std::size_t png = outs.add(o->out, {".png"}, "-o");
       const auto background = loadBackground(look, o->look.backgroundOrigin());
-      const surface::Mesh mesh = io::readMesh(in);
+      const surface::Mesh mesh = io::readMesh(in, nullptr, {.repair = o->repair});
       used = o->camera.resolve(mesh);
       renderLookToPng(gpu, mesh, used, look, background, outs.temporary(png));
       outs.commit();

@@ -13,7 +13,7 @@ void addViewCommand(CLI::App& app) {
   struct Opts {
     std::string input = std::string(JZ_SOURCE_DIR) + "/examples/bull.scene.json";
     std::string replay, screenshot, save, exportMesh, frameTimes, size;
-    bool exit = false, fullRedraw = false;
+    bool exit = false, fullRedraw = false, repair = false;
     double movingScale = 0.5;
   };
   auto o = std::make_shared<Opts>();
@@ -26,6 +26,7 @@ void addViewCommand(CLI::App& app) {
   cmd->add_option("--frame-times", o->frameTimes, "Write per-frame times (JSON) here at exit");
   cmd->add_option("--size", o->size, "Window size WxH in pixels (default: the scene camera's)");
   cmd->add_flag("--exit", o->exit, "Quit when the replay is done");
+  cmd->add_flag("--repair", o->repair, "Repair the mesh first (duplicate and zero-area faces, non-manifold edges and vertices, orientation, open seams; docs/repair.md): cuts are then not refused for those defects");
   cmd->add_flag("--full-redraw", o->fullRedraw,
                 "While a preview moves, draw the whole frame over the cached model, not only the preview's rectangle (slower; for comparisons)");
   cmd->add_option("--moving-scale", o->movingScale,
@@ -41,6 +42,7 @@ void addViewCommand(CLI::App& app) {
     v.frameTimes = o->frameTimes;
     v.exitAfterReplay = o->exit;
     v.partialRedraw = !o->fullRedraw;
+    v.repair = o->repair;
     if (!(o->movingScale >= 0.1 && o->movingScale <= 1))
       throw Error(ErrorCode::InvalidArgument, "--moving-scale: must be in [0.1, 1], got " + std::to_string(o->movingScale));
     v.movingScale = o->movingScale;

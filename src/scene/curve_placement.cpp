@@ -64,7 +64,7 @@ void checkTopology(const surface::Mesh& mesh, const surface::Region& region, con
                 "the " + p.region.mode + " region of pattern '" + p.pattern +
                     "' touches a defect of the input mesh at vertex " + std::to_string(mesh.inputVertex(*bad) + 1) +
                     " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
-                    " lists them): draw it away from the defect or repair the mesh");
+                    " lists them): draw it away from the defect or " + surface::kRepairHint);
   const surface::RegionTopology topo = surface::regionTopology(mesh, region);
   if (topo.boundaryLoops == 0)
     throw Error(ErrorCode::PatternDoesNotFit,

@@ -218,7 +218,7 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
                   "the surface region of pattern '" + p.pattern + "' touches a defect of the input mesh at vertex " +
                       std::to_string(mesh.inputVertex(*bad) + 1) +
                       " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
-                      " lists them): move the anchor away or repair the mesh");
+                      " lists them): move the anchor away or " + surface::kRepairHint);
     // Canonical order: the chart, LSCM's factorization and the cut then depend on the
     // region's geometry only, not on face ids (engine.h).
     surface::sortCanonically(mesh, region.faces);

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "surface/mesh_defects.h"
 #include "surface/triangle_geometry.h"
 
 namespace jz::surface {
@@ -71,7 +72,7 @@ void LocalGeodesic::refuseDegenerate(const Mesh& mesh, const char* system) const
       throw Error(ErrorCode::MeshDefect,
                   "geodesic distance: the surface near the anchor has a zero-area face (at vertex " +
                       std::to_string(mesh.inputVertex(mesh.faceVertices(f)[0]) + 1) +
-                      "; `jianzhi info MESH -v` lists the defects): move the anchor away or repair the mesh");
+                      "; `jianzhi info MESH -v` lists the defects): move the anchor away or " + kRepairHint);
   }
   throw Error(ErrorCode::SolverFailed, std::string("geodesic distance: the ") + system + " system cannot be factored");
 }

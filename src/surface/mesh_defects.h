@@ -29,6 +29,10 @@ struct MeshDefects {
   [[nodiscard]] std::string listing(std::size_t limit = 50) const;
 };
 
+/// What a refusal for a defect tells the user to do (surface/mesh_repair.h, docs/repair.md).
+inline constexpr const char* kRepairHint =
+    "repair the mesh (--repair on apply, animate, render and view, or `jianzhi repair MESH -o OUT`)";
+
 /// A face counts as zero-area when twice its area is at most 1e-12 times its longest edge
 /// squared (a needle or a collapsed triangle: its normal is noise).
 bool isZeroAreaTriangle(const Vec3& a, const Vec3& b, const Vec3& c);

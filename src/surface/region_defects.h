@@ -4,6 +4,7 @@
 // placement refuses such a region with a message naming the vertex.
 #include <optional>
 
+#include "surface/mesh_defects.h"  // kRepairHint, for the refusal
 #include "surface/region.h"
 
 namespace jz::surface {
