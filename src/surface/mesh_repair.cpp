@@ -402,7 +402,8 @@ class Pass {
       PMP::remove_degenerate_faces(sm_);
     splitNonManifoldVertices();
     for (const Was& w : was) {
-      if (!sm_.is_removed(w.f)) {
+      // (remove_degenerate_faces clears a mesh whose faces are all degenerate)
+      if (sm_.has_valid_index(w.f) && !sm_.is_removed(w.f)) {
         std::array<Vec3, 3> p{};
         int k = 0;
         for (VI v : sm_.vertices_around_face(sm_.halfedge(w.f))) p[std::size_t(k++)] = toVec3(sm_.point(v));
@@ -584,7 +585,8 @@ MeshRepairReport repairMesh(std::vector<Vec3>& positions, std::vector<std::array
     Soup next = Pass(soup, report).run();
     const bool same = sameSoup(next, soup);
     soup = std::move(next);
-    if (same || !needsRepair(soup.positions, soup.triangles)) break;
+    report.left = findMeshDefects(soup.positions, soup.triangles);
+    if (same || (report.left.empty() && !hasStitchableBorders(soup.positions, soup.triangles))) break;
   }
   if (soup.triangles.empty())
     throw Error(ErrorCode::MeshDefect, "mesh repair: no face is left (every face is degenerate or a duplicate)");
@@ -614,7 +616,6 @@ MeshRepairReport repairMesh(std::vector<Vec3>& positions, std::vector<std::array
     if (kept.count(posKey(positions[v]))) ++report.verticesWelded;
     else ++report.verticesDropped;
   }
-  report.left = findMeshDefects(soup.positions, soup.triangles);
   positions = std::move(soup.positions);
   triangles = std::move(soup.triangles);
   report.vertexOrigin = std::move(soup.vertexOrigin);

@@ -24,6 +24,13 @@ const std::vector<MeshAsset>& meshAssets() {
       {"defect_pinch.obj", kDefective | kMultiComponent, 7, 8, 0, 2, 0, 1, 0, 0, 0},
       {"defect_faces.obj", kDefective | kMultiComponent, 7, 5, 2, 3, 1, 0, 1, 1, 1},
       {"defect_cow.obj", kDefective | kMultiComponent, 2908, 5809, 2, 2, 1, 1, 0, 0, 0},
+      // tools/make_repair_meshes.py: one defect kind each, on 6x6x6 grid cubes (docs/repair.md)
+      {"repair_duplicates.obj", kDefective, 218, 441, 0, 1, 27, 0, 0, 9, 0},
+      {"repair_zero_area.obj", kDefective, 222, 440, 0, 1, 0, 0, 0, 0, 5},
+      {"repair_pinch.obj", kDefective | kMultiComponent, 195, 384, 0, 2, 0, 1, 0, 0, 0},
+      {"repair_shared_face.obj", kDefective, 387, 864, 0, 1, 120, 0, 0, 72, 0},
+      {"repair_fin.obj", kDefective, 222, 438, 3, 1, 3, 0, 0, 0, 0},
+      {"repair_flipped.obj", kDefective, 218, 432, 5, 1, 15, 0, 0, 0, 0},
   };
   return assets;
 }
