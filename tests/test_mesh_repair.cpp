@@ -431,3 +431,44 @@ TEST(ApplyRepair, CutsWhereApplyRefusedForADefect) {
   EXPECT_EQ(t.components, 2u);
   EXPECT_EQ(t.boundaryLoops, 1 + loops);  // the fin's border and the pattern's loops
 }
+
+// Random soups on a small grid (coincident points, collinear triples, repeated and reversed
+// faces, fins and pinches all likely): repair never fails but for "no face is left"; what it
+// returns has nothing moved and, when it says nothing is left, is a 2-manifold with no defect
+// that needs no further repair.
+TEST(MeshRepair, RandomSoupsComeOutManifoldOrSayWhatIsLeft) {
+  std::mt19937 rng(2024);
+  std::size_t clean = 0, left = 0, empty = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 4 + int(rng() % 9), m = 1 + int(rng() % 24);
+    std::vector<Vec3> P;
+    for (int i = 0; i < n; ++i) P.push_back(Vec3(double(rng() % 3), double(rng() % 3), double(rng() % 2)));
+    std::vector<Tri> T;
+    for (int f = 0; f < m; ++f) T.push_back({int(rng() % n), int(rng() % n), int(rng() % n)});
+    std::vector<Vec3> outP = P;
+    std::vector<Tri> outT = T;
+    surface::MeshRepairReport r;
+    try {
+      r = surface::repairMesh(outP, outT);
+    } catch (const Error& e) {
+      ASSERT_EQ(e.code(), ErrorCode::MeshDefect) << "trial " << trial << ": " << e.what();
+      ASSERT_NE(std::string(e.what()).find("no face is left"), std::string::npos) << e.what();
+      ++empty;
+      continue;
+    }
+    for (std::size_t i = 0; i < outP.size(); ++i) {
+      ASSERT_GE(r.vertexOrigin[i], 0);
+      ASSERT_EQ(outP[i], P[std::size_t(r.vertexOrigin[i])]) << "trial " << trial << ": vertex " << i << " moved";
+    }
+    (void)surface::buildInputMesh(outP, outT);  // the half-edge mesh takes it
+    if (!r.left.empty()) {
+      ++left;
+      continue;
+    }
+    ++clean;
+    EXPECT_TRUE(surface::analyzeTopology(outT).isManifold()) << "trial " << trial;
+    EXPECT_TRUE(surface::findMeshDefects(outP, outT).empty()) << "trial " << trial;
+  }
+  EXPECT_GT(clean, 300u) << left << " left something, " << empty << " had no face left";
+  std::printf("random soups: %zu repaired clean, %zu with something left, %zu with no face left\n", clean, left, empty);
+}
