@@ -439,7 +439,7 @@ TEST(ApplyRepair, CutsWhereApplyRefusedForADefect) {
 TEST(MeshRepair, RandomSoupsComeOutManifoldOrSayWhatIsLeft) {
   std::mt19937 rng(2024);
   std::size_t clean = 0, left = 0, empty = 0;
-  for (int trial = 0; trial < 400; ++trial) {
+  for (int trial = 0; trial < 2000; ++trial) {
     const int n = 4 + int(rng() % 9), m = 1 + int(rng() % 24);
     std::vector<Vec3> P;
     for (int i = 0; i < n; ++i) P.push_back(Vec3(double(rng() % 3), double(rng() % 3), double(rng() % 2)));
@@ -469,6 +469,6 @@ TEST(MeshRepair, RandomSoupsComeOutManifoldOrSayWhatIsLeft) {
     EXPECT_TRUE(surface::analyzeTopology(outT).isManifold()) << "trial " << trial;
     EXPECT_TRUE(surface::findMeshDefects(outP, outT).empty()) << "trial " << trial;
   }
-  EXPECT_GT(clean, 300u) << left << " left something, " << empty << " had no face left";
+  EXPECT_GT(clean, 1600u) << left << " left something, " << empty << " had no face left";
   std::printf("random soups: %zu repaired clean, %zu with something left, %zu with no face left\n", clean, left, empty);
 }

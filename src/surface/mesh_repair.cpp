@@ -118,6 +118,7 @@ class Pass {
   Pass(const Soup& in, MeshRepairReport& report) : in_(in), r_(report) {}
 
   Soup run() {
+    mergeEndsOfZeroLengthEdges();
     removeFacesWithRepeatedVertices();
     removeDuplicateFaces();
     orientAndCut();
@@ -146,16 +147,56 @@ class Pass {
     r_.edits.push_back(std::move(e));
   }
 
+  // --- 0. the two ends of an edge of zero length are one point ---------------------------------
+  // The targeted form of merge_duplicate_points_in_polygon_soup: merging every pair of equal
+  // points would join again the copies a pinch was split into, and weld seams that stitching
+  // (step 4) joins only where the result is manifold. A face with such an edge is a needle of
+  // no area; once its ends are one vertex it has a repeated vertex and goes in step 1. (CGAL
+  // 5.5's remove_degenerate_faces can loop forever on clusters of zero-length edges.)
+  void mergeEndsOfZeroLengthEdges() {
+    const auto& P = in_.positions;
+    tris_ = in_.triangles;
+    std::vector<int> parent(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) parent[i] = int(i);
+    auto root = [&](int x) {
+      while (parent[std::size_t(x)] != x) x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+      return x;
+    };
+    bool any = false;
+    for (const Tri& t : tris_)
+      for (int k = 0; k < 3; ++k) {
+        const int u = t[k], v = t[(k + 1) % 3];
+        if (u == v || posKey(P[std::size_t(u)]) != posKey(P[std::size_t(v)])) continue;
+        const int a = root(u), b = root(v);
+        if (a == b) continue;
+        parent[std::size_t(std::max(a, b))] = std::min(a, b);  // the lower number stays
+        any = true;
+      }
+    if (!any) return;
+    for (std::size_t v = 0; v < P.size(); ++v)
+      if (const int r = root(int(v)); r != int(v)) {
+        ++r_.pointsMerged;
+        edit(RepairEdit::Kind::Merged, -1, {int(v), r}, P[v]);
+      }
+    for (Tri& t : tris_)
+      for (int& v : t) v = root(v);
+  }
+
   // --- 1. faces with a repeated vertex (repair_polygon_soup drops them as invalid polygons) ---
   void removeFacesWithRepeatedVertices() {
     const auto& T = in_.triangles;
     keep_.assign(T.size(), 1);
-    for (std::size_t f = 0; f < T.size(); ++f)
+    for (std::size_t f = 0; f < T.size(); ++f) {
       if (hasRepeatedVertex(T[f])) {
         keep_[f] = 0;
         ++r_.repeatedVertexFaces;
         edit(RepairEdit::Kind::RepeatedVertexFace, int(f), {T[f][0], T[f][1], T[f][2]}, centroid(in_.positions, T[f]));
+      } else if (hasRepeatedVertex(tris_[f])) {  // a needle whose ends step 0 merged
+        keep_[f] = 0;
+        ++r_.zeroAreaFaces;
+        edit(RepairEdit::Kind::ZeroAreaFace, int(f), {T[f][0], T[f][1], T[f][2]}, centroid(in_.positions, T[f]));
       }
+    }
   }
 
   // --- 2. duplicate faces ----------------------------------------------------------------------
@@ -163,7 +204,7 @@ class Pass {
   // for all groups alike; here each group is decided from its neighbourhood, all groups on the
   // counts before any removal (a shared wall of many faces goes whole).
   void removeDuplicateFaces() {
-    const auto& T = in_.triangles;
+    const auto& T = tris_;
     std::map<Tri, std::vector<int>> groups;
     std::unordered_map<std::uint64_t, int> edgeFaces;
     std::unordered_map<std::uint64_t, int> directed;  // (u -> v) as (u << 32 | v)
@@ -229,7 +270,7 @@ class Pass {
 
   // --- 3. orientation, non-manifold edges and vertices (orient_polygon_soup) -------------------
   void orientAndCut() {
-    const auto& T = in_.triangles;
+    const auto& T = tris_;
     points_.reserve(in_.positions.size());
     for (const Vec3& p : in_.positions) points_.emplace_back(p.x, p.y, p.z);
     for (std::size_t f = 0; f < T.size(); ++f) {
@@ -521,6 +562,7 @@ class Pass {
 
   const Soup& in_;
   MeshRepairReport& r_;
+  std::vector<Tri> tris_;  // the input's triangles on merged vertices (step 0)
   std::vector<char> keep_;
   std::vector<Point> points_;
   std::vector<std::vector<std::size_t>> polygons_;
@@ -683,6 +725,10 @@ std::string MeshRepairReport::listing(std::size_t limit) const {
       case RepairEdit::Kind::VertexSplit:
         os << "  split vertex " << numbers(e.vertices) << " (" << e.count << (e.count == 1 ? " copy" : " copies")
            << ") at " << fmt(e.at) << "\n";
+        break;
+      case RepairEdit::Kind::Merged:
+        os << "  merged vertex " << numbers({e.vertices[0]}) << " into " << numbers({e.vertices[1]})
+           << " (an edge of zero length) at " << fmt(e.at) << "\n";
         break;
       case RepairEdit::Kind::Stitched:
         os << "  stitched border edge: vertices " << numbers({e.vertices[0], e.vertices[1]});

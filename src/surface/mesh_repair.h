@@ -3,7 +3,10 @@
 // cuts are not refused for its defects (surface/mesh_defects.h). The steps are CGAL's Polygon
 // Mesh Processing repair functions on the polygon soup and on a half-edge copy of it, with the
 // decisions a soup function cannot make taken here:
-//   1. faces with a repeated vertex are removed (as repair_polygon_soup does);
+//   0. the two ends of an edge of zero length become one vertex (merge duplicate points, only
+//      where an edge joins them);
+//   1. faces with a repeated vertex are removed (as repair_polygon_soup does), and so are the
+//      needles step 0 closed;
 //   2. duplicate faces (the same three vertices): one is kept, the one whose orientation agrees
 //      with its neighbours; all of them go when every edge of the face has two other faces
 //      already (two solids sharing a face: the shared wall goes, the union is closed);
@@ -39,6 +42,7 @@ struct RepairEdit {
     VertexSplit,         // a vertex split into copies (count: copies made)
     Stitched,            // two border edges stitched (vertices: both edges' ends)
     ZeroAreaFace,        // a zero-area face removed by flips or collapses
+    Merged,              // the ends of a zero-length edge merged (vertices: the one gone, the one kept)
   };
   Kind kind{};
   int face = -1;              // the input face concerned (-1: none)
@@ -56,6 +60,7 @@ struct MeshRepairReport {
   std::size_t edgesCut = 0;             // non-manifold edges cut
   std::size_t edgesStitched = 0;        // pairs of border edges stitched into one edge
   std::size_t zeroAreaFaces = 0;        // zero-area faces removed
+  std::size_t pointsMerged = 0;         // vertices merged into the other end of a zero-length edge
   // The result against the input.
   std::size_t verticesSplit = 0;   // input vertices with more than one vertex in the result
   std::size_t vertexCopies = 0;    // the extra vertices those have
