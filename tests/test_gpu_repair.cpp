@@ -39,6 +39,11 @@ test::CliResult view(const std::string& args) {
   return test::runShell(std::string("JZ_VULKAN_VALIDATION=1 xvfb-run -a ") + JZ_BINARY + " " + args + " 2>&1");
 }
 
+std::string slurpFile(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
 std::size_t differingPixels(const std::filesystem::path& a, const std::filesystem::path& b) {
   int w = 0, h = 0, w2 = 0, h2 = 0;
   const auto pa = io::readPng(a, &w, &h), pb = io::readPng(b, &w2, &h2);
@@ -110,4 +115,28 @@ TEST(AnimateRepair, FramesOfAPlacementOnADefect) {
   r = test::run("animate " + scene.string() + " -o " + (dir / "frames").string() + " --fps 2 --repair");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_00003.png")) << r.output;
+}
+
+// A mesh opened on its own with --repair: a click places a pattern on the repaired mesh, and
+// the saved scene names the file's faces, so apply --repair of it makes the same cut. (Repair
+// drops 144 faces of repair_shared_face.obj before the second cube's: its faces have other
+// numbers in the repaired mesh.)
+TEST(ViewerRepair, ASceneSavedFromARepairedMeshCutsTheSameWithApply) {
+  const auto dir = test::freshTempDir("viewer-repair-mesh");
+  std::ofstream(dir / "events.json")
+      << R"({"events": [{"type": "wait", "frames": 2}, {"type": "click", "x": 820, "y": 350}, {"type": "wait", "frames": 2}]})";
+  const test::CliResult r =
+      view("view " + test::dataPath("repair_shared_face.obj").string() + " --repair --replay " +
+           (dir / "events.json").string() + " --save " + (dir / "s.scene.json").string() + " --export " +
+           (dir / "viewer.obj").string() + " --exit");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const scene::Scene s = io::readScene(dir / "s.scene.json");
+  ASSERT_EQ(s.placements.size(), 1u) << r.output;
+  ASSERT_TRUE(s.placements[0].anchor.surface.has_value());
+  EXPECT_GE(s.placements[0].anchor.surface->face, 432 + 72) << "a face of the second cube, in the file's numbers";
+  const test::CliResult a = test::run("apply " + (dir / "s.scene.json").string() + " --repair -o " + (dir / "apply.obj").string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  const auto tv = surface::analyzeTopology(io::readMesh(dir / "viewer.obj"));
+  EXPECT_GE(tv.boundaryLoops, 1u) << "the click cut";
+  EXPECT_TRUE(slurpFile(dir / "viewer.obj") == slurpFile(dir / "apply.obj")) << "the viewer's cut and apply's differ";
 }

@@ -2071,7 +2071,7 @@ void runViewer(const ViewerOptions& options) {
     const auto meshFile = io::resolveMeshPath(options.input, doc);
     base = io::readSceneMesh(meshFile, doc, options.repair, &renumbering);
   } else {
-    base = io::readMesh(options.input, nullptr, {.repair = options.repair});
+    base = io::readSceneMesh(options.input, doc, options.repair, &renumbering);  // no anchors yet
     doc.meshPath = std::filesystem::absolute(options.input);
     doc.camera = Camera::framing(base.bounds(), {0, 0, 1}, 1280, 720);
   }
