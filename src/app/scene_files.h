@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/edit_session.h"
+#include "io/repaired_anchors.h"
 
 namespace jz::app {
 
@@ -29,12 +30,16 @@ class SceneFiles {
   void exportMesh(EditSession& session, const std::filesystem::path& path);
   /// A scene opened from path, whose mesh was read from meshFile.
   void opened(const std::filesystem::path& path, const std::filesystem::path& meshFile);
+  /// With --repair: how the document's anchors go back to the mesh file's faces on save (null:
+  /// the mesh is the file's).
+  void setRenumbering(std::shared_ptr<const io::FaceRenumbering> r) { renumbering_ = std::move(r); }
   /// What a path prompt suggests.
   [[nodiscard]] std::string suggestedPath(PathPrompt prompt) const;
 
  private:
   std::filesystem::path scenePath_;  // where Save writes (empty: ask)
   std::filesystem::path meshFile_;   // the base mesh on disk: never written
+  std::shared_ptr<const io::FaceRenumbering> renumbering_;
 };
 
 }  // namespace jz::app

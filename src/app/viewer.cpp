@@ -36,6 +36,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/mesh_io.h"
+#include "io/repaired_anchors.h"
 #include "io/scene_json.h"
 #include "pattern/pattern_registry.h"
 #include "render/anchor_resolver.h"
@@ -56,6 +57,8 @@ class Viewer {
          std::filesystem::path scenePath, surface::Mesh base);
   ~Viewer();
   void run();
+  /// With --repair: how the scene's anchors map back to the mesh file's faces when saving.
+  void setFaceRenumbering(std::shared_ptr<const io::FaceRenumbering> r) { files_->setRenumbering(std::move(r)); }
 
  private:
   [[nodiscard]] bool replaying() const { return replay_ && replaying_; }
@@ -420,7 +423,8 @@ void Viewer::open(const std::filesystem::path& path) {
     tools_.finishGestures(*edit_);
     scene::Scene doc = io::readScene(path);
     const std::filesystem::path meshFile = io::resolveMeshPath(path, doc);
-    surface::Mesh base = io::readMesh(meshFile);
+    std::shared_ptr<const io::FaceRenumbering> renumbering;
+    surface::Mesh base = io::readSceneMesh(meshFile, doc, options_.repair, &renumbering);
     offscreen_->upload(base.toSoup());
     session_ = makeSession(std::move(doc), std::move(base));
     edit_->setSession(*session_);
@@ -429,6 +433,7 @@ void Viewer::open(const std::filesystem::path& path) {
     statusBar_.forget();
     renderer_->forgetCache();
     files_->opened(path, meshFile);
+    files_->setRenumbering(std::move(renumbering));
     const VkExtent2D e = renderer_->extent();
     view_ = std::make_unique<ViewCamera>(session_->doc().camera, session_->base().bounds());
     view_->resize(int(e.width), int(e.height));
@@ -446,12 +451,13 @@ void runViewer(const ViewerOptions& options) {
   scene::Scene doc;
   std::filesystem::path scenePath;
   surface::Mesh base;
+  std::shared_ptr<const io::FaceRenumbering> renumbering;  // --repair: anchors back to the file's faces
   if (options.input.extension() == ".json") {
     doc = io::readScene(options.input);
     scenePath = options.input;
-    base = io::readMesh(io::resolveMeshPath(options.input, doc));
+    base = io::readSceneMesh(io::resolveMeshPath(options.input, doc), doc, options.repair, &renumbering);
   } else {
-    base = io::readMesh(options.input);
+    base = io::readSceneMesh(options.input, doc, options.repair, &renumbering);  // no anchors yet
     doc.meshPath = std::filesystem::absolute(options.input);
     doc.camera = Camera::framing(base.bounds(), {0, 0, 1}, 1280, 720);
   }
@@ -465,6 +471,7 @@ void runViewer(const ViewerOptions& options) {
   gpu::Context ctx(co);
   {
     Viewer viewer(options, window.get(), ctx, std::move(doc), scenePath, std::move(base));
+    viewer.setFaceRenumbering(std::move(renumbering));
     viewer.run();
   }
   if (const std::uint32_t m = ctx.validationMessageCount(); m > 0)
