@@ -177,6 +177,36 @@ TEST(CurvePlacement, GeodesicCircleCutsLikeTheEuclideanOneOnAFlatPatch) {
   }
 }
 
+// Growth stops before a region covers more than a quarter of the model, for the geodesic
+// circle as for the Euclidean one: on a 2 x 2 sheet a circle of radius 0.5 does not fit a
+// region of k = 1 (its rim is the region's border), and k = 1.5 would cover 44% of the sheet;
+// given k = 1.5 at once (no growth) it is cut.
+TEST(CurvePlacement, ACircleRegionGrowsNoFurtherThanAQuarterOfTheModel) {
+  const surface::Mesh sheet = surface::makeGrid(60, 2.0);
+  for (const char* d : {"euclidean", "geodesic"}) {
+    scene::Placement p;
+    p.pattern = "circle";
+    p.params = {{"r", 0.5}};
+    p.scale = 1;
+    p.region.distance = d;
+    p.region.k = 1;
+    p.anchor = test::nearestAnchor(sheet, Vec3(0));
+    scene::Scene grown;
+    grown.placements = {p};
+    scene::EngineOptions keepGoing;
+    keepGoing.keepGoing = true;
+    scene::Engine engine(sheet, keepGoing);
+    engine.update(grown, {*p.anchor.surface});
+    EXPECT_FALSE(engine.status()[0].cut) << d;
+    EXPECT_NE(engine.status()[0].error.find("more than 25% of the model"), std::string::npos)
+        << d << ": " << engine.status()[0].error;
+    scene::Scene given = grown;
+    given.placements[0].region.k = 1.5;
+    const Cut cut = cutScene(sheet, given);
+    EXPECT_TRUE(cut.status[0].cut) << d << ": " << cut.status[0].error;
+  }
+}
+
 // An SVG design (issue 11) inside a drawn region: laid out at the seed in the region's chart,
 // cut with one loop per shape; along a strip it is refused with a message saying what to use.
 TEST(CurvePlacement, SvgDesignGoesInsideADrawnRegionNotAlongAStrip) {

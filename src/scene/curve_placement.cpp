@@ -11,6 +11,7 @@
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
+#include "scene/growth_cap.h"
 #include "surface/boundary_region.h"
 #include "surface/region_defects.h"
 #include "surface/strip_region.h"
@@ -191,10 +192,15 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
   // The curve's distance field (GPU kernel) does not depend on the width: one per placement.
   const surface::FaceDistanceFn field =
       options.curveDistance ? options.curveDistance(surface::curvePositions(curve)) : surface::FaceDistanceFn{};
+  GrowthCap cap(mesh, options);
   for (int step = 0; step <= options.maxGrowSteps; ++step, width *= 1.25) {
     surface::StripRegion strip = surface::growStripRegion(mesh, curve, width, dist, &visited, field);
     surface::Region& region = strip.region;
     surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8), &visited);
+    if (step > 0 && cap.exceeded(region)) {
+      lastProblem += "; " + GrowthCap::why();
+      break;
+    }
     checkTopology(mesh, region, p, false);
     PlaceReport rep;
     param::Chart chart = flatten(mesh, region, mid, options, rep);
@@ -288,6 +294,7 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
   double k = p.region.k;
   std::string lastProblem;
   std::size_t lastFaces = 0;
+  GrowthCap cap(mesh, options);
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
     const double radius = k * result.report.patternRadius;
     surface::Region region =
@@ -302,6 +309,10 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
                       " after scale) does not fit the whole surface its geodesic region reaches (" +
                       std::to_string(lastFaces) + " faces): " + lastProblem);
     lastFaces = region.faces.size();
+    if (step > 0 && cap.exceeded(region)) {
+      lastProblem += "; " + GrowthCap::why();
+      break;
+    }
     checkTopology(mesh, region, p, false);
     PlaceReport rep = result.report;
     param::Chart chart = flatten(mesh, region, centre, options, rep);

@@ -13,6 +13,7 @@
 #include "pattern/pattern_registry.h"
 #include "pattern/svg_design.h"
 #include "scene/curve_placement.h"
+#include "scene/growth_cap.h"
 #include "surface/region_defects.h"
 #include "surface/triangle_geometry.h"
 
@@ -237,13 +238,7 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   // after one or two regions, not after every chart of four.
   double lastExcess = std::numeric_limits<double>::infinity();
   double triedK = k;
-  double modelAreaCache = options.modelArea;
-  auto modelArea = [&] {
-    if (!(modelAreaCache > 0))
-      for (std::size_t f = 0; f < mesh.faceCount(); ++f)
-        if (!mesh.isDeleted(surface::FaceId(f))) modelAreaCache += mesh.faceArea(surface::FaceId(f));
-    return modelAreaCache;
-  };
+  GrowthCap cap(mesh, options);
   int stalled = 0;  // growth steps in a row that did not come closer
   const double reachRadius = options.chartLimits.maxReach * rep.patternRadius;
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
@@ -274,14 +269,9 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
                       std::to_string(mesh.inputVertex(*bad) + 1) +
                       " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
                       " lists them): move the anchor away or " + surface::kRepairHint);
-    if (step > 0) {  // grown past kMaxGrownShare of the model: stop, and say what the last region did
-      double area = 0;
-      for (surface::FaceId f : region.faces) area += mesh.faceArea(f);
-      if (area > kMaxGrownShare * modelArea()) {
-        lastProblem += "; a larger region would cover more than " + fmt(100 * kMaxGrownShare) +
-                       "% of the model: scale the pattern down";
-        break;
-      }
+    if (step > 0 && cap.exceeded(region)) {  // stop, and say what the last region did
+      lastProblem += "; " + GrowthCap::why();
+      break;
     }
     triedK = k;
     // Canonical order: the chart, LSCM's factorization and the cut then depend on the

@@ -1,0 +1,22 @@
+#include "scene/growth_cap.h"
+
+#include <cmath>
+#include <string>
+
+namespace jz::scene {
+
+bool GrowthCap::exceeded(const surface::Region& region) {
+  if (!(modelArea_ > 0))
+    for (std::size_t f = 0; f < mesh_.faceCount(); ++f)
+      if (!mesh_.isDeleted(surface::FaceId(f))) modelArea_ += mesh_.faceArea(surface::FaceId(f));
+  double area = 0;
+  for (surface::FaceId f : region.faces) area += mesh_.faceArea(f);
+  return area > kMaxGrownShare * modelArea_;
+}
+
+std::string GrowthCap::why() {
+  return "a larger region would cover more than " + std::to_string(int(std::lround(100 * kMaxGrownShare))) +
+         "% of the model: scale the pattern down";
+}
+
+}  // namespace jz::scene
