@@ -46,7 +46,6 @@ TEST(ViewerTargets, RemadeAfterASwapchainRecreateAndNothingIsLeftWhenTheDeviceGo
         }
         if (screen->hasReduced()) {
           EXPECT_NE(screen->reducedFramebuffer(), VK_NULL_HANDLE);
-          EXPECT_NE(screen->reducedCacheFramebuffer(), VK_NULL_HANDLE);
           EXPECT_LT(screen->reducedExtent().width, screen->extent().width);
         }
         // What FrameRenderer::fitWindow does.

@@ -131,10 +131,4 @@ std::vector<Vec2> sampleCurve(const std::function<Vec2(double)>& c, double t0, d
   return pts;
 }
 
-double polylineLength(const std::vector<Vec2>& pts) {
-  double l = 0;
-  for (std::size_t i = 1; i < pts.size(); ++i) l += glm::length(pts[i] - pts[i - 1]);
-  return l;
-}
-
 }  // namespace jz::pattern

@@ -59,7 +59,4 @@ std::vector<Vec2> sampleCurve(const std::function<Vec2(double)>& c, double t0, d
 std::vector<double> sampleCurveParams(const std::function<Vec2(double)>& c, double t0, double t1,
                                       double tol, int minSegments = 4, int maxDepth = 24);
 
-/// Arc length of a polyline.
-double polylineLength(const std::vector<Vec2>& pts);
-
 }  // namespace jz::pattern

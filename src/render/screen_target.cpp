@@ -22,12 +22,6 @@ MeshPassFormats cachePassFormats(VkFormat colorFormat) {
   return f;
 }
 
-MeshPassFormats reducedLoadPassFormats(VkFormat colorFormat) {
-  MeshPassFormats f = cachePassFormats(colorFormat);
-  f.loadContents = true;
-  return f;
-}
-
 namespace {
 
 bool canBlit(gpu::Context& ctx, VkFormat format) {
@@ -94,33 +88,13 @@ ScreenTarget::ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::S
     if (reducedScale < 1 && reducedScale > 0 && canBlit(ctx, f.color)) {
       reducedExtent_ = {std::max(1u, std::uint32_t(std::lround(extent_.width * reducedScale))),
                         std::max(1u, std::uint32_t(std::lround(extent_.height * reducedScale)))};
-      const VkImageUsageFlags both = src | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-      reducedColor_ = gpu::attachmentImage(ctx, reducedExtent_, f.color, both);
-      reducedId_ = gpu::attachmentImage(ctx, reducedExtent_, f.triangleId, both);
-      reducedDepth_ = gpu::attachmentImage(ctx, reducedExtent_, f.depth, both);
-      reducedCacheColor_ = gpu::attachmentImage(ctx, reducedExtent_, f.color, src);
-      reducedCacheId_ = gpu::attachmentImage(ctx, reducedExtent_, f.triangleId, src);
-      reducedCacheDepth_ = gpu::attachmentImage(ctx, reducedExtent_, f.depth, src);
+      reducedColor_ = gpu::attachmentImage(ctx, reducedExtent_, f.color, src);
+      reducedId_ = gpu::attachmentImage(ctx, reducedExtent_, f.triangleId, src);
+      reducedDepth_ = gpu::attachmentImage(ctx, reducedExtent_, f.depth, src);
       reducedFramebuffer_ = gpu::makeFramebuffer(dev, cachePass->renderPass(), reducedExtent_,
                                                  {reducedColor_.view(), reducedId_.view(), reducedDepth_.view()});
-      reducedCacheFramebuffer_ =
-          gpu::makeFramebuffer(dev, cachePass->renderPass(), reducedExtent_,
-                               {reducedCacheColor_.view(), reducedCacheId_.view(), reducedCacheDepth_.view()});
     }
   }
-}
-
-void ScreenTarget::recordReducedRestore(VkCommandBuffer cmd) const {
-  // The reduced frame's old contents are discarded (UNDEFINED); the last frame's copies and
-  // blits out of it are done first (the barrier's source stage).
-  discardToTransferDst(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, reducedColor_.handle(), reducedId_.handle(),
-                       reducedDepth_.handle());
-  auto copy = [&](const gpu::Image& from, const gpu::Image& to, VkImageAspectFlags aspect) {
-    copyRect(cmd, from.handle(), to.handle(), aspect, {{0, 0}, reducedExtent_});
-  };
-  copy(reducedCacheColor_, reducedColor_, VK_IMAGE_ASPECT_COLOR_BIT);
-  copy(reducedCacheId_, reducedId_, VK_IMAGE_ASPECT_COLOR_BIT);
-  copy(reducedCacheDepth_, reducedDepth_, VK_IMAGE_ASPECT_DEPTH_BIT);
 }
 
 void ScreenTarget::recordReducedBlit(VkCommandBuffer cmd, VkImage image) const {

@@ -24,9 +24,6 @@ MeshPassFormats screenPassFormats(VkFormat colorFormat, bool load = false);
 /// Formats of the pass that draws the cached frame (ScreenTarget::cacheFramebuffer), and of
 /// the reduced frame from a clear (ScreenTarget::reducedFramebuffer).
 MeshPassFormats cachePassFormats(VkFormat colorFormat);
-/// Formats of the pass that draws over the restored reduced frame (every attachment ends
-/// ready to be copied or blitted from).
-MeshPassFormats reducedLoadPassFormats(VkFormat colorFormat);
 
 class ScreenTarget {
  public:
@@ -37,7 +34,7 @@ class ScreenTarget {
   ///
   /// Adaptive resolution (reducedScale < 1, with a cachePass): while something moves the 3D
   /// pass is drawn into a frame of its own at reducedScale of the screen's size (colour, ID,
-  /// depth, and a cached copy), blitted with a linear filter onto the swapchain image; ID and
+  /// depth), blitted with a linear filter onto the swapchain image; ID and
   /// depth are copied out at the reduced size for picking. Needs a swapchain that can be
   /// blitted into; hasReduced() says whether it is there.
   ScreenTarget(gpu::Context& ctx, const MeshPass& pass, const gpu::Swapchain& swapchain,
@@ -85,12 +82,8 @@ class ScreenTarget {
 
   [[nodiscard]] bool hasReduced() const { return static_cast<bool>(reducedFramebuffer_); }
   [[nodiscard]] VkExtent2D reducedExtent() const { return reducedExtent_; }
-  /// The reduced frame (for the cache pass from a clear, or reducedLoadPassFormats over a
-  /// restore) and its cached copy (for the cache pass).
+  /// The reduced frame (for the cache pass, from a clear).
   [[nodiscard]] VkFramebuffer reducedFramebuffer() const { return reducedFramebuffer_.get(); }
-  [[nodiscard]] VkFramebuffer reducedCacheFramebuffer() const { return reducedCacheFramebuffer_.get(); }
-  /// The reduced cached frame into the reduced frame (left in TRANSFER_DST_OPTIMAL).
-  void recordReducedRestore(VkCommandBuffer cmd) const;
   /// After a pass into the reduced frame: its colour scaled onto swapchain image `image`, left
   /// in COLOR_ATTACHMENT_OPTIMAL for the UI pass (its old contents are discarded).
   void recordReducedBlit(VkCommandBuffer cmd, VkImage image) const;
@@ -107,8 +100,7 @@ class ScreenTarget {
   Framebuffer cacheFramebuffer_;
   VkExtent2D reducedExtent_{0, 0};
   gpu::Image reducedColor_, reducedId_, reducedDepth_;
-  gpu::Image reducedCacheColor_, reducedCacheId_, reducedCacheDepth_;
-  Framebuffer reducedFramebuffer_, reducedCacheFramebuffer_;
+  Framebuffer reducedFramebuffer_;
   VkExtent2D outExtent_{0, 0};  // of the last copy out
 };
 

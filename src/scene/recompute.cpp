@@ -27,10 +27,4 @@ surface::Mesh editableCopy(const surface::Mesh& base) {
   return m;
 }
 
-std::vector<std::optional<SurfaceAnchor>> surfaceAnchors(const Scene& scene) {
-  std::vector<std::optional<SurfaceAnchor>> out;
-  for (const auto& p : scene.placements) out.push_back(p.anchor.surface);
-  return out;
-}
-
 }  // namespace jz::scene

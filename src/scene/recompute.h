@@ -34,7 +34,4 @@ RecomputeResult recompute(const surface::Mesh& base, const Scene& scene,
 /// in-place cuts append without reallocating the mesh's arrays (benchmarks use it too).
 surface::Mesh editableCopy(const surface::Mesh& base);
 
-/// Surface anchors of the placements that have one (pixel ones are left as nullopt).
-std::vector<std::optional<SurfaceAnchor>> surfaceAnchors(const Scene& scene);
-
 }  // namespace jz::scene
