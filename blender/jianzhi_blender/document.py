@@ -177,8 +177,12 @@ def placement_dict(p):
             region["boundary"] = [_anchor(a) for a in p.boundary]
         d["region"] = region
     if p.mirror:
-        d["mirror"] = {"plane": p.mirror_plane} if p.mirror_plane == "auto" else {
-            "plane": p.mirror_plane, "axis": int(p.mirror_axis)}
+        d["mirror"] = {"plane": p.mirror_plane}
+        if p.mirror_plane == "principal":
+            d["mirror"]["axis"] = int(p.mirror_axis)
+        elif p.mirror_plane == "given":
+            d["mirror"]["point"] = [float(x) for x in p.mirror_point]
+            d["mirror"]["normal"] = [float(x) for x in p.mirror_normal]
     d.update(extra)
     return d
 
@@ -222,8 +226,12 @@ def set_placement(p, d):
     m = d.get("mirror")
     p.mirror = m is not None
     if m:
-        p.mirror_plane = m.get("plane", "auto") if m.get("plane") in ("auto", "principal") else "auto"
+        # As the scene reader: no "plane" but a "normal" is a given plane.
+        p.mirror_plane = m.get("plane") or ("given" if "normal" in m else "auto")
         p.mirror_axis = m.get("axis", 0)
+        if p.mirror_plane == "given":
+            p.mirror_point = m["point"]
+            p.mirror_normal = m["normal"]
     extra = {k: v for k, v in d.items()
              if k not in ("pattern", "params", "anchor", "scale", "rotation_deg", "region", "mirror")}
     if region:

@@ -35,6 +35,24 @@ def add_placement(obj, pattern, anchor, scale=1.0, rotation=0.0, params=None, re
     return document.rebuild(obj)
 
 
+def _params_problem(pattern, params):
+    """What is wrong with params for pattern, as the scene reader would say it (a name the
+    pattern does not have, a value outside the schema's range), or None. Blender's properties
+    would otherwise drop the unknown names and clamp the values without a word."""
+    if not isinstance(params, dict):
+        return "must be a JSON object of parameter names and values"
+    known = {q["name"]: q for q in schema.params_of(pattern)}
+    for name, value in params.items():
+        q = known.get(name)
+        if q is None:
+            return f"pattern '{pattern}' has no parameter '{name}' (one of: {', '.join(known)})"
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            return f"{name}: must be a number"
+        if not q["min"] <= value <= q["max"]:
+            return f"pattern '{pattern}': parameter '{name}' = {value:g} is out of range [{q['min']:g}, {q['max']:g}]"
+    return None
+
+
 class JIANZHI_OT_place(bpy.types.Operator):
     """Place a pattern at the surface point of the active object nearest a location"""
     bl_idname = "jianzhi.place"
@@ -60,6 +78,10 @@ class JIANZHI_OT_place(bpy.types.Operator):
             params = json.loads(self.params_json or "{}")
         except json.JSONDecodeError as e:
             self.report({"ERROR"}, f"jianzhi: params_json: {e}")
+            return {"CANCELLED"}
+        problem = _params_problem(self.pattern, params)
+        if problem:
+            self.report({"ERROR"}, "jianzhi: params_json: " + problem)
             return {"CANCELLED"}
         document.enable(obj)
         local = obj.matrix_world.inverted() @ __import__("mathutils").Vector(self.location)
@@ -185,17 +207,41 @@ class JIANZHI_OT_import_scene(bpy.types.Operator, ImportHelper):
         return {"FINISHED"}
 
 
+MESH_HEADER = "# jianzhi base mesh of Blender object "
+
+
+class ExportRefused(ValueError):
+    """An export that would write over a file jianzhi did not write."""
+
+
+def _own_mesh_file(path):
+    """Whether path is a base mesh an earlier export_scene wrote (its first line says so)."""
+    try:
+        with open(path, errors="replace") as f:
+            return f.readline().startswith(MESH_HEADER)
+    except OSError:
+        return False
+
+
 def export_scene(obj, path):
     """The object's document as a scene file, its base mesh (triangulated as the document
-    counts faces) beside it as PATH_STEM.obj, so `jianzhi apply` cuts the same triangles."""
+    counts faces) beside it as PATH_STEM.obj, so `jianzhi apply` cuts the same triangles.
+    A PATH_STEM.obj that an earlier export did not write (the artist's own model, say) is not
+    written over: ExportRefused, and nothing is written."""
     v, f = document.base_arrays(obj)
     folder = os.path.dirname(os.path.abspath(path))
     stem = os.path.basename(path).split(".")[0] or "scene"
     mesh_name = stem + ".obj"
-    lines = ["# jianzhi base mesh of Blender object " + obj.name]
+    mesh_path = os.path.join(folder, mesh_name)
+    if os.path.abspath(path) == mesh_path:
+        raise ExportRefused(f"{path}: the scene file would have its base mesh's name: give it the extension .json")
+    if os.path.exists(mesh_path) and not _own_mesh_file(mesh_path):
+        raise ExportRefused(f"{mesh_path}: exists and is not a base mesh jianzhi exported, so it is not written "
+                            "over: export the scene under another name or into another folder")
+    lines = [MESH_HEADER + obj.name]
     lines += ["v %r %r %r" % tuple(map(float, p)) for p in v]
     lines += ["f %d %d %d" % tuple(int(i) + 1 for i in t) for t in f]
-    _write_atomically(os.path.join(folder, mesh_name), "\n".join(lines) + "\n")
+    _write_atomically(mesh_path, "\n".join(lines) + "\n")
     doc = document.document(obj, mesh=mesh_name)
     _write_atomically(path, json.dumps(doc, indent=2) + "\n")
     return path
@@ -220,7 +266,11 @@ class JIANZHI_OT_export_scene(bpy.types.Operator, ExportHelper):
         if obj is None or not obj.jianzhi.enabled:
             self.report({"ERROR"}, "jianzhi: the active object has no jianzhi placements")
             return {"CANCELLED"}
-        export_scene(obj, self.filepath)
+        try:
+            export_scene(obj, self.filepath)
+        except ExportRefused as e:
+            self.report({"ERROR"}, "jianzhi: " + str(e))
+            return {"CANCELLED"}
         return {"FINISHED"}
 
 

@@ -62,6 +62,9 @@ class VIEW3D_PT_jianzhi(bpy.types.Panel):
                 row.prop(p, "mirror_plane", text="")
                 if p.mirror_plane == "principal":
                     row.prop(p, "mirror_axis")
+                elif p.mirror_plane == "given":
+                    box.row().prop(p, "mirror_point")
+                    box.row().prop(p, "mirror_normal")
             col = box.column()
             col.scale_y = 0.8
             for line in _wrap(p.status, 48):

@@ -98,6 +98,14 @@ loops1, length1 = boundary_loops(bull)
 check(loops1 == status["report"]["loops"] and loops1 >= 2,
       f"the evaluated mesh has the eye's {status['report']['loops']} boundary loops ({loops1})")
 check(abs(p.p_eye1__r_e - 0.12) < 1e-6, "params_json set the pupil radius")
+for bad, why in (('{"r_x": 0.1}', "no parameter 'r_x'"), ('{"l_e": 99}', "out of range")):
+    try:
+        bpy.ops.jianzhi.place(pattern="eye1", location=tuple(point), scale=0.05, params_json=bad)
+        message = ""
+    except RuntimeError as e:  # the operator's error report
+        message = str(e)
+    check(why in message and len(jz.placements) == 1,
+          f"place refuses params_json {bad} (not dropped or clamped by the property): {message.strip()}")
 bpy.ops.ed.undo_push(message="after place")
 
 # change a parameter: the loops change (the live update path: a property write)
@@ -248,6 +256,43 @@ closed = boundary_loops(head)[1]
 scene.frame_set(scene.frame_end)
 check(boundary_loops(head)[1] > 2 * closed, f"the bloom opens over the timeline: rims {closed:.1f} -> "
       f"{boundary_loops(head)[1]:.1f} (frames {scene.frame_start}-{scene.frame_end})")
+bpy.context.view_layer.objects.active = bull
+
+# an export never writes over a mesh file it did not write (the artist's own model beside it)
+mine = os.path.join(out, "mine.obj")
+with open(mine, "w") as fh:
+    fh.write("# the artist's own model\nv 0 0 0\n")
+try:
+    bpy.ops.jianzhi.export_scene(filepath=os.path.join(out, "mine.json"))
+    message = ""
+except RuntimeError as e:
+    message = str(e)
+check("not written over" in message and open(mine).read().startswith("# the artist's") and
+      not os.path.exists(os.path.join(out, "mine.json")), "export_scene leaves a mesh file it did not write: " +
+      message.strip())
+bpy.ops.jianzhi.export_scene(filepath=scene_path)
+check(json.load(open(scene_path))["mesh"] == "bull_eye.obj", "export_scene writes over its own earlier export")
+
+# a given mirror plane comes in from a scene file and goes out again (not made "auto")
+plane = {"plane": "given", "point": [-0.0105, 0.0176, 0.0049], "normal": [-0.0147, -0.6615, 0.7498]}
+mirrored = {"version": 1, "mesh": os.path.join(source, "examples/cgal_bull.obj"),
+            "camera": json.load(open(os.path.join(source, "examples/bull.scene.json")))["camera"],
+            "placements": [{"pattern": "eye1", "scale": 0.05, "mirror": plane,
+                            "anchor": {"face": 8421, "barycentric": [0.0206, 0.8148, 0.1646]}}]}
+mirrored_path = os.path.join(out, "mirrored.scene.json")
+with open(mirrored_path, "w") as fh:
+    json.dump(mirrored, fh)
+bpy.ops.jianzhi.import_scene(filepath=mirrored_path)
+twin = bpy.context.active_object
+st = document.session(twin).status[0]
+check(twin.jianzhi.placements[0].mirror_plane == "given" and st["partner_report"] is not None and
+      st["mirror_plane"]["how"] == "the given plane", "import_scene keeps the given mirror plane: " +
+      str(st["mirror_plane"]["how"]))
+bpy.ops.jianzhi.export_scene(filepath=os.path.join(out, "mirrored_again.scene.json"))
+back = json.load(open(os.path.join(out, "mirrored_again.scene.json")))["placements"][0]["mirror"]
+check(back["plane"] == "given" and np.allclose(back["point"], plane["point"], atol=1e-6) and
+      np.allclose(back["normal"], plane["normal"], atol=1e-6), f"export_scene writes the given plane back: {back}")
+bpy.data.objects.remove(twin)
 bpy.context.view_layer.objects.active = bull
 
 # removing the add-on's data gives the original mesh back
