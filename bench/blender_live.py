@@ -3,7 +3,9 @@
 1. The 75k-face bunny (../shared/meshes/cgal_bunny00.obj) with 20 placements: 40 edits (a
    parameter or the scale of one placement, as a panel slider writes it), each timed from the
    property write to the cut mesh in Blender's mesh (the add-on's rebuild: document, engine,
-   transfer); the transfer alone is also timed.
+   transfer); the transfer alone is also timed. The bunny carries smooth faces, a UV map, four
+   vertex groups and two attributes, and the edits run without and with them carried onto
+   the cut (document.carry_attributes), in turn, in the same run.
 2. The blooming head (examples/blooming.scene.json, 5 flowers, keyframes imported from its
    tracks): every frame of the bloom through scene.frame_set, as the timeline plays it.
 Medians and 90th percentiles in ms, wall clock and CPU time (the process's, every thread: on a
@@ -57,7 +59,27 @@ me.update(calc_edges=True)
 obj = bpy.data.objects.new("bunny", me)
 bpy.context.collection.objects.link(obj)
 bpy.context.view_layer.objects.active = obj
-print(f"JZ_BENCH bunny: {len(v)} vertices, {len(f)} faces")
+# What an artist's model carries (attributes.py moves it onto the cut): smooth faces, a UV map
+# (a spherical projection), four vertex groups (weights falling off from four points), a corner
+# colour and a point attribute.
+me.polygons.foreach_set("use_smooth", np.ones(len(f), bool))
+centre = (v.max(0) + v.min(0)) / 2
+d = v - centre
+uv_at = np.stack([np.arctan2(d[:, 1], d[:, 0]) / (2 * np.pi) + 0.5,
+                  np.arccos(np.clip(d[:, 2] / np.linalg.norm(d, axis=1), -1, 1)) / np.pi], axis=1)
+uv = me.uv_layers.new(name="UVMap")
+uv.data.foreach_set("uv", uv_at[f.ravel()].astype(np.float32).ravel())
+extent = float(np.linalg.norm(v.max(0) - v.min(0)))
+for g in range(4):
+    vg = obj.vertex_groups.new(name=f"bone.{g}")
+    w = np.clip(1 - np.linalg.norm(v - v[(g * 9973) % len(v)], axis=1) / (0.5 * extent), 0, 1)
+    for value in np.unique(np.round(w[w > 0], 2)):  # 101 weight levels: a few vg.add calls each
+        vg.add(np.flatnonzero(np.round(w, 2) == value).tolist(), float(value), "REPLACE")
+me.attributes.new("paint", "BYTE_COLOR", "CORNER").data.foreach_set(
+    "color", np.tile(np.array([0.8, 0.2, 0.1, 1.0], np.float32), 3 * len(f)))
+me.attributes.new("heat", "FLOAT", "POINT").data.foreach_set("value", (d[:, 2] / extent).astype(np.float32))
+print(f"JZ_BENCH bunny: {len(v)} vertices, {len(f)} faces; smooth, 1 UV map, 4 vertex groups, "
+      "a corner colour, a point attribute")
 
 rng = random.Random(7)
 diag = float(np.linalg.norm(v.max(0) - v.min(0)))
@@ -86,50 +108,89 @@ while len(jz.placements) < 20:
 s = document.session(obj)
 print(f"JZ_BENCH bunny: 20 placements cut, {len(s.faces)} faces in the cut mesh")
 
-total, cut, engine, transfer, cpu = [], [], [], [], []
 from jianzhi_blender import schema  # noqa: E402
-bumped = {}  # placement -> (property, value before): each edit bumps one or puts it back
-uncut = 0
-for k in range(40):
-    i = rng.randrange(20)
-    p = jz.placements[i]
-    c0 = time.process_time()
-    t0 = time.perf_counter()
-    if i in bumped:
-        prop, old = bumped.pop(i)
-        setattr(p, prop, old)
-    else:
-        floats = [q for q in schema.params_of(p.pattern) if not q["integer"]]
-        prop = "scale" if k % 2 == 0 or not floats else schema.param_prop(p.pattern, rng.choice(floats)["name"])
-        old = getattr(p, prop)
-        bumped[i] = (prop, old)
-        setattr(p, prop, old * 1.03)
-    dt = (time.perf_counter() - t0) * 1e3
-    dc = (time.process_time() - c0) * 1e3
-    t = document.live(obj).timings
-    if os.environ.get("JZ_BENCH_VERBOSE"):
-        print("JZ_BENCH edit", k, s.last_update, {key: round(x, 1) for key, x in t.items()},
-              [(j, st["error"]) for j, st in enumerate(s.status) if not st["cut"]])
-    if not all(st["cut"] for st in s.status):
-        uncut += 1  # a placement this edit could not cut: not the edit measured here
-        continue
-    total.append(dt)
-    cpu.append(dc)
-    cut.append(t["cut"])
-    engine.append(t["engine"])
-    transfer.append(t["transfer"])
-print(f"JZ_BENCH bunny edits: {len(total)} of 40 left all 20 placements cut (the others are not counted)")
-line("bunny edit, property write to Blender mesh", total)
-line("bunny edit, the same in CPU time (all of Blender's threads)", cpu)
-line("bunny edit, Session.update (engine + snapshot)", cut)
-line("bunny edit, engine alone", engine)
-line("bunny edit, transfer into Blender's mesh", transfer)
+
+
+def edits(label, seed):
+    """40 edits (the same ones for the same seed), each undone again by the end."""
+    total, cut, engine, transfer, carried, cpu = [], [], [], [], [], []
+    edit_rng = random.Random(seed)
+    bumped = {}  # placement -> (property, value before): each edit bumps one or puts it back
+    uncut = 0
+    for k in range(40):
+        i = edit_rng.randrange(20)
+        p = jz.placements[i]
+        c0 = time.process_time()
+        t0 = time.perf_counter()
+        if i in bumped:
+            prop, old = bumped.pop(i)
+            setattr(p, prop, old)
+        else:
+            floats = [q for q in schema.params_of(p.pattern) if not q["integer"]]
+            prop = "scale" if k % 2 == 0 or not floats else schema.param_prop(p.pattern, edit_rng.choice(floats)["name"])
+            old = getattr(p, prop)
+            bumped[i] = (prop, old)
+            setattr(p, prop, old * 1.03)
+        dt = (time.perf_counter() - t0) * 1e3
+        dc = (time.process_time() - c0) * 1e3
+        t = document.live(obj).timings
+        if os.environ.get("JZ_BENCH_VERBOSE"):
+            print("JZ_BENCH edit", k, s.last_update, {key: round(x, 1) for key, x in t.items()},
+                  [(j, st["error"]) for j, st in enumerate(s.status) if not st["cut"]])
+        if not all(st["cut"] for st in s.status):
+            uncut += 1  # a placement this edit could not cut: not the edit measured here
+            continue
+        total.append(dt)
+        cpu.append(dc)
+        cut.append(t["cut"])
+        engine.append(t["engine"])
+        transfer.append(t["transfer"])
+        carried.append(t["attributes"])
+    with document.suspended():
+        for i, (prop, old) in bumped.items():
+            setattr(jz.placements[i], prop, old)
+    document.rebuild(obj)
+    print(f"JZ_BENCH bunny edits{label}: {len(total)} of 40 left all 20 placements cut (the others are not counted)")
+    line(f"bunny edit{label}, property write to Blender mesh", total)
+    line(f"bunny edit{label}, the same in CPU time (all of Blender's threads)", cpu)
+    line(f"bunny edit{label}, Session.update (engine + snapshot)", cut)
+    line(f"bunny edit{label}, engine alone", engine)
+    line(f"bunny edit{label}, transfer into Blender's mesh", transfer)
+    if document.carry_attributes:
+        line(f"bunny edit{label}, of which the attributes (UVs, groups, ...)", carried)
+    return total
+
+
+# The same edits without and with the base mesh's attributes carried onto the cut, twice each
+# in turn (a shared machine's load moves in between), so the difference is the carrying.
+t_carry = time.perf_counter()
+document.live(obj).attributes = None
+document.rebuild(obj, force=True)
+print(f"JZ_BENCH bunny: first transfer, reading the base mesh's attributes once "
+      f"(weights: one pass over the vertices) included: {(time.perf_counter() - t_carry) * 1e3:.1f} ms")
+runs = {False: [], True: []}
+for rep in range(2):
+    for carry in (False, True):
+        document.carry_attributes = carry
+        runs[carry] += edits(" (attributes carried)" if carry else " (geometry only)", 11 + rep)
+document.carry_attributes = True
+off, on = statistics.median(runs[False]), statistics.median(runs[True])
+print(f"JZ_BENCH bunny edit, attributes carried against geometry only: median {on:.1f} ms against {off:.1f} ms "
+      f"(+{on - off:.1f} ms, x{on / off:.2f}), n {len(runs[True])} and {len(runs[False])}")
 only = []
 for _ in range(20):
     t0 = time.perf_counter()
     document.write_mesh(obj.data, s)
     only.append((time.perf_counter() - t0) * 1e3)
 line("bunny transfer alone (write_mesh)", only)
+from jianzhi_blender import attributes  # noqa: E402
+lv = document.live(obj)
+only = []
+for _ in range(20):
+    t0 = time.perf_counter()
+    document.write_mesh(obj.data, s, lambda m: attributes.transfer(obj, m, lv.attributes, *document.base_arrays(obj), s))
+    only.append((time.perf_counter() - t0) * 1e3)
+line("bunny transfer alone with the attributes (write_mesh + attributes.transfer)", only)
 
 for o in list(bpy.data.objects):
     bpy.data.objects.remove(o)

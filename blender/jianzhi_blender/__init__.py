@@ -18,10 +18,10 @@ bl_info = {
 
 if "bpy" in locals():  # a reload (F3 > Reload Scripts): take the submodules' new code
     import importlib
-    for _m in (core, schema, props, document, material, operators, tool, panel, handlers):  # noqa: F821
+    for _m in (core, schema, attributes, props, document, material, operators, tool, panel, handlers):  # noqa: F821
         importlib.reload(_m)
 else:
-    from . import core, schema, props, document, material, operators, tool, panel, handlers  # noqa: F401
+    from . import core, schema, attributes, props, document, material, operators, tool, panel, handlers  # noqa: F401
 
 import bpy  # noqa: E402
 

@@ -13,7 +13,7 @@ import uuid
 import bpy
 import numpy as np
 
-from . import schema
+from . import attributes, schema
 from .core import jianzhi
 
 # Per object (obj.jianzhi.uid): its session and what it last cut. Not saved: a session is made
@@ -21,6 +21,9 @@ from .core import jianzhi
 _live = {}
 _suspended = 0
 SCENE_PROP = "jianzhi_scene"  # the scene JSON on the object (custom property)
+# Whether the cut mesh takes the base mesh's UVs, smooth flags, materials, weights and
+# attributes (attributes.py); off only to measure what that costs (bench/blender_live.py).
+carry_attributes = True
 
 
 class _Live:
@@ -29,6 +32,8 @@ class _Live:
         self.base = None        # (vertices float64 n x 3, triangles int32 m x 3) of the base mesh
         self.key = None         # the JSON of the document last cut
         self.timings = {}
+        self.attributes = None  # attributes.BaseAttributes of the base mesh, read on first use
+        self.owner = None       # the name of the object the uid belongs to (see live)
 
 
 class suspended:
@@ -52,10 +57,45 @@ def forget(obj):
 
 
 def live(obj):
+    """obj's session state. A duplicate (Shift+D, obj.copy()) comes with its original's uid and
+    base mesh: the first time it is seen here while the original still holds that uid, it gets
+    a uid, a base mesh and (after a linked duplicate) a cut mesh of its own."""
     jz = obj.jianzhi
     if not jz.uid:
         jz.uid = uuid.uuid4().hex
-    return _live.setdefault(jz.uid, _Live())
+    lv = _live.get(jz.uid)
+    if lv is not None and lv.owner != obj.name:
+        other = bpy.data.objects.get(lv.owner) if lv.owner else None
+        if other is not None and other.as_pointer() != obj.as_pointer() and other.jianzhi.uid == jz.uid:
+            _separate(obj, other)
+            lv = None
+        else:
+            lv.owner = obj.name  # renamed, or the original is gone: obj holds the uid now
+    if lv is None:
+        lv = _live[jz.uid] = _Live()
+        lv.owner = obj.name
+    return lv
+
+
+def live_timings(obj):
+    """The timings of obj's last rebuild ({} if none), changing nothing (for drawing)."""
+    lv = _live.get(obj.jianzhi.uid) if obj.jianzhi.uid else None
+    return lv.timings if lv is not None else {}
+
+
+def _separate(obj, original):
+    """obj, a copy of original, takes its own uid, base mesh and cut mesh where it shares them."""
+    jz = obj.jianzhi
+    jz.uid = uuid.uuid4().hex
+    base = jz.base_mesh
+    if base is not None and original.jianzhi.base_mesh is not None and \
+            base.as_pointer() == original.jianzhi.base_mesh.as_pointer():
+        own = base.copy()
+        own.name = obj.data.name + ".jianzhi_base"
+        own.use_fake_user = True
+        jz.base_mesh = own
+    if obj.data is not None and original.data is not None and obj.data.as_pointer() == original.data.as_pointer():
+        obj.data = obj.data.copy()
 
 
 # --- the base mesh --------------------------------------------------------------------------
@@ -282,7 +322,16 @@ def rebuild(obj, force=False):
         lv.key = key
         return None
     t2 = time.perf_counter()
-    write_mesh(obj.data, lv.session)
+    carried = [0.0]
+
+    def carry(me):
+        c0 = time.perf_counter()
+        if lv.attributes is None:
+            lv.attributes = attributes.BaseAttributes(jz.base_mesh, base_arrays(obj)[1])
+        attributes.transfer(obj, me, lv.attributes, *base_arrays(obj), lv.session)
+        carried[0] = (time.perf_counter() - c0) * 1e3
+
+    write_mesh(obj.data, lv.session, carry if carry_attributes else None)
     t3 = time.perf_counter()
     lv.key = key
     statuses = lv.session.status
@@ -299,7 +348,7 @@ def rebuild(obj, force=False):
         if obj.get(SCENE_PROP) != scene_json:
             obj[SCENE_PROP] = scene_json
     lv.timings = {"doc": (t1 - t0) * 1e3, "cut": (t2 - t1) * 1e3, "transfer": (t3 - t2) * 1e3,
-                  "engine": lv.session.last_update["ms"]}
+                  "attributes": carried[0], "engine": lv.session.last_update["ms"]}
     return lv.timings
 
 
@@ -373,12 +422,13 @@ def _raw(collection, count, ints):
         count, ints)
 
 
-def write_mesh(me, s):
+def write_mesh(me, s, carry=None):
     """The session's cut mesh into Blender mesh me without a Python object per element, from
     Session.live_arrays (the live mesh as the engine holds it, no compaction): the vertices
     through foreach_set's buffer path (converted once to Blender's float32), the polygons
     likewise, and the loops and edges written into Blender's arrays where _raw_layout knows
-    them, else through foreach_set and calc_edges."""
+    them, else through foreach_set and calc_edges. carry(me), when given, writes the rest (the
+    base mesh's attributes) before the one me.update()."""
     v, f, edges, corner_edges = s.live_arrays()
     n, m = len(v), len(f)
     me.clear_geometry()
@@ -393,6 +443,8 @@ def write_mesh(me, s):
     layout = _raw_layout() if m > 0 else None
     if layout is None:
         me.loops.foreach_set("vertex_index", f.ravel())
+        if carry is not None:
+            carry(me)
         me.update(calc_edges=True)
         return
     me.edges.add(len(edges))
@@ -402,6 +454,8 @@ def write_mesh(me, s):
     raw_edges = _raw(me.edges, len(edges), 3)
     raw_edges[:, :2] = edges
     raw_edges[:, 2] = layout["edge_tail"]
+    if carry is not None:
+        carry(me)
     me.update()
 
 

@@ -38,9 +38,8 @@ class VIEW3D_PT_jianzhi(bpy.types.Panel):
             return
         row.operator("jianzhi.export_scene", text="Export Scene", icon="EXPORT")
         layout.label(text=jz.report or "")
-        lv = document.live(obj)
-        if lv.timings:
-            t = lv.timings
+        t = document.live_timings(obj)
+        if t:
             layout.label(text=f"last edit: cut {t['cut']:.1f} ms, mesh {t['transfer']:.1f} ms")
         layout.template_list("JIANZHI_UL_placements", "", jz, "placements", jz, "active", rows=3)
         if jz.placements:

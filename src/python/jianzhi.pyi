@@ -65,6 +65,10 @@ class Session:
     def live_arrays(self) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.int32], npt.NDArray[np.int32],
                                    npt.NDArray[np.int32]]:
         """(vertices, faces, edges, corner_edges) in the engine's own order, without compaction."""
+    def live_face_source(self) -> npt.NDArray[np.int32]:
+        """Per face of live_arrays' faces, the base mesh face it lies in."""
+    def live_vertex_source(self) -> npt.NDArray[np.int32]:
+        """Per vertex of live_arrays' vertices, the base mesh vertex it is, or -1 (made by a cut)."""
     @property
     def anchors(self) -> List[Optional[Dict[str, Any]]]:
         """Per placement its anchor on the base mesh as cut (pixel anchors resolved)."""

@@ -253,7 +253,23 @@ made on first use per snapshot).)")
 compaction vertices and faces cost: (vertices n x 3 float64, faces m x 3 int32, edges E x 2 int32,
 corner_edges m x 3 int32), read-only views, made once per change of the mesh. The same
 triangles as vertices/faces, bit for bit, in another order (so face_source does not apply to
-it): for a copy rebuilt at every edit, such as the Blender add-on's mesh.)")
+it; live_face_source does): for a copy rebuilt at every edit, such as the Blender add-on's mesh.)")
+      .def(
+          "live_face_source",
+          [](Session& s) {
+            const auto snap = s.liveSnapshot();
+            return python::readOnlyView(snap, snap->faceSource.data(), snap->faceCount(), 1);
+          },
+          R"(Per face of live_arrays' faces, the base mesh face it lies in (int32, read-only view of
+the same snapshot): what carries a base face's attributes (UVs, smooth shading) onto the cut.)")
+      .def(
+          "live_vertex_source",
+          [](Session& s) {
+            const auto snap = s.liveSnapshot();
+            return python::readOnlyView(snap, snap->vertexSource.data(), snap->vertexCount(), 1);
+          },
+          R"(Per vertex of live_arrays' vertices, the base mesh vertex it is, or -1 for a vertex a cut
+made (int32, read-only view of the same snapshot).)")
       .def_property_readonly("anchors", &Session::anchors,
                              R"(Per document placement its anchor on the base mesh as cut, {"face", "barycentric"}
 (pixel anchors resolved through the camera), or None.)")

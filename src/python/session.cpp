@@ -267,13 +267,16 @@ std::shared_ptr<const MeshSnapshot> Session::liveSnapshot() {
     py::gil_scoped_release unlocked;
     // Live faces in id order; vertices in the order faces first use them, split copies of an
     // input vertex welded to one (as weldedGeometry welds them).
-    const surface::Mesh& live = cutter_->engine().live();
+    const scene::Engine& engine = cutter_->engine();
+    const surface::Mesh& live = engine.live();
     const std::size_t nv = live.vertexCount();
     std::vector<std::int32_t> out(nv, -1), ofInput(base().vertexCount(), -1);
     s->faces.reserve(3 * live.liveFaceCount());
+    s->faceSource.reserve(live.liveFaceCount());
     s->vertices.reserve(3 * nv);
     for (std::size_t f = 0; f < live.faceCount(); ++f) {
       if (live.isDeleted(surface::FaceId(f))) continue;
+      s->faceSource.push_back(std::int32_t(engine.sourceOf(surface::FaceId(f))));
       for (const surface::VertexId v : live.faceVertices(surface::FaceId(f))) {
         std::int32_t& o = out[std::size_t(v)];
         if (o < 0) {
@@ -285,6 +288,7 @@ std::shared_ptr<const MeshSnapshot> Session::liveSnapshot() {
             o = std::int32_t(s->vertices.size() / 3);
             const Vec3 p = live.position(v);
             s->vertices.insert(s->vertices.end(), {p.x, p.y, p.z});
+            s->vertexSource.push_back(shared ? std::int32_t(in) : -1);
             if (shared) *shared = o;
           }
         }
@@ -292,6 +296,7 @@ std::shared_ptr<const MeshSnapshot> Session::liveSnapshot() {
       }
     }
   }
+  s->faceSourceMade = true;
   live_ = std::move(s);
   liveRevision_ = rev;
   return live_;

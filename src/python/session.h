@@ -32,6 +32,8 @@ struct MeshSnapshot {
   /// 1 per face: the base face it lies in (Session fills it while the snapshot is current).
   mutable std::vector<std::int32_t> faceSource;
   mutable bool faceSourceMade = false;
+  /// Session::liveSnapshot only, 1 per vertex: the base mesh vertex it is, -1 for one a cut made.
+  std::vector<std::int32_t> vertexSource;
   /// 1 per vertex: 1 on an edge that one face alone uses (a hole's rim, an open border;
   /// surface/boundary_edges.h, what the paper look outlines).
   const std::vector<std::uint8_t>& rimVertices() const;
@@ -58,8 +60,8 @@ class Session {
   /// snapshot() with its face sources made.
   std::shared_ptr<const MeshSnapshot> snapshotWithSources();
   /// The same triangles in the engine's own order, read straight off the live mesh (no
-  /// compaction): for copies rebuilt at every edit (the Blender add-on). Its face sources are
-  /// not made (faceSourceMade stays false).
+  /// compaction): for copies rebuilt at every edit (the Blender add-on), with its face
+  /// sources (the base face of each of its faces, in its order) and vertex sources.
   std::shared_ptr<const MeshSnapshot> liveSnapshot();
   pybind11::list status() const;
   pybind11::dict lastUpdate() const;

@@ -644,6 +644,12 @@ std::vector<surface::FaceId> Engine::exportFaceSource() const {
   return out;
 }
 
+surface::FaceId Engine::sourceOf(surface::FaceId f) const {
+  const Impl& m = *impl_;
+  JZ_ASSERT(f >= 0 && std::size_t(f) < m.source.size() && !m.live.isDeleted(f), "engine: sourceOf a live face");
+  return m.source[std::size_t(f)];
+}
+
 const std::vector<PlacementStatus>& Engine::status() const { return impl_->status; }
 const Scene& Engine::document() const { return impl_->doc; }
 

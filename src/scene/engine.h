@@ -96,6 +96,8 @@ class Engine {
   [[nodiscard]] surface::Mesh exportMesh() const;
   /// Per face of exportMesh(), the base face it lies in.
   [[nodiscard]] std::vector<surface::FaceId> exportFaceSource() const;
+  /// The base face live face f lies in (f a live face of live(), not deleted).
+  [[nodiscard]] surface::FaceId sourceOf(surface::FaceId f) const;
   /// One per placement of the last document given to update().
   [[nodiscard]] const std::vector<PlacementStatus>& status() const;
   /// The document of the last successful update.

@@ -2,7 +2,9 @@
 THIS -- ZIP JIANZHI_BINARY OUTDIR): install the zip, enable it, import the bull, place an eye at a
 surface point, read the evaluated mesh's boundary loops, change a parameter, undo, keyframe a
 parameter and step frames, export the scene and cut it with the command line to the same
-triangles, render a frame with the paper material (Cycles on the CPU), restore the original.
+triangles, render a frame with the paper material (Cycles on the CPU), restore the original;
+then a smooth, UV-mapped sphere keeps its UVs, weights and attributes on the cut, and a
+duplicate of it has a document of its own.
 Any failed check raises: Blender exits with status 1 (--python-exit-code)."""
 import json
 import os
@@ -305,6 +307,144 @@ n_cut = len(bull.data.polygons)
 bpy.ops.jianzhi.apply()
 check(not bull.jianzhi.enabled and len(bull.data.polygons) == n_cut and boundary_loops(bull)[0] > 0,
       "apply: the cut stays as a plain mesh")
+# the artist's data on the cut: a smooth UV sphere of two materials, with a vertex group, a point
+# attribute and a corner colour, keeps them all. Expected values from the base mesh alone: each
+# cut face's base triangle is the one that holds its centre (a BVH of the base's own triangles,
+# so a quad's two triangles keep their polygon's loops), a corner's values the base's at a corner
+# the cut kept and the barycentric mix of its triangle's at a new one
+from mathutils.bvhtree import BVHTree  # noqa: E402
+from mathutils.geometry import barycentric_transform  # noqa: E402
+
+for o in list(bpy.data.objects):
+    bpy.data.objects.remove(o)
+bpy.ops.mesh.primitive_uv_sphere_add(segments=48, ring_count=24, radius=1.0, location=(4.0, 0.0, 0.0))
+ball = bpy.context.active_object
+me = ball.data
+rng = np.random.default_rng(3)
+me.polygons.foreach_set("use_smooth", np.ones(len(me.polygons), bool))
+for mat_name in ("ball red", "ball blue"):
+    me.materials.append(bpy.data.materials.new(mat_name))
+centres = np.empty(3 * len(me.polygons), np.float32)
+me.polygons.foreach_get("center", centres)
+me.polygons.foreach_set("material_index", (centres.reshape(-1, 3)[:, 0] > 0.02).astype(np.int32))
+spine = ball.vertex_groups.new(name="spine")
+base_weights = rng.random(len(me.vertices)).astype(np.float32)
+for i, wt in enumerate(base_weights.tolist()):
+    spine.add([i], wt, "REPLACE")
+base_weights = np.array([v.groups[0].weight for v in me.vertices])  # as Blender keeps them
+base_heat = rng.random(len(me.vertices)).astype(np.float32)
+me.attributes.new("heat", "FLOAT", "POINT").data.foreach_set("value", base_heat)
+base_paint = rng.random(4 * len(me.loops)).astype(np.float32)
+me.attributes.new("paint", "FLOAT_COLOR", "CORNER").data.foreach_set("color", base_paint)
+base_paint = base_paint.reshape(-1, 4)
+me.update()
+me.calc_loop_triangles()
+base_co = np.array([v.co for v in me.vertices], np.float64)
+base_tris = [(tuple(t.vertices), tuple(t.loops), t.polygon_index) for t in me.loop_triangles]
+base_uv = np.array([d.uv for d in me.uv_layers[0].data], np.float64)
+base_material = [p.material_index for p in me.polygons]
+base_faces = len(me.polygons)
+check(len(me.uv_layers) == 1 and len(base_tris) > base_faces, f"a UV sphere of {base_faces} polygons "
+      f"({len(base_tris)} triangles), smooth, two materials, a vertex group, a point and a corner attribute")
+bpy.ops.jianzhi.place(pattern="eye1", location=(4.0, -1.0, 0.1), scale=0.12)
+check(ball.jianzhi.placements[0].status.startswith("cut"), "an eye is cut into the sphere: " +
+      ball.jianzhi.placements[0].status)
+cut = ball.data
+check(len(cut.polygons) != base_faces and boundary_loops(ball)[0] >= 2, f"the cut mesh has {len(cut.polygons)} faces")
+smooth = np.empty(len(cut.polygons), bool)
+cut.polygons.foreach_get("use_smooth", smooth)
+check(smooth.all(), "every cut face is smooth, as the sphere's faces were")
+check([uv.name for uv in cut.uv_layers] == ["UVMap"] and [g.name for g in ball.vertex_groups] == ["spine"] and
+      "heat" in cut.attributes and "paint" in cut.attributes, "the cut mesh has the UV map, the vertex group and "
+      "the attributes by name")
+bvh = BVHTree.FromPolygons(base_co.tolist(), [t[0] for t in base_tris])
+cut_co = np.array([v.co for v in cut.vertices], np.float64)
+cut_uv = np.array([d.uv for d in cut.uv_layers["UVMap"].data], np.float64)
+cut_paint = np.array([d.color for d in cut.attributes["paint"].data], np.float64)
+cut_heat = np.array([d.value for d in cut.attributes["heat"].data], np.float64)
+cut_weights = np.array([v.groups[0].weight if len(v.groups) else 0.0 for v in cut.vertices])
+base_index = {tuple(p): i for i, p in enumerate(base_co.astype(np.float32).tolist())}
+
+
+def mixed(p, tri, values):
+    """The values at triangle tri's corners mixed at point p (each component by itself)."""
+    a, b, c = (mathutils.Vector(base_co[k]) for k in tri[0])
+    out = []
+    for comp in range(values.shape[1]):
+        va, vb, vc = (mathutils.Vector((values[k, comp], 0, 0)) for k in tri[1])
+        out.append(barycentric_transform(mathutils.Vector(p), a, b, c, va, vb, vc)[0])
+    return np.array(out)
+
+
+kept_err = new_err = 0.0
+new_corners = wrong_material = 0
+vertex_tri = {}
+for poly in cut.polygons:
+    ids = list(poly.vertices)
+    _, _, t, dist = bvh.find_nearest(mathutils.Vector(cut_co[ids].mean(axis=0)))
+    tri = base_tris[t]
+    wrong_material += poly.material_index != base_material[tri[2]]
+    for li, vi in zip(poly.loop_indices, ids):
+        vertex_tri.setdefault(vi, tri)
+        at = [k for k, bv in enumerate(tri[0]) if base_index.get(tuple(cut_co[vi].astype(np.float32).tolist())) == bv]
+        if at:  # a corner the cut kept: the base's values as they were
+            base_loop = tri[1][at[0]]
+            kept_err = max(kept_err, np.abs(cut_uv[li] - base_uv[base_loop]).max(),
+                           np.abs(cut_paint[li] - base_paint[base_loop]).max())
+        else:
+            new_corners += 1
+            uv_expected = mixed(cut_co[vi], (tri[0], tri[1]), base_uv)
+            paint_expected = mixed(cut_co[vi], (tri[0], tri[1]), base_paint)
+            new_err = max(new_err, np.abs(cut_uv[li] - uv_expected).max(), np.abs(cut_paint[li] - paint_expected).max())
+check(wrong_material == 0, "each cut face has the material of the polygon its base triangle came from")
+check(kept_err == 0.0, "UVs and corner colours at the corners the cut kept are the base's, bit for bit")
+check(new_corners > 0 and new_err < 1e-6, f"at the {new_corners} corners the cut made they are interpolated in "
+      f"their base triangle (largest difference {new_err:.1e})")
+wkept = wnew = 0.0
+new_vertices = 0
+for vi, tri in vertex_tri.items():
+    bv = base_index.get(tuple(cut_co[vi].astype(np.float32).tolist()))
+    if bv is not None:
+        wkept = max(wkept, abs(cut_weights[vi] - base_weights[bv]), abs(cut_heat[vi] - base_heat[bv]))
+    else:
+        new_vertices += 1
+        per_vertex = np.stack([base_weights, base_heat], axis=1)
+        e = mixed(cut_co[vi], (tri[0], tri[0]), per_vertex)
+        wnew = max(wnew, abs(cut_weights[vi] - e[0]), abs(cut_heat[vi] - e[1]))
+check(wkept == 0.0 and new_vertices > 0 and wnew < 1e-6, f"vertex weights and the point attribute: the base's at "
+      f"kept vertices, interpolated at the {new_vertices} new ones (largest difference {wnew:.1e})")
+ball.jianzhi.placements[0].scale = 0.14
+check(boundary_loops(ball)[0] >= 2 and [g.name for g in ball.vertex_groups] == ["spine"] and
+      len(ball.data.uv_layers) == 1 and all(p.use_smooth for p in ball.data.polygons),
+      "after a live edit the data is carried again")
+
+# a duplicate (Shift+D) gets its own uid, session and base mesh: edited alone it leaves the
+# original's mesh as it was, and Remove gives each its own original mesh back
+bpy.ops.object.select_all(action="DESELECT")
+ball.select_set(True)
+bpy.context.view_layer.objects.active = ball
+bpy.ops.object.duplicate()
+twin = bpy.context.active_object
+check(twin.name != ball.name and twin.jianzhi.enabled, f"duplicate: {twin.name}")
+ball_mesh = np.array([v.co for v in ball.data.vertices])
+ball_rim = boundary_loops(ball)[1]
+twin.jianzhi.placements[0].scale = 0.2
+bpy.context.view_layer.update()  # the depsgraph handler rebuilds every jianzhi object
+check(twin.jianzhi.uid != ball.jianzhi.uid and document.session(twin) is not document.session(ball) and
+      twin.jianzhi.base_mesh != ball.jianzhi.base_mesh and twin.data != ball.data,
+      "the duplicate has its own uid, session, base mesh and cut mesh")
+check(boundary_loops(twin)[1] > 1.2 * ball_rim, "the duplicate's edit re-cut it")
+check(np.array_equal(np.array([v.co for v in ball.data.vertices]), ball_mesh) and
+      abs(boundary_loops(ball)[1] - ball_rim) < 1e-9, "the original's mesh is as it was")
+bpy.context.view_layer.objects.active = twin
+bpy.ops.jianzhi.remove()
+check(len(twin.data.polygons) == base_faces and twin.data != ball.jianzhi.base_mesh and ball.jianzhi.enabled,
+      "remove on the duplicate: its own original mesh back, the original's base mesh untouched")
+bpy.context.view_layer.objects.active = ball
+bpy.ops.jianzhi.remove()
+check(len(ball.data.polygons) == base_faces and ball.data != twin.data and len(ball.data.uv_layers) == 1,
+      "remove on the original: its original mesh, not the duplicate's")
+
 bpy.ops.preferences.addon_disable(module="jianzhi_blender")
 check(not hasattr(bpy.types.Object, "jianzhi") and not hasattr(bpy.types, "VIEW3D_PT_jianzhi"),
       "the add-on disables cleanly")

@@ -39,6 +39,17 @@ def triangle_keys(v, f):
     return np.array(rows)
 
 
+def sourced_triangle_keys(v, f, source):
+    """triangle_keys with each triangle's base face after its corners: equal for the same
+    triangles lying in the same base faces, in any order."""
+    rows = []
+    for tri, src in zip(v[f].tolist(), source.tolist()):
+        k = min(range(3), key=lambda i: tri[i])
+        rows.append(sum(tri[k:] + tri[:k], []) + [src])
+    rows.sort()
+    return np.array(rows)
+
+
 def bull_arrays():
     return read_obj(BULL)
 
@@ -146,6 +157,17 @@ def test_live_arrays_are_the_same_triangles(bull):
         pairs = np.sort(np.stack([lf, np.roll(lf, -1, axis=1)], axis=2).reshape(-1, 2), axis=1)
         assert np.array_equal(le[lc.ravel()], pairs) and len(le) == len(np.unique(pairs, axis=0))
         assert s.live_arrays()[0].__array_interface__["data"][0] == lv.__array_interface__["data"][0]
+        # live_face_source: per live face the base face it lies in, as face_source says of the
+        # same triangle in the compacted order
+        ls = s.live_face_source()
+        assert ls.dtype == np.int32 and len(ls) == len(lf) and not ls.flags.writeable
+        assert np.array_equal(sourced_triangle_keys(lv, lf, ls), sourced_triangle_keys(s.vertices, s.faces, s.face_source))
+        # live_vertex_source: a base vertex where it is one (the same point), -1 where a cut made it
+        vs = s.live_vertex_source()
+        assert vs.dtype == np.int32 and len(vs) == len(lv) and not vs.flags.writeable
+        kept = vs >= 0
+        assert np.array_equal(lv[kept], v[vs[kept]]) and len(np.unique(vs[kept])) == kept.sum()
+        assert (~kept).any()
         doc = copy.deepcopy(doc)
         doc["placements"][edit]["scale"] *= 1.2
         s.update(doc)
@@ -321,7 +343,8 @@ def test_docstrings_everywhere():
     for name in ("patterns", "read_mesh", "pick", "render"):
         assert getattr(jianzhi, name).__doc__, name
     for name in ("update", "vertices", "faces", "face_source", "status", "export", "export_cut_svgs",
-                 "render", "closest_anchor", "rim", "anchors"):
+                 "render", "closest_anchor", "rim", "anchors", "live_arrays", "live_face_source",
+                 "live_vertex_source"):
         assert getattr(jianzhi.Session, name).__doc__, name
     stub = os.path.join(os.path.dirname(jianzhi.__file__), "jianzhi.pyi")
     assert os.path.exists(stub)

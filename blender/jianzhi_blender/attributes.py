@@ -1,0 +1,264 @@
+"""The artist's mesh data carried from the base mesh onto the cut: per face the smooth flag and
+the material of the polygon its base triangle came from; per corner every UV map and the
+colour and other corner attributes; per vertex the vertex-group weights and point attributes.
+
+The base faces are Blender's own triangles of the base mesh (loop_triangles: a quad's or an
+n-gon's triangles name that polygon's loops), and every cut face lies in the plane of the base
+triangle it came from (Session.live_face_source). So a corner's barycentric coordinates in that
+triangle give its UVs and colours, and a vertex the cut made takes its weights from any face
+around it (faces of different base triangles agree along the edge they share). A corner or
+vertex the cut kept is the base vertex (Session.live_vertex_source) and keeps its values as
+they were, bit for bit. Everything is numpy over whole arrays: a live edit pays a few array
+passes per attribute, not a Python step per element.
+
+Not carried: edge data (seams, sharp edges, creases: the cut makes new edges), custom split
+normals, string attributes."""
+import itertools
+
+import bpy
+import numpy as np
+
+# data_type -> (the property foreach_get reads, numpy type, components, interpolated). Integer
+# and boolean values are not interpolated: a new corner takes the nearest corner's value.
+_VALUES = {
+    "FLOAT": ("value", np.float32, 1, True),
+    "FLOAT2": ("vector", np.float32, 2, True),
+    "FLOAT_VECTOR": ("vector", np.float32, 3, True),
+    "FLOAT_COLOR": ("color", np.float32, 4, True),
+    "BYTE_COLOR": ("color", np.float32, 4, True),
+    "INT": ("value", np.int32, 1, False),
+    "INT8": ("value", np.int32, 1, False),
+    "INT32_2D": ("value", np.int32, 2, False),
+    "BOOLEAN": ("value", np.bool_, 1, False),
+}
+# What the polygons' fields or the geometry itself carry (Blender 4 shows them as attributes).
+_OWN = {"position", "sharp_face", "material_index"}
+
+try:  # bpy.ops without its view-layer update before and after each call (see _to_vertex_group)
+    from _bpy import ops as _ops
+    _op_call = _ops.call
+except (ImportError, AttributeError):
+    _op_call = None
+
+
+def _get(collection, prop, count, dtype, width=1):
+    a = np.empty(count * width, dtype)
+    if count:
+        collection.foreach_get(prop, a)
+    return a.reshape(count, width) if width > 1 else a
+
+
+class BaseAttributes:
+    """What the base mesh carries, read once per session, per base triangle where it is a
+    face's or a corner's."""
+
+    def __init__(self, me, triangles):
+        me.calc_loop_triangles()
+        nt = len(me.loop_triangles)
+        if nt != len(triangles):
+            raise ValueError("jianzhi: the base mesh's triangles changed under its session")
+        self.tri_poly = _get(me.loop_triangles, "polygon_index", nt, np.int32)
+        self.tri_loops = _get(me.loop_triangles, "loops", nt, np.int32, 3)
+        npoly = len(me.polygons)
+        self.smooth = _get(me.polygons, "use_smooth", npoly, np.bool_)[self.tri_poly]
+        self.material = _get(me.polygons, "material_index", npoly, np.int32)[self.tri_poly]
+        nloops = len(me.loops)
+        self.uvs = [(uv.name, _get(uv.data, "uv", nloops, np.float32, 2)) for uv in me.uv_layers]
+        self.uv_active = me.uv_layers.active.name if me.uv_layers.active else None
+        self.uv_render = next((uv.name for uv in me.uv_layers if uv.active_render), None)
+        uv_names = {name for name, _ in self.uvs}
+        self.attributes = []  # (name, domain, data_type, values: per vertex, loop or base triangle)
+        for a in me.attributes:
+            spec = _VALUES.get(a.data_type)
+            if (spec is None or a.name.startswith(".") or a.name in _OWN or a.name in uv_names or
+                    a.domain not in ("POINT", "CORNER", "FACE")):
+                continue
+            prop, dtype, width, _ = spec
+            values = _get(a.data, prop, len(a.data), dtype, width)
+            if a.domain == "FACE":
+                values = values[self.tri_poly]
+            self.attributes.append((a.name, a.domain, a.data_type, values))
+        colours = getattr(me, "color_attributes", None)
+        self.colour_active = self.colour_render = None
+        if colours is not None:
+            active = getattr(colours, "active_color", None)
+            self.colour_active = active.name if active is not None else None
+            k = getattr(colours, "render_color_index", -1)
+            self.colour_render = colours[k].name if 0 <= k < len(colours) else None
+        self._read_groups(me)
+
+    def _read_groups(self, me):
+        """The vertex groups' names and flags (held by the mesh, read through an object: a mesh
+        alone does not show them) and their weights as a dense vertices x groups array. Blender
+        has no bulk read of weights: one pass over the vertices, once per session."""
+        probe = bpy.data.objects.new("jianzhi vertex groups", me)
+        try:
+            self.groups = [(g.name, g.lock_weight) for g in probe.vertex_groups]
+            self.group_active = probe.vertex_groups.active_index
+        finally:
+            bpy.data.objects.remove(probe)
+        self.weights = None
+        if not self.groups:
+            return
+        verts = me.vertices
+        counts = np.fromiter((len(v.groups) for v in verts), np.int64, len(verts))
+        pairs = np.fromiter(itertools.chain.from_iterable((g.group, g.weight) for v in verts for g in v.groups),
+                            np.float64, 2 * int(counts.sum()))
+        rows = np.repeat(np.arange(len(verts)), counts)
+        cols = pairs[0::2].astype(np.int64)
+        keep = cols < len(self.groups)
+        self.weights = np.zeros((len(verts), len(self.groups)), np.float32)
+        self.weights[rows[keep], cols[keep]] = pairs[1::2][keep]
+
+
+def corner_weights(base_vertices, tri, v, f, vsrc):
+    """Per cut corner (faces f of vertices v) its barycentric coordinates in its face's base
+    triangle (base vertex ids tri, m x 3): m x 3 x 3. A corner that is one of the triangle's own
+    vertices gets exactly that vertex; the others are solved in the triangle's plane."""
+    same = vsrc[f][:, :, None] == tri[:, None, :]
+    w = same.astype(np.float64)
+    j, c = np.nonzero(~same.any(axis=2))
+    if len(j):
+        w[j, c] = barycentric(v[f[j, c]], base_vertices[tri[j]])
+    return w
+
+
+def barycentric(p, t):
+    """Barycentric coordinates of points p (k x 3) in triangles t (k x 3 x 3), from the normal
+    equations of p - t0 = b (t1 - t0) + c (t2 - t0); a degenerate triangle gives its nearest corner."""
+    e0, e1, d = t[:, 1] - t[:, 0], t[:, 2] - t[:, 0], p - t[:, 0]
+    d00, d01, d11 = (e0 * e0).sum(1), (e0 * e1).sum(1), (e1 * e1).sum(1)
+    d20, d21 = (d * e0).sum(1), (d * e1).sum(1)
+    den = d00 * d11 - d01 * d01
+    with np.errstate(divide="ignore", invalid="ignore"):
+        b = (d11 * d20 - d01 * d21) / den
+        c = (d00 * d21 - d01 * d20) / den
+    w = np.stack([1 - b - c, b, c], axis=1)
+    bad = ~np.isfinite(w).all(axis=1) | (np.abs(den) <= 1e-30 * (d00 * d11 + 1e-300))
+    if bad.any():
+        near = np.linalg.norm(t[bad] - p[bad][:, None, :], axis=2).argmin(axis=1)
+        w[bad] = np.eye(3)[near]
+    return w
+
+
+def _mix(values, ids, w, interpolated):
+    """values (N x k or N) at base ids (r x 3) mixed by weights w (r x 3): interpolated, or the
+    value at the corner of the largest weight."""
+    if not interpolated:
+        return values[np.take_along_axis(ids, w.argmax(axis=1)[:, None], axis=1)[:, 0]]
+    g = values[ids].astype(np.float64)
+    if g.ndim == 2:
+        return (w * g).sum(axis=1)
+    return np.einsum("rj,rjk->rk", w, g)
+
+
+def _is_paper(me):
+    m = me.materials[0] if len(me.materials) else None
+    return m is not None and m.get("jianzhi_paper") == 1
+
+
+def _to_vertex_group(obj):
+    """The mesh's active attribute becomes a vertex group of its name (Blender's own Convert
+    Attribute, in C over every vertex: Blender has no bulk write of weights). Called without
+    bpy.ops' view-layer update before and after the call, which would evaluate the whole scene
+    per group; the mesh is updated once after the transfer."""
+    with bpy.context.temp_override(object=obj, active_object=obj):
+        if _op_call is not None:
+            try:
+                _op_call("geometry.attribute_convert", None, {"mode": "VERTEX_GROUP"})
+                return
+            except TypeError:  # another Blender's signature
+                pass
+        bpy.ops.geometry.attribute_convert(mode="VERTEX_GROUP")
+
+
+def _new_attribute(me, name, data_type, domain, values):
+    a = me.attributes.new(name, data_type, domain)
+    prop, dtype = _VALUES[data_type][:2]
+    a.data.foreach_set(prop, np.ascontiguousarray(values, dtype).ravel())
+    return a
+
+
+def transfer(obj, me, base, base_vertices, base_triangles, s):
+    """base's data onto me, the mesh write_mesh just filled from session s's live arrays (its
+    geometry written, me.update() not yet called). obj: the object whose data me is (vertex
+    groups are written through it)."""
+    v, f = s.live_arrays()[:2]
+    src, vsrc = s.live_face_source(), s.live_vertex_source()
+    m, n = len(f), len(v)
+    if m == 0:
+        return
+    tri = base_triangles[src]
+    w = corner_weights(base_vertices, tri, v, f, vsrc)
+
+    me.polygons.foreach_set("use_smooth", base.smooth[src])
+    if not _is_paper(me):  # the paper look is one material (the rim modifier adds the gold)
+        me.polygons.foreach_set("material_index", base.material[src])
+
+    # per vertex: a kept vertex is its base vertex; a new one is interpolated at one of its corners
+    kept = vsrc >= 0
+    new = np.flatnonzero(~kept)
+    corner = np.empty(n, np.int64)
+    corner[f.ravel()] = np.arange(3 * m)
+    new_w = w.reshape(-1, 3)[corner[new]]
+    new_ids = tri[corner[new] // 3]
+
+    def per_vertex(values, interpolated):
+        out = np.empty((n,) + values.shape[1:], values.dtype if not interpolated else np.float64)
+        out[kept] = values[vsrc[kept]]
+        if len(new):
+            out[new] = _mix(values, new_ids, new_w, interpolated)
+        return out
+
+    loops = base.tri_loops[src]  # m x 3: the base loops of each face's base triangle
+
+    def per_corner(values, interpolated):
+        if not interpolated:
+            pick = np.take_along_axis(loops, w.argmax(axis=2), axis=1)
+            return values[pick.ravel()]
+        g = values[loops].astype(np.float64)  # m x 3 (x k)
+        if g.ndim == 2:
+            return np.matmul(w, g[:, :, None]).reshape(3 * m)
+        return np.matmul(w, g).reshape(3 * m, -1)
+
+    # vertex groups first: each is made from an attribute of its own name
+    if base.groups:
+        if len(obj.vertex_groups):
+            obj.vertex_groups.clear()
+        weights = np.ascontiguousarray(per_vertex(base.weights, True).T, np.float32)
+        for k, (name, _) in enumerate(base.groups):
+            me.attributes.active = _new_attribute(me, name, "FLOAT", "POINT", weights[k])
+            _to_vertex_group(obj)
+        for g, (_, lock) in zip(obj.vertex_groups, base.groups):
+            g.lock_weight = lock
+        obj.vertex_groups.active_index = base.group_active
+
+    for name, uv in base.uvs:
+        layer = me.uv_layers.new(name=name, do_init=False)
+        layer.data.foreach_set("uv", per_corner(uv, True).astype(np.float32).ravel())
+    for name, _ in base.uvs:
+        layer = me.uv_layers.get(name)
+        if layer is not None:
+            if name == base.uv_active:
+                me.uv_layers.active = layer
+            if name == base.uv_render:
+                layer.active_render = True
+
+    for name, domain, data_type, values in base.attributes:
+        interpolated = _VALUES[data_type][3]
+        if domain == "POINT":
+            out = per_vertex(values, interpolated)
+        elif domain == "CORNER":
+            out = per_corner(values, interpolated)
+        else:
+            out = values[src]
+        _new_attribute(me, name, data_type, domain, out)
+    colours = getattr(me, "color_attributes", None)
+    if colours is not None:
+        try:
+            if base.colour_active in colours:
+                colours.active_color = colours[base.colour_active]
+            if base.colour_render in colours:
+                colours.render_color_index = list(colours).index(colours[base.colour_render])
+        except (AttributeError, TypeError):  # another Blender's names for them
+            pass
