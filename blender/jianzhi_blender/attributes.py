@@ -111,16 +111,18 @@ class BaseAttributes:
         self.weights[rows[keep], cols[keep]] = pairs[1::2][keep]
 
 
-def corner_weights(base_vertices, tri, v, f, vsrc):
-    """Per cut corner (faces f of vertices v) its barycentric coordinates in its face's base
-    triangle (base vertex ids tri, m x 3): m x 3 x 3. A corner that is one of the triangle's own
-    vertices gets exactly that vertex; the others are solved in the triangle's plane."""
-    same = vsrc[f][:, :, None] == tri[:, None, :]
-    w = same.astype(np.float64)
-    j, c = np.nonzero(~same.any(axis=2))
-    if len(j):
-        w[j, c] = barycentric(v[f[j, c]], base_vertices[tri[j]])
-    return w
+class CornerWeights:
+    """Where each cut corner (faces f of vertices v) lies in its face's base triangle (base
+    vertex ids tri, m x 3). A corner that is one of the triangle's own vertices is that vertex
+    (kept: at[j, c] names which, k in 0..2); the others (new, rows j, c) have barycentric
+    coordinates w (r x 3) solved in the triangle's plane, and at[j, c] their largest."""
+
+    def __init__(self, base_vertices, tri, v, f, vsrc):
+        same = vsrc[f][:, :, None] == tri[:, None, :]
+        self.at = same.argmax(axis=2)
+        self.j, self.c = np.nonzero(~same.any(axis=2))
+        self.w = barycentric(v[f[self.j, self.c]], base_vertices[tri[self.j]])
+        self.at[self.j, self.c] = self.w.argmax(axis=1)
 
 
 def barycentric(p, t):
@@ -189,37 +191,38 @@ def transfer(obj, me, base, base_vertices, base_triangles, s):
     if m == 0:
         return
     tri = base_triangles[src]
-    w = corner_weights(base_vertices, tri, v, f, vsrc)
+    cw = CornerWeights(base_vertices, tri, v, f, vsrc)
 
     me.polygons.foreach_set("use_smooth", base.smooth[src])
     if not _is_paper(me):  # the paper look is one material (the rim modifier adds the gold)
         me.polygons.foreach_set("material_index", base.material[src])
 
-    # per vertex: a kept vertex is its base vertex; a new one is interpolated at one of its corners
+    # per vertex: a kept vertex is its base vertex; a new one is mixed at one of its corners
+    # (the corners of a new vertex are all new)
     kept = vsrc >= 0
     new = np.flatnonzero(~kept)
-    corner = np.empty(n, np.int64)
-    corner[f.ravel()] = np.arange(3 * m)
-    new_w = w.reshape(-1, 3)[corner[new]]
-    new_ids = tri[corner[new] // 3]
+    if len(new):
+        corner = np.full(n, -1, np.int64)
+        corner[f[cw.j, cw.c]] = np.arange(len(cw.j))
+        new_w = cw.w[corner[new]]
+        new_ids = tri[cw.j[corner[new]]]
 
     def per_vertex(values, interpolated):
-        out = np.empty((n,) + values.shape[1:], values.dtype if not interpolated else np.float64)
+        out = np.empty((n,) + values.shape[1:], np.float64 if interpolated else values.dtype)
         out[kept] = values[vsrc[kept]]
         if len(new):
             out[new] = _mix(values, new_ids, new_w, interpolated)
         return out
 
     loops = base.tri_loops[src]  # m x 3: the base loops of each face's base triangle
+    at_loop = np.take_along_axis(loops, cw.at, axis=1).ravel()  # per cut corner: its base loop
+    new_corners = 3 * cw.j + cw.c
 
     def per_corner(values, interpolated):
-        if not interpolated:
-            pick = np.take_along_axis(loops, w.argmax(axis=2), axis=1)
-            return values[pick.ravel()]
-        g = values[loops].astype(np.float64)  # m x 3 (x k)
-        if g.ndim == 2:
-            return np.matmul(w, g[:, :, None]).reshape(3 * m)
-        return np.matmul(w, g).reshape(3 * m, -1)
+        out = values[at_loop]  # kept corners exactly; new ones at their nearest corner
+        if interpolated and len(new_corners):
+            out[new_corners] = _mix(values, loops[cw.j], cw.w, True)
+        return out
 
     # vertex groups first: each is made from an attribute of its own name
     if base.groups:
