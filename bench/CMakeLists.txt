@@ -16,7 +16,7 @@ endforeach()
 if(TARGET bench_lscm)
   target_link_libraries(bench_lscm PRIVATE CGAL::CGAL)
 endif()
-# The viewer benchmark drives `jianzhi view` under xvfb-run and times the session in-process.
+# The viewer benchmark drives `jianzhi view` under xvfb-run and times its edits in-process.
 if(TARGET bench_viewer)
   target_link_libraries(bench_viewer PRIVATE jz_app)
   target_compile_definitions(bench_viewer PRIVATE JZ_BINARY="$<TARGET_FILE:jianzhi>")

@@ -1,8 +1,8 @@
-// Chart quality over random placements (issue 10.6): on the closed meshes of tests/data and
-// ../shared/meshes (or --meshes=DIR), random anchors (area-weighted), rotations, patterns and
+// Chart quality over random placements: on the closed meshes of tests/data and of the folder
+// JZ_SHARED_MESHES names (or --meshes=DIR), random anchors (area-weighted), rotations, patterns and
 // scales of 1-10% of the bounding-box diagonal, with a fixed seed. Every placement is prepared
 // twice in the same run: "before" = LSCM of the grown region only (scene::PlaceOptions::
-// lscmOnlyCharts, the choice before this change) and "after" = scene/chart_policy.h; then
+// lscmOnlyCharts, the baseline) and "after" = scene/chart_policy.h; then
 // cut (trim::cutPattern) so the table shows the real removed 3D area, not the prediction.
 // Prints, per mesh and in total: refusals, percentiles of hole area / pattern area, the share
 // within [0.67, 1.5], the farthest reach; then Google Benchmark times one chart choice. Exits 1
@@ -158,7 +158,7 @@ void printRow(const char* name, const char* when, const Tally& t) {
 
 bool verbose = false;  // --verbose: every refusal and every cut outside [0.67, 1.5], in full
 
-// Issue 10.6's targets over every placement of the run ("after"): refusals <= 3% and the hole
+// The chart policy's targets over every placement of the run ("after"): refusals <= 3% and the hole
 // within [0.67, 1.5] of the pattern's area in >= 99% of the cuts. Returns whether both hold.
 bool targetsMet(const Tally& t) {
   std::size_t inside = 0;

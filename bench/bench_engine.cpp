@@ -1,11 +1,11 @@
-// The local-edit engine against the global method, and edits in a scene (issue "local edits").
+// The local-edit engine against the global method, and edits in a scene (docs/architecture.md).
 //   footprint/N     one circular pattern (8 crescents, radius about 0.45) cut into the unit
 //                   icosphere of about N faces by scene::Engine (operation only), and beside it
 //                   CGAL 5.5's PMP::corefine_and_compute_difference with the same crescents
 //                   extruded into prisms along the normal at the anchor: same footprint, same run
 //   region/N        the same pattern scaled so its region has about 1.2k faces on every mesh:
 //                   a local cut must cost what its region costs (time(1M) / time(10k))
-//   bunny_edit      20 placements on the 75k-face bunny (../shared/meshes), then 100 random
+//   bunny_edit      20 placements on the 75k-face bunny (JZ_SHARED_MESHES), then 100 random
 //                   edits (move a few faces over, scale x1.1, change one parameter): median per edit
 //   bunny_edit_3_failing  30 such edits after 3 placements that cannot be cut (their regions
 //                   grow and every chart is refused): kept failures (the engine's default)

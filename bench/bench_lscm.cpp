@@ -1,6 +1,6 @@
 // LSCM (param/lscm.h) against CGAL's LSCM_parameterizer_3 on the same disks, in the same
 // run: caps of a subdivided sphere with about 1k, 10k and 40k faces, and a 3k-face region of
-// the refined elephant when ../shared/meshes is there. Both pin two vertices and solve the
+// the refined elephant when JZ_SHARED_MESHES holds it. Both pin two vertices and solve the
 // same least-squares problem (CGAL through Eigen's sparse solver as well). tutte_arap: the
 // fold-free fallback (Tutte + ARAP) on the same disks, with LSCM as its baseline.
 #include <benchmark/benchmark.h>

@@ -16,7 +16,7 @@ TriangleSoup icosphere(std::size_t faces);
 /// The v and f lines of an OBJ as a soup. Throws jz::Error(IoError / ParseError).
 TriangleSoup loadObj(const std::filesystem::path& path);
 
-/// ../shared/meshes/<name> when the build defines JZ_SHARED_MESHES and the file exists;
+/// JZ_SHARED_MESHES/<name> (a folder beside the checkout, bench/CMakeLists.txt) if it exists;
 /// benchmarks on shared meshes skip themselves otherwise.
 std::optional<std::filesystem::path> sharedMesh(const std::string& name);
 

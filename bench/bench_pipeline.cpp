@@ -1,5 +1,5 @@
 // CPU pipeline stages of one placement (paper §4.1, §5.1, §5.3) on meshes of about 10k, 100k
-// and 1M faces: icospheres (always) and real meshes from ../shared/meshes when present.
+// and 1M faces: icospheres (always) and real meshes from JZ_SHARED_MESHES when present.
 // The eye is sized to a fixed fraction of the model, so finer meshes give larger regions;
 // each benchmark reports the region's face count as a counter.
 //   region   circular region growth (CPU distances) + hole filling + topology check

@@ -1,4 +1,4 @@
-// Regions of §4.2 (issue 9) at a fixed region size on icospheres of 20k / 82k / 330k / 1.3M
+// Regions of §4.2 at a fixed region size on icospheres of 20k / 82k / 330k / 1.3M
 // faces: the region spans the same number of faces on every mesh (its size in model units
 // shrinks with the edge length), so its cost should not grow with the mesh.
 //   strip      central line of 40 edge lengths, width 12 edge lengths (Euclidean / geodesic)

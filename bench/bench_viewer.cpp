@@ -1,4 +1,4 @@
-// The viewer's interactive loop (issue 7), measured from scripted input:
+// The viewer's interactive loop, measured from scripted input:
 //   drag      frames per second while a circular pattern is dragged across a ~100k-face
 //             icosphere at 1280x720 (the stencil preview recomputed off the frame), drawing
 //             only the preview's rectangle or every frame whole (--full-redraw, the baseline
@@ -9,7 +9,7 @@
 //   idle      CPU seconds the viewer spends per second of wall time while nothing happens;
 //   offscreen the offscreen renderer drawing the same sphere (the same mesh pass), same run;
 //   cut       the cut on release for a circular pattern on the 75k-face bunny
-//             (../shared/meshes/cgal_bunny00.obj when present), against scene::recompute of
+//             (JZ_SHARED_MESHES/cgal_bunny00.obj when present), against scene::recompute of
 //             the same document in the same run.
 // The viewer runs as `xvfb-run -a jianzhi view ... --replay ... --frame-times ...` on lavapipe;
 // while a pattern is dragged the model is drawn once into a cached frame, each frame copies it
@@ -304,7 +304,7 @@ BunnyCase* bunny() {
   return c.get();
 }
 
-// Release = one document edit through the session (engine update), as the viewer does it.
+// Release = one document edit through the EditSession (engine update), as the viewer does it.
 void BM_ViewerCutOnReleaseBunny(benchmark::State& state) {
   BunnyCase* c = bunny();
   if (!c) return state.SkipWithError("cgal_bunny00.obj not found under ../shared/meshes");

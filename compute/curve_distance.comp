@@ -1,5 +1,5 @@
 #version 450
-// Distance from every triangle to a polyline (a strip's central line, issue 9): GPU twin of
+// Distance from every triangle to a polyline (a strip's central line): GPU twin of
 // surface/curve_distance.cpp. Segment-triangle distance as surface/segment_triangle_distance.cpp:
 // 0 when the segment pierces the triangle (Moller-Trumbore), else the least of the segment's
 // ends against the triangle (Ericson §5.1.5) and the triangle's edges against the segment

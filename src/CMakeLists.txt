@@ -1,4 +1,4 @@
-# One static library per module (the design notes). Sources are globbed per folder so a
+# One static library per module (docs/architecture.md). Sources are globbed per folder so a
 # new algorithm is a new file pair, not a CMake edit; the dependency lines below are the
 # module map and are the thing to review.
 function(jz_module name)

@@ -195,7 +195,7 @@ TEST(ChartGuarantee, RandomPlacementsOnTheTestMeshesKeepIt) {
   }
   // The sample is one where LSCM alone goes wrong (else the checks above show nothing)...
   EXPECT_GE(beforeBad, 3u);
-  // ...and the policy meets issue 10.6's targets: refusals <= 3%, the hole within [0.67, 1.5]
+  // ...and the policy meets its targets: refusals <= 3%, the hole within [0.67, 1.5]
   // of the pattern's area in >= 99% of the cuts (here: every one).
   EXPECT_LE(refused * 100, placements * 3) << refused << " of " << placements << " refused";
   EXPECT_GE(inBand * 100, (placements - refused) * 99) << inBand << " of " << placements - refused;

@@ -1,4 +1,4 @@
-// apply with placements that cannot be cut (issue 10.5), without a GPU (--compute cpu, surface
+// apply with placements that cannot be cut, without a GPU (--compute cpu, surface
 // anchors): strict by default (exit 2, nothing written, cut files included); --keep-going cuts
 // the others, names each left out (index, pattern, message) on stderr and in --timings=json,
 // writes every output and exits 4. A region over a quarter of the model is warned about.

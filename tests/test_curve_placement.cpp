@@ -1,4 +1,4 @@
-// Patterns placed along curves and inside drawn regions (§4.2, issue 9), through the engine:
+// Patterns placed along curves and inside drawn regions (§4.2), through the engine:
 // crescent-bars and free-line along a strip, crescent-region filling a drawn boundary, a
 // geodesic circle; every cut is a manifold with one new border loop per pattern loop.
 // The scene format's region keys and their errors (key paths).
@@ -177,7 +177,7 @@ TEST(CurvePlacement, GeodesicCircleCutsLikeTheEuclideanOneOnAFlatPatch) {
   }
 }
 
-// An SVG design (issue 11) inside a drawn region: laid out at the seed in the region's chart,
+// An SVG design inside a drawn region: laid out at the seed in the region's chart,
 // cut with one loop per shape; along a strip it is refused with a message saying what to use.
 TEST(CurvePlacement, SvgDesignGoesInsideADrawnRegionNotAlongAStrip) {
   const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));

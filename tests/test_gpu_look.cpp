@@ -354,7 +354,7 @@ using test::CliRun;
 using test::run;
 
 TEST(LookCli, ApplyPngTakesTheLookOptionsThatRenderTakes) {
-  // `apply --png` used to refuse --look (the README promised it); its PNG in a look given on
+  // `apply --png` takes --look as `render` does (docs/looks.md); its PNG in a look given on
   // the command line is the one `render` draws of the same scene in that look.
   const auto dir = test::freshTempDir("look-apply");
   std::filesystem::copy_file(test::examplePath("cgal_bull.obj"), dir / "bull.obj");

@@ -35,7 +35,7 @@ std::array<int, 3> rgbAt(const Frame& f, int col, int row) {
   return {f.rgba[i], f.rgba[i + 1], f.rgba[i + 2]};
 }
 
-// For looking at the renders (DESIGN.md: "compare renders with a tolerance, and look at them").
+// For looking at the renders: tests compare renders with a tolerance, and people look at them.
 void savePng(const Frame& f, const std::string& name) {
   const auto path = std::filesystem::temp_directory_path() / name;
   io::writePng(path, f.width, f.height, f.rgba);

@@ -1,4 +1,4 @@
-// Dragging a pattern in the viewer (`jianzhi view`, issue 7) under `xvfb-run -a` on lavapipe
+// Dragging a pattern in the viewer (`jianzhi view`) under `xvfb-run -a` on lavapipe
 // with the validation layer: while only the preview moves, the viewer redraws only the
 // preview's rectangle over a composite of the cached model and the UI. A screenshot taken in
 // the middle of the drag must show what a frame drawn whole shows (--full-redraw), and the

@@ -1,4 +1,4 @@
-// The scene's look in the viewer (`jianzhi view`, issue 7) under `xvfb-run -a` on lavapipe
+// The scene's look in the viewer (`jianzhi view`) under `xvfb-run -a` on lavapipe
 // with the validation layer: a flat2d bull over a background image with its silhouette
 // outline, both drawn on the host after readback (render/host_look.h) as `jianzhi render`
 // draws them. The screenshot must match the render of the saved scene, and must not match

@@ -146,7 +146,7 @@ std::string binaryPly(const std::string& format, int corners, std::size_t extraB
   const bool big = format == "binary_big_endian";
   auto put = [&](const void* p, std::size_t n) {
     const char* c = static_cast<const char*>(p);
-    for (std::size_t k = 0; k < n; ++k) s += c[big ? n - 1 - k : k];  // this machine is little-endian
+    for (std::size_t k = 0; k < n; ++k) s += c[big ? n - 1 - k : k];  // x86-64 is little-endian
   };
   for (float v : xyz) put(&v, 4);
   s += char(corners);

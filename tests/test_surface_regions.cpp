@@ -1,4 +1,4 @@
-// Regions of §4.2 and geodesic distance (issue 9): strokes on the surface, strips of constant
+// Regions of §4.2 and geodesic distance: strokes on the surface, strips of constant
 // width, the flood fill inside a drawn boundary, geodesic vs Euclidean growth.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// SVG designs as patterns (issue 11): the path-data and transform grammars, shapes with known
+// SVG designs as patterns: the path-data and transform grammars, shapes with known
 // areas, fill rules, errors that name the element, sizing, the manufacturability check, and a
 // design cut into a plane removing exactly its area.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Patterns smaller than the model's coordinates can represent (issue 10.7): refused with a
+// Patterns smaller than the model's coordinates can represent: refused with a
 // message naming the placement, the scale and the smallest scale that works, never cut into
 // degenerate faces; patterns just above that size cut cleanly. Integer parameters in scene
 // files refuse fractions.

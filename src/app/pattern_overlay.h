@@ -22,9 +22,9 @@ struct PatternOverlay {
 /// Triangles whose corners fall outside the chart are left out.
 PatternOverlay makePatternOverlay(const surface::Mesh& mesh, const scene::PreparedPlacement& prep);
 
-/// Distortion of a chart over some of its faces (DESIGN.md "Units"): sigma1 >= sigma2 are the
-/// singular values of the map from a surface triangle to its chart triangle (chart units are
-/// model units, so sigma1 = sigma2 = 1 is an isometry).
+/// Distortion of a chart over some of its faces (docs/architecture.md, "Units"): sigma1 >= sigma2
+/// are the singular values of the map from a surface triangle to its chart triangle (chart units
+/// are model units, so sigma1 = sigma2 = 1 is an isometry).
 struct ChartDistortion {
   double maxAngle = 1, meanAngle = 1;  // sigma1 / sigma2 (1 = conformal); mean weighted by area
   double minArea = 1, maxArea = 1;     // sigma1 * sigma2 (1 = area kept)

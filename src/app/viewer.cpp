@@ -1070,8 +1070,8 @@ void Viewer::setMirror(std::size_t i, const std::optional<scene::MirrorSpec>& m)
   finishGestures();
   scene::Scene next = session_->doc();
   next.placements[i].mirror = m;
-  // The message is made before the commit: the document is moved into it (UBSan found the
-  // pattern name read from the moved-from scene).
+  // The message is made before the commit: the document is moved into it, and the pattern
+  // name must not be read from the moved-from scene.
   std::string what = std::string(m ? "mirrored" : "unmirrored") + " placement " + std::to_string(i) + " (" +
                      next.placements[i].pattern + ")";
   session_->commit(std::move(next), std::move(what));
@@ -1080,7 +1080,7 @@ void Viewer::setMirror(std::size_t i, const std::optional<scene::MirrorSpec>& m)
 }
 
 namespace {
-// Which drawn region a pattern takes (README "Regions drawn on the model"): a pattern that
+// Which drawn region a pattern takes (docs/regions.md): a pattern that
 // follows a curve follows the stroke, one that takes a region outline fills it.
 std::string drawnRegionOf(const std::string& pattern) {
   const pattern::PatternInfo& info = pattern::patternInfo(pattern);

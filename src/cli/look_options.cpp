@@ -43,7 +43,7 @@ Look LookOptions::resolve(const Look& fromScene) const {
     throw Error(ErrorCode::InvalidArgument, "--silhouette and --no-silhouette: choose one");
   if (silhouette) look.silhouette = true;
   if (noSilhouette) look.silhouette = false;
-  // A negative value is refused, not read as "unset" (it used to be ignored silently).
+  // A negative value is refused, not read as "unset": an option given is never ignored.
   if (thickness) {
     if (!(*thickness >= 0 && std::isfinite(*thickness)))
       throw Error(ErrorCode::InvalidArgument, "--thickness: must be a finite number >= 0");

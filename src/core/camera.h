@@ -1,7 +1,7 @@
 #pragma once
 // Pinhole camera with Vulkan conventions: depth in [0, 1] (GLM_FORCE_DEPTH_ZERO_TO_ONE),
 // projection Y flipped so row 0 is the top of the image, pixel centres at (col+0.5, row+0.5).
-// These conventions were checked against an analytic sphere (DESIGN.md) and are shared by
+// These conventions are tested by unprojecting rendered depth (test_gpu_render) and shared by
 // the renderer, the GPU picking kernel and the CPU twins, so a pixel means the same everywhere.
 #include "core/math.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Flat triangle arrays: the form in which a mesh crosses into the GPU modules, which must
-// not see OpenMesh (DESIGN.md: each dependency in its room).
+// not see OpenMesh (docs/architecture.md: each dependency in its room).
 #include <cstdint>
 #include <vector>
 

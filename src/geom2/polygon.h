@@ -16,7 +16,7 @@ struct Polygon {
   std::vector<Loop> holes;  // clockwise, strictly inside outer
 };
 
-/// A set of pairwise disjoint polygons (DESIGN.md's PolygonSet2).
+/// A set of pairwise disjoint polygons: what a pattern builds.
 using PolygonSet = std::vector<Polygon>;
 
 struct Box2 {

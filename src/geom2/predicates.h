@@ -1,6 +1,6 @@
 #pragma once
-// The 2D predicates every module shares (issue 10.11: one source of truth; the segment
-// tests were written four times with slightly different rules). Plain double arithmetic with
+// The 2D predicates every module shares: one source of truth, so that every segment test in
+// the project follows the same rules. Plain double arithmetic with
 // an optional tolerance; the exact predicates are CGAL's, in cdt.cpp and boolean.cpp.
 #include "core/math.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Distance from every triangle to a polyline on the GPU (compute/curve_distance.comp), the
-// field of a strip region (issue 9); CPU twin: surface/curve_distance.h. Whether to use it:
+// field of a strip region; CPU twin: surface/curve_distance.h. Whether to use it:
 // gpu/compute_policy.h (on lavapipe the CPU twin wins, as for the point distance kernel).
 #include <vector>
 

@@ -5,8 +5,8 @@
 // is assigned over. Handle<vkDestroyDevice> (no parent) does the same for the device itself.
 // Members destroy in reverse order of declaration, so a class declares what others depend on
 // first (memory before the buffer bound to it, the device before what it made).
-// Not vulkan_raii.hpp: 1.2 MB of header that cost 12-15 s and 400 MB per translation unit on
-// this machine against 0.4 s for vulkan.h (measured when this was written).
+// Not vulkan_raii.hpp: 1.2 MB of header, which costs every translation unit that includes it
+// far more compile time and memory than vulkan.h (docs/architecture.md, "Choices measured").
 #include <vulkan/vulkan.h>
 
 #include <type_traits>

@@ -1,7 +1,7 @@
 #pragma once
 // A swapchain on the context's presentation surface (ContextOptions::createSurface). Each
 // image gets its own render-finished semaphore: a semaphore signalled for image i may still be
-// waited on by the presentation engine when another image is acquired (DESIGN.md).
+// waited on by the presentation engine when another image is acquired.
 // FIFO is requested, but some presentation engines (Xvfb) do not hold it to the refresh rate,
 // so the caller caps its frame rate itself.
 #include <vulkan/vulkan.h>

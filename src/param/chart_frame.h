@@ -1,8 +1,8 @@
 #pragma once
-// Fixing the similarity LSCM leaves free (DESIGN.md "Units"): after normalization the anchor
-// is at the chart origin, lengths are model units at the anchor, the chart has the surface's
-// orientation (counter-clockwise seen from outside), and +y is the given 3D "up" direction
-// projected onto the anchor's tangent plane (for screen placement: the screen's up).
+// Fixing the similarity LSCM leaves free (docs/architecture.md, "Units"): after normalization the
+// anchor is at the chart origin, lengths are model units at the anchor, the chart has the
+// surface's orientation (counter-clockwise seen from outside), and +y is the given 3D "up"
+// direction projected onto the anchor's tangent plane (for screen placement: the screen's up).
 #include "param/chart.h"
 #include "surface/mesh.h"
 

@@ -1,8 +1,9 @@
 #pragma once
-// How much a chart stretches the surface: per face the singular values of the affine map
-// 3D triangle -> chart triangle, and over a pattern laid out in the chart the figures a cut
-// through that chart would have (issue 10.6): the 3D area of the hole against the pattern's
-// area, the extremes of the local scale, and how far from the anchor the hole reaches.
+// How much a chart stretches the surface: per face the singular values of the affine map 3D
+// triangle -> chart triangle, and over a pattern laid out in the chart the figures a cut through
+// that chart would have (scene/chart_policy.h judges charts by them): the 3D area of the hole
+// against the pattern's area, the extremes of the local scale, and how far from the anchor the
+// hole reaches.
 #include <array>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters that several patterns share (issue 10.11): each is declared here once, with its
+// Parameters that several patterns share: each is declared here once, with its
 // name, unit and range, and every pattern that has it takes it from here, choosing only its
 // default (and, where the pattern's own words say more, its one-line meaning). So `l_w` means
 // the same and accepts the same values in every pattern, in scene files, `jianzhi patterns`,

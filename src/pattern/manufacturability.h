@@ -1,5 +1,5 @@
 #pragma once
-// Can the design be cut out of one sheet? (issue 11, B6.) Checked on the composed cut (the
+// Can the design be cut out of one sheet? Checked on the composed cut (the
 // pieces that will be removed, pairwise disjoint, outer loops counter-clockwise):
 //  - one piece: the paper left around the cut, within the region, must stay connected. A
 //    cut piece with a hole leaves an island of paper inside it that falls out; so does a

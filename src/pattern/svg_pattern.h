@@ -1,7 +1,7 @@
 #pragma once
-// An SVG design as a pattern ("pattern": "svg" in a scene; issue 11). The design's filled
-// shapes are sampled to the placement's tolerance (model units), combined by their fill rules
-// (nonzero, evenodd), unioned across shapes (overlaps are repaired, not refused), flipped to
+// An SVG design as a pattern ("pattern": "svg" in a scene; docs/svg-designs.md). The design's
+// filled shapes are sampled to the placement's tolerance (model units), combined by their fill
+// rules (nonzero, evenodd), unioned across shapes (overlaps are repaired, not refused), flipped to
 // y up, scaled to the size asked for and centred on the anchor or on a given point; then the
 // manufacturability check (pattern/manufacturability.h) warns or refuses.
 #include <memory>

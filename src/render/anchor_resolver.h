@@ -1,6 +1,6 @@
 #pragma once
-// Screen-space placement (paper §5.3, DESIGN.md "Mapping back"): a placement anchored at a
-// pixel is resolved by rendering the base mesh at the scene camera and reading back depth and
+// Screen-space placement (paper §5.3, docs/architecture.md, "Mapping back"): a placement anchored
+// at a pixel is resolved by rendering the base mesh at the scene camera and reading back depth and
 // triangle ID under that pixel; the reverse-projected point becomes a surface anchor (face +
 // barycentric coordinates), which is what the rest of the pipeline works with.
 #include <vector>

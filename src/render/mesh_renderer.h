@@ -55,7 +55,7 @@ class MeshRenderer {
   /// reads back options.parts. Waits for the device. Throws jz::Error.
   Frame render(const Camera& camera, const RenderOptions& options = {});
   /// The same into frame, reusing its storage: for repeated renders. A fresh 1280x720 frame
-  /// is 11 MB of new pages, which cost about 20 ms of page faults on this 2-core VM.
+  /// is 11 MB of new pages, whose page faults cost more than the copy into them.
   void renderInto(const Camera& camera, const RenderOptions& options, Frame& frame);
 
  private:

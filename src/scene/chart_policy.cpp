@@ -121,7 +121,7 @@ class Chooser {
     return out;
   }
 
-  // The chart's scale calibrated so that the hole has the pattern's area (issue 10.6): where
+  // The chart's scale calibrated so that the hole has the pattern's area: where
   // every chart stretches or squeezes the surface under the pattern unevenly, the scale taken
   // at the anchor (or over the pattern's radius) makes the hole too small or too large; the
   // hole's area is a smooth, decreasing function of the chart's scale f (about f^-2), so a

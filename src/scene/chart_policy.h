@@ -1,12 +1,13 @@
 #pragma once
-// Which chart a placement is cut through (issue 10.6). LSCM first, as the paper (§5.1); when
-// it folds, overlaps, or stretches the surface under the pattern beyond ChartLimits' "good"
-// band: LSCM of a smaller region (the pattern's reach plus a margin, not k * R), then a
-// fold-free chart (Tutte + ARAP, param/tutte.h, param/arap.h) of the smaller and of the full
-// region; when none is in the band, each chart with its scale calibrated to the pattern's area
-// (a few secant steps on the area ratio against the scale). A chart is never used past the guarantee: a hole more than maxAreaRatio times the
-// pattern's area, or reaching farther than maxReach pattern radii from the anchor, is refused
-// with the figures. Deterministic: the same region gives bit-identical charts.
+// Which chart a placement is cut through (docs/architecture.md, "Charts"). LSCM first, as the
+// paper (§5.1); when it folds, overlaps, or stretches the surface under the pattern beyond
+// ChartLimits' "good" band: LSCM of a smaller region (the pattern's reach plus a margin, not
+// k * R), then a fold-free chart (Tutte + ARAP, param/tutte.h, param/arap.h) of the smaller and
+// of the full region; when none is in the band, each chart with its scale calibrated to the pattern's
+// area (a few secant steps on the area ratio against the scale). A chart is never used past the
+// guarantee: a hole more than maxAreaRatio times the pattern's area, or reaching farther than
+// maxReach pattern radii from the anchor, is refused with the figures. Deterministic: the same
+// region gives bit-identical charts.
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,8 +60,8 @@ struct ChartRequest {
   std::vector<surface::FaceId>* visited = nullptr;  // receives the faces the smaller region reads
   ChartLimits limits;
   ChartMemo* memo = nullptr;  // the same for every request of one placement (or none)
-  bool lscmOnly = false;  // the choice before issue 10.6 (LSCM of the given region, no
-                          // distortion limit, no guarantee): for comparisons (bench_charts)
+  bool lscmOnly = false;  // LSCM of the given region alone (no distortion limit, no
+                          // guarantee): the baseline bench_charts compares with
 };
 
 struct ChartChoice {

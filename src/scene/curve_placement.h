@@ -1,5 +1,5 @@
 #pragma once
-// The placements whose region is not the paper's Euclidean circle (§4.2 and issue 9): strips
+// The placements whose region is not the paper's Euclidean circle (§4.2): strips
 // along a drawn curve, regions inside a drawn boundary, and circles grown by geodesic
 // distance. preparePlacement (place_pattern.cpp) hands them here; this file builds the region
 // (surface/strip_region.h, boundary_region.h, geodesic_distance.h), its LSCM chart, and lays

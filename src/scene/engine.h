@@ -1,7 +1,7 @@
 #pragma once
-// The engine that takes the cut mesh from one document to the next (DESIGN.md, issue "local
-// edits"). The document (base mesh + ordered placements) stays the truth; the engine keeps the
-// cut mesh alive between edits and, per placement, a record of what its cut changed, so that
+// The engine that takes the cut mesh from one document to the next (docs/architecture.md,
+// "The engine"). The document (base mesh + ordered placements) stays the truth; the engine keeps
+// the cut mesh alive between edits and, per placement, a record of what its cut changed, so that
 // an edit undoes and re-cuts only the placements it reaches:
 //   - placements are matched between the old and the new document by value (longest common
 //     subsequence), so an insertion, a deletion, a reorder or a change of one placement leaves
@@ -10,8 +10,8 @@
 //     faces it made (recorded owners), then re-cut in document order; a re-cut that reaches
 //     the region of a later placement undoes that one too and re-cuts it after;
 //   - keepGoing: a placement that could not be cut is not tried again while no cut before it
-//     changes the surface its attempt read (a failed placement cost every edit its whole
-//     attempt, a growth to k = 5 and every chart of the policy, before);
+//     changes the surface its attempt read (an attempt, a growth to k = 5 and every chart of
+//     the policy, costs far more than an edit should);
 //   - nothing per edit is proportional to the mesh: faces are deleted in place (no garbage
 //     collection), anchors are found through a base-face -> live-faces index, bounds come
 //     from the base mesh. exportMesh() compacts, once.
@@ -57,8 +57,8 @@ struct EngineOptions {
   /// (status(i).cut == false, with its message) and the others are cut.
   bool keepGoing = false;
   /// keepGoing: a placement that could not be cut is not tried again while nothing it read
-  /// changes (UpdateStats::failedKept). false: every update tries it again, as the engine did
-  /// before (for comparisons, bench_engine).
+  /// changes (UpdateStats::failedKept). false: every update tries it again (the baseline
+  /// bench_engine compares with).
   bool keepFailures = true;
 };
 

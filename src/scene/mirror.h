@@ -1,5 +1,5 @@
 #pragma once
-// Mirrored placements (issue 11): a placement that names a mirror plane is one entry in the
+// Mirrored placements: a placement that names a mirror plane is one entry in the
 // document and two cuts on the model. Before the engine runs, expandMirrors turns the document
 // into plain placements: each mirrored entry is followed by its partner, whose anchor is the
 // entry's anchor point reflected in the plane and put back on the surface (closest point),

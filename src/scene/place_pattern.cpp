@@ -130,7 +130,7 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
   // The pattern in its own units, then scaled and rotated about its anchor (chart origin).
   pattern::PatternInput input = patternInputFor(p, options);
   checkRepresentable(p, input, glm::length(centre) + diag);
-  // Strips, drawn boundaries and geodesic circles (issue 9) have their own path
+  // Strips, drawn boundaries and geodesic circles have their own path
   // (scene/curve_placement.h); the paper's Euclidean circle below is unchanged.
   if (usesCurvePlacement(p)) return prepareCurvePlacement(mesh, p, anchor, options);
   // A mirror partner's pattern is reflected (x -> -x) before rotation (scene/mirror.h).

@@ -57,7 +57,7 @@ struct PlaceOptions {
   StageTimes* times = nullptr;     // stage timings, added to (if given)
   PatternCache* patterns = nullptr;  // reuse built patterns (if given)
   /// The chart choice (scene/chart_policy.h): limits of the guarantee and of the good band;
-  /// lscmOnly = the choice before issue 10.6, kept for comparisons (bench_charts).
+  /// lscmOnlyCharts = LSCM of the grown region alone: the baseline bench_charts compares with.
   ChartLimits chartLimits;
   bool lscmOnlyCharts = false;
 };

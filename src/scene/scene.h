@@ -1,7 +1,7 @@
 #pragma once
 // The document: a base mesh plus an ordered list of placements. The cut mesh is a function of
-// these (DESIGN.md), so save/load, undo and animation share one mechanism; scene::Engine gets
-// from one document to the next by re-cutting only what changed.
+// these (docs/architecture.md), so save/load, undo and animation share one mechanism;
+// scene::Engine gets from one document to the next by re-cutting only what changed.
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -60,7 +60,7 @@ struct RegionSpec {
   std::vector<Anchor> curve;      // strip: >= 2 points of the central line
   std::vector<Anchor> boundary;   // boundary: >= 3 points of the closed boundary
   /// "euclidean" (the paper's 3D distance), "geodesic" (along the surface, heat method), or
-  /// empty for the mode's default: euclidean for circle, geodesic for strip (README says why).
+  /// empty for the mode's default: euclidean for circle, geodesic for strip (docs/regions.md).
   std::string distance;
   /// Filled when the scene is applied (render/stroke_resolver.h, scene/curve_resolution.h), not
   /// read from or written to files: the dense samples of curve / boundary, 3D points on the

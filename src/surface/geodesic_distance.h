@@ -8,7 +8,7 @@
 // that patch holds every geodesic ball of radius <= radius and the shortest paths inside it;
 // the cost grows with the region, not the mesh.
 //
-// Why region growth needs it (issue 9): a Euclidean ball takes in whatever surface bends back
+// Why region growth needs it: a Euclidean ball takes in whatever surface bends back
 // within T of the anchor (the other side of a gap between fingers or legs); measured along the
 // surface those faces are far.
 #include <unordered_map>

@@ -1,8 +1,8 @@
 #pragma once
 // Cutting a pattern out of a surface through its flat chart (paper §5.3). The paper maps the
 // pattern boundary back through the depth buffer; we map through barycentric coordinates of
-// the chart triangle that holds each new vertex (DESIGN.md "Mapping back"), which makes the
-// result independent of the view:
+// the chart triangle that holds each new vertex (docs/architecture.md, "Mapping back"), so the
+// result does not depend on the view:
 //   1. CDT of the chart triangles the pattern touches (the band) with every band edge and
 //      every pattern edge as a constraint, crossings split exactly where they meet (exact
 //      constructions); chart triangles wholly inside the pattern are dropped as they are,
