@@ -1,5 +1,5 @@
 // The looks' costs: uploading a mesh with crease-split normals and rim edges against the plain
-// upload (positions and indices only: what the renderer did before the looks) in the same
+// upload (positions and indices only: the shaded look needs no more) in the same
 // run, rendering each look at 1280x720 against the shaded one, the CPU parts alone (crease
 // normals, paper shell). Icospheres of about 10k, 100k and 1M faces with a band of faces
 // removed, so there are rims to outline.

@@ -1,8 +1,8 @@
 // Pattern evaluation: every named pattern at its defaults (build + CGAL union + feature check),
 // crescent-region filling a large region with about 1000 crescents, the dense crescent-region
 // fuzz_pattern found slow, and geom2::isSimple's sweep against the test of every pair of edges
-// (its first form, the baseline in the same run), and geom2::evenOddRegion's pairwise
-// symmetric differences against folding the loops in one at a time (its previous form, with
+// (the baseline in the same run), and geom2::evenOddRegion's pairwise
+// symmetric differences against folding the loops in one at a time (the baseline, with
 // CGAL directly, in the same run).
 #include <benchmark/benchmark.h>
 

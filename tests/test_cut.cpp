@@ -360,8 +360,8 @@ TEST(CutPattern, APatternTouchingTheRegionBorderIsRefused) {
 }
 
 TEST(CutPattern, EveryPatternOnARegularGridAtManyAnglesAndAnchors) {
-  // Found in review: on an unjittered grid, slivers of the chart's convex-hull fill were taken
-  // for region faces; the region is now decided by border parity.
+  // An unjittered grid makes slivers in the chart's convex-hull fill, which must not be taken
+  // for region faces: the region is decided by border parity.
   const surface::Mesh grid = surface::makeGrid(40, 4.0, 0.0);
   const std::size_t loops0 = surface::analyzeTopology(grid).boundaryLoops;
   const double area0 = test::totalArea(grid);

@@ -197,7 +197,7 @@ TEST(FuzzRegressions, EvenOddPathWithThousandsOfFacesIsReadBackOnADeepStack) {
 
 // The same input through the old fold (a - b and b - a rounded to doubles, then united), done
 // with the public operations: a rounded piece "crosses itself" in exact arithmetic (near
-// (8.64, 8.64)), and is now refused before CGAL sees it; without the exact checks in
+// (8.64, 8.64)), and is refused before CGAL sees it; without the exact checks in
 // geom2/boolean.cpp it ran into the sweep's undefined behaviour (silent in a plain build).
 TEST(FuzzRegressions, TheOldEvenOddFoldIsRefusedBeforeCgal) {
   const pattern::SvgDesign d = pathDesign(corpusFile("svg_path", "evenodd-overlapping-subpaths"));

@@ -202,7 +202,7 @@ TEST(Cli, PatternsListsTheSchemaAndGalleryWritesEverySheet) {
 }
 
 TEST(Cli, CameraOptionsGivenWithASceneReplaceItsCamera) {
-  // `render SCENE --view ...` used to ignore --view silently.
+  // `render SCENE --view ...` must not ignore --view silently.
   const auto dir = test::freshTempDir("render-view");
   const nlohmann::json j = {{"mesh", test::examplePath("cgal_bull.obj").string()},
                             {"camera", {{"eye", {0, 0, 3}}, {"target", {0, 0, 0}}, {"width", 200}, {"height", 150}}},

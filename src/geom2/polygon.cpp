@@ -45,7 +45,7 @@ bool isSimple(const Loop& loop) {
   // Only edges whose closed boxes overlap can meet (segmentsIntersect reports a crossing or an
   // end on the other segment, both inside its box): a sweep over the edges in x order tests
   // those pairs alone, O(n log n) for the loops patterns make instead of all n^2 / 2 pairs
-  // (this test ran on every motif and composed outline; it was the most of fuzz_pattern's time).
+  // (this test runs on every motif and composed outline; all pairs took most of fuzz_pattern's time).
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   auto lo = [&](std::size_t e) { return std::min(loop[e].x, loop[(e + 1) % n].x); };
