@@ -14,6 +14,12 @@ function(jz_module name)
   target_include_directories(jz_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(jz_${name} PRIVATE ${JZ_WARNINGS})
   target_link_libraries(jz_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # Position-independent so that the Python module (src/python, a shared object) can link the
+  # same libraries the command line does; CGAL's thread-local statics need it. The sanitized
+  # tree builds no module.
+  if(NOT JZ_SANITIZE)
+    set_target_properties(jz_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
 endfunction()
 
 find_package(Threads REQUIRED)  # core/deep_stack
@@ -41,10 +47,19 @@ file(GLOB gpu_shaders CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
      ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/compute/*.comp)
 jz_add_shaders(TARGET jz_gpu SOURCES ${gpu_shaders})
 
-# The headless command line: build/jianzhi.
-file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(jianzhi ${cli_srcs})
+# The headless commands of build/jianzhi (all but `view`).
+jz_module(cli DEPS jz_render jz_io jz_scene jz_anim CLI11::CLI11)
+target_compile_definitions(jz_cli PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The top layer: build/jianzhi's main, its command table and `view`. The only code that may
+# use both cli and app; nothing uses it.
+file(GLOB main_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/main/*.cpp)
+add_executable(jianzhi ${main_srcs})
 target_compile_options(jianzhi PRIVATE ${JZ_WARNINGS})
-target_link_libraries(jianzhi PRIVATE jz_app jz_render jz_io jz_scene jz_anim CLI11::CLI11)
+target_link_libraries(jianzhi PRIVATE jz_cli jz_app)
 set_target_properties(jianzhi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(jianzhi PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}" JZ_VERSION="${PROJECT_VERSION}")
+
+# The Python module `jianzhi` (pybind11) and the Blender add-on zip built on it: build/python/,
+# build/jianzhi_blender.zip. Skipped, with a message, where pybind11 or Python's headers are missing.
+add_subdirectory(python)
