@@ -1,5 +1,5 @@
 // What a placement that cannot be cut costs: the engine must know quickly (the viewer waits on
-// it after a click). On the 75k-face bunny (../shared/meshes), same scenes as bench_engine's:
+// it after a click). On the 75k-face bunny (JZ_SHARED_MESHES), same scenes as bench_engine's:
 //   failures/alone      each of 3 placements that cannot be cut, tried alone on the uncut mesh:
 //                       time until it is refused (per placement)
 //   failures/scene      the first update of the 20-placement scene with the 3 in front of it,

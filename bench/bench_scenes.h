@@ -1,5 +1,5 @@
 #pragma once
-// Scenes for the benchmarks on the 75k-face bunny (../shared/meshes/cgal_bunny00.obj): random
+// Scenes for the benchmarks on the 75k-face bunny (JZ_SHARED_MESHES/cgal_bunny00.obj): random
 // placements that cut, and placements that cannot be cut after their regions grow. The same
 // seeds give the same scenes in every benchmark program.
 #include <random>
@@ -10,7 +10,7 @@
 
 namespace jz::bench {
 
-/// The bunny, loaded once; nullptr where ../shared/meshes is missing (benchmarks skip).
+/// The bunny, loaded once; nullptr where JZ_SHARED_MESHES does not hold it (benchmarks skip).
 const surface::Mesh* bunnyMesh();
 
 /// A random placement: one of six patterns (eye1, circular, flower, nose, mouth, eye2), scale

@@ -1,6 +1,6 @@
 """Live editing in Blender, measured (docs/blender.md has the figures):
     blender -b --factory-startup --python bench/blender_live.py -- build/jianzhi_blender.zip
-1. The 75k-face bunny (../shared/meshes/cgal_bunny00.obj) with 20 placements: 40 edits (a
+1. The 75k-face bunny (cgal_bunny00.obj of JZ_SHARED_MESHES) with 20 placements: 40 edits (a
    parameter or the scale of one placement, as a panel slider writes it), each timed from the
    property write to the cut mesh in Blender's mesh (the add-on's rebuild: document, engine,
    transfer); the transfer alone is also timed.
