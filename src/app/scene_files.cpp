@@ -25,6 +25,7 @@ bool SceneFiles::save(EditSession& session, const std::filesystem::path& path) {
       if (!s.look.background.empty() && !scenePath_.empty())
         s.look.background = std::filesystem::absolute(io::resolveLook(scenePath_, s).background);
     }
+    if (renumbering_) renumbering_->toFile(s);  // anchors name the mesh file's faces
     io::writeScene(path, s);
     session.markSaved();
     session.setMessage("saved " + path.string());
