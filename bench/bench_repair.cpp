@@ -8,7 +8,7 @@
 // is (refused_before, %) and at the same surface points after repair (refused_after, %); the
 // cuts after repair (cut_after, %) and, of those, the results that are no 2-manifold or whose
 // boundary loops did not grow by the pattern's loops (bad_after: must be 0).
-// Meshes: the defect meshes of tests/data, and, when ../shared/meshes is there, the bull and the
+// Meshes: the defect meshes of tests/data, and, when JZ_SHARED_MESHES holds them, the bull and the
 // bunny with scan-like damage done here (seeded, see damage()) and the teapot (open seams).
 // Run: build/bench/bench_repair --benchmark_min_time=0.2   (a table at the end); with
 // JZ_BENCH_DUMP=DIR it also writes the meshes it made there (for `jianzhi repair`, `jianzhi info`).
