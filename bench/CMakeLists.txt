@@ -31,6 +31,10 @@ endif()
 if(TARGET bench_pattern)
   target_link_libraries(bench_pattern PRIVATE CGAL::CGAL)
 endif()
+# The CDT benchmark builds CGAL's other triangulations of the same inputs beside geom2's.
+if(TARGET bench_cdt)
+  target_link_libraries(bench_cdt PRIVATE CGAL::CGAL)
+endif()
 # The engine benchmark measures CGAL's corefinement (PMP) as the global baseline.
 if(TARGET bench_engine)
   target_link_libraries(bench_engine PRIVATE CGAL::CGAL)

@@ -1,9 +1,10 @@
 #include "geom2/cdt.h"
 
-// Crossing pattern and chart edges meet at exact intersections (reviewed: with inexact
-// constructions CGAL snaps a crossing onto a nearby vertex and reroutes the pattern edge
-// through it, giving holes of the wrong shape). The plus_2 hierarchy is what CGAL recommends
-// for intersecting constraints, and its contexts give us the tags per edge.
+// The exact path, and the dispatch to the split one (split_cdt.cpp). Crossing pattern and
+// chart edges meet at exact intersections (reviewed: with inexact constructions CGAL snaps a
+// crossing onto a nearby vertex and reroutes the pattern edge through it, giving holes of the
+// wrong shape). The plus_2 hierarchy is what CGAL recommends for intersecting constraints,
+// and its contexts give us the tags per edge.
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_plus_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -12,10 +13,12 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
 #include <unordered_map>
 
 #include "core/error.h"
 #include "geom2/boolean.h"
+#include "geom2/split_cdt.h"
 
 namespace jz::geom2 {
 namespace {
@@ -32,22 +35,13 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_intersections_tag>;
 using CdtPlus = CGAL::Constrained_triangulation_plus_2<Cdt>;
 
-}  // namespace
-
-CdtResult constrainedDelaunay(const CdtInput& input) {
-  JZ_ASSERT(input.tags.empty() || input.tags.size() == input.constraints.size(),
-            "CDT: one tag per constraint");
+CdtResult exactConstrainedDelaunay(const CdtInput& input) {
   CdtPlus cdt;
   std::vector<CdtPlus::Vertex_handle> handles;
   handles.reserve(input.points.size());
   CdtPlus::Face_handle hint;
   for (std::size_t i = 0; i < input.points.size(); ++i) {
     const Vec2& p = input.points[i];
-    JZ_ASSERT(std::isfinite(p.x) && std::isfinite(p.y), "CDT: non-finite input point");
-    // Same bound as the Booleans' (boolean.h): CGAL's filters overflow beyond it.
-    if (!inExactRange(p))
-      throw Error(ErrorCode::InvalidArgument, "CDT: point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                                                  ") lies too far out to triangulate exactly (" + kExactRangeText + ")");
     CdtPlus::Vertex_handle v = cdt.insert(K::Point_2(p.x, p.y), hint);
     hint = v->face();
     // A duplicate point returns the existing vertex, which keeps the first index.
@@ -57,8 +51,6 @@ CdtResult constrainedDelaunay(const CdtInput& input) {
   std::map<CdtPlus::Constraint_id, std::uint32_t> tagOf;
   for (std::size_t c = 0; c < input.constraints.size(); ++c) {
     const auto [a, b] = input.constraints[c];
-    JZ_ASSERT(a >= 0 && b >= 0 && std::size_t(a) < handles.size() && std::size_t(b) < handles.size(),
-              "CDT: constraint index out of range");
     if (handles[a] == handles[b]) continue;
     const CdtPlus::Constraint_id id = cdt.insert_constraint(handles[a], handles[b]);
     tagOf[id] |= input.tags.empty() ? 0u : input.tags[c];
@@ -117,7 +109,34 @@ CdtResult constrainedDelaunay(const CdtInput& input) {
     out.triangles.push_back({index.at(f->vertex(0)), index.at(f->vertex(1)), index.at(f->vertex(2))});
     out.parity.push_back(parity.at(f));
   }
+  out.method = CdtMethod::Exact;
   return out;
+}
+
+}  // namespace
+
+CdtResult constrainedDelaunay(const CdtInput& input, CdtMethod method) {
+  JZ_ASSERT(input.tags.empty() || input.tags.size() == input.constraints.size(),
+            "CDT: one tag per constraint");
+  for (const Vec2& p : input.points) {
+    JZ_ASSERT(std::isfinite(p.x) && std::isfinite(p.y), "CDT: non-finite input point");
+    // Same bound as the Booleans' (boolean.h): CGAL's filters overflow beyond it.
+    if (!inExactRange(p))
+      throw Error(ErrorCode::InvalidArgument, "CDT: point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                                                  ") lies too far out to triangulate exactly (" + kExactRangeText + ")");
+  }
+  for (const auto& [a, b] : input.constraints)
+    JZ_ASSERT(a >= 0 && b >= 0 && std::size_t(a) < input.points.size() && std::size_t(b) < input.points.size(),
+              "CDT: constraint index out of range");
+  if (method != CdtMethod::Exact) {
+    if (std::optional<CdtResult> split = splitConstrainedDelaunay(input)) return std::move(*split);
+    if (method == CdtMethod::Split) {
+      CdtResult refused;
+      refused.method = CdtMethod::Split;
+      return refused;
+    }
+  }
+  return exactConstrainedDelaunay(input);
 }
 
 }  // namespace jz::geom2

@@ -21,17 +21,25 @@ TriangleLocator::TriangleLocator(const std::vector<Vec2>& points,
   nx_ = std::clamp(int(std::ceil(size.x / std::max(side, 1e-300))), 1, 4096);
   ny_ = std::clamp(int(std::ceil(size.y / std::max(side, 1e-300))), 1, 4096);
   cell_ = Vec2(size.x / nx_, size.y / ny_);
-  buckets_.assign(std::size_t(nx_) * ny_, {});
+  // Two passes (count, then fill) into one array: one allocation, not one per cell.
+  std::vector<std::array<int, 4>> range(triangles.size());
+  start_.assign(std::size_t(nx_) * ny_ + 1, 0);
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     Box2 tb;
     for (int k : triangles[i]) tb.extend(points[k]);
-    const int x0 = std::clamp(int((tb.lo.x - box_.lo.x) / cell_.x), 0, nx_ - 1);
-    const int x1 = std::clamp(int((tb.hi.x - box_.lo.x) / cell_.x), 0, nx_ - 1);
-    const int y0 = std::clamp(int((tb.lo.y - box_.lo.y) / cell_.y), 0, ny_ - 1);
-    const int y1 = std::clamp(int((tb.hi.y - box_.lo.y) / cell_.y), 0, ny_ - 1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) buckets_[std::size_t(y) * nx_ + x].push_back(int(i));
+    range[i] = {std::clamp(int((tb.lo.x - box_.lo.x) / cell_.x), 0, nx_ - 1),
+                std::clamp(int((tb.hi.x - box_.lo.x) / cell_.x), 0, nx_ - 1),
+                std::clamp(int((tb.lo.y - box_.lo.y) / cell_.y), 0, ny_ - 1),
+                std::clamp(int((tb.hi.y - box_.lo.y) / cell_.y), 0, ny_ - 1)};
+    for (int y = range[i][2]; y <= range[i][3]; ++y)
+      for (int x = range[i][0]; x <= range[i][1]; ++x) ++start_[std::size_t(y) * nx_ + x + 1];
   }
+  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  items_.resize(std::size_t(start_.back()));
+  std::vector<int> fill(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (int y = range[i][2]; y <= range[i][3]; ++y)
+      for (int x = range[i][0]; x <= range[i][1]; ++x) items_[std::size_t(fill[std::size_t(y) * nx_ + x]++)] = int(i);
 }
 
 namespace {
@@ -99,28 +107,37 @@ Fit depthAndCoordinates(const Vec2& p, const std::array<Vec2, 3>& v, double floo
 }  // namespace
 
 std::optional<Location> TriangleLocator::locate(const Vec2& p, double tol) const {
-  if (buckets_.empty()) return std::nullopt;
+  if (start_.empty()) return std::nullopt;
   // The cell in doubles first: a point far outside (or not finite) must not reach the
   // conversion to int, undefined beyond its range (found by fuzz_place_cut at scale 1e307).
   // With a tolerance, a point just outside a triangle may lie in a nearby cell: look as many
   // cells around it as the tolerance spans. (hypot: a diagonal beyond 1e154 must not overflow.)
   const double reachDist = tol * std::hypot(box_.hi.x - box_.lo.x, box_.hi.y - box_.lo.y);
   if (!(reachDist >= 0 && std::isfinite(reachDist))) return std::nullopt;
-  const int rx = int(std::min(double(nx_), std::ceil(reachDist / cell_.x)));
-  const int ry = int(std::min(double(ny_), std::ceil(reachDist / cell_.y)));
-  const double fx = std::floor((p.x - box_.lo.x) / cell_.x);
-  const double fy = std::floor((p.y - box_.lo.y) / cell_.y);
-  if (!(fx >= -1 - rx && fy >= -1 - ry && fx <= nx_ + rx && fy <= ny_ + ry)) return std::nullopt;
-  const int x = int(fx), y = int(fy);
+  // The cells the box of p +- reach overlaps: every triangle within reach is in one of them
+  // (each is in every cell its box overlaps).
+  const double fx0 = std::floor((p.x - reachDist - box_.lo.x) / cell_.x);
+  const double fx1 = std::floor((p.x + reachDist - box_.lo.x) / cell_.x);
+  const double fy0 = std::floor((p.y - reachDist - box_.lo.y) / cell_.y);
+  const double fy1 = std::floor((p.y + reachDist - box_.lo.y) / cell_.y);
+  if (!(fx1 >= 0 && fy1 >= 0 && fx0 <= nx_ && fy0 <= ny_)) return std::nullopt;
   std::optional<Location> best;
   double bestDepth = -reachDist;
   // (Clamped at both ends: a point on the box's far side has x == nx_.)
-  const int x0 = std::clamp(x - rx, 0, nx_ - 1), x1 = std::clamp(x + rx, 0, nx_ - 1);
-  const int y0 = std::clamp(y - ry, 0, ny_ - 1), y1 = std::clamp(y + ry, 0, ny_ - 1);
+  const int x0 = int(std::max(fx0, 0.0)), x1 = int(std::min(fx1, double(nx_ - 1)));
+  const int y0 = int(std::max(fy0, 0.0)), y1 = int(std::min(fy1, double(ny_ - 1)));
   for (int yy = y0; yy <= y1; ++yy) {
     for (int xx = x0; xx <= x1; ++xx) {
-      for (int t : buckets_[std::size_t(yy) * nx_ + xx]) {
+      const std::size_t cell = std::size_t(yy) * nx_ + xx;
+      for (int i = start_[cell]; i < start_[cell + 1]; ++i) {
+        const int t = items_[std::size_t(i)];
         const auto& tri = triangles_[t];
+        // Cheap rejection: p farther than the best depth so far outside the triangle's box.
+        const Vec2 &a = points_[tri[0]], &b = points_[tri[1]], &c = points_[tri[2]];
+        const double slack = -bestDepth;
+        if (p.x < std::min({a.x, b.x, c.x}) - slack || p.x > std::max({a.x, b.x, c.x}) + slack ||
+            p.y < std::min({a.y, b.y, c.y}) - slack || p.y > std::max({a.y, b.y, c.y}) + slack)
+          continue;
         const auto [depth, bary] = depthAndCoordinates(p, {points_[tri[0]], points_[tri[1]], points_[tri[2]]}, bestDepth);
         // Finite only: at coordinates near the double range, cross products overflow.
         if (depth >= bestDepth && std::isfinite(depth) && std::isfinite(bary.x) &&

@@ -34,7 +34,9 @@ class TriangleLocator {
   Box2 box_;
   int nx_ = 1, ny_ = 1;
   Vec2 cell_{1};
-  std::vector<std::vector<int>> buckets_;
+  // Triangles per cell, cell after cell: cell c holds items_[start_[c] .. start_[c + 1]).
+  std::vector<int> start_;
+  std::vector<int> items_;
 };
 
 }  // namespace jz::geom2

@@ -1,15 +1,77 @@
 #include "surface/region.h"
 
 #include <algorithm>
-#include <deque>
+#include <bit>
+#include <cstdint>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "core/error.h"
 #include "surface/topology.h"
 #include "surface/triangle_geometry.h"
 
 namespace jz::surface {
+namespace {
+
+// Sets and maps of non-negative ids (faces, vertices) by open addressing: what the region
+// code asks per face is "seen?" and "whose?", and std::unordered_set's node per entry made
+// those the cost of growing a region. Memory and time follow the entries, not the mesh.
+template <typename Value>
+class IdMap {
+ public:
+  explicit IdMap(std::size_t expected = 16) { rehash(std::bit_ceil(std::max<std::size_t>(16, 2 * expected))); }
+  // The value of id, inserting value if absent; second = whether it was inserted.
+  std::pair<Value*, bool> tryEmplace(int id, const Value& value) {
+    if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());
+    std::size_t i = slot(id);
+    while (keys_[i] >= 0) {
+      if (keys_[i] == id) return {&values_[i], false};
+      i = (i + 1) & mask_;
+    }
+    keys_[i] = id;
+    values_[i] = value;
+    ++size_;
+    return {&values_[i], true};
+  }
+  [[nodiscard]] const Value* find(int id) const {
+    for (std::size_t i = slot(id); keys_[i] >= 0; i = (i + 1) & mask_)
+      if (keys_[i] == id) return &values_[i];
+    return nullptr;
+  }
+  [[nodiscard]] bool contains(int id) const { return find(id) != nullptr; }
+  [[nodiscard]] std::size_t size() const { return size_; }
+
+ private:
+  [[nodiscard]] std::size_t slot(int id) const {
+    return std::size_t((std::uint64_t(std::uint32_t(id)) * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
+  }
+  void rehash(std::size_t capacity) {
+    std::vector<int> keys(capacity, -1);
+    std::vector<Value> values(capacity);
+    keys.swap(keys_);
+    values.swap(values_);
+    mask_ = capacity - 1;
+    size_ = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (keys[i] >= 0) tryEmplace(keys[i], values[i]);
+  }
+  std::vector<int> keys_;  // -1 = empty
+  std::vector<Value> values_;
+  std::size_t mask_ = 0, size_ = 0;
+};
+
+struct Empty {};
+class IdSet {
+ public:
+  explicit IdSet(std::size_t expected = 16) : map_(expected) {}
+  bool insert(int id) { return map_.tryEmplace(id, {}).second; }
+  [[nodiscard]] bool contains(int id) const { return map_.contains(id); }
+  [[nodiscard]] std::size_t size() const { return map_.size(); }
+
+ private:
+  IdMap<Empty> map_;
+};
+
+}  // namespace
 
 Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius,
                           const FaceDistanceFn& distance, std::vector<FaceId>* visited) {
@@ -24,15 +86,15 @@ Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, dou
   // Which faces end up in the region does not depend on the visiting order: it is the set of
   // faces below the radius connected to the seed through such faces.
   Region region;
-  std::unordered_set<FaceId> seen{seed};
-  std::deque<FaceId> queue{seed};
+  IdSet seen;
+  seen.insert(seed);
+  std::vector<FaceId>& queue = region.faces;  // the region is the queue, in visiting order
+  queue.push_back(seed);
   if (visited) visited->push_back(seed);
-  while (!queue.empty()) {
-    const FaceId f = queue.front();
-    queue.pop_front();
-    region.faces.push_back(f);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const FaceId f = queue[head];
     for (FaceId g : mesh.faceNeighbors(f)) {
-      if (g == kInvalid || !seen.insert(g).second) continue;
+      if (g == kInvalid || !seen.insert(g)) continue;
       if (visited) visited->push_back(g);
       if (dist(g) < radius) queue.push_back(g);
     }
@@ -42,12 +104,13 @@ Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, dou
 
 void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,
                      std::vector<FaceId>* visited) {
-  std::unordered_set<FaceId> in(region.faces.begin(), region.faces.end());
+  IdSet in(region.faces.size());
+  for (FaceId f : region.faces) in.insert(f);
   // Complement faces already assigned to a component -> that component's index. A flood that
   // meets a face of an earlier component is the same component: merging keeps the verdict
   // independent of where the floods start (a flood cut short at maxHoleFaces would otherwise
   // leave a remainder that a later flood could take for a small hole).
-  std::unordered_map<FaceId, std::size_t> compOf;
+  IdMap<std::size_t> compOf;
   struct Component {
     std::vector<FaceId> faces;
     bool outside = false;  // too big, or reaches a mesh boundary: not a hole
@@ -61,13 +124,13 @@ void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,
   std::vector<FaceId> frontier;
   for (FaceId f : region.faces)
     for (FaceId g : mesh.faceNeighbors(f))
-      if (g != kInvalid && !in.count(g)) frontier.push_back(g);
+      if (g != kInvalid && !in.contains(g)) frontier.push_back(g);
   for (FaceId start : frontier) {
-    if (compOf.count(start)) continue;
+    if (compOf.contains(start)) continue;
     const std::size_t id = comps.size();
     comps.emplace_back();
     comps[id].faces.push_back(start);
-    compOf.emplace(start, id);
+    compOf.tryEmplace(start, id);
     if (visited) visited->push_back(start);
     for (std::size_t i = 0; i < comps[id].faces.size() && !comps[id].outside; ++i) {
       for (FaceId g : mesh.faceNeighbors(comps[id].faces[i])) {
@@ -75,9 +138,9 @@ void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,
           comps[id].outside = true;  // touches a mesh boundary: the outside, or a real hole of the mesh
           break;
         }
-        if (in.count(g)) continue;
-        if (const auto it = compOf.find(g); it != compOf.end()) {
-          const std::size_t other = root(it->second);
+        if (in.contains(g)) continue;
+        if (const std::size_t* c = compOf.find(g)) {
+          const std::size_t other = root(*c);
           if (other != id && comps[other].outside) comps[id].outside = true;
           continue;
         }
@@ -85,7 +148,7 @@ void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,
           comps[id].outside = true;
           break;
         }
-        compOf.emplace(g, id);
+        compOf.tryEmplace(g, id);
         comps[id].faces.push_back(g);
         if (visited) visited->push_back(g);
       }
@@ -95,8 +158,8 @@ void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,
       for (FaceId f : comps[id].faces)
         for (FaceId g : mesh.faceNeighbors(f))
           if (g != kInvalid)
-            if (const auto it = compOf.find(g); it != compOf.end()) {
-              const std::size_t other = root(it->second);
+            if (const std::size_t* c = compOf.find(g)) {
+              const std::size_t other = root(*c);
               if (other != id) {
                 comps[other].outside = true;
                 comps[other].mergedInto = id;
@@ -163,12 +226,13 @@ RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
   // Through the mesh's adjacency (a 2-manifold in OpenMesh), in time proportional to the
   // region: a region edge is a border edge when the face across it is not in the region.
   // (surface::analyzeTopology measures any face list independently; the tests use that.)
-  std::vector<FaceId> sorted = region.faces;
-  std::sort(sorted.begin(), sorted.end());
-  auto in = [&](FaceId f) { return f != kInvalid && std::binary_search(sorted.begin(), sorted.end(), f); };
+  // Every count below is a sum over the faces, so their order does not matter.
+  const std::vector<FaceId>& faces = region.faces;
+  IdMap<int> index(faces.size());  // face -> its position in faces
+  for (std::size_t i = 0; i < faces.size(); ++i) index.tryEmplace(faces[i], int(i));
+  auto in = [&](FaceId f) { return f != kInvalid && index.contains(f); };
   RegionTopology r;
-  std::vector<VertexId> verts;
-  verts.reserve(3 * sorted.size());
+  IdSet verts(faces.size());
   std::size_t borderEdges = 0;
   // Border edges a -> b (region on the left), with the face and corner they belong to.
   struct BorderEdge {
@@ -177,25 +241,27 @@ RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
     int k;  // the edge is face's v[k] -> v[k + 1]
   };
   std::vector<BorderEdge> border;
-  std::unordered_map<VertexId, int> outgoing;  // border vertex -> border edges leaving it
-  for (FaceId f : sorted) {
+  IdMap<int> outgoing;  // border vertex -> border edges leaving it
+  std::vector<VertexId> borderStarts;
+  for (FaceId f : faces) {
     const auto v = mesh.faceVertices(f);
     const auto n = mesh.faceNeighbors(f);
     for (int k = 0; k < 3; ++k) {
-      verts.push_back(v[k]);
+      verts.insert(v[k]);
       if (!in(n[k])) {
         ++borderEdges;
         border.push_back({v[k], v[(k + 1) % 3], f, k});
-        ++outgoing[v[k]];
+        auto [count, fresh] = outgoing.tryEmplace(v[k], 0);
+        if (fresh) borderStarts.push_back(v[k]);
+        ++*count;
       }
     }
   }
-  std::sort(verts.begin(), verts.end());
-  const std::size_t nv = std::size_t(std::unique(verts.begin(), verts.end()) - verts.begin());
-  const std::size_t ne = (3 * sorted.size() + borderEdges) / 2;
-  r.eulerCharacteristic = long(nv) - long(ne) + long(sorted.size());
+  const std::size_t nv = verts.size();
+  const std::size_t ne = (3 * faces.size() + borderEdges) / 2;
+  r.eulerCharacteristic = long(nv) - long(ne) + long(faces.size());
   // A vertex the region passes through more than once (two fans) starts two border edges.
-  for (const auto& [v, count] : outgoing) r.nonManifoldVertices += count > 1;
+  for (VertexId v : borderStarts) r.nonManifoldVertices += *outgoing.find(v) > 1;
   // Loops: each border edge a -> b is followed by the border edge that leaves b in the same
   // fan of region faces (rotating about b from the edge's face through region faces), so a
   // vertex the region passes through twice splits its loops the same way whatever the face
@@ -210,7 +276,7 @@ RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
     const VertexId b = border[i].b;
     FaceId g = border[i].face;
     int j = (border[i].k + 1) % 3;  // g's edge j leaves b
-    for (std::size_t step = 0; step <= sorted.size(); ++step) {
+    for (std::size_t step = 0; step <= faces.size(); ++step) {
       const auto gn = mesh.faceNeighbors(g);
       if (!in(gn[j])) {
         const auto it = edgeIndex.find(key(b, mesh.faceVertices(g)[std::size_t(j + 1) % 3]));
@@ -229,22 +295,21 @@ RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
     for (std::size_t e = i; e < border.size() && !onLoop[e]; e = next[e]) onLoop[e] = 1;
   }
   // Components through region edges.
-  std::vector<char> seen(sorted.size(), 0);
+  std::vector<char> seen(faces.size(), 0);
   std::vector<FaceId> stack;
-  for (std::size_t i = 0; i < sorted.size(); ++i) {
+  for (std::size_t i = 0; i < faces.size(); ++i) {
     if (seen[i]) continue;
     ++r.components;
     seen[i] = 1;
-    stack.assign(1, sorted[i]);
+    stack.assign(1, faces[i]);
     while (!stack.empty()) {
       const FaceId f = stack.back();
       stack.pop_back();
       for (FaceId g : mesh.faceNeighbors(f)) {
         if (g == kInvalid) continue;
-        const auto it = std::lower_bound(sorted.begin(), sorted.end(), g);
-        if (it == sorted.end() || *it != g) continue;
-        const std::size_t j = std::size_t(it - sorted.begin());
-        if (!seen[j]) seen[j] = 1, stack.push_back(g);
+        const int* j = index.find(g);
+        if (!j) continue;
+        if (!seen[std::size_t(*j)]) seen[std::size_t(*j)] = 1, stack.push_back(g);
       }
     }
   }

@@ -25,73 +25,8 @@ void forEachLoop(const geom2::PolygonSet& set, F&& f) {
   }
 }
 
-}  // namespace
-
-std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,
-                              double clearance) {
-  const geom2::TriangleLocator locator(chart.uv, chart.triangles);
-  const auto border = chart.borderEdges();
-  // A zero clearance still keeps the pattern off the border: touching it would split a
-  // border edge and the patch would no longer weld to its neighbours.
-  geom2::Box2 chartBox;
-  for (const Vec2& p : chart.uv) chartBox.extend(p);
-  clearance = std::max(clearance, 1e-9 * glm::length(chartBox.hi - chartBox.lo));
-  std::ostringstream why;
-  std::size_t outside = 0, crossing = 0, tooClose = 0;
-  double closest = std::numeric_limits<double>::max();
-  forEachLoop(pattern, [&](const Loop& loop) {
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
-      // A tolerance of round-off size: a vertex on an interior chart edge must not fall
-      // between its two triangles (outside the chart, 1e-12 of its diagonal is still within
-      // the clearance below, so nothing outside passes).
-      if (!locator.locate(a, 1e-12)) ++outside;
-      const geom2::Box2 eb{glm::min(a, b), glm::max(a, b)};
-      for (const auto& [u, v] : border) {
-        const Vec2 c = chart.uv[u], d = chart.uv[v];
-        const double dist = geom2::pointSegmentDistance(a, c, d);
-        closest = std::min(closest, dist);
-        if (dist <= clearance) ++tooClose;
-        if (std::max(c.x, d.x) < eb.lo.x || std::min(c.x, d.x) > eb.hi.x ||
-            std::max(c.y, d.y) < eb.lo.y || std::min(c.y, d.y) > eb.hi.y)
-          continue;
-        if (geom2::segmentsIntersect(a, b, c, d)) ++crossing;
-      }
-    }
-  });
-  if (outside == 0 && crossing == 0 && tooClose == 0) return {};
-  why << "the pattern leaves its surface region (" << outside << " vertices outside, "
-      << crossing << " edges crossing the region border, " << tooClose
-      << " vertices closer than the clearance " << clearance << " to it; closest " << closest
-      << ")";
-  return why.str();
-}
-
-namespace {
-
-// Closed segment-triangle contact in 2D, inflated by eps: conservative, so a triangle the
-// pattern touches is never missed (a spare one costs only its retriangulation).
-bool segmentTouchesTriangle(const Vec2& a, const Vec2& b, const Vec2& t0, const Vec2& t1,
-                            const Vec2& t2, double eps) {
-  auto inside = [&](const Vec2& p) {
-    const double d = cross2(t1 - t0, t2 - t0);
-    if (d == 0) return false;
-    const double w1 = cross2(p - t0, t2 - t0) / d, w2 = cross2(t1 - t0, p - t0) / d;
-    return w1 >= 0 && w2 >= 0 && w1 + w2 <= 1;
-  };
-  if (inside(a) || inside(b)) return true;
-  const std::array<Vec2, 3> t{t0, t1, t2};
-  for (int k = 0; k < 3; ++k) {
-    const Vec2 c = t[k], d = t[(k + 1) % 3];
-    if (geom2::segmentsIntersect(a, b, c, d)) return true;
-    if (geom2::pointSegmentDistance(a, c, d) <= eps || geom2::pointSegmentDistance(b, c, d) <= eps ||
-        geom2::pointSegmentDistance(c, a, b) <= eps || geom2::pointSegmentDistance(d, a, b) <= eps)
-      return true;
-  }
-  return false;
-}
-
-// The pattern's edges in a uniform grid, for "which edges come near this triangle".
+// Segments in a uniform grid, for "which edges come near this box" (the pattern's edges
+// near a chart triangle, the chart border near a pattern edge).
 class EdgeGrid {
  public:
   EdgeGrid(std::vector<std::pair<Vec2, Vec2>> edges, double pad) : edges_(std::move(edges)) {
@@ -138,10 +73,13 @@ class EdgeGrid {
       for (int x = x0; x <= x1; ++x) f(cells_[std::size_t(y) * nx_ + x]);
   }
   void range(const geom2::Box2& b, double pad, int& x0, int& x1, int& y0, int& y1) const {
-    x0 = std::clamp(int(std::floor((b.lo.x - pad - box_.lo.x) / cell_.x)), 0, nx_ - 1);
-    x1 = std::clamp(int(std::floor((b.hi.x + pad - box_.lo.x) / cell_.x)), 0, nx_ - 1);
-    y0 = std::clamp(int(std::floor((b.lo.y - pad - box_.lo.y) / cell_.y)), 0, ny_ - 1);
-    y1 = std::clamp(int(std::floor((b.hi.y + pad - box_.lo.y) / cell_.y)), 0, ny_ - 1);
+    // Clamped as doubles: a pattern far out (or not finite) must not reach the conversion
+    // to int, undefined beyond its range.
+    auto cell = [](double v, int n) { return v >= 0 ? (v < n - 1 ? int(v) : n - 1) : 0; };
+    x0 = cell(std::floor((b.lo.x - pad - box_.lo.x) / cell_.x), nx_);
+    x1 = cell(std::floor((b.hi.x + pad - box_.lo.x) / cell_.x), nx_);
+    y0 = cell(std::floor((b.lo.y - pad - box_.lo.y) / cell_.y), ny_);
+    y1 = cell(std::floor((b.hi.y + pad - box_.lo.y) / cell_.y), ny_);
   }
   std::vector<std::pair<Vec2, Vec2>> edges_;
   geom2::Box2 box_;
@@ -150,24 +88,98 @@ class EdgeGrid {
   std::vector<std::vector<int>> cells_;
 };
 
+}  // namespace
+
+std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,
+                              double clearance) {
+  const geom2::TriangleLocator locator(chart.uv, chart.triangles);
+  const auto border = chart.borderEdges();
+  // A zero clearance still keeps the pattern off the border: touching it would split a
+  // border edge and the patch would no longer weld to its neighbours.
+  geom2::Box2 chartBox;
+  for (const Vec2& p : chart.uv) chartBox.extend(p);
+  clearance = std::max(clearance, 1e-9 * glm::length(chartBox.hi - chartBox.lo));
+  std::ostringstream why;
+  std::size_t outside = 0, crossing = 0, tooClose = 0;
+  // The border edges near each pattern edge (its box padded by the clearance) from a grid:
+  // every pair that can be within the clearance or cross is among them, so the counts are
+  // those of all pairs, in time proportional to the pattern and the border.
+  std::vector<std::pair<Vec2, Vec2>> borderSegments;
+  borderSegments.reserve(border.size());
+  for (const auto& [u, v] : border) borderSegments.emplace_back(chart.uv[u], chart.uv[v]);
+  const EdgeGrid borderGrid(borderSegments, 0.0);
+  std::vector<std::size_t> seen(border.size(), std::size_t(-1));
+  std::size_t edgeIndex = 0;
+  forEachLoop(pattern, [&](const Loop& loop) {
+    for (std::size_t i = 0; i < loop.size(); ++i, ++edgeIndex) {
+      const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
+      // A tolerance of round-off size: a vertex on an interior chart edge must not fall
+      // between its two triangles (outside the chart, 1e-12 of its diagonal is still within
+      // the clearance below, so nothing outside passes).
+      if (!locator.locate(a, 1e-12)) ++outside;
+      const geom2::Box2 eb{glm::min(a, b), glm::max(a, b)};
+      borderGrid.query(eb, clearance, [&](int e, const std::pair<Vec2, Vec2>& cd) {
+        if (seen[std::size_t(e)] == edgeIndex) return;
+        seen[std::size_t(e)] = edgeIndex;
+        const Vec2 c = cd.first, d = cd.second;
+        if (geom2::pointSegmentDistance(a, c, d) <= clearance) ++tooClose;
+        if (std::max(c.x, d.x) < eb.lo.x || std::min(c.x, d.x) > eb.hi.x ||
+            std::max(c.y, d.y) < eb.lo.y || std::min(c.y, d.y) > eb.hi.y)
+          return;
+        if (geom2::segmentsIntersect(a, b, c, d)) ++crossing;
+      });
+    }
+  });
+  if (outside == 0 && crossing == 0 && tooClose == 0) return {};
+  // Refused: the closest approach for the message, over all pairs.
+  double closest = std::numeric_limits<double>::max();
+  forEachLoop(pattern, [&](const Loop& loop) {
+    for (const Vec2& a : loop)
+      for (const auto& [c, d] : borderSegments) closest = std::min(closest, geom2::pointSegmentDistance(a, c, d));
+  });
+  why << "the pattern leaves its surface region (" << outside << " vertices outside, "
+      << crossing << " edges crossing the region border, " << tooClose
+      << " vertices closer than the clearance " << clearance << " to it; closest " << closest
+      << ")";
+  return why.str();
+}
+
+namespace {
+
+// Closed segment-triangle contact in 2D, inflated by eps: conservative, so a triangle the
+// pattern touches is never missed (a spare one costs only its retriangulation).
+bool segmentTouchesTriangle(const Vec2& a, const Vec2& b, const Vec2& t0, const Vec2& t1,
+                            const Vec2& t2, double eps) {
+  auto inside = [&](const Vec2& p) {
+    const double d = cross2(t1 - t0, t2 - t0);
+    if (d == 0) return false;
+    const double w1 = cross2(p - t0, t2 - t0) / d, w2 = cross2(t1 - t0, p - t0) / d;
+    return w1 >= 0 && w2 >= 0 && w1 + w2 <= 1;
+  };
+  if (inside(a) || inside(b)) return true;
+  const std::array<Vec2, 3> t{t0, t1, t2};
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 c = t[k], d = t[(k + 1) % 3];
+    if (geom2::segmentsIntersect(a, b, c, d)) return true;
+    if (geom2::pointSegmentDistance(a, c, d) <= eps || geom2::pointSegmentDistance(b, c, d) <= eps ||
+        geom2::pointSegmentDistance(c, a, b) <= eps || geom2::pointSegmentDistance(d, a, b) <= eps)
+      return true;
+  }
+  return false;
+}
+
 double triangleArea3(const std::array<Vec3, 3>& p) {
   return 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
 }
 
-}  // namespace
+// Tags of the band CDT's constraints: band border edges (bit 0) and pattern edges (bit 1)
+// bound the two domains; the band border is chart border or an edge shared with an untouched
+// piece.
+constexpr std::uint32_t kBorder = 1, kPattern = 2;
 
-CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
-                const geom2::PolygonSet& pattern, const CutOptions& options) {
-  JZ_ASSERT(chart.uv.size() == chart.vertices.size(), "chart has no uv");
-  if (!options.fitChecked)
-    if (const std::string problem = patternFitProblem(chart, pattern, options.clearance);
-        !problem.empty())
-      throw Error(ErrorCode::PatternDoesNotFit, problem);
+// Per chart triangle: a pattern edge touches it (closed, inflated by a round-off eps).
+std::vector<char> bandTriangles(const param::Chart& chart, const geom2::PolygonSet& pattern) {
   const std::size_t nTri = chart.triangles.size();
-  CutPlan plan;
-  plan.regionFaces = nTri;
-
-  // 1. The band: chart triangles a pattern edge touches (closed, inflated by eps).
   geom2::Box2 chartBox;
   for (const Vec2& p : chart.uv) chartBox.extend(p);
   const double eps = 1e-9 * glm::length(chartBox.hi - chartBox.lo);
@@ -198,6 +210,83 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
     });
     inBand[t] = hit;
   }
+  return inBand;
+}
+
+// The band as a chart of its own: its faces, local vertices (in chart order) and uv.
+param::Chart bandChart(const param::Chart& chart, const std::vector<char>& inBand) {
+  param::Chart band;
+  for (std::size_t t = 0; t < chart.triangles.size(); ++t) {
+    if (!inBand[t]) continue;
+    std::array<int, 3> local{};
+    for (int k = 0; k < 3; ++k) {
+      const int cv = chart.triangles[t][k];
+      auto [it, fresh] = band.local.emplace(chart.vertices[std::size_t(cv)], int(band.vertices.size()));
+      if (fresh) {
+        band.vertices.push_back(chart.vertices[std::size_t(cv)]);
+        band.uv.push_back(chart.uv[std::size_t(cv)]);
+      }
+      local[k] = it->second;
+    }
+    band.faces.push_back(chart.faces[t]);
+    band.triangles.push_back(local);
+  }
+  return band;
+}
+
+// CDT input: band vertices first (band-local numbering), then pattern vertices; every band
+// edge and every pattern edge a constraint.
+geom2::CdtInput cdtInputOf(const param::Chart& band, const geom2::PolygonSet& pattern) {
+  geom2::CdtInput in;
+  in.points = band.uv;
+  {
+    std::vector<std::uint64_t> edges, border;
+    edges.reserve(3 * band.triangles.size());
+    for (const auto& t : band.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const int a = t[k], b = t[(k + 1) % 3];
+        edges.push_back((std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b)));
+      }
+    std::sort(edges.begin(), edges.end());
+    // Sorted, each edge once; those that occur once are the band's border.
+    for (std::size_t i = 0; i < edges.size();) {
+      std::size_t j = i + 1;
+      while (j < edges.size() && edges[j] == edges[i]) ++j;
+      in.constraints.emplace_back(int(edges[i] >> 32), int(edges[i] & 0xffffffffu));
+      in.tags.push_back(j - i == 1 ? kBorder : 0u);
+      i = j;
+    }
+  }
+  forEachLoop(pattern, [&](const Loop& loop) {
+    const int base = int(in.points.size());
+    in.points.insert(in.points.end(), loop.begin(), loop.end());
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      in.constraints.emplace_back(base + int(i), base + int((i + 1) % loop.size()));
+      in.tags.push_back(kPattern);
+    }
+  });
+  return in;
+}
+
+}  // namespace
+
+geom2::CdtInput bandCdtInput(const param::Chart& chart, const geom2::PolygonSet& pattern) {
+  return cdtInputOf(bandChart(chart, bandTriangles(chart, pattern)), pattern);
+}
+
+CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
+                const geom2::PolygonSet& pattern, const CutOptions& options) {
+  JZ_ASSERT(chart.uv.size() == chart.vertices.size(), "chart has no uv");
+  if (!options.fitChecked)
+    if (const std::string problem = patternFitProblem(chart, pattern, options.clearance);
+        !problem.empty())
+      throw Error(ErrorCode::PatternDoesNotFit, problem);
+  const std::size_t nTri = chart.triangles.size();
+  CutPlan plan;
+  plan.regionFaces = nTri;
+
+  // 1. The band: chart triangles a pattern edge touches (closed, inflated by eps).
+  const std::vector<char> inBand = bandTriangles(chart, pattern);
 
   // 2. The other triangles, in edge-connected pieces that no pattern edge touches: each piece
   //    is wholly inside the pattern or wholly outside; one centroid decides.
@@ -254,23 +343,7 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
   // 3. CDT input: band vertices first (band-local numbering in chart order), then pattern
   //    vertices. Tags: band border edges (bit 0) and pattern edges (bit 1) bound the two
   //    domains; the band border is chart border or an edge shared with an untouched piece.
-  constexpr std::uint32_t kBorder = 1, kPattern = 2;
-  param::Chart band;  // the band as a chart of its own (faces, local vertices, uv)
-  for (std::size_t t = 0; t < nTri; ++t) {
-    if (!inBand[t]) continue;
-    std::array<int, 3> local{};
-    for (int k = 0; k < 3; ++k) {
-      const int cv = chart.triangles[t][k];
-      auto [it, fresh] = band.local.emplace(chart.vertices[std::size_t(cv)], int(band.vertices.size()));
-      if (fresh) {
-        band.vertices.push_back(chart.vertices[std::size_t(cv)]);
-        band.uv.push_back(chart.uv[std::size_t(cv)]);
-      }
-      local[k] = it->second;
-    }
-    band.faces.push_back(chart.faces[t]);
-    band.triangles.push_back(local);
-  }
+  const param::Chart band = bandChart(chart, inBand);
   plan.bandFaces = band.faces.size();
   surface::FaceReplacement& rep = plan.replacement;
   for (std::size_t t = 0; t < nTri; ++t)
@@ -283,32 +356,10 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
   }
   if (band.faces.empty()) return plan;  // nothing crosses: the pattern covers whole faces only
 
-  geom2::CdtInput in;
-  in.points = band.uv;
-  const auto bandBorder = band.borderEdges();
-  {
-    std::set<std::pair<int, int>> edges;
-    for (const auto& t : band.triangles)
-      for (int k = 0; k < 3; ++k) {
-        const int a = t[k], b = t[(k + 1) % 3];
-        edges.insert({std::min(a, b), std::max(a, b)});
-      }
-    const std::set<std::pair<int, int>> borderSet(bandBorder.begin(), bandBorder.end());
-    for (const auto& e : edges) {
-      in.constraints.push_back(e);
-      in.tags.push_back(borderSet.count(e) ? kBorder : 0u);
-    }
-  }
+  const geom2::CdtInput in = cdtInputOf(band, pattern);
   const int nBand = int(band.uv.size());
-  forEachLoop(pattern, [&](const Loop& loop) {
-    const int base = int(in.points.size());
-    in.points.insert(in.points.end(), loop.begin(), loop.end());
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      in.constraints.emplace_back(base + int(i), base + int((i + 1) % loop.size()));
-      in.tags.push_back(kPattern);
-    }
-  });
-  const geom2::CdtResult cdt = geom2::constrainedDelaunay(in);
+  const geom2::CdtResult cdt = geom2::constrainedDelaunay(in, options.cdtMethod);
+  plan.cdtExact = cdt.method == geom2::CdtMethod::Exact;
 
   // The band border must come through untouched, so the patch welds back.
   for (std::size_t c = 0; c < in.constraints.size(); ++c)

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "geom2/cdt.h"
 #include "geom2/polygon.h"
 #include "param/chart.h"
 #include "surface/face_replacement.h"
@@ -30,6 +31,9 @@ struct CutOptions {
   /// The caller has already checked patternFitProblem (scene::preparePlacement does): skip
   /// the second check.
   bool fitChecked = false;
+  /// How the band is triangulated (geom2/cdt.h): Auto takes the certified split path and
+  /// falls back to the exact one; Exact is the reference the tests compare against.
+  geom2::CdtMethod cdtMethod = geom2::CdtMethod::Auto;
 };
 
 struct CutStats {
@@ -39,6 +43,7 @@ struct CutStats {
   std::size_t keptFaces = 0;     // CDT faces kept in the region
   std::size_t removedFaces = 0;  // CDT faces inside the pattern (dropped)
   double removedArea = 0;        // 3D area dropped
+  bool cdtExact = false;         // the band CDT took the exact path (the split one refused)
 };
 
 struct CutResult : CutStats {
@@ -63,6 +68,11 @@ struct CutPlan : CutStats {
 };
 CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
                 const geom2::PolygonSet& pattern, const CutOptions& options = {});
+
+/// The CDT planCut triangulates: the band's vertices (local numbering in chart order) and
+/// the pattern's, every band edge (tag 1 on the band's border) and every pattern edge (tag 2)
+/// a constraint. For benchmarks and tests of the CDT (bench_cdt, test_cdt_split).
+geom2::CdtInput bandCdtInput(const param::Chart& chart, const geom2::PolygonSet& pattern);
 
 /// Cuts pattern (in the chart's coordinates) out of mesh. Preconditions: chart.uv set, no
 /// folded chart triangles under the pattern. Throws jz::Error(PatternDoesNotFit) with the

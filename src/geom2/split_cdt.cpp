@@ -1,0 +1,414 @@
+#include "geom2/split_cdt.h"
+
+// Why the certificate is enough. Let T be the CDT of the rounded points (input points as
+// given, each crossing X rounded to X'), in which every piece of every split constraint is
+// an edge. Put the exact crossings back into T's triangles. If
+//   (1) every vertex on T's hull is an input point (the boundary polygon does not move), and
+//   (2) every triangle with a crossing among its corners is still counter-clockwise with the
+//       exact coordinates (the others do not move at all),
+// then T with the exact coordinates is still a triangulation of the same polygon: every
+// point inside is covered by as many triangles as the boundary winds around it, once (all
+// triangles positive: a degree argument), so no two overlap and no vertex lies on another
+// edge. Every exact piece is then an edge of it: T is a constrained triangulation of the
+// exact arrangement, and the parity flood over its faces (purely combinatorial) gives the
+// exact answer. Only its Delaunay property refers to the rounded points, which is all the
+// exact path's output (rounded afterwards) could claim as well.
+//
+// The crossings themselves are decided by exact orientations of input points, ordered along
+// their constraints and checked in (2) through interval enclosures of the exact point (one
+// per crossing), with rational arithmetic only where an enclosure cannot decide.
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include "geom2/polygon.h"
+
+namespace jz::geom2 {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_2;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+struct FaceInfo {
+  std::uint32_t parity = 0;
+  bool seen = false;
+};
+using Fb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K, CGAL::Constrained_triangulation_face_base_2<K>>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+// Constraints are split beforehand, so none may cross or overlap another: CGAL throws if one
+// does (the certificate then fails), instead of constructing a point inexactly.
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
+
+using I = CGAL::Interval_nt<false>;  // arithmetic only under a Protect_FPU_rounding (upward)
+using Q = CGAL::Exact_rational;
+
+struct Segment {
+  int a = 0, b = 0;  // output vertices, a < b
+  std::uint32_t tag = 0;
+  std::vector<int> crossings;  // indices into the crossing list, ordered from a to b
+};
+
+struct Crossing {
+  int s1 = 0, s2 = 0;  // the two segments
+  I x, y;              // enclosure of the exact point
+};
+
+std::uint64_t pairKey(int a, int b) {
+  return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
+}
+
+struct PointKey {
+  std::uint64_t x, y;
+  bool operator==(const PointKey&) const = default;
+};
+struct PointKeyHash {
+  std::size_t operator()(const PointKey& k) const { return std::size_t(k.x * 0x9E3779B97F4A7C15ull ^ k.y); }
+};
+// -0.0 and 0.0 are one coordinate (CGAL compares them equal).
+PointKey keyOf(const Vec2& p) { return {std::bit_cast<std::uint64_t>(p.x + 0.0), std::bit_cast<std::uint64_t>(p.y + 0.0)}; }
+
+int orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return int(K::Orientation_2()(Point(a.x, a.y), Point(b.x, b.y), Point(c.x, c.y)));
+}
+
+// Lexicographic order of points (exact on doubles): along a line, the order of its points.
+int compareXY(const Vec2& a, const Vec2& b) {
+  if (a.x != b.x) return a.x < b.x ? -1 : 1;
+  if (a.y != b.y) return a.y < b.y ? -1 : 1;
+  return 0;
+}
+
+enum class Contact { None, Cross, Touch };
+
+// How closed segments pq and rw meet: not at all (or only at a shared end point), crossing at
+// one point inside both, or anything else (an end point on the other segment, overlap).
+Contact contact(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& w, bool shareEnd) {
+  if (shareEnd) {
+    // The shared end s and the two others u, v: collinear and on the same side of s = overlap.
+    const Vec2 s = (p == r || p == w) ? p : q;
+    const Vec2 u = s == p ? q : p, v = s == r ? w : r;
+    if (orient(s, u, v) != 0) return Contact::None;
+    return compareXY(u, s) == compareXY(v, s) ? Contact::Touch : Contact::None;
+  }
+  const int o1 = orient(p, q, r), o2 = orient(p, q, w);
+  if (o1 == o2 && o1 != 0) return Contact::None;
+  const int o3 = orient(r, w, p), o4 = orient(r, w, q);
+  if (o3 == o4 && o3 != 0) return Contact::None;
+  if (o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0) return Contact::Cross;
+  if (o1 == 0 && o2 == 0) {  // collinear: do their spans along the line meet?
+    const Vec2 lo1 = compareXY(p, q) < 0 ? p : q, hi1 = compareXY(p, q) < 0 ? q : p;
+    const Vec2 lo2 = compareXY(r, w) < 0 ? r : w, hi2 = compareXY(r, w) < 0 ? w : r;
+    return compareXY(hi1, lo2) < 0 || compareXY(hi2, lo1) < 0 ? Contact::None : Contact::Touch;
+  }
+  return Contact::Touch;  // an end point inside the other segment
+}
+
+// The parameter t of p + t (q - p) on the line through r and w: the crossing of pq with rw.
+template <typename N>
+N crossingParameter(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& w) {
+  const N wx = N(w.x) - N(r.x), wy = N(w.y) - N(r.y);
+  const N num = (N(r.x) - N(p.x)) * wy - (N(r.y) - N(p.y)) * wx;
+  const N den = (N(q.x) - N(p.x)) * wy - (N(q.y) - N(p.y)) * wx;
+  return num / den;
+}
+
+// Calls f(i, j) once for each pair i < j of boxes that overlap (closed): a uniform grid of
+// about one cell per box; a pair is reported in the cell holding its overlap's low corner.
+template <typename F>
+void forOverlappingBoxes(const std::vector<Box2>& boxes, F&& f) {
+  if (boxes.size() < 2) return;
+  Box2 all;
+  for (const Box2& b : boxes) all.extend(b.lo), all.extend(b.hi);
+  const Vec2 size = all.hi - all.lo;
+  const double n = double(boxes.size());
+  double side = std::sqrt(size.x * size.y / n);
+  if (!(side > 0)) side = std::max(size.x, size.y) / n;
+  int nx = 1, ny = 1;
+  if (side > 0 && std::isfinite(side)) {
+    nx = int(std::clamp(std::ceil(size.x / side), 1.0, 1024.0));
+    ny = int(std::clamp(std::ceil(size.y / side), 1.0, 1024.0));
+  }
+  const Vec2 cell(nx > 1 ? size.x / nx : 1.0, ny > 1 ? size.y / ny : 1.0);
+  auto cx = [&](double x) { return nx == 1 ? 0 : std::clamp(int(std::floor((x - all.lo.x) / cell.x)), 0, nx - 1); };
+  auto cy = [&](double y) { return ny == 1 ? 0 : std::clamp(int(std::floor((y - all.lo.y) / cell.y)), 0, ny - 1); };
+  std::vector<std::array<int, 4>> range(boxes.size());
+  std::vector<int> start(std::size_t(nx) * ny + 1, 0);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    range[i] = {cx(boxes[i].lo.x), cx(boxes[i].hi.x), cy(boxes[i].lo.y), cy(boxes[i].hi.y)};
+    for (int y = range[i][2]; y <= range[i][3]; ++y)
+      for (int x = range[i][0]; x <= range[i][1]; ++x) ++start[std::size_t(y) * nx + x + 1];
+  }
+  for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  std::vector<int> items(std::size_t(start.back()));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (int y = range[i][2]; y <= range[i][3]; ++y)
+      for (int x = range[i][0]; x <= range[i][1]; ++x) items[std::size_t(fill[std::size_t(y) * nx + x]++)] = int(i);
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) {
+      const std::size_t c = std::size_t(y) * nx + x;
+      for (int u = start[c]; u < start[c + 1]; ++u)
+        for (int v = u + 1; v < start[c + 1]; ++v) {
+          const int i = items[std::size_t(u)], j = items[std::size_t(v)];
+          const Box2 &a = boxes[std::size_t(i)], &b = boxes[std::size_t(j)];
+          if (a.hi.x < b.lo.x || b.hi.x < a.lo.x || a.hi.y < b.lo.y || b.hi.y < a.lo.y) continue;
+          if (std::max(range[std::size_t(i)][0], range[std::size_t(j)][0]) != x ||
+              std::max(range[std::size_t(i)][2], range[std::size_t(j)][2]) != y)
+            continue;
+          f(std::min(i, j), std::max(i, j));
+        }
+    }
+}
+
+}  // namespace
+
+std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
+  CdtResult out;
+  out.method = CdtMethod::Split;
+
+  // Vertices: one per distinct input position, in order of first appearance.
+  std::unordered_map<PointKey, int, PointKeyHash> at;
+  at.reserve(input.points.size() * 2);
+  out.pointVertex.reserve(input.points.size());
+  for (std::size_t i = 0; i < input.points.size(); ++i) {
+    const auto [it, fresh] = at.try_emplace(keyOf(input.points[i]), int(out.vertices.size()));
+    if (fresh) {
+      out.vertices.push_back(input.points[i]);
+      out.sourcePoint.push_back(int(i));
+    }
+    out.pointVertex.push_back(it->second);
+  }
+  const int nInput = int(out.vertices.size());
+
+  // Segments: one per distinct pair of end vertices; a constraint given twice toggles its
+  // tags twice (the exact path's parity counts each input constraint).
+  std::vector<Segment> segs;
+  std::vector<int> segOf(input.constraints.size(), -1);
+  {
+    std::unordered_map<std::uint64_t, int> byEnds;
+    byEnds.reserve(input.constraints.size() * 2);
+    for (std::size_t c = 0; c < input.constraints.size(); ++c) {
+      const int a = out.pointVertex[std::size_t(input.constraints[c].first)];
+      const int b = out.pointVertex[std::size_t(input.constraints[c].second)];
+      if (a == b) continue;
+      const auto [it, fresh] = byEnds.try_emplace(pairKey(a, b), int(segs.size()));
+      if (fresh) segs.push_back({std::min(a, b), std::max(a, b), 0, {}});
+      segs[std::size_t(it->second)].tag ^= input.tags.empty() ? 0u : input.tags[c];
+      segOf[c] = it->second;
+    }
+  }
+
+  // Crossings: exact orientations of input points decide which pairs cross; anything but a
+  // proper crossing or a shared end point is left to the exact path.
+  std::vector<Crossing> crossings;
+  {
+    std::vector<Box2> boxes(segs.size());
+    for (std::size_t s = 0; s < segs.size(); ++s)
+      boxes[s].extend(out.vertices[std::size_t(segs[s].a)]), boxes[s].extend(out.vertices[std::size_t(segs[s].b)]);
+    bool touch = false;
+    forOverlappingBoxes(boxes, [&](int i, int j) {
+      if (touch) return;
+      const Segment &si = segs[std::size_t(i)], &sj = segs[std::size_t(j)];
+      const bool share = si.a == sj.a || si.a == sj.b || si.b == sj.a || si.b == sj.b;
+      const auto& v = out.vertices;
+      switch (contact(v[std::size_t(si.a)], v[std::size_t(si.b)], v[std::size_t(sj.a)], v[std::size_t(sj.b)], share)) {
+        case Contact::None: break;
+        case Contact::Touch: touch = true; break;
+        case Contact::Cross: crossings.push_back({i, j, I(0), I(0)}); break;
+      }
+    });
+    if (touch) return std::nullopt;
+  }
+
+  // Enclosures of each crossing's parameter along both segments and of its point.
+  auto ends = [&](int s) {
+    return std::pair<const Vec2&, const Vec2&>(out.vertices[std::size_t(segs[std::size_t(s)].a)],
+                                               out.vertices[std::size_t(segs[std::size_t(s)].b)]);
+  };
+  auto otherOf = [&](const Crossing& c, int s) { return c.s1 == s ? c.s2 : c.s1; };
+  std::vector<std::array<I, 2>> param(crossings.size());  // along s1, along s2
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (std::size_t k = 0; k < crossings.size(); ++k) {
+      Crossing& c = crossings[k];
+      const auto [p, q] = ends(c.s1);
+      const auto [r, w] = ends(c.s2);
+      param[k][0] = crossingParameter<I>(p, q, r, w);
+      param[k][1] = crossingParameter<I>(r, w, p, q);
+      c.x = I(p.x) + param[k][0] * (I(q.x) - I(p.x));
+      c.y = I(p.y) + param[k][0] * (I(q.y) - I(p.y));
+    }
+  }
+  auto exactParam = [&](int k, int s) {
+    const Crossing& c = crossings[std::size_t(k)];
+    const auto [p, q] = ends(s);
+    const auto [r, w] = ends(otherOf(c, s));
+    return crossingParameter<Q>(p, q, r, w);
+  };
+  auto exactPoint = [&](int k) {
+    const Crossing& c = crossings[std::size_t(k)];
+    const auto [p, q] = ends(c.s1);
+    const Q t = exactParam(k, c.s1);
+    return std::array<Q, 2>{Q(p.x) + t * (Q(q.x) - Q(p.x)), Q(p.y) + t * (Q(q.y) - Q(p.y))};
+  };
+
+  // Order the crossings along each segment; two at the same place (three constraints through
+  // one point) go to the exact path.
+  for (std::size_t k = 0; k < crossings.size(); ++k) {
+    segs[std::size_t(crossings[k].s1)].crossings.push_back(int(k));
+    segs[std::size_t(crossings[k].s2)].crossings.push_back(int(k));
+  }
+  bool tie = false;
+  for (std::size_t s = 0; s < segs.size(); ++s) {
+    auto& list = segs[s].crossings;
+    if (list.size() < 2) continue;
+    auto along = [&](int k) { return param[std::size_t(k)][crossings[std::size_t(k)].s1 == int(s) ? 0 : 1]; };
+    std::sort(list.begin(), list.end(), [&](int u, int v) {
+      const I tu = along(u), tv = along(v);
+      if (tu.sup() < tv.inf()) return true;
+      if (tv.sup() < tu.inf()) return false;
+      const Q eu = exactParam(u, int(s)), ev = exactParam(v, int(s));
+      if (eu == ev) tie = true;
+      return eu < ev;
+    });
+  }
+  if (tie) return std::nullopt;
+
+  // Round each crossing (the middle of its enclosure, or the exact point where the enclosure
+  // is wider than a few units of round-off); one that lands on another vertex goes to the
+  // exact path.
+  for (std::size_t k = 0; k < crossings.size(); ++k) {
+    Crossing& c = crossings[k];
+    const auto [p, q] = ends(c.s1);
+    const double scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)});
+    // A few units of round-off wide; wider (nearly parallel segments) goes exact.
+    auto tight = [&](const I& v) {
+      return std::isfinite(v.inf()) && std::isfinite(v.sup()) && v.sup() - v.inf() <= 0x1p-50 * scale;
+    };
+    Vec2 rounded;
+    if (tight(c.x) && tight(c.y)) {
+      rounded = Vec2(0.5 * c.x.inf() + 0.5 * c.x.sup(), 0.5 * c.y.inf() + 0.5 * c.y.sup());
+    } else {
+      const auto e = exactPoint(int(k));
+      c.x = I(CGAL::to_interval(e[0]));
+      c.y = I(CGAL::to_interval(e[1]));
+      rounded = Vec2(CGAL::to_double(e[0]), CGAL::to_double(e[1]));
+    }
+    if (!at.try_emplace(keyOf(rounded), int(out.vertices.size())).second) return std::nullopt;
+    out.vertices.push_back(rounded);
+    out.sourcePoint.push_back(-1);
+  }
+
+  // The CDT of the rounded points with the split constraints.
+  Cdt cdt;
+  {
+    std::vector<std::pair<Point, int>> pts;
+    pts.reserve(out.vertices.size());
+    for (std::size_t v = 0; v < out.vertices.size(); ++v)
+      pts.emplace_back(Point(out.vertices[v].x, out.vertices[v].y), int(v));
+    cdt.insert(pts.begin(), pts.end());
+  }
+  if (cdt.dimension() != 2 || cdt.number_of_vertices() != out.vertices.size()) return std::nullopt;
+  std::vector<Cdt::Vertex_handle> handle(out.vertices.size());
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) handle[std::size_t(v->info())] = v;
+  std::unordered_map<std::uint64_t, std::uint32_t> pieceTag;
+  pieceTag.reserve((segs.size() + 2 * crossings.size()) * 2);
+  try {
+    for (const Segment& s : segs) {
+      int prev = s.a;
+      // Crossings in order from a to b, then b.
+      for (std::size_t i = 0; i <= s.crossings.size(); ++i) {
+        const int next = i < s.crossings.size() ? nInput + s.crossings[i] : s.b;
+        cdt.insert_constraint(handle[std::size_t(prev)], handle[std::size_t(next)]);
+        pieceTag.emplace(pairKey(prev, next), s.tag);
+        prev = next;
+      }
+    }
+  } catch (const Cdt::Intersection_of_constraints_exception&) {
+    return std::nullopt;  // two pieces cross or overlap once rounded
+  }
+  // Every piece an edge (a vertex lying on one splits it silently).
+  for (const auto& [key, tag] : pieceTag) {
+    (void)tag;
+    if (!cdt.is_edge(handle[std::size_t(key >> 32)], handle[std::size_t(key & 0xffffffffu)])) return std::nullopt;
+  }
+  // (1) The hull holds input points only.
+  {
+    auto v = cdt.incident_vertices(cdt.infinite_vertex()), done = v;
+    do {
+      if (v->info() >= nInput) return std::nullopt;
+    } while (++v != done);
+  }
+  // (2) Triangles with a crossing corner stay counter-clockwise with the exact crossings.
+  {
+    std::vector<Cdt::Face_handle> undecided;
+    {
+      CGAL::Protect_FPU_rounding<true> upward;
+      for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+        const int a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
+        if (a < nInput && b < nInput && c < nInput) continue;
+        auto coord = [&](int v, int axis) {
+          if (v < nInput) return I(axis == 0 ? out.vertices[std::size_t(v)].x : out.vertices[std::size_t(v)].y);
+          const Crossing& k = crossings[std::size_t(v - nInput)];
+          return axis == 0 ? k.x : k.y;
+        };
+        const I det = (coord(b, 0) - coord(a, 0)) * (coord(c, 1) - coord(a, 1)) -
+                      (coord(b, 1) - coord(a, 1)) * (coord(c, 0) - coord(a, 0));
+        if (!(det.inf() > 0)) undecided.push_back(f);
+      }
+    }
+    for (const auto& f : undecided) {
+      auto exact = [&](int v) {
+        if (v < nInput) return std::array<Q, 2>{Q(out.vertices[std::size_t(v)].x), Q(out.vertices[std::size_t(v)].y)};
+        return exactPoint(v - nInput);
+      };
+      const auto a = exact(f->vertex(0)->info()), b = exact(f->vertex(1)->info()), c = exact(f->vertex(2)->info());
+      if (!((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) > 0)) return std::nullopt;
+    }
+  }
+
+  // Parity flood from the outside: crossing a piece toggles its constraint's tags.
+  {
+    std::vector<Cdt::Face_handle> queue;
+    queue.reserve(cdt.number_of_faces() + 16);
+    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
+      if (cdt.is_infinite(f)) {
+        f->info() = {0u, true};
+        queue.push_back(f);
+      }
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const Cdt::Face_handle f = queue[head];
+      for (int i = 0; i < 3; ++i) {
+        const Cdt::Face_handle g = f->neighbor(i);
+        if (g->info().seen) continue;
+        std::uint32_t t = 0;
+        if (f->is_constrained(i))
+          t = pieceTag.at(pairKey(f->vertex(Cdt::cw(i))->info(), f->vertex(Cdt::ccw(i))->info()));
+        g->info() = {f->info().parity ^ t, true};
+        queue.push_back(g);
+      }
+    }
+  }
+
+  out.triangles.reserve(cdt.number_of_faces());
+  out.parity.reserve(cdt.number_of_faces());
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    out.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+    out.parity.push_back(f->info().parity);
+  }
+  out.intact.reserve(input.constraints.size());
+  for (std::size_t c = 0; c < input.constraints.size(); ++c)
+    out.intact.push_back(segOf[c] < 0 || segs[std::size_t(segOf[c])].crossings.empty());
+  return out;
+}
+
+}  // namespace jz::geom2
