@@ -37,6 +37,7 @@ pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 include(third_party/openmesh.cmake)
 include(third_party/shaders.cmake)
+include(third_party/cholmod.cmake)
 
 # Warnings on for our code only (dependencies come in as SYSTEM includes).
 set(JZ_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)

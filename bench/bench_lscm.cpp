@@ -1,8 +1,11 @@
 // LSCM (param/lscm.h) against CGAL's LSCM_parameterizer_3 on the same disks, in the same
-// run: caps of a subdivided sphere with about 1k, 10k and 40k faces, and a 3k-face region of
-// the refined elephant when ../shared/meshes is there. Both pin two vertices and solve the
-// same least-squares problem (CGAL through Eigen's sparse solver as well). tutte_arap: the
-// fold-free fallback (Tutte + ARAP) on the same disks, with LSCM as its baseline.
+// run: caps of a subdivided sphere with about 1k, 10k, 40k and 117k faces, and a 3k-face
+// region of the refined elephant when ../shared/meshes is there. Both pin two vertices and
+// solve the same least-squares problem (CGAL through Eigen's sparse solver as well).
+// lscm_ldlt / lscm_cholmod: jianzhi's LSCM with each solver (LscmOptions::solver; lscm_jianzhi
+// is Auto); the table at the end gives the cost per face and its growth from 1k faces.
+// tutte_arap: the fold-free fallback (Tutte + ARAP) on the same disks, with LSCM as its
+// baseline.
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -12,6 +15,8 @@
 #include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
+#include <ctime>
+#include <cstdio>
 #include <map>
 #include <memory>
 
@@ -86,11 +91,33 @@ Disk* disk(const std::string& name) {
   return d.get();
 }
 
-void BM_JianzhiLscm(benchmark::State& state, const std::string& name) {
+std::map<std::string, double> g_usPerFace;  // "solver/disk" -> microseconds per face
+
+void BM_JianzhiLscm(benchmark::State& state, const std::string& name, param::LscmSolver solver,
+                    const std::string& solverName) {
   Disk* d = disk(name);
   if (!d) return state.SkipWithError("../shared/meshes not available");
+  if (solver == param::LscmSolver::Cholmod && !param::cholmodAvailable())
+    return state.SkipWithError("built without CHOLMOD (libsuitesparse-dev)");
   state.counters["faces"] = double(d->faces.size());
-  for (auto _ : state) benchmark::DoNotOptimize(param::computeLscm(d->mesh, d->faces).uv.data());
+  param::LscmOptions o;
+  o.solver = solver;
+  // CPU time of this thread (the solvers run on one thread): on a shared machine the wall
+  // clock also counts the time others take.
+  auto cpu = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  };
+  double seconds = 0;
+  for (auto _ : state) {
+    const double t0 = cpu();
+    benchmark::DoNotOptimize(param::computeLscm(d->mesh, d->faces, o).uv.data());
+    seconds += cpu() - t0;
+  }
+  const double us = 1e6 * seconds / double(state.iterations()) / double(d->faces.size());
+  state.counters["us_per_face"] = us;
+  g_usPerFace[solverName + "/" + name] = us;
 }
 
 void BM_CgalLscm(benchmark::State& state, const std::string& name) {
@@ -124,17 +151,54 @@ void BM_TutteArap(benchmark::State& state, const std::string& name) {
   state.counters["arap_rounds"] = rounds;
 }
 
+const std::vector<std::string> kDisks = {"sphere1000", "sphere4000", "sphere10000", "sphere40000", "sphere117000", "elephant3k"};
+
 int registerAll() {
-  for (const std::string n : {"sphere1000", "sphere10000", "sphere40000", "elephant3k"}) {
-    benchmark::RegisterBenchmark(("lscm_jianzhi/" + n).c_str(), BM_JianzhiLscm, n)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("lscm_cgal/" + n).c_str(), BM_CgalLscm, n)->Unit(benchmark::kMillisecond);
-    if (n != "sphere40000")
+  for (const std::string& n : kDisks) {
+    benchmark::RegisterBenchmark(("lscm_jianzhi/" + n).c_str(), BM_JianzhiLscm, n, param::LscmSolver::Auto, "auto")
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("lscm_ldlt/" + n).c_str(), BM_JianzhiLscm, n, param::LscmSolver::SimplicialLdlt, "ldlt")
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("lscm_cholmod/" + n).c_str(), BM_JianzhiLscm, n, param::LscmSolver::Cholmod, "cholmod")
+        ->Unit(benchmark::kMillisecond);
+    if (n != "sphere117000")
+      benchmark::RegisterBenchmark(("lscm_cgal/" + n).c_str(), BM_CgalLscm, n)->Unit(benchmark::kMillisecond);
+    if (n != "sphere40000" && n != "sphere117000")
       benchmark::RegisterBenchmark(("tutte_arap/" + n).c_str(), BM_TutteArap, n)->Unit(benchmark::kMillisecond);
   }
   return 0;
 }
 const int kRegistered = registerAll();
 
+void printTable() {
+  std::printf("\n== LSCM, CPU microseconds per face (same run); growth = per face / ldlt's per face at 1k\n");
+  std::printf("%-14s %10s %8s %10s %8s %10s %8s\n", "disk", "ldlt", "growth", "cholmod", "growth", "auto", "growth");
+  for (const std::string& n : kDisks) {
+    if (!g_usPerFace.count("ldlt/" + n)) continue;
+    std::printf("%-14s", n.c_str());
+    for (const char* s : {"ldlt", "cholmod", "auto"}) {
+      const std::string k = std::string(s) + "/" + n, base = "ldlt/sphere1000";
+      if (!g_usPerFace.count(k)) {
+        std::printf(" %10s %8s", "-", "-");
+        continue;
+      }
+      std::printf(" %10.3f", g_usPerFace[k]);
+      if (g_usPerFace.count(base) && n.rfind("sphere", 0) == 0)
+        std::printf(" %7.2fx", g_usPerFace[k] / g_usPerFace[base]);
+      else
+        std::printf(" %8s", "");
+    }
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  printTable();
+  return 0;
+}

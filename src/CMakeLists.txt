@@ -23,7 +23,7 @@ target_compile_definitions(jz_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_
 jz_module(geom2 DEPS jz_core PRIVATE_DEPS CGAL::CGAL)
 jz_module(pattern DEPS jz_core jz_geom2)
 jz_module(surface DEPS jz_core jz_openmesh)
-jz_module(param DEPS jz_core jz_geom2 jz_surface)
+jz_module(param DEPS jz_core jz_geom2 jz_surface PRIVATE_DEPS jz_cholmod)
 jz_module(trim DEPS jz_core jz_geom2 jz_pattern jz_surface jz_param PRIVATE_DEPS CGAL::CGAL)
 jz_module(scene DEPS jz_core jz_pattern jz_surface jz_param jz_trim)
 # anim: tracks -> the still document at time t (uses the scene's types and the base mesh for

@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <complex>
+#include <algorithm>
 #include <random>
 
 #include "io/mesh_io.h"
 #include "param/chart_frame.h"
 #include "param/lscm.h"
+#include "param/nested_dissection.h"
 #include "surface/primitives.h"
 #include "surface/region.h"
 #include "test_support.h"
@@ -124,6 +126,76 @@ TEST(Lscm, EnergyIdentityHoldsForSolutionAndArbitraryMaps) {
     p += Vec2(double(s % 1000) * 1e-4, double((s / 1000) % 1000) * 1e-4);
   }
   check(chart);
+}
+
+// The same system through each solver (param::LscmSolver): the identity above, the same
+// map to round-off, and the same bits twice (the engine's replay compares runs bit for bit).
+TEST(Lscm, EverySolverGivesTheSameMapAndTheIdentityHolds) {
+  if (!param::cholmodAvailable()) GTEST_SKIP() << "built without CHOLMOD (libsuitesparse-dev)";
+  const surface::Mesh sphere = surface::makeIcosphere(5);
+  for (double radius : {0.6, 1.2}) {
+    const surface::Region cap = sphereCap(sphere, radius);
+    param::LscmOptions ldlt, cholmod;
+    ldlt.solver = param::LscmSolver::SimplicialLdlt;
+    cholmod.solver = param::LscmSolver::Cholmod;
+    const param::Chart a = param::computeLscm(sphere, cap.faces, ldlt);
+    const param::Chart b = param::computeLscm(sphere, cap.faces, cholmod);
+    const param::Chart b2 = param::computeLscm(sphere, cap.faces, cholmod);
+    double size = 0, diff = 0;
+    for (std::size_t i = 0; i < a.uv.size(); ++i) {
+      size = std::max(size, glm::length(a.uv[i]));
+      diff = std::max(diff, glm::length(a.uv[i] - b.uv[i]));
+      EXPECT_EQ(b.uv[i], b2.uv[i]) << "vertex " << i << ": CHOLMOD twice, different bits";
+    }
+    EXPECT_LT(diff, 1e-9 * size) << "cap " << radius;
+    EXPECT_EQ(b.flippedCount(), 0u);
+    const double e = param::lscmEnergy(sphere, b), ed = dirichletCotan(sphere, b), area = imageArea(b);
+    EXPECT_NEAR(e, ed - area, 1e-11 * ed) << "cap " << radius;
+    // The minimum: LDLT's and CHOLMOD's energies agree, and moving off it costs.
+    EXPECT_NEAR(e, param::lscmEnergy(sphere, a), 1e-9 * e);
+    param::Chart off = b;
+    off.uv[std::size_t(off.local.at(sphere.faceVertices(cap.faces[0])[0]))] += Vec2(1e-3 * size, 0);  // interior: free
+    EXPECT_GT(param::lscmEnergy(sphere, off), e);
+  }
+}
+
+TEST(NestedDissection, OrdersEveryVertexOnceAndNumbersTheSeparatorLast) {
+  // An n x n grid graph: the order is a permutation, and the n vertices numbered last (the
+  // top separator, a grid line across the widest axis) cut the rest in two.
+  const int n = 40;
+  std::vector<Vec3> points;
+  std::vector<int> offsets{0}, neighbours;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      points.emplace_back(x, y + 0.01 * x, 0);
+      for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+        if (x + dx >= 0 && x + dx < n && y + dy >= 0 && y + dy < n) neighbours.push_back((y + dy) * n + x + dx);
+      offsets.push_back(int(neighbours.size()));
+    }
+  const std::vector<int> order = param::nestedDissectionOrder(points, offsets, neighbours);
+  ASSERT_EQ(order.size(), points.size());
+  std::vector<int> seen(points.size(), 0);
+  for (int v : order) ++seen[std::size_t(v)];
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
+  std::vector<char> removed(points.size(), 0);
+  for (std::size_t i = order.size() - n; i < order.size(); ++i) removed[std::size_t(order[i])] = 1;
+  std::vector<int> comp(points.size(), -1);
+  int comps = 0;
+  for (std::size_t s = 0; s < points.size(); ++s) {
+    if (removed[s] || comp[s] >= 0) continue;
+    std::vector<int> stack{int(s)};
+    comp[s] = comps;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int k = offsets[std::size_t(v)]; k < offsets[std::size_t(v) + 1]; ++k) {
+        const int w = neighbours[std::size_t(k)];
+        if (!removed[std::size_t(w)] && comp[std::size_t(w)] < 0) comp[std::size_t(w)] = comps, stack.push_back(w);
+      }
+    }
+    ++comps;
+  }
+  EXPECT_EQ(comps, 2) << "the last n vertices split the grid in two";
 }
 
 TEST(Lscm, CurvedDisksHaveNoFlippedTriangles) {

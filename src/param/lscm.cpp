@@ -4,8 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <mutex>
+#include <optional>
+
+#ifdef JZ_HAVE_CHOLMOD
+#include <dlfcn.h>
+
+#include <Eigen/CholmodSupport>
+#endif
 
 #include "core/error.h"
+#include "param/nested_dissection.h"
 
 namespace jz::param {
 namespace {
@@ -72,7 +81,77 @@ std::vector<int> boundaryVertices(const Chart& chart) {
   return out;
 }
 
+using C = std::complex<double>;
+using HermitianMatrix = Eigen::SparseMatrix<C>;  // lower triangle set
+
+// Solves H x = rhs, or nullopt if the factorization fails (H not positive definite).
+std::optional<Eigen::VectorXcd> solveSimplicial(const HermitianMatrix& H, const Eigen::VectorXcd& rhs) {
+  Eigen::SimplicialLDLT<HermitianMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
+  solver.compute(H);
+  if (solver.info() != Eigen::Success) return std::nullopt;
+  Eigen::VectorXcd x = solver.solve(rhs);
+  if (solver.info() != Eigen::Success) return std::nullopt;
+  return x;
+}
+
+#ifdef JZ_HAVE_CHOLMOD
+// A multithreaded BLAS may split a product differently from run to run (and the engine's
+// replay compares an incremental run with a fresh one bit for bit), and CHOLMOD's OpenMP
+// loops only add threads that wait on a shared machine: one thread each. OpenBLAS (Debian's
+// libopenblas) exports its setter; a BLAS without one is taken to be sequential.
+void pinSolverThreads() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (const char* name : {"openblas_set_num_threads", "goto_set_num_threads", "omp_set_num_threads"})
+      if (void* f = dlsym(RTLD_DEFAULT, name)) reinterpret_cast<void (*)(int)>(f)(1);
+  });
+}
+
+// CHOLMOD's supernodal LL^T with the elimination order given: nested dissection from the
+// vertex positions (param/nested_dissection.h). CHOLMOD's own choice on these systems, AMD,
+// leaves a factor that takes much more work, and METIS's ordering costs about as much as
+// the factorization it saves (bench_lscm).
+std::optional<Eigen::VectorXcd> solveCholmod(const HermitianMatrix& H, const Eigen::VectorXcd& rhs,
+                                             std::vector<int> order) {
+  pinSolverThreads();
+  struct Session {
+    cholmod_common c;
+    cholmod_factor* L = nullptr;
+    cholmod_dense* X = nullptr;
+    Session() { cholmod_start(&c); }
+    ~Session() {
+      if (X) cholmod_free_dense(&X, &c);
+      if (L) cholmod_free_factor(&L, &c);
+      cholmod_finish(&c);
+    }
+  } s;
+  s.c.print = 0;  // failures are reported through status, as a jz::Error by the caller
+  s.c.nmethods = 1;
+  s.c.method[0].ordering = CHOLMOD_GIVEN;
+  s.c.postorder = 1;
+  s.c.supernodal = CHOLMOD_SUPERNODAL;
+  cholmod_sparse A = Eigen::viewAsCholmod(H.selfadjointView<Eigen::Lower>());
+  s.L = cholmod_analyze_p(&A, order.data(), nullptr, 0, &s.c);
+  if (!s.L || s.c.status < CHOLMOD_OK) return std::nullopt;
+  if (!cholmod_factorize(&A, s.L, &s.c) || s.c.status != CHOLMOD_OK || s.L->minor < s.L->n) return std::nullopt;
+  Eigen::VectorXcd b = rhs;
+  cholmod_dense B = Eigen::viewAsCholmod(b);
+  s.X = cholmod_solve(CHOLMOD_A, s.L, &B, &s.c);
+  if (!s.X || s.c.status != CHOLMOD_OK) return std::nullopt;
+  const C* x = static_cast<const C*>(s.X->x);
+  return Eigen::VectorXcd(Eigen::Map<const Eigen::VectorXcd>(x, Eigen::Index(s.X->nrow)));
+}
+#endif
+
 }  // namespace
+
+bool cholmodAvailable() {
+#ifdef JZ_HAVE_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
+}
 
 Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
                   const LscmOptions& options) {
@@ -113,7 +192,6 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
   // Hermitian V x V matrix H = sum_T A/2 G^H G. Same minimizer as the real 2V x 2V system
   // (lscmQuadraticForm), but half the dimension and a quarter of the non-zeros, which makes
   // the sparse factorization about twice as fast.
-  using C = std::complex<double>;
   std::vector<int> freeIndex(n, -1);
   std::vector<C> pinnedValue(n, C(0));
   for (std::size_t i = 0; i < pins.size(); ++i) {
@@ -147,7 +225,7 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
       }
     }
   }
-  Eigen::SparseMatrix<C> H(nFree, nFree);
+  HermitianMatrix H(nFree, nFree);
   H.setFromTriplets(triplets.begin(), triplets.end());
   // A vertex touched only by degenerate faces has an empty row; tie it down weakly so the
   // system stays definite (it then sits at the origin and is reported by flippedCount).
@@ -157,9 +235,37 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
   for (int i = 0; i < nFree; ++i)
     if (H.coeff(i, i).real() <= 1e-14 * meanDiag) H.coeffRef(i, i) += meanDiag;
 
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
-  solver.compute(H);
-  if (solver.info() != Eigen::Success) {
+  bool cholmod = false;
+#ifdef JZ_HAVE_CHOLMOD
+  cholmod = options.solver == LscmSolver::Cholmod ||
+            (options.solver == LscmSolver::Auto && nFree >= kCholmodMinVertices);
+#endif
+  std::optional<Eigen::VectorXcd> x;
+#ifdef JZ_HAVE_CHOLMOD
+  if (cholmod) {
+    // The free vertices' graph (the system's pattern) and their positions, for the ordering.
+    std::vector<int> offsets(static_cast<std::size_t>(nFree) + 1, 0), neighbours;
+    for (const auto& t : chart.triangles)
+      for (int a = 0; a < 3; ++a)
+        if (const int fa = freeIndex[t[a]]; fa >= 0)
+          for (int b = 0; b < 3; ++b)
+            if (b != a && freeIndex[t[b]] >= 0) ++offsets[std::size_t(fa) + 1];
+    for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
+    neighbours.resize(std::size_t(offsets.back()));
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (const auto& t : chart.triangles)
+      for (int a = 0; a < 3; ++a)
+        if (const int fa = freeIndex[t[a]]; fa >= 0)
+          for (int b = 0; b < 3; ++b)
+            if (const int fb = freeIndex[t[b]]; b != a && fb >= 0) neighbours[std::size_t(fill[std::size_t(fa)]++)] = fb;
+    std::vector<Vec3> points(static_cast<std::size_t>(nFree));
+    for (int v = 0; v < n; ++v)
+      if (freeIndex[v] >= 0) points[std::size_t(freeIndex[v])] = pos(v);
+    x = solveCholmod(H, rhs, nestedDissectionOrder(points, offsets, neighbours));
+  }
+#endif
+  if (!cholmod) x = solveSimplicial(H, rhs);
+  if (!x) {
     std::size_t degenerate = 0;
     for (surface::FaceId f : chart.faces) degenerate += !(mesh.faceArea(f) > 0);
     throw Error(ErrorCode::SolverFailed,
@@ -167,13 +273,11 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
                     std::to_string(degenerate) + " of its " + std::to_string(chart.faces.size()) +
                     " triangles are degenerate)");
   }
-  const Eigen::VectorXcd x = solver.solve(rhs);
-  if (solver.info() != Eigen::Success || !x.allFinite())
-    throw Error(ErrorCode::SolverFailed, "LSCM: solve failed");
+  if (!x->allFinite()) throw Error(ErrorCode::SolverFailed, "LSCM: solve failed");
 
   chart.uv.assign(n, Vec2(0));
   for (int v = 0; v < n; ++v) {
-    const C z = freeIndex[v] >= 0 ? x[freeIndex[v]] : pinnedValue[v];
+    const C z = freeIndex[v] >= 0 ? (*x)[freeIndex[v]] : pinnedValue[v];
     chart.uv[v] = Vec2(z.real(), z.imag());
   }
   return chart;

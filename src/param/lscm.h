@@ -8,19 +8,38 @@
 
 namespace jz::param {
 
+/// The sparse Cholesky that solves LSCM's Hermitian system (same system, same minimizer).
+enum class LscmSolver {
+  Auto,            // Cholmod from kCholmodMinVertices free vertices on (when built with it)
+  SimplicialLdlt,  // Eigen's SimplicialLDLT, AMD ordering: fastest on small charts
+  Cholmod,         // CHOLMOD's supernodal LL^T (BLAS-3 on dense blocks of the factor, one
+                   // BLAS thread): its cost per face stays flat on large charts, where the
+                   // simplicial factorization's fill makes it grow
+};
+
+/// Below this many free vertices Auto keeps SimplicialLDLT (bench_lscm: the crossover).
+inline constexpr int kCholmodMinVertices = 1500;
+
+/// Whether the build has CHOLMOD (Debian's libsuitesparse-dev); without it Cholmod and Auto
+/// both use SimplicialLDLT.
+bool cholmodAvailable();
+
 struct LscmOptions {
   /// Local vertex indices to pin; empty = the two boundary vertices farthest apart
   /// (Lévy et al. pin two vertices; any two distinct ones give the same map up to similarity).
   std::vector<int> pinned;
   /// Their positions; default (0,0) and (d,0), d = their 3D distance.
   std::vector<Vec2> pinnedUv;
+  LscmSolver solver = LscmSolver::Auto;
 };
 
 /// Flattens the region given by faces. Precondition: the region is connected, genus 0, with
 /// at least one boundary loop (surface::RegionTopology::isPlanar). Returns the chart with uv
 /// set. Throws jz::Error(SolverFailed) if the factorization fails (e.g. all faces degenerate).
-/// Cost: one sparse LDL^T (Eigen SimplicialLDLT, AMD ordering) of a V x V complex Hermitian
-/// system (Lévy et al.'s complex form; see lscm.cpp).
+/// Cost: one sparse Cholesky factorization (options.solver) of a V x V complex Hermitian
+/// system (Lévy et al.'s complex form; see lscm.cpp). Deterministic: the same input gives
+/// the same bits whatever the solver's thread settings (CHOLMOD's BLAS is pinned to one
+/// thread).
 Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
                   const LscmOptions& options = {});
 
