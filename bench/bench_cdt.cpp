@@ -1,5 +1,6 @@
 // The band CDT (geom2/cdt.h) and its alternatives on the inputs the cut really triangulates
 // (trim::bandCdtInput: band vertices and edges, pattern loops), same run:
+// Times are CPU time of the thread (manual time in the table, the "Time" column).
 //   exact          CdtMethod::Exact: Epeck + Constrained_triangulation_plus_2, crossings as
 //                  lazy exact constructions (the reference, and the fallback)
 //   split          CdtMethod::Split: crossings computed exactly once and rounded, constraints
@@ -24,6 +25,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <random>
 
@@ -39,7 +41,14 @@ namespace {
 
 using namespace jz;
 
-std::map<std::string, double> g_ms;  // "input/method" -> ms per iteration
+std::map<std::string, double> g_ms;  // "input/method" -> CPU ms per iteration
+
+// CPU milliseconds of this thread (on a shared machine the wall clock counts others' work).
+double cpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
 
 surface::Mesh sphere(std::size_t faces) {
   const TriangleSoup s = bench::icosphere(faces);
@@ -154,7 +163,7 @@ void BM_Cdt(benchmark::State& state, const std::string& input, const std::string
   }
   double total = 0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpuMs();
     std::size_t faces = 0;
     for (std::size_t i = 0; i < ins.size(); ++i) {
       const auto& in = ins[i];
@@ -165,7 +174,7 @@ void BM_Cdt(benchmark::State& state, const std::string& input, const std::string
       else if (method == "epick_points") faces += epickPoints(splitPoints[i]);
     }
     benchmark::DoNotOptimize(faces);
-    const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double dt = cpuMs() - t0;
     total += dt;
     state.SetIterationTime(dt / 1000);
   }
@@ -190,7 +199,7 @@ int registerAll() {
 const int kRegistered = registerAll();
 
 void printTable() {
-  std::printf("\n== band CDT, ms per input set (same run); x = exact / method\n");
+  std::printf("\n== band CDT, CPU ms per input set (same run); x = exact / method\n");
   std::printf("%-20s", "input");
   for (const auto& m : kMethods) std::printf(" %20s", m.c_str());
   std::printf("\n");

@@ -28,7 +28,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 
 #include "geom2/polygon.h"
 
@@ -40,6 +39,7 @@ using Point = K::Point_2;
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
 struct FaceInfo {
   std::uint32_t parity = 0;
+  std::array<std::uint32_t, 3> tag{};  // of the constraint on edge i (0 if none)
   bool seen = false;
 };
 using Fb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K, CGAL::Constrained_triangulation_face_base_2<K>>;
@@ -67,11 +67,47 @@ std::uint64_t pairKey(int a, int b) {
 }
 
 struct PointKey {
-  std::uint64_t x, y;
+  std::uint64_t x = ~std::uint64_t(0), y = ~std::uint64_t(0);  // the default: an empty slot (a NaN)
   bool operator==(const PointKey&) const = default;
 };
-struct PointKeyHash {
-  std::size_t operator()(const PointKey& k) const { return std::size_t(k.x * 0x9E3779B97F4A7C15ull ^ k.y); }
+std::uint64_t hashOf(const PointKey& k) { return (k.x * 0x9E3779B97F4A7C15ull) ^ (k.y * 0xC2B2AE3D27D4EB4Full); }
+std::uint64_t hashOf(std::uint64_t k) { return k * 0x9E3779B97F4A7C15ull; }
+
+// An insert-only hash map by open addressing (one allocation, no node per entry: these run
+// once per cut on a few thousand keys). Key's default value marks an empty slot and is
+// never inserted.
+template <typename Key, typename Value>
+class FlatMap {
+ public:
+  explicit FlatMap(std::size_t expected) {
+    std::size_t capacity = 16;
+    while (capacity < 2 * expected + 2) capacity *= 2;
+    keys_.assign(capacity, Key{});
+    values_.resize(capacity);
+    mask_ = capacity - 1;
+  }
+  // The value at key, inserting value if absent; second = inserted.
+  std::pair<Value*, bool> tryEmplace(const Key& key, const Value& value) {
+    if (2 * (size_ + 1) > keys_.size()) grow();
+    std::size_t i = std::size_t(hashOf(key) >> 20) & mask_;
+    for (; !(keys_[i] == Key{}); i = (i + 1) & mask_)
+      if (keys_[i] == key) return {&values_[i], false};
+    keys_[i] = key;
+    values_[i] = value;
+    ++size_;
+    return {&values_[i], true};
+  }
+
+ private:
+  void grow() {
+    FlatMap bigger(keys_.size());
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+      if (!(keys_[i] == Key{})) bigger.tryEmplace(keys_[i], values_[i]);
+    *this = std::move(bigger);
+  }
+  std::vector<Key> keys_;
+  std::vector<Value> values_;
+  std::size_t mask_ = 0, size_ = 0;
 };
 // -0.0 and 0.0 are one coordinate (CGAL compares them equal).
 PointKey keyOf(const Vec2& p) { return {std::bit_cast<std::uint64_t>(p.x + 0.0), std::bit_cast<std::uint64_t>(p.y + 0.0)}; }
@@ -176,16 +212,15 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
   out.method = CdtMethod::Split;
 
   // Vertices: one per distinct input position, in order of first appearance.
-  std::unordered_map<PointKey, int, PointKeyHash> at;
-  at.reserve(input.points.size() * 2);
+  FlatMap<PointKey, int> at(input.points.size() * 2);
   out.pointVertex.reserve(input.points.size());
   for (std::size_t i = 0; i < input.points.size(); ++i) {
-    const auto [it, fresh] = at.try_emplace(keyOf(input.points[i]), int(out.vertices.size()));
+    const auto [v, fresh] = at.tryEmplace(keyOf(input.points[i]), int(out.vertices.size()));
     if (fresh) {
       out.vertices.push_back(input.points[i]);
       out.sourcePoint.push_back(int(i));
     }
-    out.pointVertex.push_back(it->second);
+    out.pointVertex.push_back(*v);
   }
   const int nInput = int(out.vertices.size());
 
@@ -194,16 +229,15 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
   std::vector<Segment> segs;
   std::vector<int> segOf(input.constraints.size(), -1);
   {
-    std::unordered_map<std::uint64_t, int> byEnds;
-    byEnds.reserve(input.constraints.size() * 2);
+    FlatMap<std::uint64_t, int> byEnds(input.constraints.size());
     for (std::size_t c = 0; c < input.constraints.size(); ++c) {
       const int a = out.pointVertex[std::size_t(input.constraints[c].first)];
       const int b = out.pointVertex[std::size_t(input.constraints[c].second)];
       if (a == b) continue;
-      const auto [it, fresh] = byEnds.try_emplace(pairKey(a, b), int(segs.size()));
+      const auto [s, fresh] = byEnds.tryEmplace(pairKey(a, b), int(segs.size()));
       if (fresh) segs.push_back({std::min(a, b), std::max(a, b), 0, {}});
-      segs[std::size_t(it->second)].tag ^= input.tags.empty() ? 0u : input.tags[c];
-      segOf[c] = it->second;
+      segs[std::size_t(*s)].tag ^= input.tags.empty() ? 0u : input.tags[c];
+      segOf[c] = *s;
     }
   }
 
@@ -303,7 +337,7 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
       c.y = I(CGAL::to_interval(e[1]));
       rounded = Vec2(CGAL::to_double(e[0]), CGAL::to_double(e[1]));
     }
-    if (!at.try_emplace(keyOf(rounded), int(out.vertices.size())).second) return std::nullopt;
+    if (!at.tryEmplace(keyOf(rounded), int(out.vertices.size())).second) return std::nullopt;
     out.vertices.push_back(rounded);
     out.sourcePoint.push_back(-1);
   }
@@ -320,8 +354,12 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
   if (cdt.dimension() != 2 || cdt.number_of_vertices() != out.vertices.size()) return std::nullopt;
   std::vector<Cdt::Vertex_handle> handle(out.vertices.size());
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) handle[std::size_t(v->info())] = v;
-  std::unordered_map<std::uint64_t, std::uint32_t> pieceTag;
-  pieceTag.reserve((segs.size() + 2 * crossings.size()) * 2);
+  struct Piece {
+    int a, b;
+    std::uint32_t tag;
+  };
+  std::vector<Piece> pieces;
+  pieces.reserve(segs.size() + 2 * crossings.size());
   try {
     for (const Segment& s : segs) {
       int prev = s.a;
@@ -329,17 +367,21 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
       for (std::size_t i = 0; i <= s.crossings.size(); ++i) {
         const int next = i < s.crossings.size() ? nInput + s.crossings[i] : s.b;
         cdt.insert_constraint(handle[std::size_t(prev)], handle[std::size_t(next)]);
-        pieceTag.emplace(pairKey(prev, next), s.tag);
+        pieces.push_back({prev, next, s.tag});
         prev = next;
       }
     }
   } catch (const Cdt::Intersection_of_constraints_exception&) {
     return std::nullopt;  // two pieces cross or overlap once rounded
   }
-  // Every piece an edge (a vertex lying on one splits it silently).
-  for (const auto& [key, tag] : pieceTag) {
-    (void)tag;
-    if (!cdt.is_edge(handle[std::size_t(key >> 32)], handle[std::size_t(key & 0xffffffffu)])) return std::nullopt;
+  // Every piece an edge (a vertex lying on one splits it silently); its tag on both sides.
+  for (const Piece& p : pieces) {
+    Cdt::Face_handle f;
+    int i = 0;
+    if (!cdt.is_edge(handle[std::size_t(p.a)], handle[std::size_t(p.b)], f, i)) return std::nullopt;
+    f->info().tag[std::size_t(i)] = p.tag;
+    const Cdt::Face_handle g = f->neighbor(i);
+    g->info().tag[std::size_t(cdt.mirror_index(f, i))] = p.tag;
   }
   // (1) The hull holds input points only.
   {
@@ -382,7 +424,8 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
     queue.reserve(cdt.number_of_faces() + 16);
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
       if (cdt.is_infinite(f)) {
-        f->info() = {0u, true};
+        f->info().parity = 0;
+        f->info().seen = true;
         queue.push_back(f);
       }
     for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -390,10 +433,8 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
       for (int i = 0; i < 3; ++i) {
         const Cdt::Face_handle g = f->neighbor(i);
         if (g->info().seen) continue;
-        std::uint32_t t = 0;
-        if (f->is_constrained(i))
-          t = pieceTag.at(pairKey(f->vertex(Cdt::cw(i))->info(), f->vertex(Cdt::ccw(i))->info()));
-        g->info() = {f->info().parity ^ t, true};
+        g->info().parity = f->info().parity ^ f->info().tag[std::size_t(i)];
+        g->info().seen = true;
         queue.push_back(g);
       }
     }

@@ -39,23 +39,31 @@ std::size_t Chart::flippedCount() const {
 }
 
 std::vector<std::pair<int, int>> Chart::borderEdges() const {
-  // Sort the undirected edges; those that occur once are the border (a flat array and one
-  // sort instead of a map: this runs several times per placement).
-  std::vector<std::uint64_t> keys;
-  keys.reserve(3 * triangles.size());
+  // Count the undirected edges in an open-addressing table (this runs several times per
+  // placement, on charts of up to a few 100k triangles: a sort of every edge was the cost),
+  // then sort only those that occur once.
+  std::size_t capacity = 64;
+  while (capacity < 4 * triangles.size()) capacity *= 2;
+  const std::size_t mask = capacity - 1;
+  constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
+  std::vector<std::uint64_t> keys(capacity, kEmpty);
+  std::vector<std::uint32_t> counts(capacity, 0);
   for (const auto& t : triangles)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      keys.push_back((std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b)));
+      const std::uint64_t key = (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
+      std::size_t i = std::size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+      while (keys[i] != kEmpty && keys[i] != key) i = (i + 1) & mask;
+      keys[i] = key;
+      ++counts[i];
     }
-  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint64_t> once;
+  for (std::size_t i = 0; i < capacity; ++i)
+    if (counts[i] == 1) once.push_back(keys[i]);
+  std::sort(once.begin(), once.end());
   std::vector<std::pair<int, int>> border;
-  for (std::size_t i = 0; i < keys.size();) {
-    std::size_t j = i + 1;
-    while (j < keys.size() && keys[j] == keys[i]) ++j;
-    if (j - i == 1) border.emplace_back(int(keys[i] >> 32), int(keys[i] & 0xffffffffu));
-    i = j;
-  }
+  border.reserve(once.size());
+  for (const std::uint64_t key : once) border.emplace_back(int(key >> 32), int(key & 0xffffffffu));
   return border;
 }
 

@@ -202,8 +202,43 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
   for (int v = 0; v < n; ++v)
     if (freeIndex[v] == -1) freeIndex[v] = nFree++;
 
-  std::vector<Eigen::Triplet<C>> triplets;
-  triplets.reserve(chart.triangles.size() * 9);
+  // H's lower triangle in compressed columns, its pattern from the triangles (column c holds
+  // rows r >= c of the free vertices sharing a triangle with c, the diagonal first), then the
+  // values summed into it triangle by triangle.
+  std::vector<int> colStart(static_cast<std::size_t>(nFree) + 1, 0), rows;
+  {
+    for (const auto& t : chart.triangles)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const int fa = freeIndex[t[a]], fb = freeIndex[t[b]];
+          if (fa >= 0 && fb >= fa) ++colStart[std::size_t(fa) + 1];
+        }
+    for (std::size_t i = 1; i < colStart.size(); ++i) colStart[i] += colStart[i - 1];
+    std::vector<int> all(std::size_t(colStart.back()));
+    std::vector<int> fill(colStart.begin(), colStart.end() - 1);
+    for (const auto& t : chart.triangles)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const int fa = freeIndex[t[a]], fb = freeIndex[t[b]];
+          if (fa >= 0 && fb >= fa) all[std::size_t(fill[std::size_t(fa)]++)] = fb;
+        }
+    rows.reserve(all.size());
+    std::vector<int> start(colStart.size(), 0);
+    for (int c = 0; c < nFree; ++c) {
+      auto first = all.begin() + colStart[std::size_t(c)], last = all.begin() + colStart[std::size_t(c) + 1];
+      std::sort(first, last);
+      start[std::size_t(c)] = int(rows.size());
+      rows.insert(rows.end(), first, std::unique(first, last));
+    }
+    start[std::size_t(nFree)] = int(rows.size());
+    colStart.swap(start);
+  }
+  std::vector<C> values(rows.size(), C(0));
+  auto at = [&](int r, int c) -> C& {  // r >= c, in the pattern
+    int i = colStart[std::size_t(c)];
+    while (rows[std::size_t(i)] != r) ++i;
+    return values[std::size_t(i)];
+  };
   Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nFree);
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
     const TriangleGradients tg = gradients(mesh.facePositions(chart.faces[i]));
@@ -218,22 +253,22 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
         const C value = w * ga * C(tg.g[b].x, tg.g[b].y);
         const int fc = freeIndex[t[b]];
         if (fc >= 0) {
-          if (fc <= fr) triplets.emplace_back(fr, fc, value);  // lower triangle only
+          if (fc <= fr) at(fr, fc) += value;  // lower triangle only
         } else {
           rhs[fr] -= value * pinnedValue[t[b]];
         }
       }
     }
   }
-  HermitianMatrix H(nFree, nFree);
-  H.setFromTriplets(triplets.begin(), triplets.end());
   // A vertex touched only by degenerate faces has an empty row; tie it down weakly so the
   // system stays definite (it then sits at the origin and is reported by flippedCount).
   double meanDiag = 0;
-  for (int i = 0; i < nFree; ++i) meanDiag += H.coeff(i, i).real();
+  for (int c = 0; c < nFree; ++c) meanDiag += values[std::size_t(colStart[std::size_t(c)])].real();
   meanDiag = nFree > 0 ? meanDiag / nFree : 1.0;
-  for (int i = 0; i < nFree; ++i)
-    if (H.coeff(i, i).real() <= 1e-14 * meanDiag) H.coeffRef(i, i) += meanDiag;
+  for (int c = 0; c < nFree; ++c)
+    if (C& d = values[std::size_t(colStart[std::size_t(c)])]; d.real() <= 1e-14 * meanDiag) d += meanDiag;
+  const HermitianMatrix H = Eigen::Map<const HermitianMatrix>(nFree, nFree, Eigen::Index(rows.size()), colStart.data(),
+                                                              rows.data(), values.data());
 
   bool cholmod = false;
 #ifdef JZ_HAVE_CHOLMOD
@@ -243,21 +278,20 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
   std::optional<Eigen::VectorXcd> x;
 #ifdef JZ_HAVE_CHOLMOD
   if (cholmod) {
-    // The free vertices' graph (the system's pattern) and their positions, for the ordering.
+    // The free vertices' graph (H's pattern, both ways) and their positions, for the ordering.
     std::vector<int> offsets(static_cast<std::size_t>(nFree) + 1, 0), neighbours;
-    for (const auto& t : chart.triangles)
-      for (int a = 0; a < 3; ++a)
-        if (const int fa = freeIndex[t[a]]; fa >= 0)
-          for (int b = 0; b < 3; ++b)
-            if (b != a && freeIndex[t[b]] >= 0) ++offsets[std::size_t(fa) + 1];
+    for (int c = 0; c < nFree; ++c)
+      for (int i = colStart[std::size_t(c)] + 1; i < colStart[std::size_t(c) + 1]; ++i)
+        ++offsets[std::size_t(c) + 1], ++offsets[std::size_t(rows[std::size_t(i)]) + 1];
     for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
     neighbours.resize(std::size_t(offsets.back()));
     std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-    for (const auto& t : chart.triangles)
-      for (int a = 0; a < 3; ++a)
-        if (const int fa = freeIndex[t[a]]; fa >= 0)
-          for (int b = 0; b < 3; ++b)
-            if (const int fb = freeIndex[t[b]]; b != a && fb >= 0) neighbours[std::size_t(fill[std::size_t(fa)]++)] = fb;
+    for (int c = 0; c < nFree; ++c)
+      for (int i = colStart[std::size_t(c)] + 1; i < colStart[std::size_t(c) + 1]; ++i) {
+        const int r = rows[std::size_t(i)];
+        neighbours[std::size_t(fill[std::size_t(c)]++)] = r;
+        neighbours[std::size_t(fill[std::size_t(r)]++)] = c;
+      }
     std::vector<Vec3> points(static_cast<std::size_t>(nFree));
     for (int v = 0; v < n; ++v)
       if (freeIndex[v] >= 0) points[std::size_t(freeIndex[v])] = pos(v);

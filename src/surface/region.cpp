@@ -122,9 +122,12 @@ void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,
     return c;
   };
   std::vector<FaceId> frontier;
+  bool touchesMeshBoundary = false;
   for (FaceId f : region.faces)
-    for (FaceId g : mesh.faceNeighbors(f))
+    for (FaceId g : mesh.faceNeighbors(f)) {
+      touchesMeshBoundary |= (g == kInvalid);
       if (g != kInvalid && !in.contains(g)) frontier.push_back(g);
+    }
   for (FaceId start : frontier) {
     if (compOf.contains(start)) continue;
     const std::size_t id = comps.size();
@@ -169,9 +172,6 @@ void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,
   // If the region does not reach a mesh boundary, its outside is a complement component too,
   // and it may be small (a big region on a closed mesh): the largest one is then the outside,
   // never a hole (filling it would close the region). Ties go to the canonically first face.
-  bool touchesMeshBoundary = false;
-  for (FaceId f : region.faces)
-    for (FaceId g : mesh.faceNeighbors(f)) touchesMeshBoundary |= (g == kInvalid);
   std::vector<std::size_t> live;
   for (std::size_t c = 0; c < comps.size(); ++c)
     if (comps[c].mergedInto == std::size_t(-1)) live.push_back(c);
@@ -243,9 +243,11 @@ RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
   std::vector<BorderEdge> border;
   IdMap<int> outgoing;  // border vertex -> border edges leaving it
   std::vector<VertexId> borderStarts;
+  std::vector<std::array<FaceId, 3>> neighbours;  // per face, kept for the components below
+  neighbours.reserve(faces.size());
   for (FaceId f : faces) {
     const auto v = mesh.faceVertices(f);
-    const auto n = mesh.faceNeighbors(f);
+    const auto n = neighbours.emplace_back(mesh.faceNeighbors(f));
     for (int k = 0; k < 3; ++k) {
       verts.insert(v[k]);
       if (!in(n[k])) {
@@ -296,20 +298,20 @@ RegionTopology regionTopology(const Mesh& mesh, const Region& region) {
   }
   // Components through region edges.
   std::vector<char> seen(faces.size(), 0);
-  std::vector<FaceId> stack;
+  std::vector<int> stack;  // positions in faces
   for (std::size_t i = 0; i < faces.size(); ++i) {
     if (seen[i]) continue;
     ++r.components;
     seen[i] = 1;
-    stack.assign(1, faces[i]);
+    stack.assign(1, int(i));
     while (!stack.empty()) {
-      const FaceId f = stack.back();
+      const int f = stack.back();
       stack.pop_back();
-      for (FaceId g : mesh.faceNeighbors(f)) {
+      for (FaceId g : neighbours[std::size_t(f)]) {
         if (g == kInvalid) continue;
         const int* j = index.find(g);
         if (!j) continue;
-        if (!seen[std::size_t(*j)]) seen[std::size_t(*j)] = 1, stack.push_back(g);
+        if (!seen[std::size_t(*j)]) seen[std::size_t(*j)] = 1, stack.push_back(*j);
       }
     }
   }

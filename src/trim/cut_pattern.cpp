@@ -168,6 +168,56 @@ bool segmentTouchesTriangle(const Vec2& a, const Vec2& b, const Vec2& t0, const 
   return false;
 }
 
+// The one or two chart triangles on each edge, in an open-addressing table (charts reach
+// 100k triangles; a node per edge would cost more than the rest of the plan).
+class EdgeTriangles {
+ public:
+  explicit EdgeTriangles(const std::vector<std::array<int, 3>>& triangles) {
+    std::size_t capacity = 64;
+    while (capacity < 4 * triangles.size()) capacity *= 2;
+    mask_ = capacity - 1;
+    keys_.assign(capacity, kEmpty);
+    tris_.assign(capacity, {-1, -1});
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        auto& two = tris_[slot(key(triangles[t][k], triangles[t][(k + 1) % 3]), true)];
+        (two[0] < 0 ? two[0] : two[1]) = int(t);
+      }
+  }
+  // The triangles on edge ab (the second -1 on the border). Precondition: ab is an edge.
+  [[nodiscard]] const std::array<int, 2>& at(int a, int b) const { return tris_[slot(key(a, b), false)]; }
+  template <typename F>
+  void forEachBorderEdge(F&& f) const {
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+      if (keys_[i] != kEmpty && tris_[i][1] < 0) f(int(keys_[i] >> 32), int(keys_[i] & 0xffffffffu));
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
+  static std::uint64_t key(int a, int b) {
+    return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
+  }
+  std::size_t slot(std::uint64_t k, bool insert) {
+    std::size_t i = std::size_t((k * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
+    while (keys_[i] != k) {
+      if (keys_[i] == kEmpty) {
+        if (insert) keys_[i] = k;
+        break;
+      }
+      i = (i + 1) & mask_;
+    }
+    return i;
+  }
+  [[nodiscard]] std::size_t slot(std::uint64_t k, bool) const {
+    std::size_t i = std::size_t((k * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
+    while (keys_[i] != k && keys_[i] != kEmpty) i = (i + 1) & mask_;
+    return i;
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::array<int, 2>> tris_;
+  std::size_t mask_ = 0;
+};
+
 double triangleArea3(const std::array<Vec3, 3>& p) {
   return 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
 }
@@ -290,27 +340,16 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
 
   // 2. The other triangles, in edge-connected pieces that no pattern edge touches: each piece
   //    is wholly inside the pattern or wholly outside; one centroid decides.
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edgeTris;
-  edgeTris.reserve(nTri * 2);
-  auto edgeKey = [](int a, int b) {
-    return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
-  };
-  for (std::size_t t = 0; t < nTri; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const auto& tri = chart.triangles[t];
-      auto [it, fresh] = edgeTris.try_emplace(edgeKey(tri[k], tri[(k + 1) % 3]), std::array<int, 2>{int(t), -1});
-      if (!fresh) it->second[1] = int(t);
-    }
+  const EdgeTriangles edgeTris(chart.triangles);
   // Chart border edges inside the pattern mean the pattern covers a hole of the region (a
   // hole of the mesh or an earlier cut): not surface, so it cannot be cut there.
   const geom2::Box2 patternBox = geom2::bounds(pattern);
-  for (const auto& [key, tris] : edgeTris) {
-    if (tris[1] >= 0) continue;
-    const Vec2 m = 0.5 * (chart.uv[int(key >> 32)] + chart.uv[int(key & 0xffffffffu)]);
+  edgeTris.forEachBorderEdge([&](int a, int b) {
+    const Vec2 m = 0.5 * (chart.uv[std::size_t(a)] + chart.uv[std::size_t(b)]);
     if (patternBox.contains(m) && geom2::contains(pattern, m))
       throw Error(ErrorCode::PatternDoesNotFit,
                   "the pattern covers part of the surface outside its region (a hole in the mesh or an earlier cut)");
-  }
+  });
   std::vector<char> inside(nTri, 0);
   {
     std::vector<int> piece(nTri, -1);
@@ -329,7 +368,7 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
         inside[std::size_t(t)] = in;
         const auto& tri = chart.triangles[std::size_t(t)];
         for (int k = 0; k < 3; ++k) {
-          const auto& two = edgeTris.at(edgeKey(tri[k], tri[(k + 1) % 3]));
+          const auto& two = edgeTris.at(tri[k], tri[(k + 1) % 3]);
           const int u = two[0] == t ? two[1] : two[0];
           if (u < 0 || inBand[std::size_t(u)] || piece[std::size_t(u)] >= 0) continue;
           piece[std::size_t(u)] = pieces;
