@@ -35,7 +35,9 @@ endif()
 if(TARGET bench_cdt)
   target_link_libraries(bench_cdt PRIVATE CGAL::CGAL)
 endif()
-# The engine benchmark measures CGAL's corefinement (PMP) as the global baseline.
+# The engine benchmark measures CGAL's corefinement (PMP) as the global baseline, and
+# Manifold through tools/manifold_difference.mjs (npm's manifold-3d in .gl/node).
 if(TARGET bench_engine)
   target_link_libraries(bench_engine PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_engine PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

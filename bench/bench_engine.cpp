@@ -2,7 +2,12 @@
 //   footprint/N     one circular pattern (8 crescents, radius about 0.45) cut into the unit
 //                   icosphere of about N faces by scene::Engine (operation only), and beside it
 //                   CGAL 5.5's PMP::corefine_and_compute_difference with the same crescents
-//                   extruded into prisms along the normal at the anchor: same footprint, same run
+//                   extruded into prisms along the normal at the anchor, and Manifold
+//                   (npm's manifold-3d, WebAssembly under node, one thread; tools/jz installs
+//                   it into .gl/node) subtracting the same prisms from the same sphere: same
+//                   footprint, same run. Manifold's time is its difference (evaluated) from a
+//                   sphere already built; building it from the mesh is given apart. Without
+//                   node or the package the table says so and leaves its column out.
 //   region/N        the same pattern scaled so its region has about 1.2k faces on every mesh:
 //                   a local cut must cost what its region costs (time(1M) / time(10k))
 //   bunny_edit      20 placements on the 75k-face bunny (../shared/meshes), then 100 random
@@ -11,7 +16,8 @@
 //                   grow and every chart is refused): kept failures (the engine's default)
 //                   and, for comparison, tried again at every edit (EngineOptions::keepFailures off)
 //   bunny_scene50   a 50-placement scene on the bunny from scratch
-// A table with the ratios is printed at the end.
+// A table with the ratios is printed at the end, in CPU time of the thread doing the work
+// (wall time beside it: on a shared machine the wall clock also counts others' work).
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -20,6 +26,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 
@@ -36,7 +45,16 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SM = CGAL::Surface_mesh<K::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-std::map<std::string, double> g_ms;  // name -> mean ms per iteration, for the table
+std::map<std::string, double> g_ms;   // name -> mean wall ms per iteration, for the table
+std::map<std::string, double> g_cpu;  // name -> mean CPU ms per iteration
+std::string g_manifoldNote;           // why Manifold's column is missing, if it is
+
+// CPU milliseconds of this thread.
+double cpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
 
 surface::Mesh sphere(std::size_t faces) {
   const TriangleSoup s = bench::icosphere(faces);
@@ -126,8 +144,13 @@ SM toSurfaceMesh(const surface::Mesh& m) {
   return sm;
 }
 
-void record(benchmark::State& state, const std::string& name, double totalMs) {
-  g_ms[name] = totalMs / double(std::max<benchmark::IterationCount>(1, state.iterations()));
+void record(benchmark::State& state, const std::string& name, double totalMs, double totalCpuMs = -1) {
+  const double n = double(std::max<benchmark::IterationCount>(1, state.iterations()));
+  g_ms[name] = totalMs / n;
+  if (totalCpuMs >= 0) {
+    g_cpu[name] = totalCpuMs / n;
+    state.counters["cpu_ms"] = totalCpuMs / n;
+  }
 }
 
 // One cut by the engine, operation only: update to the one-placement document (timed), then
@@ -140,13 +163,15 @@ void cutWithEngine(benchmark::State& state, const std::string& name, const surfa
   none.camera = one.camera;
   one.placements = {p};
   const std::vector<scene::SurfaceAnchor> anchor{{topFace(m), Vec3(1.0 / 3)}};
-  double ms = 0;
+  double ms = 0, cpu = 0;
   std::size_t regionFaces = 0;
   scene::StageTimes stages;
   double kUsed = 0;
   std::size_t band = 0, patternVertices = 0;
   for (auto _ : state) {
+    const double c0 = cpuMs();
     const auto st = engine.update(one, anchor);
+    cpu += cpuMs() - c0;
     ms += st.ms;
     state.SetIterationTime(st.ms / 1000);
     regionFaces = engine.status()[0].report.regionFaces;
@@ -169,7 +194,7 @@ void cutWithEngine(benchmark::State& state, const std::string& name, const surfa
   state.counters["t_fit"] = stages.fit;
   state.counters["t_cdt"] = stages.cdt;
   state.counters["t_weld"] = stages.weld;
-  record(state, name, ms);
+  record(state, name, ms, cpu);
 }
 
 void BM_FootprintJianzhi(benchmark::State& state, std::size_t faces) {
@@ -181,13 +206,15 @@ void BM_FootprintJianzhi(benchmark::State& state, std::size_t faces) {
 void BM_FootprintCgal(benchmark::State& state, std::size_t faces) {
   const SM base = toSurfaceMesh(sphere(faces));
   const SM tool = prisms(patternAt(circular(0.45)));
-  double ms = 0;
+  double ms = 0, cpu = 0;
   for (auto _ : state) {
     state.PauseTiming();
     SM a = base, b = tool, out;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpuMs();
     const bool ok = PMP::corefine_and_compute_difference(a, b, out);
+    cpu += cpuMs() - c0;
     const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ms += dt;
     state.SetIterationTime(dt / 1000);
@@ -195,7 +222,78 @@ void BM_FootprintCgal(benchmark::State& state, std::size_t faces) {
     benchmark::DoNotOptimize(out.number_of_faces());
   }
   state.counters["mesh_faces"] = double(base.number_of_faces());
-  record(state, "footprint_cgal/" + std::to_string(faces), ms);
+  record(state, "footprint_cgal/" + std::to_string(faces), ms, cpu);
+}
+
+// Writes a Surface_mesh as tools/manifold_difference.mjs reads it.
+void writeMesh(std::ofstream& f, const SM& m) {
+  auto u32 = [&](std::uint32_t v) { f.write(reinterpret_cast<const char*>(&v), 4); };
+  u32(std::uint32_t(m.number_of_vertices()));
+  u32(std::uint32_t(m.number_of_faces()));
+  for (auto v : m.vertices())
+    for (int k = 0; k < 3; ++k) {
+      const double c = CGAL::to_double(m.point(v)[k]);
+      f.write(reinterpret_cast<const char*>(&c), 8);
+    }
+  for (auto fh : m.faces())
+    for (auto v : CGAL::vertices_around_face(m.halfedge(fh), m)) u32(std::uint32_t(v.idx()));
+}
+
+// The same difference by Manifold, in node (tools/manifold_difference.mjs).
+void BM_FootprintManifold(benchmark::State& state, std::size_t faces) {
+  const std::filesystem::path script = std::filesystem::path(JZ_SOURCE_DIR) / "tools/manifold_difference.mjs";
+  const std::filesystem::path module = std::filesystem::path(JZ_SOURCE_DIR) / ".gl/node/node_modules/manifold-3d/package.json";
+  if (std::system("node --version > /dev/null 2>&1") != 0) {
+    g_manifoldNote = "node not found (Debian: nodejs)";
+    return state.SkipWithError(g_manifoldNote.c_str());
+  }
+  if (!std::filesystem::exists(module)) {
+    g_manifoldNote = "manifold-3d not installed (tools/jz installs it from npm into .gl/node)";
+    return state.SkipWithError(g_manifoldNote.c_str());
+  }
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     ("jz_bench_manifold_" + std::to_string(faces) + ".bin");
+  {
+    std::ofstream f(file, std::ios::binary);
+    writeMesh(f, toSurfaceMesh(sphere(faces)));
+    writeMesh(f, prisms(patternAt(circular(0.45))));
+  }
+  const int reps = faces >= 1000000 ? 3 : 5;
+  std::string json;
+  for (auto _ : state) {
+    json.clear();
+    const std::string cmd = "node '" + script.string() + "' '" + file.string() + "' " + std::to_string(reps) + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return state.SkipWithError("could not run node");
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, p)) json += buf;
+    if (pclose(p) != 0) {
+      g_manifoldNote = "manifold_difference.mjs failed: " + json;
+      std::filesystem::remove(file);
+      return state.SkipWithError(g_manifoldNote.c_str());
+    }
+  }
+  std::filesystem::remove(file);
+  // The mean over the runs (tiny JSON: numbers after their keys).
+  auto mean = [&](const std::string& key) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t at = json.find("\"" + key + "\":"); at != std::string::npos; at = json.find("\"" + key + "\":", at + 1)) {
+      sum += std::stod(json.substr(at + key.size() + 3));
+      ++n;
+    }
+    return n > 0 ? sum / n : -1.0;
+  };
+  const std::string k = "footprint_manifold/" + std::to_string(faces);
+  g_ms[k] = mean("difference_wall_ms");
+  g_cpu[k] = mean("difference_cpu_ms");
+  g_ms[k + "/build"] = mean("build_wall_ms");
+  state.counters["difference_cpu_ms"] = g_cpu[k];
+  state.counters["difference_wall_ms"] = g_ms[k];
+  state.counters["build_wall_ms"] = g_ms[k + "/build"];
+  state.counters["mesh_faces"] = mean("faces");
+  if (const auto at = json.find("\"version\":\""); at != std::string::npos)
+    g_manifoldNote = "manifold-3d " + json.substr(at + 11, json.find('"', at + 11) - at - 11);
 }
 
 // The pattern scaled so its k = 1.5 region holds about 1.2k faces on every mesh.
@@ -297,10 +395,11 @@ void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures,
   o.keepFailures = keepFailures;
   scene::Engine engine(b->mesh, o);
   state.counters["first_update_ms"] = engine.update(s, anchors).ms;
-  std::vector<double> times;
+  std::vector<double> times, cpus;
   std::size_t recut = 0, failedKept = 0;
   for (auto _ : state) {
     times.clear();
+    cpus.clear();
     for (int e = 0; e < edits; ++e) {
       scene::Scene t = s;
       auto a = anchors;
@@ -319,7 +418,9 @@ void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures,
         default: t.placements[i].rotationDeg += 10; break;
       }
       if (t.placements[i].pattern == "eye1" && e % 3 == 2) t.placements[i].params["l_w"] = 0.12;
+      const double c0 = cpuMs();
       const auto st = engine.update(t, a);
+      cpus.push_back(cpuMs() - c0);
       times.push_back(st.ms);
       recut += st.recut;
       failedKept += st.failedKept;
@@ -327,8 +428,12 @@ void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures,
     }
   }
   std::sort(times.begin(), times.end());
+  std::sort(cpus.begin(), cpus.end());
   const double n = double(times.size()) * double(state.iterations());
   state.counters["median_ms"] = times[times.size() / 2];
+  state.counters["median_cpu_ms"] = cpus[cpus.size() / 2];
+  state.counters["p90_cpu_ms"] = cpus[cpus.size() * 9 / 10];
+  g_cpu[name] = cpus[cpus.size() / 2];
   state.counters["p90_ms"] = times[times.size() * 9 / 10];
   state.counters["recut_per_edit"] = double(recut) / n;
   state.counters["failed_kept_per_edit"] = double(failedKept) / n;
@@ -349,16 +454,18 @@ void BM_BunnyScene50(benchmark::State& state) {
   scene::Scene s;
   std::vector<scene::SurfaceAnchor> anchors;
   randomScene(b->mesh, 50, rng, s, anchors);
-  double ms = 0;
+  double ms = 0, cpu = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpuMs();
     scene::Engine engine(b->mesh);
     engine.update(s, anchors);
+    cpu += cpuMs() - c0;
     const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ms += dt;
     state.SetIterationTime(dt / 1000);
   }
-  record(state, "bunny_scene50", ms);
+  record(state, "bunny_scene50", ms, cpu);
 }
 
 const std::vector<std::size_t> kSizes = {10000, 100000, 1000000};
@@ -369,6 +476,8 @@ int registerAll() {
         ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(n >= 1000000 ? 5 : 20);
     benchmark::RegisterBenchmark(("footprint/cgal_corefine/" + std::to_string(n)).c_str(), BM_FootprintCgal, n)
         ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(n >= 1000000 ? 2 : 5);
+    benchmark::RegisterBenchmark(("footprint/manifold/" + std::to_string(n)).c_str(), BM_FootprintManifold, n)
+        ->Unit(benchmark::kMillisecond)->Iterations(1);
   }
   for (std::size_t n : kSizes)
     benchmark::RegisterBenchmark(("region1200/jianzhi/" + std::to_string(n)).c_str(), BM_FixedRegion, n)
@@ -385,31 +494,49 @@ int registerAll() {
 const int kRegistered = registerAll();
 
 void printTable() {
-  std::printf("\n== local cut vs CGAL corefinement (same footprint, same run)\n");
-  std::printf("%10s %14s %14s %10s\n", "faces", "jianzhi ms", "cgal ms", "cgal/jz");
+  std::printf("\n== local cut vs CGAL corefinement vs Manifold (same footprint, same run; CPU ms, wall ms in brackets)\n");
+  std::printf("%10s %20s %20s %20s %9s %9s\n", "faces", "jianzhi", "cgal", "manifold", "cgal/jz", "mf/jz");
   for (std::size_t n : kSizes) {
     const std::string k = std::to_string(n);
-    if (!g_ms.count("footprint_jz/" + k) || !g_ms.count("footprint_cgal/" + k)) continue;
-    const double a = g_ms["footprint_jz/" + k], b = g_ms["footprint_cgal/" + k];
-    std::printf("%10zu %14.2f %14.2f %9.1fx\n", n, a, b, b / a);
+    if (!g_cpu.count("footprint_jz/" + k)) continue;
+    auto cell = [&](const std::string& name) {
+      char c[64];
+      if (!g_cpu.count(name) || g_cpu[name] < 0) return std::string("-");
+      std::snprintf(c, sizeof c, "%.1f (%.1f)", g_cpu[name], g_ms[name]);
+      return std::string(c);
+    };
+    auto ratio = [&](const std::string& name) {
+      char c[32];
+      if (!g_cpu.count(name) || g_cpu[name] < 0) return std::string("-");
+      std::snprintf(c, sizeof c, "%.1fx", g_cpu[name] / g_cpu["footprint_jz/" + k]);
+      return std::string(c);
+    };
+    std::printf("%10zu %20s %20s %20s %9s %9s\n", n, cell("footprint_jz/" + k).c_str(), cell("footprint_cgal/" + k).c_str(),
+                cell("footprint_manifold/" + k).c_str(), ratio("footprint_cgal/" + k).c_str(),
+                ratio("footprint_manifold/" + k).c_str());
   }
-  std::printf("\n== fixed region (about 1.2k faces)\n");
+  if (!g_manifoldNote.empty()) std::printf("Manifold: %s\n", g_manifoldNote.c_str());
   for (std::size_t n : kSizes)
-    if (g_ms.count("region/" + std::to_string(n)))
-      std::printf("%10zu %10.2f ms\n", n, g_ms["region/" + std::to_string(n)]);
-  if (g_ms.count("region/1000000") && g_ms.count("region/10000"))
-    std::printf("time(1M) / time(10k) = %.2f\n", g_ms["region/1000000"] / g_ms["region/10000"]);
-  if (g_ms.count("bunny_edit_median")) {
-    const double base = g_ms["bunny_edit_median"];
-    std::printf("\nbunny, 20 placements: median edit %.2f ms\n", base);
+    if (g_ms.count("footprint_manifold/" + std::to_string(n) + "/build"))
+      std::printf("  Manifold, building the %zu-face sphere from its mesh (not counted above): %.1f ms wall\n", n,
+                  g_ms["footprint_manifold/" + std::to_string(n) + "/build"]);
+  std::printf("\n== fixed region (about 1.2k faces; CPU ms, wall ms in brackets)\n");
+  for (std::size_t n : kSizes)
+    if (g_cpu.count("region/" + std::to_string(n)))
+      std::printf("%10zu %10.2f (%.2f) ms\n", n, g_cpu["region/" + std::to_string(n)], g_ms["region/" + std::to_string(n)]);
+  if (g_cpu.count("region/1000000") && g_cpu.count("region/10000"))
+    std::printf("time(1M) / time(10k) = %.2f (CPU)\n", g_cpu["region/1000000"] / g_cpu["region/10000"]);
+  if (g_cpu.count("bunny_edit_median")) {
+    const double base = g_cpu["bunny_edit_median"];
+    std::printf("\nbunny, 20 placements: median edit %.2f ms CPU (%.2f wall)\n", base, g_ms["bunny_edit_median"]);
     for (const char* k : {"bunny_edit_failing_median", "bunny_edit_failing_retried_median"})
-      if (g_ms.count(k))
-        std::printf("  %s (3 failed placements before them): %.2f ms, %.2fx\n",
+      if (g_cpu.count(k))
+        std::printf("  %s (3 failed placements before them): %.2f ms CPU, %.2fx\n",
                     std::string(k).find("retried") != std::string::npos ? "failures tried again" : "failures kept",
-                    g_ms[k], g_ms[k] / base);
+                    g_cpu[k], g_cpu[k] / base);
   }
-  if (g_ms.count("bunny_scene50"))
-    std::printf("bunny, 50 placements from scratch: %.1f ms\n", g_ms["bunny_scene50"]);
+  if (g_cpu.count("bunny_scene50"))
+    std::printf("bunny, 50 placements from scratch: %.1f ms CPU (%.1f wall)\n", g_cpu["bunny_scene50"], g_ms["bunny_scene50"]);
 }
 
 }  // namespace
