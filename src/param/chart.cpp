@@ -13,6 +13,8 @@ Chart Chart::fromFaces(const surface::Mesh& mesh, const std::vector<surface::Fac
   Chart c;
   c.faces = faces;
   c.triangles.reserve(faces.size());
+  c.local.reserve(faces.size() / 2 + 16);  // a disk: about half as many vertices as faces
+  c.vertices.reserve(faces.size() / 2 + 16);
   for (surface::FaceId f : faces) {
     std::array<int, 3> t{};
     const auto fv = mesh.faceVertices(f);

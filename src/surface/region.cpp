@@ -212,14 +212,27 @@ void sortCanonically(const Mesh& mesh, std::vector<FaceId>& faces) {
     if (a.y != b.y) return a.y < b.y;
     return a.z < b.z;
   };
-  std::sort(keyed.begin(), keyed.end(), [&](const Keyed& a, const Keyed& b) {
+  auto less = [&](const Keyed& a, const Keyed& b) {
     for (int k = 0; k < 3; ++k) {
       if (lessV(a.p[k], b.p[k])) return true;
       if (lessV(b.p[k], a.p[k])) return false;
     }
     return a.f < b.f;  // identical geometry (duplicate faces): ids decide
+  };
+  // Sorted as small records (first corner, index) that move cheaply; the whole key breaks
+  // ties of the first corner. The same order as sorting the keys themselves.
+  struct Lead {
+    Vec3 p0;
+    int i;
+  };
+  std::vector<Lead> lead(keyed.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i) lead[i] = {keyed[i].p[0], int(i)};
+  std::sort(lead.begin(), lead.end(), [&](const Lead& a, const Lead& b) {
+    if (lessV(a.p0, b.p0)) return true;
+    if (lessV(b.p0, a.p0)) return false;
+    return less(keyed[std::size_t(a.i)], keyed[std::size_t(b.i)]);
   });
-  for (std::size_t i = 0; i < faces.size(); ++i) faces[i] = keyed[i].f;
+  for (std::size_t i = 0; i < faces.size(); ++i) faces[i] = keyed[std::size_t(lead[i].i)].f;
 }
 
 RegionTopology regionTopology(const Mesh& mesh, const Region& region) {

@@ -172,17 +172,19 @@ bool segmentTouchesTriangle(const Vec2& a, const Vec2& b, const Vec2& t0, const 
 // 100k triangles; a node per edge would cost more than the rest of the plan).
 class EdgeTriangles {
  public:
-  explicit EdgeTriangles(const std::vector<std::array<int, 3>>& triangles) {
+  // Of the triangles t with use[t] (an edge with one of them only is taken for a border).
+  EdgeTriangles(const std::vector<std::array<int, 3>>& triangles, const std::vector<char>& use, std::size_t used) {
     std::size_t capacity = 64;
-    while (capacity < 4 * triangles.size()) capacity *= 2;
+    while (capacity < 4 * used) capacity *= 2;
     mask_ = capacity - 1;
     keys_.assign(capacity, kEmpty);
     tris_.assign(capacity, {-1, -1});
     for (std::size_t t = 0; t < triangles.size(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        auto& two = tris_[slot(key(triangles[t][k], triangles[t][(k + 1) % 3]), true)];
-        (two[0] < 0 ? two[0] : two[1]) = int(t);
-      }
+      if (use[t])
+        for (int k = 0; k < 3; ++k) {
+          auto& two = tris_[slot(key(triangles[t][k], triangles[t][(k + 1) % 3]), true)];
+          (two[0] < 0 ? two[0] : two[1]) = int(t);
+        }
   }
   // The triangles on edge ab (the second -1 on the border). Precondition: ab is an edge.
   [[nodiscard]] const std::array<int, 2>& at(int a, int b) const { return tris_[slot(key(a, b), false)]; }
@@ -339,11 +341,24 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
   const std::vector<char> inBand = bandTriangles(chart, pattern);
 
   // 2. The other triangles, in edge-connected pieces that no pattern edge touches: each piece
-  //    is wholly inside the pattern or wholly outside; one centroid decides.
-  const EdgeTriangles edgeTris(chart.triangles);
+  //    is wholly inside the pattern or wholly outside; one centroid decides. Only triangles
+  //    whose box meets the pattern's can be inside: the pieces are taken among those (a part
+  //    of a piece is inside or outside as the whole is), and an edge to one of the others,
+  //    whose box misses the pattern's, is never inside it.
+  const geom2::Box2 patternBox = geom2::bounds(pattern);
+  std::vector<char> near(nTri, 0);
+  std::size_t nearCount = 0;
+  for (std::size_t t = 0; t < nTri; ++t) {
+    const auto& tri = chart.triangles[t];
+    geom2::Box2 tb;
+    for (int k = 0; k < 3; ++k) tb.extend(chart.uv[std::size_t(tri[k])]);
+    near[t] = !(tb.hi.x < patternBox.lo.x || tb.lo.x > patternBox.hi.x || tb.hi.y < patternBox.lo.y ||
+                tb.lo.y > patternBox.hi.y);
+    nearCount += near[t];
+  }
+  const EdgeTriangles edgeTris(chart.triangles, near, nearCount);
   // Chart border edges inside the pattern mean the pattern covers a hole of the region (a
   // hole of the mesh or an earlier cut): not surface, so it cannot be cut there.
-  const geom2::Box2 patternBox = geom2::bounds(pattern);
   edgeTris.forEachBorderEdge([&](int a, int b) {
     const Vec2 m = 0.5 * (chart.uv[std::size_t(a)] + chart.uv[std::size_t(b)]);
     if (patternBox.contains(m) && geom2::contains(pattern, m))
@@ -356,7 +371,7 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
     std::vector<int> stack;
     int pieces = 0;
     for (std::size_t s0 = 0; s0 < nTri; ++s0) {
-      if (inBand[s0] || piece[s0] >= 0) continue;
+      if (!near[s0] || inBand[s0] || piece[s0] >= 0) continue;
       const auto& t0 = chart.triangles[s0];
       const Vec2 c = (chart.uv[t0[0]] + chart.uv[t0[1]] + chart.uv[t0[2]]) / 3.0;
       const bool in = patternBox.contains(c) && geom2::contains(pattern, c);
