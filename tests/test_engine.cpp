@@ -11,7 +11,10 @@
 #include <random>
 
 #include "core/error.h"
+#include "geom2/polygon.h"
 #include "io/mesh_io.h"
+#include "param/lscm.h"
+#include "pattern/pattern_registry.h"
 #include "cow_strokes.h"
 #include "mesh_checks.h"
 #include "scene/engine.h"
@@ -666,4 +669,49 @@ TEST(Engine, ACutInsideALaterPlacementsRegionReCutsThatPlacementAsFromScratch) {
   fresh.update(doc, anchors);
   EXPECT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
   for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << i;
+}
+
+// Charts large enough for CHOLMOD (param/lscm.h: from kCholmodMinVertices free vertices on,
+// through BLAS): the incremental run and a fresh one must still agree bit for bit, edit
+// after edit, as on the small charts of the replays above.
+TEST(Engine, LargeChartsThroughCholmodEqualFromScratch) {
+  if (!param::cholmodAvailable()) GTEST_SKIP() << "built without CHOLMOD (libsuitesparse-dev)";
+  const surface::Mesh sphere = surface::makeIcosphere(6);  // 82k faces
+  pattern::PatternInput unit;
+  const double r1 = geom2::radiusAboutOrigin(pattern::buildPattern("circular", unit));
+  scene::Placement big;
+  big.pattern = "circular";
+  big.scale = 0.5 / r1;  // radius 0.5: a region of about 10k faces at k = 1.5
+  scene::Engine engine(sphere);
+  scene::Scene doc;
+  std::vector<scene::SurfaceAnchor> anchors;
+  std::mt19937 rng(23);
+  std::size_t largest = 0;
+  for (int step = 0; step < 5; ++step) {
+    SCOPED_TRACE("step " + std::to_string(step));
+    if (step == 0) {
+      doc.placements = {big};
+      anchors = {faceToward(sphere, Vec3(0.1, 0.2, 1))};
+    } else if (step == 1) {  // a second one far away
+      doc.placements.push_back(big);
+      anchors.push_back(faceToward(sphere, Vec3(0.2, -0.1, -1)));
+    } else if (step == 2) {
+      anchors[0] = {nearFace(sphere, anchors[0].face, 3, rng), anchors[0].bary};
+    } else if (step == 3) {
+      doc.placements[1].scale *= 1.1;
+    } else {
+      doc.placements[0].rotationDeg += 17;
+    }
+    engine.update(doc, anchors);
+    scene::Engine fresh(sphere);
+    fresh.update(doc, anchors);
+    ASSERT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
+    ASSERT_EQ(engine.exportMesh().vertexCount(), fresh.exportMesh().vertexCount());
+    for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+      ASSERT_TRUE(engine.status()[i].cut) << engine.status()[i].error;
+      largest = std::max(largest, engine.status()[i].report.regionFaces);
+    }
+  }
+  // About two faces per vertex: the charts went through CHOLMOD.
+  EXPECT_GT(largest, std::size_t(3 * param::kCholmodMinVertices));
 }
