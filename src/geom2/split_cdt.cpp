@@ -307,6 +307,7 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
     if (list.size() < 2) continue;
     auto along = [&](int k) { return param[std::size_t(k)][crossings[std::size_t(k)].s1 == int(s) ? 0 : 1]; };
     std::sort(list.begin(), list.end(), [&](int u, int v) {
+      if (u == v) return false;  // (a sort may compare an element with itself: not a tie)
       const I tu = along(u), tv = along(v);
       if (tu.sup() < tv.inf()) return true;
       if (tv.sup() < tu.inf()) return false;

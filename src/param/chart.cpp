@@ -41,9 +41,8 @@ std::size_t Chart::flippedCount() const {
 }
 
 std::vector<std::pair<int, int>> Chart::borderEdges() const {
-  // Count the undirected edges in an open-addressing table (this runs several times per
-  // placement, on charts of up to a few 100k triangles: a sort of every edge was the cost),
-  // then sort only those that occur once.
+  // Count the undirected edges in an open-addressing table, then sort only those that occur
+  // once (this runs several times per placement, on charts of up to a few 100k triangles).
   std::size_t capacity = 64;
   while (capacity < 4 * triangles.size()) capacity *= 2;
   const std::size_t mask = capacity - 1;

@@ -13,8 +13,8 @@ namespace jz::surface {
 namespace {
 
 // Sets and maps of non-negative ids (faces, vertices) by open addressing: what the region
-// code asks per face is "seen?" and "whose?", and std::unordered_set's node per entry made
-// those the cost of growing a region. Memory and time follow the entries, not the mesh.
+// code asks per face is "seen?" and "whose?", so these are its inner loop (no node per entry,
+// one allocation). Memory and time follow the entries, not the mesh.
 template <typename Value>
 class IdMap {
  public:
