@@ -33,6 +33,7 @@
 #include <random>
 
 #include "bench_meshes.h"
+#include "bench_scenes.h"
 #include "geom2/cdt.h"
 #include "io/mesh_io.h"
 #include "pattern/pattern_registry.h"
@@ -304,96 +305,28 @@ void BM_FixedRegion(benchmark::State& state, std::size_t faces) {
   cutWithEngine(state, "region/" + std::to_string(faces), meshes[faces], circular(regionRadius / 1.5));
 }
 
-struct Bunny {
-  surface::Mesh mesh;
-  std::vector<surface::FaceId> faces;  // candidate anchors
-};
-
-const Bunny* bunny() {
-  static std::optional<Bunny> b;
-  static bool tried = false;
-  if (!tried) {
-    tried = true;
-    if (const auto path = bench::sharedMesh("cgal_bunny00.obj")) {
-      b.emplace();
-      b->mesh = io::readMesh(*path);
-    }
-  }
-  return b ? &*b : nullptr;
-}
-
-scene::Placement randomPlacement(std::mt19937& rng, double diag) {
-  static const char* patterns[] = {"eye1", "circular", "flower", "nose", "mouth", "eye2"};
-  std::uniform_real_distribution<double> u(0, 1);
-  scene::Placement p;
-  p.pattern = patterns[rng() % 6];
-  p.scale = diag * (0.02 + 0.03 * u(rng));
-  p.rotationDeg = 360 * u(rng);
-  return p;
-}
-
-// A scene of n placements that all cut (random tries; failures dropped).
-void randomScene(const surface::Mesh& m, std::size_t n, std::mt19937& rng, scene::Scene& s,
-                 std::vector<scene::SurfaceAnchor>& anchors) {
-  scene::EngineOptions o;
-  o.keepGoing = true;
-  scene::Engine engine(m, o);
-  const double diag = m.bounds().diagonal();
-  while (s.placements.size() < n) {
-    scene::Scene t = s;
-    auto a = anchors;
-    t.placements.push_back(randomPlacement(rng, diag));
-    a.push_back({surface::FaceId(rng() % m.faceCount()), Vec3(1.0 / 3)});
-    engine.update(t, a);
-    if (engine.status().back().cut) s = t, anchors = a;
-  }
-}
-
-// Placements that fail after growing their region (the chart policy refuses every region):
-// the costly failures, as an artist meets them on a curved model.
-void failingPlacements(const surface::Mesh& m, std::size_t n, std::mt19937& rng, scene::Scene& s,
-                       std::vector<scene::SurfaceAnchor>& anchors) {
-  scene::EngineOptions o;
-  o.keepGoing = true;
-  scene::Engine engine(m, o);  // one engine for every try: each update replaces the last try
-  const double diag = m.bounds().diagonal();
-  std::uniform_real_distribution<double> u(0, 1);
-  while (s.placements.size() < n) {
-    scene::Placement p = randomPlacement(rng, diag);
-    p.scale = diag * (0.08 + 0.1 * u(rng));
-    const scene::SurfaceAnchor a{surface::FaceId(rng() % m.faceCount()), Vec3(1.0 / 3)};
-    scene::Scene one;
-    one.placements = {p};
-    engine.update(one, {a});
-    const std::string& why = engine.status()[0].error;
-    if (!engine.status()[0].cut && (why.find("does not fit its surface region") != std::string::npos ||
-                                    why.find("is not a disk") != std::string::npos))
-      s.placements.push_back(p), anchors.push_back(a);
-  }
-}
-
 // 20 placements that cut (after `failing` placements that cannot be cut, at the front of the
 // document), then `edits` random edits of the 20. keepFailures false: every edit tries the
 // failed placements again (the engine before it kept failures; for the comparison).
 void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures, int edits, const std::string& name) {
-  const Bunny* b = bunny();
-  if (!b) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
+  const surface::Mesh* bunny = bench::bunnyMesh();
+  if (!bunny) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
   std::mt19937 rng(7);
   scene::Scene s;
   std::vector<scene::SurfaceAnchor> anchors;
-  randomScene(b->mesh, 20, rng, s, anchors);
+  bench::randomScene(*bunny, 20, rng, s, anchors);
   if (failing > 0) {
     std::mt19937 frng(13);
     scene::Scene f;
     std::vector<scene::SurfaceAnchor> fa;
-    failingPlacements(b->mesh, failing, frng, f, fa);
+    bench::failingPlacements(*bunny, failing, frng, f, fa);
     s.placements.insert(s.placements.begin(), f.placements.begin(), f.placements.end());
     anchors.insert(anchors.begin(), fa.begin(), fa.end());
   }
   scene::EngineOptions o;
   o.keepGoing = true;
   o.keepFailures = keepFailures;
-  scene::Engine engine(b->mesh, o);
+  scene::Engine engine(*bunny, o);
   state.counters["first_update_ms"] = engine.update(s, anchors).ms;
   std::vector<double> times, cpus;
   std::size_t recut = 0, failedKept = 0;
@@ -408,7 +341,7 @@ void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures,
         case 0: {  // move by a few faces (a few pixels at a normal zoom)
           surface::FaceId f = a[i].face;
           for (int k = 0; k < 3; ++k) {
-            const surface::FaceId g = b->mesh.faceNeighbors(f)[rng() % 3];
+            const surface::FaceId g = bunny->faceNeighbors(f)[rng() % 3];
             if (g != surface::kInvalid) f = g;
           }
           a[i].face = f;
@@ -448,17 +381,17 @@ void BM_BunnyEditFailingRetried(benchmark::State& state) {
 }
 
 void BM_BunnyScene50(benchmark::State& state) {
-  const Bunny* b = bunny();
-  if (!b) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
+  const surface::Mesh* bunny = bench::bunnyMesh();
+  if (!bunny) return state.SkipWithError("cgal_bunny00.obj not available (../shared/meshes missing)");
   std::mt19937 rng(11);
   scene::Scene s;
   std::vector<scene::SurfaceAnchor> anchors;
-  randomScene(b->mesh, 50, rng, s, anchors);
+  bench::randomScene(*bunny, 50, rng, s, anchors);
   double ms = 0, cpu = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = cpuMs();
-    scene::Engine engine(b->mesh);
+    scene::Engine engine(*bunny);
     engine.update(s, anchors);
     cpu += cpuMs() - c0;
     const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
