@@ -327,7 +327,12 @@ void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures,
   o.keepGoing = true;
   o.keepFailures = keepFailures;
   scene::Engine engine(*bunny, o);
-  state.counters["first_update_ms"] = engine.update(s, anchors).ms;
+  const double first0 = cpuMs();
+  const double firstMs = engine.update(s, anchors).ms;
+  g_cpu[name + "/first"] = cpuMs() - first0;
+  g_ms[name + "/first"] = firstMs;
+  state.counters["first_update_ms"] = firstMs;
+  state.counters["first_update_cpu_ms"] = g_cpu[name + "/first"];
   std::vector<double> times, cpus;
   std::size_t recut = 0, failedKept = 0;
   for (auto _ : state) {
@@ -467,6 +472,11 @@ void printTable() {
         std::printf("  %s (3 failed placements before them): %.2f ms CPU, %.2fx\n",
                     std::string(k).find("retried") != std::string::npos ? "failures tried again" : "failures kept",
                     g_cpu[k], g_cpu[k] / base);
+    // The first update cuts every placement; the failing ones grow their regions and are refused.
+    const std::string first = "bunny_edit_median/first", firstFailing = "bunny_edit_failing_median/first";
+    if (g_cpu.count(first) && g_cpu.count(firstFailing))
+      std::printf("  first update: %.1f ms CPU (%.1f wall); with the 3 failed placements %.1f ms CPU (%.1f wall), %.2fx\n",
+                  g_cpu[first], g_ms[first], g_cpu[firstFailing], g_ms[firstFailing], g_cpu[firstFailing] / g_cpu[first]);
   }
   if (g_cpu.count("bunny_scene50"))
     std::printf("bunny, 50 placements from scratch: %.1f ms CPU (%.1f wall)\n", g_cpu["bunny_scene50"], g_ms["bunny_scene50"]);
