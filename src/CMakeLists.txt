@@ -41,7 +41,7 @@ jz_module(gpu DEPS jz_core Vulkan::Vulkan)
 jz_module(render DEPS jz_gpu jz_scene jz_surface)
 # The interactive viewer: the only module with GLFW and Dear ImGui (Debian's libimgui.a holds
 # the GLFW and Vulkan backends).
-jz_module(app DEPS jz_render jz_scene jz_io PRIVATE_DEPS PkgConfig::imgui glfw)
+jz_module(app DEPS jz_render jz_scene jz_io jz_anim PRIVATE_DEPS PkgConfig::imgui glfw)
 
 file(GLOB gpu_shaders CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
      ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/compute/*.comp)

@@ -103,7 +103,7 @@ TEST(Viewer, ReplayPlacesDragsScalesEditsUndoesAndSaves) {
   ASSERT_EQ(h, h2);
   ASSERT_EQ(w, w3);
   std::size_t compared = 0, differ = 0, holes = 0;
-  for (int y = 30; y < h - 40; ++y)
+  for (int y = 30; y < h - 75; ++y)  // below the menu bar, above the timeline and the status bar
     for (int x = 320; x < w; ++x) {
       const std::size_t i = (std::size_t(y) * w + x) * 4;
       ++compared;
@@ -346,7 +346,7 @@ TEST(Viewer, OpensAPixelAnchoredSceneAsJianzhiRendersIt) {
   ASSERT_EQ(w, w2);
   ASSERT_EQ(h, h2);
   std::size_t compared = 0, differ = 0, background = 0;
-  for (int y = 30; y < h - 40; ++y)
+  for (int y = 30; y < h - 75; ++y)  // below the menu bar, above the timeline and the status bar
     for (int x = 320; x < w; ++x) {
       const std::size_t i = (std::size_t(y) * w + x) * 4;
       ++compared;
@@ -397,7 +397,7 @@ TEST(Viewer, DrawsTheScenesLookAndSavesIt) {
   ASSERT_EQ(w, w2);
   ASSERT_EQ(h, h2);
   std::size_t compared = 0, differ = 0, differShaded = 0;
-  for (int y = 30; y < h - 40; ++y)
+  for (int y = 30; y < h - 75; ++y)  // below the menu bar, above the timeline and the status bar
     for (int x = 320; x < w; ++x) {
       const std::size_t i = (std::size_t(y) * w + x) * 4;
       ++compared;

@@ -74,7 +74,7 @@ TEST(ViewerPanels, ThePlacementListShowsEachPlacementItsMirrorAndWhetherItIsCut)
   EXPECT_TRUE(rows[0].cut);
   EXPECT_FALSE(rows[0].selected);
   EXPECT_TRUE(rows[0].why.empty());
-  EXPECT_EQ(rows[1].label, "1  circular  + mirror  [preview]");
+  EXPECT_EQ(rows[1].label, "1  circular  + mirror  [not cut]");
   EXPECT_FALSE(rows[1].cut);
   EXPECT_TRUE(rows[1].selected);
   EXPECT_EQ(rows[1].why, d.session->states()[1].message);
@@ -102,8 +102,11 @@ TEST(ViewerPanels, TheEditorsSlidersComeFromTheParameterSchema) {
       EXPECT_EQ(fields[k].hi, spec.maxValue);
       EXPECT_EQ(fields[k].value, spec.defaultValue) << "no value given: the default";
       EXPECT_EQ(fields[k].integer, spec.integer);
-      EXPECT_EQ(fields[k].tooltip, spec.meaning);
-      EXPECT_NE(fields[k].format.find(spec.unit.substr(0, spec.unit.find('%'))), std::string::npos);
+      EXPECT_EQ(fields[k].tooltip.substr(0, spec.meaning.size()), spec.meaning);
+      if (app::isPatternLength(spec.unit))
+        EXPECT_EQ(fields[k].unit, "pattern units");
+      else
+        EXPECT_NE(fields[k].format.find(spec.unit.substr(0, spec.unit.find('%'))), std::string::npos);
     }
   }
   // A given value is shown; a value out of range shows the defaults (it cannot be resolved).
@@ -135,10 +138,10 @@ TEST(ViewerPanels, TheEditorsSlidersComeFromTheParameterSchema) {
   EXPECT_DOUBLE_EQ(w.lo, 0.01);
   EXPECT_DOUBLE_EQ(w.hi, 0.6);
   // The mirror planes offered, and back.
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(app::mirrorChoice(app::mirrorOfChoice(k)), k);
+  for (int k = 0; k < app::kMirrorChoiceCount; ++k) EXPECT_EQ(app::mirrorChoice(app::mirrorOfChoice(k)), k);
   scene::MirrorSpec given;
   given.plane = "given";
-  EXPECT_EQ(app::mirrorChoice(given), -1);
+  EXPECT_EQ(app::mirrorChoice(given), 4);
 }
 
 TEST(ViewerPanels, AnEditorEditOfTheSelectedPlacementIsOneGestureAndOneUndoStep) {

@@ -11,6 +11,7 @@ void EditContext::setSession(EditSession& session) {
   session_ = &session;
   diagonalOf_ = nullptr;
   selected.reset();
+  pickPartnerFor.reset();
 }
 
 std::optional<std::size_t> EditContext::selectedPlacement() const {
@@ -20,7 +21,7 @@ std::optional<std::size_t> EditContext::selectedPlacement() const {
 
 const scene::Placement& EditContext::shownPlacement() const {
   const auto i = selectedPlacement();
-  return i ? session_->doc().placements[*i] : next;
+  return i ? session_->shown(*i) : next;
 }
 
 void EditContext::choosePattern(const std::string& id) {

@@ -45,6 +45,9 @@ class EditContext {
   std::optional<std::size_t> selected;
   /// What a click places: the pattern chosen in the menu with the editor's values.
   scene::Placement next;
+  /// Set by the editor's "partner here": the next click on the model mirrors this placement
+  /// in the plane between its anchor and the click (edit_commands.h, mirrorOnto).
+  std::optional<std::size_t> pickPartnerFor;
   /// Ends every gesture in progress before an edit of the whole document (set by the owner of
   /// the tools, ViewportTools::finishGestures; by default the session's own gesture).
   std::function<void()> finishGestures;

@@ -1,12 +1,15 @@
 #include "app/edit_session.h"
 
 #include <chrono>
+#include <cstdio>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/log.h"
 #include "app/stroke_marker.h"
+#include "pattern/param_schema.h"
 #include "scene/curve_resolution.h"
+#include "scene/place_pattern.h"
 
 namespace jz::app {
 namespace {
@@ -36,6 +39,25 @@ void append(PatternOverlay& into, const PatternOverlay& o) {
   into.faceOfTriangle.insert(into.faceOfTriangle.end(), o.faceOfTriangle.begin(), o.faceOfTriangle.end());
 }
 
+// "; warning: ..." for what a cut placement's report warns about (params.check = 1 findings,
+// a region over a quarter of the model); "" when nothing. index: named when given.
+std::string cutWarnings(const PlacementState& st, std::optional<std::size_t> index = std::nullopt) {
+  std::string out;
+  const std::string who = index ? "placement " + std::to_string(*index) + ": " : "";
+  auto add = [&](const scene::PlaceReport& r, const std::string& partner) {
+    for (const std::string& w : r.warnings) out += "; warning: " + who + partner + w + " (cut anyway: params.check = 1)";
+    if (r.regionShare > scene::kCoverageWarning) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "; warning: %s%sits region covers %.0f%% of the model (more than %.0f%%)",
+                    who.c_str(), partner.c_str(), 100 * r.regionShare, 100 * scene::kCoverageWarning);
+      out += buf;
+    }
+  };
+  add(st.report, "");
+  if (st.partnerReport) add(*st.partnerReport, "mirror partner: ");
+  return out;
+}
+
 }  // namespace
 
 bool samePlacement(const scene::Placement& a, const scene::Placement& b) {
@@ -61,7 +83,7 @@ EditSession::EditSession(scene::Scene doc, surface::Mesh base, PixelResolver res
   cutter_ = std::make_unique<scene::SceneCutter>(std::move(base), options);
   baseLocator_ = std::make_unique<FaceLocator>(engine().base());
   modelDiagonal_ = engine().base().bounds().diagonal();
-  cut(doc_, std::nullopt);
+  cut(std::nullopt);
   std::size_t failed = 0;
   for (const auto& s : states_) failed += !s.cut;
   message_ = failed ? std::to_string(failed) + " placement(s) could not be cut (marked; select one to see why)"
@@ -90,34 +112,51 @@ scene::PlaceOptions EditSession::placeOptions() const {
   return o;
 }
 
-std::optional<scene::SurfaceAnchor> EditSession::resolve(const scene::Scene& doc, std::size_t i) {
-  const scene::Anchor& a = doc.placements[i].anchor;
+std::optional<scene::SurfaceAnchor> EditSession::resolve(std::size_t i) {
+  const scene::Anchor& a = frame_.placements[i].anchor;
   if (a.surface) return a.surface;
   if (!a.pixel || !resolver_) return std::nullopt;
-  if (!sameCamera(resolvedCamera_, doc.camera)) {
+  if (!sameCamera(resolvedCamera_, doc_.camera)) {
     pixelCache_.clear();
-    resolvedCamera_ = doc.camera;
+    resolvedCamera_ = doc_.camera;
   }
   const Vec2 px(a.pixel->x, a.pixel->y);
   for (const auto& [p, s] : pixelCache_)
     if (p == px) return s.face < 0 ? std::nullopt : std::optional(s);
-  const auto s = resolver_(engine().base(), doc.camera, *a.pixel);
+  const auto s = resolver_(engine().base(), doc_.camera, *a.pixel);
   pixelCache_.push_back({px, s ? *s : scene::SurfaceAnchor{-1, Vec3(0)}});
   return s;
 }
 
 scene::SurfaceAnchor EditSession::anchorOf(std::size_t i) const {
-  const scene::Anchor& a = doc_.placements[i].anchor;
+  const scene::Anchor& a = frame_.placements[i].anchor;
   if (a.surface) return *a.surface;
   for (const auto& [p, s] : pixelCache_)
     if (a.pixel && p == Vec2(a.pixel->x, a.pixel->y)) return s;
   return {-1, Vec3(0)};
 }
 
-EditSession::CutInputs EditSession::cutInputs(const scene::Scene& doc, std::optional<std::size_t> skip,
+void EditSession::evaluateFrame() { frame_ = valuesAt(doc_, engine().base(), time_); }
+
+void EditSession::setTime(double t) {
+  t = std::max(0.0, t);
+  if (t == time_) return;
+  endGesture();
+  setDraft(std::nullopt);
+  time_ = t;
+  readouts_.clear();
+  cut(std::nullopt);
+}
+
+EditSession::CutInputs EditSession::cutInputs(std::optional<std::size_t> skip,
                                               const std::vector<PlacementState>& before) {
   CutInputs in;
-  for (std::size_t i = 0; i < doc.placements.size(); ++i) {
+  for (std::size_t i = 0; i < frame_.placements.size(); ++i) {
+    if (!frame_.visible[i]) {
+      states_[i].hidden = true;
+      states_[i].message = "hidden at t = " + pattern::formatNumber(time_) + " s";
+      continue;
+    }
     if (skip && *skip == i) {
       if (i < before.size()) {  // its plane and partner stay known while it moves
         states_[i].plane = before[i].plane;
@@ -128,10 +167,11 @@ EditSession::CutInputs EditSession::cutInputs(const scene::Scene& doc, std::opti
     }
     // A drawn region (§4.2): its strokes become dense samples on the base mesh first, as
     // `jianzhi apply` resolves them (render/stroke_resolver.h).
-    scene::Placement rp = doc.placements[i];
+    scene::Placement rp = frame_.placements[i];
     if (rp.region.mode != "circle") {
       try {
-        scene::Scene one = doc;
+        scene::Scene one;
+        one.camera = doc_.camera;
         one.placements = {rp};
         if (!strokes_) throw Error(ErrorCode::InvalidArgument, "drawn regions need a stroke resolver");
         strokes_(engine().base(), one);
@@ -142,7 +182,7 @@ EditSession::CutInputs EditSession::cutInputs(const scene::Scene& doc, std::opti
         continue;
       }
     }
-    auto a = resolve(doc, i);
+    auto a = resolve(i);
     if (!a && !rp.anchor.pixel && !rp.anchor.surface && !rp.region.samples.empty())
       a = baseLocator_->locate(rp.region.samples.front());  // a strip without anchor: its first point
     if (!a) {
@@ -161,13 +201,16 @@ EditSession::CutInputs EditSession::cutInputs(const scene::Scene& doc, std::opti
   return in;
 }
 
-void EditSession::applyCuts(const scene::Scene& doc, const CutInputs& in) {
-  auto subDoc = [&](const std::vector<std::size_t>& which) {
-    scene::Scene s = doc;
-    s.placements.clear();
-    for (std::size_t k : which) s.placements.push_back(in.resolved[k]);
-    return s;
-  };
+scene::Scene EditSession::stillDocument(const CutInputs& in, const std::vector<std::size_t>& which) const {
+  scene::Scene s = doc_;
+  s.animation = {};
+  s.placements.clear();
+  for (std::size_t k : which) s.placements.push_back(in.resolved[k]);
+  return s;
+}
+
+void EditSession::applyCuts(const CutInputs& in) {
+  auto subDoc = [&](const std::vector<std::size_t>& which) { return stillDocument(in, which); };
   auto subAnchors = [&](const std::vector<std::size_t>& which) {
     std::vector<scene::SurfaceAnchor> a;
     for (std::size_t k : which) a.push_back(in.anchors[k]);
@@ -183,6 +226,7 @@ void EditSession::applyCuts(const scene::Scene& doc, const CutInputs& in) {
       s.cut = st[k].cut;
       s.message = st[k].cut ? "" : withoutPlacementPrefix(st[k].error);
       s.report = st[k].report;
+      s.partnerReport = st[k].partnerReport;
       s.plane = st[k].plane;
       s.partnerAnchor = st[k].partnerAnchor;
     }
@@ -200,6 +244,7 @@ void EditSession::applyCuts(const scene::Scene& doc, const CutInputs& in) {
         const auto st = cutter_->documentStatus();
         states_[in.index[k]].cut = true;
         states_[in.index[k]].report = st.back().report;
+        states_[in.index[k]].partnerReport = st.back().partnerReport;
         states_[in.index[k]].plane = st.back().plane;
         states_[in.index[k]].partnerAnchor = st.back().partnerAnchor;
       } catch (const Error& e2) {
@@ -214,12 +259,13 @@ void EditSession::applyCuts(const scene::Scene& doc, const CutInputs& in) {
   }
 }
 
-void EditSession::cut(const scene::Scene& doc, std::optional<std::size_t> skip) {
+void EditSession::cut(std::optional<std::size_t> skip) {
   dropPreviewJob();  // a worker reads the live mesh: it must be done before the engine edits it
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<PlacementState> before = states_;
-  states_.assign(doc.placements.size(), {});
-  applyCuts(doc, cutInputs(doc, skip, before));
+  evaluateFrame();
+  states_.assign(doc_.placements.size(), {});
+  applyCuts(cutInputs(skip, before));
   lastCutMs_ = msSince(t0);
   rebuildFailedOverlay();
 }
@@ -229,6 +275,7 @@ std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>> EditSession::cuts
   // The plain placements an entry is cut as: itself, and its mirror partner when it has one
   // that can be made (scene/scene_cutter.h, the expansion `jianzhi apply` uses).
   scene::Scene one = doc_;
+  one.animation = {};
   one.placements = {p};
   std::vector<std::string> errors;
   const scene::ExpandedScene x = scene::expandMirrorsEach(one, engine().base(), {baseAnchor}, &errors);
@@ -266,11 +313,11 @@ scene::Placement EditSession::withSamples(const scene::Placement& p) {
 void EditSession::rebuildFailedOverlay() {
   failed_ = {};
   for (std::size_t i = 0; i < doc_.placements.size() && i < states_.size(); ++i) {
-    if (states_[i].cut || (gesture_ && *gesture_ == i)) continue;
+    if (states_[i].cut || states_[i].hidden || (gesture_ && *gesture_ == i)) continue;
     const scene::SurfaceAnchor a = anchorOf(i);
     if (a.face < 0) continue;
     try {
-      for (const auto& [q, qa] : cutsOf(withSamples(doc_.placements[i]), a)) {
+      for (const auto& [q, qa] : cutsOf(withSamples(frame_.placements[i]), a)) {
         const auto la = liveAnchor(engine().base(), engine().live(), liveLocator(), qa);
         if (!la) continue;
         try {
@@ -307,14 +354,20 @@ void EditSession::commit(scene::Scene next, const std::string& what) {
   doc_ = std::move(next);
   dirty_ = true;
   readouts_.clear();
-  cut(doc_, std::nullopt);
+  cut(std::nullopt);
   std::string m = what;
   for (std::size_t i = 0; i < states_.size(); ++i)
-    if (!states_[i].cut) {
+    if (!states_[i].cut && !states_[i].hidden) {
       m += "; placement " + std::to_string(i) + " (" + doc_.placements[i].pattern +
            ") is not cut: " + states_[i].message;
       break;
     }
+  // What a cut made anyway wants known: the check's findings, a region over a quarter.
+  // (for the placements this edit added or changed).
+  const scene::Scene& before = undo_.back();
+  for (std::size_t i = 0; i < states_.size(); ++i)
+    if (states_[i].cut && (i >= before.placements.size() || !samePlacement(before.placements[i], doc_.placements[i])))
+      m += cutWarnings(states_[i], i);
   setMessage(m);
 }
 
@@ -325,7 +378,7 @@ bool EditSession::undo() {
   undo_.pop_back();
   dirty_ = true;
   readouts_.clear();
-  cut(doc_, std::nullopt);
+  cut(std::nullopt);
   setMessage("undone");
   return true;
 }
@@ -337,7 +390,7 @@ bool EditSession::redo() {
   redo_.pop_back();
   dirty_ = true;
   readouts_.clear();
-  cut(doc_, std::nullopt);
+  cut(std::nullopt);
   setMessage("redone");
   return true;
 }
@@ -347,14 +400,18 @@ void EditSession::beginGesture(std::size_t i) {
   JZ_ASSERT(i < doc_.placements.size(), "gesture on a placement that does not exist");
   gesture_ = i;
   gestureStart_ = doc_;
-  cut(doc_, i);  // the placement leaves the cut mesh while it moves
-  updateGesture(doc_.placements[i]);
+  gestureStartShown_ = frame_.placements[i];
+  cut(i);  // the placement leaves the cut mesh while it moves
+  updateGesture(frame_.placements[i]);
 }
 
 void EditSession::updateGesture(const scene::Placement& p,
                                 const std::optional<scene::SurfaceAnchor>& liveHint) {
   if (!gesture_) return;
-  doc_.placements[*gesture_] = p;
+  // The document is the gesture's start with this change (keyed at time_ where animated).
+  doc_ = gestureStart_;
+  writeShown(doc_, *gesture_, time_, gestureStartShown_, p);
+  frame_.placements[*gesture_] = p;
   const scene::SurfaceAnchor a = anchorOf(*gesture_);
   std::optional<scene::SurfaceAnchor> la = liveHint;
   if (!la && a.face >= 0) la = liveAnchor(engine().base(), engine().live(), liveLocator(), a);
@@ -479,35 +536,53 @@ void EditSession::endGesture() {
   gesture_.reset();
   preview_ = {};
   ++overlayRevision_;
-  const bool changed = !samePlacement(gestureStart_.placements[i], doc_.placements[i]);
+  const bool changed = !samePlacement(gestureStart_.placements[i], doc_.placements[i]) ||
+                       !sameAnimation(gestureStart_.animation, doc_.animation);
   if (changed) {
     undo_.push_back(gestureStart_);
     redo_.clear();
     dirty_ = true;
     readouts_.clear();
   }
-  cut(doc_, std::nullopt);
+  cut(std::nullopt);
   if (!changed) return;
   std::ostringstream os;
   os << "placement " << i << " (" << doc_.placements[i].pattern << ") ";
   if (states_[i].cut)
-    os << "cut in " << std::lround(lastCutMs_) << " ms";
+    os << "cut in " << std::lround(lastCutMs_) << " ms" << cutWarnings(states_[i]);
+  else if (states_[i].hidden)
+    os << "changed (hidden at this time)";
   else
-    os << "is a preview, not cut: " << states_[i].message;
+    os << "is not cut: " << states_[i].message;
   setMessage(os.str());
+}
+
+surface::Mesh EditSession::documentMesh() {
+  // What `jianzhi apply` does with the document: a fresh cutter, the placements in order, the
+  // anchors and strokes resolved as cut() resolves them (apply's resolvers, render/). A fresh
+  // engine's vertex order is apply's; the live one's follows the edits made.
+  endGesture();
+  const std::vector<PlacementState> keep = states_;
+  const CutInputs in = cutInputs(std::nullopt, keep);
+  states_ = keep;  // cutInputs notes what it cannot resolve: already known
+  std::vector<std::size_t> all(in.index.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  scene::EngineOptions options;
+  options.keepGoing = true;  // as apply --keep-going: a placement that cannot be cut is left out
+  return scene::applyResolved(engine().base(), stillDocument(in, all), in.anchors, options).result.mesh;
 }
 
 const Readout& EditSession::readout(std::size_t i) {
   readouts_.resize(doc_.placements.size());
   auto& slot = readouts_[i];
-  if (slot && samePlacement(slot->first, doc_.placements[i])) return slot->second;
+  if (slot && samePlacement(slot->first, frame_.placements[i])) return slot->second;
   Readout r;
   const scene::SurfaceAnchor a = anchorOf(i);
   if (a.face < 0)
     r.error = "no anchor on the model";
   else
-    r = readoutOf(doc_.placements[i], a);
-  slot = std::make_pair(doc_.placements[i], r);
+    r = readoutOf(frame_.placements[i], a);
+  slot = std::make_pair(frame_.placements[i], r);
   return slot->second;
 }
 

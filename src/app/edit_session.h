@@ -4,6 +4,9 @@
 // mesh (scene::Engine), and per placement whether it is cut or only a preview and why.
 // A gesture (drag, slider, wheel) takes its placement out of the cut mesh, shows it as a
 // preview while it changes and cuts it on release: one undo step per gesture.
+// An animated document is cut as it is at the timeline's time (anim::Animator, what `jianzhi
+// animate` cuts per frame): placements are read and edited as shown then (shown(i)); an edit of
+// an animated value keys it at that time (app/animation_edit.h).
 #include <filesystem>
 #include <functional>
 #include <future>
@@ -12,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "app/animation_edit.h"
 #include "app/face_locator.h"
 #include "app/pattern_overlay.h"
 #include "scene/engine.h"
@@ -22,8 +26,10 @@ namespace jz::app {
 
 struct PlacementState {
   bool cut = false;
+  bool hidden = false;          // hidden at the session's time (a visibility track): not cut
   std::string message;          // why it is not cut (empty when cut)
   scene::PlaceReport report;    // of its cut (or of the preview's preparation)
+  std::optional<scene::PlaceReport> partnerReport;  // of its mirror partner's cut
   /// A mirrored entry (scene/mirror.h): its plane and its partner's anchor on the base mesh.
   std::optional<scene::MirrorPlane> plane;
   std::optional<scene::SurfaceAnchor> partnerAnchor;
@@ -74,9 +80,20 @@ class EditSession {
   const FaceLocator& liveLocator();
   /// Placement i's anchor on the base mesh.
   [[nodiscard]] scene::SurfaceAnchor anchorOf(std::size_t i) const;
+  /// Placement i as it is at time(): its tracks applied (the document's own value where it
+  /// has none). What the tools and panels read and edit.
+  [[nodiscard]] const scene::Placement& shown(std::size_t i) const { return frame_.placements[i]; }
+  [[nodiscard]] bool visible(std::size_t i) const { return frame_.visible[i]; }
+  /// The document's camera with its tracks applied at time().
+  [[nodiscard]] const Camera& animatedView() const { return frame_.view; }
+
+  /// The timeline's time, seconds: the document is cut as it is then. Setting it ends the
+  /// gesture and cuts what changed (no undo step: time is not part of the document).
+  [[nodiscard]] double time() const { return time_; }
+  void setTime(double t);
 
   /// One edit: next replaces the document (undo restores the current one). what names it in
-  /// the status message. Returns the status message.
+  /// the status message, followed by the first placement that is not cut and why.
   void commit(scene::Scene next, const std::string& what);
   [[nodiscard]] bool canUndo() const { return !undo_.empty(); }
   [[nodiscard]] bool canRedo() const { return !redo_.empty(); }
@@ -86,7 +103,8 @@ class EditSession {
   void markSaved() { dirty_ = false; }
 
   /// Gestures on placement i: begin takes it out of the cut mesh; update shows p (its new
-  /// value) as a preview over the live mesh; end cuts it (one undo step, nothing if unchanged).
+  /// value as shown at time(): animated values are keyed then) as a preview over the live
+  /// mesh; end cuts it (one undo step, nothing if unchanged).
   /// liveHint: its anchor on the live mesh when the caller has it (a pick), else derived.
   void beginGesture(std::size_t i);
   void updateGesture(const scene::Placement& p,
@@ -128,14 +146,23 @@ class EditSession {
   [[nodiscard]] double lastCutMs() const { return lastCutMs_; }
   [[nodiscard]] double lastPreviewMs() const { return lastPreviewMs_; }
 
-  /// Cut mesh compacted, for export.
+  /// The live cut mesh compacted (its vertex order follows the edits made).
   [[nodiscard]] surface::Mesh exportMesh() const { return engine().exportMesh(); }
+  /// The document at time() cut afresh, as `jianzhi apply` cuts it (scene::applyResolved with
+  /// the anchors and strokes resolved as here): the same mesh, vertex for vertex, as apply
+  /// writes for the saved document (its placements that cannot be cut left out, as apply
+  /// --keep-going does).
+  [[nodiscard]] surface::Mesh documentMesh();
 
  private:
-  /// Placement i's base anchor, nullopt when a pixel anchor hits the background.
-  std::optional<scene::SurfaceAnchor> resolve(const scene::Scene& doc, std::size_t i);
-  /// Brings the engine to doc without placement `skip`; fills states_ (one per placement).
-  void cut(const scene::Scene& doc, std::optional<std::size_t> skip);
+  /// Placement i's base anchor (as shown at time()), nullopt when a pixel anchor hits the
+  /// background.
+  std::optional<scene::SurfaceAnchor> resolve(std::size_t i);
+  /// frame_ from doc_ at time_.
+  void evaluateFrame();
+  /// Brings the engine to the document at time_ without placement `skip`; fills states_ (one
+  /// per placement).
+  void cut(std::optional<std::size_t> skip);
   /// What cut() gives the engine: the placements that have an anchor on the model, their
   /// strokes resolved (the others get their message in states_; before: the states as they
   /// were, for the placement being edited).
@@ -144,11 +171,12 @@ class EditSession {
     std::vector<scene::SurfaceAnchor> anchors;
     std::vector<scene::Placement> resolved;
   };
-  CutInputs cutInputs(const scene::Scene& doc, std::optional<std::size_t> skip,
-                      const std::vector<PlacementState>& before);
+  CutInputs cutInputs(std::optional<std::size_t> skip, const std::vector<PlacementState>& before);
   /// Cuts them all, or (an engine that stops at the first failure) one at a time, keeping
   /// those that cut; fills their states.
-  void applyCuts(const scene::Scene& doc, const CutInputs& in);
+  void applyCuts(const CutInputs& in);
+  /// The still document the engine is given for in (frame_'s placements, no animation).
+  [[nodiscard]] scene::Scene stillDocument(const CutInputs& in, const std::vector<std::size_t>& which) const;
   void rebuildFailedOverlay();
   /// p with its drawn region's samples (scene::resolveSurfaceCurves, or the stroke resolver
   /// for pixel curves); p itself for a circle. Throws the resolver's jz::Error.
@@ -175,6 +203,8 @@ class EditSession {
       const scene::Placement& p, const scene::SurfaceAnchor& a) const;
 
   scene::Scene doc_;
+  double time_ = 0;
+  FrameValues frame_;  // doc_ at time_
   std::unique_ptr<scene::SceneCutter> cutter_;
   [[nodiscard]] const scene::Engine& engine() const { return cutter_->engine(); }
   std::unique_ptr<FaceLocator> baseLocator_, liveLocator_;
@@ -188,6 +218,7 @@ class EditSession {
   bool dirty_ = false;
   std::optional<std::size_t> gesture_;
   scene::Scene gestureStart_;
+  scene::Placement gestureStartShown_;  // the placement as shown when the gesture began
   PatternOverlay preview_, failed_;
   std::uint64_t overlayRevision_ = 0, failedRevision_ = 0;
   std::vector<std::optional<std::pair<scene::Placement, Readout>>> readouts_;

@@ -1,13 +1,41 @@
 #include "app/editor_fields.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "app/edit_commands.h"
 #include "core/error.h"
+#include "pattern/param_schema.h"
 
 namespace jz::app {
 
-const char* const kMirrorChoices[4] = {"plane auto", "plane 0", "plane 1", "plane 2"};
+const char* const kMirrorChoices[kMirrorChoiceCount] = {"plane auto", "plane 0", "plane 1", "plane 2", "plane given"};
+
+bool isPatternLength(const std::string& unit) { return unit == "model units" || unit == "pattern units"; }
+
+std::string shownText(const EditorField& f, double v) {
+  char buf[160];
+  if (f.integer)
+    std::snprintf(buf, sizeof buf, f.format.c_str(), int(std::lround(v)));
+  else
+    std::snprintf(buf, sizeof buf, f.format.c_str(), v);
+  return buf;
+}
+
+namespace {
+
+// A printf format showing text as it is ('%' doubled).
+std::string literal(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    out += c;
+    if (c == '%') out += '%';
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::PatternInfo& info) {
   const pattern::ParamValues values = [&] {
@@ -26,14 +54,21 @@ std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::P
     f.lo = spec.minValue;
     f.hi = spec.maxValue;
     f.integer = spec.integer;
-    // The unit goes into the printf format ImGui shows: '%' doubled.
-    f.format = spec.integer ? "%d " : "%.3f ";
-    for (char c : spec.unit) {
-      f.format += c;
-      if (c == '%') f.format += '%';
-    }
     f.hasTooltip = true;
-    f.tooltip = spec.meaning;
+    if (isPatternLength(spec.unit)) {
+      // The schema's lengths are the pattern's (model units at scale 1): what the model gets
+      // is the value times the placement's scale, shown beside it.
+      char model[64];
+      std::snprintf(model, sizeof model, "%.3g", f.value * p.scale);
+      f.unit = "pattern units";
+      f.format = "%.3f (model " + literal(model) + ")";
+      f.tooltip = spec.meaning + "\nin pattern units; on the model x scale " + pattern::formatNumber(p.scale) +
+                  " = " + model + " model units";
+    } else {
+      f.unit = spec.unit;
+      f.format = (spec.integer ? "%d " : "%.3f ") + literal(spec.unit);
+      f.tooltip = spec.meaning;
+    }
     fields.push_back(std::move(f));
   }
   return fields;
@@ -42,18 +77,19 @@ std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::P
 std::vector<EditorField> placementFields(const scene::Placement& p, double s0) {
   using T = EditorField::Target;
   return {
-      {T::Scale, "scale", p.scale, s0 / 20, s0 * 20, false, true, "%.4g", true,
+      {T::Scale, "scale", p.scale, s0 / 20, s0 * 20, false, true, "%.4g", "model units per pattern unit", true,
        "model units per pattern unit (Ctrl+wheel, Ctrl+drag)"},
-      {T::Rotation, "rotation", p.rotationDeg, -180, 180, false, false, "%.1f degrees", true,
+      {T::Rotation, "rotation", p.rotationDeg, -180, 180, false, false, "%.1f degrees", "degrees", true,
        "counter-clockwise on screen (Shift+wheel, Shift+drag)"},
-      {T::RegionK, "region k", p.region.k, 1.0, 5.0, false, false, "%.2f x radius", true,
+      {T::RegionK, "region k", p.region.k, 1.0, 5.0, false, false, "%.2f x radius", "pattern radii", true,
        "surface region radius T = k x pattern radius (paper 4.1)"},
   };
 }
 
 EditorField stripWidthField(const scene::Placement& p, double diag) {
   return {EditorField::Target::StripWidth, "strip width", p.region.width > 0 ? p.region.width : 0.05 * diag,
-          0.005 * diag, 0.3 * diag, false, true, "%.4g", false, ""};
+          0.005 * diag, 0.3 * diag, false, true, "%.4g model units", "model units", true,
+          "the strip's width on the model (model units)"};
 }
 
 void applyField(scene::Placement& p, const EditorField& f, double value) {
@@ -63,24 +99,66 @@ void applyField(scene::Placement& p, const EditorField& f, double value) {
     case EditorField::Target::Rotation: p.rotationDeg = value; break;
     case EditorField::Target::RegionK: p.region.k = value; break;
     case EditorField::Target::StripWidth: p.region.width = value; break;
+    case EditorField::Target::Other: break;
   }
 }
 
 int mirrorChoice(const scene::MirrorSpec& m) {
-  if (m.plane == "given") return -1;
+  if (m.plane == "given") return 4;
   return m.plane == "auto" ? 0 : 1 + m.axis;
 }
 
-scene::MirrorSpec mirrorOfChoice(int k) {
+scene::MirrorSpec mirrorOfChoice(int k, const std::optional<scene::MirrorPlane>& from) {
   scene::MirrorSpec m;
+  if (k == 4) {
+    m.plane = "given";
+    if (from) {
+      m.point = from->point;
+      m.normal = from->normal;
+    }
+    return m;
+  }
   m.plane = k == 0 ? "auto" : "principal";
   m.axis = std::max(0, k - 1);
   return m;
 }
 
+std::optional<scene::MirrorSpec> planeBetween(const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double len = glm::length(d);
+  if (!(len > 0)) return std::nullopt;
+  scene::MirrorSpec m;
+  m.plane = "given";
+  m.point = 0.5 * (a + b);
+  m.normal = d / len;
+  return m;
+}
+
+std::optional<TrackTarget> trackOf(const EditorField& f, std::size_t i) {
+  switch (f.target) {
+    case EditorField::Target::Param: return TrackTarget{scene::TrackKind::Param, int(i), f.label};
+    case EditorField::Target::Scale: return TrackTarget{scene::TrackKind::Scale, int(i), ""};
+    case EditorField::Target::Rotation: return TrackTarget{scene::TrackKind::Rotation, int(i), ""};
+    default: return std::nullopt;
+  }
+}
+
 bool applyEditorEdit(EditContext& ctx, StrokeTool& stroke, const EditorEdit& e) {
   const auto selected = ctx.selectedPlacement();
   scene::Placement p = e.value;
+  if (selected && e.key) {
+    keyValue(ctx, *selected, *e.key);
+    return true;
+  }
+  if (selected && e.visible) {
+    setPlacementVisible(ctx, *selected, *e.visible);
+    return true;
+  }
+  if (selected && e.pickPartner) {
+    ctx.pickPartnerFor = selected;
+    ctx.session().setMessage("click where the mirror partner should be: the plane between it and the anchor");
+    return true;
+  }
   if (e.mirror != p.mirror) {
     if (selected) {
       setMirror(ctx, *selected, e.mirror);

@@ -3,6 +3,8 @@
 // replay file (app/replay.h): the cursor in framebuffer pixels, the buttons held, the modifier
 // bits, wheel steps and the keys pressed. Keys are the viewer's own codes, so nothing past the
 // window's edge (app/window_input.h) knows GLFW's.
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/math.h"
@@ -33,6 +35,14 @@ struct InputFrame {
   int mods = 0;                          // Mod bits
   double wheel = 0;                      // steps, > 0 away from the user
   std::vector<KeyPress> keys;            // presses and repeats since the last frame
+  /// A replay's "slider" step, on the frame its press takes hold of the slider: the exact
+  /// value it names (a click can only land on a pixel's value).
+  struct SliderValue {
+    std::string label;
+    double value = 0;
+  };
+  std::optional<SliderValue> sliderValue;
+  std::string text;                      // characters typed (a replay's "text" step)
 };
 
 }  // namespace jz::app

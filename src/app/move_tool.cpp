@@ -47,7 +47,7 @@ void MoveTool::moveTo(EditContext& ctx, ScreenPicker& picker, const Vec2& at) {
     session.setMessage("moving: the cursor is off the model");
     return;
   }
-  scene::Placement p = session.doc().placements[placement_];
+  scene::Placement p = session.shown(placement_);
   p.anchor = {};
   const auto& plane = session.states()[placement_].plane;
   if (partner_ && plane) {
@@ -79,7 +79,7 @@ void MoveTool::moveDrawnPoints(EditContext& ctx, ScreenPicker& picker, const Vec
     }
     moved.push_back(hit->base);
   }
-  scene::Placement p = session.doc().placements[placement_];
+  scene::Placement p = session.shown(placement_);
   p.anchor = {std::nullopt, moved[0]};
   auto& points = p.region.mode == "strip" ? p.region.curve : p.region.boundary;
   for (std::size_t k = 0; k < points.size() && k + 1 < moved.size(); ++k) points[k] = {std::nullopt, moved[k + 1]};

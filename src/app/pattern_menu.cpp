@@ -31,10 +31,43 @@ void drawThumbnail(const PatternThumbnail& t, ImDrawList* dl, ImVec2 p0, float c
 
 }  // namespace
 
+std::vector<std::string> menuLabelLines(const std::string& id, float width,
+                                        const std::function<float(const std::string&)>& measure) {
+  // Parts end after each hyphen; lines take whole parts while they fit.
+  std::vector<std::string> parts;
+  for (std::size_t at = 0; at < id.size();) {
+    const std::size_t h = id.find('-', at);
+    const std::size_t end = h == std::string::npos ? id.size() : h + 1;
+    parts.push_back(id.substr(at, end - at));
+    at = end;
+  }
+  std::vector<std::string> lines;
+  std::string line;
+  for (const std::string& part : parts) {
+    if (!line.empty() && measure(line + part) > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += part;
+    // A part wider than the cell alone: broken between letters.
+    while (line.size() > 1 && measure(line) > width) {
+      std::size_t n = line.size() - 1;
+      while (n > 1 && measure(line.substr(0, n)) > width) --n;
+      lines.push_back(line.substr(0, n));
+      line = line.substr(n);
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+float menuCellWidth() { return 56 * ImGui::GetIO().FontGlobalScale; }
+
 void drawPatternMenu(EditContext& ctx, WidgetRects& rects) {
   ImGui::TextUnformatted("Pattern menu: pick one, click the model");
-  const float cell = 62 * ImGui::GetIO().FontGlobalScale;
-  const int columns = std::max(1, int(ImGui::GetContentRegionAvail().x / (cell + 6)));
+  const float cell = menuCellWidth();
+  const float labelWidth = cell + 6;  // a label may be a little wider than its picture
+  const int columns = std::max(1, int(ImGui::GetContentRegionAvail().x / (labelWidth + ImGui::GetStyle().ItemSpacing.x)));
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const auto& patterns = ctx.patterns();
   for (std::size_t i = 0; i < patterns.size(); ++i) {
@@ -47,11 +80,18 @@ void drawPatternMenu(EditContext& ctx, WidgetRects& rects) {
     recordItem(rects, t.id, 0, 1, false);
     const bool hovered = ImGui::IsItemHovered();
     drawThumbnail(t, dl, p0, cell, current, hovered);
-    if (hovered) ImGui::SetTooltip("%s\n%s", t.title.c_str(), t.error.empty() ? "" : t.error.c_str());
-    // The id under the picture, cut to the cell's width (the tooltip has the title).
-    std::string name = t.id;
-    while (name.size() > 3 && ImGui::CalcTextSize(name.c_str()).x > cell) name.pop_back();
-    ImGui::TextUnformatted(name.c_str());
+    if (hovered) {
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30);
+      ImGui::Text("%s: %s", t.id.c_str(), t.title.c_str());
+      if (!t.error.empty()) ImGui::TextUnformatted(t.error.c_str());
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+    }
+    // The whole id under the picture, wrapped at its hyphens (the tooltip has the title).
+    for (const std::string& line : menuLabelLines(t.id, labelWidth,
+                                                  [](const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; }))
+      ImGui::TextUnformatted(line.c_str());
     ImGui::EndGroup();
   }
 }

@@ -12,11 +12,13 @@ std::vector<PlacementRow> placementRows(const EditContext& ctx) {
     const PlacementState& st = session.states()[i];
     PlacementRow r;
     r.index = i;
-    r.label = std::to_string(i) + "  " + placements[i].pattern + (placements[i].mirror ? "  + mirror" : "") +
-              (st.cut ? "" : "  [preview]");
+    // Being edited is not a failure: the row says which it is.
+    const bool editing = session.gestureIndex() == i;
+    const char* state = editing ? "  [editing]" : st.hidden ? "  [hidden]" : st.cut ? "" : "  [not cut]";
+    r.label = std::to_string(i) + "  " + placements[i].pattern + (placements[i].mirror ? "  + mirror" : "") + state;
     r.cut = st.cut;
     r.selected = ctx.selected && *ctx.selected == i;
-    r.why = st.message;
+    r.why = editing || st.cut ? "" : st.message;
     rows.push_back(std::move(r));
   }
   return rows;
@@ -28,7 +30,13 @@ void drawPlacementList(EditContext& ctx) {
   for (const PlacementRow& r : rows) {
     const std::string id = r.label + "##placement" + std::to_string(r.index);
     if (ImGui::Selectable(id.c_str(), r.selected)) ctx.selected = r.index;
-    if (!r.cut && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", r.why.c_str());
+    if (!r.why.empty() && ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40);
+      ImGui::TextUnformatted(r.why.c_str());
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+    }
   }
 }
 

@@ -11,17 +11,30 @@ namespace {
 
 template <typename... Args>
 std::string format(const char* f, Args... args) {
-  char buf[256];
+  char buf[512];
   std::snprintf(buf, sizeof buf, f, args...);
   return buf;
 }
 
+ImVec4 colourOf(ReadoutLine::Tone t) {
+  switch (t) {
+    case ReadoutLine::Tone::Warning: return ImVec4(0.8f, 0.4f, 0, 1);
+    case ReadoutLine::Tone::Good: return ImVec4(0.1f, 0.5f, 0.1f, 1);
+    case ReadoutLine::Tone::Failure: return ImVec4(0.75f, 0.1f, 0.1f, 1);
+    case ReadoutLine::Tone::Preview: return ImVec4(0.6f, 0.45f, 0.0f, 1);
+    case ReadoutLine::Tone::Plain: break;
+  }
+  return ImGui::GetStyleColorVec4(ImGuiCol_Text);
+}
+
 void drawLines(const std::vector<ReadoutLine>& lines) {
-  for (const ReadoutLine& l : lines)
-    if (l.tone == ReadoutLine::Tone::Warning)
-      ImGui::TextColored(ImVec4(0.8f, 0.4f, 0, 1), "%s", l.text.c_str());
-    else
-      ImGui::TextUnformatted(l.text.c_str());
+  ImGui::PushTextWrapPos();  // every line whole, wrapped to the panel
+  for (const ReadoutLine& l : lines) {
+    ImGui::PushStyleColor(ImGuiCol_Text, colourOf(l.tone));
+    ImGui::TextUnformatted(l.text.c_str());
+    ImGui::PopStyleColor();
+  }
+  ImGui::PopTextWrapPos();
 }
 
 }  // namespace
@@ -39,30 +52,57 @@ std::vector<ReadoutLine> readoutLines(const Readout& r, bool warnCoverage) {
   return lines;
 }
 
+std::vector<ReadoutLine> reportLines(const scene::PlaceReport& r, const std::string& who) {
+  std::vector<ReadoutLine> lines = {
+      {format("%s%zu loops cut, region %zu faces (k = %.3g)", who.c_str(), r.patternLoops, r.regionFaces, r.k)},
+      {format("%shole %.3g x pattern area", who.c_str(), r.areaRatio)},
+      {format("%slocal scale %.3g .. %.3g", who.c_str(), r.minScale, r.maxScale)},
+      {format("%sreach %.3g pattern radii, chart %s", who.c_str(), r.reach, r.chartMethod.c_str())},
+  };
+  if (!r.note.empty()) lines.push_back({who + r.note});
+  for (const std::string& w : r.warnings)
+    lines.push_back({"warning: " + who + w + " (cut anyway: params.check = 1)", ReadoutLine::Tone::Warning});
+  if (r.regionShare > scene::kCoverageWarning)
+    lines.push_back({format("warning: %sits region covers %.0f%% of the model's surface (more than %.0f%%): the cut "
+                            "may take more than meant; scale the pattern down or lower the region's k",
+                            who.c_str(), 100 * r.regionShare, 100 * scene::kCoverageWarning),
+                     ReadoutLine::Tone::Warning});
+  return lines;
+}
+
+ReadoutLine placementStatus(const EditSession& session, std::size_t i) {
+  const PlacementState& st = session.states()[i];
+  if (session.gestureIndex() == i) {
+    // Being edited: shown as a preview, cut when the gesture ends. Not a failure unless the
+    // preview itself says the placement cannot be cut where it is.
+    if (st.message.empty()) return {"preview while editing: cut when let go", ReadoutLine::Tone::Preview};
+    return {"preview, cannot be cut like this: " + st.message, ReadoutLine::Tone::Warning};
+  }
+  if (st.hidden) return {"hidden at this time (its visibility track)", ReadoutLine::Tone::Plain};
+  if (st.cut) return {"cut", ReadoutLine::Tone::Good};
+  return {"not cut: " + st.message, ReadoutLine::Tone::Failure};
+}
+
 void drawPlacementReadout(EditSession& session, std::size_t i) {
   ImGui::Separator();
+  drawLines({placementStatus(session, i)});
   const PlacementState& st = session.states()[i];
-  if (st.cut) {
-    ImGui::TextColored(ImVec4(0.1f, 0.5f, 0.1f, 1), "cut");
-  } else {
-    ImGui::PushTextWrapPos();
-    ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "preview only, not cut: %s", st.message.c_str());
-    ImGui::PopTextWrapPos();
-  }
   if (session.gestureIndex()) return;
+  if (st.cut) {
+    drawLines(reportLines(st.report));
+    if (st.partnerReport) drawLines(reportLines(*st.partnerReport, "partner: "));
+  }
   const Readout& r = session.readout(i);
-  if (r.error.empty()) drawLines(readoutLines(r, true));
+  if (r.error.empty()) drawLines(readoutLines(r, !st.cut));
 }
 
 void drawDraftReadout(const Readout& d) {
   ImGui::Separator();
   if (d.error.empty()) {
-    ImGui::TextColored(ImVec4(0.6f, 0.45f, 0.0f, 1), "drawing: preview");
+    drawLines({{"drawing: preview", ReadoutLine::Tone::Preview}});
     drawLines(readoutLines(d, false));
   } else {
-    ImGui::PushTextWrapPos();
-    ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "drawing, not placeable: %s", d.error.c_str());
-    ImGui::PopTextWrapPos();
+    drawLines({{"drawing, not placeable: " + d.error, ReadoutLine::Tone::Failure}});
   }
 }
 

@@ -1,7 +1,10 @@
 #pragma once
-// The readouts of a placement's chart (paper §5.1) in the editor panel: the region's faces and
-// k, the distortion under the pattern, the share of the model its region covers, and whether
-// the placement is cut or why it stays a preview. readoutLines is the text, without ImGui.
+// The readouts of a placement in the editor panel: whether it is cut, a preview being edited,
+// or why it is not cut (in full, wrapped); the cut's figures as `jianzhi apply` reports them
+// (hole over pattern area, the chart's local scale over the pattern, reach in pattern radii,
+// the chart used, the manufacturability warnings of params.check = 1, a region over a
+// quarter of the model); and the chart's distortion (paper §5.1). The *Lines functions are
+// the text, without ImGui.
 #include <string>
 #include <vector>
 
@@ -10,7 +13,7 @@
 namespace jz::app {
 
 struct ReadoutLine {
-  enum class Tone { Plain, Warning };
+  enum class Tone { Plain, Warning, Good, Failure, Preview };
   std::string text;
   Tone tone = Tone::Plain;
 };
@@ -19,7 +22,17 @@ struct ReadoutLine {
 /// when the region covers more than scene::kCoverageWarning of the model.
 std::vector<ReadoutLine> readoutLines(const Readout& r, bool warnCoverage);
 
-/// Placement i's state (cut, or why not) and, outside a gesture, its readout.
+/// The figures of a cut (scene::PlaceReport): loops, region and k, hole / pattern area, local
+/// scale min..max, reach, chart, note; then each warning, and the coverage warning.
+/// who: "" for the placement, "partner: " for its mirror partner's lines.
+std::vector<ReadoutLine> reportLines(const scene::PlaceReport& r, const std::string& who = "");
+
+/// What placement i is now: cut (Good), a preview while it is edited (Preview, or Warning
+/// when the preview cannot be cut where it is), hidden at this time, or not cut and why
+/// (Failure). One line, the reason in full.
+ReadoutLine placementStatus(const EditSession& session, std::size_t i);
+
+/// Placement i's status, its cut's figures and, outside a gesture, its chart's readout.
 void drawPlacementReadout(EditSession& session, std::size_t i);
 /// The draft of a region being drawn: its readout, or why it cannot be placed.
 void drawDraftReadout(const Readout& draft);

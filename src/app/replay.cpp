@@ -1,5 +1,6 @@
 #include "app/replay.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -106,6 +107,35 @@ bool pointerEvent(const json& e, const std::string& type, const std::string& ori
     }
     s.kind = K::Up;
     out.push_back(s);
+  } else if (type == "stroke") {
+    checkKeys(e, {"type", "points", "button", "mods"}, origin, path);
+    if (!e.contains("points") || !e["points"].is_array() || e["points"].size() < 2)
+      fail(origin, path + ".points", "must be a list of at least two [x, y] pixels");
+    std::vector<Vec2> pts;
+    for (std::size_t k = 0; k < e["points"].size(); ++k) {
+      const json& q = e["points"][k];
+      if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
+        fail(origin, path + ".points[" + std::to_string(k) + "]", "must be [x, y] in pixels");
+      pts.push_back({q[0].get<double>(), q[1].get<double>()});
+    }
+    s.button = button(e, origin, path);
+    s.mods = mods(e, origin, path);
+    s.kind = K::Move;
+    s.pos = pts.front();
+    out.push_back(s);
+    s.kind = K::Down;
+    out.push_back(s);
+    // As a hand moves: at most 8 pixels a frame along each segment.
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+      const int n = std::max(1, int(std::ceil(glm::length(pts[k] - pts[k - 1]) / 8.0)));
+      for (int j = 1; j <= n; ++j) {
+        s.kind = K::Move;
+        s.pos = pts[k - 1] + (pts[k] - pts[k - 1]) * (double(j) / n);
+        out.push_back(s);
+      }
+    }
+    s.kind = K::Up;
+    out.push_back(s);
   } else if (type == "wheel") {
     checkKeys(e, {"type", "x", "y", "dy", "mods"}, origin, path);
     s.kind = K::Wheel;
@@ -140,6 +170,13 @@ bool otherEvent(const json& e, const std::string& type, const std::string& origi
     s.name = e["label"].get<std::string>();
     if (type == "slider") s.value = number(e, "value", origin, path);
     out.push_back(s);
+  } else if (type == "text") {
+    checkKeys(e, {"type", "text"}, origin, path);
+    if (!e.contains("text") || !e["text"].is_string())
+      fail(origin, path + ".text", "is required: the characters to type");
+    s.kind = K::Text;
+    s.name = e["text"].get<std::string>();
+    out.push_back(s);
   } else if (type == "wait") {
     checkKeys(e, {"type", "frames"}, origin, path);
     s.kind = K::Wait;
@@ -158,6 +195,15 @@ bool otherEvent(const json& e, const std::string& type, const std::string& origi
       fail(origin, path + ".path", "is required: the PNG file to write");
     s.kind = K::Screenshot;
     s.name = e["path"].get<std::string>();
+    out.push_back(s);
+  } else if (type == "export") {
+    checkKeys(e, {"type", "path", "live"}, origin, path);
+    if (!e.contains("path") || !e["path"].is_string() || e["path"].get<std::string>().empty())
+      fail(origin, path + ".path", "is required: the mesh file to write");
+    if (e.contains("live") && !e["live"].is_boolean()) fail(origin, path + ".live", "must be true or false");
+    s.kind = K::Export;
+    s.name = e["path"].get<std::string>();
+    s.live = e.value("live", false);
     out.push_back(s);
   } else if (type == "resize") {
     checkKeys(e, {"type", "width", "height"}, origin, path);
@@ -190,12 +236,12 @@ std::vector<ReplayStep> parseReplay(const std::string& text, const std::string& 
     const json& e = root["events"][i];
     const std::string path = "events[" + std::to_string(i) + "]";
     if (!e.is_object() || !e.contains("type") || !e["type"].is_string())
-      fail(origin, path + ".type", "is required (move, down, up, click, drag, wheel, key, slider, button, wait, idle, screenshot)");
+      fail(origin, path + ".type", "is required (move, down, up, click, drag, stroke, wheel, key, slider, button, text, wait, idle, screenshot, export, resize)");
     const std::string type = e["type"].get<std::string>();
     if (!pointerEvent(e, type, origin, path, out) && !otherEvent(e, type, origin, path, out))
       fail(origin, path + ".type",
            "unknown '" + type +
-               "' (known: move, down, up, click, drag, wheel, key, slider, button, wait, idle, screenshot, resize)");
+               "' (known: move, down, up, click, drag, stroke, wheel, key, slider, button, text, wait, idle, screenshot, export, resize)");
   }
   return out;
 }

@@ -37,11 +37,33 @@ std::filesystem::path ReplayDriver::takeScreenshot() {
   return p;
 }
 
+std::optional<ReplayDriver::ExportStep> ReplayDriver::takeExport() {
+  std::optional<ExportStep> e;
+  std::swap(e, export_);
+  return e;
+}
+
 void ReplayDriver::expandWidgetStep(const ReplayStep& s, const Screen& screen) {
   using K = ReplayStep::Kind;
   const auto it = screen.widgets ? screen.widgets->find(s.name) : WidgetRects::const_iterator{};
   if (!screen.widgets || it == screen.widgets->end())
     throw Error(ErrorCode::InvalidArgument, "replay: no widget labelled '" + s.name + "' is on screen now");
+  if (!isVisible(it->second)) {
+    // Scrolled out of its panel: the wheel over the panel first, as a person would, then the
+    // step again (the panels record where it is after each frame).
+    if (++scrolls_ > kMaxScrolls)
+      throw Error(ErrorCode::InvalidArgument, "replay: the widget labelled '" + s.name + "' cannot be scrolled into view");
+    const WidgetRect& r = it->second;
+    ReplayStep w;
+    w.kind = K::Wheel;
+    w.pos = Vec2(0.5 * (r.visibleMin.x + r.visibleMax.x), 0.5 * (r.visibleMin.y + r.visibleMax.y)) *
+            Vec2(screen.scaleX, screen.scaleY);
+    w.wheel = scrollTowards(r);
+    steps_.push_front(s);
+    steps_.push_front(w);
+    return;
+  }
+  scrolls_ = 0;
   Vec2 at = s.kind == K::Slider ? sliderClickPoint(it->second, s.value, screen.grabMinSize)
                                 : buttonClickPoint(it->second);
   at *= Vec2(screen.scaleX, screen.scaleY);
@@ -51,6 +73,12 @@ void ReplayDriver::expandWidgetStep(const ReplayStep& s, const Screen& screen) {
   ReplayStep d = m, u = m;
   d.kind = K::Down;
   u.kind = K::Up;
+  if (s.kind == K::Slider) {
+    // The press sets the exact value (the click point only lands on a pixel's value).
+    d.setsSlider = true;
+    d.name = s.name;
+    d.value = s.value;
+  }
   steps_.push_front(u);
   steps_.push_front(d);
   steps_.push_front(m);
@@ -60,6 +88,8 @@ InputFrame ReplayDriver::next(const Screen& screen, const Hooks& hooks) {
   InputFrame in = held_;
   in.wheel = 0;
   in.keys.clear();
+  in.sliderValue.reset();
+  in.text.clear();
   if (waitFrames_ > 0) {
     --waitFrames_;
     return in;
@@ -76,15 +106,20 @@ InputFrame ReplayDriver::next(const Screen& screen, const Hooks& hooks) {
     in.mods = s.mods;
     switch (s.kind) {
       case K::Move: in.mouse = s.pos; break;
-      case K::Down: in.down[s.button] = true; break;
+      case K::Down:
+        in.down[s.button] = true;
+        if (s.setsSlider) in.sliderValue = InputFrame::SliderValue{s.name, s.value};
+        break;
       case K::Up: in.down[s.button] = false; break;
       case K::Wheel:
         in.mouse = s.pos;
         in.wheel = s.wheel;
         break;
       case K::Key: in.keys.push_back({keyFromName(s.name), s.mods}); break;
+      case K::Text: in.text = s.name; break;
       case K::Wait: waitFrames_ = s.frames - 1; break;
       case K::Screenshot: screenshot_ = s.name; break;
+      case K::Export: export_ = ExportStep{s.name, s.live}; break;
       case K::Resize:
         if (hooks.resize) hooks.resize(s.width, s.height);
         break;
@@ -95,6 +130,8 @@ InputFrame ReplayDriver::next(const Screen& screen, const Hooks& hooks) {
   held_ = in;
   held_.wheel = 0;
   held_.keys.clear();
+  held_.sliderValue.reset();
+  held_.text.clear();
   return in;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // The replay driver: a replay file's steps (app/replay.h) turned into one InputFrame per
 // frame, the input a person would give. A "slider" or "button" step becomes a move, press and
-// release on the widget the panels drew under that label; "wait" holds the input for frames;
+// release on the widget the panels drew under that label (the panel first scrolled by the
+// wheel when the widget is out of its view); "wait" holds the input for frames;
 // "idle" and "resize" are the viewer's to do (takeIdle, Hooks::resize); "screenshot" names
-// the PNG of the frame it happens in.
+// the PNG of the frame it happens in, "export" the mesh file (takeExport).
 #include <deque>
 #include <filesystem>
 #include <functional>
@@ -48,6 +49,12 @@ class ReplayDriver {
   InputFrame next(const Screen& screen, const Hooks& hooks);
   /// The PNG the frame just made should be written to ("screenshot"), once; empty if none.
   std::filesystem::path takeScreenshot();
+  /// An "export" step of this frame, once.
+  struct ExportStep {
+    std::filesystem::path path;
+    bool live = false;
+  };
+  std::optional<ExportStep> takeExport();
 
  private:
   void expandWidgetStep(const ReplayStep& s, const Screen& screen);
@@ -56,6 +63,9 @@ class ReplayDriver {
   InputFrame held_;
   int waitFrames_ = 0;
   std::filesystem::path screenshot_;
+  std::optional<ExportStep> export_;
+  static constexpr int kMaxScrolls = 100;
+  int scrolls_ = 0;  // wheel steps taken to bring the current widget into view
 };
 
 }  // namespace jz::app

@@ -27,7 +27,7 @@ scene::Placement ScaleRotateTool::wheeled(const scene::Placement& start, int mod
 void ScaleRotateTool::drag(EditContext& ctx, std::size_t i, const scene::Placement& start, Mode mode,
                            double dx) {
   scene::Placement p = dragged(start, mode, dx);
-  p.anchor = ctx.session().doc().placements[i].anchor;
+  p.anchor = ctx.session().shown(i).anchor;
   ctx.session().updateGesture(p);
 }
 
@@ -40,7 +40,7 @@ bool ScaleRotateTool::wheel(EditContext& ctx, double steps, int mods, Clock::tim
     wheelActive_ = true;
     wheelMods_ = mods;
   }
-  session.updateGesture(wheeled(session.doc().placements[*i], mods, steps));
+  session.updateGesture(wheeled(session.shown(*i), mods, steps));
   wheelDeadline_ = now + std::chrono::milliseconds(int(kWheelGestureSeconds * 1000));
   return true;
 }

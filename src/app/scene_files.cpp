@@ -1,10 +1,35 @@
 #include "app/scene_files.h"
 
 #include "core/error.h"
+#include "io/gltf_writer.h"
 #include "io/mesh_io.h"
 #include "io/scene_json.h"
+#include "pattern/param_schema.h"
+#include "trim/paper_shell.h"
 
 namespace jz::app {
+
+void writeCutMeshFile(const std::filesystem::path& path, const surface::Mesh& mesh, const Look& look) {
+  // As `jianzhi apply -o` writes it (cli/look_options.h, writeCutMesh): the same bytes for the
+  // same mesh and look.
+  const std::string ext = path.extension().string();
+  const bool gltf = ext == ".gltf" || ext == ".glb";
+  if (!gltf && ext != ".obj" && ext != ".ply")
+    throw Error(ErrorCode::InvalidArgument, path.string() + ": the cut mesh must end in .obj, .ply, .gltf or .glb");
+  const surface::Mesh* out = &mesh;
+  surface::Mesh shell;
+  if (look.thickness > 0) {
+    shell = trim::paperShell(mesh, {look.thickness});
+    out = &shell;
+  }
+  if (gltf) {
+    io::GltfOptions o;
+    o.creaseDeg = look.creaseDeg;
+    io::writeGltf(path, *out, o);
+  } else {
+    io::writeMesh(path, *out);
+  }
+}
 
 SceneFiles::SceneFiles(std::filesystem::path scenePath, const scene::Scene& doc)
     : scenePath_(std::move(scenePath)),
@@ -41,8 +66,9 @@ void SceneFiles::exportMesh(EditSession& session, const std::filesystem::path& p
     std::error_code ec;
     if (std::filesystem::exists(path, ec) && std::filesystem::equivalent(path, meshFile_, ec))
       throw Error(ErrorCode::InvalidArgument, path.string() + ": refusing to overwrite the base mesh");
-    io::writeMesh(path, session.exportMesh());
-    session.setMessage("exported " + path.string());
+    writeCutMeshFile(path, session.documentMesh(), session.doc().look);
+    session.setMessage("exported " + path.string() +
+                       (session.doc().animation.empty() ? "" : " (the cut at t = " + pattern::formatNumber(session.time()) + " s)"));
   } catch (const Error& e) {
     session.setMessage(std::string("export failed: ") + e.what());
   }

@@ -13,6 +13,11 @@ namespace jz::app {
 
 enum class PathPrompt { Open, Save, Export };
 
+/// mesh written to path by its extension as `jianzhi apply -o` writes it: .obj/.ply
+/// (io/mesh_io.h), .gltf/.glb (io/gltf_writer.h, look.creaseDeg), the paper shell of
+/// look.thickness when > 0.
+void writeCutMeshFile(const std::filesystem::path& path, const surface::Mesh& mesh, const Look& look);
+
 class SceneFiles {
  public:
   /// scenePath: the scene file the document was read from (empty: a mesh opened alone, whose
@@ -25,7 +30,9 @@ class SceneFiles {
   /// Writes the document to path (atomically); the first save names the scene's file.
   /// false (and the status line says why) when it could not.
   bool save(EditSession& session, const std::filesystem::path& path);
-  /// Writes the cut mesh (.obj or .ply); never over the base mesh.
+  /// Writes the document's cut mesh (.obj, .ply, .gltf or .glb; the paper shell when the look
+  /// has a thickness) as `jianzhi apply` writes the saved document: the same bytes
+  /// (EditSession::documentMesh). Never over the base mesh.
   void exportMesh(EditSession& session, const std::filesystem::path& path);
   /// A scene opened from path, whose mesh was read from meshFile.
   void opened(const std::filesystem::path& path, const std::filesystem::path& meshFile);

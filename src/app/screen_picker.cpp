@@ -111,12 +111,13 @@ std::optional<std::size_t> ScreenPicker::placementAt(const EditContext& ctx, con
   for (std::size_t j = 0; j < 2 * doc.placements.size(); ++j) {
     const std::size_t i = j / 2;
     const bool isPartner = j % 2 == 1;
+    if (!session.visible(i)) continue;  // hidden at this time: nothing to grab
     const scene::SurfaceAnchor a = isPartner ? session.states()[i].partnerAnchor.value_or(scene::SurfaceAnchor{-1, Vec3(0)})
                                              : session.anchorOf(i);
     if (a.face < 0) continue;
     double r = session.states()[i].report.patternRadius;
     if (!(r > 0))
-      if (const auto unit = ctx.unitRadius(doc.placements[i].pattern)) r = doc.placements[i].scale * *unit;
+      if (const auto unit = ctx.unitRadius(doc.placements[i].pattern)) r = session.shown(i).scale * *unit;
     const Vec3 A = anchorPoint(session.base(), a);
     const Vec3 q = cam.project(A);
     if (!(q.z > 0 && q.z < 1)) continue;
@@ -129,7 +130,7 @@ std::optional<std::size_t> ScreenPicker::placementAt(const EditContext& ctx, con
     const double rp = glm::length(Vec2(cam.project(A + r * right)) - Vec2(q));
     if (!(rp > 0)) continue;
     double ratio = glm::length(toFrame(px) - Vec2(q)) / rp;
-    const scene::Placement& pl = doc.placements[i];
+    const scene::Placement& pl = session.shown(i);
     if (!isPartner && pl.region.mode == "strip" && pl.region.curve.size() >= 2)
       ratio = std::min(ratio, stripDistance(session, cam, pl, A, toFrame(px)));
     if (ratio < bestRatio) {

@@ -5,6 +5,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_vulkan.h>
 
+#include <iostream>
 #include <memory>
 #include <thread>
 
@@ -27,6 +28,8 @@
 #include "app/screen_picker.h"
 #include "app/status_bar.h"
 #include "app/stroke_view.h"
+#include "app/timeline_panel.h"
+#include "app/ui_widgets.h"
 #include "app/view_camera.h"
 #include "app/viewer_window.h"
 #include "app/viewport_tools.h"
@@ -59,7 +62,9 @@ class Viewer {
 
  private:
   [[nodiscard]] bool replaying() const { return replay_ && replaying_; }
-  [[nodiscard]] bool busy() const { return tools_.busy() || session_->gestureIndex().has_value(); }
+  [[nodiscard]] bool busy() const {
+    return tools_.busy() || session_->gestureIndex().has_value() || timeline_.playing();
+  }
   std::unique_ptr<EditSession> makeSession(scene::Scene doc, surface::Mesh base);
   std::optional<scene::SurfaceAnchor> resolvePixel(const surface::Mesh& base, const Camera& camera,
                                                    const scene::PixelAnchor& px);
@@ -74,11 +79,13 @@ class Viewer {
   void addFrameTime(Clock::time_point t0, Clock::time_point tWin, Clock::time_point tIn, Clock::time_point tUi,
                     Clock::time_point tUp, Clock::time_point t1, bool gesture);
   void writeOutputs();
+  void exportNow(const ReplayDriver::ExportStep& x);
   // commands and panels
   void handleKeys(const InputFrame& in);
   void execute(const CommandCall& c);
   void save();
   void buildUi();
+  void followAnimatedCamera();
   void choose(const FilePrompts::Choice& c);
   void open(const std::filesystem::path& path);
 
@@ -100,6 +107,7 @@ class Viewer {
   bool replaying_ = false;
   WidgetRects widgets_;
   StatusBar statusBar_;
+  Timeline timeline_;
   FilePrompts prompts_;
   FrameTimes frameTimes_;
   double lastFrameMs_ = 0;
@@ -211,17 +219,23 @@ bool Viewer::frame() {
   const auto t0 = Clock::now();
   const InputFrame in = replaying() ? replayInput() : liveInput(window_, events_);
   startUiFrame(replaying() ? &in : nullptr);
+  timeline_.tick(*edit_, Clock::now());
+  if (in.sliderValue) scriptSliderValue(in.sliderValue->label, in.sliderValue->value);
   const auto tWin = Clock::now();
   tools_.handle(*edit_, picker_, *view_, in, ImGui::GetIO().WantCaptureMouse, Clock::now());
   handleKeys(in);
   const auto tIn = Clock::now();
   buildUi();
+  clearScriptedSliderValue();
   ImGui::Render();
+  followAnimatedCamera();
   const auto tUi = Clock::now();
   session_->pollPreview();  // the newest preview the worker finished
   meshes_->sync(*session_);
   const auto tUp = Clock::now();
   drawFrame(replay_ ? replay_->takeScreenshot() : std::filesystem::path());
+  if (replay_)
+    if (const auto x = replay_->takeExport()) exportNow(*x);
   events_.wake = std::max(0, events_.wake - 1);
   const auto t1 = Clock::now();
   addFrameTime(t0, tWin, tIn, tUi, tUp, t1, gesture);
@@ -323,14 +337,31 @@ void Viewer::writeOutputs() {
     meshes_->sync(*session_);
     drawFrame(options_.screenshot);
   }
-  if (!options_.save.empty() && !files_->save(*session_, options_.save))
-    throw Error(ErrorCode::IoError, session_->message());
+  // Each file written says so, as the screenshot does.
+  if (!options_.save.empty()) {
+    if (!files_->save(*session_, options_.save)) throw Error(ErrorCode::IoError, session_->message());
+    std::cout << "wrote " << options_.save.string() << "\n";
+  }
   if (!options_.exportMesh.empty()) {
     files_->exportMesh(*session_, options_.exportMesh);
     if (session_->message().rfind("exported", 0) != 0) throw Error(ErrorCode::IoError, session_->message());
+    std::cout << "wrote " << options_.exportMesh.string() << "\n";
   }
   if (!options_.frameTimes.empty())
     io::writeTextAtomically(options_.frameTimes, frameTimes_.json(session_->previewsShown()));
+}
+
+void Viewer::exportNow(const ReplayDriver::ExportStep& x) {
+  // A replay's "export": the cut as it is in this frame (the live mesh, or afresh as File >
+  // Export writes it).
+  tools_.finishGestures(*edit_);
+  if (x.live) {
+    io::writeMesh(x.path, session_->exportMesh());
+  } else {
+    files_->exportMesh(*session_, x.path);
+    if (session_->message().rfind("exported", 0) != 0) throw Error(ErrorCode::IoError, session_->message());
+  }
+  std::cout << "wrote " << x.path.string() << "\n";
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -369,7 +400,10 @@ void Viewer::execute(const CommandCall& c) {
     case Command::StartStroke: tools_.stroke().start(ctx); break;
     case Command::FinishStroke: tools_.stroke().finish(ctx); break;
     case Command::CancelStroke: tools_.stroke().cancel(ctx); break;
-    case Command::Deselect: ctx.selected.reset(); break;
+    case Command::Deselect:
+      ctx.selected.reset();
+      ctx.pickPartnerFor.reset();
+      break;
   }
 }
 
@@ -380,7 +414,7 @@ void Viewer::buildUi() {
   execute(drawMainMenu(*edit_));
   const ImGuiIO& io = ImGui::GetIO();
   const float top = ImGui::GetFrameHeight();
-  const float statusHeight = ImGui::GetFrameHeight() + 6;
+  const float statusHeight = statusBar_.layout(*session_);  // grows with a long message
   const float width = 300 * io.FontGlobalScale;
   ImGui::SetNextWindowPos(ImVec2(0, top));
   ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - top - statusHeight));
@@ -394,9 +428,22 @@ void Viewer::buildUi() {
   ImGui::Separator();
   drawPlacementList(*edit_);
   ImGui::End();
+  const float timelineHeight = timeline_.height(*edit_);
+  timeline_.draw(*edit_, widgets_, width, io.DisplaySize.y - statusHeight - timelineHeight, io.DisplaySize.x - width);
   statusBar_.draw(*session_, lastFrameMs_, frameTimes_.count(), Clock::now());
   choose(prompts_.draw(*files_));
   drawStrokePoints(tools_.stroke(), view_->camera(), events_.scaleX(), events_.scaleY());
+}
+
+void Viewer::followAnimatedCamera() {
+  // Camera tracks move the view as `jianzhi animate` renders it (the document's own camera,
+  // which orients the patterns, stays).
+  if (!timeline_.takeTimeChanged() || !timeline_.followCamera()) return;
+  for (const auto& t : session_->doc().animation.tracks)
+    if (t.placement < 0) {
+      view_->set(session_->animatedView());
+      return;
+    }
 }
 
 void Viewer::choose(const FilePrompts::Choice& c) {
@@ -425,6 +472,7 @@ void Viewer::open(const std::filesystem::path& path) {
     session_ = makeSession(std::move(doc), std::move(base));
     edit_->setSession(*session_);
     tools_.stroke().reset();
+    timeline_.forget();
     meshes_->forget();  // a new engine: its revisions say nothing about the GPU copy
     statusBar_.forget();
     renderer_->forgetCache();

@@ -1,5 +1,6 @@
 #include "app/viewport_tools.h"
 
+#include "app/edit_commands.h"
 #include "app/place_tool.h"
 
 namespace jz::app {
@@ -28,7 +29,7 @@ void ViewportTools::press(EditContext& ctx, ScreenPicker& picker, int button, co
   if (button == 0) {
     drag_.hit = picker.pick(ctx.session(), in.mouse);
     drag_.placement = picker.placementAt(ctx, in.mouse, &drag_.partner);
-    if (drag_.placement) drag_.startValue = ctx.session().doc().placements[*drag_.placement];
+    if (drag_.placement) drag_.startValue = ctx.session().shown(*drag_.placement);
     drag_.kind = DragKind::Pending;
   } else if (button == 2) {
     drag_.kind = (in.mods & kModShift) ? DragKind::Pan : DragKind::Orbit;
@@ -72,7 +73,16 @@ void ViewportTools::drag(EditContext& ctx, ScreenPicker& picker, ViewCamera& vie
 void ViewportTools::release(EditContext& ctx) {
   const Drag d = drag_;
   drag_ = {};
-  if (d.kind == DragKind::Pending && d.button == 0 && stroke_.active()) {
+  if (d.kind == DragKind::Pending && d.button == 0 && ctx.pickPartnerFor) {
+    // "partner here": the click gives the mirror plane (between the anchor and the click).
+    const std::size_t i = *ctx.pickPartnerFor;
+    ctx.pickPartnerFor.reset();
+    if (!d.hit) {
+      ctx.session().setMessage("that point is off the model: the mirror plane is as it was");
+      return;
+    }
+    if (i < ctx.session().doc().placements.size()) mirrorOnto(ctx, i, anchorPoint(ctx.session().base(), d.hit->base));
+  } else if (d.kind == DragKind::Pending && d.button == 0 && stroke_.active()) {
     if (d.hit)
       stroke_.click(ctx, *d.hit);
     else

@@ -5,6 +5,13 @@
 
 namespace jz::app {
 
+bool isVisible(const WidgetRect& r) {
+  if (!(r.visibleMax.y > r.visibleMin.y)) return true;
+  return r.min.y >= r.visibleMin.y - 0.5 && r.min.y + r.height <= r.visibleMax.y + 0.5;
+}
+
+double scrollTowards(const WidgetRect& r) { return r.min.y < r.visibleMin.y ? 1 : -1; }
+
 Vec2 buttonClickPoint(const WidgetRect& r) { return r.min + Vec2(r.frameWidth / 2, r.height / 2); }
 
 Vec2 sliderClickPoint(const WidgetRect& r, double value, double grabMinSize) {

@@ -15,7 +15,15 @@ struct WidgetRect {
   double frameWidth = 0, height = 0;  // the slider's frame (without its label)
   double lo = 0, hi = 1;              // a slider's range
   bool logarithmic = false;
+  /// The part of its window the widget can be seen in (a panel that scrolls); empty when
+  /// unknown (always seen).
+  Vec2 visibleMin{0}, visibleMax{0};
 };
+
+/// Whether r lies inside its window's visible part; else the wheel steps (> 0: up) that
+/// bring it nearer.
+[[nodiscard]] bool isVisible(const WidgetRect& r);
+[[nodiscard]] double scrollTowards(const WidgetRect& r);
 
 using WidgetRects = std::map<std::string, WidgetRect>;
 

@@ -53,6 +53,7 @@ void feedReplayToImGui(const InputFrame& in, const WindowEvents& events) {
   io.KeyCtrl = (in.mods & kModCtrl) != 0;
   io.KeyShift = (in.mods & kModShift) != 0;
   io.KeyAlt = (in.mods & kModAlt) != 0;
+  if (!in.text.empty()) io.AddInputCharactersUTF8(in.text.c_str());  // into the focused field
 }
 
 }  // namespace jz::app

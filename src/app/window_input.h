@@ -19,7 +19,8 @@ namespace jz::app {
 InputFrame liveInput(GLFWwindow* window, WindowEvents& events);
 
 /// After ImGui's per-frame input (beginImGuiFrame) and before ImGui::NewFrame: in's cursor,
-/// buttons, wheel and modifiers become ImGui's (screen coordinates).
+/// buttons, wheel and modifiers become ImGui's (screen coordinates); its text is typed into
+/// the field that has the keyboard.
 void feedReplayToImGui(const InputFrame& in, const WindowEvents& events);
 
 }  // namespace jz::app
