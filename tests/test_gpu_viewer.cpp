@@ -104,7 +104,7 @@ TEST(Viewer, ReplayPlacesDragsScalesEditsUndoesAndSaves) {
   ASSERT_EQ(w, w3);
   std::size_t compared = 0, differ = 0, holes = 0;
   for (int y = 30; y < h - 75; ++y)  // below the menu bar, above the timeline and the status bar
-    for (int x = 320; x < w; ++x) {
+    for (int x = 340; x < w; ++x) {  // right of the panel
       const std::size_t i = (std::size_t(y) * w + x) * 4;
       ++compared;
       int d = 0;
@@ -347,7 +347,7 @@ TEST(Viewer, OpensAPixelAnchoredSceneAsJianzhiRendersIt) {
   ASSERT_EQ(h, h2);
   std::size_t compared = 0, differ = 0, background = 0;
   for (int y = 30; y < h - 75; ++y)  // below the menu bar, above the timeline and the status bar
-    for (int x = 320; x < w; ++x) {
+    for (int x = 340; x < w; ++x) {  // right of the panel
       const std::size_t i = (std::size_t(y) * w + x) * 4;
       ++compared;
       int d = 0;
@@ -398,7 +398,7 @@ TEST(Viewer, DrawsTheScenesLookAndSavesIt) {
   ASSERT_EQ(h, h2);
   std::size_t compared = 0, differ = 0, differShaded = 0;
   for (int y = 30; y < h - 75; ++y)  // below the menu bar, above the timeline and the status bar
-    for (int x = 320; x < w; ++x) {
+    for (int x = 340; x < w; ++x) {  // right of the panel
       const std::size_t i = (std::size_t(y) * w + x) * 4;
       ++compared;
       int d = 0, e = 0;

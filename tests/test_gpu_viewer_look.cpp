@@ -42,7 +42,7 @@ struct Box {
 std::size_t differing(const Shot& a, const Shot& b, std::size_t* compared = nullptr, Box skip = {}) {
   std::size_t n = 0, c = 0;
   for (int y = 30; y < a.h - 75; ++y)  // below the menu bar, above the timeline and the status bar
-    for (int x = 320; x < a.w; ++x) {
+    for (int x = 340; x < a.w; ++x) {  // right of the panel
       if (skip.contains(x, y)) continue;
       const std::size_t i = (std::size_t(y) * a.w + x) * 4;
       int d = 0;

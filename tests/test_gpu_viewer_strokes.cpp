@@ -137,7 +137,7 @@ int countNear(const std::vector<std::uint8_t>& rgba, int w, const std::vector<Ve
   int n = 0;
   const int h = int(rgba.size() / 4 / std::size_t(w));
   for (int y = 0; y < h; ++y)
-    for (int x = 300; x < w; ++x) {  // right of the panel
+    for (int x = 340; x < w; ++x) {  // right of the panel
       bool near = false;
       for (std::size_t k = 0; k + 1 < line.size() && !near; ++k) {
         const Vec2 a = line[k], e = line[k + 1] - a, f = Vec2(x + 0.5, y + 0.5) - a;

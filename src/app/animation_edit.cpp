@@ -84,7 +84,12 @@ std::string trackLabel(const scene::Track& t) {
   return "?";
 }
 
-double timelineEnd(const scene::Scene& doc, double least) { return std::max(doc.animation.endTime(), least); }
+double timelineEnd(const scene::Scene& doc, double least) {
+  double last = 0;
+  for (const auto& tr : doc.animation.tracks)
+    if (!tr.keys.empty()) last = std::max(last, tr.keys.back().t);
+  return doc.animation.duration > 0 ? std::max(doc.animation.duration, last) : std::max(last, least);
+}
 
 FrameValues valuesAt(const scene::Scene& doc, const surface::Mesh& base, double t) {
   FrameValues out;

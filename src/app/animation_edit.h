@@ -26,8 +26,9 @@ struct TrackTarget {
 [[nodiscard]] int trackIndex(const scene::Scene& doc, const TrackTarget& target);
 /// What the timeline calls a track: "l_w", "scale", "rotation", "anchor", "visible", "camera eye".
 [[nodiscard]] std::string trackLabel(const scene::Track& t);
-/// The timeline's end: the animation's duration, else its last key, and at least `least`.
-[[nodiscard]] double timelineEnd(const scene::Scene& doc, double least = 0);
+/// The timeline's end: the animation's duration when it has one (or its last key when that is
+/// later), else its last key and at least `least` seconds.
+[[nodiscard]] double timelineEnd(const scene::Scene& doc, double least);
 
 /// Every placement of doc at time t, tracks applied (anim::Animator, what `jianzhi animate`
 /// cuts), and whether each is shown then. base: the document's mesh (anchor tracks).

@@ -24,7 +24,8 @@ const scene::Placement& EditContext::shownPlacement() const {
   return i ? session_->shown(*i) : next;
 }
 
-void EditContext::choosePattern(const std::string& id) {
+void EditContext::choosePattern(const std::string& chosen) {
+  const std::string id = chosen;  // chosen may be next.pattern itself, which the next line clears
   next = {};
   next.pattern = id;
   next.scale = defaultScale(id);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/edit_session.h"
+#include "app/param_ranges.h"
 #include "app/pattern_thumbnail.h"
 
 namespace jz::app {
@@ -48,6 +49,8 @@ class EditContext {
   /// Set by the editor's "partner here": the next click on the model mirrors this placement
   /// in the plane between its anchor and the click (edit_commands.h, mirrorOnto).
   std::optional<std::size_t> pickPartnerFor;
+  /// The editor's slider ranges (the values each parameter accepts given the others).
+  ParamRanges ranges;
   /// Ends every gesture in progress before an edit of the whole document (set by the owner of
   /// the tools, ViewportTools::finishGestures; by default the session's own gesture).
   std::function<void()> finishGestures;

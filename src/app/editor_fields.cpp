@@ -6,6 +6,7 @@
 
 #include "app/edit_commands.h"
 #include "core/error.h"
+#include "pattern/param_range.h"
 #include "pattern/param_schema.h"
 
 namespace jz::app {
@@ -37,7 +38,8 @@ std::string literal(const std::string& text) {
 
 }  // namespace
 
-std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::PatternInfo& info) {
+std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::PatternInfo& info,
+                                     const AcceptedRanges* accepted) {
   const pattern::ParamValues values = [&] {
     try {
       return pattern::resolveParams(info, p.params);
@@ -68,6 +70,26 @@ std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::P
       f.unit = spec.unit;
       f.format = (spec.integer ? "%d " : "%.3f ") + literal(spec.unit);
       f.tooltip = spec.meaning;
+    }
+    if (accepted && accepted->count(spec.name)) {
+      // The slider offers what the pattern accepts with the other values as they are.
+      const auto& ranges = accepted->at(spec.name);
+      const std::string schema = pattern::formatNumber(spec.minValue) + " .. " + pattern::formatNumber(spec.maxValue);
+      if (const auto r = pattern::rangeHolding(ranges, f.value)) {
+        f.limited = r->lo > spec.minValue || r->hi < spec.maxValue;
+        f.lo = r->lo;
+        f.hi = r->hi;
+        if (f.limited)
+          f.tooltip += "\naccepted here: " + pattern::formatNumber(r->lo) + " .. " + pattern::formatNumber(r->hi) +
+                       " with the other values as they are (the schema's range: " + schema + ")";
+      } else {
+        f.refused = true;
+        std::string where;
+        for (const auto& r : ranges)
+          where += (where.empty() ? "" : ", ") + pattern::formatNumber(r.lo) + " .. " + pattern::formatNumber(r.hi);
+        f.tooltip += "\nthis value is refused with the other values as they are; accepted: " +
+                     (where.empty() ? std::string("none (change another value)") : where);
+      }
     }
     fields.push_back(std::move(f));
   }

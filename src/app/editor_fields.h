@@ -9,6 +9,7 @@
 
 #include "app/animation_edit.h"
 #include "app/edit_context.h"
+#include "app/param_ranges.h"
 #include "app/stroke_tool.h"
 #include "pattern/param_schema.h"
 
@@ -26,6 +27,9 @@ struct EditorField {
   std::string unit;
   bool hasTooltip = false;
   std::string tooltip;
+  /// A parameter: its range is the part of the schema's the pattern accepts given the other
+  /// parameters (limited), or its value is refused given them (refused: the schema's range).
+  bool limited = false, refused = false;
 };
 
 /// Whether a schema unit is a length of the pattern (pattern units: model units at scale 1).
@@ -35,8 +39,10 @@ struct EditorField {
 
 /// One slider per parameter of info (the schema's range, unit and meaning), at p's values
 /// (the defaults where p's cannot be resolved). A length shows its value in pattern units and
-/// what it is on the model (times p.scale).
-std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::PatternInfo& info);
+/// what it is on the model (times p.scale). With accepted (app/param_ranges.h), each range is
+/// the one of the values the pattern accepts given the others that holds the value.
+std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::PatternInfo& info,
+                                     const AcceptedRanges* accepted = nullptr);
 /// Scale (logarithmic, defaultScale / 20 .. x 20), rotation and the circle region's k.
 std::vector<EditorField> placementFields(const scene::Placement& p, double defaultScale);
 /// A strip's width (logarithmic, 0.5% .. 30% of the model's diagonal; 5% when unset).

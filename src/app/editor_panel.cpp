@@ -148,10 +148,15 @@ void drawEditorPanel(EditContext& ctx, StrokeTool& stroke, WidgetRects& rects) {
   else
     ImGui::Text("Next placement: %s", title.c_str());
   ImGui::PopTextWrapPos();
-  if (selected && !ctx.session().doc().animation.empty())
+  if (selected && !ctx.session().doc().animation.empty()) {
+    ImGui::PushTextWrapPos();
     ImGui::TextDisabled("values at t = %s s (an edit of an animated value keys it)",
                         pattern::formatNumber(ctx.session().time()).c_str());
-  if (info) drawFields(ctx, paramFields(e.value, *info), rects, e);
+    ImGui::PopTextWrapPos();
+  }
+  // Each slider offers the values accepted with the others as they are (not made again while
+  // one is held: its own range depends on the others only).
+  if (info) drawFields(ctx, paramFields(e.value, *info, &ctx.ranges.of(e.value, ImGui::IsAnyItemActive())), rects, e);
   ImGui::Separator();
   drawFields(ctx, placementFields(e.value, ctx.defaultScale(e.value.pattern)), rects, e);
   if (selected) drawAnimatedExtras(ctx, *selected, rects, e);

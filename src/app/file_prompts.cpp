@@ -4,34 +4,85 @@
 
 #include <cstdio>
 
-namespace jz::app {
+#include "app/ui_widgets.h"
 
-void FilePrompts::drawPathPrompt(const SceneFiles& files, Choice& c) {
-  if (pending_ && !ImGui::IsPopupOpen("path")) {
-    ImGui::OpenPopup("path");
-    std::snprintf(buffer_, sizeof buffer_, "%s", files.suggestedPath(*pending_).c_str());
+namespace jz::app {
+namespace {
+
+const char* titleOf(PathPrompt p) {
+  switch (p) {
+    case PathPrompt::Open: return "Open a scene (.json) or a mesh (.obj .ply .off .stl)";
+    case PathPrompt::Save: return "Save the scene as (.json)";
+    case PathPrompt::Export: return "Export the cut mesh (.obj .ply .gltf .glb)";
   }
-  if (!ImGui::BeginPopupModal("path", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::Text("%s", pending_ == PathPrompt::Open   ? "Open scene file"
-                    : pending_ == PathPrompt::Save ? "Save scene as"
-                                                   : "Export the cut mesh (.obj or .ply)");
-  ImGui::SetNextItemWidth(480);
-  const bool enter = ImGui::InputText("##path", buffer_, sizeof buffer_, ImGuiInputTextFlags_EnterReturnsTrue);
-  if (ImGui::Button("OK") || enter) {
+  return "";
+}
+
+}  // namespace
+
+void FilePrompts::drawPathPrompt(const SceneFiles& files, WidgetRects& rects, Choice& c) {
+  if (pending_ && !ImGui::IsPopupOpen("File###path")) {
+    ImGui::OpenPopup("File###path");
+    std::error_code ec;
+    const std::filesystem::path suggested = std::filesystem::absolute(files.suggestedPath(*pending_), ec);
+    folder_ = suggested.parent_path();
+    if (folder_.empty() || !std::filesystem::is_directory(folder_, ec)) folder_ = std::filesystem::current_path(ec);
+    std::snprintf(name_, sizeof name_, "%s", suggested.filename().string().c_str());
+  }
+  ImGui::SetNextWindowSize(ImVec2(560, 0));
+  if (!ImGui::BeginPopupModal("File###path", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const PathPrompt prompt = pending_.value_or(PathPrompt::Open);
+  ImGui::TextUnformatted(titleOf(prompt));
+  ImGui::PushTextWrapPos(540);
+  ImGui::TextDisabled("%s", folder_.string().c_str());
+  ImGui::PopTextWrapPos();
+  bool accept = false;
+  ImGui::BeginChild("entries", ImVec2(540, 260), true);
+  for (const FolderEntry& e : listFolder(folder_, promptExtensions(prompt))) {
+    const std::string label = e.folder ? "[" + e.name + "]" : e.name;
+    const bool chosen = !e.folder && e.name == name_;
+    if (ImGui::Selectable(label.c_str(), chosen, ImGuiSelectableFlags_AllowDoubleClick)) {
+      if (e.folder) {
+        folder_ = e.name == ".." ? folder_.parent_path() : folder_ / e.name;
+      } else {
+        std::snprintf(name_, sizeof name_, "%s", e.name.c_str());
+        accept = ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left);
+      }
+    }
+    recordItem(rects, (e.folder ? "folder " : "file ") + e.name, 0, 1, false);
+  }
+  ImGui::EndChild();
+  if (prompt == PathPrompt::Export) {
+    static const char* formats[] = {".obj", ".ply", ".gltf", ".glb"};
+    const std::string ext = std::filesystem::path(name_).extension().string();
+    for (int k = 0; k < 4; ++k) {
+      if (k) ImGui::SameLine();
+      if (ImGui::RadioButton(formats[k] + 1, ext == formats[k]))
+        std::snprintf(name_, sizeof name_, "%s", withExtension(name_, formats[k]).c_str());
+      recordItem(rects, std::string("format ") + (formats[k] + 1), 0, 1, false);
+    }
+  }
+  ImGui::SetNextItemWidth(420);
+  accept |= ImGui::InputText("name", name_, sizeof name_, ImGuiInputTextFlags_EnterReturnsTrue);
+  recordItem(rects, "name", 0, 1, false);
+  if (ImGui::Button("OK", ImVec2(80, 0)) || accept) {
     c.prompt = pending_;
-    c.path = buffer_;
+    const std::filesystem::path name(name_);
+    c.path = name.is_absolute() ? name : folder_ / name;
     pending_.reset();
     ImGui::CloseCurrentPopup();
   }
+  recordItem(rects, "OK", 0, 1, false);
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) {
+  if (ImGui::Button("Cancel", ImVec2(80, 0))) {
     pending_.reset();
     ImGui::CloseCurrentPopup();
   }
+  recordItem(rects, "Cancel", 0, 1, false);
   ImGui::EndPopup();
 }
 
-void FilePrompts::drawClosePrompt(Choice& c) {
+void FilePrompts::drawClosePrompt(WidgetRects& rects, Choice& c) {
   if (closePrompt_ && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::TextUnformatted("The scene has unsaved changes.");
@@ -40,24 +91,27 @@ void FilePrompts::drawClosePrompt(Choice& c) {
     closePrompt_ = false;
     ImGui::CloseCurrentPopup();
   }
+  recordItem(rects, "Save and quit", 0, 1, false);
   ImGui::SameLine();
   if (ImGui::Button("Quit without saving")) {
     c.quit = true;
     closePrompt_ = false;
     ImGui::CloseCurrentPopup();
   }
+  recordItem(rects, "Quit without saving", 0, 1, false);
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) {
     closePrompt_ = false;
     ImGui::CloseCurrentPopup();
   }
+  recordItem(rects, "Cancel", 0, 1, false);
   ImGui::EndPopup();
 }
 
-FilePrompts::Choice FilePrompts::draw(const SceneFiles& files) {
+FilePrompts::Choice FilePrompts::draw(const SceneFiles& files, WidgetRects& rects) {
   Choice c;
-  drawPathPrompt(files, c);
-  drawClosePrompt(c);
+  drawPathPrompt(files, rects, c);
+  drawClosePrompt(rects, c);
   return c;
 }
 

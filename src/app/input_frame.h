@@ -13,7 +13,8 @@ namespace jz::app {
 
 enum Mod : int { kModShift = 1, kModCtrl = 2, kModAlt = 4 };
 
-/// A key: a lowercase letter or a digit is its own character ('z', '0'); the rest are below.
+/// A key: a lowercase letter, a digit or the space bar is its own character ('z', '0', ' ');
+/// the rest are below.
 enum Key : int {
   kKeyNone = 0,
   kKeyDelete = 256,

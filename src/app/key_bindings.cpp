@@ -9,7 +9,10 @@ CommandCall commandForKey(const KeyPress& k, bool drawing) {
   const int key = k.key;
   if (ctrl && key == 'z') return {shift ? Command::Redo : Command::Undo};
   if (ctrl && key == 'y') return {Command::Redo};
-  if (ctrl && key == 's') return {Command::Save};
+  if (ctrl && key == 's') return {shift ? Command::SaveAs : Command::Save};
+  if (ctrl && key == 'o') return {Command::Open};
+  if (ctrl && key == 'e') return {Command::Export};
+  if (!ctrl && key == ' ') return {Command::PlayPause};
   if (key == kKeyDelete || key == kKeyBackspace) return {Command::DeleteSelected};
   if (key == kKeyHome || key == 'f') return {Command::FrameAll};
   if (!ctrl && key >= '1' && key <= '6') return {Command::NamedView, key - '1'};

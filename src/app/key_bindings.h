@@ -10,9 +10,10 @@ enum class Command {
   Undo,            // Ctrl+Z
   Redo,            // Ctrl+Shift+Z, Ctrl+Y
   Save,            // Ctrl+S: to the scene's file, or ask for one
-  SaveAs,
-  Open,
-  Export,
+  SaveAs,          // Ctrl+Shift+S
+  Open,            // Ctrl+O: a scene or a mesh
+  Export,          // Ctrl+E
+  PlayPause,       // Space: the timeline
   Quit,
   DeleteSelected,  // Delete, Backspace
   FrameAll,        // F, Home

@@ -7,10 +7,10 @@ namespace {
 
 void fileMenu(CommandCall& c) {
   if (!ImGui::BeginMenu("File")) return;
-  if (ImGui::MenuItem("Open scene...")) c = {Command::Open};
+  if (ImGui::MenuItem("Open scene or mesh...", "Ctrl+O")) c = {Command::Open};
   if (ImGui::MenuItem("Save", "Ctrl+S")) c = {Command::Save};
-  if (ImGui::MenuItem("Save as...")) c = {Command::SaveAs};
-  if (ImGui::MenuItem("Export cut mesh (OBJ/PLY)...")) c = {Command::Export};
+  if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) c = {Command::SaveAs};
+  if (ImGui::MenuItem("Export cut mesh (OBJ/PLY/glTF)...", "Ctrl+E")) c = {Command::Export};
   ImGui::Separator();
   if (ImGui::MenuItem("Quit")) c = {Command::Quit};
   ImGui::EndMenu();

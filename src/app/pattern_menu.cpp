@@ -66,7 +66,7 @@ float menuCellWidth() { return 56 * ImGui::GetIO().FontGlobalScale; }
 void drawPatternMenu(EditContext& ctx, WidgetRects& rects) {
   ImGui::TextUnformatted("Pattern menu: pick one, click the model");
   const float cell = menuCellWidth();
-  const float labelWidth = cell + 6;  // a label may be a little wider than its picture
+  const float labelWidth = cell + 8;  // a label may be a little wider than its picture
   const int columns = std::max(1, int(ImGui::GetContentRegionAvail().x / (labelWidth + ImGui::GetStyle().ItemSpacing.x)));
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const auto& patterns = ctx.patterns();

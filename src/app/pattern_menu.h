@@ -22,7 +22,7 @@ void drawPatternMenu(EditContext& ctx, WidgetRects& rects);
 /// Nothing is dropped: the lines joined are id.
 [[nodiscard]] std::vector<std::string> menuLabelLines(const std::string& id, float width,
                                                       const std::function<float(const std::string&)>& measure);
-/// The width of a menu cell (a picture) at the current font scale; its label may be 6 pixels
+/// The width of a menu cell (a picture) at the current font scale; its label may be 8 pixels
 /// wider.
 [[nodiscard]] float menuCellWidth();
 

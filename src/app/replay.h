@@ -28,7 +28,7 @@
 //   ]}                                                              Export writes it, or with
 //                                                                   "live" the live mesh as cut
 // Buttons: left, middle, right. Mods: shift, ctrl, alt. Keys: a-z, 0-9, delete, home,
-// escape, enter, f1.
+// escape, enter, f1, space.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -11,11 +11,11 @@ int keyFromName(const std::string& name) {
     return name[0];
   static const std::map<std::string, int> named = {
       {"delete", kKeyDelete}, {"backspace", kKeyBackspace}, {"home", kKeyHome},
-      {"escape", kKeyEscape}, {"enter", kKeyEnter},         {"f1", kKeyF1}};
+      {"escape", kKeyEscape}, {"enter", kKeyEnter},         {"f1", kKeyF1}, {"space", ' '}};
   const auto it = named.find(name);
   if (it == named.end())
     throw Error(ErrorCode::ParseError, "replay: unknown key '" + name +
-                                           "' (known: a-z, 0-9, delete, backspace, home, escape, enter, f1)");
+                                           "' (known: a-z, 0-9, delete, backspace, home, escape, enter, f1, space)");
   return it->second;
 }
 

@@ -75,7 +75,7 @@ void SceneFiles::exportMesh(EditSession& session, const std::filesystem::path& p
 }
 
 void SceneFiles::opened(const std::filesystem::path& path, const std::filesystem::path& meshFile) {
-  scenePath_ = path;
+  scenePath_ = path;  // empty for a mesh opened alone
   meshFile_ = std::filesystem::absolute(meshFile);
 }
 

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "app/edit_session.h"
+#include "app/file_browser.h"
 
 namespace jz::app {
 
-enum class PathPrompt { Open, Save, Export };
 
 /// mesh written to path by its extension as `jianzhi apply -o` writes it: .obj/.ply
 /// (io/mesh_io.h), .gltf/.glb (io/gltf_writer.h, look.creaseDeg), the paper shell of
@@ -34,7 +34,8 @@ class SceneFiles {
   /// has a thickness) as `jianzhi apply` writes the saved document: the same bytes
   /// (EditSession::documentMesh). Never over the base mesh.
   void exportMesh(EditSession& session, const std::filesystem::path& path);
-  /// A scene opened from path, whose mesh was read from meshFile.
+  /// A scene opened from path, whose mesh was read from meshFile; or (path empty) a mesh
+  /// opened alone, the first save naming the scene's file.
   void opened(const std::filesystem::path& path, const std::filesystem::path& meshFile);
   /// What a path prompt suggests.
   [[nodiscard]] std::string suggestedPath(PathPrompt prompt) const;

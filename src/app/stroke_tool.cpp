@@ -1,9 +1,186 @@
 #include "app/stroke_tool.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
 #include "pattern/pattern_registry.h"
 #include "scene/place_pattern.h"
 
 namespace jz::app {
+namespace {
+
+// Freehand points: one per this many frame pixels of travel; at most kMaxPoints kept.
+constexpr double kFreehandSpacing = 6;
+constexpr std::size_t kMaxPoints = 64;
+
+double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 e = b - a;
+  const double l2 = glm::dot(e, e);
+  const double t = l2 > 0 ? std::clamp(glm::dot(p - a, e) / l2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * e));
+}
+
+void douglasPeucker(const std::vector<Vec2>& p, std::size_t i, std::size_t j, double tol, std::vector<bool>& keep) {
+  if (j <= i + 1) return;
+  double worst = -1;
+  std::size_t at = i;
+  for (std::size_t k = i + 1; k < j; ++k)
+    if (const double d = segmentDistance(p[k], p[i], p[j]); d > worst) worst = d, at = k;
+  if (worst <= tol) return;
+  keep[at] = true;
+  douglasPeucker(p, i, at, tol, keep);
+  douglasPeucker(p, at, j, tol, keep);
+}
+
+bool inside(const std::vector<Vec2>& poly, const Vec2& q) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y > q.y) != (poly[j].y > q.y) &&
+        q.x < poly[j].x + (poly[i].x - poly[j].x) * (q.y - poly[j].y) / (poly[i].y - poly[j].y))
+      in = !in;
+  return in;
+}
+
+double edgeDistance(const std::vector<Vec2>& poly, const Vec2& q) {
+  double d = std::numeric_limits<double>::max();
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) d = std::min(d, segmentDistance(q, poly[j], poly[i]));
+  return d;
+}
+
+}  // namespace
+
+std::vector<std::size_t> simplifyPolyline(const std::vector<Vec2>& points, double tol, bool closed) {
+  const std::size_t n = points.size();
+  if (n <= 2) {
+    std::vector<std::size_t> all(n);
+    for (std::size_t k = 0; k < n; ++k) all[k] = k;
+    return all;
+  }
+  std::vector<bool> keep(n, false);
+  keep[0] = true;
+  if (closed) {
+    // The point farthest from the first splits the loop into two open runs.
+    std::size_t far = 1;
+    for (std::size_t k = 1; k < n; ++k)
+      if (glm::length(points[k] - points[0]) > glm::length(points[far] - points[0])) far = k;
+    keep[far] = true;
+    douglasPeucker(points, 0, far, tol, keep);
+    std::vector<Vec2> rest(points.begin() + std::ptrdiff_t(far), points.end());
+    rest.push_back(points[0]);
+    std::vector<bool> keepRest(rest.size(), false);
+    douglasPeucker(rest, 0, rest.size() - 1, tol, keepRest);
+    for (std::size_t k = 1; k + 1 < rest.size(); ++k)
+      if (keepRest[k]) keep[far + k] = true;
+  } else {
+    keep[n - 1] = true;
+    douglasPeucker(points, 0, n - 1, tol, keep);
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k]) out.push_back(k);
+  return out;
+}
+
+Vec2 deepestInside(const std::vector<Vec2>& poly) {
+  Vec2 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max()), centroid(0);
+  for (const Vec2& p : poly) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+    centroid += p / double(poly.size());
+  }
+  Vec2 best = centroid;
+  double bestD = inside(poly, centroid) ? edgeDistance(poly, centroid) : -1;
+  // A grid over the bounds, then finer grids about the best point found.
+  Vec2 step = (hi - lo) / 24.0;
+  Vec2 from = lo;
+  for (int round = 0; round < 4 && step.x > 0 && step.y > 0; ++round) {
+    for (int i = 0; i <= 24; ++i)
+      for (int j = 0; j <= 24; ++j) {
+        const Vec2 q = from + Vec2(i * step.x, j * step.y);
+        if (!inside(poly, q)) continue;
+        if (const double d = edgeDistance(poly, q); d > bestD) bestD = d, best = q;
+      }
+    from = best - step;
+    step /= 12.0;
+  }
+  return best;
+}
+
+bool StrokeTool::dragDraws(const EditContext& ctx) {
+  try {
+    return !drawnRegionOf(ctx.next.pattern).empty();
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+void StrokeTool::beginFreehand(EditContext& ctx, const Pick& hit, const Vec2& framePx) {
+  ctx.session().endGesture();  // (not ctx.finishGestures: this drag is the tools' own)
+  ctx.selected.reset();
+  reset();
+  ctx.session().setDraft(std::nullopt);
+  kind_ = drawnRegionOf(ctx.next.pattern) == "strip" ? Kind::Strip : Kind::Boundary;
+  freehand_ = true;
+  points_.push_back(hit.base);
+  world_.push_back(anchorPoint(ctx.session().base(), hit.base));
+  screen_.push_back(framePx);
+  ctx.session().setMessage(kind_ == Kind::Strip ? "drawing a line: let go to place it"
+                                                : "drawing a boundary: let go to close it and fill it");
+}
+
+void StrokeTool::freehandPoint(EditContext& ctx, const Pick& hit, const Vec2& framePx) {
+  if (!freehand_ || glm::length(framePx - screen_.back()) < kFreehandSpacing) return;
+  points_.push_back(hit.base);
+  world_.push_back(anchorPoint(ctx.session().base(), hit.base));
+  screen_.push_back(framePx);
+}
+
+void StrokeTool::endFreehand(EditContext& ctx, ScreenPicker& picker) {
+  if (!freehand_) return;
+  EditSession& session = ctx.session();
+  const bool strip = kind_ == Kind::Strip;
+  // Fewer points, the shape kept (what is drawn within a pixel or two), at most kMaxPoints.
+  std::vector<std::size_t> kept;
+  for (double tol = 1.0;; tol *= 1.5) {
+    kept = simplifyPolyline(screen_, tol, !strip);
+    if (kept.size() <= kMaxPoints) break;
+  }
+  std::vector<scene::SurfaceAnchor> points;
+  std::vector<Vec2> screen;
+  for (std::size_t k : kept) points.push_back(points_[k]), screen.push_back(screen_[k]);
+  const std::vector<Vec2> drawn = screen_;
+  reset();
+  if (points.size() < (strip ? 2u : 3u)) {
+    session.setMessage(strip ? "the line is too short: drag along the model to draw it"
+                             : "the boundary is too small: drag around the region to fill");
+    return;
+  }
+  scene::Placement p = ctx.next;
+  p.anchor = {};
+  p.region.curve.clear();
+  p.region.boundary.clear();
+  if (strip) {
+    p.region.mode = "strip";
+    p.anchor.surface = points.front();
+    for (const auto& a : points) p.region.curve.push_back({std::nullopt, a});
+    if (!(p.region.width > 0)) p.region.width = 0.05 * ctx.modelDiagonal();
+    place(ctx, std::move(p), "along the line drawn");
+    return;
+  }
+  // The seed: the point inside what was drawn farthest from its edges, on the model.
+  const Vec2 in = deepestInside(drawn);
+  const auto seed = picker.pickOnFrame(session, in);
+  if (!seed) {
+    session.setMessage("the inside of the boundary drawn is not on the model: draw it around a part of the model");
+    return;
+  }
+  p.region.mode = "boundary";
+  p.anchor.surface = seed->base;
+  for (const auto& a : points) p.region.boundary.push_back({std::nullopt, a});
+  place(ctx, std::move(p), "in the boundary drawn (" + std::to_string(points.size()) + " points)");
+}
 
 std::string drawnRegionOf(const std::string& id) {
   const pattern::PatternInfo& info = pattern::patternInfo(id);

@@ -1,9 +1,12 @@
 #pragma once
-// The stroke tool (paper §4.2): a region drawn on the model for the next placement. D starts
-// it for the chosen pattern: a central line for a pattern that follows a curve (a strip), a
-// closed boundary for one that fills a region. Clicks add surface points; Enter finishes a
-// line (the placement is made) or closes a boundary, after which a click places its seed;
-// Esc drops it. While it is drawn, the placement it would make is the session's draft.
+// The stroke tool (paper §4.2): a region drawn on the model for the next placement, a central
+// line for a pattern that follows a curve (a strip), a closed boundary for one that fills a
+// region. In one gesture (paper §7: one stroke): a left drag on the model with such a pattern
+// chosen draws it freehand and places it when let go: a line as drawn, a boundary closed by
+// itself, its seed the point inside it farthest from its edges. Point by point: D starts it,
+// clicks add surface points, Enter finishes a line (the placement is made) or closes a
+// boundary, after which a click places its seed; Esc drops it. While it is drawn point by
+// point, the placement it would make is the session's draft.
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +44,17 @@ class StrokeTool {
   /// Forgets the stroke (a new document).
   void reset() { *this = {}; }
 
+  /// Whether a left drag that starts on the model (not on a placement) draws a region for the
+  /// next placement: its pattern is drawn and no point-by-point stroke is under way.
+  [[nodiscard]] static bool dragDraws(const EditContext& ctx);
+  /// The freehand stroke: begun at the press, a point for every few frame pixels the cursor
+  /// travels (hit: the surface there; framePx: where on the frame), placed when the drag ends
+  /// (picker: to pick the boundary's seed inside it).
+  void beginFreehand(EditContext& ctx, const Pick& hit, const Vec2& framePx);
+  void freehandPoint(EditContext& ctx, const Pick& hit, const Vec2& framePx);
+  void endFreehand(EditContext& ctx, ScreenPicker& picker);
+  [[nodiscard]] bool freehand() const { return freehand_; }
+
   /// The placement the stroke so far would make: a strip along >= 2 points; a boundary of >= 3
   /// points around the surface point nearest to their centre (before the seed is clicked).
   [[nodiscard]] std::optional<scene::Placement> placement(EditContext& ctx) const;
@@ -53,6 +67,15 @@ class StrokeTool {
   Kind kind_ = Kind::None;
   std::vector<scene::SurfaceAnchor> points_;
   std::vector<Vec3> world_;
+  bool freehand_ = false;
+  std::vector<Vec2> screen_;  // freehand: each point on the frame
 };
+
+/// The indices of points a polyline keeps when simplified to within tolerance pixels
+/// (Douglas-Peucker; closed: the polygon, its first point kept); first and last kept.
+std::vector<std::size_t> simplifyPolyline(const std::vector<Vec2>& points, double tolerance, bool closed);
+/// The point inside a simple polygon farthest from its edges (sampled on a grid, then refined
+/// about the best sample); the centroid for a polygon too thin to sample.
+Vec2 deepestInside(const std::vector<Vec2>& polygon);
 
 }  // namespace jz::app

@@ -17,7 +17,8 @@ void drawStrokePoints(const StrokeTool& stroke, const Camera& cam, double scaleX
   }
   const ImU32 ink = IM_COL32(20, 60, 200, 255);
   dl->AddPolyline(pts.data(), int(pts.size()), ink, stroke.closed() ? ImDrawFlags_Closed : ImDrawFlags_None, 2.0f);
-  for (const ImVec2& q : pts) dl->AddCircleFilled(q, 4.0f, ink);
+  if (!stroke.freehand())  // a freehand stroke is its line; points clicked are marked
+    for (const ImVec2& q : pts) dl->AddCircleFilled(q, 4.0f, ink);
 }
 
 }  // namespace jz::app

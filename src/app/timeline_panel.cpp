@@ -48,6 +48,11 @@ void Timeline::forget() {
   pendingDuration_.reset();
 }
 
+void Timeline::playPause() {
+  playing_ = !playing_;
+  last_ = Clock::now();
+}
+
 bool Timeline::takeTimeChanged() {
   const bool c = timeChanged_;
   timeChanged_ = false;
@@ -65,7 +70,7 @@ void Timeline::tick(EditContext& ctx, Clock::time_point now) {
   if (!playing_) return;
   const double dt = std::chrono::duration<double>(now - last_).count();
   last_ = now;
-  const double end = timelineEnd(ctx.session().doc(), 0);
+  const double end = ctx.session().doc().animation.empty() ? 0 : timelineEnd(ctx.session().doc(), 0);
   if (!(end > 0)) {
     playing_ = false;
     return;
@@ -88,14 +93,12 @@ void Timeline::draw(EditContext& ctx, WidgetRects& rects, float x, float y, floa
   ImGui::SetNextWindowBgAlpha(0.92f);
   ImGui::Begin("Timeline", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-  const double end = timelineEnd(doc, doc.animation.empty() ? kDefaultEnd : 0.1);
-  if (ImGui::Button(playing_ ? "pause" : "play", ImVec2(50, 0))) {
-    playing_ = !playing_;
-    last_ = Clock::now();
-  }
+  const double end = timelineEnd(doc, kDefaultEnd);
+  if (ImGui::Button(playing_ ? "pause" : "play", ImVec2(50, 0))) playPause();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("play the animation from this time (Space)");
   recordItem(rects, "play", 0, 1, false);
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(std::max(80.0f, w - kLabelWidth - 340));
+  ImGui::SetNextItemWidth(std::max(80.0f, w - kLabelWidth - 300));
   EditorField time;
   time.target = EditorField::Target::Other;
   time.label = "time";
@@ -113,13 +116,15 @@ void Timeline::draw(EditContext& ctx, WidgetRects& rects, float x, float y, floa
   EditorField duration;
   duration.target = EditorField::Target::Other;
   duration.label = "duration";
-  duration.value = pendingDuration_.value_or(doc.animation.duration > 0 ? doc.animation.duration : end);
+  duration.value = pendingDuration_.value_or(doc.animation.duration > 0 ? doc.animation.duration : doc.animation.endTime());
   duration.lo = 0.1;
   duration.hi = 600;
   duration.logarithmic = true;
-  duration.format = "%.3g s long";
+  duration.format = doc.animation.duration > 0 || pendingDuration_ ? "%.3g s"
+                    : doc.animation.empty()                         ? "none"
+                                                                    : "%.3g s (last key)";
   duration.hasTooltip = true;
-  duration.tooltip = "the animation's duration (what `jianzhi animate` renders)";
+  duration.tooltip = "the animation's duration (what `jianzhi animate` renders); unset: until its last key";
   if (drawSlider(duration, rects, v, activated, deactivated)) pendingDuration_ = v;
   if (deactivated && pendingDuration_) {
     setDuration(ctx, *pendingDuration_);

@@ -37,6 +37,7 @@ class Timeline {
   /// While playing: the time moves on by the clock (from the start again at the end).
   void tick(EditContext& ctx, Clock::time_point now);
   [[nodiscard]] bool playing() const { return playing_; }
+  void playPause();
   /// Whether the time changed since the last call (the view follows camera tracks then).
   bool takeTimeChanged();
   /// Whether the view should follow the document's camera tracks.

@@ -44,6 +44,7 @@ bool drawSlider(const EditorField& f, WidgetRects& rects, double& value, bool& a
   bool changed = false;
   value = f.value;
   if (reserve > 0) ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - reserve);
+  if (f.refused) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.85f, 0.45f, 0.45f, 0.6f));  // refused as it is
   if (f.integer) {
     int v = int(std::lround(f.value));
     changed = ImGui::SliderInt(f.label.c_str(), &v, int(f.lo), int(f.hi), f.format.c_str(),
@@ -56,6 +57,8 @@ bool drawSlider(const EditorField& f, WidgetRects& rects, double& value, bool& a
     changed = ImGui::SliderFloat(f.label.c_str(), &v, float(f.lo), float(f.hi), f.format.c_str(), flags);
     if (changed) value = v;
   }
+  value = std::clamp(value, f.lo, f.hi);  // the float the slider holds may round past an end
+  if (f.refused) ImGui::PopStyleColor();
   activated = ImGui::IsItemActivated();
   deactivated = ImGui::IsItemDeactivated();
   if (Scripted& s = scripted(); s.set && s.label == f.label && ImGui::IsItemActive()) {

@@ -49,6 +49,14 @@
 namespace jz::app {
 namespace {
 
+// A new document on a mesh opened alone: no placements, a camera that frames it.
+scene::Scene documentForMesh(const std::filesystem::path& meshFile, const surface::Mesh& base) {
+  scene::Scene doc;
+  doc.meshPath = std::filesystem::absolute(meshFile);
+  doc.camera = Camera::framing(base.bounds(), {0, 0, 1}, 1280, 720);
+  return doc;
+}
+
 // The viewer: the parts below wired together. The document and its cut are the edit session's
 // (app/edit_session.h); the tools and panels act on it through an EditContext; the frame
 // renderer draws it; the picker reads back what was drawn; a replay, when given, stands in for
@@ -391,6 +399,7 @@ void Viewer::execute(const CommandCall& c) {
     case Command::Open: prompts_.askPath(PathPrompt::Open); break;
     case Command::Export: prompts_.askPath(PathPrompt::Export); break;
     case Command::Quit: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
+    case Command::PlayPause: timeline_.playPause(); break;
     case Command::DeleteSelected: removeSelected(ctx); break;
     case Command::FrameAll: view_->frameAll(); break;
     case Command::NamedView: view_->setNamedView(kNamedViews[c.view]); break;
@@ -415,7 +424,7 @@ void Viewer::buildUi() {
   const ImGuiIO& io = ImGui::GetIO();
   const float top = ImGui::GetFrameHeight();
   const float statusHeight = statusBar_.layout(*session_);  // grows with a long message
-  const float width = 300 * io.FontGlobalScale;
+  const float width = 330 * io.FontGlobalScale;  // four thumbnails a row beside the scroll bar
   ImGui::SetNextWindowPos(ImVec2(0, top));
   ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y - top - statusHeight));
   ImGui::SetNextWindowBgAlpha(0.92f);
@@ -431,7 +440,7 @@ void Viewer::buildUi() {
   const float timelineHeight = timeline_.height(*edit_);
   timeline_.draw(*edit_, widgets_, width, io.DisplaySize.y - statusHeight - timelineHeight, io.DisplaySize.x - width);
   statusBar_.draw(*session_, lastFrameMs_, frameTimes_.count(), Clock::now());
-  choose(prompts_.draw(*files_));
+  choose(prompts_.draw(*files_, widgets_));
   drawStrokePoints(tools_.stroke(), view_->camera(), events_.scaleX(), events_.scaleY());
 }
 
@@ -465,9 +474,16 @@ void Viewer::choose(const FilePrompts::Choice& c) {
 void Viewer::open(const std::filesystem::path& path) {
   try {
     tools_.finishGestures(*edit_);
-    scene::Scene doc = io::readScene(path);
-    const std::filesystem::path meshFile = io::resolveMeshPath(path, doc);
+    // A scene, or a mesh alone (a new document on it, framed as the command line does).
+    const bool isScene = path.extension() == ".json";
+    scene::Scene doc;
+    std::filesystem::path meshFile = path;
+    if (isScene) {
+      doc = io::readScene(path);
+      meshFile = io::resolveMeshPath(path, doc);
+    }
     surface::Mesh base = io::readMesh(meshFile);
+    if (!isScene) doc = documentForMesh(meshFile, base);
     offscreen_->upload(base.toSoup());
     session_ = makeSession(std::move(doc), std::move(base));
     edit_->setSession(*session_);
@@ -476,7 +492,7 @@ void Viewer::open(const std::filesystem::path& path) {
     meshes_->forget();  // a new engine: its revisions say nothing about the GPU copy
     statusBar_.forget();
     renderer_->forgetCache();
-    files_->opened(path, meshFile);
+    files_->opened(isScene ? path : std::filesystem::path(), meshFile);
     const VkExtent2D e = renderer_->extent();
     view_ = std::make_unique<ViewCamera>(session_->doc().camera, session_->base().bounds());
     view_->resize(int(e.width), int(e.height));
@@ -500,8 +516,7 @@ void runViewer(const ViewerOptions& options) {
     base = io::readMesh(io::resolveMeshPath(options.input, doc));
   } else {
     base = io::readMesh(options.input);
-    doc.meshPath = std::filesystem::absolute(options.input);
-    doc.camera = Camera::framing(base.bounds(), {0, 0, 1}, 1280, 720);
+    doc = documentForMesh(options.input, base);
   }
   if (!options.replay.empty()) (void)readReplay(options.replay);  // fail early on a bad script
 

@@ -13,7 +13,7 @@ void ViewportTools::handle(EditContext& ctx, ScreenPicker& picker, ViewCamera& v
     if (pressed && !pressBlocked && !drag_.active) press(ctx, picker, b, in);
   }
   if (drag_.active && in.mouse != prevMouse_) drag(ctx, picker, view, in);
-  if (drag_.active && !in.down[drag_.button]) release(ctx);
+  if (drag_.active && !in.down[drag_.button]) release(ctx, picker);
   if (in.wheel != 0 && !overUi) wheel(ctx, picker, view, in, now);
   for (int b = 0; b < 3; ++b) prevDown_[b] = in.down[b];
   prevMouse_ = in.mouse;
@@ -52,10 +52,15 @@ void ViewportTools::drag(EditContext& ctx, ScreenPicker& picker, ViewCamera& vie
   const Vec2 delta = in.mouse - drag_.last;
   if (drag_.kind == DragKind::Pending) {
     if (glm::length(in.mouse - drag_.start) < kClickSlopPixels) return;  // still a click
-    if (drag_.placement)
+    if (drag_.placement) {
       startPlacementDrag(ctx, picker);
-    else
+    } else if (drag_.button == 0 && drag_.hit && drag_.mods == 0 && !stroke_.active() && StrokeTool::dragDraws(ctx)) {
+      // A drawn pattern chosen: the drag on the model is its region, in one stroke.
+      drag_.kind = DragKind::Stroke;
+      stroke_.beginFreehand(ctx, *drag_.hit, picker.toFrame(drag_.start));
+    } else {
       drag_.kind = (drag_.mods & kModShift) ? DragKind::Pan : DragKind::Orbit;
+    }
   }
   const double dx = (in.mouse - drag_.start).x;
   using Mode = ScaleRotateTool::Mode;
@@ -65,12 +70,15 @@ void ViewportTools::drag(EditContext& ctx, ScreenPicker& picker, ViewCamera& vie
     case DragKind::Move: move_.moveTo(ctx, picker, in.mouse); break;
     case DragKind::Scale: scaleRotate_.drag(ctx, *drag_.placement, drag_.startValue, Mode::Scale, dx); break;
     case DragKind::Rotate: scaleRotate_.drag(ctx, *drag_.placement, drag_.startValue, Mode::Rotate, dx); break;
+    case DragKind::Stroke:
+      if (const auto hit = picker.pick(ctx.session(), in.mouse)) stroke_.freehandPoint(ctx, *hit, picker.toFrame(in.mouse));
+      break;
     case DragKind::Pending: break;
   }
   drag_.last = in.mouse;
 }
 
-void ViewportTools::release(EditContext& ctx) {
+void ViewportTools::release(EditContext& ctx, ScreenPicker& picker) {
   const Drag d = drag_;
   drag_ = {};
   if (d.kind == DragKind::Pending && d.button == 0 && ctx.pickPartnerFor) {
@@ -91,6 +99,8 @@ void ViewportTools::release(EditContext& ctx) {
     clickAt(ctx, d.hit, d.placement, d.start);
   } else if (d.kind == DragKind::Move || d.kind == DragKind::Scale || d.kind == DragKind::Rotate) {
     ctx.session().endGesture();
+  } else if (d.kind == DragKind::Stroke) {
+    stroke_.endFreehand(ctx, picker);
   }
 }
 
@@ -103,6 +113,7 @@ void ViewportTools::wheel(EditContext& ctx, ScreenPicker& picker, ViewCamera& vi
 
 void ViewportTools::finishGestures(EditContext& ctx) {
   endWheelGesture(ctx);
+  if (drag_.active && drag_.kind == DragKind::Stroke) stroke_.reset();  // a stroke not let go is dropped
   if (drag_.active && editsPlacement()) ctx.session().endGesture();
   drag_ = {};
   ctx.session().endGesture();

@@ -46,7 +46,7 @@ class ViewportTools {
   [[nodiscard]] const StrokeTool& stroke() const { return stroke_; }
 
  private:
-  enum class DragKind { Pending, Orbit, Pan, Move, Scale, Rotate };
+  enum class DragKind { Pending, Orbit, Pan, Move, Scale, Rotate, Stroke };
   struct Drag {
     bool active = false;
     int button = 0;
@@ -65,7 +65,7 @@ class ViewportTools {
   void press(EditContext& ctx, ScreenPicker& picker, int button, const InputFrame& in);
   void drag(EditContext& ctx, ScreenPicker& picker, ViewCamera& view, const InputFrame& in);
   void startPlacementDrag(EditContext& ctx, ScreenPicker& picker);
-  void release(EditContext& ctx);
+  void release(EditContext& ctx, ScreenPicker& picker);
   void wheel(EditContext& ctx, ScreenPicker& picker, ViewCamera& view, const InputFrame& in, Clock::time_point now);
 
   Drag drag_;

@@ -15,6 +15,7 @@ int keyFromGlfw(int k) {
     case GLFW_KEY_ESCAPE: return kKeyEscape;
     case GLFW_KEY_ENTER: return kKeyEnter;
     case GLFW_KEY_F1: return kKeyF1;
+    case GLFW_KEY_SPACE: return ' ';
     default: return kKeyNone;
   }
 }
