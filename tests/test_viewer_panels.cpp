@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <random>
+#include <set>
 
 #include "app/edit_context.h"
 #include "app/edit_session.h"
@@ -14,15 +19,18 @@
 #include "app/frame_times.h"
 #include "app/key_bindings.h"
 #include "app/pattern_menu.h"
+#include "app/param_ranges.h"
 #include "app/placement_list.h"
 #include "app/readout_panel.h"
 #include "app/replay_driver.h"
 #include "app/scene_files.h"
 #include "app/status_bar.h"
+#include "app/text_wrap.h"
 #include "core/error.h"
 #include "io/mesh_io.h"
 #include "io/scene_json.h"
 #include "pattern/pattern_registry.h"
+#include "scene/place_pattern.h"
 #include "surface/primitives.h"
 #include "test_support.h"
 
@@ -418,4 +426,223 @@ TEST(ViewerParts, SceneFilesKeepTheMeshFoundAndNeverWriteOverIt) {
   EXPECT_EQ(alone.suggestedPath(app::PathPrompt::Save), "sheet.scene.json");
   ASSERT_TRUE(alone.save(session, dir / "b" / "v.json"));
   EXPECT_EQ(alone.scenePath(), dir / "b" / "v.json");
+}
+
+// The menu shows each pattern's whole id under its picture, wrapped at its hyphens where it
+// does not fit: crescent-bars, crescent-region and free-line read whole and apart.
+TEST(ViewerPanels, TheMenuShowsWholePatternIdsThatTellThemApart) {
+  HeadlessImGui ui;
+  ui.frame([] {});  // a frame: the font is loaded
+  ImGui::NewFrame();
+  const float width = app::menuCellWidth() + 8;
+  auto measure = [](const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; };
+  std::set<std::string> shown;
+  for (const pattern::PatternInfo& info : pattern::allPatterns()) {
+    SCOPED_TRACE(info.id);
+    const auto lines = app::menuLabelLines(info.id, width, measure);
+    std::string joined;
+    for (const std::string& l : lines) {
+      joined += l;
+      EXPECT_LE(measure(l), width) << l;
+    }
+    EXPECT_EQ(joined, info.id) << "nothing of the id is cut off";
+    std::string label;
+    for (const std::string& l : lines) label += l + "\n";
+    EXPECT_TRUE(shown.insert(label).second) << "two patterns look the same in the menu";
+  }
+  EXPECT_EQ(app::menuLabelLines("crescent-bars", width, measure), (std::vector<std::string>{"crescent-", "bars"}));
+  EXPECT_EQ(app::menuLabelLines("free-line", width, measure), std::vector<std::string>{"free-line"});
+  // Narrower than a part: broken between letters, still whole.
+  EXPECT_EQ(app::menuLabelLines("crescent-region", measure("cres"), measure),
+            (std::vector<std::string>{"cres", "cent", "-", "regi", "on"}));
+  ImGui::EndFrame();
+}
+
+// The editor's lengths are the pattern's (model units at scale 1): they say so, and show
+// what the model gets at the placement's scale.
+TEST(ViewerPanels, LengthsAreLabelledInTheUnitTheyAreIn) {
+  scene::Placement p;
+  p.pattern = "eye1";
+  p.scale = 0.05;
+  const auto fields = app::paramFields(p, pattern::patternInfo("eye1"));
+  const auto lw = std::find_if(fields.begin(), fields.end(), [](const auto& f) { return f.label == "l_w"; });
+  ASSERT_NE(lw, fields.end());
+  EXPECT_EQ(lw->unit, "pattern units");
+  EXPECT_EQ(app::shownText(*lw, lw->value), "0.080 (model 0.004)");
+  EXPECT_NE(lw->tooltip.find("x scale 0.05 = 0.004 model units"), std::string::npos) << lw->tooltip;
+  EXPECT_EQ(lw->format.find("model units"), std::string::npos) << "a pattern length is not labelled model units";
+  // Not lengths: their own unit.
+  p.pattern = "nose";
+  const auto nose = app::paramFields(p, pattern::patternInfo("nose"));
+  const auto camber = std::find_if(nose.begin(), nose.end(), [](const auto& f) { return f.label == "camber"; });
+  ASSERT_NE(camber, nose.end());
+  EXPECT_EQ(camber->unit, "ratio");
+  EXPECT_EQ(app::shownText(*camber, 0.3), "0.300 ratio");
+  const auto placed = app::placementFields(p, 0.05);
+  EXPECT_EQ(placed[0].unit, "model units per pattern unit");
+  EXPECT_EQ(app::stripWidthField(p, 2.0).unit, "model units");
+}
+
+// A placement being dragged is a preview, not a failure: the editor and the list say so.
+TEST(ViewerPanels, ADraggedPlacementIsAPreviewNotAFailure) {
+  Doc d(twoCirculars(0.3, false));
+  app::EditSession& s = *d.session;
+  d.ctx->selected = 1;
+  ASSERT_TRUE(s.states()[1].cut);
+  EXPECT_EQ(app::placementStatus(s, 1).text, "cut");
+  s.beginGesture(1);
+  scene::Placement moved = s.shown(1);
+  moved.rotationDeg = 30;
+  s.updateGesture(moved);
+  const app::ReadoutLine st = app::placementStatus(s, 1);
+  EXPECT_EQ(st.tone, app::ReadoutLine::Tone::Preview);
+  EXPECT_EQ(st.text.rfind("preview", 0), 0u) << st.text;
+  EXPECT_EQ(st.text.find("not cut"), std::string::npos) << st.text;
+  auto rows = app::placementRows(*d.ctx);
+  EXPECT_EQ(rows[1].label, "1  circular  [editing]");
+  EXPECT_TRUE(rows[1].why.empty());
+  s.endGesture();
+  EXPECT_EQ(app::placementStatus(s, 1).tone, app::ReadoutLine::Tone::Good);
+  // A placement that cannot be cut says why, in full, after "not cut".
+  s.beginGesture(1);
+  moved.scale = 50;
+  s.updateGesture(moved);
+  s.endGesture();
+  ASSERT_FALSE(s.states()[1].cut);
+  const app::ReadoutLine failed = app::placementStatus(s, 1);
+  EXPECT_EQ(failed.tone, app::ReadoutLine::Tone::Failure);
+  EXPECT_EQ(failed.text, "not cut: " + s.states()[1].message);
+  EXPECT_GT(s.states()[1].message.size(), 20u);
+  EXPECT_NE(s.message().find(s.states()[1].message), std::string::npos) << "the status line has the whole reason";
+  rows = app::placementRows(*d.ctx);
+  EXPECT_EQ(rows[1].label, "1  circular  [not cut]");
+}
+
+// The status line is shown whole: wrapped at spaces (a word too long at letters), and when it
+// needs more than the bar's lines, cut with "..." (hovering shows all of it).
+TEST(ViewerPanels, TheStatusLineWrapsAndLosesNothing) {
+  auto measure = [](const std::string& s) { return 7.0f * float(s.size()); };
+  const std::string msg =
+      "placement 0 (eye1) is not cut: pattern 'eye1' does not fit its surface region even at k = 5.0625: its chart "
+      "folds over (1 flipped triangles); see /a/very/long/path/without/any/spaces/in/it/at/all/scene.json";
+  const auto lines = app::wrapText(msg, 140, measure);
+  ASSERT_GT(lines.size(), 5u);
+  std::string joined, original;
+  for (const auto& l : lines) {
+    EXPECT_LE(measure(l), 140.0f) << l;
+    joined += l;
+  }
+  for (char c : msg)
+    if (c != ' ') original += c;
+  joined.erase(std::remove(joined.begin(), joined.end(), ' '), joined.end());
+  EXPECT_EQ(joined, original) << "every letter is shown";
+  const auto bar = app::statusLines(msg, 140, 3, measure);
+  ASSERT_EQ(bar.lines.size(), 3u);
+  EXPECT_TRUE(bar.clipped);
+  EXPECT_EQ(bar.lines.back().substr(bar.lines.back().size() - 3), "...");
+  EXPECT_FALSE(app::statusLines("ready", 140, 3, measure).clipped);
+}
+
+// The readout of a cut: the figures `jianzhi apply` reports (hole over pattern area, local
+// scale, reach, chart) and, for a cut made anyway with params.check = 1, its warnings; a
+// region over a quarter of the model is warned about.
+TEST(ViewerPanels, TheReadoutOfACutHasItsFiguresAndWarnings) {
+  // circular with fat crescents overlaps (the manufacturability check's finding), cut anyway.
+  std::vector<scene::Placement> p = twoCirculars(0.3, false);
+  p[0].params = {{"l_w", 0.3}, {"check", 1}};
+  Doc d(p);
+  const app::PlacementState st = d.session->states()[0];
+  ASSERT_TRUE(st.cut) << st.message;
+  ASSERT_FALSE(st.report.warnings.empty());
+  const auto lines = app::reportLines(st.report);
+  auto has = [&](const std::string& text, app::ReadoutLine::Tone tone) {
+    for (const auto& l : lines)
+      if (l.text.find(text) != std::string::npos && l.tone == tone) return true;
+    return false;
+  };
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "hole %.3g x pattern area", st.report.areaRatio);
+  EXPECT_TRUE(has(buf, app::ReadoutLine::Tone::Plain));
+  std::snprintf(buf, sizeof buf, "local scale %.3g .. %.3g", st.report.minScale, st.report.maxScale);
+  EXPECT_TRUE(has(buf, app::ReadoutLine::Tone::Plain));
+  EXPECT_TRUE(has("pattern radii, chart " + st.report.chartMethod, app::ReadoutLine::Tone::Plain));
+  EXPECT_TRUE(has(st.report.warnings.front() + " (cut anyway: params.check = 1)", app::ReadoutLine::Tone::Warning));
+  EXPECT_GT(st.report.areaRatio, 0.5);
+  // The same placement as an edit: the status line says it was cut with a warning.
+  scene::Scene next = d.session->doc();
+  next.placements.push_back(circularAt(surface::makeGrid(40, 4.0, 0.2), {0.9, -1.1, 0}, 0.3));
+  next.placements.back().params = p[0].params;
+  d.session->commit(next, "placed");
+  ASSERT_TRUE(d.session->states()[2].cut) << d.session->states()[2].message;
+  ASSERT_FALSE(d.session->states()[2].report.warnings.empty());
+  EXPECT_NE(d.session->message().find("warning: placement 2: " + d.session->states()[2].report.warnings.front()),
+            std::string::npos)
+      << d.session->message();
+  EXPECT_EQ(d.session->message().find("warning: placement 0"), std::string::npos) << "only what this edit cut";
+  // A region over a quarter of the model.
+  scene::PlaceReport big = st.report;
+  big.warnings.clear();
+  big.regionShare = 0.4;
+  const auto wide = app::reportLines(big);
+  EXPECT_EQ(wide.back().tone, app::ReadoutLine::Tone::Warning);
+  EXPECT_NE(wide.back().text.find("covers 40% of the model's surface"), std::string::npos) << wide.back().text;
+}
+
+// A slider never offers a value the pattern refuses for its parameters alone: each slider's
+// range, sampled, builds (every pattern, at its defaults and at parameter sets drawn from the
+// schema's ranges), and where the others refuse part of the schema's range it is left out.
+TEST(ViewerPanels, SlidersOfferOnlyValuesThePatternAccepts) {
+  std::mt19937 rng(7);
+  int limited = 0, probed = 0;
+  for (const pattern::PatternInfo& info : pattern::allPatterns()) {
+    for (int set = 0; set < 3; ++set) {
+      scene::Placement p;
+      p.pattern = info.id;
+      p.scale = set == 2 ? 0.2 : 1.0;
+      if (set > 0)
+        for (const auto& spec : info.params) {
+          if (spec.name == "check") continue;
+          double v = std::uniform_real_distribution<double>(spec.minValue, spec.maxValue)(rng);
+          if (spec.integer) v = std::round(v);
+          p.params[spec.name] = v;
+        }
+      const app::AcceptedRanges accepted = app::acceptedRanges(p);
+      for (const app::EditorField& f : app::paramFields(p, info, &accepted)) {
+        SCOPED_TRACE(info.id + " set " + std::to_string(set) + " " + f.label);
+        if (f.refused) continue;  // the value as it is refused: no range holds it
+        limited += f.limited;
+        const int n = f.integer ? int(f.hi - f.lo) + 1 : 7;
+        for (int k = 0; k < n && k < 60; ++k) {
+          const double v = f.integer ? f.lo + k : std::lerp(f.lo, f.hi, double(k) / (n - 1));
+          scene::Placement q = p;
+          app::applyField(q, f, v);
+          pattern::PatternInput in = scene::patternInputFor(q, {});
+          std::vector<std::string> warnings;
+          in.warnings = &warnings;
+          EXPECT_NO_THROW((void)pattern::buildPattern(q.pattern, in)) << f.label << " = " << v;
+          ++probed;
+        }
+      }
+    }
+  }
+  EXPECT_GT(probed, 500);
+  EXPECT_GT(limited, 5) << "the ranges offered are narrower than the schema's where the others refuse values";
+  // The eye with fat crescents: the schema's least w_e is refused, the slider starts above it.
+  scene::Placement eye;
+  eye.pattern = "eye1";
+  eye.params = {{"l_w", 0.25}, {"w_e", 1.0}};
+  const app::AcceptedRanges accepted = app::acceptedRanges(eye);
+  const auto fields = app::paramFields(eye, pattern::patternInfo("eye1"), &accepted);
+  const auto we = std::find_if(fields.begin(), fields.end(), [](const auto& f) { return f.label == "w_e"; });
+  ASSERT_NE(we, fields.end());
+  EXPECT_TRUE(we->limited);
+  EXPECT_GT(we->lo, pattern::findParam(pattern::patternInfo("eye1"), "w_e")->minValue);
+  scene::Placement refused = eye;
+  refused.params["w_e"] = 0.99 * we->lo;  // just below what the slider offers
+  EXPECT_THROW((void)pattern::buildPattern("eye1", scene::patternInputFor(refused, {})), Error);
+  // A value refused as it is says so (the schema's range, marked).
+  eye.params = {{"l_w", 0.3}, {"w_e", 0.1}};  // w_e too small for the crescents
+  const app::AcceptedRanges none = app::acceptedRanges(eye);
+  const auto marked = app::paramFields(eye, pattern::patternInfo("eye1"), &none);
+  EXPECT_TRUE(std::any_of(marked.begin(), marked.end(), [](const auto& f) { return f.refused; }));
 }
