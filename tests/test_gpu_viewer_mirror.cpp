@@ -13,6 +13,7 @@
 #include "cli_run.h"
 #include "io/mesh_io.h"
 #include "io/scene_json.h"
+#include "scene/mirror.h"
 #include "surface/boundary_edges.h"
 #include "surface/primitives.h"
 #include "surface/topology.h"
@@ -101,4 +102,62 @@ TEST(ViewerMirror, MirroredEntryCutsBothAndThePartnerFollowsTheCursor) {
   right /= double(nr);
   EXPECT_LT(glm::length(left - Vec3(-right.x, right.y, right.z)), 0.02);
   EXPECT_NEAR(right.x, anchor.x, 0.05);
+}
+
+// "auto" in the viewer is the command line's: on the bull (whose pose makes no principal plane
+// a good mirror: the partner of an eye lands on the neck, 3.25% symmetry error, with apply as
+// with the viewer) the viewer picks the plane `jianzhi apply` picks for the saved scene. Where
+// auto is not good enough, "partner here" gives the plane: the partner lands where clicked.
+TEST(ViewerMirror, AutoIsTheCommandLinesPlaneAndPartnerHereGivesOne) {
+  const auto dir = test::freshTempDir("viewer-mirror-bull");
+  auto planeLine = [](const std::string& out) {
+    // "placement 0: mirrored in HOW (point ..., normal ...)" as scene/mirror.cpp logs it.
+    const auto at = out.find("placement 0: mirrored in ");
+    if (at == std::string::npos) return std::string();
+    return out.substr(at, out.find(';', at) - at);
+  };
+  for (const bool partnerHere : {false, true}) {
+    SCOPED_TRACE(partnerHere ? "partner here" : "auto");
+    const Vec2 eye(585, 285), other(655, 262);  // the bull's left eye; a point on the other side
+    nlohmann::json ev = {{"events", nlohmann::json::array({{{"type", "wait"}, {"frames", 2}},
+                                                           {{"type", "click"}, {"x", eye.x}, {"y", eye.y}},
+                                                           {{"type", "key"}, {"key", "m"}},
+                                                           {{"type", "wait"}, {"frames", 2}}})}};
+    if (partnerHere) {
+      ev["events"].push_back({{"type", "button"}, {"label", "partner here"}});
+      ev["events"].push_back({{"type", "click"}, {"x", other.x}, {"y", other.y}});
+      ev["events"].push_back({{"type", "wait"}, {"frames", 2}});
+    }
+    std::ofstream(dir / "events.json") << ev.dump(1);
+    const auto r = test::runCli("xvfb-run -a " + std::string(JZ_BINARY) + " -v view " +
+                                    test::examplePath("bull.scene.json").string() + " --replay " +
+                                    (dir / "events.json").string() + " --save " + (dir / "out.scene.json").string() +
+                                    " --exit",
+                                true, true);
+    ASSERT_EQ(r.code, 0) << r.output;
+    // (auto's partner on the neck may not be cut: --keep-going still says the plane)
+    const auto a = test::run("-v apply --keep-going " + (dir / "out.scene.json").string() + " -o " +
+                             (dir / "cut.obj").string());
+    ASSERT_TRUE(a.code == 0 || (a.code == 4 && !partnerHere)) << a.output;
+    // The viewer's last plane (the auto one comes first when "partner here" follows).
+    const auto last = r.output.rfind("placement 0: mirrored in ");
+    ASSERT_NE(last, std::string::npos) << r.output;
+    const std::string mine = planeLine(r.output.substr(last)), theirs = planeLine(a.output);
+    ASSERT_FALSE(theirs.empty()) << a.output;
+    EXPECT_EQ(mine, theirs);
+    const scene::Scene out = io::readScene(dir / "out.scene.json");
+    ASSERT_TRUE(out.placements[0].mirror.has_value());
+    if (!partnerHere) {
+      EXPECT_EQ(out.placements[0].mirror->plane, "auto");
+      EXPECT_NE(theirs.find("principal plane"), std::string::npos) << theirs;
+      continue;
+    }
+    // The given plane mirrors the anchor onto the point clicked: the partner is cut there.
+    EXPECT_EQ(out.placements[0].mirror->plane, "given");
+    const surface::Mesh base = io::readMesh(test::examplePath("cgal_bull.obj"));
+    const Vec3 anchor = app::anchorPoint(base, *out.placements[0].anchor.surface);
+    const scene::MirrorPlane plane{out.placements[0].mirror->point, glm::normalize(out.placements[0].mirror->normal), "", 0};
+    EXPECT_LT(glm::length(pixelOf(out.camera, plane.reflect(anchor)) - other), 3.0);
+    EXPECT_NE(a.output.find("placement 0 (mirror partner) (eye1): 3 loops cut"), std::string::npos) << a.output;
+  }
 }

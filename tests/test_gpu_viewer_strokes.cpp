@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -210,4 +211,81 @@ TEST(ViewerStrokes, AStripDraggedMovesItsLineAndDrawnRegionsShowAPreviewWhileDra
   // The line that could not be cut stays in the document, marked grey-blue on the model.
   const auto end = io::readPng(dir / "end.png", &w, &h);
   EXPECT_GT(countNear(end, w, bad, 15, greyBlue), 100) << "the failed strip keeps its marker";
+}
+
+// A drawn region in one gesture (paper §7: one stroke): with crescent-region chosen, one drag
+// around the flank is a boundary that closes itself, its seed the point inside farthest from
+// what was drawn; with crescent-bars chosen, one drag along the back is its strip. Three
+// input actions each: the menu, a slider, the drag.
+TEST(ViewerStrokes, OneStrokeFillsARegionFromASeedInsideOrLaysAStrip) {
+  const auto dir = test::freshTempDir("viewer-one-stroke");
+  writeBullWithoutPlacements(dir);
+  std::vector<Vec2> ring;  // an ellipse on the flank, drawn by hand: 40 points
+  const Vec2 centre(712, 385), radii(100, 52);
+  for (int k = 0; k <= 40; ++k) {
+    const double a = 2 * M_PI * k / 40;
+    ring.push_back(centre + Vec2(radii.x * std::cos(a), radii.y * std::sin(a)));
+  }
+  std::vector<Vec2> line;
+  for (int k = 0; k <= 20; ++k) line.push_back({560 + 17.0 * k, 268 - 4 * std::sin(M_PI * k / 20)});
+  auto points = [](const std::vector<Vec2>& v) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const Vec2& p : v) j.push_back({p.x, p.y});
+    return j;
+  };
+  nlohmann::json ev = nlohmann::json::array();
+  ev.push_back({{"type", "wait"}, {"frames", 2}});
+  ev.push_back({{"type", "button"}, {"label", "crescent-region"}});
+  ev.push_back({{"type", "slider"}, {"label", "scale"}, {"value", 0.25}});
+  ev.push_back({{"type", "stroke"}, {"points", points(ring)}});
+  ev.push_back({{"type", "wait"}, {"frames", 2}});
+  ev.push_back({{"type", "button"}, {"label", "crescent-bars"}});
+  ev.push_back({{"type", "slider"}, {"label", "scale"}, {"value", 0.15}});
+  ev.push_back({{"type", "stroke"}, {"points", points(line)}});
+  ev.push_back({{"type", "wait"}, {"frames", 2}});
+  std::ofstream(dir / "events.json") << nlohmann::json{{"events", ev}}.dump(1);
+  const auto r = test::runCli("xvfb-run -a " + std::string(JZ_BINARY) + " -v view " + (dir / "bull.scene.json").string() +
+                                  " --replay " + (dir / "events.json").string() + " --save " +
+                                  (dir / "out.scene.json").string() + " --export " + (dir / "cut.obj").string() + " --exit",
+                              true, true);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("is not cut"), std::string::npos) << r.output;
+
+  const scene::Scene out = io::readScene(dir / "out.scene.json");
+  const surface::Mesh base = io::readMesh(io::resolveMeshPath(dir / "out.scene.json", out));
+  ASSERT_EQ(out.placements.size(), 2u);
+  const scene::Placement& fill = out.placements[0];
+  EXPECT_EQ(fill.pattern, "crescent-region");
+  EXPECT_EQ(fill.region.mode, "boundary");
+  ASSERT_GE(fill.region.boundary.size(), 8u) << "the drag's shape is kept";
+  EXPECT_LE(fill.region.boundary.size(), 64u) << "simplified";
+  // Every boundary point lies on what was drawn; the seed well inside it.
+  auto nearRing = [&](const Vec2& q) {
+    double best = 1e9;
+    for (std::size_t k = 0; k + 1 < ring.size(); ++k) {
+      const Vec2 e = ring[k + 1] - ring[k];
+      const double t = std::clamp(glm::dot(q - ring[k], e) / glm::dot(e, e), 0.0, 1.0);
+      best = std::min(best, glm::length(q - (ring[k] + t * e)));
+    }
+    return best;
+  };
+  for (const auto& a : fill.region.boundary) {
+    ASSERT_TRUE(a.surface.has_value());
+    EXPECT_LT(nearRing(pixelOf(base, out.camera, a)), 4.0);
+  }
+  ASSERT_TRUE(fill.anchor.surface.has_value());
+  const Vec2 seed = pixelOf(base, out.camera, fill.anchor);
+  const Vec2 d = (seed - centre) / radii;
+  EXPECT_LT(glm::length(d), 0.5) << "the seed is inside, far from the boundary drawn";
+  EXPECT_GT(nearRing(seed), 0.5 * radii.y);
+  const scene::Placement& bars = out.placements[1];
+  EXPECT_EQ(bars.pattern, "crescent-bars");
+  EXPECT_EQ(bars.region.mode, "strip");
+  ASSERT_GE(bars.region.curve.size(), 2u);
+  EXPECT_LT(glm::length(pixelOf(base, out.camera, bars.region.curve.front()) - line.front()), 4.0);
+  EXPECT_LT(glm::length(pixelOf(base, out.camera, bars.region.curve.back()) - line.back()), 4.0);
+  // Both cut: many crescents in the flank, bars along the back, and the mesh is manifold.
+  const auto topo = surface::analyzeTopology(io::readMesh(dir / "cut.obj"));
+  EXPECT_TRUE(topo.isManifold());
+  EXPECT_GT(topo.boundaryLoops, 15u);
 }

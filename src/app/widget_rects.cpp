@@ -6,11 +6,13 @@
 namespace jz::app {
 
 bool isVisible(const WidgetRect& r) {
+  // Where a click lands (its middle row) is inside the window's visible part.
   if (!(r.visibleMax.y > r.visibleMin.y)) return true;
-  return r.min.y >= r.visibleMin.y - 0.5 && r.min.y + r.height <= r.visibleMax.y + 0.5;
+  const double y = r.min.y + r.height / 2;
+  return y >= r.visibleMin.y && y <= r.visibleMax.y;
 }
 
-double scrollTowards(const WidgetRect& r) { return r.min.y < r.visibleMin.y ? 1 : -1; }
+double scrollTowards(const WidgetRect& r) { return r.min.y + r.height / 2 < r.visibleMin.y ? 1 : -1; }
 
 Vec2 buttonClickPoint(const WidgetRect& r) { return r.min + Vec2(r.frameWidth / 2, r.height / 2); }
 

@@ -20,8 +20,8 @@ struct WidgetRect {
   Vec2 visibleMin{0}, visibleMax{0};
 };
 
-/// Whether r lies inside its window's visible part; else the wheel steps (> 0: up) that
-/// bring it nearer.
+/// Whether the middle of r (where a click lands) lies inside its window's visible part; else
+/// the wheel steps (> 0: up) that bring it nearer.
 [[nodiscard]] bool isVisible(const WidgetRect& r);
 [[nodiscard]] double scrollTowards(const WidgetRect& r);
 
