@@ -43,12 +43,7 @@ void drawFields(EditContext& ctx, const std::vector<EditorField>& fields, Widget
 // width and, for the next placement, the button that starts drawing it (paper §4.2).
 void drawRegion(EditContext& ctx, StrokeTool& stroke, WidgetRects& rects, bool editing, EditorEdit& e) {
   const std::string drawn = drawnRegionOf(e.value.pattern);
-  if (drawn.empty()) {
-    static const char* modes[] = {"circle"};
-    int m = 0;
-    ImGui::Combo("region mode", &m, modes, 1);
-    return;
-  }
+  if (drawn.empty()) return;  // a circle about the anchor: its k is the region
   ImGui::Text("region: %s (drawn on the model)", drawn.c_str());
   if (drawn == "strip") drawFields(ctx, {stripWidthField(e.value, ctx.modelDiagonal())}, rects, e);
   if (!editing) {
@@ -120,7 +115,10 @@ void drawAnimatedExtras(EditContext& ctx, std::size_t i, WidgetRects& rects, Edi
   if (drawKeyButton("anchor", keyMarkOf(session, anchor), session.time(), rects)) e.key = anchor;
   ImGui::SameLine(0, 2);
   // (Nothing here changes while the placement is dragged: the frame then redraws only the preview.)
-  ImGui::TextUnformatted(session.anchorOf(i).face >= 0 ? "anchor (drag it on the model)" : "anchor: not on the model");
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted(session.anchorOf(i).face >= 0 ? "anchor" : "anchor: off the model");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("where it is on the model: drag the placement to move it");
+  ImGui::SameLine(0, 24);
   const TrackTarget visible{scene::TrackKind::Visible, int(i), ""};
   if (drawKeyButton("visible", keyMarkOf(session, visible), session.time(), rects)) e.key = visible;
   ImGui::SameLine(0, 2);
@@ -141,13 +139,11 @@ void drawEditorPanel(EditContext& ctx, StrokeTool& stroke, WidgetRects& rects) {
     info = &pattern::patternInfo(e.value.pattern);
   } catch (const Error&) {
   }
-  const std::string title = info ? e.value.pattern + " (" + info->title + ")" : e.value.pattern;
-  ImGui::PushTextWrapPos();
   if (selected)
-    ImGui::Text("Placement %zu: %s", *selected, title.c_str());
+    ImGui::Text("Placement %zu: %s", *selected, e.value.pattern.c_str());
   else
-    ImGui::Text("Next placement: %s", title.c_str());
-  ImGui::PopTextWrapPos();
+    ImGui::Text("Next placement: %s", e.value.pattern.c_str());
+  if (info && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", info->title.c_str());
   if (selected && !ctx.session().doc().animation.empty()) {
     ImGui::PushTextWrapPos();
     ImGui::TextDisabled("values at t = %s s (an edit of an animated value keys it)",

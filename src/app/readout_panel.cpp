@@ -93,7 +93,10 @@ void drawPlacementReadout(EditSession& session, std::size_t i) {
     if (st.partnerReport) drawLines(reportLines(*st.partnerReport, "partner: "));
   }
   const Readout& r = session.readout(i);
-  if (r.error.empty()) drawLines(readoutLines(r, !st.cut));
+  if (!r.error.empty()) return;
+  std::vector<ReadoutLine> lines = readoutLines(r, !st.cut);
+  if (st.cut) lines.erase(lines.begin());  // the region's faces and k: the cut's line has them
+  drawLines(lines);
 }
 
 void drawDraftReadout(const Readout& d) {
