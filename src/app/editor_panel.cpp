@@ -150,9 +150,17 @@ void drawEditorPanel(EditContext& ctx, StrokeTool& stroke, WidgetRects& rects) {
                         pattern::formatNumber(ctx.session().time()).c_str());
     ImGui::PopTextWrapPos();
   }
-  // Each slider offers the values accepted with the others as they are (not made again while
-  // one is held: its own range depends on the others only).
-  if (info) drawFields(ctx, paramFields(e.value, *info, &ctx.ranges.of(e.value, ImGui::IsAnyItemActive())), rects, e);
+  if (info) {
+    // Each slider offers the values accepted with the others as they are (not made again
+    // while one is held: its own range depends on the others only). The manufacturability
+    // check's two parameters (every pattern has them) under a header of their own, closed:
+    // the pattern's own parameters first.
+    std::vector<EditorField> own, check;
+    for (EditorField& f : paramFields(e.value, *info, &ctx.ranges.of(e.value, ImGui::IsAnyItemActive())))
+      (f.label == "check" || f.label == "min_width" ? check : own).push_back(std::move(f));
+    drawFields(ctx, own, rects, e);
+    if (!check.empty() && ImGui::CollapsingHeader("manufacturability check")) drawFields(ctx, check, rects, e);
+  }
   ImGui::Separator();
   drawFields(ctx, placementFields(e.value, ctx.defaultScale(e.value.pattern)), rects, e);
   if (selected) drawAnimatedExtras(ctx, *selected, rects, e);

@@ -68,8 +68,14 @@ void drawPatternMenu(EditContext& ctx, WidgetRects& rects) {
   const float cell = menuCellWidth();
   const float labelWidth = cell + 8;  // a label may be a little wider than its picture
   const int columns = std::max(1, int(ImGui::GetContentRegionAvail().x / (labelWidth + ImGui::GetStyle().ItemSpacing.x)));
-  ImDrawList* dl = ImGui::GetWindowDrawList();
   const auto& patterns = ctx.patterns();
+  // Two rows of thumbnails in view, the rest scrolled to: the editor below keeps its place
+  // in the panel however many patterns there are.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float row = cell + 2 * ImGui::GetTextLineHeightWithSpacing() + style.ItemSpacing.y;  // labels of two lines
+  const int rows = int((patterns.size() + std::size_t(columns) - 1) / std::size_t(columns));
+  ImGui::BeginChild("pattern grid", ImVec2(0, std::min(rows, 2) * row + (rows > 2 ? style.ItemSpacing.y : 0)));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
   for (std::size_t i = 0; i < patterns.size(); ++i) {
     const PatternThumbnail& t = patterns[i];
     if (i % columns) ImGui::SameLine();
@@ -94,6 +100,7 @@ void drawPatternMenu(EditContext& ctx, WidgetRects& rects) {
       ImGui::TextUnformatted(line.c_str());
     ImGui::EndGroup();
   }
+  ImGui::EndChild();
 }
 
 }  // namespace jz::app

@@ -9,6 +9,7 @@
 
 #include "app/edit_session.h"
 #include "app/file_browser.h"
+#include "io/repaired_anchors.h"
 
 namespace jz::app {
 
@@ -37,12 +38,16 @@ class SceneFiles {
   /// A scene opened from path, whose mesh was read from meshFile; or (path empty) a mesh
   /// opened alone, the first save naming the scene's file.
   void opened(const std::filesystem::path& path, const std::filesystem::path& meshFile);
+  /// With --repair: how the document's anchors go back to the mesh file's faces on save (null:
+  /// the mesh is the file's).
+  void setRenumbering(std::shared_ptr<const io::FaceRenumbering> r) { renumbering_ = std::move(r); }
   /// What a path prompt suggests.
   [[nodiscard]] std::string suggestedPath(PathPrompt prompt) const;
 
  private:
   std::filesystem::path scenePath_;  // where Save writes (empty: ask)
   std::filesystem::path meshFile_;   // the base mesh on disk: never written
+  std::shared_ptr<const io::FaceRenumbering> renumbering_;
 };
 
 }  // namespace jz::app

@@ -39,6 +39,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/mesh_io.h"
+#include "io/repaired_anchors.h"
 #include "io/scene_json.h"
 #include "pattern/pattern_registry.h"
 #include "render/anchor_resolver.h"
@@ -67,6 +68,8 @@ class Viewer {
          std::filesystem::path scenePath, surface::Mesh base);
   ~Viewer();
   void run();
+  /// With --repair: how the scene's anchors map back to the mesh file's faces when saving.
+  void setFaceRenumbering(std::shared_ptr<const io::FaceRenumbering> r) { files_->setRenumbering(std::move(r)); }
 
  private:
   [[nodiscard]] bool replaying() const { return replay_ && replaying_; }
@@ -482,7 +485,8 @@ void Viewer::open(const std::filesystem::path& path) {
       doc = io::readScene(path);
       meshFile = io::resolveMeshPath(path, doc);
     }
-    surface::Mesh base = io::readMesh(meshFile);
+    std::shared_ptr<const io::FaceRenumbering> renumbering;
+    surface::Mesh base = io::readSceneMesh(meshFile, doc, options_.repair, &renumbering);
     if (!isScene) doc = documentForMesh(meshFile, base);
     offscreen_->upload(base.toSoup());
     session_ = makeSession(std::move(doc), std::move(base));
@@ -493,6 +497,7 @@ void Viewer::open(const std::filesystem::path& path) {
     statusBar_.forget();
     renderer_->forgetCache();
     files_->opened(isScene ? path : std::filesystem::path(), meshFile);
+    files_->setRenumbering(std::move(renumbering));
     const VkExtent2D e = renderer_->extent();
     view_ = std::make_unique<ViewCamera>(session_->doc().camera, session_->base().bounds());
     view_->resize(int(e.width), int(e.height));
@@ -510,12 +515,13 @@ void runViewer(const ViewerOptions& options) {
   scene::Scene doc;
   std::filesystem::path scenePath;
   surface::Mesh base;
+  std::shared_ptr<const io::FaceRenumbering> renumbering;  // --repair: anchors back to the file's faces
   if (options.input.extension() == ".json") {
     doc = io::readScene(options.input);
     scenePath = options.input;
-    base = io::readMesh(io::resolveMeshPath(options.input, doc));
+    base = io::readSceneMesh(io::resolveMeshPath(options.input, doc), doc, options.repair, &renumbering);
   } else {
-    base = io::readMesh(options.input);
+    base = io::readSceneMesh(options.input, doc, options.repair, &renumbering);  // no anchors yet
     doc = documentForMesh(options.input, base);
   }
   if (!options.replay.empty()) (void)readReplay(options.replay);  // fail early on a bad script
@@ -528,6 +534,7 @@ void runViewer(const ViewerOptions& options) {
   gpu::Context ctx(co);
   {
     Viewer viewer(options, window.get(), ctx, std::move(doc), scenePath, std::move(base));
+    viewer.setFaceRenumbering(std::move(renumbering));
     viewer.run();
   }
   if (const std::uint32_t m = ctx.validationMessageCount(); m > 0)

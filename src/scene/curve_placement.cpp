@@ -64,7 +64,7 @@ void checkTopology(const surface::Mesh& mesh, const surface::Region& region, con
                 "the " + p.region.mode + " region of pattern '" + p.pattern +
                     "' touches a defect of the input mesh at vertex " + std::to_string(mesh.inputVertex(*bad) + 1) +
                     " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
-                    " lists them): draw it away from the defect or repair the mesh");
+                    " lists them): draw it away from the defect or " + surface::kRepairHint);
   const surface::RegionTopology topo = surface::regionTopology(mesh, region);
   if (topo.boundaryLoops == 0)
     throw Error(ErrorCode::PatternDoesNotFit,
@@ -174,8 +174,9 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
   const auto& info = pattern::patternInfo(p.pattern);
   if (!info.followsCurve())
     throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern +
-                                                "' does not follow a curve (region mode strip is for "
-                                                "crescent-bars and free-line); use mode circle, or "
+                                                "' does not follow a curve (region mode strip is for " +
+                                                pattern::patternList([](const pattern::PatternInfo& i) { return i.followsCurve(); }) +
+                                                "); use mode circle, or "
                                                 "boundary to place it inside a drawn region");
   if (p.region.samples.size() < 2)
     throw Error(ErrorCode::InvalidArgument, "the strip's curve has not been resolved on the model");

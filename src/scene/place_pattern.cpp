@@ -273,7 +273,7 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
                   "the surface region of pattern '" + p.pattern + "' touches a defect of the input mesh at vertex " +
                       std::to_string(mesh.inputVertex(*bad) + 1) +
                       " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
-                      " lists them): move the anchor away or repair the mesh");
+                      " lists them): move the anchor away or " + surface::kRepairHint);
     if (step > 0) {  // grown past kMaxGrownShare of the model: stop, and say what the last region did
       double area = 0;
       for (surface::FaceId f : region.faces) area += mesh.faceArea(f);
