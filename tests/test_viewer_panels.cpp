@@ -558,7 +558,7 @@ TEST(ViewerPanels, TheReadoutOfACutHasItsFiguresAndWarnings) {
   const app::PlacementState st = d.session->states()[0];
   ASSERT_TRUE(st.cut) << st.message;
   ASSERT_FALSE(st.report.warnings.empty());
-  const auto lines = app::reportLines(st.report);
+  const auto lines = app::reportLines(st.report, p[0].region);
   auto has = [&](const std::string& text, app::ReadoutLine::Tone tone) {
     for (const auto& l : lines)
       if (l.text.find(text) != std::string::npos && l.tone == tone) return true;
@@ -587,9 +587,28 @@ TEST(ViewerPanels, TheReadoutOfACutHasItsFiguresAndWarnings) {
   scene::PlaceReport big = st.report;
   big.warnings.clear();
   big.regionShare = 0.4;
-  const auto wide = app::reportLines(big);
+  const auto wide = app::reportLines(big, p[0].region);
   EXPECT_EQ(wide.back().tone, app::ReadoutLine::Tone::Warning);
   EXPECT_NE(wide.back().text.find("covers 40% of the model's surface"), std::string::npos) << wide.back().text;
+  // A drawn region says what it is, as apply does, and has no reach in pattern radii (its
+  // pattern follows the region): not "k = 1" and "reach 0" of a circle it is not.
+  std::snprintf(buf, sizeof buf, "(k = %.3g)", st.report.k);
+  EXPECT_NE(lines[0].text.find(buf), std::string::npos) << lines[0].text;
+  scene::RegionSpec strip;
+  strip.mode = "strip";
+  strip.width = 0.07;
+  big.k = 1;
+  const auto along = app::reportLines(big, strip);
+  EXPECT_NE(along[0].text.find("faces (strip 0.07 wide)"), std::string::npos) << along[0].text;
+  for (const auto& l : along) EXPECT_EQ(l.text.find("reach"), std::string::npos) << l.text;
+  EXPECT_EQ(along[3].text, "chart " + big.chartMethod);
+  scene::RegionSpec inside;
+  inside.mode = "boundary";
+  EXPECT_NE(app::reportLines(big, inside)[0].text.find("faces (inside the drawn boundary)"), std::string::npos);
+  app::Readout drawn;
+  drawn.regionFaces = 12;
+  drawn.k = 1;
+  EXPECT_EQ(app::readoutLines(drawn, false, inside)[0].text, "region: 12 faces, inside the drawn boundary");
 }
 
 // A slider never offers a value the pattern refuses for its parameters alone: each slider's

@@ -4,6 +4,7 @@
 // and drawn regions are checked on the document they make.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -13,9 +14,12 @@
 #include "app/screen_picker.h"
 #include "app/view_camera.h"
 #include "app/viewport_tools.h"
+#include "core/error.h"
 #include "render/mesh_renderer.h"
+#include "app/stroke_tool.h"
 #include "render/stroke_resolver.h"
 #include "surface/primitives.h"
+#include "surface/surface_curve.h"
 
 using namespace jz;
 
@@ -303,6 +307,66 @@ TEST(ViewerTools, TheStrokeToolMakesAStripAlongAFinishedLine) {
   stroke.start(*s.ctx);
   EXPECT_FALSE(stroke.active());
   EXPECT_NE(s.session->message().find("'eye1' is not drawn"), std::string::npos) << s.session->message();
+}
+
+TEST(ViewerTools, AFreehandLineStraightOnTheScreenKeepsThePointsWhereItBendsInDepth) {
+  // A meridian over a sphere seen from +z: straight on the screen, a half circle in depth.
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  std::vector<Vec3> world;
+  std::vector<Vec2> screen;
+  for (int i = 0; i <= 60; ++i) {
+    const double a = (-80 + 160.0 * i / 60) * M_PI / 180;
+    world.push_back(surface::locateNear(sphere, 0, Vec3(std::sin(a), 0, std::cos(a)), 3).position);
+    screen.push_back(Vec2(200 * world.back().x, 200 * world.back().y));
+  }
+  const std::vector<std::size_t> onScreen = app::simplifyPolyline(screen, 1.0, false);
+  ASSERT_EQ(onScreen.size(), 2u) << "straight on the screen";
+  const std::vector<std::size_t> kept = app::keepSurfaceShape(world, onScreen, 0.08, false);
+  EXPECT_GT(kept.size(), 3u);
+  EXPECT_LT(kept.size(), 20u) << "no more than the bend needs";
+  EXPECT_EQ(kept.front(), 0u);
+  EXPECT_EQ(kept.back(), world.size() - 1);
+  auto controls = [&](const std::vector<std::size_t>& idx) {
+    std::vector<surface::SurfacePoint> c;
+    for (std::size_t k : idx) c.push_back(surface::locateNear(sphere, 0, world[k], 3));
+    return c;
+  };
+  // The surface curve through the screen's two points cuts through the sphere; through the
+  // points kept it stays on it.
+  try {
+    (void)surface::sampleSurfaceCurve(sphere, controls(onScreen), false);
+    ADD_FAILURE() << "the chord between the ends should leave the surface";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("leaves the surface"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW((void)surface::sampleSurfaceCurve(sphere, controls(kept), false));
+  // A path straight in 3D as well keeps only its ends; a closed one also checks its closing chord.
+  std::vector<Vec3> flat;
+  for (int i = 0; i <= 10; ++i) flat.push_back(Vec3(0.1 * i, 0, 0));
+  EXPECT_EQ(app::keepSurfaceShape(flat, {0, 10}, 0.08, false), (std::vector<std::size_t>{0, 10}));
+  std::vector<Vec3> loop;
+  for (int i = 0; i < 40; ++i) loop.push_back(Vec3(std::cos(i * M_PI / 20), std::sin(i * M_PI / 20), 0));
+  const std::vector<std::size_t> ring = app::keepSurfaceShape(loop, {0, 20}, 0.08, true);
+  EXPECT_GT(ring.size(), 6u);
+  EXPECT_TRUE(std::any_of(ring.begin(), ring.end(), [](std::size_t k) { return k > 20; })) << "the closing half too";
+}
+
+TEST(ViewerTools, AFreehandPathThatJumpsOntoAPartBehindIsFound) {
+  // Along a shoulder, over its edge as seen, onto the flank behind: one step ten times the others.
+  std::vector<Vec3> path;
+  for (int i = 0; i < 15; ++i) path.push_back(Vec3(0.01 * i, 0, 0));
+  for (int i = 0; i < 5; ++i) path.push_back(Vec3(0.3 + 0.01 * i, 0, -0.4));
+  const auto jump = app::depthJump(path, 0.02);
+  ASSERT_TRUE(jump.has_value());
+  EXPECT_EQ(*jump, 14u);
+  EXPECT_FALSE(app::depthJump(path, 1.0).has_value()) << "a step under the least jump is no jump";
+  path.resize(15);
+  EXPECT_FALSE(app::depthJump(path, 0.02).has_value()) << "a path that runs on";
+  // Steps that vary as a hand's speed does are no jump.
+  std::vector<Vec3> uneven;
+  double x = 0;
+  for (int i = 0; i < 30; ++i) uneven.push_back(Vec3(x += 0.01 * (1 + i % 4), 0, 0));
+  EXPECT_FALSE(app::depthJump(uneven, 0.02).has_value());
 }
 
 TEST(ViewerTools, DeleteMirrorAndUndoActOnTheSelection) {

@@ -169,7 +169,10 @@ void drawEditorPanel(EditContext& ctx, StrokeTool& stroke, WidgetRects& rects) {
   if (applyEditorEdit(ctx, stroke, e)) return;
   if (!selected) {
     if (stroke.active())
-      if (const auto& d = ctx.session().draft()) drawDraftReadout(*d);
+      if (const auto& d = ctx.session().draft()) {
+        const std::optional<scene::Placement> drawn = stroke.placement(ctx);
+        drawDraftReadout(*d, drawn ? drawn->region : e.value.region);
+      }
     return;
   }
   drawPlacementReadout(ctx.session(), *selected);

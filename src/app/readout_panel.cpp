@@ -39,9 +39,17 @@ void drawLines(const std::vector<ReadoutLine>& lines) {
 
 }  // namespace
 
-std::vector<ReadoutLine> readoutLines(const Readout& r, bool warnCoverage) {
+std::string regionWords(const scene::RegionSpec& region, double k) {
+  // As `jianzhi apply` says it: a circle's factor, a strip's width, or the drawn boundary.
+  if (region.mode == "strip") return format("strip %.3g wide", k * region.width);
+  if (region.mode == "boundary") return "inside the drawn boundary";
+  return format("k = %.3g", k);
+}
+
+std::vector<ReadoutLine> readoutLines(const Readout& r, bool warnCoverage, const scene::RegionSpec& region) {
   std::vector<ReadoutLine> lines = {
-      {format("region: %zu faces, k = %.2f", r.regionFaces, r.k)},
+      {region.mode == "circle" ? format("region: %zu faces, k = %.2f", r.regionFaces, r.k)
+                               : format("region: %zu faces, %s", r.regionFaces, regionWords(region, r.k).c_str())},
       {format("angle s1/s2: max %.3f, mean %.3f", r.distortion.maxAngle, r.distortion.meanAngle)},
       {format("area s1*s2: %.3f .. %.3f", r.distortion.minArea, r.distortion.maxArea)},
       {format("region covers %.1f%% of the model", 100 * r.regionShare)},
@@ -52,12 +60,15 @@ std::vector<ReadoutLine> readoutLines(const Readout& r, bool warnCoverage) {
   return lines;
 }
 
-std::vector<ReadoutLine> reportLines(const scene::PlaceReport& r, const std::string& who) {
+std::vector<ReadoutLine> reportLines(const scene::PlaceReport& r, const scene::RegionSpec& region, const std::string& who) {
   std::vector<ReadoutLine> lines = {
-      {format("%s%zu loops cut, region %zu faces (k = %.3g)", who.c_str(), r.patternLoops, r.regionFaces, r.k)},
+      {format("%s%zu loops cut, region %zu faces (%s)", who.c_str(), r.patternLoops, r.regionFaces,
+              regionWords(region, r.k).c_str())},
       {format("%shole %.3g x pattern area", who.c_str(), r.areaRatio)},
       {format("%slocal scale %.3g .. %.3g", who.c_str(), r.minScale, r.maxScale)},
-      {format("%sreach %.3g pattern radii, chart %s", who.c_str(), r.reach, r.chartMethod.c_str())},
+      // The reach only for a circle: a drawn region's pattern follows the region, not a radius.
+      {region.mode == "circle" ? format("%sreach %.3g pattern radii, chart %s", who.c_str(), r.reach, r.chartMethod.c_str())
+                               : format("%schart %s", who.c_str(), r.chartMethod.c_str())},
   };
   if (!r.note.empty()) lines.push_back({who + r.note});
   for (const std::string& w : r.warnings)
@@ -88,22 +99,23 @@ void drawPlacementReadout(EditSession& session, std::size_t i) {
   drawLines({placementStatus(session, i)});
   const PlacementState& st = session.states()[i];
   if (session.gestureIndex()) return;
+  const scene::RegionSpec& region = session.doc().placements[i].region;
   if (st.cut) {
-    drawLines(reportLines(st.report));
-    if (st.partnerReport) drawLines(reportLines(*st.partnerReport, "partner: "));
+    drawLines(reportLines(st.report, region));
+    if (st.partnerReport) drawLines(reportLines(*st.partnerReport, region, "partner: "));
   }
   const Readout& r = session.readout(i);
   if (!r.error.empty()) return;
-  std::vector<ReadoutLine> lines = readoutLines(r, !st.cut);
+  std::vector<ReadoutLine> lines = readoutLines(r, !st.cut, region);
   if (st.cut) lines.erase(lines.begin());  // the region's faces and k: the cut's line has them
   drawLines(lines);
 }
 
-void drawDraftReadout(const Readout& d) {
+void drawDraftReadout(const Readout& d, const scene::RegionSpec& region) {
   ImGui::Separator();
   if (d.error.empty()) {
     drawLines({{"drawing: preview", ReadoutLine::Tone::Preview}});
-    drawLines(readoutLines(d, false));
+    drawLines(readoutLines(d, false, region));
   } else {
     drawLines({{"drawing, not placeable: " + d.error, ReadoutLine::Tone::Failure}});
   }

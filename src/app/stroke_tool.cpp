@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "pattern/param_schema.h"
 #include "pattern/pattern_registry.h"
 #include "scene/place_pattern.h"
 
@@ -14,6 +15,12 @@ namespace {
 // Freehand points: one per this many frame pixels of travel; at most kMaxPoints kept.
 constexpr double kFreehandSpacing = 6;
 constexpr std::size_t kMaxPoints = 64;
+// A dropped point may lie this share of the 3D chord between the points kept on either side
+// from that chord (the surface curve refuses a spline a quarter of it off the model).
+constexpr double kDepthTolerance = 0.08;
+// Two points drawn a few pixels apart but this many typical steps apart on the model: the
+// path went over an edge of what is seen, from one part of the model to another behind it.
+constexpr double kJumpFactor = 10;
 
 double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 e = b - a;
@@ -32,6 +39,29 @@ void douglasPeucker(const std::vector<Vec2>& p, std::size_t i, std::size_t j, do
   keep[at] = true;
   douglasPeucker(p, i, at, tol, keep);
   douglasPeucker(p, at, j, tol, keep);
+}
+
+double segmentDistance3(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 e = b - a;
+  const double l2 = glm::dot(e, e);
+  const double t = l2 > 0 ? std::clamp(glm::dot(p - a, e) / l2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * e));
+}
+
+// Keeps, between kept points i < j (j may be world.size(): the first point again), the
+// dropped point farthest from the 3D chord while it is farther than relative * the chord.
+void keepDepth(const std::vector<Vec3>& world, std::size_t i, std::size_t j, double relative, std::vector<bool>& keep) {
+  if (j <= i + 1) return;
+  const Vec3& b = world[j % world.size()];
+  const double chord = glm::length(b - world[i]);
+  double worst = -1;
+  std::size_t at = i;
+  for (std::size_t k = i + 1; k < j; ++k)
+    if (const double d = segmentDistance3(world[k], world[i], b); d > worst) worst = d, at = k;
+  if (worst <= relative * chord) return;
+  keep[at] = true;
+  keepDepth(world, i, at, relative, keep);
+  keepDepth(world, at, j, relative, keep);
 }
 
 bool inside(const std::vector<Vec2>& poly, const Vec2& q) {
@@ -81,6 +111,31 @@ std::vector<std::size_t> simplifyPolyline(const std::vector<Vec2>& points, doubl
   for (std::size_t k = 0; k < n; ++k)
     if (keep[k]) out.push_back(k);
   return out;
+}
+
+std::vector<std::size_t> keepSurfaceShape(const std::vector<Vec3>& world, const std::vector<std::size_t>& kept,
+                                          double relative, bool closed) {
+  std::vector<bool> keep(world.size(), false);
+  for (std::size_t k : kept) keep[k] = true;
+  for (std::size_t a = 0; a + 1 < kept.size(); ++a) keepDepth(world, kept[a], kept[a + 1], relative, keep);
+  if (closed && !kept.empty()) keepDepth(world, kept.back(), kept.front() + world.size(), relative, keep);
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < world.size(); ++k)
+    if (keep[k]) out.push_back(k);
+  return out;
+}
+
+std::optional<std::size_t> depthJump(const std::vector<Vec3>& world, double minJump) {
+  if (world.size() < 3) return std::nullopt;
+  std::vector<double> steps;
+  for (std::size_t k = 0; k + 1 < world.size(); ++k) steps.push_back(glm::length(world[k + 1] - world[k]));
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+  const double typical = sorted[sorted.size() / 2];
+  std::optional<std::size_t> worst;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    if (steps[k] > std::max(kJumpFactor * typical, minJump) && (!worst || steps[k] > steps[*worst])) worst = k;
+  return worst;
 }
 
 Vec2 deepestInside(const std::vector<Vec2>& poly) {
@@ -141,12 +196,26 @@ void StrokeTool::endFreehand(EditContext& ctx, ScreenPicker& picker) {
   if (!freehand_) return;
   EditSession& session = ctx.session();
   const bool strip = kind_ == Kind::Strip;
+  // A path that leaves one part of the model for another behind it is no curve on the
+  // surface: said as such (the curve's own refusal would ask for a point between two).
+  if (const auto jump = depthJump(world_, 0.02 * ctx.modelDiagonal())) {
+    const double gap = glm::length(world_[*jump + 1] - world_[*jump]);
+    reset();
+    session.setMessage(std::string(strip ? "the line drawn" : "the boundary drawn") + " jumps " +
+                       pattern::formatNumber(gap) +
+                       " model units from one point to the next (it goes over an edge of the model as seen from here, or off it, onto another part): draw it where the surface runs on, or turn the view");
+    return;
+  }
   // Fewer points, the shape kept (what is drawn within a pixel or two), at most kMaxPoints.
   std::vector<std::size_t> kept;
   for (double tol = 1.0;; tol *= 1.5) {
     kept = simplifyPolyline(screen_, tol, !strip);
     if (kept.size() <= kMaxPoints) break;
   }
+  // What is straight on the screen may bend in depth (a line over a rounded back): the
+  // surface curve between two kept points must stay near the model, so the points where the
+  // drawn path leaves its 3D chord are kept too.
+  kept = keepSurfaceShape(world_, kept, kDepthTolerance, !strip);
   std::vector<scene::SurfaceAnchor> points;
   std::vector<Vec2> screen;
   for (std::size_t k : kept) points.push_back(points_[k]), screen.push_back(screen_[k]);

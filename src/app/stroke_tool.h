@@ -74,6 +74,15 @@ class StrokeTool {
 /// The indices of points a polyline keeps when simplified to within tolerance pixels
 /// (Douglas-Peucker; closed: the polygon, its first point kept); first and last kept.
 std::vector<std::size_t> simplifyPolyline(const std::vector<Vec2>& points, double tolerance, bool closed);
+/// kept (sorted indices into world) and the points of world where the path leaves the 3D chord
+/// between two kept neighbours by more than relative * that chord (Douglas-Peucker in 3D;
+/// closed: also between the last and the first).
+std::vector<std::size_t> keepSurfaceShape(const std::vector<Vec3>& world, const std::vector<std::size_t>& kept,
+                                          double relative, bool closed);
+/// The step of a drawn path (world[k] to world[k + 1]; the closing one not counted) longer than
+/// both minJump and ten times the path's median step, the longest such: where the path left
+/// one part of the model for another behind it. None for a path that runs on.
+std::optional<std::size_t> depthJump(const std::vector<Vec3>& world, double minJump);
 /// The point inside a simple polygon farthest from its edges (sampled on a grid, then refined
 /// about the best sample); the centroid for a polygon too thin to sample.
 Vec2 deepestInside(const std::vector<Vec2>& polygon);

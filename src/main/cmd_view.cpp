@@ -22,7 +22,7 @@ void addViewCommand(CLI::App& app) {
   cmd->add_option("--replay", o->replay, "Play scripted input events from this JSON file");
   cmd->add_option("--screenshot", o->screenshot, "After the replay, write the window to this PNG");
   cmd->add_option("--save", o->save, "After the replay, save the scene to this file");
-  cmd->add_option("--export", o->exportMesh, "After the replay, write the cut mesh (.obj or .ply) here");
+  cmd->add_option("--export", o->exportMesh, "After the replay, write the cut mesh (.obj, .ply, .gltf or .glb) here, as `jianzhi apply -o` writes it");
   cmd->add_option("--frame-times", o->frameTimes, "Write per-frame times (JSON) here at exit");
   cmd->add_option("--size", o->size, "Window size WxH in pixels (default: the scene camera's)");
   cmd->add_flag("--exit", o->exit, "Quit when the replay is done");
