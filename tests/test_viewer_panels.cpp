@@ -668,4 +668,17 @@ TEST(ViewerPanels, SlidersOfferOnlyValuesThePatternAccepts) {
   const app::AcceptedRanges none = app::acceptedRanges(eye);
   const auto marked = app::paramFields(eye, pattern::patternInfo("eye1"), &none);
   EXPECT_TRUE(std::any_of(marked.begin(), marked.end(), [](const auto& f) { return f.refused; }));
+  // The editor draws the next placement's sliders with those ranges: what a person can drag.
+  HeadlessImGui ui;
+  Doc d(twoCirculars(0.3, false));
+  app::StrokeTool stroke;
+  app::WidgetRects rects;
+  d.ctx->choosePattern("eye1");
+  d.ctx->next.params = {{"l_w", 0.25}, {"w_e", 1.0}};
+  const app::AcceptedRanges nextRanges = app::acceptedRanges(d.ctx->next);
+  ui.frame([&] { app::drawEditorPanel(*d.ctx, stroke, rects); });
+  ASSERT_EQ(rects.count("w_e"), 1u);
+  ASSERT_FALSE(nextRanges.count("w_e") == 0 || nextRanges.at("w_e").empty());
+  EXPECT_GT(rects.at("w_e").lo, pattern::findParam(pattern::patternInfo("eye1"), "w_e")->minValue);
+  EXPECT_NEAR(rects.at("w_e").lo, nextRanges.at("w_e").front().lo, 1e-6);
 }
