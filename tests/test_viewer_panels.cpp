@@ -113,6 +113,10 @@ TEST(ViewerPanels, TheEditorsSlidersComeFromTheParameterSchema) {
       EXPECT_EQ(fields[k].tooltip.substr(0, spec.meaning.size()), spec.meaning);
       if (app::isPatternLength(spec.unit))
         EXPECT_EQ(fields[k].unit, "pattern units");
+      else if (const auto names = app::valueNames(spec); !names.empty())
+        EXPECT_EQ(app::shownText(fields[k], fields[k].value),
+                  std::to_string(int(fields[k].value)) + " " + names.at(int(fields[k].value)))
+            << "a choice shows its value's name";
       else
         EXPECT_NE(fields[k].format.find(spec.unit.substr(0, spec.unit.find('%'))), std::string::npos);
     }
@@ -233,9 +237,9 @@ TEST(ViewerPanels, ThePanelsDrawWithoutAWindowAndRecordEveryWidgetAReplayClicks)
     app::drawEditorPanel(*d.ctx, stroke, rects);
   });
   const pattern::PatternInfo& info = pattern::patternInfo("circular");
-  std::vector<std::string> labels = {"scale", "rotation", "region k", "mirror"};
+  std::vector<std::string> labels = {"scale", "rotation", "region k", "mirror", "manufacturability check"};
   // The pattern's own parameters; check and min_width wait under the closed "manufacturability
-  // check" header.
+  // check" header (recorded: a replay opens it).
   for (const auto& spec : info.params)
     if (spec.name != "check" && spec.name != "min_width") labels.push_back(spec.name);
   for (const auto& t : d.ctx->patterns())
@@ -482,6 +486,22 @@ TEST(ViewerPanels, LengthsAreLabelledInTheUnitTheyAreIn) {
   ASSERT_NE(camber, nose.end());
   EXPECT_EQ(camber->unit, "ratio");
   EXPECT_EQ(app::shownText(*camber, 0.3), "0.300 ratio");
+  // A choice shows the name its meaning gives the value, not "2 count".
+  const pattern::ParamSpec& checkSpec = *pattern::findParam(pattern::patternInfo("nose"), "check");
+  EXPECT_EQ(app::valueNames(checkSpec), (std::map<int, std::string>{{0, "off"}, {1, "warn"}, {2, "refuse"}}));
+  const auto check = std::find_if(nose.begin(), nose.end(), [](const auto& f) { return f.label == "check"; });
+  ASSERT_NE(check, nose.end());
+  EXPECT_EQ(app::shownText(*check, check->value), "2 refuse");
+  p.params["check"] = 1;
+  const auto warned = app::paramFields(p, pattern::patternInfo("nose"));
+  const auto warn = std::find_if(warned.begin(), warned.end(), [](const auto& f) { return f.label == "check"; });
+  EXPECT_EQ(app::shownText(*warn, warn->value), "1 warn");
+  p.params.erase("check");
+  // A count whose meaning names some values only stays a count.
+  const auto circular = app::paramFields(p, pattern::patternInfo("circular"));
+  const auto n = std::find_if(circular.begin(), circular.end(), [](const auto& f) { return f.label == "n"; });
+  ASSERT_NE(n, circular.end());
+  EXPECT_EQ(app::shownText(*n, n->value), std::to_string(int(n->value)) + " count");
   const auto placed = app::placementFields(p, 0.05);
   EXPECT_EQ(placed[0].unit, "model units per pattern unit");
   EXPECT_EQ(app::stripWidthField(p, 2.0).unit, "model units");

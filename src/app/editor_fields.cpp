@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <regex>
 
 #include "app/edit_commands.h"
 #include "core/error.h"
@@ -38,6 +40,17 @@ std::string literal(const std::string& text) {
 
 }  // namespace
 
+std::map<int, std::string> valueNames(const pattern::ParamSpec& spec) {
+  if (!spec.integer) return {};
+  std::map<int, std::string> names;
+  static const std::regex named(R"((-?\d+) = ([A-Za-z][A-Za-z-]*))");
+  for (auto it = std::sregex_iterator(spec.meaning.begin(), spec.meaning.end(), named); it != std::sregex_iterator(); ++it)
+    names[std::stoi((*it)[1].str())] = (*it)[2].str();
+  for (int v = int(std::lround(spec.minValue)); v <= int(std::lround(spec.maxValue)); ++v)
+    if (!names.count(v)) return {};  // not every value named: a count with remarks
+  return names;
+}
+
 std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::PatternInfo& info,
                                      const AcceptedRanges* accepted) {
   const pattern::ParamValues values = [&] {
@@ -66,6 +79,11 @@ std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::P
       f.format = "%.3f (model " + literal(model) + ")";
       f.tooltip = spec.meaning + "\nin pattern units; on the model x scale " + pattern::formatNumber(p.scale) +
                   " = " + model + " model units";
+    } else if (const auto names = valueNames(spec); names.count(int(std::lround(f.value)))) {
+      // A choice ("0 = off, 1 = warn, 2 = refuse"): the value's name, not a count.
+      f.unit = spec.unit;
+      f.format = "%d " + literal(names.at(int(std::lround(f.value))));
+      f.tooltip = spec.meaning;
     } else {
       f.unit = spec.unit;
       f.format = (spec.integer ? "%d " : "%.3f ") + literal(spec.unit);

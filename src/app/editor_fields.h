@@ -3,6 +3,7 @@
 // format and tooltip, taken in this one place from the parameter schema (pattern/param_schema.h,
 // the tables `jianzhi patterns` prints) and the placement's own fields; and what an edit in the
 // panel does to the document. No ImGui here: editor_panel.cpp draws these.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ struct EditorField {
 
 /// Whether a schema unit is a length of the pattern (pattern units: model units at scale 1).
 [[nodiscard]] bool isPatternLength(const std::string& schemaUnit);
+/// The names an integer parameter's meaning gives every one of its values ("manufacturability
+/// check: 0 = off, 1 = warn, 2 = refuse"); empty when some value has none.
+[[nodiscard]] std::map<int, std::string> valueNames(const pattern::ParamSpec& spec);
 /// The text a field shows for value v (its format applied).
 [[nodiscard]] std::string shownText(const EditorField& f, double v);
 

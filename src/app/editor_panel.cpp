@@ -159,7 +159,11 @@ void drawEditorPanel(EditContext& ctx, StrokeTool& stroke, WidgetRects& rects) {
     for (EditorField& f : paramFields(e.value, *info, &ctx.ranges.of(e.value, ImGui::IsAnyItemActive())))
       (f.label == "check" || f.label == "min_width" ? check : own).push_back(std::move(f));
     drawFields(ctx, own, rects, e);
-    if (!check.empty() && ImGui::CollapsingHeader("manufacturability check")) drawFields(ctx, check, rects, e);
+    if (!check.empty()) {
+      const bool open = ImGui::CollapsingHeader("manufacturability check");
+      recordItem(rects, "manufacturability check", 0, 1, false);  // a replay may open it
+      if (open) drawFields(ctx, check, rects, e);
+    }
   }
   ImGui::Separator();
   drawFields(ctx, placementFields(e.value, ctx.defaultScale(e.value.pattern)), rects, e);
