@@ -141,6 +141,13 @@ TEST(ViewerPanels, TheEditorsSlidersComeFromTheParameterSchema) {
   EXPECT_DOUBLE_EQ(placed[0].hi, 10.0);
   EXPECT_EQ(placed[1].label, "rotation");
   EXPECT_EQ(placed[2].label, "region k");
+  for (const char* drawn : {"strip", "boundary"}) {
+    scene::Placement q = p;
+    q.region.mode = drawn;
+    const auto fields = app::placementFields(q, 0.5);
+    EXPECT_TRUE(std::none_of(fields.begin(), fields.end(), [](const auto& f) { return f.label == "region k"; }))
+        << drawn << ": k does not size a drawn region, no slider offers it";
+  }
   app::applyField(p, placed[1], 42);
   app::applyField(p, placed[2], 2.5);
   EXPECT_EQ(p.rotationDeg, 42);

@@ -116,14 +116,17 @@ std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::P
 
 std::vector<EditorField> placementFields(const scene::Placement& p, double s0) {
   using T = EditorField::Target;
-  return {
+  std::vector<EditorField> fields = {
       {T::Scale, "scale", p.scale, s0 / 20, s0 * 20, false, true, "%.4g", "model units per pattern unit", true,
        "model units per pattern unit (Ctrl+wheel, Ctrl+drag)"},
       {T::Rotation, "rotation", p.rotationDeg, -180, 180, false, false, "%.1f degrees", "degrees", true,
        "counter-clockwise on screen (Shift+wheel, Shift+drag)"},
-      {T::RegionK, "region k", p.region.k, 1.0, 5.0, false, false, "%.2f x radius", "pattern radii", true,
-       "surface region radius T = k x pattern radius (paper 4.1)"},
   };
+  // k sizes a circle region only: a strip has its width, a boundary its outline.
+  if (p.region.mode == "circle")
+    fields.push_back({T::RegionK, "region k", p.region.k, 1.0, 5.0, false, false, "%.2f x radius", "pattern radii",
+                      true, "surface region radius T = k x pattern radius (paper 4.1)"});
+  return fields;
 }
 
 EditorField stripWidthField(const scene::Placement& p, double diag) {

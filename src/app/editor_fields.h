@@ -47,7 +47,7 @@ struct EditorField {
 /// the one of the values the pattern accepts given the others that holds the value.
 std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::PatternInfo& info,
                                      const AcceptedRanges* accepted = nullptr);
-/// Scale (logarithmic, defaultScale / 20 .. x 20), rotation and the circle region's k.
+/// Scale (logarithmic, defaultScale / 20 .. x 20), rotation and, for a circle region only, its k.
 std::vector<EditorField> placementFields(const scene::Placement& p, double defaultScale);
 /// A strip's width (logarithmic, 0.5% .. 30% of the model's diagonal; 5% when unset).
 EditorField stripWidthField(const scene::Placement& p, double modelDiagonal);
