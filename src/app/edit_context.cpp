@@ -11,6 +11,7 @@ void EditContext::setSession(EditSession& session) {
   session_ = &session;
   diagonalOf_ = nullptr;
   selected.reset();
+  pickPartnerFor.reset();
 }
 
 std::optional<std::size_t> EditContext::selectedPlacement() const {
@@ -20,10 +21,11 @@ std::optional<std::size_t> EditContext::selectedPlacement() const {
 
 const scene::Placement& EditContext::shownPlacement() const {
   const auto i = selectedPlacement();
-  return i ? session_->doc().placements[*i] : next;
+  return i ? session_->shown(*i) : next;
 }
 
-void EditContext::choosePattern(const std::string& id) {
+void EditContext::choosePattern(const std::string& chosen) {
+  const std::string id = chosen;  // chosen may be next.pattern itself, which the next line clears
   next = {};
   next.pattern = id;
   next.scale = defaultScale(id);

@@ -8,11 +8,16 @@
 #include <string>
 
 #include "app/edit_session.h"
+#include "app/file_browser.h"
 #include "io/repaired_anchors.h"
 
 namespace jz::app {
 
-enum class PathPrompt { Open, Save, Export };
+
+/// mesh written to path by its extension as `jianzhi apply -o` writes it: .obj/.ply
+/// (io/mesh_io.h), .gltf/.glb (io/gltf_writer.h, look.creaseDeg), the paper shell of
+/// look.thickness when > 0.
+void writeCutMeshFile(const std::filesystem::path& path, const surface::Mesh& mesh, const Look& look);
 
 class SceneFiles {
  public:
@@ -26,9 +31,12 @@ class SceneFiles {
   /// Writes the document to path (atomically); the first save names the scene's file.
   /// false (and the status line says why) when it could not.
   bool save(EditSession& session, const std::filesystem::path& path);
-  /// Writes the cut mesh (.obj or .ply); never over the base mesh.
+  /// Writes the document's cut mesh (.obj, .ply, .gltf or .glb; the paper shell when the look
+  /// has a thickness) as `jianzhi apply` writes the saved document: the same bytes
+  /// (EditSession::documentMesh). Never over the base mesh.
   void exportMesh(EditSession& session, const std::filesystem::path& path);
-  /// A scene opened from path, whose mesh was read from meshFile.
+  /// A scene opened from path, whose mesh was read from meshFile; or (path empty) a mesh
+  /// opened alone, the first save naming the scene's file.
   void opened(const std::filesystem::path& path, const std::filesystem::path& meshFile);
   /// With --repair: how the document's anchors go back to the mesh file's faces on save (null:
   /// the mesh is the file's).

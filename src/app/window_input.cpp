@@ -15,6 +15,7 @@ int keyFromGlfw(int k) {
     case GLFW_KEY_ESCAPE: return kKeyEscape;
     case GLFW_KEY_ENTER: return kKeyEnter;
     case GLFW_KEY_F1: return kKeyF1;
+    case GLFW_KEY_SPACE: return ' ';
     default: return kKeyNone;
   }
 }
@@ -53,6 +54,7 @@ void feedReplayToImGui(const InputFrame& in, const WindowEvents& events) {
   io.KeyCtrl = (in.mods & kModCtrl) != 0;
   io.KeyShift = (in.mods & kModShift) != 0;
   io.KeyAlt = (in.mods & kModAlt) != 0;
+  if (!in.text.empty()) io.AddInputCharactersUTF8(in.text.c_str());  // into the focused field
 }
 
 }  // namespace jz::app
