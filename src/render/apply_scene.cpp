@@ -92,6 +92,7 @@ scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const sc
   const scene::Scene resolved = resolveOnBase(gpu, base, s, anchors, &anchorMs, keepGoing ? &unresolved : nullptr);
   scene::EngineOptions options;
   options.keepGoing = keepGoing;
+  options.suggestScale = true;  // one cut of the scene: a failure is worth the search
   bool useGpu = compute == ComputeChoice::Gpu;
   if (compute == ComputeChoice::Auto) {
     try {

@@ -27,7 +27,8 @@ scene::ExpandedScene prepareScene(LazyGpu& gpu, const surface::Mesh& base, const
                                   double* resolveMs = nullptr);
 
 /// Resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored
-/// placements and cuts every placement. Throws jz::Error naming the placement
+/// placements and cuts every placement (a placement too large for its anchor is told the
+/// largest scale that fits: scene::EngineOptions::suggestScale). Throws jz::Error naming the placement
 /// ("placement 0 (mirror partner): ..."); base is untouched. keepGoing: a placement that
 /// cannot be cut is left out and reported in status (cut false, its message naming
 /// placements as above) instead.

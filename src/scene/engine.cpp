@@ -7,6 +7,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "scene/scale_search.h"
 #include "surface/mesh_editor.h"
 #include "surface/triangle_geometry.h"
 #include "trim/cut_pattern.h"
@@ -374,6 +375,15 @@ struct Engine::Impl {
       if (named || e.code() == ErrorCode::Internal) throw;
       if (readFrom.empty() || !fitsOnBase(r)) {
         rememberFailure(r, visited);  // it fails on its own: kept while what it read stays
+        if (options.suggestScale && e.code() == ErrorCode::PatternDoesNotFit) {
+          PlaceOptions bo;
+          bo.up = r.up;
+          bo.modelDiagonal = diagonal;
+          bo.modelArea = baseArea;
+          bo.patterns = &patterns;
+          const ScaleSearch search = largestFittingScale(base, r.placement, r.anchor, bo);
+          throw Error(e.code(), withScaleAdvice(e.what(), scaleAdvice(search, r.placement.scale)));
+        }
         throw;
       }
       throw blocked(r, e, readFrom, "it can be cut on the uncut mesh; its region reaches the cut of ", newIndex);

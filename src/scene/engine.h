@@ -60,6 +60,11 @@ struct EngineOptions {
   /// changes (UpdateStats::failedKept). false: every update tries it again, as the engine did
   /// before (for comparisons, bench_engine).
   bool keepFailures = true;
+  /// A placement that does not fit on its own (ErrorCode::PatternDoesNotFit, nothing cut
+  /// before it in the way) gets the largest scale that fits at its anchor in its message,
+  /// found by a search on the base mesh (scene/scale_search.h; a dozen placements' work, so
+  /// for one-shot commands, not for every frame or edit).
+  bool suggestScale = false;
 };
 
 struct UpdateStats {

@@ -208,10 +208,34 @@ std::string ExpandedScene::name(std::size_t k) const {
   return "placement " + std::to_string(origin[k].placement) + (origin[k].partner ? " (mirror partner)" : "");
 }
 
+std::string ExpandedScene::overlapCause(std::size_t k, const std::string& message) const {
+  if (k == 0 || k >= origin.size() || !origin[k].partner) return "";
+  const std::size_t j = k - 1;  // expandMirrors puts the partner right after its original
+  if (origin[j].partner || origin[j].placement != origin[k].placement) return "";
+  const std::string original = "placement " + std::to_string(j) + " (";
+  if (message.find("the hole of " + original) == std::string::npos &&
+      message.find("reaches the cut of " + original) == std::string::npos)
+    return "";
+  const auto& plane = planes[origin[k].placement];
+  const double d = k < planeDistance.size() ? planeDistance[k] : 0;
+  return "it overlaps its original, placement " + std::to_string(origin[k].placement) + ": its anchor is " +
+         fmt(d) + " from the mirror plane" + (plane ? " (" + plane->how + ")" : "") +
+         ", so the two cuts are " + fmt(2 * d) +
+         " apart and meet; move the anchor farther from the plane or scale the pattern down";
+}
+
 Error ExpandedScene::rename(const Error& e) const {
   // Every "placement K" (the engine names the failing placement first, and may name the
   // earlier ones in its way after it).
-  const std::string msg = e.what();
+  std::string msg = e.what();
+  // "placement K (pattern): ...": a partner in its original's way says so first.
+  if (msg.rfind("placement ", 0) == 0) {
+    std::size_t k = 0, i = 10;
+    while (i < msg.size() && std::isdigit(static_cast<unsigned char>(msg[i]))) k = 10 * k + std::size_t(msg[i++] - '0');
+    const std::size_t colon = msg.find(": ", i);
+    const std::string cause = colon == std::string::npos ? "" : overlapCause(k, msg);
+    if (!cause.empty()) msg = msg.substr(0, colon + 2) + cause + "; " + msg.substr(colon + 2);
+  }
   const std::string word = "placement ";
   std::string out;
   std::size_t at = 0;
@@ -228,7 +252,7 @@ Error ExpandedScene::rename(const Error& e) const {
 }
 
 ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
-                            const std::vector<SurfaceAnchor>& anchors) {
+                            const std::vector<SurfaceAnchor>& anchors, std::size_t firstIndex) {
   JZ_ASSERT(anchors.size() == doc.placements.size(), "one anchor per placement");
   ExpandedScene x;
   x.scene = doc;
@@ -242,6 +266,7 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
     x.anchors.push_back(anchors[i]);
     x.origin.push_back({i, false});
     x.planes.emplace_back();
+    x.planeDistance.push_back(0);
     if (!mirror) continue;
     const std::string who = "placement " + std::to_string(i) + " (mirror partner)";
     MirrorPlane plane;
@@ -267,7 +292,7 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
                   who + ": the mirrored anchor lies " + fmt(off) + " from the surface (" +
                       fmt(100 * off / diag) + "% of the diagonal): the model is not symmetric about " +
                       plane.how + "; give the plane (\"mirror\": {\"plane\": \"given\", ...})");
-    log::info("placement ", i, ": mirrored in ", plane.how, " (point ", plane.point.x, " ", plane.point.y, " ",
+    log::info("placement ", firstIndex + i, " (", p.pattern, "): mirrored in ", plane.how, " (point ", plane.point.x, " ", plane.point.y, " ",
               plane.point.z, ", normal ", plane.normal.x, " ", plane.normal.y, " ", plane.normal.z,
               "); partner anchor on face ", pa.face, ", ", off, " from the reflected point");
     Placement q = p;
@@ -300,6 +325,8 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
     x.anchors.push_back(pa);
     x.origin.push_back({i, true});
     x.planes.back() = plane;
+    x.planeDistance.back() = std::abs(glm::dot(point - plane.point, plane.normal));
+    x.planeDistance.push_back(x.planeDistance.back());
   }
   return x;
 }

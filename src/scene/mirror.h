@@ -60,17 +60,27 @@ struct ExpandedScene {
   std::vector<SurfaceAnchor> anchors;      // one per expanded placement, on the base mesh
   std::vector<PlacementOrigin> origin;     // one per expanded placement
   std::vector<std::optional<MirrorPlane>> planes;  // one per document placement
+  /// One per expanded placement: a mirrored entry's (and its partner's) anchor distance from
+  /// the mirror plane, model units; 0 for the others.
+  std::vector<double> planeDistance;
   /// "placement 3" or "placement 3 (mirror partner)".
   [[nodiscard]] std::string name(std::size_t expanded) const;
   /// e's message with every "placement K" (an expanded index: the engine's prefix, and the
   /// earlier placements it names as in the way) replaced by name(K); other text unchanged.
   [[nodiscard]] Error rename(const Error& e) const;
+  /// When expanded placement k is a mirror partner and message (the engine's, before
+  /// renaming) names its own original as what is in its way, the cause a user can act on:
+  /// "it overlaps its original, placement i: its anchor is 0.012 from the mirror plane ...";
+  /// empty otherwise. rename() puts it first in a message that starts with "placement k".
+  [[nodiscard]] std::string overlapCause(std::size_t k, const std::string& message) const;
 };
 
 /// anchors[i]: document placement i's anchor on base (pixel anchors resolved). Throws
 /// jz::Error(PatternDoesNotFit, "placement i (mirror partner): ...") when the reflected anchor
 /// is far from the surface (the model is not symmetric about the plane) or lies on the plane.
+/// firstIndex: the document index of doc's first placement, for the log (expandMirrorsEach
+/// expands one placement at a time).
 ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
-                            const std::vector<SurfaceAnchor>& anchors);
+                            const std::vector<SurfaceAnchor>& anchors, std::size_t firstIndex = 0);
 
 }  // namespace jz::scene

@@ -32,17 +32,18 @@ ExpandedScene expandMirrorsEach(const Scene& doc, const surface::Mesh& base,
     one.placements = {doc.placements[i]};
     ExpandedScene xi;
     try {
-      xi = expandMirrors(one, base, {anchors[i]});
+      xi = expandMirrors(one, base, {anchors[i]}, i);
     } catch (const Error& e) {
       if (!errors || !e.isUserError()) throw renumbered(e, i);
       (*errors)[i] = renumbered(e, i).what();
       one.placements[0].mirror.reset();  // cut alone; the status says why its partner is not
-      xi = expandMirrors(one, base, {anchors[i]});
+      xi = expandMirrors(one, base, {anchors[i]}, i);
     }
     for (std::size_t k = 0; k < xi.scene.placements.size(); ++k) {
       x.scene.placements.push_back(xi.scene.placements[k]);
       x.anchors.push_back(xi.anchors[k]);
       x.origin.push_back({i, xi.origin[k].partner});
+      x.planeDistance.push_back(xi.planeDistance[k]);
     }
     x.planes.push_back(xi.planes.front());
   }
@@ -119,8 +120,13 @@ AppliedScene applyResolved(const surface::Mesh& base, const Scene& s,
   a.result.faceSource = cutter.engine().exportFaceSource();
   a.status = cutter.engine().status();
   // keepGoing: a failed placement's message names placements in the document's numbering.
-  for (auto& st : a.status)
-    if (!st.cut) st.error = a.expanded.rename(Error(st.errorCode, st.error)).what();
+  for (std::size_t k = 0; k < a.status.size(); ++k) {
+    auto& st = a.status[k];
+    if (st.cut) continue;
+    // A partner kept from its cut by its own original: that first.
+    const std::string cause = a.expanded.overlapCause(k, st.error);
+    st.error = a.expanded.rename(Error(st.errorCode, (cause.empty() ? "" : cause + "; ") + st.error)).what();
+  }
   for (const auto& p : a.status) a.result.reports.push_back(p.report);
   return a;
 }
