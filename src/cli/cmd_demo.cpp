@@ -3,6 +3,7 @@
 // with `jianzhi apply`).
 #include <iostream>
 
+#include "cli/choice_option.h"
 #include "cli/commands.h"
 #include "cli/demo_scene.h"
 #include "cli/pipeline.h"
@@ -22,7 +23,7 @@ void addDemoCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("demo", "Cut both eyes into the example bull; write OBJ, PNG and scene");
   cmd->add_option("-o,--out", o->out, "Output folder (created if missing)")->capture_default_str();
   cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
-      ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
+      ->check(oneOf({"cpu", "gpu", "auto"}))
       ->capture_default_str();
   cmd->add_option("--examples", o->examples, "Folder holding cgal_bull.obj")->capture_default_str();
   cmd->callback([o] {

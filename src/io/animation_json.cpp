@@ -5,6 +5,7 @@
 #include <regex>
 #include <set>
 
+#include "core/closest_name.h"
 #include "core/error.h"
 #include "pattern/pattern_registry.h"
 
@@ -25,7 +26,8 @@ void checkKeys(const json& j, const std::string& origin, const std::string& path
     if (!allowed.count(k)) {
       std::string known;
       for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      fail(origin, path + "." + k, "unknown key (expected one of: " + known + ")");
+      fail(origin, path + "." + k,
+           "unknown key" + didYouMean(k, {allowed.begin(), allowed.end()}) + " (expected one of: " + known + ")");
     }
 }
 
@@ -183,7 +185,9 @@ scene::Animation animationFromJson(const json& j, const std::string& origin, con
       if (name == "step") tr.interpolation = scene::Interpolation::Step;
       else if (name == "linear") tr.interpolation = scene::Interpolation::Linear;
       else if (name == "smooth") tr.interpolation = scene::Interpolation::Smooth;
-      else fail(origin, path + ".interpolation", "must be \"step\", \"linear\" or \"smooth\"");
+      else
+        fail(origin, path + ".interpolation", "must be \"step\", \"linear\" or \"smooth\", got " + m.dump() +
+                                                  didYouMean(name, {"step", "linear", "smooth"}));
       if (tr.kind == TrackKind::Visible && tr.interpolation != scene::Interpolation::Step)
         fail(origin, path + ".interpolation", "visibility is always \"step\"");
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/closest_name.h"
 #include "core/error.h"
 
 namespace jz::io {
@@ -24,7 +25,9 @@ Look lookFromJson(const nlohmann::json& j, const std::string& origin) {
   for (const auto& [key, v] : j.items()) {
     if (key == "style") {
       const auto s = v.is_string() ? lookStyleFromString(v.get<std::string>()) : std::nullopt;
-      if (!s) fail(origin, key, "must be one of \"paper\", \"flat2d\", \"shaded\"");
+      if (!s)
+        fail(origin, key, "must be one of \"paper\", \"flat2d\", \"shaded\", got " + v.dump() +
+                              (v.is_string() ? didYouMean(v.get<std::string>(), {"paper", "flat2d", "shaded"}) : ""));
       look.style = *s;
     } else if (key == "background") {
       if (!v.is_string() || v.get<std::string>().empty())
@@ -43,7 +46,9 @@ Look lookFromJson(const nlohmann::json& j, const std::string& origin) {
       look.creaseDeg = number(v, origin, key);
       if (!(look.creaseDeg >= 0 && look.creaseDeg <= 180)) fail(origin, key, "must be in [0, 180]");
     } else {
-      fail(origin, key, "unknown key (expected one of: background, crease_deg, outline, silhouette, style, thickness)");
+      fail(origin, key,
+           "unknown key" + didYouMean(key, {"background", "crease_deg", "outline", "silhouette", "style", "thickness"}) +
+               " (expected one of: background, crease_deg, outline, silhouette, style, thickness)");
     }
   }
   return look;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/closest_name.h"
 #include "core/error.h"
 
 namespace jz::pattern {
@@ -30,10 +31,10 @@ ParamValues resolveParams(const PatternInfo& info, const ParamValues& given) {
   for (const auto& [name, value] : given) {
     const ParamSpec* spec = findParam(info, name);
     if (!spec) {
-      std::string known;
-      for (const ParamSpec& p : info.params) known += (known.empty() ? "" : ", ") + p.name;
-      throw Error(ErrorCode::InvalidArgument, "pattern '" + info.id + "': unknown parameter '" +
-                                                  name + "' (known: " + known + ")");
+      std::vector<std::string> known;
+      for (const ParamSpec& p : info.params) known.push_back(p.name);
+      throw Error(ErrorCode::InvalidArgument, "pattern '" + info.id + "': unknown parameter '" + name + "'" +
+                                                  didYouMean(name, known) + " (known: " + choiceList(known, "and") + ")");
     }
     if (!std::isfinite(value) || value < spec->minValue || value > spec->maxValue)
       throw Error(ErrorCode::InvalidArgument,

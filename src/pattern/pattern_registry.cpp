@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/closest_name.h"
 #include "core/error.h"
 #include "geom2/boolean.h"
 #include "pattern/eye.h"
@@ -67,10 +68,12 @@ const std::vector<Entry>& registry() {
 const Entry& entry(std::string_view id) {
   for (const Entry& e : registry())
     if (e.info.id == id) return e;
-  std::string known;
-  for (const Entry& e : registry()) known += (known.empty() ? "" : ", ") + e.info.id;
-  throw Error(ErrorCode::InvalidArgument,
-              "unknown pattern '" + std::string(id) + "' (known: " + known + ")");
+  // "svg" is a pattern too (a design file), though not in the registry's table.
+  std::vector<std::string> known;
+  for (const Entry& e : registry()) known.push_back(e.info.id);
+  known.emplace_back(kSvgPatternId);
+  throw Error(ErrorCode::InvalidArgument, "unknown pattern '" + std::string(id) + "'" + didYouMean(id, known) +
+                                              " (known: " + choiceList(known, "and") + ")");
 }
 
 BuildContext contextFor(const Entry& e, const PatternInput& input) {

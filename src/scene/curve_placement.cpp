@@ -1,6 +1,7 @@
 #include "scene/curve_placement.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -22,6 +23,19 @@ std::string fmt(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
+}
+
+// f(), its time added to stage m of options.times (if given), whether it returns or throws.
+template <class F>
+decltype(auto) timed(const PlaceOptions& options, double StageTimes::*m, F&& f) {
+  struct Add {
+    double* slot;
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    ~Add() {
+      if (slot) *slot += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+  } add{options.times ? &(options.times->*m) : nullptr};
+  return f();
 }
 
 surface::RegionDistance distanceOf(const Placement& p) {
@@ -182,38 +196,49 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
     throw Error(ErrorCode::InvalidArgument, "the strip's curve has not been resolved on the model");
   PreparedPlacement result;
   const double tol = 1e-6 * p.region.width;
-  const surface::SurfaceCurve curve =
-      surface::locatePolyline(mesh, anchor.face, p.region.samples, false, tol, &visited);
+  const surface::SurfaceCurve curve = timed(options, &StageTimes::region, [&] {
+    return surface::locatePolyline(mesh, anchor.face, p.region.samples, false, tol, &visited);
+  });
   const surface::SurfacePoint& mid = curve.samples[curve.sampleAt(0.5 * curve.length())];
   const surface::RegionDistance dist = distanceOf(p);
   double width = p.region.width;
   std::string lastProblem;
   // The curve's distance field (GPU kernel) does not depend on the width: one per placement.
-  const surface::FaceDistanceFn field =
-      options.curveDistance ? options.curveDistance(surface::curvePositions(curve)) : surface::FaceDistanceFn{};
+  const surface::FaceDistanceFn field = timed(options, &StageTimes::region, [&] {
+    return options.curveDistance ? options.curveDistance(surface::curvePositions(curve)) : surface::FaceDistanceFn{};
+  });
   for (int step = 0; step <= options.maxGrowSteps; ++step, width *= 1.25) {
-    surface::StripRegion strip = surface::growStripRegion(mesh, curve, width, dist, &visited, field);
-    surface::Region& region = strip.region;
-    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8), &visited);
-    checkTopology(mesh, region, p, false);
+    surface::Region region = timed(options, &StageTimes::region, [&] {
+      surface::StripRegion strip = surface::growStripRegion(mesh, curve, width, dist, &visited, field);
+      surface::fillRegionHoles(mesh, strip.region, std::max<std::size_t>(8, strip.region.faces.size() / 8), &visited);
+      checkTopology(mesh, strip.region, p, false);
+      return std::move(strip.region);
+    });
     PlaceReport rep;
-    param::Chart chart = flatten(mesh, region, mid, options, rep);
-    if (lastProblem = chartProblem(mesh, chart); !lastProblem.empty()) continue;
+    param::Chart chart = timed(options, &StageTimes::lscm, [&] { return flatten(mesh, region, mid, options, rep); });
+    if (lastProblem = timed(options, &StageTimes::fit, [&] { return chartProblem(mesh, chart); }); !lastProblem.empty())
+      continue;
     // The central line: the curve's image in the chart.
-    std::unordered_map<surface::FaceId, std::size_t> index;
-    for (std::size_t i = 0; i < chart.faces.size(); ++i) index.emplace(chart.faces[i], i);
     std::vector<Vec2> line;
-    for (const auto& s : curve.samples) line.push_back(chart.pointAt(index.at(s.face), s.bary));
-    pattern::PatternInput input = baseInput(p, options);
-    const double spacing = std::max(curve.length() / 48, 20 * input.tolerance);
-    for (const Vec2& c : decimate(line, spacing)) input.points.push_back(toPattern(c, p));
-    result.report = rep;
-    layOut(result, p, input);
+    timed(options, &StageTimes::pattern, [&] {
+      std::unordered_map<surface::FaceId, std::size_t> index;
+      for (std::size_t i = 0; i < chart.faces.size(); ++i) index.emplace(chart.faces[i], i);
+      for (const auto& s : curve.samples) line.push_back(chart.pointAt(index.at(s.face), s.bary));
+      pattern::PatternInput input = baseInput(p, options);
+      const double spacing = std::max(curve.length() / 48, 20 * input.tolerance);
+      for (const Vec2& c : decimate(line, spacing)) input.points.push_back(toPattern(c, p));
+      result.report = rep;
+      layOut(result, p, input);
+    });
     result.clearance = 0.02 * width;
-    if (lastProblem = trim::patternFitProblem(chart, result.patternInChart, result.clearance);
+    if (lastProblem = timed(options, &StageTimes::fit,
+                            [&] { return trim::patternFitProblem(chart, result.patternInChart, result.clearance); });
         !lastProblem.empty())
       continue;
-    if (lastProblem = guarantee(mesh, chart, result, mid.position, false, options); !lastProblem.empty()) continue;
+    if (lastProblem = timed(options, &StageTimes::fit,
+                            [&] { return guarantee(mesh, chart, result, mid.position, false, options); });
+        !lastProblem.empty())
+      continue;
     result.report.k = width / p.region.width;
     result.report.regionFaces = region.faces.size();
     if (step > 0) {
@@ -237,32 +262,43 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p,
   double scaleLen = 0;
   for (std::size_t i = 1; i < p.region.samples.size(); ++i)
     scaleLen += glm::length(p.region.samples[i] - p.region.samples[i - 1]);
-  const surface::SurfaceCurve curve = surface::locatePolyline(mesh, anchor.face, p.region.samples, true,
-                                                              1e-7 * scaleLen, &visited);
-  const surface::BoundaryRegion br = surface::fillInsideBoundary(mesh, curve, anchor.face, &visited);
-  checkTopology(mesh, br.region, p, true);
+  const surface::SurfaceCurve curve = timed(options, &StageTimes::region, [&] {
+    return surface::locatePolyline(mesh, anchor.face, p.region.samples, true, 1e-7 * scaleLen, &visited);
+  });
+  const surface::BoundaryRegion br = timed(options, &StageTimes::region, [&] {
+    surface::BoundaryRegion b = surface::fillInsideBoundary(mesh, curve, anchor.face, &visited);
+    checkTopology(mesh, b.region, p, true);
+    return b;
+  });
   PlaceReport rep;
   const surface::SurfacePoint seed{anchor.face, anchor.bary,
                                    mesh.pointAt(anchor.face, anchor.bary)};
-  param::Chart chart = flatten(mesh, br.region, seed, options, rep);
-  if (const std::string problem = chartProblem(mesh, chart); !problem.empty())
+  param::Chart chart = timed(options, &StageTimes::lscm, [&] { return flatten(mesh, br.region, seed, options, rep); });
+  if (const std::string problem = timed(options, &StageTimes::fit, [&] { return chartProblem(mesh, chart); });
+      !problem.empty())
     throw Error(ErrorCode::PatternDoesNotFit, "the region inside the boundary cannot be flattened: " + problem +
                                                   "; draw a smaller or flatter region");
-  const geom2::Loop outline = chartOutline(chart);
-  geom2::Box2 box;
-  for (const Vec2& v : outline) box.extend(v);
-  result.clearance = 0.01 * glm::length(box.hi - box.lo);
-  pattern::PatternInput input = baseInput(p, options);
-  if (pattern::patternInfo(p.pattern).needsRegion) {
-    for (const Vec2& v : outline) input.region.push_back(toPattern(v, p));
-    input.regionMargin = 2 * result.clearance / p.scale;
-  }
-  result.report = rep;
-  layOut(result, p, input);
-  if (const std::string problem = trim::patternFitProblem(chart, result.patternInChart, result.clearance);
+  timed(options, &StageTimes::pattern, [&] {
+    const geom2::Loop outline = chartOutline(chart);
+    geom2::Box2 box;
+    for (const Vec2& v : outline) box.extend(v);
+    result.clearance = 0.01 * glm::length(box.hi - box.lo);
+    pattern::PatternInput input = baseInput(p, options);
+    if (pattern::patternInfo(p.pattern).needsRegion) {
+      for (const Vec2& v : outline) input.region.push_back(toPattern(v, p));
+      input.regionMargin = 2 * result.clearance / p.scale;
+    }
+    result.report = rep;
+    layOut(result, p, input);
+  });
+  if (const std::string problem = timed(options, &StageTimes::fit, [&] {
+        return trim::patternFitProblem(chart, result.patternInChart, result.clearance);
+      });
       !problem.empty())
     throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit the drawn region: " + problem);
-  if (const std::string problem = guarantee(mesh, chart, result, seed.position, false, options); !problem.empty())
+  if (const std::string problem =
+          timed(options, &StageTimes::fit, [&] { return guarantee(mesh, chart, result, seed.position, false, options); });
+      !problem.empty())
     throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' in the drawn region: " + problem +
                                                   "; draw a smaller or flatter region");
   result.report.k = 0;
@@ -281,7 +317,7 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
                                         const SurfaceAnchor& anchor, const PlaceOptions& options,
     std::vector<surface::FaceId>& visited) {
   PreparedPlacement result;
-  layOut(result, p, baseInput(p, options));
+  timed(options, &StageTimes::pattern, [&] { layOut(result, p, baseInput(p, options)); });
   const surface::SurfacePoint centre{anchor.face, anchor.bary,
                                      mesh.pointAt(anchor.face, anchor.bary)};
   const double clearance = 0.02 * result.report.patternRadius;
@@ -290,9 +326,11 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
   std::size_t lastFaces = 0;
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
     const double radius = k * result.report.patternRadius;
-    surface::Region region =
-        surface::growRegionByDistance(mesh, centre, radius, surface::RegionDistance::Geodesic, &visited);
-    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8), &visited);
+    surface::Region region = timed(options, &StageTimes::region, [&] {
+      surface::Region r = surface::growRegionByDistance(mesh, centre, radius, surface::RegionDistance::Geodesic, &visited);
+      surface::fillRegionHoles(mesh, r, std::max<std::size_t>(8, r.faces.size() / 8), &visited);
+      return r;
+    });
     // Growth only adds faces: a region as large as the last one is the same region, already
     // all the surface the anchor reaches, and would be charted and refused again (a pattern
     // far larger than the model ran all the growth steps; found by fuzz_place_cut).
@@ -302,15 +340,20 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
                       " after scale) does not fit the whole surface its geodesic region reaches (" +
                       std::to_string(lastFaces) + " faces): " + lastProblem);
     lastFaces = region.faces.size();
-    checkTopology(mesh, region, p, false);
+    timed(options, &StageTimes::region, [&] { checkTopology(mesh, region, p, false); });
     PlaceReport rep = result.report;
-    param::Chart chart = flatten(mesh, region, centre, options, rep);
-    if (lastProblem = chartProblem(mesh, chart); !lastProblem.empty()) continue;
-    if (lastProblem = trim::patternFitProblem(chart, result.patternInChart, clearance); !lastProblem.empty())
+    param::Chart chart = timed(options, &StageTimes::lscm, [&] { return flatten(mesh, region, centre, options, rep); });
+    if (lastProblem = timed(options, &StageTimes::fit, [&] { return chartProblem(mesh, chart); }); !lastProblem.empty())
+      continue;
+    if (lastProblem = timed(options, &StageTimes::fit,
+                            [&] { return trim::patternFitProblem(chart, result.patternInChart, clearance); });
+        !lastProblem.empty())
       continue;
     const PlaceReport laidOut = result.report;
     result.report = rep;
-    if (lastProblem = guarantee(mesh, chart, result, centre.position, true, options); !lastProblem.empty()) {
+    if (lastProblem = timed(options, &StageTimes::fit,
+                            [&] { return guarantee(mesh, chart, result, centre.position, true, options); });
+        !lastProblem.empty()) {
       result.report = laidOut;
       continue;
     }
