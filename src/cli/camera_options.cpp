@@ -1,7 +1,9 @@
 #include "cli/camera_options.h"
 
 #include <sstream>
+#include <tuple>
 
+#include "cli/choice_option.h"
 #include "core/error.h"
 #include "io/scene_json.h"
 
@@ -28,6 +30,12 @@ void CameraOptions::add(CLI::App& cmd) {
   cmd.add_option("--fov", fov, "Vertical field of view in degrees")->capture_default_str();
 }
 
+bool CameraOptions::given(const CLI::App& cmd) {
+  for (const char* opt : {"--camera", "--view", "--size", "--eye", "--target", "--up", "--fov"})
+    if (cmd.count(opt) > 0) return true;
+  return false;
+}
+
 Camera CameraOptions::resolve(const surface::Mesh& mesh) const {
   if (!camera.empty()) return io::readScene(camera).camera;
   int w = 0, h = 0;
@@ -43,16 +51,19 @@ Camera CameraOptions::resolve(const surface::Mesh& mesh) const {
   else if (view == "right") dir = {1, 0, 0};
   else if (view == "top") dir = {0, 1, 1e-3};
   else if (view == "bottom") dir = {0, -1, 1e-3};
-  else dir = parseVec3(view, "--view");
+  else if (view.find(',') != std::string::npos) dir = parseVec3(view, "--view");
+  else
+    throw Error(ErrorCode::InvalidArgument,
+                notOneOf("--view", view, {"front", "back", "left", "right", "top", "bottom"}) +
+                    "; or the eye's direction as x,y,z");
   if (glm::length(dir) == 0) throw Error(ErrorCode::InvalidArgument, "--view: direction must not be zero");
   const Vec3 upV = up.empty() ? Vec3(0, 1, 0) : parseVec3(up, "--up");
   Camera c = Camera::framing(mesh.bounds(), dir, w, h, fov, upV);
   if (!target.empty()) c.target = parseVec3(target, "--target");
   if (!eye.empty()) {
     c.eye = parseVec3(eye, "--eye");
-    const double d = glm::length(c.eye - c.target), r = mesh.bounds().diagonal();
-    c.nearPlane = std::max(1e-4 * d, d - r);
-    c.farPlane = d + r;
+    std::tie(c.nearPlane, c.farPlane) =
+        Camera::holdingPlanes(glm::length(c.eye - mesh.bounds().center()), mesh.bounds().diagonal());
   }
   if (glm::length(glm::cross(c.target - c.eye, c.up)) <= 1e-9 * glm::length(c.target - c.eye))
     throw Error(ErrorCode::InvalidArgument, "--up: must not be parallel to the view direction");

@@ -17,6 +17,8 @@ struct CameraOptions {
   double fov = 35;
 
   void add(CLI::App& cmd);
+  /// Whether any camera option was given on cmd's command line (then it replaces a scene's camera).
+  [[nodiscard]] static bool given(const CLI::App& cmd);
   /// The camera for mesh; throws jz::Error(InvalidArgument) naming the bad option.
   [[nodiscard]] Camera resolve(const surface::Mesh& mesh) const;
 };

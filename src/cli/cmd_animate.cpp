@@ -8,9 +8,11 @@
 #include <sstream>
 
 #include "anim/evaluate.h"
+#include "cli/clip_check.h"
 #include "cli/commands.h"
 #include "cli/ffmpeg.h"
 #include "cli/look_options.h"
+#include "cli/stroke_overlay.h"
 #include "cli/pipeline.h"
 #include "cli/progress.h"
 #include "core/error.h"
@@ -72,6 +74,7 @@ void addAnimateCommand(CLI::App& app) {
     std::optional<double> from, to;
     bool keepGoing = false;
     bool repair = false;
+    bool showStrokes = false;
     LookOptions look;
   };
   auto o = std::make_shared<Opts>();
@@ -87,6 +90,8 @@ void addAnimateCommand(CLI::App& app) {
   cmd->add_option("--gltf", o->gltf,
                   "Also write the cut meshes as one glTF (.gltf/.glb): a node per frame, shown in turn");
   cmd->add_flag("--repair", o->repair, "Repair the mesh first (duplicate and zero-area faces, non-manifold edges and vertices, orientation, open seams; docs/repair.md): cuts are then not refused for those defects");
+  cmd->add_flag("--show-strokes", o->showStrokes,
+                "Draw the strip curves and drawn boundaries (magenta) and anchors (cyan rings) over every frame");
   cmd->add_flag("--keep-going", o->keepGoing,
                 "A placement that cannot be cut at some frame is reported and left uncut there");
   o->look.add(*cmd);
@@ -96,7 +101,7 @@ void addAnimateCommand(CLI::App& app) {
     {
       const std::filesystem::path scenePath = o->scene;
       scene::Scene doc = io::readScene(scenePath);
-      const std::filesystem::path meshPath = io::resolveMeshPath(scenePath, doc);
+      const std::filesystem::path meshPath = io::existingMeshPath(scenePath, doc);
       const std::filesystem::path outDir = o->out;
       if (!o->mp4.empty()) checkNotInput(o->mp4, {scenePath, meshPath});
       if (!o->gltf.empty()) {
@@ -159,6 +164,8 @@ void addAnimateCommand(CLI::App& app) {
       std::unique_ptr<io::GltfSequenceWriter> gltf;
       if (!o->gltf.empty()) gltf = std::make_unique<io::GltfSequenceWriter>();
       bool cleanPrevious = false;
+      std::size_t clippedFrames = 0;
+      std::string firstClipped;
       scene::Scene previousDoc;
       try {
         for (std::size_t k = 0; k < times.size(); ++k) {
@@ -256,7 +263,16 @@ void addAnimateCommand(CLI::App& app) {
           Camera cam = state.view;
           cam.width = width;
           cam.height = height;
+          cam = drawingCamera(cam, engine.live());
+          // A camera track that moves the eye into the model (or given planes too tight):
+          // said for the first frame it happens, and how many frames did.
+          if (const std::string why = clipProblem(cam, engine.live()); !why.empty() && clippedFrames++ == 0) {
+            progress.finish();
+            std::cerr << "jianzhi: warning: " << when << ": " << why << "\n";
+            firstClipped = when;
+          }
           renderUploadedLook(gpu, cam, look, background, frame);
+          if (o->showStrokes) drawStrokeMarks(frame, cam, strokeMarks(x, base));
           split.render += msSince(t0);
 
           t0 = std::chrono::steady_clock::now();
@@ -282,6 +298,9 @@ void addAnimateCommand(CLI::App& app) {
         throw;
       }
       progress.finish();
+      if (clippedFrames > 1)
+        std::cerr << "jianzhi: warning: the model is clipped by the camera's planes in " << clippedFrames
+                  << " frames (the first: " << firstClipped << ")\n";
       interrupted = gInterrupted != 0;
       const double total = progress.elapsedSeconds();
       std::printf("wrote %d frames to %s (%.1f s, %.0f ms/frame: cut %.1f, render %.1f, png %.1f",

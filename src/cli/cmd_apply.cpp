@@ -5,10 +5,14 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 
+#include "cli/choice_option.h"
+#include "cli/clip_check.h"
 #include "cli/commands.h"
 #include "cli/look_options.h"
+#include "cli/stroke_overlay.h"
 #include "cli/pipeline.h"
 #include "core/error.h"
 #include "io/cut_svg.h"
@@ -115,6 +119,7 @@ void addApplyCommand(CLI::App& app) {
     std::string compute = "auto";
     bool keepGoing = false;
     bool repair = false;
+    bool showStrokes = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("apply", "Cut a scene's placements into its mesh and write the result");
@@ -125,67 +130,90 @@ void addApplyCommand(CLI::App& app) {
                     "instead of the surface (default: the scene look's thickness, 0 = the surface)");
   cmd->add_option("--svg", o->svgDir, "Also write one cut file (SVG: cut and score layers) per placement into this folder");
   cmd->add_option("--svg-scale", o->svgScale, "Millimetres per model unit in the cut files (default 1)");
+  cmd->add_flag("--show-strokes", o->showStrokes,
+                "Draw the strip curves and drawn boundaries (magenta) and anchors (cyan rings) over the --png image");
   cmd->add_flag("--keep-going", o->keepGoing,
                 "Cut every placement that can be cut, report each that cannot on stderr, write the outputs "
                 "and exit with status 4 if any was left out (default: the first placement that cannot be cut "
                 "fails the command and nothing is written)");
   cmd->add_flag("--repair", o->repair, "Repair the mesh first (duplicate and zero-area faces, non-manifold edges and vertices, orientation, open seams; docs/repair.md): cuts are then not refused for those defects");
   cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
-      ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
+      ->check(oneOf({"cpu", "gpu", "auto"}))
       ->capture_default_str();
   CLI::Option* timings = cmd->add_option("--timings", o->timings,
                   "Print the time of each stage per placement: --timings (text, after the report) "
                   "or --timings=json (one JSON object on stdout instead of the report)")
       ->expected(0, 1)
-      ->check(CLI::IsMember({"text", "json"}));
+      ->check(oneOf({"text", "json"}));
   cmd->callback([o, timings] {
     if (timings->count() > 0 && o->timings.empty()) o->timings = "text";
-    if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
-    scene::Scene s = io::readScene(o->scene);
-    const Look look = o->look.resolve(io::resolveLook(o->scene, s));
-    if (const std::string drawOnly = o->look.drawingOnlyOptionGiven(); o->png.empty() && !drawOnly.empty())
-      throw Error(ErrorCode::InvalidArgument, drawOnly + ": only changes the --png render, and there is no --png");
-    const std::filesystem::path meshPath = io::resolveMeshPath(o->scene, s);
-    // Every output is checked before any work and written only if all of them can be.
-    std::vector<std::filesystem::path> inputs{o->scene, meshPath};
-    if (!look.background.empty()) inputs.push_back(look.background);
-    io::OutputSet outs(inputs);
-    const std::size_t meshOut = outs.add(o->out, {".obj", ".ply", ".gltf", ".glb"}, "-o");
-    std::optional<std::size_t> pngOut;
-    if (!o->png.empty()) pngOut = outs.add(o->png, {".png"}, "--png");
-    // Read before the cut, so that a bad image fails the command first.
-    const auto background = pngOut ? loadBackground(look, o->look.backgroundOrigin()) : nullptr;
-    std::optional<std::size_t> svgFolder;
-    if (!o->svgDir.empty()) svgFolder = outs.addFolder(o->svgDir, "--svg");
-    using Clock = std::chrono::steady_clock;
-    auto ms = [](Clock::time_point t0) {
-      return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    auto body = [&] {
+      if (o->showStrokes && o->png.empty())
+        throw Error(ErrorCode::InvalidArgument, "--show-strokes: draws over the --png image, and there is no --png");
+      if (!(o->svgScale > 0)) throw Error(ErrorCode::InvalidArgument, "--svg-scale: must be > 0");
+      scene::Scene s = io::readScene(o->scene);
+      const Look look = o->look.resolve(io::resolveLook(o->scene, s));
+      if (const std::string drawOnly = o->look.drawingOnlyOptionGiven(); o->png.empty() && !drawOnly.empty())
+        throw Error(ErrorCode::InvalidArgument, drawOnly + ": only changes the --png render, and there is no --png");
+      const std::filesystem::path meshPath = io::existingMeshPath(o->scene, s);
+      // Every output is checked before any work and written only if all of them can be.
+      std::vector<std::filesystem::path> inputs{o->scene, meshPath};
+      if (!look.background.empty()) inputs.push_back(look.background);
+      io::OutputSet outs(inputs);
+      const std::size_t meshOut = outs.add(o->out, {".obj", ".ply", ".gltf", ".glb"}, "-o");
+      std::optional<std::size_t> pngOut;
+      if (!o->png.empty()) pngOut = outs.add(o->png, {".png"}, "--png");
+      // Read before the cut, so that a bad image fails the command first.
+      const auto background = pngOut ? loadBackground(look, o->look.backgroundOrigin()) : nullptr;
+      std::optional<std::size_t> svgFolder;
+      if (!o->svgDir.empty()) svgFolder = outs.addFolder(o->svgDir, "--svg");
+      using Clock = std::chrono::steady_clock;
+      auto ms = [](Clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      };
+      auto t0 = Clock::now();
+      const surface::Mesh base = io::readSceneMesh(meshPath, s, o->repair);
+      const double loadMs = ms(t0);
+      Gpu gpu;
+      const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute), o->keepGoing);
+      t0 = Clock::now();
+      writeCutMesh(outs.temporary(meshOut), a.result.mesh, look.thickness, look.creaseDeg);
+      const double writeMs = ms(t0);
+      const bool json = o->timings == "json";
+      if (pngOut) {
+        const StrokeMarks marks = strokeMarks(a.expanded, base);
+        renderLookToPng(gpu, a.result.mesh, viewOf(a.result.mesh, s.camera, "--png"), look, background,
+                        outs.temporary(*pngOut), o->showStrokes ? &marks : nullptr);
+      }
+      // Cut files and timings are per expanded placement (a mirror partner is cut on its own).
+      std::vector<std::filesystem::path> cutFiles;
+      if (svgFolder) cutFiles = writeCutFiles(outs, *svgFolder, base, a, o->svgScale);
+      outs.commit();
+      if (!json) {
+        std::cout << "wrote " << o->out << "\n";
+        if (pngOut) std::cout << "wrote " << o->png << "\n";
+        for (const auto& f : cutFiles) std::cout << "wrote " << f.string() << "\n";
+      }
+      if (reportProblems(s, a) > 0) setPartialResult();
+      if (json) {
+        std::cout << timingsJson(a.expanded.scene, a, loadMs, writeMs) << "\n";
+      } else {
+        printReports(a);
+        if (!o->timings.empty()) printTimings(a.expanded.scene, a, loadMs, writeMs);
+      }
     };
-    auto t0 = Clock::now();
-    const surface::Mesh base = io::readSceneMesh(meshPath, s, o->repair);
-    const double loadMs = ms(t0);
-    Gpu gpu;
-    const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute), o->keepGoing);
-    t0 = Clock::now();
-    writeCutMesh(outs.temporary(meshOut), a.result.mesh, look.thickness, look.creaseDeg);
-    const double writeMs = ms(t0);
-    const bool json = o->timings == "json";
-    if (pngOut) renderLookToPng(gpu, a.result.mesh, s.camera, look, background, outs.temporary(*pngOut));
-    // Cut files and timings are per expanded placement (a mirror partner is cut on its own).
-    std::vector<std::filesystem::path> cutFiles;
-    if (svgFolder) cutFiles = writeCutFiles(outs, *svgFolder, base, a, o->svgScale);
-    outs.commit();
-    if (!json) {
-      std::cout << "wrote " << o->out << "\n";
-      if (pngOut) std::cout << "wrote " << o->png << "\n";
-      for (const auto& f : cutFiles) std::cout << "wrote " << f.string() << "\n";
-    }
-    if (reportProblems(s, a) > 0) setPartialResult();
-    if (json) {
-      std::cout << timingsJson(a.expanded.scene, a, loadMs, writeMs) << "\n";
-    } else {
-      printReports(a);
-      if (!o->timings.empty()) printTimings(a.expanded.scene, a, loadMs, writeMs);
+    try {
+      body();
+    } catch (const Error& e) {
+      // --timings=json: stdout carries one JSON object whatever happens; the error's then.
+      if (o->timings == "json")
+        std::cout << nlohmann::json{{"error",
+                                     {{"code", std::string(toString(e.code()))},
+                                      {"message", e.what()},
+                                      {"exit", exitCode(e.errorClass())}}}}
+                         .dump()
+                  << "\n";
+      throw;
     }
   });
 }

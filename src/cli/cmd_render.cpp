@@ -3,7 +3,11 @@
 #include <iostream>
 
 #include "cli/camera_options.h"
+#include "cli/clip_check.h"
+#include "cli/choice_option.h"
 #include "cli/commands.h"
+#include "cli/stroke_overlay.h"
+#include "core/error.h"
 #include "cli/look_options.h"
 #include "cli/pipeline.h"
 #include "io/mesh_io.h"
@@ -20,15 +24,18 @@ void addRenderCommand(CLI::App& app) {
     CameraOptions camera;
     LookOptions look;
     bool repair = false;
+    bool showStrokes = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("render", "Render a mesh (or a scene's cut mesh) to a PNG");
   cmd->add_option("input", o->input, "Mesh file (.obj .ply .off .stl) or scene file (.json)")->required();
   cmd->add_option("-o,--out", o->out, "Output PNG")->required();
   cmd->add_option("--compute", o->compute, "Which twin runs the compute kernels (region growth distances): cpu, gpu, or auto = the per-device policy (CPU twin on a CPU device such as lavapipe)")
-      ->check(CLI::IsMember({"cpu", "gpu", "auto"}))
+      ->check(oneOf({"cpu", "gpu", "auto"}))
       ->capture_default_str();
   cmd->add_flag("--repair", o->repair, "Repair the mesh first (duplicate and zero-area faces, non-manifold edges and vertices, orientation, open seams; docs/repair.md): cuts are then not refused for those defects");
+  cmd->add_flag("--show-strokes", o->showStrokes,
+                "Draw the scene's strip curves and drawn boundaries (magenta) and anchors (cyan rings) over the image");
   o->camera.add(*cmd);
   o->look.add(*cmd);
   cmd->callback([o, cmd] {
@@ -38,7 +45,7 @@ void addRenderCommand(CLI::App& app) {
     if (io::lowerExtension(in) == ".json") {
       scene::Scene s = io::readScene(in);
       const Look look = o->look.resolve(io::resolveLook(in, s));
-      const std::filesystem::path meshPath = io::resolveMeshPath(in, s);
+      const std::filesystem::path meshPath = io::existingMeshPath(in, s);
       std::vector<std::filesystem::path> inputs{in, meshPath};
       if (!look.background.empty()) inputs.push_back(look.background);
       io::OutputSet outs(inputs);
@@ -48,12 +55,10 @@ void addRenderCommand(CLI::App& app) {
       const Applied a = applyNamingScene(gpu, base, s, in, parseComputeChoice(o->compute));
       // Camera options given on the command line replace the scene's camera.
       Camera cam = s.camera;
-      for (const char* opt : {"--camera", "--view", "--size", "--eye", "--target", "--up", "--fov"})
-        if (cmd->count(opt) > 0) {
-          cam = o->camera.resolve(base);
-          break;
-        }
-      renderLookToPng(gpu, a.result.mesh, cam, look, background, outs.temporary(png));
+      if (CameraOptions::given(*cmd)) cam = o->camera.resolve(base);
+      const StrokeMarks marks = strokeMarks(a.expanded, base);
+      renderLookToPng(gpu, a.result.mesh, viewOf(a.result.mesh, cam, ""), look, background, outs.temporary(png),
+                      o->showStrokes ? &marks : nullptr);
       outs.commit();
       used = cam;
     } else {
@@ -63,9 +68,10 @@ void addRenderCommand(CLI::App& app) {
       io::OutputSet outs(inputs);
       const std::size_t png = outs.add(o->out, {".png"}, "-o");
       const auto background = loadBackground(look, o->look.backgroundOrigin());
+      if (o->showStrokes) throw Error(ErrorCode::InvalidArgument, "--show-strokes: needs a scene file (a mesh has no strokes)");
       const surface::Mesh mesh = io::readMesh(in, nullptr, {.repair = o->repair});
       used = o->camera.resolve(mesh);
-      renderLookToPng(gpu, mesh, used, look, background, outs.temporary(png));
+      renderLookToPng(gpu, mesh, viewOf(mesh, used, ""), look, background, outs.temporary(png));
       outs.commit();
     }
     std::cout << "wrote " << o->out << "\n";

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "cli/choice_option.h"
+#include "cli/stroke_overlay.h"
 #include "core/error.h"
 #include "io/gltf_writer.h"
 #include "io/mesh_io.h"
@@ -30,8 +32,7 @@ Look LookOptions::resolve(const Look& fromScene) const {
   if (!style.empty()) {
     const auto s = lookStyleFromString(style);
     if (!s)
-      throw Error(ErrorCode::InvalidArgument,
-                  "--look: must be paper, flat2d or shaded, not '" + style + "'");
+      throw Error(ErrorCode::InvalidArgument, notOneOf("--look", style, {"paper", "flat2d", "shaded"}));
     look.style = *s;
   }
   if (!background.empty()) look.background = background;
@@ -116,8 +117,9 @@ render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& came
 
 void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
                      const std::shared_ptr<const render::BackgroundImage>& background,
-                     const std::filesystem::path& png) {
-  const render::Frame f = renderLook(gpu, mesh, camera, look, background);
+                     const std::filesystem::path& png, const StrokeMarks* marks) {
+  render::Frame f = renderLook(gpu, mesh, camera, look, background);
+  if (marks) drawStrokeMarks(f, camera, *marks);
   io::writePng(png, f.width, f.height, f.rgba);
 }
 

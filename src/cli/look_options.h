@@ -57,11 +57,14 @@ render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& came
                          const Look& look,
                          const std::shared_ptr<const render::BackgroundImage>& background);
 
+struct StrokeMarks;
+
 /// renderLook to a PNG (atomic). background: loadBackground(look), read before the work so
-/// that a bad image fails the command before the cut.
+/// that a bad image fails the command before the cut. marks: drawn over the image when given
+/// (cli/stroke_overlay.h).
 void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
                      const std::shared_ptr<const render::BackgroundImage>& background,
-                     const std::filesystem::path& png);
+                     const std::filesystem::path& png, const StrokeMarks* marks = nullptr);
 
 /// Writes mesh by extension: .obj/.ply (io/mesh_io.h), .gltf/.glb (io/gltf_writer.h); with
 /// thickness > 0 the paper shell of mesh instead (trim/paper_shell.h).

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 namespace jz {
 
@@ -41,8 +43,34 @@ Camera Camera::framing(const Box3& box, const Vec3& dir, int width, int height,
   const double dist = radius / std::sin(std::min(halfFov, halfFovX)) * 1.02;
   c.target = box.center();
   c.eye = c.target + glm::normalize(dir) * dist;
-  c.nearPlane = std::max(dist - radius * 1.5, dist * 1e-3);
-  c.farPlane = dist + radius * 1.5;
+  std::tie(c.nearPlane, c.farPlane) = holdingPlanes(dist, box.diagonal());
+  return c;
+}
+
+std::pair<double, double> Camera::holdingPlanes(double dist, double diag) {
+  // A D32 depth buffer resolves about z^2 / near * 2^-24 at depth z: near = diag / 100 keeps
+  // that below 1e-5 of the diagonal at the framing distance (picking reads depth), and grows
+  // with the distance for eyes far away.
+  const double scale = std::max(diag, 1e-12);
+  const double nearPlane = 0.01 * scale * std::max(1.0, dist / (4 * scale));
+  const double farPlane = 4 * (dist + scale);
+  return {nearPlane, farPlane};
+}
+
+Camera Camera::withPlanesFitting(const Box3& box) const {
+  Camera c = *this;
+  if (box.empty()) return c;
+  const Vec3 f = forward();
+  double lo = std::numeric_limits<double>::max(), hi = 0;
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 corner((i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y, (i & 4) ? box.hi.z : box.lo.z);
+    const double z = glm::dot(corner - eye, f);
+    lo = std::min(lo, z);
+    hi = std::max(hi, z);
+  }
+  const double diag = std::max(box.diagonal(), 1e-12);
+  c.nearPlane = std::max(0.9 * lo, 0.01 * diag);
+  c.farPlane = std::max(1.1 * hi, c.nearPlane + diag);
   return c;
 }
 

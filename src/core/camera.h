@@ -3,6 +3,8 @@
 // projection Y flipped so row 0 is the top of the image, pixel centres at (col+0.5, row+0.5).
 // These conventions were checked against an analytic sphere (DESIGN.md) and are shared by
 // the renderer, the GPU picking kernel and the CPU twins, so a pixel means the same everywhere.
+#include <utility>
+
 #include "core/math.h"
 
 namespace jz {
@@ -21,6 +23,10 @@ struct Camera {
   int height = 720;
   double nearPlane = 0.01;
   double farPlane = 100.0;
+  /// The planes were not given (a scene file without camera.near and camera.far): where the
+  /// model is drawn they are fitted to it from the eye of the moment (withPlanesFitting).
+  bool fitPlanes = false;
+  bool operator==(const Camera&) const = default;
 
   [[nodiscard]] double aspect() const { return double(width) / double(height); }
   [[nodiscard]] Mat4 view() const { return glm::lookAt(eye, target, up); }
@@ -47,7 +53,19 @@ struct Camera {
   /// Unit vector from the eye towards the target.
   [[nodiscard]] Vec3 forward() const { return glm::normalize(target - eye); }
 
-  /// A camera looking at a box from direction dir (world), framing it in the viewport.
+  /// This camera with near and far fitted to box from its eye: near just short of the box's
+  /// nearest point (a hundredth of the diagonal when the eye is inside the box), far past its
+  /// farthest corner.
+  [[nodiscard]] Camera withPlanesFitting(const Box3& box) const;
+
+  /// Near and far planes for a camera at distance dist from the centre of a model of
+  /// bounding-box diagonal diag that hold the model from any eye between a hundredth of the
+  /// diagonal off its surface and several times dist: from the model's size, not the
+  /// current distance, so that an eye moved closer (a camera track) does not clip it.
+  static std::pair<double, double> holdingPlanes(double dist, double diag);
+
+  /// A camera looking at a box from direction dir (world), framing it in the viewport; its
+  /// planes are holdingPlanes.
   static Camera framing(const Box3& box, const Vec3& dir, int width, int height,
                         double fovYDeg = 35.0, const Vec3& up = {0, 1, 0});
 };

@@ -6,10 +6,13 @@
 #include <set>
 #include <sstream>
 
+#include "core/closest_name.h"
 #include "core/error.h"
 #include "io/animation_json.h"
 #include "io/atomic_file.h"
 #include "io/look_json.h"
+#include "io/mesh_io.h"
+#include "io/output_set.h"
 #include "io/svg_reader.h"
 #include "pattern/pattern_registry.h"
 #include "pattern/svg_pattern.h"
@@ -30,7 +33,8 @@ void checkKeys(const json& j, const std::string& origin, const std::string& path
     if (!allowed.count(k)) {
       std::string known;
       for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      fail(origin, (path.empty() ? "" : path + ".") + k, "unknown key (expected one of: " + known + ")");
+      fail(origin, (path.empty() ? "" : path + ".") + k,
+           "unknown key" + didYouMean(k, {allowed.begin(), allowed.end()}) + " (expected one of: " + known + ")");
     }
 }
 
@@ -52,31 +56,32 @@ Vec2 vec2(const json& j, const std::string& origin, const std::string& key) {
   return {number(j[0], origin, key + "[0]"), number(j[1], origin, key + "[1]")};
 }
 
-Camera cameraFromJson(const json& j, const std::string& origin) {
-  checkKeys(j, origin, "camera", {"eye", "target", "up", "fov_deg", "width", "height", "near", "far"});
+Camera cameraFromJson(const json& j, const std::string& origin, const std::string& path = "camera") {
+  checkKeys(j, origin, path, {"eye", "target", "up", "fov_deg", "width", "height", "near", "far"});
   Camera c;
   for (const char* req : {"eye", "target", "width", "height"})
-    if (!j.contains(req)) fail(origin, std::string("camera.") + req, "is required");
-  c.eye = vec3(j["eye"], origin, "camera.eye");
-  c.target = vec3(j["target"], origin, "camera.target");
-  if (j.contains("up")) c.up = vec3(j["up"], origin, "camera.up");
-  if (j.contains("fov_deg")) c.fovYDeg = number(j["fov_deg"], origin, "camera.fov_deg");
+    if (!j.contains(req)) fail(origin, path + "." + req, "is required");
+  c.eye = vec3(j["eye"], origin, path + ".eye");
+  c.target = vec3(j["target"], origin, path + ".target");
+  if (j.contains("up")) c.up = vec3(j["up"], origin, path + ".up");
+  if (j.contains("fov_deg")) c.fovYDeg = number(j["fov_deg"], origin, path + ".fov_deg");
   auto integer = [&](const char* k) {
-    const double v = number(j[k], origin, std::string("camera.") + k);
+    const double v = number(j[k], origin, path + "." + k);
     if (v != std::floor(v) || v < 16 || v > 16384)
-      fail(origin, std::string("camera.") + k, "must be a whole number of pixels in [16, 16384]");
+      fail(origin, path + "." + k, "must be a whole number of pixels in [16, 16384]");
     return int(v);
   };
   c.width = integer("width");
   c.height = integer("height");
-  if (j.contains("near")) c.nearPlane = number(j["near"], origin, "camera.near");
-  if (j.contains("far")) c.farPlane = number(j["far"], origin, "camera.far");
-  if (!(c.fovYDeg > 1 && c.fovYDeg < 170)) fail(origin, "camera.fov_deg", "must be in (1, 170)");
+  if (j.contains("near")) c.nearPlane = number(j["near"], origin, path + ".near");
+  if (j.contains("far")) c.farPlane = number(j["far"], origin, path + ".far");
+  c.fitPlanes = !j.contains("near") && !j.contains("far");
+  if (!(c.fovYDeg > 1 && c.fovYDeg < 170)) fail(origin, path + ".fov_deg", "must be in (1, 170)");
   if (!(c.nearPlane > 0 && c.farPlane > c.nearPlane))
-    fail(origin, "camera.near", "must be > 0 and less than camera.far");
-  if (glm::length(c.eye - c.target) <= 0) fail(origin, "camera.eye", "must differ from camera.target");
+    fail(origin, path + ".near", "must be > 0 and less than " + path + ".far");
+  if (glm::length(c.eye - c.target) <= 0) fail(origin, path + ".eye", "must differ from camera.target");
   if (glm::length(glm::cross(c.target - c.eye, c.up)) <= 1e-12 * glm::length(c.target - c.eye))
-    fail(origin, "camera.up", "must not be parallel to the view direction");
+    fail(origin, path + ".up", "must not be parallel to the view direction");
   return c;
 }
 
@@ -90,7 +95,8 @@ scene::MirrorSpec mirrorFromJson(const json& j, const std::string& origin, const
     m.plane = "given";
   }
   if (m.plane != "auto" && m.plane != "principal" && m.plane != "given")
-    fail(origin, path + ".plane", "must be \"auto\", \"principal\" or \"given\", got \"" + m.plane + "\"");
+    fail(origin, path + ".plane", "must be \"auto\", \"principal\" or \"given\", got \"" + m.plane + "\"" +
+                                      didYouMean(m.plane, {"auto", "principal", "given"}));
   if (j.contains("axis")) {
     if (m.plane != "principal") fail(origin, path + ".axis", "only goes with \"plane\": \"principal\"");
     const double a = number(j["axis"], origin, path + ".axis");
@@ -160,11 +166,12 @@ std::vector<scene::Anchor> curveFromJson(const json& c, const std::string& origi
 void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const std::string& origin,
                     const std::string& path) {
   const std::string rp = path + ".region";
-  checkKeys(r, origin, rp, {"mode", "k", "width", "curve", "boundary", "seed", "distance"});
+  checkKeys(r, origin, rp, {"mode", "k", "width", "curve", "boundary", "seed", "distance", "camera"});
   if (r.contains("mode")) {
     const std::string m = r["mode"].is_string() ? r["mode"].get<std::string>() : "";
     if (m != "circle" && m != "strip" && m != "boundary")
-      fail(origin, rp + ".mode", "must be \"circle\", \"strip\" or \"boundary\"");
+      fail(origin, rp + ".mode", "must be \"circle\", \"strip\" or \"boundary\", got " + r["mode"].dump() +
+                                     didYouMean(m, {"circle", "strip", "boundary"}));
     p.region.mode = m;
   }
   const std::string& mode = p.region.mode;
@@ -177,6 +184,11 @@ void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const st
   onlyWith("curve", "strip");
   onlyWith("boundary", "boundary");
   onlyWith("seed", "boundary");
+  if (r.contains("camera")) {
+    if (mode != "strip" && mode != "boundary")
+      fail(origin, rp + ".camera", "only goes with \"mode\": \"strip\" or \"boundary\" (the camera of their pixels)");
+    p.region.camera = cameraFromJson(r["camera"], origin, rp + ".camera");
+  }
   if (r.contains("k")) {
     p.region.k = number(r["k"], origin, rp + ".k");
     if (!(p.region.k >= 1.0 && p.region.k <= 10.0)) fail(origin, rp + ".k", "must be in [1, 10]");
@@ -184,7 +196,8 @@ void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const st
   if (r.contains("distance")) {
     const std::string d = r["distance"].is_string() ? r["distance"].get<std::string>() : "";
     if (d != "euclidean" && d != "geodesic")
-      fail(origin, rp + ".distance", "must be \"euclidean\" or \"geodesic\"");
+      fail(origin, rp + ".distance", "must be \"euclidean\" or \"geodesic\", got " + r["distance"].dump() +
+                                         didYouMean(d, {"euclidean", "geodesic"}));
     if (mode == "boundary") fail(origin, rp + ".distance", "does not go with mode boundary (the boundary decides the region)");
     p.region.distance = d;
   }
@@ -304,14 +317,14 @@ scene::Scene sceneFromJson(const json& j, const std::string& origin) {
 }
 
 json cameraToJson(const Camera& c) {
-  return {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
-          {"target", {c.target.x, c.target.y, c.target.z}},
-          {"up", {c.up.x, c.up.y, c.up.z}},
-          {"fov_deg", c.fovYDeg},
-          {"width", c.width},
-          {"height", c.height},
-          {"near", c.nearPlane},
-          {"far", c.farPlane}};
+  json j = {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
+            {"target", {c.target.x, c.target.y, c.target.z}},
+            {"up", {c.up.x, c.up.y, c.up.z}},
+            {"fov_deg", c.fovYDeg},
+            {"width", c.width},
+            {"height", c.height}};
+  if (!c.fitPlanes) j["near"] = c.nearPlane, j["far"] = c.farPlane;  // else fitted where drawn
+  return j;
 }
 
 json surfaceAnchorToJson(const scene::SurfaceAnchor& a) {
@@ -358,6 +371,7 @@ json sceneToJson(const scene::Scene& s) {
       pj["region"]["curve"] = curveJson(p.region.curve);
     }
     if (p.region.mode == "boundary") pj["region"]["boundary"] = curveJson(p.region.boundary);
+    if (p.region.camera) pj["region"]["camera"] = cameraToJson(*p.region.camera);
     if (!p.region.distance.empty()) pj["region"]["distance"] = p.region.distance;
     if (!p.svg.empty()) pj["svg"] = p.svg;
     if (p.mirror) {
@@ -516,6 +530,19 @@ void writeScene(const std::filesystem::path& path, const scene::Scene& s) {
 std::filesystem::path resolveMeshPath(const std::filesystem::path& sceneFile, const scene::Scene& s) {
   if (s.meshPath.is_absolute()) return s.meshPath;
   return sceneFile.parent_path() / s.meshPath;
+}
+
+std::filesystem::path existingMeshPath(const std::filesystem::path& sceneFile, const scene::Scene& s) {
+  const std::filesystem::path p = resolveMeshPath(sceneFile, s);
+  std::error_code ec;
+  if (std::filesystem::exists(p, ec)) return p;
+  std::vector<std::string> meshes;  // the folder's mesh files, for "did you mean"
+  for (const auto& e : std::filesystem::directory_iterator(p.parent_path().empty() ? "." : p.parent_path(), ec))
+    if (isReadableMeshExtension(lowerExtension(e.path()))) meshes.push_back(e.path().filename().string());
+  std::sort(meshes.begin(), meshes.end());
+  throw Error(ErrorCode::IoError, sceneFile.string() + ": mesh: \"" + s.meshPath.string() + "\": no such file (tried " +
+                                      std::filesystem::absolute(p).lexically_normal().string() + ")" +
+                                      didYouMean(p.filename().string(), meshes));
 }
 
 Look resolveLook(const std::filesystem::path& sceneFile, const scene::Scene& s) {

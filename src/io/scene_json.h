@@ -32,6 +32,10 @@ void writeScene(const std::filesystem::path& path, const scene::Scene& s);
 /// sceneDir) into Placement::svgDesign (readScene does this). Errors name origin and the key.
 void loadSvgDesigns(scene::Scene& s, const std::filesystem::path& sceneDir, const std::string& origin);
 
+/// resolveMeshPath, checked: a mesh that is not there is an error naming the scene file, its
+/// "mesh" key as written, the path tried and the nearest mesh file in that folder (IoError).
+std::filesystem::path existingMeshPath(const std::filesystem::path& sceneFile, const scene::Scene& s);
+
 /// The mesh path of a scene read from sceneFile, resolved against the scene's folder.
 std::filesystem::path resolveMeshPath(const std::filesystem::path& sceneFile,
                                       const scene::Scene& s);

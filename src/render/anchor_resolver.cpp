@@ -22,13 +22,16 @@ std::vector<scene::SurfaceAnchor> resolveAnchors(MeshRenderer& renderer, const s
       continue;
     }
     JZ_ASSERT(a.pixel.has_value(), "placement without anchor");
-    if (!frame) {
-      RenderOptions opt;
-      opt.parts.color = false;  // only depth and IDs are needed here
-      frame = renderer.render(s.camera, opt);
-    }
+    RenderOptions opt;
+    opt.parts.color = false;  // only depth and IDs are needed here
+    // A drawn region's own camera holds its seed's pixel too (scene.h: RegionSpec::camera).
+    const std::optional<Camera>& own = s.placements[i].region.camera;
+    std::optional<Frame> ownFrame;
+    if (own) ownFrame = renderer.render(*own, opt);
+    else if (!frame) frame = renderer.render(s.camera, opt);
+    const Camera& cam = own ? *own : s.camera;
     const int col = int(std::floor(a.pixel->x)), row = int(std::floor(a.pixel->y));
-    const auto pick = pickPixel(*frame, s.camera, col, row);
+    const auto pick = pickPixel(own ? *ownFrame : *frame, cam, col, row);
     if (!pick) {
       std::ostringstream os;
       os << "pixel (" << a.pixel->x << ", " << a.pixel->y << ") is on the background, not on the model";

@@ -12,7 +12,8 @@
 namespace jz::render {
 
 /// One surface anchor per placement of s, on base. The renderer must hold base (upload);
-/// it is drawn only if some placement has a pixel anchor. Throws jz::Error
+/// it is drawn only if some placement has a pixel anchor, at the scene camera or, for a
+/// placement whose region names one (RegionSpec::camera), at that camera. Throws jz::Error
 /// (PixelOnBackground: "placement 1: pixel (12, 40) is on the background, not on the model").
 /// Surface anchors pass through unchecked: scene::recompute checks their faces.
 /// errors: when given, a pixel that cannot be resolved does not throw: (*errors)[i] says why

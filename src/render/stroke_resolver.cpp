@@ -127,19 +127,25 @@ void resolveStrokes(MeshRenderer* renderer, const surface::Mesh& base, scene::Sc
   JZ_ASSERT(renderer != nullptr, "pixel strokes need the renderer");
   RenderOptions opt;
   opt.parts.color = false;
-  const Frame frame = renderer->render(s.camera, opt);
+  std::optional<Frame> sceneFrame;  // at the scene camera, once, if a stroke uses it
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     scene::RegionSpec& r = s.placements[i].region;
     const bool strip = r.mode == "strip";
     const std::vector<scene::Anchor>& pts = strip ? r.curve : r.boundary;
     if ((r.mode != "strip" && r.mode != "boundary") || pts.empty() || !pts.front().pixel) continue;
     const std::string key = strip ? "region.curve" : "region.boundary";
+    // A stroke drawn at its own camera (RegionSpec::camera) is read back at that camera.
+    std::optional<Frame> ownFrame;
+    if (r.camera) ownFrame = renderer->render(*r.camera, opt);
+    else if (!sceneFrame) sceneFrame = renderer->render(s.camera, opt);
+    const Frame& frame = r.camera ? *ownFrame : *sceneFrame;
+    const Camera& cam = r.camera ? *r.camera : s.camera;
     if (!errors) {
-      r.samples = resolveOne(frame, s.camera, base, pts, !strip, "placement " + std::to_string(i) + ": " + key);
+      r.samples = resolveOne(frame, cam, base, pts, !strip, "placement " + std::to_string(i) + ": " + key);
       continue;
     }
     try {
-      r.samples = resolveOne(frame, s.camera, base, pts, !strip, key);
+      r.samples = resolveOne(frame, cam, base, pts, !strip, key);
     } catch (const Error& e) {
       if (!e.isUserError()) throw;
       if ((*errors)[i].empty()) (*errors)[i] = e.what();

@@ -1,6 +1,6 @@
 #pragma once
 // Strokes drawn on screen (paper §4.2): a region's curve or boundary given as pixels of the
-// scene camera. The spline through the user's pixels is drawn in screen space (where the user
+// scene camera, or of the region's own camera (RegionSpec::camera: drawn where it is visible). The spline through the user's pixels is drawn in screen space (where the user
 // drew it), sampled every half pixel, and each sample is reverse-projected through the depth
 // and triangle-ID readback (like pixel anchors, anchor_resolver.h): the sample's ray meets the
 // triangle under it. Sampling in screen space keeps the curve the user saw; every sample is on

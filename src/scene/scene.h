@@ -62,6 +62,9 @@ struct RegionSpec {
   /// "euclidean" (the paper's 3D distance), "geodesic" (along the surface, heat method), or
   /// empty for the mode's default: euclidean for circle, geodesic for strip (README says why).
   std::string distance;
+  /// The camera whose pixels curve, boundary and a pixel seed (the anchor) are; empty = the
+  /// scene's camera. A boundary can so be drawn from where it is visible.
+  std::optional<Camera> camera;
   /// Filled when the scene is applied (render/stroke_resolver.h, scene/curve_resolution.h), not
   /// read from or written to files: the dense samples of curve / boundary, 3D points on the
   /// base mesh. Placement finds them again on the cut mesh by position.
