@@ -1,5 +1,6 @@
 #include "io/pattern_json.h"
 
+#include "pattern/default_ranges.h"
 #include "pattern/pattern_registry.h"
 
 namespace jz::io {
@@ -28,12 +29,19 @@ nlohmann::json patternsJson() {
                         {"min", s.minValue},
                         {"max", s.maxValue},
                         {"integer", s.integer}});
+    // The rules between parameters, and where the default layout stops building.
+    nlohmann::json buildable = nlohmann::json::object();
+    for (const pattern::BuildableRange& r : pattern::buildableRanges(p))
+      buildable[r.name] = {{"min", r.lo}, {"max", r.hi}, {"whole_range", r.whole}};
     all.push_back({{"id", p.id},
                    {"title", p.title},
                    {"description", p.description},
                    {"points", pointsUseName(p.points)},
                    {"needsRegion", p.needsRegion},
-                   {"params", params}});
+                   {"params", params},
+                   {"constraints", p.constraints},
+                   {"overlap_advice", p.overlapAdvice},
+                   {"buildable_at_defaults", buildable}});
   }
   return all;
 }

@@ -45,6 +45,7 @@ PatternInfo crescentRegionInfo() {
   info.needsRegion = true;
   info.points = PointsUse::Outline;
   info.overlapAdvice = "make d_s or the gap larger, or camber or l_w smaller";
+  info.constraints = {"gap < l_cs: a crescent's base (l_cs - gap) is longer than zero"};
   return info;
 }
 

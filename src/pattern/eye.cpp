@@ -54,6 +54,10 @@ PatternInfo eye1Info() {
                    "and two crescents above and below it.",
                    crossParams()};
   info.overlapAdvice = "make l_w or r_e smaller, or w_e or gap larger";
+  info.constraints = {"w_e > gap: the cross line is longer than the horn gap",
+                      "w_e >= gap + l_w: else the crescents would overlap",
+                      "r_e <= (distance from the centre to the crescents) - min_width: the pupil keeps a paper "
+                      "bridge to the crescents"};
   info.params.insert(info.params.begin() + 2,
                      ParamSpec{"r_e", "radius of the centre circle (pupil)", "model units", 0.1,
                                0.005, 0.5});
@@ -85,6 +89,8 @@ PatternInfo eye2Info() {
                    "crescents left and right of the centre.",
                    crossParams()};
   info.overlapAdvice = "make l_w smaller, or w_e or gap larger";
+  info.constraints = {"w_e > gap: the cross line is longer than the horn gap",
+                      "w_e >= gap + l_w: else the crescents would overlap"};
   return info;
 }
 

@@ -24,6 +24,7 @@ PatternInfo mouthInfo() {
               common::gap(0.03),
           }};
   info.overlapAdvice = "make gap larger, or l_w, c_l, c_u or r_d smaller";
+  info.constraints = {"gap < w_m / 2: the lips meet the corners on either side of the gap"};
   return info;
 }
 

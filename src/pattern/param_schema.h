@@ -36,6 +36,10 @@ struct PatternInfo {
   /// What to change when the pattern's holes overlap or enclose paper, e.g. "make l_w or n
   /// smaller" (the manufacturability check's advice).
   std::string overlapAdvice;
+  /// The rules between parameters that the build checks and refuses with a message, as
+  /// formulas in the parameter names ("w_e >= gap + l_w: the crescents would overlap").
+  /// Every pattern also keeps the manufacturability check (min_width) whatever its rules.
+  std::vector<std::string> constraints;
   bool takesPoints() const { return points != PointsUse::None; }
   bool followsCurve() const { return points == PointsUse::Stroke || points == PointsUse::CentralLine; }
 };

@@ -25,6 +25,8 @@ PatternInfo sawtoothInfo() {
               common::toothHeight(0.12, "tooth height"),
           }};
   info.overlapAdvice = "make w_t smaller or n_t smaller";
+  info.constraints = {"w_t <= 0.2 * l_cs when n_t > 1: the end teeth stand on the back, not past its horns "
+                      "(the teeth span the middle 80% of the back)"};
   info.points = PointsUse::CentralLine;
   return info;
 }
