@@ -12,6 +12,7 @@
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
+#include "scene/growth_cap.h"
 #include "surface/boundary_region.h"
 #include "surface/region_defects.h"
 #include "surface/strip_region.h"
@@ -207,13 +208,18 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
   const surface::FaceDistanceFn field = timed(options, &StageTimes::region, [&] {
     return options.curveDistance ? options.curveDistance(surface::curvePositions(curve)) : surface::FaceDistanceFn{};
   });
+  GrowthCap cap(mesh, options);
   for (int step = 0; step <= options.maxGrowSteps; ++step, width *= 1.25) {
     surface::Region region = timed(options, &StageTimes::region, [&] {
       surface::StripRegion strip = surface::growStripRegion(mesh, curve, width, dist, &visited, field);
       surface::fillRegionHoles(mesh, strip.region, std::max<std::size_t>(8, strip.region.faces.size() / 8), &visited);
-      checkTopology(mesh, strip.region, p, false);
       return std::move(strip.region);
     });
+    if (step > 0 && cap.exceeded(region)) {
+      lastProblem += "; " + GrowthCap::why();
+      break;
+    }
+    timed(options, &StageTimes::region, [&] { checkTopology(mesh, region, p, false); });
     PlaceReport rep;
     param::Chart chart = timed(options, &StageTimes::lscm, [&] { return flatten(mesh, region, mid, options, rep); });
     if (lastProblem = timed(options, &StageTimes::fit, [&] { return chartProblem(mesh, chart); }); !lastProblem.empty())
@@ -324,6 +330,7 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
   double k = p.region.k;
   std::string lastProblem;
   std::size_t lastFaces = 0;
+  GrowthCap cap(mesh, options);
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
     const double radius = k * result.report.patternRadius;
     surface::Region region = timed(options, &StageTimes::region, [&] {
@@ -340,6 +347,10 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
                       " after scale) does not fit the whole surface its geodesic region reaches (" +
                       std::to_string(lastFaces) + " faces): " + lastProblem);
     lastFaces = region.faces.size();
+    if (step > 0 && cap.exceeded(region)) {
+      lastProblem += "; " + GrowthCap::why();
+      break;
+    }
     timed(options, &StageTimes::region, [&] { checkTopology(mesh, region, p, false); });
     PlaceReport rep = result.report;
     param::Chart chart = timed(options, &StageTimes::lscm, [&] { return flatten(mesh, region, centre, options, rep); });
