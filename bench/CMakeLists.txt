@@ -16,7 +16,7 @@ endforeach()
 if(TARGET bench_lscm)
   target_link_libraries(bench_lscm PRIVATE CGAL::CGAL)
 endif()
-# The viewer benchmark drives `jianzhi view` under xvfb-run and times the session in-process.
+# The viewer benchmark drives `jianzhi view` under xvfb-run and times its edits in-process.
 if(TARGET bench_viewer)
   target_link_libraries(bench_viewer PRIVATE jz_app)
   target_compile_definitions(bench_viewer PRIVATE JZ_BINARY="$<TARGET_FILE:jianzhi>")
@@ -31,7 +31,13 @@ endif()
 if(TARGET bench_pattern)
   target_link_libraries(bench_pattern PRIVATE CGAL::CGAL)
 endif()
-# The engine benchmark measures CGAL's corefinement (PMP) as the global baseline.
+# The CDT benchmark builds CGAL's other triangulations of the same inputs beside geom2's.
+if(TARGET bench_cdt)
+  target_link_libraries(bench_cdt PRIVATE CGAL::CGAL)
+endif()
+# The engine benchmark measures CGAL's corefinement (PMP) as the global baseline, and
+# Manifold through tools/manifold_difference.mjs (npm's manifold-3d in .gl/node).
 if(TARGET bench_engine)
   target_link_libraries(bench_engine PRIVATE CGAL::CGAL)
+  target_compile_definitions(bench_engine PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

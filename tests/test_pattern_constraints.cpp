@@ -1,7 +1,7 @@
 // Each pattern publishes the rules between its parameters and, where its default layout is
 // cheap to build, where it stops building as one parameter moves (pattern/default_ranges.h):
 // the published ends build and just past them the pattern is refused; `patterns --json` and
-// docs/pattern_rules.md carry them.
+// docs/patterns.md (the pattern reference) carry them.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -74,14 +74,14 @@ TEST(PatternConstraints, PatternsJsonAndTheDocsCarryThem) {
   const test::CliResult r = test::runCli("patterns --json", false);
   ASSERT_EQ(r.code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
-  std::ifstream f(std::string(JZ_SOURCE_DIR) + "/docs/pattern_rules.md");
+  std::ifstream f(std::string(JZ_SOURCE_DIR) + "/docs/patterns.md");
   const std::string doc((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(doc.empty());
   bool anyRange = false;
   for (const auto& p : j) {
     const auto& info = pattern::patternInfo(p["id"].get<std::string>());
     EXPECT_EQ(p["constraints"].get<std::vector<std::string>>(), info.constraints) << p["id"];
-    for (const auto& c : info.constraints) EXPECT_NE(doc.find(c), std::string::npos) << "docs/pattern_rules.md lacks: " << c;
+    for (const auto& c : info.constraints) EXPECT_NE(doc.find(c), std::string::npos) << "docs/patterns.md lacks: " << c;
     EXPECT_NE(doc.find("`" + info.id + "`"), std::string::npos) << info.id;
     for (const auto& [name, range] : p["buildable_at_defaults"].items()) {
       anyRange = true;

@@ -25,73 +25,8 @@ void forEachLoop(const geom2::PolygonSet& set, F&& f) {
   }
 }
 
-}  // namespace
-
-std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,
-                              double clearance) {
-  const geom2::TriangleLocator locator(chart.uv, chart.triangles);
-  const auto border = chart.borderEdges();
-  // A zero clearance still keeps the pattern off the border: touching it would split a
-  // border edge and the patch would no longer weld to its neighbours.
-  geom2::Box2 chartBox;
-  for (const Vec2& p : chart.uv) chartBox.extend(p);
-  clearance = std::max(clearance, 1e-9 * glm::length(chartBox.hi - chartBox.lo));
-  std::ostringstream why;
-  std::size_t outside = 0, crossing = 0, tooClose = 0;
-  double closest = std::numeric_limits<double>::max();
-  forEachLoop(pattern, [&](const Loop& loop) {
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
-      // A tolerance of round-off size: a vertex on an interior chart edge must not fall
-      // between its two triangles (outside the chart, 1e-12 of its diagonal is still within
-      // the clearance below, so nothing outside passes).
-      if (!locator.locate(a, 1e-12)) ++outside;
-      const geom2::Box2 eb{glm::min(a, b), glm::max(a, b)};
-      for (const auto& [u, v] : border) {
-        const Vec2 c = chart.uv[u], d = chart.uv[v];
-        const double dist = geom2::pointSegmentDistance(a, c, d);
-        closest = std::min(closest, dist);
-        if (dist <= clearance) ++tooClose;
-        if (std::max(c.x, d.x) < eb.lo.x || std::min(c.x, d.x) > eb.hi.x ||
-            std::max(c.y, d.y) < eb.lo.y || std::min(c.y, d.y) > eb.hi.y)
-          continue;
-        if (geom2::segmentsIntersect(a, b, c, d)) ++crossing;
-      }
-    }
-  });
-  if (outside == 0 && crossing == 0 && tooClose == 0) return {};
-  why << "the pattern leaves its surface region (" << outside << " vertices outside, "
-      << crossing << " edges crossing the region border, " << tooClose
-      << " vertices closer than the clearance " << clearance << " to it; closest " << closest
-      << ")";
-  return why.str();
-}
-
-namespace {
-
-// Closed segment-triangle contact in 2D, inflated by eps: conservative, so a triangle the
-// pattern touches is never missed (a spare one costs only its retriangulation).
-bool segmentTouchesTriangle(const Vec2& a, const Vec2& b, const Vec2& t0, const Vec2& t1,
-                            const Vec2& t2, double eps) {
-  auto inside = [&](const Vec2& p) {
-    const double d = cross2(t1 - t0, t2 - t0);
-    if (d == 0) return false;
-    const double w1 = cross2(p - t0, t2 - t0) / d, w2 = cross2(t1 - t0, p - t0) / d;
-    return w1 >= 0 && w2 >= 0 && w1 + w2 <= 1;
-  };
-  if (inside(a) || inside(b)) return true;
-  const std::array<Vec2, 3> t{t0, t1, t2};
-  for (int k = 0; k < 3; ++k) {
-    const Vec2 c = t[k], d = t[(k + 1) % 3];
-    if (geom2::segmentsIntersect(a, b, c, d)) return true;
-    if (geom2::pointSegmentDistance(a, c, d) <= eps || geom2::pointSegmentDistance(b, c, d) <= eps ||
-        geom2::pointSegmentDistance(c, a, b) <= eps || geom2::pointSegmentDistance(d, a, b) <= eps)
-      return true;
-  }
-  return false;
-}
-
-// The pattern's edges in a uniform grid, for "which edges come near this triangle".
+// Segments in a uniform grid, for "which edges come near this box" (the pattern's edges
+// near a chart triangle, the chart border near a pattern edge).
 class EdgeGrid {
  public:
   EdgeGrid(std::vector<std::pair<Vec2, Vec2>> edges, double pad) : edges_(std::move(edges)) {
@@ -138,10 +73,13 @@ class EdgeGrid {
       for (int x = x0; x <= x1; ++x) f(cells_[std::size_t(y) * nx_ + x]);
   }
   void range(const geom2::Box2& b, double pad, int& x0, int& x1, int& y0, int& y1) const {
-    x0 = std::clamp(int(std::floor((b.lo.x - pad - box_.lo.x) / cell_.x)), 0, nx_ - 1);
-    x1 = std::clamp(int(std::floor((b.hi.x + pad - box_.lo.x) / cell_.x)), 0, nx_ - 1);
-    y0 = std::clamp(int(std::floor((b.lo.y - pad - box_.lo.y) / cell_.y)), 0, ny_ - 1);
-    y1 = std::clamp(int(std::floor((b.hi.y + pad - box_.lo.y) / cell_.y)), 0, ny_ - 1);
+    // Clamped as doubles: a pattern far out (or not finite) must not reach the conversion
+    // to int, undefined beyond its range.
+    auto cell = [](double v, int n) { return v >= 0 ? (v < n - 1 ? int(v) : n - 1) : 0; };
+    x0 = cell(std::floor((b.lo.x - pad - box_.lo.x) / cell_.x), nx_);
+    x1 = cell(std::floor((b.hi.x + pad - box_.lo.x) / cell_.x), nx_);
+    y0 = cell(std::floor((b.lo.y - pad - box_.lo.y) / cell_.y), ny_);
+    y1 = cell(std::floor((b.hi.y + pad - box_.lo.y) / cell_.y), ny_);
   }
   std::vector<std::pair<Vec2, Vec2>> edges_;
   geom2::Box2 box_;
@@ -150,24 +88,150 @@ class EdgeGrid {
   std::vector<std::vector<int>> cells_;
 };
 
+}  // namespace
+
+std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,
+                              double clearance) {
+  const geom2::TriangleLocator locator(chart.uv, chart.triangles);
+  const auto border = chart.borderEdges();
+  // A zero clearance still keeps the pattern off the border: touching it would split a
+  // border edge and the patch would no longer weld to its neighbours.
+  geom2::Box2 chartBox;
+  for (const Vec2& p : chart.uv) chartBox.extend(p);
+  clearance = std::max(clearance, 1e-9 * glm::length(chartBox.hi - chartBox.lo));
+  std::ostringstream why;
+  std::size_t outside = 0, crossing = 0, tooClose = 0;
+  // The border edges near each pattern edge (its box padded by the clearance) from a grid:
+  // every pair that can be within the clearance or cross is among them, so the counts are
+  // those of all pairs, in time proportional to the pattern and the border.
+  std::vector<std::pair<Vec2, Vec2>> borderSegments;
+  borderSegments.reserve(border.size());
+  for (const auto& [u, v] : border) borderSegments.emplace_back(chart.uv[u], chart.uv[v]);
+  const EdgeGrid borderGrid(borderSegments, 0.0);
+  std::vector<std::size_t> seen(border.size(), std::size_t(-1));
+  std::size_t edgeIndex = 0;
+  forEachLoop(pattern, [&](const Loop& loop) {
+    for (std::size_t i = 0; i < loop.size(); ++i, ++edgeIndex) {
+      const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
+      // A tolerance of round-off size: a vertex on an interior chart edge must not fall
+      // between its two triangles (outside the chart, 1e-12 of its diagonal is still within
+      // the clearance below, so nothing outside passes).
+      if (!locator.locate(a, 1e-12)) ++outside;
+      const geom2::Box2 eb{glm::min(a, b), glm::max(a, b)};
+      borderGrid.query(eb, clearance, [&](int e, const std::pair<Vec2, Vec2>& cd) {
+        if (seen[std::size_t(e)] == edgeIndex) return;
+        seen[std::size_t(e)] = edgeIndex;
+        const Vec2 c = cd.first, d = cd.second;
+        if (geom2::pointSegmentDistance(a, c, d) <= clearance) ++tooClose;
+        if (std::max(c.x, d.x) < eb.lo.x || std::min(c.x, d.x) > eb.hi.x ||
+            std::max(c.y, d.y) < eb.lo.y || std::min(c.y, d.y) > eb.hi.y)
+          return;
+        if (geom2::segmentsIntersect(a, b, c, d)) ++crossing;
+      });
+    }
+  });
+  if (outside == 0 && crossing == 0 && tooClose == 0) return {};
+  // Refused: the closest approach for the message, over all pairs.
+  double closest = std::numeric_limits<double>::max();
+  forEachLoop(pattern, [&](const Loop& loop) {
+    for (const Vec2& a : loop)
+      for (const auto& [c, d] : borderSegments) closest = std::min(closest, geom2::pointSegmentDistance(a, c, d));
+  });
+  why << "the pattern leaves its surface region (" << outside << " vertices outside, "
+      << crossing << " edges crossing the region border, " << tooClose
+      << " vertices closer than the clearance " << clearance << " to it; closest " << closest
+      << ")";
+  return why.str();
+}
+
+namespace {
+
+// Closed segment-triangle contact in 2D, inflated by eps: conservative, so a triangle the
+// pattern touches is never missed (a spare one costs only its retriangulation).
+bool segmentTouchesTriangle(const Vec2& a, const Vec2& b, const Vec2& t0, const Vec2& t1,
+                            const Vec2& t2, double eps) {
+  auto inside = [&](const Vec2& p) {
+    const double d = cross2(t1 - t0, t2 - t0);
+    if (d == 0) return false;
+    const double w1 = cross2(p - t0, t2 - t0) / d, w2 = cross2(t1 - t0, p - t0) / d;
+    return w1 >= 0 && w2 >= 0 && w1 + w2 <= 1;
+  };
+  if (inside(a) || inside(b)) return true;
+  const std::array<Vec2, 3> t{t0, t1, t2};
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 c = t[k], d = t[(k + 1) % 3];
+    if (geom2::segmentsIntersect(a, b, c, d)) return true;
+    if (geom2::pointSegmentDistance(a, c, d) <= eps || geom2::pointSegmentDistance(b, c, d) <= eps ||
+        geom2::pointSegmentDistance(c, a, b) <= eps || geom2::pointSegmentDistance(d, a, b) <= eps)
+      return true;
+  }
+  return false;
+}
+
+// The one or two chart triangles on each edge, in an open-addressing table (charts reach
+// 100k triangles; a node per edge would cost more than the rest of the plan).
+class EdgeTriangles {
+ public:
+  // Of the triangles t with use[t] (an edge with one of them only is taken for a border).
+  EdgeTriangles(const std::vector<std::array<int, 3>>& triangles, const std::vector<char>& use, std::size_t used) {
+    std::size_t capacity = 64;
+    while (capacity < 4 * used) capacity *= 2;
+    mask_ = capacity - 1;
+    keys_.assign(capacity, kEmpty);
+    tris_.assign(capacity, {-1, -1});
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      if (use[t])
+        for (int k = 0; k < 3; ++k) {
+          auto& two = tris_[slot(key(triangles[t][k], triangles[t][(k + 1) % 3]), true)];
+          (two[0] < 0 ? two[0] : two[1]) = int(t);
+        }
+  }
+  // The triangles on edge ab (the second -1 on the border). Precondition: ab is an edge.
+  [[nodiscard]] const std::array<int, 2>& at(int a, int b) const { return tris_[slot(key(a, b), false)]; }
+  template <typename F>
+  void forEachBorderEdge(F&& f) const {
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+      if (keys_[i] != kEmpty && tris_[i][1] < 0) f(int(keys_[i] >> 32), int(keys_[i] & 0xffffffffu));
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
+  static std::uint64_t key(int a, int b) {
+    return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
+  }
+  std::size_t slot(std::uint64_t k, bool insert) {
+    std::size_t i = std::size_t((k * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
+    while (keys_[i] != k) {
+      if (keys_[i] == kEmpty) {
+        if (insert) keys_[i] = k;
+        break;
+      }
+      i = (i + 1) & mask_;
+    }
+    return i;
+  }
+  [[nodiscard]] std::size_t slot(std::uint64_t k, bool) const {
+    std::size_t i = std::size_t((k * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
+    while (keys_[i] != k && keys_[i] != kEmpty) i = (i + 1) & mask_;
+    return i;
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::array<int, 2>> tris_;
+  std::size_t mask_ = 0;
+};
+
 double triangleArea3(const std::array<Vec3, 3>& p) {
   return 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
 }
 
-}  // namespace
+// Tags of the band CDT's constraints: band border edges (bit 0) and pattern edges (bit 1)
+// bound the two domains; the band border is chart border or an edge shared with an untouched
+// piece.
+constexpr std::uint32_t kBorder = 1, kPattern = 2;
 
-CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
-                const geom2::PolygonSet& pattern, const CutOptions& options) {
-  JZ_ASSERT(chart.uv.size() == chart.vertices.size(), "chart has no uv");
-  if (!options.fitChecked)
-    if (const std::string problem = patternFitProblem(chart, pattern, options.clearance);
-        !problem.empty())
-      throw Error(ErrorCode::PatternDoesNotFit, problem);
+// Per chart triangle: a pattern edge touches it (closed, inflated by a round-off eps).
+std::vector<char> bandTriangles(const param::Chart& chart, const geom2::PolygonSet& pattern) {
   const std::size_t nTri = chart.triangles.size();
-  CutPlan plan;
-  plan.regionFaces = nTri;
-
-  // 1. The band: chart triangles a pattern edge touches (closed, inflated by eps).
   geom2::Box2 chartBox;
   for (const Vec2& p : chart.uv) chartBox.extend(p);
   const double eps = 1e-9 * glm::length(chartBox.hi - chartBox.lo);
@@ -198,65 +262,13 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
     });
     inBand[t] = hit;
   }
+  return inBand;
+}
 
-  // 2. The other triangles, in edge-connected pieces that no pattern edge touches: each piece
-  //    is wholly inside the pattern or wholly outside; one centroid decides.
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edgeTris;
-  edgeTris.reserve(nTri * 2);
-  auto edgeKey = [](int a, int b) {
-    return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
-  };
-  for (std::size_t t = 0; t < nTri; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const auto& tri = chart.triangles[t];
-      auto [it, fresh] = edgeTris.try_emplace(edgeKey(tri[k], tri[(k + 1) % 3]), std::array<int, 2>{int(t), -1});
-      if (!fresh) it->second[1] = int(t);
-    }
-  // Chart border edges inside the pattern mean the pattern covers a hole of the region (a
-  // hole of the mesh or an earlier cut): not surface, so it cannot be cut there.
-  const geom2::Box2 patternBox = geom2::bounds(pattern);
-  for (const auto& [key, tris] : edgeTris) {
-    if (tris[1] >= 0) continue;
-    const Vec2 m = 0.5 * (chart.uv[int(key >> 32)] + chart.uv[int(key & 0xffffffffu)]);
-    if (patternBox.contains(m) && geom2::contains(pattern, m))
-      throw Error(ErrorCode::PatternDoesNotFit,
-                  "the pattern covers part of the surface outside its region (a hole in the mesh or an earlier cut)");
-  }
-  std::vector<char> inside(nTri, 0);
-  {
-    std::vector<int> piece(nTri, -1);
-    std::vector<int> stack;
-    int pieces = 0;
-    for (std::size_t s0 = 0; s0 < nTri; ++s0) {
-      if (inBand[s0] || piece[s0] >= 0) continue;
-      const auto& t0 = chart.triangles[s0];
-      const Vec2 c = (chart.uv[t0[0]] + chart.uv[t0[1]] + chart.uv[t0[2]]) / 3.0;
-      const bool in = patternBox.contains(c) && geom2::contains(pattern, c);
-      stack.assign(1, int(s0));
-      piece[s0] = pieces;
-      while (!stack.empty()) {
-        const int t = stack.back();
-        stack.pop_back();
-        inside[std::size_t(t)] = in;
-        const auto& tri = chart.triangles[std::size_t(t)];
-        for (int k = 0; k < 3; ++k) {
-          const auto& two = edgeTris.at(edgeKey(tri[k], tri[(k + 1) % 3]));
-          const int u = two[0] == t ? two[1] : two[0];
-          if (u < 0 || inBand[std::size_t(u)] || piece[std::size_t(u)] >= 0) continue;
-          piece[std::size_t(u)] = pieces;
-          stack.push_back(u);
-        }
-      }
-      ++pieces;
-    }
-  }
-
-  // 3. CDT input: band vertices first (band-local numbering in chart order), then pattern
-  //    vertices. Tags: band border edges (bit 0) and pattern edges (bit 1) bound the two
-  //    domains; the band border is chart border or an edge shared with an untouched piece.
-  constexpr std::uint32_t kBorder = 1, kPattern = 2;
-  param::Chart band;  // the band as a chart of its own (faces, local vertices, uv)
-  for (std::size_t t = 0; t < nTri; ++t) {
+// The band as a chart of its own: its faces, local vertices (in chart order) and uv.
+param::Chart bandChart(const param::Chart& chart, const std::vector<char>& inBand) {
+  param::Chart band;
+  for (std::size_t t = 0; t < chart.triangles.size(); ++t) {
     if (!inBand[t]) continue;
     std::array<int, 3> local{};
     for (int k = 0; k < 3; ++k) {
@@ -271,6 +283,121 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
     band.faces.push_back(chart.faces[t]);
     band.triangles.push_back(local);
   }
+  return band;
+}
+
+// CDT input: band vertices first (band-local numbering), then pattern vertices; every band
+// edge and every pattern edge a constraint.
+geom2::CdtInput cdtInputOf(const param::Chart& band, const geom2::PolygonSet& pattern) {
+  geom2::CdtInput in;
+  in.points = band.uv;
+  {
+    std::vector<std::uint64_t> edges, border;
+    edges.reserve(3 * band.triangles.size());
+    for (const auto& t : band.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const int a = t[k], b = t[(k + 1) % 3];
+        edges.push_back((std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b)));
+      }
+    std::sort(edges.begin(), edges.end());
+    // Sorted, each edge once; those that occur once are the band's border.
+    for (std::size_t i = 0; i < edges.size();) {
+      std::size_t j = i + 1;
+      while (j < edges.size() && edges[j] == edges[i]) ++j;
+      in.constraints.emplace_back(int(edges[i] >> 32), int(edges[i] & 0xffffffffu));
+      in.tags.push_back(j - i == 1 ? kBorder : 0u);
+      i = j;
+    }
+  }
+  forEachLoop(pattern, [&](const Loop& loop) {
+    const int base = int(in.points.size());
+    in.points.insert(in.points.end(), loop.begin(), loop.end());
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      in.constraints.emplace_back(base + int(i), base + int((i + 1) % loop.size()));
+      in.tags.push_back(kPattern);
+    }
+  });
+  return in;
+}
+
+}  // namespace
+
+geom2::CdtInput bandCdtInput(const param::Chart& chart, const geom2::PolygonSet& pattern) {
+  return cdtInputOf(bandChart(chart, bandTriangles(chart, pattern)), pattern);
+}
+
+CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
+                const geom2::PolygonSet& pattern, const CutOptions& options) {
+  JZ_ASSERT(chart.uv.size() == chart.vertices.size(), "chart has no uv");
+  if (!options.fitChecked)
+    if (const std::string problem = patternFitProblem(chart, pattern, options.clearance);
+        !problem.empty())
+      throw Error(ErrorCode::PatternDoesNotFit, problem);
+  const std::size_t nTri = chart.triangles.size();
+  CutPlan plan;
+  plan.regionFaces = nTri;
+
+  // 1. The band: chart triangles a pattern edge touches (closed, inflated by eps).
+  const std::vector<char> inBand = bandTriangles(chart, pattern);
+
+  // 2. The other triangles, in edge-connected pieces that no pattern edge touches: each piece
+  //    is wholly inside the pattern or wholly outside; one centroid decides. Only triangles
+  //    whose box meets the pattern's can be inside: the pieces are taken among those (a part
+  //    of a piece is inside or outside as the whole is), and an edge to one of the others,
+  //    whose box misses the pattern's, is never inside it.
+  const geom2::Box2 patternBox = geom2::bounds(pattern);
+  std::vector<char> near(nTri, 0);
+  std::size_t nearCount = 0;
+  for (std::size_t t = 0; t < nTri; ++t) {
+    const auto& tri = chart.triangles[t];
+    geom2::Box2 tb;
+    for (int k = 0; k < 3; ++k) tb.extend(chart.uv[std::size_t(tri[k])]);
+    near[t] = !(tb.hi.x < patternBox.lo.x || tb.lo.x > patternBox.hi.x || tb.hi.y < patternBox.lo.y ||
+                tb.lo.y > patternBox.hi.y);
+    nearCount += near[t];
+  }
+  const EdgeTriangles edgeTris(chart.triangles, near, nearCount);
+  // Chart border edges inside the pattern mean the pattern covers a hole of the region (a
+  // hole of the mesh or an earlier cut): not surface, so it cannot be cut there.
+  edgeTris.forEachBorderEdge([&](int a, int b) {
+    const Vec2 m = 0.5 * (chart.uv[std::size_t(a)] + chart.uv[std::size_t(b)]);
+    if (patternBox.contains(m) && geom2::contains(pattern, m))
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "the pattern covers part of the surface outside its region (a hole in the mesh or an earlier cut)");
+  });
+  std::vector<char> inside(nTri, 0);
+  {
+    std::vector<int> piece(nTri, -1);
+    std::vector<int> stack;
+    int pieces = 0;
+    for (std::size_t s0 = 0; s0 < nTri; ++s0) {
+      if (!near[s0] || inBand[s0] || piece[s0] >= 0) continue;
+      const auto& t0 = chart.triangles[s0];
+      const Vec2 c = (chart.uv[t0[0]] + chart.uv[t0[1]] + chart.uv[t0[2]]) / 3.0;
+      const bool in = patternBox.contains(c) && geom2::contains(pattern, c);
+      stack.assign(1, int(s0));
+      piece[s0] = pieces;
+      while (!stack.empty()) {
+        const int t = stack.back();
+        stack.pop_back();
+        inside[std::size_t(t)] = in;
+        const auto& tri = chart.triangles[std::size_t(t)];
+        for (int k = 0; k < 3; ++k) {
+          const auto& two = edgeTris.at(tri[k], tri[(k + 1) % 3]);
+          const int u = two[0] == t ? two[1] : two[0];
+          if (u < 0 || inBand[std::size_t(u)] || piece[std::size_t(u)] >= 0) continue;
+          piece[std::size_t(u)] = pieces;
+          stack.push_back(u);
+        }
+      }
+      ++pieces;
+    }
+  }
+
+  // 3. CDT input: band vertices first (band-local numbering in chart order), then pattern
+  //    vertices. Tags: band border edges (bit 0) and pattern edges (bit 1) bound the two
+  //    domains; the band border is chart border or an edge shared with an untouched piece.
+  const param::Chart band = bandChart(chart, inBand);
   plan.bandFaces = band.faces.size();
   surface::FaceReplacement& rep = plan.replacement;
   for (std::size_t t = 0; t < nTri; ++t)
@@ -283,32 +410,10 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
   }
   if (band.faces.empty()) return plan;  // nothing crosses: the pattern covers whole faces only
 
-  geom2::CdtInput in;
-  in.points = band.uv;
-  const auto bandBorder = band.borderEdges();
-  {
-    std::set<std::pair<int, int>> edges;
-    for (const auto& t : band.triangles)
-      for (int k = 0; k < 3; ++k) {
-        const int a = t[k], b = t[(k + 1) % 3];
-        edges.insert({std::min(a, b), std::max(a, b)});
-      }
-    const std::set<std::pair<int, int>> borderSet(bandBorder.begin(), bandBorder.end());
-    for (const auto& e : edges) {
-      in.constraints.push_back(e);
-      in.tags.push_back(borderSet.count(e) ? kBorder : 0u);
-    }
-  }
+  const geom2::CdtInput in = cdtInputOf(band, pattern);
   const int nBand = int(band.uv.size());
-  forEachLoop(pattern, [&](const Loop& loop) {
-    const int base = int(in.points.size());
-    in.points.insert(in.points.end(), loop.begin(), loop.end());
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      in.constraints.emplace_back(base + int(i), base + int((i + 1) % loop.size()));
-      in.tags.push_back(kPattern);
-    }
-  });
-  const geom2::CdtResult cdt = geom2::constrainedDelaunay(in);
+  const geom2::CdtResult cdt = geom2::constrainedDelaunay(in, options.cdtMethod);
+  plan.cdtExact = cdt.method == geom2::CdtMethod::Exact;
 
   // The band border must come through untouched, so the patch welds back.
   for (std::size_t c = 0; c < in.constraints.size(); ++c)
