@@ -40,16 +40,19 @@ jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann
           PRIVATE_DEPS PkgConfig::stb tinyxml2::tinyxml2 TinyGLTF::TinyGLTF ZLIB::ZLIB)
 jz_module(gpu DEPS jz_core Vulkan::Vulkan)
 jz_module(render DEPS jz_gpu jz_scene jz_surface)
+# What a cut produces, as every front end writes and draws it: the cut mesh file by extension
+# (with the paper shell) and a mesh drawn in a look.
+jz_module(output DEPS jz_render jz_io jz_trim)
 # The interactive viewer: the only module with GLFW and Dear ImGui (Debian's libimgui.a holds
 # the GLFW and Vulkan backends).
-jz_module(app DEPS jz_render jz_scene jz_io jz_anim PRIVATE_DEPS PkgConfig::imgui glfw)
+jz_module(app DEPS jz_output jz_render jz_scene jz_io jz_anim PRIVATE_DEPS PkgConfig::imgui glfw)
 
 file(GLOB gpu_shaders CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
      ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/compute/*.comp)
 jz_add_shaders(TARGET jz_gpu SOURCES ${gpu_shaders})
 
 # The headless commands of build/jianzhi (all but `view`).
-jz_module(cli DEPS jz_render jz_io jz_scene jz_anim CLI11::CLI11)
+jz_module(cli DEPS jz_output jz_render jz_io jz_scene jz_anim CLI11::CLI11)
 target_compile_definitions(jz_cli PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The top layer: build/jianzhi's main, its command table and `view`. The only code that may

@@ -1,34 +1,14 @@
 #include "app/scene_files.h"
 
 #include "core/error.h"
-#include "io/gltf_writer.h"
-#include "io/mesh_io.h"
 #include "io/scene_json.h"
+#include "output/cut_mesh_file.h"
 #include "pattern/param_schema.h"
-#include "trim/paper_shell.h"
 
 namespace jz::app {
 
 void writeCutMeshFile(const std::filesystem::path& path, const surface::Mesh& mesh, const Look& look) {
-  // As `jianzhi apply -o` writes it (cli/look_options.h, writeCutMesh): the same bytes for the
-  // same mesh and look.
-  const std::string ext = path.extension().string();
-  const bool gltf = ext == ".gltf" || ext == ".glb";
-  if (!gltf && ext != ".obj" && ext != ".ply")
-    throw Error(ErrorCode::InvalidArgument, path.string() + ": the cut mesh must end in .obj, .ply, .gltf or .glb");
-  const surface::Mesh* out = &mesh;
-  surface::Mesh shell;
-  if (look.thickness > 0) {
-    shell = trim::paperShell(mesh, {look.thickness});
-    out = &shell;
-  }
-  if (gltf) {
-    io::GltfOptions o;
-    o.creaseDeg = look.creaseDeg;
-    io::writeGltf(path, *out, o);
-  } else {
-    io::writeMesh(path, *out);
-  }
+  output::writeCutMesh(path, mesh, look.thickness, look.creaseDeg);  // as `jianzhi apply -o` writes it
 }
 
 SceneFiles::SceneFiles(std::filesystem::path scenePath, const scene::Scene& doc)

@@ -14,9 +14,8 @@
 namespace jz::app {
 
 
-/// mesh written to path by its extension as `jianzhi apply -o` writes it: .obj/.ply
-/// (io/mesh_io.h), .gltf/.glb (io/gltf_writer.h, look.creaseDeg), the paper shell of
-/// look.thickness when > 0.
+/// mesh written to path as `jianzhi apply -o` writes it (output/cut_mesh_file.h), with the
+/// look's thickness and crease angle.
 void writeCutMeshFile(const std::filesystem::path& path, const surface::Mesh& mesh, const Look& look);
 
 class SceneFiles {

@@ -1,7 +1,7 @@
 #pragma once
-// The look options shared by `render`, `animate` and `apply` (core/look.h), rendering a mesh in a
-// look, and writing a cut mesh in the format its extension names (.obj .ply .gltf .glb),
-// optionally as the solid paper shell.
+// The look options shared by `render`, `animate` and `apply` (core/look.h), and a render to PNG
+// with the scene's strokes marked; drawing a mesh in a look and writing the cut mesh are
+// output/'s (the viewer and the Python module use them too).
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
@@ -10,6 +10,8 @@
 
 #include "cli/pipeline.h"
 #include "core/look.h"
+#include "output/cut_mesh_file.h"
+#include "output/look_frame.h"
 #include "render/frame.h"
 #include "render/mesh_renderer.h"
 
@@ -39,23 +41,11 @@ struct LookOptions {
   }
 };
 
-/// The background image of look, or null when it has none. Throws jz::Error(IoError) naming
-/// where it came from and the file ("look.background: bg.png: cannot read PNG ...").
-std::shared_ptr<const render::BackgroundImage> loadBackground(const Look& look,
-                                                              const std::string& origin = "look.background");
-
-/// Uploads mesh to gpu's renderer as look draws it (the paper shell when look.thickness > 0).
-void uploadLook(Gpu& gpu, const surface::Mesh& mesh, const Look& look);
-/// Draws what uploadLook uploaded in look at camera into frame (colour only; frame's storage
-/// reused). background: loadBackground(look), passed in so repeated frames read the file once.
-void renderUploadedLook(Gpu& gpu, const Camera& camera, const Look& look,
-                        const std::shared_ptr<const render::BackgroundImage>& background,
-                        render::Frame& frame);
-
-/// uploadLook + renderUploadedLook.
-render::Frame renderLook(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
-                         const Look& look,
-                         const std::shared_ptr<const render::BackgroundImage>& background);
+using output::loadBackground;
+using output::renderLook;
+using output::renderUploadedLook;
+using output::uploadLook;
+using output::writeCutMesh;
 
 struct StrokeMarks;
 
@@ -65,10 +55,5 @@ struct StrokeMarks;
 void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
                      const std::shared_ptr<const render::BackgroundImage>& background,
                      const std::filesystem::path& png, const StrokeMarks* marks = nullptr);
-
-/// Writes mesh by extension: .obj/.ply (io/mesh_io.h), .gltf/.glb (io/gltf_writer.h); with
-/// thickness > 0 the paper shell of mesh instead (trim/paper_shell.h).
-void writeCutMesh(const std::filesystem::path& path, const surface::Mesh& mesh,
-                  double thickness = 0, double creaseDeg = 40);
 
 }  // namespace jz::cli

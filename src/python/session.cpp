@@ -6,7 +6,8 @@
 #include "io/cut_svg.h"
 #include "io/output_set.h"
 #include "io/scene_json.h"
-#include "python/outputs.h"
+#include "output/cut_mesh_file.h"
+#include "output/look_frame.h"
 #include "python/python_error.h"
 #include "render/anchor_resolver.h"
 #include "render/apply_scene.h"
@@ -362,7 +363,7 @@ std::vector<std::filesystem::path> Session::inputs() const {
 std::string Session::exportMesh(const std::filesystem::path& path, std::optional<double> thickness) {
   io::OutputSet outs(inputs());
   const std::size_t i = outs.add(path, {".obj", ".ply", ".gltf", ".glb"}, "path");
-  writeCutMesh(outs.temporary(i), cutter_->engine().exportMesh(), thickness.value_or(doc_.look.thickness),
+  output::writeCutMesh(outs.temporary(i), cutter_->engine().exportMesh(), thickness.value_or(doc_.look.thickness),
                doc_.look.creaseDeg);
   outs.commit();
   return outs.target(i).string();
@@ -398,10 +399,12 @@ std::vector<std::string> Session::exportCutSvgs(const std::filesystem::path& fol
 
 render::Frame Session::render() {
   const Look look = io::resolveLook(sceneFile_, doc_);
-  const auto background = loadBackground(look);
-  uploadLook(gpu_, cutter_->engine().exportMesh(), look);
+  const auto background = output::loadBackground(look);
+  output::uploadLook(gpu_, cutter_->engine().exportMesh(), look);
   uploaded_ = Uploaded::Cut;
-  return renderUploadedLook(gpu_, doc_.camera, look, background);
+  render::Frame frame;
+  output::renderUploadedLook(gpu_, doc_.camera, look, background, frame);
+  return frame;
 }
 
 py::dict Session::closestAnchor(const Vec3& p) const {
