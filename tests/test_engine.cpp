@@ -20,6 +20,7 @@
 #include "scene/engine.h"
 #include "scene/curve_resolution.h"
 #include "scene/recompute.h"
+#include "surface/mesh_impl.h"  // surface::staleRotations
 #include "surface/primitives.h"
 #include "surface/topology.h"
 #include "test_support.h"
@@ -157,6 +158,10 @@ void replay(const std::string& file, unsigned seed, int steps, bool keepGoing = 
     const surface::Mesh freshCut = fresh.exportMesh();
     ASSERT_EQ(difference(cut, freshCut), "");
     ASSERT_EQ(cut.vertexCount(), freshCut.vertexCount());
+    // The rotations stored per face (surface/mesh_impl.h) still match the positions after the
+    // engine's deletions and re-additions and after compaction.
+    ASSERT_EQ(surface::staleRotations(engine.live()), 0u);
+    ASSERT_EQ(surface::staleRotations(cut), 0u);
     ASSERT_EQ(engine.status().size(), fresh.status().size());
     for (std::size_t i = 0; i < fresh.status().size(); ++i) {
       ASSERT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << "placement " << i;
@@ -462,6 +467,7 @@ void expectSameAsFresh(const scene::Engine& engine, const surface::Mesh& base, c
   fresh.update(doc, docAnchors(doc));
   ASSERT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
   ASSERT_EQ(engine.status().size(), fresh.status().size());
+  ASSERT_EQ(surface::staleRotations(engine.live()), 0u);
   for (std::size_t i = 0; i < fresh.status().size(); ++i)
     ASSERT_EQ(engine.status()[i].cut, fresh.status()[i].cut)
         << "placement " << i << ": engine '" << engine.status()[i].error << "', fresh '" << fresh.status()[i].error << "'";

@@ -47,7 +47,7 @@ std::vector<FaceId> replaceFaces(Mesh& mesh, const FaceReplacement& r) {
   CaptureOmErr capture;  // add_face's complaints become part of our error, not stderr noise
   for (std::size_t i = 0; i < r.newFaces.size(); ++i) {
     const auto& t = r.newFaces[i];
-    const auto fh = om.add_face(handle(t[0]), handle(t[1]), handle(t[2]));
+    const auto fh = impl.addFace(handle(t[0]), handle(t[1]), handle(t[2]));
     if (!fh.is_valid()) {
       ++failed;
       continue;

@@ -41,7 +41,8 @@ bool Mesh::touchesDefect(FaceId f) const {
 Mesh buildInputMesh(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles,
                     InputMeshReport* report) {
   Mesh m;
-  OmMesh& om = m.impl().om;
+  Mesh::Impl& impl = m.impl();
+  OmMesh& om = impl.om;
   om.reserve(positions.size(), triangles.size() * 3 / 2, triangles.size());
   OpenMesh::VPropHandleT<int> input;
   OpenMesh::VPropHandleT<unsigned char> defect;
@@ -56,8 +57,8 @@ Mesh buildInputMesh(const std::vector<Vec3>& positions, const std::vector<std::a
     for (int k = 0; k < 3; ++k)
       JZ_ASSERT(t[k] >= 0 && std::size_t(t[k]) < positions.size(), "vertex index out of range");
     const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
-    if (!repeated && om.add_face(OmMesh::VertexHandle(t[0]), OmMesh::VertexHandle(t[1]),
-                                 OmMesh::VertexHandle(t[2])).is_valid())
+    if (!repeated && impl.addFace(OmMesh::VertexHandle(t[0]), OmMesh::VertexHandle(t[1]),
+                                   OmMesh::VertexHandle(t[2])).is_valid())
       continue;
     // The half-edge mesh cannot take this face as it is: give it vertices of its own, which
     // remember the input vertex so the writer welds them back.
@@ -68,7 +69,7 @@ Mesh buildInputMesh(const std::vector<Vec3>& positions, const std::vector<std::a
       split[std::size_t(t[k])] = 1;
     }
     copies += 3;
-    JZ_ASSERT(om.add_face(vh[0], vh[1], vh[2]).is_valid(), "a face of fresh vertices is always addable");
+    JZ_ASSERT(impl.addFace(vh[0], vh[1], vh[2]).is_valid(), "a face of fresh vertices is always addable");
   }
   InputMeshReport local;
   InputMeshReport& r = report ? *report : local;

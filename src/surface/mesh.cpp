@@ -11,10 +11,14 @@ namespace jz::surface {
 Mesh::Mesh() : impl_(std::make_unique<Impl>()) {}
 Mesh::~Mesh() = default;
 // A copy of an OpenMesh mesh has capacity == size: the reserved counters must not be copied.
-Mesh::Mesh(const Mesh& other) : impl_(std::make_unique<Impl>()) { impl_->om = other.impl_->om; }
+Mesh::Mesh(const Mesh& other) : impl_(std::make_unique<Impl>()) {
+  impl_->om = other.impl_->om;
+  impl_->canon = other.impl_->canon;
+}
 Mesh& Mesh::operator=(const Mesh& other) {
   if (this != &other) {
     impl_->om = other.impl_->om;
+    impl_->canon = other.impl_->canon;
     impl_->reservedVertices = impl_->reservedEdges = impl_->reservedFaces = 0;
   }
   return *this;
@@ -48,7 +52,7 @@ Mesh Mesh::fromTriangles(const std::vector<Vec3>& positions,
       ++bad;
       continue;
     }
-    if (!om.add_face(vh[t[0]], vh[t[1]], vh[t[2]]).is_valid()) ++bad;
+    if (!m.impl_->addFace(vh[t[0]], vh[t[1]], vh[t[2]]).is_valid()) ++bad;
   }
   if (skipped) *skipped = bad;
   return m;
@@ -74,14 +78,13 @@ Vec3 Mesh::position(VertexId v) const {
   return toVec3(impl_->om.point(OmMesh::VertexHandle(v)));
 }
 
-namespace {
-
 // The halfedge of f whose from-vertex comes first in the canonical order: the smallest
 // position (lexicographic x, y, z), ties broken by the next positions around the face. Every
 // per-face accessor starts there, so a face reads the same whatever rotation it was added
 // with: the engine re-adds faces when it undoes a cut, and its results must not depend on
-// that (engine.h: same mesh as a from-scratch run, bit for bit).
-OmMesh::HalfedgeHandle canonicalHalfedge(const OmMesh& om, OmMesh::FaceHandle f) {
+// that (engine.h: same mesh as a from-scratch run, bit for bit). Computed once per face, when
+// it is added (Mesh::Impl::addFace); the accessors read the stored rotation.
+OmMesh::HalfedgeHandle computeCanonicalHalfedge(const OmMesh& om, OmMesh::FaceHandle f) {
   const auto h0 = om.halfedge_handle(f);
   const auto h1 = om.next_halfedge_handle(h0), h2 = om.next_halfedge_handle(h1);
   const OmMesh::Point& p0 = om.point(om.from_vertex_handle(h0));
@@ -106,17 +109,19 @@ OmMesh::HalfedgeHandle canonicalHalfedge(const OmMesh& om, OmMesh::FaceHandle f)
   return best;
 }
 
-}  // namespace
+std::size_t staleRotations(const Mesh& mesh) {
+  const Mesh::Impl& impl = mesh.impl();
+  std::size_t n = 0;
+  for (auto f : impl.om.faces())  // faces() skips deleted ones
+    n += impl.canonicalHalfedge(f) != computeCanonicalHalfedge(impl.om, f);
+  return n;
+}
 
 std::array<VertexId, 3> Mesh::faceVertices(FaceId f) const {
   const OmMesh& om = impl_->om;
-  auto h = canonicalHalfedge(om, OmMesh::FaceHandle(f));
-  std::array<VertexId, 3> out{};
-  for (int k = 0; k < 3; ++k) {
-    out[k] = om.from_vertex_handle(h).idx();
-    h = om.next_halfedge_handle(h);
-  }
-  return out;
+  const auto h = impl_->canonicalHalfedge(OmMesh::FaceHandle(f));
+  return {om.from_vertex_handle(h).idx(), om.to_vertex_handle(h).idx(),
+          om.to_vertex_handle(om.next_halfedge_handle(h)).idx()};
 }
 
 std::array<Vec3, 3> Mesh::facePositions(FaceId f) const {
@@ -131,7 +136,7 @@ Vec3 Mesh::pointAt(FaceId f, const Vec3& bary) const {
 
 std::array<FaceId, 3> Mesh::faceNeighbors(FaceId f) const {
   const OmMesh& om = impl_->om;
-  auto h = canonicalHalfedge(om, OmMesh::FaceHandle(f));
+  auto h = impl_->canonicalHalfedge(OmMesh::FaceHandle(f));
   std::array<FaceId, 3> out{};
   for (int k = 0; k < 3; ++k) {
     const auto opp = om.opposite_halfedge_handle(h);

@@ -18,9 +18,8 @@ MeshEditor::MeshEditor(Mesh& mesh) : mesh_(mesh) {
 VertexId MeshEditor::addVertex(const Vec3& p) { return mesh_.impl().om.add_vertex(toPoint(p)).idx(); }
 
 FaceId MeshEditor::addFace(VertexId a, VertexId b, VertexId c) {
-  OmMesh& om = mesh_.impl().om;
   CaptureOmErr quiet;  // a refused face is reported by the caller, not on stderr
-  const auto f = om.add_face(OmMesh::VertexHandle(a), OmMesh::VertexHandle(b), OmMesh::VertexHandle(c));
+  const auto f = mesh_.impl().addFace(OmMesh::VertexHandle(a), OmMesh::VertexHandle(b), OmMesh::VertexHandle(c));
   return f.is_valid() ? f.idx() : kInvalid;
 }
 
