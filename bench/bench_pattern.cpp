@@ -38,7 +38,7 @@ static void BM_CrescentRegion1000(benchmark::State& state) {
     const double a = 2 * kPi * i / 128;
     in.region.push_back({2.3 * std::cos(a), 1.7 * std::sin(a)});
   }
-  in.values = {{"l_cs", 0.16}, {"d_s", 0.07}};
+  in.params = pattern::resolveParams("crescent-region", {{"l_cs", 0.16}, {"d_s", 0.07}});
   std::size_t n = 0;
   for (auto _ : state) {
     const geom2::PolygonSet set = pattern::buildPattern("crescent-region", in);
@@ -52,8 +52,10 @@ static void BM_CrescentRegion1000(benchmark::State& state) {
 // composed and then refused for a sliver (the work is the union and the feature check).
 static void BM_CrescentRegionDense(benchmark::State& state) {
   pattern::PatternInput in;
-  in.values = {{"d_s", 0.025669877861573723}, {"l_w", 0.009812341912140218}};
+  in.params = pattern::resolveParams("crescent-region", {{"d_s", 0.025669877861573723}, {"l_w", 0.009812341912140218}});
   in.scale = 2.29049;
+  in.tolerance = 1e-3 / in.scale;  // as fuzz_pattern found it (tests/test_fuzz_regressions.cpp)
+  in.minFeature = 0.01 / in.scale;
   int refused = 0;
   for (auto _ : state) {
     try {

@@ -71,8 +71,8 @@ Case& getCase(const std::string& name) {
   c->placement.scale = 0.1 * c->mesh.bounds().diagonal();
   pattern::PatternInput in;
   in.scale = c->placement.scale;
-  in.tolerance = 0.002 * in.scale;
-  in.minFeature = 0.01 * in.scale;
+  in.tolerance = scene::kPatternTolerance;  // as a placement gives them (pattern units)
+  in.minFeature = scene::kPatternMinFeature;
   c->pattern = geom2::transformed(pattern::buildPattern("eye1", in), c->placement.scale, 0, Vec2(0));
   c->radius = 1.5 * geom2::radiusAboutOrigin(c->pattern);
   c->region = surface::growCircularRegion(c->mesh, c->seed, c->centre, c->radius);

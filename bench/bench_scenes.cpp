@@ -58,7 +58,7 @@ void failingPlacements(const surface::Mesh& m, std::size_t n, std::mt19937& rng,
     scene::Scene one;
     one.placements = {p};
     engine.update(one, {a});
-    const std::string& why = engine.status()[0].error;
+    const std::string why = engine.status()[0].error();
     if (!engine.status()[0].cut && (why.find("does not fit its surface region") != std::string::npos ||
                                     why.find("is not a disk") != std::string::npos))
       s.placements.push_back(p), anchors.push_back(a);

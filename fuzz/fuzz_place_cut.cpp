@@ -75,8 +75,8 @@ scene::Placement randomPlacement(FuzzedDataProvider& fdp, double diag) {
   if (fdp.ConsumeIntegralInRange<int>(0, 31) == 0) p.region.k = fdp.ConsumeFloatingPoint<double>();
   switch (fdp.ConsumeIntegralInRange<int>(0, 2)) {
     case 0: break;
-    case 1: p.region.distance = "euclidean"; break;
-    case 2: p.region.distance = "geodesic"; break;
+    case 1: p.region.distance = scene::RegionDistance::Euclidean; break;
+    case 2: p.region.distance = scene::RegionDistance::Geodesic; break;
   }
   p.mirrored = fdp.ConsumeBool();
   return p;
@@ -124,7 +124,7 @@ void checkCuts(const scene::Engine& engine, const scene::Scene& doc, const surfa
       std::fprintf(stderr, "placement %zu: hole %.17g x the pattern's area\n", i, r.areaRatio);
       std::abort();
     }
-    if (doc.placements[i].region.mode == "circle" && !(r.reach <= 1.25 + 1e-9)) {
+    if (doc.placements[i].region.mode == scene::RegionMode::Circle && !(r.reach <= 1.25 + 1e-9)) {
       std::fprintf(stderr, "placement %zu: reach %.17g pattern radii\n", i, r.reach);
       std::abort();
     }
@@ -175,7 +175,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (std::size_t i = 0; i < doc.placements.size(); ++i) {
         const scene::Placement& p = doc.placements[i];
         std::fprintf(stderr, "round %d: placement %zu: %s scale %.17g rotation %.17g k %.17g %s%s, %zu points, face %d bary (%.17g, %.17g, %.17g)\n",
-                     round, i, p.pattern.c_str(), p.scale, p.rotationDeg, p.region.k, p.region.distance.c_str(),
+                     round, i, p.pattern.c_str(), p.scale, p.rotationDeg, p.region.k, std::string(scene::toString(p.region.distance)).c_str(),
                      p.mirrored ? " mirrored" : "", p.points.size(), int(anchors[i].face), anchors[i].bary.x,
                      anchors[i].bary.y, anchors[i].bary.z);
         for (const auto& [name, v] : p.params) std::fprintf(stderr, "  %s = %.17g\n", name.c_str(), v);
@@ -188,7 +188,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (std::size_t i = 0; i < engine.status().size(); ++i)
           std::fprintf(stderr, "round %d: placement %zu (%s, scale %g): %s\n", round, i,
                        doc.placements[i].pattern.c_str(), doc.placements[i].scale,
-                       engine.status()[i].cut ? "cut" : engine.status()[i].error.c_str());
+                       engine.status()[i].cut ? "cut" : engine.status()[i].error().c_str());
     } catch (const Error& e) {
       if (verbose()) std::fprintf(stderr, "round %d: %s\n", round, e.what());
       if (!e.isUserError()) std::abort();

@@ -26,8 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto design = std::make_shared<pattern::SvgDesign>(io::svgDesignFromText(text, "fuzz.svg"));
     pattern::PatternInput in;
     in.svg = design;
-    in.values["size"] = 1.0;
-    in.values["check"] = 1;  // warn: the check runs, the polygons come back
+    in.params = jz::pattern::resolveParams(jz::pattern::kSvgPatternId, {{"size", 1.0}, {"check", 1}});  // check 1: warn, the polygons come back
     in.scale = 1.0;
     in.tolerance = 1e-3;
     const pattern::SvgPatternResult r = pattern::buildSvgPatternDetailed(in);

@@ -55,7 +55,7 @@ Cut cutScene(const surface::Mesh& base, scene::Scene doc) {
 scene::Placement stripPlacement(const std::string& pattern, std::vector<scene::Anchor> curve, double width) {
   scene::Placement p;
   p.pattern = pattern;
-  p.region.mode = "strip";
+  p.region.mode = scene::RegionMode::Strip;
   p.region.curve = std::move(curve);
   p.region.width = width;
   p.anchor = p.region.curve.front();
@@ -129,7 +129,7 @@ TEST(CurvePlacement, CrescentRegionFillsADrawnRegionOnTheFlank) {
   scene::Placement p;
   p.pattern = "crescent-region";
   p.params = {{"d_s", 0.025}, {"l_cs", 0.04}, {"l_w", 0.012}, {"gap", 0.008}, {"camber", 0.3}};
-  p.region.mode = "boundary";
+  p.region.mode = scene::RegionMode::Boundary;
   p.region.boundary = cowFlankLoop(cow);
   p.anchor = near(cow, {-0.04, 0.07, 0.127});  // the seed, inside the loop
   doc.placements.push_back(p);
@@ -163,7 +163,7 @@ TEST(CurvePlacement, CrescentRegionFillsADrawnRegionOnTheFlank) {
 
 TEST(CurvePlacement, GeodesicCircleCutsLikeTheEuclideanOneOnAFlatPatch) {
   const surface::Mesh sphere = surface::makeIcosphere(5);
-  for (const char* d : {"euclidean", "geodesic"}) {
+  for (const scene::RegionDistance d : {scene::RegionDistance::Euclidean, scene::RegionDistance::Geodesic}) {
     scene::Scene doc;
     scene::Placement p;
     p.pattern = "eye1";
@@ -172,8 +172,8 @@ TEST(CurvePlacement, GeodesicCircleCutsLikeTheEuclideanOneOnAFlatPatch) {
     p.anchor = at(100, Vec3(1.0 / 3));
     doc.placements.push_back(p);
     const Cut c = cutScene(sphere, doc);
-    EXPECT_TRUE(c.topo.isManifold()) << d;
-    EXPECT_EQ(c.topo.boundaryLoops, c.status[0].report.patternLoops) << d;
+    EXPECT_TRUE(c.topo.isManifold()) << scene::toString(d);
+    EXPECT_EQ(c.topo.boundaryLoops, c.status[0].report.patternLoops) << scene::toString(d);
   }
 }
 
@@ -191,7 +191,7 @@ TEST(CurvePlacement, SvgDesignGoesInsideADrawnRegionNotAlongAStrip) {
   p.svgDesign = design;
   p.params = {{"size", 1}};
   p.scale = 0.06;  // sampling tolerance 0.002 * scale
-  p.region.mode = "boundary";
+  p.region.mode = scene::RegionMode::Boundary;
   p.region.boundary = cowFlankLoop(cow);
   p.anchor = test::cowFlankSeed(cow);
   scene::Scene doc;
@@ -206,7 +206,7 @@ TEST(CurvePlacement, SvgDesignGoesInsideADrawnRegionNotAlongAStrip) {
   EXPECT_NEAR(c.status[0].report.patternArea, unit * unit * (2 * kPi + 4), unit * (4 * kPi + 11.6) * 0.002 * 0.06);
 
   scene::Placement strip = p;
-  strip.region.mode = "strip";
+  strip.region.mode = scene::RegionMode::Strip;
   strip.region.width = 0.1;
   strip.region.curve = cowBack(cow);
   strip.anchor = strip.region.curve.front();
@@ -245,7 +245,7 @@ TEST(CurvePlacement, RegionsThatReachAMeshDefectAreRefused) {
   scene::Placement geodesic;
   geodesic.pattern = "eye1";
   geodesic.scale = 0.03;
-  geodesic.region.distance = "geodesic";
+  geodesic.region.distance = scene::RegionDistance::Geodesic;
   geodesic.anchor = at(0, Vec3(1.0 / 3));
   scene::Placement strip = stripPlacement("free-line", {at(0, Vec3(1.0 / 3)), at(far, Vec3(1.0 / 3))}, 0.04);
   strip.params = {{"w_f", 0.005}};
@@ -311,7 +311,7 @@ TEST(SceneRegions, RegionKeysRoundTripAndErrorsNameTheKeyPath) {
         "boundary": [{"face": 1, "barycentric": [1, 0, 0]}, {"face": 2}, {"face": 5}]}}]})";
   const scene::Scene s = io::sceneFromJson(nlohmann::json::parse(text), "s.json");
   ASSERT_EQ(s.placements.size(), 2u);
-  EXPECT_EQ(s.placements[0].region.mode, "strip");
+  EXPECT_EQ(s.placements[0].region.mode, scene::RegionMode::Strip);
   EXPECT_EQ(s.placements[0].region.curve.size(), 3u);
   EXPECT_TRUE(s.placements[0].anchor.pixel.has_value());  // defaults to the curve's first point
   EXPECT_EQ(s.placements[1].anchor.surface->face, 3);     // the seed

@@ -94,10 +94,10 @@ TEST(PieceCheck, OverlappingMotifsAreRefusedNamingThemAndTheParameterToChange) {
   for (const Overlap& o : bullOverlaps()) {
     SCOPED_TRACE(o.pattern);
     pattern::PatternInput in;
-    in.values = o.params;
-    in.scale = 0.13;  // tolerance and minimum feature as a placement gives them (0.002, 0.01 x scale)
-    in.tolerance = 0.002 * in.scale;
-    in.minFeature = 0.01 * in.scale;
+    in.params = pattern::resolveParams(o.pattern, o.params);
+    in.scale = 0.13;  // tolerance and minimum feature as a placement gives them (pattern units)
+    in.tolerance = scene::kPatternTolerance;
+    in.minFeature = scene::kPatternMinFeature;
     const std::string why = errorOf([&] { pattern::buildPattern(o.pattern, in); });
     EXPECT_NE(why.find(std::string("pattern '") + o.pattern + "'"), std::string::npos) << why;
     EXPECT_NE(why.find(o.motif), std::string::npos) << why;
@@ -106,7 +106,7 @@ TEST(PieceCheck, OverlappingMotifsAreRefusedNamingThemAndTheParameterToChange) {
     EXPECT_NE(why.find("params.check to 1"), std::string::npos) << why;
     // The defaults of the same pattern build, as many holes as motifs.
     pattern::PatternInput plain = in;
-    plain.values.clear();
+    plain.params = {};
     EXPECT_EQ(errorOf([&] { pattern::buildPattern(o.pattern, plain); }), "");
   }
 }
@@ -115,11 +115,12 @@ TEST(PieceCheck, CheckOneBuildsTheMergedHolesAndSaysSo) {
   for (const Overlap& o : bullOverlaps()) {
     SCOPED_TRACE(o.pattern);
     pattern::PatternInput in;
-    in.values = o.params;
-    in.values["check"] = 1;
+    pattern::ParamValues given = o.params;
+    given["check"] = 1;
+    in.params = pattern::resolveParams(o.pattern, given);
     in.scale = 0.13;
-    in.tolerance = 0.002 * in.scale;
-    in.minFeature = 0.01 * in.scale;
+    in.tolerance = scene::kPatternTolerance;
+    in.minFeature = scene::kPatternMinFeature;
     std::vector<std::string> warnings;
     in.warnings = &warnings;
     const geom2::PolygonSet set = pattern::buildPattern(o.pattern, in);
@@ -128,7 +129,8 @@ TEST(PieceCheck, CheckOneBuildsTheMergedHolesAndSaysSo) {
     // The motifs merged: fewer holes than the pattern has.
     EXPECT_LT(set.size(), o.holes);
     // check = 0: the same, without a word.
-    in.values["check"] = 0;
+    given["check"] = 0;
+    in.params = pattern::resolveParams(o.pattern, given);
     warnings.clear();
     EXPECT_EQ(pattern::buildPattern(o.pattern, in).size(), set.size());
     EXPECT_TRUE(warnings.empty());

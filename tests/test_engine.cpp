@@ -158,7 +158,7 @@ void replay(const std::string& file, unsigned seed, int steps, bool keepGoing = 
     for (std::size_t i = 0; i < fresh.status().size(); ++i) {
       ASSERT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << "placement " << i;
       // Failures too, kept (not tried again) or not: the same message as from scratch.
-      ASSERT_EQ(engine.status()[i].error, fresh.status()[i].error) << "placement " << i;
+      ASSERT_EQ(engine.status()[i].error(), fresh.status()[i].error()) << "placement " << i;
     }
     const auto topo = surface::analyzeTopology(cut);
     ASSERT_TRUE(topo.isManifold());
@@ -248,8 +248,8 @@ TEST(Engine, KeepGoingCutsWhatCanBeCut) {
   ASSERT_EQ(engine.status().size(), 2u);
   EXPECT_TRUE(engine.status()[0].cut);
   EXPECT_FALSE(engine.status()[1].cut);
-  EXPECT_NE(engine.status()[1].error.find("larger than the model"), std::string::npos)
-      << engine.status()[1].error;
+  EXPECT_NE(engine.status()[1].error().find("larger than the model"), std::string::npos)
+      << engine.status()[1].error();
   EXPECT_EQ(surface::analyzeTopology(engine.exportMesh()).boundaryLoops,
             engine.status()[0].report.patternLoops);
 }
@@ -289,7 +289,7 @@ TEST(Engine, AFailureIsTriedAgainOnlyWhenACutBeforeItReachesIt) {
     EXPECT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
     for (std::size_t i = 0; i < s.placements.size(); ++i) {
       EXPECT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << i;
-      EXPECT_EQ(engine.status()[i].error, fresh.status()[i].error) << i;
+      EXPECT_EQ(engine.status()[i].error(), fresh.status()[i].error()) << i;
     }
     return st;
   };
@@ -299,19 +299,19 @@ TEST(Engine, AFailureIsTriedAgainOnlyWhenACutBeforeItReachesIt) {
   EXPECT_EQ(update().failedKept, 0u);
   ASSERT_TRUE(engine.status()[0].cut);
   ASSERT_FALSE(engine.status()[1].cut);
-  const std::string why = engine.status()[1].error;
+  const std::string why = engine.status()[1].error();
   // An edit of 0, far from 1's anchor: 1 is left alone.
   s.placements[0].scale *= 1.1;
   scene::UpdateStats st = update();
   EXPECT_EQ(st.failedKept, 1u);
   EXPECT_EQ(st.recut, 1u);
-  EXPECT_EQ(engine.status()[1].error, why);
+  EXPECT_EQ(engine.status()[1].error(), why);
   // A cut after 1 over 1's anchor: from scratch 1 is tried before it, so 1 is still kept.
   s.placements.push_back(eye(0.3));
   anchors.push_back(bottom);
   st = update();
   EXPECT_EQ(st.failedKept, 1u);
-  EXPECT_TRUE(engine.status()[2].cut) << engine.status()[2].error;
+  EXPECT_TRUE(engine.status()[2].cut) << engine.status()[2].error();
   // A change of that later cut (its old cut taken back, a new one made, over 1's anchor): kept.
   s.placements[2].scale *= 1.1;
   st = update();
@@ -322,9 +322,9 @@ TEST(Engine, AFailureIsTriedAgainOnlyWhenACutBeforeItReachesIt) {
   anchors.insert(anchors.begin() + 1, bottom);
   st = update();
   EXPECT_EQ(st.failedKept, 0u);
-  ASSERT_TRUE(engine.status()[1].cut) << engine.status()[1].error;
-  EXPECT_NE(engine.status()[2].error, why);
-  EXPECT_NE(engine.status()[2].error.find("hole of placement 1"), std::string::npos) << engine.status()[2].error;
+  ASSERT_TRUE(engine.status()[1].cut) << engine.status()[1].error();
+  EXPECT_NE(engine.status()[2].error(), why);
+  EXPECT_NE(engine.status()[2].error().find("hole of placement 1"), std::string::npos) << engine.status()[2].error();
 }
 
 // A placement that an earlier cut keeps from being cut names that placement (status and
@@ -346,19 +346,19 @@ TEST(Engine, NamesTheEarlierPlacementInTheWay) {
   EXPECT_TRUE(st[0].cut);
   ASSERT_FALSE(st[1].cut);
   EXPECT_EQ(st[1].blockedBy, std::vector<int>{0});
-  EXPECT_NE(st[1].error.find("hole of placement 0 (eye1)"), std::string::npos) << st[1].error;
+  EXPECT_NE(st[1].error().find("hole of placement 0 (eye1)"), std::string::npos) << st[1].error();
   ASSERT_FALSE(st[2].cut);
-  EXPECT_TRUE(st[2].blockedBy.empty()) << st[2].error;
+  EXPECT_TRUE(st[2].blockedBy.empty()) << st[2].error();
   ASSERT_FALSE(st[3].cut) << "placement 3 was meant to overlap placement 0";
-  EXPECT_EQ(st[3].blockedBy, std::vector<int>{0}) << st[3].error;
-  EXPECT_NE(st[3].error.find("uncut mesh"), std::string::npos) << st[3].error;
+  EXPECT_EQ(st[3].blockedBy, std::vector<int>{0}) << st[3].error();
+  EXPECT_NE(st[3].error().find("uncut mesh"), std::string::npos) << st[3].error();
   // Without 0, 1 and 3 are cut: the blame was right.
   scene::Scene without = s;
   without.placements.erase(without.placements.begin());
   scene::Engine alone(sphere, o);
   alone.update(without, {anchors.begin() + 1, anchors.end()});
-  EXPECT_TRUE(alone.status()[0].cut) << alone.status()[0].error;
-  EXPECT_TRUE(alone.status()[2].cut) << alone.status()[2].error;
+  EXPECT_TRUE(alone.status()[0].cut) << alone.status()[0].error();
+  EXPECT_TRUE(alone.status()[2].cut) << alone.status()[2].error();
   // Strict mode: the message names both placements.
   scene::Engine strict(sphere);
   s.placements.resize(2);
@@ -390,7 +390,7 @@ TEST(Engine, AnAnchorInALaterEyesPupilIsCutAsFromScratch) {
   scene::Engine fresh(sphere, o);
   fresh.update(s, {top, top});
   ASSERT_EQ(engine.status().size(), 2u);
-  EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+  EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error();
   for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(engine.status()[i].cut, fresh.status()[i].cut) << i;
   EXPECT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
 }
@@ -423,7 +423,7 @@ namespace {
 scene::Placement drawnStrip(const std::string& pattern, std::vector<scene::Anchor> curve, double width) {
   scene::Placement p;
   p.pattern = pattern;
-  p.region.mode = "strip";
+  p.region.mode = scene::RegionMode::Strip;
   p.region.width = width;
   p.region.curve = std::move(curve);
   p.anchor = p.region.curve.front();
@@ -440,7 +440,7 @@ std::vector<scene::Placement> cowDrawn(const surface::Mesh& cow) {
   scene::Placement flank;
   flank.pattern = "crescent-region";
   flank.params = {{"d_s", 0.025}, {"l_cs", 0.04}, {"l_w", 0.012}, {"gap", 0.008}, {"camber", 0.3}};
-  flank.region.mode = "boundary";
+  flank.region.mode = scene::RegionMode::Boundary;
   flank.region.boundary = test::cowFlankLoop(cow);
   flank.anchor = test::cowFlankSeed(cow);
   return {back, leg, flank};
@@ -461,7 +461,7 @@ void expectSameAsFresh(const scene::Engine& engine, const surface::Mesh& base, c
   ASSERT_EQ(engine.status().size(), fresh.status().size());
   for (std::size_t i = 0; i < fresh.status().size(); ++i)
     ASSERT_EQ(engine.status()[i].cut, fresh.status()[i].cut)
-        << "placement " << i << ": engine '" << engine.status()[i].error << "', fresh '" << fresh.status()[i].error << "'";
+        << "placement " << i << ": engine '" << engine.status()[i].error() << "', fresh '" << fresh.status()[i].error() << "'";
 }
 
 }  // namespace
@@ -482,13 +482,13 @@ TEST(Engine, AStripInsertedBeforeACircleOnItsCurveIsCutAsFromScratch) {
   scene::Scene doc;
   doc.placements = {circle};
   engine.update(doc, docAnchors(doc));
-  ASSERT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+  ASSERT_TRUE(engine.status()[0].cut) << engine.status()[0].error();
   for (const scene::Placement& drawn : {cowDrawn(cow)[0]}) {
     scene::Scene next = doc;
     next.placements.insert(next.placements.begin(), drawn);
     scene::resolveSurfaceCurves(cow, next);
     engine.update(next, docAnchors(next));
-    EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+    EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error();
     expectSameAsFresh(engine, cow, next, options);
   }
 }
@@ -517,7 +517,7 @@ TEST(Engine, ABoundaryInsertedBeforeCirclesOnAndInsideItIsCutAsFromScratch) {
   scene::resolveSurfaceCurves(cow, next);
   const scene::UpdateStats st = engine.update(next, docAnchors(next));
   EXPECT_EQ(st.undone, 2u) << "the boundary reached both circles' faces";
-  EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+  EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error();
   expectSameAsFresh(engine, cow, next, options);
 }
 
@@ -547,7 +547,7 @@ TEST(Engine, AnAnchorInALaterPlacementsHoleIsCutAsFromScratch) {
     if (!engine.live().isDeleted(surface::FaceId(f))) continue;
     scene::Engine probe(sphere, options);
     probe.update(next, {one[0], {surface::FaceId(f), Vec3(1.0 / 3)}});
-    if (probe.status()[1].error.find("lies in a hole") != std::string::npos) inHole = {{surface::FaceId(f), Vec3(1.0 / 3)}};
+    if (probe.status()[1].error().find("lies in a hole") != std::string::npos) inHole = {{surface::FaceId(f), Vec3(1.0 / 3)}};
   }
   ASSERT_TRUE(inHole) << "no base face of the circle's cut lies in a hole";
   next.placements = {eye, circle};
@@ -555,8 +555,8 @@ TEST(Engine, AnAnchorInALaterPlacementsHoleIsCutAsFromScratch) {
   engine.update(next, two);
   scene::Engine fresh(sphere, options);
   fresh.update(next, two);
-  EXPECT_TRUE(fresh.status()[0].cut) << fresh.status()[0].error;
-  ASSERT_EQ(engine.status()[0].cut, fresh.status()[0].cut) << engine.status()[0].error;
+  EXPECT_TRUE(fresh.status()[0].cut) << fresh.status()[0].error();
+  ASSERT_EQ(engine.status()[0].cut, fresh.status()[0].cut) << engine.status()[0].error();
   ASSERT_EQ(engine.status()[1].cut, fresh.status()[1].cut);
   EXPECT_EQ(difference(engine.exportMesh(), fresh.exportMesh()), "");
 }
@@ -585,7 +585,7 @@ void replayDrawn(unsigned seed, int steps, bool keepGoing) {
       const scene::Placement& d = drawn[rng() % drawn.size()];
       scene::Placement p = d;
       if (op == 1 || std::count(ps.begin(), ps.end(), d) > 0) {
-        const auto& curve = d.region.mode == "strip" ? d.region.curve : d.region.boundary;
+        const auto& curve = d.region.mode == scene::RegionMode::Strip ? d.region.curve : d.region.boundary;
         p = randomPlacement(rng, diag);
         p.scale *= 0.5;
         p.anchor.surface = randomAnchor(rng, nearFace(cow, curve[rng() % curve.size()].surface->face, 3, rng));
@@ -595,9 +595,9 @@ void replayDrawn(unsigned seed, int steps, bool keepGoing) {
       const std::size_t i = rng() % ps.size();
       scene::Placement& p = ps[i];
       if (op == 2) {
-        if (p.region.mode == "strip")
+        if (p.region.mode == scene::RegionMode::Strip)
           p.region.width *= u(rng) < 0.5 ? 1.15 : 1 / 1.15;
-        else if (p.region.mode == "circle")
+        else if (p.region.mode == scene::RegionMode::Circle)
           p.anchor.surface = randomAnchor(rng, nearFace(cow, p.anchor.surface->face, 2, rng));
         else
           p.params["d_s"] = 0.022 + 0.006 * u(rng);
@@ -626,7 +626,7 @@ void replayDrawn(unsigned seed, int steps, bool keepGoing) {
     for (std::size_t i = 0; i < doc.placements.size(); ++i) {
       const auto& st = engine.status()[i];
       loops += st.cut ? st.report.patternLoops : 0;
-      drawnCut += st.cut && doc.placements[i].region.mode != "circle";
+      drawnCut += st.cut && doc.placements[i].region.mode != scene::RegionMode::Circle;
     }
     ASSERT_EQ(topo.boundaryLoops, loops);
   }
@@ -660,7 +660,7 @@ TEST(Engine, ACutInsideALaterPlacementsRegionReCutsThatPlacementAsFromScratch) {
   doc.placements.insert(doc.placements.begin(), small);
   anchors.insert(anchors.begin(), near(0.2));
   const scene::UpdateStats st = engine.update(doc, anchors);
-  ASSERT_TRUE(engine.status()[0].cut && engine.status()[1].cut) << engine.status()[1].error;
+  ASSERT_TRUE(engine.status()[0].cut && engine.status()[1].cut) << engine.status()[1].error();
   EXPECT_EQ(st.undone, 1u) << "the wide placement read faces the inserted one replaced";
   scene::Engine fresh(sphere, options);
   fresh.update(doc, anchors);

@@ -79,13 +79,13 @@ TEST(FuzzRegressions, SvgArcWithAHugeRadiusIsSampledOrRefused) {
 
 // fuzz_place_cut: a placement built in code with region k = 0 (scene files hold k to [1, 10],
 // scenes built in code were not checked) reached the assertion "geodesic distance needs sources
-// and a radius" (a bug-class error, exit 1). Both circle paths now refuse it as bad input
-// naming k, and the engine stays as it was.
+// and a radius" (a bug-class error, exit 1). The engine now refuses it as bad input naming k
+// (scene::validate, what the scene reader uses), and stays as it was.
 TEST(FuzzRegressions, RegionKOutOfRangeIsRefusedAsBadInput) {
   const surface::Mesh sphere = surface::makeIcosphere(3);
-  for (const char* distance : {"euclidean", "geodesic"})
+  for (const scene::RegionDistance distance : {scene::RegionDistance::Euclidean, scene::RegionDistance::Geodesic})
     for (double k : {0.0, -1.0, 0.5, 11.0, std::nan("")}) {
-      SCOPED_TRACE(std::string(distance) + " k = " + std::to_string(k));
+      SCOPED_TRACE(std::string(scene::toString(distance)) + " k = " + std::to_string(k));
       scene::Engine engine(sphere);
       scene::Scene doc;
       scene::Placement p;
@@ -99,7 +99,10 @@ TEST(FuzzRegressions, RegionKOutOfRangeIsRefusedAsBadInput) {
         ADD_FAILURE() << "cut with an out-of-range k";
       } catch (const Error& e) {
         EXPECT_EQ(e.code(), ErrorCode::InvalidArgument) << e.what();
-        EXPECT_NE(std::string(e.what()).find("region k"), std::string::npos) << e.what();
+        // Refused by scene::validate, as the file would be, with the same key path.
+        EXPECT_NE(std::string(e.what()).find("placements[0].region.k: must be in [1, 10]"), std::string::npos)
+            << e.what();
+        EXPECT_EQ(e.context().key, "region.k") << e.what();
       }
       EXPECT_EQ(engine.live().faceCount(), sphere.faceCount());
       EXPECT_TRUE(engine.document().placements.empty());
@@ -111,7 +114,7 @@ TEST(FuzzRegressions, RegionKOutOfRangeIsRefusedAsBadInput) {
   p.pattern = "circular";
   p.scale = 0.1;
   p.region.k = 1.5;
-  p.region.distance = "geodesic";
+  p.region.distance = scene::RegionDistance::Geodesic;
   doc.placements.push_back(p);
   engine.update(doc, {{0, Vec3(1.0 / 3)}});
   EXPECT_TRUE(engine.status().at(0).cut);
@@ -334,7 +337,7 @@ TEST(FuzzRegressions, GeodesicRegionOnAZeroAreaFaceIsTheMeshsDefect) {
     scene::Placement p;
     p.pattern = pattern;
     p.scale = 0.05 * mesh.bounds().diagonal();
-    p.region.distance = "geodesic";
+    p.region.distance = scene::RegionDistance::Geodesic;
     doc.placements.push_back(p);
     try {
       engine.update(doc, {{flat, Vec3(1.0 / 3)}});
@@ -359,9 +362,11 @@ TEST(FuzzRegressions, GeodesicRegionOnAZeroAreaFaceIsTheMeshsDefect) {
 // inside the region and covers less than it.
 TEST(FuzzRegressions, CrescentRegionWithOverlappingBarsIsBuiltInsideItsRegionOrRefused) {
   pattern::PatternInput in;
-  in.values["d_s"] = 0.025669877861573723;
-  in.values["l_w"] = 0.009812341912140218;
+  in.params = pattern::resolveParams("crescent-region", {{"d_s", 0.025669877861573723}, {"l_w", 0.009812341912140218}});
   in.scale = 2.29049;
+  // As found: the defaults of a model-unit input (1e-3 and 0.01) at that scale.
+  in.tolerance = 1e-3 / in.scale;
+  in.minFeature = 0.01 / in.scale;
   const geom2::Loop region = pattern::defaultRegion();
   try {
     const geom2::PolygonSet set = pattern::buildPattern("crescent-region", in);
@@ -395,7 +400,7 @@ TEST(FuzzRegressions, AGeodesicPatternLargerThanTheSurfaceIsRefusedOnceTheRegion
     p.scale = scale;
     p.rotationDeg = 529.206;
     p.region.k = 1.52176;
-    p.region.distance = "geodesic";
+    p.region.distance = scene::RegionDistance::Geodesic;
     doc.placements.push_back(p);
     try {
       engine.update(doc, {{31, Vec3(1.0 / 3)}});
@@ -502,7 +507,7 @@ TEST(FuzzRegressions, ALargePatternOverAnEarlierCutsTinyHolesIsCutOrRefusedNever
   const surface::Mesh pig = io::readMesh(test::dataPath("cgal_pig.obj"));
   scene::Scene doc;
   std::vector<scene::SurfaceAnchor> anchors;
-  auto add = [&](double scale, double rotation, double k, const char* distance, bool mirrored,
+  auto add = [&](double scale, double rotation, double k, scene::RegionDistance distance, bool mirrored,
                  surface::FaceId face, const Vec3& bary, std::map<std::string, double> params = {}) {
     scene::Placement p;
     p.pattern = "crescent-bars";
@@ -515,32 +520,32 @@ TEST(FuzzRegressions, ALargePatternOverAnEarlierCutsTinyHolesIsCutOrRefusedNever
     doc.placements.push_back(p);
     anchors.push_back({face, bary});
   };
-  add(0.00031676724881860165, -459.67409466489585, 2.5222922231317226, "euclidean", false, 476,
+  add(0.00031676724881860165, -459.67409466489585, 2.5222922231317226, scene::RegionDistance::Euclidean, false, 476,
       Vec3(0.49999995785379631, 8.4175992029454799e-08, 0.49999995797021163),
       {{"camber", 1}, {"count", 126}, {"d_s", 1.2966414990612489}, {"l_s", 2.9999999999999933},
        {"l_w", 0.19124277105615023}, {"theta_s", 31.340332036509722},
        // Its crescents overlap (refused by default since): cut as the fuzzer found it, merged.
        {"check", 1}});
-  add(0.087011333078167843, 386.82352941176487, 2.3294117647058821, "geodesic", true, 529,
+  add(0.087011333078167843, 386.82352941176487, 2.3294117647058821, scene::RegionDistance::Geodesic, true, 529,
       Vec3(0.2237623726785738, 0.38811881366071305, 0.38811881366071305));
   // k as the region it was cut in at first (grown from 3.306 to 7.438): growth now stops short
   // of regions over a quarter of the model, and this one is meant to reach the tiny holes.
-  add(0.087011333078167843, 386.82352926639123, 7.4382352941176475, "euclidean", false, 476,
+  add(0.087011333078167843, 386.82352926639123, 7.4382352941176475, scene::RegionDistance::Euclidean, false, 476,
       Vec3(0.45289797694363892, 0.4512546981349041, 0.095847324921457006));
   scene::EngineOptions options;
   options.keepGoing = true;
   scene::Engine engine(pig, options);
   ASSERT_NO_THROW(engine.update(doc, anchors));
   ASSERT_EQ(engine.status().size(), 3u);
-  EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+  EXPECT_TRUE(engine.status()[0].cut) << engine.status()[0].error();
   std::size_t loops = surface::analyzeTopology(pig).boundaryLoops;
   // The third, refused by the bug, is cut: the earlier cut's holes lie between its bars.
-  EXPECT_TRUE(engine.status()[2].cut) << engine.status()[2].error;
+  EXPECT_TRUE(engine.status()[2].cut) << engine.status()[2].error();
   for (std::size_t i = 0; i < 3; ++i) {
     const scene::PlacementStatus& s = engine.status()[i];
-    SCOPED_TRACE("placement " + std::to_string(i) + ": " + s.error);
+    SCOPED_TRACE("placement " + std::to_string(i) + ": " + s.error());
     if (!s.cut) {
-      EXPECT_TRUE(Error(s.errorCode, s.error).isUserError());
+      EXPECT_TRUE(Error(s.errorCode(), s.error()).isUserError());
     }
     if (s.cut) loops += s.report.patternLoops;
   }

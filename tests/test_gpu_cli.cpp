@@ -246,7 +246,7 @@ TEST(Cli, KeepGoingSkipsAPixelOnTheBackgroundAndCutsTheRest) {
   scene::Placement strip;
   strip.pattern = "free-line";
   strip.scale = 0.05;
-  strip.region.mode = "strip";
+  strip.region.mode = scene::RegionMode::Strip;
   strip.region.width = 0.05;
   strip.region.curve = {{scene::PixelAnchor{900, 380}, {}}, {scene::PixelAnchor{1270, 10}, {}}};
   strip.anchor = strip.region.curve.front();

@@ -74,7 +74,7 @@ TEST(ViewerMirror, MirroredEntryCutsBothAndThePartnerFollowsTheCursor) {
   const scene::Scene out = io::readScene(dir / "out.scene.json");
   ASSERT_EQ(out.placements.size(), 1u);
   ASSERT_TRUE(out.placements[0].mirror.has_value());
-  EXPECT_EQ(out.placements[0].mirror->plane, "principal");
+  EXPECT_EQ(out.placements[0].mirror->plane, scene::MirrorPlaneKind::Principal);
   EXPECT_EQ(out.placements[0].mirror->axis, 0);
   ASSERT_TRUE(out.placements[0].anchor.surface.has_value());
   // The partner was dragged: the entry's anchor is the reflection of where the cursor let go.

@@ -97,7 +97,7 @@ TEST(ViewerStrokes, DrawnLineAndBoundaryBecomeStripAndBoundaryPlacements) {
   ASSERT_EQ(out.placements.size(), 2u) << "the cancelled stroke placed nothing";
   const scene::Placement& bars = out.placements[0];
   EXPECT_EQ(bars.pattern, "crescent-bars");
-  EXPECT_EQ(bars.region.mode, "strip");
+  EXPECT_EQ(bars.region.mode, scene::RegionMode::Strip);
   EXPECT_NEAR(bars.region.width, 0.11, 2e-3);
   ASSERT_EQ(bars.region.curve.size(), line.size());
   for (std::size_t k = 0; k < line.size(); ++k) {
@@ -106,7 +106,7 @@ TEST(ViewerStrokes, DrawnLineAndBoundaryBecomeStripAndBoundaryPlacements) {
   }
   const scene::Placement& fill = out.placements[1];
   EXPECT_EQ(fill.pattern, "crescent-region");
-  EXPECT_EQ(fill.region.mode, "boundary");
+  EXPECT_EQ(fill.region.mode, scene::RegionMode::Boundary);
   ASSERT_EQ(fill.region.boundary.size(), ring.size());
   for (std::size_t k = 0; k < ring.size(); ++k) {
     ASSERT_TRUE(fill.region.boundary[k].surface.has_value());

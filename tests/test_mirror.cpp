@@ -124,7 +124,7 @@ TEST(Mirror, AutoPlaneOfASymmetricMeshIsItsPlaneOfSymmetry) {
   // The other principal planes are not symmetries of this sheet.
   for (int axis : {1, 2}) {
     scene::MirrorSpec spec;
-    spec.plane = "principal";
+    spec.plane = scene::MirrorPlaneKind::Principal;
     spec.axis = axis;
     EXPECT_GT(scene::resolveMirrorPlane(spec, m).symmetryError, 1e-3) << axis;
   }
@@ -200,9 +200,9 @@ TEST(Mirror, ThePairIsOneEntryInTheSceneFile) {
   s.meshPath = "sheet.obj";
   s.placements[0].anchor.surface = scene::SurfaceAnchor{3, Vec3(1.0 / 3)};
   scene::Placement given = s.placements[0];
-  given.mirror = scene::MirrorSpec{"given", 0, Vec3(0.1, 0, 0), Vec3(1, 0, 0)};
+  given.mirror = scene::MirrorSpec{scene::MirrorPlaneKind::Given, 0, Vec3(0.1, 0, 0), Vec3(1, 0, 0)};
   scene::Placement principal = s.placements[0];
-  principal.mirror = scene::MirrorSpec{"principal", 2, Vec3(0), Vec3(1, 0, 0)};
+  principal.mirror = scene::MirrorSpec{scene::MirrorPlaneKind::Principal, 2, Vec3(0), Vec3(1, 0, 0)};
   s.placements.push_back(given);
   s.placements.push_back(principal);
   const nlohmann::json j = io::sceneToJson(s);
@@ -242,7 +242,7 @@ TEST(Mirror, ErrorsNameThePartner) {
   // The reflection of an anchor near the edge across x = 0.5 falls off the sheet.
   const surface::Mesh m = symmetricSheet();
   scene::Scene doc = lScene(m);
-  doc.placements[0].mirror = scene::MirrorSpec{"given", 0, Vec3(0.5, 0, 0), Vec3(1, 0, 0)};
+  doc.placements[0].mirror = scene::MirrorSpec{scene::MirrorPlaneKind::Given, 0, Vec3(0.5, 0, 0), Vec3(1, 0, 0)};
   const std::vector<scene::SurfaceAnchor> anchors{{faceNear(m, {-0.45, 0.1, 0.06}), Vec3(1.0 / 3)}};
   try {
     scene::expandMirrors(doc, m, anchors);
@@ -250,11 +250,14 @@ TEST(Mirror, ErrorsNameThePartner) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()).rfind("placement 0 (mirror partner): ", 0), 0u) << e.what();
     EXPECT_NE(std::string(e.what()).find("not symmetric"), std::string::npos) << e.what();
+    ASSERT_TRUE(e.context().placement.has_value());  // named as a field, not in the text alone
+    EXPECT_EQ(e.context().placement->index, 0u);
+    EXPECT_TRUE(e.context().placement->partner);
   }
   // On a flat sheet every plane x = c is a symmetry near the middle; near the edge the
   // partner's pattern does not fit, and the engine's error is renamed to say so.
   const surface::Mesh flat = surface::makeGrid(40, 2.0);
-  doc.placements[0].mirror = scene::MirrorSpec{"given", 0, Vec3(0.35, 0, 0), Vec3(1, 0, 0)};
+  doc.placements[0].mirror = scene::MirrorSpec{scene::MirrorPlaneKind::Given, 0, Vec3(0.35, 0, 0), Vec3(1, 0, 0)};
   const std::vector<scene::SurfaceAnchor> fa{{faceNear(flat, {-0.15, 0, 0}), Vec3(1.0 / 3)}};
   const scene::ExpandedScene x = scene::expandMirrors(doc, flat, fa);
   ASSERT_EQ(x.scene.placements.size(), 2u);
@@ -263,10 +266,13 @@ TEST(Mirror, ErrorsNameThePartner) {
     engine.update(x.scene, x.anchors);
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
-    const std::string msg = x.rename(e).what();
+    const std::string msg = x.toDocument(e).what();
     EXPECT_EQ(msg.rfind("placement 0 (mirror partner) (svg): ", 0), 0u) << msg;
+    EXPECT_EQ(e.context().placement->index, 1u) << "the engine names the expanded placement";
+    EXPECT_TRUE(x.toDocument(e).context().placement->partner);
+    EXPECT_EQ(x.toDocument(e).message(), e.message()) << "the message is not rewritten";
   }
-  EXPECT_EQ(std::string(x.rename(Error(ErrorCode::Internal, "other")).what()), "other");
+  EXPECT_EQ(std::string(x.toDocument(Error(ErrorCode::Internal, "other")).what()), "other");
   // An anchor on the plane itself would cut the same place twice.
   doc.placements[0].mirror = scene::MirrorSpec{};
   const surface::FaceId onPlane = faceNear(m, {0, 0, 0});
@@ -288,14 +294,14 @@ TEST(Mirror, DrawnRegionsAreReflectedWithTheirCurves) {
   scene::Placement strip;
   strip.pattern = "crescent-bars";
   strip.params = {{"count", 4}, {"d_s", 0.12}, {"l_s", 0.12}, {"l_w", 0.025}, {"camber", 0.3}};
-  strip.region.mode = "strip";
+  strip.region.mode = scene::RegionMode::Strip;
   strip.region.width = 0.2;
   strip.region.curve = {onSheet(-0.8, -0.3), onSheet(-0.55, -0.22), onSheet(-0.3, -0.32)};
   strip.anchor = strip.region.curve.front();
   scene::Placement filled;
   filled.pattern = "crescent-region";
   filled.params = {{"d_s", 0.07}, {"l_cs", 0.09}, {"l_w", 0.025}, {"gap", 0.02}, {"camber", 0.3}};
-  filled.region.mode = "boundary";
+  filled.region.mode = scene::RegionMode::Boundary;
   for (int k = 0; k < 7; ++k) {
     const double t = 2 * M_PI * k / 7;
     filled.region.boundary.push_back(onSheet(-0.55 + 0.25 * std::cos(t), 0.25 + 0.2 * std::sin(t)));
@@ -321,7 +327,7 @@ TEST(Mirror, DrawnRegionsAreReflectedWithTheirCurves) {
     ASSERT_EQ(a.size(), b.size());
     ASSERT_GT(a.size(), 10u);
     for (std::size_t i = 0; i < a.size(); ++i) ASSERT_LT(glm::length(Vec3(-a[i].x, a[i].y, a[i].z) - b[i]), 1e-9) << i;
-    const auto& ca = p.region.mode == "strip" ? x.scene.placements[1].region.curve : x.scene.placements[1].region.boundary;
+    const auto& ca = p.region.mode == scene::RegionMode::Strip ? x.scene.placements[1].region.curve : x.scene.placements[1].region.boundary;
     ASSERT_FALSE(ca.empty());
     EXPECT_GT(pointOf(m, *ca.front().surface).x, 0) << "the partner's control points are on the other side";
 

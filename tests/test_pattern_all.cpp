@@ -48,7 +48,7 @@ void expectWellFormed(const geom2::PolygonSet& set, double minFeature, const std
 
 double areaOf(const std::string& id, const ParamValues& v, double tol = 1e-4) {
   PatternInput in;
-  in.values = v;
+  in.params = resolveParams(id, v);
   in.tolerance = tol;
   return geom2::area(buildPattern(id, in));
 }
@@ -73,13 +73,13 @@ TEST(AllPatterns, SweepOfEveryParameterRangeIsWellFormedOrRejectedByName) {
         PatternInput in;
         in.tolerance = 2e-3;
         in.minFeature = 0.002;
-        in.values = {{s.name, s.minValue + (s.maxValue - s.minValue) * k / 40.0}};
+        const double value = s.minValue + (s.maxValue - s.minValue) * k / 40.0;
+        in.params = resolveParams(info, {{s.name, value}});
         ++total;
         try {
           const geom2::PolygonSet set = buildPattern(info.id, in);
           expectWellFormed(set, featureThreshold(in.minFeature, in.tolerance),
-                           info.id + "." + s.name + "=" +
-                                                   formatNumber(in.values.begin()->second));
+                           info.id + "." + s.name + "=" + formatNumber(value));
           ++built;
           ++builtHere;
         } catch (const Error& e) {
@@ -99,8 +99,8 @@ TEST(AllPatterns, OutOfRangeValuesFailNamingPatternParameterAndRange) {
     for (const ParamSpec& s : info.params)
       for (double bad : {s.maxValue + 1.0, s.minValue - 1.0}) {
         PatternInput in;
-        in.values = {{s.name, bad}};
         try {
+          in.params = resolveParams(info, {{s.name, bad}});  // what buildPattern builds from
           buildPattern(info.id, in);
           ADD_FAILURE() << info.id << "." << s.name << " = " << bad << " accepted";
         } catch (const Error& e) {
@@ -146,7 +146,7 @@ TEST(Circular, AreaIsNCrescentsAndSymmetryIsNFold) {
   for (int n : {2, 3, 5, 8, 13}) {
     const ParamValues v{{"n", n}, {"d_c", 0.15}};
     PatternInput in;
-    in.values = v;
+    in.params = resolveParams("circular", v);
     in.tolerance = 1e-4;
     const geom2::PolygonSet set = buildPattern("circular", in);
     ASSERT_EQ(set.size(), std::size_t(n));
@@ -175,7 +175,7 @@ TEST(CrescentRegion, CrescentsStayInsideAConcaveRegion) {
     for (double lcs : {0.12, 0.2, 0.35}) {
       PatternInput in;
       in.region = L;
-      in.values = {{"theta_s", theta}, {"l_cs", lcs}, {"d_s", 0.6 * lcs}};
+      in.params = resolveParams("crescent-region", {{"theta_s", theta}, {"l_cs", lcs}, {"d_s", 0.6 * lcs}});
       const geom2::PolygonSet set = buildPattern("crescent-region", in);
       expectWellFormed(set, featureThreshold(in.minFeature, in.tolerance), "L region");
       EXPECT_GT(set.size(), 5u);
@@ -190,7 +190,7 @@ TEST(CrescentRegion, CrescentsStayInsideAConcaveRegion) {
 TEST(CrescentRegion, EveryOtherBarIsOffsetByHalfAStep) {
   PatternInput in;
   in.region = {{-2, -2}, {2, -2}, {2, 2}, {-2, 2}};
-  in.values = {{"l_cs", 0.2}, {"d_s", 0.15}, {"theta_s", 0}};
+  in.params = resolveParams("crescent-region", {{"l_cs", 0.2}, {"d_s", 0.15}, {"theta_s", 0}});
   const PatternBuild parts = buildPatternParts("crescent-region", in);
   // Group the crescents' first horns (vertex 0) by bar (y) and compare x phases of rows.
   std::map<long, std::vector<double>> rows;
@@ -213,7 +213,7 @@ TEST(CrescentRegion, ThousandCrescents) {
     big.push_back({2.3 * std::cos(a), 1.7 * std::sin(a)});
   }
   in.region = big;
-  in.values = {{"l_cs", 0.16}, {"d_s", 0.07}};
+  in.params = resolveParams("crescent-region", {{"l_cs", 0.16}, {"d_s", 0.07}});
   const geom2::PolygonSet set = buildPattern("crescent-region", in);
   EXPECT_GE(set.size(), 1000u);
   EXPECT_LT(set.size(), 1300u);
@@ -228,7 +228,7 @@ TEST(CrescentRegion, OverlappingRowsAreRefusedAndSeparateRowsBuilt) {
   in.region = {{-0.6, -0.6}, {0.6, -0.6}, {0.6, 0.6}, {-0.6, 0.6}};
   const double lcs = 0.25, camber = 0.9, gap = 0.03, lw = 0.03;
   const double top = camber * (lcs - gap) + 0.5 * lw;  // the crescent's apex above its bar
-  in.values = {{"l_cs", lcs}, {"camber", camber}, {"gap", gap}, {"l_w", lw}, {"d_s", 0.15 * top}};
+  in.params = resolveParams("crescent-region", {{"l_cs", lcs}, {"camber", camber}, {"gap", gap}, {"l_w", lw}, {"d_s", 0.15 * top}});
   try {
     (void)buildPattern("crescent-region", in);
     ADD_FAILURE() << "overlapping rows were built";
@@ -239,7 +239,7 @@ TEST(CrescentRegion, OverlappingRowsAreRefusedAndSeparateRowsBuilt) {
     EXPECT_NE(m.find("d_s = " + formatNumber(0.15 * top)), std::string::npos) << m;
     EXPECT_EQ(m.rfind("pattern 'crescent-region': crescents ", 0), 0u) << m;
   }
-  in.values["d_s"] = 1.1 * top;
+  in.params = resolveParams("crescent-region", {{"l_cs", lcs}, {"camber", camber}, {"gap", gap}, {"l_w", lw}, {"d_s", 1.1 * top}});
   const PatternBuild parts = buildPatternParts("crescent-region", in);
   const geom2::PolygonSet set = buildPattern("crescent-region", in);
   EXPECT_GT(parts.loops.size(), 6u);
@@ -288,7 +288,7 @@ TEST(Sawtooth, TeethAddAreaAndUnionWithTheBack) {
   const double back = 0.625 * 0.1 * 1.0;
   for (int n : {1, 5, 9, 20}) {
     PatternInput in;
-    in.values = {{"n_t", n}, {"w_t", 0.04}};
+    in.params = resolveParams("sawtooth", {{"n_t", n}, {"w_t", 0.04}});
     const geom2::PolygonSet set = buildPattern("sawtooth", in);
     ASSERT_EQ(set.size(), 1u) << n;  // teeth are unioned with the crescent back
     // Each tooth adds at most its triangle (0.5 w h) and at least most of it.
@@ -301,7 +301,7 @@ TEST(Sawtooth, TeethAddAreaAndUnionWithTheBack) {
 TEST(FreeLine, TipsAreTheEndPointsAndWidthTapers) {
   PatternInput in;
   in.points = {{0, 0}, {0.3, 0.2}, {0.7, 0.1}, {1.0, 0.3}};
-  in.values = {{"w_f", 0.06}, {"taper", 0.3}};
+  in.params = resolveParams("free-line", {{"w_f", 0.06}, {"taper", 0.3}});
   const geom2::PolygonSet set = buildPattern("free-line", in);
   ASSERT_EQ(set.size(), 1u);
   const geom2::Loop& l = set[0].outer;
@@ -317,7 +317,7 @@ TEST(FreeLine, TipsAreTheEndPointsAndWidthTapers) {
   EXPECT_THROW(buildPattern("free-line", in), Error);
   // A hairpin tighter than the half width is reported.
   in.points = {{0, 0}, {0.5, 0}, {0.52, 0.03}, {0, 0.06}};
-  in.values = {{"w_f", 0.2}};
+  in.params = resolveParams("free-line", {{"w_f", 0.2}});
   EXPECT_THROW(buildPattern("free-line", in), Error);
 }
 
@@ -325,7 +325,7 @@ TEST(Flower, PetalsDoNotTouchAcrossTheBloomingRange) {
   for (int k = 0; k <= 10; ++k) {
     const double t = k / 10.0;
     PatternInput in;
-    in.values = {{"l_p", 0.05 + 0.4 * t}, {"w_p", 0.02 + 0.16 * t}};
+    in.params = resolveParams("flower", {{"l_p", 0.05 + 0.4 * t}, {"w_p", 0.02 + 0.16 * t}});
     const geom2::PolygonSet set = buildPattern("flower", in);
     EXPECT_EQ(set.size(), 7u);  // 6 petals + centre
     expectWellFormed(set, featureThreshold(in.minFeature, in.tolerance), "bloom");

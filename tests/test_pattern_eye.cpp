@@ -53,7 +53,7 @@ TEST(Eye1, AreaIsTwoCrescentsPlusTheCircle) {
   in.tolerance = 1e-5;
   for (double le : {0.5, 1.0, 2.0})
     for (double lw : {0.02, 0.08, 0.15}) {
-      in.values = {{"l_e", le}, {"l_w", lw}, {"w_e", 0.6}, {"r_e", 0.08}, {"gap", 0.03}};
+      in.params = resolveParams("eye1", {{"l_e", le}, {"l_w", lw}, {"w_e", 0.6}, {"r_e", 0.08}, {"gap", 0.03}});
       const geom2::PolygonSet set = buildPattern("eye1", in);
       const double expected = 2 * 0.625 * lw * le + kPi * 0.08 * 0.08;
       EXPECT_NEAR(geom2::area(set), expected, 1e-3 * expected);
@@ -68,7 +68,7 @@ TEST(Eye1, WellFormedOverEveryParameterRange) {
   int built = 0, rejected = 0;
   for (const ParamSpec& s : info.params)
     for (int k = 0; k <= 8; ++k) {
-      in.values = {{s.name, s.minValue + (s.maxValue - s.minValue) * k / 8.0}};
+      in.params = resolveParams("eye1", {{s.name, s.minValue + (s.maxValue - s.minValue) * k / 8.0}});
       try {
         const geom2::PolygonSet set = buildPattern("eye1", in);
         expectWellFormed(set);
@@ -89,14 +89,14 @@ TEST(Eye1, AreaGrowsWithLengthAndWidth) {
   PatternInput in;
   double prev = 0;
   for (double le = 0.4; le <= 3.0; le += 0.2) {
-    in.values = {{"l_e", le}};
+    in.params = resolveParams("eye1", {{"l_e", le}});
     const double a = geom2::area(buildPattern("eye1", in));
     EXPECT_GT(a, prev);
     prev = a;
   }
   prev = 0;
   for (double lw = 0.01; lw <= 0.2; lw += 0.01) {
-    in.values = {{"l_w", lw}};
+    in.params = resolveParams("eye1", {{"l_w", lw}});
     const double a = geom2::area(buildPattern("eye1", in));
     EXPECT_GT(a, prev);
     prev = a;
@@ -105,12 +105,12 @@ TEST(Eye1, AreaGrowsWithLengthAndWidth) {
 
 TEST(Eye1, TouchingHornsAreReportedAsABridgeProblem) {
   PatternInput in;
-  in.values = {{"gap", 0.0}};
+  in.params = resolveParams("eye1", {{"gap", 0.0}});
   const std::string msg = errorOf([&] { buildPattern("eye1", in); });
   EXPECT_NE(msg.find("pattern 'eye1'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("bridge"), std::string::npos) << msg;
   // A gap below the minimum feature size is reported too; above it, it builds.
-  in.values = {{"gap", 0.005}};
+  in.params = resolveParams("eye1", {{"gap", 0.005}});
   EXPECT_NE(errorOf([&] { buildPattern("eye1", in); }), "");
   in.minFeature = 0.004;
   EXPECT_EQ(errorOf([&] { buildPattern("eye1", in); }), "");
@@ -118,7 +118,7 @@ TEST(Eye1, TouchingHornsAreReportedAsABridgeProblem) {
 
 TEST(Eye1, CircleTouchingTheCrescentsIsReported) {
   PatternInput in;
-  in.values = {{"r_e", 0.3}};
+  in.params = resolveParams("eye1", {{"r_e", 0.3}});
   const std::string msg = errorOf([&] { buildPattern("eye1", in); });
   EXPECT_NE(msg.find("pattern 'eye1'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("r_e"), std::string::npos) << msg;
@@ -126,25 +126,32 @@ TEST(Eye1, CircleTouchingTheCrescentsIsReported) {
 
 TEST(Eye1, ThinCrescentIsASliver) {
   PatternInput in;
-  in.values = {{"l_w", 0.004}};
+  in.params = resolveParams("eye1", {{"l_w", 0.004}});
   const std::string msg = errorOf([&] { buildPattern("eye1", in); });
   EXPECT_NE(msg.find("sliver"), std::string::npos) << msg;
 }
 
-TEST(Eye1, ScaleKeepsToleranceAndMinFeatureInModelUnits) {
+// The input's lengths are the pattern's own (a placement multiplies the built pattern by its
+// scale): a model-unit threshold is given divided by the scale, and the scale alone changes
+// nothing that is built.
+TEST(Eye1, ToleranceAndMinFeatureArePatternUnits) {
   PatternInput in;
-  in.values = {{"gap", 0.03}};
-  in.minFeature = 0.01;
-  in.scale = 0.2;  // the eye is 0.2 model units long: the gap is 0.006 model units -> too thin
+  in.params = resolveParams("eye1", {{"gap", 0.03}});
+  in.minFeature = 0.01 / 0.2;  // 0.01 model units at scale 0.2: the gap (0.006 model units) is too thin
+  in.scale = 0.2;
   EXPECT_NE(errorOf([&] { buildPattern("eye1", in); }), "");
+  in.minFeature = 0.01;
   in.scale = 1.0;
   const std::size_t n1 = geom2::loopCount(buildPattern("eye1", in));
   EXPECT_EQ(n1, 3u);
-  // A larger placement at the same model-unit tolerance needs more vertices.
-  in.scale = 10.0;
-  std::size_t v10 = 0, v1 = 0;
-  for (const auto& p : buildPattern("eye1", in)) v10 += p.outer.size();
+  in.scale = 0.2;
+  EXPECT_EQ(geom2::loopCount(buildPattern("eye1", in)), n1) << "the scale alone changes nothing built";
+  // A larger placement at the same model-unit tolerance samples finer in pattern units: more vertices.
   in.scale = 1.0;
+  std::size_t v10 = 0, v1 = 0;
+  in.tolerance = 1e-3 / 10;
+  for (const auto& p : buildPattern("eye1", in)) v10 += p.outer.size();
+  in.tolerance = 1e-3;
   for (const auto& p : buildPattern("eye1", in)) v1 += p.outer.size();
   EXPECT_GT(v10, v1);
 }
@@ -188,12 +195,15 @@ TEST(Registry, UnknownPatternAndOutOfRangeMessages) {
   EXPECT_NE(errorOf([] { resolveParams("eye1", {{"bogus", 1}}); }).find("unknown parameter 'bogus'"),
             std::string::npos);
   EXPECT_NE(errorOf([] { resolveParams("eye1", {{"l_e", std::nan("")}}); }), "");
+  // The builder's parameters are resolved first: an out-of-range one is refused there.
   PatternInput in;
-  in.values = {{"l_e", 0.01}};
-  EXPECT_EQ(errorOf([&] { buildPattern("eye1", in); }),
+  EXPECT_EQ(errorOf([&] {
+              in.params = resolveParams("eye1", {{"l_e", 0.01}});
+              buildPattern("eye1", in);
+            }),
             "pattern 'eye1': parameter 'l_e' = 0.01 is out of range [0.1, 3]");
   // Defaults fill in missing keys.
-  const ParamValues v = resolveParams("eye1", {{"l_e", 2}});
+  const ParamValues v = resolveParams("eye1", {{"l_e", 2}}).values();
   EXPECT_EQ(v.at("l_e"), 2);
   EXPECT_EQ(v.at("w_e"), patternInfo("eye1").params[1].defaultValue);
   EXPECT_EQ(v.size(), patternInfo("eye1").params.size());

@@ -66,7 +66,7 @@ std::string errorOf(const std::function<void()>& f) {
 pattern::PatternInput inputFor(const std::string& body, pattern::ParamValues values = {}) {
   pattern::PatternInput in;
   in.svg = std::make_shared<const pattern::SvgDesign>(design(body));
-  in.values = std::move(values);
+  in.params = pattern::resolveParams(pattern::kSvgPatternId, values);
   in.tolerance = 1e-3;
   return in;
 }

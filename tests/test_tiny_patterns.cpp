@@ -12,6 +12,7 @@
 #include "io/mesh_io.h"
 #include "io/scene_json.h"
 #include "scene/engine.h"
+#include "scene/validate.h"
 #include "surface/mesh_defects.h"
 #include "test_support.h"
 
@@ -92,10 +93,10 @@ TEST(TinyPatterns, TheSuggestedScalePassesTheCheck) {
   scene::Placement p;
   p.pattern = "eye1";
   p.scale = 1e-12;
-  const pattern::PatternInput in = scene::patternInputFor(p, {});
+  const pattern::PatternInput in = scene::patternInputFor(scene::validate(p));
   const double bound = 10.0;
   try {
-    scene::checkRepresentable(p, in, bound);
+    scene::checkRepresentable(scene::validate(p), in, bound);
     FAIL() << "scale 1e-12 on coordinates up to 10 must be refused";
   } catch (const Error& e) {
     const std::string m = e.what();
@@ -103,17 +104,17 @@ TEST(TinyPatterns, TheSuggestedScalePassesTheCheck) {
     ASSERT_NE(m.find(key), std::string::npos) << m;
     const double suggested = std::stod(m.substr(m.find(key) + key.size()));
     p.scale = suggested * 1.0001;
-    EXPECT_NO_THROW(scene::checkRepresentable(p, scene::patternInputFor(p, {}), bound));
+    EXPECT_NO_THROW(scene::checkRepresentable(scene::validate(p), scene::patternInputFor(scene::validate(p)), bound));
     p.scale = suggested * 0.1;
-    EXPECT_THROW(scene::checkRepresentable(p, scene::patternInputFor(p, {}), bound), Error);
+    EXPECT_THROW(scene::checkRepresentable(scene::validate(p), scene::patternInputFor(scene::validate(p)), bound), Error);
   }
   // A length parameter below the limit is named even when the sampling tolerance is fine.
   p.scale = 1;
   p.params = {{"l_w", 0.002}};
-  scene::PlaceOptions fine;
+  pattern::PatternInput fine = scene::patternInputFor(scene::validate(p));
   fine.tolerance = 1;  // above the limit: only l_w is too small
   try {
-    scene::checkRepresentable(p, scene::patternInputFor(p, fine), 1e9);
+    scene::checkRepresentable(scene::validate(p), fine, 1e9);
     FAIL() << "l_w = 0.002 on coordinates up to 1e9 must be refused";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("parameter 'l_w'"), std::string::npos) << e.what();

@@ -137,7 +137,7 @@ TEST(ViewerPanels, TheEditorsSlidersComeFromTheParameterSchema) {
   // The mirror planes offered, and back.
   for (int k = 0; k < 4; ++k) EXPECT_EQ(app::mirrorChoice(app::mirrorOfChoice(k)), k);
   scene::MirrorSpec given;
-  given.plane = "given";
+  given.plane = scene::MirrorPlaneKind::Given;
   EXPECT_EQ(app::mirrorChoice(given), -1);
 }
 

@@ -263,7 +263,7 @@ TEST(ViewerTools, TheStrokeToolClosesABoundaryAndItsSeedPlacesTheRegion) {
   ASSERT_EQ(s.session->doc().placements.size(), 1u);
   const scene::Placement& p = s.session->doc().placements[0];
   EXPECT_EQ(p.pattern, "crescent-region");
-  EXPECT_EQ(p.region.mode, "boundary");
+  EXPECT_EQ(p.region.mode, scene::RegionMode::Boundary);
   ASSERT_EQ(p.region.boundary.size(), ring.size());
   for (std::size_t k = 0; k < ring.size(); ++k) {
     ASSERT_TRUE(p.region.boundary[k].surface.has_value());
@@ -294,7 +294,7 @@ TEST(ViewerTools, TheStrokeToolMakesAStripAlongAFinishedLine) {
   stroke.finish(*s.ctx);
   ASSERT_EQ(s.session->doc().placements.size(), 1u);
   const scene::Placement& p = s.session->doc().placements[0];
-  EXPECT_EQ(p.region.mode, "strip");
+  EXPECT_EQ(p.region.mode, scene::RegionMode::Strip);
   EXPECT_EQ(p.region.curve.size(), 3u);
   EXPECT_NEAR(p.region.width, 0.05 * s.ctx->modelDiagonal(), 1e-12) << "an unset width: 5% of the model";
   EXPECT_EQ(*p.anchor.surface, *p.region.curve.front().surface) << "the curve is looked up at its first point";

@@ -118,6 +118,14 @@ FrameState Animator::at(double t) const {
   return out;
 }
 
+Error inAnimatedDocument(const Error& e, const std::vector<std::size_t>& source) {
+  Error out = e;
+  out.mapPlacements([&](const PlacementRef& r) {
+    return PlacementRef{r.index < source.size() ? source[r.index] : r.index, r.partner, r.pattern};
+  });
+  return out;
+}
+
 bool sameCut(const scene::Scene& a, const scene::Scene& b) {
   return a.placements == b.placements && a.camera.screenUp() == b.camera.screenUp();
 }

@@ -5,6 +5,8 @@
 // `jianzhi apply` of that copy gives the same mesh for.
 #include <vector>
 
+#include "core/error.h"
+
 #include "scene/scene.h"
 #include "surface/mesh.h"
 
@@ -19,6 +21,11 @@ struct FrameState {
   Camera view;            // doc.camera with the camera tracks applied
   std::vector<std::size_t> sourcePlacement;  // per placement of doc, its index in the animated document
 };
+
+/// e with the placements it names (ErrorContext::placement and the blockers) moved from a
+/// frame's document to the animated document's numbering: placement i becomes source[i]
+/// (FrameState::sourcePlacement, or what is left of it); its other fields as they were.
+Error inAnimatedDocument(const Error& e, const std::vector<std::size_t>& source);
 
 /// Evaluates one animated document many times. base (the document's mesh as loaded) is
 /// needed only for anchor tracks; it must outlive the Animator.

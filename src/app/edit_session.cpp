@@ -20,15 +20,6 @@ bool sameCamera(const Camera& a, const Camera& b) {
          a.width == b.width && a.height == b.height;
 }
 
-// "placement 2 (eye1): the region ..." or "placement 0: region.curve: ..." -> what follows.
-std::string withoutPlacementPrefix(const std::string& m) {
-  if (m.rfind("placement ", 0) != 0) return m;
-  const auto p = m.find("): ");
-  if (p != std::string::npos) return m.substr(p + 3);
-  const auto q = m.find(": ");
-  return q == std::string::npos ? m : m.substr(q + 2);
-}
-
 void append(PatternOverlay& into, const PatternOverlay& o) {
   const auto base = std::uint32_t(into.soup.positions.size());
   into.soup.positions.insert(into.soup.positions.end(), o.soup.positions.begin(), o.soup.positions.end());
@@ -129,7 +120,7 @@ EditSession::CutInputs EditSession::cutInputs(const scene::Scene& doc, std::opti
     // A drawn region (§4.2): its strokes become dense samples on the base mesh first, as
     // `jianzhi apply` resolves them (render/stroke_resolver.h).
     scene::Placement rp = doc.placements[i];
-    if (rp.region.mode != "circle") {
+    if (rp.region.mode != scene::RegionMode::Circle) {
       try {
         scene::Scene one = doc;
         one.placements = {rp};
@@ -138,7 +129,7 @@ EditSession::CutInputs EditSession::cutInputs(const scene::Scene& doc, std::opti
         rp = one.placements[0];
       } catch (const Error& e) {
         if (!e.isUserError()) throw;
-        states_[i].message = withoutPlacementPrefix(e.what());
+        states_[i].message = e.reason();
         continue;
       }
     }
@@ -181,7 +172,7 @@ void EditSession::applyCuts(const scene::Scene& doc, const CutInputs& in) {
     for (std::size_t k = 0; k < in.index.size() && k < st.size(); ++k) {
       PlacementState& s = states_[in.index[k]];
       s.cut = st[k].cut;
-      s.message = st[k].cut ? "" : withoutPlacementPrefix(st[k].error);
+      s.message = st[k].cut ? "" : st[k].error;
       s.report = st[k].report;
       s.plane = st[k].plane;
       s.partnerAnchor = st[k].partnerAnchor;
@@ -204,7 +195,7 @@ void EditSession::applyCuts(const scene::Scene& doc, const CutInputs& in) {
         states_[in.index[k]].partnerAnchor = st.back().partnerAnchor;
       } catch (const Error& e2) {
         if (!e2.isUserError()) throw;
-        states_[in.index[k]].message = withoutPlacementPrefix(e2.what());
+        states_[in.index[k]].message = e2.reason();
       }
     }
     if (accepted.size() != in.index.size() && !accepted.empty() &&
@@ -230,7 +221,7 @@ std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>> EditSession::cuts
   // that can be made (scene/scene_cutter.h, the expansion `jianzhi apply` uses).
   scene::Scene one = doc_;
   one.placements = {p};
-  std::vector<std::string> errors;
+  std::vector<std::optional<Error>> errors;
   const scene::ExpandedScene x = scene::expandMirrorsEach(one, engine().base(), {baseAnchor}, &errors);
   std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>> out;
   for (std::size_t k = 0; k < x.scene.placements.size(); ++k) out.push_back({x.scene.placements[k], x.anchors[k]});
@@ -240,7 +231,7 @@ std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>> EditSession::cuts
 scene::Placement EditSession::withSamples(const scene::Placement& p) {
   // A drawn region's strokes as dense samples (what placement reads), as cut() resolves them;
   // kept for the last region resolved (a drag or a slider asks again each frame).
-  if (p.region.mode == "circle" || !p.region.samples.empty()) return p;
+  if (p.region.mode == scene::RegionMode::Circle || !p.region.samples.empty()) return p;
   scene::Placement out = p;
   if (lastSampled_ && lastSampled_->first.curve == p.region.curve && lastSampled_->first.boundary == p.region.boundary &&
       lastSampled_->first.mode == p.region.mode) {
@@ -278,11 +269,11 @@ void EditSession::rebuildFailedOverlay() {
           append(failed_, makePatternOverlay(engine().live(), prep));
         } catch (const Error& e) {
           if (!e.isUserError()) throw;
-          if (q.region.mode != "circle" && !q.region.samples.empty()) {
+          if (q.region.mode != scene::RegionMode::Circle && !q.region.samples.empty()) {
             // A drawn region whose pattern cannot be laid out: the surface along what was
             // drawn is marked instead (the status bar says why).
             PatternOverlay o;
-            const double half = q.region.mode == "strip" && q.region.width > 0 ? q.region.width / 2
+            const double half = q.region.mode == scene::RegionMode::Strip && q.region.width > 0 ? q.region.width / 2
                                                                                 : 0.005 * modelDiagonal_;
             o.soup = makeStrokeMarker(engine().live(), liveLocator(), q.region.samples, half);
             o.faceOfTriangle.assign(o.soup.triangles.size(), surface::FaceId(-1));
@@ -374,7 +365,7 @@ void EditSession::updateGesture(const scene::Placement& p,
     dropPreviewJob();
     preview_ = {};
     ++overlayRevision_;
-    states_[*gesture_].message = withoutPlacementPrefix(e.what());
+    states_[*gesture_].message = e.reason();
     setMessage("preview: " + states_[*gesture_].message);
     return;
   }
@@ -407,7 +398,7 @@ EditSession::PreviewJob EditSession::computePreview(const scene::Placement& p, c
     }
   } catch (const Error& e) {
     if (!e.isUserError()) throw;
-    job.error = e.what();
+    job.error = e.reason();
   }
   job.ms = msSince(t0);
   return job;
@@ -526,7 +517,7 @@ Readout EditSession::readoutOf(const scene::Placement& p, const scene::SurfaceAn
     r.regionShare = total > 0 ? regionArea / total : 0;
   } catch (const Error& e) {
     if (!e.isUserError()) throw;
-    r.error = withoutPlacementPrefix(e.what());
+    r.error = e.reason();
   }
   return r;
 }
@@ -553,7 +544,7 @@ void EditSession::setDraft(const std::optional<scene::Placement>& p) {
         preview_ = makePatternOverlay(engine().live(), prep);
       } catch (const Error& e) {
         if (!e.isUserError()) throw;
-        r.error = withoutPlacementPrefix(e.what());
+        r.error = e.reason();
       }
     }
   }

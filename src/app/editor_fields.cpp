@@ -12,7 +12,7 @@ const char* const kMirrorChoices[4] = {"plane auto", "plane 0", "plane 1", "plan
 std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::PatternInfo& info) {
   const pattern::ParamValues values = [&] {
     try {
-      return pattern::resolveParams(info, p.params);
+      return pattern::resolveParams(info, p.params).values();
     } catch (const Error&) {
       return pattern::defaultParams(info);
     }
@@ -67,13 +67,13 @@ void applyField(scene::Placement& p, const EditorField& f, double value) {
 }
 
 int mirrorChoice(const scene::MirrorSpec& m) {
-  if (m.plane == "given") return -1;
-  return m.plane == "auto" ? 0 : 1 + m.axis;
+  if (m.plane == scene::MirrorPlaneKind::Given) return -1;
+  return m.plane == scene::MirrorPlaneKind::Auto ? 0 : 1 + m.axis;
 }
 
 scene::MirrorSpec mirrorOfChoice(int k) {
   scene::MirrorSpec m;
-  m.plane = k == 0 ? "auto" : "principal";
+  m.plane = k == 0 ? scene::MirrorPlaneKind::Auto : scene::MirrorPlaneKind::Principal;
   m.axis = std::max(0, k - 1);
   return m;
 }

@@ -13,7 +13,7 @@ void MoveTool::begin(EditContext& ctx, const ScreenPicker& picker, std::size_t i
   start_ = start;
   startPx_ = at;
   strokeStart_.clear();
-  if (start.region.mode == "circle" || partner) return;
+  if (start.region.mode == scene::RegionMode::Circle || partner) return;
   // The anchor and the points of the drawn line (or boundary) where the frame shows them now.
   EditSession& session = ctx.session();
   const surface::Mesh& base = session.base();
@@ -28,7 +28,7 @@ void MoveTool::begin(EditContext& ctx, const ScreenPicker& picker, std::size_t i
   const auto anchor = screenOf(scene::Anchor{std::nullopt, session.anchorOf(i)});
   if (!anchor) return;
   points.push_back(*anchor);
-  for (const scene::Anchor& a : start.region.mode == "strip" ? start.region.curve : start.region.boundary) {
+  for (const scene::Anchor& a : start.region.mode == scene::RegionMode::Strip ? start.region.curve : start.region.boundary) {
     const auto q = screenOf(a);
     if (!q) return;  // moved as a plain anchor then
     points.push_back(*q);
@@ -73,7 +73,7 @@ void MoveTool::moveDrawnPoints(EditContext& ctx, ScreenPicker& picker, const Vec
   for (const Vec2& q : strokeStart_) {
     const auto hit = picker.pickOnFrame(session, q + d);
     if (!hit) {
-      session.setMessage("moving: the drawn " + std::string(start_.region.mode == "strip" ? "line" : "boundary") +
+      session.setMessage("moving: the drawn " + std::string(start_.region.mode == scene::RegionMode::Strip ? "line" : "boundary") +
                          " would leave the model there");
       return;
     }
@@ -81,7 +81,7 @@ void MoveTool::moveDrawnPoints(EditContext& ctx, ScreenPicker& picker, const Vec
   }
   scene::Placement p = session.doc().placements[placement_];
   p.anchor = {std::nullopt, moved[0]};
-  auto& points = p.region.mode == "strip" ? p.region.curve : p.region.boundary;
+  auto& points = p.region.mode == scene::RegionMode::Strip ? p.region.curve : p.region.boundary;
   for (std::size_t k = 0; k < points.size() && k + 1 < moved.size(); ++k) points[k] = {std::nullopt, moved[k + 1]};
   session.updateGesture(p);
 }

@@ -15,9 +15,7 @@ std::vector<PatternThumbnail> makePatternThumbnails() {
     t.id = info.id;
     t.title = info.title;
     try {
-      pattern::PatternInput input;
-      input.values = pattern::defaultParams(info);
-      const geom2::PolygonSet set = pattern::buildPattern(info.id, input);
+      const geom2::PolygonSet set = pattern::buildPattern(info.id, {});
       t.unitRadius = std::max(geom2::radiusAboutOrigin(set), 1e-9);
       const geom2::Box2 box = geom2::bounds(set);
       const Vec2 size = box.hi - box.lo;

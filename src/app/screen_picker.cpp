@@ -130,7 +130,7 @@ std::optional<std::size_t> ScreenPicker::placementAt(const EditContext& ctx, con
     if (!(rp > 0)) continue;
     double ratio = glm::length(toFrame(px) - Vec2(q)) / rp;
     const scene::Placement& pl = doc.placements[i];
-    if (!isPartner && pl.region.mode == "strip" && pl.region.curve.size() >= 2)
+    if (!isPartner && pl.region.mode == scene::RegionMode::Strip && pl.region.curve.size() >= 2)
       ratio = std::min(ratio, stripDistance(session, cam, pl, A, toFrame(px)));
     if (ratio < bestRatio) {
       bestRatio = ratio, best = i;

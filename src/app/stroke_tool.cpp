@@ -44,7 +44,7 @@ void StrokeTool::click(EditContext& ctx, const Pick& hit) {
     scene::Placement p = ctx.next;
     p.anchor = {};
     p.anchor.surface = hit.base;
-    p.region.mode = "boundary";
+    p.region.mode = scene::RegionMode::Boundary;
     p.region.curve.clear();
     p.region.boundary.clear();
     for (const auto& a : points_) p.region.boundary.push_back({std::nullopt, a});
@@ -77,7 +77,7 @@ void StrokeTool::finish(EditContext& ctx) {
   scene::Placement p = ctx.next;
   p.anchor = {};
   p.anchor.surface = points_.front();  // where the curve is looked up
-  p.region.mode = "strip";
+  p.region.mode = scene::RegionMode::Strip;
   p.region.boundary.clear();
   p.region.curve.clear();
   for (const auto& a : points_) p.region.curve.push_back({std::nullopt, a});
@@ -99,12 +99,12 @@ std::optional<scene::Placement> StrokeTool::placement(EditContext& ctx) const {
   p.region.curve.clear();
   p.region.boundary.clear();
   if (strip) {
-    p.region.mode = "strip";
+    p.region.mode = scene::RegionMode::Strip;
     p.anchor.surface = points_.front();
     for (const auto& a : points_) p.region.curve.push_back({std::nullopt, a});
     if (!(p.region.width > 0)) p.region.width = 0.05 * ctx.modelDiagonal();
   } else {
-    p.region.mode = "boundary";
+    p.region.mode = scene::RegionMode::Boundary;
     Vec3 c(0);
     for (const Vec3& w : world_) c += w;
     c /= double(world_.size());

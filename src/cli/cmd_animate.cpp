@@ -1,10 +1,12 @@
 // jianzhi animate SCENE -o DIR: the animated document (paper §6) evaluated at every frame time,
 // brought to the engine (which re-cuts what changed), rendered and written as
 // DIR/frame_00001.png ...; optionally an MP4 through ffmpeg and the cut mesh of every frame.
+// Three parts: the options, the inputs they name (loaded and checked before any frame), and
+// the frame loop.
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
-#include <regex>
 #include <sstream>
 
 #include "anim/evaluate.h"
@@ -43,275 +45,378 @@ std::string seconds(double t) {
   return o.str();
 }
 
-// The engine names placements by their index in the document it was given (the visible
-// ones); the user knows them by their index in the scene file.
-std::string renumber(const std::string& message, const std::vector<std::size_t>& source) {
-  static const std::regex re(R"(^placement (\d+))");
-  std::smatch m;
-  if (!std::regex_search(message, m, re)) return message;
-  const std::size_t i = std::stoul(m[1].str());
-  if (i >= source.size()) return message;
-  return "placement " + std::to_string(source[i]) + m.suffix().str();
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct AnimateOptions {
+  std::string scene, out, size, mp4, objDir, gltf;
+  double fps = 24;
+  std::optional<double> from, to;
+  bool keepGoing = false;
+  LookOptions look;
+};
+
+void addOptions(CLI::App& cmd, AnimateOptions& o) {
+  cmd.add_option("scene", o.scene, "Scene file (.json) with an \"animation\" block")->required();
+  cmd.add_option("-o,--out", o.out, "Folder for frame_00001.png ... (created if missing)")->required();
+  cmd.add_option("--fps", o.fps, "Frames per second")->capture_default_str();
+  cmd.add_option("--from", o.from, "First frame time, seconds (default 0)");
+  cmd.add_option("--to", o.to, "Last frame time, seconds (default: the animation's end)");
+  cmd.add_option("--size", o.size, "Frame size WIDTHxHEIGHT (default: the scene camera's)");
+  cmd.add_option("--mp4", o.mp4, "Also encode the frames into this MP4 (needs ffmpeg)");
+  cmd.add_option("--obj-dir", o.objDir, "Also write each frame's cut mesh as frame_00001.obj ... here");
+  cmd.add_option("--gltf", o.gltf,
+                 "Also write the cut meshes as one glTF (.gltf/.glb): a node per frame, shown in turn");
+  cmd.add_flag("--keep-going", o.keepGoing,
+               "A placement that cannot be cut at some frame is reported and left uncut there");
+  o.look.add(cmd);
+}
+
+// What the frames are made from, read and checked before the first frame.
+struct AnimateInputs {
+  std::filesystem::path scenePath, meshPath, outDir, ffmpeg;
+  scene::Scene doc;  // its pixel anchors resolved on base (but those --keep-going leaves out)
+  surface::Mesh base;
+  Look look;
+  std::shared_ptr<const render::BackgroundImage> background;
+  std::vector<double> times;
+  double from = 0;
+  int width = 0, height = 0;  // of every frame
+};
+
+// Pixel anchors are resolved once, at the document's own camera: a pattern stays on the
+// surface point it was placed on while the camera moves (and anchor tracks move surface
+// points). Strokes keep their pixels: prepareScene resolves them at the document's camera
+// each frame, as apply does.
+void resolvePixelAnchors(Gpu& gpu, AnimateInputs& in, bool keepGoing) {
+  bool pixel = false;
+  for (const auto& p : in.doc.placements) pixel |= p.anchor.pixel.has_value();
+  if (!pixel) return;
+  gpu.renderer().upload(in.base.toSoup());
+  // --keep-going: a pixel off the model stays a pixel, and every frame leaves it out and says
+  // why (as for a stroke that leaves the model).
+  std::vector<std::string> unresolved;
+  const auto anchors = render::resolveAnchors(gpu.renderer(), in.base, in.doc, keepGoing ? &unresolved : nullptr);
+  for (std::size_t i = 0; i < in.doc.placements.size(); ++i) {
+    if (i < unresolved.size() && !unresolved[i].empty()) continue;
+    in.doc.placements[i].anchor.pixel.reset();
+    in.doc.placements[i].anchor.surface = anchors[i];
+  }
+}
+
+AnimateInputs loadInputs(const AnimateOptions& o, Gpu& gpu) {
+  AnimateInputs in;
+  in.scenePath = o.scene;
+  in.doc = io::readScene(in.scenePath);
+  in.meshPath = io::resolveMeshPath(in.scenePath, in.doc);
+  in.outDir = o.out;
+  if (!o.mp4.empty()) checkNotInput(o.mp4, {in.scenePath, in.meshPath});
+  if (!o.gltf.empty()) {
+    checkNotInput(o.gltf, {in.scenePath, in.meshPath});
+    const auto ext = std::filesystem::path(o.gltf).extension();
+    if (ext != ".gltf" && ext != ".glb")
+      throw Error(ErrorCode::InvalidArgument, "--gltf: " + o.gltf + ": expected a .gltf or .glb file name");
+  }
+  in.width = in.doc.camera.width;
+  in.height = in.doc.camera.height;
+  if (!o.size.empty()) {
+    char x = 0;
+    std::istringstream is(o.size);
+    if (!(is >> in.width >> x >> in.height) || x != 'x' || !is.eof() || in.width < 16 || in.height < 16 ||
+        in.width > 16384 || in.height > 16384)
+      throw Error(ErrorCode::InvalidArgument, "--size: expected WIDTHxHEIGHT within 16..16384, got '" + o.size + "'");
+  }
+  in.from = o.from.value_or(0.0);
+  const double to = o.to.value_or(std::max(in.from, in.doc.animation.endTime()));
+  in.times = anim::frameTimes(in.from, to, o.fps);
+  if (!o.mp4.empty()) in.ffmpeg = findFfmpeg();
+  in.look = o.look.resolve(io::resolveLook(in.scenePath, in.doc));
+  if (!in.look.background.empty() && !o.mp4.empty()) checkNotInput(o.mp4, {in.look.background});
+  in.background = loadBackground(in.look, o.look.backgroundOrigin());
+  in.base = io::readMesh(in.meshPath);
+  resolvePixelAnchors(gpu, in, o.keepGoing);
+  return in;
 }
 
 struct Split {
   double cut = 0, render = 0, encode = 0, mesh = 0;
 };
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+// The frames: each frame's still document (anim/evaluate.h) prepared as apply prepares one
+// (strokes resolved, mirrors expanded), brought to the engine, rendered and written. Errors
+// name placements as the scene file numbers them: the engine's (expanded, visible) numbering
+// is mapped back through the error's fields (ExpandedScene::toDocument, then the frame's
+// visible placements), and the frame is added as a field too.
+class FrameLoop {
+ public:
+  FrameLoop(const AnimateOptions& o, const AnimateInputs& in, Gpu& gpu)
+      : o_(o), in_(in), gpu_(gpu), animator_(in.doc, &in_.base), engine_(in.base, engineOptions(o)),
+        progress_(int(in.times.size())) {
+    if (!o.gltf.empty()) gltf_ = std::make_unique<io::GltfSequenceWriter>();
+  }
+
+  // Every frame, until Ctrl+C. On an error, says how many frames were written and rethrows.
+  void run() {
+    try {
+      for (std::size_t k = 0; k < in_.times.size() && !gInterrupted; ++k) makeFrame(k);
+    } catch (...) {
+      progress_.finish();
+      if (written_ > 0) std::cerr << "jianzhi: " << written_ << " frames written to " << in_.outDir.string() << "\n";
+      throw;
+    }
+    progress_.finish();
+  }
+
+  [[nodiscard]] int written() const { return written_; }
+  [[nodiscard]] const Split& split() const { return split_; }
+  [[nodiscard]] std::size_t failedFrames() const { return failedFrames_; }
+  [[nodiscard]] io::GltfSequenceWriter* gltf() const { return gltf_.get(); }
+  [[nodiscard]] double elapsedSeconds() const { return progress_.elapsedSeconds(); }
+
+ private:
+  static scene::EngineOptions engineOptions(const AnimateOptions& o) {
+    scene::EngineOptions eo;
+    eo.keepGoing = o.keepGoing;
+    return eo;
+  }
+
+  // One frame's document, ready for the engine.
+  struct Prepared {
+    scene::ExpandedScene x;
+    std::vector<std::size_t> source;  // per placement of x's document, its index in the scene file
+    std::vector<std::string> skipped;  // placements left out (--keep-going), "placement i (p) not cut: why"
+  };
+
+  // "placement i (mirror partner) (p) not cut: why", naming what the error names (as the
+  // scene file numbers it), or fallback.
+  static std::string notCut(const Error& e, PlacementRef fallback, const std::vector<std::size_t>& source) {
+    const Error inFile = anim::inAnimatedDocument(e, source);
+    PlacementRef who = inFile.context().placement ? *inFile.context().placement : fallback;
+    if (who.pattern.empty()) who.pattern = fallback.pattern;
+    return who.name() + " not cut: " + e.reason();
+  }
+  // e as the scene file numbers its placements, at frame k.
+  Error named(const Error& e, std::size_t k, const std::vector<std::size_t>& source) const {
+    Error out = anim::inAnimatedDocument(e, source);
+    out.atFrame(k + 1, in_.times[k]);
+    return out;
+  }
+
+  Prepared prepare(const anim::FrameState& state, std::size_t k) {
+    Prepared out;
+    out.source = state.sourcePlacement;
+    try {
+      out.x = prepareScene(gpu_, in_.base, state.doc);
+    } catch (const Error& e) {
+      if (!o_.keepGoing) throw named(e, k, out.source);
+      // Prepare the placements one by one and leave out those that cannot be.
+      scene::Scene kept = state.doc;
+      kept.placements.clear();
+      std::vector<std::size_t> keptSource;
+      for (std::size_t i = 0; i < state.doc.placements.size(); ++i) {
+        scene::Scene one = state.doc;
+        one.placements = {state.doc.placements[i]};
+        try {
+          (void)prepareScene(gpu_, in_.base, one);
+          kept.placements.push_back(state.doc.placements[i]);
+          keptSource.push_back(out.source[i]);
+        } catch (const Error& e1) {
+          out.skipped.push_back(notCut(e1, {out.source[i], false, state.doc.placements[i].pattern}, {out.source[i]}));
+        }
+      }
+      out.x = prepareScene(gpu_, in_.base, kept);
+      out.source = keptSource;
+    }
+    // Preparing a scene with pixel strokes drew the base mesh.
+    if (usesPixels(state.doc)) uploaded_ = ~std::uint64_t(0);
+    return out;
+  }
+
+  // Expanded placement i of f as the scene file numbers it, with its pattern.
+  static PlacementRef fileRef(const Prepared& f, std::size_t i) {
+    const PlacementRef r = f.x.documentRef(i, f.x.scene.placements[i].pattern);
+    return {r.index < f.source.size() ? f.source[r.index] : r.index, r.partner, r.pattern};
+  }
+
+  // The engine brought to frame k's document. False when a placement was left uncut.
+  bool cut(Prepared& f, std::size_t k) {
+    const scene::ExpandedScene& x = f.x;
+    // The engine keeps the cut between calls; a frame that cuts what the last one cut
+    // (camera-only motion, held keys) costs nothing whatever engine is behind it.
+    const bool unchanged = k > 0 && cleanPrevious_ && f.skipped.empty() && anim::sameCut(x.scene, previousDoc_);
+    bool fellBack = false;
+    std::vector<std::size_t> cutOnes(x.scene.placements.size());  // expanded index of each engine placement
+    for (std::size_t i = 0; i < cutOnes.size(); ++i) cutOnes[i] = i;
+    try {
+      if (!unchanged) engine_.update(x.scene, x.anchors);
+    } catch (const Error& e) {
+      if (!o_.keepGoing) throw named(x.toDocument(e), k, f.source);
+      cutOnes = cutPrefixes(f);
+      fellBack = true;
+    }
+    const auto& status = engine_.status();
+    bool failed = fellBack || !f.skipped.empty();
+    for (std::size_t i = 0; i < status.size() && i < cutOnes.size(); ++i)
+      if (!status[i].cut) {
+        failed = true;
+        const PlacementRef who = fileRef(f, cutOnes[i]);
+        f.skipped.push_back(who.name() + " not cut: " +
+                            anim::inAnimatedDocument(x.toDocument(*status[i].failure), f.source).reason());
+      }
+    previousDoc_ = x.scene;
+    return !failed;
+  }
+
+  // An engine that throws despite keepGoing: cut the placements that can be cut, one prefix at
+  // a time, and leave the others out of this frame. Returns the expanded index of each
+  // placement the engine was given.
+  std::vector<std::size_t> cutPrefixes(Prepared& f) {
+    const scene::ExpandedScene& x = f.x;
+    scene::Scene partial = x.scene;
+    partial.placements.clear();
+    std::vector<scene::SurfaceAnchor> kept;
+    std::vector<std::size_t> keptIndex;
+    for (std::size_t i = 0; i < x.scene.placements.size(); ++i) {
+      partial.placements.push_back(x.scene.placements[i]);
+      kept.push_back(x.anchors[i]);
+      try {
+        engine_.update(partial, kept);
+        keptIndex.push_back(i);
+      } catch (const Error& e2) {
+        f.skipped.push_back(fileRef(f, i).name() + " not cut: " + e2.reason());
+        partial.placements.pop_back();
+        kept.pop_back();
+      }
+    }
+    engine_.update(partial, kept);
+    return keptIndex;
+  }
+
+  void makeFrame(std::size_t k) {
+    const double t = in_.times[k];
+    const std::string when = "frame " + std::to_string(k + 1) + " (t = " + seconds(t) + " s)";
+    auto t0 = std::chrono::steady_clock::now();
+    const anim::FrameState state = animator_.at(t);
+    Prepared f = prepare(state, k);
+    const bool clean = cut(f, k);
+    for (const auto& msg : f.skipped) {
+      progress_.finish();
+      std::cerr << when << ": " << msg << "\n";
+    }
+    failedFrames_ += !clean;
+    cleanPrevious_ = clean;
+    split_.cut += msSince(t0);
+    renderAndWrite(state.view, k);
+    ++written_;
+    progress_.step(int(k + 1), "t = " + seconds(t) + " s");
+  }
+
+  void renderAndWrite(Camera cam, std::size_t k) {
+    auto t0 = std::chrono::steady_clock::now();
+    if (engine_.revision() != uploaded_) {
+      uploadLook(gpu_, engine_.live(), in_.look);
+      uploaded_ = engine_.revision();
+    }
+    cam.width = in_.width;
+    cam.height = in_.height;
+    renderUploadedLook(gpu_, cam, in_.look, in_.background, frame_);
+    split_.render += msSince(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    io::writePng(in_.outDir / frameName(k, "png"), frame_.width, frame_.height, frame_.rgba, kFramePngLevel);
+    split_.encode += msSince(t0);
+    if (!o_.objDir.empty()) {
+      t0 = std::chrono::steady_clock::now();
+      io::writeMesh(std::filesystem::path(o_.objDir) / frameName(k, "obj"), engine_.exportMesh());
+      split_.mesh += msSince(t0);
+    }
+    if (gltf_) {
+      t0 = std::chrono::steady_clock::now();
+      gltf_->addFrame(engine_.exportMesh(), in_.times[k] - in_.from);  // the glTF animation starts at 0
+      split_.mesh += msSince(t0);
+    }
+  }
+
+  const AnimateOptions& o_;
+  const AnimateInputs& in_;
+  Gpu& gpu_;
+  const anim::Animator animator_;
+  scene::Engine engine_;
+  render::Frame frame_;
+  std::uint64_t uploaded_ = ~std::uint64_t(0);
+  Split split_;
+  Progress progress_;
+  std::size_t failedFrames_ = 0;
+  std::unique_ptr<io::GltfSequenceWriter> gltf_;
+  bool cleanPrevious_ = false;
+  scene::Scene previousDoc_;
+  int written_ = 0;
+};
+
+// The summary line, the glTF and the MP4 after the frames. Returns whether Ctrl+C stopped the
+// command (during the frames or the encoding).
+bool finish(const AnimateOptions& o, const AnimateInputs& in, const FrameLoop& loop) {
+  bool interrupted = gInterrupted != 0;
+  const int written = loop.written();
+  const Split& split = loop.split();
+  const double total = loop.elapsedSeconds();
+  std::printf("wrote %d frames to %s (%.1f s, %.0f ms/frame: cut %.1f, render %.1f, png %.1f", written,
+              in.outDir.string().c_str(), total, written ? 1000 * total / written : 0.0,
+              written ? split.cut / written : 0.0, written ? split.render / written : 0.0,
+              written ? split.encode / written : 0.0);
+  if (!o.objDir.empty() || loop.gltf()) std::printf(", meshes %.1f", written ? split.mesh / written : 0.0);
+  std::printf(")\n");
+  if (loop.failedFrames() > 0) std::printf("%zu frames with placements left uncut (--keep-going)\n", loop.failedFrames());
+  std::fflush(stdout);
+  if (loop.gltf() && !interrupted && written > 0) {
+    loop.gltf()->write(o.gltf);  // atomic, like every output
+    std::cout << "wrote " << o.gltf << " (" << loop.gltf()->frameCount() << " frames)\n";
+  }
+  // Ctrl+C during encoding stops ffmpeg too (same process group); the handler stays
+  // installed until then so that the temporary MP4 is removed, never left half written.
+  if (!interrupted && !o.mp4.empty()) {
+    try {
+      encodeMp4(in.ffmpeg, (in.outDir / "frame_%05d.png").string(), written, o.fps, o.mp4);
+    } catch (const Error&) {
+      if (!gInterrupted) throw;
+    }
+    if (gInterrupted) interrupted = true;
+    else std::cout << "wrote " << o.mp4 << "\n";
+  }
+  return interrupted;
 }
+
+// Restores the previous Ctrl+C handler however the command ends.
+struct SigintHandler {
+  SigintHandler() : previous(std::signal(SIGINT, onSigint)) { gInterrupted = 0; }
+  ~SigintHandler() { std::signal(SIGINT, previous); }
+  void (*previous)(int);
+};
 
 }  // namespace
 
 void addAnimateCommand(CLI::App& app) {
-  struct Opts {
-    std::string scene, out, size, mp4, objDir, gltf;
-    double fps = 24;
-    std::optional<double> from, to;
-    bool keepGoing = false;
-    LookOptions look;
-  };
-  auto o = std::make_shared<Opts>();
+  auto o = std::make_shared<AnimateOptions>();
   CLI::App* cmd = app.add_subcommand("animate", "Render an animated scene to PNG frames (and an MP4)");
-  cmd->add_option("scene", o->scene, "Scene file (.json) with an \"animation\" block")->required();
-  cmd->add_option("-o,--out", o->out, "Folder for frame_00001.png ... (created if missing)")->required();
-  cmd->add_option("--fps", o->fps, "Frames per second")->capture_default_str();
-  cmd->add_option("--from", o->from, "First frame time, seconds (default 0)");
-  cmd->add_option("--to", o->to, "Last frame time, seconds (default: the animation's end)");
-  cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT (default: the scene camera's)");
-  cmd->add_option("--mp4", o->mp4, "Also encode the frames into this MP4 (needs ffmpeg)");
-  cmd->add_option("--obj-dir", o->objDir, "Also write each frame's cut mesh as frame_00001.obj ... here");
-  cmd->add_option("--gltf", o->gltf,
-                  "Also write the cut meshes as one glTF (.gltf/.glb): a node per frame, shown in turn");
-  cmd->add_flag("--keep-going", o->keepGoing,
-                "A placement that cannot be cut at some frame is reported and left uncut there");
-  o->look.add(*cmd);
+  addOptions(*cmd, *o);
   cmd->callback([o] {
     bool interrupted = false;
     int written = 0;
     {
-      const std::filesystem::path scenePath = o->scene;
-      scene::Scene doc = io::readScene(scenePath);
-      const std::filesystem::path meshPath = io::resolveMeshPath(scenePath, doc);
-      const std::filesystem::path outDir = o->out;
-      if (!o->mp4.empty()) checkNotInput(o->mp4, {scenePath, meshPath});
-      if (!o->gltf.empty()) {
-        checkNotInput(o->gltf, {scenePath, meshPath});
-        const auto ext = std::filesystem::path(o->gltf).extension();
-        if (ext != ".gltf" && ext != ".glb")
-          throw Error(ErrorCode::InvalidArgument, "--gltf: " + o->gltf + ": expected a .gltf or .glb file name");
-      }
-      int width = doc.camera.width, height = doc.camera.height;
-      if (!o->size.empty()) {
-        char x = 0;
-        std::istringstream is(o->size);
-        if (!(is >> width >> x >> height) || x != 'x' || !is.eof() || width < 16 || height < 16 ||
-            width > 16384 || height > 16384)
-          throw Error(ErrorCode::InvalidArgument, "--size: expected WIDTHxHEIGHT within 16..16384, got '" + o->size + "'");
-      }
-      const double from = o->from.value_or(0.0);
-      const double to = o->to.value_or(std::max(from, doc.animation.endTime()));
-      const std::vector<double> times = anim::frameTimes(from, to, o->fps);
-      const std::filesystem::path ffmpeg = o->mp4.empty() ? std::filesystem::path() : findFfmpeg();
-      const Look look = o->look.resolve(io::resolveLook(scenePath, doc));
-      if (!look.background.empty() && !o->mp4.empty()) checkNotInput(o->mp4, {look.background});
-      const auto background = loadBackground(look, o->look.backgroundOrigin());
-      const surface::Mesh base = io::readMesh(meshPath);
-
       Gpu gpu;
-      // Pixel anchors are resolved once, at the document's own camera: a pattern stays on the
-      // surface point it was placed on while the camera moves (and anchor tracks move surface
-      // points). Strokes keep their pixels: prepareScene resolves them at the document's
-      // camera each frame, as apply does.
-      bool pixel = false;
-      for (const auto& p : doc.placements) pixel |= p.anchor.pixel.has_value();
-      if (pixel) {
-        gpu.renderer().upload(base.toSoup());
-        // --keep-going: a pixel off the model stays a pixel, and every frame leaves it out and
-        // says why (as for a stroke that leaves the model).
-        std::vector<std::string> unresolved;
-        const auto anchors = render::resolveAnchors(gpu.renderer(), base, doc, o->keepGoing ? &unresolved : nullptr);
-        for (std::size_t i = 0; i < doc.placements.size(); ++i) {
-          if (i < unresolved.size() && !unresolved[i].empty()) continue;
-          doc.placements[i].anchor.pixel.reset();
-          doc.placements[i].anchor.surface = anchors[i];
-        }
-      }
-      const anim::Animator animator(doc, &base);
-      scene::EngineOptions eo;
-      eo.keepGoing = o->keepGoing;
-      scene::Engine engine(base, eo);
-
-      std::filesystem::create_directories(outDir);
+      const AnimateInputs in = loadInputs(*o, gpu);
+      FrameLoop loop(*o, in, gpu);
+      std::filesystem::create_directories(in.outDir);
       if (!o->objDir.empty()) std::filesystem::create_directories(o->objDir);
-      gInterrupted = 0;
-      auto* previous = std::signal(SIGINT, onSigint);
-
-      render::Frame frame;
-      std::uint64_t uploaded = ~std::uint64_t(0);
-      Split split;
-      Progress progress(int(times.size()));
-      std::size_t failedFrames = 0;
-      std::unique_ptr<io::GltfSequenceWriter> gltf;
-      if (!o->gltf.empty()) gltf = std::make_unique<io::GltfSequenceWriter>();
-      bool cleanPrevious = false;
-      scene::Scene previousDoc;
-      try {
-        for (std::size_t k = 0; k < times.size(); ++k) {
-          if (gInterrupted) break;
-          const double t = times[k];
-          const std::string when = "frame " + std::to_string(k + 1) + " (t = " + seconds(t) + " s)";
-          auto t0 = std::chrono::steady_clock::now();
-          const anim::FrameState state = animator.at(t);
-          std::vector<std::size_t> source = state.sourcePlacement;
-          // The still document at t goes the way apply takes (cli/pipeline.h): strokes
-          // resolved, mirrored placements expanded; then the engine re-cuts what changed.
-          auto named = [&](const std::string& msg) { return when + ": " + renumber(msg, source); };
-          scene::ExpandedScene x;
-          std::vector<std::string> skipped;  // placements left out of this frame (--keep-going)
-          try {
-            x = prepareScene(gpu, base, state.doc);
-          } catch (const Error& e) {
-            if (!o->keepGoing) throw Error(e.code(), named(e.what()));
-            // Prepare the placements one by one and leave out those that cannot be.
-            scene::Scene kept = state.doc;
-            kept.placements.clear();
-            std::vector<std::size_t> keptSource;
-            for (std::size_t i = 0; i < state.doc.placements.size(); ++i) {
-              scene::Scene one = state.doc;
-              one.placements = {state.doc.placements[i]};
-              try {
-                (void)prepareScene(gpu, base, one);
-                kept.placements.push_back(state.doc.placements[i]);
-                keptSource.push_back(source[i]);
-              } catch (const Error& e1) {
-                skipped.push_back("placement " + std::to_string(source[i]) + " (" + state.doc.placements[i].pattern +
-                                  ") not cut: " + renumber(e1.what(), {source[i]}));
-              }
-            }
-            x = prepareScene(gpu, base, kept);
-            source = keptSource;  // the names below go through source
-          }
-          // Preparing a scene with pixel strokes drew the base mesh.
-          if (usesPixels(state.doc)) uploaded = ~std::uint64_t(0);
-          std::vector<std::string> names;  // per expanded placement, as the scene file numbers it
-          for (std::size_t i = 0; i < x.scene.placements.size(); ++i)
-            names.push_back(renumber(x.name(i), source) + " (" + x.scene.placements[i].pattern + ")");
-          bool fellBack = false;
-          // The engine keeps the cut between calls; a frame that cuts what the last one cut
-          // (camera-only motion, held keys) costs nothing whatever engine is behind it.
-          const bool unchanged = k > 0 && cleanPrevious && skipped.empty() && anim::sameCut(x.scene, previousDoc);
-          try {
-            if (!unchanged) engine.update(x.scene, x.anchors);
-          } catch (const Error& e) {
-            if (!o->keepGoing) throw Error(e.code(), named(x.rename(e).what()));
-            // An engine that throws despite keepGoing: cut the placements that can be cut, one
-            // prefix at a time, and leave the others out of this frame.
-            scene::Scene partial = x.scene;
-            partial.placements.clear();
-            std::vector<scene::SurfaceAnchor> kept;
-            std::vector<std::string> keptNames;
-            for (std::size_t i = 0; i < x.scene.placements.size(); ++i) {
-              partial.placements.push_back(x.scene.placements[i]);
-              kept.push_back(x.anchors[i]);
-              try {
-                engine.update(partial, kept);
-                keptNames.push_back(names[i]);
-              } catch (const Error& e2) {
-                skipped.push_back(names[i] + " not cut: " + e2.what());
-                partial.placements.pop_back();
-                kept.pop_back();
-              }
-            }
-            engine.update(partial, kept);
-            names = keptNames;
-            fellBack = true;
-          }
-          for (const auto& msg : skipped) {
-            progress.finish();
-            std::cerr << when << ": " << msg << "\n";
-          }
-          const auto& status = engine.status();
-          bool failed = fellBack || !skipped.empty();
-          for (std::size_t i = 0; i < status.size() && i < names.size(); ++i)
-            if (!status[i].cut) {
-              failed = true;
-              progress.finish();
-              std::cerr << when << ": " << names[i] << " not cut: " << status[i].error << "\n";
-            }
-          failedFrames += failed;
-          cleanPrevious = !failed;
-          previousDoc = x.scene;
-          split.cut += msSince(t0);
-
-          t0 = std::chrono::steady_clock::now();
-          if (engine.revision() != uploaded) {
-            uploadLook(gpu, engine.live(), look);
-            uploaded = engine.revision();
-          }
-          Camera cam = state.view;
-          cam.width = width;
-          cam.height = height;
-          renderUploadedLook(gpu, cam, look, background, frame);
-          split.render += msSince(t0);
-
-          t0 = std::chrono::steady_clock::now();
-          io::writePng(outDir / frameName(k, "png"), frame.width, frame.height, frame.rgba, kFramePngLevel);
-          split.encode += msSince(t0);
-          if (!o->objDir.empty()) {
-            t0 = std::chrono::steady_clock::now();
-            io::writeMesh(std::filesystem::path(o->objDir) / frameName(k, "obj"), engine.exportMesh());
-            split.mesh += msSince(t0);
-          }
-          if (gltf) {
-            t0 = std::chrono::steady_clock::now();
-            gltf->addFrame(engine.exportMesh(), t - from);  // the glTF animation starts at 0
-            split.mesh += msSince(t0);
-          }
-          ++written;
-          progress.step(int(k + 1), "t = " + seconds(t) + " s");
-        }
-      } catch (...) {
-        progress.finish();
-        std::signal(SIGINT, previous);
-        if (written > 0) std::cerr << "jianzhi: " << written << " frames written to " << outDir.string() << "\n";
-        throw;
-      }
-      progress.finish();
-      interrupted = gInterrupted != 0;
-      const double total = progress.elapsedSeconds();
-      std::printf("wrote %d frames to %s (%.1f s, %.0f ms/frame: cut %.1f, render %.1f, png %.1f",
-                  written, outDir.string().c_str(), total, written ? 1000 * total / written : 0.0,
-                  written ? split.cut / written : 0.0, written ? split.render / written : 0.0,
-                  written ? split.encode / written : 0.0);
-      if (!o->objDir.empty() || gltf) std::printf(", meshes %.1f", written ? split.mesh / written : 0.0);
-      std::printf(")\n");
-      if (failedFrames > 0) std::printf("%zu frames with placements left uncut (--keep-going)\n", failedFrames);
-      std::fflush(stdout);
-      if (gltf && !interrupted && written > 0) {
-        gltf->write(o->gltf);  // atomic, like every output
-        std::cout << "wrote " << o->gltf << " (" << gltf->frameCount() << " frames)\n";
-      }
-      // Ctrl+C during encoding stops ffmpeg too (same process group); the handler stays
-      // installed until then so that the temporary MP4 is removed, never left half written.
-      if (!interrupted && !o->mp4.empty()) {
-        try {
-          encodeMp4(ffmpeg, (outDir / "frame_%05d.png").string(), written, o->fps, o->mp4);
-        } catch (const Error&) {
-          if (!gInterrupted) {
-            std::signal(SIGINT, previous);
-            throw;
-          }
-        }
-        if (gInterrupted) interrupted = true;
-        else std::cout << "wrote " << o->mp4 << "\n";
-      }
-      std::signal(SIGINT, previous);
+      const SigintHandler sigint;
+      loop.run();
+      written = loop.written();
+      interrupted = finish(*o, in, loop);
     }
     if (interrupted) {
-      std::cerr << "jianzhi: interrupted: " << written << " frames written"
-                << (o->mp4.empty() ? "" : ", no MP4") << "\n";
+      std::cerr << "jianzhi: interrupted: " << written << " frames written" << (o->mp4.empty() ? "" : ", no MP4")
+                << "\n";
       std::exit(130);
     }
   });

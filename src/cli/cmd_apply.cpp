@@ -61,7 +61,7 @@ std::size_t reportProblems(const scene::Scene& doc, const Applied& a) {
     const std::string who = a.expanded.name(i) + " (" + a.expanded.scene.placements[i].pattern + ")";
     if (!st.cut) {
       ++uncut;
-      std::cerr << "jianzhi: " << who << " not cut: " << st.error << "\n";
+      std::cerr << "jianzhi: " << who << " not cut: " << st.error() << "\n";
       continue;
     }
     for (const std::string& w : st.report.warnings)
@@ -86,16 +86,11 @@ std::size_t reportProblems(const scene::Scene& doc, const Applied& a) {
   // placement not cut too (index, pattern, "mirror partner", why).
   std::size_t partners = 0;
   for (std::size_t i = 0; i < a.mirrorErrors.size(); ++i) {
-    if (a.mirrorErrors[i].empty()) continue;
+    if (!a.mirrorErrors[i]) continue;
     ++partners;
     ++uncut;
-    const std::string who = "placement " + std::to_string(i) + " (mirror partner)";
-    std::string why = a.mirrorErrors[i];
-    if (why.rfind(who + ": ", 0) == 0) why = why.substr(who.size() + 2);
-    else if (const std::string plain = "placement " + std::to_string(i) + ": "; why.rfind(plain, 0) == 0)
-      why = why.substr(plain.size());
-    const std::string pattern = patternOf(a, i);
-    std::cerr << "jianzhi: " << who << " (" << pattern << ") not cut: " << why << "\n";
+    const PlacementRef partner{i, true, patternOf(a, i)};
+    std::cerr << "jianzhi: " << partner.name() << " not cut: " << a.mirrorErrors[i]->reason() << "\n";
   }
   if (uncut > 0)
     std::cerr << "jianzhi: " << uncut << " of " << a.status.size() + partners + left

@@ -30,18 +30,20 @@ void previewSvg(const std::string& file, std::string preview, const std::vector<
   const std::filesystem::path png = std::filesystem::path(preview).replace_extension(".png");
   if (io::haveRsvgConvert()) pngOut = outs.add(png, {".png"}, "--preview (its PNG)");
   const pattern::SvgDesign design = io::readSvgDesign(file);
-  pattern::PatternInput in;
+  pattern::ParamValues given;
   for (const std::string& kv : params) {
     const auto eq = kv.find('=');
     char* end = nullptr;
     const double v = eq == std::string::npos ? 0 : std::strtod(kv.c_str() + eq + 1, &end);
     if (eq == std::string::npos || eq == 0 || end == kv.c_str() + eq + 1 || *end != '\0')
       throw Error(ErrorCode::InvalidArgument, "--param: expected NAME=NUMBER, got '" + kv + "'");
-    in.values[kv.substr(0, eq)] = v;
+    given[kv.substr(0, eq)] = v;
   }
   // The preview shows a failed check instead of refusing (unless --param check=2 asks to).
-  if (!in.values.count("check")) in.values["check"] = 1;
-  const pattern::ParamValues v = pattern::resolveParams(pattern::kSvgPatternId, in.values);
+  if (!given.count("check")) given["check"] = 1;
+  pattern::PatternInput in;
+  in.params = pattern::resolveParams(pattern::kSvgPatternId, given);
+  const pattern::ParamValues& v = in.params.values();
   in.tolerance = 0.002 * v.at("size");  // what a placement of scale 1 gets (1/500 of a unit)
   if (v.at("width") > 0) in.tolerance = 0.002 * v.at("width");
   in.svg = std::make_shared<const pattern::SvgDesign>(design);

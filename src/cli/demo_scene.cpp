@@ -23,7 +23,7 @@ scene::Scene demoScene(const std::filesystem::path& examplesDir) {
   p.anchor.pixel = scene::PixelAnchor{585, 285};
   p.scale = 0.075;
   p.params = {{"l_w", 0.13}, {"r_e", 0.12}};  // bolder than the defaults: read at a distance
-  p.mirror = scene::MirrorSpec{"given", 0, Vec3(-0.3451, 0.1924, 0.2307), Vec3(0.5524, 0.1167, 0.8254)};
+  p.mirror = scene::MirrorSpec{scene::MirrorPlaneKind::Given, 0, Vec3(-0.3451, 0.1924, 0.2307), Vec3(0.5524, 0.1167, 0.8254)};
   s.placements.push_back(p);
   return s;
 }

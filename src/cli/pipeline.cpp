@@ -84,7 +84,7 @@ std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, 
       if (!st.report.warnings.empty()) p["warnings"] = st.report.warnings;
     }
     if (!st.cut) {
-      p["error"] = {{"code", std::string(toString(st.errorCode))}, {"message", st.error}};
+      p["error"] = {{"code", std::string(toString(st.errorCode()))}, {"message", st.error()}};
       p["blocked_by"] = st.blockedBy;
     }
     j["placements"].push_back(std::move(p));

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "pattern/pattern_registry.h"
+#include "scene/validate.h"
 
 namespace jz::io {
 namespace {
@@ -15,7 +16,10 @@ using nlohmann::json;
 using scene::TrackKind;
 
 [[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
-  throw Error(ErrorCode::InvalidArgument, origin + ": " + key + ": " + what);
+  ErrorContext c;
+  c.origin = origin;
+  c.key = key;
+  throw Error(ErrorCode::InvalidArgument, what, std::move(c));
 }
 
 void checkKeys(const json& j, const std::string& origin, const std::string& path,
@@ -92,13 +96,19 @@ void parseValue(scene::Track& tr, scene::TrackKey& key, const json& k, const std
     checkKeys(k, origin, kp, {"t", "face", "barycentric"});
     if (!k.contains("face")) fail(origin, kp + ".face", "is required (anchor keys are face + barycentric)");
     const double f = number(k["face"], origin, kp + ".face");
-    if (f < 0 || f != std::floor(f) || f > double(std::numeric_limits<int>::max()))
+    if (f != std::floor(f) || std::abs(f) > double(std::numeric_limits<int>::max()))
       fail(origin, kp + ".face", "must be a face index >= 0");
     key.anchor.face = surface::FaceId(f);
     if (k.contains("barycentric")) key.anchor.bary = vec3(k["barycentric"], origin, kp + ".barycentric");
-    const Vec3 b = key.anchor.bary;
-    if (b.x < 0 || b.y < 0 || b.z < 0 || std::abs(b.x + b.y + b.z - 1) > 1e-6)
-      fail(origin, kp + ".barycentric", "must be three weights >= 0 that sum to 1");
+    scene::Anchor a;  // the values as a placement's anchor has them (scene/validate.h)
+    a.surface = key.anchor;
+    try {
+      scene::validate(a);
+    } catch (Error& e) {
+      e.under(kp);
+      e.inFile(origin);
+      throw;
+    }
     return;
   }
   checkKeys(k, origin, kp, {"t", "value"});
@@ -120,22 +130,22 @@ void parseValue(scene::Track& tr, scene::TrackKey& key, const json& k, const std
   }
   key.value.x = number(v, origin, vp);
   const double x = key.value.x;
-  if (tr.kind == TrackKind::Scale && !(x > 0)) fail(origin, vp, "must be > 0");
+  if (tr.kind == TrackKind::Scale) {
+    try {
+      scene::validateScale(x);
+    } catch (const Error& e) {
+      fail(origin, vp, e.message());
+    }
+  }
   if (tr.kind == TrackKind::CameraFov && !(x > 1 && x < 170)) fail(origin, vp, "must be in (1, 170)");
   if (tr.kind == TrackKind::Param) {
+    // A key's value is checked as the placement's own params.NAME is (scene/validate.h); the
+    // values between keys of a count are rounded (anim/evaluate.cpp).
     const auto& placement = s.placements[std::size_t(tr.placement)];
-    // A count's keys must be whole numbers, as in the placement itself (scene_json.cpp); the
-    // values between keys are rounded (anim/evaluate.cpp).
-    const pattern::ParamSpec* spec = pattern::findParam(pattern::patternInfo(placement.pattern), tr.param);
-    if (spec && spec->integer && x != std::floor(x))
-      fail(origin, vp, "must be a whole number (parameter '" + tr.param + "' is a count), got " +
-                           pattern::formatNumber(x));
-    pattern::ParamValues given = placement.params;
-    given[tr.param] = x;
     try {
-      (void)pattern::resolveParams(placement.pattern, given);
+      scene::validateParam(pattern::patternInfo(placement.pattern), tr.param, x);
     } catch (const Error& e) {
-      fail(origin, vp, e.what());
+      fail(origin, vp, e.message());
     }
   }
 }

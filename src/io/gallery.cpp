@@ -27,7 +27,7 @@ GalleryCell cell(std::string id, ParamValues values, std::string title,
                  std::vector<std::string> caption = {}) {
   GalleryCell c;
   c.patternId = std::move(id);
-  c.input.values = std::move(values);
+  c.input.params = pattern::resolveParams(c.patternId, values);
   c.title = std::move(title);
   c.captionParams = std::move(caption);
   return c;
@@ -63,7 +63,7 @@ Drawn drawCell(const GalleryCell& c) {
 
 std::vector<std::string> captionLines(const GalleryCell& c, std::size_t width) {
   const pattern::PatternInfo& info = pattern::patternInfo(c.patternId);
-  const ParamValues v = pattern::resolveParams(info, c.input.values);
+  const ParamValues& v = c.input.params.values();
   std::vector<std::string> items;
   for (const pattern::ParamSpec& s : info.params) {
     if (!c.captionParams.empty() &&

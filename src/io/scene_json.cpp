@@ -11,293 +11,274 @@
 #include "io/atomic_file.h"
 #include "io/look_json.h"
 #include "io/svg_reader.h"
-#include "pattern/pattern_registry.h"
-#include "pattern/svg_pattern.h"
+#include "pattern/svg_design.h"
+#include "scene/validate.h"
 
 namespace jz::io {
 namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
-  throw Error(ErrorCode::InvalidArgument, origin + ": " + key + ": " + what);
-}
+// Where in the file a value is: its origin, and the placement when it is one's (the key paths
+// below are then relative to it, and the error carries both as fields).
+struct Where {
+  std::string origin;
+  std::optional<std::size_t> placement;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    ErrorContext c;
+    c.origin = origin;
+    if (placement) c.placement = PlacementRef{*placement, false, {}};
+    c.key = key;
+    throw Error(ErrorCode::InvalidArgument, what, std::move(c));
+  }
+  // An error of scene::validate (key relative to what was checked) at key path `under`.
+  [[noreturn]] void rethrow(Error& e, const std::string& under = {}) const {
+    e.under(under);
+    if (placement) e.atPlacement({*placement, false, {}});
+    e.inFile(origin);
+    throw;
+  }
+};
 
-void checkKeys(const json& j, const std::string& origin, const std::string& path,
-               const std::set<std::string>& allowed) {
-  if (!j.is_object()) fail(origin, path.empty() ? "(top level)" : path, "must be an object");
+void checkKeys(const json& j, const Where& w, const std::string& path, const std::set<std::string>& allowed) {
+  if (!j.is_object()) w.fail(path.empty() ? "(top level)" : path, "must be an object");
   for (const auto& [k, v] : j.items())
     if (!allowed.count(k)) {
       std::string known;
       for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      fail(origin, (path.empty() ? "" : path + ".") + k, "unknown key (expected one of: " + known + ")");
+      w.fail((path.empty() ? "" : path + ".") + k, "unknown key (expected one of: " + known + ")");
     }
 }
 
-double number(const json& j, const std::string& origin, const std::string& key) {
-  if (!j.is_number()) fail(origin, key, "must be a number");
+double number(const json& j, const Where& w, const std::string& key) {
+  if (!j.is_number()) w.fail(key, "must be a number");
   const double v = j.get<double>();
-  if (!std::isfinite(v)) fail(origin, key, "must be finite");
+  if (!std::isfinite(v)) w.fail(key, "must be finite");
   return v;
 }
 
-Vec3 vec3(const json& j, const std::string& origin, const std::string& key) {
-  if (!j.is_array() || j.size() != 3) fail(origin, key, "must be an array of 3 numbers");
-  return {number(j[0], origin, key + "[0]"), number(j[1], origin, key + "[1]"),
-          number(j[2], origin, key + "[2]")};
+Vec3 vec3(const json& j, const Where& w, const std::string& key) {
+  if (!j.is_array() || j.size() != 3) w.fail(key, "must be an array of 3 numbers");
+  return {number(j[0], w, key + "[0]"), number(j[1], w, key + "[1]"), number(j[2], w, key + "[2]")};
 }
 
-Vec2 vec2(const json& j, const std::string& origin, const std::string& key) {
-  if (!j.is_array() || j.size() != 2) fail(origin, key, "must be an array of 2 numbers");
-  return {number(j[0], origin, key + "[0]"), number(j[1], origin, key + "[1]")};
+Vec2 vec2(const json& j, const Where& w, const std::string& key) {
+  if (!j.is_array() || j.size() != 2) w.fail(key, "must be an array of 2 numbers");
+  return {number(j[0], w, key + "[0]"), number(j[1], w, key + "[1]")};
 }
 
-Camera cameraFromJson(const json& j, const std::string& origin) {
-  checkKeys(j, origin, "camera", {"eye", "target", "up", "fov_deg", "width", "height", "near", "far"});
+std::string stringOr(const json& j, const std::string& otherwise = {}) {
+  return j.is_string() ? j.get<std::string>() : otherwise;
+}
+
+Camera cameraFromJson(const json& j, const Where& w) {
+  checkKeys(j, w, "camera", {"eye", "target", "up", "fov_deg", "width", "height", "near", "far"});
   Camera c;
   for (const char* req : {"eye", "target", "width", "height"})
-    if (!j.contains(req)) fail(origin, std::string("camera.") + req, "is required");
-  c.eye = vec3(j["eye"], origin, "camera.eye");
-  c.target = vec3(j["target"], origin, "camera.target");
-  if (j.contains("up")) c.up = vec3(j["up"], origin, "camera.up");
-  if (j.contains("fov_deg")) c.fovYDeg = number(j["fov_deg"], origin, "camera.fov_deg");
-  auto integer = [&](const char* k) {
-    const double v = number(j[k], origin, std::string("camera.") + k);
-    if (v != std::floor(v) || v < 16 || v > 16384)
-      fail(origin, std::string("camera.") + k, "must be a whole number of pixels in [16, 16384]");
+    if (!j.contains(req)) w.fail(std::string("camera.") + req, "is required");
+  c.eye = vec3(j["eye"], w, "camera.eye");
+  c.target = vec3(j["target"], w, "camera.target");
+  if (j.contains("up")) c.up = vec3(j["up"], w, "camera.up");
+  if (j.contains("fov_deg")) c.fovYDeg = number(j["fov_deg"], w, "camera.fov_deg");
+  auto pixels = [&](const char* k) {
+    const double v = number(j[k], w, std::string("camera.") + k);
+    // A whole number that fits an int; its range is scene::validate's.
+    if (v != std::floor(v) || v < 0 || v > 1e9)
+      w.fail(std::string("camera.") + k, "must be a whole number of pixels in [16, 16384]");
     return int(v);
   };
-  c.width = integer("width");
-  c.height = integer("height");
-  if (j.contains("near")) c.nearPlane = number(j["near"], origin, "camera.near");
-  if (j.contains("far")) c.farPlane = number(j["far"], origin, "camera.far");
-  if (!(c.fovYDeg > 1 && c.fovYDeg < 170)) fail(origin, "camera.fov_deg", "must be in (1, 170)");
-  if (!(c.nearPlane > 0 && c.farPlane > c.nearPlane))
-    fail(origin, "camera.near", "must be > 0 and less than camera.far");
-  if (glm::length(c.eye - c.target) <= 0) fail(origin, "camera.eye", "must differ from camera.target");
-  if (glm::length(glm::cross(c.target - c.eye, c.up)) <= 1e-12 * glm::length(c.target - c.eye))
-    fail(origin, "camera.up", "must not be parallel to the view direction");
+  c.width = pixels("width");
+  c.height = pixels("height");
+  if (j.contains("near")) c.nearPlane = number(j["near"], w, "camera.near");
+  if (j.contains("far")) c.farPlane = number(j["far"], w, "camera.far");
+  try {
+    scene::validate(c);
+  } catch (Error& e) {
+    w.rethrow(e);
+  }
   return c;
 }
 
-scene::MirrorSpec mirrorFromJson(const json& j, const std::string& origin, const std::string& path) {
-  checkKeys(j, origin, path, {"plane", "axis", "point", "normal"});
+scene::MirrorSpec mirrorFromJson(const json& j, const Where& w, const std::string& path) {
+  checkKeys(j, w, path, {"plane", "axis", "point", "normal"});
   scene::MirrorSpec m;
+  const std::string planes = "must be \"auto\", \"principal\" or \"given\"";
   if (j.contains("plane")) {
-    if (!j["plane"].is_string()) fail(origin, path + ".plane", "must be \"auto\", \"principal\" or \"given\"");
-    m.plane = j["plane"].get<std::string>();
+    if (!j["plane"].is_string()) w.fail(path + ".plane", planes);
+    const auto kind = scene::mirrorPlaneNamed(j["plane"].get<std::string>());
+    if (!kind) w.fail(path + ".plane", planes + ", got \"" + j["plane"].get<std::string>() + "\"");
+    m.plane = *kind;
   } else if (j.contains("normal")) {
-    m.plane = "given";
+    m.plane = scene::MirrorPlaneKind::Given;
   }
-  if (m.plane != "auto" && m.plane != "principal" && m.plane != "given")
-    fail(origin, path + ".plane", "must be \"auto\", \"principal\" or \"given\", got \"" + m.plane + "\"");
+  const bool given = m.plane == scene::MirrorPlaneKind::Given;
   if (j.contains("axis")) {
-    if (m.plane != "principal") fail(origin, path + ".axis", "only goes with \"plane\": \"principal\"");
-    const double a = number(j["axis"], origin, path + ".axis");
-    if (a != 0 && a != 1 && a != 2) fail(origin, path + ".axis", "must be 0, 1 or 2 (0 = the axis of largest spread)");
-    m.axis = int(a);
+    if (m.plane != scene::MirrorPlaneKind::Principal) w.fail(path + ".axis", "only goes with \"plane\": \"principal\"");
+    const double a = number(j["axis"], w, path + ".axis");
+    m.axis = a == std::floor(a) && std::abs(a) < 1e9 ? int(a) : -1;  // scene::validate says which are allowed
   }
-  if (m.plane == "given") {
+  if (given) {
     if (!j.contains("point") || !j.contains("normal"))
-      fail(origin, path, "a given plane needs \"point\": [x, y, z] and \"normal\": [x, y, z]");
-    m.point = vec3(j["point"], origin, path + ".point");
-    m.normal = vec3(j["normal"], origin, path + ".normal");
-    if (!(glm::length(m.normal) > 0)) fail(origin, path + ".normal", "must not be zero");
+      w.fail(path, "a given plane needs \"point\": [x, y, z] and \"normal\": [x, y, z]");
+    m.point = vec3(j["point"], w, path + ".point");
+    m.normal = vec3(j["normal"], w, path + ".normal");
   } else if (j.contains("point") || j.contains("normal")) {
-    fail(origin, path + (j.contains("point") ? ".point" : ".normal"), "only goes with \"plane\": \"given\"");
+    w.fail(path + (j.contains("point") ? ".point" : ".normal"), "only goes with \"plane\": \"given\"");
   }
   return m;
 }
 
-scene::Anchor anchorFromJson(const json& a, const std::string& origin, const std::string& ap) {
+scene::Anchor anchorFromJson(const json& a, const Where& w, const std::string& ap) {
   scene::Anchor out;
-  checkKeys(a, origin, ap, {"pixel", "face", "barycentric"});
+  checkKeys(a, w, ap, {"pixel", "face", "barycentric"});
   if (a.contains("pixel") == a.contains("face"))
-    fail(origin, ap, "needs either \"pixel\": [x, y] or \"face\" with \"barycentric\"");
+    w.fail(ap, "needs either \"pixel\": [x, y] or \"face\" with \"barycentric\"");
   if (a.contains("pixel")) {
-    if (a.contains("barycentric")) fail(origin, ap + ".barycentric", "only goes with \"face\"");
-    const Vec2 px = vec2(a["pixel"], origin, ap + ".pixel");
+    if (a.contains("barycentric")) w.fail(ap + ".barycentric", "only goes with \"face\"");
+    const Vec2 px = vec2(a["pixel"], w, ap + ".pixel");
     out.pixel = scene::PixelAnchor{px.x, px.y};
   } else {
-    const double f = number(a["face"], origin, ap + ".face");
-    if (f < 0 || f != std::floor(f) || f > double(std::numeric_limits<int>::max()))
-      fail(origin, ap + ".face", "must be a face index >= 0");
+    const double f = number(a["face"], w, ap + ".face");
+    // A whole number that fits an int; its sign is scene::validate's.
+    if (f != std::floor(f) || std::abs(f) > double(std::numeric_limits<int>::max()))
+      w.fail(ap + ".face", "must be a face index >= 0");
     scene::SurfaceAnchor s;
     s.face = surface::FaceId(f);
-    if (a.contains("barycentric")) s.bary = vec3(a["barycentric"], origin, ap + ".barycentric");
-    if (s.bary.x < 0 || s.bary.y < 0 || s.bary.z < 0 ||
-        std::abs(s.bary.x + s.bary.y + s.bary.z - 1) > 1e-6)
-      fail(origin, ap + ".barycentric", "must be three weights >= 0 that sum to 1");
+    if (a.contains("barycentric")) s.bary = vec3(a["barycentric"], w, ap + ".barycentric");
     out.surface = s;
+  }
+  // The values (weights that sum to 1, ...) as for an anchor made in code, named where the
+  // file has them (a boundary's seed is the placement's anchor).
+  try {
+    scene::validate(out);
+  } catch (Error& e) {
+    w.rethrow(e, ap);
   }
   return out;
 }
 
 // A curve drawn on the model: an array of points, each a pixel [x, y] (or {"pixel": [x, y]})
-// or a surface point {"face": f, "barycentric": [...]}, all of one kind.
-std::vector<scene::Anchor> curveFromJson(const json& c, const std::string& origin,
-                                         const std::string& path, std::size_t minPoints) {
-  if (!c.is_array() || c.size() < minPoints)
-    fail(origin, path, "must be an array of at least " + std::to_string(minPoints) +
-                           " points ([x, y] pixels or {\"face\", \"barycentric\"} surface points)");
+// or a surface point {"face": f, "barycentric": [...]}; scene::validate checks how many and
+// that they are of one kind.
+std::vector<scene::Anchor> curveFromJson(const json& c, const Where& w, const std::string& path,
+                                         std::size_t minPoints) {
+  if (!c.is_array())
+    w.fail(path, "must be an array of at least " + std::to_string(minPoints) +
+                     " points ([x, y] pixels or {\"face\", \"barycentric\"} surface points)");
   std::vector<scene::Anchor> out;
   for (std::size_t i = 0; i < c.size(); ++i) {
     const std::string ip = path + "[" + std::to_string(i) + "]";
     if (c[i].is_array()) {
-      const Vec2 px = vec2(c[i], origin, ip);
+      const Vec2 px = vec2(c[i], w, ip);
       scene::Anchor a;
       a.pixel = scene::PixelAnchor{px.x, px.y};
       out.push_back(a);
     } else {
-      out.push_back(anchorFromJson(c[i], origin, ip));
+      out.push_back(anchorFromJson(c[i], w, ip));
     }
-    if (out.back().pixel.has_value() != out.front().pixel.has_value())
-      fail(origin, ip, "mixes pixels and surface points: give every point of a curve the same way");
   }
   return out;
 }
 
-void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const std::string& origin,
-                    const std::string& path) {
-  const std::string rp = path + ".region";
-  checkKeys(r, origin, rp, {"mode", "k", "width", "curve", "boundary", "seed", "distance"});
+// The region's keys: which go with which mode, and those a mode needs; the values are
+// scene::validate's.
+void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const Where& w) {
+  const std::string rp = "region";
+  checkKeys(r, w, rp, {"mode", "k", "width", "curve", "boundary", "seed", "distance"});
   if (r.contains("mode")) {
-    const std::string m = r["mode"].is_string() ? r["mode"].get<std::string>() : "";
-    if (m != "circle" && m != "strip" && m != "boundary")
-      fail(origin, rp + ".mode", "must be \"circle\", \"strip\" or \"boundary\"");
-    p.region.mode = m;
+    const auto mode = scene::regionModeNamed(stringOr(r["mode"]));
+    if (!mode) w.fail(rp + ".mode", "must be \"circle\", \"strip\" or \"boundary\"");
+    p.region.mode = *mode;
   }
-  const std::string& mode = p.region.mode;
-  auto onlyWith = [&](const char* key, const char* m) {
+  const scene::RegionMode mode = p.region.mode;
+  auto onlyWith = [&](const char* key, scene::RegionMode m) {
     if (r.contains(key) && mode != m)
-      fail(origin, rp + "." + key, std::string("only goes with \"mode\": \"") + m + "\"");
+      w.fail(rp + "." + key, "only goes with \"mode\": \"" + std::string(scene::toString(m)) + "\"");
   };
-  onlyWith("k", "circle");
-  onlyWith("width", "strip");
-  onlyWith("curve", "strip");
-  onlyWith("boundary", "boundary");
-  onlyWith("seed", "boundary");
-  if (r.contains("k")) {
-    p.region.k = number(r["k"], origin, rp + ".k");
-    if (!(p.region.k >= 1.0 && p.region.k <= 10.0)) fail(origin, rp + ".k", "must be in [1, 10]");
-  }
+  onlyWith("k", scene::RegionMode::Circle);
+  onlyWith("width", scene::RegionMode::Strip);
+  onlyWith("curve", scene::RegionMode::Strip);
+  onlyWith("boundary", scene::RegionMode::Boundary);
+  onlyWith("seed", scene::RegionMode::Boundary);
+  if (r.contains("k")) p.region.k = number(r["k"], w, rp + ".k");
   if (r.contains("distance")) {
-    const std::string d = r["distance"].is_string() ? r["distance"].get<std::string>() : "";
-    if (d != "euclidean" && d != "geodesic")
-      fail(origin, rp + ".distance", "must be \"euclidean\" or \"geodesic\"");
-    if (mode == "boundary") fail(origin, rp + ".distance", "does not go with mode boundary (the boundary decides the region)");
-    p.region.distance = d;
+    const auto d = scene::regionDistanceNamed(stringOr(r["distance"]));
+    if (!d) w.fail(rp + ".distance", "must be \"euclidean\" or \"geodesic\"");
+    p.region.distance = *d;
   }
-  if (mode == "strip") {
-    if (!r.contains("curve")) fail(origin, rp + ".curve", "is required for mode strip: the central line's points");
-    if (!r.contains("width")) fail(origin, rp + ".width", "is required for mode strip: the strip's width w_g (model units)");
-    p.region.curve = curveFromJson(r["curve"], origin, rp + ".curve", 2);
-    p.region.width = number(r["width"], origin, rp + ".width");
-    if (!(p.region.width > 0)) fail(origin, rp + ".width", "must be > 0");
-    if (!hasAnchor) p.anchor = p.region.curve.front();
+  if (mode == scene::RegionMode::Strip) {
+    if (!r.contains("curve")) w.fail(rp + ".curve", "is required for mode strip: the central line's points");
+    if (!r.contains("width")) w.fail(rp + ".width", "is required for mode strip: the strip's width w_g (model units)");
+    p.region.curve = curveFromJson(r["curve"], w, rp + ".curve", 2);
+    p.region.width = number(r["width"], w, rp + ".width");
+    if (!hasAnchor && !p.region.curve.empty()) p.anchor = p.region.curve.front();
   }
-  if (mode == "boundary") {
-    if (!r.contains("boundary")) fail(origin, rp + ".boundary", "is required for mode boundary: the closed curve's points");
-    p.region.boundary = curveFromJson(r["boundary"], origin, rp + ".boundary", 3);
+  if (mode == scene::RegionMode::Boundary) {
+    if (!r.contains("boundary")) w.fail(rp + ".boundary", "is required for mode boundary: the closed curve's points");
+    p.region.boundary = curveFromJson(r["boundary"], w, rp + ".boundary", 3);
     if (r.contains("seed")) {
-      if (hasAnchor) fail(origin, rp + ".seed", "give either the seed or the placement's anchor (they are the same point)");
-      p.anchor = anchorFromJson(r["seed"], origin, rp + ".seed");
+      if (hasAnchor) w.fail(rp + ".seed", "give either the seed or the placement's anchor (they are the same point)");
+      p.anchor = anchorFromJson(r["seed"], w, rp + ".seed");
     } else if (!hasAnchor) {
-      fail(origin, rp + ".seed", "is required for mode boundary: a point inside the boundary");
+      w.fail(rp + ".seed", "is required for mode boundary: a point inside the boundary");
     }
   }
 }
 
-scene::Placement placementFromJson(const json& j, const std::string& origin, const std::string& path) {
-  checkKeys(j, origin, path, {"pattern", "params", "points", "anchor", "scale", "rotation_deg", "region", "svg", "mirror"});
+// Placement i: the file's shape here, its values by scene::validate (with the camera, for
+// pixels), the same checks a placement made in code passes.
+scene::Placement placementFromJson(const json& j, const Where& w, const Camera& camera) {
+  checkKeys(j, w, "", {"pattern", "params", "points", "anchor", "scale", "rotation_deg", "region", "svg", "mirror"});
   scene::Placement p;
   if (!j.contains("pattern") || !j["pattern"].is_string())
-    fail(origin, path + ".pattern", "is required and must be a pattern id string");
+    w.fail("pattern", "is required and must be a pattern id string");
   p.pattern = j["pattern"].get<std::string>();
-  try {
-    (void)pattern::patternInfo(p.pattern);
-  } catch (const Error& e) {
-    fail(origin, path + ".pattern", e.what());
-  }
   if (j.contains("params")) {
-    if (!j["params"].is_object()) fail(origin, path + ".params", "must be an object");
-    const pattern::PatternInfo& info = pattern::patternInfo(p.pattern);
-    for (const auto& [k, v] : j["params"].items()) {
-      p.params[k] = number(v, origin, path + ".params." + k);
-      // A count given as 7.5 is a mistake, not a request for 8.
-      const pattern::ParamSpec* spec = pattern::findParam(info, k);
-      if (spec && spec->integer && p.params[k] != std::floor(p.params[k]))
-        fail(origin, path + ".params." + k,
-             "must be a whole number (it is a count), got " + pattern::formatNumber(p.params[k]));
-    }
-    try {
-      (void)pattern::resolveParams(p.pattern, p.params);
-    } catch (const Error& e) {
-      fail(origin, path + ".params", e.what());
-    }
+    if (!j["params"].is_object()) w.fail("params", "must be an object");
+    for (const auto& [k, v] : j["params"].items()) p.params[k] = number(v, w, "params." + k);
   }
   if (j.contains("svg")) {
     if (!j["svg"].is_string() || j["svg"].get<std::string>().empty())
-      fail(origin, path + ".svg", "must be the path of an SVG file (relative to the scene's folder)");
-    if (p.pattern != pattern::kSvgPatternId) fail(origin, path + ".svg", "only goes with \"pattern\": \"svg\"");
+      w.fail("svg", "must be the path of an SVG file (relative to the scene's folder)");
     p.svg = j["svg"].get<std::string>();
-  } else if (p.pattern == pattern::kSvgPatternId) {
-    fail(origin, path + ".svg", "is required for \"pattern\": \"svg\": the design file");
   }
-  if (j.contains("mirror")) p.mirror = mirrorFromJson(j["mirror"], origin, path + ".mirror");
+  if (j.contains("mirror")) p.mirror = mirrorFromJson(j["mirror"], w, "mirror");
   if (j.contains("points")) {
-    if (!j["points"].is_array()) fail(origin, path + ".points", "must be an array of [x, y]");
+    if (!j["points"].is_array()) w.fail("points", "must be an array of [x, y]");
     for (std::size_t i = 0; i < j["points"].size(); ++i)
-      p.points.push_back(vec2(j["points"][i], origin, path + ".points[" + std::to_string(i) + "]"));
+      p.points.push_back(vec2(j["points"][i], w, "points[" + std::to_string(i) + "]"));
   }
-  if (j.contains("anchor")) p.anchor = anchorFromJson(j["anchor"], origin, path + ".anchor");
-  if (j.contains("scale")) {
-    p.scale = number(j["scale"], origin, path + ".scale");
-    if (!(p.scale > 0)) fail(origin, path + ".scale", "must be > 0");
+  if (j.contains("anchor")) p.anchor = anchorFromJson(j["anchor"], w, "anchor");
+  if (j.contains("scale")) p.scale = number(j["scale"], w, "scale");
+  if (j.contains("rotation_deg")) p.rotationDeg = number(j["rotation_deg"], w, "rotation_deg");
+  if (j.contains("region")) regionFromJson(j["region"], p, j.contains("anchor"), w);
+  if (!p.anchor.pixel && !p.anchor.surface) w.fail("anchor", "is required");
+  try {
+    (void)scene::validate(p, &camera);
+  } catch (Error& e) {
+    w.rethrow(e);
   }
-  if (j.contains("rotation_deg")) p.rotationDeg = number(j["rotation_deg"], origin, path + ".rotation_deg");
-  if (j.contains("region")) regionFromJson(j["region"], p, j.contains("anchor"), origin, path);
-  if (!p.anchor.pixel && !p.anchor.surface) fail(origin, path + ".anchor", "is required");
-  if (!p.points.empty() && p.region.mode == "strip")
-    fail(origin, path + ".points", "does not go with region mode strip: the curve is the central line");
-  if (!p.points.empty() && p.region.mode == "boundary")
-    fail(origin, path + ".points", "does not go with region mode boundary: the boundary is the region");
   return p;
 }
 
 }  // namespace
 
 scene::Scene sceneFromJson(const json& j, const std::string& origin) {
-  checkKeys(j, origin, "", {"version", "mesh", "camera", "placements", "look", "animation"});
+  const Where top{origin, std::nullopt};
+  checkKeys(j, top, "", {"version", "mesh", "camera", "placements", "look", "animation"});
   scene::Scene s;
   if (j.contains("look")) s.look = lookFromJson(j["look"], origin);
   if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<int>() != 1))
-    fail(origin, "version", "must be 1");
+    top.fail("version", "must be 1");
   if (!j.contains("mesh") || !j["mesh"].is_string() || j["mesh"].get<std::string>().empty())
-    fail(origin, "mesh", "is required: the path of the base mesh");
+    top.fail("mesh", "is required: the path of the base mesh");
   s.meshPath = j["mesh"].get<std::string>();
-  if (!j.contains("camera")) fail(origin, "camera", "is required");
-  s.camera = cameraFromJson(j["camera"], origin);
+  if (!j.contains("camera")) top.fail("camera", "is required");
+  s.camera = cameraFromJson(j["camera"], top);
   if (j.contains("placements")) {
-    if (!j["placements"].is_array()) fail(origin, "placements", "must be an array");
+    if (!j["placements"].is_array()) top.fail("placements", "must be an array");
     for (std::size_t i = 0; i < j["placements"].size(); ++i)
-      s.placements.push_back(placementFromJson(j["placements"][i], origin, "placements[" + std::to_string(i) + "]"));
-  }
-  auto inView = [&](const std::optional<scene::PixelAnchor>& px, const std::string& key) {
-    if (px && (px->x < 0 || px->y < 0 || px->x >= s.camera.width || px->y >= s.camera.height))
-      fail(origin, key,
-           "lies outside the camera's " + std::to_string(s.camera.width) + "x" +
-               std::to_string(s.camera.height) + " viewport");
-  };
-  for (std::size_t i = 0; i < s.placements.size(); ++i) {
-    const std::string pp = "placements[" + std::to_string(i) + "]";
-    const scene::RegionSpec& r = s.placements[i].region;
-    const bool anchorFromCurve = r.mode == "strip" && !r.curve.empty() && s.placements[i].anchor == r.curve.front();
-    if (!anchorFromCurve) inView(s.placements[i].anchor.pixel, pp + ".anchor.pixel");
-    for (std::size_t k = 0; k < r.curve.size(); ++k)
-      inView(r.curve[k].pixel, pp + ".region.curve[" + std::to_string(k) + "]");
-    for (std::size_t k = 0; k < r.boundary.size(); ++k)
-      inView(r.boundary[k].pixel, pp + ".region.boundary[" + std::to_string(k) + "]");
+      s.placements.push_back(placementFromJson(j["placements"][i], Where{origin, i}, s.camera));
   }
   if (j.contains("animation")) s.animation = animationFromJson(j["animation"], origin, s);
   return s;
@@ -341,7 +322,7 @@ json sceneToJson(const scene::Scene& s) {
                                        p.anchor.surface->bary.z}}};
     pj["scale"] = p.scale;
     pj["rotation_deg"] = p.rotationDeg;
-    pj["region"] = {{"mode", p.region.mode}};
+    pj["region"] = {{"mode", std::string(scene::toString(p.region.mode))}};
     auto curveJson = [](const std::vector<scene::Anchor>& c) {
       json a = json::array();
       for (const auto& q : c)
@@ -352,18 +333,19 @@ json sceneToJson(const scene::Scene& s) {
                        {"barycentric", {q.surface->bary.x, q.surface->bary.y, q.surface->bary.z}}});
       return a;
     };
-    if (p.region.mode == "circle") pj["region"]["k"] = p.region.k;
-    if (p.region.mode == "strip") {
+    if (p.region.mode == scene::RegionMode::Circle) pj["region"]["k"] = p.region.k;
+    if (p.region.mode == scene::RegionMode::Strip) {
       pj["region"]["width"] = p.region.width;
       pj["region"]["curve"] = curveJson(p.region.curve);
     }
-    if (p.region.mode == "boundary") pj["region"]["boundary"] = curveJson(p.region.boundary);
-    if (!p.region.distance.empty()) pj["region"]["distance"] = p.region.distance;
+    if (p.region.mode == scene::RegionMode::Boundary) pj["region"]["boundary"] = curveJson(p.region.boundary);
+    if (p.region.distance != scene::RegionDistance::ModeDefault)
+      pj["region"]["distance"] = std::string(scene::toString(p.region.distance));
     if (!p.svg.empty()) pj["svg"] = p.svg;
     if (p.mirror) {
-      json mj{{"plane", p.mirror->plane}};
-      if (p.mirror->plane == "principal") mj["axis"] = p.mirror->axis;
-      if (p.mirror->plane == "given") {
+      json mj{{"plane", std::string(scene::toString(p.mirror->plane))}};
+      if (p.mirror->plane == scene::MirrorPlaneKind::Principal) mj["axis"] = p.mirror->axis;
+      if (p.mirror->plane == scene::MirrorPlaneKind::Given) {
         mj["point"] = {p.mirror->point.x, p.mirror->point.y, p.mirror->point.z};
         mj["normal"] = {p.mirror->normal.x, p.mirror->normal.y, p.mirror->normal.z};
       }
@@ -504,7 +486,11 @@ void loadSvgDesigns(scene::Scene& s, const std::filesystem::path& sceneDir, cons
     try {
       p.svgDesign = std::make_shared<const pattern::SvgDesign>(readSvgDesign(file));
     } catch (const Error& e) {
-      throw Error(e.code(), origin + ": placements[" + std::to_string(i) + "].svg: " + e.what());
+      ErrorContext c;
+      c.origin = origin;
+      c.placement = PlacementRef{i, false, {}};
+      c.key = "svg";
+      throw Error(e.code(), e.what(), std::move(c));  // the design's own error, in the scene's context
     }
   }
 }

@@ -1,7 +1,9 @@
 #pragma once
 // Scene files (JSON). Strict: an unknown key, a wrong type or an out-of-range value is an
 // error naming the file and the key path, e.g. "demo.scene.json: placements[1].scale: must
-// be > 0". Saving is atomic and never touches the mesh file.
+// be > 0, got 0" (both as fields of the error: ErrorContext::origin and the key below
+// ErrorContext::placement). The reader checks the file's shape; the values are scene::validate's
+// (the checks a scene built in code passes too). Saving is atomic and never touches the mesh file.
 #include <filesystem>
 #include <string>
 

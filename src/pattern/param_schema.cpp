@@ -1,5 +1,6 @@
 #include "pattern/param_schema.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -25,24 +26,40 @@ ParamValues defaultParams(const PatternInfo& info) {
   return v;
 }
 
-ParamValues resolveParams(const PatternInfo& info, const ParamValues& given) {
-  ParamValues v = defaultParams(info);
-  for (const auto& [name, value] : given) {
-    const ParamSpec* spec = findParam(info, name);
-    if (!spec) {
-      std::string known;
-      for (const ParamSpec& p : info.params) known += (known.empty() ? "" : ", ") + p.name;
-      throw Error(ErrorCode::InvalidArgument, "pattern '" + info.id + "': unknown parameter '" +
-                                                  name + "' (known: " + known + ")");
-    }
-    if (!std::isfinite(value) || value < spec->minValue || value > spec->maxValue)
-      throw Error(ErrorCode::InvalidArgument,
-                  "pattern '" + info.id + "': parameter '" + name + "' = " + formatNumber(value) +
-                      " is out of range [" + formatNumber(spec->minValue) + ", " +
-                      formatNumber(spec->maxValue) + "]");
-    v[name] = spec->integer ? std::round(value) : value;
+double Params::operator[](std::string_view name) const {
+  const auto it = values_.find(std::string(name));
+  JZ_ASSERT(it != values_.end(), "pattern '" + pattern_ + "' has no parameter '" + std::string(name) + "'");
+  return it->second;
+}
+
+bool Params::given(std::string_view name) const {
+  return std::binary_search(given_.begin(), given_.end(), name);
+}
+
+void checkParam(const PatternInfo& info, const std::string& name, double value) {
+  const ParamSpec* spec = findParam(info, name);
+  if (!spec) {
+    std::string known;
+    for (const ParamSpec& p : info.params) known += (known.empty() ? "" : ", ") + p.name;
+    throw Error(ErrorCode::InvalidArgument,
+                "pattern '" + info.id + "': unknown parameter '" + name + "' (known: " + known + ")");
   }
-  return v;
+  if (!std::isfinite(value) || value < spec->minValue || value > spec->maxValue)
+    throw Error(ErrorCode::InvalidArgument,
+                "pattern '" + info.id + "': parameter '" + name + "' = " + formatNumber(value) +
+                    " is out of range [" + formatNumber(spec->minValue) + ", " + formatNumber(spec->maxValue) + "]");
+}
+
+Params resolveParams(const PatternInfo& info, const ParamValues& given) {
+  Params out;
+  out.pattern_ = info.id;
+  out.values_ = defaultParams(info);
+  for (const auto& [name, value] : given) {
+    checkParam(info, name, value);
+    out.values_[name] = findParam(info, name)->integer ? std::round(value) : value;
+    out.given_.push_back(name);  // in order: given is a sorted map
+  }
+  return out;
 }
 
 }  // namespace jz::pattern

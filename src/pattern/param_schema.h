@@ -42,17 +42,47 @@ struct PatternInfo {
 
 using ParamValues = std::map<std::string, double>;
 
-/// Looks up a parameter by name; nullptr if the pattern has none of that name.
-const ParamSpec* findParam(const PatternInfo& info, std::string_view name);
-
-/// Defaults of every parameter of info.
-ParamValues defaultParams(const PatternInfo& info);
+class Params;
 
 /// Defaults overridden by given, after checking every given value: an unknown name, a
 /// non-finite value or a value outside [min, max] throws jz::Error(InvalidArgument) with e.g.
 /// "pattern 'eye1': parameter 'l_e' = 5 is out of range [0.1, 3]". Integer parameters are
 /// rounded to the nearest whole number (after the range check).
-ParamValues resolveParams(const PatternInfo& info, const ParamValues& given);
+Params resolveParams(const PatternInfo& info, const ParamValues& given = {});
+
+/// A pattern's parameters resolved against its schema (resolveParams): every parameter
+/// present, each in range, counts whole. Made only by resolveParams, so what holds one (the
+/// pattern's builder, a placement checked by scene/validate.h) checks none of it again.
+class Params {
+ public:
+  /// None: the builders take the schema's defaults of the pattern they build.
+  Params() = default;
+  [[nodiscard]] bool empty() const { return pattern_.empty(); }
+  /// The pattern whose schema these follow.
+  [[nodiscard]] const std::string& pattern() const { return pattern_; }
+  [[nodiscard]] const ParamValues& values() const { return values_; }
+  /// A parameter of the schema (asking for another is a bug).
+  [[nodiscard]] double operator[](std::string_view name) const;
+  /// True when the caller gave this parameter (it did not take the default).
+  [[nodiscard]] bool given(std::string_view name) const;
+  bool operator==(const Params&) const = default;
+
+ private:
+  friend Params resolveParams(const PatternInfo& info, const ParamValues& given);
+  std::string pattern_;
+  ParamValues values_;
+  std::vector<std::string> given_;  // sorted
+};
+
+/// Checks one given value as resolveParams does: a parameter of info, finite, in [min, max];
+/// throws jz::Error(InvalidArgument) with resolveParams' message otherwise.
+void checkParam(const PatternInfo& info, const std::string& name, double value);
+
+/// Looks up a parameter by name; nullptr if the pattern has none of that name.
+const ParamSpec* findParam(const PatternInfo& info, std::string_view name);
+
+/// Defaults of every parameter of info.
+ParamValues defaultParams(const PatternInfo& info);
 
 /// "%g"-style formatting used in every message and listing.
 std::string formatNumber(double v);

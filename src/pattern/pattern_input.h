@@ -13,17 +13,19 @@ namespace jz::pattern {
 
 struct SvgDesign;
 
+/// What a pattern is built from. Lengths are pattern units (model units at placement scale 1;
+/// a placement multiplies the built pattern by its scale).
 struct PatternInput {
-  ParamValues values;          // missing keys take defaults
-  std::vector<Vec2> points;    // free-line control points / central line, pattern units
-  geom2::Loop region;          // crescent-region: the irregular region, pattern units (a drawn
-                               // region's chart outline; else `points` as a flat outline)
-  double regionMargin = 0;     // crescent-region: crescents keep this from the outline, pattern units
-  double tolerance = 1e-3;     // max chord deviation of curve sampling, model units
-  double minFeature = 0.01;    // sliver / paper-bridge threshold, model units
-  double scale = 1.0;          // placement scale, model units per pattern unit (> 0): the
-                               // pattern is built with tolerance/scale and checked against
-                               // minFeature/scale, so both stay model units on the surface
+  Params params;               // resolved (resolveParams); none: the schema's defaults
+  std::vector<Vec2> points;    // free-line control points / central line
+  geom2::Loop region;          // crescent-region: the irregular region (a drawn region's chart
+                               // outline; else `points` as a flat outline)
+  double regionMargin = 0;     // crescent-region: crescents keep this from the outline
+  double tolerance = 1e-3;     // max chord deviation of curve sampling (> 0)
+  double minFeature = 0.01;    // sliver / paper-bridge threshold (>= 0) unless params.min_width is given
+  /// The placement's scale (model units per pattern unit): what the SVG design's check
+  /// measures on the model, and what messages quote; the built pattern does not depend on it.
+  double scale = 1.0;
   std::shared_ptr<const SvgDesign> svg;  // the design of pattern "svg" (pattern/svg_design.h)
   /// Receives the findings of the manufacturability check when params.check = 1 (cut anyway,
   /// with a warning); without it they go to log::warn.
@@ -55,11 +57,11 @@ struct PatternBuild {
 /// Everything a builder gets: resolved parameters and the input in pattern units.
 struct BuildContext {
   std::string id;
-  ParamValues values;       // resolved: every parameter present and in range
+  Params params;            // every parameter present and in range
   const PatternInput* input = nullptr;
-  double tol = 1e-3;        // tolerance in pattern units
-  double minFeature = 0.01; // in pattern units
-  [[nodiscard]] double operator[](const std::string& name) const;
+  double tol = 1e-3;        // sampling tolerance
+  double minFeature = 0.01; // min_width if given, else the input's minimum feature
+  [[nodiscard]] double operator[](const std::string& name) const { return params[name]; }
   /// Fails unless width >= minFeature: what = e.g. "crescent width l_w".
   void requireWidth(double width, const std::string& what) const;
   /// Throws jz::Error(InvalidArgument, "pattern '<id>': <message>").

@@ -15,12 +15,6 @@
 
 namespace jz::pattern {
 
-double BuildContext::operator[](const std::string& name) const {
-  const auto it = values.find(name);
-  JZ_ASSERT(it != values.end(), "pattern '" + id + "' has no parameter '" + name + "'");
-  return it->second;
-}
-
 void BuildContext::fail(const std::string& message) const {
   throw Error(ErrorCode::InvalidArgument, "pattern '" + id + "': " + message);
 }
@@ -70,23 +64,27 @@ const Entry& entry(std::string_view id) {
               "unknown pattern '" + std::string(id) + "' (known: " + known + ")");
 }
 
+// The input's parameters for pattern info: resolved already, or the schema's defaults.
+Params paramsFor(const PatternInfo& info, const PatternInput& input) {
+  if (input.params.empty()) return resolveParams(info);
+  JZ_ASSERT(input.params.pattern() == info.id,
+            "parameters of pattern '" + input.params.pattern() + "' given to pattern '" + info.id + "'");
+  return input.params;
+}
+
 BuildContext contextFor(const Entry& e, const PatternInput& input) {
-  if (!(input.scale > 0) || !std::isfinite(input.scale))
-    throw Error(ErrorCode::InvalidArgument,
-                "pattern '" + e.info.id + "': placement scale must be positive");
   if (!(input.tolerance > 0) || !(input.minFeature >= 0))
     throw Error(ErrorCode::InvalidArgument, "pattern '" + e.info.id +
                                                 "': tolerance must be positive and the minimum "
                                                 "feature size non-negative");
   BuildContext ctx;
   ctx.id = e.info.id;
-  ctx.values = resolveParams(e.info, input.values);
+  ctx.params = paramsFor(e.info, input);
   ctx.input = &input;
-  ctx.tol = input.tolerance / input.scale;
-  // min_width, when given, is a length of the pattern like the others (times scale on the
-  // model); its default is the caller's minimum feature (0.01 of a pattern unit for placements).
-  const auto minWidth = input.values.find("min_width");
-  ctx.minFeature = minWidth != input.values.end() ? ctx.values.at("min_width") : input.minFeature / input.scale;
+  ctx.tol = input.tolerance;
+  // min_width, when given, is a length of the pattern like the others; its default is the
+  // caller's minimum feature (0.01 of a pattern unit for placements).
+  ctx.minFeature = ctx.params.given("min_width") ? ctx.params["min_width"] : input.minFeature;
   return ctx;
 }
 
@@ -118,7 +116,7 @@ const PatternInfo& patternInfo(std::string_view id) {
   return entry(id).info;
 }
 
-ParamValues resolveParams(std::string_view id, const ParamValues& given) {
+Params resolveParams(std::string_view id, const ParamValues& given) {
   return resolveParams(patternInfo(id), given);
 }
 

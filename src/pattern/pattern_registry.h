@@ -2,7 +2,7 @@
 // The named patterns: the public entry point of the pattern module.
 //
 //   const auto& info = jz::pattern::patternInfo("eye1");
-//   jz::pattern::PatternInput in;  in.values["l_e"] = 1.2;
+//   jz::pattern::PatternInput in;  in.params = jz::pattern::resolveParams("eye1", {{"l_e", 1.2}});
 //   jz::geom2::PolygonSet cut = jz::pattern::buildPattern("eye1", in);
 //
 // Units: lengths are pattern units (model units at placement scale 1); the origin is the
@@ -26,16 +26,16 @@ const std::vector<PatternInfo>& allPatterns();
 const PatternInfo& patternInfo(std::string_view id);
 
 /// resolveParams(patternInfo(id), given): defaults + range check (see param_schema.h).
-ParamValues resolveParams(std::string_view id, const ParamValues& given);
+Params resolveParams(std::string_view id, const ParamValues& given = {});
 
 /// The pattern's motifs before composition plus its grey template lines, in pattern units.
 PatternBuild buildPatternParts(std::string_view id, const PatternInput& input);
 
 /// The composed pattern: motifs unioned (CGAL) into pairwise disjoint simple polygons, outer
-/// loops counter-clockwise, holes clockwise. Throws jz::Error(InvalidArgument, "pattern '<id>':
-/// ...") for out-of-range parameters, missing points/region, and for parameters that make
-/// pieces touch or leave paper bridges or slivers thinner than input.minFeature / input.scale
-/// (pattern/feature_check.h).
+/// loops counter-clockwise, holes clockwise. input.params are resolved for id (or none: its
+/// defaults). Throws jz::Error(InvalidArgument, "pattern '<id>': ...") for missing
+/// points/region, and for parameters that make pieces touch or leave paper bridges or slivers
+/// thinner than the minimum feature (pattern/feature_check.h).
 geom2::PolygonSet buildPattern(std::string_view id, const PatternInput& input);
 
 /// Same as buildPattern with the parts already built (avoids building twice for drawings).

@@ -275,9 +275,11 @@ SvgPatternResult buildSvgPatternDetailed(const PatternInput& input) {
                 "pattern 'svg' needs a design: give the placement \"svg\": \"file.svg\"");
   const SvgDesign& design = *input.svg;
   const std::string who = "pattern 'svg' (" + design.source + ")";
-  if (!(input.scale > 0) || !std::isfinite(input.scale) || !(input.tolerance > 0))
-    throw Error(ErrorCode::InvalidArgument, who + ": placement scale and tolerance must be positive");
-  const ParamValues v = resolveParams(info, input.values);
+  if (!(input.tolerance > 0)) throw Error(ErrorCode::InvalidArgument, who + ": the tolerance must be positive");
+  JZ_ASSERT(input.scale > 0 && std::isfinite(input.scale), "pattern 'svg': a placement's scale is > 0 (scene/validate.h)");
+  JZ_ASSERT(input.params.empty() || input.params.pattern() == info.id, "parameters of another pattern");
+  const Params params = input.params.empty() ? resolveParams(info) : input.params;
+  const ParamValues& v = params.values();
   SvgPatternResult r;
   // The scale depends on the bounds, the tolerance on the scale: a coarse pass finds the
   // bounds (to 0.1% of the extent), the fine pass samples at the tolerance asked for.
@@ -290,7 +292,7 @@ SvgPatternResult buildSvgPatternDetailed(const PatternInput& input) {
     return v.at("size") / std::max(size.x, size.y);
   };
   const double s0 = unitsPerSvg(coarse);
-  const double tolPattern = input.tolerance / input.scale;
+  const double tolPattern = input.tolerance;
   const geom2::PolygonSet region = designRegion(design, tolPattern / s0, &r.notes);
   r.svgBounds = geom2::bounds(region);
   r.unitsPerSvgUnit = unitsPerSvg(r.svgBounds);

@@ -43,8 +43,9 @@ struct SvgPatternResult {
   }
 };
 
-/// Builds the design in input.svg with input.values (resolved against svgPatternInfo()), the
-/// tolerance input.tolerance / input.scale (pattern units), and runs the check. With check = 2
+/// Builds the design in input.svg with input.params (resolved against svgPatternInfo(), or
+/// none: its defaults) at the tolerance input.tolerance, and runs the check (in model units:
+/// the pattern times input.scale). With check = 2
 /// a failed check throws jz::Error(InvalidArgument, "pattern 'svg' (<file>): <problems>"); with
 /// 1 it is logged as a warning. Throws when input.svg is empty.
 SvgPatternResult buildSvgPatternDetailed(const PatternInput& input);

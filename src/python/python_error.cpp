@@ -52,7 +52,7 @@ void setPythonError(const Error& e, const std::string& origin) {
   const ErrorClass c = e.errorClass();
   const int which = c == ErrorClass::User ? 0 : c == ErrorClass::Environment ? 1 : 2;
   const char* name = which == 0 ? "user" : which == 1 ? "environment" : "bug";
-  const auto key = keyPathOf(e.what(), origin);
+  const auto key = keyPathOf(e, origin);
   py::object cls = py::reinterpret_borrow<py::object>(g_classes[which]);
   py::object inst = cls(e.what(), key ? py::cast(*key) : py::none(), std::string(toString(e.code())), name,
                         exitCode(c));
@@ -61,9 +61,14 @@ void setPythonError(const Error& e, const std::string& origin) {
 
 }  // namespace
 
-std::optional<std::string> keyPathOf(const std::string& message, const std::string& origin) {
-  // Only messages that start with the origin name a key of it (others name a mesh or SVG file).
-  if (origin.empty() || message.rfind(origin + ": ", 0) != 0) return std::nullopt;
+std::optional<std::string> keyPathOf(const Error& e, const std::string& origin) {
+  if (origin.empty()) return std::nullopt;
+  const ErrorContext& c = e.context();
+  if (c.origin == origin && !c.keyPath().empty()) return c.keyPath();
+  // Errors whose text names the key (the mesh arrays' checks): only messages that start with
+  // the origin name a key of it (others name a mesh or SVG file).
+  const std::string message = e.what();
+  if (message.rfind(origin + ": ", 0) != 0) return std::nullopt;
   const std::string rest = message.substr(origin.size() + 2);
   static const std::regex placement(R"(^placement (\d+)( \(mirror partner\))?[ :])");
   std::smatch m;

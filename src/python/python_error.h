@@ -11,10 +11,11 @@
 
 namespace jz::python {
 
-/// The key path a message names, e.g. "placements[1].scale" in "demo.scene.json:
-/// placements[1].scale: must be > 0" (origin "demo.scene.json"), or "placements[2]" for the
-/// engine's "placement 2 (eye1): ..."; nullopt when it names none.
-std::optional<std::string> keyPathOf(const std::string& message, const std::string& origin);
+/// The key path an error of origin names: its context's (ErrorContext::keyPath, e.g.
+/// "placements[1].scale", or "placements[2]" for the engine's "placement 2 (eye1): ..."), else
+/// the one its message starts with after "ORIGIN: "; nullopt when it names none (or names
+/// another file: a mesh, an SVG design).
+std::optional<std::string> keyPathOf(const Error& e, const std::string& origin);
 
 /// Defines the exception classes in m and registers the translator of jz::Error.
 void registerErrors(pybind11::module_& m);
@@ -23,7 +24,7 @@ void registerErrors(pybind11::module_& m);
 /// translator finds its key path relative to origin.
 class OriginError : public Error {
  public:
-  OriginError(const Error& e, std::string origin) : Error(e.code(), e.what()), origin_(std::move(origin)) {}
+  OriginError(const Error& e, std::string origin) : Error(e), origin_(std::move(origin)) {}
   [[nodiscard]] const std::string& origin() const { return origin_; }
 
  private:

@@ -20,7 +20,10 @@ namespace {
 constexpr const char* kArraysPlaceholder = "<arrays>";
 
 [[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
-  throw Error(ErrorCode::InvalidArgument, origin + ": " + key + ": " + what);
+  ErrorContext where;
+  where.origin = origin;
+  where.key = key;
+  throw Error(ErrorCode::InvalidArgument, what, std::move(where));
 }
 
 bool isPathLike(const py::handle& h) {

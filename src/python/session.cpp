@@ -50,9 +50,9 @@ py::list vec(const Vec3& v) {
 // An error of the engine named after the scene, as `jianzhi apply` names it
 // (render::applyNamingScene).
 Error namingScene(const Error& e, const std::string& origin) {
-  const std::string msg = e.what();
-  if (msg.rfind(origin, 0) == 0) return e;
-  return Error(e.code(), origin + ": " + msg);
+  Error out = e;
+  out.inFile(origin);  // unless it names its file already
+  return out;
 }
 
 }  // namespace

@@ -32,7 +32,11 @@ std::vector<scene::SurfaceAnchor> resolveAnchors(MeshRenderer& renderer, const s
     if (!pick) {
       std::ostringstream os;
       os << "pixel (" << a.pixel->x << ", " << a.pixel->y << ") is on the background, not on the model";
-      if (!errors) throw Error(ErrorCode::PixelOnBackground, "placement " + std::to_string(i) + ": " + os.str());
+      if (!errors) {
+        ErrorContext where;
+        where.placement = PlacementRef{i, false, {}};
+        throw Error(ErrorCode::PixelOnBackground, os.str(), std::move(where));
+      }
       (*errors)[i] = os.str();
       out.emplace_back();
       continue;

@@ -117,10 +117,9 @@ scene::AppliedScene applyNamingScene(LazyGpu& gpu, const surface::Mesh& base, co
                                      bool keepGoing) {
   try {
     return applyScene(gpu, base, s, compute, keepGoing);
-  } catch (const Error& e) {
-    const std::string msg = e.what();
-    if (msg.rfind(sceneFile.string(), 0) == 0) throw;
-    throw Error(e.code(), sceneFile.string() + ": " + msg);
+  } catch (Error& e) {
+    e.inFile(sceneFile.string());  // unless it names its file already
+    throw;
   }
 }
 

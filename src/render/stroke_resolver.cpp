@@ -26,7 +26,7 @@ bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
 }
 
 std::vector<Vec3> resolveOne(const Frame& frame, const Camera& cam, const surface::Mesh& base,
-                             const std::vector<scene::Anchor>& pts, bool closed, const std::string& where) {
+                             const std::vector<scene::Anchor>& pts, bool closed) {
   const std::size_t n = pts.size();
   std::vector<Vec2> ctrl;
   for (const auto& a : pts) ctrl.push_back({a.pixel->x, a.pixel->y});
@@ -34,7 +34,7 @@ std::vector<Vec3> resolveOne(const Frame& frame, const Camera& cam, const surfac
     const std::size_t j = (i + 1) % n;
     if (j == 0 && !closed) break;
     if (glm::length(ctrl[i] - ctrl[j]) < 0.5)
-      throw Error(ErrorCode::InvalidArgument, where + ": points " + std::to_string(i) + " and " +
+      throw Error(ErrorCode::InvalidArgument, "points " + std::to_string(i) + " and " +
                                                   std::to_string(j) + " coincide");
   }
   // The spline through the pixels (closed: padded periodically, then its middle part used).
@@ -68,7 +68,7 @@ std::vector<Vec3> resolveOne(const Frame& frame, const Camera& cam, const surfac
       const auto pick = pickPixel(frame, cam, col, row);
       if (!pick)
         throw Error(ErrorCode::PixelOnBackground,
-                    where + ": the stroke leaves the model between points " + std::to_string(s) + " and " +
+                    "the stroke leaves the model between points " + std::to_string(s) + " and " +
                         std::to_string((s + 1) % n) + " (pixel " + px(p) + " is on the background)");
       // The sample's own ray meets the triangle under it (sub-pixel position).
       const auto tri = base.facePositions(surface::FaceId(pick->triangle));
@@ -89,7 +89,7 @@ std::vector<Vec3> resolveOne(const Frame& frame, const Camera& cam, const surfac
         const double jump = glm::length(w - samples.back().world);
         if (jump > 64 * footprint + 1e-9)
           throw Error(ErrorCode::InvalidArgument,
-                      where + ": the stroke jumps across a silhouette between points " + std::to_string(s) +
+                      "the stroke jumps across a silhouette between points " + std::to_string(s) +
                           " and " + std::to_string((s + 1) % n) + " (at pixel " + px(p) +
                           " the surface point moves by " + std::to_string(jump) + " in depth)");
       }
@@ -104,7 +104,7 @@ std::vector<Vec3> resolveOne(const Frame& frame, const Camera& cam, const surfac
         if (a == 0 && b == m - 1) continue;
         if (segmentsCross(samples[a].pixel, samples[(a + 1) % m].pixel, samples[b].pixel, samples[(b + 1) % m].pixel))
           throw Error(ErrorCode::InvalidArgument,
-                      where + ": the boundary crosses itself near pixel " + px(samples[b].pixel) +
+                      "the boundary crosses itself near pixel " + px(samples[b].pixel) +
                           " (between points " + std::to_string(samples[a].segment) + " and " +
                           std::to_string((samples[a].segment + 1) % n) + ", and points " +
                           std::to_string(samples[b].segment) + " and " +
@@ -130,19 +130,19 @@ void resolveStrokes(MeshRenderer* renderer, const surface::Mesh& base, scene::Sc
   const Frame frame = renderer->render(s.camera, opt);
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     scene::RegionSpec& r = s.placements[i].region;
-    const bool strip = r.mode == "strip";
+    const bool strip = r.mode == scene::RegionMode::Strip;
     const std::vector<scene::Anchor>& pts = strip ? r.curve : r.boundary;
-    if ((r.mode != "strip" && r.mode != "boundary") || pts.empty() || !pts.front().pixel) continue;
+    if (r.mode == scene::RegionMode::Circle || pts.empty() || !pts.front().pixel) continue;
     const std::string key = strip ? "region.curve" : "region.boundary";
-    if (!errors) {
-      r.samples = resolveOne(frame, s.camera, base, pts, !strip, "placement " + std::to_string(i) + ": " + key);
-      continue;
-    }
     try {
-      r.samples = resolveOne(frame, s.camera, base, pts, !strip, key);
-    } catch (const Error& e) {
-      if (!e.isUserError()) throw;
-      if ((*errors)[i].empty()) (*errors)[i] = e.what();
+      r.samples = resolveOne(frame, s.camera, base, pts, !strip);
+    } catch (Error& e) {
+      if (!errors || !e.isUserError()) {
+        e.atPlacement({i, false, {}});
+        e.atKey(key);
+        throw;
+      }
+      if ((*errors)[i].empty()) (*errors)[i] = key + ": " + e.what();
     }
   }
 }

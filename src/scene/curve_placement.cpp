@@ -11,6 +11,7 @@
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
+#include "scene/validate.h"
 #include "surface/boundary_region.h"
 #include "surface/region_defects.h"
 #include "surface/strip_region.h"
@@ -22,18 +23,6 @@ std::string fmt(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
-}
-
-surface::RegionDistance distanceOf(const Placement& p) {
-  const std::string& d = p.region.distance;
-  if (d == "geodesic" || (d.empty() && p.region.mode == "strip")) return surface::RegionDistance::Geodesic;
-  if (d.empty() || d == "euclidean") return surface::RegionDistance::Euclidean;
-  throw Error(ErrorCode::InvalidArgument, "region distance must be euclidean or geodesic, got '" + d + "'");
-}
-
-// The same input as a circle placement's (scene/place_pattern.h).
-pattern::PatternInput baseInput(const Placement& p, const PlaceOptions& options) {
-  return patternInputFor(p, options);
 }
 
 // Chart point -> pattern units (undo the placement's scale and rotation).
@@ -61,18 +50,18 @@ void checkTopology(const surface::Mesh& mesh, const surface::Region& region, con
   // Input defects (surface/mesh_defects.h) cannot be charted or stitched, as for circles.
   if (const auto bad = surface::firstDefectVertex(mesh, region))
     throw Error(ErrorCode::MeshDefect,
-                "the " + p.region.mode + " region of pattern '" + p.pattern +
+                "the " + std::string(toString(p.region.mode)) + " region of pattern '" + p.pattern +
                     "' touches a defect of the input mesh at vertex " + std::to_string(mesh.inputVertex(*bad) + 1) +
                     " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
                     " lists them): draw it away from the defect or repair the mesh");
   const surface::RegionTopology topo = surface::regionTopology(mesh, region);
   if (topo.boundaryLoops == 0)
     throw Error(ErrorCode::PatternDoesNotFit,
-                "the " + p.region.mode + " region covers a whole closed part of the model (" +
+                "the " + std::string(toString(p.region.mode)) + " region covers a whole closed part of the model (" +
                     std::to_string(region.faces.size()) + " faces, no border)");
   if (requireDisk ? !topo.isDisk() : !topo.isPlanar()) {
     std::ostringstream os;
-    os << "the " << p.region.mode << " region of pattern '" << p.pattern << "' ("
+    os << "the " << toString(p.region.mode) << " region of pattern '" << p.pattern << "' ("
        << region.faces.size() << " faces, " << topo.boundaryLoops << " border loops, Euler characteristic "
        << topo.eulerCharacteristic << ") is not a disk";
     throw Error(ErrorCode::NotADisk, os.str());
@@ -168,15 +157,9 @@ void layOut(PreparedPlacement& result, const Placement& p, const pattern::Patter
   result.report.patternArea = geom2::area(result.patternInChart);
 }
 
-PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
-                               const PlaceOptions& options,
-    std::vector<surface::FaceId>& visited) {
-  const auto& info = pattern::patternInfo(p.pattern);
-  if (!info.followsCurve())
-    throw Error(ErrorCode::InvalidArgument, "pattern '" + p.pattern +
-                                                "' does not follow a curve (region mode strip is for "
-                                                "crescent-bars and free-line); use mode circle, or "
-                                                "boundary to place it inside a drawn region");
+PreparedPlacement prepareStrip(const surface::Mesh& mesh, const ValidPlacement& v, const SurfaceAnchor& anchor,
+                               const PlaceOptions& options, std::vector<surface::FaceId>& visited) {
+  const Placement& p = v.placement();
   if (p.region.samples.size() < 2)
     throw Error(ErrorCode::InvalidArgument, "the strip's curve has not been resolved on the model");
   PreparedPlacement result;
@@ -184,7 +167,7 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
   const surface::SurfaceCurve curve =
       surface::locatePolyline(mesh, anchor.face, p.region.samples, false, tol, &visited);
   const surface::SurfacePoint& mid = curve.samples[curve.sampleAt(0.5 * curve.length())];
-  const surface::RegionDistance dist = distanceOf(p);
+  const surface::RegionDistance dist = v.distance();
   double width = p.region.width;
   std::string lastProblem;
   // The curve's distance field (GPU kernel) does not depend on the width: one per placement.
@@ -203,8 +186,8 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
     for (std::size_t i = 0; i < chart.faces.size(); ++i) index.emplace(chart.faces[i], i);
     std::vector<Vec2> line;
     for (const auto& s : curve.samples) line.push_back(chart.pointAt(index.at(s.face), s.bary));
-    pattern::PatternInput input = baseInput(p, options);
-    const double spacing = std::max(curve.length() / 48, 20 * input.tolerance);
+    pattern::PatternInput input = patternInputFor(v);
+    const double spacing = std::max(curve.length() / 48, 20 * input.tolerance * p.scale);  // model units
     for (const Vec2& c : decimate(line, spacing)) input.points.push_back(toPattern(c, p));
     result.report = rep;
     layOut(result, p, input);
@@ -227,9 +210,9 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const Placement& p, co
                                                 fmt(width / 1.25) + ": " + lastProblem);
 }
 
-PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
-                                  const PlaceOptions& options,
-    std::vector<surface::FaceId>& visited) {
+PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const ValidPlacement& v, const SurfaceAnchor& anchor,
+                                  const PlaceOptions& options, std::vector<surface::FaceId>& visited) {
+  const Placement& p = v.placement();
   if (p.region.samples.size() < 3)
     throw Error(ErrorCode::InvalidArgument, "the region's boundary has not been resolved on the model");
   PreparedPlacement result;
@@ -249,11 +232,11 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p,
                                                   "; draw a smaller or flatter region");
   const geom2::Loop outline = chartOutline(chart);
   geom2::Box2 box;
-  for (const Vec2& v : outline) box.extend(v);
+  for (const Vec2& q : outline) box.extend(q);
   result.clearance = 0.01 * glm::length(box.hi - box.lo);
-  pattern::PatternInput input = baseInput(p, options);
-  if (pattern::patternInfo(p.pattern).needsRegion) {
-    for (const Vec2& v : outline) input.region.push_back(toPattern(v, p));
+  pattern::PatternInput input = patternInputFor(v);
+  if (v.info().needsRegion) {
+    for (const Vec2& q : outline) input.region.push_back(toPattern(q, p));
     input.regionMargin = 2 * result.clearance / p.scale;
   }
   result.report = rep;
@@ -276,11 +259,12 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const Placement& p,
 
 // The circle of §4.1 grown by geodesic distance (same growth steps and checks as the
 // Euclidean one in place_pattern.cpp).
-PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placement& p,
+PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const ValidPlacement& v,
                                         const SurfaceAnchor& anchor, const PlaceOptions& options,
-    std::vector<surface::FaceId>& visited) {
+                                        std::vector<surface::FaceId>& visited) {
+  const Placement& p = v.placement();
   PreparedPlacement result;
-  layOut(result, p, baseInput(p, options));
+  layOut(result, p, patternInputFor(v));
   const surface::SurfacePoint centre{anchor.face, anchor.bary,
                                      mesh.pointAt(anchor.face, anchor.bary)};
   const double clearance = 0.02 * result.report.patternRadius;
@@ -326,10 +310,6 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const Placeme
 
 }  // namespace
 
-bool usesCurvePlacement(const Placement& p) {
-  return p.region.mode != "circle" || p.region.distance == "geodesic";
-}
-
 geom2::Loop chartOutline(const param::Chart& chart) {
   const auto border = chart.borderEdges();
   // Orient each border edge as its triangle does (the region is on the left).
@@ -352,28 +332,15 @@ geom2::Loop chartOutline(const param::Chart& chart) {
   return loop;
 }
 
-PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const Placement& p,
+PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const ValidPlacement& v,
                                         const SurfaceAnchor& anchor, const PlaceOptions& options) {
-  if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount() || mesh.isDeleted(anchor.face))
-    throw Error(ErrorCode::InvalidArgument, "anchor face " + std::to_string(anchor.face) +
-                                                " is not a face of the mesh (" + std::to_string(mesh.faceCount()) +
-                                                " faces)");
-  if (!(p.scale > 0) || !std::isfinite(p.scale))
-    throw Error(ErrorCode::InvalidArgument, "scale must be > 0, got " + fmt(p.scale));
-  // The range scene files are held to (io/scene_json.cpp), for scenes built in code too: a k
-  // of 0 reached an assertion in the geodesic circle (found by fuzz_place_cut).
-  if (p.region.mode == "circle" && !(p.region.k >= 1.0 && p.region.k <= 10.0))
-    throw Error(ErrorCode::InvalidArgument, "region k must be in [1, 10], got " + fmt(p.region.k));
   VisitedSink sink{options, {}};
   PreparedPlacement result;
-  if (p.region.mode == "strip")
-    result = prepareStrip(mesh, p, anchor, options, sink.faces);
-  else if (p.region.mode == "boundary")
-    result = prepareBoundary(mesh, p, anchor, options, sink.faces);
-  else if (p.region.mode == "circle")
-    result = prepareGeodesicCircle(mesh, p, anchor, options, sink.faces);
-  else
-    throw Error(ErrorCode::InvalidArgument, "unknown region mode '" + p.region.mode + "'");
+  switch (v.placement().region.mode) {
+    case RegionMode::Strip: result = prepareStrip(mesh, v, anchor, options, sink.faces); break;
+    case RegionMode::Boundary: result = prepareBoundary(mesh, v, anchor, options, sink.faces); break;
+    case RegionMode::Circle: result = prepareGeodesicCircle(mesh, v, anchor, options, sink.faces); break;
+  }
   result.visited = sink.finish();
   return result;
 }

@@ -9,13 +9,11 @@
 
 namespace jz::scene {
 
-/// True when preparePlacement must go through prepareCurvePlacement.
-bool usesCurvePlacement(const Placement& p);
-
-/// What preparePlacement returns, for strip / boundary / geodesic placements. p.region.samples
-/// must hold the curve's resolved 3D samples (strip, boundary). Throws jz::Error like
-/// preparePlacement; never modifies mesh. result.visited lists every face read.
-PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const Placement& p,
+/// What preparePlacement returns, for the placements whose ValidPlacement::drawnOrGeodesic()
+/// (preparePlacement checked the anchor's face). p.region.samples must hold the curve's
+/// resolved 3D samples (strip, boundary). Throws jz::Error like preparePlacement; never
+/// modifies mesh. result.visited lists every face read.
+PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const ValidPlacement& p,
                                         const SurfaceAnchor& anchor, const PlaceOptions& options);
 
 /// The outline of a chart whose region is a disk: its border as one counter-clockwise loop.

@@ -17,9 +17,9 @@ void resolveSurfaceCurves(const surface::Mesh& base, Scene& s, std::vector<std::
   if (errors) errors->resize(s.placements.size());
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     RegionSpec& r = s.placements[i].region;
-    const bool strip = r.mode == "strip";
+    const bool strip = r.mode == RegionMode::Strip;
     const std::vector<Anchor>& pts = strip ? r.curve : r.boundary;
-    if ((r.mode != "strip" && r.mode != "boundary") || pts.empty() || pts.front().pixel) continue;
+    if (r.mode == RegionMode::Circle || pts.empty() || pts.front().pixel) continue;
     const std::string key = strip ? "region.curve" : "region.boundary";
     std::vector<surface::SurfacePoint> controls;
     for (const auto& a : pts) {
@@ -28,8 +28,12 @@ void resolveSurfaceCurves(const surface::Mesh& base, Scene& s, std::vector<std::
     }
     try {
       r.samples = surface::curvePositions(surface::sampleSurfaceCurve(base, controls, !strip));
-    } catch (const Error& e) {
-      if (!errors || !e.isUserError()) throw Error(e.code(), "placement " + std::to_string(i) + ": " + key + ": " + e.what());
+    } catch (Error& e) {
+      if (!errors || !e.isUserError()) {
+        e.atPlacement({i, false, {}});
+        e.atKey(key);
+        throw;
+      }
       if ((*errors)[i].empty()) (*errors)[i] = key + ": " + e.what();
     }
   }

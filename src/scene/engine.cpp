@@ -7,6 +7,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "scene/validate.h"
 #include "surface/mesh_editor.h"
 #include "surface/triangle_geometry.h"
 #include "trim/cut_pattern.h"
@@ -47,6 +48,9 @@ struct CutData {
 struct Record {
   int uid = -1;
   Placement placement;
+  // scene::validate's verdict on placement, once (a record's placement never changes).
+  std::optional<ValidPlacement> valid;
+  std::optional<Error> invalid;
   SurfaceAnchor anchor;  // on the base mesh
   Vec3 up{0, 1, 0};
   bool applied = false;
@@ -278,7 +282,7 @@ struct Engine::Impl {
       po.modelDiagonal = diagonal;
       po.modelArea = baseArea;
       po.patterns = &patterns;
-      const PreparedPlacement prep = preparePlacement(base, r.placement, r.anchor, po);
+      const PreparedPlacement prep = preparePlacement(base, *r.valid, r.anchor, po);
       trim::CutOptions co;
       co.clearance = prep.clearance;
       co.fitChecked = true;
@@ -293,17 +297,31 @@ struct Engine::Impl {
   // records their document indices.
   Error blocked(Record& r, const Error& e, const std::set<int>& uids, const std::string& how,
                 const std::map<int, std::size_t>& newIndex) {
-    std::string names;
     // In document order (uids are in creation order; a from-scratch run numbers them anew).
     std::vector<std::pair<std::size_t, int>> byIndex;
     for (int uid : uids) byIndex.emplace_back(newIndex.at(uid), uid);
     std::sort(byIndex.begin(), byIndex.end());
+    std::vector<PlacementRef> names;
     for (const auto& [j, uid] : byIndex) {
       r.status.blockedBy.push_back(int(j));
-      names += (names.empty() ? "" : ", ") + ("placement " + std::to_string(j) + " (" +
-                                              records.at(uid)->placement.pattern + ")");
+      names.push_back({j, false, records.at(uid)->placement.pattern});
     }
-    return Error(e.code(), std::string(e.what()) + " (" + how + names + ")");
+    Error out = e;
+    out.blockedBy(how, std::move(names));
+    return out;
+  }
+
+  // r's placement as scene::validate left it: checked once per record; throws its error.
+  const ValidPlacement& validated(Record& r, const Camera& camera) {
+    if (!r.valid && !r.invalid) {
+      try {
+        r.valid = validate(r.placement, &camera);
+      } catch (const Error& e) {
+        r.invalid = e;
+      }
+    }
+    if (r.invalid) throw *r.invalid;
+    return *r.valid;
   }
 
   // --- one cut --------------------------------------------------------------------------
@@ -358,7 +376,7 @@ struct Engine::Impl {
       }
       r.status.times.region += msSince(t0);
       if (options.distanceField) po.distance = options.distanceField(live, live.pointAt(a.face, a.bary));
-      prep = preparePlacement(live, r.placement, a, po);
+      prep = preparePlacement(live, *r.valid, a, po);
       laterOwners();
       if (!later.empty()) return later;
       const auto t1 = Clock::now();
@@ -379,6 +397,13 @@ struct Engine::Impl {
       throw blocked(r, e, readFrom, "it can be cut on the uncut mesh; its region reaches the cut of ", newIndex);
     }
 
+    weld(r, prep, plan, visited, readFrom);
+    return {};
+  }
+
+  // Brings r's planned cut into the live mesh and records it (what undo and redo replay).
+  void weld(Record& r, const PreparedPlacement& prep, const trim::CutPlan& plan, const std::vector<FaceId>& visited,
+            const std::set<int>& readFrom) {
     auto t1 = Clock::now();
     CutData cut;
     cut.visitedBox = boxOf(visited);
@@ -425,13 +450,12 @@ struct Engine::Impl {
     r.seq = nextSeq++;
     r.status.times.weld += msSince(t1);
     r.status.cut = true;
-    r.status.error.clear();
+    r.status.failure.reset();
     r.status.report = prep.report;
     r.status.report.bandFaces = plan.bandFaces;
     double regionArea = 0;
     for (FaceId f : prep.chart.faces) regionArea += live.faceArea(f);
     r.status.report.regionShare = baseArea > 0 ? regionArea / baseArea : 0;
-    return {};
   }
 };
 
@@ -459,43 +483,34 @@ Engine::~Engine() = default;
 Engine::Engine(Engine&&) noexcept = default;
 Engine& Engine::operator=(Engine&&) noexcept = default;
 
-UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& anchors) {
-  Impl& m = *impl_;
-  const auto t0 = Clock::now();
-  if (anchors.size() != doc.placements.size())
-    throw Error(ErrorCode::InvalidArgument, "engine: one anchor per placement is needed");
-  const std::size_t n = doc.placements.size();
-  const Vec3 up = doc.camera.screenUp();
+namespace {
 
-  // 1. Match old and new placements by value (longest common subsequence): the matched ones
-  //    are the placements this edit did not change.
-  const std::vector<int> oldOrder = m.order;
-  std::map<int, std::size_t> oldIndex;
-  for (std::size_t i = 0; i < oldOrder.size(); ++i) oldIndex[oldOrder[i]] = i;
-  m.edits.clear();  // the last update checked every kept failure against its own
-  auto same = [&](const Record& r, std::size_t j) {
-    return r.placement == doc.placements[j] && r.anchor == anchors[j] && r.up == up;
-  };
-  const std::size_t no = oldOrder.size();
-  std::vector<std::vector<int>> lcs(no + 1, std::vector<int>(n + 1, 0));
-  for (std::size_t i = no; i-- > 0;)
-    for (std::size_t j = n; j-- > 0;)
-      lcs[i][j] = same(*m.records.at(oldOrder[i]), j) ? lcs[i + 1][j + 1] + 1
-                                                      : std::max(lcs[i + 1][j], lcs[i][j + 1]);
-  std::vector<int> newOrder(n, -1);
-  std::set<int> matched;
-  for (std::size_t i = 0, j = 0; i < no && j < n;) {
-    if (same(*m.records.at(oldOrder[i]), j)) {
-      newOrder[j] = oldOrder[i];
-      matched.insert(oldOrder[i]);
-      ++i, ++j;
-    } else if (lcs[i + 1][j] >= lcs[i][j + 1]) {
-      ++i;
-    } else {
-      ++j;
-    }
+// One call of Engine::update, step by step: (1) match the old and the new placements,
+// (2) undo what changed or went, (3) cut in document order what is not cut, (4) commit; a
+// failure in (2) or (3) takes back everything the journal holds.
+class UpdateRun {
+ public:
+  UpdateRun(Engine::Impl& m, const Scene& doc, const std::vector<SurfaceAnchor>& anchors)
+      : m_(m), doc_(doc), anchors_(anchors), up_(doc.camera.screenUp()), oldOrder_(m.order) {
+    for (std::size_t i = 0; i < oldOrder_.size(); ++i) oldIndex_[oldOrder_[i]] = i;
+    m.edits.clear();  // the last update checked every kept failure against its own
+    match();
   }
 
+  UpdateStats run() {
+    try {
+      undoGone();
+      cutInOrder();
+    } catch (...) {
+      rollback();
+      throw;
+    }
+    commit();
+    stats_.kept = doc_.placements.size() - stats_.recut;
+    return stats_;
+  }
+
+ private:
   // The journal: what this update did, so that a failure can take it all back.
   struct Step {
     bool wasUndo;  // true: undo(r) (rolled back by redo with the saved cut), false: a cut
@@ -503,16 +518,40 @@ UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& a
     CutData saved;
     PlacementStatus savedStatus;
   };
-  std::vector<Step> journal;
-  std::vector<int> created;
-  UpdateStats stats;
 
-  auto undoSet = [&](std::set<int> set) {
+  bool same(const Record& r, std::size_t j) const {
+    return r.placement == doc_.placements[j] && r.anchor == anchors_[j] && r.up == up_;
+  }
+
+  // 1. Match old and new placements by value (longest common subsequence): the matched ones
+  //    are the placements this edit did not change.
+  void match() {
+    const std::size_t no = oldOrder_.size(), n = doc_.placements.size();
+    std::vector<std::vector<int>> lcs(no + 1, std::vector<int>(n + 1, 0));
+    for (std::size_t i = no; i-- > 0;)
+      for (std::size_t j = n; j-- > 0;)
+        lcs[i][j] = same(*m_.records.at(oldOrder_[i]), j) ? lcs[i + 1][j + 1] + 1
+                                                          : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+    newOrder_.assign(n, -1);
+    for (std::size_t i = 0, j = 0; i < no && j < n;) {
+      if (same(*m_.records.at(oldOrder_[i]), j)) {
+        newOrder_[j] = oldOrder_[i];
+        matched_.insert(oldOrder_[i]);
+        ++i, ++j;
+      } else if (lcs[i + 1][j] >= lcs[i][j + 1]) {
+        ++i;
+      } else {
+        ++j;
+      }
+    }
+  }
+
+  void undoSet(std::set<int> set) {
     // Close under "read faces of": a placement whose region read faces of one being undone
     // cut into them, so it goes first (and is re-cut later, in document order).
     for (bool grew = true; grew;) {
       grew = false;
-      for (const auto& [uid, r] : m.records) {
+      for (const auto& [uid, r] : m_.records) {
         if (!r->applied || set.count(uid)) continue;
         for (int d : r->cut.dependsOn)
           if (set.count(d)) {
@@ -524,103 +563,137 @@ UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& a
     }
     std::vector<Record*> rs;
     for (int uid : set)
-      if (m.records.at(uid)->applied) rs.push_back(m.records.at(uid).get());
+      if (m_.records.at(uid)->applied) rs.push_back(m_.records.at(uid).get());
     std::sort(rs.begin(), rs.end(), [](const Record* a, const Record* b) { return a->seq > b->seq; });
     for (Record* r : rs) {
-      m.undo(*r);
-      journal.push_back({true, r->uid, r->cut, r->status});
-      ++stats.undone;
+      m_.undo(*r);
+      journal_.push_back({true, r->uid, r->cut, r->status});
+      ++stats_.undone;
     }
-  };
+  }
 
-  std::map<int, std::size_t> newIndex;
-  try {
-    // 2. Undo what changed or went (with what depends on it).
+  // 2. Undo what changed or went (with what depends on it).
+  void undoGone() {
     std::set<int> gone;
-    for (int uid : oldOrder)
-      if (!matched.count(uid)) gone.insert(uid);
+    for (int uid : oldOrder_)
+      if (!matched_.count(uid)) gone.insert(uid);
     undoSet(gone);
+  }
 
-    // 3. Cut, in document order, what is not cut.
+  // 3. Cut, in document order, what is not cut.
+  void cutInOrder() {
+    const std::size_t n = doc_.placements.size();
     for (std::size_t j = 0; j < n; ++j)
-      if (newOrder[j] < 0) {
+      if (newOrder_[j] < 0) {
         auto r = std::make_unique<Record>();
-        r->uid = m.nextUid++;
-        r->placement = doc.placements[j];
-        r->anchor = anchors[j];
-        r->up = up;
-        newOrder[j] = r->uid;
-        created.push_back(r->uid);
-        m.records.emplace(r->uid, std::move(r));
+        r->uid = m_.nextUid++;
+        r->placement = doc_.placements[j];
+        r->anchor = anchors_[j];
+        r->up = up_;
+        newOrder_[j] = r->uid;
+        created_.push_back(r->uid);
+        m_.records.emplace(r->uid, std::move(r));
       }
-    for (std::size_t j = 0; j < n; ++j) newIndex[newOrder[j]] = j;
+    for (std::size_t j = 0; j < n; ++j) newIndex_[newOrder_[j]] = j;
     for (std::size_t j = 0; j < n; ++j) {
-      Record& r = *m.records.at(newOrder[j]);
+      Record& r = *m_.records.at(newOrder_[j]);
       if (r.applied) continue;
-      if (m.options.keepGoing && m.options.keepFailures && m.failureStillHolds(r, newIndex, oldIndex)) {
-        ++stats.failedKept;
+      if (m_.options.keepGoing && m_.options.keepFailures && m_.failureStillHolds(r, newIndex_, oldIndex_)) {
+        ++stats_.failedKept;
         continue;
       }
-      try {
-        for (;;) {
-          const std::set<int> later = m.tryCut(r, newIndex);
-          if (later.empty()) break;
-          undoSet(later);  // they come after r: r must see the mesh without them
-        }
-      } catch (const Error& e) {
-        if (!m.options.keepGoing || e.code() == ErrorCode::Internal)
-          throw Error(e.code(), "placement " + std::to_string(j) + " (" + r.placement.pattern + "): " + e.what());
-        r.status.cut = false;
-        r.status.errorCode = e.code();
-        r.status.error = e.what();
-        continue;
-      }
-      journal.push_back({false, r.uid, {}, {}});
-      ++stats.recut;
+      if (!cutOne(r, j)) continue;
+      journal_.push_back({false, r.uid, {}, {}});
+      ++stats_.recut;
       // Later placements whose regions read faces this cut replaced must see the new faces.
       std::set<int> stale;
       for (std::size_t k = j + 1; k < n; ++k) {
-        const Record& q = *m.records.at(newOrder[k]);
+        const Record& q = *m_.records.at(newOrder_[k]);
         if (q.applied && overlaps(q.cut.visitedBox, r.cut.touchedBox)) stale.insert(q.uid);
       }
       if (!stale.empty()) undoSet(stale);
     }
-  } catch (...) {
-    // Take everything back, newest first: the live mesh and the records are as they were.
-    // Failures met on the way were met on a mesh that is being taken back: tried again.
-    for (auto& [uid, r] : m.records) r->failureKeepable = false;
-    for (auto it = journal.rbegin(); it != journal.rend(); ++it) {
-      Record& r = *m.records.at(it->uid);
+  }
+
+  // Placement j (record r): checked, then cut, undoing the later placements in its way first.
+  // False when it cannot be cut (keepGoing: its status says why, naming it); strict, or for a
+  // bug, the error leaves naming placement j.
+  bool cutOne(Record& r, std::size_t j) {
+    try {
+      (void)m_.validated(r, doc_.camera);
+      for (;;) {
+        const std::set<int> later = m_.tryCut(r, newIndex_);
+        if (later.empty()) return true;
+        undoSet(later);  // they come after r: r must see the mesh without them
+      }
+    } catch (const Error& e) {
+      Error named = e;
+      named.atPlacement({j, false, r.placement.pattern});
+      if (!m_.options.keepGoing || e.code() == ErrorCode::Internal) throw named;
+      r.status.cut = false;
+      r.status.failure = std::move(named);
+      return false;
+    }
+  }
+
+  // Take everything back, newest first: the live mesh and the records are as they were.
+  // Failures met on the way were met on a mesh that is being taken back: tried again.
+  void rollback() {
+    for (auto& [uid, r] : m_.records) r->failureKeepable = false;
+    for (auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
+      Record& r = *m_.records.at(it->uid);
       if (it->wasUndo) {
-        if (r.applied) m.undo(r);
+        if (r.applied) m_.undo(r);
         r.cut = it->saved;
         r.status = it->savedStatus;
-        m.redo(r);
+        m_.redo(r);
       } else if (r.applied) {
-        m.undo(r);
+        m_.undo(r);
       }
     }
-    for (int uid : created) m.records.erase(uid);
-    throw;
+    for (int uid : created_) m_.records.erase(uid);
   }
 
   // 4. Commit: forget placements that went; check each kept failure against what this
   //    update did after its turn, so the next update need only look at its own edits.
-  for (int uid : oldOrder)
-    if (!matched.count(uid)) m.records.erase(uid);
-  for (int uid : newOrder) {
-    Record& r = *m.records.at(uid);
-    if (r.applied || !r.failureKeepable) continue;
-    if (m.failureStillHolds(r, newIndex, oldIndex))
-      r.failedAt = m.revision;
-    else
-      r.failureKeepable = false;
+  void commit() {
+    for (int uid : oldOrder_)
+      if (!matched_.count(uid)) m_.records.erase(uid);
+    for (int uid : newOrder_) {
+      Record& r = *m_.records.at(uid);
+      if (r.applied || !r.failureKeepable) continue;
+      if (m_.failureStillHolds(r, newIndex_, oldIndex_))
+        r.failedAt = m_.revision;
+      else
+        r.failureKeepable = false;
+    }
+    m_.order = newOrder_;
+    m_.doc = doc_;
+    m_.status.clear();
+    for (int uid : m_.order) m_.status.push_back(m_.records.at(uid)->status);
   }
-  m.order = newOrder;
-  m.doc = doc;
-  m.status.clear();
-  for (int uid : m.order) m.status.push_back(m.records.at(uid)->status);
-  stats.kept = n - stats.recut;
+
+  Engine::Impl& m_;
+  const Scene& doc_;
+  const std::vector<SurfaceAnchor>& anchors_;
+  const Vec3 up_;
+  const std::vector<int> oldOrder_;
+  std::map<int, std::size_t> oldIndex_, newIndex_;
+  std::vector<int> newOrder_;  // uid per new placement (-1: none yet)
+  std::set<int> matched_;
+  std::vector<Step> journal_;
+  std::vector<int> created_;
+  UpdateStats stats_;
+};
+
+}  // namespace
+
+UpdateStats Engine::update(const Scene& doc, const std::vector<SurfaceAnchor>& anchors) {
+  const auto t0 = Clock::now();
+  if (anchors.size() != doc.placements.size())
+    throw Error(ErrorCode::InvalidArgument, "engine: one anchor per placement is needed");
+  validate(doc.camera);  // each placement is checked at its turn (UpdateRun::cutOne)
+  UpdateStats stats = UpdateRun(*impl_, doc, anchors).run();
   stats.ms = msSince(t0);
   return stats;
 }

@@ -34,11 +34,15 @@ namespace jz::scene {
 
 struct PlacementStatus {
   bool cut = false;          // its holes are in the live mesh
-  ErrorCode errorCode = ErrorCode::Internal;
-  std::string error;         // why it is not cut (empty when cut), without the "placement i" prefix
+  /// Why it is not cut (none when cut). Its context names this placement, the key of a value
+  /// scene::validate refused, and the placements in its way, as the document numbers them.
+  std::optional<Error> failure;
+  [[nodiscard]] ErrorCode errorCode() const { return failure ? failure->code() : ErrorCode::Internal; }
+  /// failure's reason: its message without this placement's name (empty when cut).
+  [[nodiscard]] std::string error() const { return failure ? failure->reason() : std::string(); }
   /// Earlier placements (document indices) whose cuts keep this one from being cut: its
   /// anchor lies in their hole, or it can be cut on the uncut mesh and its region reaches
-  /// their cuts. Empty when cut, or when it fails on its own. Named in error too.
+  /// their cuts. Empty when cut, or when it fails on its own. Named in failure too.
   std::vector<int> blockedBy;
   PlaceReport report;        // of its last successful cut
   StageTimes times;          // of its last (re)cut attempt
@@ -83,9 +87,11 @@ class Engine {
   Engine& operator=(Engine&&) noexcept;
 
   /// Brings the live mesh to doc. anchors[i] is placement i's anchor on the *base* mesh
-  /// (pixel anchors already resolved by reverse projection). Strict mode: throws jz::Error
-  /// naming the placement ("placement 2 (eye1): ...") and leaves the engine (live mesh and
-  /// document) as it was. keepGoing: failures are reported in status().
+  /// (pixel anchors already resolved by reverse projection). doc's camera and each placement
+  /// it has not seen pass scene::validate first (the checks a scene file passes). Strict
+  /// mode: throws jz::Error naming the placement (ErrorContext::placement: "placement 2
+  /// (eye1): ...", or "placements[2].scale: ..." for a value validate refuses) and leaves the
+  /// engine (live mesh and document) as it was. keepGoing: failures are reported in status().
   UpdateStats update(const Scene& doc, const std::vector<SurfaceAnchor>& anchors);
 
   [[nodiscard]] const surface::Mesh& base() const;

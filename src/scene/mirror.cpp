@@ -4,7 +4,6 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -134,17 +133,13 @@ double symmetryError(const surface::Mesh& base, const MirrorPlane& plane, std::s
 
 MirrorPlane resolveMirrorPlane(const MirrorSpec& spec, const surface::Mesh& base) {
   const double diag = base.bounds().diagonal();
-  if (spec.plane == "given") {
+  if (spec.plane == MirrorPlaneKind::Given) {
     const double len = glm::length(spec.normal);
-    if (!(len > 0) || !std::isfinite(len))
-      throw Error(ErrorCode::InvalidArgument, "mirror.normal must be a non-zero vector");
+    JZ_ASSERT(len > 0 && std::isfinite(len), "mirror.normal is checked by scene::validate");
     MirrorPlane p{spec.point, spec.normal / len, "the given plane", 0};
     p.symmetryError = symmetryError(base, p) / std::max(diag, 1e-300);
     return p;
   }
-  if (spec.plane != "principal" && spec.plane != "auto")
-    throw Error(ErrorCode::InvalidArgument,
-                "mirror.plane must be \"auto\", \"principal\" or \"given\", got \"" + spec.plane + "\"");
   // Area-weighted mean and covariance of the face centroids.
   double total = 0;
   Vec3 mean(0);
@@ -169,8 +164,8 @@ MirrorPlane resolveMirrorPlane(const MirrorSpec& spec, const surface::Mesh& base
     const Eigen::Vector3d v = eig.eigenvectors().col(2 - i);
     return glm::normalize(Vec3(v.x(), v.y(), v.z()));
   };
-  if (spec.plane == "principal") {
-    if (spec.axis < 0 || spec.axis > 2) throw Error(ErrorCode::InvalidArgument, "mirror.axis must be 0, 1 or 2");
+  if (spec.plane == MirrorPlaneKind::Principal) {
+    JZ_ASSERT(spec.axis >= 0 && spec.axis <= 2, "mirror.axis is checked by scene::validate");
     MirrorPlane p{mean, axis(spec.axis), "principal plane " + std::to_string(spec.axis) + " (normal to principal axis " + std::to_string(spec.axis) + ")", 0};
     p.symmetryError = symmetryError(base, p) / std::max(diag, 1e-300);
     return p;
@@ -203,28 +198,98 @@ SurfaceAnchor closestSurfacePoint(const surface::Mesh& mesh, const Vec3& p, doub
   return best;
 }
 
-std::string ExpandedScene::name(std::size_t k) const {
-  if (k >= origin.size()) return "placement " + std::to_string(k);
-  return "placement " + std::to_string(origin[k].placement) + (origin[k].partner ? " (mirror partner)" : "");
+PlacementRef ExpandedScene::documentRef(std::size_t k, const std::string& pattern) const {
+  if (k >= origin.size()) return {k, false, pattern};
+  return {origin[k].placement, origin[k].partner, pattern};
 }
 
-Error ExpandedScene::rename(const Error& e) const {
-  // Every "placement K" (the engine names the failing placement first, and may name the
-  // earlier ones in its way after it).
-  const std::string msg = e.what();
-  const std::string word = "placement ";
-  std::string out;
-  std::size_t at = 0;
-  for (std::size_t i; (i = msg.find(word, at)) != std::string::npos;) {
-    std::size_t j = i + word.size(), k = 0;
-    bool digits = false;
-    while (j < msg.size() && std::isdigit(static_cast<unsigned char>(msg[j]))) k = 10 * k + std::size_t(msg[j++] - '0'), digits = true;
-    out += msg.substr(at, i - at);
-    out += digits ? name(k) : msg.substr(i, j - i);
-    at = j;
+std::string ExpandedScene::name(std::size_t k) const { return documentRef(k).name(); }
+
+Error ExpandedScene::toDocument(const Error& e) const {
+  Error out = e;
+  out.mapPlacements([this](const PlacementRef& r) { return documentRef(r.index, r.pattern); });
+  return out;
+}
+
+void expandPlacement(ExpandedScene& x, const Placement& entry, std::size_t i, const SurfaceAnchor& a,
+                     const surface::Mesh& base) {
+  Placement p = entry;
+  p.mirror.reset();
+  if (!entry.mirror) {
+    x.scene.placements.push_back(p);
+    x.anchors.push_back(a);
+    x.origin.push_back({i, false});
+    x.planes.emplace_back();
+    return;
   }
-  out += msg.substr(at);
-  return Error(e.code(), out);
+  const PlacementRef self{i, false, {}}, partner{i, true, {}};
+  auto fail = [&](ErrorCode code, const std::string& what, const PlacementRef& who) {
+    ErrorContext c;
+    c.placement = who;
+    throw Error(code, what, std::move(c));
+  };
+  MirrorPlane plane;
+  try {
+    plane = resolveMirrorPlane(*entry.mirror, base);
+  } catch (Error& e) {
+    e.atPlacement(self);
+    throw;
+  }
+  const double diag = base.bounds().diagonal();
+  if (a.face < 0 || std::size_t(a.face) >= base.faceCount())
+    fail(ErrorCode::InvalidArgument, "anchor face " + std::to_string(a.face) + " is not a face of the mesh", self);
+  const Vec3 point = base.pointAt(a.face, a.bary);
+  const Vec3 reflected = plane.reflect(point);
+  double off = 0;
+  const SurfaceAnchor pa = closestSurfacePoint(base, reflected, &off);
+  if (glm::length(reflected - point) < 1e-6 * diag)
+    fail(ErrorCode::PatternDoesNotFit, "its anchor lies on the mirror plane (" + plane.how +
+                                           "), so the partner would cut the same place; move the anchor off the "
+                                           "plane or drop \"mirror\"",
+         partner);
+  if (off > 0.05 * diag)
+    fail(ErrorCode::PatternDoesNotFit,
+         "the mirrored anchor lies " + fmt(off) + " from the surface (" + fmt(100 * off / diag) +
+             "% of the diagonal): the model is not symmetric about " + plane.how +
+             "; give the plane (\"mirror\": {\"plane\": \"given\", ...})",
+         partner);
+  log::info("placement ", i, ": mirrored in ", plane.how, " (point ", plane.point.x, " ", plane.point.y, " ",
+            plane.point.z, ", normal ", plane.normal.x, " ", plane.normal.y, " ", plane.normal.z,
+            "); partner anchor on face ", pa.face, ", ", off, " from the reflected point");
+  Placement q = p;
+  q.anchor.pixel.reset();
+  q.anchor.surface = pa;
+  // A drawn region (strip curve, boundary) is reflected too: its dense samples, put back on
+  // the surface one by one; its surface control points likewise (pixel ones have no
+  // partner on screen: the samples carry the partner's curve).
+  if (p.region.mode == RegionMode::Strip || p.region.mode == RegionMode::Boundary) {
+    const double curveOff = reflectSamples(base, plane, q.region.samples);
+    if (curveOff > 0.05 * diag)
+      fail(ErrorCode::PatternDoesNotFit,
+           std::string("its mirrored ") + (p.region.mode == RegionMode::Strip ? "region.curve" : "region.boundary") +
+               " runs up to " + fmt(curveOff) + " from the surface (" + fmt(100 * curveOff / diag) +
+               "% of the diagonal): the model is not symmetric about " + plane.how,
+           partner);
+    for (auto* list : {&q.region.curve, &q.region.boundary}) {
+      if (!list->empty() && list->front().pixel) {
+        list->clear();
+        continue;
+      }
+      for (Anchor& c : *list) {
+        if (!c.surface) continue;
+        c.surface = closestSurfacePoint(base, plane.reflect(base.pointAt(c.surface->face, c.surface->bary)));
+      }
+    }
+  }
+  q.rotationDeg = -p.rotationDeg;
+  q.mirrored = !p.mirrored;
+  x.scene.placements.push_back(p);
+  x.anchors.push_back(a);
+  x.origin.push_back({i, false});
+  x.scene.placements.push_back(q);
+  x.anchors.push_back(pa);
+  x.origin.push_back({i, true});
+  x.planes.push_back(plane);
 }
 
 ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
@@ -233,74 +298,7 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
   ExpandedScene x;
   x.scene = doc;
   x.scene.placements.clear();
-  const double diag = base.bounds().diagonal();
-  for (std::size_t i = 0; i < doc.placements.size(); ++i) {
-    Placement p = doc.placements[i];
-    const auto mirror = p.mirror;
-    p.mirror.reset();
-    x.scene.placements.push_back(p);
-    x.anchors.push_back(anchors[i]);
-    x.origin.push_back({i, false});
-    x.planes.emplace_back();
-    if (!mirror) continue;
-    const std::string who = "placement " + std::to_string(i) + " (mirror partner)";
-    MirrorPlane plane;
-    try {
-      plane = resolveMirrorPlane(*mirror, base);
-    } catch (const Error& e) {
-      throw Error(e.code(), "placement " + std::to_string(i) + ": " + e.what());
-    }
-    const SurfaceAnchor& a = anchors[i];
-    if (a.face < 0 || std::size_t(a.face) >= base.faceCount())
-      throw Error(ErrorCode::InvalidArgument, "placement " + std::to_string(i) + ": anchor face " +
-                                                  std::to_string(a.face) + " is not a face of the mesh");
-    const Vec3 point = base.pointAt(a.face, a.bary);
-    const Vec3 reflected = plane.reflect(point);
-    double off = 0;
-    const SurfaceAnchor pa = closestSurfacePoint(base, reflected, &off);
-    if (glm::length(reflected - point) < 1e-6 * diag)
-      throw Error(ErrorCode::PatternDoesNotFit,
-                  who + ": its anchor lies on the mirror plane (" + plane.how +
-                      "), so the partner would cut the same place; move the anchor off the plane or drop \"mirror\"");
-    if (off > 0.05 * diag)
-      throw Error(ErrorCode::PatternDoesNotFit,
-                  who + ": the mirrored anchor lies " + fmt(off) + " from the surface (" +
-                      fmt(100 * off / diag) + "% of the diagonal): the model is not symmetric about " +
-                      plane.how + "; give the plane (\"mirror\": {\"plane\": \"given\", ...})");
-    log::info("placement ", i, ": mirrored in ", plane.how, " (point ", plane.point.x, " ", plane.point.y, " ",
-              plane.point.z, ", normal ", plane.normal.x, " ", plane.normal.y, " ", plane.normal.z,
-              "); partner anchor on face ", pa.face, ", ", off, " from the reflected point");
-    Placement q = p;
-    q.anchor.pixel.reset();
-    q.anchor.surface = pa;
-    // A drawn region (strip curve, boundary) is reflected too: its dense samples, put back on
-    // the surface one by one; its surface control points likewise (pixel ones have no
-    // partner on screen: the samples carry the partner's curve).
-    if (p.region.mode == "strip" || p.region.mode == "boundary") {
-      const double curveOff = reflectSamples(base, plane, q.region.samples);
-      if (curveOff > 0.05 * diag)
-        throw Error(ErrorCode::PatternDoesNotFit,
-                    who + ": its mirrored " + (p.region.mode == "strip" ? "region.curve" : "region.boundary") +
-                        " runs up to " + fmt(curveOff) + " from the surface (" + fmt(100 * curveOff / diag) +
-                        "% of the diagonal): the model is not symmetric about " + plane.how);
-      for (auto* list : {&q.region.curve, &q.region.boundary}) {
-        if (!list->empty() && list->front().pixel) {
-          list->clear();
-          continue;
-        }
-        for (Anchor& c : *list) {
-          if (!c.surface) continue;
-          c.surface = closestSurfacePoint(base, plane.reflect(base.pointAt(c.surface->face, c.surface->bary)));
-        }
-      }
-    }
-    q.rotationDeg = -p.rotationDeg;
-    q.mirrored = !p.mirrored;
-    x.scene.placements.push_back(q);
-    x.anchors.push_back(pa);
-    x.origin.push_back({i, true});
-    x.planes.back() = plane;
-  }
+  for (std::size_t i = 0; i < doc.placements.size(); ++i) expandPlacement(x, doc.placements[i], i, anchors[i], base);
   return x;
 }
 

@@ -4,7 +4,8 @@
 // into plain placements: each mirrored entry is followed by its partner, whose anchor is the
 // entry's anchor point reflected in the plane and put back on the surface (closest point),
 // whose rotation is mirrored (-rotation) and whose pattern is reflected (x -> -x). Editing the
-// entry edits both, save/load keeps one entry, and messages name "placement 0 (mirror partner)".
+// entry edits both, save/load keeps one entry, and errors name "placement 0 (mirror partner)"
+// (ErrorContext::placement, moved to the document's numbering by ExpandedScene::toDocument).
 //
 // A strip or boundary placement's partner also gets its region's curve reflected: the dense
 // samples (RegionSpec::samples) and surface control points, each put back on the surface
@@ -36,9 +37,9 @@ struct MirrorPlane {
   }
 };
 
-/// The plane of spec on base. "given": spec.point and spec.normal (normalized; a zero normal is
-/// an error). "principal": through the area centroid, normal to principal axis spec.axis of
-/// the area-weighted covariance of the surface (0 = largest spread). "auto": the principal
+/// The plane of spec (checked by scene::validate) on base. Given: spec.point and spec.normal
+/// (normalized). Principal: through the area centroid, normal to principal axis spec.axis of
+/// the area-weighted covariance of the surface (0 = largest spread). Auto: the principal
 /// plane with the smallest symmetry error (a symmetry detection restricted to the principal
 /// planes: mean distance from reflected vertices to the nearest vertex).
 MirrorPlane resolveMirrorPlane(const MirrorSpec& spec, const surface::Mesh& base);
@@ -60,16 +61,26 @@ struct ExpandedScene {
   std::vector<SurfaceAnchor> anchors;      // one per expanded placement, on the base mesh
   std::vector<PlacementOrigin> origin;     // one per expanded placement
   std::vector<std::optional<MirrorPlane>> planes;  // one per document placement
+  /// Expanded placement k as the document numbers it (pattern as given).
+  [[nodiscard]] PlacementRef documentRef(std::size_t k, const std::string& pattern = {}) const;
   /// "placement 3" or "placement 3 (mirror partner)".
   [[nodiscard]] std::string name(std::size_t expanded) const;
-  /// e's message with every "placement K" (an expanded index: the engine's prefix, and the
-  /// earlier placements it names as in the way) replaced by name(K); other text unchanged.
-  [[nodiscard]] Error rename(const Error& e) const;
+  /// e with the placements it names (the engine's: the failing one and those in its way)
+  /// moved from the expanded numbering to the document's; its other fields as they were.
+  [[nodiscard]] Error toDocument(const Error& e) const;
 };
 
-/// anchors[i]: document placement i's anchor on base (pixel anchors resolved). Throws
-/// jz::Error(PatternDoesNotFit, "placement i (mirror partner): ...") when the reflected anchor
-/// is far from the surface (the model is not symmetric about the plane) or lies on the plane.
+/// Appends document placement i (entry, its anchor on base) to x: itself, and its partner
+/// when it names a mirror plane (x.planes gets one entry either way). Throws jz::Error whose
+/// context names the entry ("placement i: ...") or its partner ("placement i (mirror
+/// partner): ...") when the plane cannot be found, or the reflected anchor or region is far
+/// from the surface (the model is not symmetric about the plane) or the anchor lies on the
+/// plane; x is as it was then.
+void expandPlacement(ExpandedScene& x, const Placement& entry, std::size_t i, const SurfaceAnchor& anchor,
+                     const surface::Mesh& base);
+
+/// anchors[i]: document placement i's anchor on base (pixel anchors resolved). Every entry
+/// through expandPlacement; throws as it does.
 ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
                             const std::vector<SurfaceAnchor>& anchors);
 

@@ -13,6 +13,7 @@
 #include "pattern/pattern_registry.h"
 #include "pattern/svg_design.h"
 #include "scene/curve_placement.h"
+#include "scene/validate.h"
 #include "surface/region_defects.h"
 #include "surface/triangle_geometry.h"
 
@@ -38,7 +39,7 @@ std::string patternKey(const Placement& p, const pattern::PatternInput& in) {
     std::snprintf(buf, sizeof buf, " %a", v);
     key += buf;
   };
-  for (const auto& [name, value] : in.values) key += " " + name, add(value);
+  for (const auto& [name, value] : in.params.values()) key += " " + name, add(value);
   key += " |";
   for (const Vec2& q : in.points) add(q.x), add(q.y);
   key += " |";
@@ -108,24 +109,24 @@ const geom2::PolygonSet& PatternCache::get(
   return it->second.set;
 }
 
-pattern::PatternInput patternInputFor(const Placement& p, const PlaceOptions& options) {
+pattern::PatternInput patternInputFor(const ValidPlacement& v) {
+  const Placement& p = v.placement();
   pattern::PatternInput input;
-  input.values = pattern::resolveParams(p.pattern, p.params);
+  input.params = v.params();
   input.points = p.points;
-  // Sampling tolerance and the paper's minimum feature are model units on the surface; by
-  // default they follow the pattern's size (1/500 and 1/100 of a pattern unit).
+  input.tolerance = kPatternTolerance;
+  input.minFeature = kPatternMinFeature;
   input.scale = p.scale;
-  input.tolerance = options.tolerance > 0 ? options.tolerance : 0.002 * p.scale;
-  input.minFeature = 0.01 * p.scale;
   input.svg = p.svgDesign;
   return input;
 }
 
-void checkRepresentable(const Placement& p, const pattern::PatternInput& input, double coordinateBound) {
+void checkRepresentable(const ValidPlacement& v, const pattern::PatternInput& input, double coordinateBound) {
   // New vertices are doubles near the anchor: each is off by up to ~coordinateBound * 2^-52.
   // Lengths of the pattern (its sampling tolerance, its length parameters times scale) at
   // kMinRepresentable of that error or less would make cut faces whose shape is rounding
   // noise (zero-area faces); such a pattern is refused instead.
+  const Placement& p = v.placement();
   const double roundoff = coordinateBound * std::ldexp(1.0, -52);
   const double limit = kMinRepresentable * roundoff;
   auto refuse = [&](const std::string& what, double length) {
@@ -135,50 +136,37 @@ void checkRepresentable(const Placement& p, const pattern::PatternInput& input, 
                     fmt(coordinateBound) + ") hold lengths only down to about " + fmt(limit) +
                     " in double precision; use a scale of at least " + fmt(p.scale * limit / length));
   };
-  if (input.tolerance < limit) refuse("its curve sampling tolerance (0.002 x scale)", input.tolerance);
-  const pattern::PatternInfo& info = pattern::patternInfo(p.pattern);
-  for (const pattern::ParamSpec& spec : info.params) {
+  const double tolerance = input.tolerance * p.scale;  // model units
+  if (tolerance < limit) refuse("its curve sampling tolerance (0.002 x scale)", tolerance);
+  for (const pattern::ParamSpec& spec : v.info().params) {
     if (spec.unit != "model units") continue;
-    const auto it = input.values.find(spec.name);
-    if (it == input.values.end() || !(it->second > 0)) continue;  // a zero gap is no feature
-    const double length = it->second * p.scale;
-    if (length < limit)
-      refuse("parameter '" + spec.name + "' = " + fmt(it->second) + " times the scale", length);
+    const double value = v.params()[spec.name];
+    if (!(value > 0)) continue;  // a zero gap is no feature
+    const double length = value * p.scale;
+    if (length < limit) refuse("parameter '" + spec.name + "' = " + fmt(value) + " times the scale", length);
   }
 }
 
-PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p,
-                                   const SurfaceAnchor& anchor, const PlaceOptions& options) {
-  StageTimes localTimes;
-  StageTimes& times = options.times ? *options.times : localTimes;
-  auto t0 = Clock::now();
-  // Checks every region mode shares, once.
+namespace {
+
+void checkAnchorFace(const surface::Mesh& mesh, const SurfaceAnchor& anchor) {
   if (anchor.face < 0 || std::size_t(anchor.face) >= mesh.faceCount() || mesh.isDeleted(anchor.face))
     throw Error(ErrorCode::InvalidArgument,
                 "anchor face " + std::to_string(anchor.face) + " is not a face of the mesh (" +
                     std::to_string(mesh.faceCount()) + " faces)");
-  if (!(p.scale > 0) || !std::isfinite(p.scale))
-    throw Error(ErrorCode::InvalidArgument, "scale must be > 0, got " + fmt(p.scale));
-  // The range scene files are held to (io/scene_json.cpp), for scenes built in code too: a k
-  // of 0 reached an assertion in the geodesic circle (found by fuzz_place_cut).
-  if (p.region.mode == "circle" && !(p.region.k >= 1.0 && p.region.k <= 10.0))
-    throw Error(ErrorCode::InvalidArgument, "region k must be in [1, 10], got " + fmt(p.region.k));
-  const Vec3 centre = mesh.pointAt(anchor.face, anchor.bary);
-  const double diag = options.modelDiagonal > 0 ? options.modelDiagonal : mesh.bounds().diagonal();
-  // The pattern in its own units, then scaled and rotated about its anchor (chart origin).
-  pattern::PatternInput input = patternInputFor(p, options);
-  checkRepresentable(p, input, glm::length(centre) + diag);
-  // Strips, drawn boundaries and geodesic circles (issue 9) have their own path
-  // (scene/curve_placement.h); the paper's Euclidean circle below is unchanged.
-  if (usesCurvePlacement(p)) return prepareCurvePlacement(mesh, p, anchor, options);
-  // A mirror partner's pattern is reflected (x -> -x) before rotation (scene/mirror.h).
+}
+
+// The circle's pattern (§5.2): built, or taken from the cache; reflected (x -> -x) for a
+// mirror partner (scene/mirror.h); scaled and rotated about its anchor, the chart's origin.
+// Fills the report's pattern figures.
+void layOutCirclePattern(const Placement& p, const pattern::PatternInput& input, const PlaceOptions& options,
+                         PreparedPlacement& result) {
   auto build = [&](std::vector<std::string>& warnings) {
     pattern::PatternInput in = input;
     in.warnings = &warnings;
     geom2::PolygonSet s = pattern::buildPattern(p.pattern, in);
     return p.mirrored ? geom2::mirroredX(s) : s;
   };
-  PreparedPlacement result;
   geom2::PolygonSet built;
   const geom2::PolygonSet& unitPattern =
       options.patterns ? options.patterns->get(patternKey(p, input), build, result.report.warnings)
@@ -195,146 +183,223 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p
     for (const auto& h : poly.holes) rep.patternVertices += h.size();
   }
   rep.patternArea = geom2::area(result.patternInChart);
+}
 
-  const double clearance = 0.02 * rep.patternRadius;
-  times.pattern += msSince(t0);
+// The paper's circle (§4.1) grown until a chart of it keeps the guarantee
+// (scene/chart_policy.h): region k = p.region.k pattern radii, then 1.5 times larger per
+// step while the pattern does not fit, the chart comes closer to the guarantee and the
+// region stays under kMaxGrownShare of the model.
+class CircleGrowth {
+ public:
+  CircleGrowth(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor, const Vec3& centre,
+               double diag, const PlaceOptions& options, StageTimes& times, PreparedPlacement&& laidOut)
+      : mesh_(mesh), p_(p), anchor_(anchor), centre_(centre), diag_(diag), options_(options), times_(times),
+        result_(std::move(laidOut)), modelArea_(options.modelArea) {
+    const PlaceReport& rep = result_.report;
+    clearance_ = 0.02 * rep.patternRadius;
+    reachRadius_ = options.chartLimits.maxReach * rep.patternRadius;
+    request_.anchorFace = anchor.face;  // scene/chart_policy.h: LSCM, else a smaller region, else Tutte
+    request_.anchorBary = anchor.bary;
+    request_.centre = centre;
+    request_.up = options.up;
+    request_.pattern = &result_.patternInChart;
+    request_.patternRadius = rep.patternRadius;
+    request_.clearance = clearance_;
+    request_.distance = options.distance;
+    request_.visited = options.visited;
+    request_.diagonal = diag;
+    request_.limits = options.chartLimits;
+    request_.lscmOnly = options.lscmOnlyCharts;
+    request_.memo = &memo_;  // the smaller region's charts, once for every growth step
+  }
 
-  ChartRequest chartRequest;  // scene/chart_policy.h: LSCM, else a smaller region, else Tutte
-  chartRequest.anchorFace = anchor.face;
-  chartRequest.anchorBary = anchor.bary;
-  chartRequest.centre = centre;
-  chartRequest.up = options.up;
-  chartRequest.pattern = &result.patternInChart;
-  chartRequest.patternRadius = rep.patternRadius;
-  chartRequest.clearance = clearance;
-  chartRequest.distance = options.distance;
-  chartRequest.visited = options.visited;
-  chartRequest.diagonal = diag;
-  chartRequest.limits = options.chartLimits;
-  chartRequest.lscmOnly = options.lscmOnlyCharts;
-  ChartMemo memo;  // the smaller region's charts, once for every growth step
-  chartRequest.memo = &memo;
+  PreparedPlacement run() {
+    double k = p_.region.k;
+    triedK_ = k;
+    for (int step = 0; step <= options_.maxGrowSteps; ++step, k *= 1.5) {
+      if (!fitsInModel(k)) break;
+      std::optional<Grown> grown = grow(step, k);
+      if (!grown) break;
+      if (!enoughSurface(grown->region)) continue;
+      ChartChoice choice = chooseChart(mesh_, grown->region, grown->anchorIndex, request_);
+      times_.lscm += choice.chartMs;
+      times_.fit += choice.checkMs;
+      if (choice.ok) return finish(std::move(choice), k, step);
+      lastProblem_ = choice.problem;
+      if (stalled(choice)) break;
+    }
+    throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p_.pattern +
+                                                  "' does not fit its surface region even at k = " + fmt(triedK_) +
+                                                  ": " + lastProblem_);
+  }
+
+ private:
+  struct Grown {
+    surface::Region region;
+    std::size_t anchorIndex = 0;  // of the anchor's face in region.faces
+  };
+
+  // False when a region of k pattern radii would be larger than the model and an earlier
+  // region was tried (the last problem is then the answer); throws when none was.
+  bool fitsInModel(double k) const {
+    const double r = result_.report.patternRadius;
+    if (r > diag_)
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "pattern '" + p_.pattern + "' (radius " + fmt(r) + " after scale) is larger than the model " +
+                      "(bounding box diagonal " + fmt(diag_) + "); a scale below " + fmt(p_.scale * diag_ / r) +
+                      " is needed at the least");
+    if (k * r <= diag_) return true;
+    if (lastProblem_.empty())
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "pattern '" + p_.pattern + "' (radius " + fmt(r) + " after scale) needs a region (k = " + fmt(k) +
+                      " pattern radii) larger than the model " + "(bounding box diagonal " + fmt(diag_) +
+                      "); scale it down or lower the region's k");
+    return false;
+  }
+
+  // The region of step `step` (k pattern radii): grown, its small holes filled, in canonical
+  // order (the chart, LSCM's factorization and the cut then depend on the region's geometry
+  // only, not on face ids: engine.h). Throws for a region that touches an input defect, covers
+  // a closed part or is not a disk; nullopt for one grown past kMaxGrownShare of the model.
+  std::optional<Grown> grow(int step, double k) {
+    const auto t0 = Clock::now();
+    Grown g;
+    surface::Region& region = g.region;
+    region = surface::growCircularRegion(mesh_, anchor_.face, centre_, k * result_.report.patternRadius,
+                                         options_.distance, options_.visited);
+    surface::fillRegionHoles(mesh_, region, std::max<std::size_t>(8, region.faces.size() / 8), options_.visited);
+    // Input defects (surface/mesh_defects.h) cannot be charted or stitched: refuse, naming one.
+    if (const auto bad = surface::firstDefectVertex(mesh_, region))
+      throw Error(ErrorCode::MeshDefect,
+                  "the surface region of pattern '" + p_.pattern + "' touches a defect of the input mesh at vertex " +
+                      std::to_string(mesh_.inputVertex(*bad) + 1) +
+                      " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
+                      " lists them): move the anchor away or repair the mesh");
+    if (step > 0) {  // grown past kMaxGrownShare of the model: stop, and say what the last region did
+      double area = 0;
+      for (surface::FaceId f : region.faces) area += mesh_.faceArea(f);
+      if (area > kMaxGrownShare * modelArea()) {
+        lastProblem_ += "; a larger region would cover more than " + fmt(100 * kMaxGrownShare) +
+                        "% of the model: scale the pattern down";
+        return std::nullopt;
+      }
+    }
+    triedK_ = k;
+    surface::sortCanonically(mesh_, region.faces);
+    g.anchorIndex = std::size_t(std::find(region.faces.begin(), region.faces.end(), anchor_.face) - region.faces.begin());
+    const surface::RegionTopology topo = surface::regionTopology(mesh_, region);
+    times_.region += msSince(t0);
+    if (topo.boundaryLoops == 0)
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "pattern '" + p_.pattern + "' covers a whole closed part of the model (region of " +
+                      std::to_string(region.faces.size()) + " faces has no border); scale it down");
+    if (!topo.isPlanar()) {
+      std::ostringstream os;
+      os << "the surface region of pattern '" << p_.pattern << "' (" << region.faces.size() << " faces, "
+         << topo.boundaryLoops << " border loops, Euler characteristic " << topo.eulerCharacteristic
+         << ") is not a disk: it wraps a handle or is not manifold;" << " move the anchor or scale the pattern down";
+      throw Error(ErrorCode::NotADisk, os.str());
+    }
+    return g;
+  }
+
+  // A cheap bound before any chart: the hole lies within reach of the anchor and in the
+  // region, so it cannot be larger than the region's faces within reach. Too little surface
+  // there: no chart of this region can keep the guarantee (lastProblem_ says so).
+  bool enoughSurface(const surface::Region& region) {
+    const auto t0 = Clock::now();
+    const double within = surfaceWithin(mesh_, region, centre_, reachRadius_);
+    times_.fit += msSince(t0);
+    if (!(within < options_.chartLimits.minAreaRatio * result_.report.patternArea)) return true;
+    lastProblem_ = tooLittleSurface(p_, result_.report, within, options_.chartLimits);
+    return false;
+  }
+
+  // The best chart's distance from the guarantee at the last step (scene/chart_policy.h):
+  // a larger region is tried only while it brings that down (or while the pattern did not
+  // fit at all, which is what growing is for); a placement that cannot be cut then fails
+  // after one or two regions, not after every chart of four. True: stop growing.
+  bool stalled(const ChartChoice& choice) {
+    if (!choice.measured) return false;
+    // The charts growth changes (the given region's, not the smaller one's) came no closer
+    // to the guarantee than last time: a yet larger region will not either.
+    if (choice.regionExcess < lastExcess_) {
+      lastExcess_ = choice.regionExcess;
+      stalledSteps_ = 0;
+      return false;
+    }
+    return ++stalledSteps_ == 2;
+  }
 
   // The chosen chart, its k and step: the report's figures and the prepared chart.
-  auto finish = [&](ChartChoice&& choice, double k, int step) {
+  PreparedPlacement finish(ChartChoice&& choice, double k, int step) {
+    PlaceReport& rep = result_.report;
     setChartFigures(rep, choice);
     rep.k = k;
     rep.regionFaces = choice.regionFaces;
     if (step > 0) rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
     if (!choice.whyNotLscm.empty())
-      rep.note += (rep.note.empty() ? "" : "; ") +
-                  ("chart by " + choice.method + " (" + choice.whyNotLscm + ")");
-    if (!rep.note.empty()) log::info("pattern '", p.pattern, "': ", rep.note);
-    result.chart = std::move(choice.chart);
-    result.clearance = clearance;
-    return std::move(result);
-  };
-  double k = p.region.k;
-  std::string lastProblem;
-  // The best chart's distance from the guarantee at the last step (scene/chart_policy.h):
-  // a larger region is tried only while it brings that down (or while the pattern did not
-  // fit at all, which is what growing is for); a placement that cannot be cut then fails
-  // after one or two regions, not after every chart of four.
-  double lastExcess = std::numeric_limits<double>::infinity();
-  double triedK = k;
-  double modelAreaCache = options.modelArea;
-  auto modelArea = [&] {
-    if (!(modelAreaCache > 0))
-      for (std::size_t f = 0; f < mesh.faceCount(); ++f)
-        if (!mesh.isDeleted(surface::FaceId(f))) modelAreaCache += mesh.faceArea(surface::FaceId(f));
-    return modelAreaCache;
-  };
-  int stalled = 0;  // growth steps in a row that did not come closer
-  const double reachRadius = options.chartLimits.maxReach * rep.patternRadius;
-  for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
-    const double radius = k * rep.patternRadius;
-    if (rep.patternRadius > diag)
-      throw Error(ErrorCode::PatternDoesNotFit,
-                  "pattern '" + p.pattern + "' (radius " + fmt(rep.patternRadius) +
-                      " after scale) is larger than the model (bounding box diagonal " + fmt(diag) +
-                      "); a scale below " + fmt(p.scale * diag / rep.patternRadius) + " is needed at the least");
-    if (radius > diag) {
-      if (lastProblem.empty())
-        throw Error(ErrorCode::PatternDoesNotFit,
-                    "pattern '" + p.pattern + "' (radius " + fmt(rep.patternRadius) +
-                        " after scale) needs a region (k = " + fmt(k) + " pattern radii) larger than the model " +
-                        "(bounding box diagonal " + fmt(diag) + "); scale it down or lower the region's k");
-      break;
-    }
-    t0 = Clock::now();
-    surface::Region region = surface::growCircularRegion(mesh, anchor.face, centre, radius,
-                                                         options.distance, options.visited);
-    surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8),
-                             options.visited);
-    // Input defects (surface/mesh_defects.h) cannot be charted or stitched: refuse, naming one.
-    const auto bad = surface::firstDefectVertex(mesh, region);
-    if (bad)
-      throw Error(ErrorCode::MeshDefect,
-                  "the surface region of pattern '" + p.pattern + "' touches a defect of the input mesh at vertex " +
-                      std::to_string(mesh.inputVertex(*bad) + 1) +
-                      " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
-                      " lists them): move the anchor away or repair the mesh");
-    if (step > 0) {  // grown past kMaxGrownShare of the model: stop, and say what the last region did
-      double area = 0;
-      for (surface::FaceId f : region.faces) area += mesh.faceArea(f);
-      if (area > kMaxGrownShare * modelArea()) {
-        lastProblem += "; a larger region would cover more than " + fmt(100 * kMaxGrownShare) +
-                       "% of the model: scale the pattern down";
-        break;
-      }
-    }
-    triedK = k;
-    // Canonical order: the chart, LSCM's factorization and the cut then depend on the
-    // region's geometry only, not on face ids (engine.h).
-    surface::sortCanonically(mesh, region.faces);
-    const std::size_t anchorIndex = std::size_t(
-        std::find(region.faces.begin(), region.faces.end(), anchor.face) - region.faces.begin());
-    const surface::RegionTopology topo = surface::regionTopology(mesh, region);
-    times.region += msSince(t0);
-    if (topo.boundaryLoops == 0)
-      throw Error(ErrorCode::PatternDoesNotFit,
-                  "pattern '" + p.pattern + "' covers a whole closed part of the model (region of " +
-                      std::to_string(region.faces.size()) + " faces has no border); scale it down");
-    if (!topo.isPlanar()) {
-      std::ostringstream os;
-      os << "the surface region of pattern '" << p.pattern << "' (" << region.faces.size()
-         << " faces, " << topo.boundaryLoops << " border loops, Euler characteristic "
-         << topo.eulerCharacteristic << ") is not a disk: it wraps a handle or is not manifold;"
-         << " move the anchor or scale the pattern down";
-      throw Error(ErrorCode::NotADisk, os.str());
-    }
-    // A cheap bound before any chart: the hole lies within reach of the anchor and in the
-    // region, so it cannot be larger than the region's faces within reach. Too little surface
-    // there: no chart of this region can keep the guarantee.
-    t0 = Clock::now();
-    const double within = surfaceWithin(mesh, region, centre, reachRadius);
-    times.fit += msSince(t0);
-    if (within < options.chartLimits.minAreaRatio * rep.patternArea) {
-      lastProblem = tooLittleSurface(p, rep, within, options.chartLimits);
-      continue;
-    }
-    ChartChoice choice = chooseChart(mesh, region, anchorIndex, chartRequest);
-    times.lscm += choice.chartMs;
-    times.fit += choice.checkMs;
-    if (choice.ok) return finish(std::move(choice), k, step);
-    lastProblem = choice.problem;
-    if (choice.measured) {
-      // The charts growth changes (the given region's, not the smaller one's) came no closer
-      // to the guarantee than last time: a yet larger region will not either.
-      if (choice.regionExcess < lastExcess) {
-        lastExcess = choice.regionExcess;
-        stalled = 0;
-      } else if (++stalled == 2) {
-        break;
-      }
-    }
+      rep.note += (rep.note.empty() ? "" : "; ") + ("chart by " + choice.method + " (" + choice.whyNotLscm + ")");
+    if (!rep.note.empty()) log::info("pattern '", p_.pattern, "': ", rep.note);
+    result_.chart = std::move(choice.chart);
+    result_.clearance = clearance_;
+    return std::move(result_);
   }
-  throw Error(ErrorCode::PatternDoesNotFit,
-              "pattern '" + p.pattern + "' does not fit its surface region even at k = " + fmt(triedK) + ": " +
-                  lastProblem);
+
+  double modelArea() {
+    if (!(modelArea_ > 0))
+      for (std::size_t f = 0; f < mesh_.faceCount(); ++f)
+        if (!mesh_.isDeleted(surface::FaceId(f))) modelArea_ += mesh_.faceArea(surface::FaceId(f));
+    return modelArea_;
+  }
+
+  const surface::Mesh& mesh_;
+  const Placement& p_;
+  const SurfaceAnchor& anchor_;
+  const Vec3 centre_;
+  const double diag_;
+  const PlaceOptions& options_;
+  StageTimes& times_;
+  PreparedPlacement result_;
+  double modelArea_;
+  double clearance_ = 0;
+  double reachRadius_ = 0;
+  ChartRequest request_;
+  ChartMemo memo_;
+  std::string lastProblem_;
+  double lastExcess_ = std::numeric_limits<double>::infinity();
+  double triedK_ = 0;
+  int stalledSteps_ = 0;  // growth steps in a row that did not come closer
+};
+
+}  // namespace
+
+PreparedPlacement preparePlacement(const surface::Mesh& mesh, const ValidPlacement& v,
+                                   const SurfaceAnchor& anchor, const PlaceOptions& options) {
+  StageTimes localTimes;
+  StageTimes& times = options.times ? *options.times : localTimes;
+  const auto t0 = Clock::now();
+  checkAnchorFace(mesh, anchor);
+  const Vec3 centre = mesh.pointAt(anchor.face, anchor.bary);
+  const double diag = options.modelDiagonal > 0 ? options.modelDiagonal : mesh.bounds().diagonal();
+  // The pattern in its own units, then scaled and rotated about its anchor (chart origin).
+  const pattern::PatternInput input = patternInputFor(v);
+  checkRepresentable(v, input, glm::length(centre) + diag);
+  // Strips, drawn boundaries and geodesic circles have their own path
+  // (scene/curve_placement.h); the paper's Euclidean circle below is unchanged.
+  if (v.drawnOrGeodesic()) return prepareCurvePlacement(mesh, v, anchor, options);
+  PreparedPlacement laidOut;
+  layOutCirclePattern(v.placement(), input, options, laidOut);
+  times.pattern += msSince(t0);
+  return CircleGrowth(mesh, v.placement(), anchor, centre, diag, options, times, std::move(laidOut)).run();
 }
 
-PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
+PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
+                                   const PlaceOptions& options) {
+  return preparePlacement(mesh, validate(p), anchor, options);
+}
+
+PlaceResult placePattern(const surface::Mesh& mesh, const ValidPlacement& p,
                          const SurfaceAnchor& anchor, const PlaceOptions& options) {
   PreparedPlacement prep = preparePlacement(mesh, p, anchor, options);
   PlaceResult result;
@@ -347,7 +412,12 @@ PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
   return result;
 }
 
-PlaceReport placePatternInPlace(surface::Mesh& mesh, const Placement& p,
+PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
+                         const PlaceOptions& options) {
+  return placePattern(mesh, validate(p), anchor, options);
+}
+
+PlaceReport placePatternInPlace(surface::Mesh& mesh, const ValidPlacement& p,
                                 const SurfaceAnchor& anchor, const PlaceOptions& options,
                                 std::vector<surface::FaceId>* faceSource) {
   const PreparedPlacement prep = preparePlacement(mesh, p, anchor, options);
@@ -356,6 +426,11 @@ PlaceReport placePatternInPlace(surface::Mesh& mesh, const Placement& p,
   cutOptions.fitChecked = true;
   trim::cutPatternInPlace(mesh, prep.chart, prep.patternInChart, cutOptions, faceSource);
   return prep.report;
+}
+
+PlaceReport placePatternInPlace(surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor,
+                                const PlaceOptions& options, std::vector<surface::FaceId>* faceSource) {
+  return placePatternInPlace(mesh, validate(p), anchor, options, faceSource);
 }
 
 }  // namespace jz::scene

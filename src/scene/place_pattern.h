@@ -15,6 +15,8 @@
 
 namespace jz::scene {
 
+class ValidPlacement;  // scene/validate.h
+
 /// Wall-clock milliseconds of each stage of one placement's (re)cut.
 struct StageTimes {
   double pattern = 0;  // build (or cache hit) of the pattern's polygons, layout in the chart
@@ -49,7 +51,6 @@ class PatternCache {
 struct PlaceOptions {
   Vec3 up{0, 1, 0};        // world direction that is "up" for the pattern (screen up)
   int maxGrowSteps = 3;    // how often the region may grow by 1.5x if the pattern overflows
-  double tolerance = 0;    // curve sampling tolerance, model units; 0 = 0.002 * scale
   /// Optional per-face distance (e.g. from the GPU kernel); default is the CPU twin.
   surface::FaceDistanceFn distance;
   /// Optional per-face distance from a strip's curve (polyline through the located samples),
@@ -129,10 +130,15 @@ struct PreparedPlacement {
 /// The report's chart figures (hole area and its ratio, local scale, reach in pattern radii).
 void setDistortionFigures(PlaceReport& rep, const param::PatternDistortion& d);
 
-/// The pattern's input for placement p, for every region mode: parameters resolved and
-/// checked (pattern/param_schema.h), points, scale, and the sampling tolerance and minimum
-/// feature in model units.
-pattern::PatternInput patternInputFor(const Placement& p, const PlaceOptions& options);
+/// A placement's pattern is sampled to this many pattern units (1/500 of one), and its paper
+/// bridges and holes are held to kPatternMinFeature (1/100): both follow the pattern's size
+/// on the model, times the placement's scale.
+inline constexpr double kPatternTolerance = 0.002;
+inline constexpr double kPatternMinFeature = 0.01;
+
+/// The pattern's input for placement p, for every region mode: its resolved parameters,
+/// points, scale, design, kPatternTolerance and kPatternMinFeature.
+pattern::PatternInput patternInputFor(const ValidPlacement& p);
 
 /// Below this many round-off units of the model's coordinates a length of the pattern is not
 /// represented (checkRepresentable).
@@ -142,19 +148,29 @@ inline constexpr double kMinRepresentable = 1e5;
 /// smallest scale that works) a pattern whose sampling tolerance or length parameters, in
 /// model units, are below kMinRepresentable round-off units of coordinates up to
 /// coordinateBound (|anchor| + model diagonal): its cut faces would be degenerate.
-void checkRepresentable(const Placement& p, const pattern::PatternInput& input, double coordinateBound);
+void checkRepresentable(const ValidPlacement& p, const pattern::PatternInput& input, double coordinateBound);
 
+/// p checked by scene::validate; the overloads taking a Placement check it first (and throw
+/// its errors, the key path relative to the placement).
+PreparedPlacement preparePlacement(const surface::Mesh& mesh, const ValidPlacement& p,
+                                   const SurfaceAnchor& anchor, const PlaceOptions& options = {});
 PreparedPlacement preparePlacement(const surface::Mesh& mesh, const Placement& p,
                                    const SurfaceAnchor& anchor, const PlaceOptions& options = {});
 
 /// Cuts placement p into mesh at the resolved surface anchor (face, bary of *mesh*).
-/// Throws jz::Error: InvalidArgument (pattern/params), NotADisk, PatternDoesNotFit.
+/// Throws jz::Error: InvalidArgument (the anchor, the pattern's input), NotADisk,
+/// PatternDoesNotFit.
+PlaceResult placePattern(const surface::Mesh& mesh, const ValidPlacement& p,
+                         const SurfaceAnchor& anchor, const PlaceOptions& options = {});
 PlaceResult placePattern(const surface::Mesh& mesh, const Placement& p,
                          const SurfaceAnchor& anchor, const PlaceOptions& options = {});
 
 /// The same, cutting into mesh in place (what recompute does on its working copy): costs
 /// what the region costs. faceSource receives, per face of the result, its face in the input.
 /// On any jz::Error before the cut (params, region, fit) the mesh is unchanged.
+PlaceReport placePatternInPlace(surface::Mesh& mesh, const ValidPlacement& p,
+                                const SurfaceAnchor& anchor, const PlaceOptions& options,
+                                std::vector<surface::FaceId>* faceSource);
 PlaceReport placePatternInPlace(surface::Mesh& mesh, const Placement& p,
                                 const SurfaceAnchor& anchor, const PlaceOptions& options,
                                 std::vector<surface::FaceId>* faceSource);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/camera.h"
@@ -44,24 +45,44 @@ struct Anchor {
 };
 
 /// How the surface region is found (§4):
-///  - "circle" (§4.1): faces within T = k * pattern radius of the anchor;
-///  - "strip" (§4.2, Fig. 8): faces within width/2 of a curve drawn on the model (its points
+///  - Circle (§4.1): faces within T = k * pattern radius of the anchor;
+///  - Strip (§4.2, Fig. 8): faces within width/2 of a curve drawn on the model (its points
 ///    in `curve`); the pattern's central line (crescent-bars) or spline (free-line) is the
 ///    curve's image in the chart; the anchor (default: the curve's first point) only says
 ///    where on the model the curve is looked up;
-///  - "boundary" (§4.2, Fig. 4b): faces inside a closed curve (`boundary`) around the seed
+///  - Boundary (§4.2, Fig. 4b): faces inside a closed curve (`boundary`) around the seed
 ///    face, which is the placement's anchor; crescent-region fills the region's chart.
+enum class RegionMode { Circle, Strip, Boundary };
+
+/// How a circle or strip region measures distance: the paper's 3D distance, or along the
+/// surface (heat method); ModeDefault is Euclidean for circles and geodesic for strips
+/// (docs/regions.md says why).
+enum class RegionDistance { ModeDefault, Euclidean, Geodesic };
+
+/// The plane of a mirrored pair (scene/mirror.h): Auto, of the model's three principal planes
+/// (through its area centroid), the one it is most symmetric about; Principal, the plane whose
+/// normal is principal axis `axis` (0 = the axis of largest spread); Given, the plane through
+/// point with normal.
+enum class MirrorPlaneKind { Auto, Principal, Given };
+
+/// The names scene files use ("circle", "geodesic", "auto", ...); RegionDistance::ModeDefault
+/// has none (the key is left out).
+std::string_view toString(RegionMode m);
+std::string_view toString(RegionDistance d);
+std::string_view toString(MirrorPlaneKind k);
+std::optional<RegionMode> regionModeNamed(std::string_view name);
+std::optional<RegionDistance> regionDistanceNamed(std::string_view name);
+std::optional<MirrorPlaneKind> mirrorPlaneNamed(std::string_view name);
+
 /// Curve points are pixels of the scene camera or surface points, like anchors (all of one
 /// kind per curve).
 struct RegionSpec {
-  std::string mode = "circle";
-  double k = 1.5;  // T = k * pattern radius (the paper's k * l_e / 2)
+  RegionMode mode = RegionMode::Circle;
+  double k = 1.5;  // circle: T = k * pattern radius (the paper's k * l_e / 2), in [1, 10]
   double width = 0;               // strip: w_g, model units
   std::vector<Anchor> curve;      // strip: >= 2 points of the central line
   std::vector<Anchor> boundary;   // boundary: >= 3 points of the closed boundary
-  /// "euclidean" (the paper's 3D distance), "geodesic" (along the surface, heat method), or
-  /// empty for the mode's default: euclidean for circle, geodesic for strip (README says why).
-  std::string distance;
+  RegionDistance distance = RegionDistance::ModeDefault;  // circle and strip
   /// Filled when the scene is applied (render/stroke_resolver.h, scene/curve_resolution.h), not
   /// read from or written to files: the dense samples of curve / boundary, 3D points on the
   /// base mesh. Placement finds them again on the cut mesh by position.
@@ -69,20 +90,18 @@ struct RegionSpec {
   bool operator==(const RegionSpec&) const = default;
 };
 
-/// The plane of a mirrored pair (scene/mirror.h).
 struct MirrorSpec {
-  /// "auto": of the model's three principal planes (through its area centroid), the one it is
-  /// most symmetric about; "principal": the plane whose normal is principal axis `axis`
-  /// (0 = the axis of largest spread); "given": the plane through point with normal.
-  std::string plane = "auto";
-  int axis = 0;
-  Vec3 point{0}, normal{1, 0, 0};
+  MirrorPlaneKind plane = MirrorPlaneKind::Auto;
+  int axis = 0;                  // Principal: 0, 1 or 2
+  Vec3 point{0}, normal{1, 0, 0};  // Given: a point of the plane and its (non-zero) normal
   bool operator==(const MirrorSpec&) const = default;
 };
 
+/// One entry of the document as written: scene/validate.h checks it (the scene reader and the
+/// engine both call it) and resolves it into the form every later stage takes.
 struct Placement {
   std::string pattern;                 // pattern id (pattern::allPatterns)
-  std::map<std::string, double> params;  // missing ones take the schema's defaults
+  std::map<std::string, double> params;  // as given; missing ones take the schema's defaults
   std::vector<Vec2> points;            // free-line control points etc., pattern units
   Anchor anchor;
   double scale = 1.0;                  // multiplies every length of the pattern

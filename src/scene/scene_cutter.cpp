@@ -3,48 +3,28 @@
 #include "core/error.h"
 
 namespace jz::scene {
-namespace {
-
-// "placement 0..." of a one-placement expansion -> "placement i...".
-Error renumbered(const Error& e, std::size_t i) {
-  std::string m = e.what();
-  const std::string zero = "placement 0";
-  if (m.rfind(zero, 0) == 0) m = "placement " + std::to_string(i) + m.substr(zero.size());
-  return Error(e.code(), m);
-}
-
-}  // namespace
-
 ExpandedScene expandMirrorsEach(const Scene& doc, const surface::Mesh& base,
                                 const std::vector<SurfaceAnchor>& anchors,
-                                std::vector<std::string>* errors, const std::vector<std::string>& unresolved) {
+                                std::vector<std::optional<Error>>* errors, const std::vector<std::string>& unresolved) {
   JZ_ASSERT(anchors.size() == doc.placements.size(), "one anchor per placement");
-  if (errors) errors->assign(doc.placements.size(), "");
+  if (errors) errors->assign(doc.placements.size(), std::nullopt);
   ExpandedScene x;
   x.scene = doc;
   x.scene.placements.clear();
-  Scene one = doc;
   for (std::size_t i = 0; i < doc.placements.size(); ++i) {
     if (i < unresolved.size() && !unresolved[i].empty()) {
       x.planes.emplace_back();
       continue;
     }
-    one.placements = {doc.placements[i]};
-    ExpandedScene xi;
     try {
-      xi = expandMirrors(one, base, {anchors[i]});
+      expandPlacement(x, doc.placements[i], i, anchors[i], base);
     } catch (const Error& e) {
-      if (!errors || !e.isUserError()) throw renumbered(e, i);
-      (*errors)[i] = renumbered(e, i).what();
-      one.placements[0].mirror.reset();  // cut alone; the status says why its partner is not
-      xi = expandMirrors(one, base, {anchors[i]});
+      if (!errors || !e.isUserError()) throw;
+      (*errors)[i] = e;
+      Placement alone = doc.placements[i];  // cut alone; the status says why its partner is not
+      alone.mirror.reset();
+      expandPlacement(x, alone, i, anchors[i], base);
     }
-    for (std::size_t k = 0; k < xi.scene.placements.size(); ++k) {
-      x.scene.placements.push_back(xi.scene.placements[k]);
-      x.anchors.push_back(xi.anchors[k]);
-      x.origin.push_back({i, xi.origin[k].partner});
-    }
-    x.planes.push_back(xi.planes.front());
   }
   return x;
 }
@@ -56,7 +36,7 @@ SceneCutter::~SceneCutter() = default;
 
 UpdateStats SceneCutter::apply(const Scene& doc, const std::vector<SurfaceAnchor>& anchors,
                                const std::vector<std::string>& unresolved) {
-  std::vector<std::string> errors;
+  std::vector<std::optional<Error>> errors;
   const std::vector<std::string> none;
   ExpandedScene x = expandMirrorsEach(doc, engine_.base(), anchors, keepGoing_ ? &errors : nullptr,
                                       keepGoing_ ? unresolved : none);
@@ -68,7 +48,7 @@ UpdateStats SceneCutter::apply(const Scene& doc, const std::vector<SurfaceAnchor
     unresolved_ = keepGoing_ ? unresolved : none;
     return st;
   } catch (const Error& e) {
-    throw x.rename(e);
+    throw x.toDocument(e);
   }
 }
 
@@ -78,15 +58,16 @@ std::vector<DocumentPlacementStatus> SceneCutter::documentStatus() const {
   for (std::size_t k = 0; k < expanded_.origin.size() && k < st.size(); ++k) {
     const PlacementOrigin& o = expanded_.origin[k];
     DocumentPlacementStatus& d = out[o.placement];
+    const std::string why = st[k].cut ? "" : expanded_.toDocument(*st[k].failure).reason();
     if (o.partner) {
       d.partnerReport = st[k].report;
       d.partnerAnchor = expanded_.anchors[k];
       if (!st[k].cut) d.cut = false;
-      if (!st[k].cut && d.error.empty()) d.error = "mirror partner: " + st[k].error;
+      if (!st[k].cut && d.error.empty()) d.error = "mirror partner: " + why;
     } else {
       d.cut = st[k].cut;
       d.report = st[k].report;
-      if (!st[k].cut) d.error = st[k].error;
+      if (!st[k].cut) d.error = why;
     }
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -95,9 +76,9 @@ std::vector<DocumentPlacementStatus> SceneCutter::documentStatus() const {
       out[i].cut = false;
       out[i].error = unresolved_[i];
     }
-    if (i < mirrorErrors_.size() && !mirrorErrors_[i].empty()) {
+    if (i < mirrorErrors_.size() && mirrorErrors_[i]) {
       out[i].cut = false;
-      if (out[i].error.empty()) out[i].error = mirrorErrors_[i];
+      if (out[i].error.empty()) out[i].error = "mirror partner: " + mirrorErrors_[i]->reason();
     }
   }
   return out;
@@ -118,9 +99,9 @@ AppliedScene applyResolved(const surface::Mesh& base, const Scene& s,
   a.result.mesh = cutter.engine().exportMesh();
   a.result.faceSource = cutter.engine().exportFaceSource();
   a.status = cutter.engine().status();
-  // keepGoing: a failed placement's message names placements in the document's numbering.
+  // keepGoing: a failed placement's error names placements in the document's numbering.
   for (auto& st : a.status)
-    if (!st.cut) st.error = a.expanded.rename(Error(st.errorCode, st.error)).what();
+    if (st.failure) st.failure = a.expanded.toDocument(*st.failure);
   for (const auto& p : a.status) a.result.reports.push_back(p.report);
   return a;
 }

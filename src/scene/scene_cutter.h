@@ -19,7 +19,7 @@ namespace jz::scene {
 /// Per document placement, after SceneCutter::apply: it and its mirror partner (if any).
 struct DocumentPlacementStatus {
   bool cut = false;             // every cut of the entry is in the live mesh
-  std::string error;            // why not (the partner's error says "mirror partner: ...")
+  std::string error;            // why not, without the placement's name (the partner's: "mirror partner: ...")
   PlaceReport report;           // of the placement itself (its partner's in partnerReport)
   std::optional<PlaceReport> partnerReport;
   std::optional<MirrorPlane> plane;  // the plane of a mirrored entry
@@ -49,24 +49,24 @@ class SceneCutter {
   [[nodiscard]] std::vector<DocumentPlacementStatus> documentStatus() const;
   [[nodiscard]] const Engine& engine() const { return engine_; }
   /// keepGoing: per document placement of the last apply(), why its mirror partner could not
-  /// be made ("placement i (mirror partner): ..."), empty where it was or none was asked for.
-  [[nodiscard]] const std::vector<std::string>& mirrorErrors() const { return mirrorErrors_; }
+  /// be made (the error names placement i or its partner), none where it was or none was asked for.
+  [[nodiscard]] const std::vector<std::optional<Error>>& mirrorErrors() const { return mirrorErrors_; }
 
  private:
   Engine engine_;
   bool keepGoing_ = false;
   ExpandedScene expanded_;
-  std::vector<std::string> mirrorErrors_;  // per document placement (keepGoing)
+  std::vector<std::optional<Error>> mirrorErrors_;  // per document placement (keepGoing)
   std::vector<std::string> unresolved_;    // per document placement (keepGoing)
 };
 
-/// Expands doc's mirrors placement by placement (so one entry's failure names that entry).
+/// Expands doc's mirrors placement by placement (scene/mirror.h: expandPlacement).
 /// errors: when given, an entry whose partner fails is kept alone and (*errors)[i] says why;
 /// when null, the failure throws as expandMirrors does.
 /// Entries with a non-empty unresolved[i] are left out (planes[i] empty).
 ExpandedScene expandMirrorsEach(const Scene& doc, const surface::Mesh& base,
                                 const std::vector<SurfaceAnchor>& anchors,
-                                std::vector<std::string>* errors,
+                                std::vector<std::optional<Error>>* errors,
                                 const std::vector<std::string>& unresolved = {});
 
 /// What applying a scene once yields (`jianzhi apply`, `render`, `demo`).
@@ -78,8 +78,8 @@ struct AppliedScene {
   double anchorMs = 0;                   // resolving pixel anchors and strokes
   ExpandedScene expanded;                // the plain placements that were cut
   /// keepGoing: per document placement, why its mirror partner could not be made (then the
-  /// entry was cut alone and expanded has no partner for it); empty where none failed.
-  std::vector<std::string> mirrorErrors;
+  /// entry was cut alone and expanded has no partner for it); none where none failed.
+  std::vector<std::optional<Error>> mirrorErrors;
   /// keepGoing: per document placement, why its anchor or curve could not be resolved on the
   /// model (then it was left out, and expanded has nothing for it); empty where it was.
   std::vector<std::string> unresolved;
