@@ -154,20 +154,12 @@ double triangleArea3(const std::array<Vec3, 3>& p) {
   return 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
 }
 
-}  // namespace
+// CDT edge tags: band border edges and pattern edges bound the two domains.
+constexpr std::uint32_t kBorder = 1, kPattern = 2;
 
-CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
-                const geom2::PolygonSet& pattern, const CutOptions& options) {
-  JZ_ASSERT(chart.uv.size() == chart.vertices.size(), "chart has no uv");
-  if (!options.fitChecked)
-    if (const std::string problem = patternFitProblem(chart, pattern, options.clearance);
-        !problem.empty())
-      throw Error(ErrorCode::PatternDoesNotFit, problem);
+// Step 1, the band: chart triangles a pattern edge touches (closed, inflated by eps).
+std::vector<char> bandTriangles(const param::Chart& chart, const geom2::PolygonSet& pattern) {
   const std::size_t nTri = chart.triangles.size();
-  CutPlan plan;
-  plan.regionFaces = nTri;
-
-  // 1. The band: chart triangles a pattern edge touches (closed, inflated by eps).
   geom2::Box2 chartBox;
   for (const Vec2& p : chart.uv) chartBox.extend(p);
   const double eps = 1e-9 * glm::length(chartBox.hi - chartBox.lo);
@@ -198,65 +190,82 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
     });
     inBand[t] = hit;
   }
+  return inBand;
+}
 
-  // 2. The other triangles, in edge-connected pieces that no pattern edge touches: each piece
-  //    is wholly inside the pattern or wholly outside; one centroid decides.
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edgeTris;
-  edgeTris.reserve(nTri * 2);
-  auto edgeKey = [](int a, int b) {
+// The chart's edges, each with its one or two triangles (-1: a border edge).
+class EdgeTriangles {
+ public:
+  explicit EdgeTriangles(const param::Chart& chart) {
+    const std::size_t nTri = chart.triangles.size();
+    map_.reserve(nTri * 2);
+    for (std::size_t t = 0; t < nTri; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const auto& tri = chart.triangles[t];
+        auto [it, fresh] = map_.try_emplace(key(tri[k], tri[(k + 1) % 3]), std::array<int, 2>{int(t), -1});
+        if (!fresh) it->second[1] = int(t);
+      }
+  }
+  [[nodiscard]] const std::array<int, 2>& of(int a, int b) const { return map_.at(key(a, b)); }
+  template <typename F>
+  void forEachBorderEdge(F&& f) const {
+    for (const auto& [k, tris] : map_)
+      if (tris[1] < 0) f(int(k >> 32), int(k & 0xffffffffu));
+  }
+
+ private:
+  static std::uint64_t key(int a, int b) {
     return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
-  };
-  for (std::size_t t = 0; t < nTri; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const auto& tri = chart.triangles[t];
-      auto [it, fresh] = edgeTris.try_emplace(edgeKey(tri[k], tri[(k + 1) % 3]), std::array<int, 2>{int(t), -1});
-      if (!fresh) it->second[1] = int(t);
-    }
-  // Chart border edges inside the pattern mean the pattern covers a hole of the region (a
-  // hole of the mesh or an earlier cut): not surface, so it cannot be cut there.
+  }
+  std::unordered_map<std::uint64_t, std::array<int, 2>> map_;
+};
+
+// Step 2, the other triangles, in edge-connected pieces that no pattern edge touches: each
+// piece is wholly inside the pattern or wholly outside; one centroid decides. Chart border
+// edges inside the pattern mean the pattern covers a hole of the region (a hole of the mesh
+// or an earlier cut): not surface, so it cannot be cut there.
+std::vector<char> insideTriangles(const param::Chart& chart, const geom2::PolygonSet& pattern,
+                                  const std::vector<char>& inBand) {
+  const std::size_t nTri = chart.triangles.size();
+  const EdgeTriangles edgeTris(chart);
   const geom2::Box2 patternBox = geom2::bounds(pattern);
-  for (const auto& [key, tris] : edgeTris) {
-    if (tris[1] >= 0) continue;
-    const Vec2 m = 0.5 * (chart.uv[int(key >> 32)] + chart.uv[int(key & 0xffffffffu)]);
+  edgeTris.forEachBorderEdge([&](int a, int b) {
+    const Vec2 m = 0.5 * (chart.uv[a] + chart.uv[b]);
     if (patternBox.contains(m) && geom2::contains(pattern, m))
       throw Error(ErrorCode::PatternDoesNotFit,
                   "the pattern covers part of the surface outside its region (a hole in the mesh or an earlier cut)");
-  }
+  });
   std::vector<char> inside(nTri, 0);
-  {
-    std::vector<int> piece(nTri, -1);
-    std::vector<int> stack;
-    int pieces = 0;
-    for (std::size_t s0 = 0; s0 < nTri; ++s0) {
-      if (inBand[s0] || piece[s0] >= 0) continue;
-      const auto& t0 = chart.triangles[s0];
-      const Vec2 c = (chart.uv[t0[0]] + chart.uv[t0[1]] + chart.uv[t0[2]]) / 3.0;
-      const bool in = patternBox.contains(c) && geom2::contains(pattern, c);
-      stack.assign(1, int(s0));
-      piece[s0] = pieces;
-      while (!stack.empty()) {
-        const int t = stack.back();
-        stack.pop_back();
-        inside[std::size_t(t)] = in;
-        const auto& tri = chart.triangles[std::size_t(t)];
-        for (int k = 0; k < 3; ++k) {
-          const auto& two = edgeTris.at(edgeKey(tri[k], tri[(k + 1) % 3]));
-          const int u = two[0] == t ? two[1] : two[0];
-          if (u < 0 || inBand[std::size_t(u)] || piece[std::size_t(u)] >= 0) continue;
-          piece[std::size_t(u)] = pieces;
-          stack.push_back(u);
-        }
+  std::vector<char> seen(nTri, 0);
+  std::vector<int> stack;
+  for (std::size_t s0 = 0; s0 < nTri; ++s0) {
+    if (inBand[s0] || seen[s0]) continue;
+    const auto& t0 = chart.triangles[s0];
+    const Vec2 c = (chart.uv[t0[0]] + chart.uv[t0[1]] + chart.uv[t0[2]]) / 3.0;
+    const bool in = patternBox.contains(c) && geom2::contains(pattern, c);
+    stack.assign(1, int(s0));
+    seen[s0] = 1;
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      inside[std::size_t(t)] = in;
+      const auto& tri = chart.triangles[std::size_t(t)];
+      for (int k = 0; k < 3; ++k) {
+        const auto& two = edgeTris.of(tri[k], tri[(k + 1) % 3]);
+        const int u = two[0] == t ? two[1] : two[0];
+        if (u < 0 || inBand[std::size_t(u)] || seen[std::size_t(u)]) continue;
+        seen[std::size_t(u)] = 1;
+        stack.push_back(u);
       }
-      ++pieces;
     }
   }
+  return inside;
+}
 
-  // 3. CDT input: band vertices first (band-local numbering in chart order), then pattern
-  //    vertices. Tags: band border edges (bit 0) and pattern edges (bit 1) bound the two
-  //    domains; the band border is chart border or an edge shared with an untouched piece.
-  constexpr std::uint32_t kBorder = 1, kPattern = 2;
-  param::Chart band;  // the band as a chart of its own (faces, local vertices, uv)
-  for (std::size_t t = 0; t < nTri; ++t) {
+// The band as a chart of its own (faces, local vertices in chart order, uv).
+param::Chart bandChart(const param::Chart& chart, const std::vector<char>& inBand) {
+  param::Chart band;
+  for (std::size_t t = 0; t < chart.triangles.size(); ++t) {
     if (!inBand[t]) continue;
     std::array<int, 3> local{};
     for (int k = 0; k < 3; ++k) {
@@ -271,35 +280,27 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
     band.faces.push_back(chart.faces[t]);
     band.triangles.push_back(local);
   }
-  plan.bandFaces = band.faces.size();
-  surface::FaceReplacement& rep = plan.replacement;
-  for (std::size_t t = 0; t < nTri; ++t)
-    if (inBand[t] || inside[t]) rep.remove.push_back(chart.faces[t]);
-  for (std::size_t t = 0; t < nTri; ++t) {
-    if (!inside[t]) continue;
-    ++plan.insideFaces;
-    ++plan.removedFaces;
-    plan.removedArea += triangleArea3(mesh.facePositions(chart.faces[t]));
-  }
-  if (band.faces.empty()) return plan;  // nothing crosses: the pattern covers whole faces only
+  return band;
+}
 
+// Step 3, the CDT input: band vertices first (band-local numbering), then pattern vertices.
+// Tags: band border edges (kBorder: chart border or an edge shared with an untouched piece)
+// and pattern edges (kPattern).
+geom2::CdtInput cdtInput(const param::Chart& band, const geom2::PolygonSet& pattern) {
   geom2::CdtInput in;
   in.points = band.uv;
   const auto bandBorder = band.borderEdges();
-  {
-    std::set<std::pair<int, int>> edges;
-    for (const auto& t : band.triangles)
-      for (int k = 0; k < 3; ++k) {
-        const int a = t[k], b = t[(k + 1) % 3];
-        edges.insert({std::min(a, b), std::max(a, b)});
-      }
-    const std::set<std::pair<int, int>> borderSet(bandBorder.begin(), bandBorder.end());
-    for (const auto& e : edges) {
-      in.constraints.push_back(e);
-      in.tags.push_back(borderSet.count(e) ? kBorder : 0u);
+  std::set<std::pair<int, int>> edges;
+  for (const auto& t : band.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      edges.insert({std::min(a, b), std::max(a, b)});
     }
+  const std::set<std::pair<int, int>> borderSet(bandBorder.begin(), bandBorder.end());
+  for (const auto& e : edges) {
+    in.constraints.push_back(e);
+    in.tags.push_back(borderSet.count(e) ? kBorder : 0u);
   }
-  const int nBand = int(band.uv.size());
   forEachLoop(pattern, [&](const Loop& loop) {
     const int base = int(in.points.size());
     in.points.insert(in.points.end(), loop.begin(), loop.end());
@@ -308,58 +309,81 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
       in.tags.push_back(kPattern);
     }
   });
-  const geom2::CdtResult cdt = geom2::constrainedDelaunay(in);
+  return in;
+}
 
-  // The band border must come through untouched, so the patch welds back.
+// The band border must come through the CDT untouched, so the patch welds back; and no
+// pattern face may touch a vertex of the region's own border.
+void checkBorderKept(const param::Chart& chart, const param::Chart& band, const geom2::CdtInput& in,
+                     const geom2::CdtResult& cdt) {
   for (std::size_t c = 0; c < in.constraints.size(); ++c)
     if (in.tags[c] == kBorder && !cdt.intact[c])
       throw Error(ErrorCode::PatternDoesNotFit,
                   "the pattern touches the border of its surface region (a border edge is split)");
-  // No pattern face may touch a vertex of the region's own border.
   std::vector<char> regionBorderVertex(cdt.vertices.size(), 0);
-  for (const auto& [a, b] : chart.borderEdges()) {
-    const auto ia = band.local.find(chart.vertices[std::size_t(a)]);
-    const auto ib = band.local.find(chart.vertices[std::size_t(b)]);
-    if (ia != band.local.end()) regionBorderVertex[std::size_t(cdt.pointVertex[std::size_t(ia->second)])] = 1;
-    if (ib != band.local.end()) regionBorderVertex[std::size_t(cdt.pointVertex[std::size_t(ib->second)])] = 1;
-  }
+  for (const auto& [a, b] : chart.borderEdges())
+    for (const int v : {a, b})
+      if (const auto it = band.local.find(chart.vertices[std::size_t(v)]); it != band.local.end())
+        regionBorderVertex[std::size_t(cdt.pointVertex[std::size_t(it->second)])] = 1;
   for (std::size_t t = 0; t < cdt.triangles.size(); ++t)
     if ((cdt.parity[t] & kPattern) && (cdt.parity[t] & kBorder))
       for (int v : cdt.triangles[t])
         if (regionBorderVertex[std::size_t(v)])
           throw Error(ErrorCode::PatternDoesNotFit,
                       "the pattern touches the border of its surface region (at a border vertex)");
+}
 
-  // 4. Vertices: band vertices keep their mesh ids; new ones are numbered after the mesh's
-  //    and placed through barycentric coordinates of the band triangle holding them.
-  const geom2::TriangleLocator locator(band.uv, band.triangles);
-  const int base = int(mesh.vertexCount());
-  std::vector<int> vertexOut(cdt.vertices.size(), -1);
-  auto vertexId = [&](int v) {
-    if (vertexOut[std::size_t(v)] >= 0) return vertexOut[std::size_t(v)];
-    const int src = cdt.sourcePoint[std::size_t(v)];
-    if (src >= 0 && src < nBand) return vertexOut[std::size_t(v)] = band.vertices[std::size_t(src)];
-    const auto loc = locator.locate(cdt.vertices[std::size_t(v)], 1e-9);
-    if (!loc)
-      throw Error(ErrorCode::Internal, "cut: a vertex inside the region is in no chart triangle");
+// Step 4, the vertices of the CDT as the mesh's: band vertices keep their mesh ids; new ones
+// are numbered after the mesh's and placed through barycentric coordinates of the band
+// triangle holding them (appended to rep.newVertices).
+class CutVertices {
+ public:
+  CutVertices(const surface::Mesh& mesh, const param::Chart& band, const geom2::TriangleLocator& locator,
+              const geom2::CdtResult& cdt, surface::FaceReplacement& rep)
+      : mesh_(mesh), band_(band), locator_(locator), cdt_(cdt), rep_(rep), base_(int(mesh.vertexCount())),
+        out_(cdt.vertices.size(), -1) {}
+
+  int id(int v) {
+    int& out = out_[std::size_t(v)];
+    if (out >= 0) return out;
+    const int src = cdt_.sourcePoint[std::size_t(v)];
+    if (src >= 0 && src < int(band_.uv.size())) return out = band_.vertices[std::size_t(src)];
+    const auto loc = locator_.locate(cdt_.vertices[std::size_t(v)], 1e-9);
+    if (!loc) throw Error(ErrorCode::Internal, "cut: a vertex inside the region is in no chart triangle");
     // The exact point lies in the triangle or on its edges; the locator's coordinates are
     // those of the triangle's point nearest the rounded one.
-    vertexOut[std::size_t(v)] = base + int(rep.newVertices.size());
-    rep.newVertices.push_back(mesh.pointAt(band.faces[std::size_t(loc->triangle)], loc->bary));
-    return vertexOut[std::size_t(v)];
-  };
-  auto position = [&](int id) {
-    return id >= base ? rep.newVertices[std::size_t(id - base)] : mesh.position(id);
-  };
+    out = base_ + int(rep_.newVertices.size());
+    rep_.newVertices.push_back(mesh_.pointAt(band_.faces[std::size_t(loc->triangle)], loc->bary));
+    return out;
+  }
+  [[nodiscard]] Vec3 position(int id) const {
+    return id >= base_ ? rep_.newVertices[std::size_t(id - base_)] : mesh_.position(id);
+  }
 
-  // 5. Faces: the band's CDT triangles outside the pattern are kept; those inside dropped.
+ private:
+  const surface::Mesh& mesh_;
+  const param::Chart& band_;
+  const geom2::TriangleLocator& locator_;
+  const geom2::CdtResult& cdt_;
+  surface::FaceReplacement& rep_;
+  int base_;
+  std::vector<int> out_;
+};
+
+// Steps 4 and 5: the band's CDT triangles outside the pattern become new faces of the plan
+// (each with the band face it lies in as its source); those inside are dropped.
+void addBandFaces(const surface::Mesh& mesh, const param::Chart& band, const geom2::CdtResult& cdt,
+                  CutPlan& plan) {
+  surface::FaceReplacement& rep = plan.replacement;
+  const geom2::TriangleLocator locator(band.uv, band.triangles);
+  CutVertices vertices(mesh, band, locator, cdt, rep);
   for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
     if (!(cdt.parity[t] & kBorder)) continue;  // outside the band (untouched or inside pieces)
     const auto& tri = cdt.triangles[t];
-    const std::array<int, 3> out{vertexId(tri[0]), vertexId(tri[1]), vertexId(tri[2])};
+    const std::array<int, 3> out{vertices.id(tri[0]), vertices.id(tri[1]), vertices.id(tri[2])};
     if (cdt.parity[t] & kPattern) {
       ++plan.removedFaces;
-      plan.removedArea += triangleArea3({position(out[0]), position(out[1]), position(out[2])});
+      plan.removedArea += triangleArea3({vertices.position(out[0]), vertices.position(out[1]), vertices.position(out[2])});
       continue;
     }
     if (out[0] == out[1] || out[1] == out[2] || out[0] == out[2])
@@ -374,6 +398,37 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
     rep.newFaceSource.push_back(band.faces[std::size_t(loc->triangle)]);
     ++plan.keptFaces;
   }
+}
+
+}  // namespace
+
+CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
+                const geom2::PolygonSet& pattern, const CutOptions& options) {
+  JZ_ASSERT(chart.uv.size() == chart.vertices.size(), "chart has no uv");
+  if (!options.fitChecked)
+    if (const std::string problem = patternFitProblem(chart, pattern, options.clearance);
+        !problem.empty())
+      throw Error(ErrorCode::PatternDoesNotFit, problem);
+  const std::size_t nTri = chart.triangles.size();
+  CutPlan plan;
+  plan.regionFaces = nTri;
+  const std::vector<char> inBand = bandTriangles(chart, pattern);
+  const std::vector<char> inside = insideTriangles(chart, pattern, inBand);
+  const param::Chart band = bandChart(chart, inBand);
+  plan.bandFaces = band.faces.size();
+  for (std::size_t t = 0; t < nTri; ++t)
+    if (inBand[t] || inside[t]) plan.replacement.remove.push_back(chart.faces[t]);
+  for (std::size_t t = 0; t < nTri; ++t) {
+    if (!inside[t]) continue;
+    ++plan.insideFaces;
+    ++plan.removedFaces;
+    plan.removedArea += triangleArea3(mesh.facePositions(chart.faces[t]));
+  }
+  if (band.faces.empty()) return plan;  // nothing crosses: the pattern covers whole faces only
+  const geom2::CdtInput in = cdtInput(band, pattern);
+  const geom2::CdtResult cdt = geom2::constrainedDelaunay(in);
+  checkBorderKept(chart, band, in, cdt);
+  addBandFaces(mesh, band, cdt, plan);
   return plan;
 }
 
