@@ -19,6 +19,7 @@
 #include "io/gltf_writer.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
+#include "io/repaired_anchors.h"
 #include "io/scene_json.h"
 #include "render/anchor_resolver.h"
 #include "scene/engine.h"
@@ -54,6 +55,7 @@ struct AnimateOptions {
   double fps = 24;
   std::optional<double> from, to;
   bool keepGoing = false;
+  bool repair = false;
   LookOptions look;
 };
 
@@ -68,6 +70,7 @@ void addOptions(CLI::App& cmd, AnimateOptions& o) {
   cmd.add_option("--obj-dir", o.objDir, "Also write each frame's cut mesh as frame_00001.obj ... here");
   cmd.add_option("--gltf", o.gltf,
                  "Also write the cut meshes as one glTF (.gltf/.glb): a node per frame, shown in turn");
+  cmd.add_flag("--repair", o.repair, "Repair the mesh first (duplicate and zero-area faces, non-manifold edges and vertices, orientation, open seams; docs/repair.md): cuts are then not refused for those defects");
   cmd.add_flag("--keep-going", o.keepGoing,
                "A placement that cannot be cut at some frame is reported and left uncut there");
   o.look.add(cmd);
@@ -134,7 +137,7 @@ AnimateInputs loadInputs(const AnimateOptions& o, Gpu& gpu) {
   in.look = o.look.resolve(io::resolveLook(in.scenePath, in.doc));
   if (!in.look.background.empty() && !o.mp4.empty()) checkNotInput(o.mp4, {in.look.background});
   in.background = loadBackground(in.look, o.look.backgroundOrigin());
-  in.base = io::readMesh(in.meshPath);
+  in.base = io::readSceneMesh(in.meshPath, in.doc, o.repair);
   resolvePixelAnchors(gpu, in, o.keepGoing);
   return in;
 }

@@ -14,6 +14,7 @@ void addCommands(CLI::App& app) {
   cli::addAnimateCommand(app);
   addViewCommand(app);
   cli::addInfoCommand(app);
+  cli::addRepairCommand(app);
 }
 
 }  // namespace jz::bin

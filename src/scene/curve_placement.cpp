@@ -12,6 +12,7 @@
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
 #include "scene/validate.h"
+#include "scene/growth_cap.h"
 #include "surface/boundary_region.h"
 #include "surface/region_defects.h"
 #include "surface/strip_region.h"
@@ -53,7 +54,7 @@ void checkTopology(const surface::Mesh& mesh, const surface::Region& region, con
                 "the " + std::string(toString(p.region.mode)) + " region of pattern '" + p.pattern +
                     "' touches a defect of the input mesh at vertex " + std::to_string(mesh.inputVertex(*bad) + 1) +
                     " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
-                    " lists them): draw it away from the defect or repair the mesh");
+                    " lists them): draw it away from the defect or " + surface::kRepairHint);
   const surface::RegionTopology topo = surface::regionTopology(mesh, region);
   if (topo.boundaryLoops == 0)
     throw Error(ErrorCode::PatternDoesNotFit,
@@ -173,10 +174,15 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const ValidPlacement& 
   // The curve's distance field (GPU kernel) does not depend on the width: one per placement.
   const surface::FaceDistanceFn field =
       options.curveDistance ? options.curveDistance(surface::curvePositions(curve)) : surface::FaceDistanceFn{};
+  GrowthCap cap(mesh, options);
   for (int step = 0; step <= options.maxGrowSteps; ++step, width *= 1.25) {
     surface::StripRegion strip = surface::growStripRegion(mesh, curve, width, dist, &visited, field);
     surface::Region& region = strip.region;
     surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8), &visited);
+    if (step > 0 && cap.exceeded(region)) {
+      lastProblem += "; " + GrowthCap::why();
+      break;
+    }
     checkTopology(mesh, region, p, false);
     PlaceReport rep;
     param::Chart chart = flatten(mesh, region, mid, options, rep);
@@ -271,6 +277,7 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const ValidPl
   double k = p.region.k;
   std::string lastProblem;
   std::size_t lastFaces = 0;
+  GrowthCap cap(mesh, options);
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
     const double radius = k * result.report.patternRadius;
     surface::Region region =
@@ -285,6 +292,10 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const ValidPl
                       " after scale) does not fit the whole surface its geodesic region reaches (" +
                       std::to_string(lastFaces) + " faces): " + lastProblem);
     lastFaces = region.faces.size();
+    if (step > 0 && cap.exceeded(region)) {
+      lastProblem += "; " + GrowthCap::why();
+      break;
+    }
     checkTopology(mesh, region, p, false);
     PlaceReport rep = result.report;
     param::Chart chart = flatten(mesh, region, centre, options, rep);

@@ -14,6 +14,7 @@
 #include "pattern/svg_design.h"
 #include "scene/curve_placement.h"
 #include "scene/validate.h"
+#include "scene/growth_cap.h"
 #include "surface/region_defects.h"
 #include "surface/triangle_geometry.h"
 
@@ -194,7 +195,7 @@ class CircleGrowth {
   CircleGrowth(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor, const Vec3& centre,
                double diag, const PlaceOptions& options, StageTimes& times, PreparedPlacement&& laidOut)
       : mesh_(mesh), p_(p), anchor_(anchor), centre_(centre), diag_(diag), options_(options), times_(times),
-        result_(std::move(laidOut)), modelArea_(options.modelArea) {
+        result_(std::move(laidOut)), cap_(mesh, options) {
     const PlaceReport& rep = result_.report;
     clearance_ = 0.02 * rep.patternRadius;
     reachRadius_ = options.chartLimits.maxReach * rep.patternRadius;
@@ -274,15 +275,10 @@ class CircleGrowth {
                   "the surface region of pattern '" + p_.pattern + "' touches a defect of the input mesh at vertex " +
                       std::to_string(mesh_.inputVertex(*bad) + 1) +
                       " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
-                      " lists them): move the anchor away or repair the mesh");
-    if (step > 0) {  // grown past kMaxGrownShare of the model: stop, and say what the last region did
-      double area = 0;
-      for (surface::FaceId f : region.faces) area += mesh_.faceArea(f);
-      if (area > kMaxGrownShare * modelArea()) {
-        lastProblem_ += "; a larger region would cover more than " + fmt(100 * kMaxGrownShare) +
-                        "% of the model: scale the pattern down";
-        return std::nullopt;
-      }
+                      " lists them): move the anchor away or " + surface::kRepairHint);
+    if (step > 0 && cap_.exceeded(region)) {  // stop, and say what the last region did
+      lastProblem_ += "; " + GrowthCap::why();
+      return std::nullopt;
     }
     triedK_ = k;
     surface::sortCanonically(mesh_, region.faces);
@@ -346,13 +342,6 @@ class CircleGrowth {
     return std::move(result_);
   }
 
-  double modelArea() {
-    if (!(modelArea_ > 0))
-      for (std::size_t f = 0; f < mesh_.faceCount(); ++f)
-        if (!mesh_.isDeleted(surface::FaceId(f))) modelArea_ += mesh_.faceArea(surface::FaceId(f));
-    return modelArea_;
-  }
-
   const surface::Mesh& mesh_;
   const Placement& p_;
   const SurfaceAnchor& anchor_;
@@ -361,7 +350,7 @@ class CircleGrowth {
   const PlaceOptions& options_;
   StageTimes& times_;
   PreparedPlacement result_;
-  double modelArea_;
+  GrowthCap cap_;
   double clearance_ = 0;
   double reachRadius_ = 0;
   ChartRequest request_;

@@ -64,8 +64,9 @@ void checkRegion(const Placement& p, const pattern::PatternInfo& info) {
     case RegionMode::Strip:
       if (!info.followsCurve())
         fail("region.mode", "pattern '" + p.pattern +
-                                "' does not follow a curve (region mode strip is for crescent-bars and free-line); "
-                                "use mode circle, or boundary to place it inside a drawn region");
+                                "' does not follow a curve (region mode strip is for " +
+                                pattern::patternList([](const pattern::PatternInfo& i) { return i.followsCurve(); }) +
+                                "); use mode circle, or boundary to place it inside a drawn region");
       if (!(r.width > 0) || !std::isfinite(r.width)) fail("region.width", "must be > 0" + got(r.width));
       checkCurve(r.curve, "region.curve", 2);
       if (!p.points.empty()) fail("points", "does not go with region mode strip: the curve is the central line");
