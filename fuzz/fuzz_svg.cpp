@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "io/svg_reader.h"
+#include "pattern/pattern_registry.h"
 #include "pattern/svg_pattern.h"
 
 using namespace jz;
