@@ -74,9 +74,9 @@ TEST(AllPatterns, SweepOfEveryParameterRangeIsWellFormedOrRejectedByName) {
         in.tolerance = 2e-3;
         in.minFeature = 0.002;
         const double value = s.minValue + (s.maxValue - s.minValue) * k / 40.0;
-        in.params = resolveParams(info, {{s.name, value}});
         ++total;
         try {
+          in.params = resolveParams(info, {{s.name, value}});  // the last sample may round past max
           const geom2::PolygonSet set = buildPattern(info.id, in);
           expectWellFormed(set, featureThreshold(in.minFeature, in.tolerance),
                            info.id + "." + s.name + "=" + formatNumber(value));

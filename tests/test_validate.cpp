@@ -240,6 +240,25 @@ TEST(Validate, AValidPlacementCarriesItsResolvedForm) {
   EXPECT_EQ(in.scale, p.scale);
 }
 
+// A mirror partner's drawn region is its reflected samples: its pixel points have no partner
+// on screen and are dropped (scene/mirror.h). Such a region passes with its samples alone, and
+// only with enough of them; a region with neither points nor samples is refused as before.
+TEST(Validate, ADrawnRegionResolvedOnTheModelNeedsNoPoints) {
+  scene::Placement p = validDoc().placements[0];
+  p.pattern = "crescent-region";
+  p.region.mode = scene::RegionMode::Boundary;
+  p.region.samples = {Vec3(0.1, 0.1, 0), Vec3(0.6, 0.1, 0), Vec3(0.4, 0.5, 0)};
+  EXPECT_NO_THROW((void)scene::validate(p));
+  p.region.samples.pop_back();
+  EXPECT_EQ(errorOf([&] { (void)scene::validate(p); }).context().key, "region.boundary");
+  p.pattern = "free-line";
+  p.region.mode = scene::RegionMode::Strip;
+  p.region.width = 0.1;
+  EXPECT_NO_THROW((void)scene::validate(p)) << "two samples make a strip's line";
+  p.region.samples.clear();
+  EXPECT_EQ(errorOf([&] { (void)scene::validate(p); }).context().key, "region.curve");
+}
+
 TEST(Validate, TheEnumsKeepTheFilesSpelling) {
   for (scene::RegionMode m : {scene::RegionMode::Circle, scene::RegionMode::Strip, scene::RegionMode::Boundary})
     EXPECT_EQ(scene::regionModeNamed(scene::toString(m)), m);

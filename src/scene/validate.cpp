@@ -55,6 +55,14 @@ void checkCurve(const std::vector<Anchor>& curve, const std::string& key, std::s
   }
 }
 
+// A drawn region given by its samples alone, already on the model: a mirror partner's, whose
+// reflected samples carry the curve while its pixel points, having no partner on screen, are
+// dropped (scene/mirror.h). A file never holds samples, so it must give the points.
+bool resolvedOnly(const RegionSpec& r, std::size_t minPoints) {
+  const auto& points = r.mode == RegionMode::Strip ? r.curve : r.boundary;
+  return points.empty() && r.samples.size() >= minPoints;
+}
+
 void checkRegion(const Placement& p, const pattern::PatternInfo& info) {
   const RegionSpec& r = p.region;
   switch (r.mode) {
@@ -68,13 +76,13 @@ void checkRegion(const Placement& p, const pattern::PatternInfo& info) {
                                 pattern::patternList([](const pattern::PatternInfo& i) { return i.followsCurve(); }) +
                                 "); use mode circle, or boundary to place it inside a drawn region");
       if (!(r.width > 0) || !std::isfinite(r.width)) fail("region.width", "must be > 0" + got(r.width));
-      checkCurve(r.curve, "region.curve", 2);
+      if (!resolvedOnly(r, 2)) checkCurve(r.curve, "region.curve", 2);
       if (!p.points.empty()) fail("points", "does not go with region mode strip: the curve is the central line");
       break;
     case RegionMode::Boundary:
       if (r.distance != RegionDistance::ModeDefault)
         fail("region.distance", "does not go with mode boundary (the boundary decides the region)");
-      checkCurve(r.boundary, "region.boundary", 3);
+      if (!resolvedOnly(r, 3)) checkCurve(r.boundary, "region.boundary", 3);
       if (!p.points.empty()) fail("points", "does not go with region mode boundary: the boundary is the region");
       break;
   }

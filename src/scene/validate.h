@@ -31,7 +31,8 @@ class ValidPlacement;
 /// points, and none with a drawn region; an anchor that is one pixel or one surface point
 /// (face >= 0, barycentric weights >= 0 summing to 1); scale > 0; finite rotation; the
 /// region's values (circle: k in [1, 10]; strip: a pattern that follows a curve, width > 0,
-/// >= 2 curve points; boundary: >= 3 points and no distance; curve points all of one kind).
+/// >= 2 curve points; boundary: >= 3 points and no distance; curve points all of one kind; a
+/// region given by its resolved samples alone, as a mirror partner is, needs no points).
 /// With camera, pixels lie in its viewport. Throws jz::Error(InvalidArgument) whose context
 /// has the key below the placement.
 ValidPlacement validate(const Placement& p, const Camera* camera = nullptr);
