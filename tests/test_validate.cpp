@@ -307,6 +307,22 @@ TEST(ErrorContext, TheMessageIsComposedFromItsFields) {
 
 // Mirror expansion moves the engine's (expanded) numbering to the document's as fields: the
 // entry after a mirrored one is placement 1, not expanded placement 2, and its key stays.
+// A parse error's file, line and key are fields too: the scene reader counts the line, the
+// text is composed from them.
+TEST(ErrorContext, AParseErrorKeepsFileLineAndKey) {
+  const Error e = errorOf([] { (void)io::parseScene("{\"mesh\": \"m.obj\",\n \"camera\": {\"eye\": [0, 0, 1e999]}}", "big.json"); });
+  EXPECT_EQ(e.code(), ErrorCode::ParseError) << e.what();
+  EXPECT_EQ(e.context().origin, "big.json");
+  ASSERT_TRUE(e.context().line.has_value()) << e.what();
+  EXPECT_EQ(*e.context().line, 2u);
+  EXPECT_EQ(e.context().key, "camera.eye[2]");
+  EXPECT_EQ(e.message(), "number '1e999' overflows a double");
+  EXPECT_EQ(std::string(e.what()), "big.json:2: camera.eye[2]: number '1e999' overflows a double");
+  const Error bad = errorOf([] { (void)io::parseScene("{\"mesh\": \"m.obj\",\n\n \"placements\": [}", "bad.json"); });
+  EXPECT_EQ(bad.context().line, std::optional<std::size_t>(3)) << bad.what();
+  EXPECT_EQ(std::string(bad.what()).rfind("bad.json:3: invalid JSON", 0), 0u) << bad.what();
+}
+
 TEST(ErrorContext, PlacementAndKeySurviveMirrorExpansion) {
   scene::Scene doc = validDoc();
   doc.placements[0].mirror = scene::MirrorSpec{scene::MirrorPlaneKind::Given, 0, Vec3(0), Vec3(1, 0, 0)};

@@ -42,7 +42,11 @@ std::string Error::reason() const {
 
 void Error::compose() {
   std::ostringstream os;
-  if (!context_.origin.empty()) os << context_.origin << ": ";
+  if (!context_.origin.empty()) {
+    os << context_.origin;
+    if (context_.line) os << ':' << *context_.line;
+    os << ": ";
+  }
   if (context_.frame) os << "frame " << *context_.frame << " (t = " << context_.time << " s): ";
   // A key below a placement names it by its path, as the scene file does; without a key,
   // the placement by its name.
@@ -57,6 +61,12 @@ void Error::compose() {
 
 Error& Error::inFile(const std::string& origin) {
   if (context_.origin.empty()) context_.origin = origin;
+  compose();
+  return *this;
+}
+
+Error& Error::atLine(std::size_t line) {
+  context_.line = line;
   compose();
   return *this;
 }

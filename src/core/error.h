@@ -87,9 +87,11 @@ struct PlacementRef {
 /// expansion and the animation map placements to the document's numbering, animate the
 /// frame), and Error::what() composes the text from the fields:
 ///   ORIGIN: frame F (t = T s): placements[I].KEY: MESSAGE
+///   ORIGIN:LINE: KEY: MESSAGE
 ///   ORIGIN: frame F (t = T s): placement I (mirror partner) (PATTERN): MESSAGE (HOW placement J (P))
 struct ErrorContext {
   std::string origin;                    // the file (or "scene") the key path is in; empty: none
+  std::optional<std::size_t> line;       // the line of origin, counted from 1 (a parse error's)
   std::optional<std::size_t> frame;      // animation frame, counted from 1
   double time = 0;                       // the frame's time, seconds
   std::optional<PlacementRef> placement;
@@ -127,6 +129,8 @@ class Error : public std::runtime_error {
   // What a layer adds as the error passes through it (catch by reference, add, `throw;`).
   /// The file, unless one is named already.
   Error& inFile(const std::string& origin);
+  /// The line of the file (one a parser found the error on).
+  Error& atLine(std::size_t line);
   Error& atPlacement(PlacementRef placement);
   Error& atKey(const std::string& key);
   /// The key is below prefix: "face" under "anchor" is "anchor.face" (a key path joined,

@@ -466,14 +466,16 @@ scene::Scene parseScene(const std::string& text, const std::string& name) {
   if (sax.error) {
     // nlohmann reports the byte offset; turn it into a line for the user.
     const std::size_t upto = std::min<std::size_t>(sax.errorPosition, text.size());
-    const long line = 1 + std::count(text.begin(), text.begin() + long(upto), '\n');
-    const std::string where = name + ":" + std::to_string(line) + ": ";
-    if (sax.errorId == 406)  // number overflow
-      throw Error(ErrorCode::ParseError, where + (sax.errorPath.empty() ? "" : sax.errorPath + ": ") +
-                                             "number '" + sax.errorToken + "' overflows a double");
-    throw Error(ErrorCode::ParseError, where + "invalid JSON" +
-                                           (sax.errorPath.empty() ? "" : " at " + sax.errorPath) + " (" +
-                                           sax.errorWhat + ")");
+    ErrorContext where;
+    where.origin = name;
+    where.line = std::size_t(1 + std::count(text.begin(), text.begin() + long(upto), '\n'));
+    if (sax.errorId == 406) {  // number overflow
+      where.key = sax.errorPath;
+      throw Error(ErrorCode::ParseError, "number '" + sax.errorToken + "' overflows a double", std::move(where));
+    }
+    throw Error(ErrorCode::ParseError,
+                "invalid JSON" + (sax.errorPath.empty() ? "" : " at " + sax.errorPath) + " (" + sax.errorWhat + ")",
+                std::move(where));
   }
   return sceneFromJson(j, name);
 }
