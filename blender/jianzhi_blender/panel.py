@@ -38,9 +38,8 @@ class VIEW3D_PT_jianzhi(bpy.types.Panel):
             return
         row.operator("jianzhi.export_scene", text="Export Scene", icon="EXPORT")
         layout.label(text=jz.report or "")
-        lv = document.live(obj)
-        if lv.timings:
-            t = lv.timings
+        t = document.live_timings(obj)
+        if t:
             layout.label(text=f"last edit: cut {t['cut']:.1f} ms, mesh {t['transfer']:.1f} ms")
         layout.template_list("JIANZHI_UL_placements", "", jz, "placements", jz, "active", rows=3)
         if jz.placements:
@@ -62,6 +61,9 @@ class VIEW3D_PT_jianzhi(bpy.types.Panel):
                 row.prop(p, "mirror_plane", text="")
                 if p.mirror_plane == "principal":
                     row.prop(p, "mirror_axis")
+                elif p.mirror_plane == "given":
+                    box.row().prop(p, "mirror_point")
+                    box.row().prop(p, "mirror_normal")
             col = box.column()
             col.scale_y = 0.8
             for line in _wrap(p.status, 48):

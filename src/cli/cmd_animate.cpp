@@ -10,9 +10,11 @@
 #include <sstream>
 
 #include "anim/evaluate.h"
+#include "cli/clip_check.h"
 #include "cli/commands.h"
 #include "cli/ffmpeg.h"
 #include "cli/look_options.h"
+#include "cli/stroke_overlay.h"
 #include "cli/pipeline.h"
 #include "cli/progress.h"
 #include "core/error.h"
@@ -56,6 +58,7 @@ struct AnimateOptions {
   std::optional<double> from, to;
   bool keepGoing = false;
   bool repair = false;
+  bool showStrokes = false;
   LookOptions look;
 };
 
@@ -71,6 +74,8 @@ void addOptions(CLI::App& cmd, AnimateOptions& o) {
   cmd.add_option("--gltf", o.gltf,
                  "Also write the cut meshes as one glTF (.gltf/.glb): a node per frame, shown in turn");
   cmd.add_flag("--repair", o.repair, "Repair the mesh first (duplicate and zero-area faces, non-manifold edges and vertices, orientation, open seams; docs/repair.md): cuts are then not refused for those defects");
+  cmd.add_flag("--show-strokes", o.showStrokes,
+               "Draw the strip curves and drawn boundaries (magenta) and anchors (cyan rings) over every frame");
   cmd.add_flag("--keep-going", o.keepGoing,
                "A placement that cannot be cut at some frame is reported and left uncut there");
   o.look.add(cmd);
@@ -112,7 +117,7 @@ AnimateInputs loadInputs(const AnimateOptions& o, Gpu& gpu) {
   AnimateInputs in;
   in.scenePath = o.scene;
   in.doc = io::readScene(in.scenePath);
-  in.meshPath = io::resolveMeshPath(in.scenePath, in.doc);
+  in.meshPath = io::existingMeshPath(in.scenePath, in.doc);
   in.outDir = o.out;
   if (!o.mp4.empty()) checkNotInput(o.mp4, {in.scenePath, in.meshPath});
   if (!o.gltf.empty()) {
@@ -169,6 +174,9 @@ class FrameLoop {
       throw;
     }
     progress_.finish();
+    if (clippedFrames_ > 1)
+      std::cerr << "jianzhi: warning: the model is clipped by the camera's planes in " << clippedFrames_
+                << " frames (the first: " << firstClipped_ << ")\n";
   }
 
   [[nodiscard]] int written() const { return written_; }
@@ -310,12 +318,12 @@ class FrameLoop {
     failedFrames_ += !clean;
     cleanPrevious_ = clean;
     split_.cut += msSince(t0);
-    renderAndWrite(state.view, k);
+    renderAndWrite(state.view, k, when, f.x);
     ++written_;
     progress_.step(int(k + 1), "t = " + seconds(t) + " s");
   }
 
-  void renderAndWrite(Camera cam, std::size_t k) {
+  void renderAndWrite(Camera cam, std::size_t k, const std::string& when, const scene::ExpandedScene& x) {
     auto t0 = std::chrono::steady_clock::now();
     if (engine_.revision() != uploaded_) {
       uploadLook(gpu_, engine_.live(), in_.look);
@@ -323,7 +331,16 @@ class FrameLoop {
     }
     cam.width = in_.width;
     cam.height = in_.height;
+    cam = drawingCamera(cam, engine_.live());
+    // A camera track that moves the eye into the model (or given planes too tight): said for
+    // the first frame it happens, and how many frames did.
+    if (const std::string why = clipProblem(cam, engine_.live()); !why.empty() && clippedFrames_++ == 0) {
+      progress_.finish();
+      std::cerr << "jianzhi: warning: " << when << ": " << why << "\n";
+      firstClipped_ = when;
+    }
     renderUploadedLook(gpu_, cam, in_.look, in_.background, frame_);
+    if (o_.showStrokes) drawStrokeMarks(frame_, cam, strokeMarks(x, in_.base));
     split_.render += msSince(t0);
 
     t0 = std::chrono::steady_clock::now();
@@ -351,6 +368,8 @@ class FrameLoop {
   Split split_;
   Progress progress_;
   std::size_t failedFrames_ = 0;
+  std::size_t clippedFrames_ = 0;
+  std::string firstClipped_;  // the first clipped frame's name
   std::unique_ptr<io::GltfSequenceWriter> gltf_;
   bool cleanPrevious_ = false;
   scene::Scene previousDoc_;

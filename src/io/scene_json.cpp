@@ -6,10 +6,13 @@
 #include <set>
 #include <sstream>
 
+#include "core/closest_name.h"
 #include "core/error.h"
 #include "io/animation_json.h"
 #include "io/atomic_file.h"
 #include "io/look_json.h"
+#include "io/mesh_io.h"
+#include "io/output_set.h"
 #include "io/svg_reader.h"
 #include "pattern/svg_design.h"
 #include "scene/validate.h"
@@ -46,7 +49,8 @@ void checkKeys(const json& j, const Where& w, const std::string& path, const std
     if (!allowed.count(k)) {
       std::string known;
       for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      w.fail((path.empty() ? "" : path + ".") + k, "unknown key (expected one of: " + known + ")");
+      w.fail((path.empty() ? "" : path + ".") + k,
+             "unknown key" + didYouMean(k, {allowed.begin(), allowed.end()}) + " (expected one of: " + known + ")");
     }
 }
 
@@ -71,30 +75,33 @@ std::string stringOr(const json& j, const std::string& otherwise = {}) {
   return j.is_string() ? j.get<std::string>() : otherwise;
 }
 
-Camera cameraFromJson(const json& j, const Where& w) {
-  checkKeys(j, w, "camera", {"eye", "target", "up", "fov_deg", "width", "height", "near", "far"});
+// The scene's camera (under = ""), or a drawn region's own (under = "region").
+Camera cameraFromJson(const json& j, const Where& w, const std::string& under = {}) {
+  const std::string path = (under.empty() ? "" : under + ".") + "camera";
+  checkKeys(j, w, path, {"eye", "target", "up", "fov_deg", "width", "height", "near", "far"});
   Camera c;
   for (const char* req : {"eye", "target", "width", "height"})
-    if (!j.contains(req)) w.fail(std::string("camera.") + req, "is required");
-  c.eye = vec3(j["eye"], w, "camera.eye");
-  c.target = vec3(j["target"], w, "camera.target");
-  if (j.contains("up")) c.up = vec3(j["up"], w, "camera.up");
-  if (j.contains("fov_deg")) c.fovYDeg = number(j["fov_deg"], w, "camera.fov_deg");
+    if (!j.contains(req)) w.fail(path + "." + req, "is required");
+  c.eye = vec3(j["eye"], w, path + ".eye");
+  c.target = vec3(j["target"], w, path + ".target");
+  if (j.contains("up")) c.up = vec3(j["up"], w, path + ".up");
+  if (j.contains("fov_deg")) c.fovYDeg = number(j["fov_deg"], w, path + ".fov_deg");
   auto pixels = [&](const char* k) {
-    const double v = number(j[k], w, std::string("camera.") + k);
+    const double v = number(j[k], w, path + "." + k);
     // A whole number that fits an int; its range is scene::validate's.
     if (v != std::floor(v) || v < 0 || v > 1e9)
-      w.fail(std::string("camera.") + k, "must be a whole number of pixels in [16, 16384]");
+      w.fail(path + "." + k, "must be a whole number of pixels in [16, 16384]");
     return int(v);
   };
   c.width = pixels("width");
   c.height = pixels("height");
-  if (j.contains("near")) c.nearPlane = number(j["near"], w, "camera.near");
-  if (j.contains("far")) c.farPlane = number(j["far"], w, "camera.far");
+  if (j.contains("near")) c.nearPlane = number(j["near"], w, path + ".near");
+  if (j.contains("far")) c.farPlane = number(j["far"], w, path + ".far");
+  c.fitPlanes = !j.contains("near") && !j.contains("far");
   try {
     scene::validate(c);
   } catch (Error& e) {
-    w.rethrow(e);
+    w.rethrow(e, under);
   }
   return c;
 }
@@ -106,7 +113,9 @@ scene::MirrorSpec mirrorFromJson(const json& j, const Where& w, const std::strin
   if (j.contains("plane")) {
     if (!j["plane"].is_string()) w.fail(path + ".plane", planes);
     const auto kind = scene::mirrorPlaneNamed(j["plane"].get<std::string>());
-    if (!kind) w.fail(path + ".plane", planes + ", got \"" + j["plane"].get<std::string>() + "\"");
+    if (!kind)
+      w.fail(path + ".plane", planes + ", got \"" + j["plane"].get<std::string>() + "\"" +
+                                  didYouMean(j["plane"].get<std::string>(), {"auto", "principal", "given"}));
     m.plane = *kind;
   } else if (j.contains("normal")) {
     m.plane = scene::MirrorPlaneKind::Given;
@@ -184,10 +193,13 @@ std::vector<scene::Anchor> curveFromJson(const json& c, const Where& w, const st
 // scene::validate's.
 void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const Where& w) {
   const std::string rp = "region";
-  checkKeys(r, w, rp, {"mode", "k", "width", "curve", "boundary", "seed", "distance"});
+  checkKeys(r, w, rp, {"mode", "k", "width", "curve", "boundary", "seed", "distance", "camera"});
   if (r.contains("mode")) {
-    const auto mode = scene::regionModeNamed(stringOr(r["mode"]));
-    if (!mode) w.fail(rp + ".mode", "must be \"circle\", \"strip\" or \"boundary\"");
+    const std::string name = stringOr(r["mode"]);
+    const auto mode = scene::regionModeNamed(name);
+    if (!mode)
+      w.fail(rp + ".mode", "must be \"circle\", \"strip\" or \"boundary\", got " + r["mode"].dump() +
+                               didYouMean(name, {"circle", "strip", "boundary"}));
     p.region.mode = *mode;
   }
   const scene::RegionMode mode = p.region.mode;
@@ -200,10 +212,18 @@ void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const Wh
   onlyWith("curve", scene::RegionMode::Strip);
   onlyWith("boundary", scene::RegionMode::Boundary);
   onlyWith("seed", scene::RegionMode::Boundary);
+  if (r.contains("camera")) {
+    if (mode == scene::RegionMode::Circle)
+      w.fail(rp + ".camera", "only goes with \"mode\": \"strip\" or \"boundary\" (the camera of their pixels)");
+    p.region.camera = cameraFromJson(r["camera"], w, rp);
+  }
   if (r.contains("k")) p.region.k = number(r["k"], w, rp + ".k");
   if (r.contains("distance")) {
-    const auto d = scene::regionDistanceNamed(stringOr(r["distance"]));
-    if (!d) w.fail(rp + ".distance", "must be \"euclidean\" or \"geodesic\"");
+    const std::string name = stringOr(r["distance"]);
+    const auto d = scene::regionDistanceNamed(name);
+    if (!d)
+      w.fail(rp + ".distance", "must be \"euclidean\" or \"geodesic\", got " + r["distance"].dump() +
+                                   didYouMean(name, {"euclidean", "geodesic"}));
     p.region.distance = *d;
   }
   if (mode == scene::RegionMode::Strip) {
@@ -285,14 +305,14 @@ scene::Scene sceneFromJson(const json& j, const std::string& origin) {
 }
 
 json cameraToJson(const Camera& c) {
-  return {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
-          {"target", {c.target.x, c.target.y, c.target.z}},
-          {"up", {c.up.x, c.up.y, c.up.z}},
-          {"fov_deg", c.fovYDeg},
-          {"width", c.width},
-          {"height", c.height},
-          {"near", c.nearPlane},
-          {"far", c.farPlane}};
+  json j = {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
+            {"target", {c.target.x, c.target.y, c.target.z}},
+            {"up", {c.up.x, c.up.y, c.up.z}},
+            {"fov_deg", c.fovYDeg},
+            {"width", c.width},
+            {"height", c.height}};
+  if (!c.fitPlanes) j["near"] = c.nearPlane, j["far"] = c.farPlane;  // else fitted where drawn
+  return j;
 }
 
 json surfaceAnchorToJson(const scene::SurfaceAnchor& a) {
@@ -339,6 +359,7 @@ json sceneToJson(const scene::Scene& s) {
       pj["region"]["curve"] = curveJson(p.region.curve);
     }
     if (p.region.mode == scene::RegionMode::Boundary) pj["region"]["boundary"] = curveJson(p.region.boundary);
+    if (p.region.camera) pj["region"]["camera"] = cameraToJson(*p.region.camera);
     if (p.region.distance != scene::RegionDistance::ModeDefault)
       pj["region"]["distance"] = std::string(scene::toString(p.region.distance));
     if (!p.svg.empty()) pj["svg"] = p.svg;
@@ -504,6 +525,19 @@ void writeScene(const std::filesystem::path& path, const scene::Scene& s) {
 std::filesystem::path resolveMeshPath(const std::filesystem::path& sceneFile, const scene::Scene& s) {
   if (s.meshPath.is_absolute()) return s.meshPath;
   return sceneFile.parent_path() / s.meshPath;
+}
+
+std::filesystem::path existingMeshPath(const std::filesystem::path& sceneFile, const scene::Scene& s) {
+  const std::filesystem::path p = resolveMeshPath(sceneFile, s);
+  std::error_code ec;
+  if (std::filesystem::exists(p, ec)) return p;
+  std::vector<std::string> meshes;  // the folder's mesh files, for "did you mean"
+  for (const auto& e : std::filesystem::directory_iterator(p.parent_path().empty() ? "." : p.parent_path(), ec))
+    if (isReadableMeshExtension(lowerExtension(e.path()))) meshes.push_back(e.path().filename().string());
+  std::sort(meshes.begin(), meshes.end());
+  throw Error(ErrorCode::IoError, sceneFile.string() + ": mesh: \"" + s.meshPath.string() + "\": no such file (tried " +
+                                      std::filesystem::absolute(p).lexically_normal().string() + ")" +
+                                      didYouMean(p.filename().string(), meshes));
 }
 
 Look resolveLook(const std::filesystem::path& sceneFile, const scene::Scene& s) {

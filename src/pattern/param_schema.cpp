@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/closest_name.h"
 #include "core/error.h"
 
 namespace jz::pattern {
@@ -39,10 +40,10 @@ bool Params::given(std::string_view name) const {
 void checkParam(const PatternInfo& info, const std::string& name, double value) {
   const ParamSpec* spec = findParam(info, name);
   if (!spec) {
-    std::string known;
-    for (const ParamSpec& p : info.params) known += (known.empty() ? "" : ", ") + p.name;
-    throw Error(ErrorCode::InvalidArgument,
-                "pattern '" + info.id + "': unknown parameter '" + name + "' (known: " + known + ")");
+    std::vector<std::string> known;
+    for (const ParamSpec& p : info.params) known.push_back(p.name);
+    throw Error(ErrorCode::InvalidArgument, "pattern '" + info.id + "': unknown parameter '" + name + "'" +
+                                                didYouMean(name, known) + " (known: " + choiceList(known, "and") + ")");
   }
   if (!std::isfinite(value) || value < spec->minValue || value > spec->maxValue)
     throw Error(ErrorCode::InvalidArgument,

@@ -7,6 +7,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "scene/scale_search.h"
 #include "scene/validate.h"
 #include "surface/mesh_editor.h"
 #include "surface/triangle_geometry.h"
@@ -392,6 +393,15 @@ struct Engine::Impl {
       if (named || e.code() == ErrorCode::Internal) throw;
       if (readFrom.empty() || !fitsOnBase(r)) {
         rememberFailure(r, visited);  // it fails on its own: kept while what it read stays
+        if (options.suggestScale && e.code() == ErrorCode::PatternDoesNotFit) {
+          PlaceOptions bo;
+          bo.up = r.up;
+          bo.modelDiagonal = diagonal;
+          bo.modelArea = baseArea;
+          bo.patterns = &patterns;
+          const ScaleSearch search = largestFittingScale(base, r.placement, r.anchor, bo);
+          throw Error(e.code(), withScaleAdvice(e.message(), scaleAdvice(search, r.placement.scale)), e.context());
+        }
         throw;
       }
       throw blocked(r, e, readFrom, "it can be cut on the uncut mesh; its region reaches the cut of ", newIndex);
@@ -715,6 +725,12 @@ std::vector<surface::FaceId> Engine::exportFaceSource() const {
     return std::size_t(v) < m.baseVertices && m.baseVertexUnused[std::size_t(v)];
   });
   return out;
+}
+
+surface::FaceId Engine::sourceOf(surface::FaceId f) const {
+  const Impl& m = *impl_;
+  JZ_ASSERT(f >= 0 && std::size_t(f) < m.source.size() && !m.live.isDeleted(f), "engine: sourceOf a live face");
+  return m.source[std::size_t(f)];
 }
 
 const std::vector<PlacementStatus>& Engine::status() const { return impl_->status; }

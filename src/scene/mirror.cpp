@@ -205,8 +205,25 @@ PlacementRef ExpandedScene::documentRef(std::size_t k, const std::string& patter
 
 std::string ExpandedScene::name(std::size_t k) const { return documentRef(k).name(); }
 
+std::string ExpandedScene::overlapCause(std::size_t k, const Error& e) const {
+  if (k == 0 || k >= origin.size() || !origin[k].partner) return "";
+  const std::size_t j = k - 1;  // expandPlacement puts the partner right after its original
+  if (origin[j].partner || origin[j].placement != origin[k].placement) return "";
+  const auto& blockers = e.context().blockers;
+  if (std::none_of(blockers.begin(), blockers.end(), [&](const PlacementRef& b) { return b.index == j; })) return "";
+  const auto& plane = planes[origin[k].placement];
+  const double d = k < planeDistance.size() ? planeDistance[k] : 0;
+  return "it overlaps its original, placement " + std::to_string(origin[k].placement) + ": its anchor is " +
+         fmt(d) + " from the mirror plane" + (plane ? " (" + plane->how + ")" : "") +
+         ", so the two cuts are " + fmt(2 * d) +
+         " apart and meet; move the anchor farther from the plane or scale the pattern down";
+}
+
 Error ExpandedScene::toDocument(const Error& e) const {
-  Error out = e;
+  // A partner in its original's way says so first, before the engine's message.
+  const auto& at = e.context().placement;
+  const std::string cause = at ? overlapCause(at->index, e) : "";
+  Error out = cause.empty() ? e : Error(e.code(), cause + "; " + e.message(), e.context());
   out.mapPlacements([this](const PlacementRef& r) { return documentRef(r.index, r.pattern); });
   return out;
 }
@@ -220,6 +237,7 @@ void expandPlacement(ExpandedScene& x, const Placement& entry, std::size_t i, co
     x.anchors.push_back(a);
     x.origin.push_back({i, false});
     x.planes.emplace_back();
+    x.planeDistance.push_back(0);
     return;
   }
   const PlacementRef self{i, false, {}}, partner{i, true, {}};
@@ -253,7 +271,7 @@ void expandPlacement(ExpandedScene& x, const Placement& entry, std::size_t i, co
              "% of the diagonal): the model is not symmetric about " + plane.how +
              "; give the plane (\"mirror\": {\"plane\": \"given\", ...})",
          partner);
-  log::info("placement ", i, ": mirrored in ", plane.how, " (point ", plane.point.x, " ", plane.point.y, " ",
+  log::info("placement ", i, " (", p.pattern, "): mirrored in ", plane.how, " (point ", plane.point.x, " ", plane.point.y, " ",
             plane.point.z, ", normal ", plane.normal.x, " ", plane.normal.y, " ", plane.normal.z,
             "); partner anchor on face ", pa.face, ", ", off, " from the reflected point");
   Placement q = p;
@@ -290,6 +308,9 @@ void expandPlacement(ExpandedScene& x, const Placement& entry, std::size_t i, co
   x.anchors.push_back(pa);
   x.origin.push_back({i, true});
   x.planes.push_back(plane);
+  const double d = std::abs(glm::dot(point - plane.point, plane.normal));
+  x.planeDistance.push_back(d);
+  x.planeDistance.push_back(d);
 }
 
 ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
@@ -298,7 +319,8 @@ ExpandedScene expandMirrors(const Scene& doc, const surface::Mesh& base,
   ExpandedScene x;
   x.scene = doc;
   x.scene.placements.clear();
-  for (std::size_t i = 0; i < doc.placements.size(); ++i) expandPlacement(x, doc.placements[i], i, anchors[i], base);
+  for (std::size_t i = 0; i < doc.placements.size(); ++i)
+    expandPlacement(x, doc.placements[i], i, anchors[i], base);
   return x;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Mirrored placements (issue 11): a placement that names a mirror plane is one entry in the
+// Mirrored placements: a placement that names a mirror plane is one entry in the
 // document and two cuts on the model. Before the engine runs, expandMirrors turns the document
 // into plain placements: each mirrored entry is followed by its partner, whose anchor is the
 // entry's anchor point reflected in the plane and put back on the surface (closest point),
@@ -61,12 +61,21 @@ struct ExpandedScene {
   std::vector<SurfaceAnchor> anchors;      // one per expanded placement, on the base mesh
   std::vector<PlacementOrigin> origin;     // one per expanded placement
   std::vector<std::optional<MirrorPlane>> planes;  // one per document placement
+  /// One per expanded placement: a mirrored entry's (and its partner's) anchor distance from
+  /// the mirror plane, model units; 0 for the others.
+  std::vector<double> planeDistance;
   /// Expanded placement k as the document numbers it (pattern as given).
   [[nodiscard]] PlacementRef documentRef(std::size_t k, const std::string& pattern = {}) const;
   /// "placement 3" or "placement 3 (mirror partner)".
   [[nodiscard]] std::string name(std::size_t expanded) const;
+  /// When expanded placement k is a mirror partner and e (the engine's, in the expanded
+  /// numbering) names its own original among the placements in its way, the cause a user can
+  /// act on: "it overlaps its original, placement i: its anchor is 0.012 from the mirror
+  /// plane ..."; empty otherwise.
+  [[nodiscard]] std::string overlapCause(std::size_t k, const Error& e) const;
   /// e with the placements it names (the engine's: the failing one and those in its way)
-  /// moved from the expanded numbering to the document's; its other fields as they were.
+  /// moved from the expanded numbering to the document's, and a partner's overlapCause put
+  /// first in its message; its other fields as they were.
   [[nodiscard]] Error toDocument(const Error& e) const;
 };
 

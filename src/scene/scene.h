@@ -1,7 +1,7 @@
 #pragma once
 // The document: a base mesh plus an ordered list of placements. The cut mesh is a function of
-// these (DESIGN.md), so save/load, undo and animation share one mechanism; scene::Engine gets
-// from one document to the next by re-cutting only what changed.
+// these (docs/architecture.md), so save/load, undo and animation share one mechanism;
+// scene::Engine gets from one document to the next by re-cutting only what changed.
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -83,6 +83,9 @@ struct RegionSpec {
   std::vector<Anchor> curve;      // strip: >= 2 points of the central line
   std::vector<Anchor> boundary;   // boundary: >= 3 points of the closed boundary
   RegionDistance distance = RegionDistance::ModeDefault;  // circle and strip
+  /// The camera whose pixels curve, boundary and a pixel seed (the anchor) are; empty = the
+  /// scene's camera. A boundary can so be drawn from where it is visible.
+  std::optional<Camera> camera;
   /// Filled when the scene is applied (render/stroke_resolver.h, scene/curve_resolution.h), not
   /// read from or written to files: the dense samples of curve / boundary, 3D points on the
   /// base mesh. Placement finds them again on the cut mesh by position.

@@ -65,6 +65,16 @@ bool resolvedOnly(const RegionSpec& r, std::size_t minPoints) {
 
 void checkRegion(const Placement& p, const pattern::PatternInfo& info) {
   const RegionSpec& r = p.region;
+  if (r.camera) {
+    if (r.mode == RegionMode::Circle)
+      fail("region.camera", "only goes with \"mode\": \"strip\" or \"boundary\" (the camera of their pixels)");
+    try {
+      validate(*r.camera);
+    } catch (Error& e) {
+      e.under("region");
+      throw;
+    }
+  }
   switch (r.mode) {
     case RegionMode::Circle:
       if (!(r.k >= 1.0 && r.k <= 10.0)) fail("region.k", "must be in [1, 10]" + got(r.k));
@@ -93,8 +103,10 @@ void checkInView(const std::optional<PixelAnchor>& px, const Camera& c, const st
     fail(key, "lies outside the camera's " + std::to_string(c.width) + "x" + std::to_string(c.height) + " viewport");
 }
 
-void checkPixels(const Placement& p, const Camera& c) {
+void checkPixels(const Placement& p, const Camera& scene) {
   const RegionSpec& r = p.region;
+  // A drawn region's pixels, its seed's included, are its own camera's (RegionSpec::camera).
+  const Camera& c = r.camera ? *r.camera : scene;
   // A strip's anchor defaults to its curve's first point, which is checked as that.
   const bool anchorFromCurve = r.mode == RegionMode::Strip && !r.curve.empty() && p.anchor == r.curve.front();
   if (!anchorFromCurve) checkInView(p.anchor.pixel, c, "anchor.pixel");
