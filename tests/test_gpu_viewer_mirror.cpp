@@ -111,8 +111,8 @@ TEST(ViewerMirror, MirroredEntryCutsBothAndThePartnerFollowsTheCursor) {
 TEST(ViewerMirror, AutoIsTheCommandLinesPlaneAndPartnerHereGivesOne) {
   const auto dir = test::freshTempDir("viewer-mirror-bull");
   auto planeLine = [](const std::string& out) {
-    // "placement 0: mirrored in HOW (point ..., normal ...)" as scene/mirror.cpp logs it.
-    const auto at = out.find("placement 0: mirrored in ");
+    // "placement 0 (eye1): mirrored in HOW (point ..., normal ...)" as scene/mirror.cpp logs it.
+    const auto at = out.find("placement 0 (eye1): mirrored in ");
     if (at == std::string::npos) return std::string();
     return out.substr(at, out.find(';', at) - at);
   };
@@ -140,7 +140,7 @@ TEST(ViewerMirror, AutoIsTheCommandLinesPlaneAndPartnerHereGivesOne) {
                              (dir / "cut.obj").string());
     ASSERT_TRUE(a.code == 0 || (a.code == 4 && !partnerHere)) << a.output;
     // The viewer's last plane (the auto one comes first when "partner here" follows).
-    const auto last = r.output.rfind("placement 0: mirrored in ");
+    const auto last = r.output.rfind("placement 0 (eye1): mirrored in ");
     ASSERT_NE(last, std::string::npos) << r.output;
     const std::string mine = planeLine(r.output.substr(last)), theirs = planeLine(a.output);
     ASSERT_FALSE(theirs.empty()) << a.output;
