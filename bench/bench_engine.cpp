@@ -305,6 +305,7 @@ void BM_FixedRegion(benchmark::State& state, std::size_t faces) {
   cutWithEngine(state, "region/" + std::to_string(faces), meshes[faces], circular(regionRadius / 1.5));
 }
 
+
 // 20 placements that cut (after `failing` placements that cannot be cut, at the front of the
 // document), then `edits` random edits of the 20. keepFailures false: every edit tries the
 // failed placements again (the engine before it kept failures; for the comparison).

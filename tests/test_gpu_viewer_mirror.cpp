@@ -75,7 +75,7 @@ TEST(ViewerMirror, MirroredEntryCutsBothAndThePartnerFollowsTheCursor) {
   const scene::Scene out = io::readScene(dir / "out.scene.json");
   ASSERT_EQ(out.placements.size(), 1u);
   ASSERT_TRUE(out.placements[0].mirror.has_value());
-  EXPECT_EQ(out.placements[0].mirror->plane, "principal");
+  EXPECT_EQ(out.placements[0].mirror->plane, scene::MirrorPlaneKind::Principal);
   EXPECT_EQ(out.placements[0].mirror->axis, 0);
   ASSERT_TRUE(out.placements[0].anchor.surface.has_value());
   // The partner was dragged: the entry's anchor is the reflection of where the cursor let go.
@@ -148,12 +148,12 @@ TEST(ViewerMirror, AutoIsTheCommandLinesPlaneAndPartnerHereGivesOne) {
     const scene::Scene out = io::readScene(dir / "out.scene.json");
     ASSERT_TRUE(out.placements[0].mirror.has_value());
     if (!partnerHere) {
-      EXPECT_EQ(out.placements[0].mirror->plane, "auto");
+      EXPECT_EQ(out.placements[0].mirror->plane, scene::MirrorPlaneKind::Auto);
       EXPECT_NE(theirs.find("principal plane"), std::string::npos) << theirs;
       continue;
     }
     // The given plane mirrors the anchor onto the point clicked: the partner is cut there.
-    EXPECT_EQ(out.placements[0].mirror->plane, "given");
+    EXPECT_EQ(out.placements[0].mirror->plane, scene::MirrorPlaneKind::Given);
     const surface::Mesh base = io::readMesh(test::examplePath("cgal_bull.obj"));
     const Vec3 anchor = app::anchorPoint(base, *out.placements[0].anchor.surface);
     const scene::MirrorPlane plane{out.placements[0].mirror->point, glm::normalize(out.placements[0].mirror->normal), "", 0};

@@ -98,7 +98,7 @@ TEST(ViewerStrokes, DrawnLineAndBoundaryBecomeStripAndBoundaryPlacements) {
   ASSERT_EQ(out.placements.size(), 2u) << "the cancelled stroke placed nothing";
   const scene::Placement& bars = out.placements[0];
   EXPECT_EQ(bars.pattern, "crescent-bars");
-  EXPECT_EQ(bars.region.mode, "strip");
+  EXPECT_EQ(bars.region.mode, scene::RegionMode::Strip);
   EXPECT_NEAR(bars.region.width, 0.11, 2e-3);
   ASSERT_EQ(bars.region.curve.size(), line.size());
   for (std::size_t k = 0; k < line.size(); ++k) {
@@ -107,7 +107,7 @@ TEST(ViewerStrokes, DrawnLineAndBoundaryBecomeStripAndBoundaryPlacements) {
   }
   const scene::Placement& fill = out.placements[1];
   EXPECT_EQ(fill.pattern, "crescent-region");
-  EXPECT_EQ(fill.region.mode, "boundary");
+  EXPECT_EQ(fill.region.mode, scene::RegionMode::Boundary);
   ASSERT_EQ(fill.region.boundary.size(), ring.size());
   for (std::size_t k = 0; k < ring.size(); ++k) {
     ASSERT_TRUE(fill.region.boundary[k].surface.has_value());
@@ -256,7 +256,7 @@ TEST(ViewerStrokes, OneStrokeFillsARegionFromASeedInsideOrLaysAStrip) {
   ASSERT_EQ(out.placements.size(), 2u);
   const scene::Placement& fill = out.placements[0];
   EXPECT_EQ(fill.pattern, "crescent-region");
-  EXPECT_EQ(fill.region.mode, "boundary");
+  EXPECT_EQ(fill.region.mode, scene::RegionMode::Boundary);
   ASSERT_GE(fill.region.boundary.size(), 8u) << "the drag's shape is kept";
   EXPECT_LE(fill.region.boundary.size(), 64u) << "simplified";
   // Every boundary point lies on what was drawn; the seed well inside it.
@@ -280,7 +280,7 @@ TEST(ViewerStrokes, OneStrokeFillsARegionFromASeedInsideOrLaysAStrip) {
   EXPECT_GT(nearRing(seed), 0.5 * radii.y);
   const scene::Placement& bars = out.placements[1];
   EXPECT_EQ(bars.pattern, "crescent-bars");
-  EXPECT_EQ(bars.region.mode, "strip");
+  EXPECT_EQ(bars.region.mode, scene::RegionMode::Strip);
   ASSERT_GE(bars.region.curve.size(), 2u);
   EXPECT_LT(glm::length(pixelOf(base, out.camera, bars.region.curve.front()) - line.front()), 4.0);
   EXPECT_LT(glm::length(pixelOf(base, out.camera, bars.region.curve.back()) - line.back()), 4.0);

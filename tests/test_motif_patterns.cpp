@@ -56,7 +56,7 @@ TEST(MotifPatterns, EachMotifCutIntoASheetRemovesItsClosedFormArea) {
   }
   // The crescent turns with theta: its bulge, at theta 90 straight up, at theta 0 to the right.
   pattern::PatternInput in;
-  in.values = {{"theta", 0}};
+  in.params = pattern::resolveParams("crescent", {{"theta", 0}});
   const geom2::Box2 right = geom2::bounds(pattern::buildPattern("crescent", in));
   EXPECT_GT(right.hi.x, 0.05);
   EXPECT_NEAR(right.lo.x, 0.0, 1e-9);  // the base on the y axis, centred on the anchor
@@ -69,7 +69,7 @@ TEST(MotifPatterns, TheSawtoothFollowsACentralLine) {
     const double a = kPi * (1 - i / 6.0);
     in.points.push_back({std::cos(a), std::sin(a)});
   }
-  in.values = {{"n_t", 7}, {"l_w", 0.1}, {"w_t", 0.08}, {"h_t", 0.12}};
+  in.params = pattern::resolveParams("sawtooth", {{"n_t", 7}, {"l_w", 0.1}, {"w_t", 0.08}, {"h_t", 0.12}});
   const geom2::PolygonSet along = pattern::buildPattern("sawtooth", in);
   ASSERT_EQ(along.size(), 1u);
   EXPECT_TRUE(along[0].holes.empty());
@@ -87,7 +87,7 @@ TEST(MotifPatterns, TheSawtoothFollowsACentralLine) {
   EXPECT_TRUE(inner > 1 - 0.05 - 1e-6 || outer < 1 + 0.05 + 1e-6) << inner << " " << outer;
   // Without points, the crescent back of Fig. 7.
   pattern::PatternInput plain;
-  plain.values = in.values;
+  plain.params = in.params;
   EXPECT_GT(std::abs(geom2::area(pattern::buildPattern("sawtooth", plain)) - geom2::area(along)), 1e-3);
 }
 
@@ -97,7 +97,7 @@ TEST(MotifPatterns, SawtoothFurAlongAStripDrawnOnTheCow) {
   fur.pattern = "sawtooth";
   fur.params = {{"l_w", 0.12}, {"n_t", 9}, {"w_t", 0.1}, {"h_t", 0.15}};
   fur.scale = 0.1;
-  fur.region.mode = "strip";
+  fur.region.mode = scene::RegionMode::Strip;
   fur.region.width = 0.09;
   fur.region.curve = test::cowBack(cow);
   fur.anchor = fur.region.curve.front();
@@ -106,7 +106,7 @@ TEST(MotifPatterns, SawtoothFurAlongAStripDrawnOnTheCow) {
   scene::resolveSurfaceCurves(cow, doc);
   scene::Engine engine(cow);
   ASSERT_NO_THROW(engine.update(doc, {*fur.anchor.surface}));
-  ASSERT_TRUE(engine.status()[0].cut) << engine.status()[0].error;
+  ASSERT_TRUE(engine.status()[0].cut) << engine.status()[0].error();
   const scene::PlaceReport& r = engine.status()[0].report;
   EXPECT_EQ(r.patternLoops, 1u);  // the back and its teeth, one hole
   EXPECT_GE(r.areaRatio, 0.67);

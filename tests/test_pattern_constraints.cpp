@@ -19,10 +19,10 @@ namespace {
 
 bool builds(const std::string& id, const std::string& name, double v) {
   pattern::PatternInput in;
-  in.values[name] = v;
   std::vector<std::string> warnings;
   in.warnings = &warnings;
   try {
+    in.params = pattern::resolveParams(pattern::patternInfo(id), {{name, v}});
     return !pattern::buildPattern(id, in).empty();
   } catch (const Error&) {
     return false;
@@ -61,12 +61,12 @@ TEST(PatternConstraints, TheRulesAreTheOnesTheBuildChecks) {
   ASSERT_FALSE(eye.constraints.empty());
   EXPECT_NE(eye.constraints[1].find("w_e >= gap + l_w"), std::string::npos);
   pattern::PatternInput in;
-  in.values = {{"w_e", 0.2}, {"gap", 0.05}, {"l_w", 0.16}};
+  in.params = pattern::resolveParams(eye, {{"w_e", 0.2}, {"gap", 0.05}, {"l_w", 0.16}});
   EXPECT_THROW((void)pattern::buildPattern("eye2", in), Error);
-  in.values["l_w"] = 0.14;  // w_e = gap + l_w + 0.01
+  in.params = pattern::resolveParams(eye, {{"w_e", 0.2}, {"gap", 0.05}, {"l_w", 0.14}});  // w_e = gap + l_w + 0.01
   EXPECT_NO_THROW((void)pattern::buildPattern("eye2", in));
   // mouth: gap < w_m / 2.
-  in.values = {{"w_m", 0.4}, {"gap", 0.2}};
+  in.params = pattern::resolveParams(pattern::patternInfo("mouth"), {{"w_m", 0.4}, {"gap", 0.2}});
   EXPECT_THROW((void)pattern::buildPattern("mouth", in), Error);
 }
 

@@ -31,6 +31,7 @@
 #include "io/scene_json.h"
 #include "pattern/pattern_registry.h"
 #include "scene/place_pattern.h"
+#include "scene/validate.h"
 #include "surface/primitives.h"
 #include "test_support.h"
 
@@ -141,12 +142,12 @@ TEST(ViewerPanels, TheEditorsSlidersComeFromTheParameterSchema) {
   EXPECT_DOUBLE_EQ(placed[0].hi, 10.0);
   EXPECT_EQ(placed[1].label, "rotation");
   EXPECT_EQ(placed[2].label, "region k");
-  for (const char* drawn : {"strip", "boundary"}) {
+  for (const scene::RegionMode drawn : {scene::RegionMode::Strip, scene::RegionMode::Boundary}) {
     scene::Placement q = p;
     q.region.mode = drawn;
     const auto fields = app::placementFields(q, 0.5);
     EXPECT_TRUE(std::none_of(fields.begin(), fields.end(), [](const auto& f) { return f.label == "region k"; }))
-        << drawn << ": k does not size a drawn region, no slider offers it";
+        << scene::toString(drawn) << ": k does not size a drawn region, no slider offers it";
   }
   app::applyField(p, placed[1], 42);
   app::applyField(p, placed[2], 2.5);
@@ -159,7 +160,7 @@ TEST(ViewerPanels, TheEditorsSlidersComeFromTheParameterSchema) {
   // The mirror planes offered, and back.
   for (int k = 0; k < app::kMirrorChoiceCount; ++k) EXPECT_EQ(app::mirrorChoice(app::mirrorOfChoice(k)), k);
   scene::MirrorSpec given;
-  given.plane = "given";
+  given.plane = scene::MirrorPlaneKind::Given;
   EXPECT_EQ(app::mirrorChoice(given), 4);
 }
 
@@ -622,7 +623,7 @@ TEST(ViewerPanels, TheReadoutOfACutHasItsFiguresAndWarnings) {
   std::snprintf(buf, sizeof buf, "(k = %.3g)", st.report.k);
   EXPECT_NE(lines[0].text.find(buf), std::string::npos) << lines[0].text;
   scene::RegionSpec strip;
-  strip.mode = "strip";
+  strip.mode = scene::RegionMode::Strip;
   strip.width = 0.07;
   big.k = 1;
   const auto along = app::reportLines(big, strip);
@@ -630,7 +631,7 @@ TEST(ViewerPanels, TheReadoutOfACutHasItsFiguresAndWarnings) {
   for (const auto& l : along) EXPECT_EQ(l.text.find("reach"), std::string::npos) << l.text;
   EXPECT_EQ(along[3].text, "chart " + big.chartMethod);
   scene::RegionSpec inside;
-  inside.mode = "boundary";
+  inside.mode = scene::RegionMode::Boundary;
   EXPECT_NE(app::reportLines(big, inside)[0].text.find("faces (inside the drawn boundary)"), std::string::npos);
   app::Readout drawn;
   drawn.regionFaces = 12;
@@ -666,7 +667,7 @@ TEST(ViewerPanels, SlidersOfferOnlyValuesThePatternAccepts) {
           const double v = f.integer ? f.lo + k : std::lerp(f.lo, f.hi, double(k) / (n - 1));
           scene::Placement q = p;
           app::applyField(q, f, v);
-          pattern::PatternInput in = scene::patternInputFor(q, {});
+          pattern::PatternInput in = scene::patternInputFor(scene::validate(q));
           std::vector<std::string> warnings;
           in.warnings = &warnings;
           EXPECT_NO_THROW((void)pattern::buildPattern(q.pattern, in)) << f.label << " = " << v;
@@ -689,7 +690,7 @@ TEST(ViewerPanels, SlidersOfferOnlyValuesThePatternAccepts) {
   EXPECT_GT(we->lo, pattern::findParam(pattern::patternInfo("eye1"), "w_e")->minValue);
   scene::Placement refused = eye;
   refused.params["w_e"] = 0.99 * we->lo;  // just below what the slider offers
-  EXPECT_THROW((void)pattern::buildPattern("eye1", scene::patternInputFor(refused, {})), Error);
+  EXPECT_THROW((void)pattern::buildPattern("eye1", scene::patternInputFor(scene::validate(refused))), Error);
   // A value refused as it is says so (the schema's range, marked).
   eye.params = {{"l_w", 0.3}, {"w_e", 0.1}};  // w_e too small for the crescents
   const app::AcceptedRanges none = app::acceptedRanges(eye);

@@ -55,7 +55,7 @@ std::vector<EditorField> paramFields(const scene::Placement& p, const pattern::P
                                      const AcceptedRanges* accepted) {
   const pattern::ParamValues values = [&] {
     try {
-      return pattern::resolveParams(info, p.params);
+      return pattern::resolveParams(info, p.params).values();
     } catch (const Error&) {
       return pattern::defaultParams(info);
     }
@@ -123,7 +123,7 @@ std::vector<EditorField> placementFields(const scene::Placement& p, double s0) {
        "counter-clockwise on screen (Shift+wheel, Shift+drag)"},
   };
   // k sizes a circle region only: a strip has its width, a boundary its outline.
-  if (p.region.mode == "circle")
+  if (p.region.mode == scene::RegionMode::Circle)
     fields.push_back({T::RegionK, "region k", p.region.k, 1.0, 5.0, false, false, "%.2f x radius", "pattern radii",
                       true, "surface region radius T = k x pattern radius (paper 4.1)"});
   return fields;
@@ -147,21 +147,21 @@ void applyField(scene::Placement& p, const EditorField& f, double value) {
 }
 
 int mirrorChoice(const scene::MirrorSpec& m) {
-  if (m.plane == "given") return 4;
-  return m.plane == "auto" ? 0 : 1 + m.axis;
+  if (m.plane == scene::MirrorPlaneKind::Given) return 4;
+  return m.plane == scene::MirrorPlaneKind::Auto ? 0 : 1 + m.axis;
 }
 
 scene::MirrorSpec mirrorOfChoice(int k, const std::optional<scene::MirrorPlane>& from) {
   scene::MirrorSpec m;
   if (k == 4) {
-    m.plane = "given";
+    m.plane = scene::MirrorPlaneKind::Given;
     if (from) {
       m.point = from->point;
       m.normal = from->normal;
     }
     return m;
   }
-  m.plane = k == 0 ? "auto" : "principal";
+  m.plane = k == 0 ? scene::MirrorPlaneKind::Auto : scene::MirrorPlaneKind::Principal;
   m.axis = std::max(0, k - 1);
   return m;
 }
@@ -171,7 +171,7 @@ std::optional<scene::MirrorSpec> planeBetween(const Vec3& a, const Vec3& b) {
   const double len = glm::length(d);
   if (!(len > 0)) return std::nullopt;
   scene::MirrorSpec m;
-  m.plane = "given";
+  m.plane = scene::MirrorPlaneKind::Given;
   m.point = 0.5 * (a + b);
   m.normal = d / len;
   return m;

@@ -42,13 +42,13 @@ void drawFields(EditContext& ctx, const std::vector<EditorField>& fields, Widget
 // The region: a circle's mode (the only one a click makes), or the drawn region with a strip's
 // width and, for the next placement, the button that starts drawing it (paper §4.2).
 void drawRegion(EditContext& ctx, StrokeTool& stroke, WidgetRects& rects, bool editing, EditorEdit& e) {
-  const std::string drawn = drawnRegionOf(e.value.pattern);
-  if (drawn.empty()) return;  // a circle about the anchor: its k is the region
-  ImGui::Text("region: %s (drawn on the model)", drawn.c_str());
-  if (drawn == "strip") drawFields(ctx, {stripWidthField(e.value, ctx.modelDiagonal())}, rects, e);
+  const scene::RegionMode drawn = drawnRegionOf(e.value.pattern);
+  if (drawn == scene::RegionMode::Circle) return;  // a circle about the anchor: its k is the region
+  ImGui::Text("region: %s (drawn on the model)", std::string(scene::toString(drawn)).c_str());
+  if (drawn == scene::RegionMode::Strip) drawFields(ctx, {stripWidthField(e.value, ctx.modelDiagonal())}, rects, e);
   if (!editing) {
     ImGui::PushTextWrapPos();
-    ImGui::TextDisabled(drawn == "strip" ? "drag along the model to draw its line (one stroke)"
+    ImGui::TextDisabled(drawn == scene::RegionMode::Strip ? "drag along the model to draw its line (one stroke)"
                                          : "drag around a region of the model to fill it (one stroke)");
     ImGui::PopTextWrapPos();
     if (ImGui::Button(stroke.active() ? "drawing... (Enter, Esc)" : "draw by points (D)")) stroke.start(ctx);

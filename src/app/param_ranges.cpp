@@ -4,6 +4,7 @@
 #include "pattern/pattern_registry.h"
 #include "pattern/svg_pattern.h"
 #include "scene/place_pattern.h"
+#include "scene/validate.h"
 
 namespace jz::app {
 namespace {
@@ -22,7 +23,7 @@ AcceptedRanges acceptedRanges(const scene::Placement& p) {
   if (p.pattern == pattern::kSvgPatternId) return out;
   pattern::PatternInput input;
   try {
-    input = scene::patternInputFor(p, {});
+    input = scene::patternInputFor(scene::validate(p));
   } catch (const Error& e) {
     if (!e.isUserError()) throw;
     return out;  // given values out of the schema's range: nothing to offer within

@@ -41,14 +41,14 @@ void drawLines(const std::vector<ReadoutLine>& lines) {
 
 std::string regionWords(const scene::RegionSpec& region, double k) {
   // As `jianzhi apply` says it: a circle's factor, a strip's width, or the drawn boundary.
-  if (region.mode == "strip") return format("strip %.3g wide", k * region.width);
-  if (region.mode == "boundary") return "inside the drawn boundary";
+  if (region.mode == scene::RegionMode::Strip) return format("strip %.3g wide", k * region.width);
+  if (region.mode == scene::RegionMode::Boundary) return "inside the drawn boundary";
   return format("k = %.3g", k);
 }
 
 std::vector<ReadoutLine> readoutLines(const Readout& r, bool warnCoverage, const scene::RegionSpec& region) {
   std::vector<ReadoutLine> lines = {
-      {region.mode == "circle" ? format("region: %zu faces, k = %.2f", r.regionFaces, r.k)
+      {region.mode == scene::RegionMode::Circle ? format("region: %zu faces, k = %.2f", r.regionFaces, r.k)
                                : format("region: %zu faces, %s", r.regionFaces, regionWords(region, r.k).c_str())},
       {format("angle s1/s2: max %.3f, mean %.3f", r.distortion.maxAngle, r.distortion.meanAngle)},
       {format("area s1*s2: %.3f .. %.3f", r.distortion.minArea, r.distortion.maxArea)},
@@ -67,7 +67,7 @@ std::vector<ReadoutLine> reportLines(const scene::PlaceReport& r, const scene::R
       {format("%shole %.3g x pattern area", who.c_str(), r.areaRatio)},
       {format("%slocal scale %.3g .. %.3g", who.c_str(), r.minScale, r.maxScale)},
       // The reach only for a circle: a drawn region's pattern follows the region, not a radius.
-      {region.mode == "circle" ? format("%sreach %.3g pattern radii, chart %s", who.c_str(), r.reach, r.chartMethod.c_str())
+      {region.mode == scene::RegionMode::Circle ? format("%sreach %.3g pattern radii, chart %s", who.c_str(), r.reach, r.chartMethod.c_str())
                                : format("%schart %s", who.c_str(), r.chartMethod.c_str())},
   };
   if (!r.note.empty()) lines.push_back({who + r.note});

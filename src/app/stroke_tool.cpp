@@ -165,7 +165,7 @@ Vec2 deepestInside(const std::vector<Vec2>& poly) {
 
 bool StrokeTool::dragDraws(const EditContext& ctx) {
   try {
-    return !drawnRegionOf(ctx.next.pattern).empty();
+    return drawnRegionOf(ctx.next.pattern) != scene::RegionMode::Circle;
   } catch (const Error&) {
     return false;
   }
@@ -176,7 +176,7 @@ void StrokeTool::beginFreehand(EditContext& ctx, const Pick& hit, const Vec2& fr
   ctx.selected.reset();
   reset();
   ctx.session().setDraft(std::nullopt);
-  kind_ = drawnRegionOf(ctx.next.pattern) == "strip" ? Kind::Strip : Kind::Boundary;
+  kind_ = drawnRegionOf(ctx.next.pattern) == scene::RegionMode::Strip ? Kind::Strip : Kind::Boundary;
   freehand_ = true;
   points_.push_back(hit.base);
   world_.push_back(anchorPoint(ctx.session().base(), hit.base));
@@ -231,7 +231,7 @@ void StrokeTool::endFreehand(EditContext& ctx, ScreenPicker& picker) {
   p.region.curve.clear();
   p.region.boundary.clear();
   if (strip) {
-    p.region.mode = "strip";
+    p.region.mode = scene::RegionMode::Strip;
     p.anchor.surface = points.front();
     for (const auto& a : points) p.region.curve.push_back({std::nullopt, a});
     if (!(p.region.width > 0)) p.region.width = 0.05 * ctx.modelDiagonal();
@@ -245,25 +245,25 @@ void StrokeTool::endFreehand(EditContext& ctx, ScreenPicker& picker) {
     session.setMessage("the inside of the boundary drawn is not on the model: draw it around a part of the model");
     return;
   }
-  p.region.mode = "boundary";
+  p.region.mode = scene::RegionMode::Boundary;
   p.anchor.surface = seed->base;
   for (const auto& a : points) p.region.boundary.push_back({std::nullopt, a});
   place(ctx, std::move(p), "in the boundary drawn (" + std::to_string(points.size()) + " points)");
 }
 
-std::string drawnRegionOf(const std::string& id) {
+scene::RegionMode drawnRegionOf(const std::string& id) {
   const pattern::PatternInfo& info = pattern::patternInfo(id);
-  if (info.followsCurve()) return "strip";
-  if (info.needsRegion) return "boundary";
-  return "";
+  if (info.followsCurve()) return scene::RegionMode::Strip;
+  if (info.needsRegion) return scene::RegionMode::Boundary;
+  return scene::RegionMode::Circle;
 }
 
 void StrokeTool::start(EditContext& ctx) {
   ctx.finishGestures();
   ctx.selected.reset();
   EditSession& session = ctx.session();
-  const std::string mode = drawnRegionOf(ctx.next.pattern);
-  if (mode.empty()) {
+  const scene::RegionMode mode = drawnRegionOf(ctx.next.pattern);
+  if (mode == scene::RegionMode::Circle) {
     session.setMessage("'" + ctx.next.pattern +
                        "' is not drawn: pick " +
                        pattern::patternList([](const pattern::PatternInfo& i) { return i.followsCurve(); }) +
@@ -273,8 +273,8 @@ void StrokeTool::start(EditContext& ctx) {
   }
   reset();
   session.setDraft(std::nullopt);
-  kind_ = mode == "strip" ? Kind::Strip : Kind::Boundary;
-  session.setMessage(mode == "strip" ? "drawing a central line: click points along it, Enter to finish, Esc to cancel"
+  kind_ = mode == scene::RegionMode::Strip ? Kind::Strip : Kind::Boundary;
+  session.setMessage(mode == scene::RegionMode::Strip ? "drawing a central line: click points along it, Enter to finish, Esc to cancel"
                                      : "drawing a boundary: click points around the region, Enter to close it, Esc to cancel");
 }
 
@@ -293,7 +293,7 @@ void StrokeTool::click(EditContext& ctx, const Pick& hit) {
     scene::Placement p = ctx.next;
     p.anchor = {};
     p.anchor.surface = hit.base;
-    p.region.mode = "boundary";
+    p.region.mode = scene::RegionMode::Boundary;
     p.region.curve.clear();
     p.region.boundary.clear();
     for (const auto& a : points_) p.region.boundary.push_back({std::nullopt, a});
@@ -326,7 +326,7 @@ void StrokeTool::finish(EditContext& ctx) {
   scene::Placement p = ctx.next;
   p.anchor = {};
   p.anchor.surface = points_.front();  // where the curve is looked up
-  p.region.mode = "strip";
+  p.region.mode = scene::RegionMode::Strip;
   p.region.boundary.clear();
   p.region.curve.clear();
   for (const auto& a : points_) p.region.curve.push_back({std::nullopt, a});
@@ -348,12 +348,12 @@ std::optional<scene::Placement> StrokeTool::placement(EditContext& ctx) const {
   p.region.curve.clear();
   p.region.boundary.clear();
   if (strip) {
-    p.region.mode = "strip";
+    p.region.mode = scene::RegionMode::Strip;
     p.anchor.surface = points_.front();
     for (const auto& a : points_) p.region.curve.push_back({std::nullopt, a});
     if (!(p.region.width > 0)) p.region.width = 0.05 * ctx.modelDiagonal();
   } else {
-    p.region.mode = "boundary";
+    p.region.mode = scene::RegionMode::Boundary;
     Vec3 c(0);
     for (const Vec3& w : world_) c += w;
     c /= double(world_.size());

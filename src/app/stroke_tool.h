@@ -16,9 +16,9 @@
 
 namespace jz::app {
 
-/// Which drawn region pattern `id` takes: "strip" (it follows a curve), "boundary" (it fills
-/// an outline), or "" (a circle about its anchor, nothing drawn).
-std::string drawnRegionOf(const std::string& id);
+/// Which drawn region pattern `id` takes: Strip (it follows a curve), Boundary (it fills an
+/// outline), or Circle (a circle about its anchor, nothing drawn).
+scene::RegionMode drawnRegionOf(const std::string& id);
 
 class StrokeTool {
  public:

@@ -84,7 +84,7 @@ std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, 
       if (!st.report.warnings.empty()) p["warnings"] = st.report.warnings;
     }
     if (!st.cut) {
-      p["error"] = {{"code", std::string(toString(st.errorCode))}, {"message", st.error}};
+      p["error"] = {{"code", std::string(toString(st.errorCode()))}, {"message", st.error()}};
       p["blocked_by"] = st.blockedBy;
     }
     j["placements"].push_back(std::move(p));
@@ -113,16 +113,16 @@ void printReports(const Applied& a) {
     std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): " << rep.patternLoops
               << " loops cut, region " << rep.regionFaces << " faces (";
     // What the region is: a circle's factor, a strip's width, or the drawn boundary.
-    if (region.mode == "strip")
+    if (region.mode == scene::RegionMode::Strip)
       std::cout << "strip " << rep.k * region.width << " wide";
-    else if (region.mode == "boundary")
+    else if (region.mode == scene::RegionMode::Boundary)
       std::cout << "inside the drawn boundary";
     else
       std::cout << "k = " << rep.k;
     std::cout << "), pattern area " << rep.patternArea;
     const auto old = std::cout.precision(3);  // the chart's figures (scene/chart_policy.h)
     std::cout << ", hole " << rep.areaRatio << " x pattern area, local scale " << rep.minScale << ".." << rep.maxScale;
-    if (region.mode == "circle") std::cout << ", reach " << rep.reach << " R";  // a drawn region's pattern follows it
+    if (region.mode == scene::RegionMode::Circle) std::cout << ", reach " << rep.reach << " R";  // a drawn region's pattern follows it
     std::cout << ", chart " << rep.chartMethod;
     std::cout.precision(old);
     if (!rep.note.empty()) std::cout << "; " << rep.note;

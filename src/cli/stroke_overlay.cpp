@@ -46,8 +46,8 @@ StrokeMarks strokeMarks(const scene::ExpandedScene& x, const surface::Mesh& base
   StrokeMarks m;
   for (std::size_t i = 0; i < x.scene.placements.size(); ++i) {
     const scene::RegionSpec& r = x.scene.placements[i].region;
-    if (r.mode == "strip" && r.samples.size() >= 2) m.curves.push_back(r.samples);
-    if (r.mode == "boundary" && r.samples.size() >= 3) m.loops.push_back(r.samples);
+    if (r.mode == scene::RegionMode::Strip && r.samples.size() >= 2) m.curves.push_back(r.samples);
+    if (r.mode == scene::RegionMode::Boundary && r.samples.size() >= 3) m.loops.push_back(r.samples);
     if (i < x.anchors.size()) {
       const scene::SurfaceAnchor& a = x.anchors[i];
       if (a.face >= 0 && std::size_t(a.face) < base.faceCount()) m.anchors.push_back(base.pointAt(a.face, a.bary));

@@ -10,10 +10,10 @@ namespace {
 
 bool builds(const PatternInfo& info, const std::string& name, double value, bool integer) {
   PatternInput in;
-  in.values[name] = integer ? std::round(value) : value;
   std::vector<std::string> warnings;
   in.warnings = &warnings;
   try {
+    in.params = resolveParams(info, {{name, integer ? std::round(value) : value}});
     return !buildPattern(info.id, in).empty();
   } catch (const Error& e) {
     if (e.code() == ErrorCode::Internal) throw;

@@ -17,8 +17,14 @@ std::vector<ValueRange> acceptedValues(std::string_view id, const PatternInput& 
   PatternInput in = input;
   std::vector<std::string> warnings;  // params.check = 1: findings are not refusals
   in.warnings = &warnings;
+  // The parameters the caller gave stay given; name is given too, at each probe.
+  ParamValues given;
+  if (input.params.pattern() == info.id)
+    for (const auto& [k, x] : input.params.values())
+      if (input.params.given(k)) given[k] = x;
   auto accepted = [&](double v) {
-    in.values[spec->name] = v;
+    given[spec->name] = v;
+    in.params = resolveParams(info, given);  // v is within the schema's range
     try {
       (void)buildPattern(id, in);
       return true;

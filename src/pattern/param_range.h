@@ -21,7 +21,7 @@ struct ValueRange {
 };
 
 /// The values of parameter `name` of pattern id that buildPattern(id, input) accepts, with
-/// input.values giving the other parameters: sorted, disjoint ranges whose ends are accepted
+/// input.params giving the other parameters: sorted, disjoint ranges whose ends are accepted
 /// values (each found within 1e-4 of the schema's range of a change to refused), empty when
 /// none is. samples: points probed across the range (a count: each whole number, up to 200).
 /// Throws jz::Error for an unknown pattern or parameter.
