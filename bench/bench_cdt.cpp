@@ -30,6 +30,7 @@
 #include <random>
 
 #include "bench_meshes.h"
+#include "bench_scenes.h"
 #include "core/error.h"
 #include "geom2/cdt.h"
 #include "io/mesh_io.h"
@@ -43,39 +44,6 @@ using namespace jz;
 
 std::map<std::string, double> g_ms;  // "input/method" -> CPU ms per iteration
 
-// CPU milliseconds of this thread (on a shared machine the wall clock counts others' work).
-double cpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
-}
-
-surface::Mesh sphere(std::size_t faces) {
-  const TriangleSoup s = bench::icosphere(faces);
-  std::vector<Vec3> p(s.positions.begin(), s.positions.end());
-  std::vector<std::array<int, 3>> t;
-  for (const auto& q : s.triangles) t.push_back({int(q.x), int(q.y), int(q.z)});
-  return surface::Mesh::fromTriangles(p, t);
-}
-
-surface::FaceId topFace(const surface::Mesh& m) {
-  surface::FaceId best = 0;
-  double bd = 1e300;
-  for (std::size_t f = 0; f < m.faceCount(); ++f) {
-    const auto p = m.facePositions(surface::FaceId(f));
-    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - Vec3(0.013, 0.021, 1));
-    if (d < bd) bd = d, best = surface::FaceId(f);
-  }
-  return best;
-}
-
-scene::Placement circular(double radius) {
-  scene::Placement p;
-  p.pattern = "circular";
-  pattern::PatternInput in;
-  p.scale = radius / geom2::radiusAboutOrigin(pattern::buildPattern("circular", in));
-  return p;
-}
 
 std::optional<geom2::CdtInput> bandInput(const surface::Mesh& m, const scene::Placement& p,
                                          const scene::SurfaceAnchor& a) {
@@ -94,9 +62,9 @@ const std::vector<geom2::CdtInput>& inputs(const std::string& name) {
   if (!v.empty()) return v;
   if (name.rfind("region1200/", 0) == 0 || name.rfind("footprint/", 0) == 0) {
     const std::size_t faces = std::stoul(name.substr(name.find('/') + 1));
-    const surface::Mesh m = sphere(faces);
+    const surface::Mesh m = bench::sphereMesh(faces);
     const double radius = name[0] == 'r' ? std::sqrt(4.0 * 1200 / double(faces)) / 1.5 : 0.45;
-    if (auto in = bandInput(m, circular(radius), {topFace(m), Vec3(1.0 / 3)})) v.push_back(std::move(*in));
+    if (auto in = bandInput(m, bench::circularOfRadius(radius), {bench::topFace(m), Vec3(1.0 / 3)})) v.push_back(std::move(*in));
   } else if (name == "bunny30") {
     const auto path = bench::sharedMesh("cgal_bunny00.obj");
     if (!path) return v;
@@ -163,7 +131,7 @@ void BM_Cdt(benchmark::State& state, const std::string& input, const std::string
   }
   double total = 0;
   for (auto _ : state) {
-    const double t0 = cpuMs();
+    const double t0 = bench::cpuMs();
     std::size_t faces = 0;
     for (std::size_t i = 0; i < ins.size(); ++i) {
       const auto& in = ins[i];
@@ -174,7 +142,7 @@ void BM_Cdt(benchmark::State& state, const std::string& input, const std::string
       else if (method == "epick_points") faces += epickPoints(splitPoints[i]);
     }
     benchmark::DoNotOptimize(faces);
-    const double dt = cpuMs() - t0;
+    const double dt = bench::cpuMs() - t0;
     total += dt;
     state.SetIterationTime(dt / 1000);
   }

@@ -50,40 +50,6 @@ std::map<std::string, double> g_ms;   // name -> mean wall ms per iteration, for
 std::map<std::string, double> g_cpu;  // name -> mean CPU ms per iteration
 std::string g_manifoldNote;           // why Manifold's column is missing, if it is
 
-// CPU milliseconds of this thread.
-double cpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
-}
-
-surface::Mesh sphere(std::size_t faces) {
-  const TriangleSoup s = bench::icosphere(faces);
-  std::vector<Vec3> p(s.positions.begin(), s.positions.end());
-  std::vector<std::array<int, 3>> t;
-  for (const auto& q : s.triangles) t.push_back({int(q.x), int(q.y), int(q.z)});
-  return surface::Mesh::fromTriangles(p, t);
-}
-
-surface::FaceId topFace(const surface::Mesh& m) {
-  surface::FaceId best = 0;
-  double bd = 1e300;
-  for (std::size_t f = 0; f < m.faceCount(); ++f) {
-    const auto p = m.facePositions(surface::FaceId(f));
-    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - Vec3(0.013, 0.021, 1));
-    if (d < bd) bd = d, best = surface::FaceId(f);
-  }
-  return best;
-}
-
-scene::Placement circular(double radius) {
-  scene::Placement p;
-  p.pattern = "circular";
-  pattern::PatternInput in;
-  const double r1 = geom2::radiusAboutOrigin(pattern::buildPattern("circular", in));
-  p.scale = radius / r1;
-  return p;
-}
 
 // The placement's polygons in model units (what the chart holds at the anchor).
 geom2::PolygonSet patternAt(const scene::Placement& p) {
@@ -163,16 +129,16 @@ void cutWithEngine(benchmark::State& state, const std::string& name, const surfa
   one.camera.eye = {0, 0, 5};
   none.camera = one.camera;
   one.placements = {p};
-  const std::vector<scene::SurfaceAnchor> anchor{{topFace(m), Vec3(1.0 / 3)}};
+  const std::vector<scene::SurfaceAnchor> anchor{{bench::topFace(m), Vec3(1.0 / 3)}};
   double ms = 0, cpu = 0;
   std::size_t regionFaces = 0;
   scene::StageTimes stages;
   double kUsed = 0;
   std::size_t band = 0, patternVertices = 0;
   for (auto _ : state) {
-    const double c0 = cpuMs();
+    const double c0 = bench::cpuMs();
     const auto st = engine.update(one, anchor);
-    cpu += cpuMs() - c0;
+    cpu += bench::cpuMs() - c0;
     ms += st.ms;
     state.SetIterationTime(st.ms / 1000);
     regionFaces = engine.status()[0].report.regionFaces;
@@ -200,22 +166,22 @@ void cutWithEngine(benchmark::State& state, const std::string& name, const surfa
 
 void BM_FootprintJianzhi(benchmark::State& state, std::size_t faces) {
   static std::map<std::size_t, surface::Mesh> meshes;
-  if (!meshes.count(faces)) meshes[faces] = sphere(faces);
-  cutWithEngine(state, "footprint_jz/" + std::to_string(faces), meshes[faces], circular(0.45));
+  if (!meshes.count(faces)) meshes[faces] = bench::sphereMesh(faces);
+  cutWithEngine(state, "footprint_jz/" + std::to_string(faces), meshes[faces], bench::circularOfRadius(0.45));
 }
 
 void BM_FootprintCgal(benchmark::State& state, std::size_t faces) {
-  const SM base = toSurfaceMesh(sphere(faces));
-  const SM tool = prisms(patternAt(circular(0.45)));
+  const SM base = toSurfaceMesh(bench::sphereMesh(faces));
+  const SM tool = prisms(patternAt(bench::circularOfRadius(0.45)));
   double ms = 0, cpu = 0;
   for (auto _ : state) {
     state.PauseTiming();
     SM a = base, b = tool, out;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpuMs();
+    const double c0 = bench::cpuMs();
     const bool ok = PMP::corefine_and_compute_difference(a, b, out);
-    cpu += cpuMs() - c0;
+    cpu += bench::cpuMs() - c0;
     const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ms += dt;
     state.SetIterationTime(dt / 1000);
@@ -256,8 +222,8 @@ void BM_FootprintManifold(benchmark::State& state, std::size_t faces) {
                                      ("jz_bench_manifold_" + std::to_string(faces) + ".bin");
   {
     std::ofstream f(file, std::ios::binary);
-    writeMesh(f, toSurfaceMesh(sphere(faces)));
-    writeMesh(f, prisms(patternAt(circular(0.45))));
+    writeMesh(f, toSurfaceMesh(bench::sphereMesh(faces)));
+    writeMesh(f, prisms(patternAt(bench::circularOfRadius(0.45))));
   }
   const int reps = faces >= 1000000 ? 3 : 5;
   std::string json;
@@ -300,9 +266,9 @@ void BM_FootprintManifold(benchmark::State& state, std::size_t faces) {
 // The pattern scaled so its k = 1.5 region holds about 1.2k faces on every mesh.
 void BM_FixedRegion(benchmark::State& state, std::size_t faces) {
   static std::map<std::size_t, surface::Mesh> meshes;
-  if (!meshes.count(faces)) meshes[faces] = sphere(faces);
+  if (!meshes.count(faces)) meshes[faces] = bench::sphereMesh(faces);
   const double regionRadius = std::sqrt(4.0 * 1200 / double(faces));
-  cutWithEngine(state, "region/" + std::to_string(faces), meshes[faces], circular(regionRadius / 1.5));
+  cutWithEngine(state, "region/" + std::to_string(faces), meshes[faces], bench::circularOfRadius(regionRadius / 1.5));
 }
 
 
@@ -328,9 +294,9 @@ void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures,
   o.keepGoing = true;
   o.keepFailures = keepFailures;
   scene::Engine engine(*bunny, o);
-  const double first0 = cpuMs();
+  const double first0 = bench::cpuMs();
   const double firstMs = engine.update(s, anchors).ms;
-  g_cpu[name + "/first"] = cpuMs() - first0;
+  g_cpu[name + "/first"] = bench::cpuMs() - first0;
   g_ms[name + "/first"] = firstMs;
   state.counters["first_update_ms"] = firstMs;
   state.counters["first_update_cpu_ms"] = g_cpu[name + "/first"];
@@ -357,9 +323,9 @@ void bunnyEdits(benchmark::State& state, std::size_t failing, bool keepFailures,
         default: t.placements[i].rotationDeg += 10; break;
       }
       if (t.placements[i].pattern == "eye1" && e % 3 == 2) t.placements[i].params["l_w"] = 0.12;
-      const double c0 = cpuMs();
+      const double c0 = bench::cpuMs();
       const auto st = engine.update(t, a);
-      cpus.push_back(cpuMs() - c0);
+      cpus.push_back(bench::cpuMs() - c0);
       times.push_back(st.ms);
       recut += st.recut;
       failedKept += st.failedKept;
@@ -396,10 +362,10 @@ void BM_BunnyScene50(benchmark::State& state) {
   double ms = 0, cpu = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpuMs();
+    const double c0 = bench::cpuMs();
     scene::Engine engine(*bunny);
     engine.update(s, anchors);
-    cpu += cpuMs() - c0;
+    cpu += bench::cpuMs() - c0;
     const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ms += dt;
     state.SetIterationTime(dt / 1000);

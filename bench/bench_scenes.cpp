@@ -1,13 +1,49 @@
 #include "bench_scenes.h"
 
+#include <ctime>
 #include <optional>
 #include <string>
 
 #include "bench_meshes.h"
+#include "geom2/polygon.h"
 #include "io/mesh_io.h"
+#include "pattern/pattern_registry.h"
 #include "scene/engine.h"
 
 namespace jz::bench {
+
+double cpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
+surface::Mesh sphereMesh(std::size_t faces) {
+  const TriangleSoup s = icosphere(faces);
+  std::vector<Vec3> p(s.positions.begin(), s.positions.end());
+  std::vector<std::array<int, 3>> t;
+  for (const auto& q : s.triangles) t.push_back({int(q.x), int(q.y), int(q.z)});
+  return surface::Mesh::fromTriangles(p, t);
+}
+
+surface::FaceId topFace(const surface::Mesh& m) {
+  surface::FaceId best = 0;
+  double bd = 1e300;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) {
+    const auto p = m.facePositions(surface::FaceId(f));
+    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - Vec3(0.013, 0.021, 1));
+    if (d < bd) bd = d, best = surface::FaceId(f);
+  }
+  return best;
+}
+
+scene::Placement circularOfRadius(double radius) {
+  scene::Placement p;
+  p.pattern = "circular";
+  pattern::PatternInput in;
+  p.scale = radius / geom2::radiusAboutOrigin(pattern::buildPattern("circular", in));
+  return p;
+}
 
 const surface::Mesh* bunnyMesh() {
   static const std::optional<surface::Mesh> m = []() -> std::optional<surface::Mesh> {

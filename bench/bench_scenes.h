@@ -1,5 +1,5 @@
 #pragma once
-// Scenes for the benchmarks on the 75k-face bunny (JZ_SHARED_MESHES/cgal_bunny00.obj): random
+// Scenes for the benchmarks: a circular pattern on icospheres of a chosen size, and on the 75k-face bunny (JZ_SHARED_MESHES/cgal_bunny00.obj): random
 // placements that cut, and placements that cannot be cut after their regions grow. The same
 // seeds give the same scenes in every benchmark program.
 #include <random>
@@ -9,6 +9,18 @@
 #include "surface/mesh.h"
 
 namespace jz::bench {
+
+/// CPU milliseconds of the calling thread (on a shared machine the wall clock counts others' work).
+double cpuMs();
+
+/// bench::icosphere(faces) as a mesh.
+surface::Mesh sphereMesh(std::size_t faces);
+
+/// The face of the unit sphere nearest (0.013, 0.021, 1): the anchor of the sphere benchmarks.
+surface::FaceId topFace(const surface::Mesh& m);
+
+/// A `circular` placement (default parameters) scaled to the given radius in model units.
+scene::Placement circularOfRadius(double radius);
 
 /// The bunny, loaded once; nullptr where JZ_SHARED_MESHES does not hold it (benchmarks skip).
 const surface::Mesh* bunnyMesh();
