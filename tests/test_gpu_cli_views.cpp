@@ -40,7 +40,7 @@ surface::Mesh sheet() { return surface::makeGrid(24, 2.0); }
 
 }  // namespace
 
-// Issue 26.1: the camera `render --view front` prints, pasted into a scene whose eye track
+// The camera `render --view front` prints, pasted into a scene whose eye track
 // moves in to a third of the distance, still draws the whole sphere (no warning); the same
 // scene with the old near plane (the framing distance minus 1.5 radii) is warned about at the
 // frame where the eye came close, named; without near and far the planes are fitted.
@@ -112,7 +112,7 @@ TEST(CliViews, PrintedCamerasHoldTheModelAndClippingIsWarnedAbout) {
   EXPECT_NE(r2.output.find("warning: the model crosses the camera's near plane"), std::string::npos) << r2.output;
 }
 
-// Issue 26.2: many pixels in one run, a paste-ready "points" list of surface points that
+// Many pixels in one run, a paste-ready "points" list of surface points that
 // lie on the picked triangles; a scene file gives its mesh and camera.
 TEST(CliViews, PickReadsManyPixelsAndTakesASceneFile) {
   Dir d("views-pick");
@@ -165,7 +165,7 @@ TEST(CliViews, PickReadsManyPixelsAndTakesASceneFile) {
   EXPECT_NE(one.output.find("anchor {\"barycentric\""), std::string::npos) << one.output;
 }
 
-// Issue 26.2 and 26.5: a boundary drawn at its own camera (the scene camera sees the sheet
+// A boundary drawn at its own camera (the scene camera sees the sheet
 // from the side of its edge, where it could not be drawn) cuts where that camera saw it;
 // --show-strokes draws the boundary over the image.
 TEST(CliViews, ABoundaryDrawnAtItsOwnCameraCutsAndIsShown) {
