@@ -4,12 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 
 #include "core/error.h"
 #include "param/arap.h"
 #include "param/chart_frame.h"
+#include "param/embedding_problem.h"
 #include "param/lscm.h"
 #include "param/tutte.h"
 #include "trim/cut_pattern.h"
@@ -45,22 +47,10 @@ struct Candidate {
   std::size_t regionFaces = 0;
   param::PatternDistortion distortion;
   std::string problem;  // not an embedding, or the pattern does not fit
+  bool embedded = false;  // the chart passed param::embeddingProblem
   bool measured = false;
+  int memoSlot = -1;      // a chart of the smaller region: its slot in ChartMemo (derived charts)
 };
-
-// The checks the cut relies on: no flipped triangle (ignoring faces of no 3D area), no border
-// crossing, no branch point.
-std::string embeddingProblem(const surface::Mesh& mesh, const param::Chart& chart, double diag) {
-  std::size_t folded = 0;
-  for (std::size_t i = 0; i < chart.faces.size(); ++i)
-    if (!(chart.signedArea(i) > 0) && mesh.faceArea(chart.faces[i]) > 1e-12 * diag * diag) ++folded;
-  if (folded > 0) return "its chart folds over (" + std::to_string(folded) + " flipped triangles)";
-  if (const std::size_t c = chart.borderCrossings(); c > 0)
-    return "its chart overlaps itself (" + std::to_string(c) + " border crossings)";
-  if (const std::size_t b = chart.branchVertices(); b > 0)
-    return "its chart wraps around itself (" + std::to_string(b) + " branch points)";
-  return {};
-}
 
 // Score of an allowed chart: how far the hole's area is from the pattern's (log scale).
 double score(const Candidate& c) { return std::abs(std::log(c.distortion.areaRatio)); }
@@ -70,8 +60,10 @@ class Chooser {
   Chooser(const surface::Mesh& mesh, const ChartRequest& r)
       : mesh_(mesh), r_(r), loops_(loopsOf(*r.pattern)), diag_(r.diagonal > 0 ? r.diagonal : mesh.bounds().diagonal()) {}
 
+  // embedded: chart is a similar copy (moved, turned, scaled) of a chart that passed the
+  // embedding check, which a similarity keeps; only the fit and the figures are measured.
   Candidate evaluate(param::Chart chart, std::string method, std::size_t regionFaces,
-                     bool keepScale = false, double scaleRadius = 0) const {
+                     bool keepScale = false, double scaleRadius = 0, bool embedded = false) const {
     auto t0 = Clock::now();
     const std::size_t anchorIndex = std::size_t(
         std::find(chart.faces.begin(), chart.faces.end(), r_.anchorFace) - chart.faces.begin());
@@ -85,7 +77,8 @@ class Chooser {
     c.scale = param::normalizeChart(mesh_, chart, param::ChartAnchor{anchorIndex, r_.anchorBary}, frame).scale;
     chartMs += msSince(t0);
     t0 = Clock::now();
-    c.problem = embeddingProblem(mesh_, chart, diag_);
+    if (!embedded) c.problem = param::embeddingProblem(mesh_, chart, diag_);
+    c.embedded = c.problem.empty();
     if (c.problem.empty()) c.problem = trim::patternFitProblem(chart, *r_.pattern, r_.clearance);
     if (c.problem.empty()) {
       c.distortion = param::patternDistortion(mesh_, chart, loops_, r_.centre);
@@ -208,7 +201,8 @@ class Chooser {
     }
     out.push_back(evaluate(chart, "tutte+arap" + what, faces.size()));
     if (good(out.back())) return;
-    out.push_back(evaluate(std::move(chart), "tutte+arap" + what + ", its own scale", faces.size(), true));
+    const bool embedded = out.back().embedded;
+    out.push_back(evaluate(std::move(chart), "tutte+arap" + what + ", its own scale", faces.size(), true, 0, embedded));
   }
 
  private:
@@ -226,6 +220,10 @@ struct ChartMemo::Impl {
   int planar = -1;  // -1: not asked yet
   bool charted = false;
   std::vector<Candidate> candidates;  // the smaller region's, none of them good
+  // What the policy derives from those (the same at every growth step): by memoSlot, the
+  // chart scaled over the pattern (slots candidates.size() + i) and each one calibrated.
+  std::map<int, Candidate> scaled;
+  std::map<int, std::optional<Candidate>> calibrated;
   bool isPlanar(const surface::Mesh& mesh) {
     if (planar < 0) planar = surface::regionTopology(mesh, small).isPlanar() ? 1 : 0;
     return planar == 1;
@@ -337,6 +335,7 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
       }
       chooser.tutteArap(small.faces, ", smaller region", tried);
       if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
+      for (std::size_t i = first; i < tried.size(); ++i) tried[i].memoSlot = int(i - first);
       m.candidates.assign(tried.begin() + std::ptrdiff_t(first), tried.end());
       m.charted = true;
     }
@@ -348,12 +347,25 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
   // pattern's radius instead of at the anchor (a chart that squeezes or stretches the
   // anchor's neighbourhood otherwise scales the whole pattern by that), then the allowed one
   // closest to the pattern's area (first on ties).
+  // The smaller region's derived charts come from the memo after the first growth step.
+  const int smallSlots = int(m.candidates.size());
   for (std::size_t i = 0, n = tried.size(); i < n; ++i) {
     if (!tried[i].measured) continue;
+    const int slot = tried[i].memoSlot;
+    if (slot >= 0) {
+      if (const auto it = m.scaled.find(slot); it != m.scaled.end()) {
+        tried.push_back(it->second);
+        continue;
+      }
+    }
     param::Chart copy = tried[i].chart;
     const std::string method = tried[i].method + ", scaled over the pattern";
     const std::size_t faces = tried[i].regionFaces;
-    tried.push_back(chooser.evaluate(std::move(copy), method, faces, false, request.patternRadius));
+    tried.push_back(chooser.evaluate(std::move(copy), method, faces, false, request.patternRadius, true));
+    if (slot >= 0) {
+      tried.back().memoSlot = smallSlots + slot;
+      m.scaled.emplace(slot, tried.back());
+    }
   }
   // The allowed one closest to the pattern's area (first on ties).
   auto closest = [&](std::size_t from, std::size_t to) {
@@ -368,8 +380,16 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
   // of those in the good band the one that distorts the pattern's shape least (smallest
   // spread of the local scale), else the one closest to the pattern's area.
   const std::size_t uncalibrated = tried.size();
-  for (std::size_t i = 0; i < uncalibrated; ++i)
-    if (std::optional<Candidate> c = chooser.calibrated(tried[i])) tried.push_back(std::move(*c));
+  for (std::size_t i = 0; i < uncalibrated; ++i) {
+    const int slot = tried[i].memoSlot;
+    auto it = slot >= 0 ? m.calibrated.find(slot) : m.calibrated.end();
+    if (slot >= 0 && it == m.calibrated.end()) it = m.calibrated.emplace(slot, chooser.calibrated(tried[i])).first;
+    if (slot >= 0) {
+      if (it->second) tried.push_back(*it->second);
+    } else if (std::optional<Candidate> c = chooser.calibrated(tried[i])) {
+      tried.push_back(std::move(*c));
+    }
+  }
   auto spread = [](const Candidate& c) { return c.distortion.maxScale / c.distortion.minScale; };
   std::size_t cal = tried.size();
   for (std::size_t i = uncalibrated; i < tried.size(); ++i) {

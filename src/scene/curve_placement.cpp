@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "param/chart_frame.h"
+#include "param/embedding_problem.h"
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
 #include "scene/validate.h"
@@ -42,21 +43,6 @@ decltype(auto) timed(const PlaceOptions& options, double StageTimes::*m, F&& f) 
 // Chart point -> pattern units (undo the placement's scale and rotation).
 Vec2 toPattern(const Vec2& c, const Placement& p) {
   return rotate2(c, -glm::radians(p.rotationDeg)) / p.scale;
-}
-
-std::string chartProblem(const surface::Mesh& mesh, const param::Chart& chart) {
-  double area = 0;
-  for (surface::FaceId f : chart.faces) area += mesh.faceArea(f);
-  const double tiny = 1e-12 * area;
-  std::size_t folded = 0;
-  for (std::size_t i = 0; i < chart.faces.size(); ++i)
-    if (!(chart.signedArea(i) > 0) && mesh.faceArea(chart.faces[i]) > tiny) ++folded;
-  if (folded > 0) return "its chart folds over (" + std::to_string(folded) + " flipped triangles)";
-  if (const std::size_t c = chart.borderCrossings(); c > 0)
-    return "its chart overlaps itself (" + std::to_string(c) + " border crossings)";
-  if (const std::size_t b = chart.branchVertices(); b > 0)
-    return "its chart wraps around itself (" + std::to_string(b) + " branch points)";
-  return {};
 }
 
 void checkTopology(const surface::Mesh& mesh, const surface::Region& region, const Placement& p,
@@ -171,7 +157,7 @@ void layOut(PreparedPlacement& result, const Placement& p, const pattern::Patter
   result.report.patternArea = geom2::area(result.patternInChart);
 }
 
-PreparedPlacement prepareStrip(const surface::Mesh& mesh, const ValidPlacement& v, const SurfaceAnchor& anchor,
+PreparedPlacement prepareStrip(const surface::Mesh& mesh, double diag, const ValidPlacement& v, const SurfaceAnchor& anchor,
                                const PlaceOptions& options, std::vector<surface::FaceId>& visited) {
   const Placement& p = v.placement();
   if (p.region.samples.size() < 2)
@@ -203,7 +189,7 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const ValidPlacement& 
     timed(options, &StageTimes::region, [&] { checkTopology(mesh, region, p, false); });
     PlaceReport rep;
     param::Chart chart = timed(options, &StageTimes::lscm, [&] { return flatten(mesh, region, mid, options, rep); });
-    if (lastProblem = timed(options, &StageTimes::fit, [&] { return chartProblem(mesh, chart); }); !lastProblem.empty())
+    if (lastProblem = timed(options, &StageTimes::fit, [&] { return param::embeddingProblem(mesh, chart, diag); }); !lastProblem.empty())
       continue;
     // The central line: the curve's image in the chart.
     std::vector<Vec2> line;
@@ -240,7 +226,7 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const ValidPlacement& 
                                                 fmt(width / 1.25) + ": " + lastProblem);
 }
 
-PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const ValidPlacement& v, const SurfaceAnchor& anchor,
+PreparedPlacement prepareBoundary(const surface::Mesh& mesh, double diag, const ValidPlacement& v, const SurfaceAnchor& anchor,
                                   const PlaceOptions& options, std::vector<surface::FaceId>& visited) {
   const Placement& p = v.placement();
   if (p.region.samples.size() < 3)
@@ -261,7 +247,7 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const ValidPlacemen
   const surface::SurfacePoint seed{anchor.face, anchor.bary,
                                    mesh.pointAt(anchor.face, anchor.bary)};
   param::Chart chart = timed(options, &StageTimes::lscm, [&] { return flatten(mesh, br.region, seed, options, rep); });
-  if (const std::string problem = timed(options, &StageTimes::fit, [&] { return chartProblem(mesh, chart); });
+  if (const std::string problem = timed(options, &StageTimes::fit, [&] { return param::embeddingProblem(mesh, chart, diag); });
       !problem.empty())
     throw Error(ErrorCode::PatternDoesNotFit, "the region inside the boundary cannot be flattened: " + problem +
                                                   "; draw a smaller or flatter region");
@@ -300,7 +286,7 @@ PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const ValidPlacemen
 
 // The circle of §4.1 grown by geodesic distance (same growth steps and checks as the
 // Euclidean one in place_pattern.cpp).
-PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const ValidPlacement& v,
+PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, double diag, const ValidPlacement& v,
                                         const SurfaceAnchor& anchor, const PlaceOptions& options,
                                         std::vector<surface::FaceId>& visited) {
   const Placement& p = v.placement();
@@ -336,7 +322,7 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const ValidPl
     timed(options, &StageTimes::region, [&] { checkTopology(mesh, region, p, false); });
     PlaceReport rep = result.report;
     param::Chart chart = timed(options, &StageTimes::lscm, [&] { return flatten(mesh, region, centre, options, rep); });
-    if (lastProblem = timed(options, &StageTimes::fit, [&] { return chartProblem(mesh, chart); }); !lastProblem.empty())
+    if (lastProblem = timed(options, &StageTimes::fit, [&] { return param::embeddingProblem(mesh, chart, diag); }); !lastProblem.empty())
       continue;
     if (lastProblem = timed(options, &StageTimes::fit,
                             [&] { return trim::patternFitProblem(chart, result.patternInChart, clearance); });
@@ -386,13 +372,14 @@ geom2::Loop chartOutline(const param::Chart& chart) {
 }
 
 PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const ValidPlacement& v,
-                                        const SurfaceAnchor& anchor, const PlaceOptions& options) {
+                                        const SurfaceAnchor& anchor, const PlaceOptions& options,
+                                        double modelDiagonal) {
   VisitedSink sink{options, {}};
   PreparedPlacement result;
   switch (v.placement().region.mode) {
-    case RegionMode::Strip: result = prepareStrip(mesh, v, anchor, options, sink.faces); break;
-    case RegionMode::Boundary: result = prepareBoundary(mesh, v, anchor, options, sink.faces); break;
-    case RegionMode::Circle: result = prepareGeodesicCircle(mesh, v, anchor, options, sink.faces); break;
+    case RegionMode::Strip: result = prepareStrip(mesh, modelDiagonal, v, anchor, options, sink.faces); break;
+    case RegionMode::Boundary: result = prepareBoundary(mesh, modelDiagonal, v, anchor, options, sink.faces); break;
+    case RegionMode::Circle: result = prepareGeodesicCircle(mesh, modelDiagonal, v, anchor, options, sink.faces); break;
   }
   result.visited = sink.finish();
   return result;

@@ -12,9 +12,11 @@ namespace jz::scene {
 /// What preparePlacement returns, for the placements whose ValidPlacement::drawnOrGeodesic()
 /// (preparePlacement checked the anchor's face). p.region.samples must hold the curve's
 /// resolved 3D samples (strip, boundary). Throws jz::Error like preparePlacement; never
-/// modifies mesh. result.visited lists every face read.
+/// modifies mesh. result.visited lists every face read. modelDiagonal: the mesh's bounding-box
+/// diagonal (param/embedding_problem.h).
 PreparedPlacement prepareCurvePlacement(const surface::Mesh& mesh, const ValidPlacement& p,
-                                        const SurfaceAnchor& anchor, const PlaceOptions& options);
+                                        const SurfaceAnchor& anchor, const PlaceOptions& options,
+                                        double modelDiagonal);
 
 /// The outline of a chart whose region is a disk: its border as one counter-clockwise loop.
 geom2::Loop chartOutline(const param::Chart& chart);

@@ -376,7 +376,7 @@ PreparedPlacement preparePlacement(const surface::Mesh& mesh, const ValidPlaceme
   checkRepresentable(v, input, glm::length(centre) + diag);
   // Strips, drawn boundaries and geodesic circles have their own path
   // (scene/curve_placement.h); the paper's Euclidean circle below is unchanged.
-  if (v.drawnOrGeodesic()) return prepareCurvePlacement(mesh, v, anchor, options);
+  if (v.drawnOrGeodesic()) return prepareCurvePlacement(mesh, v, anchor, options, diag);
   PreparedPlacement laidOut;
   layOutCirclePattern(v.placement(), input, options, laidOut);
   times.pattern += msSince(t0);
