@@ -5,6 +5,7 @@
 //   failures/scene      the first update of the 20-placement scene with the 3 in front of it,
 //                       against the 20 alone in the same run: the cost per failing placement is
 //                       the difference over 3, and the ratio says how much longer the click waits
+// Both in CPU time of the working thread (and wall clock).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -50,22 +51,29 @@ void BM_FailingAlone(benchmark::State& state) {
   const Scenes& s = scenes(*m);
   scene::EngineOptions o;
   o.keepGoing = true;
-  double total = 0, worst = 0;
+  double total = 0, worst = 0, cpu = 0, worstCpu = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < s.failing.placements.size(); ++i) {
       scene::Scene one;
       one.placements = {s.failing.placements[i]};
       scene::Engine engine(*m, o);
+      const double c0 = bench::cpuMs();
       const double ms = msOf([&] { engine.update(one, {s.failingAnchors[i]}); });
+      const double c = bench::cpuMs() - c0;
       if (engine.status()[0].cut) state.SkipWithError("a failing placement was cut");
       total += ms, worst = std::max(worst, ms);
+      cpu += c, worstCpu = std::max(worstCpu, c);
     }
   }
-  const double per = total / double(state.iterations() * s.failing.placements.size());
+  const double n = double(state.iterations() * s.failing.placements.size());
+  const double per = total / n;
   state.counters["per_failure_ms"] = per;
   state.counters["worst_ms"] = worst;
+  state.counters["per_failure_cpu_ms"] = cpu / n;
   g_ms["alone"] = per;
   g_ms["alone_worst"] = worst;
+  g_ms["alone_cpu"] = cpu / n;
+  g_ms["alone_worst_cpu"] = worstCpu;
 }
 
 void BM_FailingInScene(benchmark::State& state) {
@@ -78,18 +86,25 @@ void BM_FailingInScene(benchmark::State& state) {
   bothAnchors.insert(bothAnchors.end(), s.cuttingAnchors.begin(), s.cuttingAnchors.end());
   scene::EngineOptions o;
   o.keepGoing = true;
-  double plain = 0, with = 0;
+  double plain = 0, with = 0, plainCpu = 0, withCpu = 0;
   for (auto _ : state) {
     scene::Engine a(*m, o), b(*m, o);
+    double c0 = bench::cpuMs();
     plain += a.update(s.cutting, s.cuttingAnchors).ms;
+    plainCpu += bench::cpuMs() - c0;
+    c0 = bench::cpuMs();
     with += b.update(both, bothAnchors).ms;
+    withCpu += bench::cpuMs() - c0;
   }
   const double n = double(state.iterations());
   state.counters["without_ms"] = plain / n;
   state.counters["with_3_failing_ms"] = with / n;
   state.counters["per_failure_ms"] = (with - plain) / n / 3;
+  state.counters["per_failure_cpu_ms"] = (withCpu - plainCpu) / n / 3;
   g_ms["plain"] = plain / n;
   g_ms["with"] = with / n;
+  g_ms["plain_cpu"] = plainCpu / n;
+  g_ms["with_cpu"] = withCpu / n;
 }
 
 const int kRegistered = [] {
@@ -105,13 +120,16 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  // CPU of the working thread beside the wall clock: on a shared machine the wall clock
+  // counts others' work.
   if (g_ms.count("alone"))
     std::printf("\n== a placement that cannot be cut (bunny, 75k faces)\n"
-                "alone: refused after %.1f ms on average, %.1f ms at worst\n",
-                g_ms["alone"], g_ms["alone_worst"]);
+                "alone: refused after %.1f ms CPU on average, %.1f at worst (wall %.1f, %.1f)\n",
+                g_ms["alone_cpu"], g_ms["alone_worst_cpu"], g_ms["alone"], g_ms["alone_worst"]);
   if (g_ms.count("plain"))
-    std::printf("first update, 20 placements: %.1f ms; with 3 that cannot be cut in front: %.1f ms "
-                "(%.2fx, %.1f ms per failing placement)\n",
-                g_ms["plain"], g_ms["with"], g_ms["with"] / g_ms["plain"], (g_ms["with"] - g_ms["plain"]) / 3);
+    std::printf("first update, 20 placements: %.1f ms CPU; with 3 that cannot be cut in front: %.1f ms CPU "
+                "(%.2fx, %.1f ms CPU per failing placement; wall %.1f / %.1f ms)\n",
+                g_ms["plain_cpu"], g_ms["with_cpu"], g_ms["with_cpu"] / g_ms["plain_cpu"],
+                (g_ms["with_cpu"] - g_ms["plain_cpu"]) / 3, g_ms["plain"], g_ms["with"]);
   return 0;
 }

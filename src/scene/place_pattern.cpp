@@ -222,12 +222,21 @@ class CircleGrowth {
       std::optional<Grown> grown = grow(step, k);
       if (!grown) break;
       if (!enoughSurface(grown->region)) continue;
+      // Growth only adds faces: a region equal to the one charted last is charted the same
+      // way (deterministic) and refused the same way, so its choice is the last one again.
+      if (grown->region.faces == lastCharted_) {
+        if (stalled(lastMeasured_, lastRegionExcess_)) break;
+        continue;
+      }
       ChartChoice choice = chooseChart(mesh_, grown->region, grown->anchorIndex, request_);
       times_.lscm += choice.chartMs;
       times_.fit += choice.checkMs;
       if (choice.ok) return finish(std::move(choice), k, step);
       lastProblem_ = choice.problem;
-      if (stalled(choice)) break;
+      lastCharted_ = std::move(grown->region.faces);
+      lastMeasured_ = choice.measured;
+      lastRegionExcess_ = choice.regionExcess;
+      if (stalled(choice.measured, choice.regionExcess)) break;
     }
     throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p_.pattern +
                                                   "' does not fit its surface region even at k = " + fmt(triedK_) +
@@ -315,12 +324,12 @@ class CircleGrowth {
   // a larger region is tried only while it brings that down (or while the pattern did not
   // fit at all, which is what growing is for); a placement that cannot be cut then fails
   // after one or two regions, not after every chart of four. True: stop growing.
-  bool stalled(const ChartChoice& choice) {
-    if (!choice.measured) return false;
+  bool stalled(bool measured, double regionExcess) {
+    if (!measured) return false;
     // The charts growth changes (the given region's, not the smaller one's) came no closer
     // to the guarantee than last time: a yet larger region will not either.
-    if (choice.regionExcess < lastExcess_) {
-      lastExcess_ = choice.regionExcess;
+    if (regionExcess < lastExcess_) {
+      lastExcess_ = regionExcess;
       stalledSteps_ = 0;
       return false;
     }
@@ -356,6 +365,9 @@ class CircleGrowth {
   ChartRequest request_;
   ChartMemo memo_;
   std::string lastProblem_;
+  std::vector<surface::FaceId> lastCharted_;  // the last region charted (canonical order)
+  bool lastMeasured_ = false;                 // and what its choice found
+  double lastRegionExcess_ = std::numeric_limits<double>::infinity();
   double lastExcess_ = std::numeric_limits<double>::infinity();
   double triedK_ = 0;
   int stalledSteps_ = 0;  // growth steps in a row that did not come closer

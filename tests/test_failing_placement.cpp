@@ -1,0 +1,72 @@
+// A placement whose region grows (scene/place_pattern.cpp, §4.1's k times 1.5 per step): a
+// growth step whose region is the one charted last is not charted again (the same region is
+// refused the same way), but the growth goes on, so the refusal names the same cause and the
+// same k as charting every step would, and a placement that needs a larger region is still cut.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "io/mesh_io.h"
+#include "scene/place_pattern.h"
+#include "surface/region.h"
+#include "test_support.h"
+
+using namespace jz;
+
+namespace {
+
+scene::Placement placement(const char* pattern, double scale, double rotationDeg) {
+  scene::Placement p;
+  p.pattern = pattern;
+  p.scale = scale;
+  p.rotationDeg = rotationDeg;
+  return p;
+}
+
+std::vector<surface::FaceId> grown(const surface::Mesh& mesh, surface::FaceId seed, const Vec3& centre, double r) {
+  surface::Region region = surface::growCircularRegion(mesh, seed, centre, r);
+  surface::fillRegionHoles(mesh, region, std::max<std::size_t>(8, region.faces.size() / 8));
+  surface::sortCanonically(mesh, region.faces);
+  return region.faces;
+}
+
+}  // namespace
+
+TEST(FailingPlacement, ARegionThatStopsGrowingIsRefusedForWhatItsChartDoes) {
+  // A flower larger than the small open part of blobby it is anchored on: from k = 2.25 on the
+  // region is the whole part, and no chart of it holds the pattern.
+  const surface::Mesh blobby = io::readMesh(test::dataPath("cgal_blobby_3cc.obj"));
+  const scene::SurfaceAnchor anchor{493, Vec3(0.302080960245803, 0.25879821227863431, 0.43912082747556269)};
+  const scene::Placement p = placement("flower", 0.22055226189182012, 58.727567782625556);
+  // The pattern's radius, from the same pattern at a scale that cuts (radius goes with scale).
+  const scene::Placement tiny = placement("flower", 0.01, 58.727567782625556);
+  const double radius = scene::placePattern(blobby, tiny, anchor).report.patternRadius * p.scale / tiny.scale;
+  const Vec3 centre = blobby.pointAt(anchor.face, anchor.bary);
+  const auto at3 = grown(blobby, anchor.face, centre, 3.375 * radius);
+  ASSERT_EQ(at3, grown(blobby, anchor.face, centre, 5.0625 * radius)) << "the region grows: the test needs one that does not";
+  try {
+    scene::placePattern(blobby, p, anchor);
+    FAIL() << "cut";
+  } catch (const Error& e) {
+    const std::string why = e.what();
+    EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit) << why;
+    // Every growth step walked (the last k), and the cause first: the pattern is not inside.
+    EXPECT_NE(why.find("does not fit its surface region even at k = 5.0625: the pattern leaves its surface region"),
+              std::string::npos)
+        << why;
+  }
+}
+
+TEST(FailingPlacement, APlacementThatNeedsALargerRegionIsStillCut) {
+  // On the cow, a sawtooth whose regions at k = 1.5 and 2.25 fold or reach too far: cut at
+  // k = 3.375 through the chart the policy picks there, within the guarantee.
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  const scene::SurfaceAnchor anchor{371, Vec3(0.85108571243472397, 0.13607211248017848, 0.012842175085097551)};
+  const scene::PlaceResult r = scene::placePattern(cow, placement("sawtooth", 0.046961500586341527, 308.33851120434701), anchor);
+  EXPECT_DOUBLE_EQ(r.report.k, 3.375);
+  EXPECT_EQ(r.report.chartMethod, "lscm, scaled over the pattern");
+  const double removed = r.cut.removedArea / r.report.patternArea;
+  EXPECT_GE(removed, 0.67);
+  EXPECT_LE(removed, 1.5);
+}
