@@ -114,6 +114,7 @@ from jianzhi_blender import schema  # noqa: E402
 def edits(label, seed):
     """40 edits (the same ones for the same seed), each undone again by the end."""
     total, cut, engine, transfer, carried, cpu = [], [], [], [], [], []
+    evaluated, steps = [], {}
     edit_rng = random.Random(seed)
     bumped = {}  # placement -> (property, value before): each edit bumps one or puts it back
     uncut = 0
@@ -134,6 +135,10 @@ def edits(label, seed):
         dt = (time.perf_counter() - t0) * 1e3
         dc = (time.process_time() - c0) * 1e3
         t = document.live(obj).timings
+        # what the viewport does next: the depsgraph evaluates the changed mesh (and its modifiers)
+        e0 = time.perf_counter()
+        bpy.context.view_layer.update()
+        de = (time.perf_counter() - e0) * 1e3
         if os.environ.get("JZ_BENCH_VERBOSE"):
             print("JZ_BENCH edit", k, s.last_update, {key: round(x, 1) for key, x in t.items()},
                   [(j, st["error"]) for j, st in enumerate(s.status) if not st["cut"]])
@@ -146,6 +151,9 @@ def edits(label, seed):
         engine.append(t["engine"])
         transfer.append(t["transfer"])
         carried.append(t["attributes"])
+        evaluated.append(de)
+        for name, ms in list(t["steps"].items()) + [("doc", t["doc"]), ("status", t["status"])]:
+            steps.setdefault(name, []).append(ms)
     with document.suspended():
         for i, (prop, old) in bumped.items():
             setattr(jz.placements[i], prop, old)
@@ -158,6 +166,9 @@ def edits(label, seed):
     line(f"bunny edit{label}, transfer into Blender's mesh", transfer)
     if document.carry_attributes:
         line(f"bunny edit{label}, of which the attributes (UVs, groups, ...)", carried)
+    line(f"bunny edit{label}, then the depsgraph evaluation (view_layer.update)", evaluated)
+    print(f"JZ_BENCH bunny edit{label}, steps (median ms): " +
+          ", ".join(f"{name} {statistics.median(ms):.1f}" for name, ms in steps.items()))
     return total
 
 
@@ -169,10 +180,20 @@ document.rebuild(obj, force=True)
 print(f"JZ_BENCH bunny: first transfer, reading the base mesh's attributes once "
       f"(weights: one pass over the vertices) included: {(time.perf_counter() - t_carry) * 1e3:.1f} ms")
 runs = {False: [], True: []}
+profile = os.environ.get("JZ_BENCH_PROFILE")  # a cProfile of the edits, by own time
 for rep in range(2):
     for carry in (False, True):
         document.carry_attributes = carry
+        if profile and rep == 0:
+            import cProfile
+            import pstats
+            prof = cProfile.Profile()
+            prof.enable()
         runs[carry] += edits(" (attributes carried)" if carry else " (geometry only)", 11 + rep)
+        if profile and rep == 0:
+            prof.disable()
+            print(f"JZ_BENCH profile, carry_attributes={carry}:")
+            pstats.Stats(prof).sort_stats("tottime").print_stats(18)
 document.carry_attributes = True
 off, on = statistics.median(runs[False]), statistics.median(runs[True])
 print(f"JZ_BENCH bunny edit, attributes carried against geometry only: median {on:.1f} ms against {off:.1f} ms "

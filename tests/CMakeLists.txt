@@ -52,4 +52,8 @@ if(TARGET jianzhi_python)
            ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_addon.py ${JZ_BLENDER_ZIP} $<TARGET_FILE:jianzhi>)
   set_tests_properties(blender_addon PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 900
     ENVIRONMENT "JZ_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  add_test(NAME blender_tool COMMAND ${JZ_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender.py
+           ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_tool.py ${JZ_BLENDER_ZIP} $<TARGET_FILE:jianzhi>)
+  set_tests_properties(blender_tool PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "JZ_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()

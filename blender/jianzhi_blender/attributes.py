@@ -61,7 +61,7 @@ class BaseAttributes:
         self.tri_loops = _get(me.loop_triangles, "loops", nt, np.int32, 3)
         npoly = len(me.polygons)
         self.smooth = _get(me.polygons, "use_smooth", npoly, np.bool_)[self.tri_poly]
-        self.material = _get(me.polygons, "material_index", npoly, np.int32)[self.tri_poly]
+        self.material = _get(me.polygons, "material_index", npoly, np.int32)[self.tri_poly].astype(np.int16)
         nloops = len(me.loops)
         self.uvs = [(uv.name, _get(uv.data, "uv", nloops, np.float32, 2)) for uv in me.uv_layers]
         self.uv_active = me.uv_layers.active.name if me.uv_layers.active else None
@@ -74,7 +74,10 @@ class BaseAttributes:
                     a.domain not in ("POINT", "CORNER", "FACE")):
                 continue
             prop, dtype, width, _ = spec
-            values = _get(a.data, prop, len(a.data), dtype, width)
+            if a.data_type == "BYTE_COLOR" and len(a.data) and _bytes_raw():
+                values = _raw_bytes(a.data, len(a.data)).copy()  # the bytes themselves, mixed as sRGB
+            else:
+                values = _get(a.data, prop, len(a.data), dtype, width)
             if a.domain == "FACE":
                 values = values[self.tri_poly]
             self.attributes.append((a.name, a.domain, a.data_type, values))
@@ -149,9 +152,10 @@ def _mix(values, ids, w, interpolated):
     if not interpolated:
         return values[np.take_along_axis(ids, w.argmax(axis=1)[:, None], axis=1)[:, 0]]
     g = values[ids].astype(np.float64)
-    if g.ndim == 2:
-        return (w * g).sum(axis=1)
-    return np.einsum("rj,rjk->rk", w, g)
+    mixed = (w * g).sum(axis=1) if g.ndim == 2 else np.einsum("rj,rjk->rk", w, g)
+    if values.dtype == np.uint8:  # a byte colour's own bytes
+        return np.clip(np.rint(mixed), 0, 255).astype(np.uint8)
+    return mixed
 
 
 def _is_paper(me):
@@ -176,9 +180,54 @@ def _to_vertex_group(obj):
 
 def _new_attribute(me, name, data_type, domain, values):
     a = me.attributes.new(name, data_type, domain)
+    if data_type == "BYTE_COLOR" and values.dtype == np.uint8:
+        _raw_bytes(a.data, len(values))[:] = values
+        return a
     prop, dtype = _VALUES[data_type][:2]
     a.data.foreach_set(prop, np.ascontiguousarray(values, dtype).ravel())
     return a
+
+
+_byte_colours = None  # whether a byte colour's values lie as 4 bytes each (_bytes_raw)
+
+
+def _bytes_raw():
+    """Blender keeps a byte colour as 4 bytes per element (sRGB, 0-255), and foreach_get and
+    foreach_set convert each one to and from linear floats one item at a time (tens of ms for a
+    few 100k corners). Checked once on a small mesh: the element stride is 4 bytes and bytes
+    written in place read back through foreach_get as foreach_set's own bytes do. When anything
+    differs, False, and the floats go through foreach_set."""
+    global _byte_colours
+    if _byte_colours is not None:
+        return _byte_colours
+    _byte_colours = False
+    me = bpy.data.meshes.new("jianzhi byte colour probe")
+    try:
+        me.vertices.add(3)
+        a = me.attributes.new("probe", "BYTE_COLOR", "POINT")
+        if a.data[1].as_pointer() - a.data[0].as_pointer() != 4:
+            return False
+        values = np.array([0.0, 0.25, 0.5, 1.0, 1.0, 0.75, 0.02, 0.0, 0.6, 0.3, 0.1, 0.9], np.float32)
+        a.data.foreach_set("color", values)
+        raw = _raw_bytes(a.data, 3)
+        mine = raw.copy()
+        raw[:] = mine[::-1]  # in place, then back through Blender's conversion
+        back = np.empty(12, np.float32)
+        a.data.foreach_get("color", back)
+        expect = np.empty(12, np.float32)
+        raw[:] = mine
+        a.data.foreach_get("color", expect)
+        _byte_colours = bool(np.array_equal(back.reshape(3, 4), expect.reshape(3, 4)[::-1]) and
+                             np.allclose(expect, values, atol=1 / 255 + 1e-6))
+    finally:
+        bpy.data.meshes.remove(me)
+    return _byte_colours
+
+
+def _raw_bytes(data, count):
+    """count x 4 uint8 over the elements of a byte colour's data, in place (see _bytes_raw)."""
+    import ctypes
+    return np.ctypeslib.as_array((ctypes.c_uint8 * (4 * count)).from_address(data[0].as_pointer())).reshape(count, 4)
 
 
 def transfer(obj, me, base, base_vertices, base_triangles, s):
@@ -195,7 +244,7 @@ def transfer(obj, me, base, base_vertices, base_triangles, s):
 
     me.polygons.foreach_set("use_smooth", base.smooth[src])
     if not _is_paper(me):  # the paper look is one material (the rim modifier adds the gold)
-        me.polygons.foreach_set("material_index", base.material[src])
+        me.polygons.foreach_set("material_index", base.material[src])  # int16: Blender's own type, no per-item path
 
     # per vertex: a kept vertex is its base vertex; a new one is mixed at one of its corners
     # (the corners of a new vertex are all new)
@@ -208,7 +257,8 @@ def transfer(obj, me, base, base_vertices, base_triangles, s):
         new_ids = tri[cw.j[corner[new]]]
 
     def per_vertex(values, interpolated):
-        out = np.empty((n,) + values.shape[1:], np.float64 if interpolated else values.dtype)
+        exact = not interpolated or values.dtype == np.uint8
+        out = np.empty((n,) + values.shape[1:], values.dtype if exact else np.float64)
         out[kept] = values[vsrc[kept]]
         if len(new):
             out[new] = _mix(values, new_ids, new_w, interpolated)

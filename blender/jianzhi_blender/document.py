@@ -200,16 +200,17 @@ def _anchor(a):
 
 
 def placement_dict(p):
-    d = {"pattern": p.pattern,
-         "params": {q["name"]: getattr(p, schema.param_prop(p.pattern, q["name"]))
-                    for q in schema.params_of(p.pattern)},
+    pattern = p.pattern
+    d = {"pattern": pattern,
+         "params": {q["name"]: getattr(p, schema.param_prop(pattern, q["name"])) for q in schema.params_of(pattern)},
          "anchor": _anchor(p.anchor), "scale": float(p.scale), "rotation_deg": float(p.rotation_deg)}
     extra = json.loads(p.extra_json or "{}")
     region = dict(extra.pop("region", {}))
     if p.region_mode != "circle" or p.region_k != 1.5 or region:
         region["mode"] = p.region_mode
-        region["k"] = float(p.region_k)
-        if p.region_mode == "strip":
+        if p.region_mode == "circle":  # the scene reader takes k with a circle only
+            region["k"] = float(p.region_k)
+        elif p.region_mode == "strip":
             if p.region_width > 0:
                 region["width"] = float(p.region_width)
             region["curve"] = [_anchor(a) for a in p.curve]
@@ -331,7 +332,8 @@ def rebuild(obj, force=False):
         attributes.transfer(obj, me, lv.attributes, *base_arrays(obj), lv.session)
         carried[0] = (time.perf_counter() - c0) * 1e3
 
-    write_mesh(obj.data, lv.session, carry if carry_attributes else None)
+    steps = {}
+    write_mesh(obj.data, lv.session, carry if carry_attributes else None, steps)
     t3 = time.perf_counter()
     lv.key = key
     statuses = lv.session.status
@@ -344,11 +346,14 @@ def rebuild(obj, force=False):
         report = f"{cut} of {len(statuses)} placements cut"
         if jz.report != report:
             jz.report = report
-        scene_json = json.dumps(document(obj, mesh=obj.jianzhi.base_mesh.name), indent=1)
+        # compact: an indent would take json's Python encoder (some 10 ms for 20 placements)
+        scene_json = json.dumps({**doc, "mesh": jz.base_mesh.name}, sort_keys=True)
         if obj.get(SCENE_PROP) != scene_json:
             obj[SCENE_PROP] = scene_json
+    t4 = time.perf_counter()
     lv.timings = {"doc": (t1 - t0) * 1e3, "cut": (t2 - t1) * 1e3, "transfer": (t3 - t2) * 1e3,
-                  "attributes": carried[0], "engine": lv.session.last_update["ms"]}
+                  "attributes": carried[0], "engine": lv.session.last_update["ms"],
+                  "status": (t4 - t3) * 1e3, "steps": steps}
     return lv.timings
 
 
@@ -357,6 +362,20 @@ def _status_text(st):
         return "not cut: " + (st["error"] or "")
     r = st["report"]
     return f"cut: {r['loops']} loops, region {r['region_faces']} faces, area ratio {r['area_ratio']:.3f}, {r['chart']}"
+
+
+class _Steps:
+    """Times the steps of write_mesh into a dict (or nothing without one)."""
+
+    def __init__(self, into):
+        self.into = into
+        self.t = time.perf_counter()
+
+    def __call__(self, name):
+        if self.into is not None:
+            t = time.perf_counter()
+            self.into[name] = self.into.get(name, 0.0) + (t - self.t) * 1e3
+            self.t = t
 
 
 _ranges = {}
@@ -422,25 +441,31 @@ def _raw(collection, count, ints):
         count, ints)
 
 
-def write_mesh(me, s, carry=None):
+def write_mesh(me, s, carry=None, steps=None):
     """The session's cut mesh into Blender mesh me without a Python object per element, from
     Session.live_arrays (the live mesh as the engine holds it, no compaction): the vertices
     through foreach_set's buffer path (converted once to Blender's float32), the polygons
     likewise, and the loops and edges written into Blender's arrays where _raw_layout knows
     them, else through foreach_set and calc_edges. carry(me), when given, writes the rest (the
-    base mesh's attributes) before the one me.update()."""
+    base mesh's attributes) before the one me.update(). steps: a dict that gets each step's
+    milliseconds (for bench/blender_live.py)."""
+    clock = _Steps(steps)
     v, f, edges, corner_edges = s.live_arrays()
+    clock("live_arrays")
     n, m = len(v), len(f)
     me.clear_geometry()
+    clock("clear")
     me.vertices.add(n)
     me.loops.add(3 * m)
     me.polygons.add(m)
+    clock("add")
     me.vertices.foreach_set("co", v.astype(np.float32).ravel())
     starts, totals = _steps(m)
     me.polygons.foreach_set("loop_start", starts)
     if not bpy.types.MeshPolygon.bl_rna.properties["loop_total"].is_readonly:  # derived from loop_start in 4.0
         me.polygons.foreach_set("loop_total", totals)
     layout = _raw_layout() if m > 0 else None
+    clock("vertices_polygons")
     if layout is None:
         me.loops.foreach_set("vertex_index", f.ravel())
         if carry is not None:
@@ -454,9 +479,12 @@ def write_mesh(me, s, carry=None):
     raw_edges = _raw(me.edges, len(edges), 3)
     raw_edges[:, :2] = edges
     raw_edges[:, 2] = layout["edge_tail"]
+    clock("loops_edges")
     if carry is not None:
         carry(me)
+        clock("attributes")
     me.update()
+    clock("update")
 
 
 def all_objects():

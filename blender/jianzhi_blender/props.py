@@ -14,6 +14,9 @@ _previews = None
 def pattern_items(self, context):
     """The pattern menu: every pattern of the schema, with its thumbnail where one was packed."""
     global _previews
+    items = getattr(pattern_items, "cache", None)
+    if items is not None:  # Blender asks at every read of a placement's pattern
+        return items
     if _previews is None:
         _previews = bpy.utils.previews.new()
         for p in schema.PATTERNS:
@@ -134,3 +137,4 @@ def unregister():
     if _previews is not None:
         bpy.utils.previews.remove(_previews)
         _previews = None
+    pattern_items.cache = None  # its icons went with the previews

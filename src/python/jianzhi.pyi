@@ -39,6 +39,10 @@ def patterns() -> List[Dict[str, Any]]:
 def read_mesh(path: Union[str, os.PathLike]) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.int32]]:
     """A mesh file as jianzhi reads it: (vertices n x 3, faces m x 3), face i = the file's face i."""
 
+def pattern_outline(pattern: str, params: Optional[Dict[str, float]] = ...) -> List[npt.NDArray[np.float64]]:
+    """The pattern's motif loops (k x 2 each, pattern units, +y up), not united: what a tool draws
+    while placing. Raises InputError for patterns that need points or a region."""
+
 class Session:
     """A base mesh and the incremental engine cutting a document into it."""
     def __init__(self, scene: Scene, keep_going: bool = False) -> None: ...

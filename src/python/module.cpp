@@ -20,6 +20,7 @@
 #include "io/pattern_json.h"
 #include "io/png.h"
 #include "io/scene_json.h"
+#include "pattern/pattern_registry.h"
 #include "python/python_error.h"
 #include "python/scene_input.h"
 #include "python/session.h"
@@ -60,7 +61,7 @@ py::object frameOut(render::Frame f, const std::optional<std::filesystem::path>&
 Vec3 point3(const py::handle& p, const char* what) {
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
       py::module_::import("numpy").attr("asarray")(p));
-  if (!a || a.size() != 3) throw Error(ErrorCode::InvalidArgument, std::string(what) + ": must be 3 numbers");
+  if (!a || a.size() != 3) throw python::keyedError(ErrorCode::InvalidArgument, "", what, "must be 3 numbers");
   return {a.data()[0], a.data()[1], a.data()[2]};
 }
 
@@ -81,14 +82,14 @@ py::dict pick(const py::handle& scene, const py::handle& pixel) {
       xy = pixel.cast<std::vector<double>>();
     } catch (const py::cast_error&) {
     }
-    if (xy.size() != 2) throw Error(ErrorCode::InvalidArgument, in.origin + ": pixel: must be (x, y)");
+    if (xy.size() != 2) throw python::keyedError(ErrorCode::InvalidArgument, in.origin, "pixel", "must be (x, y)");
     const double x = xy[0], y = xy[1];
     char at[64];
     std::snprintf(at, sizeof at, "(%g, %g)", x, y);
     if (!(x >= 0 && y >= 0 && x < cam.width && y < cam.height))
-      throw Error(ErrorCode::InvalidArgument, in.origin + ": pixel: " + at + " is outside the camera's " +
-                                                  std::to_string(cam.width) + "x" + std::to_string(cam.height) +
-                                                  " viewport");
+      throw python::keyedError(ErrorCode::InvalidArgument, in.origin, "pixel",
+                               std::string(at) + " is outside the camera's " + std::to_string(cam.width) + "x" +
+                                   std::to_string(cam.height) + " viewport");
     // As `jianzhi pick`: the depth and triangle-ID readback under the pixel.
     render::LazyGpu gpu;
     gpu.renderer().upload(mesh.toSoup());
@@ -97,8 +98,8 @@ py::dict pick(const py::handle& scene, const py::handle& pixel) {
     const render::Frame f = gpu.renderer().render(cam, ropt);
     const auto hit = render::pickPixel(f, cam, int(x), int(y));
     if (!hit)
-      throw Error(ErrorCode::PixelOnBackground,
-                  in.origin + ": pixel " + at + " is on the background, not on the model");
+      throw python::keyedError(ErrorCode::PixelOnBackground, in.origin, "",
+                               std::string("pixel ") + at + " is on the background, not on the model");
     const auto p = mesh.facePositions(surface::FaceId(hit->triangle));
     Vec3 bary;
     surface::closestPointOnTriangle(hit->world, p[0], p[1], p[2], &bary);
@@ -128,26 +129,52 @@ py::tuple readMesh(const std::filesystem::path& path) {
   return py::make_tuple(v, f);
 }
 
-}  // namespace
+// The pattern's motif loops before composition (what the Blender tool draws while placing):
+// pattern units, +y screen up at the anchor.
+py::list patternOutline(const std::string& id, const py::handle& params) {
+  pattern::ParamValues given;
+  if (!params.is_none()) {
+    if (!py::isinstance<py::dict>(params))
+      throw python::keyedError(ErrorCode::InvalidArgument, "", "params", "must be a dict of parameter values");
+    for (auto item : py::reinterpret_borrow<py::dict>(params)) {
+      const std::string name = py::str(item.first).cast<std::string>();
+      try {
+        given[name] = item.second.cast<double>();
+      } catch (const py::cast_error&) {
+        throw python::keyedError(ErrorCode::InvalidArgument, "", "params." + name, "must be a number");
+      }
+    }
+  }
+  // The key each check is about, where the pattern library names none.
+  const auto keyed = [](const char* key, const auto& f) {
+    try {
+      return f();
+    } catch (Error& e) {
+      if (e.context().keyPath().empty()) e.atKey(key);
+      throw;
+    }
+  };
+  const pattern::PatternInfo& info = keyed("pattern", [&]() -> const pattern::PatternInfo& { return pattern::patternInfo(id); });
+  pattern::PatternInput in;
+  in.params = keyed("params", [&] { return pattern::resolveParams(info, given); });
+  const pattern::PatternBuild parts = keyed("pattern", [&] { return pattern::buildPatternParts(id, in); });
+  py::list out;
+  for (const geom2::Loop& loop : parts.loops) {
+    py::array_t<double> a({py::ssize_t(loop.size()), py::ssize_t(2)});
+    auto w = a.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      w(py::ssize_t(i), 0) = loop[i].x;
+      w(py::ssize_t(i), 1) = loop[i].y;
+    }
+    out.append(a);
+  }
+  return out;
+}
 
-PYBIND11_MODULE(jianzhi, m) {
-  m.doc() = R"(jianzhi: parametric Chinese paper-cut patterns cut into 3D meshes as real holes.
+using SessionClass = py::class_<Session>;
 
-The same library as the `jianzhi` command line and viewer. A scene is the path of a scene file
-or a dict in the scene file's format (README, "Scene files"); its "mesh" may be a path or
-{"vertices": V, "faces": F} with numpy arrays (float64 n x 3, int32/int64 m x 3).
-
-    import jianzhi
-    s = jianzhi.Session("examples/bull.scene.json")
-    s.vertices, s.faces          # the cut mesh (read-only numpy views)
-    doc["placements"][0]["scale"] = 1.2
-    s.update(doc)                # re-cuts only what the edit reaches
-
-Errors raise jianzhi.Error (InputError, EnvironmentFailure, InternalError) with the command
-line's message, the key path it names (e.key), and its class and exit status.)";
-  m.attr("__version__") = JZ_VERSION;
-  python::registerErrors(m);
-
+// The schema and mesh files.
+void bindLibrary(py::module_& m) {
   m.def(
       "patterns", [] { return fromJson(io::patternsJson()); },
       R"(The pattern schema: what `jianzhi patterns --json` prints.
@@ -162,12 +189,17 @@ arrays (float64 n x 3, int32 m x 3), the file's vertices in its order and one tr
 in its order (polygons fanned), so that face i is the face scene anchors call i.
 Raises InputError (ParseError, IoError) naming the file.)");
 
-  py::class_<Session>(m, "Session", R"(A base mesh and the incremental engine cutting a document into it.
+  m.def("pattern_outline", &patternOutline, py::arg("pattern"), py::arg("params") = py::none(),
+        R"(The pattern's motif loops before they are united: a list of k x 2 float64 arrays in
+pattern units (model units at scale 1), the anchor at the origin, +x screen right and +y screen
+up; loops may overlap. params: {name: value} (the schema's defaults for the rest). What a tool
+draws while placing, without cutting. Raises InputError for an unknown pattern or parameter, a
+value out of range, or a pattern that needs points or a region (crescent-bars, free-line, ...).)");
+}
 
-Session(scene, keep_going=False) reads the scene (path or dict) and its mesh and cuts every
-placement. Strict by default: the first placement that cannot be cut raises and nothing is
-made; keep_going=True cuts the others and reports it in status.)")
-      .def(py::init([](const py::handle& scene, bool keepGoing) { return std::make_unique<Session>(scene, keepGoing); }),
+// Making a session and bringing it to a new document.
+void bindSessionCut(SessionClass& cls) {
+  cls.def(py::init([](const py::handle& scene, bool keepGoing) { return std::make_unique<Session>(scene, keepGoing); }),
            py::arg("scene"), py::arg("keep_going") = false,
            R"(Reads scene (a scene file's path or a dict in its format) and cuts it.
 
@@ -187,8 +219,12 @@ must otherwise be the session's. Placements are matched by value: an edit of one
 undoes and re-cuts it and the later ones its cut reaches; the rest stay (the engine's cost,
 not a recompute). Strict mode: a placement that cannot be cut raises and the session stays as
 it was. keep_going: None keeps the session's mode; another value switches it (and costs one
-cut from scratch). Returns the statistics of last_update.)")
-      .def_property_readonly(
+cut from scratch). Returns the statistics of last_update.)");
+}
+
+// The cut mesh as numpy views.
+void bindSessionArrays(SessionClass& cls) {
+  cls.def_property_readonly(
           "vertices",
           [](Session& s) {
             const auto snap = s.snapshot();
@@ -269,8 +305,12 @@ the same snapshot): what carries a base face's attributes (UVs, smooth shading) 
             return python::readOnlyView(snap, snap->vertexSource.data(), snap->vertexCount(), 1);
           },
           R"(Per vertex of live_arrays' vertices, the base mesh vertex it is, or -1 for a vertex a cut
-made (int32, read-only view of the same snapshot).)")
-      .def_property_readonly("anchors", &Session::anchors,
+made (int32, read-only view of the same snapshot).)");
+}
+
+// What the last cut did, per placement.
+void bindSessionStatus(SessionClass& cls) {
+  cls.def_property_readonly("anchors", &Session::anchors,
                              R"(Per document placement its anchor on the base mesh as cut, {"face", "barycentric"}
 (pixel anchors resolved through the camera), or None.)")
       .def_property_readonly("status", &Session::status,
@@ -281,8 +321,12 @@ None when not cut, "partner_report" (a mirrored entry's partner) and "mirror_pla
       .def_property_readonly("last_update", &Session::lastUpdate,
                              R"(What the last cut did: {"undone", "recut", "kept", "failed_kept", "ms"}.)")
       .def_property_readonly("keep_going", &Session::keepGoing, "Whether placements that cannot be cut are skipped.")
-      .def("__len__", &Session::placementCount, "The number of placements of the document.")
-      .def("export", &Session::exportMesh, py::arg("path"), py::arg("thickness") = py::none(),
+      .def("__len__", &Session::placementCount, "The number of placements of the document.");
+}
+
+// Files, frames and points on the base mesh.
+void bindSessionOutputs(SessionClass& cls) {
+  cls.def("export", &Session::exportMesh, py::arg("path"), py::arg("thickness") = py::none(),
            R"(Writes the cut mesh to path by its extension: .obj, .ply, .gltf or .glb.
 
 thickness > 0 writes the solid paper shell of that thickness (model units); None takes the
@@ -309,10 +353,11 @@ path: a .png to write (returns None), or None: returns the frame as an (h, w, 4)
       .def(
           "anchor_point",
           [](const Session& s, const py::dict& anchor) {
-            if (!anchor.contains("face")) throw Error(ErrorCode::InvalidArgument, "anchor: needs \"face\"");
+            if (!anchor.contains("face")) throw python::keyedError(ErrorCode::InvalidArgument, "", "anchor", "needs \"face\"");
             const long face = anchor["face"].cast<long>();
             if (face < 0 || std::size_t(face) >= s.base().faceCount())
-              throw Error(ErrorCode::InvalidArgument, "anchor.face: " + std::to_string(face) + " is not a face of the base mesh");
+              throw python::keyedError(ErrorCode::InvalidArgument, "", "anchor.face",
+                                       std::to_string(face) + " is not a face of the base mesh");
             const Vec3 b = anchor.contains("barycentric") ? point3(anchor["barycentric"], "anchor.barycentric") : Vec3(1.0 / 3);
             const Vec3 p = s.base().pointAt(surface::FaceId(face), b);
             return py::make_tuple(p.x, p.y, p.z);
@@ -322,7 +367,10 @@ path: a .png to write (returns None), or None: returns the frame as an (h, w, 4)
 barycentric coordinates are relative to the face's corners in jianzhi's order, which may be a
 rotation of the order the mesh file lists them in: use this (or closest_anchor) rather than
 weighting the file's corners.)");
+}
 
+// Whole-scene functions, as the command line's pick and render.
+void bindSceneFunctions(py::module_& m) {
   m.def("pick", &pick, py::arg("scene"), py::arg("pixel"),
         R"(The surface point under pixel (x, y) of the scene's camera, as `jianzhi pick` finds it.
 
@@ -341,4 +389,36 @@ placement ({"face", "barycentric"}). Raises InputError on the background.)");
       R"(Cuts scene and renders it at its camera in its look, as `jianzhi render SCENE`.
 
 path: a .png to write (returns None), or None: returns an (h, w, 4) uint8 RGBA array.)");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(jianzhi, m) {
+  m.doc() = R"(jianzhi: parametric Chinese paper-cut patterns cut into 3D meshes as real holes.
+
+The same library as the `jianzhi` command line and viewer. A scene is the path of a scene file
+or a dict in the scene file's format (README, "Scene files"); its "mesh" may be a path or
+{"vertices": V, "faces": F} with numpy arrays (float64 n x 3, int32/int64 m x 3).
+
+    import jianzhi
+    s = jianzhi.Session("examples/bull.scene.json")
+    s.vertices, s.faces          # the cut mesh (read-only numpy views)
+    doc["placements"][0]["scale"] = 1.2
+    s.update(doc)                # re-cuts only what the edit reaches
+
+Errors raise jianzhi.Error (InputError, EnvironmentFailure, InternalError) with the command
+line's message, the key path it names (e.key), and its class and exit status.)";
+  m.attr("__version__") = JZ_VERSION;
+  python::registerErrors(m);
+  bindLibrary(m);
+  SessionClass cls(m, "Session", R"(A base mesh and the incremental engine cutting a document into it.
+
+Session(scene, keep_going=False) reads the scene (path or dict) and its mesh and cuts every
+placement. Strict by default: the first placement that cannot be cut raises and nothing is
+made; keep_going=True cuts the others and reports it in status.)");
+  bindSessionCut(cls);
+  bindSessionArrays(cls);
+  bindSessionStatus(cls);
+  bindSessionOutputs(cls);
+  bindSceneFunctions(m);
 }

@@ -2,8 +2,6 @@
 
 #include <pybind11/eval.h>
 
-#include <regex>
-
 #include "core/error.h"
 
 namespace py = pybind11;
@@ -62,23 +60,18 @@ void setPythonError(const Error& e, const std::string& origin) {
 }  // namespace
 
 std::optional<std::string> keyPathOf(const Error& e, const std::string& origin) {
-  if (origin.empty()) return std::nullopt;
   const ErrorContext& c = e.context();
-  if (c.origin == origin && !c.keyPath().empty()) return c.keyPath();
-  // Errors whose text names the key (the mesh arrays' checks): only messages that start with
-  // the origin name a key of it (others name a mesh or SVG file).
-  const std::string message = e.what();
-  if (message.rfind(origin + ": ", 0) != 0) return std::nullopt;
-  const std::string rest = message.substr(origin.size() + 2);
-  static const std::regex placement(R"(^placement (\d+)( \(mirror partner\))?[ :])");
-  std::smatch m;
-  if (std::regex_search(rest, m, placement)) return "placements[" + m[1].str() + "]";
-  const std::size_t colon = rest.find(": ");
-  if (colon == std::string::npos) return std::nullopt;
-  const std::string key = rest.substr(0, colon);
-  static const std::regex path(R"(^[A-Za-z_][A-Za-z0-9_]*(\[\d+\]|\.[A-Za-z_][A-Za-z0-9_]*)*$)");
-  if (!std::regex_match(key, path)) return std::nullopt;
+  const std::string key = c.keyPath();
+  if (key.empty()) return std::nullopt;
+  if (!c.origin.empty() && !origin.empty() && c.origin != origin) return std::nullopt;
   return key;
+}
+
+Error keyedError(ErrorCode code, const std::string& origin, const std::string& key, const std::string& message) {
+  ErrorContext where;
+  where.origin = origin;
+  where.key = key;
+  return Error(code, message, std::move(where));
 }
 
 void registerErrors(py::module_& m) {

@@ -11,11 +11,14 @@
 
 namespace jz::python {
 
-/// The key path an error of origin names: its context's (ErrorContext::keyPath, e.g.
-/// "placements[1].scale", or "placements[2]" for the engine's "placement 2 (eye1): ..."), else
-/// the one its message starts with after "ORIGIN: "; nullopt when it names none (or names
-/// another file: a mesh, an SVG design).
+/// The key path an error met while handling origin names: its context's (ErrorContext::keyPath,
+/// e.g. "placements[1].scale", or "placements[2]" for an engine error about placement 2);
+/// nullopt when it names none, or names a key of another file (a mesh, an SVG design).
 std::optional<std::string> keyPathOf(const Error& e, const std::string& origin);
+
+/// An error about the value at key (a key path of origin's document, or of a function's
+/// argument when origin is empty), its context filled as the scene reader fills it.
+Error keyedError(ErrorCode code, const std::string& origin, const std::string& key, const std::string& message);
 
 /// Defines the exception classes in m and registers the translator of jz::Error.
 void registerErrors(pybind11::module_& m);

@@ -20,10 +20,7 @@ namespace {
 constexpr const char* kArraysPlaceholder = "<arrays>";
 
 [[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
-  ErrorContext where;
-  where.origin = origin;
-  where.key = key;
-  throw Error(ErrorCode::InvalidArgument, what, std::move(where));
+  throw keyedError(ErrorCode::InvalidArgument, origin, key, what);
 }
 
 bool isPathLike(const py::handle& h) {
@@ -92,7 +89,7 @@ SceneInput readSceneInputAs(const py::handle& scene, bool meshRequired) {
   try {
     j = nlohmann::json::parse(toJsonText(shallow));
   } catch (const nlohmann::json::exception& e) {
-    throw Error(ErrorCode::InvalidArgument, in.origin + ": (top level): not a JSON document: " + e.what());
+    throw keyedError(ErrorCode::InvalidArgument, in.origin, "", std::string("(top level): not a JSON document: ") + e.what());
   }
   in.doc = io::sceneFromJson(j, in.origin);
   io::loadSvgDesigns(in.doc, in.sceneFile.parent_path(), in.origin);

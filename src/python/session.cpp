@@ -155,9 +155,9 @@ void Session::checkSameMesh(const SceneInput& in, const py::handle& scene) const
            std::equal(arrayFaces_.begin(), arrayFaces_.end(), f.data());
   }
   if (!same)
-    throw Error(ErrorCode::InvalidArgument,
-                in.origin + ": mesh: is not the session's base mesh (a Session cuts one mesh: leave \"mesh\" out "
-                            "of update(), or make a new Session for another mesh)");
+    throw keyedError(ErrorCode::InvalidArgument, in.origin, "mesh",
+                     "is not the session's base mesh (a Session cuts one mesh: leave \"mesh\" out "
+                     "of update(), or make a new Session for another mesh)");
 }
 
 void Session::update(const py::handle& scene, std::optional<bool> keepGoing) {
@@ -370,7 +370,7 @@ std::string Session::exportMesh(const std::filesystem::path& path, std::optional
 }
 
 std::vector<std::string> Session::exportCutSvgs(const std::filesystem::path& folder, double mmPerUnit) {
-  if (!(mmPerUnit > 0)) throw Error(ErrorCode::InvalidArgument, "mm_per_unit: must be > 0");
+  if (!(mmPerUnit > 0)) throw keyedError(ErrorCode::InvalidArgument, "", "mm_per_unit", "must be > 0");
   // As `jianzhi apply --svg`: per cut placement the pattern laid out in the chart made on the
   // base mesh at its anchor, and the chart's border.
   const scene::ExpandedScene& e = cutter_->expanded();

@@ -340,7 +340,7 @@ def test_render_and_pick_match_the_cli(bull, tmp_path):
 
 def test_docstrings_everywhere():
     assert jianzhi.__doc__ and jianzhi.Session.__doc__
-    for name in ("patterns", "read_mesh", "pick", "render"):
+    for name in ("patterns", "read_mesh", "pick", "render", "pattern_outline"):
         assert getattr(jianzhi, name).__doc__, name
     for name in ("update", "vertices", "faces", "face_source", "status", "export", "export_cut_svgs",
                  "render", "closest_anchor", "rim", "anchors", "live_arrays", "live_face_source",
@@ -351,3 +351,52 @@ def test_docstrings_everywhere():
     text = open(stub).read()
     for name in ("class Session", "def patterns", "def pick", "def render", "def read_mesh", "class InputError"):
         assert name in text
+
+
+def test_the_stub_names_everything_the_module_has():
+    text = open(os.path.join(os.path.dirname(jianzhi.__file__), "jianzhi.pyi")).read()
+    for name in dir(jianzhi):
+        if not name.startswith("_"):
+            assert f"def {name}(" in text or f"class {name}(" in text or f"class {name}:" in text, name
+    session = text[text.index("class Session"):]
+    for name in dir(jianzhi.Session):
+        if not name.startswith("_"):
+            assert f"def {name}(" in session, "Session." + name
+
+
+def test_every_error_the_module_raises_names_its_key_and_class(bull, tmp_path):
+    """Errors the module's own checks raise carry the key path in their context (not parsed
+    back out of the message) and the class of the command line's exit status."""
+    v, f, anchors = bull
+    s = jianzhi.Session(scene({"vertices": v, "faces": f}, anchors[:1]))
+    cases = [
+        (lambda: s.anchor_point({"face": len(f)}), "anchor.face"),
+        (lambda: s.anchor_point({"barycentric": [1, 0, 0]}), "anchor"),
+        (lambda: s.anchor_point({"face": 0, "barycentric": [1, 0]}), "anchor.barycentric"),
+        (lambda: s.closest_anchor([0, 0]), "point"),
+        (lambda: s.export_cut_svgs(tmp_path / "svg", mm_per_unit=0), "mm_per_unit"),
+        (lambda: s.update(scene({"vertices": v + 1, "faces": f}, anchors[:1])), "mesh"),
+        (lambda: jianzhi.pattern_outline("eye9"), "pattern"),
+        (lambda: jianzhi.pattern_outline("eye1", {"l_e": 99}), "params"),
+        (lambda: jianzhi.pattern_outline("eye1", {"l_e": "long"}), "params.l_e"),
+        (lambda: jianzhi.pick(write_scene(tmp_path, scene(BULL, anchors[:1])), (-1, 5)), "pixel"),
+        (lambda: jianzhi.pick(write_scene(tmp_path, scene(BULL, anchors[:1])), (1,)), "pixel"),
+    ]
+    for call, key in cases:
+        with pytest.raises(jianzhi.InputError) as e:
+            call()
+        assert e.value.key == key, (key, e.value.message)
+        assert e.value.error_class == "user" and e.value.exit_code == 2 and e.value.code == "invalid argument"
+        assert key.split(".")[-1] in e.value.message  # the message names it too
+    with pytest.raises(jianzhi.InputError) as e:
+        jianzhi.pick(write_scene(tmp_path, scene(BULL, anchors[:1])), (2, 2))
+    assert e.value.key is None and e.value.code == "pixel on background"
+
+
+def test_pattern_outline_is_the_patterns_loops():
+    loops = jianzhi.pattern_outline("eye1")
+    assert len(loops) >= 2 and all(l.ndim == 2 and l.shape[1] == 2 and len(l) >= 3 for l in loops)
+    wider = jianzhi.pattern_outline("eye1", {"l_e": 1.5})
+    assert np.ptp(np.concatenate(wider)[:, 0]) > 1.2 * np.ptp(np.concatenate(loops)[:, 0])
+    # the same loops the scene cuts: an eye's outline spans its pattern radius at scale 1
+    assert np.linalg.norm(np.concatenate(loops), axis=1).max() < 2.0
