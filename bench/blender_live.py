@@ -152,7 +152,7 @@ def edits(label, seed):
         transfer.append(t["transfer"])
         carried.append(t["attributes"])
         evaluated.append(de)
-        for name, ms in list(t["steps"].items()) + [("doc", t["doc"]), ("status", t["status"])]:
+        for name, ms in list(t.get("steps", {}).items()) + [("doc", t["doc"]), ("status", t.get("status", 0.0))]:
             steps.setdefault(name, []).append(ms)
     with document.suspended():
         for i, (prop, old) in bumped.items():
