@@ -53,9 +53,12 @@ def anchor_point(obj, anchor):
     return mathutils.Vector(document.session(obj).anchor_point(anchor))
 
 
-def _radius(obj, pattern, scale):
-    """The pattern radius (model units) at scale, from a cut placement of that pattern."""
-    for p, st in zip(obj.jianzhi.placements, document.session(obj).status if obj.jianzhi.enabled else []):
+def _radius(obj, pattern, scale, statuses=None):
+    """The pattern radius (model units) at scale, from a cut placement of that pattern (statuses:
+    the session's, when the caller has them)."""
+    if statuses is None:
+        statuses = document.session(obj).status if obj.jianzhi.enabled else []
+    for p, st in zip(obj.jianzhi.placements, statuses):
         if p.pattern == pattern and st["cut"] and p.scale > 0:
             return st["report"]["pattern_radius"] * scale / p.scale
     return 0.6 * scale
@@ -167,9 +170,11 @@ class ToolState:
             o, d = inv @ ray[0], (inv.to_3x3() @ ray[1]).normalized()
             t_hit = (hit[1] - o).dot(d) if hit is not None else math.inf
         best, best_d = None, None
+        statuses = document.session(self.obj).status
         for i, p in enumerate(jz.placements):
             c = anchor_point(self.obj, document._anchor(p.anchor))
-            r = _radius(self.obj, p.pattern, p.scale)
+            st = statuses[i] if i < len(statuses) else None
+            r = st["report"]["pattern_radius"] if st and st["cut"] else _radius(self.obj, p.pattern, p.scale, statuses)
             if ray is not None:
                 t = (c - o).dot(d)
                 if t <= 0 or t > t_hit + r:

@@ -337,6 +337,9 @@ me.attributes.new("heat", "FLOAT", "POINT").data.foreach_set("value", base_heat)
 base_paint = rng.random(4 * len(me.loops)).astype(np.float32)
 me.attributes.new("paint", "FLOAT_COLOR", "CORNER").data.foreach_set("color", base_paint)
 base_paint = base_paint.reshape(-1, 4)
+me.attributes.new("tint", "BYTE_COLOR", "CORNER").data.foreach_set(
+    "color_srgb", (rng.integers(0, 256, 4 * len(me.loops)) / 255).astype(np.float32))
+base_tint = np.array([d.color_srgb for d in me.attributes["tint"].data], np.float64)  # bytes / 255
 me.update()
 me.calc_loop_triangles()
 base_co = np.array([v.co for v in me.vertices], np.float64)
@@ -362,6 +365,7 @@ cut_co = np.array([v.co for v in cut.vertices], np.float64)
 cut_uv = np.array([d.uv for d in cut.uv_layers["UVMap"].data], np.float64)
 cut_paint = np.array([d.color for d in cut.attributes["paint"].data], np.float64)
 cut_heat = np.array([d.value for d in cut.attributes["heat"].data], np.float64)
+cut_tint = np.array([d.color_srgb for d in cut.attributes["tint"].data], np.float64)
 cut_weights = np.array([v.groups[0].weight if len(v.groups) else 0.0 for v in cut.vertices])
 base_index = {tuple(p): i for i, p in enumerate(base_co.astype(np.float32).tolist())}
 
@@ -376,7 +380,7 @@ def mixed(p, tri, values):
     return np.array(out)
 
 
-kept_err = new_err = 0.0
+kept_err = new_err = tint_kept = tint_new = 0.0
 new_corners = wrong_material = 0
 vertex_tri = {}
 for poly in cut.polygons:
@@ -391,13 +395,17 @@ for poly in cut.polygons:
             base_loop = tri[1][at[0]]
             kept_err = max(kept_err, np.abs(cut_uv[li] - base_uv[base_loop]).max(),
                            np.abs(cut_paint[li] - base_paint[base_loop]).max())
+            tint_kept = max(tint_kept, np.abs(cut_tint[li] - base_tint[base_loop]).max())
         else:
             new_corners += 1
             uv_expected = mixed(cut_co[vi], (tri[0], tri[1]), base_uv)
             paint_expected = mixed(cut_co[vi], (tri[0], tri[1]), base_paint)
             new_err = max(new_err, np.abs(cut_uv[li] - uv_expected).max(), np.abs(cut_paint[li] - paint_expected).max())
+            tint_new = max(tint_new, np.abs(cut_tint[li] - mixed(cut_co[vi], (tri[0], tri[1]), base_tint)).max())
 check(wrong_material == 0, "each cut face has the material of the polygon its base triangle came from")
 check(kept_err == 0.0, "UVs and corner colours at the corners the cut kept are the base's, bit for bit")
+check(tint_kept == 0.0 and tint_new <= 0.5 / 255 + 1e-6, f"a byte colour: the base's bytes at kept corners, "
+      f"its sRGB bytes mixed and rounded at new ones (largest difference {tint_new * 255:.2f} of a byte)")
 check(new_corners > 0 and new_err < 1e-6, f"at the {new_corners} corners the cut made they are interpolated in "
       f"their base triangle (largest difference {new_err:.1e})")
 wkept = wnew = 0.0
