@@ -86,29 +86,36 @@ void MeshSnapshot::makeEdges() const {
   // Corners bucketed by their edge's smaller vertex (counting sort): each bucket holds the few
   // edges of one vertex, so equal edges are found without hashing or a global sort.
   const std::size_t n = vertexCount(), corners = faces.size();
-  std::vector<std::int32_t> lo(corners), hi(corners);
-  for (std::size_t c = 0; c < corners; ++c) {
+  // Per face, corner k's edge runs to corner k + 1 (the face's first corner after its last).
+  const auto ends = [&](std::size_t c) {
     const std::int32_t a = faces[c], b = faces[c % 3 == 2 ? c - 2 : c + 1];
-    lo[c] = std::min(a, b);
-    hi[c] = std::max(a, b);
-  }
+    return std::pair<std::int32_t, std::int32_t>(std::min(a, b), std::max(a, b));
+  };
   std::vector<std::uint32_t> start(n + 1, 0);
-  for (std::size_t c = 0; c < corners; ++c) ++start[std::size_t(lo[c]) + 1];
+  for (std::size_t c = 0; c < corners; ++c) ++start[std::size_t(ends(c).first) + 1];
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> slot(corners), cursor(start.begin(), start.end() - 1);
-  for (std::size_t c = 0; c < corners; ++c) slot[cursor[std::size_t(lo[c])]++] = std::uint32_t(c);
+  // Each bucket holds (the edge's larger vertex, corner) pairs: the comparisons below read
+  // one array, not the faces again.
+  std::vector<std::pair<std::int32_t, std::uint32_t>> slot(corners);
+  {
+    std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+    for (std::size_t c = 0; c < corners; ++c) {
+      const auto [lo, hi] = ends(c);
+      slot[cursor[std::size_t(lo)]++] = {hi, std::uint32_t(c)};
+    }
+  }
   cornerEdges_.assign(corners, -1);
   edges_.clear();
   edges_.reserve(corners);  // about corners / 2 on a closed mesh
   for (std::size_t v = 0; v < n; ++v)
     for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
-      const std::uint32_t c = slot[i];
+      const auto [hi, c] = slot[i];
       if (cornerEdges_[c] >= 0) continue;
       const std::int32_t id = std::int32_t(edges_.size() / 2);
-      edges_.push_back(lo[c]);
-      edges_.push_back(hi[c]);
+      edges_.push_back(std::int32_t(v));
+      edges_.push_back(hi);
       for (std::uint32_t j = i; j < start[v + 1]; ++j)
-        if (hi[slot[j]] == hi[c]) cornerEdges_[slot[j]] = id;
+        if (slot[j].first == hi) cornerEdges_[slot[j].second] = id;
     }
   edgesMade_ = true;
 }
@@ -272,8 +279,9 @@ std::shared_ptr<const MeshSnapshot> Session::liveSnapshot() {
     const surface::Mesh& live = engine.live();
     const std::size_t nv = live.vertexCount();
     std::vector<std::int32_t> out(nv, -1), ofInput(base().vertexCount(), -1);
-    s->faces.reserve(3 * live.liveFaceCount());
-    s->faceSource.reserve(live.liveFaceCount());
+    const std::size_t nf = live.faceCount();  // deleted faces included: a bound, without a pass to count
+    s->faces.reserve(3 * nf);
+    s->faceSource.reserve(nf);
     s->vertices.reserve(3 * nv);
     for (std::size_t f = 0; f < live.faceCount(); ++f) {
       if (live.isDeleted(surface::FaceId(f))) continue;
