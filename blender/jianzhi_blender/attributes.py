@@ -61,7 +61,7 @@ class BaseAttributes:
         self.tri_loops = _get(me.loop_triangles, "loops", nt, np.int32, 3)
         npoly = len(me.polygons)
         self.smooth = _get(me.polygons, "use_smooth", npoly, np.bool_)[self.tri_poly]
-        self.material = _get(me.polygons, "material_index", npoly, np.int32)[self.tri_poly].astype(np.int16)
+        self.material = _get(me.polygons, "material_index", npoly, np.int32)[self.tri_poly]
         nloops = len(me.loops)
         self.uvs = [(uv.name, _get(uv.data, "uv", nloops, np.float32, 2)) for uv in me.uv_layers]
         self.uv_active = me.uv_layers.active.name if me.uv_layers.active else None
@@ -158,6 +158,45 @@ def _mix(values, ids, w, interpolated):
     return mixed
 
 
+_material_attribute = None  # whether polygons read their material from the "material_index" attribute
+
+
+def _set_materials(me, index):
+    """The polygons' material indices: the "material_index" face attribute where Blender keeps
+    them there (3.4 on: a whole-array copy), checked once on a small mesh; else the polygons'
+    property, which foreach_set takes one item at a time."""
+    global _material_attribute
+    if _material_attribute is None:
+        _material_attribute = False
+        probe = bpy.data.meshes.new("jianzhi material probe")
+        try:
+            probe.vertices.add(3)
+            probe.loops.add(3)
+            probe.loops.foreach_set("vertex_index", np.array([0, 1, 2], np.int32))
+            probe.polygons.add(1)
+            probe.polygons.foreach_set("loop_start", np.array([0], np.int32))
+            probe.polygons.foreach_set("loop_total", np.array([3], np.int32))
+            for _ in range(3):
+                probe.materials.append(None)
+            a = probe.attributes.new("material_index", "INT", "FACE")
+            if a is not None:
+                a.data.foreach_set("value", np.array([2], np.int32))
+                _material_attribute = probe.polygons[0].material_index == 2
+        except (RuntimeError, TypeError):
+            pass
+        finally:
+            bpy.data.meshes.remove(probe)
+    if _material_attribute:
+        a = me.attributes.get("material_index")
+        if a is None or a.domain != "FACE" or a.data_type != "INT":
+            if a is not None:
+                me.attributes.remove(a)
+            a = me.attributes.new("material_index", "INT", "FACE")
+        a.data.foreach_set("value", np.ascontiguousarray(index, np.int32))
+    else:
+        me.polygons.foreach_set("material_index", index)
+
+
 def _is_paper(me):
     m = me.materials[0] if len(me.materials) else None
     return m is not None and m.get("jianzhi_paper") == 1
@@ -224,6 +263,46 @@ def _bytes_raw():
     return _byte_colours
 
 
+_uv_floats = None  # floats per UV element when its uv lies in its first two (_uvs_raw), else 0
+
+
+def _uvs_raw():
+    """Blender 3.4 keeps a UV map's elements as (u, v, flags) records, and foreach_set fills them
+    one item at a time. Checked once on a small mesh: records of 2 or more floats whose first two
+    are what foreach_get reads. Otherwise 0, and UVs go through foreach_set."""
+    global _uv_floats
+    if _uv_floats is not None:
+        return _uv_floats
+    _uv_floats = 0
+    me = bpy.data.meshes.new("jianzhi uv probe")
+    try:
+        me.vertices.add(3)
+        me.loops.add(3)
+        me.loops.foreach_set("vertex_index", np.array([0, 1, 2], np.int32))
+        me.polygons.add(1)
+        me.polygons.foreach_set("loop_start", np.array([0], np.int32))
+        me.polygons.foreach_set("loop_total", np.array([3], np.int32))
+        me.update(calc_edges=True)
+        layer = me.uv_layers.new(name="probe", do_init=False)
+        stride = layer.data[1].as_pointer() - layer.data[0].as_pointer()
+        if stride < 8 or stride % 4:
+            return 0
+        view = _raw_floats(layer.data, 3, stride // 4)
+        view[:, :2] = np.array([[0.125, 0.5], [0.75, 0.25], [1.5, -2.0]], np.float32)
+        back = np.empty(6, np.float32)
+        layer.data.foreach_get("uv", back)
+        if np.array_equal(back.reshape(3, 2), view[:, :2]):
+            _uv_floats = stride // 4
+    finally:
+        bpy.data.meshes.remove(me)
+    return _uv_floats
+
+
+def _raw_floats(data, count, width):
+    import ctypes
+    return np.ctypeslib.as_array((ctypes.c_float * (width * count)).from_address(data[0].as_pointer())).reshape(count, width)
+
+
 def _raw_bytes(data, count):
     """count x 4 uint8 over the elements of a byte colour's data, in place (see _bytes_raw)."""
     import ctypes
@@ -242,9 +321,14 @@ def transfer(obj, me, base, base_vertices, base_triangles, s):
     tri = base_triangles[src]
     cw = CornerWeights(base_vertices, tri, v, f, vsrc)
 
-    me.polygons.foreach_set("use_smooth", base.smooth[src])
+    from .document import raw_polygons
+    polys = raw_polygons(me)
+    if polys is not None:  # in place: foreach_set takes the flag one item at a time
+        polys[:, 2] = base.smooth[src].astype(np.int32) << 16
+    else:
+        me.polygons.foreach_set("use_smooth", base.smooth[src])
     if not _is_paper(me):  # the paper look is one material (the rim modifier adds the gold)
-        me.polygons.foreach_set("material_index", base.material[src])  # int16: Blender's own type, no per-item path
+        _set_materials(me, base.material[src])
 
     # per vertex: a kept vertex is its base vertex; a new one is mixed at one of its corners
     # (the corners of a new vertex are all new)
@@ -288,7 +372,12 @@ def transfer(obj, me, base, base_vertices, base_triangles, s):
 
     for name, uv in base.uvs:
         layer = me.uv_layers.new(name=name, do_init=False)
-        layer.data.foreach_set("uv", per_corner(uv, True).astype(np.float32).ravel())
+        values = per_corner(uv, True).astype(np.float32)
+        width = _uvs_raw() if len(values) else 0
+        if width:
+            _raw_floats(layer.data, len(values), width)[:, :2] = values
+        else:
+            layer.data.foreach_set("uv", values.ravel())
     for name, _ in base.uvs:
         layer = me.uv_layers.get(name)
         if layer is not None:

@@ -416,7 +416,18 @@ def _raw_layout():
         me.polygons.foreach_set("loop_total", np.array([3, 3], np.int32))
         me.update(calc_edges=True)
         if me.loops[1].as_pointer() - me.loops[0].as_pointer() != 8 or \
-                me.edges[1].as_pointer() - me.edges[0].as_pointer() != 12:
+                me.edges[1].as_pointer() - me.edges[0].as_pointer() != 12 or \
+                me.polygons[1].as_pointer() - me.polygons[0].as_pointer() != 12:
+            return None
+        # polygons: (loop start, loop total, then an int16 Blender 3.4 no longer uses (the material
+        # index is an attribute), the flags byte and a pad byte), smooth shading the flags' bit 0:
+        # seen from fresh polygons, then one smooth
+        polys = _raw(me.polygons, 2, 3)
+        fresh = polys.copy()
+        me.polygons.foreach_set("use_smooth", np.array([True, False]))
+        smooth = polys.copy()
+        if not (np.array_equal(fresh[:, :2], [[0, 3], [3, 3]]) and np.array_equal(fresh[:, 2], [0, 0]) and
+                np.array_equal(smooth[:, 2], [1 << 16, 0])):
             return None
         loops = np.ctypeslib.as_array((ctypes.c_int32 * 12).from_address(me.loops[0].as_pointer())).reshape(6, 2)
         raw = np.ctypeslib.as_array((ctypes.c_int32 * (3 * len(me.edges))).from_address(me.edges[0].as_pointer()))
@@ -461,10 +472,16 @@ def write_mesh(me, s, carry=None, steps=None):
     clock("add")
     me.vertices.foreach_set("co", v.astype(np.float32).ravel())
     starts, totals = _steps(m)
-    me.polygons.foreach_set("loop_start", starts)
-    if not bpy.types.MeshPolygon.bl_rna.properties["loop_total"].is_readonly:  # derived from loop_start in 4.0
-        me.polygons.foreach_set("loop_total", totals)
     layout = _raw_layout() if m > 0 else None
+    if layout is None:
+        me.polygons.foreach_set("loop_start", starts)
+        if not bpy.types.MeshPolygon.bl_rna.properties["loop_total"].is_readonly:  # derived from loop_start in 4.0
+            me.polygons.foreach_set("loop_total", totals)
+    else:  # foreach_set takes them one item at a time (some 2.5 ms each for the bunny)
+        polys = _raw(me.polygons, m, 3)
+        polys[:, 0] = starts
+        polys[:, 1] = totals
+        polys[:, 2] = 0  # flat: attributes.transfer writes the smooth flags (raw_polygons)
     clock("vertices_polygons")
     if layout is None:
         me.loops.foreach_set("vertex_index", f.ravel())
@@ -485,6 +502,14 @@ def write_mesh(me, s, carry=None, steps=None):
         clock("attributes")
     me.update()
     clock("update")
+
+
+def raw_polygons(me):
+    """me's polygons as m x 3 int32 in place (loop start, loop total, flags << 16) where
+    _raw_layout knows them, else None."""
+    if len(me.polygons) == 0 or _raw_layout() is None:
+        return None
+    return _raw(me.polygons, len(me.polygons), 3)
 
 
 def all_objects():

@@ -350,6 +350,11 @@ base_faces = len(me.polygons)
 check(len(me.uv_layers) == 1 and len(base_tris) > base_faces, f"a UV sphere of {base_faces} polygons "
       f"({len(base_tris)} triangles), smooth, two materials, a vertex group, a point and a corner attribute")
 bpy.ops.jianzhi.place(pattern="eye1", location=(4.0, -1.0, 0.1), scale=0.12)
+from jianzhi_blender import attributes  # noqa: E402
+check(bpy.app.version >= (3, 6, 0) or (document._raw_layout() is not None and attributes._uvs_raw() and
+                                       attributes._bytes_raw() and attributes._material_attribute),
+      "Blender 3.4's loops, edges, polygons, UVs, byte colours and material indices are written in place "
+      "(the layouts checked at run time are recognised)")
 check(ball.jianzhi.placements[0].status.startswith("cut"), "an eye is cut into the sphere: " +
       ball.jianzhi.placements[0].status)
 cut = ball.data
