@@ -5,7 +5,8 @@ hits Blender's ray cast gives on the bull: a click places (also on a placement),
 the wheel scales or rotates only the placement dragged or under the mouse and passes through
 elsewhere (the view zooms), S and B draw a strip and a boundary by clicking surface points
 (Enter places, Backspace drops a point, Esc drops the stroke), and the preview is the pattern's
-outline on the surface. Any failed check raises: Blender exits with status 1."""
+outline on the surface; then the operator's modal itself, with a view made by hand. Any failed
+check raises: Blender exits with status 1."""
 import math
 import os
 import sys
@@ -188,4 +189,38 @@ check(send("B") == "RUNNING_MODAL" and send("RET") == "RUNNING_MODAL" and len(jz
 check(state.stroke is None and send("ESC") == "FINISHED", "Esc without a stroke leaves the tool")
 check(send("RIGHTMOUSE") == "FINISHED", "so does a right click")
 check(send("A") == "PASS_THROUGH", "other keys are Blender's")
+
+# the modal operator's own glue (events in, ray from the view, the overlay drawn) with a view
+# built by hand: an orthographic front view of the bull, as view3d_utils reads a region and its
+# 3D view (width, height; view and perspective matrices)
+import types  # noqa: E402
+
+from mathutils import Matrix  # noqa: E402
+
+view = Matrix.Rotation(math.radians(90), 4, "X").inverted() @ Matrix.Translation((0, 3, 0))  # looking along +y
+half = 0.6
+proj = Matrix.Diagonal((1 / half, 1 / half, -0.1, 1.0))
+rv3d = types.SimpleNamespace(is_perspective=False, view_matrix=view, perspective_matrix=proj @ view,
+                             view_perspective="ORTHO")
+region = types.SimpleNamespace(width=1000, height=1000, x=0, y=0)
+redraws = []
+context = types.SimpleNamespace(region=region, region_data=rv3d, area=types.SimpleNamespace(tag_redraw=lambda: redraws.append(1)))
+op = types.SimpleNamespace(state=tool.ToolState(bull, wm, pushed.append), finish=lambda c: redraws.append("finish"))
+wm.pattern, wm.scale = "eye1", 0.05
+n = len(jz.placements)
+# the pixel of the front view's centre column, a little below the middle: on the flank
+px = (500, 480)
+ev = types.SimpleNamespace(type="MOUSEMOVE", value="NOTHING", mouse_region_x=px[0], mouse_region_y=px[1],
+                           ctrl=False, shift=False)
+check(tool.JIANZHI_OT_place_tool.modal(op, context, ev) == {"PASS_THROUGH"} and op.state.preview,
+      "the operator's modal: a mouse move over the flank through its view gives the outline preview")
+for value in ("PRESS", "RELEASE"):
+    ev.type, ev.value = "LEFTMOUSE", value
+    tool.JIANZHI_OT_place_tool.modal(op, context, ev)
+check(len(jz.placements) == n + 1 and jz.placements[n].status.startswith("cut"),
+      "and a click there places an eye through the view's ray: " + jz.placements[n].status)
+placed = mw @ centre(n)
+check(placed.y < 0 and abs(placed.x) < 0.01, f"on the side the view looks at, under the pixel ({tuple(round(c, 3) for c in placed)})")
+ev.type, ev.value = "ESC", "PRESS"
+check(tool.JIANZHI_OT_place_tool.modal(op, context, ev) == {"FINISHED"} and "finish" in redraws, "Esc finishes it")
 print("all tool checks passed")
