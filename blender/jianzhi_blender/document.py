@@ -394,9 +394,10 @@ _layout = None  # how Blender 3.4's loops and edges lie in memory, learned once 
 
 
 def _raw_layout():
-    """Blender up to 3.5 keeps a mesh's loops as (vertex, edge) int pairs and its edges as 12-byte
-    records (v1, v2, then crease, bevel weight and flags), and foreach_set takes them one item
-    at a time (some 50 ns each). Checked here on a small mesh against foreach_get, with the
+    """Blender up to 3.5 keeps a mesh's loops as (vertex, edge) int pairs, its edges as 12-byte
+    records (v1, v2, then crease, bevel weight and flags) and its polygons as 12-byte records
+    (loop start, loop total, flags), and foreach_set takes them one item at a time (some 50 ns
+    each). Checked here on a small mesh against foreach_get, with the
     record tail calc_edges writes: when anything differs, None, and write_mesh keeps to the API."""
     global _layout
     if _layout is not None:
@@ -455,9 +456,9 @@ def _raw(collection, count, ints):
 def write_mesh(me, s, carry=None, steps=None):
     """The session's cut mesh into Blender mesh me without a Python object per element, from
     Session.live_arrays (the live mesh as the engine holds it, no compaction): the vertices
-    through foreach_set's buffer path (converted once to Blender's float32), the polygons
-    likewise, and the loops and edges written into Blender's arrays where _raw_layout knows
-    them, else through foreach_set and calc_edges. carry(me), when given, writes the rest (the
+    through foreach_set's buffer path (converted once to Blender's float32), the polygons,
+    loops and edges written into Blender's arrays where _raw_layout knows them, else through
+    foreach_set and calc_edges. carry(me), when given, writes the rest (the
     base mesh's attributes) before the one me.update(). steps: a dict that gets each step's
     milliseconds (for bench/blender_live.py)."""
     clock = _Steps(steps)
