@@ -232,10 +232,10 @@ _byte_colours = None  # whether a byte colour's values lie as 4 bytes each (_byt
 
 def _bytes_raw():
     """Blender keeps a byte colour as 4 bytes per element (sRGB, 0-255), and foreach_get and
-    foreach_set convert each one to and from linear floats one item at a time (tens of ms for a
-    few 100k corners). Checked once on a small mesh: the element stride is 4 bytes and bytes
-    written in place read back through foreach_get as foreach_set's own bytes do. When anything
-    differs, False, and the floats go through foreach_set."""
+    foreach_set convert each one to and from linear floats one item at a time. Checked once on a
+    small mesh: the element stride is 4 bytes and bytes written in place read back through
+    foreach_get as foreach_set's own bytes do. When anything differs, False, and the floats go
+    through foreach_set."""
     global _byte_colours
     if _byte_colours is not None:
         return _byte_colours

@@ -346,7 +346,7 @@ def rebuild(obj, force=False):
         report = f"{cut} of {len(statuses)} placements cut"
         if jz.report != report:
             jz.report = report
-        # compact: an indent would take json's Python encoder (some 10 ms for 20 placements)
+        # compact: an indent would take json's Python encoder (docs/blender.md, Speed)
         scene_json = json.dumps({**doc, "mesh": jz.base_mesh.name}, sort_keys=True)
         if obj.get(SCENE_PROP) != scene_json:
             obj[SCENE_PROP] = scene_json
@@ -396,9 +396,9 @@ _layout = None  # how Blender 3.4's loops and edges lie in memory, learned once 
 def _raw_layout():
     """Blender up to 3.5 keeps a mesh's loops as (vertex, edge) int pairs, its edges as 12-byte
     records (v1, v2, then crease, bevel weight and flags) and its polygons as 12-byte records
-    (loop start, loop total, flags), and foreach_set takes them one item at a time (some 50 ns
-    each). Checked here on a small mesh against foreach_get, with the
-    record tail calc_edges writes: when anything differs, None, and write_mesh keeps to the API."""
+    (loop start, loop total, flags), and foreach_set takes them one item at a time. Checked here
+    on a small mesh against foreach_get, with the record tail calc_edges writes: when anything
+    differs, None, and write_mesh keeps to the API."""
     global _layout
     if _layout is not None:
         return _layout or None
@@ -478,7 +478,7 @@ def write_mesh(me, s, carry=None, steps=None):
         me.polygons.foreach_set("loop_start", starts)
         if not bpy.types.MeshPolygon.bl_rna.properties["loop_total"].is_readonly:  # derived from loop_start in 4.0
             me.polygons.foreach_set("loop_total", totals)
-    else:  # foreach_set takes them one item at a time (some 2.5 ms each for the bunny)
+    else:  # foreach_set takes them one item at a time
         polys = _raw(me.polygons, m, 3)
         polys[:, 0] = starts
         polys[:, 1] = totals
