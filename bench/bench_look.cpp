@@ -10,7 +10,7 @@
 
 #include "bench_meshes.h"
 #include "gpu/context.h"
-#include "render/look.h"
+#include "render/look_settings.h"
 #include "render/mesh_renderer.h"
 #include "render/silhouette_outline.h"
 #include "surface/crease_normals.h"

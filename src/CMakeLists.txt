@@ -26,19 +26,22 @@ find_package(Threads REQUIRED)  # core/deep_stack
 jz_module(core DEPS glm::glm Eigen3::Eigen Threads::Threads)
 target_compile_definitions(jz_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_XYZW_ONLY
                                           GLM_ENABLE_EXPERIMENTAL)
+# view: how the model is seen and drawn (the camera, a ray's hit, the look), plain data below
+# gpu and surface, which share it without seeing each other.
+jz_module(view DEPS jz_core)
 jz_module(geom2 DEPS jz_core PRIVATE_DEPS CGAL::CGAL)
 jz_module(pattern DEPS jz_core jz_geom2)
 # CGAL for surface/mesh_repair.cpp only (PMP repair); no other file of surface includes it.
-jz_module(surface DEPS jz_core jz_openmesh PRIVATE_DEPS CGAL::CGAL)
+jz_module(surface DEPS jz_core jz_view jz_openmesh PRIVATE_DEPS CGAL::CGAL)
 jz_module(param DEPS jz_core jz_geom2 jz_surface PRIVATE_DEPS jz_cholmod)
 jz_module(trim DEPS jz_core jz_geom2 jz_pattern jz_surface jz_param PRIVATE_DEPS CGAL::CGAL)
-jz_module(scene DEPS jz_core jz_pattern jz_surface jz_param jz_trim)
+jz_module(scene DEPS jz_core jz_view jz_pattern jz_surface jz_param jz_trim)
 # anim: tracks -> the still document at time t (uses the scene's types and the base mesh for
 # moving anchors; nothing in scene uses anim).
 jz_module(anim DEPS jz_core jz_pattern jz_surface jz_scene)
 jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann_json
           PRIVATE_DEPS PkgConfig::stb tinyxml2::tinyxml2 TinyGLTF::TinyGLTF ZLIB::ZLIB)
-jz_module(gpu DEPS jz_core Vulkan::Vulkan)
+jz_module(gpu DEPS jz_core jz_view Vulkan::Vulkan)
 jz_module(render DEPS jz_gpu jz_scene jz_surface)
 # What a cut produces, as every front end writes and draws it: the cut mesh file by extension
 # (with the paper shell) and a mesh drawn in a look.

@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "core/camera.h"
+#include "view/camera.h"
 #include "core/error.h"
 #include "geom2/boolean.h"
 #include "io/mesh_io.h"

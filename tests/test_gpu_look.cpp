@@ -1,4 +1,4 @@
-// The looks (render/look.h) on lavapipe, checked against the triangle-ID image: on a sheet
+// The looks (render/look_settings.h) on lavapipe, checked against the triangle-ID image: on a sheet
 // with a round hole the rim outline is a closed ring on the hole's boundary made of the rim
 // faces' IDs and the hole shows the background; flat2d draws the paper red without shading
 // over a background image that shows through the holes, while the paper look shows the
@@ -20,7 +20,7 @@
 #include "gpu_fixture.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
-#include "render/look.h"
+#include "render/look_settings.h"
 #include "render/mesh_renderer.h"
 #include "render/reverse_projection.h"
 #include "scene/place_pattern.h"

@@ -7,7 +7,7 @@
 
 #include "app/animation_edit.h"
 #include "app/edit_context.h"
-#include "core/camera.h"
+#include "view/camera.h"
 
 namespace jz::app {
 

@@ -18,8 +18,6 @@
 #include "app/screen_capture.h"
 #include "app/screen_rect.h"
 #include "app/window_events.h"
-#include "core/camera.h"
-#include "core/look.h"
 #include "core/triangle_soup.h"
 #include "gpu/command_buffer.h"
 #include "gpu/context.h"
@@ -30,6 +28,8 @@
 #include "render/mesh_pass.h"
 #include "render/mesh_renderer.h"
 #include "render/screen_target.h"
+#include "view/camera.h"
+#include "view/look.h"
 
 struct GLFWwindow;
 

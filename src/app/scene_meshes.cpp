@@ -2,7 +2,7 @@
 
 #include "app/frame_times.h"
 #include "core/log.h"
-#include "render/look.h"
+#include "render/look_settings.h"
 
 namespace jz::app {
 

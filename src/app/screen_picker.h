@@ -9,8 +9,8 @@
 #include <optional>
 
 #include "app/edit_context.h"
-#include "core/camera.h"
 #include "render/frame.h"
+#include "view/camera.h"
 
 namespace jz::app {
 

@@ -3,8 +3,8 @@
 // overlay moves must redraw (the rest comes from the composite of model and UI).
 #include <optional>
 
-#include "core/camera.h"
 #include "core/triangle_soup.h"
+#include "view/camera.h"
 
 namespace jz::app {
 

@@ -2,7 +2,7 @@
 // The points of a region being drawn, over the model and under the panels (ImGui's background
 // draw list): a polyline, closed for a boundary, with a dot at each point.
 #include "app/stroke_tool.h"
-#include "core/camera.h"
+#include "view/camera.h"
 
 namespace jz::app {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "core/camera.h"
 #include "core/math.h"
+#include "view/camera.h"
 
 namespace jz::app {
 

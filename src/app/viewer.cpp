@@ -43,7 +43,7 @@
 #include "io/scene_json.h"
 #include "pattern/pattern_registry.h"
 #include "render/anchor_resolver.h"
-#include "render/look.h"
+#include "render/look_settings.h"
 #include "render/mesh_renderer.h"
 #include "render/stroke_resolver.h"
 

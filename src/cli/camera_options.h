@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "core/camera.h"
 #include "surface/mesh.h"
+#include "view/camera.h"
 
 namespace jz::cli {
 

@@ -5,8 +5,8 @@
 // that give them are warned about, naming the frame.
 #include <string>
 
-#include "core/camera.h"
 #include "surface/mesh.h"
+#include "view/camera.h"
 
 namespace jz::cli {
 

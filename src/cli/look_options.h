@@ -1,5 +1,5 @@
 #pragma once
-// The look options shared by `render`, `animate` and `apply` (core/look.h), and a render to PNG
+// The look options shared by `render`, `animate` and `apply` (view/look.h), and a render to PNG
 // with the scene's strokes marked; drawing a mesh in a look and writing the cut mesh are
 // output/'s (the viewer and the Python module use them too).
 #include <CLI/CLI.hpp>
@@ -9,11 +9,11 @@
 #include <string>
 
 #include "cli/pipeline.h"
-#include "core/look.h"
 #include "output/cut_mesh_file.h"
 #include "output/look_frame.h"
 #include "render/frame.h"
 #include "render/mesh_renderer.h"
+#include "view/look.h"
 
 namespace jz::cli {
 

@@ -6,10 +6,10 @@
 // boundary behind a bulge still shows where it runs.
 #include <vector>
 
-#include "core/camera.h"
 #include "render/frame.h"
 #include "scene/mirror.h"
 #include "surface/mesh.h"
+#include "view/camera.h"
 
 namespace jz::cli {
 

@@ -4,11 +4,11 @@
 // Whether to use it at all: gpu/compute_policy.h.
 #include <optional>
 
-#include "core/camera.h"
-#include "core/pick_hit.h"
 #include "core/triangle_soup.h"
 #include "gpu/context.h"
 #include "gpu/face_kernel.h"
+#include "view/camera.h"
+#include "view/pick_hit.h"
 
 namespace jz::gpu {
 

@@ -1,5 +1,5 @@
 #pragma once
-// The "look" key of a scene file (core/look.h):
+// The "look" key of a scene file (view/look.h):
 //   "look": {"style": "paper" | "flat2d" | "shaded", "background": "bg.png",
 //            "outline": true, "silhouette": true, "thickness": 0.01, "crease_deg": 40}
 // scene::Scene::look holds it (the scene reader and writer call these); io::resolveLook
@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/look.h"
+#include "view/look.h"
 
 namespace jz::io {
 

@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "io/png.h"
-#include "render/look.h"
+#include "render/look_settings.h"
 #include "trim/paper_shell.h"
 
 namespace jz::output {

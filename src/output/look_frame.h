@@ -1,16 +1,16 @@
 #pragma once
-// A mesh drawn in a look (core/look.h) on the lazily started GPU, as `render`, `apply --png`,
+// A mesh drawn in a look (view/look.h) on the lazily started GPU, as `render`, `apply --png`,
 // `animate` and the Python module's `render` draw it: the surface or the paper shell, the
 // look's background read once.
 #include <memory>
 #include <string>
 
-#include "core/camera.h"
-#include "core/look.h"
 #include "render/frame.h"
 #include "render/lazy_gpu.h"
 #include "render/mesh_renderer.h"
 #include "surface/mesh.h"
+#include "view/camera.h"
+#include "view/look.h"
 
 namespace jz::output {
 

@@ -7,11 +7,11 @@
 
 #include <cstdint>
 
-#include "core/camera.h"
 #include "core/math.h"
 #include "gpu/context.h"
 #include "gpu/handle.h"
 #include "render/gpu_mesh.h"
+#include "view/camera.h"
 
 namespace jz::render {
 
@@ -29,7 +29,7 @@ struct MeshPassFormats {
 };
 
 /// Paper look. Colours are sRGB in [0, 1] as one would type them (#C8102E = 200,16,46).
-/// The defaults are the plain "shaded" look; render/look.h sets up the others.
+/// The defaults are the plain "shaded" look; render/look_settings.h sets up the others.
 struct PaperShading {
   glm::vec3 front{200 / 255.0f, 16 / 255.0f, 46 / 255.0f};  // paper red, #C8102E
   glm::vec3 back{122 / 255.0f, 10 / 255.0f, 30 / 255.0f};   // the inside, darker, #7A0A1E

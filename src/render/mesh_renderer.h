@@ -6,13 +6,13 @@
 #include <memory>
 #include <vector>
 
-#include "core/camera.h"
 #include "core/triangle_soup.h"
 #include "gpu/context.h"
 #include "render/frame.h"
 #include "render/gpu_mesh.h"
 #include "render/mesh_pass.h"
 #include "render/offscreen_target.h"
+#include "view/camera.h"
 
 namespace jz::render {
 

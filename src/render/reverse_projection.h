@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/camera.h"
 #include "core/math.h"
 #include "render/frame.h"
+#include "view/camera.h"
 
 namespace jz::render {
 

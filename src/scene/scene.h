@@ -11,10 +11,10 @@
 #include <string_view>
 #include <vector>
 
-#include "core/camera.h"
-#include "core/look.h"
 #include "core/math.h"
 #include "surface/mesh.h"
+#include "view/camera.h"
+#include "view/look.h"
 
 namespace jz::pattern {
 struct SvgDesign;

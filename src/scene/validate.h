@@ -16,10 +16,10 @@
 // the engine add the placement's index, the reader the file.
 #include <string>
 
-#include "core/camera.h"
 #include "pattern/param_schema.h"
 #include "scene/scene.h"
 #include "surface/strip_region.h"
+#include "view/camera.h"
 
 namespace jz::scene {
 

@@ -2,9 +2,9 @@
 // CPU twin of the picking kernel (compute/pick.comp): nearest triangle along a ray.
 #include <optional>
 
-#include "core/camera.h"
-#include "core/pick_hit.h"
 #include "core/triangle_soup.h"
+#include "view/camera.h"
+#include "view/pick_hit.h"
 
 namespace jz::surface {
 

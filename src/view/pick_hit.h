@@ -1,6 +1,6 @@
 #pragma once
 // The answer of a ray pick, shared by the CPU twin (surface/ray_pick.h) and the compute kernel
-// (gpu/gpu_picker.h): gpu may only depend on core, so the type lives here.
+// (gpu/gpu_picker.h), which do not see each other, so the type lives below both.
 #include <cstdint>
 
 #include "core/math.h"

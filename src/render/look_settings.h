@@ -1,9 +1,9 @@
 #pragma once
-// The looks (core/look.h) as renderer settings: shaded, paper (rims outlined, a distinct
+// The looks (view/look.h) as renderer settings: shaded, paper (rims outlined, a distinct
 // inside) and flat2d (the projected paper cut of the paper's Fig. 11).
-#include "core/look.h"
 #include "render/gpu_mesh.h"
 #include "render/mesh_renderer.h"
+#include "view/look.h"
 
 namespace jz::render {
 

@@ -1,4 +1,4 @@
-#include "render/look.h"
+#include "render/look_settings.h"
 
 #include <algorithm>
 
