@@ -43,6 +43,10 @@ jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann
           PRIVATE_DEPS PkgConfig::stb tinyxml2::tinyxml2 TinyGLTF::TinyGLTF ZLIB::ZLIB)
 jz_module(gpu DEPS jz_core jz_view Vulkan::Vulkan)
 jz_module(render DEPS jz_gpu jz_scene jz_surface)
+# Scene application, the same for every front end that cuts a document (cli, python): pixel
+# anchors and strokes resolved through render's GPU readback, the compute path chosen, then
+# the document cut by scene's engine.
+jz_module(apply DEPS jz_render jz_scene)
 # What a cut produces, as every front end writes and draws it: the cut mesh file by extension
 # (with the paper shell) and a mesh drawn in a look.
 jz_module(output DEPS jz_render jz_io jz_trim)
@@ -55,7 +59,7 @@ file(GLOB gpu_shaders CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
 jz_add_shaders(TARGET jz_gpu SOURCES ${gpu_shaders})
 
 # The headless commands of build/jianzhi (all but `view`).
-jz_module(cli DEPS jz_output jz_render jz_io jz_scene jz_anim CLI11::CLI11)
+jz_module(cli DEPS jz_apply jz_output jz_render jz_io jz_scene jz_anim CLI11::CLI11)
 target_compile_definitions(jz_cli PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The top layer: build/jianzhi's main, its command table and `view`. The only code that may

@@ -97,7 +97,7 @@ struct AnimateInputs {
 // surface point it was placed on while the camera moves (and anchor tracks move surface
 // points). Strokes keep their pixels: prepareScene resolves them at the document's camera
 // each frame, as apply does.
-void resolvePixelAnchors(Gpu& gpu, AnimateInputs& in, bool keepGoing) {
+void resolvePixelAnchors(render::LazyGpu& gpu, AnimateInputs& in, bool keepGoing) {
   bool pixel = false;
   for (const auto& p : in.doc.placements) pixel |= p.anchor.pixel.has_value();
   if (!pixel) return;
@@ -113,7 +113,7 @@ void resolvePixelAnchors(Gpu& gpu, AnimateInputs& in, bool keepGoing) {
   }
 }
 
-AnimateInputs loadInputs(const AnimateOptions& o, Gpu& gpu) {
+AnimateInputs loadInputs(const AnimateOptions& o, render::LazyGpu& gpu) {
   AnimateInputs in;
   in.scenePath = o.scene;
   in.doc = io::readScene(in.scenePath);
@@ -158,7 +158,7 @@ struct Split {
 // visible placements), and the frame is added as a field too.
 class FrameLoop {
  public:
-  FrameLoop(const AnimateOptions& o, const AnimateInputs& in, Gpu& gpu)
+  FrameLoop(const AnimateOptions& o, const AnimateInputs& in, render::LazyGpu& gpu)
       : o_(o), in_(in), gpu_(gpu), animator_(in.doc, &in_.base), engine_(in.base, engineOptions(o)),
         progress_(int(in.times.size())) {
     if (!o.gltf.empty()) gltf_ = std::make_unique<io::GltfSequenceWriter>();
@@ -218,7 +218,7 @@ class FrameLoop {
     Prepared out;
     out.source = state.sourcePlacement;
     try {
-      out.x = prepareScene(gpu_, in_.base, state.doc);
+      out.x = apply::prepareScene(gpu_, in_.base, state.doc);
     } catch (const Error& e) {
       if (!o_.keepGoing) throw named(e, k, out.source);
       // Prepare the placements one by one and leave out those that cannot be.
@@ -229,18 +229,18 @@ class FrameLoop {
         scene::Scene one = state.doc;
         one.placements = {state.doc.placements[i]};
         try {
-          (void)prepareScene(gpu_, in_.base, one);
+          (void)apply::prepareScene(gpu_, in_.base, one);
           kept.placements.push_back(state.doc.placements[i]);
           keptSource.push_back(out.source[i]);
         } catch (const Error& e1) {
           out.skipped.push_back(notCut(e1, {out.source[i], false, state.doc.placements[i].pattern}, {out.source[i]}));
         }
       }
-      out.x = prepareScene(gpu_, in_.base, kept);
+      out.x = apply::prepareScene(gpu_, in_.base, kept);
       out.source = keptSource;
     }
     // Preparing a scene with pixel strokes drew the base mesh.
-    if (usesPixels(state.doc)) uploaded_ = ~std::uint64_t(0);
+    if (apply::usesPixels(state.doc)) uploaded_ = ~std::uint64_t(0);
     return out;
   }
 
@@ -360,7 +360,7 @@ class FrameLoop {
 
   const AnimateOptions& o_;
   const AnimateInputs& in_;
-  Gpu& gpu_;
+  render::LazyGpu& gpu_;
   const anim::Animator animator_;
   scene::Engine engine_;
   render::Frame frame_;
@@ -426,7 +426,7 @@ void addAnimateCommand(CLI::App& app) {
     bool interrupted = false;
     int written = 0;
     {
-      Gpu gpu;
+      render::LazyGpu gpu;
       const AnimateInputs in = loadInputs(*o, gpu);
       FrameLoop loop(*o, in, gpu);
       std::filesystem::create_directories(in.outDir);

@@ -31,7 +31,7 @@ namespace {
 /// preparePlacement makes on the base mesh at the placement's anchor: the pattern is the same
 /// whatever was cut before, the region border is the base mesh's.
 std::vector<std::filesystem::path> writeCutFiles(io::OutputSet& outs, std::size_t folder, const surface::Mesh& base,
-                                                 const Applied& a, double mmPerUnit) {
+                                                 const scene::AppliedScene& a, double mmPerUnit) {
   const scene::Scene& s = a.expanded.scene;
   scene::PlaceOptions po;
   po.up = s.camera.screenUp();
@@ -51,7 +51,7 @@ std::vector<std::filesystem::path> writeCutFiles(io::OutputSet& outs, std::size_
 }
 
 // The pattern of document placement i (its first expanded placement).
-std::string patternOf(const Applied& a, std::size_t i) {
+std::string patternOf(const scene::AppliedScene& a, std::size_t i) {
   for (std::size_t k = 0; k < a.expanded.origin.size(); ++k)
     if (a.expanded.origin[k].placement == i) return a.expanded.scene.placements[k].pattern;
   return "?";
@@ -59,7 +59,7 @@ std::string patternOf(const Applied& a, std::size_t i) {
 
 /// --keep-going: what was not cut and why, and regions that cover much of the model, on
 /// stderr (stdout may carry the JSON timings).
-std::size_t reportProblems(const scene::Scene& doc, const Applied& a) {
+std::size_t reportProblems(const scene::Scene& doc, const scene::AppliedScene& a) {
   std::size_t uncut = 0;
   for (std::size_t i = 0; i < a.status.size(); ++i) {
     const auto& st = a.status[i];
@@ -169,8 +169,9 @@ void addApplyCommand(CLI::App& app) {
       auto t0 = Clock::now();
       const surface::Mesh base = io::readSceneMesh(meshPath, s, o->repair);
       const double loadMs = ms(t0);
-      Gpu gpu;
-      const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute), o->keepGoing);
+      render::LazyGpu gpu;
+      const scene::AppliedScene a =
+          apply::applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute), o->keepGoing);
       t0 = Clock::now();
       writeCutMesh(outs.temporary(meshOut), a.result.mesh, look.thickness, look.creaseDeg);
       const double writeMs = ms(t0);

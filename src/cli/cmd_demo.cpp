@@ -35,8 +35,8 @@ void addDemoCommand(CLI::App& app) {
     const std::size_t pngOut = outs.add(dir / "demo.png", {".png"}, "-o");
     const std::size_t sceneOut = outs.add(dir / "demo.scene.json", {".json"}, "-o");
     const surface::Mesh base = io::readMesh(s.meshPath);
-    Gpu gpu;
-    const Applied a = applyScene(gpu, base, s, parseComputeChoice(o->compute));
+    render::LazyGpu gpu;
+    const scene::AppliedScene a = apply::applyScene(gpu, base, s, parseComputeChoice(o->compute));
     io::writeMesh(outs.temporary(objOut), a.result.mesh);
     renderToPng(gpu, a.result.mesh, s.camera, outs.temporary(pngOut));
     io::writeScene(outs.temporary(sceneOut), s);

@@ -85,7 +85,7 @@ void addPickCommand(CLI::App& app) {
     if (words.empty()) throw Error(ErrorCode::InvalidArgument, "pick: give --pixel X,Y (repeatable) or --stroke \"X,Y X,Y ...\"");
     std::vector<Vec2> pixels;
     for (const auto& [w, option] : words) pixels.push_back(parsePixel(w, option, cam));
-    Gpu gpu;
+    render::LazyGpu gpu;
     gpu.renderer().upload(mesh.toSoup());
     render::RenderOptions ropt;
     ropt.parts.color = false;

@@ -39,7 +39,7 @@ void addRenderCommand(CLI::App& app) {
   o->camera.add(*cmd);
   o->look.add(*cmd);
   cmd->callback([o, cmd] {
-    Gpu gpu;
+    render::LazyGpu gpu;
     Camera used;
     const std::filesystem::path in = o->input;
     if (io::lowerExtension(in) == ".json") {
@@ -52,7 +52,7 @@ void addRenderCommand(CLI::App& app) {
       const std::size_t png = outs.add(o->out, {".png"}, "-o");
       const auto background = loadBackground(look, o->look.backgroundOrigin());
       const surface::Mesh base = io::readSceneMesh(meshPath, s, o->repair);
-      const Applied a = applyNamingScene(gpu, base, s, in, parseComputeChoice(o->compute));
+      const scene::AppliedScene a = apply::applyNamingScene(gpu, base, s, in, parseComputeChoice(o->compute));
       // Camera options given on the command line replace the scene's camera.
       Camera cam = s.camera;
       if (CameraOptions::given(*cmd)) cam = o->camera.resolve(base);

@@ -64,7 +64,7 @@ std::string LookOptions::drawingOnlyOptionGiven() const {
   return "";
 }
 
-void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
+void renderLookToPng(render::LazyGpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
                      const std::shared_ptr<const render::BackgroundImage>& background,
                      const std::filesystem::path& png, const StrokeMarks* marks) {
   render::Frame f = output::renderLook(gpu, mesh, camera, look, background);

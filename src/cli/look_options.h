@@ -52,7 +52,7 @@ struct StrokeMarks;
 /// renderLook to a PNG (atomic). background: loadBackground(look), read before the work so
 /// that a bad image fails the command before the cut. marks: drawn over the image when given
 /// (cli/stroke_overlay.h).
-void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
+void renderLookToPng(render::LazyGpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
                      const std::shared_ptr<const render::BackgroundImage>& background,
                      const std::filesystem::path& png, const StrokeMarks* marks = nullptr);
 

@@ -10,14 +10,14 @@
 
 namespace jz::cli {
 
-ComputeChoice parseComputeChoice(const std::string& s) {
-  if (s == "auto") return ComputeChoice::Auto;
-  if (s == "cpu") return ComputeChoice::Cpu;
-  if (s == "gpu") return ComputeChoice::Gpu;
+apply::ComputeChoice parseComputeChoice(const std::string& s) {
+  if (s == "auto") return apply::ComputeChoice::Auto;
+  if (s == "cpu") return apply::ComputeChoice::Cpu;
+  if (s == "gpu") return apply::ComputeChoice::Gpu;
   throw Error(ErrorCode::InvalidArgument, "--compute: expected cpu, gpu or auto, got '" + s + "'");
 }
 
-void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
+void renderToPng(render::LazyGpu& gpu, const surface::Mesh& mesh, const Camera& camera,
                  const std::filesystem::path& png) {
   gpu.renderer().upload(mesh.toSoup());
   render::RenderOptions opt;
@@ -35,7 +35,7 @@ void checkNotInput(const std::filesystem::path& out, const std::vector<std::file
                   out.string() + ": refusing to overwrite an input file (" + in.string() + ")");
 }
 
-void printTimings(const scene::Scene& s, const Applied& a, double loadMs, double writeMs) {
+void printTimings(const scene::Scene& s, const scene::AppliedScene& a, double loadMs, double writeMs) {
   std::printf("%-4s %-16s %8s %9s %9s %9s %9s %9s %9s %9s\n", "#", "pattern", "faces", "pattern",
               "region", "lscm", "fit", "cdt", "weld", "total");
   scene::StageTimes sum;
@@ -53,7 +53,7 @@ void printTimings(const scene::Scene& s, const Applied& a, double loadMs, double
               a.anchorMs, a.cutMs, writeMs);
 }
 
-std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, double writeMs) {
+std::string timingsJson(const scene::Scene& s, const scene::AppliedScene& a, double loadMs, double writeMs) {
   nlohmann::json j;
   j["load_ms"] = loadMs;
   j["anchors_ms"] = a.anchorMs;
@@ -98,7 +98,7 @@ std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, 
   return j.dump();
 }
 
-void printReports(const Applied& a) {
+void printReports(const scene::AppliedScene& a) {
   const auto& r = a.result;
   std::cout << "region distances: " << a.computePath;
   if (a.curveKernelRuns > 0) std::cout << " (strip curves: " << a.curveKernelRuns << " curve-distance kernel runs)";

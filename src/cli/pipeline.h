@@ -1,11 +1,10 @@
 #pragma once
-// What the subcommands share beyond render/apply_scene.h: --compute parsing, rendering a mesh
+// What the subcommands share beyond apply/apply_scene.h: --compute parsing, rendering a mesh
 // to PNG, refusing to overwrite inputs, timings and report lines.
 #include <filesystem>
 #include <memory>
 
-#include "gpu/context.h"
-#include "render/apply_scene.h"
+#include "apply/apply_scene.h"
 #include "render/lazy_gpu.h"
 #include "render/mesh_renderer.h"
 #include "scene/engine.h"
@@ -16,35 +15,24 @@
 
 namespace jz::cli {
 
-// The GPU context on demand and scene application live in render/ and scene/ (shared with
-// the viewer); these names keep the subcommands' spelling.
-using Gpu = render::LazyGpu;
-using render::ComputeChoice;
-using render::validationMessagesSeen;
-using Applied = scene::AppliedScene;
-using render::applyNamingScene;
-using render::applyScene;
-using render::prepareScene;
-using render::usesPixels;
-
 /// Parses "cpu" | "gpu" | "auto"; throws jz::Error(InvalidArgument) naming --compute.
-ComputeChoice parseComputeChoice(const std::string& s);
+apply::ComputeChoice parseComputeChoice(const std::string& s);
 
 /// Renders mesh at camera to a PNG (atomic write).
-void renderToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera,
+void renderToPng(render::LazyGpu& gpu, const surface::Mesh& mesh, const Camera& camera,
                  const std::filesystem::path& png);
 
 /// Refuses to write over an input file (the inputs are never modified).
 void checkNotInput(const std::filesystem::path& out, const std::vector<std::filesystem::path>& inputs);
 
 /// --timings: a table of the stages per placement and the totals.
-void printTimings(const scene::Scene& s, const Applied& a, double loadMs, double writeMs);
+void printTimings(const scene::Scene& s, const scene::AppliedScene& a, double loadMs, double writeMs);
 /// --timings=json: {"load_ms", "placements": [{"index", "pattern", "region_faces",
 /// "stages_ms": {...}, "total_ms"}], "cut_total_ms", "write_ms"}.
-std::string timingsJson(const scene::Scene& s, const Applied& a, double loadMs, double writeMs);
+std::string timingsJson(const scene::Scene& s, const scene::AppliedScene& a, double loadMs, double writeMs);
 
 /// Prints a one-line summary per placement: loops, region, the chart's figures; names mirror
 /// partners and says which plane they used.
-void printReports(const Applied& a);
+void printReports(const scene::AppliedScene& a);
 
 }  // namespace jz::cli

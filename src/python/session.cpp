@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "apply/apply_scene.h"
 #include "core/error.h"
 #include "io/cut_svg.h"
 #include "io/output_set.h"
@@ -10,7 +11,6 @@
 #include "output/look_frame.h"
 #include "python/python_error.h"
 #include "render/anchor_resolver.h"
-#include "render/apply_scene.h"
 #include "render/stroke_resolver.h"
 #include "scene/mirror.h"
 #include "scene/place_pattern.h"
@@ -49,7 +49,7 @@ py::list vec(const Vec3& v) {
 }
 
 // An error of the engine named after the scene, as `jianzhi apply` names it
-// (render::applyNamingScene).
+// (apply::applyNamingScene).
 Error namingScene(const Error& e, const std::string& origin) {
   Error out = e;
   out.inFile(origin);  // unless it names its file already
@@ -189,10 +189,10 @@ void Session::update(const py::handle& scene, std::optional<bool> keepGoing) {
 
 scene::Scene Session::resolve(const scene::Scene& s, std::vector<scene::SurfaceAnchor>& anchors,
                               std::vector<std::string>* unresolved) {
-  // As render/apply_scene.cpp resolves a scene: pixels through the GPU readback of the base mesh
+  // As apply/apply_scene.cpp resolves a scene: pixels through the GPU readback of the base mesh
   // at the scene camera, surface points as given, strokes into samples on the base mesh;
   // keep_going: what cannot be found on the model is reported per placement, not thrown.
-  const bool pixels = render::usesPixels(s);
+  const bool pixels = apply::usesPixels(s);
   if (pixels && uploaded_ != Uploaded::Base) {
     gpu_.renderer().upload(base().toSoup());
     uploaded_ = Uploaded::Base;

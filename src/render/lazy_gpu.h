@@ -1,7 +1,7 @@
 #pragma once
 // One Vulkan context and offscreen renderer for a process, made on first use: lavapipe's
 // start-up and shader compilation cost ~100 ms, so work that needs no GPU never pays for it.
-// The command line and the scene application (render/apply_scene.h) share it.
+// The command line and the scene application (apply/apply_scene.h) share it.
 #include <cstdint>
 #include <memory>
 

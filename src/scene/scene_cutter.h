@@ -2,7 +2,7 @@
 // A document cut into its base mesh: its mirrored placements expanded (scene/mirror.h) and the
 // expanded placements brought into the live mesh by the incremental engine (scene/engine.h).
 // What `jianzhi apply` does once and the viewer does per edit; anchors come resolved (pixel
-// anchors through the GPU: render/apply_scene.h), so this part needs no Vulkan.
+// anchors through the GPU: apply/apply_scene.h), so this part needs no Vulkan.
 #include <memory>
 #include <optional>
 #include <string>

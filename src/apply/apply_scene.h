@@ -8,7 +8,7 @@
 #include "render/lazy_gpu.h"
 #include "scene/scene_cutter.h"
 
-namespace jz::render {
+namespace jz::apply {
 
 /// Which twin of the compute kernels runs (--compute): Auto is gpu/compute_policy.h's
 /// per-device choice (the CPU twin on lavapipe or without Vulkan).
@@ -23,8 +23,8 @@ bool usesPixels(const scene::Scene& s);
 /// and boundaries) resolved into samples on base, mirrored placements expanded
 /// (scene/mirror.h). resolveMs: the time of the first two. Throws jz::Error naming the
 /// placement in s's numbering.
-scene::ExpandedScene prepareScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                                  double* resolveMs = nullptr);
+scene::ExpandedScene prepareScene(render::LazyGpu& gpu, const surface::Mesh& base,
+                                  const scene::Scene& s, double* resolveMs = nullptr);
 
 /// Resolves the scene's anchors on base (GPU readback for pixel anchors), expands mirrored
 /// placements and cuts every placement (a placement too large for its anchor is told the
@@ -32,12 +32,12 @@ scene::ExpandedScene prepareScene(LazyGpu& gpu, const surface::Mesh& base, const
 /// ("placement 0 (mirror partner): ..."); base is untouched. keepGoing: a placement that
 /// cannot be cut is left out and reported in status (cut false, its message naming
 /// placements as above) instead.
-scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+scene::AppliedScene applyScene(render::LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
                                ComputeChoice compute = ComputeChoice::Auto, bool keepGoing = false);
 
 /// applyScene, with errors that do not name a file yet prefixed by the scene file's name.
-scene::AppliedScene applyNamingScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                                     const std::filesystem::path& sceneFile,
+scene::AppliedScene applyNamingScene(render::LazyGpu& gpu, const surface::Mesh& base,
+                                     const scene::Scene& s, const std::filesystem::path& sceneFile,
                                      ComputeChoice compute = ComputeChoice::Auto, bool keepGoing = false);
 
-}  // namespace jz::render
+}  // namespace jz::apply

@@ -1,4 +1,4 @@
-#include "render/apply_scene.h"
+#include "apply/apply_scene.h"
 
 #include <chrono>
 #include <limits>
@@ -11,7 +11,7 @@
 #include "render/stroke_resolver.h"
 #include "scene/curve_resolution.h"
 
-namespace jz::render {
+namespace jz::apply {
 namespace {
 
 // Region growth's distances from the GPU kernel (compute/face_distance.comp), one dispatch per
@@ -56,7 +56,7 @@ namespace {
 
 // Anchors and strokes of s on base: pixels through the GPU readback, surface points as given.
 // errors (when given): per placement, why its anchor or curve could not be resolved.
-scene::Scene resolveOnBase(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+scene::Scene resolveOnBase(render::LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
                            std::vector<scene::SurfaceAnchor>& anchors, double* ms,
                            std::vector<std::string>* errors = nullptr) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -64,27 +64,27 @@ scene::Scene resolveOnBase(LazyGpu& gpu, const surface::Mesh& base, const scene:
   anchors.clear();
   if (needsGpu) {
     gpu.renderer().upload(base.toSoup());
-    anchors = resolveAnchors(gpu.renderer(), base, s, errors);
+    anchors = render::resolveAnchors(gpu.renderer(), base, s, errors);
   } else {
     for (const auto& p : s.placements) anchors.push_back(*p.anchor.surface);
   }
   // Strokes (region curves and boundaries) become dense samples on the base mesh.
   scene::Scene resolved = s;
-  resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved, errors);
+  render::resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved, errors);
   if (ms) *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return resolved;
 }
 
 }  // namespace
 
-scene::ExpandedScene prepareScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                                  double* resolveMs) {
+scene::ExpandedScene prepareScene(render::LazyGpu& gpu, const surface::Mesh& base,
+                                  const scene::Scene& s, double* resolveMs) {
   std::vector<scene::SurfaceAnchor> anchors;
   const scene::Scene resolved = resolveOnBase(gpu, base, s, anchors, resolveMs);
   return scene::expandMirrors(resolved, base, anchors);
 }
 
-scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
+scene::AppliedScene applyScene(render::LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
                                ComputeChoice compute, bool keepGoing) {
   std::vector<scene::SurfaceAnchor> anchors;
   double anchorMs = 0;
@@ -113,9 +113,9 @@ scene::AppliedScene applyScene(LazyGpu& gpu, const surface::Mesh& base, const sc
   return a;
 }
 
-scene::AppliedScene applyNamingScene(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
-                                     const std::filesystem::path& sceneFile, ComputeChoice compute,
-                                     bool keepGoing) {
+scene::AppliedScene applyNamingScene(render::LazyGpu& gpu, const surface::Mesh& base,
+                                     const scene::Scene& s, const std::filesystem::path& sceneFile,
+                                     ComputeChoice compute, bool keepGoing) {
   try {
     return applyScene(gpu, base, s, compute, keepGoing);
   } catch (Error& e) {
@@ -124,4 +124,4 @@ scene::AppliedScene applyNamingScene(LazyGpu& gpu, const surface::Mesh& base, co
   }
 }
 
-}  // namespace jz::render
+}  // namespace jz::apply
