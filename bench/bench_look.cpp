@@ -15,7 +15,7 @@
 #include "render/silhouette_outline.h"
 #include "surface/crease_normals.h"
 #include "surface/mesh.h"
-#include "trim/paper_shell.h"
+#include "surface/paper_shell.h"
 
 namespace {
 
@@ -75,7 +75,7 @@ void BM_PaperShell(benchmark::State& state) {
   std::vector<std::array<int, 3>> t;
   for (const auto& tri : soup.triangles) t.push_back({int(tri.x), int(tri.y), int(tri.z)});
   const surface::Mesh mesh = surface::Mesh::fromTriangles(p, t);
-  for (auto _ : state) benchmark::DoNotOptimize(trim::paperShell(mesh, {0.01}).faceCount());
+  for (auto _ : state) benchmark::DoNotOptimize(surface::paperShell(mesh, {0.01}).faceCount());
 }
 
 // Render one look (arg 1: 0 shaded, 1 paper, 2 flat2d, 3 flat2d outlined: the silhouette

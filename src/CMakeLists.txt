@@ -49,7 +49,7 @@ jz_module(render DEPS jz_gpu jz_scene jz_surface)
 jz_module(apply DEPS jz_render jz_scene)
 # What a cut produces, as every front end writes and draws it: the cut mesh file by extension
 # (with the paper shell) and a mesh drawn in a look.
-jz_module(output DEPS jz_render jz_io jz_trim)
+jz_module(output DEPS jz_render jz_io)
 # The interactive viewer: the only module with GLFW and Dear ImGui (Debian's libimgui.a holds
 # the GLFW and Vulkan backends).
 jz_module(app DEPS jz_output jz_render jz_scene jz_io jz_anim PRIVATE_DEPS PkgConfig::imgui glfw)

@@ -13,9 +13,9 @@
 #include "io/mesh_io.h"
 #include "scene/place_pattern.h"
 #include "surface/crease_normals.h"
+#include "surface/paper_shell.h"
 #include "surface/primitives.h"
 #include "test_support.h"
-#include "trim/paper_shell.h"
 
 using namespace jz;
 
@@ -59,7 +59,7 @@ TEST(GltfExport, CutMeshReadsBackWithNormalsAndPassesTheValidator) {
   const auto dir = test::freshTempDir("gltf-export");
   const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
   const surface::Mesh cut = sphereWithEye(0.3);
-  const surface::Mesh shell = trim::paperShell(cut, {0.02});
+  const surface::Mesh shell = surface::paperShell(cut, {0.02});
   std::vector<std::filesystem::path> files;
   for (const auto& [name, mesh] : std::vector<std::pair<std::string, const surface::Mesh*>>{
            {"cow", &cow}, {"cut", &cut}, {"shell", &shell}})

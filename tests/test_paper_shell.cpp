@@ -1,4 +1,4 @@
-// Paper thickness (trim/paper_shell.h, the paper's B1): the shell of a cut surface is closed
+// Paper thickness (surface/paper_shell.h, the paper's B1): the shell of a cut surface is closed
 // and manifold, its holes become tunnels with walls, a closed input gives two closed layers,
 // and the volume is the surface area times the thickness.
 #include <gtest/gtest.h>
@@ -11,10 +11,10 @@
 #include "io/mesh_io.h"
 #include "scene/place_pattern.h"
 #include "surface/boundary_edges.h"
+#include "surface/paper_shell.h"
 #include "surface/primitives.h"
 #include "surface/topology.h"
 #include "test_support.h"
-#include "trim/paper_shell.h"
 
 using namespace jz;
 
@@ -54,7 +54,7 @@ void expectClosedManifold(const surface::Mesh& shell) {
 TEST(PaperShell, SheetWithAHoleBecomesOneClosedSolidWithATunnel) {
   const surface::Mesh sheet = fromSoup(test::annulus(0.3, 1.0, 64, 6));
   const double t = 0.02;
-  const surface::Mesh shell = trim::paperShell(sheet, {t});
+  const surface::Mesh shell = surface::paperShell(sheet, {t});
   expectClosedManifold(shell);
   const auto topo = surface::analyzeTopology(shell);
   EXPECT_EQ(topo.components, 1u);
@@ -67,7 +67,7 @@ TEST(PaperShell, SheetWithAHoleBecomesOneClosedSolidWithATunnel) {
 TEST(PaperShell, ClosedSphereGivesTwoClosedLayers) {
   const surface::Mesh sphere = surface::makeIcosphere(4);
   const double t = 0.01;
-  const surface::Mesh shell = trim::paperShell(sphere, {t});
+  const surface::Mesh shell = surface::paperShell(sphere, {t});
   expectClosedManifold(shell);
   const auto topo = surface::analyzeTopology(shell);
   EXPECT_EQ(topo.components, 2u);
@@ -87,7 +87,7 @@ TEST(PaperShell, CutRealMeshStaysClosedAndManifold) {
   const scene::PlaceResult cut = scene::placePattern(cow, p, {100, Vec3(1.0 / 3)}, {});
   const auto cutTopo = surface::analyzeTopology(cut.cut.mesh);
   ASSERT_GE(cutTopo.boundaryLoops, 3u);
-  const surface::Mesh shell = trim::paperShell(cut.cut.mesh, {0.002 * cow.bounds().diagonal()});
+  const surface::Mesh shell = surface::paperShell(cut.cut.mesh, {0.002 * cow.bounds().diagonal()});
   expectClosedManifold(shell);
   // Walls: two triangles per boundary edge of the cut mesh.
   const std::size_t rimEdges = surface::boundaryEdges(cut.cut.mesh.toSoup()).size();
@@ -97,9 +97,9 @@ TEST(PaperShell, CutRealMeshStaysClosedAndManifold) {
 
 TEST(PaperShell, BadThicknessIsAClearError) {
   const surface::Mesh sphere = surface::makeIcosphere(1);
-  EXPECT_THROW(trim::paperShell(sphere, {0.0}), Error);
-  EXPECT_THROW(trim::paperShell(sphere, {-1.0}), Error);
-  EXPECT_THROW(trim::paperShell(sphere, {std::nan("")}), Error);
+  EXPECT_THROW(surface::paperShell(sphere, {0.0}), Error);
+  EXPECT_THROW(surface::paperShell(sphere, {-1.0}), Error);
+  EXPECT_THROW(surface::paperShell(sphere, {std::nan("")}), Error);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 #include "core/error.h"
 #include "io/gltf_writer.h"
 #include "io/mesh_io.h"
-#include "trim/paper_shell.h"
+#include "surface/paper_shell.h"
 
 namespace jz::output {
 
@@ -17,7 +17,7 @@ void writeCutMesh(const std::filesystem::path& path, const surface::Mesh& mesh, 
   const surface::Mesh* out = &mesh;
   surface::Mesh shell;
   if (thickness > 0) {
-    shell = trim::paperShell(mesh, {thickness});
+    shell = surface::paperShell(mesh, {thickness});
     out = &shell;
   }
   if (gltf) {

@@ -9,7 +9,7 @@ namespace jz::output {
 
 /// Writes mesh by extension: .obj/.ply (io/mesh_io.h), .gltf/.glb (io/gltf_writer.h, smooth
 /// normals across edges below creaseDeg); with thickness > 0 the paper shell of mesh instead
-/// (trim/paper_shell.h). Throws jz::Error(InvalidArgument) naming the path for another extension.
+/// (surface/paper_shell.h). Throws jz::Error(InvalidArgument) naming the path for another extension.
 void writeCutMesh(const std::filesystem::path& path, const surface::Mesh& mesh, double thickness = 0,
                   double creaseDeg = 40);
 

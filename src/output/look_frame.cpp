@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "io/png.h"
 #include "render/look_settings.h"
-#include "trim/paper_shell.h"
+#include "surface/paper_shell.h"
 
 namespace jz::output {
 
@@ -30,7 +30,7 @@ void uploadLook(render::LazyGpu& gpu, const surface::Mesh& mesh, const Look& loo
   // The shell, drawn with its inner layer turned back to the surface's orientation: seen
   // through a hole, the walls are lit paper and the inner layer shows as the inside (back
   // faces), as on the surface alone. The rims are the surface's.
-  TriangleSoup soup = trim::paperShell(mesh, {look.thickness}).toSoup();
+  TriangleSoup soup = surface::paperShell(mesh, {look.thickness}).toSoup();
   const std::size_t f = surfaceSoup.triangles.size();
   for (std::size_t i = f; i < 2 * f; ++i) std::swap(soup.triangles[i].y, soup.triangles[i].z);
   upload.rimSource = &surfaceSoup;

@@ -1,4 +1,4 @@
-#include "trim/paper_shell.h"
+#include "surface/paper_shell.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 
-namespace jz::trim {
+namespace jz::surface {
 
 surface::Mesh paperShell(const surface::Mesh& mesh, const ShellOptions& options) {
   const double t = options.thickness;
@@ -68,4 +68,4 @@ surface::Mesh paperShell(const surface::Mesh& mesh, const ShellOptions& options)
   return shell;
 }
 
-}  // namespace jz::trim
+}  // namespace jz::surface

@@ -7,7 +7,7 @@
 // tunnels. No GPU; the result can be written like any mesh.
 #include "surface/mesh.h"
 
-namespace jz::trim {
+namespace jz::surface {
 
 struct ShellOptions {
   double thickness = 0.01;  // model units, > 0
@@ -24,4 +24,4 @@ struct ShellOptions {
 /// Throws jz::Error(InvalidArgument) for thickness <= 0 or not finite.
 surface::Mesh paperShell(const surface::Mesh& mesh, const ShellOptions& options = {});
 
-}  // namespace jz::trim
+}  // namespace jz::surface
