@@ -6,7 +6,7 @@ foreach(src ${bench_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/bench_meshes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench_scenes.cpp)
   target_compile_options(${name} PRIVATE ${JZ_WARNINGS})
-  target_link_libraries(${name} PRIVATE jz_render jz_io jz_scene jz_anim benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE jz_render jz_io jz_scene jz_animate benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE
     JZ_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
     JZ_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/meshes")

@@ -19,7 +19,7 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "anim/evaluate.h"
+#include "animate/evaluate.h"
 #include "gpu/context.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
@@ -74,8 +74,8 @@ void BM_Blooming120Frames(benchmark::State& state) {
   const bool engineMode = state.range(1) == 1;
   const fs::path dir = fs::temp_directory_path() / ("jz-bench-animate-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const anim::Animator animator(b.doc, &b.base);
-  const auto times = anim::frameTimes(0, 119.0 / 24.0, 24);  // 120 frames at 24 fps
+  const animate::Animator animator(b.doc, &b.base);
+  const auto times = animate::frameTimes(0, 119.0 / 24.0, 24);  // 120 frames at 24 fps
   render::RenderOptions ro;
   ro.parts.depth = false;
   ro.parts.triangleId = false;
@@ -87,7 +87,7 @@ void BM_Blooming120Frames(benchmark::State& state) {
     const auto start = Clock::now();
     for (std::size_t k = 0; k < times.size(); ++k) {
       auto t0 = Clock::now();
-      const anim::FrameState st = animator.at(times[k]);
+      const animate::FrameState st = animator.at(times[k]);
       std::vector<scene::SurfaceAnchor> anchors;
       for (const auto& p : st.doc.placements) anchors.push_back(*p.anchor.surface);
       scene::RecomputeResult r;

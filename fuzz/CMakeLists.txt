@@ -16,7 +16,7 @@ foreach(fmt obj off ply stl)
 endforeach()
 
 jz_fuzz_target(fuzz_scene_json fuzz_scene_json.cpp)
-target_link_libraries(fuzz_scene_json PRIVATE jz_io jz_anim)
+target_link_libraries(fuzz_scene_json PRIVATE jz_io jz_animate)
 
 jz_fuzz_target(fuzz_pattern fuzz_pattern.cpp)
 target_link_libraries(fuzz_pattern PRIVATE jz_pattern)

@@ -36,9 +36,10 @@ jz_module(surface DEPS jz_core jz_view jz_openmesh PRIVATE_DEPS CGAL::CGAL)
 jz_module(param DEPS jz_core jz_geom2 jz_surface PRIVATE_DEPS jz_cholmod)
 jz_module(trim DEPS jz_core jz_geom2 jz_pattern jz_surface jz_param PRIVATE_DEPS CGAL::CGAL)
 jz_module(scene DEPS jz_core jz_view jz_pattern jz_surface jz_param jz_trim)
-# anim: tracks -> the still document at time t (uses the scene's types and the base mesh for
-# moving anchors; nothing in scene uses anim).
-jz_module(anim DEPS jz_core jz_pattern jz_surface jz_scene)
+# animate: evaluates the document's tracks over time: the animated document at time t as a
+# still document (keyframe interpolation, anchors moving over the base mesh). The track types
+# are document data in scene/scene.h; nothing in scene uses animate.
+jz_module(animate DEPS jz_core jz_pattern jz_surface jz_scene)
 jz_module(io DEPS jz_core jz_surface jz_pattern jz_scene nlohmann_json::nlohmann_json
           PRIVATE_DEPS PkgConfig::stb tinyxml2::tinyxml2 TinyGLTF::TinyGLTF ZLIB::ZLIB)
 jz_module(gpu DEPS jz_core jz_view Vulkan::Vulkan)
@@ -52,14 +53,14 @@ jz_module(apply DEPS jz_render jz_scene)
 jz_module(output DEPS jz_render jz_io)
 # The interactive viewer: the only module with GLFW and Dear ImGui (Debian's libimgui.a holds
 # the GLFW and Vulkan backends).
-jz_module(app DEPS jz_output jz_render jz_scene jz_io jz_anim PRIVATE_DEPS PkgConfig::imgui glfw)
+jz_module(app DEPS jz_output jz_render jz_scene jz_io jz_animate PRIVATE_DEPS PkgConfig::imgui glfw)
 
 file(GLOB gpu_shaders CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
      ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/compute/*.comp)
 jz_add_shaders(TARGET jz_gpu SOURCES ${gpu_shaders})
 
 # The headless commands of build/jianzhi (all but `view`).
-jz_module(cli DEPS jz_apply jz_output jz_render jz_io jz_scene jz_anim CLI11::CLI11)
+jz_module(cli DEPS jz_apply jz_output jz_render jz_io jz_scene jz_animate CLI11::CLI11)
 target_compile_definitions(jz_cli PRIVATE JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The top layer: build/jianzhi's main, its command table and `view`. The only code that may

@@ -15,7 +15,7 @@ foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE ${JZ_WARNINGS})
-  target_link_libraries(${name} PRIVATE jz_test_support jz_render jz_io jz_scene jz_anim GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE jz_test_support jz_render jz_io jz_scene jz_animate GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     JZ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -91,7 +91,7 @@ TEST(AnimJson, ErrorsNameTheKeyPath) {
       {[](json& j) { track(j, 0)["keys"][2]["value"] = 5; },
        "scene.json: animation.tracks[0].keys[2].value: pattern 'flower': parameter 'l_p' = 5 is out of range"},
       {[](json& j) { track(j, 1)["keys"][0]["value"] = "wide"; }, "scene.json: animation.tracks[1].keys[0].value: must be a number"},
-      // A count's key is a whole number (between keys it is rounded: anim/evaluate.cpp).
+      // A count's key is a whole number (between keys it is rounded: animate/evaluate.cpp).
       {[](json& j) {
          j["animation"]["tracks"].push_back({{"target", "placements[0].params.n"},
                                              {"keys", {{{"t", 0}, {"value", 5}}, {{"t", 1}, {"value", 6.5}}}}});

@@ -13,7 +13,7 @@
 #include <thread>
 #include <unistd.h>
 
-#include "anim/evaluate.h"
+#include "animate/evaluate.h"
 #include "cli_run.h"
 #include "gltf_validator.h"
 #include "io/mesh_io.h"
@@ -92,8 +92,8 @@ TEST(AnimateCli, WritesNFramesWhoseMeshesEqualApplyAtEachTime) {
 
   const scene::Scene doc = io::readScene(dir / "bloom.scene.json");
   const surface::Mesh base = io::readMesh(dir / "grid.obj");
-  const anim::Animator animator(doc, &base);
-  const auto times = anim::frameTimes(0, 1, 6);
+  const animate::Animator animator(doc, &base);
+  const auto times = animate::frameTimes(0, 1, 6);
   double previousArea = test::totalArea(base);
   for (int k = 0; k < 7; ++k) {
     // The still document at t_k, through `apply`.
@@ -145,7 +145,7 @@ TEST(AnimateCli, MirroredPairAndStripPlacementAnimateLikeApply) {
 
   const scene::Scene doc = io::readScene(dir / "ms.scene.json");
   const surface::Mesh base = io::readMesh(dir / "grid.obj");
-  const anim::Animator animator(doc, &base);
+  const animate::Animator animator(doc, &base);
   // Paper left per part of the sheet: the flower (upper left), its mirror image (upper
   // right), the strip (lower band).
   auto areas = [](const surface::Mesh& m) {
@@ -375,7 +375,7 @@ TEST(AnimateCli, FramesAreDrawnInTheScenesLookLikeRender) {
 
   const scene::Scene doc = io::readScene(dir / "look.scene.json");
   const surface::Mesh base = io::readMesh(dir / "grid.obj");
-  scene::Scene at = anim::Animator(doc, &base).evaluate(0);
+  scene::Scene at = animate::Animator(doc, &base).evaluate(0);
   EXPECT_EQ(at.look.style, LookStyle::Flat2d);  // the evaluated document keeps the look
   io::writeScene(dir / "at.scene.json", at);
   r = run("render " + (dir / "at.scene.json").string() + " -o " + (dir / "at.png").string());

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <functional>
 
-#include "anim/evaluate.h"
+#include "animate/evaluate.h"
 #include "core/error.h"
 #include "io/scene_json.h"
 #include "pattern/svg_pattern.h"
@@ -358,7 +358,7 @@ TEST(ErrorContext, PlacementAndKeySurviveMirrorExpansion) {
 }
 
 // An animation frame's document has only the visible placements: its errors name the scene
-// file's placement (anim::inAnimatedDocument) and the frame, as fields.
+// file's placement (animate::inAnimatedDocument) and the frame, as fields.
 TEST(ErrorContext, PlacementAndKeySurviveAnimationFrames) {
   scene::Scene doc = validDoc();
   scene::Placement bad = doc.placements[0];
@@ -376,15 +376,15 @@ TEST(ErrorContext, PlacementAndKeySurviveAnimationFrames) {
   off.value.x = 0;
   hide.keys = {on, off};
   doc.animation.tracks = {hide};
-  const anim::Animator animator(doc, &grid());
-  const anim::FrameState state = animator.at(1.0);
+  const animate::Animator animator(doc, &grid());
+  const animate::FrameState state = animator.at(1.0);
   ASSERT_EQ(state.doc.placements.size(), 1u) << "placement 0 is hidden at t = 1";
   std::vector<scene::SurfaceAnchor> anchors;
   for (const auto& p : state.doc.placements) anchors.push_back(*p.anchor.surface);
   scene::Engine engine(grid());
   const Error inFrame = errorOf([&] { engine.update(state.doc, anchors); });
   EXPECT_EQ(inFrame.context().keyPath(), "placements[0].region.k") << "the frame's own numbering";
-  Error e = anim::inAnimatedDocument(inFrame, state.sourcePlacement);
+  Error e = animate::inAnimatedDocument(inFrame, state.sourcePlacement);
   e.atFrame(2, 1.0);
   EXPECT_EQ(e.context().placement->index, 1u);
   EXPECT_EQ(e.context().key, "region.k");

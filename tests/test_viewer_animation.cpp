@@ -1,12 +1,12 @@
 // Animation in the viewer without a window (paper §6): keys set, moved and removed as the
 // timeline and the key buttons make them (app/animation_edit.h), and the edit session cutting
-// the document as it is at its time, as `jianzhi animate` cuts a frame (anim::Animator).
+// the document as it is at its time, as `jianzhi animate` cuts a frame (animate::Animator).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 
-#include "anim/evaluate.h"
+#include "animate/evaluate.h"
 #include "app/animation_edit.h"
 #include "app/edit_commands.h"
 #include "app/edit_context.h"
@@ -134,7 +134,7 @@ TEST(ViewerAnimation, AnEditAtATimeKeysWhatIsAnimatedAndChangesTheRest) {
 }
 
 // The session at a time cuts what `jianzhi animate` cuts for that frame: the document
-// evaluated then (anim::Animator) cut afresh has the same triangles as the live mesh.
+// evaluated then (animate::Animator) cut afresh has the same triangles as the live mesh.
 TEST(ViewerAnimation, TheSessionCutsTheDocumentAsItIsAtItsTime) {
   surface::Mesh grid = surface::makeGrid(40, 4.0, 0.2);
   scene::Scene doc;
@@ -164,7 +164,7 @@ TEST(ViewerAnimation, TheSessionCutsTheDocumentAsItIsAtItsTime) {
     s.setTime(t);
     EXPECT_EQ(s.states()[0].hidden, t >= 0.75);
     EXPECT_TRUE(s.states()[1].cut) << s.states()[1].message;
-    const scene::Scene frame = anim::evaluate(s.doc(), t, &base);
+    const scene::Scene frame = animate::evaluate(s.doc(), t, &base);
     EXPECT_NEAR(s.shown(1).params.at("l_w"), frame.placements.back().params.at("l_w"), 0);
     std::vector<scene::SurfaceAnchor> anchors;
     for (const auto& q : frame.placements) anchors.push_back(*q.anchor.surface);

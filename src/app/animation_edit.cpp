@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "anim/evaluate.h"
-#include "anim/interpolate.h"
+#include "animate/evaluate.h"
+#include "animate/interpolate.h"
 #include "core/error.h"
 #include "pattern/pattern_registry.h"
 
@@ -103,12 +103,12 @@ FrameValues valuesAt(const scene::Scene& doc, const surface::Mesh& base, double 
   // gives every placement's values, and the tracks themselves say which are shown.
   scene::Scene all = doc;
   std::erase_if(all.animation.tracks, [](const scene::Track& tr) { return tr.kind == TrackKind::Visible; });
-  const anim::FrameState state = anim::Animator(std::move(all), &base).at(t);
+  const animate::FrameState state = animate::Animator(std::move(all), &base).at(t);
   out.placements = state.doc.placements;
   out.view = state.view;
   for (const scene::Track& tr : doc.animation.tracks)
     if (tr.kind == TrackKind::Visible && tr.placement >= 0 && std::size_t(tr.placement) < out.visible.size())
-      out.visible[std::size_t(tr.placement)] = anim::sampleTrack(tr, t).value.x > 0.5;
+      out.visible[std::size_t(tr.placement)] = animate::sampleTrack(tr, t).value.x > 0.5;
   return out;
 }
 

@@ -30,7 +30,7 @@ struct TrackTarget {
 /// later), else its last key and at least `least` seconds.
 [[nodiscard]] double timelineEnd(const scene::Scene& doc, double least);
 
-/// Every placement of doc at time t, tracks applied (anim::Animator, what `jianzhi animate`
+/// Every placement of doc at time t, tracks applied (animate::Animator, what `jianzhi animate`
 /// cuts), and whether each is shown then. base: the document's mesh (anchor tracks).
 struct FrameValues {
   std::vector<scene::Placement> placements;

@@ -4,7 +4,7 @@
 // mesh (scene::Engine), and per placement whether it is cut or only a preview and why.
 // A gesture (drag, slider, wheel) takes its placement out of the cut mesh, shows it as a
 // preview while it changes and cuts it on release: one undo step per gesture.
-// An animated document is cut as it is at the timeline's time (anim::Animator, what `jianzhi
+// An animated document is cut as it is at the timeline's time (animate::Animator, what `jianzhi
 // animate` cuts per frame): placements are read and edited as shown then (shown(i)); an edit of
 // an animated value keys it at that time (app/animation_edit.h).
 #include <filesystem>

@@ -9,7 +9,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "anim/evaluate.h"
+#include "animate/evaluate.h"
 #include "cli/clip_check.h"
 #include "cli/commands.h"
 #include "cli/ffmpeg.h"
@@ -137,7 +137,7 @@ AnimateInputs loadInputs(const AnimateOptions& o, render::LazyGpu& gpu) {
   }
   in.from = o.from.value_or(0.0);
   const double to = o.to.value_or(std::max(in.from, in.doc.animation.endTime()));
-  in.times = anim::frameTimes(in.from, to, o.fps);
+  in.times = animate::frameTimes(in.from, to, o.fps);
   if (!o.mp4.empty()) in.ffmpeg = findFfmpeg();
   in.look = o.look.resolve(io::resolveLook(in.scenePath, in.doc));
   if (!in.look.background.empty() && !o.mp4.empty()) checkNotInput(o.mp4, {in.look.background});
@@ -151,7 +151,7 @@ struct Split {
   double cut = 0, render = 0, encode = 0, mesh = 0;
 };
 
-// The frames: each frame's still document (anim/evaluate.h) prepared as apply prepares one
+// The frames: each frame's still document (animate/evaluate.h) prepared as apply prepares one
 // (strokes resolved, mirrors expanded), brought to the engine, rendered and written. Errors
 // name placements as the scene file numbers them: the engine's (expanded, visible) numbering
 // is mapped back through the error's fields (ExpandedScene::toDocument, then the frame's
@@ -202,19 +202,19 @@ class FrameLoop {
   // "placement i (mirror partner) (p) not cut: why", naming what the error names (as the
   // scene file numbers it), or fallback.
   static std::string notCut(const Error& e, PlacementRef fallback, const std::vector<std::size_t>& source) {
-    const Error inFile = anim::inAnimatedDocument(e, source);
+    const Error inFile = animate::inAnimatedDocument(e, source);
     PlacementRef who = inFile.context().placement ? *inFile.context().placement : fallback;
     if (who.pattern.empty()) who.pattern = fallback.pattern;
     return who.name() + " not cut: " + e.reason();
   }
   // e as the scene file numbers its placements, at frame k.
   Error named(const Error& e, std::size_t k, const std::vector<std::size_t>& source) const {
-    Error out = anim::inAnimatedDocument(e, source);
+    Error out = animate::inAnimatedDocument(e, source);
     out.atFrame(k + 1, in_.times[k]);
     return out;
   }
 
-  Prepared prepare(const anim::FrameState& state, std::size_t k) {
+  Prepared prepare(const animate::FrameState& state, std::size_t k) {
     Prepared out;
     out.source = state.sourcePlacement;
     try {
@@ -255,7 +255,7 @@ class FrameLoop {
     const scene::ExpandedScene& x = f.x;
     // The engine keeps the cut between calls; a frame that cuts what the last one cut
     // (camera-only motion, held keys) costs nothing whatever engine is behind it.
-    const bool unchanged = k > 0 && cleanPrevious_ && f.skipped.empty() && anim::sameCut(x.scene, previousDoc_);
+    const bool unchanged = k > 0 && cleanPrevious_ && f.skipped.empty() && animate::sameCut(x.scene, previousDoc_);
     bool fellBack = false;
     std::vector<std::size_t> cutOnes(x.scene.placements.size());  // expanded index of each engine placement
     for (std::size_t i = 0; i < cutOnes.size(); ++i) cutOnes[i] = i;
@@ -273,7 +273,7 @@ class FrameLoop {
         failed = true;
         const PlacementRef who = fileRef(f, cutOnes[i]);
         f.skipped.push_back(who.name() + " not cut: " +
-                            anim::inAnimatedDocument(x.toDocument(*status[i].failure), f.source).reason());
+                            animate::inAnimatedDocument(x.toDocument(*status[i].failure), f.source).reason());
       }
     previousDoc_ = x.scene;
     return !failed;
@@ -308,7 +308,7 @@ class FrameLoop {
     const double t = in_.times[k];
     const std::string when = "frame " + std::to_string(k + 1) + " (t = " + seconds(t) + " s)";
     auto t0 = std::chrono::steady_clock::now();
-    const anim::FrameState state = animator_.at(t);
+    const animate::FrameState state = animator_.at(t);
     Prepared f = prepare(state, k);
     const bool clean = cut(f, k);
     for (const auto& msg : f.skipped) {
@@ -361,7 +361,7 @@ class FrameLoop {
   const AnimateOptions& o_;
   const AnimateInputs& in_;
   render::LazyGpu& gpu_;
-  const anim::Animator animator_;
+  const animate::Animator animator_;
   scene::Engine engine_;
   render::Frame frame_;
   std::uint64_t uploaded_ = ~std::uint64_t(0);

@@ -142,7 +142,7 @@ void parseValue(scene::Track& tr, scene::TrackKey& key, const json& k, const std
   if (tr.kind == TrackKind::CameraFov && !(x > 1 && x < 170)) fail(origin, vp, "must be in (1, 170)");
   if (tr.kind == TrackKind::Param) {
     // A key's value is checked as the placement's own params.NAME is (scene/validate.h); the
-    // values between keys of a count are rounded (anim/evaluate.cpp).
+    // values between keys of a count are rounded (animate/evaluate.cpp).
     const auto& placement = s.placements[std::size_t(tr.placement)];
     try {
       scene::validateParam(pattern::patternInfo(placement.pattern), tr.param, x);

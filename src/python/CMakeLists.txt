@@ -25,7 +25,7 @@ file(GLOB python_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # command line; LTO of the glue buys nothing and costs a slow link).
 pybind11_add_module(jianzhi_python MODULE NO_EXTRAS ${python_srcs})
 target_compile_options(jianzhi_python PRIVATE ${JZ_WARNINGS})
-target_link_libraries(jianzhi_python PRIVATE jz_apply jz_output jz_render jz_io jz_scene jz_anim)
+target_link_libraries(jianzhi_python PRIVATE jz_apply jz_output jz_render jz_io jz_scene)
 set(JZ_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "folder of the jianzhi module")
 set_target_properties(jianzhi_python PROPERTIES OUTPUT_NAME jianzhi
                       LIBRARY_OUTPUT_DIRECTORY ${JZ_PYTHON_DIR})

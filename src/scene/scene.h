@@ -124,7 +124,7 @@ struct Placement {
 };
 
 // Animation (paper §6): keyframed tracks on placements and the camera. The document at a time
-// t is a static Scene (anim::evaluate); the tracks are plain data here so that save/load and
+// t is a static Scene (animate::evaluate); the tracks are plain data here so that save/load and
 // undo treat them like the rest of the document.
 enum class Interpolation {
   Step,    // the value of the last key at or before t

@@ -1,11 +1,11 @@
-#include "anim/surface_point.h"
+#include "animate/surface_point.h"
 
 #include <limits>
 #include <unordered_set>
 
 #include "surface/triangle_geometry.h"
 
-namespace jz::anim {
+namespace jz::animate {
 
 Vec3 anchorPoint(const surface::Mesh& mesh, const scene::SurfaceAnchor& a) {
   return mesh.pointAt(a.face, a.bary);
@@ -39,4 +39,4 @@ scene::SurfaceAnchor closestSurfacePoint(const surface::Mesh& mesh, const Vec3& 
   return best;
 }
 
-}  // namespace jz::anim
+}  // namespace jz::animate

@@ -1,15 +1,15 @@
-#include "anim/evaluate.h"
+#include "animate/evaluate.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "anim/interpolate.h"
-#include "anim/surface_point.h"
+#include "animate/interpolate.h"
+#include "animate/surface_point.h"
 #include "core/error.h"
 #include "pattern/pattern_registry.h"
 
-namespace jz::anim {
+namespace jz::animate {
 namespace {
 
 std::string keyPath(std::size_t track, std::size_t key) {
@@ -144,4 +144,4 @@ std::vector<double> frameTimes(double from, double to, double fps) {
   return t;
 }
 
-}  // namespace jz::anim
+}  // namespace jz::animate

@@ -14,7 +14,7 @@
 #include "core/math.h"
 #include "scene/scene.h"
 
-namespace jz::anim {
+namespace jz::animate {
 
 struct Sample {
   Vec3 value{0};
@@ -29,4 +29,4 @@ Sample interpolateKeys(const std::vector<double>& times, const std::vector<Vec3>
 /// A non-anchor track at time t (values as stored in its keys).
 Sample sampleTrack(const scene::Track& track, double t);
 
-}  // namespace jz::anim
+}  // namespace jz::animate

@@ -10,7 +10,7 @@
 #include "scene/scene.h"
 #include "surface/mesh.h"
 
-namespace jz::anim {
+namespace jz::animate {
 
 /// The animation at one time: the still document to cut, and the camera to look at it with.
 /// Camera tracks move the view only: doc.camera stays the document's own camera, which keeps
@@ -63,4 +63,4 @@ scene::Scene evaluate(const scene::Scene& doc, double t, const surface::Mesh* ba
 /// to < from.
 std::vector<double> frameTimes(double from, double to, double fps);
 
-}  // namespace jz::anim
+}  // namespace jz::animate

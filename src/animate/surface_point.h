@@ -10,7 +10,7 @@
 #include "scene/scene.h"
 #include "surface/mesh.h"
 
-namespace jz::anim {
+namespace jz::animate {
 
 /// The 3D point of a surface anchor on mesh.
 Vec3 anchorPoint(const surface::Mesh& mesh, const scene::SurfaceAnchor& a);
@@ -21,4 +21,4 @@ Vec3 anchorPoint(const surface::Mesh& mesh, const scene::SurfaceAnchor& a);
 scene::SurfaceAnchor closestSurfacePoint(const surface::Mesh& mesh, const Vec3& p,
                                          const std::vector<surface::FaceId>& seeds, double radius);
 
-}  // namespace jz::anim
+}  // namespace jz::animate

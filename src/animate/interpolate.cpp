@@ -1,11 +1,11 @@
-#include "anim/interpolate.h"
+#include "animate/interpolate.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
 
-namespace jz::anim {
+namespace jz::animate {
 namespace {
 
 // Tangent of component c at key i (Catmull-Rom inside, zero at the ends).
@@ -75,4 +75,4 @@ Sample sampleTrack(const scene::Track& track, double t) {
   return interpolateKeys(times, values, mode, t, scalar);
 }
 
-}  // namespace jz::anim
+}  // namespace jz::animate
