@@ -7,16 +7,13 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "app/stroke_marker.h"
+#include "core/timing.h"
 #include "pattern/param_schema.h"
 #include "scene/curve_resolution.h"
 #include "scene/place_pattern.h"
 
 namespace jz::app {
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 bool sameCamera(const Camera& a, const Camera& b) {
   return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fovYDeg == b.fovYDeg &&

@@ -1,5 +1,7 @@
 #include "cli/clip_check.h"
 
+#include "core/number_text.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -61,12 +63,7 @@ bool inPyramid(const Vec3& v, double tanX, double tanY) {
   return v.z > 0 && std::abs(v.x) <= v.z * tanX && std::abs(v.y) <= v.z * tanY;
 }
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(3);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return formatNumber(v, 3); }
 
 }  // namespace
 

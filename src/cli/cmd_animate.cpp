@@ -18,6 +18,7 @@
 #include "cli/pipeline.h"
 #include "cli/progress.h"
 #include "core/error.h"
+#include "core/timing.h"
 #include "io/gltf_writer.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
@@ -46,10 +47,6 @@ std::string seconds(double t) {
   std::ostringstream o;
   o << t;
   return o.str();
-}
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 struct AnimateOptions {

@@ -2,7 +2,7 @@
 //   writes the shell, the others change the --png render] [--svg DIR [--svg-scale MM]]
 //   [--timings[=json]] [--keep-going]: cut every placement of a scene and write the result,
 //   all outputs or none.
-#include <chrono>
+
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -15,6 +15,7 @@
 #include "cli/stroke_overlay.h"
 #include "cli/pipeline.h"
 #include "core/error.h"
+#include "core/timing.h"
 #include "io/cut_svg.h"
 #include "io/mesh_io.h"
 #include "io/output_set.h"
@@ -162,18 +163,14 @@ void addApplyCommand(CLI::App& app) {
       const auto background = pngOut ? loadBackground(look, o->look.backgroundOrigin()) : nullptr;
       std::optional<std::size_t> svgFolder;
       if (!o->svgDir.empty()) svgFolder = outs.addFolder(o->svgDir, "--svg");
-      using Clock = std::chrono::steady_clock;
-      auto ms = [](Clock::time_point t0) {
-        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      };
       auto t0 = Clock::now();
       const surface::Mesh base = io::readSceneMesh(meshPath, s, o->repair);
-      const double loadMs = ms(t0);
+      const double loadMs = msSince(t0);
       Gpu gpu;
       const Applied a = applyNamingScene(gpu, base, s, o->scene, parseComputeChoice(o->compute), o->keepGoing);
       t0 = Clock::now();
       writeCutMesh(outs.temporary(meshOut), a.result.mesh, look.thickness, look.creaseDeg);
-      const double writeMs = ms(t0);
+      const double writeMs = msSince(t0);
       const bool json = o->timings == "json";
       if (pngOut) {
         const StrokeMarks marks = strokeMarks(a.expanded, base);

@@ -7,6 +7,7 @@
 
 #include "core/closest_name.h"
 #include "core/error.h"
+#include "io/json_reader.h"
 #include "pattern/pattern_registry.h"
 #include "scene/validate.h"
 
@@ -15,38 +16,6 @@ namespace {
 
 using nlohmann::json;
 using scene::TrackKind;
-
-[[noreturn]] void fail(const std::string& origin, const std::string& key, const std::string& what) {
-  ErrorContext c;
-  c.origin = origin;
-  c.key = key;
-  throw Error(ErrorCode::InvalidArgument, what, std::move(c));
-}
-
-void checkKeys(const json& j, const std::string& origin, const std::string& path,
-               const std::set<std::string>& allowed) {
-  if (!j.is_object()) fail(origin, path, "must be an object");
-  for (const auto& [k, v] : j.items())
-    if (!allowed.count(k)) {
-      std::string known;
-      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      fail(origin, path + "." + k,
-           "unknown key" + didYouMean(k, {allowed.begin(), allowed.end()}) + " (expected one of: " + known + ")");
-    }
-}
-
-double number(const json& j, const std::string& origin, const std::string& key) {
-  if (!j.is_number()) fail(origin, key, "must be a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) fail(origin, key, "must be finite");
-  return v;
-}
-
-Vec3 vec3(const json& j, const std::string& origin, const std::string& key) {
-  if (!j.is_array() || j.size() != 3) fail(origin, key, "must be an array of 3 numbers");
-  return {number(j[0], origin, key + "[0]"), number(j[1], origin, key + "[1]"),
-          number(j[2], origin, key + "[2]")};
-}
 
 const char* kTargets =
     "placements[i].params.NAME, placements[i].scale, placements[i].rotation_deg, "

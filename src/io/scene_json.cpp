@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "io/animation_json.h"
 #include "io/atomic_file.h"
+#include "io/json_reader.h"
 #include "io/look_json.h"
 #include "io/mesh_io.h"
 #include "io/output_set.h"
@@ -22,66 +23,17 @@ namespace {
 
 using nlohmann::json;
 
-// Where in the file a value is: its origin, and the placement when it is one's (the key paths
-// below are then relative to it, and the error carries both as fields).
-struct Where {
-  std::string origin;
-  std::optional<std::size_t> placement;
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    ErrorContext c;
-    c.origin = origin;
-    if (placement) c.placement = PlacementRef{*placement, false, {}};
-    c.key = key;
-    throw Error(ErrorCode::InvalidArgument, what, std::move(c));
-  }
-  // An error of scene::validate (key relative to what was checked) at key path `under`.
-  [[noreturn]] void rethrow(Error& e, const std::string& under = {}) const {
-    e.under(under);
-    if (placement) e.atPlacement({*placement, false, {}});
-    e.inFile(origin);
-    throw;
-  }
-};
-
-void checkKeys(const json& j, const Where& w, const std::string& path, const std::set<std::string>& allowed) {
-  if (!j.is_object()) w.fail(path.empty() ? "(top level)" : path, "must be an object");
-  for (const auto& [k, v] : j.items())
-    if (!allowed.count(k)) {
-      std::string known;
-      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      w.fail((path.empty() ? "" : path + ".") + k,
-             "unknown key" + didYouMean(k, {allowed.begin(), allowed.end()}) + " (expected one of: " + known + ")");
-    }
-}
-
-double number(const json& j, const Where& w, const std::string& key) {
-  if (!j.is_number()) w.fail(key, "must be a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) w.fail(key, "must be finite");
-  return v;
-}
-
-Vec3 vec3(const json& j, const Where& w, const std::string& key) {
-  if (!j.is_array() || j.size() != 3) w.fail(key, "must be an array of 3 numbers");
-  return {number(j[0], w, key + "[0]"), number(j[1], w, key + "[1]"), number(j[2], w, key + "[2]")};
-}
-
-Vec2 vec2(const json& j, const Where& w, const std::string& key) {
-  if (!j.is_array() || j.size() != 2) w.fail(key, "must be an array of 2 numbers");
-  return {number(j[0], w, key + "[0]"), number(j[1], w, key + "[1]")};
-}
-
 std::string stringOr(const json& j, const std::string& otherwise = {}) {
   return j.is_string() ? j.get<std::string>() : otherwise;
 }
 
 // The scene's camera (under = ""), or a drawn region's own (under = "region").
-Camera cameraFromJson(const json& j, const Where& w, const std::string& under = {}) {
+Camera cameraFromJson(const json& j, const JsonWhere& w, const std::string& under = {}) {
   const std::string path = (under.empty() ? "" : under + ".") + "camera";
   checkKeys(j, w, path, {"eye", "target", "up", "fov_deg", "width", "height", "near", "far"});
   Camera c;
   for (const char* req : {"eye", "target", "width", "height"})
-    if (!j.contains(req)) w.fail(path + "." + req, "is required");
+    if (!j.contains(req)) fail(w, path + "." + req, "is required");
   c.eye = vec3(j["eye"], w, path + ".eye");
   c.target = vec3(j["target"], w, path + ".target");
   if (j.contains("up")) c.up = vec3(j["up"], w, path + ".up");
@@ -90,7 +42,7 @@ Camera cameraFromJson(const json& j, const Where& w, const std::string& under = 
     const double v = number(j[k], w, path + "." + k);
     // A whole number that fits an int; its range is scene::validate's.
     if (v != std::floor(v) || v < 0 || v > 1e9)
-      w.fail(path + "." + k, "must be a whole number of pixels in [16, 16384]");
+      fail(w, path + "." + k, "must be a whole number of pixels in [16, 16384]");
     return int(v);
   };
   c.width = pixels("width");
@@ -101,20 +53,20 @@ Camera cameraFromJson(const json& j, const Where& w, const std::string& under = 
   try {
     scene::validate(c);
   } catch (Error& e) {
-    w.rethrow(e, under);
+    rethrow(w, e, under);
   }
   return c;
 }
 
-scene::MirrorSpec mirrorFromJson(const json& j, const Where& w, const std::string& path) {
+scene::MirrorSpec mirrorFromJson(const json& j, const JsonWhere& w, const std::string& path) {
   checkKeys(j, w, path, {"plane", "axis", "point", "normal"});
   scene::MirrorSpec m;
   const std::string planes = "must be \"auto\", \"principal\" or \"given\"";
   if (j.contains("plane")) {
-    if (!j["plane"].is_string()) w.fail(path + ".plane", planes);
+    if (!j["plane"].is_string()) fail(w, path + ".plane", planes);
     const auto kind = scene::mirrorPlaneNamed(j["plane"].get<std::string>());
     if (!kind)
-      w.fail(path + ".plane", planes + ", got \"" + j["plane"].get<std::string>() + "\"" +
+      fail(w, path + ".plane", planes + ", got \"" + j["plane"].get<std::string>() + "\"" +
                                   didYouMean(j["plane"].get<std::string>(), {"auto", "principal", "given"}));
     m.plane = *kind;
   } else if (j.contains("normal")) {
@@ -122,35 +74,35 @@ scene::MirrorSpec mirrorFromJson(const json& j, const Where& w, const std::strin
   }
   const bool given = m.plane == scene::MirrorPlaneKind::Given;
   if (j.contains("axis")) {
-    if (m.plane != scene::MirrorPlaneKind::Principal) w.fail(path + ".axis", "only goes with \"plane\": \"principal\"");
+    if (m.plane != scene::MirrorPlaneKind::Principal) fail(w, path + ".axis", "only goes with \"plane\": \"principal\"");
     const double a = number(j["axis"], w, path + ".axis");
     m.axis = a == std::floor(a) && std::abs(a) < 1e9 ? int(a) : -1;  // scene::validate says which are allowed
   }
   if (given) {
     if (!j.contains("point") || !j.contains("normal"))
-      w.fail(path, "a given plane needs \"point\": [x, y, z] and \"normal\": [x, y, z]");
+      fail(w, path, "a given plane needs \"point\": [x, y, z] and \"normal\": [x, y, z]");
     m.point = vec3(j["point"], w, path + ".point");
     m.normal = vec3(j["normal"], w, path + ".normal");
   } else if (j.contains("point") || j.contains("normal")) {
-    w.fail(path + (j.contains("point") ? ".point" : ".normal"), "only goes with \"plane\": \"given\"");
+    fail(w, path + (j.contains("point") ? ".point" : ".normal"), "only goes with \"plane\": \"given\"");
   }
   return m;
 }
 
-scene::Anchor anchorFromJson(const json& a, const Where& w, const std::string& ap) {
+scene::Anchor anchorFromJson(const json& a, const JsonWhere& w, const std::string& ap) {
   scene::Anchor out;
   checkKeys(a, w, ap, {"pixel", "face", "barycentric"});
   if (a.contains("pixel") == a.contains("face"))
-    w.fail(ap, "needs either \"pixel\": [x, y] or \"face\" with \"barycentric\"");
+    fail(w, ap, "needs either \"pixel\": [x, y] or \"face\" with \"barycentric\"");
   if (a.contains("pixel")) {
-    if (a.contains("barycentric")) w.fail(ap + ".barycentric", "only goes with \"face\"");
+    if (a.contains("barycentric")) fail(w, ap + ".barycentric", "only goes with \"face\"");
     const Vec2 px = vec2(a["pixel"], w, ap + ".pixel");
     out.pixel = scene::PixelAnchor{px.x, px.y};
   } else {
     const double f = number(a["face"], w, ap + ".face");
     // A whole number that fits an int; its sign is scene::validate's.
     if (f != std::floor(f) || std::abs(f) > double(std::numeric_limits<int>::max()))
-      w.fail(ap + ".face", "must be a face index >= 0");
+      fail(w, ap + ".face", "must be a face index >= 0");
     scene::SurfaceAnchor s;
     s.face = surface::FaceId(f);
     if (a.contains("barycentric")) s.bary = vec3(a["barycentric"], w, ap + ".barycentric");
@@ -161,7 +113,7 @@ scene::Anchor anchorFromJson(const json& a, const Where& w, const std::string& a
   try {
     scene::validate(out);
   } catch (Error& e) {
-    w.rethrow(e, ap);
+    rethrow(w, e, ap);
   }
   return out;
 }
@@ -169,10 +121,10 @@ scene::Anchor anchorFromJson(const json& a, const Where& w, const std::string& a
 // A curve drawn on the model: an array of points, each a pixel [x, y] (or {"pixel": [x, y]})
 // or a surface point {"face": f, "barycentric": [...]}; scene::validate checks how many and
 // that they are of one kind.
-std::vector<scene::Anchor> curveFromJson(const json& c, const Where& w, const std::string& path,
+std::vector<scene::Anchor> curveFromJson(const json& c, const JsonWhere& w, const std::string& path,
                                          std::size_t minPoints) {
   if (!c.is_array())
-    w.fail(path, "must be an array of at least " + std::to_string(minPoints) +
+    fail(w, path, "must be an array of at least " + std::to_string(minPoints) +
                      " points ([x, y] pixels or {\"face\", \"barycentric\"} surface points)");
   std::vector<scene::Anchor> out;
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -191,21 +143,21 @@ std::vector<scene::Anchor> curveFromJson(const json& c, const Where& w, const st
 
 // The region's keys: which go with which mode, and those a mode needs; the values are
 // scene::validate's.
-void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const Where& w) {
+void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const JsonWhere& w) {
   const std::string rp = "region";
   checkKeys(r, w, rp, {"mode", "k", "width", "curve", "boundary", "seed", "distance", "camera"});
   if (r.contains("mode")) {
     const std::string name = stringOr(r["mode"]);
     const auto mode = scene::regionModeNamed(name);
     if (!mode)
-      w.fail(rp + ".mode", "must be \"circle\", \"strip\" or \"boundary\", got " + r["mode"].dump() +
+      fail(w, rp + ".mode", "must be \"circle\", \"strip\" or \"boundary\", got " + r["mode"].dump() +
                                didYouMean(name, {"circle", "strip", "boundary"}));
     p.region.mode = *mode;
   }
   const scene::RegionMode mode = p.region.mode;
   auto onlyWith = [&](const char* key, scene::RegionMode m) {
     if (r.contains(key) && mode != m)
-      w.fail(rp + "." + key, "only goes with \"mode\": \"" + std::string(scene::toString(m)) + "\"");
+      fail(w, rp + "." + key, "only goes with \"mode\": \"" + std::string(scene::toString(m)) + "\"");
   };
   onlyWith("k", scene::RegionMode::Circle);
   onlyWith("width", scene::RegionMode::Strip);
@@ -214,7 +166,7 @@ void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const Wh
   onlyWith("seed", scene::RegionMode::Boundary);
   if (r.contains("camera")) {
     if (mode == scene::RegionMode::Circle)
-      w.fail(rp + ".camera", "only goes with \"mode\": \"strip\" or \"boundary\" (the camera of their pixels)");
+      fail(w, rp + ".camera", "only goes with \"mode\": \"strip\" or \"boundary\" (the camera of their pixels)");
     p.region.camera = cameraFromJson(r["camera"], w, rp);
   }
   if (r.contains("k")) p.region.k = number(r["k"], w, rp + ".k");
@@ -222,49 +174,49 @@ void regionFromJson(const json& r, scene::Placement& p, bool hasAnchor, const Wh
     const std::string name = stringOr(r["distance"]);
     const auto d = scene::regionDistanceNamed(name);
     if (!d)
-      w.fail(rp + ".distance", "must be \"euclidean\" or \"geodesic\", got " + r["distance"].dump() +
+      fail(w, rp + ".distance", "must be \"euclidean\" or \"geodesic\", got " + r["distance"].dump() +
                                    didYouMean(name, {"euclidean", "geodesic"}));
     p.region.distance = *d;
   }
   if (mode == scene::RegionMode::Strip) {
-    if (!r.contains("curve")) w.fail(rp + ".curve", "is required for mode strip: the central line's points");
-    if (!r.contains("width")) w.fail(rp + ".width", "is required for mode strip: the strip's width w_g (model units)");
+    if (!r.contains("curve")) fail(w, rp + ".curve", "is required for mode strip: the central line's points");
+    if (!r.contains("width")) fail(w, rp + ".width", "is required for mode strip: the strip's width w_g (model units)");
     p.region.curve = curveFromJson(r["curve"], w, rp + ".curve", 2);
     p.region.width = number(r["width"], w, rp + ".width");
     if (!hasAnchor && !p.region.curve.empty()) p.anchor = p.region.curve.front();
   }
   if (mode == scene::RegionMode::Boundary) {
-    if (!r.contains("boundary")) w.fail(rp + ".boundary", "is required for mode boundary: the closed curve's points");
+    if (!r.contains("boundary")) fail(w, rp + ".boundary", "is required for mode boundary: the closed curve's points");
     p.region.boundary = curveFromJson(r["boundary"], w, rp + ".boundary", 3);
     if (r.contains("seed")) {
-      if (hasAnchor) w.fail(rp + ".seed", "give either the seed or the placement's anchor (they are the same point)");
+      if (hasAnchor) fail(w, rp + ".seed", "give either the seed or the placement's anchor (they are the same point)");
       p.anchor = anchorFromJson(r["seed"], w, rp + ".seed");
     } else if (!hasAnchor) {
-      w.fail(rp + ".seed", "is required for mode boundary: a point inside the boundary");
+      fail(w, rp + ".seed", "is required for mode boundary: a point inside the boundary");
     }
   }
 }
 
 // Placement i: the file's shape here, its values by scene::validate (with the camera, for
 // pixels), the same checks a placement made in code passes.
-scene::Placement placementFromJson(const json& j, const Where& w, const Camera& camera) {
+scene::Placement placementFromJson(const json& j, const JsonWhere& w, const Camera& camera) {
   checkKeys(j, w, "", {"pattern", "params", "points", "anchor", "scale", "rotation_deg", "region", "svg", "mirror"});
   scene::Placement p;
   if (!j.contains("pattern") || !j["pattern"].is_string())
-    w.fail("pattern", "is required and must be a pattern id string");
+    fail(w, "pattern", "is required and must be a pattern id string");
   p.pattern = j["pattern"].get<std::string>();
   if (j.contains("params")) {
-    if (!j["params"].is_object()) w.fail("params", "must be an object");
+    if (!j["params"].is_object()) fail(w, "params", "must be an object");
     for (const auto& [k, v] : j["params"].items()) p.params[k] = number(v, w, "params." + k);
   }
   if (j.contains("svg")) {
     if (!j["svg"].is_string() || j["svg"].get<std::string>().empty())
-      w.fail("svg", "must be the path of an SVG file (relative to the scene's folder)");
+      fail(w, "svg", "must be the path of an SVG file (relative to the scene's folder)");
     p.svg = j["svg"].get<std::string>();
   }
   if (j.contains("mirror")) p.mirror = mirrorFromJson(j["mirror"], w, "mirror");
   if (j.contains("points")) {
-    if (!j["points"].is_array()) w.fail("points", "must be an array of [x, y]");
+    if (!j["points"].is_array()) fail(w, "points", "must be an array of [x, y]");
     for (std::size_t i = 0; i < j["points"].size(); ++i)
       p.points.push_back(vec2(j["points"][i], w, "points[" + std::to_string(i) + "]"));
   }
@@ -272,11 +224,11 @@ scene::Placement placementFromJson(const json& j, const Where& w, const Camera& 
   if (j.contains("scale")) p.scale = number(j["scale"], w, "scale");
   if (j.contains("rotation_deg")) p.rotationDeg = number(j["rotation_deg"], w, "rotation_deg");
   if (j.contains("region")) regionFromJson(j["region"], p, j.contains("anchor"), w);
-  if (!p.anchor.pixel && !p.anchor.surface) w.fail("anchor", "is required");
+  if (!p.anchor.pixel && !p.anchor.surface) fail(w, "anchor", "is required");
   try {
     (void)scene::validate(p, &camera);
   } catch (Error& e) {
-    w.rethrow(e);
+    rethrow(w, e);
   }
   return p;
 }
@@ -284,21 +236,21 @@ scene::Placement placementFromJson(const json& j, const Where& w, const Camera& 
 }  // namespace
 
 scene::Scene sceneFromJson(const json& j, const std::string& origin) {
-  const Where top{origin, std::nullopt};
+  const JsonWhere top{origin, std::nullopt};
   checkKeys(j, top, "", {"version", "mesh", "camera", "placements", "look", "animation"});
   scene::Scene s;
   if (j.contains("look")) s.look = lookFromJson(j["look"], origin);
   if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<int>() != 1))
-    top.fail("version", "must be 1");
+    fail(top, "version", "must be 1");
   if (!j.contains("mesh") || !j["mesh"].is_string() || j["mesh"].get<std::string>().empty())
-    top.fail("mesh", "is required: the path of the base mesh");
+    fail(top, "mesh", "is required: the path of the base mesh");
   s.meshPath = j["mesh"].get<std::string>();
-  if (!j.contains("camera")) top.fail("camera", "is required");
+  if (!j.contains("camera")) fail(top, "camera", "is required");
   s.camera = cameraFromJson(j["camera"], top);
   if (j.contains("placements")) {
-    if (!j["placements"].is_array()) top.fail("placements", "must be an array");
+    if (!j["placements"].is_array()) fail(top, "placements", "must be an array");
     for (std::size_t i = 0; i < j["placements"].size(); ++i)
-      s.placements.push_back(placementFromJson(j["placements"][i], Where{origin, i}, s.camera));
+      s.placements.push_back(placementFromJson(j["placements"][i], JsonWhere{origin, i}, s.camera));
   }
   if (j.contains("animation")) s.animation = animationFromJson(j["animation"], origin, s);
   return s;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/number_text.h"
 #include "geom2/predicates.h"
 
 namespace jz::pattern {
@@ -15,11 +16,7 @@ struct Edge {
   double loX, hiX;
 };
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string fmt(double v) { return formatNumber(v, 4); }
 
 std::string at(const Vec2& p) {
   char buf[96];

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "core/natural_spline.h"
 
 namespace jz::pattern {
 
@@ -28,25 +29,8 @@ double crescentProfile(double t);
 /// Derivative df/dx of crescentProfile at x in [−1, 1] (sign follows x).
 double crescentProfileSlope(double x);
 
-/// Natural cubic spline through points (chord-length parameter, arc parameter s in [0, length]).
-class NaturalSpline2 {
- public:
-  NaturalSpline2() = default;
-  /// points: >= 2 distinct consecutive points. Two points give a straight segment.
-  explicit NaturalSpline2(std::vector<Vec2> points);
-  [[nodiscard]] Vec2 at(double u) const;          // u in [0, paramLength()]
-  [[nodiscard]] Vec2 tangent(double u) const;     // unit tangent
-  [[nodiscard]] Vec2 derivative(double u) const;  // d/du
-  [[nodiscard]] Vec2 secondDerivative(double u) const;
-  [[nodiscard]] double paramLength() const { return knots_.empty() ? 0.0 : knots_.back(); }
-  [[nodiscard]] const std::vector<Vec2>& points() const { return points_; }
-
- private:
-  std::size_t segment(double u) const;
-  std::vector<Vec2> points_;
-  std::vector<double> knots_;  // cumulative chord lengths
-  std::vector<Vec2> m_;        // second derivatives at the knots
-};
+/// The natural cubic spline in the plane (chord-length parameter u in [0, paramLength()]).
+using NaturalSpline2 = NaturalSpline<Vec2>;
 
 /// Samples c on [t0, t1] so that every chord deviates from the curve by at most tol (checked at
 /// the quarter, half and three-quarter points of each interval). Returns points including both

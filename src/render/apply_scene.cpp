@@ -1,9 +1,9 @@
 #include "render/apply_scene.h"
 
-#include <chrono>
 #include <limits>
 
 #include "core/error.h"
+#include "core/timing.h"
 #include "gpu/compute_policy.h"
 #include "gpu/gpu_curve_distance.h"
 #include "gpu/gpu_face_distance.h"
@@ -59,7 +59,7 @@ namespace {
 scene::Scene resolveOnBase(LazyGpu& gpu, const surface::Mesh& base, const scene::Scene& s,
                            std::vector<scene::SurfaceAnchor>& anchors, double* ms,
                            std::vector<std::string>* errors = nullptr) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const bool needsGpu = usesPixels(s);
   anchors.clear();
   if (needsGpu) {
@@ -71,7 +71,7 @@ scene::Scene resolveOnBase(LazyGpu& gpu, const surface::Mesh& base, const scene:
   // Strokes (region curves and boundaries) become dense samples on the base mesh.
   scene::Scene resolved = s;
   resolveStrokes(needsGpu ? &gpu.renderer() : nullptr, base, resolved, errors);
-  if (ms) *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (ms) *ms = msSince(t0);
   return resolved;
 }
 

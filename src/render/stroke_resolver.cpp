@@ -121,36 +121,22 @@ std::vector<Vec3> resolveOne(const Frame& frame, const Camera& cam, const surfac
 
 void resolveStrokes(MeshRenderer* renderer, const surface::Mesh& base, scene::Scene& s,
                     std::vector<std::string>* errors) {
-  if (errors) errors->resize(s.placements.size());
   scene::resolveSurfaceCurves(base, s, errors);
   if (!scene::hasPixelCurves(s)) return;
   JZ_ASSERT(renderer != nullptr, "pixel strokes need the renderer");
   RenderOptions opt;
   opt.parts.color = false;
   std::optional<Frame> sceneFrame;  // at the scene camera, once, if a stroke uses it
-  for (std::size_t i = 0; i < s.placements.size(); ++i) {
-    scene::RegionSpec& r = s.placements[i].region;
-    const bool strip = r.mode == scene::RegionMode::Strip;
-    const std::vector<scene::Anchor>& pts = strip ? r.curve : r.boundary;
-    if (r.mode == scene::RegionMode::Circle || pts.empty() || !pts.front().pixel) continue;
-    const std::string key = strip ? "region.curve" : "region.boundary";
+  scene::resolveCurves(s, true, errors, [&](const scene::RegionSpec& r, const std::vector<scene::Anchor>& pts,
+                                            bool closed) {
     // A stroke drawn at its own camera (RegionSpec::camera) is read back at that camera.
     std::optional<Frame> ownFrame;
     if (r.camera) ownFrame = renderer->render(*r.camera, opt);
     else if (!sceneFrame) sceneFrame = renderer->render(s.camera, opt);
     const Frame& frame = r.camera ? *ownFrame : *sceneFrame;
     const Camera& cam = r.camera ? *r.camera : s.camera;
-    try {
-      r.samples = resolveOne(frame, cam, base, pts, !strip);
-    } catch (Error& e) {
-      if (!errors || !e.isUserError()) {
-        e.atPlacement({i, false, {}});
-        e.atKey(key);
-        throw;
-      }
-      if ((*errors)[i].empty()) (*errors)[i] = key + ": " + e.what();
-    }
-  }
+    return resolveOne(frame, cam, base, pts, closed);
+  });
 }
 
 }  // namespace jz::render

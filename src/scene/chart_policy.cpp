@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/number_text.h"
+#include "core/timing.h"
 #include "param/arap.h"
 #include "param/chart_frame.h"
 #include "param/lscm.h"
@@ -17,17 +19,7 @@
 namespace jz::scene {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(3);
-  os << v;
-  return os.str();
-}
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+std::string fmt(double v) { return formatNumber(v, 3); }
 
 std::vector<std::vector<Vec2>> loopsOf(const geom2::PolygonSet& set) {
   std::vector<std::vector<Vec2>> loops;

@@ -1,7 +1,6 @@
 #include "scene/curve_placement.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -9,6 +8,8 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/number_text.h"
+#include "core/timing.h"
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
@@ -21,20 +22,14 @@
 namespace jz::scene {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 // f(), its time added to stage m of options.times (if given), whether it returns or throws.
 template <class F>
 decltype(auto) timed(const PlaceOptions& options, double StageTimes::*m, F&& f) {
   struct Add {
     double* slot;
-    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    Clock::time_point t0 = Clock::now();
     ~Add() {
-      if (slot) *slot += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (slot) *slot += msSince(t0);
     }
   } add{options.times ? &(options.times->*m) : nullptr};
   return f();
@@ -229,7 +224,7 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const ValidPlacement& 
     result.report.k = width / p.region.width;
     result.report.regionFaces = region.faces.size();
     if (step > 0) {
-      result.report.note = "strip widened to " + fmt(width) + " so that the pattern fits";
+      result.report.note = "strip widened to " + formatNumber(width) + " so that the pattern fits";
       log::info("pattern '", p.pattern, "': ", result.report.note);
     }
     result.curveInChart = std::move(line);
@@ -237,7 +232,7 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, const ValidPlacement& 
     return result;
   }
   throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit its strip even at width " +
-                                                fmt(width / 1.25) + ": " + lastProblem);
+                                                formatNumber(width / 1.25) + ": " + lastProblem);
 }
 
 PreparedPlacement prepareBoundary(const surface::Mesh& mesh, const ValidPlacement& v, const SurfaceAnchor& anchor,
@@ -325,7 +320,7 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const ValidPl
     // far larger than the model ran all the growth steps; found by fuzz_place_cut).
     if (step > 0 && region.faces.size() == lastFaces)
       throw Error(ErrorCode::PatternDoesNotFit,
-                  "pattern '" + p.pattern + "' (radius " + fmt(result.report.patternRadius) +
+                  "pattern '" + p.pattern + "' (radius " + formatNumber(result.report.patternRadius) +
                       " after scale) does not fit the whole surface its geodesic region reaches (" +
                       std::to_string(lastFaces) + " faces): " + lastProblem);
     lastFaces = region.faces.size();
@@ -352,13 +347,13 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, const ValidPl
     }
     result.report.k = k;
     result.report.regionFaces = region.faces.size();
-    if (step > 0) result.report.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
+    if (step > 0) result.report.note = "region grown to k = " + formatNumber(k) + " so that the pattern fits";
     result.chart = std::move(chart);
     result.clearance = clearance;
     return result;
   }
   throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p.pattern + "' does not fit its geodesic region even at k = " +
-                                                fmt(k / 1.5) + ": " + lastProblem);
+                                                formatNumber(k / 1.5) + ": " + lastProblem);
 }
 
 }  // namespace

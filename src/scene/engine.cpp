@@ -7,6 +7,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "core/timing.h"
 #include "scene/scale_search.h"
 #include "scene/validate.h"
 #include "surface/mesh_editor.h"
@@ -20,12 +21,6 @@ using surface::FaceId;
 using surface::kInvalid;
 using surface::VertexId;
 using Tri = std::array<VertexId, 3>;
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
 bool overlaps(const Box3& a, const Box3& b) {
   return !(a.hi.x < b.lo.x || b.hi.x < a.lo.x || a.hi.y < b.lo.y || b.hi.y < a.lo.y ||
            a.hi.z < b.lo.z || b.hi.z < a.lo.z);

@@ -11,17 +11,14 @@
 #include <unordered_map>
 
 #include "core/log.h"
+#include "core/number_text.h"
 #include "surface/surface_curve.h"
 #include "surface/triangle_geometry.h"
 
 namespace jz::scene {
 namespace {
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string fmt(double v) { return formatNumber(v, 3); }
 
 // Uniform grid over the vertices for nearest-vertex queries.
 class VertexGrid {

@@ -10,6 +10,8 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/number_text.h"
+#include "core/timing.h"
 #include "pattern/pattern_registry.h"
 #include "pattern/svg_design.h"
 #include "scene/curve_placement.h"
@@ -20,17 +22,6 @@
 
 namespace jz::scene {
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // Everything the built polygons depend on, as text (exact: %a keeps every bit).
 std::string patternKey(const Placement& p, const pattern::PatternInput& in) {
@@ -132,10 +123,10 @@ void checkRepresentable(const ValidPlacement& v, const pattern::PatternInput& in
   const double limit = kMinRepresentable * roundoff;
   auto refuse = [&](const std::string& what, double length) {
     throw Error(ErrorCode::PatternDoesNotFit,
-                "pattern '" + p.pattern + "' at scale " + fmt(p.scale) + " is too small for this model: " + what +
-                    " is " + fmt(length) + " model units, and coordinates of the model (up to " +
-                    fmt(coordinateBound) + ") hold lengths only down to about " + fmt(limit) +
-                    " in double precision; use a scale of at least " + fmt(p.scale * limit / length));
+                "pattern '" + p.pattern + "' at scale " + formatNumber(p.scale) + " is too small for this model: " + what +
+                    " is " + formatNumber(length) + " model units, and coordinates of the model (up to " +
+                    formatNumber(coordinateBound) + ") hold lengths only down to about " + formatNumber(limit) +
+                    " in double precision; use a scale of at least " + formatNumber(p.scale * limit / length));
   };
   const double tolerance = input.tolerance * p.scale;  // model units
   if (tolerance < limit) refuse("its curve sampling tolerance (0.002 x scale)", tolerance);
@@ -144,7 +135,7 @@ void checkRepresentable(const ValidPlacement& v, const pattern::PatternInput& in
     const double value = v.params()[spec.name];
     if (!(value > 0)) continue;  // a zero gap is no feature
     const double length = value * p.scale;
-    if (length < limit) refuse("parameter '" + spec.name + "' = " + fmt(value) + " times the scale", length);
+    if (length < limit) refuse("parameter '" + spec.name + "' = " + formatNumber(value) + " times the scale", length);
   }
 }
 
@@ -230,7 +221,7 @@ class CircleGrowth {
       if (stalled(choice)) break;
     }
     throw Error(ErrorCode::PatternDoesNotFit, "pattern '" + p_.pattern +
-                                                  "' does not fit its surface region even at k = " + fmt(triedK_) +
+                                                  "' does not fit its surface region even at k = " + formatNumber(triedK_) +
                                                   ": " + lastProblem_);
   }
 
@@ -246,14 +237,14 @@ class CircleGrowth {
     const double r = result_.report.patternRadius;
     if (r > diag_)
       throw Error(ErrorCode::PatternDoesNotFit,
-                  "pattern '" + p_.pattern + "' (radius " + fmt(r) + " after scale) is larger than the model " +
-                      "(bounding box diagonal " + fmt(diag_) + "); a scale below " + fmt(p_.scale * diag_ / r) +
+                  "pattern '" + p_.pattern + "' (radius " + formatNumber(r) + " after scale) is larger than the model " +
+                      "(bounding box diagonal " + formatNumber(diag_) + "); a scale below " + formatNumber(p_.scale * diag_ / r) +
                       " is needed at the least");
     if (k * r <= diag_) return true;
     if (lastProblem_.empty())
       throw Error(ErrorCode::PatternDoesNotFit,
-                  "pattern '" + p_.pattern + "' (radius " + fmt(r) + " after scale) needs a region (k = " + fmt(k) +
-                      " pattern radii) larger than the model " + "(bounding box diagonal " + fmt(diag_) +
+                  "pattern '" + p_.pattern + "' (radius " + formatNumber(r) + " after scale) needs a region (k = " + formatNumber(k) +
+                      " pattern radii) larger than the model " + "(bounding box diagonal " + formatNumber(diag_) +
                       "); scale it down or lower the region's k");
     return false;
   }
@@ -333,7 +324,7 @@ class CircleGrowth {
     setChartFigures(rep, choice);
     rep.k = k;
     rep.regionFaces = choice.regionFaces;
-    if (step > 0) rep.note = "region grown to k = " + fmt(k) + " so that the pattern fits";
+    if (step > 0) rep.note = "region grown to k = " + formatNumber(k) + " so that the pattern fits";
     if (!choice.whyNotLscm.empty())
       rep.note += (rep.note.empty() ? "" : "; ") + ("chart by " + choice.method + " (" + choice.whyNotLscm + ")");
     if (!rep.note.empty()) log::info("pattern '", p_.pattern, "': ", rep.note);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "trim/cut_pattern.h"
 
 namespace jz::scene {
@@ -30,16 +31,10 @@ bool fitsAt(const surface::Mesh& mesh, Placement p, double scale, const SurfaceA
 // or lies just below it.
 std::string roundedDown(double v) {
   const double e = std::pow(10.0, std::floor(std::log10(v)) - 2);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", std::floor(v / e) * e);
-  return buf;
+  return formatNumber(std::floor(v / e) * e, 3);
 }
 
-std::string plain(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string plain(double v) { return formatNumber(v, 3); }
 
 }  // namespace
 

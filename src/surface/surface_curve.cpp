@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <unordered_set>
 
 #include "core/error.h"
+#include "core/natural_spline.h"
+#include "core/number_text.h"
 #include "surface/triangle_geometry.h"
 
 namespace jz::surface {
@@ -19,44 +20,6 @@ bool shareVertex(const Mesh& mesh, FaceId a, FaceId b) {
     for (VertexId y : vb)
       if (x == y) return true;
   return false;
-}
-
-// Second derivatives of the natural cubic spline through (t_i, y_i), one coordinate at a time
-// (tridiagonal system, Thomas algorithm).
-std::vector<Vec3> naturalSecondDerivatives(const std::vector<double>& t, const std::vector<Vec3>& y) {
-  const std::size_t n = y.size();
-  std::vector<Vec3> m(n, Vec3(0));
-  if (n < 3) return m;
-  std::vector<double> diag(n, 1), upper(n, 0), lower(n, 0);
-  std::vector<Vec3> rhs(n, Vec3(0));
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const double h0 = t[i] - t[i - 1], h1 = t[i + 1] - t[i];
-    lower[i] = h0 / 6;
-    diag[i] = (h0 + h1) / 3;
-    upper[i] = h1 / 6;
-    rhs[i] = (y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0;
-  }
-  for (std::size_t i = 1; i < n; ++i) {  // forward elimination
-    const double w = lower[i] / diag[i - 1];
-    diag[i] -= w * upper[i - 1];
-    rhs[i] -= w * rhs[i - 1];
-  }
-  m[n - 1] = rhs[n - 1] / diag[n - 1];
-  for (std::size_t i = n - 1; i-- > 0;) m[i] = (rhs[i] - upper[i] * m[i + 1]) / diag[i];
-  return m;
-}
-
-Vec3 splineAt(const std::vector<double>& t, const std::vector<Vec3>& y, const std::vector<Vec3>& m,
-              std::size_t i, double u) {
-  const double h = t[i + 1] - t[i];
-  const double a = (t[i + 1] - u) / h, b = (u - t[i]) / h;
-  return a * y[i] + b * y[i + 1] + ((a * a * a - a) * m[i] + (b * b * b - b) * m[i + 1]) * (h * h / 6);
-}
-
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
 }
 
 // Inserts located midpoints between consecutive samples until they share a face or an edge
@@ -176,16 +139,15 @@ std::vector<Vec3> sampleSpline3(const std::vector<Vec3>& points, bool closed, do
   } else {
     y = points;
   }
-  std::vector<double> t(y.size(), 0);
-  for (std::size_t i = 1; i < y.size(); ++i) t[i] = t[i - 1] + glm::length(y[i] - y[i - 1]);
-  const std::vector<Vec3> m = naturalSecondDerivatives(t, y);
+  const NaturalSpline<Vec3> spline(std::move(y));
+  const std::vector<double>& t = spline.knots();
   std::vector<Vec3> out;
   const std::size_t segments = closed ? n : n - 1;
   for (std::size_t s = 0; s < segments; ++s) {
     const std::size_t i = first + s;
     if (controlSample) controlSample->push_back(out.size());
     const int k = std::max(1, int(std::ceil((t[i + 1] - t[i]) / spacing)));
-    for (int j = 0; j < k; ++j) out.push_back(splineAt(t, y, m, i, t[i] + (t[i + 1] - t[i]) * j / k));
+    for (int j = 0; j < k; ++j) out.push_back(spline.atSegment(i, t[i] + (t[i + 1] - t[i]) * j / k));
   }
   if (!closed) {
     if (controlSample) controlSample->push_back(out.size());
@@ -251,7 +213,7 @@ SurfaceCurve sampleSurfaceCurve(const Mesh& mesh, const std::vector<SurfacePoint
     if (glm::length(s.position - pts[j]) > limit)
       throw Error(ErrorCode::InvalidArgument,
                   "the curve between points " + std::to_string(seg) + " and " + std::to_string(next) +
-                      " leaves the surface (a spline point is " + num(glm::length(s.position - pts[j])) +
+                      " leaves the surface (a spline point is " + formatNumber(glm::length(s.position - pts[j])) +
                       " from the model); add a point between them");
     located.push_back(s);
   }
@@ -282,7 +244,7 @@ SurfaceCurve locatePolyline(const Mesh& mesh, FaceId start, const std::vector<Ve
     if (glm::length(s.position - points[i]) > tolerance)
       throw Error(ErrorCode::PatternDoesNotFit,
                   "curve sample " + std::to_string(i) + " is not on the surface (" +
-                      num(glm::length(s.position - points[i])) +
+                      formatNumber(glm::length(s.position - points[i])) +
                       " away): it lies in a hole cut by an earlier placement, or across a gap");
     located.push_back(s);
   }
