@@ -205,203 +205,230 @@ void forOverlappingBoxes(const std::vector<Box2>& boxes, F&& f) {
     }
 }
 
-}  // namespace
+// The certificate's steps over one input, in order; each step that finds the input outside
+// what the certificate covers returns false (the exact path then takes it).
+class SplitCdt {
+ public:
+  explicit SplitCdt(const CdtInput& input) : input_(input), at_(input.points.size() * 2) {
+    out_.method = CdtMethod::Split;
+  }
 
-std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
-  CdtResult out;
-  out.method = CdtMethod::Split;
+  std::optional<CdtResult> run() {
+    addVertices();
+    addSegments();
+    if (!findCrossings()) return std::nullopt;
+    encloseCrossings();
+    if (!orderCrossings() || !roundCrossings()) return std::nullopt;
+    if (!triangulate() || !hullHoldsInputPointsOnly() || !crossingTrianglesStayPositive()) return std::nullopt;
+    floodParity();
+    return collect();
+  }
+
+ private:
+  struct Piece {
+    int a, b;
+    std::uint32_t tag;
+  };
 
   // Vertices: one per distinct input position, in order of first appearance.
-  FlatMap<PointKey, int> at(input.points.size() * 2);
-  out.pointVertex.reserve(input.points.size());
-  for (std::size_t i = 0; i < input.points.size(); ++i) {
-    const auto [v, fresh] = at.tryEmplace(keyOf(input.points[i]), int(out.vertices.size()));
-    if (fresh) {
-      out.vertices.push_back(input.points[i]);
-      out.sourcePoint.push_back(int(i));
+  void addVertices() {
+    out_.pointVertex.reserve(input_.points.size());
+    for (std::size_t i = 0; i < input_.points.size(); ++i) {
+      const auto [v, fresh] = at_.tryEmplace(keyOf(input_.points[i]), int(out_.vertices.size()));
+      if (fresh) {
+        out_.vertices.push_back(input_.points[i]);
+        out_.sourcePoint.push_back(int(i));
+      }
+      out_.pointVertex.push_back(*v);
     }
-    out.pointVertex.push_back(*v);
+    nInput_ = int(out_.vertices.size());
   }
-  const int nInput = int(out.vertices.size());
 
   // Segments: one per distinct pair of end vertices; a constraint given twice toggles its
   // tags twice (the exact path's parity counts each input constraint).
-  std::vector<Segment> segs;
-  std::vector<int> segOf(input.constraints.size(), -1);
-  {
-    FlatMap<std::uint64_t, int> byEnds(input.constraints.size());
-    for (std::size_t c = 0; c < input.constraints.size(); ++c) {
-      const int a = out.pointVertex[std::size_t(input.constraints[c].first)];
-      const int b = out.pointVertex[std::size_t(input.constraints[c].second)];
+  void addSegments() {
+    segOf_.assign(input_.constraints.size(), -1);
+    FlatMap<std::uint64_t, int> byEnds(input_.constraints.size());
+    for (std::size_t c = 0; c < input_.constraints.size(); ++c) {
+      const int a = out_.pointVertex[std::size_t(input_.constraints[c].first)];
+      const int b = out_.pointVertex[std::size_t(input_.constraints[c].second)];
       if (a == b) continue;
-      const auto [s, fresh] = byEnds.tryEmplace(pairKey(a, b), int(segs.size()));
-      if (fresh) segs.push_back({std::min(a, b), std::max(a, b), 0, {}});
-      segs[std::size_t(*s)].tag ^= input.tags.empty() ? 0u : input.tags[c];
-      segOf[c] = *s;
+      const auto [s, fresh] = byEnds.tryEmplace(pairKey(a, b), int(segs_.size()));
+      if (fresh) segs_.push_back({std::min(a, b), std::max(a, b), 0, {}});
+      segs_[std::size_t(*s)].tag ^= input_.tags.empty() ? 0u : input_.tags[c];
+      segOf_[c] = *s;
     }
   }
 
   // Crossings: exact orientations of input points decide which pairs cross; anything but a
   // proper crossing or a shared end point is left to the exact path.
-  std::vector<Crossing> crossings;
-  {
-    std::vector<Box2> boxes(segs.size());
-    for (std::size_t s = 0; s < segs.size(); ++s)
-      boxes[s].extend(out.vertices[std::size_t(segs[s].a)]), boxes[s].extend(out.vertices[std::size_t(segs[s].b)]);
+  bool findCrossings() {
+    std::vector<Box2> boxes(segs_.size());
+    for (std::size_t s = 0; s < segs_.size(); ++s)
+      boxes[s].extend(out_.vertices[std::size_t(segs_[s].a)]), boxes[s].extend(out_.vertices[std::size_t(segs_[s].b)]);
     bool touch = false;
     forOverlappingBoxes(boxes, [&](int i, int j) {
       if (touch) return;
-      const Segment &si = segs[std::size_t(i)], &sj = segs[std::size_t(j)];
+      const Segment &si = segs_[std::size_t(i)], &sj = segs_[std::size_t(j)];
       const bool share = si.a == sj.a || si.a == sj.b || si.b == sj.a || si.b == sj.b;
-      const auto& v = out.vertices;
+      const auto& v = out_.vertices;
       switch (contact(v[std::size_t(si.a)], v[std::size_t(si.b)], v[std::size_t(sj.a)], v[std::size_t(sj.b)], share)) {
         case Contact::None: break;
         case Contact::Touch: touch = true; break;
-        case Contact::Cross: crossings.push_back({i, j, I(0), I(0)}); break;
+        case Contact::Cross: crossings_.push_back({i, j, I(0), I(0)}); break;
       }
     });
-    if (touch) return std::nullopt;
+    return !touch;
   }
 
+  std::pair<const Vec2&, const Vec2&> ends(int s) const {
+    return {out_.vertices[std::size_t(segs_[std::size_t(s)].a)], out_.vertices[std::size_t(segs_[std::size_t(s)].b)]};
+  }
+  static int otherOf(const Crossing& c, int s) { return c.s1 == s ? c.s2 : c.s1; }
+
   // Enclosures of each crossing's parameter along both segments and of its point.
-  auto ends = [&](int s) {
-    return std::pair<const Vec2&, const Vec2&>(out.vertices[std::size_t(segs[std::size_t(s)].a)],
-                                               out.vertices[std::size_t(segs[std::size_t(s)].b)]);
-  };
-  auto otherOf = [&](const Crossing& c, int s) { return c.s1 == s ? c.s2 : c.s1; };
-  std::vector<std::array<I, 2>> param(crossings.size());  // along s1, along s2
-  {
+  void encloseCrossings() {
+    param_.resize(crossings_.size());
     CGAL::Protect_FPU_rounding<true> upward;
-    for (std::size_t k = 0; k < crossings.size(); ++k) {
-      Crossing& c = crossings[k];
+    for (std::size_t k = 0; k < crossings_.size(); ++k) {
+      Crossing& c = crossings_[k];
       const auto [p, q] = ends(c.s1);
       const auto [r, w] = ends(c.s2);
-      param[k][0] = crossingParameter<I>(p, q, r, w);
-      param[k][1] = crossingParameter<I>(r, w, p, q);
-      c.x = I(p.x) + param[k][0] * (I(q.x) - I(p.x));
-      c.y = I(p.y) + param[k][0] * (I(q.y) - I(p.y));
+      param_[k][0] = crossingParameter<I>(p, q, r, w);
+      param_[k][1] = crossingParameter<I>(r, w, p, q);
+      c.x = I(p.x) + param_[k][0] * (I(q.x) - I(p.x));
+      c.y = I(p.y) + param_[k][0] * (I(q.y) - I(p.y));
     }
   }
-  auto exactParam = [&](int k, int s) {
-    const Crossing& c = crossings[std::size_t(k)];
+  Q exactParam(int k, int s) const {
+    const Crossing& c = crossings_[std::size_t(k)];
     const auto [p, q] = ends(s);
     const auto [r, w] = ends(otherOf(c, s));
     return crossingParameter<Q>(p, q, r, w);
-  };
-  auto exactPoint = [&](int k) {
-    const Crossing& c = crossings[std::size_t(k)];
+  }
+  std::array<Q, 2> exactPoint(int k) const {
+    const Crossing& c = crossings_[std::size_t(k)];
     const auto [p, q] = ends(c.s1);
     const Q t = exactParam(k, c.s1);
-    return std::array<Q, 2>{Q(p.x) + t * (Q(q.x) - Q(p.x)), Q(p.y) + t * (Q(q.y) - Q(p.y))};
-  };
+    return {Q(p.x) + t * (Q(q.x) - Q(p.x)), Q(p.y) + t * (Q(q.y) - Q(p.y))};
+  }
 
   // Order the crossings along each segment; two at the same place (three constraints through
   // one point) go to the exact path.
-  for (std::size_t k = 0; k < crossings.size(); ++k) {
-    segs[std::size_t(crossings[k].s1)].crossings.push_back(int(k));
-    segs[std::size_t(crossings[k].s2)].crossings.push_back(int(k));
+  bool orderCrossings() {
+    for (std::size_t k = 0; k < crossings_.size(); ++k) {
+      segs_[std::size_t(crossings_[k].s1)].crossings.push_back(int(k));
+      segs_[std::size_t(crossings_[k].s2)].crossings.push_back(int(k));
+    }
+    bool tie = false;
+    for (std::size_t s = 0; s < segs_.size(); ++s) {
+      auto& list = segs_[s].crossings;
+      if (list.size() < 2) continue;
+      auto along = [&](int k) { return param_[std::size_t(k)][crossings_[std::size_t(k)].s1 == int(s) ? 0 : 1]; };
+      std::sort(list.begin(), list.end(), [&](int u, int v) {
+        if (u == v) return false;  // (a sort may compare an element with itself: not a tie)
+        const I tu = along(u), tv = along(v);
+        if (tu.sup() < tv.inf()) return true;
+        if (tv.sup() < tu.inf()) return false;
+        const Q eu = exactParam(u, int(s)), ev = exactParam(v, int(s));
+        if (eu == ev) tie = true;
+        return eu < ev;
+      });
+    }
+    return !tie;
   }
-  bool tie = false;
-  for (std::size_t s = 0; s < segs.size(); ++s) {
-    auto& list = segs[s].crossings;
-    if (list.size() < 2) continue;
-    auto along = [&](int k) { return param[std::size_t(k)][crossings[std::size_t(k)].s1 == int(s) ? 0 : 1]; };
-    std::sort(list.begin(), list.end(), [&](int u, int v) {
-      if (u == v) return false;  // (a sort may compare an element with itself: not a tie)
-      const I tu = along(u), tv = along(v);
-      if (tu.sup() < tv.inf()) return true;
-      if (tv.sup() < tu.inf()) return false;
-      const Q eu = exactParam(u, int(s)), ev = exactParam(v, int(s));
-      if (eu == ev) tie = true;
-      return eu < ev;
-    });
-  }
-  if (tie) return std::nullopt;
 
   // Round each crossing (the middle of its enclosure, or the exact point where the enclosure
   // is wider than a few units of round-off); one that lands on another vertex goes to the
   // exact path.
-  for (std::size_t k = 0; k < crossings.size(); ++k) {
-    Crossing& c = crossings[k];
-    const auto [p, q] = ends(c.s1);
-    const double scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)});
-    // A few units of round-off wide; wider (nearly parallel segments) goes exact.
-    auto tight = [&](const I& v) {
-      return std::isfinite(v.inf()) && std::isfinite(v.sup()) && v.sup() - v.inf() <= 0x1p-50 * scale;
-    };
-    Vec2 rounded;
-    if (tight(c.x) && tight(c.y)) {
-      rounded = Vec2(0.5 * c.x.inf() + 0.5 * c.x.sup(), 0.5 * c.y.inf() + 0.5 * c.y.sup());
-    } else {
-      const auto e = exactPoint(int(k));
-      c.x = I(CGAL::to_interval(e[0]));
-      c.y = I(CGAL::to_interval(e[1]));
-      rounded = Vec2(CGAL::to_double(e[0]), CGAL::to_double(e[1]));
+  bool roundCrossings() {
+    for (std::size_t k = 0; k < crossings_.size(); ++k) {
+      Crossing& c = crossings_[k];
+      const auto [p, q] = ends(c.s1);
+      const double scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(q.x), std::abs(q.y)});
+      // A few units of round-off wide; wider (nearly parallel segments) goes exact.
+      auto tight = [&](const I& v) {
+        return std::isfinite(v.inf()) && std::isfinite(v.sup()) && v.sup() - v.inf() <= 0x1p-50 * scale;
+      };
+      Vec2 rounded;
+      if (tight(c.x) && tight(c.y)) {
+        rounded = Vec2(0.5 * c.x.inf() + 0.5 * c.x.sup(), 0.5 * c.y.inf() + 0.5 * c.y.sup());
+      } else {
+        const auto e = exactPoint(int(k));
+        c.x = I(CGAL::to_interval(e[0]));
+        c.y = I(CGAL::to_interval(e[1]));
+        rounded = Vec2(CGAL::to_double(e[0]), CGAL::to_double(e[1]));
+      }
+      if (!at_.tryEmplace(keyOf(rounded), int(out_.vertices.size())).second) return false;
+      out_.vertices.push_back(rounded);
+      out_.sourcePoint.push_back(-1);
     }
-    if (!at.tryEmplace(keyOf(rounded), int(out.vertices.size())).second) return std::nullopt;
-    out.vertices.push_back(rounded);
-    out.sourcePoint.push_back(-1);
+    return true;
   }
 
-  // The CDT of the rounded points with the split constraints.
-  Cdt cdt;
-  {
+  // The CDT of the rounded points with the split constraints; every piece must be an edge
+  // (a vertex lying on one splits it silently), its tag then set on both sides.
+  bool triangulate() {
     std::vector<std::pair<Point, int>> pts;
-    pts.reserve(out.vertices.size());
-    for (std::size_t v = 0; v < out.vertices.size(); ++v)
-      pts.emplace_back(Point(out.vertices[v].x, out.vertices[v].y), int(v));
-    cdt.insert(pts.begin(), pts.end());
-  }
-  if (cdt.dimension() != 2 || cdt.number_of_vertices() != out.vertices.size()) return std::nullopt;
-  std::vector<Cdt::Vertex_handle> handle(out.vertices.size());
-  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) handle[std::size_t(v->info())] = v;
-  struct Piece {
-    int a, b;
-    std::uint32_t tag;
-  };
-  std::vector<Piece> pieces;
-  pieces.reserve(segs.size() + 2 * crossings.size());
-  try {
-    for (const Segment& s : segs) {
-      int prev = s.a;
-      // Crossings in order from a to b, then b.
-      for (std::size_t i = 0; i <= s.crossings.size(); ++i) {
-        const int next = i < s.crossings.size() ? nInput + s.crossings[i] : s.b;
-        cdt.insert_constraint(handle[std::size_t(prev)], handle[std::size_t(next)]);
-        pieces.push_back({prev, next, s.tag});
-        prev = next;
-      }
+    pts.reserve(out_.vertices.size());
+    for (std::size_t v = 0; v < out_.vertices.size(); ++v)
+      pts.emplace_back(Point(out_.vertices[v].x, out_.vertices[v].y), int(v));
+    cdt_.insert(pts.begin(), pts.end());
+    if (cdt_.dimension() != 2 || cdt_.number_of_vertices() != out_.vertices.size()) return false;
+    handle_.resize(out_.vertices.size());
+    for (auto v = cdt_.finite_vertices_begin(); v != cdt_.finite_vertices_end(); ++v) handle_[std::size_t(v->info())] = v;
+    std::vector<Piece> pieces;
+    if (!insertPieces(pieces)) return false;
+    for (const Piece& p : pieces) {
+      Cdt::Face_handle f;
+      int i = 0;
+      if (!cdt_.is_edge(handle_[std::size_t(p.a)], handle_[std::size_t(p.b)], f, i)) return false;
+      f->info().tag[std::size_t(i)] = p.tag;
+      const Cdt::Face_handle g = f->neighbor(i);
+      g->info().tag[std::size_t(cdt_.mirror_index(f, i))] = p.tag;
     }
-  } catch (const Cdt::Intersection_of_constraints_exception&) {
-    return std::nullopt;  // two pieces cross or overlap once rounded
+    return true;
   }
-  // Every piece an edge (a vertex lying on one splits it silently); its tag on both sides.
-  for (const Piece& p : pieces) {
-    Cdt::Face_handle f;
-    int i = 0;
-    if (!cdt.is_edge(handle[std::size_t(p.a)], handle[std::size_t(p.b)], f, i)) return std::nullopt;
-    f->info().tag[std::size_t(i)] = p.tag;
-    const Cdt::Face_handle g = f->neighbor(i);
-    g->info().tag[std::size_t(cdt.mirror_index(f, i))] = p.tag;
+  bool insertPieces(std::vector<Piece>& pieces) {
+    pieces.reserve(segs_.size() + 2 * crossings_.size());
+    try {
+      for (const Segment& s : segs_) {
+        int prev = s.a;
+        // Crossings in order from a to b, then b.
+        for (std::size_t i = 0; i <= s.crossings.size(); ++i) {
+          const int next = i < s.crossings.size() ? nInput_ + s.crossings[i] : s.b;
+          cdt_.insert_constraint(handle_[std::size_t(prev)], handle_[std::size_t(next)]);
+          pieces.push_back({prev, next, s.tag});
+          prev = next;
+        }
+      }
+    } catch (const Cdt::Intersection_of_constraints_exception&) {
+      return false;  // two pieces cross or overlap once rounded
+    }
+    return true;
   }
+
   // (1) The hull holds input points only.
-  {
-    auto v = cdt.incident_vertices(cdt.infinite_vertex()), done = v;
+  bool hullHoldsInputPointsOnly() const {
+    auto v = cdt_.incident_vertices(cdt_.infinite_vertex()), done = v;
     do {
-      if (v->info() >= nInput) return std::nullopt;
+      if (v->info() >= nInput_) return false;
     } while (++v != done);
+    return true;
   }
-  // (2) Triangles with a crossing corner stay counter-clockwise with the exact crossings.
-  {
+
+  // (2) Triangles with a crossing corner stay counter-clockwise with the exact crossings:
+  // decided by the enclosures where they can, else exactly.
+  bool crossingTrianglesStayPositive() const {
     std::vector<Cdt::Face_handle> undecided;
     {
       CGAL::Protect_FPU_rounding<true> upward;
-      for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
         const int a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
-        if (a < nInput && b < nInput && c < nInput) continue;
+        if (a < nInput_ && b < nInput_ && c < nInput_) continue;
         auto coord = [&](int v, int axis) {
-          if (v < nInput) return I(axis == 0 ? out.vertices[std::size_t(v)].x : out.vertices[std::size_t(v)].y);
-          const Crossing& k = crossings[std::size_t(v - nInput)];
+          if (v < nInput_) return I(axis == 0 ? out_.vertices[std::size_t(v)].x : out_.vertices[std::size_t(v)].y);
+          const Crossing& k = crossings_[std::size_t(v - nInput_)];
           return axis == 0 ? k.x : k.y;
         };
         const I det = (coord(b, 0) - coord(a, 0)) * (coord(c, 1) - coord(a, 1)) -
@@ -411,20 +438,21 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
     }
     for (const auto& f : undecided) {
       auto exact = [&](int v) {
-        if (v < nInput) return std::array<Q, 2>{Q(out.vertices[std::size_t(v)].x), Q(out.vertices[std::size_t(v)].y)};
-        return exactPoint(v - nInput);
+        if (v < nInput_) return std::array<Q, 2>{Q(out_.vertices[std::size_t(v)].x), Q(out_.vertices[std::size_t(v)].y)};
+        return exactPoint(v - nInput_);
       };
       const auto a = exact(f->vertex(0)->info()), b = exact(f->vertex(1)->info()), c = exact(f->vertex(2)->info());
-      if (!((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) > 0)) return std::nullopt;
+      if (!((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) > 0)) return false;
     }
+    return true;
   }
 
   // Parity flood from the outside: crossing a piece toggles its constraint's tags.
-  {
+  void floodParity() {
     std::vector<Cdt::Face_handle> queue;
-    queue.reserve(cdt.number_of_faces() + 16);
-    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
-      if (cdt.is_infinite(f)) {
+    queue.reserve(cdt_.number_of_faces() + 16);
+    for (auto f = cdt_.all_faces_begin(); f != cdt_.all_faces_end(); ++f)
+      if (cdt_.is_infinite(f)) {
         f->info().parity = 0;
         f->info().seen = true;
         queue.push_back(f);
@@ -441,16 +469,33 @@ std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) {
     }
   }
 
-  out.triangles.reserve(cdt.number_of_faces());
-  out.parity.reserve(cdt.number_of_faces());
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    out.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
-    out.parity.push_back(f->info().parity);
+  CdtResult collect() {
+    out_.triangles.reserve(cdt_.number_of_faces());
+    out_.parity.reserve(cdt_.number_of_faces());
+    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+      out_.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+      out_.parity.push_back(f->info().parity);
+    }
+    out_.intact.reserve(input_.constraints.size());
+    for (std::size_t c = 0; c < input_.constraints.size(); ++c)
+      out_.intact.push_back(segOf_[c] < 0 || segs_[std::size_t(segOf_[c])].crossings.empty());
+    return std::move(out_);
   }
-  out.intact.reserve(input.constraints.size());
-  for (std::size_t c = 0; c < input.constraints.size(); ++c)
-    out.intact.push_back(segOf[c] < 0 || segs[std::size_t(segOf[c])].crossings.empty());
-  return out;
-}
+
+  const CdtInput& input_;
+  CdtResult out_;
+  FlatMap<PointKey, int> at_;  // vertex of each position (input points, then crossings)
+  int nInput_ = 0;             // vertices below this are input points; crossing k is nInput_ + k
+  std::vector<Segment> segs_;
+  std::vector<int> segOf_;  // segment of each input constraint (-1: both ends one vertex)
+  std::vector<Crossing> crossings_;
+  std::vector<std::array<I, 2>> param_;  // each crossing's parameter along s1, along s2
+  Cdt cdt_;
+  std::vector<Cdt::Vertex_handle> handle_;
+};
+
+}  // namespace
+
+std::optional<CdtResult> splitConstrainedDelaunay(const CdtInput& input) { return SplitCdt(input).run(); }
 
 }  // namespace jz::geom2

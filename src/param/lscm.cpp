@@ -143,28 +143,15 @@ std::optional<Eigen::VectorXcd> solveCholmod(const HermitianMatrix& H, const Eig
 }
 #endif
 
-}  // namespace
-
-bool cholmodAvailable() {
-#ifdef JZ_HAVE_CHOLMOD
-  return true;
-#else
-  return false;
-#endif
-}
-
-Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
-                  const LscmOptions& options) {
-  Chart chart = Chart::fromFaces(mesh, faces);
-  const int n = int(chart.vertices.size());
-  JZ_ASSERT(n >= 3, "LSCM needs at least one triangle");
-  auto pos = [&](int local) { return mesh.position(chart.vertices[local]); };
-
-  std::vector<int> pins = options.pinned;
-  std::vector<Vec2> pinUv = options.pinnedUv;
+// The pinned vertices and their uv: as given, or two boundary vertices far apart (two
+// farthest-point sweeps: well-separated pins keep the system well conditioned) at their
+// distance along u.
+void choosePins(const surface::Mesh& mesh, const Chart& chart, const LscmOptions& options,
+                std::vector<int>& pins, std::vector<Vec2>& pinUv) {
+  auto pos = [&](int local) { return mesh.position(chart.vertices[std::size_t(local)]); };
+  pins = options.pinned;
+  pinUv = options.pinnedUv;
   if (pins.empty()) {
-    // Two boundary vertices far apart (two farthest-point sweeps): well-separated pins keep
-    // the system well conditioned.
     std::vector<int> boundary = boundaryVertices(chart);
     if (boundary.size() < 2)
       throw Error(ErrorCode::NotADisk, "LSCM: the region has no boundary to pin");
@@ -186,119 +173,176 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
     pinUv = {Vec2(0, 0), Vec2(glm::length(pos(pins[1]) - pos(pins[0])), 0)};
   }
   JZ_ASSERT(pins.size() == pinUv.size() && pins.size() >= 2, "need >= 2 pins with positions");
+}
 
-  // Solve in Lévy et al.'s complex form: with G_j = g_j.x + i g_j.y and U_j = u_j + i v_j,
-  // r1 + i r2 = sum_j G_j U_j, so E = sum_T A/2 |sum_j G_j U_j|^2 = U^H H U with the
-  // Hermitian V x V matrix H = sum_T A/2 G^H G. Same minimizer as the real 2V x 2V system
-  // (lscmQuadraticForm), but half the dimension and a quarter of the non-zeros, which makes
-  // the sparse factorization about twice as fast.
-  std::vector<int> freeIndex(n, -1);
-  std::vector<C> pinnedValue(n, C(0));
-  for (std::size_t i = 0; i < pins.size(); ++i) {
-    freeIndex[pins[i]] = -2;
-    pinnedValue[pins[i]] = C(pinUv[i].x, pinUv[i].y);
-  }
+// The unknowns: each free vertex's index among them (-2 for a pin), and the pins' values.
+struct Unknowns {
+  std::vector<int> freeIndex;
+  std::vector<C> pinnedValue;
   int nFree = 0;
-  for (int v = 0; v < n; ++v)
-    if (freeIndex[v] == -1) freeIndex[v] = nFree++;
+};
 
-  // H's lower triangle in compressed columns, its pattern from the triangles (column c holds
-  // rows r >= c of the free vertices sharing a triangle with c, the diagonal first), then the
-  // values summed into it triangle by triangle.
-  std::vector<int> colStart(static_cast<std::size_t>(nFree) + 1, 0), rows;
-  {
-    for (const auto& t : chart.triangles)
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-          const int fa = freeIndex[t[a]], fb = freeIndex[t[b]];
-          if (fa >= 0 && fb >= fa) ++colStart[std::size_t(fa) + 1];
-        }
-    for (std::size_t i = 1; i < colStart.size(); ++i) colStart[i] += colStart[i - 1];
-    std::vector<int> all(std::size_t(colStart.back()));
-    std::vector<int> fill(colStart.begin(), colStart.end() - 1);
-    for (const auto& t : chart.triangles)
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-          const int fa = freeIndex[t[a]], fb = freeIndex[t[b]];
-          if (fa >= 0 && fb >= fa) all[std::size_t(fill[std::size_t(fa)]++)] = fb;
-        }
-    rows.reserve(all.size());
-    std::vector<int> start(colStart.size(), 0);
-    for (int c = 0; c < nFree; ++c) {
-      auto first = all.begin() + colStart[std::size_t(c)], last = all.begin() + colStart[std::size_t(c) + 1];
-      std::sort(first, last);
-      start[std::size_t(c)] = int(rows.size());
-      rows.insert(rows.end(), first, std::unique(first, last));
-    }
-    start[std::size_t(nFree)] = int(rows.size());
-    colStart.swap(start);
+Unknowns numberUnknowns(int n, const std::vector<int>& pins, const std::vector<Vec2>& pinUv) {
+  Unknowns u;
+  u.freeIndex.assign(std::size_t(n), -1);
+  u.pinnedValue.assign(std::size_t(n), C(0));
+  for (std::size_t i = 0; i < pins.size(); ++i) {
+    u.freeIndex[std::size_t(pins[i])] = -2;
+    u.pinnedValue[std::size_t(pins[i])] = C(pinUv[i].x, pinUv[i].y);
   }
-  std::vector<C> values(rows.size(), C(0));
+  for (int v = 0; v < n; ++v)
+    if (u.freeIndex[std::size_t(v)] == -1) u.freeIndex[std::size_t(v)] = u.nFree++;
+  return u;
+}
+
+// H's lower triangle in compressed columns: colStart, rows and the values summed into them.
+struct LowerMatrix {
+  std::vector<int> colStart, rows;
+  std::vector<C> values;
+};
+
+// H's pattern from the triangles: column c holds rows r >= c of the free vertices sharing a
+// triangle with c, the diagonal first.
+void hermitianPattern(const Chart& chart, const Unknowns& u, LowerMatrix& h) {
+  const std::vector<int>& freeIndex = u.freeIndex;
+  std::vector<int> colStart(static_cast<std::size_t>(u.nFree) + 1, 0);
+  for (const auto& t : chart.triangles)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const int fa = freeIndex[std::size_t(t[a])], fb = freeIndex[std::size_t(t[b])];
+        if (fa >= 0 && fb >= fa) ++colStart[std::size_t(fa) + 1];
+      }
+  for (std::size_t i = 1; i < colStart.size(); ++i) colStart[i] += colStart[i - 1];
+  std::vector<int> all(std::size_t(colStart.back()));
+  std::vector<int> fill(colStart.begin(), colStart.end() - 1);
+  for (const auto& t : chart.triangles)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const int fa = freeIndex[std::size_t(t[a])], fb = freeIndex[std::size_t(t[b])];
+        if (fa >= 0 && fb >= fa) all[std::size_t(fill[std::size_t(fa)]++)] = fb;
+      }
+  h.rows.reserve(all.size());
+  h.colStart.assign(colStart.size(), 0);
+  for (int c = 0; c < u.nFree; ++c) {
+    auto first = all.begin() + colStart[std::size_t(c)], last = all.begin() + colStart[std::size_t(c) + 1];
+    std::sort(first, last);
+    h.colStart[std::size_t(c)] = int(h.rows.size());
+    h.rows.insert(h.rows.end(), first, std::unique(first, last));
+  }
+  h.colStart[std::size_t(u.nFree)] = int(h.rows.size());
+}
+
+// H's values and the right-hand side (the pins moved over), triangle by triangle. A vertex
+// touched only by degenerate faces has an empty row; it is tied down weakly so the system
+// stays definite (it then sits at the origin and is reported by flippedCount).
+void assemble(const surface::Mesh& mesh, const Chart& chart, const Unknowns& u, LowerMatrix& h,
+              Eigen::VectorXcd& rhs) {
+  h.values.assign(h.rows.size(), C(0));
   auto at = [&](int r, int c) -> C& {  // r >= c, in the pattern
-    int i = colStart[std::size_t(c)];
-    while (rows[std::size_t(i)] != r) ++i;
-    return values[std::size_t(i)];
+    int i = h.colStart[std::size_t(c)];
+    while (h.rows[std::size_t(i)] != r) ++i;
+    return h.values[std::size_t(i)];
   };
-  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nFree);
+  rhs = Eigen::VectorXcd::Zero(u.nFree);
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
     const TriangleGradients tg = gradients(mesh.facePositions(chart.faces[i]));
     if (tg.area == 0) continue;
     const auto& t = chart.triangles[i];
     const double w = 0.5 * tg.area;
     for (int a = 0; a < 3; ++a) {
-      const int fr = freeIndex[t[a]];
+      const int fr = u.freeIndex[std::size_t(t[a])];
       if (fr < 0) continue;
       const C ga = std::conj(C(tg.g[a].x, tg.g[a].y));
       for (int b = 0; b < 3; ++b) {
         const C value = w * ga * C(tg.g[b].x, tg.g[b].y);
-        const int fc = freeIndex[t[b]];
+        const int fc = u.freeIndex[std::size_t(t[b])];
         if (fc >= 0) {
           if (fc <= fr) at(fr, fc) += value;  // lower triangle only
         } else {
-          rhs[fr] -= value * pinnedValue[t[b]];
+          rhs[fr] -= value * u.pinnedValue[std::size_t(t[b])];
         }
       }
     }
   }
-  // A vertex touched only by degenerate faces has an empty row; tie it down weakly so the
-  // system stays definite (it then sits at the origin and is reported by flippedCount).
   double meanDiag = 0;
-  for (int c = 0; c < nFree; ++c) meanDiag += values[std::size_t(colStart[std::size_t(c)])].real();
-  meanDiag = nFree > 0 ? meanDiag / nFree : 1.0;
-  for (int c = 0; c < nFree; ++c)
-    if (C& d = values[std::size_t(colStart[std::size_t(c)])]; d.real() <= 1e-14 * meanDiag) d += meanDiag;
-  const HermitianMatrix H = Eigen::Map<const HermitianMatrix>(nFree, nFree, Eigen::Index(rows.size()), colStart.data(),
-                                                              rows.data(), values.data());
+  for (int c = 0; c < u.nFree; ++c) meanDiag += h.values[std::size_t(h.colStart[std::size_t(c)])].real();
+  meanDiag = u.nFree > 0 ? meanDiag / u.nFree : 1.0;
+  for (int c = 0; c < u.nFree; ++c)
+    if (C& d = h.values[std::size_t(h.colStart[std::size_t(c)])]; d.real() <= 1e-14 * meanDiag) d += meanDiag;
+}
 
-  bool cholmod = false;
 #ifdef JZ_HAVE_CHOLMOD
-  cholmod = options.solver == LscmSolver::Cholmod ||
-            (options.solver == LscmSolver::Auto && nFree >= kCholmodMinVertices);
+// The elimination order for CHOLMOD: nested dissection of the free vertices' graph (H's
+// pattern, both ways) by their positions.
+std::vector<int> freeVertexOrder(const surface::Mesh& mesh, const Chart& chart, const Unknowns& u,
+                                 const LowerMatrix& h) {
+  const int nFree = u.nFree;
+  std::vector<int> offsets(static_cast<std::size_t>(nFree) + 1, 0), neighbours;
+  for (int c = 0; c < nFree; ++c)
+    for (int i = h.colStart[std::size_t(c)] + 1; i < h.colStart[std::size_t(c) + 1]; ++i)
+      ++offsets[std::size_t(c) + 1], ++offsets[std::size_t(h.rows[std::size_t(i)]) + 1];
+  for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
+  neighbours.resize(std::size_t(offsets.back()));
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (int c = 0; c < nFree; ++c)
+    for (int i = h.colStart[std::size_t(c)] + 1; i < h.colStart[std::size_t(c) + 1]; ++i) {
+      const int r = h.rows[std::size_t(i)];
+      neighbours[std::size_t(fill[std::size_t(c)]++)] = r;
+      neighbours[std::size_t(fill[std::size_t(r)]++)] = c;
+    }
+  std::vector<Vec3> points(static_cast<std::size_t>(nFree));
+  for (std::size_t v = 0; v < chart.vertices.size(); ++v)
+    if (u.freeIndex[v] >= 0) points[std::size_t(u.freeIndex[v])] = mesh.position(chart.vertices[v]);
+  return nestedDissectionOrder(points, offsets, neighbours);
+}
 #endif
-  std::optional<Eigen::VectorXcd> x;
+
+// H x = rhs by the solver the options choose; nullopt where the factorization fails.
+std::optional<Eigen::VectorXcd> solveHermitian(const surface::Mesh& mesh, const Chart& chart, const Unknowns& u,
+                                               const LowerMatrix& h, const Eigen::VectorXcd& rhs,
+                                               const LscmOptions& options) {
+  const HermitianMatrix H = Eigen::Map<const HermitianMatrix>(u.nFree, u.nFree, Eigen::Index(h.rows.size()),
+                                                              h.colStart.data(), h.rows.data(), h.values.data());
 #ifdef JZ_HAVE_CHOLMOD
-  if (cholmod) {
-    // The free vertices' graph (H's pattern, both ways) and their positions, for the ordering.
-    std::vector<int> offsets(static_cast<std::size_t>(nFree) + 1, 0), neighbours;
-    for (int c = 0; c < nFree; ++c)
-      for (int i = colStart[std::size_t(c)] + 1; i < colStart[std::size_t(c) + 1]; ++i)
-        ++offsets[std::size_t(c) + 1], ++offsets[std::size_t(rows[std::size_t(i)]) + 1];
-    for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
-    neighbours.resize(std::size_t(offsets.back()));
-    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-    for (int c = 0; c < nFree; ++c)
-      for (int i = colStart[std::size_t(c)] + 1; i < colStart[std::size_t(c) + 1]; ++i) {
-        const int r = rows[std::size_t(i)];
-        neighbours[std::size_t(fill[std::size_t(c)]++)] = r;
-        neighbours[std::size_t(fill[std::size_t(r)]++)] = c;
-      }
-    std::vector<Vec3> points(static_cast<std::size_t>(nFree));
-    for (int v = 0; v < n; ++v)
-      if (freeIndex[v] >= 0) points[std::size_t(freeIndex[v])] = pos(v);
-    x = solveCholmod(H, rhs, nestedDissectionOrder(points, offsets, neighbours));
-  }
+  if (options.solver == LscmSolver::Cholmod ||
+      (options.solver == LscmSolver::Auto && u.nFree >= kCholmodMinVertices))
+    return solveCholmod(H, rhs, freeVertexOrder(mesh, chart, u, h));
+#else
+  (void)mesh, (void)chart, (void)options;
 #endif
-  if (!cholmod) x = solveSimplicial(H, rhs);
+  return solveSimplicial(H, rhs);
+}
+
+}  // namespace
+
+bool cholmodAvailable() {
+#ifdef JZ_HAVE_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
+}
+
+Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
+                  const LscmOptions& options) {
+  Chart chart = Chart::fromFaces(mesh, faces);
+  const int n = int(chart.vertices.size());
+  JZ_ASSERT(n >= 3, "LSCM needs at least one triangle");
+  std::vector<int> pins;
+  std::vector<Vec2> pinUv;
+  choosePins(mesh, chart, options, pins, pinUv);
+
+  // Solve in Lévy et al.'s complex form: with G_j = g_j.x + i g_j.y and U_j = u_j + i v_j,
+  // r1 + i r2 = sum_j G_j U_j, so E = sum_T A/2 |sum_j G_j U_j|^2 = U^H H U with the
+  // Hermitian V x V matrix H = sum_T A/2 G^H G. Same minimizer as the real 2V x 2V system
+  // (lscmQuadraticForm), but half the dimension and a quarter of the non-zeros, which makes
+  // the sparse factorization about twice as fast.
+  const Unknowns u = numberUnknowns(n, pins, pinUv);
+  LowerMatrix h;
+  hermitianPattern(chart, u, h);
+  Eigen::VectorXcd rhs;
+  assemble(mesh, chart, u, h, rhs);
+  const std::optional<Eigen::VectorXcd> x = solveHermitian(mesh, chart, u, h, rhs, options);
   if (!x) {
     std::size_t degenerate = 0;
     for (surface::FaceId f : chart.faces) degenerate += !(mesh.faceArea(f) > 0);
@@ -309,10 +353,10 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
   }
   if (!x->allFinite()) throw Error(ErrorCode::SolverFailed, "LSCM: solve failed");
 
-  chart.uv.assign(n, Vec2(0));
+  chart.uv.assign(std::size_t(n), Vec2(0));
   for (int v = 0; v < n; ++v) {
-    const C z = freeIndex[v] >= 0 ? (*x)[freeIndex[v]] : pinnedValue[v];
-    chart.uv[v] = Vec2(z.real(), z.imag());
+    const C z = u.freeIndex[std::size_t(v)] >= 0 ? (*x)[u.freeIndex[std::size_t(v)]] : u.pinnedValue[std::size_t(v)];
+    chart.uv[std::size_t(v)] = Vec2(z.real(), z.imag());
   }
   return chart;
 }
