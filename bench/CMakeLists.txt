@@ -1,16 +1,22 @@
 # Google Benchmark executables, one per bench/bench_*.cpp; run with `tools/jz bench`.
 find_package(benchmark REQUIRED)
+# The helpers every benchmark program shares (meshes, scenes, main), built once; the tests'
+# support library (tests/support) gives the placements and face look-ups tests use too.
+add_library(jz_bench_support STATIC bench_main.cpp bench_meshes.cpp bench_scenes.cpp)
+target_compile_options(jz_bench_support PRIVATE ${JZ_WARNINGS})
+target_link_libraries(jz_bench_support PUBLIC jz_test_support jz_render jz_io jz_scene jz_anim benchmark::benchmark)
+# The data folders, for the helpers and every program.
+target_compile_definitions(jz_bench_support PUBLIC
+  JZ_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+  JZ_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/meshes")
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-list(FILTER bench_srcs EXCLUDE REGEX "bench_(meshes|scenes)\\.cpp$")  # shared helpers, not benchmarks
+list(FILTER bench_srcs EXCLUDE REGEX "bench_(main|meshes|scenes)\\.cpp$")  # shared helpers, not benchmarks
 foreach(src ${bench_srcs})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/bench_meshes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench_scenes.cpp)
-  target_compile_options(${name} PRIVATE ${JZ_WARNINGS})
-  target_link_libraries(${name} PRIVATE jz_render jz_io jz_scene jz_anim benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE
-    JZ_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
-    JZ_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/meshes")
-  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE jz_bench_support)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench
+                                           COMPILE_OPTIONS "${JZ_WARNINGS}")
 endforeach()
 # The LSCM benchmark measures CGAL's LSCM_parameterizer_3 as its baseline, in the same run.
 if(TARGET bench_lscm)

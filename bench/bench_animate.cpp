@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "anim/evaluate.h"
+#include "core/timing.h"
 #include "gpu/context.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
@@ -33,10 +34,6 @@ namespace {
 
 using namespace jz;
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double ms(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
 gpu::Context& context() {
   static gpu::Context ctx;
   return ctx;
@@ -93,15 +90,15 @@ void BM_Blooming120Frames(benchmark::State& state) {
       scene::RecomputeResult r;
       if (engineMode) engine.update(st.doc, anchors);
       else r = scene::recompute(b.base, st.doc, anchors);
-      cut += ms(t0);
+      cut += msSince(t0);
       t0 = Clock::now();
       b.renderer->upload(engineMode ? engine.live().toSoup() : r.mesh.toSoup());
       b.renderer->renderInto(st.view, ro, frame);
-      render += ms(t0);
+      render += msSince(t0);
       t0 = Clock::now();
       if (zlibPng) io::writePng(dir / "frame.png", frame.width, frame.height, frame.rgba, 1);
       else io::writePng(dir / "frame.png", frame.width, frame.height, frame.rgba);
-      png += ms(t0);
+      png += msSince(t0);
     }
     total += std::chrono::duration<double>(Clock::now() - start).count();
   }

@@ -29,6 +29,7 @@
 #include <map>
 #include <random>
 
+#include "bench_main.h"
 #include "bench_meshes.h"
 #include "bench_scenes.h"
 #include "core/error.h"
@@ -190,11 +191,4 @@ void printTable() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  printTable();
-  return 0;
-}
+int main(int argc, char** argv) { return jz::bench::runBenchmarks(argc, argv, printTable); }

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/timing.h"
 #include "io/mesh_io.h"
 #include "pattern/pattern_registry.h"
 #include "scene/place_pattern.h"
@@ -94,7 +95,7 @@ Outcome run(const surface::Mesh& mesh, const Sample& s, bool before) {
   Outcome o;
   scene::PlaceOptions opt;
   opt.lscmOnlyCharts = before;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   try {
     const scene::PlaceResult r = scene::placePattern(mesh, s.placement, {s.face, s.bary}, opt);
     o.ratio = r.cut.removedArea / r.report.patternArea;
@@ -110,7 +111,7 @@ Outcome run(const surface::Mesh& mesh, const Sample& s, bool before) {
     o.why = shortReason(e.what());
     o.message = e.what();
   }
-  o.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  o.ms = msSince(t0);
   return o;
 }
 

@@ -32,8 +32,10 @@
 #include <map>
 #include <random>
 
+#include "bench_main.h"
 #include "bench_meshes.h"
 #include "bench_scenes.h"
+#include "core/timing.h"
 #include "geom2/cdt.h"
 #include "io/mesh_io.h"
 #include "pattern/pattern_registry.h"
@@ -178,11 +180,11 @@ void BM_FootprintCgal(benchmark::State& state, std::size_t faces) {
     state.PauseTiming();
     SM a = base, b = tool, out;
     state.ResumeTiming();
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     const double c0 = bench::cpuMs();
     const bool ok = PMP::corefine_and_compute_difference(a, b, out);
     cpu += bench::cpuMs() - c0;
-    const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double dt = msSince(t0);
     ms += dt;
     state.SetIterationTime(dt / 1000);
     if (!ok) state.SkipWithError("corefinement failed");
@@ -361,12 +363,12 @@ void BM_BunnyScene50(benchmark::State& state) {
   bench::randomScene(*bunny, 50, rng, s, anchors);
   double ms = 0, cpu = 0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     const double c0 = bench::cpuMs();
     scene::Engine engine(*bunny);
     engine.update(s, anchors);
     cpu += bench::cpuMs() - c0;
-    const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double dt = msSince(t0);
     ms += dt;
     state.SetIterationTime(dt / 1000);
   }
@@ -451,11 +453,4 @@ void printTable() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  printTable();
-  return 0;
-}
+int main(int argc, char** argv) { return jz::bench::runBenchmarks(argc, argv, printTable); }

@@ -13,7 +13,9 @@
 #include <map>
 #include <random>
 
+#include "bench_main.h"
 #include "bench_scenes.h"
+#include "core/timing.h"
 #include "scene/engine.h"
 
 namespace {
@@ -23,9 +25,9 @@ using namespace jz;
 std::map<std::string, double> g_ms;
 
 double msOf(const std::function<void()>& f) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return msSince(t0);
 }
 
 struct Scenes {
@@ -98,13 +100,8 @@ const int kRegistered = [] {
   return 0;
 }();
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
+// The figures of this run side by side.
+void printSummary() {
   if (g_ms.count("alone"))
     std::printf("\n== a placement that cannot be cut (bunny, 75k faces)\n"
                 "alone: refused after %.1f ms on average, %.1f ms at worst\n",
@@ -113,5 +110,8 @@ int main(int argc, char** argv) {
     std::printf("first update, 20 placements: %.1f ms; with 3 that cannot be cut in front: %.1f ms "
                 "(%.2fx, %.1f ms per failing placement)\n",
                 g_ms["plain"], g_ms["with"], g_ms["with"] / g_ms["plain"], (g_ms["with"] - g_ms["plain"]) / 3);
-  return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return jz::bench::runBenchmarks(argc, argv, printSummary); }

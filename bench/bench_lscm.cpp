@@ -20,6 +20,7 @@
 #include <map>
 #include <memory>
 
+#include "bench_main.h"
 #include "bench_meshes.h"
 #include "io/mesh_io.h"
 #include "param/arap.h"
@@ -194,11 +195,4 @@ void printTable() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  printTable();
-  return 0;
-}
+int main(int argc, char** argv) { return jz::bench::runBenchmarks(argc, argv, printTable); }

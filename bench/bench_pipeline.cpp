@@ -13,6 +13,7 @@
 
 #include "bench_meshes.h"
 #include "io/mesh_io.h"
+#include "mesh_checks.h"
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "pattern/pattern_registry.h"
@@ -41,15 +42,7 @@ struct Case {
 // The face whose centroid is nearest the +z extreme of the bounding box centre line.
 surface::FaceId frontFace(const surface::Mesh& m) {
   const Box3 b = m.bounds();
-  const Vec3 target(b.center().x, b.center().y, b.hi.z);
-  surface::FaceId best = 0;
-  double bd = 1e300;
-  for (std::size_t f = 0; f < m.faceCount(); ++f) {
-    const auto p = m.facePositions(surface::FaceId(f));
-    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - target);
-    if (d < bd) bd = d, best = surface::FaceId(f);
-  }
-  return best;
+  return test::nearestFace(m, Vec3(b.center().x, b.center().y, b.hi.z));
 }
 
 Case& getCase(const std::string& name) {

@@ -22,6 +22,7 @@
 #include <random>
 #include <set>
 
+#include "bench_main.h"
 #include "bench_meshes.h"
 #include "core/error.h"
 #include "io/mesh_io.h"
@@ -252,13 +253,8 @@ const int registered = [] {
   return 0;
 }();
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
+// The figures of this run side by side.
+void printTable() {
   std::printf("\n%-24s %8s %9s %9s %8s %8s %8s %6s  %s\n", "mesh", "faces", "repair_ms", "read_ms", "before%",
               "after%", "cut%", "bad", "what repair did");
   for (const auto& [name, c] : g_cases) {
@@ -270,5 +266,8 @@ int main(int argc, char** argv) {
     if (!c->report.left.empty()) std::printf("%-24s left: %s\n", "", c->report.left.summary().c_str());
     if (!c->leftover.empty()) std::printf("%-24s first refusal after: %s\n", "", c->leftover.c_str());
   }
-  return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return jz::bench::runBenchmarks(argc, argv, printTable); }

@@ -7,6 +7,8 @@
 #include "bench_meshes.h"
 #include "geom2/polygon.h"
 #include "io/mesh_io.h"
+#include "mesh_checks.h"
+#include "placements.h"
 #include "pattern/pattern_registry.h"
 #include "scene/engine.h"
 
@@ -26,16 +28,7 @@ surface::Mesh sphereMesh(std::size_t faces) {
   return surface::Mesh::fromTriangles(p, t);
 }
 
-surface::FaceId topFace(const surface::Mesh& m) {
-  surface::FaceId best = 0;
-  double bd = 1e300;
-  for (std::size_t f = 0; f < m.faceCount(); ++f) {
-    const auto p = m.facePositions(surface::FaceId(f));
-    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - Vec3(0.013, 0.021, 1));
-    if (d < bd) bd = d, best = surface::FaceId(f);
-  }
-  return best;
-}
+surface::FaceId topFace(const surface::Mesh& m) { return test::nearestFace(m, Vec3(0.013, 0.021, 1)); }
 
 scene::Placement circularOfRadius(double radius) {
   scene::Placement p;
@@ -53,15 +46,7 @@ const surface::Mesh* bunnyMesh() {
   return m ? &*m : nullptr;
 }
 
-scene::Placement randomPlacement(std::mt19937& rng, double diag) {
-  static const char* patterns[] = {"eye1", "circular", "flower", "nose", "mouth", "eye2"};
-  std::uniform_real_distribution<double> u(0, 1);
-  scene::Placement p;
-  p.pattern = patterns[rng() % 6];
-  p.scale = diag * (0.02 + 0.03 * u(rng));
-  p.rotationDeg = 360 * u(rng);
-  return p;
-}
+scene::Placement randomPlacement(std::mt19937& rng, double diag) { return test::randomPlacement(rng, diag, 0.02, 0.03); }
 
 void randomScene(const surface::Mesh& m, std::size_t n, std::mt19937& rng, scene::Scene& s,
                  std::vector<scene::SurfaceAnchor>& anchors) {

@@ -25,8 +25,8 @@ scene::Placement circularOfRadius(double radius);
 /// The bunny, loaded once; nullptr where JZ_SHARED_MESHES does not hold it (benchmarks skip).
 const surface::Mesh* bunnyMesh();
 
-/// A random placement: one of six patterns (eye1, circular, flower, nose, mouth, eye2), scale
-/// 2-5% of diag, any rotation.
+/// The benchmarks' random placement: test::randomPlacement (tests/support/placements.h) at
+/// 2-5% of diag.
 scene::Placement randomPlacement(std::mt19937& rng, double diag);
 
 /// Appends random placements (and their anchors) to s until it has n, keeping only those that

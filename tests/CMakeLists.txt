@@ -3,8 +3,9 @@
 # plain clone is enough.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# Paths to the committed data and the mesh-asset catalog (support/mesh_assets.h), built once.
-add_library(jz_test_support STATIC support/test_support.cpp support/mesh_assets.cpp)
+# Paths to the committed data, the mesh-asset catalog (support/mesh_assets.h) and the
+# placements the tests and the benchmarks (bench/ links it too) build scenes from.
+add_library(jz_test_support STATIC support/test_support.cpp support/mesh_assets.cpp support/placements.cpp)
 target_include_directories(jz_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_options(jz_test_support PRIVATE ${JZ_WARNINGS})
 target_link_libraries(jz_test_support PUBLIC jz_io)
@@ -26,9 +27,6 @@ foreach(src ${test_srcs})
   endif()
   if(name MATCHES "^test_gpu_viewer|^test_viewer")  # the viewer's parts, and xvfb-run around the binary
     target_link_libraries(${name} PRIVATE jz_app)
-  endif()
-  if(name STREQUAL "test_viewer_panels")  # draws the panels with Dear ImGui, no window
-    target_link_libraries(${name} PRIVATE PkgConfig::imgui)
   endif()
   if(name STREQUAL "test_gpu_viewer_targets")  # opens its GLFW window in-process: its own X server
     set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "xvfb-run;-a")

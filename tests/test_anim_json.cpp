@@ -3,6 +3,7 @@
 
 #include "core/error.h"
 #include "io/scene_json.h"
+#include "scene_documents.h"
 
 using namespace jz;
 using nlohmann::json;
@@ -10,14 +11,8 @@ using nlohmann::json;
 namespace {
 
 json animatedScene() {
-  return json::parse(R"({
-    "version": 1, "mesh": "head.obj",
-    "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "width": 640, "height": 480},
-    "placements": [
-      {"pattern": "flower", "params": {"l_p": 0.1}, "anchor": {"face": 12}},
-      {"pattern": "eye1", "anchor": {"face": 40}}
-    ],
-    "animation": {
+  json j = test::sceneSkeleton("head.obj");
+  j["animation"] = json::parse(R"({
       "duration": 4,
       "tracks": [
         {"target": "placements[0].params.l_p", "interpolation": "smooth",
@@ -34,17 +29,19 @@ json animatedScene() {
         {"target": "camera.up", "keys": [{"t": 0, "value": [0, 1, 0]}]},
         {"target": "camera.fov_deg", "keys": [{"t": 0, "value": 30}, {"t": 4, "value": 40}]}
       ]
-    }})");
+    })");
+  j["placements"] = json::parse(R"([
+      {"pattern": "flower", "params": {"l_p": 0.1}, "anchor": {"face": 12}},
+      {"pattern": "eye1", "anchor": {"face": 40}}
+    ])");
+  return j;
 }
 
 std::string errorOf(const json& j) {
-  try {
-    io::sceneFromJson(j, "scene.json");
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
-    return e.what();
-  }
-  return "(no error)";
+  const auto e = test::sceneError(j, "scene.json");
+  if (!e) return "(no error)";
+  EXPECT_EQ(e->code(), ErrorCode::InvalidArgument);
+  return e->what();
 }
 
 json& track(json& j, int i) { return j["animation"]["tracks"][i]; }

@@ -16,6 +16,7 @@
 #include "scene/place_pattern.h"
 #include "surface/primitives.h"
 #include "mesh_checks.h"
+#include "placements.h"
 #include "test_support.h"
 
 using namespace jz;
@@ -28,13 +29,6 @@ std::vector<Vec2> circle(double r, int n) {
   std::vector<Vec2> c;
   for (int i = 0; i < n; ++i) c.push_back(r * Vec2(std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n)));
   return c;
-}
-
-scene::Placement eyeAt(double scale) {
-  scene::Placement p;
-  p.pattern = "eye1";
-  p.scale = scale;
-  return p;
 }
 
 }  // namespace
@@ -77,14 +71,14 @@ TEST(ChartGuarantee, APlacementPastTheLimitsIsRefusedNotCut) {
   strict.chartLimits.goodAreaLow = 0.4;
   strict.chartLimits.goodAreaHigh = 0.5;
   try {
-    scene::placePattern(sphere, eyeAt(0.4), anchor, strict);
+    scene::placePattern(sphere, test::placementOf("eye1", 0.4), anchor, strict);
     FAIL() << "a placement past the limits was cut";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit);
     EXPECT_NE(std::string(e.what()).find("times the pattern's area (allowed 0.3 to 0.5)"), std::string::npos) << e.what();
   }
   // With the default limits the same placement is cut, its hole about the pattern's size.
-  const scene::PlaceResult r = scene::placePattern(sphere, eyeAt(0.4), anchor);
+  const scene::PlaceResult r = scene::placePattern(sphere, test::placementOf("eye1", 0.4), anchor);
   EXPECT_NEAR(r.cut.removedArea / r.report.patternArea, 1.0, 0.2);
 }
 
@@ -92,7 +86,7 @@ TEST(ChartGuarantee, ReportedHoleAreaIsWhatTheCutRemoves) {
   const surface::Mesh sphere = surface::makeIcosphere(4);
   for (double scale : {0.1, 0.4, 0.8}) {
     const scene::SurfaceAnchor anchor{nearestFace(sphere, glm::normalize(Vec3(0.5, -0.2, 0.7))), Vec3(0.2, 0.3, 0.5)};
-    const scene::PlaceResult r = scene::placePattern(sphere, eyeAt(scale), anchor);
+    const scene::PlaceResult r = scene::placePattern(sphere, test::placementOf("eye1", scale), anchor);
     EXPECT_NEAR(r.report.holeArea, r.cut.removedArea, 1e-6 * r.cut.removedArea) << scale;
     EXPECT_NEAR(r.report.areaRatio, r.cut.removedArea / r.report.patternArea, 1e-6) << scale;
     EXPECT_GE(r.report.areaRatio, 0.67);
@@ -110,7 +104,7 @@ TEST(ChartPolicy, FallsBackWhereLscmOfTheGrownRegionFolds) {
   // cut through a fold-free chart of the pattern's size, or refuse naming why.
   const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
   const double diag = cow.bounds().diagonal();
-  scene::Placement p = eyeAt(1.0);
+  scene::Placement p = test::placementOf("eye1", 1.0);
   pattern::PatternInput unit;
   unit.tolerance = 0.002;
   unit.minFeature = 0.01;

@@ -17,6 +17,7 @@
 #include "pattern/pattern_registry.h"
 #include "cow_strokes.h"
 #include "mesh_checks.h"
+#include "placements.h"
 #include "scene/engine.h"
 #include "scene/curve_resolution.h"
 #include "scene/recompute.h"
@@ -58,16 +59,6 @@ surface::FaceId nearFace(const surface::Mesh& m, surface::FaceId f, int rings, s
   return f;
 }
 
-scene::Placement randomPlacement(std::mt19937& rng, double diag) {
-  static const char* patterns[] = {"eye1", "circular", "flower", "nose", "eye2", "mouth"};
-  std::uniform_real_distribution<double> u(0, 1);
-  scene::Placement p;
-  p.pattern = patterns[rng() % 6];
-  p.scale = diag * (0.02 + 0.05 * u(rng));
-  p.rotationDeg = 360 * u(rng);
-  return p;
-}
-
 scene::SurfaceAnchor randomAnchor(std::mt19937& rng, surface::FaceId f) {
   std::uniform_real_distribution<double> u(0.05, 1);
   Vec3 b(u(rng), u(rng), u(rng));
@@ -85,7 +76,7 @@ Doc edit(const Doc& d, const surface::Mesh& base, std::mt19937& rng, double diag
     const surface::FaceId f = near ? nearFace(base, e.anchors[rng() % e.anchors.size()].face, 6, rng)
                                    : surface::FaceId(rng() % base.faceCount());
     const std::size_t at = rng() % (ps.size() + 1);
-    ps.insert(ps.begin() + long(at), randomPlacement(rng, diag));
+    ps.insert(ps.begin() + long(at), test::randomPlacement(rng, diag, 0.02, 0.05));
     e.anchors.insert(e.anchors.begin() + long(at), randomAnchor(rng, f));
     return e;
   }
@@ -264,17 +255,9 @@ TEST(Engine, KeepGoingCutsWhatCanBeCut) {
 
 namespace {
 
-// The face of the unit sphere toward dir.
-scene::SurfaceAnchor faceToward(const surface::Mesh& sphere, const Vec3& dir) {
-  return {test::nearestFace(sphere, glm::normalize(dir)), Vec3(1.0 / 3)};
-}
+using test::anchorToward;
 
-scene::Placement eye(double scale) {
-  scene::Placement p;
-  p.pattern = "eye1";
-  p.scale = scale;
-  return p;
-}
+scene::Placement eye(double scale) { return test::placementOf("eye1", scale); }
 
 }  // namespace
 
@@ -287,7 +270,7 @@ TEST(Engine, AFailureIsTriedAgainOnlyWhenACutBeforeItReachesIt) {
   scene::EngineOptions o;
   o.keepGoing = true;
   scene::Engine engine(sphere, o);
-  const auto top = faceToward(sphere, {0, 0, 1}), bottom = faceToward(sphere, {0, 0, -1});
+  const auto top = anchorToward(sphere, {0, 0, 1}), bottom = anchorToward(sphere, {0, 0, -1});
   scene::Scene s;
   std::vector<scene::SurfaceAnchor> anchors;
   auto update = [&] {
@@ -346,8 +329,8 @@ TEST(Engine, NamesTheEarlierPlacementInTheWay) {
   // 0: an eye whose pupil (radius 0.05) holds the anchor of 1; 2 is larger than the model;
   // 3 overlaps 0's crescents but fits on the uncut sphere.
   s.placements = {eye(0.5), eye(0.1), eye(50), eye(0.3)};
-  const std::vector<scene::SurfaceAnchor> anchors = {faceToward(sphere, {0, 0, 1}), faceToward(sphere, {0, 0, 1}),
-                                                     faceToward(sphere, {0, 0, -1}), faceToward(sphere, {0.25, 0, 1})};
+  const std::vector<scene::SurfaceAnchor> anchors = {anchorToward(sphere, {0, 0, 1}), anchorToward(sphere, {0, 0, 1}),
+                                                     anchorToward(sphere, {0, 0, -1}), anchorToward(sphere, {0.25, 0, 1})};
   engine.update(s, anchors);
   const auto& st = engine.status();
   ASSERT_EQ(st.size(), 4u);
@@ -388,7 +371,7 @@ TEST(Engine, AnAnchorInALaterEyesPupilIsCutAsFromScratch) {
   scene::EngineOptions o;
   o.keepGoing = true;
   scene::Engine engine(sphere, o);
-  const auto top = faceToward(sphere, {0, 0, 1});
+  const auto top = anchorToward(sphere, {0, 0, 1});
   scene::Scene s;
   s.placements = {eye(0.5)};
   engine.update(s, {top});
@@ -411,7 +394,7 @@ TEST(Engine, ReportsTheRegionsShareOfTheModel) {
   scene::Scene s;
   s.placements = {eye(0.2), eye(0.6)};
   s.placements[1].region.k = 4;  // a region 1.2 radians wide
-  engine.update(s, {faceToward(sphere, {0, 0, 1}), faceToward(sphere, {0, 0, -1})});
+  engine.update(s, {anchorToward(sphere, {0, 0, 1}), anchorToward(sphere, {0, 0, -1})});
   const double small = engine.status()[0].report.regionShare;
   const double large = engine.status()[1].report.regionShare;
   // A geodesic disk of radius k * R on the unit sphere covers (1 - cos(k R)) / 2.
@@ -595,7 +578,7 @@ void replayDrawn(unsigned seed, int steps, bool keepGoing) {
       scene::Placement p = d;
       if (op == 1 || std::count(ps.begin(), ps.end(), d) > 0) {
         const auto& curve = d.region.mode == scene::RegionMode::Strip ? d.region.curve : d.region.boundary;
-        p = randomPlacement(rng, diag);
+        p = test::randomPlacement(rng, diag, 0.02, 0.05);
         p.scale *= 0.5;
         p.anchor.surface = randomAnchor(rng, nearFace(cow, curve[rng() % curve.size()].surface->face, 3, rng));
       }
@@ -659,7 +642,7 @@ TEST(Engine, ACutInsideALaterPlacementsRegionReCutsThatPlacementAsFromScratch) {
   scene::Placement small = eye(0.06), wide = eye(0.1);
   wide.region.k = 6;  // its region reaches 0.3 from its anchor, its holes 0.05
   const Vec3 at(0, 0, 1);
-  auto near = [&](double dx) { return faceToward(sphere, at + Vec3(dx, 0, 0)); };
+  auto near = [&](double dx) { return anchorToward(sphere, at + Vec3(dx, 0, 0)); };
   scene::Scene doc;
   doc.placements = {wide};
   std::vector<scene::SurfaceAnchor> anchors = {near(0)};
@@ -697,10 +680,10 @@ TEST(Engine, LargeChartsThroughCholmodEqualFromScratch) {
     SCOPED_TRACE("step " + std::to_string(step));
     if (step == 0) {
       doc.placements = {big};
-      anchors = {faceToward(sphere, Vec3(0.1, 0.2, 1))};
+      anchors = {anchorToward(sphere, Vec3(0.1, 0.2, 1))};
     } else if (step == 1) {  // a second one far away
       doc.placements.push_back(big);
-      anchors.push_back(faceToward(sphere, Vec3(0.2, -0.1, -1)));
+      anchors.push_back(anchorToward(sphere, Vec3(0.2, -0.1, -1)));
     } else if (step == 2) {
       anchors[0] = {nearFace(sphere, anchors[0].face, 3, rng), anchors[0].bary};
     } else if (step == 3) {

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "io/mesh_io.h"
+#include "mesh_checks.h"
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "param/nested_dissection.h"
@@ -76,14 +77,7 @@ double imageArea(const param::Chart& chart) {
 
 surface::Region sphereCap(const surface::Mesh& sphere, double radius) {
   // Seed: the face nearest the north pole.
-  surface::FaceId seed = 0;
-  double best = 1e9;
-  for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
-    const auto p = sphere.facePositions(surface::FaceId(f));
-    const double d = glm::length((p[0] + p[1] + p[2]) / 3.0 - Vec3(0, 0, 1));
-    if (d < best) best = d, seed = surface::FaceId(f);
-  }
-  return surface::growCircularRegion(sphere, seed, Vec3(0, 0, 1), radius);
+  return surface::growCircularRegion(sphere, test::nearestFace(sphere, Vec3(0, 0, 1)), Vec3(0, 0, 1), radius);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "io/scene_json.h"
+#include "scene_documents.h"
 #include "test_support.h"
 
 using namespace jz;
@@ -13,24 +14,18 @@ using nlohmann::json;
 namespace {
 
 json validScene() {
-  return json::parse(R"({
-    "version": 1, "mesh": "bull.obj",
-    "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 30,
-               "width": 640, "height": 480},
-    "placements": [
+  json j = test::sceneSkeleton("bull.obj");
+  j["placements"] = json::parse(R"([
       {"pattern": "eye1", "params": {"l_e": 1.0}, "anchor": {"pixel": [320, 200]},
        "scale": 0.1, "rotation_deg": 15, "region": {"mode": "circle", "k": 1.5}},
       {"pattern": "eye1", "anchor": {"face": 12, "barycentric": [0.2, 0.3, 0.5]}}
-    ]})");
+    ])");
+  return j;
 }
 
 std::string errorOf(const json& j) {
-  try {
-    io::sceneFromJson(j, "s.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  const auto e = test::sceneError(j, "s.json");
+  return e ? e->what() : "";
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 // placement list, the editor's fields from the schema and what an edit does), the key table,
 // the replay driver, the frame pacing and times, and the scene files.
 #include <gtest/gtest.h>
-#include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +15,7 @@
 #include "app/editor_fields.h"
 #include "app/editor_panel.h"
 #include "app/frame_pacing.h"
+#include "app/headless_imgui.h"
 #include "app/frame_times.h"
 #include "app/key_bindings.h"
 #include "app/pattern_menu.h"
@@ -209,30 +209,7 @@ TEST(ViewerPanels, AnEditorEditOfTheSelectedPlacementIsOneGestureAndOneUndoStep)
   EXPECT_FALSE(d.session->gestureIndex());
 }
 
-// Dear ImGui without a backend: a context, a display size and a font atlas are all a frame
-// needs, so the panels draw here as they do in the window.
-struct HeadlessImGui {
-  HeadlessImGui() {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(1280, 720);
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  }
-  ~HeadlessImGui() { ImGui::DestroyContext(); }
-  template <typename F>
-  void frame(F&& draw) {
-    ImGui::NewFrame();
-    ImGui::SetNextWindowPos(ImVec2(0, 20));
-    ImGui::SetNextWindowSize(ImVec2(300, 680));
-    ImGui::Begin("Patterns");
-    draw();
-    ImGui::End();
-    ImGui::Render();
-  }
-};
+using app::HeadlessImGui;  // the panels draw here as they do in the window
 
 TEST(ViewerPanels, ThePanelsDrawWithoutAWindowAndRecordEveryWidgetAReplayClicks) {
   HeadlessImGui ui;
@@ -449,29 +426,29 @@ TEST(ViewerParts, SceneFilesKeepTheMeshFoundAndNeverWriteOverIt) {
 TEST(ViewerPanels, TheMenuShowsWholePatternIdsThatTellThemApart) {
   HeadlessImGui ui;
   ui.frame([] {});  // a frame: the font is loaded
-  ImGui::NewFrame();
-  const float width = app::menuCellWidth() + 8;
-  auto measure = [](const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; };
-  std::set<std::string> shown;
-  for (const pattern::PatternInfo& info : pattern::allPatterns()) {
-    SCOPED_TRACE(info.id);
-    const auto lines = app::menuLabelLines(info.id, width, measure);
-    std::string joined;
-    for (const std::string& l : lines) {
-      joined += l;
-      EXPECT_LE(measure(l), width) << l;
+  ui.frame([&] {
+    const float width = app::menuCellWidth() + 8;
+    auto measure = [](const std::string& s) { return HeadlessImGui::textWidth(s); };
+    std::set<std::string> shown;
+    for (const pattern::PatternInfo& info : pattern::allPatterns()) {
+      SCOPED_TRACE(info.id);
+      const auto lines = app::menuLabelLines(info.id, width, measure);
+      std::string joined;
+      for (const std::string& l : lines) {
+        joined += l;
+        EXPECT_LE(measure(l), width) << l;
+      }
+      EXPECT_EQ(joined, info.id) << "nothing of the id is cut off";
+      std::string label;
+      for (const std::string& l : lines) label += l + "\n";
+      EXPECT_TRUE(shown.insert(label).second) << "two patterns look the same in the menu";
     }
-    EXPECT_EQ(joined, info.id) << "nothing of the id is cut off";
-    std::string label;
-    for (const std::string& l : lines) label += l + "\n";
-    EXPECT_TRUE(shown.insert(label).second) << "two patterns look the same in the menu";
-  }
-  EXPECT_EQ(app::menuLabelLines("crescent-bars", width, measure), (std::vector<std::string>{"crescent-", "bars"}));
-  EXPECT_EQ(app::menuLabelLines("free-line", width, measure), std::vector<std::string>{"free-line"});
-  // Narrower than a part: broken between letters, still whole.
-  EXPECT_EQ(app::menuLabelLines("crescent-region", measure("cres"), measure),
-            (std::vector<std::string>{"cres", "cent", "-", "regi", "on"}));
-  ImGui::EndFrame();
+    EXPECT_EQ(app::menuLabelLines("crescent-bars", width, measure), (std::vector<std::string>{"crescent-", "bars"}));
+    EXPECT_EQ(app::menuLabelLines("free-line", width, measure), std::vector<std::string>{"free-line"});
+    // Narrower than a part: broken between letters, still whole.
+    EXPECT_EQ(app::menuLabelLines("crescent-region", measure("cres"), measure),
+              (std::vector<std::string>{"cres", "cent", "-", "regi", "on"}));
+  });
 }
 
 // The editor's lengths are the pattern's (model units at scale 1): they say so, and show

@@ -74,6 +74,97 @@ double energyOf(const std::vector<Gradients>& grads, const Chart& chart) {
   return e;
 }
 
+// Vertex 0 stays where it is (the system is singular by a translation otherwise); the
+// others are the unknowns, vertex v at v - 1.
+constexpr int kPinned = 0;
+int freeIndex(int v) { return v - 1; }
+
+// The global step's matrix, the cotangent Laplacian of the free vertices (sum over triangles
+// of area * g_a . g_b). A vertex on degenerate faces only has an empty row: it gets a unit
+// diagonal and is marked in emptyRow (its right-hand side is then its current position).
+Eigen::SparseMatrix<double> stiffness(const std::vector<Gradients>& grads, const Chart& chart, int nFree,
+                                      std::vector<char>& emptyRow) {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(grads.size() * 9);
+  for (std::size_t i = 0; i < grads.size(); ++i) {
+    if (grads[i].area == 0) continue;
+    const auto& t = chart.triangles[i];
+    for (int a = 0; a < 3; ++a) {
+      if (t[a] == kPinned) continue;
+      for (int b = 0; b < 3; ++b)
+        if (t[b] != kPinned)
+          triplets.emplace_back(freeIndex(t[a]), freeIndex(t[b]),
+                                grads[i].area * glm::dot(grads[i].g[a], grads[i].g[b]));
+    }
+  }
+  Eigen::SparseMatrix<double> K(nFree, nFree);
+  K.setFromTriplets(triplets.begin(), triplets.end());
+  emptyRow.assign(std::size_t(nFree), 0);
+  for (int i = 0; i < nFree; ++i)
+    if (!(K.coeff(i, i) > 0)) K.coeffRef(i, i) = 1, emptyRow[std::size_t(i)] = 1;
+  return K;
+}
+
+// Local step: the rotation closest to each Jacobian, angle atan2(c - b, a + d), as the
+// global step's right-hand sides bu, bv (the pinned vertex moved over).
+void localStep(const std::vector<Gradients>& grads, const Chart& chart, const std::vector<char>& emptyRow,
+               Eigen::VectorXd& bu, Eigen::VectorXd& bv) {
+  bu.setZero();
+  bv.setZero();
+  const Vec2 p0 = chart.uv[kPinned];
+  for (std::size_t i = 0; i < grads.size(); ++i) {
+    if (grads[i].area == 0) continue;
+    const auto& t = chart.triangles[i];
+    const Jacobian2 j = jacobian(grads[i], chart, i);  // [[a, b], [c, d]] = [grad u; grad v]
+    const double theta = std::atan2(j.c - j.b, j.a + j.d);
+    const Vec2 r1(std::cos(theta), -std::sin(theta)), r2(std::sin(theta), std::cos(theta));
+    for (int a = 0; a < 3; ++a) {
+      if (t[a] == kPinned) continue;
+      const double w = grads[i].area;
+      double fu = w * glm::dot(grads[i].g[a], r1), fv = w * glm::dot(grads[i].g[a], r2);
+      for (int b = 0; b < 3; ++b)
+        if (t[b] == kPinned) {
+          const double kab = w * glm::dot(grads[i].g[a], grads[i].g[b]);
+          fu -= kab * p0.x;
+          fv -= kab * p0.y;
+        }
+      bu[freeIndex(t[a])] += fu;
+      bv[freeIndex(t[a])] += fv;
+    }
+  }
+  for (std::size_t i = 0; i < emptyRow.size(); ++i)
+    if (emptyRow[i]) bu[Eigen::Index(i)] = chart.uv[i + 1].x, bv[Eigen::Index(i)] = chart.uv[i + 1].y;
+}
+
+// The largest step along delta that flips no triangle positive at old (each signed area is
+// quadratic in the step: its first positive root, times 0.9; Smith and Schaefer's injective
+// line search, SIGGRAPH 2015), at most 1.
+double injectiveStep(const Chart& chart, const std::vector<Vec2>& old, const std::vector<Vec2>& delta) {
+  double step = 1;
+  for (const auto& t : chart.triangles) {
+    const Vec2 e1 = old[t[1]] - old[t[0]], e2 = old[t[2]] - old[t[0]];
+    const Vec2 f1 = delta[t[1]] - delta[t[0]], f2 = delta[t[2]] - delta[t[0]];
+    const double c = cross2(e1, e2);
+    if (!(c > 0)) continue;  // already flipped or flat: the count check guards it
+    const double a = cross2(f1, f2), b = cross2(e1, f2) + cross2(f1, e2);
+    double root = std::numeric_limits<double>::infinity();
+    if (std::abs(a) <= 1e-14 * (std::abs(b) + c)) {
+      if (b < 0) root = -c / b;
+    } else {
+      const double disc = b * b - 4 * a * c;
+      if (disc >= 0) {
+        const double sq = std::sqrt(disc);
+        // Stable roots: q = -(b + sign(b) sq) / 2, roots q / a and c / q.
+        const double q = -0.5 * (b + (b >= 0 ? sq : -sq));
+        for (double r : {q / a, q != 0 ? c / q : std::numeric_limits<double>::infinity()})
+          if (r > 0) root = std::min(root, r);
+      }
+    }
+    step = std::min(step, 0.9 * root);
+  }
+  return step;
+}
+
 }  // namespace
 
 double arapEnergy(const surface::Mesh& mesh, const Chart& chart) {
@@ -96,30 +187,9 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   if (n < 3 || options.iterations <= 0) return stats;
   const std::vector<std::pair<int, int>> border = chart.borderEdges();
 
-  // Vertex 0 stays where it is (the system is singular by a translation otherwise).
-  constexpr int pinned = 0;
-  auto freeIndex = [](int v) { return v - 1; };
   const int nFree = n - 1;
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(grads.size() * 9);
-  for (std::size_t i = 0; i < grads.size(); ++i) {
-    if (grads[i].area == 0) continue;
-    const auto& t = chart.triangles[i];
-    for (int a = 0; a < 3; ++a) {
-      if (t[a] == pinned) continue;
-      for (int b = 0; b < 3; ++b)
-        if (t[b] != pinned)
-          triplets.emplace_back(freeIndex(t[a]), freeIndex(t[b]),
-                                grads[i].area * glm::dot(grads[i].g[a], grads[i].g[b]));
-    }
-  }
-  Eigen::SparseMatrix<double> K(nFree, nFree);
-  K.setFromTriplets(triplets.begin(), triplets.end());
-  // A vertex on degenerate faces only has an empty row: hold it with a unit diagonal (its
-  // right-hand side is then zero, so give it its current position below).
-  std::vector<char> emptyRow(nFree, 0);
-  for (int i = 0; i < nFree; ++i)
-    if (!(K.coeff(i, i) > 0)) K.coeffRef(i, i) = 1, emptyRow[i] = 1;
+  std::vector<char> emptyRow;
+  const Eigen::SparseMatrix<double> K = stiffness(grads, chart, nFree, emptyRow);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
   solver.compute(K);
   if (solver.info() != Eigen::Success)
@@ -128,64 +198,17 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   Quality current = quality(chart, border);
   Eigen::VectorXd bu(nFree), bv(nFree);
   for (int round = 0; round < options.iterations; ++round) {
-    // Local step: the rotation closest to each Jacobian, angle atan2(c - b, a + d).
-    bu.setZero();
-    bv.setZero();
-    const Vec2 p0 = chart.uv[pinned];
-    for (std::size_t i = 0; i < grads.size(); ++i) {
-      if (grads[i].area == 0) continue;
-      const auto& t = chart.triangles[i];
-      const Jacobian2 j = jacobian(grads[i], chart, i);  // [[a, b], [c, d]] = [grad u; grad v]
-      const double theta = std::atan2(j.c - j.b, j.a + j.d);
-      const Vec2 r1(std::cos(theta), -std::sin(theta)), r2(std::sin(theta), std::cos(theta));
-      for (int a = 0; a < 3; ++a) {
-        if (t[a] == pinned) continue;
-        const double w = grads[i].area;
-        double fu = w * glm::dot(grads[i].g[a], r1), fv = w * glm::dot(grads[i].g[a], r2);
-        for (int b = 0; b < 3; ++b)
-          if (t[b] == pinned) {
-            const double kab = w * glm::dot(grads[i].g[a], grads[i].g[b]);
-            fu -= kab * p0.x;
-            fv -= kab * p0.y;
-          }
-        bu[freeIndex(t[a])] += fu;
-        bv[freeIndex(t[a])] += fv;
-      }
-    }
-    for (int i = 0; i < nFree; ++i)
-      if (emptyRow[i]) bu[i] = chart.uv[i + 1].x, bv[i] = chart.uv[i + 1].y;
+    localStep(grads, chart, emptyRow, bu, bv);
     // Global step.
     const Eigen::VectorXd xu = solver.solve(bu), xv = solver.solve(bv);
     if (!xu.allFinite() || !xv.allFinite()) break;
-    // Line search along old -> new. First the largest step that flips no triangle positive
-    // now (each signed area is quadratic in the step: its first positive root, times 0.9;
-    // Smith and Schaefer's injective line search, SIGGRAPH 2015), so tiny triangles of a
-    // Tutte start do not stall the descent; then halve until the chart is no worse.
+    // Line search along old -> new: first the largest step that flips no triangle positive
+    // now, so tiny triangles of a Tutte start do not stall the descent; then halve until
+    // the chart is no worse.
     const std::vector<Vec2> old = chart.uv;
     std::vector<Vec2> delta(n, Vec2(0));
     for (int v = 1; v < n; ++v) delta[v] = Vec2(xu[freeIndex(v)], xv[freeIndex(v)]) - old[v];
-    double step = 1;
-    for (const auto& t : chart.triangles) {
-      const Vec2 e1 = old[t[1]] - old[t[0]], e2 = old[t[2]] - old[t[0]];
-      const Vec2 f1 = delta[t[1]] - delta[t[0]], f2 = delta[t[2]] - delta[t[0]];
-      const double c = cross2(e1, e2);
-      if (!(c > 0)) continue;  // already flipped or flat: the count check below guards it
-      const double a = cross2(f1, f2), b = cross2(e1, f2) + cross2(f1, e2);
-      double root = std::numeric_limits<double>::infinity();
-      if (std::abs(a) <= 1e-14 * (std::abs(b) + c)) {
-        if (b < 0) root = -c / b;
-      } else {
-        const double disc = b * b - 4 * a * c;
-        if (disc >= 0) {
-          const double sq = std::sqrt(disc);
-          // Stable roots: q = -(b + sign(b) sq) / 2, roots q / a and c / q.
-          const double q = -0.5 * (b + (b >= 0 ? sq : -sq));
-          for (double r : {q / a, q != 0 ? c / q : std::numeric_limits<double>::infinity()})
-            if (r > 0) root = std::min(root, r);
-        }
-      }
-      step = std::min(step, 0.9 * root);
-    }
+    double step = injectiveStep(chart, old, delta);
     bool moved = false;
     for (int h = 0; h <= options.maxHalvings; ++h, step *= 0.5) {
       for (int v = 1; v < n; ++v) {

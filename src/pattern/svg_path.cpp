@@ -193,158 +193,176 @@ ArcShape arcToCentre(const Vec2& p0, const Vec2& p3, double rx, double ry, doubl
 
 bool isCommand(char c) { return std::string_view("MmLlHhVvCcSsQqTtAaZz").find(c) != std::string_view::npos; }
 
-}  // namespace
+// Path data read one command at a time (SVG 1.1 §8.3), with the pen, the subpath being
+// drawn and what S and T reflect (the previous command and its last control point).
+class PathParser {
+ public:
+  PathParser(std::string_view d, const std::string& what) : sc_(d, what, "path data") {}
 
-std::vector<Subpath> parsePathData(std::string_view d, const std::string& what) {
-  Scanner sc(d, what, "path data");
-  std::vector<Subpath> out;
-  Subpath cur;
-  bool open = false;       // cur has been started by a moveto
-  Vec2 pen{0}, start{0};   // current point, start of the current subpath
-  Vec2 lastCtrl{0};        // last Bézier control point, for S and T
-  char prev = 0;           // previous command (upper case)
-  auto flush = [&] {
-    if (open && !cur.segments.empty()) out.push_back(cur);
-    cur = Subpath{};
-    open = false;
-  };
-  // A drawing command right after Z continues from the closed subpath's start.
-  auto ensureOpen = [&] {
-    if (!open) {
-      cur = Subpath{};
-      cur.start = pen;
-      open = true;
+  std::vector<Subpath> run() {
+    if (sc_.atEnd()) return out_;
+    while (!sc_.atEnd()) {
+      readCommand();
+      const bool rel = std::islower(static_cast<unsigned char>(cmd_)) != 0;
+      const char up = char(std::toupper(static_cast<unsigned char>(cmd_)));
+      if (draw(up, rel)) {
+        prev_ = up;
+        lastCtrl_ = pen_;
+      }
     }
-  };
-  auto add = [&](PathSegment s) {
-    ensureOpen();
-    cur.segments.push_back(s);
-  };
-  if (sc.atEnd()) return out;
-  char cmd = 0;
-  while (!sc.atEnd()) {
-    if (isCommand(sc.peek())) {
-      cmd = sc.take();
-    } else if (cmd == 0) {
-      sc.fail("path data must begin with a moveto (M or m)");
-    } else if (!sc.atNumber()) {
-      sc.fail(std::string("unexpected character '") + sc.peek() + "'");
-    } else if (cmd == 'Z' || cmd == 'z') {
-      sc.fail("numbers after Z (closepath takes none)");
+    flush();
+    return out_;
+  }
+
+ private:
+  // The next command letter, or else an implicit repeat of the last one (after a moveto, a
+  // lineto).
+  void readCommand() {
+    if (isCommand(sc_.peek())) {
+      cmd_ = sc_.take();
+    } else if (cmd_ == 0) {
+      sc_.fail("path data must begin with a moveto (M or m)");
+    } else if (!sc_.atNumber()) {
+      sc_.fail(std::string("unexpected character '") + sc_.peek() + "'");
+    } else if (cmd_ == 'Z' || cmd_ == 'z') {
+      sc_.fail("numbers after Z (closepath takes none)");
     }
-    // Otherwise: an implicit repeat of cmd (after a moveto, a lineto).
-    if (prev == 0 && cmd != 'M' && cmd != 'm') sc.fail("path data must begin with a moveto (M or m)");
-    const bool rel = std::islower(static_cast<unsigned char>(cmd)) != 0;
-    const char up = char(std::toupper(static_cast<unsigned char>(cmd)));
-    const Vec2 base = rel ? pen : Vec2(0);
-    auto point = [&] {
-      const double x = sc.number();
-      const double y = sc.number();
-      return base + Vec2(x, y);
-    };
+    if (prev_ == 0 && cmd_ != 'M' && cmd_ != 'm') sc_.fail("path data must begin with a moveto (M or m)");
+  }
+
+  // One command's numbers and what it draws; true where the caller then records it as the
+  // previous command with no control point (S and T reflect the pen).
+  bool draw(char up, bool rel) {
+    const Vec2 base = rel ? pen_ : Vec2(0);
     switch (up) {
-      case 'M': {
-        const Vec2 p = point();
-        flush();
-        cur.start = p;
-        open = true;
-        pen = start = p;
-        cmd = rel ? 'l' : 'L';  // numbers that follow are linetos
-        lastCtrl = pen;
-        prev = 'M';
-        continue;
-      }
-      case 'Z': {
-        if (open) {
-          cur.closed = true;
-          out.push_back(cur);
-          cur = Subpath{};
-          open = false;
-        }
-        pen = start;
-        lastCtrl = pen;
-        prev = 'Z';
-        continue;
-      }
-      case 'L': {
-        const Vec2 p = point();
-        add({PathSegment::Kind::Line, pen, pen, p, p});
-        pen = p;
-        break;
-      }
+      case 'M': moveTo(point(base), rel); return false;
+      case 'Z': closePath(); return false;
+      case 'L': lineTo(point(base)); return true;
       case 'H': {
-        const double x = sc.number();
-        const Vec2 p{rel ? pen.x + x : x, pen.y};
-        add({PathSegment::Kind::Line, pen, pen, p, p});
-        pen = p;
-        break;
+        const double x = sc_.number();
+        lineTo({rel ? pen_.x + x : x, pen_.y});
+        return true;
       }
       case 'V': {
-        const double y = sc.number();
-        const Vec2 p{pen.x, rel ? pen.y + y : y};
-        add({PathSegment::Kind::Line, pen, pen, p, p});
-        pen = p;
-        break;
+        const double y = sc_.number();
+        lineTo({pen_.x, rel ? pen_.y + y : y});
+        return true;
       }
       case 'C':
-      case 'S': {
-        Vec2 c1;
-        if (up == 'C') {
-          c1 = point();
-        } else {
-          c1 = (prev == 'C' || prev == 'S') ? 2.0 * pen - lastCtrl : pen;
-        }
-        const Vec2 c2 = point();
-        const Vec2 p = point();
-        add({PathSegment::Kind::Cubic, pen, c1, c2, p});
-        lastCtrl = c2;
-        pen = p;
-        prev = up;
-        continue;
-      }
+      case 'S': cubic(up, base); return false;
       case 'Q':
-      case 'T': {
-        Vec2 c;
-        if (up == 'Q')
-          c = point();
-        else
-          c = (prev == 'Q' || prev == 'T') ? 2.0 * pen - lastCtrl : pen;
-        const Vec2 p = point();
-        add({PathSegment::Kind::Quad, pen, c, c, p});
-        lastCtrl = c;
-        pen = p;
-        prev = up;
-        continue;
-      }
-      case 'A': {
-        const double rx = sc.number();
-        const double ry = sc.number();
-        const double rot = sc.number();
-        const bool large = sc.flag();
-        const bool sweep = sc.flag();
-        const Vec2 p = point();
-        // Negative radii are taken as their absolute values (arcToCentre), as SVG says.
-        if (p != pen) {
-          PathSegment s;
-          switch (arcToCentre(pen, p, rx, ry, rot, large, sweep, s)) {
-            case ArcShape::Arc: add(s); break;
-            case ArcShape::Line: add({PathSegment::Kind::Line, pen, pen, p, p}); break;
-            case ArcShape::TooLarge:
-              sc.fail("the large arc's radii are too large for its endpoints (its centre lies beyond any number)");
-          }
-        }
-        pen = p;
-        break;
-      }
-      default:
-        sc.fail(std::string("unknown command '") + cmd + "'");
+      case 'T': quad(up, base); return false;
+      case 'A': arc(base); return true;
+      default: sc_.fail(std::string("unknown command '") + cmd_ + "'");
     }
-    prev = up;
-    lastCtrl = pen;
   }
-  flush();
-  return out;
-}
+
+  Vec2 point(const Vec2& base) {
+    const double x = sc_.number();
+    const double y = sc_.number();
+    return base + Vec2(x, y);
+  }
+
+  void flush() {
+    if (open_ && !cur_.segments.empty()) out_.push_back(cur_);
+    cur_ = Subpath{};
+    open_ = false;
+  }
+  // A drawing command right after Z continues from the closed subpath's start.
+  void add(const PathSegment& s) {
+    if (!open_) {
+      cur_ = Subpath{};
+      cur_.start = pen_;
+      open_ = true;
+    }
+    cur_.segments.push_back(s);
+  }
+
+  void moveTo(const Vec2& p, bool rel) {
+    flush();
+    cur_.start = p;
+    open_ = true;
+    pen_ = start_ = p;
+    cmd_ = rel ? 'l' : 'L';  // numbers that follow are linetos
+    lastCtrl_ = pen_;
+    prev_ = 'M';
+  }
+  void closePath() {
+    if (open_) {
+      cur_.closed = true;
+      out_.push_back(cur_);
+      cur_ = Subpath{};
+      open_ = false;
+    }
+    pen_ = start_;
+    lastCtrl_ = pen_;
+    prev_ = 'Z';
+  }
+  void lineTo(const Vec2& p) {
+    add({PathSegment::Kind::Line, pen_, pen_, p, p});
+    pen_ = p;
+  }
+  // C, or S with its first control point the reflection of the last one.
+  void cubic(char up, const Vec2& base) {
+    Vec2 c1;
+    if (up == 'C') {
+      c1 = point(base);
+    } else {
+      c1 = (prev_ == 'C' || prev_ == 'S') ? 2.0 * pen_ - lastCtrl_ : pen_;
+    }
+    const Vec2 c2 = point(base);
+    const Vec2 p = point(base);
+    add({PathSegment::Kind::Cubic, pen_, c1, c2, p});
+    lastCtrl_ = c2;
+    pen_ = p;
+    prev_ = up;
+  }
+  // Q, or T with its control point the reflection of the last one.
+  void quad(char up, const Vec2& base) {
+    Vec2 c;
+    if (up == 'Q')
+      c = point(base);
+    else
+      c = (prev_ == 'Q' || prev_ == 'T') ? 2.0 * pen_ - lastCtrl_ : pen_;
+    const Vec2 p = point(base);
+    add({PathSegment::Kind::Quad, pen_, c, c, p});
+    lastCtrl_ = c;
+    pen_ = p;
+    prev_ = up;
+  }
+  void arc(const Vec2& base) {
+    const double rx = sc_.number();
+    const double ry = sc_.number();
+    const double rot = sc_.number();
+    const bool large = sc_.flag();
+    const bool sweep = sc_.flag();
+    const Vec2 p = point(base);
+    // Negative radii are taken as their absolute values (arcToCentre), as SVG says.
+    if (p != pen_) {
+      PathSegment s;
+      switch (arcToCentre(pen_, p, rx, ry, rot, large, sweep, s)) {
+        case ArcShape::Arc: add(s); break;
+        case ArcShape::Line: add({PathSegment::Kind::Line, pen_, pen_, p, p}); break;
+        case ArcShape::TooLarge:
+          sc_.fail("the large arc's radii are too large for its endpoints (its centre lies beyond any number)");
+      }
+    }
+    pen_ = p;
+  }
+
+  Scanner sc_;
+  std::vector<Subpath> out_;
+  Subpath cur_;
+  bool open_ = false;            // cur_ has been started by a moveto
+  Vec2 pen_{0}, start_{0};       // current point, start of the current subpath
+  Vec2 lastCtrl_{0};             // last Bézier control point, for S and T
+  char prev_ = 0;                // previous command (upper case)
+  char cmd_ = 0;                 // the command being repeated
+};
+
+}  // namespace
+
+std::vector<Subpath> parsePathData(std::string_view d, const std::string& what) { return PathParser(d, what).run(); }
 
 Affine2 parseTransform(std::string_view s, const std::string& what) {
   Scanner sc(s, what, "transform");

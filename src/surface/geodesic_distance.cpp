@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <unordered_set>
 
 #include "core/error.h"
@@ -77,83 +78,74 @@ void LocalGeodesic::refuseDegenerate(const Mesh& mesh, const char* system) const
   throw Error(ErrorCode::SolverFailed, std::string("geodesic distance: the ") + system + " system cannot be factored");
 }
 
-LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& sources,
-                             double radius, const GeodesicOptions& options,
-                             std::vector<FaceId>* visited)
-    : mesh_(&mesh) {
-  JZ_ASSERT(!sources.empty() && radius > 0, "geodesic distance needs sources and a radius");
-  // 1. The patch: faces connected to the sources through faces near them.
-  double maxEdge = 0;
-  for (const auto& s : sources) {
-    JZ_ASSERT(s.face >= 0 && std::size_t(s.face) < mesh.faceCount(), "source face out of range");
-    sourceFace_[s.face] = true;
-    const auto p = mesh.facePositions(s.face);
-    for (int k = 0; k < 3; ++k) maxEdge = std::max(maxEdge, glm::length(p[k] - p[(k + 1) % 3]));
-  }
-  double reach = radius * (1 + options.margin) + 2 * maxEdge;
-  const SourceGrid grid(sources, reach);
+namespace {
+
+// 1. The patch: faces connected to the sources through faces within reach of them (every
+// face read goes to visited).
+std::vector<FaceId> growPatch(const Mesh& mesh, const std::vector<SurfacePoint>& sources, const SourceGrid& grid,
+                              double reach, std::vector<FaceId>* visited) {
+  std::vector<FaceId> patch;
   std::unordered_set<FaceId> in;
   for (const auto& s : sources)
-    if (in.insert(s.face).second) patchFaces_.push_back(s.face);
-  for (std::size_t i = 0; i < patchFaces_.size(); ++i) {
-    const FaceId f = patchFaces_[i];
+    if (in.insert(s.face).second) patch.push_back(s.face);
+  for (std::size_t i = 0; i < patch.size(); ++i) {
+    const FaceId f = patch[i];
     if (visited) visited->push_back(f);
-    const auto p = mesh.facePositions(f);
-    for (int k = 0; k < 3; ++k) maxEdge = std::max(maxEdge, glm::length(p[k] - p[(k + 1) % 3]));
     for (FaceId g : mesh.faceNeighbors(f)) {
       if (g == kInvalid || mesh.isDeleted(g) || in.count(g)) continue;
       in.insert(g);
       if (grid.distance(mesh.facePositions(g)) < reach) {
-        patchFaces_.push_back(g);
+        patch.push_back(g);
       } else if (visited) {
         visited->push_back(g);
       }
     }
   }
-  // 2. Cotan stiffness K (positive semidefinite, K = -L), lumped mass M.
-  std::vector<VertexId> verts;
-  for (FaceId f : patchFaces_)
-    for (VertexId v : mesh.faceVertices(f))
-      if (local_.emplace(v, int(verts.size())).second) verts.push_back(v);
-  const int n = int(verts.size());
+  return patch;
+}
+
+// 2. Cotan stiffness K (positive semidefinite, K = -L), lumped mass M, and the mean edge
+// length h of the patch.
+struct CotanSystem {
+  Eigen::SparseMatrix<double> K;
+  Eigen::VectorXd mass;
+  double h = 0;
+};
+
+CotanSystem cotanSystem(const Mesh& mesh, const std::vector<FaceId>& faces,
+                        std::unordered_map<VertexId, int>& local, int n) {
+  CotanSystem c;
   std::vector<Eigen::Triplet<double>> kt;
-  kt.reserve(patchFaces_.size() * 12);
-  Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
+  kt.reserve(faces.size() * 12);
+  c.mass = Eigen::VectorXd::Zero(n);
   double edgeSum = 0;
-  for (FaceId f : patchFaces_) {
+  for (FaceId f : faces) {
     const auto vi = mesh.faceVertices(f);
     const auto p = mesh.facePositions(f);
     const double area = 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
     for (int k = 0; k < 3; ++k) {
-      const int i = local_[vi[k]], j = local_[vi[(k + 1) % 3]];
+      const int i = local[vi[k]], j = local[vi[(k + 1) % 3]];
       const Vec3& o = p[(k + 2) % 3];  // the corner opposite edge (i, j)
       const double w = 0.5 * cotangent(p[k] - o, p[(k + 1) % 3] - o);
       kt.emplace_back(i, j, -w);
       kt.emplace_back(j, i, -w);
       kt.emplace_back(i, i, w);
       kt.emplace_back(j, j, w);
-      mass[local_[vi[k]]] += area / 3;
+      c.mass[local[vi[k]]] += area / 3;
       edgeSum += glm::length(p[(k + 1) % 3] - p[k]);
     }
   }
-  Eigen::SparseMatrix<double> K(n, n);
-  K.setFromTriplets(kt.begin(), kt.end());
-  const double h = edgeSum / double(3 * patchFaces_.size());
-  const double t = options.timeFactor * h * h;
-  // 3. Heat flow: (M + t K) u = delta (each source spread on its face's vertices by bary).
-  Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
-  for (const auto& s : sources) {
-    const auto vi = mesh.faceVertices(s.face);
-    for (int k = 0; k < 3; ++k) delta[local_[vi[k]]] += s.bary[k];
-  }
-  Eigen::SparseMatrix<double> A = K * t;
-  for (int i = 0; i < n; ++i) A.coeffRef(i, i) += mass[i];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heat(A);
-  if (heat.info() != Eigen::Success) refuseDegenerate(mesh, "heat");
-  const Eigen::VectorXd u = heat.solve(delta);
-  // 4. X = -grad u / |grad u| per face; its integrated divergence per vertex.
-  Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
-  for (FaceId f : patchFaces_) {
+  c.K = Eigen::SparseMatrix<double>(n, n);
+  c.K.setFromTriplets(kt.begin(), kt.end());
+  c.h = edgeSum / double(3 * faces.size());
+  return c;
+}
+
+// 4. X = -grad u / |grad u| per face; its integrated divergence per vertex.
+Eigen::VectorXd divergence(const Mesh& mesh, const std::vector<FaceId>& faces,
+                           std::unordered_map<VertexId, int>& local, const Eigen::VectorXd& u) {
+  Eigen::VectorXd div = Eigen::VectorXd::Zero(u.size());
+  for (FaceId f : faces) {
     const auto vi = mesh.faceVertices(f);
     const auto p = mesh.facePositions(f);
     const Vec3 nrm = glm::cross(p[1] - p[0], p[2] - p[0]);
@@ -161,38 +153,83 @@ LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& 
     if (!(a2 > 0)) continue;
     const Vec3 nu = nrm / a2;
     Vec3 grad(0);
-    for (int k = 0; k < 3; ++k) grad += u[local_[vi[k]]] * glm::cross(nu, p[(k + 2) % 3] - p[(k + 1) % 3]);
+    for (int k = 0; k < 3; ++k) grad += u[local[vi[k]]] * glm::cross(nu, p[(k + 2) % 3] - p[(k + 1) % 3]);
     const double gl = glm::length(grad);
     if (!(gl > 0)) continue;
     const Vec3 X = -grad / gl;
     for (int k = 0; k < 3; ++k) {
       const Vec3 &pi = p[k], &pj = p[(k + 1) % 3], &pk = p[(k + 2) % 3];
       const double cotK = cotangent(pi - pk, pj - pk), cotJ = cotangent(pi - pj, pk - pj);
-      div[local_[vi[k]]] += 0.5 * (cotK * glm::dot(pj - pi, X) + cotJ * glm::dot(pk - pi, X));
+      div[local[vi[k]]] += 0.5 * (cotK * glm::dot(pj - pi, X) + cotJ * glm::dot(pk - pi, X));
     }
   }
-  // 5. Poisson: L phi = div X with L = -K; K is singular (constants), a tiny mass term fixes it.
-  const double eps = 1e-10 * K.diagonal().mean() / std::max(mass.mean(), 1e-300);
-  Eigen::SparseMatrix<double> P = K;
-  for (int i = 0; i < n; ++i) P.coeffRef(i, i) += eps * mass[i];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> poisson(P);
-  if (poisson.info() != Eigen::Success) refuseDegenerate(mesh, "Poisson");
-  const Eigen::VectorXd phi = poisson.solve(-div);
-  dist_.assign(phi.data(), phi.data() + n);
-  // 6. The Poisson solution is defined up to a constant. Close to the sources (2 to 5 mean
-  //    edges away) the surface distance is the straight one to second order, so the constant
-  //    is the median of phi - Euclidean distance there (the median ignores vertices across a
-  //    thin gap, which are near in space only). Matching phi at the source point itself
-  //    would be off by the rounding the heat step gives the distance's cone tip.
+  return div;
+}
+
+// 6. The Poisson solution is defined up to a constant. Close to the sources (2 to 5 mean
+// edges h away) the surface distance is the straight one to second order, so the constant is
+// the median of phi - Euclidean distance there (the median ignores vertices across a thin
+// gap, which are near in space only); none where no vertex is that near. Matching phi at the
+// source point itself would be off by the rounding the heat step gives the distance's cone tip.
+std::optional<double> medianOffset(const Mesh& mesh, const std::vector<VertexId>& verts, const Eigen::VectorXd& phi,
+                                   const SourceGrid& grid, double h) {
   std::vector<double> offsets;
   for (std::size_t i = 0; i < verts.size(); ++i) {
     const double e = grid.pointDistance(mesh.position(verts[i]));
     if (e >= 2 * h && e <= 5 * h) offsets.push_back(phi[Eigen::Index(i)] - e);
   }
+  if (offsets.empty()) return std::nullopt;
+  std::nth_element(offsets.begin(), offsets.begin() + long(offsets.size() / 2), offsets.end());
+  return offsets[offsets.size() / 2];
+}
+
+}  // namespace
+
+LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& sources,
+                             double radius, const GeodesicOptions& options,
+                             std::vector<FaceId>* visited)
+    : mesh_(&mesh) {
+  JZ_ASSERT(!sources.empty() && radius > 0, "geodesic distance needs sources and a radius");
+  double maxEdge = 0;
+  for (const auto& s : sources) {
+    JZ_ASSERT(s.face >= 0 && std::size_t(s.face) < mesh.faceCount(), "source face out of range");
+    sourceFace_[s.face] = true;
+    const auto p = mesh.facePositions(s.face);
+    for (int k = 0; k < 3; ++k) maxEdge = std::max(maxEdge, glm::length(p[k] - p[(k + 1) % 3]));
+  }
+  const double reach = radius * (1 + options.margin) + 2 * maxEdge;
+  const SourceGrid grid(sources, reach);
+  patchFaces_ = growPatch(mesh, sources, grid, reach, visited);
+  std::vector<VertexId> verts;
+  for (FaceId f : patchFaces_)
+    for (VertexId v : mesh.faceVertices(f))
+      if (local_.emplace(v, int(verts.size())).second) verts.push_back(v);
+  const int n = int(verts.size());
+  const CotanSystem c = cotanSystem(mesh, patchFaces_, local_, n);
+  const double t = options.timeFactor * c.h * c.h;
+  // 3. Heat flow: (M + t K) u = delta (each source spread on its face's vertices by bary).
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
+  for (const auto& s : sources) {
+    const auto vi = mesh.faceVertices(s.face);
+    for (int k = 0; k < 3; ++k) delta[local_[vi[k]]] += s.bary[k];
+  }
+  Eigen::SparseMatrix<double> A = c.K * t;
+  for (int i = 0; i < n; ++i) A.coeffRef(i, i) += c.mass[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heat(A);
+  if (heat.info() != Eigen::Success) refuseDegenerate(mesh, "heat");
+  const Eigen::VectorXd u = heat.solve(delta);
+  const Eigen::VectorXd div = divergence(mesh, patchFaces_, local_, u);
+  // 5. Poisson: L phi = div X with L = -K; K is singular (constants), a tiny mass term fixes it.
+  const double eps = 1e-10 * c.K.diagonal().mean() / std::max(c.mass.mean(), 1e-300);
+  Eigen::SparseMatrix<double> P = c.K;
+  for (int i = 0; i < n; ++i) P.coeffRef(i, i) += eps * c.mass[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> poisson(P);
+  if (poisson.info() != Eigen::Success) refuseDegenerate(mesh, "Poisson");
+  const Eigen::VectorXd phi = poisson.solve(-div);
+  dist_.assign(phi.data(), phi.data() + n);
   double shift = std::numeric_limits<double>::infinity();
-  if (!offsets.empty()) {
-    std::nth_element(offsets.begin(), offsets.begin() + long(offsets.size() / 2), offsets.end());
-    shift = offsets[offsets.size() / 2];
+  if (const auto median = medianOffset(mesh, verts, phi, grid, c.h)) {
+    shift = *median;
   } else {
     for (const auto& s : sources) shift = std::min(shift, pointDistance(s));
   }
