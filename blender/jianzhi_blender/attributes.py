@@ -74,7 +74,10 @@ class BaseAttributes:
                     a.domain not in ("POINT", "CORNER", "FACE")):
                 continue
             prop, dtype, width, _ = spec
-            values = _get(a.data, prop, len(a.data), dtype, width)
+            if a.data_type == "BYTE_COLOR" and len(a.data) and _bytes_raw():
+                values = _raw_bytes(a.data, len(a.data)).copy()  # the bytes themselves, mixed as sRGB
+            else:
+                values = _get(a.data, prop, len(a.data), dtype, width)
             if a.domain == "FACE":
                 values = values[self.tri_poly]
             self.attributes.append((a.name, a.domain, a.data_type, values))
@@ -149,9 +152,49 @@ def _mix(values, ids, w, interpolated):
     if not interpolated:
         return values[np.take_along_axis(ids, w.argmax(axis=1)[:, None], axis=1)[:, 0]]
     g = values[ids].astype(np.float64)
-    if g.ndim == 2:
-        return (w * g).sum(axis=1)
-    return np.einsum("rj,rjk->rk", w, g)
+    mixed = (w * g).sum(axis=1) if g.ndim == 2 else np.einsum("rj,rjk->rk", w, g)
+    if values.dtype == np.uint8:  # a byte colour's own bytes
+        return np.clip(np.rint(mixed), 0, 255).astype(np.uint8)
+    return mixed
+
+
+_material_attribute = None  # whether polygons read their material from the "material_index" attribute
+
+
+def _set_materials(me, index):
+    """The polygons' material indices: the "material_index" face attribute where Blender keeps
+    them there (3.4 on: a whole-array copy), checked once on a small mesh; else the polygons'
+    property, which foreach_set takes one item at a time."""
+    global _material_attribute
+    if _material_attribute is None:
+        _material_attribute = False
+        probe = bpy.data.meshes.new("jianzhi material probe")
+        try:
+            probe.vertices.add(3)
+            probe.loops.add(3)
+            probe.loops.foreach_set("vertex_index", np.array([0, 1, 2], np.int32))
+            probe.polygons.add(1)
+            probe.polygons.foreach_set("loop_start", np.array([0], np.int32))
+            probe.polygons.foreach_set("loop_total", np.array([3], np.int32))
+            for _ in range(3):
+                probe.materials.append(None)
+            a = probe.attributes.new("material_index", "INT", "FACE")
+            if a is not None:
+                a.data.foreach_set("value", np.array([2], np.int32))
+                _material_attribute = probe.polygons[0].material_index == 2
+        except (RuntimeError, TypeError):
+            pass
+        finally:
+            bpy.data.meshes.remove(probe)
+    if _material_attribute:
+        a = me.attributes.get("material_index")
+        if a is None or a.domain != "FACE" or a.data_type != "INT":
+            if a is not None:
+                me.attributes.remove(a)
+            a = me.attributes.new("material_index", "INT", "FACE")
+        a.data.foreach_set("value", np.ascontiguousarray(index, np.int32))
+    else:
+        me.polygons.foreach_set("material_index", index)
 
 
 def _is_paper(me):
@@ -176,9 +219,94 @@ def _to_vertex_group(obj):
 
 def _new_attribute(me, name, data_type, domain, values):
     a = me.attributes.new(name, data_type, domain)
+    if data_type == "BYTE_COLOR" and values.dtype == np.uint8:
+        _raw_bytes(a.data, len(values))[:] = values
+        return a
     prop, dtype = _VALUES[data_type][:2]
     a.data.foreach_set(prop, np.ascontiguousarray(values, dtype).ravel())
     return a
+
+
+_byte_colours = None  # whether a byte colour's values lie as 4 bytes each (_bytes_raw)
+
+
+def _bytes_raw():
+    """Blender keeps a byte colour as 4 bytes per element (sRGB, 0-255), and foreach_get and
+    foreach_set convert each one to and from linear floats one item at a time. Checked once on a
+    small mesh: the element stride is 4 bytes and bytes written in place read back through
+    foreach_get as foreach_set's own bytes do. When anything differs, False, and the floats go
+    through foreach_set."""
+    global _byte_colours
+    if _byte_colours is not None:
+        return _byte_colours
+    _byte_colours = False
+    me = bpy.data.meshes.new("jianzhi byte colour probe")
+    try:
+        me.vertices.add(3)
+        a = me.attributes.new("probe", "BYTE_COLOR", "POINT")
+        if a.data[1].as_pointer() - a.data[0].as_pointer() != 4:
+            return False
+        values = np.array([0.0, 0.25, 0.5, 1.0, 1.0, 0.75, 0.02, 0.0, 0.6, 0.3, 0.1, 0.9], np.float32)
+        a.data.foreach_set("color", values)
+        raw = _raw_bytes(a.data, 3)
+        mine = raw.copy()
+        raw[:] = mine[::-1]  # in place, then back through Blender's conversion
+        back = np.empty(12, np.float32)
+        a.data.foreach_get("color", back)
+        expect = np.empty(12, np.float32)
+        raw[:] = mine
+        a.data.foreach_get("color", expect)
+        _byte_colours = bool(np.array_equal(back.reshape(3, 4), expect.reshape(3, 4)[::-1]) and
+                             np.allclose(expect, values, atol=1 / 255 + 1e-6))
+    finally:
+        bpy.data.meshes.remove(me)
+    return _byte_colours
+
+
+_uv_floats = None  # floats per UV element when its uv lies in its first two (_uvs_raw), else 0
+
+
+def _uvs_raw():
+    """Blender 3.4 keeps a UV map's elements as (u, v, flags) records, and foreach_set fills them
+    one item at a time. Checked once on a small mesh: records of 2 or more floats whose first two
+    are what foreach_get reads. Otherwise 0, and UVs go through foreach_set."""
+    global _uv_floats
+    if _uv_floats is not None:
+        return _uv_floats
+    _uv_floats = 0
+    me = bpy.data.meshes.new("jianzhi uv probe")
+    try:
+        me.vertices.add(3)
+        me.loops.add(3)
+        me.loops.foreach_set("vertex_index", np.array([0, 1, 2], np.int32))
+        me.polygons.add(1)
+        me.polygons.foreach_set("loop_start", np.array([0], np.int32))
+        me.polygons.foreach_set("loop_total", np.array([3], np.int32))
+        me.update(calc_edges=True)
+        layer = me.uv_layers.new(name="probe", do_init=False)
+        stride = layer.data[1].as_pointer() - layer.data[0].as_pointer()
+        if stride < 8 or stride % 4:
+            return 0
+        view = _raw_floats(layer.data, 3, stride // 4)
+        view[:, :2] = np.array([[0.125, 0.5], [0.75, 0.25], [1.5, -2.0]], np.float32)
+        back = np.empty(6, np.float32)
+        layer.data.foreach_get("uv", back)
+        if np.array_equal(back.reshape(3, 2), view[:, :2]):
+            _uv_floats = stride // 4
+    finally:
+        bpy.data.meshes.remove(me)
+    return _uv_floats
+
+
+def _raw_floats(data, count, width):
+    import ctypes
+    return np.ctypeslib.as_array((ctypes.c_float * (width * count)).from_address(data[0].as_pointer())).reshape(count, width)
+
+
+def _raw_bytes(data, count):
+    """count x 4 uint8 over the elements of a byte colour's data, in place (see _bytes_raw)."""
+    import ctypes
+    return np.ctypeslib.as_array((ctypes.c_uint8 * (4 * count)).from_address(data[0].as_pointer())).reshape(count, 4)
 
 
 def transfer(obj, me, base, base_vertices, base_triangles, s):
@@ -193,9 +321,14 @@ def transfer(obj, me, base, base_vertices, base_triangles, s):
     tri = base_triangles[src]
     cw = CornerWeights(base_vertices, tri, v, f, vsrc)
 
-    me.polygons.foreach_set("use_smooth", base.smooth[src])
+    from .document import raw_polygons
+    polys = raw_polygons(me)
+    if polys is not None:  # in place: foreach_set takes the flag one item at a time
+        polys[:, 2] = base.smooth[src].astype(np.int32) << 16
+    else:
+        me.polygons.foreach_set("use_smooth", base.smooth[src])
     if not _is_paper(me):  # the paper look is one material (the rim modifier adds the gold)
-        me.polygons.foreach_set("material_index", base.material[src])
+        _set_materials(me, base.material[src])
 
     # per vertex: a kept vertex is its base vertex; a new one is mixed at one of its corners
     # (the corners of a new vertex are all new)
@@ -208,7 +341,8 @@ def transfer(obj, me, base, base_vertices, base_triangles, s):
         new_ids = tri[cw.j[corner[new]]]
 
     def per_vertex(values, interpolated):
-        out = np.empty((n,) + values.shape[1:], np.float64 if interpolated else values.dtype)
+        exact = not interpolated or values.dtype == np.uint8
+        out = np.empty((n,) + values.shape[1:], values.dtype if exact else np.float64)
         out[kept] = values[vsrc[kept]]
         if len(new):
             out[new] = _mix(values, new_ids, new_w, interpolated)
@@ -238,7 +372,12 @@ def transfer(obj, me, base, base_vertices, base_triangles, s):
 
     for name, uv in base.uvs:
         layer = me.uv_layers.new(name=name, do_init=False)
-        layer.data.foreach_set("uv", per_corner(uv, True).astype(np.float32).ravel())
+        values = per_corner(uv, True).astype(np.float32)
+        width = _uvs_raw() if len(values) else 0
+        if width:
+            _raw_floats(layer.data, len(values), width)[:, :2] = values
+        else:
+            layer.data.foreach_set("uv", values.ravel())
     for name, _ in base.uvs:
         layer = me.uv_layers.get(name)
         if layer is not None:
