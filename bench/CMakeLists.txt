@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 # support library (tests/support) gives the placements and face look-ups tests use too.
 add_library(jz_bench_support STATIC bench_main.cpp bench_meshes.cpp bench_scenes.cpp)
 target_compile_options(jz_bench_support PRIVATE ${JZ_WARNINGS})
-target_link_libraries(jz_bench_support PUBLIC jz_test_support jz_render jz_io jz_scene jz_anim benchmark::benchmark)
+target_link_libraries(jz_bench_support PUBLIC jz_test_support jz_render jz_io jz_scene jz_animate benchmark::benchmark)
 # The data folders, for the helpers and every program.
 target_compile_definitions(jz_bench_support PUBLIC
   JZ_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"

@@ -1,5 +1,5 @@
 #pragma once
-// The look options shared by `render`, `animate` and `apply` (core/look.h), and a render to PNG
+// The look options shared by `render`, `animate` and `apply` (view/look.h), and a render to PNG
 // with the scene's strokes marked; drawing a mesh in a look and writing the cut mesh are
 // output/'s (the viewer and the Python module use them too).
 #include <CLI/CLI.hpp>
@@ -9,11 +9,11 @@
 #include <string>
 
 #include "cli/pipeline.h"
-#include "core/look.h"
 #include "output/cut_mesh_file.h"
 #include "output/look_frame.h"
 #include "render/frame.h"
 #include "render/mesh_renderer.h"
+#include "view/look.h"
 
 namespace jz::cli {
 
@@ -52,7 +52,7 @@ struct StrokeMarks;
 /// renderLook to a PNG (atomic). background: loadBackground(look), read before the work so
 /// that a bad image fails the command before the cut. marks: drawn over the image when given
 /// (cli/stroke_overlay.h).
-void renderLookToPng(Gpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
+void renderLookToPng(render::LazyGpu& gpu, const surface::Mesh& mesh, const Camera& camera, const Look& look,
                      const std::shared_ptr<const render::BackgroundImage>& background,
                      const std::filesystem::path& png, const StrokeMarks* marks = nullptr);
 

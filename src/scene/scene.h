@@ -11,10 +11,10 @@
 #include <string_view>
 #include <vector>
 
-#include "core/camera.h"
-#include "core/look.h"
 #include "core/math.h"
 #include "surface/mesh.h"
+#include "view/camera.h"
+#include "view/look.h"
 
 namespace jz::pattern {
 struct SvgDesign;
@@ -124,7 +124,7 @@ struct Placement {
 };
 
 // Animation (paper §6): keyframed tracks on placements and the camera. The document at a time
-// t is a static Scene (anim::evaluate); the tracks are plain data here so that save/load and
+// t is a static Scene (animate::evaluate); the tracks are plain data here so that save/load and
 // undo treat them like the rest of the document.
 enum class Interpolation {
   Step,    // the value of the last key at or before t
