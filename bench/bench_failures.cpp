@@ -14,7 +14,9 @@
 #include <map>
 #include <random>
 
+#include "bench_main.h"
 #include "bench_scenes.h"
+#include "core/timing.h"
 #include "scene/engine.h"
 
 namespace {
@@ -24,9 +26,9 @@ using namespace jz;
 std::map<std::string, double> g_ms;
 
 double msOf(const std::function<void()>& f) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return msSince(t0);
 }
 
 struct Scenes {
@@ -113,15 +115,9 @@ const int kRegistered = [] {
   return 0;
 }();
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  // CPU of the working thread beside the wall clock: on a shared machine the wall clock
-  // counts others' work.
+// The figures of this run side by side: CPU of the working thread beside the wall clock (on a
+// shared machine the wall clock counts others' work).
+void printSummary() {
   if (g_ms.count("alone"))
     std::printf("\n== a placement that cannot be cut (bunny, 75k faces)\n"
                 "alone: refused after %.1f ms CPU on average, %.1f at worst (wall %.1f, %.1f)\n",
@@ -131,5 +127,8 @@ int main(int argc, char** argv) {
                 "(%.2fx, %.1f ms CPU per failing placement; wall %.1f / %.1f ms)\n",
                 g_ms["plain_cpu"], g_ms["with_cpu"], g_ms["with_cpu"] / g_ms["plain_cpu"],
                 (g_ms["with_cpu"] - g_ms["plain_cpu"]) / 3, g_ms["plain"], g_ms["with"]);
-  return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return jz::bench::runBenchmarks(argc, argv, printSummary); }
