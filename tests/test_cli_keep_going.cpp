@@ -58,11 +58,11 @@ std::size_t count(const std::string& s, const std::string& what) {
   return n;
 }
 
-// The "N loops cut" of placement i's report line.
+// The "N loops cut" ("1 loop cut") of placement i's report line.
 std::size_t loopsCut(const std::string& out, int i) {
   const std::smatch m = [&] {
     std::smatch mm;
-    std::regex_search(out, mm, std::regex("placement " + std::to_string(i) + " \\(eye1\\): ([0-9]+) loops cut"));
+    std::regex_search(out, mm, std::regex("placement " + std::to_string(i) + " \\(eye1\\): ([0-9]+) loops? cut"));
     return mm;
   }();
   return m.empty() ? 0 : std::size_t(std::stoul(m[1].str()));
@@ -202,4 +202,24 @@ TEST(ApplyKeepGoing, NamesAMirrorPartnerThatCannotBeMade) {
   EXPECT_EQ(topo.boundaryLoops, loopsCut(kg.output, 0) + loopsCut(kg.output, 1)) << kg.output;
   EXPECT_GT(loopsCut(kg.output, 0), 0u) << kg.output;
   EXPECT_GT(loopsCut(kg.output, 1), 0u) << kg.output;
+}
+
+// One loop is "1 loop cut", more are "N loops cut", in apply's report line.
+TEST(ApplyKeepGoing, TheReportLineCountsLoopsInTheSingularForOne) {
+  Fixture fx("oneloop");
+  const nlohmann::json j = {
+      {"mesh", "sphere.obj"},
+      {"camera", {{"eye", {0, 0, 4}}, {"target", {0, 0, 0}}, {"width", 64}, {"height", 64}}},
+      {"placements",
+       {{{"pattern", "circle"}, {"scale", 0.3}, {"anchor", {{"face", faceToward(fx.sphere, {0, 0, 1})}}}},
+        {{"pattern", "eye1"}, {"scale", 0.3}, {"anchor", {{"face", faceToward(fx.sphere, {1, 0, 0})}}}}}}};
+  std::ofstream(fx.dir / "one.json") << j.dump(2);
+  const test::CliResult r =
+      test::runCli("apply " + (fx.dir / "one.json").string() + " --compute cpu -o " + (fx.dir / "out.obj").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("placement 0 (circle): 1 loop cut,"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("1 loops cut"), std::string::npos) << r.output;
+  EXPECT_GT(loopsCut(r.output, 1), 1u) << r.output;
+  EXPECT_NE(r.output.find("placement 1 (eye1): " + std::to_string(loopsCut(r.output, 1)) + " loops cut,"),
+            std::string::npos) << r.output;
 }

@@ -47,7 +47,7 @@ TEST(CliRegions, ExampleScenesCutAManifoldBullWithOneLoopPerPatternLoop) {
     ASSERT_EQ(r.code, 0) << name << ": " << r.output;
     // Every placement's line (a mirror partner has its own).
     std::size_t loops = 0, lines = 0;
-    const std::regex re(R"((\d+) loops cut)");
+    const std::regex re(R"((\d+) loops? cut)");
     for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), re); it != std::sregex_iterator(); ++it, ++lines)
       loops += std::stoul((*it)[1]);
     EXPECT_EQ(lines, std::string(name) == "cow_flank_mirrored" ? 2u : 1u) << r.output;

@@ -361,6 +361,21 @@ TEST(RepairCommand, WritesTheRepairAtomicallyAndNeverOverItsInput) {
   EXPECT_NE(r.output.find("removed 1 duplicate face"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("removed face 3 (vertices 3 2 1): a duplicate of face 1, at ("), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("left: no defect"), std::string::npos) << r.output;
+  {
+    // -v's list is on stdout, once, after the summary line it details and before "wrote".
+    const test::CliResult so =
+        test::runCli("-v repair " + (dir / "in.obj").string() + " -o " + (dir / "out.obj").string(), false);
+    ASSERT_EQ(so.code, 0) << so.output;
+    const std::size_t summary = so.output.find("removed 1 duplicate face");
+    const std::size_t where = so.output.find("removed face 3 (vertices 3 2 1): a duplicate of face 1, at (");
+    const std::size_t wrote = so.output.find("wrote ");
+    ASSERT_NE(where, std::string::npos) << so.output;
+    EXPECT_LT(summary, where) << so.output;
+    EXPECT_LT(where, wrote) << so.output;
+    EXPECT_EQ(r.output.find("removed face 3 (", r.output.find("removed face 3 (") + 1), std::string::npos)
+        << "listed twice: " << r.output;
+    EXPECT_EQ(so.output.find("-v lists where"), std::string::npos) << so.output;
+  }
   const io::RawMesh out = readRaw(dir / "out.obj");
   EXPECT_EQ(out.triangles.size(), 2u);
   EXPECT_TRUE(surface::findMeshDefects(out.positions, out.triangles).empty());
@@ -423,7 +438,7 @@ TEST(ApplyRepair, CutsWhereApplyRefusedForADefect) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("repaired: cut 3 non-manifold edges"), std::string::npos) << r.output;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"((\d+) loops cut)"))) << r.output;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"((\d+) loops? cut)"))) << r.output;
   const std::size_t loops = std::stoul(m[1]);
   EXPECT_GE(loops, 1u);
   const auto t = surface::analyzeTopology(io::readMesh(dir / "cut.obj"));

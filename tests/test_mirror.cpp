@@ -187,6 +187,8 @@ TEST(Mirror, PartnerLandsOnTheMirroredFaceAndCutsTheMirroredHole) {
   scene::Scene unreflected = x.scene;
   unreflected.placements[1].mirrored = false;
   unreflected.placements[1].rotationDeg = 25;
+  unreflected.placements[1].mirrorOf.reset();  // laid out in its own region
+  unreflected.placements[0].hasPartner = false;
   scene::Engine control(m);
   control.update(unreflected, x.anchors);
   std::vector<Vec3> l2, r2;
@@ -351,6 +353,8 @@ TEST(Mirror, DrawnRegionsAreReflectedWithTheirCurves) {
       // Control: the partner's region reflected but its design not: a different hole.
       scene::Scene unreflected = x.scene;
       unreflected.placements[1].mirrored = false;
+      unreflected.placements[1].mirrorOf.reset();  // laid out in its own region
+      unreflected.placements[0].hasPartner = false;
       scene::Engine control(m);
       control.update(unreflected, x.anchors);
       std::vector<Vec3> l2, r2;

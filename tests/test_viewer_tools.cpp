@@ -20,6 +20,7 @@
 #include "render/stroke_resolver.h"
 #include "surface/primitives.h"
 #include "surface/surface_curve.h"
+#include "surface/triangle_geometry.h"
 
 using namespace jz;
 
@@ -393,4 +394,58 @@ TEST(ViewerTools, DeleteMirrorAndUndoActOnTheSelection) {
   app::redo(ctx);
   app::redo(ctx);
   EXPECT_EQ(s.session->message(), "nothing to redo");
+}
+
+// A drawn region's pixel seed is a pixel of the region's own camera (RegionSpec::camera), as
+// `jianzhi apply` reads it (render/anchor_resolver.h), not of the scene camera: the viewer's
+// session asks its resolver at that camera and cuts where that camera sees the pixel.
+TEST(ViewerTools, ARegionsOwnCameraHoldsItsPixelSeed) {
+  surface::Mesh grid = surface::makeGrid(40, 4.0, 0.2);
+  scene::Scene doc;
+  doc.camera = Camera::framing(grid.bounds(), {0, 0, 1}, kW, kH);
+  // The region's camera looks at (1, 0.5) on the sheet: its centre pixel is there.
+  Camera own = doc.camera;
+  own.eye += Vec3(1, 0.5, 0);
+  own.target += Vec3(1, 0.5, 0);
+  const Vec3 seedPoint(1, 0.5, 0);
+  auto onSheet = [&](const surface::Mesh& m, const Vec3& p) {
+    surface::FaceId best = 0;
+    Vec3 bestBary(1.0 / 3);
+    double bestD = 1e300;
+    for (std::size_t f = 0; f < m.faceCount(); ++f) {
+      const auto q = m.facePositions(surface::FaceId(f));
+      Vec3 bary;
+      const double d = glm::length(p - surface::closestPointOnTriangle(p, q[0], q[1], q[2], &bary));
+      if (d < bestD) bestD = d, best = surface::FaceId(f), bestBary = bary;
+    }
+    return scene::SurfaceAnchor{best, bestBary};
+  };
+  std::vector<Camera> asked;
+  auto resolver = [&](const surface::Mesh& m, const Camera& cam, const scene::PixelAnchor& px)
+      -> std::optional<scene::SurfaceAnchor> {
+    asked.push_back(cam);
+    const Ray r = cam.rayThroughPixel(std::floor(px.x), std::floor(px.y));
+    const double t = -r.origin.z / r.direction.z;
+    return onSheet(m, r.origin + t * r.direction);
+  };
+  scene::Placement p;
+  p.pattern = "circle";
+  p.scale = 0.15;
+  p.region.mode = scene::RegionMode::Boundary;
+  p.region.camera = own;
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2 * M_PI * k / 8;
+    p.region.boundary.push_back({std::nullopt, onSheet(grid, seedPoint + 0.45 * Vec3(std::cos(a), std::sin(a), 0))});
+  }
+  p.anchor.pixel = scene::PixelAnchor{kW / 2.0, kH / 2.0};
+  doc.placements = {p};
+  auto strokes = [](const surface::Mesh& m, scene::Scene& s) { render::resolveStrokes(nullptr, m, s); };
+  app::EditSession session(doc, std::move(grid), resolver, strokes);
+  ASSERT_EQ(session.states().size(), 1u);
+  EXPECT_TRUE(session.states()[0].cut) << session.states()[0].message;
+  ASSERT_FALSE(asked.empty());
+  for (const Camera& c : asked) EXPECT_EQ(c.eye, own.eye) << "the seed was resolved at another camera";
+  const scene::SurfaceAnchor a = session.anchorOf(0);
+  ASSERT_GE(a.face, 0);
+  EXPECT_LT(glm::length(app::anchorPoint(session.base(), a) - seedPoint), 0.05);
 }

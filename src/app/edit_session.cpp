@@ -103,27 +103,37 @@ scene::PlaceOptions EditSession::placeOptions() const {
   return o;
 }
 
+const EditSession::PixelHit* EditSession::cachedPixel(const Camera& camera, const Vec2& px) const {
+  for (const PixelHit& h : pixelCache_)
+    if (h.px == px && sameCamera(h.camera, camera)) return &h;
+  return nullptr;
+}
+
 std::optional<scene::SurfaceAnchor> EditSession::resolve(std::size_t i) {
-  const scene::Anchor& a = frame_.placements[i].anchor;
+  const scene::Placement& p = frame_.placements[i];
+  const scene::Anchor& a = p.anchor;
   if (a.surface) return a.surface;
   if (!a.pixel || !resolver_) return std::nullopt;
   if (!sameCamera(resolvedCamera_, doc_.camera)) {
     pixelCache_.clear();
     resolvedCamera_ = doc_.camera;
   }
+  // A drawn region's seed is a pixel of the region's own camera when it names one.
+  const Camera& camera = p.region.camera ? *p.region.camera : doc_.camera;
   const Vec2 px(a.pixel->x, a.pixel->y);
-  for (const auto& [p, s] : pixelCache_)
-    if (p == px) return s.face < 0 ? std::nullopt : std::optional(s);
-  const auto s = resolver_(engine().base(), doc_.camera, *a.pixel);
-  pixelCache_.push_back({px, s ? *s : scene::SurfaceAnchor{-1, Vec3(0)}});
+  if (const PixelHit* h = cachedPixel(camera, px)) return h->anchor.face < 0 ? std::nullopt : std::optional(h->anchor);
+  const auto s = resolver_(engine().base(), camera, *a.pixel);
+  pixelCache_.push_back({camera, px, s ? *s : scene::SurfaceAnchor{-1, Vec3(0)}});
   return s;
 }
 
 scene::SurfaceAnchor EditSession::anchorOf(std::size_t i) const {
-  const scene::Anchor& a = frame_.placements[i].anchor;
+  const scene::Placement& p = frame_.placements[i];
+  const scene::Anchor& a = p.anchor;
   if (a.surface) return *a.surface;
-  for (const auto& [p, s] : pixelCache_)
-    if (a.pixel && p == Vec2(a.pixel->x, a.pixel->y)) return s;
+  if (a.pixel)
+    if (const PixelHit* h = cachedPixel(p.region.camera ? *p.region.camera : doc_.camera, Vec2(a.pixel->x, a.pixel->y)))
+      return h->anchor;
   return {-1, Vec3(0)};
 }
 

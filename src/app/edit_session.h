@@ -212,7 +212,15 @@ class EditSession {
   PixelResolver resolver_;
   StrokeResolver strokes_;
   Camera resolvedCamera_;
-  std::vector<std::pair<Vec2, scene::SurfaceAnchor>> pixelCache_;
+  // Resolved pixel anchors: the camera they are pixels of (the scene's, or a drawn region's
+  // own, RegionSpec::camera, as `jianzhi apply` reads them), the pixel, the surface point.
+  struct PixelHit {
+    Camera camera;
+    Vec2 px;
+    scene::SurfaceAnchor anchor;
+  };
+  std::vector<PixelHit> pixelCache_;
+  [[nodiscard]] const PixelHit* cachedPixel(const Camera& camera, const Vec2& px) const;
   std::vector<PlacementState> states_;
   std::vector<scene::Scene> undo_, redo_;
   bool dirty_ = false;

@@ -19,7 +19,8 @@ void MoveTool::begin(EditContext& ctx, const ScreenPicker& picker, std::size_t i
   const surface::Mesh& base = session.base();
   auto screenOf = [&](const scene::Anchor& a) -> std::optional<Vec2> {
     std::optional<scene::SurfaceAnchor> s = a.surface;
-    if (!s && a.pixel && ctx.resolvePixel) s = ctx.resolvePixel(base, session.doc().camera, *a.pixel);
+    if (!s && a.pixel && ctx.resolvePixel)  // pixels of the region's own camera when it names one
+      s = ctx.resolvePixel(base, start.region.camera ? *start.region.camera : session.doc().camera, *a.pixel);
     if (!s) return std::nullopt;
     const Vec3 q = picker.camera().project(anchorPoint(base, *s));
     return Vec2(q.x + 0.5, q.y + 0.5);

@@ -62,7 +62,7 @@ std::vector<ReadoutLine> readoutLines(const Readout& r, bool warnCoverage, const
 
 std::vector<ReadoutLine> reportLines(const scene::PlaceReport& r, const scene::RegionSpec& region, const std::string& who) {
   std::vector<ReadoutLine> lines = {
-      {format("%s%zu loops cut, region %zu faces (%s)", who.c_str(), r.patternLoops, r.regionFaces,
+      {format("%s%zu %s cut, region %zu faces (%s)", who.c_str(), r.patternLoops, r.patternLoops == 1 ? "loop" : "loops", r.regionFaces,
               regionWords(region, r.k).c_str())},
       {format("%shole %.3g x pattern area", who.c_str(), r.areaRatio)},
       {format("%slocal scale %.3g .. %.3g", who.c_str(), r.minScale, r.maxScale)},

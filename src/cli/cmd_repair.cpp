@@ -64,10 +64,21 @@ void addRepairCommand(CLI::App& app) {
     std::vector<Vec3> positions;
     std::vector<std::array<int, 3>> tris;
     surface::weldedGeometry(mesh, positions, tris);
-    if (r.changed()) log::info(o->mesh, ": repairs (vertex and face numbers of the input, from 1):\n", r.listing());
-    if (!info.defects.empty())
-      log::info(o->out, ": left (vertex and face numbers of the output, from 1):\n", r.leftListing(positions, tris));
+    // -v: where each repair was and what is left, on stdout with the summary line it details
+    // (stderr only with --json, whose stdout is the JSON alone).
+    const bool where = log::level() <= log::Level::Info;
+    const std::string repairs =
+        r.changed() ? o->mesh + ": repairs (vertex and face numbers of the input, from 1):\n" + r.listing() : "";
+    const std::string left = info.defects.empty() ? ""
+                                                  : o->out + ": left (vertex and face numbers of the output, from 1):\n" +
+                                                        r.leftListing(positions, tris);
+    auto detail = [](const std::string& text) {
+      if (text.empty()) return;
+      std::cout << text << (text.back() == '\n' ? "" : "\n");
+    };
     if (o->json) {
+      if (!repairs.empty()) log::info(repairs);
+      if (!left.empty()) log::info(left);
       const nlohmann::json j = {{"file", o->mesh},
                                 {"out", o->out},
                                 {"changed", r.changed()},
@@ -78,12 +89,14 @@ void addRepairCommand(CLI::App& app) {
       std::cout << j.dump(2) << "\n";
       return;
     }
-    std::cout << o->mesh << ": " << r.summary() << (r.changed() ? " (-v lists where)" : "") << "\n";
+    std::cout << o->mesh << ": " << r.summary() << (r.changed() && !where ? " (-v lists where)" : "") << "\n";
+    if (where) detail(repairs);
     if (info.defects.empty())
       std::cout << "left: no defect\n";
     else
-      std::cout << "left: " << info.defects.summary()
-                << " (a cut that touches them is refused; -v lists where)\n";
+      std::cout << "left: " << info.defects.summary() << " (a cut that touches them is refused"
+                << (where ? ")" : "; -v lists where)") << "\n";
+    if (where) detail(left);
     std::cout << "wrote " << o->out << " (" << positions.size() << " vertices, " << tris.size() << " faces)\n";
   });
 }

@@ -111,7 +111,7 @@ void printReports(const Applied& a) {
     }
     const scene::RegionSpec& region = a.expanded.scene.placements[i].region;
     std::cout << a.expanded.name(i) << " (" << a.expanded.scene.placements[i].pattern << "): " << rep.patternLoops
-              << " loops cut, region " << rep.regionFaces << " faces (";
+              << (rep.patternLoops == 1 ? " loop" : " loops") << " cut, region " << rep.regionFaces << " faces (";
     // What the region is: a circle's factor, a strip's width, or the drawn boundary.
     if (region.mode == scene::RegionMode::Strip)
       std::cout << "strip " << rep.k * region.width << " wide";

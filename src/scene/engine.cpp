@@ -7,6 +7,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "scene/mirror_layout.h"
 #include "scene/scale_search.h"
 #include "scene/validate.h"
 #include "surface/mesh_editor.h"
@@ -44,6 +45,9 @@ struct CutData {
   std::vector<int> dependsOn;   // uids of the placements whose faces it read
   Box3 visitedBox;              // of every face it read
   Box3 touchedBox;              // of the faces it removed
+  /// A placement with a mirror partner: its laid-out pattern on the surface, which the
+  /// partner cuts reflected (scene/mirror_layout.h).
+  std::shared_ptr<const SurfaceLayout> layout;
 };
 
 struct Record {
@@ -358,6 +362,7 @@ struct Engine::Impl {
     };
     PreparedPlacement prep;
     trim::CutPlan plan;
+    int original = -1;   // a mirror partner: the uid of the original it mirrors
     bool named = false;  // the error names the placement in the way already
     try {
       // An anchor in a hole of a later placement is not in a hole in a from-scratch run:
@@ -380,6 +385,13 @@ struct Engine::Impl {
       prep = preparePlacement(live, *r.valid, a, po);
       laterOwners();
       if (!later.empty()) return later;
+      if (r.placement.mirrorOf) {
+        named = true;  // the partner's own errors below say what is wrong
+        original = mirrorTheOriginal(r, a, prep, newIndex, visited);
+        named = false;
+        laterOwners();  // a widened region reads more faces
+        if (!later.empty()) return later;
+      }
       const auto t1 = Clock::now();
       trim::CutOptions co;
       co.clearance = prep.clearance;
@@ -407,8 +419,68 @@ struct Engine::Impl {
       throw blocked(r, e, readFrom, "it can be cut on the uncut mesh; its region reaches the cut of ", newIndex);
     }
 
+    // A partner depends on its original's layout: undoing the original undoes it (undoSet
+    // follows dependsOn), so a re-cut original is always followed by a re-cut partner.
+    if (original >= 0) readFrom.insert(original);
     weld(r, prep, plan, visited, readFrom);
+    if (r.placement.hasPartner)
+      r.cut.layout = std::make_shared<const SurfaceLayout>(liftLayout(live, prep.chart, prep.patternInChart));
     return {};
+  }
+
+  // Mirror partner r (scene/mirror_layout.h): prep's pattern becomes the laid-out pattern of
+  // its original (the placement before it, cut already) reflected in the plane, in prep's
+  // chart, or in a chart of its region widened by a ring of faces or two when the image comes
+  // too close to that region's border (a drawn region's border runs along other faces than
+  // its original's). visited receives the faces a widening reads. Returns the original's uid.
+  // Throws when the original is not cut or the image does not lie in the partner's region.
+  int mirrorTheOriginal(const Record& r, const SurfaceAnchor& at, PreparedPlacement& prep,
+                        const std::map<int, std::size_t>& newIndex, std::vector<FaceId>& visited) const {
+    const std::size_t mine = newIndex.at(r.uid);
+    const Record* orig = nullptr;
+    if (mine > 0)
+      for (const auto& [uid, j] : newIndex)
+        if (j + 1 == mine) orig = records.at(uid).get();
+    if (!orig || !orig->placement.hasPartner)
+      throw Error(ErrorCode::Internal, "engine: a mirror partner does not follow its original");
+    if (!orig->applied || !orig->cut.layout)
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "its original is not cut, and a partner is the mirror image of its original's layout");
+    const MirrorImage& plane = *r.placement.mirrorOf;
+    PlaceReport& rep = prep.report;
+    const double tolerance = 0.1 * std::max(rep.patternRadius, 1e-12);
+    std::string problem;
+    for (int rings = 0; rings <= 3; ++rings) {
+      std::optional<param::Chart> wide;
+      if (rings > 0) {
+        wide = widenedChart(live, prep.chart, rings, at.face, at.bary, r.up, visited);
+        if (!wide) break;
+      }
+      const param::Chart& chart = wide ? *wide : prep.chart;
+      MirroredLayout image = mirrorLayout(live, chart, *orig->cut.layout, plane.point, plane.normal);
+      if (image.worstOffSurface > tolerance)
+        throw Error(ErrorCode::PatternDoesNotFit,
+                    "the mirror image of its original's pattern lies up to " + std::to_string(image.worstOffSurface) +
+                        " off the partner's region (a tenth of the pattern's radius is allowed): the model is not "
+                        "symmetric enough about the mirror plane there; give the plane or drop \"mirror\"");
+      problem = trim::patternFitProblem(chart, image.pattern, prep.clearance);
+      if (!problem.empty()) continue;
+      if (wide) {
+        prep.chart = std::move(*wide);
+        rep.regionFaces = prep.chart.faces.size();
+      }
+      prep.patternInChart = std::move(image.pattern);
+      rep.patternLoops = geom2::loopCount(prep.patternInChart);
+      rep.patternVertices = 0;
+      for (const auto& poly : prep.patternInChart) {
+        rep.patternVertices += poly.outer.size();
+        for (const auto& h : poly.holes) rep.patternVertices += h.size();
+      }
+      rep.patternArea = geom2::area(prep.patternInChart);
+      return orig->uid;
+    }
+    throw Error(ErrorCode::PatternDoesNotFit,
+                "the mirror image of its original's pattern does not fit the partner's region: " + problem);
   }
 
   // Brings r's planned cut into the live mesh and records it (what undo and redo replay).

@@ -301,6 +301,8 @@ void expandPlacement(ExpandedScene& x, const Placement& entry, std::size_t i, co
   }
   q.rotationDeg = -p.rotationDeg;
   q.mirrored = !p.mirrored;
+  q.mirrorOf = MirrorImage{plane.point, plane.normal};
+  p.hasPartner = true;
   x.scene.placements.push_back(p);
   x.anchors.push_back(a);
   x.origin.push_back({i, false});

@@ -93,6 +93,12 @@ struct RegionSpec {
   bool operator==(const RegionSpec&) const = default;
 };
 
+/// The plane a mirror partner reflects its original in (scene/mirror.h; unit normal).
+struct MirrorImage {
+  Vec3 point{0}, normal{1, 0, 0};
+  bool operator==(const MirrorImage&) const = default;
+};
+
 struct MirrorSpec {
   MirrorPlaneKind plane = MirrorPlaneKind::Auto;
   int axis = 0;                  // Principal: 0, 1 or 2
@@ -118,6 +124,12 @@ struct Placement {
   std::optional<MirrorSpec> mirror;
   /// The pattern is reflected (x -> -x) before rotation: what a mirror partner gets.
   bool mirrored = false;
+  /// Set by scene::expandMirrors, never read from or written to files. mirrorOf, on a mirror
+  /// partner: the engine cuts, instead of its own layout of the pattern, the layout of its
+  /// original (the placement before it) reflected in this plane (scene/mirror_layout.h).
+  /// hasPartner, on the original: its layout is kept for the partner.
+  std::optional<MirrorImage> mirrorOf;
+  bool hasPartner = false;
   // Equality is what the engine uses to tell which placements an edit left alone (the
   // design compares by identity: a re-read file is a new design).
   bool operator==(const Placement&) const = default;

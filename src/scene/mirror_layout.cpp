@@ -1,0 +1,197 @@
+#include "scene/mirror_layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+
+#include "param/chart_frame.h"
+#include "param/lscm.h"
+#include "surface/region.h"
+#include "surface/region_defects.h"
+#include "surface/triangle_geometry.h"
+
+namespace jz::scene {
+namespace {
+
+std::uint64_t cellKey(long long x, long long y, long long z) {
+  auto bits = [](long long v) { return std::uint64_t(std::clamp<long long>(v, -(1 << 20), (1 << 20) - 1) + (1 << 20)); };
+  return bits(x) << 42 | bits(y) << 21 | bits(z);
+}
+
+// Uniform grid over boxes (2D boxes have z = 0): each item is listed in every cell its box
+// meets, in item order.
+class BoxGrid {
+ public:
+  BoxGrid(const std::vector<Box3>& boxes) {
+    Box3 all;
+    double extent = 0;
+    for (const Box3& b : boxes) {
+      all.extend(b.lo), all.extend(b.hi);
+      extent += glm::length(b.hi - b.lo);
+    }
+    lo_ = all.lo;
+    h_ = std::max(boxes.empty() ? 1.0 : 1.5 * extent / double(boxes.size()), 1e-12 * (1 + all.diagonal()));
+    diag_ = all.diagonal();
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const glm::dvec3 a = glm::floor((boxes[i].lo - lo_) / h_), b = glm::floor((boxes[i].hi - lo_) / h_);
+      for (long long x = (long long)a.x; x <= (long long)b.x; ++x)
+        for (long long y = (long long)a.y; y <= (long long)b.y; ++y)
+          for (long long z = (long long)a.z; z <= (long long)b.z; ++z) cells_[cellKey(x, y, z)].push_back(i);
+    }
+  }
+  // Items whose boxes may meet the cube of half side r around p (repeats possible).
+  template <class F>
+  void near(const Vec3& p, double r, F&& f) const {
+    const glm::dvec3 a = glm::floor((p - r - lo_) / h_), b = glm::floor((p + r - lo_) / h_);
+    for (long long x = (long long)a.x; x <= (long long)b.x; ++x)
+      for (long long y = (long long)a.y; y <= (long long)b.y; ++y)
+        for (long long z = (long long)a.z; z <= (long long)b.z; ++z)
+          if (const auto it = cells_.find(cellKey(x, y, z)); it != cells_.end())
+            for (std::size_t i : it->second) f(i);
+  }
+  [[nodiscard]] double cell() const { return h_; }
+  [[nodiscard]] double diagonal() const { return diag_; }
+
+ private:
+  Vec3 lo_{0};
+  double h_ = 1, diag_ = 0;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
+
+std::array<Vec3, 3> corners3(const surface::Mesh& mesh, const param::Chart& chart, std::size_t i) {
+  const auto& t = chart.triangles[i];
+  return {mesh.position(chart.vertices[std::size_t(t[0])]), mesh.position(chart.vertices[std::size_t(t[1])]),
+          mesh.position(chart.vertices[std::size_t(t[2])])};
+}
+
+// Closest item to p by dist(i) (returns distance, index), searched in growing cubes: an item
+// within r of p has its box in the cube of half side r.
+template <class Dist>
+std::pair<double, std::size_t> closest(const BoxGrid& grid, const Vec3& p, std::size_t count, Dist&& dist) {
+  std::pair<double, std::size_t> best{std::numeric_limits<double>::max(), count};
+  for (double r = grid.cell();; r *= 2) {
+    grid.near(p, r, [&](std::size_t i) {
+      const std::pair<double, std::size_t> c{dist(i), i};
+      if (c < best) best = c;
+    });
+    if (best.first <= r || r > 4 * grid.diagonal() + 4 * grid.cell()) break;
+  }
+  if (best.second == count)  // p farther than the grid reaches: every item
+    for (std::size_t i = 0; i < count; ++i) best = std::min(best, {dist(i), i});
+  return best;
+}
+
+}  // namespace
+
+SurfaceLayout liftLayout(const surface::Mesh& mesh, const param::Chart& chart, const geom2::PolygonSet& pattern) {
+  const std::size_t n = chart.triangles.size();
+  std::vector<Box3> boxes(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) boxes[i].extend(Vec3(chart.uv[std::size_t(chart.triangles[i][k])], 0));
+  const BoxGrid grid(boxes);
+  // The chart triangle nearest to q (0 inside), as a flat triangle of the plane z = 0.
+  auto lift = [&](const Vec2& q) {
+    Vec3 bary;
+    const auto [d, i] = closest(grid, Vec3(q, 0), n, [&](std::size_t t) {
+      const auto& tri = chart.triangles[t];
+      return surface::pointTriangleDistance(Vec3(q, 0), Vec3(chart.uv[std::size_t(tri[0])], 0),
+                                            Vec3(chart.uv[std::size_t(tri[1])], 0), Vec3(chart.uv[std::size_t(tri[2])], 0));
+    });
+    const auto& tri = chart.triangles[i];
+    surface::closestPointOnTriangle(Vec3(q, 0), Vec3(chart.uv[std::size_t(tri[0])], 0),
+                                    Vec3(chart.uv[std::size_t(tri[1])], 0), Vec3(chart.uv[std::size_t(tri[2])], 0), &bary);
+    const auto c = corners3(mesh, chart, i);
+    return bary.x * c[0] + bary.y * c[1] + bary.z * c[2];
+  };
+  SurfaceLayout out;
+  for (const geom2::Polygon& poly : pattern) {
+    auto& rings = out.polygons.emplace_back();
+    auto add = [&](const geom2::Loop& loop) {
+      auto& ring = rings.emplace_back();
+      ring.reserve(loop.size());
+      for (const Vec2& q : loop) ring.push_back(lift(q));
+    };
+    add(poly.outer);
+    for (const geom2::Loop& h : poly.holes) add(h);
+  }
+  return out;
+}
+
+MirroredLayout mirrorLayout(const surface::Mesh& mesh, const param::Chart& chart, const SurfaceLayout& layout,
+                            const Vec3& planePoint, const Vec3& planeNormal) {
+  const std::size_t n = chart.triangles.size();
+  std::vector<Box3> boxes(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const Vec3& c : corners3(mesh, chart, i)) boxes[i].extend(c);
+  const BoxGrid grid(boxes);
+  MirroredLayout out;
+  auto place = [&](const Vec3& p) {
+    const Vec3 r = p - 2.0 * glm::dot(p - planePoint, planeNormal) * planeNormal;
+    const auto [d, i] = closest(grid, r, n, [&](std::size_t t) {
+      const auto c = corners3(mesh, chart, t);
+      return surface::pointTriangleDistance(r, c[0], c[1], c[2]);
+    });
+    out.worstOffSurface = std::max(out.worstOffSurface, d);
+    const auto c = corners3(mesh, chart, i);
+    Vec3 bary;
+    surface::closestPointOnTriangle(r, c[0], c[1], c[2], &bary);
+    return chart.pointAt(i, bary);
+  };
+  for (const auto& rings : layout.polygons) {
+    geom2::Polygon poly;
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+      geom2::Loop loop;
+      loop.reserve(rings[k].size());
+      for (const Vec3& p : rings[k]) loop.push_back(place(p));
+      if (k == 0)
+        poly.outer = std::move(loop);
+      else
+        poly.holes.push_back(std::move(loop));
+    }
+    // A reflection turns the surface's orientation: the loops come back reversed.
+    if (geom2::signedArea(poly.outer) < 0) {
+      std::reverse(poly.outer.begin(), poly.outer.end());
+      for (auto& h : poly.holes) std::reverse(h.begin(), h.end());
+    }
+    out.pattern.push_back(std::move(poly));
+  }
+  return out;
+}
+
+std::optional<param::Chart> widenedChart(const surface::Mesh& mesh, const param::Chart& chart, int rings,
+                                         surface::FaceId anchorFace, const Vec3& anchorBary, const Vec3& up,
+                                         std::vector<surface::FaceId>& visited) {
+  std::vector<surface::FaceId> faces = chart.faces;
+  std::vector<char> in(mesh.faceCount(), 0);
+  for (surface::FaceId f : faces) in[std::size_t(f)] = 1;
+  std::vector<surface::FaceId> ring = faces;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<surface::FaceId> next;
+    for (surface::FaceId f : ring)
+      for (surface::FaceId g : mesh.faceNeighbors(f))
+        if (g != surface::kInvalid && !in[std::size_t(g)]) {
+          in[std::size_t(g)] = 1;
+          next.push_back(g);
+        }
+    faces.insert(faces.end(), next.begin(), next.end());
+    visited.insert(visited.end(), next.begin(), next.end());
+    ring = std::move(next);
+  }
+  surface::Region region{faces};
+  if (surface::firstDefectVertex(mesh, region) || !surface::regionTopology(mesh, region).isPlanar()) return std::nullopt;
+  surface::sortCanonically(mesh, faces);
+  param::Chart wide = param::computeLscm(mesh, faces);
+  const auto it = std::find(wide.faces.begin(), wide.faces.end(), anchorFace);
+  param::ChartFrameOptions frame;
+  frame.up = up;
+  param::normalizeChart(mesh, wide,
+                        it == wide.faces.end() ? param::ChartAnchor{0, Vec3(1.0 / 3)}
+                                               : param::ChartAnchor{std::size_t(it - wide.faces.begin()), anchorBary},
+                        frame);
+  if (wide.flippedCount() > 0 || wide.borderCrossings() > 0 || wide.branchVertices() > 0) return std::nullopt;
+  return wide;
+}
+
+}  // namespace jz::scene
