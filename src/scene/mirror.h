@@ -9,8 +9,10 @@
 //
 // A strip or boundary placement's partner also gets its region's curve reflected: the dense
 // samples (RegionSpec::samples) and surface control points, each put back on the surface
-// (closest point); its pattern is laid out along the reflected curve mirrored, so that what
-// lies left of the curve lies right of the partner's (scene/curve_placement.cpp).
+// (closest point), so that the partner's region lies along the reflected curve. The engine cuts
+// a partner (Placement::mirrorOf) as its original's laid-out pattern reflected into the
+// partner's region (scene/mirror_layout.h), whatever the region kind; its own layout
+// (x -> -x, -rotation, below) is what previews and the readouts on the base mesh use.
 //
 // Why x -> -x with -rotation is the mirror image: the chart frame at an anchor is (right, up)
 // with up the camera's screen up projected on the tangent plane and right = up x normal. A
