@@ -637,6 +637,11 @@ TEST(ViewerPanels, TheReadoutOfACutHasItsFiguresAndWarnings) {
   drawn.regionFaces = 12;
   drawn.k = 1;
   EXPECT_EQ(app::readoutLines(drawn, false, inside)[0].text, "region: 12 faces, inside the drawn boundary");
+  // One loop in the singular, as apply says it.
+  big.patternLoops = 1;
+  EXPECT_EQ(app::reportLines(big, inside)[0].text.rfind("1 loop cut, region ", 0), 0u) << app::reportLines(big, inside)[0].text;
+  big.patternLoops = 3;
+  EXPECT_EQ(app::reportLines(big, inside)[0].text.rfind("3 loops cut, region ", 0), 0u) << app::reportLines(big, inside)[0].text;
 }
 
 // A slider never offers a value the pattern refuses for its parameters alone: each slider's

@@ -363,6 +363,7 @@ struct Engine::Impl {
     PreparedPlacement prep;
     trim::CutPlan plan;
     int original = -1;   // a mirror partner: the uid of the original it mirrors
+    Vec3 anchorPoint(0);  // the anchor's point on the live mesh
     bool named = false;  // the error names the placement in the way already
     try {
       // An anchor in a hole of a later placement is not in a hole in a from-scratch run:
@@ -381,6 +382,7 @@ struct Engine::Impl {
         throw blocked(r, e, {holeOwner}, "the hole of ", newIndex);
       }
       r.status.times.region += msSince(t0);
+      anchorPoint = live.pointAt(a.face, a.bary);
       if (options.distanceField) po.distance = options.distanceField(live, live.pointAt(a.face, a.bary));
       prep = preparePlacement(live, *r.valid, a, po);
       laterOwners();
@@ -423,8 +425,11 @@ struct Engine::Impl {
     // follows dependsOn), so a re-cut original is always followed by a re-cut partner.
     if (original >= 0) readFrom.insert(original);
     weld(r, prep, plan, visited, readFrom);
-    if (r.placement.hasPartner)
-      r.cut.layout = std::make_shared<const SurfaceLayout>(liftLayout(live, prep.chart, prep.patternInChart));
+    if (r.placement.hasPartner) {
+      auto layout = std::make_shared<SurfaceLayout>(liftLayout(live, prep.chart, prep.patternInChart));
+      layout->anchor = anchorPoint;
+      r.cut.layout = std::move(layout);
+    }
     return {};
   }
 
@@ -433,7 +438,10 @@ struct Engine::Impl {
   // chart, or in a chart of its region widened by a ring of faces or two when the image comes
   // too close to that region's border (a drawn region's border runs along other faces than
   // its original's). visited receives the faces a widening reads. Returns the original's uid.
-  // Throws when the original is not cut or the image does not lie in the partner's region.
+  // Where the model is too far from symmetric for the image (its points more than half the
+  // pattern's radius off the surface, a loop that crosses itself once put on it, or no
+  // widening that holds it), prep keeps the partner's own layout and its report says so.
+  // Throws when the original is not cut.
   int mirrorTheOriginal(const Record& r, const SurfaceAnchor& at, PreparedPlacement& prep,
                         const std::map<int, std::size_t>& newIndex, std::vector<FaceId>& visited) const {
     const std::size_t mine = newIndex.at(r.uid);
@@ -448,23 +456,38 @@ struct Engine::Impl {
                   "its original is not cut, and a partner is the mirror image of its original's layout");
     const MirrorImage& plane = *r.placement.mirrorOf;
     PlaceReport& rep = prep.report;
-    const double tolerance = 0.1 * std::max(rep.patternRadius, 1e-12);
+    const double tolerance = 0.5 * std::max(rep.patternRadius, 1e-12);
     std::string problem;
-    for (int rings = 0; rings <= 3; ++rings) {
+    for (int rings = 0; rings <= 3 && problem.empty(); ++rings) {
       std::optional<param::Chart> wide;
       if (rings > 0) {
         wide = widenedChart(live, prep.chart, rings, at.face, at.bary, r.up, visited);
-        if (!wide) break;
+        if (!wide) {
+          problem = "no wider region of it can be charted";
+          break;
+        }
       }
       const param::Chart& chart = wide ? *wide : prep.chart;
-      MirroredLayout image = mirrorLayout(live, chart, *orig->cut.layout, plane.point, plane.normal);
-      if (image.worstOffSurface > tolerance)
-        throw Error(ErrorCode::PatternDoesNotFit,
-                    "the mirror image of its original's pattern lies up to " + std::to_string(image.worstOffSurface) +
-                        " off the partner's region (a tenth of the pattern's radius is allowed): the model is not "
-                        "symmetric enough about the mirror plane there; give the plane or drop \"mirror\"");
-      problem = trim::patternFitProblem(chart, image.pattern, prep.clearance);
-      if (!problem.empty()) continue;
+      MirroredLayout image =
+          mirrorLayout(live, chart, *orig->cut.layout, plane.point, plane.normal, live.pointAt(at.face, at.bary));
+      if (image.worstOffSurface > tolerance) {
+        problem = "its points lie up to " + std::to_string(image.worstOffSurface) +
+                  " off the surface (half the pattern's radius is allowed)";
+        break;
+      }
+      bool simple = true;
+      for (const auto& poly : image.pattern) {
+        simple = simple && geom2::isSimple(poly.outer);
+        for (const auto& h : poly.holes) simple = simple && geom2::isSimple(h);
+      }
+      if (!simple) {
+        problem = "a loop of it crosses itself on the partner's surface";
+        break;
+      }
+      if (const std::string fit = trim::patternFitProblem(chart, image.pattern, prep.clearance); !fit.empty()) {
+        if (rings == 3) problem = "it does not fit the partner's region: " + fit;
+        continue;
+      }
       if (wide) {
         prep.chart = std::move(*wide);
         rep.regionFaces = prep.chart.faces.size();
@@ -479,8 +502,11 @@ struct Engine::Impl {
       rep.patternArea = geom2::area(prep.patternInChart);
       return orig->uid;
     }
-    throw Error(ErrorCode::PatternDoesNotFit,
-                "the mirror image of its original's pattern does not fit the partner's region: " + problem);
+    // Not symmetric enough here: its own layout, a mirror image in its own chart.
+    rep.note += (rep.note.empty() ? "" : "; ") +
+                ("laid out in its own region, not as the mirror image of its original's layout (" + problem +
+                 "): the model is not symmetric enough there");
+    return orig->uid;
   }
 
   // Brings r's planned cut into the live mesh and records it (what undo and redo replay).

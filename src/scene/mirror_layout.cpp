@@ -120,7 +120,9 @@ SurfaceLayout liftLayout(const surface::Mesh& mesh, const param::Chart& chart, c
 }
 
 MirroredLayout mirrorLayout(const surface::Mesh& mesh, const param::Chart& chart, const SurfaceLayout& layout,
-                            const Vec3& planePoint, const Vec3& planeNormal) {
+                            const Vec3& planePoint, const Vec3& planeNormal, const Vec3& partnerAnchor) {
+  auto reflect = [&](const Vec3& p) { return p - 2.0 * glm::dot(p - planePoint, planeNormal) * planeNormal; };
+  const Vec3 shift = partnerAnchor - reflect(layout.anchor);
   const std::size_t n = chart.triangles.size();
   std::vector<Box3> boxes(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -128,7 +130,7 @@ MirroredLayout mirrorLayout(const surface::Mesh& mesh, const param::Chart& chart
   const BoxGrid grid(boxes);
   MirroredLayout out;
   auto place = [&](const Vec3& p) {
-    const Vec3 r = p - 2.0 * glm::dot(p - planePoint, planeNormal) * planeNormal;
+    const Vec3 r = reflect(p) + shift;
     const auto [d, i] = closest(grid, r, n, [&](std::size_t t) {
       const auto c = corners3(mesh, chart, t);
       return surface::pointTriangleDistance(r, c[0], c[1], c[2]);

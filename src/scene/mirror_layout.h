@@ -19,6 +19,7 @@ namespace jz::scene {
 /// A laid-out pattern on the surface: per polygon, its outer loop then its holes, 3D points.
 struct SurfaceLayout {
   std::vector<std::vector<std::vector<Vec3>>> polygons;
+  Vec3 anchor{0};  // the placement's anchor point
 };
 
 /// pattern (chart coordinates of chart, a chart of mesh) on the surface. A vertex outside
@@ -30,11 +31,14 @@ struct MirroredLayout {
   double worstOffSurface = 0;  // largest distance from a reflected point to the partner's region
 };
 
-/// layout reflected in the plane through point with unit normal, in chart (the partner's
-/// chart, of mesh): every point by the closest point of chart's faces, ties to the first
-/// face in the chart's (canonical) order, so the result does not depend on face ids.
+/// layout reflected in the plane through point with unit normal and moved so that its
+/// reflected anchor falls on partnerAnchor (the partner's anchor is the closest surface point
+/// to the reflected one: on a model that is not quite symmetric the image stays centred on
+/// it), in chart (the partner's chart, of mesh): every point by the closest point of chart's
+/// faces, ties to the first face in the chart's (canonical) order, so the result does not
+/// depend on face ids.
 MirroredLayout mirrorLayout(const surface::Mesh& mesh, const param::Chart& chart, const SurfaceLayout& layout,
-                            const Vec3& planePoint, const Vec3& planeNormal);
+                            const Vec3& planePoint, const Vec3& planeNormal, const Vec3& partnerAnchor);
 
 /// The region of chart's faces widened by `rings` rings of edge neighbours, charted by LSCM and
 /// normalized at (anchorFace, anchorBary) (model units there), faces in canonical order: room
