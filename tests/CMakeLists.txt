@@ -15,7 +15,7 @@ foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE ${JZ_WARNINGS})
-  target_link_libraries(${name} PRIVATE jz_test_support jz_render jz_io jz_scene jz_anim GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE jz_test_support jz_render jz_io jz_scene jz_animate GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     JZ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     JZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -51,5 +51,9 @@ if(TARGET jianzhi_python)
   add_test(NAME blender_addon COMMAND ${JZ_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender.py
            ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_addon.py ${JZ_BLENDER_ZIP} $<TARGET_FILE:jianzhi>)
   set_tests_properties(blender_addon PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 900
+    ENVIRONMENT "JZ_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  add_test(NAME blender_tool COMMAND ${JZ_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender.py
+           ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_tool.py ${JZ_BLENDER_ZIP} $<TARGET_FILE:jianzhi>)
+  set_tests_properties(blender_tool PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 600
     ENVIRONMENT "JZ_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()
