@@ -7,7 +7,9 @@
 #include <set>
 #include <unordered_map>
 
+#include "core/number_text.h"
 #include "core/timing.h"
+#include "scene/mirror_layout.h"
 #include "scene/scale_search.h"
 #include "scene/validate.h"
 #include "surface/mesh_editor.h"
@@ -39,6 +41,9 @@ struct CutData {
   std::vector<int> dependsOn;   // uids of the placements whose faces it read
   Box3 visitedBox;              // of every face it read
   Box3 touchedBox;              // of the faces it removed
+  /// A placement with a mirror partner: its laid-out pattern on the surface, which the
+  /// partner cuts reflected (scene/mirror_layout.h).
+  std::shared_ptr<const SurfaceLayout> layout;
 };
 
 struct Record {
@@ -353,6 +358,8 @@ struct Engine::Impl {
     };
     PreparedPlacement prep;
     trim::CutPlan plan;
+    int original = -1;   // a mirror partner: the uid of the original it mirrors
+    Vec3 anchorPoint(0);  // the anchor's point on the live mesh
     bool named = false;  // the error names the placement in the way already
     try {
       // An anchor in a hole of a later placement is not in a hole in a from-scratch run:
@@ -371,10 +378,18 @@ struct Engine::Impl {
         throw blocked(r, e, {holeOwner}, "the hole of ", newIndex);
       }
       r.status.times.region += msSince(t0);
+      anchorPoint = live.pointAt(a.face, a.bary);
       if (options.distanceField) po.distance = options.distanceField(live, live.pointAt(a.face, a.bary));
       prep = preparePlacement(live, *r.valid, a, po);
       laterOwners();
       if (!later.empty()) return later;
+      if (r.placement.mirrorOf) {
+        named = true;  // the partner's own errors below say what is wrong
+        original = mirrorTheOriginal(r, a, prep, newIndex, visited);
+        named = false;
+        laterOwners();  // a widened region reads more faces
+        if (!later.empty()) return later;
+      }
       const auto t1 = Clock::now();
       trim::CutOptions co;
       co.clearance = prep.clearance;
@@ -402,8 +417,92 @@ struct Engine::Impl {
       throw blocked(r, e, readFrom, "it can be cut on the uncut mesh; its region reaches the cut of ", newIndex);
     }
 
+    // A partner depends on its original's layout: undoing the original undoes it (undoSet
+    // follows dependsOn), so a re-cut original is always followed by a re-cut partner.
+    if (original >= 0) readFrom.insert(original);
     weld(r, prep, plan, visited, readFrom);
+    if (r.placement.hasPartner) {
+      auto layout = std::make_shared<SurfaceLayout>(liftLayout(live, prep.chart, prep.patternInChart));
+      layout->anchor = anchorPoint;
+      r.cut.layout = std::move(layout);
+    }
     return {};
+  }
+
+  // Mirror partner r (scene/mirror_layout.h): prep's pattern becomes the laid-out pattern of
+  // its original (the placement before it, cut already) reflected in the plane, in prep's
+  // chart, or in a chart of its region widened by a ring of faces or two when the image comes
+  // too close to that region's border (a drawn region's border runs along other faces than
+  // its original's). visited receives the faces a widening reads. Returns the original's uid.
+  // Where the model is too far from symmetric for the image (its points more than half the
+  // pattern's radius off the surface, a loop that crosses itself once put on it, or no
+  // widening that holds it), prep keeps the partner's own layout and its report says so.
+  // Throws when the original is not cut.
+  int mirrorTheOriginal(const Record& r, const SurfaceAnchor& at, PreparedPlacement& prep,
+                        const std::map<int, std::size_t>& newIndex, std::vector<FaceId>& visited) const {
+    const std::size_t mine = newIndex.at(r.uid);
+    const Record* orig = nullptr;
+    if (mine > 0)
+      for (const auto& [uid, j] : newIndex)
+        if (j + 1 == mine) orig = records.at(uid).get();
+    if (!orig || !orig->placement.hasPartner)
+      throw Error(ErrorCode::Internal, "engine: a mirror partner does not follow its original");
+    if (!orig->applied || !orig->cut.layout)
+      throw Error(ErrorCode::PatternDoesNotFit,
+                  "its original is not cut, and a partner is the mirror image of its original's layout");
+    const MirrorImage& plane = *r.placement.mirrorOf;
+    PlaceReport& rep = prep.report;
+    const double tolerance = 0.5 * std::max(rep.patternRadius, 1e-12);
+    std::string problem;
+    for (int rings = 0; rings <= 3 && problem.empty(); ++rings) {
+      std::optional<param::Chart> wide;
+      if (rings > 0) {
+        wide = widenedChart(live, prep.chart, rings, at.face, at.bary, r.up, visited);
+        if (!wide) {
+          problem = "no wider region of it can be charted";
+          break;
+        }
+      }
+      const param::Chart& chart = wide ? *wide : prep.chart;
+      MirroredLayout image =
+          mirrorLayout(live, chart, *orig->cut.layout, plane.point, plane.normal, live.pointAt(at.face, at.bary));
+      if (image.worstOffSurface > tolerance) {
+        problem = "its points lie up to " + formatNumber(image.worstOffSurface, 3) +
+                  " off the surface (half the pattern's radius is allowed)";
+        break;
+      }
+      bool simple = true;
+      for (const auto& poly : image.pattern) {
+        simple = simple && geom2::isSimple(poly.outer);
+        for (const auto& h : poly.holes) simple = simple && geom2::isSimple(h);
+      }
+      if (!simple) {
+        problem = "a loop of it crosses itself on the partner's surface";
+        break;
+      }
+      if (const std::string fit = trim::patternFitProblem(chart, image.pattern, prep.clearance); !fit.empty()) {
+        if (rings == 3) problem = "it does not fit the partner's region: " + fit;
+        continue;
+      }
+      if (wide) {
+        prep.chart = std::move(*wide);
+        rep.regionFaces = prep.chart.faces.size();
+      }
+      prep.patternInChart = std::move(image.pattern);
+      rep.patternLoops = geom2::loopCount(prep.patternInChart);
+      rep.patternVertices = 0;
+      for (const auto& poly : prep.patternInChart) {
+        rep.patternVertices += poly.outer.size();
+        for (const auto& h : poly.holes) rep.patternVertices += h.size();
+      }
+      rep.patternArea = geom2::area(prep.patternInChart);
+      return orig->uid;
+    }
+    // Not symmetric enough here: its own layout, a mirror image in its own chart.
+    rep.note += (rep.note.empty() ? "" : "; ") +
+                ("laid out in its own region, not as the mirror image of its original's layout (" + problem +
+                 "): the model is not symmetric enough there");
+    return orig->uid;
   }
 
   // Brings r's planned cut into the live mesh and records it (what undo and redo replay).
