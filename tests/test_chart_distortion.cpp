@@ -8,6 +8,7 @@
 
 #include "param/distortion.h"
 #include "surface/primitives.h"
+#include "mapped_chart.h"
 
 using namespace jz;
 
@@ -29,15 +30,7 @@ Linear composed(double theta, double s1, double s2, double phi) {
 }
 
 param::Chart mappedGrid(const surface::Mesh& grid, const Linear& m) {
-  std::vector<surface::FaceId> faces(grid.faceCount());
-  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = surface::FaceId(f);
-  param::Chart chart = param::Chart::fromFaces(grid, faces);
-  chart.uv.resize(chart.vertices.size());
-  for (std::size_t v = 0; v < chart.vertices.size(); ++v) {
-    const Vec3 p = grid.position(chart.vertices[v]);
-    chart.uv[v] = m(Vec2(p.x, p.y));
-  }
-  return chart;
+  return test::mappedChart(grid, [&](const Vec3& p) { return m(Vec2(p.x, p.y)); });
 }
 
 std::vector<Vec2> square(Vec2 c, double h, bool ccw) {

@@ -15,6 +15,7 @@
 #include "scene/chart_policy.h"
 #include "scene/place_pattern.h"
 #include "surface/primitives.h"
+#include "mapped_chart.h"
 #include "mesh_checks.h"
 #include "placements.h"
 #include "test_support.h"
@@ -37,16 +38,11 @@ TEST(ChartGuarantee, RefusesAChartThatShrinksAFarPartIntoThePattern) {
   // A flat 10 x 10 sheet whose chart keeps the inner disk of radius 0.5 and squeezes the rest
   // radially by 5: a pattern of radius 1 in the chart then covers the sheet out to radius 3.
   const surface::Mesh grid = surface::makeGrid(60, 10.0, 0.2);
-  std::vector<surface::FaceId> faces(grid.faceCount());
-  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = surface::FaceId(f);
-  param::Chart chart = param::Chart::fromFaces(grid, faces);
-  chart.uv.resize(chart.vertices.size());
-  for (std::size_t v = 0; v < chart.vertices.size(); ++v) {
-    const Vec3 p = grid.position(chart.vertices[v]);
+  const param::Chart chart = test::mappedChart(grid, [](const Vec3& p) {
     const double r = glm::length(Vec2(p.x, p.y));
     const double f = r <= 0.5 ? r : 0.5 + 0.2 * (r - 0.5);
-    chart.uv[v] = r > 0 ? Vec2(p.x, p.y) * (f / r) : Vec2(0);
-  }
+    return r > 0 ? Vec2(p.x, p.y) * (f / r) : Vec2(0);
+  });
   ASSERT_EQ(chart.flippedCount(), 0u);  // an embedding: only the guarantee can catch it
   const std::vector<std::vector<Vec2>> pattern{circle(1.0, 96)};
   const param::PatternDistortion d = param::patternDistortion(grid, chart, pattern, Vec3(0));

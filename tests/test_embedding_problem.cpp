@@ -9,6 +9,7 @@
 
 #include "param/embedding_problem.h"
 #include "surface/primitives.h"
+#include "mapped_chart.h"
 
 using namespace jz;
 
@@ -16,15 +17,7 @@ namespace {
 
 // The grid's chart: its own x, y (an embedding of the flat grid).
 param::Chart flatChart(const surface::Mesh& grid) {
-  std::vector<surface::FaceId> faces(grid.faceCount());
-  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = surface::FaceId(f);
-  param::Chart chart = param::Chart::fromFaces(grid, faces);
-  chart.uv.resize(chart.vertices.size());
-  for (std::size_t v = 0; v < chart.vertices.size(); ++v) {
-    const Vec3 p = grid.position(chart.vertices[v]);
-    chart.uv[v] = Vec2(p.x, p.y);
-  }
-  return chart;
+  return test::mappedChart(grid, [](const Vec3& p) { return Vec2(p.x, p.y); });
 }
 
 }  // namespace

@@ -158,6 +158,19 @@ def _mix(values, ids, w, interpolated):
     return mixed
 
 
+def _probe_triangle(name):
+    """A new mesh of one triangle (vertices at the origin), on which a layout of Blender's
+    arrays is checked once before the transfer writes into them in place."""
+    me = bpy.data.meshes.new(name)
+    me.vertices.add(3)
+    me.loops.add(3)
+    me.loops.foreach_set("vertex_index", np.array([0, 1, 2], np.int32))
+    me.polygons.add(1)
+    me.polygons.foreach_set("loop_start", np.array([0], np.int32))
+    me.polygons.foreach_set("loop_total", np.array([3], np.int32))
+    return me
+
+
 _material_attribute = None  # whether polygons read their material from the "material_index" attribute
 
 
@@ -168,14 +181,8 @@ def _set_materials(me, index):
     global _material_attribute
     if _material_attribute is None:
         _material_attribute = False
-        probe = bpy.data.meshes.new("jianzhi material probe")
+        probe = _probe_triangle("jianzhi material probe")
         try:
-            probe.vertices.add(3)
-            probe.loops.add(3)
-            probe.loops.foreach_set("vertex_index", np.array([0, 1, 2], np.int32))
-            probe.polygons.add(1)
-            probe.polygons.foreach_set("loop_start", np.array([0], np.int32))
-            probe.polygons.foreach_set("loop_total", np.array([3], np.int32))
             for _ in range(3):
                 probe.materials.append(None)
             a = probe.attributes.new("material_index", "INT", "FACE")
@@ -274,14 +281,8 @@ def _uvs_raw():
     if _uv_floats is not None:
         return _uv_floats
     _uv_floats = 0
-    me = bpy.data.meshes.new("jianzhi uv probe")
+    me = _probe_triangle("jianzhi uv probe")
     try:
-        me.vertices.add(3)
-        me.loops.add(3)
-        me.loops.foreach_set("vertex_index", np.array([0, 1, 2], np.int32))
-        me.polygons.add(1)
-        me.polygons.foreach_set("loop_start", np.array([0], np.int32))
-        me.polygons.foreach_set("loop_total", np.array([3], np.int32))
         me.update(calc_edges=True)
         layer = me.uv_layers.new(name="probe", do_init=False)
         stride = layer.data[1].as_pointer() - layer.data[0].as_pointer()

@@ -14,14 +14,8 @@ import sys
 import bpy
 import numpy as np
 
-zip_path, binary, out = sys.argv[sys.argv.index("--") + 1:][:3]
-source = os.environ.get("JZ_SOURCE_DIR", os.path.abspath(os.path.join(os.path.dirname(__file__), "../..")))
-
-
-def check(cond, what):
-    if not cond:
-        raise AssertionError(what)
-    print("ok:", what, flush=True)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_check import binary, check, out, source, zip_path  # noqa: E402
 
 
 def evaluated_arrays(obj):

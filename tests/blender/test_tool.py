@@ -15,14 +15,8 @@ import bpy
 import mathutils
 import numpy as np
 
-zip_path, binary, out = sys.argv[sys.argv.index("--") + 1:][:3]
-source = os.environ.get("JZ_SOURCE_DIR", os.path.abspath(os.path.join(os.path.dirname(__file__), "../..")))
-
-
-def check(cond, what):
-    if not cond:
-        raise AssertionError(what)
-    print("ok:", what, flush=True)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_check import binary, check, out, source, zip_path  # noqa: E402
 
 
 bpy.ops.preferences.addon_install(filepath=os.path.abspath(zip_path), overwrite=True)
