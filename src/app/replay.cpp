@@ -51,6 +51,37 @@ int mods(const json& j, const io::JsonWhere& w, const std::string& path) {
   return m;
 }
 
+// A stroke event's "points": at least two [x, y] pixels.
+std::vector<Vec2> strokePixels(const json& e, const io::JsonWhere& w, const std::string& path) {
+  if (!e.contains("points") || !e["points"].is_array() || e["points"].size() < 2)
+    fail(w, path + ".points", "must be a list of at least two [x, y] pixels");
+  std::vector<Vec2> pts;
+  for (std::size_t k = 0; k < e["points"].size(); ++k) {
+    const json& q = e["points"][k];
+    if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
+      fail(w, path + ".points[" + std::to_string(k) + "]", "must be [x, y] in pixels");
+    pts.push_back({q[0].get<double>(), q[1].get<double>()});
+  }
+  return pts;
+}
+
+// s's button pressed at along.front(), moved through the rest of along and released there.
+void pressedAlong(ReplayStep s, const std::vector<Vec2>& along, std::vector<ReplayStep>& out) {
+  using K = ReplayStep::Kind;
+  s.kind = K::Move;
+  s.pos = along.front();
+  out.push_back(s);
+  s.kind = K::Down;
+  out.push_back(s);
+  for (std::size_t k = 1; k < along.size(); ++k) {
+    s.kind = K::Move;
+    s.pos = along[k];
+    out.push_back(s);
+  }
+  s.kind = K::Up;
+  out.push_back(s);
+}
+
 // A pointer event (move, down, up, click, drag, wheel) as its steps; false for another type.
 bool pointerEvent(const json& e, const std::string& type, const io::JsonWhere& w, const std::string& path,
                   std::vector<ReplayStep>& out) {
@@ -82,49 +113,23 @@ bool pointerEvent(const json& e, const std::string& type, const io::JsonWhere& w
     const Vec2 from = point(e, "from", w, path), to = point(e, "to", w, path);
     const int steps = e.contains("steps") ? int(numberAt(e, "steps", w, path)) : 10;
     if (steps < 1 || steps > 10000) fail(w, path + ".steps", "must be in [1, 10000]");
+    std::vector<Vec2> along;
+    for (int k = 0; k <= steps; ++k) along.push_back(from + (to - from) * (double(k) / steps));
     s.button = button(e, w, path);
     s.mods = mods(e, w, path);
-    s.kind = K::Move;
-    s.pos = from;
-    out.push_back(s);
-    s.kind = K::Down;
-    out.push_back(s);
-    for (int k = 1; k <= steps; ++k) {
-      s.kind = K::Move;
-      s.pos = from + (to - from) * (double(k) / steps);
-      out.push_back(s);
-    }
-    s.kind = K::Up;
-    out.push_back(s);
+    pressedAlong(s, along, out);
   } else if (type == "stroke") {
     checkKeys(e, w, path, {"type", "points", "button", "mods"});
-    if (!e.contains("points") || !e["points"].is_array() || e["points"].size() < 2)
-      fail(w, path + ".points", "must be a list of at least two [x, y] pixels");
-    std::vector<Vec2> pts;
-    for (std::size_t k = 0; k < e["points"].size(); ++k) {
-      const json& q = e["points"][k];
-      if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
-        fail(w, path + ".points[" + std::to_string(k) + "]", "must be [x, y] in pixels");
-      pts.push_back({q[0].get<double>(), q[1].get<double>()});
+    const std::vector<Vec2> pts = strokePixels(e, w, path);
+    // As a hand moves: at most 8 pixels a frame along each segment.
+    std::vector<Vec2> along{pts.front()};
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+      const int n = std::max(1, int(std::ceil(glm::length(pts[k] - pts[k - 1]) / 8.0)));
+      for (int j = 1; j <= n; ++j) along.push_back(pts[k - 1] + (pts[k] - pts[k - 1]) * (double(j) / n));
     }
     s.button = button(e, w, path);
     s.mods = mods(e, w, path);
-    s.kind = K::Move;
-    s.pos = pts.front();
-    out.push_back(s);
-    s.kind = K::Down;
-    out.push_back(s);
-    // As a hand moves: at most 8 pixels a frame along each segment.
-    for (std::size_t k = 1; k < pts.size(); ++k) {
-      const int n = std::max(1, int(std::ceil(glm::length(pts[k] - pts[k - 1]) / 8.0)));
-      for (int j = 1; j <= n; ++j) {
-        s.kind = K::Move;
-        s.pos = pts[k - 1] + (pts[k] - pts[k - 1]) * (double(j) / n);
-        out.push_back(s);
-      }
-    }
-    s.kind = K::Up;
-    out.push_back(s);
+    pressedAlong(s, along, out);
   } else if (type == "wheel") {
     checkKeys(e, w, path, {"type", "x", "y", "dy", "mods"});
     s.kind = K::Wheel;

@@ -271,6 +271,81 @@ std::string guaranteeProblem(const param::PatternDistortion& d, double patternRa
 
 namespace {
 
+// Each measured chart of tried again with its scale taken over the faces within the pattern's
+// radius instead of at the anchor, appended to tried; the smaller region's (memo slots) from
+// the memo after the first growth step.
+void addScaledOverPattern(const ChartRequest& request, const Chooser& chooser, ChartMemo::Impl& m,
+                          std::vector<Candidate>& tried) {
+  const int smallSlots = int(m.candidates.size());
+  for (std::size_t i = 0, n = tried.size(); i < n; ++i) {
+    if (!tried[i].measured) continue;
+    const int slot = tried[i].memoSlot;
+    if (slot >= 0) {
+      if (const auto it = m.scaled.find(slot); it != m.scaled.end()) {
+        tried.push_back(it->second);
+        continue;
+      }
+    }
+    param::Chart copy = tried[i].chart;
+    const std::string method = tried[i].method + ", scaled over the pattern";
+    const std::size_t faces = tried[i].regionFaces;
+    tried.push_back(chooser.evaluate(std::move(copy), method, faces, false, request.patternRadius, true));
+    if (slot >= 0) {
+      tried.back().memoSlot = smallSlots + slot;
+      m.scaled.emplace(slot, tried.back());
+    }
+  }
+}
+
+// Each chart of tried with its scale calibrated to the pattern's area, appended to tried (the
+// memo's slots computed once); returns the index of the calibrated one to prefer: of those in
+// the good band the one that distorts the pattern's shape least (smallest spread of the local
+// scale), else the one closest to the pattern's area; tried.size() when none is allowed.
+std::size_t addCalibrated(const Chooser& chooser, ChartMemo::Impl& m, std::vector<Candidate>& tried) {
+  const std::size_t uncalibrated = tried.size();
+  for (std::size_t i = 0; i < uncalibrated; ++i) {
+    const int slot = tried[i].memoSlot;
+    auto it = slot >= 0 ? m.calibrated.find(slot) : m.calibrated.end();
+    if (slot >= 0 && it == m.calibrated.end()) it = m.calibrated.emplace(slot, chooser.calibrated(tried[i])).first;
+    if (slot >= 0) {
+      if (it->second) tried.push_back(*it->second);
+    } else if (std::optional<Candidate> c = chooser.calibrated(tried[i])) {
+      tried.push_back(std::move(*c));
+    }
+  }
+  auto spread = [](const Candidate& c) { return c.distortion.maxScale / c.distortion.minScale; };
+  std::size_t cal = tried.size();
+  for (std::size_t i = uncalibrated; i < tried.size(); ++i) {
+    const Candidate& c = tried[i];  // allowed, by calibrated()
+    if (cal == tried.size()) { cal = i; continue; }
+    const bool g = chooser.good(c), gb = chooser.good(tried[cal]);
+    if (g != gb ? g : g ? spread(c) < spread(tried[cal]) : score(c) < score(tried[cal])) cal = i;
+  }
+  return cal;
+}
+
+// No chart of tried is allowed: the refusal names the guarantee broken by the best measured
+// chart (and how far the given region's own charts are from it, which tells growth whether a
+// larger region helps), or the charts' problems when none could be measured.
+ChartChoice refusal(const surface::Region& region, const ChartRequest& request, const std::vector<Candidate>& tried) {
+  ChartChoice out;
+  const Candidate* measured = nullptr;
+  for (const Candidate& c : tried)
+    if (c.measured && (!measured || score(c) < score(*measured))) measured = &c;
+  if (measured) {
+    out.problem = guaranteeProblem(measured->distortion, request.patternRadius, request.limits) +
+                  " with its best chart (" + measured->method + ")";
+    out.distortion = measured->distortion;
+    out.measured = true;
+    for (const Candidate& c : tried)
+      if (c.measured && c.regionFaces == region.faces.size() && c.method.find("smaller region") == std::string::npos)
+        out.regionExcess = std::min(out.regionExcess, guaranteeExcess(c.distortion, request.patternRadius, request.limits));
+  } else {
+    out.problem = tried.front().problem + "; the fold-free chart: " + tried.back().problem;
+  }
+  return out;
+}
+
 ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region,
                         const ChartRequest& request, const Chooser& chooser) {
   std::vector<Candidate> tried;
@@ -340,25 +415,7 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
   // anchor's neighbourhood otherwise scales the whole pattern by that), then the allowed one
   // closest to the pattern's area (first on ties).
   // The smaller region's derived charts come from the memo after the first growth step.
-  const int smallSlots = int(m.candidates.size());
-  for (std::size_t i = 0, n = tried.size(); i < n; ++i) {
-    if (!tried[i].measured) continue;
-    const int slot = tried[i].memoSlot;
-    if (slot >= 0) {
-      if (const auto it = m.scaled.find(slot); it != m.scaled.end()) {
-        tried.push_back(it->second);
-        continue;
-      }
-    }
-    param::Chart copy = tried[i].chart;
-    const std::string method = tried[i].method + ", scaled over the pattern";
-    const std::size_t faces = tried[i].regionFaces;
-    tried.push_back(chooser.evaluate(std::move(copy), method, faces, false, request.patternRadius, true));
-    if (slot >= 0) {
-      tried.back().memoSlot = smallSlots + slot;
-      m.scaled.emplace(slot, tried.back());
-    }
-  }
+  addScaledOverPattern(request, chooser, m, tried);
   // The allowed one closest to the pattern's area (first on ties).
   auto closest = [&](std::size_t from, std::size_t to) {
     std::size_t best = tried.size();
@@ -372,43 +429,10 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
   // of those in the good band the one that distorts the pattern's shape least (smallest
   // spread of the local scale), else the one closest to the pattern's area.
   const std::size_t uncalibrated = tried.size();
-  for (std::size_t i = 0; i < uncalibrated; ++i) {
-    const int slot = tried[i].memoSlot;
-    auto it = slot >= 0 ? m.calibrated.find(slot) : m.calibrated.end();
-    if (slot >= 0 && it == m.calibrated.end()) it = m.calibrated.emplace(slot, chooser.calibrated(tried[i])).first;
-    if (slot >= 0) {
-      if (it->second) tried.push_back(*it->second);
-    } else if (std::optional<Candidate> c = chooser.calibrated(tried[i])) {
-      tried.push_back(std::move(*c));
-    }
-  }
-  auto spread = [](const Candidate& c) { return c.distortion.maxScale / c.distortion.minScale; };
-  std::size_t cal = tried.size();
-  for (std::size_t i = uncalibrated; i < tried.size(); ++i) {
-    const Candidate& c = tried[i];  // allowed, by calibrated()
-    if (cal == tried.size()) { cal = i; continue; }
-    const bool g = chooser.good(c), gb = chooser.good(tried[cal]);
-    if (g != gb ? g : g ? spread(c) < spread(tried[cal]) : score(c) < score(tried[cal])) cal = i;
-  }
+  const std::size_t cal = addCalibrated(chooser, m, tried);
   if (cal < tried.size() && (best == uncalibrated || score(tried[cal]) < score(tried[best]))) best = cal;
   if (best < tried.size()) return acceptOther(std::move(tried[best]));
-
-  ChartChoice out;
-  const Candidate* measured = nullptr;
-  for (const Candidate& c : tried)
-    if (c.measured && (!measured || score(c) < score(*measured))) measured = &c;
-  if (measured) {
-    out.problem = guaranteeProblem(measured->distortion, request.patternRadius, request.limits) +
-                  " with its best chart (" + measured->method + ")";
-    out.distortion = measured->distortion;
-    out.measured = true;
-    for (const Candidate& c : tried)
-      if (c.measured && c.regionFaces == region.faces.size() && c.method.find("smaller region") == std::string::npos)
-        out.regionExcess = std::min(out.regionExcess, guaranteeExcess(c.distortion, request.patternRadius, request.limits));
-  } else {
-    out.problem = tried.front().problem + "; the fold-free chart: " + tried.back().problem;
-  }
-  return out;
+  return refusal(region, request, tried);
 }
 
 }  // namespace

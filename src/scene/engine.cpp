@@ -7,7 +7,6 @@
 #include <set>
 #include <unordered_map>
 
-#include "core/number_text.h"
 #include "core/timing.h"
 #include "scene/mirror_layout.h"
 #include "scene/scale_search.h"
@@ -429,14 +428,9 @@ struct Engine::Impl {
     return {};
   }
 
-  // Mirror partner r (scene/mirror_layout.h): prep's pattern becomes the laid-out pattern of
-  // its original (the placement before it, cut already) reflected in the plane, in prep's
-  // chart, or in a chart of its region widened by a ring of faces or two when the image comes
-  // too close to that region's border (a drawn region's border runs along other faces than
-  // its original's). visited receives the faces a widening reads. Returns the original's uid.
-  // Where the model is too far from symmetric for the image (its points more than half the
-  // pattern's radius off the surface, a loop that crosses itself once put on it, or no
-  // widening that holds it), prep keeps the partner's own layout and its report says so.
+  // Mirror partner r: prep's pattern becomes the laid-out pattern of its original (the
+  // placement before it, cut already) reflected in the plane (scene/mirror_layout.h,
+  // useMirrorImage). visited receives the faces a widening reads. Returns the original's uid.
   // Throws when the original is not cut.
   int mirrorTheOriginal(const Record& r, const SurfaceAnchor& at, PreparedPlacement& prep,
                         const std::map<int, std::size_t>& newIndex, std::vector<FaceId>& visited) const {
@@ -451,57 +445,7 @@ struct Engine::Impl {
       throw Error(ErrorCode::PatternDoesNotFit,
                   "its original is not cut, and a partner is the mirror image of its original's layout");
     const MirrorImage& plane = *r.placement.mirrorOf;
-    PlaceReport& rep = prep.report;
-    const double tolerance = 0.5 * std::max(rep.patternRadius, 1e-12);
-    std::string problem;
-    for (int rings = 0; rings <= 3 && problem.empty(); ++rings) {
-      std::optional<param::Chart> wide;
-      if (rings > 0) {
-        wide = widenedChart(live, prep.chart, rings, at.face, at.bary, r.up, visited);
-        if (!wide) {
-          problem = "no wider region of it can be charted";
-          break;
-        }
-      }
-      const param::Chart& chart = wide ? *wide : prep.chart;
-      MirroredLayout image =
-          mirrorLayout(live, chart, *orig->cut.layout, plane.point, plane.normal, live.pointAt(at.face, at.bary));
-      if (image.worstOffSurface > tolerance) {
-        problem = "its points lie up to " + formatNumber(image.worstOffSurface, 3) +
-                  " off the surface (half the pattern's radius is allowed)";
-        break;
-      }
-      bool simple = true;
-      for (const auto& poly : image.pattern) {
-        simple = simple && geom2::isSimple(poly.outer);
-        for (const auto& h : poly.holes) simple = simple && geom2::isSimple(h);
-      }
-      if (!simple) {
-        problem = "a loop of it crosses itself on the partner's surface";
-        break;
-      }
-      if (const std::string fit = trim::patternFitProblem(chart, image.pattern, prep.clearance); !fit.empty()) {
-        if (rings == 3) problem = "it does not fit the partner's region: " + fit;
-        continue;
-      }
-      if (wide) {
-        prep.chart = std::move(*wide);
-        rep.regionFaces = prep.chart.faces.size();
-      }
-      prep.patternInChart = std::move(image.pattern);
-      rep.patternLoops = geom2::loopCount(prep.patternInChart);
-      rep.patternVertices = 0;
-      for (const auto& poly : prep.patternInChart) {
-        rep.patternVertices += poly.outer.size();
-        for (const auto& h : poly.holes) rep.patternVertices += h.size();
-      }
-      rep.patternArea = geom2::area(prep.patternInChart);
-      return orig->uid;
-    }
-    // Not symmetric enough here: its own layout, a mirror image in its own chart.
-    rep.note += (rep.note.empty() ? "" : "; ") +
-                ("laid out in its own region, not as the mirror image of its original's layout (" + problem +
-                 "): the model is not symmetric enough there");
+    useMirrorImage(live, *orig->cut.layout, plane.point, plane.normal, at, r.up, prep, visited);
     return orig->uid;
   }
 

@@ -6,11 +6,13 @@
 #include <limits>
 #include <unordered_map>
 
+#include "core/number_text.h"
 #include "param/chart_frame.h"
 #include "param/lscm.h"
 #include "surface/region.h"
 #include "surface/region_defects.h"
 #include "surface/triangle_geometry.h"
+#include "trim/cut_pattern.h"
 
 namespace jz::scene {
 namespace {
@@ -194,6 +196,61 @@ std::optional<param::Chart> widenedChart(const surface::Mesh& mesh, const param:
                         frame);
   if (wide.flippedCount() > 0 || wide.borderCrossings() > 0 || wide.branchVertices() > 0) return std::nullopt;
   return wide;
+}
+
+void useMirrorImage(const surface::Mesh& mesh, const SurfaceLayout& original, const Vec3& planePoint,
+                    const Vec3& planeNormal, const SurfaceAnchor& at, const Vec3& up, PreparedPlacement& prep,
+                    std::vector<surface::FaceId>& visited) {
+  PlaceReport& rep = prep.report;
+  const double tolerance = 0.5 * std::max(rep.patternRadius, 1e-12);
+  std::string problem;
+  for (int rings = 0; rings <= 3 && problem.empty(); ++rings) {
+    std::optional<param::Chart> wide;
+    if (rings > 0) {
+      wide = widenedChart(mesh, prep.chart, rings, at.face, at.bary, up, visited);
+      if (!wide) {
+        problem = "no wider region of it can be charted";
+        break;
+      }
+    }
+    const param::Chart& chart = wide ? *wide : prep.chart;
+    MirroredLayout image = mirrorLayout(mesh, chart, original, planePoint, planeNormal, mesh.pointAt(at.face, at.bary));
+    if (image.worstOffSurface > tolerance) {
+      problem = "its points lie up to " + formatNumber(image.worstOffSurface, 3) +
+                " off the surface (half the pattern's radius is allowed)";
+      break;
+    }
+    bool simple = true;
+    for (const auto& poly : image.pattern) {
+      simple = simple && geom2::isSimple(poly.outer);
+      for (const auto& h : poly.holes) simple = simple && geom2::isSimple(h);
+    }
+    if (!simple) {
+      problem = "a loop of it crosses itself on the partner's surface";
+      break;
+    }
+    if (const std::string fit = trim::patternFitProblem(chart, image.pattern, prep.clearance); !fit.empty()) {
+      if (rings == 3) problem = "it does not fit the partner's region: " + fit;
+      continue;
+    }
+    if (wide) {
+      prep.chart = std::move(*wide);
+      rep.regionFaces = prep.chart.faces.size();
+    }
+    prep.patternInChart = std::move(image.pattern);
+    rep.patternLoops = geom2::loopCount(prep.patternInChart);
+    rep.patternVertices = 0;
+    for (const auto& poly : prep.patternInChart) {
+      rep.patternVertices += poly.outer.size();
+      for (const auto& h : poly.holes) rep.patternVertices += h.size();
+    }
+    rep.patternArea = geom2::area(prep.patternInChart);
+    return;
+  }
+  // Not symmetric enough here: its own layout, a mirror image in its own chart.
+  rep.note += (rep.note.empty() ? "" : "; ") +
+              ("laid out in its own region, not as the mirror image of its original's layout (" + problem +
+               "): the model is not symmetric enough there");
 }
 
 }  // namespace jz::scene

@@ -12,6 +12,8 @@
 #include "core/math.h"
 #include "geom2/polygon.h"
 #include "param/chart.h"
+#include "scene/place_pattern.h"
+#include "scene/scene.h"
 #include "surface/mesh.h"
 
 namespace jz::scene {
@@ -49,5 +51,18 @@ MirroredLayout mirrorLayout(const surface::Mesh& mesh, const param::Chart& chart
 std::optional<param::Chart> widenedChart(const surface::Mesh& mesh, const param::Chart& chart, int rings,
                                          surface::FaceId anchorFace, const Vec3& anchorBary, const Vec3& up,
                                          std::vector<surface::FaceId>& visited);
+
+/// A mirror partner's prepared placement takes the mirror image of its original's layout:
+/// `original` reflected in the plane through planePoint with unit normal planeNormal, centred
+/// on the partner's anchor `at`, in prep's chart or in one widened by up to three rings of
+/// faces when the image comes too close to its border (a drawn region's border runs along
+/// other faces than its original's); prep's pattern, region and report follow. Where the model
+/// is too far from symmetric for the image (its points more than half the pattern's radius off
+/// the surface, a loop that crosses itself once put on it, or no widening that holds it), prep
+/// keeps the partner's own layout and its report's note says why. visited receives every face
+/// a widening reads.
+void useMirrorImage(const surface::Mesh& mesh, const SurfaceLayout& original, const Vec3& planePoint,
+                    const Vec3& planeNormal, const SurfaceAnchor& at, const Vec3& up, PreparedPlacement& prep,
+                    std::vector<surface::FaceId>& visited);
 
 }  // namespace jz::scene
