@@ -14,6 +14,15 @@
 namespace jz::apply {
 namespace {
 
+// A kernel's distances per soup triangle as a distance per face of mesh (faceOf: the soup's
+// triangle -> face map); the faces not in the soup (deleted) are infinitely far.
+surface::FaceDistanceFn perFaceDistances(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faceOf,
+                                         const std::vector<float>& d) {
+  auto perFace = std::make_shared<std::vector<double>>(mesh.faceCount(), std::numeric_limits<double>::infinity());
+  for (std::size_t t = 0; t < faceOf.size() && t < d.size(); ++t) (*perFace)[std::size_t(faceOf[t])] = double(d[t]);
+  return [perFace](surface::FaceId f) { return (*perFace)[std::size_t(f)]; };
+}
+
 // Region growth's distances from the GPU kernel (compute/face_distance.comp), one dispatch per
 // placement over the mesh as it is then (deleted faces are not in the soup: mapped back).
 std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDistanceField(gpu::Context& ctx) {
@@ -22,9 +31,7 @@ std::function<surface::FaceDistanceFn(const surface::Mesh&, const Vec3&)> gpuDis
     const TriangleSoup soup = mesh.toSoup(&faceOf);
     gpu::GpuFaceDistance kernel(ctx, soup);
     const std::vector<float> d = kernel.distances(centre);
-    auto perFace = std::make_shared<std::vector<double>>(mesh.faceCount(), std::numeric_limits<double>::infinity());
-    for (std::size_t t = 0; t < faceOf.size() && t < d.size(); ++t) (*perFace)[std::size_t(faceOf[t])] = double(d[t]);
-    return [perFace](surface::FaceId f) { return (*perFace)[std::size_t(f)]; };
+    return perFaceDistances(mesh, faceOf, d);
   };
 }
 
@@ -38,9 +45,7 @@ std::function<surface::FaceDistanceFn(const surface::Mesh&, const std::vector<Ve
     const TriangleSoup soup = mesh.toSoup(&faceOf);
     gpu::GpuCurveDistance kernel(ctx, soup);
     const std::vector<float> d = kernel.distances(curve);
-    auto perFace = std::make_shared<std::vector<double>>(mesh.faceCount(), std::numeric_limits<double>::infinity());
-    for (std::size_t t = 0; t < faceOf.size() && t < d.size(); ++t) (*perFace)[std::size_t(faceOf[t])] = double(d[t]);
-    return [perFace](surface::FaceId f) { return (*perFace)[std::size_t(f)]; };
+    return perFaceDistances(mesh, faceOf, d);
   };
 }
 
