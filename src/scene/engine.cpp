@@ -384,7 +384,7 @@ struct Engine::Impl {
       if (!later.empty()) return later;
       if (r.placement.mirrorOf) {
         named = true;  // the partner's own errors below say what is wrong
-        original = mirrorTheOriginal(r, a, prep, newIndex, visited);
+        original = mirrorTheOriginal(r, a, po.chartLimits, prep, newIndex, visited);
         named = false;
         laterOwners();  // a widened region reads more faces
         if (!later.empty()) return later;
@@ -423,6 +423,7 @@ struct Engine::Impl {
     if (r.placement.hasPartner) {
       auto layout = std::make_shared<SurfaceLayout>(liftLayout(live, prep.chart, prep.patternInChart));
       layout->anchor = anchorPoint;
+      layout->patternArea = prep.report.patternArea;
       r.cut.layout = std::move(layout);
     }
     return {};
@@ -432,7 +433,7 @@ struct Engine::Impl {
   // placement before it, cut already) reflected in the plane (scene/mirror_layout.h,
   // useMirrorImage). visited receives the faces a widening reads. Returns the original's uid.
   // Throws when the original is not cut.
-  int mirrorTheOriginal(const Record& r, const SurfaceAnchor& at, PreparedPlacement& prep,
+  int mirrorTheOriginal(const Record& r, const SurfaceAnchor& at, const ChartLimits& limits, PreparedPlacement& prep,
                         const std::map<int, std::size_t>& newIndex, std::vector<FaceId>& visited) const {
     const std::size_t mine = newIndex.at(r.uid);
     const Record* orig = nullptr;
@@ -445,7 +446,8 @@ struct Engine::Impl {
       throw Error(ErrorCode::PatternDoesNotFit,
                   "its original is not cut, and a partner is the mirror image of its original's layout");
     const MirrorImage& plane = *r.placement.mirrorOf;
-    useMirrorImage(live, *orig->cut.layout, plane.point, plane.normal, at, r.up, prep, visited);
+    useMirrorImage(live, *orig->cut.layout, plane.point, plane.normal, at, r.up,
+                   r.placement.region.mode == RegionMode::Circle, limits, prep, visited);
     return orig->uid;
   }
 

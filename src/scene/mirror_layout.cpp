@@ -9,6 +9,7 @@
 #include "core/number_text.h"
 #include "param/chart_frame.h"
 #include "param/lscm.h"
+#include "scene/chart_policy.h"
 #include "surface/region.h"
 #include "surface/region_defects.h"
 #include "surface/triangle_geometry.h"
@@ -199,9 +200,11 @@ std::optional<param::Chart> widenedChart(const surface::Mesh& mesh, const param:
 }
 
 void useMirrorImage(const surface::Mesh& mesh, const SurfaceLayout& original, const Vec3& planePoint,
-                    const Vec3& planeNormal, const SurfaceAnchor& at, const Vec3& up, PreparedPlacement& prep,
-                    std::vector<surface::FaceId>& visited) {
+                    const Vec3& planeNormal, const SurfaceAnchor& at, const Vec3& up, bool circle,
+                    const ChartLimits& limits, PreparedPlacement& prep, std::vector<surface::FaceId>& visited) {
   PlaceReport& rep = prep.report;
+  const Vec3 anchor3 = mesh.pointAt(at.face, at.bary);
+  const double patternArea = original.patternArea > 0 ? original.patternArea : rep.patternArea;
   const double tolerance = 0.5 * std::max(rep.patternRadius, 1e-12);
   std::string problem;
   for (int rings = 0; rings <= 3 && problem.empty(); ++rings) {
@@ -214,7 +217,7 @@ void useMirrorImage(const surface::Mesh& mesh, const SurfaceLayout& original, co
       }
     }
     const param::Chart& chart = wide ? *wide : prep.chart;
-    MirroredLayout image = mirrorLayout(mesh, chart, original, planePoint, planeNormal, mesh.pointAt(at.face, at.bary));
+    MirroredLayout image = mirrorLayout(mesh, chart, original, planePoint, planeNormal, anchor3);
     if (image.worstOffSurface > tolerance) {
       problem = "its points lie up to " + formatNumber(image.worstOffSurface, 3) +
                 " off the surface (half the pattern's radius is allowed)";
@@ -233,9 +236,18 @@ void useMirrorImage(const surface::Mesh& mesh, const SurfaceLayout& original, co
       if (rings == 3) problem = "it does not fit the partner's region: " + fit;
       continue;
     }
+    // The hole it would cut, against the pattern's area as the original laid it out.
+    param::PatternDistortion d = measurePattern(mesh, chart, image.pattern, anchor3);
+    d.patternArea = patternArea;
+    d.areaRatio = patternArea > 0 ? d.holeArea / patternArea : 0;
+    if (const std::string why = guaranteeProblem(d, circle ? rep.patternRadius : 0, limits); !why.empty()) {
+      problem = "its image breaks the guarantee: " + why;
+      break;
+    }
     if (wide) {
       prep.chart = std::move(*wide);
       rep.regionFaces = prep.chart.faces.size();
+      rep.chartMethod = "lscm, region widened by " + std::to_string(rings) + (rings == 1 ? " ring" : " rings");
     }
     prep.patternInChart = std::move(image.pattern);
     rep.patternLoops = geom2::loopCount(prep.patternInChart);
@@ -244,7 +256,9 @@ void useMirrorImage(const surface::Mesh& mesh, const SurfaceLayout& original, co
       rep.patternVertices += poly.outer.size();
       for (const auto& h : poly.holes) rep.patternVertices += h.size();
     }
-    rep.patternArea = geom2::area(prep.patternInChart);
+    rep.patternArea = patternArea;
+    setDistortionFigures(rep, d);
+    if (!circle) rep.reach = 0;
     return;
   }
   // Not symmetric enough here: its own layout, a mirror image in its own chart.

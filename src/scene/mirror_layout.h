@@ -22,6 +22,7 @@ namespace jz::scene {
 struct SurfaceLayout {
   std::vector<std::vector<std::vector<Vec3>>> polygons;
   Vec3 anchor{0};  // the placement's anchor point
+  double patternArea = 0;  // the laid-out pattern's area (model units^2): what its hole is held to
 };
 
 /// pattern (chart coordinates of chart, a chart of mesh) on the surface. A vertex outside
@@ -59,10 +60,13 @@ std::optional<param::Chart> widenedChart(const surface::Mesh& mesh, const param:
 /// other faces than its original's); prep's pattern, region and report follow. Where the model
 /// is too far from symmetric for the image (its points more than half the pattern's radius off
 /// the surface, a loop that crosses itself once put on it, or no widening that holds it), prep
-/// keeps the partner's own layout and its report's note says why. visited receives every face
-/// a widening reads.
+/// keeps the partner's own layout and its report's note says why. The image is held to the
+/// guarantee every cut keeps (scene/chart_policy.h, `limits`): its hole against the original's
+/// pattern area and, for a circle region (`circle`), its reach from the partner's anchor; an
+/// image that breaks it is not used either. Once used, the report's figures are the image's.
+/// visited receives every face a widening reads.
 void useMirrorImage(const surface::Mesh& mesh, const SurfaceLayout& original, const Vec3& planePoint,
-                    const Vec3& planeNormal, const SurfaceAnchor& at, const Vec3& up, PreparedPlacement& prep,
-                    std::vector<surface::FaceId>& visited);
+                    const Vec3& planeNormal, const SurfaceAnchor& at, const Vec3& up, bool circle,
+                    const ChartLimits& limits, PreparedPlacement& prep, std::vector<surface::FaceId>& visited);
 
 }  // namespace jz::scene
