@@ -10,6 +10,7 @@
 #include "core/timing.h"
 #include "pattern/param_schema.h"
 #include "scene/curve_resolution.h"
+#include "scene/mirror_layout.h"
 #include "scene/place_pattern.h"
 
 namespace jz::app {
@@ -451,13 +452,27 @@ EditSession::PreviewJob EditSession::computePreview(const scene::Placement& p, c
   try {
     const auto cuts = p.mirror ? cutsOf(p, baseAnchor)
                                : std::vector<std::pair<scene::Placement, scene::SurfaceAnchor>>{{p, baseAnchor}};
+    const surface::Mesh& live = engine().live();
+    const scene::PlaceOptions options = placeOptions();
+    std::optional<scene::SurfaceLayout> original;  // the entry's layout: its partner shows it reflected
     for (std::size_t k = 0; k < cuts.size(); ++k) {
       // The entry at the live anchor it was given; its partner found on the live mesh.
       std::optional<scene::SurfaceAnchor> at = la;
-      if (k > 0) at = liveAnchor(engine().base(), engine().live(), *liveLocator_, cuts[k].second);
+      if (k > 0) at = liveAnchor(engine().base(), live, *liveLocator_, cuts[k].second);
       if (!at) continue;
-      const auto prep = scene::preparePlacement(engine().live(), cuts[k].first, *at, placeOptions());
-      append(job.overlay, makePatternOverlay(engine().live(), prep));
+      const scene::Placement& q = cuts[k].first;
+      auto prep = scene::preparePlacement(live, q, *at, options);
+      if (k == 0 && cuts.size() > 1) {
+        original = scene::liftLayout(live, prep.chart, prep.patternInChart);
+        original->anchor = live.pointAt(at->face, at->bary);
+        original->patternArea = prep.report.patternArea;
+      } else if (k > 0 && original && q.mirrorOf) {
+        // As the engine cuts it: the mirror image of the entry's layout (scene/mirror_layout.h).
+        std::vector<surface::FaceId> read;
+        scene::useMirrorImage(live, *original, q.mirrorOf->point, q.mirrorOf->normal, *at, options.up,
+                              q.region.mode == scene::RegionMode::Circle, options.chartLimits, prep, read);
+      }
+      append(job.overlay, makePatternOverlay(live, prep));
       if (k == 0) job.report = prep.report;
     }
   } catch (const Error& e) {
