@@ -3,7 +3,7 @@ import os
 
 from .core import jianzhi
 
-PATTERNS = jianzhi.patterns()
+PATTERNS = jianzhi.patterns(buildable_ranges=False)  # the parameter tables; the range search is not needed here
 BY_ID = {p["id"]: p for p in PATTERNS}
 THUMBNAILS = os.path.join(os.path.dirname(__file__), "thumbnails")
 

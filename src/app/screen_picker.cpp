@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geom2/predicates.h"
 #include "render/reverse_projection.h"
 #include "surface/triangle_geometry.h"
 
@@ -81,11 +82,7 @@ double stripDistance(const EditSession& session, const Camera& cam, const scene:
     if (!c.surface) break;
     const Vec3 cq = cam.project(anchorPoint(session.base(), *c.surface));
     const Vec2 cur(cq.x, cq.y);
-    if (prev) {
-      const Vec2 e = cur - *prev, f = cursor - Vec2(0.5) - *prev;
-      const double t = std::clamp(glm::dot(f, e) / std::max(1e-9, glm::dot(e, e)), 0.0, 1.0);
-      best = std::min(best, glm::length(f - t * e) / half);
-    }
+    if (prev) best = std::min(best, geom2::pointSegmentDistance(cursor - Vec2(0.5), *prev, cur) / half);
     prev = cur;
   }
   return best;

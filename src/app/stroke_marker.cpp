@@ -4,6 +4,8 @@
 #include <deque>
 #include <unordered_set>
 
+#include "core/segment_distance.h"
+
 namespace jz::app {
 
 TriangleSoup makeStrokeMarker(const surface::Mesh& mesh, const FaceLocator& locator,
@@ -13,11 +15,8 @@ TriangleSoup makeStrokeMarker(const surface::Mesh& mesh, const FaceLocator& loca
   // Distance from a point to the sampled line (segments between consecutive samples).
   auto distance = [&](const Vec3& p) {
     double best = glm::length(p - samples.front());
-    for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
-      const Vec3 a = samples[k], e = samples[k + 1] - a;
-      const double t = std::clamp(glm::dot(p - a, e) / std::max(1e-300, glm::dot(e, e)), 0.0, 1.0);
-      best = std::min(best, glm::length(p - a - t * e));
-    }
+    for (std::size_t k = 0; k + 1 < samples.size(); ++k)
+      best = std::min(best, pointSegmentDistance(p, samples[k], samples[k + 1]));
     return best;
   };
   // Grown from the faces under the samples through neighbours that stay within halfWidth.

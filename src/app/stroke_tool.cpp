@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/segment_distance.h"
+#include "geom2/predicates.h"
 #include "pattern/param_schema.h"
 #include "pattern/pattern_registry.h"
 #include "scene/place_pattern.h"
@@ -22,30 +24,16 @@ constexpr double kDepthTolerance = 0.08;
 // path went over an edge of what is seen, from one part of the model to another behind it.
 constexpr double kJumpFactor = 10;
 
-double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 e = b - a;
-  const double l2 = glm::dot(e, e);
-  const double t = l2 > 0 ? std::clamp(glm::dot(p - a, e) / l2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + t * e));
-}
-
 void douglasPeucker(const std::vector<Vec2>& p, std::size_t i, std::size_t j, double tol, std::vector<bool>& keep) {
   if (j <= i + 1) return;
   double worst = -1;
   std::size_t at = i;
   for (std::size_t k = i + 1; k < j; ++k)
-    if (const double d = segmentDistance(p[k], p[i], p[j]); d > worst) worst = d, at = k;
+    if (const double d = geom2::pointSegmentDistance(p[k], p[i], p[j]); d > worst) worst = d, at = k;
   if (worst <= tol) return;
   keep[at] = true;
   douglasPeucker(p, i, at, tol, keep);
   douglasPeucker(p, at, j, tol, keep);
-}
-
-double segmentDistance3(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 e = b - a;
-  const double l2 = glm::dot(e, e);
-  const double t = l2 > 0 ? std::clamp(glm::dot(p - a, e) / l2, 0.0, 1.0) : 0.0;
-  return glm::length(p - (a + t * e));
 }
 
 // Keeps, between kept points i < j (j may be world.size(): the first point again), the
@@ -57,7 +45,7 @@ void keepDepth(const std::vector<Vec3>& world, std::size_t i, std::size_t j, dou
   double worst = -1;
   std::size_t at = i;
   for (std::size_t k = i + 1; k < j; ++k)
-    if (const double d = segmentDistance3(world[k], world[i], b); d > worst) worst = d, at = k;
+    if (const double d = pointSegmentDistance(world[k], world[i], b); d > worst) worst = d, at = k;
   if (worst <= relative * chord) return;
   keep[at] = true;
   keepDepth(world, i, at, relative, keep);
@@ -75,7 +63,8 @@ bool inside(const std::vector<Vec2>& poly, const Vec2& q) {
 
 double edgeDistance(const std::vector<Vec2>& poly, const Vec2& q) {
   double d = std::numeric_limits<double>::max();
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) d = std::min(d, segmentDistance(q, poly[j], poly[i]));
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    d = std::min(d, geom2::pointSegmentDistance(q, poly[j], poly[i]));
   return d;
 }
 

@@ -17,7 +17,7 @@ const char* pointsUseName(pattern::PointsUse u) {
 }
 }  // namespace
 
-nlohmann::json patternsJson() {
+nlohmann::json patternsJson(bool buildableRanges) {
   nlohmann::json all = nlohmann::json::array();
   for (const pattern::PatternInfo& p : pattern::allPatterns()) {
     nlohmann::json params = nlohmann::json::array();
@@ -30,18 +30,21 @@ nlohmann::json patternsJson() {
                         {"max", s.maxValue},
                         {"integer", s.integer}});
     // The rules between parameters, and where the default layout stops building.
-    nlohmann::json buildable = nlohmann::json::object();
-    for (const pattern::BuildableRange& r : pattern::buildableRanges(p))
-      buildable[r.name] = {{"min", r.lo}, {"max", r.hi}, {"whole_range", r.whole}};
-    all.push_back({{"id", p.id},
-                   {"title", p.title},
-                   {"description", p.description},
-                   {"points", pointsUseName(p.points)},
-                   {"needsRegion", p.needsRegion},
-                   {"params", params},
-                   {"constraints", p.constraints},
-                   {"overlap_advice", p.overlapAdvice},
-                   {"buildable_at_defaults", buildable}});
+    nlohmann::json entry = {{"id", p.id},
+                            {"title", p.title},
+                            {"description", p.description},
+                            {"points", pointsUseName(p.points)},
+                            {"needsRegion", p.needsRegion},
+                            {"params", params},
+                            {"constraints", p.constraints},
+                            {"overlap_advice", p.overlapAdvice}};
+    if (buildableRanges) {
+      nlohmann::json buildable = nlohmann::json::object();
+      for (const pattern::BuildableRange& r : pattern::buildableRanges(p))
+        buildable[r.name] = {{"min", r.lo}, {"max", r.hi}, {"whole_range", r.whole}};
+      entry["buildable_at_defaults"] = buildable;
+    }
+    all.push_back(std::move(entry));
   }
   return all;
 }

@@ -33,8 +33,9 @@ class EnvironmentFailure(Error, RuntimeError):
 class InternalError(Error, RuntimeError):
     """A bug in jianzhi (exit status 1)."""
 
-def patterns() -> List[Dict[str, Any]]:
-    """The pattern schema, as `jianzhi patterns --json` prints it."""
+def patterns(buildable_ranges: bool = ...) -> List[Dict[str, Any]]:
+    """The pattern schema, as `jianzhi patterns --json` prints it; buildable_ranges=False leaves
+    out "buildable_at_defaults" (its search is most of the cost)."""
 
 def read_mesh(path: Union[str, os.PathLike]) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.int32]]:
     """A mesh file as jianzhi reads it: (vertices n x 3, faces m x 3), face i = the file's face i."""

@@ -176,12 +176,15 @@ using SessionClass = py::class_<Session>;
 // The schema and mesh files.
 void bindLibrary(py::module_& m) {
   m.def(
-      "patterns", [] { return fromJson(io::patternsJson()); },
+      "patterns", [](bool buildableRanges) { return fromJson(io::patternsJson(buildableRanges)); },
+      py::arg("buildable_ranges") = true,
       R"(The pattern schema: what `jianzhi patterns --json` prints.
 
 Returns a list of dicts, one per pattern: {"id", "title", "description", "points" ("none",
 "stroke", "central-line" or "outline"), "needsRegion", "params": [{"name", "meaning", "unit",
-"default", "min", "max", "integer"}]}.)");
+"default", "min", "max", "integer"}], "constraints", "overlap_advice", "buildable_at_defaults"}.
+buildable_ranges=False leaves out "buildable_at_defaults", whose search (a few hundred pattern
+builds) is most of the call's cost: for a caller that needs only the parameter table.)");
 
   m.def("read_mesh", &readMesh, py::arg("path"),
         R"(Reads a mesh file (.obj .ply .off .stl) as jianzhi reads it: (vertices, faces) as new

@@ -91,6 +91,13 @@ def test_patterns_is_what_the_cli_lists():
     assert jianzhi.patterns() == json.loads(run("patterns", "--json").stdout)
 
 
+def test_patterns_without_buildable_ranges_is_the_rest_of_the_schema():
+    full = jianzhi.patterns()
+    table = jianzhi.patterns(buildable_ranges=False)
+    assert all("buildable_at_defaults" in p for p in full)
+    assert table == [{k: v for k, v in p.items() if k != "buildable_at_defaults"} for p in full]
+
+
 def test_read_mesh_gives_the_file_as_written():
     v, f = jianzhi.read_mesh(BULL)
     rv, rf = bull_arrays()
