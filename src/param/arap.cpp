@@ -22,7 +22,7 @@ struct Gradients {
 std::vector<Gradients> allGradients(const surface::Mesh& mesh, const Chart& chart) {
   std::vector<Gradients> out(chart.triangles.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
-    const auto q = triangleInPlane(mesh.facePositions(chart.faces[i]));
+    const auto q = triangleInPlane(chart.facePositions(mesh, i));
     const double twice = cross2(q[1] - q[0], q[2] - q[0]);
     if (!(twice > 0)) continue;  // degenerate: area 0, ignored
     out[i].area = 0.5 * twice;
@@ -170,7 +170,7 @@ double injectiveStep(const Chart& chart, const std::vector<Vec2>& old, const std
 double arapEnergy(const surface::Mesh& mesh, const Chart& chart) {
   double e = 0;
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
-    const double a = mesh.faceArea(chart.faces[i]);
+    const double a = chart.faceArea(mesh, i);
     if (!(a > 0)) continue;
     const SingularValues s = faceSingularValues(mesh, chart, i);
     e += a * ((s.sigma1 - 1) * (s.sigma1 - 1) + (s.sigma2 - 1) * (s.sigma2 - 1));

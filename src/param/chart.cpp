@@ -25,6 +25,8 @@ Chart Chart::fromFaces(const surface::Mesh& mesh, const std::vector<surface::Fac
     }
     c.triangles.push_back(t);
   }
+  c.positions.reserve(c.vertices.size());
+  for (surface::VertexId v : c.vertices) c.positions.push_back(mesh.position(v));
   return c;
 }
 

@@ -16,9 +16,25 @@ struct Chart {
   std::unordered_map<surface::VertexId, int> local;   // mesh vertex id -> local index
   std::vector<std::array<int, 3>> triangles;          // per face, local indices (mesh order)
   std::vector<Vec2> uv;                               // per local vertex
+  /// Per local vertex, its 3D position (fromFaces gathers them once, so the per-face loops of
+  /// the solvers and checks read an array instead of the mesh's half-edges); a chart built
+  /// by hand may leave it empty, and facePositions then asks the mesh.
+  std::vector<Vec3> positions;
 
   /// Build the local numbering of a region (uv left empty).
   static Chart fromFaces(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces);
+
+  /// Face i's 3D corners in the order of triangles[i] (mesh.facePositions(faces[i])).
+  [[nodiscard]] std::array<Vec3, 3> facePositions(const surface::Mesh& mesh, std::size_t i) const {
+    if (positions.size() != vertices.size()) return mesh.facePositions(faces[i]);
+    const auto& t = triangles[i];
+    return {positions[std::size_t(t[0])], positions[std::size_t(t[1])], positions[std::size_t(t[2])]};
+  }
+  /// Face i's 3D area (mesh.faceArea(faces[i]), the same formula).
+  [[nodiscard]] double faceArea(const surface::Mesh& mesh, std::size_t i) const {
+    const auto p = facePositions(mesh, i);
+    return 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+  }
 
   /// Signed area of face i in the chart (positive = same orientation as on the surface).
   [[nodiscard]] double signedArea(std::size_t i) const;

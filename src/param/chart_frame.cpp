@@ -11,7 +11,7 @@ double chartScaleRatio(const surface::Mesh& mesh, const Chart& chart,
                        const std::vector<std::size_t>& chartFaces) {
   double a3 = 0, a2 = 0;
   for (std::size_t i : chartFaces) {
-    a3 += mesh.faceArea(chart.faces[i]);
+    a3 += chart.faceArea(mesh, i);
     a2 += std::abs(chart.signedArea(i));
   }
   return a2 > 0 ? std::sqrt(a3 / a2) : 1.0;
@@ -32,13 +32,13 @@ ChartFrame normalizeChart(const surface::Mesh& mesh, Chart& chart, const ChartAn
   }
 
   // Scale from faces near the anchor (conformal maps scale locally, so use a small patch).
-  const auto anchorPos3 = mesh.facePositions(chart.faces[anchor.chartFace]);
+  const auto anchorPos3 = chart.facePositions(mesh, anchor.chartFace);
   const Vec3 anchor3 = mesh.pointAt(chart.faces[anchor.chartFace], anchor.bary);
   std::vector<std::size_t> near{anchor.chartFace};
   if (options.scaleRadius > 0) {
     near.clear();
     for (std::size_t i = 0; i < chart.faces.size(); ++i) {
-      const auto p = mesh.facePositions(chart.faces[i]);
+      const auto p = chart.facePositions(mesh, i);
       if (glm::length((p[0] + p[1] + p[2]) / 3.0 - anchor3) <= options.scaleRadius)
         near.push_back(i);
     }

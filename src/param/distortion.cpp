@@ -65,7 +65,7 @@ SingularValues singularValues(const Jacobian2& j) {
 
 SingularValues faceSingularValues(const surface::Mesh& mesh, const Chart& chart, std::size_t i) {
   const auto& t = chart.triangles[i];
-  const auto q = triangleInPlane(mesh.facePositions(chart.faces[i]));
+  const auto q = triangleInPlane(chart.facePositions(mesh, i));
   return singularValues(affineJacobian(q, {chart.uv[t[0]], chart.uv[t[1]], chart.uv[t[2]]}));
 }
 
@@ -95,7 +95,8 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
     const Vec2 lo = glm::min(glm::min(c[0], c[1]), c[2]), hi = glm::max(glm::max(c[0], c[1]), c[2]);
     double covered = 0;
     double faceReach = 0;
-    const auto p3 = mesh.facePositions(chart.faces[i]);
+    std::array<Vec3, 3> p3{};
+    bool have3 = false;  // the 3D corners, read for a face the pattern covers only
     for (std::size_t l = 0; l < loops.size(); ++l) {
       if (boxes[l].hi.x < lo.x || boxes[l].lo.x > hi.x || boxes[l].hi.y < lo.y || boxes[l].lo.y > hi.y)
         continue;
@@ -108,6 +109,7 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
       const double a = loopSignedArea(poly);
       if (a == 0) continue;
       covered += a;
+      if (!have3) p3 = chart.facePositions(mesh, i), have3 = true;
       for (const Vec2& p : poly) {
         // Barycentric coordinates in the (signed) chart triangle, then the 3D point.
         const double b1 = 0.5 * cross2(p - c[0], c[2] - c[0]) / chartArea;
@@ -120,7 +122,7 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
     // a face counts as covered when a positive share of it lies under the pattern.
     if (!(std::abs(covered) > 1e-12 * std::abs(chartArea))) continue;
     ++d.coveredFaces;
-    d.holeArea += covered * mesh.faceArea(chart.faces[i]) / std::abs(chartArea);
+    d.holeArea += covered * chart.faceArea(mesh, i) / std::abs(chartArea);
     d.reach = std::max(d.reach, faceReach);
     const SingularValues s = faceSingularValues(mesh, chart, i);
     d.maxScale = std::max(d.maxScale, s.sigma1);

@@ -6,7 +6,7 @@ std::string embeddingProblem(const surface::Mesh& mesh, const Chart& chart, doub
   const double noArea = kNoAreaShare * modelDiagonal * modelDiagonal;
   std::size_t folded = 0;
   for (std::size_t i = 0; i < chart.faces.size(); ++i)
-    if (!(chart.signedArea(i) > 0) && mesh.faceArea(chart.faces[i]) > noArea) ++folded;
+    if (!(chart.signedArea(i) > 0) && chart.faceArea(mesh, i) > noArea) ++folded;
   if (folded > 0) return "its chart folds over (" + std::to_string(folded) + " flipped triangles)";
   if (const std::size_t c = chart.borderCrossings(); c > 0)
     return "its chart overlaps itself (" + std::to_string(c) + " border crossings)";

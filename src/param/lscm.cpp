@@ -146,9 +146,9 @@ std::optional<Eigen::VectorXcd> solveCholmod(const HermitianMatrix& H, const Eig
 // The pinned vertices and their uv: as given, or two boundary vertices far apart (two
 // farthest-point sweeps: well-separated pins keep the system well conditioned) at their
 // distance along u.
-void choosePins(const surface::Mesh& mesh, const Chart& chart, const LscmOptions& options,
+void choosePins(const Chart& chart, const LscmOptions& options,
                 std::vector<int>& pins, std::vector<Vec2>& pinUv) {
-  auto pos = [&](int local) { return mesh.position(chart.vertices[std::size_t(local)]); };
+  auto pos = [&](int local) { return chart.positions[std::size_t(local)]; };
   pins = options.pinned;
   pinUv = options.pinnedUv;
   if (pins.empty()) {
@@ -245,7 +245,7 @@ void assemble(const surface::Mesh& mesh, const Chart& chart, const Unknowns& u, 
   };
   rhs = Eigen::VectorXcd::Zero(u.nFree);
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
-    const TriangleGradients tg = gradients(mesh.facePositions(chart.faces[i]));
+    const TriangleGradients tg = gradients(chart.facePositions(mesh, i));
     if (tg.area == 0) continue;
     const auto& t = chart.triangles[i];
     const double w = 0.5 * tg.area;
@@ -274,7 +274,7 @@ void assemble(const surface::Mesh& mesh, const Chart& chart, const Unknowns& u, 
 #ifdef JZ_HAVE_CHOLMOD
 // The elimination order for CHOLMOD: nested dissection of the free vertices' graph (H's
 // pattern, both ways) by their positions.
-std::vector<int> freeVertexOrder(const surface::Mesh& mesh, const Chart& chart, const Unknowns& u,
+std::vector<int> freeVertexOrder(const Chart& chart, const Unknowns& u,
                                  const LowerMatrix& h) {
   const int nFree = u.nFree;
   std::vector<int> offsets(static_cast<std::size_t>(nFree) + 1, 0), neighbours;
@@ -292,13 +292,13 @@ std::vector<int> freeVertexOrder(const surface::Mesh& mesh, const Chart& chart, 
     }
   std::vector<Vec3> points(static_cast<std::size_t>(nFree));
   for (std::size_t v = 0; v < chart.vertices.size(); ++v)
-    if (u.freeIndex[v] >= 0) points[std::size_t(u.freeIndex[v])] = mesh.position(chart.vertices[v]);
+    if (u.freeIndex[v] >= 0) points[std::size_t(u.freeIndex[v])] = chart.positions[v];
   return nestedDissectionOrder(points, offsets, neighbours);
 }
 #endif
 
 // H x = rhs by the solver the options choose; nullopt where the factorization fails.
-std::optional<Eigen::VectorXcd> solveHermitian(const surface::Mesh& mesh, const Chart& chart, const Unknowns& u,
+std::optional<Eigen::VectorXcd> solveHermitian(const Chart& chart, const Unknowns& u,
                                                const LowerMatrix& h, const Eigen::VectorXcd& rhs,
                                                const LscmOptions& options) {
   const HermitianMatrix H = Eigen::Map<const HermitianMatrix>(u.nFree, u.nFree, Eigen::Index(h.rows.size()),
@@ -306,9 +306,9 @@ std::optional<Eigen::VectorXcd> solveHermitian(const surface::Mesh& mesh, const 
 #ifdef JZ_HAVE_CHOLMOD
   if (options.solver == LscmSolver::Cholmod ||
       (options.solver == LscmSolver::Auto && u.nFree >= kCholmodMinVertices))
-    return solveCholmod(H, rhs, freeVertexOrder(mesh, chart, u, h));
+    return solveCholmod(H, rhs, freeVertexOrder(chart, u, h));
 #else
-  (void)mesh, (void)chart, (void)options;
+  (void)chart, (void)options;
 #endif
   return solveSimplicial(H, rhs);
 }
@@ -330,7 +330,7 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
   JZ_ASSERT(n >= 3, "LSCM needs at least one triangle");
   std::vector<int> pins;
   std::vector<Vec2> pinUv;
-  choosePins(mesh, chart, options, pins, pinUv);
+  choosePins(chart, options, pins, pinUv);
 
   // Solve in Lévy et al.'s complex form: with G_j = g_j.x + i g_j.y and U_j = u_j + i v_j,
   // r1 + i r2 = sum_j G_j U_j, so E = sum_T A/2 |sum_j G_j U_j|^2 = U^H H U with the
@@ -342,10 +342,10 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
   hermitianPattern(chart, u, h);
   Eigen::VectorXcd rhs;
   assemble(mesh, chart, u, h, rhs);
-  const std::optional<Eigen::VectorXcd> x = solveHermitian(mesh, chart, u, h, rhs, options);
+  const std::optional<Eigen::VectorXcd> x = solveHermitian(chart, u, h, rhs, options);
   if (!x) {
     std::size_t degenerate = 0;
-    for (surface::FaceId f : chart.faces) degenerate += !(mesh.faceArea(f) > 0);
+    for (std::size_t i = 0; i < chart.faces.size(); ++i) degenerate += !(chart.faceArea(mesh, i) > 0);
     throw Error(ErrorCode::SolverFailed,
                 "LSCM: the region cannot be flattened (sparse factorization failed; " +
                     std::to_string(degenerate) + " of its " + std::to_string(chart.faces.size()) +
@@ -365,7 +365,7 @@ Eigen::SparseMatrix<double> lscmQuadraticForm(const surface::Mesh& mesh, const C
   const int n = int(chart.vertices.size());
   std::vector<Eigen::Triplet<double>> triplets;
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
-    const TriangleGradients tg = gradients(mesh.facePositions(chart.faces[i]));
+    const TriangleGradients tg = gradients(chart.facePositions(mesh, i));
     triangleBlock(tg, chart.triangles[i],
                   [&](int r, int c, double value) { triplets.emplace_back(r, c, value); });
   }
