@@ -106,6 +106,9 @@ std::size_t Chart::branchVertices() const {
   // when z enters the upper half-plane from below, which with turns of at most pi/2 (a
   // corner over pi/2 turns by i first, exactly) happens only by crossing a full turn. The
   // sum is 2 pi turns + arg z; one atan2 per vertex that has turned once settles it.
+  // One division per corner: z is not normalized after each turn, since a turn w has
+  // max(|w.x|, w.y) = 1 and |z| only grows, by at most sqrt(2) per corner; a power of two,
+  // which leaves its angle exact, brings it back long before it could overflow.
   struct Turning {
     Vec2 z{1, 0};
     int turns = 0;
@@ -114,7 +117,7 @@ std::size_t Chart::branchVertices() const {
   auto turn = [](Turning& r, Vec2 w) {  // w: a turn in [0, pi/2], max(|w.x|, w.y) = 1
     const bool below = r.z.y < 0;
     Vec2 z(r.z.x * w.x - r.z.y * w.y, r.z.x * w.y + r.z.y * w.x);
-    z /= std::max(std::abs(z.x), std::abs(z.y));  // keep it in range: only its angle counts
+    if (std::max(std::abs(z.x), std::abs(z.y)) > 0x1p256) z *= 0x1p-256;
     if (below && z.y >= 0) ++r.turns;
     r.z = z;
   };
@@ -124,7 +127,7 @@ std::size_t Chart::branchVertices() const {
       Vec2 w(glm::dot(a, b), std::abs(cross2(a, b)));  // the corner's angle, in [0, pi]
       const double m = std::max(std::abs(w.x), w.y);
       if (!(m > 0) || !std::isfinite(m)) continue;  // a degenerate corner turns by nothing
-      w /= m;
+      w *= 1 / m;
       Turning& r = at[std::size_t(t[k])];
       if (w.x < 0) {  // over pi/2: a quarter turn (exact), then the rest
         turn(r, Vec2(0, 1));
