@@ -359,6 +359,36 @@ TEST(CutPattern, APatternTouchingTheRegionBorderIsRefused) {
   }
 }
 
+// The chart policy's calibration asks about a chart at several scales through one ChartFit:
+// the same answer and message as patternFitProblem of the scaled chart, fits and refusals
+// (outside, crossing the border, too close to it) alike.
+TEST(CutPattern, AChartFitAnswersForAScaledChartAsAFreshCheck) {
+  const surface::Mesh grid = surface::makeGrid(12, 2.0, 0.3);
+  param::Chart chart = param::computeLscm(grid, allFaces(grid));
+  param::normalizeChart(grid, chart, param::ChartAnchor{grid.faceCount() / 2, Vec3(1.0 / 3)}, {});
+  const trim::ChartFit fit(chart);
+  std::size_t fits = 0, refusals = 0;
+  for (double scale : {0.31, 0.8, 1.0, std::exp(0.07), 1.9, 3.7}) {
+    param::Chart scaled = chart;
+    for (Vec2& p : scaled.uv) p *= scale;
+    for (double r : {0.05, 0.3, 0.6, 0.9, 1.2})
+      for (const Vec2& c : {Vec2(0), Vec2(0.4, -0.2), Vec2(-0.7, 0.6)})
+        for (double clearance : {0.0, 0.02, 0.2}) {
+          const geom2::PolygonSet set{{regularPolygon(17, r, c), {regularPolygon(9, 0.4 * r, c, 0.3)}}};
+          const std::string want = trim::patternFitProblem(scaled, set, clearance);
+          EXPECT_EQ(fit.problem(set, clearance, scale), want) << "scale " << scale << " r " << r;
+          (want.empty() ? fits : refusals) += 1;
+        }
+    // A pattern through the scaled chart's own vertices (between triangles, on its border).
+    geom2::Loop through;
+    for (std::size_t i = 0; i < scaled.uv.size(); i += scaled.uv.size() / 7) through.push_back(scaled.uv[i]);
+    const geom2::PolygonSet set{{through, {}}};
+    EXPECT_EQ(fit.problem(set, 0.0, scale), trim::patternFitProblem(scaled, set, 0.0));
+  }
+  EXPECT_GT(fits, 20u);
+  EXPECT_GT(refusals, 20u);
+}
+
 TEST(CutPattern, EveryPatternOnARegularGridAtManyAnglesAndAnchors) {
   // An unjittered grid makes slivers in the chart's convex-hull fill, which must not be taken
   // for region faces: the region is decided by border parity.

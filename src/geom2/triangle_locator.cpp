@@ -151,4 +151,45 @@ std::optional<Location> TriangleLocator::locate(const Vec2& p, double tol) const
   return best;
 }
 
+bool TriangleLocator::containsScaled(const Vec2& p, double scale, double tol) const {
+  if (start_.empty() || !(scale > 0) || !std::isfinite(scale)) return false;
+  // The scaled triangulation's box is this one's times scale, exactly (rounding is monotone),
+  // so the reach is the one a locator on the scaled points computes.
+  const double reachDist = tol * std::hypot(box_.hi.x * scale - box_.lo.x * scale, box_.hi.y * scale - box_.lo.y * scale);
+  if (!(reachDist >= 0 && std::isfinite(reachDist))) return false;
+  // The cells, in unscaled coordinates, of p / scale +- the reach, widened by a margin far
+  // above rounding: every triangle within reach of p (scaled) is in one of them.
+  const Vec2 q = p / scale;
+  const double r = reachDist / scale + 1e-9 * (std::abs(q.x) + std::abs(q.y) + cell_.x + cell_.y);
+  const double fx0 = std::floor((q.x - r - box_.lo.x) / cell_.x);
+  const double fx1 = std::floor((q.x + r - box_.lo.x) / cell_.x);
+  const double fy0 = std::floor((q.y - r - box_.lo.y) / cell_.y);
+  const double fy1 = std::floor((q.y + r - box_.lo.y) / cell_.y);
+  if (!(fx1 >= 0 && fy1 >= 0 && fx0 <= nx_ && fy0 <= ny_)) return false;
+  const int x0 = int(std::max(fx0, 0.0)), x1 = int(std::min(fx1, double(nx_ - 1)));
+  const int y0 = int(std::max(fy0, 0.0)), y1 = int(std::min(fy1, double(ny_ - 1)));
+  // As locate: a triangle counts when p lies within the reach of it (depth >= -reach).
+  double bestDepth = -reachDist;
+  bool found = false;
+  for (int yy = y0; yy <= y1; ++yy)
+    for (int xx = x0; xx <= x1; ++xx) {
+      const std::size_t cell = std::size_t(yy) * nx_ + xx;
+      for (int i = start_[cell]; i < start_[cell + 1]; ++i) {
+        const auto& tri = triangles_[std::size_t(items_[std::size_t(i)])];
+        const Vec2 a = points_[tri[0]] * scale, b = points_[tri[1]] * scale, c = points_[tri[2]] * scale;
+        const double slack = -bestDepth;
+        if (p.x < std::min({a.x, b.x, c.x}) - slack || p.x > std::max({a.x, b.x, c.x}) + slack ||
+            p.y < std::min({a.y, b.y, c.y}) - slack || p.y > std::max({a.y, b.y, c.y}) + slack)
+          continue;
+        const auto [depth, bary] = depthAndCoordinates(p, {a, b, c}, bestDepth);
+        if (depth >= bestDepth && std::isfinite(depth) && std::isfinite(bary.x) && std::isfinite(bary.y) &&
+            std::isfinite(bary.z)) {
+          bestDepth = depth;
+          found = true;
+        }
+      }
+    }
+  return found;
+}
+
 }  // namespace jz::geom2

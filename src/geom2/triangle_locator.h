@@ -28,6 +28,14 @@ class TriangleLocator {
   /// fuzz_place_cut: a crossing point 4e-18 from its edge came out 2e-9 outside).
   [[nodiscard]] std::optional<Location> locate(const Vec2& p, double tol = 1e-9) const;
 
+  /// Whether locate would find a triangle for p in the triangulation with every point scaled
+  /// by scale (> 0) about the origin, without building a locator on the scaled points: the
+  /// triangles are tested in scaled coordinates as that one would, and the grid, unscaled, is
+  /// searched with a margin that rounding cannot cross. The same answer for a tolerance above
+  /// rounding (patternFitProblem asks with 1e-12); with none, a locator's own grid can miss a
+  /// triangle whose box ends on the cell border p lies on, which this one finds.
+  [[nodiscard]] bool containsScaled(const Vec2& p, double scale, double tol = 1e-9) const;
+
  private:
   const std::vector<Vec2>& points_;
   const std::vector<std::array<int, 3>>& triangles_;

@@ -89,8 +89,9 @@ class Chooser {
   }
 
   // The same chart scaled by f about the anchor (the chart origin): still an embedding, so
-  // only the fit and the figures over the pattern are measured again.
-  Candidate rescaled(const Candidate& c, double f, const std::string& method) const {
+  // only the fit (fit: c's chart's, asked at scale f) and the figures over the pattern are
+  // measured again.
+  Candidate rescaled(const Candidate& c, const trim::ChartFit& fit, double f, const std::string& method) const {
     const auto t0 = Clock::now();
     Candidate out;
     out.method = method;
@@ -98,7 +99,7 @@ class Chooser {
     out.scale = c.scale * f;
     out.chart = c.chart;
     for (Vec2& p : out.chart.uv) p *= f;
-    out.problem = trim::patternFitProblem(out.chart, *r_.pattern, r_.clearance);
+    out.problem = fit.problem(*r_.pattern, r_.clearance, f);
     if (out.problem.empty()) {
       out.distortion = param::patternDistortion(mesh_, out.chart, loops_, r_.centre);
       out.measured = true;
@@ -118,6 +119,9 @@ class Chooser {
   std::optional<Candidate> calibrated(const Candidate& c) const {
     if (!c.measured || !(c.distortion.areaRatio > 0) || c.distortion.foldedCovered > 0) return std::nullopt;
     const std::string method = c.method + ", calibrated to the pattern's area";
+    const auto t0 = Clock::now();
+    const trim::ChartFit fit(c.chart);
+    checkMs += msSince(t0);
     std::optional<Candidate> best;
     auto consider = [&](Candidate&& t) {
       if (allowed(t) && (!best || score(t) < score(*best))) best = std::move(t);
@@ -127,7 +131,7 @@ class Chooser {
     // Bounds of the bracket on log f: allowed below (ratio < 1) / not allowed or ratio > 1.
     double allowedLf = lr0 < 0 && allowed(c) ? 0.0 : std::nan(""), blockedLf = std::nan("");
     for (int step = 0; step < 6; ++step) {
-      Candidate t = rescaled(c, std::exp(lf1), method);
+      Candidate t = rescaled(c, fit, std::exp(lf1), method);
       if (!t.measured) {  // the pattern no longer fits the (smaller) chart: go back halfway
         blockedLf = lf1;
         break;
@@ -149,7 +153,7 @@ class Chooser {
     if (std::isfinite(blockedLf) && std::isfinite(allowedLf)) {
       for (int step = 0; step < 5; ++step) {
         const double mid = 0.5 * (allowedLf + blockedLf);
-        Candidate t = rescaled(c, std::exp(mid), method);
+        Candidate t = rescaled(c, fit, std::exp(mid), method);
         if (t.measured && allowed(t)) {
           allowedLf = mid;
           consider(std::move(t));

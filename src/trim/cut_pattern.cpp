@@ -90,15 +90,32 @@ class EdgeGrid {
 
 }  // namespace
 
+struct ChartFit::Impl {
+  const param::Chart& chart;
+  geom2::TriangleLocator locator;
+  std::vector<std::pair<int, int>> border;
+  geom2::Box2 chartBox;
+  explicit Impl(const param::Chart& c) : chart(c), locator(c.uv, c.triangles), border(c.borderEdges()) {
+    for (const Vec2& p : c.uv) chartBox.extend(p);
+  }
+};
+
+ChartFit::ChartFit(const param::Chart& chart) : impl_(std::make_unique<Impl>(chart)) {}
+ChartFit::~ChartFit() = default;
+
 std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,
                               double clearance) {
-  const geom2::TriangleLocator locator(chart.uv, chart.triangles);
-  const auto border = chart.borderEdges();
+  return ChartFit(chart).problem(pattern, clearance);
+}
+
+std::string ChartFit::problem(const geom2::PolygonSet& pattern, double clearance, double scale) const {
+  const param::Chart& chart = impl_->chart;
+  const auto& border = impl_->border;
   // A zero clearance still keeps the pattern off the border: touching it would split a
-  // border edge and the patch would no longer weld to its neighbours.
-  geom2::Box2 chartBox;
-  for (const Vec2& p : chart.uv) chartBox.extend(p);
-  clearance = std::max(clearance, 1e-9 * glm::length(chartBox.hi - chartBox.lo));
+  // border edge and the patch would no longer weld to its neighbours. (The scaled chart's box
+  // is this one's times scale, exactly: rounding is monotone.)
+  const geom2::Box2& box = impl_->chartBox;
+  clearance = std::max(clearance, 1e-9 * glm::length(box.hi * scale - box.lo * scale));
   std::ostringstream why;
   std::size_t outside = 0, crossing = 0, tooClose = 0;
   // The border edges near each pattern edge (its box padded by the clearance) from a grid:
@@ -106,7 +123,7 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
   // those of all pairs, in time proportional to the pattern and the border.
   std::vector<std::pair<Vec2, Vec2>> borderSegments;
   borderSegments.reserve(border.size());
-  for (const auto& [u, v] : border) borderSegments.emplace_back(chart.uv[u], chart.uv[v]);
+  for (const auto& [u, v] : border) borderSegments.emplace_back(chart.uv[u] * scale, chart.uv[v] * scale);
   const EdgeGrid borderGrid(borderSegments, 0.0);
   std::vector<std::size_t> seen(border.size(), std::size_t(-1));
   std::size_t edgeIndex = 0;
@@ -116,7 +133,7 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
       // A tolerance of round-off size: a vertex on an interior chart edge must not fall
       // between its two triangles (outside the chart, 1e-12 of its diagonal is still within
       // the clearance below, so nothing outside passes).
-      if (!locator.locate(a, 1e-12)) ++outside;
+      if (scale == 1 ? !impl_->locator.locate(a, 1e-12) : !impl_->locator.containsScaled(a, scale, 1e-12)) ++outside;
       const geom2::Box2 eb{glm::min(a, b), glm::max(a, b)};
       borderGrid.query(eb, clearance, [&](int e, const std::pair<Vec2, Vec2>& cd) {
         if (seen[std::size_t(e)] == edgeIndex) return;

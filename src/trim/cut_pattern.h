@@ -13,6 +13,7 @@
 //   3. CDT vertices that are region vertices stay the mesh's vertices (so the region's outer
 //      border welds back without cracks); new ones are placed by barycentric interpolation;
 //   4. triangles inside the pattern are dropped: each pattern loop becomes a boundary loop.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,24 @@ struct CutResult : CutStats {
 /// chart triangle, no pattern edge crossing the chart border, clearance kept.
 std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,
                               double clearance);
+
+/// patternFitProblem for one chart asked several times, also about the chart scaled about its
+/// origin (the chart policy's calibration tries a chart at several scales): the point locator
+/// and the border are built once. problem(pattern, clearance, scale) is patternFitProblem of
+/// the chart with every uv times scale, the same answer and message. The chart must outlive it
+/// and keep its uv and triangles.
+class ChartFit {
+ public:
+  explicit ChartFit(const param::Chart& chart);
+  ~ChartFit();
+  ChartFit(const ChartFit&) = delete;
+  ChartFit& operator=(const ChartFit&) = delete;
+  [[nodiscard]] std::string problem(const geom2::PolygonSet& pattern, double clearance, double scale = 1) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// What a cut changes, without changing anything: the faces to remove (chart faces the
 /// pattern touches or covers), the new vertices and faces (the CDT of the touched faces with
