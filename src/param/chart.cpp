@@ -15,16 +15,27 @@ Chart Chart::fromFaces(const surface::Mesh& mesh, const std::vector<surface::Fac
   c.triangles.reserve(faces.size());
   c.local.reserve(faces.size() / 2 + 16);  // a disk: about half as many vertices as faces
   c.vertices.reserve(faces.size() / 2 + 16);
+  // Local indices by first appearance through an open-addressing table (three lookups per
+  // face, most of them finding a vertex already numbered); local is filled once at the end.
+  std::size_t capacity = 64;
+  while (capacity < 2 * faces.size() + 8) capacity *= 2;
+  const std::size_t mask = capacity - 1;
+  std::vector<std::pair<surface::VertexId, int>> table(capacity, {surface::kInvalid, -1});
   for (surface::FaceId f : faces) {
     std::array<int, 3> t{};
     const auto fv = mesh.faceVertices(f);
     for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] = c.local.emplace(fv[k], int(c.vertices.size()));
-      if (inserted) c.vertices.push_back(fv[k]);
-      t[k] = it->second;
+      std::size_t i = std::size_t((std::uint64_t(std::uint32_t(fv[k])) * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+      while (table[i].first != surface::kInvalid && table[i].first != fv[k]) i = (i + 1) & mask;
+      if (table[i].first == surface::kInvalid) {
+        table[i] = {fv[k], int(c.vertices.size())};
+        c.vertices.push_back(fv[k]);
+      }
+      t[k] = table[i].second;
     }
     c.triangles.push_back(t);
   }
+  for (std::size_t v = 0; v < c.vertices.size(); ++v) c.local.emplace(c.vertices[v], int(v));
   c.positions.reserve(c.vertices.size());
   for (surface::VertexId v : c.vertices) c.positions.push_back(mesh.position(v));
   return c;

@@ -84,15 +84,18 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
     for (const Vec2& p : loop) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
     boxes.push_back(b);
   }
+  LoopBox all{Vec2(std::numeric_limits<double>::max()), Vec2(std::numeric_limits<double>::lowest())};
+  for (const LoopBox& b : boxes) all.lo = glm::min(all.lo, b.lo), all.hi = glm::max(all.hi, b.hi);
   d.minScale = std::numeric_limits<double>::infinity();
   std::vector<Vec2> poly, tmp;
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
     const auto& t = chart.triangles[i];
     std::array<Vec2, 3> c{chart.uv[t[0]], chart.uv[t[1]], chart.uv[t[2]]};
+    const Vec2 lo = glm::min(glm::min(c[0], c[1]), c[2]), hi = glm::max(glm::max(c[0], c[1]), c[2]);
+    if (all.hi.x < lo.x || all.lo.x > hi.x || all.hi.y < lo.y || all.lo.y > hi.y) continue;  // no loop near
     const double chartArea = 0.5 * cross2(c[1] - c[0], c[2] - c[0]);
     if (!(std::abs(chartArea) > 0)) continue;  // a chart triangle of no area covers nothing
     const std::array<Vec2, 3> ccw = chartArea > 0 ? c : std::array<Vec2, 3>{c[0], c[2], c[1]};
-    const Vec2 lo = glm::min(glm::min(c[0], c[1]), c[2]), hi = glm::max(glm::max(c[0], c[1]), c[2]);
     double covered = 0;
     double faceReach = 0;
     std::array<Vec3, 3> p3{};
