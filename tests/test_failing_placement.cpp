@@ -2,6 +2,8 @@
 // growth step whose region is the one charted last is not charted again (the same region is
 // refused the same way), but the growth goes on, so the refusal names the same cause and the
 // same k as charting every step would, and a placement that needs a larger region is still cut.
+// Growth stops before a region past PlaceOptions::growFaceBudget faces (scene/growth_cap.h),
+// for the Euclidean and the geodesic circle; the refusal says which k to set, and that k cuts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +24,17 @@ scene::Placement placement(const char* pattern, double scale, double rotationDeg
   p.scale = scale;
   p.rotationDeg = rotationDeg;
   return p;
+}
+
+std::string refusal(const surface::Mesh& mesh, const scene::Placement& p, const scene::SurfaceAnchor& a,
+                    const scene::PlaceOptions& o) {
+  try {
+    scene::placePattern(mesh, p, a, o);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::PatternDoesNotFit) << e.what();
+    return e.what();
+  }
+  return "cut";
 }
 
 std::vector<surface::FaceId> grown(const surface::Mesh& mesh, surface::FaceId seed, const Vec3& centre, double r) {
@@ -69,4 +82,47 @@ TEST(FailingPlacement, APlacementThatNeedsALargerRegionIsStillCut) {
   const double removed = r.cut.removedArea / r.report.patternArea;
   EXPECT_GE(removed, 0.67);
   EXPECT_LE(removed, 1.5);
+}
+
+TEST(FailingPlacement, GrowthStopsBeforeARegionPastTheFaceBudgetAndTheKItNamesCuts) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  const scene::SurfaceAnchor anchor{371, Vec3(0.85108571243472397, 0.13607211248017848, 0.012842175085097551)};
+  scene::Placement p = placement("sawtooth", 0.046961500586341527, 308.33851120434701);
+  const scene::PlaceResult free = scene::placePattern(cow, p, anchor);
+  ASSERT_DOUBLE_EQ(free.report.k, 3.375);
+  // A budget the region of k = 2.25 stays within but whose next region (about 2.25 times its
+  // faces) is past: growth stops at 2.25, where no chart keeps the guarantee.
+  const Vec3 centre = cow.pointAt(anchor.face, anchor.bary);
+  const std::size_t at2 = grown(cow, anchor.face, centre, 2.25 * free.report.patternRadius).size();
+  scene::PlaceOptions o;
+  o.growFaceBudget = std::size_t(2.25 * double(at2)) - 1;
+  const std::string why = refusal(cow, p, anchor, o);
+  EXPECT_NE(why.find("even at k = 2.25:"), std::string::npos) << why;
+  EXPECT_NE(why.find("the next region (region.k = 3.375, about"), std::string::npos) << why;
+  EXPECT_NE(why.find("bound of " + std::to_string(o.growFaceBudget) + " faces: set region.k = 3.375"),
+            std::string::npos) << why;
+  // The k it names: the first region is charted whatever its size, the same cut as growing to it.
+  p.region.k = 3.375;
+  o.growFaceBudget = 1;
+  const scene::PlaceResult asked = scene::placePattern(cow, p, anchor, o);
+  EXPECT_DOUBLE_EQ(asked.report.k, 3.375);
+  EXPECT_EQ(asked.report.chartMethod, free.report.chartMethod);
+  EXPECT_DOUBLE_EQ(asked.cut.removedArea, free.cut.removedArea);
+}
+
+TEST(FailingPlacement, AGeodesicCircleStopsGrowingAtTheFaceBudgetToo) {
+  // On the cow, a geodesic crescent cut at k = 2.25 (its region at 1.5 does not hold it).
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  const scene::SurfaceAnchor anchor{1638, Vec3(0.11891588452272117, 0.13118473929353058, 0.74989937618374825)};
+  scene::Placement p = placement("crescent", 0.18325809140990074, 270.71677275002003);
+  p.region.distance = scene::RegionDistance::Geodesic;
+  const scene::PlaceResult free = scene::placePattern(cow, p, anchor);
+  ASSERT_DOUBLE_EQ(free.report.k, 2.25);
+  scene::PlaceOptions o;
+  o.growFaceBudget = 1;  // no region may grow
+  const std::string why = refusal(cow, p, anchor, o);
+  EXPECT_NE(why.find("geodesic region even at k = 1.5:"), std::string::npos) << why;
+  EXPECT_NE(why.find("set region.k = 2.25 to chart it"), std::string::npos) << why;
+  p.region.k = 2.25;
+  EXPECT_DOUBLE_EQ(scene::placePattern(cow, p, anchor, o).report.k, 2.25);
 }

@@ -171,12 +171,18 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, double diag, const Val
     return options.curveDistance ? options.curveDistance(surface::curvePositions(curve)) : surface::FaceDistanceFn{};
   });
   GrowthCap cap(mesh, options);
+  std::size_t lastFaces = 0;
   for (int step = 0; step <= options.maxGrowSteps; ++step, width *= 1.25) {
+    if (step > 0 && cap.overBudget(lastFaces, 1.25)) {
+      lastProblem += "; " + cap.budgetWhy(lastFaces, 1.25, "region.width = " + formatNumber(width));
+      break;
+    }
     surface::Region region = timed(options, &StageTimes::region, [&] {
       surface::StripRegion strip = surface::growStripRegion(mesh, curve, width, dist, &visited, field);
       surface::fillRegionHoles(mesh, strip.region, std::max<std::size_t>(8, strip.region.faces.size() / 8), &visited);
       return std::move(strip.region);
     });
+    lastFaces = region.faces.size();
     if (step > 0 && cap.exceeded(region)) {
       lastProblem += "; " + GrowthCap::why();
       break;
@@ -295,6 +301,10 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, double diag, 
   std::size_t lastFaces = 0;
   GrowthCap cap(mesh, options);
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
+    if (step > 0 && cap.overBudget(lastFaces, 1.5 * 1.5)) {
+      lastProblem += "; " + cap.budgetWhy(lastFaces, 1.5 * 1.5, "region.k = " + formatNumber(k));
+      break;
+    }
     const double radius = k * result.report.patternRadius;
     surface::Region region = timed(options, &StageTimes::region, [&] {
       surface::Region r = surface::growRegionByDistance(mesh, centre, radius, surface::RegionDistance::Geodesic, &visited);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+
 namespace jz::scene {
 
 bool GrowthCap::exceeded(const surface::Region& region) {
@@ -17,6 +18,16 @@ bool GrowthCap::exceeded(const surface::Region& region) {
 std::string GrowthCap::why() {
   return "a larger region would cover more than " + std::to_string(int(std::lround(100 * kMaxGrownShare))) +
          "% of the model: scale the pattern down";
+}
+
+bool GrowthCap::overBudget(std::size_t lastFaces, double areaGrowth) const {
+  return double(lastFaces) * areaGrowth > double(faceBudget_);
+}
+
+std::string GrowthCap::budgetWhy(std::size_t lastFaces, double areaGrowth, const std::string& setting) const {
+  return "the next region (" + setting + ", about " + std::to_string(std::llround(double(lastFaces) * areaGrowth)) +
+         " faces) is past automatic growth's bound of " + std::to_string(faceBudget_) + " faces: set " + setting +
+         " to chart it, or scale the pattern down";
 }
 
 }  // namespace jz::scene

@@ -1,6 +1,7 @@
 #pragma once
 // How far a region may grow so that a pattern fits (§4.1's k grown by 1.5x, a strip widened):
-// not past a share of the model's surface, for every region kind alike.
+// not past a share of the model's surface, and not past PlaceOptions::growFaceBudget faces,
+// for every region kind alike.
 #include <string>
 
 #include "scene/place_pattern.h"
@@ -12,7 +13,8 @@ class GrowthCap {
  public:
   /// The model's area is options.modelArea, or summed from the mesh the first time a grown
   /// region is measured (O(mesh), once).
-  GrowthCap(const surface::Mesh& mesh, const PlaceOptions& options) : mesh_(mesh), modelArea_(options.modelArea) {}
+  GrowthCap(const surface::Mesh& mesh, const PlaceOptions& options)
+      : mesh_(mesh), modelArea_(options.modelArea), faceBudget_(options.growFaceBudget) {}
 
   /// True when `region` covers more than kMaxGrownShare of the model: growth stops there.
   [[nodiscard]] bool exceeded(const surface::Region& region);
@@ -20,9 +22,19 @@ class GrowthCap {
   /// What the refusal appends to the last region's problem.
   [[nodiscard]] static std::string why();
 
+  /// The work bound, before a region is grown: its faces come about with its area, so the
+  /// next region of a region of lastFaces faces grown by `areaGrowth` (1.5^2 for a circle's
+  /// k, 1.25 for a strip's width) has about lastFaces * areaGrowth. True when that is over the
+  /// budget: growth stops, and budgetWhy() says what to set instead.
+  [[nodiscard]] bool overBudget(std::size_t lastFaces, double areaGrowth) const;
+  /// What the refusal appends then; setting names the next region as the user would ask for
+  /// it ("region.k = 2.25").
+  [[nodiscard]] std::string budgetWhy(std::size_t lastFaces, double areaGrowth, const std::string& setting) const;
+
  private:
   const surface::Mesh& mesh_;
   double modelArea_;
+  std::size_t faceBudget_;
 };
 
 }  // namespace jz::scene

@@ -179,8 +179,8 @@ void layOutCirclePattern(const Placement& p, const pattern::PatternInput& input,
 
 // The paper's circle (§4.1) grown until a chart of it keeps the guarantee
 // (scene/chart_policy.h): region k = p.region.k pattern radii, then 1.5 times larger per
-// step while the pattern does not fit, the chart comes closer to the guarantee and the
-// region stays under kMaxGrownShare of the model.
+// step while the pattern does not fit, the chart comes closer to the guarantee, the
+// region stays under kMaxGrownShare of the model and the next one within the face budget.
 class CircleGrowth {
  public:
   CircleGrowth(const surface::Mesh& mesh, const Placement& p, const SurfaceAnchor& anchor, const Vec3& centre,
@@ -210,8 +210,13 @@ class CircleGrowth {
     triedK_ = k;
     for (int step = 0; step <= options_.maxGrowSteps; ++step, k *= 1.5) {
       if (!fitsInModel(k)) break;
+      if (step > 0 && cap_.overBudget(lastFaces_, 1.5 * 1.5)) {
+        lastProblem_ += "; " + cap_.budgetWhy(lastFaces_, 1.5 * 1.5, "region.k = " + formatNumber(k));
+        break;
+      }
       std::optional<Grown> grown = grow(step, k);
       if (!grown) break;
+      lastFaces_ = grown->region.faces.size();
       if (!enoughSurface(grown->region)) continue;
       // Growth only adds faces: a region equal to the one charted last is charted the same
       // way (deterministic) and refused the same way, so its choice is the last one again.
@@ -361,6 +366,7 @@ class CircleGrowth {
   double lastRegionExcess_ = std::numeric_limits<double>::infinity();
   double lastExcess_ = std::numeric_limits<double>::infinity();
   double triedK_ = 0;
+  std::size_t lastFaces_ = 0;  // of the last region grown
   int stalledSteps_ = 0;  // growth steps in a row that did not come closer
 };
 

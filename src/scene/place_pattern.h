@@ -48,9 +48,20 @@ class PatternCache {
   std::map<std::string, Entry> entries_;
 };
 
+/// Default of PlaceOptions::growFaceBudget. Each face of a region costs every chart tried
+/// on it (LSCM, Tutte + ARAP, their checks), and a region grows by the square of its radius:
+/// growing a large region to find that no chart keeps the guarantee made a refusal cost
+/// most of a second, and growth from regions this large almost never finds a chart that
+/// does (docs/failure_cost.md).
+inline constexpr std::size_t kGrowFaceBudget = 8000;
+
 struct PlaceOptions {
   Vec3 up{0, 1, 0};        // world direction that is "up" for the pattern (screen up)
   int maxGrowSteps = 3;    // how often the region may grow by 1.5x if the pattern overflows
+  /// Automatic growth's work bound (scene/growth_cap.h): a region is grown only while the
+  /// next one would have at most this many faces. The first region is charted whatever its
+  /// size (a larger region.k or strip width asks for a larger one directly).
+  std::size_t growFaceBudget = kGrowFaceBudget;
   /// Optional per-face distance (e.g. from the GPU kernel); default is the CPU twin.
   surface::FaceDistanceFn distance;
   /// Optional per-face distance from a strip's curve (polyline through the located samples),
