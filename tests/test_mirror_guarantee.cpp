@@ -2,7 +2,8 @@
 // every cut keeps: on a flat sheet the original's layout, a circle, is reflected onto the
 // partner's side; declared with its own area, the image is used and the partner's figures are
 // the image's; declared with a quarter of it (so the hole would be four times the pattern's
-// area) the image is refused and the partner keeps its own layout, saying why.
+// area) the image is refused and the partner keeps its own layout, saying why; so is an image
+// off the partner's surface or whose loop crosses itself there (the model not symmetric enough).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,4 +105,46 @@ TEST(MirrorGuarantee, AnImageReachingFartherThanTheCircleAllowsIsRefused) {
   scene::useMirrorImage(s.mesh, circleLayout(s, kCircleArea), Vec3(0), Vec3(1, 0, 0), s.at, Vec3(0, 1, 0), false,
                         scene::ChartLimits{}, strip, visited);
   EXPECT_TRUE(strip.report.note.empty()) << strip.report.note;
+}
+
+// Where the model is not symmetric enough for the image (scene/mirror_layout.h): its points
+// farther than half the pattern's radius off the partner's surface, or a loop that crosses
+// itself there, the partner keeps its own layout and its note says why.
+TEST(MirrorGuarantee, AnImageOffThePartnersSurfaceIsNotUsed) {
+  const Sheet s = sheet();
+  auto lifted = [&](double dz) {
+    scene::SurfaceLayout layout = circleLayout(s, kCircleArea);
+    for (auto& poly : layout.polygons)
+      for (Vec3& p : poly.front()) p.z += dz;
+    return layout;
+  };
+  std::vector<surface::FaceId> visited;
+  // 0.4 above the sheet (0.8 pattern radii): its own layout.
+  scene::PreparedPlacement far = ownLayout(s);
+  const double ownArea = geom2::area(far.patternInChart);
+  scene::useMirrorImage(s.mesh, lifted(0.4), Vec3(0), Vec3(1, 0, 0), s.at, Vec3(0, 1, 0), true, scene::ChartLimits{},
+                        far, visited);
+  EXPECT_NE(far.report.note.find("laid out in its own region"), std::string::npos) << far.report.note;
+  EXPECT_NE(far.report.note.find("off the surface"), std::string::npos) << far.report.note;
+  EXPECT_NEAR(geom2::area(far.patternInChart), ownArea, 1e-12);
+  // 0.2 above it (0.4 pattern radii, within the half radius allowed): the image, pressed on.
+  scene::PreparedPlacement near = ownLayout(s);
+  scene::useMirrorImage(s.mesh, lifted(0.2), Vec3(0), Vec3(1, 0, 0), s.at, Vec3(0, 1, 0), true, scene::ChartLimits{},
+                        near, visited);
+  EXPECT_TRUE(near.report.note.empty()) << near.report.note;
+  EXPECT_NEAR(geom2::area(near.patternInChart), kCircleArea, 1e-6);
+}
+
+TEST(MirrorGuarantee, AnImageWhoseLoopCrossesItselfIsNotUsed) {
+  const Sheet s = sheet();
+  scene::SurfaceLayout layout = circleLayout(s, kCircleArea);
+  std::vector<Vec3>& loop = layout.polygons.front().front();
+  std::swap(loop[10], loop[60]);  // the loop now runs across itself
+  scene::PreparedPlacement prep = ownLayout(s);
+  const double ownArea = geom2::area(prep.patternInChart);
+  std::vector<surface::FaceId> visited;
+  scene::useMirrorImage(s.mesh, layout, Vec3(0), Vec3(1, 0, 0), s.at, Vec3(0, 1, 0), true, scene::ChartLimits{},
+                        prep, visited);
+  EXPECT_NE(prep.report.note.find("crosses itself"), std::string::npos) << prep.report.note;
+  EXPECT_NEAR(geom2::area(prep.patternInChart), ownArea, 1e-12);
 }
