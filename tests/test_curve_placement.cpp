@@ -359,3 +359,37 @@ TEST(SceneRegions, RegionKeysRoundTripAndErrorsNameTheKeyPath) {
   EXPECT_NE(sceneError(R"({"mode": "spiral"})").find("placements[0].region.mode"), std::string::npos);
   EXPECT_NE(sceneError(R"({"distance": "manhattan"})").find("placements[0].region.distance"), std::string::npos);
 }
+
+// A strip too narrow for its bars is widened (x1.25 per step) while the next strip stays within
+// automatic growth's face budget (scene/growth_cap.h); past it the refusal names the width to
+// set, and setting the widths it names reaches the strip automatic widening cuts.
+TEST(CurvePlacement, AStripIsWidenedWithinTheFaceBudgetAndTheWidthItNamesIsCharted) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  scene::Scene doc;
+  scene::Placement p = stripPlacement("crescent-bars", cowBack(cow), 0.05);
+  p.params = {{"count", 7}, {"d_s", 0.05}, {"l_s", 0.07}, {"l_w", 0.012}, {"camber", 0.25}};
+  doc.placements.push_back(p);
+  scene::resolveSurfaceCurves(cow, doc);
+  const scene::SurfaceAnchor at = *p.anchor.surface;
+  const scene::PreparedPlacement widened = scene::preparePlacement(cow, doc.placements[0], at);
+  ASSERT_EQ(widened.report.note, "strip widened to 0.078125 so that the pattern fits");
+  scene::PlaceOptions o;
+  o.growFaceBudget = 1;  // no strip may be widened
+  std::vector<std::string> named;
+  for (int tries = 0; tries < 4; ++tries) {
+    try {
+      const scene::PreparedPlacement asked = scene::preparePlacement(cow, doc.placements[0], at, o);
+      EXPECT_EQ(asked.patternInChart.size(), widened.patternInChart.size());
+      EXPECT_EQ(asked.report.regionFaces, widened.report.regionFaces);
+      break;
+    } catch (const Error& e) {
+      const std::string why = e.what(), key = "set region.width = ";
+      const auto pos = why.find(key);
+      ASSERT_NE(pos, std::string::npos) << why;
+      const auto from = pos + key.size();
+      named.push_back(why.substr(from, why.find(' ', from) - from));
+      doc.placements[0].region.width = std::stod(named.back());
+    }
+  }
+  EXPECT_EQ(named, (std::vector<std::string>{"0.0625", "0.078125"}));
+}
