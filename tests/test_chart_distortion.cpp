@@ -6,7 +6,11 @@
 
 #include <cmath>
 
+#include "param/arap.h"
+#include "param/chart_frame.h"
 #include "param/distortion.h"
+#include "param/embedding_problem.h"
+#include "param/lscm.h"
 #include "surface/primitives.h"
 #include "mapped_chart.h"
 
@@ -97,3 +101,44 @@ TEST(ChartDistortion, FoldedFacesUnderThePatternAreCounted) {
   EXPECT_EQ(d.foldedCovered, chart.flippedCount());
   EXPECT_LE(d.minScale, 0);
 }
+
+// A chart keeps its vertices' positions (Chart::fromFaces) and the per-face loops read them; a
+// chart built by hand, without them, asks the mesh: both give the same bits.
+TEST(ChartDistortion, TheChartsOwnPositionsGiveWhatTheMeshGives) {
+  const surface::Mesh sphere = surface::makeIcosphere(3);
+  std::vector<surface::FaceId> cap;
+  for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
+    const auto p = sphere.facePositions(surface::FaceId(f));
+    if ((p[0] + p[1] + p[2]).z / 3.0 > 0.2) cap.push_back(surface::FaceId(f));
+  }
+  param::Chart with = param::computeLscm(sphere, cap);
+  ASSERT_EQ(with.positions.size(), with.vertices.size());
+  for (std::size_t i = 0; i < with.faces.size(); ++i) {
+    const auto a = with.facePositions(sphere, i), b = sphere.facePositions(with.faces[i]);
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(a[std::size_t(k)], b[std::size_t(k)]);
+    ASSERT_EQ(with.faceArea(sphere, i), sphere.faceArea(with.faces[i]));
+  }
+  param::Chart without = with;
+  without.positions.clear();
+  param::ChartFrameOptions frame;
+  frame.scaleRadius = 0.3;  // the scale over the faces near the anchor: every face's position read
+  param::normalizeChart(sphere, with, param::ChartAnchor{0, Vec3(1.0 / 3)}, frame);
+  param::normalizeChart(sphere, without, param::ChartAnchor{0, Vec3(1.0 / 3)}, frame);
+  ASSERT_EQ(with.uv, without.uv);
+  EXPECT_EQ(param::arapEnergy(sphere, with), param::arapEnergy(sphere, without));
+  EXPECT_EQ(param::embeddingProblem(sphere, with, 2.0), param::embeddingProblem(sphere, without, 2.0));
+  std::vector<Vec2> loop;
+  for (int i = 0; i < 40; ++i) loop.push_back(0.3 * Vec2(std::cos(0.05 + i * kPi / 20), std::sin(0.05 + i * kPi / 20)));
+  const Vec3 anchor = sphere.pointAt(with.faces[0], Vec3(1.0 / 3));
+  const auto d1 = param::patternDistortion(sphere, with, {loop}, anchor);
+  const auto d2 = param::patternDistortion(sphere, without, {loop}, anchor);
+  EXPECT_GT(d1.coveredFaces, 10u);
+  EXPECT_EQ(d1.holeArea, d2.holeArea);
+  EXPECT_EQ(d1.reach, d2.reach);
+  EXPECT_EQ(d1.maxScale, d2.maxScale);
+  EXPECT_EQ(d1.minScale, d2.minScale);
+  param::refineArap(sphere, with);
+  param::refineArap(sphere, without);
+  EXPECT_EQ(with.uv, without.uv);
+}
+

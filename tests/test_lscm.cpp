@@ -338,6 +338,27 @@ TEST(ChartChecks, BranchVerticesAgreeWithTheAngleSum) {
     ASSERT_EQ(angleSumBranches(flat, ambiguous), 1u);
     EXPECT_EQ(flat.branchVertices(), 1u);
   }
+  // Fans of many corners near a quarter turn each (each grows the running direction by about
+  // sqrt(2)), turning 30 to 80 times: the direction is rescaled along the way and the count
+  // stays the angle sum's; and as many corners closing exactly one turn count nothing.
+  for (int n : {300, 600, 1200}) {
+    const double corner = 0.24 * kPi;
+    for (const double total : {n * corner, 2 * kPi}) {
+      param::Chart fan;
+      fan.uv.push_back(Vec2(0));
+      const bool closed = total == 2 * kPi;
+      const int ring = closed ? n : n + 1;
+      for (int i = 0; i < ring; ++i)
+        fan.uv.push_back(Vec2(std::cos(i * total / n), std::sin(i * total / n)) * uniform(0.5, 2.0));
+      for (int i = 0; i < n; ++i) fan.triangles.push_back({0, 1 + i, 1 + (i + 1) % ring});
+      fan.vertices.resize(fan.uv.size());
+      bool ambiguous = false;
+      const std::size_t expected = angleSumBranches(fan, ambiguous);
+      ASSERT_FALSE(ambiguous);
+      EXPECT_EQ(expected, closed ? 0u : 1u);
+      EXPECT_EQ(fan.branchVertices(), expected) << n << " corners, " << total / (2 * kPi) << " turns";
+    }
+  }
   // The cases that matter were there: charts with branch points, fans of more than two turns.
   EXPECT_GT(checked, 400);
   EXPECT_GT(withBranches, 50);
