@@ -4,26 +4,37 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <cstdint>
 
 #include "core/error.h"
 
 namespace jz::param {
 
 std::vector<std::vector<int>> borderLoops(const Chart& chart) {
-  const long long n = static_cast<long long>(chart.vertices.size());
-  std::unordered_map<long long, int> uses;
-  uses.reserve(chart.triangles.size() * 3);
-  auto key = [n](int a, int b) { return static_cast<long long>(std::min(a, b)) * n + std::max(a, b); };
+  // Uses of each undirected edge in an open-addressing table (as Chart::borderEdges).
+  std::size_t capacity = 64;
+  while (capacity < 4 * chart.triangles.size()) capacity *= 2;
+  const std::size_t mask = capacity - 1;
+  constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
+  std::vector<std::uint64_t> keys(capacity, kEmpty);
+  std::vector<std::uint32_t> counts(capacity, 0);
+  auto slot = [&](int a, int b) {
+    const std::uint64_t key = (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
+    std::size_t i = std::size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+    while (keys[i] != kEmpty && keys[i] != key) i = (i + 1) & mask;
+    keys[i] = key;
+    return i;
+  };
   for (const auto& t : chart.triangles)
-    for (int k = 0; k < 3; ++k) ++uses[key(t[k], t[(k + 1) % 3])];
+    for (int k = 0; k < 3; ++k) ++counts[slot(t[k], t[(k + 1) % 3])];
+  auto uses = [&](int a, int b) { return counts[slot(a, b)]; };
   // A border edge a->b keeps the direction it has in its triangle: the interior is on its left.
   std::vector<int> next(chart.vertices.size(), -1);
   std::vector<int> starts;
   for (const auto& t : chart.triangles)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      if (uses[key(a, b)] != 1) continue;
+      if (uses(a, b) != 1) continue;
       next[a] = b;
       starts.push_back(a);
     }
