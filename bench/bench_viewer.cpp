@@ -10,7 +10,8 @@
 //   offscreen the offscreen renderer drawing the same sphere (the same mesh pass), same run;
 //   cut       the cut on release for a circular pattern on the 75k-face bunny
 //             (JZ_SHARED_MESHES/cgal_bunny00.obj when present), against scene::recompute of
-//             the same document in the same run.
+//             the same document in the same run; and the release of a placement that cannot
+//             be cut (bench_failures' first): how long until the status line says why.
 // The viewer runs as `xvfb-run -a jianzhi view ... --replay ... --frame-times ...` on lavapipe;
 // while a pattern is dragged the model is drawn once into a cached frame, each frame copies it
 // and draws the stencil preview over it (computed on a worker thread; previews_per_frame says
@@ -31,6 +32,7 @@
 #include "app/edit_session.h"
 #include "app/face_locator.h"
 #include "bench_meshes.h"
+#include "bench_scenes.h"
 #include "io/mesh_io.h"
 #include "io/png.h"
 #include "io/scene_json.h"
@@ -318,6 +320,33 @@ void BM_ViewerCutOnReleaseBunny(benchmark::State& state) {
   state.counters["faces"] = double(c->session->base().faceCount());
 }
 BENCHMARK(BM_ViewerCutOnReleaseBunny)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Release of a placement that cannot be cut (bench_failures' first, the same seed): the edit
+// the viewer's frame waits on before its status line names why.
+void BM_ViewerRefusalOnReleaseBunny(benchmark::State& state) {
+  BunnyCase* c = bunny();
+  if (!c) return state.SkipWithError("cgal_bunny00.obj not found under ../shared/meshes");
+  static const scene::Scene failing = [&] {
+    scene::Scene s;
+    std::vector<scene::SurfaceAnchor> anchors;
+    std::mt19937 rng(13);
+    bench::failingPlacements(c->session->base(), 1, rng, s, anchors);
+    s.placements[0].anchor.surface = anchors[0];
+    scene::Scene doc = c->withPattern;
+    doc.placements = s.placements;
+    return doc;
+  }();
+  for (auto _ : state) {
+    c->session->commit(failing, "bench");
+    state.PauseTiming();
+    if (c->session->states()[0].cut) state.SkipWithError("the failing placement was cut");
+    if (c->session->message().find("does not fit") == std::string::npos)
+      state.SkipWithError(("the status line does not say why: " + c->session->message()).c_str());
+    c->session->undo();
+    state.ResumeTiming();
+  }
+}
+BENCHMARK(BM_ViewerRefusalOnReleaseBunny)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // Baseline: the from-scratch recompute of the same document.
 void BM_RecomputeBunny(benchmark::State& state) {

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "io/mesh_io.h"
+#include "scene/engine.h"
 #include "scene/place_pattern.h"
 #include "surface/region.h"
 #include "test_support.h"
@@ -125,4 +126,29 @@ TEST(FailingPlacement, AGeodesicCircleStopsGrowingAtTheFaceBudgetToo) {
   EXPECT_NE(why.find("set region.k = 2.25 to chart it"), std::string::npos) << why;
   p.region.k = 2.25;
   EXPECT_DOUBLE_EQ(scene::placePattern(cow, p, anchor, o).report.k, 2.25);
+}
+
+// The engine says whether a placement it could not cut had its pattern laid out first
+// (PlacementStatus::laidOut): not for one refused while it was prepared (a pattern larger than
+// the model), nor for an anchor that lies in an earlier placement's hole; a cut one was.
+TEST(FailingPlacement, TheEngineSaysWhetherAFailureCameBeforeTheLayout) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  const scene::SurfaceAnchor anchor{371, Vec3(0.85108571243472397, 0.13607211248017848, 0.012842175085097551)};
+  const scene::SurfaceAnchor elsewhere{1638, Vec3(1.0 / 3)};
+  scene::Scene doc;
+  doc.placements = {placement("circle", 0.03, 0), placement("circle", 0.01, 0), placement("circle", 50, 0)};
+  scene::EngineOptions eo;
+  eo.keepGoing = true;
+  scene::Engine engine(cow, eo);
+  engine.update(doc, {anchor, anchor, elsewhere});
+  const auto& st = engine.status();
+  ASSERT_EQ(st.size(), 3u);
+  EXPECT_TRUE(st[0].cut);
+  EXPECT_TRUE(st[0].laidOut);
+  EXPECT_FALSE(st[1].cut);
+  EXPECT_NE(st[1].error().find("hole"), std::string::npos) << st[1].error();
+  EXPECT_FALSE(st[1].laidOut);
+  EXPECT_FALSE(st[2].cut);
+  EXPECT_EQ(st[2].errorCode(), ErrorCode::PatternDoesNotFit) << st[2].error();
+  EXPECT_FALSE(st[2].laidOut);
 }

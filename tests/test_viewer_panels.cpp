@@ -525,6 +525,12 @@ TEST(ViewerPanels, ADraggedPlacementIsAPreviewNotAFailure) {
   EXPECT_NE(s.message().find(s.states()[1].message), std::string::npos) << "the status line has the whole reason";
   rows = app::placementRows(*d.ctx);
   EXPECT_EQ(rows[1].label, "1  circular  [not cut]");
+  // It was refused before its pattern was laid out (too large for the model): the session
+  // knows, so its failed overlay does not lay it out again (a circle: nothing drawn), while
+  // the placement that is cut was laid out.
+  EXPECT_FALSE(s.states()[1].laidOut);
+  EXPECT_TRUE(s.states()[0].laidOut);
+  EXPECT_TRUE(s.failedOverlay().soup.triangles.empty());
 }
 
 // The status line is shown whole: wrapped at spaces (a word too long at letters), and when it

@@ -228,6 +228,8 @@ void EditSession::applyCuts(const CutInputs& in) {
       s.partnerReport = st[k].partnerReport;
       s.plane = st[k].plane;
       s.partnerAnchor = st[k].partnerAnchor;
+      s.laidOut = st[k].laidOut;
+      s.partnerLaidOut = st[k].partnerLaidOut;
     }
   } catch (const Error& e) {
     // An engine that stops at the first failure: add the placements one at a time, keeping
@@ -311,12 +313,33 @@ scene::Placement EditSession::withSamples(const scene::Placement& p) {
 
 void EditSession::rebuildFailedOverlay() {
   failed_ = {};
+  // A drawn region whose pattern cannot be laid out: the surface along what was drawn is
+  // marked instead (the status bar says why).
+  auto markStroke = [&](const scene::Placement& q) {
+    PatternOverlay o;
+    const double half = q.region.mode == scene::RegionMode::Strip && q.region.width > 0 ? q.region.width / 2
+                                                                                        : 0.005 * modelDiagonal_;
+    o.soup = makeStrokeMarker(engine().live(), liveLocator(), q.region.samples, half);
+    o.faceOfTriangle.assign(o.soup.triangles.size(), surface::FaceId(-1));
+    append(failed_, o);
+  };
+  auto drawnRegion = [](const scene::Placement& q) {
+    return q.region.mode != scene::RegionMode::Circle && !q.region.samples.empty();
+  };
   for (std::size_t i = 0; i < doc_.placements.size() && i < states_.size(); ++i) {
     if (states_[i].cut || states_[i].hidden || (gesture_ && *gesture_ == i)) continue;
     const scene::SurfaceAnchor a = anchorOf(i);
     if (a.face < 0) continue;
     try {
-      for (const auto& [q, qa] : cutsOf(withSamples(frame_.placements[i]), a)) {
+      const auto cuts = cutsOf(withSamples(frame_.placements[i]), a);
+      for (std::size_t c = 0; c < cuts.size(); ++c) {
+        const auto& [q, qa] = cuts[c];
+        // The engine could not lay it out on this mesh: neither can the overlay (it would
+        // only pay the same refusal again).
+        if (!(c == 0 ? states_[i].laidOut : states_[i].partnerLaidOut)) {
+          if (drawnRegion(q)) markStroke(q);
+          continue;
+        }
         const auto la = liveAnchor(engine().base(), engine().live(), liveLocator(), qa);
         if (!la) continue;
         try {
@@ -324,18 +347,10 @@ void EditSession::rebuildFailedOverlay() {
           append(failed_, makePatternOverlay(engine().live(), prep));
         } catch (const Error& e) {
           if (!e.isUserError()) throw;
-          if (q.region.mode != scene::RegionMode::Circle && !q.region.samples.empty()) {
-            // A drawn region whose pattern cannot be laid out: the surface along what was
-            // drawn is marked instead (the status bar says why).
-            PatternOverlay o;
-            const double half = q.region.mode == scene::RegionMode::Strip && q.region.width > 0 ? q.region.width / 2
-                                                                                : 0.005 * modelDiagonal_;
-            o.soup = makeStrokeMarker(engine().live(), liveLocator(), q.region.samples, half);
-            o.faceOfTriangle.assign(o.soup.triangles.size(), surface::FaceId(-1));
-            append(failed_, o);
-          } else {
+          if (drawnRegion(q))
+            markStroke(q);
+          else
             log::info("placement ", i, ": no marker drawn: ", e.what());  // the status bar says why
-          }
         }
       }
     } catch (const Error& e) {

@@ -33,6 +33,9 @@ struct PlacementState {
   /// A mirrored entry (scene/mirror.h): its plane and its partner's anchor on the base mesh.
   std::optional<scene::MirrorPlane> plane;
   std::optional<scene::SurfaceAnchor> partnerAnchor;
+  /// Its pattern (its partner's) was laid out before the cut failed (DocumentPlacementStatus):
+  /// when not, the failed overlay does not lay it out again only to fail the same way.
+  bool laidOut = true, partnerLaidOut = true;
 };
 
 /// Readouts of one placement's chart (paper §5.1): its region, distortion under the pattern,

@@ -360,6 +360,7 @@ struct Engine::Impl {
     int original = -1;   // a mirror partner: the uid of the original it mirrors
     Vec3 anchorPoint(0);  // the anchor's point on the live mesh
     bool named = false;  // the error names the placement in the way already
+    r.status.laidOut = false;
     try {
       // An anchor in a hole of a later placement is not in a hole in a from-scratch run:
       // carry's failure, like every failure, is checked against the faces it read.
@@ -380,6 +381,7 @@ struct Engine::Impl {
       anchorPoint = live.pointAt(a.face, a.bary);
       if (options.distanceField) po.distance = options.distanceField(live, live.pointAt(a.face, a.bary));
       prep = preparePlacement(live, *r.valid, a, po);
+      r.status.laidOut = true;
       laterOwners();
       if (!later.empty()) return later;
       if (r.placement.mirrorOf) {

@@ -46,6 +46,10 @@ struct PlacementStatus {
   std::vector<int> blockedBy;
   PlaceReport report;        // of its last successful cut
   StageTimes times;          // of its last (re)cut attempt
+  /// Its last attempt laid the pattern out in a chart (scene::preparePlacement succeeded):
+  /// a failure came after that (the cut, a placement in its way). False when it failed
+  /// before, so preparing it again on the same mesh fails the same way.
+  bool laidOut = false;
 };
 
 struct EngineOptions {

@@ -62,10 +62,12 @@ std::vector<DocumentPlacementStatus> SceneCutter::documentStatus() const {
     if (o.partner) {
       d.partnerReport = st[k].report;
       d.partnerAnchor = expanded_.anchors[k];
+      d.partnerLaidOut = st[k].cut || st[k].laidOut;
       if (!st[k].cut) d.cut = false;
       if (!st[k].cut && d.error.empty()) d.error = "mirror partner: " + why;
     } else {
       d.cut = st[k].cut;
+      d.laidOut = st[k].cut || st[k].laidOut;
       d.report = st[k].report;
       if (!st[k].cut) d.error = why;
     }

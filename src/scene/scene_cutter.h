@@ -24,6 +24,9 @@ struct DocumentPlacementStatus {
   std::optional<PlaceReport> partnerReport;
   std::optional<MirrorPlane> plane;  // the plane of a mirrored entry
   std::optional<SurfaceAnchor> partnerAnchor;  // on the base mesh
+  /// Whether the entry's pattern (its partner's) was laid out in a chart before any failure
+  /// (PlacementStatus::laidOut); true when cut.
+  bool laidOut = true, partnerLaidOut = true;
 };
 
 class SceneCutter {
