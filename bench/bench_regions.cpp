@@ -4,6 +4,9 @@
 //   strip      central line of 40 edge lengths, width 12 edge lengths (Euclidean / geodesic)
 //   boundary   closed loop of radius 15 edge lengths, flood fill from its centre
 //   circle     §4.1 circle of radius 15 edge lengths, Euclidean against geodesic (heat method)
+//   stage      a placement's whole region stage on the 75k-face bunny (JZ_SHARED_MESHES):
+//              grow, fill holes, defect check, canonical order, topology, for regions of
+//              about 2k / 9.5k / 20k faces; counters give each part's CPU ms
 // Counters: region faces, ns per region face, and vs_20k: the time over the 20k-face mesh's,
 // measured in the same run. The geodesic strip and circle also report, measured in the same
 // run, the Euclidean growth of the same region (euclid_ms) and the ratio geodesic / Euclidean.
@@ -17,9 +20,11 @@
 #include <map>
 #include <memory>
 
+#include "bench_scenes.h"
 #include "surface/boundary_region.h"
 #include "surface/geodesic_distance.h"
 #include "surface/primitives.h"
+#include "surface/region_defects.h"
 #include "surface/strip_region.h"
 #include "surface/surface_curve.h"
 #include "surface/triangle_geometry.h"
@@ -186,8 +191,58 @@ void BM_Circle(benchmark::State& state) {
   });
 }
 
+// The region stage of a circle placement (scene/place_pattern.cpp's growth step) on the bunny,
+// about state.range(0) faces grown from a fixed face's centroid.
+void BM_CircleStage(benchmark::State& state) {
+  const surface::Mesh* m = bench::bunnyMesh();
+  if (!m) {
+    state.SkipWithError("JZ_SHARED_MESHES has no cgal_bunny00.obj");
+    return;
+  }
+  const auto target = std::size_t(state.range(0));
+  const surface::FaceId seed = surface::FaceId(m->faceCount() / 3);
+  const auto p = m->facePositions(seed);
+  const Vec3 centre = (p[0] + p[1] + p[2]) / 3.0;
+  // The radius that grows about target faces (bisection; setup, not timed).
+  double lo = 0, hi = m->bounds().diagonal();
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (surface::growCircularRegion(*m, seed, centre, mid).faces.size() < target ? lo : hi) = mid;
+  }
+  double parts[5] = {0, 0, 0, 0, 0};
+  std::size_t faces = 0;
+  bool disk = false;
+  for (auto _ : state) {
+    double t = threadCpuMs();
+    auto lap = [&](int i) {
+      const double now = threadCpuMs();
+      parts[i] += now - t;
+      t = now;
+    };
+    surface::Region r = surface::growCircularRegion(*m, seed, centre, hi);
+    lap(0);
+    surface::fillRegionHoles(*m, r, std::max<std::size_t>(8, r.faces.size() / 8));
+    lap(1);
+    benchmark::DoNotOptimize(surface::firstDefectVertex(*m, r));
+    lap(2);
+    surface::sortCanonically(*m, r.faces);
+    lap(3);
+    disk = surface::regionTopology(*m, r).isDisk();
+    lap(4);
+    faces = r.faces.size();
+  }
+  const double n = double(state.iterations());
+  state.counters["region_faces"] = double(faces);
+  state.counters["disk"] = disk;
+  const char* names[5] = {"grow_ms", "holes_ms", "defects_ms", "sort_ms", "topology_ms"};
+  double total = 0;
+  for (int i = 0; i < 5; ++i) state.counters[names[i]] = parts[i] / n, total += parts[i] / n;
+  state.counters["stage_ms"] = total;
+}
+
 }  // namespace
 
+BENCHMARK(BM_CircleStage)->Arg(2000)->Arg(9500)->Arg(20000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Strip)->ArgsProduct({{5, 6, 7, 8}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Boundary)->DenseRange(5, 8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Circle)->DenseRange(5, 8)->Unit(benchmark::kMillisecond);
