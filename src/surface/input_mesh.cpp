@@ -12,8 +12,8 @@ namespace {
 // Vertex properties. OpenMesh fills the slot of every vertex added later (by a cut) with T(),
 // so both are stored such that 0 means "none": the input index as index + 1, the defect flag
 // as 1.
-constexpr const char* kInputProp = "jz:input";
-constexpr const char* kDefectProp = "jz:defect";
+constexpr const char* kInputProp = kInputVertexProperty;
+constexpr const char* kDefectProp = kDefectProperty;
 
 }  // namespace
 

@@ -60,6 +60,11 @@ struct Mesh::Impl {
 /// consistency check for tests, O(faces).
 std::size_t staleRotations(const Mesh& mesh);
 
+/// Vertex properties of meshes built by buildInputMesh (surface/input_mesh.h): the input
+/// vertex (index + 1, 0 = none) and the defect flag (1 = on a defect).
+inline constexpr const char* kInputVertexProperty = "jz:input";
+inline constexpr const char* kDefectProperty = "jz:defect";
+
 inline Vec3 toVec3(const OmMesh::Point& p) { return {p[0], p[1], p[2]}; }
 inline OmMesh::Point toPoint(const Vec3& p) { return {p.x, p.y, p.z}; }
 
