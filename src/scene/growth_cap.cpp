@@ -6,12 +6,14 @@
 namespace jz::scene {
 
 bool GrowthCap::exceeded(const surface::Region& region) {
+  return surface::regionArea(mesh_, region.faces) > maxArea();
+}
+
+double GrowthCap::maxArea() {
   if (!(modelArea_ > 0))
     for (std::size_t f = 0; f < mesh_.faceCount(); ++f)
       if (!mesh_.isDeleted(surface::FaceId(f))) modelArea_ += mesh_.faceArea(surface::FaceId(f));
-  double area = 0;
-  for (surface::FaceId f : region.faces) area += mesh_.faceArea(f);
-  return area > kMaxGrownShare * modelArea_;
+  return kMaxGrownShare * modelArea_;
 }
 
 std::string GrowthCap::why() {

@@ -17,6 +17,9 @@ class GrowthCap {
   /// True when `region` covers more than kMaxGrownShare of the model: growth stops there.
   [[nodiscard]] bool exceeded(const surface::Region& region);
 
+  /// The area past which a region is exceeded (kMaxGrownShare of the model's).
+  [[nodiscard]] double maxArea();
+
   /// What the refusal appends to the last region's problem.
   [[nodiscard]] static std::string why();
 

@@ -48,12 +48,7 @@ std::string patternKey(const Placement& p, const pattern::PatternInput& in) {
 // Area of the region's faces that come within r of the centre: an upper bound of the surface
 // a hole that reaches no farther than r can cover.
 double surfaceWithin(const surface::Mesh& mesh, const surface::Region& region, const Vec3& centre, double r) {
-  double a = 0;
-  for (surface::FaceId f : region.faces) {
-    const auto q = mesh.facePositions(f);
-    if (surface::pointTriangleDistance(centre, q[0], q[1], q[2]) <= r) a += mesh.faceArea(f);
-  }
-  return a;
+  return surface::areaWithin(mesh, region.faces, centre, r);
 }
 
 std::string tooLittleSurface(const Placement& p, const PlaceReport& rep, double within, const ChartLimits& limits) {
@@ -266,8 +261,21 @@ class CircleGrowth {
     const auto t0 = Clock::now();
     Grown g;
     surface::Region& region = g.region;
-    region = surface::growCircularRegion(mesh_, anchor_.face, centre_, k * result_.report.patternRadius,
-                                         options_.distance, options_.visited);
+    const double radius = k * result_.report.patternRadius;
+    // Past the growth cap while growing: stop there (holes only add area), unless the mesh has
+    // an input defect that the whole region could touch (that refusal comes first).
+    if (step > 0 && defectFree()) {
+      std::optional<surface::Region> upTo = surface::growCircularRegionUpTo(
+          mesh_, anchor_.face, centre_, radius, cap_.maxArea(), options_.distance, options_.visited);
+      if (!upTo) {
+        times_.region += msSince(t0);
+        lastProblem_ += "; " + GrowthCap::why();
+        return std::nullopt;
+      }
+      region = std::move(*upTo);
+    } else {
+      region = surface::growCircularRegion(mesh_, anchor_.face, centre_, radius, options_.distance, options_.visited);
+    }
     surface::fillRegionHoles(mesh_, region, std::max<std::size_t>(8, region.faces.size() / 8), options_.visited);
     // Input defects (surface/mesh_defects.h) cannot be charted or stitched: refuse, naming one.
     if (const auto bad = surface::firstDefectVertex(mesh_, region))
@@ -277,6 +285,7 @@ class CircleGrowth {
                       " (non-manifold edge or vertex, degenerate, duplicate or zero-area face; `jianzhi info MESH -v`"
                       " lists them): move the anchor away or " + surface::kRepairHint);
     if (step > 0 && cap_.exceeded(region)) {  // stop, and say what the last region did
+      times_.region += msSince(t0);
       lastProblem_ += "; " + GrowthCap::why();
       return std::nullopt;
     }
@@ -297,6 +306,11 @@ class CircleGrowth {
       throw Error(ErrorCode::NotADisk, os.str());
     }
     return g;
+  }
+
+  bool defectFree() {
+    if (!defectFree_) defectFree_ = !surface::hasDefectVertex(mesh_);
+    return *defectFree_;
   }
 
   // A cheap bound before any chart: the hole lies within reach of the anchor and in the
@@ -362,6 +376,7 @@ class CircleGrowth {
   double lastExcess_ = std::numeric_limits<double>::infinity();
   double triedK_ = 0;
   int stalledSteps_ = 0;  // growth steps in a row that did not come closer
+  std::optional<bool> defectFree_;  // no input defect anywhere in the mesh
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "surface/mesh_impl.h"
 #include "surface/om_messages.h"
+#include "surface/triangle_geometry.h"
 
 namespace jz::surface {
 
@@ -148,7 +149,7 @@ std::array<FaceId, 3> Mesh::faceNeighbors(FaceId f) const {
 
 double Mesh::faceArea(FaceId f) const {
   const auto p = facePositions(f);
-  return 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+  return triangleArea(p[0], p[1], p[2]);
 }
 
 Vec3 Mesh::faceNormal(FaceId f) const {

@@ -12,35 +12,95 @@
 
 namespace jz::surface {
 
-Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius,
-                          const FaceDistanceFn& distance, std::vector<FaceId>* visited) {
+namespace {
+
+// growCircularRegion, stopped (false) once the region's area sum passes maxArea if bounded.
+template <bool kBounded>
+bool growCircular(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius, double maxArea,
+                  const FaceDistanceFn& distance, std::vector<FaceId>* visited, Region& region) {
   JZ_ASSERT(seed >= 0 && std::size_t(seed) < mesh.faceCount() && !mesh.isDeleted(seed),
             "seed face out of range");
   const FaceReader read(mesh);
-  auto below = [&](FaceId f) {
-    if (distance) return distance(f) < radius;
-    const auto p = read.positions(f);
-    return pointTriangleDistance(centre, p[0], p[1], p[2]) < radius;
+  double area = 0;  // of the faces in the queue, summed in queue order
+  enum class Take { No, Yes, PastArea };
+  auto take = [&](FaceId f) {  // below the radius? then its area is added (if bounded)
+    std::array<Vec3, 3> p;
+    if (distance) {
+      if (!(distance(f) < radius)) return Take::No;
+      if constexpr (kBounded) p = read.positions(f);
+    } else {
+      p = read.positions(f);
+      if (!(pointTriangleDistance(centre, p[0], p[1], p[2]) < radius)) return Take::No;
+    }
+    if constexpr (kBounded) {
+      area += triangleArea(p[0], p[1], p[2]);
+      if (area > maxArea) return Take::PastArea;
+    }
+    return Take::Yes;
   };
   // The paper's pseudo code (§4.2) grows ring by ring through a queue; a FIFO does the same.
   // Which faces end up in the region does not depend on the visiting order: it is the set of
   // faces below the radius connected to the seed through such faces.
-  Region region;
   const MarksLease seen;
   seen->reset(mesh.faceCount());
   seen->insert(seed);
   std::vector<FaceId>& queue = region.faces;  // the region is the queue, in visiting order
   queue.push_back(seed);
   if (visited) visited->push_back(seed);
+  if constexpr (kBounded) {  // the seed is in whatever its distance
+    const auto p = read.positions(seed);
+    area += triangleArea(p[0], p[1], p[2]);
+    if (area > maxArea) return false;
+  }
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const FaceId f = queue[head];
     for (FaceId g : read.neighbors(f)) {
       if (g == kInvalid || !seen->insert(g)) continue;
       if (visited) visited->push_back(g);
-      if (below(g)) queue.push_back(g);
+      const Take t = take(g);
+      if (t == Take::No) continue;
+      queue.push_back(g);
+      if (t == Take::PastArea) return false;
     }
   }
+  return true;
+}
+
+}  // namespace
+
+Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius,
+                          const FaceDistanceFn& distance, std::vector<FaceId>* visited) {
+  Region region;
+  growCircular<false>(mesh, seed, centre, radius, 0, distance, visited, region);
   return region;
+}
+
+std::optional<Region> growCircularRegionUpTo(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius,
+                                             double maxArea, const FaceDistanceFn& distance,
+                                             std::vector<FaceId>* visited) {
+  Region region;
+  if (!growCircular<true>(mesh, seed, centre, radius, maxArea, distance, visited, region)) return std::nullopt;
+  return region;
+}
+
+double regionArea(const Mesh& mesh, const std::vector<FaceId>& faces) {
+  const FaceReader read(mesh);
+  double a = 0;
+  for (FaceId f : faces) {
+    const auto p = read.positions(f);
+    a += triangleArea(p[0], p[1], p[2]);
+  }
+  return a;
+}
+
+double areaWithin(const Mesh& mesh, const std::vector<FaceId>& faces, const Vec3& centre, double r) {
+  const FaceReader read(mesh);
+  double a = 0;
+  for (FaceId f : faces) {
+    const auto p = read.positions(f);
+    if (pointTriangleDistance(centre, p[0], p[1], p[2]) <= r) a += triangleArea(p[0], p[1], p[2]);
+  }
+  return a;
 }
 
 void fillRegionHoles(const Mesh& mesh, Region& region, std::size_t maxHoleFaces,

@@ -1,6 +1,7 @@
 #pragma once
 // Surface regions a pattern is cut into (paper §4).
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "surface/mesh.h"
@@ -24,6 +25,22 @@ using FaceDistanceFn = std::function<double(FaceId)>;
 Region growCircularRegion(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius,
                           const FaceDistanceFn& distance = {},
                           std::vector<FaceId>* visited = nullptr);
+
+/// growCircularRegion that gives up as soon as the faces grown so far have more area than
+/// maxArea, summed in growth order (as regionArea sums the result): nullopt then, and the
+/// region growCircularRegion gives otherwise. The sum only grows as faces are added (areas are
+/// not negative), so a region given up on has more than maxArea whatever is added to it (its
+/// holes). visited receives the faces looked at until then.
+std::optional<Region> growCircularRegionUpTo(const Mesh& mesh, FaceId seed, const Vec3& centre, double radius,
+                                             double maxArea, const FaceDistanceFn& distance = {},
+                                             std::vector<FaceId>* visited = nullptr);
+
+/// Sum of the faces' areas (Mesh::faceArea) in the order given.
+double regionArea(const Mesh& mesh, const std::vector<FaceId>& faces);
+
+/// Sum of the areas of the faces (in the order given) whose distance from centre
+/// (pointTriangleDistance) is at most r.
+double areaWithin(const Mesh& mesh, const std::vector<FaceId>& faces, const Vec3& centre, double r);
 
 /// Closes small holes of a region: a component of the complement that touches the region
 /// only, reaches no mesh boundary and has at most maxHoleFaces faces is added, except the

@@ -1,5 +1,7 @@
 #include "surface/region_defects.h"
 
+#include <algorithm>
+
 #include "surface/face_reader.h"
 
 namespace jz::surface {
@@ -21,6 +23,14 @@ std::optional<VertexId> firstDefectVertex(const Mesh& mesh, const Region& region
     for (VertexId v : read.vertices(f))
       if (isDefect[std::size_t(v)] && (!best || before(v, *best))) best = v;
   return best;
+}
+
+bool hasDefectVertex(const Mesh& mesh) {
+  const OmMesh& om = mesh.impl().om;
+  OpenMesh::VPropHandleT<unsigned char> flag;
+  if (!om.get_property_handle(flag, kDefectProperty)) return false;
+  const auto& isDefect = om.property(flag).data_vector();
+  return std::any_of(isDefect.begin(), isDefect.end(), [](unsigned char d) { return d != 0; });
 }
 
 }  // namespace jz::surface

@@ -14,4 +14,9 @@ namespace jz::surface {
 /// Cost: the region's faces.
 std::optional<VertexId> firstDefectVertex(const Mesh& mesh, const Region& region);
 
+/// Whether any vertex of mesh lies on an input defect (Mesh::isDefectVertex; deleted vertices
+/// count): when none does, firstDefectVertex finds nothing in any region. Cost: one byte per
+/// vertex.
+bool hasDefectVertex(const Mesh& mesh);
+
 }  // namespace jz::surface

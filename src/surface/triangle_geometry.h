@@ -18,6 +18,11 @@ inline double pointTriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b,
   return glm::length(p - closestPointOnTriangle(p, a, b, c));
 }
 
+/// Area of triangle (a, b, c); Mesh::faceArea is this of facePositions.
+inline double triangleArea(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return 0.5 * glm::length(glm::cross(b - a, c - a));
+}
+
 struct RayHit {
   double t = 0;  // ray parameter (distance along a unit direction)
   double u = 0;  // barycentric weight of b
