@@ -5,7 +5,9 @@
 //   failures/scene      the first update of the 20-placement scene with the 3 in front of it,
 //                       against the 20 alone in the same run: the cost per failing placement is
 //                       the difference over 3, and the ratio says how much longer the click waits
-// Both in CPU time of the working thread (and wall clock).
+// Both in CPU time of the process (the working thread and the one beside it that computes a
+// fold-free chart, scene/chart_policy.cpp) and wall clock: with a core free, the wall clock
+// is what the click waits.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -115,7 +117,7 @@ const int kRegistered = [] {
   return 0;
 }();
 
-// The figures of this run side by side: CPU of the working thread beside the wall clock (on a
+// The figures of this run side by side: CPU of the process beside the wall clock (on a
 // shared machine the wall clock counts others' work).
 void printSummary() {
   if (g_ms.count("alone"))

@@ -10,7 +10,8 @@
 
 namespace jz::bench {
 
-/// CPU milliseconds of the calling thread (on a shared machine the wall clock counts others' work).
+/// CPU milliseconds of this process, all its threads (the chart policy computes one fold-free
+/// chart on a second thread; on a shared machine the wall clock counts others' work too).
 double cpuMs();
 
 /// bench::icosphere(faces) as a mesh.

@@ -4,6 +4,8 @@
 // raise the ARAP energy, which falls well below Tutte's; inner border loops are handled.
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <cmath>
 
 #include "io/mesh_io.h"
@@ -75,6 +77,22 @@ TEST(ChartFoldFree, ArapNeverAddsFoldsAndLowersItsEnergy) {
     }
     EXPECT_LT(last, 0.5 * start) << "radius " << radius;
   }
+}
+
+// A chart no longer wanted (the chart policy drops the fold-free chart it computes beside the
+// others when one of theirs is taken): ARAP starts no round once told, and runs when not.
+TEST(ChartFoldFree, ArapStartsNoRoundOnceCancelled) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  const surface::Region cap = deepCup(sphere, 1.6);
+  const param::Chart start = param::computeTutte(sphere, cap.faces);
+  std::atomic<bool> cancel{true};
+  param::ArapOptions o;
+  o.cancel = &cancel;
+  param::Chart chart = start;
+  EXPECT_EQ(param::refineArap(sphere, chart, o).rounds, 0);
+  EXPECT_EQ(chart.uv, start.uv);
+  cancel = false;
+  EXPECT_GT(param::refineArap(sphere, chart, o).rounds, 0);
 }
 
 TEST(ChartFoldFree, ArapFromAFoldedStartNeverAddsFolds) {

@@ -152,3 +152,44 @@ TEST(FailingPlacement, TheEngineSaysWhetherAFailureCameBeforeTheLayout) {
   EXPECT_EQ(st[2].errorCode(), ErrorCode::PatternDoesNotFit) << st[2].error();
   EXPECT_FALSE(st[2].laidOut);
 }
+
+// The policy computes a region's fold-free chart on a second thread while the smaller region's
+// charts are computed (scene/chart_policy.cpp): the same choice, bit for bit, as one after the
+// other, for a placement cut through a fold-free chart after growing, and for refusals.
+TEST(FailingPlacement, TheFoldFreeChartBesideTheOthersGivesTheSameChoice) {
+  const surface::Mesh cow = io::readMesh(test::dataPath("cgal_cow.obj"));
+  const surface::Mesh blobby = io::readMesh(test::dataPath("cgal_blobby_3cc.obj"));
+  struct Case {
+    const surface::Mesh* mesh;
+    scene::SurfaceAnchor anchor;
+    scene::Placement p;
+  };
+  const std::vector<Case> cases = {
+      {&cow, {371, Vec3(0.85108571243472397, 0.13607211248017848, 0.012842175085097551)},
+       placement("sawtooth", 0.046961500586341527, 308.33851120434701)},
+      {&blobby, {493, Vec3(0.302080960245803, 0.25879821227863431, 0.43912082747556269)},
+       placement("flower", 0.22055226189182012, 58.727567782625556)},
+      {&cow, {2178, Vec3(0.17364490986801684, 0.58589594904333353, 0.24045914108864963)}, placement("mouth", 0.1, 324.6)},
+      {&cow, {1638, Vec3(1.0 / 3)}, placement("eye1", 0.12, 10)}};
+  int fallbacks = 0;
+  for (const Case& c : cases) {
+    auto prepared = [&](bool concurrent) {
+      scene::PlaceOptions o;
+      o.concurrentCharts = concurrent;
+      try {
+        const scene::PreparedPlacement r = scene::preparePlacement(*c.mesh, c.p, c.anchor, o);
+        std::string key = r.report.chartMethod + " k " + std::to_string(r.report.k);
+        for (const Vec2& q : r.chart.uv) key += " " + std::to_string(q.x) + "," + std::to_string(q.y);
+        return std::make_pair(key, r.chart.uv);
+      } catch (const Error& e) {
+        return std::make_pair(std::string(e.what()), std::vector<Vec2>{});
+      }
+    };
+    const auto beside = prepared(true), inTurn = prepared(false);
+    EXPECT_EQ(beside.first.substr(0, 200), inTurn.first.substr(0, 200)) << c.p.pattern;
+    ASSERT_EQ(beside.second.size(), inTurn.second.size());
+    for (std::size_t i = 0; i < beside.second.size(); ++i) ASSERT_EQ(beside.second[i], inTurn.second[i]) << i;
+    fallbacks += beside.first.find("tutte+arap") != std::string::npos || beside.first.find("does not fit") != std::string::npos;
+  }
+  EXPECT_GE(fallbacks, 2) << "the cases must reach the fold-free charts";
+}

@@ -198,6 +198,7 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   Quality current = quality(chart, border);
   Eigen::VectorXd bu(nFree), bv(nFree);
   for (int round = 0; round < options.iterations; ++round) {
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
     localStep(grads, chart, emptyRow, bu, bv);
     // Global step.
     const Eigen::VectorXd xu = solver.solve(bu), xv = solver.solve(bv);

@@ -5,6 +5,7 @@
 // allows, so a pattern keeps its size on it. Each global step is taken only as far as it keeps
 // the chart as good as it was (no more flipped triangles, border crossings or branch points:
 // the step is halved until it does), which keeps a fold-free start fold-free.
+#include <atomic>
 #include <vector>
 
 #include "param/chart.h"
@@ -16,6 +17,8 @@ struct ArapOptions {
   int iterations = 30;  // local/global rounds
   int maxHalvings = 12;  // line search: step sizes 1, 1/2, ... 2^-maxHalvings, then stop
   double stopBelow = 1e-5;  // stop when a round lowers the energy by less than this share
+  /// Set by another thread when the chart is no longer wanted: no further round starts.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct ArapStats {

@@ -1,12 +1,15 @@
 #include "scene/chart_policy.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <system_error>
 
 #include "core/error.h"
 #include "core/number_text.h"
@@ -177,28 +180,46 @@ class Chooser {
     return c.measured && guaranteeProblem(c.distortion, r_.patternRadius, r_.limits).empty();
   }
 
-  // Tutte + ARAP, normalized at the anchor; and, since ARAP's chart is in model units on its
-  // own (it fits rotations, not similarities), the same chart with ARAP's scale kept, which
-  // holds the pattern's area better where the anchor's neighbourhood is squeezed or stretched.
-  void tutteArap(const std::vector<surface::FaceId>& faces, const std::string& what,
-                 std::vector<Candidate>& out) const {
-    param::Chart chart;
+  // A region's fold-free chart (Tutte + ARAP), computed but not evaluated: it reads only the
+  // mesh and the faces, so it can be computed on another thread beside the other charts.
+  struct FoldFree {
+    std::optional<param::Chart> chart;
+    std::string error;  // a solver failure
+    double ms = 0;
+  };
+  FoldFree foldFree(const std::vector<surface::FaceId>& faces, const std::atomic<bool>* cancel = nullptr) const {
+    FoldFree out;
     const auto t0 = Clock::now();
     try {
-      chart = param::computeTutte(mesh_, faces);
-      param::refineArap(mesh_, chart);
-      chartMs += msSince(t0);
-    } catch (const Error& e) {  // a solver failure: this candidate is out, the others stay
+      param::Chart chart = param::computeTutte(mesh_, faces);
+      param::ArapOptions options;
+      options.cancel = cancel;
+      param::refineArap(mesh_, chart, options);
+      out.chart = std::move(chart);
+    } catch (const Error& e) {
+      out.error = e.what();
+    }
+    out.ms = msSince(t0);
+    return out;
+  }
+
+  // The fold-free chart normalized at the anchor; and, since ARAP's chart is in model units on
+  // its own (it fits rotations, not similarities), the same chart with ARAP's scale kept, which
+  // holds the pattern's area better where the anchor's neighbourhood is squeezed or stretched.
+  void tutteArap(FoldFree&& computed, std::size_t faces, const std::string& what, std::vector<Candidate>& out) const {
+    chartMs += computed.ms;
+    if (!computed.chart) {  // a solver failure: this candidate is out, the others stay
       Candidate failed;
       failed.method = "tutte+arap" + what;
-      failed.problem = e.what();
+      failed.problem = computed.error;
       out.push_back(std::move(failed));
       return;
     }
-    out.push_back(evaluate(chart, "tutte+arap" + what, faces.size()));
+    param::Chart chart = std::move(*computed.chart);
+    out.push_back(evaluate(chart, "tutte+arap" + what, faces));
     if (good(out.back())) return;
     const bool embedded = out.back().embedded;
-    out.push_back(evaluate(std::move(chart), "tutte+arap" + what + ", its own scale", faces.size(), true, 0, embedded));
+    out.push_back(evaluate(std::move(chart), "tutte+arap" + what + ", its own scale", faces, true, 0, embedded));
   }
 
  private:
@@ -393,7 +414,29 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
     m.grown = true;
   }
   const surface::Region& small = m.small;
-  if (small.faces.size() < region.faces.size() && m.isPlanar(mesh)) {
+  const bool smaller = small.faces.size() < region.faces.size() && m.isPlanar(mesh);
+  // The region's own fold-free chart does not depend on the smaller region's charts: while
+  // they are computed it is computed beside them (on another thread, another core), and it is
+  // taken in the same order as before, so the choice is the same bits; it is dropped when a
+  // chart of the smaller region is taken first.
+  std::atomic<bool> cancel{false};
+  std::future<Chooser::FoldFree> full;
+  if (smaller && !m.charted && request.concurrent) {
+    try {
+      full = std::async(std::launch::async, [&] { return chooser.foldFree(region.faces, &cancel); });
+    } catch (const std::system_error&) {  // no thread to be had: computed in turn below
+    }
+  }
+  struct Drop {
+    std::atomic<bool>& cancel;
+    std::future<Chooser::FoldFree>& full;
+    ~Drop() {
+      if (!full.valid()) return;
+      cancel = true;
+      full.wait();
+    }
+  } drop{cancel, full};
+  if (smaller) {
     if (m.charted) {
       tried.insert(tried.end(), m.candidates.begin(), m.candidates.end());
     } else {
@@ -404,14 +447,14 @@ ChartChoice chooseAmong(const surface::Mesh& mesh, const surface::Region& region
         if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
       } catch (const Error&) {  // LSCM of the smaller region failed: go on to the fold-free charts
       }
-      chooser.tutteArap(small.faces, ", smaller region", tried);
+      chooser.tutteArap(chooser.foldFree(small.faces), small.faces.size(), ", smaller region", tried);
       if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
       for (std::size_t i = first; i < tried.size(); ++i) tried[i].memoSlot = int(i - first);
       m.candidates.assign(tried.begin() + std::ptrdiff_t(first), tried.end());
       m.charted = true;
     }
   }
-  chooser.tutteArap(region.faces, "", tried);
+  chooser.tutteArap(full.valid() ? full.get() : chooser.foldFree(region.faces), region.faces.size(), "", tried);
   if (chooser.good(tried.back())) return acceptOther(std::move(tried.back()));
 
   // None in the good band. Each chart again with its scale taken over the faces within the

@@ -61,6 +61,9 @@ struct ChartRequest {
   ChartMemo* memo = nullptr;  // the same for every request of one placement (or none)
   bool lscmOnly = false;  // LSCM of the given region alone (no distortion limit, no
                           // guarantee): the baseline bench_charts compares with
+  /// The given region's fold-free chart computed on a second thread while the smaller
+  /// region's charts are (the same choice, bit for bit; false: one after the other).
+  bool concurrent = true;
 };
 
 struct ChartChoice {

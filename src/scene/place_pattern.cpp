@@ -197,6 +197,7 @@ class CircleGrowth {
     request_.diagonal = diag;
     request_.limits = options.chartLimits;
     request_.lscmOnly = options.lscmOnlyCharts;
+    request_.concurrent = options.concurrentCharts;
     request_.memo = &memo_;  // the smaller region's charts, once for every growth step
   }
 

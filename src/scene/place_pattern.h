@@ -81,6 +81,9 @@ struct PlaceOptions {
   /// lscmOnlyCharts = LSCM of the grown region alone: the baseline bench_charts compares with.
   ChartLimits chartLimits;
   bool lscmOnlyCharts = false;
+  /// ChartRequest::concurrent: a region's fold-free chart computed on a second thread beside
+  /// the smaller region's charts (the same result; false for the comparison).
+  bool concurrentCharts = true;
 };
 
 /// A placement whose region covers more than this share of the model's surface area is
