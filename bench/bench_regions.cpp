@@ -7,6 +7,9 @@
 //   stage      a placement's whole region stage on the 75k-face bunny (JZ_SHARED_MESHES):
 //              grow, fill holes, defect check, canonical order, topology, for regions of
 //              about 2k / 9.5k / 20k faces; counters give each part's CPU ms
+//   geodesic   a geodesic circle (the heat method, surface/geodesic_distance.h) on the
+//              bunnies tests/data/npm_bunny.obj (0) and JZ_SHARED_MESHES/cgal_bunny00.obj (1),
+//              radius 0.1 / 0.2 of the bounding diagonal (state.range(1) = 10 / 20)
 // Counters: region faces, ns per region face, and vs_20k: the time over the 20k-face mesh's,
 // measured in the same run. The geodesic strip and circle also report, measured in the same
 // run, the Euclidean growth of the same region (euclid_ms) and the ratio geodesic / Euclidean.
@@ -21,6 +24,7 @@
 #include <memory>
 
 #include "bench_scenes.h"
+#include "io/mesh_io.h"
 #include "surface/boundary_region.h"
 #include "surface/geodesic_distance.h"
 #include "surface/primitives.h"
@@ -240,8 +244,36 @@ void BM_CircleStage(benchmark::State& state) {
   state.counters["stage_ms"] = total;
 }
 
+// growRegionByDistance with RegionDistance::Geodesic on a bunny, from a fixed face's centroid
+// (the heat method's patch, cotan system and two factorizations are most of it).
+void BM_GeodesicCircle(benchmark::State& state) {
+  static const std::optional<surface::Mesh> npm = io::readMesh(JZ_TEST_DATA "/npm_bunny.obj");
+  const surface::Mesh* m = state.range(0) == 0 ? &*npm : bench::bunnyMesh();
+  if (!m) {
+    state.SkipWithError("JZ_SHARED_MESHES has no cgal_bunny00.obj");
+    return;
+  }
+  const surface::FaceId seed = surface::FaceId(m->faceCount() / 3);
+  const auto p = m->facePositions(seed);
+  const surface::SurfacePoint centre{seed, Vec3(1.0 / 3), (p[0] + p[1] + p[2]) / 3.0};
+  const double radius = 0.01 * double(state.range(1)) * m->bounds().diagonal();
+  double ms = 0;
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    const double t0 = threadCpuMs();
+    faces = surface::growRegionByDistance(*m, centre, radius, surface::RegionDistance::Geodesic).faces.size();
+    ms += threadCpuMs() - t0;
+    benchmark::DoNotOptimize(faces);
+  }
+  state.counters["mesh_faces"] = double(m->faceCount());
+  state.counters["region_faces"] = double(faces);
+  state.counters["cpu_ms"] = ms / double(state.iterations());
+  state.SetLabel(state.range(0) == 0 ? "npm_bunny" : "cgal_bunny00");
+}
+
 }  // namespace
 
+BENCHMARK(BM_GeodesicCircle)->ArgsProduct({{0, 1}, {10, 20}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CircleStage)->Arg(2000)->Arg(9500)->Arg(20000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Strip)->ArgsProduct({{5, 6, 7, 8}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Boundary)->DenseRange(5, 8)->Unit(benchmark::kMillisecond);

@@ -3,12 +3,14 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <unordered_set>
 
 #include "core/error.h"
+#include "surface/face_reader.h"
+#include "surface/id_marks.h"
 #include "surface/mesh_defects.h"
 #include "surface/triangle_geometry.h"
 
@@ -82,19 +84,19 @@ namespace {
 
 // 1. The patch: faces connected to the sources through faces within reach of them (every
 // face read goes to visited).
-std::vector<FaceId> growPatch(const Mesh& mesh, const std::vector<SurfacePoint>& sources, const SourceGrid& grid,
-                              double reach, std::vector<FaceId>* visited) {
+std::vector<FaceId> growPatch(const Mesh& mesh, const FaceReader& read, const std::vector<SurfacePoint>& sources,
+                              const SourceGrid& grid, double reach, std::vector<FaceId>* visited) {
   std::vector<FaceId> patch;
-  std::unordered_set<FaceId> in;
+  const MarksLease in;
+  in->reset(mesh.faceCount());
   for (const auto& s : sources)
-    if (in.insert(s.face).second) patch.push_back(s.face);
+    if (in->insert(s.face)) patch.push_back(s.face);
   for (std::size_t i = 0; i < patch.size(); ++i) {
     const FaceId f = patch[i];
     if (visited) visited->push_back(f);
-    for (FaceId g : mesh.faceNeighbors(f)) {
-      if (g == kInvalid || mesh.isDeleted(g) || in.count(g)) continue;
-      in.insert(g);
-      if (grid.distance(mesh.facePositions(g)) < reach) {
+    for (FaceId g : read.neighbors(f)) {
+      if (g == kInvalid || mesh.isDeleted(g) || !in->insert(g)) continue;
+      if (grid.distance(read.positions(g)) < reach) {
         patch.push_back(g);
       } else if (visited) {
         visited->push_back(g);
@@ -112,26 +114,26 @@ struct CotanSystem {
   double h = 0;
 };
 
-CotanSystem cotanSystem(const Mesh& mesh, const std::vector<FaceId>& faces,
-                        std::unordered_map<VertexId, int>& local, int n) {
+CotanSystem cotanSystem(const FaceReader& read, const std::vector<FaceId>& faces, const std::vector<int>& local,
+                        int n) {
   CotanSystem c;
   std::vector<Eigen::Triplet<double>> kt;
   kt.reserve(faces.size() * 12);
   c.mass = Eigen::VectorXd::Zero(n);
   double edgeSum = 0;
   for (FaceId f : faces) {
-    const auto vi = mesh.faceVertices(f);
-    const auto p = mesh.facePositions(f);
+    const auto vi = read.vertices(f);
+    const std::array<Vec3, 3> p = {read.position(vi[0]), read.position(vi[1]), read.position(vi[2])};
     const double area = 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
     for (int k = 0; k < 3; ++k) {
-      const int i = local[vi[k]], j = local[vi[(k + 1) % 3]];
+      const int i = local[std::size_t(vi[k])], j = local[std::size_t(vi[(k + 1) % 3])];
       const Vec3& o = p[(k + 2) % 3];  // the corner opposite edge (i, j)
       const double w = 0.5 * cotangent(p[k] - o, p[(k + 1) % 3] - o);
       kt.emplace_back(i, j, -w);
       kt.emplace_back(j, i, -w);
       kt.emplace_back(i, i, w);
       kt.emplace_back(j, j, w);
-      c.mass[local[vi[k]]] += area / 3;
+      c.mass[local[std::size_t(vi[k])]] += area / 3;
       edgeSum += glm::length(p[(k + 1) % 3] - p[k]);
     }
   }
@@ -142,25 +144,25 @@ CotanSystem cotanSystem(const Mesh& mesh, const std::vector<FaceId>& faces,
 }
 
 // 4. X = -grad u / |grad u| per face; its integrated divergence per vertex.
-Eigen::VectorXd divergence(const Mesh& mesh, const std::vector<FaceId>& faces,
-                           std::unordered_map<VertexId, int>& local, const Eigen::VectorXd& u) {
+Eigen::VectorXd divergence(const FaceReader& read, const std::vector<FaceId>& faces, const std::vector<int>& local,
+                           const Eigen::VectorXd& u) {
   Eigen::VectorXd div = Eigen::VectorXd::Zero(u.size());
   for (FaceId f : faces) {
-    const auto vi = mesh.faceVertices(f);
-    const auto p = mesh.facePositions(f);
+    const auto vi = read.vertices(f);
+    const std::array<Vec3, 3> p = {read.position(vi[0]), read.position(vi[1]), read.position(vi[2])};
     const Vec3 nrm = glm::cross(p[1] - p[0], p[2] - p[0]);
     const double a2 = glm::length(nrm);
     if (!(a2 > 0)) continue;
     const Vec3 nu = nrm / a2;
     Vec3 grad(0);
-    for (int k = 0; k < 3; ++k) grad += u[local[vi[k]]] * glm::cross(nu, p[(k + 2) % 3] - p[(k + 1) % 3]);
+    for (int k = 0; k < 3; ++k) grad += u[local[std::size_t(vi[k])]] * glm::cross(nu, p[(k + 2) % 3] - p[(k + 1) % 3]);
     const double gl = glm::length(grad);
     if (!(gl > 0)) continue;
     const Vec3 X = -grad / gl;
     for (int k = 0; k < 3; ++k) {
       const Vec3 &pi = p[k], &pj = p[(k + 1) % 3], &pk = p[(k + 2) % 3];
       const double cotK = cotangent(pi - pk, pj - pk), cotJ = cotangent(pi - pj, pk - pj);
-      div[local[vi[k]]] += 0.5 * (cotK * glm::dot(pj - pi, X) + cotJ * glm::dot(pk - pi, X));
+      div[local[std::size_t(vi[k])]] += 0.5 * (cotK * glm::dot(pj - pi, X) + cotJ * glm::dot(pk - pi, X));
     }
   }
   return div;
@@ -199,33 +201,39 @@ LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& 
   }
   const double reach = radius * (1 + options.margin) + 2 * maxEdge;
   const SourceGrid grid(sources, reach);
-  patchFaces_ = growPatch(mesh, sources, grid, reach, visited);
+  const FaceReader read(mesh);
+  patchFaces_ = growPatch(mesh, read, sources, grid, reach, visited);
   std::vector<VertexId> verts;
+  local_.assign(mesh.vertexCount(), -1);
   for (FaceId f : patchFaces_)
-    for (VertexId v : mesh.faceVertices(f))
-      if (local_.emplace(v, int(verts.size())).second) verts.push_back(v);
+    for (VertexId v : read.vertices(f))
+      if (int& l = local_[std::size_t(v)]; l < 0) l = int(verts.size()), verts.push_back(v);
   const int n = int(verts.size());
-  const CotanSystem c = cotanSystem(mesh, patchFaces_, local_, n);
+  const CotanSystem c = cotanSystem(read, patchFaces_, local_, n);
   const double t = options.timeFactor * c.h * c.h;
   // 3. Heat flow: (M + t K) u = delta (each source spread on its face's vertices by bary).
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
   for (const auto& s : sources) {
     const auto vi = mesh.faceVertices(s.face);
-    for (int k = 0; k < 3; ++k) delta[local_[vi[k]]] += s.bary[k];
+    for (int k = 0; k < 3; ++k) delta[local_[std::size_t(vi[k])]] += s.bary[k];
   }
   Eigen::SparseMatrix<double> A = c.K * t;
   for (int i = 0; i < n; ++i) A.coeffRef(i, i) += c.mass[i];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heat(A);
-  if (heat.info() != Eigen::Success) refuseDegenerate(mesh, "heat");
-  const Eigen::VectorXd u = heat.solve(delta);
-  const Eigen::VectorXd div = divergence(mesh, patchFaces_, local_, u);
+  // The heat and Poisson systems share K's pattern (the mass only adds to its diagonal, which
+  // K holds): one ordering and symbolic analysis serve both factorizations.
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  ldlt.analyzePattern(A);
+  ldlt.factorize(A);
+  if (ldlt.info() != Eigen::Success) refuseDegenerate(mesh, "heat");
+  const Eigen::VectorXd u = ldlt.solve(delta);
+  const Eigen::VectorXd div = divergence(read, patchFaces_, local_, u);
   // 5. Poisson: L phi = div X with L = -K; K is singular (constants), a tiny mass term fixes it.
   const double eps = 1e-10 * c.K.diagonal().mean() / std::max(c.mass.mean(), 1e-300);
   Eigen::SparseMatrix<double> P = c.K;
   for (int i = 0; i < n; ++i) P.coeffRef(i, i) += eps * c.mass[i];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> poisson(P);
-  if (poisson.info() != Eigen::Success) refuseDegenerate(mesh, "Poisson");
-  const Eigen::VectorXd phi = poisson.solve(-div);
+  ldlt.factorize(P);
+  if (ldlt.info() != Eigen::Success) refuseDegenerate(mesh, "Poisson");
+  const Eigen::VectorXd phi = ldlt.solve(-div);
   dist_.assign(phi.data(), phi.data() + n);
   double shift = std::numeric_limits<double>::infinity();
   if (const auto median = medianOffset(mesh, verts, phi, grid, c.h)) {
@@ -237,8 +245,8 @@ LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& 
 }
 
 double LocalGeodesic::vertexDistance(VertexId v) const {
-  const auto it = local_.find(v);
-  return it == local_.end() ? std::numeric_limits<double>::infinity() : dist_[std::size_t(it->second)];
+  const int l = std::size_t(v) < local_.size() ? local_[std::size_t(v)] : -1;
+  return l < 0 ? std::numeric_limits<double>::infinity() : dist_[std::size_t(l)];
 }
 
 double LocalGeodesic::faceDistance(FaceId f) const {

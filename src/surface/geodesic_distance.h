@@ -54,7 +54,7 @@ class LocalGeodesic {
   /// face, SolverFailed otherwise.
   [[noreturn]] void refuseDegenerate(const Mesh& mesh, const char* system) const;
   const Mesh* mesh_;
-  std::unordered_map<VertexId, int> local_;
+  std::vector<int> local_;  // vertex -> its index in dist_, -1 outside the patch
   std::vector<double> dist_;
   std::vector<FaceId> patchFaces_;
   std::unordered_map<FaceId, bool> sourceFace_;
