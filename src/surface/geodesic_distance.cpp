@@ -106,12 +106,21 @@ std::vector<FaceId> growPatch(const Mesh& mesh, const FaceReader& read, const st
   return patch;
 }
 
-// 2. Cotan stiffness K (positive semidefinite, K = -L), lumped mass M, and the mean edge
-// length h of the patch.
+// 2. Cotan stiffness K (positive semidefinite, K = -L), lumped mass M, the mean edge length h
+// of the patch, and per face what the divergence (4.) reads again: its corners' patch indices
+// and positions, its unit normal and the cotangent at each corner.
+struct PatchFace {
+  std::array<int, 3> local;
+  std::array<Vec3, 3> p;
+  std::array<double, 3> cot;  // cot[c]: the angle at corner c
+  Vec3 normal;                // unit; zero for a zero-area face
+};
+
 struct CotanSystem {
   Eigen::SparseMatrix<double> K;
   Eigen::VectorXd mass;
   double h = 0;
+  std::vector<PatchFace> faces;
 };
 
 CotanSystem cotanSystem(const FaceReader& read, const std::vector<FaceId>& faces, const std::vector<int>& local,
@@ -120,21 +129,32 @@ CotanSystem cotanSystem(const FaceReader& read, const std::vector<FaceId>& faces
   std::vector<Eigen::Triplet<double>> kt;
   kt.reserve(faces.size() * 12);
   c.mass = Eigen::VectorXd::Zero(n);
+  c.faces.resize(faces.size());
   double edgeSum = 0;
-  for (FaceId f : faces) {
-    const auto vi = read.vertices(f);
-    const std::array<Vec3, 3> p = {read.position(vi[0]), read.position(vi[1]), read.position(vi[2])};
-    const double area = 0.5 * glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
+  for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+    PatchFace& pf = c.faces[fi];
+    const auto vi = read.vertices(faces[fi]);
+    const auto& p = pf.p;
     for (int k = 0; k < 3; ++k) {
-      const int i = local[std::size_t(vi[k])], j = local[std::size_t(vi[(k + 1) % 3])];
-      const Vec3& o = p[(k + 2) % 3];  // the corner opposite edge (i, j)
-      const double w = 0.5 * cotangent(p[k] - o, p[(k + 1) % 3] - o);
+      pf.local[std::size_t(k)] = local[std::size_t(vi[std::size_t(k)])];
+      pf.p[std::size_t(k)] = read.position(vi[std::size_t(k)]);
+    }
+    const Vec3 nrm = glm::cross(p[1] - p[0], p[2] - p[0]);
+    const double a2 = glm::length(nrm);
+    pf.normal = a2 > 0 ? nrm / a2 : Vec3(0);
+    const double area = 0.5 * a2;
+    for (int k = 0; k < 3; ++k) {
+      const int i = pf.local[std::size_t(k)], j = pf.local[std::size_t((k + 1) % 3)];
+      const int o = (k + 2) % 3;  // the corner opposite edge (i, j)
+      const double cot = cotangent(p[std::size_t(k)] - p[std::size_t(o)], p[std::size_t((k + 1) % 3)] - p[std::size_t(o)]);
+      pf.cot[std::size_t(o)] = cot;
+      const double w = 0.5 * cot;
       kt.emplace_back(i, j, -w);
       kt.emplace_back(j, i, -w);
       kt.emplace_back(i, i, w);
       kt.emplace_back(j, j, w);
-      c.mass[local[std::size_t(vi[k])]] += area / 3;
-      edgeSum += glm::length(p[(k + 1) % 3] - p[k]);
+      c.mass[i] += area / 3;
+      edgeSum += glm::length(p[std::size_t((k + 1) % 3)] - p[std::size_t(k)]);
     }
   }
   c.K = Eigen::SparseMatrix<double>(n, n);
@@ -144,25 +164,22 @@ CotanSystem cotanSystem(const FaceReader& read, const std::vector<FaceId>& faces
 }
 
 // 4. X = -grad u / |grad u| per face; its integrated divergence per vertex.
-Eigen::VectorXd divergence(const FaceReader& read, const std::vector<FaceId>& faces, const std::vector<int>& local,
-                           const Eigen::VectorXd& u) {
+Eigen::VectorXd divergence(const std::vector<PatchFace>& faces, const Eigen::VectorXd& u) {
   Eigen::VectorXd div = Eigen::VectorXd::Zero(u.size());
-  for (FaceId f : faces) {
-    const auto vi = read.vertices(f);
-    const std::array<Vec3, 3> p = {read.position(vi[0]), read.position(vi[1]), read.position(vi[2])};
-    const Vec3 nrm = glm::cross(p[1] - p[0], p[2] - p[0]);
-    const double a2 = glm::length(nrm);
-    if (!(a2 > 0)) continue;
-    const Vec3 nu = nrm / a2;
+  for (const PatchFace& pf : faces) {
+    if (pf.normal == Vec3(0)) continue;
+    const auto& p = pf.p;
     Vec3 grad(0);
-    for (int k = 0; k < 3; ++k) grad += u[local[std::size_t(vi[k])]] * glm::cross(nu, p[(k + 2) % 3] - p[(k + 1) % 3]);
+    for (int k = 0; k < 3; ++k)
+      grad += u[pf.local[std::size_t(k)]] * glm::cross(pf.normal, p[std::size_t((k + 2) % 3)] - p[std::size_t((k + 1) % 3)]);
     const double gl = glm::length(grad);
     if (!(gl > 0)) continue;
     const Vec3 X = -grad / gl;
     for (int k = 0; k < 3; ++k) {
-      const Vec3 &pi = p[k], &pj = p[(k + 1) % 3], &pk = p[(k + 2) % 3];
-      const double cotK = cotangent(pi - pk, pj - pk), cotJ = cotangent(pi - pj, pk - pj);
-      div[local[std::size_t(vi[k])]] += 0.5 * (cotK * glm::dot(pj - pi, X) + cotJ * glm::dot(pk - pi, X));
+      const Vec3 &pi = p[std::size_t(k)], &pj = p[std::size_t((k + 1) % 3)], &pk = p[std::size_t((k + 2) % 3)];
+      // cot is symmetric in its two edge vectors (the same bits either way round)
+      const double cotK = pf.cot[std::size_t((k + 2) % 3)], cotJ = pf.cot[std::size_t((k + 1) % 3)];
+      div[pf.local[std::size_t(k)]] += 0.5 * (cotK * glm::dot(pj - pi, X) + cotJ * glm::dot(pk - pi, X));
     }
   }
   return div;
@@ -226,7 +243,7 @@ LocalGeodesic::LocalGeodesic(const Mesh& mesh, const std::vector<SurfacePoint>& 
   ldlt.factorize(A);
   if (ldlt.info() != Eigen::Success) refuseDegenerate(mesh, "heat");
   const Eigen::VectorXd u = ldlt.solve(delta);
-  const Eigen::VectorXd div = divergence(read, patchFaces_, local_, u);
+  const Eigen::VectorXd div = divergence(c.faces, u);
   // 5. Poisson: L phi = div X with L = -K; K is singular (constants), a tiny mass term fixes it.
   const double eps = 1e-10 * c.K.diagonal().mean() / std::max(c.mass.mean(), 1e-300);
   Eigen::SparseMatrix<double> P = c.K;
