@@ -180,6 +180,36 @@ TEST(GeodesicDistance, SphereWithinOnePercentOfGreatCircle) {
   EXPECT_LT(worst, 0.01) << "worst relative error";
 }
 
+TEST(GeodesicDistance, PatchVerticesAreTheFiniteOnesAndRebuildsRepeatTheBits) {
+  // The patch's vertex map and face marks are reused between patches (surface/id_marks.h): a
+  // patch built after another from elsewhere must hold the same vertices and the same
+  // distances, bit for bit, as the first one from the same source.
+  const surface::Mesh sphere = surface::makeIcosphere(4);  // 5k faces
+  const surface::SurfacePoint src = nearest(sphere, onSphere(0.3, 0.2));
+  const surface::SurfacePoint other = nearest(sphere, onSphere(-0.6, 2.0));
+  const double radius = 0.5;
+  const double h = std::sqrt(16.0 * kPi / (std::sqrt(3.0) * double(sphere.faceCount())));  // mean edge
+  const surface::LocalGeodesic first(sphere, {src}, radius);
+  const surface::LocalGeodesic elsewhere(sphere, {other}, radius);
+  const surface::LocalGeodesic again(sphere, {src}, radius);
+  std::size_t finite = 0;
+  for (std::size_t v = 0; v < sphere.vertexCount(); ++v) {
+    const double d = first.vertexDistance(int(v));
+    finite += std::isfinite(d);
+    const double e = glm::length(sphere.position(int(v)) - src.position);
+    if (e < radius) EXPECT_TRUE(std::isfinite(d)) << "vertex " << v << " within the radius";
+    if (e > 2 * radius) EXPECT_FALSE(std::isfinite(d)) << "vertex " << v << " beyond the patch";
+    if (std::isfinite(d)) EXPECT_GE(d, e - 2 * h) << "geodesic more than two edges below Euclidean at vertex " << v;
+    const double a = again.vertexDistance(int(v));
+    EXPECT_TRUE(a == d || (std::isinf(a) && std::isinf(d))) << "vertex " << v << ": " << a << " vs " << d;
+  }
+  EXPECT_EQ(finite, first.patchVertices());
+  EXPECT_EQ(again.patchFaces(), first.patchFaces());
+  EXPECT_LT(first.patchFaces(), sphere.faceCount());
+  EXPECT_EQ(first.faceDistance(src.face), 0.0);
+  EXPECT_TRUE(std::isinf(first.faceDistance(other.face)));
+}
+
 TEST(GeodesicDistance, EuclideanGrowthLeaksAcrossAGapGeodesicDoesNot) {
   // Anchor on arm A 0.2 before the bend: the Euclidean ball of radius 0.3 holds the bend and
   // grows over it onto arm B, 0.1 away in space but more than 0.35 along the surface.
