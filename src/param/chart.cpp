@@ -15,16 +15,29 @@ Chart Chart::fromFaces(const surface::Mesh& mesh, const std::vector<surface::Fac
   c.triangles.reserve(faces.size());
   c.local.reserve(faces.size() / 2 + 16);  // a disk: about half as many vertices as faces
   c.vertices.reserve(faces.size() / 2 + 16);
+  // Local indices by first appearance through an open-addressing table (three lookups per
+  // face, most of them finding a vertex already numbered); local is filled once at the end.
+  std::size_t capacity = 64;
+  while (capacity < 2 * faces.size() + 8) capacity *= 2;
+  const std::size_t mask = capacity - 1;
+  std::vector<std::pair<surface::VertexId, int>> table(capacity, {surface::kInvalid, -1});
   for (surface::FaceId f : faces) {
     std::array<int, 3> t{};
     const auto fv = mesh.faceVertices(f);
     for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] = c.local.emplace(fv[k], int(c.vertices.size()));
-      if (inserted) c.vertices.push_back(fv[k]);
-      t[k] = it->second;
+      std::size_t i = std::size_t((std::uint64_t(std::uint32_t(fv[k])) * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+      while (table[i].first != surface::kInvalid && table[i].first != fv[k]) i = (i + 1) & mask;
+      if (table[i].first == surface::kInvalid) {
+        table[i] = {fv[k], int(c.vertices.size())};
+        c.vertices.push_back(fv[k]);
+      }
+      t[k] = table[i].second;
     }
     c.triangles.push_back(t);
   }
+  for (std::size_t v = 0; v < c.vertices.size(); ++v) c.local.emplace(c.vertices[v], int(v));
+  c.positions.reserve(c.vertices.size());
+  for (surface::VertexId v : c.vertices) c.positions.push_back(mesh.position(v));
   return c;
 }
 
@@ -104,6 +117,9 @@ std::size_t Chart::branchVertices() const {
   // when z enters the upper half-plane from below, which with turns of at most pi/2 (a
   // corner over pi/2 turns by i first, exactly) happens only by crossing a full turn. The
   // sum is 2 pi turns + arg z; one atan2 per vertex that has turned once settles it.
+  // One division per corner: z is not normalized after each turn, since a turn w has
+  // max(|w.x|, w.y) = 1 and |z| only grows, by at most sqrt(2) per corner; a power of two,
+  // which leaves its angle exact, brings it back long before it could overflow.
   struct Turning {
     Vec2 z{1, 0};
     int turns = 0;
@@ -112,7 +128,7 @@ std::size_t Chart::branchVertices() const {
   auto turn = [](Turning& r, Vec2 w) {  // w: a turn in [0, pi/2], max(|w.x|, w.y) = 1
     const bool below = r.z.y < 0;
     Vec2 z(r.z.x * w.x - r.z.y * w.y, r.z.x * w.y + r.z.y * w.x);
-    z /= std::max(std::abs(z.x), std::abs(z.y));  // keep it in range: only its angle counts
+    if (std::max(std::abs(z.x), std::abs(z.y)) > 0x1p256) z *= 0x1p-256;
     if (below && z.y >= 0) ++r.turns;
     r.z = z;
   };
@@ -122,7 +138,7 @@ std::size_t Chart::branchVertices() const {
       Vec2 w(glm::dot(a, b), std::abs(cross2(a, b)));  // the corner's angle, in [0, pi]
       const double m = std::max(std::abs(w.x), w.y);
       if (!(m > 0) || !std::isfinite(m)) continue;  // a degenerate corner turns by nothing
-      w /= m;
+      w *= 1 / m;
       Turning& r = at[std::size_t(t[k])];
       if (w.x < 0) {  // over pi/2: a quarter turn (exact), then the rest
         turn(r, Vec2(0, 1));

@@ -65,7 +65,7 @@ SingularValues singularValues(const Jacobian2& j) {
 
 SingularValues faceSingularValues(const surface::Mesh& mesh, const Chart& chart, std::size_t i) {
   const auto& t = chart.triangles[i];
-  const auto q = triangleInPlane(mesh.facePositions(chart.faces[i]));
+  const auto q = triangleInPlane(chart.facePositions(mesh, i));
   return singularValues(affineJacobian(q, {chart.uv[t[0]], chart.uv[t[1]], chart.uv[t[2]]}));
 }
 
@@ -84,18 +84,22 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
     for (const Vec2& p : loop) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
     boxes.push_back(b);
   }
+  LoopBox all{Vec2(std::numeric_limits<double>::max()), Vec2(std::numeric_limits<double>::lowest())};
+  for (const LoopBox& b : boxes) all.lo = glm::min(all.lo, b.lo), all.hi = glm::max(all.hi, b.hi);
   d.minScale = std::numeric_limits<double>::infinity();
   std::vector<Vec2> poly, tmp;
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
     const auto& t = chart.triangles[i];
     std::array<Vec2, 3> c{chart.uv[t[0]], chart.uv[t[1]], chart.uv[t[2]]};
+    const Vec2 lo = glm::min(glm::min(c[0], c[1]), c[2]), hi = glm::max(glm::max(c[0], c[1]), c[2]);
+    if (all.hi.x < lo.x || all.lo.x > hi.x || all.hi.y < lo.y || all.lo.y > hi.y) continue;  // no loop near
     const double chartArea = 0.5 * cross2(c[1] - c[0], c[2] - c[0]);
     if (!(std::abs(chartArea) > 0)) continue;  // a chart triangle of no area covers nothing
     const std::array<Vec2, 3> ccw = chartArea > 0 ? c : std::array<Vec2, 3>{c[0], c[2], c[1]};
-    const Vec2 lo = glm::min(glm::min(c[0], c[1]), c[2]), hi = glm::max(glm::max(c[0], c[1]), c[2]);
     double covered = 0;
     double faceReach = 0;
-    const auto p3 = mesh.facePositions(chart.faces[i]);
+    std::array<Vec3, 3> p3{};
+    bool have3 = false;  // the 3D corners, read for a face the pattern covers only
     for (std::size_t l = 0; l < loops.size(); ++l) {
       if (boxes[l].hi.x < lo.x || boxes[l].lo.x > hi.x || boxes[l].hi.y < lo.y || boxes[l].lo.y > hi.y)
         continue;
@@ -108,6 +112,7 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
       const double a = loopSignedArea(poly);
       if (a == 0) continue;
       covered += a;
+      if (!have3) p3 = chart.facePositions(mesh, i), have3 = true;
       for (const Vec2& p : poly) {
         // Barycentric coordinates in the (signed) chart triangle, then the 3D point.
         const double b1 = 0.5 * cross2(p - c[0], c[2] - c[0]) / chartArea;
@@ -120,7 +125,7 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
     // a face counts as covered when a positive share of it lies under the pattern.
     if (!(std::abs(covered) > 1e-12 * std::abs(chartArea))) continue;
     ++d.coveredFaces;
-    d.holeArea += covered * mesh.faceArea(chart.faces[i]) / std::abs(chartArea);
+    d.holeArea += covered * chart.faceArea(mesh, i) / std::abs(chartArea);
     d.reach = std::max(d.reach, faceReach);
     const SingularValues s = faceSingularValues(mesh, chart, i);
     d.maxScale = std::max(d.maxScale, s.sigma1);
