@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <complex>
 #include <algorithm>
 #include <random>
@@ -73,6 +74,18 @@ double imageArea(const param::Chart& chart) {
   double a = 0;
   for (std::size_t t = 0; t < chart.triangles.size(); ++t) a += chart.signedArea(t);
   return a;
+}
+
+// A fan of n triangles about vertex 0 turning `total` radians, its ring's points at the given
+// radii; closed: the last triangle goes back to the first ring point.
+param::Chart fanChart(int n, double total, bool closed, const std::function<double()>& radius) {
+  param::Chart fan;
+  fan.uv.push_back(Vec2(0));
+  const int ring = closed ? n : n + 1;
+  for (int i = 0; i < ring; ++i) fan.uv.push_back(Vec2(std::cos(i * total / n), std::sin(i * total / n)) * radius());
+  for (int i = 0; i < n; ++i) fan.triangles.push_back({0, 1 + i, 1 + (i + 1) % ring});
+  fan.vertices.resize(fan.uv.size());
+  return fan;
 }
 
 surface::Region sphereCap(const surface::Mesh& sphere, double radius) {
@@ -289,14 +302,7 @@ TEST(ChartChecks, BranchVerticesAgreeWithTheAngleSum) {
   for (int n = 3; n <= 40; ++n)
     for (double total : {1.5 * kPi, 2 * kPi, 2.5 * kPi, 4 * kPi, 5.9 * kPi}) {
       if (total / n >= kPi) continue;
-      param::Chart fan;
-      fan.uv.push_back(Vec2(0));
-      const bool closed = std::fmod(total, 2 * kPi) == 0;
-      const int ring = closed ? n : n + 1;
-      for (int i = 0; i < ring; ++i)
-        fan.uv.push_back(Vec2(std::cos(i * total / n), std::sin(i * total / n)) * uniform(0.5, 2.0));
-      for (int i = 0; i < n; ++i) fan.triangles.push_back({0, 1 + i, 1 + (i + 1) % ring});
-      fan.vertices.resize(fan.uv.size());
+      param::Chart fan = fanChart(n, total, std::fmod(total, 2 * kPi) == 0, [&] { return uniform(0.5, 2.0); });
       bool ambiguous = false;
       const std::size_t expected = angleSumBranches(fan, ambiguous);
       if (ambiguous) continue;
@@ -344,14 +350,7 @@ TEST(ChartChecks, BranchVerticesAgreeWithTheAngleSum) {
   for (int n : {300, 600, 1200}) {
     const double corner = 0.24 * kPi;
     for (const double total : {n * corner, 2 * kPi}) {
-      param::Chart fan;
-      fan.uv.push_back(Vec2(0));
-      const bool closed = total == 2 * kPi;
-      const int ring = closed ? n : n + 1;
-      for (int i = 0; i < ring; ++i)
-        fan.uv.push_back(Vec2(std::cos(i * total / n), std::sin(i * total / n)) * uniform(0.5, 2.0));
-      for (int i = 0; i < n; ++i) fan.triangles.push_back({0, 1 + i, 1 + (i + 1) % ring});
-      fan.vertices.resize(fan.uv.size());
+      param::Chart fan = fanChart(n, total, total == 2 * kPi, [&] { return uniform(0.5, 2.0); });
       bool ambiguous = false;
       const std::size_t expected = angleSumBranches(fan, ambiguous);
       ASSERT_FALSE(ambiguous);
