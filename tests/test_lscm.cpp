@@ -350,7 +350,8 @@ TEST(ChartChecks, BranchVerticesAgreeWithTheAngleSum) {
   for (int n : {300, 600, 1200}) {
     const double corner = 0.24 * kPi;
     for (const double total : {n * corner, 2 * kPi}) {
-      param::Chart fan = fanChart(n, total, total == 2 * kPi, [&] { return uniform(0.5, 2.0); });
+      const bool closed = total == 2 * kPi;
+      param::Chart fan = fanChart(n, total, closed, [&] { return uniform(0.5, 2.0); });
       bool ambiguous = false;
       const std::size_t expected = angleSumBranches(fan, ambiguous);
       ASSERT_FALSE(ambiguous);
