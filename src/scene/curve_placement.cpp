@@ -173,8 +173,8 @@ PreparedPlacement prepareStrip(const surface::Mesh& mesh, double diag, const Val
   GrowthCap cap(mesh, options);
   std::size_t lastFaces = 0;
   for (int step = 0; step <= options.maxGrowSteps; ++step, width *= 1.25) {
-    if (step > 0 && cap.overBudget(lastFaces, 1.25)) {
-      lastProblem += "; " + cap.budgetWhy(lastFaces, 1.25, "region.width = " + formatNumber(width));
+    if (const std::string past = cap.pastBudget(lastFaces, 1.25, "region.width = " + formatNumber(width)); !past.empty()) {
+      lastProblem += "; " + past;
       break;
     }
     surface::Region region = timed(options, &StageTimes::region, [&] {
@@ -301,8 +301,8 @@ PreparedPlacement prepareGeodesicCircle(const surface::Mesh& mesh, double diag, 
   std::size_t lastFaces = 0;
   GrowthCap cap(mesh, options);
   for (int step = 0; step <= options.maxGrowSteps; ++step, k *= 1.5) {
-    if (step > 0 && cap.overBudget(lastFaces, 1.5 * 1.5)) {
-      lastProblem += "; " + cap.budgetWhy(lastFaces, 1.5 * 1.5, "region.k = " + formatNumber(k));
+    if (const std::string past = cap.pastBudget(lastFaces, 1.5 * 1.5, "region.k = " + formatNumber(k)); !past.empty()) {
+      lastProblem += "; " + past;
       break;
     }
     const double radius = k * result.report.patternRadius;

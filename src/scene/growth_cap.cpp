@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-
 namespace jz::scene {
 
 bool GrowthCap::exceeded(const surface::Region& region) {
@@ -22,12 +21,10 @@ std::string GrowthCap::why() {
          "% of the model: scale the pattern down";
 }
 
-bool GrowthCap::overBudget(std::size_t lastFaces, double areaGrowth) const {
-  return double(lastFaces) * areaGrowth > double(faceBudget_);
-}
-
-std::string GrowthCap::budgetWhy(std::size_t lastFaces, double areaGrowth, const std::string& setting) const {
-  return "the next region (" + setting + ", about " + std::to_string(std::llround(double(lastFaces) * areaGrowth)) +
+std::string GrowthCap::pastBudget(std::size_t lastFaces, double areaGrowth, const std::string& setting) const {
+  const double next = double(lastFaces) * areaGrowth;
+  if (!(next > double(faceBudget_))) return {};
+  return "the next region (" + setting + ", about " + std::to_string(std::llround(next)) +
          " faces) is past automatic growth's bound of " + std::to_string(faceBudget_) + " faces: set " + setting +
          " to chart it, or scale the pattern down";
 }

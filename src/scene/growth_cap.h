@@ -27,12 +27,11 @@ class GrowthCap {
 
   /// The work bound, before a region is grown: its faces come about with its area, so the
   /// next region of a region of lastFaces faces grown by `areaGrowth` (1.5^2 for a circle's
-  /// k, 1.25 for a strip's width) has about lastFaces * areaGrowth. True when that is over the
-  /// budget: growth stops, and budgetWhy() says what to set instead.
-  [[nodiscard]] bool overBudget(std::size_t lastFaces, double areaGrowth) const;
-  /// What the refusal appends then; setting names the next region as the user would ask for
-  /// it ("region.k = 2.25").
-  [[nodiscard]] std::string budgetWhy(std::size_t lastFaces, double areaGrowth, const std::string& setting) const;
+  /// k, 1.25 for a strip's width) has about lastFaces * areaGrowth. Empty while that is within
+  /// the budget; past it growth stops, and this is what the refusal appends, naming the next
+  /// region as the user would ask for it (setting: "region.k = 2.25"). The first region
+  /// (lastFaces 0) is never past it.
+  [[nodiscard]] std::string pastBudget(std::size_t lastFaces, double areaGrowth, const std::string& setting) const;
 
  private:
   const surface::Mesh& mesh_;

@@ -206,8 +206,8 @@ class CircleGrowth {
     triedK_ = k;
     for (int step = 0; step <= options_.maxGrowSteps; ++step, k *= 1.5) {
       if (!fitsInModel(k)) break;
-      if (step > 0 && cap_.overBudget(lastFaces_, 1.5 * 1.5)) {
-        lastProblem_ += "; " + cap_.budgetWhy(lastFaces_, 1.5 * 1.5, "region.k = " + formatNumber(k));
+      if (const std::string past = cap_.pastBudget(lastFaces_, 1.5 * 1.5, "region.k = " + formatNumber(k)); !past.empty()) {
+        lastProblem_ += "; " + past;
         break;
       }
       std::optional<Grown> grown = grow(step, k);

@@ -1,8 +1,9 @@
 #pragma once
-// Per-face reads of a Mesh for surface/'s inner loops (region growing, hole filling, topology,
-// canonical order): the answers of Mesh::faceVertices, faceNeighbors and facePositions, read
-// inline from OpenMesh's arrays, and a face's vertices and neighbours from one walk. Only for
-// surface/ sources (it sees mesh_impl.h).
+// Per-face reads of a Mesh from its canonical halfedge (mesh.cpp, computeCanonicalHalfedge):
+// what Mesh::faceVertices and faceNeighbors return (they read through it), inline for
+// surface/'s inner loops (region growing, hole filling, topology, canonical order), with the
+// rotation array looked up once and a face's vertices and neighbours from one walk. Only for
+// surface/ sources (it sees mesh_impl.h); valid while the mesh gains no face.
 #include <array>
 #include <cstdint>
 
@@ -48,12 +49,14 @@ class FaceReader {
     return {position(v[0]), position(v[1]), position(v[2])};
   }
 
- private:
+  /// The halfedge of f whose from-vertex comes first in the canonical order.
   [[nodiscard]] OmMesh::HalfedgeHandle canonical(FaceId f) const {
     auto h = om_.halfedge_handle(OmMesh::FaceHandle(f));
     for (std::uint8_t k = canon_[f]; k > 0; --k) h = om_.next_halfedge_handle(h);
     return h;
   }
+
+ private:
   [[nodiscard]] FaceId across(OmMesh::HalfedgeHandle h) const {
     const auto opp = om_.opposite_halfedge_handle(h);
     return om_.is_boundary(opp) ? kInvalid : om_.face_handle(opp).idx();

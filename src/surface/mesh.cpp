@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "surface/face_reader.h"
 #include "surface/mesh_impl.h"
 #include "surface/om_messages.h"
 #include "surface/triangle_geometry.h"
@@ -112,18 +113,14 @@ OmMesh::HalfedgeHandle computeCanonicalHalfedge(const OmMesh& om, OmMesh::FaceHa
 
 std::size_t staleRotations(const Mesh& mesh) {
   const Mesh::Impl& impl = mesh.impl();
+  const FaceReader read(mesh);
   std::size_t n = 0;
   for (auto f : impl.om.faces())  // faces() skips deleted ones
-    n += impl.canonicalHalfedge(f) != computeCanonicalHalfedge(impl.om, f);
+    n += read.canonical(f.idx()) != computeCanonicalHalfedge(impl.om, f);
   return n;
 }
 
-std::array<VertexId, 3> Mesh::faceVertices(FaceId f) const {
-  const OmMesh& om = impl_->om;
-  const auto h = impl_->canonicalHalfedge(OmMesh::FaceHandle(f));
-  return {om.from_vertex_handle(h).idx(), om.to_vertex_handle(h).idx(),
-          om.to_vertex_handle(om.next_halfedge_handle(h)).idx()};
-}
+std::array<VertexId, 3> Mesh::faceVertices(FaceId f) const { return FaceReader(*this).vertices(f); }
 
 std::array<Vec3, 3> Mesh::facePositions(FaceId f) const {
   const auto v = faceVertices(f);
@@ -135,17 +132,7 @@ Vec3 Mesh::pointAt(FaceId f, const Vec3& bary) const {
   return bary.x * p[0] + bary.y * p[1] + bary.z * p[2];
 }
 
-std::array<FaceId, 3> Mesh::faceNeighbors(FaceId f) const {
-  const OmMesh& om = impl_->om;
-  auto h = impl_->canonicalHalfedge(OmMesh::FaceHandle(f));
-  std::array<FaceId, 3> out{};
-  for (int k = 0; k < 3; ++k) {
-    const auto opp = om.opposite_halfedge_handle(h);
-    out[k] = om.is_boundary(opp) ? kInvalid : om.face_handle(opp).idx();
-    h = om.next_halfedge_handle(h);
-  }
-  return out;
-}
+std::array<FaceId, 3> Mesh::faceNeighbors(FaceId f) const { return FaceReader(*this).neighbors(f); }
 
 double Mesh::faceArea(FaceId f) const {
   const auto p = facePositions(f);

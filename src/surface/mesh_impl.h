@@ -47,12 +47,6 @@ struct Mesh::Impl {
     }
     return f;
   }
-
-  [[nodiscard]] OmMesh::HalfedgeHandle canonicalHalfedge(OmMesh::FaceHandle f) const {
-    auto h = om.halfedge_handle(f);
-    for (std::uint8_t k = om.property(canon, f); k > 0; --k) h = om.next_halfedge_handle(h);
-    return h;
-  }
 };
 
 /// The live faces of mesh whose stored canonical rotation differs from the one its positions
