@@ -137,3 +137,47 @@ TEST(ChartFoldFree, ChartsAreDeterministic) {
     EXPECT_EQ(a.uv[v].y, b.uv[v].y);
   }
 }
+
+// The line search counts branch points only on the chart's border while every triangle stays
+// positive (param/arap.cpp: an interior vertex's angle sum is a multiple of 2 pi that cannot
+// jump). Started from a fold-free chart with a branch point inside and a border to move, the
+// counts it ends with must be the full ones; a shortcut that forgot the interior's branch
+// points, or the border's, would differ.
+TEST(ChartFoldFree, ArapCountsMatchAFullRecount) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  std::vector<param::Chart> starts;
+  for (double radius : {1.0, 1.6}) starts.push_back(param::computeTutte(sphere, deepCup(sphere, radius).faces));
+  starts.push_back(param::computeLscm(sphere, deepCup(sphere, 1.97).faces));  // folded
+  // A cap whose chart wraps twice around its centre vertex, every triangle positive: the
+  // Tutte chart with each vertex's polar angle around the centre doubled.
+  {
+    const surface::Region cap = deepCup(sphere, 0.8);
+    param::Chart c = param::computeTutte(sphere, cap.faces);
+    std::vector<int> degree(c.uv.size(), 0);
+    for (const auto& t : c.triangles)
+      for (int k : t) ++degree[std::size_t(k)];
+    std::size_t centre = 0;
+    double best = 1e300;
+    for (std::size_t v = 0; v < c.uv.size(); ++v)
+      if (glm::length(c.uv[v]) < best) best = glm::length(c.uv[v]), centre = v;
+    const Vec2 o = c.uv[centre];
+    for (Vec2& p : c.uv) {
+      const Vec2 d = p - o;
+      const double r = glm::length(d), a = std::atan2(d.y, d.x);
+      p = o + r * Vec2(std::cos(2 * a), std::sin(2 * a));
+    }
+    if (c.flippedCount() == 0 && c.branchVertices() > 0) starts.push_back(c);
+  }
+  ASSERT_EQ(starts.size(), 4u) << "the wrapped chart must be fold-free with a branch point";
+  ASSERT_GT(starts.back().branchVertices(), 0u);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    param::Chart chart = starts[i];
+    const param::ArapStats s = param::refineArap(sphere, chart);
+    SCOPED_TRACE("start " + std::to_string(i));
+    EXPECT_GT(s.rounds, 0);
+    EXPECT_EQ(s.flipped, chart.flippedCount());
+    EXPECT_EQ(s.crossings, chart.borderCrossings());
+    EXPECT_EQ(s.branches, chart.branchVertices());
+    EXPECT_LE(chart.branchVertices(), starts[i].branchVertices());
+  }
+}

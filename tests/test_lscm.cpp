@@ -364,3 +364,35 @@ TEST(ChartChecks, BranchVerticesAgreeWithTheAngleSum) {
   EXPECT_GT(withBranches, 50);
   EXPECT_GT(multiTurn, 10);
 }
+
+// branchVertices over some vertices' corners (ARAP's line search asks for the border's only)
+// gives each vertex the verdict the count over all gives it: over all vertices the same
+// count, and over a split into two sets the two counts add up to it.
+TEST(ChartChecks, BranchVerticesAmongSomeVerticesAgree) {
+  std::mt19937 gen(20261224);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); };
+  int withBranches = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int m = 7;
+    param::Chart g;
+    const double shake = uniform(0.3, 3.0);
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) g.uv.push_back(Vec2(x + uniform(-shake, shake), y + uniform(-shake, shake)));
+    for (int y = 0; y + 1 < m; ++y)
+      for (int x = 0; x + 1 < m; ++x) {
+        const int v = y * m + x;
+        g.triangles.push_back({v, v + 1, v + m + 1});
+        g.triangles.push_back({v, v + m + 1, v + m});
+      }
+    g.vertices.resize(g.uv.size());
+    const std::size_t all = g.branchVertices();
+    std::vector<char> every(g.uv.size(), 1), some(g.uv.size(), 0), rest(g.uv.size(), 0);
+    for (std::size_t v = 0; v < some.size(); ++v) (gen() % 2 ? some : rest)[v] = 1;
+    EXPECT_EQ(g.branchVertices(g.cornersOf(every)), all) << "trial " << trial;
+    EXPECT_EQ(g.branchVertices(g.cornersOf(some)) + g.branchVertices(g.cornersOf(rest)), all) << "trial " << trial;
+    const param::Chart::VertexCorners none = g.cornersOf(std::vector<char>(g.uv.size(), 0));
+    EXPECT_EQ(g.branchVertices(none), 0u);
+    withBranches += all > 0;
+  }
+  EXPECT_GT(withBranches, 30);
+}

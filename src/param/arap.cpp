@@ -47,28 +47,66 @@ Jacobian2 jacobian(const Gradients& g, const Chart& chart, std::size_t i) {
   return {gu.x, gu.y, gv.x, gv.y};
 }
 
-Quality quality(const Chart& c, const std::vector<std::pair<int, int>>& border) {
-  return {c.flippedCount(), c.borderCrossings(border), c.branchVertices()};
-}
+// The line search's checks. The branch-vertex test needs only the vertices on the chart's
+// border when the step is known to keep every triangle positively oriented: at an interior
+// vertex the corners' angles add up to 2 pi times the number of times its closed fan winds
+// around it, so a multiple of 2 pi, and along a path of charts on which no triangle
+// degenerates each angle, hence the sum, varies continuously; a continuous multiple of 2 pi
+// is constant. The injective step bounds the path old -> old + t delta so that no triangle
+// positive at old reaches zero area before t (injectiveStep); with no flipped triangle at old
+// every triangle is positive along the whole path, and the interior vertices keep the
+// verdicts they had when all vertices were last counted. Their computed sums stay within
+// rounding of the same multiple, far inside branchVertices' margin, so the count is the one
+// a full branchVertices would give.
+struct Checks {
+  const std::vector<std::pair<int, int>>& border;
+  Chart::VertexCorners borderCorners;  // the corners at border vertices
+  std::size_t interiorBranches = 0;    // branch points away from the border, last counted
 
-// The chart's quality if it is no worse than `than`, else nothing: the measures from the
-// cheapest up (the border crossings cost the most), stopping at the first that is worse.
-std::optional<Quality> qualityNoWorseThan(const Chart& c, const std::vector<std::pair<int, int>>& border,
-                                          const Quality& than) {
-  Quality q;
-  if ((q.flipped = c.flippedCount()) > than.flipped) return std::nullopt;
-  if ((q.branches = c.branchVertices()) > than.branches) return std::nullopt;
-  if ((q.crossings = c.borderCrossings(border)) > than.crossings) return std::nullopt;
-  return q;
-}
+  Checks(const Chart& c, const std::vector<std::pair<int, int>>& b) : border(b) {
+    std::vector<char> onBorder(c.uv.size(), 0);
+    for (const auto& [u, v] : border) onBorder[std::size_t(u)] = onBorder[std::size_t(v)] = 1;
+    borderCorners = c.cornersOf(onBorder);
+  }
+
+  Quality all(const Chart& c) {
+    Quality q{c.flippedCount(), c.borderCrossings(border), c.branchVertices()};
+    interiorBranches = q.branches - c.branchVertices(borderCorners);
+    return q;
+  }
+
+  // The chart's quality if it is no worse than `than`, else nothing: the measures from the
+  // cheapest up (the border crossings cost the most), stopping at the first that is worse.
+  // `inBound`: the chart lies on a path from one whose quality was `than` inside the
+  // injective bound, so with no flip before or after only the border's branch points move.
+  std::optional<Quality> noWorseThan(const Chart& c, const Quality& than, bool inBound) {
+    Quality q;
+    if ((q.flipped = c.flippedCount()) > than.flipped) return std::nullopt;
+    if (inBound && than.flipped == 0 && q.flipped == 0) {
+      q.branches = interiorBranches + c.branchVertices(borderCorners);
+      if (q.branches > than.branches) return std::nullopt;
+    } else {
+      const std::size_t b = c.branchVertices();
+      if (b > than.branches) return std::nullopt;
+      q.branches = b;
+    }
+    if ((q.crossings = c.borderCrossings(border)) > than.crossings) return std::nullopt;
+    if (!(inBound && than.flipped == 0 && q.flipped == 0))
+      interiorBranches = q.branches - c.branchVertices(borderCorners);
+    return q;
+  }
+};
 
 // arapEnergy from the gradients refineArap already has (the Jacobian's rows are grad u and
 // grad v): the same sum without re-reading the mesh, which took a third of the refinement.
-double energyOf(const std::vector<Gradients>& grads, const Chart& chart) {
+// Keeps the Jacobians in js for the next local step, which needs them on the same chart.
+double energyOf(const std::vector<Gradients>& grads, const Chart& chart, std::vector<Jacobian2>& js) {
   double e = 0;
+  js.resize(grads.size());
   for (std::size_t i = 0; i < grads.size(); ++i) {
     if (grads[i].area == 0) continue;
-    const SingularValues s = singularValues(jacobian(grads[i], chart, i));
+    const Jacobian2 j = js[i] = jacobian(grads[i], chart, i);
+    const SingularValues s = singularValues(j);
     e += grads[i].area * ((s.sigma1 - 1) * (s.sigma1 - 1) + (s.sigma2 - 1) * (s.sigma2 - 1));
   }
   return e;
@@ -105,17 +143,18 @@ Eigen::SparseMatrix<double> stiffness(const std::vector<Gradients>& grads, const
   return K;
 }
 
-// Local step: the rotation closest to each Jacobian, angle atan2(c - b, a + d), as the
-// global step's right-hand sides bu, bv (the pinned vertex moved over).
-void localStep(const std::vector<Gradients>& grads, const Chart& chart, const std::vector<char>& emptyRow,
-               Eigen::VectorXd& bu, Eigen::VectorXd& bv) {
+// Local step: the rotation closest to each Jacobian js[i] (of the current chart), angle
+// atan2(c - b, a + d), as the global step's right-hand sides bu, bv (the pinned vertex moved
+// over).
+void localStep(const std::vector<Gradients>& grads, const std::vector<Jacobian2>& js, const Chart& chart,
+               const std::vector<char>& emptyRow, Eigen::VectorXd& bu, Eigen::VectorXd& bv) {
   bu.setZero();
   bv.setZero();
   const Vec2 p0 = chart.uv[kPinned];
   for (std::size_t i = 0; i < grads.size(); ++i) {
     if (grads[i].area == 0) continue;
     const auto& t = chart.triangles[i];
-    const Jacobian2 j = jacobian(grads[i], chart, i);  // [[a, b], [c, d]] = [grad u; grad v]
+    const Jacobian2& j = js[i];  // [[a, b], [c, d]] = [grad u; grad v]
     const double theta = std::atan2(j.c - j.b, j.a + j.d);
     const Vec2 r1(std::cos(theta), -std::sin(theta)), r2(std::sin(theta), std::cos(theta));
     for (int a = 0; a < 3; ++a) {
@@ -183,8 +222,13 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   const int n = int(chart.vertices.size());
   JZ_ASSERT(chart.uv.size() == std::size_t(n), "ARAP needs a chart with uv");
   const std::vector<Gradients> grads = allGradients(mesh, chart);
-  stats.energy.push_back(energyOf(grads, chart));
-  if (n < 3 || options.iterations <= 0) return stats;
+  std::vector<Jacobian2> js;
+  stats.energy.push_back(energyOf(grads, chart, js));
+  if (n < 3 || options.iterations <= 0) {
+    stats.flipped = chart.flippedCount(), stats.crossings = chart.borderCrossings(),
+    stats.branches = chart.branchVertices();
+    return stats;
+  }
   const std::vector<std::pair<int, int>> border = chart.borderEdges();
 
   const int nFree = n - 1;
@@ -195,19 +239,20 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   if (solver.info() != Eigen::Success)
     throw Error(ErrorCode::SolverFailed, "ARAP: sparse factorization failed");
 
-  Quality current = quality(chart, border);
+  Checks checks(chart, border);
+  Quality current = checks.all(chart);
   Eigen::VectorXd bu(nFree), bv(nFree);
+  std::vector<Vec2> old(static_cast<std::size_t>(n)), delta(static_cast<std::size_t>(n), Vec2(0));
   for (int round = 0; round < options.iterations; ++round) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
-    localStep(grads, chart, emptyRow, bu, bv);
+    localStep(grads, js, chart, emptyRow, bu, bv);
     // Global step.
     const Eigen::VectorXd xu = solver.solve(bu), xv = solver.solve(bv);
     if (!xu.allFinite() || !xv.allFinite()) break;
     // Line search along old -> new: first the largest step that flips no triangle positive
     // now, so tiny triangles of a Tutte start do not stall the descent; then halve until
     // the chart is no worse.
-    const std::vector<Vec2> old = chart.uv;
-    std::vector<Vec2> delta(n, Vec2(0));
+    old = chart.uv;
     for (int v = 1; v < n; ++v) delta[v] = Vec2(xu[freeIndex(v)], xv[freeIndex(v)]) - old[v];
     double step = injectiveStep(chart, old, delta);
     bool moved = false;
@@ -215,7 +260,7 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
       for (int v = 1; v < n; ++v) {
         chart.uv[v] = old[v] + step * delta[v];
       }
-      if (const auto q = qualityNoWorseThan(chart, border, current)) {
+      if (const auto q = checks.noWorseThan(chart, current, true)) {
         current = *q;
         moved = true;
         break;
@@ -227,10 +272,11 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
       break;
     }
     ++stats.rounds;
-    stats.energy.push_back(energyOf(grads, chart));
+    stats.energy.push_back(energyOf(grads, chart, js));
     const double before = stats.energy[stats.energy.size() - 2];
     if (before - stats.energy.back() <= options.stopBelow * before) break;  // converged or stuck
   }
+  stats.flipped = current.flipped, stats.crossings = current.crossings, stats.branches = current.branches;
   return stats;
 }
 

@@ -25,6 +25,10 @@ struct ArapStats {
   std::vector<double> energy;  // arapEnergy before the first round and after each round
   int rounds = 0;              // rounds that moved the chart
   int halvings = 0;            // total step halvings
+  /// The refined chart's flipped triangles, border crossings and branch vertices as the line
+  /// search last counted them (it counts the interior's branch points only when a step could
+  /// change them): the same as flippedCount(), borderCrossings() and branchVertices().
+  std::size_t flipped = 0, crossings = 0, branches = 0;
 };
 
 /// E = sum_T A_T ||J_T - R_T||_F^2 with R_T the rotation closest to the Jacobian J_T of the

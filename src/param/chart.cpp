@@ -110,48 +110,93 @@ std::size_t Chart::borderCrossings(const std::vector<std::pair<int, int>>& borde
   return crossings;
 }
 
+namespace {
+
+// The angle sum at a vertex without an atan2 per corner (three per triangle were 8% of a
+// fuzzed placement's time, ARAP's line search asks at every step): each corner turns the
+// vertex's running direction z by its angle, a complex product; the turn count goes up
+// when z enters the upper half-plane from below, which with turns of at most pi/2 (a
+// corner over pi/2 turns by i first, exactly) happens only by crossing a full turn. The
+// sum is 2 pi turns + arg z; one atan2 per vertex that has turned once settles it.
+// One division per corner: z is not normalized after each turn, since a turn w has
+// max(|w.x|, w.y) = 1 and |z| only grows, by at most sqrt(2) per corner; a power of two,
+// which leaves its angle exact, brings it back long before it could overflow.
+struct Turning {
+  Vec2 z{1, 0};
+  int turns = 0;
+};
+
+void turnBy(Turning& r, Vec2 w) {  // w: a turn in [0, pi/2], max(|w.x|, w.y) = 1
+  const bool below = r.z.y < 0;
+  Vec2 z(r.z.x * w.x - r.z.y * w.y, r.z.x * w.y + r.z.y * w.x);
+  if (std::max(std::abs(z.x), std::abs(z.y)) > 0x1p256) z *= 0x1p-256;
+  if (below && z.y >= 0) ++r.turns;
+  r.z = z;
+}
+
+// Turns r by the angle of corner k of triangle t.
+void turnCorner(Turning& r, const std::vector<Vec2>& uv, const std::array<int, 3>& t, int k) {
+  const Vec2 a = uv[std::size_t(t[(k + 1) % 3])] - uv[std::size_t(t[k])],
+             b = uv[std::size_t(t[(k + 2) % 3])] - uv[std::size_t(t[k])];
+  Vec2 w(glm::dot(a, b), std::abs(cross2(a, b)));  // the corner's angle, in [0, pi]
+  const double m = std::max(std::abs(w.x), w.y);
+  if (!(m > 0) || !std::isfinite(m)) return;  // a degenerate corner turns by nothing
+  w *= 1 / m;
+  if (w.x < 0) {  // over pi/2: a quarter turn (exact), then the rest
+    turnBy(r, Vec2(0, 1));
+    w = Vec2(w.y, -w.x);
+  }
+  turnBy(r, w);
+}
+
+// Whether the turning of a vertex went past a full turn.
+bool pastAFullTurn(const Turning& r) {
+  if (r.turns == 0) return false;
+  const double y = r.z.y + 0.0;  // -0 counts as the upper half-plane above, so as +0 here
+  const double rest = y < 0 ? 2 * kPi + std::atan2(y, r.z.x) : std::atan2(y, r.z.x);
+  return r.turns > 1 || rest > 1e-6;
+}
+
+}  // namespace
+
 std::size_t Chart::branchVertices() const {
-  // The angle sum at each vertex without an atan2 per corner (three per triangle were 8% of a
-  // fuzzed placement's time, ARAP's line search asks at every step): each corner turns the
-  // vertex's running direction z by its angle, a complex product; the turn count goes up
-  // when z enters the upper half-plane from below, which with turns of at most pi/2 (a
-  // corner over pi/2 turns by i first, exactly) happens only by crossing a full turn. The
-  // sum is 2 pi turns + arg z; one atan2 per vertex that has turned once settles it.
-  // One division per corner: z is not normalized after each turn, since a turn w has
-  // max(|w.x|, w.y) = 1 and |z| only grows, by at most sqrt(2) per corner; a power of two,
-  // which leaves its angle exact, brings it back long before it could overflow.
-  struct Turning {
-    Vec2 z{1, 0};
-    int turns = 0;
-  };
   std::vector<Turning> at(uv.size());
-  auto turn = [](Turning& r, Vec2 w) {  // w: a turn in [0, pi/2], max(|w.x|, w.y) = 1
-    const bool below = r.z.y < 0;
-    Vec2 z(r.z.x * w.x - r.z.y * w.y, r.z.x * w.y + r.z.y * w.x);
-    if (std::max(std::abs(z.x), std::abs(z.y)) > 0x1p256) z *= 0x1p-256;
-    if (below && z.y >= 0) ++r.turns;
-    r.z = z;
-  };
   for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      const Vec2 a = uv[t[(k + 1) % 3]] - uv[t[k]], b = uv[t[(k + 2) % 3]] - uv[t[k]];
-      Vec2 w(glm::dot(a, b), std::abs(cross2(a, b)));  // the corner's angle, in [0, pi]
-      const double m = std::max(std::abs(w.x), w.y);
-      if (!(m > 0) || !std::isfinite(m)) continue;  // a degenerate corner turns by nothing
-      w *= 1 / m;
-      Turning& r = at[std::size_t(t[k])];
-      if (w.x < 0) {  // over pi/2: a quarter turn (exact), then the rest
-        turn(r, Vec2(0, 1));
-        w = Vec2(w.y, -w.x);
-      }
-      turn(r, w);
-    }
+    for (int k = 0; k < 3; ++k) turnCorner(at[std::size_t(t[k])], uv, t, k);
   std::size_t n = 0;
-  for (const Turning& r : at) {
-    if (r.turns == 0) continue;
-    const double y = r.z.y + 0.0;  // -0 counts as the upper half-plane above, so as +0 here
-    const double rest = y < 0 ? 2 * kPi + std::atan2(y, r.z.x) : std::atan2(y, r.z.x);
-    n += r.turns > 1 || rest > 1e-6;
+  for (const Turning& r : at) n += pastAFullTurn(r);
+  return n;
+}
+
+Chart::VertexCorners Chart::cornersOf(const std::vector<char>& of) const {
+  std::vector<int> slot(of.size(), -1);
+  int count = 0;
+  for (std::size_t v = 0; v < of.size(); ++v)
+    if (of[v]) slot[v] = count++;
+  VertexCorners out;
+  out.offsets.assign(std::size_t(count) + 1, 0);
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k)
+      if (const int s = slot[std::size_t(t[k])]; s >= 0) ++out.offsets[std::size_t(s) + 1];
+  for (std::size_t i = 1; i < out.offsets.size(); ++i) out.offsets[i] += out.offsets[i - 1];
+  out.corners.resize(std::size_t(out.offsets.back()));
+  std::vector<int> fill(out.offsets.begin(), out.offsets.end() - 1);
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (const int s = slot[std::size_t(triangles[i][std::size_t(k)])]; s >= 0)
+        out.corners[std::size_t(fill[std::size_t(s)]++)] = int(3 * i) + k;
+  return out;
+}
+
+std::size_t Chart::branchVertices(const VertexCorners& among) const {
+  std::size_t n = 0;
+  for (std::size_t v = 0; v + 1 < among.offsets.size(); ++v) {
+    Turning r;
+    for (int i = among.offsets[v]; i < among.offsets[v + 1]; ++i) {
+      const int c = among.corners[std::size_t(i)];
+      turnCorner(r, uv, triangles[std::size_t(c / 3)], c % 3);
+    }
+    n += pastAFullTurn(r);
   }
   return n;
 }

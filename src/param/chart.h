@@ -53,6 +53,17 @@ struct Chart {
   /// (angle sum > 2 pi): LSCM can make such branch points with every triangle positively
   /// oriented, and the chart then covers itself twice there.
   [[nodiscard]] std::size_t branchVertices() const;
+  /// The corners of some vertices, grouped by vertex: vertex k's corners are
+  /// corners[offsets[k] .. offsets[k + 1]), each 3 * triangle + position in it, in the
+  /// triangles' order (the order branchVertices turns through them).
+  struct VertexCorners {
+    std::vector<int> offsets{0}, corners;
+  };
+  /// The corners of the vertices flagged in `of` (one flag per local vertex).
+  [[nodiscard]] VertexCorners cornersOf(const std::vector<char>& of) const;
+  /// branchVertices counted over the vertices of `among` only: for each of them the same
+  /// turns in the same order, so the same verdict as branchVertices gives it.
+  [[nodiscard]] std::size_t branchVertices(const VertexCorners& among) const;
   /// The chart point of barycentric coordinates bary in face i.
   [[nodiscard]] Vec2 pointAt(std::size_t i, const Vec3& bary) const;
 };
