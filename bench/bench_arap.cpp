@@ -32,8 +32,9 @@ struct Region5k {
 
 // A disk of at least 5000 faces around the face nearest `towards`: circles grown by 10% in
 // radius until they hold that many, small holes filled, skipped if not a disk.
-const Region5k* region(int which) {
-  static const std::vector<std::optional<Region5k>> all = [] {
+const Region5k* region(int which, std::size_t atLeast = 5000) {
+  static std::map<std::size_t, std::vector<std::optional<Region5k>>> cache;
+  if (!cache.count(atLeast)) cache[atLeast] = [atLeast] {
     std::vector<std::optional<Region5k>> out;
     const surface::Mesh* m = bench::bunnyMesh();
     if (!m) return out;
@@ -45,7 +46,7 @@ const Region5k* region(int which) {
       const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
       double r = 0.02 * m->bounds().diagonal();
       surface::Region reg;
-      while ((reg = surface::growCircularRegion(*m, f, c, r)).faces.size() < 5000) r *= 1.1;
+      while ((reg = surface::growCircularRegion(*m, f, c, r)).faces.size() < atLeast) r *= 1.1;
       surface::fillRegionHoles(*m, reg, std::max<std::size_t>(8, reg.faces.size() / 8));
       if (!surface::regionTopology(*m, reg).isDisk()) {
         out.emplace_back();
@@ -55,12 +56,13 @@ const Region5k* region(int which) {
     }
     return out;
   }();
+  const auto& all = cache[atLeast];
   return which < int(all.size()) && all[std::size_t(which)] ? &*all[std::size_t(which)] : nullptr;
 }
 
 void BM_Arap(benchmark::State& state) {
   const surface::Mesh* m = bench::bunnyMesh();
-  const Region5k* r = region(int(state.range(0)));
+  const Region5k* r = region(int(state.range(0)), std::size_t(state.range(1)));
   if (!m || !r) return state.SkipWithError("cgal_bunny00.obj not available or the region is not a disk");
   param::ArapStats s;
   for (auto _ : state) {
@@ -76,7 +78,7 @@ void BM_Arap(benchmark::State& state) {
 
 void BM_Tutte(benchmark::State& state) {
   const surface::Mesh* m = bench::bunnyMesh();
-  const Region5k* r = region(int(state.range(0)));
+  const Region5k* r = region(int(state.range(0)), std::size_t(state.range(1)));
   if (!m || !r) return state.SkipWithError("cgal_bunny00.obj not available or the region is not a disk");
   for (auto _ : state) {
     param::Chart c = param::computeTutte(*m, r->faces);
@@ -86,8 +88,11 @@ void BM_Tutte(benchmark::State& state) {
 }
 
 const int kRegistered = [] {
-  benchmark::RegisterBenchmark("arap/bunny5k", BM_Arap)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("tutte/bunny5k", BM_Tutte)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+  for (const char* name : {"arap/bunny", "tutte/bunny"}) {
+    auto* b = benchmark::RegisterBenchmark(name, name[0] == 'a' ? BM_Arap : BM_Tutte);
+    for (int i = 0; i < 3; ++i) b->Args({i, 5000});
+    b->Args({0, 20000})->ArgNames({"region", "faces"})->Unit(benchmark::kMillisecond);
+  }
   return 0;
 }();
 

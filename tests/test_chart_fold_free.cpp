@@ -181,3 +181,23 @@ TEST(ChartFoldFree, ArapCountsMatchAFullRecount) {
     EXPECT_LE(chart.branchVertices(), starts[i].branchVertices());
   }
 }
+
+// refineArap's energies come from the closest rotations (||J||^2 - 2 |(a + d, c - b)| + 2 per
+// unit area), arapEnergy's from the singular values: the same sum, on a fold-free start, a
+// folded one (flipped faces count with signed sigma2) and after every refinement.
+TEST(ChartFoldFree, ArapEnergiesAreArapEnergy) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  std::vector<param::Chart> starts;
+  for (double radius : {1.0, 1.6}) starts.push_back(param::computeTutte(sphere, deepCup(sphere, radius).faces));
+  param::Chart folded = starts.front();  // a few vertices pushed across their neighbours
+  for (std::size_t v = 5; v < folded.uv.size(); v += folded.uv.size() / 6) folded.uv[v] *= -0.5;
+  ASSERT_GT(folded.flippedCount(), 0u);
+  starts.push_back(folded);
+  for (param::Chart& chart : starts) {
+    const double start = param::arapEnergy(sphere, chart);
+    const param::ArapStats s = param::refineArap(sphere, chart);
+    EXPECT_NEAR(s.energy.front(), start, 1e-10 * start);
+    EXPECT_NEAR(s.energy.back(), param::arapEnergy(sphere, chart), 1e-10 * start);
+    EXPECT_LT(s.energy.back(), s.energy.front());
+  }
+}

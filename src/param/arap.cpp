@@ -97,17 +97,28 @@ struct Checks {
   }
 };
 
+// The closest rotation to J = [[a, b], [c, d]] (Liu et al. 2008, section 4: the U V^T of
+// J's signed SVD) maximizes tr(R^T J) = cos t (a + d) + sin t (c - b), so it is the unit
+// vector along (a + d, c - b), without a trig call; at h = |(a + d, c - b)| = 0 every
+// rotation is as close and the identity is taken. tr(R^T J) = h then gives the energy
+// ||J - R||^2 = ||J||^2 - 2 h + 2, which is (sigma1 - 1)^2 + (sigma2 - 1)^2 with signed sigma2
+// (sigma1 + sigma2 = h: param/distortion.h's closed form), without the singular values.
+struct Rotation {
+  double cos = 1, sin = 0;
+};
+
 // arapEnergy from the gradients refineArap already has (the Jacobian's rows are grad u and
-// grad v): the same sum without re-reading the mesh, which took a third of the refinement.
-// Keeps the Jacobians in js for the next local step, which needs them on the same chart.
-double energyOf(const std::vector<Gradients>& grads, const Chart& chart, std::vector<Jacobian2>& js) {
+// grad v): the same sum without re-reading the mesh. Keeps each face's closest rotation in
+// rs for the next local step, which needs them on the same chart.
+double energyOf(const std::vector<Gradients>& grads, const Chart& chart, std::vector<Rotation>& rs) {
   double e = 0;
-  js.resize(grads.size());
+  rs.resize(grads.size());
   for (std::size_t i = 0; i < grads.size(); ++i) {
     if (grads[i].area == 0) continue;
-    const Jacobian2 j = js[i] = jacobian(grads[i], chart, i);
-    const SingularValues s = singularValues(j);
-    e += grads[i].area * ((s.sigma1 - 1) * (s.sigma1 - 1) + (s.sigma2 - 1) * (s.sigma2 - 1));
+    const Jacobian2 j = jacobian(grads[i], chart, i);
+    const double x = j.a + j.d, y = j.c - j.b, h = std::sqrt(x * x + y * y);
+    rs[i] = h > 0 ? Rotation{x / h, y / h} : Rotation{};
+    e += grads[i].area * (j.a * j.a + j.b * j.b + j.c * j.c + j.d * j.d - 2 * h + 2);
   }
   return e;
 }
@@ -143,20 +154,19 @@ Eigen::SparseMatrix<double> stiffness(const std::vector<Gradients>& grads, const
   return K;
 }
 
-// Local step: the rotation closest to each Jacobian js[i] (of the current chart), angle
-// atan2(c - b, a + d), as the global step's right-hand sides bu, bv (the pinned vertex moved
-// over).
-void localStep(const std::vector<Gradients>& grads, const std::vector<Jacobian2>& js, const Chart& chart,
-               const std::vector<char>& emptyRow, Eigen::VectorXd& bu, Eigen::VectorXd& bv) {
-  bu.setZero();
-  bv.setZero();
+// Local step: the rotation closest to each Jacobian of the current chart (rs, from
+// energyOf), as the global step's right-hand sides, the columns of b (the pinned vertex
+// moved over).
+void localStep(const std::vector<Gradients>& grads, const std::vector<Rotation>& rs, const Chart& chart,
+               const std::vector<char>& emptyRow, Eigen::MatrixXd& b) {
+  b.setZero();
+  auto bu = b.col(0), bv = b.col(1);
   const Vec2 p0 = chart.uv[kPinned];
   for (std::size_t i = 0; i < grads.size(); ++i) {
     if (grads[i].area == 0) continue;
     const auto& t = chart.triangles[i];
-    const Jacobian2& j = js[i];  // [[a, b], [c, d]] = [grad u; grad v]
-    const double theta = std::atan2(j.c - j.b, j.a + j.d);
-    const Vec2 r1(std::cos(theta), -std::sin(theta)), r2(std::sin(theta), std::cos(theta));
+    const Rotation& r = rs[i];
+    const Vec2 r1(r.cos, -r.sin), r2(r.sin, r.cos);
     for (int a = 0; a < 3; ++a) {
       if (t[a] == kPinned) continue;
       const double w = grads[i].area;
@@ -222,8 +232,8 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   const int n = int(chart.vertices.size());
   JZ_ASSERT(chart.uv.size() == std::size_t(n), "ARAP needs a chart with uv");
   const std::vector<Gradients> grads = allGradients(mesh, chart);
-  std::vector<Jacobian2> js;
-  stats.energy.push_back(energyOf(grads, chart, js));
+  std::vector<Rotation> rs;
+  stats.energy.push_back(energyOf(grads, chart, rs));
   if (n < 3 || options.iterations <= 0) {
     stats.flipped = chart.flippedCount(), stats.crossings = chart.borderCrossings(),
     stats.branches = chart.branchVertices();
@@ -234,6 +244,9 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   const int nFree = n - 1;
   std::vector<char> emptyRow;
   const Eigen::SparseMatrix<double> K = stiffness(grads, chart, nFree, emptyRow);
+  // Eigen's SimplicialLDLT with AMD: on these systems (a few thousand vertices up to tens of
+  // thousands) it factors and solves faster than CHOLMOD's supernodal or simplicial factor in
+  // nested-dissection order (bench_arap), whose per-supernode BLAS calls are too small here.
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
   solver.compute(K);
   if (solver.info() != Eigen::Success)
@@ -241,19 +254,19 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
 
   Checks checks(chart, border);
   Quality current = checks.all(chart);
-  Eigen::VectorXd bu(nFree), bv(nFree);
+  Eigen::MatrixXd b(nFree, 2), x;
   std::vector<Vec2> old(static_cast<std::size_t>(n)), delta(static_cast<std::size_t>(n), Vec2(0));
   for (int round = 0; round < options.iterations; ++round) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
-    localStep(grads, js, chart, emptyRow, bu, bv);
-    // Global step.
-    const Eigen::VectorXd xu = solver.solve(bu), xv = solver.solve(bv);
-    if (!xu.allFinite() || !xv.allFinite()) break;
+    localStep(grads, rs, chart, emptyRow, b);
+    // Global step, both coordinates in one solve.
+    x = solver.solve(b);
+    if (solver.info() != Eigen::Success || !x.allFinite()) break;
     // Line search along old -> new: first the largest step that flips no triangle positive
     // now, so tiny triangles of a Tutte start do not stall the descent; then halve until
     // the chart is no worse.
     old = chart.uv;
-    for (int v = 1; v < n; ++v) delta[v] = Vec2(xu[freeIndex(v)], xv[freeIndex(v)]) - old[v];
+    for (int v = 1; v < n; ++v) delta[v] = Vec2(x(freeIndex(v), 0), x(freeIndex(v), 1)) - old[v];
     double step = injectiveStep(chart, old, delta);
     bool moved = false;
     for (int h = 0; h <= options.maxHalvings; ++h, step *= 0.5) {
@@ -272,7 +285,7 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
       break;
     }
     ++stats.rounds;
-    stats.energy.push_back(energyOf(grads, chart, js));
+    stats.energy.push_back(energyOf(grads, chart, rs));
     const double before = stats.energy[stats.energy.size() - 2];
     if (before - stats.energy.back() <= options.stopBelow * before) break;  // converged or stuck
   }

@@ -36,9 +36,11 @@ struct ArapStats {
 /// sigma2 (param/distortion.h). Zero exactly for an isometry; degenerate faces count nothing.
 double arapEnergy(const surface::Mesh& mesh, const Chart& chart);
 
-/// Refines chart.uv in place. Local step: R_T from the current Jacobians. Global step: the
-/// Poisson system sum_T A_T G_T^T G_T u = sum_T A_T G_T^T r_T (cotangent Laplacian, one
-/// vertex held where it is), factored once (SimplicialLDLT). For fixed rotations the energy
+/// Refines chart.uv in place. Local step: R_T from the current Jacobians (the unit vector
+/// along (a + d, c - b), no trig call), computed with the energy of the same chart. Global
+/// step: the Poisson system sum_T A_T G_T^T G_T u = sum_T A_T G_T^T r_T (cotangent
+/// Laplacian, one vertex held where it is), factored once (SimplicialLDLT), both coordinates
+/// solved together. For fixed rotations the energy
 /// is convex along the step, and the local step never raises it, so the energy never rises
 /// whatever step the line search keeps. Deterministic. Throws jz::Error(SolverFailed) if the
 /// factorization fails.
