@@ -185,6 +185,44 @@ void localStep(const std::vector<Gradients>& grads, const std::vector<Rotation>&
     if (emptyRow[i]) bu[Eigen::Index(i)] = chart.uv[i + 1].x, bv[Eigen::Index(i)] = chart.uv[i + 1].y;
 }
 
+// x = K^-1 b for the two columns of b (u and v) from K = P^T L D L^T P: the steps of
+// Eigen's SimplicialLDLT::solve, in the same order and with the same operations per column,
+// so the same bits, but both columns in one pass over L (the solve was a quarter of the
+// refinement, most of it reading L twice).
+void solveBoth(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>& ldlt,
+               const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
+  const Eigen::SparseMatrix<double>& L = ldlt.matrixL().nestedExpression();  // unit lower
+  const Eigen::VectorXd& d = ldlt.vectorD();
+  x = ldlt.permutationP().size() > 0 ? Eigen::MatrixXd(ldlt.permutationP() * b) : b;
+  double* u = x.col(0).data();
+  double* v = x.col(1).data();
+  const Eigen::Index n = L.cols();
+  for (Eigen::Index i = 0; i < n; ++i) {  // L y = x, forward
+    const double tu = u[i], tv = v[i];
+    const bool du = tu != 0, dv = tv != 0;  // Eigen skips a zero column entry
+    if (!du && !dv) continue;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, i); it; ++it) {
+      if (it.index() <= i) continue;
+      if (du) u[it.index()] -= tu * it.value();
+      if (dv) v[it.index()] -= tv * it.value();
+    }
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {  // D z = y
+    const double inv = 1 / d[i];
+    u[i] = inv * u[i], v[i] = inv * v[i];
+  }
+  for (Eigen::Index i = n - 1; i >= 0; --i) {  // L^T w = z, backward
+    double tu = u[i], tv = v[i];
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, i); it; ++it) {
+      if (it.index() <= i) continue;
+      tu -= it.value() * u[it.index()];
+      tv -= it.value() * v[it.index()];
+    }
+    u[i] = tu, v[i] = tv;
+  }
+  if (ldlt.permutationPinv().size() > 0) x = ldlt.permutationPinv() * x;
+}
+
 // The largest step along delta that flips no triangle positive at old (each signed area is
 // quadratic in the step: its first positive root, times 0.9; Smith and Schaefer's injective
 // line search, SIGGRAPH 2015), at most 1.
@@ -260,8 +298,8 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
     localStep(grads, rs, chart, emptyRow, b);
     // Global step, both coordinates in one solve.
-    x = solver.solve(b);
-    if (solver.info() != Eigen::Success || !x.allFinite()) break;
+    solveBoth(solver, b, x);
+    if (!x.allFinite()) break;
     // Line search along old -> new: first the largest step that flips no triangle positive
     // now, so tiny triangles of a Tutte start do not stall the descent; then halve until
     // the chart is no worse.
