@@ -22,7 +22,7 @@ struct ArapOptions {
 };
 
 struct ArapStats {
-  std::vector<double> energy;  // arapEnergy before the first round and after each round
+  std::vector<double> energy;  // arapEnergy (to rounding) before the first round and after each round
   int rounds = 0;              // rounds that moved the chart
   int halvings = 0;            // total step halvings
   /// The refined chart's flipped triangles, border crossings and branch vertices as the line
