@@ -22,7 +22,7 @@ struct ArapOptions {
 };
 
 struct ArapStats {
-  std::vector<double> energy;  // arapEnergy (to rounding) before the first round and after each round
+  std::vector<double> energy;  // arapEnergy (to rounding) before the first round, after each
   int rounds = 0;              // rounds that moved the chart
   int halvings = 0;            // total step halvings
   /// The refined chart's flipped triangles, border crossings and branch vertices as the line
@@ -40,10 +40,9 @@ double arapEnergy(const surface::Mesh& mesh, const Chart& chart);
 /// along (a + d, c - b), no trig call), computed with the energy of the same chart. Global
 /// step: the Poisson system sum_T A_T G_T^T G_T u = sum_T A_T G_T^T r_T (cotangent
 /// Laplacian, one vertex held where it is), factored once (SimplicialLDLT), both coordinates
-/// solved together. For fixed rotations the energy
-/// is convex along the step, and the local step never raises it, so the energy never rises
-/// whatever step the line search keeps. Deterministic. Throws jz::Error(SolverFailed) if the
-/// factorization fails.
+/// solved together. For fixed rotations the energy is convex along the step, and the local
+/// step never raises it, so the energy never rises whatever step the line search keeps.
+/// Deterministic. Throws jz::Error(SolverFailed) if the factorization fails.
 ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions& options = {});
 
 }  // namespace jz::param
