@@ -22,6 +22,7 @@
 
 #include "bench_main.h"
 #include "bench_meshes.h"
+#include "bench_scenes.h"
 #include "io/mesh_io.h"
 #include "param/arap.h"
 #include "param/lscm.h"
@@ -77,11 +78,18 @@ std::unique_ptr<Disk> makeDisk(const surface::Mesh& source, surface::FaceId seed
   return d;
 }
 
+// A face on the bunny's back.
+constexpr surface::FaceId kBunnySeed = 20000;
+
 Disk* disk(const std::string& name) {
   static std::map<std::string, std::unique_ptr<Disk>> cache;
   auto& d = cache[name];
   if (d) return d.get();
-  if (name == "elephant3k") {
+  if (name == "bunny5000") {
+    const surface::Mesh* bunny = bench::bunnyMesh();
+    if (!bunny) return nullptr;
+    d = makeDisk(*bunny, kBunnySeed, 5000);
+  } else if (name == "elephant3k") {
     const auto path = bench::sharedMesh("cgal_refined_elephant.obj");
     if (!path) return nullptr;
     d = makeDisk(io::readMesh(*path), 1000, 3000);
@@ -152,9 +160,51 @@ void BM_TutteArap(benchmark::State& state, const std::string& name) {
   state.counters["arap_rounds"] = rounds;
 }
 
+// CPU time of this thread.
+double threadCpu() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Tutte's embedding alone with each weighting (param::TutteWeights) on a 5k-face region of the
+// bunny, the size of the chart policy's fold-free charts there, and what ARAP makes of each
+// start: rounds, energy before and after, ARAP's CPU time.
+void BM_Tutte(benchmark::State& state, const std::string& name, param::TutteWeights weights) {
+  Disk* d = disk(name);
+  if (!d) return state.SkipWithError("../shared/meshes not available");
+  state.counters["faces"] = double(d->faces.size());
+  param::TutteOptions o;
+  o.weights = weights;
+  double seconds = 0;
+  param::Chart chart;
+  for (auto _ : state) {
+    const double t0 = threadCpu();
+    chart = param::computeTutte(d->mesh, d->faces, o);
+    seconds += threadCpu() - t0;
+    benchmark::DoNotOptimize(chart.uv.data());
+  }
+  state.counters["cpu_ms"] = 1e3 * seconds / double(state.iterations());
+  state.counters["folds"] = double(chart.flippedCount() + chart.borderCrossings() + chart.branchVertices());
+  const double t0 = threadCpu();
+  const param::ArapStats a = param::refineArap(d->mesh, chart);
+  state.counters["arap_ms"] = 1e3 * (threadCpu() - t0);
+  state.counters["arap_rounds"] = a.rounds;
+  state.counters["E_tutte"] = a.energy.front();
+  state.counters["E_arap"] = a.energy.back();
+  state.counters["arap_folds"] = double(chart.flippedCount() + chart.borderCrossings() + chart.branchVertices());
+}
+
+const std::vector<std::pair<std::string, param::TutteWeights>> kTutteWeights = {
+    {"mean_value", param::TutteWeights::MeanValue}, {"symmetric", param::TutteWeights::SymmetricMeanValue}};
+
 const std::vector<std::string> kDisks = {"sphere1000", "sphere4000", "sphere10000", "sphere40000", "sphere117000", "elephant3k"};
 
 int registerAll() {
+  for (const std::string n : {"bunny5000", "sphere10000"})
+    for (const auto& [weightsName, weights] : kTutteWeights)
+      benchmark::RegisterBenchmark(("tutte/" + n + "/" + weightsName).c_str(), BM_Tutte, n, weights)
+          ->Unit(benchmark::kMillisecond);
   for (const std::string& n : kDisks) {
     benchmark::RegisterBenchmark(("lscm_jianzhi/" + n).c_str(), BM_JianzhiLscm, n, param::LscmSolver::Auto, "auto")
         ->Unit(benchmark::kMillisecond);

@@ -7,6 +7,7 @@
 #include <atomic>
 
 #include <cmath>
+#include <map>
 
 #include "io/mesh_io.h"
 #include "param/arap.h"
@@ -135,5 +136,49 @@ TEST(ChartFoldFree, ChartsAreDeterministic) {
   for (std::size_t v = 0; v < a.uv.size(); ++v) {
     EXPECT_EQ(a.uv[v].x, b.uv[v].x);
     EXPECT_EQ(a.uv[v].y, b.uv[v].y);
+  }
+}
+
+// Each interior vertex of Tutte's chart is the weighted mean of its neighbours with the
+// weights param/tutte.h names: w_ij = m_ij + m_ji by default, Floater's m_ij for MeanValue
+// (m_ij = sum over the triangles at i on edge ij of tan(theta_i / 2) / |x_j - x_i|), and
+// both charts are embeddings. The weights are recomputed here from the 3D triangles.
+TEST(ChartFoldFree, TutteSolvesTheWeightedMeanSystemItNames) {
+  const surface::Mesh sphere = surface::makeIcosphere(4);
+  const surface::Region cap = deepCup(sphere, 1.3);
+  for (param::TutteWeights weights : {param::TutteWeights::SymmetricMeanValue, param::TutteWeights::MeanValue}) {
+    param::TutteOptions o;
+    o.weights = weights;
+    const param::Chart chart = param::computeTutte(sphere, cap.faces, o);
+    ASSERT_EQ(problems(chart), 0u);
+    const std::size_t n = chart.vertices.size();
+    std::vector<std::map<int, double>> m(n);  // m[i][j]
+    for (const auto& t : chart.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 x = chart.positions[std::size_t(t[k])];
+        const Vec3 a = chart.positions[std::size_t(t[(k + 1) % 3])] - x, b = chart.positions[std::size_t(t[(k + 2) % 3])] - x;
+        const double theta = std::acos(glm::dot(a, b) / (glm::length(a) * glm::length(b)));
+        m[std::size_t(t[k])][t[(k + 1) % 3]] += std::tan(theta / 2) / glm::length(a);
+        m[std::size_t(t[k])][t[(k + 2) % 3]] += std::tan(theta / 2) / glm::length(b);
+      }
+    std::vector<char> border(n, 0);
+    for (const auto& loop : param::borderLoops(chart))
+      for (int v : loop) border[std::size_t(v)] = 1;
+    double radius = 0;
+    for (const Vec2& p : chart.uv) radius = std::max(radius, glm::length(p));
+    std::size_t interior = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (border[i]) continue;
+      ++interior;
+      Vec2 residual(0);
+      double sum = 0;
+      for (const auto& [j, mij] : m[i]) {
+        const double w = weights == param::TutteWeights::MeanValue ? mij : mij + m[std::size_t(j)].at(int(i));
+        residual += w * (chart.uv[i] - chart.uv[std::size_t(j)]);
+        sum += w;
+      }
+      ASSERT_LT(glm::length(residual), 1e-9 * sum * radius) << "vertex " << i;
+    }
+    EXPECT_GT(interior, n / 2);
   }
 }

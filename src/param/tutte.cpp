@@ -1,40 +1,51 @@
 #include "param/tutte.h"
 
 #include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 
 #include "core/error.h"
+#include "param/nested_dissection.h"
 
 namespace jz::param {
 
+namespace {
+
+// The triangles' directed edges by tail: heads[offsets[v] .. offsets[v + 1]) are the heads of
+// the edges out of v. In a consistently oriented manifold region an edge a->b is on the border
+// exactly when b->a is no triangle's edge; a vertex has a handful of edges, so the test is a
+// short scan (cheaper than hashing every edge).
+struct DirectedEdges {
+  std::vector<int> offsets, heads;
+  DirectedEdges(const std::vector<std::array<int, 3>>& tris, int n) : offsets(std::size_t(n) + 1, 0) {
+    for (const auto& t : tris)
+      for (int k = 0; k < 3; ++k) ++offsets[std::size_t(t[k]) + 1];
+    for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
+    heads.resize(std::size_t(offsets.back()));
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (const auto& t : tris)
+      for (int k = 0; k < 3; ++k) heads[std::size_t(fill[std::size_t(t[k])]++)] = t[(k + 1) % 3];
+  }
+  [[nodiscard]] bool has(int a, int b) const {
+    for (int i = offsets[std::size_t(a)]; i < offsets[std::size_t(a) + 1]; ++i)
+      if (heads[std::size_t(i)] == b) return true;
+    return false;
+  }
+};
+
+}  // namespace
+
 std::vector<std::vector<int>> borderLoops(const Chart& chart) {
-  // Uses of each undirected edge in an open-addressing table (as Chart::borderEdges).
-  std::size_t capacity = 64;
-  while (capacity < 4 * chart.triangles.size()) capacity *= 2;
-  const std::size_t mask = capacity - 1;
-  constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
-  std::vector<std::uint64_t> keys(capacity, kEmpty);
-  std::vector<std::uint32_t> counts(capacity, 0);
-  auto slot = [&](int a, int b) {
-    const std::uint64_t key = (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
-    std::size_t i = std::size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
-    while (keys[i] != kEmpty && keys[i] != key) i = (i + 1) & mask;
-    keys[i] = key;
-    return i;
-  };
-  for (const auto& t : chart.triangles)
-    for (int k = 0; k < 3; ++k) ++counts[slot(t[k], t[(k + 1) % 3])];
-  auto uses = [&](int a, int b) { return counts[slot(a, b)]; };
+  const DirectedEdges edges(chart.triangles, int(chart.vertices.size()));
   // A border edge a->b keeps the direction it has in its triangle: the interior is on its left.
   std::vector<int> next(chart.vertices.size(), -1);
   std::vector<int> starts;
   for (const auto& t : chart.triangles)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      if (uses(a, b) != 1) continue;
+      if (edges.has(b, a)) continue;
       next[a] = b;
       starts.push_back(a);
     }
@@ -52,7 +63,152 @@ std::vector<std::vector<int>> borderLoops(const Chart& chart) {
   return loops;
 }
 
-Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces) {
+namespace {
+
+// Floater's mean-value weight of the corner at t[k] on its two edges: the angle theta there
+// adds tan(theta/2)/|x_j - x_i| to w_ij for each of the two other vertices j. Angles lie in
+// (0, pi), so every weight is positive (floored for degenerate triangles, which would give
+// zero). Calls add(j, w) for j = t[k+1] and t[k+2].
+template <typename Add>
+void meanValueCorner(const std::vector<Vec3>& pos, const std::array<int, 3>& t, int k, double floorLen, Add&& add) {
+  const int i = t[k];
+  const Vec3 a = pos[t[(k + 1) % 3]] - pos[i], b = pos[t[(k + 2) % 3]] - pos[i];
+  const double la = glm::length(a), lb = glm::length(b);
+  // tan(theta/2) = |a x b| / (|a||b| + a.b)
+  const double tanHalf = std::max(glm::length(glm::cross(a, b)) / std::max(la * lb + glm::dot(a, b), 1e-300), 1e-8);
+  add(t[(k + 1) % 3], tanHalf / std::max(la, floorLen));
+  add(t[(k + 2) % 3], tanHalf / std::max(lb, floorLen));
+}
+
+// The non-symmetric mean-value system, row i: sum_j w_ij (u_i - u_j) = 0 with the circle's
+// vertices moved to the right; Eigen's SparseLU with COLAMD.
+void solveMeanValue(const std::vector<Vec3>& pos, const std::vector<std::array<int, 3>>& tris,
+                    const std::vector<int>& index, int unknowns, double radius, std::vector<Vec2>& uv) {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(tris.size() * 6);
+  Eigen::VectorXd bu = Eigen::VectorXd::Zero(unknowns), bv = Eigen::VectorXd::Zero(unknowns);
+  std::vector<double> diag(std::size_t(unknowns), 0.0);
+  const double floorLen = 1e-12 * radius;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) {
+      const int i = index[std::size_t(t[k])];
+      if (i < 0) continue;
+      meanValueCorner(pos, t, k, floorLen, [&](int j, double w) {
+        diag[std::size_t(i)] += w;
+        if (index[std::size_t(j)] >= 0) {
+          triplets.emplace_back(i, index[std::size_t(j)], -w);
+        } else {
+          bu[i] += w * uv[std::size_t(j)].x;
+          bv[i] += w * uv[std::size_t(j)].y;
+        }
+      });
+    }
+  for (int i = 0; i < unknowns; ++i) triplets.emplace_back(i, i, diag[std::size_t(i)]);
+  Eigen::SparseMatrix<double> A(unknowns, unknowns);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  lu.compute(A);
+  if (lu.info() != Eigen::Success) throw Error(ErrorCode::SolverFailed, "Tutte's embedding: sparse LU failed");
+  const Eigen::VectorXd xu = lu.solve(bu), xv = lu.solve(bv);
+  if (lu.info() != Eigen::Success || !xu.allFinite() || !xv.allFinite())
+    throw Error(ErrorCode::SolverFailed, "Tutte's embedding: solve failed");
+  for (std::size_t v = 0; v < index.size(); ++v)
+    if (index[v] >= 0) uv[v] = Vec2(xu[index[v]], xv[index[v]]);
+}
+
+// The symmetric system: W_ij = m_ij + m_ji on every edge, row i: sum_j W_ij (u_i - u_j) = 0.
+// Its matrix (the interior block of a weighted graph Laplacian whose every component touches
+// the circle) is a symmetric M-matrix, hence positive definite: LDL^T without pivoting, in
+// nested-dissection order (separators of about sqrt(n) vertices keep the fill low), with the
+// unknowns numbered in that order so the factorization itself reorders nothing.
+void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<int, 3>>& tris,
+                    std::vector<int> index, int unknowns, double radius, std::vector<Vec2>& uv) {
+  // The unknowns' graph (each edge of the triangles both ways; repeats kept), then their order.
+  const std::size_t n = std::size_t(unknowns);
+  std::vector<int> offsets(n + 1, 0), neighbours;
+  auto bothUnknown = [&](const std::array<int, 3>& t, int k) {
+    return index[std::size_t(t[k])] >= 0 && index[std::size_t(t[(k + 1) % 3])] >= 0;
+  };
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k)
+      if (bothUnknown(t, k)) ++offsets[std::size_t(index[std::size_t(t[k])]) + 1], ++offsets[std::size_t(index[std::size_t(t[(k + 1) % 3])]) + 1];
+  for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
+  neighbours.resize(std::size_t(offsets.back()));
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (const auto& t : tris)
+      for (int k = 0; k < 3; ++k)
+        if (bothUnknown(t, k)) {
+          const int a = index[std::size_t(t[k])], b = index[std::size_t(t[(k + 1) % 3])];
+          neighbours[std::size_t(fill[std::size_t(a)]++)] = b;
+          neighbours[std::size_t(fill[std::size_t(b)]++)] = a;
+        }
+  }
+  std::vector<Vec3> points(n);
+  for (std::size_t v = 0; v < index.size(); ++v)
+    if (index[v] >= 0) points[std::size_t(index[v])] = pos[v];
+  const std::vector<int> order = nestedDissectionOrder(points, offsets, neighbours);
+  std::vector<int> rank(n);
+  for (std::size_t k = 0; k < n; ++k) rank[std::size_t(order[k])] = int(k);
+
+  // The lower triangle's pattern in compressed columns, by rank: column c holds c, then the
+  // ranks above c of its neighbours, sorted.
+  std::vector<int> colStart(n + 1, 0), rows;
+  rows.reserve(n + neighbours.size() / 2);
+  for (std::size_t c = 0; c < n; ++c) {
+    const int v = order[c];  // the unknown of rank c
+    colStart[c] = int(rows.size());
+    rows.push_back(int(c));
+    const std::size_t first = rows.size();
+    for (int i = offsets[std::size_t(v)]; i < offsets[std::size_t(v) + 1]; ++i)
+      if (const int r = rank[std::size_t(neighbours[std::size_t(i)])]; r > int(c)) rows.push_back(r);
+    std::sort(rows.begin() + std::ptrdiff_t(first), rows.end());
+    rows.erase(std::unique(rows.begin() + std::ptrdiff_t(first), rows.end()), rows.end());
+  }
+  colStart[n] = int(rows.size());
+  for (int& i : index)
+    if (i >= 0) i = rank[std::size_t(i)];
+
+  // Values: each corner's mean-value weights go to both rows of their edge.
+  std::vector<double> values(rows.size(), 0.0);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 2);
+  auto add = [&](int a, int b, double w) {  // w on edge a-b
+    const int ia = index[std::size_t(a)], ib = index[std::size_t(b)];
+    if (ia >= 0) values[std::size_t(colStart[std::size_t(ia)])] += w;
+    if (ib >= 0) values[std::size_t(colStart[std::size_t(ib)])] += w;
+    if (ia >= 0 && ib >= 0) {
+      const int c = std::min(ia, ib), r = std::max(ia, ib);
+      int i = colStart[std::size_t(c)] + 1;
+      while (rows[std::size_t(i)] != r) ++i;
+      values[std::size_t(i)] -= w;
+    } else if (ia >= 0) {
+      rhs(ia, 0) += w * uv[std::size_t(b)].x;
+      rhs(ia, 1) += w * uv[std::size_t(b)].y;
+    } else if (ib >= 0) {
+      rhs(ib, 0) += w * uv[std::size_t(a)].x;
+      rhs(ib, 1) += w * uv[std::size_t(a)].y;
+    }
+  };
+  const double floorLen = 1e-12 * radius;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) meanValueCorner(pos, t, k, floorLen, [&](int j, double w) { add(t[k], j, w); });
+
+  using Matrix = Eigen::SparseMatrix<double>;
+  const Eigen::Map<const Matrix> A(unknowns, unknowns, Eigen::Index(rows.size()), colStart.data(), rows.data(),
+                                   values.data());
+  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
+  ldlt.compute(A);
+  if (ldlt.info() != Eigen::Success) throw Error(ErrorCode::SolverFailed, "Tutte's embedding: sparse factorization failed");
+  const Eigen::MatrixXd x = ldlt.solve(rhs);
+  if (ldlt.info() != Eigen::Success || !x.allFinite()) throw Error(ErrorCode::SolverFailed, "Tutte's embedding: solve failed");
+  for (std::size_t v = 0; v < index.size(); ++v)
+    if (index[v] >= 0) uv[v] = Vec2(x(index[v], 0), x(index[v], 1));
+}
+
+}  // namespace
+
+Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
+                   const TutteOptions& options) {
   Chart chart = Chart::fromFaces(mesh, faces);
   const int n = int(chart.vertices.size());
   JZ_ASSERT(n >= 3, "Tutte's embedding needs at least one triangle");
@@ -114,48 +270,11 @@ Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>
   for (int v = 0; v < total; ++v)
     if (!onCircle[v]) index[v] = unknowns++;
 
-  // Mean-value weights: triangle (i, j, k) with angle theta at i adds tan(theta/2)/|x_j - x_i|
-  // to w_ij and tan(theta/2)/|x_k - x_i| to w_ik. Angles lie in (0, pi), so every weight is
-  // positive (floored for degenerate triangles, which would give zero).
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(tris.size() * 6);
-  Eigen::VectorXd bu = Eigen::VectorXd::Zero(unknowns), bv = Eigen::VectorXd::Zero(unknowns);
-  std::vector<double> diag(unknowns, 0.0);
-  for (const auto& t : tris) {
-    for (int k = 0; k < 3; ++k) {
-      const int i = t[k];
-      if (index[i] < 0) continue;
-      const Vec3 a = pos[t[(k + 1) % 3]] - pos[i], b = pos[t[(k + 2) % 3]] - pos[i];
-      const double la = glm::length(a), lb = glm::length(b);
-      // tan(theta/2) = |a x b| / (|a||b| + a.b)
-      const double tanHalf = std::max(glm::length(glm::cross(a, b)) / std::max(la * lb + glm::dot(a, b), 1e-300), 1e-8);
-      const double floorLen = 1e-12 * radius;
-      for (int m : {1, 2}) {
-        const int j = t[(k + m) % 3];
-        const double w = tanHalf / std::max(m == 1 ? la : lb, floorLen);
-        diag[index[i]] += w;
-        if (index[j] >= 0) {
-          triplets.emplace_back(index[i], index[j], -w);
-        } else {
-          bu[index[i]] += w * uv[j].x;
-          bv[index[i]] += w * uv[j].y;
-        }
-      }
-    }
-  }
-  for (int i = 0; i < unknowns; ++i) triplets.emplace_back(i, i, diag[i]);
   if (unknowns > 0) {
-    Eigen::SparseMatrix<double> A(unknowns, unknowns);
-    A.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-    lu.compute(A);
-    if (lu.info() != Eigen::Success)
-      throw Error(ErrorCode::SolverFailed, "Tutte's embedding: sparse LU failed");
-    const Eigen::VectorXd xu = lu.solve(bu), xv = lu.solve(bv);
-    if (lu.info() != Eigen::Success || !xu.allFinite() || !xv.allFinite())
-      throw Error(ErrorCode::SolverFailed, "Tutte's embedding: solve failed");
-    for (int v = 0; v < total; ++v)
-      if (index[v] >= 0) uv[v] = Vec2(xu[index[v]], xv[index[v]]);
+    if (options.weights == TutteWeights::MeanValue)
+      solveMeanValue(pos, tris, index, unknowns, radius, uv);
+    else
+      solveSymmetric(pos, tris, index, unknowns, radius, uv);
   }
   uv.resize(n);  // drop the virtual fan centres
   chart.uv = std::move(uv);

@@ -1,23 +1,40 @@
 #pragma once
-// A chart that cannot fold: Tutte's embedding (Tutte 1963) with Floater's mean-value weights
-// (Floater, "Mean value coordinates", CAGD 2003). The outer border is laid on a circle by
-// arc length; every other vertex is the weighted mean of its neighbours. With positive
-// weights and a strictly convex border the map is an embedding (Floater 1997/2003): no
-// flipped triangle, no overlap. LSCM can fold on strongly curved regions; this is the
-// fallback of scene/chart_policy.h, refined by param/arap.h.
+// A chart that cannot fold: Tutte's embedding (Tutte 1963) with mean-value weights (Floater,
+// "Mean value coordinates", CAGD 2003), symmetrized. The outer border is laid on a circle by
+// arc length; every other vertex is a weighted mean of its neighbours. With positive weights,
+// symmetric or not, and a strictly convex border the map is an embedding (Floater,
+// "One-to-one piecewise linear mappings over triangulations", Math. Comp. 2003): no flipped
+// triangle, no overlap. LSCM can fold on strongly curved regions; this is the fallback of
+// scene/chart_policy.h, refined by param/arap.h.
 #include "param/chart.h"
 #include "surface/mesh.h"
 
 namespace jz::param {
+
+/// The weights of Tutte's system; both are positive, so both give an embedding.
+enum class TutteWeights {
+  /// w_ij = m_ij + m_ji, m_ij Floater's mean-value weight of j at i: a symmetric positive
+  /// definite system (an M-matrix), solved by a sparse Cholesky in nested-dissection order.
+  SymmetricMeanValue,
+  /// Floater's mean-value weights as they are (not symmetric, reproduce linear functions):
+  /// a sparse LU (Eigen SparseLU, COLAMD), about twice the cost (bench_lscm tutte/*).
+  MeanValue,
+};
+
+struct TutteOptions {
+  TutteWeights weights = TutteWeights::SymmetricMeanValue;
+};
 
 /// Flattens the region given by faces. Precondition: connected, genus 0, at least one border
 /// loop (surface::RegionTopology::isPlanar). The longest border loop (3D length) goes on a
 /// circle of that perimeter (so the chart is roughly at model scale); each other border loop
 /// (an inner hole) is closed for the solve by a virtual fan around its centroid, which keeps
 /// the theorem's disk and is dropped afterwards. Deterministic: depends only on the order of
-/// faces given. Throws jz::Error(SolverFailed) if the sparse LU fails.
-/// Cost: one sparse LU (Eigen SparseLU, COLAMD) of the interior vertices' system.
-Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces);
+/// faces given. Throws jz::Error(SolverFailed) if the sparse factorization fails.
+/// Cost: one sparse factorization of the interior vertices' system: for the default weights
+/// Eigen's SimplicialLDLT in the order of param/nested_dissection.h, no other library.
+Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
+                   const TutteOptions& options = {});
 
 /// Border loops of a chart as local vertex indices, each following the region's orientation
 /// (interior on the left), in the order of their first edge in the chart's triangles.
