@@ -17,7 +17,8 @@ enum class TutteWeights {
   /// definite system (an M-matrix), solved by a sparse Cholesky in nested-dissection order.
   SymmetricMeanValue,
   /// Floater's mean-value weights as they are (not symmetric, reproduce linear functions):
-  /// a sparse LU (Eigen SparseLU, COLAMD), about twice the cost (bench_lscm tutte/*).
+  /// a sparse LU (Eigen SparseLU, COLAMD), which costs more than the Cholesky (bench_lscm
+  /// tutte/*). ARAP (param/arap.h) refines either start as well.
   MeanValue,
 };
 
