@@ -4,6 +4,7 @@
 // raise the ARAP energy, which falls well below Tutte's; inner border loops are handled.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 
 #include <cmath>
@@ -140,7 +141,7 @@ TEST(ChartFoldFree, ChartsAreDeterministic) {
 }
 
 // Each interior vertex of Tutte's chart is the weighted mean of its neighbours with the
-// weights param/tutte.h names: w_ij = m_ij + m_ji by default, Floater's m_ij for MeanValue
+// weights param/tutte.h names: w_ij = sqrt(m_ij m_ji) by default, Floater's m_ij for MeanValue
 // (m_ij = sum over the triangles at i on edge ij of tan(theta_i / 2) / |x_j - x_i|), and
 // both charts are embeddings. The weights are recomputed here from the 3D triangles.
 TEST(ChartFoldFree, TutteSolvesTheWeightedMeanSystemItNames) {
@@ -173,12 +174,65 @@ TEST(ChartFoldFree, TutteSolvesTheWeightedMeanSystemItNames) {
       Vec2 residual(0);
       double sum = 0;
       for (const auto& [j, mij] : m[i]) {
-        const double w = weights == param::TutteWeights::MeanValue ? mij : mij + m[std::size_t(j)].at(int(i));
+        const double w = weights == param::TutteWeights::MeanValue ? mij : std::sqrt(mij * m[std::size_t(j)].at(int(i)));
         residual += w * (chart.uv[i] - chart.uv[std::size_t(j)]);
         sum += w;
       }
       ASSERT_LT(glm::length(residual), 1e-9 * sum * radius) << "vertex " << i;
     }
     EXPECT_GT(interior, n / 2);
+  }
+}
+
+// A flat annulus whose hole is 1e-4 of its radius, with as many vertices on the hole's border
+// as on the outer one (rings of 300 vertices at geometrically growing radii: thin triangles
+// near the hole, and a fan centre of 300 neighbours closing it for the solve). Tutte's chart
+// of a flat region keeps the hole about as small as it is (an isometry up to the circle's
+// pull would keep its share of the area exactly), with either weighting, and has no fold.
+TEST(ChartFoldFree, TutteKeepsATinyHoleWithManyBorderVerticesSmall) {
+  constexpr int kRing = 300, kRings = 40;
+  const double inner = 1e-4;
+  std::vector<Vec3> pos;
+  std::vector<std::array<int, 3>> tris;
+  for (int r = 0; r <= kRings; ++r) {
+    const double radius = inner * std::pow(1 / inner, double(r) / kRings);
+    for (int i = 0; i < kRing; ++i) {
+      const double a = 2 * kPi * (i + 0.5 * (r % 2)) / kRing;
+      pos.emplace_back(radius * std::cos(a), radius * std::sin(a), 0.0);
+    }
+  }
+  auto at = [&](int r, int i) { return r * kRing + (i % kRing); };
+  for (int r = 0; r < kRings; ++r)
+    for (int i = 0; i < kRing; ++i) {
+      // counter-clockwise seen from +z
+      const int a = at(r, i), b = at(r, i + 1), c = at(r + 1, i), d = at(r + 1, i + 1);
+      if (r % 2 == 0) {
+        tris.push_back({a, b, c});
+        tris.push_back({b, d, c});
+      } else {
+        tris.push_back({a, d, c});
+        tris.push_back({a, b, d});
+      }
+    }
+  const surface::Mesh annulus = surface::Mesh::fromTriangles(pos, tris);
+  std::vector<surface::FaceId> faces;
+  for (std::size_t f = 0; f < annulus.faceCount(); ++f) faces.push_back(surface::FaceId(f));
+  for (param::TutteWeights weights : {param::TutteWeights::SymmetricMeanValue, param::TutteWeights::MeanValue}) {
+    param::TutteOptions o;
+    o.weights = weights;
+    const param::Chart chart = param::computeTutte(annulus, faces, o);
+    EXPECT_EQ(problems(chart), 0u);
+    const auto loops = param::borderLoops(chart);
+    ASSERT_EQ(loops.size(), 2u);
+    // The hole's area in the chart over the outer circle's (both by the shoelace formula).
+    auto area = [&](const std::vector<int>& loop) {
+      double s = 0;
+      for (std::size_t i = 0; i < loop.size(); ++i)
+        s += cross2(chart.uv[std::size_t(loop[i])], chart.uv[std::size_t(loop[(i + 1) % loop.size()])]);
+      return std::abs(0.5 * s);
+    };
+    const double a0 = area(loops[0]), a1 = area(loops[1]);
+    const double share = std::min(a0, a1) / std::max(a0, a1);
+    EXPECT_LT(share, 100 * inner * inner) << "weights " << int(weights);
   }
 }

@@ -28,11 +28,12 @@ struct DirectedEdges {
     for (const auto& t : tris)
       for (int k = 0; k < 3; ++k) heads[std::size_t(fill[std::size_t(t[k])]++)] = t[(k + 1) % 3];
   }
-  [[nodiscard]] bool has(int a, int b) const {
+  [[nodiscard]] int find(int a, int b) const {  // the slot of a->b, or -1
     for (int i = offsets[std::size_t(a)]; i < offsets[std::size_t(a) + 1]; ++i)
-      if (heads[std::size_t(i)] == b) return true;
-    return false;
+      if (heads[std::size_t(i)] == b) return i;
+    return -1;
   }
+  [[nodiscard]] bool has(int a, int b) const { return find(a, b) >= 0; }
 };
 
 }  // namespace
@@ -116,15 +117,26 @@ void solveMeanValue(const std::vector<Vec3>& pos, const std::vector<std::array<i
     if (index[v] >= 0) uv[v] = Vec2(xu[index[v]], xv[index[v]]);
 }
 
-// The symmetric system: W_ij = m_ij + m_ji on every edge, row i: sum_j W_ij (u_i - u_j) = 0.
-// Its matrix (the interior block of a weighted graph Laplacian whose every component touches
-// the circle) is a symmetric M-matrix, hence positive definite: LDL^T without pivoting, in
-// nested-dissection order (separators of about sqrt(n) vertices keep the fill low), with the
-// unknowns numbered in that order so the factorization itself reorders nothing.
+// The symmetric system: W_ij = sqrt(m_ij m_ji) on every edge (m_ij summed over the edge's two
+// triangles), row i: sum_j W_ij (u_i - u_j) = 0. The geometric mean, because m_ij grows without
+// bound where the angle at i is nearly flat (a sliver) and where the edge is short: the sum
+// m_ij + m_ji pulls a sliver's far vertices onto its flat corner (down to triangles too small
+// for the solve's rounding), Floater's normalized coordinates summed blow a hole of tiny
+// edges up far beyond its size (fuzz_regressions' crescent bars over earlier tiny holes);
+// the geometric mean keeps short edges strong (both sides are large) and a sliver's pull
+// moderate, and of the symmetric weightings tried it kept most cuts of the outcome corpus
+// (bench/README.md, "Tutte's embedding"). The matrix (the interior block of a weighted graph
+// Laplacian whose every component touches the circle) is a symmetric M-matrix, hence
+// positive definite: LDL^T without pivoting, in nested-dissection order (separators of about
+// sqrt(n) vertices keep the fill low) with the fan centres last (a centre is next to its whole
+// loop: eliminated earlier it would fill the loop's block densely), the unknowns numbered in
+// that order so that the factorization reorders nothing. The fan centres are the vertices
+// from firstCentre on, all of them unknowns, numbered after the others.
 void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<int, 3>>& tris,
-                    std::vector<int> index, int unknowns, double radius, std::vector<Vec2>& uv) {
+                    std::vector<int> index, int unknowns, int firstCentre, double radius, std::vector<Vec2>& uv) {
   // The unknowns' graph (each edge of the triangles both ways; repeats kept), then their order.
   const std::size_t n = std::size_t(unknowns);
+  const std::size_t real = n - (index.size() - std::size_t(firstCentre));  // unknowns but the centres
   std::vector<int> offsets(n + 1, 0), neighbours;
   auto bothUnknown = [&](const std::array<int, 3>& t, int k) {
     return index[std::size_t(t[k])] >= 0 && index[std::size_t(t[(k + 1) % 3])] >= 0;
@@ -144,10 +156,20 @@ void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<i
           neighbours[std::size_t(fill[std::size_t(b)]++)] = a;
         }
   }
-  std::vector<Vec3> points(n);
-  for (std::size_t v = 0; v < index.size(); ++v)
+  // Nested dissection of the other unknowns (the graph without the centres' edges), then the
+  // centres.
+  std::vector<Vec3> points(real);
+  for (std::size_t v = 0; v < std::size_t(firstCentre); ++v)
     if (index[v] >= 0) points[std::size_t(index[v])] = pos[v];
-  const std::vector<int> order = nestedDissectionOrder(points, offsets, neighbours);
+  std::vector<int> realOffsets(real + 1, 0), realNeighbours;
+  realNeighbours.reserve(neighbours.size());
+  for (std::size_t v = 0; v < real; ++v) {
+    for (int i = offsets[v]; i < offsets[v + 1]; ++i)
+      if (std::size_t(neighbours[std::size_t(i)]) < real) realNeighbours.push_back(neighbours[std::size_t(i)]);
+    realOffsets[v + 1] = int(realNeighbours.size());
+  }
+  std::vector<int> order = nestedDissectionOrder(points, realOffsets, realNeighbours);
+  for (std::size_t c = real; c < n; ++c) order.push_back(int(c));
   std::vector<int> rank(n);
   for (std::size_t k = 0; k < n; ++k) rank[std::size_t(order[k])] = int(k);
 
@@ -169,7 +191,7 @@ void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<i
   for (int& i : index)
     if (i >= 0) i = rank[std::size_t(i)];
 
-  // Values: each corner's mean-value weights go to both rows of their edge.
+  // Values: w on edge a-b goes to both of its rows.
   std::vector<double> values(rows.size(), 0.0);
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 2);
   auto add = [&](int a, int b, double w) {  // w on edge a-b
@@ -189,9 +211,28 @@ void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<i
       rhs(ib, 1) += w * uv[std::size_t(a)].y;
     }
   };
+  // m_ij and m_ji of each edge (each side's sum over the edge's two triangles), kept by the
+  // slot of the edge's direction in its triangle, then their geometric mean to both of its
+  // rows (a product of two huge weights could overflow; the product of the roots cannot).
   const double floorLen = 1e-12 * radius;
+  const DirectedEdges edges(tris, int(index.size()));
+  std::vector<double> fromTail(edges.heads.size(), 0.0), fromHead(edges.heads.size(), 0.0);
   for (const auto& t : tris)
-    for (int k = 0; k < 3; ++k) meanValueCorner(pos, t, k, floorLen, [&](int j, double w) { add(t[k], j, w); });
+    for (int k = 0; k < 3; ++k) {
+      const int i = t[std::size_t(k)], j = t[std::size_t((k + 1) % 3)], l = t[std::size_t((k + 2) % 3)];
+      const int ij = edges.find(i, j), li = edges.find(l, i);
+      int e = 0;
+      meanValueCorner(pos, t, k, floorLen, [&](int, double w) { (e++ == 0 ? fromTail[std::size_t(ij)] : fromHead[std::size_t(li)]) += w; });
+    }
+  for (int a = 0; a < int(index.size()); ++a)
+    for (int e = edges.offsets[std::size_t(a)]; e < edges.offsets[std::size_t(a) + 1]; ++e) {
+      const int b = edges.heads[std::size_t(e)];
+      const int r = edges.find(b, a);
+      if (r >= 0 && b < a) continue;  // each edge once
+      const double mab = fromTail[std::size_t(e)] + (r >= 0 ? fromHead[std::size_t(r)] : 0.0);
+      const double mba = fromHead[std::size_t(e)] + (r >= 0 ? fromTail[std::size_t(r)] : 0.0);
+      add(a, b, std::sqrt(mab) * std::sqrt(mba));
+    }
 
   using Matrix = Eigen::SparseMatrix<double>;
   const Eigen::Map<const Matrix> A(unknowns, unknowns, Eigen::Index(rows.size()), colStart.data(), rows.data(),
@@ -271,10 +312,17 @@ Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>
     if (!onCircle[v]) index[v] = unknowns++;
 
   if (unknowns > 0) {
-    if (options.weights == TutteWeights::MeanValue)
+    if (options.weights == TutteWeights::MeanValue) {
       solveMeanValue(pos, tris, index, unknowns, radius, uv);
-    else
-      solveSymmetric(pos, tris, index, unknowns, radius, uv);
+    } else {
+      solveSymmetric(pos, tris, index, unknowns, n, radius, uv);
+      // The theorem holds in exact arithmetic; where rounding has folded a triangle of the
+      // solve (the fans' included) anyway, Floater's own system, whose LU pivots, instead.
+      auto folded = [&](const std::array<int, 3>& t) {
+        return !(cross2(uv[std::size_t(t[1])] - uv[std::size_t(t[0])], uv[std::size_t(t[2])] - uv[std::size_t(t[0])]) > 0);
+      };
+      if (std::any_of(tris.begin(), tris.end(), folded)) solveMeanValue(pos, tris, index, unknowns, radius, uv);
+    }
   }
   uv.resize(n);  // drop the virtual fan centres
   chart.uv = std::move(uv);

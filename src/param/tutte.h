@@ -1,6 +1,6 @@
 #pragma once
 // A chart that cannot fold: Tutte's embedding (Tutte 1963) with mean-value weights (Floater,
-// "Mean value coordinates", CAGD 2003), symmetrized. The outer border is laid on a circle by
+// "Mean value coordinates", CAGD 2003), made symmetric. The outer border is laid on a circle by
 // arc length; every other vertex is a weighted mean of its neighbours. With positive weights,
 // symmetric or not, and a strictly convex border the map is an embedding (Floater,
 // "One-to-one piecewise linear mappings over triangulations", Math. Comp. 2003): no flipped
@@ -13,8 +13,10 @@ namespace jz::param {
 
 /// The weights of Tutte's system; both are positive, so both give an embedding.
 enum class TutteWeights {
-  /// w_ij = m_ij + m_ji, m_ij Floater's mean-value weight of j at i: a symmetric positive
-  /// definite system (an M-matrix), solved by a sparse Cholesky in nested-dissection order.
+  /// w_ij = sqrt(m_ij m_ji), m_ij Floater's mean-value weight of j at i (why this mean:
+  /// tutte.cpp): a symmetric positive definite system (an M-matrix), solved by a sparse
+  /// Cholesky in nested-dissection order; where rounding folds a triangle of its solution
+  /// anyway, the chart is Floater's (MeanValue) instead.
   SymmetricMeanValue,
   /// Floater's mean-value weights as they are (not symmetric, reproduce linear functions):
   /// a sparse LU (Eigen SparseLU, COLAMD), which costs more than the Cholesky (bench_lscm
@@ -33,7 +35,8 @@ struct TutteOptions {
 /// the theorem's disk and is dropped afterwards. Deterministic: depends only on the order of
 /// faces given. Throws jz::Error(SolverFailed) if the sparse factorization fails.
 /// Cost: one sparse factorization of the interior vertices' system: for the default weights
-/// Eigen's SimplicialLDLT in the order of param/nested_dissection.h, no other library.
+/// Eigen's SimplicialLDLT in the order of param/nested_dissection.h (no other library), and
+/// the sparse LU besides where its solution folds.
 Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
                    const TutteOptions& options = {});
 
