@@ -1,7 +1,6 @@
 #include "param/nested_dissection.h"
 
 #include <algorithm>
-#include <functional>
 #include <numeric>
 
 namespace jz::param {
@@ -21,9 +20,18 @@ std::vector<int> nestedDissectionOrder(const std::vector<Vec3>& points, const st
   std::vector<int> verts(static_cast<std::size_t>(n));
   std::iota(verts.begin(), verts.end(), 0);
   std::vector<int> part(static_cast<std::size_t>(n), 0);  // the part each vertex is in at the current level
+  // Scratch, allocated once: the median's keys and the stable partition's separator.
+  struct Keyed {
+    double key;
+    int v;
+  };
+  std::vector<Keyed> keyed;
+  keyed.reserve(std::size_t(n));
+  std::vector<int> separator;
+  separator.reserve(std::size_t(n));
   int labels = 1;
   // verts[lo, hi) is one part (all labelled alike): order it, appending to order.
-  std::function<void(int, int)> dissect = [&](int lo, int hi) {
+  auto dissect = [&](auto&& self, int lo, int hi) -> void {
     if (hi - lo <= kLeaf) {
       order.insert(order.end(), verts.begin() + lo, verts.begin() + hi);
       return;
@@ -33,10 +41,15 @@ std::vector<int> nestedDissectionOrder(const std::vector<Vec3>& points, const st
     const Vec3 ext = b - a;
     const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
     const int mid = lo + (hi - lo) / 2;
-    std::nth_element(verts.begin() + lo, verts.begin() + mid, verts.begin() + hi, [&](int u, int v) {
-      const double pu = points[std::size_t(u)][axis], pv = points[std::size_t(v)][axis];
-      return pu != pv ? pu < pv : u < v;
+    // The median by (coordinate, index), on the keys copied next to their vertices: the same
+    // comparisons in the same order as on verts itself (so the same arrangement), without a
+    // lookup into points per comparison.
+    keyed.clear();
+    for (int i = lo; i < hi; ++i) keyed.push_back({points[std::size_t(verts[std::size_t(i)])][axis], verts[std::size_t(i)]});
+    std::nth_element(keyed.begin(), keyed.begin() + (mid - lo), keyed.end(), [](const Keyed& u, const Keyed& v) {
+      return u.key != v.key ? u.key < v.key : u.v < v.v;
     });
+    for (int i = lo; i < hi; ++i) verts[std::size_t(i)] = keyed[std::size_t(i - lo)].v;
     const int lower = labels++, upper = labels++;
     for (int i = lo; i < mid; ++i) part[std::size_t(verts[std::size_t(i)])] = lower;
     for (int i = mid; i < hi; ++i) part[std::size_t(verts[std::size_t(i)])] = upper;
@@ -46,16 +59,22 @@ std::vector<int> nestedDissectionOrder(const std::vector<Vec3>& points, const st
         if (part[std::size_t(neighbours[std::size_t(k)])] == lower) return true;
       return false;
     };
-    const int sep = int(std::stable_partition(verts.begin() + mid, verts.begin() + hi,
-                                              [&](int v) { return !touchesLower(v); }) -
-                        verts.begin());
+    // (A stable partition by hand: std::stable_partition allocates a buffer on every call.)
+    separator.clear();
+    int sep = mid;
+    for (int i = mid; i < hi; ++i) {
+      const int v = verts[std::size_t(i)];
+      if (touchesLower(v)) separator.push_back(v);
+      else verts[std::size_t(sep++)] = v;
+    }
+    std::copy(separator.begin(), separator.end(), verts.begin() + sep);
     // The separator's vertices leave the upper part before it is dissected further.
     for (int i = sep; i < hi; ++i) part[std::size_t(verts[std::size_t(i)])] = 0;
-    dissect(lo, mid);
-    dissect(mid, sep);
+    self(self, lo, mid);
+    self(self, mid, sep);
     order.insert(order.end(), verts.begin() + sep, verts.begin() + hi);
   };
-  dissect(0, n);
+  dissect(dissect, 0, n);
   return order;
 }
 
