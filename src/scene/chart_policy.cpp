@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <future>
 #include <limits>
@@ -72,9 +73,10 @@ class Chooser {
     c.scale = param::normalizeChart(mesh_, chart, param::ChartAnchor{anchorIndex, r_.anchorBary}, frame).scale;
     chartMs += msSince(t0);
     t0 = Clock::now();
-    if (!embedded) c.problem = param::embeddingProblem(mesh_, chart, diag_);
+    const std::vector<std::pair<int, int>>& border = borderOf(chart);
+    if (!embedded) c.problem = param::embeddingProblem(mesh_, chart, diag_, &border);
     c.embedded = c.problem.empty();
-    if (c.problem.empty()) c.problem = trim::patternFitProblem(chart, *r_.pattern, r_.clearance);
+    if (c.problem.empty()) c.problem = trim::ChartFit(chart, border).problem(*r_.pattern, r_.clearance);
     if (c.problem.empty()) {
       c.distortion = param::patternDistortion(mesh_, chart, loops_, r_.centre);
       c.measured = true;
@@ -123,7 +125,7 @@ class Chooser {
     if (!c.measured || !(c.distortion.areaRatio > 0) || c.distortion.foldedCovered > 0) return std::nullopt;
     const std::string method = c.method + ", calibrated to the pattern's area";
     const auto t0 = Clock::now();
-    const trim::ChartFit fit(c.chart);
+    const trim::ChartFit fit(c.chart, borderOf(c.chart));
     checkMs += msSince(t0);
     std::optional<Candidate> best;
     auto consider = [&](Candidate&& t) {
@@ -169,6 +171,15 @@ class Chooser {
   }
 
   mutable double chartMs = 0, checkMs = 0;
+
+  // The border edges of a chart's triangles: the LSCM and the fold-free chart of one region
+  // have the same triangles, and every check of each asks for them (main thread only).
+  const std::vector<std::pair<int, int>>& borderOf(const param::Chart& chart) const {
+    for (const KnownBorder& k : borders_)
+      if (k.triangles == chart.triangles) return k.border;
+    borders_.push_back({chart.triangles, chart.borderEdges()});
+    return borders_.back().border;
+  }
 
   [[nodiscard]] bool good(const Candidate& c) const {
     const ChartLimits& l = r_.limits;
@@ -227,6 +238,11 @@ class Chooser {
   const ChartRequest& r_;
   std::vector<std::vector<Vec2>> loops_;
   double diag_;
+  struct KnownBorder {
+    std::vector<std::array<int, 3>> triangles;
+    std::vector<std::pair<int, int>> border;
+  };
+  mutable std::deque<KnownBorder> borders_;  // a deque: references to earlier entries stay valid
 };
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "scene/mirror_layout.h"
 #include "scene/scale_search.h"
 #include "scene/validate.h"
+#include "surface/id_marks.h"
 #include "surface/mesh_editor.h"
 #include "surface/triangle_geometry.h"
 #include "trim/cut_pattern.h"
@@ -173,10 +174,15 @@ struct Engine::Impl {
   }
 
   // The box of the live faces an attempt read (a cut's visitedBox, a failure's failedBox).
+  // A region's growth, its hole filling and the smaller region's read many faces again: each
+  // face's corners are read once.
   Box3 boxOf(const std::vector<FaceId>& faces) const {
     Box3 box;
+    const surface::MarksLease seen;
+    seen->reset(live.faceCount());
     for (FaceId f : faces)
-      for (const Vec3& q : live.facePositions(f)) box.extend(q);
+      if (seen->insert(f))
+        for (const Vec3& q : live.facePositions(f)) box.extend(q);
     return box;
   }
 

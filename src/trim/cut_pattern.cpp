@@ -95,12 +95,15 @@ struct ChartFit::Impl {
   geom2::TriangleLocator locator;
   std::vector<std::pair<int, int>> border;
   geom2::Box2 chartBox;
-  explicit Impl(const param::Chart& c) : chart(c), locator(c.uv, c.triangles), border(c.borderEdges()) {
+  Impl(const param::Chart& c, std::vector<std::pair<int, int>> b)
+      : chart(c), locator(c.uv, c.triangles), border(std::move(b)) {
     for (const Vec2& p : c.uv) chartBox.extend(p);
   }
 };
 
-ChartFit::ChartFit(const param::Chart& chart) : impl_(std::make_unique<Impl>(chart)) {}
+ChartFit::ChartFit(const param::Chart& chart) : impl_(std::make_unique<Impl>(chart, chart.borderEdges())) {}
+ChartFit::ChartFit(const param::Chart& chart, std::vector<std::pair<int, int>> border)
+    : impl_(std::make_unique<Impl>(chart, std::move(border))) {}
 ChartFit::~ChartFit() = default;
 
 std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet& pattern,

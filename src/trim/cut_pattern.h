@@ -66,6 +66,8 @@ std::string patternFitProblem(const param::Chart& chart, const geom2::PolygonSet
 class ChartFit {
  public:
   explicit ChartFit(const param::Chart& chart);
+  /// The same, given chart.borderEdges() (they depend on the triangles only).
+  ChartFit(const param::Chart& chart, std::vector<std::pair<int, int>> border);
   ~ChartFit();
   ChartFit(const ChartFit&) = delete;
   ChartFit& operator=(const ChartFit&) = delete;
