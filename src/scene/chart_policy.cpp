@@ -95,22 +95,27 @@ class Chooser {
 
   // The same chart scaled by f about the anchor (the chart origin): still an embedding, so
   // only the fit (fit: c's chart's, asked at scale f) and the figures over the pattern are
-  // measured again.
-  Candidate rescaled(const Candidate& c, const trim::ChartFit& fit, double f, const std::string& method) const {
+  // measured again, the figures on scratch (c's chart but its local map, uv times f). The
+  // candidate has no chart: keptAt gives it c's chart scaled when it is kept.
+  Candidate rescaled(const Candidate& c, const trim::ChartFit& fit, double f, const std::string& method,
+                     param::Chart& scratch) const {
     const auto t0 = Clock::now();
     Candidate out;
     out.method = method;
     out.regionFaces = c.regionFaces;
     out.scale = c.scale * f;
-    out.chart = c.chart;
-    for (Vec2& p : out.chart.uv) p *= f;
     out.problem = fit.problem(*r_.pattern, r_.clearance, f);
     if (out.problem.empty()) {
-      out.distortion = param::patternDistortion(mesh_, out.chart, loops_, r_.centre);
+      for (std::size_t i = 0; i < scratch.uv.size(); ++i) scratch.uv[i] = c.chart.uv[i] * f;
+      out.distortion = param::patternDistortion(mesh_, scratch, loops_, r_.centre);
       out.measured = true;
     }
     checkMs += msSince(t0);
     return out;
+  }
+  static void keptAt(Candidate& t, const Candidate& c, double f) {
+    t.chart = c.chart;
+    for (Vec2& p : t.chart.uv) p *= f;
   }
 
   // The chart's scale calibrated so that the hole has the pattern's area: where
@@ -127,16 +132,25 @@ class Chooser {
     const auto t0 = Clock::now();
     const trim::ChartFit fit(c.chart, borderOf(c.chart));
     checkMs += msSince(t0);
+    param::Chart scratch;  // rescaled's, copied once
+    scratch.faces = c.chart.faces;
+    scratch.vertices = c.chart.vertices;
+    scratch.triangles = c.chart.triangles;
+    scratch.uv = c.chart.uv;
+    scratch.positions = c.chart.positions;
     std::optional<Candidate> best;
-    auto consider = [&](Candidate&& t) {
-      if (allowed(t) && (!best || score(t) < score(*best))) best = std::move(t);
+    auto consider = [&](Candidate&& t, double f) {
+      if (allowed(t) && (!best || score(t) < score(*best))) {
+        keptAt(t, c, f);
+        best = std::move(t);
+      }
     };
     double lf0 = 0, lr0 = std::log(c.distortion.areaRatio);
     double lf1 = 0.5 * lr0;  // the f^-2 law
     // Bounds of the bracket on log f: allowed below (ratio < 1) / not allowed or ratio > 1.
     double allowedLf = lr0 < 0 && allowed(c) ? 0.0 : std::nan(""), blockedLf = std::nan("");
     for (int step = 0; step < 6; ++step) {
-      Candidate t = rescaled(c, fit, std::exp(lf1), method);
+      Candidate t = rescaled(c, fit, std::exp(lf1), method, scratch);
       if (!t.measured) {  // the pattern no longer fits the (smaller) chart: go back halfway
         blockedLf = lf1;
         break;
@@ -148,7 +162,7 @@ class Chooser {
         break;
       }
       if (ok && lr1 < 0) allowedLf = lf1;
-      consider(std::move(t));
+      consider(std::move(t), std::exp(lf1));
       if (std::abs(lr1) < std::log(1.02)) break;
       double slope = (lr1 - lr0) / (lf1 - lf0);
       if (!(slope < -0.2) || !std::isfinite(slope)) slope = -2;  // not decreasing: the law
@@ -158,10 +172,10 @@ class Chooser {
     if (std::isfinite(blockedLf) && std::isfinite(allowedLf)) {
       for (int step = 0; step < 5; ++step) {
         const double mid = 0.5 * (allowedLf + blockedLf);
-        Candidate t = rescaled(c, fit, std::exp(mid), method);
+        Candidate t = rescaled(c, fit, std::exp(mid), method, scratch);
         if (t.measured && allowed(t)) {
           allowedLf = mid;
-          consider(std::move(t));
+          consider(std::move(t), std::exp(mid));
         } else {
           blockedLf = mid;
         }
