@@ -94,7 +94,7 @@ TEST(ChartDistortion, FoldedFacesUnderThePatternAreCounted) {
   const surface::Mesh grid = surface::makeGrid(6, 2.0);
   param::Chart chart = mappedGrid(grid, {1, 0, 0, 1});
   // Pull one interior vertex across its neighbours: the faces around it flip.
-  const int v = chart.local.at(surface::VertexId(3 * 7 + 3));  // the grid's centre vertex
+  const int v = chart.localIndex(surface::VertexId(3 * 7 + 3));  // the grid's centre vertex
   chart.uv[v] += Vec2(0.8, 0.05);
   const auto d = param::patternDistortion(grid, chart, {square(Vec2(0), 0.9, true)}, Vec3(0));
   EXPECT_GT(d.foldedCovered, 0u);

@@ -161,7 +161,7 @@ TEST(Lscm, EverySolverGivesTheSameMapAndTheIdentityHolds) {
     // The minimum: LDLT's and CHOLMOD's energies agree, and moving off it costs.
     EXPECT_NEAR(e, param::lscmEnergy(sphere, a), 1e-9 * e);
     param::Chart off = b;
-    off.uv[std::size_t(off.local.at(sphere.faceVertices(cap.faces[0])[0]))] += Vec2(1e-3 * size, 0);  // interior: free
+    off.uv[std::size_t(off.localIndex(sphere.faceVertices(cap.faces[0])[0]))] += Vec2(1e-3 * size, 0);  // interior: free
     EXPECT_GT(param::lscmEnergy(sphere, off), e);
   }
 }

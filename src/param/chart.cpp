@@ -13,10 +13,9 @@ Chart Chart::fromFaces(const surface::Mesh& mesh, const std::vector<surface::Fac
   Chart c;
   c.faces = faces;
   c.triangles.reserve(faces.size());
-  c.local.reserve(faces.size() / 2 + 16);  // a disk: about half as many vertices as faces
-  c.vertices.reserve(faces.size() / 2 + 16);
+  c.vertices.reserve(faces.size() / 2 + 16);  // a disk: about half as many vertices as faces
   // Local indices by first appearance through an open-addressing table (three lookups per
-  // face, most of them finding a vertex already numbered); local is filled once at the end.
+  // face, most of them finding a vertex already numbered).
   std::size_t capacity = 64;
   while (capacity < 2 * faces.size() + 8) capacity *= 2;
   const std::size_t mask = capacity - 1;
@@ -35,10 +34,14 @@ Chart Chart::fromFaces(const surface::Mesh& mesh, const std::vector<surface::Fac
     }
     c.triangles.push_back(t);
   }
-  for (std::size_t v = 0; v < c.vertices.size(); ++v) c.local.emplace(c.vertices[v], int(v));
   c.positions.reserve(c.vertices.size());
   for (surface::VertexId v : c.vertices) c.positions.push_back(mesh.position(v));
   return c;
+}
+
+int Chart::localIndex(surface::VertexId v) const {
+  const auto it = std::find(vertices.begin(), vertices.end(), v);
+  return it == vertices.end() ? -1 : int(it - vertices.begin());
 }
 
 double Chart::signedArea(std::size_t i) const {

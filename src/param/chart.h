@@ -1,7 +1,6 @@
 #pragma once
 // A flat chart of a surface region: local vertex numbering, 2D coordinates per vertex.
 #include <array>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -13,7 +12,6 @@ namespace jz::param {
 struct Chart {
   std::vector<surface::FaceId> faces;                 // region faces (mesh ids)
   std::vector<surface::VertexId> vertices;            // local index -> mesh vertex id
-  std::unordered_map<surface::VertexId, int> local;   // mesh vertex id -> local index
   std::vector<std::array<int, 3>> triangles;          // per face, local indices (mesh order)
   std::vector<Vec2> uv;                               // per local vertex
   /// Per local vertex, its 3D position (fromFaces gathers them once, so the per-face loops of
@@ -23,6 +21,11 @@ struct Chart {
 
   /// Build the local numbering of a region (uv left empty).
   static Chart fromFaces(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces);
+
+  /// The local index of mesh vertex v, or -1: a linear search (charts are copied and built
+  /// several times per placement, so they keep no map from mesh ids; the solvers and checks
+  /// work in local indices).
+  [[nodiscard]] int localIndex(surface::VertexId v) const;
 
   /// Face i's 3D corners in the order of triangles[i] (mesh.facePositions(faces[i])).
   [[nodiscard]] std::array<Vec3, 3> facePositions(const surface::Mesh& mesh, std::size_t i) const {

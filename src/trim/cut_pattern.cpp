@@ -344,17 +344,19 @@ std::vector<char> insideTriangles(const param::Chart& chart, const geom2::Polygo
 // The band as a chart of its own: its faces, local vertices (in chart order) and uv.
 param::Chart bandChart(const param::Chart& chart, const std::vector<char>& inBand) {
   param::Chart band;
+  std::vector<int> bandIndex(chart.vertices.size(), -1);  // chart-local -> band-local
   for (std::size_t t = 0; t < chart.triangles.size(); ++t) {
     if (!inBand[t]) continue;
     std::array<int, 3> local{};
     for (int k = 0; k < 3; ++k) {
       const int cv = chart.triangles[t][k];
-      auto [it, fresh] = band.local.emplace(chart.vertices[std::size_t(cv)], int(band.vertices.size()));
-      if (fresh) {
+      int& b = bandIndex[std::size_t(cv)];
+      if (b < 0) {
+        b = int(band.vertices.size());
         band.vertices.push_back(chart.vertices[std::size_t(cv)]);
         band.uv.push_back(chart.uv[std::size_t(cv)]);
       }
-      local[k] = it->second;
+      local[k] = b;
     }
     band.faces.push_back(chart.faces[t]);
     band.triangles.push_back(local);
@@ -404,9 +406,12 @@ void checkBorderKept(const param::Chart& chart, const param::Chart& band, const 
       throw Error(ErrorCode::PatternDoesNotFit,
                   "the pattern touches the border of its surface region (a border edge is split)");
   std::vector<char> regionBorderVertex(cdt.vertices.size(), 0);
+  std::unordered_map<surface::VertexId, int> inBand;  // mesh vertex -> band-local
+  inBand.reserve(band.vertices.size());
+  for (std::size_t v = 0; v < band.vertices.size(); ++v) inBand.emplace(band.vertices[v], int(v));
   for (const auto& [a, b] : chart.borderEdges())
     for (const int v : {a, b})
-      if (const auto it = band.local.find(chart.vertices[std::size_t(v)]); it != band.local.end())
+      if (const auto it = inBand.find(chart.vertices[std::size_t(v)]); it != inBand.end())
         regionBorderVertex[std::size_t(cdt.pointVertex[std::size_t(it->second)])] = 1;
   for (std::size_t t = 0; t < cdt.triangles.size(); ++t)
     if ((cdt.parity[t] & kPattern) && (cdt.parity[t] & kBorder))
