@@ -88,6 +88,23 @@ param::Chart fanChart(int n, double total, bool closed, const std::function<doub
   return fan;
 }
 
+// An m x m grid of two triangles per cell, each point moved by up to shake cells in x and y
+// (uniform(lo, hi) draws): flipped triangles, folds and wrapped vertices.
+template <typename Uniform>
+param::Chart shakenGrid(int m, double shake, Uniform& uniform) {
+  param::Chart g;
+  for (int y = 0; y < m; ++y)
+    for (int x = 0; x < m; ++x) g.uv.push_back(Vec2(x + uniform(-shake, shake), y + uniform(-shake, shake)));
+  for (int y = 0; y + 1 < m; ++y)
+    for (int x = 0; x + 1 < m; ++x) {
+      const int v = y * m + x;
+      g.triangles.push_back({v, v + 1, v + m + 1});
+      g.triangles.push_back({v, v + m + 1, v + m});
+    }
+  g.vertices.resize(g.uv.size());
+  return g;
+}
+
 surface::Region sphereCap(const surface::Mesh& sphere, double radius) {
   // Seed: the face nearest the north pole.
   return surface::growCircularRegion(sphere, test::nearestFace(sphere, Vec3(0, 0, 1)), Vec3(0, 0, 1), radius);
@@ -314,18 +331,8 @@ TEST(ChartChecks, BranchVerticesAgreeWithTheAngleSum) {
     }
   // Grids shaken by up to 0.3 to 3 cells: flipped triangles, folds and wrapped vertices.
   for (int trial = 0; trial < 300; ++trial) {
-    const int m = 6;
-    param::Chart g;
     const double shake = uniform(0.3, 3.0);
-    for (int y = 0; y < m; ++y)
-      for (int x = 0; x < m; ++x) g.uv.push_back(Vec2(x + uniform(-shake, shake), y + uniform(-shake, shake)));
-    for (int y = 0; y + 1 < m; ++y)
-      for (int x = 0; x + 1 < m; ++x) {
-        const int v = y * m + x;
-        g.triangles.push_back({v, v + 1, v + m + 1});
-        g.triangles.push_back({v, v + m + 1, v + m});
-      }
-    g.vertices.resize(g.uv.size());
+    const param::Chart g = shakenGrid(6, shake, uniform);
     bool ambiguous = false;
     const std::size_t expected = angleSumBranches(g, ambiguous);
     if (ambiguous) continue;
@@ -373,18 +380,7 @@ TEST(ChartChecks, BranchVerticesAmongSomeVerticesAgree) {
   auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); };
   int withBranches = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    const int m = 7;
-    param::Chart g;
-    const double shake = uniform(0.3, 3.0);
-    for (int y = 0; y < m; ++y)
-      for (int x = 0; x < m; ++x) g.uv.push_back(Vec2(x + uniform(-shake, shake), y + uniform(-shake, shake)));
-    for (int y = 0; y + 1 < m; ++y)
-      for (int x = 0; x + 1 < m; ++x) {
-        const int v = y * m + x;
-        g.triangles.push_back({v, v + 1, v + m + 1});
-        g.triangles.push_back({v, v + m + 1, v + m});
-      }
-    g.vertices.resize(g.uv.size());
+    const param::Chart g = shakenGrid(7, uniform(0.3, 3.0), uniform);
     const std::size_t all = g.branchVertices();
     std::vector<char> every(g.uv.size(), 1), some(g.uv.size(), 0), rest(g.uv.size(), 0);
     for (std::size_t v = 0; v < some.size(); ++v) (gen() % 2 ? some : rest)[v] = 1;
