@@ -117,23 +117,13 @@ void solveMeanValue(const std::vector<Vec3>& pos, const std::vector<std::array<i
     if (index[v] >= 0) uv[v] = Vec2(xu[index[v]], xv[index[v]]);
 }
 
-// The symmetric system: W_ij = sqrt(m_ij m_ji) on every edge (m_ij summed over the edge's two
-// triangles), row i: sum_j W_ij (u_i - u_j) = 0. The geometric mean, because m_ij grows without
-// bound where the angle at i is nearly flat (a sliver) and where the edge is short: the sum
-// m_ij + m_ji pulls a sliver's far vertices onto its flat corner (down to triangles too small
-// for the solve's rounding), Floater's normalized coordinates summed blow a hole of tiny
-// edges up far beyond its size (fuzz_regressions' crescent bars over earlier tiny holes);
-// the geometric mean keeps short edges strong (both sides are large) and a sliver's pull
-// moderate, and of the symmetric weightings tried it kept most cuts of the outcome corpus
-// (bench/README.md, "Tutte's embedding"). The matrix (the interior block of a weighted graph
-// Laplacian whose every component touches the circle) is a symmetric M-matrix, hence
-// positive definite: LDL^T without pivoting, in nested-dissection order (separators of about
-// sqrt(n) vertices keep the fill low) with the fan centres last (a centre is next to its whole
-// loop: eliminated earlier it would fill the loop's block densely), the unknowns numbered in
-// that order so that the factorization reorders nothing. The fan centres are the vertices
-// from firstCentre on, all of them unknowns, numbered after the others.
-void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<int, 3>>& tris,
-                    std::vector<int> index, int unknowns, int firstCentre, double radius, std::vector<Vec2>& uv) {
+// The symmetric system's lower triangle in compressed columns, its unknowns numbered in
+// elimination order: index (vertex -> unknown) is renumbered to the unknown's rank.
+struct LowerPattern {
+  std::vector<int> colStart, rows;
+};
+LowerPattern symmetricPattern(const std::vector<Vec3>& pos, const std::vector<std::array<int, 3>>& tris,
+                              std::vector<int>& index, int unknowns, int firstCentre) {
   // The unknowns' graph (each edge of the triangles both ways; repeats kept), then their order.
   const std::size_t n = std::size_t(unknowns);
   const std::size_t real = n - (index.size() - std::size_t(firstCentre));  // unknowns but the centres
@@ -175,7 +165,10 @@ void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<i
 
   // The lower triangle's pattern in compressed columns, by rank: column c holds c, then the
   // ranks above c of its neighbours, sorted.
-  std::vector<int> colStart(n + 1, 0), rows;
+  LowerPattern out;
+  std::vector<int>& colStart = out.colStart;
+  std::vector<int>& rows = out.rows;
+  colStart.assign(n + 1, 0);
   rows.reserve(n + neighbours.size() / 2);
   for (std::size_t c = 0; c < n; ++c) {
     const int v = order[c];  // the unknown of rank c
@@ -191,6 +184,29 @@ void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<i
   for (int& i : index)
     if (i >= 0) i = rank[std::size_t(i)];
 
+  return out;
+}
+
+// The symmetric system: W_ij = sqrt(m_ij m_ji) on every edge (m_ij summed over the edge's two
+// triangles), row i: sum_j W_ij (u_i - u_j) = 0. The geometric mean, because m_ij grows without
+// bound where the angle at i is nearly flat (a sliver) and where the edge is short: the sum
+// m_ij + m_ji pulls a sliver's far vertices onto its flat corner (down to triangles too small
+// for the solve's rounding), Floater's normalized coordinates summed blow a hole of tiny
+// edges up far beyond its size (fuzz_regressions' crescent bars over earlier tiny holes);
+// the geometric mean keeps short edges strong (both sides are large) and a sliver's pull
+// moderate, and of the symmetric weightings tried it kept most cuts of the outcome corpus
+// (bench/README.md, "Tutte's embedding"). The matrix (the interior block of a weighted graph
+// Laplacian whose every component touches the circle) is a symmetric M-matrix, hence
+// positive definite: LDL^T without pivoting, in nested-dissection order (separators of about
+// sqrt(n) vertices keep the fill low) with the fan centres last (a centre is next to its whole
+// loop: eliminated earlier it would fill the loop's block densely), the unknowns numbered in
+// that order so that the factorization reorders nothing. The fan centres are the vertices
+// from firstCentre on, all of them unknowns, numbered after the others.
+void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<int, 3>>& tris,
+                    std::vector<int> index, int unknowns, int firstCentre, double radius, std::vector<Vec2>& uv) {
+  const LowerPattern pattern = symmetricPattern(pos, tris, index, unknowns, firstCentre);
+  const std::vector<int>& colStart = pattern.colStart;
+  const std::vector<int>& rows = pattern.rows;
   // Values: w on edge a-b goes to both of its rows.
   std::vector<double> values(rows.size(), 0.0);
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 2);
