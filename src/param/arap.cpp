@@ -187,8 +187,7 @@ void localStep(const std::vector<Gradients>& grads, const std::vector<Rotation>&
 
 // x = K^-1 b for the two columns of b (u and v) from K = P^T L D L^T P: the steps of
 // Eigen's SimplicialLDLT::solve, in the same order and with the same operations per column,
-// so the same bits, but both columns in one pass over L (the solve was a quarter of the
-// refinement, most of it reading L twice).
+// so the same bits, but both columns in one pass over L (reading L is most of a solve's cost).
 void solveBoth(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>& ldlt,
                const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
   const Eigen::SparseMatrix<double>& L = ldlt.matrixL().nestedExpression();  // unit lower

@@ -115,8 +115,8 @@ std::size_t Chart::borderCrossings(const std::vector<std::pair<int, int>>& borde
 
 namespace {
 
-// The angle sum at a vertex without an atan2 per corner (three per triangle were 8% of a
-// fuzzed placement's time, ARAP's line search asks at every step): each corner turns the
+// The angle sum at a vertex without an atan2 per corner (ARAP's line search asks at every
+// step, so three atan2 per triangle would weigh): each corner turns the
 // vertex's running direction z by its angle, a complex product; the turn count goes up
 // when z enters the upper half-plane from below, which with turns of at most pi/2 (a
 // corner over pi/2 turns by i first, exactly) happens only by crossing a full turn. The

@@ -103,7 +103,7 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
     for (std::size_t l = 0; l < loops.size(); ++l) {
       if (boxes[l].hi.x < lo.x || boxes[l].lo.x > hi.x || boxes[l].hi.y < lo.y || boxes[l].lo.y > hi.y)
         continue;
-      // The first half-plane reads the loop itself (a copy per face was a third of the work).
+      // The first half-plane reads the loop itself, not a copy of it made for every face.
       const std::vector<Vec2>* in = &loops[l];
       for (int k = 0; k < 3 && !in->empty(); ++k) {
         clipHalfPlane(*in, ccw[k], ccw[(k + 1) % 3], tmp);
