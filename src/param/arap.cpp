@@ -77,12 +77,13 @@ struct Checks {
 
   // The chart's quality if it is no worse than `than`, else nothing: the measures from the
   // cheapest up (the border crossings cost the most), stopping at the first that is worse.
-  // `inBound`: the chart lies on a path from one whose quality was `than` inside the
+  // c lies on the line search's path from the chart whose quality was `than`, inside the
   // injective bound, so with no flip before or after only the border's branch points move.
-  std::optional<Quality> noWorseThan(const Chart& c, const Quality& than, bool inBound) {
+  std::optional<Quality> noWorseThan(const Chart& c, const Quality& than) {
     Quality q;
     if ((q.flipped = c.flippedCount()) > than.flipped) return std::nullopt;
-    if (inBound && than.flipped == 0 && q.flipped == 0) {
+    const bool borderOnly = than.flipped == 0 && q.flipped == 0;
+    if (borderOnly) {
       q.branches = interiorBranches + c.branchVertices(borderCorners);
       if (q.branches > than.branches) return std::nullopt;
     } else {
@@ -91,8 +92,7 @@ struct Checks {
       q.branches = b;
     }
     if ((q.crossings = c.borderCrossings(border)) > than.crossings) return std::nullopt;
-    if (!(inBound && than.flipped == 0 && q.flipped == 0))
-      interiorBranches = q.branches - c.branchVertices(borderCorners);
+    if (!borderOnly) interiorBranches = q.branches - c.branchVertices(borderCorners);
     return q;
   }
 };
@@ -185,43 +185,6 @@ void localStep(const std::vector<Gradients>& grads, const std::vector<Rotation>&
     if (emptyRow[i]) bu[Eigen::Index(i)] = chart.uv[i + 1].x, bv[Eigen::Index(i)] = chart.uv[i + 1].y;
 }
 
-// x = K^-1 b for the two columns of b (u and v) from K = P^T L D L^T P: the steps of
-// Eigen's SimplicialLDLT::solve, in the same order and with the same operations per column,
-// so the same bits, but both columns in one pass over L (reading L is most of a solve's cost).
-void solveBoth(const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>& ldlt,
-               const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
-  const Eigen::SparseMatrix<double>& L = ldlt.matrixL().nestedExpression();  // unit lower
-  const Eigen::VectorXd& d = ldlt.vectorD();
-  x = ldlt.permutationP().size() > 0 ? Eigen::MatrixXd(ldlt.permutationP() * b) : b;
-  double* u = x.col(0).data();
-  double* v = x.col(1).data();
-  const Eigen::Index n = L.cols();
-  for (Eigen::Index i = 0; i < n; ++i) {  // L y = x, forward
-    const double tu = u[i], tv = v[i];
-    const bool du = tu != 0, dv = tv != 0;  // Eigen skips a zero column entry
-    if (!du && !dv) continue;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, i); it; ++it) {
-      if (it.index() <= i) continue;
-      if (du) u[it.index()] -= tu * it.value();
-      if (dv) v[it.index()] -= tv * it.value();
-    }
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {  // D z = y
-    const double inv = 1 / d[i];
-    u[i] = inv * u[i], v[i] = inv * v[i];
-  }
-  for (Eigen::Index i = n - 1; i >= 0; --i) {  // L^T w = z, backward
-    double tu = u[i], tv = v[i];
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, i); it; ++it) {
-      if (it.index() <= i) continue;
-      tu -= it.value() * u[it.index()];
-      tv -= it.value() * v[it.index()];
-    }
-    u[i] = tu, v[i] = tv;
-  }
-  if (ldlt.permutationPinv().size() > 0) x = ldlt.permutationPinv() * x;
-}
-
 // The largest step along delta that flips no triangle positive at old (each signed area is
 // quadratic in the step: its first positive root, times 0.9; Smith and Schaefer's injective
 // line search, SIGGRAPH 2015), at most 1.
@@ -296,8 +259,8 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   for (int round = 0; round < options.iterations; ++round) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
     localStep(grads, rs, chart, emptyRow, b);
-    // Global step, both coordinates in one solve.
-    solveBoth(solver, b, x);
+    // Global step, both coordinates (the columns of b) through the one factorization.
+    x = solver.solve(b);
     if (!x.allFinite()) break;
     // Line search along old -> new: first the largest step that flips no triangle positive
     // now, so tiny triangles of a Tutte start do not stall the descent; then halve until
@@ -310,7 +273,7 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
       for (int v = 1; v < n; ++v) {
         chart.uv[v] = old[v] + step * delta[v];
       }
-      if (const auto q = checks.noWorseThan(chart, current, true)) {
+      if (const auto q = checks.noWorseThan(chart, current)) {
         current = *q;
         moved = true;
         break;

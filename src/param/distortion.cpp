@@ -110,7 +110,6 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
         poly.swap(tmp);
         in = &poly;
       }
-      if (loops[l].empty()) poly.clear();
       if (poly.size() < 3) continue;
       const double a = loopSignedArea(poly);
       if (a == 0) continue;

@@ -269,8 +269,7 @@ Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>
   Chart chart = Chart::fromFaces(mesh, faces);
   const int n = int(chart.vertices.size());
   JZ_ASSERT(n >= 3, "Tutte's embedding needs at least one triangle");
-  std::vector<Vec3> pos(n);
-  for (int v = 0; v < n; ++v) pos[v] = mesh.position(chart.vertices[v]);
+  std::vector<Vec3> pos = chart.positions;  // the fan centres are appended below
 
   std::vector<std::vector<int>> loops = borderLoops(chart);
   if (loops.empty()) throw Error(ErrorCode::NotADisk, "Tutte's embedding: the region has no border");
