@@ -108,7 +108,8 @@ void pinSolverThreads() {
 }
 
 // CHOLMOD's supernodal LL^T with the elimination order given: nested dissection from the
-// vertex positions (param/nested_dissection.h). CHOLMOD's own choice on these systems, AMD,
+// vertex positions (param/nested_dissection.h: the chart's order, restricted to the free
+// vertices). CHOLMOD's own choice on these systems, AMD,
 // leaves a factor that takes much more work, and METIS's ordering costs about as much as
 // the factorization it saves (bench_lscm).
 std::optional<Eigen::VectorXcd> solveCholmod(const HermitianMatrix& H, const Eigen::VectorXcd& rhs,
@@ -271,32 +272,6 @@ void assemble(const surface::Mesh& mesh, const Chart& chart, const Unknowns& u, 
     if (C& d = h.values[std::size_t(h.colStart[std::size_t(c)])]; d.real() <= 1e-14 * meanDiag) d += meanDiag;
 }
 
-#ifdef JZ_HAVE_CHOLMOD
-// The elimination order for CHOLMOD: nested dissection of the free vertices' graph (H's
-// pattern, both ways) by their positions.
-std::vector<int> freeVertexOrder(const Chart& chart, const Unknowns& u,
-                                 const LowerMatrix& h) {
-  const int nFree = u.nFree;
-  std::vector<int> offsets(static_cast<std::size_t>(nFree) + 1, 0), neighbours;
-  for (int c = 0; c < nFree; ++c)
-    for (int i = h.colStart[std::size_t(c)] + 1; i < h.colStart[std::size_t(c) + 1]; ++i)
-      ++offsets[std::size_t(c) + 1], ++offsets[std::size_t(h.rows[std::size_t(i)]) + 1];
-  for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
-  neighbours.resize(std::size_t(offsets.back()));
-  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-  for (int c = 0; c < nFree; ++c)
-    for (int i = h.colStart[std::size_t(c)] + 1; i < h.colStart[std::size_t(c) + 1]; ++i) {
-      const int r = h.rows[std::size_t(i)];
-      neighbours[std::size_t(fill[std::size_t(c)]++)] = r;
-      neighbours[std::size_t(fill[std::size_t(r)]++)] = c;
-    }
-  std::vector<Vec3> points(static_cast<std::size_t>(nFree));
-  for (std::size_t v = 0; v < chart.vertices.size(); ++v)
-    if (u.freeIndex[v] >= 0) points[std::size_t(u.freeIndex[v])] = chart.positions[v];
-  return nestedDissectionOrder(points, offsets, neighbours);
-}
-#endif
-
 // H x = rhs by the solver the options choose; nullopt where the factorization fails.
 std::optional<Eigen::VectorXcd> solveHermitian(const Chart& chart, const Unknowns& u,
                                                const LowerMatrix& h, const Eigen::VectorXcd& rhs,
@@ -306,7 +281,8 @@ std::optional<Eigen::VectorXcd> solveHermitian(const Chart& chart, const Unknown
 #ifdef JZ_HAVE_CHOLMOD
   if (options.solver == LscmSolver::Cholmod ||
       (options.solver == LscmSolver::Auto && u.nFree >= kCholmodMinVertices))
-    return solveCholmod(H, rhs, freeVertexOrder(chart, u, h));
+    return solveCholmod(H, rhs, restrictOrder(options.vertexOrder ? *options.vertexOrder : chartVertexOrder(chart),
+                                              u.freeIndex));
 #else
   (void)chart, (void)options;
 #endif
@@ -328,6 +304,7 @@ Chart computeLscm(const surface::Mesh& mesh, const std::vector<surface::FaceId>&
   Chart chart = Chart::fromFaces(mesh, faces);
   const int n = int(chart.vertices.size());
   JZ_ASSERT(n >= 3, "LSCM needs at least one triangle");
+  if (options.vertexOrder) checkVertexOrder(*options.vertexOrder, chart.vertices.size(), "LSCM");
   std::vector<int> pins;
   std::vector<Vec2> pinUv;
   choosePins(chart, options, pins, pinUv);

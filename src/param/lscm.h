@@ -31,6 +31,12 @@ struct LscmOptions {
   /// Their positions; default (0,0) and (d,0), d = their 3D distance.
   std::vector<Vec2> pinnedUv;
   LscmSolver solver = LscmSolver::Auto;
+  /// An elimination order of the chart's vertices (param::chartVertexOrder of the chart that
+  /// Chart::fromFaces builds from the same faces: a chart policy computes it once per region
+  /// for all its solvers); null: computed here. CHOLMOD factors in it (restricted to the free
+  /// vertices); SimplicialLDLT orders by AMD anyway. Throws jz::Error(InvalidArgument) unless it
+  /// is a permutation of the chart's vertices.
+  const std::vector<int>* vertexOrder = nullptr;
 };
 
 /// Flattens the region given by faces. Precondition: the region is connected, genus 0, with

@@ -26,6 +26,12 @@ enum class TutteWeights {
 
 struct TutteOptions {
   TutteWeights weights = TutteWeights::SymmetricMeanValue;
+  /// An elimination order of the chart's vertices (param::chartVertexOrder of the chart that
+  /// Chart::fromFaces builds from the same faces, as for LscmOptions::vertexOrder); null:
+  /// computed here. The symmetric system is factored in it, restricted to the interior
+  /// vertices, with the fan centres last. Throws jz::Error(InvalidArgument) unless it is a
+  /// permutation of the chart's vertices.
+  const std::vector<int>* vertexOrder = nullptr;
 };
 
 /// Flattens the region given by faces. Precondition: connected, genus 0, at least one border

@@ -8,6 +8,7 @@
 #include <future>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <system_error>
@@ -19,6 +20,7 @@
 #include "param/chart_frame.h"
 #include "param/embedding_problem.h"
 #include "param/lscm.h"
+#include "param/nested_dissection.h"
 #include "param/tutte.h"
 #include "trim/cut_pattern.h"
 
@@ -88,9 +90,22 @@ class Chooser {
 
   param::Chart lscm(const std::vector<surface::FaceId>& faces) const {
     const auto t0 = Clock::now();
-    param::Chart chart = param::computeLscm(mesh_, faces);
+    param::LscmOptions options;
+    options.vertexOrder = &orderOf(faces);
+    param::Chart chart = param::computeLscm(mesh_, faces, options);
     chartMs += msSince(t0);
     return chart;
+  }
+
+  // One elimination order per region, shared by its LSCM and its fold-free chart (charts of
+  // the same faces number their vertices alike): computed the first time a solver of the
+  // region asks. The fold-free chart may ask on another thread.
+  const std::vector<int>& orderOf(const std::vector<surface::FaceId>& faces) const {
+    const std::lock_guard<std::mutex> lock(ordersMutex_);
+    for (const KnownOrder& k : orders_)
+      if (k.faces == faces) return k.order;
+    orders_.push_back({faces, param::chartVertexOrder(param::Chart::fromFaces(mesh_, faces))});
+    return orders_.back().order;
   }
 
   // The same chart scaled by f about the anchor (the chart origin): still an embedding, so
@@ -216,7 +231,9 @@ class Chooser {
     FoldFree out;
     const auto t0 = Clock::now();
     try {
-      param::Chart chart = param::computeTutte(mesh_, faces);
+      param::TutteOptions tutte;
+      tutte.vertexOrder = &orderOf(faces);
+      param::Chart chart = param::computeTutte(mesh_, faces, tutte);
       param::ArapOptions options;
       options.cancel = cancel;
       param::refineArap(mesh_, chart, options);
@@ -257,6 +274,12 @@ class Chooser {
     std::vector<std::pair<int, int>> border;
   };
   mutable std::deque<KnownBorder> borders_;  // a deque: references to earlier entries stay valid
+  struct KnownOrder {
+    std::vector<surface::FaceId> faces;
+    std::vector<int> order;
+  };
+  mutable std::deque<KnownOrder> orders_;
+  mutable std::mutex ordersMutex_;
 };
 
 }  // namespace

@@ -1,0 +1,143 @@
+// One elimination order per region for its solvers (param/nested_dissection.h's
+// chartVertexOrder, LscmOptions::vertexOrder, TutteOptions::vertexOrder): the order given is the
+// order computed when none is given (the same bits), another order given is really used (other
+// rounding, the same minimizer), and an order of the wrong size or with a repeated vertex is
+// refused with an error that says so.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/error.h"
+#include "mesh_checks.h"
+#include "param/lscm.h"
+#include "param/nested_dissection.h"
+#include "param/tutte.h"
+#include "surface/primitives.h"
+#include "surface/region.h"
+
+using namespace jz;
+
+namespace {
+
+// A cap of a level-5 icosphere (about 2,500 vertices: CHOLMOD's size for LSCM) with a small
+// hole punched in it away from the seed, so Tutte's embedding closes an inner loop by a fan.
+struct Holed {
+  surface::Mesh sphere = surface::makeIcosphere(5);
+  std::vector<surface::FaceId> faces;
+  Holed() {
+    const surface::Region cap =
+        surface::growCircularRegion(sphere, test::nearestFace(sphere, Vec3(0, 0, 1)), Vec3(0, 0, 1), 1.0);
+    const Vec3 hole = glm::normalize(Vec3(0.3, 0.1, 1.0));
+    for (surface::FaceId f : cap.faces) {
+      const auto p = sphere.facePositions(f);
+      if (glm::length((p[0] + p[1] + p[2]) / 3.0 - hole) > 0.05) faces.push_back(f);
+    }
+  }
+};
+
+double maxDistance(const param::Chart& a, const param::Chart& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.uv.size(); ++i) d = std::max(d, double(glm::length(a.uv[i] - b.uv[i])));
+  return d;
+}
+
+double extent(const param::Chart& c) {
+  double e = 0;
+  for (const Vec2& p : c.uv) e = std::max(e, double(glm::length(p)));
+  return e;
+}
+
+}  // namespace
+
+TEST(VertexOrder, ChartOrderIsAPermutationThatRestrictsToTheUnknowns) {
+  const Holed h;
+  const param::Chart chart = param::Chart::fromFaces(h.sphere, h.faces);
+  const std::vector<int> order = param::chartVertexOrder(chart);
+  ASSERT_EQ(order.size(), chart.vertices.size());
+  EXPECT_NO_THROW(param::checkVertexOrder(order, chart.vertices.size(), "test"));
+  // Every other vertex an unknown, numbered in reverse: the restriction keeps the order's
+  // sequence and renumbers.
+  std::vector<int> unknownOf(order.size(), -1);
+  int next = int((order.size() + 1) / 2);
+  for (std::size_t v = 0; v < order.size(); v += 2) unknownOf[v] = --next;
+  const std::vector<int> restricted = param::restrictOrder(order, unknownOf);
+  std::vector<int> expected;
+  for (int v : order)
+    if (v % 2 == 0) expected.push_back(unknownOf[std::size_t(v)]);
+  EXPECT_EQ(restricted, expected);
+}
+
+TEST(VertexOrder, LscmGivenTheChartOrderGivesTheSameBitsAndUsesAnotherOrderGiven) {
+  if (!param::cholmodAvailable()) GTEST_SKIP() << "built without CHOLMOD: LSCM's SimplicialLDLT orders by AMD";
+  const Holed h;
+  const std::vector<int> order = param::chartVertexOrder(param::Chart::fromFaces(h.sphere, h.faces));
+  param::LscmOptions o;
+  o.solver = param::LscmSolver::Cholmod;
+  const param::Chart computed = param::computeLscm(h.sphere, h.faces, o);
+  o.vertexOrder = &order;
+  const param::Chart given = param::computeLscm(h.sphere, h.faces, o);
+  EXPECT_EQ(given.uv, computed.uv) << "the order LSCM computes is chartVertexOrder";
+  // The vertices in their own numbering instead: a valid order with other rounding (so the
+  // order given is the one factored), the same minimizer.
+  std::vector<int> natural(order.size());
+  std::iota(natural.begin(), natural.end(), 0);
+  o.vertexOrder = &natural;
+  const param::Chart other = param::computeLscm(h.sphere, h.faces, o);
+  EXPECT_NE(other.uv, computed.uv) << "the order given is not used";
+  EXPECT_LT(maxDistance(other, computed), 1e-9 * extent(computed));
+}
+
+TEST(VertexOrder, TutteGivenTheChartOrderGivesTheSameBitsAndUsesAnotherOrderGiven) {
+  const Holed h;
+  const param::Chart base = param::Chart::fromFaces(h.sphere, h.faces);
+  ASSERT_EQ(param::borderLoops(base).size(), 2u) << "the cap has its hole";
+  const std::vector<int> order = param::chartVertexOrder(base);
+  const param::Chart computed = param::computeTutte(h.sphere, h.faces);
+  param::TutteOptions o;
+  o.vertexOrder = &order;
+  const param::Chart given = param::computeTutte(h.sphere, h.faces, o);
+  EXPECT_EQ(given.uv, computed.uv) << "the order Tutte computes is chartVertexOrder";
+  std::vector<int> reversed(order.rbegin(), order.rend());
+  o.vertexOrder = &reversed;
+  const param::Chart other = param::computeTutte(h.sphere, h.faces, o);
+  EXPECT_NE(other.uv, computed.uv) << "the order given is not used";
+  EXPECT_LT(maxDistance(other, computed), 1e-9 * extent(computed));
+  EXPECT_EQ(other.flippedCount(), 0u);
+}
+
+TEST(VertexOrder, AWrongOrderIsRefusedNamingTheSolverAndTheSizes) {
+  const surface::Mesh sphere = surface::makeIcosphere(3);
+  const surface::Region cap =
+      surface::growCircularRegion(sphere, test::nearestFace(sphere, Vec3(0, 0, 1)), Vec3(0, 0, 1), 1.0);
+  const std::size_t n = param::Chart::fromFaces(sphere, cap.faces).vertices.size();
+  std::vector<int> shorter(n - 1);
+  std::iota(shorter.begin(), shorter.end(), 0);
+  std::vector<int> repeated(n);
+  std::iota(repeated.begin(), repeated.end(), 0);
+  repeated[5] = 3;
+  auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  param::LscmOptions lo;
+  lo.vertexOrder = &shorter;
+  const std::string sizes = std::to_string(n - 1) + " entries for a chart of " + std::to_string(n) + " vertices";
+  const std::string lscm = message([&] { param::computeLscm(sphere, cap.faces, lo); });
+  EXPECT_NE(lscm.find("LSCM"), std::string::npos) << lscm;
+  EXPECT_NE(lscm.find(sizes), std::string::npos) << lscm;
+  param::TutteOptions to;
+  to.vertexOrder = &shorter;
+  const std::string tutte = message([&] { param::computeTutte(sphere, cap.faces, to); });
+  EXPECT_NE(tutte.find("Tutte"), std::string::npos) << tutte;
+  EXPECT_NE(tutte.find(sizes), std::string::npos) << tutte;
+  to.vertexOrder = &repeated;
+  const std::string twice = message([&] { param::computeTutte(sphere, cap.faces, to); });
+  EXPECT_NE(twice.find("not a permutation"), std::string::npos) << twice;
+  EXPECT_NE(twice.find("vertex 3 twice"), std::string::npos) << twice;
+}
