@@ -1,8 +1,8 @@
 // One elimination order per region for its solvers (param/nested_dissection.h's
-// chartVertexOrder, LscmOptions::vertexOrder, TutteOptions::vertexOrder): the order given is the
-// order computed when none is given (the same bits), another order given is really used (other
-// rounding, the same minimizer), and an order of the wrong size or with a repeated vertex is
-// refused with an error that says so.
+// chartVertexOrder; LscmOptions, TutteOptions and ArapOptions::vertexOrder): the order given is
+// the order computed when none is given (the same bits), another order given is really used
+// (other rounding, the same result), and an order of the wrong size or with a repeated vertex
+// is refused with an error that says so.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,8 +10,9 @@
 
 #include "core/error.h"
 #include "mesh_checks.h"
+#include "param/arap.h"
 #include "param/lscm.h"
-#include "param/nested_dissection.h"
+#include "param/vertex_order.h"
 #include "param/tutte.h"
 #include "surface/primitives.h"
 #include "surface/region.h"
@@ -69,23 +70,26 @@ TEST(VertexOrder, ChartOrderIsAPermutationThatRestrictsToTheUnknowns) {
 }
 
 TEST(VertexOrder, LscmGivenTheChartOrderGivesTheSameBitsAndUsesAnotherOrderGiven) {
-  if (!param::cholmodAvailable()) GTEST_SKIP() << "built without CHOLMOD: LSCM's SimplicialLDLT orders by AMD";
   const Holed h;
   const std::vector<int> order = param::chartVertexOrder(param::Chart::fromFaces(h.sphere, h.faces));
-  param::LscmOptions o;
-  o.solver = param::LscmSolver::Cholmod;
-  const param::Chart computed = param::computeLscm(h.sphere, h.faces, o);
-  o.vertexOrder = &order;
-  const param::Chart given = param::computeLscm(h.sphere, h.faces, o);
-  EXPECT_EQ(given.uv, computed.uv) << "the order LSCM computes is chartVertexOrder";
-  // The vertices in their own numbering instead: a valid order with other rounding (so the
-  // order given is the one factored), the same minimizer.
-  std::vector<int> natural(order.size());
-  std::iota(natural.begin(), natural.end(), 0);
-  o.vertexOrder = &natural;
-  const param::Chart other = param::computeLscm(h.sphere, h.faces, o);
-  EXPECT_NE(other.uv, computed.uv) << "the order given is not used";
-  EXPECT_LT(maxDistance(other, computed), 1e-9 * extent(computed));
+  std::vector<param::LscmSolver> solvers{param::LscmSolver::SimplicialLdlt};
+  if (param::cholmodAvailable()) solvers.push_back(param::LscmSolver::Cholmod);
+  for (param::LscmSolver solver : solvers) {
+    param::LscmOptions o;
+    o.solver = solver;
+    const param::Chart computed = param::computeLscm(h.sphere, h.faces, o);
+    o.vertexOrder = &order;
+    const param::Chart given = param::computeLscm(h.sphere, h.faces, o);
+    EXPECT_EQ(given.uv, computed.uv) << "solver " << int(solver) << ": the order LSCM computes is chartVertexOrder";
+    // The vertices in their own numbering instead: a valid order with other rounding (so the
+    // order given is the one factored), the same minimizer.
+    std::vector<int> natural(order.size());
+    std::iota(natural.begin(), natural.end(), 0);
+    o.vertexOrder = &natural;
+    const param::Chart other = param::computeLscm(h.sphere, h.faces, o);
+    EXPECT_NE(other.uv, computed.uv) << "solver " << int(solver) << ": the order given is not used";
+    EXPECT_LT(maxDistance(other, computed), 1e-9 * extent(computed)) << "solver " << int(solver);
+  }
 }
 
 TEST(VertexOrder, TutteGivenTheChartOrderGivesTheSameBitsAndUsesAnotherOrderGiven) {
@@ -103,6 +107,26 @@ TEST(VertexOrder, TutteGivenTheChartOrderGivesTheSameBitsAndUsesAnotherOrderGive
   const param::Chart other = param::computeTutte(h.sphere, h.faces, o);
   EXPECT_NE(other.uv, computed.uv) << "the order given is not used";
   EXPECT_LT(maxDistance(other, computed), 1e-9 * extent(computed));
+  EXPECT_EQ(other.flippedCount(), 0u);
+}
+
+TEST(VertexOrder, ArapGivenTheChartOrderGivesTheSameBitsAndUsesAnotherOrderGiven) {
+  const Holed h;
+  const std::vector<int> order = param::chartVertexOrder(param::Chart::fromFaces(h.sphere, h.faces));
+  const param::Chart start = param::computeTutte(h.sphere, h.faces);
+  param::ArapOptions o;
+  o.iterations = 3;  // a few rounds: rounding differences stay far below the tolerance
+  param::Chart computed = start, given = start, other = start;
+  param::refineArap(h.sphere, computed, o);
+  o.vertexOrder = &order;
+  param::refineArap(h.sphere, given, o);
+  EXPECT_EQ(given.uv, computed.uv) << "the order ARAP computes is chartVertexOrder";
+  std::vector<int> reversed(order.rbegin(), order.rend());
+  o.vertexOrder = &reversed;
+  const param::ArapStats s = param::refineArap(h.sphere, other, o);
+  EXPECT_EQ(s.rounds, 3);
+  EXPECT_NE(other.uv, computed.uv) << "the order given is not used";
+  EXPECT_LT(maxDistance(other, computed), 1e-8 * extent(computed));
   EXPECT_EQ(other.flippedCount(), 0u);
 }
 
@@ -136,6 +160,12 @@ TEST(VertexOrder, AWrongOrderIsRefusedNamingTheSolverAndTheSizes) {
   const std::string tutte = message([&] { param::computeTutte(sphere, cap.faces, to); });
   EXPECT_NE(tutte.find("Tutte"), std::string::npos) << tutte;
   EXPECT_NE(tutte.find(sizes), std::string::npos) << tutte;
+  param::Chart chart = param::computeTutte(sphere, cap.faces);
+  param::ArapOptions ao;
+  ao.vertexOrder = &shorter;
+  const std::string arap = message([&] { param::refineArap(sphere, chart, ao); });
+  EXPECT_NE(arap.find("ARAP"), std::string::npos) << arap;
+  EXPECT_NE(arap.find(sizes), std::string::npos) << arap;
   to.vertexOrder = &repeated;
   const std::string twice = message([&] { param::computeTutte(sphere, cap.faces, to); });
   EXPECT_NE(twice.find("not a permutation"), std::string::npos) << twice;

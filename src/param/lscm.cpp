@@ -14,7 +14,7 @@
 #endif
 
 #include "core/error.h"
-#include "param/nested_dissection.h"
+#include "param/vertex_order.h"
 
 namespace jz::param {
 namespace {
@@ -84,12 +84,19 @@ std::vector<int> boundaryVertices(const Chart& chart) {
 using C = std::complex<double>;
 using HermitianMatrix = Eigen::SparseMatrix<C>;  // lower triangle set
 
-// Solves H x = rhs, or nullopt if the factorization fails (H not positive definite).
-std::optional<Eigen::VectorXcd> solveSimplicial(const HermitianMatrix& H, const Eigen::VectorXcd& rhs) {
-  Eigen::SimplicialLDLT<HermitianMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
-  solver.compute(H);
+// Solves H x = rhs in the elimination order given (order[k]: the unknown eliminated k-th), or
+// nullopt if the factorization fails (H not positive definite).
+std::optional<Eigen::VectorXcd> solveSimplicial(const HermitianMatrix& H, const Eigen::VectorXcd& rhs,
+                                                const std::vector<int>& order) {
+  const Eigen::Index n = H.rows();
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> rank(n);  // unknown -> its rank in order
+  for (Eigen::Index k = 0; k < n; ++k) rank.indices()[order[std::size_t(k)]] = int(k);
+  HermitianMatrix ranked(n, n);
+  ranked.selfadjointView<Eigen::Upper>() = H.selfadjointView<Eigen::Lower>().twistedBy(rank);
+  Eigen::SimplicialLDLT<HermitianMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> solver;
+  solver.compute(ranked);
   if (solver.info() != Eigen::Success) return std::nullopt;
-  Eigen::VectorXcd x = solver.solve(rhs);
+  Eigen::VectorXcd x = rank.transpose() * solver.solve(rank * rhs);
   if (solver.info() != Eigen::Success) return std::nullopt;
   return x;
 }
@@ -107,11 +114,10 @@ void pinSolverThreads() {
   });
 }
 
-// CHOLMOD's supernodal LL^T with the elimination order given: nested dissection from the
-// vertex positions (param/nested_dissection.h: the chart's order, restricted to the free
-// vertices). CHOLMOD's own choice on these systems, AMD,
-// leaves a factor that takes much more work, and METIS's ordering costs about as much as
-// the factorization it saves (bench_lscm).
+// CHOLMOD's supernodal LL^T with the elimination order given (param::chartVertexOrder,
+// restricted to the free vertices). CHOLMOD's own AMD computes an order of the same kind as the
+// chart's below its size bound again, and METIS's ordering costs about as much as the
+// factorization it saves (bench_lscm).
 std::optional<Eigen::VectorXcd> solveCholmod(const HermitianMatrix& H, const Eigen::VectorXcd& rhs,
                                              std::vector<int> order) {
   pinSolverThreads();
@@ -278,15 +284,14 @@ std::optional<Eigen::VectorXcd> solveHermitian(const Chart& chart, const Unknown
                                                const LscmOptions& options) {
   const HermitianMatrix H = Eigen::Map<const HermitianMatrix>(u.nFree, u.nFree, Eigen::Index(h.rows.size()),
                                                               h.colStart.data(), h.rows.data(), h.values.data());
+  std::vector<int> order =
+      restrictOrder(options.vertexOrder ? *options.vertexOrder : chartVertexOrder(chart), u.freeIndex);
 #ifdef JZ_HAVE_CHOLMOD
   if (options.solver == LscmSolver::Cholmod ||
       (options.solver == LscmSolver::Auto && u.nFree >= kCholmodMinVertices))
-    return solveCholmod(H, rhs, restrictOrder(options.vertexOrder ? *options.vertexOrder : chartVertexOrder(chart),
-                                              u.freeIndex));
-#else
-  (void)chart, (void)options;
+    return solveCholmod(H, rhs, std::move(order));
 #endif
-  return solveSimplicial(H, rhs);
+  return solveSimplicial(H, rhs, order);
 }
 
 }  // namespace

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <string>
-
-#include "core/error.h"
 
 namespace jz::param {
 namespace {
@@ -79,46 +76,6 @@ std::vector<int> nestedDissectionOrder(const std::vector<Vec3>& points, const st
   };
   dissect(dissect, 0, n);
   return order;
-}
-
-std::vector<int> chartVertexOrder(const Chart& chart) {
-  JZ_ASSERT(chart.positions.size() == chart.vertices.size(), "chartVertexOrder needs the chart's positions");
-  const std::size_t n = chart.vertices.size();
-  // Each triangle's edges both ways (an interior edge twice: repeats are fine).
-  std::vector<int> offsets(n + 1, 0), neighbours(6 * chart.triangles.size());
-  for (const auto& t : chart.triangles)
-    for (int k = 0; k < 3; ++k) offsets[std::size_t(t[k]) + 1] += 2;
-  for (std::size_t i = 1; i <= n; ++i) offsets[i] += offsets[i - 1];
-  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-  for (const auto& t : chart.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t v = std::size_t(t[k]);
-      neighbours[std::size_t(fill[v]++)] = t[(k + 1) % 3];
-      neighbours[std::size_t(fill[v]++)] = t[(k + 2) % 3];
-    }
-  return nestedDissectionOrder(chart.positions, offsets, neighbours);
-}
-
-std::vector<int> restrictOrder(const std::vector<int>& order, const std::vector<int>& unknownOf) {
-  std::vector<int> out;
-  out.reserve(order.size());
-  for (int v : order)
-    if (const int u = unknownOf[std::size_t(v)]; u >= 0) out.push_back(u);
-  return out;
-}
-
-void checkVertexOrder(const std::vector<int>& order, std::size_t n, const char* who) {
-  if (order.size() != n)
-    throw Error(ErrorCode::InvalidArgument, std::string(who) + ": the vertex order has " + std::to_string(order.size()) +
-                                                " entries for a chart of " + std::to_string(n) + " vertices");
-  std::vector<char> seen(n, 0);
-  for (int v : order) {
-    if (v < 0 || std::size_t(v) >= n || seen[std::size_t(v)])
-      throw Error(ErrorCode::InvalidArgument, std::string(who) + ": the vertex order is not a permutation of the chart's " +
-                                                  std::to_string(n) + " vertices (vertex " + std::to_string(v) +
-                                                  (v >= 0 && std::size_t(v) < n ? " twice)" : " out of range)"));
-    seen[std::size_t(v)] = 1;
-  }
 }
 
 }  // namespace jz::param

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "core/math.h"
-#include "param/chart.h"
 
 namespace jz::param {
 
@@ -21,19 +20,5 @@ namespace jz::param {
 /// vertex index. Cost O(n log n).
 std::vector<int> nestedDissectionOrder(const std::vector<Vec3>& points, const std::vector<int>& offsets,
                                        const std::vector<int>& neighbours);
-
-/// The order of all of a chart's vertices (its positions, the triangles' edges as the graph):
-/// the one order the solvers of a region share (LscmOptions::vertexOrder,
-/// TutteOptions::vertexOrder). Each solver keeps it restricted to its own unknowns (restrictOrder):
-/// removing vertices from a graph keeps every separator a separator, so the restriction is a
-/// nested-dissection order of what is left. Charts built by Chart::fromFaces from the same faces
-/// number their vertices alike, so one order serves all of them.
-std::vector<int> chartVertexOrder(const Chart& chart);
-
-/// The vertices of order that are unknowns (unknownOf[v] >= 0), as unknown numbers, in order.
-std::vector<int> restrictOrder(const std::vector<int>& order, const std::vector<int>& unknownOf);
-
-/// Throws jz::Error(InvalidArgument) naming `who` unless order is a permutation of 0 .. n - 1.
-void checkVertexOrder(const std::vector<int>& order, std::size_t n, const char* who);
 
 }  // namespace jz::param

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "param/nested_dissection.h"
+#include "param/vertex_order.h"
 
 namespace jz::param {
 
@@ -186,9 +186,8 @@ LowerPattern symmetricPattern(const std::vector<std::array<int, 3>>& tris, const
 // moderate, and of the symmetric weightings tried it kept most cuts of the outcome corpus
 // (bench/README.md, "Tutte's embedding"). The matrix (the interior block of a weighted graph
 // Laplacian whose every component touches the circle) is a symmetric M-matrix, hence
-// positive definite: LDL^T without pivoting, in nested-dissection order (the chart's order,
-// param::chartVertexOrder, restricted to the unknowns: separators of about sqrt(n) vertices
-// keep the fill low) with the fan centres last (a centre is next to its whole
+// positive definite: LDL^T without pivoting, in the chart's order (param::chartVertexOrder,
+// restricted to the unknowns) with the fan centres last (a centre is next to its whole
 // loop: eliminated earlier it would fill the loop's block densely), the unknowns numbered in
 // that order so that the factorization reorders nothing. The fan centres are the vertices
 // from firstCentre on, all of them unknowns, numbered after the others.

@@ -20,7 +20,7 @@
 #include "param/chart_frame.h"
 #include "param/embedding_problem.h"
 #include "param/lscm.h"
-#include "param/nested_dissection.h"
+#include "param/vertex_order.h"
 #include "param/tutte.h"
 #include "trim/cut_pattern.h"
 
@@ -236,6 +236,7 @@ class Chooser {
       param::Chart chart = param::computeTutte(mesh_, faces, tutte);
       param::ArapOptions options;
       options.cancel = cancel;
+      options.vertexOrder = tutte.vertexOrder;
       param::refineArap(mesh_, chart, options);
       out.chart = std::move(chart);
     } catch (const Error& e) {
