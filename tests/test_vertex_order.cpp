@@ -1,8 +1,8 @@
-// One elimination order per region for its solvers (param/nested_dissection.h's
-// chartVertexOrder; LscmOptions, TutteOptions and ArapOptions::vertexOrder): the order given is
-// the order computed when none is given (the same bits), another order given is really used
-// (other rounding, the same result), and an order of the wrong size or with a repeated vertex
-// is refused with an error that says so.
+// One elimination order per region for its solvers (param/vertex_order.h's chartVertexOrder;
+// LscmOptions, TutteOptions and ArapOptions::vertexOrder): each solver factors in the order
+// given restricted to its unknowns (where the vertices it drops sit does not change a bit),
+// another order gives other rounding of the same result, and an order of the wrong size or
+// with a repeated vertex is refused with an error that says so.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,65 +69,91 @@ TEST(VertexOrder, ChartOrderIsAPermutationThatRestrictsToTheUnknowns) {
   EXPECT_EQ(restricted, expected);
 }
 
-TEST(VertexOrder, LscmGivenTheChartOrderGivesTheSameBitsAndUsesAnotherOrderGiven) {
+// order with the vertices of `moved` taken out and put in front (or at the back): the same
+// order for the others.
+static std::vector<int> movedTo(const std::vector<int>& order, const std::vector<int>& moved, bool front) {
+  std::vector<char> is(order.size(), 0);
+  for (int v : moved) is[std::size_t(v)] = 1;
+  std::vector<int> out, rest;
+  for (int v : order) (is[std::size_t(v)] ? out : rest).push_back(v);
+  if (front) out.insert(out.end(), rest.begin(), rest.end());
+  else out.insert(out.begin(), rest.begin(), rest.end());
+  return out;
+}
+
+// Each solver factors in the order given, restricted to its unknowns: the vertices it drops
+// (LSCM's pins, Tutte's outer border, ARAP's fixed vertex 0) may sit anywhere in it (the same
+// bits), another order of its unknowns gives other rounding of the same result, and so does
+// no order (the solver's own).
+TEST(VertexOrder, LscmFactorsInTheOrderGivenRestrictedToItsFreeVertices) {
   const Holed h;
-  const std::vector<int> order = param::chartVertexOrder(param::Chart::fromFaces(h.sphere, h.faces));
+  const param::Chart base = param::Chart::fromFaces(h.sphere, h.faces);
+  const std::vector<int> order = param::chartVertexOrder(base);
+  const auto loops = param::borderLoops(base);
+  const std::vector<int>& outer = loops[0].size() > loops[1].size() ? loops[0] : loops[1];
+  const std::vector<int> pins{outer[0], outer[outer.size() / 2]};
+  const std::vector<int> pinsFirst = movedTo(order, pins, true);
+  const std::vector<int> reversed(order.rbegin(), order.rend());
   std::vector<param::LscmSolver> solvers{param::LscmSolver::SimplicialLdlt};
   if (param::cholmodAvailable()) solvers.push_back(param::LscmSolver::Cholmod);
   for (param::LscmSolver solver : solvers) {
     param::LscmOptions o;
     o.solver = solver;
-    const param::Chart computed = param::computeLscm(h.sphere, h.faces, o);
-    o.vertexOrder = &order;
-    const param::Chart given = param::computeLscm(h.sphere, h.faces, o);
-    EXPECT_EQ(given.uv, computed.uv) << "solver " << int(solver) << ": the order LSCM computes is chartVertexOrder";
-    // The vertices in their own numbering instead: a valid order with other rounding (so the
-    // order given is the one factored), the same minimizer.
-    std::vector<int> natural(order.size());
-    std::iota(natural.begin(), natural.end(), 0);
-    o.vertexOrder = &natural;
-    const param::Chart other = param::computeLscm(h.sphere, h.faces, o);
-    EXPECT_NE(other.uv, computed.uv) << "solver " << int(solver) << ": the order given is not used";
-    EXPECT_LT(maxDistance(other, computed), 1e-9 * extent(computed)) << "solver " << int(solver);
+    o.pinned = pins;
+    auto with = [&](const std::vector<int>* given) {
+      o.vertexOrder = given;
+      return param::computeLscm(h.sphere, h.faces, o);
+    };
+    const param::Chart a = with(&order), b = with(&pinsFirst), c = with(&reversed), own = with(nullptr);
+    EXPECT_EQ(b.uv, a.uv) << "solver " << int(solver) << ": the pins' place in the order matters";
+    EXPECT_NE(c.uv, a.uv) << "solver " << int(solver) << ": the order given is not used";
+    EXPECT_LT(maxDistance(c, a), 1e-9 * extent(a)) << "solver " << int(solver);
+    EXPECT_LT(maxDistance(own, a), 1e-9 * extent(a)) << "solver " << int(solver);
   }
 }
 
-TEST(VertexOrder, TutteGivenTheChartOrderGivesTheSameBitsAndUsesAnotherOrderGiven) {
+TEST(VertexOrder, TutteFactorsInTheOrderGivenRestrictedToTheInterior) {
   const Holed h;
   const param::Chart base = param::Chart::fromFaces(h.sphere, h.faces);
-  ASSERT_EQ(param::borderLoops(base).size(), 2u) << "the cap has its hole";
+  const auto loops = param::borderLoops(base);
+  ASSERT_EQ(loops.size(), 2u) << "the cap has its hole";
+  const std::vector<int>& outer = loops[0].size() > loops[1].size() ? loops[0] : loops[1];
   const std::vector<int> order = param::chartVertexOrder(base);
-  const param::Chart computed = param::computeTutte(h.sphere, h.faces);
-  param::TutteOptions o;
-  o.vertexOrder = &order;
-  const param::Chart given = param::computeTutte(h.sphere, h.faces, o);
-  EXPECT_EQ(given.uv, computed.uv) << "the order Tutte computes is chartVertexOrder";
-  std::vector<int> reversed(order.rbegin(), order.rend());
-  o.vertexOrder = &reversed;
-  const param::Chart other = param::computeTutte(h.sphere, h.faces, o);
-  EXPECT_NE(other.uv, computed.uv) << "the order given is not used";
-  EXPECT_LT(maxDistance(other, computed), 1e-9 * extent(computed));
-  EXPECT_EQ(other.flippedCount(), 0u);
+  const std::vector<int> borderLast = movedTo(order, outer, false);
+  const std::vector<int> reversed(order.rbegin(), order.rend());
+  auto with = [&](const std::vector<int>* given) {
+    param::TutteOptions o;
+    o.vertexOrder = given;
+    return param::computeTutte(h.sphere, h.faces, o);
+  };
+  const param::Chart a = with(&order), b = with(&borderLast), c = with(&reversed), own = with(nullptr);
+  EXPECT_EQ(b.uv, a.uv) << "the outer border's place in the order matters";
+  EXPECT_NE(c.uv, a.uv) << "the order given is not used";
+  EXPECT_LT(maxDistance(c, a), 1e-9 * extent(a));
+  EXPECT_LT(maxDistance(own, a), 1e-9 * extent(a));
+  EXPECT_EQ(c.flippedCount(), 0u);
 }
 
-TEST(VertexOrder, ArapGivenTheChartOrderGivesTheSameBitsAndUsesAnotherOrderGiven) {
+TEST(VertexOrder, ArapFactorsInTheOrderGivenRestrictedToItsFreeVertices) {
   const Holed h;
   const std::vector<int> order = param::chartVertexOrder(param::Chart::fromFaces(h.sphere, h.faces));
+  const std::vector<int> fixedFirst = movedTo(order, {0}, true);
+  const std::vector<int> reversed(order.rbegin(), order.rend());
   const param::Chart start = param::computeTutte(h.sphere, h.faces);
-  param::ArapOptions o;
-  o.iterations = 3;  // a few rounds: rounding differences stay far below the tolerance
-  param::Chart computed = start, given = start, other = start;
-  param::refineArap(h.sphere, computed, o);
-  o.vertexOrder = &order;
-  param::refineArap(h.sphere, given, o);
-  EXPECT_EQ(given.uv, computed.uv) << "the order ARAP computes is chartVertexOrder";
-  std::vector<int> reversed(order.rbegin(), order.rend());
-  o.vertexOrder = &reversed;
-  const param::ArapStats s = param::refineArap(h.sphere, other, o);
-  EXPECT_EQ(s.rounds, 3);
-  EXPECT_NE(other.uv, computed.uv) << "the order given is not used";
-  EXPECT_LT(maxDistance(other, computed), 1e-8 * extent(computed));
-  EXPECT_EQ(other.flippedCount(), 0u);
+  auto with = [&](const std::vector<int>* given) {
+    param::ArapOptions o;
+    o.iterations = 3;  // a few rounds: rounding differences stay far below the tolerance
+    o.vertexOrder = given;
+    param::Chart c = start;
+    EXPECT_EQ(param::refineArap(h.sphere, c, o).rounds, 3);
+    return c;
+  };
+  const param::Chart a = with(&order), b = with(&fixedFirst), c = with(&reversed), own = with(nullptr);
+  EXPECT_EQ(b.uv, a.uv) << "the fixed vertex's place in the order matters";
+  EXPECT_NE(c.uv, a.uv) << "the order given is not used";
+  EXPECT_LT(maxDistance(c, a), 1e-8 * extent(a));
+  EXPECT_LT(maxDistance(own, a), 1e-8 * extent(a));
+  EXPECT_EQ(c.flippedCount(), 0u);
 }
 
 TEST(VertexOrder, AWrongOrderIsRefusedNamingTheSolverAndTheSizes) {

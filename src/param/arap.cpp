@@ -245,23 +245,28 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   const int nFree = n - 1;
   std::vector<char> emptyRow;
   const Eigen::SparseMatrix<double> K = stiffness(grads, chart, nFree, emptyRow);
-  // Eigen's SimplicialLDLT in the chart's order (param::chartVertexOrder, restricted to the
-  // free vertices; K's unknowns renumbered by it, so the factorization reorders nothing). On
-  // these systems it factors and solves faster than CHOLMOD's supernodal or simplicial factor
-  // (bench_arap), whose per-supernode BLAS calls are too small here.
+  // Eigen's SimplicialLDLT, in the order given (restricted to the free vertices; K's unknowns
+  // renumbered by it, so the factorization reorders nothing) or in AMD's: on these systems it
+  // factors and solves faster than CHOLMOD's supernodal or simplicial factor in
+  // nested-dissection order (bench_arap), whose per-supernode BLAS calls are too small here.
   using Matrix = Eigen::SparseMatrix<double>;
-  if (options.vertexOrder) checkVertexOrder(*options.vertexOrder, chart.vertices.size(), "ARAP");
-  std::vector<int> unknownOf(static_cast<std::size_t>(n));
-  for (int v = 0; v < n; ++v) unknownOf[std::size_t(v)] = v == kPinned ? -1 : freeIndex(v);
-  const std::vector<int> order =
-      restrictOrder(options.vertexOrder ? *options.vertexOrder : chartVertexOrder(chart), unknownOf);
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> rank(nFree);  // free index -> its rank in order
-  for (int k = 0; k < nFree; ++k) rank.indices()[order[std::size_t(k)]] = k;
-  Matrix ranked(nFree, nFree);
-  ranked.selfadjointView<Eigen::Upper>() = K.selfadjointView<Eigen::Lower>().twistedBy(rank);
-  Eigen::SimplicialLDLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<int>> solver;
-  solver.compute(ranked);
-  if (solver.info() != Eigen::Success)
+  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> own;
+  Eigen::SimplicialLDLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<int>> given;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> rank;  // free index -> its rank in the order given
+  if (options.vertexOrder) {
+    checkVertexOrder(*options.vertexOrder, chart.vertices.size(), "ARAP");
+    std::vector<int> unknownOf(static_cast<std::size_t>(n));
+    for (int v = 0; v < n; ++v) unknownOf[std::size_t(v)] = v == kPinned ? -1 : freeIndex(v);
+    const std::vector<int> order = restrictOrder(*options.vertexOrder, unknownOf);
+    rank.resize(nFree);
+    for (int k = 0; k < nFree; ++k) rank.indices()[order[std::size_t(k)]] = k;
+    Matrix ranked(nFree, nFree);
+    ranked.selfadjointView<Eigen::Upper>() = K.selfadjointView<Eigen::Lower>().twistedBy(rank);
+    given.compute(ranked);
+  } else {
+    own.compute(K);
+  }
+  if ((options.vertexOrder ? given.info() : own.info()) != Eigen::Success)
     throw Error(ErrorCode::SolverFailed, "ARAP: sparse factorization failed");
 
   Checks checks(chart, border);
@@ -272,7 +277,8 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
     localStep(grads, rs, chart, emptyRow, b);
     // Global step, both coordinates (the columns of b) through the one factorization.
-    x = rank.transpose() * solver.solve(rank * b);
+    if (options.vertexOrder) x = rank.transpose() * given.solve(rank * b);
+    else x = own.solve(b);
     if (!x.allFinite()) break;
     // Line search along old -> new: first the largest step that flips no triangle positive
     // now, so tiny triangles of a Tutte start do not stall the descent; then halve until

@@ -20,9 +20,8 @@ struct ArapOptions {
   /// Set by another thread when the chart is no longer wanted: no further round starts.
   const std::atomic<bool>* cancel = nullptr;
   /// An elimination order of the chart's vertices (param::chartVertexOrder of the chart that
-  /// Chart::fromFaces builds from the same faces, as for LscmOptions::vertexOrder); null:
-  /// computed here. The global step's matrix is factored in it, restricted to the free
-  /// vertices. Throws jz::Error(InvalidArgument) unless it is a permutation of the chart's
+  /// Chart::fromFaces builds from the same faces, as for LscmOptions::vertexOrder). The
+  /// global step's matrix is factored in it, restricted to the free vertices; null: in AMD's. Throws jz::Error(InvalidArgument) unless it is a permutation of the chart's
   /// vertices.
   const std::vector<int>* vertexOrder = nullptr;
 };
@@ -45,8 +44,8 @@ double arapEnergy(const surface::Mesh& mesh, const Chart& chart);
 /// Refines chart.uv in place. Local step: R_T from the current Jacobians (the unit vector
 /// along (a + d, c - b), no trig call), computed with the energy of the same chart. Global
 /// step: the Poisson system sum_T A_T G_T^T G_T u = sum_T A_T G_T^T r_T (cotangent
-/// Laplacian, one vertex held where it is), factored once (SimplicialLDLT in
-/// ArapOptions::vertexOrder), both coordinates solved together. For fixed rotations the energy is convex along the step, and the local
+/// Laplacian, one vertex held where it is), factored once (SimplicialLDLT), both coordinates
+/// solved together. For fixed rotations the energy is convex along the step, and the local
 /// step never raises it, so the energy never rises whatever step the line search keeps.
 /// Deterministic. Throws jz::Error(SolverFailed) if the factorization fails.
 ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions& options = {});

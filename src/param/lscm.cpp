@@ -14,6 +14,7 @@
 #endif
 
 #include "core/error.h"
+#include "param/nested_dissection.h"
 #include "param/vertex_order.h"
 
 namespace jz::param {
@@ -84,13 +85,21 @@ std::vector<int> boundaryVertices(const Chart& chart) {
 using C = std::complex<double>;
 using HermitianMatrix = Eigen::SparseMatrix<C>;  // lower triangle set
 
-// Solves H x = rhs in the elimination order given (order[k]: the unknown eliminated k-th), or
-// nullopt if the factorization fails (H not positive definite).
+// Solves H x = rhs, or nullopt if the factorization fails (H not positive definite): in the
+// elimination order given (order[k]: the unknown eliminated k-th), or without one in AMD's.
 std::optional<Eigen::VectorXcd> solveSimplicial(const HermitianMatrix& H, const Eigen::VectorXcd& rhs,
-                                                const std::vector<int>& order) {
+                                                const std::vector<int>* order) {
+  if (!order) {
+    Eigen::SimplicialLDLT<HermitianMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> solver;
+    solver.compute(H);
+    if (solver.info() != Eigen::Success) return std::nullopt;
+    Eigen::VectorXcd x = solver.solve(rhs);
+    if (solver.info() != Eigen::Success) return std::nullopt;
+    return x;
+  }
   const Eigen::Index n = H.rows();
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> rank(n);  // unknown -> its rank in order
-  for (Eigen::Index k = 0; k < n; ++k) rank.indices()[order[std::size_t(k)]] = int(k);
+  for (Eigen::Index k = 0; k < n; ++k) rank.indices()[(*order)[std::size_t(k)]] = int(k);
   HermitianMatrix ranked(n, n);
   ranked.selfadjointView<Eigen::Upper>() = H.selfadjointView<Eigen::Lower>().twistedBy(rank);
   Eigen::SimplicialLDLT<HermitianMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> solver;
@@ -114,10 +123,13 @@ void pinSolverThreads() {
   });
 }
 
-// CHOLMOD's supernodal LL^T with the elimination order given (param::chartVertexOrder,
-// restricted to the free vertices). CHOLMOD's own AMD computes an order of the same kind as the
-// chart's below its size bound again, and METIS's ordering costs about as much as the
-// factorization it saves (bench_lscm).
+// CHOLMOD's supernodal LL^T with the elimination order given: the region's
+// (LscmOptions::vertexOrder, restricted to the free vertices), or nested dissection from the
+// vertex positions (param/nested_dissection.h). For LSCM alone that is cheaper than AMD, whose
+// factor takes less work on regions of a scan but whose ordering costs more than it saves
+// there, and METIS's ordering costs about as much as the factorization it saves (bench_lscm);
+// a region's one order serves three solvers, which pays for minimum degree
+// (param/vertex_order.h).
 std::optional<Eigen::VectorXcd> solveCholmod(const HermitianMatrix& H, const Eigen::VectorXcd& rhs,
                                              std::vector<int> order) {
   pinSolverThreads();
@@ -278,20 +290,48 @@ void assemble(const surface::Mesh& mesh, const Chart& chart, const Unknowns& u, 
     if (C& d = h.values[std::size_t(h.colStart[std::size_t(c)])]; d.real() <= 1e-14 * meanDiag) d += meanDiag;
 }
 
+#ifdef JZ_HAVE_CHOLMOD
+// The elimination order for CHOLMOD without one given: nested dissection of the free
+// vertices' graph (H's pattern, both ways) by their positions.
+std::vector<int> freeVertexOrder(const Chart& chart, const Unknowns& u,
+                                 const LowerMatrix& h) {
+  const int nFree = u.nFree;
+  std::vector<int> offsets(static_cast<std::size_t>(nFree) + 1, 0), neighbours;
+  for (int c = 0; c < nFree; ++c)
+    for (int i = h.colStart[std::size_t(c)] + 1; i < h.colStart[std::size_t(c) + 1]; ++i)
+      ++offsets[std::size_t(c) + 1], ++offsets[std::size_t(h.rows[std::size_t(i)]) + 1];
+  for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
+  neighbours.resize(std::size_t(offsets.back()));
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (int c = 0; c < nFree; ++c)
+    for (int i = h.colStart[std::size_t(c)] + 1; i < h.colStart[std::size_t(c) + 1]; ++i) {
+      const int r = h.rows[std::size_t(i)];
+      neighbours[std::size_t(fill[std::size_t(c)]++)] = r;
+      neighbours[std::size_t(fill[std::size_t(r)]++)] = c;
+    }
+  std::vector<Vec3> points(static_cast<std::size_t>(nFree));
+  for (std::size_t v = 0; v < chart.vertices.size(); ++v)
+    if (u.freeIndex[v] >= 0) points[std::size_t(u.freeIndex[v])] = chart.positions[v];
+  return nestedDissectionOrder(points, offsets, neighbours);
+}
+#endif
+
 // H x = rhs by the solver the options choose; nullopt where the factorization fails.
 std::optional<Eigen::VectorXcd> solveHermitian(const Chart& chart, const Unknowns& u,
                                                const LowerMatrix& h, const Eigen::VectorXcd& rhs,
                                                const LscmOptions& options) {
   const HermitianMatrix H = Eigen::Map<const HermitianMatrix>(u.nFree, u.nFree, Eigen::Index(h.rows.size()),
                                                               h.colStart.data(), h.rows.data(), h.values.data());
-  std::vector<int> order =
-      restrictOrder(options.vertexOrder ? *options.vertexOrder : chartVertexOrder(chart), u.freeIndex);
+  std::optional<std::vector<int>> order;
+  if (options.vertexOrder) order = restrictOrder(*options.vertexOrder, u.freeIndex);
 #ifdef JZ_HAVE_CHOLMOD
   if (options.solver == LscmSolver::Cholmod ||
       (options.solver == LscmSolver::Auto && u.nFree >= kCholmodMinVertices))
-    return solveCholmod(H, rhs, std::move(order));
+    return solveCholmod(H, rhs, order ? std::move(*order) : freeVertexOrder(chart, u, h));
+#else
+  (void)chart;
 #endif
-  return solveSimplicial(H, rhs, order);
+  return solveSimplicial(H, rhs, order ? &*order : nullptr);
 }
 
 }  // namespace

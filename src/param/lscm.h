@@ -11,7 +11,8 @@ namespace jz::param {
 /// The sparse Cholesky that solves LSCM's Hermitian system (same system, same minimizer).
 enum class LscmSolver {
   Auto,            // Cholmod from kCholmodMinVertices free vertices on (when built with it)
-  SimplicialLdlt,  // Eigen's SimplicialLDLT (in LscmOptions::vertexOrder): fastest on small charts
+  SimplicialLdlt,  // Eigen's SimplicialLDLT, AMD ordering (or LscmOptions::vertexOrder):
+                   // fastest on small charts
   Cholmod,         // CHOLMOD's supernodal LL^T (BLAS-3 on dense blocks of the factor, one
                    // BLAS thread): its cost per face stays flat on large charts, where the
                    // simplicial factorization's fill makes it grow
@@ -33,9 +34,10 @@ struct LscmOptions {
   LscmSolver solver = LscmSolver::Auto;
   /// An elimination order of the chart's vertices (param::chartVertexOrder of the chart that
   /// Chart::fromFaces builds from the same faces: a chart policy computes it once per region
-  /// for all its solvers); null: computed here. Either solver factors in it, restricted to the
-  /// free vertices. Throws jz::Error(InvalidArgument) unless it is a permutation of the chart's
-  /// vertices.
+  /// for all its solvers). Either solver factors in it, restricted to the free vertices; null:
+  /// the solver's own (nested dissection of the free vertices for CHOLMOD, AMD for
+  /// SimplicialLDLT). Throws jz::Error(InvalidArgument) unless it is a permutation of the
+  /// chart's vertices.
   const std::vector<int>* vertexOrder = nullptr;
 };
 

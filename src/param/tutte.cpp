@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "param/nested_dissection.h"
 #include "param/vertex_order.h"
 
 namespace jz::param {
@@ -122,8 +123,9 @@ void solveMeanValue(const std::vector<Vec3>& pos, const std::vector<std::array<i
 struct LowerPattern {
   std::vector<int> colStart, rows;
 };
-LowerPattern symmetricPattern(const std::vector<std::array<int, 3>>& tris, const std::vector<int>& chartOrder,
-                              std::vector<int>& index, int unknowns, int firstCentre) {
+LowerPattern symmetricPattern(const std::vector<Vec3>& pos, const std::vector<std::array<int, 3>>& tris,
+                              const std::vector<int>* chartOrder, std::vector<int>& index, int unknowns,
+                              int firstCentre) {
   // The unknowns' graph (each edge of the triangles both ways; repeats kept), then their order.
   const std::size_t n = std::size_t(unknowns);
   const std::size_t real = n - (index.size() - std::size_t(firstCentre));  // unknowns but the centres
@@ -146,8 +148,24 @@ LowerPattern symmetricPattern(const std::vector<std::array<int, 3>>& tris, const
           neighbours[std::size_t(fill[std::size_t(b)]++)] = a;
         }
   }
-  // The chart's order restricted to the other unknowns, then the centres.
-  std::vector<int> order = restrictOrder(chartOrder, index);
+  // The order given restricted to the other unknowns, or without one nested dissection of
+  // them (the graph without the centres' edges); then the centres.
+  std::vector<int> order;
+  if (chartOrder) {
+    order = restrictOrder(*chartOrder, index);
+  } else {
+    std::vector<Vec3> points(real);
+    for (std::size_t v = 0; v < std::size_t(firstCentre); ++v)
+      if (index[v] >= 0) points[std::size_t(index[v])] = pos[v];
+    std::vector<int> realOffsets(real + 1, 0), realNeighbours;
+    realNeighbours.reserve(neighbours.size());
+    for (std::size_t v = 0; v < real; ++v) {
+      for (int i = offsets[v]; i < offsets[v + 1]; ++i)
+        if (std::size_t(neighbours[std::size_t(i)]) < real) realNeighbours.push_back(neighbours[std::size_t(i)]);
+      realOffsets[v + 1] = int(realNeighbours.size());
+    }
+    order = nestedDissectionOrder(points, realOffsets, realNeighbours);
+  }
   for (std::size_t c = real; c < n; ++c) order.push_back(int(c));
   std::vector<int> rank(n);
   for (std::size_t k = 0; k < n; ++k) rank[std::size_t(order[k])] = int(k);
@@ -186,15 +204,16 @@ LowerPattern symmetricPattern(const std::vector<std::array<int, 3>>& tris, const
 // moderate, and of the symmetric weightings tried it kept most cuts of the outcome corpus
 // (bench/README.md, "Tutte's embedding"). The matrix (the interior block of a weighted graph
 // Laplacian whose every component touches the circle) is a symmetric M-matrix, hence
-// positive definite: LDL^T without pivoting, in the chart's order (param::chartVertexOrder,
-// restricted to the unknowns) with the fan centres last (a centre is next to its whole
+// positive definite: LDL^T without pivoting, in the order given (TutteOptions::vertexOrder,
+// restricted to the unknowns) or in nested-dissection order (separators of about sqrt(n)
+// vertices keep the fill low), with the fan centres last (a centre is next to its whole
 // loop: eliminated earlier it would fill the loop's block densely), the unknowns numbered in
 // that order so that the factorization reorders nothing. The fan centres are the vertices
 // from firstCentre on, all of them unknowns, numbered after the others.
 void solveSymmetric(const std::vector<Vec3>& pos, const std::vector<std::array<int, 3>>& tris,
-                    const std::vector<int>& chartOrder, std::vector<int> index, int unknowns, int firstCentre,
+                    const std::vector<int>* chartOrder, std::vector<int> index, int unknowns, int firstCentre,
                     double radius, std::vector<Vec2>& uv) {
-  const LowerPattern pattern = symmetricPattern(tris, chartOrder, index, unknowns, firstCentre);
+  const LowerPattern pattern = symmetricPattern(pos, tris, chartOrder, index, unknowns, firstCentre);
   const std::vector<int>& colStart = pattern.colStart;
   const std::vector<int>& rows = pattern.rows;
   // Values: w on edge a-b goes to both of its rows.
@@ -321,8 +340,7 @@ Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>
     if (options.weights == TutteWeights::MeanValue) {
       solveMeanValue(pos, tris, index, unknowns, radius, uv);
     } else {
-      solveSymmetric(pos, tris, options.vertexOrder ? *options.vertexOrder : chartVertexOrder(chart), index,
-                     unknowns, n, radius, uv);
+      solveSymmetric(pos, tris, options.vertexOrder, index, unknowns, n, radius, uv);
       // The theorem holds in exact arithmetic; where rounding has folded a triangle of the
       // solve (the fans' included) anyway, Floater's own system, whose LU pivots, instead.
       auto folded = [&](const std::array<int, 3>& t) {

@@ -15,7 +15,7 @@ namespace jz::param {
 enum class TutteWeights {
   /// w_ij = sqrt(m_ij m_ji), m_ij Floater's mean-value weight of j at i (why this mean:
   /// tutte.cpp): a symmetric positive definite system (an M-matrix), solved by a sparse
-  /// Cholesky in param::chartVertexOrder's order; where rounding folds a triangle of its solution
+  /// Cholesky in nested-dissection order (or TutteOptions::vertexOrder); where rounding folds a triangle of its solution
   /// anyway, the chart is Floater's (MeanValue) instead.
   SymmetricMeanValue,
   /// Floater's mean-value weights as they are (not symmetric, reproduce linear functions):
@@ -27,9 +27,9 @@ enum class TutteWeights {
 struct TutteOptions {
   TutteWeights weights = TutteWeights::SymmetricMeanValue;
   /// An elimination order of the chart's vertices (param::chartVertexOrder of the chart that
-  /// Chart::fromFaces builds from the same faces, as for LscmOptions::vertexOrder); null:
-  /// computed here. The symmetric system is factored in it, restricted to the interior
-  /// vertices, with the fan centres last. Throws jz::Error(InvalidArgument) unless it is a
+  /// Chart::fromFaces builds from the same faces, as for LscmOptions::vertexOrder). The
+  /// symmetric system is factored in it, restricted to the interior vertices, with the fan
+  /// centres last; null: in nested-dissection order of the interior vertices. Throws jz::Error(InvalidArgument) unless it is a
   /// permutation of the chart's vertices.
   const std::vector<int>* vertexOrder = nullptr;
 };
@@ -41,7 +41,8 @@ struct TutteOptions {
 /// the theorem's disk and is dropped afterwards. Deterministic: depends only on the order of
 /// faces given. Throws jz::Error(SolverFailed) if the sparse factorization fails.
 /// Cost: one sparse factorization of the interior vertices' system: for the default weights
-/// Eigen's SimplicialLDLT in the order of param/vertex_order.h (no other library), and
+/// Eigen's SimplicialLDLT in the order of param/nested_dissection.h or the one given (no other
+/// library), and
 /// the sparse LU besides where its solution folds.
 Chart computeTutte(const surface::Mesh& mesh, const std::vector<surface::FaceId>& faces,
                    const TutteOptions& options = {});

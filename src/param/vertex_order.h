@@ -10,16 +10,17 @@
 namespace jz::param {
 
 /// Below this many vertices chartVertexOrder orders by approximate minimum degree.
-inline constexpr int kMinimumDegreeBelow = 4000;
+inline constexpr int kMinimumDegreeBelow = 30000;
 
 /// The elimination order of all of a chart's vertices (the triangles' edges as the graph): the
 /// one order the solvers of a region share (LscmOptions, TutteOptions and ArapOptions::vertexOrder),
 /// each keeping it restricted to its own unknowns (restrictOrder). Below kMinimumDegreeBelow
 /// vertices approximate minimum degree (Amestoy, Davis, Duff, SIAM J. Matrix Anal. Appl. 1996;
-/// Eigen's AMDOrdering): on the regions a chart policy tries (1.5k-4k vertices of a scanned
-/// mesh) it leaves 1.5-2.4x less fill than nestedDissectionOrder, which pays for its higher
-/// cost in all three factorizations (bench/README.md, "One order per region"); from there on
-/// nestedDissectionOrder of the positions, whose separators win on large charts. Dropping a few
+/// Eigen's AMDOrdering): on regions of a scanned mesh (1.5k-22k vertices of the bunny) it leaves
+/// 1.5-2.4x less fill than nestedDissectionOrder, which pays for its higher cost in all three
+/// factorizations (bench/README.md, "One order per region"); from there on
+/// nestedDissectionOrder of the positions, whose separators win on the largest charts (a
+/// 117k-face cap). Dropping a few
 /// vertices (LSCM's pins, ARAP's fixed vertex, Tutte's outer border) keeps either order a good
 /// one for the rest: a nested-dissection separator stays a separator, and minimum degree
 /// eliminates the border's low-degree vertices early anyway. Charts that Chart::fromFaces builds
