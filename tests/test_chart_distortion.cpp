@@ -142,3 +142,84 @@ TEST(ChartDistortion, TheChartsOwnPositionsGiveWhatTheMeshGives) {
   EXPECT_EQ(with.uv, without.uv);
 }
 
+
+namespace {
+
+// Sutherland-Hodgman of the whole loop against every triangle: what patternDistortion computed
+// before it skipped the triangles no loop edge meets.
+std::vector<Vec2> clipped(std::vector<Vec2> poly, const std::array<Vec2, 3>& ccw) {
+  for (int k = 0; k < 3 && !poly.empty(); ++k) {
+    const Vec2 a = ccw[std::size_t(k)], b = ccw[std::size_t((k + 1) % 3)];
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vec2 p = poly[i], q = poly[(i + 1) % poly.size()];
+      const double sp = cross2(b - a, p - a), sq = cross2(b - a, q - a);
+      if (sp >= 0) out.push_back(p);
+      if ((sp >= 0) != (sq >= 0)) out.push_back(p + (q - p) * (sp / (sp - sq)));
+    }
+    poly = std::move(out);
+  }
+  return poly;
+}
+
+double signedArea(const std::vector<Vec2>& l) {
+  double a = 0;
+  for (std::size_t i = 0; i < l.size(); ++i) a += 0.5 * cross2(l[i], l[(i + 1) % l.size()]);
+  return a;
+}
+
+}  // namespace
+
+// The triangles under a loop that no edge of it meets count whole (or not at all) without
+// being clipped: the figures are those of clipping every loop against every triangle, on a
+// curved LSCM chart under a wavy loop with a hole and a concave L, where most covered
+// triangles lie wholly inside.
+TEST(ChartDistortion, TrianglesNoLoopEdgeMeetsCountAsClippingCountsThem) {
+  const surface::Mesh sphere = surface::makeIcosphere(5);
+  std::vector<surface::FaceId> cap;
+  for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
+    const auto p = sphere.facePositions(surface::FaceId(f));
+    if ((p[0] + p[1] + p[2]).z / 3.0 > 0.1) cap.push_back(surface::FaceId(f));
+  }
+  param::Chart chart = param::computeLscm(sphere, cap);
+  param::normalizeChart(sphere, chart, param::ChartAnchor{0, Vec3(1.0 / 3)}, {});
+  std::vector<std::vector<Vec2>> loops(3);
+  for (int i = 0; i < 180; ++i) {
+    const double t = 2 * kPi * i / 180;
+    loops[0].push_back(Vec2(0.05, 0) + (0.5 + 0.12 * std::sin(6 * t)) * Vec2(std::cos(t), std::sin(t)));
+    loops[1].push_back(Vec2(0.1, 0.05) + 0.15 * Vec2(std::cos(-t), std::sin(-t)));  // a hole: clockwise
+  }
+  loops[2] = {{-0.9, 0.5}, {-0.7, 0.5}, {-0.7, 0.75}, {-0.3, 0.75}, {-0.3, 0.9}, {-0.9, 0.9}};
+  const Vec3 anchor = sphere.pointAt(chart.faces[0], Vec3(1.0 / 3));
+  const param::PatternDistortion d = param::patternDistortion(sphere, chart, loops, anchor);
+
+  double hole = 0, reach = 0;
+  std::size_t covered = 0, whole = 0;
+  for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
+    const auto& t = chart.triangles[i];
+    const std::array<Vec2, 3> c{chart.uv[t[0]], chart.uv[t[1]], chart.uv[t[2]]};
+    const double area = 0.5 * cross2(c[1] - c[0], c[2] - c[0]);
+    const std::array<Vec2, 3> ccw = area > 0 ? c : std::array<Vec2, 3>{c[0], c[2], c[1]};
+    const auto p3 = chart.facePositions(sphere, i);
+    double a = 0, faceReach = 0;
+    for (const auto& loop : loops) {
+      const std::vector<Vec2> poly = clipped(loop, ccw);
+      if (poly.size() < 3) continue;
+      a += signedArea(poly);
+      for (const Vec2& p : poly) {
+        const double b1 = 0.5 * cross2(p - c[0], c[2] - c[0]) / area, b2 = 0.5 * cross2(c[1] - c[0], p - c[0]) / area;
+        faceReach = std::max(faceReach, glm::length((1 - b1 - b2) * p3[0] + b1 * p3[1] + b2 * p3[2] - anchor));
+      }
+    }
+    if (!(std::abs(a) > 1e-12 * std::abs(area))) continue;
+    ++covered;
+    whole += std::abs(std::abs(a) - std::abs(area)) < 1e-12 * std::abs(area);
+    hole += a * chart.faceArea(sphere, i) / std::abs(area);
+    reach = std::max(reach, faceReach);
+  }
+  ASSERT_GT(covered, 500u);
+  EXPECT_GT(whole, covered / 2);  // most covered triangles take the path without clipping
+  EXPECT_EQ(d.coveredFaces, covered);
+  EXPECT_NEAR(d.holeArea, hole, 1e-12 * hole);
+  EXPECT_NEAR(d.reach, reach, 1e-12 * reach);
+}

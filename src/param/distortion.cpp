@@ -70,22 +70,12 @@ SingularValues faceSingularValues(const surface::Mesh& mesh, const Chart& chart,
 }
 
 PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& chart,
-                                    const std::vector<std::vector<Vec2>>& loops,
-                                    const Vec3& anchor3) {
+                                    const std::vector<geom2::LoopIndex>& loops, const Vec3& anchor3) {
   PatternDistortion d;
-  struct LoopBox {
-    Vec2 lo, hi;
-  };
-  std::vector<LoopBox> boxes;
-  boxes.reserve(loops.size());
-  for (const auto& loop : loops) {
-    d.patternArea += loopSignedArea(loop);
-    LoopBox b{Vec2(std::numeric_limits<double>::max()), Vec2(std::numeric_limits<double>::lowest())};
-    for (const Vec2& p : loop) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
-    boxes.push_back(b);
-  }
-  LoopBox all{Vec2(std::numeric_limits<double>::max()), Vec2(std::numeric_limits<double>::lowest())};
-  for (const LoopBox& b : boxes) all.lo = glm::min(all.lo, b.lo), all.hi = glm::max(all.hi, b.hi);
+  for (const geom2::LoopIndex& l : loops) d.patternArea += loopSignedArea(l.points());
+  geom2::Box2 all;
+  for (const geom2::LoopIndex& l : loops)
+    if (!l.box().empty()) all.extend(l.box().lo), all.extend(l.box().hi);
   d.minScale = std::numeric_limits<double>::infinity();
   std::vector<Vec2> poly, tmp;
   for (std::size_t i = 0; i < chart.triangles.size(); ++i) {
@@ -100,11 +90,25 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
     double faceReach = 0;
     std::array<Vec3, 3> p3{};
     bool have3 = false;  // the 3D corners, read for a face the pattern covers only
-    for (std::size_t l = 0; l < loops.size(); ++l) {
-      if (boxes[l].hi.x < lo.x || boxes[l].lo.x > hi.x || boxes[l].hi.y < lo.y || boxes[l].lo.y > hi.y)
+    auto reachOf = [&](const Vec2& p) {
+      // Barycentric coordinates in the (signed) chart triangle, then the 3D point.
+      const double b1 = 0.5 * cross2(p - c[0], c[2] - c[0]) / chartArea;
+      const double b2 = 0.5 * cross2(c[1] - c[0], p - c[0]) / chartArea;
+      const Vec3 x = (1 - b1 - b2) * p3[0] + b1 * p3[1] + b2 * p3[2];
+      faceReach = std::max(faceReach, glm::length(x - anchor3));
+    };
+    for (const geom2::LoopIndex& loop : loops) {
+      const geom2::Box2& b = loop.box();
+      if (b.empty() || b.hi.x < lo.x || b.lo.x > hi.x || b.hi.y < lo.y || b.lo.y > hi.y) continue;
+      if (!loop.mayMeet(c)) {  // wholly inside the loop (whole triangle, the loop's sign) or outside
+        if (!loop.contains((c[0] + c[1] + c[2]) / 3.0)) continue;
+        covered += loop.orientation() * std::abs(chartArea);
+        if (!have3) p3 = chart.facePositions(mesh, i), have3 = true;
+        for (const Vec2& p : c) reachOf(p);
         continue;
+      }
       // The first half-plane reads the loop itself, not a copy of it made for every face.
-      const std::vector<Vec2>* in = &loops[l];
+      const std::vector<Vec2>* in = &loop.points();
       for (int k = 0; k < 3 && !in->empty(); ++k) {
         clipHalfPlane(*in, ccw[k], ccw[(k + 1) % 3], tmp);
         poly.swap(tmp);
@@ -115,13 +119,7 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
       if (a == 0) continue;
       covered += a;
       if (!have3) p3 = chart.facePositions(mesh, i), have3 = true;
-      for (const Vec2& p : poly) {
-        // Barycentric coordinates in the (signed) chart triangle, then the 3D point.
-        const double b1 = 0.5 * cross2(p - c[0], c[2] - c[0]) / chartArea;
-        const double b2 = 0.5 * cross2(c[1] - c[0], p - c[0]) / chartArea;
-        const Vec3 x = (1 - b1 - b2) * p3[0] + b1 * p3[1] + b2 * p3[2];
-        faceReach = std::max(faceReach, glm::length(x - anchor3));
-      }
+      for (const Vec2& p : poly) reachOf(p);
     }
     // A pattern loop touching the triangle along an edge or at a point clips to zero area;
     // a face counts as covered when a positive share of it lies under the pattern.
@@ -140,6 +138,15 @@ PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& char
   if (d.coveredFaces == 0) d.minScale = 0;
   d.areaRatio = d.patternArea > 0 ? d.holeArea / d.patternArea : 0;
   return d;
+}
+
+PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& chart,
+                                    const std::vector<std::vector<Vec2>>& loops,
+                                    const Vec3& anchor3) {
+  std::vector<geom2::LoopIndex> indexed;
+  indexed.reserve(loops.size());
+  for (const auto& loop : loops) indexed.emplace_back(loop);
+  return patternDistortion(mesh, chart, indexed, anchor3);
 }
 
 }  // namespace jz::param

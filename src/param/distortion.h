@@ -7,6 +7,7 @@
 #include <array>
 #include <vector>
 
+#include "geom2/loop_index.h"
 #include "param/chart.h"
 #include "surface/mesh.h"
 
@@ -49,13 +50,18 @@ struct PatternDistortion {
   std::size_t foldedCovered = 0;  // covered faces the chart flips
 };
 
-/// Exact, not sampled: each loop is clipped against each chart triangle whose bounding box
-/// it meets (Sutherland-Hodgman against the convex triangle, signed areas so holes subtract
-/// and concave loops come out right); the clipped vertices are mapped to 3D through the
-/// triangle's barycentric coordinates, and the farthest of them from anchor3 is the reach
-/// (distance is convex, so its maximum over a clipped polygon is at a vertex).
+/// Exact, not sampled: each loop is clipped against each chart triangle one of its edges meets
+/// (Sutherland-Hodgman against the convex triangle, signed areas so holes subtract and concave
+/// loops come out right); a triangle no edge meets lies wholly inside or outside the loop, and
+/// counts whole or not at all (geom2::LoopIndex finds the edges near a triangle). The covered
+/// points are mapped to 3D through the triangle's barycentric coordinates, and the farthest
+/// of them from anchor3 is the reach (distance is convex, so its maximum over a clipped
+/// polygon is at a vertex).
 /// loops: closed loops in chart coordinates, outer counter-clockwise, holes clockwise.
-/// Cost: O(sum over loops of |loop| * faces in its bounding box).
+/// Cost: O(faces in the loops' bounding boxes + sum over loops of |loop| * faces its edges meet).
+PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& chart,
+                                    const std::vector<geom2::LoopIndex>& loops, const Vec3& anchor3);
+/// The same, indexing the loops first (a caller that measures many charts indexes them once).
 PatternDistortion patternDistortion(const surface::Mesh& mesh, const Chart& chart,
                                     const std::vector<std::vector<Vec2>>& loops,
                                     const Vec3& anchor3);

@@ -27,11 +27,12 @@ namespace {
 
 std::string fmt(double v) { return formatNumber(v, 3); }
 
-std::vector<std::vector<Vec2>> loopsOf(const geom2::PolygonSet& set) {
-  std::vector<std::vector<Vec2>> loops;
+// The pattern's loops, indexed once for every chart measured under them.
+std::vector<geom2::LoopIndex> loopsOf(const geom2::PolygonSet& set) {
+  std::vector<geom2::LoopIndex> loops;
   for (const geom2::Polygon& p : set) {
-    loops.push_back(p.outer);
-    for (const geom2::Loop& h : p.holes) loops.push_back(h);
+    loops.emplace_back(p.outer);
+    for (const geom2::Loop& h : p.holes) loops.emplace_back(h);
   }
   return loops;
 }
@@ -250,7 +251,7 @@ class Chooser {
  private:
   const surface::Mesh& mesh_;
   const ChartRequest& r_;
-  std::vector<std::vector<Vec2>> loops_;
+  std::vector<geom2::LoopIndex> loops_;
   double diag_;
   struct KnownBorder {
     std::vector<std::array<int, 3>> triangles;
