@@ -8,6 +8,9 @@
 #include <complex>
 #include <algorithm>
 #include <random>
+#include <filesystem>
+
+#include <dlfcn.h>
 
 #include "io/mesh_io.h"
 #include "mesh_checks.h"
@@ -181,6 +184,37 @@ TEST(Lscm, EverySolverGivesTheSameMapAndTheIdentityHolds) {
     off.uv[std::size_t(off.localIndex(sphere.faceVertices(cap.faces[0])[0]))] += Vec2(1e-3 * size, 0);  // interior: free
     EXPECT_GT(param::lscmEnergy(sphere, off), e);
   }
+}
+
+namespace {
+
+std::size_t threadsOfThisProcess() {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/task")) ++n;
+  return n;
+}
+
+}  // namespace
+
+// CHOLMOD's supernodal factorization runs its OpenMP loops with a team of 4 whatever
+// OMP_NUM_THREADS says; LSCM keeps OpenMP serial while it factors (param/lscm.cpp), so no
+// team starts (libgomp keeps a started team's threads: the process would have more) and
+// OpenMP's setting is what it was afterwards. Run alone (ctest runs each test in its own
+// process): a team started by an earlier test would already be there.
+TEST(Lscm, CholmodStartsNoOpenMpTeamAndLeavesOpenMpAsItWas) {
+  if (!param::cholmodAvailable()) GTEST_SKIP() << "built without CHOLMOD (libsuitesparse-dev)";
+  auto* get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+  if (!get) GTEST_SKIP() << "CHOLMOD is built without OpenMP: no team to start";
+  const surface::Mesh sphere = surface::makeIcosphere(6);  // 80k faces: supernodes past CHOLMOD's 1024-entry threshold
+  const surface::Region cap = sphereCap(sphere, 1.2);
+  param::LscmOptions cholmod;
+  cholmod.solver = param::LscmSolver::Cholmod;
+  const int levels = get();
+  const std::size_t before = threadsOfThisProcess();
+  const param::Chart chart = param::computeLscm(sphere, cap.faces, cholmod);
+  EXPECT_EQ(chart.flippedCount(), 0u);
+  EXPECT_EQ(threadsOfThisProcess(), before);
+  EXPECT_EQ(get(), levels);
 }
 
 TEST(NestedDissection, OrdersEveryVertexOnceAndNumbersTheSeparatorLast) {

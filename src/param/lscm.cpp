@@ -96,9 +96,8 @@ std::optional<Eigen::VectorXcd> solveSimplicial(const HermitianMatrix& H, const 
 
 #ifdef JZ_HAVE_CHOLMOD
 // A multithreaded BLAS may split a product differently from run to run (and the engine's
-// replay compares an incremental run with a fresh one bit for bit), and CHOLMOD's OpenMP
-// loops only add threads that wait on a shared machine: one thread each. OpenBLAS (Debian's
-// libopenblas) exports its setter; a BLAS without one is taken to be sequential.
+// replay compares an incremental run with a fresh one bit for bit): one thread. OpenBLAS
+// (Debian's libopenblas) exports its setter; a BLAS without one is taken to be sequential.
 void pinSolverThreads() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -107,6 +106,51 @@ void pinSolverThreads() {
   });
 }
 
+// CHOLMOD's supernodal factorization clears and scatters its supernodes in OpenMP loops of a
+// fixed num_threads(CHOLMOD_OMP_NUM_THREADS) = 4 (cholmod_core.h), which neither
+// omp_set_num_threads nor OMP_NUM_THREADS lowers: on these systems (a few thousand unknowns)
+// the team's start and its waits cost more than the loops (on 2 cores, a third of LSCM's CPU
+// time in futex and libgomp). While one lives, OpenMP runs no region in parallel
+// (max-active-levels 0: every region inactive, one thread); the loops only move memory, so
+// the factor's bits are the same. A process-wide setting in libgomp, so the first of
+// overlapping guards saves it and the last puts it back. A CHOLMOD built without OpenMP
+// loads no OpenMP runtime: nothing to do.
+class SerialOpenMp {
+ public:
+  SerialOpenMp() {
+    if (!api().set) return;
+    const std::lock_guard<std::mutex> lock(api().mutex);
+    if (api().depth++ == 0) {
+      api().saved = api().get();
+      api().set(0);
+    }
+  }
+  ~SerialOpenMp() {
+    if (!api().set) return;
+    const std::lock_guard<std::mutex> lock(api().mutex);
+    if (--api().depth == 0) api().set(api().saved);
+  }
+  SerialOpenMp(const SerialOpenMp&) = delete;
+  SerialOpenMp& operator=(const SerialOpenMp&) = delete;
+
+ private:
+  struct Api {
+    void (*set)(int) = nullptr;
+    int (*get)() = nullptr;
+    std::mutex mutex;
+    int depth = 0, saved = 1;
+    Api() {
+      void* s = dlsym(RTLD_DEFAULT, "omp_set_max_active_levels");
+      void* g = dlsym(RTLD_DEFAULT, "omp_get_max_active_levels");
+      if (s && g) set = reinterpret_cast<void (*)(int)>(s), get = reinterpret_cast<int (*)()>(g);
+    }
+  };
+  static Api& api() {
+    static Api a;
+    return a;
+  }
+};
+
 // CHOLMOD's supernodal LL^T with the elimination order given: nested dissection from the
 // vertex positions (param/nested_dissection.h). CHOLMOD's own choice on these systems, AMD,
 // leaves a factor that takes much more work, and METIS's ordering costs about as much as
@@ -114,6 +158,7 @@ void pinSolverThreads() {
 std::optional<Eigen::VectorXcd> solveCholmod(const HermitianMatrix& H, const Eigen::VectorXcd& rhs,
                                              std::vector<int> order) {
   pinSolverThreads();
+  const SerialOpenMp serial;
   struct Session {
     cholmod_common c;
     cholmod_factor* L = nullptr;
