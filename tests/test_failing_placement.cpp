@@ -179,7 +179,7 @@ TEST(FailingPlacement, TheFoldFreeChartBesideTheOthersGivesTheSameChoice) {
       try {
         const scene::PreparedPlacement r = scene::preparePlacement(*c.mesh, c.p, c.anchor, o);
         std::string key = r.report.chartMethod + " k " + std::to_string(r.report.k);
-        for (const Vec2& q : r.chart.uv) key += " " + std::to_string(q.x) + "," + std::to_string(q.y);
+        for (const Vec2& q : r.chart.uv) key.append(" ").append(std::to_string(q.x)).append(",").append(std::to_string(q.y));
         return std::make_pair(key, r.chart.uv);
       } catch (const Error& e) {
         return std::make_pair(std::string(e.what()), std::vector<Vec2>{});
