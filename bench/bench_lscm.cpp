@@ -111,11 +111,12 @@ void BM_JianzhiLscm(benchmark::State& state, const std::string& name, param::Lsc
   state.counters["faces"] = double(d->faces.size());
   param::LscmOptions o;
   o.solver = solver;
-  // CPU time of this thread (the solvers run on one thread): on a shared machine the wall
-  // clock also counts the time others take.
+  // CPU time of the process, every thread's (a solver's own threads included: CHOLMOD's OpenMP
+  // team, were it started, would count): on a shared machine the wall clock also counts the
+  // time others take.
   auto cpu = [] {
     timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
   };
   double seconds = 0;
