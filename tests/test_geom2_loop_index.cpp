@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "geom2/loop_index.h"
@@ -106,4 +107,18 @@ TEST(LoopIndex, InsideIsTheCrossingNumberOverEveryEdge) {
   // A loop too short to enclose anything, and an empty one.
   EXPECT_FALSE(geom2::LoopIndex({Vec2(0), Vec2(1, 0)}).contains(Vec2(0.5, 0)));
   EXPECT_FALSE(geom2::LoopIndex({}).mayMeet({Vec2(0), Vec2(1, 0), Vec2(0, 1)}));
+}
+
+// Points far outside the loop's box or not finite are answered without a cell lookup outside
+// the grid: outside, and not met.
+TEST(LoopIndex, FarAndNonFinitePointsAreOutside) {
+  const geom2::LoopIndex index(wavyStar(64, 0.0, true));
+  const double nan = std::numeric_limits<double>::quiet_NaN(), big = 1e300;
+  EXPECT_TRUE(index.contains(Vec2(0.3, -0.2)));  // the star's centre
+  for (const Vec2 p : {Vec2(nan, 0), Vec2(0, nan), Vec2(big, 0), Vec2(-big, -big), Vec2(0.3, big)}) {
+    EXPECT_FALSE(index.contains(p));
+    EXPECT_FALSE(index.mayMeet({p, p + Vec2(1, 0), p + Vec2(0, 1)}));
+  }
+  // A triangle from the centre to far away crosses the loop.
+  EXPECT_TRUE(index.mayMeet({Vec2(0.3, -0.2), Vec2(big, 0), Vec2(big, 1)}));
 }

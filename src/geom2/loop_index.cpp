@@ -43,8 +43,20 @@ LoopIndex::LoopIndex(std::vector<Vec2> loop) : loop_(std::move(loop)) {
         items_[std::size_t(fill[std::size_t(y) * std::size_t(nx_) + std::size_t(x)]++)] = int(i);
 }
 
-int LoopIndex::column(double x) const { return std::clamp(int((x - box_.lo.x) / cell_.x), 0, nx_ - 1); }
-int LoopIndex::row(double y) const { return std::clamp(int((y - box_.lo.y) / cell_.y), 0, ny_ - 1); }
+namespace {
+
+// The cell of coordinate t in a grid of n cells of size `cell` from lo, clamped before the
+// conversion (an int from a double outside its range, or from a NaN, is undefined).
+int cellOf(double t, double lo, double cell, int n) {
+  const double c = (t - lo) / cell;
+  if (!(c > 0)) return 0;
+  return c >= double(n) ? n - 1 : int(c);
+}
+
+}  // namespace
+
+int LoopIndex::column(double x) const { return cellOf(x, box_.lo.x, cell_.x, nx_); }
+int LoopIndex::row(double y) const { return cellOf(y, box_.lo.y, cell_.y, ny_); }
 
 namespace {
 
