@@ -4,6 +4,10 @@
 // (param/tutte.h, computed once outside the timing):
 //   arap/bunny5k/N   refineArap on region N (three anchors spread over the bunny)
 //   tutte/bunny5k/N  computeTutte of the same region, the other half of the chart, for scale
+//   region_own/N, region_shared/N  the three factorizations of one region as the chart policy
+//                    runs them (LSCM, Tutte, ARAP from Tutte's chart): each solver ordering its
+//                    own unknowns, against param::chartVertexOrder computed once and given to
+//                    all three (LscmOptions, TutteOptions, ArapOptions::vertexOrder)
 // Counters: faces, rounds, halvings (line-search step halvings), energy after / before.
 #include <benchmark/benchmark.h>
 
@@ -15,7 +19,9 @@
 #include "bench_main.h"
 #include "bench_scenes.h"
 #include "param/arap.h"
+#include "param/lscm.h"
 #include "param/tutte.h"
+#include "param/vertex_order.h"
 #include "surface/region.h"
 #include "mesh_checks.h"
 
@@ -87,7 +93,35 @@ void BM_Tutte(benchmark::State& state) {
   state.counters["faces"] = double(r->faces.size());
 }
 
+void BM_Region(benchmark::State& state, bool shared) {
+  const surface::Mesh* m = bench::bunnyMesh();
+  const Region5k* r = region(int(state.range(0)), std::size_t(state.range(1)));
+  if (!m || !r) return state.SkipWithError("cgal_bunny00.obj not available or the region is not a disk");
+  for (auto _ : state) {
+    std::vector<int> order;
+    if (shared) order = param::chartVertexOrder(param::Chart::fromFaces(*m, r->faces));
+    const std::vector<int>* given = shared ? &order : nullptr;
+    param::LscmOptions lo;
+    lo.vertexOrder = given;
+    param::Chart lscm = param::computeLscm(*m, r->faces, lo);
+    param::TutteOptions to;
+    to.vertexOrder = given;
+    param::Chart c = param::computeTutte(*m, r->faces, to);
+    param::ArapOptions ao;
+    ao.vertexOrder = given;
+    param::refineArap(*m, c, ao);
+    benchmark::DoNotOptimize(lscm.uv.data());
+    benchmark::DoNotOptimize(c.uv.data());
+  }
+  state.counters["faces"] = double(r->faces.size());
+}
+
 const int kRegistered = [] {
+  for (const bool shared : {false, true}) {
+    auto* b = benchmark::RegisterBenchmark(shared ? "region_shared/bunny" : "region_own/bunny", BM_Region, shared);
+    for (int i = 0; i < 3; ++i) b->Args({i, 5000});
+    b->Args({0, 20000})->ArgNames({"region", "faces"})->Unit(benchmark::kMillisecond);
+  }
   for (const char* name : {"arap/bunny", "tutte/bunny"}) {
     auto* b = benchmark::RegisterBenchmark(name, name[0] == 'a' ? BM_Arap : BM_Tutte);
     for (int i = 0; i < 3; ++i) b->Args({i, 5000});

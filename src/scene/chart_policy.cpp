@@ -20,8 +20,8 @@
 #include "param/chart_frame.h"
 #include "param/embedding_problem.h"
 #include "param/lscm.h"
-#include "param/vertex_order.h"
 #include "param/tutte.h"
+#include "param/vertex_order.h"
 #include "trim/cut_pattern.h"
 
 namespace jz::scene {
