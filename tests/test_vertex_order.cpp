@@ -2,20 +2,26 @@
 // LscmOptions, TutteOptions and ArapOptions::vertexOrder): each solver factors in the order
 // given restricted to its unknowns (where the vertices it drops sit does not change a bit),
 // another order gives other rounding of the same result, and an order of the wrong size or
-// with a repeated vertex is refused with an error that says so.
+// with a repeated vertex is refused with an error that says so; on regions of a scan the chart
+// order fills the factor less than the geometric nested dissection (why it is minimum degree).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <numeric>
 
 #include "core/error.h"
+#include "io/mesh_io.h"
 #include "mesh_checks.h"
 #include "param/arap.h"
 #include "param/lscm.h"
+#include "param/nested_dissection.h"
 #include "param/vertex_order.h"
 #include "param/tutte.h"
 #include "surface/primitives.h"
 #include "surface/region.h"
+#include "test_support.h"
+
+#include <Eigen/SparseCholesky>
 
 using namespace jz;
 
@@ -85,6 +91,55 @@ static std::vector<int> movedTo(const std::vector<int>& order, const std::vector
 // (LSCM's pins, Tutte's outer border, ARAP's fixed vertex 0) may sit anywhere in it (the same
 // bits), another order of its unknowns gives other rounding of the same result, and so does
 // no order (the solver's own).
+// The non-zeros of the Cholesky factor of the chart's vertex graph (its Laplacian's pattern)
+// in the elimination order given.
+long factorNonZeros(const param::Chart& chart, const std::vector<int>& order) {
+  const int n = int(chart.vertices.size());
+  std::vector<int> rank(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) rank[std::size_t(order[std::size_t(k)])] = k;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int v = 0; v < n; ++v) entries.emplace_back(v, v, 10.0);
+  for (const auto& t : chart.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = rank[std::size_t(t[k])], b = rank[std::size_t(t[(k + 1) % 3])];
+      entries.emplace_back(std::max(a, b), std::min(a, b), -1.0);
+    }
+  Eigen::SparseMatrix<double> lower(n, n);
+  lower.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> f;
+  f.analyzePattern(lower);
+  f.factorize(lower);
+  return long(f.matrixL().nestedExpression().nonZeros());
+}
+
+TEST(VertexOrder, OnRegionsOfAScanTheChartOrderFillsLessThanNestedDissection) {
+  // Why the chart order is minimum degree at the sizes a chart policy tries: on regions of a
+  // scanned mesh its factor has fewer non-zeros than the geometric nested dissection's.
+  const surface::Mesh bunny = io::readMesh(test::dataPath("npm_bunny.obj"));
+  const double diag = bunny.bounds().diagonal();
+  int regions = 0;
+  for (surface::FaceId seed : {100, 1500, 3000}) {
+    const auto p = bunny.facePositions(seed);
+    const surface::Region region = surface::growCircularRegion(bunny, seed, (p[0] + p[1] + p[2]) / 3.0, 0.3 * diag);
+    const param::Chart chart = param::Chart::fromFaces(bunny, region.faces);
+    if (chart.vertices.size() < 500) continue;
+    ++regions;
+    ASSERT_LT(chart.vertices.size(), std::size_t(param::kMinimumDegreeBelow));
+    std::vector<int> offsets{0}, neighbours;
+    std::vector<std::vector<int>> adjacent(chart.vertices.size());
+    for (const auto& t : chart.triangles)
+      for (int k = 0; k < 3; ++k) adjacent[std::size_t(t[k])].push_back(t[(k + 1) % 3]), adjacent[std::size_t(t[(k + 1) % 3])].push_back(t[k]);
+    for (const auto& a : adjacent) {
+      neighbours.insert(neighbours.end(), a.begin(), a.end());
+      offsets.push_back(int(neighbours.size()));
+    }
+    const long chosen = factorNonZeros(chart, param::chartVertexOrder(chart));
+    const long dissected = factorNonZeros(chart, param::nestedDissectionOrder(chart.positions, offsets, neighbours));
+    EXPECT_LT(chosen, dissected) << "seed " << seed << ", " << chart.vertices.size() << " vertices";
+  }
+  EXPECT_GE(regions, 2);
+}
+
 TEST(VertexOrder, LscmFactorsInTheOrderGivenRestrictedToItsFreeVertices) {
   const Holed h;
   const param::Chart base = param::Chart::fromFaces(h.sphere, h.faces);
