@@ -21,8 +21,10 @@ LoopIndex::LoopIndex(std::vector<Vec2> loop) : loop_(std::move(loop)) {
   // About one edge per cell (the edges lie along the border, so most cells are empty).
   const Vec2 extent = glm::max(size, Vec2(1e-300));
   const double side = std::sqrt(extent.x * extent.y / std::max<double>(1, double(n)));
-  nx_ = std::clamp(int(std::ceil(extent.x / std::max(side, 1e-300))), 1, 1024);
-  ny_ = std::clamp(int(std::ceil(extent.y / std::max(side, 1e-300))), 1, 1024);
+  // Clamped as doubles: a flat loop (no height) makes side tiny and the quotient huge.
+  auto cells = [&](double length) { return int(std::clamp(std::ceil(length / std::max(side, 1e-300)), 1.0, 1024.0)); };
+  nx_ = cells(extent.x);
+  ny_ = cells(extent.y);
   cell_ = Vec2(extent.x / nx_, extent.y / ny_);
   // Two passes (count, then fill) into one array, as geom2::TriangleLocator does.
   std::vector<std::array<int, 4>> range(n);

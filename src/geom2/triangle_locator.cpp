@@ -18,8 +18,10 @@ TriangleLocator::TriangleLocator(const std::vector<Vec2>& points,
   const Vec2 size = glm::max(box_.hi - box_.lo, Vec2(1e-300));
   const double cells = std::max(1.0, double(triangles.size()) / 2.0);
   const double side = std::sqrt(size.x * size.y / cells);
-  nx_ = std::clamp(int(std::ceil(size.x / std::max(side, 1e-300))), 1, 4096);
-  ny_ = std::clamp(int(std::ceil(size.y / std::max(side, 1e-300))), 1, 4096);
+  // Clamped as doubles: a flat chart (no height) makes side tiny and the quotient huge.
+  auto along = [&](double length) { return int(std::clamp(std::ceil(length / std::max(side, 1e-300)), 1.0, 4096.0)); };
+  nx_ = along(size.x);
+  ny_ = along(size.y);
   cell_ = Vec2(size.x / nx_, size.y / ny_);
   // Two passes (count, then fill) into one array: one allocation, not one per cell.
   std::vector<std::array<int, 4>> range(triangles.size());
