@@ -16,15 +16,14 @@ inline constexpr int kMinimumDegreeBelow = 30000;
 /// one order the solvers of a region share (LscmOptions, TutteOptions and ArapOptions::vertexOrder),
 /// each keeping it restricted to its own unknowns (restrictOrder). Below kMinimumDegreeBelow
 /// vertices approximate minimum degree (Amestoy, Davis, Duff, SIAM J. Matrix Anal. Appl. 1996;
-/// Eigen's AMDOrdering): on regions of a scanned mesh (1.5k-22k vertices of the bunny) it leaves
-/// 1.5-2.4x less fill than nestedDissectionOrder, which pays for its higher cost in all three
-/// factorizations (bench/README.md, "One order per region"); from there on
-/// nestedDissectionOrder of the positions, whose separators win on the largest charts (a
-/// 117k-face cap). Dropping a few
-/// vertices (LSCM's pins, ARAP's fixed vertex, Tutte's outer border) keeps either order a good
-/// one for the rest: a nested-dissection separator stays a separator, and minimum degree
-/// eliminates the border's low-degree vertices early anyway. Charts that Chart::fromFaces builds
-/// from the same faces number their vertices alike, so one order serves all of them.
+/// Eigen's AMDOrdering): on regions of a scanned mesh it leaves less fill than
+/// nestedDissectionOrder, which pays for its higher cost once three factorizations share it
+/// (bench/README.md, "One order per region"); from there on nestedDissectionOrder of the
+/// positions, whose separators win on the largest charts. Dropping a few vertices (LSCM's pins,
+/// ARAP's fixed vertex, Tutte's outer border) keeps either order a good one for the rest: a
+/// nested-dissection separator stays a separator, and minimum degree eliminates the border's
+/// low-degree vertices early anyway. Charts that Chart::fromFaces builds from the same faces
+/// number their vertices alike, so one order serves all of them.
 std::vector<int> chartVertexOrder(const Chart& chart);
 
 /// The vertices of order that are unknowns (unknownOf[v] >= 0), as unknown numbers, in order.
