@@ -187,3 +187,25 @@ TEST(RegionTopology, ARegionPinchedAtAVertexHasOneLoopPerFanWhateverTheIds) {
     EXPECT_EQ(topo.components, 2u) << "trial " << trial;
   }
 }
+
+// The box of a face list (the engine's box of what an attempt read): every listed face's
+// corners, repeats counted once, against the box of each face's positions.
+TEST(FacesBox, IsTheBoxOfEveryListedFacesCorners) {
+  const surface::Mesh sphere = surface::makeIcosphere(3);
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<surface::FaceId> faces;
+    const std::size_t n = 1 + rng() % 60;
+    for (std::size_t i = 0; i < n; ++i) {
+      faces.push_back(surface::FaceId(rng() % sphere.faceCount()));
+      if (rng() % 3 == 0) faces.push_back(faces.back());  // read again
+    }
+    Box3 expected;
+    for (surface::FaceId f : faces)
+      for (const Vec3& q : sphere.facePositions(f)) expected.extend(q);
+    const Box3 box = surface::facesBox(sphere, faces);
+    EXPECT_EQ(box.lo, expected.lo);
+    EXPECT_EQ(box.hi, expected.hi);
+  }
+  EXPECT_TRUE(surface::facesBox(sphere, {}).empty());
+}

@@ -197,9 +197,15 @@ TEST(GeodesicDistance, PatchVerticesAreTheFiniteOnesAndRebuildsRepeatTheBits) {
     const double d = first.vertexDistance(int(v));
     finite += std::isfinite(d);
     const double e = glm::length(sphere.position(int(v)) - src.position);
-    if (e < radius) EXPECT_TRUE(std::isfinite(d)) << "vertex " << v << " within the radius";
-    if (e > 2 * radius) EXPECT_FALSE(std::isfinite(d)) << "vertex " << v << " beyond the patch";
-    if (std::isfinite(d)) EXPECT_GE(d, e - 2 * h) << "geodesic more than two edges below Euclidean at vertex " << v;
+    if (e < radius) {
+      EXPECT_TRUE(std::isfinite(d)) << "vertex " << v << " within the radius";
+    }
+    if (e > 2 * radius) {
+      EXPECT_FALSE(std::isfinite(d)) << "vertex " << v << " beyond the patch";
+    }
+    if (std::isfinite(d)) {
+      EXPECT_GE(d, e - 2 * h) << "geodesic more than two edges below Euclidean at vertex " << v;
+    }
     const double a = again.vertexDistance(int(v));
     EXPECT_TRUE(a == d || (std::isinf(a) && std::isinf(d))) << "vertex " << v << ": " << a << " vs " << d;
   }

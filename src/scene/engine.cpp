@@ -13,6 +13,7 @@
 #include "scene/validate.h"
 #include "surface/id_marks.h"
 #include "surface/mesh_editor.h"
+#include "surface/region.h"
 #include "surface/triangle_geometry.h"
 #include "trim/cut_pattern.h"
 
@@ -174,17 +175,7 @@ struct Engine::Impl {
   }
 
   // The box of the live faces an attempt read (a cut's visitedBox, a failure's failedBox).
-  // A region's growth, its hole filling and the smaller region's read many faces again: each
-  // face's corners are read once.
-  Box3 boxOf(const std::vector<FaceId>& faces) const {
-    Box3 box;
-    const surface::MarksLease seen;
-    seen->reset(live.faceCount());
-    for (FaceId f : faces)
-      if (seen->insert(f))
-        for (const Vec3& q : live.facePositions(f)) box.extend(q);
-    return box;
-  }
+  Box3 boxOf(const std::vector<FaceId>& faces) const { return surface::facesBox(live, faces); }
 
   void rememberFailure(Record& r, const std::vector<FaceId>& visited) {
     r.failedBox = boxOf(visited);

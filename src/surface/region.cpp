@@ -93,6 +93,17 @@ double regionArea(const Mesh& mesh, const std::vector<FaceId>& faces) {
   return a;
 }
 
+Box3 facesBox(const Mesh& mesh, const std::vector<FaceId>& faces) {
+  const FaceReader read(mesh);
+  const MarksLease seen;
+  seen->reset(mesh.faceCount());
+  Box3 box;
+  for (FaceId f : faces)
+    if (seen->insert(f))
+      for (const Vec3& q : read.positions(f)) box.extend(q);
+  return box;
+}
+
 double areaWithin(const Mesh& mesh, const std::vector<FaceId>& faces, const Vec3& centre, double r) {
   const FaceReader read(mesh);
   double a = 0;

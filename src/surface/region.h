@@ -38,6 +38,11 @@ std::optional<Region> growCircularRegionUpTo(const Mesh& mesh, FaceId seed, cons
 /// Sum of the faces' areas (Mesh::faceArea) in the order given.
 double regionArea(const Mesh& mesh, const std::vector<FaceId>& faces);
 
+/// The bounding box of the faces' corners; a face listed more than once counts once (the
+/// engine's box of every face an attempt read: growth, hole filling and the smaller region
+/// read many faces again).
+Box3 facesBox(const Mesh& mesh, const std::vector<FaceId>& faces);
+
 /// Sum of the areas of the faces (in the order given) whose distance from centre
 /// (pointTriangleDistance) is at most r.
 double areaWithin(const Mesh& mesh, const std::vector<FaceId>& faces, const Vec3& centre, double r);
