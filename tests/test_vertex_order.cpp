@@ -6,6 +6,8 @@
 // order fills the factor less than the geometric nested dissection (why it is minimum degree).
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <algorithm>
 #include <numeric>
 
@@ -53,6 +55,17 @@ double extent(const param::Chart& c) {
   double e = 0;
   for (const Vec2& p : c.uv) e = std::max(e, double(glm::length(p)));
   return e;
+}
+
+// The charts of one solver: a in the region's order, moved with the vertices the solver drops
+// elsewhere in it (the same bits), reversed (other bits, the same chart to tol) and own (the
+// solver's own order, the same chart to tol).
+void expectOrderedAlike(const param::Chart& a, const param::Chart& moved, const param::Chart& reversed,
+                        const param::Chart& own, double tol, const std::string& what) {
+  EXPECT_EQ(moved.uv, a.uv) << what << ": the dropped vertices' place in the order matters";
+  EXPECT_NE(reversed.uv, a.uv) << what << ": the order given is not used";
+  EXPECT_LT(maxDistance(reversed, a), tol * extent(a)) << what;
+  EXPECT_LT(maxDistance(own, a), tol * extent(a)) << what;
 }
 
 }  // namespace
@@ -159,11 +172,8 @@ TEST(VertexOrder, LscmFactorsInTheOrderGivenRestrictedToItsFreeVertices) {
       o.vertexOrder = given;
       return param::computeLscm(h.sphere, h.faces, o);
     };
-    const param::Chart a = with(&order), b = with(&pinsFirst), c = with(&reversed), own = with(nullptr);
-    EXPECT_EQ(b.uv, a.uv) << "solver " << int(solver) << ": the pins' place in the order matters";
-    EXPECT_NE(c.uv, a.uv) << "solver " << int(solver) << ": the order given is not used";
-    EXPECT_LT(maxDistance(c, a), 1e-9 * extent(a)) << "solver " << int(solver);
-    EXPECT_LT(maxDistance(own, a), 1e-9 * extent(a)) << "solver " << int(solver);
+    const param::Chart a = with(&order);
+    expectOrderedAlike(a, with(&pinsFirst), with(&reversed), with(nullptr), 1e-9, "LSCM solver " + std::to_string(int(solver)));
   }
 }
 
@@ -181,11 +191,8 @@ TEST(VertexOrder, TutteFactorsInTheOrderGivenRestrictedToTheInterior) {
     o.vertexOrder = given;
     return param::computeTutte(h.sphere, h.faces, o);
   };
-  const param::Chart a = with(&order), b = with(&borderLast), c = with(&reversed), own = with(nullptr);
-  EXPECT_EQ(b.uv, a.uv) << "the outer border's place in the order matters";
-  EXPECT_NE(c.uv, a.uv) << "the order given is not used";
-  EXPECT_LT(maxDistance(c, a), 1e-9 * extent(a));
-  EXPECT_LT(maxDistance(own, a), 1e-9 * extent(a));
+  const param::Chart a = with(&order), c = with(&reversed);
+  expectOrderedAlike(a, with(&borderLast), c, with(nullptr), 1e-9, "Tutte");
   EXPECT_EQ(c.flippedCount(), 0u);
 }
 
@@ -203,11 +210,8 @@ TEST(VertexOrder, ArapFactorsInTheOrderGivenRestrictedToItsFreeVertices) {
     EXPECT_EQ(param::refineArap(h.sphere, c, o).rounds, 3);
     return c;
   };
-  const param::Chart a = with(&order), b = with(&fixedFirst), c = with(&reversed), own = with(nullptr);
-  EXPECT_EQ(b.uv, a.uv) << "the fixed vertex's place in the order matters";
-  EXPECT_NE(c.uv, a.uv) << "the order given is not used";
-  EXPECT_LT(maxDistance(c, a), 1e-8 * extent(a));
-  EXPECT_LT(maxDistance(own, a), 1e-8 * extent(a));
+  const param::Chart a = with(&order), c = with(&reversed);
+  expectOrderedAlike(a, with(&fixedFirst), c, with(nullptr), 1e-8, "ARAP");
   EXPECT_EQ(c.flippedCount(), 0u);
 }
 
