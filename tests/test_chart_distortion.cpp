@@ -37,6 +37,16 @@ param::Chart mappedGrid(const surface::Mesh& grid, const Linear& m) {
   return test::mappedChart(grid, [&](const Vec3& p) { return m(Vec2(p.x, p.y)); });
 }
 
+// The faces of a sphere whose centroid lies above height z.
+std::vector<surface::FaceId> capAbove(const surface::Mesh& sphere, double z) {
+  std::vector<surface::FaceId> cap;
+  for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
+    const auto p = sphere.facePositions(surface::FaceId(f));
+    if ((p[0] + p[1] + p[2]).z / 3.0 > z) cap.push_back(surface::FaceId(f));
+  }
+  return cap;
+}
+
 std::vector<Vec2> square(Vec2 c, double h, bool ccw) {
   std::vector<Vec2> s{c + Vec2(-h, -h), c + Vec2(h, -h), c + Vec2(h, h), c + Vec2(-h, h)};
   if (!ccw) std::reverse(s.begin(), s.end());
@@ -106,11 +116,7 @@ TEST(ChartDistortion, FoldedFacesUnderThePatternAreCounted) {
 // chart built by hand, without them, asks the mesh: both give the same bits.
 TEST(ChartDistortion, TheChartsOwnPositionsGiveWhatTheMeshGives) {
   const surface::Mesh sphere = surface::makeIcosphere(3);
-  std::vector<surface::FaceId> cap;
-  for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
-    const auto p = sphere.facePositions(surface::FaceId(f));
-    if ((p[0] + p[1] + p[2]).z / 3.0 > 0.2) cap.push_back(surface::FaceId(f));
-  }
+  const std::vector<surface::FaceId> cap = capAbove(sphere, 0.2);
   param::Chart with = param::computeLscm(sphere, cap);
   ASSERT_EQ(with.positions.size(), with.vertices.size());
   for (std::size_t i = 0; i < with.faces.size(); ++i) {
@@ -176,11 +182,7 @@ double signedArea(const std::vector<Vec2>& l) {
 // triangles lie wholly inside.
 TEST(ChartDistortion, TrianglesNoLoopEdgeMeetsCountAsClippingCountsThem) {
   const surface::Mesh sphere = surface::makeIcosphere(5);
-  std::vector<surface::FaceId> cap;
-  for (std::size_t f = 0; f < sphere.faceCount(); ++f) {
-    const auto p = sphere.facePositions(surface::FaceId(f));
-    if ((p[0] + p[1] + p[2]).z / 3.0 > 0.1) cap.push_back(surface::FaceId(f));
-  }
+  const std::vector<surface::FaceId> cap = capAbove(sphere, 0.1);
   param::Chart chart = param::computeLscm(sphere, cap);
   param::normalizeChart(sphere, chart, param::ChartAnchor{0, Vec3(1.0 / 3)}, {});
   std::vector<std::vector<Vec2>> loops(3);

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "param/distortion.h"
+#include "param/ordered_ldlt.h"
 #include "param/vertex_order.h"
 
 namespace jz::param {
@@ -249,24 +250,17 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
   // renumbered by it, so the factorization reorders nothing) or in AMD's: on these systems it
   // factors and solves faster than CHOLMOD's supernodal or simplicial factor in
   // nested-dissection order (bench_arap), whose per-supernode BLAS calls are too small here.
-  using Matrix = Eigen::SparseMatrix<double>;
-  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> own;
-  Eigen::SimplicialLDLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<int>> given;
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> rank;  // free index -> its rank in the order given
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> own;
+  std::optional<OrderedLdlt<double>> given;
   if (options.vertexOrder) {
     checkVertexOrder(*options.vertexOrder, chart.vertices.size(), "ARAP");
     std::vector<int> unknownOf(static_cast<std::size_t>(n));
     for (int v = 0; v < n; ++v) unknownOf[std::size_t(v)] = v == kPinned ? -1 : freeIndex(v);
-    const std::vector<int> order = restrictOrder(*options.vertexOrder, unknownOf);
-    rank.resize(nFree);
-    for (int k = 0; k < nFree; ++k) rank.indices()[order[std::size_t(k)]] = k;
-    Matrix ranked(nFree, nFree);
-    ranked.selfadjointView<Eigen::Upper>() = K.selfadjointView<Eigen::Lower>().twistedBy(rank);
-    given.compute(ranked);
+    given.emplace(K, restrictOrder(*options.vertexOrder, unknownOf));
   } else {
     own.compute(K);
   }
-  if ((options.vertexOrder ? given.info() : own.info()) != Eigen::Success)
+  if (given ? !given->ok() : own.info() != Eigen::Success)
     throw Error(ErrorCode::SolverFailed, "ARAP: sparse factorization failed");
 
   Checks checks(chart, border);
@@ -277,7 +271,7 @@ ArapStats refineArap(const surface::Mesh& mesh, Chart& chart, const ArapOptions&
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
     localStep(grads, rs, chart, emptyRow, b);
     // Global step, both coordinates (the columns of b) through the one factorization.
-    if (options.vertexOrder) x = rank.transpose() * given.solve(rank * b);
+    if (given) x = given->solve(b);
     else x = own.solve(b);
     if (!x.allFinite()) break;
     // Line search along old -> new: first the largest step that flips no triangle positive

@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "param/nested_dissection.h"
+#include "param/ordered_ldlt.h"
 #include "param/vertex_order.h"
 
 namespace jz::param {
@@ -97,17 +98,9 @@ std::optional<Eigen::VectorXcd> solveSimplicial(const HermitianMatrix& H, const 
     if (solver.info() != Eigen::Success) return std::nullopt;
     return x;
   }
-  const Eigen::Index n = H.rows();
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> rank(n);  // unknown -> its rank in order
-  for (Eigen::Index k = 0; k < n; ++k) rank.indices()[(*order)[std::size_t(k)]] = int(k);
-  HermitianMatrix ranked(n, n);
-  ranked.selfadjointView<Eigen::Upper>() = H.selfadjointView<Eigen::Lower>().twistedBy(rank);
-  Eigen::SimplicialLDLT<HermitianMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> solver;
-  solver.compute(ranked);
-  if (solver.info() != Eigen::Success) return std::nullopt;
-  Eigen::VectorXcd x = rank.transpose() * solver.solve(rank * rhs);
-  if (solver.info() != Eigen::Success) return std::nullopt;
-  return x;
+  const OrderedLdlt<C> solver(H, *order);
+  if (!solver.ok()) return std::nullopt;
+  return solver.solve(rhs);
 }
 
 #ifdef JZ_HAVE_CHOLMOD

@@ -11,7 +11,6 @@
 #include "scene/mirror_layout.h"
 #include "scene/scale_search.h"
 #include "scene/validate.h"
-#include "surface/id_marks.h"
 #include "surface/mesh_editor.h"
 #include "surface/region.h"
 #include "surface/triangle_geometry.h"

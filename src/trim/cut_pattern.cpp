@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <set>
 #include <sstream>
-#include <unordered_map>
 
 #include "core/error.h"
 #include "geom2/cdt.h"
@@ -341,8 +340,10 @@ std::vector<char> insideTriangles(const param::Chart& chart, const geom2::Polygo
   return inside;
 }
 
-// The band as a chart of its own: its faces, local vertices (in chart order) and uv.
-param::Chart bandChart(const param::Chart& chart, const std::vector<char>& inBand) {
+// The band as a chart of its own: its faces, local vertices (in chart order) and uv;
+// bandIndexOut (if given) receives each chart vertex's band-local index, -1 off the band.
+param::Chart bandChart(const param::Chart& chart, const std::vector<char>& inBand,
+                       std::vector<int>* bandIndexOut = nullptr) {
   param::Chart band;
   std::vector<int> bandIndex(chart.vertices.size(), -1);  // chart-local -> band-local
   for (std::size_t t = 0; t < chart.triangles.size(); ++t) {
@@ -361,6 +362,7 @@ param::Chart bandChart(const param::Chart& chart, const std::vector<char>& inBan
     band.faces.push_back(chart.faces[t]);
     band.triangles.push_back(local);
   }
+  if (bandIndexOut) *bandIndexOut = std::move(bandIndex);
   return band;
 }
 
@@ -399,20 +401,17 @@ geom2::CdtInput cdtInput(const param::Chart& band, const geom2::PolygonSet& patt
 
 // The band border must come through the CDT untouched, so the patch welds back; and no
 // pattern face may touch a vertex of the region's own border.
-void checkBorderKept(const param::Chart& chart, const param::Chart& band, const geom2::CdtInput& in,
+void checkBorderKept(const param::Chart& chart, const std::vector<int>& bandIndex, const geom2::CdtInput& in,
                      const geom2::CdtResult& cdt) {
   for (std::size_t c = 0; c < in.constraints.size(); ++c)
     if (in.tags[c] == kBorder && !cdt.intact[c])
       throw Error(ErrorCode::PatternDoesNotFit,
                   "the pattern touches the border of its surface region (a border edge is split)");
   std::vector<char> regionBorderVertex(cdt.vertices.size(), 0);
-  std::unordered_map<surface::VertexId, int> inBand;  // mesh vertex -> band-local
-  inBand.reserve(band.vertices.size());
-  for (std::size_t v = 0; v < band.vertices.size(); ++v) inBand.emplace(band.vertices[v], int(v));
   for (const auto& [a, b] : chart.borderEdges())
     for (const int v : {a, b})
-      if (const auto it = inBand.find(chart.vertices[std::size_t(v)]); it != inBand.end())
-        regionBorderVertex[std::size_t(cdt.pointVertex[std::size_t(it->second)])] = 1;
+      if (const int inBand = bandIndex[std::size_t(v)]; inBand >= 0)
+        regionBorderVertex[std::size_t(cdt.pointVertex[std::size_t(inBand)])] = 1;
   for (std::size_t t = 0; t < cdt.triangles.size(); ++t)
     if ((cdt.parity[t] & kPattern) && (cdt.parity[t] & kBorder))
       for (int v : cdt.triangles[t])
@@ -506,7 +505,8 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
   plan.regionFaces = nTri;
   const std::vector<char> inBand = bandTriangles(chart, pattern);
   const std::vector<char> inside = insideTriangles(chart, pattern, inBand);
-  const param::Chart band = bandChart(chart, inBand);
+  std::vector<int> bandIndex;
+  const param::Chart band = bandChart(chart, inBand, &bandIndex);
   plan.bandFaces = band.faces.size();
   for (std::size_t t = 0; t < nTri; ++t)
     if (inBand[t] || inside[t]) plan.replacement.remove.push_back(chart.faces[t]);
@@ -520,7 +520,7 @@ CutPlan planCut(const surface::Mesh& mesh, const param::Chart& chart,
   const geom2::CdtInput in = cdtInput(band, pattern);
   const geom2::CdtResult cdt = geom2::constrainedDelaunay(in, options.cdtMethod);
   plan.cdtExact = cdt.method == geom2::CdtMethod::Exact;
-  checkBorderKept(chart, band, in, cdt);
+  checkBorderKept(chart, bandIndex, in, cdt);
   addBandFaces(mesh, band, cdt, plan);
   return plan;
 }
